@@ -1,0 +1,43 @@
+# SLC: stochastic light culling for VPLs on GGX microsurfaces (OpenGL 4.5).
+cmake_minimum_required(VERSION 3.25)
+project(slc VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SLC_BUILD_ENGINE   "Build the engine and the samples (needs EGL, OSMesa, OpenEXR, tinygltf)" ON)
+option(SLC_BUILD_TESTS    "Build the GoogleTest suites" ON)
+option(SLC_BUILD_VIEWER   "Build slc_viewer (needs GLFW and Dear ImGui)" ON)
+option(SLC_BUILD_BENCH    "Build slc_bench (needs Google Benchmark)" ON)
+option(SLC_SANITIZE       "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(SLC_WARNINGS -Wall -Wextra)
+if(SLC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(SlcEmbedShaders)
+
+find_package(glm REQUIRED)
+find_package(OpenGL REQUIRED)
+
+if(SLC_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
+add_subdirectory(modules/slc)
+if(SLC_BUILD_ENGINE)
+  add_subdirectory(engine)
+  add_subdirectory(samples)
+  if(SLC_BUILD_TESTS)
+    add_subdirectory(tests)
+  endif()
+endif()

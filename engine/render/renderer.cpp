@@ -1,0 +1,367 @@
+#include "render/renderer.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace engine {
+
+namespace {
+constexpr int kGroup = 8;  // local size of the engine's compute passes (8 × 8)
+
+std::string findSource(const std::vector<slc::ShaderSource>& sources, const char* path) {
+    for (const slc::ShaderSource& s : sources)
+        if (std::string(s.path) == path) return s.text;
+    throw std::runtime_error(std::string("embedded shader missing: ") + path);
+}
+
+slc::ProgramDesc gbufferProgram() { return {"engine/engine_mesh.vert", "", "engine/engine_surface.frag", "", {}, "gbuffer"}; }
+slc::ProgramDesc shadowProgram() {
+    return {"engine/engine_mesh.vert", "", "engine/engine_surface.frag", "", {"ENGINE_DEPTH"}, "shadow map"};
+}
+slc::ProgramDesc rsmProgram() {
+    return {"engine/engine_mesh.vert", "", "engine/engine_surface.frag", "", {"ENGINE_RSM"}, "reflective shadow map"};
+}
+slc::ProgramDesc directProgram() { return {"", "", "", "engine/engine_direct.comp", {}, "direct light"}; }
+slc::ProgramDesc compositeProgram() { return {"", "", "", "engine/engine_composite.comp", {}, "composite"}; }
+slc::ProgramDesc tonemapProgram() { return {"", "", "", "engine/engine_tonemap.comp", {}, "tonemap"}; }
+
+void dispatchOver(glm::ivec2 size) {
+    glDispatchCompute(GLuint((size.x + kGroup - 1) / kGroup), GLuint((size.y + kGroup - 1) / kGroup), 1);
+}
+}  // namespace
+
+std::vector<slc::ProgramDesc> engineProgramCatalog() {
+    return {gbufferProgram(), shadowProgram(), rsmProgram(), directProgram(), compositeProgram(), tonemapProgram()};
+}
+
+Renderer::Renderer(slc::TimingClock timing) {
+    const std::vector<slc::ShaderSource> engineSources = engineShaderSources();
+    mShaders.add(slc::moduleShaderSources());
+    mShaders.add(engineSources);
+    const std::string decode = findSource(engineSources, "engine/engine_surface_decode.glsl");
+    slc::ContextDesc desc;
+    desc.surfaceDecodeGlsl = decode.c_str();
+    desc.timing = timing;
+    desc.label = "slc";
+    mSlc = slc::Context::create(desc);
+    mClock = mSlc->timingClock();
+    mVao = slc::gl::VertexArray("scene vertex array");
+}
+
+Renderer::~Renderer() = default;
+
+void Renderer::setScene(const Scene& scene) {
+    mScene = scene;
+    std::vector<Vertex> vertices;
+    std::vector<std::uint32_t> indices;
+    mDraws.clear();
+    for (const Mesh& mesh : scene.meshes) {
+        if (mesh.material < 0 || std::size_t(mesh.material) >= scene.materials.size())
+            throw std::runtime_error("mesh '" + mesh.name + "' uses material " + std::to_string(mesh.material) +
+                                     " of " + std::to_string(scene.materials.size()));
+        mDraws.push_back({GLint(vertices.size()), GLsizei(indices.size()), GLsizei(mesh.indices.size()), mesh.material});
+        vertices.insert(vertices.end(), mesh.vertices.begin(), mesh.vertices.end());
+        indices.insert(indices.end(), mesh.indices.begin(), mesh.indices.end());
+    }
+    mVertices = slc::gl::Buffer("scene vertices", vertices.size() * sizeof(Vertex), vertices.data(), 0);
+    mIndices = slc::gl::Buffer("scene indices", indices.size() * sizeof(std::uint32_t), indices.data(), 0);
+    glVertexArrayVertexBuffer(mVao.id(), 0, mVertices.id(), 0, sizeof(Vertex));
+    glVertexArrayElementBuffer(mVao.id(), mIndices.id());
+    glEnableVertexArrayAttrib(mVao.id(), 0);
+    glEnableVertexArrayAttrib(mVao.id(), 1);
+    glVertexArrayAttribFormat(mVao.id(), 0, 3, GL_FLOAT, GL_FALSE, offsetof(Vertex, position));
+    glVertexArrayAttribFormat(mVao.id(), 1, 3, GL_FLOAT, GL_FALSE, offsetof(Vertex, normal));
+    glVertexArrayAttribBinding(mVao.id(), 0, 0);
+    glVertexArrayAttribBinding(mVao.id(), 1, 0);
+}
+
+void Renderer::ensureTargets(const RenderSettings& s) {
+    if (s.size != mSize) {
+        mSize = s.size;
+        const int w = mSize.x, h = mSize.y;
+        mNormal = slc::gl::Texture("gbuffer normal+roughness", GL_RGBA32F, w, h);
+        mBase = slc::gl::Texture("gbuffer base+metallic", GL_RGBA16F, w, h);
+        mEmissive = slc::gl::Texture("gbuffer emissive+specular", GL_RGBA16F, w, h);
+        mDepth = slc::gl::Texture("gbuffer depth", GL_DEPTH_COMPONENT32F, w, h);
+        mDirect = slc::gl::Texture("direct radiance", GL_RGBA32F, w, h);
+        mIrradiance = slc::gl::Texture("indirect irradiance E", GL_RGBA32F, w, h);
+        mFinal = slc::gl::Texture("final radiance", GL_RGBA32F, w, h);
+        mIndirect = slc::gl::Texture("indirect radiance", GL_RGBA32F, w, h);
+        mDisplay = slc::gl::Texture("display (tonemapped)", GL_RGBA8, w, h);
+        mGbufferFbo = slc::gl::Framebuffer("gbuffer", {mNormal.id(), mBase.id(), mEmissive.id()}, mDepth.id());
+    }
+    if (s.shadowSize != mShadowSize) {
+        mShadowSize = s.shadowSize;
+        mShadow = slc::gl::Texture("shadow map", GL_DEPTH_COMPONENT32F, mShadowSize, mShadowSize);
+        mShadow.setFilter(GL_LINEAR, GL_LINEAR);
+        glTextureParameteri(mShadow.id(), GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+        glTextureParameteri(mShadow.id(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+        mShadowFbo = slc::gl::Framebuffer("shadow map", {}, mShadow.id());
+    }
+    if (s.rsmSize != mRsmSize) {
+        mRsmSize = s.rsmSize;
+        const int r = mRsmSize;
+        mRsmPosition = slc::gl::Texture("rsm position", GL_RGBA32F, r, r);
+        mRsmNormal = slc::gl::Texture("rsm normal+roughness", GL_RGBA16F, r, r);
+        mRsmFlux = slc::gl::Texture("rsm flux+metallic", GL_RGBA32F, r, r);
+        mRsmBase = slc::gl::Texture("rsm base+specular", GL_RGBA16F, r, r);
+        mRsmDepth = slc::gl::Texture("rsm depth", GL_DEPTH_COMPONENT32F, r, r);
+        mRsmFbo = slc::gl::Framebuffer("rsm", {mRsmPosition.id(), mRsmNormal.id(), mRsmFlux.id(), mRsmBase.id()},
+                                       mRsmDepth.id());
+    }
+}
+
+void Renderer::setLightUniforms(const slc::gl::Program& program) {
+    const Light& light = mScene.light;
+    glUniform1i(program.uniform("lightType"), light.type == slc::LightType::Spot ? 0 : 1);
+    glUniform3fv(program.uniform("lightPosition"), 1, glm::value_ptr(light.position));
+    const glm::vec3 direction = glm::normalize(light.direction);
+    glUniform3fv(program.uniform("lightDirection"), 1, glm::value_ptr(direction));
+    const glm::vec3 radiance = light.color * light.intensity;
+    glUniform3fv(program.uniform("lightRadiance"), 1, glm::value_ptr(radiance));
+    glUniform2f(program.uniform("lightCone"), std::cos(light.outerAngle), std::cos(light.innerAngle));
+}
+
+void Renderer::drawScene(const slc::gl::Program& program) {
+    glBindVertexArray(mVao.id());
+    for (const Draw& draw : mDraws) {
+        const Material& m = mScene.materials[std::size_t(draw.material)];
+        glUniform3fv(program.uniform("baseColor"), 1, glm::value_ptr(m.baseColor));
+        glUniform1f(program.uniform("metallic"), m.metallic);
+        glUniform1f(program.uniform("roughness"), m.roughness);
+        glUniform1f(program.uniform("specular"), m.specular);
+        glUniform3fv(program.uniform("emissive"), 1, glm::value_ptr(m.emissive));
+        glDrawElementsBaseVertex(GL_TRIANGLES, draw.indexCount, GL_UNSIGNED_INT,
+                                 reinterpret_cast<const void*>(std::size_t(draw.firstIndex) * sizeof(std::uint32_t)),
+                                 draw.baseVertex);
+    }
+}
+
+FrameTimes Renderer::render(const RenderSettings& s) {
+    if (s.size.x <= 0 || s.size.y <= 0) throw std::invalid_argument("render size must be positive");
+    mSettings = s;
+    ensureTargets(s);
+    slc::PassTimer timer(mClock);
+    const Camera& camera = mScene.camera;
+    mView = camera.view();
+    mProj = camera.projection(float(s.size.x) / float(s.size.y));
+    const glm::mat4 viewProj = mProj * mView;
+
+    // Light matrices: spot = a perspective frustum around the outer cone; directional = an orthographic box
+    // around the scene's bounding sphere.
+    const Light& light = mScene.light;
+    const Bounds bounds = mScene.bounds();
+    const float sceneRadius = std::max(bounds.radius(), 1e-3f);
+    const glm::vec3 direction = glm::normalize(light.direction);
+    const glm::vec3 up = std::abs(direction.y) > 0.99f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+    glm::vec3 lightEye;
+    if (light.type == slc::LightType::Spot) {
+        lightEye = light.position;
+        const float halfFov = std::min(light.outerAngle * 1.05f + 0.01f, 1.45f);
+        const float farDistance = glm::length(bounds.center() - light.position) + sceneRadius;
+        const float nearDistance = std::max(farDistance * 1e-3f, 1e-3f);
+        mLightViewProj = glm::perspective(2.0f * halfFov, 1.0f, nearDistance, farDistance) *
+                         glm::lookAt(light.position, light.position + direction, up);
+        const float t = 2.0f * std::tan(halfFov) / float(s.rsmSize);
+        mRsmTexelArea = t * t;
+    } else {
+        lightEye = bounds.center() - direction * (2.0f * sceneRadius);
+        mLightViewProj = glm::ortho(-sceneRadius, sceneRadius, -sceneRadius, sceneRadius, 0.01f, 4.0f * sceneRadius) *
+                         glm::lookAt(lightEye, bounds.center(), up);
+        const float t = 2.0f * sceneRadius / float(s.rsmSize);
+        mRsmTexelArea = t * t;
+    }
+
+    glDisable(GL_CULL_FACE);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    {
+        slc::PassTimer::Scope pass(timer, "gbuffer");
+        glBindFramebuffer(GL_FRAMEBUFFER, mGbufferFbo.id());
+        glViewport(0, 0, s.size.x, s.size.y);
+        const float zero[4] = {0, 0, 0, 0};
+        for (int i = 0; i < 3; ++i) glClearNamedFramebufferfv(mGbufferFbo.id(), GL_COLOR, i, zero);
+        glClearNamedFramebufferfi(mGbufferFbo.id(), GL_DEPTH_STENCIL, 0, 1.0f, 0);
+        const auto& program = mShaders.program(gbufferProgram());
+        glUseProgram(program.id());
+        glUniformMatrix4fv(program.uniform("viewProj"), 1, GL_FALSE, glm::value_ptr(viewProj));
+        glUniform3fv(program.uniform("viewerPosition"), 1, glm::value_ptr(camera.position));
+        drawScene(program);
+    }
+    {
+        slc::PassTimer::Scope pass(timer, "shadow");
+        glBindFramebuffer(GL_FRAMEBUFFER, mShadowFbo.id());
+        glViewport(0, 0, mShadowSize, mShadowSize);
+        glClearNamedFramebufferfi(mShadowFbo.id(), GL_DEPTH_STENCIL, 0, 1.0f, 0);
+        const auto& program = mShaders.program(shadowProgram());
+        glUseProgram(program.id());
+        glUniformMatrix4fv(program.uniform("viewProj"), 1, GL_FALSE, glm::value_ptr(mLightViewProj));
+        drawScene(program);
+    }
+    if (s.indirect) {
+        slc::PassTimer::Scope pass(timer, "rsm");
+        glBindFramebuffer(GL_FRAMEBUFFER, mRsmFbo.id());
+        glViewport(0, 0, mRsmSize, mRsmSize);
+        const float zero[4] = {0, 0, 0, 0};
+        for (int i = 0; i < 4; ++i) glClearNamedFramebufferfv(mRsmFbo.id(), GL_COLOR, i, zero);
+        glClearNamedFramebufferfi(mRsmFbo.id(), GL_DEPTH_STENCIL, 0, 1.0f, 0);
+        const auto& program = mShaders.program(rsmProgram());
+        glUseProgram(program.id());
+        glUniformMatrix4fv(program.uniform("viewProj"), 1, GL_FALSE, glm::value_ptr(mLightViewProj));
+        glUniform3fv(program.uniform("viewerPosition"), 1, glm::value_ptr(lightEye));
+        glUniform1f(program.uniform("rsmTexelArea"), mRsmTexelArea);
+        setLightUniforms(program);
+        drawScene(program);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT);
+    {
+        slc::PassTimer::Scope pass(timer, "direct");
+        const auto& program = mShaders.program(directProgram());
+        glUseProgram(program.id());
+        glBindTextureUnit(0, mNormal.id());
+        glBindTextureUnit(1, mBase.id());
+        glBindTextureUnit(2, mEmissive.id());
+        glBindTextureUnit(3, mDepth.id());
+        glBindTextureUnit(4, mShadow.id());
+        glBindImageTexture(0, mDirect.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+        const glm::mat4 inverseViewProj = glm::inverse(viewProj);
+        glUniformMatrix4fv(program.uniform("inverseViewProj"), 1, GL_FALSE, glm::value_ptr(inverseViewProj));
+        glUniformMatrix4fv(program.uniform("lightViewProj"), 1, GL_FALSE, glm::value_ptr(mLightViewProj));
+        glUniform3fv(program.uniform("cameraPosition"), 1, glm::value_ptr(camera.position));
+        glUniform2i(program.uniform("size"), s.size.x, s.size.y);
+        glUniform1f(program.uniform("shadowBias"), 2e-4f);
+        setLightUniforms(program);
+        dispatchOver(s.size);
+        glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    }
+    std::vector<slc::PassTime> modulePasses;
+    if (s.indirect) {
+        slc::FrameInputs in;
+        in.gbuffer[0] = mNormal.id();
+        in.gbuffer[1] = mBase.id();
+        in.gbuffer[2] = mEmissive.id();
+        in.depth = mDepth.id();
+        in.view = mView;
+        in.proj = mProj;
+        in.size = s.size;
+        in.rsm[0] = mRsmPosition.id();
+        in.rsm[1] = mRsmNormal.id();
+        in.rsm[2] = mRsmFlux.id();
+        in.rsm[3] = mRsmBase.id();
+        in.rsmSize = {mRsmSize, mRsmSize};
+        in.light.type = light.type;
+        in.light.position = light.position;
+        in.light.direction = direction;
+        in.sceneVplKinds = mScene.vplKinds();
+        mSlc->render(in, s.slc, mIrradiance.id());
+        modulePasses = mSlc->stats().passes;
+    }
+    {
+        slc::PassTimer::Scope pass(timer, "composite");
+        const auto& program = mShaders.program(compositeProgram());
+        glUseProgram(program.id());
+        glBindTextureUnit(0, mDirect.id());
+        glBindTextureUnit(1, mIrradiance.id());
+        glBindTextureUnit(2, mBase.id());
+        glBindImageTexture(0, mFinal.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+        glBindImageTexture(1, mIndirect.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+        glUniform2i(program.uniform("size"), s.size.x, s.size.y);
+        glUniform1i(program.uniform("indirectEnabled"), s.indirect ? 1 : 0);
+        dispatchOver(s.size);
+        glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    }
+    {
+        slc::PassTimer::Scope pass(timer, "tonemap");
+        const auto& program = mShaders.program(tonemapProgram());
+        glUseProgram(program.id());
+        glBindTextureUnit(0, mFinal.id());
+        glBindImageTexture(0, mDisplay.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
+        glUniform2i(program.uniform("size"), s.size.x, s.size.y);
+        glUniform1f(program.uniform("exposure"), s.exposure);
+        dispatchOver(s.size);
+        glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
+                        GL_TEXTURE_UPDATE_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT);
+    }
+    FrameTimes times;
+    std::vector<slc::PassTime> enginePasses = timer.collect();
+    // Frame order: gbuffer, shadow, rsm, (module passes), direct, composite, tonemap.
+    for (const slc::PassTime& p : enginePasses) {
+        times.passes.push_back(p);
+        if (p.name == "direct")
+            times.passes.insert(times.passes.end(), modulePasses.begin(), modulePasses.end());
+    }
+    for (const slc::PassTime& p : times.passes) times.totalMs += p.ms;
+    return times;
+}
+
+ImageF Renderer::readRgb(GLuint texture, int width, int height) {
+    std::vector<float> rgba(std::size_t(width) * std::size_t(height) * 4);
+    glGetTextureImage(texture, 0, GL_RGBA, GL_FLOAT, GLsizei(rgba.size() * sizeof(float)), rgba.data());
+    ImageF image;
+    image.width = width;
+    image.height = height;
+    image.channels = 3;
+    image.channelNames = {"R", "G", "B"};
+    image.pixels.resize(std::size_t(width) * std::size_t(height) * 3);
+    for (int y = 0; y < height; ++y)  // GL rows start at the bottom; images store the top row first
+        for (int x = 0; x < width; ++x)
+            for (int c = 0; c < 3; ++c)
+                image.pixels[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * 3 + std::size_t(c)] =
+                    rgba[(std::size_t(height - 1 - y) * std::size_t(width) + std::size_t(x)) * 4 + std::size_t(c)];
+    return image;
+}
+
+ImageF Renderer::readRadiance() { return readRgb(mFinal.id(), mSize.x, mSize.y); }
+ImageF Renderer::readDirect() { return readRgb(mDirect.id(), mSize.x, mSize.y); }
+ImageF Renderer::readIndirect() { return readRgb(mIndirect.id(), mSize.x, mSize.y); }
+ImageF Renderer::readIrradiance() { return readRgb(mIrradiance.id(), mSize.x, mSize.y); }
+
+ImageF Renderer::readGbuffer() {
+    const int w = mSize.x, h = mSize.y;
+    const std::size_t n = std::size_t(w) * std::size_t(h);
+    std::vector<float> normal(n * 4), base(n * 4), depth(n);
+    glGetTextureImage(mNormal.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(normal.size() * sizeof(float)), normal.data());
+    glGetTextureImage(mBase.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(base.size() * sizeof(float)), base.data());
+    glGetTextureImage(mDepth.id(), 0, GL_DEPTH_COMPONENT, GL_FLOAT, GLsizei(depth.size() * sizeof(float)), depth.data());
+    ImageF image;
+    image.width = w;
+    image.height = h;
+    image.channelNames = {"P.X", "P.Y", "P.Z", "N.X", "N.Y", "N.Z", "albedo.R", "albedo.G", "albedo.B",
+                          "roughness", "metallic", "mask"};
+    image.channels = int(image.channelNames.size());
+    image.pixels.assign(n * std::size_t(image.channels), 0.0f);
+    const glm::mat4 inverseViewProj = glm::inverse(mProj * mView);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const std::size_t src = std::size_t(h - 1 - y) * std::size_t(w) + std::size_t(x);
+            float* out = &image.pixels[(std::size_t(y) * std::size_t(w) + std::size_t(x)) * std::size_t(image.channels)];
+            const float d = depth[src];
+            if (d >= 1.0f) continue;  // background: all zero, mask 0
+            const glm::vec2 ndc((float(x) + 0.5f) / float(w) * 2.0f - 1.0f,
+                                (float(h - 1 - y) + 0.5f) / float(h) * 2.0f - 1.0f);
+            const glm::vec4 world = inverseViewProj * glm::vec4(ndc, d * 2.0f - 1.0f, 1.0f);
+            const glm::vec3 p = glm::vec3(world) / world.w;
+            const float values[12] = {p.x, p.y, p.z, normal[src * 4], normal[src * 4 + 1], normal[src * 4 + 2],
+                                      base[src * 4], base[src * 4 + 1], base[src * 4 + 2], normal[src * 4 + 3],
+                                      base[src * 4 + 3], 1.0f};
+            std::copy(values, values + 12, out);
+        }
+    return image;
+}
+
+std::vector<unsigned char> Renderer::readDisplay() {
+    const int w = mSize.x, h = mSize.y;
+    std::vector<unsigned char> rgba(std::size_t(w) * std::size_t(h) * 4), out(rgba.size());
+    glGetTextureImage(mDisplay.id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, GLsizei(rgba.size()), rgba.data());
+    const std::size_t row = std::size_t(w) * 4;
+    for (int y = 0; y < h; ++y)
+        std::copy_n(&rgba[std::size_t(h - 1 - y) * row], row, &out[std::size_t(y) * row]);
+    return out;
+}
+
+}  // namespace engine

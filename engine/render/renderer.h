@@ -1,0 +1,109 @@
+// The engine's deferred renderer, one host of the SLC module:
+//
+//   G-buffer ─┬─► direct light (+ shadow map) ─┐
+//             └─► slc::Context (RSM → VPLs → E) ─► composite: direct + (ρ/π)·E ─► tonemap ─► PNG / window
+//
+// Textures (W × H output, S = shadow size, R = RSM size):
+//   gbuffer normal   RGBA32F  W×H  normal.xyz (world), perceptual roughness
+//   gbuffer base     RGBA16F  W×H  base colour, metallic
+//   gbuffer emissive RGBA16F  W×H  emissive, specular factor
+//   depth            D32F     W×H
+//   direct, E, final, indirect RGBA32F W×H;  display RGBA8 W×H
+//   shadow map       D32F     S×S (2048²: 16 MiB)
+//   RSM              RGBA32F ×2 + RGBA16F ×2 + D32F, R×R (512²: 5 MiB)
+#pragma once
+
+#include "scene/scene.h"
+
+#include <slc/shader.h>
+#include <slc/slc.h>
+#include <slc/timer.h>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace engine {
+
+struct RenderSettings {
+    glm::ivec2 size{960, 540};
+    float exposure = 1.0f;
+    bool indirect = true;     // run the SLC module at all
+    int shadowSize = 2048;
+    int rsmSize = 512;
+    slc::Settings slc;
+};
+
+struct FrameTimes {
+    std::vector<slc::PassTime> passes;   // engine and module passes, in frame order
+    double totalMs = 0.0;
+};
+
+// A float image with named channels, top row first.
+struct ImageF {
+    int width = 0, height = 0, channels = 0;
+    std::vector<std::string> channelNames;
+    std::vector<float> pixels;   // interleaved
+    float at(int x, int y, int c) const { return pixels[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * std::size_t(channels) + std::size_t(c)]; }
+};
+
+class Renderer {
+public:
+    explicit Renderer(slc::TimingClock timing);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    void setScene(const Scene& scene);
+    const Scene& scene() const { return mScene; }
+    FrameTimes render(const RenderSettings& settings);
+
+    slc::Context& slc() { return *mSlc; }
+    slc::TimingClock timingClock() const { return mClock; }
+    slc::ShaderLibrary& shaders() { return mShaders; }
+
+    // Read-backs of the last frame (top row first).
+    ImageF readRadiance();           // R G B: final linear radiance
+    ImageF readDirect();             // R G B
+    ImageF readIndirect();           // R G B: (ρ/π)·E
+    ImageF readIrradiance();         // R G B: E
+    ImageF readGbuffer();            // P.X P.Y P.Z N.X N.Y N.Z albedo.R albedo.G albedo.B roughness metallic mask
+    std::vector<unsigned char> readDisplay();  // RGBA8
+    GLuint displayTexture() const { return mDisplay.id(); }
+
+    glm::mat4 lightViewProj() const { return mLightViewProj; }
+
+private:
+    void ensureTargets(const RenderSettings& settings);
+    void drawScene(const slc::gl::Program& program);
+    void setLightUniforms(const slc::gl::Program& program);
+    ImageF readRgb(GLuint texture, int width, int height);
+
+    slc::TimingClock mClock;
+    slc::ShaderLibrary mShaders;
+    std::unique_ptr<slc::Context> mSlc;
+    Scene mScene;
+    RenderSettings mSettings;
+    struct Draw {
+        GLint baseVertex;
+        GLsizei firstIndex, indexCount;
+        int material;
+    };
+    std::vector<Draw> mDraws;
+    slc::gl::Buffer mVertices, mIndices;
+    slc::gl::VertexArray mVao;
+    glm::ivec2 mSize{0, 0};
+    int mShadowSize = 0, mRsmSize = 0;
+    slc::gl::Texture mNormal, mBase, mEmissive, mDepth, mDirect, mIrradiance, mFinal, mIndirect, mDisplay;
+    slc::gl::Texture mShadow, mRsmPosition, mRsmNormal, mRsmFlux, mRsmBase, mRsmDepth;
+    slc::gl::Framebuffer mGbufferFbo, mShadowFbo, mRsmFbo;
+    glm::mat4 mView{1.0f}, mProj{1.0f}, mLightViewProj{1.0f};
+    float mRsmTexelArea = 0.0f;
+};
+
+// The engine's embedded shaders (glsl/engine), and every program the engine builds from them.
+std::vector<slc::ShaderSource> engineShaderSources();
+std::vector<slc::ProgramDesc> engineProgramCatalog();
+
+}  // namespace engine

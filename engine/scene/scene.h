@@ -1,0 +1,97 @@
+// Scenes: triangle meshes with glTF metallic-roughness materials, one light and one camera.
+// Built-in procedural scenes need no files; glTF files come through the loader.
+#pragma once
+
+#include <slc/slc.h>
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace engine {
+
+// glTF 2.0 metallic-roughness plus KHR_materials_specular's factor (1 = glTF default; 0 makes a purely
+// Lambertian surface). GGX α = roughness², clamped to [SLC_ALPHA_MIN, 1] where it is used.
+struct Material {
+    std::string name;
+    glm::vec3 baseColor{1.0f};
+    float metallic = 0.0f;
+    float roughness = 1.0f;
+    float specular = 1.0f;
+    glm::vec3 emissive{0.0f};
+};
+
+struct Vertex {
+    glm::vec3 position;
+    glm::vec3 normal;
+};
+
+struct Mesh {
+    std::string name;
+    std::vector<Vertex> vertices;       // world space
+    std::vector<std::uint32_t> indices; // triangles
+    int material = 0;
+};
+
+// Spot lights: radiant intensity `intensity`·colour (W/sr) on the axis, full inside `innerAngle`, falling
+// smoothly to 0 at `outerAngle` (half-angles, radians). Directional lights: irradiance `intensity`·colour
+// (W/m²) on a plane facing the light.
+struct Light {
+    slc::LightType type = slc::LightType::Spot;
+    glm::vec3 position{0.0f, 2.0f, 0.0f};
+    glm::vec3 direction{0.0f, -1.0f, 0.0f};
+    glm::vec3 color{1.0f};
+    float intensity = 10.0f;
+    float innerAngle = 0.6f, outerAngle = 0.75f;
+};
+
+struct Camera {
+    glm::vec3 position{0.0f, 1.0f, 3.0f};
+    glm::vec3 target{0.0f, 1.0f, 0.0f};
+    glm::vec3 up{0.0f, 1.0f, 0.0f};
+    float yfov = 0.8f;  // radians
+    float znear = 0.05f, zfar = 50.0f;
+    glm::mat4 view() const;
+    glm::mat4 projection(float aspect) const;
+};
+
+struct Bounds {
+    glm::vec3 min{1e30f}, max{-1e30f};
+    void add(const glm::vec3& p) {
+        min = glm::min(min, p);
+        max = glm::max(max, p);
+    }
+    glm::vec3 center() const { return 0.5f * (min + max); }
+    float radius() const { return 0.5f * glm::length(max - min); }
+};
+
+struct Scene {
+    std::string name;
+    std::vector<Material> materials;
+    std::vector<Mesh> meshes;
+    Light light;
+    Camera camera;
+
+    Bounds bounds() const;
+    std::size_t triangleCount() const;
+    // Which VPL kinds the materials can produce: glossy when a specular lobe exists (specular > 0 or
+    // metallic > 0), diffuse when base colour × (1 − metallic) is non-zero.
+    slc::VplKinds vplKinds() const;
+};
+
+// Built-in scenes: "room" (default), "caustic", "diffuse". Throws std::invalid_argument for other names.
+Scene makeBuiltinScene(const std::string& name);
+std::vector<std::string> builtinSceneNames();
+
+// Geometry helpers for procedural and test scenes (world space, outward normals unless `inward`).
+Mesh makeQuad(const glm::vec3& corner, const glm::vec3& edgeU, const glm::vec3& edgeV, int material);
+Mesh makeBox(const glm::vec3& min, const glm::vec3& max, int material, bool inward);
+Mesh makeTorus(const glm::vec3& center, const glm::vec3& axis, float majorRadius, float minorRadius, int material,
+               int segments = 96, int sides = 32);
+// A thick-walled open cylinder (a band): radius `radius` to the outer wall, wall `thickness`, height `height`.
+Mesh makeBand(const glm::vec3& baseCenter, float radius, float thickness, float height, int material,
+              int segments = 192);
+
+}  // namespace engine

@@ -1,0 +1,286 @@
+// SLC shared header: constants, struct layouts, hashing, bound maths and the one VPL evaluation function.
+//
+// This file is valid GLSL 4.50 and valid C++17 at once: C++ includes it through <slc/shared.h>, which
+// defines SLC_FN as `inline`, `precise` as nothing and brings glm's vector types and functions into scope.
+// Every pass of every method and every CPU test uses these definitions, so they cannot drift apart.
+// Rules that keep it valid in both languages: float literals carry `f`, no swizzles (vec3(v) instead of
+// v.xyz), no out-parameters (return structs), no overloading on vector size.
+//
+// Notation follows ../shared/design/slc-spec.md: a VPL sits at x_v with normal n and unit ω_i towards the
+// light, flux Φ; ω_o is the unit direction from the VPL to a receiver x at distance l; δ is the roulette
+// threshold and ξ ∈ (0, 1] the VPL's random number; α = roughness², clamped to [SLC_ALPHA_MIN, 1].
+#ifndef SLC_SHARED_GLSL
+#define SLC_SHARED_GLSL
+
+#ifndef SLC_FN
+#define SLC_FN
+#endif
+
+const float SLC_PI = 3.14159265358979f;
+
+// α_min: GGX α = roughness² is clamped to [SLC_ALPHA_MIN, 1]. Below it the spheroid becomes a needle of
+// axis ratio a/b = (1+α²)/(2α) > 50, which is badly conditioned in float32 for the stretched-space tile
+// tests, and 65,536 VPLs cannot resolve narrower lobes anyway. 0.01 still admits the paper's α = 0.02
+// caustics. Above 1 the GGX D stops decreasing in θ_h and the spheroid bound would be wrong (spec §1.2).
+const float SLC_ALPHA_MIN = 0.01f;
+
+// Ranges are clamped to SLC_MAX_RANGE world units: unbiased as long as no receiver lies farther than that
+// from a VPL (spec §1.4), and it keeps every squared extent (a² ≤ (r/α)² ≤ 1e28) finite in float32.
+const float SLC_MAX_RANGE = 1.0e12f;
+
+// 1/l² is evaluated with l² ≥ SLC_MIN_DISTANCE2 (l ≥ 1e-4 world units) in every method, `reference`
+// included, so a receiver on top of a VPL gives a large but finite value. This is the only clamp of 1/l².
+const float SLC_MIN_DISTANCE2 = 1.0e-8f;
+
+// One VPL's contribution to E is clamped per channel to SLC_MAX_CONTRIBUTION, so that absurd fluxes
+// (Φ = 1e30) give finite sums over 2^16 VPLs instead of Inf. No real scene comes near it.
+const float SLC_MAX_CONTRIBUTION = 1.0e30f;
+
+// The diffuse VPL's tight sphere around its range lobe l_max = R·sqrt(cos θ_o) (spec §1.1, go-beyond (a)):
+// centre x_v + 3^(-3/4)·R·n, radius sqrt(2)·3^(-3/4)·R, 0.239 times the volume of the sphere of radius R.
+const float SLC_DIFFUSE_CENTER_OFFSET = 0.438691337650831f;
+const float SLC_DIFFUSE_RADIUS_SCALE = 0.620403239401928f;
+
+const uint SLC_KIND_DIFFUSE = 0u;
+const uint SLC_KIND_GLOSSY = 1u;
+
+// Bindings shared by the module's passes (std430 storage blocks and image units).
+const int SLC_BINDING_VPLS = 0;          // SlcVpl[]: the VPLs, grouped by interleave class
+const int SLC_BINDING_CLASS_RANGES = 1;  // SlcClassRange[]: where each class's VPLs start, and how many live
+const int SLC_BINDING_SLOT_SITES = 2;    // uint[]: RSM site of each VPL slot (the fixed shuffle)
+const int SLC_BINDING_COUNTERS = 3;      // uint[]: per-pixel counters, only when asked for
+const int SLC_BINDING_RAW_VPLS = 4;      // SlcVpl[]: generated VPLs before compaction (slot order)
+const int SLC_IMAGE_OUTPUT = 0;          // rgba32f irradiance E
+
+// Per-pixel counters (only with Settings::counters): SLC_COUNTERS_PER_PIXEL uints at pixel·stride, in this
+// order: glossy positives, glossy true positives, diffuse positives, diffuse true positives, geometry (0/1).
+const uint SLC_COUNTERS_PER_PIXEL = 5u;
+
+// One VPL, std430: 8 × vec4 = 128 bytes; 65,536 sites × 2 kinds = 16 MiB.
+//   positionKind  xyz = x_v (world)        w = kind (SLC_KIND_*)
+//   normalSite    xyz = n (unit)           w = RSM site index (exact in float below 2^24)
+//   wiXi          xyz = ω_i (unit)         w = ξ ∈ (0, 1]
+//   fluxRange     xyz = Φ (class-scaled)   w = r (glossy) or R (diffuse), 0 when the VPL is dropped
+//   albedoAlpha   xyz = ρ                  w = α (clamped)
+//   f0            xyz = F0                 w = 1 when live, 0 when dropped (zero flux)
+//   centerExtent  xyz = bound centre       w = a (glossy spheroid) or sphere radius (diffuse)
+//   axisB         xyz = ω_r (unit)         w = b (glossy) or 0
+struct SlcVpl {
+    vec4 positionKind;
+    vec4 normalSite;
+    vec4 wiXi;
+    vec4 fluxRange;
+    vec4 albedoAlpha;
+    vec4 f0;
+    vec4 centerExtent;
+    vec4 axisB;
+};
+
+// Where one interleave class's VPLs live: slots [first, first + slots) of each kind's section; after the
+// range pass the live ones are compacted to [first, first + live).
+struct SlcClassRange {
+    uint first;
+    uint slots;
+    uint liveDiffuse;
+    uint liveGlossy;
+};
+
+// ---- hashing: PCG output permutation; identical bits in C++ and GLSL ----
+SLC_FN uint slcHash(uint v) {
+    uint state = v * 747796405u + 2891336453u;
+    uint word = ((state >> ((state >> 28u) + 4u)) ^ state) * 277803737u;
+    return (word >> 22u) ^ word;
+}
+SLC_FN uint slcHash2(uint a, uint b) { return slcHash(a ^ slcHash(b + 0x9e3779b9u)); }
+// [0, 1) with 24 bits, exact in float.
+SLC_FN float slcUnitFloat(uint h) { return float(h >> 8u) * (1.0f / 16777216.0f); }
+// The VPL's roulette number: ξ = 1 − u ∈ (0, 1], so the range r ∝ ξ^(-1/2) stays finite.
+SLC_FN float slcVplXi(uint seed, uint vplId) { return 1.0f - slcUnitFloat(slcHash2(seed, vplId)); }
+SLC_FN uint slcVplId(uint site, uint kind) { return site * 2u + kind; }
+
+SLC_FN float slcMax3(vec3 v) { return max(v.x, max(v.y, v.z)); }
+SLC_FN float slcPow5(float x) { float x2 = x * x; return x2 * x2 * x; }
+SLC_FN float slcClampAlpha(float roughness) { return clamp(roughness * roughness, SLC_ALPHA_MIN, 1.0f); }
+
+// ---- GGX (spec §1.2, §1.4) ----
+// D from the half vector's cos and sin², in the cancellation-free form α² / (π (sin² + α² cos²)²); the
+// bracket is a convex combination of 1 and α², so it never falls below α².
+SLC_FN float slcGgxD(float alpha, float cosH, float sin2H) {
+    float a2 = alpha * alpha;
+    float t = sin2H + a2 * cosH * cosH;
+    return a2 / (SLC_PI * t * t);
+}
+// Smith Λ for GGX: (−1 + sqrt(1 + α² tan²θ)) / 2, written without tan: (s/|cos| − 1) / 2.
+SLC_FN float slcSmithLambda(float alpha, float cosTheta) {
+    float c = max(abs(cosTheta), 1.0e-30f);
+    float s = sqrt(alpha * alpha + (1.0f - alpha * alpha) * c * c);
+    return 0.5f * (s / c - 1.0f);
+}
+// G1^dist(ω)/|cos θ| = 2 / (|cos θ| + sqrt(α² + (1−α²) cos²θ)): no division by cos θ, → 2/α at grazing.
+SLC_FN float slcG1DistOverCos(float alpha, float cosTheta) {
+    float c = abs(cosTheta);
+    return 2.0f / (c + sqrt(alpha * alpha + (1.0f - alpha * alpha) * c * c));
+}
+SLC_FN vec3 slcSchlick(vec3 f0, float cosD) {
+    return f0 + (vec3(1.0f) - f0) * slcPow5(1.0f - clamp(cosD, 0.0f, 1.0f));
+}
+// F_max(ω_i): Schlick at the smallest ω_h·ω_i an upper-hemisphere ω_o allows, cos(π/4 + θ_i/2), written
+// with half-angle identities (no acos).
+SLC_FN vec3 slcFresnelMax(vec3 f0, float cosI) {
+    float c = clamp(cosI, 0.0f, 1.0f);
+    float minCosD = (sqrt(0.5f * (1.0f + c)) - sqrt(0.5f * (1.0f - c))) * 0.707106781186548f;
+    return slcSchlick(f0, minCosD);
+}
+
+// Radiant intensity of a glossy VPL towards ω_o: Φ·f_GGX(ω_i, ω_o)·cos θ_o with Schlick F and
+// height-correlated Smith G2, in the form f·cos θ_o = F·D·z_o / (2 (s_i z_o + s_o z_i)).
+SLC_FN vec3 slcGlossyIntensity(vec3 n, vec3 wi, vec3 wo, float alpha, vec3 f0, vec3 flux) {
+    float zo = dot(n, wo);
+    float zi = dot(n, wi);
+    if (zo <= 0.0f || zi <= 0.0f) return vec3(0.0f);
+    vec3 h = normalize(wi + wo);  // |ω_i + ω_o| > 0: both have positive z
+    float cosH = dot(n, h);
+    vec3 nxh = cross(n, h);
+    float d = slcGgxD(alpha, cosH, dot(nxh, nxh));
+    float a2 = alpha * alpha;
+    float si = sqrt(a2 + (1.0f - a2) * zi * zi);
+    float so = sqrt(a2 + (1.0f - a2) * zo * zo);
+    float fcos = d * zo / max(2.0f * (si * zo + so * zi), 1.0e-30f);
+    return flux * slcSchlick(f0, dot(wi, h)) * fcos;
+}
+SLC_FN vec3 slcDiffuseIntensity(vec3 n, vec3 wo, vec3 albedo, vec3 flux) {
+    return flux * albedo * (max(dot(n, wo), 0.0f) / SLC_PI);
+}
+SLC_FN vec3 slcVplIntensity(SlcVpl v, vec3 wo) {
+    vec3 n = vec3(v.normalSite);
+    if (uint(v.positionKind.w) == SLC_KIND_GLOSSY)
+        return slcGlossyIntensity(n, vec3(v.wiXi), wo, v.albedoAlpha.w, vec3(v.f0), vec3(v.fluxRange));
+    return slcDiffuseIntensity(n, wo, vec3(v.albedoAlpha), vec3(v.fluxRange));
+}
+
+// ---- random ranges (spec §1.1–§1.4) ----
+// Glossy: r = sqrt(max_c(Φ F_max)_c / (2π δ ξ (|cos θ_i| + sqrt(α² + (1−α²) cos²θ_i)))), so that
+// l_max(ω_o) ≤ s(ω_o) = r·sqrt(π D(cos(θ/2))). Written as sqrt(peak)·inversesqrt(·) so no square overflows.
+SLC_FN float slcGlossyRange(vec3 flux, vec3 f0, float cosI, float alpha, float delta, float xi) {
+    float peak = slcMax3(flux * slcFresnelMax(f0, cosI));
+    if (!(peak > 0.0f) || !(cosI > 0.0f)) return 0.0f;
+    float c = cosI;
+    float denominator = 2.0f * SLC_PI * delta * xi * (c + sqrt(alpha * alpha + (1.0f - alpha * alpha) * c * c));
+    return min(sqrt(peak) * inversesqrt(denominator), SLC_MAX_RANGE);
+}
+// Diffuse: R = sqrt(max_c(Φ ρ)_c / (π δ ξ)), and l_max(ω_o) = R·sqrt(cos θ_o).
+SLC_FN float slcDiffuseRange(vec3 flux, vec3 albedo, float delta, float xi) {
+    float peak = slcMax3(flux * albedo);
+    if (!(peak > 0.0f)) return 0.0f;
+    return min(sqrt(peak) * inversesqrt(SLC_PI * delta * xi), SLC_MAX_RANGE);
+}
+// The exact range towards ω_o: l_max = sqrt(max_c I_c(ω_o) / (δ ξ)), for tests and counters.
+SLC_FN float slcExactRange(SlcVpl v, vec3 wo, float delta) {
+    return sqrt(slcMax3(slcVplIntensity(v, wo))) * inversesqrt(delta * v.wiXi.w);
+}
+
+// ---- bounding volumes ----
+SLC_FN vec3 slcMirror(vec3 n, vec3 wi) { return normalize(2.0f * dot(wi, n) * n - wi); }
+
+// The GGX spheroid (spec §1.3): prolate, axis ω_r, semi-axes a = r(1+α²)/(2α) along it and b = r across,
+// centre x_v + c·ω_r with c = r(1−α²)/(2α); the VPL is a focus. Reaches r/α forward and r·α backward.
+struct SlcSpheroid {
+    vec3 center;
+    vec3 axis;
+    float a;
+    float b;
+};
+SLC_FN SlcSpheroid slcGlossySpheroid(vec3 position, vec3 n, vec3 wi, float alpha, float r) {
+    SlcSpheroid s;
+    s.axis = slcMirror(n, wi);
+    s.a = r * (1.0f + alpha * alpha) / (2.0f * alpha);
+    s.b = r;
+    s.center = position + s.axis * (r * (1.0f - alpha * alpha) / (2.0f * alpha));
+    return s;
+}
+
+struct SlcSphere {
+    vec3 center;
+    float radius;
+};
+// Baseline "bounding sphere centred at the VPL": radius r/α.
+SLC_FN SlcSphere slcGlossyCenteredSphere(vec3 position, float alpha, float r) {
+    SlcSphere s;
+    s.center = position;
+    s.radius = r / alpha;
+    return s;
+}
+// Baseline "tighter sphere enclosing the ellipsoid": the spheroid's centre, radius a.
+SLC_FN SlcSphere slcGlossyTightSphere(SlcSpheroid e) {
+    SlcSphere s;
+    s.center = e.center;
+    s.radius = e.a;
+    return s;
+}
+SLC_FN SlcSphere slcDiffuseSphere(vec3 position, vec3 n, float bigR) {
+    SlcSphere s;
+    s.center = position + n * (SLC_DIFFUSE_CENTER_OFFSET * bigR);
+    s.radius = SLC_DIFFUSE_RADIUS_SCALE * bigR;
+    return s;
+}
+
+// Fills ξ, the range and the bound of a VPL whose position, normal, ω_i, Φ, ρ, F0, α and kind are set.
+SLC_FN SlcVpl slcAssignRange(SlcVpl v, float delta, float xi) {
+    vec3 x = vec3(v.positionKind);
+    vec3 n = vec3(v.normalSite);
+    vec3 wi = vec3(v.wiXi);
+    vec3 flux = vec3(v.fluxRange);
+    float alpha = v.albedoAlpha.w;
+    v.wiXi.w = xi;
+    float range = 0.0f;
+    if (uint(v.positionKind.w) == SLC_KIND_GLOSSY) {
+        range = slcGlossyRange(flux, vec3(v.f0), dot(n, wi), alpha, delta, xi);
+        SlcSpheroid e = slcGlossySpheroid(x, n, wi, alpha, range);
+        v.centerExtent = vec4(e.center, e.a);
+        v.axisB = vec4(e.axis, e.b);
+    } else {
+        range = slcDiffuseRange(flux, vec3(v.albedoAlpha), delta, xi);
+        SlcSphere s = slcDiffuseSphere(x, n, range);
+        v.centerExtent = vec4(s.center, s.radius);
+        v.axisB = vec4(n, 0.0f);
+    }
+    v.fluxRange.w = range;
+    v.f0.w = range > 0.0f ? 1.0f : 0.0f;
+    return v;
+}
+
+// ---- the one evaluation function of a VPL at a receiver ----
+// Every method calls this, with the same inputs, so every method makes the same roulette decision for the
+// same pixel and VPL (`precise` forbids the compiler from contracting the decisive arithmetic differently
+// in different shaders).
+//   roulette = false (`reference`): E += I(ω_o)/l² · cos θ_x, exactly.
+//   roulette = true: p = min(1, max_c I_c / (δ l²)); evaluated iff ξ·δ·l² < max_c I_c (no division), and
+//   then E += (I/l²)/p · cos θ_x, i.e. I/l² where p = 1 and I·δ/max_c I_c beyond.
+struct SlcEvaluation {
+    vec3 irradiance;
+    bool passed;  // passed the exact roulette test (the VPL is a true positive for this receiver)
+};
+SLC_FN SlcEvaluation slcEvaluateVpl(SlcVpl v, vec3 x, vec3 nx, float delta, bool roulette) {
+    SlcEvaluation result;
+    result.irradiance = vec3(0.0f);
+    result.passed = false;
+    precise vec3 d = x - vec3(v.positionKind);
+    precise float l2 = max(dot(d, d), SLC_MIN_DISTANCE2);
+    precise vec3 wo = d * inversesqrt(l2);
+    precise vec3 intensity = slcVplIntensity(v, wo);
+    precise float peak = slcMax3(intensity);
+    if (!(peak > 0.0f)) return result;
+    precise float threshold = delta * l2;
+    if (roulette) {
+        result.passed = v.wiXi.w * threshold < peak;
+        if (!result.passed) return result;
+    } else {
+        result.passed = true;
+    }
+    precise float cosX = max(-dot(nx, wo), 0.0f);
+    precise vec3 weighted = (!roulette || peak >= threshold) ? intensity / l2 : intensity * (delta / peak);
+    result.irradiance = min(weighted * cosX, vec3(SLC_MAX_CONTRIBUTION));
+    return result;
+}
+
+#endif  // SLC_SHARED_GLSL

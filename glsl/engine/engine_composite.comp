@@ -1,0 +1,22 @@
+// Final radiance = direct + (ρ/π)·E, with ρ = base colour × (1 − metallic): receivers are diffuse.
+// Also writes the indirect radiance (ρ/π)·E alone.
+#include "common/slc_shared.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(rgba32f, binding = 0) uniform writeonly image2D outFinal;
+layout(rgba32f, binding = 1) uniform writeonly image2D outIndirect;
+layout(binding = 0) uniform sampler2D direct;
+layout(binding = 1) uniform sampler2D irradiance;
+layout(binding = 2) uniform sampler2D gbufferBase;
+uniform ivec2 size;
+uniform bool indirectEnabled;
+
+void main() {
+    ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+    if (any(greaterThanEqual(pixel, size))) return;
+    vec4 baseMetallic = texelFetch(gbufferBase, pixel, 0);
+    vec3 rho = baseMetallic.rgb * (1.0 - baseMetallic.w);
+    vec3 indirect = indirectEnabled ? rho / SLC_PI * texelFetch(irradiance, pixel, 0).rgb : vec3(0.0);
+    imageStore(outIndirect, pixel, vec4(indirect, 1.0));
+    imageStore(outFinal, pixel, vec4(texelFetch(direct, pixel, 0).rgb + indirect, 1.0));
+}

@@ -1,0 +1,65 @@
+// Direct light of the G-buffer pixels: Lambert diffuse ρ/π plus GGX specular (height-correlated Smith,
+// Schlick Fresnel, the shared header's functions), times the light's irradiance and a 3 × 3 PCF shadow
+// test; plus emission. Writes linear radiance.
+#include "common/slc_shared.glsl"
+#include "engine/engine_light.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(rgba32f, binding = 0) uniform writeonly image2D outRadiance;
+
+layout(binding = 0) uniform sampler2D gbufferNormal;
+layout(binding = 1) uniform sampler2D gbufferBase;
+layout(binding = 2) uniform sampler2D gbufferEmissive;
+layout(binding = 3) uniform sampler2D gbufferDepth;
+layout(binding = 4) uniform sampler2DShadow shadowMap;
+
+uniform mat4 inverseViewProj;
+uniform mat4 lightViewProj;
+uniform vec3 cameraPosition;
+uniform ivec2 size;
+uniform float shadowBias;   // in shadow-map depth units, scaled by the slope
+
+float shadowFactor(vec3 x, vec3 n, vec3 l) {
+    vec4 clip = lightViewProj * vec4(x + n * 0.002, 1.0);
+    vec3 p = clip.xyz / clip.w * 0.5 + 0.5;
+    if (any(lessThan(p, vec3(0.0))) || any(greaterThan(p, vec3(1.0)))) return lightType == 0 ? 0.0 : 1.0;
+    float slope = clamp(sqrt(max(1.0 - dot(n, l) * dot(n, l), 0.0)) / max(dot(n, l), 0.05), 0.0, 20.0);
+    float reference = p.z - shadowBias * (1.0 + slope);
+    vec2 texel = 1.0 / vec2(textureSize(shadowMap, 0));
+    float lit = 0.0;
+    for (int y = -1; y <= 1; ++y)
+        for (int x2 = -1; x2 <= 1; ++x2) lit += texture(shadowMap, vec3(p.xy + vec2(x2, y) * texel, reference));
+    return lit / 9.0;
+}
+
+void main() {
+    ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+    if (any(greaterThanEqual(pixel, size))) return;
+    float depth = texelFetch(gbufferDepth, pixel, 0).r;
+    if (depth >= 1.0) {
+        imageStore(outRadiance, pixel, vec4(0.0, 0.0, 0.0, 1.0));
+        return;
+    }
+    vec2 ndc = (vec2(pixel) + 0.5) / vec2(size) * 2.0 - 1.0;
+    vec4 world = inverseViewProj * vec4(ndc, depth * 2.0 - 1.0, 1.0);
+    vec3 x = world.xyz / world.w;
+    vec4 normalRoughness = texelFetch(gbufferNormal, pixel, 0);
+    vec4 baseMetallic = texelFetch(gbufferBase, pixel, 0);
+    vec4 emissiveSpecular = texelFetch(gbufferEmissive, pixel, 0);
+    vec3 n = normalize(normalRoughness.xyz);
+    vec3 v = normalize(cameraPosition - x);
+    vec3 l = engineTowardsLight(x);
+    float nl = dot(n, l);
+    vec3 radiance = emissiveSpecular.rgb;
+    if (nl > 0.0) {
+        float metallic = baseMetallic.w;
+        vec3 albedo = baseMetallic.rgb * (1.0 - metallic);
+        vec3 f0 = mix(vec3(min(0.04 * emissiveSpecular.w, 1.0)), baseMetallic.rgb, metallic);
+        float alpha = slcClampAlpha(normalRoughness.w);
+        // f_spec·cos θ_l, by symmetry the same expression as a glossy VPL's intensity with Φ = 1.
+        vec3 specularCos = slcMax3(f0) > 0.0 ? slcGlossyIntensity(n, v, l, alpha, f0, vec3(1.0)) : vec3(0.0);
+        vec3 brdfCos = albedo / SLC_PI * nl + specularCos;
+        radiance += brdfCos * engineLightIrradiance(x) * shadowFactor(x, n, l);
+    }
+    imageStore(outRadiance, pixel, vec4(radiance, 1.0));
+}

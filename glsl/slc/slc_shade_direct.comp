@@ -1,0 +1,54 @@
+// `reference` and `nocull`: every pixel evaluates every live VPL of its interleave class through
+// slcEvaluateVpl. SLC_ROULETTE 0 = reference (exact), 1 = nocull (the roulette estimator, no culling).
+// SLC_COUNTERS 1 also counts, per pixel, the VPLs evaluated (positives) and those passing the roulette test.
+#include "common/slc_shared.glsl"
+#include "slc/slc_buffers.glsl"
+#include "slc/slc_surface.glsl"
+
+#ifndef SLC_ROULETTE
+#define SLC_ROULETTE 1
+#endif
+#ifndef SLC_COUNTERS
+#define SLC_COUNTERS 0
+#endif
+
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(rgba32f, binding = SLC_IMAGE_OUTPUT) uniform writeonly image2D outIrradiance;
+
+uniform float delta;
+uniform int interleave;
+uniform uint glossyBase;
+uniform bool shadeDiffuse;
+uniform bool shadeGlossy;
+
+void main() {
+    ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+    if (any(greaterThanEqual(pixel, slcSize))) return;
+    SlcSurface surface = slcDecodeSurface(pixel);
+    vec3 sum = vec3(0.0);
+    uint positives[2] = uint[2](0u, 0u), passed[2] = uint[2](0u, 0u);
+    if (surface.valid) {
+        SlcClassRange range = classRanges[(pixel.x % interleave) + interleave * (pixel.y % interleave)];
+        for (uint kind = 0u; kind < 2u; ++kind) {
+            if (kind == SLC_KIND_DIFFUSE ? !shadeDiffuse : !shadeGlossy) continue;
+            uint base = (kind == SLC_KIND_GLOSSY ? glossyBase : 0u) + range.first;
+            uint live = kind == SLC_KIND_GLOSSY ? range.liveGlossy : range.liveDiffuse;
+            for (uint i = 0u; i < live; ++i) {
+                SlcEvaluation e = slcEvaluateVpl(vpls[base + i], surface.position, surface.normal, delta,
+                                                 SLC_ROULETTE != 0);
+                sum += e.irradiance;
+                passed[kind] += e.passed ? 1u : 0u;
+            }
+            positives[kind] += live;
+        }
+    }
+    imageStore(outIrradiance, pixel, vec4(sum, 1.0));
+#if SLC_COUNTERS
+    uint index = uint(pixel.y * slcSize.x + pixel.x) * SLC_COUNTERS_PER_PIXEL;
+    counters[index + 0u] = positives[SLC_KIND_GLOSSY];
+    counters[index + 1u] = passed[SLC_KIND_GLOSSY];
+    counters[index + 2u] = positives[SLC_KIND_DIFFUSE];
+    counters[index + 3u] = passed[SLC_KIND_DIFFUSE];
+    counters[index + 4u] = surface.valid ? 1u : 0u;
+#endif
+}

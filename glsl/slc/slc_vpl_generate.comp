@@ -1,0 +1,90 @@
+// VPL generation: one invocation per VPL slot. Slot s belongs to interleave class k and samples RSM site
+// slotSites[s] (a fixed shuffle keyed on the VPL seed); the site is one stratum of a gridX × gridY grid over
+// the RSM, jittered by hash(vplSeed, site). It writes a diffuse VPL to rawVpls[s] and, when the scene has
+// glossy surfaces, a glossy VPL to rawVpls[glossyBase + s]; zero-flux VPLs are marked dead (f0.w = 0).
+#include "common/slc_shared.glsl"
+#include "slc/slc_buffers.glsl"
+
+layout(local_size_x = 64) in;
+
+layout(binding = 5) uniform sampler2D rsmPosition;
+layout(binding = 6) uniform sampler2D rsmNormal;
+layout(binding = 7) uniform sampler2D rsmFlux;
+layout(binding = 8) uniform sampler2D rsmBaseColor;
+
+uniform uint siteCount;
+uniform ivec2 siteGrid;
+uniform uint vplSeed;
+uniform uint classCount;
+uniform uint glossyBase;     // 0 when glossy VPLs are not generated
+uniform int lightType;       // 0 spot, 1 directional
+uniform vec3 lightPosition;
+uniform vec3 lightDirection;
+
+uint classOfSlot(uint slot) {
+    uint q = siteCount / classCount, rem = siteCount % classCount;
+    uint big = rem * (q + 1u);
+    return slot < big ? slot / (q + 1u) : rem + (slot - big) / q;
+}
+
+SlcVpl deadVpl() {
+    SlcVpl v;
+    v.positionKind = vec4(0.0);
+    v.normalSite = vec4(0.0, 0.0, 1.0, 0.0);
+    v.wiXi = vec4(0.0, 0.0, 1.0, 1.0);
+    v.fluxRange = vec4(0.0);
+    v.albedoAlpha = vec4(0.0, 0.0, 0.0, 1.0);
+    v.f0 = vec4(0.0);
+    v.centerExtent = vec4(0.0);
+    v.axisB = vec4(0.0);
+    return v;
+}
+
+void main() {
+    uint slot = gl_GlobalInvocationID.x;
+    if (slot >= siteCount) return;
+    uint site = slotSites[slot];
+    uint k = classOfSlot(slot);
+    SlcClassRange range = classRanges[k];
+
+    ivec2 rsmSize = textureSize(rsmPosition, 0);
+    uvec2 cell = uvec2(site % uint(siteGrid.x), site / uint(siteGrid.x));
+    vec2 jitter = vec2(slcUnitFloat(slcHash2(vplSeed, site * 2u)), slcUnitFloat(slcHash2(vplSeed, site * 2u + 1u)));
+    vec2 uv = (vec2(cell) + jitter) / vec2(siteGrid);
+    ivec2 texel = clamp(ivec2(uv * vec2(rsmSize)), ivec2(0), rsmSize - 1);
+
+    vec4 position = texelFetch(rsmPosition, texel, 0);
+    vec4 normalRoughness = texelFetch(rsmNormal, texel, 0);
+    vec4 fluxMetallic = texelFetch(rsmFlux, texel, 0);
+    vec4 baseSpecular = texelFetch(rsmBaseColor, texel, 0);
+
+    // Each site stands for rsmTexels / siteCount texels; its class's VPLs stand for all sites.
+    float texelsPerSite = float(rsmSize.x * rsmSize.y) / float(siteCount);
+    float classScale = float(siteCount) / float(range.slots);
+    vec3 flux = fluxMetallic.rgb * (texelsPerSite * classScale);
+    vec3 n = normalize(normalRoughness.xyz);
+    vec3 wi = lightType == 0 ? normalize(lightPosition - position.xyz) : -lightDirection;
+    float metallic = fluxMetallic.w;
+    vec3 base = baseSpecular.rgb;
+    vec3 albedo = base * (1.0 - metallic);
+    vec3 f0 = mix(vec3(min(0.04 * baseSpecular.w, 1.0)), base, metallic);
+    bool surface = position.w > 0.0 && dot(n, wi) > 0.0;
+
+    SlcVpl v = deadVpl();
+    v.positionKind = vec4(position.xyz, float(SLC_KIND_DIFFUSE));
+    v.normalSite = vec4(n, float(site));
+    v.wiXi = vec4(wi, 1.0);
+    v.fluxRange = vec4(flux, 0.0);
+    v.albedoAlpha = vec4(albedo, slcClampAlpha(normalRoughness.w));
+    v.f0 = vec4(f0, 0.0);
+
+    SlcVpl diffuse = v;
+    diffuse.f0.w = (surface && slcMax3(flux * albedo) > 0.0) ? 1.0 : 0.0;
+    rawVpls[slot] = diffuse;
+    if (glossyBase != 0u) {
+        SlcVpl glossy = v;
+        glossy.positionKind.w = float(SLC_KIND_GLOSSY);
+        glossy.f0.w = (surface && slcMax3(flux * f0) > 0.0) ? 1.0 : 0.0;
+        rawVpls[glossyBase + slot] = glossy;
+    }
+}

@@ -1,0 +1,59 @@
+// Range pass: one work group per (interleave class, VPL kind). It walks the class's slots in order, in
+// chunks of SLC_RANGE_GROUP, compacts the live VPLs with a work-group prefix sum (stable, so the VPL order
+// and every sum over it are deterministic), draws ξ = hash(seed, VPL id) and stores the random range and
+// the bounding volume. Shared memory: SLC_RANGE_GROUP uints (1 KiB).
+#include "common/slc_shared.glsl"
+#include "slc/slc_buffers.glsl"
+
+#define SLC_RANGE_GROUP 256
+layout(local_size_x = SLC_RANGE_GROUP) in;
+
+uniform uint seed;
+uniform float delta;
+uniform uint glossyBase;   // section offset of glossy VPLs in both buffers
+
+shared uint scan[SLC_RANGE_GROUP];
+shared uint chunkBase;
+
+void main() {
+    uint k = gl_WorkGroupID.x;
+    uint kind = gl_WorkGroupID.y;
+    uint section = kind == SLC_KIND_GLOSSY ? glossyBase : 0u;
+    SlcClassRange range = classRanges[k];
+    uint lane = gl_LocalInvocationID.x;
+    if (lane == 0u) chunkBase = 0u;
+    barrier();
+    for (uint start = 0u; start < range.slots; start += uint(SLC_RANGE_GROUP)) {
+        uint slot = range.first + start + lane;
+        bool inside = start + lane < range.slots;
+        SlcVpl v;
+        bool live = false;
+        if (inside) {
+            v = rawVpls[section + slot];
+            live = v.f0.w > 0.0;
+        }
+        // Inclusive Hillis–Steele scan of the live flags.
+        scan[lane] = live ? 1u : 0u;
+        barrier();
+        for (uint offset = 1u; offset < uint(SLC_RANGE_GROUP); offset <<= 1u) {
+            uint add = lane >= offset ? scan[lane - offset] : 0u;
+            barrier();
+            scan[lane] += add;
+            barrier();
+        }
+        if (live) {
+            uint site = uint(v.normalSite.w);
+            float xi = slcVplXi(seed, slcVplId(site, kind));
+            vpls[section + range.first + chunkBase + scan[lane] - 1u] = slcAssignRange(v, delta, xi);
+        }
+        barrier();
+        if (lane == 0u) chunkBase += scan[SLC_RANGE_GROUP - 1];
+        barrier();
+    }
+    if (lane == 0u) {
+        if (kind == SLC_KIND_GLOSSY)
+            classRanges[k].liveGlossy = chunkBase;
+        else
+            classRanges[k].liveDiffuse = chunkBase;
+    }
+}

@@ -1,0 +1,166 @@
+// SLC GL support: the loader, RAII wrappers of GL names, labels and debug groups.
+//
+// Every object is created with a label (glObjectLabel), so RenderDoc and KHR_debug messages name it.
+// Owning wrappers delete their name; `ExternalTexture` wraps a name the host owns and never deletes it.
+// All calls must come from the thread whose GL context is current.
+#pragma once
+
+#include <glad/gl.h>
+
+#include <cstddef>
+#include <cstring>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace slc::gl {
+
+using ProcLoader = GLADloadfunc;
+
+// Loads the GL 4.5 entry points through the context's own get-proc function (eglGetProcAddress,
+// OSMesaGetProcAddress, glfwGetProcAddress). Throws std::runtime_error naming what the context offers
+// when it is not GL 4.5 core. The entry points are process-wide: every context of one driver shares them.
+void loadEntryPoints(ProcLoader loader);
+bool entryPointsLoaded();
+
+// A move-only GL name with a deleter.
+class Name {
+public:
+    using Deleter = void (*)(GLuint);
+    Name() = default;
+    Name(GLuint id, Deleter deleter) : mId(id), mDeleter(deleter) {}
+    Name(Name&& other) noexcept : mId(std::exchange(other.mId, 0)), mDeleter(other.mDeleter) {}
+    Name& operator=(Name&& other) noexcept {
+        if (this != &other) {
+            reset();
+            mId = std::exchange(other.mId, 0);
+            mDeleter = other.mDeleter;
+        }
+        return *this;
+    }
+    Name(const Name&) = delete;
+    Name& operator=(const Name&) = delete;
+    ~Name() { reset(); }
+    GLuint id() const { return mId; }
+    explicit operator bool() const { return mId != 0; }
+    void reset() {
+        if (mId != 0 && mDeleter) mDeleter(mId);
+        mId = 0;
+    }
+
+private:
+    GLuint mId = 0;
+    Deleter mDeleter = nullptr;
+};
+
+void label(GLenum identifier, GLuint id, const std::string& text);
+
+class Buffer {
+public:
+    Buffer() = default;
+    // Immutable storage (glNamedBufferStorage) of `bytes` bytes; `data` may be null.
+    Buffer(const std::string& label, std::size_t bytes, const void* data = nullptr,
+           GLbitfield flags = GL_DYNAMIC_STORAGE_BIT);
+    GLuint id() const { return mName.id(); }
+    std::size_t size() const { return mBytes; }
+    void upload(const void* data, std::size_t bytes, std::size_t offset = 0);
+    void clearToZero();
+    std::vector<unsigned char> download() const;
+    template <class T> std::vector<T> downloadAs() const {
+        std::vector<unsigned char> bytes = download();
+        std::vector<T> out(bytes.size() / sizeof(T));
+        if (!out.empty()) std::memcpy(out.data(), bytes.data(), out.size() * sizeof(T));
+        return out;
+    }
+
+private:
+    Name mName;
+    std::size_t mBytes = 0;
+};
+
+class Texture {
+public:
+    Texture() = default;
+    // 2D texture (layers == 0) or 2D array, `levels` mip levels, immutable storage.
+    Texture(const std::string& label, GLenum internalFormat, int width, int height, int layers = 0,
+            int levels = 1);
+    GLuint id() const { return mName.id(); }
+    int width() const { return mWidth; }
+    int height() const { return mHeight; }
+    GLenum format() const { return mFormat; }
+    void setFilter(GLenum minFilter, GLenum magFilter);
+    void setWrap(GLenum s, GLenum t);
+
+private:
+    Name mName;
+    int mWidth = 0, mHeight = 0;
+    GLenum mFormat = 0;
+};
+
+class Framebuffer {
+public:
+    Framebuffer() = default;
+    // Attaches `colors` (GL names, level 0) to GL_COLOR_ATTACHMENT0.. and `depth` (0 for none); throws if
+    // the framebuffer is incomplete.
+    Framebuffer(const std::string& label, const std::vector<GLuint>& colors, GLuint depth);
+    GLuint id() const { return mName.id(); }
+
+private:
+    Name mName;
+};
+
+class VertexArray {
+public:
+    VertexArray() = default;
+    explicit VertexArray(const std::string& label);
+    GLuint id() const { return mName.id(); }
+
+private:
+    Name mName;
+};
+
+class Program {
+public:
+    Program() = default;
+    Program(GLuint id, const std::string& label);
+    GLuint id() const { return mName.id(); }
+    GLint uniform(const char* name) const { return glGetUniformLocation(mName.id(), name); }
+
+private:
+    Name mName;
+};
+
+// glPushDebugGroup for the lifetime of the scope, so captures show one group per pass.
+class DebugGroup {
+public:
+    explicit DebugGroup(const char* name) { glPushDebugGroup(GL_DEBUG_SOURCE_APPLICATION, 0, -1, name); }
+    ~DebugGroup() { glPopDebugGroup(); }
+    DebugGroup(const DebugGroup&) = delete;
+    DebugGroup& operator=(const DebugGroup&) = delete;
+};
+
+// KHR_debug output with a message sink. Errors are counted so a test can fail on any GL error.
+class DebugOutput {
+public:
+    using Sink = std::function<void(GLenum type, GLenum severity, const std::string& message)>;
+    // Installs the callback on the current context (synchronous output, so a failing call is on the stack).
+    explicit DebugOutput(Sink sink = {});
+    ~DebugOutput();
+    DebugOutput(const DebugOutput&) = delete;
+    DebugOutput& operator=(const DebugOutput&) = delete;
+    int errorCount() const { return mErrors; }
+    const std::vector<std::string>& errors() const { return mErrorMessages; }
+
+private:
+    static void GLAPIENTRY callback(GLenum source, GLenum type, GLuint id, GLenum severity, GLsizei length,
+                                    const GLchar* message, const void* user);
+    Sink mSink;
+    int mErrors = 0;
+    std::vector<std::string> mErrorMessages;
+};
+
+// Largest buffer the driver allows for shader storage (GL_MAX_SHADER_STORAGE_BLOCK_SIZE).
+std::size_t maxStorageBlockBytes();
+
+}  // namespace slc::gl

@@ -1,0 +1,62 @@
+// SLC shader library: GLSL sources embedded in the binary, `#include` resolution, `#define`
+// permutations and lazily compiled, cached programs.
+//
+// Sources are keyed by their path under glsl/ ("common/slc_shared.glsl"). A program is compiled the first
+// time a frame asks for it, so a run pays only for the programs it uses (llvmpipe's JIT costs 10 ms to 1 s
+// per program).
+#pragma once
+
+#include <slc/gl.h>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace slc {
+
+struct ShaderSource {
+    const char* path;
+    const char* text;
+};
+
+// The module's own embedded GLSL (glsl/common and glsl/slc).
+std::vector<ShaderSource> moduleShaderSources();
+
+struct ProgramDesc {
+    std::string vertex, geometry, fragment, compute;  // paths under glsl/; empty = stage not used
+    std::vector<std::string> defines;                 // "NAME" or "NAME VALUE"
+    std::string label;
+};
+
+// Every program the module can build, each permutation once (for shader tests and warm-up).
+std::vector<ProgramDesc> moduleProgramCatalog();
+
+class ShaderLibrary {
+public:
+    ShaderLibrary() = default;
+    explicit ShaderLibrary(const std::vector<ShaderSource>& sources) { add(sources); }
+    void add(const std::vector<ShaderSource>& sources);
+    void add(const std::string& path, const std::string& text);  // adds or replaces one source
+    bool has(const std::string& path) const { return mSources.count(path) != 0; }
+    std::vector<std::string> paths() const;
+
+    // The full text handed to the driver for one stage: #version, the defines, then the file with its
+    // includes expanded once each (#line keeps file and line numbers; the legend maps file numbers to paths).
+    struct Preprocessed {
+        std::string text;
+        std::vector<std::string> files;  // index = GLSL source-string number used in #line
+    };
+    Preprocessed preprocess(const std::string& path, const std::vector<std::string>& defines) const;
+
+    // Compiles and links on first use; throws std::runtime_error with the driver's log, per file.
+    const gl::Program& program(const ProgramDesc& desc);
+    std::size_t compiledCount() const { return mPrograms.size(); }
+
+private:
+    void expand(const std::string& path, Preprocessed& out, std::vector<std::string>& stack) const;
+    std::map<std::string, std::string> mSources;
+    std::map<std::string, std::unique_ptr<gl::Program>> mPrograms;
+};
+
+}  // namespace slc

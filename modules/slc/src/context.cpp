@@ -1,0 +1,411 @@
+// The module's implementation behind slc::Context.
+//
+// Buffers (all owned here, labelled "<label>/..."):
+//
+//   slotSites    uint[N]            slot → RSM site (fixed shuffle keyed on vplSeed)
+//   classRanges  SlcClassRange[K²]  class k: slots [first, first + slots); live counts after the range pass
+//   rawVpls      SlcVpl[N | 2N]     generated VPLs in slot order: diffuse at [0, N), glossy at [N, 2N)
+//   vpls         SlcVpl[N | 2N]     the same sections, each class's live VPLs compacted to its front
+//   counters     uint[5·W·H]        per-pixel counters, allocated only when asked for
+//
+// With N = 65,536 sites and glossy surfaces: 2 × 16 MiB of VPLs + 256 KiB of slot sites.
+#include <slc/shader.h>
+#include <slc/shared.h>
+#include <slc/slc.h>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace slc {
+
+bool includesDiffuse(VplKinds kinds) { return kinds == VplKinds::All || kinds == VplKinds::Diffuse; }
+bool includesGlossy(VplKinds kinds) { return kinds == VplKinds::All || kinds == VplKinds::Glossy; }
+
+const char* toString(Method method) {
+    switch (method) {
+    case Method::NoCull: return "nocull";
+    case Method::Reference: return "reference";
+    case Method::Tiled: return "tiled";
+    case Method::Splat: return "splat";
+    case Method::Clustered: return "clustered";
+    }
+    return "?";
+}
+const char* toString(Bound bound) {
+    switch (bound) {
+    case Bound::Ellipsoid: return "ellipsoid";
+    case Bound::Sphere: return "sphere";
+    case Bound::TightSphere: return "tight-sphere";
+    }
+    return "?";
+}
+const char* toString(VplKinds kinds) {
+    switch (kinds) {
+    case VplKinds::All: return "all";
+    case VplKinds::Diffuse: return "diffuse";
+    case VplKinds::Glossy: return "glossy";
+    }
+    return "?";
+}
+
+namespace {
+template <class Enum, std::size_t N>
+bool parseEnum(const std::string& text, Enum& out, const Enum (&values)[N]) {
+    for (Enum value : values)
+        if (text == toString(value)) {
+            out = value;
+            return true;
+        }
+    return false;
+}
+}  // namespace
+
+bool parse(const std::string& text, Method& out) {
+    return parseEnum(text, out, {Method::NoCull, Method::Reference, Method::Tiled, Method::Splat, Method::Clustered});
+}
+bool parse(const std::string& text, Bound& out) {
+    return parseEnum(text, out, {Bound::Ellipsoid, Bound::Sphere, Bound::TightSphere});
+}
+bool parse(const std::string& text, VplKinds& out) {
+    return parseEnum(text, out, {VplKinds::All, VplKinds::Diffuse, VplKinds::Glossy});
+}
+
+std::vector<ClassSlots> classSlots(int sites, int interleave) {
+    const int classes = interleave * interleave;
+    std::vector<ClassSlots> out(static_cast<std::size_t>(classes));
+    const int q = sites / classes, rem = sites % classes;
+    std::uint32_t first = 0;
+    for (int k = 0; k < classes; ++k) {
+        out[std::size_t(k)].first = first;
+        out[std::size_t(k)].count = std::uint32_t(q + (k < rem ? 1 : 0));
+        out[std::size_t(k)].fluxScale = float(sites) / float(out[std::size_t(k)].count);
+        first += out[std::size_t(k)].count;
+    }
+    return out;
+}
+
+std::vector<std::uint32_t> shuffleSites(int sites, std::uint32_t vplSeed) {
+    std::vector<std::uint32_t> order(std::size_t(std::max(sites, 0)));
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = std::uint32_t(i);
+    for (std::size_t i = order.size(); i > 1; --i) {
+        const std::uint32_t j = shared::slcHash2(vplSeed ^ 0x5bd1e995u, std::uint32_t(i)) % std::uint32_t(i);
+        std::swap(order[i - 1], order[j]);
+    }
+    return order;
+}
+
+glm::ivec2 siteGrid(int sites) {
+    int gridX = int(std::sqrt(double(sites)));
+    while (gridX > 1 && sites % gridX != 0) --gridX;
+    gridX = std::max(gridX, 1);
+    return {gridX, sites / gridX};
+}
+
+std::string validate(const Settings& s) {
+    std::ostringstream why;
+    const int sites = s.vplSites == 0 ? kDefaultVplSites : s.vplSites;
+    const int k = s.interleave == 0 ? kDefaultInterleave : s.interleave;
+    const int tile = s.tile == 0 ? kDefaultTile : s.tile;
+    if (!(std::isfinite(s.delta) && s.delta >= 0.0f)) why << "delta must be a finite number > 0 (got " << s.delta << "); ";
+    else if (s.delta != 0.0f && s.delta < 1e-20f) why << "delta must be at least 1e-20 (got " << s.delta << "); ";
+    if (sites < 1 || sites > kMaxVplSites) why << "VPL sites must be in [1, " << kMaxVplSites << "] (got " << sites << "); ";
+    if (k < 1 || k > kMaxInterleave) why << "interleave must be in [1, " << kMaxInterleave << "] (got " << k << "); ";
+    else if (sites >= 1 && sites < k * k)
+        why << "VPL sites (" << sites << ") must be at least interleave² (" << k * k << ") so every class gets one; ";
+    if (tile < 1 || tile > 32) why << "tile must be in [1, 32] (got " << tile << "); ";
+    std::string text = why.str();
+    if (text.size() >= 2) text.resize(text.size() - 2);
+    return text;
+}
+
+std::string validate(const FrameInputs& in) {
+    if (in.size.x <= 0 || in.size.y <= 0) return "frame size must be positive";
+    if (in.depth == 0 && in.gbuffer[0] == 0) return "no G-buffer texture given";
+    for (GLuint name : in.rsm)
+        if (name == 0) return "all four RSM textures are required";
+    if (in.rsmSize.x <= 0 || in.rsmSize.y <= 0) return "RSM size must be positive";
+    return {};
+}
+
+namespace {
+
+// Every program the module can use, with its permutations (moduleProgramCatalog lists them for tests).
+ProgramDesc generateProgram() { return {"", "", "", "slc/slc_vpl_generate.comp", {}, "generate VPLs"}; }
+ProgramDesc rangeProgram() { return {"", "", "", "slc/slc_vpl_range.comp", {}, "range pass"}; }
+ProgramDesc shadeDirectProgram(bool roulette, bool counters) {
+    return {"", "", "", "slc/slc_shade_direct.comp",
+            {std::string("SLC_ROULETTE ") + (roulette ? "1" : "0"), std::string("SLC_COUNTERS ") + (counters ? "1" : "0")},
+            roulette ? "nocull" : "reference"};
+}
+
+}  // namespace
+
+std::vector<ProgramDesc> moduleProgramCatalog() {
+    std::vector<ProgramDesc> out = {generateProgram(), rangeProgram()};
+    for (bool roulette : {false, true})
+        for (bool counters : {false, true}) out.push_back(shadeDirectProgram(roulette, counters));
+    return out;
+}
+
+namespace {
+
+constexpr int kGenerateGroup = 64;     // slc_vpl_generate.comp local size
+constexpr int kShadeGroup = 8;         // slc_shade_direct.comp local size (8 × 8)
+constexpr GLuint kRsmFirstUnit = 5;    // rsm[0..3] at units 5..8 (see slc_vpl_generate.comp)
+
+class ContextImpl final : public Context {
+public:
+    explicit ContextImpl(const ContextDesc& desc) {
+        if (!gl::entryPointsLoaded()) {
+            if (!desc.getProcAddress)
+                throw std::runtime_error("slc::Context::create: no getProcAddress and GL is not loaded");
+            gl::loadEntryPoints(desc.getProcAddress);
+        }
+        if (!desc.surfaceDecodeGlsl)
+            throw std::runtime_error("slc::Context::create: surfaceDecodeGlsl (the host's slcDecodeSurface) is required");
+        mLabel = desc.label ? desc.label : "slc";
+        mShaders.add(moduleShaderSources());
+        mShaders.add("slc/host_surface_decode.glsl", desc.surfaceDecodeGlsl);
+        const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+        mClock = resolveTimingClock(desc.timing, renderer ? renderer : "");
+    }
+
+    TimingClock timingClock() const override { return mClock; }
+
+    void render(const FrameInputs& in, const Settings& requested, GLuint outIrradiance) override {
+        if (std::string why = validate(requested); !why.empty()) throw std::invalid_argument(why);
+        if (std::string why = validate(in); !why.empty()) throw std::invalid_argument(why);
+        Settings s = requested;
+        if (s.delta == 0.0f) s.delta = kDefaultDelta;
+        if (s.vplSites == 0) s.vplSites = kDefaultVplSites;
+        if (s.interleave == 0) s.interleave = kDefaultInterleave;
+        if (s.tile == 0) s.tile = kDefaultTile;
+        if (s.method == Method::Tiled || s.method == Method::Splat || s.method == Method::Clustered)
+            throw std::invalid_argument(std::string("method '") + toString(s.method) +
+                                        "' is not available in this build yet (use reference or nocull)");
+        mSettings = s;
+        mInputs = in;
+        mStats = FrameStats{};
+        mStats.timingClock = mClock;
+        mStats.vplSites = s.vplSites;
+        mGlossyGenerated = includesGlossy(in.sceneVplKinds);
+
+        PassTimer timer(mClock);
+        ensureBuffers();
+        {
+            PassTimer::Scope pass(timer, "vpl_generation");
+            generate();
+        }
+        {
+            PassTimer::Scope pass(timer, "cull_shade");
+            shade(outIrradiance);
+        }
+        if (!mGlossyGenerated) {
+            mStats.skippedPasses.push_back("glossy_vpl_generation");
+            mStats.skippedPasses.push_back("glossy_shading");
+        } else if (!includesGlossy(s.kinds)) {
+            mStats.skippedPasses.push_back("glossy_shading");
+        }
+        if (!includesDiffuse(s.kinds)) {
+            mStats.skippedPasses.push_back("diffuse_shading");
+        }
+        // The cross-bilateral filter belongs to the tiled method's interleaved output; the direct methods
+        // produce it unfiltered.
+        mStats.skippedPasses.push_back("filter");
+        mStats.passes = timer.collect();
+        mFrameRendered = true;
+    }
+
+    FrameStats stats() override {
+        FrameStats out = mStats;
+        if (!mFrameRendered) return out;
+        const auto ranges = mClassRanges.downloadAs<shared::SlcClassRange>();
+        for (const auto& r : ranges) {
+            out.diffuseVpls += int(r.liveDiffuse);
+            out.glossyVpls += mGlossyGenerated ? int(r.liveGlossy) : 0;
+        }
+        if (mSettings.counters && mCounters.size() > 0) {
+            const auto values = mCounters.downloadAs<std::uint32_t>();
+            std::uint64_t sums[4] = {0, 0, 0, 0}, pixels = 0;
+            for (std::size_t i = 0; i + 4 < values.size(); i += shared::SLC_COUNTERS_PER_PIXEL) {
+                if (values[i + 4] == 0) continue;
+                ++pixels;
+                for (int c = 0; c < 4; ++c) sums[c] += values[i + std::size_t(c)];
+            }
+            const double n = pixels > 0 ? double(pixels) : 1.0;
+            out.glossy = {double(sums[0]) / n, double(sums[1]) / n, double(sums[0] - sums[1]) / n};
+            out.diffuse = {double(sums[2]) / n, double(sums[3]) / n, double(sums[2] - sums[3]) / n};
+            out.countersValid = true;
+        }
+        return out;
+    }
+
+    std::vector<Vpl> dumpVpls() override {
+        std::vector<Vpl> out;
+        if (!mFrameRendered) return out;
+        const auto ranges = mClassRanges.downloadAs<shared::SlcClassRange>();
+        const auto records = mVpls.downloadAs<shared::SlcVpl>();
+        for (int kind = 0; kind < 2; ++kind) {
+            if (kind == 1 && !mGlossyGenerated) continue;
+            const std::size_t section = kind == 1 ? std::size_t(mGlossyBase) : 0;
+            for (std::size_t k = 0; k < ranges.size(); ++k) {
+                const std::uint32_t live = kind == 1 ? ranges[k].liveGlossy : ranges[k].liveDiffuse;
+                for (std::uint32_t i = 0; i < live; ++i) {
+                    const shared::SlcVpl& r = records[section + ranges[k].first + i];
+                    Vpl v;
+                    v.glossy = kind == 1;
+                    v.site = std::uint32_t(r.normalSite.w);
+                    v.position = glm::vec3(r.positionKind);
+                    v.normal = glm::vec3(r.normalSite);
+                    v.wi = glm::vec3(r.wiXi);
+                    v.xi = r.wiXi.w;
+                    v.flux = glm::vec3(r.fluxRange);
+                    v.range = r.fluxRange.w;
+                    v.albedo = glm::vec3(r.albedoAlpha);
+                    v.alpha = r.albedoAlpha.w;
+                    v.f0 = glm::vec3(r.f0);
+                    v.center = glm::vec3(r.centerExtent);
+                    if (v.glossy) {
+                        v.a = r.centerExtent.w;
+                        v.axis = glm::vec3(r.axisB);
+                        v.b = r.axisB.w;
+                    } else {
+                        v.radius = r.centerExtent.w;
+                    }
+                    v.interleaveClass = int(k);
+                    out.push_back(v);
+                }
+            }
+        }
+        return out;
+    }
+
+private:
+    std::string name(const char* what) const { return mLabel + "/" + what; }
+    const gl::Program& buildProgram(ProgramDesc desc) {
+        desc.label = mLabel + "/" + desc.label;
+        return mShaders.program(desc);
+    }
+
+    void ensureBuffers() {
+        const Settings& s = mSettings;
+        const bool layoutChanged = s.vplSites != mSites || s.vplSeed != mVplSeed || s.interleave != mInterleave;
+        if (layoutChanged) {
+            const std::vector<std::uint32_t> order = shuffleSites(s.vplSites, s.vplSeed);
+            mSlotSites = gl::Buffer(name("slot sites"), order.size() * sizeof(std::uint32_t), order.data());
+            std::vector<shared::SlcClassRange> ranges;
+            for (const ClassSlots& c : classSlots(s.vplSites, s.interleave)) ranges.push_back({c.first, c.count, 0u, 0u});
+            mClassRangeTemplate = ranges;
+            mClassRanges = gl::Buffer(name("class ranges"), ranges.size() * sizeof(shared::SlcClassRange), ranges.data());
+            mSites = s.vplSites;
+            mVplSeed = s.vplSeed;
+            mInterleave = s.interleave;
+        }
+        const std::uint32_t sections = mGlossyGenerated ? 2u : 1u;
+        const std::size_t vplBytes = std::size_t(mSites) * sections * sizeof(shared::SlcVpl);
+        if (vplBytes > gl::maxStorageBlockBytes())
+            throw std::runtime_error("the VPL buffer would need " + std::to_string(vplBytes >> 20) +
+                                     " MiB, more than the driver's largest storage block (" +
+                                     std::to_string(gl::maxStorageBlockBytes() >> 20) + " MiB); use fewer VPL sites");
+        if (mVpls.size() != vplBytes) {
+            mRawVpls = gl::Buffer(name("generated VPLs"), vplBytes);
+            mVpls = gl::Buffer(name("VPLs"), vplBytes);
+        }
+        mGlossyBase = mGlossyGenerated ? std::uint32_t(mSites) : 0u;
+        if (s.counters) {
+            const std::size_t bytes = std::size_t(mInputs.size.x) * std::size_t(mInputs.size.y) *
+                                      shared::SLC_COUNTERS_PER_PIXEL * sizeof(std::uint32_t);
+            if (mCounters.size() != bytes) mCounters = gl::Buffer(name("counters"), bytes);
+        }
+    }
+
+    void bindBuffers() {
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_VPLS, mVpls.id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_CLASS_RANGES, mClassRanges.id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_SLOT_SITES, mSlotSites.id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_RAW_VPLS, mRawVpls.id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_COUNTERS,
+                         mCounters.size() > 0 ? mCounters.id() : mVpls.id());
+    }
+
+    void generate() {
+        const Settings& s = mSettings;
+        // Live counts are rebuilt every frame by the range pass.
+        mClassRanges.upload(mClassRangeTemplate.data(), mClassRangeTemplate.size() * sizeof(shared::SlcClassRange));
+        bindBuffers();
+        for (GLuint i = 0; i < 4; ++i) glBindTextureUnit(kRsmFirstUnit + i, mInputs.rsm[i]);
+        {
+            gl::DebugGroup group("slc: generate VPLs");
+            const gl::Program& program = buildProgram(generateProgram());
+            glUseProgram(program.id());
+            const glm::ivec2 grid = siteGrid(mSites);
+            glUniform1ui(program.uniform("siteCount"), GLuint(mSites));
+            glUniform2i(program.uniform("siteGrid"), grid.x, grid.y);
+            glUniform1ui(program.uniform("vplSeed"), s.vplSeed);
+            glUniform1ui(program.uniform("classCount"), GLuint(s.interleave * s.interleave));
+            glUniform1ui(program.uniform("glossyBase"), mGlossyBase);
+            glUniform1i(program.uniform("lightType"), mInputs.light.type == LightType::Spot ? 0 : 1);
+            glUniform3fv(program.uniform("lightPosition"), 1, glm::value_ptr(mInputs.light.position));
+            glUniform3fv(program.uniform("lightDirection"), 1, glm::value_ptr(mInputs.light.direction));
+            glDispatchCompute(GLuint((mSites + kGenerateGroup - 1) / kGenerateGroup), 1, 1);
+        }
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+        {
+            gl::DebugGroup group("slc: range pass");
+            const gl::Program& program = buildProgram(rangeProgram());
+            glUseProgram(program.id());
+            glUniform1ui(program.uniform("seed"), s.seed);
+            glUniform1f(program.uniform("delta"), s.delta);
+            glUniform1ui(program.uniform("glossyBase"), mGlossyBase);
+            const GLuint classes = GLuint(s.interleave * s.interleave);
+            // Work groups (class, kind); glossy rows only when the scene can produce glossy VPLs.
+            glDispatchCompute(classes, mGlossyGenerated ? 2 : 1, 1);
+        }
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_UNIFORM_BARRIER_BIT);
+    }
+
+    void shade(GLuint outIrradiance) {
+        const Settings& s = mSettings;
+        bindBuffers();
+        for (GLuint i = 0; i < 4; ++i) glBindTextureUnit(i, mInputs.gbuffer[i]);
+        glBindTextureUnit(4, mInputs.depth);
+        glBindImageTexture(shared::SLC_IMAGE_OUTPUT, outIrradiance, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+        const gl::Program& program = buildProgram(shadeDirectProgram(s.method != Method::Reference, s.counters));
+        glUseProgram(program.id());
+        const glm::mat4 inverseViewProj = glm::inverse(mInputs.proj * mInputs.view);
+        glUniformMatrix4fv(program.uniform("slcInverseViewProj"), 1, GL_FALSE, glm::value_ptr(inverseViewProj));
+        glUniform2i(program.uniform("slcSize"), mInputs.size.x, mInputs.size.y);
+        glUniform1f(program.uniform("delta"), s.delta);
+        glUniform1i(program.uniform("interleave"), s.interleave);
+        glUniform1ui(program.uniform("glossyBase"), mGlossyBase);
+        glUniform1i(program.uniform("shadeDiffuse"), includesDiffuse(s.kinds));
+        glUniform1i(program.uniform("shadeGlossy"), mGlossyGenerated && includesGlossy(s.kinds));
+        glDispatchCompute(GLuint((mInputs.size.x + kShadeGroup - 1) / kShadeGroup),
+                          GLuint((mInputs.size.y + kShadeGroup - 1) / kShadeGroup), 1);
+        glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
+                        GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+    }
+
+    std::string mLabel;
+    ShaderLibrary mShaders;
+    TimingClock mClock = TimingClock::Finish;
+    Settings mSettings;
+    FrameInputs mInputs;
+    FrameStats mStats;
+    bool mFrameRendered = false;
+    bool mGlossyGenerated = true;
+    int mSites = -1, mInterleave = -1;
+    std::uint32_t mVplSeed = 0, mGlossyBase = 0;
+    std::vector<shared::SlcClassRange> mClassRangeTemplate;
+    gl::Buffer mSlotSites, mClassRanges, mRawVpls, mVpls, mCounters;
+};
+
+}  // namespace
+
+std::unique_ptr<Context> Context::create(const ContextDesc& desc) { return std::make_unique<ContextImpl>(desc); }
+
+}  // namespace slc

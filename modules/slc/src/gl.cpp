@@ -1,0 +1,147 @@
+#include <slc/gl.h>
+
+#include <sstream>
+#include <stdexcept>
+
+namespace slc::gl {
+
+namespace {
+void deleteBuffer(GLuint id) { glDeleteBuffers(1, &id); }
+void deleteTexture(GLuint id) { glDeleteTextures(1, &id); }
+void deleteFramebuffer(GLuint id) { glDeleteFramebuffers(1, &id); }
+void deleteVertexArray(GLuint id) { glDeleteVertexArrays(1, &id); }
+void deleteProgram(GLuint id) { glDeleteProgram(id); }
+}  // namespace
+
+void loadEntryPoints(ProcLoader loader) {
+    const int version = gladLoadGL(loader);
+    if (version == 0) throw std::runtime_error("could not load any GL entry point through the context's get-proc function");
+    const int major = GLAD_VERSION_MAJOR(version), minor = GLAD_VERSION_MINOR(version);
+    if (major < 4 || (major == 4 && minor < 5)) {
+        std::ostringstream message;
+        message << "GL 4.5 core is required, the context offers " << major << "." << minor;
+        if (const GLubyte* text = glGetString ? glGetString(GL_VERSION) : nullptr)
+            message << " (\"" << reinterpret_cast<const char*>(text) << "\")";
+        throw std::runtime_error(message.str());
+    }
+}
+
+// glad's table is the state: a DSA entry point is present exactly when a 4.5 context was loaded.
+bool entryPointsLoaded() { return glCreateBuffers != nullptr; }
+
+void label(GLenum identifier, GLuint id, const std::string& text) {
+    if (glObjectLabel && !text.empty()) glObjectLabel(identifier, id, -1, text.c_str());
+}
+
+Buffer::Buffer(const std::string& labelText, std::size_t bytes, const void* data, GLbitfield flags)
+    : mBytes(bytes) {
+    GLuint id = 0;
+    glCreateBuffers(1, &id);
+    mName = Name(id, deleteBuffer);
+    // Zero-sized storage is not allowed; keep one word so that binding an empty buffer stays valid.
+    glNamedBufferStorage(id, bytes > 0 ? GLsizeiptr(bytes) : 4, data, flags);
+    label(GL_BUFFER, id, labelText);
+}
+
+void Buffer::upload(const void* data, std::size_t bytes, std::size_t offset) {
+    glNamedBufferSubData(id(), GLintptr(offset), GLsizeiptr(bytes), data);
+}
+
+void Buffer::clearToZero() {
+    const GLuint zero = 0;
+    glClearNamedBufferData(id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+}
+
+std::vector<unsigned char> Buffer::download() const {
+    std::vector<unsigned char> out(mBytes);
+    if (mBytes > 0) glGetNamedBufferSubData(id(), 0, GLsizeiptr(mBytes), out.data());
+    return out;
+}
+
+Texture::Texture(const std::string& labelText, GLenum internalFormat, int width, int height, int layers,
+                 int levels)
+    : mWidth(width), mHeight(height), mFormat(internalFormat) {
+    GLuint id = 0;
+    glCreateTextures(layers > 0 ? GL_TEXTURE_2D_ARRAY : GL_TEXTURE_2D, 1, &id);
+    mName = Name(id, deleteTexture);
+    if (layers > 0)
+        glTextureStorage3D(id, levels, internalFormat, width, height, layers);
+    else
+        glTextureStorage2D(id, levels, internalFormat, width, height);
+    setFilter(GL_NEAREST, GL_NEAREST);
+    setWrap(GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+    label(GL_TEXTURE, id, labelText);
+}
+
+void Texture::setFilter(GLenum minFilter, GLenum magFilter) {
+    glTextureParameteri(id(), GL_TEXTURE_MIN_FILTER, GLint(minFilter));
+    glTextureParameteri(id(), GL_TEXTURE_MAG_FILTER, GLint(magFilter));
+}
+
+void Texture::setWrap(GLenum s, GLenum t) {
+    glTextureParameteri(id(), GL_TEXTURE_WRAP_S, GLint(s));
+    glTextureParameteri(id(), GL_TEXTURE_WRAP_T, GLint(t));
+}
+
+Framebuffer::Framebuffer(const std::string& labelText, const std::vector<GLuint>& colors, GLuint depth) {
+    GLuint id = 0;
+    glCreateFramebuffers(1, &id);
+    mName = Name(id, deleteFramebuffer);
+    std::vector<GLenum> drawBuffers;
+    for (std::size_t i = 0; i < colors.size(); ++i) {
+        glNamedFramebufferTexture(id, GLenum(GL_COLOR_ATTACHMENT0 + i), colors[i], 0);
+        drawBuffers.push_back(GLenum(GL_COLOR_ATTACHMENT0 + i));
+    }
+    if (depth != 0) glNamedFramebufferTexture(id, GL_DEPTH_ATTACHMENT, depth, 0);
+    if (drawBuffers.empty())
+        glNamedFramebufferDrawBuffer(id, GL_NONE);
+    else
+        glNamedFramebufferDrawBuffers(id, GLsizei(drawBuffers.size()), drawBuffers.data());
+    const GLenum status = glCheckNamedFramebufferStatus(id, GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+        std::ostringstream message;
+        message << "framebuffer '" << labelText << "' is incomplete (status 0x" << std::hex << status << ")";
+        throw std::runtime_error(message.str());
+    }
+    label(GL_FRAMEBUFFER, id, labelText);
+}
+
+VertexArray::VertexArray(const std::string& labelText) {
+    GLuint id = 0;
+    glCreateVertexArrays(1, &id);
+    mName = Name(id, deleteVertexArray);
+    label(GL_VERTEX_ARRAY, id, labelText);
+}
+
+Program::Program(GLuint id, const std::string& labelText) : mName(id, deleteProgram) {
+    label(GL_PROGRAM, id, labelText);
+}
+
+DebugOutput::DebugOutput(Sink sink) : mSink(std::move(sink)) {
+    glEnable(GL_DEBUG_OUTPUT);
+    glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
+    glDebugMessageCallback(&DebugOutput::callback, this);
+    // Notifications (buffer placement hints and the like) are noise; keep the rest.
+    glDebugMessageControl(GL_DONT_CARE, GL_DONT_CARE, GL_DEBUG_SEVERITY_NOTIFICATION, 0, nullptr, GL_FALSE);
+}
+
+DebugOutput::~DebugOutput() { glDebugMessageCallback(nullptr, nullptr); }
+
+void GLAPIENTRY DebugOutput::callback(GLenum, GLenum type, GLuint, GLenum severity, GLsizei length,
+                                      const GLchar* message, const void* user) {
+    auto* self = static_cast<DebugOutput*>(const_cast<void*>(user));
+    const std::string text(message, length >= 0 ? std::size_t(length) : std::strlen(message));
+    if (type == GL_DEBUG_TYPE_ERROR) {
+        ++self->mErrors;
+        self->mErrorMessages.push_back(text);
+    }
+    if (self->mSink) self->mSink(type, severity, text);
+}
+
+std::size_t maxStorageBlockBytes() {
+    GLint64 bytes = 0;
+    glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &bytes);
+    return std::size_t(bytes);
+}
+
+}  // namespace slc::gl

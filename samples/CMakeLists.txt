@@ -1,0 +1,10 @@
+find_package(nlohmann_json REQUIRED)
+
+# The CLI's logic is a library so that the tests can drive parsing and rendering without a process.
+add_library(slc_render_app STATIC slc_render/options.cpp slc_render/app.cpp)
+target_include_directories(slc_render_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/slc_render)
+target_link_libraries(slc_render_app PUBLIC slc_engine nlohmann_json::nlohmann_json)
+target_compile_options(slc_render_app PRIVATE ${SLC_WARNINGS})
+
+add_executable(slc_render slc_render/main.cpp)
+target_link_libraries(slc_render PRIVATE slc_render_app)

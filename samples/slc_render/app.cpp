@@ -1,0 +1,187 @@
+#include "app.h"
+
+#include "io/image_io.h"
+#include "render/renderer.h"
+#include "scene/scene.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+namespace slcrender {
+
+namespace {
+
+using nlohmann::json;
+
+json vec(const glm::vec3& v) { return json::array({v.x, v.y, v.z}); }
+
+void writeJson(const std::string& path, const json& value) {
+    std::ofstream file(path);
+    if (!file) throw std::runtime_error("cannot write '" + path + "'");
+    file << value.dump(2) << "\n";
+    if (!file) throw std::runtime_error("cannot write '" + path + "'");
+}
+
+json dumpVpls(const std::vector<slc::Vpl>& vpls, float delta, int interleave) {
+    json list = json::array();
+    for (const slc::Vpl& v : vpls) {
+        json o = {{"kind", v.glossy ? "glossy" : "diffuse"},
+                  {"site", v.site},
+                  {"class", v.interleaveClass},
+                  {"position", vec(v.position)},
+                  {"normal", vec(v.normal)},
+                  {"wi", vec(v.wi)},
+                  {"flux", vec(v.flux)},
+                  {"albedo", vec(v.albedo)},
+                  {"f0", vec(v.f0)},
+                  {"roughness", v.alpha},
+                  {"xi", v.xi},
+                  {"r", v.range},
+                  {"center", vec(v.center)}};
+        if (v.glossy) {
+            o["axis"] = vec(v.axis);
+            o["a"] = v.a;
+            o["b"] = v.b;
+        } else {
+            o["radius"] = v.radius;
+        }
+        list.push_back(std::move(o));
+    }
+    return {{"delta", delta}, {"interleave", interleave}, {"vpls", std::move(list)}};
+}
+
+double median(std::vector<double> values) {
+    std::sort(values.begin(), values.end());
+    const std::size_t n = values.size();
+    return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+}  // namespace
+
+int run(const Options& o) {
+    try {
+        auto context = engine::createContext({o.backend, 0, 0, false, nullptr});
+        if (!context->note().empty()) std::cerr << "slc_render: note: " << context->note() << "\n";
+        slc::gl::DebugOutput debug([](GLenum type, GLenum, const std::string& message) {
+            if (type == GL_DEBUG_TYPE_ERROR) std::cerr << "slc_render: GL error: " << message << "\n";
+        });
+        engine::Scene scene = engine::makeBuiltinScene(o.scene);
+        engine::Renderer renderer(o.timing);
+        renderer.setScene(scene);
+
+        engine::RenderSettings settings;
+        settings.size = o.size;
+        settings.exposure = o.exposure;
+        settings.rsmSize = o.rsmSize;
+        settings.shadowSize = o.shadowSize;
+        settings.slc = o.slc;
+
+        std::vector<std::string> order;
+        std::map<std::string, std::vector<double>> times;
+        std::vector<double> totals;
+        for (int frame = 0; frame < o.frames; ++frame) {
+            const engine::FrameTimes t = renderer.render(settings);
+            for (const slc::PassTime& p : t.passes) {
+                if (!times.count(p.name)) order.push_back(p.name);
+                times[p.name].push_back(p.ms);
+            }
+            totals.push_back(t.totalMs);
+        }
+        if (debug.errorCount() > 0) throw std::runtime_error(std::to_string(debug.errorCount()) + " GL error(s) while rendering");
+
+        const slc::FrameStats stats = renderer.slc().stats();
+        std::vector<std::string> written;
+        if (!o.outExr.empty()) {
+            engine::writeExr(o.outExr, renderer.readRadiance());
+            written.push_back("EXR: " + o.outExr);
+        }
+        if (!o.outPng.empty()) {
+            engine::writePng(o.outPng, o.size.x, o.size.y, renderer.readDisplay());
+            written.push_back("PNG: " + o.outPng);
+        }
+        if (!o.outGbuffer.empty()) {
+            engine::writeExr(o.outGbuffer, renderer.readGbuffer());
+            written.push_back("G-buffer: " + o.outGbuffer);
+        }
+        if (!o.outIndirect.empty()) {
+            engine::writeExr(o.outIndirect, renderer.readIndirect());
+            written.push_back("indirect: " + o.outIndirect);
+        }
+        if (!o.outDumpVpls.empty()) {
+            writeJson(o.outDumpVpls, dumpVpls(renderer.slc().dumpVpls(), o.slc.delta,
+                                              o.slc.interleave ? o.slc.interleave : slc::kDefaultInterleave));
+            written.push_back("VPLs: " + o.outDumpVpls);
+        }
+        json passes = json::object();
+        for (const std::string& name : order) passes[name] = median(times[name]);
+        passes["total"] = median(totals);
+        if (!o.outStats.empty()) {
+            const engine::Bounds bounds = scene.bounds();
+            json stats_json = {
+                {"scene", scene.name},
+                {"size", json::array({o.size.x, o.size.y})},
+                {"backend", engine::toString(context->backend())},
+                {"gl_renderer", context->renderer()},
+                {"gl_version", context->version()},
+                {"timing_clock", slc::toString(renderer.timingClock())},
+                {"frames", o.frames},
+                {"passes_ms", passes},
+                {"method", slc::toString(o.slc.method)},
+                {"bound", slc::toString(o.slc.bound)},
+                {"vpl_kinds", slc::toString(o.slc.kinds)},
+                {"vpls", stats.vplSites},
+                {"diffuse_vpls", stats.diffuseVpls},
+                {"glossy_vpls", stats.glossyVpls},
+                {"delta", o.slc.delta},
+                {"seed", o.slc.seed},
+                {"vpl_seed", o.slc.vplSeed},
+                {"interleave", o.slc.interleave ? o.slc.interleave : slc::kDefaultInterleave},
+                {"filter", o.slc.filter},
+                {"exposure", o.exposure},
+                {"skipped_passes", stats.skippedPasses},
+                {"triangles", scene.triangleCount()},
+                {"scene_bounds", {{"min", vec(bounds.min)}, {"max", vec(bounds.max)}}},
+            };
+            if (stats.countersValid) {
+                auto counters = [](const slc::KindCounters& c) {
+                    return json{{"positives", c.positives}, {"true_positives", c.truePositives},
+                                {"false_positives", c.falsePositives}};
+                };
+                stats_json["counters"] = {{"glossy", counters(stats.glossy)}, {"diffuse", counters(stats.diffuse)}};
+            }
+            writeJson(o.outStats, stats_json);
+            written.push_back("stats: " + o.outStats);
+        }
+        std::cout << "slc_render: " << scene.name << " " << o.size.x << "x" << o.size.y << " on "
+                  << context->renderer() << " (" << engine::toString(context->backend()) << "), method "
+                  << slc::toString(o.slc.method) << ", " << stats.diffuseVpls << " diffuse + " << stats.glossyVpls
+                  << " glossy VPLs, frame " << median(totals) << " ms (" << slc::toString(renderer.timingClock())
+                  << " clock)\n";
+        for (const std::string& line : written) std::cout << "  wrote " << line << "\n";
+        return 0;
+    } catch (const std::exception& e) {
+        std::cerr << "slc_render: error: " << e.what() << "\n";
+        return 1;
+    }
+}
+
+int main(int argc, char** argv) {
+    Options options;
+    try {
+        options = parseOptions(std::vector<std::string>(argv + 1, argv + argc));
+    } catch (const UsageError& e) {
+        std::cerr << "slc_render: " << e.what() << "\n(see slc_render --help)\n";
+        return 2;
+    }
+    if (options.help) {
+        std::cout << usage();
+        return 0;
+    }
+    return run(options);
+}
+
+}  // namespace slcrender

@@ -1,0 +1,179 @@
+#include "options.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <map>
+#include <sstream>
+
+namespace slcrender {
+
+float defaultDelta(float exposure) { return slc::kDefaultDelta / exposure; }
+
+std::string usage() {
+    return R"(usage: slc_render [options]
+
+Renders one scene headless with one-bounce indirect light from VPLs (stochastic light culling).
+
+Scene and output
+  --scene NAME|FILE        built-in scene (room, caustic, diffuse) or a glTF file [room]
+  --size WxH               output size in pixels [960x540]
+  --out FILE.exr           final linear radiance (32-bit float R G B)
+  --png FILE.png           tonemapped image
+  --stats FILE.json        statistics: passes_ms, VPL counts, settings
+  --gbuffer FILE.exr       G-buffer: P.X P.Y P.Z N.X N.Y N.Z albedo.R albedo.G albedo.B roughness metallic mask
+  --indirect FILE.exr      indirect radiance (rho/pi)*E alone
+  --dump-vpls FILE.json    every live VPL with its range and bound
+  --exposure E             exposure before tonemapping [1]
+GL
+  --backend B              auto | egl | egl-surfaceless | egl-device | osmesa [auto: egl, else osmesa]
+  --timing T               auto | finish | query [auto: finish on software renderers, else query]
+  --frames N               render N frames, report each pass's median [1]
+Indirect light
+  --method M               reference | nocull [nocull]
+  --bound B                ellipsoid | sphere | tight-sphere (culling methods) [ellipsoid]
+  --vpls N                 VPL sites sampled from the RSM [65536]
+  --vpl-kinds K            all | diffuse | glossy: which VPLs to shade [all]
+  --delta D                roulette threshold delta > 0 [2*pi/(256*exposure)]
+  --seed S                 seed of the per-VPL random numbers xi [0]
+  --vpl-seed S             seed of the RSM sites and the interleave shuffle [0]
+  --interleave K           K x K interleaved sampling, 1 = none [8]
+  --tile T                 tile size of the tiled method [16]
+  --filter on|off          cross-bilateral filter of E [on]
+  --counters               count positive / true positive VPLs per pixel (in the stats)
+  --conservative C         auto | hw | gs (clustered method) [auto]
+  --rsm-size N             RSM resolution N x N [512]
+  --shadow-size N          shadow map resolution N x N [2048]
+  --help                   this text
+)";
+}
+
+namespace {
+
+long parseInteger(const std::string& flag, const std::string& text, long lo, long hi) {
+    errno = 0;
+    char* end = nullptr;
+    const long value = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || errno != 0 || value < lo || value > hi) {
+        std::ostringstream why;
+        why << flag << ": expected an integer in [" << lo << ", " << hi << "], got '" << text << "'";
+        throw UsageError(why.str());
+    }
+    return value;
+}
+
+std::uint32_t parseSeed(const std::string& flag, const std::string& text) {
+    return std::uint32_t(parseInteger(flag, text, 0, 4294967295L));
+}
+
+float parsePositive(const std::string& flag, const std::string& text) {
+    errno = 0;
+    char* end = nullptr;
+    const float value = std::strtof(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || errno != 0 || !std::isfinite(value) || !(value > 0.0f))
+        throw UsageError(flag + ": expected a finite number > 0, got '" + text + "'");
+    return value;
+}
+
+glm::ivec2 parseSize(const std::string& flag, const std::string& text) {
+    const std::size_t x = text.find('x');
+    if (x == std::string::npos) throw UsageError(flag + ": expected WxH, got '" + text + "'");
+    const long w = parseInteger(flag + " (width)", text.substr(0, x), 1, 16384);
+    const long h = parseInteger(flag + " (height)", text.substr(x + 1), 1, 16384);
+    return {int(w), int(h)};
+}
+
+bool parseOnOff(const std::string& flag, const std::string& text) {
+    if (text == "on") return true;
+    if (text == "off") return false;
+    throw UsageError(flag + ": expected on or off, got '" + text + "'");
+}
+
+}  // namespace
+
+Options parseOptions(const std::vector<std::string>& args) {
+    Options o;
+    using Handler = std::function<void(const std::string& flag, const std::string& value)>;
+    const std::map<std::string, Handler> withValue = {
+        {"--scene", [&](auto&, auto& v) { o.scene = v; }},
+        {"--size", [&](auto& f, auto& v) { o.size = parseSize(f, v); }},
+        {"--backend", [&](auto& f, auto& v) {
+             if (!engine::parse(v, o.backend) || o.backend == engine::Backend::Glfw)
+                 throw UsageError(f + ": expected auto, egl, egl-surfaceless, egl-device or osmesa, got '" + v + "'");
+         }},
+        {"--out", [&](auto&, auto& v) { o.outExr = v; }},
+        {"--png", [&](auto&, auto& v) { o.outPng = v; }},
+        {"--stats", [&](auto&, auto& v) { o.outStats = v; }},
+        {"--gbuffer", [&](auto&, auto& v) { o.outGbuffer = v; }},
+        {"--indirect", [&](auto&, auto& v) { o.outIndirect = v; }},
+        {"--dump-vpls", [&](auto&, auto& v) { o.outDumpVpls = v; }},
+        {"--frames", [&](auto& f, auto& v) { o.frames = int(parseInteger(f, v, 1, 1000)); }},
+        {"--timing", [&](auto& f, auto& v) {
+             if (v == "auto") o.timing = slc::TimingClock::Auto;
+             else if (v == "finish") o.timing = slc::TimingClock::Finish;
+             else if (v == "query") o.timing = slc::TimingClock::Query;
+             else throw UsageError(f + ": expected auto, finish or query, got '" + v + "'");
+         }},
+        {"--exposure", [&](auto& f, auto& v) { o.exposure = parsePositive(f, v); }},
+        {"--method", [&](auto& f, auto& v) {
+             if (!slc::parse(v, o.slc.method))
+                 throw UsageError(f + ": expected reference, nocull, tiled, splat or clustered, got '" + v + "'");
+         }},
+        {"--bound", [&](auto& f, auto& v) {
+             if (!slc::parse(v, o.slc.bound))
+                 throw UsageError(f + ": expected ellipsoid, sphere or tight-sphere, got '" + v + "'");
+         }},
+        {"--vpls", [&](auto& f, auto& v) { o.slc.vplSites = int(parseInteger(f, v, 1, slc::kMaxVplSites)); }},
+        {"--vpl-kinds", [&](auto& f, auto& v) {
+             if (!slc::parse(v, o.slc.kinds)) throw UsageError(f + ": expected all, diffuse or glossy, got '" + v + "'");
+         }},
+        {"--delta", [&](auto& f, auto& v) {
+             o.slc.delta = parsePositive(f, v);
+             o.deltaGiven = true;
+         }},
+        {"--seed", [&](auto& f, auto& v) { o.slc.seed = parseSeed(f, v); }},
+        {"--vpl-seed", [&](auto& f, auto& v) { o.slc.vplSeed = parseSeed(f, v); }},
+        {"--interleave", [&](auto& f, auto& v) { o.slc.interleave = int(parseInteger(f, v, 1, slc::kMaxInterleave)); }},
+        {"--tile", [&](auto& f, auto& v) { o.slc.tile = int(parseInteger(f, v, 1, 32)); }},
+        {"--filter", [&](auto& f, auto& v) { o.slc.filter = parseOnOff(f, v); }},
+        {"--conservative", [&](auto& f, auto& v) {
+             if (v == "auto") o.slc.conservative = slc::Conservative::Auto;
+             else if (v == "hw") o.slc.conservative = slc::Conservative::Hardware;
+             else if (v == "gs") o.slc.conservative = slc::Conservative::GeometryShader;
+             else throw UsageError(f + ": expected auto, hw or gs, got '" + v + "'");
+         }},
+        {"--rsm-size", [&](auto& f, auto& v) { o.rsmSize = int(parseInteger(f, v, 16, 4096)); }},
+        {"--shadow-size", [&](auto& f, auto& v) { o.shadowSize = int(parseInteger(f, v, 16, 8192)); }},
+    };
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        std::string flag = args[i], value;
+        bool inlineValue = false;
+        if (const std::size_t eq = flag.find('='); flag.rfind("--", 0) == 0 && eq != std::string::npos) {
+            value = flag.substr(eq + 1);
+            flag = flag.substr(0, eq);
+            inlineValue = true;
+        }
+        if (flag == "--help" || flag == "-h") {
+            o.help = true;
+            continue;
+        }
+        if (flag == "--counters") {
+            if (inlineValue) throw UsageError("--counters takes no value");
+            o.slc.counters = true;
+            continue;
+        }
+        const auto handler = withValue.find(flag);
+        if (handler == withValue.end()) throw UsageError("unknown option '" + args[i] + "'");
+        if (!inlineValue) {
+            if (i + 1 >= args.size()) throw UsageError(flag + ": missing value");
+            value = args[++i];
+        }
+        handler->second(flag, value);
+    }
+    if (!o.deltaGiven) o.slc.delta = defaultDelta(o.exposure);
+    if (std::string why = slc::validate(o.slc); !why.empty()) throw UsageError(why);
+    return o;
+}
+
+}  // namespace slcrender
