@@ -1,4 +1,4 @@
-find_package(nlohmann_json REQUIRED)
+
 
 # The CLI's logic is a library so that the tests can drive parsing and rendering without a process.
 add_library(slc_render_app STATIC slc_render/options.cpp slc_render/app.cpp)

@@ -258,6 +258,7 @@ FrameTimes Renderer::render(const RenderSettings& s) {
         in.light.position = light.position;
         in.light.direction = direction;
         in.sceneVplKinds = mScene.vplKinds();
+        mSlcInputs = in;
         mSlc->render(in, s.slc, mIrradiance.id());
         modulePasses = mSlc->stats().passes;
     }

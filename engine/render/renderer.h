@@ -73,6 +73,10 @@ public:
     GLuint displayTexture() const { return mDisplay.id(); }
 
     glm::mat4 lightViewProj() const { return mLightViewProj; }
+    // The module inputs of the last frame and its output texture, so that tests and benchmarks can rerun
+    // the module alone (other seeds, methods) on the same G-buffer and RSM.
+    const slc::FrameInputs& slcInputs() const { return mSlcInputs; }
+    GLuint irradianceTexture() const { return mIrradiance.id(); }
 
 private:
     void ensureTargets(const RenderSettings& settings);
@@ -100,6 +104,7 @@ private:
     slc::gl::Framebuffer mGbufferFbo, mShadowFbo, mRsmFbo;
     glm::mat4 mView{1.0f}, mProj{1.0f}, mLightViewProj{1.0f};
     float mRsmTexelArea = 0.0f;
+    slc::FrameInputs mSlcInputs;
 };
 
 // The engine's embedded shaders (glsl/engine), and every program the engine builds from them.

@@ -23,6 +23,3 @@ target_compile_options(slc PRIVATE ${SLC_WARNINGS})
 slc_embed_shaders(slc NAMESPACE slc FUNCTION moduleShaderSources ROOT ${PROJECT_SOURCE_DIR}/glsl
                   FILES ${SLC_MODULE_SHADERS})
 
-if(SLC_BUILD_TESTS)
-  add_subdirectory(tests)
-endif()

@@ -1,0 +1,194 @@
+// CPU property tests of the shared bound maths (glsl/common/slc_shared.glsl compiled as C++).
+// Over 10^6 random configurations: the roulette range l_max(ω_o) never exceeds the bound s(ω_o); every
+// point closer than l_max lies inside the spheroid and both baseline spheres; the reaches and the α = 1
+// sphere are as derived; nothing is NaN or Inf at the extremes.
+#include <slc/shared.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <random>
+
+namespace {
+
+using namespace slc::shared;
+
+// A unit vector at polar cos `c` and azimuth `phi` around +z.
+vec3 polar(float c, float phi) {
+    const float s = std::sqrt(std::max(0.0f, 1.0f - c * c));
+    return {s * std::cos(phi), s * std::sin(phi), c};
+}
+
+// |A(p − C)| for the spheroid: ≤ 1 inside.
+float spheroidNorm(const SlcSpheroid& e, vec3 p) {
+    const vec3 d = p - e.center;
+    const float along = dot(d, e.axis);
+    const vec3 across = d - along * e.axis;
+    const float u = along / e.a, w = std::sqrt(dot(across, across)) / e.b;
+    return std::sqrt(u * u + w * w);
+}
+
+bool finite(float v) { return std::isfinite(v); }
+bool finite(vec3 v) { return finite(v.x) && finite(v.y) && finite(v.z); }
+
+TEST(BoundsTest, RangeNeverExceedsSpheroidBound) {
+    std::mt19937 rng(12345);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    const vec3 n(0.0f, 0.0f, 1.0f);
+    const vec3 x(0.3f, -0.2f, 0.1f);
+    constexpr int kConfigurations = 1000000;
+    double worstRatio = 0.0, worstInside = 0.0, worstTight = 0.0, worstCentered = 0.0;
+    for (int i = 0; i < kConfigurations; ++i) {
+        // α log-spaced over [α_min, 1]; cos θ_i log-spaced over [1e-6, 1] (down to 1e-6 from grazing).
+        const float alpha = SLC_ALPHA_MIN * std::pow(1.0f / SLC_ALPHA_MIN, unit(rng));
+        const float cosI = std::pow(1e-6f, unit(rng));
+        const vec3 wi = polar(cosI, 6.2831853f * unit(rng));
+        const vec3 f0(unit(rng), unit(rng), unit(rng));
+        const vec3 flux = vec3(0.01f + unit(rng), 0.01f + unit(rng), 0.01f + unit(rng)) * 10.0f;
+        const float delta = 0.01f + unit(rng);
+        const float xi = 1.0f - slcUnitFloat(slcHash(uint(i)));
+        // ω_o: half the samples near the mirror direction (where the bound is tight), half uniform.
+        const vec3 mirror = slcMirror(n, wi);
+        vec3 wo;
+        if (i % 2 == 0) {
+            const vec3 jitter = polar(1.0f - 0.5f * alpha * unit(rng), 6.2831853f * unit(rng));
+            // rotate the jitter about +z into the mirror frame (approximate is enough: any ω_o is valid)
+            wo = normalize(mirror + (jitter - vec3(0, 0, 1)));
+        } else {
+            wo = polar(unit(rng), 6.2831853f * unit(rng));
+        }
+        if (dot(wo, n) <= 0.0f) continue;
+
+        const vec3 intensity = slcGlossyIntensity(n, wi, wo, alpha, f0, flux);
+        const float lmax = std::sqrt(slcMax3(intensity) / (delta * xi));
+        const float r = slcGlossyRange(flux, f0, cosI, alpha, delta, xi);
+        const float cosTheta = clamp(dot(wo, mirror), -1.0f, 1.0f);
+        // s(ω_o) = r·sqrt(π D(cos(θ/2))) = r · 2α / ((1+α²) − (1−α²) cos θ)  (spec §1.3)
+        const float s = r * 2.0f * alpha / ((1.0f + alpha * alpha) - (1.0f - alpha * alpha) * cosTheta);
+        ASSERT_TRUE(finite(lmax) && finite(s) && finite(r));
+        if (s > 0.0f) worstRatio = std::max(worstRatio, double(lmax) / double(s));
+        ASSERT_LE(lmax, s * (1.0f + 1e-4f)) << "alpha " << alpha << " cosI " << cosI;
+
+        // A point strictly inside the range lobe is inside the spheroid and both baseline spheres.
+        const float t = lmax * unit(rng);
+        const vec3 p = x + wo * t;
+        const SlcSpheroid e = slcGlossySpheroid(x, n, wi, alpha, r);
+        const SlcSphere tight = slcGlossyTightSphere(e);
+        const SlcSphere centered = slcGlossyCenteredSphere(x, alpha, r);
+        worstInside = std::max(worstInside, double(spheroidNorm(e, p)));
+        worstTight = std::max(worstTight, double(length(p - tight.center) / tight.radius));
+        worstCentered = std::max(worstCentered, double(length(p - centered.center) / centered.radius));
+    }
+    // Float rounding of the bound's inputs allows a few ulps; the derivation allows nothing more.
+    EXPECT_LE(worstInside, 1.0 + 1e-4);
+    EXPECT_LE(worstTight, 1.0 + 1e-4);
+    EXPECT_LE(worstCentered, 1.0 + 1e-4);
+    std::printf("largest l_max/s over %d configurations: %.6f; largest |A(p-C)| %.6f\n", kConfigurations,
+                worstRatio, worstInside);
+    // The bound must also be reasonably tight near the mirror direction, or the test proves little.
+    EXPECT_GT(worstRatio, 0.5);
+}
+
+TEST(BoundsTest, SpheroidReachesAndAlphaOneSphere) {
+    const vec3 x(1.0f, 2.0f, 3.0f), n(0.0f, 1.0f, 0.0f);
+    for (float alpha : {SLC_ALPHA_MIN, 0.02f, 0.1f, 0.5f, 1.0f}) {
+        for (float cosI : {1.0f, 0.5f, 1e-3f}) {
+            const vec3 wi = normalize(vec3(std::sqrt(1.0f - cosI * cosI), cosI, 0.0f));
+            const float r = 2.5f;
+            const SlcSpheroid e = slcGlossySpheroid(x, n, wi, alpha, r);
+            const float forward = dot(e.center + e.axis * e.a - x, e.axis);
+            const float backward = dot(x - (e.center - e.axis * e.a), e.axis);
+            EXPECT_NEAR(forward, r / alpha, 1e-5f * r / alpha);
+            EXPECT_NEAR(backward, r * alpha, 1e-4f * r);
+            EXPECT_FLOAT_EQ(e.b, r);
+            EXPECT_NEAR(length(slcMirror(n, wi) - e.axis), 0.0f, 1e-6f);
+            if (alpha == 1.0f) {
+                EXPECT_NEAR(length(e.center - x), 0.0f, 1e-6f);
+                EXPECT_FLOAT_EQ(e.a, r);
+                EXPECT_FLOAT_EQ(slcGlossyCenteredSphere(x, alpha, r).radius, r);
+            }
+        }
+    }
+}
+
+TEST(BoundsTest, DiffuseSphereContainsRangeLobe) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    const vec3 x(0.0f), n(0.0f, 0.0f, 1.0f);
+    double worst = 0.0;
+    for (int i = 0; i < 200000; ++i) {
+        const vec3 flux(unit(rng) + 0.01f, unit(rng), unit(rng));
+        const vec3 albedo(unit(rng), unit(rng) + 0.01f, unit(rng));
+        const float delta = 0.001f + unit(rng), xi = 1.0f - unit(rng) * 0.999f;
+        const float bigR = slcDiffuseRange(flux, albedo, delta, xi);
+        const SlcSphere s = slcDiffuseSphere(x, n, bigR);
+        const vec3 wo = polar(unit(rng), 6.2831853f * unit(rng));
+        const float lmax = std::sqrt(slcMax3(slcDiffuseIntensity(n, wo, albedo, flux)) / (delta * xi));
+        EXPECT_NEAR(lmax, bigR * std::sqrt(wo.z), 1e-4f * bigR);
+        const vec3 p = x + wo * (lmax * unit(rng));
+        worst = std::max(worst, double(length(p - s.center) / s.radius));
+    }
+    EXPECT_LE(worst, 1.0 + 1e-5);
+}
+
+TEST(BoundsTest, StableFormsMatchDefinitions) {
+    for (float alpha : {0.01f, 0.1f, 0.7f, 1.0f})
+        for (float c : {1.0f, 0.7f, 0.2f, 0.01f}) {
+            // G1^dist/cos = 1/((1+Λ) cos)
+            const float direct = 1.0f / ((1.0f + slcSmithLambda(alpha, c)) * c);
+            EXPECT_NEAR(slcG1DistOverCos(alpha, c), direct, 1e-4f * direct);
+            // Λ from tan: (−1 + sqrt(1 + α² tan²θ)) / 2
+            const float tan2 = (1.0f - c * c) / (c * c);
+            EXPECT_NEAR(slcSmithLambda(alpha, c), 0.5f * (-1.0f + std::sqrt(1.0f + alpha * alpha * tan2)),
+                        1e-4f * (1.0f + slcSmithLambda(alpha, c)));
+        }
+    // Grazing limit 2/α, no division by zero.
+    EXPECT_NEAR(slcG1DistOverCos(0.1f, 0.0f), 20.0f, 1e-4f);
+    // F_max equals Schlick at cos(π/4 + θ_i/2).
+    for (float c : {1.0f, 0.5f, 0.0f}) {
+        const float expected = 0.04f + 0.96f * std::pow(1.0f - std::cos(0.785398f + 0.5f * std::acos(c)), 5.0f);
+        EXPECT_NEAR(slcFresnelMax(vec3(0.04f), c).x, expected, 1e-5f);
+    }
+    // GGX D in the cancellation-free form equals the textbook form away from the peak.
+    const float alpha = 0.3f, cosH = 0.8f;
+    const float textbook = alpha * alpha / (SLC_PI * std::pow(cosH * cosH * (alpha * alpha - 1.0f) + 1.0f, 2.0f));
+    EXPECT_NEAR(slcGgxD(alpha, cosH, 1.0f - cosH * cosH), textbook, 1e-5f * textbook);
+}
+
+TEST(BoundsTest, NoNanOrInfAtExtremes) {
+    const vec3 x(0.0f), n(0.0f, 0.0f, 1.0f);
+    const float smallestXi = 1.0f - slcUnitFloat(0xffffffffu);  // 2^-24
+    ASSERT_GT(smallestXi, 0.0f);
+    for (float flux : {0.0f, 1e-30f, 1.0f, 1e30f})
+        for (float alpha : {SLC_ALPHA_MIN, 1.0f})
+            for (float cosI : {1e-6f, 1.0f})
+                for (float xi : {smallestXi, 1.0f}) {
+                    SlcVpl v{};
+                    const vec3 wi = polar(cosI, 0.3f);
+                    v.positionKind = vec4(x, float(SLC_KIND_GLOSSY));
+                    v.normalSite = vec4(n, 0.0f);
+                    v.wiXi = vec4(wi, 1.0f);
+                    v.fluxRange = vec4(vec3(flux), 0.0f);
+                    v.albedoAlpha = vec4(vec3(0.5f), alpha);
+                    v.f0 = vec4(vec3(1.0f), 0.0f);
+                    for (uint kind : {SLC_KIND_DIFFUSE, SLC_KIND_GLOSSY}) {
+                        v.positionKind.w = float(kind);
+                        const SlcVpl out = slcAssignRange(v, 1e-3f, xi);
+                        EXPECT_TRUE(finite(vec3(out.fluxRange)) && finite(out.fluxRange.w));
+                        EXPECT_TRUE(finite(vec3(out.centerExtent)) && finite(out.centerExtent.w));
+                        EXPECT_TRUE(finite(vec3(out.axisB)) && finite(out.axisB.w));
+                        EXPECT_EQ(out.f0.w > 0.0f, flux > 0.0f);
+                        for (float distance : {0.0f, 1e-6f, 1.0f, 1e6f}) {
+                            const vec3 receiver = x + normalize(vec3(0.1f, 0.2f, 1.0f)) * distance;
+                            for (bool roulette : {false, true}) {
+                                const SlcEvaluation e = slcEvaluateVpl(out, receiver, -n, 1e-3f, roulette);
+                                EXPECT_TRUE(finite(e.irradiance)) << flux << " " << alpha << " " << distance;
+                            }
+                        }
+                    }
+                }
+}
+
+}  // namespace

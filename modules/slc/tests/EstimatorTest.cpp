@@ -1,0 +1,104 @@
+// CPU test of the roulette estimator (slcEvaluateVpl): over ξ ~ U(0, 1], the expected contribution equals
+// the exact one I(ω_o)/l²·cos θ_x in every channel, for coloured Φ and F0, glossy and diffuse VPLs.
+#include <slc/shared.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace {
+
+using namespace slc::shared;
+
+SlcVpl makeVpl(uint kind, vec3 flux, vec3 color, float alpha, vec3 wi) {
+    SlcVpl v{};
+    v.positionKind = vec4(0.0f, 0.0f, 0.0f, float(kind));
+    v.normalSite = vec4(0.0f, 0.0f, 1.0f, 0.0f);
+    v.wiXi = vec4(normalize(wi), 1.0f);
+    v.fluxRange = vec4(flux, 0.0f);
+    v.albedoAlpha = vec4(kind == SLC_KIND_DIFFUSE ? color : vec3(0.0f), alpha);
+    v.f0 = vec4(kind == SLC_KIND_GLOSSY ? color : vec3(0.0f), 1.0f);
+    return v;
+}
+
+struct Case {
+    uint kind;
+    vec3 flux, color;
+    float alpha;
+    vec3 wi, receiver, receiverNormal;
+};
+
+TEST(EstimatorTest, ExpectationOverXiEqualsExactContribution) {
+    const Case cases[] = {
+        {SLC_KIND_GLOSSY, {3.0f, 1.0f, 0.2f}, {1.0f, 0.7f, 0.3f}, 0.1f, {0.3f, 0.0f, 1.0f}, {-0.8f, 0.05f, 1.1f}, {0.6f, 0.0f, -0.8f}},
+        {SLC_KIND_GLOSSY, {0.5f, 2.0f, 1.0f}, {0.04f, 0.04f, 0.04f}, 0.5f, {-0.5f, 0.2f, 0.4f}, {1.5f, -0.3f, 0.9f}, {-0.7f, 0.1f, -0.7f}},
+        {SLC_KIND_DIFFUSE, {2.0f, 1.0f, 0.5f}, {0.7f, 0.2f, 0.1f}, 1.0f, {0.0f, 0.0f, 1.0f}, {2.0f, 1.0f, 0.5f}, {-1.0f, 0.0f, 0.0f}},
+    };
+    constexpr int kDraws = 1000000;
+    for (const Case& c : cases) {
+        const SlcVpl base = makeVpl(c.kind, c.flux, c.color, c.alpha, c.wi);
+        const vec3 nx = normalize(c.receiverNormal);
+        const SlcEvaluation exact = slcEvaluateVpl(base, c.receiver, nx, 1.0f, false);
+        ASSERT_GT(slcMax3(exact.irradiance), 0.0f);
+        // Choose δ so that the survival probability is about 0.3: the roulette matters.
+        const vec3 d = c.receiver - vec3(base.positionKind);
+        const float l2 = dot(d, d);
+        const float peak = slcMax3(slcVplIntensity(base, d / std::sqrt(l2)));
+        const float delta = peak / (0.3f * l2);
+        const float p = std::min(1.0f, peak / (delta * l2));
+        double sum[3] = {0, 0, 0};
+        int passed = 0;
+        for (int i = 0; i < kDraws; ++i) {
+            SlcVpl v = base;
+            v.wiXi.w = slcVplXi(99u, uint(i));
+            const SlcEvaluation e = slcEvaluateVpl(v, c.receiver, nx, delta, true);
+            passed += e.passed ? 1 : 0;
+            for (int ch = 0; ch < 3; ++ch) sum[ch] += e.irradiance[ch];
+        }
+        EXPECT_NEAR(double(passed) / kDraws, p, 5.0 * std::sqrt(p * (1 - p) / kDraws));
+        for (int ch = 0; ch < 3; ++ch) {
+            const double mean = sum[ch] / kDraws;
+            const double expected = exact.irradiance[ch];
+            // The estimator is w·1[ξ < p] with w = expected/p: standard error w·sqrt(p(1−p)/n); 5σ.
+            const double sigma = expected / p * std::sqrt(p * (1 - p) / kDraws);
+            EXPECT_NEAR(mean, expected, 5.0 * sigma + 1e-6 * expected) << "kind " << c.kind << " channel " << ch;
+        }
+    }
+}
+
+TEST(EstimatorTest, WithinRangeIsExactAndBeyondIsHorvitzThompson) {
+    const SlcVpl v0 = makeVpl(SLC_KIND_DIFFUSE, {1.0f, 0.5f, 0.25f}, {1.0f, 1.0f, 1.0f}, 1.0f, {0, 0, 1});
+    const vec3 x(0.0f, 0.0f, 2.0f), nx(0.0f, 0.0f, -1.0f);
+    const SlcEvaluation exact = slcEvaluateVpl(v0, x, nx, 1e-3f, false);
+    // p = 1 (δ tiny): the roulette returns the exact value.
+    SlcVpl v = v0;
+    v.wiXi.w = 0.999f;
+    const SlcEvaluation near = slcEvaluateVpl(v, x, nx, 1e-6f, true);
+    EXPECT_TRUE(near.passed);
+    for (int ch = 0; ch < 3; ++ch) EXPECT_FLOAT_EQ(near.irradiance[ch], exact.irradiance[ch]);
+    // p < 1 and ξ below it: every channel is I_c·δ/max I (one weight for all channels, cos θ_x = 1 here).
+    const float peak = slcMax3(slcVplIntensity(v, vec3(0, 0, 1)));
+    const float delta = peak / 4.0f * 2.0f;  // p = peak/(δ l²) = 0.5
+    v.wiXi.w = 0.25f;
+    const SlcEvaluation far = slcEvaluateVpl(v, x, nx, delta, true);
+    EXPECT_TRUE(far.passed);
+    const vec3 intensity = slcVplIntensity(v, vec3(0, 0, 1));
+    for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(far.irradiance[ch], intensity[ch] * delta / peak, 1e-6f);
+    v.wiXi.w = 0.75f;
+    EXPECT_FALSE(slcEvaluateVpl(v, x, nx, delta, true).passed);
+}
+
+TEST(EstimatorTest, XiIsInHalfOpenUnitInterval) {
+    float lo = 1.0f, hi = 0.0f;
+    for (uint i = 0; i < 100000u; ++i) {
+        const float xi = slcVplXi(3u, i);
+        lo = std::min(lo, xi);
+        hi = std::max(hi, xi);
+    }
+    EXPECT_GT(lo, 0.0f);
+    EXPECT_LE(hi, 1.0f);
+    EXPECT_LT(lo, 1e-3f);
+    EXPECT_GT(hi, 0.999f);
+}
+
+}  // namespace

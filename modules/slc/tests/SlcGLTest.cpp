@@ -1,0 +1,265 @@
+// GL tests of the module on hand-built inputs: a G-buffer plane and an RSM of known texels, so every
+// expected value is computed here from first principles, not by the code under test.
+//
+// Set-up: view = proj = identity, so NDC is world space. The G-buffer is the plane z = 0 (window depth 0.5)
+// facing +z over x, y ∈ [−1, 1]; the RSM is a few texels with chosen positions, normals and fluxes.
+#include "gl_test.h"
+
+#include <slc/shader.h>
+#include <slc/shared.h>
+#include <slc/slc.h>
+
+#include <glm/gtc/constants.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace {
+
+using slctest::GLTest;
+
+const char* kDecode = R"(
+SlcSurface slcDecodeSurface(ivec2 pixel) {
+    SlcSurface s;
+    float depth = texelFetch(slcDepth, pixel, 0).r;
+    s.valid = depth < 1.0;
+    s.position = slcReconstructPosition(pixel, depth);
+    s.normal = normalize(texelFetch(slcGbuffer0, pixel, 0).xyz);
+    return s;
+}
+)";
+
+struct RsmTexel {
+    glm::vec3 position, normal, flux, base;
+    float roughness, metallic, specular;
+};
+
+class SlcGLTest : public GLTest {
+protected:
+    void SetUp() override {
+        GLTest::SetUp();
+        slc::ContextDesc desc;
+        desc.surfaceDecodeGlsl = kDecode;
+        desc.timing = slc::TimingClock::Finish;
+        desc.label = "slc test";
+        mSlc = slc::Context::create(desc);
+    }
+    void TearDown() override {
+        mSlc.reset();
+        GLTest::TearDown();
+    }
+
+    void makePlane(int size) {
+        mSize = size;
+        mNormal = slc::gl::Texture("test gbuffer normal", GL_RGBA32F, size, size);
+        mDepth = slc::gl::Texture("test depth", GL_R32F, size, size);
+        mOut = slc::gl::Texture("test irradiance", GL_RGBA32F, size, size);
+        std::vector<float> normal(std::size_t(size * size) * 4), depth(std::size_t(size * size), 0.5f);
+        for (std::size_t i = 0; i < normal.size(); i += 4) normal[i + 2] = 1.0f;
+        glTextureSubImage2D(mNormal.id(), 0, 0, 0, size, size, GL_RGBA, GL_FLOAT, normal.data());
+        glTextureSubImage2D(mDepth.id(), 0, 0, 0, size, size, GL_RED, GL_FLOAT, depth.data());
+    }
+
+    void makeRsm(int size, const std::vector<RsmTexel>& texels) {
+        mRsmSize = size;
+        std::vector<float> planes[4];
+        for (auto& p : planes) p.reserve(texels.size() * 4);
+        for (const RsmTexel& t : texels) {
+            planes[0].insert(planes[0].end(), {t.position.x, t.position.y, t.position.z, 1.0f});
+            planes[1].insert(planes[1].end(), {t.normal.x, t.normal.y, t.normal.z, t.roughness});
+            planes[2].insert(planes[2].end(), {t.flux.x, t.flux.y, t.flux.z, t.metallic});
+            planes[3].insert(planes[3].end(), {t.base.x, t.base.y, t.base.z, t.specular});
+        }
+        for (int i = 0; i < 4; ++i) {
+            mRsm[i] = slc::gl::Texture("test rsm " + std::to_string(i), GL_RGBA32F, size, size);
+            glTextureSubImage2D(mRsm[i].id(), 0, 0, 0, size, size, GL_RGBA, GL_FLOAT, planes[i].data());
+        }
+    }
+
+    slc::FrameInputs inputs(glm::vec3 lightDirection) const {
+        slc::FrameInputs in;
+        in.gbuffer[0] = mNormal.id();
+        in.depth = mDepth.id();
+        in.size = {mSize, mSize};
+        for (int i = 0; i < 4; ++i) in.rsm[i] = mRsm[i].id();
+        in.rsmSize = {mRsmSize, mRsmSize};
+        in.light.type = slc::LightType::Directional;
+        in.light.direction = glm::normalize(lightDirection);
+        return in;
+    }
+
+    std::vector<glm::vec4> readOut() const {
+        std::vector<glm::vec4> out(std::size_t(mSize * mSize));
+        glGetTextureImage(mOut.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(out.size() * sizeof(glm::vec4)), out.data());
+        return out;
+    }
+    // World position of pixel (x, y) in the set-up above (GL rows, bottom first).
+    glm::vec3 pixelPosition(int x, int y) const {
+        return {(float(x) + 0.5f) / float(mSize) * 2.0f - 1.0f, (float(y) + 0.5f) / float(mSize) * 2.0f - 1.0f, 0.0f};
+    }
+
+    std::unique_ptr<slc::Context> mSlc;
+    int mSize = 0, mRsmSize = 0;
+    slc::gl::Texture mNormal, mDepth, mOut, mRsm[4];
+};
+
+// Textbook GGX with separable-form Λ and the height-correlated G2 = 1/(1 + Λ_i + Λ_o): written here from
+// the definitions, independently of the shared header's stable forms.
+glm::vec3 textbookGlossyIntensity(glm::vec3 n, glm::vec3 wi, glm::vec3 wo, float alpha, glm::vec3 f0, glm::vec3 flux) {
+    const float zi = glm::dot(n, wi), zo = glm::dot(n, wo);
+    if (zi <= 0 || zo <= 0) return glm::vec3(0);
+    const glm::vec3 h = glm::normalize(wi + wo);
+    const float c = glm::dot(n, h);
+    const float d = alpha * alpha / (glm::pi<float>() * std::pow(c * c * (alpha * alpha - 1) + 1, 2.0f));
+    auto lambda = [&](float z) { return 0.5f * (-1 + std::sqrt(1 + alpha * alpha * (1 - z * z) / (z * z))); };
+    const float g2 = 1 / (1 + lambda(zi) + lambda(zo));
+    const glm::vec3 f = f0 + (1.0f - f0) * std::pow(1 - glm::dot(wi, h), 5.0f);
+    return flux * f * (g2 * d / (4 * zi * zo)) * zo;
+}
+
+TEST_F(SlcGLTest, ReferenceOfOneVplMatchesAnalyticEvaluation) {
+    makePlane(32);
+    RsmTexel t;
+    t.position = {0.2f, -0.1f, 0.5f};
+    t.normal = {0.0f, 0.0f, -1.0f};
+    t.flux = {2.0f, 1.0f, 0.5f};
+    t.base = {0.8f, 0.6f, 0.4f};
+    t.roughness = 0.6f;
+    t.metallic = 0.3f;
+    t.specular = 1.0f;
+    makeRsm(1, {t});
+    const glm::vec3 lightDirection(-0.3f, -0.1f, 1.0f);  // shines up at the VPL, which faces down
+    slc::Settings s;
+    s.method = slc::Method::Reference;
+    s.vplSites = 1;
+    s.interleave = 1;
+    mSlc->render(inputs(lightDirection), s, mOut.id());
+    const slc::FrameStats stats = mSlc->stats();
+    ASSERT_EQ(stats.diffuseVpls, 1);
+    ASSERT_EQ(stats.glossyVpls, 1);
+    const auto out = readOut();
+
+    const glm::vec3 wi = -glm::normalize(lightDirection);
+    const float alpha = t.roughness * t.roughness;
+    const glm::vec3 rho = t.base * (1.0f - t.metallic);
+    const glm::vec3 f0 = glm::mix(glm::vec3(0.04f), t.base, t.metallic);
+    double worst = 0.0;
+    for (int y = 0; y < mSize; ++y)
+        for (int x = 0; x < mSize; ++x) {
+            const glm::vec3 p = pixelPosition(x, y);
+            const glm::vec3 d = p - t.position;
+            const float l = glm::length(d);
+            const glm::vec3 wo = d / l;
+            const glm::vec3 intensity = t.flux * rho * std::max(glm::dot(t.normal, wo), 0.0f) / glm::pi<float>() +
+                                        textbookGlossyIntensity(t.normal, wi, wo, alpha, f0, t.flux);
+            const glm::vec3 expected = intensity / (l * l) * std::max(-wo.z, 0.0f);
+            for (int c = 0; c < 3; ++c) {
+                const double got = out[std::size_t(y * mSize + x)][c];
+                // float32 evaluation of both forms: a few ulps of ~20 operations; 1e-4 relative.
+                worst = std::max(worst, std::abs(got - expected[c]) / std::max(double(expected[c]), 1e-12));
+            }
+        }
+    EXPECT_LT(worst, 1e-4);
+}
+
+TEST_F(SlcGLTest, GlslAndCppGiveTheSameVplsAndBounds) {
+    makePlane(8);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    std::vector<RsmTexel> texels;
+    const int rsm = 8;
+    for (int i = 0; i < rsm * rsm; ++i) {
+        RsmTexel t;
+        t.position = {unit(rng) * 2 - 1, unit(rng) * 2 - 1, 0.2f + unit(rng)};
+        t.normal = glm::normalize(glm::vec3(unit(rng) - 0.5f, unit(rng) - 0.5f, -1.0f));
+        t.flux = {unit(rng), unit(rng), unit(rng)};
+        t.base = {unit(rng), unit(rng), unit(rng)};
+        t.roughness = unit(rng);
+        t.metallic = unit(rng) < 0.3f ? 1.0f : 0.0f;
+        t.specular = unit(rng) < 0.2f ? 0.0f : 1.0f;
+        texels.push_back(t);
+    }
+    makeRsm(rsm, texels);
+    const glm::vec3 lightDirection(0.1f, 0.2f, 1.0f);
+    slc::Settings s;
+    s.vplSites = rsm * rsm;  // one site per texel: the site's texel is known
+    s.interleave = 2;
+    s.seed = 77;
+    s.vplSeed = 3;
+    s.delta = 0.01f;
+    mSlc->render(inputs(lightDirection), s, mOut.id());
+    const auto vpls = mSlc->dumpVpls();
+    ASSERT_FALSE(vpls.empty());
+    const auto slots = slc::classSlots(s.vplSites, s.interleave);
+    const glm::ivec2 grid = slc::siteGrid(s.vplSites);
+    int glossy = 0;
+    for (const slc::Vpl& v : vpls) {
+        const int sx = int(v.site) % grid.x, sy = int(v.site) / grid.x;  // one texel per site (8×8 over 8×8)
+        const RsmTexel& t = texels[std::size_t(sy * rsm + sx)];
+        const float scale = slots[std::size_t(v.interleaveClass)].fluxScale;
+        using namespace slc::shared;
+        EXPECT_LT(glm::length(v.position - t.position), 1e-6f);
+        EXPECT_LT(glm::length(v.flux - t.flux * scale), 1e-5f * glm::length(t.flux * scale));
+        EXPECT_FLOAT_EQ(v.xi, slcVplXi(s.seed, slcVplId(v.site, v.glossy ? SLC_KIND_GLOSSY : SLC_KIND_DIFFUSE)));
+        // Rebuild the record from the dumped inputs and run the C++ copy of the range pass.
+        SlcVpl in{};
+        in.positionKind = vec4(v.position, float(v.glossy ? SLC_KIND_GLOSSY : SLC_KIND_DIFFUSE));
+        in.normalSite = vec4(v.normal, float(v.site));
+        in.wiXi = vec4(v.wi, 1.0f);
+        in.fluxRange = vec4(v.flux, 0.0f);
+        in.albedoAlpha = vec4(v.albedo, v.alpha);
+        in.f0 = vec4(v.f0, 1.0f);
+        const SlcVpl cpu = slcAssignRange(in, s.delta, v.xi);
+        auto rel = [](float a, float b) { return std::abs(a - b) / std::max(std::abs(b), 1e-20f); };
+        EXPECT_LT(rel(v.range, cpu.fluxRange.w), 1e-5f);
+        EXPECT_LT(glm::length(v.center - glm::vec3(cpu.centerExtent)), 1e-5f * (glm::length(v.center) + cpu.centerExtent.w));
+        if (v.glossy) {
+            ++glossy;
+            EXPECT_LT(rel(v.a, cpu.centerExtent.w), 1e-5f);
+            EXPECT_LT(rel(v.b, cpu.axisB.w), 1e-5f);
+            EXPECT_LT(glm::length(v.axis - glm::vec3(cpu.axisB)), 1e-5f);
+        } else {
+            EXPECT_LT(rel(v.radius, cpu.centerExtent.w), 1e-5f);
+        }
+    }
+    EXPECT_GT(glossy, 0);
+}
+
+TEST_F(SlcGLTest, SceneWithoutGlossySurfacesSkipsGlossyWork) {
+    makePlane(8);
+    RsmTexel t{{0, 0, 0.5f}, {0, 0, -1}, {1, 1, 1}, {0.5f, 0.5f, 0.5f}, 1.0f, 0.0f, 0.0f};
+    makeRsm(2, {t, t, t, t});
+    slc::FrameInputs in = inputs({0, 0, 1});
+    in.sceneVplKinds = slc::VplKinds::Diffuse;
+    slc::Settings s;
+    s.vplSites = 4;
+    s.interleave = 1;
+    mSlc->render(in, s, mOut.id());
+    const slc::FrameStats stats = mSlc->stats();
+    EXPECT_EQ(stats.glossyVpls, 0);
+    EXPECT_EQ(stats.diffuseVpls, 4);
+    const auto& skipped = stats.skippedPasses;
+    EXPECT_NE(std::find(skipped.begin(), skipped.end(), "glossy_vpl_generation"), skipped.end());
+    EXPECT_NE(std::find(skipped.begin(), skipped.end(), "glossy_shading"), skipped.end());
+}
+
+TEST_F(SlcGLTest, UnavailableMethodFailsClearly) {
+    makePlane(8);
+    RsmTexel t{{0, 0, 0.5f}, {0, 0, -1}, {1, 1, 1}, {0.5f, 0.5f, 0.5f}, 1.0f, 0.0f, 0.0f};
+    makeRsm(1, {t});
+    slc::Settings s;
+    s.vplSites = 1;
+    s.interleave = 1;
+    s.method = slc::Method::Splat;
+    EXPECT_THROW(mSlc->render(inputs({0, 0, 1}), s, mOut.id()), std::invalid_argument);
+}
+
+TEST_F(SlcGLTest, EveryModuleProgramCompilesAndLinks) {
+    slc::ShaderLibrary library(slc::moduleShaderSources());
+    library.add("slc/host_surface_decode.glsl", kDecode);
+    for (const slc::ProgramDesc& desc : slc::moduleProgramCatalog())
+        EXPECT_NO_THROW(library.program(desc)) << desc.label;
+}
+
+}  // namespace

@@ -1,0 +1,37 @@
+# Engine and end-to-end tests. Names ending in GLTest need a GL context (EGL on llvmpipe here).
+add_library(slc_test_support STATIC support/gl_test.cpp)
+target_include_directories(slc_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(slc_test_support PUBLIC slc_engine GTest::gtest_main)
+
+# CPU tests.
+add_executable(slc_engine_tests CliTest.cpp ImageIoTest.cpp)
+target_link_libraries(slc_engine_tests PRIVATE slc_render_app GTest::gtest_main)
+target_compile_options(slc_engine_tests PRIVATE ${SLC_WARNINGS})
+gtest_discover_tests(slc_engine_tests DISCOVERY_TIMEOUT 60)
+
+# GL tests (EGL surfaceless on llvmpipe; OSMesa where a test says so).
+add_executable(slc_engine_gltests ContextGLTest.cpp EngineGLTest.cpp SlcSceneGLTest.cpp CliGLTest.cpp)
+target_link_libraries(slc_engine_gltests PRIVATE slc_test_support nlohmann_json::nlohmann_json)
+target_compile_definitions(slc_engine_gltests PRIVATE SLC_RENDER_PATH="$<TARGET_FILE:slc_render>")
+target_compile_options(slc_engine_gltests PRIVATE ${SLC_WARNINGS})
+add_dependencies(slc_engine_gltests slc_render)
+gtest_discover_tests(slc_engine_gltests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+# The GLFW window back end needs an X server: Xvfb through xvfb-run.
+find_program(XVFB_RUN xvfb-run)
+add_executable(slc_glfw_gltests GlfwContextGLTest.cpp)
+target_link_libraries(slc_glfw_gltests PRIVATE slc_engine PkgConfig::GLFW GTest::gtest_main)
+if(XVFB_RUN)
+  add_test(NAME GlfwContextGLTest.WindowWithCore45Context
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24" $<TARGET_FILE:slc_glfw_gltests>)
+else()
+  message(WARNING "xvfb-run not found: GlfwContextGLTest is not registered (install xvfb)")
+endif()
+
+# Every shader stage through glslangValidator (it does not know Mesa's limits; EveryProgramCompiles does).
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+add_executable(slc_shader_dump ShaderDump.cpp)
+target_link_libraries(slc_shader_dump PRIVATE slc_engine)
+add_test(NAME ShaderValidate
+         COMMAND ${CMAKE_COMMAND} -DDUMP=$<TARGET_FILE:slc_shader_dump> -DGLSLANG=${GLSLANG_VALIDATOR}
+                 -DDIR=${CMAKE_CURRENT_BINARY_DIR}/shader_dump -P ${CMAKE_CURRENT_SOURCE_DIR}/validate_shaders.cmake)

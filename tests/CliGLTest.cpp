@@ -1,0 +1,97 @@
+// End-to-end tests of the slc_render binary: exit codes, the files it writes, and the same image from the
+// EGL and OSMesa back ends.
+#include "io/image_io.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int runCli(const std::string& args) {
+    const std::string command = std::string(SLC_RENDER_PATH) + " " + args + " > /dev/null 2>&1";
+    const int status = std::system(command.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+fs::path scratch(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / "slc_cli_test";
+    fs::create_directories(dir);
+    return dir / name;
+}
+
+TEST(CliGLTest, UsageErrorsExitWithTwo) {
+    EXPECT_EQ(runCli("--no-such-flag"), 2);
+    EXPECT_EQ(runCli("--size 0x-3"), 2);
+    EXPECT_EQ(runCli("--method"), 2);
+    EXPECT_EQ(runCli("--help"), 0);
+}
+
+TEST(CliGLTest, RuntimeErrorsExitWithOne) {
+    EXPECT_EQ(runCli("--scene no_such_scene --size 16x16"), 1);
+    EXPECT_EQ(runCli("--size 16x16 --vpls 64 --png /nonexistent/dir/x.png"), 1);
+}
+
+TEST(CliGLTest, WritesImagesAndStats) {
+    const fs::path exr = scratch("room.exr"), png = scratch("room.png"), stats = scratch("room.json"),
+                   gbuffer = scratch("room_g.exr"), indirect = scratch("room_i.exr"), vpls = scratch("vpls.json");
+    ASSERT_EQ(runCli("--size 64x36 --vpls 1024 --rsm-size 64 --shadow-size 256 --out " + exr.string() + " --png " +
+                     png.string() + " --stats " + stats.string() + " --gbuffer " + gbuffer.string() + " --indirect " +
+                     indirect.string() + " --dump-vpls " + vpls.string() + " --frames 2"),
+              0);
+    const engine::ImageF image = engine::readExr(exr.string());
+    EXPECT_EQ(image.width, 64);
+    EXPECT_EQ(image.height, 36);
+    double sum = 0.0;
+    for (float v : image.pixels) {
+        ASSERT_TRUE(std::isfinite(v));
+        sum += v;
+    }
+    EXPECT_GT(sum, 0.0) << "black image";
+    EXPECT_GT(fs::file_size(png), 100u);
+    const engine::ImageF g = engine::readExr(gbuffer.string());
+    for (const char* name : {"P.X", "P.Y", "P.Z", "N.X", "N.Y", "N.Z", "albedo.R", "albedo.G", "albedo.B", "roughness",
+                             "metallic", "mask"})
+        EXPECT_GE(engine::channelIndex(g, name), 0) << name;
+    std::ifstream file(stats);
+    const nlohmann::json j = nlohmann::json::parse(file);
+    for (const char* key : {"scene", "size", "backend", "gl_renderer", "timing_clock", "passes_ms", "method", "vpls",
+                            "diffuse_vpls", "glossy_vpls", "delta", "seed", "vpl_seed", "interleave", "skipped_passes"})
+        EXPECT_TRUE(j.contains(key)) << key;
+    for (const char* pass : {"gbuffer", "shadow", "rsm", "vpl_generation", "cull_shade", "total"})
+        EXPECT_TRUE(j["passes_ms"].contains(pass)) << pass;
+    EXPECT_EQ(j["timing_clock"], "finish");  // llvmpipe
+    EXPECT_EQ(j["vpls"], 1024);
+    std::ifstream vplFile(vpls);
+    const nlohmann::json dump = nlohmann::json::parse(vplFile);
+    EXPECT_EQ(dump["vpls"].size(), std::size_t(j["diffuse_vpls"].get<int>() + j["glossy_vpls"].get<int>()));
+    for (const auto& v : dump["vpls"]) {
+        for (const char* key : {"kind", "position", "normal", "wi", "flux", "albedo", "f0", "roughness", "xi", "r", "center"})
+            ASSERT_TRUE(v.contains(key)) << key;
+        ASSERT_TRUE(v["kind"] == "glossy" ? v.contains("axis") && v.contains("a") && v.contains("b") : v.contains("radius"));
+    }
+}
+
+TEST(CliGLTest, EglAndOsmesaGiveTheSameImage) {
+    const fs::path egl = scratch("egl.exr"), osmesa = scratch("osmesa.exr");
+    const std::string common = " --size 96x54 --vpls 1024 --rsm-size 128 --shadow-size 512 --out ";
+    ASSERT_EQ(runCli("--backend egl" + common + egl.string()), 0);
+    ASSERT_EQ(runCli("--backend osmesa" + common + osmesa.string()), 0);
+    const engine::ImageF a = engine::readExr(egl.string()), b = engine::readExr(osmesa.string());
+    ASSERT_EQ(a.pixels.size(), b.pixels.size());
+    float peak = 0.0f, worst = 0.0f;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+        peak = std::max(peak, std::abs(a.pixels[i]));
+        worst = std::max(worst, std::abs(a.pixels[i] - b.pixels[i]));
+    }
+    ASSERT_GT(peak, 0.0f);
+    EXPECT_LE(worst, 1e-3f * peak);  // the same llvmpipe under both: expect identical bits, allow 1e-3 of the peak
+}
+
+}  // namespace

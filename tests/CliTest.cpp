@@ -1,0 +1,92 @@
+// CPU tests of slc_render's command line: every flag, every kind of bad value.
+#include "options.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using slcrender::Options;
+using slcrender::parseOptions;
+using slcrender::UsageError;
+
+TEST(CliTest, DefaultsMatchTheDocumentation) {
+    const Options o = parseOptions({});
+    EXPECT_EQ(o.scene, "room");
+    EXPECT_EQ(o.size, glm::ivec2(960, 540));
+    EXPECT_EQ(o.backend, engine::Backend::Auto);
+    EXPECT_EQ(o.frames, 1);
+    EXPECT_EQ(o.timing, slc::TimingClock::Auto);
+    EXPECT_EQ(o.slc.method, slc::Method::NoCull);
+    EXPECT_EQ(o.slc.interleave, 0);  // 0 = the module's default, 8
+    EXPECT_FLOAT_EQ(o.slc.delta, slcrender::defaultDelta(1.0f));
+    EXPECT_TRUE(o.slc.filter);
+    EXPECT_FALSE(o.slc.counters);
+}
+
+TEST(CliTest, EveryFlagIsParsed) {
+    const Options o = parseOptions({"--scene", "caustic", "--size", "320x200", "--backend", "osmesa", "--out", "a.exr",
+                                    "--png", "a.png", "--stats", "a.json", "--frames", "5", "--gbuffer", "g.exr",
+                                    "--timing", "query", "--exposure", "2", "--method", "reference", "--bound",
+                                    "tight-sphere", "--vpls", "4096", "--vpl-kinds", "glossy", "--delta", "0.5",
+                                    "--seed", "7", "--vpl-seed", "9", "--interleave", "4", "--tile", "8", "--filter",
+                                    "off", "--indirect", "i.exr", "--dump-vpls", "v.json", "--counters",
+                                    "--conservative", "gs", "--rsm-size", "256", "--shadow-size=1024"});
+    EXPECT_EQ(o.scene, "caustic");
+    EXPECT_EQ(o.size, glm::ivec2(320, 200));
+    EXPECT_EQ(o.backend, engine::Backend::OSMesa);
+    EXPECT_EQ(o.outExr, "a.exr");
+    EXPECT_EQ(o.outPng, "a.png");
+    EXPECT_EQ(o.outStats, "a.json");
+    EXPECT_EQ(o.frames, 5);
+    EXPECT_EQ(o.outGbuffer, "g.exr");
+    EXPECT_EQ(o.timing, slc::TimingClock::Query);
+    EXPECT_FLOAT_EQ(o.exposure, 2.0f);
+    EXPECT_EQ(o.slc.method, slc::Method::Reference);
+    EXPECT_EQ(o.slc.bound, slc::Bound::TightSphere);
+    EXPECT_EQ(o.slc.vplSites, 4096);
+    EXPECT_EQ(o.slc.kinds, slc::VplKinds::Glossy);
+    EXPECT_FLOAT_EQ(o.slc.delta, 0.5f);
+    EXPECT_EQ(o.slc.seed, 7u);
+    EXPECT_EQ(o.slc.vplSeed, 9u);
+    EXPECT_EQ(o.slc.interleave, 4);
+    EXPECT_EQ(o.slc.tile, 8);
+    EXPECT_FALSE(o.slc.filter);
+    EXPECT_EQ(o.outIndirect, "i.exr");
+    EXPECT_EQ(o.outDumpVpls, "v.json");
+    EXPECT_TRUE(o.slc.counters);
+    EXPECT_EQ(o.slc.conservative, slc::Conservative::GeometryShader);
+    EXPECT_EQ(o.rsmSize, 256);
+    EXPECT_EQ(o.shadowSize, 1024);
+}
+
+TEST(CliTest, DefaultDeltaFollowsExposure) {
+    EXPECT_FLOAT_EQ(parseOptions({"--exposure", "4"}).slc.delta, slcrender::defaultDelta(4.0f));
+    EXPECT_FLOAT_EQ(parseOptions({"--exposure", "4", "--delta", "0.1"}).slc.delta, 0.1f);
+}
+
+TEST(CliTest, BadValuesAreUsageErrors) {
+    const std::vector<std::vector<std::string>> bad = {
+        {"--size", "0x-3"}, {"--size", "640"}, {"--size", "axb"}, {"--size", "20000x10"},
+        {"--backend", "vulkan"}, {"--backend", "glfw"}, {"--frames", "0"}, {"--frames", "2.5"},
+        {"--timing", "gpu"}, {"--exposure", "-1"}, {"--exposure", "nan"}, {"--method", "fast"},
+        {"--bound", "box"}, {"--vpls", "0"}, {"--vpls", "-5"}, {"--vpls", "99999999999"},
+        {"--vpl-kinds", "some"}, {"--delta", "0"}, {"--delta", "inf"}, {"--seed", "-1"},
+        {"--seed", "4294967296"}, {"--vpl-seed", "x"}, {"--interleave", "0"}, {"--interleave", "33"},
+        {"--tile", "0"}, {"--filter", "yes"}, {"--conservative", "sw"}, {"--rsm-size", "8"},
+        {"--shadow-size", "99999"}, {"--vpls", "10", "--interleave", "8"}, {"--unknown"}, {"--out"},
+        {"--counters=1"}, {"positional"},
+    };
+    for (const auto& args : bad) EXPECT_THROW(parseOptions(args), UsageError) << args.front();
+}
+
+TEST(CliTest, HelpListsEveryFlag) {
+    EXPECT_TRUE(parseOptions({"--help"}).help);
+    const std::string text = slcrender::usage();
+    for (const char* flag : {"--scene", "--size", "--backend", "--out", "--png", "--stats", "--frames", "--gbuffer",
+                             "--timing", "--method", "--bound", "--vpls", "--vpl-kinds", "--delta", "--seed",
+                             "--vpl-seed", "--interleave", "--filter", "--indirect", "--dump-vpls", "--counters",
+                             "--tile", "--conservative", "--exposure"})
+        EXPECT_NE(text.find(flag), std::string::npos) << flag;
+}
+
+}  // namespace

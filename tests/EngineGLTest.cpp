@@ -1,0 +1,131 @@
+// GL tests of the engine: every program builds on llvmpipe, the G-buffer of a plane facing the camera
+// holds its analytic depth and normal, and the direct light of a Lambert plane under a spot light matches
+// the analytic radiance.
+#include "gl_test.h"
+
+#include "render/renderer.h"
+
+#include <glm/gtc/constants.hpp>
+
+#include <cmath>
+
+namespace {
+
+using slctest::GLTest;
+
+class EngineGLTest : public GLTest {};
+
+TEST_F(EngineGLTest, EveryEngineProgramCompilesAndLinks) {
+    engine::Renderer renderer(slc::TimingClock::Finish);  // holds the library with module + engine sources
+    for (const slc::ProgramDesc& desc : engine::engineProgramCatalog())
+        EXPECT_NO_THROW(renderer.shaders().program(desc)) << desc.label;
+}
+
+engine::Scene planeScene(float distance, bool spotAbove) {
+    engine::Scene s;
+    s.name = "test plane";
+    engine::Material m;
+    m.baseColor = glm::vec3(0.5f, 0.25f, 0.125f);
+    m.specular = 0.0f;  // pure Lambert
+    s.materials.push_back(m);
+    if (!spotAbove) {
+        // The plane z = −distance, facing the camera at the origin (looking down −z).
+        s.meshes.push_back(engine::makeQuad({-50, -50, -distance}, {100, 0, 0}, {0, 100, 0}, 0));
+        s.camera.position = {0, 0, 0};
+        s.camera.target = {0, 0, -1};
+        s.light.position = {0, 0, 0.5f};
+        s.light.direction = {0, 0, -1};
+    } else {
+        // The floor y = 0 and a spot light straight above it at height `distance`.
+        s.meshes.push_back(engine::makeQuad({-5, 0, 5}, {10, 0, 0}, {0, 0, -10}, 0));
+        s.camera.position = {0.0f, 3.0f, 0.0f};
+        s.camera.target = {0.0f, 0.0f, 0.0f};
+        s.camera.up = {0.0f, 0.0f, -1.0f};
+        s.light.position = {0.0f, distance, 0.0f};
+        s.light.direction = {0.0f, -1.0f, 0.0f};
+        s.light.intensity = 12.0f;
+        s.light.color = {1.0f, 0.5f, 0.25f};
+        s.light.innerAngle = 0.7f;
+        s.light.outerAngle = 0.9f;
+    }
+    s.camera.yfov = 0.9f;
+    s.camera.znear = 0.1f;
+    s.camera.zfar = 20.0f;
+    return s;
+}
+
+TEST_F(EngineGLTest, GbufferOfAPlaneHasAnalyticDepthAndNormal) {
+    engine::Renderer renderer(slc::TimingClock::Finish);
+    const float distance = 2.0f;
+    renderer.setScene(planeScene(distance, false));
+    engine::RenderSettings settings;
+    settings.size = {48, 32};
+    settings.indirect = false;
+    settings.shadowSize = 64;
+    renderer.render(settings);
+    const engine::ImageF g = renderer.readGbuffer();
+    const float tanHalf = std::tan(0.45f), aspect = 48.0f / 32.0f;
+    for (int y = 0; y < g.height; ++y)
+        for (int x = 0; x < g.width; ++x) {
+            ASSERT_EQ(g.at(x, y, 11), 1.0f) << "mask";
+            // Window depth is D32F and the reconstruction goes through the inverse projection: 1e-4 of d.
+            EXPECT_NEAR(g.at(x, y, 2), -distance, 1e-4f * distance);
+            const float ndcX = (float(x) + 0.5f) / float(g.width) * 2 - 1;
+            const float ndcY = 1 - (float(y) + 0.5f) / float(g.height) * 2;  // top row first
+            EXPECT_NEAR(g.at(x, y, 0), ndcX * tanHalf * aspect * distance, 1e-4f);
+            EXPECT_NEAR(g.at(x, y, 1), ndcY * tanHalf * distance, 1e-4f);
+            EXPECT_FLOAT_EQ(g.at(x, y, 3), 0.0f);
+            EXPECT_FLOAT_EQ(g.at(x, y, 4), 0.0f);
+            EXPECT_FLOAT_EQ(g.at(x, y, 5), 1.0f);
+            EXPECT_NEAR(g.at(x, y, 6), 0.5f, 1e-3f);  // RGBA16F base colour
+            EXPECT_NEAR(g.at(x, y, 9), 1.0f, 1e-6f);  // roughness
+        }
+}
+
+TEST_F(EngineGLTest, BackgroundHasZeroMask) {
+    engine::Renderer renderer(slc::TimingClock::Finish);
+    engine::Scene s = planeScene(2.0f, false);
+    s.meshes[0] = engine::makeQuad({-0.1f, -0.1f, -2}, {0.2f, 0, 0}, {0, 0.2f, 0}, 0);  // a small square
+    renderer.setScene(s);
+    engine::RenderSettings settings;
+    settings.size = {32, 32};
+    settings.indirect = false;
+    settings.shadowSize = 64;
+    renderer.render(settings);
+    const engine::ImageF g = renderer.readGbuffer();
+    EXPECT_EQ(g.at(0, 0, 11), 0.0f);
+    EXPECT_EQ(g.at(16, 16, 11), 1.0f);
+    EXPECT_EQ(g.at(0, 0, 2), 0.0f);
+}
+
+TEST_F(EngineGLTest, LambertPlaneUnderSpotLightMatchesAnalyticRadiance) {
+    engine::Renderer renderer(slc::TimingClock::Finish);
+    const float height = 2.0f;
+    const engine::Scene scene = planeScene(height, true);
+    renderer.setScene(scene);
+    engine::RenderSettings settings;
+    settings.size = {40, 40};
+    settings.indirect = false;
+    renderer.render(settings);
+    const engine::ImageF g = renderer.readGbuffer();
+    const engine::ImageF direct = renderer.readDirect();
+    const glm::vec3 rho = scene.materials[0].baseColor;
+    const glm::vec3 intensity = scene.light.color * scene.light.intensity;
+    int checked = 0;
+    for (int y = 0; y < g.height; ++y)
+        for (int x = 0; x < g.width; ++x) {
+            if (g.at(x, y, 11) == 0.0f) continue;
+            const glm::vec3 p(g.at(x, y, 0), g.at(x, y, 1), g.at(x, y, 2));
+            const glm::vec3 toLight = scene.light.position - p;
+            const float d = glm::length(toLight);
+            const float cosTheta = toLight.y / d;  // at the floor and at the light, by symmetry
+            if (std::acos(cosTheta) > scene.light.innerAngle * 0.98f) continue;  // full intensity only
+            const glm::vec3 expected = rho / glm::pi<float>() * intensity * cosTheta / (d * d);
+            for (int c = 0; c < 3; ++c)  // float32 through depth reconstruction and PCF of a lit plane: 1e-3
+                EXPECT_NEAR(direct.at(x, y, c), expected[c], 1e-3f * expected[c]) << x << "," << y;
+            ++checked;
+        }
+    EXPECT_GT(checked, 400);
+}
+
+}  // namespace

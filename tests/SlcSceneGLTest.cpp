@@ -1,0 +1,146 @@
+// GL tests of the SLC module inside the engine, on built-in scenes.
+//   Unbiasedness: over 64 seeds (same VPLs, same K) the mean of `nocull` converges to `reference`: the MSE
+//   of the mean falls like 1/N, and 8×8-pixel block averages agree within 4 standard errors.
+//   The `diffuse` scene generates no glossy VPL and reports the glossy passes skipped.
+#include "gl_test.h"
+
+#include "render/renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+
+namespace {
+
+using slctest::GLTest;
+
+class SlcSceneGLTest : public GLTest {};
+
+std::vector<glm::vec4> readTexture(GLuint texture, glm::ivec2 size) {
+    std::vector<glm::vec4> out(std::size_t(size.x * size.y));
+    glGetTextureImage(texture, 0, GL_RGBA, GL_FLOAT, GLsizei(out.size() * sizeof(glm::vec4)), out.data());
+    return out;
+}
+
+TEST_F(SlcSceneGLTest, NoCullConvergesToReferenceOverSeeds) {
+    engine::Renderer renderer(slc::TimingClock::Finish);
+    renderer.setScene(engine::makeBuiltinScene("room"));
+    engine::RenderSettings settings;
+    settings.size = {64, 48};
+    settings.rsmSize = 128;
+    settings.shadowSize = 256;
+    settings.slc.vplSites = 1024;
+    settings.slc.interleave = 2;
+    // δ near the default: most VPL-pixel pairs are in the roulette regime (p < 1), so the test has teeth.
+    settings.slc.delta = 0.02f;
+    settings.slc.method = slc::Method::Reference;
+    renderer.render(settings);
+    const slc::FrameInputs inputs = renderer.slcInputs();
+    const GLuint out = renderer.irradianceTexture();
+    const std::vector<glm::vec4> reference = readTexture(out, settings.size);
+
+    // How much of the work is stochastic: the share of evaluated VPLs that survive the roulette.
+    slc::Settings counted = settings.slc;
+    counted.method = slc::Method::NoCull;
+    counted.counters = true;
+    renderer.slc().render(inputs, counted, out);
+    const slc::FrameStats stats = renderer.slc().stats();
+    const double survival = (stats.diffuse.truePositives + stats.glossy.truePositives) /
+                            (stats.diffuse.positives + stats.glossy.positives);
+    std::printf("roulette survival: %.3f of evaluated VPLs\n", survival);
+    ASSERT_GT(survival, 0.02);
+    ASSERT_LT(survival, 0.9);
+
+    constexpr int kSeeds = 64;
+    const std::size_t pixels = reference.size();
+    std::vector<std::vector<glm::vec4>> images;
+    for (int seed = 0; seed < kSeeds; ++seed) {
+        slc::Settings s = settings.slc;
+        s.method = slc::Method::NoCull;
+        s.seed = std::uint32_t(seed * 7919 + 1);
+        renderer.slc().render(inputs, s, out);
+        images.push_back(readTexture(out, settings.size));
+    }
+    for (const auto& image : images)
+        for (const glm::vec4& v : image) ASSERT_TRUE(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z));
+
+    // MSE of the running mean against the reference, at N = 4 … 64; least-squares slope in log-log.
+    std::vector<double> logN, logMse;
+    for (int n = 4; n <= kSeeds; n *= 2) {
+        double mse = 0.0;
+        for (std::size_t i = 0; i < pixels; ++i)
+            for (int c = 0; c < 3; ++c) {
+                double mean = 0.0;
+                for (int k = 0; k < n; ++k) mean += images[std::size_t(k)][i][c];
+                mean /= n;
+                const double e = mean - reference[i][c];
+                mse += e * e;
+            }
+        mse /= double(pixels * 3);
+        logN.push_back(std::log(double(n)));
+        logMse.push_back(std::log(mse));
+        std::printf("N = %2d: MSE of the mean %.6g\n", n, mse);
+    }
+    const double mx = std::accumulate(logN.begin(), logN.end(), 0.0) / double(logN.size());
+    const double my = std::accumulate(logMse.begin(), logMse.end(), 0.0) / double(logMse.size());
+    double sxy = 0.0, sxx = 0.0;
+    for (std::size_t i = 0; i < logN.size(); ++i) {
+        sxy += (logN[i] - mx) * (logMse[i] - my);
+        sxx += (logN[i] - mx) * (logN[i] - mx);
+    }
+    const double slope = sxy / sxx;
+    std::printf("log-log slope of the MSE: %.3f\n", slope);
+    EXPECT_NEAR(slope, -1.0, 0.25);
+
+    // 8×8 blocks: seed mean of the block average within 4 standard errors of the reference block average.
+    const int bw = settings.size.x / 8, bh = settings.size.y / 8;
+    int blocks = 0, outside = 0;
+    for (int by = 0; by < bh; ++by)
+        for (int bx = 0; bx < bw; ++bx)
+            for (int c = 0; c < 3; ++c) {
+                auto blockAverage = [&](const std::vector<glm::vec4>& image) {
+                    double sum = 0.0;
+                    for (int y = 0; y < 8; ++y)
+                        for (int x = 0; x < 8; ++x)
+                            sum += image[std::size_t((by * 8 + y) * settings.size.x + bx * 8 + x)][c];
+                    return sum / 64.0;
+                };
+                const double ref = blockAverage(reference);
+                std::vector<double> samples;
+                for (const auto& image : images) samples.push_back(blockAverage(image));
+                const double mean = std::accumulate(samples.begin(), samples.end(), 0.0) / kSeeds;
+                double var = 0.0;
+                for (double v : samples) var += (v - mean) * (v - mean);
+                const double sd = std::sqrt(var / (kSeeds - 1));
+                ++blocks;
+                if (sd == 0.0) {
+                    // No spread: every VPL passed with p = 1, so the estimate is the exact sum.
+                    EXPECT_NEAR(mean, ref, 1e-5 * std::abs(ref) + 1e-30) << "block " << bx << "," << by;
+                } else if (std::abs(mean - ref) > 4.0 * sd / std::sqrt(double(kSeeds))) {
+                    ++outside;
+                }
+            }
+    std::printf("%d of %d block-channels outside 4 standard errors\n", outside, blocks);
+    EXPECT_LE(outside, blocks / 100);
+}
+
+TEST_F(SlcSceneGLTest, DiffuseSceneGeneratesNoGlossyVpls) {
+    engine::Renderer renderer(slc::TimingClock::Finish);
+    renderer.setScene(engine::makeBuiltinScene("diffuse"));
+    engine::RenderSettings settings;
+    settings.size = {32, 24};
+    settings.rsmSize = 64;
+    settings.shadowSize = 128;
+    settings.slc.vplSites = 256;
+    renderer.render(settings);
+    const slc::FrameStats stats = renderer.slc().stats();
+    EXPECT_EQ(stats.glossyVpls, 0);
+    EXPECT_GT(stats.diffuseVpls, 0);
+    for (const char* pass : {"glossy_vpl_generation", "glossy_shading"})
+        EXPECT_NE(std::find(stats.skippedPasses.begin(), stats.skippedPasses.end(), pass), stats.skippedPasses.end())
+            << pass;
+    for (const slc::Vpl& v : renderer.slc().dumpVpls()) EXPECT_FALSE(v.glossy);
+}
+
+}  // namespace

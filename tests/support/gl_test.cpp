@@ -1,0 +1,28 @@
+#include "gl_test.h"
+
+namespace slctest {
+
+std::unique_ptr<engine::GlContext> GLTest::sContext;
+
+void GLTest::SetUpTestSuite() {
+    if (!sContext) sContext = engine::createContext({engine::Backend::Egl, 0, 0, false, nullptr});
+}
+
+void GLTest::TearDownTestSuite() { sContext.reset(); }
+
+void GLTest::SetUp() {
+    ASSERT_TRUE(sContext) << "no GL context";
+    sContext->makeCurrent();
+    mDebug = std::make_unique<slc::gl::DebugOutput>();
+}
+
+void GLTest::TearDown() {
+    glFinish();
+    if (mDebug) {
+        EXPECT_EQ(mDebug->errorCount(), 0) << "GL errors, first: "
+                                            << (mDebug->errors().empty() ? "" : mDebug->errors().front());
+    }
+    mDebug.reset();
+}
+
+}  // namespace slctest

@@ -1,0 +1,28 @@
+// GoogleTest fixture for GL tests: one EGL context (Mesa llvmpipe here) per test suite, KHR_debug output
+// installed for each test, and any GL error fails the test that caused it.
+#pragma once
+
+#include "gl/context.h"
+
+#include <slc/gl.h>
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+namespace slctest {
+
+class GLTest : public ::testing::Test {
+protected:
+    static void SetUpTestSuite();
+    static void TearDownTestSuite();
+    void SetUp() override;
+    void TearDown() override;
+    static engine::GlContext& context() { return *sContext; }
+
+private:
+    static std::unique_ptr<engine::GlContext> sContext;  // the suite's context: GL needs one current
+    std::unique_ptr<slc::gl::DebugOutput> mDebug;
+};
+
+}  // namespace slctest
