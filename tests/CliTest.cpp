@@ -16,7 +16,7 @@ TEST(CliTest, DefaultsMatchTheDocumentation) {
     EXPECT_EQ(o.backend, engine::Backend::Auto);
     EXPECT_EQ(o.frames, 1);
     EXPECT_EQ(o.timing, slc::TimingClock::Auto);
-    EXPECT_EQ(o.slc.method, slc::Method::NoCull);
+    EXPECT_EQ(o.slc.method, slc::Method::Tiled);
     EXPECT_EQ(o.slc.interleave, 0);  // 0 = the module's default, 8
     EXPECT_FLOAT_EQ(o.slc.delta, slcrender::defaultDelta(1.0f));
     EXPECT_TRUE(o.slc.filter);

@@ -50,6 +50,7 @@ const int SLC_BINDING_CLASS_RANGES = 1;  // SlcClassRange[]: where each class's 
 const int SLC_BINDING_SLOT_SITES = 2;    // uint[]: RSM site of each VPL slot (the fixed shuffle)
 const int SLC_BINDING_COUNTERS = 3;      // uint[]: per-pixel counters, only when asked for
 const int SLC_BINDING_RAW_VPLS = 4;      // SlcVpl[]: generated VPLs before compaction (slot order)
+const int SLC_BINDING_TILE_LISTS = 5;    // uint[]: captured tile lists (testing aid, only when asked for)
 const int SLC_IMAGE_OUTPUT = 0;          // rgba32f irradiance E
 
 // Per-pixel counters (only with Settings::counters): SLC_COUNTERS_PER_PIXEL uints at pixel·stride, in this
@@ -281,6 +282,117 @@ SLC_FN SlcEvaluation slcEvaluateVpl(SlcVpl v, vec3 x, vec3 nx, float delta, bool
     precise vec3 weighted = (!roulette || peak >= threshold) ? intensity / l2 : intensity * (delta / peak);
     result.irradiance = min(weighted * cosX, vec3(SLC_MAX_CONTRIBUTION));
     return result;
+}
+
+// ---- tile tests (spec §3): one half of a tile's frustum in view space ----
+// View space looks down −z; d = −z is the positive view depth. A region is the part of the tile's frustum
+// (four side planes through the eye, normals pointing inwards) between depths [d0, d1], with its eight
+// corners and their AABB, as Modified HalfZ builds it for each half of a tile.
+struct SlcRegion {
+    vec4 planes[4];     // xyz = inward unit normal, w = 0 (through the eye)
+    vec4 corners[8];    // xyz = view-space corner; 0–3 at d0, 4–7 at d1
+    vec4 boxMin;        // xyz = AABB of the corners
+    vec4 boxMax;
+    float d0;
+    float d1;
+};
+
+// Bounds are inflated by this relative margin before the tests, so that float rounding between a bound and
+// the exact roulette test (l_max/s reaches 0.99995 in BoundsTest) can never drop a contributing VPL.
+const float SLC_BOUND_MARGIN = 1.0e-3f;
+
+// The region of the view-space frustum through the NDC rectangle [ndcMin, ndcMax] between depths d0 ≤ d1.
+SLC_FN SlcRegion slcMakeRegion(mat4 inverseProj, vec2 ndcMin, vec2 ndcMax, float d0, float d1) {
+    SlcRegion region;
+    vec3 rays[4];
+    for (int i = 0; i < 4; ++i) {
+        vec2 ndc = vec2((i == 1 || i == 2) ? ndcMax.x : ndcMin.x, (i >= 2) ? ndcMax.y : ndcMin.y);
+        vec4 p = inverseProj * vec4(ndc.x, ndc.y, -1.0f, 1.0f);
+        vec3 q = vec3(p) / p.w;
+        rays[i] = q / (-q.z);  // the ray's point at depth 1
+    }
+    vec3 centre = 0.25f * (rays[0] + rays[1] + rays[2] + rays[3]);
+    for (int i = 0; i < 4; ++i) {
+        vec3 n = normalize(cross(rays[i], rays[(i + 1) % 4]));
+        if (dot(n, centre) < 0.0f) n = -n;
+        region.planes[i] = vec4(n, 0.0f);
+    }
+    region.boxMin = vec4(1.0e30f);
+    region.boxMax = vec4(-1.0e30f);
+    for (int i = 0; i < 8; ++i) {
+        vec3 c = rays[i % 4] * (i < 4 ? d0 : d1);
+        region.corners[i] = vec4(c, 1.0f);
+        region.boxMin = min(region.boxMin, vec4(c, 1.0f));
+        region.boxMax = max(region.boxMax, vec4(c, 1.0f));
+    }
+    region.d0 = d0;
+    region.d1 = d1;
+    return region;
+}
+
+// Sphere (view-space centre c, radius r) against a region: side planes, depth slab, then the region's AABB
+// (the box test removes the corner false positives that plane tests leave).
+SLC_FN bool slcSphereInRegion(vec3 c, float r, SlcRegion region) {
+    float radius = r * (1.0f + SLC_BOUND_MARGIN);
+    for (int i = 0; i < 4; ++i)
+        if (dot(vec3(region.planes[i]), c) < -radius) return false;
+    float d = -c.z;
+    if (d + radius < region.d0 || d - radius > region.d1) return false;
+    vec3 below = max(vec3(region.boxMin) - c, vec3(0.0f));
+    vec3 above = max(c - vec3(region.boxMax), vec3(0.0f));
+    vec3 gap = below + above;
+    return dot(gap, gap) <= radius * radius;
+}
+
+// Spheroid (view-space centre c, unit axis w, semi-axes a along w and b across) against a region: the
+// support function for the planes, the exact z extent for the depth slab, then the unit-sphere test in the
+// stretched space rotated so that depth planes stay perpendicular to z' (spec §3.2): p' = Q·A·(p − c) with
+// A = I/b + (1/a − 1/b) w wᵀ and Q the Householder reflection taking u = A⁻¹e_z / R_z to e_z.
+SLC_FN bool slcSpheroidInRegion(vec3 c, vec3 w, float a0, float b0, SlcRegion region) {
+    float a = a0 * (1.0f + SLC_BOUND_MARGIN), b = b0 * (1.0f + SLC_BOUND_MARGIN);
+    float a2 = a * a, b2 = b * b;
+    for (int i = 0; i < 4; ++i) {
+        vec3 n = vec3(region.planes[i]);
+        float nw = dot(n, w);
+        if (dot(n, c) < -sqrt(b2 + (a2 - b2) * nw * nw)) return false;
+    }
+    float rz = sqrt(b2 + (a2 - b2) * w.z * w.z);
+    float d = -c.z;
+    if (d + rz < region.d0 || d - rz > region.d1) return false;
+    // u = A⁻¹ e_z / R_z with A⁻¹ = b I + (a − b) w wᵀ; |u| = 1.
+    vec3 u = (vec3(0.0f, 0.0f, b) + (a - b) * w.z * w) / rz;
+    vec3 v = u - vec3(0.0f, 0.0f, 1.0f);
+    float vv = dot(v, v);
+    vec3 lo = vec3(1.0e30f), hi = vec3(-1.0e30f);
+    for (int i = 0; i < 8; ++i) {
+        vec3 p = vec3(region.corners[i]) - c;
+        vec3 q = p / b + (1.0f / a - 1.0f / b) * dot(w, p) * w;     // A p
+        if (vv > 1.0e-12f) q = q - v * (2.0f * dot(v, q) / vv);    // Q (A p)
+        lo = min(lo, q);
+        hi = max(hi, q);
+    }
+    // z' is exactly (p_z − c_z)/R_z: the slab's image, not only the corners' (equal up to rounding).
+    lo.z = (-region.d1 - c.z) / rz;
+    hi.z = (-region.d0 - c.z) / rz;
+    vec3 gap = max(lo, vec3(0.0f)) + max(-hi, vec3(0.0f));
+    return dot(gap, gap) <= 1.0f;
+}
+
+// The bound a method tests for a VPL (view-space inputs), by SLC_BOUND_* mode; diffuse VPLs always use
+// their sphere.
+const int SLC_BOUND_ELLIPSOID = 0;
+const int SLC_BOUND_SPHERE = 1;
+const int SLC_BOUND_TIGHT_SPHERE = 2;
+SLC_FN bool slcVplInRegion(SlcVpl v, mat4 view, int bound, SlcRegion region) {
+    vec3 centre = vec3(view * vec4(vec3(v.centerExtent), 1.0f));
+    if (uint(v.positionKind.w) != SLC_KIND_GLOSSY) return slcSphereInRegion(centre, v.centerExtent.w, region);
+    if (bound == SLC_BOUND_SPHERE) {
+        vec3 position = vec3(view * vec4(vec3(v.positionKind), 1.0f));
+        return slcSphereInRegion(position, v.fluxRange.w / v.albedoAlpha.w, region);
+    }
+    if (bound == SLC_BOUND_TIGHT_SPHERE) return slcSphereInRegion(centre, v.centerExtent.w, region);
+    vec3 axis = normalize(vec3(view * vec4(vec3(v.axisB), 0.0f)));
+    return slcSpheroidInRegion(centre, axis, v.centerExtent.w, v.axisB.w, region);
 }
 
 #endif  // SLC_SHARED_GLSL

@@ -6,4 +6,5 @@ layout(std430, binding = SLC_BINDING_CLASS_RANGES) buffer SlcClassRangeBlock { S
 layout(std430, binding = SLC_BINDING_SLOT_SITES) readonly buffer SlcSlotSiteBlock { uint slotSites[]; };
 layout(std430, binding = SLC_BINDING_COUNTERS) buffer SlcCounterBlock { uint counters[]; };
 layout(std430, binding = SLC_BINDING_RAW_VPLS) buffer SlcRawVplBlock { SlcVpl rawVpls[]; };
+layout(std430, binding = SLC_BINDING_TILE_LISTS) buffer SlcTileListBlock { uint tileLists[]; };
 #endif

@@ -116,7 +116,7 @@ std::string validate(const Settings& s) {
     if (k < 1 || k > kMaxInterleave) why << "interleave must be in [1, " << kMaxInterleave << "] (got " << k << "); ";
     else if (sites >= 1 && sites < k * k)
         why << "VPL sites (" << sites << ") must be at least interleave² (" << k * k << ") so every class gets one; ";
-    if (tile < 1 || tile > 32) why << "tile must be in [1, 32] (got " << tile << "); ";
+    if (tile < 1 || tile > kMaxTile) why << "tile must be in [1, " << kMaxTile << "] (got " << tile << "); ";
     std::string text = why.str();
     if (text.size() >= 2) text.resize(text.size() - 2);
     return text;
@@ -142,12 +142,34 @@ ProgramDesc shadeDirectProgram(bool roulette, bool counters) {
             roulette ? "nocull" : "reference"};
 }
 
+int boundDefine(Bound bound) {
+    switch (bound) {
+    case Bound::Ellipsoid: return shared::SLC_BOUND_ELLIPSOID;
+    case Bound::Sphere: return shared::SLC_BOUND_SPHERE;
+    case Bound::TightSphere: return shared::SLC_BOUND_TIGHT_SPHERE;
+    }
+    return shared::SLC_BOUND_ELLIPSOID;
+}
+ProgramDesc tiledProgram(int tile, Bound bound, bool counters, bool capture) {
+    return {"", "", "", "slc/slc_cull_tiled.comp",
+            {"SLC_TILE " + std::to_string(tile), "SLC_BOUND " + std::to_string(boundDefine(bound)),
+             std::string("SLC_COUNTERS ") + (counters ? "1" : "0"), std::string("SLC_CAPTURE_LISTS ") + (capture ? "1" : "0")},
+            std::string("tiled ") + toString(bound)};
+}
+ProgramDesc filterProgram(int axis) {
+    return {"", "", "", "slc/slc_filter.comp", {"SLC_FILTER_AXIS " + std::to_string(axis)},
+            axis == 0 ? "filter x" : "filter y"};
+}
+
 }  // namespace
 
 std::vector<ProgramDesc> moduleProgramCatalog() {
-    std::vector<ProgramDesc> out = {generateProgram(), rangeProgram()};
+    std::vector<ProgramDesc> out = {generateProgram(), rangeProgram(), filterProgram(0), filterProgram(1)};
     for (bool roulette : {false, true})
         for (bool counters : {false, true}) out.push_back(shadeDirectProgram(roulette, counters));
+    for (Bound bound : {Bound::Ellipsoid, Bound::Sphere, Bound::TightSphere})
+        for (bool counters : {false, true}) out.push_back(tiledProgram(kDefaultTile, bound, counters, false));
+    out.push_back(tiledProgram(kMaxTile, Bound::Ellipsoid, true, true));  // the largest group, every option
     return out;
 }
 
@@ -156,6 +178,13 @@ namespace {
 constexpr int kGenerateGroup = 64;     // slc_vpl_generate.comp local size
 constexpr int kShadeGroup = 8;         // slc_shade_direct.comp local size (8 × 8)
 constexpr GLuint kRsmFirstUnit = 5;    // rsm[0..3] at units 5..8 (see slc_vpl_generate.comp)
+constexpr GLuint kFilterInputUnit = 9; // slc_filter.comp's inIrradiance
+constexpr std::uint32_t kCaptureWords = 128;  // SLC_CHUNK_WORDS of slc_cull_tiled.comp: the first chunk's list
+// Cross-bilateral filter: radius max(K, 2); depth weight falls to 1/e at a 2 % relative depth step; normal
+// weight (n·n')^16. Tuned on `room` so that edges between walls stay sharp.
+constexpr int kMinFilterRadius = 2;
+constexpr float kFilterDepthSigma = 0.02f;
+constexpr float kFilterNormalPower = 16.0f;
 
 class ContextImpl final : public Context {
 public:
@@ -184,9 +213,9 @@ public:
         if (s.vplSites == 0) s.vplSites = kDefaultVplSites;
         if (s.interleave == 0) s.interleave = kDefaultInterleave;
         if (s.tile == 0) s.tile = kDefaultTile;
-        if (s.method == Method::Tiled || s.method == Method::Splat || s.method == Method::Clustered)
+        if (s.method == Method::Splat || s.method == Method::Clustered)
             throw std::invalid_argument(std::string("method '") + toString(s.method) +
-                                        "' is not available in this build yet (use reference or nocull)");
+                                        "' is not available in this build yet (use tiled, reference or nocull)");
         mSettings = s;
         mInputs = in;
         mStats = FrameStats{};
@@ -213,9 +242,12 @@ public:
         if (!includesDiffuse(s.kinds)) {
             mStats.skippedPasses.push_back("diffuse_shading");
         }
-        // The cross-bilateral filter belongs to the tiled method's interleaved output; the direct methods
-        // produce it unfiltered.
-        mStats.skippedPasses.push_back("filter");
+        if (s.filter) {
+            PassTimer::Scope pass(timer, "filter");
+            filter(outIrradiance);
+        } else {
+            mStats.skippedPasses.push_back("filter");
+        }
         mStats.passes = timer.collect();
         mFrameRendered = true;
     }
@@ -277,6 +309,7 @@ public:
                         v.radius = r.centerExtent.w;
                     }
                     v.interleaveClass = int(k);
+                    v.classIndex = int(i);
                     out.push_back(v);
                 }
             }
@@ -368,27 +401,102 @@ private:
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_UNIFORM_BARRIER_BIT);
     }
 
-    void shade(GLuint outIrradiance) {
-        const Settings& s = mSettings;
-        bindBuffers();
+    // Binds the G-buffer and sets the uniforms of slc_surface.glsl.
+    void bindSurface(const gl::Program& program) {
         for (GLuint i = 0; i < 4; ++i) glBindTextureUnit(i, mInputs.gbuffer[i]);
         glBindTextureUnit(4, mInputs.depth);
-        glBindImageTexture(shared::SLC_IMAGE_OUTPUT, outIrradiance, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-        const gl::Program& program = buildProgram(shadeDirectProgram(s.method != Method::Reference, s.counters));
         glUseProgram(program.id());
         const glm::mat4 inverseViewProj = glm::inverse(mInputs.proj * mInputs.view);
         glUniformMatrix4fv(program.uniform("slcInverseViewProj"), 1, GL_FALSE, glm::value_ptr(inverseViewProj));
         glUniform2i(program.uniform("slcSize"), mInputs.size.x, mInputs.size.y);
+    }
+
+    void shade(GLuint outIrradiance) {
+        const Settings& s = mSettings;
+        bindBuffers();
+        glBindImageTexture(shared::SLC_IMAGE_OUTPUT, outIrradiance, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+        const bool tiled = s.method == Method::Tiled;
+        const gl::Program& program =
+            tiled ? buildProgram(tiledProgram(s.tile, s.bound, s.counters, s.captureTileLists))
+                  : buildProgram(shadeDirectProgram(s.method != Method::Reference, s.counters));
+        bindSurface(program);
         glUniform1f(program.uniform("delta"), s.delta);
         glUniform1i(program.uniform("interleave"), s.interleave);
         glUniform1ui(program.uniform("glossyBase"), mGlossyBase);
         glUniform1i(program.uniform("shadeDiffuse"), includesDiffuse(s.kinds));
         glUniform1i(program.uniform("shadeGlossy"), mGlossyGenerated && includesGlossy(s.kinds));
-        glDispatchCompute(GLuint((mInputs.size.x + kShadeGroup - 1) / kShadeGroup),
-                          GLuint((mInputs.size.y + kShadeGroup - 1) / kShadeGroup), 1);
+        if (tiled) {
+            glUniformMatrix4fv(program.uniform("view"), 1, GL_FALSE, glm::value_ptr(mInputs.view));
+            const glm::mat4 inverseProj = glm::inverse(mInputs.proj);
+            glUniformMatrix4fv(program.uniform("inverseProj"), 1, GL_FALSE, glm::value_ptr(inverseProj));
+            const glm::ivec2 tiles = tileGrid();
+            if (s.captureTileLists) {
+                const std::size_t bytes = std::size_t(tiles.x) * std::size_t(tiles.y) * std::size_t(s.interleave * s.interleave) *
+                                          2 * 2 * kCaptureWords * sizeof(std::uint32_t);
+                if (mTileLists.size() != bytes) mTileLists = gl::Buffer(name("captured tile lists"), bytes);
+                mTileLists.clearToZero();
+                glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_TILE_LISTS, mTileLists.id());
+                glUniform1ui(program.uniform("captureOffsetWords"), kCaptureWords);
+            }
+            glDispatchCompute(GLuint(tiles.x), GLuint(tiles.y), GLuint(s.interleave * s.interleave));
+        } else {
+            glDispatchCompute(GLuint((mInputs.size.x + kShadeGroup - 1) / kShadeGroup),
+                              GLuint((mInputs.size.y + kShadeGroup - 1) / kShadeGroup), 1);
+        }
         glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
                         GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
     }
+
+    // Tiles per class sub-image: the sub-image is ceil(size / K) pixels, cut into T × T tiles.
+    glm::ivec2 tileGrid() const {
+        const int k = mSettings.interleave, t = mSettings.tile;
+        return {(mInputs.size.x + k * t - 1) / (k * t), (mInputs.size.y + k * t - 1) / (k * t)};
+    }
+
+    void filter(GLuint irradiance) {
+        const Settings& s = mSettings;
+        if (mFilterTemp.width() != mInputs.size.x || mFilterTemp.height() != mInputs.size.y)
+            mFilterTemp = gl::Texture(name("filter temporary"), GL_RGBA32F, mInputs.size.x, mInputs.size.y);
+        const GLuint source[2] = {irradiance, mFilterTemp.id()}, target[2] = {mFilterTemp.id(), irradiance};
+        for (int axis = 0; axis < 2; ++axis) {
+            const gl::Program& program = buildProgram(filterProgram(axis));
+            bindSurface(program);
+            glBindTextureUnit(kFilterInputUnit, source[axis]);
+            glBindImageTexture(shared::SLC_IMAGE_OUTPUT, target[axis], 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+            glUniformMatrix4fv(program.uniform("view"), 1, GL_FALSE, glm::value_ptr(mInputs.view));
+            glUniform1i(program.uniform("radius"), std::max(s.interleave, kMinFilterRadius));
+            glUniform1f(program.uniform("depthSigma"), kFilterDepthSigma);
+            glUniform1f(program.uniform("normalPower"), kFilterNormalPower);
+            glDispatchCompute(GLuint((mInputs.size.x + kShadeGroup - 1) / kShadeGroup),
+                              GLuint((mInputs.size.y + kShadeGroup - 1) / kShadeGroup), 1);
+            glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
+        }
+    }
+
+public:
+    std::vector<TileList> tileLists() override {
+        std::vector<TileList> out;
+        if (!mFrameRendered || mSettings.method != Method::Tiled || !mSettings.captureTileLists) return out;
+        const auto words = mTileLists.downloadAs<std::uint32_t>();
+        const glm::ivec2 tiles = tileGrid();
+        const int classes = mSettings.interleave * mSettings.interleave;
+        for (int k = 0; k < classes; ++k)
+            for (int ty = 0; ty < tiles.y; ++ty)
+                for (int tx = 0; tx < tiles.x; ++tx)
+                    for (int half = 0; half < 2; ++half)
+                        for (int kind = 0; kind < 2; ++kind) {
+                            TileList list{k, tx, ty, half, kind == 1, {}};
+                            const std::size_t tile = (std::size_t(k) * std::size_t(tiles.y) + std::size_t(ty)) * std::size_t(tiles.x) + std::size_t(tx);
+                            const std::size_t first = ((tile * 2 + std::size_t(half)) * 2 + std::size_t(kind)) * kCaptureWords;
+                            for (std::uint32_t w = 0; w < kCaptureWords; ++w)
+                                for (std::uint32_t bit = 0; bit < 32; ++bit)
+                                    if (words[first + w] & (1u << bit)) list.vplIndices.push_back(w * 32 + bit);
+                            out.push_back(std::move(list));
+                        }
+        return out;
+    }
+
+private:
 
     std::string mLabel;
     ShaderLibrary mShaders;
@@ -401,7 +509,8 @@ private:
     int mSites = -1, mInterleave = -1;
     std::uint32_t mVplSeed = 0, mGlossyBase = 0;
     std::vector<shared::SlcClassRange> mClassRangeTemplate;
-    gl::Buffer mSlotSites, mClassRanges, mRawVpls, mVpls, mCounters;
+    gl::Buffer mSlotSites, mClassRanges, mRawVpls, mVpls, mCounters, mTileLists;
+    gl::Texture mFilterTemp;
 };
 
 }  // namespace

@@ -134,6 +134,7 @@ TEST_F(SlcGLTest, ReferenceOfOneVplMatchesAnalyticEvaluation) {
     s.method = slc::Method::Reference;
     s.vplSites = 1;
     s.interleave = 1;
+    s.filter = false;
     mSlc->render(inputs(lightDirection), s, mOut.id());
     const slc::FrameStats stats = mSlc->stats();
     ASSERT_EQ(stats.diffuseVpls, 1);

@@ -28,7 +28,7 @@
 
 namespace slc {
 
-enum class Method { NoCull, Reference, Tiled, Splat, Clustered };
+enum class Method { Tiled, NoCull, Reference, Splat, Clustered };
 enum class Bound { Ellipsoid, Sphere, TightSphere };
 enum class Conservative { Auto, Hardware, GeometryShader };
 enum class LightType { Spot, Directional };
@@ -52,6 +52,7 @@ constexpr int kMaxVplSites = 1 << 22;    // 4 Mi sites × 2 kinds × 128 B = 1 G
 constexpr int kDefaultInterleave = 8;
 constexpr int kMaxInterleave = 32;       // 1024 pixel classes
 constexpr int kDefaultTile = 16;
+constexpr int kMaxTile = 32;             // T × T ≤ 1024 invocations per work group
 // δ default: 2π·ε/E with a display error ε = 1/256 at exposure E = 1 (spec §1.1, JCGT form).
 constexpr float kDefaultDelta = 2.0f * 3.14159265358979f / 256.0f;
 
@@ -91,7 +92,7 @@ struct FrameInputs {
 };
 
 struct Settings {
-    Method method = Method::NoCull;
+    Method method = Method::Tiled;
     Bound bound = Bound::Ellipsoid;
     float delta = 0.0f;            // 0 = kDefaultDelta
     std::uint32_t seed = 0;        // ξ per VPL = hash(seed, VPL id)
@@ -103,6 +104,9 @@ struct Settings {
     bool counters = false;
     VplKinds kinds = VplKinds::All;  // which kinds to shade
     Conservative conservative = Conservative::Auto;
+    // Testing/debugging: keep the tiled method's per-tile lists (first 4096 VPLs of each class and kind)
+    // for Context::tileLists. Costs a buffer and a write per tile.
+    bool captureTileLists = false;
 };
 
 // Checks settings without a GL context; returns an empty string when they are valid, else the reason.
@@ -134,6 +138,15 @@ struct Vpl {
     float a = 0.0f, b = 0.0f;     // glossy spheroid semi-axes
     float radius = 0.0f;          // diffuse sphere radius
     int interleaveClass = 0;
+    int classIndex = 0;           // position among its class's live VPLs of its kind (tile lists use it)
+};
+
+// One tile's list from the tiled method (Settings::captureTileLists): the classIndex of each VPL of one
+// kind that survived culling against one half (0 = near, 1 = far) of one tile of one class's sub-image.
+struct TileList {
+    int interleaveClass = 0, tileX = 0, tileY = 0, half = 0;
+    bool glossy = false;
+    std::vector<std::uint32_t> vplIndices;
 };
 
 class Context {
@@ -150,6 +163,8 @@ public:
     // The live VPLs of the last frame, read back from the GPU.
     virtual std::vector<Vpl> dumpVpls() = 0;
     virtual TimingClock timingClock() const = 0;
+    // Testing/debugging: the tile lists of the last tiled frame rendered with Settings::captureTileLists.
+    virtual std::vector<TileList> tileLists() = 0;
 
 protected:
     Context() = default;

@@ -1,0 +1,47 @@
+// Cross-bilateral filter of the irradiance E, one axis per pass (SLC_FILTER_AXIS 0 = x, 1 = y), guided by
+// the G-buffer through slcDecodeSurface. Radius `radius` ≥ K, so the (2·radius + 1)² footprint averages
+// every one of the K×K interleave classes. Weights: spatial Gaussian (σ = radius/2, truncated at the
+// radius), depth exp(−(Δd / (σ_d·d))²), normal max(0, n·n')^σ_n. Background pixels neither receive nor give.
+#include "common/slc_shared.glsl"
+#include "slc/slc_surface.glsl"
+
+#ifndef SLC_FILTER_AXIS
+#define SLC_FILTER_AXIS 0
+#endif
+
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(rgba32f, binding = SLC_IMAGE_OUTPUT) uniform writeonly image2D outFiltered;
+layout(binding = 9) uniform sampler2D inIrradiance;
+
+uniform mat4 view;
+uniform int radius;
+uniform float depthSigma;     // relative depth difference at which the weight falls to 1/e
+uniform float normalPower;
+
+void main() {
+    ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+    if (any(greaterThanEqual(pixel, slcSize))) return;
+    SlcSurface centre = slcDecodeSurface(pixel);
+    if (!centre.valid) {
+        imageStore(outFiltered, pixel, vec4(0.0, 0.0, 0.0, 1.0));
+        return;
+    }
+    float depth = -(view * vec4(centre.position, 1.0)).z;
+    ivec2 step = SLC_FILTER_AXIS == 0 ? ivec2(1, 0) : ivec2(0, 1);
+    float sigmaSpatial = max(0.5 * float(radius), 1.0);
+    vec3 sum = vec3(0.0);
+    float weights = 0.0;
+    for (int i = -radius; i <= radius; ++i) {
+        ivec2 q = pixel + step * i;
+        if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, slcSize))) continue;
+        SlcSurface s = slcDecodeSurface(q);
+        if (!s.valid) continue;
+        float d = -(view * vec4(s.position, 1.0)).z;
+        float dz = (d - depth) / (depthSigma * depth);
+        float w = exp(-0.5 * float(i * i) / (sigmaSpatial * sigmaSpatial)) * exp(-dz * dz) *
+                  pow(max(dot(centre.normal, s.normal), 0.0), normalPower);
+        sum += w * texelFetch(inIrradiance, q, 0).rgb;
+        weights += w;
+    }
+    imageStore(outFiltered, pixel, vec4(weights > 0.0 ? sum / weights : vec3(0.0), 1.0));
+}

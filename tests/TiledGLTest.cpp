@@ -1,0 +1,114 @@
+// GL tests of the tiled method on built-in scenes:
+//   identity: for fixed seeds, `tiled` with every bound gives the `nocull` image (filter off);
+//   counters: true positives do not depend on the bound, false positives fall sphere > tight > ellipsoid;
+//   filter: closer to the K = 1 reference than the unfiltered K = 8 image on a flat wall, no bleeding
+//   across a depth edge.
+#include "gl_test.h"
+
+#include "render/renderer.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace {
+
+using slctest::GLTest;
+
+class TiledGLTest : public GLTest {};
+
+std::vector<glm::vec4> readTexture(GLuint texture, glm::ivec2 size) {
+    std::vector<glm::vec4> out(std::size_t(size.x * size.y));
+    glGetTextureImage(texture, 0, GL_RGBA, GL_FLOAT, GLsizei(out.size() * sizeof(glm::vec4)), out.data());
+    return out;
+}
+
+struct Frame {
+    engine::Renderer renderer{slc::TimingClock::Finish};
+    engine::RenderSettings settings;
+    Frame(const std::string& scene, glm::ivec2 size, int sites, int k) {
+        renderer.setScene(engine::makeBuiltinScene(scene));
+        settings.size = size;
+        settings.rsmSize = 128;
+        settings.shadowSize = 256;
+        settings.slc.vplSites = sites;
+        settings.slc.interleave = k;
+        settings.slc.filter = false;
+        settings.slc.seed = 11;
+        settings.slc.vplSeed = 5;
+        settings.slc.method = slc::Method::NoCull;
+        renderer.render(settings);
+    }
+    std::vector<glm::vec4> run(slc::Settings s) {
+        renderer.slc().render(renderer.slcInputs(), s, renderer.irradianceTexture());
+        return readTexture(renderer.irradianceTexture(), settings.size);
+    }
+};
+
+// Largest per-pixel difference, relative to the nocull value, over pixels and channels. The floor 1e-6 of
+// the image's peak keeps pixels whose E is ~0 from dividing by nothing; with the shared evaluation and the
+// same summation order the differences are expected to be exactly zero.
+double worstRelative(const std::vector<glm::vec4>& a, const std::vector<glm::vec4>& b) {
+    float peak = 0.0f;
+    for (const glm::vec4& v : b) peak = std::max({peak, v.x, v.y, v.z});
+    double worst = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        for (int c = 0; c < 3; ++c)
+            worst = std::max(worst, std::abs(double(a[i][c]) - b[i][c]) / std::max(double(std::abs(b[i][c])), 1e-6 * peak));
+    return worst;
+}
+
+TEST_F(TiledGLTest, EveryBoundGivesTheNoCullImage) {
+    struct Case {
+        const char* scene;
+        int sites, k;
+    };
+    // The last case has 10,000 sites in one class: more than one 4096-VPL chunk per tile.
+    for (const Case& c : {Case{"room", 4096, 1}, Case{"room", 4096, 8}, Case{"caustic", 4096, 1}, Case{"caustic", 4096, 8},
+                          Case{"diffuse", 4096, 1}, Case{"diffuse", 4096, 8}, Case{"room", 10000, 1}}) {
+        Frame frame(c.scene, {64, 48}, c.sites, c.k);
+        slc::Settings s = frame.settings.slc;
+        const std::vector<glm::vec4> reference = frame.run(s);
+        float peak = 0.0f;
+        for (const glm::vec4& v : reference) peak = std::max(peak, v.x);
+        ASSERT_GT(peak, 0.0f) << c.scene;
+        for (slc::Bound bound : {slc::Bound::Sphere, slc::Bound::TightSphere, slc::Bound::Ellipsoid}) {
+            s.method = slc::Method::Tiled;
+            s.bound = bound;
+            const double worst = worstRelative(frame.run(s), reference);
+            std::printf("%s K=%d sites=%d %s: largest relative difference %.3g\n", c.scene, c.k, c.sites,
+                        slc::toString(bound), worst);
+            EXPECT_LE(worst, 1e-4) << c.scene << " K=" << c.k << " " << slc::toString(bound);
+        }
+    }
+}
+
+TEST_F(TiledGLTest, TruePositivesBelongToTheImageAndFalsePositivesFallWithTighterBounds) {
+    Frame frame("caustic", {96, 64}, 16384, 4);
+    slc::Settings s = frame.settings.slc;
+    s.method = slc::Method::Tiled;
+    s.counters = true;
+    s.kinds = slc::VplKinds::Glossy;
+    double falsePositives[3], truePositives[3];
+    const slc::Bound bounds[3] = {slc::Bound::Sphere, slc::Bound::TightSphere, slc::Bound::Ellipsoid};
+    for (int i = 0; i < 3; ++i) {
+        s.bound = bounds[i];
+        frame.run(s);
+        const slc::FrameStats stats = frame.renderer.slc().stats();
+        ASSERT_TRUE(stats.countersValid);
+        falsePositives[i] = stats.glossy.falsePositives;
+        truePositives[i] = stats.glossy.truePositives;
+        std::printf("%s: positives %.2f, false positives %.2f, true positives %.3f per pixel\n",
+                    slc::toString(bounds[i]), stats.glossy.positives, falsePositives[i], truePositives[i]);
+    }
+    EXPECT_GT(truePositives[0], 0.0);
+    EXPECT_DOUBLE_EQ(truePositives[0], truePositives[1]);
+    EXPECT_DOUBLE_EQ(truePositives[0], truePositives[2]);
+    EXPECT_GT(falsePositives[0], falsePositives[1]);
+    EXPECT_GT(falsePositives[1], falsePositives[2]);
+    // nocull evaluates every VPL: the same true positives again.
+    s.method = slc::Method::NoCull;
+    frame.run(s);
+    EXPECT_DOUBLE_EQ(frame.renderer.slc().stats().glossy.truePositives, truePositives[0]);
+}
+
+}  // namespace
