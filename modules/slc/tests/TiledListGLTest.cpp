@@ -1,0 +1,234 @@
+// GL tests of the tiled method's tile lists and of the cross-bilateral filter, on hand-built inputs.
+//   Lists: read back every (class, tile, half) list of a small scene and compare them as sets with a CPU
+//   run of the same tests (the shared header's slcMakeRegion / slcVplInRegion); the tight-sphere lists are
+//   subsets of the sphere lists; every list holds every VPL that passes the exact roulette test at a pixel
+//   of its tile half.
+//   Filter: on a flat wall, filtered K = 8 is closer to the K = 1 reference than unfiltered; across a depth
+//   edge it does not bleed.
+#include "hand_built_inputs.h"
+
+#include <slc/shared.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <random>
+#include <set>
+
+namespace {
+
+using slctest::RsmTexel;
+using TiledListGLTest = slctest::HandBuiltGLTest;
+
+std::vector<RsmTexel> randomVpls(int count, unsigned seed, float height, bool glossy) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    std::vector<RsmTexel> texels;
+    for (int i = 0; i < count; ++i) {
+        RsmTexel t;
+        t.position = {unit(rng) * 4 - 2, unit(rng) * 4 - 2, height + unit(rng)};
+        t.normal = glm::normalize(glm::vec3(unit(rng) - 0.5f, unit(rng) - 0.5f, -1.5f));
+        t.flux = glm::vec3(0.2f + unit(rng), 0.2f + unit(rng), 0.2f + unit(rng)) * 0.5f;
+        t.base = {0.3f + 0.7f * unit(rng), 0.3f + 0.7f * unit(rng), 0.3f + 0.7f * unit(rng)};
+        t.roughness = glossy ? 0.15f + 0.5f * unit(rng) : 1.0f;
+        t.metallic = glossy && unit(rng) < 0.6f ? 1.0f : 0.0f;
+        t.specular = glossy ? 1.0f : 0.0f;
+        texels.push_back(t);
+    }
+    return texels;
+}
+
+TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
+    // Camera at z = 4 looking down −z at two planes: z = 0 on the left, z = −2 on the right, so tiles on the
+    // edge have two depth clusters (Modified HalfZ's two ranges).
+    mView = glm::lookAt(glm::vec3(0, 0, 4), glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
+    mProj = glm::perspective(0.9f, 1.0f, 0.5f, 20.0f);
+    const int size = 64;
+    makeGbuffer(size, [&](int x, int) { return windowDepthOf(x < 27 ? 4.0f : 6.0f); });
+    makeRsm(8, randomVpls(64, 9, 0.3f, true));
+    const glm::vec3 lightDirection(0.2f, -0.1f, 1.0f);
+
+    slc::Settings s;
+    s.method = slc::Method::Tiled;
+    s.vplSites = 64;
+    s.interleave = 2;
+    s.tile = 8;
+    s.delta = 0.05f;
+    s.filter = false;
+    s.captureTileLists = true;
+    std::map<slc::Bound, std::vector<slc::TileList>> lists;
+    std::vector<slc::Vpl> vpls;
+    for (slc::Bound bound : {slc::Bound::Sphere, slc::Bound::TightSphere, slc::Bound::Ellipsoid}) {
+        s.bound = bound;
+        mSlc->render(inputs(lightDirection), s, mOut.id());
+        lists[bound] = mSlc->tileLists();
+        vpls = mSlc->dumpVpls();
+    }
+    using namespace slc::shared;
+    // The VPL records by (class, kind, index) as the GPU stores them.
+    std::map<std::tuple<int, bool, int>, SlcVpl> records;
+    for (const slc::Vpl& v : vpls) {
+        SlcVpl r{};
+        r.positionKind = vec4(v.position, float(v.glossy ? SLC_KIND_GLOSSY : SLC_KIND_DIFFUSE));
+        r.normalSite = vec4(v.normal, float(v.site));
+        r.wiXi = vec4(v.wi, v.xi);
+        r.fluxRange = vec4(v.flux, v.range);
+        r.albedoAlpha = vec4(v.albedo, v.alpha);
+        r.f0 = vec4(v.f0, 1.0f);
+        r.centerExtent = vec4(v.center, v.glossy ? v.a : v.radius);
+        r.axisB = vec4(v.glossy ? v.axis : v.normal, v.b);
+        records[{v.interleaveClass, v.glossy, v.classIndex}] = r;
+    }
+    const glm::mat4 inverseProj = glm::inverse(mProj);
+    int compared = 0, borderline = 0, contributing = 0, ellipsoidSmaller = 0;
+    for (const auto& [bound, tileLists] : lists) {
+        for (const slc::TileList& list : tileLists) {
+            const int k = list.interleaveClass, sx = k % s.interleave, sy = k / s.interleave;
+            // The tile's pixels and their view depths, exactly as the shader reduces them.
+            std::vector<std::pair<glm::ivec2, float>> pixels;
+            for (int j = 0; j < s.tile; ++j)
+                for (int i = 0; i < s.tile; ++i) {
+                    const glm::ivec2 p = (glm::ivec2(list.tileX, list.tileY) * s.tile + glm::ivec2(i, j)) * s.interleave +
+                                         glm::ivec2(sx, sy);
+                    if (p.x >= size || p.y >= size) continue;
+                    pixels.push_back({p, -(mView * glm::vec4(reconstruct(p.x, p.y), 1.0f)).z});
+                }
+            float minZ = 1e30f, maxZ = 0.0f;
+            for (const auto& [p, d] : pixels) minZ = std::min(minZ, d), maxZ = std::max(maxZ, d);
+            const float halfZ = 0.5f * (minZ + maxZ);
+            float lo = 1e30f, hi = 0.0f;
+            std::vector<glm::ivec2> halfPixels;
+            for (const auto& [p, d] : pixels)
+                if ((d < halfZ ? 0 : 1) == list.half) {
+                    lo = std::min(lo, d), hi = std::max(hi, d);
+                    halfPixels.push_back(p);
+                }
+            const std::set<std::uint32_t> gpu(list.vplIndices.begin(), list.vplIndices.end());
+            if (halfPixels.empty()) {
+                EXPECT_TRUE(gpu.empty());
+                continue;
+            }
+            const glm::ivec2 first = glm::ivec2(list.tileX, list.tileY) * s.tile * s.interleave + glm::ivec2(sx, sy);
+            const glm::ivec2 last = (glm::ivec2(list.tileX, list.tileY) * s.tile + s.tile - 1) * s.interleave + glm::ivec2(sx, sy) + 1;
+            const SlcRegion region = slcMakeRegion(inverseProj, glm::vec2(first) / float(size) * 2.0f - 1.0f,
+                                                   glm::vec2(last) / float(size) * 2.0f - 1.0f, lo * (1.0f - 1e-4f),
+                                                   hi * (1.0f + 1e-4f));
+            const int boundMode = bound == slc::Bound::Sphere ? SLC_BOUND_SPHERE
+                                  : bound == slc::Bound::TightSphere ? SLC_BOUND_TIGHT_SPHERE : SLC_BOUND_ELLIPSOID;
+            for (const auto& [key, record] : records) {
+                if (std::get<0>(key) != k || std::get<1>(key) != list.glossy) continue;
+                const auto index = std::uint32_t(std::get<2>(key));
+                const bool inGpu = gpu.count(index) != 0;
+                // Borderline: the decision flips when the bound changes by ±1e-4; CPU and GPU float may differ.
+                SlcVpl bigger = record, smaller = record;
+                for (SlcVpl* v : {&bigger, &smaller}) {
+                    const float f = v == &bigger ? 1.0001f : 0.9999f;
+                    v->centerExtent.w *= f;
+                    v->axisB.w *= f;
+                    v->fluxRange.w *= f;
+                }
+                const bool a = slcVplInRegion(bigger, mView, boundMode, region);
+                const bool b = slcVplInRegion(smaller, mView, boundMode, region);
+                if (a != b) {
+                    ++borderline;
+                } else {
+                    EXPECT_EQ(inGpu, a) << slc::toString(bound) << " class " << k << " tile " << list.tileX << ","
+                                        << list.tileY << " half " << list.half << " VPL " << index;
+                    ++compared;
+                }
+                // Every VPL that passes the roulette at a pixel of this half is on the list.
+                for (const glm::ivec2& p : halfPixels)
+                    if (slcEvaluateVpl(record, reconstruct(p.x, p.y), vec3(0, 0, 1), s.delta, true).passed) {
+                        EXPECT_TRUE(inGpu) << "contributing VPL " << index << " missing, " << slc::toString(bound);
+                        ++contributing;
+                        break;
+                    }
+            }
+        }
+    }
+    // Tight sphere ⊆ sphere, list by list; the ellipsoid's lists are usually smaller still.
+    const auto& sphere = lists[slc::Bound::Sphere];
+    const auto& tight = lists[slc::Bound::TightSphere];
+    const auto& ellipsoid = lists[slc::Bound::Ellipsoid];
+    ASSERT_EQ(sphere.size(), tight.size());
+    for (std::size_t i = 0; i < sphere.size(); ++i) {
+        const std::set<std::uint32_t> big(sphere[i].vplIndices.begin(), sphere[i].vplIndices.end());
+        for (std::uint32_t v : tight[i].vplIndices) EXPECT_TRUE(big.count(v)) << "tight-sphere list not in sphere list";
+        ellipsoidSmaller += ellipsoid[i].vplIndices.size() < tight[i].vplIndices.size() ? 1 : 0;
+    }
+    std::printf("%d list decisions compared, %d borderline skipped, %d contributing VPL-tile pairs, %d lists where "
+                "the ellipsoid is tighter\n", compared, borderline, contributing, ellipsoidSmaller);
+    EXPECT_GT(compared, 1000);
+    EXPECT_LT(borderline, compared / 100 + 1);
+    EXPECT_GT(contributing, 50);
+    EXPECT_GT(ellipsoidSmaller, 0);
+}
+
+// Root-mean-square difference over the pixels with geometry.
+double rmse(const std::vector<glm::vec4>& a, const std::vector<glm::vec4>& b) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        for (int c = 0; c < 3; ++c) sum += (a[i][c] - b[i][c]) * (a[i][c] - b[i][c]);
+    return std::sqrt(sum / double(a.size() * 3));
+}
+
+TEST_F(TiledListGLTest, FilterBringsInterleavedImageCloserToReference) {
+    mView = glm::lookAt(glm::vec3(0, 0, 4), glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
+    mProj = glm::perspective(0.9f, 1.0f, 0.5f, 20.0f);
+    makeGbuffer(64, [&](int, int) { return windowDepthOf(4.0f); });
+    // Many weak diffuse VPLs well above the wall: smooth indirect light.
+    makeRsm(32, randomVpls(32 * 32, 4, 1.5f, false));
+    slc::Settings s;
+    s.method = slc::Method::Reference;
+    s.vplSites = 1024;
+    s.interleave = 1;
+    s.filter = false;
+    mSlc->render(inputs({0, 0, 1}), s, mOut.id());
+    const auto reference = readOut();
+    s.interleave = 8;
+    s.method = slc::Method::Tiled;
+    mSlc->render(inputs({0, 0, 1}), s, mOut.id());
+    const auto unfiltered = readOut();
+    s.filter = true;
+    mSlc->render(inputs({0, 0, 1}), s, mOut.id());
+    const auto filtered = readOut();
+    const double before = rmse(unfiltered, reference), after = rmse(filtered, reference);
+    std::printf("RMSE against the K = 1 reference: unfiltered %.4g, filtered %.4g\n", before, after);
+    EXPECT_LT(after, 0.5 * before);
+}
+
+TEST_F(TiledListGLTest, FilterDoesNotBleedAcrossADepthEdge) {
+    mView = glm::lookAt(glm::vec3(0, 0, 4), glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
+    mProj = glm::perspective(0.9f, 1.0f, 0.5f, 20.0f);
+    // Near plane (d = 2) on the left, far plane (d = 8) on the right: the near one is much brighter.
+    makeGbuffer(64, [&](int x, int) { return windowDepthOf(x < 32 ? 2.0f : 8.0f); });
+    makeRsm(16, randomVpls(16 * 16, 6, 2.5f, false));
+    slc::Settings s;
+    s.method = slc::Method::Reference;
+    s.vplSites = 256;
+    s.interleave = 1;
+    s.filter = false;
+    mSlc->render(inputs({0, 0, 1}), s, mOut.id());
+    const auto sharp = readOut();
+    s.filter = true;
+    mSlc->render(inputs({0, 0, 1}), s, mOut.id());
+    const auto filtered = readOut();
+    // Compare the columns next to the edge on the far (dark) side.
+    double worst = 0.0, contrast = 0.0;
+    for (int y = 8; y < 56; ++y) {
+        const std::size_t near = std::size_t(y * 64 + 31), far = std::size_t(y * 64 + 32);
+        contrast = std::max(contrast, double(sharp[near].x / sharp[far].x));
+        for (int x = 32; x < 36; ++x) {
+            const std::size_t i = std::size_t(y * 64 + x);
+            worst = std::max(worst, std::abs(double(filtered[i].x) / sharp[i].x - 1.0));
+        }
+    }
+    std::printf("near/far contrast at the edge %.2f, largest relative change on the far side %.4f\n", contrast, worst);
+    ASSERT_GT(contrast, 3.0) << "the test needs a strong edge";
+    EXPECT_LT(worst, 0.05);
+}
+
+}  // namespace
