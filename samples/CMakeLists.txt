@@ -1,10 +1,17 @@
 
 
 # The CLI's logic is a library so that the tests can drive parsing and rendering without a process.
-add_library(slc_render_app STATIC slc_render/options.cpp slc_render/app.cpp)
+add_library(slc_render_app STATIC slc_render/options.cpp slc_render/app.cpp slc_render/heatmap.cpp)
 target_include_directories(slc_render_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/slc_render)
 target_link_libraries(slc_render_app PUBLIC slc_engine nlohmann_json::nlohmann_json)
 target_compile_options(slc_render_app PRIVATE ${SLC_WARNINGS})
 
 add_executable(slc_render slc_render/main.cpp)
 target_link_libraries(slc_render PRIVATE slc_render_app)
+
+if(SLC_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(slc_bench slc_bench/main.cpp)
+  target_link_libraries(slc_bench PRIVATE slc_engine benchmark::benchmark)
+  target_compile_options(slc_bench PRIVATE ${SLC_WARNINGS})
+endif()

@@ -1,5 +1,6 @@
 #include "app.h"
 
+#include "heatmap.h"
 #include "io/image_io.h"
 #include "render/renderer.h"
 #include "scene/scene.h"
@@ -115,6 +116,12 @@ int run(const Options& o) {
             writeJson(o.outDumpVpls, dumpVpls(renderer.slc().dumpVpls(), o.slc.delta,
                                               o.slc.interleave ? o.slc.interleave : slc::kDefaultInterleave));
             written.push_back("VPLs: " + o.outDumpVpls);
+        }
+        if (!o.outHeatmap.empty()) {
+            const HeatmapImage heatmap = makeHeatmap(renderer.slc().pixelCounters(), o.size.x, o.size.y);
+            engine::writePng(o.outHeatmap, heatmap.width, heatmap.height, heatmap.rgba);
+            written.push_back("heatmap: " + o.outHeatmap + " (full brightness = " + std::to_string(heatmap.maxPositives) +
+                              " positive glossy VPLs)");
         }
         json passes = json::object();
         for (const std::string& name : order) passes[name] = median(times[name]);

@@ -25,6 +25,8 @@ Scene and output
   --gbuffer FILE.exr       G-buffer: P.X P.Y P.Z N.X N.Y N.Z albedo.R albedo.G albedo.B roughness metallic mask
   --indirect FILE.exr      indirect radiance (rho/pi)*E alone
   --dump-vpls FILE.json    every live VPL with its range and bound
+  --heatmap FILE.png       positive glossy VPLs per pixel (brightness) and false discovery rate (hue),
+                           with a legend; turns on --counters
   --exposure E             exposure before tonemapping [1]
 GL
   --backend B              auto | egl | egl-surfaceless | egl-device | osmesa [auto: egl, else osmesa]
@@ -108,6 +110,7 @@ Options parseOptions(const std::vector<std::string>& args) {
         {"--gbuffer", [&](auto&, auto& v) { o.outGbuffer = v; }},
         {"--indirect", [&](auto&, auto& v) { o.outIndirect = v; }},
         {"--dump-vpls", [&](auto&, auto& v) { o.outDumpVpls = v; }},
+        {"--heatmap", [&](auto&, auto& v) { o.outHeatmap = v; }},
         {"--frames", [&](auto& f, auto& v) { o.frames = int(parseInteger(f, v, 1, 1000)); }},
         {"--timing", [&](auto& f, auto& v) {
              if (v == "auto") o.timing = slc::TimingClock::Auto;
@@ -172,6 +175,7 @@ Options parseOptions(const std::vector<std::string>& args) {
         handler->second(flag, value);
     }
     if (!o.deltaGiven) o.slc.delta = defaultDelta(o.exposure);
+    if (!o.outHeatmap.empty()) o.slc.counters = true;
     if (std::string why = slc::validate(o.slc); !why.empty()) throw UsageError(why);
     return o;
 }

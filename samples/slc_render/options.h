@@ -22,7 +22,7 @@ struct Options {
     std::string scene = "room";
     glm::ivec2 size{960, 540};
     engine::Backend backend = engine::Backend::Auto;
-    std::string outExr, outPng, outStats, outGbuffer, outIndirect, outDumpVpls;
+    std::string outExr, outPng, outStats, outGbuffer, outIndirect, outDumpVpls, outHeatmap;
     int frames = 1;
     slc::TimingClock timing = slc::TimingClock::Auto;
     float exposure = 1.0f;

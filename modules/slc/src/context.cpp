@@ -474,6 +474,11 @@ private:
     }
 
 public:
+    std::vector<std::uint32_t> pixelCounters() override {
+        if (!mFrameRendered || !mSettings.counters) return {};
+        return mCounters.downloadAs<std::uint32_t>();
+    }
+
     std::vector<TileList> tileLists() override {
         std::vector<TileList> out;
         if (!mFrameRendered || mSettings.method != Method::Tiled || !mSettings.captureTileLists) return out;

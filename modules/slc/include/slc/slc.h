@@ -163,6 +163,10 @@ public:
     // The live VPLs of the last frame, read back from the GPU.
     virtual std::vector<Vpl> dumpVpls() = 0;
     virtual TimingClock timingClock() const = 0;
+    // The per-pixel counters of the last frame rendered with Settings::counters: SLC_COUNTERS_PER_PIXEL (5)
+    // uints per pixel, GL row order (bottom row first): glossy positives, glossy true positives, diffuse
+    // positives, diffuse true positives, geometry (0/1). Empty without counters.
+    virtual std::vector<std::uint32_t> pixelCounters() = 0;
     // Testing/debugging: the tile lists of the last tiled frame rendered with Settings::captureTileLists.
     virtual std::vector<TileList> tileLists() = 0;
 

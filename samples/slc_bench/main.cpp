@@ -1,0 +1,181 @@
+// slc_bench: run time of the SLC methods (Google Benchmark), with the culling counters and the image error
+// beside each time, all measured in one process on one machine.
+//
+//   slc_bench [--scene room|caustic|diffuse] [--size WxH] [--vpls N] [--interleave K] [--vpl-kinds K]
+//             [--delta D] [--frames N] [--methods tiled,nocull,...] [--bounds sphere,tight-sphere,ellipsoid]
+//             [--backend B] [Google Benchmark flags, e.g. --benchmark_format=json]
+//
+// Each benchmark renders the G-buffer and RSM once, then times only the module's `cull_shade` pass (wall
+// clock with glFinish on llvmpipe, GPU timestamps elsewhere) over --frames repetitions and reports the
+// median. Counters: positives / false / true positives per pixel (glossy and diffuse), and rmse_vs_nocull,
+// the root-mean-square difference to `nocull` with the same seeds (0 for an exact culling method).
+// A llvmpipe millisecond is not a GPU millisecond: compare the ratios within one run.
+#include "gl/context.h"
+#include "render/renderer.h"
+#include "scene/scene.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace {
+
+struct BenchOptions {
+    std::string scene = "caustic";
+    glm::ivec2 size{1920, 1080};
+    int vpls = 65536, interleave = 8, frames = 5;
+    float delta = 0.0f;
+    slc::VplKinds kinds = slc::VplKinds::Glossy;
+    std::vector<slc::Method> methods = {slc::Method::Tiled};
+    std::vector<slc::Bound> bounds = {slc::Bound::Sphere, slc::Bound::TightSphere, slc::Bound::Ellipsoid};
+    engine::Backend backend = engine::Backend::Auto;
+};
+
+std::vector<std::string> split(const std::string& text) {
+    std::vector<std::string> out;
+    std::stringstream stream(text);
+    for (std::string item; std::getline(stream, item, ',');) out.push_back(item);
+    return out;
+}
+
+[[noreturn]] void usageError(const std::string& why) {
+    std::cerr << "slc_bench: " << why << "\n";
+    std::exit(2);
+}
+
+BenchOptions parse(int& argc, char** argv) {
+    BenchOptions o;
+    std::vector<char*> rest = {argv[0]};
+    for (int i = 1; i < argc; ++i) {
+        const std::string flag = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc) usageError(flag + ": missing value");
+            return argv[++i];
+        };
+        if (flag == "--scene") o.scene = value();
+        else if (flag == "--size") {
+            const std::string v = value();
+            if (std::sscanf(v.c_str(), "%dx%d", &o.size.x, &o.size.y) != 2 || o.size.x <= 0 || o.size.y <= 0)
+                usageError("--size: expected WxH, got '" + v + "'");
+        } else if (flag == "--vpls") o.vpls = std::atoi(value().c_str());
+        else if (flag == "--interleave") o.interleave = std::atoi(value().c_str());
+        else if (flag == "--frames") o.frames = std::max(1, std::atoi(value().c_str()));
+        else if (flag == "--delta") o.delta = float(std::atof(value().c_str()));
+        else if (flag == "--vpl-kinds") {
+            if (!slc::parse(value(), o.kinds)) usageError("--vpl-kinds: expected all, diffuse or glossy");
+        } else if (flag == "--backend") {
+            if (!engine::parse(value(), o.backend)) usageError("--backend: unknown back end");
+        } else if (flag == "--methods") {
+            o.methods.clear();
+            for (const std::string& name : split(value())) {
+                slc::Method m;
+                if (!slc::parse(name, m)) usageError("--methods: unknown method '" + name + "'");
+                o.methods.push_back(m);
+            }
+        } else if (flag == "--bounds") {
+            o.bounds.clear();
+            for (const std::string& name : split(value())) {
+                slc::Bound b;
+                if (!slc::parse(name, b)) usageError("--bounds: unknown bound '" + name + "'");
+                o.bounds.push_back(b);
+            }
+        } else rest.push_back(argv[i]);
+    }
+    argc = int(rest.size());
+    for (int i = 0; i < argc; ++i) argv[i] = rest[std::size_t(i)];
+    return o;
+}
+
+std::vector<glm::vec4> readTexture(GLuint texture, glm::ivec2 size) {
+    std::vector<glm::vec4> out(std::size_t(size.x) * std::size_t(size.y));
+    glGetTextureImage(texture, 0, GL_RGBA, GL_FLOAT, GLsizei(out.size() * sizeof(glm::vec4)), out.data());
+    return out;
+}
+
+struct Harness {
+    std::unique_ptr<engine::GlContext> context;
+    std::unique_ptr<engine::Renderer> renderer;
+    slc::Settings base;
+    std::vector<glm::vec4> nocull;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const BenchOptions options = parse(argc, argv);
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+
+    Harness h;
+    try {
+        h.context = engine::createContext({options.backend, 0, 0, false, nullptr});
+        h.renderer = std::make_unique<engine::Renderer>(slc::TimingClock::Auto);
+        h.renderer->setScene(engine::makeBuiltinScene(options.scene));
+        engine::RenderSettings settings;
+        settings.size = options.size;
+        settings.slc.vplSites = options.vpls;
+        settings.slc.interleave = options.interleave;
+        settings.slc.delta = options.delta;
+        settings.slc.kinds = options.kinds;
+        settings.slc.filter = false;
+        settings.slc.method = slc::Method::NoCull;
+        if (std::string why = slc::validate(settings.slc); !why.empty()) usageError(why);
+        h.renderer->render(settings);
+        h.base = settings.slc;
+        h.renderer->slc().render(h.renderer->slcInputs(), h.base, h.renderer->irradianceTexture());
+        h.nocull = readTexture(h.renderer->irradianceTexture(), options.size);
+    } catch (const std::exception& e) {
+        std::cerr << "slc_bench: error: " << e.what() << "\n";
+        return 1;
+    }
+    benchmark::AddCustomContext("gl_renderer", h.context->renderer());
+    benchmark::AddCustomContext("timing_clock", slc::toString(h.renderer->timingClock()));
+    benchmark::AddCustomContext("scene", options.scene);
+    benchmark::AddCustomContext("size", std::to_string(options.size.x) + "x" + std::to_string(options.size.y));
+    benchmark::AddCustomContext("vpls", std::to_string(options.vpls));
+    benchmark::AddCustomContext("interleave", std::to_string(options.interleave));
+    benchmark::AddCustomContext("vpl_kinds", slc::toString(options.kinds));
+
+    for (slc::Method method : options.methods) {
+        const bool bounded = method == slc::Method::Tiled || method == slc::Method::Splat || method == slc::Method::Clustered;
+        const std::vector<slc::Bound> bounds = bounded ? options.bounds : std::vector<slc::Bound>{slc::Bound::Ellipsoid};
+        for (slc::Bound bound : bounds) {
+            std::string name = std::string("cull_shade/") + slc::toString(method);
+            if (bounded) name += std::string("/") + slc::toString(bound);
+            benchmark::RegisterBenchmark(name.c_str(), [&h, method, bound, size = options.size](benchmark::State& state) {
+                slc::Settings s = h.base;
+                s.method = method;
+                s.bound = bound;
+                s.counters = true;  // one untimed frame with counters, and the JIT warm-up
+                h.renderer->slc().render(h.renderer->slcInputs(), s, h.renderer->irradianceTexture());
+                const slc::FrameStats counted = h.renderer->slc().stats();
+                const std::vector<glm::vec4> image = readTexture(h.renderer->irradianceTexture(), size);
+                double sum = 0.0;
+                for (std::size_t i = 0; i < image.size(); ++i)
+                    for (int c = 0; c < 3; ++c) sum += double(image[i][c] - h.nocull[i][c]) * (image[i][c] - h.nocull[i][c]);
+                s.counters = false;
+                for (auto _ : state) {
+                    h.renderer->slc().render(h.renderer->slcInputs(), s, h.renderer->irradianceTexture());
+                    double ms = 0.0;
+                    for (const slc::PassTime& p : h.renderer->slc().stats().passes)
+                        if (p.name == "cull_shade") ms = p.ms;
+                    state.SetIterationTime(ms * 1e-3);
+                }
+                state.counters["glossy_positives"] = counted.glossy.positives;
+                state.counters["glossy_false_positives"] = counted.glossy.falsePositives;
+                state.counters["glossy_true_positives"] = counted.glossy.truePositives;
+                state.counters["diffuse_positives"] = counted.diffuse.positives;
+                state.counters["diffuse_true_positives"] = counted.diffuse.truePositives;
+                state.counters["rmse_vs_nocull"] = std::sqrt(sum / double(image.size() * 3));
+            })->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(options.frames)
+              ->ReportAggregatesOnly(true);
+        }
+    }
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
