@@ -57,7 +57,7 @@ double worstRelative(const std::vector<glm::vec4>& a, const std::vector<glm::vec
     return worst;
 }
 
-TEST_F(TiledGLTest, EveryBoundGivesTheNoCullImage) {
+TEST_F(TiledGLTest, EveryMethodAndBoundGivesTheNoCullImage) {
     struct Case {
         const char* scene;
         int sites, k;
@@ -71,14 +71,17 @@ TEST_F(TiledGLTest, EveryBoundGivesTheNoCullImage) {
         float peak = 0.0f;
         for (const glm::vec4& v : reference) peak = std::max(peak, v.x);
         ASSERT_GT(peak, 0.0f) << c.scene;
-        for (slc::Bound bound : {slc::Bound::Sphere, slc::Bound::TightSphere, slc::Bound::Ellipsoid}) {
-            s.method = slc::Method::Tiled;
-            s.bound = bound;
-            const double worst = worstRelative(frame.run(s), reference);
-            std::printf("%s K=%d sites=%d %s: largest relative difference %.3g\n", c.scene, c.k, c.sites,
-                        slc::toString(bound), worst);
-            EXPECT_LE(worst, 1e-4) << c.scene << " K=" << c.k << " " << slc::toString(bound);
-        }
+        for (slc::Method method : {slc::Method::Tiled, slc::Method::Splat, slc::Method::Clustered})
+            for (slc::Bound bound : {slc::Bound::Sphere, slc::Bound::TightSphere, slc::Bound::Ellipsoid}) {
+                if (c.sites > 4096 && method != slc::Method::Tiled) continue;  // the chunking case is tiled's
+                s.method = method;
+                s.bound = bound;
+                const double worst = worstRelative(frame.run(s), reference);
+                std::printf("%s K=%d sites=%d %s %s: largest relative difference %.3g\n", c.scene, c.k, c.sites,
+                            slc::toString(method), slc::toString(bound), worst);
+                EXPECT_LE(worst, 1e-4) << c.scene << " K=" << c.k << " " << slc::toString(method) << " "
+                                       << slc::toString(bound);
+            }
     }
 }
 

@@ -296,7 +296,9 @@ FrameTimes Renderer::render(const RenderSettings& s) {
         if (p.name == "direct")
             times.passes.insert(times.passes.end(), modulePasses.begin(), modulePasses.end());
     }
-    for (const slc::PassTime& p : times.passes) times.totalMs += p.ms;
+    // Sub-entries ("cull_shade.assign") are already inside their parent pass.
+    for (const slc::PassTime& p : times.passes)
+        if (p.name.find('.') == std::string::npos) times.totalMs += p.ms;
     return times;
 }
 

@@ -395,4 +395,10 @@ SLC_FN bool slcVplInRegion(SlcVpl v, mat4 view, int bound, SlcRegion region) {
     return slcSpheroidInRegion(centre, axis, v.centerExtent.w, v.axisB.w, region);
 }
 
+// `clustered` depth slices: `slices` slices spaced logarithmically from view depth `nearDepth`, with
+// scale = slices / log(far / near); depths outside clamp to the first or last slice.
+SLC_FN int slcDepthSlice(float d, float nearDepth, float scale, int slices) {
+    return clamp(int(floor(log(max(d, nearDepth) / nearDepth) * scale)), 0, slices - 1);
+}
+
 #endif  // SLC_SHARED_GLSL

@@ -153,6 +153,7 @@ int run(const Options& o) {
                 {"triangles", scene.triangleCount()},
                 {"scene_bounds", {{"min", vec(bounds.min)}, {"max", vec(bounds.max)}}},
             };
+            if (!stats.conservative.empty()) stats_json["conservative"] = stats.conservative;
             if (stats.countersValid) {
                 auto counters = [](const slc::KindCounters& c) {
                     return json{{"positives", c.positives}, {"true_positives", c.truePositives},

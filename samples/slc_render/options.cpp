@@ -33,7 +33,7 @@ GL
   --timing T               auto | finish | query [auto: finish on software renderers, else query]
   --frames N               render N frames, report each pass's median [1]
 Indirect light
-  --method M               tiled | reference | nocull [tiled]
+  --method M               tiled | splat | clustered | reference | nocull [tiled]
   --bound B                ellipsoid | sphere | tight-sphere (culling methods) [ellipsoid]
   --vpls N                 VPL sites sampled from the RSM [65536]
   --vpl-kinds K            all | diffuse | glossy: which VPLs to shade [all]

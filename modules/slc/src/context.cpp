@@ -16,6 +16,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -156,6 +157,27 @@ ProgramDesc tiledProgram(int tile, Bound bound, bool counters, bool capture) {
              std::string("SLC_COUNTERS ") + (counters ? "1" : "0"), std::string("SLC_CAPTURE_LISTS ") + (capture ? "1" : "0")},
             std::string("tiled ") + toString(bound)};
 }
+ProgramDesc splatProgram(bool counters) {
+    return {"slc/slc_proxy.vert", "", "slc/slc_splat.frag", "",
+            {std::string("SLC_COUNTERS ") + (counters ? "1" : "0")}, "splat"};
+}
+ProgramDesc mergeProgram(bool counters) {
+    return {"", "", "", "slc/slc_merge.comp", {std::string("SLC_COUNTERS ") + (counters ? "1" : "0")}, "merge sub-images"};
+}
+ProgramDesc clusterAssignProgram(bool emulate, bool coverageTest) {
+    return {"slc/slc_proxy.vert", "slc/slc_conservative.geom", "slc/slc_cluster_assign.frag", "",
+            {std::string("SLC_CONSERVATIVE_GS ") + (emulate ? "1" : "0"),
+             std::string("SLC_COVERAGE_TEST ") + (coverageTest ? "1" : "0")},
+            emulate ? "cluster assignment (gs)" : "cluster assignment (hw)"};
+}
+ProgramDesc clusterListProgram(int step) {
+    static const char* const names[] = {"cluster count", "cluster scan", "cluster fill"};
+    return {"", "", "", "slc/slc_cluster_lists.comp", {"SLC_CLUSTER_STEP " + std::to_string(step)}, names[step]};
+}
+ProgramDesc clusterShadeProgram(bool counters) {
+    return {"", "", "", "slc/slc_cluster_shade.comp", {std::string("SLC_COUNTERS ") + (counters ? "1" : "0")},
+            "cluster shade"};
+}
 ProgramDesc filterProgram(int axis) {
     return {"", "", "", "slc/slc_filter.comp", {"SLC_FILTER_AXIS " + std::to_string(axis)},
             axis == 0 ? "filter x" : "filter y"};
@@ -170,6 +192,14 @@ std::vector<ProgramDesc> moduleProgramCatalog() {
     for (Bound bound : {Bound::Ellipsoid, Bound::Sphere, Bound::TightSphere})
         for (bool counters : {false, true}) out.push_back(tiledProgram(kDefaultTile, bound, counters, false));
     out.push_back(tiledProgram(kMaxTile, Bound::Ellipsoid, true, true));  // the largest group, every option
+    for (bool counters : {false, true}) {
+        out.push_back(splatProgram(counters));
+        out.push_back(mergeProgram(counters));
+        out.push_back(clusterShadeProgram(counters));
+    }
+    for (bool emulate : {false, true}) out.push_back(clusterAssignProgram(emulate, false));
+    out.push_back(clusterAssignProgram(true, true));
+    for (int step = 0; step < 3; ++step) out.push_back(clusterListProgram(step));
     return out;
 }
 
@@ -185,6 +215,12 @@ constexpr std::uint32_t kCaptureWords = 128;  // SLC_CHUNK_WORDS of slc_cull_til
 constexpr int kMinFilterRadius = 2;
 constexpr float kFilterDepthSigma = 0.02f;
 constexpr float kFilterNormalPower = 16.0f;
+// `clustered`: clusters are T × T sub-image pixels (T = Settings::tile) × kClusterSlices log depth slices.
+// Per (VPL, tile) the assignment keeps a near and a far slice (8 B); a chunk of VPLs is sized so that these
+// entries fit kClusterEntryBudget, and the VPL set is worked through chunk by chunk.
+constexpr int kClusterSlices = 32;
+constexpr std::size_t kClusterEntryBudget = std::size_t(32) << 20;  // 32 MiB
+constexpr GLuint kClusterCountBinding = 6, kClusterOffsetBinding = 7, kClusterListBinding = 8;
 
 class ContextImpl final : public Context {
 public:
@@ -201,6 +237,14 @@ public:
         mShaders.add("slc/host_surface_decode.glsl", desc.surfaceDecodeGlsl);
         const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
         mClock = resolveTimingClock(desc.timing, renderer ? renderer : "");
+        if (GLAD_GL_NV_conservative_raster) {
+            mHardwareConservative = GL_CONSERVATIVE_RASTERIZATION_NV;
+            mHardwareConservativeName = "hw-nv";
+        } else if (GLAD_GL_INTEL_conservative_rasterization) {
+            mHardwareConservative = GL_CONSERVATIVE_RASTERIZATION_INTEL;
+            mHardwareConservativeName = "hw-intel";
+        }
+        buildProxyMesh();
     }
 
     TimingClock timingClock() const override { return mClock; }
@@ -213,14 +257,15 @@ public:
         if (s.vplSites == 0) s.vplSites = kDefaultVplSites;
         if (s.interleave == 0) s.interleave = kDefaultInterleave;
         if (s.tile == 0) s.tile = kDefaultTile;
-        if (s.method == Method::Splat || s.method == Method::Clustered)
-            throw std::invalid_argument(std::string("method '") + toString(s.method) +
-                                        "' is not available in this build yet (use tiled, reference or nocull)");
+        if (s.method == Method::Clustered && s.conservative == Conservative::Hardware && mHardwareConservative == 0)
+            throw std::invalid_argument("--conservative hw: this driver has neither GL_NV_conservative_raster nor "
+                                        "GL_INTEL_conservative_rasterization (use auto or gs)");
         mSettings = s;
         mInputs = in;
         mStats = FrameStats{};
         mStats.timingClock = mClock;
         mStats.vplSites = s.vplSites;
+        if (s.method == Method::Clustered) mStats.conservative = conservativeMode() == ConservativeMode::Emulated ? "gs" : mHardwareConservativeName;
         mGlossyGenerated = includesGlossy(in.sceneVplKinds);
 
         PassTimer timer(mClock);
@@ -229,9 +274,15 @@ public:
             PassTimer::Scope pass(timer, "vpl_generation");
             generate();
         }
+        if (s.counters) mCounters.clearToZero();
         {
             PassTimer::Scope pass(timer, "cull_shade");
-            shade(outIrradiance);
+            if (s.method == Method::Splat)
+                splat(outIrradiance, timer);
+            else if (s.method == Method::Clustered)
+                clustered(outIrradiance, timer);
+            else
+                shade(outIrradiance);
         }
         if (!mGlossyGenerated) {
             mStats.skippedPasses.push_back("glossy_vpl_generation");
@@ -248,7 +299,7 @@ public:
         } else {
             mStats.skippedPasses.push_back("filter");
         }
-        mStats.passes = timer.collect();
+        mStats.passes = mergeSameNames(timer.collect());
         mFrameRendered = true;
     }
 
@@ -447,6 +498,329 @@ private:
                         GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
     }
 
+
+    enum class ConservativeMode { Hardware, Emulated };
+    ConservativeMode conservativeMode() const {
+        if (mSettings.conservative == Conservative::GeometryShader || mHardwareConservative == 0) return ConservativeMode::Emulated;
+        return ConservativeMode::Hardware;
+    }
+
+    // Sums passes timed several times in one frame (per chunk), keeping first-seen order.
+    static std::vector<PassTime> mergeSameNames(const std::vector<PassTime>& passes) {
+        std::vector<PassTime> out;
+        for (const PassTime& p : passes) {
+            auto found = std::find_if(out.begin(), out.end(), [&](const PassTime& q) { return q.name == p.name; });
+            if (found == out.end()) out.push_back(p);
+            else found->ms += p.ms;
+        }
+        return out;
+    }
+
+    // The proxy: an icosahedron subdivided once (80 faces) with vertices on the unit sphere, scaled by
+    // 1/inradius (the smallest distance from the centre to a face plane) so that its faces enclose the unit
+    // sphere. Faces wind counter-clockwise seen from outside.
+    void buildProxyMesh() {
+        const float t = (1.0f + std::sqrt(5.0f)) / 2.0f;
+        std::vector<glm::vec3> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                                    {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+        std::vector<std::uint32_t> f = {0, 11, 5, 0, 5, 1, 0, 1, 7, 0, 7, 10, 0, 10, 11, 1, 5, 9, 5, 11, 4,
+                                        11, 10, 2, 10, 7, 6, 7, 1, 8, 3, 9, 4, 3, 4, 2, 3, 2, 6, 3, 6, 8,
+                                        3, 8, 9, 4, 9, 5, 2, 4, 11, 6, 2, 10, 8, 6, 7, 9, 8, 1};
+        for (glm::vec3& p : v) p = glm::normalize(p);
+        std::vector<std::uint32_t> subdivided;
+        std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> midpoints;
+        auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
+            const auto key = std::minmax(a, b);
+            if (auto it = midpoints.find(key); it != midpoints.end()) return it->second;
+            v.push_back(glm::normalize(v[a] + v[b]));
+            return midpoints[key] = std::uint32_t(v.size() - 1);
+        };
+        for (std::size_t i = 0; i < f.size(); i += 3) {
+            const std::uint32_t a = f[i], b = f[i + 1], c = f[i + 2];
+            const std::uint32_t ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
+            subdivided.insert(subdivided.end(), {a, ab, ca, b, bc, ab, c, ca, bc, ab, bc, ca});
+        }
+        float inradius = 1.0f;
+        for (std::size_t i = 0; i < subdivided.size(); i += 3) {
+            const glm::vec3 a = v[subdivided[i]], b = v[subdivided[i + 1]], c = v[subdivided[i + 2]];
+            const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
+            inradius = std::min(inradius, glm::dot(n, a));
+        }
+        for (glm::vec3& p : v) p /= inradius;
+        mProxyIndexCount = GLsizei(subdivided.size());
+        mProxyInradius = inradius;
+        mProxyVertices = gl::Buffer(name("proxy vertices"), v.size() * sizeof(glm::vec3), v.data(), 0);
+        mProxyIndices = gl::Buffer(name("proxy indices"), subdivided.size() * sizeof(std::uint32_t), subdivided.data(), 0);
+        mProxyVao = gl::VertexArray(name("proxy mesh"));
+        glVertexArrayVertexBuffer(mProxyVao.id(), 0, mProxyVertices.id(), 0, sizeof(glm::vec3));
+        glVertexArrayElementBuffer(mProxyVao.id(), mProxyIndices.id());
+        glEnableVertexArrayAttrib(mProxyVao.id(), 0);
+        glVertexArrayAttribFormat(mProxyVao.id(), 0, 3, GL_FLOAT, GL_FALSE, 0);
+        glVertexArrayAttribBinding(mProxyVao.id(), 0, 0);
+    }
+
+    // Clip-space map from the full frame onto class (sx, sy)'s grid of `grid` cells, each cell covering
+    // `cell` sub-image pixels (cell = 1: the sub-image itself, sample points at the class's pixel centres;
+    // cell = T: the cluster tiles, each covering the screen rectangle of its T × T sub-image pixels).
+    glm::mat4 classProjection(int sx, int sy, glm::ivec2 grid, int cell) const {
+        const int k = mSettings.interleave;
+        const glm::vec2 size(mInputs.size);
+        glm::vec2 scale, offset;
+        const glm::ivec2 s(sx, sy);
+        for (int i = 0; i < 2; ++i) {
+            const float span = float(k * cell) * float(grid[i]);   // screen pixels the grid covers
+            scale[i] = size[i] / span;
+            // cell = 1: pixel centre K·i + s + 0.5 ↦ cell centre i + 0.5; cell = T: screen K·T·u + s ↦ cell edge u.
+            const float shift = cell == 1 ? float(s[i]) + 0.5f - 0.5f * float(k) : float(s[i]);
+            offset[i] = (size[i] - 2.0f * shift) / span - 1.0f;
+        }
+        glm::mat4 jitter(1.0f);
+        jitter[0][0] = scale.x;
+        jitter[1][1] = scale.y;
+        jitter[3][0] = offset.x;
+        jitter[3][1] = offset.y;
+        return jitter * mInputs.proj;
+    }
+
+    std::uint32_t maxClassSlots() const {
+        const int classes = mSettings.interleave * mSettings.interleave;
+        return std::uint32_t((mSites + classes - 1) / classes);
+    }
+
+    void setProxyUniforms(const gl::Program& program, int bound) {
+        glUniformMatrix4fv(program.uniform("view"), 1, GL_FALSE, glm::value_ptr(mInputs.view));
+        glUniform1i(program.uniform("bound"), bound);
+    }
+
+    // `splat`: per class, the back faces of its VPLs' proxies into layer k of a K²-layer sub-image array
+    // (layers instead of viewports: llvmpipe has only 16), then one merge pass re-interleaves the layers.
+    void splat(GLuint outIrradiance, PassTimer& timer) {
+        const Settings& s = mSettings;
+        const int k = s.interleave, classes = k * k;
+        const glm::ivec2 sub((mInputs.size.x + k - 1) / k, (mInputs.size.y + k - 1) / k);
+        if (mSubImages.width() != sub.x || mSubImages.height() != sub.y || mSubImageLayers != classes) {
+            mSubImages = gl::Texture(name("splat sub-images"), GL_RGBA32F, sub.x, sub.y, classes);
+            mSubImageLayers = classes;
+            GLuint fbo = 0;
+            glCreateFramebuffers(1, &fbo);
+            mSplatFbo = gl::Name(fbo, [](GLuint id) { glDeleteFramebuffers(1, &id); });
+            gl::label(GL_FRAMEBUFFER, fbo, name("splat target"));
+        }
+        const auto ranges = classSlots(mSites, k);
+        {
+            PassTimer::Scope pass(timer, "cull_shade.splat");
+            bindBuffers();
+            const gl::Program& program = buildProgram(splatProgram(s.counters));
+            bindSurface(program);
+            setProxyUniforms(program, boundDefine(s.bound));
+            glUniform1i(program.uniform("interleave"), k);
+            glUniform1f(program.uniform("delta"), s.delta);
+            glUniform1ui(program.uniform("chunkStart"), 0u);
+            glBindVertexArray(mProxyVao.id());
+            glBindFramebuffer(GL_FRAMEBUFFER, mSplatFbo.id());
+            glViewport(0, 0, sub.x, sub.y);
+            glDisable(GL_DEPTH_TEST);
+            glDisable(GL_SCISSOR_TEST);
+            glEnable(GL_DEPTH_CLAMP);
+            glEnable(GL_CULL_FACE);
+            glCullFace(GL_FRONT);
+            glFrontFace(GL_CCW);
+            glEnable(GL_BLEND);
+            glBlendEquation(GL_FUNC_ADD);
+            glBlendFunc(GL_ONE, GL_ONE);
+            const float zero[4] = {0, 0, 0, 0};
+            for (int c = 0; c < classes; ++c) {
+                glNamedFramebufferTextureLayer(mSplatFbo.id(), GL_COLOR_ATTACHMENT0, mSubImages.id(), 0, c);
+                glNamedFramebufferDrawBuffer(mSplatFbo.id(), GL_COLOR_ATTACHMENT0);
+                glClearNamedFramebufferfv(mSplatFbo.id(), GL_COLOR, 0, zero);
+                const glm::mat4 proj = classProjection(c % k, c / k, sub, 1);
+                glUniformMatrix4fv(program.uniform("classProj"), 1, GL_FALSE, glm::value_ptr(proj));
+                glUniform2i(program.uniform("classOffset"), c % k, c / k);
+                glUniform1ui(program.uniform("classIndex"), GLuint(c));
+                for (std::uint32_t kind = 0; kind < 2; ++kind) {
+                    if (kind == 0 ? !includesDiffuse(s.kinds) : !(mGlossyGenerated && includesGlossy(s.kinds))) continue;
+                    glUniform1ui(program.uniform("kind"), kind);
+                    glUniform1ui(program.uniform("vplBase"), (kind == 1 ? mGlossyBase : 0u) + ranges[std::size_t(c)].first);
+                    glDrawElementsInstanced(GL_TRIANGLES, mProxyIndexCount, GL_UNSIGNED_INT, nullptr,
+                                            GLsizei(ranges[std::size_t(c)].count));
+                }
+            }
+            glDisable(GL_BLEND);
+            glDisable(GL_CULL_FACE);
+            glDisable(GL_DEPTH_CLAMP);
+            glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+        }
+        PassTimer::Scope pass(timer, "cull_shade.merge");
+        const gl::Program& merge = buildProgram(mergeProgram(s.counters));
+        bindSurface(merge);
+        glBindTextureUnit(kFilterInputUnit, mSubImages.id());
+        glBindImageTexture(shared::SLC_IMAGE_OUTPUT, outIrradiance, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+        glUniform1i(merge.uniform("interleave"), k);
+        glDispatchCompute(GLuint((mInputs.size.x + kShadeGroup - 1) / kShadeGroup),
+                          GLuint((mInputs.size.y + kShadeGroup - 1) / kShadeGroup), 1);
+        glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+    }
+
+    // `clustered`: per chunk of VPLs and per kind: conservative rasterization of the proxies at cluster-grid
+    // resolution (assignment), exactly sized lists (count, scan, read the total, fill), then shading.
+    void clustered(GLuint outIrradiance, PassTimer& timer) {
+        const Settings& s = mSettings;
+        const int k = s.interleave, classes = k * k;
+        const glm::ivec2 grid = tileGrid();
+        const std::size_t tiles = std::size_t(grid.x) * std::size_t(grid.y);
+        const std::uint32_t clusters = std::uint32_t(std::size_t(classes) * tiles * kClusterSlices);
+        const std::uint32_t chunk = std::uint32_t(std::clamp<std::size_t>(
+            kClusterEntryBudget / (8 * std::size_t(classes) * tiles), 1, maxClassSlots()));
+        const std::size_t entryBytes = std::size_t(chunk) * std::size_t(classes) * tiles * 8;
+        if (mClusterEntries.size() != entryBytes) mClusterEntries = gl::Buffer(name("cluster entries"), entryBytes);
+        if (mClusterCounts.size() != std::size_t(clusters) * 4) {
+            mClusterCounts = gl::Buffer(name("cluster counts"), std::size_t(clusters) * 4);
+            mClusterOffsets = gl::Buffer(name("cluster offsets"), (std::size_t(clusters) + 1) * 4);
+        }
+        if (mClusterLists.size() == 0) mClusterLists = gl::Buffer(name("cluster lists"), 4);
+        // Slices from the projection's near and far planes (glm/GL perspective).
+        const float p22 = mInputs.proj[2][2], p32 = mInputs.proj[3][2];
+        const float nearDepth = p32 / (p22 - 1.0f), farDepth = p32 / (p22 + 1.0f);
+        const float sliceScale = float(kClusterSlices) / std::log(std::max(farDepth / nearDepth, 1.0001f));
+        const auto ranges = classSlots(mSites, k);
+        const bool emulate = conservativeMode() == ConservativeMode::Emulated;
+        mClusterSliceNear = nearDepth;
+        mClusterSliceScale = sliceScale;
+        bool accumulate = false;
+        for (std::uint32_t kind = 0; kind < 2; ++kind) {
+            if (kind == 0 ? !includesDiffuse(s.kinds) : !(mGlossyGenerated && includesGlossy(s.kinds))) continue;
+            for (std::uint32_t start = 0; start < maxClassSlots(); start += chunk) {
+                {
+                    PassTimer::Scope pass(timer, "cull_shade.assign");
+                    const std::uint32_t pattern[2] = {0xffffffffu, 0u};
+                    glClearNamedBufferData(mClusterEntries.id(), GL_RG32UI, GL_RG_INTEGER, GL_UNSIGNED_INT, pattern);
+                    bindBuffers();
+                    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_TILE_LISTS, mClusterEntries.id());
+                    const gl::Program& program = buildProgram(clusterAssignProgram(emulate, false));
+                    glUseProgram(program.id());
+                    setProxyUniforms(program, boundDefine(s.bound));
+                    glUniform2f(program.uniform("halfPixel"), 1.0f / float(grid.x), 1.0f / float(grid.y));
+                    glUniform2i(program.uniform("gridSize"), grid.x, grid.y);
+                    glUniform1i(program.uniform("slices"), kClusterSlices);
+                    glUniform1f(program.uniform("sliceNear"), nearDepth);
+                    glUniform1f(program.uniform("sliceScale"), sliceScale);
+                    glUniform1ui(program.uniform("kind"), kind);
+                    glUniform1ui(program.uniform("chunkStart"), start);
+                    drawClusterProxies(program, grid, start, chunk, kind, ranges, emulate);
+                }
+                {
+                    PassTimer::Scope pass(timer, "cull_shade.list_build");
+                    buildClusterLists(grid, clusters, start, chunk, kind);
+                    mClusterChunkStart = start;
+                }
+                {
+                    PassTimer::Scope pass(timer, "cull_shade.shade");
+                    const gl::Program& program = buildProgram(clusterShadeProgram(s.counters));
+                    bindSurface(program);
+                    bindClusterBuffers();
+                    glBindImageTexture(shared::SLC_IMAGE_OUTPUT, outIrradiance, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
+                    glUniformMatrix4fv(program.uniform("view"), 1, GL_FALSE, glm::value_ptr(mInputs.view));
+                    glUniform1i(program.uniform("interleave"), k);
+                    glUniform1i(program.uniform("tile"), s.tile);
+                    glUniform2i(program.uniform("gridSize"), grid.x, grid.y);
+                    glUniform1i(program.uniform("slices"), kClusterSlices);
+                    glUniform1f(program.uniform("sliceNear"), nearDepth);
+                    glUniform1f(program.uniform("sliceScale"), sliceScale);
+                    glUniform1ui(program.uniform("chunkStart"), start);
+                    glUniform1ui(program.uniform("kind"), kind);
+                    glUniform1ui(program.uniform("glossyBase"), mGlossyBase);
+                    glUniform1f(program.uniform("delta"), s.delta);
+                    glUniform1i(program.uniform("accumulate"), accumulate ? 1 : 0);
+                    glDispatchCompute(GLuint((mInputs.size.x + kShadeGroup - 1) / kShadeGroup),
+                                      GLuint((mInputs.size.y + kShadeGroup - 1) / kShadeGroup), 1);
+                    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+                    accumulate = true;
+                }
+            }
+        }
+        if (!accumulate) {  // no kind shaded: E = 0
+            const float zero[4] = {0, 0, 0, 0};
+            glClearTexImage(outIrradiance, 0, GL_RGBA, GL_FLOAT, zero);
+        }
+    }
+
+    void drawClusterProxies(const gl::Program& program, glm::ivec2 grid, std::uint32_t start, std::uint32_t chunk,
+                            std::uint32_t kind, const std::vector<ClassSlots>& ranges, bool emulate) {
+        const int k = mSettings.interleave, classes = k * k;
+        if (!mClusterFbo) {
+            GLuint fbo = 0;
+            glCreateFramebuffers(1, &fbo);
+            mClusterFbo = gl::Name(fbo, [](GLuint id) { glDeleteFramebuffers(1, &id); });
+            gl::label(GL_FRAMEBUFFER, fbo, name("cluster grid (no attachments)"));
+        }
+        glNamedFramebufferParameteri(mClusterFbo.id(), GL_FRAMEBUFFER_DEFAULT_WIDTH, grid.x);
+        glNamedFramebufferParameteri(mClusterFbo.id(), GL_FRAMEBUFFER_DEFAULT_HEIGHT, grid.y);
+        glBindFramebuffer(GL_FRAMEBUFFER, mClusterFbo.id());
+        glViewport(0, 0, grid.x, grid.y);
+        glDisable(GL_DEPTH_TEST);
+        glDisable(GL_CULL_FACE);
+        glDisable(GL_BLEND);
+        glEnable(GL_DEPTH_CLAMP);
+        if (!emulate) glEnable(mHardwareConservative);
+        glBindVertexArray(mProxyVao.id());
+        const std::size_t tiles = std::size_t(grid.x) * std::size_t(grid.y);
+        for (int c = 0; c < classes; ++c) {
+            const ClassSlots& slots = ranges[std::size_t(c)];
+            if (start >= slots.count) continue;
+            const glm::mat4 proj = classProjection(c % k, c / k, grid, mSettings.tile);
+            const glm::mat4 inverse = glm::inverse(proj);
+            glUniformMatrix4fv(program.uniform("classProj"), 1, GL_FALSE, glm::value_ptr(proj));
+            glUniformMatrix4fv(program.uniform("inverseClassProj"), 1, GL_FALSE, glm::value_ptr(inverse));
+            glUniform1ui(program.uniform("classIndex"), GLuint(c));
+            glUniform1ui(program.uniform("entryBase"), GLuint(std::size_t(c) * chunk * tiles));
+            glUniform1ui(program.uniform("vplBase"), (kind == 1 ? mGlossyBase : 0u) + slots.first + start);
+            glDrawElementsInstanced(GL_TRIANGLES, mProxyIndexCount, GL_UNSIGNED_INT, nullptr,
+                                    GLsizei(std::min(chunk, slots.count - start)));
+        }
+        if (!emulate) glDisable(mHardwareConservative);
+        glDisable(GL_DEPTH_CLAMP);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    }
+
+    void bindClusterBuffers() {
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kClusterCountBinding, mClusterCounts.id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kClusterOffsetBinding, mClusterOffsets.id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kClusterListBinding, mClusterLists.id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_TILE_LISTS, mClusterEntries.id());
+    }
+
+    void buildClusterLists(glm::ivec2 grid, std::uint32_t clusters, std::uint32_t start, std::uint32_t chunk,
+                           std::uint32_t kind) {
+        bindBuffers();
+        for (int step = 0; step < 3; ++step) {
+            if (step == 2) {
+                // The exact size of this chunk's lists: one 4-byte read-back (a sync point of `clustered`).
+                std::uint32_t total = 0;
+                glGetNamedBufferSubData(mClusterOffsets.id(), GLintptr(clusters) * 4, 4, &total);
+                const std::size_t bytes = std::max<std::size_t>(std::size_t(total) * 4, 4);
+                if (bytes > gl::maxStorageBlockBytes())
+                    throw std::runtime_error("clustered: the cluster lists of one chunk need " + std::to_string(bytes >> 20) +
+                                             " MiB, more than the driver's largest storage block (" +
+                                             std::to_string(gl::maxStorageBlockBytes() >> 20) +
+                                             " MiB); use fewer VPLs, a larger --tile or a larger interleave");
+                if (mClusterLists.size() < bytes) mClusterLists = gl::Buffer(name("cluster lists"), bytes);
+            }
+            bindClusterBuffers();
+            const gl::Program& program = buildProgram(clusterListProgram(step));
+            glUseProgram(program.id());
+            glUniform2i(program.uniform("gridSize"), grid.x, grid.y);
+            glUniform1i(program.uniform("slices"), kClusterSlices);
+            glUniform1ui(program.uniform("clusterCount"), clusters);
+            glUniform1ui(program.uniform("chunkStart"), start);
+            glUniform1ui(program.uniform("chunkSize"), chunk);
+            glUniform1ui(program.uniform("kind"), kind);
+            glDispatchCompute(step == 1 ? 1u : (clusters + 63u) / 64u, 1, 1);
+            glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+        }
+    }
+
     // Tiles per class sub-image: the sub-image is ceil(size / K) pixels, cut into T × T tiles.
     glm::ivec2 tileGrid() const {
         const int k = mSettings.interleave, t = mSettings.tile;
@@ -477,6 +851,20 @@ public:
     std::vector<std::uint32_t> pixelCounters() override {
         if (!mFrameRendered || !mSettings.counters) return {};
         return mCounters.downloadAs<std::uint32_t>();
+    }
+
+    ClusterLists clusterLists() override {
+        ClusterLists out;
+        if (!mFrameRendered || mSettings.method != Method::Clustered) return out;
+        out.tiles = tileGrid();
+        out.slices = kClusterSlices;
+        out.sliceNear = mClusterSliceNear;
+        out.sliceScale = mClusterSliceScale;
+        out.chunkStart = mClusterChunkStart;
+        out.counts = mClusterCounts.downloadAs<std::uint32_t>();
+        out.offsets = mClusterOffsets.downloadAs<std::uint32_t>();
+        out.lists = mClusterLists.downloadAs<std::uint32_t>();
+        return out;
     }
 
     std::vector<TileList> tileLists() override {
@@ -516,6 +904,19 @@ private:
     std::vector<shared::SlcClassRange> mClassRangeTemplate;
     gl::Buffer mSlotSites, mClassRanges, mRawVpls, mVpls, mCounters, mTileLists;
     gl::Texture mFilterTemp;
+    // Raster methods.
+    GLenum mHardwareConservative = 0;
+    std::string mHardwareConservativeName;
+    gl::Buffer mProxyVertices, mProxyIndices;
+    gl::VertexArray mProxyVao;
+    GLsizei mProxyIndexCount = 0;
+    float mProxyInradius = 1.0f;
+    gl::Texture mSubImages;
+    int mSubImageLayers = 0;
+    gl::Name mSplatFbo, mClusterFbo;
+    gl::Buffer mClusterEntries, mClusterCounts, mClusterOffsets, mClusterLists;
+    float mClusterSliceNear = 0.0f, mClusterSliceScale = 0.0f;
+    std::uint32_t mClusterChunkStart = 0;
 };
 
 }  // namespace

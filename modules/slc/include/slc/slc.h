@@ -125,6 +125,7 @@ struct FrameStats {
     TimingClock timingClock = TimingClock::Finish;
     bool countersValid = false;
     KindCounters glossy, diffuse;
+    std::string conservative;          // clustered: "hw-nv", "hw-intel" or "gs" (emulation); else empty
 };
 
 // One VPL as the module stores it (for tests and --dump-vpls).
@@ -167,6 +168,17 @@ public:
     // uints per pixel, GL row order (bottom row first): glossy positives, glossy true positives, diffuse
     // positives, diffuse true positives, geometry (0/1). Empty without counters.
     virtual std::vector<std::uint32_t> pixelCounters() = 0;
+    // Testing/debugging: the cluster lists `clustered` built last (the last chunk of the last kind shaded):
+    // cluster id = ((class·tilesY + tileY)·tilesX + tileX)·slices + slice, slice = slcDepthSlice(view depth,
+    // sliceNear, sliceScale, slices); lists hold class-local VPL indices (Vpl::classIndex) from chunkStart.
+    struct ClusterLists {
+        glm::ivec2 tiles{0, 0};
+        int slices = 0;
+        float sliceNear = 0.0f, sliceScale = 0.0f;
+        std::uint32_t chunkStart = 0;
+        std::vector<std::uint32_t> counts, offsets, lists;
+    };
+    virtual ClusterLists clusterLists() = 0;
     // Testing/debugging: the tile lists of the last tiled frame rendered with Settings::captureTileLists.
     virtual std::vector<TileList> tileLists() = 0;
 

@@ -1,0 +1,41 @@
+// `splat` [Dachsbacher & Stamminger 2006]: the back faces of each VPL's proxy, drawn into its class's
+// sub-image layer with additive blending. A fragment is a receiver pixel of that class; it is empty space
+// (discarded) when the receiver lies behind the proxy's back face, and otherwise evaluates the VPL through
+// slcEvaluateVpl. Depth clamp keeps back faces beyond the far plane, and since back faces are drawn, a
+// camera inside a proxy loses no pixel. Convex proxies give each pixel at most one back-face fragment per
+// VPL, and GL blends in primitive order, so each pixel adds its VPLs in ascending order, like `nocull`.
+#include "common/slc_shared.glsl"
+#include "slc/slc_buffers.glsl"
+#include "slc/slc_surface.glsl"
+
+#ifndef SLC_COUNTERS
+#define SLC_COUNTERS 0
+#endif
+
+uniform mat4 view;
+uniform uint vplBase;
+uniform int interleave;
+uniform ivec2 classOffset;   // (s_x, s_y)
+uniform float delta;
+uniform uint kind;
+
+flat in uint vplIndex;
+in vec3 viewPosition;
+layout(location = 0) out vec4 outIrradiance;
+
+void main() {
+    ivec2 pixel = ivec2(gl_FragCoord.xy) * interleave + classOffset;
+    if (any(greaterThanEqual(pixel, slcSize))) discard;
+    SlcSurface surface = slcDecodeSurface(pixel);
+    if (!surface.valid) discard;
+    float receiverDepth = -(view * vec4(surface.position, 1.0)).z;
+    // Relative slack 1e-4 so that a receiver on the back face itself is kept.
+    if (-viewPosition.z < receiverDepth * (1.0 - 1e-4)) discard;
+    SlcEvaluation e = slcEvaluateVpl(vpls[vplBase + vplIndex], surface.position, surface.normal, delta, true);
+#if SLC_COUNTERS
+    uint index = uint(pixel.y * slcSize.x + pixel.x) * SLC_COUNTERS_PER_PIXEL + (kind == SLC_KIND_GLOSSY ? 0u : 2u);
+    atomicAdd(counters[index], 1u);
+    if (e.passed) atomicAdd(counters[index + 1u], 1u);
+#endif
+    outIrradiance = vec4(e.irradiance, 0.0);
+}
