@@ -162,15 +162,26 @@ TEST_F(SlcGLTest, SceneWithoutGlossySurfacesSkipsGlossyWork) {
     EXPECT_NE(std::find(skipped.begin(), skipped.end(), "glossy_shading"), skipped.end());
 }
 
-TEST_F(SlcGLTest, UnavailableMethodFailsClearly) {
+TEST_F(SlcGLTest, MissingHardwareConservativeRasterFailsClearly) {
+    if (GLAD_GL_NV_conservative_raster || GLAD_GL_INTEL_conservative_rasterization)
+        GTEST_SKIP() << "this driver has hardware conservative rasterization";
     makePlane(8);
     RsmTexel t{{0, 0, 0.5f}, {0, 0, -1}, {1, 1, 1}, {0.5f, 0.5f, 0.5f}, 1.0f, 0.0f, 0.0f};
     makeRsm(1, {t});
     slc::Settings s;
     s.vplSites = 1;
     s.interleave = 1;
-    s.method = slc::Method::Splat;
-    EXPECT_THROW(mSlc->render(inputs({0, 0, 1}), s, mOut.id()), std::invalid_argument);
+    s.method = slc::Method::Clustered;
+    s.conservative = slc::Conservative::Hardware;
+    try {
+        mSlc->render(inputs({0, 0, 1}), s, mOut.id());
+        FAIL() << "no exception";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("conservative"), std::string::npos) << e.what();
+    }
+    s.conservative = slc::Conservative::Auto;  // falls back to the emulation
+    EXPECT_NO_THROW(mSlc->render(inputs({0, 0, 1}), s, mOut.id()));
+    EXPECT_EQ(mSlc->stats().conservative, "gs");
 }
 
 TEST_F(SlcGLTest, EveryModuleProgramCompilesAndLinks) {
