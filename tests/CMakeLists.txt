@@ -10,7 +10,7 @@ target_compile_options(slc_engine_tests PRIVATE ${SLC_WARNINGS})
 gtest_discover_tests(slc_engine_tests DISCOVERY_TIMEOUT 60)
 
 # GL tests (EGL surfaceless on llvmpipe; OSMesa where a test says so).
-add_executable(slc_engine_gltests ContextGLTest.cpp EngineGLTest.cpp SlcSceneGLTest.cpp CliGLTest.cpp TiledGLTest.cpp)
+add_executable(slc_engine_gltests ContextGLTest.cpp EngineGLTest.cpp SlcSceneGLTest.cpp CliGLTest.cpp TiledGLTest.cpp RasterGLTest.cpp)
 target_link_libraries(slc_engine_gltests PRIVATE slc_test_support nlohmann_json::nlohmann_json)
 target_compile_definitions(slc_engine_gltests PRIVATE SLC_RENDER_PATH="$<TARGET_FILE:slc_render>")
 target_compile_options(slc_engine_gltests PRIVATE ${SLC_WARNINGS})

@@ -6,6 +6,7 @@
 //   Filter: on a flat wall, filtered K = 8 is closer to the K = 1 reference than unfiltered; across a depth
 //   edge it does not bleed.
 #include "hand_built_inputs.h"
+#include "vpl_record.h"
 
 #include <slc/shared.h>
 
@@ -71,15 +72,7 @@ TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
     // The VPL records by (class, kind, index) as the GPU stores them.
     std::map<std::tuple<int, bool, int>, SlcVpl> records;
     for (const slc::Vpl& v : vpls) {
-        SlcVpl r{};
-        r.positionKind = vec4(v.position, float(v.glossy ? SLC_KIND_GLOSSY : SLC_KIND_DIFFUSE));
-        r.normalSite = vec4(v.normal, float(v.site));
-        r.wiXi = vec4(v.wi, v.xi);
-        r.fluxRange = vec4(v.flux, v.range);
-        r.albedoAlpha = vec4(v.albedo, v.alpha);
-        r.f0 = vec4(v.f0, 1.0f);
-        r.centerExtent = vec4(v.center, v.glossy ? v.a : v.radius);
-        r.axisB = vec4(v.glossy ? v.axis : v.normal, v.b);
+        const SlcVpl r = slctest::toRecord(v);
         records[{v.interleaveClass, v.glossy, v.classIndex}] = r;
     }
     const glm::mat4 inverseProj = glm::inverse(mProj);
