@@ -9,10 +9,19 @@ target_link_libraries(slc_engine_tests PRIVATE slc_render_app GTest::gtest_main)
 target_compile_options(slc_engine_tests PRIVATE ${SLC_WARNINGS})
 gtest_discover_tests(slc_engine_tests DISCOVERY_TIMEOUT 60)
 
+# The glTF loader (CPU). SLC_SHARED_SCENES: the third-party scenes beside the checkout.
+set(SLC_SHARED_SCENES "${PROJECT_SOURCE_DIR}/../shared/scenes" CACHE PATH "glTF test scenes (../shared/scenes)")
+add_executable(slc_gltf_tests GltfTest.cpp)
+target_link_libraries(slc_gltf_tests PRIVATE slc_engine nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(slc_gltf_tests PRIVATE SLC_SHARED_SCENES="${SLC_SHARED_SCENES}")
+target_compile_options(slc_gltf_tests PRIVATE ${SLC_WARNINGS})
+gtest_discover_tests(slc_gltf_tests DISCOVERY_TIMEOUT 60)
+
 # GL tests (EGL surfaceless on llvmpipe; OSMesa where a test says so).
-add_executable(slc_engine_gltests ContextGLTest.cpp EngineGLTest.cpp SlcSceneGLTest.cpp CliGLTest.cpp TiledGLTest.cpp RasterGLTest.cpp)
+add_executable(slc_engine_gltests ContextGLTest.cpp EngineGLTest.cpp SlcSceneGLTest.cpp CliGLTest.cpp TiledGLTest.cpp RasterGLTest.cpp SceneGLTest.cpp)
 target_link_libraries(slc_engine_gltests PRIVATE slc_test_support nlohmann_json::nlohmann_json)
-target_compile_definitions(slc_engine_gltests PRIVATE SLC_RENDER_PATH="$<TARGET_FILE:slc_render>")
+target_compile_definitions(slc_engine_gltests PRIVATE SLC_RENDER_PATH="$<TARGET_FILE:slc_render>"
+                           SLC_SHARED_SCENES="${SLC_SHARED_SCENES}")
 target_compile_options(slc_engine_gltests PRIVATE ${SLC_WARNINGS})
 add_dependencies(slc_engine_gltests slc_render)
 gtest_discover_tests(slc_engine_gltests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

@@ -1,5 +1,6 @@
 #include "render/renderer.h"
 
+#include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
@@ -71,15 +72,38 @@ void Renderer::setScene(const Scene& scene) {
     mIndices = slc::gl::Buffer("scene indices", indices.size() * sizeof(std::uint32_t), indices.data(), 0);
     glVertexArrayVertexBuffer(mVao.id(), 0, mVertices.id(), 0, sizeof(Vertex));
     glVertexArrayElementBuffer(mVao.id(), mIndices.id());
-    glEnableVertexArrayAttrib(mVao.id(), 0);
-    glEnableVertexArrayAttrib(mVao.id(), 1);
-    glVertexArrayAttribFormat(mVao.id(), 0, 3, GL_FLOAT, GL_FALSE, offsetof(Vertex, position));
-    glVertexArrayAttribFormat(mVao.id(), 1, 3, GL_FLOAT, GL_FALSE, offsetof(Vertex, normal));
-    glVertexArrayAttribBinding(mVao.id(), 0, 0);
-    glVertexArrayAttribBinding(mVao.id(), 1, 0);
+    const std::pair<GLint, std::size_t> attributes[4] = {
+        {3, offsetof(Vertex, position)}, {3, offsetof(Vertex, normal)}, {2, offsetof(Vertex, uv)}, {4, offsetof(Vertex, tangent)}};
+    for (GLuint i = 0; i < 4; ++i) {
+        glEnableVertexArrayAttrib(mVao.id(), i);
+        glVertexArrayAttribFormat(mVao.id(), i, attributes[i].first, GL_FLOAT, GL_FALSE, GLuint(attributes[i].second));
+        glVertexArrayAttribBinding(mVao.id(), i, 0);
+    }
+    mTextures.clear();
+    for (const Texture& t : scene.textures) {
+        const int levels = 1 + int(std::floor(std::log2(double(std::max(t.width, t.height)))));
+        slc::gl::Texture texture("texture '" + t.name + "'", t.srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, t.width, t.height, 0, levels);
+        glTextureSubImage2D(texture.id(), 0, 0, 0, t.width, t.height, GL_RGBA, GL_UNSIGNED_BYTE, t.rgba.data());
+        glGenerateTextureMipmap(texture.id());
+        texture.setFilter(GLenum(t.minFilter), GLenum(t.magFilter));
+        texture.setWrap(GLenum(t.wrapS), GLenum(t.wrapT));
+        mTextures.push_back(std::move(texture));
+    }
+    if (mWhite.id() == 0) {
+        mWhite = slc::gl::Texture("white 1x1", GL_RGBA8, 1, 1);
+        const unsigned char white[4] = {255, 255, 255, 255};
+        glTextureSubImage2D(mWhite.id(), 0, 0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, white);
+    }
 }
 
 void Renderer::ensureTargets(const RenderSettings& s) {
+    // Point lights render six faces into 3 × 2 atlases; re-create the light's targets when that changes.
+    const bool pointAtlas = mScene.light.type == LightKind::Point;
+    if (pointAtlas != mPointAtlas) {
+        mPointAtlas = pointAtlas;
+        mShadowSize = 0;
+        mRsmSize = 0;
+    }
     if (s.size != mSize) {
         mSize = s.size;
         const int w = mSize.x, h = mSize.y;
@@ -96,7 +120,8 @@ void Renderer::ensureTargets(const RenderSettings& s) {
     }
     if (s.shadowSize != mShadowSize) {
         mShadowSize = s.shadowSize;
-        mShadow = slc::gl::Texture("shadow map", GL_DEPTH_COMPONENT32F, mShadowSize, mShadowSize);
+        const glm::ivec2 atlas = mPointAtlas ? glm::ivec2(3, 2) * (mShadowSize / 2) : glm::ivec2(mShadowSize);
+        mShadow = slc::gl::Texture("shadow map", GL_DEPTH_COMPONENT32F, atlas.x, atlas.y);
         mShadow.setFilter(GL_LINEAR, GL_LINEAR);
         glTextureParameteri(mShadow.id(), GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
         glTextureParameteri(mShadow.id(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
@@ -104,12 +129,12 @@ void Renderer::ensureTargets(const RenderSettings& s) {
     }
     if (s.rsmSize != mRsmSize) {
         mRsmSize = s.rsmSize;
-        const int r = mRsmSize;
-        mRsmPosition = slc::gl::Texture("rsm position", GL_RGBA32F, r, r);
-        mRsmNormal = slc::gl::Texture("rsm normal+roughness", GL_RGBA16F, r, r);
-        mRsmFlux = slc::gl::Texture("rsm flux+metallic", GL_RGBA32F, r, r);
-        mRsmBase = slc::gl::Texture("rsm base+specular", GL_RGBA16F, r, r);
-        mRsmDepth = slc::gl::Texture("rsm depth", GL_DEPTH_COMPONENT32F, r, r);
+        const glm::ivec2 r = mPointAtlas ? glm::ivec2(3, 2) * (mRsmSize / 2) : glm::ivec2(mRsmSize);
+        mRsmPosition = slc::gl::Texture("rsm position", GL_RGBA32F, r.x, r.y);
+        mRsmNormal = slc::gl::Texture("rsm normal+roughness", GL_RGBA16F, r.x, r.y);
+        mRsmFlux = slc::gl::Texture("rsm flux+metallic", GL_RGBA32F, r.x, r.y);
+        mRsmBase = slc::gl::Texture("rsm base+specular", GL_RGBA16F, r.x, r.y);
+        mRsmDepth = slc::gl::Texture("rsm depth", GL_DEPTH_COMPONENT32F, r.x, r.y);
         mRsmFbo = slc::gl::Framebuffer("rsm", {mRsmPosition.id(), mRsmNormal.id(), mRsmFlux.id(), mRsmBase.id()},
                                        mRsmDepth.id());
     }
@@ -117,7 +142,7 @@ void Renderer::ensureTargets(const RenderSettings& s) {
 
 void Renderer::setLightUniforms(const slc::gl::Program& program) {
     const Light& light = mScene.light;
-    glUniform1i(program.uniform("lightType"), light.type == slc::LightType::Spot ? 0 : 1);
+    glUniform1i(program.uniform("lightType"), light.type == LightKind::Spot ? 0 : light.type == LightKind::Directional ? 1 : 2);
     glUniform3fv(program.uniform("lightPosition"), 1, glm::value_ptr(light.position));
     const glm::vec3 direction = glm::normalize(light.direction);
     glUniform3fv(program.uniform("lightDirection"), 1, glm::value_ptr(direction));
@@ -126,15 +151,28 @@ void Renderer::setLightUniforms(const slc::gl::Program& program) {
     glUniform2f(program.uniform("lightCone"), std::cos(light.outerAngle), std::cos(light.innerAngle));
 }
 
-void Renderer::drawScene(const slc::gl::Program& program) {
+void Renderer::drawScene(const slc::gl::Program& program, bool shadowCastersOnly) {
     glBindVertexArray(mVao.id());
-    for (const Draw& draw : mDraws) {
+    for (std::size_t i = 0; i < mDraws.size(); ++i) {
+        const Draw& draw = mDraws[i];
+        if (shadowCastersOnly && !mScene.meshes[i].castsShadow) continue;
         const Material& m = mScene.materials[std::size_t(draw.material)];
         glUniform3fv(program.uniform("baseColor"), 1, glm::value_ptr(m.baseColor));
+        glUniform1f(program.uniform("baseAlpha"), m.alpha);
         glUniform1f(program.uniform("metallic"), m.metallic);
-        glUniform1f(program.uniform("roughness"), m.roughness);
+        glUniform1f(program.uniform("roughness"), std::min(m.roughness * mSettings.roughnessScale, 1.0f));
         glUniform1f(program.uniform("specular"), m.specular);
         glUniform3fv(program.uniform("emissive"), 1, glm::value_ptr(m.emissive));
+        glUniform1f(program.uniform("alphaCutoff"), m.alphaMode == AlphaMode::Mask ? m.alphaCutoff : -1.0f);
+        glUniform1f(program.uniform("normalScale"), m.normalTexture.scale);
+        const TextureRef* refs[4] = {&m.baseColorTexture, &m.metallicRoughnessTexture, &m.normalTexture, &m.emissiveTexture};
+        GLint has[4];
+        for (GLuint unit = 0; unit < 4; ++unit) {
+            const int t = refs[unit]->texture;
+            has[unit] = t >= 0 && std::size_t(t) < mTextures.size();
+            glBindTextureUnit(unit, has[unit] ? mTextures[std::size_t(t)].id() : mWhite.id());
+        }
+        glUniform4iv(program.uniform("hasTexture"), 1, has);
         glDrawElementsBaseVertex(GL_TRIANGLES, draw.indexCount, GL_UNSIGNED_INT,
                                  reinterpret_cast<const void*>(std::size_t(draw.firstIndex) * sizeof(std::uint32_t)),
                                  draw.baseVertex);
@@ -151,31 +189,14 @@ FrameTimes Renderer::render(const RenderSettings& s) {
     mProj = camera.projection(float(s.size.x) / float(s.size.y));
     const glm::mat4 viewProj = mProj * mView;
 
-    // Light matrices: spot = a perspective frustum around the outer cone; directional = an orthographic box
-    // around the scene's bounding sphere.
+    computeLightFaces();
     const Light& light = mScene.light;
-    const Bounds bounds = mScene.bounds();
-    const float sceneRadius = std::max(bounds.radius(), 1e-3f);
     const glm::vec3 direction = glm::normalize(light.direction);
-    const glm::vec3 up = std::abs(direction.y) > 0.99f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
-    glm::vec3 lightEye;
-    if (light.type == slc::LightType::Spot) {
-        lightEye = light.position;
-        const float halfFov = std::min(light.outerAngle * 1.05f + 0.01f, 1.45f);
-        const float farDistance = glm::length(bounds.center() - light.position) + sceneRadius;
-        const float nearDistance = std::max(farDistance * 1e-3f, 1e-3f);
-        mLightViewProj = glm::perspective(2.0f * halfFov, 1.0f, nearDistance, farDistance) *
-                         glm::lookAt(light.position, light.position + direction, up);
-        const float t = 2.0f * std::tan(halfFov) / float(s.rsmSize);
-        mRsmTexelArea = t * t;
-    } else {
-        lightEye = bounds.center() - direction * (2.0f * sceneRadius);
-        mLightViewProj = glm::ortho(-sceneRadius, sceneRadius, -sceneRadius, sceneRadius, 0.01f, 4.0f * sceneRadius) *
-                         glm::lookAt(lightEye, bounds.center(), up);
-        const float t = 2.0f * sceneRadius / float(s.rsmSize);
-        mRsmTexelArea = t * t;
-    }
-
+    const Bounds bounds = mScene.bounds();
+    // The RSM's viewer, towards which its normals turn: the light, or a far point against the direction.
+    const glm::vec3 lightEye = light.type == LightKind::Directional
+                                   ? bounds.center() - direction * (2.0f * std::max(bounds.radius(), 1e-3f))
+                                   : light.position;
     glDisable(GL_CULL_FACE);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
@@ -190,32 +211,24 @@ FrameTimes Renderer::render(const RenderSettings& s) {
         glUseProgram(program.id());
         glUniformMatrix4fv(program.uniform("viewProj"), 1, GL_FALSE, glm::value_ptr(viewProj));
         glUniform3fv(program.uniform("viewerPosition"), 1, glm::value_ptr(camera.position));
-        drawScene(program);
+        drawScene(program, false);
     }
     {
         slc::PassTimer::Scope pass(timer, "shadow");
-        glBindFramebuffer(GL_FRAMEBUFFER, mShadowFbo.id());
-        glViewport(0, 0, mShadowSize, mShadowSize);
         glClearNamedFramebufferfi(mShadowFbo.id(), GL_DEPTH_STENCIL, 0, 1.0f, 0);
         const auto& program = mShaders.program(shadowProgram());
         glUseProgram(program.id());
-        glUniformMatrix4fv(program.uniform("viewProj"), 1, GL_FALSE, glm::value_ptr(mLightViewProj));
-        drawScene(program);
+        renderFaces(program, mShadowFbo.id(), glm::ivec2(mShadow.width(), mShadow.height()), false, lightEye);
     }
     if (s.indirect) {
         slc::PassTimer::Scope pass(timer, "rsm");
-        glBindFramebuffer(GL_FRAMEBUFFER, mRsmFbo.id());
-        glViewport(0, 0, mRsmSize, mRsmSize);
         const float zero[4] = {0, 0, 0, 0};
         for (int i = 0; i < 4; ++i) glClearNamedFramebufferfv(mRsmFbo.id(), GL_COLOR, i, zero);
         glClearNamedFramebufferfi(mRsmFbo.id(), GL_DEPTH_STENCIL, 0, 1.0f, 0);
         const auto& program = mShaders.program(rsmProgram());
         glUseProgram(program.id());
-        glUniformMatrix4fv(program.uniform("viewProj"), 1, GL_FALSE, glm::value_ptr(mLightViewProj));
-        glUniform3fv(program.uniform("viewerPosition"), 1, glm::value_ptr(lightEye));
-        glUniform1f(program.uniform("rsmTexelArea"), mRsmTexelArea);
         setLightUniforms(program);
-        drawScene(program);
+        renderFaces(program, mRsmFbo.id(), glm::ivec2(mRsmPosition.width(), mRsmPosition.height()), true, lightEye);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT);
@@ -231,7 +244,15 @@ FrameTimes Renderer::render(const RenderSettings& s) {
         glBindImageTexture(0, mDirect.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
         const glm::mat4 inverseViewProj = glm::inverse(viewProj);
         glUniformMatrix4fv(program.uniform("inverseViewProj"), 1, GL_FALSE, glm::value_ptr(inverseViewProj));
-        glUniformMatrix4fv(program.uniform("lightViewProj"), 1, GL_FALSE, glm::value_ptr(mLightViewProj));
+        glm::mat4 faceViewProj[6];
+        glm::vec4 faceRect[6];
+        for (std::size_t f = 0; f < mFaces.size(); ++f) {
+            faceViewProj[f] = mFaces[f].viewProj;
+            faceRect[f] = mFaces[f].rect;
+        }
+        glUniformMatrix4fv(program.uniform("lightFaceViewProj"), GLsizei(mFaces.size()), GL_FALSE, glm::value_ptr(faceViewProj[0]));
+        glUniform4fv(program.uniform("lightFaceRect"), GLsizei(mFaces.size()), glm::value_ptr(faceRect[0]));
+        glUniform1i(program.uniform("lightFaceCount"), GLint(mFaces.size()));
         glUniform3fv(program.uniform("cameraPosition"), 1, glm::value_ptr(camera.position));
         glUniform2i(program.uniform("size"), s.size.x, s.size.y);
         glUniform1f(program.uniform("shadowBias"), 2e-4f);
@@ -253,8 +274,9 @@ FrameTimes Renderer::render(const RenderSettings& s) {
         in.rsm[1] = mRsmNormal.id();
         in.rsm[2] = mRsmFlux.id();
         in.rsm[3] = mRsmBase.id();
-        in.rsmSize = {mRsmSize, mRsmSize};
-        in.light.type = light.type;
+        in.rsmSize = {mRsmPosition.width(), mRsmPosition.height()};
+        // The module needs only where ω_i points: towards a position (spot, point) or against a direction.
+        in.light.type = light.type == LightKind::Directional ? slc::LightType::Directional : slc::LightType::Spot;
         in.light.position = light.position;
         in.light.direction = direction;
         in.sceneVplKinds = mScene.vplKinds();
@@ -300,6 +322,64 @@ FrameTimes Renderer::render(const RenderSettings& s) {
     for (const slc::PassTime& p : times.passes)
         if (p.name.find('.') == std::string::npos) times.totalMs += p.ms;
     return times;
+}
+
+void Renderer::computeLightFaces() {
+    const Light& light = mScene.light;
+    const Bounds bounds = mScene.bounds();
+    const float sceneRadius = std::max(bounds.radius(), 1e-3f);
+    const glm::vec3 direction = glm::normalize(light.direction);
+    auto upFor = [](const glm::vec3& d) { return std::abs(d.y) > 0.99f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0); };
+    mFaces.clear();
+    const float farDistance = glm::length(bounds.center() - light.position) + sceneRadius;
+    const float nearDistance = std::max(farDistance * 1e-3f, 1e-3f);
+    if (light.type == LightKind::Spot) {
+        // A perspective frustum around the outer cone.
+        const float halfFov = std::min(light.outerAngle * 1.05f + 0.01f, 1.45f);
+        LightFace f;
+        f.viewProj = glm::perspective(2.0f * halfFov, 1.0f, nearDistance, farDistance) *
+                     glm::lookAt(light.position, light.position + direction, upFor(direction));
+        f.axis = direction;
+        mFaces.push_back(f);
+        const float t = 2.0f * std::tan(halfFov) / float(mSettings.rsmSize);
+        mFaceTexelArea = t * t;
+    } else if (light.type == LightKind::Directional) {
+        // An orthographic box around the scene's bounding sphere.
+        const glm::vec3 eye = bounds.center() - direction * (2.0f * sceneRadius);
+        LightFace f;
+        f.viewProj = glm::ortho(-sceneRadius, sceneRadius, -sceneRadius, sceneRadius, 0.01f, 4.0f * sceneRadius) *
+                     glm::lookAt(eye, bounds.center(), upFor(direction));
+        f.axis = direction;
+        mFaces.push_back(f);
+        const float t = 2.0f * sceneRadius / float(mSettings.rsmSize);
+        mFaceTexelArea = t * t;
+    } else {
+        // A cube: six 90° faces in a 3 × 2 atlas.
+        const glm::vec3 axes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+        for (int i = 0; i < 6; ++i) {
+            LightFace f;
+            f.axis = axes[i];
+            f.viewProj = glm::perspective(glm::half_pi<float>(), 1.0f, nearDistance, farDistance) *
+                         glm::lookAt(light.position, light.position + axes[i], upFor(axes[i]));
+            f.rect = glm::vec4(float(i % 3) / 3.0f, float(i / 3) / 2.0f, 1.0f / 3.0f, 0.5f);
+            mFaces.push_back(f);
+        }
+        const float t = 2.0f / float(mSettings.rsmSize / 2);
+        mFaceTexelArea = t * t;
+    }
+}
+
+void Renderer::renderFaces(const slc::gl::Program& program, GLuint fbo, glm::ivec2 atlas, bool rsm, const glm::vec3& viewer) {
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glUniform3fv(program.uniform("viewerPosition"), 1, glm::value_ptr(viewer));
+    if (rsm) glUniform1f(program.uniform("rsmTexelArea"), mFaceTexelArea);
+    for (const LightFace& face : mFaces) {
+        glViewport(GLint(face.rect.x * float(atlas.x)), GLint(face.rect.y * float(atlas.y)), GLsizei(face.rect.z * float(atlas.x)),
+                   GLsizei(face.rect.w * float(atlas.y)));
+        glUniformMatrix4fv(program.uniform("viewProj"), 1, GL_FALSE, glm::value_ptr(face.viewProj));
+        if (rsm) glUniform3fv(program.uniform("rsmFaceAxis"), 1, glm::value_ptr(face.axis));
+        drawScene(program, true);
+    }
 }
 
 ImageF Renderer::readRgb(GLuint texture, int width, int height) {

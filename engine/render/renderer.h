@@ -30,9 +30,17 @@ struct RenderSettings {
     glm::ivec2 size{960, 540};
     float exposure = 1.0f;
     bool indirect = true;     // run the SLC module at all
-    int shadowSize = 2048;
-    int rsmSize = 512;
+    int shadowSize = 2048;    // spot and directional: S × S; point lights: a 3 × 2 atlas of (S/2)² faces
+    int rsmSize = 512;        // likewise for the RSM
+    float roughnessScale = 1.0f;  // multiplies every material's roughness (clamped to 1)
     slc::Settings slc;
+};
+
+// The light's shadow-map / RSM faces: one for spot and directional lights, six (a cube) for point lights.
+struct LightFace {
+    glm::mat4 viewProj{1.0f};
+    glm::vec3 axis{0.0f, 0.0f, -1.0f};   // the face's forward direction
+    glm::vec4 rect{0, 0, 1, 1};          // offset and size in atlas UV
 };
 
 struct FrameTimes {
@@ -72,7 +80,7 @@ public:
     std::vector<unsigned char> readDisplay();  // RGBA8
     GLuint displayTexture() const { return mDisplay.id(); }
 
-    glm::mat4 lightViewProj() const { return mLightViewProj; }
+    const std::vector<LightFace>& lightFaces() const { return mFaces; }
     // The module inputs of the last frame and its output texture, so that tests and benchmarks can rerun
     // the module alone (other seeds, methods) on the same G-buffer and RSM.
     const slc::FrameInputs& slcInputs() const { return mSlcInputs; }
@@ -80,7 +88,9 @@ public:
 
 private:
     void ensureTargets(const RenderSettings& settings);
-    void drawScene(const slc::gl::Program& program);
+    void drawScene(const slc::gl::Program& program, bool shadowCastersOnly);
+    void computeLightFaces();
+    void renderFaces(const slc::gl::Program& program, GLuint fbo, glm::ivec2 atlas, bool rsm, const glm::vec3& viewer);
     void setLightUniforms(const slc::gl::Program& program);
     ImageF readRgb(GLuint texture, int width, int height);
 
@@ -99,11 +109,15 @@ private:
     slc::gl::VertexArray mVao;
     glm::ivec2 mSize{0, 0};
     int mShadowSize = 0, mRsmSize = 0;
+    bool mPointAtlas = false;
     slc::gl::Texture mNormal, mBase, mEmissive, mDepth, mDirect, mIrradiance, mFinal, mIndirect, mDisplay;
     slc::gl::Texture mShadow, mRsmPosition, mRsmNormal, mRsmFlux, mRsmBase, mRsmDepth;
     slc::gl::Framebuffer mGbufferFbo, mShadowFbo, mRsmFbo;
-    glm::mat4 mView{1.0f}, mProj{1.0f}, mLightViewProj{1.0f};
-    float mRsmTexelArea = 0.0f;
+    glm::mat4 mView{1.0f}, mProj{1.0f};
+    std::vector<LightFace> mFaces;
+    float mFaceTexelArea = 0.0f;   // at RSM resolution, on the face plane at distance 1 (or world area)
+    std::vector<slc::gl::Texture> mTextures;  // the scene's, in Scene::textures order
+    slc::gl::Texture mWhite;                  // stands in for absent textures
     slc::FrameInputs mSlcInputs;
 };
 

@@ -2,10 +2,20 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace engine {
+
+const char* toString(LightKind kind) {
+    switch (kind) {
+    case LightKind::Spot: return "spot";
+    case LightKind::Directional: return "directional";
+    case LightKind::Point: return "point";
+    }
+    return "?";
+}
 
 glm::mat4 Camera::view() const { return glm::lookAt(position, target, up); }
 glm::mat4 Camera::projection(float aspect) const { return glm::perspective(yfov, aspect, znear, zfar); }
@@ -28,7 +38,9 @@ slc::VplKinds Scene::vplKinds() const {
     for (const Mesh& mesh : meshes) {
         const Material& m = materials.at(std::size_t(mesh.material));
         glossy = glossy || m.specular > 0.0f || m.metallic > 0.0f;
-        const glm::vec3 rho = m.baseColor * (1.0f - m.metallic);
+        // A metallic-roughness texture can lower metallic below its factor: then ρ may be non-zero anywhere.
+        const float leastMetallic = m.metallicRoughnessTexture.texture >= 0 ? 0.0f : m.metallic;
+        const glm::vec3 rho = m.baseColor * (1.0f - leastMetallic);
         diffuse = diffuse || rho.x > 0.0f || rho.y > 0.0f || rho.z > 0.0f;
     }
     if (glossy && diffuse) return slc::VplKinds::All;
@@ -39,7 +51,8 @@ Mesh makeQuad(const glm::vec3& corner, const glm::vec3& edgeU, const glm::vec3& 
     Mesh mesh;
     mesh.material = material;
     const glm::vec3 n = glm::normalize(glm::cross(edgeU, edgeV));
-    mesh.vertices = {{corner, n}, {corner + edgeU, n}, {corner + edgeU + edgeV, n}, {corner + edgeV, n}};
+    mesh.vertices = {{corner, n, {0, 0}}, {corner + edgeU, n, {1, 0}}, {corner + edgeU + edgeV, n, {1, 1}}, {corner + edgeV, n, {0, 1}}};
+    for (Vertex& v : mesh.vertices) v.tangent = glm::vec4(glm::normalize(edgeU), 1.0f);
     mesh.indices = {0, 1, 2, 0, 2, 3};
     return mesh;
 }
@@ -93,7 +106,7 @@ Mesh makeTorus(const glm::vec3& center, const glm::vec3& axis, float majorRadius
         for (int j = 0; j <= sides; ++j) {
             const float theta = tau * float(j) / float(sides);
             const glm::vec3 n = std::cos(theta) * radial + std::sin(theta) * a;
-            mesh.vertices.push_back({center + majorRadius * radial + minorRadius * n, n});
+            mesh.vertices.push_back({center + majorRadius * radial + minorRadius * n, n, {float(i) / float(segments), float(j) / float(sides)}});
         }
     }
     const int row = sides + 1;
@@ -115,7 +128,7 @@ Mesh makeBand(const glm::vec3& base, float radius, float thickness, float height
             const float phi = tau * float(i) / float(segments);
             const glm::vec3 radial(std::cos(phi), 0.0f, std::sin(phi));
             const glm::vec3 n = radialNormal ? radial * normalSign.x : up;
-            mesh.vertices.push_back({base + r * radial + y * up, n});
+            mesh.vertices.push_back({base + r * radial + y * up, n, {float(i) / float(segments), y}});
         }
     };
     const float inner = radius - thickness;
@@ -143,6 +156,66 @@ Mesh makeBand(const glm::vec3& base, float radius, float thickness, float height
 }
 
 std::vector<std::string> builtinSceneNames() { return {"room", "caustic", "diffuse"}; }
+
+Camera frameCamera(const Bounds& bounds) {
+    Camera c;
+    const float r = std::max(bounds.radius(), 1e-3f);
+    c.target = bounds.center();
+    c.position = c.target + glm::vec3(0.0f, 0.35f, 1.0f) * (r * 2.2f);
+    c.yfov = 0.8f;
+    c.znear = r * 0.01f;
+    c.zfar = r * 10.0f;
+    return c;
+}
+
+Light frameLight(const Bounds& bounds) {
+    Light l;
+    const float r = std::max(bounds.radius(), 1e-3f);
+    l.type = LightKind::Spot;
+    l.position = bounds.center() + glm::vec3(0.6f, 1.6f, 1.2f) * r;
+    l.direction = glm::normalize(bounds.center() - l.position);
+    l.innerAngle = 0.6f;
+    l.outerAngle = 0.8f;
+    // About 3 W/m² at the scene's centre, whatever its scale.
+    l.intensity = 3.0f * glm::dot(l.position - bounds.center(), l.position - bounds.center());
+    return l;
+}
+
+void generateTangents(Mesh& mesh) {
+    std::vector<glm::vec3> tangents(mesh.vertices.size(), glm::vec3(0.0f)), bitangents(mesh.vertices.size(), glm::vec3(0.0f));
+    for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
+        const std::uint32_t a = mesh.indices[i], b = mesh.indices[i + 1], c = mesh.indices[i + 2];
+        const glm::vec3 e1 = mesh.vertices[b].position - mesh.vertices[a].position;
+        const glm::vec3 e2 = mesh.vertices[c].position - mesh.vertices[a].position;
+        const glm::vec2 d1 = mesh.vertices[b].uv - mesh.vertices[a].uv, d2 = mesh.vertices[c].uv - mesh.vertices[a].uv;
+        const float det = d1.x * d2.y - d2.x * d1.y;
+        if (std::abs(det) < 1e-20f) continue;
+        const glm::vec3 t = (e1 * d2.y - e2 * d1.y) / det, bt = (e2 * d1.x - e1 * d2.x) / det;
+        for (std::uint32_t v : {a, b, c}) {
+            tangents[v] += t;
+            bitangents[v] += bt;
+        }
+    }
+    for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
+        const glm::vec3 n = mesh.vertices[v].normal;
+        glm::vec3 t = tangents[v] - n * glm::dot(n, tangents[v]);
+        if (glm::dot(t, t) < 1e-20f) {  // no UV gradient: any vector across the normal
+            t = glm::cross(std::abs(n.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0), n);
+        }
+        t = glm::normalize(t);
+        const float sign = glm::dot(glm::cross(n, t), bitangents[v]) < 0.0f ? -1.0f : 1.0f;
+        mesh.vertices[v].tangent = glm::vec4(t, sign);
+    }
+}
+
+Scene loadScene(const std::string& nameOrPath) {
+    auto endsWith = [&](const char* suffix) {
+        const std::string s(suffix);
+        return nameOrPath.size() >= s.size() && nameOrPath.compare(nameOrPath.size() - s.size(), s.size(), s) == 0;
+    };
+    if (endsWith(".gltf") || endsWith(".glb") || endsWith(".GLTF") || endsWith(".GLB")) return loadGltf(nameOrPath);
+    return makeBuiltinScene(nameOrPath);
+}
 
 namespace {
 
@@ -176,7 +249,7 @@ Scene makeRoom(bool allDiffuse) {
     s.meshes.push_back(makeQuad({w, 0, -w}, {0, 0, 2 * w}, {0, h, 0}, green));               // right, -x
     s.meshes.push_back(makeTorus({0.2f, 0.62f, -0.6f}, {0.0f, 0.0f, 1.0f}, 0.5f, 0.12f, gold));
 
-    s.light.type = slc::LightType::Spot;
+    s.light.type = LightKind::Spot;
     s.light.position = {-0.9f, 2.85f, 1.2f};
     s.light.direction = glm::normalize(glm::vec3(0.2f, 0.0f, -0.6f) - s.light.position);
     s.light.color = {1.0f, 0.93f, 0.82f};
@@ -203,7 +276,7 @@ Scene makeCaustic() {
     s.meshes.push_back(makeQuad({-e, 0, e}, {2 * e, 0, 0}, {0, 0, -2 * e}, 0));
     s.meshes.push_back(makeBand({0.0f, 0.0f, 0.0f}, 1.0f, 0.04f, 0.35f, 1));
 
-    s.light.type = slc::LightType::Spot;
+    s.light.type = LightKind::Spot;
     s.light.position = {-3.2f, 1.6f, 0.0f};
     s.light.direction = glm::normalize(glm::vec3(0.3f, 0.1f, 0.0f) - s.light.position);
     s.light.color = {1.0f, 0.95f, 0.88f};

@@ -14,6 +14,15 @@ namespace engine {
 
 // glTF 2.0 metallic-roughness plus KHR_materials_specular's factor (1 = glTF default; 0 makes a purely
 // Lambertian surface). GGX α = roughness², clamped to [SLC_ALPHA_MIN, 1] where it is used.
+enum class AlphaMode { Opaque, Mask, Blend };
+
+// A texture reference: an index into Scene::textures (−1 = none) and its sampler.
+struct TextureRef {
+    int texture = -1;
+    int texCoord = 0;       // only TEXCOORD_0 is loaded; other sets fall back to it with a warning
+    float scale = 1.0f;     // normal map scale
+};
+
 struct Material {
     std::string name;
     glm::vec3 baseColor{1.0f};
@@ -21,11 +30,27 @@ struct Material {
     float roughness = 1.0f;
     float specular = 1.0f;
     glm::vec3 emissive{0.0f};
+    float alpha = 1.0f;
+    AlphaMode alphaMode = AlphaMode::Opaque;
+    float alphaCutoff = 0.5f;
+    TextureRef baseColorTexture, metallicRoughnessTexture, normalTexture, emissiveTexture;
+};
+
+// 8-bit RGBA pixels, top row first, with the glTF sampler's GL enums.
+struct Texture {
+    std::string name;
+    int width = 0, height = 0;
+    std::vector<unsigned char> rgba;
+    bool srgb = false;  // base colour and emissive textures are sRGB-encoded
+    int wrapS = 0x2901, wrapT = 0x2901;          // GL_REPEAT
+    int minFilter = 0x2703, magFilter = 0x2601;  // GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR
 };
 
 struct Vertex {
     glm::vec3 position;
     glm::vec3 normal;
+    glm::vec2 uv{0.0f};
+    glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};  // xyz world tangent, w = bitangent sign
 };
 
 struct Mesh {
@@ -33,13 +58,18 @@ struct Mesh {
     std::vector<Vertex> vertices;       // world space
     std::vector<std::uint32_t> indices; // triangles
     int material = 0;
+    // False for the emitter that stands in for the scene light: it is kept out of the shadow map and the RSM.
+    bool castsShadow = true;
 };
 
 // Spot lights: radiant intensity `intensity`·colour (W/sr) on the axis, full inside `innerAngle`, falling
-// smoothly to 0 at `outerAngle` (half-angles, radians). Directional lights: irradiance `intensity`·colour
-// (W/m²) on a plane facing the light.
+// smoothly to 0 at `outerAngle` (half-angles, radians). Point lights: `intensity`·colour W/sr in every
+// direction. Directional lights: irradiance `intensity`·colour (W/m²) on a plane facing the light.
+enum class LightKind { Spot, Directional, Point };
+const char* toString(LightKind kind);
+
 struct Light {
-    slc::LightType type = slc::LightType::Spot;
+    LightKind type = LightKind::Spot;
     glm::vec3 position{0.0f, 2.0f, 0.0f};
     glm::vec3 direction{0.0f, -1.0f, 0.0f};
     glm::vec3 color{1.0f};
@@ -71,8 +101,10 @@ struct Scene {
     std::string name;
     std::vector<Material> materials;
     std::vector<Mesh> meshes;
+    std::vector<Texture> textures;
     Light light;
     Camera camera;
+    std::vector<std::string> log;   // what the loader decided and why (chosen light, fallbacks, warnings)
 
     Bounds bounds() const;
     std::size_t triangleCount() const;
@@ -83,6 +115,16 @@ struct Scene {
 
 // Built-in scenes: "room" (default), "caustic", "diffuse". Throws std::invalid_argument for other names.
 Scene makeBuiltinScene(const std::string& name);
+// A glTF 2.0 file (.gltf or .glb). Throws std::runtime_error naming the file and the element at fault.
+Scene loadGltf(const std::string& path);
+// A built-in name, or a path ending in .gltf / .glb.
+Scene loadScene(const std::string& nameOrPath);
+// Lights and cameras that frame a scene: used when a file has none.
+Camera frameCamera(const Bounds& bounds);
+Light frameLight(const Bounds& bounds);
+// Tangents for meshes whose material has a normal map but no TANGENT attribute (per-triangle UV gradients,
+// accumulated per vertex, Gram–Schmidt against the normal).
+void generateTangents(Mesh& mesh);
 std::vector<std::string> builtinSceneNames();
 
 // Geometry helpers for procedural and test scenes (world space, outward normals unless `inward`).

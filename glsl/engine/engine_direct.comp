@@ -14,21 +14,39 @@ layout(binding = 3) uniform sampler2D gbufferDepth;
 layout(binding = 4) uniform sampler2DShadow shadowMap;
 
 uniform mat4 inverseViewProj;
-uniform mat4 lightViewProj;
+// Shadow-map faces: one for spot and directional lights; six for point lights (+x, −x, +y, −y, +z, −z),
+// packed in a 3 × 2 atlas. Rect = (offset, size) of the face in atlas UV.
+uniform mat4 lightFaceViewProj[6];
+uniform vec4 lightFaceRect[6];
+uniform int lightFaceCount;
 uniform vec3 cameraPosition;
 uniform ivec2 size;
 uniform float shadowBias;   // in shadow-map depth units, scaled by the slope
 
+int faceOf(vec3 x) {
+    if (lightFaceCount == 1) return 0;
+    vec3 d = x - lightPosition, a = abs(d);
+    if (a.x >= a.y && a.x >= a.z) return d.x >= 0.0 ? 0 : 1;
+    if (a.y >= a.z) return d.y >= 0.0 ? 2 : 3;
+    return d.z >= 0.0 ? 4 : 5;
+}
+
 float shadowFactor(vec3 x, vec3 n, vec3 l) {
-    vec4 clip = lightViewProj * vec4(x + n * 0.002, 1.0);
+    int face = faceOf(x);
+    vec4 clip = lightFaceViewProj[face] * vec4(x + n * 0.002, 1.0);
     vec3 p = clip.xyz / clip.w * 0.5 + 0.5;
-    if (any(lessThan(p, vec3(0.0))) || any(greaterThan(p, vec3(1.0)))) return lightType == 0 ? 0.0 : 1.0;
+    if (any(lessThan(p, vec3(0.0))) || any(greaterThan(p, vec3(1.0))))
+        return lightType == ENGINE_LIGHT_DIRECTIONAL ? 1.0 : 0.0;
     float slope = clamp(sqrt(max(1.0 - dot(n, l) * dot(n, l), 0.0)) / max(dot(n, l), 0.05), 0.0, 20.0);
     float reference = p.z - shadowBias * (1.0 + slope);
     vec2 texel = 1.0 / vec2(textureSize(shadowMap, 0));
+    vec4 rect = lightFaceRect[face];
+    vec2 lo = rect.xy + texel * 0.5, hi = rect.xy + rect.zw - texel * 0.5;
+    vec2 centre = rect.xy + p.xy * rect.zw;
     float lit = 0.0;
     for (int y = -1; y <= 1; ++y)
-        for (int x2 = -1; x2 <= 1; ++x2) lit += texture(shadowMap, vec3(p.xy + vec2(x2, y) * texel, reference));
+        for (int x2 = -1; x2 <= 1; ++x2)
+            lit += texture(shadowMap, vec3(clamp(centre + vec2(x2, y) * texel, lo, hi), reference));
     return lit / 9.0;
 }
 

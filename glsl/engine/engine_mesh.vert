@@ -1,14 +1,20 @@
 // Shared vertex stage of the G-buffer, shadow-map and RSM passes: world-space vertices, one matrix.
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
+layout(location = 2) in vec2 inUv;
+layout(location = 3) in vec4 inTangent;
 
 uniform mat4 viewProj;
 
 out vec3 worldPosition;
 out vec3 worldNormal;
+out vec2 uv;
+out vec4 worldTangent;
 
 void main() {
     worldPosition = inPosition;
     worldNormal = inNormal;
+    uv = inUv;
+    worldTangent = inTangent;
     gl_Position = viewProj * vec4(inPosition, 1.0);
 }

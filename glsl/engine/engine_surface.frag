@@ -3,44 +3,93 @@
 //   ENGINE_RSM      reflective shadow map: 0 = position + 1, 1 = normal + roughness, 2 = flux + metallic,
 //                   3 = base colour + specular (the layout slc::FrameInputs::rsm documents)
 //   ENGINE_DEPTH    shadow map: depth only
+// Materials are glTF metallic-roughness: factors times textures (base colour and emissive sRGB, decoded by
+// the sampler; metallic in B and roughness in G), tangent-space normal maps, alpha MASK.
 // Surfaces are two-sided: the normal is turned towards the viewer (the camera, or the light for the RSM).
 #include "engine/engine_light.glsl"
 
 in vec3 worldPosition;
 in vec3 worldNormal;
+in vec2 uv;
+in vec4 worldTangent;
 
 uniform vec3 viewerPosition;      // camera or light position; for directional lights a far point
 uniform vec3 baseColor;
+uniform float baseAlpha;
 uniform float metallic;
 uniform float roughness;
 uniform float specular;
 uniform vec3 emissive;
+uniform float alphaCutoff;        // < 0: opaque
+uniform float normalScale;
+uniform ivec4 hasTexture;         // base colour, metallic-roughness, normal, emissive
+
+layout(binding = 0) uniform sampler2D baseColorTexture;
+layout(binding = 1) uniform sampler2D metallicRoughnessTexture;
+layout(binding = 2) uniform sampler2D normalTexture;
+layout(binding = 3) uniform sampler2D emissiveTexture;
+
+struct EngineSurface {
+    vec3 base;
+    float alpha, metallic, roughness;
+    vec3 normal;
+    vec3 emissive;
+};
+
+EngineSurface engineSurface(vec3 towardsViewer) {
+    EngineSurface s;
+    vec4 b = hasTexture.x != 0 ? texture(baseColorTexture, uv) : vec4(1.0);
+    s.base = baseColor * b.rgb;
+    s.alpha = baseAlpha * b.a;
+    vec4 mr = hasTexture.y != 0 ? texture(metallicRoughnessTexture, uv) : vec4(1.0);
+    s.metallic = clamp(metallic * mr.b, 0.0, 1.0);
+    s.roughness = clamp(roughness * mr.g, 0.0, 1.0);
+    vec3 n = normalize(worldNormal);
+    if (dot(n, towardsViewer) < 0.0) n = -n;
+    if (hasTexture.z != 0) {
+        vec3 t = worldTangent.xyz - n * dot(n, worldTangent.xyz);
+        if (dot(t, t) > 1e-12) {
+            t = normalize(t);
+            vec3 bt = cross(n, t) * (worldTangent.w < 0.0 ? -1.0 : 1.0);
+            vec3 m = texture(normalTexture, uv).xyz * 2.0 - 1.0;
+            m.xy *= normalScale;
+            vec3 mapped = normalize(t * m.x + bt * m.y + n * max(m.z, 1e-4));
+            n = dot(mapped, towardsViewer) > 0.0 ? mapped : n;
+        }
+    }
+    s.normal = n;
+    s.emissive = emissive * (hasTexture.w != 0 ? texture(emissiveTexture, uv).rgb : vec3(1.0));
+    return s;
+}
 
 #if defined(ENGINE_DEPTH)
-void main() {}
+void main() {
+    if (alphaCutoff >= 0.0 && engineSurface(vec3(0.0, 0.0, 1.0)).alpha < alphaCutoff) discard;
+}
 #elif defined(ENGINE_RSM)
-uniform float rsmTexelArea;   // spot: texel area on the plane at distance 1; directional: world area
+uniform float rsmTexelArea;   // spot and point: texel area on the face plane at distance 1; directional: world area
+uniform vec3 rsmFaceAxis;     // the face's forward axis (spot: the light direction)
 layout(location = 0) out vec4 outPosition;
 layout(location = 1) out vec4 outNormal;
 layout(location = 2) out vec4 outFlux;
 layout(location = 3) out vec4 outBase;
 void main() {
-    vec3 n = normalize(worldNormal);
-    if (dot(n, engineTowardsLight(worldPosition)) < 0.0) n = -n;
+    EngineSurface s = engineSurface(engineTowardsLight(worldPosition));
+    if (alphaCutoff >= 0.0 && s.alpha < alphaCutoff) discard;
     outPosition = vec4(worldPosition, 1.0);
-    outNormal = vec4(n, roughness);
-    outFlux = vec4(engineTexelFlux(worldPosition, rsmTexelArea), metallic);
-    outBase = vec4(baseColor, specular);
+    outNormal = vec4(s.normal, s.roughness);
+    outFlux = vec4(engineTexelFlux(worldPosition, rsmTexelArea, rsmFaceAxis), s.metallic);
+    outBase = vec4(s.base, specular);
 }
 #else
 layout(location = 0) out vec4 outNormal;
 layout(location = 1) out vec4 outBase;
 layout(location = 2) out vec4 outEmissive;
 void main() {
-    vec3 n = normalize(worldNormal);
-    if (dot(n, viewerPosition - worldPosition) < 0.0) n = -n;
-    outNormal = vec4(n, roughness);
-    outBase = vec4(baseColor, metallic);
-    outEmissive = vec4(emissive, specular);
+    EngineSurface s = engineSurface(normalize(viewerPosition - worldPosition));
+    if (alphaCutoff >= 0.0 && s.alpha < alphaCutoff) discard;
+    outNormal = vec4(s.normal, s.roughness);
+    outBase = vec4(s.base, s.metallic);
+    outEmissive = vec4(s.emissive, specular);
 }
 #endif

@@ -55,6 +55,26 @@ json dumpVpls(const std::vector<slc::Vpl>& vpls, float delta, int interleave) {
     return {{"delta", delta}, {"interleave", interleave}, {"vpls", std::move(list)}};
 }
 
+void applyOverrides(const Options& o, engine::Scene& scene) {
+    if (o.cameraGiven) {
+        scene.camera.position = o.cameraPosition;
+        scene.camera.target = o.cameraPosition + glm::normalize(o.cameraDirection);
+        const glm::vec3 d = glm::normalize(o.cameraDirection);
+        scene.camera.up = std::abs(d.y) > 0.99f ? glm::vec3(0, 0, -1) : glm::vec3(0, 1, 0);
+        if (o.cameraYfovDegrees > 0.0f) scene.camera.yfov = glm::radians(o.cameraYfovDegrees);
+        scene.log.push_back("camera: from --camera");
+    }
+    if (o.lightGiven) {
+        scene.light.type = o.lightType == "spot" ? engine::LightKind::Spot
+                           : o.lightType == "directional" ? engine::LightKind::Directional : engine::LightKind::Point;
+        scene.light.position = o.lightPosition;
+        if (glm::length(o.lightDirection) > 0.0f) scene.light.direction = glm::normalize(o.lightDirection);
+        scene.light.color = o.lightColor;
+        scene.light.intensity = o.lightIntensity;
+        scene.log.push_back("light: from --light");
+    }
+}
+
 double median(std::vector<double> values) {
     std::sort(values.begin(), values.end());
     const std::size_t n = values.size();
@@ -70,7 +90,9 @@ int run(const Options& o) {
         slc::gl::DebugOutput debug([](GLenum type, GLenum, const std::string& message) {
             if (type == GL_DEBUG_TYPE_ERROR) std::cerr << "slc_render: GL error: " << message << "\n";
         });
-        engine::Scene scene = engine::makeBuiltinScene(o.scene);
+        engine::Scene scene = engine::loadScene(o.scene);
+        applyOverrides(o, scene);
+        for (const std::string& line : scene.log) std::cerr << "slc_render: " << line << "\n";
         engine::Renderer renderer(o.timing);
         renderer.setScene(scene);
 
@@ -79,6 +101,7 @@ int run(const Options& o) {
         settings.exposure = o.exposure;
         settings.rsmSize = o.rsmSize;
         settings.shadowSize = o.shadowSize;
+        settings.roughnessScale = o.roughnessScale;
         settings.slc = o.slc;
 
         std::vector<std::string> order;
@@ -151,6 +174,8 @@ int run(const Options& o) {
                 {"exposure", o.exposure},
                 {"skipped_passes", stats.skippedPasses},
                 {"triangles", scene.triangleCount()},
+                {"light", engine::toString(scene.light.type)},
+                {"roughness_scale", o.roughnessScale},
                 {"scene_bounds", {{"min", vec(bounds.min)}, {"max", vec(bounds.max)}}},
             };
             if (!stats.conservative.empty()) stats_json["conservative"] = stats.conservative;

@@ -17,7 +17,11 @@ std::string usage() {
 Renders one scene headless with one-bounce indirect light from VPLs (stochastic light culling).
 
 Scene and output
-  --scene NAME|FILE        built-in scene (room, caustic, diffuse) or a glTF file [room]
+  --scene NAME|FILE        built-in scene (room, caustic, diffuse) or a glTF 2.0 file (.gltf, .glb) [room]
+  --camera X,Y,Z,DX,DY,DZ[,FOV]   camera position, view direction, vertical field of view in degrees
+  --light TYPE,X,Y,Z,DX,DY,DZ,R,G,B,I   light: spot|directional|point, position, direction, colour,
+                           intensity (W/sr; directional: W/m^2); spot cones are kept from the scene
+  --roughness-scale S      multiply every material's roughness by S [1]
   --size WxH               output size in pixels [960x540]
   --out FILE.exr           final linear radiance (32-bit float R G B)
   --png FILE.png           tonemapped image
@@ -86,6 +90,27 @@ glm::ivec2 parseSize(const std::string& flag, const std::string& text) {
     return {int(w), int(h)};
 }
 
+std::vector<float> parseNumbers(const std::string& flag, const std::string& text, std::size_t least, std::size_t most) {
+    std::vector<float> out;
+    std::size_t start = 0;
+    while (start <= text.size()) {
+        const std::size_t comma = text.find(',', start);
+        const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        errno = 0;
+        char* end = nullptr;
+        const float v = std::strtof(item.c_str(), &end);
+        if (item.empty() || *end != '\0' || errno != 0 || !std::isfinite(v))
+            throw UsageError(flag + ": '" + item + "' is not a finite number (in '" + text + "')");
+        out.push_back(v);
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    if (out.size() < least || out.size() > most)
+        throw UsageError(flag + ": expected " + std::to_string(least) + (least == most ? "" : " to " + std::to_string(most)) +
+                         " comma-separated numbers, got " + std::to_string(out.size()));
+    return out;
+}
+
 bool parseOnOff(const std::string& flag, const std::string& text) {
     if (text == "on") return true;
     if (text == "off") return false;
@@ -148,6 +173,34 @@ Options parseOptions(const std::vector<std::string>& args) {
          }},
         {"--rsm-size", [&](auto& f, auto& v) { o.rsmSize = int(parseInteger(f, v, 16, 4096)); }},
         {"--shadow-size", [&](auto& f, auto& v) { o.shadowSize = int(parseInteger(f, v, 16, 8192)); }},
+        {"--roughness-scale", [&](auto& f, auto& v) { o.roughnessScale = parsePositive(f, v); }},
+        {"--camera", [&](auto& f, auto& v) {
+             const std::vector<float> n = parseNumbers(f, v, 6, 7);
+             o.cameraGiven = true;
+             o.cameraPosition = {n[0], n[1], n[2]};
+             o.cameraDirection = {n[3], n[4], n[5]};
+             if (glm::length(o.cameraDirection) == 0.0f) throw UsageError(f + ": the direction must not be zero");
+             if (n.size() == 7) {
+                 if (!(n[6] > 0.0f && n[6] < 180.0f)) throw UsageError(f + ": the field of view must be in (0, 180) degrees");
+                 o.cameraYfovDegrees = n[6];
+             }
+         }},
+        {"--light", [&](auto& f, auto& v) {
+             const std::size_t comma = v.find(',');
+             o.lightType = v.substr(0, comma);
+             if (o.lightType != "spot" && o.lightType != "directional" && o.lightType != "point")
+                 throw UsageError(f + ": expected spot, directional or point first, got '" + o.lightType + "'");
+             if (comma == std::string::npos) throw UsageError(f + ": expected TYPE,X,Y,Z,DX,DY,DZ,R,G,B,INTENSITY");
+             const std::vector<float> n = parseNumbers(f, v.substr(comma + 1), 10, 10);
+             o.lightGiven = true;
+             o.lightPosition = {n[0], n[1], n[2]};
+             o.lightDirection = {n[3], n[4], n[5]};
+             o.lightColor = {n[6], n[7], n[8]};
+             o.lightIntensity = n[9];
+             if (o.lightType != "point" && glm::length(o.lightDirection) == 0.0f)
+                 throw UsageError(f + ": the direction must not be zero");
+             if (n[6] < 0 || n[7] < 0 || n[8] < 0 || n[9] < 0) throw UsageError(f + ": colour and intensity must not be negative");
+         }},
     };
     for (std::size_t i = 0; i < args.size(); ++i) {
         std::string flag = args[i], value;

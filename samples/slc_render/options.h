@@ -28,6 +28,16 @@ struct Options {
     float exposure = 1.0f;
     bool deltaGiven = false;
     int rsmSize = 512, shadowSize = 2048;
+    float roughnessScale = 1.0f;
+    // --camera X,Y,Z,DX,DY,DZ[,YFOV_DEGREES]
+    bool cameraGiven = false;
+    glm::vec3 cameraPosition{0.0f}, cameraDirection{0.0f, 0.0f, -1.0f};
+    float cameraYfovDegrees = 0.0f;  // 0 = keep the scene's
+    // --light TYPE,X,Y,Z,DX,DY,DZ,R,G,B,INTENSITY
+    bool lightGiven = false;
+    std::string lightType;
+    glm::vec3 lightPosition{0.0f}, lightDirection{0.0f, -1.0f, 0.0f}, lightColor{1.0f};
+    float lightIntensity = 1.0f;
     slc::Settings slc;
     bool help = false;
 };

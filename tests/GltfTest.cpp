@@ -1,0 +1,194 @@
+// CPU tests of the glTF loader (no GL): the real scenes in ../shared/scenes load with the right counts and
+// bounds, and a suite of broken files each fails with a clear message that names the file, without a crash.
+// CI also runs this suite under AddressSanitizer and UndefinedBehaviorSanitizer (.ci/run).
+#include "scene/scene.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kScenes = SLC_SHARED_SCENES;
+
+std::string slurp(const fs::path& path) {
+    std::ifstream file(path, std::ios::binary);
+    std::stringstream s;
+    s << file.rdbuf();
+    return s.str();
+}
+
+void spit(const fs::path& path, const std::string& text) {
+    std::ofstream file(path, std::ios::binary);
+    file << text;
+}
+
+fs::path scratch(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / "slc_gltf_test" / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+void expectBounds(const engine::Scene& s, glm::vec3 lo, glm::vec3 hi, float tolerance) {
+    const engine::Bounds b = s.bounds();
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(b.min[i], lo[i], tolerance) << "min " << i;
+        EXPECT_NEAR(b.max[i], hi[i], tolerance) << "max " << i;
+    }
+}
+
+TEST(GltfTest, CornellBox) {
+    const engine::Scene s = engine::loadGltf((kScenes / "CornellBox/cornellBox.gltf").string());
+    EXPECT_EQ(s.meshes.size(), 10u);        // 9 meshes on 10 mesh nodes, one primitive each
+    EXPECT_EQ(s.triangleCount(), 16732u);   // instanced triangles (the scenes README)
+    EXPECT_EQ(s.materials.size(), 9u);
+    EXPECT_EQ(s.textures.size(), 0u);
+    expectBounds(s, glm::vec3(-5.0f), glm::vec3(5.0f), 0.11f);  // 0.1-thick slabs around [-5, 5]³
+    // glTF defaults: the green wall is metallic 1 (metallicFactor absent), the mirror sphere roughness 0.
+    EXPECT_EQ(s.materials[2].metallic, 1.0f);
+    EXPECT_EQ(s.materials[8].roughness, 0.0f);
+    EXPECT_EQ(s.materials[7].alphaMode, engine::AlphaMode::Blend);
+    // The emissive slab stands in for the missing punctual light, facing down from under the ceiling.
+    EXPECT_EQ(s.light.type, engine::LightKind::Spot);
+    EXPECT_NEAR(s.light.direction.y, -1.0f, 1e-3f);
+    EXPECT_GT(s.light.position.y, 4.0f);
+    EXPECT_LT(s.light.position.y, 4.7f);
+    int emitters = 0;
+    for (const engine::Mesh& m : s.meshes) emitters += m.castsShadow ? 0 : 1;
+    EXPECT_EQ(emitters, 1);
+    // The file's camera at (0, 0, 19.99) looking down −z.
+    EXPECT_NEAR(s.camera.position.z, 19.99f, 0.01f);
+    EXPECT_NEAR(s.camera.yfov, 0.7175f, 1e-3f);
+}
+
+TEST(GltfTest, DamagedHelmet) {
+    const engine::Scene s = engine::loadGltf((kScenes / "DamagedHelmet/DamagedHelmet.gltf").string());
+    EXPECT_EQ(s.meshes.size(), 1u);
+    EXPECT_EQ(s.triangleCount(), 15452u);
+    EXPECT_EQ(s.materials.size(), 1u);
+    // Base colour, metallic-roughness, normal and emissive (the occlusion map is not used, so not loaded).
+    EXPECT_EQ(s.textures.size(), 4u);
+    for (const engine::Texture& t : s.textures) {
+        EXPECT_EQ(t.width, 2048);
+        EXPECT_EQ(t.height, 2048);
+    }
+    EXPECT_TRUE(s.textures[std::size_t(s.materials[0].baseColorTexture.texture)].srgb);
+    EXPECT_FALSE(s.textures[std::size_t(s.materials[0].normalTexture.texture)].srgb);
+    // No TANGENT: generated, unit and orthogonal to the normal.
+    for (std::size_t i = 0; i < s.meshes[0].vertices.size(); i += 97) {
+        const engine::Vertex& v = s.meshes[0].vertices[i];
+        EXPECT_NEAR(glm::length(glm::vec3(v.tangent)), 1.0f, 1e-3f);
+        EXPECT_NEAR(glm::dot(glm::vec3(v.tangent), v.normal), 0.0f, 1e-3f);
+    }
+    expectBounds(s, {-0.95f, -0.90f, -1.19f}, {0.94f, 0.90f, 0.81f}, 0.02f);  // after the node's +90° about x
+}
+
+TEST(GltfTest, BoxTexturedSampler) {
+    const engine::Scene s = engine::loadGltf((kScenes / "BoxTextured/BoxTextured.gltf").string());
+    EXPECT_EQ(s.triangleCount(), 12u);
+    ASSERT_EQ(s.textures.size(), 1u);
+    EXPECT_EQ(s.textures[0].wrapS, 33648);      // MIRRORED_REPEAT
+    EXPECT_EQ(s.textures[0].wrapT, 33071);      // CLAMP_TO_EDGE
+    EXPECT_EQ(s.textures[0].minFilter, 9986);   // NEAREST_MIPMAP_LINEAR
+    EXPECT_EQ(s.textures[0].width, 211);
+    expectBounds(s, glm::vec3(-0.5f), glm::vec3(0.5f), 1e-4f);
+}
+
+TEST(GltfTest, BoxWithDataUri) {
+    const engine::Scene s = engine::loadGltf((kScenes / "Box/glTF-Embedded/Box.gltf").string());
+    EXPECT_EQ(s.triangleCount(), 12u);
+    EXPECT_EQ(s.materials.size(), 1u);
+    EXPECT_NEAR(s.materials[0].baseColor.x, 0.8f, 1e-6f);
+    expectBounds(s, glm::vec3(-0.5f), glm::vec3(0.5f), 1e-4f);
+}
+
+// Loading must throw std::runtime_error whose message names the file and contains `element`.
+void expectFailure(const fs::path& path, const std::string& element) {
+    try {
+        engine::loadGltf(path.string());
+        ADD_FAILURE() << path << " loaded";
+    } catch (const std::runtime_error& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find(path.string()), std::string::npos) << what;
+        EXPECT_NE(what.find(element), std::string::npos) << "expected '" << element << "' in: " << what;
+    }
+}
+
+// A copy of BoxTextured (external .bin and .png) whose JSON `edit` may change.
+fs::path boxTextured(const std::string& name, const std::function<void(nlohmann::json&)>& edit, bool bin = true, bool png = true) {
+    const fs::path dir = scratch(name);
+    nlohmann::json j = nlohmann::json::parse(slurp(kScenes / "BoxTextured/BoxTextured.gltf"));
+    edit(j);
+    spit(dir / "BoxTextured.gltf", j.dump());
+    if (bin) fs::copy_file(kScenes / "BoxTextured/BoxTextured0.bin", dir / "BoxTextured0.bin");
+    if (png) fs::copy_file(kScenes / "BoxTextured/CesiumLogoFlat.png", dir / "CesiumLogoFlat.png");
+    return dir / "BoxTextured.gltf";
+}
+
+TEST(GltfTest, TruncatedJson) {
+    const fs::path dir = scratch("truncated");
+    const std::string text = slurp(kScenes / "Box/glTF-Embedded/Box.gltf");
+    spit(dir / "Box.gltf", text.substr(0, text.size() / 2));
+    expectFailure(dir / "Box.gltf", "cannot load");
+}
+
+TEST(GltfTest, WrongByteLength) {
+    expectFailure(boxTextured("bytelength", [](nlohmann::json& j) { j["buffers"][0]["byteLength"] = 100000; }), "File size mismatch");
+}
+
+TEST(GltfTest, MissingBin) { expectFailure(boxTextured("nobin", [](nlohmann::json&) {}, false, true), "BoxTextured0.bin"); }
+
+TEST(GltfTest, MissingImage) { expectFailure(boxTextured("noimage", [](nlohmann::json&) {}, true, false), "CesiumLogoFlat.png"); }
+
+TEST(GltfTest, IndicesOutOfRange) {
+    // Four vertices left: the indices (up to 23) point past them.
+    expectFailure(boxTextured("indices", [](nlohmann::json& j) {
+                      const int position = j["meshes"][0]["primitives"][0]["attributes"]["POSITION"];
+                      j["accessors"][std::size_t(position)]["count"] = 4;
+                      j["accessors"][std::size_t(position)].erase("min");
+                      j["accessors"][std::size_t(position)].erase("max");
+                  }),
+                  "out of range");
+}
+
+TEST(GltfTest, AccessorPastItsBufferView) {
+    expectFailure(boxTextured("accessor", [](nlohmann::json& j) {
+                      const int normal = j["meshes"][0]["primitives"][0]["attributes"]["NORMAL"];
+                      j["accessors"][std::size_t(normal)]["byteOffset"] = 4000;
+                  }),
+                  "accessor");
+}
+
+TEST(GltfTest, NanPositions) {
+    const fs::path path = boxTextured("nan", [](nlohmann::json&) {});
+    const nlohmann::json j = nlohmann::json::parse(slurp(path));
+    const int position = j["meshes"][0]["primitives"][0]["attributes"]["POSITION"];
+    const auto& accessor = j["accessors"][std::size_t(position)];
+    const auto& view = j["bufferViews"][accessor["bufferView"].get<std::size_t>()];
+    const std::size_t offset = view.value("byteOffset", 0u) + accessor.value("byteOffset", 0u);
+    std::string bin = slurp(path.parent_path() / "BoxTextured0.bin");
+    const float nan = std::nanf("");
+    std::memcpy(&bin[offset + 4], &nan, 4);
+    spit(path.parent_path() / "BoxTextured0.bin", bin);
+    expectFailure(path, "NaN");
+}
+
+TEST(GltfTest, UnsupportedRequiredExtension) {
+    expectFailure(boxTextured("extension", [](nlohmann::json& j) {
+                      j["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+                      j["extensionsUsed"] = {"KHR_draco_mesh_compression"};
+                  }),
+                  "KHR_draco_mesh_compression");
+}
+
+TEST(GltfTest, MissingFile) { expectFailure(scratch("missing") / "none.gltf", "cannot load"); }
+
+}  // namespace

@@ -1,0 +1,72 @@
+// GL tests of real glTF scenes: the Cornell box shows colour bleeding, and every shared scene renders a
+// finite, non-black image.
+#include "gl_test.h"
+
+#include "render/renderer.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace {
+
+using slctest::GLTest;
+class SceneGLTest : public GLTest {};
+
+const std::string kScenes = SLC_SHARED_SCENES;
+
+TEST_F(SceneGLTest, CornellBoxBleedsColourOntoTheFloor) {
+    engine::Scene scene = engine::loadGltf(kScenes + "/CornellBox/cornellBox.gltf");
+    // The scenes README: metallic only by glTF's default; the classic box is diffuse.
+    for (int m : {2, 5, 6}) scene.materials[std::size_t(m)].metallic = 0.0f;
+    engine::Renderer renderer(slc::TimingClock::Finish);
+    renderer.setScene(scene);
+    engine::RenderSettings settings;
+    settings.size = {128, 96};
+    settings.rsmSize = 256;
+    settings.shadowSize = 512;
+    settings.slc.vplSites = 16384;
+    renderer.render(settings);
+    const engine::ImageF g = renderer.readGbuffer();
+    const engine::ImageF indirect = renderer.readIndirect();
+    double red[3] = {0, 0, 0}, green[3] = {0, 0, 0};
+    int counts[3] = {0, 0, 0};
+    for (int y = 0; y < g.height; ++y)
+        for (int x = 0; x < g.width; ++x) {
+            // Floor pixels: geometry facing up at the bottom of the room.
+            if (g.at(x, y, 11) == 0.0f || g.at(x, y, 4) < 0.95f || g.at(x, y, 1) > -4.8f) continue;
+            const float px = g.at(x, y, 0);
+            const int third = px < -5.0f / 3.0f ? 0 : px < 5.0f / 3.0f ? 1 : 2;  // 0: green wall side (x = −5)
+            red[third] += indirect.at(x, y, 0);
+            green[third] += indirect.at(x, y, 1);
+            ++counts[third];
+        }
+    for (int i = 0; i < 3; ++i) ASSERT_GT(counts[i], 20) << "third " << i;
+    const double greenRatio = (green[0] / red[0]) / (green[1] / red[1]);
+    const double redRatio = (red[2] / green[2]) / (red[1] / green[1]);
+    std::printf("floor: G/R near the green wall %.3f x the middle's, R/G near the red wall %.3f x\n", greenRatio, redRatio);
+    EXPECT_GE(greenRatio, 1.05);
+    EXPECT_GE(redRatio, 1.05);
+}
+
+TEST_F(SceneGLTest, SharedScenesRenderFiniteNonBlackImages) {
+    for (const char* file : {"/CornellBox/cornellBox.gltf", "/DamagedHelmet/DamagedHelmet.gltf",
+                             "/BoxTextured/BoxTextured.gltf", "/Box/glTF-Embedded/Box.gltf"}) {
+        engine::Renderer renderer(slc::TimingClock::Finish);
+        renderer.setScene(engine::loadGltf(kScenes + file));
+        engine::RenderSettings settings;
+        settings.size = {64, 48};
+        settings.rsmSize = 128;
+        settings.shadowSize = 256;
+        settings.slc.vplSites = 1024;
+        renderer.render(settings);
+        const engine::ImageF image = renderer.readRadiance();
+        double sum = 0.0;
+        for (float v : image.pixels) {
+            ASSERT_TRUE(std::isfinite(v)) << file;
+            sum += v;
+        }
+        EXPECT_GT(sum / double(image.pixels.size()), 1e-3) << file << " is black";
+    }
+}
+
+}  // namespace
