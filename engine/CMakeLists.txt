@@ -16,6 +16,7 @@ add_library(slc_engine STATIC
     scene/procedural.cpp
     scene/gltf.cpp
     render/renderer.cpp
+    render/heatmap.cpp
     io/image_io.cpp)
 target_include_directories(slc_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(slc_engine PUBLIC slc::slc PRIVATE PkgConfig::EGL PkgConfig::OSMESA PkgConfig::GLFW

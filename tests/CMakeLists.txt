@@ -33,8 +33,13 @@ target_link_libraries(slc_glfw_gltests PRIVATE slc_engine PkgConfig::GLFW GTest:
 if(XVFB_RUN)
   add_test(NAME GlfwContextGLTest.WindowWithCore45Context
            COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24" $<TARGET_FILE:slc_glfw_gltests>)
+  if(TARGET slc_viewer)
+    add_test(NAME ViewerGLTest.ScriptedSession
+             COMMAND ${CMAKE_COMMAND} -DXVFB_RUN=${XVFB_RUN} -DVIEWER=$<TARGET_FILE:slc_viewer>
+                     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/viewer_screenshot.png -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_session.cmake)
+  endif()
 else()
-  message(WARNING "xvfb-run not found: GlfwContextGLTest is not registered (install xvfb)")
+  message(WARNING "xvfb-run not found: GlfwContextGLTest and ViewerGLTest are not registered (install xvfb)")
 endif()
 
 # Every shader stage through glslangValidator (it does not know Mesa's limits; EveryProgramCompiles does).

@@ -29,6 +29,7 @@ slc::ProgramDesc rsmProgram() {
 slc::ProgramDesc directProgram() { return {"", "", "", "engine/engine_direct.comp", {}, "direct light"}; }
 slc::ProgramDesc compositeProgram() { return {"", "", "", "engine/engine_composite.comp", {}, "composite"}; }
 slc::ProgramDesc tonemapProgram() { return {"", "", "", "engine/engine_tonemap.comp", {}, "tonemap"}; }
+slc::ProgramDesc viewProgram() { return {"", "", "", "engine/engine_view.comp", {}, "debug view"}; }
 
 void dispatchOver(glm::ivec2 size) {
     glDispatchCompute(GLuint((size.x + kGroup - 1) / kGroup), GLuint((size.y + kGroup - 1) / kGroup), 1);
@@ -36,7 +37,8 @@ void dispatchOver(glm::ivec2 size) {
 }  // namespace
 
 std::vector<slc::ProgramDesc> engineProgramCatalog() {
-    return {gbufferProgram(), shadowProgram(), rsmProgram(), directProgram(), compositeProgram(), tonemapProgram()};
+    return {gbufferProgram(), shadowProgram(), rsmProgram(), directProgram(), compositeProgram(), tonemapProgram(),
+            viewProgram()};
 }
 
 Renderer::Renderer(slc::TimingClock timing) {
@@ -380,6 +382,19 @@ void Renderer::renderFaces(const slc::gl::Program& program, GLuint fbo, glm::ive
         if (rsm) glUniform3fv(program.uniform("rsmFaceAxis"), 1, glm::value_ptr(face.axis));
         drawScene(program, true);
     }
+}
+
+void Renderer::renderView(GLuint source, int mode, int channel, float exposure, GLuint target) {
+    const auto& program = mShaders.program(viewProgram());
+    glUseProgram(program.id());
+    glBindTextureUnit(0, source);
+    glBindImageTexture(0, target, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
+    glUniform2i(program.uniform("size"), mSize.x, mSize.y);
+    glUniform1i(program.uniform("mode"), mode);
+    glUniform1i(program.uniform("channel"), channel);
+    glUniform1f(program.uniform("exposure"), exposure);
+    dispatchOver(mSize);
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
 }
 
 ImageF Renderer::readRgb(GLuint texture, int width, int height) {

@@ -79,6 +79,16 @@ public:
     ImageF readGbuffer();            // P.X P.Y P.Z N.X N.Y N.Z albedo.R albedo.G albedo.B roughness metallic mask
     std::vector<unsigned char> readDisplay();  // RGBA8
     GLuint displayTexture() const { return mDisplay.id(); }
+    // The frame's textures by GL name, for debug views (formats in the table at the top of this file).
+    GLuint gbufferNormalTexture() const { return mNormal.id(); }
+    GLuint gbufferBaseTexture() const { return mBase.id(); }
+    GLuint depthTexture() const { return mDepth.id(); }
+    GLuint directTexture() const { return mDirect.id(); }
+    GLuint indirectTexture() const { return mIndirect.id(); }
+    GLuint finalTexture() const { return mFinal.id(); }
+    glm::ivec2 size() const { return mSize; }
+    // Debug view of `source` into the RGBA8 texture `target` (engine_view.comp's modes).
+    void renderView(GLuint source, int mode, int channel, float exposure, GLuint target);
 
     const std::vector<LightFace>& lightFaces() const { return mFaces; }
     // The module inputs of the last frame and its output texture, so that tests and benchmarks can rerun

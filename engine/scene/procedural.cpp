@@ -270,8 +270,15 @@ Scene makeRoom(bool allDiffuse) {
 Scene makeCaustic() {
     Scene s;
     s.name = "caustic";
-    s.materials.push_back({"diffuse floor", {0.8f, 0.8f, 0.8f}, 0.0f, 1.0f, 0.0f, {0, 0, 0}});
-    s.materials.push_back({"gold ring", {1.0f, 0.86f, 0.57f}, 1.0f, std::sqrt(0.02f), 1.0f, {0, 0, 0}});
+    Material floor, ring;
+    floor.name = "diffuse floor";
+    floor.baseColor = {0.8f, 0.8f, 0.8f};
+    floor.specular = 0.0f;
+    ring.name = "gold ring";
+    ring.baseColor = {1.0f, 0.86f, 0.57f};
+    ring.metallic = 1.0f;
+    ring.roughness = std::sqrt(0.02f);
+    s.materials = {floor, ring};
     const float e = 4.0f;
     s.meshes.push_back(makeQuad({-e, 0, e}, {2 * e, 0, 0}, {0, 0, -2 * e}, 0));
     s.meshes.push_back(makeBand({0.0f, 0.0f, 0.0f}, 1.0f, 0.04f, 0.35f, 1));

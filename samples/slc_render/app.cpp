@@ -1,6 +1,6 @@
 #include "app.h"
 
-#include "heatmap.h"
+#include "render/heatmap.h"
 #include "io/image_io.h"
 #include "render/renderer.h"
 #include "scene/scene.h"
@@ -141,7 +141,7 @@ int run(const Options& o) {
             written.push_back("VPLs: " + o.outDumpVpls);
         }
         if (!o.outHeatmap.empty()) {
-            const HeatmapImage heatmap = makeHeatmap(renderer.slc().pixelCounters(), o.size.x, o.size.y);
+            const engine::HeatmapImage heatmap = engine::makeHeatmap(renderer.slc().pixelCounters(), o.size.x, o.size.y);
             engine::writePng(o.outHeatmap, heatmap.width, heatmap.height, heatmap.rgba);
             written.push_back("heatmap: " + o.outHeatmap + " (full brightness = " + std::to_string(heatmap.maxPositives) +
                               " positive glossy VPLs)");

@@ -269,10 +269,18 @@ public:
         mGlossyGenerated = includesGlossy(in.sceneVplKinds);
 
         PassTimer timer(mClock);
+        const bool reuse = s.freezeVpls && mFrameRendered && mSites == s.vplSites && mVplSeed == s.vplSeed &&
+                           mInterleave == s.interleave && mSeed == s.seed && mDelta == s.delta &&
+                           mGlossyGenerated == mLastGlossyGenerated;
         ensureBuffers();
-        {
+        if (reuse) {
+            mStats.skippedPasses.push_back("vpl_generation (frozen)");
+        } else {
             PassTimer::Scope pass(timer, "vpl_generation");
             generate();
+            mSeed = s.seed;
+            mDelta = s.delta;
+            mLastGlossyGenerated = mGlossyGenerated;
         }
         if (s.counters) mCounters.clearToZero();
         {
@@ -916,6 +924,9 @@ private:
     gl::Name mSplatFbo, mClusterFbo;
     gl::Buffer mClusterEntries, mClusterCounts, mClusterOffsets, mClusterLists;
     float mClusterSliceNear = 0.0f, mClusterSliceScale = 0.0f;
+    std::uint32_t mSeed = 0;          // the seed, δ and kinds the current VPL buffers were made with
+    float mDelta = 0.0f;
+    bool mLastGlossyGenerated = true;
     std::uint32_t mClusterChunkStart = 0;
 };
 

@@ -104,6 +104,9 @@ struct Settings {
     bool counters = false;
     VplKinds kinds = VplKinds::All;  // which kinds to shade
     Conservative conservative = Conservative::Auto;
+    // Keep last frame's VPLs, random ranges and bounds (no generation, no range pass) while the camera moves:
+    // the viewer's "freeze culling". Ignored on the first frame and whenever sites, seeds or K change.
+    bool freezeVpls = false;
     // Testing/debugging: keep the tiled method's per-tile lists (first 4096 VPLs of each class and kind)
     // for Context::tileLists. Costs a buffer and a write per tile.
     bool captureTileLists = false;

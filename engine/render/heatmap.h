@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace slcrender {
+namespace engine {
 
 struct HeatmapImage {
     int width = 0, height = 0;            // height includes the legend
@@ -16,4 +16,4 @@ struct HeatmapImage {
 // counters: the module's per-pixel counters (5 per pixel, bottom row first), for a width × height frame.
 HeatmapImage makeHeatmap(const std::vector<std::uint32_t>& counters, int width, int height);
 
-}  // namespace slcrender
+}  // namespace engine

@@ -1,10 +1,10 @@
-#include "heatmap.h"
+#include "render/heatmap.h"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-namespace slcrender {
+namespace engine {
 
 namespace {
 
@@ -102,4 +102,4 @@ HeatmapImage makeHeatmap(const std::vector<std::uint32_t>& counters, int width, 
     return image;
 }
 
-}  // namespace slcrender
+}  // namespace engine
