@@ -13,13 +13,8 @@
 namespace {
 
 using slctest::GLTest;
+using slctest::readTexture;
 class RasterGLTest : public GLTest {};
-
-std::vector<glm::vec4> readTexture(GLuint texture, glm::ivec2 size) {
-    std::vector<glm::vec4> out(std::size_t(size.x * size.y));
-    glGetTextureImage(texture, 0, GL_RGBA, GL_FLOAT, GLsizei(out.size() * sizeof(glm::vec4)), out.data());
-    return out;
-}
 
 engine::RenderSettings smallSettings(int sites, int k) {
     engine::RenderSettings settings;

@@ -14,14 +14,9 @@
 namespace {
 
 using slctest::GLTest;
+using slctest::readTexture;
 
 class SlcSceneGLTest : public GLTest {};
-
-std::vector<glm::vec4> readTexture(GLuint texture, glm::ivec2 size) {
-    std::vector<glm::vec4> out(std::size_t(size.x * size.y));
-    glGetTextureImage(texture, 0, GL_RGBA, GL_FLOAT, GLsizei(out.size() * sizeof(glm::vec4)), out.data());
-    return out;
-}
 
 TEST_F(SlcSceneGLTest, NoCullConvergesToReferenceOverSeeds) {
     engine::Renderer renderer(slc::TimingClock::Finish);

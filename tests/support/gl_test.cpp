@@ -25,4 +25,10 @@ void GLTest::TearDown() {
     mDebug.reset();
 }
 
+std::vector<glm::vec4> readTexture(GLuint texture, glm::ivec2 size) {
+    std::vector<glm::vec4> out(std::size_t(size.x) * std::size_t(size.y));
+    glGetTextureImage(texture, 0, GL_RGBA, GL_FLOAT, GLsizei(out.size() * sizeof(glm::vec4)), out.data());
+    return out;
+}
+
 }  // namespace slctest

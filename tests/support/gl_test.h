@@ -8,7 +8,10 @@
 
 #include <gtest/gtest.h>
 
+#include <glm/glm.hpp>
+
 #include <memory>
+#include <vector>
 
 namespace slctest {
 
@@ -24,5 +27,8 @@ private:
     static std::unique_ptr<engine::GlContext> sContext;  // the suite's context: GL needs one current
     std::unique_ptr<slc::gl::DebugOutput> mDebug;
 };
+
+// An RGBA32F texture read back as vec4 per pixel (GL rows, bottom first).
+std::vector<glm::vec4> readTexture(GLuint texture, glm::ivec2 size);
 
 }  // namespace slctest
