@@ -98,10 +98,14 @@ TEST_F(EngineGLTest, BackgroundHasZeroMask) {
     EXPECT_EQ(g.at(0, 0, 2), 0.0f);
 }
 
-TEST_F(EngineGLTest, LambertPlaneUnderSpotLightMatchesAnalyticRadiance) {
+class LightKindGLTest : public GLTest, public ::testing::WithParamInterface<engine::LightKind> {};
+
+// A spot light (one shadow face) and a point light (six faces in a 3 × 2 atlas) above a Lambert plane.
+TEST_P(LightKindGLTest, LambertPlaneMatchesAnalyticRadiance) {
     engine::Renderer renderer(slc::TimingClock::Finish);
     const float height = 2.0f;
-    const engine::Scene scene = planeScene(height, true);
+    engine::Scene scene = planeScene(height, true);
+    scene.light.type = GetParam();
     renderer.setScene(scene);
     engine::RenderSettings settings;
     settings.size = {40, 40};
@@ -119,7 +123,8 @@ TEST_F(EngineGLTest, LambertPlaneUnderSpotLightMatchesAnalyticRadiance) {
             const glm::vec3 toLight = scene.light.position - p;
             const float d = glm::length(toLight);
             const float cosTheta = toLight.y / d;  // at the floor and at the light, by symmetry
-            if (std::acos(cosTheta) > scene.light.innerAngle * 0.98f) continue;  // full intensity only
+            if (scene.light.type == engine::LightKind::Spot && std::acos(cosTheta) > scene.light.innerAngle * 0.98f)
+                continue;  // full intensity only
             const glm::vec3 expected = rho / glm::pi<float>() * intensity * cosTheta / (d * d);
             for (int c = 0; c < 3; ++c)  // float32 through depth reconstruction and PCF of a lit plane: 1e-3
                 EXPECT_NEAR(direct.at(x, y, c), expected[c], 1e-3f * expected[c]) << x << "," << y;
@@ -127,5 +132,8 @@ TEST_F(EngineGLTest, LambertPlaneUnderSpotLightMatchesAnalyticRadiance) {
         }
     EXPECT_GT(checked, 400);
 }
+
+INSTANTIATE_TEST_SUITE_P(Lights, LightKindGLTest, ::testing::Values(engine::LightKind::Spot, engine::LightKind::Point),
+                         [](const auto& info) { return std::string(engine::toString(info.param)); });
 
 }  // namespace
