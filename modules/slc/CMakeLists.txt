@@ -23,3 +23,22 @@ target_compile_options(slc PRIVATE ${SLC_WARNINGS})
 slc_embed_shaders(slc NAMESPACE slc FUNCTION moduleShaderSources ROOT ${PROJECT_SOURCE_DIR}/glsl
                   FILES ${SLC_MODULE_SHADERS})
 
+
+# Installation: find_package(slc CONFIG) gives slc::slc (headers under include/, the shared GLSL header
+# under include/slc-glsl/common, which <slc/shared.h> includes).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+target_include_directories(slc PUBLIC $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+                                      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/slc-glsl>)
+target_include_directories(slc_glad PUBLIC $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+install(TARGETS slc slc_glad EXPORT slcTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/slc glad/include/glad glad/include/KHR DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/glsl/common/slc_shared.glsl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/slc-glsl/common)
+install(EXPORT slcTargets NAMESPACE slc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/slc)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/slcConfig.cmake.in
+     "@PACKAGE_INIT@\ninclude(CMakeFindDependencyMacro)\nfind_dependency(glm)\ninclude(\"\${CMAKE_CURRENT_LIST_DIR}/slcTargets.cmake\")\n")
+configure_package_config_file(${CMAKE_CURRENT_BINARY_DIR}/slcConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/slcConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/slc)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/slcConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/slcConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/slcConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/slc)

@@ -10,8 +10,10 @@
 //
 // Receivers are diffuse: the radiance a user sees is (ρ/π)·E. VPL-to-receiver visibility is not evaluated.
 // Threading: every call must come from the thread whose GL context is current; several Contexts may
-// coexist (one per GL context, or several in one). The module leaves bound programs, storage buffers,
-// image units and texture units 0–7 in an unspecified state; it restores nothing else it does not touch.
+// coexist (one per GL context, or several in one). GL state after render(): the bound program, storage
+// buffer bindings 0–8, image unit 0, texture units 0–9 and the vertex array are unspecified; the raster
+// methods leave framebuffer 0 bound, the viewport changed and depth test, blending, face culling, depth
+// clamp and conservative rasterization disabled. Nothing else is touched.
 //
 // Description and settings structs follow one rule: zero means "use the default".
 #pragma once
