@@ -7,6 +7,7 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace {
@@ -134,6 +135,54 @@ TEST_P(LightKindGLTest, LambertPlaneMatchesAnalyticRadiance) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Lights, LightKindGLTest, ::testing::Values(engine::LightKind::Spot, engine::LightKind::Point),
+                         [](const auto& info) { return std::string(engine::toString(info.param)); });
+
+}  // namespace
+
+namespace {
+
+// Inside the closed `room`, every direction from the light hits a wall, so the flux the RSM texels carry
+// must add up to the light's power: 4π·I for a point light (six cube faces), 2π·I·∫ spot(θ) sin θ dθ for a
+// spot light. This checks the texel solid angles (the cos³ term) of both projections.
+class RsmFluxGLTest : public slctest::GLTest, public ::testing::WithParamInterface<engine::LightKind> {};
+
+TEST_P(RsmFluxGLTest, RsmFluxAddsUpToTheLightsPower) {
+    engine::Scene scene = engine::makeBuiltinScene("diffuse");
+    scene.light.type = GetParam();
+    scene.light.position = {0.1f, 1.5f, 0.2f};
+    scene.light.intensity = 10.0f;
+    scene.light.color = glm::vec3(1.0f);
+    engine::Renderer renderer(slc::TimingClock::Finish);
+    renderer.setScene(scene);
+    engine::RenderSettings settings;
+    settings.size = {16, 16};
+    settings.rsmSize = 512;
+    settings.shadowSize = 64;
+    settings.slc.vplSites = 64;
+    renderer.render(settings);
+    const slc::FrameInputs& in = renderer.slcInputs();
+    std::vector<glm::vec4> flux(std::size_t(in.rsmSize.x) * std::size_t(in.rsmSize.y));
+    glGetTextureImage(in.rsm[2], 0, GL_RGBA, GL_FLOAT, GLsizei(flux.size() * sizeof(glm::vec4)), flux.data());
+    double total = 0.0;
+    for (const glm::vec4& f : flux) total += f.x;
+    double expected = 4.0 * glm::pi<double>() * scene.light.intensity;
+    if (GetParam() == engine::LightKind::Spot) {
+        // ∫ smoothstep(cos outer, cos inner, cos θ) dω over the cone, numerically.
+        const double lo = std::cos(double(scene.light.outerAngle)), hi = std::cos(double(scene.light.innerAngle));
+        double sum = 0.0;
+        const int steps = 100000;
+        for (int i = 0; i < steps; ++i) {
+            const double theta = (i + 0.5) / steps * double(scene.light.outerAngle);
+            const double t = std::clamp((std::cos(theta) - lo) / (hi - lo), 0.0, 1.0);
+            sum += t * t * (3 - 2 * t) * std::sin(theta) * double(scene.light.outerAngle) / steps;
+        }
+        expected = 2.0 * glm::pi<double>() * scene.light.intensity * sum;
+    }
+    // Texel-centre sampling of the solid angle and the spot's edge at 512² texels: 0.5 %.
+    EXPECT_NEAR(total, expected, 5e-3 * expected) << engine::toString(GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(Lights, RsmFluxGLTest, ::testing::Values(engine::LightKind::Spot, engine::LightKind::Point),
                          [](const auto& info) { return std::string(engine::toString(info.param)); });
 
 }  // namespace
