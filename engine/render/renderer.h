@@ -82,6 +82,7 @@ public:
     // The frame's textures by GL name, for debug views (formats in the table at the top of this file).
     GLuint gbufferNormalTexture() const { return mNormal.id(); }
     GLuint gbufferBaseTexture() const { return mBase.id(); }
+    GLuint gbufferEmissiveTexture() const { return mEmissive.id(); }
     GLuint depthTexture() const { return mDepth.id(); }
     GLuint directTexture() const { return mDirect.id(); }
     GLuint indirectTexture() const { return mIndirect.id(); }

@@ -2,13 +2,16 @@
 // beside each time, all measured in one process on one machine.
 //
 //   slc_bench [--scene room|caustic|diffuse] [--size WxH] [--vpls N] [--interleave K] [--vpl-kinds K]
-//             [--delta D] [--frames N] [--methods tiled,nocull,...] [--bounds sphere,tight-sphere,ellipsoid]
-//             [--backend B] [Google Benchmark flags, e.g. --benchmark_format=json]
+//             [--delta D | --deltas D1,D2,...] [--frames N] [--methods tiled,nocull,...]
+//             [--bounds sphere,tight-sphere,ellipsoid] [--reference] [--backend B]
+//             [Google Benchmark flags, e.g. --benchmark_format=json]
 //
 // Each benchmark renders the G-buffer and RSM once, then times only the module's `cull_shade` pass (wall
 // clock with glFinish on llvmpipe, GPU timestamps elsewhere) over --frames repetitions and reports the
 // median. Counters: positives / false / true positives per pixel (glossy and diffuse), and rmse_vs_nocull,
-// the root-mean-square difference to `nocull` with the same seeds (0 for an exact culling method).
+// the root-mean-square difference to `nocull` with the same seeds and δ (0 for an exact culling method).
+// Run time against error: --deltas sweeps δ, and --reference adds rmse_vs_reference and relative_rmse, the
+// error of each δ's estimate against the exact `reference` (every VPL, no roulette; expensive: size it).
 // A llvmpipe millisecond is not a GPU millisecond: compare the ratios within one run.
 #include "gl/context.h"
 #include "render/renderer.h"
@@ -19,6 +22,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <sstream>
 
@@ -28,7 +32,8 @@ struct BenchOptions {
     std::string scene = "caustic";
     glm::ivec2 size{1920, 1080};
     int vpls = 65536, interleave = 8, frames = 5;
-    float delta = 0.0f;
+    std::vector<float> deltas = {0.0f};  // 0 = the module's default
+    bool reference = false;
     slc::VplKinds kinds = slc::VplKinds::Glossy;
     std::vector<slc::Method> methods = {slc::Method::Tiled};
     std::vector<slc::Bound> bounds = {slc::Bound::Sphere, slc::Bound::TightSphere, slc::Bound::Ellipsoid};
@@ -64,7 +69,14 @@ BenchOptions parse(int& argc, char** argv) {
         } else if (flag == "--vpls") o.vpls = std::atoi(value().c_str());
         else if (flag == "--interleave") o.interleave = std::atoi(value().c_str());
         else if (flag == "--frames") o.frames = std::max(1, std::atoi(value().c_str()));
-        else if (flag == "--delta") o.delta = float(std::atof(value().c_str()));
+        else if (flag == "--delta" || flag == "--deltas") {
+            o.deltas.clear();
+            for (const std::string& d : split(value())) {
+                const float delta = float(std::atof(d.c_str()));
+                if (!(delta > 0.0f)) usageError(flag + ": expected numbers > 0, got '" + d + "'");
+                o.deltas.push_back(delta);
+            }
+        } else if (flag == "--reference") o.reference = true;
         else if (flag == "--vpl-kinds") {
             if (!slc::parse(value(), o.kinds)) usageError("--vpl-kinds: expected all, diffuse or glossy");
         } else if (flag == "--backend") {
@@ -100,8 +112,16 @@ struct Harness {
     std::unique_ptr<engine::GlContext> context;
     std::unique_ptr<engine::Renderer> renderer;
     slc::Settings base;
-    std::vector<glm::vec4> nocull;
+    std::map<float, std::vector<glm::vec4>> nocull;   // per δ
+    std::vector<glm::vec4> reference;
 };
+
+double rmse(const std::vector<glm::vec4>& a, const std::vector<glm::vec4>& b) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        for (int c = 0; c < 3; ++c) sum += double(a[i][c] - b[i][c]) * (a[i][c] - b[i][c]);
+    return std::sqrt(sum / double(a.size() * 3));
+}
 
 }  // namespace
 
@@ -119,15 +139,25 @@ int main(int argc, char** argv) {
         settings.size = options.size;
         settings.slc.vplSites = options.vpls;
         settings.slc.interleave = options.interleave;
-        settings.slc.delta = options.delta;
+        settings.slc.delta = options.deltas.front();
         settings.slc.kinds = options.kinds;
         settings.slc.filter = false;
         settings.slc.method = slc::Method::NoCull;
         if (std::string why = slc::validate(settings.slc); !why.empty()) usageError(why);
         h.renderer->render(settings);
         h.base = settings.slc;
-        h.renderer->slc().render(h.renderer->slcInputs(), h.base, h.renderer->irradianceTexture());
-        h.nocull = readTexture(h.renderer->irradianceTexture(), options.size);
+        for (float delta : options.deltas) {
+            slc::Settings s = h.base;
+            s.delta = delta;
+            h.renderer->slc().render(h.renderer->slcInputs(), s, h.renderer->irradianceTexture());
+            h.nocull[delta] = readTexture(h.renderer->irradianceTexture(), options.size);
+        }
+        if (options.reference) {
+            slc::Settings s = h.base;
+            s.method = slc::Method::Reference;
+            h.renderer->slc().render(h.renderer->slcInputs(), s, h.renderer->irradianceTexture());
+            h.reference = readTexture(h.renderer->irradianceTexture(), options.size);
+        }
     } catch (const std::exception& e) {
         std::cerr << "slc_bench: error: " << e.what() << "\n";
         return 1;
@@ -140,23 +170,23 @@ int main(int argc, char** argv) {
     benchmark::AddCustomContext("interleave", std::to_string(options.interleave));
     benchmark::AddCustomContext("vpl_kinds", slc::toString(options.kinds));
 
+    for (float delta : options.deltas)
     for (slc::Method method : options.methods) {
         const bool bounded = method == slc::Method::Tiled || method == slc::Method::Splat || method == slc::Method::Clustered;
         const std::vector<slc::Bound> bounds = bounded ? options.bounds : std::vector<slc::Bound>{slc::Bound::Ellipsoid};
         for (slc::Bound bound : bounds) {
             std::string name = std::string("cull_shade/") + slc::toString(method);
             if (bounded) name += std::string("/") + slc::toString(bound);
-            benchmark::RegisterBenchmark(name.c_str(), [&h, method, bound, size = options.size](benchmark::State& state) {
+            if (delta > 0.0f) name += "/delta:" + std::to_string(delta);
+            benchmark::RegisterBenchmark(name.c_str(), [&h, method, bound, delta, size = options.size](benchmark::State& state) {
                 slc::Settings s = h.base;
                 s.method = method;
                 s.bound = bound;
+                s.delta = delta;
                 s.counters = true;  // one untimed frame with counters, and the JIT warm-up
                 h.renderer->slc().render(h.renderer->slcInputs(), s, h.renderer->irradianceTexture());
                 const slc::FrameStats counted = h.renderer->slc().stats();
                 const std::vector<glm::vec4> image = readTexture(h.renderer->irradianceTexture(), size);
-                double sum = 0.0;
-                for (std::size_t i = 0; i < image.size(); ++i)
-                    for (int c = 0; c < 3; ++c) sum += double(image[i][c] - h.nocull[i][c]) * (image[i][c] - h.nocull[i][c]);
                 s.counters = false;
                 for (auto _ : state) {
                     h.renderer->slc().render(h.renderer->slcInputs(), s, h.renderer->irradianceTexture());
@@ -170,7 +200,14 @@ int main(int argc, char** argv) {
                 state.counters["glossy_true_positives"] = counted.glossy.truePositives;
                 state.counters["diffuse_positives"] = counted.diffuse.positives;
                 state.counters["diffuse_true_positives"] = counted.diffuse.truePositives;
-                state.counters["rmse_vs_nocull"] = std::sqrt(sum / double(image.size() * 3));
+                state.counters["rmse_vs_nocull"] = rmse(image, h.nocull.at(delta));
+                if (!h.reference.empty()) {
+                    double mean = 0.0;
+                    for (const glm::vec4& v : h.reference) mean += (v.x + v.y + v.z) / 3.0;
+                    mean /= double(h.reference.size());
+                    state.counters["rmse_vs_reference"] = rmse(image, h.reference);
+                    state.counters["relative_rmse"] = mean > 0.0 ? rmse(image, h.reference) / mean : 0.0;
+                }
             })->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(options.frames)
               ->ReportAggregatesOnly(true);
         }

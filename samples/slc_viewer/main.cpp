@@ -31,9 +31,9 @@
 
 namespace {
 
-enum class View { Final, Direct, Indirect, Normal, BaseColor, Roughness, Metallic, Depth, Heatmap, Count };
+enum class View { Final, Direct, Indirect, Normal, BaseColor, Roughness, Metallic, Depth, Heatmap, Emissive, Specular, Count };
 const char* const kViewNames[] = {"final", "direct", "indirect", "normal", "base-colour", "roughness", "metallic",
-                                  "depth", "heatmap"};
+                                  "depth", "heatmap", "emissive", "specular"};
 
 struct OrbitCamera {
     glm::vec3 target{0.0f};
@@ -314,6 +314,8 @@ private:
         case View::Roughness: r.renderView(r.gbufferNormalTexture(), 4, 3, 1.0f, mViewTexture.id()); break;
         case View::Metallic: r.renderView(r.gbufferBaseTexture(), 4, 3, 1.0f, mViewTexture.id()); break;
         case View::Depth: r.renderView(r.depthTexture(), 5, 0, 1.0f, mViewTexture.id()); break;
+        case View::Emissive: r.renderView(r.gbufferEmissiveTexture(), 1, 0, mSettings.exposure, mViewTexture.id()); break;
+        case View::Specular: r.renderView(r.gbufferEmissiveTexture(), 4, 3, 1.0f, mViewTexture.id()); break;
         case View::Heatmap: {
             const glm::ivec2 size = r.size();
             const engine::HeatmapImage heatmap = engine::makeHeatmap(r.slc().pixelCounters(), size.x, size.y);
