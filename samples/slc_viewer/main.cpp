@@ -84,10 +84,7 @@ public:
         mSettings.slc.vplSites = 16384;
         mSettings.slc.delta = slc::kDefaultDelta;
         open(scene);
-        GLuint fbo = 0;
-        glCreateFramebuffers(1, &fbo);
-        mViewFbo = slc::gl::Name(fbo, [](GLuint id) { glDeleteFramebuffers(1, &id); });
-        slc::gl::label(GL_FRAMEBUFFER, fbo, "viewer view");
+        mViewFbo = slc::gl::Framebuffer("viewer view");
     }
 
     ~Viewer() {
@@ -412,7 +409,7 @@ private:
     OrbitCamera mOrbit;
     View mView = View::Final;
     slc::gl::Texture mViewTexture;
-    slc::gl::Name mViewFbo;
+    slc::gl::Framebuffer mViewFbo;
     std::string mScenePath, mStatus, mStatusError, mPendingScreenshot, mScreenshotDir;
     std::deque<std::string> mScript;
     bool mScripted = false, mQuit = false, mError = false;

@@ -609,10 +609,7 @@ private:
         if (mSubImages.width() != sub.x || mSubImages.height() != sub.y || mSubImageLayers != classes) {
             mSubImages = gl::Texture(name("splat sub-images"), GL_RGBA32F, sub.x, sub.y, classes);
             mSubImageLayers = classes;
-            GLuint fbo = 0;
-            glCreateFramebuffers(1, &fbo);
-            mSplatFbo = gl::Name(fbo, [](GLuint id) { glDeleteFramebuffers(1, &id); });
-            gl::label(GL_FRAMEBUFFER, fbo, name("splat target"));
+            mSplatFbo = gl::Framebuffer(name("splat target"));
         }
         const auto ranges = classSlots(mSites, k);
         {
@@ -756,12 +753,7 @@ private:
     void drawClusterProxies(const gl::Program& program, glm::ivec2 grid, std::uint32_t start, std::uint32_t chunk,
                             std::uint32_t kind, const std::vector<ClassSlots>& ranges, bool emulate) {
         const int k = mSettings.interleave, classes = k * k;
-        if (!mClusterFbo) {
-            GLuint fbo = 0;
-            glCreateFramebuffers(1, &fbo);
-            mClusterFbo = gl::Name(fbo, [](GLuint id) { glDeleteFramebuffers(1, &id); });
-            gl::label(GL_FRAMEBUFFER, fbo, name("cluster grid (no attachments)"));
-        }
+        if (!mClusterFbo) mClusterFbo = gl::Framebuffer(name("cluster grid (no attachments)"));
         glNamedFramebufferParameteri(mClusterFbo.id(), GL_FRAMEBUFFER_DEFAULT_WIDTH, grid.x);
         glNamedFramebufferParameteri(mClusterFbo.id(), GL_FRAMEBUFFER_DEFAULT_HEIGHT, grid.y);
         glBindFramebuffer(GL_FRAMEBUFFER, mClusterFbo.id());
@@ -921,7 +913,7 @@ private:
     float mProxyInradius = 1.0f;
     gl::Texture mSubImages;
     int mSubImageLayers = 0;
-    gl::Name mSplatFbo, mClusterFbo;
+    gl::Framebuffer mSplatFbo, mClusterFbo;
     gl::Buffer mClusterEntries, mClusterCounts, mClusterOffsets, mClusterLists;
     float mClusterSliceNear = 0.0f, mClusterSliceScale = 0.0f;
     std::uint32_t mSeed = 0;          // the seed, δ and kinds the current VPL buffers were made with

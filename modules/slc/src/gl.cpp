@@ -106,6 +106,13 @@ Framebuffer::Framebuffer(const std::string& labelText, const std::vector<GLuint>
     label(GL_FRAMEBUFFER, id, labelText);
 }
 
+Framebuffer::Framebuffer(const std::string& labelText) {
+    GLuint id = 0;
+    glCreateFramebuffers(1, &id);
+    mName = Name(id, deleteFramebuffer);
+    label(GL_FRAMEBUFFER, id, labelText);
+}
+
 VertexArray::VertexArray(const std::string& labelText) {
     GLuint id = 0;
     glCreateVertexArrays(1, &id);

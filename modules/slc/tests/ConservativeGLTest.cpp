@@ -63,11 +63,10 @@ TEST_F(ConservativeGLTest, EmulatedCoverageContainsExactCoverage) {
     glEnableVertexArrayAttrib(vao.id(), 0);
     glVertexArrayAttribFormat(vao.id(), 0, 3, GL_FLOAT, GL_FALSE, 0);
     glVertexArrayAttribBinding(vao.id(), 0, 0);
-    GLuint fbo = 0;
-    glCreateFramebuffers(1, &fbo);
-    glNamedFramebufferParameteri(fbo, GL_FRAMEBUFFER_DEFAULT_WIDTH, grid.x);
-    glNamedFramebufferParameteri(fbo, GL_FRAMEBUFFER_DEFAULT_HEIGHT, grid.y);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    slc::gl::Framebuffer fbo("coverage grid");
+    glNamedFramebufferParameteri(fbo.id(), GL_FRAMEBUFFER_DEFAULT_WIDTH, grid.x);
+    glNamedFramebufferParameteri(fbo.id(), GL_FRAMEBUFFER_DEFAULT_HEIGHT, grid.y);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
     glViewport(0, 0, grid.x, grid.y);
     glUseProgram(program.id());
     glUniformMatrix4fv(program.uniform("classProj"), 1, GL_FALSE, glm::value_ptr(proj));
@@ -134,7 +133,6 @@ TEST_F(ConservativeGLTest, EmulatedCoverageContainsExactCoverage) {
             }
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glDeleteFramebuffers(1, &fbo);
     std::printf("exact coverage %ld cells, emulated %ld cells: overshoot %.1f %%\n", exact, emulated,
                 100.0 * double(emulated - exact) / double(exact));
     EXPECT_GT(exact, 300);

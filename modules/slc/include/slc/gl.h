@@ -104,7 +104,10 @@ public:
     // Attaches `colors` (GL names, level 0) to GL_COLOR_ATTACHMENT0.. and `depth` (0 for none); throws if
     // the framebuffer is incomplete.
     Framebuffer(const std::string& label, const std::vector<GLuint>& colors, GLuint depth);
+    // A framebuffer whose attachments (or default size, for attachment-less rendering) the caller sets.
+    explicit Framebuffer(const std::string& label);
     GLuint id() const { return mName.id(); }
+    explicit operator bool() const { return bool(mName); }
 
 private:
     Name mName;
