@@ -284,7 +284,7 @@ FrameTimes Renderer::render(const RenderSettings& s) {
         in.sceneVplKinds = mScene.vplKinds();
         mSlcInputs = in;
         mSlc->render(in, s.slc, mIrradiance.id());
-        modulePasses = mSlc->stats().passes;
+        modulePasses = mSlc->passTimes();
     }
     {
         slc::PassTimer::Scope pass(timer, "composite");

@@ -191,7 +191,7 @@ int main(int argc, char** argv) {
                 for (auto _ : state) {
                     h.renderer->slc().render(h.renderer->slcInputs(), s, h.renderer->irradianceTexture());
                     double ms = 0.0;
-                    for (const slc::PassTime& p : h.renderer->slc().stats().passes)
+                    for (const slc::PassTime& p : h.renderer->slc().passTimes())
                         if (p.name == "cull_shade") ms = p.ms;
                     state.SetIterationTime(ms * 1e-3);
                 }

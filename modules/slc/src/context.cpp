@@ -311,6 +311,8 @@ public:
         mFrameRendered = true;
     }
 
+    const std::vector<PassTime>& passTimes() const override { return mStats.passes; }
+
     FrameStats stats() override {
         FrameStats out = mStats;
         if (!mFrameRendered) return out;

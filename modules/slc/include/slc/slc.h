@@ -166,6 +166,8 @@ public:
     virtual void render(const FrameInputs& inputs, const Settings& settings, GLuint outIrradiance) = 0;
     // Statistics of the last frame (reads back counts; not for the hot path).
     virtual FrameStats stats() = 0;
+    // The last frame's pass times alone, without any read-back.
+    virtual const std::vector<PassTime>& passTimes() const = 0;
     // The live VPLs of the last frame, read back from the GPU.
     virtual std::vector<Vpl> dumpVpls() = 0;
     virtual TimingClock timingClock() const = 0;
