@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 namespace {
@@ -190,5 +191,105 @@ TEST(GltfTest, UnsupportedRequiredExtension) {
 }
 
 TEST(GltfTest, MissingFile) { expectFailure(scratch("missing") / "none.gltf", "cannot load"); }
+
+}  // namespace
+
+namespace {
+
+std::string base64(const std::string& bytes) {
+    static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    std::size_t i = 0;
+    for (; i + 2 < bytes.size(); i += 3) {
+        const unsigned v = (unsigned char)bytes[i] << 16 | (unsigned char)bytes[i + 1] << 8 | (unsigned char)bytes[i + 2];
+        out += {table[v >> 18], table[(v >> 12) & 63], table[(v >> 6) & 63], table[v & 63]};
+    }
+    if (i + 1 == bytes.size()) {
+        const unsigned v = (unsigned char)bytes[i] << 16;
+        out += {table[v >> 18], table[(v >> 12) & 63], '=', '='};
+    } else if (i + 2 == bytes.size()) {
+        const unsigned v = (unsigned char)bytes[i] << 16 | (unsigned char)bytes[i + 1] << 8;
+        out += {table[v >> 18], table[(v >> 12) & 63], table[(v >> 6) & 63], '='};
+    }
+    return out;
+}
+
+template <class T> void append(std::string& bytes, std::initializer_list<T> values) {
+    for (T v : values) bytes.append(reinterpret_cast<const char*>(&v), sizeof v);
+    while (bytes.size() % 4) bytes.push_back('\0');
+}
+
+// A quad as a triangle strip with UNSIGNED_BYTE indices and normalized UNSIGNED_SHORT texture coordinates
+// (glTF allows normalized integer TEXCOORD_0), and as a fan with UNSIGNED_SHORT indices, under a node
+// scaled by 2 and translated; no NORMAL, no material.
+TEST(GltfTest, ComponentTypesStripsAndFans) {
+    std::string bin;
+    append<float>(bin, {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0});                 // 0: positions, 48 B
+    append<std::uint16_t>(bin, {0, 0, 65535, 0, 0, 65535, 65535, 65535});     // 48: uv, 16 B
+    append<std::uint8_t>(bin, {0, 1, 2, 3});                                  // 64: strip indices
+    append<std::uint16_t>(bin, {0, 1, 3, 2});                                 // 68: fan indices
+    nlohmann::json j = {
+        {"asset", {{"version", "2.0"}}},
+        {"scene", 0},
+        {"scenes", {{{"nodes", {0}}}}},
+        {"nodes", {{{"mesh", 0}, {"scale", {2, 2, 2}}, {"translation", {1, 0, 0}}}}},
+        {"buffers", {{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}}},
+        {"bufferViews", {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 48}},
+                         {{"buffer", 0}, {"byteOffset", 48}, {"byteLength", 16}},
+                         {{"buffer", 0}, {"byteOffset", 64}, {"byteLength", 4}},
+                         {{"buffer", 0}, {"byteOffset", 68}, {"byteLength", 8}}}},
+        {"accessors", {{{"bufferView", 0}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"},
+                        {"min", {0, 0, 0}}, {"max", {1, 1, 0}}},
+                       {{"bufferView", 1}, {"componentType", 5123}, {"normalized", true}, {"count", 4}, {"type", "VEC2"}},
+                       {{"bufferView", 2}, {"componentType", 5121}, {"count", 4}, {"type", "SCALAR"}},
+                       {{"bufferView", 3}, {"componentType", 5123}, {"count", 4}, {"type", "SCALAR"}}}},
+        {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"TEXCOORD_0", 1}}}, {"indices", 2}, {"mode", 5}},
+                                     {{"attributes", {{"POSITION", 0}}}, {"indices", 3}, {"mode", 6}}}}}}},
+    };
+    const fs::path dir = scratch("types");
+    spit(dir / "quad.gltf", j.dump());
+    const engine::Scene s = engine::loadGltf((dir / "quad.gltf").string());
+    ASSERT_EQ(s.meshes.size(), 2u);
+    EXPECT_EQ(s.meshes[0].indices.size(), 6u);  // a 4-index strip is 2 triangles
+    EXPECT_EQ(s.meshes[1].indices.size(), 6u);  // so is a 4-index fan
+    EXPECT_EQ(s.materials.size(), 1u);          // glTF's default material, added for primitives without one
+    expectBounds(s, {1, 0, 0}, {3, 2, 0}, 1e-6f);
+    // The UVs equal the untransformed positions here, so normalized 65535 must read as exactly 1.
+    for (const engine::Vertex& v : s.meshes[0].vertices) {
+        EXPECT_FLOAT_EQ(v.uv.x, (v.position.x - 1.0f) / 2.0f);
+        EXPECT_FLOAT_EQ(v.uv.y, v.position.y / 2.0f);
+    }
+    // Without NORMAL: flat normals, ±z for this quad, all the same way within a primitive.
+    for (const engine::Vertex& v : s.meshes[0].vertices) EXPECT_NEAR(std::abs(v.normal.z), 1.0f, 1e-6f);
+}
+
+// The binary container: BoxTextured's JSON and buffer packed into one .glb beside its image.
+TEST(GltfTest, BinaryGlb) {
+    const fs::path dir = scratch("glb");
+    nlohmann::json j = nlohmann::json::parse(slurp(kScenes / "BoxTextured/BoxTextured.gltf"));
+    const std::string bin = slurp(kScenes / "BoxTextured/BoxTextured0.bin");
+    j["buffers"][0].erase("uri");
+    fs::copy_file(kScenes / "BoxTextured/CesiumLogoFlat.png", dir / "CesiumLogoFlat.png");
+    std::string json = j.dump();
+    while (json.size() % 4) json.push_back(' ');
+    std::string body = bin;
+    while (body.size() % 4) body.push_back('\0');
+    std::string glb;
+    auto u32 = [&](std::uint32_t v) { glb.append(reinterpret_cast<const char*>(&v), 4); };
+    u32(0x46546C67);  // "glTF"
+    u32(2);
+    u32(std::uint32_t(12 + 8 + json.size() + 8 + body.size()));
+    u32(std::uint32_t(json.size()));
+    u32(0x4E4F534A);  // JSON
+    glb += json;
+    u32(std::uint32_t(body.size()));
+    u32(0x004E4942);  // BIN
+    glb += body;
+    spit(dir / "box.glb", glb);
+    const engine::Scene s = engine::loadScene((dir / "box.glb").string());
+    EXPECT_EQ(s.triangleCount(), 12u);
+    EXPECT_EQ(s.textures.size(), 1u);
+    expectBounds(s, glm::vec3(-0.5f), glm::vec3(0.5f), 1e-4f);
+}
 
 }  // namespace
