@@ -139,3 +139,32 @@ TEST_F(SlcSceneGLTest, DiffuseSceneGeneratesNoGlossyVpls) {
 }
 
 }  // namespace
+
+namespace {
+
+// Absurd input stays finite in every method: a 1e30 W/sr point light, and every roughness at the α clamp
+// (roughness scale 0.01) so glossy VPLs are needles.
+TEST_F(SlcSceneGLTest, ExtremeFluxAndRoughnessStayFinite) {
+    engine::Scene scene = engine::makeBuiltinScene("room");
+    scene.light.type = engine::LightKind::Point;
+    scene.light.intensity = 1e30f;
+    engine::Renderer renderer(slc::TimingClock::Finish);
+    renderer.setScene(scene);
+    engine::RenderSettings settings;
+    settings.size = {48, 32};
+    settings.rsmSize = 64;
+    settings.shadowSize = 128;
+    settings.roughnessScale = 0.01f;
+    settings.slc.vplSites = 1024;
+    settings.slc.interleave = 2;
+    for (slc::Method m : {slc::Method::Tiled, slc::Method::NoCull, slc::Method::Reference, slc::Method::Splat,
+                          slc::Method::Clustered}) {
+        settings.slc.method = m;
+        renderer.render(settings);
+        const engine::ImageF radiance = renderer.readRadiance(), irradiance = renderer.readIrradiance();
+        for (const engine::ImageF* image : {&radiance, &irradiance})
+            for (float v : image->pixels) ASSERT_TRUE(std::isfinite(v)) << slc::toString(m);
+    }
+}
+
+}  // namespace
