@@ -154,11 +154,7 @@ TEST_P(RsmFluxGLTest, RsmFluxAddsUpToTheLightsPower) {
     scene.light.color = glm::vec3(1.0f);
     engine::Renderer renderer(slc::TimingClock::Finish);
     renderer.setScene(scene);
-    engine::RenderSettings settings;
-    settings.size = {16, 16};
-    settings.rsmSize = 512;
-    settings.shadowSize = 64;
-    settings.slc.vplSites = 64;
+    engine::RenderSettings settings = slctest::smallSettings(glm::ivec2{16, 16}, 512, 64, 64);
     renderer.render(settings);
     const slc::FrameInputs& in = renderer.slcInputs();
     std::vector<glm::vec4> flux(std::size_t(in.rsmSize.x) * std::size_t(in.rsmSize.y));

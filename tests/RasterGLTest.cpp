@@ -16,12 +16,8 @@ using slctest::GLTest;
 using slctest::readTexture;
 class RasterGLTest : public GLTest {};
 
-engine::RenderSettings smallSettings(int sites, int k) {
-    engine::RenderSettings settings;
-    settings.size = {64, 48};
-    settings.rsmSize = 128;
-    settings.shadowSize = 256;
-    settings.slc.vplSites = sites;
+engine::RenderSettings rasterSettings(int sites, int k) {
+    engine::RenderSettings settings = slctest::smallSettings({64, 48}, 128, 256, sites);
     settings.slc.interleave = k;
     settings.slc.filter = false;
     settings.slc.seed = 3;
@@ -32,7 +28,7 @@ engine::RenderSettings smallSettings(int sites, int k) {
 TEST_F(RasterGLTest, EveryClusterListHoldsEveryContributingVpl) {
     engine::Renderer renderer(slc::TimingClock::Finish);
     renderer.setScene(engine::makeBuiltinScene("caustic"));
-    engine::RenderSettings settings = smallSettings(4096, 2);
+    engine::RenderSettings settings = rasterSettings(4096, 2);
     settings.slc.method = slc::Method::Clustered;
     settings.slc.kinds = slc::VplKinds::Glossy;  // the lists kept are those of the last kind shaded
     settings.slc.tile = 4;
@@ -74,7 +70,7 @@ TEST_F(RasterGLTest, EveryClusterListHoldsEveryContributingVpl) {
 TEST_F(RasterGLTest, SwitchingMethodEveryFrameGivesEachMethodItsOwnImage) {
     engine::Renderer renderer(slc::TimingClock::Finish);
     renderer.setScene(engine::makeBuiltinScene("room"));
-    engine::RenderSettings settings = smallSettings(1024, 4);
+    engine::RenderSettings settings = rasterSettings(1024, 4);
     renderer.render(settings);
     const slc::Method methods[] = {slc::Method::Tiled, slc::Method::Splat, slc::Method::Clustered,
                                    slc::Method::NoCull, slc::Method::Reference};
@@ -103,7 +99,7 @@ TEST_F(RasterGLTest, SwitchingMethodEveryFrameGivesEachMethodItsOwnImage) {
 TEST_F(RasterGLTest, CountersWorkForRasterMethods) {
     engine::Renderer renderer(slc::TimingClock::Finish);
     renderer.setScene(engine::makeBuiltinScene("caustic"));
-    engine::RenderSettings settings = smallSettings(4096, 2);
+    engine::RenderSettings settings = rasterSettings(4096, 2);
     renderer.render(settings);
     std::map<slc::Method, slc::FrameStats> stats;
     for (slc::Method m : {slc::Method::Tiled, slc::Method::Splat, slc::Method::Clustered, slc::Method::NoCull}) {

@@ -20,11 +20,7 @@ TEST_F(SceneGLTest, CornellBoxBleedsColourOntoTheFloor) {
     for (int m : {2, 5, 6}) scene.materials[std::size_t(m)].metallic = 0.0f;
     engine::Renderer renderer(slc::TimingClock::Finish);
     renderer.setScene(scene);
-    engine::RenderSettings settings;
-    settings.size = {128, 96};
-    settings.rsmSize = 256;
-    settings.shadowSize = 512;
-    settings.slc.vplSites = 16384;
+    engine::RenderSettings settings = slctest::smallSettings(glm::ivec2{128, 96}, 256, 512, 16384);
     renderer.render(settings);
     const engine::ImageF g = renderer.readGbuffer();
     const engine::ImageF indirect = renderer.readIndirect();
@@ -53,11 +49,7 @@ TEST_F(SceneGLTest, SharedScenesRenderFiniteNonBlackImages) {
                              "/BoxTextured/BoxTextured.gltf", "/Box/glTF-Embedded/Box.gltf"}) {
         engine::Renderer renderer(slc::TimingClock::Finish);
         renderer.setScene(engine::loadGltf(kScenes + file));
-        engine::RenderSettings settings;
-        settings.size = {64, 48};
-        settings.rsmSize = 128;
-        settings.shadowSize = 256;
-        settings.slc.vplSites = 1024;
+        engine::RenderSettings settings = slctest::smallSettings(glm::ivec2{64, 48}, 128, 256, 1024);
         renderer.render(settings);
         const engine::ImageF image = renderer.readRadiance();
         double sum = 0.0;

@@ -21,11 +21,7 @@ class SlcSceneGLTest : public GLTest {};
 TEST_F(SlcSceneGLTest, NoCullConvergesToReferenceOverSeeds) {
     engine::Renderer renderer(slc::TimingClock::Finish);
     renderer.setScene(engine::makeBuiltinScene("room"));
-    engine::RenderSettings settings;
-    settings.size = {64, 48};
-    settings.rsmSize = 128;
-    settings.shadowSize = 256;
-    settings.slc.vplSites = 1024;
+    engine::RenderSettings settings = slctest::smallSettings(glm::ivec2{64, 48}, 128, 256, 1024);
     settings.slc.interleave = 2;
     // δ near the default: most VPL-pixel pairs are in the roulette regime (p < 1), so the test has teeth.
     settings.slc.delta = 0.02f;
@@ -123,11 +119,7 @@ TEST_F(SlcSceneGLTest, NoCullConvergesToReferenceOverSeeds) {
 TEST_F(SlcSceneGLTest, DiffuseSceneGeneratesNoGlossyVpls) {
     engine::Renderer renderer(slc::TimingClock::Finish);
     renderer.setScene(engine::makeBuiltinScene("diffuse"));
-    engine::RenderSettings settings;
-    settings.size = {32, 24};
-    settings.rsmSize = 64;
-    settings.shadowSize = 128;
-    settings.slc.vplSites = 256;
+    engine::RenderSettings settings = slctest::smallSettings(glm::ivec2{32, 24}, 64, 128, 256);
     renderer.render(settings);
     const slc::FrameStats stats = renderer.slc().stats();
     EXPECT_EQ(stats.glossyVpls, 0);
@@ -150,12 +142,8 @@ TEST_F(SlcSceneGLTest, ExtremeFluxAndRoughnessStayFinite) {
     scene.light.intensity = 1e30f;
     engine::Renderer renderer(slc::TimingClock::Finish);
     renderer.setScene(scene);
-    engine::RenderSettings settings;
-    settings.size = {48, 32};
-    settings.rsmSize = 64;
-    settings.shadowSize = 128;
+    engine::RenderSettings settings = slctest::smallSettings(glm::ivec2{48, 32}, 64, 128, 1024);
     settings.roughnessScale = 0.01f;
-    settings.slc.vplSites = 1024;
     settings.slc.interleave = 2;
     for (slc::Method m : {slc::Method::Tiled, slc::Method::NoCull, slc::Method::Reference, slc::Method::Splat,
                           slc::Method::Clustered}) {

@@ -20,12 +20,9 @@ class TiledGLTest : public GLTest {};
 struct Frame {
     engine::Renderer renderer{slc::TimingClock::Finish};
     engine::RenderSettings settings;
-    Frame(const std::string& scene, glm::ivec2 size, int sites, int k) {
+    Frame(const std::string& scene, glm::ivec2 size, int sites, int k)
+        : settings(slctest::smallSettings(size, 128, 256, sites)) {
         renderer.setScene(engine::makeBuiltinScene(scene));
-        settings.size = size;
-        settings.rsmSize = 128;
-        settings.shadowSize = 256;
-        settings.slc.vplSites = sites;
         settings.slc.interleave = k;
         settings.slc.filter = false;
         settings.slc.seed = 11;

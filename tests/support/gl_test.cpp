@@ -25,6 +25,15 @@ void GLTest::TearDown() {
     mDebug.reset();
 }
 
+engine::RenderSettings smallSettings(glm::ivec2 size, int rsmSize, int shadowSize, int vplSites) {
+    engine::RenderSettings settings;
+    settings.size = size;
+    settings.rsmSize = rsmSize;
+    settings.shadowSize = shadowSize;
+    settings.slc.vplSites = vplSites;
+    return settings;
+}
+
 std::vector<glm::vec4> readTexture(GLuint texture, glm::ivec2 size) {
     std::vector<glm::vec4> out(std::size_t(size.x) * std::size_t(size.y));
     glGetTextureImage(texture, 0, GL_RGBA, GL_FLOAT, GLsizei(out.size() * sizeof(glm::vec4)), out.data());

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "gl/context.h"
+#include "render/renderer.h"
 
 #include <slc/gl.h>
 
@@ -27,6 +28,9 @@ private:
     static std::unique_ptr<engine::GlContext> sContext;  // the suite's context: GL needs one current
     std::unique_ptr<slc::gl::DebugOutput> mDebug;
 };
+
+// Render settings sized for llvmpipe: frame size, RSM and shadow-map resolutions, VPL sites; the rest default.
+engine::RenderSettings smallSettings(glm::ivec2 size, int rsmSize, int shadowSize, int vplSites);
 
 // An RGBA32F texture read back as vec4 per pixel (GL rows, bottom first).
 std::vector<glm::vec4> readTexture(GLuint texture, glm::ivec2 size);

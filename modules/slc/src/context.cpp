@@ -597,6 +597,21 @@ private:
         return std::uint32_t((mSites + classes - 1) / classes);
     }
 
+    // State shared by the raster methods' proxy draws: no depth test or scissor (empty space is rejected in
+    // the fragment stage), depth clamp so proxies beyond the far plane still rasterize, the proxy mesh bound.
+    void beginProxyPass(GLuint fbo, glm::ivec2 size) {
+        glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+        glViewport(0, 0, size.x, size.y);
+        glDisable(GL_DEPTH_TEST);
+        glDisable(GL_SCISSOR_TEST);
+        glEnable(GL_DEPTH_CLAMP);
+        glBindVertexArray(mProxyVao.id());
+    }
+    void endProxyPass() {
+        glDisable(GL_DEPTH_CLAMP);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    }
+
     void setProxyUniforms(const gl::Program& program, int bound) {
         glUniformMatrix4fv(program.uniform("view"), 1, GL_FALSE, glm::value_ptr(mInputs.view));
         glUniform1i(program.uniform("bound"), bound);
@@ -623,12 +638,7 @@ private:
             glUniform1i(program.uniform("interleave"), k);
             glUniform1f(program.uniform("delta"), s.delta);
             glUniform1ui(program.uniform("chunkStart"), 0u);
-            glBindVertexArray(mProxyVao.id());
-            glBindFramebuffer(GL_FRAMEBUFFER, mSplatFbo.id());
-            glViewport(0, 0, sub.x, sub.y);
-            glDisable(GL_DEPTH_TEST);
-            glDisable(GL_SCISSOR_TEST);
-            glEnable(GL_DEPTH_CLAMP);
+            beginProxyPass(mSplatFbo.id(), sub);
             glEnable(GL_CULL_FACE);
             glCullFace(GL_FRONT);
             glFrontFace(GL_CCW);
@@ -654,8 +664,7 @@ private:
             }
             glDisable(GL_BLEND);
             glDisable(GL_CULL_FACE);
-            glDisable(GL_DEPTH_CLAMP);
-            glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            endProxyPass();
             glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
         }
         PassTimer::Scope pass(timer, "cull_shade.merge");
@@ -758,14 +767,10 @@ private:
         if (!mClusterFbo) mClusterFbo = gl::Framebuffer(name("cluster grid (no attachments)"));
         glNamedFramebufferParameteri(mClusterFbo.id(), GL_FRAMEBUFFER_DEFAULT_WIDTH, grid.x);
         glNamedFramebufferParameteri(mClusterFbo.id(), GL_FRAMEBUFFER_DEFAULT_HEIGHT, grid.y);
-        glBindFramebuffer(GL_FRAMEBUFFER, mClusterFbo.id());
-        glViewport(0, 0, grid.x, grid.y);
-        glDisable(GL_DEPTH_TEST);
+        beginProxyPass(mClusterFbo.id(), grid);
         glDisable(GL_CULL_FACE);
         glDisable(GL_BLEND);
-        glEnable(GL_DEPTH_CLAMP);
         if (!emulate) glEnable(mHardwareConservative);
-        glBindVertexArray(mProxyVao.id());
         const std::size_t tiles = std::size_t(grid.x) * std::size_t(grid.y);
         for (int c = 0; c < classes; ++c) {
             const ClassSlots& slots = ranges[std::size_t(c)];
@@ -781,8 +786,7 @@ private:
                                     GLsizei(std::min(chunk, slots.count - start)));
         }
         if (!emulate) glDisable(mHardwareConservative);
-        glDisable(GL_DEPTH_CLAMP);
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        endProxyPass();
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     }
 

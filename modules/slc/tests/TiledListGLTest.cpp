@@ -45,8 +45,7 @@ std::vector<RsmTexel> randomVpls(int count, unsigned seed, float height, bool gl
 TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
     // Camera at z = 4 looking down −z at two planes: z = 0 on the left, z = −2 on the right, so tiles on the
     // edge have two depth clusters (Modified HalfZ's two ranges).
-    mView = glm::lookAt(glm::vec3(0, 0, 4), glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
-    mProj = glm::perspective(0.9f, 1.0f, 0.5f, 20.0f);
+    lookDownZ();
     const int size = 64;
     makeGbuffer(size, [&](int x, int) { return windowDepthOf(x < 27 ? 4.0f : 6.0f); });
     makeRsm(8, randomVpls(64, 9, 0.3f, true));
@@ -169,8 +168,7 @@ double rmse(const std::vector<glm::vec4>& a, const std::vector<glm::vec4>& b) {
 }
 
 TEST_F(TiledListGLTest, FilterBringsInterleavedImageCloserToReference) {
-    mView = glm::lookAt(glm::vec3(0, 0, 4), glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
-    mProj = glm::perspective(0.9f, 1.0f, 0.5f, 20.0f);
+    lookDownZ();
     makeGbuffer(64, [&](int, int) { return windowDepthOf(4.0f); });
     // Many weak diffuse VPLs well above the wall: smooth indirect light.
     makeRsm(32, randomVpls(32 * 32, 4, 1.5f, false));
@@ -194,8 +192,7 @@ TEST_F(TiledListGLTest, FilterBringsInterleavedImageCloserToReference) {
 }
 
 TEST_F(TiledListGLTest, FilterDoesNotBleedAcrossADepthEdge) {
-    mView = glm::lookAt(glm::vec3(0, 0, 4), glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
-    mProj = glm::perspective(0.9f, 1.0f, 0.5f, 20.0f);
+    lookDownZ();
     // Near plane (d = 2) on the left, far plane (d = 8) on the right: the near one is much brighter.
     makeGbuffer(64, [&](int x, int) { return windowDepthOf(x < 32 ? 2.0f : 8.0f); });
     makeRsm(16, randomVpls(16 * 16, 6, 2.5f, false));

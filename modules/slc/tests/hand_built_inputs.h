@@ -8,6 +8,8 @@
 #include "gl_test.h"
 
 #include <slc/shader.h>
+
+#include <glm/gtc/matrix_transform.hpp>
 #include <slc/slc.h>
 
 #include <functional>
@@ -64,6 +66,11 @@ protected:
             for (int x = 0; x < size; ++x) mDepthValues[std::size_t(y * size + x)] = windowDepth(x, y);
         glTextureSubImage2D(mNormal.id(), 0, 0, 0, size, size, GL_RGBA, GL_FLOAT, normal.data());
         glTextureSubImage2D(mDepth.id(), 0, 0, 0, size, size, GL_RED, GL_FLOAT, mDepthValues.data());
+    }
+    // A camera at z = 4 looking down −z at the origin (0.9 rad vertical field of view, near 0.5, far 20).
+    void lookDownZ() {
+        mView = glm::lookAt(glm::vec3(0, 0, 4), glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
+        mProj = glm::perspective(0.9f, 1.0f, 0.5f, 20.0f);
     }
     // Window depth of the view-space depth d (> 0) under mProj.
     float windowDepthOf(float d) const {
