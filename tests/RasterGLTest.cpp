@@ -7,6 +7,8 @@
 
 #include "render/renderer.h"
 
+#include <slc/debug.h>
+
 #include <map>
 #include <set>
 
@@ -33,7 +35,7 @@ TEST_F(RasterGLTest, EveryClusterListHoldsEveryContributingVpl) {
     settings.slc.kinds = slc::VplKinds::Glossy;  // the lists kept are those of the last kind shaded
     settings.slc.tile = 4;
     renderer.render(settings);
-    const slc::Context::ClusterLists lists = renderer.slc().clusterLists();
+    const slc::debug::ClusterLists lists = slc::debug::clusterLists(renderer.slc());
     ASSERT_EQ(lists.chunkStart, 0u) << "the test expects a single chunk";
     std::map<std::pair<int, int>, slc::shared::SlcVpl> glossy;  // (class, class index) → record
     for (const slc::Vpl& v : renderer.slc().dumpVpls())
@@ -52,9 +54,7 @@ TEST_F(RasterGLTest, EveryClusterListHoldsEveryContributingVpl) {
             const glm::ivec2 tile = glm::ivec2(x / k, y / k) / t;
             const float depth = -(view * glm::vec4(p, 1.0f)).z;
             const int slice = slc::shared::slcDepthSlice(depth, lists.sliceNear, lists.sliceScale, lists.slices);
-            const std::size_t cluster =
-                ((std::size_t(c) * std::size_t(lists.tiles.y) + std::size_t(tile.y)) * std::size_t(lists.tiles.x) +
-                 std::size_t(tile.x)) * std::size_t(lists.slices) + std::size_t(slice);
+            const std::size_t cluster = slc::shared::slcClusterId(c, tile, lists.tiles, slice, lists.slices);
             const std::set<std::uint32_t> list(lists.lists.begin() + lists.offsets[cluster],
                                                lists.lists.begin() + lists.offsets[cluster] + lists.counts[cluster]);
             for (const auto& [key, record] : glossy) {

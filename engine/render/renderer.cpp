@@ -19,17 +19,22 @@ std::string findSource(const std::vector<slc::ShaderSource>& sources, const char
     throw std::runtime_error(std::string("embedded shader missing: ") + path);
 }
 
-slc::ProgramDesc gbufferProgram() { return {"engine/engine_mesh.vert", "", "engine/engine_surface.frag", "", {}, "gbuffer"}; }
-slc::ProgramDesc shadowProgram() {
-    return {"engine/engine_mesh.vert", "", "engine/engine_surface.frag", "", {"ENGINE_DEPTH"}, "shadow map"};
+using slc::ProgramDesc;
+ProgramDesc gbufferProgram() {
+    return ProgramDesc::rasterStages("engine/engine_mesh.vert", "engine/engine_surface.frag", "gbuffer");
 }
-slc::ProgramDesc rsmProgram() {
-    return {"engine/engine_mesh.vert", "", "engine/engine_surface.frag", "", {"ENGINE_RSM"}, "reflective shadow map"};
+ProgramDesc shadowProgram() {
+    return ProgramDesc::rasterStages("engine/engine_mesh.vert", "engine/engine_surface.frag", "shadow map")
+        .define("ENGINE_DEPTH", 1);
 }
-slc::ProgramDesc directProgram() { return {"", "", "", "engine/engine_direct.comp", {}, "direct light"}; }
-slc::ProgramDesc compositeProgram() { return {"", "", "", "engine/engine_composite.comp", {}, "composite"}; }
-slc::ProgramDesc tonemapProgram() { return {"", "", "", "engine/engine_tonemap.comp", {}, "tonemap"}; }
-slc::ProgramDesc viewProgram() { return {"", "", "", "engine/engine_view.comp", {}, "debug view"}; }
+ProgramDesc rsmProgram() {
+    return ProgramDesc::rasterStages("engine/engine_mesh.vert", "engine/engine_surface.frag", "reflective shadow map")
+        .define("ENGINE_RSM", 1);
+}
+ProgramDesc directProgram() { return ProgramDesc::computeStage("engine/engine_direct.comp", "direct light"); }
+ProgramDesc compositeProgram() { return ProgramDesc::computeStage("engine/engine_composite.comp", "composite"); }
+ProgramDesc tonemapProgram() { return ProgramDesc::computeStage("engine/engine_tonemap.comp", "tonemap"); }
+ProgramDesc viewProgram() { return ProgramDesc::computeStage("engine/engine_view.comp", "debug view"); }
 
 void dispatchOver(glm::ivec2 size) {
     glDispatchCompute(GLuint((size.x + kGroup - 1) / kGroup), GLuint((size.y + kGroup - 1) / kGroup), 1);
@@ -52,6 +57,7 @@ Renderer::Renderer(slc::TimingClock timing) {
     desc.label = "slc";
     mSlc = slc::Context::create(desc);
     mClock = mSlc->timingClock();
+    mTimer = std::make_unique<slc::PassTimer>(mClock);
     mVao = slc::gl::VertexArray("scene vertex array");
 }
 
@@ -185,7 +191,8 @@ FrameTimes Renderer::render(const RenderSettings& s) {
     if (s.size.x <= 0 || s.size.y <= 0) throw std::invalid_argument("render size must be positive");
     mSettings = s;
     ensureTargets(s);
-    slc::PassTimer timer(mClock);
+    slc::PassTimer& timer = *mTimer;
+    timer.beginFrame();
     const Camera& camera = mScene.camera;
     mView = camera.view();
     mProj = camera.projection(float(s.size.x) / float(s.size.y));
@@ -313,8 +320,11 @@ FrameTimes Renderer::render(const RenderSettings& s) {
                         GL_TEXTURE_UPDATE_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT);
     }
     FrameTimes times;
-    std::vector<slc::PassTime> enginePasses = timer.collect();
-    // Frame order: gbuffer, shadow, rsm, (module passes), direct, composite, tonemap.
+    timer.endFrame();
+    // With TimingClock::Query both the engine's and the module's times are the newest frame each has
+    // resolved, without waiting (possibly not the same frame); with Finish they are this frame's.
+    const std::vector<slc::PassTime>& enginePasses = timer.latest();
+    // Frame order: gbuffer, shadow, rsm, direct, (the module's passes), composite, tonemap.
     for (const slc::PassTime& p : enginePasses) {
         times.passes.push_back(p);
         if (p.name == "direct")

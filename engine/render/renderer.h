@@ -106,6 +106,7 @@ private:
     ImageF readRgb(GLuint texture, int width, int height);
 
     slc::TimingClock mClock;
+    std::unique_ptr<slc::PassTimer> mTimer;  // across frames: query timing resolves frames later
     slc::ShaderLibrary mShaders;
     std::unique_ptr<slc::Context> mSlc;
     Scene mScene;

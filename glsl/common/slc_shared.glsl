@@ -44,14 +44,47 @@ const float SLC_DIFFUSE_RADIUS_SCALE = 0.620403239401928f;
 const uint SLC_KIND_DIFFUSE = 0u;
 const uint SLC_KIND_GLOSSY = 1u;
 
-// Bindings shared by the module's passes (std430 storage blocks and image units).
-const int SLC_BINDING_VPLS = 0;          // SlcVpl[]: the VPLs, grouped by interleave class
-const int SLC_BINDING_CLASS_RANGES = 1;  // SlcClassRange[]: where each class's VPLs start, and how many live
-const int SLC_BINDING_SLOT_SITES = 2;    // uint[]: RSM site of each VPL slot (the fixed shuffle)
-const int SLC_BINDING_COUNTERS = 3;      // uint[]: per-pixel counters, only when asked for
-const int SLC_BINDING_RAW_VPLS = 4;      // SlcVpl[]: generated VPLs before compaction (slot order)
-const int SLC_BINDING_TILE_LISTS = 5;    // uint[]: captured tile lists (testing aid, only when asked for)
-const int SLC_IMAGE_OUTPUT = 0;          // rgba32f irradiance E
+// ---- bindings, units, light types and work-group sizes ----
+// The module's C++ binds and dispatches with these, and its GLSL declares its blocks and local sizes with
+// them: no binding, unit or group size is written as a literal anywhere else in the module.
+
+// Storage blocks (std430).
+const int SLC_BINDING_VPLS = 0;            // SlcVpl[]: the VPLs, grouped by interleave class
+const int SLC_BINDING_CLASS_RANGES = 1;    // SlcClassRange[]: where each class's VPLs start, and how many live
+const int SLC_BINDING_SLOT_SITES = 2;      // uint[]: RSM site of each VPL slot (the fixed shuffle)
+const int SLC_BINDING_COUNTERS = 3;        // uint[]: per-pixel counters, only when asked for
+const int SLC_BINDING_RAW_VPLS = 4;        // SlcVpl[]: generated VPLs before compaction (slot order)
+const int SLC_BINDING_TILE_LISTS = 5;      // uint[]: captured tile lists (tiled), cluster entries (clustered)
+const int SLC_BINDING_CLUSTER_COUNTS = 6;  // uint[]: VPLs per cluster (clustered)
+const int SLC_BINDING_CLUSTER_OFFSETS = 7; // uint[clusters + 1]: exclusive prefix sum of the counts
+const int SLC_BINDING_CLUSTER_LISTS = 8;   // uint[]: class-local VPL indices, cluster after cluster
+// Uniform blocks (std140).
+const int SLC_BINDING_FRAME = 0;           // SlcFrameUniforms: everything constant over one frame
+// Image units.
+const int SLC_IMAGE_OUTPUT = 0;            // rgba32f irradiance E
+// Texture units: the host's G-buffer (slcGbuffer0..3, slcDepth), the RSM, and one input of the pass.
+const int SLC_UNIT_GBUFFER0 = 0;           // slcGbuffer0..3 at units 0..3
+const int SLC_UNIT_DEPTH = 4;              // slcDepth
+const int SLC_UNIT_RSM0 = 5;               // FrameInputs::rsm[0..3] at units 5..8
+const int SLC_UNIT_PASS_INPUT = 9;         // the filter's input E, the raster methods' sub-image array
+
+// Vertex attributes: the raster methods' proxy mesh position (slc_proxy.vert).
+const int SLC_LOCATION_PROXY_POSITION = 0;
+
+// Light types of FrameInputs::light (slc::LightType has the same values).
+const int SLC_LIGHT_SPOT = 0;
+const int SLC_LIGHT_DIRECTIONAL = 1;
+
+// Work-group sizes (local_size in GLSL; the dispatch arithmetic in C++).
+const int SLC_PIXEL_GROUP = 8;             // per-pixel passes: 8 × 8 invocations
+const int SLC_GENERATE_GROUP = 64;         // VPL generation: one invocation per slot
+const int SLC_RANGE_GROUP = 256;           // range pass: one group per (class, kind), chunks of this many slots
+const int SLC_CLUSTER_GROUP = 64;          // cluster count and fill: one invocation per cluster
+const int SLC_SCAN_GROUP = 1024;           // cluster offsets: one group scans every count
+// `tiled` culls a class's VPLs in chunks of SLC_TILE_CHUNK; a chunk's list is one bit per VPL, and the
+// capture (testing aid) keeps the first chunk's SLC_TILE_CHUNK_WORDS words of each (tile, half, kind).
+const int SLC_TILE_CHUNK = 4096;
+const int SLC_TILE_CHUNK_WORDS = SLC_TILE_CHUNK / 32;
 
 // Per-pixel counters (only with Settings::counters): SLC_COUNTERS_PER_PIXEL uints at pixel·stride, in this
 // order: glossy positives, glossy true positives, diffuse positives, diffuse true positives, geometry (0/1).
@@ -85,6 +118,61 @@ struct SlcClassRange {
     uint liveDiffuse;
     uint liveGlossy;
 };
+
+// Everything the module's passes read that is constant over one frame: one std140 uniform block at
+// SLC_BINDING_FRAME, written once per frame (Filament's PerViewUib). Only 16-byte-aligned members precede
+// the vec2 pairs and scalars, so the C++ layout is the std140 one (static_asserted in <slc/shared.h>).
+struct SlcFrameUniforms {
+    mat4 view;                // world → view
+    mat4 inverseProj;         // clip → view
+    mat4 inverseViewProj;     // clip → world (slcReconstructPosition)
+    vec4 lightPosition;       // xyz: spot and point lights
+    vec4 lightDirection;      // xyz: unit, the way the light shines
+    ivec2 size;               // G-buffer and output size (slcSize)
+    ivec2 siteGrid;           // RSM strata (slc::siteGrid)
+    ivec2 tileGrid;           // tiles per class sub-image (tiled, clustered)
+    vec2 clusterHalfCell;     // half a cluster-grid cell in NDC: 1 / tileGrid
+    int interleave;           // K
+    int tile;                 // T
+    int lightType;            // SLC_LIGHT_*
+    int clusterSlices;        // clustered: log depth slices
+    float delta;              // δ
+    float clusterSliceNear;   // clustered: view depth where slice 0 starts
+    float clusterSliceScale;  // clustered: slices / log(far / near)
+    float filterDepthSigma;   // filter: relative depth step where the weight falls to 1/e
+    float filterNormalPower;  // filter: exponent of n·n'
+    int filterRadius;         // filter: max(K, SLC_FILTER_MIN_RADIUS)
+    uint seed;                // ξ = hash(seed, VPL id)
+    uint vplSeed;             // sites' jitter
+    uint siteCount;           // N
+    uint classCount;          // K²
+    uint glossyBase;          // first glossy VPL in both VPL buffers; 0 when no glossy VPLs are generated
+    uint shadeDiffuse;        // 1 when the frame shades diffuse VPLs
+    uint shadeGlossy;         // 1 when it shades glossy VPLs
+    uint padding0;            // std140 rounds the struct up to 16 bytes
+    uint padding1;
+    uint padding2;
+};
+
+// Cross-bilateral filter of E: radius max(K, SLC_FILTER_MIN_RADIUS), so the footprint spans every class;
+// the depth weight falls to 1/e at a relative depth step SLC_FILTER_DEPTH_SIGMA; the normal weight is
+// (n·n')^SLC_FILTER_NORMAL_POWER. Tuned on `room` so that edges between walls stay sharp.
+const int SLC_FILTER_MIN_RADIUS = 2;
+const float SLC_FILTER_DEPTH_SIGMA = 0.02f;
+const float SLC_FILTER_NORMAL_POWER = 16.0f;
+
+// `clustered`: clusters are T × T sub-image pixels × SLC_CLUSTER_SLICES log depth slices.
+const int SLC_CLUSTER_SLICES = 32;
+
+// ---- interleaving and clusters ----
+// The pixel class of a pixel: (x mod K) + K·(y mod K).
+SLC_FN int slcPixelClass(ivec2 pixel, int interleave) {
+    return pixel.x % interleave + interleave * (pixel.y % interleave);
+}
+// A cluster of `clustered`: (class k, tile of its sub-image, slice) in a class-major, then row-major order.
+SLC_FN uint slcClusterId(int k, ivec2 tile, ivec2 tileGrid, int slice, int slices) {
+    return ((uint(k) * uint(tileGrid.y) + uint(tile.y)) * uint(tileGrid.x) + uint(tile.x)) * uint(slices) + uint(slice);
+}
 
 // ---- hashing: PCG output permutation; identical bits in C++ and GLSL ----
 SLC_FN uint slcHash(uint v) {
@@ -393,6 +481,19 @@ SLC_FN bool slcVplInRegion(SlcVpl v, mat4 view, int bound, SlcRegion region) {
     if (bound == SLC_BOUND_TIGHT_SPHERE) return slcSphereInRegion(centre, v.centerExtent.w, region);
     vec3 axis = normalize(vec3(view * vec4(vec3(v.axisB), 0.0f)));
     return slcSpheroidInRegion(centre, axis, v.centerExtent.w, v.axisB.w, region);
+}
+
+// The raster methods' proxy vertex: a vertex p of the proxy mesh (which encloses the unit sphere) mapped
+// onto the VPL's bound by the bound's affine map, inflated by SLC_BOUND_MARGIN. A spheroid is the affine
+// image C + A⁻¹·p of the unit sphere, and an affine map keeps "the mesh encloses the sphere" (spec §5.2).
+SLC_FN vec3 slcProxyVertex(SlcVpl v, int bound, vec3 unitProxyVertex) {
+    vec3 p = unitProxyVertex * (1.0f + SLC_BOUND_MARGIN);
+    if (uint(v.positionKind.w) != SLC_KIND_GLOSSY || bound == SLC_BOUND_TIGHT_SPHERE)
+        return vec3(v.centerExtent) + v.centerExtent.w * p;
+    if (bound == SLC_BOUND_SPHERE) return vec3(v.positionKind) + (v.fluxRange.w / v.albedoAlpha.w) * p;
+    vec3 w = vec3(v.axisB);
+    float a = v.centerExtent.w, b = v.axisB.w;
+    return vec3(v.centerExtent) + b * p + (a - b) * dot(w, p) * w;
 }
 
 // `clustered` depth slices: `slices` slices spaced logarithmically from view depth `nearDepth`, with

@@ -1,6 +1,7 @@
 // Storage blocks shared by the module's passes (layouts and binding numbers in common/slc_shared.glsl).
 #ifndef SLC_BUFFERS_GLSL
 #define SLC_BUFFERS_GLSL
+#include "slc/slc_frame.glsl"
 layout(std430, binding = SLC_BINDING_VPLS) buffer SlcVplBlock { SlcVpl vpls[]; };
 layout(std430, binding = SLC_BINDING_CLASS_RANGES) buffer SlcClassRangeBlock { SlcClassRange classRanges[]; };
 layout(std430, binding = SLC_BINDING_SLOT_SITES) readonly buffer SlcSlotSiteBlock { uint slotSites[]; };

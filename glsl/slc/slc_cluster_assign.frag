@@ -5,6 +5,7 @@
 // without back faces ends at the last slice. Per (VPL, tile) entry: [2i] = near (atomicMin, init ~0u),
 // [2i + 1] = 0 untouched, 1 touched, far + 2 (atomicMax).
 #include "common/slc_shared.glsl"
+#include "slc/slc_frame.glsl"
 
 #ifndef SLC_COVERAGE_TEST
 #define SLC_COVERAGE_TEST 0
@@ -13,11 +14,7 @@
 layout(std430, binding = SLC_BINDING_TILE_LISTS) buffer SlcClusterEntryBlock { uint entries[]; };
 
 uniform mat4 inverseClassProj;   // cluster-grid NDC → view space
-uniform ivec2 gridSize;          // cluster tiles of the class
 uniform uint entryBase;          // first entry of this draw's class (and chunk)
-uniform int slices;
-uniform float sliceNear;         // view depth where slice 0 starts
-uniform float sliceScale;        // slices / log(far / near)
 
 flat in uint triangleVpl;
 flat in vec3 triangleView[3];
@@ -30,10 +27,11 @@ vec3 rayAt(vec2 ndc) {
     return q / (-q.z);
 }
 
-int sliceOf(float d) { return slcDepthSlice(d, sliceNear, sliceScale, slices); }
+int sliceOf(float d) { return slcDepthSlice(d, slcFrame.clusterSliceNear, slcFrame.clusterSliceScale, slcFrame.clusterSlices); }
 
 void main() {
     ivec2 tile = ivec2(gl_FragCoord.xy);
+    ivec2 gridSize = slcFrame.tileGrid;
     vec2 ndcMin = vec2(tile) / vec2(gridSize) * 2.0 - 1.0;
     vec2 ndcMax = vec2(tile + 1) / vec2(gridSize) * 2.0 - 1.0;
     // AABB discard of the emulation's overshoot: the cell must overlap the triangle's box.

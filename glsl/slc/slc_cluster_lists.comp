@@ -9,20 +9,17 @@
 #define SLC_CLUSTER_STEP 0
 #endif
 
-layout(std430, binding = 6) buffer SlcClusterCountBlock { uint clusterCounts[]; };
-layout(std430, binding = 7) buffer SlcClusterOffsetBlock { uint clusterOffsets[]; };   // n + 1 entries
-layout(std430, binding = 8) buffer SlcClusterListBlock { uint clusterLists[]; };
+layout(std430, binding = SLC_BINDING_CLUSTER_COUNTS) buffer SlcClusterCountBlock { uint clusterCounts[]; };
+layout(std430, binding = SLC_BINDING_CLUSTER_OFFSETS) buffer SlcClusterOffsetBlock { uint clusterOffsets[]; };
+layout(std430, binding = SLC_BINDING_CLUSTER_LISTS) buffer SlcClusterListBlock { uint clusterLists[]; };
 layout(std430, binding = SLC_BINDING_TILE_LISTS) readonly buffer SlcClusterEntryBlock { uint entries[]; };
 
-uniform ivec2 gridSize;       // tiles per class
-uniform int slices;
 uniform uint clusterCount;    // all classes
 uniform uint chunkStart;      // class-local index of the chunk's first VPL
 uniform uint chunkSize;       // VPLs per class per chunk (entry stride)
 uniform uint kind;
 
 #if SLC_CLUSTER_STEP == 1
-#define SLC_SCAN_GROUP 1024
 layout(local_size_x = SLC_SCAN_GROUP) in;
 shared uint partial[SLC_SCAN_GROUP];
 void main() {
@@ -47,10 +44,12 @@ void main() {
     if (lane == uint(SLC_SCAN_GROUP) - 1u) clusterOffsets[clusterCount] = partial[lane];
 }
 #else
-layout(local_size_x = 64) in;
+layout(local_size_x = SLC_CLUSTER_GROUP) in;
 void main() {
     uint cluster = gl_GlobalInvocationID.x;
     if (cluster >= clusterCount) return;
+    ivec2 gridSize = slcFrame.tileGrid;
+    int slices = slcFrame.clusterSlices;
     uint tiles = uint(gridSize.x * gridSize.y);
     uint slice = cluster % uint(slices);
     uint tile = (cluster / uint(slices)) % tiles;

@@ -9,23 +9,14 @@
 #define SLC_COUNTERS 0
 #endif
 
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = SLC_PIXEL_GROUP, local_size_y = SLC_PIXEL_GROUP) in;
 layout(rgba32f, binding = SLC_IMAGE_OUTPUT) uniform image2D outIrradiance;
-layout(std430, binding = 6) readonly buffer SlcClusterCountBlock { uint clusterCounts[]; };
-layout(std430, binding = 7) readonly buffer SlcClusterOffsetBlock { uint clusterOffsets[]; };
-layout(std430, binding = 8) readonly buffer SlcClusterListBlock { uint clusterLists[]; };
+layout(std430, binding = SLC_BINDING_CLUSTER_COUNTS) readonly buffer SlcClusterCountBlock { uint clusterCounts[]; };
+layout(std430, binding = SLC_BINDING_CLUSTER_OFFSETS) readonly buffer SlcClusterOffsetBlock { uint clusterOffsets[]; };
+layout(std430, binding = SLC_BINDING_CLUSTER_LISTS) readonly buffer SlcClusterListBlock { uint clusterLists[]; };
 
-uniform mat4 view;
-uniform int interleave;
-uniform int tile;
-uniform ivec2 gridSize;
-uniform int slices;
-uniform float sliceNear;
-uniform float sliceScale;
 uniform uint chunkStart;
 uniform uint kind;
-uniform uint glossyBase;
-uniform float delta;
 uniform bool accumulate;
 
 void main() {
@@ -35,17 +26,17 @@ void main() {
     SlcSurface surface = slcDecodeSurface(pixel);
     uint evaluated = 0u, passed = 0u;
     if (surface.valid) {
-        int k = pixel.x % interleave + interleave * (pixel.y % interleave);
-        ivec2 t = (pixel / interleave) / tile;
-        float d = -(view * vec4(surface.position, 1.0)).z;
-        int slice = slcDepthSlice(d, sliceNear, sliceScale, slices);
-        uint cluster = ((uint(k) * uint(gridSize.y) + uint(t.y)) * uint(gridSize.x) + uint(t.x)) * uint(slices) + uint(slice);
+        int k = slcPixelClass(pixel, slcFrame.interleave);
+        ivec2 t = (pixel / slcFrame.interleave) / slcFrame.tile;
+        float d = -(slcFrame.view * vec4(surface.position, 1.0)).z;
+        int slice = slcDepthSlice(d, slcFrame.clusterSliceNear, slcFrame.clusterSliceScale, slcFrame.clusterSlices);
+        uint cluster = slcClusterId(k, t, slcFrame.tileGrid, slice, slcFrame.clusterSlices);
         SlcClassRange range = classRanges[k];
-        uint base = (kind == SLC_KIND_GLOSSY ? glossyBase : 0u) + range.first + chunkStart;
+        uint base = (kind == SLC_KIND_GLOSSY ? slcFrame.glossyBase : 0u) + range.first + chunkStart;
         uint first = clusterOffsets[cluster], count = clusterCounts[cluster];
         for (uint j = 0u; j < count; ++j) {
             SlcEvaluation e = slcEvaluateVpl(vpls[base + clusterLists[first + j]], surface.position, surface.normal,
-                                             delta, true);
+                                             slcFrame.delta, true);
             sum += e.irradiance;
             passed += e.passed ? 1u : 0u;
         }

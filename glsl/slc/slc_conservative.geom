@@ -16,7 +16,8 @@
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 4) out;
 
-uniform vec2 halfPixel;   // half a grid cell in NDC: 1 / grid size
+#include "common/slc_shared.glsl"
+#include "slc/slc_frame.glsl"
 
 flat in uint vplIndex[];
 in vec3 viewPosition[];
@@ -34,6 +35,7 @@ void emitCommon() {
 }
 
 void main() {
+    vec2 halfPixel = slcFrame.clusterHalfCell;
     vec4 c[3] = vec4[3](gl_in[0].gl_Position, gl_in[1].gl_Position, gl_in[2].gl_Position);
     if (min(c[0].w, min(c[1].w, c[2].w)) <= 1e-6) {
         const vec2 corners[4] = vec2[4](vec2(-1, -1), vec2(1, -1), vec2(-1, 1), vec2(1, 1));

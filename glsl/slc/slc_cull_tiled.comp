@@ -3,11 +3,11 @@
 //   1. each invocation decodes its pixel; the group reduces the view depth (background excluded) to
 //      [minZ, maxZ], HalfZ = the midpoint, and Modified HalfZ's two ranges: [minZ, maxNear] for pixels
 //      below HalfZ and [minFar, maxZ] for the rest;
-//   2. the class's VPLs are culled in chunks of SLC_CHUNK against both halves' regions with the chosen bound
+//   2. the class's VPLs are culled in chunks of SLC_TILE_CHUNK against both halves' regions with the chosen bound
 //      (SLC_BOUND: 0 ellipsoid, 1 sphere, 2 tight sphere); survivors set a bit in that half's list;
 //   3. each pixel walks its half's list in ascending VPL order and shades through slcEvaluateVpl, so the
 //      sum adds exactly the terms `nocull` adds, in the same order (culled terms are exact zeros there).
-// Shared memory: 2 lists × SLC_CHUNK/32 words (2 × 128 × 4 B = 1 KiB) + a few words, far inside llvmpipe's
+// Shared memory: 2 lists × SLC_TILE_CHUNK_WORDS words (2 × 128 × 4 B = 1 KiB) + a few words, far inside llvmpipe's
 // 32 KiB, for any VPL count: a chunk's list cannot overflow, and any number of chunks is worked through.
 #include "common/slc_shared.glsl"
 #include "slc/slc_buffers.glsl"
@@ -25,28 +25,19 @@
 #ifndef SLC_CAPTURE_LISTS
 #define SLC_CAPTURE_LISTS 0
 #endif
-#define SLC_CHUNK 4096
-#define SLC_CHUNK_WORDS (SLC_CHUNK / 32)
 #define SLC_GROUP (SLC_TILE * SLC_TILE)
 
 layout(local_size_x = SLC_TILE, local_size_y = SLC_TILE) in;
 layout(rgba32f, binding = SLC_IMAGE_OUTPUT) uniform writeonly image2D outIrradiance;
 
-uniform float delta;
-uniform int interleave;
-uniform uint glossyBase;
-uniform bool shadeDiffuse;
-uniform bool shadeGlossy;
-uniform mat4 view;
-uniform mat4 inverseProj;
-uniform uint captureOffsetWords;   // SLC_CAPTURE_LISTS: words per (tile, half) list in the capture buffer
-
 shared uint depthBits[4];          // minZ, maxZ, maxNear, minFar as float bits (depths are positive)
-shared uint lists[2][SLC_CHUNK_WORDS];
+shared uint lists[2][SLC_TILE_CHUNK_WORDS];
 shared SlcRegion regions[2];
 shared bool halfUsed[2];
 
 void main() {
+    int interleave = slcFrame.interleave;
+    mat4 view = slcFrame.view;
     int k = int(gl_WorkGroupID.z);
     ivec2 sub = ivec2(k % interleave, k / interleave);
     ivec2 local = ivec2(gl_LocalInvocationID.xy);
@@ -92,8 +83,8 @@ void main() {
         float maxNear = uintBitsToFloat(depthBits[2]), minFar = uintBitsToFloat(depthBits[3]);
         halfUsed[0] = depthBits[2] != 0u;
         halfUsed[1] = depthBits[3] != 0x7f7fffffu;
-        regions[0] = slcMakeRegion(inverseProj, ndcMin, ndcMax, minZ * (1.0 - 1e-4), maxNear * (1.0 + 1e-4));
-        regions[1] = slcMakeRegion(inverseProj, ndcMin, ndcMax, minFar * (1.0 - 1e-4), maxZ * (1.0 + 1e-4));
+        regions[0] = slcMakeRegion(slcFrame.inverseProj, ndcMin, ndcMax, minZ * (1.0 - 1e-4), maxNear * (1.0 + 1e-4));
+        regions[1] = slcMakeRegion(slcFrame.inverseProj, ndcMin, ndcMax, minFar * (1.0 - 1e-4), maxZ * (1.0 + 1e-4));
     }
     barrier();
 
@@ -102,13 +93,13 @@ void main() {
     uint positives[2] = uint[2](0u, 0u), passed[2] = uint[2](0u, 0u);
     if (anyValid) {
         for (uint kind = 0u; kind < 2u; ++kind) {
-            if (kind == SLC_KIND_DIFFUSE ? !shadeDiffuse : !shadeGlossy) continue;
-            uint base = (kind == SLC_KIND_GLOSSY ? glossyBase : 0u) + range.first;
+            if ((kind == SLC_KIND_DIFFUSE ? slcFrame.shadeDiffuse : slcFrame.shadeGlossy) == 0u) continue;
+            uint base = (kind == SLC_KIND_GLOSSY ? slcFrame.glossyBase : 0u) + range.first;
             uint live = kind == SLC_KIND_GLOSSY ? range.liveGlossy : range.liveDiffuse;
-            for (uint chunk = 0u; chunk < live; chunk += uint(SLC_CHUNK)) {
-                uint count = min(uint(SLC_CHUNK), live - chunk);
-                for (uint w = lane; w < uint(2 * SLC_CHUNK_WORDS); w += uint(SLC_GROUP))
-                    lists[w / uint(SLC_CHUNK_WORDS)][w % uint(SLC_CHUNK_WORDS)] = 0u;
+            for (uint chunk = 0u; chunk < live; chunk += uint(SLC_TILE_CHUNK)) {
+                uint count = min(uint(SLC_TILE_CHUNK), live - chunk);
+                for (uint w = lane; w < uint(2 * SLC_TILE_CHUNK_WORDS); w += uint(SLC_GROUP))
+                    lists[w / uint(SLC_TILE_CHUNK_WORDS)][w % uint(SLC_TILE_CHUNK_WORDS)] = 0u;
                 barrier();
                 for (uint i = lane; i < count; i += uint(SLC_GROUP)) {
                     SlcVpl v = vpls[base + chunk + i];
@@ -120,13 +111,11 @@ void main() {
 #if SLC_CAPTURE_LISTS
                 // Testing aid: every (tile, half) list of this chunk, indexed by the VPL's buffer position.
                 if (chunk == 0u) {
-                    uint tilesX = (uint(slcSize.x) + uint(interleave * SLC_TILE) - 1u) / uint(interleave * SLC_TILE);
-                    uint tilesY = (uint(slcSize.y) + uint(interleave * SLC_TILE) - 1u) / uint(interleave * SLC_TILE);
-                    uint tile = (uint(k) * tilesY + gl_WorkGroupID.y) * tilesX + gl_WorkGroupID.x;
-                    for (uint w = lane; w < uint(2 * SLC_CHUNK_WORDS); w += uint(SLC_GROUP)) {
-                        uint h = w / uint(SLC_CHUNK_WORDS), word = w % uint(SLC_CHUNK_WORDS);
-                        if (word < captureOffsetWords)
-                            tileLists[((tile * 2u + h) * 2u + kind) * captureOffsetWords + word] = lists[h][word];
+                    uint tile = (uint(k) * uint(slcFrame.tileGrid.y) + gl_WorkGroupID.y) * uint(slcFrame.tileGrid.x) +
+                                gl_WorkGroupID.x;
+                    for (uint w = lane; w < uint(2 * SLC_TILE_CHUNK_WORDS); w += uint(SLC_GROUP)) {
+                        uint h = w / uint(SLC_TILE_CHUNK_WORDS), word = w % uint(SLC_TILE_CHUNK_WORDS);
+                        tileLists[((tile * 2u + h) * 2u + kind) * uint(SLC_TILE_CHUNK_WORDS) + word] = lists[h][word];
                     }
                 }
 #endif
@@ -137,7 +126,7 @@ void main() {
                             int bit = findLSB(bits);
                             bits &= bits - 1u;
                             SlcEvaluation e = slcEvaluateVpl(vpls[base + chunk + word * 32u + uint(bit)],
-                                                             surface.position, surface.normal, delta, true);
+                                                             surface.position, surface.normal, slcFrame.delta, true);
                             sum += e.irradiance;
                             positives[kind] += 1u;
                             passed[kind] += e.passed ? 1u : 0u;

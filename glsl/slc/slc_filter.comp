@@ -9,14 +9,9 @@
 #define SLC_FILTER_AXIS 0
 #endif
 
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = SLC_PIXEL_GROUP, local_size_y = SLC_PIXEL_GROUP) in;
 layout(rgba32f, binding = SLC_IMAGE_OUTPUT) uniform writeonly image2D outFiltered;
-layout(binding = 9) uniform sampler2D inIrradiance;
-
-uniform mat4 view;
-uniform int radius;
-uniform float depthSigma;     // relative depth difference at which the weight falls to 1/e
-uniform float normalPower;
+layout(binding = SLC_UNIT_PASS_INPUT) uniform sampler2D inIrradiance;
 
 void main() {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
@@ -26,6 +21,9 @@ void main() {
         imageStore(outFiltered, pixel, vec4(0.0, 0.0, 0.0, 1.0));
         return;
     }
+    mat4 view = slcFrame.view;
+    int radius = slcFrame.filterRadius;
+    float depthSigma = slcFrame.filterDepthSigma, normalPower = slcFrame.filterNormalPower;
     float depth = -(view * vec4(centre.position, 1.0)).z;
     ivec2 step = SLC_FILTER_AXIS == 0 ? ivec2(1, 0) : ivec2(0, 1);
     float sigmaSpatial = max(0.5 * float(radius), 1.0);

@@ -1,13 +1,11 @@
 // Proxy meshes of the raster methods (`splat`, `clustered`): one instance per VPL of the class being drawn,
 // the unit-sphere proxy mesh (scaled by 1/inradius so its faces enclose the unit sphere) mapped onto the
-// VPL's bound. A spheroid is the affine image C + A⁻¹·v of the unit sphere, and an affine map keeps
-// "the mesh encloses the sphere", so the mapped mesh encloses the spheroid (spec §5.2).
+// VPL's bound by slcProxyVertex (common/slc_shared.glsl), so the mapped mesh encloses the bound.
 #include "common/slc_shared.glsl"
 #include "slc/slc_buffers.glsl"
 
-layout(location = 0) in vec3 inPosition;   // a proxy-mesh vertex, already scaled to enclose the unit sphere
+layout(location = SLC_LOCATION_PROXY_POSITION) in vec3 inPosition;   // a proxy-mesh vertex, already scaled to enclose the unit sphere
 
-uniform mat4 view;
 uniform mat4 classProj;    // projection with the class's sub-pixel offset onto its sub-image (or cluster grid)
 uniform uint vplBase;      // first VPL of this draw in the VPL buffer
 uniform int bound;         // SLC_BOUND_*
@@ -29,18 +27,8 @@ void main() {
         return;
     }
     SlcVpl v = vpls[vplBase + uint(gl_InstanceID)];
-    vec3 p = inPosition * (1.0 + SLC_BOUND_MARGIN);
-    vec3 world;
-    if (uint(v.positionKind.w) != SLC_KIND_GLOSSY || bound == SLC_BOUND_TIGHT_SPHERE) {
-        world = vec3(v.centerExtent) + v.centerExtent.w * p;
-    } else if (bound == SLC_BOUND_SPHERE) {
-        world = vec3(v.positionKind) + (v.fluxRange.w / v.albedoAlpha.w) * p;
-    } else {
-        vec3 w = vec3(v.axisB);
-        float a = v.centerExtent.w, b = v.axisB.w;
-        world = vec3(v.centerExtent) + b * p + (a - b) * dot(w, p) * w;
-    }
-    vec4 viewSpace = view * vec4(world, 1.0);
+    vec3 world = slcProxyVertex(v, bound, inPosition);
+    vec4 viewSpace = slcFrame.view * vec4(world, 1.0);
     viewPosition = viewSpace.xyz;
     gl_Position = classProj * viewSpace;
 }

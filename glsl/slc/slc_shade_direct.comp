@@ -12,14 +12,8 @@
 #define SLC_COUNTERS 0
 #endif
 
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = SLC_PIXEL_GROUP, local_size_y = SLC_PIXEL_GROUP) in;
 layout(rgba32f, binding = SLC_IMAGE_OUTPUT) uniform writeonly image2D outIrradiance;
-
-uniform float delta;
-uniform int interleave;
-uniform uint glossyBase;
-uniform bool shadeDiffuse;
-uniform bool shadeGlossy;
 
 void main() {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
@@ -28,13 +22,13 @@ void main() {
     vec3 sum = vec3(0.0);
     uint positives[2] = uint[2](0u, 0u), passed[2] = uint[2](0u, 0u);
     if (surface.valid) {
-        SlcClassRange range = classRanges[(pixel.x % interleave) + interleave * (pixel.y % interleave)];
+        SlcClassRange range = classRanges[slcPixelClass(pixel, slcFrame.interleave)];
         for (uint kind = 0u; kind < 2u; ++kind) {
-            if (kind == SLC_KIND_DIFFUSE ? !shadeDiffuse : !shadeGlossy) continue;
-            uint base = (kind == SLC_KIND_GLOSSY ? glossyBase : 0u) + range.first;
+            if ((kind == SLC_KIND_DIFFUSE ? slcFrame.shadeDiffuse : slcFrame.shadeGlossy) == 0u) continue;
+            uint base = (kind == SLC_KIND_GLOSSY ? slcFrame.glossyBase : 0u) + range.first;
             uint live = kind == SLC_KIND_GLOSSY ? range.liveGlossy : range.liveDiffuse;
             for (uint i = 0u; i < live; ++i) {
-                SlcEvaluation e = slcEvaluateVpl(vpls[base + i], surface.position, surface.normal, delta,
+                SlcEvaluation e = slcEvaluateVpl(vpls[base + i], surface.position, surface.normal, slcFrame.delta,
                                                  SLC_ROULETTE != 0);
                 sum += e.irradiance;
                 passed[kind] += e.passed ? 1u : 0u;

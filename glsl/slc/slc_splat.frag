@@ -12,11 +12,8 @@
 #define SLC_COUNTERS 0
 #endif
 
-uniform mat4 view;
 uniform uint vplBase;
-uniform int interleave;
 uniform ivec2 classOffset;   // (s_x, s_y)
-uniform float delta;
 uniform uint kind;
 
 flat in uint vplIndex;
@@ -24,14 +21,14 @@ in vec3 viewPosition;
 layout(location = 0) out vec4 outIrradiance;
 
 void main() {
-    ivec2 pixel = ivec2(gl_FragCoord.xy) * interleave + classOffset;
+    ivec2 pixel = ivec2(gl_FragCoord.xy) * slcFrame.interleave + classOffset;
     if (any(greaterThanEqual(pixel, slcSize))) discard;
     SlcSurface surface = slcDecodeSurface(pixel);
     if (!surface.valid) discard;
-    float receiverDepth = -(view * vec4(surface.position, 1.0)).z;
+    float receiverDepth = -(slcFrame.view * vec4(surface.position, 1.0)).z;
     // Relative slack 1e-4 so that a receiver on the back face itself is kept.
     if (-viewPosition.z < receiverDepth * (1.0 - 1e-4)) discard;
-    SlcEvaluation e = slcEvaluateVpl(vpls[vplBase + vplIndex], surface.position, surface.normal, delta, true);
+    SlcEvaluation e = slcEvaluateVpl(vpls[vplBase + vplIndex], surface.position, surface.normal, slcFrame.delta, true);
 #if SLC_COUNTERS
     uint index = uint(pixel.y * slcSize.x + pixel.x) * SLC_COUNTERS_PER_PIXEL + (kind == SLC_KIND_GLOSSY ? 0u : 2u);
     atomicAdd(counters[index], 1u);

@@ -2,6 +2,7 @@
 // which the library stores as "slc/host_surface_decode.glsl" and includes here.
 #ifndef SLC_SURFACE_GLSL
 #define SLC_SURFACE_GLSL
+#include "slc/slc_frame.glsl"
 
 struct SlcSurface {
     bool valid;       // false for background pixels
@@ -10,20 +11,17 @@ struct SlcSurface {
 };
 
 // The host's G-buffer textures (FrameInputs::gbuffer, FrameInputs::depth), bound to these units.
-layout(binding = 0) uniform sampler2D slcGbuffer0;
-layout(binding = 1) uniform sampler2D slcGbuffer1;
-layout(binding = 2) uniform sampler2D slcGbuffer2;
-layout(binding = 3) uniform sampler2D slcGbuffer3;
-layout(binding = 4) uniform sampler2D slcDepth;
-
-uniform mat4 slcInverseViewProj;
-uniform ivec2 slcSize;
+layout(binding = SLC_UNIT_GBUFFER0 + 0) uniform sampler2D slcGbuffer0;
+layout(binding = SLC_UNIT_GBUFFER0 + 1) uniform sampler2D slcGbuffer1;
+layout(binding = SLC_UNIT_GBUFFER0 + 2) uniform sampler2D slcGbuffer2;
+layout(binding = SLC_UNIT_GBUFFER0 + 3) uniform sampler2D slcGbuffer3;
+layout(binding = SLC_UNIT_DEPTH) uniform sampler2D slcDepth;
 
 // World position of a pixel centre from a [0, 1] window depth. `precise` so that every method reconstructs
 // bit-identical receivers, whichever shader the function is inlined into.
 vec3 slcReconstructPosition(ivec2 pixel, float depth) {
     precise vec2 ndc = (vec2(pixel) + 0.5) / vec2(slcSize) * 2.0 - 1.0;
-    precise vec4 world = slcInverseViewProj * vec4(ndc, depth * 2.0 - 1.0, 1.0);
+    precise vec4 world = slcFrame.inverseViewProj * vec4(ndc, depth * 2.0 - 1.0, 1.0);
     precise vec3 position = world.xyz / world.w;
     return position;
 }

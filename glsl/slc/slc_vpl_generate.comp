@@ -5,23 +5,15 @@
 #include "common/slc_shared.glsl"
 #include "slc/slc_buffers.glsl"
 
-layout(local_size_x = 64) in;
+layout(local_size_x = SLC_GENERATE_GROUP) in;
 
-layout(binding = 5) uniform sampler2D rsmPosition;
-layout(binding = 6) uniform sampler2D rsmNormal;
-layout(binding = 7) uniform sampler2D rsmFlux;
-layout(binding = 8) uniform sampler2D rsmBaseColor;
-
-uniform uint siteCount;
-uniform ivec2 siteGrid;
-uniform uint vplSeed;
-uniform uint classCount;
-uniform uint glossyBase;     // 0 when glossy VPLs are not generated
-uniform int lightType;       // 0 spot, 1 directional
-uniform vec3 lightPosition;
-uniform vec3 lightDirection;
+layout(binding = SLC_UNIT_RSM0 + 0) uniform sampler2D rsmPosition;
+layout(binding = SLC_UNIT_RSM0 + 1) uniform sampler2D rsmNormal;
+layout(binding = SLC_UNIT_RSM0 + 2) uniform sampler2D rsmFlux;
+layout(binding = SLC_UNIT_RSM0 + 3) uniform sampler2D rsmBaseColor;
 
 uint classOfSlot(uint slot) {
+    uint siteCount = slcFrame.siteCount, classCount = slcFrame.classCount;
     uint q = siteCount / classCount, rem = siteCount % classCount;
     uint big = rem * (q + 1u);
     return slot < big ? slot / (q + 1u) : rem + (slot - big) / q;
@@ -41,6 +33,8 @@ SlcVpl deadVpl() {
 }
 
 void main() {
+    uint siteCount = slcFrame.siteCount, vplSeed = slcFrame.vplSeed, glossyBase = slcFrame.glossyBase;
+    ivec2 siteGrid = slcFrame.siteGrid;
     uint slot = gl_GlobalInvocationID.x;
     if (slot >= siteCount) return;
     uint site = slotSites[slot];
@@ -63,7 +57,8 @@ void main() {
     float classScale = float(siteCount) / float(range.slots);
     vec3 flux = fluxMetallic.rgb * (texelsPerSite * classScale);
     vec3 n = normalize(normalRoughness.xyz);
-    vec3 wi = lightType == 0 ? normalize(lightPosition - position.xyz) : -lightDirection;
+    vec3 wi = slcFrame.lightType == SLC_LIGHT_SPOT ? normalize(slcFrame.lightPosition.xyz - position.xyz)
+                                                   : -slcFrame.lightDirection.xyz;
     float metallic = fluxMetallic.w;
     vec3 base = baseSpecular.rgb;
     vec3 albedo = base * (1.0 - metallic);

@@ -5,12 +5,7 @@
 #include "common/slc_shared.glsl"
 #include "slc/slc_buffers.glsl"
 
-#define SLC_RANGE_GROUP 256
 layout(local_size_x = SLC_RANGE_GROUP) in;
-
-uniform uint seed;
-uniform float delta;
-uniform uint glossyBase;   // section offset of glossy VPLs in both buffers
 
 shared uint scan[SLC_RANGE_GROUP];
 shared uint chunkBase;
@@ -18,7 +13,7 @@ shared uint chunkBase;
 void main() {
     uint k = gl_WorkGroupID.x;
     uint kind = gl_WorkGroupID.y;
-    uint section = kind == SLC_KIND_GLOSSY ? glossyBase : 0u;
+    uint section = kind == SLC_KIND_GLOSSY ? slcFrame.glossyBase : 0u;
     SlcClassRange range = classRanges[k];
     uint lane = gl_LocalInvocationID.x;
     if (lane == 0u) chunkBase = 0u;
@@ -43,8 +38,8 @@ void main() {
         }
         if (live) {
             uint site = uint(v.normalSite.w);
-            float xi = slcVplXi(seed, slcVplId(site, kind));
-            vpls[section + range.first + chunkBase + scan[lane] - 1u] = slcAssignRange(v, delta, xi);
+            float xi = slcVplXi(slcFrame.seed, slcVplId(site, kind));
+            vpls[section + range.first + chunkBase + scan[lane] - 1u] = slcAssignRange(v, slcFrame.delta, xi);
         }
         barrier();
         if (lane == 0u) chunkBase += scan[SLC_RANGE_GROUP - 1];

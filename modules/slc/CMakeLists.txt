@@ -13,7 +13,11 @@ file(GLOB SLC_MODULE_SHADERS CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/glsl/slc/*.vert ${PROJECT_SOURCE_DIR}/glsl/slc/*.geom ${PROJECT_SOURCE_DIR}/glsl/slc/*.frag)
 set(SLC_MODULE_SHADERS ${SLC_MODULE_SHADERS} PARENT_SCOPE)
 
-add_library(slc STATIC src/gl.cpp src/shader.cpp src/timer.cpp src/context.cpp)
+add_library(slc STATIC
+    src/gl.cpp src/shader.cpp src/timer.cpp src/names.cpp
+    src/context.cpp src/techniques.cpp
+    src/vpl_buffers.cpp src/vpl_generator.cpp src/proxy_mesh.cpp src/filter.cpp
+    src/method_direct.cpp src/method_tiled.cpp src/method_splat.cpp src/method_clustered.cpp)
 add_library(slc::slc ALIAS slc)
 target_include_directories(slc PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

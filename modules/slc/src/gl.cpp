@@ -1,5 +1,6 @@
 #include <slc/gl.h>
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -120,8 +121,48 @@ VertexArray::VertexArray(const std::string& labelText) {
     label(GL_VERTEX_ARRAY, id, labelText);
 }
 
-Program::Program(GLuint id, const std::string& labelText) : mName(id, deleteProgram) {
-    label(GL_PROGRAM, id, labelText);
+Program::Program(GLuint id, const std::string& labelText) : mName(id, deleteProgram), mLabel(labelText) {
+    gl::label(GL_PROGRAM, id, labelText);
+    GLint count = 0, longest = 0;
+    glGetProgramiv(id, GL_ACTIVE_UNIFORMS, &count);
+    glGetProgramiv(id, GL_ACTIVE_UNIFORM_MAX_LENGTH, &longest);
+    std::string name(std::size_t(std::max(longest, 1)), '\0');
+    for (GLint i = 0; i < count; ++i) {
+        GLsizei length = 0;
+        glGetActiveUniformName(id, GLuint(i), GLsizei(name.size()), &length, name.data());
+        const std::string uniformName(name.data(), std::size_t(length));
+        const GLint location = glGetUniformLocation(id, uniformName.c_str());
+        if (location < 0) continue;  // members of uniform blocks have no location
+        mUniforms.emplace_back(uniformName, location);
+        // An array is listed as "name[0]"; glGetUniformLocation also answers to the bare name.
+        const std::string suffix = "[0]";
+        if (uniformName.size() > suffix.size() && uniformName.compare(uniformName.size() - suffix.size(), suffix.size(), suffix) == 0)
+            mUniforms.emplace_back(uniformName.substr(0, uniformName.size() - suffix.size()), location);
+    }
+}
+
+GLint Program::uniform(const char* name) const {
+    for (const auto& [uniformName, location] : mUniforms)
+        if (uniformName == name) return location;
+    return -1;
+}
+
+GLint Program::requireUniform(const char* name) const {
+    const GLint location = uniform(name);
+    if (location < 0)
+        throw std::logic_error("program '" + mLabel + "' has no active uniform '" + name +
+                               "' (misspelt, or unused in this permutation and dropped by the compiler)");
+    return location;
+}
+
+template <> void Uniform<GLint>::set(const GLint& value) const { glProgramUniform1i(mProgram, mLocation, value); }
+template <> void Uniform<GLuint>::set(const GLuint& value) const { glProgramUniform1ui(mProgram, mLocation, value); }
+template <> void Uniform<bool>::set(const bool& value) const { glProgramUniform1i(mProgram, mLocation, value ? 1 : 0); }
+template <> void Uniform<glm::ivec2>::set(const glm::ivec2& value) const {
+    glProgramUniform2i(mProgram, mLocation, value.x, value.y);
+}
+template <> void Uniform<glm::mat4>::set(const glm::mat4& value) const {
+    glProgramUniformMatrix4fv(mProgram, mLocation, 1, GL_FALSE, &value[0][0]);
 }
 
 DebugOutput::DebugOutput(Sink sink) : mSink(std::move(sink)) {

@@ -6,6 +6,65 @@
 
 namespace slc {
 
+namespace {
+bool endsWith(const std::string& text, const char* suffix) {
+    const std::size_t n = std::char_traits<char>::length(suffix);
+    return text.size() >= n && text.compare(text.size() - n, n, suffix) == 0;
+}
+}  // namespace
+
+void validateStages(const ProgramDesc& desc) {
+    const struct {
+        const std::string* path;
+        const char* stage;
+        const char* extension;
+    } stages[] = {{&desc.vertex, "vertex", ".vert"},
+                  {&desc.geometry, "geometry", ".geom"},
+                  {&desc.fragment, "fragment", ".frag"},
+                  {&desc.compute, "compute", ".comp"}};
+    bool any = false;
+    for (const auto& s : stages) {
+        if (s.path->empty()) continue;
+        any = true;
+        if (!endsWith(*s.path, s.extension))
+            throw std::invalid_argument("program '" + desc.label + "': '" + *s.path + "' given as its " + s.stage +
+                                        " stage (a " + s.stage + " shader ends in " + s.extension + ")");
+    }
+    if (!any) throw std::invalid_argument("program '" + desc.label + "' has no stage");
+    if (!desc.compute.empty() && !(desc.vertex.empty() && desc.geometry.empty() && desc.fragment.empty()))
+        throw std::invalid_argument("program '" + desc.label + "' mixes a compute stage with raster stages");
+    if (desc.compute.empty() && (desc.vertex.empty() || desc.fragment.empty()))
+        throw std::invalid_argument("program '" + desc.label + "' needs both a vertex and a fragment stage");
+}
+
+ProgramDesc ProgramDesc::computeStage(std::string path, std::string label) {
+    ProgramDesc desc;
+    desc.compute = std::move(path);
+    desc.label = std::move(label);
+    validateStages(desc);
+    return desc;
+}
+
+ProgramDesc ProgramDesc::rasterStages(std::string vertex, std::string fragment, std::string label) {
+    ProgramDesc desc;
+    desc.vertex = std::move(vertex);
+    desc.fragment = std::move(fragment);
+    desc.label = std::move(label);
+    validateStages(desc);
+    return desc;
+}
+
+ProgramDesc& ProgramDesc::withGeometryStage(std::string path) {
+    geometry = std::move(path);
+    validateStages(*this);
+    return *this;
+}
+
+ProgramDesc& ProgramDesc::define(const std::string& name, int value) {
+    defines.push_back(name + " " + std::to_string(value));
+    return *this;
+}
+
 void ShaderLibrary::add(const std::vector<ShaderSource>& sources) {
     for (const ShaderSource& source : sources) add(source.path, source.text);
 }
@@ -99,6 +158,7 @@ const gl::Program& ShaderLibrary::program(const ProgramDesc& desc) {
     for (const std::string& define : desc.defines) key += "|" + define;
     if (auto found = mPrograms.find(key); found != mPrograms.end()) return *found->second;
 
+    validateStages(desc);
     const std::string label = desc.label.empty() ? key : desc.label;
     const GLuint program = glCreateProgram();
     std::vector<GLuint> shaders;
@@ -112,7 +172,6 @@ const gl::Program& ShaderLibrary::program(const ProgramDesc& desc) {
             shaders.push_back(compileStage(stage, preprocess(*path, desc.defines), label));
             glAttachShader(program, shaders.back());
         }
-        if (shaders.empty()) throw std::runtime_error("program '" + label + "' has no stage");
     } catch (...) {
         for (GLuint shader : shaders) glDeleteShader(shader);
         glDeleteProgram(program);

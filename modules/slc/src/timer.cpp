@@ -25,7 +25,7 @@ const char* toString(TimingClock clock) {
     case TimingClock::Finish: return "finish";
     case TimingClock::Query: return "query";
     }
-    return "auto";
+    return "?";
 }
 
 PassTimer::PassTimer(TimingClock clock) : mClock(clock) {
@@ -33,8 +33,26 @@ PassTimer::PassTimer(TimingClock clock) : mClock(clock) {
 }
 
 PassTimer::~PassTimer() {
-    for (Pending& pass : mPending)
-        if (pass.queries[0]) glDeleteQueries(2, pass.queries);
+    for (Frame& frame : mInFlight)
+        for (Pending& pass : frame) mFreeQueries.insert(mFreeQueries.end(), pass.queries, pass.queries + 2);
+    for (Pending& pass : mCurrent)
+        if (pass.queries[0]) mFreeQueries.insert(mFreeQueries.end(), pass.queries, pass.queries + 2);
+    if (!mFreeQueries.empty()) glDeleteQueries(GLsizei(mFreeQueries.size()), mFreeQueries.data());
+}
+
+GLuint PassTimer::query() {
+    if (mFreeQueries.empty()) {
+        GLuint id = 0;
+        glCreateQueries(GL_TIMESTAMP, 1, &id);
+        return id;
+    }
+    const GLuint id = mFreeQueries.back();
+    mFreeQueries.pop_back();
+    return id;
+}
+
+void PassTimer::beginFrame() {
+    if (!mOpen.empty() || !mCurrent.empty()) throw std::logic_error("PassTimer::beginFrame inside a frame");
 }
 
 void PassTimer::begin(const std::string& name) {
@@ -44,16 +62,17 @@ void PassTimer::begin(const std::string& name) {
         glFinish();
         pass.start = std::chrono::steady_clock::now();
     } else {
-        glCreateQueries(GL_TIMESTAMP, 2, pass.queries);
+        pass.queries[0] = query();
+        pass.queries[1] = query();
         glQueryCounter(pass.queries[0], GL_TIMESTAMP);
     }
-    mOpen.push_back(mPending.size());
-    mPending.push_back(std::move(pass));
+    mOpen.push_back(mCurrent.size());
+    mCurrent.push_back(std::move(pass));
 }
 
 void PassTimer::end() {
     if (mOpen.empty()) throw std::logic_error("PassTimer::end without begin");
-    Pending& pass = mPending[mOpen.back()];
+    Pending& pass = mCurrent[mOpen.back()];
     mOpen.pop_back();
     if (mClock == TimingClock::Finish) {
         glFinish();
@@ -63,10 +82,17 @@ void PassTimer::end() {
     }
 }
 
-std::vector<PassTime> PassTimer::collect() {
-    if (!mOpen.empty()) throw std::logic_error("PassTimer::collect with a pass still open");
+bool PassTimer::ready(const Frame& frame) const {
+    if (mClock == TimingClock::Finish || frame.empty()) return true;
+    // Queries complete in order, so the frame's last stamp answers for all of them.
+    GLuint available = GL_FALSE;
+    glGetQueryObjectuiv(frame.back().queries[1], GL_QUERY_RESULT_AVAILABLE, &available);
+    return available == GL_TRUE;
+}
+
+std::vector<PassTime> PassTimer::resolve(Frame& frame) {
     std::vector<PassTime> out;
-    for (Pending& pass : mPending) {
+    for (Pending& pass : frame) {
         PassTime time{pass.name, 0.0};
         if (mClock == TimingClock::Finish) {
             time.ms = std::chrono::duration<double, std::milli>(pass.stop - pass.start).count();
@@ -74,13 +100,30 @@ std::vector<PassTime> PassTimer::collect() {
             GLuint64 start = 0, stop = 0;
             glGetQueryObjectui64v(pass.queries[0], GL_QUERY_RESULT, &start);
             glGetQueryObjectui64v(pass.queries[1], GL_QUERY_RESULT, &stop);
-            glDeleteQueries(2, pass.queries);
+            mFreeQueries.insert(mFreeQueries.end(), pass.queries, pass.queries + 2);
             time.ms = double(stop - start) * 1e-6;
         }
         out.push_back(time);
     }
-    mPending.clear();
     return out;
+}
+
+void PassTimer::endFrame() {
+    if (!mOpen.empty()) throw std::logic_error("PassTimer::endFrame with a pass still open");
+    mInFlight.push_back(std::move(mCurrent));
+    mCurrent.clear();
+    // Resolve every frame that has answered, oldest first; wait only when too many are in flight.
+    while (!mInFlight.empty() && (ready(mInFlight.front()) || mInFlight.size() > kFramesInFlight)) {
+        mLatest = resolve(mInFlight.front());
+        mInFlight.pop_front();
+    }
+}
+
+void PassTimer::waitForAll() {
+    while (!mInFlight.empty()) {
+        mLatest = resolve(mInFlight.front());
+        mInFlight.pop_front();
+    }
 }
 
 }  // namespace slc

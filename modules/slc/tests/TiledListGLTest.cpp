@@ -8,6 +8,7 @@
 #include "hand_built_inputs.h"
 #include "vpl_record.h"
 
+#include <slc/debug.h>
 #include <slc/shared.h>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -58,13 +59,13 @@ TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
     s.tile = 8;
     s.delta = 0.05f;
     s.filter = false;
-    s.captureTileLists = true;
-    std::map<slc::Bound, std::vector<slc::TileList>> lists;
+    slc::debug::setCaptureTileLists(*mSlc, true);
+    std::map<slc::Bound, std::vector<slc::debug::TileList>> lists;
     std::vector<slc::Vpl> vpls;
     for (slc::Bound bound : {slc::Bound::Sphere, slc::Bound::TightSphere, slc::Bound::Ellipsoid}) {
         s.bound = bound;
         mSlc->render(inputs(lightDirection), s, mOut.id());
-        lists[bound] = mSlc->tileLists();
+        lists[bound] = slc::debug::tileLists(*mSlc);
         vpls = mSlc->dumpVpls();
     }
     using namespace slc::shared;
@@ -77,7 +78,7 @@ TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
     const glm::mat4 inverseProj = glm::inverse(mProj);
     int compared = 0, borderline = 0, contributing = 0, ellipsoidSmaller = 0;
     for (const auto& [bound, tileLists] : lists) {
-        for (const slc::TileList& list : tileLists) {
+        for (const slc::debug::TileList& list : tileLists) {
             const int k = list.interleaveClass, sx = k % s.interleave, sy = k / s.interleave;
             // The tile's pixels and their view depths, exactly as the shader reduces them.
             std::vector<std::pair<glm::ivec2, float>> pixels;

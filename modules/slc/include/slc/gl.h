@@ -1,11 +1,13 @@
 // SLC GL support: the loader, RAII wrappers of GL names, labels and debug groups.
 //
 // Every object is created with a label (glObjectLabel), so RenderDoc and KHR_debug messages name it.
-// Owning wrappers delete their name; `ExternalTexture` wraps a name the host owns and never deletes it.
-// All calls must come from the thread whose GL context is current.
+// Every wrapper owns its name and deletes it; names the host owns (its textures) are passed as plain
+// GLuint and never wrapped. All calls must come from the thread whose GL context is current.
 #pragma once
 
 #include <glad/gl.h>
+
+#include <glm/glm.hpp>
 
 #include <cstddef>
 #include <cstring>
@@ -123,16 +125,42 @@ private:
     Name mName;
 };
 
+// A linked program with the locations of its active uniforms, read once at link time.
 class Program {
 public:
     Program() = default;
     Program(GLuint id, const std::string& label);
     GLuint id() const { return mName.id(); }
-    GLint uniform(const char* name) const { return glGetUniformLocation(mName.id(), name); }
+    const std::string& label() const { return mLabel; }
+    // The cached location of an active uniform, -1 when there is none (the compiler may drop unused ones).
+    GLint uniform(const char* name) const;
+    // The same, but a missing uniform throws std::logic_error naming the program and the uniform.
+    GLint requireUniform(const char* name) const;
 
 private:
     Name mName;
+    std::string mLabel;
+    std::vector<std::pair<std::string, GLint>> mUniforms;
 };
+
+// A typed uniform of one program: its location is resolved when the wrapper is made (normally right after
+// the program links) and a uniform the program lacks is an error then, not a silent -1 at every set().
+// set() writes through glProgramUniform*, so the program need not be bound.
+template <class T> class Uniform {
+public:
+    Uniform(const Program& program, const char* name)
+        : mProgram(program.id()), mLocation(program.requireUniform(name)) {}
+    void set(const T& value) const;
+
+private:
+    GLuint mProgram;
+    GLint mLocation;
+};
+template <> void Uniform<GLint>::set(const GLint& value) const;
+template <> void Uniform<GLuint>::set(const GLuint& value) const;
+template <> void Uniform<bool>::set(const bool& value) const;
+template <> void Uniform<glm::ivec2>::set(const glm::ivec2& value) const;
+template <> void Uniform<glm::mat4>::set(const glm::mat4& value) const;
 
 // glPushDebugGroup for the lifetime of the scope, so captures show one group per pass.
 class DebugGroup {

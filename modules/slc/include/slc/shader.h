@@ -23,11 +23,26 @@ struct ShaderSource {
 // The module's own embedded GLSL (glsl/common and glsl/slc).
 std::vector<ShaderSource> moduleShaderSources();
 
-struct ProgramDesc {
+// One program: its stages by name (each path must end in its stage's extension: .vert, .geom, .frag,
+// .comp, or construction throws std::invalid_argument), its #define permutation and its label.
+class ProgramDesc {
+public:
+    static ProgramDesc computeStage(std::string path, std::string label);
+    static ProgramDesc rasterStages(std::string vertex, std::string fragment, std::string label);
+    ProgramDesc& withGeometryStage(std::string path);
+    ProgramDesc& define(const std::string& name, int value);  // "#define NAME VALUE"
+
     std::string vertex, geometry, fragment, compute;  // paths under glsl/; empty = stage not used
-    std::vector<std::string> defines;                 // "NAME" or "NAME VALUE"
+    std::vector<std::string> defines;                 // "NAME VALUE"
     std::string label;
+
+private:
+    ProgramDesc() = default;
 };
+
+// Throws std::invalid_argument when a stage's path does not end in that stage's extension, or no stage
+// is set (ShaderLibrary::program checks every description it builds).
+void validateStages(const ProgramDesc& desc);
 
 // Every program the module can build, each permutation once (for shader tests and warm-up).
 std::vector<ProgramDesc> moduleProgramCatalog();

@@ -11,11 +11,13 @@
 // Receivers are diffuse: the radiance a user sees is (ρ/π)·E. VPL-to-receiver visibility is not evaluated.
 // Threading: every call must come from the thread whose GL context is current; several Contexts may
 // coexist (one per GL context, or several in one). GL state after render(): the bound program, storage
-// buffer bindings 0–8, image unit 0, texture units 0–9 and the vertex array are unspecified; the raster
-// methods leave framebuffer 0 bound, the viewport changed and depth test, blending, face culling, depth
-// clamp and conservative rasterization disabled. Nothing else is touched.
+// buffer bindings 0–8, uniform buffer binding 0, image unit 0, texture units 0–9 and the vertex array are
+// unspecified; the raster methods leave framebuffer 0 bound, the viewport changed, depth test, blending,
+// scissor test, depth clamp and conservative rasterization disabled, and splat leaves face culling
+// enabled with glCullFace(GL_FRONT), glFrontFace(GL_CCW) and glBlendFunc(GL_ONE, GL_ONE).
 //
-// Description and settings structs follow one rule: zero means "use the default".
+// Description and settings structs follow one rule: zero means "use the default"; resolveDefaults says
+// which. Testing and debugging hooks (tile and cluster lists) live in <slc/debug.h>.
 #pragma once
 
 #include <slc/gl.h>
@@ -33,20 +35,41 @@ namespace slc {
 enum class Method { Tiled, NoCull, Reference, Splat, Clustered };
 enum class Bound { Ellipsoid, Sphere, TightSphere };
 enum class Conservative { Auto, Hardware, GeometryShader };
-enum class LightType { Spot, Directional };
+// The values are SLC_LIGHT_* of glsl/common/slc_shared.glsl (static_asserted in the module).
+enum class LightType { Spot = 0, Directional = 1 };
 
 // Which VPL kinds exist or are shaded. `All` = both.
 enum class VplKinds : std::uint32_t { All = 0, Diffuse = 1, Glossy = 2 };
 bool includesDiffuse(VplKinds kinds);
 bool includesGlossy(VplKinds kinds);
 
+// Names of every public enum: toString gives the name the CLI and the stats use, parse reads it back and
+// returns false on an unknown name. names<Enum>() lists every value's name in order, for usage texts.
 const char* toString(Method method);
 const char* toString(Bound bound);
 const char* toString(VplKinds kinds);
-// Parse the names toString gives; return false on an unknown name.
+const char* toString(Conservative conservative);
+const char* toString(LightType type);
 bool parse(const std::string& text, Method& out);
 bool parse(const std::string& text, Bound& out);
 bool parse(const std::string& text, VplKinds& out);
+bool parse(const std::string& text, Conservative& out);
+bool parse(const std::string& text, LightType& out);
+bool parse(const std::string& text, TimingClock& out);
+// Every value of an enum, in declaration order (Method, Bound, VplKinds, Conservative, LightType,
+// TimingClock), and "a|b|c" of their names.
+template <class Enum> const std::vector<Enum>& allValues();
+template <> const std::vector<Method>& allValues<Method>();
+template <> const std::vector<Bound>& allValues<Bound>();
+template <> const std::vector<VplKinds>& allValues<VplKinds>();
+template <> const std::vector<Conservative>& allValues<Conservative>();
+template <> const std::vector<LightType>& allValues<LightType>();
+template <> const std::vector<TimingClock>& allValues<TimingClock>();
+template <class Enum> std::string joinedNames(const char* separator = "|") {
+    std::string out;
+    for (Enum value : allValues<Enum>()) out += (out.empty() ? "" : separator) + std::string(toString(value));
+    return out;
+}
 
 // Limits, stated where they are enforced and reported (never silently truncated) when hit.
 constexpr int kDefaultVplSites = 65536;
@@ -109,10 +132,12 @@ struct Settings {
     // Keep last frame's VPLs, random ranges and bounds (no generation, no range pass) while the camera moves:
     // the viewer's "freeze culling". Ignored on the first frame and whenever sites, seeds or K change.
     bool freezeVpls = false;
-    // Testing/debugging: keep the tiled method's per-tile lists (first 4096 VPLs of each class and kind)
-    // for Context::tileLists. Costs a buffer and a write per tile.
-    bool captureTileLists = false;
 };
+
+// The settings a frame runs with: every zero replaced by its default (delta → kDefaultDelta, vplSites →
+// kDefaultVplSites, interleave → kDefaultInterleave, tile → kDefaultTile); other fields unchanged. The
+// module, slc_render's stats, the viewer and the bench all resolve through this one function. GPU-free.
+Settings resolveDefaults(const Settings& settings);
 
 // Checks settings without a GL context; returns an empty string when they are valid, else the reason.
 std::string validate(const Settings& settings);
@@ -147,14 +172,6 @@ struct Vpl {
     int classIndex = 0;           // position among its class's live VPLs of its kind (tile lists use it)
 };
 
-// One tile's list from the tiled method (Settings::captureTileLists): the classIndex of each VPL of one
-// kind that survived culling against one half (0 = near, 1 = far) of one tile of one class's sub-image.
-struct TileList {
-    int interleaveClass = 0, tileX = 0, tileY = 0, half = 0;
-    bool glossy = false;
-    std::vector<std::uint32_t> vplIndices;
-};
-
 class Context {
 public:
     // Throws std::runtime_error with a clear message (no GL 4.5, no decode function, ...).
@@ -164,9 +181,11 @@ public:
     // Renders indirect irradiance E into `outIrradiance` (RGBA32F, inputs.size). Settings may change
     // between any two frames; nothing needs recreating. Throws std::invalid_argument on bad settings.
     virtual void render(const FrameInputs& inputs, const Settings& settings, GLuint outIrradiance) = 0;
-    // Statistics of the last frame (reads back counts; not for the hot path).
+    // Statistics of the last frame (reads back counts and waits for its pass times; not for the hot path).
     virtual FrameStats stats() = 0;
-    // The last frame's pass times alone, without any read-back.
+    // Pass times without a wait or a read-back: with TimingClock::Finish those of the last frame; with
+    // Query those of the newest frame whose timer queries have completed (a few frames back on a GPU;
+    // empty until the first has), so timing never stalls the pipeline. stats() has the last frame's.
     virtual const std::vector<PassTime>& passTimes() const = 0;
     // The live VPLs of the last frame, read back from the GPU.
     virtual std::vector<Vpl> dumpVpls() = 0;
@@ -175,19 +194,6 @@ public:
     // uints per pixel, GL row order (bottom row first): glossy positives, glossy true positives, diffuse
     // positives, diffuse true positives, geometry (0/1). Empty without counters.
     virtual std::vector<std::uint32_t> pixelCounters() = 0;
-    // Testing/debugging: the cluster lists `clustered` built last (the last chunk of the last kind shaded):
-    // cluster id = ((class·tilesY + tileY)·tilesX + tileX)·slices + slice, slice = slcDepthSlice(view depth,
-    // sliceNear, sliceScale, slices); lists hold class-local VPL indices (Vpl::classIndex) from chunkStart.
-    struct ClusterLists {
-        glm::ivec2 tiles{0, 0};
-        int slices = 0;
-        float sliceNear = 0.0f, sliceScale = 0.0f;
-        std::uint32_t chunkStart = 0;
-        std::vector<std::uint32_t> counts, offsets, lists;
-    };
-    virtual ClusterLists clusterLists() = 0;
-    // Testing/debugging: the tile lists of the last tiled frame rendered with Settings::captureTileLists.
-    virtual std::vector<TileList> tileLists() = 0;
 
 protected:
     Context() = default;
@@ -204,8 +210,8 @@ struct ClassSlots {
 std::vector<ClassSlots> classSlots(int sites, int interleave);
 // slot → site: a Fisher–Yates shuffle driven by slcHash, so C++ and any other host get the same order.
 std::vector<std::uint32_t> shuffleSites(int sites, std::uint32_t vplSeed);
-// The pixel class of a pixel: (x mod K) + K·(y mod K).
-inline int pixelClass(int x, int y, int interleave) { return x % interleave + interleave * (y % interleave); }
+// The pixel class of a pixel: (x mod K) + K·(y mod K) (slcPixelClass of the shared header).
+int pixelClass(int x, int y, int interleave);
 // The RSM stratification: sites form a gridX × gridY grid with gridX·gridY = sites exactly (gridX is the
 // largest divisor of sites not above its square root), so the strata tile the whole RSM.
 glm::ivec2 siteGrid(int sites);

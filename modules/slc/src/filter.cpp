@@ -1,0 +1,28 @@
+#include "filter.h"
+
+namespace slc::detail {
+
+namespace {
+ProgramDesc filterProgram(int axis) {
+    return ProgramDesc::computeStage("slc/slc_filter.comp", axis == 0 ? "filter x" : "filter y").define("SLC_FILTER_AXIS", axis);
+}
+}  // namespace
+
+std::vector<ProgramDesc> Filter::programs() { return {filterProgram(0), filterProgram(1)}; }
+
+void Filter::run(FrameContext& frame, GLuint irradiance) {
+    const glm::ivec2 size = frame.inputs.size;
+    if (mTemporary.width() != size.x || mTemporary.height() != size.y)
+        mTemporary = gl::Texture(frame.name("filter temporary"), GL_RGBA32F, size.x, size.y);
+    const GLuint source[2] = {irradiance, mTemporary.id()}, target[2] = {mTemporary.id(), irradiance};
+    for (int axis = 0; axis < 2; ++axis) {
+        glUseProgram(frame.programs.get(filterProgram(axis)).id());
+        frame.bindSurface();
+        glBindTextureUnit(shared::SLC_UNIT_PASS_INPUT, source[axis]);
+        glBindImageTexture(shared::SLC_IMAGE_OUTPUT, target[axis], 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+        frame.dispatchOverPixels();
+        glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
+    }
+}
+
+}  // namespace slc::detail

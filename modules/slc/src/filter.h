@@ -1,0 +1,22 @@
+// The cross-bilateral filter of E (interleaved sampling's reconstruction), two separable passes guided by
+// the host's G-buffer through slcDecodeSurface:
+//
+//   E ─► slc_filter.comp (x) ─► temporary RGBA32F (owned, resized with the frame) ─► slc_filter.comp (y) ─► E
+//
+// Radius, depth and normal weights come from the frame block (SLC_FILTER_* of the shared header).
+#pragma once
+
+#include "technique.h"
+
+namespace slc::detail {
+
+class Filter {
+public:
+    static std::vector<ProgramDesc> programs();
+    void run(FrameContext& frame, GLuint irradiance);
+
+private:
+    gl::Texture mTemporary;
+};
+
+}  // namespace slc::detail

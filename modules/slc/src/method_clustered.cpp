@@ -1,0 +1,266 @@
+// `clustered` (Örtegren & Persson 2016): clusters are T × T sub-image pixels × SLC_CLUSTER_SLICES log depth
+// slices. Per chunk of VPLs and per kind:
+//
+//   assign:     proxies rasterized conservatively at cluster-grid resolution (hardware, or the geometry-
+//               shader emulation) ─► entries[class][VPL][tile] = (near slice, far slice)    SLC_BINDING_TILE_LISTS
+//   list build: count ─► scan (one group) ─► read the total (one 4-byte read-back) ─► fill
+//               clusterCounts, clusterOffsets, clusterLists        SLC_BINDING_CLUSTER_COUNTS/OFFSETS/LISTS
+//   shade:      each pixel walks its cluster's sorted list ─► E (accumulated over chunks and kinds)
+//
+// Limits: a chunk's entries fit kClusterEntryBudget (the chunk shrinks to fit, down to one VPL); a chunk's
+// lists must fit the driver's largest storage block, else the frame throws naming both sizes.
+#include "technique.h"
+
+#include "proxy_mesh.h"
+#include "vpl_buffers.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace slc::detail {
+
+namespace {
+
+// Per (VPL, tile) the assignment keeps a near and a far slice (8 B); a chunk of VPLs is sized so that
+// these entries fit the budget, and the VPL set is worked through chunk by chunk.
+constexpr std::size_t kClusterEntryBudget = std::size_t(32) << 20;  // 32 MiB
+constexpr std::size_t kEntryBytes = 2 * sizeof(std::uint32_t);
+enum ListStep { kCount = 0, kScan = 1, kFill = 2 };
+
+ProgramDesc assignProgram(bool emulate, bool coverageTest) {
+    return ProgramDesc::rasterStages("slc/slc_proxy.vert", "slc/slc_cluster_assign.frag",
+                                     emulate ? "cluster assignment (gs)" : "cluster assignment (hw)")
+        .withGeometryStage("slc/slc_conservative.geom")
+        .define("SLC_CONSERVATIVE_GS", emulate)
+        .define("SLC_COVERAGE_TEST", coverageTest);
+}
+ProgramDesc listProgram(ListStep step) {
+    static const char* const names[] = {"cluster count", "cluster scan", "cluster fill"};
+    return ProgramDesc::computeStage("slc/slc_cluster_lists.comp", names[step]).define("SLC_CLUSTER_STEP", step);
+}
+ProgramDesc shadeProgram(bool counters) {
+    return ProgramDesc::computeStage("slc/slc_cluster_shade.comp", "cluster shade").define("SLC_COUNTERS", counters);
+}
+
+struct AssignShader {
+    explicit AssignShader(const gl::Program& p)
+        : id(p.id()), classProj(p, "classProj"), inverseClassProj(p, "inverseClassProj"), bound(p, "bound"),
+          classIndex(p, "classIndex"), entryBase(p, "entryBase"), vplBase(p, "vplBase"), kind(p, "kind"),
+          chunkStart(p, "chunkStart") {}
+    GLuint id;
+    gl::Uniform<glm::mat4> classProj, inverseClassProj;
+    gl::Uniform<GLint> bound;
+    gl::Uniform<GLuint> classIndex, entryBase, vplBase, kind, chunkStart;
+};
+struct ScanShader {
+    explicit ScanShader(const gl::Program& p) : id(p.id()), clusterCount(p, "clusterCount") {}
+    GLuint id;
+    gl::Uniform<GLuint> clusterCount;
+};
+struct ListShader {
+    explicit ListShader(const gl::Program& p)
+        : id(p.id()), clusterCount(p, "clusterCount"), chunkStart(p, "chunkStart"), chunkSize(p, "chunkSize"),
+          kind(p, "kind") {}
+    GLuint id;
+    gl::Uniform<GLuint> clusterCount, chunkStart, chunkSize, kind;
+};
+struct ClusterShadeShader {
+    explicit ClusterShadeShader(const gl::Program& p)
+        : id(p.id()), chunkStart(p, "chunkStart"), kind(p, "kind"), accumulate(p, "accumulate") {}
+    GLuint id;
+    gl::Uniform<GLuint> chunkStart, kind;
+    gl::Uniform<bool> accumulate;
+};
+
+class ClusteredTechnique final : public Technique {
+public:
+    explicit ClusteredTechnique(const TechniqueEnv& env) : mEnv(env) {}
+
+    std::vector<ProgramDesc> programs() const override {
+        std::vector<ProgramDesc> out = {assignProgram(false, false), assignProgram(true, false),
+                                        assignProgram(true, true)};
+        for (ListStep step : {kCount, kScan, kFill}) out.push_back(listProgram(step));
+        for (bool counters : {false, true}) out.push_back(shadeProgram(counters));
+        return out;
+    }
+
+    std::string check(const Settings& s) const override {
+        if (s.conservative == Conservative::Hardware && mEnv.hardwareConservative == 0)
+            return "--conservative hw: this driver has neither GL_NV_conservative_raster nor "
+                   "GL_INTEL_conservative_rasterization (use auto or gs)";
+        return {};
+    }
+
+    void shade(FrameContext& frame, const FrameOutputs& out) override {
+        const Settings& s = frame.settings;
+        const int classes = s.interleave * s.interleave;
+        const glm::ivec2 grid = frame.uniforms.tileGrid;
+        const std::size_t tiles = std::size_t(grid.x) * std::size_t(grid.y);
+        const std::uint32_t clusters = std::uint32_t(std::size_t(classes) * tiles * shared::SLC_CLUSTER_SLICES);
+        const std::uint32_t maxSlots = frame.vpls.maxClassSlots();
+        const std::uint32_t chunk = std::uint32_t(
+            std::clamp<std::size_t>(kClusterEntryBudget / (kEntryBytes * std::size_t(classes) * tiles), 1, maxSlots));
+        const std::size_t entryBytes = std::size_t(chunk) * std::size_t(classes) * tiles * kEntryBytes;
+        if (mEntries.size() != entryBytes) mEntries = gl::Buffer(frame.name("cluster entries"), entryBytes);
+        if (mCounts.size() != std::size_t(clusters) * sizeof(std::uint32_t)) {
+            mCounts = gl::Buffer(frame.name("cluster counts"), std::size_t(clusters) * sizeof(std::uint32_t));
+            mOffsets = gl::Buffer(frame.name("cluster offsets"), (std::size_t(clusters) + 1) * sizeof(std::uint32_t));
+        }
+        if (mLists.size() == 0) mLists = gl::Buffer(frame.name("cluster lists"), sizeof(std::uint32_t));
+        const bool emulate = s.conservative == Conservative::GeometryShader || mEnv.hardwareConservative == 0;
+        frame.stats.conservative = emulate ? "gs" : mEnv.hardwareConservativeName;
+        mTiles = grid;
+        mSliceNear = frame.uniforms.clusterSliceNear;
+        mSliceScale = frame.uniforms.clusterSliceScale;
+        mValid = true;
+        bool accumulate = false;
+        for (std::uint32_t kind = 0; kind < 2; ++kind) {
+            if (!frame.shadesKind(kind)) continue;
+            for (std::uint32_t start = 0; start < maxSlots; start += chunk) {
+                {
+                    PassTimer::Scope pass(frame.timer, "cull_shade.assign");
+                    assign(frame, start, chunk, kind, emulate);
+                }
+                {
+                    PassTimer::Scope pass(frame.timer, "cull_shade.list_build");
+                    buildLists(frame, clusters, start, chunk, kind);
+                    mChunkStart = start;
+                }
+                PassTimer::Scope pass(frame.timer, "cull_shade.shade");
+                const ClusterShadeShader& shader = mShade.get(frame.programs, shadeProgram(s.counters));
+                glUseProgram(shader.id);
+                frame.bindSurface();
+                bindListBuffers();
+                glBindImageTexture(shared::SLC_IMAGE_OUTPUT, out.irradiance, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
+                shader.chunkStart.set(start);
+                shader.kind.set(kind);
+                shader.accumulate.set(accumulate);
+                frame.dispatchOverPixels();
+                glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+                accumulate = true;
+            }
+        }
+        if (!accumulate) {  // no kind shaded: E = 0
+            const float zero[4] = {0, 0, 0, 0};
+            glClearTexImage(out.irradiance, 0, GL_RGBA, GL_FLOAT, zero);
+        }
+    }
+
+    debug::ClusterLists clusterLists() const override {
+        debug::ClusterLists out;
+        if (!mValid) return out;
+        out.tiles = mTiles;
+        out.slices = shared::SLC_CLUSTER_SLICES;
+        out.sliceNear = mSliceNear;
+        out.sliceScale = mSliceScale;
+        out.chunkStart = mChunkStart;
+        out.counts = mCounts.downloadAs<std::uint32_t>();
+        out.offsets = mOffsets.downloadAs<std::uint32_t>();
+        out.lists = mLists.downloadAs<std::uint32_t>();
+        return out;
+    }
+
+private:
+    void assign(FrameContext& frame, std::uint32_t start, std::uint32_t chunk, std::uint32_t kind, bool emulate) {
+        const Settings& s = frame.settings;
+        const int k = s.interleave, classes = k * k;
+        const glm::ivec2 grid = frame.uniforms.tileGrid;
+        const std::size_t tiles = std::size_t(grid.x) * std::size_t(grid.y);
+        const std::uint32_t untouched[2] = {0xffffffffu, 0u};  // near = ~0 (atomicMin), far/touched = 0
+        glClearNamedBufferData(mEntries.id(), GL_RG32UI, GL_RG_INTEGER, GL_UNSIGNED_INT, untouched);
+        frame.vpls.bind();
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_TILE_LISTS, mEntries.id());
+        const AssignShader& shader = mAssign.get(frame.programs, assignProgram(emulate, false));
+        glUseProgram(shader.id);
+        shader.bound.set(boundMode(s.bound));
+        shader.kind.set(kind);
+        shader.chunkStart.set(start);
+        if (!mFbo) mFbo = gl::Framebuffer(frame.name("cluster grid (no attachments)"));
+        glNamedFramebufferParameteri(mFbo.id(), GL_FRAMEBUFFER_DEFAULT_WIDTH, grid.x);
+        glNamedFramebufferParameteri(mFbo.id(), GL_FRAMEBUFFER_DEFAULT_HEIGHT, grid.y);
+        frame.proxy.begin(mFbo.id(), grid);
+        glDisable(GL_CULL_FACE);
+        glDisable(GL_BLEND);
+        if (!emulate) glEnable(mEnv.hardwareConservative);
+        const std::vector<ClassSlots>& ranges = frame.vpls.slots();
+        for (int c = 0; c < classes; ++c) {
+            const ClassSlots& slots = ranges[std::size_t(c)];
+            if (start >= slots.count) continue;
+            const glm::mat4 proj = classProjection(frame.inputs.proj, frame.inputs.size, k, c % k, c / k, grid, s.tile);
+            shader.classProj.set(proj);
+            shader.inverseClassProj.set(glm::inverse(proj));
+            shader.classIndex.set(GLuint(c));
+            shader.entryBase.set(GLuint(std::size_t(c) * chunk * tiles));
+            shader.vplBase.set((kind == shared::SLC_KIND_GLOSSY ? frame.vpls.glossyBase() : 0u) + slots.first + start);
+            frame.proxy.draw(GLsizei(std::min(chunk, slots.count - start)));
+        }
+        if (!emulate) glDisable(mEnv.hardwareConservative);
+        frame.proxy.end();
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    }
+
+    void bindListBuffers() const {
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_CLUSTER_COUNTS, mCounts.id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_CLUSTER_OFFSETS, mOffsets.id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_CLUSTER_LISTS, mLists.id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_TILE_LISTS, mEntries.id());
+    }
+
+    void buildLists(FrameContext& frame, std::uint32_t clusters, std::uint32_t start, std::uint32_t chunk,
+                    std::uint32_t kind) {
+        frame.vpls.bind();
+        const GLuint clusterGroups = (clusters + GLuint(shared::SLC_CLUSTER_GROUP) - 1u) / GLuint(shared::SLC_CLUSTER_GROUP);
+        for (ListStep step : {kCount, kScan, kFill}) {
+            if (step == kFill) {
+                // The exact size of this chunk's lists: one 4-byte read-back (a sync point of `clustered`).
+                std::uint32_t total = 0;
+                glGetNamedBufferSubData(mOffsets.id(), GLintptr(clusters) * GLintptr(sizeof(std::uint32_t)),
+                                        sizeof(std::uint32_t), &total);
+                const std::size_t bytes = std::max<std::size_t>(std::size_t(total) * sizeof(std::uint32_t), sizeof(std::uint32_t));
+                if (bytes > gl::maxStorageBlockBytes())
+                    throw std::runtime_error("clustered: the cluster lists of one chunk need " + std::to_string(bytes >> 20) +
+                                             " MiB, more than the driver's largest storage block (" +
+                                             std::to_string(gl::maxStorageBlockBytes() >> 20) +
+                                             " MiB); use fewer VPLs, a larger --tile or a larger interleave");
+                if (mLists.size() < bytes) mLists = gl::Buffer(frame.name("cluster lists"), bytes);
+            }
+            bindListBuffers();
+            if (step == kScan) {
+                const ScanShader& shader = mScan.get(frame.programs, listProgram(step));
+                glUseProgram(shader.id);
+                shader.clusterCount.set(clusters);
+                glDispatchCompute(1, 1, 1);
+            } else {
+                const ListShader& shader = mList.get(frame.programs, listProgram(step));
+                glUseProgram(shader.id);
+                shader.clusterCount.set(clusters);
+                shader.chunkStart.set(start);
+                shader.chunkSize.set(chunk);
+                shader.kind.set(kind);
+                glDispatchCompute(clusterGroups, 1, 1);
+            }
+            glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+        }
+    }
+
+    TechniqueEnv mEnv;
+    ShaderCache<AssignShader> mAssign;
+    ShaderCache<ScanShader> mScan;
+    ShaderCache<ListShader> mList;
+    ShaderCache<ClusterShadeShader> mShade;
+    gl::Framebuffer mFbo;
+    gl::Buffer mEntries, mCounts, mOffsets, mLists;
+    bool mValid = false;
+    glm::ivec2 mTiles{0, 0};
+    float mSliceNear = 0.0f, mSliceScale = 0.0f;
+    std::uint32_t mChunkStart = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<Technique> makeClusteredTechnique(const TechniqueEnv& env) {
+    return std::make_unique<ClusteredTechnique>(env);
+}
+
+}  // namespace slc::detail

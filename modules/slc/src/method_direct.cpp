@@ -1,0 +1,48 @@
+// `reference` and `nocull`: every pixel evaluates every live VPL of its interleave class
+// (slc_shade_direct.comp, one invocation per pixel). `reference` evaluates exactly (SLC_ROULETTE 0);
+// `nocull` runs the roulette estimator without culling (SLC_ROULETTE 1), the image every culling method
+// must reproduce bit for bit. No buffers of their own.
+#include "technique.h"
+
+#include "vpl_buffers.h"
+
+namespace slc::detail {
+
+namespace {
+
+ProgramDesc directProgram(bool roulette, bool counters) {
+    return ProgramDesc::computeStage("slc/slc_shade_direct.comp", roulette ? "nocull" : "reference")
+        .define("SLC_ROULETTE", roulette)
+        .define("SLC_COUNTERS", counters);
+}
+
+class DirectTechnique final : public Technique {
+public:
+    explicit DirectTechnique(bool roulette) : mRoulette(roulette) {}
+
+    std::vector<ProgramDesc> programs() const override {
+        return {directProgram(mRoulette, false), directProgram(mRoulette, true)};
+    }
+
+    void shade(FrameContext& frame, const FrameOutputs& out) override {
+        frame.vpls.bind();
+        glBindImageTexture(shared::SLC_IMAGE_OUTPUT, out.irradiance, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+        glUseProgram(frame.programs.get(directProgram(mRoulette, frame.settings.counters)).id());
+        frame.bindSurface();
+        frame.dispatchOverPixels();
+        glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
+                        GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+    }
+
+private:
+    bool mRoulette;
+};
+
+}  // namespace
+
+std::unique_ptr<Technique> makeNoCullTechnique(const TechniqueEnv&) { return std::make_unique<DirectTechnique>(true); }
+std::unique_ptr<Technique> makeReferenceTechnique(const TechniqueEnv&) {
+    return std::make_unique<DirectTechnique>(false);
+}
+
+}  // namespace slc::detail

@@ -1,0 +1,111 @@
+// `splat` (Dachsbacher & Stamminger 2006): per class, the back faces of its VPLs' proxies drawn into
+// layer k of a K²-layer sub-image array with additive blending (layers, not viewports: llvmpipe has 16),
+// each fragment evaluating its VPL at its receiver; a merge pass re-interleaves the layers into E.
+//
+//   per class k, per kind: proxies (instanced, slc_proxy.vert + slc_splat.frag) ─► subImages[k] (RGBA32F, blend +)
+//   subImages ─► slc_merge.comp ─► E
+//
+// Buffers of its own: the sub-image array, ceil(W/K) × ceil(H/K) × K² RGBA32F (one frame's worth of E),
+// and an attachment-less framebuffer whose layer attachment changes per class.
+#include "technique.h"
+
+#include "proxy_mesh.h"
+#include "vpl_buffers.h"
+
+namespace slc::detail {
+
+namespace {
+
+ProgramDesc splatProgram(bool counters) {
+    return ProgramDesc::rasterStages("slc/slc_proxy.vert", "slc/slc_splat.frag", "splat").define("SLC_COUNTERS", counters);
+}
+ProgramDesc mergeProgram(bool counters) {
+    return ProgramDesc::computeStage("slc/slc_merge.comp", "merge sub-images").define("SLC_COUNTERS", counters);
+}
+
+struct SplatShader {
+    explicit SplatShader(const gl::Program& p)
+        : id(p.id()), classProj(p, "classProj"), classOffset(p, "classOffset"), classIndex(p, "classIndex"),
+          kind(p, "kind"), vplBase(p, "vplBase"), bound(p, "bound"), chunkStart(p, "chunkStart") {}
+    GLuint id;
+    gl::Uniform<glm::mat4> classProj;
+    gl::Uniform<glm::ivec2> classOffset;
+    gl::Uniform<GLuint> classIndex, kind, vplBase;
+    gl::Uniform<GLint> bound;
+    gl::Uniform<GLuint> chunkStart;
+};
+
+class SplatTechnique final : public Technique {
+public:
+    std::vector<ProgramDesc> programs() const override {
+        return {splatProgram(false), splatProgram(true), mergeProgram(false), mergeProgram(true)};
+    }
+
+    void shade(FrameContext& frame, const FrameOutputs& out) override {
+        const Settings& s = frame.settings;
+        const int k = s.interleave, classes = k * k;
+        const glm::ivec2 size = frame.inputs.size;
+        const glm::ivec2 sub((size.x + k - 1) / k, (size.y + k - 1) / k);
+        if (mSubImages.width() != sub.x || mSubImages.height() != sub.y || mLayers != classes) {
+            mSubImages = gl::Texture(frame.name("splat sub-images"), GL_RGBA32F, sub.x, sub.y, classes);
+            mLayers = classes;
+            mFbo = gl::Framebuffer(frame.name("splat target"));
+        }
+        const std::vector<ClassSlots>& ranges = frame.vpls.slots();
+        {
+            PassTimer::Scope pass(frame.timer, "cull_shade.splat");
+            frame.vpls.bind();
+            const SplatShader& shader = mSplat.get(frame.programs, splatProgram(s.counters));
+            glUseProgram(shader.id);
+            frame.bindSurface();
+            shader.bound.set(boundMode(s.bound));
+            shader.chunkStart.set(0u);
+            frame.proxy.begin(mFbo.id(), sub);
+            glEnable(GL_CULL_FACE);
+            glCullFace(GL_FRONT);
+            glFrontFace(GL_CCW);
+            glEnable(GL_BLEND);
+            glBlendEquation(GL_FUNC_ADD);
+            glBlendFunc(GL_ONE, GL_ONE);
+            const float zero[4] = {0, 0, 0, 0};
+            for (int c = 0; c < classes; ++c) {
+                glNamedFramebufferTextureLayer(mFbo.id(), GL_COLOR_ATTACHMENT0, mSubImages.id(), 0, c);
+                glNamedFramebufferDrawBuffer(mFbo.id(), GL_COLOR_ATTACHMENT0);
+                glClearNamedFramebufferfv(mFbo.id(), GL_COLOR, 0, zero);
+                shader.classProj.set(classProjection(frame.inputs.proj, size, k, c % k, c / k, sub, 1));
+                shader.classOffset.set({c % k, c / k});
+                shader.classIndex.set(GLuint(c));
+                for (std::uint32_t kind = 0; kind < 2; ++kind) {
+                    if (!frame.shadesKind(kind)) continue;
+                    shader.kind.set(kind);
+                    shader.vplBase.set((kind == shared::SLC_KIND_GLOSSY ? frame.vpls.glossyBase() : 0u) +
+                                       ranges[std::size_t(c)].first);
+                    frame.proxy.draw(GLsizei(ranges[std::size_t(c)].count));
+                }
+            }
+            glDisable(GL_BLEND);
+            glDisable(GL_CULL_FACE);
+            frame.proxy.end();
+            glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+        }
+        PassTimer::Scope pass(frame.timer, "cull_shade.merge");
+        glUseProgram(frame.programs.get(mergeProgram(s.counters)).id());
+        frame.bindSurface();
+        glBindTextureUnit(shared::SLC_UNIT_PASS_INPUT, mSubImages.id());
+        glBindImageTexture(shared::SLC_IMAGE_OUTPUT, out.irradiance, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+        frame.dispatchOverPixels();
+        glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+    }
+
+private:
+    ShaderCache<SplatShader> mSplat;
+    gl::Texture mSubImages;
+    int mLayers = 0;
+    gl::Framebuffer mFbo;
+};
+
+}  // namespace
+
+std::unique_ptr<Technique> makeSplatTechnique(const TechniqueEnv&) { return std::make_unique<SplatTechnique>(); }
+
+}  // namespace slc::detail

@@ -1,0 +1,45 @@
+// The raster methods' proxy: one mesh that encloses the unit sphere, drawn instanced (one instance per VPL)
+// and mapped onto each VPL's bound in slc_proxy.vert (slcProxyVertex of the shared header).
+//
+//   proxy vertices vec3[42]   an icosahedron subdivided once, on the unit sphere, scaled by 1/inradius
+//   proxy indices  uint[240]  80 faces, counter-clockwise seen from outside
+//
+// Made once per context; the proxy passes bind its vertex array and restore nothing else (see slc.h).
+#pragma once
+
+#include <slc/gl.h>
+#include <slc/slc.h>
+
+#include <string>
+
+namespace slc::detail {
+
+class ProxyMesh {
+public:
+    explicit ProxyMesh(const std::string& label);
+    GLsizei indexCount() const { return mIndexCount; }
+    float inradius() const { return mInradius; }
+
+    // State shared by the proxy draws: framebuffer `fbo` at `size`, no depth test or scissor (empty space is
+    // rejected in the fragment stage), depth clamp so proxies beyond the far plane still rasterize, the proxy
+    // mesh bound. end() leaves depth clamp off and framebuffer 0 bound.
+    void begin(GLuint fbo, glm::ivec2 size) const;
+    void end() const;
+    // Draws `instances` proxies (instance i = VPL i of the draw).
+    void draw(GLsizei instances) const;
+
+private:
+    gl::Buffer mVertices, mIndices;
+    gl::VertexArray mVao;
+    GLsizei mIndexCount = 0;
+    float mInradius = 1.0f;
+};
+
+// Clip-space map from the full frame onto class (sx, sy)'s grid of `grid` cells, each cell covering `cell`
+// sub-image pixels (cell = 1: the sub-image itself, sample points at the class's pixel centres; cell = T:
+// the cluster tiles, each covering the screen rectangle of its T × T sub-image pixels), for a frame of
+// `frameSize` pixels with K = `interleave`.
+glm::mat4 classProjection(const glm::mat4& proj, glm::ivec2 frameSize, int interleave, int sx, int sy,
+                          glm::ivec2 grid, int cell);
+
+}  // namespace slc::detail

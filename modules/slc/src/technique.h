@@ -1,0 +1,142 @@
+// The module's inside: one culling-and-shading technique per unit, behind one interface.
+//
+// A frame (Context::render, context.cpp):
+//
+//   validate + resolveDefaults ─► VplBuffers::ensure ─► VplGenerator (unless frozen) ─► Technique::shade ─► Filter
+//                                        │                        │                            │
+//                          slot sites, class ranges,     raw VPLs ─► range pass ─►       reads FrameContext,
+//                          raw + compacted VPLs,         compacted VPLs with ξ,          writes FrameOutputs
+//                          counters                      ranges and bounds
+//
+// Every pass reads the frame's constants from one std140 block (SlcFrameUniforms at SLC_BINDING_FRAME),
+// written once per frame before the first pass; per-draw values go through typed gl::Uniform wrappers.
+//
+// Adding a method: write method_<name>.cpp with a class derived from Technique and a factory
+// `std::unique_ptr<Technique> make<Name>Technique(const TechniqueEnv&)`, add its value to slc::Method and one
+// line to SLC_TECHNIQUES in techniques.cpp. Nothing else changes: the catalogue of programs, the dispatch
+// and the stats come from the registry.
+#pragma once
+
+#include <slc/debug.h>
+#include <slc/shader.h>
+#include <slc/shared.h>
+#include <slc/slc.h>
+#include <slc/timer.h>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace slc::detail {
+
+class VplBuffers;
+class ProxyMesh;
+
+// What a technique may know about the context, fixed at creation.
+struct TechniqueEnv {
+    std::string label;                   // prefix of every GL label
+    GLenum hardwareConservative = 0;     // GL_CONSERVATIVE_RASTERIZATION_NV or _INTEL; 0 = none
+    std::string hardwareConservativeName;  // "hw-nv", "hw-intel"
+};
+
+// Compiles programs on first use (through the context's ShaderLibrary), labelled "<label>/<program>".
+class Programs {
+public:
+    Programs(ShaderLibrary& library, std::string label) : mLibrary(library), mLabel(std::move(label)) {}
+    const gl::Program& get(ProgramDesc desc) {
+        desc.label = mLabel + "/" + desc.label;
+        return mLibrary.program(desc);
+    }
+
+private:
+    ShaderLibrary& mLibrary;
+    std::string mLabel;
+};
+
+// Typed shader wrappers (a struct of gl::Uniform members built from a gl::Program), made once per program
+// right after it links, so every location is looked up once and a missing uniform fails at that point.
+template <class Shader> class ShaderCache {
+public:
+    const Shader& get(Programs& programs, const ProgramDesc& desc) {
+        const gl::Program& program = programs.get(desc);
+        auto found = mShaders.find(&program);
+        if (found == mShaders.end()) found = mShaders.emplace(&program, Shader(program)).first;
+        return found->second;
+    }
+
+private:
+    std::map<const gl::Program*, Shader> mShaders;  // the library keeps programs alive and in place
+};
+
+// One frame as a technique sees it. Settings are resolved (no zero means "default" any more).
+struct FrameContext {
+    const Settings& settings;
+    const FrameInputs& inputs;
+    const shared::SlcFrameUniforms& uniforms;  // the block bound at SLC_BINDING_FRAME
+    VplBuffers& vpls;
+    const ProxyMesh& proxy;
+    Programs& programs;
+    PassTimer& timer;
+    FrameStats& stats;
+    const std::string& label;
+
+    std::string name(const char* what) const { return label + "/" + what; }
+    // Whether this frame shades VPLs of `kind` (SLC_KIND_*): asked for, and generated.
+    bool shadesKind(std::uint32_t kind) const {
+        return (kind == shared::SLC_KIND_GLOSSY ? uniforms.shadeGlossy : uniforms.shadeDiffuse) != 0u;
+    }
+    // Binds the host's G-buffer at SLC_UNIT_GBUFFER0.. and its depth at SLC_UNIT_DEPTH (slc_surface.glsl).
+    void bindSurface() const;
+    // One group per SLC_PIXEL_GROUP² pixels of the frame.
+    void dispatchOverPixels() const;
+};
+
+// Where a technique writes. Outputs added later (a specular target, windowed buffers) go here, so a
+// technique that does not write them does not change.
+struct FrameOutputs {
+    GLuint irradiance = 0;  // RGBA32F, inputs.size: E, written (not accumulated) by every technique
+};
+
+class Technique {
+public:
+    virtual ~Technique() = default;
+    // Every program (each permutation once) the technique can build: the catalogue for shader tests.
+    virtual std::vector<ProgramDesc> programs() const = 0;
+    // Refuses settings this driver cannot run (empty = fine); called before any pass of the frame.
+    virtual std::string check(const Settings&) const { return {}; }
+    // Culls and shades the frame's VPLs into out.irradiance, timing its sub-passes on frame.timer as
+    // "cull_shade.<part>" where it has parts.
+    virtual void shade(FrameContext& frame, const FrameOutputs& out) = 0;
+    // Testing/debugging (slc/debug.h): what the last frame built, for techniques that keep lists.
+    virtual void setCaptureLists(bool) {}
+    virtual std::vector<debug::TileList> tileLists() const { return {}; }
+    virtual debug::ClusterLists clusterLists() const { return {}; }
+};
+
+// SLC_BOUND_* of a bound (the culling methods' shader permutations and proxy maps).
+inline int boundMode(Bound bound) {
+    switch (bound) {
+    case Bound::Ellipsoid: return shared::SLC_BOUND_ELLIPSOID;
+    case Bound::Sphere: return shared::SLC_BOUND_SPHERE;
+    case Bound::TightSphere: return shared::SLC_BOUND_TIGHT_SPHERE;
+    }
+    return shared::SLC_BOUND_ELLIPSOID;
+}
+
+using TechniqueFactory = std::unique_ptr<Technique> (*)(const TechniqueEnv&);
+struct TechniqueRegistration {
+    Method method;
+    TechniqueFactory make;
+};
+// The module's techniques, one entry per Method.
+const std::vector<TechniqueRegistration>& techniqueRegistry();
+
+// The programs of the passes every method shares (generation, range pass, filter) and of a registry's
+// techniques: the union that moduleProgramCatalog returns for the default registry.
+std::vector<ProgramDesc> programCatalog(const std::vector<TechniqueRegistration>& registry);
+
+// A context over any registry: Context::create uses techniqueRegistry(); tests add their own techniques.
+std::unique_ptr<Context> createContext(const ContextDesc& desc, const std::vector<TechniqueRegistration>& registry);
+
+}  // namespace slc::detail

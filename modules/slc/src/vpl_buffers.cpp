@@ -1,0 +1,64 @@
+#include "vpl_buffers.h"
+
+#include <stdexcept>
+
+namespace slc::detail {
+
+bool VplBuffers::ensure(const Settings& s, bool glossyGenerated, glm::ivec2 frameSize, const std::string& label) {
+    const bool layoutChanged = s.vplSites != mSites || s.vplSeed != mVplSeed || s.interleave != mInterleave;
+    if (layoutChanged) {
+        const std::vector<std::uint32_t> order = shuffleSites(s.vplSites, s.vplSeed);
+        mSlotSites = gl::Buffer(label + "/slot sites", order.size() * sizeof(std::uint32_t), order.data());
+        mSlots = classSlots(s.vplSites, s.interleave);
+        mClassRangeTemplate.clear();
+        for (const ClassSlots& c : mSlots) mClassRangeTemplate.push_back({c.first, c.count, 0u, 0u});
+        mClassRanges = gl::Buffer(label + "/class ranges", mClassRangeTemplate.size() * sizeof(shared::SlcClassRange),
+                                  mClassRangeTemplate.data());
+        mSites = s.vplSites;
+        mVplSeed = s.vplSeed;
+        mInterleave = s.interleave;
+    }
+    const std::size_t sections = glossyGenerated ? 2 : 1;
+    const std::size_t vplBytes = std::size_t(mSites) * sections * sizeof(shared::SlcVpl);
+    if (vplBytes > gl::maxStorageBlockBytes())
+        throw std::runtime_error("the VPL buffer would need " + std::to_string(vplBytes >> 20) +
+                                 " MiB, more than the driver's largest storage block (" +
+                                 std::to_string(gl::maxStorageBlockBytes() >> 20) + " MiB); use fewer VPL sites");
+    if (mVpls.size() != vplBytes) {
+        mRawVpls = gl::Buffer(label + "/generated VPLs", vplBytes);
+        mVpls = gl::Buffer(label + "/VPLs", vplBytes);
+    }
+    mGlossyBase = glossyGenerated ? std::uint32_t(mSites) : 0u;
+    if (s.counters) {
+        const std::size_t bytes = std::size_t(frameSize.x) * std::size_t(frameSize.y) *
+                                  shared::SLC_COUNTERS_PER_PIXEL * sizeof(std::uint32_t);
+        if (mCounters.size() != bytes) mCounters = gl::Buffer(label + "/counters", bytes);
+    }
+    return layoutChanged;
+}
+
+void VplBuffers::bind() const {
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_VPLS, mVpls.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_CLASS_RANGES, mClassRanges.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_SLOT_SITES, mSlotSites.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_RAW_VPLS, mRawVpls.id());
+    // Programs without counters still declare the block; any buffer satisfies the binding.
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_COUNTERS, hasCounters() ? mCounters.id() : mVpls.id());
+}
+
+void VplBuffers::resetClassRanges() {
+    mClassRanges.upload(mClassRangeTemplate.data(), mClassRangeTemplate.size() * sizeof(shared::SlcClassRange));
+}
+
+std::uint32_t VplBuffers::maxClassSlots() const {
+    const int classes = mInterleave * mInterleave;
+    return std::uint32_t((mSites + classes - 1) / classes);
+}
+
+std::vector<shared::SlcClassRange> VplBuffers::downloadClassRanges() const {
+    return mClassRanges.downloadAs<shared::SlcClassRange>();
+}
+std::vector<shared::SlcVpl> VplBuffers::downloadVpls() const { return mVpls.downloadAs<shared::SlcVpl>(); }
+std::vector<std::uint32_t> VplBuffers::downloadCounters() const { return mCounters.downloadAs<std::uint32_t>(); }
+
+}  // namespace slc::detail
