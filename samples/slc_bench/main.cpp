@@ -31,7 +31,7 @@ namespace {
 struct BenchOptions {
     std::string scene = "caustic";
     glm::ivec2 size{1920, 1080};
-    int vpls = 65536, interleave = 8, frames = 5;
+    int vpls = slc::kDefaultVplSites, interleave = slc::kDefaultInterleave, frames = 5;
     std::vector<float> deltas = {0.0f};  // 0 = the module's default
     bool reference = false;
     slc::VplKinds kinds = slc::VplKinds::Glossy;
@@ -78,21 +78,21 @@ BenchOptions parse(int& argc, char** argv) {
             }
         } else if (flag == "--reference") o.reference = true;
         else if (flag == "--vpl-kinds") {
-            if (!slc::parse(value(), o.kinds)) usageError("--vpl-kinds: expected all, diffuse or glossy");
+            if (!slc::parse(value(), o.kinds)) usageError("--vpl-kinds: expected " + slc::joinedNames<slc::VplKinds>(", "));
         } else if (flag == "--backend") {
             if (!engine::parse(value(), o.backend)) usageError("--backend: unknown back end");
         } else if (flag == "--methods") {
             o.methods.clear();
             for (const std::string& name : split(value())) {
                 slc::Method m;
-                if (!slc::parse(name, m)) usageError("--methods: unknown method '" + name + "'");
+                if (!slc::parse(name, m)) usageError("--methods: unknown method '" + name + "' (" + slc::joinedNames<slc::Method>(", ") + ")");
                 o.methods.push_back(m);
             }
         } else if (flag == "--bounds") {
             o.bounds.clear();
             for (const std::string& name : split(value())) {
                 slc::Bound b;
-                if (!slc::parse(name, b)) usageError("--bounds: unknown bound '" + name + "'");
+                if (!slc::parse(name, b)) usageError("--bounds: unknown bound '" + name + "' (" + slc::joinedNames<slc::Bound>(", ") + ")");
                 o.bounds.push_back(b);
             }
         } else rest.push_back(argv[i]);

@@ -136,8 +136,7 @@ int run(const Options& o) {
             written.push_back("indirect: " + o.outIndirect);
         }
         if (!o.outDumpVpls.empty()) {
-            writeJson(o.outDumpVpls, dumpVpls(renderer.slc().dumpVpls(), o.slc.delta,
-                                              o.slc.interleave ? o.slc.interleave : slc::kDefaultInterleave));
+            writeJson(o.outDumpVpls, dumpVpls(renderer.slc().dumpVpls(), o.slc.delta, slc::resolveDefaults(o.slc).interleave));
             written.push_back("VPLs: " + o.outDumpVpls);
         }
         if (!o.outHeatmap.empty()) {
@@ -169,7 +168,7 @@ int run(const Options& o) {
                 {"delta", o.slc.delta},
                 {"seed", o.slc.seed},
                 {"vpl_seed", o.slc.vplSeed},
-                {"interleave", o.slc.interleave ? o.slc.interleave : slc::kDefaultInterleave},
+                {"interleave", slc::resolveDefaults(o.slc).interleave},
                 {"filter", o.slc.filter},
                 {"exposure", o.exposure},
                 {"skipped_passes", stats.skippedPasses},

@@ -12,7 +12,9 @@ namespace slcrender {
 float defaultDelta(float exposure) { return slc::kDefaultDelta / exposure; }
 
 std::string usage() {
-    return R"(usage: slc_render [options]
+    const auto n = [](auto value) { return std::to_string(value); };
+    const slc::Settings d = slc::resolveDefaults(slc::Settings{});
+    return std::string(R"(usage: slc_render [options]
 
 Renders one scene headless with one-bounce indirect light from VPLs (stochastic light culling).
 
@@ -34,21 +36,21 @@ Scene and output
   --exposure E             exposure before tonemapping [1]
 GL
   --backend B              auto | egl | egl-surfaceless | egl-device | osmesa [auto: egl, else osmesa]
-  --timing T               auto | finish | query [auto: finish on software renderers, else query]
+  --timing T               )") + slc::joinedNames<slc::TimingClock>(" | ") + R"( [auto: finish on software renderers, else query]
   --frames N               render N frames, report each pass's median [1]
 Indirect light
-  --method M               tiled | splat | clustered | reference | nocull [tiled]
-  --bound B                ellipsoid | sphere | tight-sphere (culling methods) [ellipsoid]
-  --vpls N                 VPL sites sampled from the RSM [65536]
-  --vpl-kinds K            all | diffuse | glossy: which VPLs to shade [all]
+  --method M               )" + slc::joinedNames<slc::Method>(" | ") + " [" + slc::toString(d.method) + R"(]
+  --bound B                )" + slc::joinedNames<slc::Bound>(" | ") + " (culling methods) [" + slc::toString(d.bound) + R"(]
+  --vpls N                 VPL sites sampled from the RSM [)" + n(d.vplSites) + ", at most " + n(slc::kMaxVplSites) + R"(]
+  --vpl-kinds K            )" + slc::joinedNames<slc::VplKinds>(" | ") + ": which VPLs to shade [" + slc::toString(d.kinds) + R"(]
   --delta D                roulette threshold delta > 0 [2*pi/(256*exposure)]
   --seed S                 seed of the per-VPL random numbers xi [0]
   --vpl-seed S             seed of the RSM sites and the interleave shuffle [0]
-  --interleave K           K x K interleaved sampling, 1 = none [8]
-  --tile T                 tile size of the tiled method [16]
+  --interleave K           K x K interleaved sampling, 1 = none [)" + n(d.interleave) + ", at most " + n(slc::kMaxInterleave) + R"(]
+  --tile T                 tile size of the tiled method [)" + n(d.tile) + ", at most " + n(slc::kMaxTile) + R"(]
   --filter on|off          cross-bilateral filter of E [on]
   --counters               count positive / true positive VPLs per pixel (in the stats)
-  --conservative C         auto | hw | gs (clustered method) [auto]
+  --conservative C         )" + slc::joinedNames<slc::Conservative>(" | ") + " (clustered method) [" + slc::toString(d.conservative) + R"(]
   --rsm-size N             RSM resolution N x N [512]
   --shadow-size N          shadow map resolution N x N [2048]
   --help                   this text
@@ -56,6 +58,12 @@ Indirect light
 }
 
 namespace {
+
+// A public enum by its name (slc::parse); the error lists every name.
+template <class Enum> void parseName(const std::string& flag, const std::string& text, Enum& out) {
+    if (!slc::parse(text, out))
+        throw UsageError(flag + ": expected " + slc::joinedNames<Enum>(", ") + ", got '" + text + "'");
+}
 
 long parseInteger(const std::string& flag, const std::string& text, long lo, long hi) {
     errno = 0;
@@ -137,25 +145,12 @@ Options parseOptions(const std::vector<std::string>& args) {
         {"--dump-vpls", [&](auto&, auto& v) { o.outDumpVpls = v; }},
         {"--heatmap", [&](auto&, auto& v) { o.outHeatmap = v; }},
         {"--frames", [&](auto& f, auto& v) { o.frames = int(parseInteger(f, v, 1, 1000)); }},
-        {"--timing", [&](auto& f, auto& v) {
-             if (v == "auto") o.timing = slc::TimingClock::Auto;
-             else if (v == "finish") o.timing = slc::TimingClock::Finish;
-             else if (v == "query") o.timing = slc::TimingClock::Query;
-             else throw UsageError(f + ": expected auto, finish or query, got '" + v + "'");
-         }},
+        {"--timing", [&](auto& f, auto& v) { parseName(f, v, o.timing); }},
         {"--exposure", [&](auto& f, auto& v) { o.exposure = parsePositive(f, v); }},
-        {"--method", [&](auto& f, auto& v) {
-             if (!slc::parse(v, o.slc.method))
-                 throw UsageError(f + ": expected reference, nocull, tiled, splat or clustered, got '" + v + "'");
-         }},
-        {"--bound", [&](auto& f, auto& v) {
-             if (!slc::parse(v, o.slc.bound))
-                 throw UsageError(f + ": expected ellipsoid, sphere or tight-sphere, got '" + v + "'");
-         }},
+        {"--method", [&](auto& f, auto& v) { parseName(f, v, o.slc.method); }},
+        {"--bound", [&](auto& f, auto& v) { parseName(f, v, o.slc.bound); }},
         {"--vpls", [&](auto& f, auto& v) { o.slc.vplSites = int(parseInteger(f, v, 1, slc::kMaxVplSites)); }},
-        {"--vpl-kinds", [&](auto& f, auto& v) {
-             if (!slc::parse(v, o.slc.kinds)) throw UsageError(f + ": expected all, diffuse or glossy, got '" + v + "'");
-         }},
+        {"--vpl-kinds", [&](auto& f, auto& v) { parseName(f, v, o.slc.kinds); }},
         {"--delta", [&](auto& f, auto& v) {
              o.slc.delta = parsePositive(f, v);
              o.deltaGiven = true;
@@ -163,14 +158,9 @@ Options parseOptions(const std::vector<std::string>& args) {
         {"--seed", [&](auto& f, auto& v) { o.slc.seed = parseSeed(f, v); }},
         {"--vpl-seed", [&](auto& f, auto& v) { o.slc.vplSeed = parseSeed(f, v); }},
         {"--interleave", [&](auto& f, auto& v) { o.slc.interleave = int(parseInteger(f, v, 1, slc::kMaxInterleave)); }},
-        {"--tile", [&](auto& f, auto& v) { o.slc.tile = int(parseInteger(f, v, 1, 32)); }},
+        {"--tile", [&](auto& f, auto& v) { o.slc.tile = int(parseInteger(f, v, 1, slc::kMaxTile)); }},
         {"--filter", [&](auto& f, auto& v) { o.slc.filter = parseOnOff(f, v); }},
-        {"--conservative", [&](auto& f, auto& v) {
-             if (v == "auto") o.slc.conservative = slc::Conservative::Auto;
-             else if (v == "hw") o.slc.conservative = slc::Conservative::Hardware;
-             else if (v == "gs") o.slc.conservative = slc::Conservative::GeometryShader;
-             else throw UsageError(f + ": expected auto, hw or gs, got '" + v + "'");
-         }},
+        {"--conservative", [&](auto& f, auto& v) { parseName(f, v, o.slc.conservative); }},
         {"--rsm-size", [&](auto& f, auto& v) { o.rsmSize = int(parseInteger(f, v, 16, 4096)); }},
         {"--shadow-size", [&](auto& f, auto& v) { o.shadowSize = int(parseInteger(f, v, 16, 8192)); }},
         {"--roughness-scale", [&](auto& f, auto& v) { o.roughnessScale = parsePositive(f, v); }},

@@ -22,6 +22,7 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <deque>
@@ -34,6 +35,22 @@ namespace {
 enum class View { Final, Direct, Indirect, Normal, BaseColor, Roughness, Metallic, Depth, Heatmap, Emissive, Specular, Count };
 const char* const kViewNames[] = {"final", "direct", "indirect", "normal", "base-colour", "roughness", "metallic",
                                   "depth", "heatmap", "emissive", "specular"};
+
+// The value after `value` in slc::allValues order, wrapping around (the M key's method cycle).
+template <class Enum> Enum nextValue(Enum value) {
+    const std::vector<Enum>& values = slc::allValues<Enum>();
+    const auto found = std::find(values.begin(), values.end(), value);
+    return found == values.end() || found + 1 == values.end() ? values.front() : *(found + 1);
+}
+
+// An ImGui combo over every value of a public enum, by slc::toString name.
+template <class Enum> void enumCombo(const char* label, Enum& value) {
+    const std::vector<Enum>& values = slc::allValues<Enum>();
+    if (!ImGui::BeginCombo(label, slc::toString(value))) return;
+    for (Enum candidate : values)
+        if (ImGui::Selectable(slc::toString(candidate), candidate == value)) value = candidate;
+    ImGui::EndCombo();
+}
 
 struct OrbitCamera {
     glm::vec3 target{0.0f};
@@ -135,7 +152,7 @@ private:
         switch (key) {
         case GLFW_KEY_F12: screenshot(""); break;
         case GLFW_KEY_F: mSettings.slc.freezeVpls = !mSettings.slc.freezeVpls; break;
-        case GLFW_KEY_M: mSettings.slc.method = slc::Method((int(mSettings.slc.method) + 1) % 5); break;
+        case GLFW_KEY_M: mSettings.slc.method = nextValue(mSettings.slc.method); break;
         case GLFW_KEY_B: mSettings.slc.bound = slc::Bound((int(mSettings.slc.bound) + 1) % 3); break;
         case GLFW_KEY_ESCAPE: mQuit = true; break;
         default:
@@ -359,17 +376,11 @@ private:
         int view = int(mView);
         ImGui::Combo("view", &view, kViewNames, int(View::Count));
         mView = View(view);
-        const char* methods[] = {"tiled", "nocull", "reference", "splat", "clustered"};
-        int method = int(mSettings.slc.method);
-        ImGui::Combo("method", &method, methods, 5);
-        mSettings.slc.method = slc::Method(method);
-        const char* bounds[] = {"ellipsoid", "sphere", "tight-sphere"};
-        int bound = int(mSettings.slc.bound);
-        ImGui::Combo("bound", &bound, bounds, 3);
-        mSettings.slc.bound = slc::Bound(bound);
+        enumCombo("method", mSettings.slc.method);
+        enumCombo("bound", mSettings.slc.bound);
         ImGui::SliderFloat("delta", &mSettings.slc.delta, 1e-4f, 1.0f, "%.4f", ImGuiSliderFlags_Logarithmic);
         ImGui::SliderInt("VPL sites", &mSettings.slc.vplSites, 64, 65536, "%d", ImGuiSliderFlags_Logarithmic);
-        int k = mSettings.slc.interleave ? mSettings.slc.interleave : slc::kDefaultInterleave;
+        int k = slc::resolveDefaults(mSettings.slc).interleave;
         ImGui::SliderInt("interleave K", &k, 1, 16);
         mSettings.slc.interleave = k;
         mSettings.slc.vplSites = std::max(mSettings.slc.vplSites, k * k);

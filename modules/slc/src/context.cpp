@@ -240,47 +240,7 @@ public:
         return out;
     }
 
-    std::vector<Vpl> dumpVpls() override {
-        std::vector<Vpl> out;
-        if (!mFrameRendered) return out;
-        const auto ranges = mVpls.downloadClassRanges();
-        const auto records = mVpls.downloadVpls();
-        for (std::uint32_t kind = 0; kind < 2; ++kind) {
-            const bool glossy = kind == shared::SLC_KIND_GLOSSY;
-            if (glossy && !mVpls.glossyGenerated()) continue;
-            const std::size_t section = glossy ? std::size_t(mVpls.glossyBase()) : 0;
-            for (std::size_t k = 0; k < ranges.size(); ++k) {
-                const std::uint32_t live = glossy ? ranges[k].liveGlossy : ranges[k].liveDiffuse;
-                for (std::uint32_t i = 0; i < live; ++i) {
-                    const shared::SlcVpl& r = records[section + ranges[k].first + i];
-                    Vpl v;
-                    v.glossy = glossy;
-                    v.site = std::uint32_t(r.normalSite.w);
-                    v.position = glm::vec3(r.positionKind);
-                    v.normal = glm::vec3(r.normalSite);
-                    v.wi = glm::vec3(r.wiXi);
-                    v.xi = r.wiXi.w;
-                    v.flux = glm::vec3(r.fluxRange);
-                    v.range = r.fluxRange.w;
-                    v.albedo = glm::vec3(r.albedoAlpha);
-                    v.alpha = r.albedoAlpha.w;
-                    v.f0 = glm::vec3(r.f0);
-                    v.center = glm::vec3(r.centerExtent);
-                    if (glossy) {
-                        v.a = r.centerExtent.w;
-                        v.axis = glm::vec3(r.axisB);
-                        v.b = r.axisB.w;
-                    } else {
-                        v.radius = r.centerExtent.w;
-                    }
-                    v.interleaveClass = int(k);
-                    v.classIndex = int(i);
-                    out.push_back(v);
-                }
-            }
-        }
-        return out;
-    }
+    std::vector<Vpl> dumpVpls() override { return mFrameRendered ? mVpls.downloadLiveVpls() : std::vector<Vpl>{}; }
 
     std::vector<std::uint32_t> pixelCounters() override {
         if (!mFrameRendered || !mSettings.counters) return {};

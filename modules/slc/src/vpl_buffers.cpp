@@ -61,4 +61,45 @@ std::vector<shared::SlcClassRange> VplBuffers::downloadClassRanges() const {
 std::vector<shared::SlcVpl> VplBuffers::downloadVpls() const { return mVpls.downloadAs<shared::SlcVpl>(); }
 std::vector<std::uint32_t> VplBuffers::downloadCounters() const { return mCounters.downloadAs<std::uint32_t>(); }
 
+std::vector<Vpl> VplBuffers::downloadLiveVpls() const {
+    std::vector<Vpl> out;
+    const auto ranges = downloadClassRanges();
+    const auto records = downloadVpls();
+    for (std::uint32_t kind = 0; kind < 2; ++kind) {
+        const bool glossy = kind == shared::SLC_KIND_GLOSSY;
+        if (glossy && !glossyGenerated()) continue;
+        const std::size_t section = glossy ? std::size_t(mGlossyBase) : 0;
+        for (std::size_t k = 0; k < ranges.size(); ++k) {
+            const std::uint32_t live = glossy ? ranges[k].liveGlossy : ranges[k].liveDiffuse;
+            for (std::uint32_t i = 0; i < live; ++i) {
+                const shared::SlcVpl& r = records[section + ranges[k].first + i];
+                Vpl v;
+                v.glossy = glossy;
+                v.site = std::uint32_t(r.normalSite.w);
+                v.position = glm::vec3(r.positionKind);
+                v.normal = glm::vec3(r.normalSite);
+                v.wi = glm::vec3(r.wiXi);
+                v.xi = r.wiXi.w;
+                v.flux = glm::vec3(r.fluxRange);
+                v.range = r.fluxRange.w;
+                v.albedo = glm::vec3(r.albedoAlpha);
+                v.alpha = r.albedoAlpha.w;
+                v.f0 = glm::vec3(r.f0);
+                v.center = glm::vec3(r.centerExtent);
+                if (glossy) {
+                    v.a = r.centerExtent.w;
+                    v.axis = glm::vec3(r.axisB);
+                    v.b = r.axisB.w;
+                } else {
+                    v.radius = r.centerExtent.w;
+                }
+                v.interleaveClass = int(k);
+                v.classIndex = int(i);
+                out.push_back(v);
+            }
+        }
+    }
+    return out;
+}
+
 }  // namespace slc::detail

@@ -46,6 +46,8 @@ public:
     std::vector<shared::SlcVpl> downloadVpls() const;
     bool hasCounters() const { return mCounters.size() > 0; }
     std::vector<std::uint32_t> downloadCounters() const;
+    // The live VPLs of both kinds as the public Vpl records (class by class, in buffer order).
+    std::vector<Vpl> downloadLiveVpls() const;
 
 private:
     int mSites = -1, mInterleave = -1;

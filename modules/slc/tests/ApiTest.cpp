@@ -1,4 +1,5 @@
 // CPU tests of the module's API without a GL context: settings validation, enum names, interleave classes.
+#include <slc/shader.h>
 #include <slc/slc.h>
 
 #include <gtest/gtest.h>
@@ -72,6 +73,78 @@ TEST(ApiTest, SiteGridTilesTheRsmExactly) {
         EXPECT_LE(g.x, g.y);
     }
     EXPECT_EQ(slc::siteGrid(65536), glm::ivec2(256, 256));
+}
+
+TEST(ApiTest, ResolveDefaultsReplacesEveryZeroAndNothingElse) {
+    const slc::Settings zero = slc::resolveDefaults(slc::Settings{});
+    EXPECT_EQ(zero.delta, slc::kDefaultDelta);
+    EXPECT_EQ(zero.vplSites, slc::kDefaultVplSites);
+    EXPECT_EQ(zero.interleave, slc::kDefaultInterleave);
+    EXPECT_EQ(zero.tile, slc::kDefaultTile);
+    slc::Settings given;
+    given.delta = 0.5f;
+    given.vplSites = 100;
+    given.interleave = 3;
+    given.tile = 7;
+    given.method = slc::Method::Splat;
+    const slc::Settings kept = slc::resolveDefaults(given);
+    EXPECT_EQ(kept.delta, 0.5f);
+    EXPECT_EQ(kept.vplSites, 100);
+    EXPECT_EQ(kept.interleave, 3);
+    EXPECT_EQ(kept.tile, 7);
+    EXPECT_EQ(kept.method, slc::Method::Splat);
+    // Resolving twice changes nothing.
+    const slc::Settings twice = slc::resolveDefaults(zero);
+    EXPECT_EQ(twice.delta, zero.delta);
+    EXPECT_EQ(twice.vplSites, zero.vplSites);
+}
+
+template <class Enum> void expectNamesRoundTrip(std::size_t count) {
+    const std::vector<Enum>& values = slc::allValues<Enum>();
+    EXPECT_EQ(values.size(), count);
+    std::set<std::string> names;
+    for (Enum value : values) {
+        const std::string name = slc::toString(value);
+        EXPECT_NE(name, "?");
+        names.insert(name);
+        Enum back{};
+        ASSERT_TRUE(slc::parse(name, back)) << name;
+        EXPECT_EQ(back, value) << name;
+        EXPECT_NE(slc::joinedNames<Enum>().find(name), std::string::npos);
+    }
+    EXPECT_EQ(names.size(), values.size()) << "names are distinct";
+    Enum untouched = values.back();
+    EXPECT_FALSE(slc::parse("no-such-name", untouched));
+    EXPECT_EQ(untouched, values.back()) << "a failed parse leaves the value alone";
+}
+
+TEST(ApiTest, EveryPublicEnumHasNamesThatRoundTrip) {
+    expectNamesRoundTrip<slc::Method>(5);
+    expectNamesRoundTrip<slc::Bound>(3);
+    expectNamesRoundTrip<slc::VplKinds>(3);
+    expectNamesRoundTrip<slc::Conservative>(3);
+    expectNamesRoundTrip<slc::LightType>(2);
+    expectNamesRoundTrip<slc::TimingClock>(3);
+    // The CLI's contract names.
+    EXPECT_EQ(slc::joinedNames<slc::Conservative>(), "auto|hw|gs");
+    EXPECT_EQ(slc::joinedNames<slc::TimingClock>(), "auto|finish|query");
+}
+
+TEST(ApiTest, AShaderInTheWrongStageFailsToBuild) {
+    EXPECT_THROW(slc::ProgramDesc::computeStage("slc/slc_proxy.vert", "x"), std::invalid_argument);
+    EXPECT_THROW(slc::ProgramDesc::rasterStages("slc/slc_splat.frag", "slc/slc_proxy.vert", "x"), std::invalid_argument);
+    EXPECT_THROW(slc::ProgramDesc::rasterStages("slc/slc_proxy.vert", "slc/slc_splat.frag", "x")
+                     .withGeometryStage("slc/slc_cluster_assign.frag"),
+                 std::invalid_argument);
+    try {
+        slc::ProgramDesc::computeStage("slc/slc_proxy.vert", "label");
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("slc/slc_proxy.vert"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("compute"), std::string::npos) << e.what();
+    }
+    const slc::ProgramDesc fine = slc::ProgramDesc::rasterStages("a.vert", "b.frag", "ok").withGeometryStage("c.geom").define("N", 3);
+    EXPECT_EQ(fine.geometry, "c.geom");
+    EXPECT_EQ(fine.defines, std::vector<std::string>{"N 3"});
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include "gl_test.h"
 
 #include <slc/shader.h>
+#include <slc/shared.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -19,7 +20,8 @@ class ConservativeGLTest : public GLTest {};
 
 // Feeds view-space triangles straight to the module's conservative stage.
 const char* kTriangleVertex = R"(
-layout(location = 0) in vec3 inPosition;
+#include "common/slc_shared.glsl"
+layout(location = SLC_LOCATION_PROXY_POSITION) in vec3 inPosition;
 uniform mat4 classProj;
 flat out uint vplIndex;
 out vec3 viewPosition;
@@ -52,17 +54,20 @@ TEST_F(ConservativeGLTest, EmulatedCoverageContainsExactCoverage) {
     slc::ShaderLibrary library(slc::moduleShaderSources());
     library.add("tests/triangle.vert", kTriangleVertex);
     const slc::gl::Program& program = library.program(
-        {"tests/triangle.vert", "slc/slc_conservative.geom", "slc/slc_cluster_assign.frag", "",
-         {"SLC_CONSERVATIVE_GS 1", "SLC_COVERAGE_TEST 1"}, "coverage test"});
+        slc::ProgramDesc::rasterStages("tests/triangle.vert", "slc/slc_cluster_assign.frag", "coverage test")
+            .withGeometryStage("slc/slc_conservative.geom")
+            .define("SLC_CONSERVATIVE_GS", 1)
+            .define("SLC_COVERAGE_TEST", 1));
     const glm::ivec2 grid(24, 16);
     const glm::mat4 proj = glm::perspective(1.0f, float(grid.x) / float(grid.y), 0.1f, 100.0f);
     slc::gl::Buffer coverage("coverage", std::size_t(grid.x * grid.y) * 4);
     slc::gl::Buffer vertices("triangle", 3 * sizeof(glm::vec3));
     slc::gl::VertexArray vao("triangle vao");
     glVertexArrayVertexBuffer(vao.id(), 0, vertices.id(), 0, sizeof(glm::vec3));
-    glEnableVertexArrayAttrib(vao.id(), 0);
-    glVertexArrayAttribFormat(vao.id(), 0, 3, GL_FLOAT, GL_FALSE, 0);
-    glVertexArrayAttribBinding(vao.id(), 0, 0);
+    const GLuint position = GLuint(slc::shared::SLC_LOCATION_PROXY_POSITION);
+    glEnableVertexArrayAttrib(vao.id(), position);
+    glVertexArrayAttribFormat(vao.id(), position, 3, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribBinding(vao.id(), position, 0);
     slc::gl::Framebuffer fbo("coverage grid");
     glNamedFramebufferParameteri(fbo.id(), GL_FRAMEBUFFER_DEFAULT_WIDTH, grid.x);
     glNamedFramebufferParameteri(fbo.id(), GL_FRAMEBUFFER_DEFAULT_HEIGHT, grid.y);
@@ -70,10 +75,13 @@ TEST_F(ConservativeGLTest, EmulatedCoverageContainsExactCoverage) {
     glViewport(0, 0, grid.x, grid.y);
     glUseProgram(program.id());
     glUniformMatrix4fv(program.uniform("classProj"), 1, GL_FALSE, glm::value_ptr(proj));
-    glUniform2f(program.uniform("halfPixel"), 1.0f / float(grid.x), 1.0f / float(grid.y));
-    glUniform2i(program.uniform("gridSize"), grid.x, grid.y);
+    slc::shared::SlcFrameUniforms frame{};
+    frame.tileGrid = grid;
+    frame.clusterHalfCell = {1.0f / float(grid.x), 1.0f / float(grid.y)};
+    slc::gl::Buffer frameBlock("frame uniforms", sizeof(frame), &frame);
+    glBindBufferBase(GL_UNIFORM_BUFFER, slc::shared::SLC_BINDING_FRAME, frameBlock.id());
     glUniform1ui(program.uniform("entryBase"), 0u);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, coverage.id());  // SLC_BINDING_TILE_LISTS
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, slc::shared::SLC_BINDING_TILE_LISTS, coverage.id());
     glBindVertexArray(vao.id());
 
     std::mt19937 rng(2024);

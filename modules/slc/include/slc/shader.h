@@ -37,7 +37,7 @@ public:
     std::string label;
 
 private:
-    ProgramDesc() = default;
+    ProgramDesc() {}  // user-provided, so positional aggregate initialization cannot bypass the factories
 };
 
 // Throws std::invalid_argument when a stage's path does not end in that stage's extension, or no stage

@@ -1,0 +1,118 @@
+// GL test of the module's technique interface (src/technique.h), from outside the module: a technique
+// written in this test-only file, registered with one line in a registry of its own, runs through the
+// same context as the built-in ones (frame uniforms, VPL buffers, shaders) and reproduces `nocull` bit for
+// bit; its programs join the catalogue; a uniform a program lacks is an error naming both.
+#include "hand_built_inputs.h"
+
+#include "technique.h"
+#include "vpl_buffers.h"
+
+#include <cstring>
+#include <random>
+
+namespace {
+
+using slctest::HandBuiltGLTest;
+using slctest::RsmTexel;
+class TechniqueGLTest : public HandBuiltGLTest {};
+
+// A method value slc.h does not name: the dummy is reachable only through its own registry.
+constexpr slc::Method kDummyMethod = slc::Method(100);
+
+// The dummy: `nocull` rebuilt from the interface alone (one pixel per invocation over every live VPL).
+class DummyTechnique final : public slc::detail::Technique {
+public:
+    static slc::ProgramDesc program() {
+        return slc::ProgramDesc::computeStage("slc/slc_shade_direct.comp", "dummy").define("SLC_ROULETTE", 1);
+    }
+    std::vector<slc::ProgramDesc> programs() const override { return {program()}; }
+    void shade(slc::detail::FrameContext& frame, const slc::detail::FrameOutputs& out) override {
+        frame.vpls.bind();
+        glBindImageTexture(slc::shared::SLC_IMAGE_OUTPUT, out.irradiance, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+        glUseProgram(frame.programs.get(program()).id());
+        frame.bindSurface();
+        frame.dispatchOverPixels();
+        glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
+    }
+};
+std::unique_ptr<slc::detail::Technique> makeDummy(const slc::detail::TechniqueEnv&) {
+    return std::make_unique<DummyTechnique>();
+}
+
+std::vector<slc::detail::TechniqueRegistration> registryWithDummy() {
+    std::vector<slc::detail::TechniqueRegistration> registry = slc::detail::techniqueRegistry();
+    registry.push_back({kDummyMethod, &makeDummy});  // the one registration line
+    return registry;
+}
+
+TEST_F(TechniqueGLTest, ATechniqueAddedOutsideTheModuleReproducesNoCull) {
+    makePlane(16);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    std::vector<RsmTexel> texels;
+    for (int i = 0; i < 64; ++i) {
+        RsmTexel t;
+        t.position = {unit(rng) * 2 - 1, unit(rng) * 2 - 1, 0.1f + unit(rng)};
+        t.normal = glm::normalize(glm::vec3(unit(rng) - 0.5f, unit(rng) - 0.5f, -1.0f));
+        t.flux = {unit(rng), unit(rng), unit(rng)};
+        t.base = {unit(rng), unit(rng), unit(rng)};
+        t.roughness = unit(rng);
+        t.metallic = unit(rng) < 0.3f ? 1.0f : 0.0f;
+        t.specular = 1.0f;
+        texels.push_back(t);
+    }
+    makeRsm(8, texels);
+    slc::Settings s;
+    s.vplSites = 64;
+    s.interleave = 2;
+    s.delta = 0.02f;
+    s.filter = false;
+    s.method = slc::Method::NoCull;
+    mSlc->render(inputs({0.1f, 0.2f, 1.0f}), s, mOut.id());
+    const std::vector<glm::vec4> nocull = readOut();
+
+    slc::ContextDesc desc;
+    desc.surfaceDecodeGlsl = slctest::kDecode;
+    desc.timing = slc::TimingClock::Finish;
+    desc.label = "slc dummy test";
+    const std::unique_ptr<slc::Context> context = slc::detail::createContext(desc, registryWithDummy());
+    s.method = kDummyMethod;
+    context->render(inputs({0.1f, 0.2f, 1.0f}), s, mOut.id());
+    const std::vector<glm::vec4> dummy = readOut();
+
+    ASSERT_EQ(dummy.size(), nocull.size());
+    int lit = 0;
+    for (std::size_t i = 0; i < dummy.size(); ++i) {
+        EXPECT_EQ(std::memcmp(&dummy[i], &nocull[i], sizeof(glm::vec3)), 0) << "pixel " << i;
+        lit += nocull[i].x > 0.0f ? 1 : 0;
+    }
+    EXPECT_GT(lit, 0) << "the comparison needs lit pixels";
+
+    // The dummy's program is part of its registry's catalogue; the built-in catalogue does not have it.
+    auto hasDummy = [](const std::vector<slc::ProgramDesc>& catalogue) {
+        for (const slc::ProgramDesc& p : catalogue)
+            if (p.label == "dummy") return true;
+        return false;
+    };
+    EXPECT_TRUE(hasDummy(slc::detail::programCatalog(registryWithDummy())));
+    EXPECT_FALSE(hasDummy(slc::moduleProgramCatalog()));
+
+    // A method no registry names is refused with a reason.
+    s.method = slc::Method(101);
+    EXPECT_THROW(context->render(inputs({0.1f, 0.2f, 1.0f}), s, mOut.id()), std::invalid_argument);
+}
+
+TEST_F(TechniqueGLTest, AMissingUniformIsAnErrorNamingProgramAndUniform) {
+    slc::ShaderLibrary library(slc::moduleShaderSources());
+    library.add("slc/host_surface_decode.glsl", slctest::kDecode);
+    const slc::gl::Program& program = library.program(DummyTechnique::program());
+    try {
+        slc::gl::Uniform<GLuint> misspelt(program, "glossyBse");
+        FAIL() << "a uniform the program lacks was accepted";
+    } catch (const std::logic_error& e) {
+        EXPECT_NE(std::string(e.what()).find("glossyBse"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("dummy"), std::string::npos) << e.what();
+    }
+}
+
+}  // namespace
