@@ -1,6 +1,7 @@
 // GL tests of the engine: every program builds on llvmpipe, the G-buffer of a plane facing the camera
-// holds its analytic depth and normal, and the direct light of a Lambert plane under a spot light matches
-// the analytic radiance.
+// holds its analytic depth and normal and a zero mask on the background, the direct light of a Lambert
+// plane under a spot or a point light (cube shadow atlas) matches the analytic radiance, and the RSM's flux
+// adds up to the light's power.
 #include "gl_test.h"
 
 #include "render/renderer.h"

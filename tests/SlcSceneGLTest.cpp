@@ -2,6 +2,7 @@
 //   Unbiasedness: over 64 seeds (same VPLs, same K) the mean of `nocull` converges to `reference`: the MSE
 //   of the mean falls like 1/N, and 8×8-pixel block averages agree within 4 standard errors.
 //   The `diffuse` scene generates no glossy VPL and reports the glossy passes skipped.
+//   A 1e30 W/sr light and roughness at the α clamp stay finite in every method.
 #include "gl_test.h"
 
 #include "render/renderer.h"

@@ -1,8 +1,7 @@
-// GL tests of the tiled method on built-in scenes:
-//   identity: for fixed seeds, `tiled` with every bound gives the `nocull` image (filter off);
-//   counters: true positives do not depend on the bound, false positives fall sphere > tight > ellipsoid;
-//   filter: closer to the K = 1 reference than the unfiltered K = 8 image on a flat wall, no bleeding
-//   across a depth edge.
+// GL tests of the culling methods on built-in scenes:
+//   identity: for fixed seeds, every method with every bound gives the `nocull` image (filter off);
+//   counters: true positives do not depend on the bound, false positives fall sphere > tight > ellipsoid.
+// (The filter's tests are in modules/slc/tests/TiledListGLTest.cpp.)
 #include "gl_test.h"
 
 #include "render/renderer.h"

@@ -1,5 +1,7 @@
 #include "render/renderer.h"
 
+#include "render/engine_shared.h"
+
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -11,7 +13,6 @@
 namespace engine {
 
 namespace {
-constexpr int kGroup = 8;  // local size of the engine's compute passes (8 × 8)
 
 std::string findSource(const std::vector<slc::ShaderSource>& sources, const char* path) {
     for (const slc::ShaderSource& s : sources)
@@ -37,7 +38,8 @@ ProgramDesc tonemapProgram() { return ProgramDesc::computeStage("engine/engine_t
 ProgramDesc viewProgram() { return ProgramDesc::computeStage("engine/engine_view.comp", "debug view"); }
 
 void dispatchOver(glm::ivec2 size) {
-    glDispatchCompute(GLuint((size.x + kGroup - 1) / kGroup), GLuint((size.y + kGroup - 1) / kGroup), 1);
+    const int group = shared::ENGINE_GROUP;
+    glDispatchCompute(GLuint((size.x + group - 1) / group), GLuint((size.y + group - 1) / group), 1);
 }
 }  // namespace
 
@@ -80,12 +82,18 @@ void Renderer::setScene(const Scene& scene) {
     mIndices = slc::gl::Buffer("scene indices", indices.size() * sizeof(std::uint32_t), indices.data(), 0);
     glVertexArrayVertexBuffer(mVao.id(), 0, mVertices.id(), 0, sizeof(Vertex));
     glVertexArrayElementBuffer(mVao.id(), mIndices.id());
-    const std::pair<GLint, std::size_t> attributes[4] = {
-        {3, offsetof(Vertex, position)}, {3, offsetof(Vertex, normal)}, {2, offsetof(Vertex, uv)}, {4, offsetof(Vertex, tangent)}};
-    for (GLuint i = 0; i < 4; ++i) {
-        glEnableVertexArrayAttrib(mVao.id(), i);
-        glVertexArrayAttribFormat(mVao.id(), i, attributes[i].first, GL_FLOAT, GL_FALSE, GLuint(attributes[i].second));
-        glVertexArrayAttribBinding(mVao.id(), i, 0);
+    const struct {
+        int location;
+        GLint components;
+        std::size_t offset;
+    } attributes[4] = {{shared::ENGINE_LOCATION_POSITION, 3, offsetof(Vertex, position)},
+                       {shared::ENGINE_LOCATION_NORMAL, 3, offsetof(Vertex, normal)},
+                       {shared::ENGINE_LOCATION_UV, 2, offsetof(Vertex, uv)},
+                       {shared::ENGINE_LOCATION_TANGENT, 4, offsetof(Vertex, tangent)}};
+    for (const auto& a : attributes) {
+        glEnableVertexArrayAttrib(mVao.id(), GLuint(a.location));
+        glVertexArrayAttribFormat(mVao.id(), GLuint(a.location), a.components, GL_FLOAT, GL_FALSE, GLuint(a.offset));
+        glVertexArrayAttribBinding(mVao.id(), GLuint(a.location), 0);
     }
     mTextures.clear();
     for (const Texture& t : scene.textures) {
@@ -174,11 +182,13 @@ void Renderer::drawScene(const slc::gl::Program& program, bool shadowCastersOnly
         glUniform1f(program.uniform("alphaCutoff"), m.alphaMode == AlphaMode::Mask ? m.alphaCutoff : -1.0f);
         glUniform1f(program.uniform("normalScale"), m.normalTexture.scale);
         const TextureRef* refs[4] = {&m.baseColorTexture, &m.metallicRoughnessTexture, &m.normalTexture, &m.emissiveTexture};
+        const int units[4] = {shared::ENGINE_UNIT_BASE_COLOR, shared::ENGINE_UNIT_METALLIC_ROUGHNESS,
+                              shared::ENGINE_UNIT_NORMAL_MAP, shared::ENGINE_UNIT_EMISSIVE};
         GLint has[4];
-        for (GLuint unit = 0; unit < 4; ++unit) {
-            const int t = refs[unit]->texture;
-            has[unit] = t >= 0 && std::size_t(t) < mTextures.size();
-            glBindTextureUnit(unit, has[unit] ? mTextures[std::size_t(t)].id() : mWhite.id());
+        for (int i = 0; i < 4; ++i) {
+            const int t = refs[i]->texture;
+            has[i] = t >= 0 && std::size_t(t) < mTextures.size();
+            glBindTextureUnit(GLuint(units[i]), has[i] ? mTextures[std::size_t(t)].id() : mWhite.id());
         }
         glUniform4iv(program.uniform("hasTexture"), 1, has);
         glDrawElementsBaseVertex(GL_TRIANGLES, draw.indexCount, GL_UNSIGNED_INT,
@@ -245,12 +255,12 @@ FrameTimes Renderer::render(const RenderSettings& s) {
         slc::PassTimer::Scope pass(timer, "direct");
         const auto& program = mShaders.program(directProgram());
         glUseProgram(program.id());
-        glBindTextureUnit(0, mNormal.id());
-        glBindTextureUnit(1, mBase.id());
-        glBindTextureUnit(2, mEmissive.id());
-        glBindTextureUnit(3, mDepth.id());
-        glBindTextureUnit(4, mShadow.id());
-        glBindImageTexture(0, mDirect.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+        glBindTextureUnit(shared::ENGINE_UNIT_GBUFFER_NORMAL, mNormal.id());
+        glBindTextureUnit(shared::ENGINE_UNIT_GBUFFER_BASE, mBase.id());
+        glBindTextureUnit(shared::ENGINE_UNIT_GBUFFER_EMISSIVE, mEmissive.id());
+        glBindTextureUnit(shared::ENGINE_UNIT_GBUFFER_DEPTH, mDepth.id());
+        glBindTextureUnit(shared::ENGINE_UNIT_SHADOW_MAP, mShadow.id());
+        glBindImageTexture(shared::ENGINE_IMAGE_DIRECT, mDirect.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
         const glm::mat4 inverseViewProj = glm::inverse(viewProj);
         glUniformMatrix4fv(program.uniform("inverseViewProj"), 1, GL_FALSE, glm::value_ptr(inverseViewProj));
         glm::mat4 faceViewProj[6];
@@ -297,11 +307,11 @@ FrameTimes Renderer::render(const RenderSettings& s) {
         slc::PassTimer::Scope pass(timer, "composite");
         const auto& program = mShaders.program(compositeProgram());
         glUseProgram(program.id());
-        glBindTextureUnit(0, mDirect.id());
-        glBindTextureUnit(1, mIrradiance.id());
-        glBindTextureUnit(2, mBase.id());
-        glBindImageTexture(0, mFinal.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-        glBindImageTexture(1, mIndirect.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+        glBindTextureUnit(shared::ENGINE_UNIT_COMPOSITE_DIRECT, mDirect.id());
+        glBindTextureUnit(shared::ENGINE_UNIT_COMPOSITE_IRRADIANCE, mIrradiance.id());
+        glBindTextureUnit(shared::ENGINE_UNIT_COMPOSITE_BASE, mBase.id());
+        glBindImageTexture(shared::ENGINE_IMAGE_FINAL, mFinal.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+        glBindImageTexture(shared::ENGINE_IMAGE_INDIRECT, mIndirect.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
         glUniform2i(program.uniform("size"), s.size.x, s.size.y);
         glUniform1i(program.uniform("indirectEnabled"), s.indirect ? 1 : 0);
         dispatchOver(s.size);
@@ -311,8 +321,8 @@ FrameTimes Renderer::render(const RenderSettings& s) {
         slc::PassTimer::Scope pass(timer, "tonemap");
         const auto& program = mShaders.program(tonemapProgram());
         glUseProgram(program.id());
-        glBindTextureUnit(0, mFinal.id());
-        glBindImageTexture(0, mDisplay.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
+        glBindTextureUnit(shared::ENGINE_UNIT_SOURCE, mFinal.id());
+        glBindImageTexture(shared::ENGINE_IMAGE_DISPLAY, mDisplay.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
         glUniform2i(program.uniform("size"), s.size.x, s.size.y);
         glUniform1f(program.uniform("exposure"), s.exposure);
         dispatchOver(s.size);
@@ -397,8 +407,8 @@ void Renderer::renderFaces(const slc::gl::Program& program, GLuint fbo, glm::ive
 void Renderer::renderView(GLuint source, int mode, int channel, float exposure, GLuint target) {
     const auto& program = mShaders.program(viewProgram());
     glUseProgram(program.id());
-    glBindTextureUnit(0, source);
-    glBindImageTexture(0, target, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
+    glBindTextureUnit(shared::ENGINE_UNIT_SOURCE, source);
+    glBindImageTexture(shared::ENGINE_IMAGE_DISPLAY, target, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
     glUniform2i(program.uniform("size"), mSize.x, mSize.y);
     glUniform1i(program.uniform("mode"), mode);
     glUniform1i(program.uniform("channel"), channel);

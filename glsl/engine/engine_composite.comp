@@ -1,13 +1,14 @@
 // Final radiance = direct + (ρ/π)·E, with ρ = base colour × (1 − metallic): receivers are diffuse.
 // Also writes the indirect radiance (ρ/π)·E alone.
 #include "common/slc_shared.glsl"
+#include "engine/engine_shared.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
-layout(rgba32f, binding = 0) uniform writeonly image2D outFinal;
-layout(rgba32f, binding = 1) uniform writeonly image2D outIndirect;
-layout(binding = 0) uniform sampler2D direct;
-layout(binding = 1) uniform sampler2D irradiance;
-layout(binding = 2) uniform sampler2D gbufferBase;
+layout(local_size_x = ENGINE_GROUP, local_size_y = ENGINE_GROUP) in;
+layout(rgba32f, binding = ENGINE_IMAGE_FINAL) uniform writeonly image2D outFinal;
+layout(rgba32f, binding = ENGINE_IMAGE_INDIRECT) uniform writeonly image2D outIndirect;
+layout(binding = ENGINE_UNIT_COMPOSITE_DIRECT) uniform sampler2D direct;
+layout(binding = ENGINE_UNIT_COMPOSITE_IRRADIANCE) uniform sampler2D irradiance;
+layout(binding = ENGINE_UNIT_COMPOSITE_BASE) uniform sampler2D gbufferBase;
 uniform ivec2 size;
 uniform bool indirectEnabled;
 

@@ -3,15 +3,16 @@
 // test; plus emission. Writes linear radiance.
 #include "common/slc_shared.glsl"
 #include "engine/engine_light.glsl"
+#include "engine/engine_shared.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
-layout(rgba32f, binding = 0) uniform writeonly image2D outRadiance;
+layout(local_size_x = ENGINE_GROUP, local_size_y = ENGINE_GROUP) in;
+layout(rgba32f, binding = ENGINE_IMAGE_DIRECT) uniform writeonly image2D outRadiance;
 
-layout(binding = 0) uniform sampler2D gbufferNormal;
-layout(binding = 1) uniform sampler2D gbufferBase;
-layout(binding = 2) uniform sampler2D gbufferEmissive;
-layout(binding = 3) uniform sampler2D gbufferDepth;
-layout(binding = 4) uniform sampler2DShadow shadowMap;
+layout(binding = ENGINE_UNIT_GBUFFER_NORMAL) uniform sampler2D gbufferNormal;
+layout(binding = ENGINE_UNIT_GBUFFER_BASE) uniform sampler2D gbufferBase;
+layout(binding = ENGINE_UNIT_GBUFFER_EMISSIVE) uniform sampler2D gbufferEmissive;
+layout(binding = ENGINE_UNIT_GBUFFER_DEPTH) uniform sampler2D gbufferDepth;
+layout(binding = ENGINE_UNIT_SHADOW_MAP) uniform sampler2DShadow shadowMap;
 
 uniform mat4 inverseViewProj;
 // Shadow-map faces: one for spot and directional lights; six for point lights (+x, −x, +y, −y, +z, −z),

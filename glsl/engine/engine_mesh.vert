@@ -1,8 +1,9 @@
 // Shared vertex stage of the G-buffer, shadow-map and RSM passes: world-space vertices, one matrix.
-layout(location = 0) in vec3 inPosition;
-layout(location = 1) in vec3 inNormal;
-layout(location = 2) in vec2 inUv;
-layout(location = 3) in vec4 inTangent;
+#include "engine/engine_shared.glsl"
+layout(location = ENGINE_LOCATION_POSITION) in vec3 inPosition;
+layout(location = ENGINE_LOCATION_NORMAL) in vec3 inNormal;
+layout(location = ENGINE_LOCATION_UV) in vec2 inUv;
+layout(location = ENGINE_LOCATION_TANGENT) in vec4 inTangent;
 
 uniform mat4 viewProj;
 

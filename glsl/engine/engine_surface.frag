@@ -7,6 +7,7 @@
 // the sampler; metallic in B and roughness in G), tangent-space normal maps, alpha MASK.
 // Surfaces are two-sided: the normal is turned towards the viewer (the camera, or the light for the RSM).
 #include "engine/engine_light.glsl"
+#include "engine/engine_shared.glsl"
 
 in vec3 worldPosition;
 in vec3 worldNormal;
@@ -24,10 +25,10 @@ uniform float alphaCutoff;        // < 0: opaque
 uniform float normalScale;
 uniform ivec4 hasTexture;         // base colour, metallic-roughness, normal, emissive
 
-layout(binding = 0) uniform sampler2D baseColorTexture;
-layout(binding = 1) uniform sampler2D metallicRoughnessTexture;
-layout(binding = 2) uniform sampler2D normalTexture;
-layout(binding = 3) uniform sampler2D emissiveTexture;
+layout(binding = ENGINE_UNIT_BASE_COLOR) uniform sampler2D baseColorTexture;
+layout(binding = ENGINE_UNIT_METALLIC_ROUGHNESS) uniform sampler2D metallicRoughnessTexture;
+layout(binding = ENGINE_UNIT_NORMAL_MAP) uniform sampler2D normalTexture;
+layout(binding = ENGINE_UNIT_EMISSIVE) uniform sampler2D emissiveTexture;
 
 struct EngineSurface {
     vec3 base;

@@ -1,7 +1,9 @@
 // Exposure, ACES filmic curve (Narkowicz's fit) and the sRGB transfer function, to RGBA8.
-layout(local_size_x = 8, local_size_y = 8) in;
-layout(rgba8, binding = 0) uniform writeonly image2D outDisplay;
-layout(binding = 0) uniform sampler2D radiance;
+#include "engine/engine_shared.glsl"
+
+layout(local_size_x = ENGINE_GROUP, local_size_y = ENGINE_GROUP) in;
+layout(rgba8, binding = ENGINE_IMAGE_DISPLAY) uniform writeonly image2D outDisplay;
+layout(binding = ENGINE_UNIT_SOURCE) uniform sampler2D radiance;
 uniform ivec2 size;
 uniform float exposure;
 

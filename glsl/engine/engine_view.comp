@@ -1,9 +1,11 @@
 // The viewer's debug views into an RGBA8 image: VIEW_MODE 0 = an RGBA8 texture as is, 1 = linear radiance
 // through exposure + ACES + sRGB, 2 = a unit normal as 0.5 + 0.5·n, 3 = an RGB value as is, 4 = one channel
 // (channel) as grey, 5 = window depth, contrast-stretched.
-layout(local_size_x = 8, local_size_y = 8) in;
-layout(rgba8, binding = 0) uniform writeonly image2D outView;
-layout(binding = 0) uniform sampler2D source;
+#include "engine/engine_shared.glsl"
+
+layout(local_size_x = ENGINE_GROUP, local_size_y = ENGINE_GROUP) in;
+layout(rgba8, binding = ENGINE_IMAGE_DISPLAY) uniform writeonly image2D outView;
+layout(binding = ENGINE_UNIT_SOURCE) uniform sampler2D source;
 uniform ivec2 size;
 uniform int mode;
 uniform int channel;

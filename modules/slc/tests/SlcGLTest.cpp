@@ -191,4 +191,33 @@ TEST_F(SlcGLTest, EveryModuleProgramCompilesAndLinks) {
         EXPECT_NO_THROW(library.program(desc)) << desc.label;
 }
 
+TEST_F(SlcGLTest, QueryTimingResolvesFramesLaterWithoutWaiting) {
+    slc::ContextDesc desc;
+    desc.surfaceDecodeGlsl = kDecode;
+    desc.timing = slc::TimingClock::Query;
+    const std::unique_ptr<slc::Context> context = slc::Context::create(desc);
+    ASSERT_EQ(context->timingClock(), slc::TimingClock::Query);
+    makePlane(8);
+    RsmTexel t{{0, 0, 0.5f}, {0, 0, -1}, {1, 1, 1}, {0.5f, 0.5f, 0.5f}, 1.0f, 0.0f, 0.0f};
+    makeRsm(2, {t, t, t, t});
+    slc::Settings s;
+    s.vplSites = 4;
+    s.interleave = 1;
+    // Frames beyond the ring's depth must have resolved the oldest ones, answered or not.
+    for (std::size_t frame = 0; frame <= slc::PassTimer::kFramesInFlight; ++frame)
+        context->render(inputs({0, 0, 1}), s, mOut.id());
+    auto names = [](const std::vector<slc::PassTime>& passes) {
+        std::vector<std::string> out;
+        for (const slc::PassTime& p : passes) {
+            EXPECT_GE(p.ms, 0.0) << p.name;
+            out.push_back(p.name);
+        }
+        return out;
+    };
+    const std::vector<std::string> expected = {"vpl_generation", "cull_shade", "filter"};
+    EXPECT_EQ(names(context->passTimes()), expected);
+    // stats() waits for the last frame's queries.
+    EXPECT_EQ(names(context->stats().passes), expected);
+}
+
 }  // namespace
