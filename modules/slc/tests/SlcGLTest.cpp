@@ -83,21 +83,8 @@ TEST_F(SlcGLTest, ReferenceOfOneVplMatchesAnalyticEvaluation) {
 
 TEST_F(SlcGLTest, GlslAndCppGiveTheSameVplsAndBounds) {
     makePlane(8);
-    std::mt19937 rng(5);
-    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-    std::vector<RsmTexel> texels;
     const int rsm = 8;
-    for (int i = 0; i < rsm * rsm; ++i) {
-        RsmTexel t;
-        t.position = {unit(rng) * 2 - 1, unit(rng) * 2 - 1, 0.2f + unit(rng)};
-        t.normal = glm::normalize(glm::vec3(unit(rng) - 0.5f, unit(rng) - 0.5f, -1.0f));
-        t.flux = {unit(rng), unit(rng), unit(rng)};
-        t.base = {unit(rng), unit(rng), unit(rng)};
-        t.roughness = unit(rng);
-        t.metallic = unit(rng) < 0.3f ? 1.0f : 0.0f;
-        t.specular = unit(rng) < 0.2f ? 0.0f : 1.0f;
-        texels.push_back(t);
-    }
+    const std::vector<RsmTexel> texels = slctest::randomRsmTexels(5, rsm * rsm);
     makeRsm(rsm, texels);
     const glm::vec3 lightDirection(0.1f, 0.2f, 1.0f);
     slc::Settings s;

@@ -8,12 +8,10 @@
 #include "vpl_buffers.h"
 
 #include <cstring>
-#include <random>
 
 namespace {
 
 using slctest::HandBuiltGLTest;
-using slctest::RsmTexel;
 class TechniqueGLTest : public HandBuiltGLTest {};
 
 // A method value slc.h does not name: the dummy is reachable only through its own registry.
@@ -47,21 +45,7 @@ std::vector<slc::detail::TechniqueRegistration> registryWithDummy() {
 
 TEST_F(TechniqueGLTest, ATechniqueAddedOutsideTheModuleReproducesNoCull) {
     makePlane(16);
-    std::mt19937 rng(11);
-    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-    std::vector<RsmTexel> texels;
-    for (int i = 0; i < 64; ++i) {
-        RsmTexel t;
-        t.position = {unit(rng) * 2 - 1, unit(rng) * 2 - 1, 0.1f + unit(rng)};
-        t.normal = glm::normalize(glm::vec3(unit(rng) - 0.5f, unit(rng) - 0.5f, -1.0f));
-        t.flux = {unit(rng), unit(rng), unit(rng)};
-        t.base = {unit(rng), unit(rng), unit(rng)};
-        t.roughness = unit(rng);
-        t.metallic = unit(rng) < 0.3f ? 1.0f : 0.0f;
-        t.specular = 1.0f;
-        texels.push_back(t);
-    }
-    makeRsm(8, texels);
+    makeRsm(8, slctest::randomRsmTexels(11, 64));
     slc::Settings s;
     s.vplSites = 64;
     s.interleave = 2;

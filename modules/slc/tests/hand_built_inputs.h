@@ -14,6 +14,7 @@
 
 #include <functional>
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,26 @@ struct RsmTexel {
     glm::vec3 position, normal, flux, base;
     float roughness, metallic, specular;
 };
+
+// `count` RSM texels above the plane z = 0 facing it: random positions (z in [0.2, 1.2]), normals, fluxes
+// and base colours, every roughness, 30 % metals and 20 % without a specular lobe.
+inline std::vector<RsmTexel> randomRsmTexels(unsigned seed, int count) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    std::vector<RsmTexel> texels;
+    for (int i = 0; i < count; ++i) {
+        RsmTexel t;
+        t.position = {unit(rng) * 2 - 1, unit(rng) * 2 - 1, 0.2f + unit(rng)};
+        t.normal = glm::normalize(glm::vec3(unit(rng) - 0.5f, unit(rng) - 0.5f, -1.0f));
+        t.flux = {unit(rng), unit(rng), unit(rng)};
+        t.base = {unit(rng), unit(rng), unit(rng)};
+        t.roughness = unit(rng);
+        t.metallic = unit(rng) < 0.3f ? 1.0f : 0.0f;
+        t.specular = unit(rng) < 0.2f ? 0.0f : 1.0f;
+        texels.push_back(t);
+    }
+    return texels;
+}
 
 class HandBuiltGLTest : public GLTest {
 protected:
