@@ -1,6 +1,10 @@
 // CPU tests of the glTF loader (no GL): the real scenes in ../shared/scenes load with the right counts and
 // bounds, and a suite of broken files each fails with a clear message that names the file, without a crash.
+// Hostile files: sizes that wrap around, attributes shorter than POSITION, uris that leave the scene's
+// folder, node graphs that are not trees, physical values that overflow float, bogus sampler enums and
+// oversized images each fail with the element named.
 // CI also runs this suite under AddressSanitizer and UndefinedBehaviorSanitizer (.ci/run).
+#include "io/image_io.h"
 #include "scene/scene.h"
 
 #include <gtest/gtest.h>
@@ -290,6 +294,112 @@ TEST(GltfTest, BinaryGlb) {
     EXPECT_EQ(s.triangleCount(), 12u);
     EXPECT_EQ(s.textures.size(), 1u);
     expectBounds(s, glm::vec3(-0.5f), glm::vec3(0.5f), 1e-4f);
+}
+
+// ---- hostile files ----
+
+// count × components wrapped around 2^64 and passed the old end check, then wrote out of bounds.
+TEST(GltfTest, AccessorCountThatWrapsAroundIsRefused) {
+    expectFailure(boxTextured("wrap", [](nlohmann::json& j) {
+                      const int normal = j["meshes"][0]["primitives"][0]["attributes"]["NORMAL"];
+                      // 3 × count = 2^64 + 2: the old reader made a vector of 2 floats, then wrote 2^62 elements.
+                      j["accessors"][std::size_t(normal)]["count"] = 6148914691236517206ull;
+                  }),
+                  "limit");
+}
+
+// A byteOffset near 2^64 wrapped offset + length around.
+TEST(GltfTest, ByteOffsetThatWrapsAroundIsRefused) {
+    expectFailure(boxTextured("offset", [](nlohmann::json& j) {
+                      const int normal = j["meshes"][0]["primitives"][0]["attributes"]["NORMAL"];
+                      // offset + 24 × 12 bytes wraps to 88: the old check passed and read far outside the buffer.
+                      j["accessors"][std::size_t(normal)]["byteOffset"] = 18446744073709551416ull;  // 2^64 − 200
+                  }),
+                  "run past");
+}
+
+// A NORMAL accessor shorter than POSITION was read past its vector.
+TEST(GltfTest, AttributeShorterThanPositionIsRefused) {
+    expectFailure(boxTextured("short", [](nlohmann::json& j) {
+                      const int normal = j["meshes"][0]["primitives"][0]["attributes"]["NORMAL"];
+                      j["accessors"][std::size_t(normal)]["count"] = 3;
+                  }),
+                  "NORMAL (accessor");
+}
+
+// Buffer uris that leave the scene's folder, plainly or percent-encoded, are refused unless allowed.
+TEST(GltfTest, UrisOutsideTheScenesFolderAreRefused) {
+    for (const char* uri : {"../outside/BoxTextured0.bin", "..%2Foutside%2FBoxTextured0.bin"}) {
+        const fs::path path = boxTextured(std::string("confined") + (uri[2] == '%' ? "_encoded" : ""), [&](nlohmann::json& j) {
+            j["buffers"][0]["uri"] = uri;
+        }, false, true);
+        const fs::path outside = path.parent_path().parent_path() / "outside";
+        fs::create_directories(outside);
+        fs::copy_file(kScenes / "BoxTextured/BoxTextured0.bin", outside / "BoxTextured0.bin", fs::copy_options::overwrite_existing);
+        expectFailure(path, "outside the scene's folder");
+        engine::GltfOptions allow;
+        allow.allowOutsideAssets = true;
+        EXPECT_EQ(engine::loadGltf(path.string(), allow).triangleCount(), 12u) << uri;
+    }
+}
+
+// A node listed twice as a child (a DAG) expanded into millions of instances from a 2 KB file.
+TEST(GltfTest, NodeWithTwoParentsIsRefused) {
+    expectFailure(boxTextured("dag", [](nlohmann::json& j) {
+                      nlohmann::json nodes = nlohmann::json::array();
+                      nodes.push_back({{"children", {1, 1}}});
+                      nodes.push_back({{"mesh", 0}});
+                      j["nodes"] = nodes;
+                      j["scenes"][0]["nodes"] = {0};
+                  }),
+                  "two parents");
+    expectFailure(boxTextured("root", [](nlohmann::json& j) {
+                      nlohmann::json nodes = nlohmann::json::array();
+                      nodes.push_back({{"children", {1}}});
+                      nodes.push_back({{"mesh", 0}});
+                      j["nodes"] = nodes;
+                      j["scenes"][0]["nodes"] = {0, 1};
+                  }),
+                  "as a root");
+}
+
+// Factors that overflow float (or are negative) gave Inf, NaN or negative radiance.
+TEST(GltfTest, PhysicalValuesMustBeFiniteAndNonNegative) {
+    expectFailure(boxTextured("basecolor", [](nlohmann::json& j) {
+                      j["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] = {1e39, 1, 1, 1};
+                  }),
+                  "baseColorFactor[0]");
+    expectFailure(boxTextured("negative", [](nlohmann::json& j) {
+                      j["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] = {0.5, -0.1, 1, 1};
+                  }),
+                  "baseColorFactor[1]");
+    expectFailure(boxTextured("emissive", [](nlohmann::json& j) {
+                      j["materials"][0]["emissiveFactor"] = {1, 1, 1};
+                      j["materials"][0]["extensions"]["KHR_materials_emissive_strength"]["emissiveStrength"] = 1e31;
+                  }),
+                  "emissiveStrength");
+    auto withLight = [](double intensity, std::vector<double> color) {
+        return [=](nlohmann::json& j) {
+            j["extensionsUsed"] = {"KHR_lights_punctual"};
+            j["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "point"}, {"intensity", intensity}, {"color", color}}};
+            j["nodes"].push_back({{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}, {"translation", {0, 3, 0}}});
+            j["scenes"][0]["nodes"].push_back(j["nodes"].size() - 1);
+        };
+    };
+    expectFailure(boxTextured("intensity", withLight(1e39, {1, 1, 1})), "intensity");
+    expectFailure(boxTextured("negative_light", withLight(-5, {1, 1, 1})), "intensity");
+    expectFailure(boxTextured("product", withLight(1e20, {1e20, 1, 1})), "color[0] × intensity");
+    // The documented cap itself is accepted.
+    EXPECT_NO_THROW(engine::loadGltf(boxTextured("cap", withLight(engine::kMaxPhysicalValue, {1, 1, 1})).string()));
+}
+
+// A bogus sampler enum surfaced only as a GL error after rendering; an image past GL's guaranteed size too.
+TEST(GltfTest, SamplersAndImageSizesAreCheckedAtLoad) {
+    expectFailure(boxTextured("sampler", [](nlohmann::json& j) { j["samplers"][0]["wrapS"] = 12345; }), "wrapS 12345");
+    const fs::path path = boxTextured("bigimage", [](nlohmann::json&) {}, true, false);
+    engine::writePng((path.parent_path() / "CesiumLogoFlat.png").string(), engine::kMaxTextureSize + 1, 1,
+                     std::vector<unsigned char>(std::size_t(engine::kMaxTextureSize + 1) * 4, 128));
+    expectFailure(path, "larger than");
 }
 
 }  // namespace

@@ -12,7 +12,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <functional>
+#include <limits>
+#include <new>
+#include <sstream>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -21,12 +25,83 @@ namespace engine {
 
 namespace {
 
+namespace fs = std::filesystem;
+
+// File access for tinygltf confined to the scene file's folder (GltfOptions::allowOutsideAssets lifts it).
+// tinygltf joins a uri (already percent-decoded) to the scene's folder, then to the working directory; every
+// candidate is resolved with symbolic links followed before it is read.
+class ConfinedFiles {
+public:
+    ConfinedFiles(const std::string& scenePath, bool allowOutside) : mAllowOutside(allowOutside) {
+        std::error_code ec;
+        mScene = fs::weakly_canonical(fs::absolute(scenePath, ec), ec);
+        mFolder = mScene.parent_path();
+    }
+    tinygltf::FsCallbacks callbacks() {
+        tinygltf::FsCallbacks c;
+        c.FileExists = [](const std::string& path, void*) {
+            std::error_code ec;
+            return fs::is_regular_file(path, ec);
+        };
+        c.ExpandFilePath = [](const std::string& path, void*) { return path; };  // no ~ or $VAR expansion
+        c.ReadWholeFile = [](std::vector<unsigned char>* out, std::string* err, const std::string& path, void* self) {
+            return static_cast<ConfinedFiles*>(self)->read(out, err, path);
+        };
+        c.WriteWholeFile = [](std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+            if (err) *err += "the loader writes no files";
+            return false;
+        };
+        c.user_data = this;
+        return c;
+    }
+
+private:
+    bool inside(const fs::path& path) const {
+        const auto mismatch = std::mismatch(mFolder.begin(), mFolder.end(), path.begin(), path.end());
+        return mismatch.first == mFolder.end();
+    }
+    bool read(std::vector<unsigned char>* out, std::string* err, const std::string& path) {
+        std::error_code ec;
+        const fs::path resolved = fs::weakly_canonical(fs::absolute(path, ec), ec);
+        if (!mAllowOutside && resolved != mScene && !inside(resolved)) {
+            if (err)
+                *err += "'" + path + "' resolves to '" + resolved.string() + "', outside the scene's folder '" +
+                        mFolder.string() + "' (slc_render --allow-outside-assets reads it anyway)";
+            return false;
+        }
+        return tinygltf::ReadWholeFile(out, err, resolved.string(), nullptr);
+    }
+
+    bool mAllowOutside;
+    fs::path mScene, mFolder;
+};
+
+// Checked size arithmetic: a sum that wraps around is an error, not a small number.
+bool addOverflows(std::size_t a, std::size_t b, std::size_t& sum) { return __builtin_add_overflow(a, b, &sum); }
+
+std::string number(double v) {
+    std::ostringstream text;
+    text << v;
+    return text.str();
+}
+
 class Loader {
 public:
-    explicit Loader(std::string path) : mPath(std::move(path)) {}
+    Loader(std::string path, const GltfOptions& options) : mPath(std::move(path)), mOptions(options) {}
 
     Scene load() {
+        try {
+            return loadChecked();
+        } catch (const std::bad_alloc&) {
+            fail("out of memory while loading (a buffer, an image or a mesh is too large)");
+        }
+    }
+
+private:
+    Scene loadChecked() {
         tinygltf::TinyGLTF gltf;
+        ConfinedFiles files(mPath, mOptions.allowOutsideAssets);
+        gltf.SetFsCallbacks(files.callbacks());
         std::string error, warning;
         const bool binary = mPath.size() >= 4 && (mPath.compare(mPath.size() - 4, 4, ".glb") == 0 ||
                                                   mPath.compare(mPath.size() - 4, 4, ".GLB") == 0);
@@ -42,7 +117,8 @@ public:
         int sceneIndex = mModel.defaultScene >= 0 ? mModel.defaultScene : 0;
         if (mModel.scenes.empty()) fail("no scene");
         if (sceneIndex >= int(mModel.scenes.size())) fail("scene " + std::to_string(sceneIndex) + " does not exist");
-        for (int node : mModel.scenes[std::size_t(sceneIndex)].nodes) visit(node, glm::mat4(1.0f), 0);
+        checkTrees(sceneIndex);
+        for (int node : mModel.scenes[std::size_t(sceneIndex)].nodes) visit(node, glm::dmat4(1.0), 0);
         if (mScene.meshes.empty()) fail("the scene has no triangle mesh");
         chooseCamera();
         chooseLight();
@@ -68,6 +144,9 @@ private:
         const tinygltf::Accessor& a = mModel.accessors[std::size_t(index)];
         const int have = tinygltf::GetNumComponentsInType(std::uint32_t(a.type));
         if (have != components) fail(name + " has " + std::to_string(have) + " components, expected " + std::to_string(components));
+        if (a.count > kMaxAccessorElements)
+            fail(name + " has " + std::to_string(a.count) + " elements, more than the loader's limit of " +
+                 std::to_string(kMaxAccessorElements));
         std::vector<float> out(a.count * std::size_t(components), 0.0f);
         auto convert = [&](const unsigned char* p, int type) -> float {
             switch (type) {
@@ -86,6 +165,8 @@ private:
                                                     out[i * std::size_t(components) + std::size_t(c)] = convert(p + c * size, a.componentType);
                                             });
         if (a.sparse.isSparse) {
+            if (a.sparse.count < 0 || std::size_t(a.sparse.count) > a.count)
+                fail(name + " has " + std::to_string(a.sparse.count) + " sparse values for " + std::to_string(a.count) + " elements");
             std::vector<std::uint32_t> indices;
             readElements(a.sparse.indices.bufferView, std::size_t(a.sparse.indices.byteOffset), std::size_t(a.sparse.count),
                          a.sparse.indices.componentType, 1, name + " sparse indices",
@@ -116,14 +197,22 @@ private:
         const int size = tinygltf::GetComponentSizeInBytes(std::uint32_t(componentType));
         if (size <= 0) fail(name + ": unknown component type " + std::to_string(componentType));
         const std::size_t element = std::size_t(size) * std::size_t(components);
+        const std::string viewName = "bufferView " + std::to_string(viewIndex);
+        if (view.byteStride > 0 && view.byteStride < element)
+            fail(name + ": " + viewName + " has byteStride " + std::to_string(view.byteStride) + ", less than its " +
+                 std::to_string(element) + "-byte elements");
         const std::size_t stride = view.byteStride > 0 ? view.byteStride : element;
-        if (view.byteOffset + view.byteLength > buffer.data.size())
-            fail(name + ": bufferView " + std::to_string(viewIndex) + " (offset " + std::to_string(view.byteOffset) + ", length " +
+        std::size_t viewEnd = 0;
+        if (addOverflows(view.byteOffset, view.byteLength, viewEnd) || viewEnd > buffer.data.size())
+            fail(name + ": " + viewName + " (offset " + std::to_string(view.byteOffset) + ", length " +
                  std::to_string(view.byteLength) + ") runs past buffer " + std::to_string(view.buffer) + " of " +
                  std::to_string(buffer.data.size()) + " bytes");
-        if (count > 0 && offset + stride * (count - 1) + element > view.byteLength)
-            fail(name + ": " + std::to_string(count) + " elements run past bufferView " + std::to_string(viewIndex) + " (" +
-                 std::to_string(view.byteLength) + " bytes)");
+        // The last element ends at offset + stride·(count − 1) + element ≤ byteLength, checked without a wrap:
+        // count − 1 ≤ (byteLength − offset − element) / stride.
+        if (count > 0 && (offset > view.byteLength || element > view.byteLength - offset ||
+                          count - 1 > (view.byteLength - offset - element) / stride))
+            fail(name + ": " + std::to_string(count) + " elements from byte " + std::to_string(offset) + " (stride " +
+                 std::to_string(stride) + ") run past " + viewName + " (" + std::to_string(view.byteLength) + " bytes)");
         const unsigned char* base = buffer.data.data() + view.byteOffset + offset;
         for (std::size_t i = 0; i < count; ++i) each(i, base + i * stride, size);
     }
@@ -136,16 +225,30 @@ private:
         if (a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
             a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
             fail(name + " has component type " + std::to_string(a.componentType) + "; indices must be unsigned");
-        const std::vector<float> values = readFloats(index, 1, what);  // exact: indices < 2^24 checked below
+        if (a.sparse.isSparse) fail(name + " is sparse; sparse indices are not supported");
+        if (a.bufferView < 0) fail(name + " has no bufferView");
+        if (a.count > kMaxAccessorElements)
+            fail(name + " has " + std::to_string(a.count) + " indices, more than the loader's limit of " +
+                 std::to_string(kMaxAccessorElements));
         std::vector<std::uint32_t> out;
-        out.reserve(values.size());
-        for (float v : values) {
-            if (!(v >= 0.0f) || v >= float(vertexCount))
-                fail(name + " holds index " + std::to_string(std::int64_t(v)) + ", out of range for " +
-                     std::to_string(vertexCount) + " vertices");
-            out.push_back(std::uint32_t(v));
-        }
+        out.reserve(a.count);
+        readElements(a.bufferView, a.byteOffset, a.count, a.componentType, 1, name,
+                     [&](std::size_t, const unsigned char* p, int size) {
+                         std::uint32_t v = 0;
+                         std::memcpy(&v, p, std::size_t(size));  // little-endian, as glTF
+                         if (v >= vertexCount)
+                             fail(name + " holds index " + std::to_string(v) + ", out of range for " +
+                                  std::to_string(vertexCount) + " vertices");
+                         out.push_back(v);
+                     });
         return out;
+    }
+
+    // A number the file gives for a physical quantity: finite and in [lo, hi], else an error naming it.
+    double physical(double v, const std::string& what, double lo = 0.0, double hi = kMaxPhysicalValue) const {
+        if (!(std::isfinite(v) && v >= lo && v <= hi))
+            fail(what + " is " + number(v) + "; it must be a finite number in [" + number(lo) + ", " + number(hi) + "]");
+        return v;
     }
 
     // ---- materials and textures ----
@@ -163,6 +266,9 @@ private:
         const tinygltf::Image& image = mModel.images[std::size_t(t.source)];
         if (image.width <= 0 || image.height <= 0 || image.image.empty())
             fail("image " + std::to_string(t.source) + " ('" + image.uri + "') has no pixels");
+        if (image.width > kMaxTextureSize || image.height > kMaxTextureSize)
+            fail("image " + std::to_string(t.source) + " ('" + image.uri + "') is " + std::to_string(image.width) + "x" +
+                 std::to_string(image.height) + ", larger than " + std::to_string(kMaxTextureSize) + " texels per side");
         Texture out;
         out.name = image.name.empty() ? image.uri : image.name;
         out.width = image.width;
@@ -179,8 +285,11 @@ private:
                 if (from >= 0) v = image.image[(p * std::size_t(channels) + std::size_t(from)) * std::size_t(bytes) + std::size_t(bytes - 1)];
                 out.rgba[p * 4 + std::size_t(c)] = v;
             }
-        if (t.sampler >= 0 && t.sampler < int(mModel.samplers.size())) {
+        if (t.sampler >= int(mModel.samplers.size()))
+            fail("texture " + std::to_string(index) + ": sampler " + std::to_string(t.sampler) + " does not exist");
+        if (t.sampler >= 0) {
             const tinygltf::Sampler& s = mModel.samplers[std::size_t(t.sampler)];
+            checkSampler(s, "texture " + std::to_string(index) + " sampler " + std::to_string(t.sampler));
             out.wrapS = s.wrapS;
             out.wrapT = s.wrapT;
             if (s.minFilter > 0) out.minFilter = s.minFilter;
@@ -188,6 +297,20 @@ private:
         }
         mScene.textures.push_back(std::move(out));
         return mTextures[key] = int(mScene.textures.size() - 1);
+    }
+
+    // glTF's sampler enums (GL's values); anything else would be a GL error at the first draw.
+    void checkSampler(const tinygltf::Sampler& s, const std::string& what) const {
+        const std::set<int> wraps = {TINYGLTF_TEXTURE_WRAP_REPEAT, TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE,
+                                     TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT};
+        const std::set<int> minFilters = {-1, TINYGLTF_TEXTURE_FILTER_NEAREST, TINYGLTF_TEXTURE_FILTER_LINEAR,
+                                          TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST, TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST,
+                                          TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR, TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR};
+        const std::set<int> magFilters = {-1, TINYGLTF_TEXTURE_FILTER_NEAREST, TINYGLTF_TEXTURE_FILTER_LINEAR};
+        if (!wraps.count(s.wrapS)) fail(what + ": wrapS " + std::to_string(s.wrapS) + " is not a glTF wrap mode");
+        if (!wraps.count(s.wrapT)) fail(what + ": wrapT " + std::to_string(s.wrapT) + " is not a glTF wrap mode");
+        if (!minFilters.count(s.minFilter)) fail(what + ": minFilter " + std::to_string(s.minFilter) + " is not a glTF filter");
+        if (!magFilters.count(s.magFilter)) fail(what + ": magFilter " + std::to_string(s.magFilter) + " is not a glTF filter");
     }
 
     void loadMaterials() {
@@ -198,25 +321,31 @@ private:
             out.name = m.name;
             const auto& pbr = m.pbrMetallicRoughness;
             if (pbr.baseColorFactor.size() == 4) {
-                out.baseColor = glm::vec3(float(pbr.baseColorFactor[0]), float(pbr.baseColorFactor[1]), float(pbr.baseColorFactor[2]));
-                out.alpha = float(pbr.baseColorFactor[3]);
+                for (int c = 0; c < 3; ++c)
+                    out.baseColor[c] = float(physical(pbr.baseColorFactor[std::size_t(c)], what + " baseColorFactor[" + std::to_string(c) + "]"));
+                out.alpha = float(physical(pbr.baseColorFactor[3], what + " baseColorFactor[3] (alpha)", 0.0, 1.0));
             }
-            out.metallic = float(pbr.metallicFactor);
-            out.roughness = float(pbr.roughnessFactor);
+            out.metallic = float(physical(pbr.metallicFactor, what + " metallicFactor", 0.0, 1.0));
+            out.roughness = float(physical(pbr.roughnessFactor, what + " roughnessFactor", 0.0, 1.0));
+            double emissive[3] = {0.0, 0.0, 0.0};
             if (m.emissiveFactor.size() == 3)
-                out.emissive = glm::vec3(float(m.emissiveFactor[0]), float(m.emissiveFactor[1]), float(m.emissiveFactor[2]));
+                for (int c = 0; c < 3; ++c)
+                    emissive[c] = physical(m.emissiveFactor[std::size_t(c)], what + " emissiveFactor[" + std::to_string(c) + "]");
+            double strength = 1.0;
             if (auto e = m.extensions.find("KHR_materials_emissive_strength"); e != m.extensions.end() && e->second.Has("emissiveStrength"))
-                out.emissive *= float(e->second.Get("emissiveStrength").GetNumberAsDouble());
+                strength = physical(e->second.Get("emissiveStrength").GetNumberAsDouble(), what + " emissiveStrength");
+            for (int c = 0; c < 3; ++c)
+                out.emissive[c] = float(physical(emissive[c] * strength, what + " emissiveFactor[" + std::to_string(c) + "] × emissiveStrength"));
             if (auto e = m.extensions.find("KHR_materials_specular"); e != m.extensions.end() && e->second.Has("specularFactor"))
-                out.specular = float(e->second.Get("specularFactor").GetNumberAsDouble());
+                out.specular = float(physical(e->second.Get("specularFactor").GetNumberAsDouble(), what + " specularFactor"));
             out.baseColorTexture.texture = texture(pbr.baseColorTexture, true, what + " baseColorTexture");
             out.metallicRoughnessTexture.texture = texture(pbr.metallicRoughnessTexture, false, what + " metallicRoughnessTexture");
             out.normalTexture.texture = textureIndex(m.normalTexture.index, m.normalTexture.texCoord, false, what + " normalTexture");
-            out.normalTexture.scale = float(m.normalTexture.scale);
+            out.normalTexture.scale = float(physical(m.normalTexture.scale, what + " normalTexture.scale", -kMaxPhysicalValue));
             out.emissiveTexture.texture = texture(m.emissiveTexture, true, what + " emissiveTexture");
             if (m.alphaMode == "MASK") {
                 out.alphaMode = AlphaMode::Mask;
-                out.alphaCutoff = float(m.alphaCutoff);
+                out.alphaCutoff = float(physical(m.alphaCutoff, what + " alphaCutoff", 0.0, 1.0));
             } else if (m.alphaMode == "BLEND") {
                 out.alphaMode = AlphaMode::Blend;
                 mScene.log.push_back("warning: " + what + " has alphaMode BLEND; drawn opaque (deferred shading has no transparency)");
@@ -239,27 +368,67 @@ private:
     }
 
     // ---- nodes ----
-    static glm::mat4 localMatrix(const tinygltf::Node& node) {
+    // glTF nodes form trees: no node has two parents (or is listed twice), and a scene's roots have none.
+    // Trees bound the instances by the node count, so a small file cannot expand into millions of them.
+    void checkTrees(int sceneIndex) const {
+        std::vector<int> parent(mModel.nodes.size(), -1);
+        for (std::size_t n = 0; n < mModel.nodes.size(); ++n)
+            for (int child : mModel.nodes[n].children) {
+                if (child < 0 || child >= int(mModel.nodes.size()))
+                    fail("node " + std::to_string(n) + ": child " + std::to_string(child) + " does not exist");
+                if (parent[std::size_t(child)] >= 0)
+                    fail("node " + std::to_string(child) + " has two parents (nodes " + std::to_string(parent[std::size_t(child)]) +
+                         " and " + std::to_string(n) + "); glTF nodes form trees");
+                parent[std::size_t(child)] = int(n);
+            }
+        std::set<int> roots;
+        for (int root : mModel.scenes[std::size_t(sceneIndex)].nodes) {
+            if (root < 0 || root >= int(mModel.nodes.size()))
+                fail("scene " + std::to_string(sceneIndex) + ": node " + std::to_string(root) + " does not exist");
+            if (parent[std::size_t(root)] >= 0)
+                fail("scene " + std::to_string(sceneIndex) + " lists node " + std::to_string(root) + " as a root, but node " +
+                     std::to_string(parent[std::size_t(root)]) + " is its parent");
+            if (!roots.insert(root).second)
+                fail("scene " + std::to_string(sceneIndex) + " lists node " + std::to_string(root) + " twice");
+        }
+    }
+
+    glm::dmat4 localMatrix(const tinygltf::Node& node, int index) const {
+        const std::string what = "node " + std::to_string(index);
+        auto finite = [&](const std::vector<double>& values, const char* field) {
+            for (double v : values)
+                if (!std::isfinite(v)) fail(what + " " + field + " holds " + number(v) + "; it must be finite");
+        };
+        finite(node.matrix, "matrix");
+        finite(node.translation, "translation");
+        finite(node.rotation, "rotation");
+        finite(node.scale, "scale");
         if (node.matrix.size() == 16) {
-            glm::mat4 m;
-            for (int i = 0; i < 16; ++i) glm::value_ptr(m)[i] = float(node.matrix[std::size_t(i)]);
+            glm::dmat4 m;
+            for (int i = 0; i < 16; ++i) glm::value_ptr(m)[i] = node.matrix[std::size_t(i)];
             return m;
         }
-        glm::mat4 m(1.0f);
-        if (node.translation.size() == 3)
-            m = glm::translate(m, glm::vec3(float(node.translation[0]), float(node.translation[1]), float(node.translation[2])));
-        if (node.rotation.size() == 4)
-            m *= glm::mat4_cast(glm::quat(float(node.rotation[3]), float(node.rotation[0]), float(node.rotation[1]), float(node.rotation[2])));
-        if (node.scale.size() == 3) m = glm::scale(m, glm::vec3(float(node.scale[0]), float(node.scale[1]), float(node.scale[2])));
+        glm::dmat4 m(1.0);
+        if (node.translation.size() == 3) m = glm::translate(m, glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
+        if (node.rotation.size() == 4) {
+            const glm::dquat q(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
+            if (!(glm::length(q) > 0.0)) fail(what + " rotation is not a unit quaternion");
+            m *= glm::mat4_cast(glm::normalize(q));
+        }
+        if (node.scale.size() == 3) m = glm::scale(m, glm::dvec3(node.scale[0], node.scale[1], node.scale[2]));
         return m;
     }
 
-    void visit(int index, const glm::mat4& parent, int depth) {
+    void visit(int index, const glm::dmat4& parent, int depth) {
         if (index < 0 || index >= int(mModel.nodes.size())) fail("node " + std::to_string(index) + " does not exist");
         if (depth > 256) fail("node " + std::to_string(index) + ": hierarchy deeper than 256 (a cycle?)");
         const tinygltf::Node& node = mModel.nodes[std::size_t(index)];
-        const glm::mat4 world = parent * localMatrix(node);
-        if (node.mesh >= 0) addMesh(node.mesh, world, index);
+        const glm::dmat4 world = parent * localMatrix(node, index);
+        if (node.mesh >= 0) {
+            if (++mInstances > kMaxMeshInstances)
+                fail("node " + std::to_string(index) + ": more than " + std::to_string(kMaxMeshInstances) + " mesh instances");
+            addMesh(node.mesh, world, index);
+        }
         if (node.camera >= 0 && !mCamera) {
             if (node.camera >= int(mModel.cameras.size())) fail("node " + std::to_string(index) + ": camera " + std::to_string(node.camera) + " does not exist");
             mCamera = true;
@@ -276,14 +445,23 @@ private:
         for (int child : node.children) visit(child, world, depth + 1);
     }
 
-    void addMesh(int meshIndex, const glm::mat4& world, int nodeIndex) {
+    // A unit direction from a transform, computed in double: a zero or overflowing one is an error.
+    glm::vec3 direction(const glm::dmat4& world, const glm::dvec4& axis, const std::string& what) const {
+        const glm::dvec3 d = glm::dvec3(world * axis);
+        const double length = glm::length(d);
+        if (!(std::isfinite(length) && length > 0.0)) fail(what + ": its transform gives no finite direction");
+        return glm::vec3(d / length);
+    }
+
+    void addMesh(int meshIndex, const glm::dmat4& world, int nodeIndex) {
         if (meshIndex >= int(mModel.meshes.size())) fail("node " + std::to_string(nodeIndex) + ": mesh " + std::to_string(meshIndex) + " does not exist");
         const tinygltf::Mesh& mesh = mModel.meshes[std::size_t(meshIndex)];
-        const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(world)));
-        const bool flip = glm::determinant(glm::mat3(world)) < 0.0f;
+        const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(world)));
+        const bool flip = glm::determinant(glm::dmat3(world)) < 0.0;
         for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
             const tinygltf::Primitive& prim = mesh.primitives[p];
-            const std::string what = "mesh " + std::to_string(meshIndex) + " ('" + mesh.name + "') primitive " + std::to_string(p);
+            const std::string what = "node " + std::to_string(nodeIndex) + " mesh " + std::to_string(meshIndex) + " ('" +
+                                     mesh.name + "') primitive " + std::to_string(p);
             if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != TINYGLTF_MODE_TRIANGLE_STRIP && prim.mode != TINYGLTF_MODE_TRIANGLE_FAN) {
                 mScene.log.push_back("warning: " + what + " is not triangles (mode " + std::to_string(prim.mode) + "); skipped");
                 continue;
@@ -297,16 +475,26 @@ private:
             const std::size_t count = positions.size() / 3;
             for (float v : positions)
                 if (!std::isfinite(v)) fail(what + " POSITION holds a NaN or infinite coordinate");
-            std::vector<float> normals, uvs, tangents;
-            if (attribute("NORMAL") >= 0) normals = readFloats(attribute("NORMAL"), 3, what + " NORMAL");
-            if (attribute("TEXCOORD_0") >= 0) uvs = readFloats(attribute("TEXCOORD_0"), 2, what + " TEXCOORD_0");
-            if (attribute("TANGENT") >= 0) tangents = readFloats(attribute("TANGENT"), 4, what + " TANGENT");
             std::vector<std::uint32_t> indices;
             if (prim.indices >= 0) {
                 indices = readIndices(prim.indices, count, what + " indices");
             } else {
                 for (std::size_t i = 0; i < count; ++i) indices.push_back(std::uint32_t(i));
             }
+            // Every attribute has POSITION's count: a shorter one would be read past its end.
+            auto readAttribute = [&](const char* name, int components) {
+                std::vector<float> values;
+                if (attribute(name) < 0) return values;
+                values = readFloats(attribute(name), components, what + " " + name);
+                if (values.size() / std::size_t(components) != count)
+                    fail(what + " " + name + " (accessor " + std::to_string(attribute(name)) + ") has " +
+                         std::to_string(values.size() / std::size_t(components)) + " elements, POSITION has " + std::to_string(count));
+                for (float v : values)
+                    if (!std::isfinite(v)) fail(what + " " + name + " holds a NaN or infinite value");
+                return values;
+            };
+            const std::vector<float> normals = readAttribute("NORMAL", 3), uvs = readAttribute("TEXCOORD_0", 2),
+                                     tangents = readAttribute("TANGENT", 4);
             Mesh out;
             out.name = mesh.name.empty() ? what : mesh.name;
             if (prim.material >= int(mModel.materials.size())) fail(what + ": material " + std::to_string(prim.material) + " does not exist");
@@ -314,15 +502,21 @@ private:
             out.vertices.resize(count);
             for (std::size_t i = 0; i < count; ++i) {
                 Vertex& v = out.vertices[i];
-                v.position = glm::vec3(world * glm::vec4(positions[i * 3], positions[i * 3 + 1], positions[i * 3 + 2], 1.0f));
+                const glm::dvec3 position = glm::dvec3(world * glm::dvec4(positions[i * 3], positions[i * 3 + 1], positions[i * 3 + 2], 1.0));
+                v.position = glm::vec3(position);
+                if (!std::isfinite(v.position.x) || !std::isfinite(v.position.y) || !std::isfinite(v.position.z))
+                    fail(what + " vertex " + std::to_string(i) + ": its transformed position overflows");
                 if (!normals.empty()) {
-                    const glm::vec3 n = normalMatrix * glm::vec3(normals[i * 3], normals[i * 3 + 1], normals[i * 3 + 2]);
-                    v.normal = glm::dot(n, n) > 0.0f ? glm::normalize(n) : glm::vec3(0, 1, 0);
+                    const glm::dvec3 n = normalMatrix * glm::dvec3(normals[i * 3], normals[i * 3 + 1], normals[i * 3 + 2]);
+                    const double length = glm::length(n);
+                    v.normal = std::isfinite(length) && length > 0.0 ? glm::vec3(n / length) : glm::vec3(0, 1, 0);
                 }
                 if (!uvs.empty()) v.uv = glm::vec2(uvs[i * 2], uvs[i * 2 + 1]);
                 if (!tangents.empty()) {
-                    const glm::vec3 t = glm::mat3(world) * glm::vec3(tangents[i * 4], tangents[i * 4 + 1], tangents[i * 4 + 2]);
-                    v.tangent = glm::vec4(glm::dot(t, t) > 0.0f ? glm::normalize(t) : glm::vec3(1, 0, 0), tangents[i * 4 + 3] < 0 ? -1.0f : 1.0f);
+                    const glm::dvec3 t = glm::dmat3(world) * glm::dvec3(tangents[i * 4], tangents[i * 4 + 1], tangents[i * 4 + 2]);
+                    const double length = glm::length(t);
+                    v.tangent = glm::vec4(std::isfinite(length) && length > 0.0 ? glm::vec3(t / length) : glm::vec3(1, 0, 0),
+                                          tangents[i * 4 + 3] < 0 ? -1.0f : 1.0f);
                 }
             }
             // Triangles from lists, strips and fans; counter-clockwise after a mirroring transform too.
@@ -336,6 +530,8 @@ private:
                 }
                 if (flip) std::swap(b, c);
                 out.indices.insert(out.indices.end(), {a, b, c});
+                if (++mTriangles > kMaxSceneTriangles)
+                    fail(what + ": the scene has more than " + std::to_string(kMaxSceneTriangles) + " triangles");
             }
             if (normals.empty()) flatNormals(out);
             if (tangents.empty() && mScene.materials[std::size_t(out.material)].normalTexture.texture >= 0) generateTangents(out);
@@ -367,12 +563,15 @@ private:
         if (mCamera && mModel.cameras[std::size_t(mCameraIndex)].type == "perspective") {
             const tinygltf::PerspectiveCamera& p = mModel.cameras[std::size_t(mCameraIndex)].perspective;
             Camera c;
-            c.position = glm::vec3(mCameraNode * glm::vec4(0, 0, 0, 1));
-            c.target = c.position + glm::normalize(glm::vec3(mCameraNode * glm::vec4(0, 0, -1, 0)));
-            c.up = glm::normalize(glm::vec3(mCameraNode * glm::vec4(0, 1, 0, 0)));
-            c.yfov = float(p.yfov);
-            c.znear = float(p.znear > 0 ? p.znear : 0.01);
-            c.zfar = p.zfar > p.znear ? float(p.zfar) : c.znear + 20.0f * (glm::length(bounds.center() - c.position) + bounds.radius());
+            const std::string what = "camera " + std::to_string(mCameraIndex);
+            c.position = glm::vec3(mCameraNode * glm::dvec4(0, 0, 0, 1));
+            if (!std::isfinite(glm::length(c.position))) fail(what + ": its node's position overflows");
+            c.target = c.position + direction(mCameraNode, {0, 0, -1, 0}, what);
+            c.up = direction(mCameraNode, {0, 1, 0, 0}, what);
+            c.yfov = float(physical(p.yfov, what + " yfov", 1e-6, 3.14));
+            c.znear = float(p.znear > 0 ? physical(p.znear, what + " znear") : 0.01);
+            c.zfar = p.zfar > p.znear ? float(physical(p.zfar, what + " zfar"))
+                                      : c.znear + 20.0f * (glm::length(bounds.center() - c.position) + bounds.radius());
             mScene.camera = c;
             mScene.log.push_back("camera: the file's camera " + std::to_string(mCameraIndex));
         } else {
@@ -386,16 +585,24 @@ private:
         if (mLight) {
             const tinygltf::Light& l = mModel.lights[std::size_t(mLightIndex)];
             Light out;
-            out.position = glm::vec3(mLightNode * glm::vec4(0, 0, 0, 1));
-            out.direction = glm::normalize(glm::vec3(mLightNode * glm::vec4(0, 0, -1, 0)));
-            if (l.color.size() == 3) out.color = glm::vec3(float(l.color[0]), float(l.color[1]), float(l.color[2]));
-            out.intensity = float(l.intensity);
+            const std::string what = "KHR_lights_punctual light " + std::to_string(mLightIndex);
+            out.position = glm::vec3(mLightNode * glm::dvec4(0, 0, 0, 1));
+            if (!std::isfinite(glm::length(out.position))) fail(what + ": its node's position overflows");
+            out.direction = direction(mLightNode, {0, 0, -1, 0}, what);
+            const double intensity = physical(l.intensity, what + " intensity");
+            double color[3] = {1.0, 1.0, 1.0};
+            if (l.color.size() == 3)
+                for (int c = 0; c < 3; ++c) color[c] = physical(l.color[std::size_t(c)], what + " color[" + std::to_string(c) + "]");
+            for (int c = 0; c < 3; ++c) physical(color[c] * intensity, what + " color[" + std::to_string(c) + "] × intensity");
+            out.color = glm::vec3(float(color[0]), float(color[1]), float(color[2]));
+            out.intensity = float(intensity);
             if (l.type == "directional") out.type = LightKind::Directional;
             else if (l.type == "point") out.type = LightKind::Point;
             else {
                 out.type = LightKind::Spot;
-                out.innerAngle = float(l.spot.innerConeAngle);
-                out.outerAngle = float(std::max(l.spot.outerConeAngle, l.spot.innerConeAngle + 1e-3));
+                out.innerAngle = float(physical(l.spot.innerConeAngle, what + " spot.innerConeAngle", 0.0, 1.5707963267948966));
+                out.outerAngle = float(std::max(physical(l.spot.outerConeAngle, what + " spot.outerConeAngle", 0.0, 1.5707963267948966),
+                                                l.spot.innerConeAngle + 1e-3));
             }
             mScene.light = out;
             mScene.log.push_back(std::string("light: the file's KHR_lights_punctual ") + l.type + " light " + std::to_string(mLightIndex) +
@@ -467,17 +674,19 @@ private:
     }
 
     std::string mPath;
+    GltfOptions mOptions;
     tinygltf::Model mModel;
     Scene mScene;
     std::map<std::pair<int, bool>, int> mTextures;
     int mDefaultMaterial = -1;
     bool mCamera = false, mLight = false;
-    glm::mat4 mCameraNode{1.0f}, mLightNode{1.0f};
+    glm::dmat4 mCameraNode{1.0}, mLightNode{1.0};
+    std::size_t mInstances = 0, mTriangles = 0;
     int mCameraIndex = -1, mLightIndex = -1;
 };
 
 }  // namespace
 
-Scene loadGltf(const std::string& path) { return Loader(path).load(); }
+Scene loadGltf(const std::string& path, const GltfOptions& options) { return Loader(path, options).load(); }
 
 }  // namespace engine

@@ -208,12 +208,12 @@ void generateTangents(Mesh& mesh) {
     }
 }
 
-Scene loadScene(const std::string& nameOrPath) {
+Scene loadScene(const std::string& nameOrPath, const GltfOptions& options) {
     auto endsWith = [&](const char* suffix) {
         const std::string s(suffix);
         return nameOrPath.size() >= s.size() && nameOrPath.compare(nameOrPath.size() - s.size(), s.size(), s) == 0;
     };
-    if (endsWith(".gltf") || endsWith(".glb") || endsWith(".GLTF") || endsWith(".GLB")) return loadGltf(nameOrPath);
+    if (endsWith(".gltf") || endsWith(".glb") || endsWith(".GLTF") || endsWith(".GLB")) return loadGltf(nameOrPath, options);
     return makeBuiltinScene(nameOrPath);
 }
 

@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -115,10 +116,26 @@ struct Scene {
 
 // Built-in scenes: "room" (default), "caustic", "diffuse". Throws std::invalid_argument for other names.
 Scene makeBuiltinScene(const std::string& name);
+// Limits of the glTF loader. A file past one is an error naming the element, never a crash or an
+// out-of-memory: the loader trusts nothing in a file before it is checked.
+constexpr std::size_t kMaxAccessorElements = std::size_t(1) << 26;   // elements of one accessor (64 Mi)
+constexpr std::size_t kMaxSceneTriangles = std::size_t(1) << 24;     // triangles of all mesh instances (16 Mi)
+constexpr std::size_t kMaxMeshInstances = std::size_t(1) << 16;      // nodes with a mesh, all scenes' trees
+constexpr int kMaxTextureSize = 16384;       // texels per side: GL 4.5's smallest GL_MAX_TEXTURE_SIZE
+// Every colour, factor, intensity and product of them (colour × intensity, emissive × strength) must be
+// finite, non-negative and at most this; SceneGLTest renders 1e30 W/sr and stays finite.
+constexpr double kMaxPhysicalValue = 1e30;
+
+struct GltfOptions {
+    // Buffer and image uris must resolve (after percent-decoding, following symbolic links) inside the
+    // folder of the scene file; true lifts that confinement (slc_render --allow-outside-assets).
+    bool allowOutsideAssets = false;
+};
+
 // A glTF 2.0 file (.gltf or .glb). Throws std::runtime_error naming the file and the element at fault.
-Scene loadGltf(const std::string& path);
+Scene loadGltf(const std::string& path, const GltfOptions& options = {});
 // A built-in name, or a path ending in .gltf / .glb.
-Scene loadScene(const std::string& nameOrPath);
+Scene loadScene(const std::string& nameOrPath, const GltfOptions& options = {});
 // Lights and cameras that frame a scene: used when a file has none.
 Camera frameCamera(const Bounds& bounds);
 Light frameLight(const Bounds& bounds);
