@@ -17,7 +17,8 @@ add_library(slc_engine STATIC
     scene/gltf.cpp
     render/renderer.cpp
     render/heatmap.cpp
-    io/image_io.cpp)
+    io/image_io.cpp
+    io/atomic_file.cpp)
 target_include_directories(slc_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${STB_INCLUDE_DIR} ${PROJECT_SOURCE_DIR}/glsl)  # engine_shared.h includes engine/engine_shared.glsl
 target_link_libraries(slc_engine PUBLIC slc::slc PRIVATE PkgConfig::EGL PkgConfig::OSMESA PkgConfig::GLFW

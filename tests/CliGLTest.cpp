@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -92,6 +93,35 @@ TEST(CliGLTest, EglAndOsmesaGiveTheSameImage) {
     }
     ASSERT_GT(peak, 0.0f);
     EXPECT_LE(worst, 1e-3f * peak);  // the same llvmpipe under both: expect identical bits, allow 1e-3 of the peak
+}
+
+// A full disk (here: `ulimit -f 0` with SIGXFSZ ignored, so every write fails with EFBIG) is exit 1 with
+// the path named, and leaves neither the output nor a temporary file behind, for every output flag.
+TEST(CliGLTest, FailedWritesExitWithOneAndLeaveNoFile) {
+    const fs::path dir = fs::temp_directory_path() / "slc_cli_full_disk";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const std::pair<const char*, const char*> outputs[] = {{"--out", "o.exr"},      {"--png", "p.png"},
+                                                           {"--stats", "s.json"},   {"--gbuffer", "g.exr"},
+                                                           {"--indirect", "i.exr"}, {"--dump-vpls", "v.json"},
+                                                           {"--heatmap", "h.png"}};
+    for (const auto& [flag, name] : outputs) {
+        const fs::path path = dir / name;
+        // The messages go through a pipe: the file-size limit would stop a log file too.
+        const std::string command = "bash -c \"trap '' XFSZ; ulimit -f 0; exec " + std::string(SLC_RENDER_PATH) +
+                                    " --size 32x24 --vpls 256 --rsm-size 32 --shadow-size 64 " + flag + " " +
+                                    path.string() + "\" 2>&1";
+        FILE* pipe = popen(command.c_str(), "r");
+        ASSERT_NE(pipe, nullptr);
+        std::string text;
+        char buffer[512];
+        while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) text.append(buffer, n);
+        const int status = pclose(pipe);
+        EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 1) << flag << ": " << text;
+        EXPECT_NE(text.find(path.string()), std::string::npos) << flag << ": " << text;
+        EXPECT_EQ(text.find("wrote"), std::string::npos) << flag << ": " << text;
+        for (const auto& entry : fs::directory_iterator(dir)) ADD_FAILURE() << flag << " left " << entry.path();
+    }
 }
 
 }  // namespace

@@ -85,8 +85,36 @@ TEST(CliTest, HelpListsEveryFlag) {
     for (const char* flag : {"--scene", "--size", "--backend", "--out", "--png", "--stats", "--frames", "--gbuffer",
                              "--timing", "--method", "--bound", "--vpls", "--vpl-kinds", "--delta", "--seed",
                              "--vpl-seed", "--interleave", "--filter", "--indirect", "--dump-vpls", "--counters",
-                             "--tile", "--conservative", "--exposure"})
+                             "--tile", "--conservative", "--exposure", "--allow-outside-assets"})
         EXPECT_NE(text.find(flag), std::string::npos) << flag;
+}
+
+// Values whose products overflow, directions whose length overflows in float, an exposure whose default δ
+// falls below the smallest one, and two outputs on one path: each a usage error naming the flag.
+TEST(CliTest, ExtremeValuesAndCollidingOutputsAreUsageErrors) {
+    auto why = [](const std::vector<std::string>& args) -> std::string {
+        try {
+            parseOptions(args);
+        } catch (const UsageError& e) {
+            return e.what();
+        }
+        return "";
+    };
+    EXPECT_NE(why({"--light", "spot,0,2,0,0,-1,0,3e38,1,1,1"}).find("colour × intensity"), std::string::npos);
+    EXPECT_NE(why({"--light", "spot,0,2,0,0,-1,0,1,1,1,3.4e38"}).find("colour × intensity"), std::string::npos);
+    EXPECT_NE(why({"--exposure", "1e19"}).find("--exposure"), std::string::npos) << why({"--exposure", "1e19"});
+    EXPECT_EQ(why({"--exposure", "1e19", "--delta", "1"}), "");
+    EXPECT_NE(why({"--out", "x", "--png", "x"}).find("both write"), std::string::npos);
+    EXPECT_NE(why({"--stats", "a/../s.json", "--dump-vpls", "s.json"}).find("both write"), std::string::npos);
+    // 1e30 W/sr itself is allowed (SceneGLTest renders it finite).
+    EXPECT_EQ(why({"--light", "spot,0,2,0,0,-1,0,1,1,1,1e30"}), "");
+    // A direction of length 1e20 (its square overflows float) is normalized, not zeroed.
+    const slcrender::Options o = parseOptions({"--light", "spot,0,2,0,0,-1e20,0,1,1,1,10", "--camera", "0,1,3,1e20,0,-1e20"});
+    EXPECT_FLOAT_EQ(o.lightDirection.y, -1.0f);
+    EXPECT_NEAR(o.cameraDirection.x, 0.70710678f, 1e-6f);
+    EXPECT_NEAR(o.cameraDirection.z, -0.70710678f, 1e-6f);
+    EXPECT_TRUE(parseOptions({"--allow-outside-assets"}).allowOutsideAssets);
+    EXPECT_FALSE(parseOptions({}).allowOutsideAssets);
 }
 
 }  // namespace

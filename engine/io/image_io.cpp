@@ -1,20 +1,45 @@
 #include "io/image_io.h"
 
+#include "io/atomic_file.h"
+
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
+#include <ImfIO.h>
 #include <ImfOutputFile.h>
 #include <stb_image_write.h>
 
+#include <cstring>
 #include <stdexcept>
 
 namespace engine {
+
+namespace {
+// An OpenEXR output stream into memory, so the file itself is written all or nothing (atomic_file.h).
+class MemoryStream final : public Imf::OStream {
+public:
+    MemoryStream() : Imf::OStream("memory") {}
+    void write(const char c[], int n) override {
+        if (mPosition + std::size_t(n) > mBytes.size()) mBytes.resize(mPosition + std::size_t(n));
+        std::memcpy(&mBytes[mPosition], c, std::size_t(n));
+        mPosition += std::size_t(n);
+    }
+    std::uint64_t tellp() override { return mPosition; }
+    void seekp(std::uint64_t position) override { mPosition = std::size_t(position); }
+    const std::string& bytes() const { return mBytes; }
+
+private:
+    std::string mBytes;
+    std::size_t mPosition = 0;
+};
+}  // namespace
 
 void writeExr(const std::string& path, const ImageF& image) {
     if (image.width <= 0 || image.height <= 0 || image.channels <= 0 ||
         image.channelNames.size() != std::size_t(image.channels))
         throw std::runtime_error("cannot write '" + path + "': empty image or channel names missing");
+    MemoryStream stream;
     try {
         Imf::Header header(image.width, image.height);
         header.lineOrder() = Imf::INCREASING_Y;  // top row first
@@ -26,12 +51,15 @@ void writeExr(const std::string& path, const ImageF& image) {
             frame.insert(image.channelNames[std::size_t(c)],
                          Imf::Slice(Imf::FLOAT, base, pixelStride, pixelStride * std::size_t(image.width)));
         }
-        Imf::OutputFile file(path.c_str(), header);
-        file.setFrameBuffer(frame);
-        file.writePixels(image.height);
+        {
+            Imf::OutputFile file(stream, header);
+            file.setFrameBuffer(frame);
+            file.writePixels(image.height);
+        }  // the destructor writes the line offset table
     } catch (const std::exception& e) {
-        throw std::runtime_error("cannot write EXR '" + path + "': " + e.what());
+        throw std::runtime_error("cannot encode EXR '" + path + "': " + e.what());
     }
+    writeFileAtomically(path, stream.bytes());
 }
 
 ImageF readExr(const std::string& path) {
@@ -65,8 +93,13 @@ ImageF readExr(const std::string& path) {
 void writePng(const std::string& path, int width, int height, const std::vector<unsigned char>& rgba) {
     if (rgba.size() != std::size_t(width) * std::size_t(height) * 4)
         throw std::runtime_error("cannot write '" + path + "': pixel buffer does not match the size");
-    if (!stbi_write_png(path.c_str(), width, height, 4, rgba.data(), width * 4))
-        throw std::runtime_error("cannot write PNG '" + path + "'");
+    std::string bytes;
+    auto append = [](void* context, void* data, int size) {
+        static_cast<std::string*>(context)->append(static_cast<const char*>(data), std::size_t(size));
+    };
+    if (!stbi_write_png_to_func(append, &bytes, width, height, 4, rgba.data(), width * 4))
+        throw std::runtime_error("cannot write PNG '" + path + "': encoding failed");
+    writeFileAtomically(path, bytes);
 }
 
 int channelIndex(const ImageF& image, const std::string& name) {

@@ -1,6 +1,7 @@
 #include "app.h"
 
 #include "render/heatmap.h"
+#include "io/atomic_file.h"
 #include "io/image_io.h"
 #include "render/renderer.h"
 #include "scene/scene.h"
@@ -8,7 +9,6 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <fstream>
 #include <iostream>
 #include <map>
 
@@ -20,12 +20,7 @@ using nlohmann::json;
 
 json vec(const glm::vec3& v) { return json::array({v.x, v.y, v.z}); }
 
-void writeJson(const std::string& path, const json& value) {
-    std::ofstream file(path);
-    if (!file) throw std::runtime_error("cannot write '" + path + "'");
-    file << value.dump(2) << "\n";
-    if (!file) throw std::runtime_error("cannot write '" + path + "'");
-}
+void writeJson(const std::string& path, const json& value) { engine::writeFileAtomically(path, value.dump(2) + "\n"); }
 
 json dumpVpls(const std::vector<slc::Vpl>& vpls, float delta, int interleave) {
     json list = json::array();
@@ -58,8 +53,8 @@ json dumpVpls(const std::vector<slc::Vpl>& vpls, float delta, int interleave) {
 void applyOverrides(const Options& o, engine::Scene& scene) {
     if (o.cameraGiven) {
         scene.camera.position = o.cameraPosition;
-        scene.camera.target = o.cameraPosition + glm::normalize(o.cameraDirection);
-        const glm::vec3 d = glm::normalize(o.cameraDirection);
+        scene.camera.target = o.cameraPosition + o.cameraDirection;  // unit (parseOptions)
+        const glm::vec3 d = o.cameraDirection;
         scene.camera.up = std::abs(d.y) > 0.99f ? glm::vec3(0, 0, -1) : glm::vec3(0, 1, 0);
         if (o.cameraYfovDegrees > 0.0f) scene.camera.yfov = glm::radians(o.cameraYfovDegrees);
         scene.log.push_back("camera: from --camera");
@@ -68,7 +63,7 @@ void applyOverrides(const Options& o, engine::Scene& scene) {
         scene.light.type = o.lightType == "spot" ? engine::LightKind::Spot
                            : o.lightType == "directional" ? engine::LightKind::Directional : engine::LightKind::Point;
         scene.light.position = o.lightPosition;
-        if (glm::length(o.lightDirection) > 0.0f) scene.light.direction = glm::normalize(o.lightDirection);
+        scene.light.direction = o.lightDirection;  // unit (parseOptions)
         scene.light.color = o.lightColor;
         scene.light.intensity = o.lightIntensity;
         scene.log.push_back("light: from --light");
@@ -90,7 +85,9 @@ int run(const Options& o) {
         slc::gl::DebugOutput debug([](GLenum type, GLenum, const std::string& message) {
             if (type == GL_DEBUG_TYPE_ERROR) std::cerr << "slc_render: GL error: " << message << "\n";
         });
-        engine::Scene scene = engine::loadScene(o.scene);
+        engine::GltfOptions gltf;
+        gltf.allowOutsideAssets = o.allowOutsideAssets;
+        engine::Scene scene = engine::loadScene(o.scene, gltf);
         applyOverrides(o, scene);
         for (const std::string& line : scene.log) std::cerr << "slc_render: " << line << "\n";
         engine::Renderer renderer(o.timing);

@@ -1,8 +1,11 @@
 #include "options.h"
 
+#include "scene/scene.h"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <sstream>
@@ -20,6 +23,7 @@ Renders one scene headless with one-bounce indirect light from VPLs (stochastic 
 
 Scene and output
   --scene NAME|FILE        built-in scene (room, caustic, diffuse) or a glTF 2.0 file (.gltf, .glb) [room]
+  --allow-outside-assets   let a glTF file's buffer and image uris leave the file's folder [off]
   --camera X,Y,Z,DX,DY,DZ[,FOV]   camera position, view direction, vertical field of view in degrees
   --light TYPE,X,Y,Z,DX,DY,DZ,R,G,B,I   light: spot|directional|point, position, direction, colour,
                            intensity (W/sr; directional: W/m^2); spot cones are kept from the scene
@@ -119,10 +123,41 @@ std::vector<float> parseNumbers(const std::string& flag, const std::string& text
     return out;
 }
 
+// A number as a person writes it (1e+30, not 1000000000000000019884624838656.000000).
+std::string text(double v) {
+    std::ostringstream out;
+    out << v;
+    return out.str();
+}
+
+// A unit direction from three finite floats, normalized in double so that 1e20-long ones do not overflow.
+glm::vec3 parseDirection(const std::string& flag, float x, float y, float z) {
+    const glm::dvec3 d(x, y, z);
+    const double length = glm::length(d);
+    if (!(length > 0.0)) throw UsageError(flag + ": the direction must not be zero");
+    return glm::vec3(d / length);
+}
+
 bool parseOnOff(const std::string& flag, const std::string& text) {
     if (text == "on") return true;
     if (text == "off") return false;
     throw UsageError(flag + ": expected on or off, got '" + text + "'");
+}
+
+// Two outputs with the same path would overwrite each other: a usage error.
+void checkDistinctOutputs(const Options& o) {
+    const std::pair<const char*, const std::string*> outputs[] = {
+        {"--out", &o.outExr},           {"--png", &o.outPng},         {"--stats", &o.outStats},
+        {"--gbuffer", &o.outGbuffer},   {"--indirect", &o.outIndirect}, {"--dump-vpls", &o.outDumpVpls},
+        {"--heatmap", &o.outHeatmap}};
+    std::map<std::string, const char*> seen;
+    for (const auto& [flag, path] : outputs) {
+        if (path->empty()) continue;
+        std::error_code ec;
+        const std::string key = std::filesystem::absolute(*path, ec).lexically_normal().string();
+        if (auto [it, fresh] = seen.emplace(key, flag); !fresh)
+            throw UsageError(std::string(flag) + " and " + it->second + " both write '" + *path + "'");
+    }
 }
 
 }  // namespace
@@ -168,8 +203,7 @@ Options parseOptions(const std::vector<std::string>& args) {
              const std::vector<float> n = parseNumbers(f, v, 6, 7);
              o.cameraGiven = true;
              o.cameraPosition = {n[0], n[1], n[2]};
-             o.cameraDirection = {n[3], n[4], n[5]};
-             if (glm::length(o.cameraDirection) == 0.0f) throw UsageError(f + ": the direction must not be zero");
+             o.cameraDirection = parseDirection(f, n[3], n[4], n[5]);
              if (n.size() == 7) {
                  if (!(n[6] > 0.0f && n[6] < 180.0f)) throw UsageError(f + ": the field of view must be in (0, 180) degrees");
                  o.cameraYfovDegrees = n[6];
@@ -184,12 +218,18 @@ Options parseOptions(const std::vector<std::string>& args) {
              const std::vector<float> n = parseNumbers(f, v.substr(comma + 1), 10, 10);
              o.lightGiven = true;
              o.lightPosition = {n[0], n[1], n[2]};
-             o.lightDirection = {n[3], n[4], n[5]};
+             // A point light's direction is unused; any other must be a direction.
+             o.lightDirection = o.lightType == "point" && n[3] == 0.0f && n[4] == 0.0f && n[5] == 0.0f
+                                    ? glm::vec3(0.0f, -1.0f, 0.0f)
+                                    : parseDirection(f, n[3], n[4], n[5]);
              o.lightColor = {n[6], n[7], n[8]};
              o.lightIntensity = n[9];
-             if (o.lightType != "point" && glm::length(o.lightDirection) == 0.0f)
-                 throw UsageError(f + ": the direction must not be zero");
              if (n[6] < 0 || n[7] < 0 || n[8] < 0 || n[9] < 0) throw UsageError(f + ": colour and intensity must not be negative");
+             for (int c = 0; c < 3; ++c)
+                 // The cap as the float the flag's numbers are parsed into (1e30 itself is allowed).
+                 if (double(n[std::size_t(6 + c)]) * double(n[9]) > double(float(engine::kMaxPhysicalValue)))
+                     throw UsageError(f + ": colour × intensity must be at most " + text(engine::kMaxPhysicalValue) +
+                                      " (channel " + std::to_string(c) + ")");
          }},
     };
     for (std::size_t i = 0; i < args.size(); ++i) {
@@ -204,9 +244,9 @@ Options parseOptions(const std::vector<std::string>& args) {
             o.help = true;
             continue;
         }
-        if (flag == "--counters") {
-            if (inlineValue) throw UsageError("--counters takes no value");
-            o.slc.counters = true;
+        if (flag == "--counters" || flag == "--allow-outside-assets") {
+            if (inlineValue) throw UsageError(flag + " takes no value");
+            (flag == "--counters" ? o.slc.counters : o.allowOutsideAssets) = true;
             continue;
         }
         const auto handler = withValue.find(flag);
@@ -217,7 +257,13 @@ Options parseOptions(const std::vector<std::string>& args) {
         }
         handler->second(flag, value);
     }
-    if (!o.deltaGiven) o.slc.delta = defaultDelta(o.exposure);
+    if (!o.deltaGiven) {
+        o.slc.delta = defaultDelta(o.exposure);
+        if (!(o.slc.delta >= slc::kMinDelta))
+            throw UsageError("--exposure " + text(o.exposure) + ": the default delta 2*pi/(256*exposure) = " +
+                             text(o.slc.delta) + " is below the smallest delta " + text(slc::kMinDelta) + "; give --delta");
+    }
+    checkDistinctOutputs(o);
     if (!o.outHeatmap.empty()) o.slc.counters = true;
     if (std::string why = slc::validate(o.slc); !why.empty()) throw UsageError(why);
     return o;

@@ -38,6 +38,7 @@ struct Options {
     std::string lightType;
     glm::vec3 lightPosition{0.0f}, lightDirection{0.0f, -1.0f, 0.0f}, lightColor{1.0f};
     float lightIntensity = 1.0f;
+    bool allowOutsideAssets = false;  // --allow-outside-assets: glTF uris may leave the scene's folder
     slc::Settings slc;
     bool help = false;
 };

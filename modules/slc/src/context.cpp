@@ -28,7 +28,7 @@ std::string validate(const Settings& requested) {
     std::ostringstream why;
     if (!(std::isfinite(requested.delta) && requested.delta >= 0.0f))
         why << "delta must be a finite number > 0 (got " << requested.delta << "); ";
-    else if (s.delta < 1e-20f) why << "delta must be at least 1e-20 (got " << s.delta << "); ";
+    else if (s.delta < kMinDelta) why << "delta must be at least " << kMinDelta << " (got " << s.delta << "); ";
     if (s.vplSites < 1 || s.vplSites > kMaxVplSites) why << "VPL sites must be in [1, " << kMaxVplSites << "] (got " << s.vplSites << "); ";
     if (s.interleave < 1 || s.interleave > kMaxInterleave)
         why << "interleave must be in [1, " << kMaxInterleave << "] (got " << s.interleave << "); ";

@@ -80,6 +80,8 @@ constexpr int kDefaultTile = 16;
 constexpr int kMaxTile = 32;             // T × T ≤ 1024 invocations per work group
 // δ default: 2π·ε/E with a display error ε = 1/256 at exposure E = 1 (spec §1.1, JCGT form).
 constexpr float kDefaultDelta = 2.0f * 3.14159265358979f / 256.0f;
+// The smallest δ: ranges grow as δ^(-1/2) and are clamped at SLC_MAX_RANGE (1e12) beyond that.
+constexpr float kMinDelta = 1e-20f;
 
 struct ContextDesc {
     // Required unless the host already loaded GL through slc::gl::loadEntryPoints.
