@@ -1,7 +1,7 @@
 
 
 # The CLI's logic is a library so that the tests can drive parsing and rendering without a process.
-add_library(slc_render_app STATIC slc_render/options.cpp slc_render/app.cpp)
+add_library(slc_render_app STATIC slc_render/flags.cpp slc_render/options.cpp slc_render/app.cpp)
 target_include_directories(slc_render_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/slc_render)
 target_link_libraries(slc_render_app PUBLIC slc_engine nlohmann_json::nlohmann_json)
 target_compile_options(slc_render_app PRIVATE ${SLC_WARNINGS})
@@ -12,7 +12,7 @@ target_link_libraries(slc_render PRIVATE slc_render_app)
 if(SLC_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(slc_bench slc_bench/main.cpp)
-  target_link_libraries(slc_bench PRIVATE slc_engine benchmark::benchmark)
+  target_link_libraries(slc_bench PRIVATE slc_render_app benchmark::benchmark)  # flags.h: the strict parsers
   target_compile_options(slc_bench PRIVATE ${SLC_WARNINGS})
 endif()
 
@@ -20,6 +20,6 @@ if(SLC_BUILD_VIEWER)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
   add_executable(slc_viewer slc_viewer/main.cpp)
-  target_link_libraries(slc_viewer PRIVATE slc_engine PkgConfig::IMGUI PkgConfig::GLFW ${CMAKE_DL_LIBS})
+  target_link_libraries(slc_viewer PRIVATE slc_render_app PkgConfig::IMGUI PkgConfig::GLFW ${CMAKE_DL_LIBS})
   target_compile_options(slc_viewer PRIVATE ${SLC_WARNINGS})
 endif()

@@ -49,3 +49,17 @@ target_link_libraries(slc_shader_dump PRIVATE slc_engine)
 add_test(NAME ShaderValidate
          COMMAND ${CMAKE_COMMAND} -DDUMP=$<TARGET_FILE:slc_shader_dump> -DGLSLANG=${GLSLANG_VALIDATOR}
                  -DDIR=${CMAKE_CURRENT_BINARY_DIR}/shader_dump -P ${CMAKE_CURRENT_SOURCE_DIR}/validate_shaders.cmake)
+
+# slc_bench and slc_viewer parse their flags as strictly as slc_render (samples/slc_render/flags.h).
+function(slc_expect_exit name expected contains)
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${ARGN}" -DEXPECTED=${expected} -DCONTAINS=${contains}
+                                -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+endfunction()
+if(TARGET slc_bench)
+  slc_expect_exit(BenchFlagsTest.VplsMustBeAnInteger 2 "--vpls" $<TARGET_FILE:slc_bench> --vpls 1e9)
+  slc_expect_exit(BenchFlagsTest.SizeMustBeWxH 2 "--size" $<TARGET_FILE:slc_bench> --size 12x12x)
+  slc_expect_exit(BenchFlagsTest.UnknownMethodIsNamed 2 "bogus" $<TARGET_FILE:slc_bench> --methods tiled,bogus)
+endif()
+if(TARGET slc_viewer)
+  slc_expect_exit(ViewerFlagsTest.SizeMustBeWxH 2 "--size" $<TARGET_FILE:slc_viewer> --size 12x12x)
+endif()

@@ -13,6 +13,7 @@
 // Run time against error: --deltas sweeps δ, and --reference adds rmse_vs_reference and relative_rmse, the
 // error of each δ's estimate against the exact `reference` (every VPL, no roulette; expensive: size it).
 // A llvmpipe millisecond is not a GPU millisecond: compare the ratios within one run.
+#include "flags.h"
 #include "gl/context.h"
 #include "render/renderer.h"
 #include "scene/scene.h"
@@ -40,62 +41,34 @@ struct BenchOptions {
     engine::Backend backend = engine::Backend::Auto;
 };
 
-std::vector<std::string> split(const std::string& text) {
-    std::vector<std::string> out;
-    std::stringstream stream(text);
-    for (std::string item; std::getline(stream, item, ',');) out.push_back(item);
-    return out;
-}
-
-[[noreturn]] void usageError(const std::string& why) {
-    std::cerr << "slc_bench: " << why << "\n";
-    std::exit(2);
-}
-
+// Strict, as slc_render's flags (flags.h): a bad value is a UsageError, exit 2.
 BenchOptions parse(int& argc, char** argv) {
+    using namespace slcrender;
     BenchOptions o;
     std::vector<char*> rest = {argv[0]};
     for (int i = 1; i < argc; ++i) {
         const std::string flag = argv[i];
         auto value = [&]() -> std::string {
-            if (i + 1 >= argc) usageError(flag + ": missing value");
+            if (i + 1 >= argc) throw UsageError(flag + ": missing value");
             return argv[++i];
         };
         if (flag == "--scene") o.scene = value();
-        else if (flag == "--size") {
-            const std::string v = value();
-            if (std::sscanf(v.c_str(), "%dx%d", &o.size.x, &o.size.y) != 2 || o.size.x <= 0 || o.size.y <= 0)
-                usageError("--size: expected WxH, got '" + v + "'");
-        } else if (flag == "--vpls") o.vpls = std::atoi(value().c_str());
-        else if (flag == "--interleave") o.interleave = std::atoi(value().c_str());
-        else if (flag == "--frames") o.frames = std::max(1, std::atoi(value().c_str()));
+        else if (flag == "--size") o.size = parseSize(flag, value());
+        else if (flag == "--vpls") o.vpls = int(parseInteger(flag, value(), 1, slc::kMaxVplSites));
+        else if (flag == "--interleave") o.interleave = int(parseInteger(flag, value(), 1, slc::kMaxInterleave));
+        else if (flag == "--frames") o.frames = int(parseInteger(flag, value(), 1, 1000));
         else if (flag == "--delta" || flag == "--deltas") {
             o.deltas.clear();
-            for (const std::string& d : split(value())) {
-                const float delta = float(std::atof(d.c_str()));
-                if (!(delta > 0.0f)) usageError(flag + ": expected numbers > 0, got '" + d + "'");
-                o.deltas.push_back(delta);
-            }
+            for (const std::string& d : parseList(flag, value())) o.deltas.push_back(parsePositive(flag, d));
         } else if (flag == "--reference") o.reference = true;
-        else if (flag == "--vpl-kinds") {
-            if (!slc::parse(value(), o.kinds)) usageError("--vpl-kinds: expected " + slc::joinedNames<slc::VplKinds>(", "));
-        } else if (flag == "--backend") {
-            if (!engine::parse(value(), o.backend)) usageError("--backend: unknown back end");
-        } else if (flag == "--methods") {
-            o.methods.clear();
-            for (const std::string& name : split(value())) {
-                slc::Method m;
-                if (!slc::parse(name, m)) usageError("--methods: unknown method '" + name + "' (" + slc::joinedNames<slc::Method>(", ") + ")");
-                o.methods.push_back(m);
-            }
-        } else if (flag == "--bounds") {
-            o.bounds.clear();
-            for (const std::string& name : split(value())) {
-                slc::Bound b;
-                if (!slc::parse(name, b)) usageError("--bounds: unknown bound '" + name + "' (" + slc::joinedNames<slc::Bound>(", ") + ")");
-                o.bounds.push_back(b);
-            }
-        } else rest.push_back(argv[i]);
+        else if (flag == "--vpl-kinds") parseName(flag, value(), o.kinds);
+        else if (flag == "--backend") {
+            const std::string v = value();
+            if (!engine::parse(v, o.backend)) throw UsageError(flag + ": unknown back end '" + v + "'");
+        } else if (flag == "--methods") o.methods = parseNames<slc::Method>(flag, value());
+        else if (flag == "--bounds") o.bounds = parseNames<slc::Bound>(flag, value());
+        else if (flag.rfind("--benchmark_", 0) == 0 || flag == "--help" || flag.rfind("--v=", 0) == 0) rest.push_back(argv[i]);
+        else throw UsageError("unknown option '" + flag + "'");
     }
     argc = int(rest.size());
     for (int i = 0; i < argc; ++i) argv[i] = rest[std::size_t(i)];
@@ -126,7 +99,13 @@ double rmse(const std::vector<glm::vec4>& a, const std::vector<glm::vec4>& b) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    const BenchOptions options = parse(argc, argv);
+    BenchOptions options;
+    try {
+        options = parse(argc, argv);
+    } catch (const slcrender::UsageError& e) {
+        std::cerr << "slc_bench: " << e.what() << "\n";
+        return 2;
+    }
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
 
@@ -143,7 +122,10 @@ int main(int argc, char** argv) {
         settings.slc.kinds = options.kinds;
         settings.slc.filter = false;
         settings.slc.method = slc::Method::NoCull;
-        if (std::string why = slc::validate(settings.slc); !why.empty()) usageError(why);
+        if (std::string why = slc::validate(settings.slc); !why.empty()) {
+            std::cerr << "slc_bench: " << why << "\n";
+            return 2;
+        }
         h.renderer->render(settings);
         h.base = settings.slc;
         for (float delta : options.deltas) {

@@ -1,5 +1,7 @@
 #include "options.h"
 
+#include "flags.h"
+
 #include "scene/scene.h"
 
 #include <cerrno>
@@ -62,87 +64,6 @@ Indirect light
 }
 
 namespace {
-
-// A public enum by its name (slc::parse); the error lists every name.
-template <class Enum> void parseName(const std::string& flag, const std::string& text, Enum& out) {
-    if (!slc::parse(text, out))
-        throw UsageError(flag + ": expected " + slc::joinedNames<Enum>(", ") + ", got '" + text + "'");
-}
-
-long parseInteger(const std::string& flag, const std::string& text, long lo, long hi) {
-    errno = 0;
-    char* end = nullptr;
-    const long value = std::strtol(text.c_str(), &end, 10);
-    if (text.empty() || *end != '\0' || errno != 0 || value < lo || value > hi) {
-        std::ostringstream why;
-        why << flag << ": expected an integer in [" << lo << ", " << hi << "], got '" << text << "'";
-        throw UsageError(why.str());
-    }
-    return value;
-}
-
-std::uint32_t parseSeed(const std::string& flag, const std::string& text) {
-    return std::uint32_t(parseInteger(flag, text, 0, 4294967295L));
-}
-
-float parsePositive(const std::string& flag, const std::string& text) {
-    errno = 0;
-    char* end = nullptr;
-    const float value = std::strtof(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || errno != 0 || !std::isfinite(value) || !(value > 0.0f))
-        throw UsageError(flag + ": expected a finite number > 0, got '" + text + "'");
-    return value;
-}
-
-glm::ivec2 parseSize(const std::string& flag, const std::string& text) {
-    const std::size_t x = text.find('x');
-    if (x == std::string::npos) throw UsageError(flag + ": expected WxH, got '" + text + "'");
-    const long w = parseInteger(flag + " (width)", text.substr(0, x), 1, 16384);
-    const long h = parseInteger(flag + " (height)", text.substr(x + 1), 1, 16384);
-    return {int(w), int(h)};
-}
-
-std::vector<float> parseNumbers(const std::string& flag, const std::string& text, std::size_t least, std::size_t most) {
-    std::vector<float> out;
-    std::size_t start = 0;
-    while (start <= text.size()) {
-        const std::size_t comma = text.find(',', start);
-        const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-        errno = 0;
-        char* end = nullptr;
-        const float v = std::strtof(item.c_str(), &end);
-        if (item.empty() || *end != '\0' || errno != 0 || !std::isfinite(v))
-            throw UsageError(flag + ": '" + item + "' is not a finite number (in '" + text + "')");
-        out.push_back(v);
-        if (comma == std::string::npos) break;
-        start = comma + 1;
-    }
-    if (out.size() < least || out.size() > most)
-        throw UsageError(flag + ": expected " + std::to_string(least) + (least == most ? "" : " to " + std::to_string(most)) +
-                         " comma-separated numbers, got " + std::to_string(out.size()));
-    return out;
-}
-
-// A number as a person writes it (1e+30, not 1000000000000000019884624838656.000000).
-std::string text(double v) {
-    std::ostringstream out;
-    out << v;
-    return out.str();
-}
-
-// A unit direction from three finite floats, normalized in double so that 1e20-long ones do not overflow.
-glm::vec3 parseDirection(const std::string& flag, float x, float y, float z) {
-    const glm::dvec3 d(x, y, z);
-    const double length = glm::length(d);
-    if (!(length > 0.0)) throw UsageError(flag + ": the direction must not be zero");
-    return glm::vec3(d / length);
-}
-
-bool parseOnOff(const std::string& flag, const std::string& text) {
-    if (text == "on") return true;
-    if (text == "off") return false;
-    throw UsageError(flag + ": expected on or off, got '" + text + "'");
-}
 
 // Two outputs with the same path would overwrite each other: a usage error.
 void checkDistinctOutputs(const Options& o) {
@@ -228,7 +149,7 @@ Options parseOptions(const std::vector<std::string>& args) {
              for (int c = 0; c < 3; ++c)
                  // The cap as the float the flag's numbers are parsed into (1e30 itself is allowed).
                  if (double(n[std::size_t(6 + c)]) * double(n[9]) > double(float(engine::kMaxPhysicalValue)))
-                     throw UsageError(f + ": colour × intensity must be at most " + text(engine::kMaxPhysicalValue) +
+                     throw UsageError(f + ": colour × intensity must be at most " + formatNumber(engine::kMaxPhysicalValue) +
                                       " (channel " + std::to_string(c) + ")");
          }},
     };
@@ -260,8 +181,8 @@ Options parseOptions(const std::vector<std::string>& args) {
     if (!o.deltaGiven) {
         o.slc.delta = defaultDelta(o.exposure);
         if (!(o.slc.delta >= slc::kMinDelta))
-            throw UsageError("--exposure " + text(o.exposure) + ": the default delta 2*pi/(256*exposure) = " +
-                             text(o.slc.delta) + " is below the smallest delta " + text(slc::kMinDelta) + "; give --delta");
+            throw UsageError("--exposure " + formatNumber(o.exposure) + ": the default delta 2*pi/(256*exposure) = " +
+                             formatNumber(o.slc.delta) + " is below the smallest delta " + formatNumber(slc::kMinDelta) + "; give --delta");
     }
     checkDistinctOutputs(o);
     if (!o.outHeatmap.empty()) o.slc.counters = true;

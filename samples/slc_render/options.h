@@ -1,6 +1,7 @@
 // slc_render's command line: a stable public contract (flags are extended, never renamed).
 #pragma once
 
+#include "flags.h"
 #include "gl/context.h"
 
 #include <slc/slc.h>
@@ -13,10 +14,6 @@
 #include <vector>
 
 namespace slcrender {
-
-struct UsageError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
 
 struct Options {
     std::string scene = "room";

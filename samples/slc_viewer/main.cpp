@@ -8,6 +8,7 @@
 // --script drives the same handlers as real input, for tests and demos; commands (';'-separated):
 //   frames N | method M | bound B | view V | key NAME | drag DX DY | scroll DY | set FIELD VALUE
 //   | open FILE | screenshot FILE | quit
+#include "flags.h"
 #include "gl/context.h"
 #include "io/image_io.h"
 #include "render/heatmap.h"
@@ -447,9 +448,10 @@ int main(int argc, char** argv) {
         else if (flag == "--script") script = value();
         else if (flag == "--screenshot-dir") screenshotDir = value();
         else if (flag == "--size") {
-            const std::string v = value();
-            if (std::sscanf(v.c_str(), "%dx%d", &size.x, &size.y) != 2 || size.x <= 0 || size.y <= 0) {
-                std::cerr << "slc_viewer: --size: expected WxH, got '" << v << "'\n";
+            try {
+                size = slcrender::parseSize(flag, value());  // strict, as slc_render's flags
+            } catch (const slcrender::UsageError& e) {
+                std::cerr << "slc_viewer: " << e.what() << "\n";
                 return 2;
             }
         } else if (flag == "--help") {

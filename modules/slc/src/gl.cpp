@@ -186,6 +186,14 @@ void GLAPIENTRY DebugOutput::callback(GLenum, GLenum type, GLuint, GLenum severi
     if (self->mSink) self->mSink(type, severity, text);
 }
 
+void checkStorageBlock(std::size_t bytes, const std::string& what, const std::string& remedy) {
+    const std::size_t limit = maxStorageBlockBytes();
+    if (bytes <= limit) return;
+    auto mib = [](std::size_t b) { return std::to_string((b + (std::size_t(1) << 20) - 1) >> 20); };
+    throw std::runtime_error(what + " would need " + mib(bytes) + " MiB, more than the driver's largest storage block (" +
+                             mib(limit) + " MiB); " + remedy);
+}
+
 std::size_t maxStorageBlockBytes() {
     GLint64 bytes = 0;
     glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &bytes);

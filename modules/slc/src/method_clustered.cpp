@@ -102,6 +102,14 @@ public:
         const std::uint32_t chunk = std::uint32_t(
             std::clamp<std::size_t>(kClusterEntryBudget / (kEntryBytes * std::size_t(classes) * tiles), 1, maxSlots));
         const std::size_t entryBytes = std::size_t(chunk) * std::size_t(classes) * tiles * kEntryBytes;
+        // The entries fit the budget unless one VPL per class alone exceeds it (a huge frame at a small tile).
+        gl::checkStorageBlock(entryBytes, "clustered: the cluster entries of one chunk (" + std::to_string(chunk) +
+                                              " VPLs × " + std::to_string(classes) + " classes × " + std::to_string(tiles) +
+                                              " tiles × " + std::to_string(kEntryBytes) + " B)",
+                              "use a larger --tile or a smaller frame");
+        gl::checkStorageBlock((std::size_t(clusters) + 1) * sizeof(std::uint32_t),
+                              "clustered: the cluster offsets (" + std::to_string(clusters) + " clusters)",
+                              "use a larger --tile or a smaller frame");
         if (mEntries.size() != entryBytes) mEntries = gl::Buffer(frame.name("cluster entries"), entryBytes);
         if (mCounts.size() != std::size_t(clusters) * sizeof(std::uint32_t)) {
             mCounts = gl::Buffer(frame.name("cluster counts"), std::size_t(clusters) * sizeof(std::uint32_t));
@@ -218,11 +226,8 @@ private:
                 glGetNamedBufferSubData(mOffsets.id(), GLintptr(clusters) * GLintptr(sizeof(std::uint32_t)),
                                         sizeof(std::uint32_t), &total);
                 const std::size_t bytes = std::max<std::size_t>(std::size_t(total) * sizeof(std::uint32_t), sizeof(std::uint32_t));
-                if (bytes > gl::maxStorageBlockBytes())
-                    throw std::runtime_error("clustered: the cluster lists of one chunk need " + std::to_string(bytes >> 20) +
-                                             " MiB, more than the driver's largest storage block (" +
-                                             std::to_string(gl::maxStorageBlockBytes() >> 20) +
-                                             " MiB); use fewer VPLs, a larger --tile or a larger interleave");
+                gl::checkStorageBlock(bytes, "clustered: the cluster lists of one chunk (" + std::to_string(total) + " entries)",
+                                      "use fewer VPLs, a larger --tile or a larger interleave");
                 if (mLists.size() < bytes) mLists = gl::Buffer(frame.name("cluster lists"), bytes);
             }
             bindListBuffers();

@@ -45,6 +45,9 @@ public:
         if (mCapture) {
             const std::size_t bytes = std::size_t(tiles.x) * std::size_t(tiles.y) * classes * 2 * 2 *
                                       shared::SLC_TILE_CHUNK_WORDS * sizeof(std::uint32_t);
+            gl::checkStorageBlock(bytes, "the captured tile lists (classes × tiles × 2 halves × 2 kinds × " +
+                                             std::to_string(shared::SLC_TILE_CHUNK_WORDS) + " words)",
+                                  "capture a smaller frame");
             if (mTileLists.size() != bytes) mTileLists = gl::Buffer(frame.name("captured tile lists"), bytes);
             mTileLists.clearToZero();
             glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_TILE_LISTS, mTileLists.id());

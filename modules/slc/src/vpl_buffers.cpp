@@ -20,10 +20,9 @@ bool VplBuffers::ensure(const Settings& s, bool glossyGenerated, glm::ivec2 fram
     }
     const std::size_t sections = glossyGenerated ? 2 : 1;
     const std::size_t vplBytes = std::size_t(mSites) * sections * sizeof(shared::SlcVpl);
-    if (vplBytes > gl::maxStorageBlockBytes())
-        throw std::runtime_error("the VPL buffer would need " + std::to_string(vplBytes >> 20) +
-                                 " MiB, more than the driver's largest storage block (" +
-                                 std::to_string(gl::maxStorageBlockBytes() >> 20) + " MiB); use fewer VPL sites");
+    gl::checkStorageBlock(vplBytes, "the VPL buffer (" + std::to_string(mSites) + " sites × " + std::to_string(sections) +
+                                        " kinds × " + std::to_string(sizeof(shared::SlcVpl)) + " B)",
+                          "use fewer VPL sites");
     if (mVpls.size() != vplBytes) {
         mRawVpls = gl::Buffer(label + "/generated VPLs", vplBytes);
         mVpls = gl::Buffer(label + "/VPLs", vplBytes);
@@ -32,6 +31,9 @@ bool VplBuffers::ensure(const Settings& s, bool glossyGenerated, glm::ivec2 fram
     if (s.counters) {
         const std::size_t bytes = std::size_t(frameSize.x) * std::size_t(frameSize.y) *
                                   shared::SLC_COUNTERS_PER_PIXEL * sizeof(std::uint32_t);
+        gl::checkStorageBlock(bytes, "the per-pixel counters (" + std::to_string(frameSize.x) + "x" + std::to_string(frameSize.y) +
+                                         " pixels × " + std::to_string(shared::SLC_COUNTERS_PER_PIXEL) + " uints)",
+                              "render a smaller frame with counters, or turn them off");
         if (mCounters.size() != bytes) mCounters = gl::Buffer(label + "/counters", bytes);
     }
     return layoutChanged;

@@ -207,4 +207,29 @@ TEST_F(SlcGLTest, QueryTimingResolvesFramesLaterWithoutWaiting) {
     EXPECT_EQ(names(context->stats().passes), expected);
 }
 
+// The per-pixel counters of a frame past the largest storage block were allocated and bound unchecked.
+TEST_F(SlcGLTest, CountersPastTheStorageBlockLimitAreAClearError) {
+    const std::size_t perPixel = slc::shared::SLC_COUNTERS_PER_PIXEL * sizeof(std::uint32_t);
+    const int size = int(std::ceil(std::sqrt(double(slc::gl::maxStorageBlockBytes()) / double(perPixel)))) + 1;
+    GLint maxTexture = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
+    if (size > maxTexture) GTEST_SKIP() << "the storage-block limit needs a frame larger than the largest texture";
+    makePlane(size);
+    RsmTexel t{{0, 0, 0.5f}, {0, 0, -1}, {1, 1, 1}, {0.5f, 0.5f, 0.5f}, 1.0f, 0.0f, 0.0f};
+    makeRsm(1, {t});
+    slc::Settings s;
+    s.vplSites = 1;
+    s.interleave = 1;
+    s.counters = true;
+    try {
+        mSlc->render(inputs({0, 0, 1}), s, mOut.id());
+        FAIL() << "counters for " << size << "x" << size << " pixels were accepted";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("counters"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("storage block"), std::string::npos) << e.what();
+    }
+    s.counters = false;  // the same frame without counters renders
+    EXPECT_NO_THROW(mSlc->render(inputs({0, 0, 1}), s, mOut.id()));
+}
+
 }  // namespace

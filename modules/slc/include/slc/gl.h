@@ -193,5 +193,8 @@ private:
 
 // Largest buffer the driver allows for shader storage (GL_MAX_SHADER_STORAGE_BLOCK_SIZE).
 std::size_t maxStorageBlockBytes();
+// Throws std::runtime_error when a storage buffer of `bytes` would exceed that limit, naming `what` (the
+// buffer and how its size arises), both sizes and `remedy`. Every module storage buffer is checked here.
+void checkStorageBlock(std::size_t bytes, const std::string& what, const std::string& remedy);
 
 }  // namespace slc::gl

@@ -1,0 +1,98 @@
+#include "flags.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace slcrender {
+
+long parseInteger(const std::string& flag, const std::string& text, long lo, long hi) {
+    errno = 0;
+    char* end = nullptr;
+    const long value = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || errno != 0 || value < lo || value > hi) {
+        std::ostringstream why;
+        why << flag << ": expected an integer in [" << lo << ", " << hi << "], got '" << text << "'";
+        throw UsageError(why.str());
+    }
+    return value;
+}
+
+std::uint32_t parseSeed(const std::string& flag, const std::string& text) {
+    return std::uint32_t(parseInteger(flag, text, 0, 4294967295L));
+}
+
+float parsePositive(const std::string& flag, const std::string& text) {
+    errno = 0;
+    char* end = nullptr;
+    const float value = std::strtof(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || errno != 0 || !std::isfinite(value) || !(value > 0.0f))
+        throw UsageError(flag + ": expected a finite number > 0, got '" + text + "'");
+    return value;
+}
+
+glm::ivec2 parseSize(const std::string& flag, const std::string& text) {
+    const std::size_t x = text.find('x');
+    if (x == std::string::npos) throw UsageError(flag + ": expected WxH, got '" + text + "'");
+    const long w = parseInteger(flag + " (width)", text.substr(0, x), 1, 16384);
+    const long h = parseInteger(flag + " (height)", text.substr(x + 1), 1, 16384);
+    return {int(w), int(h)};
+}
+
+std::vector<float> parseNumbers(const std::string& flag, const std::string& text, std::size_t least, std::size_t most) {
+    std::vector<float> out;
+    std::size_t start = 0;
+    while (start <= text.size()) {
+        const std::size_t comma = text.find(',', start);
+        const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        errno = 0;
+        char* end = nullptr;
+        const float v = std::strtof(item.c_str(), &end);
+        if (item.empty() || *end != '\0' || errno != 0 || !std::isfinite(v))
+            throw UsageError(flag + ": '" + item + "' is not a finite number (in '" + text + "')");
+        out.push_back(v);
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    if (out.size() < least || out.size() > most)
+        throw UsageError(flag + ": expected " + std::to_string(least) + (least == most ? "" : " to " + std::to_string(most)) +
+                         " comma-separated numbers, got " + std::to_string(out.size()));
+    return out;
+}
+
+// A number as a person writes it (1e+30, not 1000000000000000019884624838656.000000).
+std::string formatNumber(double v) {
+    std::ostringstream out;
+    out << v;
+    return out.str();
+}
+
+// A unit direction from three finite floats, normalized in double so that 1e20-long ones do not overflow.
+glm::vec3 parseDirection(const std::string& flag, float x, float y, float z) {
+    const glm::dvec3 d(x, y, z);
+    const double length = glm::length(d);
+    if (!(length > 0.0)) throw UsageError(flag + ": the direction must not be zero");
+    return glm::vec3(d / length);
+}
+
+bool parseOnOff(const std::string& flag, const std::string& text) {
+    if (text == "on") return true;
+    if (text == "off") return false;
+    throw UsageError(flag + ": expected on or off, got '" + text + "'");
+}
+
+std::vector<std::string> parseList(const std::string& flag, const std::string& text) {
+    std::vector<std::string> out;
+    std::size_t start = 0;
+    while (true) {
+        const std::size_t comma = text.find(',', start);
+        out.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+        if (out.back().empty()) throw UsageError(flag + ": empty item in '" + text + "'");
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    return out;
+}
+
+}  // namespace slcrender
