@@ -7,6 +7,8 @@
 #include "render/renderer.h"
 
 #include <cmath>
+#include <cstring>
+#include <functional>
 #include <cstdio>
 
 namespace {
@@ -19,9 +21,12 @@ class TiledGLTest : public GLTest {};
 struct Frame {
     engine::Renderer renderer{slc::TimingClock::Finish};
     engine::RenderSettings settings;
-    Frame(const std::string& scene, glm::ivec2 size, int sites, int k)
+    Frame(const std::string& scene, glm::ivec2 size, int sites, int k,
+          const std::function<void(engine::Scene&)>& edit = [](engine::Scene&) {})
         : settings(slctest::smallSettings(size, 128, 256, sites)) {
-        renderer.setScene(engine::makeBuiltinScene(scene));
+        engine::Scene built = engine::makeBuiltinScene(scene);
+        edit(built);
+        renderer.setScene(built);
         settings.slc.interleave = k;
         settings.slc.filter = false;
         settings.slc.seed = 11;
@@ -103,6 +108,50 @@ TEST_F(TiledGLTest, TruePositivesBelongToTheImageAndFalsePositivesFallWithTighte
     s.method = slc::Method::NoCull;
     frame.run(s);
     EXPECT_DOUBLE_EQ(frame.renderer.slc().stats().glossy.truePositives, truePositives[0]);
+}
+
+// Huge ranges and extreme projections: δ = 1e-20 (the smallest), the default δ at exposure 1e18, a
+// 1e30 W/sr light (the cap) and a 1e-6° field of view. Before the fix `clustered` lost light (its emulated
+// conservative raster overflowed float on 1e14-unit proxies and misread their faces) and `splat` and
+// `clustered` lost pixels at the tiny field of view (float clipping of triangles projecting to 1e8 NDC).
+// Identity is bit for bit here.
+TEST_F(TiledGLTest, EveryMethodAndBoundGivesTheNoCullImageAtExtremes) {
+    struct Case {
+        const char* name;
+        float delta;
+        std::function<void(engine::Scene&)> edit;
+    };
+    const Case cases[] = {
+        {"delta 1e-20", slc::kMinDelta, [](engine::Scene&) {}},
+        {"exposure 1e18", slc::kDefaultDelta / 1e18f, [](engine::Scene&) {}},
+        {"1e30 W/sr", slc::kDefaultDelta, [](engine::Scene& scene) { scene.light.intensity = 1e30f; }},
+        {"1e-6 degree field of view", slc::kDefaultDelta,
+         [](engine::Scene& scene) { scene.camera.yfov = glm::radians(1e-6f); }},
+    };
+    for (const char* scene : {"caustic", "room"})
+        for (const Case& c : cases) {
+            Frame frame(scene, {48, 32}, 1024, 2, c.edit);
+            slc::Settings s = frame.settings.slc;
+            s.delta = c.delta;
+            const std::vector<glm::vec4> reference = frame.run(s);
+            double sum = 0.0;
+            for (const glm::vec4& v : reference) {
+                ASSERT_TRUE(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)) << scene << ", " << c.name;
+                sum += double(v.x) + v.y + v.z;
+            }
+            EXPECT_GT(sum, 0.0) << scene << ", " << c.name << ": nothing lit, nothing compared";
+            for (slc::Method method : {slc::Method::Tiled, slc::Method::Splat, slc::Method::Clustered})
+                for (slc::Bound bound : {slc::Bound::Sphere, slc::Bound::TightSphere, slc::Bound::Ellipsoid}) {
+                    s.method = method;
+                    s.bound = bound;
+                    const std::vector<glm::vec4> image = frame.run(s);
+                    int differing = 0;
+                    for (std::size_t i = 0; i < image.size(); ++i)
+                        differing += std::memcmp(&image[i], &reference[i], sizeof(glm::vec3)) != 0 ? 1 : 0;
+                    EXPECT_EQ(differing, 0) << scene << ", " << c.name << ": " << slc::toString(method) << " "
+                                            << slc::toString(bound) << " differs from nocull in " << differing << " pixels";
+                }
+        }
 }
 
 }  // namespace

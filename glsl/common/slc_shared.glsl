@@ -68,7 +68,8 @@ const int SLC_UNIT_DEPTH = 4;              // slcDepth
 const int SLC_UNIT_RSM0 = 5;               // FrameInputs::rsm[0..3] at units 5..8
 const int SLC_UNIT_PASS_INPUT = 9;         // the filter's input E, the raster methods' sub-image array
 
-// Vertex attributes: the raster methods' proxy mesh position (slc_proxy.vert).
+// Vertex attributes: the raster methods' proxy mesh (slc_proxy.vert): xyz = position, w = 0 on the proxy,
+// 1 on the corners of its screen quad (see SLC_PROXY_MAX_NDC).
 const int SLC_LOCATION_PROXY_POSITION = 0;
 
 // Light types of FrameInputs::light (slc::LightType has the same values).
@@ -494,6 +495,53 @@ SLC_FN vec3 slcProxyVertex(SlcVpl v, int bound, vec3 unitProxyVertex) {
     vec3 w = vec3(v.axisB);
     float a = v.centerExtent.w, b = v.axisB.w;
     return vec3(v.centerExtent) + b * p + (a - b) * dot(w, p) * w;
+}
+
+// Where a proxy would project past |NDC| = SLC_PROXY_MAX_NDC (or reach the eye plane), float clipping of
+// its triangles loses whole pixels (1e8-unit vertices at a 1e-6° field of view): `splat` then draws a screen
+// quad for that VPL and tests the receiver against the bound exactly; `clustered` rasterizes the whole
+// cluster grid for that triangle and clips it exactly per tile.
+const float SLC_PROXY_MAX_NDC = 256.0f;
+
+// Whether the proxy of `v` (the bound's enclosing sphere scaled by proxyRadius, the mesh's circumradius)
+// may project past SLC_PROXY_MAX_NDC under clip = classProj · view: per clip row, the sphere spans
+// row·c ± R·|row.xyz|.
+SLC_FN bool slcProxyNeedsScreenQuad(SlcVpl v, int bound, mat4 view, mat4 classProj, float proxyRadius) {
+    vec3 centre = vec3(v.centerExtent);
+    float radius = v.centerExtent.w;
+    if (uint(v.positionKind.w) == SLC_KIND_GLOSSY && bound == SLC_BOUND_SPHERE) {
+        centre = vec3(v.positionKind);
+        radius = v.fluxRange.w / v.albedoAlpha.w;
+    }
+    vec4 c = view * vec4(centre, 1.0f);
+    float r = radius * (1.0f + SLC_BOUND_MARGIN) * proxyRadius;
+    vec4 rowX = vec4(classProj[0][0], classProj[1][0], classProj[2][0], classProj[3][0]);
+    vec4 rowY = vec4(classProj[0][1], classProj[1][1], classProj[2][1], classProj[3][1]);
+    vec4 rowW = vec4(classProj[0][3], classProj[1][3], classProj[2][3], classProj[3][3]);
+    float w = dot(rowW, c), spreadW = r * length(vec3(rowW));
+    if (!(w - spreadW > 0.0f)) return true;  // reaches the eye plane (or NaN)
+    float x = abs(dot(rowX, c)) + r * length(vec3(rowX));
+    float y = abs(dot(rowY, c)) + r * length(vec3(rowY));
+    return max(x, y) > SLC_PROXY_MAX_NDC * (w - spreadW);
+}
+
+// Whether world point x lies in the VPL's bound (inflated by SLC_BOUND_MARGIN), tested in the bound's own
+// frame: the exact test `splat` uses where it draws a screen quad instead of the proxy.
+SLC_FN bool slcInsideBound(SlcVpl v, int bound, vec3 x) {
+    float m = 1.0f + SLC_BOUND_MARGIN;
+    if (uint(v.positionKind.w) != SLC_KIND_GLOSSY || bound == SLC_BOUND_TIGHT_SPHERE) {
+        vec3 d = x - vec3(v.centerExtent);
+        return dot(d, d) <= v.centerExtent.w * v.centerExtent.w * m * m;
+    }
+    if (bound == SLC_BOUND_SPHERE) {
+        vec3 d = x - vec3(v.positionKind);
+        float radius = v.fluxRange.w / v.albedoAlpha.w;
+        return dot(d, d) <= radius * radius * m * m;
+    }
+    vec3 d = x - vec3(v.centerExtent);
+    float along = dot(d, vec3(v.axisB)) / v.centerExtent.w;
+    vec3 across = (d - dot(d, vec3(v.axisB)) * vec3(v.axisB)) / v.axisB.w;
+    return along * along + dot(across, across) <= m * m;
 }
 
 // `clustered` depth slices: `slices` slices spaced logarithmically from view depth `nearDepth`, with

@@ -27,11 +27,21 @@ flat out vec3 triangleView[3];
 flat out vec4 triangleBox;     // NDC AABB (min.xy, max.xy) grown by half a cell
 flat out uint triangleFront;   // faces the eye
 
+// The largest |component| of three vectors, at least `floor`: dividing by it keeps squares and cross
+// products of bounds up to 1e14 units (r/α at the range clamp) far from float overflow.
+float largest(vec3 a, vec3 b, vec3 c, float floor) {
+    vec3 m = max(abs(a), max(abs(b), abs(c)));
+    return max(max(m.x, m.y), max(m.z, floor));
+}
+
 void emitCommon() {
     triangleVpl = vplIndex[0];
     for (int i = 0; i < 3; ++i) triangleView[i] = viewPosition[i];
-    vec3 n = cross(viewPosition[1] - viewPosition[0], viewPosition[2] - viewPosition[0]);
-    triangleFront = dot(n, -viewPosition[0]) > 0.0 ? 1u : 0u;
+    // Orientation in scaled coordinates (a positive scale keeps its sign): unscaled, the triple product of
+    // a 1e14-unit proxy is ~1e42, overflows, and turned front faces into back faces.
+    float s = 1.0 / largest(viewPosition[0], viewPosition[1], viewPosition[2], 1e-30);
+    vec3 v0 = viewPosition[0] * s, v1 = viewPosition[1] * s, v2 = viewPosition[2] * s;
+    triangleFront = dot(cross(v1 - v0, v2 - v0), -v0) > 0.0 ? 1u : 0u;
 }
 
 void main() {
@@ -49,14 +59,34 @@ void main() {
         return;
     }
     vec2 ndc[3] = vec2[3](c[0].xy / c[0].w, c[1].xy / c[1].w, c[2].xy / c[2].w);
-    vec4 box = vec4(min(ndc[0], min(ndc[1], ndc[2])) - halfPixel, max(ndc[0], max(ndc[1], ndc[2])) + halfPixel);
+    // The box only discards cells and bounds the sliver quad: clamped to the grid's [-1, 1] and a margin it
+    // discards the same cells, and the quad stays small enough to rasterize exactly.
+    vec4 box = clamp(vec4(min(ndc[0], min(ndc[1], ndc[2])) - halfPixel, max(ndc[0], max(ndc[1], ndc[2])) + halfPixel),
+                     vec4(-2.0), vec4(2.0));
+    // Past SLC_PROXY_MAX_NDC float clipping of the triangle loses cells: rasterize the whole grid (within
+    // the box) and let the fragment stage clip the triangle exactly per tile.
+    float reach = max(max(max(abs(ndc[0].x), abs(ndc[0].y)), max(abs(ndc[1].x), abs(ndc[1].y))),
+                      max(abs(ndc[2].x), abs(ndc[2].y)));
+    if (!(reach <= SLC_PROXY_MAX_NDC)) {
+        const vec2 corners[4] = vec2[4](vec2(-1, -1), vec2(1, -1), vec2(-1, 1), vec2(1, 1));
+        for (int i = 0; i < 4; ++i) {
+            emitCommon();
+            triangleBox = box;
+            gl_Position = vec4(corners[i], 0.0, 1.0);
+            EmitVertex();
+        }
+        EndPrimitive();
+        return;
+    }
 #if SLC_CONSERVATIVE_GS
     // Slivers (thinner than 1 % of a cell): the sign of their area is not reliable in float, so the pushed
     // edges could move inwards. Their grown AABB is conservative and the fragment stage clips exactly.
-    vec2 e01 = ndc[1] - ndc[0], e02 = ndc[2] - ndc[0], e12 = ndc[2] - ndc[1];
+    // In NDC scaled by its largest coordinate k ≥ 1 (off-screen vertices reach 1e28): area·k² < 0.01·h·length·k.
+    float k = largest(vec3(ndc[0], 0.0), vec3(ndc[1], 0.0), vec3(ndc[2], 0.0), 1.0);
+    vec2 e01 = (ndc[1] - ndc[0]) / k, e02 = (ndc[2] - ndc[0]) / k, e12 = (ndc[2] - ndc[1]) / k;
     float longest = sqrt(max(dot(e01, e01), max(dot(e02, e02), dot(e12, e12))));
     float twiceArea = abs(e01.x * e02.y - e01.y * e02.x);
-    if (twiceArea < 0.01 * min(halfPixel.x, halfPixel.y) * longest) {
+    if (twiceArea * k < 0.01 * min(halfPixel.x, halfPixel.y) * longest) {
         const vec2 corners[4] = vec2[4](vec2(0, 0), vec2(1, 0), vec2(0, 1), vec2(1, 1));
         for (int i = 0; i < 4; ++i) {
             emitCommon();
@@ -67,7 +97,10 @@ void main() {
         EndPrimitive();
         return;
     }
-    vec3 p[3] = vec3[3](c[0].xyw, c[1].xyw, c[2].xyw);
+    // Homogeneous (x, y, w) scaled per vertex to at most 1 (w > 0, so the projected triangle is the same):
+    // the edge planes and their intersections then stay far from float overflow.
+    vec3 p[3];
+    for (int i = 0; i < 3; ++i) p[i] = c[i].xyw / largest(c[i].xyw, c[i].xyw, c[i].xyw, 1e-30);
     vec3 e[3];
     for (int i = 0; i < 3; ++i) e[i] = cross(p[i], p[(i + 1) % 3]);
     // Orient the edge planes so that the triangle is on their positive side.

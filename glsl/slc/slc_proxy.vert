@@ -4,7 +4,13 @@
 #include "common/slc_shared.glsl"
 #include "slc/slc_buffers.glsl"
 
-layout(location = SLC_LOCATION_PROXY_POSITION) in vec3 inPosition;   // a proxy-mesh vertex, already scaled to enclose the unit sphere
+#ifndef SLC_SCREEN_QUAD
+#define SLC_SCREEN_QUAD 0
+#endif
+
+// A proxy-mesh vertex, already scaled to enclose the unit sphere (w = 0), or a corner of the screen quad
+// (w = 1, xy = NDC corner), drawn only with SLC_SCREEN_QUAD (splat).
+layout(location = SLC_LOCATION_PROXY_POSITION) in vec4 inPosition;
 
 uniform mat4 classProj;    // projection with the class's sub-pixel offset onto its sub-image (or cluster grid)
 uniform uint vplBase;      // first VPL of this draw in the VPL buffer
@@ -13,21 +19,42 @@ uniform uint classIndex;   // the class drawn: instances at or beyond its live c
 uniform uint kind;
 uniform uint chunkStart;   // class-local index of instance 0
 
+#if SLC_SCREEN_QUAD
+uniform float proxyRadius; // the proxy mesh's circumradius (its vertices' distance from the centre)
+flat out uint screenQuad;  // 1: this VPL is drawn as a screen quad, the fragment tests the bound exactly
+#endif
+
 flat out uint vplIndex;    // relative to vplBase
 out vec3 viewPosition;
+
+void collapse() {          // zero-area triangles: no fragment, and the conservative stage drops them
+    viewPosition = vec3(0.0, 0.0, -1.0);
+    gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
+}
 
 void main() {
     vplIndex = uint(gl_InstanceID);
     SlcClassRange range = classRanges[classIndex];
     uint live = kind == SLC_KIND_GLOSSY ? range.liveGlossy : range.liveDiffuse;
     if (chunkStart + uint(gl_InstanceID) >= live) {
-        // Zero-area triangles: no fragment, and the conservative stage drops them as degenerate.
-        viewPosition = vec3(0.0, 0.0, -1.0);
-        gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
+        collapse();
         return;
     }
     SlcVpl v = vpls[vplBase + uint(gl_InstanceID)];
-    vec3 world = slcProxyVertex(v, bound, inPosition);
+#if SLC_SCREEN_QUAD
+    // Either the proxy or the quad of each VPL: the same decision at every vertex of the instance.
+    screenQuad = slcProxyNeedsScreenQuad(v, bound, slcFrame.view, classProj, proxyRadius) ? 1u : 0u;
+    if ((inPosition.w != 0.0) != (screenQuad != 0u)) {
+        collapse();
+        return;
+    }
+    if (screenQuad != 0u) {
+        viewPosition = vec3(0.0, 0.0, -1.0);
+        gl_Position = vec4(inPosition.xy, 0.0, 1.0);
+        return;
+    }
+#endif
+    vec3 world = slcProxyVertex(v, bound, inPosition.xyz);
     vec4 viewSpace = slcFrame.view * vec4(world, 1.0);
     viewPosition = viewSpace.xyz;
     gl_Position = classProj * viewSpace;

@@ -14,9 +14,11 @@
 
 uniform uint vplBase;
 uniform ivec2 classOffset;   // (s_x, s_y)
+uniform int bound;           // SLC_BOUND_* (shared with slc_proxy.vert)
 uniform uint kind;
 
 flat in uint vplIndex;
+flat in uint screenQuad;   // slc_proxy.vert with SLC_SCREEN_QUAD
 in vec3 viewPosition;
 layout(location = 0) out vec4 outIrradiance;
 
@@ -25,10 +27,16 @@ void main() {
     if (any(greaterThanEqual(pixel, slcSize))) discard;
     SlcSurface surface = slcDecodeSurface(pixel);
     if (!surface.valid) discard;
-    float receiverDepth = -(slcFrame.view * vec4(surface.position, 1.0)).z;
-    // Relative slack 1e-4 so that a receiver on the back face itself is kept.
-    if (-viewPosition.z < receiverDepth * (1.0 - 1e-4)) discard;
-    SlcEvaluation e = slcEvaluateVpl(vpls[vplBase + vplIndex], surface.position, surface.normal, slcFrame.delta, true);
+    SlcVpl v = vpls[vplBase + vplIndex];
+    if (screenQuad != 0u) {
+        // A proxy too large on screen to rasterize exactly: the receiver is tested against the bound itself.
+        if (!slcInsideBound(v, bound, surface.position)) discard;
+    } else {
+        float receiverDepth = -(slcFrame.view * vec4(surface.position, 1.0)).z;
+        // Relative slack 1e-4 so that a receiver on the back face itself is kept.
+        if (-viewPosition.z < receiverDepth * (1.0 - 1e-4)) discard;
+    }
+    SlcEvaluation e = slcEvaluateVpl(v, surface.position, surface.normal, slcFrame.delta, true);
 #if SLC_COUNTERS
     uint index = uint(pixel.y * slcSize.x + pixel.x) * SLC_COUNTERS_PER_PIXEL + (kind == SLC_KIND_GLOSSY ? 0u : 2u);
     atomicAdd(counters[index], 1u);

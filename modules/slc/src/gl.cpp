@@ -157,6 +157,7 @@ GLint Program::requireUniform(const char* name) const {
 
 template <> void Uniform<GLint>::set(const GLint& value) const { glProgramUniform1i(mProgram, mLocation, value); }
 template <> void Uniform<GLuint>::set(const GLuint& value) const { glProgramUniform1ui(mProgram, mLocation, value); }
+template <> void Uniform<float>::set(const float& value) const { glProgramUniform1f(mProgram, mLocation, value); }
 template <> void Uniform<bool>::set(const bool& value) const { glProgramUniform1i(mProgram, mLocation, value ? 1 : 0); }
 template <> void Uniform<glm::ivec2>::set(const glm::ivec2& value) const {
     glProgramUniform2i(mProgram, mLocation, value.x, value.y);

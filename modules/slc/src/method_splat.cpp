@@ -17,7 +17,9 @@ namespace slc::detail {
 namespace {
 
 ProgramDesc splatProgram(bool counters) {
-    return ProgramDesc::rasterStages("slc/slc_proxy.vert", "slc/slc_splat.frag", "splat").define("SLC_COUNTERS", counters);
+    return ProgramDesc::rasterStages("slc/slc_proxy.vert", "slc/slc_splat.frag", "splat")
+        .define("SLC_COUNTERS", counters)
+        .define("SLC_SCREEN_QUAD", 1);
 }
 ProgramDesc mergeProgram(bool counters) {
     return ProgramDesc::computeStage("slc/slc_merge.comp", "merge sub-images").define("SLC_COUNTERS", counters);
@@ -26,13 +28,15 @@ ProgramDesc mergeProgram(bool counters) {
 struct SplatShader {
     explicit SplatShader(const gl::Program& p)
         : id(p.id()), classProj(p, "classProj"), classOffset(p, "classOffset"), classIndex(p, "classIndex"),
-          kind(p, "kind"), vplBase(p, "vplBase"), bound(p, "bound"), chunkStart(p, "chunkStart") {}
+          kind(p, "kind"), vplBase(p, "vplBase"), bound(p, "bound"), chunkStart(p, "chunkStart"),
+          proxyRadius(p, "proxyRadius") {}
     GLuint id;
     gl::Uniform<glm::mat4> classProj;
     gl::Uniform<glm::ivec2> classOffset;
     gl::Uniform<GLuint> classIndex, kind, vplBase;
     gl::Uniform<GLint> bound;
     gl::Uniform<GLuint> chunkStart;
+    gl::Uniform<float> proxyRadius;
 };
 
 class SplatTechnique final : public Technique {
@@ -60,6 +64,7 @@ public:
             frame.bindSurface();
             shader.bound.set(boundMode(s.bound));
             shader.chunkStart.set(0u);
+            shader.proxyRadius.set(frame.proxy.circumradius());
             frame.proxy.begin(mFbo.id(), sub);
             glEnable(GL_CULL_FACE);
             glCullFace(GL_FRONT);
@@ -80,7 +85,7 @@ public:
                     shader.kind.set(kind);
                     shader.vplBase.set((kind == shared::SLC_KIND_GLOSSY ? frame.vpls.glossyBase() : 0u) +
                                        ranges[std::size_t(c)].first);
-                    frame.proxy.draw(GLsizei(ranges[std::size_t(c)].count));
+                    frame.proxy.draw(GLsizei(ranges[std::size_t(c)].count), ProxyMesh::Quad::With);
                 }
             }
             glDisable(GL_BLEND);

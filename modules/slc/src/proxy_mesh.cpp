@@ -38,17 +38,25 @@ ProxyMesh::ProxyMesh(const std::string& label) {
         const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
         inradius = std::min(inradius, glm::dot(n, a));
     }
-    for (glm::vec3& p : v) p /= inradius;
-    mIndexCount = GLsizei(subdivided.size());
+    std::vector<glm::vec4> vertices;
+    for (const glm::vec3& p : v) vertices.emplace_back(p / inradius, 0.0f);
+    // The screen quad: NDC corners in two triangles that wind clockwise as seen, like a proxy's back
+    // faces, since splat culls front faces.
+    const std::uint32_t q = std::uint32_t(vertices.size());
+    for (const glm::vec2 corner : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)})
+        vertices.emplace_back(corner, 0.0f, 1.0f);
+    mProxyIndexCount = GLsizei(subdivided.size());
+    subdivided.insert(subdivided.end(), {q, q + 2, q + 1, q, q + 3, q + 2});
+    mQuadIndexCount = GLsizei(subdivided.size()) - mProxyIndexCount;
     mInradius = inradius;
-    mVertices = gl::Buffer(label + "/proxy vertices", v.size() * sizeof(glm::vec3), v.data(), 0);
+    mVertices = gl::Buffer(label + "/proxy vertices", vertices.size() * sizeof(glm::vec4), vertices.data(), 0);
     mIndices = gl::Buffer(label + "/proxy indices", subdivided.size() * sizeof(std::uint32_t), subdivided.data(), 0);
     mVao = gl::VertexArray(label + "/proxy mesh");
     const GLuint position = GLuint(shared::SLC_LOCATION_PROXY_POSITION);
-    glVertexArrayVertexBuffer(mVao.id(), 0, mVertices.id(), 0, sizeof(glm::vec3));
+    glVertexArrayVertexBuffer(mVao.id(), 0, mVertices.id(), 0, sizeof(glm::vec4));
     glVertexArrayElementBuffer(mVao.id(), mIndices.id());
     glEnableVertexArrayAttrib(mVao.id(), position);
-    glVertexArrayAttribFormat(mVao.id(), position, 3, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribFormat(mVao.id(), position, 4, GL_FLOAT, GL_FALSE, 0);
     glVertexArrayAttribBinding(mVao.id(), position, 0);
 }
 
@@ -66,8 +74,9 @@ void ProxyMesh::end() const {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-void ProxyMesh::draw(GLsizei instances) const {
-    glDrawElementsInstanced(GL_TRIANGLES, mIndexCount, GL_UNSIGNED_INT, nullptr, instances);
+void ProxyMesh::draw(GLsizei instances, Quad quad) const {
+    const GLsizei count = mProxyIndexCount + (quad == Quad::With ? mQuadIndexCount : 0);
+    glDrawElementsInstanced(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr, instances);
 }
 
 glm::mat4 classProjection(const glm::mat4& proj, glm::ivec2 frameSize, int k, int sx, int sy, glm::ivec2 grid,

@@ -1,8 +1,12 @@
 // The raster methods' proxy: one mesh that encloses the unit sphere, drawn instanced (one instance per VPL)
 // and mapped onto each VPL's bound in slc_proxy.vert (slcProxyVertex of the shared header).
 //
-//   proxy vertices vec3[42]   an icosahedron subdivided once, on the unit sphere, scaled by 1/inradius
-//   proxy indices  uint[240]  80 faces, counter-clockwise seen from outside
+//   proxy vertices vec4[42+4]  an icosahedron subdivided once, on the unit sphere, scaled by 1/inradius
+//                              (w = 0), then the 4 NDC corners of the screen quad (w = 1)
+//   proxy indices  uint[240+6] 80 faces, counter-clockwise seen from outside, then the quad's 2 triangles
+//
+// `splat` draws both (each VPL keeps its proxy or its quad, see SLC_PROXY_MAX_NDC); `clustered` draws
+// the proxy alone.
 //
 // Made once per context; the proxy passes bind its vertex array and restore nothing else (see slc.h).
 #pragma once
@@ -17,21 +21,23 @@ namespace slc::detail {
 class ProxyMesh {
 public:
     explicit ProxyMesh(const std::string& label);
-    GLsizei indexCount() const { return mIndexCount; }
     float inradius() const { return mInradius; }
+    // The proxy's circumradius: its vertices lie at 1/inradius from the centre.
+    float circumradius() const { return 1.0f / mInradius; }
 
     // State shared by the proxy draws: framebuffer `fbo` at `size`, no depth test or scissor (empty space is
     // rejected in the fragment stage), depth clamp so proxies beyond the far plane still rasterize, the proxy
     // mesh bound. end() leaves depth clamp off and framebuffer 0 bound.
     void begin(GLuint fbo, glm::ivec2 size) const;
     void end() const;
-    // Draws `instances` proxies (instance i = VPL i of the draw).
-    void draw(GLsizei instances) const;
+    // Draws `instances` proxies (instance i = VPL i of the draw), with the screen quad or without it.
+    enum class Quad { Without, With };
+    void draw(GLsizei instances, Quad quad) const;
 
 private:
     gl::Buffer mVertices, mIndices;
     gl::VertexArray mVao;
-    GLsizei mIndexCount = 0;
+    GLsizei mProxyIndexCount = 0, mQuadIndexCount = 0;
     float mInradius = 1.0f;
 };
 

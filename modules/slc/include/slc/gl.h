@@ -159,6 +159,7 @@ private:
 template <> void Uniform<GLint>::set(const GLint& value) const;
 template <> void Uniform<GLuint>::set(const GLuint& value) const;
 template <> void Uniform<bool>::set(const bool& value) const;
+template <> void Uniform<float>::set(const float& value) const;
 template <> void Uniform<glm::ivec2>::set(const glm::ivec2& value) const;
 template <> void Uniform<glm::mat4>::set(const glm::mat4& value) const;
 
