@@ -11,6 +11,7 @@ SLC_PACKAGES=(
   libglm-dev libgl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev
   libglfw3-dev libopenexr-dev libtinygltf-dev libstb-dev nlohmann-json3-dev libimgui-dev
   libgtest-dev libbenchmark-dev glslang-tools xvfb xauth
+  clang libclang-rt-14-dev
 )
 
 slc_missing_packages() {

@@ -499,6 +499,9 @@ private:
             out.name = mesh.name.empty() ? what : mesh.name;
             if (prim.material >= int(mModel.materials.size())) fail(what + ": material " + std::to_string(prim.material) + " does not exist");
             out.material = prim.material >= 0 ? prim.material : defaultMaterial();
+            mVertices += count;
+            if (mVertices > kMaxSceneVertices)
+                fail(what + ": the scene has more than " + std::to_string(kMaxSceneVertices) + " vertices");
             out.vertices.resize(count);
             for (std::size_t i = 0; i < count; ++i) {
                 Vertex& v = out.vertices[i];
@@ -533,7 +536,12 @@ private:
                 if (++mTriangles > kMaxSceneTriangles)
                     fail(what + ": the scene has more than " + std::to_string(kMaxSceneTriangles) + " triangles");
             }
-            if (normals.empty()) flatNormals(out);
+            if (normals.empty()) {  // flat shading splits the vertices: one per triangle corner
+                mVertices += out.indices.size() - std::min(out.indices.size(), count);
+                if (mVertices > kMaxSceneVertices)
+                    fail(what + ": the scene has more than " + std::to_string(kMaxSceneVertices) + " vertices");
+                flatNormals(out);
+            }
             if (tangents.empty() && mScene.materials[std::size_t(out.material)].normalTexture.texture >= 0) generateTangents(out);
             mScene.meshes.push_back(std::move(out));
         }
@@ -681,7 +689,7 @@ private:
     int mDefaultMaterial = -1;
     bool mCamera = false, mLight = false;
     glm::dmat4 mCameraNode{1.0}, mLightNode{1.0};
-    std::size_t mInstances = 0, mTriangles = 0;
+    std::size_t mInstances = 0, mTriangles = 0, mVertices = 0;
     int mCameraIndex = -1, mLightIndex = -1;
 };
 

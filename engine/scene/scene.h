@@ -118,8 +118,9 @@ struct Scene {
 Scene makeBuiltinScene(const std::string& name);
 // Limits of the glTF loader. A file past one is an error naming the element, never a crash or an
 // out-of-memory: the loader trusts nothing in a file before it is checked.
-constexpr std::size_t kMaxAccessorElements = std::size_t(1) << 26;   // elements of one accessor (64 Mi)
-constexpr std::size_t kMaxSceneTriangles = std::size_t(1) << 24;     // triangles of all mesh instances (16 Mi)
+constexpr std::size_t kMaxAccessorElements = std::size_t(1) << 24;   // elements of one accessor (16 Mi)
+constexpr std::size_t kMaxSceneTriangles = std::size_t(1) << 23;     // triangles of all mesh instances (8 Mi)
+constexpr std::size_t kMaxSceneVertices = std::size_t(1) << 24;      // vertices of all mesh instances (16 Mi, 768 MiB)
 constexpr std::size_t kMaxMeshInstances = std::size_t(1) << 16;      // nodes with a mesh, all scenes' trees
 constexpr int kMaxTextureSize = 16384;       // texels per side: GL 4.5's smallest GL_MAX_TEXTURE_SIZE
 // Every colour, factor, intensity and product of them (colour × intensity, emissive × strength) must be
