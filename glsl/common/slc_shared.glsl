@@ -525,22 +525,28 @@ SLC_FN bool slcProxyNeedsScreenQuad(SlcVpl v, int bound, mat4 view, mat4 classPr
     return max(x, y) > SLC_PROXY_MAX_NDC * (w - spreadW);
 }
 
-// Whether world point x lies in the VPL's bound (inflated by SLC_BOUND_MARGIN), tested in the bound's own
-// frame: the exact test `splat` uses where it draws a screen quad instead of the proxy.
+// Whether world point x lies in the VPL's bound (inflated by SLC_BOUND_MARGIN): the exact test `splat` uses
+// where it draws a screen quad instead of the proxy. Computed from d = x − x_v, as slcEvaluateVpl computes
+// it, and the centre's offset from the VPL, never from the stored world-space centre, whose absolute
+// rounding (an ulp of |C|) the relative margin could not cover far from the origin.
 SLC_FN bool slcInsideBound(SlcVpl v, int bound, vec3 x) {
     float m = 1.0f + SLC_BOUND_MARGIN;
-    if (uint(v.positionKind.w) != SLC_KIND_GLOSSY || bound == SLC_BOUND_TIGHT_SPHERE) {
-        vec3 d = x - vec3(v.centerExtent);
-        return dot(d, d) <= v.centerExtent.w * v.centerExtent.w * m * m;
+    precise vec3 d = x - vec3(v.positionKind);
+    float range = v.fluxRange.w;
+    if (uint(v.positionKind.w) != SLC_KIND_GLOSSY) {
+        vec3 q = d - vec3(v.normalSite) * (SLC_DIFFUSE_CENTER_OFFSET * range);
+        return dot(q, q) <= v.centerExtent.w * v.centerExtent.w * m * m;
     }
+    float alpha = v.albedoAlpha.w;
     if (bound == SLC_BOUND_SPHERE) {
-        vec3 d = x - vec3(v.positionKind);
-        float radius = v.fluxRange.w / v.albedoAlpha.w;
+        float radius = range / alpha;
         return dot(d, d) <= radius * radius * m * m;
     }
-    vec3 d = x - vec3(v.centerExtent);
-    float along = dot(d, vec3(v.axisB)) / v.centerExtent.w;
-    vec3 across = (d - dot(d, vec3(v.axisB)) * vec3(v.axisB)) / v.axisB.w;
+    vec3 axis = vec3(v.axisB);
+    vec3 q = d - axis * (range * (1.0f - alpha * alpha) / (2.0f * alpha));
+    if (bound == SLC_BOUND_TIGHT_SPHERE) return dot(q, q) <= v.centerExtent.w * v.centerExtent.w * m * m;
+    float along = dot(q, axis) / v.centerExtent.w;
+    vec3 across = (q - dot(q, axis) * axis) / v.axisB.w;
     return along * along + dot(across, across) <= m * m;
 }
 
