@@ -45,13 +45,11 @@ ProgramDesc shadeProgram(bool counters) {
 
 struct AssignShader {
     explicit AssignShader(const gl::Program& p)
-        : id(p.id()), classProj(p, "classProj"), inverseClassProj(p, "inverseClassProj"), bound(p, "bound"),
-          classIndex(p, "classIndex"), entryBase(p, "entryBase"), vplBase(p, "vplBase"), kind(p, "kind"),
-          chunkStart(p, "chunkStart") {}
+        : id(p.id()), proxy(p), inverseClassProj(p, "inverseClassProj"), entryBase(p, "entryBase") {}
     GLuint id;
-    gl::Uniform<glm::mat4> classProj, inverseClassProj;
-    gl::Uniform<GLint> bound;
-    gl::Uniform<GLuint> classIndex, entryBase, vplBase, kind, chunkStart;
+    ProxyUniforms proxy;
+    gl::Uniform<glm::mat4> inverseClassProj;
+    gl::Uniform<GLuint> entryBase;
 };
 struct ScanShader {
     explicit ScanShader(const gl::Program& p) : id(p.id()), clusterCount(p, "clusterCount") {}
@@ -181,9 +179,9 @@ private:
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_TILE_LISTS, mEntries.id());
         const AssignShader& shader = mAssign.get(frame.programs, assignProgram(emulate, false));
         glUseProgram(shader.id);
-        shader.bound.set(boundMode(s.bound));
-        shader.kind.set(kind);
-        shader.chunkStart.set(start);
+        shader.proxy.bound.set(boundMode(s.bound));
+        shader.proxy.kind.set(kind);
+        shader.proxy.chunkStart.set(start);
         if (!mFbo) mFbo = gl::Framebuffer(frame.name("cluster grid (no attachments)"));
         glNamedFramebufferParameteri(mFbo.id(), GL_FRAMEBUFFER_DEFAULT_WIDTH, grid.x);
         glNamedFramebufferParameteri(mFbo.id(), GL_FRAMEBUFFER_DEFAULT_HEIGHT, grid.y);
@@ -196,11 +194,11 @@ private:
             const ClassSlots& slots = ranges[std::size_t(c)];
             if (start >= slots.count) continue;
             const glm::mat4 proj = classProjection(frame.inputs.proj, frame.inputs.size, k, c % k, c / k, grid, s.tile);
-            shader.classProj.set(proj);
+            shader.proxy.classProj.set(proj);
             shader.inverseClassProj.set(glm::inverse(proj));
-            shader.classIndex.set(GLuint(c));
+            shader.proxy.classIndex.set(GLuint(c));
             shader.entryBase.set(GLuint(std::size_t(c) * chunk * tiles));
-            shader.vplBase.set((kind == shared::SLC_KIND_GLOSSY ? frame.vpls.glossyBase() : 0u) + slots.first + start);
+            shader.proxy.vplBase.set((kind == shared::SLC_KIND_GLOSSY ? frame.vpls.glossyBase() : 0u) + slots.first + start);
             frame.proxy.draw(GLsizei(std::min(chunk, slots.count - start)), ProxyMesh::Quad::Without);
         }
         if (!emulate) glDisable(mEnv.hardwareConservative);

@@ -27,15 +27,10 @@ ProgramDesc mergeProgram(bool counters) {
 
 struct SplatShader {
     explicit SplatShader(const gl::Program& p)
-        : id(p.id()), classProj(p, "classProj"), classOffset(p, "classOffset"), classIndex(p, "classIndex"),
-          kind(p, "kind"), vplBase(p, "vplBase"), bound(p, "bound"), chunkStart(p, "chunkStart"),
-          proxyRadius(p, "proxyRadius") {}
+        : id(p.id()), proxy(p), classOffset(p, "classOffset"), proxyRadius(p, "proxyRadius") {}
     GLuint id;
-    gl::Uniform<glm::mat4> classProj;
+    ProxyUniforms proxy;
     gl::Uniform<glm::ivec2> classOffset;
-    gl::Uniform<GLuint> classIndex, kind, vplBase;
-    gl::Uniform<GLint> bound;
-    gl::Uniform<GLuint> chunkStart;
     gl::Uniform<float> proxyRadius;
 };
 
@@ -62,8 +57,8 @@ public:
             const SplatShader& shader = mSplat.get(frame.programs, splatProgram(s.counters));
             glUseProgram(shader.id);
             frame.bindSurface();
-            shader.bound.set(boundMode(s.bound));
-            shader.chunkStart.set(0u);
+            shader.proxy.bound.set(boundMode(s.bound));
+            shader.proxy.chunkStart.set(0u);
             shader.proxyRadius.set(frame.proxy.circumradius());
             frame.proxy.begin(mFbo.id(), sub);
             glEnable(GL_CULL_FACE);
@@ -77,13 +72,13 @@ public:
                 glNamedFramebufferTextureLayer(mFbo.id(), GL_COLOR_ATTACHMENT0, mSubImages.id(), 0, c);
                 glNamedFramebufferDrawBuffer(mFbo.id(), GL_COLOR_ATTACHMENT0);
                 glClearNamedFramebufferfv(mFbo.id(), GL_COLOR, 0, zero);
-                shader.classProj.set(classProjection(frame.inputs.proj, size, k, c % k, c / k, sub, 1));
+                shader.proxy.classProj.set(classProjection(frame.inputs.proj, size, k, c % k, c / k, sub, 1));
                 shader.classOffset.set({c % k, c / k});
-                shader.classIndex.set(GLuint(c));
+                shader.proxy.classIndex.set(GLuint(c));
                 for (std::uint32_t kind = 0; kind < 2; ++kind) {
                     if (!frame.shadesKind(kind)) continue;
-                    shader.kind.set(kind);
-                    shader.vplBase.set((kind == shared::SLC_KIND_GLOSSY ? frame.vpls.glossyBase() : 0u) +
+                    shader.proxy.kind.set(kind);
+                    shader.proxy.vplBase.set((kind == shared::SLC_KIND_GLOSSY ? frame.vpls.glossyBase() : 0u) +
                                        ranges[std::size_t(c)].first);
                     frame.proxy.draw(GLsizei(ranges[std::size_t(c)].count), ProxyMesh::Quad::With);
                 }
