@@ -402,4 +402,23 @@ TEST(GltfTest, SamplersAndImageSizesAreCheckedAtLoad) {
     expectFailure(path, "larger than");
 }
 
+// Found by the fuzzer: an emissive mesh scaled to 1e19 (area 1e38) gave its stand-in light a power past
+// int's range, converted to int for the log (undefined behaviour), and an intensity past the physical cap.
+TEST(GltfTest, StandInLightOfAHugeEmitterIsRefused) {
+    expectFailure(boxTextured("huge_emitter", [](nlohmann::json& j) {
+                      j["materials"][0]["emissiveFactor"] = {1, 1, 1};
+                      j["nodes"] = nlohmann::json::array({{{"mesh", 0}, {"scale", {1e19, 1e19, 1e19}}}});
+                      j["scenes"][0]["nodes"] = {0};
+                  }),
+                  "stand-in light");
+    // A large but physical one loads, with its power in the log.
+    const engine::Scene s = engine::loadGltf(boxTextured("big_emitter", [](nlohmann::json& j) {
+                                                 j["materials"][0]["emissiveFactor"] = {1, 1, 1};
+                                                 j["nodes"] = nlohmann::json::array({{{"mesh", 0}, {"scale", {1e6, 1e6, 1e6}}}});
+                                                 j["scenes"][0]["nodes"] = {0};
+                                             }).string());
+    EXPECT_EQ(s.light.type, engine::LightKind::Spot);
+    EXPECT_TRUE(std::isfinite(s.light.intensity));
+}
+
 }  // namespace

@@ -670,10 +670,12 @@ private:
             const float peak = std::max({m.emissive.x, m.emissive.y, m.emissive.z});
             out.color = m.emissive / peak;
             // The emitter's power π·L·A spread over the cone's solid angle 2π(1 − cos 80°).
-            out.intensity = float(bestPower / (2.0 * 3.14159265358979 * (1.0 - std::cos(double(out.outerAngle)))));
+            out.intensity = float(physical(bestPower / (2.0 * 3.14159265358979 * (1.0 - std::cos(double(out.outerAngle)))),
+                                           "the stand-in light of emissive mesh '" + emitter.name +
+                                               "' (its power pi·emission·area over an 80 degree cone)"));
             mScene.light = out;
-            mScene.log.push_back("light: no KHR_lights_punctual light; a spot light (80 degree cone, " +
-                                 std::to_string(int(bestPower)) + " W) in front of emissive mesh '" + emitter.name +
+            mScene.log.push_back("light: no KHR_lights_punctual light; a spot light (80 degree cone, " + number(bestPower) +
+                                 " W) in front of emissive mesh '" + emitter.name +
                                  "', which is kept out of the shadow map and the RSM");
             return;
         }

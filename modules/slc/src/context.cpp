@@ -3,6 +3,7 @@
 // (see technique.h for the frame's flow and how to add one).
 #include "filter.h"
 #include "proxy_mesh.h"
+#include "state_guard.h"
 #include "technique.h"
 #include "vpl_buffers.h"
 #include "vpl_generator.h"
@@ -53,8 +54,10 @@ std::string validate(const FrameInputs& in) {
 namespace detail {
 
 void FrameContext::bindSurface() const {
-    for (GLuint i = 0; i < 4; ++i) glBindTextureUnit(GLuint(shared::SLC_UNIT_GBUFFER0) + i, inputs.gbuffer[i]);
-    glBindTextureUnit(GLuint(shared::SLC_UNIT_DEPTH), inputs.depth);
+    // Unused entries (0) are skipped: glBindTextureUnit(unit, 0) would unbind every target of the unit.
+    for (GLuint i = 0; i < 4; ++i)
+        if (inputs.gbuffer[i]) glBindTextureUnit(GLuint(shared::SLC_UNIT_GBUFFER0) + i, inputs.gbuffer[i]);
+    if (inputs.depth) glBindTextureUnit(GLuint(shared::SLC_UNIT_DEPTH), inputs.depth);
 }
 
 void FrameContext::dispatchOverPixels() const {
@@ -175,6 +178,7 @@ public:
 
         const VplKey key{s.vplSites, s.interleave, s.vplSeed, s.seed, s.delta, includesGlossy(in.sceneVplKinds)};
         const bool reuse = s.freezeVpls && mFrameRendered && key == mVplKey;
+        const StateGuard hostState(mEnv.hardwareConservative);  // everything below is given back
         mVpls.ensure(s, key.glossy, in.size, mEnv.label);
         mUniforms = frameUniforms(s, in, mVpls);
         mFrameBlock.upload(&mUniforms, sizeof(mUniforms));

@@ -25,9 +25,10 @@ public:
     // The proxy's circumradius: its vertices lie at 1/inradius from the centre.
     float circumradius() const { return 1.0f / mInradius; }
 
-    // State shared by the proxy draws: framebuffer `fbo` at `size`, no depth test or scissor (empty space is
-    // rejected in the fragment stage), depth clamp so proxies beyond the far plane still rasterize, the proxy
-    // mesh bound. end() leaves depth clamp off and framebuffer 0 bound.
+    // State shared by the proxy draws: framebuffer `fbo` at `size`, no depth test, scissor or stencil test
+    // (empty space is rejected in the fragment stage), filled polygons, every colour channel written, depth
+    // clamp so proxies beyond the far plane still rasterize, the proxy mesh bound. end() leaves depth clamp
+    // off and framebuffer 0 bound; the frame's StateGuard gives the host its own state back.
     void begin(GLuint fbo, glm::ivec2 size) const;
     void end() const;
     // Draws `instances` proxies (instance i = VPL i of the draw), with the screen quad or without it.

@@ -10,11 +10,11 @@
 //
 // Receivers are diffuse: the radiance a user sees is (ρ/π)·E. VPL-to-receiver visibility is not evaluated.
 // Threading: every call must come from the thread whose GL context is current; several Contexts may
-// coexist (one per GL context, or several in one). GL state after render(): the bound program, storage
-// buffer bindings 0–8, uniform buffer binding 0, image unit 0, texture units 0–9 and the vertex array are
-// unspecified; the raster methods leave framebuffer 0 bound, the viewport changed, depth test, blending,
-// scissor test, depth clamp and conservative rasterization disabled, and splat leaves face culling
-// enabled with glCullFace(GL_FRONT), glFrontFace(GL_CCW) and glBlendFunc(GL_ONE, GL_ONE).
+// coexist (one per GL context, or several in one). GL state: render() gives back every piece of state its
+// passes touch, as the host left it (framebuffers, viewport, scissor box, program, vertex array, the
+// enables, cull/front face, polygon mode, blend equations and functions, colour mask, texture and sampler
+// bindings of units 0–9, image unit 0, storage bindings 0–8, uniform binding 0; the full list is in
+// src/state_guard.h), and samples the host's textures with sampler 0 whatever sampler the host bound.
 //
 // Description and settings structs follow one rule: zero means "use the default"; resolveDefaults says
 // which. Testing and debugging hooks (tile and cluster lists) live in <slc/debug.h>.

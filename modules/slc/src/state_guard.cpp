@@ -1,0 +1,120 @@
+#include "state_guard.h"
+
+#include <slc/shared.h>
+
+namespace slc::detail {
+
+namespace {
+constexpr GLuint kUnits = GLuint(shared::SLC_UNIT_PASS_INPUT) + 1;       // units 0 .. SLC_UNIT_PASS_INPUT
+constexpr GLuint kStorage = GLuint(shared::SLC_BINDING_CLUSTER_LISTS) + 1;  // bindings 0 .. the last one used
+
+GLboolean enabled(GLenum cap) { return glIsEnabled(cap); }
+void set(GLenum cap, GLboolean on) { on ? glEnable(cap) : glDisable(cap); }
+}  // namespace
+
+StateGuard::StateGuard(GLenum conservativeEnable) : mConservative(conservativeEnable) {
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &mDrawFramebuffer);
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &mReadFramebuffer);
+    glGetIntegerv(GL_VIEWPORT, mViewport);
+    glGetIntegerv(GL_SCISSOR_BOX, mScissor);
+    glGetIntegerv(GL_CURRENT_PROGRAM, &mProgram);
+    glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &mVertexArray);
+    glGetIntegerv(GL_ARRAY_BUFFER_BINDING, &mArrayBuffer);
+    glGetIntegerv(GL_ACTIVE_TEXTURE, &mActiveTexture);
+    glGetIntegerv(GL_SHADER_STORAGE_BUFFER_BINDING, &mStorageBuffer);
+    glGetIntegerv(GL_UNIFORM_BUFFER_BINDING, &mUniformBuffer);
+    mStencilTest = enabled(GL_STENCIL_TEST);
+    mRasterizerDiscard = enabled(GL_RASTERIZER_DISCARD);
+    glGetIntegerv(GL_POLYGON_MODE, mPolygonMode);
+    mDepthTest = enabled(GL_DEPTH_TEST);
+    mBlend = enabled(GL_BLEND);
+    mCullFace = enabled(GL_CULL_FACE);
+    mScissorTest = enabled(GL_SCISSOR_TEST);
+    mDepthClamp = enabled(GL_DEPTH_CLAMP);
+    if (mConservative) mConservativeEnabled = enabled(mConservative);
+    glGetBooleanv(GL_COLOR_WRITEMASK, mColorMask);
+    glGetIntegerv(GL_CULL_FACE_MODE, &mCullFaceMode);
+    glGetIntegerv(GL_FRONT_FACE, &mFrontFace);
+    glGetIntegerv(GL_BLEND_EQUATION_RGB, &mBlendEquation[0]);
+    glGetIntegerv(GL_BLEND_EQUATION_ALPHA, &mBlendEquation[1]);
+    glGetIntegerv(GL_BLEND_SRC_RGB, &mBlendFunc[0]);
+    glGetIntegerv(GL_BLEND_DST_RGB, &mBlendFunc[1]);
+    glGetIntegerv(GL_BLEND_SRC_ALPHA, &mBlendFunc[2]);
+    glGetIntegerv(GL_BLEND_DST_ALPHA, &mBlendFunc[3]);
+    mTextures2d.resize(kUnits);
+    mTexturesArray.resize(kUnits);
+    mSamplers.resize(kUnits);
+    for (GLuint unit = 0; unit < kUnits; ++unit) {
+        glActiveTexture(GL_TEXTURE0 + unit);
+        glGetIntegerv(GL_TEXTURE_BINDING_2D, &mTextures2d[unit]);
+        glGetIntegerv(GL_TEXTURE_BINDING_2D_ARRAY, &mTexturesArray[unit]);
+        glGetIntegerv(GL_SAMPLER_BINDING, &mSamplers[unit]);
+        glBindSampler(unit, 0);  // the module's textures sample with their own (single-level) parameters
+    }
+    const GLuint image = GLuint(shared::SLC_IMAGE_OUTPUT);
+    glGetIntegeri_v(GL_IMAGE_BINDING_NAME, image, &mImage.name);
+    glGetIntegeri_v(GL_IMAGE_BINDING_LEVEL, image, &mImage.level);
+    glGetIntegeri_v(GL_IMAGE_BINDING_LAYERED, image, &mImage.layered);
+    glGetIntegeri_v(GL_IMAGE_BINDING_LAYER, image, &mImage.layer);
+    glGetIntegeri_v(GL_IMAGE_BINDING_ACCESS, image, &mImage.access);
+    glGetIntegeri_v(GL_IMAGE_BINDING_FORMAT, image, &mImage.format);
+    auto indexed = [](GLenum binding, GLenum start, GLenum size, GLuint index) {
+        IndexedBuffer b;
+        GLint name = 0;
+        glGetIntegeri_v(binding, index, &name);
+        b.name = GLuint(name);
+        glGetInteger64i_v(start, index, &b.offset);
+        glGetInteger64i_v(size, index, &b.size);
+        return b;
+    };
+    for (GLuint i = 0; i < kStorage; ++i)
+        mStorage.push_back(indexed(GL_SHADER_STORAGE_BUFFER_BINDING, GL_SHADER_STORAGE_BUFFER_START,
+                                   GL_SHADER_STORAGE_BUFFER_SIZE, i));
+    mUniform = indexed(GL_UNIFORM_BUFFER_BINDING, GL_UNIFORM_BUFFER_START, GL_UNIFORM_BUFFER_SIZE,
+                       GLuint(shared::SLC_BINDING_FRAME));
+}
+
+StateGuard::~StateGuard() {
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(mDrawFramebuffer));
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(mReadFramebuffer));
+    glViewport(mViewport[0], mViewport[1], mViewport[2], mViewport[3]);
+    glScissor(mScissor[0], mScissor[1], mScissor[2], mScissor[3]);
+    glUseProgram(GLuint(mProgram));
+    glBindVertexArray(GLuint(mVertexArray));
+    glBindBuffer(GL_ARRAY_BUFFER, GLuint(mArrayBuffer));
+    set(GL_DEPTH_TEST, mDepthTest);
+    set(GL_BLEND, mBlend);
+    set(GL_CULL_FACE, mCullFace);
+    set(GL_SCISSOR_TEST, mScissorTest);
+    set(GL_STENCIL_TEST, mStencilTest);
+    set(GL_RASTERIZER_DISCARD, mRasterizerDiscard);
+    glPolygonMode(GL_FRONT_AND_BACK, GLenum(mPolygonMode[0]));
+    set(GL_DEPTH_CLAMP, mDepthClamp);
+    if (mConservative) set(mConservative, mConservativeEnabled);
+    glColorMask(mColorMask[0], mColorMask[1], mColorMask[2], mColorMask[3]);
+    glCullFace(GLenum(mCullFaceMode));
+    glFrontFace(GLenum(mFrontFace));
+    glBlendEquationSeparate(GLenum(mBlendEquation[0]), GLenum(mBlendEquation[1]));
+    glBlendFuncSeparate(GLenum(mBlendFunc[0]), GLenum(mBlendFunc[1]), GLenum(mBlendFunc[2]), GLenum(mBlendFunc[3]));
+    for (GLuint unit = 0; unit < kUnits; ++unit) {
+        glActiveTexture(GL_TEXTURE0 + unit);
+        glBindTexture(GL_TEXTURE_2D, GLuint(mTextures2d[unit]));
+        glBindTexture(GL_TEXTURE_2D_ARRAY, GLuint(mTexturesArray[unit]));
+        glBindSampler(unit, GLuint(mSamplers[unit]));
+    }
+    glActiveTexture(GLenum(mActiveTexture));
+    glBindImageTexture(GLuint(shared::SLC_IMAGE_OUTPUT), GLuint(mImage.name), mImage.level, GLboolean(mImage.layered),
+                       mImage.layer, GLenum(mImage.access), GLenum(mImage.format ? mImage.format : GL_R8));
+    auto restore = [](GLenum target, GLuint index, const IndexedBuffer& b) {
+        // A range of size 0 was bound whole (glBindBufferBase), or nothing was bound.
+        if (b.name != 0 && b.size > 0) glBindBufferRange(target, index, b.name, GLintptr(b.offset), GLsizeiptr(b.size));
+        else glBindBufferBase(target, index, b.name);
+    };
+    for (GLuint i = 0; i < kStorage; ++i) restore(GL_SHADER_STORAGE_BUFFER, i, mStorage[i]);
+    restore(GL_UNIFORM_BUFFER, GLuint(shared::SLC_BINDING_FRAME), mUniform);
+    // glBindBuffer{Base,Range} also set the generic bindings: those last.
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, GLuint(mStorageBuffer));
+    glBindBuffer(GL_UNIFORM_BUFFER, GLuint(mUniformBuffer));
+}
+
+}  // namespace slc::detail

@@ -1,0 +1,51 @@
+// The host's GL state, given back: Context::render backs up every piece of state the module's passes
+// touch and restores it when the frame ends (as Dear ImGui's OpenGL 3 back end does around its draws), so a
+// host that sets its viewport on resize and enables depth test once keeps rendering correctly.
+//
+// Backed up and restored: draw and read framebuffers, viewport, scissor box; the program, vertex array and
+// array buffer; depth test, blend, face culling, scissor test, stencil test, rasterizer discard, depth
+// clamp, the conservative-raster enable (where the driver has one); cull face, front face, polygon mode,
+// blend equations and functions, colour mask; the generic shader-storage and uniform buffer bindings;
+// the active texture unit and, on units 0 .. SLC_UNIT_PASS_INPUT, the 2D and 2D-array texture bindings and
+// the sampler objects; image unit SLC_IMAGE_OUTPUT; shader-storage bindings 0 .. SLC_BINDING_CLUSTER_LISTS
+// and uniform-buffer binding SLC_BINDING_FRAME (name, offset and size each).
+//
+// While the guard lives the module also binds sampler 0 on every unit it reads, so a host sampler with a
+// mipmap filter cannot make the module's single-level textures incomplete.
+#pragma once
+
+#include <slc/gl.h>
+
+#include <vector>
+
+namespace slc::detail {
+
+class StateGuard {
+public:
+    explicit StateGuard(GLenum conservativeEnable);
+    ~StateGuard();
+    StateGuard(const StateGuard&) = delete;
+    StateGuard& operator=(const StateGuard&) = delete;
+
+private:
+    struct IndexedBuffer {
+        GLuint name = 0;
+        GLint64 offset = 0, size = 0;
+    };
+    struct ImageUnit {
+        GLint name = 0, level = 0, layered = 0, layer = 0, access = 0, format = 0;
+    };
+    GLenum mConservative;
+    GLint mDrawFramebuffer = 0, mReadFramebuffer = 0, mViewport[4] = {}, mScissor[4] = {};
+    GLint mProgram = 0, mVertexArray = 0, mArrayBuffer = 0, mActiveTexture = 0, mStorageBuffer = 0, mUniformBuffer = 0;
+    GLboolean mDepthTest = GL_FALSE, mBlend = GL_FALSE, mCullFace = GL_FALSE, mScissorTest = GL_FALSE,
+              mStencilTest = GL_FALSE, mRasterizerDiscard = GL_FALSE, mDepthClamp = GL_FALSE,
+              mConservativeEnabled = GL_FALSE, mColorMask[4] = {};
+    GLint mCullFaceMode = 0, mFrontFace = 0, mPolygonMode[2] = {}, mBlendEquation[2] = {}, mBlendFunc[4] = {};
+    std::vector<GLint> mTextures2d, mTexturesArray, mSamplers;
+    ImageUnit mImage;
+    std::vector<IndexedBuffer> mStorage;
+    IndexedBuffer mUniform;
+};
+
+}  // namespace slc::detail

@@ -1,0 +1,157 @@
+// GL test of the module's state contract: render() gives the host every piece of state back. The host
+// binds non-default state everywhere the module works (framebuffer, viewport, scissor, program, vertex
+// array, enables, cull and blend state, polygon mode, colour mask, textures and mipmapping samplers on
+// units 0–9, image unit 0, storage bindings 0–8, uniform binding 0); a snapshot taken here, independently of
+// the module's own guard, must be equal after every method's frame, and E must be the image of a frame
+// rendered from default state (a host sampler with a mipmap filter used to make the module's textures
+// incomplete: E = 0 without an error).
+#include "hand_built_inputs.h"
+
+#include <slc/shared.h>
+
+#include <cstring>
+#include <map>
+
+namespace {
+
+using slctest::HandBuiltGLTest;
+using slctest::RsmTexel;
+class HostStateGLTest : public HandBuiltGLTest {};
+
+// Everything the contract in slc.h names, read back with plain glGet calls.
+std::vector<GLint64> snapshot() {
+    std::vector<GLint64> out;
+    auto ints = [&](GLenum name, int count) {
+        GLint v[4] = {};
+        glGetIntegerv(name, v);
+        out.insert(out.end(), v, v + count);
+    };
+    for (GLenum name : {GL_DRAW_FRAMEBUFFER_BINDING, GL_READ_FRAMEBUFFER_BINDING, GL_CURRENT_PROGRAM,
+                        GL_VERTEX_ARRAY_BINDING, GL_ELEMENT_ARRAY_BUFFER_BINDING, GL_ARRAY_BUFFER_BINDING,
+                        GL_ACTIVE_TEXTURE, GL_CULL_FACE_MODE, GL_FRONT_FACE, GL_BLEND_EQUATION_RGB,
+                        GL_BLEND_EQUATION_ALPHA, GL_BLEND_SRC_RGB, GL_BLEND_DST_RGB, GL_BLEND_SRC_ALPHA,
+                        GL_BLEND_DST_ALPHA, GL_DEPTH_FUNC, GL_SHADER_STORAGE_BUFFER_BINDING, GL_UNIFORM_BUFFER_BINDING})
+        ints(name, 1);
+    ints(GL_VIEWPORT, 4);
+    ints(GL_SCISSOR_BOX, 4);
+    ints(GL_POLYGON_MODE, 2);
+    for (GLenum cap : {GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_SCISSOR_TEST, GL_STENCIL_TEST, GL_DEPTH_CLAMP,
+                       GL_RASTERIZER_DISCARD})
+        out.push_back(glIsEnabled(cap));
+    GLboolean mask[4];
+    glGetBooleanv(GL_COLOR_WRITEMASK, mask);
+    out.insert(out.end(), mask, mask + 4);
+    GLint active = 0;
+    glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
+    for (GLuint unit = 0; unit <= GLuint(slc::shared::SLC_UNIT_PASS_INPUT); ++unit) {
+        glActiveTexture(GL_TEXTURE0 + unit);
+        ints(GL_TEXTURE_BINDING_2D, 1);
+        ints(GL_TEXTURE_BINDING_2D_ARRAY, 1);
+        ints(GL_SAMPLER_BINDING, 1);
+    }
+    glActiveTexture(GLenum(active));
+    for (GLenum name : {GL_IMAGE_BINDING_NAME, GL_IMAGE_BINDING_LEVEL, GL_IMAGE_BINDING_LAYERED, GL_IMAGE_BINDING_ACCESS,
+                        GL_IMAGE_BINDING_FORMAT}) {
+        GLint v = 0;
+        glGetIntegeri_v(name, GLuint(slc::shared::SLC_IMAGE_OUTPUT), &v);
+        out.push_back(v);
+    }
+    auto indexed = [&](GLenum binding, GLenum start, GLenum size, GLuint index) {
+        GLint name = 0;
+        GLint64 offset = 0, bytes = 0;
+        glGetIntegeri_v(binding, index, &name);
+        glGetInteger64i_v(start, index, &offset);
+        glGetInteger64i_v(size, index, &bytes);
+        out.insert(out.end(), {GLint64(name), offset, bytes});
+    };
+    for (GLuint i = 0; i <= GLuint(slc::shared::SLC_BINDING_CLUSTER_LISTS); ++i)
+        indexed(GL_SHADER_STORAGE_BUFFER_BINDING, GL_SHADER_STORAGE_BUFFER_START, GL_SHADER_STORAGE_BUFFER_SIZE, i);
+    indexed(GL_UNIFORM_BUFFER_BINDING, GL_UNIFORM_BUFFER_START, GL_UNIFORM_BUFFER_SIZE, GLuint(slc::shared::SLC_BINDING_FRAME));
+    return out;
+}
+
+TEST_F(HostStateGLTest, EveryMethodGivesTheHostItsStateBack) {
+    lookDownZ();
+    makeGbuffer(24, [&](int, int) { return windowDepthOf(4.0f); });
+    makeRsm(4, slctest::randomRsmTexels(3, 16));
+    slc::Settings s;
+    s.vplSites = 16;
+    s.interleave = 2;
+    s.tile = 4;
+    s.delta = 0.02f;
+    s.filter = false;
+
+    // E of each method from default state.
+    std::map<slc::Method, std::vector<glm::vec4>> clean;
+    for (slc::Method method : slc::allValues<slc::Method>()) {
+        s.method = method;
+        mSlc->render(inputs({0.1f, 0.2f, 1.0f}), s, mOut.id());
+        clean[method] = readOut();
+        int lit = 0;
+        for (const glm::vec4& e : clean[method]) lit += e.x > 0.0f ? 1 : 0;
+        ASSERT_GT(lit, 0) << slc::toString(method) << ": nothing lit, the image comparison would be empty";
+    }
+
+    // The host's state: its own objects everywhere, and nothing at a default.
+    slc::gl::Texture hostTexture("host texture", GL_RGBA8, 4, 4, 0, 3), hostColor("host colour", GL_RGBA8, 8, 8);
+    slc::gl::Texture hostArray("host array", GL_RGBA8, 4, 4, 2);
+    slc::gl::Framebuffer hostFbo("host framebuffer", {hostColor.id()}, 0);
+    slc::gl::Buffer hostBuffer("host buffer", 4096), hostIndices("host indices", 64);
+    slc::gl::VertexArray hostVao("host vertex array");
+    glVertexArrayElementBuffer(hostVao.id(), hostIndices.id());
+    GLuint sampler = 0;
+    glCreateSamplers(1, &sampler);
+    glSamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);  // the module's textures have 1 level
+    slc::ShaderLibrary library(slc::moduleShaderSources());
+    library.add("slc/host_surface_decode.glsl", slctest::kDecode);
+    const slc::gl::Program& hostProgram =
+        library.program(slc::ProgramDesc::computeStage("slc/slc_shade_direct.comp", "host program"));
+    glBindFramebuffer(GL_FRAMEBUFFER, hostFbo.id());
+    glViewport(3, 5, 7, 2);
+    glScissor(1, 2, 3, 4);
+    glUseProgram(hostProgram.id());
+    glBindVertexArray(hostVao.id());
+    glBindBuffer(GL_ARRAY_BUFFER, hostBuffer.id());
+    for (GLenum cap : {GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_SCISSOR_TEST, GL_STENCIL_TEST}) glEnable(cap);
+    glDepthFunc(GL_LEQUAL);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CW);
+    glBlendEquationSeparate(GL_FUNC_SUBTRACT, GL_MAX);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_DST_ALPHA);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE);
+    for (GLuint unit = 0; unit <= GLuint(slc::shared::SLC_UNIT_PASS_INPUT); ++unit) {
+        glActiveTexture(GL_TEXTURE0 + unit);
+        glBindTexture(GL_TEXTURE_2D, hostTexture.id());
+        glBindTexture(GL_TEXTURE_2D_ARRAY, hostArray.id());
+        glBindSampler(unit, sampler);
+    }
+    glActiveTexture(GL_TEXTURE3);
+    glBindImageTexture(GLuint(slc::shared::SLC_IMAGE_OUTPUT), hostColor.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA8);
+    for (GLuint i = 0; i <= GLuint(slc::shared::SLC_BINDING_CLUSTER_LISTS); ++i)
+        glBindBufferRange(GL_SHADER_STORAGE_BUFFER, i, hostBuffer.id(), GLintptr(256 * i), 256);
+    glBindBufferRange(GL_UNIFORM_BUFFER, GLuint(slc::shared::SLC_BINDING_FRAME), hostBuffer.id(), 512, 512);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, hostIndices.id());
+    glBindBuffer(GL_UNIFORM_BUFFER, hostIndices.id());
+
+    const std::vector<GLint64> before = snapshot();
+    for (slc::Method method : slc::allValues<slc::Method>()) {
+        s.method = method;
+        mSlc->render(inputs({0.1f, 0.2f, 1.0f}), s, mOut.id());
+        const std::vector<GLint64> after = snapshot();
+        ASSERT_EQ(after.size(), before.size());
+        for (std::size_t i = 0; i < before.size(); ++i)
+            EXPECT_EQ(after[i], before[i]) << slc::toString(method) << ": state entry " << i << " changed";
+        // readOut uses DSA and leaves the state alone; the image is the clean frame's, bit for bit.
+        const std::vector<glm::vec4> image = readOut();
+        EXPECT_EQ(std::memcmp(image.data(), clean[method].data(), image.size() * sizeof(glm::vec4)), 0)
+            << slc::toString(method) << ": the host's state changed the module's image";
+    }
+    glDeleteSamplers(1, &sampler);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    for (GLenum cap : {GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_SCISSOR_TEST, GL_STENCIL_TEST}) glDisable(cap);
+}
+
+}  // namespace
