@@ -504,8 +504,11 @@ SLC_FN vec3 slcProxyVertex(SlcVpl v, int bound, vec3 unitProxyVertex) {
 const float SLC_PROXY_MAX_NDC = 256.0f;
 
 // Whether the proxy of `v` (the bound's enclosing sphere scaled by proxyRadius, the mesh's circumradius)
-// may project past SLC_PROXY_MAX_NDC under clip = classProj · view: per clip row, the sphere spans
-// row·c ± R·|row.xyz|.
+// reaches clip coordinates past SLC_PROXY_MAX_NDC times its largest w under clip = classProj · view (per
+// clip row the sphere spans row·c ± R·|row.xyz|). That ratio is what float clipping loses precision on: it
+// grows with the projection's scale (1e8 at a 1e-6° field of view), not with a proxy merely crossing the
+// eye plane, which the rasterizer clips exactly enough and which stays a proxy (a screen quad would make
+// every pixel of the sub-image a fragment).
 SLC_FN bool slcProxyNeedsScreenQuad(SlcVpl v, int bound, mat4 view, mat4 classProj, float proxyRadius) {
     vec3 centre = vec3(v.centerExtent);
     float radius = v.centerExtent.w;
@@ -518,11 +521,10 @@ SLC_FN bool slcProxyNeedsScreenQuad(SlcVpl v, int bound, mat4 view, mat4 classPr
     vec4 rowX = vec4(classProj[0][0], classProj[1][0], classProj[2][0], classProj[3][0]);
     vec4 rowY = vec4(classProj[0][1], classProj[1][1], classProj[2][1], classProj[3][1]);
     vec4 rowW = vec4(classProj[0][3], classProj[1][3], classProj[2][3], classProj[3][3]);
-    float w = dot(rowW, c), spreadW = r * length(vec3(rowW));
-    if (!(w - spreadW > 0.0f)) return true;  // reaches the eye plane (or NaN)
+    float wMax = abs(dot(rowW, c)) + r * length(vec3(rowW));
     float x = abs(dot(rowX, c)) + r * length(vec3(rowX));
     float y = abs(dot(rowY, c)) + r * length(vec3(rowY));
-    return max(x, y) > SLC_PROXY_MAX_NDC * (w - spreadW);
+    return !(max(x, y) <= SLC_PROXY_MAX_NDC * wMax);  // NaN or Inf: the quad, which is always exact
 }
 
 // Whether world point x lies in the VPL's bound (inflated by SLC_BOUND_MARGIN): the exact test `splat` uses
