@@ -17,6 +17,15 @@ layout(binding = SLC_UNIT_GBUFFER0 + 2) uniform sampler2D slcGbuffer2;
 layout(binding = SLC_UNIT_GBUFFER0 + 3) uniform sampler2D slcGbuffer3;
 layout(binding = SLC_UNIT_DEPTH) uniform sampler2D slcDepth;
 
+// The surface a decode function starts from: background, every field defined.
+SlcSurface slcDefaultSurface() {
+    SlcSurface s;
+    s.valid = false;
+    s.position = vec3(0.0);
+    s.normal = vec3(0.0, 0.0, 1.0);
+    return s;
+}
+
 // World position of a pixel centre from a [0, 1] window depth. `precise` so that every method reconstructs
 // bit-identical receivers, whichever shader the function is inlined into.
 vec3 slcReconstructPosition(ivec2 pixel, float depth) {

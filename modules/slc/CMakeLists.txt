@@ -15,7 +15,7 @@ set(SLC_MODULE_SHADERS ${SLC_MODULE_SHADERS} PARENT_SCOPE)
 
 add_library(slc STATIC
     src/gl.cpp src/shader.cpp src/timer.cpp src/names.cpp
-    src/context.cpp src/techniques.cpp src/state_guard.cpp
+    src/context.cpp src/techniques.cpp src/state_guard.cpp src/input_checks.cpp
     src/vpl_buffers.cpp src/vpl_generator.cpp src/proxy_mesh.cpp src/filter.cpp
     src/method_direct.cpp src/method_tiled.cpp src/method_splat.cpp src/method_clustered.cpp)
 add_library(slc::slc ALIAS slc)

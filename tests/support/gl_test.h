@@ -23,6 +23,9 @@ protected:
     void SetUp() override;
     void TearDown() override;
     static engine::GlContext& context() { return *sContext; }
+    // For a test that provokes a GL error on purpose (a shader that must not compile): forget the errors so
+    // far, so that TearDown checks only what follows.
+    void forgetExpectedGlErrors() { mDebug = std::make_unique<slc::gl::DebugOutput>(); }
 
 private:
     static std::unique_ptr<engine::GlContext> sContext;  // the suite's context: GL needs one current

@@ -2,6 +2,7 @@
 // to the technique of Settings::method, and statistics. The techniques themselves live in method_*.cpp
 // (see technique.h for the frame's flow and how to add one).
 #include "filter.h"
+#include "input_checks.h"
 #include "proxy_mesh.h"
 #include "state_guard.h"
 #include "technique.h"
@@ -157,6 +158,15 @@ public:
           mClock(resolveTimingClock(desc.timing, rendererName())), mTimer(mClock) {
         mShaders.add(moduleShaderSources());
         mShaders.add("slc/host_surface_decode.glsl", desc.surfaceDecodeGlsl);
+        // Compile the host's decode function now (in the filter's program, which every filtered frame
+        // uses), so that a mistake in it fails here and names it.
+        try {
+            mProgramCache.get(Filter::programs().front());
+        } catch (const std::exception& e) {
+            throw std::runtime_error(std::string("slc::Context::create: the host's ") +
+                                     (desc.surfaceDecodeName ? desc.surfaceDecodeName : "surfaceDecodeGlsl") +
+                                     " (included as slc/host_surface_decode.glsl) does not compile: " + e.what());
+        }
         for (const TechniqueRegistration& entry : registry) mTechniques.emplace_back(entry.method, entry.make(mEnv));
         mFrameBlock = gl::Buffer(mEnv.label + "/frame uniforms", sizeof(shared::SlcFrameUniforms));
     }
@@ -166,6 +176,7 @@ public:
     void render(const FrameInputs& in, const Settings& requested, GLuint outIrradiance) override {
         if (std::string why = validate(requested); !why.empty()) throw std::invalid_argument(why);
         if (std::string why = validate(in); !why.empty()) throw std::invalid_argument(why);
+        if (std::string why = checkTextures(in, outIrradiance); !why.empty()) throw std::invalid_argument(why);
         const Settings s = resolveDefaults(requested);
         Technique& technique = techniqueFor(s.method);
         if (std::string why = technique.check(s); !why.empty()) throw std::invalid_argument(why);

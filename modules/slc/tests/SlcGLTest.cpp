@@ -232,4 +232,69 @@ TEST_F(SlcGLTest, CountersPastTheStorageBlockLimitAreAClearError) {
     EXPECT_NO_THROW(mSlc->render(inputs({0, 0, 1}), s, mOut.id()));
 }
 
+// A render whose textures do not fit was silent: E = 0 (an image unit ignores an incomplete or mismatched
+// texture) and no error. Each mistake now throws naming the field.
+TEST_F(SlcGLTest, TexturesThatDoNotFitAreErrorsNamingTheField) {
+    makePlane(8);
+    RsmTexel t{{0, 0, 0.5f}, {0, 0, -1}, {1, 1, 1}, {0.5f, 0.5f, 0.5f}, 1.0f, 0.0f, 0.0f};
+    makeRsm(2, {t, t, t, t});
+    slc::Settings s;
+    s.vplSites = 4;
+    s.interleave = 1;
+    auto why = [&](const slc::FrameInputs& in, GLuint out) -> std::string {
+        try {
+            mSlc->render(in, s, out);
+        } catch (const std::invalid_argument& e) {
+            return e.what();
+        }
+        return "";
+    };
+    EXPECT_EQ(why(inputs({0, 0, 1}), mOut.id()), "");
+    // The output: RGBA16F, a mutable texture with the default (mipmapping) min filter, too small, no texture.
+    slc::gl::Texture half("half-float output", GL_RGBA16F, 8, 8);
+    EXPECT_NE(why(inputs({0, 0, 1}), half.id()).find("outIrradiance is RGBA16F"), std::string::npos);
+    GLuint mutableTexture = 0;
+    glGenTextures(1, &mutableTexture);
+    glBindTexture(GL_TEXTURE_2D, mutableTexture);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, 8, 8, 0, GL_RGBA, GL_FLOAT, nullptr);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    EXPECT_NE(why(inputs({0, 0, 1}), mutableTexture).find("incomplete"), std::string::npos);
+    glTextureParameteri(mutableTexture, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    EXPECT_EQ(why(inputs({0, 0, 1}), mutableTexture), "") << "complete once its filter needs no mipmaps";
+    glDeleteTextures(1, &mutableTexture);
+    slc::gl::Texture small("small output", GL_RGBA32F, 4, 8);
+    EXPECT_NE(why(inputs({0, 0, 1}), small.id()).find("smaller than FrameInputs::size"), std::string::npos);
+    EXPECT_NE(why(inputs({0, 0, 1}), 987654u).find("outIrradiance (GL name 987654) is not a texture"), std::string::npos);
+    // Inputs: a size larger than the G-buffer, an RSM of the wrong format or size.
+    slc::FrameInputs in = inputs({0, 0, 1});
+    in.size = {16, 8};
+    slc::gl::Texture wide("wide output", GL_RGBA32F, 16, 8);
+    EXPECT_NE(why(in, wide.id()).find("FrameInputs::gbuffer[0] is 8x8, smaller than FrameInputs::size 16x8"), std::string::npos)
+        << why(in, wide.id());
+    in = inputs({0, 0, 1});
+    slc::gl::Texture halfFlux("half-float flux", GL_RGBA16F, 2, 2);
+    in.rsm[2] = halfFlux.id();
+    EXPECT_NE(why(in, mOut.id()).find("FrameInputs::rsm[2] is RGBA16F; it must be RGBA32F"), std::string::npos);
+    in = inputs({0, 0, 1});
+    in.rsmSize = {4, 4};
+    EXPECT_NE(why(in, mOut.id()).find("not FrameInputs::rsmSize 4x4"), std::string::npos);
+}
+
+// A mistake in the host's decode function surfaced only at the first render(), without naming it.
+TEST_F(SlcGLTest, AMistakeInTheDecodeFunctionFailsAtCreationNamingIt) {
+    slc::ContextDesc desc;
+    desc.surfaceDecodeGlsl = "SlcSurface slcDecodeSurface(ivec2 pixel) {\n    SlcSurface s = slcDefaultSurface();\n"
+                             "    s.valid = texelFetch(slcDepth, pixel, 0).r < 1.0\n    return s;\n}\n";  // no ';'
+    desc.surfaceDecodeName = "my_gbuffer_decode.glsl";
+    try {
+        slc::Context::create(desc);
+        FAIL() << "a decode function that does not compile was accepted";
+    } catch (const std::runtime_error& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("my_gbuffer_decode.glsl"), std::string::npos) << what;
+        EXPECT_NE(what.find("slc/host_surface_decode.glsl"), std::string::npos) << what;
+    }
+    forgetExpectedGlErrors();  // the driver also reported the compile error through KHR_debug
+}
+
 }  // namespace

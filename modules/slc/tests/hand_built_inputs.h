@@ -22,7 +22,7 @@ namespace slctest {
 
 inline const char* kDecode = R"(
 SlcSurface slcDecodeSurface(ivec2 pixel) {
-    SlcSurface s;
+    SlcSurface s = slcDefaultSurface();
     float depth = texelFetch(slcDepth, pixel, 0).r;
     s.valid = depth < 1.0;
     s.position = slcReconstructPosition(pixel, depth);

@@ -88,7 +88,11 @@ struct ContextDesc {
     gl::ProcLoader getProcAddress = nullptr;
     // GLSL that defines `SlcSurface slcDecodeSurface(ivec2 pixel)`, reading the host's G-buffer through
     // slcGbuffer0..3 and slcDepth and the helpers of glsl/slc/slc_surface.glsl. Required.
+    // It may start from slcDefaultSurface(), so fields added to SlcSurface later keep defined values.
+    // Context::create compiles it: a mistake fails there, with the driver's log and line numbers counted
+    // within this text, named by surfaceDecodeName.
     const char* surfaceDecodeGlsl = nullptr;
+    const char* surfaceDecodeName = nullptr;  // how errors name the decode text; default "surfaceDecodeGlsl"
     TimingClock timing = TimingClock::Auto;
     const char* label = nullptr;  // prefix of every GL label; default "slc"
 };
@@ -180,8 +184,11 @@ public:
     static std::unique_ptr<Context> create(const ContextDesc& desc);
     virtual ~Context() = default;
 
-    // Renders indirect irradiance E into `outIrradiance` (RGBA32F, inputs.size). Settings may change
-    // between any two frames; nothing needs recreating. Throws std::invalid_argument on bad settings.
+    // Renders indirect irradiance E into `outIrradiance` (RGBA32F, complete, at least inputs.size). Settings
+    // may change between any two frames; nothing needs recreating. Throws std::invalid_argument on bad
+    // settings or inputs, naming the field and what it got: a texture name that is no texture, an output
+    // that is not RGBA32F, is incomplete or is smaller than inputs.size, a G-buffer texture smaller than
+    // inputs.size, RSM textures not of the layout below or not of rsmSize.
     virtual void render(const FrameInputs& inputs, const Settings& settings, GLuint outIrradiance) = 0;
     // Statistics of the last frame (reads back counts and waits for its pass times; not for the hot path).
     virtual FrameStats stats() = 0;

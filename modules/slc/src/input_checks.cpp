@@ -1,0 +1,93 @@
+#include "input_checks.h"
+
+#include <slc/gl.h>
+
+#include <initializer_list>
+#include <sstream>
+
+namespace slc::detail {
+
+namespace {
+
+struct Level {
+    GLint width = 0, height = 0, format = 0;
+};
+Level levelOf(GLuint texture, GLint level) {
+    Level l;
+    glGetTextureLevelParameteriv(texture, level, GL_TEXTURE_WIDTH, &l.width);
+    glGetTextureLevelParameteriv(texture, level, GL_TEXTURE_HEIGHT, &l.height);
+    glGetTextureLevelParameteriv(texture, level, GL_TEXTURE_INTERNAL_FORMAT, &l.format);
+    return l;
+}
+
+const char* formatName(GLint format) {
+    switch (format) {
+    case GL_RGBA32F: return "RGBA32F";
+    case GL_RGBA16F: return "RGBA16F";
+    case GL_RGBA8: return "RGBA8";
+    case GL_RGB32F: return "RGB32F";
+    case GL_R32F: return "R32F";
+    case GL_DEPTH_COMPONENT32F: return "DEPTH_COMPONENT32F";
+    case GL_DEPTH_COMPONENT24: return "DEPTH_COMPONENT24";
+    }
+    return nullptr;
+}
+std::string describe(GLint format) {
+    std::ostringstream out;
+    if (const char* name = formatName(format)) out << name;
+    else out << "format 0x" << std::hex << format;
+    return out.str();
+}
+std::string sizeText(GLint w, GLint h) { return std::to_string(w) + "x" + std::to_string(h); }
+
+bool isMipmapFilter(GLint filter) {
+    return filter == GL_NEAREST_MIPMAP_NEAREST || filter == GL_LINEAR_MIPMAP_NEAREST ||
+           filter == GL_NEAREST_MIPMAP_LINEAR || filter == GL_LINEAR_MIPMAP_LINEAR;
+}
+
+}  // namespace
+
+std::string checkTextures(const FrameInputs& in, GLuint out) {
+    const std::string frameSize = sizeText(in.size.x, in.size.y);
+    auto notTexture = [](GLuint name, const std::string& field) -> std::string {
+        if (glIsTexture(name)) return {};
+        return field + " (GL name " + std::to_string(name) + ") is not a texture";
+    };
+    if (std::string why = notTexture(out, "outIrradiance"); !why.empty()) return why;
+    const Level o = levelOf(out, 0);
+    if (o.format != GL_RGBA32F) return "outIrradiance is " + describe(o.format) + "; E is written as RGBA32F";
+    if (o.width < in.size.x || o.height < in.size.y)
+        return "outIrradiance is " + sizeText(o.width, o.height) + ", smaller than FrameInputs::size " + frameSize;
+    GLint immutable = 0, minFilter = 0, baseLevel = 0, maxLevel = 0;
+    glGetTextureParameteriv(out, GL_TEXTURE_IMMUTABLE_FORMAT, &immutable);
+    glGetTextureParameteriv(out, GL_TEXTURE_MIN_FILTER, &minFilter);
+    glGetTextureParameteriv(out, GL_TEXTURE_BASE_LEVEL, &baseLevel);
+    glGetTextureParameteriv(out, GL_TEXTURE_MAX_LEVEL, &maxLevel);
+    if (!immutable && isMipmapFilter(minFilter) && maxLevel > baseLevel && levelOf(out, baseLevel + 1).width == 0)
+        return "outIrradiance is incomplete: its min filter uses mipmaps but it has one level (set "
+               "GL_TEXTURE_MIN_FILTER to GL_NEAREST or GL_LINEAR, or allocate it with glTextureStorage2D)";
+    for (int i = 0; i < 5; ++i) {
+        const GLuint name = i < 4 ? in.gbuffer[i] : in.depth;
+        if (name == 0) continue;
+        const std::string field = i < 4 ? "FrameInputs::gbuffer[" + std::to_string(i) + "]" : std::string("FrameInputs::depth");
+        if (std::string why = notTexture(name, field); !why.empty()) return why;
+        const Level g = levelOf(name, 0);
+        if (g.width < in.size.x || g.height < in.size.y)
+            return field + " is " + sizeText(g.width, g.height) + ", smaller than FrameInputs::size " + frameSize;
+    }
+    // The RSM layout of slc.h: position and flux need 32-bit floats, normal and base colour 16 at least.
+    for (int i = 0; i < 4; ++i) {
+        const std::string field = "FrameInputs::rsm[" + std::to_string(i) + "]";
+        if (std::string why = notTexture(in.rsm[i], field); !why.empty()) return why;
+        const Level r = levelOf(in.rsm[i], 0);
+        if (r.width != in.rsmSize.x || r.height != in.rsmSize.y)
+            return field + " is " + sizeText(r.width, r.height) + ", not FrameInputs::rsmSize " +
+                   sizeText(in.rsmSize.x, in.rsmSize.y);
+        const bool wide = i == 0 || i == 2;
+        if (r.format != GL_RGBA32F && (wide || r.format != GL_RGBA16F))
+            return field + " is " + describe(r.format) + "; it must be " + (wide ? "RGBA32F" : "RGBA16F or RGBA32F");
+    }
+    return {};
+}
+
+}  // namespace slc::detail

@@ -1,0 +1,16 @@
+// Checks of the host's textures against FrameInputs before a frame, so that a mistake is an error naming
+// the field instead of a silent E = 0 (an image unit ignores an incomplete or mismatched texture).
+#pragma once
+
+#include <slc/slc.h>
+
+#include <string>
+
+namespace slc::detail {
+
+// Empty when every texture fits, else the reason: a name that is no texture; an output that is not RGBA32F,
+// is incomplete (a mipmapping min filter over one level) or smaller than inputs.size; a G-buffer or depth
+// texture smaller than inputs.size; RSM textures not of rsmSize or not of the documented formats.
+std::string checkTextures(const FrameInputs& inputs, GLuint outIrradiance);
+
+}  // namespace slc::detail
