@@ -63,3 +63,10 @@ endif()
 if(TARGET slc_viewer)
   slc_expect_exit(ViewerFlagsTest.SizeMustBeWxH 2 "--size" $<TARGET_FILE:slc_viewer> --size 12x12x)
 endif()
+
+# SLC inside another project: add_subdirectory(<repository>) keeps the host's build type and builds only the
+# module; modules/slc configures on its own (with GLM alone).
+add_test(NAME CMakeConsumerTest.AddSubdirectoryAndStandaloneModule
+         COMMAND ${CMAKE_COMMAND} -DREPOSITORY=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cmake_consumer
+                 -DGENERATOR=${CMAKE_GENERATOR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_consumer/consumer.cmake)
+set_tests_properties(CMakeConsumerTest.AddSubdirectoryAndStandaloneModule PROPERTIES TIMEOUT 900)

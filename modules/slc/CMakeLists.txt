@@ -1,4 +1,25 @@
 # slc::slc — the drop-in module. Depends on GL 4.5 (through the generated glad loader) and GLM only.
+#
+# Three ways in: this repository's build; add_subdirectory(path/to/modules/slc) from any project (or
+# `cmake -S modules/slc`), which needs GLM and nothing else; find_package(slc CONFIG) after an install.
+cmake_minimum_required(VERSION 3.25)
+if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  project(slc VERSION 0.1.0 LANGUAGES C CXX)   # configured on its own
+  set(CMAKE_CXX_STANDARD 17)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+endif()
+# The repository around the module: its shaders (glsl/) and the embedding helper (cmake/).
+get_filename_component(SLC_REPOSITORY_DIR ${CMAKE_CURRENT_LIST_DIR}/../.. ABSOLUTE)
+set(SLC_GLSL_DIR ${SLC_REPOSITORY_DIR}/glsl)
+if(NOT COMMAND slc_embed_shaders)
+  include(${SLC_REPOSITORY_DIR}/cmake/SlcEmbedShaders.cmake)
+endif()
+if(NOT DEFINED SLC_WARNINGS)
+  set(SLC_WARNINGS -Wall -Wextra)
+endif()
+if(NOT TARGET glm::glm)
+  find_package(glm REQUIRED)
+endif()
 
 # glad2 loader generated for GL 4.5 core + KHR_debug + the conservative-raster extensions; committed as
 # generated code (regenerate with: glad --reproducible --api gl:core=4.5 --extensions
@@ -8,10 +29,12 @@ target_include_directories(slc_glad PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOU
 set_target_properties(slc_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 file(GLOB SLC_MODULE_SHADERS CONFIGURE_DEPENDS
-     ${PROJECT_SOURCE_DIR}/glsl/common/*.glsl
-     ${PROJECT_SOURCE_DIR}/glsl/slc/*.glsl ${PROJECT_SOURCE_DIR}/glsl/slc/*.comp
-     ${PROJECT_SOURCE_DIR}/glsl/slc/*.vert ${PROJECT_SOURCE_DIR}/glsl/slc/*.geom ${PROJECT_SOURCE_DIR}/glsl/slc/*.frag)
-set(SLC_MODULE_SHADERS ${SLC_MODULE_SHADERS} PARENT_SCOPE)
+     ${SLC_GLSL_DIR}/common/*.glsl
+     ${SLC_GLSL_DIR}/slc/*.glsl ${SLC_GLSL_DIR}/slc/*.comp
+     ${SLC_GLSL_DIR}/slc/*.vert ${SLC_GLSL_DIR}/slc/*.geom ${SLC_GLSL_DIR}/slc/*.frag)
+if(NOT CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  set(SLC_MODULE_SHADERS ${SLC_MODULE_SHADERS} PARENT_SCOPE)
+endif()
 
 add_library(slc STATIC
     src/gl.cpp src/shader.cpp src/timer.cpp src/names.cpp
@@ -21,10 +44,10 @@ add_library(slc STATIC
 add_library(slc::slc ALIAS slc)
 target_include_directories(slc PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/glsl>)   # the shared header is included from glsl/common
+    $<BUILD_INTERFACE:${SLC_GLSL_DIR}>)   # the shared header is included from glsl/common
 target_link_libraries(slc PUBLIC slc_glad glm::glm)
 target_compile_options(slc PRIVATE ${SLC_WARNINGS})
-slc_embed_shaders(slc NAMESPACE slc FUNCTION moduleShaderSources ROOT ${PROJECT_SOURCE_DIR}/glsl
+slc_embed_shaders(slc NAMESPACE slc FUNCTION moduleShaderSources ROOT ${SLC_GLSL_DIR}
                   FILES ${SLC_MODULE_SHADERS})
 
 
@@ -37,7 +60,11 @@ target_include_directories(slc PUBLIC $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUD
 target_include_directories(slc_glad PUBLIC $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 install(TARGETS slc slc_glad EXPORT slcTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/slc glad/include/glad glad/include/KHR DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES ${PROJECT_SOURCE_DIR}/glsl/common/slc_shared.glsl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/slc-glsl/common)
+install(FILES ${SLC_GLSL_DIR}/common/slc_shared.glsl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/slc-glsl/common)
+# What a host's decode function can use (SlcSurface, slcDefaultSurface, slcReconstructPosition, the frame
+# block), for reference: the module embeds its own copies.
+install(FILES ${SLC_GLSL_DIR}/slc/slc_surface.glsl ${SLC_GLSL_DIR}/slc/slc_frame.glsl
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/slc-glsl/slc)
 install(EXPORT slcTargets NAMESPACE slc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/slc)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/slcConfig.cmake.in
      "@PACKAGE_INIT@\ninclude(CMakeFindDependencyMacro)\nfind_dependency(glm)\ninclude(\"\${CMAKE_CURRENT_LIST_DIR}/slcTargets.cmake\")\n")
