@@ -222,6 +222,9 @@ public:
         } else {
             mStats.skippedPasses.push_back("filter");
         }
+        // E is ready for any use the host makes of it: sampling, image loads, a framebuffer, a read-back.
+        glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT |
+                        GL_TEXTURE_UPDATE_BARRIER_BIT | GL_PIXEL_BUFFER_BARRIER_BIT);
         mTimer.endFrame();
         mStats.passes = mergeSameNames(mTimer.latest());
         mFrameRendered = true;

@@ -188,7 +188,8 @@ public:
     // may change between any two frames; nothing needs recreating. Throws std::invalid_argument on bad
     // settings or inputs, naming the field and what it got: a texture name that is no texture, an output
     // that is not RGBA32F, is incomplete or is smaller than inputs.size, a G-buffer texture smaller than
-    // inputs.size, RSM textures not of the layout below or not of rsmSize.
+    // inputs.size, RSM textures not of the layout below or not of rsmSize. When it returns, E is visible to
+    // every later GL command (the memory barrier is the module's): no barrier is needed before using it.
     virtual void render(const FrameInputs& inputs, const Settings& settings, GLuint outIrradiance) = 0;
     // Statistics of the last frame (reads back counts and waits for its pass times; not for the hot path).
     virtual FrameStats stats() = 0;
