@@ -295,7 +295,9 @@ FrameTimes Renderer::render(const RenderSettings& s) {
         in.rsm[3] = mRsmBase.id();
         in.rsmSize = {mRsmPosition.width(), mRsmPosition.height()};
         // The module needs only where ω_i points: towards a position (spot, point) or against a direction.
-        in.light.type = light.type == LightKind::Directional ? slc::LightType::Directional : slc::LightType::Spot;
+        in.light.type = light.type == LightKind::Directional ? slc::LightType::Directional
+                        : light.type == LightKind::Point     ? slc::LightType::Point
+                                                             : slc::LightType::Spot;
         in.light.position = light.position;
         in.light.direction = direction;
         in.sceneVplKinds = mScene.vplKinds();

@@ -75,6 +75,7 @@ const int SLC_LOCATION_PROXY_POSITION = 0;
 // Light types of FrameInputs::light (slc::LightType has the same values).
 const int SLC_LIGHT_SPOT = 0;
 const int SLC_LIGHT_DIRECTIONAL = 1;
+const int SLC_LIGHT_POINT = 2;
 
 // Work-group sizes (local_size in GLSL; the dispatch arithmetic in C++).
 const int SLC_PIXEL_GROUP = 8;             // per-pixel passes: 8 × 8 invocations

@@ -57,8 +57,9 @@ void main() {
     float classScale = float(siteCount) / float(range.slots);
     vec3 flux = fluxMetallic.rgb * (texelsPerSite * classScale);
     vec3 n = normalize(normalRoughness.xyz);
-    vec3 wi = slcFrame.lightType == SLC_LIGHT_SPOT ? normalize(slcFrame.lightPosition.xyz - position.xyz)
-                                                   : -slcFrame.lightDirection.xyz;
+    // ω_i: towards the light's position (spot, point), or against a directional light's direction.
+    vec3 wi = slcFrame.lightType != SLC_LIGHT_DIRECTIONAL ? normalize(slcFrame.lightPosition.xyz - position.xyz)
+                                                          : -slcFrame.lightDirection.xyz;
     float metallic = fluxMetallic.w;
     vec3 base = baseSpecular.rgb;
     vec3 albedo = base * (1.0 - metallic);

@@ -7,7 +7,8 @@
 
 namespace slc {
 
-static_assert(int(LightType::Spot) == shared::SLC_LIGHT_SPOT && int(LightType::Directional) == shared::SLC_LIGHT_DIRECTIONAL,
+static_assert(int(LightType::Spot) == shared::SLC_LIGHT_SPOT && int(LightType::Directional) == shared::SLC_LIGHT_DIRECTIONAL &&
+                  int(LightType::Point) == shared::SLC_LIGHT_POINT,
               "LightType values are the shader's SLC_LIGHT_*");
 
 bool includesDiffuse(VplKinds kinds) { return kinds == VplKinds::All || kinds == VplKinds::Diffuse; }
@@ -51,6 +52,7 @@ const char* toString(LightType type) {
     switch (type) {
     case LightType::Spot: return "spot";
     case LightType::Directional: return "directional";
+    case LightType::Point: return "point";
     }
     return "?";
 }
@@ -74,7 +76,7 @@ template <> const std::vector<Conservative>& allValues<Conservative>() {
     return values;
 }
 template <> const std::vector<LightType>& allValues<LightType>() {
-    static const std::vector<LightType> values = {LightType::Spot, LightType::Directional};
+    static const std::vector<LightType> values = {LightType::Spot, LightType::Directional, LightType::Point};
     return values;
 }
 template <> const std::vector<TimingClock>& allValues<TimingClock>() {

@@ -124,7 +124,7 @@ TEST(ApiTest, EveryPublicEnumHasNamesThatRoundTrip) {
     expectNamesRoundTrip<slc::Bound>(3);
     expectNamesRoundTrip<slc::VplKinds>(3);
     expectNamesRoundTrip<slc::Conservative>(3);
-    expectNamesRoundTrip<slc::LightType>(2);
+    expectNamesRoundTrip<slc::LightType>(3);
     expectNamesRoundTrip<slc::TimingClock>(3);
     // The CLI's contract names.
     EXPECT_EQ(slc::joinedNames<slc::Conservative>(), "auto|hw|gs");

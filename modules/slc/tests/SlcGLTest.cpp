@@ -13,6 +13,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <map>
 #include <random>
 
 namespace {
@@ -295,6 +297,35 @@ TEST_F(SlcGLTest, AMistakeInTheDecodeFunctionFailsAtCreationNamingIt) {
         EXPECT_NE(what.find("slc/host_surface_decode.glsl"), std::string::npos) << what;
     }
     forgetExpectedGlErrors();  // the driver also reported the compile error through KHR_debug
+}
+
+// LightType::Point: ω_i of every VPL points at the light's position, as for a spot light at the same place
+// (the module needs nothing else of a light), and a directional light's ω_i is against its direction.
+TEST_F(SlcGLTest, PointLightVplsFaceTheLightsPosition) {
+    makePlane(8);
+    makeRsm(4, slctest::randomRsmTexels(9, 16));
+    slc::Settings s;
+    s.vplSites = 16;
+    s.interleave = 1;
+    slc::FrameInputs in = inputs({0, 0, 1});
+    in.light.position = {0.3f, -0.2f, -0.5f};  // below the texels, which face -z
+    std::map<slc::LightType, std::vector<glm::vec4>> images;
+    for (slc::LightType type : slc::allValues<slc::LightType>()) {
+        in.light.type = type;
+        mSlc->render(in, s, mOut.id());
+        images[type] = readOut();
+        int checked = 0;
+        for (const slc::Vpl& v : mSlc->dumpVpls()) {
+            const glm::vec3 expected = type == slc::LightType::Directional ? -in.light.direction
+                                                                           : glm::normalize(in.light.position - v.position);
+            EXPECT_LT(glm::length(v.wi - expected), 1e-5f) << slc::toString(type);
+            ++checked;
+        }
+        EXPECT_GT(checked, 0) << slc::toString(type);
+    }
+    EXPECT_EQ(std::memcmp(images[slc::LightType::Point].data(), images[slc::LightType::Spot].data(),
+                          images[slc::LightType::Spot].size() * sizeof(glm::vec4)),
+              0);
 }
 
 }  // namespace
