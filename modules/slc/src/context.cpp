@@ -116,16 +116,13 @@ std::vector<PassTime> mergeSameNames(const std::vector<PassTime>& passes) {
     return out;
 }
 
-// What the current VPL buffers were made with: a frozen frame may reuse them only when all of it holds.
+// What the current VPLs' ranges were made with, beside the slot layout VplBuffers tracks: a frozen frame
+// may reuse them only when the layout and all of this hold.
 struct VplKey {
-    int sites = -1, interleave = -1;
-    std::uint32_t vplSeed = 0, seed = 0;
+    std::uint32_t seed = 0;
     float delta = 0.0f;
     bool glossy = false;
-    bool operator==(const VplKey& o) const {
-        return sites == o.sites && interleave == o.interleave && vplSeed == o.vplSeed && seed == o.seed &&
-               delta == o.delta && glossy == o.glossy;
-    }
+    bool operator==(const VplKey& o) const { return seed == o.seed && delta == o.delta && glossy == o.glossy; }
 };
 
 TechniqueEnv makeEnv(const ContextDesc& desc) {
@@ -187,10 +184,10 @@ public:
         mStats.timingClock = mClock;
         mStats.vplSites = s.vplSites;
 
-        const VplKey key{s.vplSites, s.interleave, s.vplSeed, s.seed, s.delta, includesGlossy(in.sceneVplKinds)};
-        const bool reuse = s.freezeVpls && mFrameRendered && key == mVplKey;
         const StateGuard hostState(mEnv.hardwareConservative);  // everything below is given back
-        mVpls.ensure(s, key.glossy, in.size, mEnv.label);
+        const VplKey key{s.seed, s.delta, includesGlossy(in.sceneVplKinds)};
+        const bool layoutChanged = mVpls.ensure(s, key.glossy, in.size, mEnv.label);
+        const bool reuse = s.freezeVpls && mFrameRendered && !layoutChanged && key == mVplKey;
         mUniforms = frameUniforms(s, in, mVpls);
         mFrameBlock.upload(&mUniforms, sizeof(mUniforms));
         glBindBufferBase(GL_UNIFORM_BUFFER, shared::SLC_BINDING_FRAME, mFrameBlock.id());

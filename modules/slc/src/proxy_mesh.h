@@ -21,7 +21,6 @@ namespace slc::detail {
 class ProxyMesh {
 public:
     explicit ProxyMesh(const std::string& label);
-    float inradius() const { return mInradius; }
     // The proxy's circumradius: its vertices lie at 1/inradius from the centre.
     float circumradius() const { return 1.0f / mInradius; }
 

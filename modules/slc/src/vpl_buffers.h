@@ -35,7 +35,6 @@ public:
     void clearCounters() { mCounters.clearToZero(); }
 
     int sites() const { return mSites; }
-    int interleave() const { return mInterleave; }
     std::uint32_t glossyBase() const { return mGlossyBase; }
     bool glossyGenerated() const { return mGlossyBase != 0u; }
     // The most slots any class has: ceil(sites / K²).

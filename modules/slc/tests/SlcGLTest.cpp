@@ -135,8 +135,7 @@ TEST_F(SlcGLTest, GlslAndCppGiveTheSameVplsAndBounds) {
 
 TEST_F(SlcGLTest, SceneWithoutGlossySurfacesSkipsGlossyWork) {
     makePlane(8);
-    RsmTexel t{{0, 0, 0.5f}, {0, 0, -1}, {1, 1, 1}, {0.5f, 0.5f, 0.5f}, 1.0f, 0.0f, 0.0f};
-    makeRsm(2, {t, t, t, t});
+    makeGreyRsm(2);
     slc::FrameInputs in = inputs({0, 0, 1});
     in.sceneVplKinds = slc::VplKinds::Diffuse;
     slc::Settings s;
@@ -155,8 +154,7 @@ TEST_F(SlcGLTest, MissingHardwareConservativeRasterFailsClearly) {
     if (GLAD_GL_NV_conservative_raster || GLAD_GL_INTEL_conservative_rasterization)
         GTEST_SKIP() << "this driver has hardware conservative rasterization";
     makePlane(8);
-    RsmTexel t{{0, 0, 0.5f}, {0, 0, -1}, {1, 1, 1}, {0.5f, 0.5f, 0.5f}, 1.0f, 0.0f, 0.0f};
-    makeRsm(1, {t});
+    makeGreyRsm(1);
     slc::Settings s;
     s.vplSites = 1;
     s.interleave = 1;
@@ -187,8 +185,7 @@ TEST_F(SlcGLTest, QueryTimingResolvesFramesLaterWithoutWaiting) {
     const std::unique_ptr<slc::Context> context = slc::Context::create(desc);
     ASSERT_EQ(context->timingClock(), slc::TimingClock::Query);
     makePlane(8);
-    RsmTexel t{{0, 0, 0.5f}, {0, 0, -1}, {1, 1, 1}, {0.5f, 0.5f, 0.5f}, 1.0f, 0.0f, 0.0f};
-    makeRsm(2, {t, t, t, t});
+    makeGreyRsm(2);
     slc::Settings s;
     s.vplSites = 4;
     s.interleave = 1;
@@ -217,8 +214,7 @@ TEST_F(SlcGLTest, CountersPastTheStorageBlockLimitAreAClearError) {
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
     if (size > maxTexture) GTEST_SKIP() << "the storage-block limit needs a frame larger than the largest texture";
     makePlane(size);
-    RsmTexel t{{0, 0, 0.5f}, {0, 0, -1}, {1, 1, 1}, {0.5f, 0.5f, 0.5f}, 1.0f, 0.0f, 0.0f};
-    makeRsm(1, {t});
+    makeGreyRsm(1);
     slc::Settings s;
     s.vplSites = 1;
     s.interleave = 1;
@@ -238,8 +234,7 @@ TEST_F(SlcGLTest, CountersPastTheStorageBlockLimitAreAClearError) {
 // texture) and no error. Each mistake now throws naming the field.
 TEST_F(SlcGLTest, TexturesThatDoNotFitAreErrorsNamingTheField) {
     makePlane(8);
-    RsmTexel t{{0, 0, 0.5f}, {0, 0, -1}, {1, 1, 1}, {0.5f, 0.5f, 0.5f}, 1.0f, 0.0f, 0.0f};
-    makeRsm(2, {t, t, t, t});
+    makeGreyRsm(2);
     slc::Settings s;
     s.vplSites = 4;
     s.interleave = 1;
@@ -326,6 +321,38 @@ TEST_F(SlcGLTest, PointLightVplsFaceTheLightsPosition) {
     EXPECT_EQ(std::memcmp(images[slc::LightType::Point].data(), images[slc::LightType::Spot].data(),
                           images[slc::LightType::Spot].size() * sizeof(glm::vec4)),
               0);
+}
+
+// Settings::freezeVpls keeps the VPLs while nothing they were made from changes (the viewer's "freeze
+// culling"), and generates anew when the seed, δ or the slot layout (sites, K, VPL seed) changes.
+TEST_F(SlcGLTest, FrozenVplsAreKeptUntilWhatMadeThemChanges) {
+    makePlane(8);
+    makeRsm(4, slctest::randomRsmTexels(4, 16));
+    slc::Settings s;
+    s.vplSites = 16;
+    s.interleave = 1;
+    s.freezeVpls = true;
+    auto frozen = [&]() {
+        mSlc->render(inputs({0, 0, 1}), s, mOut.id());
+        const auto skipped = mSlc->stats().skippedPasses;
+        return std::find(skipped.begin(), skipped.end(), "vpl_generation (frozen)") != skipped.end();
+    };
+    EXPECT_FALSE(frozen()) << "the first frame generates";
+    const std::vector<glm::vec4> first = readOut();
+    EXPECT_TRUE(frozen());
+    EXPECT_EQ(std::memcmp(readOut().data(), first.data(), first.size() * sizeof(glm::vec4)), 0);
+    s.seed = 1;
+    EXPECT_FALSE(frozen()) << "a new seed";
+    EXPECT_TRUE(frozen());
+    s.delta = 0.5f;
+    EXPECT_FALSE(frozen()) << "a new delta";
+    s.vplSites = 8;
+    EXPECT_FALSE(frozen()) << "a new slot layout";
+    s.vplSeed = 3;
+    EXPECT_FALSE(frozen()) << "a new VPL seed";
+    EXPECT_TRUE(frozen());
+    s.freezeVpls = false;
+    EXPECT_FALSE(frozen());
 }
 
 }  // namespace

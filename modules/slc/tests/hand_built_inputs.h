@@ -122,6 +122,13 @@ protected:
         }
     }
 
+    // A size × size RSM of one texel repeated: a grey diffuse surface at (0, 0, 0.5) facing the plane, lit
+    // with flux 1 (the set-up of tests that need VPLs, not particular ones).
+    void makeGreyRsm(int size) {
+        const RsmTexel t{{0, 0, 0.5f}, {0, 0, -1}, {1, 1, 1}, {0.5f, 0.5f, 0.5f}, 1.0f, 0.0f, 0.0f};
+        makeRsm(size, std::vector<RsmTexel>(std::size_t(size * size), t));
+    }
+
     slc::FrameInputs inputs(glm::vec3 lightDirection) const {
         slc::FrameInputs in;
         in.gbuffer[0] = mNormal.id();

@@ -131,7 +131,6 @@ public:
     Program() = default;
     Program(GLuint id, const std::string& label);
     GLuint id() const { return mName.id(); }
-    const std::string& label() const { return mLabel; }
     // The cached location of an active uniform, -1 when there is none (the compiler may drop unused ones).
     GLint uniform(const char* name) const;
     // The same, but a missing uniform throws std::logic_error naming the program and the uniform.
