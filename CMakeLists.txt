@@ -1,6 +1,7 @@
 # SLC: stochastic light culling for VPLs on GGX microsurfaces (OpenGL 4.5).
 cmake_minimum_required(VERSION 3.25)
-project(slc VERSION 0.1.0 LANGUAGES C CXX)
+include(${CMAKE_CURRENT_LIST_DIR}/modules/slc/version.cmake)
+project(slc VERSION ${SLC_VERSION} LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -1,6 +1,7 @@
 # slc_embed_shaders(<target> NAMESPACE <c++ namespace> FUNCTION <function name> ROOT <dir> FILES <f>...)
 # Generates a C++ source that holds every listed file as a NUL-terminated char array, keyed by its path
-# relative to ROOT, and adds it to <target>. The function returns a std::vector<slc::ShaderSource>.
+# relative to ROOT, and adds it to <target>. The function returns a std::vector<<namespace>::ShaderSource>
+# (the ShaderSource of the glkit copy compiled into <target> in that namespace).
 # Shaders are therefore part of the binary: nothing is read from disk at run time.
 set(SLC_EMBED_SCRIPT ${CMAKE_CURRENT_LIST_DIR}/embed_files.cmake)
 

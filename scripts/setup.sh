@@ -10,7 +10,7 @@ SLC_PACKAGES=(
   cmake ninja-build g++ pkg-config python3
   libglm-dev libgl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev
   libglfw3-dev libopenexr-dev libtinygltf-dev libstb-dev nlohmann-json3-dev libimgui-dev
-  libgtest-dev libbenchmark-dev glslang-tools xvfb xauth
+  libgtest-dev libbenchmark-dev glslang-tools xvfb xauth libepoxy-dev libglew-dev
   clang libclang-rt-14-dev
 )
 

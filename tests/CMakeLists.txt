@@ -1,7 +1,8 @@
 # Engine and end-to-end tests. Names ending in GLTest need a GL context (EGL on llvmpipe here).
-add_library(slc_test_support STATIC support/gl_test.cpp)
-target_include_directories(slc_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(slc_test_support PUBLIC slc_engine GTest::gtest_main)
+# The GL fixture is header-only (support/gl_test.h): each test binds it to its own glkit copy.
+add_library(slc_test_support INTERFACE)
+target_include_directories(slc_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(slc_test_support INTERFACE slc_engine GTest::gtest_main)
 
 # CPU tests.
 add_executable(slc_engine_tests CliTest.cpp ImageIoTest.cpp)
@@ -44,10 +45,15 @@ endif()
 
 # Every shader stage through glslangValidator (it does not know Mesa's limits; EveryProgramCompiles does).
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
-add_executable(slc_shader_dump ShaderDump.cpp)
-target_link_libraries(slc_shader_dump PRIVATE slc_engine)
+# Two dumps, one per glkit copy: the module's programs (through its inside) and the engine's.
+add_executable(slc_module_shader_dump ShaderDump.cpp)
+target_link_libraries(slc_module_shader_dump PRIVATE slc_internals)
+target_compile_definitions(slc_module_shader_dump PRIVATE SLC_DUMP_MODULE)
+add_executable(slc_engine_shader_dump ShaderDump.cpp)
+target_link_libraries(slc_engine_shader_dump PRIVATE slc_engine)
 add_test(NAME ShaderValidate
-         COMMAND ${CMAKE_COMMAND} -DDUMP=$<TARGET_FILE:slc_shader_dump> -DGLSLANG=${GLSLANG_VALIDATOR}
+         COMMAND ${CMAKE_COMMAND} "-DDUMPS=$<TARGET_FILE:slc_module_shader_dump>|$<TARGET_FILE:slc_engine_shader_dump>"
+                 -DGLSLANG=${GLSLANG_VALIDATOR}
                  -DDIR=${CMAKE_CURRENT_BINARY_DIR}/shader_dump -P ${CMAKE_CURRENT_SOURCE_DIR}/validate_shaders.cmake)
 
 # slc_bench and slc_viewer parse their flags as strictly as slc_render (samples/slc_render/flags.h).

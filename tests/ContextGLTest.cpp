@@ -2,6 +2,8 @@
 // get-proc function. (The GLFW window runs in GlfwContextGLTest, under Xvfb.)
 #include "gl/context.h"
 
+#include <glkit/gl.h>
+
 #include <gtest/gtest.h>
 
 namespace {
@@ -20,7 +22,7 @@ void expectCore45(engine::Backend backend) {
     // and a provoked GL error is counted.
     {
         int received = 0;
-        slc::gl::DebugOutput debug([&](GLenum, GLenum, const std::string&) { ++received; });
+        engine::gl::DebugOutput debug([&](GLenum, GLenum, const std::string&) { ++received; });
         glDebugMessageInsert(GL_DEBUG_SOURCE_APPLICATION, GL_DEBUG_TYPE_MARKER, 1, GL_DEBUG_SEVERITY_HIGH, -1, "probe");
         EXPECT_EQ(received, 1);
         glBindBuffer(GL_ARRAY_BUFFER, 123456);  // not a buffer name: GL_INVALID_OPERATION

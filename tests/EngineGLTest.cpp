@@ -3,6 +3,7 @@
 // plane under a spot or a point light (cube shadow atlas) matches the analytic radiance, and the RSM's flux
 // adds up to the light's power.
 #include "gl_test.h"
+#include "small_settings.h"
 
 #include "render/renderer.h"
 
@@ -18,8 +19,8 @@ using slctest::GLTest;
 class EngineGLTest : public GLTest {};
 
 TEST_F(EngineGLTest, EveryEngineProgramCompilesAndLinks) {
-    engine::Renderer renderer(slc::TimingClock::Finish);  // holds the library with module + engine sources
-    for (const slc::ProgramDesc& desc : engine::engineProgramCatalog())
+    engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);  // holds the library with module + engine sources
+    for (const engine::ProgramDesc& desc : engine::engineProgramCatalog())
         EXPECT_NO_THROW(renderer.shaders().program(desc)) << desc.label;
 }
 
@@ -57,7 +58,7 @@ engine::Scene planeScene(float distance, bool spotAbove) {
 }
 
 TEST_F(EngineGLTest, GbufferOfAPlaneHasAnalyticDepthAndNormal) {
-    engine::Renderer renderer(slc::TimingClock::Finish);
+    engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
     const float distance = 2.0f;
     renderer.setScene(planeScene(distance, false));
     engine::RenderSettings settings;
@@ -85,7 +86,7 @@ TEST_F(EngineGLTest, GbufferOfAPlaneHasAnalyticDepthAndNormal) {
 }
 
 TEST_F(EngineGLTest, BackgroundHasZeroMask) {
-    engine::Renderer renderer(slc::TimingClock::Finish);
+    engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
     engine::Scene s = planeScene(2.0f, false);
     s.meshes[0] = engine::makeQuad({-0.1f, -0.1f, -2}, {0.2f, 0, 0}, {0, 0.2f, 0}, 0);  // a small square
     renderer.setScene(s);
@@ -104,7 +105,7 @@ class LightKindGLTest : public GLTest, public ::testing::WithParamInterface<engi
 
 // A spot light (one shadow face) and a point light (six faces in a 3 × 2 atlas) above a Lambert plane.
 TEST_P(LightKindGLTest, LambertPlaneMatchesAnalyticRadiance) {
-    engine::Renderer renderer(slc::TimingClock::Finish);
+    engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
     const float height = 2.0f;
     engine::Scene scene = planeScene(height, true);
     scene.light.type = GetParam();
@@ -153,7 +154,7 @@ TEST_P(RsmFluxGLTest, RsmFluxAddsUpToTheLightsPower) {
     scene.light.position = {0.1f, 1.5f, 0.2f};
     scene.light.intensity = 10.0f;
     scene.light.color = glm::vec3(1.0f);
-    engine::Renderer renderer(slc::TimingClock::Finish);
+    engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
     renderer.setScene(scene);
     engine::RenderSettings settings = slctest::smallSettings(glm::ivec2{16, 16}, 512, 64, 64);
     renderer.render(settings);

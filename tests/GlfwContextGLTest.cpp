@@ -1,6 +1,8 @@
 // The GLFW back end: an X11 window with a 4.5 core context (CTest runs this under xvfb-run).
 #include "gl/context.h"
 
+#include <glkit/gl.h>
+
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <gtest/gtest.h>

@@ -3,6 +3,7 @@
 //   switching method every frame in one process gives each method its own image;
 //   the counters work for splat and clustered (same true positives as tiled).
 #include "gl_test.h"
+#include "small_settings.h"
 #include "vpl_record.h"
 
 #include "render/renderer.h"
@@ -28,7 +29,7 @@ engine::RenderSettings rasterSettings(int sites, int k) {
 }
 
 TEST_F(RasterGLTest, EveryClusterListHoldsEveryContributingVpl) {
-    engine::Renderer renderer(slc::TimingClock::Finish);
+    engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
     renderer.setScene(engine::makeBuiltinScene("caustic"));
     engine::RenderSettings settings = rasterSettings(4096, 2);
     settings.slc.method = slc::Method::Clustered;
@@ -68,7 +69,7 @@ TEST_F(RasterGLTest, EveryClusterListHoldsEveryContributingVpl) {
 }
 
 TEST_F(RasterGLTest, SwitchingMethodEveryFrameGivesEachMethodItsOwnImage) {
-    engine::Renderer renderer(slc::TimingClock::Finish);
+    engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
     renderer.setScene(engine::makeBuiltinScene("room"));
     engine::RenderSettings settings = rasterSettings(1024, 4);
     renderer.render(settings);
@@ -97,7 +98,7 @@ TEST_F(RasterGLTest, SwitchingMethodEveryFrameGivesEachMethodItsOwnImage) {
 }
 
 TEST_F(RasterGLTest, CountersWorkForRasterMethods) {
-    engine::Renderer renderer(slc::TimingClock::Finish);
+    engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
     renderer.setScene(engine::makeBuiltinScene("caustic"));
     engine::RenderSettings settings = rasterSettings(4096, 2);
     renderer.render(settings);

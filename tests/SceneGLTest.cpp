@@ -1,6 +1,7 @@
 // GL tests of real glTF scenes: the Cornell box shows colour bleeding, and every shared scene renders a
 // finite, non-black image.
 #include "gl_test.h"
+#include "small_settings.h"
 
 #include "render/renderer.h"
 
@@ -18,7 +19,7 @@ TEST_F(SceneGLTest, CornellBoxBleedsColourOntoTheFloor) {
     engine::Scene scene = engine::loadGltf(kScenes + "/CornellBox/cornellBox.gltf");
     // The scenes README: metallic only by glTF's default; the classic box is diffuse.
     for (int m : {2, 5, 6}) scene.materials[std::size_t(m)].metallic = 0.0f;
-    engine::Renderer renderer(slc::TimingClock::Finish);
+    engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
     renderer.setScene(scene);
     engine::RenderSettings settings = slctest::smallSettings(glm::ivec2{128, 96}, 256, 512, 16384);
     renderer.render(settings);
@@ -47,7 +48,7 @@ TEST_F(SceneGLTest, CornellBoxBleedsColourOntoTheFloor) {
 TEST_F(SceneGLTest, SharedScenesRenderFiniteNonBlackImages) {
     for (const char* file : {"/CornellBox/cornellBox.gltf", "/DamagedHelmet/DamagedHelmet.gltf",
                              "/BoxTextured/BoxTextured.gltf", "/Box/glTF-Embedded/Box.gltf"}) {
-        engine::Renderer renderer(slc::TimingClock::Finish);
+        engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
         renderer.setScene(engine::loadGltf(kScenes + file));
         engine::RenderSettings settings = slctest::smallSettings(glm::ivec2{64, 48}, 128, 256, 1024);
         renderer.render(settings);

@@ -1,26 +1,46 @@
-// slc_shader_dump DIR: writes every program stage of the engine and the module, preprocessed exactly as the
-// driver receives it, to DIR/<label>.<stage>, for glslangValidator (the ShaderValidate test).
+// A shader dump writes every program stage, preprocessed exactly as the driver receives it, to
+// DIR/<label>_<n>.<stage>, for glslangValidator (the ShaderValidate test). Built twice, once per glkit copy:
+// with SLC_DUMP_MODULE the module's programs (its inside, with a host decode function that starts from
+// slcDefaultSurface), without it the engine's.
+#ifdef SLC_DUMP_MODULE
+#include "technique.h"
+#else
 #include "render/renderer.h"
+#endif
 
-#include <slc/shader.h>
+#include <glkit/shader.h>
 
+#include <cctype>
 #include <fstream>
 #include <iostream>
 
+namespace {
+namespace kit = GLKIT_NAMESPACE;
+
+#ifdef SLC_DUMP_MODULE
+const char* kName = "slc_module_shader_dump";
+kit::ShaderLibrary library() {
+    kit::ShaderLibrary out(slc::moduleShaderSources());
+    out.add("slc/host_surface_decode.glsl", "SlcSurface slcDecodeSurface(ivec2 pixel) { return slcDefaultSurface(); }\n");
+    return out;
+}
+std::vector<kit::ProgramDesc> programs() { return slc::moduleProgramCatalog(); }
+#else
+const char* kName = "slc_engine_shader_dump";
+kit::ShaderLibrary library() { return kit::ShaderLibrary(engine::engineShaderSources()); }
+std::vector<kit::ProgramDesc> programs() { return engine::engineProgramCatalog(); }
+#endif
+}  // namespace
+
 int main(int argc, char** argv) {
     if (argc != 2) {
-        std::cerr << "usage: slc_shader_dump DIR\n";
+        std::cerr << "usage: " << kName << " DIR\n";
         return 2;
     }
-    slc::ShaderLibrary library(slc::moduleShaderSources());
-    library.add(engine::engineShaderSources());
-    for (const slc::ShaderSource& s : engine::engineShaderSources())
-        if (std::string(s.path) == "engine/engine_surface_decode.glsl") library.add("slc/host_surface_decode.glsl", s.text);
-    std::vector<slc::ProgramDesc> programs = slc::moduleProgramCatalog();
-    for (const slc::ProgramDesc& desc : engine::engineProgramCatalog()) programs.push_back(desc);
+    const kit::ShaderLibrary shaders = library();
     int written = 0;
-    for (const slc::ProgramDesc& desc : programs) {
-        std::string name = desc.label;
+    for (const kit::ProgramDesc& desc : programs()) {
+        std::string name = std::string(kName) + "_" + desc.label;
         for (char& c : name)
             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
         const std::pair<const std::string*, const char*> stages[] = {
@@ -28,7 +48,7 @@ int main(int argc, char** argv) {
         for (const auto& [path, extension] : stages) {
             if (path->empty()) continue;
             std::ofstream file(std::string(argv[1]) + "/" + name + "_" + std::to_string(written) + "." + extension);
-            file << library.preprocess(*path, desc.defines).text;
+            file << shaders.preprocess(*path, desc.defines).text;
             ++written;
         }
     }

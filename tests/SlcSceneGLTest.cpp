@@ -4,6 +4,7 @@
 //   The `diffuse` scene generates no glossy VPL and reports the glossy passes skipped.
 //   A 1e30 W/sr light and roughness at the α clamp stay finite in every method.
 #include "gl_test.h"
+#include "small_settings.h"
 
 #include "render/renderer.h"
 
@@ -20,7 +21,7 @@ using slctest::readTexture;
 class SlcSceneGLTest : public GLTest {};
 
 TEST_F(SlcSceneGLTest, NoCullConvergesToReferenceOverSeeds) {
-    engine::Renderer renderer(slc::TimingClock::Finish);
+    engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
     renderer.setScene(engine::makeBuiltinScene("room"));
     engine::RenderSettings settings = slctest::smallSettings(glm::ivec2{64, 48}, 128, 256, 1024);
     settings.slc.interleave = 2;
@@ -118,7 +119,7 @@ TEST_F(SlcSceneGLTest, NoCullConvergesToReferenceOverSeeds) {
 }
 
 TEST_F(SlcSceneGLTest, DiffuseSceneGeneratesNoGlossyVpls) {
-    engine::Renderer renderer(slc::TimingClock::Finish);
+    engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
     renderer.setScene(engine::makeBuiltinScene("diffuse"));
     engine::RenderSettings settings = slctest::smallSettings(glm::ivec2{32, 24}, 64, 128, 256);
     renderer.render(settings);
@@ -141,7 +142,7 @@ TEST_F(SlcSceneGLTest, ExtremeFluxAndRoughnessStayFinite) {
     engine::Scene scene = engine::makeBuiltinScene("room");
     scene.light.type = engine::LightKind::Point;
     scene.light.intensity = 1e30f;
-    engine::Renderer renderer(slc::TimingClock::Finish);
+    engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
     renderer.setScene(scene);
     engine::RenderSettings settings = slctest::smallSettings(glm::ivec2{48, 32}, 64, 128, 1024);
     settings.roughnessScale = 0.01f;

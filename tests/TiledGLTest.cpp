@@ -3,6 +3,7 @@
 //   counters: true positives do not depend on the bound, false positives fall sphere > tight > ellipsoid.
 // (The filter's tests are in modules/slc/tests/TiledListGLTest.cpp.)
 #include "gl_test.h"
+#include "small_settings.h"
 
 #include "render/renderer.h"
 
@@ -19,7 +20,7 @@ using slctest::readTexture;
 class TiledGLTest : public GLTest {};
 
 struct Frame {
-    engine::Renderer renderer{slc::TimingClock::Finish};
+    engine::Renderer renderer{GLTest::context().procAddress(), slc::TimingClock::Finish};
     engine::RenderSettings settings;
     Frame(const std::string& scene, glm::ivec2 size, int sites, int k,
           const std::function<void(engine::Scene&)>& edit = [](engine::Scene&) {})

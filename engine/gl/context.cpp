@@ -1,5 +1,7 @@
 #include "gl/context.h"
 
+#include <glad/gl.h>  // the engine's own loader: glad 2 with glad's names, like any glad-based host
+
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 #include <GL/osmesa.h>
@@ -44,6 +46,22 @@ std::string GlContext::version() const {
     return text ? reinterpret_cast<const char*>(text) : "";
 }
 
+static GLADapiproc callLoader(void* userptr, const char* name) {
+    return reinterpret_cast<GLADapiproc>((*static_cast<const ProcLoader*>(userptr))(name));
+}
+
+void loadGl(ProcLoader loader) {
+    const int version = gladLoadGLUserPtr(callLoader, &loader);
+    if (version == 0) throw std::runtime_error("could not load any GL entry point through the context's get-proc function");
+    const int major = GLAD_VERSION_MAJOR(version), minor = GLAD_VERSION_MINOR(version);
+    if (major < 4 || (major == 4 && minor < 5)) {
+        const GLubyte* text = glGetString ? glGetString(GL_VERSION) : nullptr;
+        throw std::runtime_error("GL 4.5 core is required, the context offers " + std::to_string(major) + "." +
+                                 std::to_string(minor) +
+                                 (text ? " (\"" + std::string(reinterpret_cast<const char*>(text)) + "\")" : ""));
+    }
+}
+
 namespace {
 
 [[noreturn]] void fail(Backend backend, const std::string& what) {
@@ -51,13 +69,13 @@ namespace {
 }
 
 
-GLADapiproc eglLoader(const char* name) { return reinterpret_cast<GLADapiproc>(eglGetProcAddress(name)); }
-GLADapiproc osmesaLoader(const char* name) { return reinterpret_cast<GLADapiproc>(OSMesaGetProcAddress(name)); }
-GLADapiproc glfwLoader(const char* name) { return reinterpret_cast<GLADapiproc>(glfwGetProcAddress(name)); }
+void* eglLoader(const char* name) { return reinterpret_cast<void*>(eglGetProcAddress(name)); }
+void* osmesaLoader(const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); }
+void* glfwLoader(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
 
-void load(Backend backend, GLADloadfunc loader) {
+void load(Backend backend, ProcLoader loader) {
     try {
-        slc::gl::loadEntryPoints(loader);
+        loadGl(loader);
     } catch (const std::exception& e) {
         fail(backend, e.what());
     }
@@ -96,6 +114,7 @@ public:
         eglTerminate(mDisplay);
     }
     Backend backend() const override { return mBackend; }
+    ProcLoader procAddress() const override { return eglLoader; }
     void makeCurrent() override {
         if (!eglMakeCurrent(mDisplay, EGL_NO_SURFACE, EGL_NO_SURFACE, mContext))
             fail(mBackend, "eglMakeCurrent without a surface failed (" + eglErrorText() + ")");
@@ -161,6 +180,7 @@ public:
     }
     ~OSMesaGlContext() override { OSMesaDestroyContext(mContext); }
     Backend backend() const override { return Backend::OSMesa; }
+    ProcLoader procAddress() const override { return osmesaLoader; }
     void makeCurrent() override {
         // All rendering goes to framebuffer objects; the default buffer only has to exist.
         if (!OSMesaMakeCurrent(mContext, mPixels.data(), GL_UNSIGNED_BYTE, kSize, kSize))
@@ -204,6 +224,7 @@ public:
         glfwTerminate();
     }
     Backend backend() const override { return Backend::Glfw; }
+    ProcLoader procAddress() const override { return glfwLoader; }
     void makeCurrent() override { glfwMakeContextCurrent(mWindow); }
     GLFWwindow* window() const override { return mWindow; }
     void swapBuffers() override { glfwSwapBuffers(mWindow); }

@@ -1,8 +1,8 @@
 // GL contexts behind one interface: EGL surfaceless, EGL device, OSMesa (headless) and a GLFW window.
-// Each asks for a 4.5 core context with debug output and loads GL through its own get-proc function.
+// Each asks for a 4.5 core context with debug output and loads the engine's GL loader (glad 2, glad's own
+// names) through its get-proc function. GL-free: a user loads its own loader through procAddress(), as the
+// module's tests load the module's.
 #pragma once
-
-#include <slc/gl.h>
 
 #include <memory>
 #include <string>
@@ -29,11 +29,18 @@ struct ContextRequest {
     const char* title = nullptr;
 };
 
+// A context's get-proc function (the same type as slc::ProcLoader).
+using ProcLoader = void* (*)(const char* name);
+
+// Loads the engine's loader through `loader`; throws std::runtime_error unless the context is GL 4.5 core.
+void loadGl(ProcLoader loader);
+
 class GlContext {
 public:
     virtual ~GlContext() = default;
     virtual Backend backend() const = 0;
     virtual void makeCurrent() = 0;
+    virtual ProcLoader procAddress() const = 0;
     virtual GLFWwindow* window() const { return nullptr; }
     virtual void swapBuffers() {}
     std::string renderer() const;

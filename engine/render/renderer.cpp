@@ -14,13 +14,12 @@ namespace engine {
 
 namespace {
 
-std::string findSource(const std::vector<slc::ShaderSource>& sources, const char* path) {
-    for (const slc::ShaderSource& s : sources)
+std::string findSource(const std::vector<ShaderSource>& sources, const char* path) {
+    for (const ShaderSource& s : sources)
         if (std::string(s.path) == path) return s.text;
     throw std::runtime_error(std::string("embedded shader missing: ") + path);
 }
 
-using slc::ProgramDesc;
 ProgramDesc gbufferProgram() {
     return ProgramDesc::rasterStages("engine/engine_mesh.vert", "engine/engine_surface.frag", "gbuffer");
 }
@@ -43,24 +42,25 @@ void dispatchOver(glm::ivec2 size) {
 }
 }  // namespace
 
-std::vector<slc::ProgramDesc> engineProgramCatalog() {
+std::vector<ProgramDesc> engineProgramCatalog() {
     return {gbufferProgram(), shadowProgram(), rsmProgram(), directProgram(), compositeProgram(), tonemapProgram(),
             viewProgram()};
 }
 
-Renderer::Renderer(slc::TimingClock timing) {
-    const std::vector<slc::ShaderSource> engineSources = engineShaderSources();
-    mShaders.add(slc::moduleShaderSources());
+Renderer::Renderer(ProcLoader getProcAddress, slc::TimingClock timing) {
+    const std::vector<ShaderSource> engineSources = engineShaderSources();
     mShaders.add(engineSources);
     const std::string decode = findSource(engineSources, "engine/engine_surface_decode.glsl");
     slc::ContextDesc desc;
+    desc.getProcAddress = getProcAddress;
     desc.surfaceDecodeGlsl = decode.c_str();
     desc.timing = timing;
     desc.label = "slc";
     mSlc = slc::Context::create(desc);
     mClock = mSlc->timingClock();
-    mTimer = std::make_unique<slc::PassTimer>(mClock);
-    mVao = slc::gl::VertexArray("scene vertex array");
+    mTimer = std::make_unique<gl::PassTimer>(mClock == slc::TimingClock::Query ? gl::PassTimer::Clock::Query
+                                                                               : gl::PassTimer::Clock::Finish);
+    mVao = gl::VertexArray("scene vertex array");
 }
 
 Renderer::~Renderer() = default;
@@ -78,8 +78,8 @@ void Renderer::setScene(const Scene& scene) {
         vertices.insert(vertices.end(), mesh.vertices.begin(), mesh.vertices.end());
         indices.insert(indices.end(), mesh.indices.begin(), mesh.indices.end());
     }
-    mVertices = slc::gl::Buffer("scene vertices", vertices.size() * sizeof(Vertex), vertices.data(), 0);
-    mIndices = slc::gl::Buffer("scene indices", indices.size() * sizeof(std::uint32_t), indices.data(), 0);
+    mVertices = gl::Buffer("scene vertices", vertices.size() * sizeof(Vertex), vertices.data(), 0);
+    mIndices = gl::Buffer("scene indices", indices.size() * sizeof(std::uint32_t), indices.data(), 0);
     glVertexArrayVertexBuffer(mVao.id(), 0, mVertices.id(), 0, sizeof(Vertex));
     glVertexArrayElementBuffer(mVao.id(), mIndices.id());
     const struct {
@@ -98,7 +98,7 @@ void Renderer::setScene(const Scene& scene) {
     mTextures.clear();
     for (const Texture& t : scene.textures) {
         const int levels = 1 + int(std::floor(std::log2(double(std::max(t.width, t.height)))));
-        slc::gl::Texture texture("texture '" + t.name + "'", t.srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, t.width, t.height, 0, levels);
+        gl::Texture texture("texture '" + t.name + "'", t.srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, t.width, t.height, 0, levels);
         glTextureSubImage2D(texture.id(), 0, 0, 0, t.width, t.height, GL_RGBA, GL_UNSIGNED_BYTE, t.rgba.data());
         glGenerateTextureMipmap(texture.id());
         texture.setFilter(GLenum(t.minFilter), GLenum(t.magFilter));
@@ -106,7 +106,7 @@ void Renderer::setScene(const Scene& scene) {
         mTextures.push_back(std::move(texture));
     }
     if (mWhite.id() == 0) {
-        mWhite = slc::gl::Texture("white 1x1", GL_RGBA8, 1, 1);
+        mWhite = gl::Texture("white 1x1", GL_RGBA8, 1, 1);
         const unsigned char white[4] = {255, 255, 255, 255};
         glTextureSubImage2D(mWhite.id(), 0, 0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, white);
     }
@@ -123,40 +123,40 @@ void Renderer::ensureTargets(const RenderSettings& s) {
     if (s.size != mSize) {
         mSize = s.size;
         const int w = mSize.x, h = mSize.y;
-        mNormal = slc::gl::Texture("gbuffer normal+roughness", GL_RGBA32F, w, h);
-        mBase = slc::gl::Texture("gbuffer base+metallic", GL_RGBA16F, w, h);
-        mEmissive = slc::gl::Texture("gbuffer emissive+specular", GL_RGBA16F, w, h);
-        mDepth = slc::gl::Texture("gbuffer depth", GL_DEPTH_COMPONENT32F, w, h);
-        mDirect = slc::gl::Texture("direct radiance", GL_RGBA32F, w, h);
-        mIrradiance = slc::gl::Texture("indirect irradiance E", GL_RGBA32F, w, h);
-        mFinal = slc::gl::Texture("final radiance", GL_RGBA32F, w, h);
-        mIndirect = slc::gl::Texture("indirect radiance", GL_RGBA32F, w, h);
-        mDisplay = slc::gl::Texture("display (tonemapped)", GL_RGBA8, w, h);
-        mGbufferFbo = slc::gl::Framebuffer("gbuffer", {mNormal.id(), mBase.id(), mEmissive.id()}, mDepth.id());
+        mNormal = gl::Texture("gbuffer normal+roughness", GL_RGBA32F, w, h);
+        mBase = gl::Texture("gbuffer base+metallic", GL_RGBA16F, w, h);
+        mEmissive = gl::Texture("gbuffer emissive+specular", GL_RGBA16F, w, h);
+        mDepth = gl::Texture("gbuffer depth", GL_DEPTH_COMPONENT32F, w, h);
+        mDirect = gl::Texture("direct radiance", GL_RGBA32F, w, h);
+        mIrradiance = gl::Texture("indirect irradiance E", GL_RGBA32F, w, h);
+        mFinal = gl::Texture("final radiance", GL_RGBA32F, w, h);
+        mIndirect = gl::Texture("indirect radiance", GL_RGBA32F, w, h);
+        mDisplay = gl::Texture("display (tonemapped)", GL_RGBA8, w, h);
+        mGbufferFbo = gl::Framebuffer("gbuffer", {mNormal.id(), mBase.id(), mEmissive.id()}, mDepth.id());
     }
     if (s.shadowSize != mShadowSize) {
         mShadowSize = s.shadowSize;
         const glm::ivec2 atlas = mPointAtlas ? glm::ivec2(3, 2) * (mShadowSize / 2) : glm::ivec2(mShadowSize);
-        mShadow = slc::gl::Texture("shadow map", GL_DEPTH_COMPONENT32F, atlas.x, atlas.y);
+        mShadow = gl::Texture("shadow map", GL_DEPTH_COMPONENT32F, atlas.x, atlas.y);
         mShadow.setFilter(GL_LINEAR, GL_LINEAR);
         glTextureParameteri(mShadow.id(), GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
         glTextureParameteri(mShadow.id(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-        mShadowFbo = slc::gl::Framebuffer("shadow map", {}, mShadow.id());
+        mShadowFbo = gl::Framebuffer("shadow map", {}, mShadow.id());
     }
     if (s.rsmSize != mRsmSize) {
         mRsmSize = s.rsmSize;
         const glm::ivec2 r = mPointAtlas ? glm::ivec2(3, 2) * (mRsmSize / 2) : glm::ivec2(mRsmSize);
-        mRsmPosition = slc::gl::Texture("rsm position", GL_RGBA32F, r.x, r.y);
-        mRsmNormal = slc::gl::Texture("rsm normal+roughness", GL_RGBA16F, r.x, r.y);
-        mRsmFlux = slc::gl::Texture("rsm flux+metallic", GL_RGBA32F, r.x, r.y);
-        mRsmBase = slc::gl::Texture("rsm base+specular", GL_RGBA16F, r.x, r.y);
-        mRsmDepth = slc::gl::Texture("rsm depth", GL_DEPTH_COMPONENT32F, r.x, r.y);
-        mRsmFbo = slc::gl::Framebuffer("rsm", {mRsmPosition.id(), mRsmNormal.id(), mRsmFlux.id(), mRsmBase.id()},
+        mRsmPosition = gl::Texture("rsm position", GL_RGBA32F, r.x, r.y);
+        mRsmNormal = gl::Texture("rsm normal+roughness", GL_RGBA16F, r.x, r.y);
+        mRsmFlux = gl::Texture("rsm flux+metallic", GL_RGBA32F, r.x, r.y);
+        mRsmBase = gl::Texture("rsm base+specular", GL_RGBA16F, r.x, r.y);
+        mRsmDepth = gl::Texture("rsm depth", GL_DEPTH_COMPONENT32F, r.x, r.y);
+        mRsmFbo = gl::Framebuffer("rsm", {mRsmPosition.id(), mRsmNormal.id(), mRsmFlux.id(), mRsmBase.id()},
                                        mRsmDepth.id());
     }
 }
 
-void Renderer::setLightUniforms(const slc::gl::Program& program) {
+void Renderer::setLightUniforms(const gl::Program& program) {
     const Light& light = mScene.light;
     glUniform1i(program.uniform("lightType"), light.type == LightKind::Spot ? 0 : light.type == LightKind::Directional ? 1 : 2);
     glUniform3fv(program.uniform("lightPosition"), 1, glm::value_ptr(light.position));
@@ -167,7 +167,7 @@ void Renderer::setLightUniforms(const slc::gl::Program& program) {
     glUniform2f(program.uniform("lightCone"), std::cos(light.outerAngle), std::cos(light.innerAngle));
 }
 
-void Renderer::drawScene(const slc::gl::Program& program, bool shadowCastersOnly) {
+void Renderer::drawScene(const gl::Program& program, bool shadowCastersOnly) {
     glBindVertexArray(mVao.id());
     for (std::size_t i = 0; i < mDraws.size(); ++i) {
         const Draw& draw = mDraws[i];
@@ -201,7 +201,7 @@ FrameTimes Renderer::render(const RenderSettings& s) {
     if (s.size.x <= 0 || s.size.y <= 0) throw std::invalid_argument("render size must be positive");
     mSettings = s;
     ensureTargets(s);
-    slc::PassTimer& timer = *mTimer;
+    gl::PassTimer& timer = *mTimer;
     timer.beginFrame();
     const Camera& camera = mScene.camera;
     mView = camera.view();
@@ -220,7 +220,7 @@ FrameTimes Renderer::render(const RenderSettings& s) {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     {
-        slc::PassTimer::Scope pass(timer, "gbuffer");
+        gl::PassTimer::Scope pass(timer, "gbuffer");
         glBindFramebuffer(GL_FRAMEBUFFER, mGbufferFbo.id());
         glViewport(0, 0, s.size.x, s.size.y);
         const float zero[4] = {0, 0, 0, 0};
@@ -233,14 +233,14 @@ FrameTimes Renderer::render(const RenderSettings& s) {
         drawScene(program, false);
     }
     {
-        slc::PassTimer::Scope pass(timer, "shadow");
+        gl::PassTimer::Scope pass(timer, "shadow");
         glClearNamedFramebufferfi(mShadowFbo.id(), GL_DEPTH_STENCIL, 0, 1.0f, 0);
         const auto& program = mShaders.program(shadowProgram());
         glUseProgram(program.id());
         renderFaces(program, mShadowFbo.id(), glm::ivec2(mShadow.width(), mShadow.height()), false, lightEye);
     }
     if (s.indirect) {
-        slc::PassTimer::Scope pass(timer, "rsm");
+        gl::PassTimer::Scope pass(timer, "rsm");
         const float zero[4] = {0, 0, 0, 0};
         for (int i = 0; i < 4; ++i) glClearNamedFramebufferfv(mRsmFbo.id(), GL_COLOR, i, zero);
         glClearNamedFramebufferfi(mRsmFbo.id(), GL_DEPTH_STENCIL, 0, 1.0f, 0);
@@ -252,7 +252,7 @@ FrameTimes Renderer::render(const RenderSettings& s) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT);
     {
-        slc::PassTimer::Scope pass(timer, "direct");
+        gl::PassTimer::Scope pass(timer, "direct");
         const auto& program = mShaders.program(directProgram());
         glUseProgram(program.id());
         glBindTextureUnit(shared::ENGINE_UNIT_GBUFFER_NORMAL, mNormal.id());
@@ -306,7 +306,7 @@ FrameTimes Renderer::render(const RenderSettings& s) {
         modulePasses = mSlc->passTimes();
     }
     {
-        slc::PassTimer::Scope pass(timer, "composite");
+        gl::PassTimer::Scope pass(timer, "composite");
         const auto& program = mShaders.program(compositeProgram());
         glUseProgram(program.id());
         glBindTextureUnit(shared::ENGINE_UNIT_COMPOSITE_DIRECT, mDirect.id());
@@ -320,7 +320,7 @@ FrameTimes Renderer::render(const RenderSettings& s) {
         glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     }
     {
-        slc::PassTimer::Scope pass(timer, "tonemap");
+        gl::PassTimer::Scope pass(timer, "tonemap");
         const auto& program = mShaders.program(tonemapProgram());
         glUseProgram(program.id());
         glBindTextureUnit(shared::ENGINE_UNIT_SOURCE, mFinal.id());
@@ -335,10 +335,10 @@ FrameTimes Renderer::render(const RenderSettings& s) {
     timer.endFrame();
     // With TimingClock::Query both the engine's and the module's times are the newest frame each has
     // resolved, without waiting (possibly not the same frame); with Finish they are this frame's.
-    const std::vector<slc::PassTime>& enginePasses = timer.latest();
+    const std::vector<gl::TimedPass>& enginePasses = timer.latest();
     // Frame order: gbuffer, shadow, rsm, direct, (the module's passes), composite, tonemap.
-    for (const slc::PassTime& p : enginePasses) {
-        times.passes.push_back(p);
+    for (const gl::TimedPass& p : enginePasses) {
+        times.passes.push_back({p.name, p.ms});
         if (p.name == "direct")
             times.passes.insert(times.passes.end(), modulePasses.begin(), modulePasses.end());
     }
@@ -393,7 +393,7 @@ void Renderer::computeLightFaces() {
     }
 }
 
-void Renderer::renderFaces(const slc::gl::Program& program, GLuint fbo, glm::ivec2 atlas, bool rsm, const glm::vec3& viewer) {
+void Renderer::renderFaces(const gl::Program& program, GLuint fbo, glm::ivec2 atlas, bool rsm, const glm::vec3& viewer) {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     glUniform3fv(program.uniform("viewerPosition"), 1, glm::value_ptr(viewer));
     if (rsm) glUniform1f(program.uniform("rsmTexelArea"), mFaceTexelArea);

@@ -13,11 +13,13 @@
 //   RSM              RGBA32F ×2 + RGBA16F ×2 + D32F, R×R (512²: 5 MiB)
 #pragma once
 
+#include "gl/context.h"
 #include "scene/scene.h"
 
-#include <slc/shader.h>
 #include <slc/slc.h>
-#include <slc/timer.h>
+
+#include <glkit/shader.h>
+#include <glkit/timer.h>
 
 #include <map>
 #include <memory>
@@ -58,7 +60,8 @@ struct ImageF {
 
 class Renderer {
 public:
-    explicit Renderer(slc::TimingClock timing);
+    // getProcAddress: the context's (GlContext::procAddress), for the module to load its own GL with.
+    Renderer(ProcLoader getProcAddress, slc::TimingClock timing);
     ~Renderer();
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
@@ -69,7 +72,7 @@ public:
 
     slc::Context& slc() { return *mSlc; }
     slc::TimingClock timingClock() const { return mClock; }
-    slc::ShaderLibrary& shaders() { return mShaders; }
+    ShaderLibrary& shaders() { return mShaders; }
 
     // Read-backs of the last frame (top row first).
     ImageF readRadiance();           // R G B: final linear radiance
@@ -99,15 +102,15 @@ public:
 
 private:
     void ensureTargets(const RenderSettings& settings);
-    void drawScene(const slc::gl::Program& program, bool shadowCastersOnly);
+    void drawScene(const gl::Program& program, bool shadowCastersOnly);
     void computeLightFaces();
-    void renderFaces(const slc::gl::Program& program, GLuint fbo, glm::ivec2 atlas, bool rsm, const glm::vec3& viewer);
-    void setLightUniforms(const slc::gl::Program& program);
+    void renderFaces(const gl::Program& program, GLuint fbo, glm::ivec2 atlas, bool rsm, const glm::vec3& viewer);
+    void setLightUniforms(const gl::Program& program);
     ImageF readRgb(GLuint texture, int width, int height);
 
     slc::TimingClock mClock;
-    std::unique_ptr<slc::PassTimer> mTimer;  // across frames: query timing resolves frames later
-    slc::ShaderLibrary mShaders;
+    std::unique_ptr<gl::PassTimer> mTimer;  // across frames: query timing resolves frames later
+    ShaderLibrary mShaders;
     std::unique_ptr<slc::Context> mSlc;
     Scene mScene;
     RenderSettings mSettings;
@@ -117,24 +120,24 @@ private:
         int material;
     };
     std::vector<Draw> mDraws;
-    slc::gl::Buffer mVertices, mIndices;
-    slc::gl::VertexArray mVao;
+    gl::Buffer mVertices, mIndices;
+    gl::VertexArray mVao;
     glm::ivec2 mSize{0, 0};
     int mShadowSize = 0, mRsmSize = 0;
     bool mPointAtlas = false;
-    slc::gl::Texture mNormal, mBase, mEmissive, mDepth, mDirect, mIrradiance, mFinal, mIndirect, mDisplay;
-    slc::gl::Texture mShadow, mRsmPosition, mRsmNormal, mRsmFlux, mRsmBase, mRsmDepth;
-    slc::gl::Framebuffer mGbufferFbo, mShadowFbo, mRsmFbo;
+    gl::Texture mNormal, mBase, mEmissive, mDepth, mDirect, mIrradiance, mFinal, mIndirect, mDisplay;
+    gl::Texture mShadow, mRsmPosition, mRsmNormal, mRsmFlux, mRsmBase, mRsmDepth;
+    gl::Framebuffer mGbufferFbo, mShadowFbo, mRsmFbo;
     glm::mat4 mView{1.0f}, mProj{1.0f};
     std::vector<LightFace> mFaces;
     float mFaceTexelArea = 0.0f;   // at RSM resolution, on the face plane at distance 1 (or world area)
-    std::vector<slc::gl::Texture> mTextures;  // the scene's, in Scene::textures order
-    slc::gl::Texture mWhite;                  // stands in for absent textures
+    std::vector<gl::Texture> mTextures;  // the scene's, in Scene::textures order
+    gl::Texture mWhite;                  // stands in for absent textures
     slc::FrameInputs mSlcInputs;
 };
 
 // The engine's embedded shaders (glsl/engine), and every program the engine builds from them.
-std::vector<slc::ShaderSource> engineShaderSources();
-std::vector<slc::ProgramDesc> engineProgramCatalog();
+std::vector<ShaderSource> engineShaderSources();
+std::vector<ProgramDesc> engineProgramCatalog();
 
 }  // namespace engine

@@ -1,10 +1,13 @@
-# slc::slc — the drop-in module. Depends on GL 4.5 (through the generated glad loader) and GLM only.
+# slc::slc — the drop-in module. Depends on GL 4.5 and GLM only: it loads GL through a loader of its own
+# (glad 2, every symbol prefixed slc_, compiled into libslc) and its own copy of glkit (slc::gl), so it
+# neither needs nor meets the host's loader. One library is installed; nothing named glad or KHR.
 #
 # Three ways in: this repository's build; add_subdirectory(path/to/modules/slc) from any project (or
 # `cmake -S modules/slc`), which needs GLM and nothing else; find_package(slc CONFIG) after an install.
 cmake_minimum_required(VERSION 3.25)
+include(${CMAKE_CURRENT_LIST_DIR}/version.cmake)
 if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
-  project(slc VERSION 0.1.0 LANGUAGES C CXX)   # configured on its own
+  project(slc VERSION ${SLC_VERSION} LANGUAGES C CXX)   # configured on its own
   set(CMAKE_CXX_STANDARD 17)
   set(CMAKE_CXX_STANDARD_REQUIRED ON)
 endif()
@@ -14,19 +17,18 @@ set(SLC_GLSL_DIR ${SLC_REPOSITORY_DIR}/glsl)
 if(NOT COMMAND slc_embed_shaders)
   include(${SLC_REPOSITORY_DIR}/cmake/SlcEmbedShaders.cmake)
 endif()
+if(NOT COMMAND slc_add_prefixed_glad)
+  include(${SLC_REPOSITORY_DIR}/modules/glad/glad.cmake)
+endif()
+if(NOT COMMAND glkit_add_sources)
+  include(${SLC_REPOSITORY_DIR}/modules/glkit/glkit.cmake)
+endif()
 if(NOT DEFINED SLC_WARNINGS)
   set(SLC_WARNINGS -Wall -Wextra)
 endif()
 if(NOT TARGET glm::glm)
   find_package(glm REQUIRED)
 endif()
-
-# glad2 loader generated for GL 4.5 core + KHR_debug + the conservative-raster extensions; committed as
-# generated code (regenerate with: glad --reproducible --api gl:core=4.5 --extensions
-# GL_KHR_debug,GL_NV_conservative_raster,GL_INTEL_conservative_rasterization --out-path glad c).
-add_library(slc_glad STATIC glad/src/gl.c)
-target_include_directories(slc_glad PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/glad/include>)
-set_target_properties(slc_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 file(GLOB SLC_MODULE_SHADERS CONFIGURE_DEPENDS
      ${SLC_GLSL_DIR}/common/*.glsl
@@ -37,7 +39,7 @@ if(NOT CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
 endif()
 
 add_library(slc STATIC
-    src/gl.cpp src/shader.cpp src/timer.cpp src/names.cpp
+    src/gl_loader.cpp src/names.cpp
     src/context.cpp src/techniques.cpp src/state_guard.cpp src/input_checks.cpp
     src/vpl_buffers.cpp src/vpl_generator.cpp src/proxy_mesh.cpp src/filter.cpp
     src/method_direct.cpp src/method_tiled.cpp src/method_splat.cpp src/method_clustered.cpp)
@@ -45,8 +47,18 @@ add_library(slc::slc ALIAS slc)
 target_include_directories(slc PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<BUILD_INTERFACE:${SLC_GLSL_DIR}>)   # the shared header is included from glsl/common
-target_link_libraries(slc PUBLIC slc_glad glm::glm)
+target_link_libraries(slc PUBLIC glm::glm)
 target_compile_options(slc PRIVATE ${SLC_WARNINGS})
+set_target_properties(slc PROPERTIES POSITION_INDEPENDENT_CODE ON)
+slc_add_prefixed_glad(slc PREFIX slc_)
+glkit_add_sources(slc NAMESPACE slc LOADER_HEADER slc_glad/gl.h)
+# The module's inside, for its own tests only (never installed): its private headers, glkit as slc::gl and
+# the prefixed loader, exactly as the module's sources see them.
+add_library(slc_internals INTERFACE)
+target_include_directories(slc_internals INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src ${slc_GLAD_INCLUDE_DIR}
+                                                   ${SLC_REPOSITORY_DIR}/modules/glkit/include)
+target_compile_definitions(slc_internals INTERFACE GLKIT_NAMESPACE=slc "GLKIT_LOADER_HEADER=<slc_glad/gl.h>")
+target_link_libraries(slc_internals INTERFACE slc)
 slc_embed_shaders(slc NAMESPACE slc FUNCTION moduleShaderSources ROOT ${SLC_GLSL_DIR}
                   FILES ${SLC_MODULE_SHADERS})
 
@@ -57,9 +69,8 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 target_include_directories(slc PUBLIC $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                                       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/slc-glsl>)
-target_include_directories(slc_glad PUBLIC $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-install(TARGETS slc slc_glad EXPORT slcTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/slc glad/include/glad glad/include/KHR DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS slc EXPORT slcTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/slc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${SLC_GLSL_DIR}/common/slc_shared.glsl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/slc-glsl/common)
 # What a host's decode function can use (SlcSurface, slcDefaultSurface, slcReconstructPosition, the frame
 # block), for reference: the module embeds its own copies.
@@ -70,6 +81,7 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/slcConfig.cmake.in
      "@PACKAGE_INIT@\ninclude(CMakeFindDependencyMacro)\nfind_dependency(glm)\ninclude(\"\${CMAKE_CURRENT_LIST_DIR}/slcTargets.cmake\")\n")
 configure_package_config_file(${CMAKE_CURRENT_BINARY_DIR}/slcConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/slcConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/slc)
-write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/slcConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/slcConfigVersion.cmake VERSION ${SLC_VERSION}
+                                 COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/slcConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/slcConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/slc)

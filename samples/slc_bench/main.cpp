@@ -112,7 +112,7 @@ int main(int argc, char** argv) {
     Harness h;
     try {
         h.context = engine::createContext({options.backend, 0, 0, false, nullptr});
-        h.renderer = std::make_unique<engine::Renderer>(slc::TimingClock::Auto);
+        h.renderer = std::make_unique<engine::Renderer>(h.context->procAddress(), slc::TimingClock::Auto);
         h.renderer->setScene(engine::makeBuiltinScene(options.scene));
         engine::RenderSettings settings;
         settings.size = options.size;

@@ -82,7 +82,7 @@ int run(const Options& o) {
     try {
         auto context = engine::createContext({o.backend, 0, 0, false, nullptr});
         if (!context->note().empty()) std::cerr << "slc_render: note: " << context->note() << "\n";
-        slc::gl::DebugOutput debug([](GLenum type, GLenum, const std::string& message) {
+        engine::gl::DebugOutput debug([](GLenum type, GLenum, const std::string& message) {
             if (type == GL_DEBUG_TYPE_ERROR) std::cerr << "slc_render: GL error: " << message << "\n";
         });
         engine::GltfOptions gltf;
@@ -90,7 +90,7 @@ int run(const Options& o) {
         engine::Scene scene = engine::loadScene(o.scene, gltf);
         applyOverrides(o, scene);
         for (const std::string& line : scene.log) std::cerr << "slc_render: " << line << "\n";
-        engine::Renderer renderer(o.timing);
+        engine::Renderer renderer(context->procAddress(), o.timing);
         renderer.setScene(scene);
 
         engine::RenderSettings settings;

@@ -5,7 +5,7 @@
 #include "gl/context.h"
 
 #include <slc/slc.h>
-#include <slc/timer.h>
+#include <slc/slc.h>
 
 #include <glm/glm.hpp>
 

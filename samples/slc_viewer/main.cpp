@@ -89,7 +89,7 @@ public:
             ImGui_ImplGlfw_ScrollCallback(w, dx, dy);
             if (!ImGui::GetIO().WantCaptureMouse) static_cast<Viewer*>(glfwGetWindowUserPointer(w))->onScroll(float(dy));
         });
-        mDebug = std::make_unique<slc::gl::DebugOutput>([](GLenum type, GLenum, const std::string& message) {
+        mDebug = std::make_unique<engine::gl::DebugOutput>([](GLenum type, GLenum, const std::string& message) {
             if (type == GL_DEBUG_TYPE_ERROR) std::cerr << "slc_viewer: GL error: " << message << "\n";
         });
         IMGUI_CHECKVERSION();
@@ -97,12 +97,12 @@ public:
         ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini beside the binary
         ImGui_ImplGlfw_InitForOpenGL(mWindow, false);
         ImGui_ImplOpenGL3_Init("#version 450 core");
-        mRenderer = std::make_unique<engine::Renderer>(slc::TimingClock::Auto);
+        mRenderer = std::make_unique<engine::Renderer>(mContext->procAddress(), slc::TimingClock::Auto);
         mSettings.size = size;
         mSettings.slc.vplSites = 16384;
         mSettings.slc.delta = slc::kDefaultDelta;
         open(scene);
-        mViewFbo = slc::gl::Framebuffer("viewer view");
+        mViewFbo = engine::gl::Framebuffer("viewer view");
     }
 
     ~Viewer() {
@@ -301,7 +301,7 @@ private:
             mStatusError = e.what();
         }
         if (mViewTexture.width() != width || mViewTexture.height() != height)
-            mViewTexture = slc::gl::Texture("viewer view", GL_RGBA8, width, height);
+            mViewTexture = engine::gl::Texture("viewer view", GL_RGBA8, width, height);
         drawView();
         glNamedFramebufferTexture(mViewFbo.id(), GL_COLOR_ATTACHMENT0, mViewTexture.id(), 0);
         glBlitNamedFramebuffer(mViewFbo.id(), 0, 0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
@@ -411,7 +411,7 @@ private:
 
     std::unique_ptr<engine::GlContext> mContext;
     GLFWwindow* mWindow = nullptr;
-    std::unique_ptr<slc::gl::DebugOutput> mDebug;
+    std::unique_ptr<engine::gl::DebugOutput> mDebug;
     std::unique_ptr<engine::Renderer> mRenderer;
     engine::RenderSettings mSettings;
     engine::FrameTimes mTimes;
@@ -420,8 +420,8 @@ private:
     engine::Light mLight;
     OrbitCamera mOrbit;
     View mView = View::Final;
-    slc::gl::Texture mViewTexture;
-    slc::gl::Framebuffer mViewFbo;
+    engine::gl::Texture mViewTexture;
+    engine::gl::Framebuffer mViewFbo;
     std::string mScenePath, mStatus, mStatusError, mPendingScreenshot, mScreenshotDir;
     std::deque<std::string> mScript;
     bool mScripted = false, mQuit = false, mError = false;

@@ -7,11 +7,9 @@ find_package(TinyGLTF REQUIRED)
 add_executable(slc_gltf_fuzzer gltf_fuzzer.cpp
     ${PROJECT_SOURCE_DIR}/engine/scene/gltf.cpp
     ${PROJECT_SOURCE_DIR}/engine/scene/procedural.cpp
-    ${PROJECT_SOURCE_DIR}/modules/slc/src/names.cpp    # the scene's slc::VplKinds and the enum names
-    ${PROJECT_SOURCE_DIR}/modules/slc/src/timer.cpp    # toString(TimingClock), which names.cpp lists
-    ${PROJECT_SOURCE_DIR}/modules/slc/glad/src/gl.c)   # the timer's GL entry points (never called here)
+    ${PROJECT_SOURCE_DIR}/modules/slc/src/names.cpp)   # the scene's slc::VplKinds and the enum names (GL-free)
 target_include_directories(slc_gltf_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/engine ${PROJECT_SOURCE_DIR}/modules/slc/include
-                                                   ${PROJECT_SOURCE_DIR}/modules/slc/glad/include ${PROJECT_SOURCE_DIR}/glsl)
+                                                   ${PROJECT_SOURCE_DIR}/glsl)
 target_link_libraries(slc_gltf_fuzzer PRIVATE TinyGLTF::TinyGLTF glm::glm)
 target_compile_options(slc_gltf_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
                                                -fno-omit-frame-pointer -g)

@@ -106,11 +106,11 @@ shared::SlcFrameUniforms frameUniforms(const Settings& s, const FrameInputs& in,
 }
 
 // Sums passes timed several times in one frame (per chunk), keeping first-seen order.
-std::vector<PassTime> mergeSameNames(const std::vector<PassTime>& passes) {
+std::vector<PassTime> mergeSameNames(const std::vector<gl::TimedPass>& passes) {
     std::vector<PassTime> out;
-    for (const PassTime& p : passes) {
+    for (const gl::TimedPass& p : passes) {
         auto found = std::find_if(out.begin(), out.end(), [&](const PassTime& q) { return q.name == p.name; });
-        if (found == out.end()) out.push_back(p);
+        if (found == out.end()) out.push_back({p.name, p.ms});
         else found->ms += p.ms;
     }
     return out;
@@ -128,10 +128,10 @@ struct VplKey {
 TechniqueEnv makeEnv(const ContextDesc& desc) {
     TechniqueEnv env;
     env.label = desc.label ? desc.label : "slc";
-    if (GLAD_GL_NV_conservative_raster) {
+    if (SLC_GLAD_GL_NV_conservative_raster) {
         env.hardwareConservative = GL_CONSERVATIVE_RASTERIZATION_NV;
         env.hardwareConservativeName = "hw-nv";
-    } else if (GLAD_GL_INTEL_conservative_rasterization) {
+    } else if (SLC_GLAD_GL_INTEL_conservative_rasterization) {
         env.hardwareConservative = GL_CONSERVATIVE_RASTERIZATION_INTEL;
         env.hardwareConservativeName = "hw-intel";
     }
@@ -139,9 +139,12 @@ TechniqueEnv makeEnv(const ContextDesc& desc) {
 }
 
 const ContextDesc& loadGl(const ContextDesc& desc) {
-    if (!gl::entryPointsLoaded()) {
-        if (!desc.getProcAddress) throw std::runtime_error("slc::Context::create: no getProcAddress and GL is not loaded");
+    if (!desc.getProcAddress)
+        throw std::runtime_error("slc::Context::create: getProcAddress (the context's get-proc function) is required");
+    try {
         gl::loadEntryPoints(desc.getProcAddress);
+    } catch (const std::exception& e) {
+        throw std::runtime_error(std::string("slc::Context::create: ") + e.what());
     }
     if (!desc.surfaceDecodeGlsl)
         throw std::runtime_error("slc::Context::create: surfaceDecodeGlsl (the host's slcDecodeSurface) is required");
@@ -152,7 +155,8 @@ class ContextImpl final : public Context {
 public:
     ContextImpl(const ContextDesc& desc, const std::vector<TechniqueRegistration>& registry)
         : mEnv(makeEnv(loadGl(desc))), mProgramCache(mShaders, mEnv.label), mProxy(mEnv.label),
-          mClock(resolveTimingClock(desc.timing, rendererName())), mTimer(mClock) {
+          mClock(resolveTimingClock(desc.timing, rendererName())),
+          mTimer(mClock == TimingClock::Query ? gl::PassTimer::Clock::Query : gl::PassTimer::Clock::Finish) {
         mShaders.add(moduleShaderSources());
         mShaders.add("slc/host_surface_decode.glsl", desc.surfaceDecodeGlsl);
         // Compile the host's decode function now (in the filter's program, which every filtered frame
@@ -170,7 +174,7 @@ public:
 
     TimingClock timingClock() const override { return mClock; }
 
-    void render(const FrameInputs& in, const Settings& requested, GLuint outIrradiance) override {
+    void render(const FrameInputs& in, const Settings& requested, GlName outIrradiance) override {
         if (std::string why = validate(requested); !why.empty()) throw std::invalid_argument(why);
         if (std::string why = validate(in); !why.empty()) throw std::invalid_argument(why);
         if (std::string why = checkTextures(in, outIrradiance); !why.empty()) throw std::invalid_argument(why);
@@ -197,13 +201,13 @@ public:
         if (reuse) {
             mStats.skippedPasses.push_back("vpl_generation (frozen)");
         } else {
-            PassTimer::Scope pass(mTimer, "vpl_generation");
+            gl::PassTimer::Scope pass(mTimer, "vpl_generation");
             mGenerator.run(frame);
             mVplKey = key;
         }
         if (s.counters) mVpls.clearCounters();
         {
-            PassTimer::Scope pass(mTimer, "cull_shade");
+            gl::PassTimer::Scope pass(mTimer, "cull_shade");
             technique.shade(frame, FrameOutputs{outIrradiance});
         }
         if (!key.glossy) {
@@ -214,7 +218,7 @@ public:
         }
         if (!includesDiffuse(s.kinds)) mStats.skippedPasses.push_back("diffuse_shading");
         if (s.filter) {
-            PassTimer::Scope pass(mTimer, "filter");
+            gl::PassTimer::Scope pass(mTimer, "filter");
             mFilter.run(frame, outIrradiance);
         } else {
             mStats.skippedPasses.push_back("filter");
@@ -285,7 +289,7 @@ private:
     Programs mProgramCache;
     ProxyMesh mProxy;
     TimingClock mClock;
-    PassTimer mTimer;
+    gl::PassTimer mTimer;
     std::vector<std::pair<Method, std::unique_ptr<Technique>>> mTechniques;
     VplBuffers mVpls;
     VplGenerator mGenerator;

@@ -1,6 +1,6 @@
 #include "input_checks.h"
 
-#include <slc/gl.h>
+#include <glkit/gl.h>
 
 #include <initializer_list>
 #include <sstream>
@@ -47,7 +47,7 @@ bool isMipmapFilter(GLint filter) {
 
 }  // namespace
 
-std::string checkTextures(const FrameInputs& in, GLuint out) {
+std::string checkTextures(const FrameInputs& in, GlName out) {
     const std::string frameSize = sizeText(in.size.x, in.size.y);
     auto notTexture = [](GLuint name, const std::string& field) -> std::string {
         if (glIsTexture(name)) return {};

@@ -11,6 +11,6 @@ namespace slc::detail {
 // Empty when every texture fits, else the reason: a name that is no texture; an output that is not RGBA32F,
 // is incomplete (a mipmapping min filter over one level) or smaller than inputs.size; a G-buffer or depth
 // texture smaller than inputs.size; RSM textures not of rsmSize or not of the documented formats.
-std::string checkTextures(const FrameInputs& inputs, GLuint outIrradiance);
+std::string checkTextures(const FrameInputs& inputs, GlName outIrradiance);
 
 }  // namespace slc::detail

@@ -125,15 +125,15 @@ public:
             if (!frame.shadesKind(kind)) continue;
             for (std::uint32_t start = 0; start < maxSlots; start += chunk) {
                 {
-                    PassTimer::Scope pass(frame.timer, "cull_shade.assign");
+                    gl::PassTimer::Scope pass(frame.timer, "cull_shade.assign");
                     assign(frame, start, chunk, kind, emulate);
                 }
                 {
-                    PassTimer::Scope pass(frame.timer, "cull_shade.list_build");
+                    gl::PassTimer::Scope pass(frame.timer, "cull_shade.list_build");
                     buildLists(frame, clusters, start, chunk, kind);
                     mChunkStart = start;
                 }
-                PassTimer::Scope pass(frame.timer, "cull_shade.shade");
+                gl::PassTimer::Scope pass(frame.timer, "cull_shade.shade");
                 const ClusterShadeShader& shader = mShade.get(frame.programs, shadeProgram(s.counters));
                 glUseProgram(shader.id);
                 frame.bindSurface();

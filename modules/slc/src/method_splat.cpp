@@ -52,7 +52,7 @@ public:
         }
         const std::vector<ClassSlots>& ranges = frame.vpls.slots();
         {
-            PassTimer::Scope pass(frame.timer, "cull_shade.splat");
+            gl::PassTimer::Scope pass(frame.timer, "cull_shade.splat");
             frame.vpls.bind();
             const SplatShader& shader = mSplat.get(frame.programs, splatProgram(s.counters));
             glUseProgram(shader.id);
@@ -88,7 +88,7 @@ public:
             frame.proxy.end();
             glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
         }
-        PassTimer::Scope pass(frame.timer, "cull_shade.merge");
+        gl::PassTimer::Scope pass(frame.timer, "cull_shade.merge");
         glUseProgram(frame.programs.get(mergeProgram(s.counters)).id());
         frame.bindSurface();
         glBindTextureUnit(shared::SLC_UNIT_PASS_INPUT, mSubImages.id());

@@ -1,8 +1,9 @@
-// Names of the public enums, and the CPU helpers of interleaving (the module's choices, for hosts and tests).
+// Names of the public enums, the timing clock's choice, and the CPU helpers of interleaving (the module's choices, for hosts and tests).
 #include <slc/shared.h>
 #include <slc/slc.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 namespace slc {
@@ -55,6 +56,27 @@ const char* toString(LightType type) {
     case LightType::Point: return "point";
     }
     return "?";
+}
+const char* toString(TimingClock clock) {
+    switch (clock) {
+    case TimingClock::Auto: return "auto";
+    case TimingClock::Finish: return "finish";
+    case TimingClock::Query: return "query";
+    }
+    return "?";
+}
+
+bool isSoftwareRenderer(const std::string& glRenderer) {
+    std::string lower = glRenderer;
+    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    for (const char* name : {"llvmpipe", "softpipe", "swrast", "swiftshader", "software"})
+        if (lower.find(name) != std::string::npos) return true;
+    return false;
+}
+
+TimingClock resolveTimingClock(TimingClock requested, const std::string& glRenderer) {
+    if (requested != TimingClock::Auto) return requested;
+    return isSoftwareRenderer(glRenderer) ? TimingClock::Finish : TimingClock::Query;
 }
 
 template <> const std::vector<Method>& allValues<Method>() {

@@ -11,7 +11,7 @@
 // Made once per context; the proxy passes bind its vertex array and restore nothing else (see slc.h).
 #pragma once
 
-#include <slc/gl.h>
+#include <glkit/gl.h>
 #include <slc/slc.h>
 
 #include <string>

@@ -14,7 +14,7 @@
 // mipmap filter cannot make the module's single-level textures incomplete.
 #pragma once
 
-#include <slc/gl.h>
+#include <glkit/gl.h>
 
 #include <vector>
 

@@ -14,7 +14,7 @@
 // naming both sizes, when it does not.
 #pragma once
 
-#include <slc/gl.h>
+#include <glkit/gl.h>
 #include <slc/shared.h>
 #include <slc/slc.h>
 

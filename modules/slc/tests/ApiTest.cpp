@@ -1,6 +1,6 @@
 // CPU tests of the module's API without a GL context: settings validation and default resolution, every
 // enum's names, interleave classes, and the named stages of program descriptions.
-#include <slc/shader.h>
+#include <glkit/shader.h>
 #include <slc/slc.h>
 
 #include <gtest/gtest.h>

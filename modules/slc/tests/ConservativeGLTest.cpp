@@ -3,7 +3,9 @@
 // the exact coverage computed here on the CPU at the same grid: no cell is missed. The overshoot is reported.
 #include "gl_test.h"
 
-#include <slc/shader.h>
+#include "technique.h"
+
+#include <glkit/shader.h>
 #include <slc/shared.h>
 
 #include <glm/gtc/matrix_transform.hpp>

@@ -7,6 +7,8 @@
 // incomplete: E = 0 without an error).
 #include "hand_built_inputs.h"
 
+#include "technique.h"
+
 #include <slc/shared.h>
 
 #include <cstring>

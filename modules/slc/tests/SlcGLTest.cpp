@@ -5,7 +5,11 @@
 // facing +z over x, y ∈ [−1, 1]; the RSM is a few texels with chosen positions, normals and fluxes.
 #include "hand_built_inputs.h"
 
-#include <slc/shader.h>
+#include "technique.h"
+
+#include <glkit/timer.h>
+
+#include <glkit/shader.h>
 #include <slc/shared.h>
 #include <slc/slc.h>
 
@@ -151,7 +155,7 @@ TEST_F(SlcGLTest, SceneWithoutGlossySurfacesSkipsGlossyWork) {
 }
 
 TEST_F(SlcGLTest, MissingHardwareConservativeRasterFailsClearly) {
-    if (GLAD_GL_NV_conservative_raster || GLAD_GL_INTEL_conservative_rasterization)
+    if (SLC_GLAD_GL_NV_conservative_raster || SLC_GLAD_GL_INTEL_conservative_rasterization)
         GTEST_SKIP() << "this driver has hardware conservative rasterization";
     makePlane(8);
     makeGreyRsm(1);
@@ -180,6 +184,7 @@ TEST_F(SlcGLTest, EveryModuleProgramCompilesAndLinks) {
 
 TEST_F(SlcGLTest, QueryTimingResolvesFramesLaterWithoutWaiting) {
     slc::ContextDesc desc;
+    desc.getProcAddress = context().procAddress();
     desc.surfaceDecodeGlsl = kDecode;
     desc.timing = slc::TimingClock::Query;
     const std::unique_ptr<slc::Context> context = slc::Context::create(desc);
@@ -190,7 +195,7 @@ TEST_F(SlcGLTest, QueryTimingResolvesFramesLaterWithoutWaiting) {
     s.vplSites = 4;
     s.interleave = 1;
     // Frames beyond the ring's depth must have resolved the oldest ones, answered or not.
-    for (std::size_t frame = 0; frame <= slc::PassTimer::kFramesInFlight; ++frame)
+    for (std::size_t frame = 0; frame <= slc::gl::PassTimer::kFramesInFlight; ++frame)
         context->render(inputs({0, 0, 1}), s, mOut.id());
     auto names = [](const std::vector<slc::PassTime>& passes) {
         std::vector<std::string> out;
@@ -280,6 +285,7 @@ TEST_F(SlcGLTest, TexturesThatDoNotFitAreErrorsNamingTheField) {
 // A mistake in the host's decode function surfaced only at the first render(), without naming it.
 TEST_F(SlcGLTest, AMistakeInTheDecodeFunctionFailsAtCreationNamingIt) {
     slc::ContextDesc desc;
+    desc.getProcAddress = context().procAddress();
     desc.surfaceDecodeGlsl = "SlcSurface slcDecodeSurface(ivec2 pixel) {\n    SlcSurface s = slcDefaultSurface();\n"
                              "    s.valid = texelFetch(slcDepth, pixel, 0).r < 1.0\n    return s;\n}\n";  // no ';'
     desc.surfaceDecodeName = "my_gbuffer_decode.glsl";

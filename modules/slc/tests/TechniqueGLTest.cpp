@@ -56,6 +56,7 @@ TEST_F(TechniqueGLTest, ATechniqueAddedOutsideTheModuleReproducesNoCull) {
     const std::vector<glm::vec4> nocull = readOut();
 
     slc::ContextDesc desc;
+    desc.getProcAddress = context().procAddress();
     desc.surfaceDecodeGlsl = slctest::kDecode;
     desc.timing = slc::TimingClock::Finish;
     desc.label = "slc dummy test";

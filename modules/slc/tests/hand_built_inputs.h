@@ -7,7 +7,7 @@
 
 #include "gl_test.h"
 
-#include <slc/shader.h>
+#include <glkit/shader.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <slc/slc.h>
@@ -61,6 +61,7 @@ protected:
     void SetUp() override {
         GLTest::SetUp();
         slc::ContextDesc desc;
+        desc.getProcAddress = context().procAddress();
         desc.surfaceDecodeGlsl = kDecode;
         desc.timing = slc::TimingClock::Finish;
         desc.label = "slc test";

@@ -18,10 +18,12 @@
 //
 // Description and settings structs follow one rule: zero means "use the default"; resolveDefaults says
 // which. Testing and debugging hooks (tile and cluster lists) live in <slc/debug.h>.
+//
+// Loader-neutral: this header includes no GL header, so it goes before or after the host's own (glad 1 or
+// 2, GLEW, libepoxy, <GL/gl.h>): GL names are std::uint32_t (GLuint), and the module loads the entry points
+// it uses itself, through ContextDesc::getProcAddress, into a loader of its own whose symbols share no name
+// with any host's (every one starts with slc_; see the README's "Integrating SLC").
 #pragma once
-
-#include <slc/gl.h>
-#include <slc/timer.h>
 
 #include <glm/glm.hpp>
 
@@ -31,6 +33,12 @@
 #include <vector>
 
 namespace slc {
+
+// A GL object name (GLuint) of the host's: a texture.
+using GlName = std::uint32_t;
+// The context's get-proc function: eglGetProcAddress, glfwGetProcAddress, OSMesaGetProcAddress,
+// wglGetProcAddress... cast to this type (they differ only in the pointer type they return).
+using ProcLoader = void* (*)(const char* name);
 
 enum class Method { Tiled, NoCull, Reference, Splat, Clustered };
 enum class Bound { Ellipsoid, Sphere, TightSphere };
@@ -46,6 +54,19 @@ enum class VplKinds : std::uint32_t { All = 0, Diffuse = 1, Glossy = 2 };
 bool includesDiffuse(VplKinds kinds);
 bool includesGlossy(VplKinds kinds);
 
+// How the module times its passes. Finish brackets each pass with glFinish and a steady clock (a stall by
+// design: software renderers run a command when it is flushed, not when it is timed, so their timer queries
+// measure nothing); Query uses GL_TIMESTAMP queries read back frames later, never stalling. Auto picks
+// Finish on software renderers (llvmpipe, softpipe, swrast, SwiftShader) and Query elsewhere.
+enum class TimingClock { Auto, Finish, Query };
+TimingClock resolveTimingClock(TimingClock requested, const std::string& glRenderer);
+bool isSoftwareRenderer(const std::string& glRenderer);
+
+struct PassTime {
+    std::string name;
+    double ms = 0.0;
+};
+
 // Names of every public enum: toString gives the name the CLI and the stats use, parse reads it back and
 // returns false on an unknown name. names<Enum>() lists every value's name in order, for usage texts.
 const char* toString(Method method);
@@ -53,6 +74,7 @@ const char* toString(Bound bound);
 const char* toString(VplKinds kinds);
 const char* toString(Conservative conservative);
 const char* toString(LightType type);
+const char* toString(TimingClock clock);
 bool parse(const std::string& text, Method& out);
 bool parse(const std::string& text, Bound& out);
 bool parse(const std::string& text, VplKinds& out);
@@ -87,8 +109,8 @@ constexpr float kDefaultDelta = 2.0f * 3.14159265358979f / 256.0f;
 constexpr float kMinDelta = 1e-20f;
 
 struct ContextDesc {
-    // Required unless the host already loaded GL through slc::gl::loadEntryPoints.
-    gl::ProcLoader getProcAddress = nullptr;
+    // Required: the module loads the GL 4.5 entry points it uses through it (into its own loader).
+    ProcLoader getProcAddress = nullptr;
     // GLSL that defines `SlcSurface slcDecodeSurface(ivec2 pixel)`, reading the host's G-buffer through
     // slcGbuffer0..3 and slcDepth and the helpers of glsl/slc/slc_surface.glsl. Required.
     // It may start from slcDefaultSurface(), so fields added to SlcSurface later keep defined values.
@@ -108,8 +130,8 @@ struct LightDesc {
 
 struct FrameInputs {
     // The host's G-buffer, decoded by ContextDesc::surfaceDecodeGlsl. Unused entries may be 0.
-    GLuint gbuffer[4] = {0, 0, 0, 0};
-    GLuint depth = 0;              // depth texture the decode function may read
+    GlName gbuffer[4] = {0, 0, 0, 0};
+    GlName depth = 0;              // depth texture the decode function may read
     glm::mat4 view{1.0f}, proj{1.0f};
     glm::ivec2 size{0, 0};         // G-buffer and output size in pixels
     // The RSM, in this layout (all 2D, same size, texel-centre sampling):
@@ -117,7 +139,7 @@ struct FrameInputs {
     //   rsm[1] RGBA16F+ xyz = unit world normal, w = perceptual roughness
     //   rsm[2] RGBA32F  rgb = flux Φ arriving at the texel (W), w = metallic
     //   rsm[3] RGBA16F+ rgb = base colour (linear), w = specular factor (KHR_materials_specular)
-    GLuint rsm[4] = {0, 0, 0, 0};
+    GlName rsm[4] = {0, 0, 0, 0};
     glm::ivec2 rsmSize{0, 0};
     LightDesc light;
     // The VPL kinds the host's surfaces can produce (the host knows its materials): a scene without glossy
@@ -193,7 +215,7 @@ public:
     // that is not RGBA32F, is incomplete or is smaller than inputs.size, a G-buffer texture smaller than
     // inputs.size, RSM textures not of the layout below or not of rsmSize. When it returns, E is visible to
     // every later GL command (the memory barrier is the module's): no barrier is needed before using it.
-    virtual void render(const FrameInputs& inputs, const Settings& settings, GLuint outIrradiance) = 0;
+    virtual void render(const FrameInputs& inputs, const Settings& settings, GlName outIrradiance) = 0;
     // Statistics of the last frame (reads back counts and waits for its pass times; not for the hot path).
     virtual FrameStats stats() = 0;
     // Pass times without a wait or a read-back: with TimingClock::Finish those of the last frame; with

@@ -1,27 +1,24 @@
-// SLC shader library: GLSL sources embedded in the binary, `#include` resolution, `#define`
-// permutations and lazily compiled, cached programs.
+// glkit shader library: GLSL sources embedded in the binary, `#include` resolution, `#define`
+// permutations and lazily compiled, cached programs (compiled per user, like gl.h).
 //
 // Sources are keyed by their path under glsl/ ("common/slc_shared.glsl"). A program is compiled the first
 // time a frame asks for it, so a run pays only for the programs it uses (llvmpipe's JIT costs 10 ms to 1 s
 // per program).
 #pragma once
 
-#include <slc/gl.h>
+#include <glkit/gl.h>
 
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
-namespace slc {
+namespace GLKIT_NAMESPACE {
 
 struct ShaderSource {
     const char* path;
     const char* text;
 };
-
-// The module's own embedded GLSL (glsl/common and glsl/slc).
-std::vector<ShaderSource> moduleShaderSources();
 
 // One program: its stages by name (each path must end in its stage's extension: .vert, .geom, .frag,
 // .comp, or construction throws std::invalid_argument), its #define permutation and its label.
@@ -43,9 +40,6 @@ private:
 // Throws std::invalid_argument when a stage's path does not end in that stage's extension, or no stage
 // is set (ShaderLibrary::program checks every description it builds).
 void validateStages(const ProgramDesc& desc);
-
-// Every program the module can build, each permutation once (for shader tests and warm-up).
-std::vector<ProgramDesc> moduleProgramCatalog();
 
 class ShaderLibrary {
 public:
@@ -74,4 +68,4 @@ private:
     std::map<std::string, std::unique_ptr<gl::Program>> mPrograms;
 };
 
-}  // namespace slc
+}  // namespace GLKIT_NAMESPACE

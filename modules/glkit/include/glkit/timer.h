@@ -1,4 +1,4 @@
-// SLC pass timer: honest per-pass times on every driver.
+// glkit pass timer: honest per-pass times on every driver (compiled per user, like gl.h).
 //
 // On llvmpipe GL_TIME_ELAPSED and GL_TIMESTAMP do not measure the work (measured: 1 ns for a compute
 // dispatch, 19 ms for a draw that took 501 ms), because the software driver runs a command when it is
@@ -8,23 +8,16 @@
 // FrameInfoManager does), so timing never stalls the pipeline: latest() is then a few frames old.
 #pragma once
 
-#include <slc/gl.h>
+#include <glkit/gl.h>
 
 #include <chrono>
 #include <deque>
 #include <string>
 #include <vector>
 
-namespace slc {
+namespace GLKIT_NAMESPACE::gl {
 
-enum class TimingClock { Auto, Finish, Query };
-
-// Auto picks Finish on software renderers (llvmpipe, softpipe, swrast, SwiftShader) and Query elsewhere.
-TimingClock resolveTimingClock(TimingClock requested, const std::string& glRenderer);
-bool isSoftwareRenderer(const std::string& glRenderer);
-const char* toString(TimingClock clock);
-
-struct PassTime {
+struct TimedPass {
     std::string name;
     double ms = 0.0;
 };
@@ -35,12 +28,13 @@ public:
     // when the GPU is that far behind).
     static constexpr std::size_t kFramesInFlight = 4;
 
-    explicit PassTimer(TimingClock clock = TimingClock::Finish);
+    enum class Clock { Finish, Query };
+    explicit PassTimer(Clock clock = Clock::Finish);
     ~PassTimer();
     PassTimer(const PassTimer&) = delete;
     PassTimer& operator=(const PassTimer&) = delete;
 
-    TimingClock clock() const { return mClock; }
+    Clock clock() const { return mClock; }
     // Passes are timed between beginFrame and endFrame; they may nest.
     void beginFrame();
     void begin(const std::string& name);
@@ -48,7 +42,7 @@ public:
     void endFrame();
     // The passes of the newest resolved frame, in the order they began: with Finish the frame just ended;
     // with Query the newest frame whose queries have all completed, never waiting (empty before the first).
-    const std::vector<PassTime>& latest() const { return mLatest; }
+    const std::vector<TimedPass>& latest() const { return mLatest; }
     // Waits for every frame in flight, so latest() is the frame just ended (a stall: for final reports).
     void waitForAll();
 
@@ -62,7 +56,7 @@ public:
 
     private:
         PassTimer& mTimer;
-        gl::DebugGroup mGroup;
+        DebugGroup mGroup;
     };
 
 private:
@@ -73,15 +67,15 @@ private:
     };
     using Frame = std::vector<Pending>;
     bool ready(const Frame& frame) const;
-    std::vector<PassTime> resolve(Frame& frame);  // reads (waiting if need be) and recycles its queries
+    std::vector<TimedPass> resolve(Frame& frame);  // reads (waiting if need be) and recycles its queries
     GLuint query();
 
-    TimingClock mClock;
+    Clock mClock;
     Frame mCurrent;
     std::vector<std::size_t> mOpen;
     std::deque<Frame> mInFlight;
     std::vector<GLuint> mFreeQueries;
-    std::vector<PassTime> mLatest;
+    std::vector<TimedPass> mLatest;
 };
 
-}  // namespace slc
+}  // namespace GLKIT_NAMESPACE::gl

@@ -1,10 +1,10 @@
-#include <slc/gl.h>
+#include <glkit/gl.h>
 
 #include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
-namespace slc::gl {
+namespace GLKIT_NAMESPACE::gl {
 
 namespace {
 void deleteBuffer(GLuint id) { glDeleteBuffers(1, &id); }
@@ -13,22 +13,6 @@ void deleteFramebuffer(GLuint id) { glDeleteFramebuffers(1, &id); }
 void deleteVertexArray(GLuint id) { glDeleteVertexArrays(1, &id); }
 void deleteProgram(GLuint id) { glDeleteProgram(id); }
 }  // namespace
-
-void loadEntryPoints(ProcLoader loader) {
-    const int version = gladLoadGL(loader);
-    if (version == 0) throw std::runtime_error("could not load any GL entry point through the context's get-proc function");
-    const int major = GLAD_VERSION_MAJOR(version), minor = GLAD_VERSION_MINOR(version);
-    if (major < 4 || (major == 4 && minor < 5)) {
-        std::ostringstream message;
-        message << "GL 4.5 core is required, the context offers " << major << "." << minor;
-        if (const GLubyte* text = glGetString ? glGetString(GL_VERSION) : nullptr)
-            message << " (\"" << reinterpret_cast<const char*>(text) << "\")";
-        throw std::runtime_error(message.str());
-    }
-}
-
-// glad's table is the state: a DSA entry point is present exactly when a 4.5 context was loaded.
-bool entryPointsLoaded() { return glCreateBuffers != nullptr; }
 
 void label(GLenum identifier, GLuint id, const std::string& text) {
     if (glObjectLabel && !text.empty()) glObjectLabel(identifier, id, -1, text.c_str());
@@ -201,4 +185,4 @@ std::size_t maxStorageBlockBytes() {
     return std::size_t(bytes);
 }
 
-}  // namespace slc::gl
+}  // namespace GLKIT_NAMESPACE::gl

@@ -1,10 +1,10 @@
-#include <slc/shader.h>
+#include <glkit/shader.h>
 
 #include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
-namespace slc {
+namespace GLKIT_NAMESPACE {
 
 namespace {
 bool endsWith(const std::string& text, const char* suffix) {
@@ -198,4 +198,4 @@ const gl::Program& ShaderLibrary::program(const ProgramDesc& desc) {
     return result;
 }
 
-}  // namespace slc
+}  // namespace GLKIT_NAMESPACE

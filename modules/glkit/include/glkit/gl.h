@@ -1,11 +1,21 @@
-// SLC GL support: the loader, RAII wrappers of GL names, labels and debug groups.
+// glkit: RAII wrappers of GL names, programs with cached uniform locations, typed uniforms, labels, debug
+// groups and debug output (with shader.h: the GLSL include library; timer.h: the pass timer).
+//
+// glkit binds to no loader of its own. Each user compiles its own copy (glkit_add_sources in glkit.cmake)
+// against its own loader's header (GLKIT_LOADER_HEADER) into its own namespace (GLKIT_NAMESPACE): the SLC
+// module's copy is slc::gl over its prefixed glad, the engine's is engine::gl over a glad of its own. Two
+// copies in one program therefore never share a symbol or a loader. Each user also defines
+// loadEntryPoints() and entryPointsLoaded() for its loader.
 //
 // Every object is created with a label (glObjectLabel), so RenderDoc and KHR_debug messages name it.
 // Every wrapper owns its name and deletes it; names the host owns (its textures) are passed as plain
 // GLuint and never wrapped. All calls must come from the thread whose GL context is current.
 #pragma once
 
-#include <glad/gl.h>
+#if !defined(GLKIT_NAMESPACE) || !defined(GLKIT_LOADER_HEADER)
+#error "glkit is compiled per user: define GLKIT_NAMESPACE and GLKIT_LOADER_HEADER (glkit_add_sources sets both)"
+#endif
+#include GLKIT_LOADER_HEADER
 
 #include <glm/glm.hpp>
 
@@ -16,13 +26,14 @@
 #include <utility>
 #include <vector>
 
-namespace slc::gl {
+namespace GLKIT_NAMESPACE::gl {
 
-using ProcLoader = GLADloadfunc;
+// A context's get-proc function (eglGetProcAddress, OSMesaGetProcAddress, glfwGetProcAddress, cast).
+using ProcLoader = void* (*)(const char* name);
 
-// Loads the GL 4.5 entry points through the context's own get-proc function (eglGetProcAddress,
-// OSMesaGetProcAddress, glfwGetProcAddress). Throws std::runtime_error naming what the context offers
-// when it is not GL 4.5 core. The entry points are process-wide: every context of one driver shares them.
+// Defined by the user of this copy, for its loader: loads the GL 4.5 entry points through `loader`, or
+// throws std::runtime_error naming what the context offers when it is not GL 4.5 core. The entry points are
+// process-wide: every context of one driver shares them.
 void loadEntryPoints(ProcLoader loader);
 bool entryPointsLoaded();
 
@@ -197,4 +208,4 @@ std::size_t maxStorageBlockBytes();
 // buffer and how its size arises), both sizes and `remedy`. Every module storage buffer is checked here.
 void checkStorageBlock(std::size_t bytes, const std::string& what, const std::string& remedy);
 
-}  // namespace slc::gl
+}  // namespace GLKIT_NAMESPACE::gl

@@ -1,36 +1,10 @@
-#include <slc/timer.h>
+#include <glkit/timer.h>
 
-#include <algorithm>
-#include <cctype>
 #include <stdexcept>
 
-namespace slc {
+namespace GLKIT_NAMESPACE::gl {
 
-bool isSoftwareRenderer(const std::string& glRenderer) {
-    std::string lower = glRenderer;
-    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    for (const char* name : {"llvmpipe", "softpipe", "swrast", "swiftshader", "software"})
-        if (lower.find(name) != std::string::npos) return true;
-    return false;
-}
-
-TimingClock resolveTimingClock(TimingClock requested, const std::string& glRenderer) {
-    if (requested != TimingClock::Auto) return requested;
-    return isSoftwareRenderer(glRenderer) ? TimingClock::Finish : TimingClock::Query;
-}
-
-const char* toString(TimingClock clock) {
-    switch (clock) {
-    case TimingClock::Auto: return "auto";
-    case TimingClock::Finish: return "finish";
-    case TimingClock::Query: return "query";
-    }
-    return "?";
-}
-
-PassTimer::PassTimer(TimingClock clock) : mClock(clock) {
-    if (mClock == TimingClock::Auto) throw std::invalid_argument("PassTimer needs a resolved clock");
-}
+PassTimer::PassTimer(Clock clock) : mClock(clock) {}
 
 PassTimer::~PassTimer() {
     for (Frame& frame : mInFlight)
@@ -58,7 +32,7 @@ void PassTimer::beginFrame() {
 void PassTimer::begin(const std::string& name) {
     Pending pass;
     pass.name = name;
-    if (mClock == TimingClock::Finish) {
+    if (mClock == Clock::Finish) {
         glFinish();
         pass.start = std::chrono::steady_clock::now();
     } else {
@@ -74,7 +48,7 @@ void PassTimer::end() {
     if (mOpen.empty()) throw std::logic_error("PassTimer::end without begin");
     Pending& pass = mCurrent[mOpen.back()];
     mOpen.pop_back();
-    if (mClock == TimingClock::Finish) {
+    if (mClock == Clock::Finish) {
         glFinish();
         pass.stop = std::chrono::steady_clock::now();
     } else {
@@ -83,18 +57,18 @@ void PassTimer::end() {
 }
 
 bool PassTimer::ready(const Frame& frame) const {
-    if (mClock == TimingClock::Finish || frame.empty()) return true;
+    if (mClock == Clock::Finish || frame.empty()) return true;
     // Queries complete in order, so the frame's last stamp answers for all of them.
     GLuint available = GL_FALSE;
     glGetQueryObjectuiv(frame.back().queries[1], GL_QUERY_RESULT_AVAILABLE, &available);
     return available == GL_TRUE;
 }
 
-std::vector<PassTime> PassTimer::resolve(Frame& frame) {
-    std::vector<PassTime> out;
+std::vector<TimedPass> PassTimer::resolve(Frame& frame) {
+    std::vector<TimedPass> out;
     for (Pending& pass : frame) {
-        PassTime time{pass.name, 0.0};
-        if (mClock == TimingClock::Finish) {
+        TimedPass time{pass.name, 0.0};
+        if (mClock == Clock::Finish) {
             time.ms = std::chrono::duration<double, std::milli>(pass.stop - pass.start).count();
         } else {
             GLuint64 start = 0, stop = 0;
@@ -126,4 +100,4 @@ void PassTimer::waitForAll() {
     }
 }
 
-}  // namespace slc
+}  // namespace GLKIT_NAMESPACE::gl
