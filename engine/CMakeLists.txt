@@ -8,8 +8,10 @@ find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 find_library(STB_LIBRARY stb REQUIRED)
 find_package(TinyGLTF REQUIRED)
 
-# The engine's shaders and its copy of the shared header (installed with the module for hosts' shaders).
-file(GLOB SLC_ENGINE_SHADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/glsl/engine/* ${PROJECT_SOURCE_DIR}/glsl/common/*.glsl)
+# The engine's shaders and its copies of what the module installs for hosts' shaders (the shared header,
+# the RSM writer).
+file(GLOB SLC_ENGINE_SHADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/glsl/engine/* ${PROJECT_SOURCE_DIR}/glsl/common/*.glsl
+     ${PROJECT_SOURCE_DIR}/glsl/slc/slc_rsm_write.glsl)
 set(SLC_ENGINE_SHADERS ${SLC_ENGINE_SHADERS} PARENT_SCOPE)
 
 # The contexts and the engine's own loader (glad 2 with glad's names): GL-free headers, so the module's

@@ -47,7 +47,7 @@ std::vector<ProgramDesc> engineProgramCatalog() {
             viewProgram()};
 }
 
-Renderer::Renderer(ProcLoader getProcAddress, slc::TimingClock timing) {
+Renderer::Renderer(ProcLoader getProcAddress, slc::TimingClock timing) : mGetProcAddress(getProcAddress) {
     const std::vector<ShaderSource> engineSources = engineShaderSources();
     mShaders.add(engineSources);
     const std::string decode = findSource(engineSources, "engine/engine_surface_decode.glsl");
@@ -146,13 +146,8 @@ void Renderer::ensureTargets(const RenderSettings& s) {
     if (s.rsmSize != mRsmSize) {
         mRsmSize = s.rsmSize;
         const glm::ivec2 r = mPointAtlas ? glm::ivec2(3, 2) * (mRsmSize / 2) : glm::ivec2(mRsmSize);
-        mRsmPosition = gl::Texture("rsm position", GL_RGBA32F, r.x, r.y);
-        mRsmNormal = gl::Texture("rsm normal+roughness", GL_RGBA16F, r.x, r.y);
-        mRsmFlux = gl::Texture("rsm flux+metallic", GL_RGBA32F, r.x, r.y);
-        mRsmBase = gl::Texture("rsm base+specular", GL_RGBA16F, r.x, r.y);
-        mRsmDepth = gl::Texture("rsm depth", GL_DEPTH_COMPONENT32F, r.x, r.y);
-        mRsmFbo = gl::Framebuffer("rsm", {mRsmPosition.id(), mRsmNormal.id(), mRsmFlux.id(), mRsmBase.id()},
-                                       mRsmDepth.id());
+        mRsm.reset();  // the old targets go before the new ones are allocated
+        mRsm = std::make_unique<slc::Rsm>(mGetProcAddress, r, "engine");
     }
 }
 
@@ -241,13 +236,11 @@ FrameTimes Renderer::render(const RenderSettings& s) {
     }
     if (s.indirect) {
         gl::PassTimer::Scope pass(timer, "rsm");
-        const float zero[4] = {0, 0, 0, 0};
-        for (int i = 0; i < 4; ++i) glClearNamedFramebufferfv(mRsmFbo.id(), GL_COLOR, i, zero);
-        glClearNamedFramebufferfi(mRsmFbo.id(), GL_DEPTH_STENCIL, 0, 1.0f, 0);
+        mRsm->clear();
         const auto& program = mShaders.program(rsmProgram());
         glUseProgram(program.id());
         setLightUniforms(program);
-        renderFaces(program, mRsmFbo.id(), glm::ivec2(mRsmPosition.width(), mRsmPosition.height()), true, lightEye);
+        renderFaces(program, mRsm->framebuffer(), mRsm->size(), true, lightEye);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT);
@@ -289,11 +282,7 @@ FrameTimes Renderer::render(const RenderSettings& s) {
         in.view = mView;
         in.proj = mProj;
         in.size = s.size;
-        in.rsm[0] = mRsmPosition.id();
-        in.rsm[1] = mRsmNormal.id();
-        in.rsm[2] = mRsmFlux.id();
-        in.rsm[3] = mRsmBase.id();
-        in.rsmSize = {mRsmPosition.width(), mRsmPosition.height()};
+        mRsm->fill(in);
         // The module needs only where ω_i points: towards a position (spot, point) or against a direction.
         in.light.type = light.type == LightKind::Directional ? slc::LightType::Directional
                         : light.type == LightKind::Point     ? slc::LightType::Point

@@ -16,6 +16,7 @@
 #include "gl/context.h"
 #include "scene/scene.h"
 
+#include <slc/rsm.h>
 #include <slc/slc.h>
 
 #include <glkit/shader.h>
@@ -108,6 +109,7 @@ private:
     void setLightUniforms(const gl::Program& program);
     ImageF readRgb(GLuint texture, int width, int height);
 
+    ProcLoader mGetProcAddress;
     slc::TimingClock mClock;
     std::unique_ptr<gl::PassTimer> mTimer;  // across frames: query timing resolves frames later
     ShaderLibrary mShaders;
@@ -126,8 +128,9 @@ private:
     int mShadowSize = 0, mRsmSize = 0;
     bool mPointAtlas = false;
     gl::Texture mNormal, mBase, mEmissive, mDepth, mDirect, mIrradiance, mFinal, mIndirect, mDisplay;
-    gl::Texture mShadow, mRsmPosition, mRsmNormal, mRsmFlux, mRsmBase, mRsmDepth;
-    gl::Framebuffer mGbufferFbo, mShadowFbo, mRsmFbo;
+    gl::Texture mShadow;
+    std::unique_ptr<slc::Rsm> mRsm;  // the module's RSM helper, written by slcWriteRsm
+    gl::Framebuffer mGbufferFbo, mShadowFbo;
     glm::mat4 mView{1.0f}, mProj{1.0f};
     std::vector<LightFace> mFaces;
     float mFaceTexelArea = 0.0f;   // at RSM resolution, on the face plane at distance 1 (or world area)

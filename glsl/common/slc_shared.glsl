@@ -151,9 +151,9 @@ struct SlcFrameUniforms {
     uint glossyBase;          // first glossy VPL in both VPL buffers; 0 when no glossy VPLs are generated
     uint shadeDiffuse;        // 1 when the frame shades diffuse VPLs
     uint shadeGlossy;         // 1 when it shades glossy VPLs
+    int rsmWidth;             // FrameInputs::rsmSize: the rectangle of texels the sites stratify
+    int rsmHeight;
     uint padding0;            // std140 rounds the struct up to 16 bytes
-    uint padding1;
-    uint padding2;
 };
 
 // Cross-bilateral filter of E: radius max(K, SLC_FILTER_MIN_RADIUS), so the footprint spans every class;

@@ -29,11 +29,4 @@ vec3 engineLightIrradiance(vec3 x) {
     return lightRadiance * engineSpotFactor(x) / dot(d, d);
 }
 
-// Flux through one RSM texel: spot and point: I·spot·(texel area at distance 1)·cos³ of the angle off the
-// face's axis (the texel's solid angle); directional: E·(texel world area).
-vec3 engineTexelFlux(vec3 x, float texelArea, vec3 faceAxis) {
-    if (lightType == ENGINE_LIGHT_DIRECTIONAL) return lightRadiance * texelArea;
-    float c = dot(normalize(x - lightPosition), faceAxis);
-    return lightRadiance * engineSpotFactor(x) * texelArea * c * c * c;
-}
 #endif

@@ -1,7 +1,7 @@
 // Fragment stage of the raster passes, one file with three permutations:
 //   (none)          G-buffer: 0 = normal + roughness, 1 = base colour + metallic, 2 = emissive + specular
-//   ENGINE_RSM      reflective shadow map: 0 = position + 1, 1 = normal + roughness, 2 = flux + metallic,
-//                   3 = base colour + specular (the layout slc::FrameInputs::rsm documents)
+//   ENGINE_RSM      reflective shadow map into slc::Rsm, through the module's slcWriteRsm and
+//                   slcRsmTexelFlux (slc/slc_rsm_write.glsl: the standard layout of slc::FrameInputs::rsm)
 //   ENGINE_DEPTH    shadow map: depth only
 // Materials are glTF metallic-roughness: factors times textures (base colour and emissive sRGB, decoded by
 // the sampler; metallic in B and roughness in G), tangent-space normal maps, alpha MASK.
@@ -70,17 +70,15 @@ void main() {
 #elif defined(ENGINE_RSM)
 uniform float rsmTexelArea;   // spot and point: texel area on the face plane at distance 1; directional: world area
 uniform vec3 rsmFaceAxis;     // the face's forward axis (spot: the light direction)
-layout(location = 0) out vec4 outPosition;
-layout(location = 1) out vec4 outNormal;
-layout(location = 2) out vec4 outFlux;
-layout(location = 3) out vec4 outBase;
+#include "slc/slc_rsm_write.glsl"
 void main() {
     EngineSurface s = engineSurface(engineTowardsLight(worldPosition));
     if (alphaCutoff >= 0.0 && s.alpha < alphaCutoff) discard;
-    outPosition = vec4(worldPosition, 1.0);
-    outNormal = vec4(s.normal, s.roughness);
-    outFlux = vec4(engineTexelFlux(worldPosition, rsmTexelArea, rsmFaceAxis), s.metallic);
-    outBase = vec4(s.base, specular);
+    // The intensity towards x (W/sr, the spot's falloff included), or the irradiance of a directional light.
+    vec3 intensity = lightRadiance * engineSpotFactor(worldPosition);
+    vec3 flux = slcRsmTexelFlux(lightType == ENGINE_LIGHT_DIRECTIONAL, worldPosition, lightPosition, rsmFaceAxis,
+                                intensity, rsmTexelArea);
+    slcWriteRsm(worldPosition, s.normal, s.roughness, flux, s.metallic, s.base, specular);
 }
 #else
 layout(location = 0) out vec4 outNormal;

@@ -4,13 +4,9 @@
 // glossy surfaces, a glossy VPL to rawVpls[glossyBase + s]; zero-flux VPLs are marked dead (f0.w = 0).
 #include "common/slc_shared.glsl"
 #include "slc/slc_buffers.glsl"
+#include "slc/slc_rsm.glsl"
 
 layout(local_size_x = SLC_GENERATE_GROUP) in;
-
-layout(binding = SLC_UNIT_RSM0 + 0) uniform sampler2D rsmPosition;
-layout(binding = SLC_UNIT_RSM0 + 1) uniform sampler2D rsmNormal;
-layout(binding = SLC_UNIT_RSM0 + 2) uniform sampler2D rsmFlux;
-layout(binding = SLC_UNIT_RSM0 + 3) uniform sampler2D rsmBaseColor;
 
 uint classOfSlot(uint slot) {
     uint siteCount = slcFrame.siteCount, classCount = slcFrame.classCount;
@@ -41,37 +37,34 @@ void main() {
     uint k = classOfSlot(slot);
     SlcClassRange range = classRanges[k];
 
-    ivec2 rsmSize = textureSize(rsmPosition, 0);
+    ivec2 rsmSize = ivec2(slcFrame.rsmWidth, slcFrame.rsmHeight);
     uvec2 cell = uvec2(site % uint(siteGrid.x), site / uint(siteGrid.x));
     vec2 jitter = vec2(slcUnitFloat(slcHash2(vplSeed, site * 2u)), slcUnitFloat(slcHash2(vplSeed, site * 2u + 1u)));
     vec2 uv = (vec2(cell) + jitter) / vec2(siteGrid);
     ivec2 texel = clamp(ivec2(uv * vec2(rsmSize)), ivec2(0), rsmSize - 1);
 
-    vec4 position = texelFetch(rsmPosition, texel, 0);
-    vec4 normalRoughness = texelFetch(rsmNormal, texel, 0);
-    vec4 fluxMetallic = texelFetch(rsmFlux, texel, 0);
-    vec4 baseSpecular = texelFetch(rsmBaseColor, texel, 0);
+    SlcRsmTexel t = slcDecodeRsm(texel);
 
     // Each site stands for rsmTexels / siteCount texels; its class's VPLs stand for all sites.
     float texelsPerSite = float(rsmSize.x * rsmSize.y) / float(siteCount);
     float classScale = float(siteCount) / float(range.slots);
-    vec3 flux = fluxMetallic.rgb * (texelsPerSite * classScale);
-    vec3 n = normalize(normalRoughness.xyz);
+    vec3 flux = t.flux * (texelsPerSite * classScale);
+    vec3 n = normalize(t.normal);
     // ω_i: towards the light's position (spot, point), or against a directional light's direction.
-    vec3 wi = slcFrame.lightType != SLC_LIGHT_DIRECTIONAL ? normalize(slcFrame.lightPosition.xyz - position.xyz)
+    vec3 wi = slcFrame.lightType != SLC_LIGHT_DIRECTIONAL ? normalize(slcFrame.lightPosition.xyz - t.position)
                                                           : -slcFrame.lightDirection.xyz;
-    float metallic = fluxMetallic.w;
-    vec3 base = baseSpecular.rgb;
+    float metallic = t.metallic;
+    vec3 base = t.baseColor;
     vec3 albedo = base * (1.0 - metallic);
-    vec3 f0 = mix(vec3(min(0.04 * baseSpecular.w, 1.0)), base, metallic);
-    bool surface = position.w > 0.0 && dot(n, wi) > 0.0;
+    vec3 f0 = mix(vec3(min(0.04 * t.specular, 1.0)), base, metallic);
+    bool surface = t.surface && dot(n, wi) > 0.0;
 
     SlcVpl v = deadVpl();
-    v.positionKind = vec4(position.xyz, float(SLC_KIND_DIFFUSE));
+    v.positionKind = vec4(t.position, float(SLC_KIND_DIFFUSE));
     v.normalSite = vec4(n, float(site));
     v.wiXi = vec4(wi, 1.0);
     v.fluxRange = vec4(flux, 0.0);
-    v.albedoAlpha = vec4(albedo, slcClampAlpha(normalRoughness.w));
+    v.albedoAlpha = vec4(albedo, slcClampAlpha(t.roughness));
     v.f0 = vec4(f0, 0.0);
 
     SlcVpl diffuse = v;

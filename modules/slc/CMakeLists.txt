@@ -39,7 +39,7 @@ if(NOT CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
 endif()
 
 add_library(slc STATIC
-    src/gl_loader.cpp src/names.cpp
+    src/gl_loader.cpp src/names.cpp src/rsm.cpp
     src/context.cpp src/techniques.cpp src/state_guard.cpp src/input_checks.cpp
     src/vpl_buffers.cpp src/vpl_generator.cpp src/proxy_mesh.cpp src/filter.cpp
     src/method_direct.cpp src/method_tiled.cpp src/method_splat.cpp src/method_clustered.cpp)
@@ -74,7 +74,8 @@ install(DIRECTORY include/slc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${SLC_GLSL_DIR}/common/slc_shared.glsl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/slc-glsl/common)
 # What a host's decode function can use (SlcSurface, slcDefaultSurface, slcReconstructPosition, the frame
 # block), for reference: the module embeds its own copies.
-install(FILES ${SLC_GLSL_DIR}/slc/slc_surface.glsl ${SLC_GLSL_DIR}/slc/slc_frame.glsl
+install(FILES ${SLC_GLSL_DIR}/slc/slc_surface.glsl ${SLC_GLSL_DIR}/slc/slc_frame.glsl ${SLC_GLSL_DIR}/slc/slc_rsm.glsl
+              ${SLC_GLSL_DIR}/slc/slc_rsm_write.glsl
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/slc-glsl/slc)
 install(EXPORT slcTargets NAMESPACE slc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/slc)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/slcConfig.cmake.in

@@ -46,8 +46,6 @@ std::string validate(const Settings& requested) {
 std::string validate(const FrameInputs& in) {
     if (in.size.x <= 0 || in.size.y <= 0) return "frame size must be positive";
     if (in.depth == 0 && in.gbuffer[0] == 0) return "no G-buffer texture given";
-    for (GLuint name : in.rsm)
-        if (name == 0) return "all four RSM textures are required";
     if (in.rsmSize.x <= 0 || in.rsmSize.y <= 0) return "RSM size must be positive";
     return {};
 }
@@ -85,6 +83,8 @@ shared::SlcFrameUniforms frameUniforms(const Settings& s, const FrameInputs& in,
     u.interleave = s.interleave;
     u.tile = s.tile;
     u.lightType = int(in.light.type);
+    u.rsmWidth = in.rsmSize.x;
+    u.rsmHeight = in.rsmSize.y;
     // Cluster slices from the projection's near and far planes (glm/GL perspective).
     const float p22 = in.proj[2][2], p32 = in.proj[3][2];
     const float nearDepth = p32 / (p22 - 1.0f), farDepth = p32 / (p22 + 1.0f);
@@ -158,16 +158,13 @@ public:
           mClock(resolveTimingClock(desc.timing, rendererName())),
           mTimer(mClock == TimingClock::Query ? gl::PassTimer::Clock::Query : gl::PassTimer::Clock::Finish) {
         mShaders.add(moduleShaderSources());
+        mStandardRsm = desc.rsmDecodeGlsl == nullptr;
         mShaders.add("slc/host_surface_decode.glsl", desc.surfaceDecodeGlsl);
-        // Compile the host's decode function now (in the filter's program, which every filtered frame
-        // uses), so that a mistake in it fails here and names it.
-        try {
-            mProgramCache.get(Filter::programs().front());
-        } catch (const std::exception& e) {
-            throw std::runtime_error(std::string("slc::Context::create: the host's ") +
-                                     (desc.surfaceDecodeName ? desc.surfaceDecodeName : "surfaceDecodeGlsl") +
-                                     " (included as slc/host_surface_decode.glsl) does not compile: " + e.what());
-        }
+        mShaders.add("slc/host_rsm_decode.glsl", desc.rsmDecodeGlsl ? desc.rsmDecodeGlsl : kStandardRsmDecodeGlsl);
+        // Compile the host's decode functions now (the surface's in the filter's program, which every
+        // filtered frame uses; the RSM's in VPL generation), so that a mistake fails here and names them.
+        compileHostCode(Filter::programs().front(), desc.surfaceDecodeName, "surfaceDecodeGlsl", "host_surface_decode");
+        compileHostCode(VplGenerator::programs().front(), desc.rsmDecodeName, "rsmDecodeGlsl", "host_rsm_decode");
         for (const TechniqueRegistration& entry : registry) mTechniques.emplace_back(entry.method, entry.make(mEnv));
         mFrameBlock = gl::Buffer(mEnv.label + "/frame uniforms", sizeof(shared::SlcFrameUniforms));
     }
@@ -177,7 +174,8 @@ public:
     void render(const FrameInputs& in, const Settings& requested, GlName outIrradiance) override {
         if (std::string why = validate(requested); !why.empty()) throw std::invalid_argument(why);
         if (std::string why = validate(in); !why.empty()) throw std::invalid_argument(why);
-        if (std::string why = checkTextures(in, outIrradiance); !why.empty()) throw std::invalid_argument(why);
+        if (std::string why = checkTextures(in, outIrradiance, mStandardRsm); !why.empty())
+            throw std::invalid_argument(why);
         const Settings s = resolveDefaults(requested);
         Technique& technique = techniqueFor(s.method);
         if (std::string why = technique.check(s); !why.empty()) throw std::invalid_argument(why);
@@ -273,6 +271,14 @@ public:
     const Technique* lastTechnique() const { return mFrameRendered ? mLast : nullptr; }
 
 private:
+    void compileHostCode(const ProgramDesc& program, const char* name, const char* field, const char* file) {
+        try {
+            mProgramCache.get(program);
+        } catch (const std::exception& e) {
+            throw std::runtime_error(std::string("slc::Context::create: the host's ") + (name ? name : field) +
+                                     " (included as slc/" + file + ".glsl) does not compile: " + e.what());
+        }
+    }
     static std::string rendererName() {
         const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
         return renderer ? renderer : "";
@@ -302,6 +308,7 @@ private:
     VplKey mVplKey;
     const Technique* mLast = nullptr;
     bool mFrameRendered = false;
+    bool mStandardRsm = true;  // no rsmDecodeGlsl: FrameInputs::rsm is checked against the standard layout
 };
 
 ContextImpl& impl(Context& context) {

@@ -47,7 +47,7 @@ bool isMipmapFilter(GLint filter) {
 
 }  // namespace
 
-std::string checkTextures(const FrameInputs& in, GlName out) {
+std::string checkTextures(const FrameInputs& in, GlName out, bool standardRsm) {
     const std::string frameSize = sizeText(in.size.x, in.size.y);
     auto notTexture = [](GLuint name, const std::string& field) -> std::string {
         if (glIsTexture(name)) return {};
@@ -75,9 +75,16 @@ std::string checkTextures(const FrameInputs& in, GlName out) {
         if (g.width < in.size.x || g.height < in.size.y)
             return field + " is " + sizeText(g.width, g.height) + ", smaller than FrameInputs::size " + frameSize;
     }
-    // The RSM layout of slc.h: position and flux need 32-bit floats, normal and base colour 16 at least.
+    // The standard RSM layout of slc.h: position and flux need 32-bit floats, normal and base colour 16 at
+    // least. The host's own layout (rsmDecodeGlsl) is the host's: only its names are checked.
     for (int i = 0; i < 4; ++i) {
         const std::string field = "FrameInputs::rsm[" + std::to_string(i) + "]";
+        if (!standardRsm) {
+            if (in.rsm[i] == 0) continue;
+            if (std::string why = notTexture(in.rsm[i], field); !why.empty()) return why;
+            continue;
+        }
+        if (in.rsm[i] == 0) return field + " is 0: the standard RSM layout needs all four textures";
         if (std::string why = notTexture(in.rsm[i], field); !why.empty()) return why;
         const Level r = levelOf(in.rsm[i], 0);
         if (r.width != in.rsmSize.x || r.height != in.rsmSize.y)

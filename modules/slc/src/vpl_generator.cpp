@@ -16,7 +16,9 @@ void VplGenerator::run(FrameContext& frame) {
     // Live counts are rebuilt every frame by the range pass.
     frame.vpls.resetClassRanges();
     frame.vpls.bind();
-    for (GLuint i = 0; i < 4; ++i) glBindTextureUnit(GLuint(shared::SLC_UNIT_RSM0) + i, frame.inputs.rsm[i]);
+    // Unused entries (0, possible with the host's RSM decode) are skipped, as bindSurface does.
+    for (GLuint i = 0; i < 4; ++i)
+        if (frame.inputs.rsm[i]) glBindTextureUnit(GLuint(shared::SLC_UNIT_RSM0) + i, frame.inputs.rsm[i]);
     {
         gl::DebugGroup group("slc: generate VPLs");
         glUseProgram(frame.programs.get(generateProgram()).id());

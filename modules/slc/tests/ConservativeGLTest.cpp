@@ -54,6 +54,7 @@ bool overlaps(const glm::vec2 t[3], glm::vec2 lo, glm::vec2 hi) {
 
 TEST_F(ConservativeGLTest, EmulatedCoverageContainsExactCoverage) {
     slc::ShaderLibrary library(slc::moduleShaderSources());
+    library.add("slc/host_rsm_decode.glsl", slc::kStandardRsmDecodeGlsl);
     library.add("tests/triangle.vert", kTriangleVertex);
     const slc::gl::Program& program = library.program(
         slc::ProgramDesc::rasterStages("tests/triangle.vert", "slc/slc_cluster_assign.frag", "coverage test")

@@ -177,6 +177,7 @@ TEST_F(SlcGLTest, MissingHardwareConservativeRasterFailsClearly) {
 
 TEST_F(SlcGLTest, EveryModuleProgramCompilesAndLinks) {
     slc::ShaderLibrary library(slc::moduleShaderSources());
+    library.add("slc/host_rsm_decode.glsl", slc::kStandardRsmDecodeGlsl);
     library.add("slc/host_surface_decode.glsl", kDecode);
     for (const slc::ProgramDesc& desc : slc::moduleProgramCatalog())
         EXPECT_NO_THROW(library.program(desc)) << desc.label;
@@ -298,6 +299,97 @@ TEST_F(SlcGLTest, AMistakeInTheDecodeFunctionFailsAtCreationNamingIt) {
         EXPECT_NE(what.find("slc/host_surface_decode.glsl"), std::string::npos) << what;
     }
     forgetExpectedGlErrors();  // the driver also reported the compile error through KHR_debug
+}
+
+// A host's own RSM layout through ContextDesc::rsmDecodeGlsl: two textures (position + roughness, and
+// normal + metallic; flux and base colour from a uniform grey) read the same texels as the standard four
+// give the same VPLs and E, bit for bit, for every method.
+TEST_F(SlcGLTest, AHostRsmLayoutThroughTheDecodeHookGivesTheStandardLayoutsImage) {
+    lookDownZ();
+    makeGbuffer(16, [&](int, int) { return windowDepthOf(4.0f); });  // the plane z = 0, seen from z = 4
+    std::vector<RsmTexel> texels = slctest::randomRsmTexels(21, 64);
+    for (RsmTexel& t : texels) {  // what the packed layout can hold: flux and base fixed, specular 1
+        t.flux = glm::vec3(0.25f);
+        t.base = glm::vec3(0.5f);
+        t.specular = 1.0f;
+    }
+    makeRsm(8, texels);
+    std::vector<float> packed[2];
+    for (const RsmTexel& t : texels) {
+        packed[0].insert(packed[0].end(), {t.position.x, t.position.y, t.position.z, t.roughness});
+        packed[1].insert(packed[1].end(), {t.normal.x, t.normal.y, t.normal.z, t.metallic});
+    }
+    slc::gl::Texture hostRsm[2];
+    for (int i = 0; i < 2; ++i) {
+        hostRsm[i] = slc::gl::Texture("host rsm " + std::to_string(i), GL_RGBA32F, 8, 8);
+        glTextureSubImage2D(hostRsm[i].id(), 0, 0, 0, 8, 8, GL_RGBA, GL_FLOAT, packed[i].data());
+    }
+    slc::ContextDesc desc;
+    desc.getProcAddress = context().procAddress();
+    desc.surfaceDecodeGlsl = kDecode;
+    desc.rsmDecodeGlsl = R"(
+SlcRsmTexel slcDecodeRsm(ivec2 texel) {
+    SlcRsmTexel t = slcDefaultRsmTexel();
+    vec4 a = texelFetch(slcRsm0, texel, 0), b = texelFetch(slcRsm1, texel, 0);
+    t.surface = true;
+    t.position = a.xyz;
+    t.roughness = a.w;
+    t.normal = b.xyz;
+    t.metallic = b.w;
+    t.flux = vec3(0.25);
+    t.baseColor = vec3(0.5);
+    return t;
+})";
+    const std::unique_ptr<slc::Context> host = slc::Context::create(desc);
+    slc::Settings s;
+    s.vplSites = 64;
+    s.interleave = 2;
+    const slc::FrameInputs standard = inputs({0, 0, 1});
+    slc::FrameInputs own = standard;
+    own.rsm[0] = hostRsm[0].id();
+    own.rsm[1] = hostRsm[1].id();
+    own.rsm[2] = own.rsm[3] = 0;  // unused by the host's layout
+    for (slc::Method method : slc::allValues<slc::Method>()) {
+        s.method = method;
+        mSlc->render(standard, s, mOut.id());
+        const std::vector<glm::vec4> expected = readOut();
+        host->render(own, s, mOut.id());
+        const std::vector<glm::vec4> got = readOut();
+        ASSERT_EQ(got.size(), expected.size());
+        double sum = 0.0;
+        for (std::size_t i = 0; i < got.size(); ++i) {
+            ASSERT_EQ(got[i], expected[i]) << slc::toString(method) << " pixel " << i;
+            sum += got[i].x;
+        }
+        EXPECT_GT(sum, 0.0) << slc::toString(method) << ": the texels light the plane";
+    }
+    // The standard layout stays checked: a missing texture there is an error naming the field.
+    slc::FrameInputs missing = standard;
+    missing.rsm[3] = 0;
+    try {
+        mSlc->render(missing, s, mOut.id());
+        FAIL() << "a missing standard-layout RSM texture was accepted";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("FrameInputs::rsm[3] is 0"), std::string::npos) << e.what();
+    }
+}
+
+// A mistake in the RSM decode fails at creation too, naming it.
+TEST_F(SlcGLTest, AMistakeInTheRsmDecodeFailsAtCreationNamingIt) {
+    slc::ContextDesc desc;
+    desc.getProcAddress = context().procAddress();
+    desc.surfaceDecodeGlsl = kDecode;
+    desc.rsmDecodeGlsl = "SlcRsmTexel slcDecodeRsm(ivec2 texel) { return slcDefaultRsmTexl(); }\n";  // typo
+    desc.rsmDecodeName = "my_shadow_map_decode.glsl";
+    try {
+        slc::Context::create(desc);
+        FAIL() << "an RSM decode that does not compile was accepted";
+    } catch (const std::runtime_error& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("my_shadow_map_decode.glsl"), std::string::npos) << what;
+        EXPECT_NE(what.find("slc/host_rsm_decode.glsl"), std::string::npos) << what;
+    }
+    forgetExpectedGlErrors();
 }
 
 // LightType::Point: ω_i of every VPL points at the light's position, as for a spot light at the same place

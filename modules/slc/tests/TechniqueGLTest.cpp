@@ -89,6 +89,7 @@ TEST_F(TechniqueGLTest, ATechniqueAddedOutsideTheModuleReproducesNoCull) {
 
 TEST_F(TechniqueGLTest, AMissingUniformIsAnErrorNamingProgramAndUniform) {
     slc::ShaderLibrary library(slc::moduleShaderSources());
+    library.add("slc/host_rsm_decode.glsl", slc::kStandardRsmDecodeGlsl);
     library.add("slc/host_surface_decode.glsl", slctest::kDecode);
     const slc::gl::Program& program = library.program(DummyTechnique::program());
     try {

@@ -118,6 +118,12 @@ struct ContextDesc {
     // within this text, named by surfaceDecodeName.
     const char* surfaceDecodeGlsl = nullptr;
     const char* surfaceDecodeName = nullptr;  // how errors name the decode text; default "surfaceDecodeGlsl"
+    // Optional GLSL that defines `SlcRsmTexel slcDecodeRsm(ivec2 texel)`, reading an RSM of the host's own
+    // layout through slcRsm0..3 (FrameInputs::rsm; unused entries 0), starting from slcDefaultRsmTexel()
+    // (glsl/slc/slc_rsm.glsl documents each field). Null: the standard layout below (slc::Rsm writes it).
+    // Compiled by Context::create like the surface decode, named by rsmDecodeName in errors.
+    const char* rsmDecodeGlsl = nullptr;
+    const char* rsmDecodeName = nullptr;      // default "rsmDecodeGlsl"
     TimingClock timing = TimingClock::Auto;
     const char* label = nullptr;  // prefix of every GL label; default "slc"
 };
@@ -134,7 +140,9 @@ struct FrameInputs {
     GlName depth = 0;              // depth texture the decode function may read
     glm::mat4 view{1.0f}, proj{1.0f};
     glm::ivec2 size{0, 0};         // G-buffer and output size in pixels
-    // The RSM, in this layout (all 2D, same size, texel-centre sampling):
+    // The RSM. Without ContextDesc::rsmDecodeGlsl, in this standard layout (all 2D, same size, texel-centre
+    // sampling; <slc/rsm.h> allocates it, glsl/slc/slc_rsm_write.glsl writes it and defines the flux);
+    // with it, in the host's layout: sites stratify [0, rsmSize) and each texel is read by slcDecodeRsm.
     //   rsm[0] RGBA32F  xyz = world position, w = 1 where there is a surface, 0 elsewhere
     //   rsm[1] RGBA16F+ xyz = unit world normal, w = perceptual roughness
     //   rsm[2] RGBA32F  rgb = flux Φ arriving at the texel (W), w = metallic
