@@ -76,3 +76,15 @@ add_test(NAME CMakeConsumerTest.AddSubdirectoryAndStandaloneModule
          COMMAND ${CMAKE_COMMAND} -DREPOSITORY=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cmake_consumer
                  -DGENERATOR=${CMAKE_GENERATOR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_consumer/consumer.cmake)
 set_tests_properties(CMakeConsumerTest.AddSubdirectoryAndStandaloneModule PROPERTIES TIMEOUT 900)
+
+# A foreign host (samples/slc_host_minimal: libepoxy under EGL, its own G-buffer and RSM) against the
+# installed package, which must export no loader symbol.
+set(SLC_HOST_FLAGS "")
+if(SLC_SANITIZE)
+  set(SLC_HOST_FLAGS "-fsanitize=address,undefined")
+endif()
+add_test(NAME HostMinimalGLTest.InstalledPackageInAForeignHost
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/host_minimal -DGENERATOR=${CMAKE_GENERATOR}
+                 "-DHOST_FLAGS=${SLC_HOST_FLAGS}" -P ${CMAKE_CURRENT_SOURCE_DIR}/host_minimal.cmake)
+set_tests_properties(HostMinimalGLTest.InstalledPackageInAForeignHost PROPERTIES TIMEOUT 900)

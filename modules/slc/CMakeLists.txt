@@ -79,9 +79,11 @@ install(FILES ${SLC_GLSL_DIR}/slc/slc_surface.glsl ${SLC_GLSL_DIR}/slc/slc_frame
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/slc-glsl/slc)
 install(EXPORT slcTargets NAMESPACE slc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/slc)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/slcConfig.cmake.in
-     "@PACKAGE_INIT@\ninclude(CMakeFindDependencyMacro)\nfind_dependency(glm)\ninclude(\"\${CMAKE_CURRENT_LIST_DIR}/slcTargets.cmake\")\n")
+     "@PACKAGE_INIT@\ninclude(CMakeFindDependencyMacro)\nfind_dependency(glm)\ninclude(\"\${CMAKE_CURRENT_LIST_DIR}/slcTargets.cmake\")\n"
+     "# The GLSL a host's shaders include (slc_rsm_write.glsl, and the decode functions' reference files).\n"
+     "set_and_check(SLC_GLSL_DIR \"@PACKAGE_CMAKE_INSTALL_INCLUDEDIR@/slc-glsl\")\n")
 configure_package_config_file(${CMAKE_CURRENT_BINARY_DIR}/slcConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/slcConfig.cmake
-                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/slc)
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/slc PATH_VARS CMAKE_INSTALL_INCLUDEDIR)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/slcConfigVersion.cmake VERSION ${SLC_VERSION}
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/slcConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/slcConfigVersion.cmake
