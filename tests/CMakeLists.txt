@@ -88,3 +88,11 @@ add_test(NAME HostMinimalGLTest.InstalledPackageInAForeignHost
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/host_minimal -DGENERATOR=${CMAKE_GENERATOR}
                  "-DHOST_FLAGS=${SLC_HOST_FLAGS}" -P ${CMAKE_CURRENT_SOURCE_DIR}/host_minimal.cmake)
 set_tests_properties(HostMinimalGLTest.InstalledPackageInAForeignHost PROPERTIES TIMEOUT 900)
+
+# The README's complete example runs, and the README quotes it verbatim (readme_example.cmake).
+if(TARGET slc_example)
+  add_test(NAME ExampleGLTest.ReadmeExampleRuns COMMAND slc_example)
+endif()
+add_test(NAME ReadmeTest.QuotesTheCompiledExample
+         COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
+                 -DEXAMPLE=${PROJECT_SOURCE_DIR}/samples/slc_example/example.cpp -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_example.cmake)

@@ -27,9 +27,21 @@ foreach(variant repository module)
 endforeach()
 file(READ ${WORK}/consumer_repository/hosts.txt hosts)
 message("hosts linked beside SLC: ${hosts}")
+# modules/slc alone, traced: the only package it looks for is GLM (it needs no GL library either: the
+# module loads GL through the host's get-proc function).
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${REPOSITORY}/modules/slc -B ${WORK}/module_alone -G ${GENERATOR}
+                        --trace-expand --trace-redirect=${WORK}/module_alone_trace.txt
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "modules/slc does not configure on its own:\n${out}")
+endif()
+file(STRINGS ${WORK}/module_alone_trace.txt calls REGEX "${REPOSITORY}/modules/[^(]*\\([0-9]+\\): *(find_package|pkg_check_modules|find_library)\\(")
+foreach(call IN LISTS calls)
+  if(NOT call MATCHES "find_package\\(glm ")
+    message(FATAL_ERROR "modules/slc looks for more than GLM: ${call}")
+  endif()
+endforeach()
+if(NOT calls)
+  message(FATAL_ERROR "the trace of modules/slc shows no find_package(glm): the check is broken")
 endif()
 message("consumer built and ran both ways; modules/slc configures on its own")
