@@ -1,5 +1,7 @@
 #include "render/heatmap.h"
 
+#include <slc/shared.h>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -8,7 +10,10 @@ namespace engine {
 
 namespace {
 
-constexpr int kCountersPerPixel = 5;  // SLC_COUNTERS_PER_PIXEL
+using slc::shared::slcCounterSlot;
+constexpr std::size_t kCountersPerPixel = slc::shared::SLC_COUNTERS_PER_PIXEL;
+const std::uint32_t kPositives = slcCounterSlot(slc::shared::SLC_KIND_GLOSSY, 0u);
+const std::uint32_t kTruePositives = slcCounterSlot(slc::shared::SLC_KIND_GLOSSY, 1u);
 constexpr int kLegendHeight = 28;
 
 // Hue for a false discovery rate in [0, 1]: 240° (blue, no false positives) to 0° (red, all false).
@@ -70,17 +75,18 @@ HeatmapImage makeHeatmap(const std::vector<std::uint32_t>& counters, int width, 
     image.rgba.assign(std::size_t(image.width) * std::size_t(image.height) * 4, 0);
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x)
-            image.maxPositives = std::max(image.maxPositives, counters[std::size_t(y * width + x) * kCountersPerPixel]);
+            image.maxPositives = std::max(image.maxPositives, counters[std::size_t(y * width + x) * kCountersPerPixel + kPositives]);
     const float scale = image.maxPositives > 0 ? 1.0f / std::log1p(float(image.maxPositives)) : 0.0f;
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) {
             const std::uint32_t* c = &counters[std::size_t((height - 1 - y) * width + x) * kCountersPerPixel];
             unsigned char* out = &image.rgba[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4];
             out[3] = 255;
-            if (c[4] == 0 || c[0] == 0) continue;  // background or no positive: black
-            const float fdr = float(c[0] - c[1]) / float(c[0]);
+            const std::uint32_t positives = c[kPositives];
+            if (c[slc::shared::SLC_COUNTER_GEOMETRY] == 0 || positives == 0) continue;  // background or none: black
+            const float fdr = float(positives - c[kTruePositives]) / float(positives);
             // Brightness on a log scale, so both a few and hundreds of positives stay readable.
-            hueColor(fdr, std::log1p(float(c[0])) * scale, out);
+            hueColor(fdr, std::log1p(float(positives)) * scale, out);
         }
     // Legend: left half = hue for FDR 0 … 1 at full brightness; right half = brightness for 0 … max positives
     // (log scale) at FDR 0.5; numbers at the ends.

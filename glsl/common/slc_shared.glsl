@@ -89,8 +89,16 @@ const int SLC_TILE_CHUNK = 4096;
 const int SLC_TILE_CHUNK_WORDS = SLC_TILE_CHUNK / 32;
 
 // Per-pixel counters (only with Settings::counters): SLC_COUNTERS_PER_PIXEL uints at pixel·stride, in this
-// order: glossy positives, glossy true positives, diffuse positives, diffuse true positives, geometry (0/1).
-const uint SLC_COUNTERS_PER_PIXEL = 5u;
+// order: glossy positives, glossy true positives, diffuse positives, diffuse true positives, geometry (0/1),
+// glossy evaluations, diffuse evaluations. Positives: VPLs in the pixel's list (tile, cluster, fragment);
+// evaluations: those whose I(ω_o) was computed (they passed the per-pixel bound and half-space tests);
+// true positives: those that passed the roulette. true positives ≤ evaluations ≤ positives.
+const uint SLC_COUNTERS_PER_PIXEL = 7u;
+const uint SLC_COUNTER_GEOMETRY = 4u;
+// Slot of a kind's counter: what = 0 positives, 1 true positives, 2 evaluations.
+SLC_FN uint slcCounterSlot(uint kind, uint what) {
+    return what == 2u ? 5u + (kind == SLC_KIND_GLOSSY ? 0u : 1u) : (kind == SLC_KIND_GLOSSY ? 0u : 2u) + what;
+}
 
 // One VPL, std430: 8 × vec4 = 128 bytes; 65,536 sites × 2 kinds = 16 MiB.
 //   positionKind  xyz = x_v (world)        w = kind (SLC_KIND_*)
@@ -340,6 +348,44 @@ SLC_FN SlcVpl slcAssignRange(SlcVpl v, float delta, float xi) {
     return v;
 }
 
+// ---- bounds at a receiver ----
+// Bounds are inflated by this relative margin before the tests, so that float rounding between a bound and
+// the exact roulette test (l_max/s reaches 0.99995 in BoundsTest) can never drop a contributing VPL.
+const float SLC_BOUND_MARGIN = 1.0e-3f;
+const int SLC_BOUND_ELLIPSOID = 0;
+const int SLC_BOUND_SPHERE = 1;
+const int SLC_BOUND_TIGHT_SPHERE = 2;
+
+// Whether the point at d = x − x_v from the VPL lies in its bound (inflated by SLC_BOUND_MARGIN), by
+// SLC_BOUND_* mode (diffuse VPLs: their sphere): the exact test `splat` uses where it draws a screen quad
+// instead of the proxy, and the per-pixel test of slcEvaluateVpl. Computed from d, as slcEvaluateVpl computes
+// it, and the centre's offset from the VPL, never from the stored world-space centre, whose absolute
+// rounding (an ulp of |C|) the relative margin could not cover far from the origin.
+SLC_FN bool slcInsideBoundAt(SlcVpl v, int bound, vec3 d) {
+    float m = 1.0f + SLC_BOUND_MARGIN;
+    float range = v.fluxRange.w;
+    if (uint(v.positionKind.w) != SLC_KIND_GLOSSY) {
+        vec3 q = d - vec3(v.normalSite) * (SLC_DIFFUSE_CENTER_OFFSET * range);
+        return dot(q, q) <= v.centerExtent.w * v.centerExtent.w * m * m;
+    }
+    float alpha = v.albedoAlpha.w;
+    if (bound == SLC_BOUND_SPHERE) {
+        float radius = range / alpha;
+        return dot(d, d) <= radius * radius * m * m;
+    }
+    vec3 axis = vec3(v.axisB);
+    vec3 q = d - axis * (range * (1.0f - alpha * alpha) / (2.0f * alpha));
+    if (bound == SLC_BOUND_TIGHT_SPHERE) return dot(q, q) <= v.centerExtent.w * v.centerExtent.w * m * m;
+    float along = dot(q, axis) / v.centerExtent.w;
+    vec3 across = (q - dot(q, axis) * axis) / v.axisB.w;
+    return along * along + dot(across, across) <= m * m;
+}
+
+SLC_FN bool slcInsideBound(SlcVpl v, int bound, vec3 x) {
+    precise vec3 d = x - vec3(v.positionKind);
+    return slcInsideBoundAt(v, bound, d);
+}
+
 // ---- the one evaluation function of a VPL at a receiver ----
 // Every method calls this, with the same inputs, so every method makes the same roulette decision for the
 // same pixel and VPL (`precise` forbids the compiler from contracting the decisive arithmetic differently
@@ -347,15 +393,31 @@ SLC_FN SlcVpl slcAssignRange(SlcVpl v, float delta, float xi) {
 //   roulette = false (`reference`): E += I(ω_o)/l² · cos θ_x, exactly.
 //   roulette = true: p = min(1, max_c I_c / (δ l²)); evaluated iff ξ·δ·l² < max_c I_c (no division), and
 //   then E += (I/l²)/p · cos θ_x, i.e. I/l² where p = 1 and I·δ/max_c I_c beyond.
+//   Before I(ω_o) is computed, roulette mode tests the receiver against the VPL's own bound (the spheroid or
+//   the diffuse sphere, with SLC_BOUND_MARGIN, whatever bound the method culled tiles with) and its tangent
+//   half-space: a receiver outside either fails the roulette test anyway (l ≥ l_max(ω_o), or I(ω_o) = 0), so
+//   skipping it changes no image, and every roulette method skips the same ones.
 struct SlcEvaluation {
     vec3 irradiance;
-    bool passed;  // passed the exact roulette test (the VPL is a true positive for this receiver)
+    bool evaluated;  // I(ω_o) was computed: the receiver passed the bound and half-space tests
+    bool passed;     // passed the exact roulette test (the VPL is a true positive for this receiver)
 };
+// The half-space pre-test rejects only when dot(n, d) < −SLC_HALFSPACE_TOLERANCE·|d|₁: four float ulps of the
+// dot product's terms, so that the evaluation's own cos θ_o = dot(n, ω_o) would surely not be positive.
+const float SLC_HALFSPACE_TOLERANCE = 4.0f / 16777216.0f;
 SLC_FN SlcEvaluation slcEvaluateVpl(SlcVpl v, vec3 x, vec3 nx, float delta, bool roulette) {
     SlcEvaluation result;
     result.irradiance = vec3(0.0f);
+    result.evaluated = false;
     result.passed = false;
     precise vec3 d = x - vec3(v.positionKind);
+    if (roulette) {
+        precise float side = dot(vec3(v.normalSite), d);
+        precise float size = abs(d.x) + abs(d.y) + abs(d.z);
+        if (side < -SLC_HALFSPACE_TOLERANCE * size) return result;
+        if (!slcInsideBoundAt(v, SLC_BOUND_ELLIPSOID, d)) return result;
+    }
+    result.evaluated = true;
     precise float l2 = max(dot(d, d), SLC_MIN_DISTANCE2);
     precise vec3 wo = d * inversesqrt(l2);
     precise vec3 intensity = slcVplIntensity(v, wo);
@@ -387,9 +449,6 @@ struct SlcRegion {
     float d1;
 };
 
-// Bounds are inflated by this relative margin before the tests, so that float rounding between a bound and
-// the exact roulette test (l_max/s reaches 0.99995 in BoundsTest) can never drop a contributing VPL.
-const float SLC_BOUND_MARGIN = 1.0e-3f;
 
 // The region of the view-space frustum through the NDC rectangle [ndcMin, ndcMax] between depths d0 ≤ d1.
 SLC_FN SlcRegion slcMakeRegion(mat4 inverseProj, vec2 ndcMin, vec2 ndcMax, float d0, float d1) {
@@ -470,9 +529,6 @@ SLC_FN bool slcSpheroidInRegion(vec3 c, vec3 w, float a0, float b0, SlcRegion re
 
 // The bound a method tests for a VPL (view-space inputs), by SLC_BOUND_* mode; diffuse VPLs always use
 // their sphere.
-const int SLC_BOUND_ELLIPSOID = 0;
-const int SLC_BOUND_SPHERE = 1;
-const int SLC_BOUND_TIGHT_SPHERE = 2;
 SLC_FN bool slcVplInRegion(SlcVpl v, mat4 view, int bound, SlcRegion region) {
     vec3 centre = vec3(view * vec4(vec3(v.centerExtent), 1.0f));
     if (uint(v.positionKind.w) != SLC_KIND_GLOSSY) return slcSphereInRegion(centre, v.centerExtent.w, region);
@@ -526,31 +582,6 @@ SLC_FN bool slcProxyNeedsScreenQuad(SlcVpl v, int bound, mat4 view, mat4 classPr
     float x = abs(dot(rowX, c)) + r * length(vec3(rowX));
     float y = abs(dot(rowY, c)) + r * length(vec3(rowY));
     return !(max(x, y) <= SLC_PROXY_MAX_NDC * wMax);  // NaN or Inf: the quad, which is always exact
-}
-
-// Whether world point x lies in the VPL's bound (inflated by SLC_BOUND_MARGIN): the exact test `splat` uses
-// where it draws a screen quad instead of the proxy. Computed from d = x − x_v, as slcEvaluateVpl computes
-// it, and the centre's offset from the VPL, never from the stored world-space centre, whose absolute
-// rounding (an ulp of |C|) the relative margin could not cover far from the origin.
-SLC_FN bool slcInsideBound(SlcVpl v, int bound, vec3 x) {
-    float m = 1.0f + SLC_BOUND_MARGIN;
-    precise vec3 d = x - vec3(v.positionKind);
-    float range = v.fluxRange.w;
-    if (uint(v.positionKind.w) != SLC_KIND_GLOSSY) {
-        vec3 q = d - vec3(v.normalSite) * (SLC_DIFFUSE_CENTER_OFFSET * range);
-        return dot(q, q) <= v.centerExtent.w * v.centerExtent.w * m * m;
-    }
-    float alpha = v.albedoAlpha.w;
-    if (bound == SLC_BOUND_SPHERE) {
-        float radius = range / alpha;
-        return dot(d, d) <= radius * radius * m * m;
-    }
-    vec3 axis = vec3(v.axisB);
-    vec3 q = d - axis * (range * (1.0f - alpha * alpha) / (2.0f * alpha));
-    if (bound == SLC_BOUND_TIGHT_SPHERE) return dot(q, q) <= v.centerExtent.w * v.centerExtent.w * m * m;
-    float along = dot(q, axis) / v.centerExtent.w;
-    vec3 across = (q - dot(q, axis) * axis) / v.axisB.w;
-    return along * along + dot(across, across) <= m * m;
 }
 
 // `clustered` depth slices: `slices` slices spaced logarithmically from view depth `nearDepth`, with

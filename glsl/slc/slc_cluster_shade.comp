@@ -24,7 +24,7 @@ void main() {
     if (any(greaterThanEqual(pixel, slcSize))) return;
     vec3 sum = accumulate ? imageLoad(outIrradiance, pixel).rgb : vec3(0.0);
     SlcSurface surface = slcDecodeSurface(pixel);
-    uint evaluated = 0u, passed = 0u;
+    uint listed = 0u, evaluated = 0u, passed = 0u;
     if (surface.valid) {
         int k = slcPixelClass(pixel, slcFrame.interleave);
         ivec2 t = (pixel / slcFrame.interleave) / slcFrame.tile;
@@ -38,15 +38,17 @@ void main() {
             SlcEvaluation e = slcEvaluateVpl(vpls[base + clusterLists[first + j]], surface.position, surface.normal,
                                              slcFrame.delta, true);
             sum += e.irradiance;
+            evaluated += e.evaluated ? 1u : 0u;
             passed += e.passed ? 1u : 0u;
         }
-        evaluated = count;
+        listed = count;
     }
     imageStore(outIrradiance, pixel, vec4(sum, 1.0));
 #if SLC_COUNTERS
-    uint index = uint(pixel.y * slcSize.x + pixel.x) * SLC_COUNTERS_PER_PIXEL + (kind == SLC_KIND_GLOSSY ? 0u : 2u);
-    counters[index] += evaluated;
-    counters[index + 1u] += passed;
-    counters[uint(pixel.y * slcSize.x + pixel.x) * SLC_COUNTERS_PER_PIXEL + 4u] = surface.valid ? 1u : 0u;
+    uint index = uint(pixel.y * slcSize.x + pixel.x) * SLC_COUNTERS_PER_PIXEL;
+    counters[index + slcCounterSlot(kind, 0u)] += listed;
+    counters[index + slcCounterSlot(kind, 1u)] += passed;
+    counters[index + slcCounterSlot(kind, 2u)] += evaluated;
+    counters[index + SLC_COUNTER_GEOMETRY] = surface.valid ? 1u : 0u;
 #endif
 }

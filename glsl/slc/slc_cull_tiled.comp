@@ -90,7 +90,7 @@ void main() {
 
     SlcClassRange range = classRanges[k];
     vec3 sum = vec3(0.0);
-    uint positives[2] = uint[2](0u, 0u), passed[2] = uint[2](0u, 0u);
+    uint positives[2] = uint[2](0u, 0u), evaluated[2] = uint[2](0u, 0u), passed[2] = uint[2](0u, 0u);
     if (anyValid) {
         for (uint kind = 0u; kind < 2u; ++kind) {
             if ((kind == SLC_KIND_DIFFUSE ? slcFrame.shadeDiffuse : slcFrame.shadeGlossy) == 0u) continue;
@@ -129,6 +129,7 @@ void main() {
                                                              surface.position, surface.normal, slcFrame.delta, true);
                             sum += e.irradiance;
                             positives[kind] += 1u;
+                            evaluated[kind] += e.evaluated ? 1u : 0u;
                             passed[kind] += e.passed ? 1u : 0u;
                         }
                     }
@@ -141,11 +142,12 @@ void main() {
         imageStore(outIrradiance, pixel, vec4(sum, 1.0));
 #if SLC_COUNTERS
         uint index = uint(pixel.y * slcSize.x + pixel.x) * SLC_COUNTERS_PER_PIXEL;
-        counters[index + 0u] = positives[SLC_KIND_GLOSSY];
-        counters[index + 1u] = passed[SLC_KIND_GLOSSY];
-        counters[index + 2u] = positives[SLC_KIND_DIFFUSE];
-        counters[index + 3u] = passed[SLC_KIND_DIFFUSE];
-        counters[index + 4u] = surface.valid ? 1u : 0u;
+        for (uint kind = 0u; kind < 2u; ++kind) {
+            counters[index + slcCounterSlot(kind, 0u)] = positives[kind];
+            counters[index + slcCounterSlot(kind, 1u)] = passed[kind];
+            counters[index + slcCounterSlot(kind, 2u)] = evaluated[kind];
+        }
+        counters[index + SLC_COUNTER_GEOMETRY] = surface.valid ? 1u : 0u;
 #endif
     }
 }

@@ -18,6 +18,6 @@ void main() {
     vec3 e = texelFetch(subImages, ivec3(pixel / slcFrame.interleave, k), 0).rgb;
     imageStore(outIrradiance, pixel, vec4(e, 1.0));
 #if SLC_COUNTERS
-    counters[uint(pixel.y * slcSize.x + pixel.x) * SLC_COUNTERS_PER_PIXEL + 4u] = slcDecodeSurface(pixel).valid ? 1u : 0u;
+    counters[uint(pixel.y * slcSize.x + pixel.x) * SLC_COUNTERS_PER_PIXEL + SLC_COUNTER_GEOMETRY] = slcDecodeSurface(pixel).valid ? 1u : 0u;
 #endif
 }

@@ -38,9 +38,10 @@ void main() {
     }
     SlcEvaluation e = slcEvaluateVpl(v, surface.position, surface.normal, slcFrame.delta, true);
 #if SLC_COUNTERS
-    uint index = uint(pixel.y * slcSize.x + pixel.x) * SLC_COUNTERS_PER_PIXEL + (kind == SLC_KIND_GLOSSY ? 0u : 2u);
-    atomicAdd(counters[index], 1u);
-    if (e.passed) atomicAdd(counters[index + 1u], 1u);
+    uint index = uint(pixel.y * slcSize.x + pixel.x) * SLC_COUNTERS_PER_PIXEL;
+    atomicAdd(counters[index + slcCounterSlot(kind, 0u)], 1u);
+    if (e.evaluated) atomicAdd(counters[index + slcCounterSlot(kind, 2u)], 1u);
+    if (e.passed) atomicAdd(counters[index + slcCounterSlot(kind, 1u)], 1u);
 #endif
     outIrradiance = vec4(e.irradiance, 0.0);
 }

@@ -178,6 +178,8 @@ int main(int argc, char** argv) {
                     state.SetIterationTime(ms * 1e-3);
                 }
                 state.counters["glossy_positives"] = counted.glossy.positives;
+                state.counters["glossy_evaluations"] = counted.glossy.evaluations;
+                state.counters["diffuse_evaluations"] = counted.diffuse.evaluations;
                 state.counters["glossy_false_positives"] = counted.glossy.falsePositives;
                 state.counters["glossy_true_positives"] = counted.glossy.truePositives;
                 state.counters["diffuse_positives"] = counted.diffuse.positives;

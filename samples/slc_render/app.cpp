@@ -177,8 +177,8 @@ int run(const Options& o) {
             if (!stats.conservative.empty()) stats_json["conservative"] = stats.conservative;
             if (stats.countersValid) {
                 auto counters = [](const slc::KindCounters& c) {
-                    return json{{"positives", c.positives}, {"true_positives", c.truePositives},
-                                {"false_positives", c.falsePositives}};
+                    return json{{"positives", c.positives}, {"evaluations", c.evaluations},
+                                {"true_positives", c.truePositives}, {"false_positives", c.falsePositives}};
                 };
                 stats_json["counters"] = {{"glossy", counters(stats.glossy)}, {"diffuse", counters(stats.diffuse)}};
             }

@@ -254,16 +254,22 @@ public:
         }
         if (mSettings.counters && mVpls.hasCounters()) {
             const auto values = mVpls.downloadCounters();
-            std::uint64_t sums[4] = {0, 0, 0, 0}, pixels = 0;
-            const std::size_t stride = shared::SLC_COUNTERS_PER_PIXEL, geometry = stride - 1;
-            for (std::size_t i = 0; i + geometry < values.size(); i += stride) {
-                if (values[i + geometry] == 0) continue;
+            const std::size_t stride = shared::SLC_COUNTERS_PER_PIXEL;
+            std::uint64_t sums[shared::SLC_COUNTERS_PER_PIXEL] = {}, pixels = 0;
+            for (std::size_t i = 0; i + stride <= values.size(); i += stride) {
+                if (values[i + shared::SLC_COUNTER_GEOMETRY] == 0) continue;
                 ++pixels;
-                for (std::size_t c = 0; c < 4; ++c) sums[c] += values[i + c];
+                for (std::size_t c = 0; c < stride; ++c) sums[c] += values[i + c];
             }
             const double n = pixels > 0 ? double(pixels) : 1.0;
-            out.glossy = {double(sums[0]) / n, double(sums[1]) / n, double(sums[0] - sums[1]) / n};
-            out.diffuse = {double(sums[2]) / n, double(sums[3]) / n, double(sums[2] - sums[3]) / n};
+            auto kind = [&](std::uint32_t k) {
+                const double positives = double(sums[shared::slcCounterSlot(k, 0u)]) / n;
+                const double truePositives = double(sums[shared::slcCounterSlot(k, 1u)]) / n;
+                return KindCounters{positives, truePositives, positives - truePositives,
+                                    double(sums[shared::slcCounterSlot(k, 2u)]) / n};
+            };
+            out.glossy = kind(shared::SLC_KIND_GLOSSY);
+            out.diffuse = kind(shared::SLC_KIND_DIFFUSE);
             out.countersValid = true;
         }
         return out;

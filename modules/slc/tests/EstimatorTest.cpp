@@ -1,10 +1,14 @@
 // CPU test of the roulette estimator (slcEvaluateVpl): over ξ ~ U(0, 1], the expected contribution equals
-// the exact one I(ω_o)/l²·cos θ_x in every channel, for coloured Φ and F0, glossy and diffuse VPLs.
+// the exact one I(ω_o)/l²·cos θ_x in every channel, for coloured Φ and F0, glossy and diffuse VPLs. Each
+// draw's VPL gets its range and bound from its ξ (slcAssignRange), as the range pass gives them, so the
+// expectation includes the evaluation's per-pixel bound and half-space tests.
 #include <slc/shared.h>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace {
 
@@ -49,8 +53,7 @@ TEST(EstimatorTest, ExpectationOverXiEqualsExactContribution) {
         double sum[3] = {0, 0, 0};
         int passed = 0;
         for (int i = 0; i < kDraws; ++i) {
-            SlcVpl v = base;
-            v.wiXi.w = slcVplXi(99u, uint(i));
+            const SlcVpl v = slcAssignRange(base, delta, slcVplXi(99u, uint(i)));
             const SlcEvaluation e = slcEvaluateVpl(v, c.receiver, nx, delta, true);
             passed += e.passed ? 1 : 0;
             for (int ch = 0; ch < 3; ++ch) sum[ch] += e.irradiance[ch];
@@ -71,21 +74,68 @@ TEST(EstimatorTest, WithinRangeIsExactAndBeyondIsHorvitzThompson) {
     const vec3 x(0.0f, 0.0f, 2.0f), nx(0.0f, 0.0f, -1.0f);
     const SlcEvaluation exact = slcEvaluateVpl(v0, x, nx, 1e-3f, false);
     // p = 1 (δ tiny): the roulette returns the exact value.
-    SlcVpl v = v0;
-    v.wiXi.w = 0.999f;
+    SlcVpl v = slcAssignRange(v0, 1e-6f, 0.999f);
     const SlcEvaluation near = slcEvaluateVpl(v, x, nx, 1e-6f, true);
     EXPECT_TRUE(near.passed);
     for (int ch = 0; ch < 3; ++ch) EXPECT_FLOAT_EQ(near.irradiance[ch], exact.irradiance[ch]);
     // p < 1 and ξ below it: every channel is I_c·δ/max I (one weight for all channels, cos θ_x = 1 here).
     const float peak = slcMax3(slcVplIntensity(v, vec3(0, 0, 1)));
     const float delta = peak / 4.0f * 2.0f;  // p = peak/(δ l²) = 0.5
-    v.wiXi.w = 0.25f;
+    v = slcAssignRange(v0, delta, 0.25f);
     const SlcEvaluation far = slcEvaluateVpl(v, x, nx, delta, true);
     EXPECT_TRUE(far.passed);
     const vec3 intensity = slcVplIntensity(v, vec3(0, 0, 1));
     for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(far.irradiance[ch], intensity[ch] * delta / peak, 1e-6f);
-    v.wiXi.w = 0.75f;
+    v = slcAssignRange(v0, delta, 0.75f);
     EXPECT_FALSE(slcEvaluateVpl(v, x, nx, delta, true).passed);
+}
+
+// The per-pixel bound and half-space tests skip only receivers the roulette rejects: over random VPLs
+// (both kinds, α from 0.01 to 1, δ from 1e-6 to 10, ξ random, ranges from slcAssignRange) and receivers,
+// near the origin and 10^4 units away, the evaluation passes exactly when the bare roulette test
+// ξ·δ·l² < max_c I_c passes, and evaluates whenever it passes.
+TEST(EstimatorTest, PerPixelTestsSkipOnlyWhatTheRouletteRejects) {
+    std::uint32_t state = 12345u;
+    auto unit = [&]() { return slcUnitFloat(state = slcHash(state)); };
+    auto direction = [&]() { return normalize(vec3(unit() - 0.5f, unit() - 0.5f, unit() - 0.5f) + vec3(1e-6f)); };
+    int passed = 0, evaluated = 0, skipped = 0;
+    constexpr int kConfigurations = 200000;
+    for (int i = 0; i < kConfigurations; ++i) {
+        const uint kind = unit() < 0.5f ? SLC_KIND_GLOSSY : SLC_KIND_DIFFUSE;
+        const vec3 origin = i % 2 == 0 ? vec3(0.0f) : vec3(1e4f, -1e4f, 1e4f) * (0.5f + unit());
+        SlcVpl v{};
+        v.positionKind = vec4(origin + (vec3(unit(), unit(), unit()) - 0.5f), float(kind));
+        const vec3 n = direction();
+        vec3 wi = direction();
+        if (dot(wi, n) < 0.0f) wi = -wi;
+        v.normalSite = vec4(n, 0.0f);
+        v.wiXi = vec4(wi, 1.0f);
+        v.fluxRange = vec4(vec3(unit(), unit(), unit()) * 4.0f, 0.0f);
+        const float alpha = slcClampAlpha(unit());
+        const vec3 color(unit(), unit(), unit());
+        v.albedoAlpha = vec4(kind == SLC_KIND_DIFFUSE ? color : vec3(0.0f), alpha);
+        v.f0 = vec4(kind == SLC_KIND_GLOSSY ? color : vec3(0.0f), 1.0f);
+        const float delta = std::pow(10.0f, -6.0f + 7.0f * unit());
+        v = slcAssignRange(v, delta, slcVplXi(7u, uint(i)));
+        const float reach = std::max(v.fluxRange.w, 1e-3f) * (kind == SLC_KIND_GLOSSY ? 1.0f / alpha : 1.0f);
+        const vec3 x = vec3(v.positionKind) + direction() * (reach * 1.2f * unit());
+        const vec3 nx = direction();
+        const SlcEvaluation e = slcEvaluateVpl(v, x, nx, delta, true);
+        // The bare roulette decision, as the evaluation makes it after its tests.
+        const vec3 d = x - vec3(v.positionKind);
+        const float l2 = std::max(dot(d, d), SLC_MIN_DISTANCE2);
+        const float peak = slcMax3(slcVplIntensity(v, d * (1.0f / std::sqrt(l2))));
+        const bool roulette = peak > 0.0f && v.wiXi.w * (delta * l2) < peak;
+        ASSERT_EQ(e.passed, roulette) << "configuration " << i << " kind " << kind;
+        ASSERT_TRUE(e.evaluated || !e.passed) << "configuration " << i;
+        passed += e.passed ? 1 : 0;
+        evaluated += e.evaluated ? 1 : 0;
+        skipped += e.evaluated ? 0 : 1;
+    }
+    // The sampling puts receivers both inside and outside the bounds: the test is not vacuous.
+    EXPECT_GT(passed, kConfigurations / 20);
+    EXPECT_GT(skipped, kConfigurations / 5);
+    EXPECT_GT(evaluated, passed);
 }
 
 TEST(EstimatorTest, XiIsInHalfOpenUnitInterval) {

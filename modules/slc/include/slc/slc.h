@@ -182,8 +182,12 @@ Settings resolveDefaults(const Settings& settings);
 std::string validate(const Settings& settings);
 std::string validate(const FrameInputs& inputs);
 
+// VPLs per pixel with geometry: positives are in the pixel's list (tile, cluster, fragment; the paper's
+// measure), evaluations had their intensity computed (they passed the per-pixel bound and half-space
+// tests), true positives passed the roulette; truePositives ≤ evaluations ≤ positives.
 struct KindCounters {
-    double positives = 0, truePositives = 0, falsePositives = 0;  // VPLs per pixel with geometry
+    double positives = 0, truePositives = 0, falsePositives = 0;
+    double evaluations = 0;
 };
 
 struct FrameStats {
@@ -233,9 +237,10 @@ public:
     // The live VPLs of the last frame, read back from the GPU.
     virtual std::vector<Vpl> dumpVpls() = 0;
     virtual TimingClock timingClock() const = 0;
-    // The per-pixel counters of the last frame rendered with Settings::counters: SLC_COUNTERS_PER_PIXEL (5)
+    // The per-pixel counters of the last frame rendered with Settings::counters: SLC_COUNTERS_PER_PIXEL (7)
     // uints per pixel, GL row order (bottom row first): glossy positives, glossy true positives, diffuse
-    // positives, diffuse true positives, geometry (0/1). Empty without counters.
+    // positives, diffuse true positives, geometry (0/1), glossy evaluations, diffuse evaluations
+    // (slcCounterSlot of the shared header). Empty without counters.
     virtual std::vector<std::uint32_t> pixelCounters() = 0;
 
 protected:
