@@ -60,7 +60,7 @@ TEST_F(RasterGLTest, EveryClusterListHoldsEveryContributingVpl) {
                                                lists.lists.begin() + lists.offsets[cluster] + lists.counts[cluster]);
             for (const auto& [key, record] : glossy) {
                 if (key.first != c) continue;
-                if (!slc::shared::slcEvaluateVpl(record, p, n, settings.slc.delta, true).passed) continue;
+                if (!slc::shared::slcEvaluateVpl(record, p, n, settings.slc.delta, true, false).passed) continue;
                 ++checked;
                 EXPECT_TRUE(list.count(std::uint32_t(key.second))) << "pixel " << x << "," << y << " VPL " << key.second;
             }

@@ -128,6 +128,16 @@ TEST_F(TiledGLTest, EveryMethodAndBoundGivesTheNoCullImageAtExtremes) {
         {"1e30 W/sr", slc::kDefaultDelta, [](engine::Scene& scene) { scene.light.intensity = 1e30f; }},
         {"1e-6 degree field of view", slc::kDefaultDelta,
          [](engine::Scene& scene) { scene.camera.yfov = glm::radians(1e-6f); }},
+        {"delta 10", 10.0f, [](engine::Scene&) {}},
+        // Far from the origin an ulp of a world coordinate is ~1e-3: bounds must be tested VPL-relative.
+        {"translated 1e4 units", slc::kDefaultDelta, [](engine::Scene& scene) {
+             const glm::vec3 t(1e4f, -1e4f, 1e4f);
+             for (engine::Mesh& mesh : scene.meshes)
+                 for (engine::Vertex& v : mesh.vertices) v.position += t;
+             scene.light.position += t;
+             scene.camera.position += t;
+             scene.camera.target += t;
+         }},
     };
     for (const char* scene : {"caustic", "room"})
         for (const Case& c : cases) {
@@ -141,17 +151,22 @@ TEST_F(TiledGLTest, EveryMethodAndBoundGivesTheNoCullImageAtExtremes) {
                 sum += double(v.x) + v.y + v.z;
             }
             EXPECT_GT(sum, 0.0) << scene << ", " << c.name << ": nothing lit, nothing compared";
-            for (slc::Method method : {slc::Method::Tiled, slc::Method::Splat, slc::Method::Clustered})
-                for (slc::Bound bound : {slc::Bound::Sphere, slc::Bound::TightSphere, slc::Bound::Ellipsoid}) {
-                    s.method = method;
-                    s.bound = bound;
-                    const std::vector<glm::vec4> image = frame.run(s);
-                    int differing = 0;
-                    for (std::size_t i = 0; i < image.size(); ++i)
-                        differing += std::memcmp(&image[i], &reference[i], sizeof(glm::vec3)) != 0 ? 1 : 0;
-                    EXPECT_EQ(differing, 0) << scene << ", " << c.name << ": " << slc::toString(method) << " "
-                                            << slc::toString(bound) << " differs from nocull in " << differing << " pixels";
-                }
+            // Every method and bound, with and without the per-pixel tests (which never change an image).
+            for (bool pixelTests : {false, true})
+                for (slc::Method method : {slc::Method::NoCull, slc::Method::Tiled, slc::Method::Splat, slc::Method::Clustered})
+                    for (slc::Bound bound : {slc::Bound::Sphere, slc::Bound::TightSphere, slc::Bound::Ellipsoid}) {
+                        if (method == slc::Method::NoCull && (!pixelTests || bound != slc::Bound::Ellipsoid)) continue;
+                        s.method = method;
+                        s.bound = bound;
+                        s.pixelTests = pixelTests;
+                        const std::vector<glm::vec4> image = frame.run(s);
+                        int differing = 0;
+                        for (std::size_t i = 0; i < image.size(); ++i)
+                            differing += std::memcmp(&image[i], &reference[i], sizeof(glm::vec3)) != 0 ? 1 : 0;
+                        EXPECT_EQ(differing, 0) << scene << ", " << c.name << ": " << slc::toString(method) << " "
+                                                << slc::toString(bound) << (pixelTests ? " with pixel tests" : "")
+                                                << " differs from nocull in " << differing << " pixels";
+                    }
         }
 }
 

@@ -387,16 +387,21 @@ SLC_FN bool slcInsideBound(SlcVpl v, int bound, vec3 x) {
 }
 
 // ---- the one evaluation function of a VPL at a receiver ----
+// Shaders that evaluate pass SLC_PIXEL_TESTS (Settings::pixelTests, a program permutation: a compile-time
+// constant costs nothing when off, where a uniform branch measured 10 % on llvmpipe).
+#ifndef SLC_PIXEL_TESTS
+#define SLC_PIXEL_TESTS 0
+#endif
 // Every method calls this, with the same inputs, so every method makes the same roulette decision for the
 // same pixel and VPL (`precise` forbids the compiler from contracting the decisive arithmetic differently
 // in different shaders).
 //   roulette = false (`reference`): E += I(ω_o)/l² · cos θ_x, exactly.
 //   roulette = true: p = min(1, max_c I_c / (δ l²)); evaluated iff ξ·δ·l² < max_c I_c (no division), and
 //   then E += (I/l²)/p · cos θ_x, i.e. I/l² where p = 1 and I·δ/max_c I_c beyond.
-//   Before I(ω_o) is computed, roulette mode tests the receiver against the VPL's own bound (the spheroid or
-//   the diffuse sphere, with SLC_BOUND_MARGIN, whatever bound the method culled tiles with) and its tangent
-//   half-space: a receiver outside either fails the roulette test anyway (l ≥ l_max(ω_o), or I(ω_o) = 0), so
-//   skipping it changes no image, and every roulette method skips the same ones.
+//   With pixelTests (Settings::pixelTests), roulette mode first tests the receiver against the VPL's own
+//   bound (the spheroid or the diffuse sphere, with SLC_BOUND_MARGIN, whatever bound the method culled
+//   tiles with) and its tangent half-space: a receiver outside either fails the roulette test anyway
+//   (l ≥ l_max(ω_o), or I(ω_o) = 0), so skipping it changes no image, only the work.
 struct SlcEvaluation {
     vec3 irradiance;
     bool evaluated;  // I(ω_o) was computed: the receiver passed the bound and half-space tests
@@ -405,13 +410,13 @@ struct SlcEvaluation {
 // The half-space pre-test rejects only when dot(n, d) < −SLC_HALFSPACE_TOLERANCE·|d|₁: four float ulps of the
 // dot product's terms, so that the evaluation's own cos θ_o = dot(n, ω_o) would surely not be positive.
 const float SLC_HALFSPACE_TOLERANCE = 4.0f / 16777216.0f;
-SLC_FN SlcEvaluation slcEvaluateVpl(SlcVpl v, vec3 x, vec3 nx, float delta, bool roulette) {
+SLC_FN SlcEvaluation slcEvaluateVpl(SlcVpl v, vec3 x, vec3 nx, float delta, bool roulette, bool pixelTests) {
     SlcEvaluation result;
     result.irradiance = vec3(0.0f);
     result.evaluated = false;
     result.passed = false;
     precise vec3 d = x - vec3(v.positionKind);
-    if (roulette) {
+    if (roulette && pixelTests) {
         precise float side = dot(vec3(v.normalSite), d);
         precise float size = abs(d.x) + abs(d.y) + abs(d.z);
         if (side < -SLC_HALFSPACE_TOLERANCE * size) return result;
@@ -544,13 +549,22 @@ SLC_FN bool slcVplInRegion(SlcVpl v, mat4 view, int bound, SlcRegion region) {
 // The raster methods' proxy vertex: a vertex p of the proxy mesh (which encloses the unit sphere) mapped
 // onto the VPL's bound by the bound's affine map, inflated by SLC_BOUND_MARGIN. A spheroid is the affine
 // image C + A⁻¹·p of the unit sphere, and an affine map keeps "the mesh encloses the sphere" (spec §5.2).
-SLC_FN vec3 slcProxyVertex(SlcVpl v, int bound, vec3 unitProxyVertex) {
+// The absolute rounding of taking a world point near c into view space (and of the receivers near it):
+// a few ulps of the coordinates and of the view's translation (2^-20 = 16 float ulps of their sums). The
+// relative SLC_BOUND_MARGIN cannot cover it far from the origin: at 10^4 units an ulp is ~1e-3, more than
+// the margin of a 0.1-unit bound. Raster proxies and their depth tests add it.
+SLC_FN float slcViewRoundingSlack(vec3 c, mat4 view) {
+    vec3 t = vec3(view[3]);
+    return (abs(c.x) + abs(c.y) + abs(c.z) + abs(t.x) + abs(t.y) + abs(t.z)) * (1.0f / 1048576.0f);
+}
+// slack: added to every semi-axis (slcViewRoundingSlack of the bound's centre).
+SLC_FN vec3 slcProxyVertex(SlcVpl v, int bound, vec3 unitProxyVertex, float slack) {
     vec3 p = unitProxyVertex * (1.0f + SLC_BOUND_MARGIN);
     if (uint(v.positionKind.w) != SLC_KIND_GLOSSY || bound == SLC_BOUND_TIGHT_SPHERE)
-        return vec3(v.centerExtent) + v.centerExtent.w * p;
-    if (bound == SLC_BOUND_SPHERE) return vec3(v.positionKind) + (v.fluxRange.w / v.albedoAlpha.w) * p;
+        return vec3(v.centerExtent) + (v.centerExtent.w + slack) * p;
+    if (bound == SLC_BOUND_SPHERE) return vec3(v.positionKind) + (v.fluxRange.w / v.albedoAlpha.w + slack) * p;
     vec3 w = vec3(v.axisB);
-    float a = v.centerExtent.w, b = v.axisB.w;
+    float a = v.centerExtent.w + slack, b = v.axisB.w + slack;
     return vec3(v.centerExtent) + b * p + (a - b) * dot(w, p) * w;
 }
 

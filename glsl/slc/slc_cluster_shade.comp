@@ -36,7 +36,7 @@ void main() {
         uint first = clusterOffsets[cluster], count = clusterCounts[cluster];
         for (uint j = 0u; j < count; ++j) {
             SlcEvaluation e = slcEvaluateVpl(vpls[base + clusterLists[first + j]], surface.position, surface.normal,
-                                             slcFrame.delta, true);
+                                             slcFrame.delta, true, SLC_PIXEL_TESTS != 0);
             sum += e.irradiance;
             evaluated += e.evaluated ? 1u : 0u;
             passed += e.passed ? 1u : 0u;

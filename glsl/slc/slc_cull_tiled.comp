@@ -126,7 +126,8 @@ void main() {
                             int bit = findLSB(bits);
                             bits &= bits - 1u;
                             SlcEvaluation e = slcEvaluateVpl(vpls[base + chunk + word * 32u + uint(bit)],
-                                                             surface.position, surface.normal, slcFrame.delta, true);
+                                                             surface.position, surface.normal, slcFrame.delta, true,
+                                                             SLC_PIXEL_TESTS != 0);
                             sum += e.irradiance;
                             positives[kind] += 1u;
                             evaluated[kind] += e.evaluated ? 1u : 0u;

@@ -54,7 +54,7 @@ void main() {
         return;
     }
 #endif
-    vec3 world = slcProxyVertex(v, bound, inPosition.xyz);
+    vec3 world = slcProxyVertex(v, bound, inPosition.xyz, slcViewRoundingSlack(vec3(v.centerExtent), slcFrame.view));
     vec4 viewSpace = slcFrame.view * vec4(world, 1.0);
     viewPosition = viewSpace.xyz;
     gl_Position = classProj * viewSpace;

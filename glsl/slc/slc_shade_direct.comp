@@ -29,7 +29,7 @@ void main() {
             uint live = kind == SLC_KIND_GLOSSY ? range.liveGlossy : range.liveDiffuse;
             for (uint i = 0u; i < live; ++i) {
                 SlcEvaluation e = slcEvaluateVpl(vpls[base + i], surface.position, surface.normal, slcFrame.delta,
-                                                 SLC_ROULETTE != 0);
+                                                 SLC_ROULETTE != 0, SLC_PIXEL_TESTS != 0);
                 sum += e.irradiance;
                 evaluated[kind] += e.evaluated ? 1u : 0u;
                 passed[kind] += e.passed ? 1u : 0u;

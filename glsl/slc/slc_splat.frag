@@ -33,10 +33,12 @@ void main() {
         if (!slcInsideBound(v, bound, surface.position)) discard;
     } else {
         float receiverDepth = -(slcFrame.view * vec4(surface.position, 1.0)).z;
-        // Relative slack 1e-4 so that a receiver on the back face itself is kept.
-        if (-viewPosition.z < receiverDepth * (1.0 - 1e-4)) discard;
+        // Relative slack 1e-4 so that a receiver on the back face itself is kept, and the view transform's
+        // absolute rounding far from the origin.
+        float slack = slcViewRoundingSlack(surface.position, slcFrame.view);
+        if (-viewPosition.z < receiverDepth * (1.0 - 1e-4) - slack) discard;
     }
-    SlcEvaluation e = slcEvaluateVpl(v, surface.position, surface.normal, slcFrame.delta, true);
+    SlcEvaluation e = slcEvaluateVpl(v, surface.position, surface.normal, slcFrame.delta, true, SLC_PIXEL_TESTS != 0);
 #if SLC_COUNTERS
     uint index = uint(pixel.y * slcSize.x + pixel.x) * SLC_COUNTERS_PER_PIXEL;
     atomicAdd(counters[index + slcCounterSlot(kind, 0u)], 1u);

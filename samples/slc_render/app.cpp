@@ -167,6 +167,7 @@ int run(const Options& o) {
                 {"vpl_seed", o.slc.vplSeed},
                 {"interleave", slc::resolveDefaults(o.slc).interleave},
                 {"filter", o.slc.filter},
+                {"pixel_tests", o.slc.pixelTests},
                 {"exposure", o.exposure},
                 {"skipped_passes", stats.skippedPasses},
                 {"triangles", scene.triangleCount()},

@@ -55,6 +55,8 @@ Indirect light
   --interleave K           K x K interleaved sampling, 1 = none [)" + n(d.interleave) + ", at most " + n(slc::kMaxInterleave) + R"(]
   --tile T                 tile size of the tiled method [)" + n(d.tile) + ", at most " + n(slc::kMaxTile) + R"(]
   --filter on|off          cross-bilateral filter of E [on]
+  --pixel-tests on|off     evaluate a listed VPL only at pixels inside its bound and tangent half-space
+                           (same image, less or more work) [off]
   --counters               count positive / true positive VPLs per pixel (in the stats)
   --conservative C         )" + slc::joinedNames<slc::Conservative>(" | ") + " (clustered method) [" + slc::toString(d.conservative) + R"(]
   --rsm-size N             RSM resolution N x N [512]
@@ -116,6 +118,7 @@ Options parseOptions(const std::vector<std::string>& args) {
         {"--interleave", [&](auto& f, auto& v) { o.slc.interleave = int(parseInteger(f, v, 1, slc::kMaxInterleave)); }},
         {"--tile", [&](auto& f, auto& v) { o.slc.tile = int(parseInteger(f, v, 1, slc::kMaxTile)); }},
         {"--filter", [&](auto& f, auto& v) { o.slc.filter = parseOnOff(f, v); }},
+        {"--pixel-tests", [&](auto& f, auto& v) { o.slc.pixelTests = parseOnOff(f, v); }},
         {"--conservative", [&](auto& f, auto& v) { parseName(f, v, o.slc.conservative); }},
         {"--rsm-size", [&](auto& f, auto& v) { o.rsmSize = int(parseInteger(f, v, 16, 4096)); }},
         {"--shadow-size", [&](auto& f, auto& v) { o.shadowSize = int(parseInteger(f, v, 16, 8192)); }},

@@ -39,8 +39,10 @@ ProgramDesc listProgram(ListStep step) {
     static const char* const names[] = {"cluster count", "cluster scan", "cluster fill"};
     return ProgramDesc::computeStage("slc/slc_cluster_lists.comp", names[step]).define("SLC_CLUSTER_STEP", step);
 }
-ProgramDesc shadeProgram(bool counters) {
-    return ProgramDesc::computeStage("slc/slc_cluster_shade.comp", "cluster shade").define("SLC_COUNTERS", counters);
+ProgramDesc shadeProgram(bool counters, bool pixelTests) {
+    return ProgramDesc::computeStage("slc/slc_cluster_shade.comp", "cluster shade")
+        .define("SLC_COUNTERS", counters)
+        .define("SLC_PIXEL_TESTS", pixelTests);
 }
 
 struct AssignShader {
@@ -79,7 +81,8 @@ public:
         std::vector<ProgramDesc> out = {assignProgram(false, false), assignProgram(true, false),
                                         assignProgram(true, true)};
         for (ListStep step : {kCount, kScan, kFill}) out.push_back(listProgram(step));
-        for (bool counters : {false, true}) out.push_back(shadeProgram(counters));
+        for (bool counters : {false, true}) out.push_back(shadeProgram(counters, false));
+        out.push_back(shadeProgram(true, true));
         return out;
     }
 
@@ -134,7 +137,7 @@ public:
                     mChunkStart = start;
                 }
                 gl::PassTimer::Scope pass(frame.timer, "cull_shade.shade");
-                const ClusterShadeShader& shader = mShade.get(frame.programs, shadeProgram(s.counters));
+                const ClusterShadeShader& shader = mShade.get(frame.programs, shadeProgram(s.counters, s.pixelTests));
                 glUseProgram(shader.id);
                 frame.bindSurface();
                 bindListBuffers();

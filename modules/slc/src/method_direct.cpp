@@ -10,10 +10,11 @@ namespace slc::detail {
 
 namespace {
 
-ProgramDesc directProgram(bool roulette, bool counters) {
+ProgramDesc directProgram(bool roulette, bool counters, bool pixelTests) {
     return ProgramDesc::computeStage("slc/slc_shade_direct.comp", roulette ? "nocull" : "reference")
         .define("SLC_ROULETTE", roulette)
-        .define("SLC_COUNTERS", counters);
+        .define("SLC_COUNTERS", counters)
+        .define("SLC_PIXEL_TESTS", pixelTests);
 }
 
 class DirectTechnique final : public Technique {
@@ -21,13 +22,16 @@ public:
     explicit DirectTechnique(bool roulette) : mRoulette(roulette) {}
 
     std::vector<ProgramDesc> programs() const override {
-        return {directProgram(mRoulette, false), directProgram(mRoulette, true)};
+        std::vector<ProgramDesc> out = {directProgram(mRoulette, false, false), directProgram(mRoulette, true, false)};
+        if (mRoulette) out.push_back(directProgram(true, true, true));  // reference never runs the pixel tests
+        return out;
     }
 
     void shade(FrameContext& frame, const FrameOutputs& out) override {
         frame.vpls.bind();
         glBindImageTexture(shared::SLC_IMAGE_OUTPUT, out.irradiance, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-        glUseProgram(frame.programs.get(directProgram(mRoulette, frame.settings.counters)).id());
+        const bool pixelTests = mRoulette && frame.settings.pixelTests;
+        glUseProgram(frame.programs.get(directProgram(mRoulette, frame.settings.counters, pixelTests)).id());
         frame.bindSurface();
         frame.dispatchOverPixels();
         glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |

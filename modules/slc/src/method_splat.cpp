@@ -16,9 +16,10 @@ namespace slc::detail {
 
 namespace {
 
-ProgramDesc splatProgram(bool counters) {
+ProgramDesc splatProgram(bool counters, bool pixelTests) {
     return ProgramDesc::rasterStages("slc/slc_proxy.vert", "slc/slc_splat.frag", "splat")
         .define("SLC_COUNTERS", counters)
+        .define("SLC_PIXEL_TESTS", pixelTests)
         .define("SLC_SCREEN_QUAD", 1);
 }
 ProgramDesc mergeProgram(bool counters) {
@@ -37,7 +38,8 @@ struct SplatShader {
 class SplatTechnique final : public Technique {
 public:
     std::vector<ProgramDesc> programs() const override {
-        return {splatProgram(false), splatProgram(true), mergeProgram(false), mergeProgram(true)};
+        return {splatProgram(false, false), splatProgram(true, false), splatProgram(true, true), mergeProgram(false),
+                mergeProgram(true)};
     }
 
     void shade(FrameContext& frame, const FrameOutputs& out) override {
@@ -54,7 +56,7 @@ public:
         {
             gl::PassTimer::Scope pass(frame.timer, "cull_shade.splat");
             frame.vpls.bind();
-            const SplatShader& shader = mSplat.get(frame.programs, splatProgram(s.counters));
+            const SplatShader& shader = mSplat.get(frame.programs, splatProgram(s.counters, s.pixelTests));
             glUseProgram(shader.id);
             frame.bindSurface();
             shader.proxy.bound.set(boundMode(s.bound));

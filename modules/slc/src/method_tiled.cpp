@@ -16,12 +16,13 @@ namespace slc::detail {
 
 namespace {
 
-ProgramDesc tiledProgram(int tile, Bound bound, bool counters, bool capture) {
+ProgramDesc tiledProgram(int tile, Bound bound, bool counters, bool capture, bool pixelTests) {
     return ProgramDesc::computeStage("slc/slc_cull_tiled.comp", std::string("tiled ") + toString(bound))
         .define("SLC_TILE", tile)
         .define("SLC_BOUND", boundMode(bound))
         .define("SLC_COUNTERS", counters)
-        .define("SLC_CAPTURE_LISTS", capture);
+        .define("SLC_CAPTURE_LISTS", capture)
+        .define("SLC_PIXEL_TESTS", pixelTests);
 }
 
 class TiledTechnique final : public Technique {
@@ -29,8 +30,8 @@ public:
     std::vector<ProgramDesc> programs() const override {
         std::vector<ProgramDesc> out;
         for (Bound bound : allValues<Bound>())
-            for (bool counters : {false, true}) out.push_back(tiledProgram(kDefaultTile, bound, counters, false));
-        out.push_back(tiledProgram(kMaxTile, Bound::Ellipsoid, true, true));  // the largest group, every option
+            for (bool counters : {false, true}) out.push_back(tiledProgram(kDefaultTile, bound, counters, false, false));
+        out.push_back(tiledProgram(kMaxTile, Bound::Ellipsoid, true, true, true));  // the largest group, every option
         return out;
     }
 
@@ -38,7 +39,7 @@ public:
         const Settings& s = frame.settings;
         frame.vpls.bind();
         glBindImageTexture(shared::SLC_IMAGE_OUTPUT, out.irradiance, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-        glUseProgram(frame.programs.get(tiledProgram(s.tile, s.bound, s.counters, mCapture)).id());
+        glUseProgram(frame.programs.get(tiledProgram(s.tile, s.bound, s.counters, mCapture, s.pixelTests)).id());
         frame.bindSurface();
         const glm::ivec2 tiles = frame.uniforms.tileGrid;
         const GLuint classes = frame.uniforms.classCount;

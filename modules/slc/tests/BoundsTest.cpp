@@ -183,7 +183,7 @@ TEST(BoundsTest, NoNanOrInfAtExtremes) {
                         for (float distance : {0.0f, 1e-6f, 1.0f, 1e6f}) {
                             const vec3 receiver = x + normalize(vec3(0.1f, 0.2f, 1.0f)) * distance;
                             for (bool roulette : {false, true}) {
-                                const SlcEvaluation e = slcEvaluateVpl(out, receiver, -n, 1e-3f, roulette);
+                                const SlcEvaluation e = slcEvaluateVpl(out, receiver, -n, 1e-3f, roulette, roulette);
                                 EXPECT_TRUE(finite(e.irradiance)) << flux << " " << alpha << " " << distance;
                             }
                         }
@@ -215,7 +215,7 @@ TEST(BoundsTest, InsideBoundHoldsEveryReceiverThatPassesTheRoulette) {
         // A receiver within a few ranges of the VPL, facing it.
         const vec3 x = vec3(v.positionKind) + polar(unit(rng), 6.2831853f * unit(rng)) * (v.fluxRange.w * 1.5f * unit(rng));
         const vec3 nx = normalize(vec3(v.positionKind) - x + vec3(1e-6f));
-        if (!slcEvaluateVpl(v, x, nx, 0.01f, true).passed) continue;
+        if (!slcEvaluateVpl(v, x, nx, 0.01f, true, false).passed) continue;
         ++passed;
         for (int bound : {SLC_BOUND_ELLIPSOID, SLC_BOUND_SPHERE, SLC_BOUND_TIGHT_SPHERE})
             ASSERT_TRUE(slcInsideBound(v, bound, x)) << "configuration " << i << " bound " << bound;

@@ -42,7 +42,7 @@ TEST(EstimatorTest, ExpectationOverXiEqualsExactContribution) {
     for (const Case& c : cases) {
         const SlcVpl base = makeVpl(c.kind, c.flux, c.color, c.alpha, c.wi);
         const vec3 nx = normalize(c.receiverNormal);
-        const SlcEvaluation exact = slcEvaluateVpl(base, c.receiver, nx, 1.0f, false);
+        const SlcEvaluation exact = slcEvaluateVpl(base, c.receiver, nx, 1.0f, false, false);
         ASSERT_GT(slcMax3(exact.irradiance), 0.0f);
         // Choose δ so that the survival probability is about 0.3: the roulette matters.
         const vec3 d = c.receiver - vec3(base.positionKind);
@@ -54,7 +54,7 @@ TEST(EstimatorTest, ExpectationOverXiEqualsExactContribution) {
         int passed = 0;
         for (int i = 0; i < kDraws; ++i) {
             const SlcVpl v = slcAssignRange(base, delta, slcVplXi(99u, uint(i)));
-            const SlcEvaluation e = slcEvaluateVpl(v, c.receiver, nx, delta, true);
+            const SlcEvaluation e = slcEvaluateVpl(v, c.receiver, nx, delta, true, true);
             passed += e.passed ? 1 : 0;
             for (int ch = 0; ch < 3; ++ch) sum[ch] += e.irradiance[ch];
         }
@@ -72,22 +72,22 @@ TEST(EstimatorTest, ExpectationOverXiEqualsExactContribution) {
 TEST(EstimatorTest, WithinRangeIsExactAndBeyondIsHorvitzThompson) {
     const SlcVpl v0 = makeVpl(SLC_KIND_DIFFUSE, {1.0f, 0.5f, 0.25f}, {1.0f, 1.0f, 1.0f}, 1.0f, {0, 0, 1});
     const vec3 x(0.0f, 0.0f, 2.0f), nx(0.0f, 0.0f, -1.0f);
-    const SlcEvaluation exact = slcEvaluateVpl(v0, x, nx, 1e-3f, false);
+    const SlcEvaluation exact = slcEvaluateVpl(v0, x, nx, 1e-3f, false, false);
     // p = 1 (δ tiny): the roulette returns the exact value.
     SlcVpl v = slcAssignRange(v0, 1e-6f, 0.999f);
-    const SlcEvaluation near = slcEvaluateVpl(v, x, nx, 1e-6f, true);
+    const SlcEvaluation near = slcEvaluateVpl(v, x, nx, 1e-6f, true, true);
     EXPECT_TRUE(near.passed);
     for (int ch = 0; ch < 3; ++ch) EXPECT_FLOAT_EQ(near.irradiance[ch], exact.irradiance[ch]);
     // p < 1 and ξ below it: every channel is I_c·δ/max I (one weight for all channels, cos θ_x = 1 here).
     const float peak = slcMax3(slcVplIntensity(v, vec3(0, 0, 1)));
     const float delta = peak / 4.0f * 2.0f;  // p = peak/(δ l²) = 0.5
     v = slcAssignRange(v0, delta, 0.25f);
-    const SlcEvaluation far = slcEvaluateVpl(v, x, nx, delta, true);
+    const SlcEvaluation far = slcEvaluateVpl(v, x, nx, delta, true, true);
     EXPECT_TRUE(far.passed);
     const vec3 intensity = slcVplIntensity(v, vec3(0, 0, 1));
     for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(far.irradiance[ch], intensity[ch] * delta / peak, 1e-6f);
     v = slcAssignRange(v0, delta, 0.75f);
-    EXPECT_FALSE(slcEvaluateVpl(v, x, nx, delta, true).passed);
+    EXPECT_FALSE(slcEvaluateVpl(v, x, nx, delta, true, true).passed);
 }
 
 // The per-pixel bound and half-space tests skip only receivers the roulette rejects: over random VPLs
@@ -120,7 +120,8 @@ TEST(EstimatorTest, PerPixelTestsSkipOnlyWhatTheRouletteRejects) {
         const float reach = std::max(v.fluxRange.w, 1e-3f) * (kind == SLC_KIND_GLOSSY ? 1.0f / alpha : 1.0f);
         const vec3 x = vec3(v.positionKind) + direction() * (reach * 1.2f * unit());
         const vec3 nx = direction();
-        const SlcEvaluation e = slcEvaluateVpl(v, x, nx, delta, true);
+        const SlcEvaluation e = slcEvaluateVpl(v, x, nx, delta, true, true);
+        ASSERT_EQ(e.passed, slcEvaluateVpl(v, x, nx, delta, true, false).passed) << "configuration " << i;
         // The bare roulette decision, as the evaluation makes it after its tests.
         const vec3 d = x - vec3(v.positionKind);
         const float l2 = std::max(dot(d, d), SLC_MIN_DISTANCE2);

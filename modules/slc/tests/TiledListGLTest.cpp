@@ -134,7 +134,7 @@ TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
                 }
                 // Every VPL that passes the roulette at a pixel of this half is on the list.
                 for (const glm::ivec2& p : halfPixels)
-                    if (slcEvaluateVpl(record, reconstruct(p.x, p.y), vec3(0, 0, 1), s.delta, true).passed) {
+                    if (slcEvaluateVpl(record, reconstruct(p.x, p.y), vec3(0, 0, 1), s.delta, true, false).passed) {
                         EXPECT_TRUE(inGpu) << "contributing VPL " << index << " missing, " << slc::toString(bound);
                         ++contributing;
                         break;

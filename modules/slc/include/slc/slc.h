@@ -171,6 +171,12 @@ struct Settings {
     // Keep last frame's VPLs, random ranges and bounds (no generation, no range pass) while the camera moves:
     // the viewer's "freeze culling". Ignored on the first frame and whenever sites, seeds or K change.
     bool freezeVpls = false;
+    // Per-pixel tests: a listed VPL is evaluated at a pixel only when the pixel lies in its own bound and in
+    // front of its tangent plane. Never changes the image (only receivers the roulette rejects are skipped);
+    // counters' `evaluations` then count what is left. Off by default: on llvmpipe it costs time (measured
+    // 5 % on caustic, 18 % on room at 1920×1080), since neighbouring pixels share SIMD lanes and rarely skip
+    // together; on GPUs it is unmeasured here.
+    bool pixelTests = false;
 };
 
 // The settings a frame runs with: every zero replaced by its default (delta → kDefaultDelta, vplSites →
