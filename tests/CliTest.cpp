@@ -20,6 +20,7 @@ TEST(CliTest, DefaultsMatchTheDocumentation) {
     EXPECT_EQ(o.slc.interleave, 0);  // 0 = the module's default, 8
     EXPECT_FLOAT_EQ(o.slc.delta, slcrender::defaultDelta(1.0f));
     EXPECT_TRUE(o.slc.filter);
+    EXPECT_FALSE(o.slc.pixelTests);
     EXPECT_FALSE(o.slc.counters);
 }
 
@@ -29,7 +30,7 @@ TEST(CliTest, EveryFlagIsParsed) {
                                     "--timing", "query", "--exposure", "2", "--method", "reference", "--bound",
                                     "tight-sphere", "--vpls", "4096", "--vpl-kinds", "glossy", "--delta", "0.5",
                                     "--seed", "7", "--vpl-seed", "9", "--interleave", "4", "--tile", "8", "--filter",
-                                    "off", "--indirect", "i.exr", "--dump-vpls", "v.json", "--counters",
+                                    "off", "--pixel-tests", "on", "--indirect", "i.exr", "--dump-vpls", "v.json", "--counters",
                                     "--conservative", "gs", "--rsm-size", "256", "--shadow-size=1024"});
     EXPECT_EQ(o.scene, "caustic");
     EXPECT_EQ(o.size, glm::ivec2(320, 200));
@@ -51,6 +52,7 @@ TEST(CliTest, EveryFlagIsParsed) {
     EXPECT_EQ(o.slc.interleave, 4);
     EXPECT_EQ(o.slc.tile, 8);
     EXPECT_FALSE(o.slc.filter);
+    EXPECT_TRUE(o.slc.pixelTests);
     EXPECT_EQ(o.outIndirect, "i.exr");
     EXPECT_EQ(o.outDumpVpls, "v.json");
     EXPECT_TRUE(o.slc.counters);
@@ -72,7 +74,7 @@ TEST(CliTest, BadValuesAreUsageErrors) {
         {"--bound", "box"}, {"--vpls", "0"}, {"--vpls", "-5"}, {"--vpls", "99999999999"},
         {"--vpl-kinds", "some"}, {"--delta", "0"}, {"--delta", "inf"}, {"--seed", "-1"},
         {"--seed", "4294967296"}, {"--vpl-seed", "x"}, {"--interleave", "0"}, {"--interleave", "33"},
-        {"--tile", "0"}, {"--filter", "yes"}, {"--conservative", "sw"}, {"--rsm-size", "8"},
+        {"--tile", "0"}, {"--filter", "yes"}, {"--pixel-tests", "1"}, {"--conservative", "sw"}, {"--rsm-size", "8"},
         {"--shadow-size", "99999"}, {"--vpls", "10", "--interleave", "8"}, {"--unknown"}, {"--out"},
         {"--counters=1"}, {"positional"},
     };
