@@ -101,6 +101,44 @@ TEST_F(EngineGLTest, BackgroundHasZeroMask) {
     EXPECT_EQ(g.at(0, 0, 2), 0.0f);
 }
 
+// Frames of an unchanged scene reuse the shadow map, the RSM and the VPLs, and give the same image; a new
+// scene (or an invalidated light) renders them again.
+TEST_F(EngineGLTest, AnUnchangedSceneReusesShadowRsmAndVpls) {
+    engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
+    renderer.setScene(engine::makeBuiltinScene("room"));
+    const engine::RenderSettings settings = slctest::smallSettings({32, 24}, 64, 128, 256);
+    auto skipped = [&]() {
+        std::vector<std::string> out = renderer.render(settings).skippedPasses;
+        for (const std::string& p : renderer.slc().stats().skippedPasses) out.push_back(p);
+        return out;
+    };
+    auto has = [](const std::vector<std::string>& v, const char* name) { return std::find(v.begin(), v.end(), name) != v.end(); };
+    std::vector<std::string> first = skipped();
+    EXPECT_FALSE(has(first, "shadow (reused)") || has(first, "rsm (reused)") || has(first, "vpl_generation (reused)"));
+    const engine::ImageF image = renderer.readRadiance();
+    const std::vector<std::string> second = skipped();
+    EXPECT_TRUE(has(second, "shadow (reused)") && has(second, "rsm (reused)") && has(second, "vpl_generation (reused)"));
+    EXPECT_EQ(renderer.readRadiance().pixels, image.pixels) << "a reused frame is the same frame";
+    renderer.invalidateLight();
+    EXPECT_FALSE(has(skipped(), "rsm (reused)"));
+    engine::Camera camera = renderer.scene().camera;
+    camera.position += glm::vec3(0.1f, 0.0f, 0.0f);
+    renderer.setCamera(camera);
+    EXPECT_TRUE(has(skipped(), "rsm (reused)")) << "a camera move keeps the light's passes";
+    engine::Light light = renderer.scene().light;
+    renderer.setLight(light);
+    EXPECT_TRUE(has(skipped(), "vpl_generation (reused)")) << "the same light";
+    light.intensity *= 2.0f;
+    renderer.setLight(light);
+    EXPECT_FALSE(has(skipped(), "rsm (reused)")) << "a brighter light";
+    engine::Scene moved = engine::makeBuiltinScene("room");
+    moved.light.position += glm::vec3(0.05f, 0.0f, 0.0f);
+    renderer.setScene(moved);
+    const std::vector<std::string> afterMove = skipped();
+    EXPECT_FALSE(has(afterMove, "shadow (reused)") || has(afterMove, "rsm (reused)") || has(afterMove, "vpl_generation (reused)"));
+    EXPECT_NE(renderer.readRadiance().pixels, image.pixels);
+}
+
 class LightKindGLTest : public GLTest, public ::testing::WithParamInterface<engine::LightKind> {};
 
 // A spot light (one shadow face) and a point light (six faces in a 3 × 2 atlas) above a Lambert plane.

@@ -67,6 +67,7 @@ Renderer::~Renderer() = default;
 
 void Renderer::setScene(const Scene& scene) {
     mScene = scene;
+    ++mLightGeneration;
     std::vector<Vertex> vertices;
     std::vector<std::uint32_t> indices;
     mDraws.clear();
@@ -136,6 +137,7 @@ void Renderer::ensureTargets(const RenderSettings& s) {
     }
     if (s.shadowSize != mShadowSize) {
         mShadowSize = s.shadowSize;
+        ++mLightGeneration;
         const glm::ivec2 atlas = mPointAtlas ? glm::ivec2(3, 2) * (mShadowSize / 2) : glm::ivec2(mShadowSize);
         mShadow = gl::Texture("shadow map", GL_DEPTH_COMPONENT32F, atlas.x, atlas.y);
         mShadow.setFilter(GL_LINEAR, GL_LINEAR);
@@ -145,6 +147,7 @@ void Renderer::ensureTargets(const RenderSettings& s) {
     }
     if (s.rsmSize != mRsmSize) {
         mRsmSize = s.rsmSize;
+        ++mLightGeneration;
         const glm::ivec2 r = mPointAtlas ? glm::ivec2(3, 2) * (mRsmSize / 2) : glm::ivec2(mRsmSize);
         mRsm.reset();  // the old targets go before the new ones are allocated
         mRsm = std::make_unique<slc::Rsm>(mGetProcAddress, r, "engine");
@@ -196,6 +199,11 @@ FrameTimes Renderer::render(const RenderSettings& s) {
     if (s.size.x <= 0 || s.size.y <= 0) throw std::invalid_argument("render size must be positive");
     mSettings = s;
     ensureTargets(s);
+    if (s.roughnessScale != mLightRoughnessScale) {  // the RSM holds roughness
+        mLightRoughnessScale = s.roughnessScale;
+        ++mLightGeneration;
+    }
+    FrameTimes times;
     gl::PassTimer& timer = *mTimer;
     timer.beginFrame();
     const Camera& camera = mScene.camera;
@@ -227,20 +235,26 @@ FrameTimes Renderer::render(const RenderSettings& s) {
         glUniform3fv(program.uniform("viewerPosition"), 1, glm::value_ptr(camera.position));
         drawScene(program, false);
     }
-    {
+    if (mShadowGeneration == mLightGeneration) {
+        times.skippedPasses.push_back("shadow (reused)");
+    } else {
         gl::PassTimer::Scope pass(timer, "shadow");
         glClearNamedFramebufferfi(mShadowFbo.id(), GL_DEPTH_STENCIL, 0, 1.0f, 0);
         const auto& program = mShaders.program(shadowProgram());
         glUseProgram(program.id());
         renderFaces(program, mShadowFbo.id(), glm::ivec2(mShadow.width(), mShadow.height()), false, lightEye);
+        mShadowGeneration = mLightGeneration;
     }
-    if (s.indirect) {
+    if (s.indirect && mRsmGeneration == mLightGeneration) {
+        times.skippedPasses.push_back("rsm (reused)");
+    } else if (s.indirect) {
         gl::PassTimer::Scope pass(timer, "rsm");
         mRsm->clear();
         const auto& program = mShaders.program(rsmProgram());
         glUseProgram(program.id());
         setLightUniforms(program);
         renderFaces(program, mRsm->framebuffer(), mRsm->size(), true, lightEye);
+        mRsmGeneration = mLightGeneration;
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT);
@@ -283,6 +297,7 @@ FrameTimes Renderer::render(const RenderSettings& s) {
         in.proj = mProj;
         in.size = s.size;
         mRsm->fill(in);
+        in.rsmGeneration = mLightGeneration;
         // The module needs only where ω_i points: towards a position (spot, point) or against a direction.
         in.light.type = light.type == LightKind::Directional ? slc::LightType::Directional
                         : light.type == LightKind::Point     ? slc::LightType::Point
@@ -320,7 +335,6 @@ FrameTimes Renderer::render(const RenderSettings& s) {
         glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
                         GL_TEXTURE_UPDATE_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT);
     }
-    FrameTimes times;
     timer.endFrame();
     // With TimingClock::Query both the engine's and the module's times are the newest frame each has
     // resolved, without waiting (possibly not the same frame); with Finish they are this frame's.

@@ -49,6 +49,9 @@ struct LightFace {
 struct FrameTimes {
     std::vector<slc::PassTime> passes;   // engine and module passes, in frame order
     double totalMs = 0.0;
+    // The engine's passes this frame did not need: "shadow (reused)", "rsm (reused)" when neither the scene
+    // (geometry, materials, light) nor the light's targets changed since they were rendered.
+    std::vector<std::string> skippedPasses;
 };
 
 // A float image with named channels, top row first.
@@ -68,6 +71,15 @@ public:
     Renderer& operator=(const Renderer&) = delete;
 
     void setScene(const Scene& scene);
+    // The camera alone (the shadow map, RSM and VPLs stay), and the light (a different light renders them anew).
+    void setCamera(const Camera& camera) { mScene.camera = camera; }
+    void setLight(const Light& light) {
+        if (light != mScene.light) ++mLightGeneration;
+        mScene.light = light;
+    }
+    // Makes the next frame render the shadow map and the RSM (and the module regenerate its VPLs) even if
+    // nothing changed: for timing a full frame after a warm-up.
+    void invalidateLight() { ++mLightGeneration; }
     const Scene& scene() const { return mScene; }
     FrameTimes render(const RenderSettings& settings);
 
@@ -115,6 +127,10 @@ private:
     ShaderLibrary mShaders;
     std::unique_ptr<slc::Context> mSlc;
     Scene mScene;
+    // Shadow map and RSM reuse: the generation changes with the scene, the light's target sizes and the
+    // roughness scale; a pass whose generation is current is skipped. It is the module's rsmGeneration.
+    std::uint64_t mLightGeneration = 1, mShadowGeneration = 0, mRsmGeneration = 0;
+    float mLightRoughnessScale = 1.0f;
     RenderSettings mSettings;
     struct Draw {
         GLint baseVertex;

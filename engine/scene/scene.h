@@ -76,6 +76,11 @@ struct Light {
     glm::vec3 color{1.0f};
     float intensity = 10.0f;
     float innerAngle = 0.6f, outerAngle = 0.75f;
+    bool operator==(const Light& o) const {
+        return type == o.type && position == o.position && direction == o.direction && color == o.color &&
+               intensity == o.intensity && innerAngle == o.innerAngle && outerAngle == o.outerAngle;
+    }
+    bool operator!=(const Light& o) const { return !(*this == o); }
 };
 
 struct Camera {

@@ -101,9 +101,15 @@ int run(const Options& o) {
         settings.roughnessScale = o.roughnessScale;
         settings.slc = o.slc;
 
-        std::vector<std::string> order;
+        std::vector<std::string> order, engineSkipped;
         std::map<std::string, std::vector<double>> times;
         std::vector<double> totals;
+        if (o.frames > 1) {
+            // A warm-up frame compiles every program (llvmpipe's JIT), then frame 1 renders everything again
+            // and frames 2..N reuse what nothing changed (shadow map, RSM, VPLs): frames_ms compares them.
+            renderer.render(settings);
+            renderer.invalidateLight();
+        }
         for (int frame = 0; frame < o.frames; ++frame) {
             const engine::FrameTimes t = renderer.render(settings);
             for (const slc::PassTime& p : t.passes) {
@@ -111,6 +117,7 @@ int run(const Options& o) {
                 times[p.name].push_back(p.ms);
             }
             totals.push_back(t.totalMs);
+            engineSkipped = t.skippedPasses;
         }
         if (debug.errorCount() > 0) throw std::runtime_error(std::to_string(debug.errorCount()) + " GL error(s) while rendering");
 
@@ -145,6 +152,9 @@ int run(const Options& o) {
         json passes = json::object();
         for (const std::string& name : order) passes[name] = median(times[name]);
         passes["total"] = median(totals);
+        // The last frame's skipped passes: the engine's, then the module's.
+        std::vector<std::string> skipped = engineSkipped;
+        skipped.insert(skipped.end(), stats.skippedPasses.begin(), stats.skippedPasses.end());
         if (!o.outStats.empty()) {
             const engine::Bounds bounds = scene.bounds();
             json stats_json = {
@@ -169,13 +179,16 @@ int run(const Options& o) {
                 {"filter", o.slc.filter},
                 {"pixel_tests", o.slc.pixelTests},
                 {"exposure", o.exposure},
-                {"skipped_passes", stats.skippedPasses},
+                {"skipped_passes", skipped},
                 {"triangles", scene.triangleCount()},
                 {"light", engine::toString(scene.light.type)},
                 {"roughness_scale", o.roughnessScale},
                 {"scene_bounds", {{"min", vec(bounds.min)}, {"max", vec(bounds.max)}}},
             };
             if (!stats.conservative.empty()) stats_json["conservative"] = stats.conservative;
+            if (totals.size() > 1)
+                stats_json["frames_ms"] = {{"first", totals.front()},
+                                           {"later_median", median(std::vector<double>(totals.begin() + 1, totals.end()))}};
             if (stats.countersValid) {
                 auto counters = [](const slc::KindCounters& c) {
                     return json{{"positives", c.positives}, {"evaluations", c.evaluations},

@@ -286,12 +286,12 @@ private:
         if (width <= 0 || height <= 0) return;
         mSettings.size = {width, height};
 
-        engine::Scene& scene = const_cast<engine::Scene&>(mRenderer->scene());
-        scene.camera = mBaseCamera;
-        scene.camera.position = mOrbit.position();
-        scene.camera.target = mOrbit.target;
-        scene.camera.up = glm::vec3(0, 1, 0);
-        scene.light = mLight;
+        engine::Camera camera = mBaseCamera;
+        camera.position = mOrbit.position();
+        camera.target = mOrbit.target;
+        camera.up = glm::vec3(0, 1, 0);
+        mRenderer->setCamera(camera);
+        mRenderer->setLight(mLight);  // a changed light renders the shadow map and RSM anew
         mSettings.slc.counters = mView == View::Heatmap;
         try {
             mTimes = mRenderer->render(mSettings);

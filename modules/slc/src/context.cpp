@@ -128,14 +128,17 @@ std::vector<PassTime> mergeSameNames(const std::vector<gl::TimedPass>& passes) {
     return out;
 }
 
-// What the current VPLs' ranges were made with, beside the slot layout VplBuffers tracks: a frozen frame
-// may reuse them only when the layout and all of this hold.
+// What the current VPLs' ranges were made with, beside the slot layout VplBuffers tracks: a frame may reuse
+// them (frozen, or an unchanged RSM generation) only when the layout and all of this hold.
 struct VplKey {
     std::uint32_t seed = 0;
     float delta = 0.0f;
     bool glossy = false;
     bool operator==(const VplKey& o) const { return seed == o.seed && delta == o.delta && glossy == o.glossy; }
 };
+bool sameLight(const LightDesc& a, const LightDesc& b) {
+    return a.type == b.type && a.position == b.position && a.direction == b.direction;
+}
 
 TechniqueEnv makeEnv(const ContextDesc& desc) {
     TechniqueEnv env;
@@ -201,19 +204,24 @@ public:
         const StateGuard hostState(mEnv.hardwareConservative);  // everything below is given back
         const VplKey key{s.seed, s.delta, includesGlossy(in.sceneVplKinds)};
         const bool layoutChanged = mVpls.ensure(s, key.glossy, in.size, mEnv.label);
-        const bool reuse = s.freezeVpls && mFrameRendered && !layoutChanged && key == mVplKey;
+        const bool valid = mFrameRendered && !layoutChanged && key == mVplKey;
+        const bool frozen = valid && s.freezeVpls;  // ω_i stays the frozen light's
+        const bool unchanged = valid && in.rsmGeneration != 0 && in.rsmGeneration == mVplRsmGeneration &&
+                               sameLight(in.light, mVplLight);
         mUniforms = frameUniforms(s, in, mVpls);
         mFrameBlock.upload(&mUniforms, sizeof(mUniforms));
         glBindBufferBase(GL_UNIFORM_BUFFER, shared::SLC_BINDING_FRAME, mFrameBlock.id());
         FrameContext frame{s, mInputs, mUniforms, mVpls, mProxy, mProgramCache, mTimer, mStats, mEnv.label};
 
         mTimer.beginFrame();
-        if (reuse) {
-            mStats.skippedPasses.push_back("vpl_generation (frozen)");
+        if (frozen || unchanged) {
+            mStats.skippedPasses.push_back(frozen ? "vpl_generation (frozen)" : "vpl_generation (reused)");
         } else {
             gl::PassTimer::Scope pass(mTimer, "vpl_generation");
             mGenerator.run(frame);
             mVplKey = key;
+            mVplRsmGeneration = in.rsmGeneration;
+            mVplLight = in.light;
         }
         if (s.counters) mVpls.clearCounters();
         {
@@ -324,6 +332,8 @@ private:
     FrameInputs mInputs;
     FrameStats mStats;
     VplKey mVplKey;
+    std::uint64_t mVplRsmGeneration = 0;  // FrameInputs::rsmGeneration of the RSM the current VPLs come from
+    LightDesc mVplLight;
     const Technique* mLast = nullptr;
     bool mFrameRendered = false;
     bool mStandardRsm = true;  // no rsmDecodeGlsl: FrameInputs::rsm is checked against the standard layout

@@ -453,4 +453,36 @@ TEST_F(SlcGLTest, FrozenVplsAreKeptUntilWhatMadeThemChanges) {
     EXPECT_FALSE(frozen());
 }
 
+// FrameInputs::rsmGeneration: equal and non-zero, the frame reuses the VPLs (the same image); 0, a new
+// generation, a moved light or new settings regenerate them.
+TEST_F(SlcGLTest, AnUnchangedRsmGenerationReusesTheVpls) {
+    makePlane(8);
+    makeRsm(4, slctest::randomRsmTexels(6, 16));
+    slc::Settings s;
+    s.vplSites = 16;
+    s.interleave = 1;
+    slc::FrameInputs in = inputs({0, 0, 1});
+    auto reused = [&]() {
+        mSlc->render(in, s, mOut.id());
+        const auto skipped = mSlc->stats().skippedPasses;
+        return std::find(skipped.begin(), skipped.end(), "vpl_generation (reused)") != skipped.end();
+    };
+    in.rsmGeneration = 7;
+    EXPECT_FALSE(reused()) << "the first frame generates";
+    const std::vector<glm::vec4> first = readOut();
+    EXPECT_TRUE(reused());
+    EXPECT_EQ(std::memcmp(readOut().data(), first.data(), first.size() * sizeof(glm::vec4)), 0);
+    in.rsmGeneration = 8;
+    EXPECT_FALSE(reused()) << "a new RSM generation";
+    EXPECT_TRUE(reused());
+    in.light.direction = glm::normalize(glm::vec3(0.1f, 0.0f, 1.0f));
+    EXPECT_FALSE(reused()) << "the light moved";
+    EXPECT_TRUE(reused());
+    s.seed = 2;
+    EXPECT_FALSE(reused()) << "a new seed";
+    in.rsmGeneration = 0;
+    EXPECT_FALSE(reused()) << "generation 0: unknown";
+    EXPECT_FALSE(reused());
+}
+
 }  // namespace

@@ -153,6 +153,12 @@ struct FrameInputs {
     // The VPL kinds the host's surfaces can produce (the host knows its materials): a scene without glossy
     // surfaces generates, stores and shades no glossy VPLs. `All` when unsure.
     VplKinds sceneVplKinds = VplKinds::All;
+    // A number the host changes whenever the RSM's contents change (geometry, materials, light, RSM size).
+    // VPLs, their random ranges and bounds depend on the RSM, the light and the settings, not on the camera:
+    // when this is non-zero and equal to the frame that made the current VPLs (with the same light, seeds,
+    // δ, sites and K), the frame reuses them and lists "vpl_generation (reused)" in skippedPasses. 0: the
+    // module cannot know, and regenerates every frame.
+    std::uint64_t rsmGeneration = 0;
 };
 
 struct Settings {
@@ -169,7 +175,8 @@ struct Settings {
     VplKinds kinds = VplKinds::All;  // which kinds to shade
     Conservative conservative = Conservative::Auto;
     // Keep last frame's VPLs, random ranges and bounds (no generation, no range pass) while the camera moves:
-    // the viewer's "freeze culling". Ignored on the first frame and whenever sites, seeds or K change.
+    // the viewer's "freeze culling", even if the RSM or the light changed. Ignored on the first frame and
+    // whenever sites, seeds, K or δ change.
     bool freezeVpls = false;
     // Per-pixel tests: a listed VPL is evaluated at a pixel only when the pixel lies in its own bound and in
     // front of its tangent plane. Never changes the image (only receivers the roulette rejects are skipped);
