@@ -301,8 +301,10 @@ private:
         try {
             mProgramCache.get(program);
         } catch (const std::exception& e) {
-            throw std::runtime_error(std::string("slc::Context::create: the host's ") + (name ? name : field) +
-                                     " (included as slc/" + file + ".glsl) does not compile: " + e.what());
+            // The driver's log names the failing file (its legend maps source-string numbers to paths), so
+            // a mistake in the module's own code is not blamed on the host's text.
+            throw std::runtime_error(std::string("slc::Context::create: a program that includes the host's ") +
+                                     (name ? name : field) + " (as slc/" + file + ".glsl) does not compile: " + e.what());
         }
     }
     static std::string rendererName() {
