@@ -3,7 +3,7 @@
 //
 //   slc_bench [--scene room|caustic|diffuse] [--size WxH] [--vpls N] [--interleave K] [--vpl-kinds K]
 //             [--delta D | --deltas D1,D2,...] [--frames N] [--methods tiled,nocull,...]
-//             [--bounds sphere,tight-sphere,ellipsoid] [--reference] [--backend B]
+//             [--bounds sphere,tight-sphere,ellipsoid] [--pixel-tests on|off] [--reference] [--backend B]
 //             [Google Benchmark flags, e.g. --benchmark_format=json]
 //
 // Each benchmark renders the G-buffer and RSM once, then times only the module's `cull_shade` pass (wall
@@ -12,7 +12,9 @@
 // the root-mean-square difference to `nocull` with the same seeds and δ (0 for an exact culling method).
 // Run time against error: --deltas sweeps δ, and --reference adds rmse_vs_reference and relative_rmse, the
 // error of each δ's estimate against the exact `reference` (every VPL, no roulette; expensive: size it).
-// A llvmpipe millisecond is not a GPU millisecond: compare the ratios within one run.
+// A llvmpipe millisecond is not a GPU millisecond: compare the ratios within one run. After the benchmarks,
+// stderr gets the paper's table: per method and bound, positives, evaluations and true positives per
+// pixel (glossy and diffuse) and the median cull_shade time.
 #include "flags.h"
 #include "gl/context.h"
 #include "render/renderer.h"
@@ -20,6 +22,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -35,6 +38,7 @@ struct BenchOptions {
     int vpls = slc::kDefaultVplSites, interleave = slc::kDefaultInterleave, frames = 5;
     std::vector<float> deltas = {0.0f};  // 0 = the module's default
     bool reference = false;
+    bool pixelTests = false;
     slc::VplKinds kinds = slc::VplKinds::Glossy;
     std::vector<slc::Method> methods = {slc::Method::Tiled};
     std::vector<slc::Bound> bounds = {slc::Bound::Sphere, slc::Bound::TightSphere, slc::Bound::Ellipsoid};
@@ -61,6 +65,7 @@ BenchOptions parse(int& argc, char** argv) {
             o.deltas.clear();
             for (const std::string& d : parseList(flag, value())) o.deltas.push_back(parsePositive(flag, d));
         } else if (flag == "--reference") o.reference = true;
+        else if (flag == "--pixel-tests") o.pixelTests = parseOnOff(flag, value());
         else if (flag == "--vpl-kinds") parseName(flag, value(), o.kinds);
         else if (flag == "--backend") {
             const std::string v = value();
@@ -81,13 +86,42 @@ std::vector<glm::vec4> readTexture(GLuint texture, glm::ivec2 size) {
     return out;
 }
 
+// One row of the paper's table, filled by its benchmark.
+struct TableRow {
+    std::string name;
+    slc::FrameStats counted;
+    std::vector<double> ms;
+};
+
 struct Harness {
     std::unique_ptr<engine::GlContext> context;
     std::unique_ptr<engine::Renderer> renderer;
     slc::Settings base;
     std::map<float, std::vector<glm::vec4>> nocull;   // per δ
     std::vector<glm::vec4> reference;
+    std::vector<TableRow> table;  // in registration order
 };
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+void printTable(const std::vector<TableRow>& rows) {
+    std::cerr << "\n| benchmark | glossy positives / px | evaluations | true positives | diffuse positives / px | "
+                 "evaluations | true positives | cull + shade (median) |\n|---|---|---|---|---|---|---|---|\n";
+    for (const TableRow& r : rows) {
+        const slc::KindCounters &g = r.counted.glossy, &d = r.counted.diffuse;
+        std::ostringstream line;
+        line.precision(3);
+        line << std::fixed << "| " << r.name << " | " << g.positives << " | " << g.evaluations << " | " << g.truePositives
+             << " | " << d.positives << " | " << d.evaluations << " | " << d.truePositives << " | ";
+        line.precision(1);
+        line << median(r.ms) << " ms |\n";
+        std::cerr << line.str();
+    }
+}
 
 double rmse(const std::vector<glm::vec4>& a, const std::vector<glm::vec4>& b) {
     double sum = 0.0;
@@ -128,6 +162,7 @@ int main(int argc, char** argv) {
         }
         h.renderer->render(settings);
         h.base = settings.slc;
+        h.base.pixelTests = options.pixelTests;
         for (float delta : options.deltas) {
             slc::Settings s = h.base;
             s.delta = delta;
@@ -152,6 +187,8 @@ int main(int argc, char** argv) {
     benchmark::AddCustomContext("interleave", std::to_string(options.interleave));
     benchmark::AddCustomContext("vpl_kinds", slc::toString(options.kinds));
 
+    benchmark::AddCustomContext("pixel_tests", options.pixelTests ? "on" : "off");
+
     for (float delta : options.deltas)
     for (slc::Method method : options.methods) {
         const bool bounded = method == slc::Method::Tiled || method == slc::Method::Splat || method == slc::Method::Clustered;
@@ -160,7 +197,9 @@ int main(int argc, char** argv) {
             std::string name = std::string("cull_shade/") + slc::toString(method);
             if (bounded) name += std::string("/") + slc::toString(bound);
             if (delta > 0.0f) name += "/delta:" + std::to_string(delta);
-            benchmark::RegisterBenchmark(name.c_str(), [&h, method, bound, delta, size = options.size](benchmark::State& state) {
+            const std::size_t row = h.table.size();
+            h.table.push_back({name, {}, {}});
+            benchmark::RegisterBenchmark(name.c_str(), [&h, row, method, bound, delta, size = options.size](benchmark::State& state) {
                 slc::Settings s = h.base;
                 s.method = method;
                 s.bound = bound;
@@ -168,6 +207,7 @@ int main(int argc, char** argv) {
                 s.counters = true;  // one untimed frame with counters, and the JIT warm-up
                 h.renderer->slc().render(h.renderer->slcInputs(), s, h.renderer->irradianceTexture());
                 const slc::FrameStats counted = h.renderer->slc().stats();
+                h.table[row].counted = counted;
                 const std::vector<glm::vec4> image = readTexture(h.renderer->irradianceTexture(), size);
                 s.counters = false;
                 for (auto _ : state) {
@@ -176,6 +216,7 @@ int main(int argc, char** argv) {
                     for (const slc::PassTime& p : h.renderer->slc().passTimes())
                         if (p.name == "cull_shade") ms = p.ms;
                     state.SetIterationTime(ms * 1e-3);
+                    h.table[row].ms.push_back(ms);
                 }
                 state.counters["glossy_positives"] = counted.glossy.positives;
                 state.counters["glossy_evaluations"] = counted.glossy.evaluations;
@@ -198,5 +239,6 @@ int main(int argc, char** argv) {
     }
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
+    printTable(h.table);
     return 0;
 }
