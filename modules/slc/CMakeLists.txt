@@ -55,10 +55,8 @@ glkit_add_sources(slc NAMESPACE slc LOADER_HEADER slc_glad/gl.h)
 # The module's inside, for its own tests only (never installed): its private headers, glkit as slc::gl and
 # the prefixed loader, exactly as the module's sources see them.
 add_library(slc_internals INTERFACE)
-target_include_directories(slc_internals INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src ${slc_GLAD_INCLUDE_DIR}
-                                                   ${SLC_REPOSITORY_DIR}/modules/glkit/include)
-target_compile_definitions(slc_internals INTERFACE GLKIT_NAMESPACE=slc "GLKIT_LOADER_HEADER=<slc_glad/gl.h>")
-target_link_libraries(slc_internals INTERFACE slc)
+target_include_directories(slc_internals INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src ${slc_GLAD_INCLUDE_DIR})
+target_link_libraries(slc_internals INTERFACE slc slc_glkit)
 slc_embed_shaders(slc NAMESPACE slc FUNCTION moduleShaderSources ROOT ${SLC_GLSL_DIR}
                   FILES ${SLC_MODULE_SHADERS})
 

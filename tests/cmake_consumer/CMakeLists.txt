@@ -28,11 +28,14 @@ function(slc_host name header call)
 endfunction()
 
 slc_host(host_glad1 glad/glad.h "gladLoadGL()" hosts/glad1/src/glad.c)
-target_include_directories(host_glad1 PRIVATE hosts/glad1/include)
+# The generated loaders share Khronos' khrplatform.h, kept once in modules/glad (searched after the host's
+# own headers, so each host's glad header is its own).
+set(khr ${SLC_REPOSITORY}/modules/glad/include)
+target_include_directories(host_glad1 PRIVATE hosts/glad1/include ${khr})
 slc_host(host_glad2 glad/gl.h "gladLoadGL(nullptr)" ${SLC_REPOSITORY}/modules/glad/src/gl.c)
 target_include_directories(host_glad2 PRIVATE ${SLC_REPOSITORY}/modules/glad/include)
 slc_host(host_glad2_mx glad/gl.h "gladLoadGLContext(nullptr, nullptr)" hosts/glad2_mx/src/gl.c)
-target_include_directories(host_glad2_mx PRIVATE hosts/glad2_mx/include)
+target_include_directories(host_glad2_mx PRIVATE hosts/glad2_mx/include ${khr})
 target_compile_definitions(host_glad2_mx PRIVATE HOST_GLAD_MX)  # no global gl* names: a GladGLContext
 
 find_package(PkgConfig)

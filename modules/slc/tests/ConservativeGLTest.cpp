@@ -1,7 +1,7 @@
 // GL test of the conservative rasterization used by `clustered`: for random small, thin and large
 // triangles, the coverage the geometry-shader emulation produces (before the exact tile clipping) contains
 // the exact coverage computed here on the CPU at the same grid: no cell is missed. The overshoot is reported.
-#include "gl_test.h"
+#include "hand_built_inputs.h"
 
 #include "technique.h"
 
@@ -53,8 +53,7 @@ bool overlaps(const glm::vec2 t[3], glm::vec2 lo, glm::vec2 hi) {
 }
 
 TEST_F(ConservativeGLTest, EmulatedCoverageContainsExactCoverage) {
-    slc::ShaderLibrary library(slc::moduleShaderSources());
-    library.add("slc/host_rsm_decode.glsl", slc::kStandardRsmDecodeGlsl);
+    slc::ShaderLibrary library = slctest::moduleLibrary();
     library.add("tests/triangle.vert", kTriangleVertex);
     const slc::gl::Program& program = library.program(
         slc::ProgramDesc::rasterStages("tests/triangle.vert", "slc/slc_cluster_assign.frag", "coverage test")

@@ -104,9 +104,7 @@ TEST_F(HostStateGLTest, EveryMethodGivesTheHostItsStateBack) {
     GLuint sampler = 0;
     glCreateSamplers(1, &sampler);
     glSamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);  // the module's textures have 1 level
-    slc::ShaderLibrary library(slc::moduleShaderSources());
-    library.add("slc/host_rsm_decode.glsl", slc::kStandardRsmDecodeGlsl);
-    library.add("slc/host_surface_decode.glsl", slctest::kDecode);
+    slc::ShaderLibrary library = slctest::moduleLibrary();
     const slc::gl::Program& hostProgram =
         library.program(slc::ProgramDesc::computeStage("slc/slc_shade_direct.comp", "host program"));
     glBindFramebuffer(GL_FRAMEBUFFER, hostFbo.id());

@@ -176,9 +176,7 @@ TEST_F(SlcGLTest, MissingHardwareConservativeRasterFailsClearly) {
 }
 
 TEST_F(SlcGLTest, EveryModuleProgramCompilesAndLinks) {
-    slc::ShaderLibrary library(slc::moduleShaderSources());
-    library.add("slc/host_rsm_decode.glsl", slc::kStandardRsmDecodeGlsl);
-    library.add("slc/host_surface_decode.glsl", kDecode);
+    slc::ShaderLibrary library = slctest::moduleLibrary();
     for (const slc::ProgramDesc& desc : slc::moduleProgramCatalog())
         EXPECT_NO_THROW(library.program(desc)) << desc.label;
 }

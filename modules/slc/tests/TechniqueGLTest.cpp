@@ -88,9 +88,7 @@ TEST_F(TechniqueGLTest, ATechniqueAddedOutsideTheModuleReproducesNoCull) {
 }
 
 TEST_F(TechniqueGLTest, AMissingUniformIsAnErrorNamingProgramAndUniform) {
-    slc::ShaderLibrary library(slc::moduleShaderSources());
-    library.add("slc/host_rsm_decode.glsl", slc::kStandardRsmDecodeGlsl);
-    library.add("slc/host_surface_decode.glsl", slctest::kDecode);
+    slc::ShaderLibrary library = slctest::moduleLibrary();
     const slc::gl::Program& program = library.program(DummyTechnique::program());
     try {
         slc::gl::Uniform<GLuint> misspelt(program, "glossyBse");

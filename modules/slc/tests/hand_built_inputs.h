@@ -6,6 +6,7 @@
 #pragma once
 
 #include "gl_test.h"
+#include "technique.h"
 
 #include <glkit/shader.h>
 
@@ -30,6 +31,15 @@ SlcSurface slcDecodeSurface(ivec2 pixel) {
     return s;
 }
 )";
+
+// The module's shaders as Context::create assembles them, with this file's surface decode and the standard
+// RSM decode: for tests that build module programs themselves.
+inline slc::ShaderLibrary moduleLibrary() {
+    slc::ShaderLibrary library(slc::moduleShaderSources());
+    library.add("slc/host_surface_decode.glsl", kDecode);
+    library.add("slc/host_rsm_decode.glsl", slc::kStandardRsmDecodeGlsl);
+    return library;
+}
 
 struct RsmTexel {
     glm::vec3 position, normal, flux, base;
