@@ -21,6 +21,8 @@ TEST(CliTest, DefaultsMatchTheDocumentation) {
     EXPECT_FLOAT_EQ(o.slc.delta, slcrender::defaultDelta(1.0f));
     EXPECT_TRUE(o.slc.filter);
     EXPECT_FALSE(o.slc.pixelTests);
+    EXPECT_FALSE(o.slc.flatCulling);
+    EXPECT_FALSE(o.slc.halfZLists);
     EXPECT_FALSE(o.slc.counters);
 }
 
@@ -30,7 +32,7 @@ TEST(CliTest, EveryFlagIsParsed) {
                                     "--timing", "query", "--exposure", "2", "--method", "reference", "--bound",
                                     "tight-sphere", "--vpls", "4096", "--vpl-kinds", "glossy", "--delta", "0.5",
                                     "--seed", "7", "--vpl-seed", "9", "--interleave", "4", "--tile", "8", "--filter",
-                                    "off", "--pixel-tests", "on", "--indirect", "i.exr", "--dump-vpls", "v.json", "--counters",
+                                    "off", "--pixel-tests", "on", "--cull", "flat", "--tile-lists", "halfz", "--indirect", "i.exr", "--dump-vpls", "v.json", "--counters",
                                     "--conservative", "gs", "--rsm-size", "256", "--shadow-size=1024"});
     EXPECT_EQ(o.scene, "caustic");
     EXPECT_EQ(o.size, glm::ivec2(320, 200));
@@ -53,6 +55,8 @@ TEST(CliTest, EveryFlagIsParsed) {
     EXPECT_EQ(o.slc.tile, 8);
     EXPECT_FALSE(o.slc.filter);
     EXPECT_TRUE(o.slc.pixelTests);
+    EXPECT_TRUE(o.slc.flatCulling);
+    EXPECT_TRUE(o.slc.halfZLists);
     EXPECT_EQ(o.outIndirect, "i.exr");
     EXPECT_EQ(o.outDumpVpls, "v.json");
     EXPECT_TRUE(o.slc.counters);
@@ -74,7 +78,7 @@ TEST(CliTest, BadValuesAreUsageErrors) {
         {"--bound", "box"}, {"--vpls", "0"}, {"--vpls", "-5"}, {"--vpls", "99999999999"},
         {"--vpl-kinds", "some"}, {"--delta", "0"}, {"--delta", "inf"}, {"--seed", "-1"},
         {"--seed", "4294967296"}, {"--vpl-seed", "x"}, {"--interleave", "0"}, {"--interleave", "33"},
-        {"--tile", "0"}, {"--filter", "yes"}, {"--pixel-tests", "1"}, {"--conservative", "sw"}, {"--rsm-size", "8"},
+        {"--tile", "0"}, {"--filter", "yes"}, {"--pixel-tests", "1"}, {"--cull", "tree"}, {"--tile-lists", "quad"}, {"--conservative", "sw"}, {"--rsm-size", "8"},
         {"--shadow-size", "99999"}, {"--vpls", "10", "--interleave", "8"}, {"--unknown"}, {"--out"},
         {"--counters=1"}, {"positional"},
     };
@@ -87,7 +91,8 @@ TEST(CliTest, HelpListsEveryFlag) {
     for (const char* flag : {"--scene", "--size", "--backend", "--out", "--png", "--stats", "--frames", "--gbuffer",
                              "--timing", "--method", "--bound", "--vpls", "--vpl-kinds", "--delta", "--seed",
                              "--vpl-seed", "--interleave", "--filter", "--indirect", "--dump-vpls", "--counters",
-                             "--tile", "--conservative", "--exposure", "--allow-outside-assets"})
+                             "--tile", "--conservative", "--exposure", "--allow-outside-assets", "--pixel-tests",
+                             "--cull", "--tile-lists"})
         EXPECT_NE(text.find(flag), std::string::npos) << flag;
 }
 

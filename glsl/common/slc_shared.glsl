@@ -54,10 +54,12 @@ const int SLC_BINDING_CLASS_RANGES = 1;    // SlcClassRange[]: where each class'
 const int SLC_BINDING_SLOT_SITES = 2;      // uint[]: RSM site of each VPL slot (the fixed shuffle)
 const int SLC_BINDING_COUNTERS = 3;        // uint[]: per-pixel counters, only when asked for
 const int SLC_BINDING_RAW_VPLS = 4;        // SlcVpl[]: generated VPLs before compaction (slot order)
-const int SLC_BINDING_TILE_LISTS = 5;      // uint[]: captured tile lists (tiled), cluster entries (clustered)
+const int SLC_BINDING_TILE_LISTS = 5;      // uint[]: tile lists (tiled), cluster entries (clustered)
 const int SLC_BINDING_CLUSTER_COUNTS = 6;  // uint[]: VPLs per cluster (clustered)
 const int SLC_BINDING_CLUSTER_OFFSETS = 7; // uint[clusters + 1]: exclusive prefix sum of the counts
 const int SLC_BINDING_CLUSTER_LISTS = 8;   // uint[]: class-local VPL indices, cluster after cluster
+const int SLC_BINDING_COARSE_MASKS = 9;    // uint[]: tiled's coarse-tile bitmasks (slcCoarseMaskOffset)
+const int SLC_BINDING_TILE_DEPTHS = 10;    // uint[2 per slot]: tiled's depth ranges (slcTileSlot)
 // Uniform blocks (std140).
 const int SLC_BINDING_FRAME = 0;           // SlcFrameUniforms: everything constant over one frame
 // Image units.
@@ -83,10 +85,58 @@ const int SLC_GENERATE_GROUP = 64;         // VPL generation: one invocation per
 const int SLC_RANGE_GROUP = 256;           // range pass: one group per (class, kind), chunks of this many slots
 const int SLC_CLUSTER_GROUP = 64;          // cluster count and fill: one invocation per cluster
 const int SLC_SCAN_GROUP = 1024;           // cluster offsets: one group scans every count
-// `tiled` culls a class's VPLs in chunks of SLC_TILE_CHUNK; a chunk's list is one bit per VPL, and the
-// capture (testing aid) keeps the first chunk's SLC_TILE_CHUNK_WORDS words of each (tile, half, kind).
-const int SLC_TILE_CHUNK = 4096;
-const int SLC_TILE_CHUNK_WORDS = SLC_TILE_CHUNK / 32;
+// `tiled` (method_tiled.cpp) runs as passes without work-group barriers: tile depths (per pixel, atomics),
+// coarse culling, culling (one invocation per tile), shading (per pixel). Each tile has SLC_TILE_SLOTS
+// depth ranges: slot 0 the whole tile, 1 and 2 Modified HalfZ's near and far halves (Settings::halfZLists
+// only), then its SLC_SUB_TILES_PER_SIDE² sub-tiles of ⌈T/4⌉² pixels, row by row. A tile keeps
+// SLC_TILE_LISTS_SUB (its sub-tiles') or SLC_TILE_LISTS_HALFZ (its halves') lists, one bit per VPL of the
+// class in the current window of words.
+const int SLC_SUB_TILES_PER_SIDE = 4;
+const int SLC_SUB_TILES = SLC_SUB_TILES_PER_SIDE * SLC_SUB_TILES_PER_SIDE;
+const int SLC_TILE_SLOTS = 3 + SLC_SUB_TILES;
+const int SLC_TILE_SLOT_NEAR = 1;
+const int SLC_TILE_SLOT_SUB = 3;
+const int SLC_TILE_LISTS_SUB = SLC_SUB_TILES;
+const int SLC_TILE_LISTS_HALFZ = 2;
+const int SLC_TILED_GROUP = 64;            // culling: invocations (tiles) per group; coarse: words per group
+// Hierarchical culling (unless Settings::flatCulling): a first pass culls each class's VPLs against coarse
+// tiles of SLC_COARSE_TILE × SLC_COARSE_TILE tiles (more where the masks would not fit, see
+// FrameUniforms::coarseTile) into one bit per VPL; a tile then tests only its coarse tile's bits.
+const int SLC_COARSE_TILE = 4;
+
+// Where a receiver pixel sits in `tiled`: its class k, its tile (index within the class sub-image's grid),
+// its sub-tile (0 .. SLC_SUB_TILES-1) and its pixel position inside the tile.
+struct SlcTilePixel {
+    int k;
+    int tile;
+    int subTile;
+};
+SLC_FN SlcTilePixel slcTilePixel(ivec2 pixel, int interleave, int tileSize, ivec2 tileGrid) {
+    SlcTilePixel t;
+    ivec2 sub = ivec2(pixel.x % interleave, pixel.y % interleave);
+    ivec2 local = ivec2(pixel.x / interleave, pixel.y / interleave);
+    ivec2 tile = ivec2(local.x / tileSize, local.y / tileSize);
+    ivec2 inTile = ivec2(local.x % tileSize, local.y % tileSize);
+    int edge = (tileSize + SLC_SUB_TILES_PER_SIDE - 1) / SLC_SUB_TILES_PER_SIDE;
+    t.k = sub.x + interleave * sub.y;
+    t.tile = tile.y * tileGrid.x + tile.x;
+    t.subTile = (inTile.y / edge) * SLC_SUB_TILES_PER_SIDE + inTile.x / edge;
+    return t;
+}
+// A tile's depth slot (uint pair: min, max view depth as float bits) and list word (window-relative).
+SLC_FN uint slcTileSlot(int k, int tile, int tiles, int slot) {
+    return (uint(k) * uint(tiles) + uint(tile)) * uint(SLC_TILE_SLOTS) + uint(slot);
+}
+SLC_FN uint slcTileListWord(int k, int tile, int tiles, int list, int lists, uint word, uint windowWords) {
+    return ((uint(k) * uint(tiles) + uint(tile)) * uint(lists) + uint(list)) * windowWords + word;
+}
+// After the lists, each list's summary: bit j of summary word i set when list word 32·i + j is not zero,
+// so that a pixel reads only the words that hold VPLs.
+SLC_FN uint slcTileSummaryWords(uint windowWords) { return (windowWords + 31u) / 32u; }
+SLC_FN uint slcTileSummaryWord(int k, int tile, int tiles, int list, int lists, uint i, uint windowWords, uint classes) {
+    uint listWords = classes * uint(tiles) * uint(lists) * windowWords;
+    return listWords + slcTileListWord(k, tile, tiles, list, lists, i, slcTileSummaryWords(windowWords));
+}
 
 // Per-pixel counters (only with Settings::counters): SLC_COUNTERS_PER_PIXEL uints at pixel·stride, in this
 // order: glossy positives, glossy true positives, diffuse positives, diffuse true positives, geometry (0/1),
@@ -161,8 +211,18 @@ struct SlcFrameUniforms {
     uint shadeGlossy;         // 1 when it shades glossy VPLs
     int rsmWidth;             // FrameInputs::rsmSize: the rectangle of texels the sites stratify
     int rsmHeight;
+    int coarseTile;           // tiled: tiles per coarse tile side; 0 = flat culling (no coarse pass)
+    uint coarseMaskWords;     // tiled: words per (class, coarse tile, kind) mask: ⌈most class slots / 32⌉
     uint padding0;            // std140 rounds the struct up to 16 bytes
+    uint padding1;
+    uint padding2;
 };
+
+// Where the coarse mask of (class k, coarse tile c, kind) starts in the coarse-mask buffer: bit i of it is
+// the class's i-th VPL of that kind (vpls[kind base + first + i]).
+SLC_FN uint slcCoarseMaskOffset(uint k, uint coarse, uint coarseTiles, uint kind, uint maskWords) {
+    return ((k * coarseTiles + coarse) * 2u + kind) * maskWords;
+}
 
 // Cross-bilateral filter of E: radius max(K, SLC_FILTER_MIN_RADIUS), so the footprint spans every class;
 // the depth weight falls to 1/e at a relative depth step SLC_FILTER_DEPTH_SIGMA; the normal weight is
@@ -441,6 +501,20 @@ SLC_FN SlcEvaluation slcEvaluateVpl(SlcVpl v, vec3 x, vec3 nx, float delta, bool
     return result;
 }
 
+// The absolute rounding of taking a world point near c into view space (and of the receivers near it):
+// a few ulps of the coordinates and of the view's translation (2^-20 = 16 float ulps of their sums). The
+// relative SLC_BOUND_MARGIN cannot cover it far from the origin: at 10^4 units an ulp is ~1e-3, more than
+// the margin of a 0.1-unit bound. Raster proxies, their depth tests and the tile tests add it.
+SLC_FN float slcViewRoundingSlack(vec3 c, mat4 view) {
+    vec3 t = vec3(view[3]);
+    return (abs(c.x) + abs(c.y) + abs(c.z) + abs(t.x) + abs(t.y) + abs(t.z)) * (1.0f / 1048576.0f);
+}
+// What the tile tests add to a bound's semi-axes: a receiver x that the bound contains is reconstructed
+// near its pixel's ray and taken into view space with slcViewRoundingSlack(x) each, the bound's centre C
+// with slcViewRoundingSlack(C); |x|₁ ≤ |C|₁ + √3·a, and the a-part (2^-19·a) is far below SLC_BOUND_MARGIN.
+// Without it a sub-tile's edge pixel at 10^4 units falls outside the region by an ulp.
+SLC_FN float slcTileTestSlack(vec3 c, mat4 view) { return 4.0f * slcViewRoundingSlack(c, view); }
+
 // ---- tile tests (spec §3): one half of a tile's frustum in view space ----
 // View space looks down −z; d = −z is the positive view depth. A region is the part of the tile's frustum
 // (four side planes through the eye, normals pointing inwards) between depths [d0, d1], with its eight
@@ -486,8 +560,8 @@ SLC_FN SlcRegion slcMakeRegion(mat4 inverseProj, vec2 ndcMin, vec2 ndcMax, float
 
 // Sphere (view-space centre c, radius r) against a region: side planes, depth slab, then the region's AABB
 // (the box test removes the corner false positives that plane tests leave).
-SLC_FN bool slcSphereInRegion(vec3 c, float r, SlcRegion region) {
-    float radius = r * (1.0f + SLC_BOUND_MARGIN);
+SLC_FN bool slcSphereInRegion(vec3 c, float r, float slack, SlcRegion region) {
+    float radius = r * (1.0f + SLC_BOUND_MARGIN) + slack;
     for (int i = 0; i < 4; ++i)
         if (dot(vec3(region.planes[i]), c) < -radius) return false;
     float d = -c.z;
@@ -502,8 +576,8 @@ SLC_FN bool slcSphereInRegion(vec3 c, float r, SlcRegion region) {
 // support function for the planes, the exact z extent for the depth slab, then the unit-sphere test in the
 // stretched space rotated so that depth planes stay perpendicular to z' (spec §3.2): p' = Q·A·(p − c) with
 // A = I/b + (1/a − 1/b) w wᵀ and Q the Householder reflection taking u = A⁻¹e_z / R_z to e_z.
-SLC_FN bool slcSpheroidInRegion(vec3 c, vec3 w, float a0, float b0, SlcRegion region) {
-    float a = a0 * (1.0f + SLC_BOUND_MARGIN), b = b0 * (1.0f + SLC_BOUND_MARGIN);
+SLC_FN bool slcSpheroidInRegion(vec3 c, vec3 w, float a0, float b0, float slack, SlcRegion region) {
+    float a = a0 * (1.0f + SLC_BOUND_MARGIN) + slack, b = b0 * (1.0f + SLC_BOUND_MARGIN) + slack;
     float a2 = a * a, b2 = b * b;
     for (int i = 0; i < 4; ++i) {
         vec3 n = vec3(region.planes[i]);
@@ -536,27 +610,55 @@ SLC_FN bool slcSpheroidInRegion(vec3 c, vec3 w, float a0, float b0, SlcRegion re
 // their sphere.
 SLC_FN bool slcVplInRegion(SlcVpl v, mat4 view, int bound, SlcRegion region) {
     vec3 centre = vec3(view * vec4(vec3(v.centerExtent), 1.0f));
-    if (uint(v.positionKind.w) != SLC_KIND_GLOSSY) return slcSphereInRegion(centre, v.centerExtent.w, region);
+    float slack = slcTileTestSlack(vec3(v.centerExtent), view);
+    if (uint(v.positionKind.w) != SLC_KIND_GLOSSY) return slcSphereInRegion(centre, v.centerExtent.w, slack, region);
     if (bound == SLC_BOUND_SPHERE) {
         vec3 position = vec3(view * vec4(vec3(v.positionKind), 1.0f));
-        return slcSphereInRegion(position, v.fluxRange.w / v.albedoAlpha.w, region);
+        return slcSphereInRegion(position, v.fluxRange.w / v.albedoAlpha.w,
+                                 slcTileTestSlack(vec3(v.positionKind), view), region);
     }
-    if (bound == SLC_BOUND_TIGHT_SPHERE) return slcSphereInRegion(centre, v.centerExtent.w, region);
+    if (bound == SLC_BOUND_TIGHT_SPHERE) return slcSphereInRegion(centre, v.centerExtent.w, slack, region);
     vec3 axis = normalize(vec3(view * vec4(vec3(v.axisB), 0.0f)));
-    return slcSpheroidInRegion(centre, axis, v.centerExtent.w, v.axisB.w, region);
+    return slcSpheroidInRegion(centre, axis, v.centerExtent.w, v.axisB.w, slack, region);
+}
+
+// Is the region entirely behind the VPL's tangent plane (view-space position xv, unit normal nv), where
+// both kinds' intensity is zero (slcVplIntensity is 0 for n·ω_o ≤ 0)? Only when every corner of the region
+// (a convex set holding its receivers) lies behind by more than the rounding: the slack of taking the VPL
+// and the receivers into view space (slcTileTestSlack) and a relative 2^-20 of the distance.
+SLC_FN bool slcRegionBehindVpl(vec3 xv, vec3 nv, float slack, SlcRegion region) {
+    for (int i = 0; i < 8; ++i) {
+        vec3 d = vec3(region.corners[i]) - xv;
+        if (dot(nv, d) >= -(slack + (abs(d.x) + abs(d.y) + abs(d.z)) * (1.0f / 1048576.0f))) return false;
+    }
+    return true;
+}
+
+// The coarse pass's test: can the VPL's bound (by SLC_BOUND_* mode, as slcVplInRegion) reach the pyramid
+// of the region's four side planes, at any depth? The tiles inside are tested exactly afterwards, so this
+// only has to be conservative; it adds twice the tile tests' slack to its support, so that rounding cannot
+// make it stricter than a tile's test at the coarse tile's edge.
+SLC_FN bool slcVplInPyramid(SlcVpl v, mat4 view, int bound, SlcRegion region) {
+    bool glossy = uint(v.positionKind.w) == SLC_KIND_GLOSSY;
+    bool centred = glossy && bound == SLC_BOUND_SPHERE;
+    vec3 world = centred ? vec3(v.positionKind) : vec3(v.centerExtent);
+    vec3 c = vec3(view * vec4(world, 1.0f));
+    float slack = 2.0f * slcTileTestSlack(world, view);
+    float a = (centred ? v.fluxRange.w / v.albedoAlpha.w : v.centerExtent.w) * (1.0f + SLC_BOUND_MARGIN);
+    float b = (glossy && bound == SLC_BOUND_ELLIPSOID ? v.axisB.w * (1.0f + SLC_BOUND_MARGIN) : a);
+    vec3 axis = glossy && bound == SLC_BOUND_ELLIPSOID ? normalize(vec3(view * vec4(vec3(v.axisB), 0.0f)))
+                                                       : vec3(0.0f, 0.0f, 1.0f);
+    for (int i = 0; i < 4; ++i) {
+        vec3 n = vec3(region.planes[i]);
+        float nw = dot(n, axis);
+        if (dot(n, c) < -(sqrt(b * b + (a * a - b * b) * nw * nw) + slack)) return false;
+    }
+    return true;
 }
 
 // The raster methods' proxy vertex: a vertex p of the proxy mesh (which encloses the unit sphere) mapped
 // onto the VPL's bound by the bound's affine map, inflated by SLC_BOUND_MARGIN. A spheroid is the affine
 // image C + A⁻¹·p of the unit sphere, and an affine map keeps "the mesh encloses the sphere" (spec §5.2).
-// The absolute rounding of taking a world point near c into view space (and of the receivers near it):
-// a few ulps of the coordinates and of the view's translation (2^-20 = 16 float ulps of their sums). The
-// relative SLC_BOUND_MARGIN cannot cover it far from the origin: at 10^4 units an ulp is ~1e-3, more than
-// the margin of a 0.1-unit bound. Raster proxies and their depth tests add it.
-SLC_FN float slcViewRoundingSlack(vec3 c, mat4 view) {
-    vec3 t = vec3(view[3]);
-    return (abs(c.x) + abs(c.y) + abs(c.z) + abs(t.x) + abs(t.y) + abs(t.z)) * (1.0f / 1048576.0f);
-}
 // slack: added to every semi-axis (slcViewRoundingSlack of the bound's centre).
 SLC_FN vec3 slcProxyVertex(SlcVpl v, int bound, vec3 unitProxyVertex, float slack) {
     vec3 p = unitProxyVertex * (1.0f + SLC_BOUND_MARGIN);

@@ -8,4 +8,6 @@ layout(std430, binding = SLC_BINDING_SLOT_SITES) readonly buffer SlcSlotSiteBloc
 layout(std430, binding = SLC_BINDING_COUNTERS) buffer SlcCounterBlock { uint counters[]; };
 layout(std430, binding = SLC_BINDING_RAW_VPLS) buffer SlcRawVplBlock { SlcVpl rawVpls[]; };
 layout(std430, binding = SLC_BINDING_TILE_LISTS) buffer SlcTileListBlock { uint tileLists[]; };
+layout(std430, binding = SLC_BINDING_COARSE_MASKS) buffer SlcCoarseMaskBlock { uint coarseMasks[]; };
+layout(std430, binding = SLC_BINDING_TILE_DEPTHS) buffer SlcTileDepthBlock { uint tileDepths[]; };
 #endif

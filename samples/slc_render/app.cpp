@@ -178,6 +178,8 @@ int run(const Options& o) {
                 {"interleave", slc::resolveDefaults(o.slc).interleave},
                 {"filter", o.slc.filter},
                 {"pixel_tests", o.slc.pixelTests},
+                {"tile_lists", o.slc.halfZLists ? "halfz" : "sub-tiles"},
+                {"cull", o.slc.flatCulling ? "flat" : "hierarchical"},
                 {"exposure", o.exposure},
                 {"skipped_passes", skipped},
                 {"triangles", scene.triangleCount()},

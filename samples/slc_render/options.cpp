@@ -54,6 +54,11 @@ Indirect light
   --vpl-seed S             seed of the RSM sites and the interleave shuffle [0]
   --interleave K           K x K interleaved sampling, 1 = none [)" + n(d.interleave) + ", at most " + n(slc::kMaxInterleave) + R"(]
   --tile T                 tile size of the tiled method [)" + n(d.tile) + ", at most " + n(slc::kMaxTile) + R"(]
+  --cull C                 hierarchical | flat: tiled tests each VPL against coarse tiles of 4 x 4 tiles
+                           first, then only their survivors per tile; or every VPL per tile (the
+                           paper's; same image) [hierarchical]
+  --tile-lists L           sub-tiles | halfz: the list each pixel of a tile walks, its 4 x 4 sub-tile's
+                           or its Modified HalfZ half's (the paper's; same image) [sub-tiles]
   --filter on|off          cross-bilateral filter of E [on]
   --pixel-tests on|off     evaluate a listed VPL only at pixels inside its bound and tangent half-space
                            (same image, less or more work) [off]
@@ -119,6 +124,14 @@ Options parseOptions(const std::vector<std::string>& args) {
         {"--tile", [&](auto& f, auto& v) { o.slc.tile = int(parseInteger(f, v, 1, slc::kMaxTile)); }},
         {"--filter", [&](auto& f, auto& v) { o.slc.filter = parseOnOff(f, v); }},
         {"--pixel-tests", [&](auto& f, auto& v) { o.slc.pixelTests = parseOnOff(f, v); }},
+        {"--cull", [&](auto& f, auto& v) {
+             if (v != "hierarchical" && v != "flat") throw UsageError(f + ": expected hierarchical or flat, got '" + v + "'");
+             o.slc.flatCulling = v == "flat";
+         }},
+        {"--tile-lists", [&](auto& f, auto& v) {
+             if (v != "sub-tiles" && v != "halfz") throw UsageError(f + ": expected sub-tiles or halfz, got '" + v + "'");
+             o.slc.halfZLists = v == "halfz";
+         }},
         {"--conservative", [&](auto& f, auto& v) { parseName(f, v, o.slc.conservative); }},
         {"--rsm-size", [&](auto& f, auto& v) { o.rsmSize = int(parseInteger(f, v, 16, 4096)); }},
         {"--shadow-size", [&](auto& f, auto& v) { o.shadowSize = int(parseInteger(f, v, 16, 8192)); }},

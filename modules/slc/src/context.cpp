@@ -114,6 +114,9 @@ shared::SlcFrameUniforms frameUniforms(const Settings& s, const FrameInputs& in,
     u.glossyBase = vpls.glossyBase();
     u.shadeDiffuse = includesDiffuse(s.kinds) ? 1u : 0u;
     u.shadeGlossy = vpls.glossyGenerated() && includesGlossy(s.kinds) ? 1u : 0u;
+    const CoarseTiles coarse = coarseTiles(s, u.tileGrid, vpls.maxClassSlots());
+    u.coarseTile = coarse.side;
+    u.coarseMaskWords = coarse.maskWords;
     return u;
 }
 

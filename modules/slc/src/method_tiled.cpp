@@ -1,98 +1,230 @@
-// `tiled`: the paper's method (slc_cull_tiled.comp). One work group per T × T tile of one class's
-// de-interleaved sub-image: Modified HalfZ depth ranges, the class's VPLs culled per chunk of
-// SLC_TILE_CHUNK against both halves with the chosen bound into shared-memory bitmasks, then each pixel
-// shades its half's list in ascending order (so the sum is `nocull`'s, bit for bit).
+// `tiled`: the paper's method (per-tile culling of the class's VPLs against the tile's depth range, then
+// shading of each pixel's list in ascending order), as passes without work-group barriers, with a coarse
+// level above the tiles and sub-tiles below them:
 //
-//   dispatch (tileGrid.x, tileGrid.y, K²) ─► per group: decode T² pixels ─► depth ranges ─► per chunk:
-//   cull into lists[2][SLC_TILE_CHUNK_WORDS] (shared) ─► shade ─► E
+//   tile depths ─► [halves] ─► [coarse] ─► per kind, per window of VPL words: cull ─► shade (E += ...)
 //
-// Buffers of its own: only the capture (testing aid, slc/debug.h), classes × tiles × 2 halves × 2 kinds ×
-// SLC_TILE_CHUNK_WORDS words at SLC_BINDING_TILE_LISTS, allocated when capture is on.
+//   depth   slc_tiled_depth.comp, per pixel: atomics into each tile's slots (slot 0 whole tile, slots
+//           3.. its 4 × 4 sub-tiles); with halfZLists a second pass fills Modified HalfZ's halves (1, 2).
+//   coarse  slc_cull_coarse.comp (unless flatCulling): one bit per (class VPL, coarse tile of
+//           CoarseTiles::side² tiles) for bounds that reach the coarse tile's side planes.
+//   cull    slc_tiled_cull.comp, one invocation per (tile, class): the coarse tile's VPLs (every class
+//           VPL when flat) against the tile (or each half), survivors against each sub-tile, into
+//           tileLists: 16 lists (sub-tiles) or 2 (halves) per tile, windowWords words each.
+//   shade   slc_tiled_shade.comp, per pixel: its list, added to E in ascending VPL order, so the sum is
+//           `nocull`'s, bit for bit. E is cleared first; windows and kinds accumulate in it.
+//
+// Buffers of its own: tile depths, K² × tiles × SLC_TILE_SLOTS × 8 B (65,536 sites, K = 8, T = 16,
+// 1920×1080: 8,640 tiles, 1.3 MiB); tile lists, K² × tiles × lists × windowWords × 4 B, at most
+// kMaxTileListBytes (17 MiB there: one window of 32 words holds each class's 1,024 slots); coarse masks
+// (CoarseTiles::bytes, 192 KiB there); the capture (testing aid, slc/debug.h), every window's lists of
+// both kinds, allocated only when capture is on.
 #include "technique.h"
 
 #include "vpl_buffers.h"
+
+#include <algorithm>
 
 namespace slc::detail {
 
 namespace {
 
-ProgramDesc tiledProgram(int tile, Bound bound, bool counters, bool capture, bool pixelTests) {
-    return ProgramDesc::computeStage("slc/slc_cull_tiled.comp", std::string("tiled ") + toString(bound))
-        .define("SLC_TILE", tile)
+// The tile lists' size cap: windows of VPL words are culled and shaded one after another within it.
+constexpr std::size_t kMaxTileListBytes = std::size_t(32) << 20;
+
+ProgramDesc depthProgram(bool halves) {
+    return ProgramDesc::computeStage("slc/slc_tiled_depth.comp", halves ? "tiled halves" : "tiled depths")
+        .define("SLC_TILED_HALVES", halves);
+}
+ProgramDesc coarseProgram(Bound bound) {
+    return ProgramDesc::computeStage("slc/slc_cull_coarse.comp", std::string("tiled coarse ") + toString(bound))
+        .define("SLC_BOUND", boundMode(bound));
+}
+ProgramDesc cullProgram(Bound bound, bool halfZ) {
+    return ProgramDesc::computeStage("slc/slc_tiled_cull.comp", std::string("tiled cull ") + toString(bound))
         .define("SLC_BOUND", boundMode(bound))
+        .define("SLC_HALFZ_LISTS", halfZ);
+}
+ProgramDesc shadeProgram(bool halfZ, bool counters, bool pixelTests) {
+    return ProgramDesc::computeStage("slc/slc_tiled_shade.comp", "tiled shade")
+        .define("SLC_HALFZ_LISTS", halfZ)
         .define("SLC_COUNTERS", counters)
-        .define("SLC_CAPTURE_LISTS", capture)
         .define("SLC_PIXEL_TESTS", pixelTests);
 }
+
+// The cull and shade passes' per-dispatch uniforms.
+struct WindowShader {
+    explicit WindowShader(const gl::Program& p)
+        : id(p.id()), kind(p, "kind"), windowFirst(p, "windowFirst"), windowWords(p, "windowWords") {}
+    GLuint id;
+    gl::Uniform<GLuint> kind, windowFirst, windowWords;
+
+    void use(std::uint32_t k, std::uint32_t first, std::uint32_t words) const {
+        glUseProgram(id);
+        kind.set(k);
+        windowFirst.set(first);
+        windowWords.set(words);
+    }
+};
 
 class TiledTechnique final : public Technique {
 public:
     std::vector<ProgramDesc> programs() const override {
-        std::vector<ProgramDesc> out;
-        for (Bound bound : allValues<Bound>())
-            for (bool counters : {false, true}) out.push_back(tiledProgram(kDefaultTile, bound, counters, false, false));
-        out.push_back(tiledProgram(kMaxTile, Bound::Ellipsoid, true, true, true));  // the largest group, every option
+        std::vector<ProgramDesc> out{depthProgram(false), depthProgram(true)};
+        for (Bound bound : allValues<Bound>()) {
+            out.push_back(coarseProgram(bound));
+            for (bool halfZ : {false, true}) out.push_back(cullProgram(bound, halfZ));
+        }
+        for (bool halfZ : {false, true})
+            for (bool counters : {false, true}) out.push_back(shadeProgram(halfZ, counters, false));
+        out.push_back(shadeProgram(false, true, true));
         return out;
     }
 
     void shade(FrameContext& frame, const FrameOutputs& out) override {
         const Settings& s = frame.settings;
+        const shared::SlcFrameUniforms& u = frame.uniforms;
+        const std::size_t tiles = std::size_t(u.tileGrid.x) * std::size_t(u.tileGrid.y);
+        const GLuint classes = u.classCount;
+        const std::size_t lists = s.halfZLists ? shared::SLC_TILE_LISTS_HALFZ : shared::SLC_TILE_LISTS_SUB;
+        const CoarseTiles coarse = coarseTiles(s, u.tileGrid, frame.vpls.maxClassSlots());
+        const std::uint32_t maskWords = (frame.vpls.maxClassSlots() + 31u) / 32u;
+        // Words per list in one window: all of a class's slots when they fit the cap.
+        const std::size_t bytesPerWord = classes * tiles * lists * sizeof(std::uint32_t);
+        const std::uint32_t windowWords = mCapture ? maskWords
+            : std::uint32_t(std::clamp<std::size_t>(kMaxTileListBytes / bytesPerWord, 1, maskWords));
+        // The lists, then their summaries (slcTileSummaryWord).
+        const std::size_t listBytes = bytesPerWord * (windowWords + shared::slcTileSummaryWords(windowWords));
+        gl::checkStorageBlock(listBytes, "the tile lists (classes × tiles × " + std::to_string(lists) +
+                                             " lists × " + std::to_string(windowWords) + " words)",
+                              mCapture ? "capture a smaller frame" : "use fewer interleave classes or a larger tile");
+        ensure(mTileDepths, frame, "tile depths", classes * tiles * shared::SLC_TILE_SLOTS * 2 * sizeof(std::uint32_t));
+        ensure(mTileLists, frame, "tile lists", listBytes);
+        // Bound even when flat: the cull program declares the block (a placeholder word then).
+        ensure(mCoarseMasks, frame, "coarse tile masks", std::max(coarse.bytes, sizeof(std::uint32_t)));
+        if (mCapture) ensure(mCaptured, frame, "captured tile lists", listBytes * 2);
+
         frame.vpls.bind();
-        glBindImageTexture(shared::SLC_IMAGE_OUTPUT, out.irradiance, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-        glUseProgram(frame.programs.get(tiledProgram(s.tile, s.bound, s.counters, mCapture, s.pixelTests)).id());
         frame.bindSurface();
-        const glm::ivec2 tiles = frame.uniforms.tileGrid;
-        const GLuint classes = frame.uniforms.classCount;
-        if (mCapture) {
-            const std::size_t bytes = std::size_t(tiles.x) * std::size_t(tiles.y) * classes * 2 * 2 *
-                                      shared::SLC_TILE_CHUNK_WORDS * sizeof(std::uint32_t);
-            gl::checkStorageBlock(bytes, "the captured tile lists (classes × tiles × 2 halves × 2 kinds × " +
-                                             std::to_string(shared::SLC_TILE_CHUNK_WORDS) + " words)",
-                                  "capture a smaller frame");
-            if (mTileLists.size() != bytes) mTileLists = gl::Buffer(frame.name("captured tile lists"), bytes);
-            mTileLists.clearToZero();
-            glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_TILE_LISTS, mTileLists.id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_TILE_DEPTHS, mTileDepths.id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_TILE_LISTS, mTileLists.id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_COARSE_MASKS, mCoarseMasks.id());
+        glBindImageTexture(shared::SLC_IMAGE_OUTPUT, out.irradiance, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
+        const float clear[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+        glClearTexImage(out.irradiance, 0, GL_RGBA, GL_FLOAT, clear);
+        {
+            gl::PassTimer::Scope pass(frame.timer, "cull_shade.depth");
+            // Empty slots: min = the largest float's bits, max = 0.
+            const std::uint32_t empty[2] = {0x7f7fffffu, 0u};
+            glClearNamedBufferData(mTileDepths.id(), GL_RG32UI, GL_RG_INTEGER, GL_UNSIGNED_INT, empty);
+            glUseProgram(frame.programs.get(depthProgram(false)).id());
+            dispatchOverSubImages(u);
+            glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+            if (s.halfZLists) {
+                glUseProgram(frame.programs.get(depthProgram(true)).id());
+                dispatchOverSubImages(u);
+                glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+            }
         }
-        glDispatchCompute(GLuint(tiles.x), GLuint(tiles.y), classes);
+        if (coarse.side > 0) {
+            gl::PassTimer::Scope pass(frame.timer, "cull_shade.coarse");
+            glUseProgram(frame.programs.get(coarseProgram(s.bound)).id());
+            glDispatchCompute((maskWords + shared::SLC_TILED_GROUP - 1) / shared::SLC_TILED_GROUP,
+                              GLuint(coarse.grid.x * coarse.grid.y), classes * 2);
+            glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+        }
+        const WindowShader& cull = mCull.get(frame.programs, cullProgram(s.bound, s.halfZLists));
+        const WindowShader& shade = mShade.get(frame.programs, shadeProgram(s.halfZLists, s.counters, s.pixelTests));
+        for (std::uint32_t kind = 0; kind < 2; ++kind) {
+            if (!frame.shadesKind(kind)) continue;
+            for (std::uint32_t first = 0; first < maskWords; first += windowWords) {
+                const std::uint32_t words = std::min(windowWords, maskWords - first);
+                {
+                    gl::PassTimer::Scope pass(frame.timer, "cull_shade.cull");
+                    cull.use(kind, first, words);
+                    glDispatchCompute(GLuint((tiles + shared::SLC_TILED_GROUP - 1) / shared::SLC_TILED_GROUP), 1, classes);
+                    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+                }
+                if (mCapture) {
+                    glCopyNamedBufferSubData(mTileLists.id(), mCaptured.id(), 0, GLintptr(listBytes * kind), GLsizeiptr(listBytes));
+                }
+                gl::PassTimer::Scope pass(frame.timer, "cull_shade.shade");
+                shade.use(kind, first, words);
+                dispatchOverSubImages(u);
+                glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+            }
+        }
         glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
                         GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
-        mCaptured = mCapture;
-        mTiles = tiles;
-        mClasses = int(classes);
+        mCapturedShape = mCapture ? CapturedShape{int(classes), u.tileGrid, int(lists), maskWords, s.halfZLists}
+                                  : CapturedShape{};
     }
 
     void setCaptureLists(bool capture) override { mCapture = capture; }
 
     std::vector<debug::TileList> tileLists() const override {
         std::vector<debug::TileList> out;
-        if (!mCaptured) return out;
-        const auto words = mTileLists.downloadAs<std::uint32_t>();
-        const std::size_t chunkWords = shared::SLC_TILE_CHUNK_WORDS;
-        for (int k = 0; k < mClasses; ++k)
-            for (int ty = 0; ty < mTiles.y; ++ty)
-                for (int tx = 0; tx < mTiles.x; ++tx)
-                    for (int half = 0; half < 2; ++half)
-                        for (int kind = 0; kind < 2; ++kind) {
-                            debug::TileList list{k, tx, ty, half, kind == 1, {}};
-                            const std::size_t tile =
-                                (std::size_t(k) * std::size_t(mTiles.y) + std::size_t(ty)) * std::size_t(mTiles.x) + std::size_t(tx);
-                            const std::size_t first = ((tile * 2 + std::size_t(half)) * 2 + std::size_t(kind)) * chunkWords;
-                            for (std::size_t w = 0; w < chunkWords; ++w)
-                                for (std::uint32_t bit = 0; bit < 32; ++bit)
-                                    if (words[first + w] & (1u << bit)) list.vplIndices.push_back(std::uint32_t(w * 32 + bit));
-                            out.push_back(std::move(list));
-                        }
+        const CapturedShape& c = mCapturedShape;
+        if (c.classes == 0) return out;
+        const auto words = mCaptured.downloadAs<std::uint32_t>();
+        const int tiles = c.grid.x * c.grid.y;
+        for (int kind = 0; kind < 2; ++kind)
+            for (int k = 0; k < c.classes; ++k)
+                for (int tile = 0; tile < tiles; ++tile)
+                    for (int l = 0; l < c.lists; ++l) {
+                        debug::TileList list{k, tile % c.grid.x, tile / c.grid.x, c.halfZ ? l : -1, c.halfZ ? -1 : l,
+                                             kind == 1, {}};
+                        const std::size_t first = std::size_t(kind) * words.size() / 2 +
+                                                  shared::slcTileListWord(k, tile, tiles, l, c.lists, 0u, c.words);
+                        for (std::uint32_t w = 0; w < c.words; ++w)
+                            for (std::uint32_t bit = 0; bit < 32; ++bit)
+                                if (words[first + w] & (1u << bit)) list.vplIndices.push_back(w * 32 + bit);
+                        out.push_back(std::move(list));
+                    }
         return out;
     }
 
 private:
-    bool mCapture = false, mCaptured = false;
-    glm::ivec2 mTiles{0, 0};
-    int mClasses = 0;
-    gl::Buffer mTileLists;
+    // Per-pixel passes run over the classes' sub-images (tile grid × T pixels each, z = class), so that a
+    // group's pixels are neighbours of one class: one tile, the same lists, coherent loads.
+    static void dispatchOverSubImages(const shared::SlcFrameUniforms& u) {
+        const int group = shared::SLC_PIXEL_GROUP;
+        glDispatchCompute(GLuint((u.tileGrid.x * u.tile + group - 1) / group),
+                          GLuint((u.tileGrid.y * u.tile + group - 1) / group), u.classCount);
+    }
+
+    static void ensure(gl::Buffer& buffer, const FrameContext& frame, const char* what, std::size_t bytes) {
+        if (buffer.size() != bytes) buffer = gl::Buffer(frame.name(what), bytes);
+    }
+
+    // What the capture holds: the lists of both kinds for one window of all of a class's words.
+    struct CapturedShape {
+        int classes = 0;
+        glm::ivec2 grid{0, 0};
+        int lists = 0;
+        std::uint32_t words = 0;
+        bool halfZ = false;
+    };
+
+    bool mCapture = false;
+    CapturedShape mCapturedShape;
+    gl::Buffer mTileDepths, mTileLists, mCoarseMasks, mCaptured;
+    ShaderCache<WindowShader> mCull, mShade;
 };
 
 }  // namespace
+
+CoarseTiles coarseTiles(const Settings& resolved, glm::ivec2 tileGrid, std::uint32_t maxClassSlots) {
+    CoarseTiles c;
+    if (resolved.method != Method::Tiled || resolved.flatCulling) return c;
+    const std::size_t classes = std::size_t(resolved.interleave) * std::size_t(resolved.interleave);
+    c.maskWords = (maxClassSlots + 31u) / 32u;
+    for (c.side = shared::SLC_COARSE_TILE;; c.side *= 2) {
+        c.grid = (tileGrid + c.side - 1) / c.side;
+        c.bytes = classes * std::size_t(c.grid.x) * std::size_t(c.grid.y) * 2 * c.maskWords * sizeof(std::uint32_t);
+        if (c.bytes <= kMaxCoarseMaskBytes || (c.grid.x == 1 && c.grid.y == 1)) return c;
+    }
+}
 
 std::unique_ptr<Technique> makeTiledTechnique(const TechniqueEnv&) { return std::make_unique<TiledTechnique>(); }
 

@@ -125,6 +125,19 @@ inline int boundMode(Bound bound) {
     return shared::SLC_BOUND_ELLIPSOID;
 }
 
+// `tiled`'s coarse tiles (hierarchical culling, slc_cull_coarse.comp) for a frame: side in tiles (0 = flat
+// culling, no coarse pass), grid per class sub-image, words per (class, coarse tile, kind) mask, and the
+// mask buffer's size. The side starts at SLC_COARSE_TILE and doubles while the masks would exceed
+// kMaxCoarseMaskBytes (many classes × many VPLs × a large frame); one coarse tile per class always fits.
+struct CoarseTiles {
+    int side = 0;
+    glm::ivec2 grid{0, 0};
+    std::uint32_t maskWords = 0;
+    std::size_t bytes = 0;
+};
+constexpr std::size_t kMaxCoarseMaskBytes = std::size_t(32) << 20;
+CoarseTiles coarseTiles(const Settings& resolved, glm::ivec2 tileGrid, std::uint32_t maxClassSlots);
+
 using TechniqueFactory = std::unique_ptr<Technique> (*)(const TechniqueEnv&);
 struct TechniqueRegistration {
     Method method;

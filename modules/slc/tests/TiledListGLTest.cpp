@@ -1,8 +1,10 @@
 // GL tests of the tiled method's tile lists and of the cross-bilateral filter, on hand-built inputs.
-//   Lists: read back every (class, tile, half) list of a small scene and compare them as sets with a CPU
-//   run of the same tests (the shared header's slcMakeRegion / slcVplInRegion); the tight-sphere lists are
-//   subsets of the sphere lists; every list holds every VPL that passes the exact roulette test at a pixel
-//   of its tile half.
+//   Lists: read back every list of a small scene (each sub-tile's, and with halfZLists each Modified HalfZ
+//   half's) and compare them as sets with a CPU run of the same tests (the shared header's slcMakeRegion /
+//   slcVplInRegion, slcRegionBehindVpl: a sub-tile's list holds the VPLs that reach both the tile's and the
+//   sub-tile's region, neither of them wholly behind the VPL's tangent plane);
+//   hierarchical and flat culling give the same lists; the tight-sphere lists are subsets of the sphere
+//   lists; every list holds every VPL that passes the exact roulette test at one of its pixels.
 //   Filter: on a flat wall, filtered K = 8 is closer to the K = 1 reference than unfiltered; across a depth
 //   edge it does not bleed.
 #include "hand_built_inputs.h"
@@ -17,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <random>
 #include <set>
 
@@ -45,11 +48,15 @@ std::vector<RsmTexel> randomVpls(int count, unsigned seed, float height, bool gl
 
 TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
     // Camera at z = 4 looking down −z at two planes: z = 0 on the left, z = −2 on the right, so tiles on the
-    // edge have two depth clusters (Modified HalfZ's two ranges).
+    // edge have two depth clusters (Modified HalfZ's two ranges), and sub-tiles one each.
     lookDownZ();
     const int size = 64;
     makeGbuffer(size, [&](int x, int) { return windowDepthOf(x < 27 ? 4.0f : 6.0f); });
-    makeRsm(8, randomVpls(64, 9, 0.3f, true));
+    // Every fourth VPL faces away from the planes: only the tangent-plane test culls it from lists its
+    // bound reaches.
+    std::vector<RsmTexel> texels = randomVpls(64, 9, 0.3f, true);
+    for (std::size_t i = 0; i < texels.size(); i += 4) texels[i].normal.z = -texels[i].normal.z;
+    makeRsm(8, texels);
     const glm::vec3 lightDirection(0.2f, -0.1f, 1.0f);
 
     slc::Settings s;
@@ -60,60 +67,87 @@ TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
     s.delta = 0.05f;
     s.filter = false;
     slc::debug::setCaptureTileLists(*mSlc, true);
-    std::map<slc::Bound, std::vector<slc::debug::TileList>> lists;
+    // Lists by (halfZ, bound); hierarchical culling, and flat for comparison.
+    std::map<std::pair<bool, slc::Bound>, std::vector<slc::debug::TileList>> lists;
     std::vector<slc::Vpl> vpls;
-    for (slc::Bound bound : {slc::Bound::Sphere, slc::Bound::TightSphere, slc::Bound::Ellipsoid}) {
-        s.bound = bound;
-        mSlc->render(inputs(lightDirection), s, mOut.id());
-        lists[bound] = slc::debug::tileLists(*mSlc);
-        vpls = mSlc->dumpVpls();
-    }
+    for (bool halfZ : {false, true})
+        for (slc::Bound bound : {slc::Bound::Sphere, slc::Bound::TightSphere, slc::Bound::Ellipsoid}) {
+            s.bound = bound;
+            s.halfZLists = halfZ;
+            s.flatCulling = true;
+            mSlc->render(inputs(lightDirection), s, mOut.id());
+            const std::vector<slc::debug::TileList> flat = slc::debug::tileLists(*mSlc);
+            s.flatCulling = false;
+            mSlc->render(inputs(lightDirection), s, mOut.id());
+            const std::vector<slc::debug::TileList> hierarchical = slc::debug::tileLists(*mSlc);
+            ASSERT_EQ(flat.size(), hierarchical.size());
+            for (std::size_t i = 0; i < flat.size(); ++i)
+                EXPECT_EQ(flat[i].vplIndices, hierarchical[i].vplIndices) << "coarse culling dropped or added a VPL";
+            lists[std::make_pair(halfZ, bound)] = hierarchical;
+            vpls = mSlc->dumpVpls();
+        }
     using namespace slc::shared;
     // The VPL records by (class, kind, index) as the GPU stores them.
     std::map<std::tuple<int, bool, int>, SlcVpl> records;
-    for (const slc::Vpl& v : vpls) {
-        const SlcVpl r = slctest::toRecord(v);
-        records[{v.interleaveClass, v.glossy, v.classIndex}] = r;
-    }
+    for (const slc::Vpl& v : vpls) records[{v.interleaveClass, v.glossy, v.classIndex}] = slctest::toRecord(v);
     const glm::mat4 inverseProj = glm::inverse(mProj);
-    int compared = 0, borderline = 0, contributing = 0, ellipsoidSmaller = 0;
-    for (const auto& [bound, tileLists] : lists) {
+    const int edge = (s.tile + SLC_SUB_TILES_PER_SIDE - 1) / SLC_SUB_TILES_PER_SIDE;
+    // The region of a rectangle of tile-local pixels (origin, extent) over the given pixels' depths, exactly
+    // as slc_tiled_cull.comp builds it; empty when no pixel has geometry.
+    auto regionOf = [&](const slc::debug::TileList& list, glm::ivec2 origin, glm::ivec2 extent,
+                        const std::vector<std::pair<glm::ivec2, float>>& pixels) -> std::optional<SlcRegion> {
+        if (pixels.empty()) return std::nullopt;
+        float lo = 1e30f, hi = 0.0f;
+        for (const auto& [p, d] : pixels) lo = std::min(lo, d), hi = std::max(hi, d);
+        const int k = list.interleaveClass;
+        const glm::ivec2 sub(k % s.interleave, k / s.interleave), tile(list.tileX, list.tileY);
+        const glm::ivec2 first = (tile * s.tile + origin) * s.interleave + sub;
+        const glm::ivec2 last = (tile * s.tile + origin + extent - 1) * s.interleave + sub + 1;
+        return slcMakeRegion(inverseProj, glm::vec2(first) / float(size) * 2.0f - 1.0f,
+                             glm::vec2(last) / float(size) * 2.0f - 1.0f, lo * (1.0f - 1e-4f), hi * (1.0f + 1e-4f));
+    };
+    int compared = 0, borderline = 0, contributing = 0, ellipsoidSmaller = 0, behind = 0;
+    for (const auto& [key, tileLists] : lists) {
+        const auto [halfZ, bound] = key;
+        const int boundMode = bound == slc::Bound::Sphere ? SLC_BOUND_SPHERE
+                              : bound == slc::Bound::TightSphere ? SLC_BOUND_TIGHT_SPHERE : SLC_BOUND_ELLIPSOID;
         for (const slc::debug::TileList& list : tileLists) {
             const int k = list.interleaveClass, sx = k % s.interleave, sy = k / s.interleave;
-            // The tile's pixels and their view depths, exactly as the shader reduces them.
-            std::vector<std::pair<glm::ivec2, float>> pixels;
+            // The tile's pixels (tile-local position, global pixel) and their view depths, as the shader has them.
+            std::vector<std::pair<glm::ivec2, float>> tilePixels;
+            std::vector<glm::ivec2> local;
             for (int j = 0; j < s.tile; ++j)
                 for (int i = 0; i < s.tile; ++i) {
                     const glm::ivec2 p = (glm::ivec2(list.tileX, list.tileY) * s.tile + glm::ivec2(i, j)) * s.interleave +
                                          glm::ivec2(sx, sy);
                     if (p.x >= size || p.y >= size) continue;
-                    pixels.push_back({p, -(mView * glm::vec4(reconstruct(p.x, p.y), 1.0f)).z});
+                    tilePixels.push_back({p, -(mView * glm::vec4(reconstruct(p.x, p.y), 1.0f)).z});
+                    local.push_back({i, j});
                 }
             float minZ = 1e30f, maxZ = 0.0f;
-            for (const auto& [p, d] : pixels) minZ = std::min(minZ, d), maxZ = std::max(maxZ, d);
-            const float halfZ = 0.5f * (minZ + maxZ);
-            float lo = 1e30f, hi = 0.0f;
-            std::vector<glm::ivec2> halfPixels;
-            for (const auto& [p, d] : pixels)
-                if ((d < halfZ ? 0 : 1) == list.half) {
-                    lo = std::min(lo, d), hi = std::max(hi, d);
-                    halfPixels.push_back(p);
-                }
-            const std::set<std::uint32_t> gpu(list.vplIndices.begin(), list.vplIndices.end());
-            if (halfPixels.empty()) {
-                EXPECT_TRUE(gpu.empty());
-                continue;
+            for (const auto& [p, d] : tilePixels) minZ = std::min(minZ, d), maxZ = std::max(maxZ, d);
+            const float halfZValue = 0.5f * (minZ + maxZ);
+            // This list's pixels and the regions a VPL must reach to be on it.
+            std::vector<std::pair<glm::ivec2, float>> mine;
+            for (std::size_t i = 0; i < tilePixels.size(); ++i) {
+                const bool inList = halfZ ? (tilePixels[i].second < halfZValue ? 0 : 1) == list.half
+                                          : (local[i].y / edge) * SLC_SUB_TILES_PER_SIDE + local[i].x / edge == list.subTile;
+                if (inList) mine.push_back(tilePixels[i]);
             }
-            const glm::ivec2 first = glm::ivec2(list.tileX, list.tileY) * s.tile * s.interleave + glm::ivec2(sx, sy);
-            const glm::ivec2 last = (glm::ivec2(list.tileX, list.tileY) * s.tile + s.tile - 1) * s.interleave + glm::ivec2(sx, sy) + 1;
-            const SlcRegion region = slcMakeRegion(inverseProj, glm::vec2(first) / float(size) * 2.0f - 1.0f,
-                                                   glm::vec2(last) / float(size) * 2.0f - 1.0f, lo * (1.0f - 1e-4f),
-                                                   hi * (1.0f + 1e-4f));
-            const int boundMode = bound == slc::Bound::Sphere ? SLC_BOUND_SPHERE
-                                  : bound == slc::Bound::TightSphere ? SLC_BOUND_TIGHT_SPHERE : SLC_BOUND_ELLIPSOID;
-            for (const auto& [key, record] : records) {
-                if (std::get<0>(key) != k || std::get<1>(key) != list.glossy) continue;
-                const auto index = std::uint32_t(std::get<2>(key));
+            const std::set<std::uint32_t> gpu(list.vplIndices.begin(), list.vplIndices.end());
+            std::vector<SlcRegion> regions;
+            if (halfZ) {
+                if (auto r = regionOf(list, {0, 0}, glm::ivec2(s.tile), mine)) regions.push_back(*r);
+            } else {
+                const glm::ivec2 at(list.subTile % SLC_SUB_TILES_PER_SIDE * edge, list.subTile / SLC_SUB_TILES_PER_SIDE * edge);
+                auto whole = regionOf(list, {0, 0}, glm::ivec2(s.tile), tilePixels);
+                auto part = regionOf(list, at, glm::ivec2(edge), mine);
+                if (whole && part) regions = {*whole, *part};
+            }
+            if (regions.empty()) continue;  // no pixel walks this list; its contents are never read
+            for (const auto& [rkey, record] : records) {
+                if (std::get<0>(rkey) != k || std::get<1>(rkey) != list.glossy) continue;
+                const auto index = std::uint32_t(std::get<2>(rkey));
                 const bool inGpu = gpu.count(index) != 0;
                 // Borderline: the decision flips when the bound changes by ±1e-4; CPU and GPU float may differ.
                 SlcVpl bigger = record, smaller = record;
@@ -123,17 +157,30 @@ TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
                     v->axisB.w *= f;
                     v->fluxRange.w *= f;
                 }
-                const bool a = slcVplInRegion(bigger, mView, boundMode, region);
-                const bool b = slcVplInRegion(smaller, mView, boundMode, region);
+                // The bound reaches every region, and no region lies wholly behind the VPL's tangent plane.
+                const glm::vec3 xv(mView * glm::vec4(glm::vec3(record.positionKind), 1.0f));
+                const glm::vec3 nv = glm::mat3(mView) * glm::vec3(record.normalSite);
+                const float slack = slcTileTestSlack(glm::vec3(record.positionKind), mView);
+                bool a = true, b = true, reaches = true, front = true;
+                for (const SlcRegion& region : regions) {
+                    front = front && !slcRegionBehindVpl(xv, nv, slack, region);
+                    reaches = reaches && slcVplInRegion(smaller, mView, boundMode, region);
+                    a = a && slcVplInRegion(bigger, mView, boundMode, region);
+                    b = b && slcVplInRegion(smaller, mView, boundMode, region);
+                }
+                a = a && front;
+                b = b && front;
+                behind += reaches && !front ? 1 : 0;
                 if (a != b) {
                     ++borderline;
                 } else {
-                    EXPECT_EQ(inGpu, a) << slc::toString(bound) << " class " << k << " tile " << list.tileX << ","
-                                        << list.tileY << " half " << list.half << " VPL " << index;
+                    EXPECT_EQ(inGpu, a) << slc::toString(bound) << (halfZ ? " half " : " sub-tile ")
+                                        << (halfZ ? list.half : list.subTile) << " class " << k << " tile "
+                                        << list.tileX << "," << list.tileY << " VPL " << index;
                     ++compared;
                 }
-                // Every VPL that passes the roulette at a pixel of this half is on the list.
-                for (const glm::ivec2& p : halfPixels)
+                // Every VPL that passes the roulette at a pixel of this list is on it.
+                for (const auto& [p, d] : mine)
                     if (slcEvaluateVpl(record, reconstruct(p.x, p.y), vec3(0, 0, 1), s.delta, true, false).passed) {
                         EXPECT_TRUE(inGpu) << "contributing VPL " << index << " missing, " << slc::toString(bound);
                         ++contributing;
@@ -143,17 +190,21 @@ TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
         }
     }
     // Tight sphere ⊆ sphere, list by list; the ellipsoid's lists are usually smaller still.
-    const auto& sphere = lists[slc::Bound::Sphere];
-    const auto& tight = lists[slc::Bound::TightSphere];
-    const auto& ellipsoid = lists[slc::Bound::Ellipsoid];
-    ASSERT_EQ(sphere.size(), tight.size());
-    for (std::size_t i = 0; i < sphere.size(); ++i) {
-        const std::set<std::uint32_t> big(sphere[i].vplIndices.begin(), sphere[i].vplIndices.end());
-        for (std::uint32_t v : tight[i].vplIndices) EXPECT_TRUE(big.count(v)) << "tight-sphere list not in sphere list";
-        ellipsoidSmaller += ellipsoid[i].vplIndices.size() < tight[i].vplIndices.size() ? 1 : 0;
+    for (bool halfZ : {false, true}) {
+        const auto& sphere = lists[std::make_pair(halfZ, slc::Bound::Sphere)];
+        const auto& tight = lists[std::make_pair(halfZ, slc::Bound::TightSphere)];
+        const auto& ellipsoid = lists[std::make_pair(halfZ, slc::Bound::Ellipsoid)];
+        ASSERT_EQ(sphere.size(), tight.size());
+        for (std::size_t i = 0; i < sphere.size(); ++i) {
+            const std::set<std::uint32_t> big(sphere[i].vplIndices.begin(), sphere[i].vplIndices.end());
+            for (std::uint32_t v : tight[i].vplIndices) EXPECT_TRUE(big.count(v)) << "tight-sphere list not in sphere list";
+            ellipsoidSmaller += ellipsoid[i].vplIndices.size() < tight[i].vplIndices.size() ? 1 : 0;
+        }
     }
-    std::printf("%d list decisions compared, %d borderline skipped, %d contributing VPL-tile pairs, %d lists where "
-                "the ellipsoid is tighter\n", compared, borderline, contributing, ellipsoidSmaller);
+    std::printf("%d list decisions compared, %d borderline skipped, %d contributing VPL-list pairs, %d lists where "
+                "the ellipsoid is tighter, %d culled by the tangent plane alone\n", compared, borderline, contributing,
+                ellipsoidSmaller, behind);
+    EXPECT_GT(behind, 0);
     EXPECT_GT(compared, 1000);
     EXPECT_LT(borderline, compared / 100 + 1);
     EXPECT_GT(contributing, 50);

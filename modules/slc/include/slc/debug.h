@@ -11,11 +11,12 @@
 
 namespace slc::debug {
 
-// One tile's list from `tiled`: the classIndex (Vpl::classIndex) of each VPL of one kind that survived
-// culling against one half (0 = near, 1 = far) of one tile of one class's sub-image. Only the first
-// SLC_TILE_CHUNK (4096) VPLs of each class and kind are kept.
+// One list from `tiled`, as its pixels walk it: the classIndex (Vpl::classIndex) of each VPL of one kind
+// culled into one sub-tile's list (subTile = 0..15, row by row of the tile's 4 × 4; half = -1) or, with
+// Settings::halfZLists, one Modified HalfZ half's (half = 0 near, 1 far; subTile = -1) of one tile of one
+// class's sub-image. Lists that no pixel walks (no geometry there) hold stale or no entries.
 struct TileList {
-    int interleaveClass = 0, tileX = 0, tileY = 0, half = 0;
+    int interleaveClass = 0, tileX = 0, tileY = 0, half = 0, subTile = -1;
     bool glossy = false;
     std::vector<std::uint32_t> vplIndices;
 };
@@ -31,8 +32,9 @@ struct ClusterLists {
     std::vector<std::uint32_t> counts, offsets, lists;
 };
 
-// From the next frame on, `tiled` keeps its tile lists for tileLists(): a buffer of
-// classes × tiles × 2 halves × 2 kinds × 512 B, and a write per tile.
+// From the next frame on, `tiled` keeps its tile lists for tileLists(): a buffer of classes × tiles ×
+// 16 lists (2 with halfZLists) × 2 kinds × ⌈most class slots / 32⌉ words, culled in one window (frames too
+// large for one storage block are then refused, naming it).
 void setCaptureTileLists(Context& context, bool capture);
 // The tile lists of the last `tiled` frame rendered with capture on; empty otherwise.
 std::vector<TileList> tileLists(Context& context);

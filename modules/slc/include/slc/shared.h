@@ -26,5 +26,5 @@ static_assert(offsetof(SlcFrameUniforms, size) == 224, "std140: ivec2 on an 8-by
 static_assert(offsetof(SlcFrameUniforms, clusterHalfCell) == 248, "std140: vec2 on an 8-byte boundary");
 static_assert(offsetof(SlcFrameUniforms, interleave) == 256, "std140: scalars follow the vec2 pairs");
 static_assert(offsetof(SlcFrameUniforms, shadeGlossy) == 320, "std140: scalars are packed");
-static_assert(sizeof(SlcFrameUniforms) == 336, "std140 rounds the block up to 16 bytes");
+static_assert(sizeof(SlcFrameUniforms) == 352, "std140 rounds the block up to 16 bytes");
 }  // namespace slc::shared

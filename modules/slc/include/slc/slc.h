@@ -184,6 +184,13 @@ struct Settings {
     // 5 % on caustic, 18 % on room at 1920×1080), since neighbouring pixels share SIMD lanes and rarely skip
     // together; on GPUs it is unmeasured here.
     bool pixelTests = false;
+    // `tiled` only: each pixel walks the list of its Modified HalfZ half, as in the paper, instead of its
+    // sub-tile's (the tile's 4 × 4 sub-tiles, each tested again; same image, shorter lists). For comparison.
+    bool halfZLists = false;
+    // `tiled` only: test every class VPL against every tile, as in the paper, instead of first against
+    // coarse tiles of 4 × 4 tiles and then only the coarse tile's survivors per tile (same image, less
+    // culling work). For comparison.
+    bool flatCulling = false;
 };
 
 // The settings a frame runs with: every zero replaced by its default (delta → kDefaultDelta, vplSites →

@@ -1,0 +1,71 @@
+// `tiled`, shading (per pixel): a receiver walks its list (its sub-tile's, or its Modified HalfZ half's
+// with SLC_HALFZ_LISTS) of one kind and one window in ascending VPL order and adds each VPL through
+// slcEvaluateVpl to the E it reads back, so over the windows and kinds the sum adds exactly the terms
+// `nocull` adds, in the same order (culled terms are exact zeros there). E starts cleared to zero.
+#include "common/slc_shared.glsl"
+#include "slc/slc_buffers.glsl"
+#include "slc/slc_surface.glsl"
+
+#ifndef SLC_HALFZ_LISTS
+#define SLC_HALFZ_LISTS 0
+#endif
+#ifndef SLC_COUNTERS
+#define SLC_COUNTERS 0
+#endif
+const int LISTS = SLC_HALFZ_LISTS != 0 ? SLC_TILE_LISTS_HALFZ : SLC_TILE_LISTS_SUB;
+
+layout(local_size_x = SLC_PIXEL_GROUP, local_size_y = SLC_PIXEL_GROUP) in;  // over a class's sub-image
+layout(rgba32f, binding = SLC_IMAGE_OUTPUT) uniform image2D outIrradiance;
+
+uniform uint kind;          // SLC_KIND_*
+uniform uint windowFirst;   // first word of the class's VPL bits in this window
+uniform uint windowWords;   // words per list in this window
+
+void main() {
+    // Dispatched over the classes' sub-images (z = class), so that a group's pixels share a tile and lists.
+    int k = int(gl_GlobalInvocationID.z);
+    ivec2 pixel = ivec2(gl_GlobalInvocationID.xy) * slcFrame.interleave +
+                  ivec2(k % slcFrame.interleave, k / slcFrame.interleave);
+    if (any(greaterThanEqual(pixel, slcSize))) return;
+    SlcSurface surface = slcDecodeSurface(pixel);
+    if (!surface.valid) return;
+    SlcTilePixel t = slcTilePixel(pixel, slcFrame.interleave, slcFrame.tile, slcFrame.tileGrid);
+    int tiles = slcFrame.tileGrid.x * slcFrame.tileGrid.y;
+    int list = t.subTile;
+#if SLC_HALFZ_LISTS
+    float depth = -(slcFrame.view * vec4(surface.position, 1.0)).z;
+    uint whole = slcTileSlot(t.k, t.tile, tiles, 0);
+    float halfZ = 0.5 * (uintBitsToFloat(tileDepths[whole * 2u]) + uintBitsToFloat(tileDepths[whole * 2u + 1u]));
+    list = depth < halfZ ? 0 : 1;
+#endif
+    SlcClassRange range = classRanges[t.k];
+    uint base = (kind == SLC_KIND_GLOSSY ? slcFrame.glossyBase : 0u) + range.first;
+    vec3 sum = imageLoad(outIrradiance, pixel).rgb;
+    uint positives = 0u, evaluated = 0u, passed = 0u;
+    for (uint i = 0u; i < slcTileSummaryWords(windowWords); ++i) {
+      uint summary = tileLists[slcTileSummaryWord(t.k, t.tile, tiles, list, LISTS, i, windowWords, slcFrame.classCount)];
+      while (summary != 0u) {
+        uint w = i * 32u + uint(findLSB(summary));
+        summary &= summary - 1u;
+        uint bits = tileLists[slcTileListWord(t.k, t.tile, tiles, list, LISTS, w, windowWords)];
+        while (bits != 0u) {
+            int bit = findLSB(bits);
+            bits &= bits - 1u;
+            SlcEvaluation e = slcEvaluateVpl(vpls[base + (windowFirst + w) * 32u + uint(bit)], surface.position,
+                                             surface.normal, slcFrame.delta, true, SLC_PIXEL_TESTS != 0);
+            sum += e.irradiance;
+            positives += 1u;
+            evaluated += e.evaluated ? 1u : 0u;
+            passed += e.passed ? 1u : 0u;
+        }
+      }
+    }
+    imageStore(outIrradiance, pixel, vec4(sum, 1.0));
+#if SLC_COUNTERS
+    uint index = uint(pixel.y * slcSize.x + pixel.x) * SLC_COUNTERS_PER_PIXEL;
+    counters[index + slcCounterSlot(kind, 0u)] += positives;
+    counters[index + slcCounterSlot(kind, 1u)] += passed;
+    counters[index + slcCounterSlot(kind, 2u)] += evaluated;
+    counters[index + SLC_COUNTER_GEOMETRY] = 1u;
+#endif
+}
