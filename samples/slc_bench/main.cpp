@@ -3,7 +3,8 @@
 //
 //   slc_bench [--scene room|caustic|diffuse] [--size WxH] [--vpls N] [--interleave K] [--vpl-kinds K]
 //             [--delta D | --deltas D1,D2,...] [--frames N] [--methods tiled,nocull,...]
-//             [--bounds sphere,tight-sphere,ellipsoid] [--pixel-tests on|off] [--reference] [--backend B]
+//             [--bounds sphere,tight-sphere,ellipsoid] [--pixel-tests on|off] [--cull hierarchical|flat]
+//             [--tile-lists sub-tiles|halfz] [--reference] [--backend B]
 //             [Google Benchmark flags, e.g. --benchmark_format=json]
 //
 // Each benchmark renders the G-buffer and RSM once, then times only the module's `cull_shade` pass (wall
@@ -38,7 +39,7 @@ struct BenchOptions {
     int vpls = slc::kDefaultVplSites, interleave = slc::kDefaultInterleave, frames = 5;
     std::vector<float> deltas = {0.0f};  // 0 = the module's default
     bool reference = false;
-    bool pixelTests = false;
+    bool pixelTests = false, flatCulling = false, halfZLists = false;
     slc::VplKinds kinds = slc::VplKinds::Glossy;
     std::vector<slc::Method> methods = {slc::Method::Tiled};
     std::vector<slc::Bound> bounds = {slc::Bound::Sphere, slc::Bound::TightSphere, slc::Bound::Ellipsoid};
@@ -66,6 +67,8 @@ BenchOptions parse(int& argc, char** argv) {
             for (const std::string& d : parseList(flag, value())) o.deltas.push_back(parsePositive(flag, d));
         } else if (flag == "--reference") o.reference = true;
         else if (flag == "--pixel-tests") o.pixelTests = parseOnOff(flag, value());
+        else if (flag == "--cull") o.flatCulling = parseEither(flag, value(), "hierarchical", "flat");
+        else if (flag == "--tile-lists") o.halfZLists = parseEither(flag, value(), "sub-tiles", "halfz");
         else if (flag == "--vpl-kinds") parseName(flag, value(), o.kinds);
         else if (flag == "--backend") {
             const std::string v = value();
@@ -163,6 +166,8 @@ int main(int argc, char** argv) {
         h.renderer->render(settings);
         h.base = settings.slc;
         h.base.pixelTests = options.pixelTests;
+        h.base.flatCulling = options.flatCulling;
+        h.base.halfZLists = options.halfZLists;
         for (float delta : options.deltas) {
             slc::Settings s = h.base;
             s.delta = delta;
@@ -188,6 +193,8 @@ int main(int argc, char** argv) {
     benchmark::AddCustomContext("vpl_kinds", slc::toString(options.kinds));
 
     benchmark::AddCustomContext("pixel_tests", options.pixelTests ? "on" : "off");
+    benchmark::AddCustomContext("cull", options.flatCulling ? "flat" : "hierarchical");
+    benchmark::AddCustomContext("tile_lists", options.halfZLists ? "halfz" : "sub-tiles");
 
     for (float delta : options.deltas)
     for (slc::Method method : options.methods) {

@@ -82,6 +82,12 @@ bool parseOnOff(const std::string& flag, const std::string& text) {
     throw UsageError(flag + ": expected on or off, got '" + text + "'");
 }
 
+bool parseEither(const std::string& flag, const std::string& text, const char* first, const char* second) {
+    if (text == first) return false;
+    if (text == second) return true;
+    throw UsageError(flag + ": expected " + first + " or " + second + ", got '" + text + "'");
+}
+
 std::vector<std::string> parseList(const std::string& flag, const std::string& text) {
     std::vector<std::string> out;
     std::size_t start = 0;

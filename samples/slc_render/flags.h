@@ -30,6 +30,8 @@ std::vector<float> parseNumbers(const std::string& flag, const std::string& text
 // A unit direction from three finite floats, normalized in double so that 1e20-long ones do not overflow.
 glm::vec3 parseDirection(const std::string& flag, float x, float y, float z);
 bool parseOnOff(const std::string& flag, const std::string& text);
+// One of two names: true for `second`, false for `first`; anything else is a UsageError naming both.
+bool parseEither(const std::string& flag, const std::string& text, const char* first, const char* second);
 // Comma-separated items, none empty.
 std::vector<std::string> parseList(const std::string& flag, const std::string& text);
 // A number as a person writes it (1e+30, not 1000000000000000019884624838656.000000).

@@ -124,14 +124,8 @@ Options parseOptions(const std::vector<std::string>& args) {
         {"--tile", [&](auto& f, auto& v) { o.slc.tile = int(parseInteger(f, v, 1, slc::kMaxTile)); }},
         {"--filter", [&](auto& f, auto& v) { o.slc.filter = parseOnOff(f, v); }},
         {"--pixel-tests", [&](auto& f, auto& v) { o.slc.pixelTests = parseOnOff(f, v); }},
-        {"--cull", [&](auto& f, auto& v) {
-             if (v != "hierarchical" && v != "flat") throw UsageError(f + ": expected hierarchical or flat, got '" + v + "'");
-             o.slc.flatCulling = v == "flat";
-         }},
-        {"--tile-lists", [&](auto& f, auto& v) {
-             if (v != "sub-tiles" && v != "halfz") throw UsageError(f + ": expected sub-tiles or halfz, got '" + v + "'");
-             o.slc.halfZLists = v == "halfz";
-         }},
+        {"--cull", [&](auto& f, auto& v) { o.slc.flatCulling = parseEither(f, v, "hierarchical", "flat"); }},
+        {"--tile-lists", [&](auto& f, auto& v) { o.slc.halfZLists = parseEither(f, v, "sub-tiles", "halfz"); }},
         {"--conservative", [&](auto& f, auto& v) { parseName(f, v, o.slc.conservative); }},
         {"--rsm-size", [&](auto& f, auto& v) { o.rsmSize = int(parseInteger(f, v, 16, 4096)); }},
         {"--shadow-size", [&](auto& f, auto& v) { o.shadowSize = int(parseInteger(f, v, 16, 8192)); }},

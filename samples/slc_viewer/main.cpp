@@ -388,6 +388,11 @@ private:
         ImGui::Checkbox("filter", &mSettings.slc.filter);
         ImGui::SameLine();
         ImGui::Checkbox("freeze culling (F)", &mSettings.slc.freezeVpls);
+        ImGui::Checkbox("pixel tests", &mSettings.slc.pixelTests);
+        ImGui::SameLine();
+        ImGui::Checkbox("flat culling", &mSettings.slc.flatCulling);
+        ImGui::SameLine();
+        ImGui::Checkbox("HalfZ lists", &mSettings.slc.halfZLists);
         ImGui::SliderFloat("roughness scale", &mSettings.roughnessScale, 0.05f, 4.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
         ImGui::SliderFloat("exposure", &mSettings.exposure, 0.05f, 20.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
         if (ImGui::CollapsingHeader("light")) {

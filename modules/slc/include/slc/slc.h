@@ -181,11 +181,12 @@ struct Settings {
     // Per-pixel tests: a listed VPL is evaluated at a pixel only when the pixel lies in its own bound and in
     // front of its tangent plane. Never changes the image (only receivers the roulette rejects are skipped);
     // counters' `evaluations` then count what is left. Off by default: on llvmpipe it costs time (measured
-    // 5 % on caustic, 18 % on room at 1920×1080), since neighbouring pixels share SIMD lanes and rarely skip
-    // together; on GPUs it is unmeasured here.
+    // 2 % on caustic, glossy only, 16 % on room at 1920×1080), since neighbouring pixels share SIMD lanes and
+    // rarely skip together; on GPUs it is unmeasured here.
     bool pixelTests = false;
     // `tiled` only: each pixel walks the list of its Modified HalfZ half, as in the paper, instead of its
-    // sub-tile's (the tile's 4 × 4 sub-tiles, each tested again; same image, shorter lists). For comparison.
+    // sub-tile's (the tile's 4 × 4 sub-tiles, each tested again: same image, lists about 2.8 times shorter
+    // on caustic). For comparison.
     bool halfZLists = false;
     // `tiled` only: test every class VPL against every tile, as in the paper, instead of first against
     // coarse tiles of 4 × 4 tiles and then only the coarse tile's survivors per tile (same image, less
