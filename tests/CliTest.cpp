@@ -32,7 +32,7 @@ TEST(CliTest, EveryFlagIsParsed) {
                                     "--timing", "query", "--exposure", "2", "--method", "reference", "--bound",
                                     "tight-sphere", "--vpls", "4096", "--vpl-kinds", "glossy", "--delta", "0.5",
                                     "--seed", "7", "--vpl-seed", "9", "--interleave", "4", "--tile", "8", "--filter",
-                                    "off", "--pixel-tests", "on", "--cull", "flat", "--tile-lists", "halfz", "--indirect", "i.exr", "--dump-vpls", "v.json", "--counters",
+                                    "off", "--pixel-tests", "on", "--cull", "flat", "--tile-lists", "halfz", "--heatmap-of", "evaluations", "--indirect", "i.exr", "--dump-vpls", "v.json", "--counters",
                                     "--conservative", "gs", "--rsm-size", "256", "--shadow-size=1024"});
     EXPECT_EQ(o.scene, "caustic");
     EXPECT_EQ(o.size, glm::ivec2(320, 200));
@@ -57,6 +57,7 @@ TEST(CliTest, EveryFlagIsParsed) {
     EXPECT_TRUE(o.slc.pixelTests);
     EXPECT_TRUE(o.slc.flatCulling);
     EXPECT_TRUE(o.slc.halfZLists);
+    EXPECT_TRUE(o.heatmapEvaluations);
     EXPECT_EQ(o.outIndirect, "i.exr");
     EXPECT_EQ(o.outDumpVpls, "v.json");
     EXPECT_TRUE(o.slc.counters);
@@ -78,7 +79,7 @@ TEST(CliTest, BadValuesAreUsageErrors) {
         {"--bound", "box"}, {"--vpls", "0"}, {"--vpls", "-5"}, {"--vpls", "99999999999"},
         {"--vpl-kinds", "some"}, {"--delta", "0"}, {"--delta", "inf"}, {"--seed", "-1"},
         {"--seed", "4294967296"}, {"--vpl-seed", "x"}, {"--interleave", "0"}, {"--interleave", "33"},
-        {"--tile", "0"}, {"--filter", "yes"}, {"--pixel-tests", "1"}, {"--cull", "tree"}, {"--tile-lists", "quad"}, {"--conservative", "sw"}, {"--rsm-size", "8"},
+        {"--tile", "0"}, {"--filter", "yes"}, {"--pixel-tests", "1"}, {"--cull", "tree"}, {"--tile-lists", "quad"}, {"--heatmap-of", "hue"}, {"--conservative", "sw"}, {"--rsm-size", "8"},
         {"--shadow-size", "99999"}, {"--vpls", "10", "--interleave", "8"}, {"--unknown"}, {"--out"},
         {"--counters=1"}, {"positional"},
     };
@@ -92,7 +93,7 @@ TEST(CliTest, HelpListsEveryFlag) {
                              "--timing", "--method", "--bound", "--vpls", "--vpl-kinds", "--delta", "--seed",
                              "--vpl-seed", "--interleave", "--filter", "--indirect", "--dump-vpls", "--counters",
                              "--tile", "--conservative", "--exposure", "--allow-outside-assets", "--pixel-tests",
-                             "--cull", "--tile-lists"})
+                             "--cull", "--tile-lists", "--heatmap-of"})
         EXPECT_NE(text.find(flag), std::string::npos) << flag;
 }
 

@@ -13,6 +13,7 @@ namespace {
 using slc::shared::slcCounterSlot;
 constexpr std::size_t kCountersPerPixel = slc::shared::SLC_COUNTERS_PER_PIXEL;
 const std::uint32_t kPositives = slcCounterSlot(slc::shared::SLC_KIND_GLOSSY, 0u);
+const std::uint32_t kEvaluations = slcCounterSlot(slc::shared::SLC_KIND_GLOSSY, 2u);
 const std::uint32_t kTruePositives = slcCounterSlot(slc::shared::SLC_KIND_GLOSSY, 1u);
 constexpr int kLegendHeight = 28;
 
@@ -68,25 +69,26 @@ void drawNumber(HeatmapImage& image, int x, int y, const std::string& text, int 
 
 }  // namespace
 
-HeatmapImage makeHeatmap(const std::vector<std::uint32_t>& counters, int width, int height) {
+HeatmapImage makeHeatmap(const std::vector<std::uint32_t>& counters, int width, int height, HeatmapCount count) {
+    const std::uint32_t shown = count == HeatmapCount::Evaluations ? kEvaluations : kPositives;
     HeatmapImage image;
     image.width = width;
     image.height = height + kLegendHeight;
     image.rgba.assign(std::size_t(image.width) * std::size_t(image.height) * 4, 0);
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x)
-            image.maxPositives = std::max(image.maxPositives, counters[std::size_t(y * width + x) * kCountersPerPixel + kPositives]);
+            image.maxPositives = std::max(image.maxPositives, counters[std::size_t(y * width + x) * kCountersPerPixel + shown]);
     const float scale = image.maxPositives > 0 ? 1.0f / std::log1p(float(image.maxPositives)) : 0.0f;
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) {
             const std::uint32_t* c = &counters[std::size_t((height - 1 - y) * width + x) * kCountersPerPixel];
             unsigned char* out = &image.rgba[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4];
             out[3] = 255;
-            const std::uint32_t positives = c[kPositives];
-            if (c[slc::shared::SLC_COUNTER_GEOMETRY] == 0 || positives == 0) continue;  // background or none: black
-            const float fdr = float(positives - c[kTruePositives]) / float(positives);
-            // Brightness on a log scale, so both a few and hundreds of positives stay readable.
-            hueColor(fdr, std::log1p(float(positives)) * scale, out);
+            const std::uint32_t n = c[shown];
+            if (c[slc::shared::SLC_COUNTER_GEOMETRY] == 0 || n == 0) continue;  // background or none: black
+            const float fdr = float(n - std::min(c[kTruePositives], n)) / float(n);
+            // Brightness on a log scale, so both a few and hundreds of VPLs stay readable.
+            hueColor(fdr, std::log1p(float(n)) * scale, out);
         }
     // Legend: left half = hue for FDR 0 … 1 at full brightness; right half = brightness for 0 … max positives
     // (log scale) at FDR 0.5; numbers at the ends.

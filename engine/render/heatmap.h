@@ -1,5 +1,6 @@
 // The paper's false-positive view: brightness = positive glossy VPLs per pixel, hue = false discovery rate
-// (false positives / positives, blue 0 → red 1), with a legend strip along the bottom.
+// (false positives / positives, blue 0 → red 1), with a legend strip along the bottom. Or the same of the
+// evaluations (VPLs whose intensity was computed: what the per-pixel tests leave of the positives).
 #pragma once
 
 #include <cstdint>
@@ -13,7 +14,11 @@ struct HeatmapImage {
     unsigned maxPositives = 0;            // the count at full brightness
 };
 
-// counters: the module's per-pixel counters (5 per pixel, bottom row first), for a width × height frame.
-HeatmapImage makeHeatmap(const std::vector<std::uint32_t>& counters, int width, int height);
+enum class HeatmapCount { Positives, Evaluations };
+
+// counters: the module's per-pixel counters (SLC_COUNTERS_PER_PIXEL per pixel, bottom row first), for a
+// width × height frame; maxPositives is then the largest count shown.
+HeatmapImage makeHeatmap(const std::vector<std::uint32_t>& counters, int width, int height,
+                         HeatmapCount count = HeatmapCount::Positives);
 
 }  // namespace engine

@@ -144,10 +144,12 @@ int run(const Options& o) {
             written.push_back("VPLs: " + o.outDumpVpls);
         }
         if (!o.outHeatmap.empty()) {
-            const engine::HeatmapImage heatmap = engine::makeHeatmap(renderer.slc().pixelCounters(), o.size.x, o.size.y);
+            const engine::HeatmapCount count =
+                o.heatmapEvaluations ? engine::HeatmapCount::Evaluations : engine::HeatmapCount::Positives;
+            const engine::HeatmapImage heatmap = engine::makeHeatmap(renderer.slc().pixelCounters(), o.size.x, o.size.y, count);
             engine::writePng(o.outHeatmap, heatmap.width, heatmap.height, heatmap.rgba);
             written.push_back("heatmap: " + o.outHeatmap + " (full brightness = " + std::to_string(heatmap.maxPositives) +
-                              " positive glossy VPLs)");
+                              (o.heatmapEvaluations ? " glossy evaluations)" : " positive glossy VPLs)"));
         }
         json passes = json::object();
         for (const std::string& name : order) passes[name] = median(times[name]);

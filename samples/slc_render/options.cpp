@@ -39,6 +39,8 @@ Scene and output
   --dump-vpls FILE.json    every live VPL with its range and bound
   --heatmap FILE.png       positive glossy VPLs per pixel (brightness) and false discovery rate (hue),
                            with a legend; turns on --counters
+  --heatmap-of C           positives | evaluations: what the heatmap counts (evaluations: what the
+                           pixel tests leave) [positives]
   --exposure E             exposure before tonemapping [1]
 GL
   --backend B              auto | egl | egl-surfaceless | egl-device | osmesa [auto: egl, else osmesa]
@@ -107,6 +109,7 @@ Options parseOptions(const std::vector<std::string>& args) {
         {"--indirect", [&](auto&, auto& v) { o.outIndirect = v; }},
         {"--dump-vpls", [&](auto&, auto& v) { o.outDumpVpls = v; }},
         {"--heatmap", [&](auto&, auto& v) { o.outHeatmap = v; }},
+        {"--heatmap-of", [&](auto& f, auto& v) { o.heatmapEvaluations = parseEither(f, v, "positives", "evaluations"); }},
         {"--frames", [&](auto& f, auto& v) { o.frames = int(parseInteger(f, v, 1, 1000)); }},
         {"--timing", [&](auto& f, auto& v) { parseName(f, v, o.timing); }},
         {"--exposure", [&](auto& f, auto& v) { o.exposure = parsePositive(f, v); }},

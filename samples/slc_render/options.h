@@ -20,6 +20,7 @@ struct Options {
     glm::ivec2 size{960, 540};
     engine::Backend backend = engine::Backend::Auto;
     std::string outExr, outPng, outStats, outGbuffer, outIndirect, outDumpVpls, outHeatmap;
+    bool heatmapEvaluations = false;  // --heatmap-of evaluations
     int frames = 1;
     slc::TimingClock timing = slc::TimingClock::Auto;
     float exposure = 1.0f;
