@@ -59,7 +59,7 @@ const int SLC_BINDING_CLUSTER_COUNTS = 6;  // uint[]: VPLs per cluster (clustere
 const int SLC_BINDING_CLUSTER_OFFSETS = 7; // uint[clusters + 1]: exclusive prefix sum of the counts
 const int SLC_BINDING_CLUSTER_LISTS = 8;   // uint[]: class-local VPL indices, cluster after cluster
 const int SLC_BINDING_COARSE_MASKS = 9;    // uint[]: tiled's coarse-tile bitmasks (slcCoarseMaskOffset)
-const int SLC_BINDING_TILE_DEPTHS = 10;    // uint[2 per slot]: tiled's depth ranges (slcTileSlot)
+const int SLC_BINDING_TILE_DEPTHS = 10;    // uint[SLC_TILE_SLOT_WORDS per slot]: tiled's receiver extents (slcTileSlot)
 // Uniform blocks (std140).
 const int SLC_BINDING_FRAME = 0;           // SlcFrameUniforms: everything constant over one frame
 // Image units.
@@ -85,15 +85,18 @@ const int SLC_GENERATE_GROUP = 64;         // VPL generation: one invocation per
 const int SLC_RANGE_GROUP = 256;           // range pass: one group per (class, kind), chunks of this many slots
 const int SLC_CLUSTER_GROUP = 64;          // cluster count and fill: one invocation per cluster
 const int SLC_SCAN_GROUP = 1024;           // cluster offsets: one group scans every count
-// `tiled` (method_tiled.cpp) runs as passes without work-group barriers: tile depths (per pixel, atomics),
+// `tiled` (method_tiled.cpp) runs as passes without work-group barriers: tile extents (per pixel, atomics),
 // coarse culling, culling (one invocation per tile), shading (per pixel). Each tile has SLC_TILE_SLOTS
-// depth ranges: slot 0 the whole tile, 1 and 2 Modified HalfZ's near and far halves (Settings::halfZLists
+// receiver extents (slots): slot 0 the whole tile, 1 and 2 Modified HalfZ's near and far halves (Settings::halfZLists
 // only), then its SLC_SUB_TILES_PER_SIDE² sub-tiles of ⌈T/4⌉² pixels, row by row. A tile keeps
 // SLC_TILE_LISTS_SUB (its sub-tiles') or SLC_TILE_LISTS_HALFZ (its halves') lists, one bit per VPL of the
 // class in the current window of words.
 const int SLC_SUB_TILES_PER_SIDE = 4;
 const int SLC_SUB_TILES = SLC_SUB_TILES_PER_SIDE * SLC_SUB_TILES_PER_SIDE;
 const int SLC_TILE_SLOTS = 3 + SLC_SUB_TILES;
+// A slot is SLC_TILE_SLOT_WORDS uints, slcOrderedBits of: min and max view depth, min and max slope x,
+// min and max slope y of its receivers (slcMakeRegionFromSlopes). Empty: every min 0xffffffff, max 0.
+const int SLC_TILE_SLOT_WORDS = 6;
 const int SLC_TILE_SLOT_NEAR = 1;
 const int SLC_TILE_SLOT_SUB = 3;
 const int SLC_TILE_LISTS_SUB = SLC_SUB_TILES;
@@ -104,8 +107,8 @@ const int SLC_TILED_GROUP = 64;            // culling: invocations (tiles) per g
 // FrameUniforms::coarseTile) into one bit per VPL; a tile then tests only its coarse tile's bits.
 const int SLC_COARSE_TILE = 4;
 
-// Where a receiver pixel sits in `tiled`: its class k, its tile (index within the class sub-image's grid),
-// its sub-tile (0 .. SLC_SUB_TILES-1) and its pixel position inside the tile.
+// Where a receiver pixel sits in `tiled`: its class k, its tile (index within the class sub-image's grid)
+// and its sub-tile (0 .. SLC_SUB_TILES-1).
 struct SlcTilePixel {
     int k;
     int tile;
@@ -123,7 +126,7 @@ SLC_FN SlcTilePixel slcTilePixel(ivec2 pixel, int interleave, int tileSize, ivec
     t.subTile = (inTile.y / edge) * SLC_SUB_TILES_PER_SIDE + inTile.x / edge;
     return t;
 }
-// A tile's depth slot (uint pair: min, max view depth as float bits) and list word (window-relative).
+// A tile's slot (its first word is SLC_TILE_SLOT_WORDS × this) and list word (window-relative).
 SLC_FN uint slcTileSlot(int k, int tile, int tiles, int slot) {
     return (uint(k) * uint(tiles) + uint(tile)) * uint(SLC_TILE_SLOTS) + uint(slot);
 }
@@ -529,16 +532,10 @@ struct SlcRegion {
 };
 
 
-// The region of the view-space frustum through the NDC rectangle [ndcMin, ndcMax] between depths d0 ≤ d1.
-SLC_FN SlcRegion slcMakeRegion(mat4 inverseProj, vec2 ndcMin, vec2 ndcMax, float d0, float d1) {
+// The region between depths d0 ≤ d1 of the frustum whose edges run along four rays from the eye, given
+// by their points at depth 1 (in order around the frustum).
+SLC_FN SlcRegion slcMakeRegionFromRays(vec3 rays[4], float d0, float d1) {
     SlcRegion region;
-    vec3 rays[4];
-    for (int i = 0; i < 4; ++i) {
-        vec2 ndc = vec2((i == 1 || i == 2) ? ndcMax.x : ndcMin.x, (i >= 2) ? ndcMax.y : ndcMin.y);
-        vec4 p = inverseProj * vec4(ndc.x, ndc.y, -1.0f, 1.0f);
-        vec3 q = vec3(p) / p.w;
-        rays[i] = q / (-q.z);  // the ray's point at depth 1
-    }
     vec3 centre = 0.25f * (rays[0] + rays[1] + rays[2] + rays[3]);
     for (int i = 0; i < 4; ++i) {
         vec3 n = normalize(cross(rays[i], rays[(i + 1) % 4]));
@@ -557,6 +554,41 @@ SLC_FN SlcRegion slcMakeRegion(mat4 inverseProj, vec2 ndcMin, vec2 ndcMax, float
     region.d1 = d1;
     return region;
 }
+
+// The region of the view-space frustum through the NDC rectangle [ndcMin, ndcMax] between depths d0 ≤ d1.
+SLC_FN SlcRegion slcMakeRegion(mat4 inverseProj, vec2 ndcMin, vec2 ndcMax, float d0, float d1) {
+    vec3 rays[4];
+    for (int i = 0; i < 4; ++i) {
+        vec2 ndc = vec2((i == 1 || i == 2) ? ndcMax.x : ndcMin.x, (i >= 2) ? ndcMax.y : ndcMin.y);
+        vec4 p = inverseProj * vec4(ndc.x, ndc.y, -1.0f, 1.0f);
+        vec3 q = vec3(p) / p.w;
+        rays[i] = q / (-q.z);  // the ray's point at depth 1
+    }
+    return slcMakeRegionFromRays(rays, d0, d1);
+}
+
+// The region that holds a set of receivers, from their own view-space positions p rather than from their
+// pixels: slopes s = (p.x, p.y) / d in [lo, hi] and depths d = −p.z in [d0, d1], as the tiled method's
+// depth pass reduces them. Whatever the host's positions are (reconstructed far from the origin, where an
+// inverse view-projection puts them many pixels off their pixel's ray, or written by the host), its receivers
+// are inside. Widened against rounding: slopes by 2^-20 (relative and absolute), depths by a relative 1e-4.
+SLC_FN SlcRegion slcMakeRegionFromSlopes(vec2 lo, vec2 hi, float d0, float d1) {
+    vec2 a = lo - (abs(lo) + vec2(1.0f)) * (1.0f / 1048576.0f);
+    vec2 b = hi + (abs(hi) + vec2(1.0f)) * (1.0f / 1048576.0f);
+    vec3 rays[4];
+    rays[0] = vec3(a.x, a.y, -1.0f);
+    rays[1] = vec3(b.x, a.y, -1.0f);
+    rays[2] = vec3(b.x, b.y, -1.0f);
+    rays[3] = vec3(a.x, b.y, -1.0f);
+    return slcMakeRegionFromRays(rays, d0 * (1.0f - 1e-4f), d1 * (1.0f + 1e-4f));
+}
+
+// Float bits whose unsigned order is the floats' order (for atomicMin / atomicMax on signed values).
+SLC_FN uint slcOrderedBits(float f) {
+    uint b = floatBitsToUint(f);
+    return (b & 0x80000000u) != 0u ? ~b : (b | 0x80000000u);
+}
+SLC_FN float slcFromOrderedBits(uint b) { return uintBitsToFloat((b & 0x80000000u) != 0u ? (b & 0x7fffffffu) : ~b); }
 
 // Sphere (view-space centre c, radius r) against a region: side planes, depth slab, then the region's AABB
 // (the box test removes the corner false positives that plane tests leave).

@@ -1,14 +1,14 @@
 // `tiled`, culling: one invocation per (tile, class), for one kind and one window of the class's VPL words
-// (method_tiled.cpp). It builds its receiver groups' regions from the depth slots: the tile's frustum
-// between its depths (Modified HalfZ's two halves with SLC_HALFZ_LISTS), and each sub-tile's frustum
-// between its own depths; then each VPL of the window (only those set in the coarse tile's mask, with
+// (method_tiled.cpp). It builds its receiver groups' regions from their slots (the frustum and depths that
+// hold their receivers' own positions): the tile's (Modified HalfZ's two halves with SLC_HALFZ_LISTS), and
+// each sub-tile's; then each VPL of the window (only those set in the coarse tile's mask, with
 // hierarchical culling) is tested against the tile, and a survivor against every sub-tile, setting its
 // bit in the lists the tile's pixels walk.
 //   dispatch (⌈tiles / SLC_TILED_GROUP⌉, 1, K²) ─► tileLists[slcTileListWord(k, tile, ..., w, windowWords)]
 // No barriers, no shared memory: on llvmpipe a barrier suspends every SIMD block of the group (a
 // coroutine), which cost more than all the culling of a 1080p frame.
 #include "common/slc_shared.glsl"
-#include "slc/slc_buffers.glsl"
+#include "slc/slc_tiled_slots.glsl"
 
 #ifndef SLC_BOUND
 #define SLC_BOUND 0
@@ -24,49 +24,34 @@ uniform uint kind;          // SLC_KIND_*
 uniform uint windowFirst;   // first word of the class's VPL bits in this window
 uniform uint windowWords;   // words per list in this window
 
-// The frustum of a rectangle of the class's sub-image (origin and extent in sub-image pixels) between the
-// depths of a slot, widened by a relative 1e-4 against rounding of the reconstructed positions. The NDC
-// rectangle is the one spanned by its outermost pixels' edges, so every pixel centre is strictly inside.
-SlcRegion slotRegion(ivec2 origin, ivec2 extent, ivec2 sub, uint slot) {
-    ivec2 first = origin * slcFrame.interleave + sub;
-    ivec2 last = (origin + extent - 1) * slcFrame.interleave + sub + 1;
-    float d0 = uintBitsToFloat(tileDepths[slot * 2u]), d1 = uintBitsToFloat(tileDepths[slot * 2u + 1u]);
-    return slcMakeRegion(slcFrame.inverseProj, vec2(first) / vec2(slcSize) * 2.0 - 1.0,
-                         vec2(last) / vec2(slcSize) * 2.0 - 1.0, d0 * (1.0 - 1e-4), d1 * (1.0 + 1e-4));
-}
-
-bool slotUsed(uint slot) { return tileDepths[slot * 2u + 1u] != 0u; }
-
 void main() {
     ivec2 grid = slcFrame.tileGrid;
     int tiles = grid.x * grid.y;
     int tile = int(gl_GlobalInvocationID.x);
     if (tile >= tiles) return;
     int k = int(gl_GlobalInvocationID.z);
-    // A tile without receivers: none of its pixels reads a list.
-    if (!slotUsed(slcTileSlot(k, tile, tiles, 0))) return;
-    int interleave = slcFrame.interleave, size = slcFrame.tile;
-    ivec2 sub = ivec2(k % interleave, k / interleave);
-    ivec2 origin = ivec2(tile % grid.x, tile / grid.x) * size;
-    int edge = (size + SLC_SUB_TILES_PER_SIDE - 1) / SLC_SUB_TILES_PER_SIDE;
+    // A tile without receivers: none of its pixels reads a list. One with a receiver behind the eye (a
+    // host's position): every candidate goes on every list.
+    uint whole = slcTileSlot(k, tile, tiles, 0);
+    if (!slcSlotUsed(whole)) return;
+    bool cullable = slcSlotBounded(whole);
 
     // Tile level: the whole tile, or its two halves.
     const int TILE_REGIONS = SLC_HALFZ_LISTS != 0 ? 2 : 1;
     SlcRegion tileRegions[TILE_REGIONS];
     bool tileUsed[TILE_REGIONS];
     for (int i = 0; i < TILE_REGIONS; ++i) {
-        uint slot = slcTileSlot(k, tile, tiles, SLC_HALFZ_LISTS != 0 ? SLC_TILE_SLOT_NEAR + i : 0);
-        tileUsed[i] = slotUsed(slot);
-        tileRegions[i] = slotRegion(origin, ivec2(size), sub, slot);
+        uint slot = SLC_HALFZ_LISTS != 0 ? slcTileSlot(k, tile, tiles, SLC_TILE_SLOT_NEAR + i) : whole;
+        tileUsed[i] = slcSlotUsed(slot);
+        if (tileUsed[i] && cullable) tileRegions[i] = slcSlotRegion(slot);
     }
 #if !SLC_HALFZ_LISTS
     SlcRegion subRegions[SLC_SUB_TILES];
     bool subUsed[SLC_SUB_TILES];
     for (int i = 0; i < SLC_SUB_TILES; ++i) {
         uint slot = slcTileSlot(k, tile, tiles, SLC_TILE_SLOT_SUB + i);
-        subUsed[i] = slotUsed(slot);
-        ivec2 at = ivec2(i % SLC_SUB_TILES_PER_SIDE, i / SLC_SUB_TILES_PER_SIDE) * edge;
-        if (subUsed[i]) subRegions[i] = slotRegion(origin + at, ivec2(edge), sub, slot);
+        subUsed[i] = slcSlotUsed(slot);
+        if (subUsed[i] && cullable) subRegions[i] = slcSlotRegion(slot);
     }
 #endif
 
@@ -98,16 +83,16 @@ void main() {
             float slack = slcTileTestSlack(vec3(v.positionKind), slcFrame.view);
 #if SLC_HALFZ_LISTS
             for (int h = 0; h < 2; ++h)
-                if (tileUsed[h] && slcVplInRegion(v, slcFrame.view, SLC_BOUND, tileRegions[h]) &&
-                    !slcRegionBehindVpl(xv, nv, slack, tileRegions[h]))
+                if (tileUsed[h] && (!cullable || (slcVplInRegion(v, slcFrame.view, SLC_BOUND, tileRegions[h]) &&
+                                                  !slcRegionBehindVpl(xv, nv, slack, tileRegions[h]))))
                     kept[h] |= 1u << uint(bit);
 #else
-            if (!slcVplInRegion(v, slcFrame.view, SLC_BOUND, tileRegions[0]) ||
-                slcRegionBehindVpl(xv, nv, slack, tileRegions[0]))
+            if (cullable && (!slcVplInRegion(v, slcFrame.view, SLC_BOUND, tileRegions[0]) ||
+                             slcRegionBehindVpl(xv, nv, slack, tileRegions[0])))
                 continue;
             for (int i = 0; i < SLC_SUB_TILES; ++i)
-                if (subUsed[i] && slcVplInRegion(v, slcFrame.view, SLC_BOUND, subRegions[i]) &&
-                    !slcRegionBehindVpl(xv, nv, slack, subRegions[i]))
+                if (subUsed[i] && (!cullable || (slcVplInRegion(v, slcFrame.view, SLC_BOUND, subRegions[i]) &&
+                                                 !slcRegionBehindVpl(xv, nv, slack, subRegions[i]))))
                     kept[i] |= 1u << uint(bit);
 #endif
         }

@@ -1,21 +1,16 @@
-// `tiled`, depth passes (per pixel): each receiver adds its view depth to its tile's depth slots with
-// atomics (min, max as float bits: depths are positive, so the bits' order is the floats'). Pass 1: slot 0
-// (the whole tile) and its sub-tile's slot. Pass 2 (SLC_TILED_HALVES, Settings::halfZLists only): HalfZ
-// = the midpoint of slot 0, and the pixel's half's slot (Modified HalfZ's near and far ranges).
+// `tiled`, extent passes (per pixel): each receiver adds its view-space position to its tile's slots with
+// atomics (slc_tiled_slots.glsl). Pass 1: slot 0 (the whole tile) and its sub-tile's slot. Pass 2
+// (SLC_TILED_HALVES, Settings::halfZLists only): HalfZ = the midpoint of slot 0's depths, and the pixel's
+// half's slot (Modified HalfZ's near and far ranges).
 #include "common/slc_shared.glsl"
-#include "slc/slc_buffers.glsl"
 #include "slc/slc_surface.glsl"
+#include "slc/slc_tiled_slots.glsl"
 
 #ifndef SLC_TILED_HALVES
 #define SLC_TILED_HALVES 0
 #endif
 
 layout(local_size_x = SLC_PIXEL_GROUP, local_size_y = SLC_PIXEL_GROUP) in;  // over a class's sub-image
-
-void addDepth(uint slot, uint bits) {
-    atomicMin(tileDepths[slot * 2u], bits);
-    atomicMax(tileDepths[slot * 2u + 1u], bits);
-}
 
 void main() {
     // Dispatched over the classes' sub-images (z = class), so that a group's pixels share a tile and lists.
@@ -25,16 +20,15 @@ void main() {
     if (any(greaterThanEqual(pixel, slcSize))) return;
     SlcSurface surface = slcDecodeSurface(pixel);
     if (!surface.valid) return;
-    float depth = -(slcFrame.view * vec4(surface.position, 1.0)).z;
+    vec3 p = vec3(slcFrame.view * vec4(surface.position, 1.0));
     SlcTilePixel t = slcTilePixel(pixel, slcFrame.interleave, slcFrame.tile, slcFrame.tileGrid);
     int tiles = slcFrame.tileGrid.x * slcFrame.tileGrid.y;
-    uint bits = floatBitsToUint(depth);
 #if SLC_TILED_HALVES
     uint whole = slcTileSlot(t.k, t.tile, tiles, 0);
-    float halfZ = 0.5 * (uintBitsToFloat(tileDepths[whole * 2u]) + uintBitsToFloat(tileDepths[whole * 2u + 1u]));
-    addDepth(slcTileSlot(t.k, t.tile, tiles, SLC_TILE_SLOT_NEAR + (depth < halfZ ? 0 : 1)), bits);
+    float halfZ = 0.5 * (slcSlotDepth(whole, 0) + slcSlotDepth(whole, 1));
+    slcAddToSlot(slcTileSlot(t.k, t.tile, tiles, SLC_TILE_SLOT_NEAR + (-p.z < halfZ ? 0 : 1)), p);
 #else
-    addDepth(slcTileSlot(t.k, t.tile, tiles, 0), bits);
-    addDepth(slcTileSlot(t.k, t.tile, tiles, SLC_TILE_SLOT_SUB + t.subTile), bits);
+    slcAddToSlot(slcTileSlot(t.k, t.tile, tiles, 0), p);
+    slcAddToSlot(slcTileSlot(t.k, t.tile, tiles, SLC_TILE_SLOT_SUB + t.subTile), p);
 #endif
 }

@@ -5,6 +5,7 @@
 #include "common/slc_shared.glsl"
 #include "slc/slc_buffers.glsl"
 #include "slc/slc_surface.glsl"
+#include "slc/slc_tiled_slots.glsl"
 
 #ifndef SLC_HALFZ_LISTS
 #define SLC_HALFZ_LISTS 0
@@ -35,7 +36,7 @@ void main() {
 #if SLC_HALFZ_LISTS
     float depth = -(slcFrame.view * vec4(surface.position, 1.0)).z;
     uint whole = slcTileSlot(t.k, t.tile, tiles, 0);
-    float halfZ = 0.5 * (uintBitsToFloat(tileDepths[whole * 2u]) + uintBitsToFloat(tileDepths[whole * 2u + 1u]));
+    float halfZ = 0.5 * (slcSlotDepth(whole, 0) + slcSlotDepth(whole, 1));
     list = depth < halfZ ? 0 : 1;
 #endif
     SlcClassRange range = classRanges[t.k];

@@ -4,18 +4,19 @@
 //
 //   tile depths ─► [halves] ─► [coarse] ─► per kind, per window of VPL words: cull ─► shade (E += ...)
 //
-//   depth   slc_tiled_depth.comp, per pixel: atomics into each tile's slots (slot 0 whole tile, slots
-//           3.. its 4 × 4 sub-tiles); with halfZLists a second pass fills Modified HalfZ's halves (1, 2).
+//   depth   slc_tiled_depth.comp, per pixel: atomics into each tile's slots, the extent of its receivers'
+//           own view-space positions (depths and slopes; slot 0 whole tile, 3.. its 4 × 4 sub-tiles);
+//           with halfZLists a second pass fills Modified HalfZ's halves (1, 2).
 //   coarse  slc_cull_coarse.comp (unless flatCulling): one bit per (class VPL, coarse tile of
-//           CoarseTiles::side² tiles) for bounds that reach the coarse tile's side planes.
+//           CoarseTiles::side² tiles) for bounds that reach the side planes around its tiles' receivers.
 //   cull    slc_tiled_cull.comp, one invocation per (tile, class): the coarse tile's VPLs (every class
 //           VPL when flat) against the tile (or each half), survivors against each sub-tile, into
 //           tileLists: 16 lists (sub-tiles) or 2 (halves) per tile, windowWords words each.
 //   shade   slc_tiled_shade.comp, per pixel: its list, added to E in ascending VPL order, so the sum is
 //           `nocull`'s, bit for bit. E is cleared first; windows and kinds accumulate in it.
 //
-// Buffers of its own: tile depths, K² × tiles × SLC_TILE_SLOTS × 8 B (65,536 sites, K = 8, T = 16,
-// 1920×1080: 8,640 tiles, 1.3 MiB); tile lists, K² × tiles × lists × windowWords × 4 B, at most
+// Buffers of its own: tile extents, K² × tiles × SLC_TILE_SLOTS × SLC_TILE_SLOT_WORDS × 4 B (65,536
+// sites, K = 8, T = 16, 1920×1080: 8,640 tiles, 3.8 MiB); tile lists, K² × tiles × lists × windowWords × 4 B, at most
 // kMaxTileListBytes (17 MiB there: one window of 32 words holds each class's 1,024 slots); coarse masks
 // (CoarseTiles::bytes, 192 KiB there); the capture (testing aid, slc/debug.h), every window's lists of
 // both kinds, allocated only when capture is on.
@@ -98,7 +99,8 @@ public:
         gl::checkStorageBlock(listBytes, "the tile lists (classes × tiles × " + std::to_string(lists) +
                                              " lists × " + std::to_string(windowWords) + " words)",
                               mCapture ? "capture a smaller frame" : "use fewer interleave classes or a larger tile");
-        ensure(mTileDepths, frame, "tile depths", classes * tiles * shared::SLC_TILE_SLOTS * 2 * sizeof(std::uint32_t));
+        ensure(mTileDepths, frame, "tile extents",
+               classes * tiles * shared::SLC_TILE_SLOTS * shared::SLC_TILE_SLOT_WORDS * sizeof(std::uint32_t));
         ensure(mTileLists, frame, "tile lists", listBytes);
         // Bound even when flat: the cull program declares the block (a placeholder word then).
         ensure(mCoarseMasks, frame, "coarse tile masks", std::max(coarse.bytes, sizeof(std::uint32_t)));
@@ -114,8 +116,8 @@ public:
         glClearTexImage(out.irradiance, 0, GL_RGBA, GL_FLOAT, clear);
         {
             gl::PassTimer::Scope pass(frame.timer, "cull_shade.depth");
-            // Empty slots: min = the largest float's bits, max = 0.
-            const std::uint32_t empty[2] = {0x7f7fffffu, 0u};
+            // Empty slots: every (min, max) pair of ordered bits at (0xffffffff, 0).
+            const std::uint32_t empty[2] = {0xffffffffu, 0u};
             glClearNamedBufferData(mTileDepths.id(), GL_RG32UI, GL_RG_INTEGER, GL_UNSIGNED_INT, empty);
             glUseProgram(frame.programs.get(depthProgram(false)).id());
             dispatchOverSubImages(u);

@@ -1,8 +1,11 @@
 // CPU property tests of the shared bound maths (glsl/common/slc_shared.glsl compiled as C++).
 // Over 10^6 random configurations: the roulette range l_max(ω_o) never exceeds the bound s(ω_o); every
 // point closer than l_max lies inside the spheroid and both baseline spheres; the reaches and the α = 1
-// sphere are as derived; nothing is NaN or Inf at the extremes.
+// sphere are as derived; nothing is NaN or Inf at the extremes; the tile tests (a pixel's region, the
+// tangent plane, the coarse pyramid) keep every receiver that passes the roulette, also 10^4 units away.
 #include <slc/shared.h>
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <gtest/gtest.h>
 
@@ -221,6 +224,63 @@ TEST(BoundsTest, InsideBoundHoldsEveryReceiverThatPassesTheRoulette) {
             ASSERT_TRUE(slcInsideBound(v, bound, x)) << "configuration " << i << " bound " << bound;
     }
     EXPECT_GT(passed, 10000) << "too few receivers passed the roulette to test anything";
+}
+
+// The tiled method's tests at one pixel: a receiver that passes the roulette, seen by a random camera and
+// reconstructed from its pixel's depth (10^4 units out, many pixels off its pixel's ray), defines its
+// region from its own view-space position as the extent passes do; no bound may miss that region, the
+// region is not behind the VPL's tangent plane, and a coarse pyramid around it keeps the VPL.
+TEST(BoundsTest, TileTestsKeepEveryReceiverThatPassesTheRoulette) {
+    std::mt19937 rng(4242);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    int passed = 0;
+    for (int i = 0; i < 100000; ++i) {
+        const float alpha = SLC_ALPHA_MIN * std::pow(1.0f / SLC_ALPHA_MIN, unit(rng));
+        const vec3 n = polar(1.0f, 0.0f);
+        const vec3 wi = polar(std::pow(1e-3f, unit(rng)), 6.2831853f * unit(rng));
+        const vec3 origin = i % 2 ? vec3(1e4f, -2e4f, 3e4f) : vec3(0.0f);
+        SlcVpl v{};
+        v.positionKind = vec4(origin + vec3(unit(rng), unit(rng), unit(rng)), float(i % 4 == 0 ? SLC_KIND_DIFFUSE : SLC_KIND_GLOSSY));
+        v.normalSite = vec4(n, 0.0f);
+        v.wiXi = vec4(wi, 1.0f);
+        v.fluxRange = vec4(vec3(unit(rng), unit(rng), unit(rng)) * 0.05f, 0.0f);
+        v.albedoAlpha = vec4(vec3(0.2f + unit(rng)), alpha);
+        v.f0 = vec4(vec3(0.04f + unit(rng) * 0.9f), 0.0f);
+        v = slcAssignRange(v, 0.01f, 1.0f - slcUnitFloat(slcHash(uint(i))));
+        if (!(v.fluxRange.w > 0.0f)) continue;
+        const vec3 near = vec3(v.positionKind) + polar(unit(rng), 6.2831853f * unit(rng)) * (v.fluxRange.w * 1.5f * unit(rng));
+        // A camera 0.5 to 20 units from that point, looking at it from a random side.
+        const vec3 eye = near + polar(2.0f * unit(rng) - 1.0f, 6.2831853f * unit(rng)) * (0.5f + 19.5f * unit(rng));
+        const glm::mat4 view = glm::lookAt(eye, near + vec3(0.01f * unit(rng), 0.01f * unit(rng), 0.0f), vec3(0.3f, 0.0f, 1.0f));
+        const glm::mat4 proj = glm::perspective(glm::radians(20.0f + 70.0f * unit(rng)), 16.0f / 9.0f, 0.05f, 100.0f);
+        const vec4 clip = proj * view * vec4(near, 1.0f);
+        if (!(clip.w > 0.0f)) continue;
+        // The receiver as the engine has it: reconstructed at its 1920×1080 pixel's centre from the depth
+        // (slcReconstructPosition), so off the exact ray by the rounding of its coordinates.
+        const vec2 size(1920.0f, 1080.0f), pixel = 2.0f / size;
+        const vec2 centre = (glm::floor((vec2(clip) / clip.w * 0.5f + 0.5f) * size) + 0.5f) / size * 2.0f - 1.0f;
+        const vec4 world = glm::inverse(proj * view) * vec4(centre, clip.z / clip.w, 1.0f);
+        const vec3 x = vec3(world) / world.w;
+        const vec3 nx = normalize(vec3(v.positionKind) - x + vec3(1e-6f));
+        if (!slcEvaluateVpl(v, x, nx, 0.01f, true, false).passed) continue;
+        // Its region, from its own view-space position as slc_tiled_slots.glsl reduces it (slope = p.xy / d),
+        // and a coarse pyramid around it with other receivers' slopes up to 64 pixels away.
+        const vec3 p = vec3(view * vec4(x, 1.0f));
+        const float depth = -p.z;
+        const vec2 slope = vec2(p) / depth;
+        const SlcRegion region = slcMakeRegionFromSlopes(slope, slope, depth, depth);
+        const vec2 spread = 64.0f * pixel * glm::tan(glm::radians(45.0f));
+        const SlcRegion coarse = slcMakeRegionFromSlopes(slope - spread * unit(rng), slope + spread * unit(rng), 1.0f, 1.0f);
+        const vec3 xv = vec3(view * vec4(vec3(v.positionKind), 1.0f));
+        const vec3 nv = glm::mat3(view) * vec3(v.normalSite);
+        ++passed;
+        ASSERT_FALSE(slcRegionBehindVpl(xv, nv, slcTileTestSlack(vec3(v.positionKind), view), region)) << "configuration " << i;
+        for (int bound : {SLC_BOUND_ELLIPSOID, SLC_BOUND_SPHERE, SLC_BOUND_TIGHT_SPHERE}) {
+            ASSERT_TRUE(slcVplInRegion(v, view, bound, region)) << "configuration " << i << " bound " << bound;
+            ASSERT_TRUE(slcVplInPyramid(v, view, bound, coarse)) << "configuration " << i << " bound " << bound;
+        }
+    }
+    EXPECT_GT(passed, 5000) << "too few receivers passed the roulette to test anything";
 }
 
 }  // namespace

@@ -90,21 +90,20 @@ TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
     // The VPL records by (class, kind, index) as the GPU stores them.
     std::map<std::tuple<int, bool, int>, SlcVpl> records;
     for (const slc::Vpl& v : vpls) records[{v.interleaveClass, v.glossy, v.classIndex}] = slctest::toRecord(v);
-    const glm::mat4 inverseProj = glm::inverse(mProj);
     const int edge = (s.tile + SLC_SUB_TILES_PER_SIDE - 1) / SLC_SUB_TILES_PER_SIDE;
-    // The region of a rectangle of tile-local pixels (origin, extent) over the given pixels' depths, exactly
-    // as slc_tiled_cull.comp builds it; empty when no pixel has geometry.
-    auto regionOf = [&](const slc::debug::TileList& list, glm::ivec2 origin, glm::ivec2 extent,
-                        const std::vector<std::pair<glm::ivec2, float>>& pixels) -> std::optional<SlcRegion> {
+    // The region of a set of pixels, from their receivers' view-space positions exactly as
+    // slc_tiled_slots.glsl reduces them; empty when no pixel has geometry.
+    auto regionOf = [&](const std::vector<std::pair<glm::ivec2, float>>& pixels) -> std::optional<SlcRegion> {
         if (pixels.empty()) return std::nullopt;
         float lo = 1e30f, hi = 0.0f;
-        for (const auto& [p, d] : pixels) lo = std::min(lo, d), hi = std::max(hi, d);
-        const int k = list.interleaveClass;
-        const glm::ivec2 sub(k % s.interleave, k / s.interleave), tile(list.tileX, list.tileY);
-        const glm::ivec2 first = (tile * s.tile + origin) * s.interleave + sub;
-        const glm::ivec2 last = (tile * s.tile + origin + extent - 1) * s.interleave + sub + 1;
-        return slcMakeRegion(inverseProj, glm::vec2(first) / float(size) * 2.0f - 1.0f,
-                             glm::vec2(last) / float(size) * 2.0f - 1.0f, lo * (1.0f - 1e-4f), hi * (1.0f + 1e-4f));
+        vec2 slopeLo(1e30f), slopeHi(-1e30f);
+        for (const auto& [px, d] : pixels) {
+            const vec3 p = vec3(mView * glm::vec4(reconstruct(px.x, px.y), 1.0f));
+            const vec2 slope = vec2(p) / -p.z;
+            lo = std::min(lo, d), hi = std::max(hi, d);
+            slopeLo = glm::min(slopeLo, slope), slopeHi = glm::max(slopeHi, slope);
+        }
+        return slcMakeRegionFromSlopes(slopeLo, slopeHi, lo, hi);
     };
     int compared = 0, borderline = 0, contributing = 0, ellipsoidSmaller = 0, behind = 0;
     for (const auto& [key, tileLists] : lists) {
@@ -137,11 +136,10 @@ TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
             const std::set<std::uint32_t> gpu(list.vplIndices.begin(), list.vplIndices.end());
             std::vector<SlcRegion> regions;
             if (halfZ) {
-                if (auto r = regionOf(list, {0, 0}, glm::ivec2(s.tile), mine)) regions.push_back(*r);
+                if (auto r = regionOf(mine)) regions.push_back(*r);
             } else {
-                const glm::ivec2 at(list.subTile % SLC_SUB_TILES_PER_SIDE * edge, list.subTile / SLC_SUB_TILES_PER_SIDE * edge);
-                auto whole = regionOf(list, {0, 0}, glm::ivec2(s.tile), tilePixels);
-                auto part = regionOf(list, at, glm::ivec2(edge), mine);
+                auto whole = regionOf(tilePixels);
+                auto part = regionOf(mine);
                 if (whole && part) regions = {*whole, *part};
             }
             if (regions.empty()) continue;  // no pixel walks this list; its contents are never read
