@@ -87,21 +87,21 @@ const int SLC_CLUSTER_GROUP = 64;          // cluster count and fill: one invoca
 const int SLC_SCAN_GROUP = 1024;           // cluster offsets: one group scans every count
 // `tiled` (method_tiled.cpp) runs as passes without work-group barriers: tile extents (per pixel, atomics),
 // coarse culling, culling (one invocation per tile), shading (per pixel). Each tile has SLC_TILE_SLOTS
-// receiver extents (slots): slot 0 the whole tile, 1 and 2 Modified HalfZ's near and far halves (Settings::halfZLists
-// only), then its SLC_SUB_TILES_PER_SIDE² sub-tiles of ⌈T/4⌉² pixels, row by row. A tile keeps
+// receiver extents (slots): its SLC_SUB_TILES_PER_SIDE² sub-tiles of ⌈T/4⌉² pixels, row by row (the
+// whole tile's extent is their union), then Modified HalfZ's near and far halves (Settings::halfZLists
+// only). A tile keeps
 // SLC_TILE_LISTS_SUB (its sub-tiles') or SLC_TILE_LISTS_HALFZ (its halves') lists, one bit per VPL of the
 // class in the current window of words.
 const int SLC_SUB_TILES_PER_SIDE = 4;
 const int SLC_SUB_TILES = SLC_SUB_TILES_PER_SIDE * SLC_SUB_TILES_PER_SIDE;
-const int SLC_TILE_SLOTS = 3 + SLC_SUB_TILES;
+const int SLC_TILE_SLOTS = SLC_SUB_TILES + 2;
 // A slot is SLC_TILE_SLOT_WORDS uints, slcOrderedBits of: min and max view depth, min and max slope x,
 // min and max slope y of its receivers (slcMakeRegionFromSlopes). Empty: every min 0xffffffff, max 0.
 const int SLC_TILE_SLOT_WORDS = 6;
-const int SLC_TILE_SLOT_NEAR = 1;
-const int SLC_TILE_SLOT_SUB = 3;
+const int SLC_TILE_SLOT_NEAR = SLC_SUB_TILES;
 const int SLC_TILE_LISTS_SUB = SLC_SUB_TILES;
 const int SLC_TILE_LISTS_HALFZ = 2;
-const int SLC_TILED_GROUP = 64;            // culling: invocations (tiles) per group; coarse: words per group
+const int SLC_TILED_GROUP = 64;            // culling and coarse culling: invocations (tiles, coarse tiles) per group
 // Hierarchical culling (unless Settings::flatCulling): a first pass culls each class's VPLs against coarse
 // tiles of SLC_COARSE_TILE × SLC_COARSE_TILE tiles (more where the masks would not fit, see
 // FrameUniforms::coarseTile) into one bit per VPL; a tile then tests only its coarse tile's bits.

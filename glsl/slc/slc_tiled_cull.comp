@@ -32,26 +32,26 @@ void main() {
     int k = int(gl_GlobalInvocationID.z);
     // A tile without receivers: none of its pixels reads a list. One with a receiver behind the eye (a
     // host's position): every candidate goes on every list.
-    uint whole = slcTileSlot(k, tile, tiles, 0);
-    if (!slcSlotUsed(whole)) return;
-    bool cullable = slcSlotBounded(whole);
+    SlcExtent whole = slcTileExtent(k, tile, tiles);
+    if (!whole.used) return;
+    bool cullable = slcExtentBounded(whole);
 
     // Tile level: the whole tile, or its two halves.
     const int TILE_REGIONS = SLC_HALFZ_LISTS != 0 ? 2 : 1;
     SlcRegion tileRegions[TILE_REGIONS];
     bool tileUsed[TILE_REGIONS];
     for (int i = 0; i < TILE_REGIONS; ++i) {
-        uint slot = SLC_HALFZ_LISTS != 0 ? slcTileSlot(k, tile, tiles, SLC_TILE_SLOT_NEAR + i) : whole;
-        tileUsed[i] = slcSlotUsed(slot);
-        if (tileUsed[i] && cullable) tileRegions[i] = slcSlotRegion(slot);
+        SlcExtent e = SLC_HALFZ_LISTS != 0 ? slcSlotExtent(slcTileSlot(k, tile, tiles, SLC_TILE_SLOT_NEAR + i)) : whole;
+        tileUsed[i] = e.used;
+        if (e.used && cullable) tileRegions[i] = slcExtentRegion(e);
     }
 #if !SLC_HALFZ_LISTS
     SlcRegion subRegions[SLC_SUB_TILES];
     bool subUsed[SLC_SUB_TILES];
     for (int i = 0; i < SLC_SUB_TILES; ++i) {
-        uint slot = slcTileSlot(k, tile, tiles, SLC_TILE_SLOT_SUB + i);
-        subUsed[i] = slcSlotUsed(slot);
-        if (subUsed[i] && cullable) subRegions[i] = slcSlotRegion(slot);
+        SlcExtent e = slcSlotExtent(slcTileSlot(k, tile, tiles, i));
+        subUsed[i] = e.used;
+        if (e.used && cullable) subRegions[i] = slcExtentRegion(e);
     }
 #endif
 

@@ -1,7 +1,7 @@
 // `tiled`, extent passes (per pixel): each receiver adds its view-space position to its tile's slots with
-// atomics (slc_tiled_slots.glsl). Pass 1: slot 0 (the whole tile) and its sub-tile's slot. Pass 2
-// (SLC_TILED_HALVES, Settings::halfZLists only): HalfZ = the midpoint of slot 0's depths, and the pixel's
-// half's slot (Modified HalfZ's near and far ranges).
+// atomics (slc_tiled_slots.glsl). Pass 1: its sub-tile's slot. Pass 2 (SLC_TILED_HALVES,
+// Settings::halfZLists only): HalfZ = the midpoint of the tile's depths, and the pixel's half's slot
+// (Modified HalfZ's near and far ranges).
 #include "common/slc_shared.glsl"
 #include "slc/slc_surface.glsl"
 #include "slc/slc_tiled_slots.glsl"
@@ -24,11 +24,10 @@ void main() {
     SlcTilePixel t = slcTilePixel(pixel, slcFrame.interleave, slcFrame.tile, slcFrame.tileGrid);
     int tiles = slcFrame.tileGrid.x * slcFrame.tileGrid.y;
 #if SLC_TILED_HALVES
-    uint whole = slcTileSlot(t.k, t.tile, tiles, 0);
-    float halfZ = 0.5 * (slcSlotDepth(whole, 0) + slcSlotDepth(whole, 1));
+    SlcExtent whole = slcTileExtent(t.k, t.tile, tiles);
+    float halfZ = 0.5 * (whole.d0 + whole.d1);
     slcAddToSlot(slcTileSlot(t.k, t.tile, tiles, SLC_TILE_SLOT_NEAR + (-p.z < halfZ ? 0 : 1)), p);
 #else
-    slcAddToSlot(slcTileSlot(t.k, t.tile, tiles, 0), p);
-    slcAddToSlot(slcTileSlot(t.k, t.tile, tiles, SLC_TILE_SLOT_SUB + t.subTile), p);
+    slcAddToSlot(slcTileSlot(t.k, t.tile, tiles, t.subTile), p);
 #endif
 }

@@ -35,8 +35,8 @@ void main() {
     int list = t.subTile;
 #if SLC_HALFZ_LISTS
     float depth = -(slcFrame.view * vec4(surface.position, 1.0)).z;
-    uint whole = slcTileSlot(t.k, t.tile, tiles, 0);
-    float halfZ = 0.5 * (slcSlotDepth(whole, 0) + slcSlotDepth(whole, 1));
+    SlcExtent whole = slcTileExtent(t.k, t.tile, tiles);
+    float halfZ = 0.5 * (whole.d0 + whole.d1);
     list = depth < halfZ ? 0 : 1;
 #endif
     SlcClassRange range = classRanges[t.k];

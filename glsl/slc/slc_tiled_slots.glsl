@@ -25,17 +25,52 @@ void slcAddToSlot(uint slot, vec3 p) {
     atomicMax(tileDepths[slcSlotWord(slot, 5)], slcOrderedBits(slope.y));
 }
 
-bool slcSlotUsed(uint slot) { return tileDepths[slcSlotWord(slot, 1)] != 0u; }
-float slcSlotDepth(uint slot, int end) { return slcFromOrderedBits(tileDepths[slcSlotWord(slot, end)]); }
-// Whether every receiver of a used slot is in front of the eye; if not, nothing can be culled for it.
-bool slcSlotBounded(uint slot) { return slcSlotDepth(slot, 0) > 0.0; }
-vec2 slcSlotSlope(uint slot, int end) {
-    return vec2(slcFromOrderedBits(tileDepths[slcSlotWord(slot, 2 + end)]),
-                slcFromOrderedBits(tileDepths[slcSlotWord(slot, 4 + end)]));
+// The receivers of a slot, or of a union of slots.
+struct SlcExtent {
+    bool used;     // any receiver
+    float d0, d1;  // depths
+    vec2 lo, hi;   // slopes
+};
+
+SlcExtent slcSlotExtent(uint slot) {
+    SlcExtent e;
+    e.used = tileDepths[slcSlotWord(slot, 1)] != 0u;
+    e.d0 = slcFromOrderedBits(tileDepths[slcSlotWord(slot, 0)]);
+    e.d1 = slcFromOrderedBits(tileDepths[slcSlotWord(slot, 1)]);
+    e.lo = vec2(slcFromOrderedBits(tileDepths[slcSlotWord(slot, 2)]), slcFromOrderedBits(tileDepths[slcSlotWord(slot, 4)]));
+    e.hi = vec2(slcFromOrderedBits(tileDepths[slcSlotWord(slot, 3)]), slcFromOrderedBits(tileDepths[slcSlotWord(slot, 5)]));
+    return e;
 }
-SlcRegion slcSlotRegion(uint slot) {
-    return slcMakeRegionFromSlopes(slcSlotSlope(slot, 0), slcSlotSlope(slot, 1), slcSlotDepth(slot, 0),
-                                   slcSlotDepth(slot, 1));
+
+SlcExtent slcEmptyExtent() {
+    SlcExtent e;
+    e.used = false;
+    e.d0 = 3.0e38;
+    e.d1 = -3.0e38;
+    e.lo = vec2(3.0e38);
+    e.hi = vec2(-3.0e38);
+    return e;
 }
+
+SlcExtent slcUnion(SlcExtent a, SlcExtent b) {
+    if (!b.used) return a;
+    if (!a.used) return b;
+    a.d0 = min(a.d0, b.d0);
+    a.d1 = max(a.d1, b.d1);
+    a.lo = min(a.lo, b.lo);
+    a.hi = max(a.hi, b.hi);
+    return a;
+}
+
+// A tile's extent: the union of its sub-tiles' (pixels add only to their sub-tile's slot: half the atomics).
+SlcExtent slcTileExtent(int k, int tile, int tiles) {
+    SlcExtent e = slcEmptyExtent();
+    for (int i = 0; i < SLC_SUB_TILES; ++i) e = slcUnion(e, slcSlotExtent(slcTileSlot(k, tile, tiles, i)));
+    return e;
+}
+
+// Whether every receiver is in front of the eye; if not (a host's position behind it), nothing is culled.
+bool slcExtentBounded(SlcExtent e) { return e.d0 > 0.0; }
+SlcRegion slcExtentRegion(SlcExtent e) { return slcMakeRegionFromSlopes(e.lo, e.hi, e.d0, e.d1); }
 
 #endif

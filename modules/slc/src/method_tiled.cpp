@@ -4,9 +4,9 @@
 //
 //   tile depths ─► [halves] ─► [coarse] ─► per kind, per window of VPL words: cull ─► shade (E += ...)
 //
-//   depth   slc_tiled_depth.comp, per pixel: atomics into each tile's slots, the extent of its receivers'
-//           own view-space positions (depths and slopes; slot 0 whole tile, 3.. its 4 × 4 sub-tiles);
-//           with halfZLists a second pass fills Modified HalfZ's halves (1, 2).
+//   depth   slc_tiled_depth.comp, per pixel: atomics into its sub-tile's slot, the extent of its
+//           receivers' own view-space positions (depths and slopes; a tile's is the union of its 16);
+//           with halfZLists a second pass fills Modified HalfZ's halves (slots 16, 17).
 //   coarse  slc_cull_coarse.comp (unless flatCulling): one bit per (class VPL, coarse tile of
 //           CoarseTiles::side² tiles) for bounds that reach the side planes around its tiles' receivers.
 //   cull    slc_tiled_cull.comp, one invocation per (tile, class): the coarse tile's VPLs (every class
@@ -16,7 +16,7 @@
 //           `nocull`'s, bit for bit. E is cleared first; windows and kinds accumulate in it.
 //
 // Buffers of its own: tile extents, K² × tiles × SLC_TILE_SLOTS × SLC_TILE_SLOT_WORDS × 4 B (65,536
-// sites, K = 8, T = 16, 1920×1080: 8,640 tiles, 3.8 MiB); tile lists, K² × tiles × lists × windowWords × 4 B, at most
+// sites, K = 8, T = 16, 1920×1080: 8,640 tiles, 3.6 MiB); tile lists, K² × tiles × lists × windowWords × 4 B, at most
 // kMaxTileListBytes (17 MiB there: one window of 32 words holds each class's 1,024 slots); coarse masks
 // (CoarseTiles::bytes, 192 KiB there); the capture (testing aid, slc/debug.h), every window's lists of
 // both kinds, allocated only when capture is on.
@@ -131,8 +131,8 @@ public:
         if (coarse.side > 0) {
             gl::PassTimer::Scope pass(frame.timer, "cull_shade.coarse");
             glUseProgram(frame.programs.get(coarseProgram(s.bound)).id());
-            glDispatchCompute((maskWords + shared::SLC_TILED_GROUP - 1) / shared::SLC_TILED_GROUP,
-                              GLuint(coarse.grid.x * coarse.grid.y), classes * 2);
+            glDispatchCompute(GLuint((coarse.grid.x * coarse.grid.y + shared::SLC_TILED_GROUP - 1) / shared::SLC_TILED_GROUP),
+                              1, classes * 2);
             glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
         }
         const WindowShader& cull = mCull.get(frame.programs, cullProgram(s.bound, s.halfZLists));
