@@ -1,11 +1,15 @@
 // GL tests of the culling methods on built-in scenes:
 //   identity: for fixed seeds, every method with every bound gives the `nocull` image (filter off);
-//   counters: true positives do not depend on the bound, false positives fall sphere > tight > ellipsoid.
+//   counters: true positives do not depend on the bound, false positives fall sphere > tight > ellipsoid;
+//   windows: tile lists over budget, worked through in windows, give the same image and counters.
 // (The filter's tests are in modules/slc/tests/TiledListGLTest.cpp.)
 #include "gl_test.h"
 #include "small_settings.h"
 
 #include "render/renderer.h"
+
+#include <slc/debug.h>
+#include <slc/shared.h>
 
 #include <cmath>
 #include <cstring>
@@ -79,6 +83,38 @@ TEST_F(TiledGLTest, EveryMethodAndBoundGivesTheNoCullImage) {
                 EXPECT_LE(worst, 1e-4) << c.scene << " K=" << c.k << " " << slc::toString(method) << " "
                                        << slc::toString(bound);
             }
+    }
+}
+
+// Lists larger than their budget are culled and shaded in windows of VPL words, E and the counters
+// accumulating in place: image and counters equal those of one window, bit for bit, in both list modes.
+TEST_F(TiledGLTest, WindowsOfTheTileListsGiveTheSameImageAndCounters) {
+    Frame frame("room", {64, 48}, 10000, 1);
+    slc::Settings s = frame.settings.slc;
+    s.method = slc::Method::NoCull;
+    const std::vector<glm::vec4> reference = frame.run(s);
+    s.method = slc::Method::Tiled;
+    s.counters = true;
+    // 10,000 sites in one class: 313 words per list. 64×48 at T = 16 is 12 tiles of 16 lists, so a budget of
+    // three words per list (2,304 B) makes 105 windows per kind.
+    constexpr std::size_t kThreeWords = 3 * 12 * slc::shared::SLC_TILE_LISTS_SUB * sizeof(std::uint32_t);
+    for (bool halfZ : {false, true}) {
+        s.halfZLists = halfZ;
+        slc::debug::setTileListBudget(frame.renderer.slc(), 0);
+        const std::vector<glm::vec4> whole = frame.run(s);
+        const std::vector<std::uint32_t> wholeCounters = frame.renderer.slc().pixelCounters();
+        slc::debug::setTileListBudget(frame.renderer.slc(), kThreeWords);
+        const std::vector<glm::vec4> windowed = frame.run(s);
+        const std::vector<std::uint32_t> windowedCounters = frame.renderer.slc().pixelCounters();
+        slc::debug::setTileListBudget(frame.renderer.slc(), 0);
+        ASSERT_EQ(windowed.size(), reference.size());
+        int differing = 0;
+        for (std::size_t i = 0; i < windowed.size(); ++i)
+            differing += std::memcmp(&windowed[i], &reference[i], sizeof(glm::vec3)) != 0 ||
+                                 std::memcmp(&whole[i], &reference[i], sizeof(glm::vec3)) != 0 ? 1 : 0;
+        EXPECT_EQ(differing, 0) << (halfZ ? "halfz" : "sub-tiles") << ": pixels that differ from nocull";
+        EXPECT_EQ(windowedCounters, wholeCounters) << (halfZ ? "halfz" : "sub-tiles");
+        EXPECT_FALSE(wholeCounters.empty());
     }
 }
 

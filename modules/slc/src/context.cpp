@@ -297,6 +297,9 @@ public:
     void setCaptureLists(bool capture) {
         for (auto& entry : mTechniques) entry.second->setCaptureLists(capture);
     }
+    void setTileListBudget(std::size_t bytes) {
+        for (auto& entry : mTechniques) entry.second->setTileListBudget(bytes);
+    }
     const Technique* lastTechnique() const { return mFrameRendered ? mLast : nullptr; }
 
 private:
@@ -363,6 +366,7 @@ std::unique_ptr<Context> Context::create(const ContextDesc& desc) {
 
 namespace debug {
 void setCaptureTileLists(Context& context, bool capture) { detail::impl(context).setCaptureLists(capture); }
+void setTileListBudget(Context& context, std::size_t bytes) { detail::impl(context).setTileListBudget(bytes); }
 std::vector<TileList> tileLists(Context& context) {
     const detail::Technique* last = detail::impl(context).lastTechnique();
     return last ? last->tileLists() : std::vector<TileList>{};

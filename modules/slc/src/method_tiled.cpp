@@ -30,7 +30,8 @@ namespace slc::detail {
 
 namespace {
 
-// The tile lists' size cap: windows of VPL words are culled and shaded one after another within it.
+// The tile lists' size cap (debug::setTileListBudget changes it): windows of VPL words are culled and
+// shaded one after another within it.
 constexpr std::size_t kMaxTileListBytes = std::size_t(32) << 20;
 
 ProgramDesc depthProgram(bool halves) {
@@ -93,7 +94,7 @@ public:
         // Words per list in one window: all of a class's slots when they fit the cap.
         const std::size_t bytesPerWord = classes * tiles * lists * sizeof(std::uint32_t);
         const std::uint32_t windowWords = mCapture ? maskWords
-            : std::uint32_t(std::clamp<std::size_t>(kMaxTileListBytes / bytesPerWord, 1, maskWords));
+            : std::uint32_t(std::clamp<std::size_t>(mListBudget / bytesPerWord, 1, maskWords));
         // The lists, then their summaries (slcTileSummaryWord).
         const std::size_t listBytes = bytesPerWord * (windowWords + shared::slcTileSummaryWords(windowWords));
         gl::checkStorageBlock(listBytes, "the tile lists (classes × tiles × " + std::to_string(lists) +
@@ -163,6 +164,7 @@ public:
     }
 
     void setCaptureLists(bool capture) override { mCapture = capture; }
+    void setTileListBudget(std::size_t bytes) override { mListBudget = bytes > 0 ? bytes : kMaxTileListBytes; }
 
     std::vector<debug::TileList> tileLists() const override {
         std::vector<debug::TileList> out;
@@ -209,6 +211,7 @@ private:
     };
 
     bool mCapture = false;
+    std::size_t mListBudget = kMaxTileListBytes;
     CapturedShape mCapturedShape;
     gl::Buffer mTileDepths, mTileLists, mCoarseMasks, mCaptured;
     ShaderCache<WindowShader> mCull, mShade;

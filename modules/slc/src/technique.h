@@ -111,6 +111,7 @@ public:
     virtual void shade(FrameContext& frame, const FrameOutputs& out) = 0;
     // Testing/debugging (slc/debug.h): what the last frame built, for techniques that keep lists.
     virtual void setCaptureLists(bool) {}
+    virtual void setTileListBudget(std::size_t) {}
     virtual std::vector<debug::TileList> tileLists() const { return {}; }
     virtual debug::ClusterLists clusterLists() const { return {}; }
 };

@@ -6,6 +6,7 @@
 
 #include <slc/slc.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -36,6 +37,10 @@ struct ClusterLists {
 // 16 lists (2 with halfZLists) × 2 kinds × ⌈most class slots / 32⌉ words, culled in one window (frames too
 // large for one storage block are then refused, naming it).
 void setCaptureTileLists(Context& context, bool capture);
+// `tiled` keeps its tile lists within this many bytes (0 = the default, 32 MiB), culling and shading a
+// class's VPLs in windows of words one after another when they do not fit: testing the windows on small
+// frames. Not while capturing (the capture takes one window).
+void setTileListBudget(Context& context, std::size_t bytes);
 // The tile lists of the last `tiled` frame rendered with capture on; empty otherwise.
 std::vector<TileList> tileLists(Context& context);
 // The cluster lists of the last `clustered` frame; empty otherwise.

@@ -181,7 +181,7 @@ struct Settings {
     // Per-pixel tests: a listed VPL is evaluated at a pixel only when the pixel lies in its own bound and in
     // front of its tangent plane. Never changes the image (only receivers the roulette rejects are skipped);
     // counters' `evaluations` then count what is left. Off by default: on llvmpipe it costs time (measured
-    // 2 % on caustic, glossy only, 16 % on room at 1920×1080), since neighbouring pixels share SIMD lanes and
+    // 4 % on caustic, glossy only, 17 % on room at 1920×1080), since neighbouring pixels share SIMD lanes and
     // rarely skip together; on GPUs it is unmeasured here.
     bool pixelTests = false;
     // `tiled` only: each pixel walks the list of its Modified HalfZ half, as in the paper, instead of its
