@@ -63,7 +63,7 @@ TEST_F(TiledGLTest, EveryMethodAndBoundGivesTheNoCullImage) {
         const char* scene;
         int sites, k;
     };
-    // The last case has 10,000 sites in one class: more than one 4096-VPL chunk per tile.
+    // The last case has 10,000 sites in one class: 313 words per tile list.
     for (const Case& c : {Case{"room", 4096, 1}, Case{"room", 4096, 8}, Case{"caustic", 4096, 1}, Case{"caustic", 4096, 8},
                           Case{"diffuse", 4096, 1}, Case{"diffuse", 4096, 8}, Case{"room", 10000, 1}}) {
         Frame frame(c.scene, {64, 48}, c.sites, c.k);
