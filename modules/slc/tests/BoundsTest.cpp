@@ -194,6 +194,25 @@ TEST(BoundsTest, NoNanOrInfAtExtremes) {
                 }
 }
 
+// Configuration i of the roulette property tests: a VPL facing +z with random α (log-uniform from α_min),
+// ω_i, flux, albedo and F0, every fourth one diffuse, every second one 10^4 units from the origin, its
+// range assigned at δ = 0.01 (it may be zero).
+SlcVpl randomRangedVpl(std::mt19937& rng, int i) {
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    const float alpha = SLC_ALPHA_MIN * std::pow(1.0f / SLC_ALPHA_MIN, unit(rng));
+    const vec3 n = polar(1.0f, 0.0f);
+    const vec3 wi = polar(std::pow(1e-3f, unit(rng)), 6.2831853f * unit(rng));
+    const vec3 origin = i % 2 ? vec3(1e4f, -2e4f, 3e4f) : vec3(0.0f);
+    SlcVpl v{};
+    v.positionKind = vec4(origin + vec3(unit(rng), unit(rng), unit(rng)), float(i % 4 == 0 ? SLC_KIND_DIFFUSE : SLC_KIND_GLOSSY));
+    v.normalSite = vec4(n, 0.0f);
+    v.wiXi = vec4(wi, 1.0f);
+    v.fluxRange = vec4(vec3(unit(rng), unit(rng), unit(rng)) * 0.05f, 0.0f);
+    v.albedoAlpha = vec4(vec3(0.2f + unit(rng)), alpha);
+    v.f0 = vec4(vec3(0.04f + unit(rng) * 0.9f), 0.0f);
+    return slcAssignRange(v, 0.01f, 1.0f - slcUnitFloat(slcHash(uint(i))));
+}
+
 // slcInsideBound (splat's exact test where a proxy becomes a screen quad) holds every receiver at which the
 // roulette passes, for every bound and both kinds, also for VPLs 1e4 units from the origin, where the
 // stored world-space centre would be off by an ulp of 1e4 (the test works from x − x_v instead).
@@ -202,18 +221,7 @@ TEST(BoundsTest, InsideBoundHoldsEveryReceiverThatPassesTheRoulette) {
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
     int passed = 0;
     for (int i = 0; i < 200000; ++i) {
-        const float alpha = SLC_ALPHA_MIN * std::pow(1.0f / SLC_ALPHA_MIN, unit(rng));
-        const vec3 n = polar(1.0f, 0.0f);
-        const vec3 wi = polar(std::pow(1e-3f, unit(rng)), 6.2831853f * unit(rng));
-        const vec3 origin = i % 2 ? vec3(1e4f, -2e4f, 3e4f) : vec3(0.0f);
-        SlcVpl v{};
-        v.positionKind = vec4(origin + vec3(unit(rng), unit(rng), unit(rng)), float(i % 4 == 0 ? SLC_KIND_DIFFUSE : SLC_KIND_GLOSSY));
-        v.normalSite = vec4(n, 0.0f);
-        v.wiXi = vec4(wi, 1.0f);
-        v.fluxRange = vec4(vec3(unit(rng), unit(rng), unit(rng)) * 0.05f, 0.0f);
-        v.albedoAlpha = vec4(vec3(0.2f + unit(rng)), alpha);
-        v.f0 = vec4(vec3(0.04f + unit(rng) * 0.9f), 0.0f);
-        v = slcAssignRange(v, 0.01f, 1.0f - slcUnitFloat(slcHash(uint(i))));
+        const SlcVpl v = randomRangedVpl(rng, i);
         if (!(v.fluxRange.w > 0.0f)) continue;
         // A receiver within a few ranges of the VPL, facing it.
         const vec3 x = vec3(v.positionKind) + polar(unit(rng), 6.2831853f * unit(rng)) * (v.fluxRange.w * 1.5f * unit(rng));
@@ -235,18 +243,7 @@ TEST(BoundsTest, TileTestsKeepEveryReceiverThatPassesTheRoulette) {
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
     int passed = 0;
     for (int i = 0; i < 100000; ++i) {
-        const float alpha = SLC_ALPHA_MIN * std::pow(1.0f / SLC_ALPHA_MIN, unit(rng));
-        const vec3 n = polar(1.0f, 0.0f);
-        const vec3 wi = polar(std::pow(1e-3f, unit(rng)), 6.2831853f * unit(rng));
-        const vec3 origin = i % 2 ? vec3(1e4f, -2e4f, 3e4f) : vec3(0.0f);
-        SlcVpl v{};
-        v.positionKind = vec4(origin + vec3(unit(rng), unit(rng), unit(rng)), float(i % 4 == 0 ? SLC_KIND_DIFFUSE : SLC_KIND_GLOSSY));
-        v.normalSite = vec4(n, 0.0f);
-        v.wiXi = vec4(wi, 1.0f);
-        v.fluxRange = vec4(vec3(unit(rng), unit(rng), unit(rng)) * 0.05f, 0.0f);
-        v.albedoAlpha = vec4(vec3(0.2f + unit(rng)), alpha);
-        v.f0 = vec4(vec3(0.04f + unit(rng) * 0.9f), 0.0f);
-        v = slcAssignRange(v, 0.01f, 1.0f - slcUnitFloat(slcHash(uint(i))));
+        const SlcVpl v = randomRangedVpl(rng, i);
         if (!(v.fluxRange.w > 0.0f)) continue;
         const vec3 near = vec3(v.positionKind) + polar(unit(rng), 6.2831853f * unit(rng)) * (v.fluxRange.w * 1.5f * unit(rng));
         // A camera 0.5 to 20 units from that point, looking at it from a random side.
