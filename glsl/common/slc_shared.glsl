@@ -49,17 +49,20 @@ const uint SLC_KIND_GLOSSY = 1u;
 // them: no binding, unit or group size is written as a literal anywhere else in the module.
 
 // Storage blocks (std430).
-const int SLC_BINDING_VPLS = 0;            // SlcVpl[]: the VPLs, grouped by interleave class
+const int SLC_BINDING_DIFFUSE_VPLS = 0;    // SlcPackedVpl[]: the diffuse VPLs, each class's live ones at its front
 const int SLC_BINDING_CLASS_RANGES = 1;    // SlcClassRange[]: where each class's VPLs start, and how many live
 const int SLC_BINDING_SLOT_SITES = 2;      // uint[]: RSM site of each VPL slot (the fixed shuffle)
 const int SLC_BINDING_COUNTERS = 3;        // uint[]: per-pixel counters, only when asked for
-const int SLC_BINDING_RAW_VPLS = 4;        // SlcVpl[]: generated VPLs before compaction (slot order)
+const int SLC_BINDING_RAW_DIFFUSE_VPLS = 4; // SlcPackedVpl[]: generated diffuse VPLs before compaction (slot order)
 const int SLC_BINDING_TILE_LISTS = 5;      // uint[]: tile lists (tiled), cluster entries (clustered)
 const int SLC_BINDING_CLUSTER_COUNTS = 6;  // uint[]: VPLs per cluster (clustered)
 const int SLC_BINDING_CLUSTER_OFFSETS = 7; // uint[clusters + 1]: exclusive prefix sum of the counts
 const int SLC_BINDING_CLUSTER_LISTS = 8;   // uint[]: class-local VPL indices, cluster after cluster
 const int SLC_BINDING_COARSE_MASKS = 9;    // uint[]: tiled's coarse-tile bitmasks (slcCoarseMaskOffset)
 const int SLC_BINDING_TILE_DEPTHS = 10;    // uint[SLC_TILE_SLOT_WORDS per slot]: tiled's receiver extents (slcTileSlot)
+const int SLC_BINDING_GLOSSY_VPLS = 11;    // SlcPackedVpl[]: the glossy VPLs, as SLC_BINDING_DIFFUSE_VPLS
+const int SLC_BINDING_RAW_GLOSSY_VPLS = 12; // SlcPackedVpl[]: generated glossy VPLs, as SLC_BINDING_RAW_DIFFUSE_VPLS
+const int SLC_STORAGE_BINDINGS = SLC_BINDING_RAW_GLOSSY_VPLS + 1;  // bindings 0 .. this − 1 (the state guard's)
 // Uniform blocks (std140).
 const int SLC_BINDING_FRAME = 0;           // SlcFrameUniforms: everything constant over one frame
 // Image units.
@@ -153,13 +156,13 @@ SLC_FN uint slcCounterSlot(uint kind, uint what) {
     return what == 2u ? 5u + (kind == SLC_KIND_GLOSSY ? 0u : 1u) : (kind == SLC_KIND_GLOSSY ? 0u : 2u) + what;
 }
 
-// One VPL, std430: 8 × vec4 = 128 bytes; 65,536 sites × 2 kinds = 16 MiB.
+// One VPL as the passes compute with it (decoded by slcUnpackVpl; never stored in this form):
 //   positionKind  xyz = x_v (world)        w = kind (SLC_KIND_*)
 //   normalSite    xyz = n (unit)           w = RSM site index (exact in float below 2^24)
 //   wiXi          xyz = ω_i (unit)         w = ξ ∈ (0, 1]
 //   fluxRange     xyz = Φ (class-scaled)   w = r (glossy) or R (diffuse), 0 when the VPL is dropped
-//   albedoAlpha   xyz = ρ                  w = α (clamped)
-//   f0            xyz = F0                 w = 1 when live, 0 when dropped (zero flux)
+//   albedoAlpha   xyz = ρ (diffuse; 0 for glossy)  w = α (clamped; 1 for diffuse)
+//   f0            xyz = F0 (glossy; 0 for diffuse)  w = 1 when live, 0 when dropped (zero flux)
 //   centerExtent  xyz = bound centre       w = a (glossy spheroid) or sphere radius (diffuse)
 //   axisB         xyz = ω_r (unit)         w = b (glossy) or 0
 struct SlcVpl {
@@ -172,6 +175,23 @@ struct SlcVpl {
     vec4 centerExtent;
     vec4 axisB;
 };
+
+// One VPL as the buffers store it, std430: 4 × uvec4 = 64 bytes; 2^20 sites of one kind = 64 MiB.
+//   positionId   xyz = x_v (float bits)   w = slcVplId(site, kind), | SLC_VPL_LIVE while live
+//   directions   xy = n, zw = ω_i: float32 octahedral coordinates (slcOctEncode)
+//   fluxRange    xyz = Φ (float bits)     w = r or R (float bits; 0 until the range pass sets it)
+//   alphaColor   x = α (glossy; 1 for diffuse)   yzw = F0 (glossy) or ρ (diffuse), float bits
+// Only the unit vectors are encoded (to ~1e-7 rad); Φ keeps float32's range, so neither a 1e30 W light
+// nor a tiny flux changes on the way. ξ is not stored: slcUnpackVpl draws it again from (seed, id), and
+// derives the bound from the decoded values, so the range pass, every method and the CPU tests evaluate
+// the same VPL and make the same roulette decisions.
+struct SlcPackedVpl {
+    uvec4 positionId;
+    uvec4 directions;
+    uvec4 fluxRange;
+    uvec4 alphaColor;
+};
+const uint SLC_VPL_LIVE = 0x80000000u;
 
 // Where one interleave class's VPLs live: slots [first, first + slots) of each kind's section; after the
 // range pass the live ones are compacted to [first, first + live).
@@ -209,7 +229,7 @@ struct SlcFrameUniforms {
     uint vplSeed;             // sites' jitter
     uint siteCount;           // N
     uint classCount;          // K²
-    uint glossyBase;          // first glossy VPL in both VPL buffers; 0 when no glossy VPLs are generated
+    uint glossyGenerated;     // 1 when glossy VPLs are generated (the glossy VPL buffers exist)
     uint shadeDiffuse;        // 1 when the frame shades diffuse VPLs
     uint shadeGlossy;         // 1 when it shades glossy VPLs
     int rsmWidth;             // FrameInputs::rsmSize: the rectangle of texels the sites stratify
@@ -222,7 +242,7 @@ struct SlcFrameUniforms {
 };
 
 // Where the coarse mask of (class k, coarse tile c, kind) starts in the coarse-mask buffer: bit i of it is
-// the class's i-th VPL of that kind (vpls[kind base + first + i]).
+// the class's i-th VPL of that kind (that kind's VPL first + i).
 SLC_FN uint slcCoarseMaskOffset(uint k, uint coarse, uint coarseTiles, uint kind, uint maskWords) {
     return ((k * coarseTiles + coarse) * 2u + kind) * maskWords;
 }
@@ -386,29 +406,97 @@ SLC_FN SlcSphere slcDiffuseSphere(vec3 position, vec3 n, float bigR) {
     return s;
 }
 
-// Fills ξ, the range and the bound of a VPL whose position, normal, ω_i, Φ, ρ, F0, α and kind are set.
-SLC_FN SlcVpl slcAssignRange(SlcVpl v, float delta, float xi) {
+// Fills the bound of a VPL from its position, normal, ω_i, α and range.
+SLC_FN SlcVpl slcWithBound(SlcVpl v) {
     vec3 x = vec3(v.positionKind);
     vec3 n = vec3(v.normalSite);
-    vec3 wi = vec3(v.wiXi);
-    vec3 flux = vec3(v.fluxRange);
-    float alpha = v.albedoAlpha.w;
-    v.wiXi.w = xi;
-    float range = 0.0f;
+    float range = v.fluxRange.w;
     if (uint(v.positionKind.w) == SLC_KIND_GLOSSY) {
-        range = slcGlossyRange(flux, vec3(v.f0), dot(n, wi), alpha, delta, xi);
-        SlcSpheroid e = slcGlossySpheroid(x, n, wi, alpha, range);
+        SlcSpheroid e = slcGlossySpheroid(x, n, vec3(v.wiXi), v.albedoAlpha.w, range);
         v.centerExtent = vec4(e.center, e.a);
         v.axisB = vec4(e.axis, e.b);
     } else {
-        range = slcDiffuseRange(flux, vec3(v.albedoAlpha), delta, xi);
         SlcSphere s = slcDiffuseSphere(x, n, range);
         v.centerExtent = vec4(s.center, s.radius);
         v.axisB = vec4(n, 0.0f);
     }
+    return v;
+}
+
+// Fills ξ, the range and the bound of a VPL whose position, normal, ω_i, Φ, ρ, F0, α and kind are set.
+SLC_FN SlcVpl slcAssignRange(SlcVpl v, float delta, float xi) {
+    vec3 n = vec3(v.normalSite);
+    vec3 flux = vec3(v.fluxRange);
+    v.wiXi.w = xi;
+    float range = uint(v.positionKind.w) == SLC_KIND_GLOSSY
+                      ? slcGlossyRange(flux, vec3(v.f0), dot(n, vec3(v.wiXi)), v.albedoAlpha.w, delta, xi)
+                      : slcDiffuseRange(flux, vec3(v.albedoAlpha), delta, xi);
     v.fluxRange.w = range;
     v.f0.w = range > 0.0f ? 1.0f : 0.0f;
-    return v;
+    return slcWithBound(v);
+}
+
+// ---- the stored record (SlcPackedVpl) ----
+// Octahedral coordinates of a unit vector (|p.x| + |p.y| ≤ 1), kept as two float32, and back: the
+// round trip moves a vector by ~1e-7 rad, and every pass decodes the same bits to the same vector.
+SLC_FN vec2 slcOctEncode(vec3 n) {
+    float s = max(abs(n.x) + abs(n.y) + abs(n.z), 1.0e-30f);
+    vec2 p = vec2(n.x, n.y) / s;
+    if (n.z >= 0.0f) return p;
+    return vec2((1.0f - abs(p.y)) * (p.x >= 0.0f ? 1.0f : -1.0f), (1.0f - abs(p.x)) * (p.y >= 0.0f ? 1.0f : -1.0f));
+}
+SLC_FN vec3 slcOctDecode(vec2 p) {
+    precise vec3 v = vec3(p.x, p.y, 1.0f - abs(p.x) - abs(p.y));
+    precise float t = max(-v.z, 0.0f);
+    v.x += v.x >= 0.0f ? -t : t;
+    v.y += v.y >= 0.0f ? -t : t;
+    return normalize(v);
+}
+SLC_FN vec3 slcBitsToVec3(uint x, uint y, uint z) { return vec3(uintBitsToFloat(x), uintBitsToFloat(y), uintBitsToFloat(z)); }
+
+// The record of a VPL whose position, normal, ω_i, Φ, range, α and its kind's colour (ρ or F0) and site
+// are set (the generator's raw VPLs: range 0); live sets SLC_VPL_LIVE.
+SLC_FN SlcPackedVpl slcPackVpl(SlcVpl v, bool live) {
+    uint kind = uint(v.positionKind.w);
+    bool glossy = kind == SLC_KIND_GLOSSY;
+    vec2 n = slcOctEncode(vec3(v.normalSite));
+    vec2 wi = slcOctEncode(vec3(v.wiXi));
+    vec3 colour = glossy ? vec3(v.f0) : vec3(v.albedoAlpha);
+    SlcPackedVpl p;
+    p.positionId = uvec4(floatBitsToUint(v.positionKind.x), floatBitsToUint(v.positionKind.y),
+                         floatBitsToUint(v.positionKind.z), slcVplId(uint(v.normalSite.w), kind) | (live ? SLC_VPL_LIVE : 0u));
+    p.directions = uvec4(floatBitsToUint(n.x), floatBitsToUint(n.y), floatBitsToUint(wi.x), floatBitsToUint(wi.y));
+    p.fluxRange = uvec4(floatBitsToUint(v.fluxRange.x), floatBitsToUint(v.fluxRange.y), floatBitsToUint(v.fluxRange.z),
+                        floatBitsToUint(v.fluxRange.w));
+    p.alphaColor = uvec4(floatBitsToUint(glossy ? v.albedoAlpha.w : 1.0f), floatBitsToUint(colour.x),
+                         floatBitsToUint(colour.y), floatBitsToUint(colour.z));
+    return p;
+}
+SLC_FN bool slcPackedLive(SlcPackedVpl p) { return (p.positionId.w & SLC_VPL_LIVE) != 0u; }
+SLC_FN uint slcPackedKind(SlcPackedVpl p) { return p.positionId.w & 1u; }
+SLC_FN uint slcPackedSite(SlcPackedVpl p) { return (p.positionId.w & ~SLC_VPL_LIVE) >> 1u; }
+
+// The VPL a record stores, with ξ = slcVplXi(seed, id) and the bound of its decoded values.
+SLC_FN SlcVpl slcUnpackVpl(SlcPackedVpl p, uint seed) {
+    uint id = p.positionId.w & ~SLC_VPL_LIVE;
+    bool glossy = (id & 1u) == SLC_KIND_GLOSSY;
+    vec3 n = slcOctDecode(vec2(uintBitsToFloat(p.directions.x), uintBitsToFloat(p.directions.y)));
+    vec3 wi = slcOctDecode(vec2(uintBitsToFloat(p.directions.z), uintBitsToFloat(p.directions.w)));
+    vec3 colour = slcBitsToVec3(p.alphaColor.y, p.alphaColor.z, p.alphaColor.w);
+    float live = slcPackedLive(p) ? 1.0f : 0.0f;
+    SlcVpl v;
+    v.positionKind = vec4(slcBitsToVec3(p.positionId.x, p.positionId.y, p.positionId.z), float(id & 1u));
+    v.normalSite = vec4(n, float(id >> 1u));
+    v.wiXi = vec4(wi, slcVplXi(seed, id));
+    v.fluxRange = vec4(slcBitsToVec3(p.fluxRange.x, p.fluxRange.y, p.fluxRange.z), uintBitsToFloat(p.fluxRange.w));
+    v.albedoAlpha = glossy ? vec4(0.0f, 0.0f, 0.0f, uintBitsToFloat(p.alphaColor.x)) : vec4(colour, 1.0f);
+    v.f0 = glossy ? vec4(colour, live) : vec4(0.0f, 0.0f, 0.0f, live);
+    return slcWithBound(v);
+}
+// The record with the range the range pass drew (every other word as the generator wrote it).
+SLC_FN SlcPackedVpl slcPackedWithRange(SlcPackedVpl p, float range) {
+    p.fluxRange.w = floatBitsToUint(range);
+    return p;
 }
 
 // ---- bounds at a receiver ----

@@ -32,10 +32,10 @@ void main() {
         int slice = slcDepthSlice(d, slcFrame.clusterSliceNear, slcFrame.clusterSliceScale, slcFrame.clusterSlices);
         uint cluster = slcClusterId(k, t, slcFrame.tileGrid, slice, slcFrame.clusterSlices);
         SlcClassRange range = classRanges[k];
-        uint base = (kind == SLC_KIND_GLOSSY ? slcFrame.glossyBase : 0u) + range.first + chunkStart;
+        uint base = range.first + chunkStart;
         uint first = clusterOffsets[cluster], count = clusterCounts[cluster];
         for (uint j = 0u; j < count; ++j) {
-            SlcEvaluation e = slcEvaluateVpl(vpls[base + clusterLists[first + j]], surface.position, surface.normal,
+            SlcEvaluation e = slcEvaluateVpl(slcLoadVpl(kind, base + clusterLists[first + j]), surface.position, surface.normal,
                                              slcFrame.delta, true, SLC_PIXEL_TESTS != 0);
             sum += e.irradiance;
             evaluated += e.evaluated ? 1u : 0u;

@@ -30,13 +30,13 @@ void main() {
     bool cullable = slcExtentBounded(e);
     SlcRegion pyramid = slcMakeRegionFromSlopes(e.lo, e.hi, 1.0, 1.0);
     SlcClassRange range = classRanges[k];
-    uint base = (kind == SLC_KIND_GLOSSY ? slcFrame.glossyBase : 0u) + range.first;
+    uint base = range.first;
     uint live = kind == SLC_KIND_GLOSSY ? range.liveGlossy : range.liveDiffuse;
     uint mask = slcCoarseMaskOffset(uint(k), coarse, uint(coarseGrid.x * coarseGrid.y), kind, slcFrame.coarseMaskWords);
     for (uint word = 0u; word * 32u < live; ++word) {
         uint bits = 0u;
         for (uint i = word * 32u; i < min(live, word * 32u + 32u) && e.used; ++i)
-            if (!cullable || slcVplInPyramid(vpls[base + i], slcFrame.view, SLC_BOUND, pyramid)) bits |= 1u << (i % 32u);
+            if (!cullable || slcVplInPyramid(slcLoadVpl(kind, base + i), slcFrame.view, SLC_BOUND, pyramid)) bits |= 1u << (i % 32u);
         coarseMasks[mask + word] = bits;
     }
 }

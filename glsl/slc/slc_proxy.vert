@@ -13,7 +13,7 @@
 layout(location = SLC_LOCATION_PROXY_POSITION) in vec4 inPosition;
 
 uniform mat4 classProj;    // projection with the class's sub-pixel offset onto its sub-image (or cluster grid)
-uniform uint vplBase;      // first VPL of this draw in the VPL buffer
+uniform uint vplBase;      // first VPL of this draw in its kind's VPL buffer
 uniform int bound;         // SLC_BOUND_*
 uniform uint classIndex;   // the class drawn: instances at or beyond its live count collapse to nothing
 uniform uint kind;
@@ -40,7 +40,7 @@ void main() {
         collapse();
         return;
     }
-    SlcVpl v = vpls[vplBase + uint(gl_InstanceID)];
+    SlcVpl v = slcLoadVpl(kind, vplBase + uint(gl_InstanceID));
 #if SLC_SCREEN_QUAD
     // Either the proxy or the quad of each VPL: the same decision at every vertex of the instance.
     screenQuad = slcProxyNeedsScreenQuad(v, bound, slcFrame.view, classProj, proxyRadius) ? 1u : 0u;

@@ -25,10 +25,10 @@ void main() {
         SlcClassRange range = classRanges[slcPixelClass(pixel, slcFrame.interleave)];
         for (uint kind = 0u; kind < 2u; ++kind) {
             if ((kind == SLC_KIND_DIFFUSE ? slcFrame.shadeDiffuse : slcFrame.shadeGlossy) == 0u) continue;
-            uint base = (kind == SLC_KIND_GLOSSY ? slcFrame.glossyBase : 0u) + range.first;
+            uint base = range.first;
             uint live = kind == SLC_KIND_GLOSSY ? range.liveGlossy : range.liveDiffuse;
             for (uint i = 0u; i < live; ++i) {
-                SlcEvaluation e = slcEvaluateVpl(vpls[base + i], surface.position, surface.normal, slcFrame.delta,
+                SlcEvaluation e = slcEvaluateVpl(slcLoadVpl(kind, base + i), surface.position, surface.normal, slcFrame.delta,
                                                  SLC_ROULETTE != 0, SLC_PIXEL_TESTS != 0);
                 sum += e.irradiance;
                 evaluated[kind] += e.evaluated ? 1u : 0u;

@@ -27,7 +27,7 @@ void main() {
     if (any(greaterThanEqual(pixel, slcSize))) discard;
     SlcSurface surface = slcDecodeSurface(pixel);
     if (!surface.valid) discard;
-    SlcVpl v = vpls[vplBase + vplIndex];
+    SlcVpl v = slcLoadVpl(kind, vplBase + vplIndex);
     if (screenQuad != 0u) {
         // A proxy too large on screen to rasterize exactly: the receiver is tested against the bound itself.
         if (!slcInsideBound(v, bound, surface.position)) discard;

@@ -56,7 +56,7 @@ void main() {
 #endif
 
     SlcClassRange range = classRanges[k];
-    uint base = (kind == SLC_KIND_GLOSSY ? slcFrame.glossyBase : 0u) + range.first;
+    uint base = range.first;
     uint live = kind == SLC_KIND_GLOSSY ? range.liveGlossy : range.liveDiffuse;
     bool coarse = slcFrame.coarseTile > 0;
     int coarseSide = max(slcFrame.coarseTile, 1);
@@ -76,7 +76,7 @@ void main() {
         while (candidates != 0u) {
             int bit = findLSB(candidates);
             candidates &= candidates - 1u;
-            SlcVpl v = vpls[base + first + uint(bit)];
+            SlcVpl v = slcLoadVpl(kind, base + first + uint(bit));
             // The VPL's tangent plane in view space: a region wholly behind it receives nothing.
             vec3 xv = vec3(slcFrame.view * vec4(vec3(v.positionKind), 1.0));
             vec3 nv = mat3(slcFrame.view) * vec3(v.normalSite);

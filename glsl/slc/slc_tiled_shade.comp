@@ -40,7 +40,7 @@ void main() {
     list = depth < halfZ ? 0 : 1;
 #endif
     SlcClassRange range = classRanges[t.k];
-    uint base = (kind == SLC_KIND_GLOSSY ? slcFrame.glossyBase : 0u) + range.first;
+    uint base = range.first;
     vec3 sum = imageLoad(outIrradiance, pixel).rgb;
     uint positives = 0u, evaluated = 0u, passed = 0u;
     for (uint i = 0u; i < slcTileSummaryWords(windowWords); ++i) {
@@ -52,7 +52,7 @@ void main() {
         while (bits != 0u) {
             int bit = findLSB(bits);
             bits &= bits - 1u;
-            SlcEvaluation e = slcEvaluateVpl(vpls[base + (windowFirst + w) * 32u + uint(bit)], surface.position,
+            SlcEvaluation e = slcEvaluateVpl(slcLoadVpl(kind, base + (windowFirst + w) * 32u + uint(bit)), surface.position,
                                              surface.normal, slcFrame.delta, true, SLC_PIXEL_TESTS != 0);
             sum += e.irradiance;
             positives += 1u;

@@ -1,7 +1,7 @@
 // VPL generation: one invocation per VPL slot. Slot s belongs to interleave class k and samples RSM site
 // slotSites[s] (a fixed shuffle keyed on the VPL seed); the site is one stratum of a gridX × gridY grid over
-// the RSM, jittered by hash(vplSeed, site). It writes a diffuse VPL to rawVpls[s] and, when the scene has
-// glossy surfaces, a glossy VPL to rawVpls[glossyBase + s]; zero-flux VPLs are marked dead (f0.w = 0).
+// the RSM, jittered by hash(vplSeed, site). It writes a diffuse VPL to rawDiffuseVpls[s] and, when the scene
+// has glossy surfaces, a glossy VPL to rawGlossyVpls[s]; zero-flux VPLs are written without SLC_VPL_LIVE.
 #include "common/slc_shared.glsl"
 #include "slc/slc_buffers.glsl"
 #include "slc/slc_rsm.glsl"
@@ -15,21 +15,8 @@ uint classOfSlot(uint slot) {
     return slot < big ? slot / (q + 1u) : rem + (slot - big) / q;
 }
 
-SlcVpl deadVpl() {
-    SlcVpl v;
-    v.positionKind = vec4(0.0);
-    v.normalSite = vec4(0.0, 0.0, 1.0, 0.0);
-    v.wiXi = vec4(0.0, 0.0, 1.0, 1.0);
-    v.fluxRange = vec4(0.0);
-    v.albedoAlpha = vec4(0.0, 0.0, 0.0, 1.0);
-    v.f0 = vec4(0.0);
-    v.centerExtent = vec4(0.0);
-    v.axisB = vec4(0.0);
-    return v;
-}
-
 void main() {
-    uint siteCount = slcFrame.siteCount, vplSeed = slcFrame.vplSeed, glossyBase = slcFrame.glossyBase;
+    uint siteCount = slcFrame.siteCount, vplSeed = slcFrame.vplSeed;
     ivec2 siteGrid = slcFrame.siteGrid;
     uint slot = gl_GlobalInvocationID.x;
     if (slot >= siteCount) return;
@@ -59,21 +46,16 @@ void main() {
     vec3 f0 = mix(vec3(min(0.04 * t.specular, 1.0)), base, metallic);
     bool surface = t.surface && dot(n, wi) > 0.0;
 
-    SlcVpl v = deadVpl();
+    SlcVpl v;
     v.positionKind = vec4(t.position, float(SLC_KIND_DIFFUSE));
     v.normalSite = vec4(n, float(site));
     v.wiXi = vec4(wi, 1.0);
     v.fluxRange = vec4(flux, 0.0);
     v.albedoAlpha = vec4(albedo, slcClampAlpha(t.roughness));
     v.f0 = vec4(f0, 0.0);
-
-    SlcVpl diffuse = v;
-    diffuse.f0.w = (surface && slcMax3(flux * albedo) > 0.0) ? 1.0 : 0.0;
-    rawVpls[slot] = diffuse;
-    if (glossyBase != 0u) {
-        SlcVpl glossy = v;
-        glossy.positionKind.w = float(SLC_KIND_GLOSSY);
-        glossy.f0.w = (surface && slcMax3(flux * f0) > 0.0) ? 1.0 : 0.0;
-        rawVpls[glossyBase + slot] = glossy;
+    rawDiffuseVpls[slot] = slcPackVpl(v, surface && slcMax3(flux * albedo) > 0.0);
+    if (slcFrame.glossyGenerated != 0u) {
+        v.positionKind.w = float(SLC_KIND_GLOSSY);
+        rawGlossyVpls[slot] = slcPackVpl(v, surface && slcMax3(flux * f0) > 0.0);
     }
 }

@@ -1,7 +1,8 @@
 // Range pass: one work group per (interleave class, VPL kind). It walks the class's slots in order, in
 // chunks of SLC_RANGE_GROUP, compacts the live VPLs with a work-group prefix sum (stable, so the VPL order
-// and every sum over it are deterministic), draws ξ = hash(seed, VPL id) and stores the random range and
-// the bounding volume. Shared memory: SLC_RANGE_GROUP uints (1 KiB).
+// and every sum over it are deterministic), and stores each with the random range of its decoded values
+// and ξ = hash(seed, VPL id) (the bound is derived from them where a record is decoded). Shared memory:
+// SLC_RANGE_GROUP uints (1 KiB).
 #include "common/slc_shared.glsl"
 #include "slc/slc_buffers.glsl"
 
@@ -13,7 +14,6 @@ shared uint chunkBase;
 void main() {
     uint k = gl_WorkGroupID.x;
     uint kind = gl_WorkGroupID.y;
-    uint section = kind == SLC_KIND_GLOSSY ? slcFrame.glossyBase : 0u;
     SlcClassRange range = classRanges[k];
     uint lane = gl_LocalInvocationID.x;
     if (lane == 0u) chunkBase = 0u;
@@ -21,11 +21,14 @@ void main() {
     for (uint start = 0u; start < range.slots; start += uint(SLC_RANGE_GROUP)) {
         uint slot = range.first + start + lane;
         bool inside = start + lane < range.slots;
-        SlcVpl v;
+        SlcPackedVpl p;
         bool live = false;
         if (inside) {
-            v = rawVpls[section + slot];
-            live = v.f0.w > 0.0;
+            if (kind == SLC_KIND_GLOSSY)
+                p = rawGlossyVpls[slot];
+            else
+                p = rawDiffuseVpls[slot];
+            live = slcPackedLive(p);
         }
         // Inclusive Hillis–Steele scan of the live flags.
         scan[lane] = live ? 1u : 0u;
@@ -37,9 +40,14 @@ void main() {
             barrier();
         }
         if (live) {
-            uint site = uint(v.normalSite.w);
-            float xi = slcVplXi(slcFrame.seed, slcVplId(site, kind));
-            vpls[section + range.first + chunkBase + scan[lane] - 1u] = slcAssignRange(v, slcFrame.delta, xi);
+            // The range of the decoded VPL (what every pass evaluates), with its ξ.
+            SlcVpl v = slcUnpackVpl(p, slcFrame.seed);
+            SlcPackedVpl ranged = slcPackedWithRange(p, slcAssignRange(v, slcFrame.delta, v.wiXi.w).fluxRange.w);
+            uint at = range.first + chunkBase + scan[lane] - 1u;
+            if (kind == SLC_KIND_GLOSSY)
+                glossyVpls[at] = ranged;
+            else
+                diffuseVpls[at] = ranged;
         }
         barrier();
         if (lane == 0u) chunkBase += scan[SLC_RANGE_GROUP - 1];

@@ -111,7 +111,7 @@ shared::SlcFrameUniforms frameUniforms(const Settings& s, const FrameInputs& in,
     u.vplSeed = s.vplSeed;
     u.siteCount = std::uint32_t(s.vplSites);
     u.classCount = std::uint32_t(s.interleave * s.interleave);
-    u.glossyBase = vpls.glossyBase();
+    u.glossyGenerated = vpls.glossyGenerated() ? 1u : 0u;
     u.shadeDiffuse = includesDiffuse(s.kinds) ? 1u : 0u;
     u.shadeGlossy = vpls.glossyGenerated() && includesGlossy(s.kinds) ? 1u : 0u;
     const CoarseTiles coarse = coarseTiles(s, u.tileGrid, vpls.maxClassSlots());
@@ -286,7 +286,7 @@ public:
         return out;
     }
 
-    std::vector<Vpl> dumpVpls() override { return mFrameRendered ? mVpls.downloadLiveVpls() : std::vector<Vpl>{}; }
+    std::vector<Vpl> dumpVpls() override { return mFrameRendered ? mVpls.downloadLiveVpls(mSettings.seed) : std::vector<Vpl>{}; }
 
     std::vector<std::uint32_t> pixelCounters() override {
         if (!mFrameRendered || !mSettings.counters) return {};

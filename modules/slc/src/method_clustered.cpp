@@ -201,7 +201,7 @@ private:
             shader.inverseClassProj.set(glm::inverse(proj));
             shader.proxy.classIndex.set(GLuint(c));
             shader.entryBase.set(GLuint(std::size_t(c) * chunk * tiles));
-            shader.proxy.vplBase.set((kind == shared::SLC_KIND_GLOSSY ? frame.vpls.glossyBase() : 0u) + slots.first + start);
+            shader.proxy.vplBase.set(slots.first + start);
             frame.proxy.draw(GLsizei(std::min(chunk, slots.count - start)), ProxyMesh::Quad::Without);
         }
         if (!emulate) glDisable(mEnv.hardwareConservative);

@@ -80,8 +80,7 @@ public:
                 for (std::uint32_t kind = 0; kind < 2; ++kind) {
                     if (!frame.shadesKind(kind)) continue;
                     shader.proxy.kind.set(kind);
-                    shader.proxy.vplBase.set((kind == shared::SLC_KIND_GLOSSY ? frame.vpls.glossyBase() : 0u) +
-                                       ranges[std::size_t(c)].first);
+                    shader.proxy.vplBase.set(ranges[std::size_t(c)].first);
                     frame.proxy.draw(GLsizei(ranges[std::size_t(c)].count), ProxyMesh::Quad::With);
                 }
             }

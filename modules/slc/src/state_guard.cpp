@@ -6,7 +6,7 @@ namespace slc::detail {
 
 namespace {
 constexpr GLuint kUnits = GLuint(shared::SLC_UNIT_PASS_INPUT) + 1;       // units 0 .. SLC_UNIT_PASS_INPUT
-constexpr GLuint kStorage = GLuint(shared::SLC_BINDING_CLUSTER_LISTS) + 1;  // bindings 0 .. the last one used
+constexpr GLuint kStorage = GLuint(shared::SLC_STORAGE_BINDINGS);
 
 GLboolean enabled(GLenum cap) { return glIsEnabled(cap); }
 void set(GLenum cap, GLboolean on) { on ? glEnable(cap) : glDisable(cap); }

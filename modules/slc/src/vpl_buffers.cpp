@@ -18,16 +18,19 @@ bool VplBuffers::ensure(const Settings& s, bool glossyGenerated, glm::ivec2 fram
         mVplSeed = s.vplSeed;
         mInterleave = s.interleave;
     }
-    const std::size_t sections = glossyGenerated ? 2 : 1;
-    const std::size_t vplBytes = std::size_t(mSites) * sections * sizeof(shared::SlcVpl);
-    gl::checkStorageBlock(vplBytes, "the VPL buffer (" + std::to_string(mSites) + " sites × " + std::to_string(sections) +
-                                        " kinds × " + std::to_string(sizeof(shared::SlcVpl)) + " B)",
+    const std::size_t vplBytes = std::size_t(mSites) * sizeof(shared::SlcPackedVpl);
+    gl::checkStorageBlock(vplBytes, "one kind's VPL buffer (" + std::to_string(mSites) + " sites × " +
+                                        std::to_string(sizeof(shared::SlcPackedVpl)) + " B)",
                           "use fewer VPL sites");
-    if (mVpls.size() != vplBytes) {
-        mRawVpls = gl::Buffer(label + "/generated VPLs", vplBytes);
-        mVpls = gl::Buffer(label + "/VPLs", vplBytes);
+    mGlossyGenerated = glossyGenerated;
+    for (std::uint32_t kind : {shared::SLC_KIND_DIFFUSE, shared::SLC_KIND_GLOSSY}) {
+        const bool used = kind == shared::SLC_KIND_DIFFUSE || glossyGenerated;
+        const std::size_t bytes = used ? vplBytes : 0;
+        if (mVpls[kind].size() == bytes) continue;
+        const std::string name = kind == shared::SLC_KIND_GLOSSY ? "glossy" : "diffuse";
+        mRawVpls[kind] = used ? gl::Buffer(label + "/generated " + name + " VPLs", bytes) : gl::Buffer();
+        mVpls[kind] = used ? gl::Buffer(label + "/" + name + " VPLs", bytes) : gl::Buffer();
     }
-    mGlossyBase = glossyGenerated ? std::uint32_t(mSites) : 0u;
     if (s.counters) {
         const std::size_t bytes = std::size_t(frameSize.x) * std::size_t(frameSize.y) *
                                   shared::SLC_COUNTERS_PER_PIXEL * sizeof(std::uint32_t);
@@ -40,12 +43,18 @@ bool VplBuffers::ensure(const Settings& s, bool glossyGenerated, glm::ivec2 fram
 }
 
 void VplBuffers::bind() const {
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_VPLS, mVpls.id());
+    // Programs declare every block whether they use it or not; any buffer satisfies an unused binding
+    // (the diffuse VPLs stand in for the glossy ones and for absent counters).
+    const GLuint diffuse = mVpls[shared::SLC_KIND_DIFFUSE].id(), rawDiffuse = mRawVpls[shared::SLC_KIND_DIFFUSE].id();
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_DIFFUSE_VPLS, diffuse);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_GLOSSY_VPLS,
+                     mGlossyGenerated ? mVpls[shared::SLC_KIND_GLOSSY].id() : diffuse);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_RAW_DIFFUSE_VPLS, rawDiffuse);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_RAW_GLOSSY_VPLS,
+                     mGlossyGenerated ? mRawVpls[shared::SLC_KIND_GLOSSY].id() : rawDiffuse);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_CLASS_RANGES, mClassRanges.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_SLOT_SITES, mSlotSites.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_RAW_VPLS, mRawVpls.id());
-    // Programs without counters still declare the block; any buffer satisfies the binding.
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_COUNTERS, hasCounters() ? mCounters.id() : mVpls.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_COUNTERS, hasCounters() ? mCounters.id() : diffuse);
 }
 
 void VplBuffers::resetClassRanges() {
@@ -60,21 +69,22 @@ std::uint32_t VplBuffers::maxClassSlots() const {
 std::vector<shared::SlcClassRange> VplBuffers::downloadClassRanges() const {
     return mClassRanges.downloadAs<shared::SlcClassRange>();
 }
-std::vector<shared::SlcVpl> VplBuffers::downloadVpls() const { return mVpls.downloadAs<shared::SlcVpl>(); }
+std::vector<shared::SlcPackedVpl> VplBuffers::downloadVpls(std::uint32_t kind) const {
+    return mVpls[kind].downloadAs<shared::SlcPackedVpl>();
+}
 std::vector<std::uint32_t> VplBuffers::downloadCounters() const { return mCounters.downloadAs<std::uint32_t>(); }
 
-std::vector<Vpl> VplBuffers::downloadLiveVpls() const {
+std::vector<Vpl> VplBuffers::downloadLiveVpls(std::uint32_t seed) const {
     std::vector<Vpl> out;
     const auto ranges = downloadClassRanges();
-    const auto records = downloadVpls();
-    for (std::uint32_t kind = 0; kind < 2; ++kind) {
+    for (std::uint32_t kind : {shared::SLC_KIND_DIFFUSE, shared::SLC_KIND_GLOSSY}) {
         const bool glossy = kind == shared::SLC_KIND_GLOSSY;
         if (glossy && !glossyGenerated()) continue;
-        const std::size_t section = glossy ? std::size_t(mGlossyBase) : 0;
+        const auto records = downloadVpls(kind);
         for (std::size_t k = 0; k < ranges.size(); ++k) {
             const std::uint32_t live = glossy ? ranges[k].liveGlossy : ranges[k].liveDiffuse;
             for (std::uint32_t i = 0; i < live; ++i) {
-                const shared::SlcVpl& r = records[section + ranges[k].first + i];
+                const shared::SlcVpl r = shared::slcUnpackVpl(records[ranges[k].first + i], seed);
                 Vpl v;
                 v.glossy = glossy;
                 v.site = std::uint32_t(r.normalSite.w);

@@ -1,17 +1,18 @@
 // The VPL storage every technique reads: allocated by the context, filled by VplGenerator.
 //
-//   slotSites    uint[N]            slot → RSM site (fixed shuffle keyed on vplSeed)    SLC_BINDING_SLOT_SITES
-//   classRanges  SlcClassRange[K²]  class k: slots [first, first + slots); live counts  SLC_BINDING_CLASS_RANGES
-//                                   after the range pass
-//   rawVpls      SlcVpl[N | 2N]     generated VPLs in slot order: diffuse at [0, N),    SLC_BINDING_RAW_VPLS
-//                                   glossy at [N, 2N) (glossyBase = N)
-//   vpls         SlcVpl[N | 2N]     the same sections, each class's live VPLs           SLC_BINDING_VPLS
-//                                   compacted to its front
-//   counters     uint[5·W·H]        per-pixel counters, allocated only when asked for    SLC_BINDING_COUNTERS
+//   slotSites     uint[N]               slot → RSM site (fixed shuffle keyed on vplSeed)  SLC_BINDING_SLOT_SITES
+//   classRanges   SlcClassRange[K²]     class k: slots [first, first + slots); live       SLC_BINDING_CLASS_RANGES
+//                                       counts after the range pass
+//   rawVpls[kind] SlcPackedVpl[N]       generated VPLs of one kind in slot order          SLC_BINDING_RAW_*_VPLS
+//   vpls[kind]    SlcPackedVpl[N]       the same, each class's live VPLs compacted to     SLC_BINDING_*_VPLS
+//                                       its front, with their ranges
+//   counters      uint[5·W·H]           per-pixel counters, allocated only when asked for SLC_BINDING_COUNTERS
 //
-// With N = 65,536 sites and glossy surfaces: 2 × 16 MiB of VPLs + 256 KiB of slot sites. Limit: the VPL
-// buffer must fit the driver's largest storage block (GL_MAX_SHADER_STORAGE_BLOCK_SIZE); ensure() throws,
-// naming both sizes, when it does not.
+// Memory per site: 4 B of slot site + 2 × 64 B per kind (raw and compacted), 260 B with glossy surfaces:
+// 65,536 sites take 16.3 MiB, 2^20 sites 260 MiB. Limit: one kind's VPL buffer must fit the driver's largest
+// storage block (GL_MAX_SHADER_STORAGE_BLOCK_SIZE; 128 MiB = 2^21 sites on llvmpipe); ensure() throws,
+// naming both sizes, when it does not. The glossy buffers exist only when glossy VPLs are generated (a
+// placeholder is bound there otherwise).
 #pragma once
 
 #include <glkit/gl.h>
@@ -35,25 +36,28 @@ public:
     void clearCounters() { mCounters.clearToZero(); }
 
     int sites() const { return mSites; }
-    std::uint32_t glossyBase() const { return mGlossyBase; }
-    bool glossyGenerated() const { return mGlossyBase != 0u; }
+    bool glossyGenerated() const { return mGlossyGenerated; }
     // The most slots any class has: ceil(sites / K²).
     std::uint32_t maxClassSlots() const;
     const std::vector<ClassSlots>& slots() const { return mSlots; }
 
     std::vector<shared::SlcClassRange> downloadClassRanges() const;
-    std::vector<shared::SlcVpl> downloadVpls() const;
+    // One kind's compacted records (the whole buffer, live or not).
+    std::vector<shared::SlcPackedVpl> downloadVpls(std::uint32_t kind) const;
     bool hasCounters() const { return mCounters.size() > 0; }
     std::vector<std::uint32_t> downloadCounters() const;
-    // The live VPLs of both kinds as the public Vpl records (class by class, in buffer order).
-    std::vector<Vpl> downloadLiveVpls() const;
+    // The live VPLs of both kinds as the public Vpl records (class by class, in buffer order), decoded
+    // with ξ of `seed` (Settings::seed of the frame that drew the ranges).
+    std::vector<Vpl> downloadLiveVpls(std::uint32_t seed) const;
 
 private:
     int mSites = -1, mInterleave = -1;
-    std::uint32_t mVplSeed = 0, mGlossyBase = 0;
+    std::uint32_t mVplSeed = 0;
+    bool mGlossyGenerated = false;
     std::vector<ClassSlots> mSlots;
     std::vector<shared::SlcClassRange> mClassRangeTemplate;
-    gl::Buffer mSlotSites, mClassRanges, mRawVpls, mVpls, mCounters;
+    gl::Buffer mSlotSites, mClassRanges, mCounters;
+    gl::Buffer mRawVpls[2], mVpls[2];  // by SLC_KIND_*
 };
 
 }  // namespace slc::detail

@@ -1,7 +1,7 @@
 // GL test of the module's state contract: render() gives the host every piece of state back. The host
 // binds non-default state everywhere the module works (framebuffer, viewport, scissor, program, vertex
 // array, enables, cull and blend state, polygon mode, colour mask, textures and mipmapping samplers on
-// units 0–9, image unit 0, storage bindings 0–8, uniform binding 0); a snapshot taken here, independently of
+// units 0–9, image unit 0, every storage binding the driver has, uniform binding 0); a snapshot taken here, independently of
 // the module's own guard, must be equal after every method's frame, and E must be the image of a frame
 // rendered from default state (a host sampler with a mipmap filter used to make the module's textures
 // incomplete: E = 0 without an error).
@@ -19,6 +19,14 @@ namespace {
 using slctest::HandBuiltGLTest;
 using slctest::RsmTexel;
 class HostStateGLTest : public HandBuiltGLTest {};
+
+// Every shader-storage binding point of the driver: the module's guard saves those it uses, and a binding
+// it starts to use without saving shows up here (bindings 9 and 10 once did).
+GLuint storageBindings() {
+    GLint n = 0;
+    glGetIntegerv(GL_MAX_SHADER_STORAGE_BUFFER_BINDINGS, &n);
+    return GLuint(n);
+}
 
 // Everything the contract in slc.h names, read back with plain glGet calls.
 std::vector<GLint64> snapshot() {
@@ -66,7 +74,7 @@ std::vector<GLint64> snapshot() {
         glGetInteger64i_v(size, index, &bytes);
         out.insert(out.end(), {GLint64(name), offset, bytes});
     };
-    for (GLuint i = 0; i <= GLuint(slc::shared::SLC_BINDING_CLUSTER_LISTS); ++i)
+    for (GLuint i = 0; i < storageBindings(); ++i)
         indexed(GL_SHADER_STORAGE_BUFFER_BINDING, GL_SHADER_STORAGE_BUFFER_START, GL_SHADER_STORAGE_BUFFER_SIZE, i);
     indexed(GL_UNIFORM_BUFFER_BINDING, GL_UNIFORM_BUFFER_START, GL_UNIFORM_BUFFER_SIZE, GLuint(slc::shared::SLC_BINDING_FRAME));
     return out;
@@ -129,8 +137,10 @@ TEST_F(HostStateGLTest, EveryMethodGivesTheHostItsStateBack) {
     }
     glActiveTexture(GL_TEXTURE3);
     glBindImageTexture(GLuint(slc::shared::SLC_IMAGE_OUTPUT), hostColor.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA8);
-    for (GLuint i = 0; i <= GLuint(slc::shared::SLC_BINDING_CLUSTER_LISTS); ++i)
-        glBindBufferRange(GL_SHADER_STORAGE_BUFFER, i, hostBuffer.id(), GLintptr(256 * i), 256);
+    ASSERT_GT(storageBindings(), GLuint(slc::shared::SLC_STORAGE_BINDINGS) - 1);
+    slc::gl::Buffer hostStorage("host storage", 256 * std::size_t(storageBindings()));
+    for (GLuint i = 0; i < storageBindings(); ++i)
+        glBindBufferRange(GL_SHADER_STORAGE_BUFFER, i, hostStorage.id(), GLintptr(256 * i), 256);
     glBindBufferRange(GL_UNIFORM_BUFFER, GLuint(slc::shared::SLC_BINDING_FRAME), hostBuffer.id(), 512, 512);
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, hostIndices.id());
     glBindBuffer(GL_UNIFORM_BUFFER, hostIndices.id());

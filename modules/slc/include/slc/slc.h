@@ -222,7 +222,9 @@ struct FrameStats {
     std::string conservative;          // clustered: "hw-nv", "hw-intel" or "gs" (emulation); else empty
 };
 
-// One VPL as the module stores it (for tests and --dump-vpls).
+// One VPL as every pass evaluates it: decoded from its stored 64-byte record (SlcPackedVpl in the shared
+// header), for tests and --dump-vpls. A record keeps its kind's colour only: albedo is a diffuse VPL's ρ
+// (0 for glossy ones), f0 and alpha a glossy VPL's (0 and 1 for diffuse ones).
 struct Vpl {
     bool glossy = false;
     std::uint32_t site = 0;
