@@ -62,7 +62,8 @@ const int SLC_BINDING_COARSE_MASKS = 9;    // uint[]: tiled's coarse-tile bitmas
 const int SLC_BINDING_TILE_DEPTHS = 10;    // uint[SLC_TILE_SLOT_WORDS per slot]: tiled's receiver extents (slcTileSlot)
 const int SLC_BINDING_GLOSSY_VPLS = 11;    // SlcPackedVpl[]: the glossy VPLs, as SLC_BINDING_DIFFUSE_VPLS
 const int SLC_BINDING_RAW_GLOSSY_VPLS = 12; // SlcPackedVpl[]: generated glossy VPLs, as SLC_BINDING_RAW_DIFFUSE_VPLS
-const int SLC_STORAGE_BINDINGS = SLC_BINDING_RAW_GLOSSY_VPLS + 1;  // bindings 0 .. this − 1 (the state guard's)
+const int SLC_BINDING_CULL_BOUNDS = 13;    // SlcCullBound[]: tiled's view-space bounds of one kind's VPLs (per frame)
+const int SLC_STORAGE_BINDINGS = SLC_BINDING_CULL_BOUNDS + 1;  // bindings 0 .. this − 1 (the state guard's)
 // Uniform blocks (std140).
 const int SLC_BINDING_FRAME = 0;           // SlcFrameUniforms: everything constant over one frame
 // Image units.
@@ -142,6 +143,12 @@ SLC_FN uint slcTileSummaryWords(uint windowWords) { return (windowWords + 31u) /
 SLC_FN uint slcTileSummaryWord(int k, int tile, int tiles, int list, int lists, uint i, uint windowWords, uint classes) {
     uint listWords = classes * uint(tiles) * uint(lists) * windowWords;
     return listWords + slcTileListWord(k, tile, tiles, list, lists, i, slcTileSummaryWords(windowWords));
+}
+// After the summaries, each tile's survivors of the tile-level test (one word per list word), which the
+// refining pass tests against the tile's sub-tiles (or halves).
+SLC_FN uint slcTileSurvivorWord(int k, int tile, int tiles, int lists, uint word, uint windowWords, uint classes) {
+    uint listAndSummaryWords = classes * uint(tiles) * uint(lists) * (windowWords + slcTileSummaryWords(windowWords));
+    return listAndSummaryWords + (uint(k) * uint(tiles) + uint(tile)) * windowWords + word;
 }
 
 // Per-pixel counters (only with Settings::counters): SLC_COUNTERS_PER_PIXEL uints at pixel·stride, in this
@@ -600,10 +607,10 @@ SLC_FN float slcViewRoundingSlack(vec3 c, mat4 view) {
     vec3 t = vec3(view[3]);
     return (abs(c.x) + abs(c.y) + abs(c.z) + abs(t.x) + abs(t.y) + abs(t.z)) * (1.0f / 1048576.0f);
 }
-// What the tile tests add to a bound's semi-axes: a receiver x that the bound contains is reconstructed
-// near its pixel's ray and taken into view space with slcViewRoundingSlack(x) each, the bound's centre C
-// with slcViewRoundingSlack(C); |x|₁ ≤ |C|₁ + √3·a, and the a-part (2^-19·a) is far below SLC_BOUND_MARGIN.
-// Without it a sub-tile's edge pixel at 10^4 units falls outside the region by an ulp.
+// What the tile tests grow a bound by (slcGrownSemiAxes): a receiver x that the bound contains is
+// reconstructed near its pixel's ray and taken into view space with slcViewRoundingSlack(x) each, the
+// bound's centre C with slcViewRoundingSlack(C); |x|₁ ≤ |C|₁ + √3·a, and the a-part (2^-19·a) is far below
+// SLC_BOUND_MARGIN. Without it a sub-tile's edge pixel at 10^4 units falls outside the region by an ulp.
 SLC_FN float slcTileTestSlack(vec3 c, mat4 view) { return 4.0f * slcViewRoundingSlack(c, view); }
 
 // ---- tile tests (spec §3): one half of a tile's frustum in view space ----
@@ -615,6 +622,7 @@ struct SlcRegion {
     vec4 corners[8];    // xyz = view-space corner; 0–3 at d0, 4–7 at d1
     vec4 boxMin;        // xyz = AABB of the corners
     vec4 boxMax;
+    vec4 slopes;        // (lo.x, lo.y, hi.x, hi.y): the box of the slopes x/d, y/d of its edge rays
     float d0;
     float d1;
 };
@@ -632,6 +640,10 @@ SLC_FN SlcRegion slcMakeRegionFromRays(vec3 rays[4], float d0, float d1) {
     }
     region.boxMin = vec4(1.0e30f);
     region.boxMax = vec4(-1.0e30f);
+    region.slopes = vec4(min(min(rays[0].x, rays[1].x), min(rays[2].x, rays[3].x)),
+                         min(min(rays[0].y, rays[1].y), min(rays[2].y, rays[3].y)),
+                         max(max(rays[0].x, rays[1].x), max(rays[2].x, rays[3].x)),
+                         max(max(rays[0].y, rays[1].y), max(rays[2].y, rays[3].y)));
     for (int i = 0; i < 8; ++i) {
         vec3 c = rays[i % 4] * (i < 4 ? d0 : d1);
         region.corners[i] = vec4(c, 1.0f);
@@ -678,26 +690,92 @@ SLC_FN uint slcOrderedBits(float f) {
 }
 SLC_FN float slcFromOrderedBits(uint b) { return uintBitsToFloat((b & 0x80000000u) != 0u ? (b & 0x7fffffffu) : ~b); }
 
-// Sphere (view-space centre c, radius r) against a region: side planes, depth slab, then the region's AABB
-// (the box test removes the corner false positives that plane tests leave).
-SLC_FN bool slcSphereInRegion(vec3 c, float r, float slack, SlcRegion region) {
-    float radius = r * (1.0f + SLC_BOUND_MARGIN) + slack;
-    for (int i = 0; i < 4; ++i)
-        if (dot(vec3(region.planes[i]), c) < -radius) return false;
-    float d = -c.z;
-    if (d + radius < region.d0 || d - radius > region.d1) return false;
-    vec3 below = max(vec3(region.boxMin) - c, vec3(0.0f));
-    vec3 above = max(c - vec3(region.boxMax), vec3(0.0f));
-    vec3 gap = below + above;
-    return dot(gap, gap) <= radius * radius;
+// A bound grown to hold every point within `slack` of it (the rounding of taking points into view space):
+// the spheroid (semi-axes a along its axis, b ≤ a across) scaled about its centre by 1 + slack/b, whose
+// support h(ν) ≥ b grows by slack·h/b ≥ slack in every direction. Adding slack to each semi-axis would not
+// do: across a needle's axis at an angle its support grows by only 2·sqrt(ab)/(a + b)·slack (0.28·slack at
+// a = 50b, α = 0.01). Returns (a', b'); a sphere (a = b) grows by slack and stays a sphere.
+SLC_FN vec2 slcGrownSemiAxes(float a, float b, float slack) {
+    if (!(a > b && b > 0.0f)) return vec2(max(a, b) + slack);
+    return vec2(a + a * (slack / b), b + slack);
 }
 
-// Spheroid (view-space centre c, unit axis w, semi-axes a along w and b across) against a region: the
-// support function for the planes, the exact z extent for the depth slab, then the unit-sphere test in the
-// stretched space rotated so that depth planes stay perpendicular to z' (spec §3.2): p' = Q·A·(p − c) with
+// A VPL's bound in view space as the tile tests use it, made once per frame and VPL (slc_tiled_bounds.comp),
+// so that no test transforms or decodes a VPL (std430: 5 × vec4 = 80 bytes):
+//   centreA  xyz = centre C of the tested bound (SLC_BOUND_* mode)  w = a: semi-axis along `axisB`
+//   axisB    xyz = unit axis (glossy spheroid; (0, 0, 1) for spheres)  w = b: semi-axis across; a > b
+//            makes the tests treat it as a spheroid, a = b as a sphere
+//            a and b are inflated by SLC_BOUND_MARGIN, then grown by the tile tests' slack (slcGrownSemiAxes)
+//   slopes   the slope box (lo.x, lo.y, hi.x, hi.y) of the bound's view-space bounding box, x/d and y/d,
+//            widened against rounding; (−SLC_HUGE_SLOPE, SLC_HUGE_SLOPE) where the bound reaches the eye plane
+//   depths   x, y = the bound's view depth range −C.z ∓ R_z; z = the tile tests' slack (the coarse test grows
+//            the bound by it once more); w = the tangent-plane test's slack
+//   tangent  xyz = the VPL's unit normal n_v in view space, w = n_v · x_v (its tangent plane)
+struct SlcCullBound {
+    vec4 centreA;
+    vec4 axisB;
+    vec4 slopes;
+    vec4 depths;
+    vec4 tangent;
+};
+const float SLC_HUGE_SLOPE = 3.0e38f;
+
+SLC_FN SlcCullBound slcMakeCullBound(SlcVpl v, mat4 view, int bound) {
+    bool glossy = uint(v.positionKind.w) == SLC_KIND_GLOSSY;
+    bool centred = glossy && bound == SLC_BOUND_SPHERE;
+    bool stretched = glossy && bound == SLC_BOUND_ELLIPSOID;
+    vec3 world = centred ? vec3(v.positionKind) : vec3(v.centerExtent);
+    float slack = slcTileTestSlack(world, view);
+    float a0 = (centred ? v.fluxRange.w / v.albedoAlpha.w : v.centerExtent.w) * (1.0f + SLC_BOUND_MARGIN);
+    float b0 = stretched ? v.axisB.w * (1.0f + SLC_BOUND_MARGIN) : a0;
+    vec2 ab = slcGrownSemiAxes(a0, b0, slack);
+    vec3 c = vec3(view * vec4(world, 1.0f));
+    vec3 w = stretched ? normalize(vec3(view * vec4(vec3(v.axisB), 0.0f))) : vec3(0.0f, 0.0f, 1.0f);
+    SlcCullBound cb;
+    cb.centreA = vec4(c, ab.x);
+    cb.axisB = vec4(w, ab.y);
+    // The bounding box's half extents sqrt(b² + (a² − b²) w_i²), widened by the rounding of c ± e.
+    vec3 e = sqrt(vec3(ab.y * ab.y) + (ab.x * ab.x - ab.y * ab.y) * w * w);
+    e = e * (1.0f + 1.0f / 1048576.0f) + vec3((abs(c.x) + abs(c.y) + abs(c.z)) * (1.0f / 1048576.0f));
+    float dMin = -c.z - e.z, dMax = -c.z + e.z;
+    cb.slopes = vec4(-SLC_HUGE_SLOPE, -SLC_HUGE_SLOPE, SLC_HUGE_SLOPE, SLC_HUGE_SLOPE);
+    if (dMin > 0.0f) {
+        // x/d over the box: the smallest at x_lo over the depth that makes it smallest, and so on.
+        vec2 lo = vec2(c.x - e.x, c.y - e.y), hi = vec2(c.x + e.x, c.y + e.y);
+        vec2 sLo = vec2(lo.x / (lo.x >= 0.0f ? dMax : dMin), lo.y / (lo.y >= 0.0f ? dMax : dMin));
+        vec2 sHi = vec2(hi.x / (hi.x >= 0.0f ? dMin : dMax), hi.y / (hi.y >= 0.0f ? dMin : dMax));
+        cb.slopes = vec4(sLo - abs(sLo) * (1.0f / 1048576.0f), sHi + abs(sHi) * (1.0f / 1048576.0f));
+    }
+    cb.depths = vec4(dMin, dMax, slack, 0.0f);
+    vec3 xv = vec3(view * vec4(vec3(v.positionKind), 1.0f));
+    vec3 nv = mat3(view) * vec3(v.normalSite);
+    cb.tangent = vec4(nv, dot(nv, xv));
+    // The rounding of x_v into view space, and of n_v · x_v (a relative 2^-20 of |x_v|₁).
+    cb.depths.w = slcTileTestSlack(vec3(v.positionKind), view) + (abs(xv.x) + abs(xv.y) + abs(xv.z)) * (1.0f / 1048576.0f);
+    return cb;
+}
+
+// Can the bound reach the region? First the boxes: slopes and depths (cheap; most pairs of a VPL and a
+// tile far apart stop here); then, for a sphere, its side planes and the region's AABB; for a spheroid
+// (a > b), the support function for the planes and the unit-sphere test in the stretched space
+// rotated so that depth planes stay perpendicular to z' (spec §3.2): p' = Q·A·(p − c) with
 // A = I/b + (1/a − 1/b) w wᵀ and Q the Householder reflection taking u = A⁻¹e_z / R_z to e_z.
-SLC_FN bool slcSpheroidInRegion(vec3 c, vec3 w, float a0, float b0, float slack, SlcRegion region) {
-    float a = a0 * (1.0f + SLC_BOUND_MARGIN) + slack, b = b0 * (1.0f + SLC_BOUND_MARGIN) + slack;
+SLC_FN bool slcCullBoundInRegion(SlcCullBound cb, SlcRegion region) {
+    if (cb.slopes.x > region.slopes.z || cb.slopes.z < region.slopes.x || cb.slopes.y > region.slopes.w ||
+        cb.slopes.w < region.slopes.y || cb.depths.x > region.d1 || cb.depths.y < region.d0)
+        return false;
+    vec3 c = vec3(cb.centreA);
+    if (!(cb.centreA.w > cb.axisB.w)) {
+        float radius = cb.centreA.w;
+        for (int i = 0; i < 4; ++i)
+            if (dot(vec3(region.planes[i]), c) < -radius) return false;
+        vec3 below = max(vec3(region.boxMin) - c, vec3(0.0f));
+        vec3 above = max(c - vec3(region.boxMax), vec3(0.0f));
+        vec3 gap = below + above;
+        return dot(gap, gap) <= radius * radius;
+    }
+    vec3 w = vec3(cb.axisB);
+    float a = cb.centreA.w, b = cb.axisB.w;
     float a2 = a * a, b2 = b * b;
     for (int i = 0; i < 4; ++i) {
         vec3 n = vec3(region.planes[i]);
@@ -705,8 +783,6 @@ SLC_FN bool slcSpheroidInRegion(vec3 c, vec3 w, float a0, float b0, float slack,
         if (dot(n, c) < -sqrt(b2 + (a2 - b2) * nw * nw)) return false;
     }
     float rz = sqrt(b2 + (a2 - b2) * w.z * w.z);
-    float d = -c.z;
-    if (d + rz < region.d0 || d - rz > region.d1) return false;
     // u = A⁻¹ e_z / R_z with A⁻¹ = b I + (a − b) w wᵀ; |u| = 1.
     vec3 u = (vec3(0.0f, 0.0f, b) + (a - b) * w.z * w) / rz;
     vec3 v = u - vec3(0.0f, 0.0f, 1.0f);
@@ -726,68 +802,60 @@ SLC_FN bool slcSpheroidInRegion(vec3 c, vec3 w, float a0, float b0, float slack,
     return dot(gap, gap) <= 1.0f;
 }
 
-// The bound a method tests for a VPL (view-space inputs), by SLC_BOUND_* mode; diffuse VPLs always use
-// their sphere.
-SLC_FN bool slcVplInRegion(SlcVpl v, mat4 view, int bound, SlcRegion region) {
-    vec3 centre = vec3(view * vec4(vec3(v.centerExtent), 1.0f));
-    float slack = slcTileTestSlack(vec3(v.centerExtent), view);
-    if (uint(v.positionKind.w) != SLC_KIND_GLOSSY) return slcSphereInRegion(centre, v.centerExtent.w, slack, region);
-    if (bound == SLC_BOUND_SPHERE) {
-        vec3 position = vec3(view * vec4(vec3(v.positionKind), 1.0f));
-        return slcSphereInRegion(position, v.fluxRange.w / v.albedoAlpha.w,
-                                 slcTileTestSlack(vec3(v.positionKind), view), region);
-    }
-    if (bound == SLC_BOUND_TIGHT_SPHERE) return slcSphereInRegion(centre, v.centerExtent.w, slack, region);
-    vec3 axis = normalize(vec3(view * vec4(vec3(v.axisB), 0.0f)));
-    return slcSpheroidInRegion(centre, axis, v.centerExtent.w, v.axisB.w, slack, region);
-}
-
-// Is the region entirely behind the VPL's tangent plane (view-space position xv, unit normal nv), where
-// both kinds' intensity is zero (slcVplIntensity is 0 for n·ω_o ≤ 0)? Only when every corner of the region
-// (a convex set holding its receivers) lies behind by more than the rounding: the slack of taking the VPL
-// and the receivers into view space (slcTileTestSlack) and a relative 2^-20 of the distance.
-SLC_FN bool slcRegionBehindVpl(vec3 xv, vec3 nv, float slack, SlcRegion region) {
+// Is the region entirely behind the VPL's tangent plane, where both kinds' intensity is zero
+// (slcVplIntensity is 0 for n·ω_o ≤ 0)? Only when every corner of the region (a convex set holding its
+// receivers) lies behind by more than the rounding: the slack of x_v and of n_v · x_v (depths.w) and a
+// relative 2^-20 of the corner's n_v · p.
+SLC_FN bool slcRegionBehindTangent(SlcCullBound cb, SlcRegion region) {
+    vec3 n = vec3(cb.tangent);
     for (int i = 0; i < 8; ++i) {
-        vec3 d = vec3(region.corners[i]) - xv;
-        if (dot(nv, d) >= -(slack + (abs(d.x) + abs(d.y) + abs(d.z)) * (1.0f / 1048576.0f))) return false;
+        vec3 p = vec3(region.corners[i]);
+        if (dot(n, p) - cb.tangent.w >= -(cb.depths.w + (abs(p.x) + abs(p.y) + abs(p.z)) * (1.0f / 1048576.0f))) return false;
     }
     return true;
 }
 
-// The coarse pass's test: can the VPL's bound (by SLC_BOUND_* mode, as slcVplInRegion) reach the pyramid
-// of the region's four side planes, at any depth? The tiles inside are tested exactly afterwards, so this
-// only has to be conservative; it adds twice the tile tests' slack to its support, so that rounding cannot
-// make it stricter than a tile's test at the coarse tile's edge.
-SLC_FN bool slcVplInPyramid(SlcVpl v, mat4 view, int bound, SlcRegion region) {
-    bool glossy = uint(v.positionKind.w) == SLC_KIND_GLOSSY;
-    bool centred = glossy && bound == SLC_BOUND_SPHERE;
-    vec3 world = centred ? vec3(v.positionKind) : vec3(v.centerExtent);
-    vec3 c = vec3(view * vec4(world, 1.0f));
-    float slack = 2.0f * slcTileTestSlack(world, view);
-    float a = (centred ? v.fluxRange.w / v.albedoAlpha.w : v.centerExtent.w) * (1.0f + SLC_BOUND_MARGIN);
-    float b = (glossy && bound == SLC_BOUND_ELLIPSOID ? v.axisB.w * (1.0f + SLC_BOUND_MARGIN) : a);
-    vec3 axis = glossy && bound == SLC_BOUND_ELLIPSOID ? normalize(vec3(view * vec4(vec3(v.axisB), 0.0f)))
-                                                       : vec3(0.0f, 0.0f, 1.0f);
+// The coarse pass's test: can the bound reach the pyramid of the region's four side planes, at any depth?
+// The tiles inside are tested exactly afterwards, so this only has to be conservative; it grows the bound
+// once more by the tile tests' slack, so that rounding cannot make it stricter than a tile's test at the
+// coarse tile's edge.
+SLC_FN bool slcCullBoundInPyramid(SlcCullBound cb, SlcRegion region) {
+    if (cb.slopes.x > region.slopes.z || cb.slopes.z < region.slopes.x || cb.slopes.y > region.slopes.w ||
+        cb.slopes.w < region.slopes.y)
+        return false;
+    vec3 c = vec3(cb.centreA), w = vec3(cb.axisB);
+    vec2 ab = slcGrownSemiAxes(cb.centreA.w, cb.axisB.w, cb.depths.z);
     for (int i = 0; i < 4; ++i) {
         vec3 n = vec3(region.planes[i]);
-        float nw = dot(n, axis);
-        if (dot(n, c) < -(sqrt(b * b + (a * a - b * b) * nw * nw) + slack)) return false;
+        float nw = dot(n, w);
+        if (dot(n, c) < -sqrt(ab.y * ab.y + (ab.x * ab.x - ab.y * ab.y) * nw * nw)) return false;
     }
     return true;
+}
+
+// The tests for one VPL, as the CPU tests call them (the passes make the SlcCullBound once per frame).
+SLC_FN bool slcVplInRegion(SlcVpl v, mat4 view, int bound, SlcRegion region) {
+    return slcCullBoundInRegion(slcMakeCullBound(v, view, bound), region);
+}
+SLC_FN bool slcVplInPyramid(SlcVpl v, mat4 view, int bound, SlcRegion region) {
+    return slcCullBoundInPyramid(slcMakeCullBound(v, view, bound), region);
+}
+SLC_FN bool slcRegionBehindVpl(SlcVpl v, mat4 view, SlcRegion region) {
+    return slcRegionBehindTangent(slcMakeCullBound(v, view, SLC_BOUND_ELLIPSOID), region);
 }
 
 // The raster methods' proxy vertex: a vertex p of the proxy mesh (which encloses the unit sphere) mapped
 // onto the VPL's bound by the bound's affine map, inflated by SLC_BOUND_MARGIN. A spheroid is the affine
 // image C + A⁻¹·p of the unit sphere, and an affine map keeps "the mesh encloses the sphere" (spec §5.2).
-// slack: added to every semi-axis (slcViewRoundingSlack of the bound's centre).
+// slack: the bound is grown by it (slcGrownSemiAxes; slcViewRoundingSlack of the bound's centre).
 SLC_FN vec3 slcProxyVertex(SlcVpl v, int bound, vec3 unitProxyVertex, float slack) {
     vec3 p = unitProxyVertex * (1.0f + SLC_BOUND_MARGIN);
     if (uint(v.positionKind.w) != SLC_KIND_GLOSSY || bound == SLC_BOUND_TIGHT_SPHERE)
         return vec3(v.centerExtent) + (v.centerExtent.w + slack) * p;
     if (bound == SLC_BOUND_SPHERE) return vec3(v.positionKind) + (v.fluxRange.w / v.albedoAlpha.w + slack) * p;
     vec3 w = vec3(v.axisB);
-    float a = v.centerExtent.w + slack, b = v.axisB.w + slack;
-    return vec3(v.centerExtent) + b * p + (a - b) * dot(w, p) * w;
+    vec2 ab = slcGrownSemiAxes(v.centerExtent.w, v.axisB.w, slack);
+    return vec3(v.centerExtent) + ab.y * p + (ab.x - ab.y) * dot(w, p) * w;
 }
 
 // Where a proxy would project past |NDC| = SLC_PROXY_MAX_NDC (or reach the eye plane), float clipping of

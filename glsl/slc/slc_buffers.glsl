@@ -13,6 +13,7 @@ layout(std430, binding = SLC_BINDING_RAW_GLOSSY_VPLS) buffer SlcRawGlossyVplBloc
 layout(std430, binding = SLC_BINDING_TILE_LISTS) buffer SlcTileListBlock { uint tileLists[]; };
 layout(std430, binding = SLC_BINDING_COARSE_MASKS) buffer SlcCoarseMaskBlock { uint coarseMasks[]; };
 layout(std430, binding = SLC_BINDING_TILE_DEPTHS) buffer SlcTileDepthBlock { uint tileDepths[]; };
+layout(std430, binding = SLC_BINDING_CULL_BOUNDS) buffer SlcCullBoundBlock { SlcCullBound cullBounds[]; };
 
 // The stored record of VPL i of a kind (an index into that kind's buffer), and the VPL it decodes to.
 SlcPackedVpl slcLoadPackedVpl(uint kind, uint i) {

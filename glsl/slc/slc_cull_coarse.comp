@@ -1,26 +1,23 @@
 // `tiled`, coarse culling (hierarchical culling): one invocation per (coarse tile, class × kind). A coarse
 // tile is FrameUniforms::coarseTile² tiles of the class's sub-image; its region is the pyramid of the four
 // side planes around its tiles' receivers (the union of their extents' slopes, widened as each tile's own
-// region is, so it holds them). Each class VPL of the kind that can reach the pyramid (slcVplInPyramid)
-// sets its bit; with a receiver behind the eye, every VPL does; without receivers, none.
-//   dispatch (⌈coarse tiles / SLC_TILED_GROUP⌉, 1, K² × 2) ─► coarseMasks[slcCoarseMaskOffset + word]
+// region is, so it holds them). Each class VPL of the kind whose bound (cullBounds, slc_tiled_bounds.comp)
+// can reach the pyramid (slcCullBoundInPyramid) sets its bit; with a receiver behind the eye, every VPL
+// does; without receivers, none.
+//   dispatch (⌈coarse tiles / SLC_TILED_GROUP⌉, 1, K²) per kind ─► coarseMasks[slcCoarseMaskOffset + word]
 #include "common/slc_shared.glsl"
 #include "slc/slc_tiled_slots.glsl"
 
-#ifndef SLC_BOUND
-#define SLC_BOUND 0
-#endif
-
 layout(local_size_x = SLC_TILED_GROUP) in;
+
+uniform uint kind;  // SLC_KIND_*
 
 void main() {
     ivec2 grid = slcFrame.tileGrid;
     ivec2 coarseGrid = (grid + slcFrame.coarseTile - 1) / slcFrame.coarseTile;
     uint coarse = gl_GlobalInvocationID.x;
     if (coarse >= uint(coarseGrid.x * coarseGrid.y)) return;
-    int k = int(gl_GlobalInvocationID.z / 2u);
-    uint kind = gl_GlobalInvocationID.z % 2u;
-    if ((kind == SLC_KIND_DIFFUSE ? slcFrame.shadeDiffuse : slcFrame.shadeGlossy) == 0u) return;
+    int k = int(gl_GlobalInvocationID.z);
     int tiles = grid.x * grid.y;
     ivec2 firstTile = ivec2(int(coarse) % coarseGrid.x, int(coarse) / coarseGrid.x) * slcFrame.coarseTile;
     ivec2 lastTile = min(firstTile + slcFrame.coarseTile, grid) - 1;
@@ -36,7 +33,7 @@ void main() {
     for (uint word = 0u; word * 32u < live; ++word) {
         uint bits = 0u;
         for (uint i = word * 32u; i < min(live, word * 32u + 32u) && e.used; ++i)
-            if (!cullable || slcVplInPyramid(slcLoadVpl(kind, base + i), slcFrame.view, SLC_BOUND, pyramid)) bits |= 1u << (i % 32u);
+            if (!cullable || slcCullBoundInPyramid(cullBounds[base + i], pyramid)) bits |= 1u << (i % 32u);
         coarseMasks[mask + word] = bits;
     }
 }

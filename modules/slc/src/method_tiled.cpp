@@ -2,20 +2,27 @@
 // shading of each pixel's list in ascending order), as passes without work-group barriers, with a coarse
 // level above the tiles and sub-tiles below them:
 //
-//   tile depths ─► [halves] ─► [coarse] ─► per kind, per window of VPL words: cull ─► shade (E += ...)
+//   tile depths ─► [halves] ─► per kind: bounds ─► [coarse] ─► per window of VPL words:
+//                                                                  cull ─► refine ─► shade (E += ...)
 //
 //   depth   slc_tiled_depth.comp, per pixel: atomics into its sub-tile's slot, the extent of its
 //           receivers' own view-space positions (depths and slopes; a tile's is the union of its 16);
 //           with halfZLists a second pass fills Modified HalfZ's halves (slots 16, 17).
+//   bounds  slc_tiled_bounds.comp, one invocation per live VPL of the kind: its tested bound in view
+//           space with its slope and depth boxes and tangent plane (SlcCullBound), decoded and
+//           transformed once, so that no tile test does either.
 //   coarse  slc_cull_coarse.comp (unless flatCulling): one bit per (class VPL, coarse tile of
 //           CoarseTiles::side² tiles) for bounds that reach the side planes around its tiles' receivers.
 //   cull    slc_tiled_cull.comp, one invocation per (tile, class): the coarse tile's VPLs (every class
-//           VPL when flat) against the tile (or each half), survivors against each sub-tile, into
-//           tileLists: 16 lists (sub-tiles) or 2 (halves) per tile, windowWords words each.
+//           VPL when flat) against the tile, into its survivor words.
+//   refine  slc_tiled_refine.comp, one invocation per (list, tile, class): the tile's survivors against
+//           its sub-tile (or half), into tileLists: 16 lists (sub-tiles) or 2 (halves) per tile,
+//           windowWords words each, with their summaries.
 //   shade   slc_tiled_shade.comp, per pixel: its list, added to E in ascending VPL order, so the sum is
 //           `nocull`'s, bit for bit. E is cleared first; windows and kinds accumulate in it.
 //
-// Buffers of its own: tile extents, K² × tiles × SLC_TILE_SLOTS × SLC_TILE_SLOT_WORDS × 4 B (65,536
+// Buffers of its own: the bounds of one kind, N sites × 80 B (5 MiB at 65,536 sites; reused by the
+// other kind); tile extents, K² × tiles × SLC_TILE_SLOTS × SLC_TILE_SLOT_WORDS × 4 B (65,536
 // sites, K = 8, T = 16, 1920×1080: 8,640 tiles, 3.6 MiB); tile lists, K² × tiles × lists × windowWords × 4 B, at most
 // kMaxTileListBytes (17 MiB there: one window of 32 words holds each class's 1,024 slots); coarse masks
 // (CoarseTiles::bytes, 192 KiB there); the capture (testing aid, slc/debug.h), every window's lists of
@@ -38,13 +45,18 @@ ProgramDesc depthProgram(bool halves) {
     return ProgramDesc::computeStage("slc/slc_tiled_depth.comp", halves ? "tiled halves" : "tiled depths")
         .define("SLC_TILED_HALVES", halves);
 }
-ProgramDesc coarseProgram(Bound bound) {
-    return ProgramDesc::computeStage("slc/slc_cull_coarse.comp", std::string("tiled coarse ") + toString(bound))
+ProgramDesc boundsProgram(Bound bound) {
+    return ProgramDesc::computeStage("slc/slc_tiled_bounds.comp", std::string("tiled bounds ") + toString(bound))
         .define("SLC_BOUND", boundMode(bound));
 }
+ProgramDesc coarseProgram() { return ProgramDesc::computeStage("slc/slc_cull_coarse.comp", "tiled coarse"); }
 ProgramDesc cullProgram(Bound bound, bool halfZ) {
     return ProgramDesc::computeStage("slc/slc_tiled_cull.comp", std::string("tiled cull ") + toString(bound))
         .define("SLC_BOUND", boundMode(bound))
+        .define("SLC_HALFZ_LISTS", halfZ);
+}
+ProgramDesc refineProgram(bool halfZ) {
+    return ProgramDesc::computeStage("slc/slc_tiled_refine.comp", halfZ ? "tiled refine halves" : "tiled refine")
         .define("SLC_HALFZ_LISTS", halfZ);
 }
 ProgramDesc shadeProgram(bool halfZ, bool counters, bool pixelTests) {
@@ -53,6 +65,18 @@ ProgramDesc shadeProgram(bool halfZ, bool counters, bool pixelTests) {
         .define("SLC_COUNTERS", counters)
         .define("SLC_PIXEL_TESTS", pixelTests);
 }
+
+// The bounds and coarse passes' per-dispatch uniform.
+struct KindShader {
+    explicit KindShader(const gl::Program& p) : id(p.id()), kind(p, "kind") {}
+    GLuint id;
+    gl::Uniform<GLuint> kind;
+
+    void use(std::uint32_t k) const {
+        glUseProgram(id);
+        kind.set(k);
+    }
+};
 
 // The cull and shade passes' per-dispatch uniforms.
 struct WindowShader {
@@ -69,12 +93,26 @@ struct WindowShader {
     }
 };
 
+// The refining pass's per-dispatch uniforms (it reads bounds, not the kind).
+struct ListShader {
+    explicit ListShader(const gl::Program& p) : id(p.id()), windowFirst(p, "windowFirst"), windowWords(p, "windowWords") {}
+    GLuint id;
+    gl::Uniform<GLuint> windowFirst, windowWords;
+
+    void use(std::uint32_t first, std::uint32_t words) const {
+        glUseProgram(id);
+        windowFirst.set(first);
+        windowWords.set(words);
+    }
+};
+
 class TiledTechnique final : public Technique {
 public:
     std::vector<ProgramDesc> programs() const override {
-        std::vector<ProgramDesc> out{depthProgram(false), depthProgram(true)};
+        std::vector<ProgramDesc> out{depthProgram(false), depthProgram(true), coarseProgram(), refineProgram(false),
+                                     refineProgram(true)};
         for (Bound bound : allValues<Bound>()) {
-            out.push_back(coarseProgram(bound));
+            out.push_back(boundsProgram(bound));
             for (bool halfZ : {false, true}) out.push_back(cullProgram(bound, halfZ));
         }
         for (bool halfZ : {false, true})
@@ -91,18 +129,26 @@ public:
         const std::size_t lists = s.halfZLists ? shared::SLC_TILE_LISTS_HALFZ : shared::SLC_TILE_LISTS_SUB;
         const CoarseTiles coarse = coarseTiles(s, u.tileGrid, frame.vpls.maxClassSlots());
         const std::uint32_t maskWords = (frame.vpls.maxClassSlots() + 31u) / 32u;
-        // Words per list in one window: all of a class's slots when they fit the cap.
-        const std::size_t bytesPerWord = classes * tiles * lists * sizeof(std::uint32_t);
+        // Words per list in one window: all of a class's slots when they fit the cap. Per word: each list's
+        // word and the tile's survivor word.
+        const std::size_t bytesPerWord = classes * tiles * (lists + 1) * sizeof(std::uint32_t);
         const std::uint32_t windowWords = mCapture ? maskWords
             : std::uint32_t(std::clamp<std::size_t>(mListBudget / bytesPerWord, 1, maskWords));
-        // The lists, then their summaries (slcTileSummaryWord).
-        const std::size_t listBytes = bytesPerWord * (windowWords + shared::slcTileSummaryWords(windowWords));
-        gl::checkStorageBlock(listBytes, "the tile lists (classes × tiles × " + std::to_string(lists) +
-                                             " lists × " + std::to_string(windowWords) + " words)",
+        // The lists, their summaries (slcTileSummaryWord), then the survivors (slcTileSurvivorWord).
+        const std::size_t listBytes =
+            classes * tiles * lists * (windowWords + shared::slcTileSummaryWords(windowWords)) * sizeof(std::uint32_t);
+        const std::size_t bufferBytes = listBytes + classes * tiles * windowWords * sizeof(std::uint32_t);
+        gl::checkStorageBlock(bufferBytes, "the tile lists (classes × tiles × " + std::to_string(lists + 1) +
+                                               " lists × " + std::to_string(windowWords) + " words)",
                               mCapture ? "capture a smaller frame" : "use fewer interleave classes or a larger tile");
         ensure(mTileDepths, frame, "tile extents",
                classes * tiles * shared::SLC_TILE_SLOTS * shared::SLC_TILE_SLOT_WORDS * sizeof(std::uint32_t));
-        ensure(mTileLists, frame, "tile lists", listBytes);
+        ensure(mTileLists, frame, "tile lists", bufferBytes);
+        const std::size_t boundBytes = std::size_t(s.vplSites) * sizeof(shared::SlcCullBound);
+        gl::checkStorageBlock(boundBytes, "tiled: the view-space bounds of one kind's VPLs (" + std::to_string(s.vplSites) +
+                                              " sites × " + std::to_string(sizeof(shared::SlcCullBound)) + " B)",
+                              "use fewer VPL sites");
+        ensure(mCullBounds, frame, "view-space bounds", boundBytes);
         // Bound even when flat: the cull program declares the block (a placeholder word then).
         ensure(mCoarseMasks, frame, "coarse tile masks", std::max(coarse.bytes, sizeof(std::uint32_t)));
         if (mCapture) ensure(mCaptured, frame, "captured tile lists", listBytes * 2);
@@ -112,6 +158,7 @@ public:
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_TILE_DEPTHS, mTileDepths.id());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_TILE_LISTS, mTileLists.id());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_COARSE_MASKS, mCoarseMasks.id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_CULL_BOUNDS, mCullBounds.id());
         glBindImageTexture(shared::SLC_IMAGE_OUTPUT, out.irradiance, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
         const float clear[4] = {0.0f, 0.0f, 0.0f, 1.0f};
         glClearTexImage(out.irradiance, 0, GL_RGBA, GL_FLOAT, clear);
@@ -129,23 +176,43 @@ public:
                 glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
             }
         }
-        if (coarse.side > 0) {
-            gl::PassTimer::Scope pass(frame.timer, "cull_shade.coarse");
-            glUseProgram(frame.programs.get(coarseProgram(s.bound)).id());
-            glDispatchCompute(GLuint((coarse.grid.x * coarse.grid.y + shared::SLC_TILED_GROUP - 1) / shared::SLC_TILED_GROUP),
-                              1, classes * 2);
-            glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-        }
+        const KindShader& bounds = mBounds.get(frame.programs, boundsProgram(s.bound));
+        const KindShader& coarseCull = mCoarse.get(frame.programs, coarseProgram());
         const WindowShader& cull = mCull.get(frame.programs, cullProgram(s.bound, s.halfZLists));
+        const ListShader& refine = mRefine.get(frame.programs, refineProgram(s.halfZLists));
         const WindowShader& shade = mShade.get(frame.programs, shadeProgram(s.halfZLists, s.counters, s.pixelTests));
         for (std::uint32_t kind = 0; kind < 2; ++kind) {
             if (!frame.shadesKind(kind)) continue;
+            {
+                gl::PassTimer::Scope pass(frame.timer, "cull_shade.bounds");
+                bounds.use(kind);
+                glDispatchCompute(GLuint((frame.vpls.maxClassSlots() + shared::SLC_TILED_GROUP - 1) / shared::SLC_TILED_GROUP),
+                                  1, classes);
+                glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+            }
+            if (coarse.side > 0) {
+                gl::PassTimer::Scope pass(frame.timer, "cull_shade.coarse");
+                coarseCull.use(kind);
+                glDispatchCompute(GLuint((coarse.grid.x * coarse.grid.y + shared::SLC_TILED_GROUP - 1) / shared::SLC_TILED_GROUP),
+                                  1, classes);
+                glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+            }
             for (std::uint32_t first = 0; first < maskWords; first += windowWords) {
                 const std::uint32_t words = std::min(windowWords, maskWords - first);
                 {
                     gl::PassTimer::Scope pass(frame.timer, "cull_shade.cull");
                     cull.use(kind, first, words);
-                    glDispatchCompute(GLuint((tiles + shared::SLC_TILED_GROUP - 1) / shared::SLC_TILED_GROUP), 1, classes);
+                    // Invocations cover whole coarse tiles (slc_tiled_cull.comp); flat: one coarse tile per tile.
+                    const std::size_t cullInvocations = coarse.side > 0
+                        ? std::size_t(coarse.grid.x) * std::size_t(coarse.grid.y) * std::size_t(coarse.side * coarse.side)
+                        : tiles;
+                    glDispatchCompute(GLuint((cullInvocations + shared::SLC_TILED_GROUP - 1) / shared::SLC_TILED_GROUP), 1, classes);
+                    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+                }
+                {
+                    gl::PassTimer::Scope pass(frame.timer, "cull_shade.refine");
+                    refine.use(first, words);
+                    glDispatchCompute(GLuint((tiles * lists + shared::SLC_TILED_GROUP - 1) / shared::SLC_TILED_GROUP), 1, classes);
                     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
                 }
                 if (mCapture) {
@@ -213,8 +280,10 @@ private:
     bool mCapture = false;
     std::size_t mListBudget = kMaxTileListBytes;
     CapturedShape mCapturedShape;
-    gl::Buffer mTileDepths, mTileLists, mCoarseMasks, mCaptured;
+    gl::Buffer mTileDepths, mTileLists, mCoarseMasks, mCullBounds, mCaptured;
+    ShaderCache<KindShader> mBounds, mCoarse;
     ShaderCache<WindowShader> mCull, mShade;
+    ShaderCache<ListShader> mRefine;
 };
 
 }  // namespace

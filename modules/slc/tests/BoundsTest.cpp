@@ -268,16 +268,36 @@ TEST(BoundsTest, TileTestsKeepEveryReceiverThatPassesTheRoulette) {
         const SlcRegion region = slcMakeRegionFromSlopes(slope, slope, depth, depth);
         const vec2 spread = 64.0f * pixel * glm::tan(glm::radians(45.0f));
         const SlcRegion coarse = slcMakeRegionFromSlopes(slope - spread * unit(rng), slope + spread * unit(rng), 1.0f, 1.0f);
-        const vec3 xv = vec3(view * vec4(vec3(v.positionKind), 1.0f));
-        const vec3 nv = glm::mat3(view) * vec3(v.normalSite);
         ++passed;
-        ASSERT_FALSE(slcRegionBehindVpl(xv, nv, slcTileTestSlack(vec3(v.positionKind), view), region)) << "configuration " << i;
+        ASSERT_FALSE(slcRegionBehindVpl(v, view, region)) << "configuration " << i;
         for (int bound : {SLC_BOUND_ELLIPSOID, SLC_BOUND_SPHERE, SLC_BOUND_TIGHT_SPHERE}) {
             ASSERT_TRUE(slcVplInRegion(v, view, bound, region)) << "configuration " << i << " bound " << bound;
             ASSERT_TRUE(slcVplInPyramid(v, view, bound, coarse)) << "configuration " << i << " bound " << bound;
         }
     }
     EXPECT_GT(passed, 5000) << "too few receivers passed the roulette to test anything";
+}
+
+// A bound grown by slcGrownSemiAxes holds every point within `slack` of the bound: its support function
+// (sqrt(b² + (a² − b²)(ν·w)²) for a spheroid) exceeds the bound's by at least the slack in every direction
+// ν. Adding the slack to each semi-axis fails this for needles: at a = 50b its support across the axis at
+// an angle grows by 0.28·slack only.
+TEST(BoundsTest, GrownSemiAxesHoldEveryPointWithinTheSlack) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> cosine(-1.0, 1.0);
+    for (double ratio : {1.0, 1.5, 10.0, 50.0, 5000.0})
+        for (double slackOverB : {1e-4, 1e-2, 1.0, 30.0}) {
+            const float b = 0.37f, a = float(ratio) * b, slack = float(slackOverB) * b;
+            const vec2 grown = slcGrownSemiAxes(a, b, slack);
+            EXPECT_GE(grown.x, grown.y);
+            for (int i = 0; i < 2000; ++i) {
+                const double c = i == 0 ? 0.0 : i == 1 ? 1.0 : cosine(rng);  // ν·w
+                const double h = std::sqrt(double(b) * b + (double(a) * a - double(b) * b) * c * c);
+                const double g = std::sqrt(double(grown.y) * grown.y +
+                                           (double(grown.x) * grown.x - double(grown.y) * grown.y) * c * c);
+                ASSERT_GE(g, (h + slack) * (1.0 - 1e-6)) << "a/b " << ratio << " slack/b " << slackOverB << " cos " << c;
+            }
+        }
 }
 
 }  // namespace

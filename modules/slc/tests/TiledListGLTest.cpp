@@ -1,8 +1,9 @@
 // GL tests of the tiled method's tile lists and of the cross-bilateral filter, on hand-built inputs.
 //   Lists: read back every list of a small scene (each sub-tile's, and with halfZLists each Modified HalfZ
-//   half's) and compare them as sets with a CPU run of the same tests (the shared header's slcMakeRegion /
-//   slcVplInRegion, slcRegionBehindVpl: a sub-tile's list holds the VPLs that reach both the tile's and the
-//   sub-tile's region, neither of them wholly behind the VPL's tangent plane);
+//   half's) and compare them as sets with a CPU run of the same tests (the shared header's slcMakeRegion,
+//   slcVplInRegion and slcRegionBehindVpl over slcMakeCullBound: a sub-tile's or half's list holds the
+//   VPLs that reach both the tile's and its own region, neither of them wholly behind the VPL's tangent
+//   plane);
 //   hierarchical and flat culling give the same lists; the tight-sphere lists are subsets of the sphere
 //   lists; every list holds every VPL that passes the exact roulette test at one of its pixels.
 //   Filter: on a flat wall, filtered K = 8 is closer to the K = 1 reference than unfiltered; across a depth
@@ -134,14 +135,11 @@ TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
                 if (inList) mine.push_back(tilePixels[i]);
             }
             const std::set<std::uint32_t> gpu(list.vplIndices.begin(), list.vplIndices.end());
+            // Both: the tile's region (the tile level) and the list's own (its sub-tile's or half's).
             std::vector<SlcRegion> regions;
-            if (halfZ) {
-                if (auto r = regionOf(mine)) regions.push_back(*r);
-            } else {
-                auto whole = regionOf(tilePixels);
-                auto part = regionOf(mine);
-                if (whole && part) regions = {*whole, *part};
-            }
+            auto whole = regionOf(tilePixels);
+            auto part = regionOf(mine);
+            if (whole && part) regions = {*whole, *part};
             if (regions.empty()) continue;  // no pixel walks this list; its contents are never read
             for (const auto& [rkey, record] : records) {
                 if (std::get<0>(rkey) != k || std::get<1>(rkey) != list.glossy) continue;
@@ -156,12 +154,9 @@ TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
                     v->fluxRange.w *= f;
                 }
                 // The bound reaches every region, and no region lies wholly behind the VPL's tangent plane.
-                const glm::vec3 xv(mView * glm::vec4(glm::vec3(record.positionKind), 1.0f));
-                const glm::vec3 nv = glm::mat3(mView) * glm::vec3(record.normalSite);
-                const float slack = slcTileTestSlack(glm::vec3(record.positionKind), mView);
                 bool a = true, b = true, reaches = true, front = true;
                 for (const SlcRegion& region : regions) {
-                    front = front && !slcRegionBehindVpl(xv, nv, slack, region);
+                    front = front && !slcRegionBehindVpl(record, mView, region);
                     reaches = reaches && slcVplInRegion(smaller, mView, boundMode, region);
                     a = a && slcVplInRegion(bigger, mView, boundMode, region);
                     b = b && slcVplInRegion(smaller, mView, boundMode, region);

@@ -1,0 +1,55 @@
+// `tiled`, culling at the list level: one invocation per (list, tile, class) — the tile's sub-tiles, or
+// Modified HalfZ's two halves with SLC_HALFZ_LISTS — for one window of one kind's bounds. Its region
+// holds its receivers' own positions (its slot); it tests its tile's survivors (slc_tiled_cull.comp)
+// against it as the tile level does, and writes the list its pixels walk, with the list's summaries.
+//   dispatch (⌈tiles × lists / SLC_TILED_GROUP⌉, 1, K²) ─► tileLists[slcTileListWord(...)], summaries
+// A tile's lists are consecutive invocations: a SIMD block's lanes walk the same survivors and load the
+// same bounds (uniform loads), each against its own region. No barriers, no shared memory.
+#include "common/slc_shared.glsl"
+#include "slc/slc_tiled_slots.glsl"
+
+#ifndef SLC_HALFZ_LISTS
+#define SLC_HALFZ_LISTS 0
+#endif
+const int LISTS = SLC_HALFZ_LISTS != 0 ? SLC_TILE_LISTS_HALFZ : SLC_TILE_LISTS_SUB;
+
+layout(local_size_x = SLC_TILED_GROUP) in;
+
+uniform uint windowFirst;   // first word of the class's VPL bits in this window
+uniform uint windowWords;   // words per list in this window
+
+void main() {
+    ivec2 grid = slcFrame.tileGrid;
+    int tiles = grid.x * grid.y;
+    int tile = int(gl_GlobalInvocationID.x) / LISTS, list = int(gl_GlobalInvocationID.x) % LISTS;
+    if (tile >= tiles) return;
+    int k = int(gl_GlobalInvocationID.z);
+    SlcExtent whole = slcTileExtent(k, tile, tiles);
+    if (!whole.used) return;  // the tile level wrote no survivors either
+    bool cullable = slcExtentBounded(whole);
+    int slot = SLC_HALFZ_LISTS != 0 ? SLC_TILE_SLOT_NEAR + list : list;
+    SlcExtent e = slcSlotExtent(slcTileSlot(k, tile, tiles, slot));
+    SlcRegion region;
+    if (e.used && cullable) region = slcExtentRegion(e);
+
+    SlcClassRange range = classRanges[k];
+    uint summary = 0u;
+    for (uint w = 0u; w < windowWords; ++w) {
+        // A list without receivers is never read: it stays empty.
+        uint candidates = e.used ? tileLists[slcTileSurvivorWord(k, tile, tiles, LISTS, w, windowWords, slcFrame.classCount)] : 0u;
+        uint first = (windowFirst + w) * 32u, kept = 0u;
+        while (candidates != 0u) {
+            int bit = findLSB(candidates);
+            candidates &= candidates - 1u;
+            SlcCullBound cb = cullBounds[range.first + first + uint(bit)];
+            if (!cullable || (slcCullBoundInRegion(cb, region) && !slcRegionBehindTangent(cb, region)))
+                kept |= 1u << uint(bit);
+        }
+        tileLists[slcTileListWord(k, tile, tiles, list, LISTS, w, windowWords)] = kept;
+        if (kept != 0u) summary |= 1u << (w % 32u);
+        if (w % 32u == 31u || w + 1u == windowWords) {
+            tileLists[slcTileSummaryWord(k, tile, tiles, list, LISTS, w / 32u, windowWords, slcFrame.classCount)] = summary;
+            summary = 0u;
+        }
+    }
+}
