@@ -84,7 +84,7 @@ const int SLC_LIGHT_DIRECTIONAL = 1;
 const int SLC_LIGHT_POINT = 2;
 
 // Work-group sizes (local_size in GLSL; the dispatch arithmetic in C++).
-const int SLC_PIXEL_GROUP = 8;             // per-pixel passes: 8 × 8 invocations
+const int SLC_PIXEL_GROUP = 8;             // per-pixel passes: 8 × 8 invocations (slcZOrderInGroup)
 const int SLC_GENERATE_GROUP = 64;         // VPL generation: one invocation per slot
 const int SLC_RANGE_GROUP = 256;           // range pass: one group per (class, kind), chunks of this many slots
 const int SLC_CLUSTER_GROUP = 64;          // cluster count and fill: one invocation per cluster
@@ -111,6 +111,13 @@ const int SLC_TILED_GROUP = 64;            // culling and coarse culling: invoca
 // FrameUniforms::coarseTile) into one bit per VPL; a tile then tests only its coarse tile's bits.
 const int SLC_COARSE_TILE = 4;
 
+// The position in an SLC_PIXEL_GROUP² group of its invocation i in Z (Morton) order: consecutive
+// invocations fill 2 × 2, 4 × 2, 4 × 4, ... blocks, so that the 8 lanes of a SIMD block are neighbours
+// (on llvmpipe: 4 × 2 pixels, all in one 4 × 4 sub-tile at T = 16) rather than a row of 8.
+SLC_FN ivec2 slcZOrderInGroup(uint i) {
+    return ivec2(int((i & 1u) | ((i >> 1u) & 2u) | ((i >> 2u) & 4u)), int(((i >> 1u) & 1u) | ((i >> 2u) & 2u) | ((i >> 3u) & 4u)));
+}
+
 // Where a receiver pixel sits in `tiled`: its class k, its tile (index within the class sub-image's grid)
 // and its sub-tile (0 .. SLC_SUB_TILES-1).
 struct SlcTilePixel {
@@ -118,13 +125,16 @@ struct SlcTilePixel {
     int tile;
     int subTile;
 };
+// The edge of a sub-tile in sub-image pixels: ⌈T / SLC_SUB_TILES_PER_SIDE⌉ (the last ones of a tile may be
+// narrower).
+SLC_FN int slcSubTileEdge(int tileSize) { return (tileSize + SLC_SUB_TILES_PER_SIDE - 1) / SLC_SUB_TILES_PER_SIDE; }
 SLC_FN SlcTilePixel slcTilePixel(ivec2 pixel, int interleave, int tileSize, ivec2 tileGrid) {
     SlcTilePixel t;
     ivec2 sub = ivec2(pixel.x % interleave, pixel.y % interleave);
     ivec2 local = ivec2(pixel.x / interleave, pixel.y / interleave);
     ivec2 tile = ivec2(local.x / tileSize, local.y / tileSize);
     ivec2 inTile = ivec2(local.x % tileSize, local.y % tileSize);
-    int edge = (tileSize + SLC_SUB_TILES_PER_SIDE - 1) / SLC_SUB_TILES_PER_SIDE;
+    int edge = slcSubTileEdge(tileSize);
     t.k = sub.x + interleave * sub.y;
     t.tile = tile.y * tileGrid.x + tile.x;
     t.subTile = (inTile.y / edge) * SLC_SUB_TILES_PER_SIDE + inTile.x / edge;

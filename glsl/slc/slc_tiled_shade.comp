@@ -23,10 +23,11 @@ uniform uint windowFirst;   // first word of the class's VPL bits in this window
 uniform uint windowWords;   // words per list in this window
 
 void main() {
-    // Dispatched over the classes' sub-images (z = class), so that a group's pixels share a tile and lists.
+    // Dispatched over the classes' sub-images (z = class), so that a group's pixels share a tile and lists,
+    // in Z order, so that a SIMD block's lanes (consecutive invocations) share a sub-tile's list.
     int k = int(gl_GlobalInvocationID.z);
-    ivec2 pixel = ivec2(gl_GlobalInvocationID.xy) * slcFrame.interleave +
-                  ivec2(k % slcFrame.interleave, k / slcFrame.interleave);
+    ivec2 local = ivec2(gl_WorkGroupID.xy) * SLC_PIXEL_GROUP + slcZOrderInGroup(gl_LocalInvocationIndex);
+    ivec2 pixel = local * slcFrame.interleave + ivec2(k % slcFrame.interleave, k / slcFrame.interleave);
     if (any(greaterThanEqual(pixel, slcSize))) return;
     SlcSurface surface = slcDecodeSurface(pixel);
     if (!surface.valid) return;
