@@ -63,7 +63,8 @@ const int SLC_BINDING_TILE_DEPTHS = 10;    // uint[SLC_TILE_SLOT_WORDS per slot]
 const int SLC_BINDING_GLOSSY_VPLS = 11;    // SlcPackedVpl[]: the glossy VPLs, as SLC_BINDING_DIFFUSE_VPLS
 const int SLC_BINDING_RAW_GLOSSY_VPLS = 12; // SlcPackedVpl[]: generated glossy VPLs, as SLC_BINDING_RAW_DIFFUSE_VPLS
 const int SLC_BINDING_CULL_BOUNDS = 13;    // SlcCullBound[]: tiled's view-space bounds of one kind's VPLs (per frame)
-const int SLC_STORAGE_BINDINGS = SLC_BINDING_CULL_BOUNDS + 1;  // bindings 0 .. this − 1 (the state guard's)
+const int SLC_BINDING_RANGE_WORDS = 14;    // uint[]: the range pass's live masks and offsets (slcRangeMaskWord)
+const int SLC_STORAGE_BINDINGS = SLC_BINDING_RANGE_WORDS + 1;  // bindings 0 .. this − 1 (the state guard's)
 // Uniform blocks (std140).
 const int SLC_BINDING_FRAME = 0;           // SlcFrameUniforms: everything constant over one frame
 // Image units.
@@ -86,7 +87,7 @@ const int SLC_LIGHT_POINT = 2;
 // Work-group sizes (local_size in GLSL; the dispatch arithmetic in C++).
 const int SLC_PIXEL_GROUP = 8;             // per-pixel passes: 8 × 8 invocations (slcZOrderInGroup)
 const int SLC_GENERATE_GROUP = 64;         // VPL generation: one invocation per slot
-const int SLC_RANGE_GROUP = 256;           // range pass: one group per (class, kind), chunks of this many slots
+const int SLC_RANGE_GROUP = 64;            // range passes: invocations (slot words, classes, slots) per group
 const int SLC_CLUSTER_GROUP = 64;          // cluster count and fill: one invocation per cluster
 const int SLC_SCAN_GROUP = 1024;           // cluster offsets: one group scans every count
 // `tiled` (method_tiled.cpp) runs as passes without work-group barriers: tile extents (per pixel, atomics),
@@ -252,7 +253,7 @@ struct SlcFrameUniforms {
     int rsmWidth;             // FrameInputs::rsmSize: the rectangle of texels the sites stratify
     int rsmHeight;
     int coarseTile;           // tiled: tiles per coarse tile side; 0 = flat culling (no coarse pass)
-    uint coarseMaskWords;     // tiled: words per (class, coarse tile, kind) mask: ⌈most class slots / 32⌉
+    uint classWords;          // ⌈most class slots / 32⌉: words of one bit per slot of a class
     uint padding0;            // std140 rounds the struct up to 16 bytes
     uint padding1;
     uint padding2;
@@ -262,6 +263,13 @@ struct SlcFrameUniforms {
 // the class's i-th VPL of that kind (that kind's VPL first + i).
 SLC_FN uint slcCoarseMaskOffset(uint k, uint coarse, uint coarseTiles, uint kind, uint maskWords) {
     return ((k * coarseTiles + coarse) * 2u + kind) * maskWords;
+}
+
+// The range pass's words (VplBuffers' range words): for class k, kind and word w of its slots, the mask of
+// live slots (bit j: slot 32·w + j), then after all masks the number of live slots before the word.
+SLC_FN uint slcRangeMaskWord(uint k, uint kind, uint word, uint classWords) { return (k * 2u + kind) * classWords + word; }
+SLC_FN uint slcRangeOffsetWord(uint k, uint kind, uint word, uint classWords, uint classes) {
+    return classes * 2u * classWords + slcRangeMaskWord(k, kind, word, classWords);
 }
 
 // Cross-bilateral filter of E: radius max(K, SLC_FILTER_MIN_RADIUS), so the footprint spans every class;

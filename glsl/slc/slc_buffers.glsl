@@ -14,6 +14,7 @@ layout(std430, binding = SLC_BINDING_TILE_LISTS) buffer SlcTileListBlock { uint 
 layout(std430, binding = SLC_BINDING_COARSE_MASKS) buffer SlcCoarseMaskBlock { uint coarseMasks[]; };
 layout(std430, binding = SLC_BINDING_TILE_DEPTHS) buffer SlcTileDepthBlock { uint tileDepths[]; };
 layout(std430, binding = SLC_BINDING_CULL_BOUNDS) buffer SlcCullBoundBlock { SlcCullBound cullBounds[]; };
+layout(std430, binding = SLC_BINDING_RANGE_WORDS) buffer SlcRangeWordBlock { uint rangeWords[]; };
 
 // The stored record of VPL i of a kind (an index into that kind's buffer), and the VPL it decodes to.
 SlcPackedVpl slcLoadPackedVpl(uint kind, uint i) {

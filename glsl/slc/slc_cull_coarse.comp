@@ -29,7 +29,7 @@ void main() {
     SlcClassRange range = classRanges[k];
     uint base = range.first;
     uint live = kind == SLC_KIND_GLOSSY ? range.liveGlossy : range.liveDiffuse;
-    uint mask = slcCoarseMaskOffset(uint(k), coarse, uint(coarseGrid.x * coarseGrid.y), kind, slcFrame.coarseMaskWords);
+    uint mask = slcCoarseMaskOffset(uint(k), coarse, uint(coarseGrid.x * coarseGrid.y), kind, slcFrame.classWords);
     for (uint word = 0u; word * 32u < live; ++word) {
         uint bits = 0u;
         for (uint i = word * 32u; i < min(live, word * 32u + 32u) && e.used; ++i)

@@ -51,7 +51,7 @@ void main() {
     SlcClassRange range = classRanges[k];
     uint live = kind == SLC_KIND_GLOSSY ? range.liveGlossy : range.liveDiffuse;
     uint mask = slcCoarseMaskOffset(uint(k), uint(coarseIndex), uint(coarseGrid.x * coarseGrid.y), kind,
-                                    slcFrame.coarseMaskWords);
+                                    slcFrame.classWords);
     for (uint w = 0u; w < windowWords; ++w) {
         uint word = windowFirst + w, first = word * 32u;
         uint candidates = first >= live ? 0u : (first + 32u <= live ? 0xffffffffu : (1u << (live - first)) - 1u);

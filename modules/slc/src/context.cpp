@@ -116,7 +116,7 @@ shared::SlcFrameUniforms frameUniforms(const Settings& s, const FrameInputs& in,
     u.shadeGlossy = vpls.glossyGenerated() && includesGlossy(s.kinds) ? 1u : 0u;
     const CoarseTiles coarse = coarseTiles(s, u.tileGrid, vpls.maxClassSlots());
     u.coarseTile = coarse.side;
-    u.coarseMaskWords = coarse.maskWords;
+    u.classWords = (vpls.maxClassSlots() + 31u) / 32u;
     return u;
 }
 

@@ -17,6 +17,9 @@ bool VplBuffers::ensure(const Settings& s, bool glossyGenerated, glm::ivec2 fram
         mSites = s.vplSites;
         mVplSeed = s.vplSeed;
         mInterleave = s.interleave;
+        // Masks and offsets: per class and kind, one word each per 32 slots (slcRangeMaskWord).
+        const std::size_t classWords = (std::size_t(maxClassSlots()) + 31) / 32;
+        mRangeWords = gl::Buffer(label + "/range pass words", 2 * mSlots.size() * 2 * classWords * sizeof(std::uint32_t));
     }
     const std::size_t vplBytes = std::size_t(mSites) * sizeof(shared::SlcPackedVpl);
     gl::checkStorageBlock(vplBytes, "one kind's VPL buffer (" + std::to_string(mSites) + " sites × " +
@@ -54,6 +57,7 @@ void VplBuffers::bind() const {
                      mGlossyGenerated ? mRawVpls[shared::SLC_KIND_GLOSSY].id() : rawDiffuse);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_CLASS_RANGES, mClassRanges.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_SLOT_SITES, mSlotSites.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_RANGE_WORDS, mRangeWords.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_COUNTERS, hasCounters() ? mCounters.id() : diffuse);
 }
 

@@ -6,10 +6,11 @@
 //   rawVpls[kind] SlcPackedVpl[N]       generated VPLs of one kind in slot order          SLC_BINDING_RAW_*_VPLS
 //   vpls[kind]    SlcPackedVpl[N]       the same, each class's live VPLs compacted to     SLC_BINDING_*_VPLS
 //                                       its front, with their ranges
-//   counters      uint[5·W·H]           per-pixel counters, allocated only when asked for SLC_BINDING_COUNTERS
+//   rangeWords    uint[2·K²·2·⌈N/K²/32⌉] the range pass's live masks and offsets          SLC_BINDING_RANGE_WORDS
+//   counters      uint[7·W·H]           per-pixel counters, allocated only when asked for SLC_BINDING_COUNTERS
 //
-// Memory per site: 4 B of slot site + 2 × 64 B per kind (raw and compacted), 260 B with glossy surfaces:
-// 65,536 sites take 16.3 MiB, 2^20 sites 260 MiB. Limit: one kind's VPL buffer must fit the driver's largest
+// Memory per site: 4 B of slot site + 2 × 64 B per kind (raw and compacted) + 1/4 B of range words, about
+// 260 B with glossy surfaces: 65,536 sites take 16.3 MiB, 2^20 sites 260 MiB. Limit: one kind's VPL buffer must fit the driver's largest
 // storage block (GL_MAX_SHADER_STORAGE_BLOCK_SIZE; 128 MiB = 2^21 sites on llvmpipe); ensure() throws,
 // naming both sizes, when it does not. The glossy buffers exist only when glossy VPLs are generated (a
 // placeholder is bound there otherwise).
@@ -56,7 +57,7 @@ private:
     bool mGlossyGenerated = false;
     std::vector<ClassSlots> mSlots;
     std::vector<shared::SlcClassRange> mClassRangeTemplate;
-    gl::Buffer mSlotSites, mClassRanges, mCounters;
+    gl::Buffer mSlotSites, mClassRanges, mRangeWords, mCounters;
     gl::Buffer mRawVpls[2], mVpls[2];  // by SLC_KIND_*
 };
 

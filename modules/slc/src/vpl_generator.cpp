@@ -6,11 +6,15 @@ namespace slc::detail {
 
 namespace {
 ProgramDesc generateProgram() { return ProgramDesc::computeStage("slc/slc_vpl_generate.comp", "generate VPLs"); }
-ProgramDesc rangeProgram() { return ProgramDesc::computeStage("slc/slc_vpl_range.comp", "range pass"); }
+ProgramDesc liveProgram() { return ProgramDesc::computeStage("slc/slc_vpl_live.comp", "range pass: live masks"); }
+ProgramDesc offsetsProgram() { return ProgramDesc::computeStage("slc/slc_vpl_offsets.comp", "range pass: offsets"); }
+ProgramDesc rangeProgram() { return ProgramDesc::computeStage("slc/slc_vpl_range.comp", "range pass: ranges"); }
 GLuint groupsFor(int count, int group) { return GLuint((count + group - 1) / group); }
 }  // namespace
 
-std::vector<ProgramDesc> VplGenerator::programs() { return {generateProgram(), rangeProgram()}; }
+std::vector<ProgramDesc> VplGenerator::programs() {
+    return {generateProgram(), liveProgram(), offsetsProgram(), rangeProgram()};
+}
 
 void VplGenerator::run(FrameContext& frame) {
     // Live counts are rebuilt every frame by the range pass.
@@ -20,18 +24,27 @@ void VplGenerator::run(FrameContext& frame) {
     for (GLuint i = 0; i < 4; ++i)
         if (frame.inputs.rsm[i]) glBindTextureUnit(GLuint(shared::SLC_UNIT_RSM0) + i, frame.inputs.rsm[i]);
     {
-        gl::DebugGroup group("slc: generate VPLs");
+        gl::PassTimer::Scope pass(frame.timer, "vpl_generation.generate");
         glUseProgram(frame.programs.get(generateProgram()).id());
         glDispatchCompute(groupsFor(frame.vpls.sites(), shared::SLC_GENERATE_GROUP), 1, 1);
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     }
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     {
-        gl::DebugGroup group("slc: range pass");
+        gl::PassTimer::Scope pass(frame.timer, "vpl_generation.range");
+        // (word, class, kind), (class, kind), (slot, class, kind); glossy only when the scene can produce
+        // glossy VPLs.
+        const GLuint classes = frame.uniforms.classCount, kinds = frame.vpls.glossyGenerated() ? 2 : 1;
+        const int group = shared::SLC_RANGE_GROUP;
+        glUseProgram(frame.programs.get(liveProgram()).id());
+        glDispatchCompute(groupsFor(int(frame.uniforms.classWords), group), classes, kinds);
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+        glUseProgram(frame.programs.get(offsetsProgram()).id());
+        glDispatchCompute(groupsFor(int(classes), group), kinds, 1);
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
         glUseProgram(frame.programs.get(rangeProgram()).id());
-        // Work groups (class, kind); glossy rows only when the scene can produce glossy VPLs.
-        glDispatchCompute(frame.uniforms.classCount, frame.vpls.glossyGenerated() ? 2 : 1, 1);
+        glDispatchCompute(groupsFor(int(frame.vpls.maxClassSlots()), group), classes, kinds);
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_UNIFORM_BARRIER_BIT);
     }
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_UNIFORM_BARRIER_BIT);
 }
 
 }  // namespace slc::detail

@@ -205,9 +205,10 @@ TEST_F(SlcGLTest, QueryTimingResolvesFramesLaterWithoutWaiting) {
         return out;
     };
     // `tiled` also times its passes as parts of cull_shade.
-    const std::vector<std::string> expected = {"vpl_generation",   "cull_shade",        "cull_shade.depth",
-                                               "cull_shade.bounds", "cull_shade.coarse", "cull_shade.cull",
-                                               "cull_shade.refine", "cull_shade.shade",  "filter"};
+    const std::vector<std::string> expected = {"vpl_generation",    "vpl_generation.generate", "vpl_generation.range",
+                                               "cull_shade",        "cull_shade.depth",        "cull_shade.bounds",
+                                               "cull_shade.coarse", "cull_shade.cull",         "cull_shade.refine",
+                                               "cull_shade.shade",  "filter"};
     EXPECT_EQ(names(context->passTimes()), expected);
     // stats() waits for the last frame's queries.
     EXPECT_EQ(names(context->stats().passes), expected);

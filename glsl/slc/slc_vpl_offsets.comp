@@ -1,0 +1,21 @@
+// Range pass, step 2 of 3: one invocation per (class, kind) sums its words' live counts in order (an
+// exclusive prefix sum, serial: at most 2^15 words of a 2^20-site class) and stores the class's live count.
+//   dispatch (⌈K² / SLC_RANGE_GROUP⌉, kinds, 1) ─► rangeWords[slcRangeOffsetWord(...)], classRanges[k].live*
+#include "common/slc_shared.glsl"
+#include "slc/slc_buffers.glsl"
+
+layout(local_size_x = SLC_RANGE_GROUP) in;
+
+void main() {
+    uint k = gl_GlobalInvocationID.x, kind = gl_GlobalInvocationID.y;
+    if (k >= slcFrame.classCount) return;
+    uint live = 0u;
+    for (uint w = 0u; w < slcFrame.classWords; ++w) {
+        rangeWords[slcRangeOffsetWord(k, kind, w, slcFrame.classWords, slcFrame.classCount)] = live;
+        live += uint(bitCount(rangeWords[slcRangeMaskWord(k, kind, w, slcFrame.classWords)]));
+    }
+    if (kind == SLC_KIND_GLOSSY)
+        classRanges[k].liveGlossy = live;
+    else
+        classRanges[k].liveDiffuse = live;
+}
