@@ -1,5 +1,6 @@
 // CPU tests of slc_render's command line: every flag, every kind of bad value.
 #include "options.h"
+#include "render/renderer.h"
 
 #include <gtest/gtest.h>
 
@@ -64,6 +65,21 @@ TEST(CliTest, EveryFlagIsParsed) {
     EXPECT_EQ(o.slc.conservative, slc::Conservative::GeometryShader);
     EXPECT_EQ(o.rsmSize, 256);
     EXPECT_EQ(o.shadowSize, 1024);
+}
+
+// --rsm-size auto (the default) gives each VPL site a texel of its own: the smallest power of two of at
+// least 512 whose square holds the sites.
+TEST(CliTest, AutoRsmSizeHoldsATexelPerSite) {
+    EXPECT_EQ(parseOptions({}).rsmSize, 0);
+    EXPECT_EQ(parseOptions({"--rsm-size", "auto"}).rsmSize, 0);
+    engine::RenderSettings settings;
+    for (const auto& [sites, size] : std::vector<std::pair<int, int>>{
+             {0, 512}, {65536, 512}, {262144, 512}, {262145, 1024}, {1048576, 1024}, {4194304, 2048}}) {
+        settings.slc.vplSites = sites;
+        EXPECT_EQ(engine::resolvedRsmSize(settings), size) << sites << " sites";
+    }
+    settings.rsmSize = 256;
+    EXPECT_EQ(engine::resolvedRsmSize(settings), 256) << "an explicit size is kept";
 }
 
 TEST(CliTest, DefaultDeltaFollowsExposure) {

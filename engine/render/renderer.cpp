@@ -195,8 +195,18 @@ void Renderer::drawScene(const gl::Program& program, bool shadowCastersOnly) {
     }
 }
 
-FrameTimes Renderer::render(const RenderSettings& s) {
-    if (s.size.x <= 0 || s.size.y <= 0) throw std::invalid_argument("render size must be positive");
+int resolvedRsmSize(const RenderSettings& settings) {
+    if (settings.rsmSize > 0) return settings.rsmSize;
+    const std::int64_t sites = slc::resolveDefaults(settings.slc).vplSites;
+    int size = kMinAutoRsmSize;
+    while (std::int64_t(size) * size < sites) size *= 2;
+    return size;
+}
+
+FrameTimes Renderer::render(const RenderSettings& requested) {
+    if (requested.size.x <= 0 || requested.size.y <= 0) throw std::invalid_argument("render size must be positive");
+    RenderSettings s = requested;
+    s.rsmSize = resolvedRsmSize(requested);
     mSettings = s;
     ensureTargets(s);
     if (s.roughnessScale != mLightRoughnessScale) {  // the RSM holds roughness

@@ -34,10 +34,17 @@ struct RenderSettings {
     float exposure = 1.0f;
     bool indirect = true;     // run the SLC module at all
     int shadowSize = 2048;    // spot and directional: S × S; point lights: a 3 × 2 atlas of (S/2)² faces
-    int rsmSize = 512;        // likewise for the RSM
+    int rsmSize = 0;          // likewise for the RSM; 0 = auto (resolvedRsmSize)
     float roughnessScale = 1.0f;  // multiplies every material's roughness (clamped to 1)
     slc::Settings slc;
 };
+
+// The RSM size a frame renders with: RenderSettings::rsmSize, or for 0 (auto) the smallest power of two
+// of at least kMinAutoRsmSize whose square has a texel for every VPL site (the generator reads one texel
+// per site, so more sites than texels would repeat texels): 512 up to 262,144 sites, 1024 for 2^20, 2048
+// for 2^22.
+constexpr int kMinAutoRsmSize = 512;
+int resolvedRsmSize(const RenderSettings& settings);
 
 // The light's shadow-map / RSM faces: one for spot and directional lights, six (a cube) for point lights.
 struct LightFace {

@@ -177,6 +177,7 @@ int run(const Options& o) {
                 {"delta", o.slc.delta},
                 {"seed", o.slc.seed},
                 {"vpl_seed", o.slc.vplSeed},
+                {"rsm_size", engine::resolvedRsmSize(settings)},
                 {"interleave", slc::resolveDefaults(o.slc).interleave},
                 {"filter", o.slc.filter},
                 {"pixel_tests", o.slc.pixelTests},

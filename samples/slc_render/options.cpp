@@ -66,7 +66,8 @@ Indirect light
                            (same image, less or more work) [off]
   --counters               count positive / true positive VPLs per pixel (in the stats)
   --conservative C         )" + slc::joinedNames<slc::Conservative>(" | ") + " (clustered method) [" + slc::toString(d.conservative) + R"(]
-  --rsm-size N             RSM resolution N x N [512]
+  --rsm-size N|auto        RSM resolution N x N; auto: the smallest power of two >= 512 with a texel
+                           per VPL site (512 up to 262144 sites, 1024 for 2^20) [auto]
   --shadow-size N          shadow map resolution N x N [2048]
   --help                   this text
 )";
@@ -130,7 +131,7 @@ Options parseOptions(const std::vector<std::string>& args) {
         {"--cull", [&](auto& f, auto& v) { o.slc.flatCulling = parseEither(f, v, "hierarchical", "flat"); }},
         {"--tile-lists", [&](auto& f, auto& v) { o.slc.halfZLists = parseEither(f, v, "sub-tiles", "halfz"); }},
         {"--conservative", [&](auto& f, auto& v) { parseName(f, v, o.slc.conservative); }},
-        {"--rsm-size", [&](auto& f, auto& v) { o.rsmSize = int(parseInteger(f, v, 16, 4096)); }},
+        {"--rsm-size", [&](auto& f, auto& v) { o.rsmSize = v == "auto" ? 0 : int(parseInteger(f, v, 16, 4096)); }},
         {"--shadow-size", [&](auto& f, auto& v) { o.shadowSize = int(parseInteger(f, v, 16, 8192)); }},
         {"--roughness-scale", [&](auto& f, auto& v) { o.roughnessScale = parsePositive(f, v); }},
         {"--camera", [&](auto& f, auto& v) {

@@ -25,7 +25,7 @@ struct Options {
     slc::TimingClock timing = slc::TimingClock::Auto;
     float exposure = 1.0f;
     bool deltaGiven = false;
-    int rsmSize = 512, shadowSize = 2048;
+    int rsmSize = 0, shadowSize = 2048;  // rsmSize 0: auto (engine::resolvedRsmSize)
     float roughnessScale = 1.0f;
     // --camera X,Y,Z,DX,DY,DZ[,YFOV_DEGREES]
     bool cameraGiven = false;
