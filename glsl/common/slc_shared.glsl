@@ -156,10 +156,15 @@ SLC_FN uint slcTileSummaryWord(int k, int tile, int tiles, int list, int lists, 
     return listWords + slcTileListWord(k, tile, tiles, list, lists, i, slcTileSummaryWords(windowWords));
 }
 // After the summaries, each tile's survivors of the tile-level test (one word per list word), which the
-// refining pass tests against the tile's sub-tiles (or halves).
+// refining pass tests against the tile's sub-tiles (or halves), then their summaries. The refining pass
+// writes only the list words its summary marks: a pixel reads no other.
 SLC_FN uint slcTileSurvivorWord(int k, int tile, int tiles, int lists, uint word, uint windowWords, uint classes) {
     uint listAndSummaryWords = classes * uint(tiles) * uint(lists) * (windowWords + slcTileSummaryWords(windowWords));
     return listAndSummaryWords + (uint(k) * uint(tiles) + uint(tile)) * windowWords + word;
+}
+SLC_FN uint slcTileSurvivorSummaryWord(int k, int tile, int tiles, int lists, uint i, uint windowWords, uint classes) {
+    uint before = classes * uint(tiles) * ((uint(lists) + 1u) * windowWords + uint(lists) * slcTileSummaryWords(windowWords));
+    return before + (uint(k) * uint(tiles) + uint(tile)) * slcTileSummaryWords(windowWords) + i;
 }
 
 // Per-pixel counters (only with Settings::counters): SLC_COUNTERS_PER_PIXEL uints at pixel·stride, in this

@@ -3,7 +3,8 @@
 // positions (slcExtentRegion of the union of its slots) and tests each VPL of the window (only those set
 // in its coarse tile's mask, with hierarchical culling) by its view-space bound (cullBounds,
 // slc_tiled_bounds.comp): the bound reaches the region and the region is not wholly behind the VPL's
-// tangent plane. Survivors go to the tile's survivor words, which slc_tiled_refine.comp splits.
+// tangent plane. Survivors go to the tile's survivor words (and their summaries), which
+// slc_tiled_refine.comp splits.
 //   dispatch (⌈tiles / SLC_TILED_GROUP⌉, 1, K²) ─► tileLists[slcTileSurvivorWord(k, tile, ..., w, ...)]
 // Invocations run coarse tile by coarse tile (16 consecutive ones share a coarse tile's mask), so that a
 // SIMD block's lanes walk the same candidates and load the same bounds. No barriers, no shared memory: on
@@ -52,6 +53,7 @@ void main() {
     uint live = kind == SLC_KIND_GLOSSY ? range.liveGlossy : range.liveDiffuse;
     uint mask = slcCoarseMaskOffset(uint(k), uint(coarseIndex), uint(coarseGrid.x * coarseGrid.y), kind,
                                     slcFrame.classWords);
+    uint summary = 0u;
     for (uint w = 0u; w < windowWords; ++w) {
         uint word = windowFirst + w, first = word * 32u;
         uint candidates = first >= live ? 0u : (first + 32u <= live ? 0xffffffffu : (1u << (live - first)) - 1u);
@@ -65,5 +67,10 @@ void main() {
                 kept |= 1u << uint(bit);
         }
         tileLists[slcTileSurvivorWord(k, tile, tiles, LISTS, w, windowWords, slcFrame.classCount)] = kept;
+        if (kept != 0u) summary |= 1u << (w % 32u);
+        if (w % 32u == 31u || w + 1u == windowWords) {
+            tileLists[slcTileSurvivorSummaryWord(k, tile, tiles, LISTS, w / 32u, windowWords, slcFrame.classCount)] = summary;
+            summary = 0u;
+        }
     }
 }

@@ -1,7 +1,7 @@
 // `tiled`, culling at the list level: one invocation per (list, tile, class) — the tile's sub-tiles, or
 // Modified HalfZ's two halves with SLC_HALFZ_LISTS — for one window of one kind's bounds. Its region
 // holds its receivers' own positions (its slot); it tests its tile's survivors (slc_tiled_cull.comp)
-// against it as the tile level does, and writes the list its pixels walk, with the list's summaries.
+// against it as the tile level does, and writes the list its pixels walk: the words its summaries mark.
 //   dispatch (⌈tiles × lists / SLC_TILED_GROUP⌉, 1, K²) ─► tileLists[slcTileListWord(...)], summaries
 // A tile's lists are consecutive invocations: a SIMD block's lanes walk the same survivors and load the
 // same bounds (uniform loads), each against its own region. No barriers, no shared memory.
@@ -33,23 +33,28 @@ void main() {
     if (e.used && cullable) region = slcExtentRegion(e);
 
     SlcClassRange range = classRanges[k];
-    uint summary = 0u;
-    for (uint w = 0u; w < windowWords; ++w) {
-        // A list without receivers is never read: it stays empty.
-        uint candidates = e.used ? tileLists[slcTileSurvivorWord(k, tile, tiles, LISTS, w, windowWords, slcFrame.classCount)] : 0u;
-        uint first = (windowFirst + w) * 32u, kept = 0u;
-        while (candidates != 0u) {
-            int bit = findLSB(candidates);
-            candidates &= candidates - 1u;
-            SlcCullBound cb = cullBounds[range.first + first + uint(bit)];
-            if (!cullable || (slcCullBoundInRegion(cb, region) && !slcRegionBehindTangent(cb, region)))
-                kept |= 1u << uint(bit);
+    // The survivor words its summaries mark (a list without receivers is never read: it stays empty);
+    // the list's own summaries mark what it writes.
+    for (uint i = 0u; i < slcTileSummaryWords(windowWords); ++i) {
+        uint survivors = e.used ? tileLists[slcTileSurvivorSummaryWord(k, tile, tiles, LISTS, i, windowWords, slcFrame.classCount)] : 0u;
+        uint summary = 0u;
+        while (survivors != 0u) {
+            uint w = i * 32u + uint(findLSB(survivors));
+            survivors &= survivors - 1u;
+            uint candidates = tileLists[slcTileSurvivorWord(k, tile, tiles, LISTS, w, windowWords, slcFrame.classCount)];
+            uint first = (windowFirst + w) * 32u, kept = 0u;
+            while (candidates != 0u) {
+                int bit = findLSB(candidates);
+                candidates &= candidates - 1u;
+                SlcCullBound cb = cullBounds[range.first + first + uint(bit)];
+                if (!cullable || (slcCullBoundInRegion(cb, region) && !slcRegionBehindTangent(cb, region)))
+                    kept |= 1u << uint(bit);
+            }
+            if (kept != 0u) {
+                tileLists[slcTileListWord(k, tile, tiles, list, LISTS, w, windowWords)] = kept;
+                summary |= 1u << (w % 32u);
+            }
         }
-        tileLists[slcTileListWord(k, tile, tiles, list, LISTS, w, windowWords)] = kept;
-        if (kept != 0u) summary |= 1u << (w % 32u);
-        if (w % 32u == 31u || w + 1u == windowWords) {
-            tileLists[slcTileSummaryWord(k, tile, tiles, list, LISTS, w / 32u, windowWords, slcFrame.classCount)] = summary;
-            summary = 0u;
-        }
+        tileLists[slcTileSummaryWord(k, tile, tiles, list, LISTS, i, windowWords, slcFrame.classCount)] = summary;
     }
 }

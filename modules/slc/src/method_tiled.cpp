@@ -134,10 +134,11 @@ public:
         const std::size_t bytesPerWord = classes * tiles * (lists + 1) * sizeof(std::uint32_t);
         const std::uint32_t windowWords = mCapture ? maskWords
             : std::uint32_t(std::clamp<std::size_t>(mListBudget / bytesPerWord, 1, maskWords));
-        // The lists, their summaries (slcTileSummaryWord), then the survivors (slcTileSurvivorWord).
+        // The lists, their summaries (slcTileSummaryWord), then the survivors and theirs (slcTileSurvivorWord).
         const std::size_t listBytes =
             classes * tiles * lists * (windowWords + shared::slcTileSummaryWords(windowWords)) * sizeof(std::uint32_t);
-        const std::size_t bufferBytes = listBytes + classes * tiles * windowWords * sizeof(std::uint32_t);
+        const std::size_t bufferBytes =
+            listBytes + classes * tiles * (windowWords + shared::slcTileSummaryWords(windowWords)) * sizeof(std::uint32_t);
         gl::checkStorageBlock(bufferBytes, "the tile lists (classes × tiles × " + std::to_string(lists + 1) +
                                                " lists × " + std::to_string(windowWords) + " words)",
                               mCapture ? "capture a smaller frame" : "use fewer interleave classes or a larger tile");
@@ -247,9 +248,15 @@ public:
                                              kind == 1, {}};
                         const std::size_t first = std::size_t(kind) * words.size() / 2 +
                                                   shared::slcTileListWord(k, tile, tiles, l, c.lists, 0u, c.words);
-                        for (std::uint32_t w = 0; w < c.words; ++w)
+                        // A list word counts where its summary bit is set (only those are written).
+                        const std::size_t summaries = std::size_t(kind) * words.size() / 2 +
+                                                      shared::slcTileSummaryWord(k, tile, tiles, l, c.lists, 0u, c.words,
+                                                                                 std::uint32_t(c.classes));
+                        for (std::uint32_t w = 0; w < c.words; ++w) {
+                            if (!(words[summaries + w / 32] & (1u << (w % 32)))) continue;
                             for (std::uint32_t bit = 0; bit < 32; ++bit)
                                 if (words[first + w] & (1u << bit)) list.vplIndices.push_back(w * 32 + bit);
+                        }
                         out.push_back(std::move(list));
                     }
         return out;

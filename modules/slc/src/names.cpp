@@ -148,6 +148,30 @@ std::vector<std::uint32_t> shuffleSites(int sites, std::uint32_t vplSeed) {
     return order;
 }
 
+std::uint64_t siteMortonKey(std::uint32_t site, glm::ivec2 grid) {
+    auto spread = [](std::uint64_t v) {  // the 32 bits of v to the even bits
+        v = (v | (v << 16)) & 0x0000ffff0000ffffull;
+        v = (v | (v << 8)) & 0x00ff00ff00ff00ffull;
+        v = (v | (v << 4)) & 0x0f0f0f0f0f0f0f0full;
+        v = (v | (v << 2)) & 0x3333333333333333ull;
+        return (v | (v << 1)) & 0x5555555555555555ull;
+    };
+    const std::uint32_t x = site % std::uint32_t(grid.x), y = site / std::uint32_t(grid.x);
+    return spread(x) | (spread(y) << 1);
+}
+
+std::vector<std::uint32_t> slotSites(int sites, int interleave, std::uint32_t vplSeed) {
+    std::vector<std::uint32_t> order = shuffleSites(sites, vplSeed);
+    const glm::ivec2 grid = siteGrid(std::max(sites, 1));
+    for (const ClassSlots& c : classSlots(sites, interleave)) {
+        auto begin = order.begin() + std::ptrdiff_t(c.first), end = begin + std::ptrdiff_t(c.count);
+        std::sort(begin, end, [&](std::uint32_t a, std::uint32_t b) {
+            return siteMortonKey(a, grid) < siteMortonKey(b, grid);
+        });
+    }
+    return order;
+}
+
 glm::ivec2 siteGrid(int sites) {
     int gridX = int(std::sqrt(double(sites)));
     while (gridX > 1 && sites % gridX != 0) --gridX;

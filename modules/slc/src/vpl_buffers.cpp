@@ -7,7 +7,7 @@ namespace slc::detail {
 bool VplBuffers::ensure(const Settings& s, bool glossyGenerated, glm::ivec2 frameSize, const std::string& label) {
     const bool layoutChanged = s.vplSites != mSites || s.vplSeed != mVplSeed || s.interleave != mInterleave;
     if (layoutChanged) {
-        const std::vector<std::uint32_t> order = shuffleSites(s.vplSites, s.vplSeed);
+        const std::vector<std::uint32_t> order = slotSites(s.vplSites, s.interleave, s.vplSeed);
         mSlotSites = gl::Buffer(label + "/slot sites", order.size() * sizeof(std::uint32_t), order.data());
         mSlots = classSlots(s.vplSites, s.interleave);
         mClassRangeTemplate.clear();

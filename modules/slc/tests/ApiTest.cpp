@@ -67,6 +67,28 @@ TEST(ApiTest, ShuffleIsAPermutationKeyedOnTheSeed) {
     EXPECT_EQ(*std::max_element(a.begin(), a.end()), 4095u);
 }
 
+// The module's slot order: the shuffle's partition into classes, each class's sites in Morton order of
+// their strata.
+TEST(ApiTest, SlotSitesKeepTheShufflesClassesInMortonOrder) {
+    for (int sites : {100, 4096, 65537})
+        for (int k : {1, 3, 8}) {
+            const auto shuffled = slc::shuffleSites(sites, 5), slots = slc::slotSites(sites, k, 5);
+            ASSERT_EQ(slots.size(), shuffled.size());
+            const glm::ivec2 grid = slc::siteGrid(sites);
+            for (const auto& c : slc::classSlots(sites, k)) {
+                const auto a = shuffled.begin() + c.first, b = slots.begin() + c.first;
+                EXPECT_EQ(std::set<std::uint32_t>(a, a + c.count), std::set<std::uint32_t>(b, b + c.count));
+                for (std::uint32_t i = 1; i < c.count; ++i)
+                    EXPECT_LT(slc::siteMortonKey(b[i - 1], grid), slc::siteMortonKey(b[i], grid)) << sites << " " << k;
+            }
+        }
+    // Neighbouring strata have neighbouring keys: (x, y) → bits x0 y0 x1 y1 ...
+    EXPECT_EQ(slc::siteMortonKey(0u, {4, 4}), 0u);
+    EXPECT_EQ(slc::siteMortonKey(1u, {4, 4}), 1u);    // (1, 0)
+    EXPECT_EQ(slc::siteMortonKey(4u, {4, 4}), 2u);    // (0, 1)
+    EXPECT_EQ(slc::siteMortonKey(15u, {4, 4}), 15u);  // (3, 3)
+}
+
 TEST(ApiTest, SiteGridTilesTheRsmExactly) {
     for (int sites : {1, 7, 64, 1000, 65536, 65537}) {
         const glm::ivec2 g = slc::siteGrid(sites);

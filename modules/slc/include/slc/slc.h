@@ -272,15 +272,23 @@ protected:
 
 // Interleaving helpers shared with the host and the tests (CPU reference of the module's choices).
 // Site subsets: class k gets slots [first_k, first_k + count_k) of a fixed shuffle of the sites keyed on
-// vplSeed; counts differ by at most one when sites is not a multiple of K². A class's VPLs carry
+// vplSeed (in slotSites' order); counts differ by at most one when sites is not a multiple of K². A class's VPLs carry
 // sites / count_k times the flux (K² when it divides).
 struct ClassSlots {
     std::uint32_t first = 0, count = 0;
     float fluxScale = 1.0f;  // sites / count
 };
 std::vector<ClassSlots> classSlots(int sites, int interleave);
-// slot → site: a Fisher–Yates shuffle driven by slcHash, so C++ and any other host get the same order.
+// A Fisher–Yates shuffle of the sites driven by slcHash, so C++ and any other host get the same order: its
+// slots [first_k, first_k + count_k) are class k's sites.
 std::vector<std::uint32_t> shuffleSites(int sites, std::uint32_t vplSeed);
+// slot → site as the module generates VPLs: the shuffle, each class's sites then sorted by the Morton
+// code of their stratum (siteMortonKey), so that a class's VPLs run through the RSM, and so through the
+// scene, in a space-filling order. The partition stays the shuffle's (each class a random subset); the
+// order makes VPLs near each other neighbours in every list and mask (a tile's bits fall into few words).
+std::vector<std::uint32_t> slotSites(int sites, int interleave, std::uint32_t vplSeed);
+// The Morton (Z-order) code of a site's stratum cell (x, y) = (site mod grid.x, site / grid.x).
+std::uint64_t siteMortonKey(std::uint32_t site, glm::ivec2 grid);
 // The pixel class of a pixel: (x mod K) + K·(y mod K) (slcPixelClass of the shared header).
 int pixelClass(int x, int y, int interleave);
 // The RSM stratification: sites form a gridX × gridY grid with gridX·gridY = sites exactly (gridX is the
