@@ -269,6 +269,10 @@ struct SlcFrameUniforms {
 SLC_FN uint slcCoarseMaskOffset(uint k, uint coarse, uint coarseTiles, uint kind, uint maskWords) {
     return ((k * coarseTiles + coarse) * 2u + kind) * maskWords;
 }
+// After every mask, their summaries: bit j of summary word i set when mask word 32·i + j has any bit.
+SLC_FN uint slcCoarseSummaryOffset(uint k, uint coarse, uint coarseTiles, uint kind, uint maskWords, uint classes) {
+    return classes * coarseTiles * 2u * maskWords + slcCoarseMaskOffset(k, coarse, coarseTiles, kind, (maskWords + 31u) / 32u);
+}
 
 // The range pass's words (VplBuffers' range words): for class k, kind and word w of its slots, the mask of
 // live slots (bit j: slot 32·w + j), then after all masks the number of live slots before the word.

@@ -3,7 +3,7 @@
 // side planes around its tiles' receivers (the union of their extents' slopes, widened as each tile's own
 // region is, so it holds them). Each class VPL of the kind whose bound (cullBounds, slc_tiled_bounds.comp)
 // can reach the pyramid (slcCullBoundInPyramid) sets its bit; with a receiver behind the eye, every VPL
-// does; without receivers, none.
+// does; without receivers, none. A summary bit per mask word marks those with any bit.
 //   dispatch (⌈coarse tiles / SLC_TILED_GROUP⌉, 1, K²) per kind ─► coarseMasks[slcCoarseMaskOffset + word]
 #include "common/slc_shared.glsl"
 #include "slc/slc_tiled_slots.glsl"
@@ -29,11 +29,19 @@ void main() {
     SlcClassRange range = classRanges[k];
     uint base = range.first;
     uint live = kind == SLC_KIND_GLOSSY ? range.liveGlossy : range.liveDiffuse;
-    uint mask = slcCoarseMaskOffset(uint(k), coarse, uint(coarseGrid.x * coarseGrid.y), kind, slcFrame.classWords);
-    for (uint word = 0u; word * 32u < live; ++word) {
-        uint bits = 0u;
-        for (uint i = word * 32u; i < min(live, word * 32u + 32u) && e.used; ++i)
-            if (!cullable || slcCullBoundInPyramid(cullBounds[base + i], pyramid)) bits |= 1u << (i % 32u);
-        coarseMasks[mask + word] = bits;
+    uint coarseTiles = uint(coarseGrid.x * coarseGrid.y);
+    uint mask = slcCoarseMaskOffset(uint(k), coarse, coarseTiles, kind, slcFrame.classWords);
+    uint masks = slcCoarseSummaryOffset(uint(k), coarse, coarseTiles, kind, slcFrame.classWords, slcFrame.classCount);
+    // Every summary word (words past the live VPLs stay unmarked), and the mask words they mark.
+    for (uint group = 0u; group * 32u < slcFrame.classWords; ++group) {
+        uint summary = 0u;
+        for (uint word = group * 32u; word < min(group * 32u + 32u, slcFrame.classWords) && word * 32u < live; ++word) {
+            uint bits = 0u;
+            for (uint i = word * 32u; i < min(live, word * 32u + 32u) && e.used; ++i)
+                if (!cullable || slcCullBoundInPyramid(cullBounds[base + i], pyramid)) bits |= 1u << (i % 32u);
+            coarseMasks[mask + word] = bits;
+            if (bits != 0u) summary |= 1u << (word % 32u);
+        }
+        coarseMasks[masks + group] = summary;
     }
 }

@@ -51,26 +51,38 @@ void main() {
 
     SlcClassRange range = classRanges[k];
     uint live = kind == SLC_KIND_GLOSSY ? range.liveGlossy : range.liveDiffuse;
-    uint mask = slcCoarseMaskOffset(uint(k), uint(coarseIndex), uint(coarseGrid.x * coarseGrid.y), kind,
-                                    slcFrame.classWords);
-    uint summary = 0u;
-    for (uint w = 0u; w < windowWords; ++w) {
-        uint word = windowFirst + w, first = word * 32u;
-        uint candidates = first >= live ? 0u : (first + 32u <= live ? 0xffffffffu : (1u << (live - first)) - 1u);
-        if (coarse && candidates != 0u) candidates &= coarseMasks[mask + word];
-        uint kept = 0u;
-        while (candidates != 0u) {
-            int bit = findLSB(candidates);
-            candidates &= candidates - 1u;
-            SlcCullBound cb = cullBounds[range.first + first + uint(bit)];
-            if (!cullable || (slcCullBoundInRegion(cb, region) && !slcRegionBehindTangent(cb, region)))
-                kept |= 1u << uint(bit);
-        }
-        tileLists[slcTileSurvivorWord(k, tile, tiles, LISTS, w, windowWords, slcFrame.classCount)] = kept;
-        if (kept != 0u) summary |= 1u << (w % 32u);
-        if (w % 32u == 31u || w + 1u == windowWords) {
-            tileLists[slcTileSurvivorSummaryWord(k, tile, tiles, LISTS, w / 32u, windowWords, slcFrame.classCount)] = summary;
-            summary = 0u;
+    uint coarseTiles = uint(coarseGrid.x * coarseGrid.y);
+    uint mask = slcCoarseMaskOffset(uint(k), uint(coarseIndex), coarseTiles, kind, slcFrame.classWords);
+    uint masks = slcCoarseSummaryOffset(uint(k), uint(coarseIndex), coarseTiles, kind, slcFrame.classWords,
+                                        slcFrame.classCount);
+    for (uint i = 0u; i < slcTileSummaryWords(windowWords); ++i)
+        tileLists[slcTileSurvivorSummaryWord(k, tile, tiles, LISTS, i, windowWords, slcFrame.classCount)] = 0u;
+    // The window's words, 32 at a time: with coarse culling only those the coarse summary marks.
+    uint end = windowFirst + windowWords;
+    for (uint group = windowFirst / 32u; group * 32u < end; ++group) {
+        uint lo = max(windowFirst, group * 32u) - group * 32u, hi = min(end, group * 32u + 32u) - group * 32u;
+        uint words = (hi == 32u ? 0xffffffffu : (1u << hi) - 1u) & ~((1u << lo) - 1u);
+        if (coarse) words &= coarseMasks[masks + group];
+        while (words != 0u) {
+            uint word = group * 32u + uint(findLSB(words));
+            words &= words - 1u;
+            uint first = word * 32u, w = word - windowFirst;
+            uint candidates = first >= live ? 0u : (first + 32u <= live ? 0xffffffffu : (1u << (live - first)) - 1u);
+            if (coarse && candidates != 0u) candidates &= coarseMasks[mask + word];
+            uint kept = 0u;
+            while (candidates != 0u) {
+                int bit = findLSB(candidates);
+                candidates &= candidates - 1u;
+                SlcCullBound cb = cullBounds[range.first + first + uint(bit)];
+                if (!cullable || (slcCullBoundInRegion(cb, region) && !slcRegionBehindTangent(cb, region)))
+                    kept |= 1u << uint(bit);
+            }
+            // Only marked survivor words are ever read (slc_tiled_refine.comp).
+            if (kept != 0u) {
+                tileLists[slcTileSurvivorWord(k, tile, tiles, LISTS, w, windowWords, slcFrame.classCount)] = kept;
+                tileLists[slcTileSurvivorSummaryWord(k, tile, tiles, LISTS, w / 32u, windowWords, slcFrame.classCount)] |=
+                    1u << (w % 32u);
+            }
         }
     }
 }

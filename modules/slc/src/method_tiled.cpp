@@ -302,7 +302,9 @@ CoarseTiles coarseTiles(const Settings& resolved, glm::ivec2 tileGrid, std::uint
     c.maskWords = (maxClassSlots + 31u) / 32u;
     for (c.side = shared::SLC_COARSE_TILE;; c.side *= 2) {
         c.grid = (tileGrid + c.side - 1) / c.side;
-        c.bytes = classes * std::size_t(c.grid.x) * std::size_t(c.grid.y) * 2 * c.maskWords * sizeof(std::uint32_t);
+        // The masks and their summaries (slcCoarseSummaryOffset).
+        c.bytes = classes * std::size_t(c.grid.x) * std::size_t(c.grid.y) * 2 * (c.maskWords + (c.maskWords + 31u) / 32u) *
+                  sizeof(std::uint32_t);
         if (c.bytes <= kMaxCoarseMaskBytes || (c.grid.x == 1 && c.grid.y == 1)) return c;
     }
 }
