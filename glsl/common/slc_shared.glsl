@@ -510,16 +510,18 @@ SLC_FN bool slcPackedLive(SlcPackedVpl p) { return (p.positionId.w & SLC_VPL_LIV
 SLC_FN uint slcPackedKind(SlcPackedVpl p) { return p.positionId.w & 1u; }
 SLC_FN uint slcPackedSite(SlcPackedVpl p) { return (p.positionId.w & ~SLC_VPL_LIVE) >> 1u; }
 
-// The VPL a record stores, with ξ = slcVplXi(seed, id) and the bound of its decoded values.
-SLC_FN SlcVpl slcUnpackVpl(SlcPackedVpl p, uint seed) {
-    uint id = p.positionId.w & ~SLC_VPL_LIVE;
-    bool glossy = (id & 1u) == SLC_KIND_GLOSSY;
+// The VPL a record of the given kind stores (slcPackedKind(p) == kind), with ξ = slcVplXi(seed, id) and the
+// bound of its decoded values. A pass that knows the kind at compile time passes it, so that the compiler
+// keeps only that kind's code.
+SLC_FN SlcVpl slcUnpackVplOfKind(SlcPackedVpl p, uint seed, uint kind) {
+    uint id = (p.positionId.w & ~SLC_VPL_LIVE & ~1u) | kind;
+    bool glossy = kind == SLC_KIND_GLOSSY;
     vec3 n = slcOctDecode(vec2(uintBitsToFloat(p.directions.x), uintBitsToFloat(p.directions.y)));
     vec3 wi = slcOctDecode(vec2(uintBitsToFloat(p.directions.z), uintBitsToFloat(p.directions.w)));
     vec3 colour = slcBitsToVec3(p.alphaColor.y, p.alphaColor.z, p.alphaColor.w);
     float live = slcPackedLive(p) ? 1.0f : 0.0f;
     SlcVpl v;
-    v.positionKind = vec4(slcBitsToVec3(p.positionId.x, p.positionId.y, p.positionId.z), float(id & 1u));
+    v.positionKind = vec4(slcBitsToVec3(p.positionId.x, p.positionId.y, p.positionId.z), float(kind));
     v.normalSite = vec4(n, float(id >> 1u));
     v.wiXi = vec4(wi, slcVplXi(seed, id));
     v.fluxRange = vec4(slcBitsToVec3(p.fluxRange.x, p.fluxRange.y, p.fluxRange.z), uintBitsToFloat(p.fluxRange.w));
@@ -527,6 +529,8 @@ SLC_FN SlcVpl slcUnpackVpl(SlcPackedVpl p, uint seed) {
     v.f0 = glossy ? vec4(colour, live) : vec4(0.0f, 0.0f, 0.0f, live);
     return slcWithBound(v);
 }
+SLC_FN SlcVpl slcUnpackVpl(SlcPackedVpl p, uint seed) { return slcUnpackVplOfKind(p, seed, slcPackedKind(p)); }
+
 // The record with the range the range pass drew (every other word as the generator wrote it).
 SLC_FN SlcPackedVpl slcPackedWithRange(SlcPackedVpl p, float range) {
     p.fluxRange.w = floatBitsToUint(range);

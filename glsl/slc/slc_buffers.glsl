@@ -21,5 +21,5 @@ SlcPackedVpl slcLoadPackedVpl(uint kind, uint i) {
     if (kind == SLC_KIND_GLOSSY) return glossyVpls[i];
     return diffuseVpls[i];
 }
-SlcVpl slcLoadVpl(uint kind, uint i) { return slcUnpackVpl(slcLoadPackedVpl(kind, i), slcFrame.seed); }
+SlcVpl slcLoadVpl(uint kind, uint i) { return slcUnpackVplOfKind(slcLoadPackedVpl(kind, i), slcFrame.seed, kind); }
 #endif

@@ -18,7 +18,11 @@ const int LISTS = SLC_HALFZ_LISTS != 0 ? SLC_TILE_LISTS_HALFZ : SLC_TILE_LISTS_S
 layout(local_size_x = SLC_PIXEL_GROUP, local_size_y = SLC_PIXEL_GROUP) in;  // over a class's sub-image
 layout(rgba32f, binding = SLC_IMAGE_OUTPUT) uniform image2D outIrradiance;
 
-uniform uint kind;          // SLC_KIND_*
+// The kind, a constant: each kind's program keeps only its own decoding and evaluation.
+#ifndef SLC_SHADE_KIND
+#define SLC_SHADE_KIND 0
+#endif
+const uint kind = uint(SLC_SHADE_KIND);
 uniform uint windowFirst;   // first word of the class's VPL bits in this window
 uniform uint windowWords;   // words per list in this window
 

@@ -59,8 +59,10 @@ ProgramDesc refineProgram(bool halfZ) {
     return ProgramDesc::computeStage("slc/slc_tiled_refine.comp", halfZ ? "tiled refine halves" : "tiled refine")
         .define("SLC_HALFZ_LISTS", halfZ);
 }
-ProgramDesc shadeProgram(bool halfZ, bool counters, bool pixelTests) {
-    return ProgramDesc::computeStage("slc/slc_tiled_shade.comp", "tiled shade")
+ProgramDesc shadeProgram(bool halfZ, bool counters, bool pixelTests, std::uint32_t kind) {
+    return ProgramDesc::computeStage("slc/slc_tiled_shade.comp",
+                                     kind == shared::SLC_KIND_GLOSSY ? "tiled shade glossy" : "tiled shade diffuse")
+        .define("SLC_SHADE_KIND", int(kind))
         .define("SLC_HALFZ_LISTS", halfZ)
         .define("SLC_COUNTERS", counters)
         .define("SLC_PIXEL_TESTS", pixelTests);
@@ -93,7 +95,8 @@ struct WindowShader {
     }
 };
 
-// The refining pass's per-dispatch uniforms (it reads bounds, not the kind).
+// The refining and shading passes' per-dispatch uniforms (the first reads bounds, not VPLs; the second
+// has its kind compiled in).
 struct ListShader {
     explicit ListShader(const gl::Program& p) : id(p.id()), windowFirst(p, "windowFirst"), windowWords(p, "windowWords") {}
     GLuint id;
@@ -115,9 +118,11 @@ public:
             out.push_back(boundsProgram(bound));
             for (bool halfZ : {false, true}) out.push_back(cullProgram(bound, halfZ));
         }
-        for (bool halfZ : {false, true})
-            for (bool counters : {false, true}) out.push_back(shadeProgram(halfZ, counters, false));
-        out.push_back(shadeProgram(false, true, true));
+        for (std::uint32_t kind : {shared::SLC_KIND_DIFFUSE, shared::SLC_KIND_GLOSSY}) {
+            for (bool halfZ : {false, true})
+                for (bool counters : {false, true}) out.push_back(shadeProgram(halfZ, counters, false, kind));
+            out.push_back(shadeProgram(false, true, true, kind));
+        }
         return out;
     }
 
@@ -181,9 +186,10 @@ public:
         const KindShader& coarseCull = mCoarse.get(frame.programs, coarseProgram());
         const WindowShader& cull = mCull.get(frame.programs, cullProgram(s.bound, s.halfZLists));
         const ListShader& refine = mRefine.get(frame.programs, refineProgram(s.halfZLists));
-        const WindowShader& shade = mShade.get(frame.programs, shadeProgram(s.halfZLists, s.counters, s.pixelTests));
+
         for (std::uint32_t kind = 0; kind < 2; ++kind) {
             if (!frame.shadesKind(kind)) continue;
+            const ListShader& shade = mShade.get(frame.programs, shadeProgram(s.halfZLists, s.counters, s.pixelTests, kind));
             {
                 gl::PassTimer::Scope pass(frame.timer, "cull_shade.bounds");
                 bounds.use(kind);
@@ -220,7 +226,7 @@ public:
                     glCopyNamedBufferSubData(mTileLists.id(), mCaptured.id(), 0, GLintptr(listBytes * kind), GLsizeiptr(listBytes));
                 }
                 gl::PassTimer::Scope pass(frame.timer, "cull_shade.shade");
-                shade.use(kind, first, words);
+                shade.use(first, words);
                 dispatchOverSubImages(u);
                 glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
             }
@@ -289,8 +295,8 @@ private:
     CapturedShape mCapturedShape;
     gl::Buffer mTileDepths, mTileLists, mCoarseMasks, mCullBounds, mCaptured;
     ShaderCache<KindShader> mBounds, mCoarse;
-    ShaderCache<WindowShader> mCull, mShade;
-    ShaderCache<ListShader> mRefine;
+    ShaderCache<WindowShader> mCull;
+    ShaderCache<ListShader> mRefine, mShade;
 };
 
 }  // namespace
