@@ -1,7 +1,8 @@
 // GL tests of the culling methods on built-in scenes:
 //   identity: for fixed seeds, every method with every bound gives the `nocull` image (filter off);
 //   counters: true positives do not depend on the bound, false positives fall sphere > tight > ellipsoid;
-//   windows: tile lists over budget, worked through in windows, give the same image and counters.
+//   windows: tile lists over budget, worked through in windows, give the same image and counters;
+//   many VPLs: 2^20 sites (tiled) and 2^18 (raster methods) give the nocull image.
 // (The filter's tests are in modules/slc/tests/TiledListGLTest.cpp.)
 #include "gl_test.h"
 #include "small_settings.h"
@@ -84,6 +85,38 @@ TEST_F(TiledGLTest, EveryMethodAndBoundGivesTheNoCullImage) {
                                        << slc::toString(bound);
             }
     }
+}
+
+// Many VPLs: 2^20 sites (on a 1024² RSM, a texel per site) for `tiled`, 2^18 for the raster methods, give
+// `nocull`'s image bit for bit, both scenes, K = 8. CI time: `clustered` emulates conservative raster in a
+// geometry shader on llvmpipe (32 s per 2^18-site frame), so it runs once, on `room` with the ellipsoid.
+TEST_F(TiledGLTest, AMillionSitesGiveTheNoCullImage) {
+    for (const char* scene : {"caustic", "room"})
+        for (int sites : {262144, 1048576}) {
+            Frame frame(scene, {40, 24}, sites, 8, [](engine::Scene&) {});
+            frame.settings.rsmSize = 1024;
+            frame.renderer.render(frame.settings);
+            slc::Settings s = frame.settings.slc;
+            const std::vector<glm::vec4> reference = frame.run(s);
+            double sum = 0.0;
+            for (const glm::vec4& v : reference) sum += double(v.x) + v.y + v.z;
+            ASSERT_GT(sum, 0.0) << scene << ": nothing lit, nothing compared";
+            for (slc::Method method : {slc::Method::Tiled, slc::Method::Splat, slc::Method::Clustered})
+                for (slc::Bound bound : {slc::Bound::Sphere, slc::Bound::TightSphere, slc::Bound::Ellipsoid}) {
+                    if (sites > 262144 && method != slc::Method::Tiled) continue;
+                    if (method == slc::Method::Clustered &&
+                        (std::string(scene) != "room" || bound != slc::Bound::Ellipsoid))
+                        continue;
+                    s.method = method;
+                    s.bound = bound;
+                    const std::vector<glm::vec4> image = frame.run(s);
+                    int differing = 0;
+                    for (std::size_t i = 0; i < image.size(); ++i)
+                        differing += std::memcmp(&image[i], &reference[i], sizeof(glm::vec3)) != 0 ? 1 : 0;
+                    EXPECT_EQ(differing, 0) << scene << " " << sites << " sites " << slc::toString(method) << " "
+                                            << slc::toString(bound) << ": pixels that differ from nocull";
+                }
+        }
 }
 
 // Lists larger than their budget are culled and shaded in windows of VPL words, E and the counters
