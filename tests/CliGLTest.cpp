@@ -1,5 +1,5 @@
 // End-to-end tests of the slc_render binary: exit codes, the files it writes, and the same image from the
-// EGL and OSMesa back ends.
+// EGL and OSMesa back ends; and of slc_bench --scaling's results file.
 #include "io/image_io.h"
 
 #include <gtest/gtest.h>
@@ -25,6 +25,40 @@ fs::path scratch(const std::string& name) {
     const fs::path dir = fs::temp_directory_path() / "slc_cli_test";
     fs::create_directories(dir);
     return dir / name;
+}
+
+// slc_bench --scaling writes one row per (scene, sites, cull mode) with the scaling fields the benchmark
+// report reads, and its numbers are consistent: culling and shading are parts of cull_shade, which is part
+// of the module's frame; true positives are positives.
+TEST(CliGLTest, BenchScalingWritesARowPerConfiguration) {
+#ifndef SLC_BENCH_PATH
+    GTEST_SKIP() << "slc_bench is not built (no Google Benchmark)";
+#else
+    const fs::path results = scratch("scaling.jsonl");
+    fs::remove(results);
+    const std::string command = std::string(SLC_BENCH_PATH) + " --scaling --scenes caustic --sites 1024,4096 --size 64x48 "
+                                "--frames 1 --results " + results.string() + " > /dev/null 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0);
+    std::ifstream in(results);
+    std::string line;
+    int rows = 0;
+    while (std::getline(in, line)) {
+        const nlohmann::json row = nlohmann::json::parse(line);
+        for (const char* key : {"scene", "sites", "cull_mode", "cull_ms", "shade_ms", "positives", "true_positives",
+                                "evaluations", "cull_shade_ms", "vpl_generation_ms", "filter_ms", "module_ms", "gl_renderer"})
+            ASSERT_TRUE(row.contains(key)) << key << " in " << line;
+        EXPECT_EQ(row["scene"], "caustic");
+        EXPECT_TRUE(row["cull_mode"] == "hierarchical" || row["cull_mode"] == "flat");
+        const double cullShade = row["cull_shade_ms"];
+        // The parts are timed inside cull_shade (1 % for the timer's own rounding).
+        EXPECT_LE(row["cull_ms"].get<double>() + row["shade_ms"].get<double>(), cullShade * 1.01 + 0.01) << line;
+        EXPECT_LE(cullShade, row["module_ms"].get<double>()) << line;
+        EXPECT_LE(row["true_positives"].get<double>(), row["positives"].get<double>()) << line;
+        EXPECT_GT(row["positives"].get<double>(), 0.0) << line;
+        ++rows;
+    }
+    EXPECT_EQ(rows, 4);
+#endif
 }
 
 TEST(CliGLTest, UsageErrorsExitWithTwo) {

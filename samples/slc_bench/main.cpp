@@ -6,6 +6,11 @@
 //             [--bounds sphere,tight-sphere,ellipsoid] [--pixel-tests on|off] [--cull hierarchical|flat]
 //             [--tile-lists sub-tiles|halfz] [--reference] [--backend B]
 //             [Google Benchmark flags, e.g. --benchmark_format=json]
+//   slc_bench --scaling [--scenes room,caustic] [--sites 4096,16384,...] [--culls hierarchical,flat]
+//             [--size WxH] [--interleave K] [--frames N] [--results FILE.jsonl] [--backend B]
+//
+// --scaling (scaling.h): `tiled`'s whole module frame (VPL generation, culling, shading, filter) and its
+// counters against the VPL count, interleaved, with the fitted exponent; one JSON object per line.
 //
 // Each benchmark renders the G-buffer and RSM once, then times only the module's `cull_shade` pass (wall
 // clock with glFinish on llvmpipe, GPU timestamps elsewhere) over --frames repetitions and reports the
@@ -18,6 +23,7 @@
 // pixel (glossy and diffuse) and the median cull_shade time.
 #include "flags.h"
 #include "gl/context.h"
+#include "scaling.h"
 #include "render/renderer.h"
 #include "scene/scene.h"
 
@@ -44,6 +50,9 @@ struct BenchOptions {
     std::vector<slc::Method> methods = {slc::Method::Tiled};
     std::vector<slc::Bound> bounds = {slc::Bound::Sphere, slc::Bound::TightSphere, slc::Bound::Ellipsoid};
     engine::Backend backend = engine::Backend::Auto;
+    bool scaling = false;
+    slcbench::ScalingOptions scalingOptions;
+    bool sizeGiven = false, framesGiven = false;
 };
 
 // Strict, as slc_render's flags (flags.h): a bad value is a UsageError, exit 2.
@@ -58,10 +67,21 @@ BenchOptions parse(int& argc, char** argv) {
             return argv[++i];
         };
         if (flag == "--scene") o.scene = value();
-        else if (flag == "--size") o.size = parseSize(flag, value());
+        else if (flag == "--size") o.size = parseSize(flag, value()), o.sizeGiven = true;
+        else if (flag == "--scaling") o.scaling = true;
+        else if (flag == "--scenes") o.scalingOptions.scenes = parseList(flag, value());
+        else if (flag == "--sites") {
+            o.scalingOptions.sites.clear();
+            for (const std::string& n : parseList(flag, value()))
+                o.scalingOptions.sites.push_back(int(parseInteger(flag, n, 1, slc::kMaxVplSites)));
+        } else if (flag == "--culls") {
+            o.scalingOptions.flatCulling.clear();
+            for (const std::string& c : parseList(flag, value()))
+                o.scalingOptions.flatCulling.push_back(parseEither(flag, c, "hierarchical", "flat"));
+        } else if (flag == "--results") o.scalingOptions.results = value();
         else if (flag == "--vpls") o.vpls = int(parseInteger(flag, value(), 1, slc::kMaxVplSites));
         else if (flag == "--interleave") o.interleave = int(parseInteger(flag, value(), 1, slc::kMaxInterleave));
-        else if (flag == "--frames") o.frames = int(parseInteger(flag, value(), 1, 1000));
+        else if (flag == "--frames") o.frames = int(parseInteger(flag, value(), 1, 1000)), o.framesGiven = true;
         else if (flag == "--delta" || flag == "--deltas") {
             o.deltas.clear();
             for (const std::string& d : parseList(flag, value())) o.deltas.push_back(parsePositive(flag, d));
@@ -142,6 +162,20 @@ int main(int argc, char** argv) {
     } catch (const slcrender::UsageError& e) {
         std::cerr << "slc_bench: " << e.what() << "\n";
         return 2;
+    }
+    if (options.scaling) {
+        slcbench::ScalingOptions& so = options.scalingOptions;
+        if (options.sizeGiven) so.size = options.size;
+        if (options.framesGiven) so.frames = options.frames;
+        so.interleave = options.interleave;
+        so.backend = options.backend;
+        for (const std::string& scene : so.scenes) try {
+                engine::makeBuiltinScene(scene);
+            } catch (const std::invalid_argument& e) {
+                std::cerr << "slc_bench: --scenes: " << e.what() << "\n";
+                return 2;
+            }
+        return slcbench::runScaling(so);
     }
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
