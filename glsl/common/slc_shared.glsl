@@ -269,6 +269,11 @@ struct SlcFrameUniforms {
 SLC_FN uint slcCoarseMaskOffset(uint k, uint coarse, uint coarseTiles, uint kind, uint maskWords) {
     return ((k * coarseTiles + coarse) * 2u + kind) * maskWords;
 }
+// Where the view-space bound of class k's VPL i (class-local) sits in tiled's bound buffer, which holds one
+// window of VPL words [windowFirst, windowFirst + windowWords) of every class.
+SLC_FN uint slcWindowBoundIndex(uint k, uint i, uint windowFirst, uint windowWords) {
+    return k * windowWords * 32u + (i - windowFirst * 32u);
+}
 // After every mask, their summaries: bit j of summary word i set when mask word 32·i + j has any bit.
 SLC_FN uint slcCoarseSummaryOffset(uint k, uint coarse, uint coarseTiles, uint kind, uint maskWords, uint classes) {
     return classes * coarseTiles * 2u * maskWords + slcCoarseMaskOffset(k, coarse, coarseTiles, kind, (maskWords + 31u) / 32u);

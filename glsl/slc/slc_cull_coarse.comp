@@ -4,13 +4,15 @@
 // region is, so it holds them). Each class VPL of the kind whose bound (cullBounds, slc_tiled_bounds.comp)
 // can reach the pyramid (slcCullBoundInPyramid) sets its bit; with a receiver behind the eye, every VPL
 // does; without receivers, none. A summary bit per mask word marks those with any bit.
-//   dispatch (⌈coarse tiles / SLC_TILED_GROUP⌉, 1, K²) per kind ─► coarseMasks[slcCoarseMaskOffset + word]
+//   dispatch (⌈coarse tiles / SLC_TILED_GROUP⌉, 1, K²) per kind and window ─► coarseMasks[slcCoarseMaskOffset + word]
 #include "common/slc_shared.glsl"
 #include "slc/slc_tiled_slots.glsl"
 
 layout(local_size_x = SLC_TILED_GROUP) in;
 
-uniform uint kind;  // SLC_KIND_*
+uniform uint kind;          // SLC_KIND_*
+uniform uint windowFirst;   // first word of the class's VPL bits in this window
+uniform uint windowWords;   // words in this window
 
 void main() {
     ivec2 grid = slcFrame.tileGrid;
@@ -27,18 +29,21 @@ void main() {
     bool cullable = slcExtentBounded(e);
     SlcRegion pyramid = slcMakeRegionFromSlopes(e.lo, e.hi, 1.0, 1.0);
     SlcClassRange range = classRanges[k];
-    uint base = range.first;
     uint live = kind == SLC_KIND_GLOSSY ? range.liveGlossy : range.liveDiffuse;
     uint coarseTiles = uint(coarseGrid.x * coarseGrid.y);
     uint mask = slcCoarseMaskOffset(uint(k), coarse, coarseTiles, kind, slcFrame.classWords);
     uint masks = slcCoarseSummaryOffset(uint(k), coarse, coarseTiles, kind, slcFrame.classWords, slcFrame.classCount);
-    // Every summary word (words past the live VPLs stay unmarked), and the mask words they mark.
-    for (uint group = 0u; group * 32u < slcFrame.classWords; ++group) {
+    // The window's mask words, and the summary words over them (their bits outside the window are not
+    // read before the next window's pass writes them again).
+    uint end = windowFirst + windowWords;
+    for (uint group = windowFirst / 32u; group * 32u < end; ++group) {
         uint summary = 0u;
-        for (uint word = group * 32u; word < min(group * 32u + 32u, slcFrame.classWords) && word * 32u < live; ++word) {
+        for (uint word = max(group * 32u, windowFirst); word < min(group * 32u + 32u, end) && word * 32u < live; ++word) {
             uint bits = 0u;
             for (uint i = word * 32u; i < min(live, word * 32u + 32u) && e.used; ++i)
-                if (!cullable || slcCullBoundInPyramid(cullBounds[base + i], pyramid)) bits |= 1u << (i % 32u);
+                if (!cullable || slcCullBoundInPyramid(cullBounds[slcWindowBoundIndex(uint(k), i, windowFirst, windowWords)],
+                                                       pyramid))
+                    bits |= 1u << (i % 32u);
             coarseMasks[mask + word] = bits;
             if (bits != 0u) summary |= 1u << (word % 32u);
         }

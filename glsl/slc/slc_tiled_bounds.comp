@@ -1,8 +1,8 @@
-// `tiled`, bounds: one invocation per live VPL of one kind (its class k = z, its index in the class = x).
-// It decodes the VPL once and writes the bound the tile tests use, in view space (slcMakeCullBound: the
-// tested bound's centre, axis and semi-axes with margin and slack, its slope and depth boxes, the tangent
-// plane), to the same index as its record, so that the coarse and cull passes neither decode nor transform.
-//   dispatch (⌈most class slots / SLC_TILED_GROUP⌉, 1, K²) ─► cullBounds[class first + i]
+// `tiled`, bounds: one invocation per live VPL of one kind in one window of VPL words (its class k = z, its
+// index in the window = x). It decodes the VPL once and writes the bound the tile tests use, in view space
+// (slcMakeCullBound: the tested bound's centre, axis and semi-axes with margin and slack, its slope and
+// depth boxes, the tangent plane), so that the coarse and cull passes neither decode nor transform.
+//   dispatch (⌈windowWords · 32 / SLC_TILED_GROUP⌉, 1, K²) ─► cullBounds[slcWindowBoundIndex(k, i, ...)]
 #include "common/slc_shared.glsl"
 #include "slc/slc_buffers.glsl"
 
@@ -12,11 +12,16 @@
 
 layout(local_size_x = SLC_TILED_GROUP) in;
 
-uniform uint kind;  // SLC_KIND_*
+uniform uint kind;          // SLC_KIND_*
+uniform uint windowFirst;   // first word of the class's VPL bits in this window
+uniform uint windowWords;   // words in this window
 
 void main() {
-    SlcClassRange range = classRanges[gl_GlobalInvocationID.z];
-    uint i = gl_GlobalInvocationID.x;
-    if (i >= (kind == SLC_KIND_GLOSSY ? range.liveGlossy : range.liveDiffuse)) return;
-    cullBounds[range.first + i] = slcMakeCullBound(slcLoadVpl(kind, range.first + i), slcFrame.view, SLC_BOUND);
+    uint k = gl_GlobalInvocationID.z;
+    SlcClassRange range = classRanges[k];
+    uint i = windowFirst * 32u + gl_GlobalInvocationID.x;
+    if (gl_GlobalInvocationID.x >= windowWords * 32u || i >= (kind == SLC_KIND_GLOSSY ? range.liveGlossy : range.liveDiffuse))
+        return;
+    cullBounds[slcWindowBoundIndex(k, i, windowFirst, windowWords)] =
+        slcMakeCullBound(slcLoadVpl(kind, range.first + i), slcFrame.view, SLC_BOUND);
 }

@@ -73,7 +73,7 @@ void main() {
             while (candidates != 0u) {
                 int bit = findLSB(candidates);
                 candidates &= candidates - 1u;
-                SlcCullBound cb = cullBounds[range.first + first + uint(bit)];
+                SlcCullBound cb = cullBounds[slcWindowBoundIndex(uint(k), first + uint(bit), windowFirst, windowWords)];
                 if (!cullable || (slcCullBoundInRegion(cb, region) && !slcRegionBehindTangent(cb, region)))
                     kept |= 1u << uint(bit);
             }

@@ -32,7 +32,6 @@ void main() {
     SlcRegion region;
     if (e.used && cullable) region = slcExtentRegion(e);
 
-    SlcClassRange range = classRanges[k];
     // The survivor words its summaries mark (a list without receivers is never read: it stays empty);
     // the list's own summaries mark what it writes.
     for (uint i = 0u; i < slcTileSummaryWords(windowWords); ++i) {
@@ -46,7 +45,7 @@ void main() {
             while (candidates != 0u) {
                 int bit = findLSB(candidates);
                 candidates &= candidates - 1u;
-                SlcCullBound cb = cullBounds[range.first + first + uint(bit)];
+                SlcCullBound cb = cullBounds[slcWindowBoundIndex(uint(k), first + uint(bit), windowFirst, windowWords)];
                 if (!cullable || (slcCullBoundInRegion(cb, region) && !slcRegionBehindTangent(cb, region)))
                     kept |= 1u << uint(bit);
             }

@@ -2,8 +2,8 @@
 // shading of each pixel's list in ascending order), as passes without work-group barriers, with a coarse
 // level above the tiles and sub-tiles below them:
 //
-//   tile depths ─► [halves] ─► per kind: bounds ─► [coarse] ─► per window of VPL words:
-//                                                                  cull ─► refine ─► shade (E += ...)
+//   tile depths ─► [halves] ─► per kind, per window of VPL words:
+//                                  bounds ─► [coarse] ─► cull ─► refine ─► shade (E += ...)
 //
 //   depth   slc_tiled_depth.comp, per pixel: atomics into its sub-tile's slot, the extent of its
 //           receivers' own view-space positions (depths and slopes; a tile's is the union of its 16);
@@ -21,8 +21,8 @@
 //   shade   slc_tiled_shade.comp, per pixel: its list, added to E in ascending VPL order, so the sum is
 //           `nocull`'s, bit for bit. E is cleared first; windows and kinds accumulate in it.
 //
-// Buffers of its own: the bounds of one kind, N sites × 80 B (5 MiB at 65,536 sites; reused by the
-// other kind); tile extents, K² × tiles × SLC_TILE_SLOTS × SLC_TILE_SLOT_WORDS × 4 B (65,536
+// Buffers of its own: the view-space bounds of one window, K² × windowWords × 32 × 80 B (at most
+// kMaxBoundBytes); tile extents, K² × tiles × SLC_TILE_SLOTS × SLC_TILE_SLOT_WORDS × 4 B (65,536
 // sites, K = 8, T = 16, 1920×1080: 8,640 tiles, 3.6 MiB); tile lists, K² × tiles × lists × windowWords × 4 B, at most
 // kMaxTileListBytes (17 MiB there: one window of 32 words holds each class's 1,024 slots); coarse masks
 // (CoarseTiles::bytes, 192 KiB there); the capture (testing aid, slc/debug.h), every window's lists of
@@ -40,6 +40,9 @@ namespace {
 // The tile lists' size cap (debug::setTileListBudget changes it): windows of VPL words are culled and
 // shaded one after another within it.
 constexpr std::size_t kMaxTileListBytes = std::size_t(32) << 20;
+// The view-space bounds' size cap: a window holds at most this many bytes of them (32 MiB: 13,107 words of
+// 32 VPLs at K = 1, 204 at K = 8), so that they do not limit the VPL count.
+constexpr std::size_t kMaxBoundBytes = std::size_t(32) << 20;
 
 ProgramDesc depthProgram(bool halves) {
     return ProgramDesc::computeStage("slc/slc_tiled_depth.comp", halves ? "tiled halves" : "tiled depths")
@@ -68,19 +71,7 @@ ProgramDesc shadeProgram(bool halfZ, bool counters, bool pixelTests, std::uint32
         .define("SLC_PIXEL_TESTS", pixelTests);
 }
 
-// The bounds and coarse passes' per-dispatch uniform.
-struct KindShader {
-    explicit KindShader(const gl::Program& p) : id(p.id()), kind(p, "kind") {}
-    GLuint id;
-    gl::Uniform<GLuint> kind;
-
-    void use(std::uint32_t k) const {
-        glUseProgram(id);
-        kind.set(k);
-    }
-};
-
-// The cull and shade passes' per-dispatch uniforms.
+// The bounds, coarse and cull passes' per-dispatch uniforms.
 struct WindowShader {
     explicit WindowShader(const gl::Program& p)
         : id(p.id()), kind(p, "kind"), windowFirst(p, "windowFirst"), windowWords(p, "windowWords") {}
@@ -136,9 +127,12 @@ public:
         const std::uint32_t maskWords = (frame.vpls.maxClassSlots() + 31u) / 32u;
         // Words per list in one window: all of a class's slots when they fit the cap. Per word: each list's
         // word and the tile's survivor word.
+        // The window's view-space bounds: 32 per word and class.
         const std::size_t bytesPerWord = classes * tiles * (lists + 1) * sizeof(std::uint32_t);
+        const std::size_t boundBytesPerWord = classes * 32 * sizeof(shared::SlcCullBound);
         const std::uint32_t windowWords = mCapture ? maskWords
-            : std::uint32_t(std::clamp<std::size_t>(mListBudget / bytesPerWord, 1, maskWords));
+            : std::uint32_t(std::clamp<std::size_t>(std::min(mListBudget / bytesPerWord, kMaxBoundBytes / boundBytesPerWord),
+                                                    1, maskWords));
         // The lists, their summaries (slcTileSummaryWord), then the survivors and theirs (slcTileSurvivorWord).
         const std::size_t listBytes =
             classes * tiles * lists * (windowWords + shared::slcTileSummaryWords(windowWords)) * sizeof(std::uint32_t);
@@ -150,10 +144,11 @@ public:
         ensure(mTileDepths, frame, "tile extents",
                classes * tiles * shared::SLC_TILE_SLOTS * shared::SLC_TILE_SLOT_WORDS * sizeof(std::uint32_t));
         ensure(mTileLists, frame, "tile lists", bufferBytes);
-        const std::size_t boundBytes = std::size_t(s.vplSites) * sizeof(shared::SlcCullBound);
-        gl::checkStorageBlock(boundBytes, "tiled: the view-space bounds of one kind's VPLs (" + std::to_string(s.vplSites) +
-                                              " sites × " + std::to_string(sizeof(shared::SlcCullBound)) + " B)",
-                              "use fewer VPL sites");
+        const std::size_t boundBytes = boundBytesPerWord * windowWords;
+        gl::checkStorageBlock(boundBytes, "tiled: the view-space bounds of one window (classes × " +
+                                              std::to_string(windowWords) + " words × 32 × " +
+                                              std::to_string(sizeof(shared::SlcCullBound)) + " B)",
+                              "capture a smaller frame");
         ensure(mCullBounds, frame, "view-space bounds", boundBytes);
         // Bound even when flat: the cull program declares the block (a placeholder word then).
         ensure(mCoarseMasks, frame, "coarse tile masks", std::max(coarse.bytes, sizeof(std::uint32_t)));
@@ -182,30 +177,30 @@ public:
                 glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
             }
         }
-        const KindShader& bounds = mBounds.get(frame.programs, boundsProgram(s.bound));
-        const KindShader& coarseCull = mCoarse.get(frame.programs, coarseProgram());
+        const WindowShader& bounds = mBounds.get(frame.programs, boundsProgram(s.bound));
+        const WindowShader& coarseCull = mCoarse.get(frame.programs, coarseProgram());
         const WindowShader& cull = mCull.get(frame.programs, cullProgram(s.bound, s.halfZLists));
         const ListShader& refine = mRefine.get(frame.programs, refineProgram(s.halfZLists));
 
         for (std::uint32_t kind = 0; kind < 2; ++kind) {
             if (!frame.shadesKind(kind)) continue;
             const ListShader& shade = mShade.get(frame.programs, shadeProgram(s.halfZLists, s.counters, s.pixelTests, kind));
-            {
-                gl::PassTimer::Scope pass(frame.timer, "cull_shade.bounds");
-                bounds.use(kind);
-                glDispatchCompute(GLuint((frame.vpls.maxClassSlots() + shared::SLC_TILED_GROUP - 1) / shared::SLC_TILED_GROUP),
-                                  1, classes);
-                glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-            }
-            if (coarse.side > 0) {
-                gl::PassTimer::Scope pass(frame.timer, "cull_shade.coarse");
-                coarseCull.use(kind);
-                glDispatchCompute(GLuint((coarse.grid.x * coarse.grid.y + shared::SLC_TILED_GROUP - 1) / shared::SLC_TILED_GROUP),
-                                  1, classes);
-                glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-            }
             for (std::uint32_t first = 0; first < maskWords; first += windowWords) {
                 const std::uint32_t words = std::min(windowWords, maskWords - first);
+                {
+                    gl::PassTimer::Scope pass(frame.timer, "cull_shade.bounds");
+                    bounds.use(kind, first, words);
+                    glDispatchCompute(GLuint((std::size_t(words) * 32 + shared::SLC_TILED_GROUP - 1) / shared::SLC_TILED_GROUP),
+                                      1, classes);
+                    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+                }
+                if (coarse.side > 0) {
+                    gl::PassTimer::Scope pass(frame.timer, "cull_shade.coarse");
+                    coarseCull.use(kind, first, words);
+                    glDispatchCompute(GLuint((coarse.grid.x * coarse.grid.y + shared::SLC_TILED_GROUP - 1) / shared::SLC_TILED_GROUP),
+                                      1, classes);
+                    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+                }
                 {
                     gl::PassTimer::Scope pass(frame.timer, "cull_shade.cull");
                     cull.use(kind, first, words);
@@ -294,8 +289,7 @@ private:
     std::size_t mListBudget = kMaxTileListBytes;
     CapturedShape mCapturedShape;
     gl::Buffer mTileDepths, mTileLists, mCoarseMasks, mCullBounds, mCaptured;
-    ShaderCache<KindShader> mBounds, mCoarse;
-    ShaderCache<WindowShader> mCull;
+    ShaderCache<WindowShader> mBounds, mCoarse, mCull;
     ShaderCache<ListShader> mRefine, mShade;
 };
 

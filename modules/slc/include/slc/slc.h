@@ -98,7 +98,8 @@ template <class Enum> std::string joinedNames(const char* separator = "|") {
 
 // Limits, stated where they are enforced and reported (never silently truncated) when hit.
 constexpr int kDefaultVplSites = 65536;
-constexpr int kMaxVplSites = 1 << 22;    // 4 Mi sites × 2 kinds × 128 B = 1 GiB of VPLs: beyond any sane use
+constexpr int kMaxVplSites = 1 << 22;    // 4 Mi sites × 2 kinds × 2 × 64 B = 1 GiB of VPLs; a kind's buffer must
+                                         // also fit a storage block (2^21 sites at 128 MiB: VplBuffers)
 constexpr int kDefaultInterleave = 8;
 constexpr int kMaxInterleave = 32;       // 1024 pixel classes
 constexpr int kDefaultTile = 16;
