@@ -2,7 +2,7 @@
 //   Lists: read back every list of a small scene (each sub-tile's, and with halfZLists each Modified HalfZ
 //   half's) and compare them as sets with a CPU run of the same tests (the shared header's slcMakeRegion,
 //   slcVplInRegion and slcRegionBehindVpl over slcMakeCullBound: a sub-tile's or half's list holds the
-//   VPLs that reach both the tile's and its own region, neither of them wholly behind the VPL's tangent
+//   VPLs that reach both the tile's and its own region, the tile's not wholly behind the VPL's tangent
 //   plane);
 //   hierarchical and flat culling give the same lists; the tight-sphere lists are subsets of the sphere
 //   lists; every list holds every VPL that passes the exact roulette test at one of its pixels.
@@ -153,10 +153,10 @@ TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
                     v->axisB.w *= f;
                     v->fluxRange.w *= f;
                 }
-                // The bound reaches every region, and no region lies wholly behind the VPL's tangent plane.
-                bool a = true, b = true, reaches = true, front = true;
+                // The bound reaches every region, and the tile's does not lie wholly behind the VPL's tangent plane.
+                const bool front = !slcRegionBehindVpl(record, mView, regions.front());  // the tile level's test
+                bool a = true, b = true, reaches = true;
                 for (const SlcRegion& region : regions) {
-                    front = front && !slcRegionBehindVpl(record, mView, region);
                     reaches = reaches && slcVplInRegion(smaller, mView, boundMode, region);
                     a = a && slcVplInRegion(bigger, mView, boundMode, region);
                     b = b && slcVplInRegion(smaller, mView, boundMode, region);
