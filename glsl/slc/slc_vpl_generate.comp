@@ -1,7 +1,8 @@
 // VPL generation: one invocation per VPL slot. Slot s belongs to interleave class k and samples RSM site
 // slotSites[s] (a fixed shuffle keyed on the VPL seed); the site is one stratum of a gridX × gridY grid over
-// the RSM, jittered by hash(vplSeed, site). It writes a diffuse VPL to rawDiffuseVpls[s] and, when the scene
-// has glossy surfaces, a glossy VPL to rawGlossyVpls[s]; zero-flux VPLs are written without SLC_VPL_LIVE.
+// the RSM, jittered by hash(vplSeed, site). It writes a live diffuse VPL to rawDiffuseVpls[s] and, when the
+// scene has glossy surfaces, a live glossy VPL to rawGlossyVpls[s], and sets their bits in the range pass's
+// live masks (slcRangeMaskWord); zero-flux VPLs are neither written nor marked.
 #include "common/slc_shared.glsl"
 #include "slc/slc_buffers.glsl"
 #include "slc/slc_rsm.glsl"
@@ -53,9 +54,16 @@ void main() {
     v.fluxRange = vec4(flux, 0.0);
     v.albedoAlpha = vec4(albedo, slcClampAlpha(t.roughness));
     v.f0 = vec4(f0, 0.0);
-    rawDiffuseVpls[slot] = slcPackVpl(v, surface && slcMax3(flux * albedo) > 0.0);
-    if (slcFrame.glossyGenerated != 0u) {
+    // Live VPLs only: their records, and their bits in the range pass's masks (cleared before this pass).
+    uint i = slot - range.first;
+    uint maskWord = slcRangeMaskWord(k, SLC_KIND_DIFFUSE, i / 32u, slcFrame.classWords);
+    if (surface && slcMax3(flux * albedo) > 0.0) {
+        rawDiffuseVpls[slot] = slcPackVpl(v, true);
+        atomicOr(rangeWords[maskWord], 1u << (i % 32u));
+    }
+    if (slcFrame.glossyGenerated != 0u && surface && slcMax3(flux * f0) > 0.0) {
         v.positionKind.w = float(SLC_KIND_GLOSSY);
-        rawGlossyVpls[slot] = slcPackVpl(v, surface && slcMax3(flux * f0) > 0.0);
+        rawGlossyVpls[slot] = slcPackVpl(v, true);
+        atomicOr(rangeWords[slcRangeMaskWord(k, SLC_KIND_GLOSSY, i / 32u, slcFrame.classWords)], 1u << (i % 32u));
     }
 }

@@ -1,6 +1,9 @@
-// Range pass, step 2 of 3: one invocation per (class, kind) sums its words' live counts in order (an
-// exclusive prefix sum, serial: at most 2^15 words of a 2^20-site class) and stores the class's live count.
+// Range pass, step 1 of 2 (the generator set the live masks): one invocation per (class, kind) sums its
+// words' live counts in order (an exclusive prefix sum, serial: at most 2^15 words of a 2^20-site class) and
+// stores the class's live count.
 //   dispatch (⌈K² / SLC_RANGE_GROUP⌉, kinds, 1) ─► rangeWords[slcRangeOffsetWord(...)], classRanges[k].live*
+// The masks, these offsets and the scatter compact each class's live VPLs without work-group barriers (on
+// llvmpipe a barrier suspends every SIMD block of a group: the scan this replaced took 131 ms at 2^20 sites).
 #include "common/slc_shared.glsl"
 #include "slc/slc_buffers.glsl"
 

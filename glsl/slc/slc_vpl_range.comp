@@ -1,4 +1,4 @@
-// Range pass, step 3 of 3: one invocation per (slot of its class, class, kind). A live VPL goes to its
+// Range pass, step 2 of 2: one invocation per (slot of its class, class, kind). A live VPL goes to its
 // class's front, after the live ones before it (its word's offset and the live bits below it in the word's
 // mask: a stable compaction, so the VPL order and every sum over it are deterministic), with the random
 // range of its decoded values and ξ = hash(seed, VPL id); the bound is derived where a record is decoded.

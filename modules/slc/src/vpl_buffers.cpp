@@ -61,6 +61,12 @@ void VplBuffers::bind() const {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_COUNTERS, hasCounters() ? mCounters.id() : diffuse);
 }
 
+void VplBuffers::clearLiveMasks() {
+    const std::uint32_t zero = 0;
+    glClearNamedBufferSubData(mRangeWords.id(), GL_R32UI, 0, GLsizeiptr(mRangeWords.size() / 2), GL_RED_INTEGER,
+                              GL_UNSIGNED_INT, &zero);
+}
+
 void VplBuffers::resetClassRanges() {
     mClassRanges.upload(mClassRangeTemplate.data(), mClassRangeTemplate.size() * sizeof(shared::SlcClassRange));
 }

@@ -6,7 +6,7 @@
 //   rawVpls[kind] SlcPackedVpl[N]       generated VPLs of one kind in slot order          SLC_BINDING_RAW_*_VPLS
 //   vpls[kind]    SlcPackedVpl[N]       the same, each class's live VPLs compacted to     SLC_BINDING_*_VPLS
 //                                       its front, with their ranges
-//   rangeWords    uint[2·K²·2·⌈N/K²/32⌉] the range pass's live masks and offsets          SLC_BINDING_RANGE_WORDS
+//   rangeWords    uint[2·K²·2·⌈N/K²/32⌉] live masks (set by the generator) and offsets      SLC_BINDING_RANGE_WORDS
 //   counters      uint[7·W·H]           per-pixel counters, allocated only when asked for SLC_BINDING_COUNTERS
 //
 // Memory per site: 4 B of slot site + 2 × 64 B per kind (raw and compacted) + 1/4 B of range words, about
@@ -35,6 +35,8 @@ public:
     // Class ranges with zero live counts, before a range pass rebuilds them.
     void resetClassRanges();
     void clearCounters() { mCounters.clearToZero(); }
+    // Zero live masks (the first half of the range words) before the generator sets them.
+    void clearLiveMasks();
 
     int sites() const { return mSites; }
     bool glossyGenerated() const { return mGlossyGenerated; }

@@ -6,19 +6,19 @@ namespace slc::detail {
 
 namespace {
 ProgramDesc generateProgram() { return ProgramDesc::computeStage("slc/slc_vpl_generate.comp", "generate VPLs"); }
-ProgramDesc liveProgram() { return ProgramDesc::computeStage("slc/slc_vpl_live.comp", "range pass: live masks"); }
 ProgramDesc offsetsProgram() { return ProgramDesc::computeStage("slc/slc_vpl_offsets.comp", "range pass: offsets"); }
 ProgramDesc rangeProgram() { return ProgramDesc::computeStage("slc/slc_vpl_range.comp", "range pass: ranges"); }
 GLuint groupsFor(int count, int group) { return GLuint((count + group - 1) / group); }
 }  // namespace
 
 std::vector<ProgramDesc> VplGenerator::programs() {
-    return {generateProgram(), liveProgram(), offsetsProgram(), rangeProgram()};
+    return {generateProgram(), offsetsProgram(), rangeProgram()};
 }
 
 void VplGenerator::run(FrameContext& frame) {
-    // Live counts are rebuilt every frame by the range pass.
+    // Live counts are rebuilt every frame by the range pass, from live masks the generator sets.
     frame.vpls.resetClassRanges();
+    frame.vpls.clearLiveMasks();
     frame.vpls.bind();
     // Unused entries (0, possible with the host's RSM decode) are skipped, as bindSurface does.
     for (GLuint i = 0; i < 4; ++i)
@@ -31,13 +31,10 @@ void VplGenerator::run(FrameContext& frame) {
     }
     {
         gl::PassTimer::Scope pass(frame.timer, "vpl_generation.range");
-        // (word, class, kind), (class, kind), (slot, class, kind); glossy only when the scene can produce
-        // glossy VPLs.
+        // (class, kind), then (slot, class, kind); glossy only when the scene can produce glossy VPLs. The
+        // generator set the live masks.
         const GLuint classes = frame.uniforms.classCount, kinds = frame.vpls.glossyGenerated() ? 2 : 1;
         const int group = shared::SLC_RANGE_GROUP;
-        glUseProgram(frame.programs.get(liveProgram()).id());
-        glDispatchCompute(groupsFor(int(frame.uniforms.classWords), group), classes, kinds);
-        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
         glUseProgram(frame.programs.get(offsetsProgram()).id());
         glDispatchCompute(groupsFor(int(classes), group), kinds, 1);
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
