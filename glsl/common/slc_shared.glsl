@@ -87,7 +87,7 @@ const int SLC_LIGHT_POINT = 2;
 // Work-group sizes (local_size in GLSL; the dispatch arithmetic in C++).
 const int SLC_PIXEL_GROUP = 8;             // per-pixel passes: 8 × 8 invocations (slcZOrderInGroup)
 const int SLC_GENERATE_GROUP = 64;         // VPL generation: one invocation per slot
-const int SLC_RANGE_GROUP = 64;            // range passes: invocations (slot words, classes, slots) per group
+const int SLC_RANGE_GROUP = 64;            // range pass: invocations (classes, slots) per group
 const int SLC_CLUSTER_GROUP = 64;          // cluster count and fill: one invocation per cluster
 const int SLC_SCAN_GROUP = 1024;           // cluster offsets: one group scans every count
 // `tiled` (method_tiled.cpp) runs as passes without work-group barriers: tile extents (per pixel, atomics),
@@ -106,7 +106,7 @@ const int SLC_TILE_SLOT_WORDS = 6;
 const int SLC_TILE_SLOT_NEAR = SLC_SUB_TILES;
 const int SLC_TILE_LISTS_SUB = SLC_SUB_TILES;
 const int SLC_TILE_LISTS_HALFZ = 2;
-const int SLC_TILED_GROUP = 64;            // culling and coarse culling: invocations (tiles, coarse tiles) per group
+const int SLC_TILED_GROUP = 64;            // tiled's bounds, coarse, cull, refine passes: invocations per group
 // Hierarchical culling (unless Settings::flatCulling): a first pass culls each class's VPLs against coarse
 // tiles of SLC_COARSE_TILE × SLC_COARSE_TILE tiles (more where the masks would not fit, see
 // FrameUniforms::coarseTile) into one bit per VPL; a tile then tests only its coarse tile's bits.

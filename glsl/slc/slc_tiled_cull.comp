@@ -5,7 +5,8 @@
 // slc_tiled_bounds.comp): the bound reaches the region and the region is not wholly behind the VPL's
 // tangent plane. Survivors go to the tile's survivor words (and their summaries), which
 // slc_tiled_refine.comp splits.
-//   dispatch (⌈tiles / SLC_TILED_GROUP⌉, 1, K²) ─► tileLists[slcTileSurvivorWord(k, tile, ..., w, ...)]
+//   dispatch (⌈coarse tiles × side² / SLC_TILED_GROUP⌉, 1, K²), flat: (⌈tiles / SLC_TILED_GROUP⌉, 1, K²)
+//     ─► tileLists[slcTileSurvivorWord(k, tile, ..., w, ...)] and their summaries
 // Invocations run coarse tile by coarse tile (16 consecutive ones share a coarse tile's mask), so that a
 // SIMD block's lanes walk the same candidates and load the same bounds. No barriers, no shared memory: on
 // llvmpipe a barrier suspends every SIMD block of the group (a coroutine).
