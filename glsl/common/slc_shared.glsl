@@ -527,7 +527,7 @@ SLC_FN SlcVpl slcUnpackVplOfKind(SlcPackedVpl p, uint seed, uint kind) {
     float live = slcPackedLive(p) ? 1.0f : 0.0f;
     SlcVpl v;
     v.positionKind = vec4(slcBitsToVec3(p.positionId.x, p.positionId.y, p.positionId.z), float(kind));
-    v.normalSite = vec4(n, float(id >> 1u));
+    v.normalSite = vec4(n, float(slcPackedSite(p)));
     v.wiXi = vec4(wi, slcVplXi(seed, id));
     v.fluxRange = vec4(slcBitsToVec3(p.fluxRange.x, p.fluxRange.y, p.fluxRange.z), uintBitsToFloat(p.fluxRange.w));
     v.albedoAlpha = glossy ? vec4(0.0f, 0.0f, 0.0f, uintBitsToFloat(p.alphaColor.x)) : vec4(colour, 1.0f);
@@ -549,6 +549,20 @@ const float SLC_BOUND_MARGIN = 1.0e-3f;
 const int SLC_BOUND_ELLIPSOID = 0;
 const int SLC_BOUND_SPHERE = 1;
 const int SLC_BOUND_TIGHT_SPHERE = 2;
+
+// The bound a method tests for a VPL, by SLC_BOUND_* mode, before margin and slack: the glossy spheroid
+// (ellipsoid), the sphere around it (tight sphere: its centre, radius a), the sphere at the VPL of radius
+// r/α (sphere); a diffuse VPL's sphere in every mode. A sphere has b = a and the axis (0, 0, 1).
+SLC_FN SlcSpheroid slcTestedBound(SlcVpl v, int bound) {
+    bool glossy = uint(v.positionKind.w) == SLC_KIND_GLOSSY;
+    bool centred = glossy && bound == SLC_BOUND_SPHERE, stretched = glossy && bound == SLC_BOUND_ELLIPSOID;
+    SlcSpheroid e;
+    e.center = centred ? vec3(v.positionKind) : vec3(v.centerExtent);
+    e.a = centred ? v.fluxRange.w / v.albedoAlpha.w : v.centerExtent.w;
+    e.b = stretched ? v.axisB.w : e.a;
+    e.axis = stretched ? vec3(v.axisB) : vec3(0.0f, 0.0f, 1.0f);
+    return e;
+}
 
 // Whether the point at d = x − x_v from the VPL lies in its bound (inflated by SLC_BOUND_MARGIN), by
 // SLC_BOUND_* mode (diffuse VPLs: their sphere): the exact test `splat` uses where it draws a screen quad
@@ -757,16 +771,12 @@ struct SlcCullBound {
 const float SLC_HUGE_SLOPE = 3.0e38f;
 
 SLC_FN SlcCullBound slcMakeCullBound(SlcVpl v, mat4 view, int bound) {
-    bool glossy = uint(v.positionKind.w) == SLC_KIND_GLOSSY;
-    bool centred = glossy && bound == SLC_BOUND_SPHERE;
-    bool stretched = glossy && bound == SLC_BOUND_ELLIPSOID;
-    vec3 world = centred ? vec3(v.positionKind) : vec3(v.centerExtent);
-    float slack = slcTileTestSlack(world, view);
-    float a0 = (centred ? v.fluxRange.w / v.albedoAlpha.w : v.centerExtent.w) * (1.0f + SLC_BOUND_MARGIN);
-    float b0 = stretched ? v.axisB.w * (1.0f + SLC_BOUND_MARGIN) : a0;
-    vec2 ab = slcGrownSemiAxes(a0, b0, slack);
-    vec3 c = vec3(view * vec4(world, 1.0f));
-    vec3 w = stretched ? normalize(vec3(view * vec4(vec3(v.axisB), 0.0f))) : vec3(0.0f, 0.0f, 1.0f);
+    bool stretched = uint(v.positionKind.w) == SLC_KIND_GLOSSY && bound == SLC_BOUND_ELLIPSOID;
+    SlcSpheroid tested = slcTestedBound(v, bound);
+    float slack = slcTileTestSlack(tested.center, view);
+    vec2 ab = slcGrownSemiAxes(tested.a * (1.0f + SLC_BOUND_MARGIN), tested.b * (1.0f + SLC_BOUND_MARGIN), slack);
+    vec3 c = vec3(view * vec4(tested.center, 1.0f));
+    vec3 w = stretched ? normalize(vec3(view * vec4(tested.axis, 0.0f))) : tested.axis;
     SlcCullBound cb;
     cb.centreA = vec4(c, ab.x);
     cb.axisB = vec4(w, ab.y);
@@ -791,15 +801,16 @@ SLC_FN SlcCullBound slcMakeCullBound(SlcVpl v, mat4 view, int bound) {
     return cb;
 }
 
+// Whether two slope boxes (lo.x, lo.y, hi.x, hi.y) are certainly apart (a NaN keeps them together).
+SLC_FN bool slcSlopeBoxesApart(vec4 a, vec4 b) { return a.x > b.z || a.z < b.x || a.y > b.w || a.w < b.y; }
+
 // Can the bound reach the region? First the boxes: slopes and depths (cheap; most pairs of a VPL and a
 // tile far apart stop here); then, for a sphere, its side planes and the region's AABB; for a spheroid
 // (a > b), the support function for the planes and the unit-sphere test in the stretched space
 // rotated so that depth planes stay perpendicular to z' (spec §3.2): p' = Q·A·(p − c) with
 // A = I/b + (1/a − 1/b) w wᵀ and Q the Householder reflection taking u = A⁻¹e_z / R_z to e_z.
 SLC_FN bool slcCullBoundInRegion(SlcCullBound cb, SlcRegion region) {
-    if (cb.slopes.x > region.slopes.z || cb.slopes.z < region.slopes.x || cb.slopes.y > region.slopes.w ||
-        cb.slopes.w < region.slopes.y || cb.depths.x > region.d1 || cb.depths.y < region.d0)
-        return false;
+    if (slcSlopeBoxesApart(cb.slopes, region.slopes) || cb.depths.x > region.d1 || cb.depths.y < region.d0) return false;
     vec3 c = vec3(cb.centreA);
     if (!(cb.centreA.w > cb.axisB.w)) {
         float radius = cb.centreA.w;
@@ -856,9 +867,7 @@ SLC_FN bool slcRegionBehindTangent(SlcCullBound cb, SlcRegion region) {
 // once more by the tile tests' slack, so that rounding cannot make it stricter than a tile's test at the
 // coarse tile's edge.
 SLC_FN bool slcCullBoundInPyramid(SlcCullBound cb, SlcRegion region) {
-    if (cb.slopes.x > region.slopes.z || cb.slopes.z < region.slopes.x || cb.slopes.y > region.slopes.w ||
-        cb.slopes.w < region.slopes.y)
-        return false;
+    if (slcSlopeBoxesApart(cb.slopes, region.slopes)) return false;
     vec3 c = vec3(cb.centreA), w = vec3(cb.axisB);
     vec2 ab = slcGrownSemiAxes(cb.centreA.w, cb.axisB.w, cb.depths.z);
     for (int i = 0; i < 4; ++i) {
@@ -886,12 +895,10 @@ SLC_FN bool slcRegionBehindVpl(SlcVpl v, mat4 view, SlcRegion region) {
 // slack: the bound is grown by it (slcGrownSemiAxes; slcViewRoundingSlack of the bound's centre).
 SLC_FN vec3 slcProxyVertex(SlcVpl v, int bound, vec3 unitProxyVertex, float slack) {
     vec3 p = unitProxyVertex * (1.0f + SLC_BOUND_MARGIN);
-    if (uint(v.positionKind.w) != SLC_KIND_GLOSSY || bound == SLC_BOUND_TIGHT_SPHERE)
-        return vec3(v.centerExtent) + (v.centerExtent.w + slack) * p;
-    if (bound == SLC_BOUND_SPHERE) return vec3(v.positionKind) + (v.fluxRange.w / v.albedoAlpha.w + slack) * p;
-    vec3 w = vec3(v.axisB);
-    vec2 ab = slcGrownSemiAxes(v.centerExtent.w, v.axisB.w, slack);
-    return vec3(v.centerExtent) + ab.y * p + (ab.x - ab.y) * dot(w, p) * w;
+    SlcSpheroid e = slcTestedBound(v, bound);
+    if (uint(v.positionKind.w) != SLC_KIND_GLOSSY || bound != SLC_BOUND_ELLIPSOID) return e.center + (e.a + slack) * p;
+    vec2 ab = slcGrownSemiAxes(e.a, e.b, slack);
+    return e.center + ab.y * p + (ab.x - ab.y) * dot(e.axis, p) * e.axis;
 }
 
 // Where a proxy would project past |NDC| = SLC_PROXY_MAX_NDC (or reach the eye plane), float clipping of
@@ -907,14 +914,9 @@ const float SLC_PROXY_MAX_NDC = 256.0f;
 // eye plane, which the rasterizer clips exactly enough and which stays a proxy (a screen quad would make
 // every pixel of the sub-image a fragment).
 SLC_FN bool slcProxyNeedsScreenQuad(SlcVpl v, int bound, mat4 view, mat4 classProj, float proxyRadius) {
-    vec3 centre = vec3(v.centerExtent);
-    float radius = v.centerExtent.w;
-    if (uint(v.positionKind.w) == SLC_KIND_GLOSSY && bound == SLC_BOUND_SPHERE) {
-        centre = vec3(v.positionKind);
-        radius = v.fluxRange.w / v.albedoAlpha.w;
-    }
-    vec4 c = view * vec4(centre, 1.0f);
-    float r = radius * (1.0f + SLC_BOUND_MARGIN) * proxyRadius;
+    SlcSpheroid e = slcTestedBound(v, bound);  // its enclosing sphere: centre, radius a
+    vec4 c = view * vec4(e.center, 1.0f);
+    float r = e.a * (1.0f + SLC_BOUND_MARGIN) * proxyRadius;
     vec4 rowX = vec4(classProj[0][0], classProj[1][0], classProj[2][0], classProj[3][0]);
     vec4 rowY = vec4(classProj[0][1], classProj[1][1], classProj[2][1], classProj[3][1]);
     vec4 rowW = vec4(classProj[0][3], classProj[1][3], classProj[2][3], classProj[3][3]);

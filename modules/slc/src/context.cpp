@@ -114,9 +114,9 @@ shared::SlcFrameUniforms frameUniforms(const Settings& s, const FrameInputs& in,
     u.glossyGenerated = vpls.glossyGenerated() ? 1u : 0u;
     u.shadeDiffuse = includesDiffuse(s.kinds) ? 1u : 0u;
     u.shadeGlossy = vpls.glossyGenerated() && includesGlossy(s.kinds) ? 1u : 0u;
-    const CoarseTiles coarse = coarseTiles(s, u.tileGrid, vpls.maxClassSlots());
+    const CoarseTiles coarse = coarseTiles(s, u.tileGrid, vpls.classWords());
     u.coarseTile = coarse.side;
-    u.classWords = (vpls.maxClassSlots() + 31u) / 32u;
+    u.classWords = vpls.classWords();
     return u;
 }
 

@@ -123,8 +123,8 @@ public:
         const std::size_t tiles = std::size_t(u.tileGrid.x) * std::size_t(u.tileGrid.y);
         const GLuint classes = u.classCount;
         const std::size_t lists = s.halfZLists ? shared::SLC_TILE_LISTS_HALFZ : shared::SLC_TILE_LISTS_SUB;
-        const CoarseTiles coarse = coarseTiles(s, u.tileGrid, frame.vpls.maxClassSlots());
-        const std::uint32_t maskWords = (frame.vpls.maxClassSlots() + 31u) / 32u;
+        const CoarseTiles coarse = coarseTiles(s, u.tileGrid, u.classWords);
+        const std::uint32_t maskWords = u.classWords;
         // Words per list in one window: all of a class's slots when they fit the cap. Per word: each list's
         // word and the tile's survivor word.
         // The window's view-space bounds: 32 per word and class.
@@ -295,11 +295,11 @@ private:
 
 }  // namespace
 
-CoarseTiles coarseTiles(const Settings& resolved, glm::ivec2 tileGrid, std::uint32_t maxClassSlots) {
+CoarseTiles coarseTiles(const Settings& resolved, glm::ivec2 tileGrid, std::uint32_t classWords) {
     CoarseTiles c;
     if (resolved.method != Method::Tiled || resolved.flatCulling) return c;
     const std::size_t classes = std::size_t(resolved.interleave) * std::size_t(resolved.interleave);
-    c.maskWords = (maxClassSlots + 31u) / 32u;
+    c.maskWords = classWords;
     for (c.side = shared::SLC_COARSE_TILE;; c.side *= 2) {
         c.grid = (tileGrid + c.side - 1) / c.side;
         // The masks and their summaries (slcCoarseSummaryOffset).

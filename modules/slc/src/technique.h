@@ -137,7 +137,7 @@ struct CoarseTiles {
     std::size_t bytes = 0;
 };
 constexpr std::size_t kMaxCoarseMaskBytes = std::size_t(32) << 20;
-CoarseTiles coarseTiles(const Settings& resolved, glm::ivec2 tileGrid, std::uint32_t maxClassSlots);
+CoarseTiles coarseTiles(const Settings& resolved, glm::ivec2 tileGrid, std::uint32_t classWords);
 
 using TechniqueFactory = std::unique_ptr<Technique> (*)(const TechniqueEnv&);
 struct TechniqueRegistration {

@@ -18,8 +18,7 @@ bool VplBuffers::ensure(const Settings& s, bool glossyGenerated, glm::ivec2 fram
         mVplSeed = s.vplSeed;
         mInterleave = s.interleave;
         // Masks and offsets: per class and kind, one word each per 32 slots (slcRangeMaskWord).
-        const std::size_t classWords = (std::size_t(maxClassSlots()) + 31) / 32;
-        mRangeWords = gl::Buffer(label + "/range pass words", 2 * mSlots.size() * 2 * classWords * sizeof(std::uint32_t));
+        mRangeWords = gl::Buffer(label + "/range pass words", 2 * mSlots.size() * 2 * classWords() * sizeof(std::uint32_t));
     }
     const std::size_t vplBytes = std::size_t(mSites) * sizeof(shared::SlcPackedVpl);
     gl::checkStorageBlock(vplBytes, "one kind's VPL buffer (" + std::to_string(mSites) + " sites × " +

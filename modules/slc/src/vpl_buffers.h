@@ -42,6 +42,8 @@ public:
     bool glossyGenerated() const { return mGlossyGenerated; }
     // The most slots any class has: ceil(sites / K²).
     std::uint32_t maxClassSlots() const;
+    // Words of one bit per slot of the largest class: ceil(maxClassSlots / 32) (SlcFrameUniforms::classWords).
+    std::uint32_t classWords() const { return (maxClassSlots() + 31u) / 32u; }
     const std::vector<ClassSlots>& slots() const { return mSlots; }
 
     std::vector<shared::SlcClassRange> downloadClassRanges() const;
