@@ -101,8 +101,9 @@ const int SLC_SUB_TILES_PER_SIDE = 4;
 const int SLC_SUB_TILES = SLC_SUB_TILES_PER_SIDE * SLC_SUB_TILES_PER_SIDE;
 const int SLC_TILE_SLOTS = SLC_SUB_TILES + 2;
 // A slot is SLC_TILE_SLOT_WORDS uints, slcOrderedBits of: min and max view depth, min and max slope x,
-// min and max slope y of its receivers (slcMakeRegionFromSlopes). Empty: every min 0xffffffff, max 0.
-const int SLC_TILE_SLOT_WORDS = 6;
+// min and max slope y of its receivers (slcMakeRegionFromSlopes), then the min and max of their world
+// x, y, z (the box slcLobeMissesBox tests). Empty: every min 0xffffffff, max 0.
+const int SLC_TILE_SLOT_WORDS = 12;
 const int SLC_TILE_SLOT_NEAR = SLC_SUB_TILES;
 const int SLC_TILE_LISTS_SUB = SLC_SUB_TILES;
 const int SLC_TILE_LISTS_HALFZ = 2;
@@ -761,12 +762,17 @@ SLC_FN vec2 slcGrownSemiAxes(float a, float b, float slack) {
 //   depths   x, y = the bound's view depth range −C.z ∓ R_z; z = the tile tests' slack (the coarse test grows
 //            the bound by it once more); w = the tangent-plane test's slack
 //   tangent  xyz = the VPL's unit normal n_v in view space, w = n_v · x_v (its tangent plane)
+//   lobe     xyz = x_v in world space, w = R²·(1 + SLC_BOUND_MARGIN)² for a diffuse VPL with R below
+//            SLC_MAX_RANGE (slcLobeMissesBox), −1 for any other (no lobe test)
+//   lobeNormal xyz = n_v in world space (decoded, as slcEvaluateVpl uses it), w unused
 struct SlcCullBound {
     vec4 centreA;
     vec4 axisB;
     vec4 slopes;
     vec4 depths;
     vec4 tangent;
+    vec4 lobe;
+    vec4 lobeNormal;
 };
 const float SLC_HUGE_SLOPE = 3.0e38f;
 
@@ -798,7 +804,39 @@ SLC_FN SlcCullBound slcMakeCullBound(SlcVpl v, mat4 view, int bound) {
     cb.tangent = vec4(nv, dot(nv, xv));
     // The rounding of x_v into view space, and of n_v · x_v (a relative 2^-20 of |x_v|₁).
     cb.depths.w = slcTileTestSlack(vec3(v.positionKind), view) + (abs(xv.x) + abs(xv.y) + abs(xv.z)) * (1.0f / 1048576.0f);
+    float range = v.fluxRange.w;
+    bool lobed = uint(v.positionKind.w) != SLC_KIND_GLOSSY && range < SLC_MAX_RANGE;
+    float m = 1.0f + SLC_BOUND_MARGIN;
+    cb.lobe = vec4(vec3(v.positionKind), lobed ? range * range * (m * m) : -1.0f);
+    cb.lobeNormal = vec4(vec3(v.normalSite), 0.0f);
     return cb;
+}
+
+// ---- the lobe-reach test: a diffuse VPL against an axis-aligned box of receivers (world space) ----
+// A diffuse VPL passes the roulette at x (slcEvaluateVpl) only if ξδl² < max_c Φ_c ρ_c cos θ_o / π with
+// cos θ_o = h/l, h = n_v · (x − x_v) the receiver's height over the VPL's tangent plane: l³ < R²·h with
+// R² = max_c(Φρ)_c / (πδξ), the range squared (slcDiffuseRange). Its lobe l ≤ R·sqrt(cos θ_o) is much
+// smaller than its bounding sphere near the tangent plane, so receivers on or near the VPL's own plane (a
+// floor's VPLs for the floor's own tiles, where the sphere test keeps them all) are out of reach: if the
+// box's nearest point is L away and its greatest height H, no receiver in the box passes when L³ ≥ R²·H.
+// Rounding, as slcEvaluateVpl computes: d = x − x_v, l² (clamped to SLC_MIN_DISTANCE2 only upwards, which
+// makes passing harder) and ω_o = d·inversesqrt(l²) err by a few ulps, so its cos θ_o ≤ (h + 4u·|d|₁)/l
+// (u = 2^-24) within a relative 2^-18; the test adds 2^-19·D₁ to H (D₁ ≥ |d|₁ over the box, and the
+// rounding of H itself) and cb.lobe.w carries R² grown by (1 + SLC_BOUND_MARGIN)², far more than the
+// remaining relative 2^-16. A box that is not finite (a receiver with no finite position) is never missed.
+SLC_FN bool slcLobeMissesBox(SlcCullBound cb, vec3 lo, vec3 hi) {
+    float r2 = cb.lobe.w;
+    if (!(r2 >= 0.0f)) return false;
+    if (!(all(lessThan(abs(lo), vec3(1.0e30f))) && all(lessThan(abs(hi), vec3(1.0e30f))))) return false;
+    vec3 x = vec3(cb.lobe), n = vec3(cb.lobeNormal);
+    vec3 below = lo - x, above = hi - x;                 // the box relative to the VPL
+    vec3 gap = max(max(below, -above), vec3(0.0f));      // to its nearest point
+    vec3 far = max(abs(below), abs(above));
+    float height = max(n.x * below.x, n.x * above.x) + max(n.y * below.y, n.y * above.y) +
+                   max(n.z * below.z, n.z * above.z);
+    height += (far.x + far.y + far.z) * (1.0f / 524288.0f);
+    float l2 = dot(gap, gap) * (1.0f - 1.0f / 1048576.0f);
+    return l2 * sqrt(l2) >= r2 * height;
 }
 
 // Whether two slope boxes (lo.x, lo.y, hi.x, hi.y) are certainly apart (a NaN keeps them together).
@@ -809,8 +847,11 @@ SLC_FN bool slcSlopeBoxesApart(vec4 a, vec4 b) { return a.x > b.z || a.z < b.x |
 // (a > b), the support function for the planes and the unit-sphere test in the stretched space
 // rotated so that depth planes stay perpendicular to z' (spec §3.2): p' = Q·A·(p − c) with
 // A = I/b + (1/a − 1/b) w wᵀ and Q the Householder reflection taking u = A⁻¹e_z / R_z to e_z.
+SLC_FN bool slcCullBoundBoxesApart(SlcCullBound cb, SlcRegion region) {
+    return slcSlopeBoxesApart(cb.slopes, region.slopes) || cb.depths.x > region.d1 || cb.depths.y < region.d0;
+}
 SLC_FN bool slcCullBoundInRegion(SlcCullBound cb, SlcRegion region) {
-    if (slcSlopeBoxesApart(cb.slopes, region.slopes) || cb.depths.x > region.d1 || cb.depths.y < region.d0) return false;
+    if (slcCullBoundBoxesApart(cb, region)) return false;
     vec3 c = vec3(cb.centreA);
     if (!(cb.centreA.w > cb.axisB.w)) {
         float radius = cb.centreA.w;

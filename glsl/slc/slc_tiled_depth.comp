@@ -1,4 +1,4 @@
-// `tiled`, extent passes (per pixel): each receiver adds its view-space position to its tile's slots with
+// `tiled`, extent passes (per pixel): each receiver adds its view-space and world positions to its tile's slots with
 // atomics (slc_tiled_slots.glsl). Pass 1: its sub-tile's slot. Pass 2 (SLC_TILED_HALVES,
 // Settings::halfZLists only): HalfZ = the midpoint of the tile's depths, and the pixel's half's slot
 // (Modified HalfZ's near and far ranges).
@@ -26,8 +26,8 @@ void main() {
 #if SLC_TILED_HALVES
     SlcExtent whole = slcTileExtent(t.k, t.tile, tiles);
     float halfZ = 0.5 * (whole.d0 + whole.d1);
-    slcAddToSlot(slcTileSlot(t.k, t.tile, tiles, SLC_TILE_SLOT_NEAR + (-p.z < halfZ ? 0 : 1)), p);
+    slcAddToSlot(slcTileSlot(t.k, t.tile, tiles, SLC_TILE_SLOT_NEAR + (-p.z < halfZ ? 0 : 1)), p, surface.position);
 #else
-    slcAddToSlot(slcTileSlot(t.k, t.tile, tiles, t.subTile), p);
+    slcAddToSlot(slcTileSlot(t.k, t.tile, tiles, t.subTile), p, surface.position);
 #endif
 }

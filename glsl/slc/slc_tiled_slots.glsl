@@ -7,9 +7,10 @@
 
 uint slcSlotWord(uint slot, int i) { return slot * uint(SLC_TILE_SLOT_WORDS) + uint(i); }
 
-// A receiver at view-space position p. One with no finite positive depth (behind the eye, or not a number)
-// is added at depth −1, which makes its slots unbounded.
-void slcAddToSlot(uint slot, vec3 p) {
+// A receiver at view-space position p and world position x. One with no finite positive depth (behind the
+// eye, or not a number) is added at depth −1, which makes its slots unbounded; one whose world position is
+// not finite widens the box to ±infinity, which no lobe test misses.
+void slcAddToSlot(uint slot, vec3 p, vec3 x) {
     float depth = -p.z;
     vec2 slope = vec2(p) / depth;
     bool bounded = depth > 0.0 && depth < 3.0e38 && all(lessThan(abs(slope), vec2(3.0e38)));
@@ -23,6 +24,12 @@ void slcAddToSlot(uint slot, vec3 p) {
     atomicMax(tileDepths[slcSlotWord(slot, 3)], slcOrderedBits(slope.x));
     atomicMin(tileDepths[slcSlotWord(slot, 4)], slcOrderedBits(slope.y));
     atomicMax(tileDepths[slcSlotWord(slot, 5)], slcOrderedBits(slope.y));
+    bool finite = all(lessThan(abs(x), vec3(3.0e38)));
+    vec3 lo = finite ? x : vec3(-1.0 / 0.0), hi = finite ? x : vec3(1.0 / 0.0);
+    for (int i = 0; i < 3; ++i) {
+        atomicMin(tileDepths[slcSlotWord(slot, 6 + 2 * i)], slcOrderedBits(lo[i]));
+        atomicMax(tileDepths[slcSlotWord(slot, 7 + 2 * i)], slcOrderedBits(hi[i]));
+    }
 }
 
 // The receivers of a slot, or of a union of slots.
@@ -30,6 +37,7 @@ struct SlcExtent {
     bool used;     // any receiver
     float d0, d1;  // depths
     vec2 lo, hi;   // slopes
+    vec3 boxLo, boxHi;  // world positions
 };
 
 SlcExtent slcSlotExtent(uint slot) {
@@ -39,6 +47,10 @@ SlcExtent slcSlotExtent(uint slot) {
     e.d1 = slcFromOrderedBits(tileDepths[slcSlotWord(slot, 1)]);
     e.lo = vec2(slcFromOrderedBits(tileDepths[slcSlotWord(slot, 2)]), slcFromOrderedBits(tileDepths[slcSlotWord(slot, 4)]));
     e.hi = vec2(slcFromOrderedBits(tileDepths[slcSlotWord(slot, 3)]), slcFromOrderedBits(tileDepths[slcSlotWord(slot, 5)]));
+    for (int i = 0; i < 3; ++i) {
+        e.boxLo[i] = slcFromOrderedBits(tileDepths[slcSlotWord(slot, 6 + 2 * i)]);
+        e.boxHi[i] = slcFromOrderedBits(tileDepths[slcSlotWord(slot, 7 + 2 * i)]);
+    }
     return e;
 }
 
@@ -49,6 +61,8 @@ SlcExtent slcEmptyExtent() {
     e.d1 = -3.0e38;
     e.lo = vec2(3.0e38);
     e.hi = vec2(-3.0e38);
+    e.boxLo = vec3(3.0e38);
+    e.boxHi = vec3(-3.0e38);
     return e;
 }
 
@@ -59,6 +73,8 @@ SlcExtent slcUnion(SlcExtent a, SlcExtent b) {
     a.d1 = max(a.d1, b.d1);
     a.lo = min(a.lo, b.lo);
     a.hi = max(a.hi, b.hi);
+    a.boxLo = min(a.boxLo, b.boxLo);
+    a.boxHi = max(a.boxHi, b.boxHi);
     return a;
 }
 
@@ -72,5 +88,13 @@ SlcExtent slcTileExtent(int k, int tile, int tiles) {
 // Whether every receiver is in front of the eye; if not (a host's position behind it), nothing is culled.
 bool slcExtentBounded(SlcExtent e) { return e.d0 > 0.0; }
 SlcRegion slcExtentRegion(SlcExtent e) { return slcMakeRegionFromSlopes(e.lo, e.hi, e.d0, e.d1); }
+// Whether a VPL's bound can hold a receiver of the extent that its lobe reaches (a region from its
+// extent, bounded).
+// The boxes first (cheap, and most pairs of a VPL and a region far apart stop there), then the lobe (a few
+// operations), then the region's corners.
+bool slcCullBoundReaches(SlcCullBound cb, SlcRegion region, SlcExtent e) {
+    if (slcCullBoundBoxesApart(cb, region) || slcLobeMissesBox(cb, e.boxLo, e.boxHi)) return false;
+    return slcCullBoundInRegion(cb, region);
+}
 
 #endif

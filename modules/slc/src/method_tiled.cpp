@@ -21,10 +21,10 @@
 //   shade   slc_tiled_shade.comp, per pixel: its list, added to E in ascending VPL order, so the sum is
 //           `nocull`'s, bit for bit. E is cleared first; windows and kinds accumulate in it.
 //
-// Buffers of its own: the view-space bounds of one window, K² × windowWords × 32 × 80 B (at most
-// kMaxBoundBytes); tile extents, K² × tiles × SLC_TILE_SLOTS × SLC_TILE_SLOT_WORDS × 4 B (65,536
-// sites, K = 8, T = 16, 1920×1080: 8,640 tiles, 3.6 MiB); tile lists, K² × tiles × lists × windowWords × 4 B, at most
-// kMaxTileListBytes (17 MiB there: one window of 32 words holds each class's 1,024 slots); coarse masks
+// Buffers of its own: the view-space bounds of one window, K² × windowWords × 32 × 112 B (at most
+// kMaxBoundBytes and a storage block); tile extents, K² × tiles × SLC_TILE_SLOTS × SLC_TILE_SLOT_WORDS × 4 B (65,536
+// sites, K = 8, T = 16, 1920×1080: 8,640 tiles, 7.1 MiB); tile lists, K² × tiles × lists × windowWords × 4 B, at most
+// kMaxTileListBytes and a storage block (17 MiB there: one window of 32 words holds each class's 1,024 slots); coarse masks
 // (CoarseTiles::bytes, 192 KiB there); the capture (testing aid, slc/debug.h), every window's lists of
 // both kinds, allocated only when capture is on.
 #include "technique.h"
@@ -37,12 +37,14 @@ namespace slc::detail {
 
 namespace {
 
-// The tile lists' size cap (debug::setTileListBudget changes it): windows of VPL words are culled and
-// shaded one after another within it.
-constexpr std::size_t kMaxTileListBytes = std::size_t(32) << 20;
-// The view-space bounds' size cap: a window holds at most this many bytes of them (32 MiB: 13,107 words of
-// 32 VPLs at K = 1, 204 at K = 8), so that they do not limit the VPL count.
-constexpr std::size_t kMaxBoundBytes = std::size_t(32) << 20;
+// The tile lists' size cap (debug::setTileListBudget changes it), and the driver's largest storage block
+// less room for the summaries: windows of VPL words are culled and shaded one after another within it.
+// Every window repeats the passes' per-tile and per-pixel work (at 2^20 sites and 960×540, four windows
+// of 32 MiB took 13 % longer than one), so the cap is a storage block, not less.
+constexpr std::size_t kMaxTileListBytes = std::size_t(128) << 20;
+// The view-space bounds' size cap, and the driver's block: a window holds at most this many bytes of them
+// (128 MiB: 37,449 words of 32 VPLs at K = 1, 585 at K = 8), so that they do not limit the VPL count.
+constexpr std::size_t kMaxBoundBytes = std::size_t(128) << 20;
 
 ProgramDesc depthProgram(bool halves) {
     return ProgramDesc::computeStage("slc/slc_tiled_depth.comp", halves ? "tiled halves" : "tiled depths")
@@ -130,8 +132,10 @@ public:
         // The window's view-space bounds: 32 per word and class.
         const std::size_t bytesPerWord = classes * tiles * (lists + 1) * sizeof(std::uint32_t);
         const std::size_t boundBytesPerWord = classes * 32 * sizeof(shared::SlcCullBound);
+        const std::size_t block = gl::maxStorageBlockBytes();
+        const std::size_t listBudget = std::min(mListBudget, block - block / 16), boundBudget = std::min(kMaxBoundBytes, block);
         const std::uint32_t windowWords = mCapture ? maskWords
-            : std::uint32_t(std::clamp<std::size_t>(std::min(mListBudget / bytesPerWord, kMaxBoundBytes / boundBytesPerWord),
+            : std::uint32_t(std::clamp<std::size_t>(std::min(listBudget / bytesPerWord, boundBudget / boundBytesPerWord),
                                                     1, maskWords));
         // The lists, their summaries (slcTileSummaryWord), then the survivors and theirs (slcTileSurvivorWord).
         const std::size_t listBytes =

@@ -106,7 +106,16 @@ TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
         }
         return slcMakeRegionFromSlopes(slopeLo, slopeHi, lo, hi);
     };
-    int compared = 0, borderline = 0, contributing = 0, ellipsoidSmaller = 0, behind = 0;
+    // Their box of world positions (slcLobeMissesBox), as the slots hold it.
+    auto boxOf = [&](const std::vector<std::pair<glm::ivec2, float>>& pixels) {
+        std::pair<vec3, vec3> box(vec3(3.0e38f), vec3(-3.0e38f));
+        for (const auto& [px, d] : pixels) {
+            const vec3 x = reconstruct(px.x, px.y);
+            box.first = glm::min(box.first, x), box.second = glm::max(box.second, x);
+        }
+        return box;
+    };
+    int compared = 0, borderline = 0, contributing = 0, ellipsoidSmaller = 0, behind = 0, outOfReach = 0;
     for (const auto& [key, tileLists] : lists) {
         const auto [halfZ, bound] = key;
         const int boundMode = bound == slc::Bound::Sphere ? SLC_BOUND_SPHERE
@@ -140,6 +149,7 @@ TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
             auto whole = regionOf(tilePixels);
             auto part = regionOf(mine);
             if (whole && part) regions = {*whole, *part};
+            const std::pair<vec3, vec3> boxes[2] = {boxOf(tilePixels), boxOf(mine)};
             if (regions.empty()) continue;  // no pixel walks this list; its contents are never read
             for (const auto& [rkey, record] : records) {
                 if (std::get<0>(rkey) != k || std::get<1>(rkey) != list.glossy) continue;
@@ -153,17 +163,24 @@ TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
                     v->axisB.w *= f;
                     v->fluxRange.w *= f;
                 }
-                // The bound reaches every region, and the tile's does not lie wholly behind the VPL's tangent plane.
+                // The bound reaches every region, the tile's does not lie wholly behind the VPL's tangent plane,
+                // and the lobe reaches both boxes.
                 const bool front = !slcRegionBehindVpl(record, mView, regions.front());  // the tile level's test
-                bool a = true, b = true, reaches = true;
+                bool a = true, b = true, reaches = true, inLobe = true;
                 for (const SlcRegion& region : regions) {
                     reaches = reaches && slcVplInRegion(smaller, mView, boundMode, region);
                     a = a && slcVplInRegion(bigger, mView, boundMode, region);
                     b = b && slcVplInRegion(smaller, mView, boundMode, region);
                 }
+                for (const auto& [lo, hi] : boxes) {
+                    inLobe = inLobe && !slcLobeMissesBox(slcMakeCullBound(record, mView, boundMode), lo, hi);
+                    a = a && !slcLobeMissesBox(slcMakeCullBound(bigger, mView, boundMode), lo, hi);
+                    b = b && !slcLobeMissesBox(slcMakeCullBound(smaller, mView, boundMode), lo, hi);
+                }
                 a = a && front;
                 b = b && front;
                 behind += reaches && !front ? 1 : 0;
+                outOfReach += reaches && front && !inLobe ? 1 : 0;
                 if (a != b) {
                     ++borderline;
                 } else {
@@ -195,9 +212,10 @@ TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
         }
     }
     std::printf("%d list decisions compared, %d borderline skipped, %d contributing VPL-list pairs, %d lists where "
-                "the ellipsoid is tighter, %d culled by the tangent plane alone\n", compared, borderline, contributing,
-                ellipsoidSmaller, behind);
+                "the ellipsoid is tighter, %d culled by the tangent plane alone, %d by the lobe alone\n", compared,
+                borderline, contributing, ellipsoidSmaller, behind, outOfReach);
     EXPECT_GT(behind, 0);
+    EXPECT_GT(outOfReach, 0);
     EXPECT_GT(compared, 1000);
     EXPECT_LT(borderline, compared / 100 + 1);
     EXPECT_GT(contributing, 50);
