@@ -102,7 +102,7 @@ const int SLC_SUB_TILES = SLC_SUB_TILES_PER_SIDE * SLC_SUB_TILES_PER_SIDE;
 const int SLC_TILE_SLOTS = SLC_SUB_TILES + 2;
 // A slot is SLC_TILE_SLOT_WORDS uints, slcOrderedBits of: min and max view depth, min and max slope x,
 // min and max slope y of its receivers (slcMakeRegionFromSlopes), then the min and max of their world
-// x, y, z (the box slcLobeMissesBox tests). Empty: every min 0xffffffff, max 0.
+// x, y, z (the box slcVplMissesBox tests). Empty: every min 0xffffffff, max 0.
 const int SLC_TILE_SLOT_WORDS = 12;
 const int SLC_TILE_SLOT_NEAR = SLC_SUB_TILES;
 const int SLC_TILE_LISTS_SUB = SLC_SUB_TILES;
@@ -760,19 +760,17 @@ SLC_FN vec2 slcGrownSemiAxes(float a, float b, float slack) {
 //   slopes   the slope box (lo.x, lo.y, hi.x, hi.y) of the bound's view-space bounding box, x/d and y/d,
 //            widened against rounding; (−SLC_HUGE_SLOPE, SLC_HUGE_SLOPE) where the bound reaches the eye plane
 //   depths   x, y = the bound's view depth range −C.z ∓ R_z; z = the tile tests' slack (the coarse test grows
-//            the bound by it once more); w = the tangent-plane test's slack
-//   tangent  xyz = the VPL's unit normal n_v in view space, w = n_v · x_v (its tangent plane)
-//   lobe     xyz = x_v in world space, w = R²·(1 + SLC_BOUND_MARGIN)² for a diffuse VPL with R below
-//            SLC_MAX_RANGE (slcLobeMissesBox), −1 for any other (no lobe test)
-//   lobeNormal xyz = n_v in world space (decoded, as slcEvaluateVpl uses it), w unused
+//            the bound by it once more); w unused
+//   position xyz = x_v in world space, w = R²·(1 + SLC_BOUND_MARGIN)² for a diffuse VPL with R below
+//            SLC_MAX_RANGE (its lobe, slcVplMissesBox), −1 for any other (its tangent plane only)
+//   normal   xyz = n_v in world space (decoded, as slcEvaluateVpl uses it), w unused
 struct SlcCullBound {
     vec4 centreA;
     vec4 axisB;
     vec4 slopes;
     vec4 depths;
-    vec4 tangent;
-    vec4 lobe;
-    vec4 lobeNormal;
+    vec4 position;
+    vec4 normal;
 };
 const float SLC_HUGE_SLOPE = 3.0e38f;
 
@@ -799,42 +797,40 @@ SLC_FN SlcCullBound slcMakeCullBound(SlcVpl v, mat4 view, int bound) {
         cb.slopes = vec4(sLo - abs(sLo) * (1.0f / 1048576.0f), sHi + abs(sHi) * (1.0f / 1048576.0f));
     }
     cb.depths = vec4(dMin, dMax, slack, 0.0f);
-    vec3 xv = vec3(view * vec4(vec3(v.positionKind), 1.0f));
-    vec3 nv = mat3(view) * vec3(v.normalSite);
-    cb.tangent = vec4(nv, dot(nv, xv));
-    // The rounding of x_v into view space, and of n_v · x_v (a relative 2^-20 of |x_v|₁).
-    cb.depths.w = slcTileTestSlack(vec3(v.positionKind), view) + (abs(xv.x) + abs(xv.y) + abs(xv.z)) * (1.0f / 1048576.0f);
     float range = v.fluxRange.w;
     bool lobed = uint(v.positionKind.w) != SLC_KIND_GLOSSY && range < SLC_MAX_RANGE;
     float m = 1.0f + SLC_BOUND_MARGIN;
-    cb.lobe = vec4(vec3(v.positionKind), lobed ? range * range * (m * m) : -1.0f);
-    cb.lobeNormal = vec4(vec3(v.normalSite), 0.0f);
+    cb.position = vec4(vec3(v.positionKind), lobed ? range * range * (m * m) : -1.0f);
+    cb.normal = vec4(vec3(v.normalSite), 0.0f);
     return cb;
 }
 
-// ---- the lobe-reach test: a diffuse VPL against an axis-aligned box of receivers (world space) ----
-// A diffuse VPL passes the roulette at x (slcEvaluateVpl) only if ξδl² < max_c Φ_c ρ_c cos θ_o / π with
-// cos θ_o = h/l, h = n_v · (x − x_v) the receiver's height over the VPL's tangent plane: l³ < R²·h with
-// R² = max_c(Φρ)_c / (πδξ), the range squared (slcDiffuseRange). Its lobe l ≤ R·sqrt(cos θ_o) is much
-// smaller than its bounding sphere near the tangent plane, so receivers on or near the VPL's own plane (a
-// floor's VPLs for the floor's own tiles, where the sphere test keeps them all) are out of reach: if the
-// box's nearest point is L away and its greatest height H, no receiver in the box passes when L³ ≥ R²·H.
+// ---- a VPL against an axis-aligned box of receivers (world space): its tangent plane and its lobe ----
+// Both kinds' intensity is zero where n_v · ω_o ≤ 0 (slcVplIntensity), so a box wholly behind the VPL's
+// tangent plane holds no receiver it lights. And a diffuse VPL passes the roulette at x (slcEvaluateVpl)
+// only if ξδl² < max_c Φ_c ρ_c cos θ_o / π with cos θ_o = h/l, h = n_v · (x − x_v) the receiver's height
+// over the tangent plane: l³ < R²·h with R² = max_c(Φρ)_c / (πδξ), the range squared (slcDiffuseRange).
+// Its lobe l ≤ R·sqrt(cos θ_o) is much smaller than its bounding sphere near the tangent plane, so
+// receivers on or near the VPL's own plane (a floor's VPLs for the floor's own tiles, where the sphere test
+// keeps them all) are out of reach: if the box's nearest point is L away and its greatest height H, no
+// receiver in the box passes when L³ ≥ R²·H (and none is lit when H ≤ 0).
 // Rounding, as slcEvaluateVpl computes: d = x − x_v, l² (clamped to SLC_MIN_DISTANCE2 only upwards, which
 // makes passing harder) and ω_o = d·inversesqrt(l²) err by a few ulps, so its cos θ_o ≤ (h + 4u·|d|₁)/l
 // (u = 2^-24) within a relative 2^-18; the test adds 2^-19·D₁ to H (D₁ ≥ |d|₁ over the box, and the
-// rounding of H itself) and cb.lobe.w carries R² grown by (1 + SLC_BOUND_MARGIN)², far more than the
+// rounding of H itself) and cb.position.w carries R² grown by (1 + SLC_BOUND_MARGIN)², far more than the
 // remaining relative 2^-16. A box that is not finite (a receiver with no finite position) is never missed.
-SLC_FN bool slcLobeMissesBox(SlcCullBound cb, vec3 lo, vec3 hi) {
-    float r2 = cb.lobe.w;
-    if (!(r2 >= 0.0f)) return false;
+SLC_FN bool slcVplMissesBox(SlcCullBound cb, vec3 lo, vec3 hi) {
     if (!(all(lessThan(abs(lo), vec3(1.0e30f))) && all(lessThan(abs(hi), vec3(1.0e30f))))) return false;
-    vec3 x = vec3(cb.lobe), n = vec3(cb.lobeNormal);
+    vec3 x = vec3(cb.position), n = vec3(cb.normal);
     vec3 below = lo - x, above = hi - x;                 // the box relative to the VPL
-    vec3 gap = max(max(below, -above), vec3(0.0f));      // to its nearest point
     vec3 far = max(abs(below), abs(above));
     float height = max(n.x * below.x, n.x * above.x) + max(n.y * below.y, n.y * above.y) +
                    max(n.z * below.z, n.z * above.z);
     height += (far.x + far.y + far.z) * (1.0f / 524288.0f);
+    if (height <= 0.0f) return true;
+    float r2 = cb.position.w;
+    if (!(r2 >= 0.0f)) return false;
+    vec3 gap = max(max(below, -above), vec3(0.0f));      // to the box's nearest point
     float l2 = dot(gap, gap) * (1.0f - 1.0f / 1048576.0f);
     return l2 * sqrt(l2) >= r2 * height;
 }
@@ -890,19 +886,6 @@ SLC_FN bool slcCullBoundInRegion(SlcCullBound cb, SlcRegion region) {
     return dot(gap, gap) <= 1.0f;
 }
 
-// Is the region entirely behind the VPL's tangent plane, where both kinds' intensity is zero
-// (slcVplIntensity is 0 for n·ω_o ≤ 0)? Only when every corner of the region (a convex set holding its
-// receivers) lies behind by more than the rounding: the slack of x_v and of n_v · x_v (depths.w) and a
-// relative 2^-20 of the corner's n_v · p.
-SLC_FN bool slcRegionBehindTangent(SlcCullBound cb, SlcRegion region) {
-    vec3 n = vec3(cb.tangent);
-    for (int i = 0; i < 8; ++i) {
-        vec3 p = vec3(region.corners[i]);
-        if (dot(n, p) - cb.tangent.w >= -(cb.depths.w + (abs(p.x) + abs(p.y) + abs(p.z)) * (1.0f / 1048576.0f))) return false;
-    }
-    return true;
-}
-
 // The coarse pass's test: can the bound reach the pyramid of the region's four side planes, at any depth?
 // The tiles inside are tested exactly afterwards, so this only has to be conservative; it grows the bound
 // once more by the tile tests' slack, so that rounding cannot make it stricter than a tile's test at the
@@ -925,9 +908,6 @@ SLC_FN bool slcVplInRegion(SlcVpl v, mat4 view, int bound, SlcRegion region) {
 }
 SLC_FN bool slcVplInPyramid(SlcVpl v, mat4 view, int bound, SlcRegion region) {
     return slcCullBoundInPyramid(slcMakeCullBound(v, view, bound), region);
-}
-SLC_FN bool slcRegionBehindVpl(SlcVpl v, mat4 view, SlcRegion region) {
-    return slcRegionBehindTangent(slcMakeCullBound(v, view, SLC_BOUND_ELLIPSOID), region);
 }
 
 // The raster methods' proxy vertex: a vertex p of the proxy mesh (which encloses the unit sphere) mapped

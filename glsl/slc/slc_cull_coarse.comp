@@ -2,8 +2,8 @@
 // tile is FrameUniforms::coarseTile² tiles of the class's sub-image; its region is the pyramid of the four
 // side planes around its tiles' receivers (the union of their extents' slopes, widened as each tile's own
 // region is, so it holds them). Each class VPL of the kind whose bound (cullBounds, slc_tiled_bounds.comp)
-// can reach the pyramid (slcCullBoundInPyramid) and whose lobe reaches the box of their receivers
-// (slcLobeMissesBox) sets its bit; with a receiver behind the eye, every VPL
+// can reach the pyramid (slcCullBoundInPyramid) and the box of their receivers (slcVplMissesBox: its
+// tangent plane and lobe) sets its bit; with a receiver behind the eye, every VPL
 // does; without receivers, none. A summary bit per mask word marks those with any bit.
 //   dispatch (⌈coarse tiles / SLC_TILED_GROUP⌉, 1, K²) per kind and window ─► coarseMasks[slcCoarseMaskOffset + word]
 #include "common/slc_shared.glsl"
@@ -44,7 +44,7 @@ void main() {
             for (uint i = word * 32u; i < min(live, word * 32u + 32u) && e.used; ++i)
             {
                 SlcCullBound cb = cullBounds[slcWindowBoundIndex(uint(k), i, windowFirst, windowWords)];
-                if (!cullable || (slcCullBoundInPyramid(cb, pyramid) && !slcLobeMissesBox(cb, e.boxLo, e.boxHi)))
+                if (!cullable || (slcCullBoundInPyramid(cb, pyramid) && !slcVplMissesBox(cb, e.boxLo, e.boxHi)))
                     bits |= 1u << (i % 32u);
             }
             coarseMasks[mask + word] = bits;

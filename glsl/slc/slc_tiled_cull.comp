@@ -2,9 +2,9 @@
 // class's VPL words (method_tiled.cpp). It builds the region that holds its tile's receivers' own
 // positions (slcExtentRegion of the union of its slots) and tests each VPL of the window (only those set
 // in its coarse tile's mask, with hierarchical culling) by its view-space bound (cullBounds,
-// slc_tiled_bounds.comp): the bound reaches the region and the region is not wholly behind the VPL's
-// tangent plane, and its lobe reaches the tile's box of receivers (slcLobeMissesBox). Survivors go to the tile's survivor words (and their summaries), which
-// slc_tiled_refine.comp splits.
+// slc_tiled_bounds.comp): the bound reaches the region, and the tile's box of receivers is neither wholly
+// behind the VPL's tangent plane nor, for a diffuse VPL, out of its lobe's reach (slcCullBoundReaches).
+// Survivors go to the tile's survivor words (and their summaries), which slc_tiled_refine.comp splits.
 //   dispatch (⌈coarse tiles × side² / SLC_TILED_GROUP⌉, 1, K²), flat: (⌈tiles / SLC_TILED_GROUP⌉, 1, K²)
 //     ─► tileLists[slcTileSurvivorWord(k, tile, ..., w, ...)] and their summaries
 // Invocations run coarse tile by coarse tile (16 consecutive ones share a coarse tile's mask), so that a
@@ -75,7 +75,7 @@ void main() {
                 int bit = findLSB(candidates);
                 candidates &= candidates - 1u;
                 SlcCullBound cb = cullBounds[slcWindowBoundIndex(uint(k), first + uint(bit), windowFirst, windowWords)];
-                if (!cullable || (slcCullBoundReaches(cb, region, whole) && !slcRegionBehindTangent(cb, region)))
+                if (!cullable || slcCullBoundReaches(cb, region, whole))
                     kept |= 1u << uint(bit);
             }
             // Only marked survivor words are ever read (slc_tiled_refine.comp).

@@ -1,8 +1,8 @@
 // `tiled`, culling at the list level: one invocation per (list, tile, class) — the tile's sub-tiles, or
 // Modified HalfZ's two halves with SLC_HALFZ_LISTS — for one window of one kind's bounds. Its region
 // holds its receivers' own positions (its slot); it tests its tile's survivors (slc_tiled_cull.comp)
-// against it with their bounds and lobes (slcCullBoundReaches; not their tangent planes again: at 2^20
-// sites that culled 0.2 % of the entries for 5 % of the frame), and writes the list its pixels walk: the words its summaries mark.
+// against it (slcCullBoundReaches: the bound, and the tangent plane and lobe against its own box of
+// receivers), and writes the list its pixels walk: the words its summaries mark.
 //   dispatch (⌈tiles × lists / SLC_TILED_GROUP⌉, 1, K²) ─► tileLists[slcTileListWord(...)], summaries
 // A tile's lists are consecutive invocations: a SIMD block's lanes walk the same survivors and load the
 // same bounds (uniform loads), each against its own region. No barriers, no shared memory.

@@ -9,7 +9,7 @@ uint slcSlotWord(uint slot, int i) { return slot * uint(SLC_TILE_SLOT_WORDS) + u
 
 // A receiver at view-space position p and world position x. One with no finite positive depth (behind the
 // eye, or not a number) is added at depth −1, which makes its slots unbounded; one whose world position is
-// not finite widens the box to ±infinity, which no lobe test misses.
+// not finite widens the box to ±infinity, which slcVplMissesBox never misses.
 void slcAddToSlot(uint slot, vec3 p, vec3 x) {
     float depth = -p.z;
     vec2 slope = vec2(p) / depth;
@@ -88,12 +88,12 @@ SlcExtent slcTileExtent(int k, int tile, int tiles) {
 // Whether every receiver is in front of the eye; if not (a host's position behind it), nothing is culled.
 bool slcExtentBounded(SlcExtent e) { return e.d0 > 0.0; }
 SlcRegion slcExtentRegion(SlcExtent e) { return slcMakeRegionFromSlopes(e.lo, e.hi, e.d0, e.d1); }
-// Whether a VPL's bound can hold a receiver of the extent that its lobe reaches (a region from its
-// extent, bounded).
-// The boxes first (cheap, and most pairs of a VPL and a region far apart stop there), then the lobe (a few
-// operations), then the region's corners.
+// Whether a VPL's bound can hold a receiver of the extent that the VPL lights (a region from its extent,
+// bounded): the slope and depth boxes first (cheap, and most pairs of a VPL and a region far apart stop
+// there), then the tangent plane and lobe against the box of world positions (a few operations), then the
+// region's corners.
 bool slcCullBoundReaches(SlcCullBound cb, SlcRegion region, SlcExtent e) {
-    if (slcCullBoundBoxesApart(cb, region) || slcLobeMissesBox(cb, e.boxLo, e.boxHi)) return false;
+    if (slcCullBoundBoxesApart(cb, region) || slcVplMissesBox(cb, e.boxLo, e.boxHi)) return false;
     return slcCullBoundInRegion(cb, region);
 }
 

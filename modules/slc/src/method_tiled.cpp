@@ -21,7 +21,7 @@
 //   shade   slc_tiled_shade.comp, per pixel: its list, added to E in ascending VPL order, so the sum is
 //           `nocull`'s, bit for bit. E is cleared first; windows and kinds accumulate in it.
 //
-// Buffers of its own: the view-space bounds of one window, K² × windowWords × 32 × 112 B (at most
+// Buffers of its own: the view-space bounds of one window, K² × windowWords × 32 × 96 B (at most
 // kMaxBoundBytes and a storage block); tile extents, K² × tiles × SLC_TILE_SLOTS × SLC_TILE_SLOT_WORDS × 4 B (65,536
 // sites, K = 8, T = 16, 1920×1080: 8,640 tiles, 7.1 MiB); tile lists, K² × tiles × lists × windowWords × 4 B, at most
 // kMaxTileListBytes and a storage block (17 MiB there: one window of 32 words holds each class's 1,024 slots); coarse masks
@@ -43,7 +43,7 @@ namespace {
 // of 32 MiB took 13 % longer than one), so the cap is a storage block, not less.
 constexpr std::size_t kMaxTileListBytes = std::size_t(128) << 20;
 // The view-space bounds' size cap, and the driver's block: a window holds at most this many bytes of them
-// (128 MiB: 37,449 words of 32 VPLs at K = 1, 585 at K = 8), so that they do not limit the VPL count.
+// (128 MiB: 43,690 words of 32 VPLs at K = 1, 682 at K = 8), so that they do not limit the VPL count.
 constexpr std::size_t kMaxBoundBytes = std::size_t(128) << 20;
 
 ProgramDesc depthProgram(bool halves) {

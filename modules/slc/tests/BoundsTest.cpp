@@ -269,7 +269,7 @@ TEST(BoundsTest, TileTestsKeepEveryReceiverThatPassesTheRoulette) {
         const vec2 spread = 64.0f * pixel * glm::tan(glm::radians(45.0f));
         const SlcRegion coarse = slcMakeRegionFromSlopes(slope - spread * unit(rng), slope + spread * unit(rng), 1.0f, 1.0f);
         ++passed;
-        ASSERT_FALSE(slcRegionBehindVpl(v, view, region)) << "configuration " << i;
+        ASSERT_FALSE(slcVplMissesBox(slcMakeCullBound(v, view, SLC_BOUND_ELLIPSOID), x, x)) << "configuration " << i;
         for (int bound : {SLC_BOUND_ELLIPSOID, SLC_BOUND_SPHERE, SLC_BOUND_TIGHT_SPHERE}) {
             ASSERT_TRUE(slcVplInRegion(v, view, bound, region)) << "configuration " << i << " bound " << bound;
             ASSERT_TRUE(slcVplInPyramid(v, view, bound, coarse)) << "configuration " << i << " bound " << bound;
@@ -278,33 +278,40 @@ TEST(BoundsTest, TileTestsKeepEveryReceiverThatPassesTheRoulette) {
     EXPECT_GT(passed, 5000) << "too few receivers passed the roulette to test anything";
 }
 
-// slcLobeMissesBox (the tile tests' lobe-reach test) never misses a box that holds a receiver at which a
-// diffuse VPL passes the roulette: receivers on, just above and just below the VPL's tangent plane (cos θ_o
-// down to 1e-9, and points built in the plane, whose heights are pure rounding), at the lobe's edge or up to
-// two ranges away, with random normals, 0 or 2·10^4 units from the origin, each in the point box and in a random box
-// around it. And it does cull: receivers in the plane farther than R/4 are out of reach almost always.
-TEST(BoundsTest, LobeTestKeepsEveryReceiverThatPassesTheRoulette) {
+// slcVplMissesBox (the tile tests' tangent-plane and lobe test) never misses a box that holds a receiver at
+// which a VPL passes the roulette: receivers on, just above and just below the VPL's tangent plane (cos θ_o
+// down to 1e-9, and points built in the plane, whose heights are pure rounding), at a diffuse lobe's edge
+// or up to two ranges away, with random normals, diffuse and glossy (every third VPL, α = 0.001 to 1), 0
+// or 2·10^4 units from the origin, each in the point box and in a random box around it. And it does cull:
+// receivers in a diffuse VPL's plane farther than R/4 are out of reach almost always.
+TEST(BoundsTest, BoxTestKeepsEveryReceiverThatPassesTheRoulette) {
     std::mt19937 rng(31337);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-    int passed = 0, inPlane = 0, inPlaneMissed = 0;
-    for (int i = 0; i < 200000; ++i) {
+    int passed = 0, glossyPassed = 0, inPlane = 0, inPlaneMissed = 0;
+    for (int i = 0; i < 300000; ++i) {
         const vec3 n = polar(2.0f * unit(rng) - 1.0f, 6.2831853f * unit(rng));
+        const vec3 t = normalize(cross(n, std::abs(n.x) < 0.9f ? vec3(1, 0, 0) : vec3(0, 1, 0)));
+        const vec3 b = cross(n, t);
         const vec3 origin = i % 2 ? vec3(1e4f, -2e4f, 3e4f) * unit(rng) : vec3(0.0f);
+        const bool glossy = i % 3 == 0;
+        // Glossy: ω_i down to 1e-3 from grazing, so that mirror directions run along the tangent plane too.
+        const float cosI = std::pow(10.0f, -3.0f * unit(rng)), alpha = std::pow(10.0f, -3.0f * unit(rng));
+        const vec3 wi = glossy ? normalize(n * cosI + t * std::sqrt(1.0f - cosI * cosI)) : n;
         SlcVpl v{};
-        v.positionKind = vec4(origin + vec3(unit(rng), unit(rng), unit(rng)), float(SLC_KIND_DIFFUSE));
+        v.positionKind = vec4(origin + vec3(unit(rng), unit(rng), unit(rng)), float(glossy ? SLC_KIND_GLOSSY : SLC_KIND_DIFFUSE));
         v.normalSite = vec4(n, 0.0f);
-        v.wiXi = vec4(n, 1.0f);
+        v.wiXi = vec4(wi, 1.0f);
         v.fluxRange = vec4(vec3(unit(rng), unit(rng), unit(rng)) * 0.05f, 0.0f);
-        v.albedoAlpha = vec4(vec3(0.2f + unit(rng)), 1.0f);
+        v.albedoAlpha = vec4(glossy ? vec3(0.0f) : vec3(0.2f + unit(rng)), glossy ? std::max(alpha, SLC_ALPHA_MIN) : 1.0f);
+        v.f0 = vec4(glossy ? vec3(0.04f + 0.9f * unit(rng)) : vec3(0.0f), 0.0f);
         v = slcAssignRange(v, 0.01f, 1.0f - slcUnitFloat(slcHash(uint(i))));
         const float range = v.fluxRange.w;
         if (!(range > 0.0f)) continue;
         const SlcCullBound cb = slcMakeCullBound(v, glm::mat4(1.0f), SLC_BOUND_ELLIPSOID);
         // A receiver at distance l in direction cos θ_o = c from the normal: in the tangent plane (c = 0,
         // built from two tangent vectors) 2R·10^-6 to 2R away; barely above it (c down to 1e-9) or anywhere
-        // above it, within a relative 1e-5 of the lobe's edge l_max = R·sqrt(c); barely below it.
-        const vec3 t = normalize(cross(n, std::abs(n.x) < 0.9f ? vec3(1, 0, 0) : vec3(0, 1, 0)));
-        const vec3 b = cross(n, t);
+        // above it, within a relative 1e-5 of the diffuse lobe's edge l_max = R·sqrt(c); barely below it.
+        // Glossy, also near its mirror direction, up to r/α away.
         const int shape = i % 4;
         const float c = shape == 0 ? 0.0f
                         : shape == 1 ? std::pow(10.0f, -9.0f * unit(rng))
@@ -314,21 +321,25 @@ TEST(BoundsTest, LobeTestKeepsEveryReceiverThatPassesTheRoulette) {
         const float l = shape == 1 || shape == 2 ? range * std::sqrt(c) * (1.0f + 1e-5f * (2.0f * unit(rng) - 1.0f))
                                                  : 2.0f * range * std::pow(10.0f, -6.0f * unit(rng));
         const vec3 along = t * std::cos(phi) + b * std::sin(phi);
-        const vec3 x = vec3(v.positionKind) + along * (l * std::sqrt(1.0f - c * c)) + n * (l * c);
+        const vec3 mirror = slcMirror(n, wi) + vec3(2.0f * unit(rng) - 1.0f, 2.0f * unit(rng) - 1.0f, 2.0f * unit(rng) - 1.0f) * alpha;
+        const vec3 x = glossy && shape == 2 ? vec3(v.positionKind) + normalize(mirror) * (range / v.albedoAlpha.w * unit(rng) * unit(rng))
+                                            : vec3(v.positionKind) + along * (l * std::sqrt(1.0f - c * c)) + n * (l * c);
         const vec3 nx = normalize(vec3(v.positionKind) - x + vec3(1e-6f));
         const bool pass = slcEvaluateVpl(v, x, nx, 0.01f, true, false).passed;
         const vec3 grow = vec3(unit(rng), unit(rng), unit(rng)) * (range * unit(rng));
         if (pass) {
             ++passed;
-            ASSERT_FALSE(slcLobeMissesBox(cb, x, x)) << "configuration " << i;
-            ASSERT_FALSE(slcLobeMissesBox(cb, x - grow * unit(rng), x + grow * unit(rng))) << "configuration " << i;
+            glossyPassed += glossy ? 1 : 0;
+            ASSERT_FALSE(slcVplMissesBox(cb, x, x)) << "configuration " << i;
+            ASSERT_FALSE(slcVplMissesBox(cb, x - grow * unit(rng), x + grow * unit(rng))) << "configuration " << i;
         }
-        if (shape == 0 && l > 0.25f * range) {
+        if (!glossy && shape == 0 && l > 0.25f * range) {
             ++inPlane;
-            inPlaneMissed += slcLobeMissesBox(cb, x, x) ? 1 : 0;
+            inPlaneMissed += slcVplMissesBox(cb, x, x) ? 1 : 0;
         }
     }
     EXPECT_GT(passed, 20000) << "too few receivers passed the roulette to test anything";
+    EXPECT_GT(glossyPassed, 5000) << "too few receivers passed a glossy VPL's roulette";
     // Measured: every one of them is missed; 0.99 leaves room for heights that rounding makes positive.
     EXPECT_GT(inPlaneMissed, 0.99 * inPlane) << inPlaneMissed << " of " << inPlane;
 }

@@ -1,9 +1,9 @@
 // GL tests of the tiled method's tile lists and of the cross-bilateral filter, on hand-built inputs.
 //   Lists: read back every list of a small scene (each sub-tile's, and with halfZLists each Modified HalfZ
 //   half's) and compare them as sets with a CPU run of the same tests (the shared header's slcMakeRegion,
-//   slcVplInRegion and slcRegionBehindVpl over slcMakeCullBound: a sub-tile's or half's list holds the
-//   VPLs that reach both the tile's and its own region, the tile's not wholly behind the VPL's tangent
-//   plane);
+//   slcVplInRegion and slcVplMissesBox over slcMakeCullBound: a sub-tile's or half's list holds the
+//   VPLs that reach both the tile's and its own region and whose tangent plane and lobe miss neither the
+//   tile's nor its own box of receivers);
 //   hierarchical and flat culling give the same lists; the tight-sphere lists are subsets of the sphere
 //   lists; every list holds every VPL that passes the exact roulette test at one of its pixels.
 //   Filter: on a flat wall, filtered K = 8 is closer to the K = 1 reference than unfiltered; across a depth
@@ -106,7 +106,7 @@ TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
         }
         return slcMakeRegionFromSlopes(slopeLo, slopeHi, lo, hi);
     };
-    // Their box of world positions (slcLobeMissesBox), as the slots hold it.
+    // Their box of world positions (slcVplMissesBox), as the slots hold it.
     auto boxOf = [&](const std::vector<std::pair<glm::ivec2, float>>& pixels) {
         std::pair<vec3, vec3> box(vec3(3.0e38f), vec3(-3.0e38f));
         for (const auto& [px, d] : pixels) {
@@ -163,24 +163,25 @@ TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
                     v->axisB.w *= f;
                     v->fluxRange.w *= f;
                 }
-                // The bound reaches every region, the tile's does not lie wholly behind the VPL's tangent plane,
-                // and the lobe reaches both boxes.
-                const bool front = !slcRegionBehindVpl(record, mView, regions.front());  // the tile level's test
-                bool a = true, b = true, reaches = true, inLobe = true;
+                // The bound reaches every region, and neither box lies wholly behind the VPL's tangent plane or
+                // out of its lobe's reach.
+                bool a = true, b = true, reaches = true, lit = true;
                 for (const SlcRegion& region : regions) {
                     reaches = reaches && slcVplInRegion(smaller, mView, boundMode, region);
                     a = a && slcVplInRegion(bigger, mView, boundMode, region);
                     b = b && slcVplInRegion(smaller, mView, boundMode, region);
                 }
+                const SlcCullBound exact = slcMakeCullBound(record, mView, boundMode),
+                                   grown = slcMakeCullBound(bigger, mView, boundMode),
+                                   shrunk = slcMakeCullBound(smaller, mView, boundMode);
                 for (const auto& [lo, hi] : boxes) {
-                    inLobe = inLobe && !slcLobeMissesBox(slcMakeCullBound(record, mView, boundMode), lo, hi);
-                    a = a && !slcLobeMissesBox(slcMakeCullBound(bigger, mView, boundMode), lo, hi);
-                    b = b && !slcLobeMissesBox(slcMakeCullBound(smaller, mView, boundMode), lo, hi);
+                    lit = lit && !slcVplMissesBox(exact, lo, hi);
+                    a = a && !slcVplMissesBox(grown, lo, hi);
+                    b = b && !slcVplMissesBox(shrunk, lo, hi);
                 }
-                a = a && front;
-                b = b && front;
-                behind += reaches && !front ? 1 : 0;
-                outOfReach += reaches && front && !inLobe ? 1 : 0;
+                // A glossy VPL has no lobe test: what the box test culls of it lies behind its tangent plane.
+                behind += reaches && !lit && list.glossy ? 1 : 0;
+                outOfReach += reaches && !lit && !list.glossy ? 1 : 0;
                 if (a != b) {
                     ++borderline;
                 } else {
@@ -212,7 +213,7 @@ TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
         }
     }
     std::printf("%d list decisions compared, %d borderline skipped, %d contributing VPL-list pairs, %d lists where "
-                "the ellipsoid is tighter, %d culled by the tangent plane alone, %d by the lobe alone\n", compared,
+                "the ellipsoid is tighter, %d glossy ones culled by the tangent plane alone, %d diffuse ones by the box test alone\n", compared,
                 borderline, contributing, ellipsoidSmaller, behind, outOfReach);
     EXPECT_GT(behind, 0);
     EXPECT_GT(outOfReach, 0);

@@ -19,7 +19,7 @@ using uint = glm::uint;
 #undef SLC_FN
 
 static_assert(sizeof(SlcPackedVpl) == 64, "SlcPackedVpl must match its std430 layout");
-static_assert(sizeof(SlcCullBound) == 112, "SlcCullBound must match its std430 layout");
+static_assert(sizeof(SlcCullBound) == 96, "SlcCullBound must match its std430 layout");
 static_assert(SLC_PIXEL_GROUP == 8, "slcZOrderInGroup interleaves 3 bits per axis");
 static_assert(sizeof(SlcClassRange) == 16, "SlcClassRange must match its std430 layout");
 // SlcFrameUniforms is a std140 block: every member at its std140 offset, the size a multiple of 16.
