@@ -156,17 +156,6 @@ SLC_FN uint slcTileSummaryWord(int k, int tile, int tiles, int list, int lists, 
     uint listWords = classes * uint(tiles) * uint(lists) * windowWords;
     return listWords + slcTileListWord(k, tile, tiles, list, lists, i, slcTileSummaryWords(windowWords));
 }
-// After the summaries, each tile's survivors of the tile-level test (one word per list word), which the
-// refining pass tests against the tile's sub-tiles (or halves), then their summaries. The refining pass
-// writes only the list words its summary marks: a pixel reads no other.
-SLC_FN uint slcTileSurvivorWord(int k, int tile, int tiles, int lists, uint word, uint windowWords, uint classes) {
-    uint listAndSummaryWords = classes * uint(tiles) * uint(lists) * (windowWords + slcTileSummaryWords(windowWords));
-    return listAndSummaryWords + (uint(k) * uint(tiles) + uint(tile)) * windowWords + word;
-}
-SLC_FN uint slcTileSurvivorSummaryWord(int k, int tile, int tiles, int lists, uint i, uint windowWords, uint classes) {
-    uint before = classes * uint(tiles) * ((uint(lists) + 1u) * windowWords + uint(lists) * slcTileSummaryWords(windowWords));
-    return before + (uint(k) * uint(tiles) + uint(tile)) * slcTileSummaryWords(windowWords) + i;
-}
 
 // Per-pixel counters (only with Settings::counters): SLC_COUNTERS_PER_PIXEL uints at pixel·stride, in this
 // order: glossy positives, glossy true positives, diffuse positives, diffuse true positives, geometry (0/1),
@@ -723,15 +712,26 @@ SLC_FN SlcRegion slcMakeRegion(mat4 inverseProj, vec2 ndcMin, vec2 ndcMax, float
 // depth pass reduces them. Whatever the host's positions are (reconstructed far from the origin, where an
 // inverse view-projection puts them many pixels off their pixel's ray, or written by the host), its receivers
 // are inside. Widened against rounding: slopes by 2^-20 (relative and absolute), depths by a relative 1e-4.
+// The region's boxes alone: its slope box (lo.x, lo.y, hi.x, hi.y) and depths [d0, d1], widened as
+// slcMakeRegionFromSlopes widens them (it takes its values from here), for tests that need no more.
+struct SlcRegionBoxes {
+    vec4 slopes;
+    vec2 depths;
+};
+SLC_FN SlcRegionBoxes slcRegionBoxesFromSlopes(vec2 lo, vec2 hi, float d0, float d1) {
+    SlcRegionBoxes r;
+    r.slopes = vec4(lo - (abs(lo) + vec2(1.0f)) * (1.0f / 1048576.0f), hi + (abs(hi) + vec2(1.0f)) * (1.0f / 1048576.0f));
+    r.depths = vec2(d0 * (1.0f - 1e-4f), d1 * (1.0f + 1e-4f));
+    return r;
+}
 SLC_FN SlcRegion slcMakeRegionFromSlopes(vec2 lo, vec2 hi, float d0, float d1) {
-    vec2 a = lo - (abs(lo) + vec2(1.0f)) * (1.0f / 1048576.0f);
-    vec2 b = hi + (abs(hi) + vec2(1.0f)) * (1.0f / 1048576.0f);
+    SlcRegionBoxes boxes = slcRegionBoxesFromSlopes(lo, hi, d0, d1);
     vec3 rays[4];
-    rays[0] = vec3(a.x, a.y, -1.0f);
-    rays[1] = vec3(b.x, a.y, -1.0f);
-    rays[2] = vec3(b.x, b.y, -1.0f);
-    rays[3] = vec3(a.x, b.y, -1.0f);
-    return slcMakeRegionFromRays(rays, d0 * (1.0f - 1e-4f), d1 * (1.0f + 1e-4f));
+    rays[0] = vec3(boxes.slopes.x, boxes.slopes.y, -1.0f);
+    rays[1] = vec3(boxes.slopes.z, boxes.slopes.y, -1.0f);
+    rays[2] = vec3(boxes.slopes.z, boxes.slopes.w, -1.0f);
+    rays[3] = vec3(boxes.slopes.x, boxes.slopes.w, -1.0f);
+    return slcMakeRegionFromRays(rays, boxes.depths.x, boxes.depths.y);
 }
 
 // Float bits whose unsigned order is the floats' order (for atomicMin / atomicMax on signed values).
@@ -752,7 +752,7 @@ SLC_FN vec2 slcGrownSemiAxes(float a, float b, float slack) {
 }
 
 // A VPL's bound in view space as the tile tests use it, made once per frame and VPL (slc_tiled_bounds.comp),
-// so that no test transforms or decodes a VPL (std430: 5 × vec4 = 80 bytes):
+// so that no test transforms or decodes a VPL (std430: 6 × vec4 = 96 bytes):
 //   centreA  xyz = centre C of the tested bound (SLC_BOUND_* mode)  w = a: semi-axis along `axisB`
 //   axisB    xyz = unit axis (glossy spheroid; (0, 0, 1) for spheres)  w = b: semi-axis across; a > b
 //            makes the tests treat it as a spheroid, a = b as a sphere
@@ -839,15 +839,15 @@ SLC_FN bool slcVplMissesBox(SlcCullBound cb, vec3 lo, vec3 hi) {
 SLC_FN bool slcSlopeBoxesApart(vec4 a, vec4 b) { return a.x > b.z || a.z < b.x || a.y > b.w || a.w < b.y; }
 
 // Can the bound reach the region? First the boxes: slopes and depths (cheap; most pairs of a VPL and a
-// tile far apart stop here); then, for a sphere, its side planes and the region's AABB; for a spheroid
-// (a > b), the support function for the planes and the unit-sphere test in the stretched space
-// rotated so that depth planes stay perpendicular to z' (spec §3.2): p' = Q·A·(p − c) with
-// A = I/b + (1/a − 1/b) w wᵀ and Q the Householder reflection taking u = A⁻¹e_z / R_z to e_z.
-SLC_FN bool slcCullBoundBoxesApart(SlcCullBound cb, SlcRegion region) {
-    return slcSlopeBoxesApart(cb.slopes, region.slopes) || cb.depths.x > region.d1 || cb.depths.y < region.d0;
+// tile far apart stop here: slcCullBoundBoxesApart); then (slcCullBoundMeetsRegion), for a sphere, its
+// side planes and the region's AABB; for a spheroid (a > b), the support function for the planes and the
+// unit-sphere test in the stretched space rotated so that depth planes stay perpendicular to z' (spec
+// §3.2): p' = Q·A·(p − c) with A = I/b + (1/a − 1/b) w wᵀ and Q the Householder reflection taking
+// u = A⁻¹e_z / R_z to e_z.
+SLC_FN bool slcCullBoundBoxesApart(SlcCullBound cb, vec4 slopes, vec2 depths) {
+    return slcSlopeBoxesApart(cb.slopes, slopes) || cb.depths.x > depths.y || cb.depths.y < depths.x;
 }
-SLC_FN bool slcCullBoundInRegion(SlcCullBound cb, SlcRegion region) {
-    if (slcCullBoundBoxesApart(cb, region)) return false;
+SLC_FN bool slcCullBoundMeetsRegion(SlcCullBound cb, SlcRegion region) {
     vec3 c = vec3(cb.centreA);
     if (!(cb.centreA.w > cb.axisB.w)) {
         float radius = cb.centreA.w;
@@ -884,6 +884,9 @@ SLC_FN bool slcCullBoundInRegion(SlcCullBound cb, SlcRegion region) {
     hi.z = (-region.d0 - c.z) / rz;
     vec3 gap = max(lo, vec3(0.0f)) + max(-hi, vec3(0.0f));
     return dot(gap, gap) <= 1.0f;
+}
+SLC_FN bool slcCullBoundInRegion(SlcCullBound cb, SlcRegion region) {
+    return !slcCullBoundBoxesApart(cb, region.slopes, vec2(region.d0, region.d1)) && slcCullBoundMeetsRegion(cb, region);
 }
 
 // The coarse pass's test: can the bound reach the pyramid of the region's four side planes, at any depth?

@@ -4,9 +4,12 @@
 // in its coarse tile's mask, with hierarchical culling) by its view-space bound (cullBounds,
 // slc_tiled_bounds.comp): the bound reaches the region, and the tile's box of receivers is neither wholly
 // behind the VPL's tangent plane nor, for a diffuse VPL, out of its lobe's reach (slcCullBoundReaches).
-// Survivors go to the tile's survivor words (and their summaries), which slc_tiled_refine.comp splits.
+// A survivor then goes into each of the tile's lists (its sub-tiles', or its halves') whose slope and
+// depth boxes its own meet: the boxes of all lists are at hand here, while slc_tiled_refine.comp, which
+// finishes each list with the remaining tests, would load the survivor's for each list again (at 2^20
+// sites that cost the refining pass two thirds of its time: 65 % of the pairs fail the boxes).
 //   dispatch (⌈coarse tiles × side² / SLC_TILED_GROUP⌉, 1, K²), flat: (⌈tiles / SLC_TILED_GROUP⌉, 1, K²)
-//     ─► tileLists[slcTileSurvivorWord(k, tile, ..., w, ...)] and their summaries
+//     ─► tileLists[slcTileListWord(k, tile, ..., list, w, ...)] and their summaries
 // Invocations run coarse tile by coarse tile (16 consecutive ones share a coarse tile's mask), so that a
 // SIMD block's lanes walk the same candidates and load the same bounds. No barriers, no shared memory: on
 // llvmpipe a barrier suspends every SIMD block of the group (a coroutine).
@@ -43,12 +46,23 @@ void main() {
     if (any(greaterThanEqual(tileXY, grid))) return;
     int tile = tileXY.y * grid.x + tileXY.x;
     // A tile without receivers: none of its pixels reads a list. One with a receiver behind the eye (a
-    // host's position): every candidate survives.
+    // host's position): every candidate goes into every list with receivers.
     SlcExtent whole = slcTileExtent(k, tile, tiles);
     if (!whole.used) return;
     bool cullable = slcExtentBounded(whole);
     SlcRegion region;
     if (cullable) region = slcExtentRegion(whole);
+    // Each list's boxes; a list without receivers gets an empty slope box, which every bound is apart from.
+    SlcRegionBoxes boxes[LISTS];
+    for (int list = 0; list < LISTS; ++list) {
+        SlcExtent e = slcSlotExtent(slcTileSlot(k, tile, tiles, SLC_HALFZ_LISTS != 0 ? SLC_TILE_SLOT_NEAR + list : list));
+        boxes[list] = slcRegionBoxesFromSlopes(e.lo, e.hi, e.d0, e.d1);
+        if (!e.used) boxes[list].slopes = vec4(SLC_HUGE_SLOPE, SLC_HUGE_SLOPE, -SLC_HUGE_SLOPE, -SLC_HUGE_SLOPE);
+        else if (!cullable) {
+            boxes[list].slopes = vec4(-SLC_HUGE_SLOPE, -SLC_HUGE_SLOPE, SLC_HUGE_SLOPE, SLC_HUGE_SLOPE);
+            boxes[list].depths = vec2(-SLC_HUGE_SLOPE, SLC_HUGE_SLOPE);
+        }
+    }
 
     SlcClassRange range = classRanges[k];
     uint live = kind == SLC_KIND_GLOSSY ? range.liveGlossy : range.liveDiffuse;
@@ -56,8 +70,9 @@ void main() {
     uint mask = slcCoarseMaskOffset(uint(k), uint(coarseIndex), coarseTiles, kind, slcFrame.classWords);
     uint masks = slcCoarseSummaryOffset(uint(k), uint(coarseIndex), coarseTiles, kind, slcFrame.classWords,
                                         slcFrame.classCount);
-    for (uint i = 0u; i < slcTileSummaryWords(windowWords); ++i)
-        tileLists[slcTileSurvivorSummaryWord(k, tile, tiles, LISTS, i, windowWords, slcFrame.classCount)] = 0u;
+    for (int list = 0; list < LISTS; ++list)
+        for (uint i = 0u; i < slcTileSummaryWords(windowWords); ++i)
+            tileLists[slcTileSummaryWord(k, tile, tiles, list, LISTS, i, windowWords, slcFrame.classCount)] = 0u;
     // The window's words, 32 at a time: with coarse culling only those the coarse summary marks.
     uint end = windowFirst + windowWords;
     for (uint group = windowFirst / 32u; group * 32u < end; ++group) {
@@ -70,18 +85,21 @@ void main() {
             uint first = word * 32u, w = word - windowFirst;
             uint candidates = first >= live ? 0u : (first + 32u <= live ? 0xffffffffu : (1u << (live - first)) - 1u);
             if (coarse && candidates != 0u) candidates &= coarseMasks[mask + word];
-            uint kept = 0u;
+            uint kept[LISTS];
+            for (int list = 0; list < LISTS; ++list) kept[list] = 0u;
             while (candidates != 0u) {
                 int bit = findLSB(candidates);
                 candidates &= candidates - 1u;
                 SlcCullBound cb = cullBounds[slcWindowBoundIndex(uint(k), first + uint(bit), windowFirst, windowWords)];
-                if (!cullable || slcCullBoundReaches(cb, region, whole))
-                    kept |= 1u << uint(bit);
+                if (cullable && !slcCullBoundReaches(cb, region, whole)) continue;
+                for (int list = 0; list < LISTS; ++list)
+                    if (!slcCullBoundBoxesApart(cb, boxes[list].slopes, boxes[list].depths)) kept[list] |= 1u << uint(bit);
             }
-            // Only marked survivor words are ever read (slc_tiled_refine.comp).
-            if (kept != 0u) {
-                tileLists[slcTileSurvivorWord(k, tile, tiles, LISTS, w, windowWords, slcFrame.classCount)] = kept;
-                tileLists[slcTileSurvivorSummaryWord(k, tile, tiles, LISTS, w / 32u, windowWords, slcFrame.classCount)] |=
+            // Only marked list words are ever read (slc_tiled_refine.comp, slc_tiled_shade.comp).
+            for (int list = 0; list < LISTS; ++list) {
+                if (kept[list] == 0u) continue;
+                tileLists[slcTileListWord(k, tile, tiles, list, LISTS, w, windowWords)] = kept[list];
+                tileLists[slcTileSummaryWord(k, tile, tiles, list, LISTS, w / 32u, windowWords, slcFrame.classCount)] |=
                     1u << (w % 32u);
             }
         }

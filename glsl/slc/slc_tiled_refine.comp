@@ -1,11 +1,11 @@
 // `tiled`, culling at the list level: one invocation per (list, tile, class) — the tile's sub-tiles, or
 // Modified HalfZ's two halves with SLC_HALFZ_LISTS — for one window of one kind's bounds. Its region
-// holds its receivers' own positions (its slot); it tests its tile's survivors (slc_tiled_cull.comp)
-// against it (slcCullBoundReaches: the bound, and the tangent plane and lobe against its own box of
-// receivers), and writes the list its pixels walk: the words its summaries mark.
+// holds its receivers' own positions (its slot). The tile level (slc_tiled_cull.comp) wrote its list with
+// the tile's survivors whose boxes meet the list's; this pass tests each of them against its box of
+// receivers (slcVplMissesBox: tangent plane and lobe) and its region (slcCullBoundMeetsRegion), and
+// rewrites the marked words and summaries with what remains: the list its pixels walk.
 //   dispatch (⌈tiles × lists / SLC_TILED_GROUP⌉, 1, K²) ─► tileLists[slcTileListWord(...)], summaries
-// A tile's lists are consecutive invocations: a SIMD block's lanes walk the same survivors and load the
-// same bounds (uniform loads), each against its own region. No barriers, no shared memory.
+// A tile's lists are consecutive invocations. No barriers, no shared memory.
 #include "common/slc_shared.glsl"
 #include "slc/slc_tiled_slots.glsl"
 
@@ -26,35 +26,34 @@ void main() {
     if (tile >= tiles) return;
     int k = int(gl_GlobalInvocationID.z);
     SlcExtent whole = slcTileExtent(k, tile, tiles);
-    if (!whole.used) return;  // the tile level wrote no survivors either
-    bool cullable = slcExtentBounded(whole);
+    // Without receivers in the tile, or with one behind the eye (every candidate stays), nothing to do; a
+    // list without receivers is never read.
+    if (!whole.used || !slcExtentBounded(whole)) return;
     int slot = SLC_HALFZ_LISTS != 0 ? SLC_TILE_SLOT_NEAR + list : list;
     SlcExtent e = slcSlotExtent(slcTileSlot(k, tile, tiles, slot));
-    SlcRegion region;
-    if (e.used && cullable) region = slcExtentRegion(e);
-
-    // The survivor words its summaries mark (a list without receivers is never read: it stays empty);
-    // the list's own summaries mark what it writes.
+    if (!e.used) return;
+    SlcRegion region = slcExtentRegion(e);
     for (uint i = 0u; i < slcTileSummaryWords(windowWords); ++i) {
-        uint survivors = e.used ? tileLists[slcTileSurvivorSummaryWord(k, tile, tiles, LISTS, i, windowWords, slcFrame.classCount)] : 0u;
-        uint summary = 0u;
-        while (survivors != 0u) {
-            uint w = i * 32u + uint(findLSB(survivors));
-            survivors &= survivors - 1u;
-            uint candidates = tileLists[slcTileSurvivorWord(k, tile, tiles, LISTS, w, windowWords, slcFrame.classCount)];
+        uint summaryWord = slcTileSummaryWord(k, tile, tiles, list, LISTS, i, windowWords, slcFrame.classCount);
+        uint marked = tileLists[summaryWord], summary = marked;
+        while (marked != 0u) {
+            uint w = i * 32u + uint(findLSB(marked));
+            marked &= marked - 1u;
+            uint listWord = slcTileListWord(k, tile, tiles, list, LISTS, w, windowWords);
+            uint candidates = tileLists[listWord];
             uint first = (windowFirst + w) * 32u, kept = 0u;
             while (candidates != 0u) {
                 int bit = findLSB(candidates);
                 candidates &= candidates - 1u;
                 SlcCullBound cb = cullBounds[slcWindowBoundIndex(uint(k), first + uint(bit), windowFirst, windowWords)];
-                if (!cullable || slcCullBoundReaches(cb, region, e))
+                if (!slcVplMissesBox(cb, e.boxLo, e.boxHi) && slcCullBoundMeetsRegion(cb, region))
                     kept |= 1u << uint(bit);
             }
-            if (kept != 0u) {
-                tileLists[slcTileListWord(k, tile, tiles, list, LISTS, w, windowWords)] = kept;
-                summary |= 1u << (w % 32u);
-            }
+            if (kept != 0u)
+                tileLists[listWord] = kept;
+            else
+                summary &= ~(1u << (w % 32u));
         }
-        tileLists[slcTileSummaryWord(k, tile, tiles, list, LISTS, i, windowWords, slcFrame.classCount)] = summary;
+        tileLists[summaryWord] = summary;
     }
 }

@@ -93,8 +93,9 @@ SlcRegion slcExtentRegion(SlcExtent e) { return slcMakeRegionFromSlopes(e.lo, e.
 // there), then the tangent plane and lobe against the box of world positions (a few operations), then the
 // region's corners.
 bool slcCullBoundReaches(SlcCullBound cb, SlcRegion region, SlcExtent e) {
-    if (slcCullBoundBoxesApart(cb, region) || slcVplMissesBox(cb, e.boxLo, e.boxHi)) return false;
-    return slcCullBoundInRegion(cb, region);
+    if (slcCullBoundBoxesApart(cb, region.slopes, vec2(region.d0, region.d1)) || slcVplMissesBox(cb, e.boxLo, e.boxHi))
+        return false;
+    return slcCullBoundMeetsRegion(cb, region);
 }
 
 #endif

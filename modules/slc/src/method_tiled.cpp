@@ -6,18 +6,19 @@
 //                                  bounds ─► [coarse] ─► cull ─► refine ─► shade (E += ...)
 //
 //   depth   slc_tiled_depth.comp, per pixel: atomics into its sub-tile's slot, the extent of its
-//           receivers' own view-space positions (depths and slopes; a tile's is the union of its 16);
+//           receivers' own positions (view depths and slopes, world box; a tile's is the union of its 16);
 //           with halfZLists a second pass fills Modified HalfZ's halves (slots 16, 17).
 //   bounds  slc_tiled_bounds.comp, one invocation per live VPL of the kind: its tested bound in view
-//           space with its slope and depth boxes and tangent plane (SlcCullBound), decoded and
-//           transformed once, so that no tile test does either.
+//           space with its slope and depth boxes, its world position, normal and lobe (SlcCullBound),
+//           decoded and transformed once, so that no tile test does either.
 //   coarse  slc_cull_coarse.comp (unless flatCulling): one bit per (class VPL, coarse tile of
 //           CoarseTiles::side² tiles) for bounds that reach the side planes around its tiles' receivers.
 //   cull    slc_tiled_cull.comp, one invocation per (tile, class): the coarse tile's VPLs (every class
-//           VPL when flat) against the tile, into its survivor words.
-//   refine  slc_tiled_refine.comp, one invocation per (list, tile, class): the tile's survivors against
-//           its sub-tile (or half), into tileLists: 16 lists (sub-tiles) or 2 (halves) per tile,
-//           windowWords words each, with their summaries.
+//           VPL when flat) against the tile, each survivor into the lists whose boxes its own meet:
+//           tileLists, 16 lists (sub-tiles) or 2 (halves) per tile, windowWords words each, with their
+//           summaries.
+//   refine  slc_tiled_refine.comp, one invocation per (list, tile, class): the list's VPLs against its
+//           sub-tile's (or half's) box of receivers and region, rewriting the list in place.
 //   shade   slc_tiled_shade.comp, per pixel: its list, added to E in ascending VPL order, so the sum is
 //           `nocull`'s, bit for bit. E is cleared first; windows and kinds accumulate in it.
 //
@@ -128,21 +129,19 @@ public:
         const CoarseTiles coarse = coarseTiles(s, u.tileGrid, u.classWords);
         const std::uint32_t maskWords = u.classWords;
         // Words per list in one window: all of a class's slots when they fit the cap. Per word: each list's
-        // word and the tile's survivor word.
-        // The window's view-space bounds: 32 per word and class.
-        const std::size_t bytesPerWord = classes * tiles * (lists + 1) * sizeof(std::uint32_t);
+        // word. The window's view-space bounds: 32 per word and class.
+        const std::size_t bytesPerWord = classes * tiles * lists * sizeof(std::uint32_t);
         const std::size_t boundBytesPerWord = classes * 32 * sizeof(shared::SlcCullBound);
         const std::size_t block = gl::maxStorageBlockBytes();
         const std::size_t listBudget = std::min(mListBudget, block - block / 16), boundBudget = std::min(kMaxBoundBytes, block);
         const std::uint32_t windowWords = mCapture ? maskWords
             : std::uint32_t(std::clamp<std::size_t>(std::min(listBudget / bytesPerWord, boundBudget / boundBytesPerWord),
                                                     1, maskWords));
-        // The lists, their summaries (slcTileSummaryWord), then the survivors and theirs (slcTileSurvivorWord).
+        // The lists, then their summaries (slcTileSummaryWord).
         const std::size_t listBytes =
             classes * tiles * lists * (windowWords + shared::slcTileSummaryWords(windowWords)) * sizeof(std::uint32_t);
-        const std::size_t bufferBytes =
-            listBytes + classes * tiles * (windowWords + shared::slcTileSummaryWords(windowWords)) * sizeof(std::uint32_t);
-        gl::checkStorageBlock(bufferBytes, "the tile lists (classes × tiles × " + std::to_string(lists + 1) +
+        const std::size_t bufferBytes = listBytes;
+        gl::checkStorageBlock(bufferBytes, "the tile lists (classes × tiles × " + std::to_string(lists) +
                                                " lists × " + std::to_string(windowWords) + " words)",
                               mCapture ? "capture a smaller frame" : "use fewer interleave classes or a larger tile");
         ensure(mTileDepths, frame, "tile extents",
