@@ -2,12 +2,14 @@
 // class's VPL words (method_tiled.cpp). It builds the region that holds its tile's receivers' own
 // positions (slcExtentRegion of the union of its slots) and tests each VPL of the window (only those set
 // in its coarse tile's mask, with hierarchical culling) by its view-space bound (cullBounds,
-// slc_tiled_bounds.comp): the bound reaches the region, and the tile's box of receivers is neither wholly
-// behind the VPL's tangent plane nor, for a diffuse VPL, out of its lobe's reach (slcCullBoundReaches).
-// A survivor then goes into each of the tile's lists (its sub-tiles', or its halves') whose slope and
-// depth boxes its own meet: the boxes of all lists are at hand here, while slc_tiled_refine.comp, which
-// finishes each list with the remaining tests, would load the survivor's for each list again (at 2^20
-// sites that cost the refining pass two thirds of its time: 65 % of the pairs fail the boxes).
+// slc_tiled_bounds.comp): the bound's slope and depth boxes meet the region's, and the tile's box of
+// receivers is neither wholly behind the VPL's tangent plane nor, for a diffuse VPL, out of its lobe's
+// reach (slcCullBoundMayReach). A survivor then goes into each of the tile's lists (its sub-tiles', or its
+// halves') whose boxes its own meet: the boxes of all lists are at hand here, while
+// slc_tiled_refine.comp, which finishes each list with the region's corners, would load the survivor's
+// for each list again (at 2^20 sites that took the refining pass 1.9× as long: 65 % of the pairs fail the
+// boxes). The corners are tested per list only: at the tile level as well they cost more than they saved
+// (2^20 sites, `room`: 71 ms of 1,244).
 //   dispatch (⌈coarse tiles × side² / SLC_TILED_GROUP⌉, 1, K²), flat: (⌈tiles / SLC_TILED_GROUP⌉, 1, K²)
 //     ─► tileLists[slcTileListWord(k, tile, ..., list, w, ...)] and their summaries
 // Invocations run coarse tile by coarse tile (16 consecutive ones share a coarse tile's mask), so that a
@@ -91,7 +93,7 @@ void main() {
                 int bit = findLSB(candidates);
                 candidates &= candidates - 1u;
                 SlcCullBound cb = cullBounds[slcWindowBoundIndex(uint(k), first + uint(bit), windowFirst, windowWords)];
-                if (cullable && !slcCullBoundReaches(cb, region, whole)) continue;
+                if (cullable && !slcCullBoundMayReach(cb, region, whole)) continue;
                 for (int list = 0; list < LISTS; ++list)
                     if (!slcCullBoundBoxesApart(cb, boxes[list].slopes, boxes[list].depths)) kept[list] |= 1u << uint(bit);
             }

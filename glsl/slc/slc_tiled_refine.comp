@@ -2,8 +2,8 @@
 // Modified HalfZ's two halves with SLC_HALFZ_LISTS — for one window of one kind's bounds. Its region
 // holds its receivers' own positions (its slot). The tile level (slc_tiled_cull.comp) wrote its list with
 // the tile's survivors whose boxes meet the list's; this pass tests each of them against its box of
-// receivers (slcVplMissesBox: tangent plane and lobe) and its region (slcCullBoundMeetsRegion), and
-// rewrites the marked words and summaries with what remains: the list its pixels walk.
+// receivers (slcVplMissesBox: tangent plane and lobe) and its region's corners (slcCullBoundMeetsRegion),
+// and rewrites the marked words and summaries with what remains: the list its pixels walk.
 //   dispatch (⌈tiles × lists / SLC_TILED_GROUP⌉, 1, K²) ─► tileLists[slcTileListWord(...)], summaries
 // A tile's lists are consecutive invocations. No barriers, no shared memory.
 #include "common/slc_shared.glsl"

@@ -88,14 +88,12 @@ SlcExtent slcTileExtent(int k, int tile, int tiles) {
 // Whether every receiver is in front of the eye; if not (a host's position behind it), nothing is culled.
 bool slcExtentBounded(SlcExtent e) { return e.d0 > 0.0; }
 SlcRegion slcExtentRegion(SlcExtent e) { return slcMakeRegionFromSlopes(e.lo, e.hi, e.d0, e.d1); }
-// Whether a VPL's bound can hold a receiver of the extent that the VPL lights (a region from its extent,
-// bounded): the slope and depth boxes first (cheap, and most pairs of a VPL and a region far apart stop
-// there), then the tangent plane and lobe against the box of world positions (a few operations), then the
-// region's corners.
-bool slcCullBoundReaches(SlcCullBound cb, SlcRegion region, SlcExtent e) {
-    if (slcCullBoundBoxesApart(cb, region.slopes, vec2(region.d0, region.d1)) || slcVplMissesBox(cb, e.boxLo, e.boxHi))
-        return false;
-    return slcCullBoundMeetsRegion(cb, region);
+// The cheap tests of a VPL against an extent (its region, bounded): the bound's slope and depth boxes
+// against the region's (most pairs of a VPL and a region far apart stop there), then its tangent plane
+// and lobe against the box of world positions (a few operations). The region's corners are the refining
+// pass's (slcCullBoundMeetsRegion).
+bool slcCullBoundMayReach(SlcCullBound cb, SlcRegion region, SlcExtent e) {
+    return !slcCullBoundBoxesApart(cb, region.slopes, vec2(region.d0, region.d1)) && !slcVplMissesBox(cb, e.boxLo, e.boxHi);
 }
 
 #endif

@@ -1,9 +1,9 @@
 // GL tests of the tiled method's tile lists and of the cross-bilateral filter, on hand-built inputs.
 //   Lists: read back every list of a small scene (each sub-tile's, and with halfZLists each Modified HalfZ
 //   half's) and compare them as sets with a CPU run of the same tests (the shared header's slcMakeRegion,
-//   slcVplInRegion and slcVplMissesBox over slcMakeCullBound: a sub-tile's or half's list holds the
-//   VPLs that reach both the tile's and its own region and whose tangent plane and lobe miss neither the
-//   tile's nor its own box of receivers);
+//   slcCullBoundBoxesApart, slcVplInRegion and slcVplMissesBox over slcMakeCullBound: a sub-tile's or
+//   half's list holds the VPLs whose boxes meet the tile region's, that reach its own region, and whose
+//   tangent plane and lobe miss neither the tile's nor its own box of receivers);
 //   hierarchical and flat culling give the same lists; the tight-sphere lists are subsets of the sphere
 //   lists; every list holds every VPL that passes the exact roulette test at one of its pixels.
 //   Filter: on a flat wall, filtered K = 8 is closer to the K = 1 reference than unfiltered; across a depth
@@ -163,17 +163,18 @@ TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
                     v->axisB.w *= f;
                     v->fluxRange.w *= f;
                 }
-                // The bound reaches every region, and neither box lies wholly behind the VPL's tangent plane or
-                // out of its lobe's reach.
-                bool a = true, b = true, reaches = true, lit = true;
-                for (const SlcRegion& region : regions) {
-                    reaches = reaches && slcVplInRegion(smaller, mView, boundMode, region);
-                    a = a && slcVplInRegion(bigger, mView, boundMode, region);
-                    b = b && slcVplInRegion(smaller, mView, boundMode, region);
-                }
+                // The bound's boxes meet the tile region's, the bound reaches the list's region, and neither box
+                // of receivers lies wholly behind the VPL's tangent plane or out of its lobe's reach.
                 const SlcCullBound exact = slcMakeCullBound(record, mView, boundMode),
                                    grown = slcMakeCullBound(bigger, mView, boundMode),
                                    shrunk = slcMakeCullBound(smaller, mView, boundMode);
+                const SlcRegion& tileRegion = regions.front();
+                const vec2 tileDepths(tileRegion.d0, tileRegion.d1);
+                const bool reaches = !slcCullBoundBoxesApart(shrunk, tileRegion.slopes, tileDepths) &&
+                                     slcVplInRegion(smaller, mView, boundMode, regions.back());
+                bool a = !slcCullBoundBoxesApart(grown, tileRegion.slopes, tileDepths) &&
+                         slcVplInRegion(bigger, mView, boundMode, regions.back());
+                bool b = reaches, lit = true;
                 for (const auto& [lo, hi] : boxes) {
                     lit = lit && !slcVplMissesBox(exact, lo, hi);
                     a = a && !slcVplMissesBox(grown, lo, hi);
