@@ -42,9 +42,14 @@ ModuleTimes moduleTimes(const std::vector<slc::PassTime>& passes) {
     return t;
 }
 
+// Each configuration renders with a renderer of its own, so that it keeps its buffers, as a host that
+// renders one configuration does: with one renderer for all, every visit reallocated the VPL and tile
+// buffers (hundreds of MiB at 2^20 sites), and their first touch inside the timed frame cost 2^20 sites
+// about 10 % more.
 struct Config {
     int sites = 0;
     bool flat = false;
+    std::unique_ptr<engine::Renderer> renderer;
     std::vector<ModuleTimes> frames;
     slc::FrameStats counted;
 };
@@ -66,16 +71,22 @@ double exponent(const std::vector<std::pair<double, double>>& points) {
 int runScaling(const ScalingOptions& o) {
     try {
         auto context = engine::createContext({o.backend, 0, 0, false, nullptr});
-        engine::Renderer renderer(context->procAddress(), slc::TimingClock::Auto);
+        const slc::TimingClock clock = engine::Renderer(context->procAddress(), slc::TimingClock::Auto).timingClock();
         std::ostringstream lines;
-        std::cerr << "slc_bench --scaling on " << context->renderer() << " (" << slc::toString(renderer.timingClock())
+        std::cerr << "slc_bench --scaling on " << context->renderer() << " (" << slc::toString(clock)
                   << " clock), " << o.size.x << "x" << o.size.y << ", K = " << o.interleave << ", " << o.frames
                   << " frames per configuration, interleaved\n";
         for (const std::string& scene : o.scenes) {
-            renderer.setScene(engine::makeBuiltinScene(scene));
             std::vector<Config> configs;
             for (int sites : o.sites)
-                for (bool flat : o.flatCulling) configs.push_back({sites, flat, {}, {}});
+                for (bool flat : o.flatCulling) {
+                    Config c;
+                    c.sites = sites;
+                    c.flat = flat;
+                    c.renderer = std::make_unique<engine::Renderer>(context->procAddress(), clock);
+                    c.renderer->setScene(engine::makeBuiltinScene(scene));
+                    configs.push_back(std::move(c));
+                }
             auto settingsOf = [&](const Config& c, bool counters) {
                 engine::RenderSettings s;
                 s.size = o.size;
@@ -86,15 +97,15 @@ int runScaling(const ScalingOptions& o) {
                 if (std::string why = slc::validate(s.slc); !why.empty()) throw std::invalid_argument(why);
                 return s;
             };
-            for (Config& c : configs) {  // warm-up, and the counters
-                renderer.invalidateLight();
-                renderer.render(settingsOf(c, true));
-                c.counted = renderer.slc().stats();
+            for (Config& c : configs) {  // warm-up (and its buffers), and the counters
+                c.renderer->invalidateLight();
+                c.renderer->render(settingsOf(c, true));
+                c.counted = c.renderer->slc().stats();
             }
             for (int frame = 0; frame < o.frames; ++frame)
                 for (Config& c : configs) {
-                    renderer.invalidateLight();
-                    c.frames.push_back(moduleTimes(renderer.render(settingsOf(c, false)).passes));
+                    c.renderer->invalidateLight();
+                    c.frames.push_back(moduleTimes(c.renderer->render(settingsOf(c, false)).passes));
                     std::cerr << "\r  " << scene << ": frame " << frame + 1 << "/" << o.frames << ", " << c.sites
                               << " sites, " << (c.flat ? "flat" : "hierarchical") << "            " << std::flush;
                 }
@@ -134,7 +145,7 @@ int runScaling(const ScalingOptions& o) {
                             {"rsm_size", engine::resolvedRsmSize(s)},
                             {"frames", o.frames},
                             {"gl_renderer", context->renderer()},
-                            {"timing_clock", slc::toString(renderer.timingClock())}};
+                            {"timing_clock", slc::toString(clock)}};
                 lines << row.dump() << "\n";
                 module[c.flat].push_back({double(c.sites), med(&ModuleTimes::module)});
                 cullShade[c.flat].push_back({double(c.sites), med(&ModuleTimes::cullShade)});
