@@ -1,7 +1,12 @@
-// `tiled`, extent passes (per pixel): each receiver adds its view-space and world positions to its tile's slots with
-// atomics (slc_tiled_slots.glsl). Pass 1: its sub-tile's slot. Pass 2 (SLC_TILED_HALVES,
-// Settings::halfZLists only): HalfZ = the midpoint of the tile's depths, and the pixel's half's slot
-// (Modified HalfZ's near and far ranges).
+// `tiled`, extent passes: each slot's receivers (their view-space and world positions) reduced in
+// registers by the one invocation that owns the slot, and stored whole (slc_tiled_slots.glsl), so that no
+// two invocations write one word and no clear is needed (per-pixel atomics into the slots took 38 ms of a
+// 960×540 frame). Pass 1: one invocation per (sub-tile, tile, class) over the sub-tile's pixels (slots
+// 0–15; an empty sub-tile stores an empty slot). Pass 2 (SLC_TILED_HALVES, Settings::halfZLists only):
+// one invocation per (tile, class) over the tile's pixels, HalfZ = the midpoint of the tile's depths, each
+// pixel into its half's slot (Modified HalfZ's near and far ranges, slots 16 and 17).
+//   dispatch (⌈tiles × SLC_SUB_TILES / SLC_TILED_GROUP⌉, 1, K²), halves (⌈tiles / SLC_TILED_GROUP⌉, 1, K²)
+//     ─► tileDepths[slcSlotWord(slcTileSlot(k, tile, tiles, slot), 0 .. SLC_TILE_SLOT_WORDS − 1)]
 #include "common/slc_shared.glsl"
 #include "slc/slc_surface.glsl"
 #include "slc/slc_tiled_slots.glsl"
@@ -9,25 +14,50 @@
 #ifndef SLC_TILED_HALVES
 #define SLC_TILED_HALVES 0
 #endif
+const int SLOTS_PER_TILE = SLC_TILED_HALVES != 0 ? 1 : SLC_SUB_TILES;
 
-layout(local_size_x = SLC_PIXEL_GROUP, local_size_y = SLC_PIXEL_GROUP) in;  // over a class's sub-image
+layout(local_size_x = SLC_TILED_GROUP) in;
 
 void main() {
-    // Dispatched over the classes' sub-images (z = class), so that a group's pixels share a tile and lists.
+    ivec2 grid = slcFrame.tileGrid;
+    int tiles = grid.x * grid.y, T = slcFrame.tile, K = slcFrame.interleave;
+    int tile = int(gl_GlobalInvocationID.x) / SLOTS_PER_TILE, sub = int(gl_GlobalInvocationID.x) % SLOTS_PER_TILE;
+    if (tile >= tiles) return;
     int k = int(gl_GlobalInvocationID.z);
-    ivec2 pixel = ivec2(gl_GlobalInvocationID.xy) * slcFrame.interleave +
-                  ivec2(k % slcFrame.interleave, k / slcFrame.interleave);
-    if (any(greaterThanEqual(pixel, slcSize))) return;
-    SlcSurface surface = slcDecodeSurface(pixel);
-    if (!surface.valid) return;
-    vec3 p = vec3(slcFrame.view * vec4(surface.position, 1.0));
-    SlcTilePixel t = slcTilePixel(pixel, slcFrame.interleave, slcFrame.tile, slcFrame.tileGrid);
-    int tiles = slcFrame.tileGrid.x * slcFrame.tileGrid.y;
+    ivec2 tileOrigin = ivec2(tile % grid.x, tile / grid.x) * T;
+    ivec2 classOffset = ivec2(k % K, k / K);
 #if SLC_TILED_HALVES
-    SlcExtent whole = slcTileExtent(t.k, t.tile, tiles);
+    SlcExtent whole = slcTileExtent(k, tile, tiles);
     float halfZ = 0.5 * (whole.d0 + whole.d1);
-    slcAddToSlot(slcTileSlot(t.k, t.tile, tiles, SLC_TILE_SLOT_NEAR + (-p.z < halfZ ? 0 : 1)), p, surface.position);
+    SlcSlotWords near = slcEmptySlotWords(), far = slcEmptySlotWords();
+    ivec2 first = tileOrigin, last = tileOrigin + T;
 #else
-    slcAddToSlot(slcTileSlot(t.k, t.tile, tiles, t.subTile), p, surface.position);
+    int edge = slcSubTileEdge(T);
+    ivec2 first = tileOrigin + ivec2(sub % SLC_SUB_TILES_PER_SIDE, sub / SLC_SUB_TILES_PER_SIDE) * edge;
+    ivec2 last = min(first + edge, tileOrigin + T);
+    SlcSlotWords words = slcEmptySlotWords();
+#endif
+    for (int y = first.y; y < last.y; ++y)
+        for (int x = first.x; x < last.x; ++x) {
+            ivec2 pixel = ivec2(x, y) * K + classOffset;
+            if (any(greaterThanEqual(pixel, slcSize))) continue;
+            SlcSurface surface = slcDecodeSurface(pixel);
+            if (!surface.valid) continue;
+            vec3 p = vec3(slcFrame.view * vec4(surface.position, 1.0));
+            SlcSlotWords receiver = slcReceiverSlotWords(p, surface.position);
+#if SLC_TILED_HALVES
+            if (-p.z < halfZ)
+                near = slcAddToSlotWords(near, receiver);
+            else
+                far = slcAddToSlotWords(far, receiver);
+#else
+            words = slcAddToSlotWords(words, receiver);
+#endif
+        }
+#if SLC_TILED_HALVES
+    slcStoreSlot(slcTileSlot(k, tile, tiles, SLC_TILE_SLOT_NEAR), near);
+    slcStoreSlot(slcTileSlot(k, tile, tiles, SLC_TILE_SLOT_NEAR + 1), far);
+#else
+    slcStoreSlot(slcTileSlot(k, tile, tiles, sub), words);
 #endif
 }

@@ -7,10 +7,20 @@
 
 uint slcSlotWord(uint slot, int i) { return slot * uint(SLC_TILE_SLOT_WORDS) + uint(i); }
 
+// A slot's words (SLC_TILE_SLOT_WORDS = 12, in order), reduced in registers: in each uvec4, x and z are
+// minima, y and w maxima.
+struct SlcSlotWords {
+    uvec4 a, b, c;
+};
+SlcSlotWords slcEmptySlotWords() {
+    SlcSlotWords w;
+    w.a = w.b = w.c = uvec4(0xffffffffu, 0u, 0xffffffffu, 0u);
+    return w;
+}
 // A receiver at view-space position p and world position x. One with no finite positive depth (behind the
-// eye, or not a number) is added at depth −1, which makes its slots unbounded; one whose world position is
+// eye, or not a number) counts at depth −1, which makes its slots unbounded; one whose world position is
 // not finite widens the box to ±infinity, which slcVplMissesBox never misses.
-void slcAddToSlot(uint slot, vec3 p, vec3 x) {
+SlcSlotWords slcReceiverSlotWords(vec3 p, vec3 x) {
     float depth = -p.z;
     vec2 slope = vec2(p) / depth;
     bool bounded = depth > 0.0 && depth < 3.0e38 && all(lessThan(abs(slope), vec2(3.0e38)));
@@ -18,17 +28,26 @@ void slcAddToSlot(uint slot, vec3 p, vec3 x) {
         depth = -1.0;
         slope = vec2(0.0);
     }
-    atomicMin(tileDepths[slcSlotWord(slot, 0)], slcOrderedBits(depth));
-    atomicMax(tileDepths[slcSlotWord(slot, 1)], slcOrderedBits(depth));
-    atomicMin(tileDepths[slcSlotWord(slot, 2)], slcOrderedBits(slope.x));
-    atomicMax(tileDepths[slcSlotWord(slot, 3)], slcOrderedBits(slope.x));
-    atomicMin(tileDepths[slcSlotWord(slot, 4)], slcOrderedBits(slope.y));
-    atomicMax(tileDepths[slcSlotWord(slot, 5)], slcOrderedBits(slope.y));
     bool finite = all(lessThan(abs(x), vec3(3.0e38)));
     vec3 lo = finite ? x : vec3(-1.0 / 0.0), hi = finite ? x : vec3(1.0 / 0.0);
-    for (int i = 0; i < 3; ++i) {
-        atomicMin(tileDepths[slcSlotWord(slot, 6 + 2 * i)], slcOrderedBits(lo[i]));
-        atomicMax(tileDepths[slcSlotWord(slot, 7 + 2 * i)], slcOrderedBits(hi[i]));
+    SlcSlotWords w;
+    w.a = uvec4(slcOrderedBits(depth), slcOrderedBits(depth), slcOrderedBits(slope.x), slcOrderedBits(slope.x));
+    w.b = uvec4(slcOrderedBits(slope.y), slcOrderedBits(slope.y), slcOrderedBits(lo.x), slcOrderedBits(hi.x));
+    w.c = uvec4(slcOrderedBits(lo.y), slcOrderedBits(hi.y), slcOrderedBits(lo.z), slcOrderedBits(hi.z));
+    return w;
+}
+uvec4 slcMinMax(uvec4 s, uvec4 t) { return uvec4(min(s.x, t.x), max(s.y, t.y), min(s.z, t.z), max(s.w, t.w)); }
+SlcSlotWords slcAddToSlotWords(SlcSlotWords s, SlcSlotWords t) {
+    s.a = slcMinMax(s.a, t.a);
+    s.b = slcMinMax(s.b, t.b);
+    s.c = slcMinMax(s.c, t.c);
+    return s;
+}
+void slcStoreSlot(uint slot, SlcSlotWords w) {
+    for (int i = 0; i < 4; ++i) {
+        tileDepths[slcSlotWord(slot, i)] = w.a[i];
+        tileDepths[slcSlotWord(slot, 4 + i)] = w.b[i];
+        tileDepths[slcSlotWord(slot, 8 + i)] = w.c[i];
     }
 }
 

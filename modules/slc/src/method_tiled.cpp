@@ -5,9 +5,9 @@
 //   tile depths ─► [halves] ─► per kind, per window of VPL words:
 //                                  bounds ─► [coarse] ─► cull ─► refine ─► shade (E += ...)
 //
-//   depth   slc_tiled_depth.comp, per pixel: atomics into its sub-tile's slot, the extent of its
-//           receivers' own positions (view depths and slopes, world box; a tile's is the union of its 16);
-//           with halfZLists a second pass fills Modified HalfZ's halves (slots 16, 17).
+//   depth   slc_tiled_depth.comp, per sub-tile: the extent of its receivers' own positions (view depths
+//           and slopes, world box) into its slot (a tile's is the union of its 16); with halfZLists a
+//           second pass, per tile, fills Modified HalfZ's halves (slots 16, 17).
 //   bounds  slc_tiled_bounds.comp, one invocation per live VPL of the kind: its tested bound in view
 //           space with its slope and depth boxes, its world position, normal and lobe (SlcCullBound),
 //           decoded and transformed once, so that no tile test does either.
@@ -168,15 +168,13 @@ public:
         glClearTexImage(out.irradiance, 0, GL_RGBA, GL_FLOAT, clear);
         {
             gl::PassTimer::Scope pass(frame.timer, "cull_shade.depth");
-            // Empty slots: every (min, max) pair of ordered bits at (0xffffffff, 0).
-            const std::uint32_t empty[2] = {0xffffffffu, 0u};
-            glClearNamedBufferData(mTileDepths.id(), GL_RG32UI, GL_RG_INTEGER, GL_UNSIGNED_INT, empty);
+            // Every slot the passes read is stored whole by its own invocation: no clear.
             glUseProgram(frame.programs.get(depthProgram(false)).id());
-            dispatchOverSubImages(u);
+            glDispatchCompute(groupsOf(tiles * shared::SLC_SUB_TILES), 1, classes);
             glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
             if (s.halfZLists) {
                 glUseProgram(frame.programs.get(depthProgram(true)).id());
-                dispatchOverSubImages(u);
+                glDispatchCompute(groupsOf(tiles), 1, classes);
                 glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
             }
         }
@@ -193,15 +191,13 @@ public:
                 {
                     gl::PassTimer::Scope pass(frame.timer, "cull_shade.bounds");
                     bounds.use(kind, first, words);
-                    glDispatchCompute(GLuint((std::size_t(words) * 32 + shared::SLC_TILED_GROUP - 1) / shared::SLC_TILED_GROUP),
-                                      1, classes);
+                    glDispatchCompute(groupsOf(std::size_t(words) * 32), 1, classes);
                     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
                 }
                 if (coarse.side > 0) {
                     gl::PassTimer::Scope pass(frame.timer, "cull_shade.coarse");
                     coarseCull.use(kind, first, words);
-                    glDispatchCompute(GLuint((coarse.grid.x * coarse.grid.y + shared::SLC_TILED_GROUP - 1) / shared::SLC_TILED_GROUP),
-                                      1, classes);
+                    glDispatchCompute(groupsOf(std::size_t(coarse.grid.x) * std::size_t(coarse.grid.y)), 1, classes);
                     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
                 }
                 {
@@ -211,13 +207,13 @@ public:
                     const std::size_t cullInvocations = coarse.side > 0
                         ? std::size_t(coarse.grid.x) * std::size_t(coarse.grid.y) * std::size_t(coarse.side * coarse.side)
                         : tiles;
-                    glDispatchCompute(GLuint((cullInvocations + shared::SLC_TILED_GROUP - 1) / shared::SLC_TILED_GROUP), 1, classes);
+                    glDispatchCompute(groupsOf(cullInvocations), 1, classes);
                     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
                 }
                 {
                     gl::PassTimer::Scope pass(frame.timer, "cull_shade.refine");
                     refine.use(first, words);
-                    glDispatchCompute(GLuint((tiles * lists + shared::SLC_TILED_GROUP - 1) / shared::SLC_TILED_GROUP), 1, classes);
+                    glDispatchCompute(groupsOf(tiles * lists), 1, classes);
                     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
                 }
                 if (mCapture) {
@@ -273,6 +269,11 @@ private:
         const int group = shared::SLC_PIXEL_GROUP;
         glDispatchCompute(GLuint((u.tileGrid.x * u.tile + group - 1) / group),
                           GLuint((u.tileGrid.y * u.tile + group - 1) / group), u.classCount);
+    }
+
+    // Work groups of SLC_TILED_GROUP for a 1-D pass.
+    static GLuint groupsOf(std::size_t invocations) {
+        return GLuint((invocations + shared::SLC_TILED_GROUP - 1) / shared::SLC_TILED_GROUP);
     }
 
     static void ensure(gl::Buffer& buffer, const FrameContext& frame, const char* what, std::size_t bytes) {
