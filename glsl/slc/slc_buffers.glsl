@@ -22,4 +22,19 @@ SlcPackedVpl slcLoadPackedVpl(uint kind, uint i) {
     return diffuseVpls[i];
 }
 SlcVpl slcLoadVpl(uint kind, uint i) { return slcUnpackVplOfKind(slcLoadPackedVpl(kind, i), slcFrame.seed, kind); }
+
+// The parts of cullBounds[i] a test reads, loaded as the tests go: on llvmpipe every loaded word costs
+// (a gather per lane), and most (VPL, region) pairs stop at the boxes.
+void slcLoadCullBoundBoxes(uint i, inout SlcCullBound cb) {
+    cb.slopes = cullBounds[i].slopes;
+    cb.depths = cullBounds[i].depths;
+}
+void slcLoadCullBoundVpl(uint i, inout SlcCullBound cb) {
+    cb.position = cullBounds[i].position;
+    cb.normal = cullBounds[i].normal;
+}
+void slcLoadCullBoundShape(uint i, inout SlcCullBound cb) {
+    cb.centreA = cullBounds[i].centreA;
+    cb.axisB = cullBounds[i].axisB;
+}
 #endif

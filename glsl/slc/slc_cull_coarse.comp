@@ -41,11 +41,18 @@ void main() {
         uint summary = 0u;
         for (uint word = max(group * 32u, windowFirst); word < min(group * 32u + 32u, end) && word * 32u < live; ++word) {
             uint bits = 0u;
-            for (uint i = word * 32u; i < min(live, word * 32u + 32u) && e.used; ++i)
-            {
-                SlcCullBound cb = cullBounds[slcWindowBoundIndex(uint(k), i, windowFirst, windowWords)];
-                if (!cullable || (slcCullBoundInPyramid(cb, pyramid) && !slcVplMissesBox(cb, e.boxLo, e.boxHi)))
-                    bits |= 1u << (i % 32u);
+            for (uint i = word * 32u; i < min(live, word * 32u + 32u) && e.used; ++i) {
+                uint index = slcWindowBoundIndex(uint(k), i, windowFirst, windowWords);
+                SlcCullBound cb;
+                if (cullable) {
+                    slcLoadCullBoundBoxes(index, cb);
+                    if (slcSlopeBoxesApart(cb.slopes, pyramid.slopes)) continue;
+                    slcLoadCullBoundVpl(index, cb);
+                    if (slcVplMissesBox(cb, e.boxLo, e.boxHi)) continue;
+                    slcLoadCullBoundShape(index, cb);
+                    if (!slcCullBoundInPyramid(cb, pyramid)) continue;
+                }
+                bits |= 1u << (i % 32u);
             }
             coarseMasks[mask + word] = bits;
             if (bits != 0u) summary |= 1u << (word % 32u);

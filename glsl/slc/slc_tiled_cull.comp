@@ -92,8 +92,12 @@ void main() {
             while (candidates != 0u) {
                 int bit = findLSB(candidates);
                 candidates &= candidates - 1u;
-                SlcCullBound cb = cullBounds[slcWindowBoundIndex(uint(k), first + uint(bit), windowFirst, windowWords)];
-                if (cullable && !slcCullBoundMayReach(cb, region, whole)) continue;
+                uint index = slcWindowBoundIndex(uint(k), first + uint(bit), windowFirst, windowWords);
+                SlcCullBound cb;
+                slcLoadCullBoundBoxes(index, cb);
+                if (cullable && slcCullBoundBoxesApart(cb, region.slopes, vec2(region.d0, region.d1))) continue;
+                slcLoadCullBoundVpl(index, cb);
+                if (cullable && slcVplMissesBox(cb, whole.boxLo, whole.boxHi)) continue;
                 for (int list = 0; list < LISTS; ++list)
                     if (!slcCullBoundBoxesApart(cb, boxes[list].slopes, boxes[list].depths)) kept[list] |= 1u << uint(bit);
             }
