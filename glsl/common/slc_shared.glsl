@@ -774,6 +774,13 @@ struct SlcCullBound {
 };
 const float SLC_HUGE_SLOPE = 3.0e38f;
 
+// What slcVplMissesBox compares a diffuse VPL's lobe with: R² grown by (1 + SLC_BOUND_MARGIN)², or −1 (no
+// lobe test) for a glossy VPL or a range clamped to SLC_MAX_RANGE (the true R may be larger).
+SLC_FN float slcLobeReach2(uint kind, float range) {
+    float m = 1.0f + SLC_BOUND_MARGIN;
+    return kind != SLC_KIND_GLOSSY && range < SLC_MAX_RANGE ? range * range * (m * m) : -1.0f;
+}
+
 SLC_FN SlcCullBound slcMakeCullBound(SlcVpl v, mat4 view, int bound) {
     bool stretched = uint(v.positionKind.w) == SLC_KIND_GLOSSY && bound == SLC_BOUND_ELLIPSOID;
     SlcSpheroid tested = slcTestedBound(v, bound);
@@ -797,10 +804,7 @@ SLC_FN SlcCullBound slcMakeCullBound(SlcVpl v, mat4 view, int bound) {
         cb.slopes = vec4(sLo - abs(sLo) * (1.0f / 1048576.0f), sHi + abs(sHi) * (1.0f / 1048576.0f));
     }
     cb.depths = vec4(dMin, dMax, slack, 0.0f);
-    float range = v.fluxRange.w;
-    bool lobed = uint(v.positionKind.w) != SLC_KIND_GLOSSY && range < SLC_MAX_RANGE;
-    float m = 1.0f + SLC_BOUND_MARGIN;
-    cb.position = vec4(vec3(v.positionKind), lobed ? range * range * (m * m) : -1.0f);
+    cb.position = vec4(vec3(v.positionKind), slcLobeReach2(uint(v.positionKind.w), v.fluxRange.w));
     cb.normal = vec4(vec3(v.normalSite), 0.0f);
     return cb;
 }
