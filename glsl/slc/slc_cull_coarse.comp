@@ -3,8 +3,9 @@
 // side planes around its tiles' receivers (the union of their extents' slopes, widened as each tile's own
 // region is, so it holds them). Each class VPL of the kind whose bound (cullBounds, slc_tiled_bounds.comp)
 // can reach the pyramid (slcCullBoundInPyramid) and the box of their receivers (slcVplMissesBox: its
-// tangent plane and lobe) sets its bit; with a receiver behind the eye, every VPL
-// does; without receivers, none. A summary bit per mask word marks those with any bit.
+// tangent plane and lobe) sets its bit; with a receiver behind the eye, every VPL does; without
+// receivers, none. A summary bit per mask word marks those with any bit. A bound is loaded part by part
+// as the tests go (slcLoadCullBound*).
 //   dispatch (⌈coarse tiles / SLC_TILED_GROUP⌉, 1, K²) per kind and window ─► coarseMasks[slcCoarseMaskOffset + word]
 #include "common/slc_shared.glsl"
 #include "slc/slc_tiled_slots.glsl"

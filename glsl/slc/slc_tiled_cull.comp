@@ -62,7 +62,7 @@ void main() {
         if (!e.used) boxes[list].slopes = vec4(SLC_HUGE_SLOPE, SLC_HUGE_SLOPE, -SLC_HUGE_SLOPE, -SLC_HUGE_SLOPE);
         else if (!cullable) {
             boxes[list].slopes = vec4(-SLC_HUGE_SLOPE, -SLC_HUGE_SLOPE, SLC_HUGE_SLOPE, SLC_HUGE_SLOPE);
-            boxes[list].depths = vec2(-SLC_HUGE_SLOPE, SLC_HUGE_SLOPE);
+            boxes[list].depths = vec2(-3.0e38, 3.0e38);
         }
     }
 

@@ -23,10 +23,10 @@
 //           `nocull`'s, bit for bit. E is cleared first; windows and kinds accumulate in it.
 //
 // Buffers of its own: the view-space bounds of one window, K² × windowWords × 32 × 96 B (at most
-// kMaxBoundBytes and a storage block); tile extents, K² × tiles × SLC_TILE_SLOTS × SLC_TILE_SLOT_WORDS × 4 B (65,536
-// sites, K = 8, T = 16, 1920×1080: 8,640 tiles, 7.1 MiB); tile lists, K² × tiles × lists × windowWords × 4 B, at most
-// kMaxTileListBytes and a storage block (17 MiB there: one window of 32 words holds each class's 1,024 slots); coarse masks
-// (CoarseTiles::bytes, 192 KiB there); the capture (testing aid, slc/debug.h), every window's lists of
+// kMaxBoundBytes and a storage block); tile extents, K² × tiles × SLC_TILE_SLOTS × SLC_TILE_SLOT_WORDS ×
+// 4 B (65,536 sites, K = 8, T = 16, 1920×1080: 8,640 tiles, 7.1 MiB); tile lists, K² × tiles × lists ×
+// windowWords × 4 B and their summaries, at most kMaxTileListBytes and a storage block (17 MiB there: one
+// window of 32 words holds each class's 1,024 slots); coarse masks (CoarseTiles::bytes, 192 KiB there); the capture (testing aid, slc/debug.h), every window's lists of
 // both kinds, allocated only when capture is on.
 #include "technique.h"
 
@@ -133,20 +133,20 @@ public:
         const std::size_t bytesPerWord = classes * tiles * lists * sizeof(std::uint32_t);
         const std::size_t boundBytesPerWord = classes * 32 * sizeof(shared::SlcCullBound);
         const std::size_t block = gl::maxStorageBlockBytes();
-        const std::size_t listBudget = std::min(mListBudget, block - block / 16), boundBudget = std::min(kMaxBoundBytes, block);
+        const std::size_t listBudget = std::min(mListBudget, block - block / 16);
+        const std::size_t boundBudget = std::min(kMaxBoundBytes, block);
         const std::uint32_t windowWords = mCapture ? maskWords
             : std::uint32_t(std::clamp<std::size_t>(std::min(listBudget / bytesPerWord, boundBudget / boundBytesPerWord),
                                                     1, maskWords));
         // The lists, then their summaries (slcTileSummaryWord).
         const std::size_t listBytes =
             classes * tiles * lists * (windowWords + shared::slcTileSummaryWords(windowWords)) * sizeof(std::uint32_t);
-        const std::size_t bufferBytes = listBytes;
-        gl::checkStorageBlock(bufferBytes, "the tile lists (classes × tiles × " + std::to_string(lists) +
+        gl::checkStorageBlock(listBytes, "the tile lists (classes × tiles × " + std::to_string(lists) +
                                                " lists × " + std::to_string(windowWords) + " words)",
                               mCapture ? "capture a smaller frame" : "use fewer interleave classes or a larger tile");
         ensure(mTileDepths, frame, "tile extents",
                classes * tiles * shared::SLC_TILE_SLOTS * shared::SLC_TILE_SLOT_WORDS * sizeof(std::uint32_t));
-        ensure(mTileLists, frame, "tile lists", bufferBytes);
+        ensure(mTileLists, frame, "tile lists", listBytes);
         const std::size_t boundBytes = boundBytesPerWord * windowWords;
         gl::checkStorageBlock(boundBytes, "tiled: the view-space bounds of one window (classes × " +
                                               std::to_string(windowWords) + " words × 32 × " +
