@@ -128,26 +128,29 @@ TEST_F(TiledGLTest, WindowsOfTheTileListsGiveTheSameImageAndCounters) {
     const std::vector<glm::vec4> reference = frame.run(s);
     s.method = slc::Method::Tiled;
     s.counters = true;
-    // 10,000 sites in one class: 313 words per list. 64×48 at T = 16 is 12 tiles of 16 lists, so a budget of
-    // three words per list (2,304 B) makes 105 windows per kind.
-    constexpr std::size_t kThreeWords = 3 * 12 * slc::shared::SLC_TILE_LISTS_SUB * sizeof(std::uint32_t);
+    // 10,000 sites in one class: 313 words per list (10 summary words: the lists' summaries of summaries are
+    // used). 64×48 at T = 16 is 12 tiles of 16 lists, so a budget of three words per list (2,304 B) makes 105
+    // windows per kind (one summary word each: not used), and one of 40 words 8 windows (two: used).
+    const std::size_t perWord = 12 * slc::shared::SLC_TILE_LISTS_SUB * sizeof(std::uint32_t);
     for (bool halfZ : {false, true}) {
         s.halfZLists = halfZ;
         slc::debug::setTileListBudget(frame.renderer.slc(), 0);
         const std::vector<glm::vec4> whole = frame.run(s);
         const std::vector<std::uint32_t> wholeCounters = frame.renderer.slc().pixelCounters();
-        slc::debug::setTileListBudget(frame.renderer.slc(), kThreeWords);
-        const std::vector<glm::vec4> windowed = frame.run(s);
-        const std::vector<std::uint32_t> windowedCounters = frame.renderer.slc().pixelCounters();
-        slc::debug::setTileListBudget(frame.renderer.slc(), 0);
-        ASSERT_EQ(windowed.size(), reference.size());
-        int differing = 0;
-        for (std::size_t i = 0; i < windowed.size(); ++i)
-            differing += std::memcmp(&windowed[i], &reference[i], sizeof(glm::vec3)) != 0 ||
-                                 std::memcmp(&whole[i], &reference[i], sizeof(glm::vec3)) != 0 ? 1 : 0;
-        EXPECT_EQ(differing, 0) << (halfZ ? "halfz" : "sub-tiles") << ": pixels that differ from nocull";
-        EXPECT_EQ(windowedCounters, wholeCounters) << (halfZ ? "halfz" : "sub-tiles");
         EXPECT_FALSE(wholeCounters.empty());
+        for (std::size_t words : {3, 40}) {
+            slc::debug::setTileListBudget(frame.renderer.slc(), words * perWord);
+            const std::vector<glm::vec4> windowed = frame.run(s);
+            const std::vector<std::uint32_t> windowedCounters = frame.renderer.slc().pixelCounters();
+            slc::debug::setTileListBudget(frame.renderer.slc(), 0);
+            ASSERT_EQ(windowed.size(), reference.size());
+            int differing = 0;
+            for (std::size_t i = 0; i < windowed.size(); ++i)
+                differing += std::memcmp(&windowed[i], &reference[i], sizeof(glm::vec3)) != 0 ||
+                                     std::memcmp(&whole[i], &reference[i], sizeof(glm::vec3)) != 0 ? 1 : 0;
+            EXPECT_EQ(differing, 0) << (halfZ ? "halfz" : "sub-tiles") << ", " << words << " words: pixels that differ from nocull";
+            EXPECT_EQ(windowedCounters, wholeCounters) << (halfZ ? "halfz" : "sub-tiles") << ", " << words << " words";
+        }
     }
 }
 

@@ -156,6 +156,17 @@ SLC_FN uint slcTileSummaryWord(int k, int tile, int tiles, int list, int lists, 
     uint listWords = classes * uint(tiles) * uint(lists) * windowWords;
     return listWords + slcTileListWord(k, tile, tiles, list, lists, i, slcTileSummaryWords(windowWords));
 }
+// After the summaries, each list's summary of its summaries: bit j of word i set when summary word 32·i + j
+// is not zero (at 2^20 sites and K = 8 a list has 16 summary words, at K = 1 and 65,536 sites 64; a
+// pixel's list holds VPLs in a few). The culling and shading programs use them where a list has more
+// than one summary word (slcTileSupersUsed: SLC_TILE_SUPERS, a permutation, as the extra loop level
+// costs 5 % of a 65,536-site frame that has one).
+SLC_FN bool slcTileSupersUsed(uint windowWords) { return slcTileSummaryWords(windowWords) > 1u; }
+SLC_FN uint slcTileSuperWords(uint windowWords) { return (slcTileSummaryWords(windowWords) + 31u) / 32u; }
+SLC_FN uint slcTileSuperWord(int k, int tile, int tiles, int list, int lists, uint i, uint windowWords, uint classes) {
+    uint before = classes * uint(tiles) * uint(lists) * (windowWords + slcTileSummaryWords(windowWords));
+    return before + slcTileListWord(k, tile, tiles, list, lists, i, slcTileSuperWords(windowWords));
+}
 
 // Per-pixel counters (only with Settings::counters): SLC_COUNTERS_PER_PIXEL uints at pixel·stride, in this
 // order: glossy positives, glossy true positives, diffuse positives, diffuse true positives, geometry (0/1),

@@ -24,6 +24,9 @@
 #ifndef SLC_HALFZ_LISTS
 #define SLC_HALFZ_LISTS 0
 #endif
+#ifndef SLC_TILE_SUPERS
+#define SLC_TILE_SUPERS 0
+#endif
 const int LISTS = SLC_HALFZ_LISTS != 0 ? SLC_TILE_LISTS_HALFZ : SLC_TILE_LISTS_SUB;
 
 layout(local_size_x = SLC_TILED_GROUP) in;
@@ -72,9 +75,14 @@ void main() {
     uint mask = slcCoarseMaskOffset(uint(k), uint(coarseIndex), coarseTiles, kind, slcFrame.classWords);
     uint masks = slcCoarseSummaryOffset(uint(k), uint(coarseIndex), coarseTiles, kind, slcFrame.classWords,
                                         slcFrame.classCount);
-    for (int list = 0; list < LISTS; ++list)
+    for (int list = 0; list < LISTS; ++list) {
         for (uint i = 0u; i < slcTileSummaryWords(windowWords); ++i)
             tileLists[slcTileSummaryWord(k, tile, tiles, list, LISTS, i, windowWords, slcFrame.classCount)] = 0u;
+#if SLC_TILE_SUPERS
+        for (uint i = 0u; i < slcTileSuperWords(windowWords); ++i)
+            tileLists[slcTileSuperWord(k, tile, tiles, list, LISTS, i, windowWords, slcFrame.classCount)] = 0u;
+#endif
+    }
     // The window's words, 32 at a time: with coarse culling only those the coarse summary marks.
     uint end = windowFirst + windowWords;
     for (uint group = windowFirst / 32u; group * 32u < end; ++group) {
@@ -107,6 +115,10 @@ void main() {
                 tileLists[slcTileListWord(k, tile, tiles, list, LISTS, w, windowWords)] = kept[list];
                 tileLists[slcTileSummaryWord(k, tile, tiles, list, LISTS, w / 32u, windowWords, slcFrame.classCount)] |=
                     1u << (w % 32u);
+#if SLC_TILE_SUPERS
+                tileLists[slcTileSuperWord(k, tile, tiles, list, LISTS, w / 1024u, windowWords, slcFrame.classCount)] |=
+                    1u << (w / 32u % 32u);
+#endif
             }
         }
     }

@@ -3,7 +3,7 @@
 // holds its receivers' own positions (its slot). The tile level (slc_tiled_cull.comp) wrote its list with
 // the tile's survivors whose boxes meet the list's; this pass tests each of them against its box of
 // receivers (slcVplMissesBox: tangent plane and lobe) and its region's corners (slcCullBoundMeetsRegion),
-// and rewrites the marked words and summaries with what remains: the list its pixels walk.
+// and rewrites the marked words and both levels of summaries with what remains: the list its pixels walk.
 //   dispatch (⌈tiles × lists / SLC_TILED_GROUP⌉, 1, K²) ─► tileLists[slcTileListWord(...)], summaries
 // A tile's lists are consecutive invocations. No barriers, no shared memory.
 #include "common/slc_shared.glsl"
@@ -11,6 +11,9 @@
 
 #ifndef SLC_HALFZ_LISTS
 #define SLC_HALFZ_LISTS 0
+#endif
+#ifndef SLC_TILE_SUPERS
+#define SLC_TILE_SUPERS 0
 #endif
 const int LISTS = SLC_HALFZ_LISTS != 0 ? SLC_TILE_LISTS_HALFZ : SLC_TILE_LISTS_SUB;
 
@@ -33,27 +36,45 @@ void main() {
     SlcExtent e = slcSlotExtent(slcTileSlot(k, tile, tiles, slot));
     if (!e.used) return;
     SlcRegion region = slcExtentRegion(e);
-    for (uint i = 0u; i < slcTileSummaryWords(windowWords); ++i) {
-        uint summaryWord = slcTileSummaryWord(k, tile, tiles, list, LISTS, i, windowWords, slcFrame.classCount);
-        uint marked = tileLists[summaryWord], summary = marked;
-        while (marked != 0u) {
-            uint w = i * 32u + uint(findLSB(marked));
-            marked &= marked - 1u;
-            uint listWord = slcTileListWord(k, tile, tiles, list, LISTS, w, windowWords);
-            uint candidates = tileLists[listWord];
-            uint first = (windowFirst + w) * 32u, kept = 0u;
-            while (candidates != 0u) {
-                int bit = findLSB(candidates);
-                candidates &= candidates - 1u;
-                SlcCullBound cb = cullBounds[slcWindowBoundIndex(uint(k), first + uint(bit), windowFirst, windowWords)];
-                if (!slcVplMissesBox(cb, e.boxLo, e.boxHi) && slcCullBoundMeetsRegion(cb, region))
-                    kept |= 1u << uint(bit);
+    // The summary words, all of them or those the summaries' summaries mark.
+#if SLC_TILE_SUPERS
+    for (uint j = 0u; j < slcTileSuperWords(windowWords); ++j) {
+        uint superWord = slcTileSuperWord(k, tile, tiles, list, LISTS, j, windowWords, slcFrame.classCount);
+        uint summaries = tileLists[superWord], super = summaries;
+        while (summaries != 0u) {
+            uint i = j * 32u + uint(findLSB(summaries));
+            summaries &= summaries - 1u;
+#else
+    {
+        for (uint i = 0u; i < slcTileSummaryWords(windowWords); ++i) {
+#endif
+            uint summaryWord = slcTileSummaryWord(k, tile, tiles, list, LISTS, i, windowWords, slcFrame.classCount);
+            uint marked = tileLists[summaryWord], summary = marked;
+            while (marked != 0u) {
+                uint w = i * 32u + uint(findLSB(marked));
+                marked &= marked - 1u;
+                uint listWord = slcTileListWord(k, tile, tiles, list, LISTS, w, windowWords);
+                uint candidates = tileLists[listWord];
+                uint first = (windowFirst + w) * 32u, kept = 0u;
+                while (candidates != 0u) {
+                    int bit = findLSB(candidates);
+                    candidates &= candidates - 1u;
+                    SlcCullBound cb = cullBounds[slcWindowBoundIndex(uint(k), first + uint(bit), windowFirst, windowWords)];
+                    if (!slcVplMissesBox(cb, e.boxLo, e.boxHi) && slcCullBoundMeetsRegion(cb, region))
+                        kept |= 1u << uint(bit);
+                }
+                if (kept != 0u)
+                    tileLists[listWord] = kept;
+                else
+                    summary &= ~(1u << (w % 32u));
             }
-            if (kept != 0u)
-                tileLists[listWord] = kept;
-            else
-                summary &= ~(1u << (w % 32u));
+            tileLists[summaryWord] = summary;
+#if SLC_TILE_SUPERS
+            if (summary == 0u) super &= ~(1u << (i % 32u));
+#endif
         }
-        tileLists[summaryWord] = summary;
+#if SLC_TILE_SUPERS
+        tileLists[superWord] = super;
+#endif
     }
 }

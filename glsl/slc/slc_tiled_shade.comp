@@ -13,6 +13,9 @@
 #ifndef SLC_COUNTERS
 #define SLC_COUNTERS 0
 #endif
+#ifndef SLC_TILE_SUPERS
+#define SLC_TILE_SUPERS 0
+#endif
 const int LISTS = SLC_HALFZ_LISTS != 0 ? SLC_TILE_LISTS_HALFZ : SLC_TILE_LISTS_SUB;
 
 layout(local_size_x = SLC_PIXEL_GROUP, local_size_y = SLC_PIXEL_GROUP) in;  // over a class's sub-image
@@ -48,23 +51,36 @@ void main() {
     uint base = range.first;
     vec3 sum = imageLoad(outIrradiance, pixel).rgb;
     uint positives = 0u, evaluated = 0u, passed = 0u;
-    for (uint i = 0u; i < slcTileSummaryWords(windowWords); ++i) {
-      uint summary = tileLists[slcTileSummaryWord(t.k, t.tile, tiles, list, LISTS, i, windowWords, slcFrame.classCount)];
-      while (summary != 0u) {
-        uint w = i * 32u + uint(findLSB(summary));
-        summary &= summary - 1u;
-        uint bits = tileLists[slcTileListWord(t.k, t.tile, tiles, list, LISTS, w, windowWords)];
-        while (bits != 0u) {
-            int bit = findLSB(bits);
-            bits &= bits - 1u;
-            SlcEvaluation e = slcEvaluateVpl(slcLoadVpl(kind, base + (windowFirst + w) * 32u + uint(bit)), surface.position,
-                                             surface.normal, slcFrame.delta, true, SLC_PIXEL_TESTS != 0);
-            sum += e.irradiance;
-            positives += 1u;
-            evaluated += e.evaluated ? 1u : 0u;
-            passed += e.passed ? 1u : 0u;
+    // The list's words in ascending order through its summaries (all of them, or those the summaries'
+    // summaries mark).
+#if SLC_TILE_SUPERS
+    for (uint j = 0u; j < slcTileSuperWords(windowWords); ++j) {
+        uint summaries = tileLists[slcTileSuperWord(t.k, t.tile, tiles, list, LISTS, j, windowWords, slcFrame.classCount)];
+        while (summaries != 0u) {
+            uint i = j * 32u + uint(findLSB(summaries));
+            summaries &= summaries - 1u;
+#else
+    {
+        for (uint i = 0u; i < slcTileSummaryWords(windowWords); ++i) {
+#endif
+            uint summary = tileLists[slcTileSummaryWord(t.k, t.tile, tiles, list, LISTS, i, windowWords, slcFrame.classCount)];
+            while (summary != 0u) {
+                uint w = i * 32u + uint(findLSB(summary));
+                summary &= summary - 1u;
+                uint bits = tileLists[slcTileListWord(t.k, t.tile, tiles, list, LISTS, w, windowWords)];
+                while (bits != 0u) {
+                    int bit = findLSB(bits);
+                    bits &= bits - 1u;
+                    SlcEvaluation e = slcEvaluateVpl(slcLoadVpl(kind, base + (windowFirst + w) * 32u + uint(bit)),
+                                                     surface.position, surface.normal, slcFrame.delta, true,
+                                                     SLC_PIXEL_TESTS != 0);
+                    sum += e.irradiance;
+                    positives += 1u;
+                    evaluated += e.evaluated ? 1u : 0u;
+                    passed += e.passed ? 1u : 0u;
+                }
+            }
         }
-      }
     }
     imageStore(outIrradiance, pixel, vec4(sum, 1.0));
 #if SLC_COUNTERS

@@ -56,22 +56,26 @@ ProgramDesc boundsProgram(Bound bound) {
         .define("SLC_BOUND", boundMode(bound));
 }
 ProgramDesc coarseProgram() { return ProgramDesc::computeStage("slc/slc_cull_coarse.comp", "tiled coarse"); }
-ProgramDesc cullProgram(Bound bound, bool halfZ) {
+// The list passes, with or without the summaries' summaries (supers: shared::slcTileSupersUsed).
+ProgramDesc cullProgram(Bound bound, bool halfZ, bool supers) {
     return ProgramDesc::computeStage("slc/slc_tiled_cull.comp", std::string("tiled cull ") + toString(bound))
         .define("SLC_BOUND", boundMode(bound))
-        .define("SLC_HALFZ_LISTS", halfZ);
+        .define("SLC_HALFZ_LISTS", halfZ)
+        .define("SLC_TILE_SUPERS", supers);
 }
-ProgramDesc refineProgram(bool halfZ) {
+ProgramDesc refineProgram(bool halfZ, bool supers) {
     return ProgramDesc::computeStage("slc/slc_tiled_refine.comp", halfZ ? "tiled refine halves" : "tiled refine")
-        .define("SLC_HALFZ_LISTS", halfZ);
+        .define("SLC_HALFZ_LISTS", halfZ)
+        .define("SLC_TILE_SUPERS", supers);
 }
-ProgramDesc shadeProgram(bool halfZ, bool counters, bool pixelTests, std::uint32_t kind) {
+ProgramDesc shadeProgram(bool halfZ, bool counters, bool pixelTests, std::uint32_t kind, bool supers) {
     return ProgramDesc::computeStage("slc/slc_tiled_shade.comp",
                                      kind == shared::SLC_KIND_GLOSSY ? "tiled shade glossy" : "tiled shade diffuse")
         .define("SLC_SHADE_KIND", int(kind))
         .define("SLC_HALFZ_LISTS", halfZ)
         .define("SLC_COUNTERS", counters)
-        .define("SLC_PIXEL_TESTS", pixelTests);
+        .define("SLC_PIXEL_TESTS", pixelTests)
+        .define("SLC_TILE_SUPERS", supers);
 }
 
 // The bounds, coarse and cull passes' per-dispatch uniforms.
@@ -106,17 +110,18 @@ struct ListShader {
 class TiledTechnique final : public Technique {
 public:
     std::vector<ProgramDesc> programs() const override {
-        std::vector<ProgramDesc> out{depthProgram(false), depthProgram(true), coarseProgram(), refineProgram(false),
-                                     refineProgram(true)};
-        for (Bound bound : allValues<Bound>()) {
-            out.push_back(boundsProgram(bound));
-            for (bool halfZ : {false, true}) out.push_back(cullProgram(bound, halfZ));
+        std::vector<ProgramDesc> out{depthProgram(false), depthProgram(true), coarseProgram()};
+        for (bool supers : {false, true}) {
+            for (bool halfZ : {false, true}) out.push_back(refineProgram(halfZ, supers));
+            for (Bound bound : allValues<Bound>())
+                for (bool halfZ : {false, true}) out.push_back(cullProgram(bound, halfZ, supers));
+            for (std::uint32_t kind : {shared::SLC_KIND_DIFFUSE, shared::SLC_KIND_GLOSSY}) {
+                for (bool halfZ : {false, true})
+                    for (bool counters : {false, true}) out.push_back(shadeProgram(halfZ, counters, false, kind, supers));
+                out.push_back(shadeProgram(false, true, true, kind, supers));
+            }
         }
-        for (std::uint32_t kind : {shared::SLC_KIND_DIFFUSE, shared::SLC_KIND_GLOSSY}) {
-            for (bool halfZ : {false, true})
-                for (bool counters : {false, true}) out.push_back(shadeProgram(halfZ, counters, false, kind));
-            out.push_back(shadeProgram(false, true, true, kind));
-        }
+        for (Bound bound : allValues<Bound>()) out.push_back(boundsProgram(bound));
         return out;
     }
 
@@ -138,9 +143,10 @@ public:
         const std::uint32_t windowWords = mCapture ? maskWords
             : std::uint32_t(std::clamp<std::size_t>(std::min(listBudget / bytesPerWord, boundBudget / boundBytesPerWord),
                                                     1, maskWords));
-        // The lists, then their summaries (slcTileSummaryWord).
-        const std::size_t listBytes =
-            classes * tiles * lists * (windowWords + shared::slcTileSummaryWords(windowWords)) * sizeof(std::uint32_t);
+        // The lists, their summaries (slcTileSummaryWord), then the summaries' (slcTileSuperWord).
+        const std::size_t listBytes = classes * tiles * lists *
+            (windowWords + shared::slcTileSummaryWords(windowWords) + shared::slcTileSuperWords(windowWords)) *
+            sizeof(std::uint32_t);
         gl::checkStorageBlock(listBytes, "the tile lists (classes × tiles × " + std::to_string(lists) +
                                                " lists × " + std::to_string(windowWords) + " words)",
                               mCapture ? "capture a smaller frame" : "use fewer interleave classes or a larger tile");
@@ -180,12 +186,13 @@ public:
         }
         const WindowShader& bounds = mBounds.get(frame.programs, boundsProgram(s.bound));
         const WindowShader& coarseCull = mCoarse.get(frame.programs, coarseProgram());
-        const WindowShader& cull = mCull.get(frame.programs, cullProgram(s.bound, s.halfZLists));
-        const ListShader& refine = mRefine.get(frame.programs, refineProgram(s.halfZLists));
+        const bool supers = shared::slcTileSupersUsed(windowWords);
+        const WindowShader& cull = mCull.get(frame.programs, cullProgram(s.bound, s.halfZLists, supers));
+        const ListShader& refine = mRefine.get(frame.programs, refineProgram(s.halfZLists, supers));
 
         for (std::uint32_t kind = 0; kind < 2; ++kind) {
             if (!frame.shadesKind(kind)) continue;
-            const ListShader& shade = mShade.get(frame.programs, shadeProgram(s.halfZLists, s.counters, s.pixelTests, kind));
+            const ListShader& shade = mShade.get(frame.programs, shadeProgram(s.halfZLists, s.counters, s.pixelTests, kind, supers));
             for (std::uint32_t first = 0; first < maskWords; first += windowWords) {
                 const std::uint32_t words = std::min(windowWords, maskWords - first);
                 {
