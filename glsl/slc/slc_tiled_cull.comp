@@ -75,14 +75,9 @@ void main() {
     uint mask = slcCoarseMaskOffset(uint(k), uint(coarseIndex), coarseTiles, kind, slcFrame.classWords);
     uint masks = slcCoarseSummaryOffset(uint(k), uint(coarseIndex), coarseTiles, kind, slcFrame.classWords,
                                         slcFrame.classCount);
-    for (int list = 0; list < LISTS; ++list) {
+    for (int list = 0; list < LISTS; ++list)
         for (uint i = 0u; i < slcTileSummaryWords(windowWords); ++i)
             tileLists[slcTileSummaryWord(k, tile, tiles, list, LISTS, i, windowWords, slcFrame.classCount)] = 0u;
-#if SLC_TILE_SUPERS
-        for (uint i = 0u; i < slcTileSuperWords(windowWords); ++i)
-            tileLists[slcTileSuperWord(k, tile, tiles, list, LISTS, i, windowWords, slcFrame.classCount)] = 0u;
-#endif
-    }
     // The window's words, 32 at a time: with coarse culling only those the coarse summary marks.
     uint end = windowFirst + windowWords;
     for (uint group = windowFirst / 32u; group * 32u < end; ++group) {
@@ -115,11 +110,18 @@ void main() {
                 tileLists[slcTileListWord(k, tile, tiles, list, LISTS, w, windowWords)] = kept[list];
                 tileLists[slcTileSummaryWord(k, tile, tiles, list, LISTS, w / 32u, windowWords, slcFrame.classCount)] |=
                     1u << (w % 32u);
-#if SLC_TILE_SUPERS
-                tileLists[slcTileSuperWord(k, tile, tiles, list, LISTS, w / 1024u, windowWords, slcFrame.classCount)] |=
-                    1u << (w / 32u % 32u);
-#endif
             }
         }
     }
+#if SLC_TILE_SUPERS
+    // The summaries' summaries, from the finished summaries (fewer writes than one per list word).
+    for (int list = 0; list < LISTS; ++list)
+        for (uint j = 0u; j < slcTileSuperWords(windowWords); ++j) {
+            uint super = 0u;
+            for (uint i = j * 32u; i < min(j * 32u + 32u, slcTileSummaryWords(windowWords)); ++i)
+                if (tileLists[slcTileSummaryWord(k, tile, tiles, list, LISTS, i, windowWords, slcFrame.classCount)] != 0u)
+                    super |= 1u << (i % 32u);
+            tileLists[slcTileSuperWord(k, tile, tiles, list, LISTS, j, windowWords, slcFrame.classCount)] = super;
+        }
+#endif
 }
