@@ -46,6 +46,14 @@ struct Frame {
     }
 };
 
+// Pixels whose E (rgb) differs from the reference in any bit.
+int pixelsDiffering(const std::vector<glm::vec4>& image, const std::vector<glm::vec4>& reference) {
+    int differing = 0;
+    for (std::size_t i = 0; i < image.size(); ++i)
+        differing += std::memcmp(&image[i], &reference[i], sizeof(glm::vec3)) != 0 ? 1 : 0;
+    return differing;
+}
+
 // Largest per-pixel difference, relative to the nocull value, over pixels and channels. The floor 1e-6 of
 // the image's peak keeps pixels whose E is ~0 from dividing by nothing; with the shared evaluation and the
 // same summation order the differences are expected to be exactly zero.
@@ -110,10 +118,7 @@ TEST_F(TiledGLTest, AMillionSitesGiveTheNoCullImage) {
                     s.method = method;
                     s.bound = bound;
                     const std::vector<glm::vec4> image = frame.run(s);
-                    int differing = 0;
-                    for (std::size_t i = 0; i < image.size(); ++i)
-                        differing += std::memcmp(&image[i], &reference[i], sizeof(glm::vec3)) != 0 ? 1 : 0;
-                    EXPECT_EQ(differing, 0) << scene << " " << sites << " sites " << slc::toString(method) << " "
+                    EXPECT_EQ(pixelsDiffering(image, reference), 0) << scene << " " << sites << " sites " << slc::toString(method) << " "
                                             << slc::toString(bound) << ": pixels that differ from nocull";
                 }
         }
@@ -138,17 +143,15 @@ TEST_F(TiledGLTest, WindowsOfTheTileListsGiveTheSameImageAndCounters) {
         const std::vector<glm::vec4> whole = frame.run(s);
         const std::vector<std::uint32_t> wholeCounters = frame.renderer.slc().pixelCounters();
         EXPECT_FALSE(wholeCounters.empty());
+        EXPECT_EQ(pixelsDiffering(whole, reference), 0) << (halfZ ? "halfz" : "sub-tiles") << ", one window";
         for (std::size_t words : {3, 40}) {
             slc::debug::setTileListBudget(frame.renderer.slc(), words * perWord);
             const std::vector<glm::vec4> windowed = frame.run(s);
             const std::vector<std::uint32_t> windowedCounters = frame.renderer.slc().pixelCounters();
             slc::debug::setTileListBudget(frame.renderer.slc(), 0);
             ASSERT_EQ(windowed.size(), reference.size());
-            int differing = 0;
-            for (std::size_t i = 0; i < windowed.size(); ++i)
-                differing += std::memcmp(&windowed[i], &reference[i], sizeof(glm::vec3)) != 0 ||
-                                     std::memcmp(&whole[i], &reference[i], sizeof(glm::vec3)) != 0 ? 1 : 0;
-            EXPECT_EQ(differing, 0) << (halfZ ? "halfz" : "sub-tiles") << ", " << words << " words: pixels that differ from nocull";
+            EXPECT_EQ(pixelsDiffering(windowed, reference), 0)
+                << (halfZ ? "halfz" : "sub-tiles") << ", " << words << " words: pixels that differ from nocull";
             EXPECT_EQ(windowedCounters, wholeCounters) << (halfZ ? "halfz" : "sub-tiles") << ", " << words << " words";
         }
     }
@@ -232,9 +235,7 @@ TEST_F(TiledGLTest, EveryMethodAndBoundGivesTheNoCullImageAtExtremes) {
                         s.bound = bound;
                         s.pixelTests = pixelTests;
                         const std::vector<glm::vec4> image = frame.run(s);
-                        int differing = 0;
-                        for (std::size_t i = 0; i < image.size(); ++i)
-                            differing += std::memcmp(&image[i], &reference[i], sizeof(glm::vec3)) != 0 ? 1 : 0;
+                        const int differing = pixelsDiffering(image, reference);
                         EXPECT_EQ(differing, 0) << scene << ", " << c.name << ": " << slc::toString(method) << " "
                                                 << slc::toString(bound) << (pixelTests ? " with pixel tests" : "")
                                                 << " differs from nocull in " << differing << " pixels";

@@ -71,7 +71,7 @@ double exponent(const std::vector<std::pair<double, double>>& points) {
 int runScaling(const ScalingOptions& o) {
     try {
         auto context = engine::createContext({o.backend, 0, 0, false, nullptr});
-        const slc::TimingClock clock = engine::Renderer(context->procAddress(), slc::TimingClock::Auto).timingClock();
+        const slc::TimingClock clock = slc::resolveTimingClock(slc::TimingClock::Auto, context->renderer());
         std::ostringstream lines;
         std::cerr << "slc_bench --scaling on " << context->renderer() << " (" << slc::toString(clock)
                   << " clock), " << o.size.x << "x" << o.size.y << ", K = " << o.interleave << ", " << o.frames

@@ -61,7 +61,7 @@ void FrameContext::bindSurface() const {
 
 void FrameContext::dispatchOverPixels() const {
     const int group = shared::SLC_PIXEL_GROUP;
-    glDispatchCompute(GLuint((inputs.size.x + group - 1) / group), GLuint((inputs.size.y + group - 1) / group), 1);
+    glDispatchCompute(groupsFor(std::size_t(inputs.size.x), group), groupsFor(std::size_t(inputs.size.y), group), 1);
 }
 
 namespace {

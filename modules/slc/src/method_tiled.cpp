@@ -176,11 +176,11 @@ public:
             gl::PassTimer::Scope pass(frame.timer, "cull_shade.depth");
             // Every slot the passes read is stored whole by its own invocation: no clear.
             glUseProgram(frame.programs.get(depthProgram(false)).id());
-            glDispatchCompute(groupsOf(tiles * shared::SLC_SUB_TILES), 1, classes);
+            glDispatchCompute(groupsFor(tiles * shared::SLC_SUB_TILES, shared::SLC_TILED_GROUP), 1, classes);
             glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
             if (s.halfZLists) {
                 glUseProgram(frame.programs.get(depthProgram(true)).id());
-                glDispatchCompute(groupsOf(tiles), 1, classes);
+                glDispatchCompute(groupsFor(tiles, shared::SLC_TILED_GROUP), 1, classes);
                 glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
             }
         }
@@ -198,13 +198,14 @@ public:
                 {
                     gl::PassTimer::Scope pass(frame.timer, "cull_shade.bounds");
                     bounds.use(kind, first, words);
-                    glDispatchCompute(groupsOf(std::size_t(words) * 32), 1, classes);
+                    glDispatchCompute(groupsFor(std::size_t(words) * 32, shared::SLC_TILED_GROUP), 1, classes);
                     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
                 }
                 if (coarse.side > 0) {
                     gl::PassTimer::Scope pass(frame.timer, "cull_shade.coarse");
                     coarseCull.use(kind, first, words);
-                    glDispatchCompute(groupsOf(std::size_t(coarse.grid.x) * std::size_t(coarse.grid.y)), 1, classes);
+                    const std::size_t coarseCount = std::size_t(coarse.grid.x) * std::size_t(coarse.grid.y);
+                    glDispatchCompute(groupsFor(coarseCount, shared::SLC_TILED_GROUP), 1, classes);
                     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
                 }
                 {
@@ -214,13 +215,13 @@ public:
                     const std::size_t cullInvocations = coarse.side > 0
                         ? std::size_t(coarse.grid.x) * std::size_t(coarse.grid.y) * std::size_t(coarse.side * coarse.side)
                         : tiles;
-                    glDispatchCompute(groupsOf(cullInvocations), 1, classes);
+                    glDispatchCompute(groupsFor(cullInvocations, shared::SLC_TILED_GROUP), 1, classes);
                     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
                 }
                 {
                     gl::PassTimer::Scope pass(frame.timer, "cull_shade.refine");
                     refine.use(first, words);
-                    glDispatchCompute(groupsOf(tiles * lists), 1, classes);
+                    glDispatchCompute(groupsFor(tiles * lists, shared::SLC_TILED_GROUP), 1, classes);
                     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
                 }
                 if (mCapture) {
@@ -274,13 +275,8 @@ private:
     // group's pixels are neighbours of one class: one tile, the same lists, coherent loads.
     static void dispatchOverSubImages(const shared::SlcFrameUniforms& u) {
         const int group = shared::SLC_PIXEL_GROUP;
-        glDispatchCompute(GLuint((u.tileGrid.x * u.tile + group - 1) / group),
-                          GLuint((u.tileGrid.y * u.tile + group - 1) / group), u.classCount);
-    }
-
-    // Work groups of SLC_TILED_GROUP for a 1-D pass.
-    static GLuint groupsOf(std::size_t invocations) {
-        return GLuint((invocations + shared::SLC_TILED_GROUP - 1) / shared::SLC_TILED_GROUP);
+        glDispatchCompute(groupsFor(std::size_t(u.tileGrid.x * u.tile), group),
+                          groupsFor(std::size_t(u.tileGrid.y * u.tile), group), u.classCount);
     }
 
     static void ensure(gl::Buffer& buffer, const FrameContext& frame, const char* what, std::size_t bytes) {

@@ -117,6 +117,11 @@ public:
 };
 
 // SLC_BOUND_* of a bound (the culling methods' shader permutations and proxy maps).
+// Work groups of `group` invocations that cover `count` along one dispatch dimension.
+inline GLuint groupsFor(std::size_t count, int group) {
+    return GLuint((count + std::size_t(group) - 1) / std::size_t(group));
+}
+
 inline int boundMode(Bound bound) {
     switch (bound) {
     case Bound::Ellipsoid: return shared::SLC_BOUND_ELLIPSOID;

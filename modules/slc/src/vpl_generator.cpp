@@ -8,7 +8,6 @@ namespace {
 ProgramDesc generateProgram() { return ProgramDesc::computeStage("slc/slc_vpl_generate.comp", "generate VPLs"); }
 ProgramDesc offsetsProgram() { return ProgramDesc::computeStage("slc/slc_vpl_offsets.comp", "range pass: offsets"); }
 ProgramDesc rangeProgram() { return ProgramDesc::computeStage("slc/slc_vpl_range.comp", "range pass: ranges"); }
-GLuint groupsFor(int count, int group) { return GLuint((count + group - 1) / group); }
 }  // namespace
 
 std::vector<ProgramDesc> VplGenerator::programs() {
@@ -26,7 +25,7 @@ void VplGenerator::run(FrameContext& frame) {
     {
         gl::PassTimer::Scope pass(frame.timer, "vpl_generation.generate");
         glUseProgram(frame.programs.get(generateProgram()).id());
-        glDispatchCompute(groupsFor(frame.vpls.sites(), shared::SLC_GENERATE_GROUP), 1, 1);
+        glDispatchCompute(groupsFor(std::size_t(frame.vpls.sites()), shared::SLC_GENERATE_GROUP), 1, 1);
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     }
     {
@@ -36,10 +35,10 @@ void VplGenerator::run(FrameContext& frame) {
         const GLuint classes = frame.uniforms.classCount, kinds = frame.vpls.glossyGenerated() ? 2 : 1;
         const int group = shared::SLC_RANGE_GROUP;
         glUseProgram(frame.programs.get(offsetsProgram()).id());
-        glDispatchCompute(groupsFor(int(classes), group), kinds, 1);
+        glDispatchCompute(groupsFor(classes, group), kinds, 1);
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
         glUseProgram(frame.programs.get(rangeProgram()).id());
-        glDispatchCompute(groupsFor(int(frame.vpls.maxClassSlots()), group), classes, kinds);
+        glDispatchCompute(groupsFor(frame.vpls.maxClassSlots(), group), classes, kinds);
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_UNIFORM_BARRIER_BIT);
     }
 }
