@@ -25,7 +25,18 @@ kit::ShaderLibrary library() {
     out.add("slc/host_rsm_decode.glsl", slc::kStandardRsmDecodeGlsl);
     return out;
 }
-std::vector<kit::ProgramDesc> programs() { return slc::moduleProgramCatalog(); }
+// Every program twice: as usual, and reading VPL buffers in windows (vpl_buffers.h).
+std::vector<kit::ProgramDesc> programs() {
+    std::vector<kit::ProgramDesc> out = slc::moduleProgramCatalog();
+    const std::size_t catalogue = out.size();
+    for (std::size_t i = 0; i < catalogue; ++i) {
+        kit::ProgramDesc windowed = out[i];
+        windowed.define("SLC_VPL_WINDOWED", 1);
+        windowed.label += " (VPL windows)";
+        out.push_back(windowed);
+    }
+    return out;
+}
 #else
 const char* kName = "slc_engine_shader_dump";
 kit::ShaderLibrary library() { return kit::ShaderLibrary(engine::engineShaderSources()); }

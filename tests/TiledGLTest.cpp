@@ -1,7 +1,9 @@
 // GL tests of the culling methods on built-in scenes:
 //   identity: for fixed seeds, every method with every bound gives the `nocull` image (filter off);
 //   counters: true positives do not depend on the bound, false positives fall sphere > tight > ellipsoid;
-//   windows: tile lists over budget, worked through in windows, give the same image and counters;
+//   windows: tile lists over budget, worked through in windows, give the same image and counters; VPL
+//            buffers bound in windows (forced small, and for real at 4,194,304 sites) give every method's
+//            image of one buffer;
 //   many VPLs: 2^20 sites (tiled) and 2^18 (raster methods) give the nocull image.
 // (The filter's tests are in modules/slc/tests/TiledListGLTest.cpp.)
 #include "gl_test.h"
@@ -27,9 +29,11 @@ class TiledGLTest : public GLTest {};
 struct Frame {
     engine::Renderer renderer{GLTest::context().procAddress(), slc::TimingClock::Finish};
     engine::RenderSettings settings;
+    // vplWindowSites: slc::debug::setVplWindowSites before the first frame (0 = the driver's block).
     Frame(const std::string& scene, glm::ivec2 size, int sites, int k,
-          const std::function<void(engine::Scene&)>& edit = [](engine::Scene&) {})
+          const std::function<void(engine::Scene&)>& edit = [](engine::Scene&) {}, std::uint32_t vplWindowSites = 0)
         : settings(slctest::smallSettings(size, 128, 256, sites)) {
+        slc::debug::setVplWindowSites(renderer.slc(), vplWindowSites);
         engine::Scene built = engine::makeBuiltinScene(scene);
         edit(built);
         renderer.setScene(built);
@@ -155,6 +159,65 @@ TEST_F(TiledGLTest, WindowsOfTheTileListsGiveTheSameImageAndCounters) {
             EXPECT_EQ(windowedCounters, wholeCounters) << (halfZ ? "halfz" : "sub-tiles") << ", " << words << " words";
         }
     }
+}
+
+// VPL buffers larger than one storage block are bound in windows of records (vpl_buffers.h). Windows of
+// 256 records make 1,000 sites SLC_MAX_VPL_WINDOWS = 4 windows, the last one partial, and K = 2 puts class
+// boundaries inside windows: VPLs generated, compacted and read through the windows give every method's
+// image without windows, bit for bit, and the same live VPLs. One window more is refused, naming the limit.
+TEST_F(TiledGLTest, VplWindowsGiveTheImagesOfOneBuffer) {
+    constexpr int kSites = 1000;
+    constexpr std::uint32_t kWindow = 256;
+    static_assert((kSites + int(kWindow) - 1) / int(kWindow) == slc::shared::SLC_MAX_VPL_WINDOWS, "the most windows");
+    // `room` has both kinds of VPLs.
+    Frame whole("room", {48, 32}, kSites, 2);
+    Frame windowed("room", {48, 32}, kSites, 2, [](engine::Scene&) {}, kWindow);
+    const std::vector<slc::Vpl> wholeVpls = whole.renderer.slc().dumpVpls(), windowedVpls = windowed.renderer.slc().dumpVpls();
+    ASSERT_EQ(windowedVpls.size(), wholeVpls.size());
+    ASSERT_GT(wholeVpls.size(), std::size_t(kWindow)) << "the VPLs fill more than one window";
+    for (std::size_t i = 0; i < wholeVpls.size(); ++i) {
+        const slc::Vpl &a = wholeVpls[i], &b = windowedVpls[i];
+        ASSERT_TRUE(a.site == b.site && a.glossy == b.glossy && a.position == b.position && a.flux == b.flux &&
+                    a.range == b.range && a.xi == b.xi)
+            << "live VPL " << i << " differs with windows";
+    }
+    slc::Settings s = whole.settings.slc;
+    for (slc::Method method : {slc::Method::Reference, slc::Method::NoCull, slc::Method::Tiled, slc::Method::Splat,
+                               slc::Method::Clustered}) {
+        s.method = method;
+        const std::vector<glm::vec4> reference = whole.run(s), image = windowed.run(s);
+        double sum = 0.0;
+        for (const glm::vec4& v : reference) sum += double(v.x) + v.y + v.z;
+        EXPECT_GT(sum, 0.0) << slc::toString(method) << ": nothing lit, nothing compared";
+        EXPECT_EQ(pixelsDiffering(image, reference), 0) << slc::toString(method) << ": pixels that differ with VPL windows";
+    }
+    slc::debug::setVplWindowSites(windowed.renderer.slc(), kWindow / 2);
+    try {
+        windowed.run(s);
+        ADD_FAILURE() << "eight windows were not refused";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("more than the 4 the module binds"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(slc::debug::setVplWindowSites(windowed.renderer.slc(), 48), std::invalid_argument);
+}
+
+// The real windows: 4,194,304 sites (slc::kMaxVplSites) need 256 MiB per kind, two windows of llvmpipe's
+// 128-MiB block; K = 1 also spreads the generator's and range pass's 65,536 groups over two rows (GL
+// guarantees 65,535 per dimension). `tiled` gives `nocull`'s image.
+TEST_F(TiledGLTest, FourMillionSitesInVplWindowsGiveTheNoCullImage) {
+    GLint64 block = 0;
+    glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &block);
+    const std::size_t bytes = std::size_t(slc::kMaxVplSites) * sizeof(slc::shared::SlcPackedVpl);
+    if (std::size_t(block) >= bytes) GTEST_SKIP() << "the driver's storage block holds every VPL: no windows to test";
+    Frame frame("room", {16, 12}, slc::kMaxVplSites, 1);
+    EXPECT_GT(frame.renderer.slc().stats().vplWindows, 1);
+    slc::Settings s = frame.settings.slc;
+    const std::vector<glm::vec4> reference = frame.run(s);
+    double sum = 0.0;
+    for (const glm::vec4& v : reference) sum += double(v.x) + v.y + v.z;
+    ASSERT_GT(sum, 0.0) << "nothing lit, nothing compared";
+    s.method = slc::Method::Tiled;
+    EXPECT_EQ(pixelsDiffering(frame.run(s), reference), 0) << "pixels that differ from nocull";
 }
 
 TEST_F(TiledGLTest, TruePositivesBelongToTheImageAndFalsePositivesFallWithTighterBounds) {

@@ -64,7 +64,21 @@ const int SLC_BINDING_GLOSSY_VPLS = 11;    // SlcPackedVpl[]: the glossy VPLs, a
 const int SLC_BINDING_RAW_GLOSSY_VPLS = 12; // SlcPackedVpl[]: generated glossy VPLs, as SLC_BINDING_RAW_DIFFUSE_VPLS
 const int SLC_BINDING_CULL_BOUNDS = 13;    // SlcCullBound[]: tiled's view-space bounds of one kind's VPLs (per frame)
 const int SLC_BINDING_RANGE_WORDS = 14;    // uint[]: the range pass's live masks and offsets (slcRangeMaskWord)
-const int SLC_STORAGE_BINDINGS = SLC_BINDING_RANGE_WORDS + 1;  // bindings 0 .. this − 1 (the state guard's)
+// A VPL buffer larger than the driver's largest storage block is bound as windows of 2^vplWindowShift
+// records (SlcFrameUniforms; programs built with SLC_VPL_WINDOWED, slc_buffers.glsl): window 0 at the
+// buffer's binding above, window w ≥ 1 of buffer b (SLC_VPL_BUFFER_*) at SLC_VPL_WINDOW_BINDING(b, w). At most
+// SLC_MAX_VPL_WINDOWS windows: the busiest windowed program then declares 2 × 4 VPL blocks and 5 others,
+// within the 16 storage blocks per stage of llvmpipe and NVIDIA's drivers.
+const int SLC_MAX_VPL_WINDOWS = 4;
+const int SLC_VPL_BUFFER_DIFFUSE = 0;
+const int SLC_VPL_BUFFER_GLOSSY = 1;
+const int SLC_VPL_BUFFER_RAW_DIFFUSE = 2;
+const int SLC_VPL_BUFFER_RAW_GLOSSY = 3;
+const int SLC_VPL_BUFFERS = 4;
+const int SLC_BINDING_VPL_WINDOWS = 15;    // SlcPackedVpl[]: windows 1 .. SLC_MAX_VPL_WINDOWS − 1 of each VPL buffer
+const int SLC_STORAGE_BINDINGS = SLC_BINDING_VPL_WINDOWS + SLC_VPL_BUFFERS * (SLC_MAX_VPL_WINDOWS - 1);  // bindings 0 .. this − 1 (the state guard's)
+// A macro, not a function: GLSL's layout(binding = ...) takes constant expressions only.
+#define SLC_VPL_WINDOW_BINDING(buffer, window) (SLC_BINDING_VPL_WINDOWS + (buffer) * (SLC_MAX_VPL_WINDOWS - 1) + (window) - 1)
 // Uniform blocks (std140).
 const int SLC_BINDING_FRAME = 0;           // SlcFrameUniforms: everything constant over one frame
 // Image units.
@@ -108,6 +122,12 @@ const int SLC_TILE_SLOT_NEAR = SLC_SUB_TILES;
 const int SLC_TILE_LISTS_SUB = SLC_SUB_TILES;
 const int SLC_TILE_LISTS_HALFZ = 2;
 const int SLC_TILED_GROUP = 64;            // tiled's bounds, coarse, cull, refine passes: invocations per group
+// GL guarantees 65,535 work groups per dispatch dimension (the minimum of GL_MAX_COMPUTE_WORK_GROUP_COUNT,
+// and llvmpipe's): a pass with one invocation per VPL slot (2^22 sites / 64 = 65,536 groups) spreads its
+// groups over rows of at most this many (slc::detail::spreadGroups), invocation x of row r being index
+// slcSpreadIndex(x, r, invocations per row).
+const int SLC_MAX_GROUPS_PER_DIMENSION = 65535;
+SLC_FN uint slcSpreadIndex(uint x, uint row, uint rowInvocations) { return x + row * rowInvocations; }
 // Hierarchical culling (unless Settings::flatCulling): a first pass culls each class's VPLs against coarse
 // tiles of SLC_COARSE_TILE × SLC_COARSE_TILE tiles (more where the masks would not fit, see
 // FrameUniforms::coarseTile) into one bit per VPL; a tile then tests only its coarse tile's bits.
@@ -260,9 +280,9 @@ struct SlcFrameUniforms {
     int rsmHeight;
     int coarseTile;           // tiled: tiles per coarse tile side; 0 = flat culling (no coarse pass)
     uint classWords;          // ⌈most class slots / 32⌉: words of one bit per slot of a class
+    uint vplWindowShift;      // records per VPL window: 2^this (only programs built with SLC_VPL_WINDOWED read it)
     uint padding0;            // std140 rounds the struct up to 16 bytes
     uint padding1;
-    uint padding2;
 };
 
 // Where the coarse mask of (class k, coarse tile c, kind) starts in the coarse-mask buffer: bit i of it is

@@ -3,6 +3,7 @@
 // VPLs in ascending order, so every list is sorted and shading adds terms in `nocull`'s order.
 // Clusters: (class k, tile, slice), id = ((k·tilesY + ty)·tilesX + tx)·slices + slice.
 #include "common/slc_shared.glsl"
+#define SLC_USES_CLASS_RANGES
 #include "slc/slc_buffers.glsl"
 
 #ifndef SLC_CLUSTER_STEP

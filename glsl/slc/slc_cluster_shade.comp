@@ -2,6 +2,9 @@
 // slice of its view depth) and evaluates the cluster's list through slcEvaluateVpl, adding to what earlier
 // chunks and kinds left in the output (accumulate = true).
 #include "common/slc_shared.glsl"
+#define SLC_USES_VPLS
+#define SLC_USES_CLASS_RANGES
+#define SLC_USES_COUNTERS
 #include "slc/slc_buffers.glsl"
 #include "slc/slc_surface.glsl"
 

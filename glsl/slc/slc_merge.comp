@@ -1,5 +1,6 @@
 // Re-interleaves the raster methods' per-class sub-images (layer k = class k) into the output E.
 #include "common/slc_shared.glsl"
+#define SLC_USES_COUNTERS
 #include "slc/slc_surface.glsl"
 
 #ifndef SLC_COUNTERS

@@ -2,6 +2,8 @@
 // the unit-sphere proxy mesh (scaled by 1/inradius so its faces enclose the unit sphere) mapped onto the
 // VPL's bound by slcProxyVertex (common/slc_shared.glsl), so the mapped mesh encloses the bound.
 #include "common/slc_shared.glsl"
+#define SLC_USES_VPLS
+#define SLC_USES_CLASS_RANGES
 #include "slc/slc_buffers.glsl"
 
 #ifndef SLC_SCREEN_QUAD

@@ -2,6 +2,9 @@
 // slcEvaluateVpl. SLC_ROULETTE 0 = reference (exact), 1 = nocull (the roulette estimator, no culling).
 // SLC_COUNTERS 1 also counts, per pixel, the VPLs evaluated (positives) and those passing the roulette test.
 #include "common/slc_shared.glsl"
+#define SLC_USES_VPLS
+#define SLC_USES_CLASS_RANGES
+#define SLC_USES_COUNTERS
 #include "slc/slc_buffers.glsl"
 #include "slc/slc_surface.glsl"
 

@@ -5,6 +5,8 @@
 // camera inside a proxy loses no pixel. Convex proxies give each pixel at most one back-face fragment per
 // VPL, and GL blends in primitive order, so each pixel adds its VPLs in ascending order, like `nocull`.
 #include "common/slc_shared.glsl"
+#define SLC_USES_VPLS
+#define SLC_USES_COUNTERS
 #include "slc/slc_buffers.glsl"
 #include "slc/slc_surface.glsl"
 

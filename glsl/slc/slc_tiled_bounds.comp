@@ -4,6 +4,9 @@
 // depth boxes, the tangent plane), so that the coarse and cull passes neither decode nor transform.
 //   dispatch (⌈windowWords · 32 / SLC_TILED_GROUP⌉, 1, K²) ─► cullBounds[slcWindowBoundIndex(k, i, ...)]
 #include "common/slc_shared.glsl"
+#define SLC_USES_VPLS
+#define SLC_USES_CLASS_RANGES
+#define SLC_USES_CULL_BOUNDS
 #include "slc/slc_buffers.glsl"
 
 #ifndef SLC_BOUND

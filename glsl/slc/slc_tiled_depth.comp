@@ -8,6 +8,7 @@
 //   dispatch (⌈tiles × SLC_SUB_TILES / SLC_TILED_GROUP⌉, 1, K²), halves (⌈tiles / SLC_TILED_GROUP⌉, 1, K²)
 //     ─► tileDepths[slcSlotWord(slcTileSlot(k, tile, tiles, slot), 0 .. SLC_TILE_SLOT_WORDS − 1)]
 #include "common/slc_shared.glsl"
+#define SLC_USES_TILE_DEPTHS
 #include "slc/slc_surface.glsl"
 #include "slc/slc_tiled_slots.glsl"
 

@@ -7,6 +7,9 @@
 //   dispatch (⌈tiles × lists / SLC_TILED_GROUP⌉, 1, K²) ─► tileLists[slcTileListWord(...)], summaries
 // A tile's lists are consecutive invocations. No barriers, no shared memory.
 #include "common/slc_shared.glsl"
+#define SLC_USES_CULL_BOUNDS
+#define SLC_USES_TILE_LISTS
+#define SLC_USES_TILE_DEPTHS
 #include "slc/slc_tiled_slots.glsl"
 
 #ifndef SLC_HALFZ_LISTS

@@ -3,6 +3,11 @@
 // slcEvaluateVpl to the E it reads back, so over the windows and kinds the sum adds exactly the terms
 // `nocull` adds, in the same order (culled terms are exact zeros there). E starts cleared to zero.
 #include "common/slc_shared.glsl"
+#define SLC_USES_VPLS
+#define SLC_USES_CLASS_RANGES
+#define SLC_USES_COUNTERS
+#define SLC_USES_TILE_LISTS
+#define SLC_USES_TILE_DEPTHS
 #include "slc/slc_buffers.glsl"
 #include "slc/slc_surface.glsl"
 #include "slc/slc_tiled_slots.glsl"

@@ -3,6 +3,9 @@
 // whatever positions the host's decode returns lie inside it.
 #ifndef SLC_TILED_SLOTS_GLSL
 #define SLC_TILED_SLOTS_GLSL
+#ifndef SLC_USES_TILE_DEPTHS
+#error "a program that includes slc_tiled_slots.glsl defines SLC_USES_TILE_DEPTHS before its first include of slc_buffers.glsl"
+#endif
 #include "slc/slc_buffers.glsl"
 
 uint slcSlotWord(uint slot, int i) { return slot * uint(SLC_TILE_SLOT_WORDS) + uint(i); }

@@ -4,6 +4,10 @@
 // scene has glossy surfaces, a live glossy VPL to rawGlossyVpls[s], and sets their bits in the range pass's
 // live masks (slcRangeMaskWord); zero-flux VPLs are neither written nor marked.
 #include "common/slc_shared.glsl"
+#define SLC_USES_RAW_VPLS
+#define SLC_USES_CLASS_RANGES
+#define SLC_USES_SLOT_SITES
+#define SLC_USES_RANGE_WORDS
 #include "slc/slc_buffers.glsl"
 #include "slc/slc_rsm.glsl"
 
@@ -19,7 +23,7 @@ uint classOfSlot(uint slot) {
 void main() {
     uint siteCount = slcFrame.siteCount, vplSeed = slcFrame.vplSeed;
     ivec2 siteGrid = slcFrame.siteGrid;
-    uint slot = gl_GlobalInvocationID.x;
+    uint slot = slcSpreadIndex(gl_GlobalInvocationID.x, gl_GlobalInvocationID.y, gl_NumWorkGroups.x * gl_WorkGroupSize.x);
     if (slot >= siteCount) return;
     uint site = slotSites[slot];
     uint k = classOfSlot(slot);
@@ -58,12 +62,12 @@ void main() {
     uint i = slot - range.first;
     uint maskWord = slcRangeMaskWord(k, SLC_KIND_DIFFUSE, i / 32u, slcFrame.classWords);
     if (surface && slcMax3(flux * albedo) > 0.0) {
-        rawDiffuseVpls[slot] = slcPackVpl(v, true);
+        slcStoreRawVpl(SLC_KIND_DIFFUSE, slot, slcPackVpl(v, true));
         atomicOr(rangeWords[maskWord], 1u << (i % 32u));
     }
     if (slcFrame.glossyGenerated != 0u && surface && slcMax3(flux * f0) > 0.0) {
         v.positionKind.w = float(SLC_KIND_GLOSSY);
-        rawGlossyVpls[slot] = slcPackVpl(v, true);
+        slcStoreRawVpl(SLC_KIND_GLOSSY, slot, slcPackVpl(v, true));
         atomicOr(rangeWords[slcRangeMaskWord(k, SLC_KIND_GLOSSY, i / 32u, slcFrame.classWords)], 1u << (i % 32u));
     }
 }

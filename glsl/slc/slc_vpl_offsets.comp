@@ -5,6 +5,8 @@
 // The masks, these offsets and the scatter compact each class's live VPLs without work-group barriers (on
 // llvmpipe a barrier suspends every SIMD block of a group: the scan this replaced took 131 ms at 2^20 sites).
 #include "common/slc_shared.glsl"
+#define SLC_USES_CLASS_RANGES
+#define SLC_USES_RANGE_WORDS
 #include "slc/slc_buffers.glsl"
 
 layout(local_size_x = SLC_RANGE_GROUP) in;

@@ -172,6 +172,7 @@ int run(const Options& o) {
                 {"bound", slc::toString(o.slc.bound)},
                 {"vpl_kinds", slc::toString(o.slc.kinds)},
                 {"vpls", stats.vplSites},
+                {"vpl_windows", stats.vplWindows},
                 {"diffuse_vpls", stats.diffuseVpls},
                 {"glossy_vpls", stats.glossyVpls},
                 {"delta", o.slc.delta},

@@ -117,6 +117,7 @@ shared::SlcFrameUniforms frameUniforms(const Settings& s, const FrameInputs& in,
     const CoarseTiles coarse = coarseTiles(s, u.tileGrid, vpls.classWords());
     u.coarseTile = coarse.side;
     u.classWords = vpls.classWords();
+    u.vplWindowShift = vpls.windowShift();
     return u;
 }
 
@@ -207,6 +208,8 @@ public:
         const StateGuard hostState(mEnv.hardwareConservative);  // everything below is given back
         const VplKey key{s.seed, s.delta, includesGlossy(in.sceneVplKinds)};
         const bool layoutChanged = mVpls.ensure(s, key.glossy, in.size, mEnv.label);
+        mProgramCache.setVplWindowed(mVpls.windowed());
+        mStats.vplWindows = int(mVpls.windows());
         const bool valid = mFrameRendered && !layoutChanged && key == mVplKey;
         const bool frozen = valid && s.freezeVpls;  // ω_i stays the frozen light's
         const bool unchanged = valid && in.rsmGeneration != 0 && in.rsmGeneration == mVplRsmGeneration &&
@@ -300,6 +303,7 @@ public:
     void setTileListBudget(std::size_t bytes) {
         for (auto& entry : mTechniques) entry.second->setTileListBudget(bytes);
     }
+    void setVplWindowSites(std::uint32_t sites) { mVpls.setWindowSitesOverride(sites); }
     const Technique* lastTechnique() const { return mFrameRendered ? mLast : nullptr; }
 
 private:
@@ -367,6 +371,12 @@ std::unique_ptr<Context> Context::create(const ContextDesc& desc) {
 namespace debug {
 void setCaptureTileLists(Context& context, bool capture) { detail::impl(context).setCaptureLists(capture); }
 void setTileListBudget(Context& context, std::size_t bytes) { detail::impl(context).setTileListBudget(bytes); }
+void setVplWindowSites(Context& context, std::uint32_t sites) {
+    if (sites != 0 && (sites < 4 || (sites & (sites - 1)) != 0))
+        throw std::invalid_argument("slc::debug::setVplWindowSites: " + std::to_string(sites) +
+                                    " records per window; use a power of two of at least 4, or 0 for the driver's block");
+    detail::impl(context).setVplWindowSites(sites);
+}
 std::vector<TileList> tileLists(Context& context) {
     const detail::Technique* last = detail::impl(context).lastTechnique();
     return last ? last->tileLists() : std::vector<TileList>{};

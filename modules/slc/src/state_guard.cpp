@@ -2,6 +2,8 @@
 
 #include <slc/shared.h>
 
+#include <algorithm>
+
 namespace slc::detail {
 
 namespace {
@@ -67,7 +69,10 @@ StateGuard::StateGuard(GLenum conservativeEnable) : mConservative(conservativeEn
         glGetInteger64i_v(size, index, &b.size);
         return b;
     };
-    for (GLuint i = 0; i < kStorage; ++i)
+    // Bindings past the driver's last do not exist (the module uses its window bindings only where they do).
+    GLint driverBindings = 0;
+    glGetIntegerv(GL_MAX_SHADER_STORAGE_BUFFER_BINDINGS, &driverBindings);
+    for (GLuint i = 0; i < std::min(kStorage, GLuint(std::max(driverBindings, 0))); ++i)
         mStorage.push_back(indexed(GL_SHADER_STORAGE_BUFFER_BINDING, GL_SHADER_STORAGE_BUFFER_START,
                                    GL_SHADER_STORAGE_BUFFER_SIZE, i));
     mUniform = indexed(GL_UNIFORM_BUFFER_BINDING, GL_UNIFORM_BUFFER_START, GL_UNIFORM_BUFFER_SIZE,
@@ -110,7 +115,7 @@ StateGuard::~StateGuard() {
         if (b.name != 0 && b.size > 0) glBindBufferRange(target, index, b.name, GLintptr(b.offset), GLsizeiptr(b.size));
         else glBindBufferBase(target, index, b.name);
     };
-    for (GLuint i = 0; i < kStorage; ++i) restore(GL_SHADER_STORAGE_BUFFER, i, mStorage[i]);
+    for (GLuint i = 0; i < GLuint(mStorage.size()); ++i) restore(GL_SHADER_STORAGE_BUFFER, i, mStorage[i]);
     restore(GL_UNIFORM_BUFFER, GLuint(shared::SLC_BINDING_FRAME), mUniform);
     // glBindBuffer{Base,Range} also set the generic bindings: those last.
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, GLuint(mStorageBuffer));

@@ -7,7 +7,7 @@
 // clamp, the conservative-raster enable (where the driver has one); cull face, front face, polygon mode,
 // blend equations and functions, colour mask; the generic shader-storage and uniform buffer bindings;
 // the active texture unit and, on units 0 .. SLC_UNIT_PASS_INPUT, the 2D and 2D-array texture bindings and
-// the sampler objects; image unit SLC_IMAGE_OUTPUT; shader-storage bindings 0 .. SLC_STORAGE_BINDINGS − 1
+// the sampler objects; image unit SLC_IMAGE_OUTPUT; shader-storage bindings 0 .. SLC_STORAGE_BINDINGS − 1 (those the driver has)
 // and uniform-buffer binding SLC_BINDING_FRAME (name, offset and size each).
 //
 // While the guard lives the module also binds sampler 0 on every unit it reads, so a host sampler with a

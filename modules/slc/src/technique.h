@@ -24,6 +24,7 @@
 #include <glkit/shader.h>
 #include <glkit/timer.h>
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <string>
@@ -47,12 +48,20 @@ public:
     Programs(ShaderLibrary& library, std::string label) : mLibrary(library), mLabel(std::move(label)) {}
     const gl::Program& get(ProgramDesc desc) {
         desc.label = mLabel + "/" + desc.label;
+        if (mVplWindowed) {
+            desc.define("SLC_VPL_WINDOWED", 1);
+            desc.label += " (VPL windows)";
+        }
         return mLibrary.program(desc);
     }
+    // Whether the frame's VPL buffers are bound in windows (VplBuffers::windowed): every program then
+    // reads them through slc_buffers.glsl's windowed accessors.
+    void setVplWindowed(bool windowed) { mVplWindowed = windowed; }
 
 private:
     ShaderLibrary& mLibrary;
     std::string mLabel;
+    bool mVplWindowed = false;
 };
 
 // Typed shader wrappers (a struct of gl::Uniform members built from a gl::Program), made once per program
@@ -120,6 +129,13 @@ public:
 // Work groups of `group` invocations that cover `count` along one dispatch dimension.
 inline GLuint groupsFor(std::size_t count, int group) {
     return GLuint((count + std::size_t(group) - 1) / std::size_t(group));
+}
+// Groups of `group` invocations that cover `count` as rows (x: groups per row, y: rows) of at most
+// SLC_MAX_GROUPS_PER_DIMENSION groups each; the shader's index is slcSpreadIndex (slc_shared.glsl).
+inline glm::uvec2 spreadGroups(std::size_t count, int group) {
+    const std::size_t groups = groupsFor(count, group), most = std::size_t(shared::SLC_MAX_GROUPS_PER_DIMENSION);
+    const std::size_t rows = (groups + most - 1) / most;
+    return {GLuint((groups + rows - 1) / std::max<std::size_t>(rows, 1)), GLuint(std::max<std::size_t>(rows, 1))};
 }
 
 inline int boundMode(Bound bound) {

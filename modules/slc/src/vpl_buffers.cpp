@@ -1,5 +1,6 @@
 #include "vpl_buffers.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace slc::detail {
@@ -21,9 +22,7 @@ bool VplBuffers::ensure(const Settings& s, bool glossyGenerated, glm::ivec2 fram
         mRangeWords = gl::Buffer(label + "/range pass words", 2 * mSlots.size() * 2 * classWords() * sizeof(std::uint32_t));
     }
     const std::size_t vplBytes = std::size_t(mSites) * sizeof(shared::SlcPackedVpl);
-    gl::checkStorageBlock(vplBytes, "one kind's VPL buffer (" + std::to_string(mSites) + " sites × " +
-                                        std::to_string(sizeof(shared::SlcPackedVpl)) + " B)",
-                          "use fewer VPL sites");
+    chooseWindows();
     mGlossyGenerated = glossyGenerated;
     for (std::uint32_t kind : {shared::SLC_KIND_DIFFUSE, shared::SLC_KIND_GLOSSY}) {
         const bool used = kind == shared::SLC_KIND_DIFFUSE || glossyGenerated;
@@ -44,20 +43,79 @@ bool VplBuffers::ensure(const Settings& s, bool glossyGenerated, glm::ivec2 fram
     return layoutChanged;
 }
 
+void VplBuffers::chooseWindows() {
+    using namespace shared;
+    const std::size_t record = sizeof(SlcPackedVpl), block = gl::maxStorageBlockBytes();
+    std::uint32_t shift = 0;
+    if (mWindowSitesOverride != 0) {
+        while ((std::uint32_t(1) << shift) < mWindowSitesOverride) ++shift;
+    } else {
+        while (shift < 31 && (record << (shift + 1)) <= block) ++shift;  // the largest power of two that fits
+    }
+    const std::size_t windowSites = std::size_t(1) << shift, windowBytes = windowSites * record;
+    const std::size_t windows = std::max<std::size_t>(1, (std::size_t(mSites) + windowSites - 1) / windowSites);
+    auto mib = [](std::size_t b) { return std::to_string((b + (std::size_t(1) << 20) - 1) >> 20) + " MiB"; };
+    const std::string buffer = "one kind's VPL buffer (" + std::to_string(mSites) + " sites × " + std::to_string(record) +
+                               " B = " + mib(std::size_t(mSites) * record) + ")";
+    if (windows > std::size_t(SLC_MAX_VPL_WINDOWS))
+        throw std::runtime_error(buffer + " would need " + std::to_string(windows) + " windows of " +
+                                 std::to_string(windowSites) + " records (" + mib(windowBytes) +
+                                 (mWindowSitesOverride ? ", set by debug::setVplWindowSites" : ", the driver's largest storage block") +
+                                 "), more than the " + std::to_string(SLC_MAX_VPL_WINDOWS) + " the module binds; use at most " +
+                                 std::to_string(std::size_t(SLC_MAX_VPL_WINDOWS) * windowSites) + " VPL sites");
+    if (windows > 1) {
+        GLint bindings = 0, alignment = 1;
+        glGetIntegerv(GL_MAX_SHADER_STORAGE_BUFFER_BINDINGS, &bindings);
+        glGetIntegerv(GL_SHADER_STORAGE_BUFFER_OFFSET_ALIGNMENT, &alignment);
+        if (bindings < SLC_STORAGE_BINDINGS)
+            throw std::runtime_error(buffer + " is bound in windows at storage bindings up to " +
+                                     std::to_string(SLC_STORAGE_BINDINGS - 1) + ", and the driver has " +
+                                     std::to_string(bindings) + "; use at most " + std::to_string(windowSites) + " VPL sites");
+        for (GLenum stage : {GL_MAX_VERTEX_SHADER_STORAGE_BLOCKS, GL_MAX_FRAGMENT_SHADER_STORAGE_BLOCKS,
+                             GL_MAX_COMPUTE_SHADER_STORAGE_BLOCKS}) {
+            GLint blocks = 0;
+            glGetIntegerv(stage, &blocks);
+            if (blocks < kMaxWindowedProgramBlocks)
+                throw std::runtime_error(buffer + " is bound in windows, whose programs use up to " +
+                                         std::to_string(kMaxWindowedProgramBlocks) + " storage blocks in one stage, and the driver has " +
+                                         std::to_string(blocks) + "; use at most " + std::to_string(windowSites) + " VPL sites");
+        }
+        if (windowBytes % std::size_t(std::max(alignment, 1)) != 0)
+            throw std::runtime_error("VPL windows of " + std::to_string(windowBytes) + " B are not a multiple of the driver's storage offset alignment (" +
+                                     std::to_string(alignment) + " B)");
+    }
+    mWindowShift = shift;
+    mWindows = std::uint32_t(windows);
+}
+
 void VplBuffers::bind() const {
-    // Programs declare every block whether they use it or not; any buffer satisfies an unused binding
-    // (the diffuse VPLs stand in for the glossy ones and for absent counters).
-    const GLuint diffuse = mVpls[shared::SLC_KIND_DIFFUSE].id(), rawDiffuse = mRawVpls[shared::SLC_KIND_DIFFUSE].id();
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_DIFFUSE_VPLS, diffuse);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_GLOSSY_VPLS,
-                     mGlossyGenerated ? mVpls[shared::SLC_KIND_GLOSSY].id() : diffuse);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_RAW_DIFFUSE_VPLS, rawDiffuse);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_RAW_GLOSSY_VPLS,
-                     mGlossyGenerated ? mRawVpls[shared::SLC_KIND_GLOSSY].id() : rawDiffuse);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_CLASS_RANGES, mClassRanges.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_SLOT_SITES, mSlotSites.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_RANGE_WORDS, mRangeWords.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_COUNTERS, hasCounters() ? mCounters.id() : diffuse);
+    using namespace shared;
+    // A program may declare a block the frame does not use (nocull both kinds when no glossy VPLs exist,
+    // counters when they are off), and every declared block needs a buffer: the diffuse VPLs stand in for
+    // the glossy ones and for absent counters, and windows past a buffer's end, never read, repeat its
+    // window 0.
+    const std::size_t windowBytes = sizeof(SlcPackedVpl) << mWindowShift;
+    auto bindVpls = [&](int buffer, int binding, const gl::Buffer& b) {
+        if (!windowed()) {
+            glBindBufferBase(GL_SHADER_STORAGE_BUFFER, GLuint(binding), b.id());
+            return;
+        }
+        for (std::uint32_t w = 0; w < std::uint32_t(SLC_MAX_VPL_WINDOWS); ++w) {
+            const std::size_t offset = w < mWindows ? w * windowBytes : 0;
+            glBindBufferRange(GL_SHADER_STORAGE_BUFFER, w == 0 ? GLuint(binding) : GLuint(SLC_VPL_WINDOW_BINDING(buffer, int(w))),
+                              b.id(), GLintptr(offset), GLsizeiptr(std::min(windowBytes, b.size() - offset)));
+        }
+    };
+    const gl::Buffer& diffuse = mVpls[SLC_KIND_DIFFUSE];
+    const gl::Buffer& rawDiffuse = mRawVpls[SLC_KIND_DIFFUSE];
+    bindVpls(SLC_VPL_BUFFER_DIFFUSE, SLC_BINDING_DIFFUSE_VPLS, diffuse);
+    bindVpls(SLC_VPL_BUFFER_GLOSSY, SLC_BINDING_GLOSSY_VPLS, mGlossyGenerated ? mVpls[SLC_KIND_GLOSSY] : diffuse);
+    bindVpls(SLC_VPL_BUFFER_RAW_DIFFUSE, SLC_BINDING_RAW_DIFFUSE_VPLS, rawDiffuse);
+    bindVpls(SLC_VPL_BUFFER_RAW_GLOSSY, SLC_BINDING_RAW_GLOSSY_VPLS, mGlossyGenerated ? mRawVpls[SLC_KIND_GLOSSY] : rawDiffuse);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SLC_BINDING_CLASS_RANGES, mClassRanges.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SLC_BINDING_SLOT_SITES, mSlotSites.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SLC_BINDING_RANGE_WORDS, mRangeWords.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SLC_BINDING_COUNTERS, hasCounters() ? mCounters.id() : diffuse.id());
 }
 
 void VplBuffers::clearLiveMasks() {

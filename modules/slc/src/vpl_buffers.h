@@ -10,10 +10,16 @@
 //   counters      uint[7·W·H]           per-pixel counters, allocated only when asked for SLC_BINDING_COUNTERS
 //
 // Memory per site: 4 B of slot site + 2 × 64 B per kind (raw and compacted) + 1/4 B of range words, about
-// 260 B with glossy surfaces: 65,536 sites take 16.3 MiB, 2^20 sites 260 MiB. Limit: one kind's VPL buffer must fit the driver's largest
-// storage block (GL_MAX_SHADER_STORAGE_BLOCK_SIZE; 128 MiB = 2^21 sites on llvmpipe); ensure() throws,
-// naming both sizes, when it does not. The glossy buffers exist only when glossy VPLs are generated (a
-// placeholder is bound there otherwise).
+// 260 B with glossy surfaces: 65,536 sites take 16.3 MiB, 2^20 sites 260 MiB, 2^22 sites 1.0 GiB.
+//
+// Windows: a VPL buffer that fits the driver's largest storage block (GL_MAX_SHADER_STORAGE_BLOCK_SIZE;
+// 128 MiB = 2^21 sites on llvmpipe) is bound whole. A larger one is bound as windows of 2^s records (the
+// largest power of two that fits the block; glBindBufferRange at binding SLC_BINDING_*_VPLS for window 0
+// and SLC_VPL_WINDOW_BINDING for the others), and every program is built with SLC_VPL_WINDOWED, reading
+// record i from window i >> s. The records stay where they are, so a method's lists, sums and images do
+// not depend on the windows. Limit: SLC_MAX_VPL_WINDOWS windows per kind (on llvmpipe 2^23 sites, more
+// than kMaxVplSites); ensure() throws, naming the sizes, beyond it or where the driver lacks the bindings. The glossy buffers exist only when glossy VPLs are
+// generated (the diffuse ones are bound there otherwise).
 #pragma once
 
 #include <glkit/gl.h>
@@ -24,6 +30,11 @@
 #include <vector>
 
 namespace slc::detail {
+
+// The most storage blocks any windowed program uses in one stage (`clustered`'s shading: 8 VPL windows,
+// class ranges, counters and 3 cluster blocks; SlcGLTest.EveryModuleProgramLinksWithVplWindows... checks it
+// against every program of the catalogue); a driver with fewer per stage gets no windows.
+constexpr int kMaxWindowedProgramBlocks = 13;
 
 class VplBuffers {
 public:
@@ -37,6 +48,14 @@ public:
     void clearCounters() { mCounters.clearToZero(); }
     // Zero live masks (the first half of the range words) before the generator sets them.
     void clearLiveMasks();
+
+    // debug::setVplWindowSites: records per window instead of the block's (0 = the block's).
+    void setWindowSitesOverride(std::uint32_t sites) { mWindowSitesOverride = sites; }
+    // Whether the VPL buffers are bound in windows (programs need SLC_VPL_WINDOWED), and log2 of the
+    // records per window (SlcFrameUniforms::vplWindowShift).
+    bool windowed() const { return mWindows > 1; }
+    std::uint32_t windows() const { return mWindows; }
+    std::uint32_t windowShift() const { return mWindowShift; }
 
     int sites() const { return mSites; }
     bool glossyGenerated() const { return mGlossyGenerated; }
@@ -56,7 +75,11 @@ public:
     std::vector<Vpl> downloadLiveVpls(std::uint32_t seed) const;
 
 private:
+    // Window size and count for mSites (throws beyond SLC_MAX_VPL_WINDOWS or the driver's bindings).
+    void chooseWindows();
+
     int mSites = -1, mInterleave = -1;
+    std::uint32_t mWindowSitesOverride = 0, mWindowShift = 0, mWindows = 1;
     std::uint32_t mVplSeed = 0;
     bool mGlossyGenerated = false;
     std::vector<ClassSlots> mSlots;

@@ -7,11 +7,15 @@ namespace slc::detail {
 namespace {
 ProgramDesc generateProgram() { return ProgramDesc::computeStage("slc/slc_vpl_generate.comp", "generate VPLs"); }
 ProgramDesc offsetsProgram() { return ProgramDesc::computeStage("slc/slc_vpl_offsets.comp", "range pass: offsets"); }
-ProgramDesc rangeProgram() { return ProgramDesc::computeStage("slc/slc_vpl_range.comp", "range pass: ranges"); }
+ProgramDesc rangeProgram(std::uint32_t kind) {
+    return ProgramDesc::computeStage("slc/slc_vpl_range.comp",
+                                     kind == shared::SLC_KIND_GLOSSY ? "range pass: glossy ranges" : "range pass: diffuse ranges")
+        .define("SLC_RANGE_GLOSSY", kind == shared::SLC_KIND_GLOSSY);
+}
 }  // namespace
 
 std::vector<ProgramDesc> VplGenerator::programs() {
-    return {generateProgram(), offsetsProgram(), rangeProgram()};
+    return {generateProgram(), offsetsProgram(), rangeProgram(shared::SLC_KIND_DIFFUSE), rangeProgram(shared::SLC_KIND_GLOSSY)};
 }
 
 void VplGenerator::run(FrameContext& frame) {
@@ -25,7 +29,8 @@ void VplGenerator::run(FrameContext& frame) {
     {
         gl::PassTimer::Scope pass(frame.timer, "vpl_generation.generate");
         glUseProgram(frame.programs.get(generateProgram()).id());
-        glDispatchCompute(groupsFor(std::size_t(frame.vpls.sites()), shared::SLC_GENERATE_GROUP), 1, 1);
+        const glm::uvec2 groups = spreadGroups(std::size_t(frame.vpls.sites()), shared::SLC_GENERATE_GROUP);
+        glDispatchCompute(groups.x, groups.y, 1);
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     }
     {
@@ -37,8 +42,11 @@ void VplGenerator::run(FrameContext& frame) {
         glUseProgram(frame.programs.get(offsetsProgram()).id());
         glDispatchCompute(groupsFor(classes, group), kinds, 1);
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-        glUseProgram(frame.programs.get(rangeProgram()).id());
-        glDispatchCompute(groupsFor(frame.vpls.maxClassSlots(), group), classes, kinds);
+        const glm::uvec2 slotGroups = spreadGroups(frame.vpls.maxClassSlots(), group);
+        for (std::uint32_t kind = 0; kind < kinds; ++kind) {
+            glUseProgram(frame.programs.get(rangeProgram(kind)).id());
+            glDispatchCompute(slotGroups.x, classes, slotGroups.y);
+        }
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_UNIFORM_BARRIER_BIT);
     }
 }

@@ -7,6 +7,8 @@
 // incomplete: E = 0 without an error).
 #include "hand_built_inputs.h"
 
+#include <slc/debug.h>
+
 #include "technique.h"
 
 #include <slc/shared.h>
@@ -146,18 +148,21 @@ TEST_F(HostStateGLTest, EveryMethodGivesTheHostItsStateBack) {
     glBindBuffer(GL_UNIFORM_BUFFER, hostIndices.id());
 
     const std::vector<GLint64> before = snapshot();
-    for (slc::Method method : slc::allValues<slc::Method>()) {
-        s.method = method;
-        mSlc->render(inputs({0.1f, 0.2f, 1.0f}), s, mOut.id());
-        const std::vector<GLint64> after = snapshot();
-        ASSERT_EQ(after.size(), before.size());
-        for (std::size_t i = 0; i < before.size(); ++i)
-            EXPECT_EQ(after[i], before[i]) << slc::toString(method) << ": state entry " << i << " changed";
-        // readOut uses DSA and leaves the state alone; the image is the clean frame's, bit for bit.
-        const std::vector<glm::vec4> image = readOut();
-        EXPECT_EQ(std::memcmp(image.data(), clean[method].data(), image.size() * sizeof(glm::vec4)), 0)
-            << slc::toString(method) << ": the host's state changed the module's image";
-    }
+    // Also with the VPL buffers in windows of 4 records (4 windows), which bind SLC_VPL_WINDOW_BINDING too.
+    for (std::uint32_t windowSites : {0u, 4u})
+        for (slc::Method method : slc::allValues<slc::Method>()) {
+            const std::string what = std::string(slc::toString(method)) + (windowSites ? " with VPL windows" : "");
+            slc::debug::setVplWindowSites(*mSlc, windowSites);
+            s.method = method;
+            mSlc->render(inputs({0.1f, 0.2f, 1.0f}), s, mOut.id());
+            const std::vector<GLint64> after = snapshot();
+            ASSERT_EQ(after.size(), before.size());
+            for (std::size_t i = 0; i < before.size(); ++i) EXPECT_EQ(after[i], before[i]) << what << ": state entry " << i << " changed";
+            // readOut uses DSA and leaves the state alone; the image is the clean frame's, bit for bit.
+            const std::vector<glm::vec4> image = readOut();
+            EXPECT_EQ(std::memcmp(image.data(), clean[method].data(), image.size() * sizeof(glm::vec4)), 0)
+                << what << ": the host's state changed the module's image";
+        }
     glDeleteSamplers(1, &sampler);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);

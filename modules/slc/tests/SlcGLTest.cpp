@@ -6,6 +6,7 @@
 #include "hand_built_inputs.h"
 
 #include "technique.h"
+#include "vpl_buffers.h"
 
 #include <glkit/timer.h>
 
@@ -179,6 +180,30 @@ TEST_F(SlcGLTest, EveryModuleProgramCompilesAndLinks) {
     slc::ShaderLibrary library = slctest::moduleLibrary();
     for (const slc::ProgramDesc& desc : slc::moduleProgramCatalog())
         EXPECT_NO_THROW(library.program(desc)) << desc.label;
+}
+
+// VPL buffers beyond one storage block are read through windows (vpl_buffers.h): every program built with
+// SLC_VPL_WINDOWED links, and the busiest declares exactly kMaxWindowedProgramBlocks storage blocks, the
+// number VplBuffers checks the driver's per-stage limits against (a larger constant would refuse drivers
+// that can run the windows, a smaller one would let a driver fail at link time). Drivers count every
+// declared std430 block, so the program's active blocks are what a stage of it holds (a raster program's
+// count, over its stages, can only be larger).
+TEST_F(SlcGLTest, EveryModuleProgramLinksWithVplWindowsWithinTheirBlockCount) {
+    slc::ShaderLibrary library = slctest::moduleLibrary();
+    GLint busiest = 0;
+    std::string busiestLabel;
+    for (slc::ProgramDesc desc : slc::moduleProgramCatalog()) {
+        desc.define("SLC_VPL_WINDOWED", 1);
+        const slc::gl::Program* program = nullptr;
+        ASSERT_NO_THROW(program = &library.program(desc)) << desc.label;
+        GLint blocks = 0;
+        glGetProgramInterfaceiv(program->id(), GL_SHADER_STORAGE_BLOCK, GL_ACTIVE_RESOURCES, &blocks);
+        if (blocks > busiest) {
+            busiest = blocks;
+            busiestLabel = desc.label;
+        }
+    }
+    EXPECT_EQ(busiest, slc::detail::kMaxWindowedProgramBlocks) << "busiest: " << busiestLabel;
 }
 
 TEST_F(SlcGLTest, QueryTimingResolvesFramesLaterWithoutWaiting) {

@@ -98,8 +98,9 @@ template <class Enum> std::string joinedNames(const char* separator = "|") {
 
 // Limits, stated where they are enforced and reported (never silently truncated) when hit.
 constexpr int kDefaultVplSites = 65536;
-constexpr int kMaxVplSites = 1 << 22;    // 4 Mi sites × 2 kinds × 2 × 64 B = 1 GiB of VPLs; a kind's buffer must
-                                         // also fit a storage block (2^21 sites at 128 MiB: VplBuffers)
+constexpr int kMaxVplSites = 1 << 22;    // 4 Mi sites × 2 kinds × 2 × 64 B = 1 GiB of VPLs; a kind's buffer
+                                         // beyond a storage block is bound in at most 4 windows of one block
+                                         // (VplBuffers; 2^21 sites each at llvmpipe's 128 MiB)
 constexpr int kDefaultInterleave = 8;
 constexpr int kMaxInterleave = 32;       // 1024 pixel classes
 constexpr int kDefaultTile = 16;
@@ -215,6 +216,8 @@ struct KindCounters {
 struct FrameStats {
     std::vector<PassTime> passes;      // rsm is the host's; here: vpl_generation, cull_shade, filter, ...
     int vplSites = 0;
+    int vplWindows = 1;                // windows each VPL buffer is bound in: 1 within the driver's largest
+                                       // storage block, up to 4 beyond it (kMaxVplSites)
     int diffuseVpls = 0, glossyVpls = 0;   // live VPLs (zero flux dropped)
     std::vector<std::string> skippedPasses;
     TimingClock timingClock = TimingClock::Finish;
