@@ -92,7 +92,7 @@ TEST(CliGLTest, WritesImagesAndStats) {
     EXPECT_GT(fs::file_size(png), 100u);
     const engine::ImageF g = engine::readExr(gbuffer.string());
     for (const char* name : {"P.X", "P.Y", "P.Z", "N.X", "N.Y", "N.Z", "albedo.R", "albedo.G", "albedo.B", "roughness",
-                             "metallic", "mask"})
+                             "metallic", "mask", "F0.R", "F0.G", "F0.B"})
         EXPECT_GE(engine::channelIndex(g, name), 0) << name;
     std::ifstream file(stats);
     const nlohmann::json j = nlohmann::json::parse(file);
@@ -127,6 +127,35 @@ TEST(CliGLTest, EglAndOsmesaGiveTheSameImage) {
     }
     ASSERT_GT(peak, 0.0f);
     EXPECT_LE(worst, 1e-3f * peak);  // the same llvmpipe under both: expect identical bits, allow 1e-3 of the peak
+}
+
+// --glossy-receivers off is the flag absent, bit for bit; with it on (filter off), --indirect is
+// (ρ/π)·E + L_s, so --indirect minus --indirect-specular is the image without glossy receivers up to the
+// rounding of one float addition and subtraction (an ulp of the sum: 2^-23 of it, asserted at 2^-22).
+TEST(CliGLTest, GlossyReceiversAddTheirSpecularAndNothingElse) {
+    const fs::path absent = scratch("gr_absent.exr"), off = scratch("gr_off.exr"), on = scratch("gr_on.exr"),
+                   specular = scratch("gr_specular.exr"), absentFinal = scratch("gr_absent_final.exr"),
+                   offFinal = scratch("gr_off_final.exr");
+    const std::string common = " --scene room --size 96x54 --vpls 2048 --rsm-size 128 --shadow-size 512 --filter off";
+    ASSERT_EQ(runCli(common + " --indirect " + absent.string() + " --out " + absentFinal.string()), 0);
+    ASSERT_EQ(runCli(common + " --glossy-receivers off --indirect " + off.string() + " --out " + offFinal.string()), 0);
+    ASSERT_EQ(runCli(common + " --glossy-receivers on --indirect " + on.string() + " --indirect-specular " + specular.string()), 0);
+    const engine::ImageF a = engine::readExr(absent.string()), b = engine::readExr(off.string());
+    const engine::ImageF af = engine::readExr(absentFinal.string()), bf = engine::readExr(offFinal.string());
+    EXPECT_EQ(a.pixels, b.pixels);
+    EXPECT_EQ(af.pixels, bf.pixels);
+    const engine::ImageF withSpecular = engine::readExr(on.string()), s = engine::readExr(specular.string());
+    ASSERT_EQ(withSpecular.pixels.size(), a.pixels.size());
+    ASSERT_EQ(s.pixels.size(), a.pixels.size());
+    int differing = 0;
+    double specularSum = 0.0;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+        specularSum += s.pixels[i];
+        const float rest = withSpecular.pixels[i] - s.pixels[i];
+        differing += std::abs(rest - a.pixels[i]) > std::abs(withSpecular.pixels[i]) * 0x1p-22f ? 1 : 0;
+    }
+    EXPECT_GT(specularSum, 0.0) << "no L_s";
+    EXPECT_EQ(differing, 0) << "values where --indirect minus --indirect-specular is not the image without them";
 }
 
 // A full disk (here: `ulimit -f 0` with SIGXFSZ ignored, so every write fails with EFBIG) is exit 1 with

@@ -1,6 +1,7 @@
 // GL tests of the SLC module inside the engine, on built-in scenes.
 //   Unbiasedness: over 64 seeds (same VPLs, same K) the mean of `nocull` converges to `reference`: the MSE
-//   of the mean falls like 1/N, and 8×8-pixel block averages agree within 4 standard errors.
+//   of the mean falls like 1/N, and 8×8-pixel block averages agree within 4 standard errors; for E and, with
+//   glossy receivers, for L_s.
 //   The `diffuse` scene generates no glossy VPL and reports the glossy passes skipped.
 //   A 1e30 W/sr light and roughness at the α clamp stay finite in every method.
 #include "gl_test.h"
@@ -9,6 +10,8 @@
 #include "render/renderer.h"
 
 #include <algorithm>
+#include <cstring>
+#include <functional>
 #include <cmath>
 #include <cstdio>
 #include <numeric>
@@ -19,6 +22,85 @@ using slctest::GLTest;
 using slctest::readTexture;
 
 class SlcSceneGLTest : public GLTest {};
+
+// The mean of `nocull` over 64 seeds against `reference`, for one output (E, or L_s with glossy
+// receivers): the MSE of the mean falls like 1/N, and 8×8-pixel block averages agree within 4 standard
+// errors. `frame` renders one frame with the settings given and reads the output back.
+void expectConvergence(const std::vector<glm::vec4>& reference, const slc::Settings& base, glm::ivec2 size,
+                       const std::function<std::vector<glm::vec4>(const slc::Settings&)>& frame, const char* what) {
+    SCOPED_TRACE(what);
+    constexpr int kSeeds = 64;
+    const std::size_t pixels = reference.size();
+    std::vector<std::vector<glm::vec4>> images;
+    for (int seed = 0; seed < kSeeds; ++seed) {
+        slc::Settings s = base;
+        s.method = slc::Method::NoCull;
+        s.seed = std::uint32_t(seed * 7919 + 1);
+        images.push_back(frame(s));
+    }
+    for (const auto& image : images)
+        for (const glm::vec4& v : image) ASSERT_TRUE(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z));
+
+    // MSE of the running mean against the reference, at N = 4 … 64; least-squares slope in log-log.
+    std::vector<double> logN, logMse;
+    for (int n = 4; n <= kSeeds; n *= 2) {
+        double mse = 0.0;
+        for (std::size_t i = 0; i < pixels; ++i)
+            for (int c = 0; c < 3; ++c) {
+                double mean = 0.0;
+                for (int k = 0; k < n; ++k) mean += images[std::size_t(k)][i][c];
+                mean /= n;
+                const double e = mean - reference[i][c];
+                mse += e * e;
+            }
+        mse /= double(pixels * 3);
+        logN.push_back(std::log(double(n)));
+        logMse.push_back(std::log(mse));
+        std::printf("%s, N = %2d: MSE of the mean %.6g\n", what, n, mse);
+    }
+    const double mx = std::accumulate(logN.begin(), logN.end(), 0.0) / double(logN.size());
+    const double my = std::accumulate(logMse.begin(), logMse.end(), 0.0) / double(logMse.size());
+    double sxy = 0.0, sxx = 0.0;
+    for (std::size_t i = 0; i < logN.size(); ++i) {
+        sxy += (logN[i] - mx) * (logMse[i] - my);
+        sxx += (logN[i] - mx) * (logN[i] - mx);
+    }
+    const double slope = sxy / sxx;
+    std::printf("%s: log-log slope of the MSE %.3f\n", what, slope);
+    EXPECT_NEAR(slope, -1.0, 0.25);
+
+    // 8×8 blocks: seed mean of the block average within 4 standard errors of the reference block average.
+    const int bw = size.x / 8, bh = size.y / 8;
+    int blocks = 0, outside = 0;
+    for (int by = 0; by < bh; ++by)
+        for (int bx = 0; bx < bw; ++bx)
+            for (int c = 0; c < 3; ++c) {
+                auto blockAverage = [&](const std::vector<glm::vec4>& image) {
+                    double sum = 0.0;
+                    for (int y = 0; y < 8; ++y)
+                        for (int x = 0; x < 8; ++x)
+                            sum += image[std::size_t((by * 8 + y) * size.x + bx * 8 + x)][c];
+                    return sum / 64.0;
+                };
+                const double ref = blockAverage(reference);
+                std::vector<double> samples;
+                for (const auto& image : images) samples.push_back(blockAverage(image));
+                const double mean = std::accumulate(samples.begin(), samples.end(), 0.0) / kSeeds;
+                double var = 0.0;
+                for (double v : samples) var += (v - mean) * (v - mean);
+                const double sd = std::sqrt(var / (kSeeds - 1));
+                ++blocks;
+                if (sd == 0.0) {
+                    // No spread: every VPL passed with p = 1, so the estimate is the exact sum.
+                    EXPECT_NEAR(mean, ref, 1e-5 * std::abs(ref) + 1e-30) << "block " << bx << "," << by;
+                } else if (std::abs(mean - ref) > 4.0 * sd / std::sqrt(double(kSeeds))) {
+                    ++outside;
+                }
+            }
+    std::printf("%s: %d of %d block-channels outside 4 standard errors\n", what, outside, blocks);
+    EXPECT_LE(outside, blocks / 100);
+}
+
 
 TEST_F(SlcSceneGLTest, NoCullConvergesToReferenceOverSeeds) {
     engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
@@ -45,77 +127,27 @@ TEST_F(SlcSceneGLTest, NoCullConvergesToReferenceOverSeeds) {
     ASSERT_GT(survival, 0.02);
     ASSERT_LT(survival, 0.9);
 
-    constexpr int kSeeds = 64;
-    const std::size_t pixels = reference.size();
-    std::vector<std::vector<glm::vec4>> images;
-    for (int seed = 0; seed < kSeeds; ++seed) {
-        slc::Settings s = settings.slc;
-        s.method = slc::Method::NoCull;
-        s.seed = std::uint32_t(seed * 7919 + 1);
+    expectConvergence(reference, settings.slc, settings.size, [&](const slc::Settings& s) {
         renderer.slc().render(inputs, s, out);
-        images.push_back(readTexture(out, settings.size));
-    }
-    for (const auto& image : images)
-        for (const glm::vec4& v : image) ASSERT_TRUE(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z));
+        return readTexture(out, settings.size);
+    }, "E");
 
-    // MSE of the running mean against the reference, at N = 4 … 64; least-squares slope in log-log.
-    std::vector<double> logN, logMse;
-    for (int n = 4; n <= kSeeds; n *= 2) {
-        double mse = 0.0;
-        for (std::size_t i = 0; i < pixels; ++i)
-            for (int c = 0; c < 3; ++c) {
-                double mean = 0.0;
-                for (int k = 0; k < n; ++k) mean += images[std::size_t(k)][i][c];
-                mean /= n;
-                const double e = mean - reference[i][c];
-                mse += e * e;
-            }
-        mse /= double(pixels * 3);
-        logN.push_back(std::log(double(n)));
-        logMse.push_back(std::log(mse));
-        std::printf("N = %2d: MSE of the mean %.6g\n", n, mse);
-    }
-    const double mx = std::accumulate(logN.begin(), logN.end(), 0.0) / double(logN.size());
-    const double my = std::accumulate(logMse.begin(), logMse.end(), 0.0) / double(logMse.size());
-    double sxy = 0.0, sxx = 0.0;
-    for (std::size_t i = 0; i < logN.size(); ++i) {
-        sxy += (logN[i] - mx) * (logMse[i] - my);
-        sxx += (logN[i] - mx) * (logN[i] - mx);
-    }
-    const double slope = sxy / sxx;
-    std::printf("log-log slope of the MSE: %.3f\n", slope);
-    EXPECT_NEAR(slope, -1.0, 0.25);
-
-    // 8×8 blocks: seed mean of the block average within 4 standard errors of the reference block average.
-    const int bw = settings.size.x / 8, bh = settings.size.y / 8;
-    int blocks = 0, outside = 0;
-    for (int by = 0; by < bh; ++by)
-        for (int bx = 0; bx < bw; ++bx)
-            for (int c = 0; c < 3; ++c) {
-                auto blockAverage = [&](const std::vector<glm::vec4>& image) {
-                    double sum = 0.0;
-                    for (int y = 0; y < 8; ++y)
-                        for (int x = 0; x < 8; ++x)
-                            sum += image[std::size_t((by * 8 + y) * settings.size.x + bx * 8 + x)][c];
-                    return sum / 64.0;
-                };
-                const double ref = blockAverage(reference);
-                std::vector<double> samples;
-                for (const auto& image : images) samples.push_back(blockAverage(image));
-                const double mean = std::accumulate(samples.begin(), samples.end(), 0.0) / kSeeds;
-                double var = 0.0;
-                for (double v : samples) var += (v - mean) * (v - mean);
-                const double sd = std::sqrt(var / (kSeeds - 1));
-                ++blocks;
-                if (sd == 0.0) {
-                    // No spread: every VPL passed with p = 1, so the estimate is the exact sum.
-                    EXPECT_NEAR(mean, ref, 1e-5 * std::abs(ref) + 1e-30) << "block " << bx << "," << by;
-                } else if (std::abs(mean - ref) > 4.0 * sd / std::sqrt(double(kSeeds))) {
-                    ++outside;
-                }
-            }
-    std::printf("%d of %d block-channels outside 4 standard errors\n", outside, blocks);
-    EXPECT_LE(outside, blocks / 100);
+    // Glossy receivers: L_s of the same evaluations, against `reference`'s L_s (the receiver BRDF in the
+    // exact sum); E is unchanged by them.
+    slc::Settings glossy = settings.slc;
+    glossy.glossyReceivers = true;
+    const GLuint specular = renderer.specularTexture();
+    renderer.slc().render(inputs, glossy, out, specular);
+    EXPECT_EQ(std::memcmp(readTexture(out, settings.size).data(), reference.data(), reference.size() * sizeof(glm::vec4)), 0)
+        << "glossy receivers changed reference's E";
+    const std::vector<glm::vec4> referenceSpecular = readTexture(specular, settings.size);
+    double lit = 0.0;
+    for (const glm::vec4& v : referenceSpecular) lit += double(v.x) + v.y + v.z;
+    ASSERT_GT(lit, 0.0) << "no L_s, nothing compared";
+    expectConvergence(referenceSpecular, glossy, settings.size, [&](const slc::Settings& s) {
+        renderer.slc().render(inputs, s, out, specular);
+        return readTexture(specular, settings.size);
+    }, "L_s");
 }
 
 TEST_F(SlcSceneGLTest, DiffuseSceneGeneratesNoGlossyVpls) {

@@ -1,5 +1,6 @@
 // GL tests of the culling methods on built-in scenes:
-//   identity: for fixed seeds, every method with every bound gives the `nocull` image (filter off);
+//   identity: for fixed seeds, every method with every bound gives the `nocull` image (filter off), E and,
+//             with glossy receivers, L_s;
 //   counters: true positives do not depend on the bound, false positives fall sphere > tight > ellipsoid;
 //   windows: tile lists over budget, worked through in windows, give the same image and counters; VPL
 //            buffers bound in windows (forced small, and for real at 4,194,304 sites) give every method's
@@ -47,6 +48,12 @@ struct Frame {
     std::vector<glm::vec4> run(slc::Settings s) {
         renderer.slc().render(renderer.slcInputs(), s, renderer.irradianceTexture());
         return readTexture(renderer.irradianceTexture(), settings.size);
+    }
+    // With glossy receivers on: E and L_s.
+    std::pair<std::vector<glm::vec4>, std::vector<glm::vec4>> runGlossy(slc::Settings s) {
+        s.glossyReceivers = true;
+        renderer.slc().render(renderer.slcInputs(), s, renderer.irradianceTexture(), renderer.specularTexture());
+        return {readTexture(renderer.irradianceTexture(), settings.size), readTexture(renderer.specularTexture(), settings.size)};
     }
 };
 
@@ -218,6 +225,44 @@ TEST_F(TiledGLTest, FourMillionSitesInVplWindowsGiveTheNoCullImage) {
     ASSERT_GT(sum, 0.0) << "nothing lit, nothing compared";
     s.method = slc::Method::Tiled;
     EXPECT_EQ(pixelsDiffering(frame.run(s), reference), 0) << "pixels that differ from nocull";
+}
+
+// Glossy receivers: every method and bound gives nocull's L_s bit for bit (one evaluation function, the
+// same order of sums), and E is the image without them.
+TEST_F(TiledGLTest, GlossyReceiversGiveTheNoCullImagesInEveryMethod) {
+    struct Case {
+        const char* scene;
+        int k;
+    };
+    for (const Case& c : {Case{"room", 1}, Case{"room", 8}, Case{"caustic", 8}}) {
+        Frame frame(c.scene, {64, 48}, 4096, c.k);
+        slc::Settings s = frame.settings.slc;
+        const std::vector<glm::vec4> withoutGlossy = frame.run(s);
+        const auto [irradiance, specular] = frame.runGlossy(s);
+        EXPECT_EQ(pixelsDiffering(irradiance, withoutGlossy), 0) << c.scene << " K=" << c.k << ": E changed";
+        int lit = 0;
+        for (const glm::vec4& v : specular) {
+            ASSERT_TRUE(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)) << c.scene;
+            lit += v.x + v.y + v.z > 0.0f ? 1 : 0;
+        }
+        EXPECT_GT(lit, int(specular.size()) / 20) << c.scene << " K=" << c.k << ": L_s is nearly black";
+        for (slc::Method method : {slc::Method::Tiled, slc::Method::Splat, slc::Method::Clustered})
+            for (slc::Bound bound : {slc::Bound::Sphere, slc::Bound::TightSphere, slc::Bound::Ellipsoid}) {
+                // The raster methods' lists per bound are the E tests' subject; L_s rides on the same lists.
+                if (method != slc::Method::Tiled && bound != slc::Bound::Ellipsoid) continue;
+                for (bool halfZ : {false, true}) {
+                    if (halfZ && method != slc::Method::Tiled) continue;
+                    s.method = method;
+                    s.bound = bound;
+                    s.halfZLists = halfZ;
+                    const auto [e, l] = frame.runGlossy(s);
+                    const std::string what = std::string(c.scene) + " K=" + std::to_string(c.k) + " " + slc::toString(method) +
+                                             " " + slc::toString(bound) + (halfZ ? " halfz" : "");
+                    EXPECT_EQ(pixelsDiffering(e, irradiance), 0) << what << ": E differs from nocull's";
+                    EXPECT_EQ(pixelsDiffering(l, specular), 0) << what << ": L_s differs from nocull's";
+                }
+            }
+    }
 }
 
 TEST_F(TiledGLTest, TruePositivesBelongToTheImageAndFalsePositivesFallWithTighterBounds) {

@@ -2,6 +2,8 @@
 
 #include "render/engine_shared.h"
 
+#include <slc/shared.h>
+
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -130,6 +132,7 @@ void Renderer::ensureTargets(const RenderSettings& s) {
         mDepth = gl::Texture("gbuffer depth", GL_DEPTH_COMPONENT32F, w, h);
         mDirect = gl::Texture("direct radiance", GL_RGBA32F, w, h);
         mIrradiance = gl::Texture("indirect irradiance E", GL_RGBA32F, w, h);
+        mSpecular = gl::Texture("indirect specular radiance L_s", GL_RGBA32F, w, h);
         mFinal = gl::Texture("final radiance", GL_RGBA32F, w, h);
         mIndirect = gl::Texture("indirect radiance", GL_RGBA32F, w, h);
         mDisplay = gl::Texture("display (tonemapped)", GL_RGBA8, w, h);
@@ -316,7 +319,7 @@ FrameTimes Renderer::render(const RenderSettings& requested) {
         in.light.direction = direction;
         in.sceneVplKinds = mScene.vplKinds();
         mSlcInputs = in;
-        mSlc->render(in, s.slc, mIrradiance.id());
+        mSlc->render(in, s.slc, mIrradiance.id(), s.slc.glossyReceivers ? mSpecular.id() : 0);
         modulePasses = mSlc->passTimes();
     }
     {
@@ -326,10 +329,12 @@ FrameTimes Renderer::render(const RenderSettings& requested) {
         glBindTextureUnit(shared::ENGINE_UNIT_COMPOSITE_DIRECT, mDirect.id());
         glBindTextureUnit(shared::ENGINE_UNIT_COMPOSITE_IRRADIANCE, mIrradiance.id());
         glBindTextureUnit(shared::ENGINE_UNIT_COMPOSITE_BASE, mBase.id());
+        glBindTextureUnit(shared::ENGINE_UNIT_COMPOSITE_SPECULAR, mSpecular.id());
         glBindImageTexture(shared::ENGINE_IMAGE_FINAL, mFinal.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
         glBindImageTexture(shared::ENGINE_IMAGE_INDIRECT, mIndirect.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
         glUniform2i(program.uniform("size"), s.size.x, s.size.y);
         glUniform1i(program.uniform("indirectEnabled"), s.indirect ? 1 : 0);
+        glUniform1i(program.uniform("specularEnabled"), s.slc.glossyReceivers ? 1 : 0);
         dispatchOver(s.size);
         glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     }
@@ -453,19 +458,21 @@ ImageF Renderer::readRadiance() { return readRgb(mFinal.id(), mSize.x, mSize.y);
 ImageF Renderer::readDirect() { return readRgb(mDirect.id(), mSize.x, mSize.y); }
 ImageF Renderer::readIndirect() { return readRgb(mIndirect.id(), mSize.x, mSize.y); }
 ImageF Renderer::readIrradiance() { return readRgb(mIrradiance.id(), mSize.x, mSize.y); }
+ImageF Renderer::readSpecular() { return readRgb(mSpecular.id(), mSize.x, mSize.y); }
 
 ImageF Renderer::readGbuffer() {
     const int w = mSize.x, h = mSize.y;
     const std::size_t n = std::size_t(w) * std::size_t(h);
-    std::vector<float> normal(n * 4), base(n * 4), depth(n);
+    std::vector<float> normal(n * 4), base(n * 4), emissive(n * 4), depth(n);
     glGetTextureImage(mNormal.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(normal.size() * sizeof(float)), normal.data());
     glGetTextureImage(mBase.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(base.size() * sizeof(float)), base.data());
+    glGetTextureImage(mEmissive.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(emissive.size() * sizeof(float)), emissive.data());
     glGetTextureImage(mDepth.id(), 0, GL_DEPTH_COMPONENT, GL_FLOAT, GLsizei(depth.size() * sizeof(float)), depth.data());
     ImageF image;
     image.width = w;
     image.height = h;
     image.channelNames = {"P.X", "P.Y", "P.Z", "N.X", "N.Y", "N.Z", "albedo.R", "albedo.G", "albedo.B",
-                          "roughness", "metallic", "mask"};
+                          "roughness", "metallic", "mask", "F0.R", "F0.G", "F0.B"};
     image.channels = int(image.channelNames.size());
     image.pixels.assign(n * std::size_t(image.channels), 0.0f);
     const glm::mat4 inverseViewProj = glm::inverse(mProj * mView);
@@ -479,10 +486,14 @@ ImageF Renderer::readGbuffer() {
                                 (float(h - 1 - y) + 0.5f) / float(h) * 2.0f - 1.0f);
             const glm::vec4 world = inverseViewProj * glm::vec4(ndc, d * 2.0f - 1.0f, 1.0f);
             const glm::vec3 p = glm::vec3(world) / world.w;
-            const float values[12] = {p.x, p.y, p.z, normal[src * 4], normal[src * 4 + 1], normal[src * 4 + 2],
-                                      base[src * 4], base[src * 4 + 1], base[src * 4 + 2], normal[src * 4 + 3],
-                                      base[src * 4 + 3], 1.0f};
-            std::copy(values, values + 12, out);
+            // F0 as the module's decode makes it (slcF0: a receiver's lobe with glossy receivers).
+            const glm::vec3 baseColor(base[src * 4], base[src * 4 + 1], base[src * 4 + 2]);
+            const glm::vec3 f0 = slc::shared::slcF0(baseColor, base[src * 4 + 3], emissive[src * 4 + 3]);
+            const float values[] = {p.x, p.y, p.z, normal[src * 4], normal[src * 4 + 1], normal[src * 4 + 2],
+                                    baseColor.x, baseColor.y, baseColor.z, normal[src * 4 + 3],
+                                    base[src * 4 + 3], 1.0f, f0.x, f0.y, f0.z};
+            static_assert(sizeof(values) / sizeof(values[0]) == 15, "one value per channel name");
+            std::copy(std::begin(values), std::end(values), out);
         }
     return image;
 }

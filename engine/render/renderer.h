@@ -99,7 +99,8 @@ public:
     ImageF readDirect();             // R G B
     ImageF readIndirect();           // R G B: (ρ/π)·E
     ImageF readIrradiance();         // R G B: E
-    ImageF readGbuffer();            // P.X P.Y P.Z N.X N.Y N.Z albedo.R albedo.G albedo.B roughness metallic mask
+    ImageF readSpecular();           // R G B: L_s (slc::Settings::glossyReceivers; stale without it)
+    ImageF readGbuffer();            // P.X P.Y P.Z N.X N.Y N.Z albedo.R albedo.G albedo.B roughness metallic mask F0.R F0.G F0.B
     std::vector<unsigned char> readDisplay();  // RGBA8
     GLuint displayTexture() const { return mDisplay.id(); }
     // The frame's textures by GL name, for debug views (formats in the table at the top of this file).
@@ -119,6 +120,7 @@ public:
     // the module alone (other seeds, methods) on the same G-buffer and RSM.
     const slc::FrameInputs& slcInputs() const { return mSlcInputs; }
     GLuint irradianceTexture() const { return mIrradiance.id(); }
+    GLuint specularTexture() const { return mSpecular.id(); }
 
 private:
     void ensureTargets(const RenderSettings& settings);
@@ -150,7 +152,7 @@ private:
     glm::ivec2 mSize{0, 0};
     int mShadowSize = 0, mRsmSize = 0;
     bool mPointAtlas = false;
-    gl::Texture mNormal, mBase, mEmissive, mDepth, mDirect, mIrradiance, mFinal, mIndirect, mDisplay;
+    gl::Texture mNormal, mBase, mEmissive, mDepth, mDirect, mIrradiance, mSpecular, mFinal, mIndirect, mDisplay;
     gl::Texture mShadow;
     std::unique_ptr<slc::Rsm> mRsm;  // the module's RSM helper, written by slcWriteRsm
     gl::Framebuffer mGbufferFbo, mShadowFbo;

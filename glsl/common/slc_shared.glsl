@@ -83,11 +83,15 @@ const int SLC_STORAGE_BINDINGS = SLC_BINDING_VPL_WINDOWS + SLC_VPL_BUFFERS * (SL
 const int SLC_BINDING_FRAME = 0;           // SlcFrameUniforms: everything constant over one frame
 // Image units.
 const int SLC_IMAGE_OUTPUT = 0;            // rgba32f irradiance E
+const int SLC_IMAGE_SPECULAR = 1;          // rgba32f indirect specular radiance L_s (Settings::glossyReceivers)
+const int SLC_IMAGES = SLC_IMAGE_SPECULAR + 1;  // image units 0 .. this − 1 (the state guard's)
 // Texture units: the host's G-buffer (slcGbuffer0..3, slcDepth), the RSM, and one input of the pass.
 const int SLC_UNIT_GBUFFER0 = 0;           // slcGbuffer0..3 at units 0..3
 const int SLC_UNIT_DEPTH = 4;              // slcDepth
 const int SLC_UNIT_RSM0 = 5;               // FrameInputs::rsm[0..3] at units 5..8
 const int SLC_UNIT_PASS_INPUT = 9;         // the filter's input E, the raster methods' sub-image array
+const int SLC_UNIT_SPECULAR_INPUT = 10;    // the same for L_s (Settings::glossyReceivers)
+const int SLC_UNITS = SLC_UNIT_SPECULAR_INPUT + 1;  // units 0 .. this − 1 (the state guard's)
 
 // Vertex attributes: the raster methods' proxy mesh (slc_proxy.vert): xyz = position, w = 0 on the proxy,
 // 1 on the corners of its screen quad (see SLC_PROXY_MAX_NDC).
@@ -255,6 +259,7 @@ struct SlcFrameUniforms {
     mat4 inverseViewProj;     // clip → world (slcReconstructPosition)
     vec4 lightPosition;       // xyz: spot and point lights
     vec4 lightDirection;      // xyz: unit, the way the light shines
+    vec4 viewPosition;        // xyz: the camera in world space (from the view matrix), for L_s's ω_v
     ivec2 size;               // G-buffer and output size (slcSize)
     ivec2 siteGrid;           // RSM strata (slc::siteGrid)
     ivec2 tileGrid;           // tiles per class sub-image (tiled, clustered)
@@ -635,6 +640,8 @@ struct SlcEvaluation {
     vec3 irradiance;
     bool evaluated;  // I(ω_o) was computed: the receiver passed the bound and half-space tests
     bool passed;     // passed the exact roulette test (the VPL is a true positive for this receiver)
+    vec3 incident;   // when passed: (I/l²)/p, the weighted irradiance at normal incidence (E = it · cos θ_x)
+    vec3 towardsVpl; // when passed: −ω_o, unit, from the receiver to the VPL
 };
 // The half-space pre-test rejects only when dot(n, d) < −SLC_HALFSPACE_TOLERANCE·|d|₁: four float ulps of the
 // dot product's terms, so that the evaluation's own cos θ_o = dot(n, ω_o) would surely not be positive.
@@ -644,6 +651,8 @@ SLC_FN SlcEvaluation slcEvaluateVpl(SlcVpl v, vec3 x, vec3 nx, float delta, bool
     result.irradiance = vec3(0.0f);
     result.evaluated = false;
     result.passed = false;
+    result.incident = vec3(0.0f);
+    result.towardsVpl = vec3(0.0f);
     precise vec3 d = x - vec3(v.positionKind);
     if (roulette && pixelTests) {
         precise float side = dot(vec3(v.normalSite), d);
@@ -667,7 +676,26 @@ SLC_FN SlcEvaluation slcEvaluateVpl(SlcVpl v, vec3 x, vec3 nx, float delta, bool
     precise float cosX = max(-dot(nx, wo), 0.0f);
     precise vec3 weighted = (!roulette || peak >= threshold) ? intensity / l2 : intensity * (delta / peak);
     result.irradiance = min(weighted * cosX, vec3(SLC_MAX_CONTRIBUTION));
+    result.incident = weighted;
+    result.towardsVpl = -wo;
     return result;
+}
+
+// ---- glossy receivers (Settings::glossyReceivers) ----
+// A receiver's specular lobe is the same GGX as a glossy VPL's: α = roughness² clamped (slcClampAlpha) and
+// F0 from the glTF material (slcF0, as the generator makes a VPL's). Its indirect radiance towards the
+// viewer: L_s(x, ω_v) = Σ f_s(x; −ω_o, ω_v) · (I/l²)/p · cos θ_x over the VPLs that pass the roulette, with
+// the same decision and the same weight 1/p as E: the decision does not depend on the receiver, so L_s is
+// unbiased for any receiver BRDF. slcGlossyIntensity is reciprocal in its two directions (Schlick F at the
+// half vector, GGX D, height-correlated G2) and puts the cosine on its third argument, so with ω_v second
+// and −ω_o third it returns f_s · cos θ_x times its last argument: the cosine once.
+SLC_FN vec3 slcF0(vec3 baseColor, float metallic, float specular) {
+    return mix(vec3(min(0.04f * specular, 1.0f)), baseColor, metallic);
+}
+SLC_FN vec3 slcReceiverSpecular(SlcEvaluation e, vec3 nx, vec3 towardsViewer, float alphaX, vec3 f0X) {
+    if (!e.passed) return vec3(0.0f);
+    precise vec3 specular = slcGlossyIntensity(nx, towardsViewer, e.towardsVpl, alphaX, f0X, e.incident);
+    return min(specular, vec3(SLC_MAX_CONTRIBUTION));
 }
 
 // The absolute rounding of taking a world point near c into view space (and of the receivers near it):

@@ -73,7 +73,7 @@ void main() {
     if (nl > 0.0) {
         float metallic = baseMetallic.w;
         vec3 albedo = baseMetallic.rgb * (1.0 - metallic);
-        vec3 f0 = mix(vec3(min(0.04 * emissiveSpecular.w, 1.0)), baseMetallic.rgb, metallic);
+        vec3 f0 = slcF0(baseMetallic.rgb, metallic, emissiveSpecular.w);
         float alpha = slcClampAlpha(normalRoughness.w);
         // f_spec·cos θ_l, by symmetry the same expression as a glossy VPL's intensity with Φ = 1.
         vec3 specularCos = slcMax3(f0) > 0.0 ? slcGlossyIntensity(n, v, l, alpha, f0, vec3(1.0)) : vec3(0.0);

@@ -31,6 +31,7 @@ const int ENGINE_IMAGE_DIRECT = 0;
 const int ENGINE_UNIT_COMPOSITE_DIRECT = 0;
 const int ENGINE_UNIT_COMPOSITE_IRRADIANCE = 1;
 const int ENGINE_UNIT_COMPOSITE_BASE = 2;
+const int ENGINE_UNIT_COMPOSITE_SPECULAR = 3;  // L_s (slc::Settings::glossyReceivers)
 const int ENGINE_IMAGE_FINAL = 0;
 const int ENGINE_IMAGE_INDIRECT = 1;
 

@@ -7,6 +7,7 @@
 #define SLC_USES_COUNTERS
 #include "slc/slc_buffers.glsl"
 #include "slc/slc_surface.glsl"
+#include "slc/slc_specular.glsl"
 
 #ifndef SLC_COUNTERS
 #define SLC_COUNTERS 0
@@ -26,6 +27,7 @@ void main() {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(pixel, slcSize))) return;
     vec3 sum = accumulate ? imageLoad(outIrradiance, pixel).rgb : vec3(0.0);
+    vec3 specular = accumulate ? slcLoadSpecular(pixel) : vec3(0.0);
     SlcSurface surface = slcDecodeSurface(pixel);
     uint listed = 0u, evaluated = 0u, passed = 0u;
     if (surface.valid) {
@@ -37,16 +39,19 @@ void main() {
         SlcClassRange range = classRanges[k];
         uint base = range.first + chunkStart;
         uint first = clusterOffsets[cluster], count = clusterCounts[cluster];
+        SlcReceiverLobe lobe = slcReceiverLobe(surface);
         for (uint j = 0u; j < count; ++j) {
             SlcEvaluation e = slcEvaluateVpl(slcLoadVpl(kind, base + clusterLists[first + j]), surface.position, surface.normal,
                                              slcFrame.delta, true, SLC_PIXEL_TESTS != 0);
             sum += e.irradiance;
+            specular += slcSpecularOf(e, lobe);
             evaluated += e.evaluated ? 1u : 0u;
             passed += e.passed ? 1u : 0u;
         }
         listed = count;
     }
     imageStore(outIrradiance, pixel, vec4(sum, 1.0));
+    slcStoreSpecular(pixel, specular);
 #if SLC_COUNTERS
     uint index = uint(pixel.y * slcSize.x + pixel.x) * SLC_COUNTERS_PER_PIXEL;
     counters[index + slcCounterSlot(kind, 0u)] += listed;

@@ -7,6 +7,7 @@
 #define SLC_USES_COUNTERS
 #include "slc/slc_buffers.glsl"
 #include "slc/slc_surface.glsl"
+#include "slc/slc_specular.glsl"
 
 #ifndef SLC_ROULETTE
 #define SLC_ROULETTE 1
@@ -22,10 +23,11 @@ void main() {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(pixel, slcSize))) return;
     SlcSurface surface = slcDecodeSurface(pixel);
-    vec3 sum = vec3(0.0);
+    vec3 sum = vec3(0.0), specular = vec3(0.0);
     uint positives[2] = uint[2](0u, 0u), evaluated[2] = uint[2](0u, 0u), passed[2] = uint[2](0u, 0u);
     if (surface.valid) {
         SlcClassRange range = classRanges[slcPixelClass(pixel, slcFrame.interleave)];
+        SlcReceiverLobe lobe = slcReceiverLobe(surface);
         for (uint kind = 0u; kind < 2u; ++kind) {
             if ((kind == SLC_KIND_DIFFUSE ? slcFrame.shadeDiffuse : slcFrame.shadeGlossy) == 0u) continue;
             uint base = range.first;
@@ -34,6 +36,7 @@ void main() {
                 SlcEvaluation e = slcEvaluateVpl(slcLoadVpl(kind, base + i), surface.position, surface.normal, slcFrame.delta,
                                                  SLC_ROULETTE != 0, SLC_PIXEL_TESTS != 0);
                 sum += e.irradiance;
+                specular += slcSpecularOf(e, lobe);
                 evaluated[kind] += e.evaluated ? 1u : 0u;
                 passed[kind] += e.passed ? 1u : 0u;
             }
@@ -41,6 +44,7 @@ void main() {
         }
     }
     imageStore(outIrradiance, pixel, vec4(sum, 1.0));
+    slcStoreSpecular(pixel, specular);
 #if SLC_COUNTERS
     uint index = uint(pixel.y * slcSize.x + pixel.x) * SLC_COUNTERS_PER_PIXEL;
     for (uint kind = 0u; kind < 2u; ++kind) {

@@ -9,6 +9,7 @@
 #define SLC_USES_COUNTERS
 #include "slc/slc_buffers.glsl"
 #include "slc/slc_surface.glsl"
+#include "slc/slc_specular.glsl"
 
 #ifndef SLC_COUNTERS
 #define SLC_COUNTERS 0
@@ -23,6 +24,9 @@ flat in uint vplIndex;
 flat in uint screenQuad;   // slc_proxy.vert with SLC_SCREEN_QUAD
 in vec3 viewPosition;
 layout(location = 0) out vec4 outIrradiance;
+#if SLC_GLOSSY_RECEIVERS
+layout(location = 1) out vec4 outSpecularFragment;  // blended into the second sub-image array
+#endif
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy) * slcFrame.interleave + classOffset;
@@ -48,4 +52,7 @@ void main() {
     if (e.passed) atomicAdd(counters[index + slcCounterSlot(kind, 1u)], 1u);
 #endif
     outIrradiance = vec4(e.irradiance, 0.0);
+#if SLC_GLOSSY_RECEIVERS
+    outSpecularFragment = vec4(slcSpecularOf(e, slcReceiverLobe(surface)), 0.0);
+#endif
 }

@@ -8,6 +8,11 @@ struct SlcSurface {
     bool valid;       // false for background pixels
     vec3 position;    // world space
     vec3 normal;      // world space, unit
+    // The receiver's specular lobe, read only with Settings::glossyReceivers: GGX with α = roughness²
+    // (perceptual roughness in [0, 1], clamped as the VPLs' is) and Schlick F0 (linear RGB in [0, 1];
+    // slcF0 gives glTF's from base colour, metallic and the specular factor).
+    float roughness;
+    vec3 f0;
 };
 
 // The host's G-buffer textures (FrameInputs::gbuffer, FrameInputs::depth), bound to these units.
@@ -23,6 +28,8 @@ SlcSurface slcDefaultSurface() {
     s.valid = false;
     s.position = vec3(0.0);
     s.normal = vec3(0.0, 0.0, 1.0);
+    s.roughness = 1.0;
+    s.f0 = vec3(0.0);
     return s;
 }
 

@@ -10,6 +10,7 @@
 #define SLC_USES_TILE_DEPTHS
 #include "slc/slc_buffers.glsl"
 #include "slc/slc_surface.glsl"
+#include "slc/slc_specular.glsl"
 #include "slc/slc_tiled_slots.glsl"
 
 #ifndef SLC_HALFZ_LISTS
@@ -54,7 +55,8 @@ void main() {
 #endif
     SlcClassRange range = classRanges[t.k];
     uint base = range.first;
-    vec3 sum = imageLoad(outIrradiance, pixel).rgb;
+    vec3 sum = imageLoad(outIrradiance, pixel).rgb, specular = slcLoadSpecular(pixel);
+    SlcReceiverLobe lobe = slcReceiverLobe(surface);
     uint positives = 0u, evaluated = 0u, passed = 0u;
     // The list's words in ascending order through its summaries (all of them, or those the summaries'
     // summaries mark).
@@ -80,6 +82,7 @@ void main() {
                                                      surface.position, surface.normal, slcFrame.delta, true,
                                                      SLC_PIXEL_TESTS != 0);
                     sum += e.irradiance;
+                    specular += slcSpecularOf(e, lobe);
                     positives += 1u;
                     evaluated += e.evaluated ? 1u : 0u;
                     passed += e.passed ? 1u : 0u;
@@ -88,6 +91,7 @@ void main() {
         }
     }
     imageStore(outIrradiance, pixel, vec4(sum, 1.0));
+    slcStoreSpecular(pixel, specular);
 #if SLC_COUNTERS
     uint index = uint(pixel.y * slcSize.x + pixel.x) * SLC_COUNTERS_PER_PIXEL;
     counters[index + slcCounterSlot(kind, 0u)] += positives;

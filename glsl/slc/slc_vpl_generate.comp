@@ -48,7 +48,7 @@ void main() {
     float metallic = t.metallic;
     vec3 base = t.baseColor;
     vec3 albedo = base * (1.0 - metallic);
-    vec3 f0 = mix(vec3(min(0.04 * t.specular, 1.0)), base, metallic);
+    vec3 f0 = slcF0(base, metallic, t.specular);
     bool surface = t.surface && dot(n, wi) > 0.0;
 
     SlcVpl v;

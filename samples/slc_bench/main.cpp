@@ -4,7 +4,7 @@
 //   slc_bench [--scene room|caustic|diffuse] [--size WxH] [--vpls N] [--interleave K] [--vpl-kinds K]
 //             [--delta D | --deltas D1,D2,...] [--frames N] [--methods tiled,nocull,...]
 //             [--bounds sphere,tight-sphere,ellipsoid] [--pixel-tests on|off] [--cull hierarchical|flat]
-//             [--tile-lists sub-tiles|halfz] [--reference] [--backend B]
+//             [--tile-lists sub-tiles|halfz] [--reference] [--glossy-receivers on|off] [--backend B]
 //             [Google Benchmark flags, e.g. --benchmark_format=json]
 //   slc_bench --scaling [--scenes room,caustic] [--sites 4096,16384,...] [--culls hierarchical,flat]
 //             [--size WxH] [--interleave K] [--frames N] [--results FILE.jsonl] [--backend B]
@@ -18,6 +18,8 @@
 // the root-mean-square difference to `nocull` with the same seeds and δ (0 for an exact culling method).
 // Run time against error: --deltas sweeps δ, and --reference adds rmse_vs_reference and relative_rmse, the
 // error of each δ's estimate against the exact `reference` (every VPL, no roulette; expensive: size it).
+// --glossy-receivers on also renders L_s and adds the same three errors for it (specular_rmse_vs_nocull,
+// specular_rmse_vs_reference, specular_relative_rmse).
 // A llvmpipe millisecond is not a GPU millisecond: compare the ratios within one run. After the benchmarks,
 // stderr gets the paper's table: per method and bound, positives, evaluations and true positives per
 // pixel (glossy and diffuse) and the median cull_shade time.
@@ -45,6 +47,7 @@ struct BenchOptions {
     int vpls = slc::kDefaultVplSites, interleave = slc::kDefaultInterleave, frames = 5;
     std::vector<float> deltas = {0.0f};  // 0 = the module's default
     bool reference = false;
+    bool glossyReceivers = false;
     bool pixelTests = false, flatCulling = false, halfZLists = false;
     slc::VplKinds kinds = slc::VplKinds::Glossy;
     std::vector<slc::Method> methods = {slc::Method::Tiled};
@@ -86,6 +89,7 @@ BenchOptions parse(int& argc, char** argv) {
             o.deltas.clear();
             for (const std::string& d : parseList(flag, value())) o.deltas.push_back(parsePositive(flag, d));
         } else if (flag == "--reference") o.reference = true;
+        else if (flag == "--glossy-receivers") o.glossyReceivers = parseOnOff(flag, value());
         else if (flag == "--pixel-tests") o.pixelTests = parseOnOff(flag, value());
         else if (flag == "--cull") o.flatCulling = parseEither(flag, value(), "hierarchical", "flat");
         else if (flag == "--tile-lists") o.halfZLists = parseEither(flag, value(), "sub-tiles", "halfz");
@@ -120,8 +124,13 @@ struct Harness {
     std::unique_ptr<engine::GlContext> context;
     std::unique_ptr<engine::Renderer> renderer;
     slc::Settings base;
-    std::map<float, std::vector<glm::vec4>> nocull;   // per δ
-    std::vector<glm::vec4> reference;
+    std::map<float, std::vector<glm::vec4>> nocull, nocullSpecular;   // per δ
+    std::vector<glm::vec4> reference, referenceSpecular;
+    // One frame with the settings (and L_s when they ask for glossy receivers).
+    void render(const slc::Settings& s) {
+        renderer->slc().render(renderer->slcInputs(), s, renderer->irradianceTexture(),
+                               s.glossyReceivers ? renderer->specularTexture() : 0);
+    }
     std::vector<TableRow> table;  // in registration order
 };
 
@@ -151,6 +160,13 @@ double rmse(const std::vector<glm::vec4>& a, const std::vector<glm::vec4>& b) {
     for (std::size_t i = 0; i < a.size(); ++i)
         for (int c = 0; c < 3; ++c) sum += double(a[i][c] - b[i][c]) * (a[i][c] - b[i][c]);
     return std::sqrt(sum / double(a.size() * 3));
+}
+// RMSE relative to the reference's mean value (0 for a black reference).
+double relativeRmse(const std::vector<glm::vec4>& image, const std::vector<glm::vec4>& reference) {
+    double mean = 0.0;
+    for (const glm::vec4& v : reference) mean += (v.x + v.y + v.z) / 3.0;
+    mean /= double(reference.size());
+    return mean > 0.0 ? rmse(image, reference) / mean : 0.0;
 }
 
 }  // namespace
@@ -202,17 +218,20 @@ int main(int argc, char** argv) {
         h.base.pixelTests = options.pixelTests;
         h.base.flatCulling = options.flatCulling;
         h.base.halfZLists = options.halfZLists;
+        h.base.glossyReceivers = options.glossyReceivers;
         for (float delta : options.deltas) {
             slc::Settings s = h.base;
             s.delta = delta;
-            h.renderer->slc().render(h.renderer->slcInputs(), s, h.renderer->irradianceTexture());
+            h.render(s);
             h.nocull[delta] = readTexture(h.renderer->irradianceTexture(), options.size);
+            if (s.glossyReceivers) h.nocullSpecular[delta] = readTexture(h.renderer->specularTexture(), options.size);
         }
         if (options.reference) {
             slc::Settings s = h.base;
             s.method = slc::Method::Reference;
-            h.renderer->slc().render(h.renderer->slcInputs(), s, h.renderer->irradianceTexture());
+            h.render(s);
             h.reference = readTexture(h.renderer->irradianceTexture(), options.size);
+            if (s.glossyReceivers) h.referenceSpecular = readTexture(h.renderer->specularTexture(), options.size);
         }
     } catch (const std::exception& e) {
         std::cerr << "slc_bench: error: " << e.what() << "\n";
@@ -229,6 +248,7 @@ int main(int argc, char** argv) {
     benchmark::AddCustomContext("pixel_tests", options.pixelTests ? "on" : "off");
     benchmark::AddCustomContext("cull", options.flatCulling ? "flat" : "hierarchical");
     benchmark::AddCustomContext("tile_lists", options.halfZLists ? "halfz" : "sub-tiles");
+    benchmark::AddCustomContext("glossy_receivers", options.glossyReceivers ? "on" : "off");
 
     for (float delta : options.deltas)
     for (slc::Method method : options.methods) {
@@ -246,13 +266,15 @@ int main(int argc, char** argv) {
                 s.bound = bound;
                 s.delta = delta;
                 s.counters = true;  // one untimed frame with counters, and the JIT warm-up
-                h.renderer->slc().render(h.renderer->slcInputs(), s, h.renderer->irradianceTexture());
+                h.render(s);
                 const slc::FrameStats counted = h.renderer->slc().stats();
                 h.table[row].counted = counted;
                 const std::vector<glm::vec4> image = readTexture(h.renderer->irradianceTexture(), size);
+                const std::vector<glm::vec4> specular =
+                    s.glossyReceivers ? readTexture(h.renderer->specularTexture(), size) : std::vector<glm::vec4>{};
                 s.counters = false;
                 for (auto _ : state) {
-                    h.renderer->slc().render(h.renderer->slcInputs(), s, h.renderer->irradianceTexture());
+                    h.render(s);
                     double ms = 0.0;
                     for (const slc::PassTime& p : h.renderer->slc().passTimes())
                         if (p.name == "cull_shade") ms = p.ms;
@@ -268,11 +290,15 @@ int main(int argc, char** argv) {
                 state.counters["diffuse_true_positives"] = counted.diffuse.truePositives;
                 state.counters["rmse_vs_nocull"] = rmse(image, h.nocull.at(delta));
                 if (!h.reference.empty()) {
-                    double mean = 0.0;
-                    for (const glm::vec4& v : h.reference) mean += (v.x + v.y + v.z) / 3.0;
-                    mean /= double(h.reference.size());
                     state.counters["rmse_vs_reference"] = rmse(image, h.reference);
-                    state.counters["relative_rmse"] = mean > 0.0 ? rmse(image, h.reference) / mean : 0.0;
+                    state.counters["relative_rmse"] = relativeRmse(image, h.reference);
+                }
+                if (!specular.empty()) {
+                    state.counters["specular_rmse_vs_nocull"] = rmse(specular, h.nocullSpecular.at(delta));
+                    if (!h.referenceSpecular.empty()) {
+                        state.counters["specular_rmse_vs_reference"] = rmse(specular, h.referenceSpecular);
+                        state.counters["specular_relative_rmse"] = relativeRmse(specular, h.referenceSpecular);
+                    }
                 }
             })->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(options.frames)
               ->ReportAggregatesOnly(true);

@@ -135,6 +135,10 @@ int run(const Options& o) {
             engine::writeExr(o.outGbuffer, renderer.readGbuffer());
             written.push_back("G-buffer: " + o.outGbuffer);
         }
+        if (!o.outIndirectSpecular.empty()) {
+            engine::writeExr(o.outIndirectSpecular, renderer.readSpecular());
+            written.push_back("indirect specular: " + o.outIndirectSpecular);
+        }
         if (!o.outIndirect.empty()) {
             engine::writeExr(o.outIndirect, renderer.readIndirect());
             written.push_back("indirect: " + o.outIndirect);
@@ -182,6 +186,7 @@ int run(const Options& o) {
                 {"interleave", slc::resolveDefaults(o.slc).interleave},
                 {"filter", o.slc.filter},
                 {"pixel_tests", o.slc.pixelTests},
+                {"glossy_receivers", o.slc.glossyReceivers},
                 {"tile_lists", o.slc.halfZLists ? "halfz" : "sub-tiles"},
                 {"cull", o.slc.flatCulling ? "flat" : "hierarchical"},
                 {"exposure", o.exposure},

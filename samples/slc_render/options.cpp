@@ -35,7 +35,10 @@ Scene and output
   --png FILE.png           tonemapped image
   --stats FILE.json        statistics: passes_ms, VPL counts, settings
   --gbuffer FILE.exr       G-buffer: P.X P.Y P.Z N.X N.Y N.Z albedo.R albedo.G albedo.B roughness metallic mask
-  --indirect FILE.exr      indirect radiance (rho/pi)*E alone
+                           F0.R F0.G F0.B
+  --indirect FILE.exr      indirect radiance alone: (rho/pi)*E, plus L_s with --glossy-receivers on
+  --indirect-specular FILE.exr   the receivers' indirect specular radiance L_s alone (needs
+                           --glossy-receivers on)
   --dump-vpls FILE.json    every live VPL with its range and bound
   --heatmap FILE.png       positive glossy VPLs per pixel (brightness) and false discovery rate (hue),
                            with a legend; turns on --counters
@@ -62,6 +65,8 @@ Indirect light
   --tile-lists L           sub-tiles | halfz: the list each pixel of a tile walks, its 4 x 4 sub-tile's
                            or its Modified HalfZ half's (the paper's; same image) [sub-tiles]
   --filter on|off          cross-bilateral filter of E [on]
+  --glossy-receivers on|off   receivers reflect the VPLs through their GGX lobe too (indirect specular
+                           L_s, unbiased, from the same VPLs and decisions) [off]
   --pixel-tests on|off     evaluate a listed VPL only at pixels inside its bound and tangent half-space
                            (same image, less or more work) [off]
   --counters               count positive / true positive VPLs per pixel (in the stats)
@@ -80,7 +85,7 @@ void checkDistinctOutputs(const Options& o) {
     const std::pair<const char*, const std::string*> outputs[] = {
         {"--out", &o.outExr},           {"--png", &o.outPng},         {"--stats", &o.outStats},
         {"--gbuffer", &o.outGbuffer},   {"--indirect", &o.outIndirect}, {"--dump-vpls", &o.outDumpVpls},
-        {"--heatmap", &o.outHeatmap}};
+        {"--heatmap", &o.outHeatmap},   {"--indirect-specular", &o.outIndirectSpecular}};
     std::map<std::string, const char*> seen;
     for (const auto& [flag, path] : outputs) {
         if (path->empty()) continue;
@@ -108,6 +113,7 @@ Options parseOptions(const std::vector<std::string>& args) {
         {"--stats", [&](auto&, auto& v) { o.outStats = v; }},
         {"--gbuffer", [&](auto&, auto& v) { o.outGbuffer = v; }},
         {"--indirect", [&](auto&, auto& v) { o.outIndirect = v; }},
+        {"--indirect-specular", [&](auto&, auto& v) { o.outIndirectSpecular = v; }},
         {"--dump-vpls", [&](auto&, auto& v) { o.outDumpVpls = v; }},
         {"--heatmap", [&](auto&, auto& v) { o.outHeatmap = v; }},
         {"--heatmap-of", [&](auto& f, auto& v) { o.heatmapEvaluations = parseEither(f, v, "positives", "evaluations"); }},
@@ -128,6 +134,7 @@ Options parseOptions(const std::vector<std::string>& args) {
         {"--tile", [&](auto& f, auto& v) { o.slc.tile = int(parseInteger(f, v, 1, slc::kMaxTile)); }},
         {"--filter", [&](auto& f, auto& v) { o.slc.filter = parseOnOff(f, v); }},
         {"--pixel-tests", [&](auto& f, auto& v) { o.slc.pixelTests = parseOnOff(f, v); }},
+        {"--glossy-receivers", [&](auto& f, auto& v) { o.slc.glossyReceivers = parseOnOff(f, v); }},
         {"--cull", [&](auto& f, auto& v) { o.slc.flatCulling = parseEither(f, v, "hierarchical", "flat"); }},
         {"--tile-lists", [&](auto& f, auto& v) { o.slc.halfZLists = parseEither(f, v, "sub-tiles", "halfz"); }},
         {"--conservative", [&](auto& f, auto& v) { parseName(f, v, o.slc.conservative); }},
@@ -199,6 +206,8 @@ Options parseOptions(const std::vector<std::string>& args) {
                              formatNumber(o.slc.delta) + " is below the smallest delta " + formatNumber(slc::kMinDelta) + "; give --delta");
     }
     checkDistinctOutputs(o);
+    if (!o.outIndirectSpecular.empty() && !o.slc.glossyReceivers)
+        throw UsageError("--indirect-specular writes L_s, which only --glossy-receivers on computes");
     if (!o.outHeatmap.empty()) o.slc.counters = true;
     if (std::string why = slc::validate(o.slc); !why.empty()) throw UsageError(why);
     return o;

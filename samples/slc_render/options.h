@@ -19,7 +19,7 @@ struct Options {
     std::string scene = "room";
     glm::ivec2 size{960, 540};
     engine::Backend backend = engine::Backend::Auto;
-    std::string outExr, outPng, outStats, outGbuffer, outIndirect, outDumpVpls, outHeatmap;
+    std::string outExr, outPng, outStats, outGbuffer, outIndirect, outIndirectSpecular, outDumpVpls, outHeatmap;
     bool heatmapEvaluations = false;  // --heatmap-of evaluations
     int frames = 1;
     slc::TimingClock timing = slc::TimingClock::Auto;

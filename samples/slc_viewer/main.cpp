@@ -33,9 +33,10 @@
 
 namespace {
 
-enum class View { Final, Direct, Indirect, Normal, BaseColor, Roughness, Metallic, Depth, Heatmap, Emissive, Specular, Count };
+enum class View { Final, Direct, Indirect, Normal, BaseColor, Roughness, Metallic, Depth, Heatmap, Emissive, Specular,
+                  SpecularIndirect, Count };
 const char* const kViewNames[] = {"final", "direct", "indirect", "normal", "base-colour", "roughness", "metallic",
-                                  "depth", "heatmap", "emissive", "specular"};
+                                  "depth", "heatmap", "emissive", "specular", "specular-indirect"};
 
 // The value after `value` in slc::allValues order, wrapping around (the M key's method cycle).
 template <class Enum> Enum nextValue(Enum value) {
@@ -241,6 +242,7 @@ private:
                 else if (field == "vpls") mSettings.slc.vplSites = int(value);
                 else if (field == "interleave") mSettings.slc.interleave = int(value);
                 else if (field == "filter") mSettings.slc.filter = value != 0;
+                else if (field == "glossy-receivers") mSettings.slc.glossyReceivers = value != 0;
                 else if (field == "roughness-scale") mSettings.roughnessScale = float(value);
                 else fail("unknown field " + field);
             } else if (verb == "open") {
@@ -331,6 +333,9 @@ private:
         case View::Depth: r.renderView(r.depthTexture(), 5, 0, 1.0f, mViewTexture.id()); break;
         case View::Emissive: r.renderView(r.gbufferEmissiveTexture(), 1, 0, mSettings.exposure, mViewTexture.id()); break;
         case View::Specular: r.renderView(r.gbufferEmissiveTexture(), 4, 3, 1.0f, mViewTexture.id()); break;
+        case View::SpecularIndirect:  // L_s: black unless glossy receivers are on
+            r.renderView(r.specularTexture(), 1, 0, mSettings.exposure, mViewTexture.id());
+            break;
         case View::Heatmap: {
             const glm::ivec2 size = r.size();
             const engine::HeatmapImage heatmap = engine::makeHeatmap(r.slc().pixelCounters(), size.x, size.y);
@@ -393,6 +398,7 @@ private:
         ImGui::Checkbox("flat culling", &mSettings.slc.flatCulling);
         ImGui::SameLine();
         ImGui::Checkbox("HalfZ lists", &mSettings.slc.halfZLists);
+        ImGui::Checkbox("glossy receivers (indirect specular)", &mSettings.slc.glossyReceivers);
         ImGui::SliderFloat("roughness scale", &mSettings.roughnessScale, 0.05f, 4.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
         ImGui::SliderFloat("exposure", &mSettings.exposure, 0.05f, 20.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
         if (ImGui::CollapsingHeader("light")) {

@@ -74,6 +74,7 @@ shared::SlcFrameUniforms frameUniforms(const Settings& s, const FrameInputs& in,
     u.inverseViewProj = glm::inverse(in.proj * in.view);
     u.lightPosition = glm::vec4(in.light.position, 1.0f);
     u.lightDirection = glm::vec4(in.light.direction, 0.0f);
+    u.viewPosition = glm::inverse(in.view)[3];
     u.size = in.size;
     u.siteGrid = siteGrid(s.vplSites);
     // Tiles per class sub-image: the sub-image is ceil(size / K) pixels, cut into T × T tiles.
@@ -190,10 +191,13 @@ public:
 
     TimingClock timingClock() const override { return mClock; }
 
-    void render(const FrameInputs& in, const Settings& requested, GlName outIrradiance) override {
+    void render(const FrameInputs& in, const Settings& requested, GlName outIrradiance, GlName outSpecular) override {
         if (std::string why = validate(requested); !why.empty()) throw std::invalid_argument(why);
         if (std::string why = validate(in); !why.empty()) throw std::invalid_argument(why);
-        if (std::string why = checkTextures(in, outIrradiance, mStandardRsm); !why.empty())
+        if (requested.glossyReceivers && outSpecular == 0)
+            throw std::invalid_argument("Settings::glossyReceivers is on and outSpecular is 0: L_s needs an RGBA32F output");
+        if (!requested.glossyReceivers) outSpecular = 0;
+        if (std::string why = checkTextures(in, outIrradiance, outSpecular, mStandardRsm); !why.empty())
             throw std::invalid_argument(why);
         const Settings s = resolveDefaults(requested);
         Technique& technique = techniqueFor(s.method);
@@ -232,7 +236,7 @@ public:
         if (s.counters) mVpls.clearCounters();
         {
             gl::PassTimer::Scope pass(mTimer, "cull_shade");
-            technique.shade(frame, FrameOutputs{outIrradiance});
+            technique.shade(frame, FrameOutputs{outIrradiance, outSpecular});
         }
         if (!key.glossy) {
             mStats.skippedPasses.push_back("glossy_vpl_generation");
@@ -244,6 +248,7 @@ public:
         if (s.filter) {
             gl::PassTimer::Scope pass(mTimer, "filter");
             mFilter.run(frame, outIrradiance);
+            if (outSpecular != 0) mFilter.run(frame, outSpecular);
         } else {
             mStats.skippedPasses.push_back("filter");
         }

@@ -45,27 +45,38 @@ bool isMipmapFilter(GLint filter) {
            filter == GL_NEAREST_MIPMAP_LINEAR || filter == GL_LINEAR_MIPMAP_LINEAR;
 }
 
-}  // namespace
+std::string notTexture(GLuint name, const std::string& field) {
+    if (glIsTexture(name)) return {};
+    return field + " (GL name " + std::to_string(name) + ") is not a texture";
+}
 
-std::string checkTextures(const FrameInputs& in, GlName out, bool standardRsm) {
-    const std::string frameSize = sizeText(in.size.x, in.size.y);
-    auto notTexture = [](GLuint name, const std::string& field) -> std::string {
-        if (glIsTexture(name)) return {};
-        return field + " (GL name " + std::to_string(name) + ") is not a texture";
-    };
-    if (std::string why = notTexture(out, "outIrradiance"); !why.empty()) return why;
+// An output the module writes through an image unit: RGBA32F, complete, at least the frame's size.
+std::string checkOutput(const FrameInputs& in, GlName out, const std::string& field, const char* what) {
+    if (std::string why = notTexture(out, field); !why.empty()) return why;
     const Level o = levelOf(out, 0);
-    if (o.format != GL_RGBA32F) return "outIrradiance is " + describe(o.format) + "; E is written as RGBA32F";
+    if (o.format != GL_RGBA32F) return field + " is " + describe(o.format) + "; " + what + " is written as RGBA32F";
     if (o.width < in.size.x || o.height < in.size.y)
-        return "outIrradiance is " + sizeText(o.width, o.height) + ", smaller than FrameInputs::size " + frameSize;
+        return field + " is " + sizeText(o.width, o.height) + ", smaller than FrameInputs::size " + sizeText(in.size.x, in.size.y);
     GLint immutable = 0, minFilter = 0, baseLevel = 0, maxLevel = 0;
     glGetTextureParameteriv(out, GL_TEXTURE_IMMUTABLE_FORMAT, &immutable);
     glGetTextureParameteriv(out, GL_TEXTURE_MIN_FILTER, &minFilter);
     glGetTextureParameteriv(out, GL_TEXTURE_BASE_LEVEL, &baseLevel);
     glGetTextureParameteriv(out, GL_TEXTURE_MAX_LEVEL, &maxLevel);
     if (!immutable && isMipmapFilter(minFilter) && maxLevel > baseLevel && levelOf(out, baseLevel + 1).width == 0)
-        return "outIrradiance is incomplete: its min filter uses mipmaps but it has one level (set "
-               "GL_TEXTURE_MIN_FILTER to GL_NEAREST or GL_LINEAR, or allocate it with glTextureStorage2D)";
+        return field + " is incomplete: its min filter uses mipmaps but it has one level (set "
+                       "GL_TEXTURE_MIN_FILTER to GL_NEAREST or GL_LINEAR, or allocate it with glTextureStorage2D)";
+    return {};
+}
+
+}  // namespace
+
+std::string checkTextures(const FrameInputs& in, GlName out, GlName outSpecular, bool standardRsm) {
+    const std::string frameSize = sizeText(in.size.x, in.size.y);
+    if (std::string why = checkOutput(in, out, "outIrradiance", "E"); !why.empty()) return why;
+    if (outSpecular != 0) {
+        if (std::string why = checkOutput(in, outSpecular, "outSpecular", "L_s"); !why.empty()) return why;
+        if (outSpecular == out) return "outSpecular is outIrradiance (GL name " + std::to_string(out) + "); L_s needs a texture of its own";
+    }
     for (int i = 0; i < 5; ++i) {
         const GLuint name = i < 4 ? in.gbuffer[i] : in.depth;
         if (name == 0) continue;

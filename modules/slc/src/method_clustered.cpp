@@ -39,10 +39,11 @@ ProgramDesc listProgram(ListStep step) {
     static const char* const names[] = {"cluster count", "cluster scan", "cluster fill"};
     return ProgramDesc::computeStage("slc/slc_cluster_lists.comp", names[step]).define("SLC_CLUSTER_STEP", step);
 }
-ProgramDesc shadeProgram(bool counters, bool pixelTests) {
+ProgramDesc shadeProgram(bool counters, bool pixelTests, bool glossyReceivers) {
     return ProgramDesc::computeStage("slc/slc_cluster_shade.comp", "cluster shade")
         .define("SLC_COUNTERS", counters)
-        .define("SLC_PIXEL_TESTS", pixelTests);
+        .define("SLC_PIXEL_TESTS", pixelTests)
+        .define("SLC_GLOSSY_RECEIVERS", glossyReceivers);
 }
 
 struct AssignShader {
@@ -81,8 +82,10 @@ public:
         std::vector<ProgramDesc> out = {assignProgram(false, false), assignProgram(true, false),
                                         assignProgram(true, true)};
         for (ListStep step : {kCount, kScan, kFill}) out.push_back(listProgram(step));
-        for (bool counters : {false, true}) out.push_back(shadeProgram(counters, false));
-        out.push_back(shadeProgram(true, true));
+        for (bool glossyReceivers : {false, true}) {
+            for (bool counters : {false, true}) out.push_back(shadeProgram(counters, false, glossyReceivers));
+            out.push_back(shadeProgram(true, true, glossyReceivers));
+        }
         return out;
     }
 
@@ -137,11 +140,12 @@ public:
                     mChunkStart = start;
                 }
                 gl::PassTimer::Scope pass(frame.timer, "cull_shade.shade");
-                const ClusterShadeShader& shader = mShade.get(frame.programs, shadeProgram(s.counters, s.pixelTests));
+                const ClusterShadeShader& shader = mShade.get(frame.programs, shadeProgram(s.counters, s.pixelTests, out.specular != 0));
                 glUseProgram(shader.id);
                 frame.bindSurface();
                 bindListBuffers();
                 glBindImageTexture(shared::SLC_IMAGE_OUTPUT, out.irradiance, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
+                out.bindSpecular();
                 shader.chunkStart.set(start);
                 shader.kind.set(kind);
                 shader.accumulate.set(accumulate);
@@ -153,6 +157,7 @@ public:
         if (!accumulate) {  // no kind shaded: E = 0
             const float zero[4] = {0, 0, 0, 0};
             glClearTexImage(out.irradiance, 0, GL_RGBA, GL_FLOAT, zero);
+            if (out.specular != 0) glClearTexImage(out.specular, 0, GL_RGBA, GL_FLOAT, zero);
         }
     }
 

@@ -10,11 +10,12 @@ namespace slc::detail {
 
 namespace {
 
-ProgramDesc directProgram(bool roulette, bool counters, bool pixelTests) {
+ProgramDesc directProgram(bool roulette, bool counters, bool pixelTests, bool glossyReceivers) {
     return ProgramDesc::computeStage("slc/slc_shade_direct.comp", roulette ? "nocull" : "reference")
         .define("SLC_ROULETTE", roulette)
         .define("SLC_COUNTERS", counters)
-        .define("SLC_PIXEL_TESTS", pixelTests);
+        .define("SLC_PIXEL_TESTS", pixelTests)
+        .define("SLC_GLOSSY_RECEIVERS", glossyReceivers);
 }
 
 class DirectTechnique final : public Technique {
@@ -22,16 +23,21 @@ public:
     explicit DirectTechnique(bool roulette) : mRoulette(roulette) {}
 
     std::vector<ProgramDesc> programs() const override {
-        std::vector<ProgramDesc> out = {directProgram(mRoulette, false, false), directProgram(mRoulette, true, false)};
-        if (mRoulette) out.push_back(directProgram(true, true, true));  // reference never runs the pixel tests
+        std::vector<ProgramDesc> out;
+        for (bool glossyReceivers : {false, true}) {
+            out.push_back(directProgram(mRoulette, false, false, glossyReceivers));
+            out.push_back(directProgram(mRoulette, true, false, glossyReceivers));
+            if (mRoulette) out.push_back(directProgram(true, true, true, glossyReceivers));  // reference never runs the pixel tests
+        }
         return out;
     }
 
     void shade(FrameContext& frame, const FrameOutputs& out) override {
         frame.vpls.bind();
         glBindImageTexture(shared::SLC_IMAGE_OUTPUT, out.irradiance, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+        out.bindSpecular();
         const bool pixelTests = mRoulette && frame.settings.pixelTests;
-        glUseProgram(frame.programs.get(directProgram(mRoulette, frame.settings.counters, pixelTests)).id());
+        glUseProgram(frame.programs.get(directProgram(mRoulette, frame.settings.counters, pixelTests, out.specular != 0)).id());
         frame.bindSurface();
         frame.dispatchOverPixels();
         glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |

@@ -5,8 +5,9 @@
 //   per class k, per kind: proxies (instanced, slc_proxy.vert + slc_splat.frag) ─► subImages[k] (RGBA32F, blend +)
 //   subImages ─► slc_merge.comp ─► E
 //
-// Buffers of its own: the sub-image array, ceil(W/K) × ceil(H/K) × K² RGBA32F (one frame's worth of E),
-// and an attachment-less framebuffer whose layer attachment changes per class.
+// Buffers of its own: the sub-image array, ceil(W/K) × ceil(H/K) × K² RGBA32F (one frame's worth of E; a
+// second one for L_s with glossy receivers), and an attachment-less framebuffer whose layer attachments
+// change per class.
 #include "technique.h"
 
 #include "proxy_mesh.h"
@@ -16,14 +17,17 @@ namespace slc::detail {
 
 namespace {
 
-ProgramDesc splatProgram(bool counters, bool pixelTests) {
+ProgramDesc splatProgram(bool counters, bool pixelTests, bool glossyReceivers) {
     return ProgramDesc::rasterStages("slc/slc_proxy.vert", "slc/slc_splat.frag", "splat")
         .define("SLC_COUNTERS", counters)
         .define("SLC_PIXEL_TESTS", pixelTests)
-        .define("SLC_SCREEN_QUAD", 1);
+        .define("SLC_SCREEN_QUAD", 1)
+        .define("SLC_GLOSSY_RECEIVERS", glossyReceivers);
 }
-ProgramDesc mergeProgram(bool counters) {
-    return ProgramDesc::computeStage("slc/slc_merge.comp", "merge sub-images").define("SLC_COUNTERS", counters);
+ProgramDesc mergeProgram(bool counters, bool glossyReceivers) {
+    return ProgramDesc::computeStage("slc/slc_merge.comp", "merge sub-images")
+        .define("SLC_COUNTERS", counters)
+        .define("SLC_GLOSSY_RECEIVERS", glossyReceivers);
 }
 
 struct SplatShader {
@@ -38,8 +42,13 @@ struct SplatShader {
 class SplatTechnique final : public Technique {
 public:
     std::vector<ProgramDesc> programs() const override {
-        return {splatProgram(false, false), splatProgram(true, false), splatProgram(true, true), mergeProgram(false),
-                mergeProgram(true)};
+        std::vector<ProgramDesc> out;
+        for (bool glossyReceivers : {false, true})
+            for (const ProgramDesc& desc : {splatProgram(false, false, glossyReceivers), splatProgram(true, false, glossyReceivers),
+                                            splatProgram(true, true, glossyReceivers), mergeProgram(false, glossyReceivers),
+                                            mergeProgram(true, glossyReceivers)})
+                out.push_back(desc);
+        return out;
     }
 
     void shade(FrameContext& frame, const FrameOutputs& out) override {
@@ -49,14 +58,18 @@ public:
         const glm::ivec2 sub((size.x + k - 1) / k, (size.y + k - 1) / k);
         if (mSubImages.width() != sub.x || mSubImages.height() != sub.y || mLayers != classes) {
             mSubImages = gl::Texture(frame.name("splat sub-images"), GL_RGBA32F, sub.x, sub.y, classes);
+            mSpecularSubImages = gl::Texture();
             mLayers = classes;
             mFbo = gl::Framebuffer(frame.name("splat target"));
         }
+        const bool specular = out.specular != 0;
+        if (specular && mSpecularSubImages.id() == 0)
+            mSpecularSubImages = gl::Texture(frame.name("splat specular sub-images"), GL_RGBA32F, sub.x, sub.y, classes);
         const std::vector<ClassSlots>& ranges = frame.vpls.slots();
         {
             gl::PassTimer::Scope pass(frame.timer, "cull_shade.splat");
             frame.vpls.bind();
-            const SplatShader& shader = mSplat.get(frame.programs, splatProgram(s.counters, s.pixelTests));
+            const SplatShader& shader = mSplat.get(frame.programs, splatProgram(s.counters, s.pixelTests, specular));
             glUseProgram(shader.id);
             frame.bindSurface();
             shader.proxy.bound.set(boundMode(s.bound));
@@ -72,7 +85,15 @@ public:
             const float zero[4] = {0, 0, 0, 0};
             for (int c = 0; c < classes; ++c) {
                 glNamedFramebufferTextureLayer(mFbo.id(), GL_COLOR_ATTACHMENT0, mSubImages.id(), 0, c);
-                glNamedFramebufferDrawBuffer(mFbo.id(), GL_COLOR_ATTACHMENT0);
+                if (specular) {
+                    // L_s blends into attachment 1 in the same primitive order: nocull's sums again.
+                    glNamedFramebufferTextureLayer(mFbo.id(), GL_COLOR_ATTACHMENT1, mSpecularSubImages.id(), 0, c);
+                    const GLenum both[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+                    glNamedFramebufferDrawBuffers(mFbo.id(), 2, both);
+                    glClearNamedFramebufferfv(mFbo.id(), GL_COLOR, 1, zero);
+                } else {
+                    glNamedFramebufferDrawBuffer(mFbo.id(), GL_COLOR_ATTACHMENT0);
+                }
                 glClearNamedFramebufferfv(mFbo.id(), GL_COLOR, 0, zero);
                 shader.proxy.classProj.set(classProjection(frame.inputs.proj, size, k, c % k, c / k, sub, 1));
                 shader.classOffset.set({c % k, c / k});
@@ -90,17 +111,21 @@ public:
             glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
         }
         gl::PassTimer::Scope pass(frame.timer, "cull_shade.merge");
-        glUseProgram(frame.programs.get(mergeProgram(s.counters)).id());
+        glUseProgram(frame.programs.get(mergeProgram(s.counters, specular)).id());
         frame.bindSurface();
         glBindTextureUnit(shared::SLC_UNIT_PASS_INPUT, mSubImages.id());
         glBindImageTexture(shared::SLC_IMAGE_OUTPUT, out.irradiance, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+        if (specular) {
+            glBindTextureUnit(shared::SLC_UNIT_SPECULAR_INPUT, mSpecularSubImages.id());
+            out.bindSpecular();
+        }
         frame.dispatchOverPixels();
         glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
     }
 
 private:
     ShaderCache<SplatShader> mSplat;
-    gl::Texture mSubImages;
+    gl::Texture mSubImages, mSpecularSubImages;  // the second only with glossy receivers
     int mLayers = 0;
     gl::Framebuffer mFbo;
 };

@@ -68,14 +68,15 @@ ProgramDesc refineProgram(bool halfZ, bool supers) {
         .define("SLC_HALFZ_LISTS", halfZ)
         .define("SLC_TILE_SUPERS", supers);
 }
-ProgramDesc shadeProgram(bool halfZ, bool counters, bool pixelTests, std::uint32_t kind, bool supers) {
+ProgramDesc shadeProgram(bool halfZ, bool counters, bool pixelTests, std::uint32_t kind, bool supers, bool glossyReceivers) {
     return ProgramDesc::computeStage("slc/slc_tiled_shade.comp",
                                      kind == shared::SLC_KIND_GLOSSY ? "tiled shade glossy" : "tiled shade diffuse")
         .define("SLC_SHADE_KIND", int(kind))
         .define("SLC_HALFZ_LISTS", halfZ)
         .define("SLC_COUNTERS", counters)
         .define("SLC_PIXEL_TESTS", pixelTests)
-        .define("SLC_TILE_SUPERS", supers);
+        .define("SLC_TILE_SUPERS", supers)
+        .define("SLC_GLOSSY_RECEIVERS", glossyReceivers);
 }
 
 // The bounds, coarse and cull passes' per-dispatch uniforms.
@@ -115,11 +116,13 @@ public:
             for (bool halfZ : {false, true}) out.push_back(refineProgram(halfZ, supers));
             for (Bound bound : allValues<Bound>())
                 for (bool halfZ : {false, true}) out.push_back(cullProgram(bound, halfZ, supers));
-            for (std::uint32_t kind : {shared::SLC_KIND_DIFFUSE, shared::SLC_KIND_GLOSSY}) {
-                for (bool halfZ : {false, true})
-                    for (bool counters : {false, true}) out.push_back(shadeProgram(halfZ, counters, false, kind, supers));
-                out.push_back(shadeProgram(false, true, true, kind, supers));
-            }
+            for (std::uint32_t kind : {shared::SLC_KIND_DIFFUSE, shared::SLC_KIND_GLOSSY})
+                for (bool glossyReceivers : {false, true}) {
+                    for (bool halfZ : {false, true})
+                        for (bool counters : {false, true})
+                            out.push_back(shadeProgram(halfZ, counters, false, kind, supers, glossyReceivers));
+                    out.push_back(shadeProgram(false, true, true, kind, supers, glossyReceivers));
+                }
         }
         for (Bound bound : allValues<Bound>()) out.push_back(boundsProgram(bound));
         return out;
@@ -172,6 +175,8 @@ public:
         glBindImageTexture(shared::SLC_IMAGE_OUTPUT, out.irradiance, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
         const float clear[4] = {0.0f, 0.0f, 0.0f, 1.0f};
         glClearTexImage(out.irradiance, 0, GL_RGBA, GL_FLOAT, clear);
+        if (out.specular != 0) glClearTexImage(out.specular, 0, GL_RGBA, GL_FLOAT, clear);
+        out.bindSpecular();
         {
             gl::PassTimer::Scope pass(frame.timer, "cull_shade.depth");
             // Every slot the passes read is stored whole by its own invocation: no clear.
@@ -192,7 +197,7 @@ public:
 
         for (std::uint32_t kind = 0; kind < 2; ++kind) {
             if (!frame.shadesKind(kind)) continue;
-            const ListShader& shade = mShade.get(frame.programs, shadeProgram(s.halfZLists, s.counters, s.pixelTests, kind, supers));
+            const ListShader& shade = mShade.get(frame.programs, shadeProgram(s.halfZLists, s.counters, s.pixelTests, kind, supers, out.specular != 0));
             for (std::uint32_t first = 0; first < maskWords; first += windowWords) {
                 const std::uint32_t words = std::min(windowWords, maskWords - first);
                 {

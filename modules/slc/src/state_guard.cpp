@@ -7,7 +7,8 @@
 namespace slc::detail {
 
 namespace {
-constexpr GLuint kUnits = GLuint(shared::SLC_UNIT_PASS_INPUT) + 1;       // units 0 .. SLC_UNIT_PASS_INPUT
+constexpr GLuint kUnits = GLuint(shared::SLC_UNITS);
+constexpr GLuint kImages = GLuint(shared::SLC_IMAGES);
 constexpr GLuint kStorage = GLuint(shared::SLC_STORAGE_BINDINGS);
 
 GLboolean enabled(GLenum cap) { return glIsEnabled(cap); }
@@ -53,13 +54,15 @@ StateGuard::StateGuard(GLenum conservativeEnable) : mConservative(conservativeEn
         glGetIntegerv(GL_SAMPLER_BINDING, &mSamplers[unit]);
         glBindSampler(unit, 0);  // the module's textures sample with their own (single-level) parameters
     }
-    const GLuint image = GLuint(shared::SLC_IMAGE_OUTPUT);
-    glGetIntegeri_v(GL_IMAGE_BINDING_NAME, image, &mImage.name);
-    glGetIntegeri_v(GL_IMAGE_BINDING_LEVEL, image, &mImage.level);
-    glGetIntegeri_v(GL_IMAGE_BINDING_LAYERED, image, &mImage.layered);
-    glGetIntegeri_v(GL_IMAGE_BINDING_LAYER, image, &mImage.layer);
-    glGetIntegeri_v(GL_IMAGE_BINDING_ACCESS, image, &mImage.access);
-    glGetIntegeri_v(GL_IMAGE_BINDING_FORMAT, image, &mImage.format);
+    for (GLuint image = 0; image < kImages; ++image) {
+        ImageUnit& u = mImages[image];
+        glGetIntegeri_v(GL_IMAGE_BINDING_NAME, image, &u.name);
+        glGetIntegeri_v(GL_IMAGE_BINDING_LEVEL, image, &u.level);
+        glGetIntegeri_v(GL_IMAGE_BINDING_LAYERED, image, &u.layered);
+        glGetIntegeri_v(GL_IMAGE_BINDING_LAYER, image, &u.layer);
+        glGetIntegeri_v(GL_IMAGE_BINDING_ACCESS, image, &u.access);
+        glGetIntegeri_v(GL_IMAGE_BINDING_FORMAT, image, &u.format);
+    }
     auto indexed = [](GLenum binding, GLenum start, GLenum size, GLuint index) {
         IndexedBuffer b;
         GLint name = 0;
@@ -108,8 +111,11 @@ StateGuard::~StateGuard() {
         glBindSampler(unit, GLuint(mSamplers[unit]));
     }
     glActiveTexture(GLenum(mActiveTexture));
-    glBindImageTexture(GLuint(shared::SLC_IMAGE_OUTPUT), GLuint(mImage.name), mImage.level, GLboolean(mImage.layered),
-                       mImage.layer, GLenum(mImage.access), GLenum(mImage.format ? mImage.format : GL_R8));
+    for (GLuint image = 0; image < kImages; ++image) {
+        const ImageUnit& u = mImages[image];
+        glBindImageTexture(image, GLuint(u.name), u.level, GLboolean(u.layered), u.layer, GLenum(u.access),
+                           GLenum(u.format ? u.format : GL_R8));
+    }
     auto restore = [](GLenum target, GLuint index, const IndexedBuffer& b) {
         // A range of size 0 was bound whole (glBindBufferBase), or nothing was bound.
         if (b.name != 0 && b.size > 0) glBindBufferRange(target, index, b.name, GLintptr(b.offset), GLsizeiptr(b.size));

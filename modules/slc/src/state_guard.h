@@ -6,8 +6,8 @@
 // array buffer; depth test, blend, face culling, scissor test, stencil test, rasterizer discard, depth
 // clamp, the conservative-raster enable (where the driver has one); cull face, front face, polygon mode,
 // blend equations and functions, colour mask; the generic shader-storage and uniform buffer bindings;
-// the active texture unit and, on units 0 .. SLC_UNIT_PASS_INPUT, the 2D and 2D-array texture bindings and
-// the sampler objects; image unit SLC_IMAGE_OUTPUT; shader-storage bindings 0 .. SLC_STORAGE_BINDINGS − 1 (those the driver has)
+// the active texture unit and, on units 0 .. SLC_UNITS − 1, the 2D and 2D-array texture bindings and
+// the sampler objects; image units SLC_IMAGE_OUTPUT and SLC_IMAGE_SPECULAR; shader-storage bindings 0 .. SLC_STORAGE_BINDINGS − 1 (those the driver has)
 // and uniform-buffer binding SLC_BINDING_FRAME (name, offset and size each).
 //
 // While the guard lives the module also binds sampler 0 on every unit it reads, so a host sampler with a
@@ -15,6 +15,7 @@
 #pragma once
 
 #include <glkit/gl.h>
+#include <slc/shared.h>
 
 #include <vector>
 
@@ -43,7 +44,7 @@ private:
               mConservativeEnabled = GL_FALSE, mColorMask[4] = {};
     GLint mCullFaceMode = 0, mFrontFace = 0, mPolygonMode[2] = {}, mBlendEquation[2] = {}, mBlendFunc[4] = {};
     std::vector<GLint> mTextures2d, mTexturesArray, mSamplers;
-    ImageUnit mImage;
+    ImageUnit mImages[shared::SLC_IMAGES];
     std::vector<IndexedBuffer> mStorage;
     IndexedBuffer mUniform;
 };

@@ -106,6 +106,13 @@ struct FrameContext {
 // technique that does not write them does not change.
 struct FrameOutputs {
     GlName irradiance = 0;  // RGBA32F, inputs.size: E, written (not accumulated) by every technique
+    GlName specular = 0;    // RGBA32F, inputs.size: L_s with Settings::glossyReceivers (else 0), written
+                            // beside E by programs built with SLC_GLOSSY_RECEIVERS (slc_specular.glsl)
+    // Binds L_s at SLC_IMAGE_SPECULAR when there is one.
+    void bindSpecular() const {
+        if (specular != 0)
+            glBindImageTexture(shared::SLC_IMAGE_SPECULAR, specular, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
+    }
 };
 
 class Technique {

@@ -55,7 +55,7 @@ std::vector<GLint64> snapshot() {
     out.insert(out.end(), mask, mask + 4);
     GLint active = 0;
     glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
-    for (GLuint unit = 0; unit <= GLuint(slc::shared::SLC_UNIT_PASS_INPUT); ++unit) {
+    for (GLuint unit = 0; unit < GLuint(slc::shared::SLC_UNITS); ++unit) {
         glActiveTexture(GL_TEXTURE0 + unit);
         ints(GL_TEXTURE_BINDING_2D, 1);
         ints(GL_TEXTURE_BINDING_2D_ARRAY, 1);
@@ -63,11 +63,12 @@ std::vector<GLint64> snapshot() {
     }
     glActiveTexture(GLenum(active));
     for (GLenum name : {GL_IMAGE_BINDING_NAME, GL_IMAGE_BINDING_LEVEL, GL_IMAGE_BINDING_LAYERED, GL_IMAGE_BINDING_ACCESS,
-                        GL_IMAGE_BINDING_FORMAT}) {
-        GLint v = 0;
-        glGetIntegeri_v(name, GLuint(slc::shared::SLC_IMAGE_OUTPUT), &v);
-        out.push_back(v);
-    }
+                        GL_IMAGE_BINDING_FORMAT})
+        for (GLuint image = 0; image < GLuint(slc::shared::SLC_IMAGES); ++image) {
+            GLint v = 0;
+            glGetIntegeri_v(name, image, &v);
+            out.push_back(v);
+        }
     auto indexed = [&](GLenum binding, GLenum start, GLenum size, GLuint index) {
         GLint name = 0;
         GLint64 offset = 0, bytes = 0;
@@ -131,14 +132,15 @@ TEST_F(HostStateGLTest, EveryMethodGivesTheHostItsStateBack) {
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_DST_ALPHA);
     glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE);
-    for (GLuint unit = 0; unit <= GLuint(slc::shared::SLC_UNIT_PASS_INPUT); ++unit) {
+    for (GLuint unit = 0; unit < GLuint(slc::shared::SLC_UNITS); ++unit) {
         glActiveTexture(GL_TEXTURE0 + unit);
         glBindTexture(GL_TEXTURE_2D, hostTexture.id());
         glBindTexture(GL_TEXTURE_2D_ARRAY, hostArray.id());
         glBindSampler(unit, sampler);
     }
     glActiveTexture(GL_TEXTURE3);
-    glBindImageTexture(GLuint(slc::shared::SLC_IMAGE_OUTPUT), hostColor.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA8);
+    for (GLuint image = 0; image < GLuint(slc::shared::SLC_IMAGES); ++image)
+        glBindImageTexture(image, hostColor.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA8);
     ASSERT_GT(storageBindings(), GLuint(slc::shared::SLC_STORAGE_BINDINGS) - 1);
     slc::gl::Buffer hostStorage("host storage", 256 * std::size_t(storageBindings()));
     for (GLuint i = 0; i < storageBindings(); ++i)
@@ -148,13 +150,19 @@ TEST_F(HostStateGLTest, EveryMethodGivesTheHostItsStateBack) {
     glBindBuffer(GL_UNIFORM_BUFFER, hostIndices.id());
 
     const std::vector<GLint64> before = snapshot();
-    // Also with the VPL buffers in windows of 4 records (4 windows), which bind SLC_VPL_WINDOW_BINDING too.
-    for (std::uint32_t windowSites : {0u, 4u})
+    // Also with the VPL buffers in windows of 4 records (4 windows), which bind SLC_VPL_WINDOW_BINDING too,
+    // and with glossy receivers, which bind SLC_IMAGE_SPECULAR (and splat SLC_UNIT_SPECULAR_INPUT).
+    slc::gl::Texture specular("test specular", GL_RGBA32F, 24, 24);
+    for (int variant = 0; variant < 3; ++variant)
         for (slc::Method method : slc::allValues<slc::Method>()) {
-            const std::string what = std::string(slc::toString(method)) + (windowSites ? " with VPL windows" : "");
+            const std::uint32_t windowSites = variant == 1 ? 4u : 0u;
+            const bool glossyReceivers = variant == 2;
+            const std::string what = std::string(slc::toString(method)) + (windowSites ? " with VPL windows" : "") +
+                                     (glossyReceivers ? " with glossy receivers" : "");
             slc::debug::setVplWindowSites(*mSlc, windowSites);
             s.method = method;
-            mSlc->render(inputs({0.1f, 0.2f, 1.0f}), s, mOut.id());
+            s.glossyReceivers = glossyReceivers;
+            mSlc->render(inputs({0.1f, 0.2f, 1.0f}), s, mOut.id(), specular.id());
             const std::vector<GLint64> after = snapshot();
             ASSERT_EQ(after.size(), before.size());
             for (std::size_t i = 0; i < before.size(); ++i) EXPECT_EQ(after[i], before[i]) << what << ": state entry " << i << " changed";

@@ -308,6 +308,24 @@ TEST_F(SlcGLTest, TexturesThatDoNotFitAreErrorsNamingTheField) {
     in = inputs({0, 0, 1});
     in.rsmSize = {4, 4};
     EXPECT_NE(why(in, mOut.id()).find("not FrameInputs::rsmSize 4x4"), std::string::npos);
+    // Glossy receivers' L_s output: required, checked as E's is, and a texture of its own.
+    s.glossyReceivers = true;
+    auto whySpecular = [&](GLuint specular) -> std::string {
+        try {
+            mSlc->render(inputs({0, 0, 1}), s, mOut.id(), specular);
+        } catch (const std::invalid_argument& e) {
+            return e.what();
+        }
+        return "";
+    };
+    slc::gl::Texture specular("specular output", GL_RGBA32F, 8, 8);
+    EXPECT_EQ(whySpecular(specular.id()), "");
+    EXPECT_NE(whySpecular(0).find("outSpecular is 0"), std::string::npos);
+    EXPECT_NE(whySpecular(half.id()).find("outSpecular is RGBA16F"), std::string::npos);
+    EXPECT_NE(whySpecular(small.id()).find("outSpecular is 4x8, smaller than FrameInputs::size"), std::string::npos);
+    EXPECT_NE(whySpecular(mOut.id()).find("L_s needs a texture of its own"), std::string::npos);
+    s.glossyReceivers = false;
+    EXPECT_EQ(whySpecular(987654u), "") << "without glossy receivers outSpecular is ignored";
 }
 
 // A mistake in the host's decode function surfaced only at the first render(), without naming it.

@@ -24,9 +24,9 @@ static_assert(SLC_PIXEL_GROUP == 8, "slcZOrderInGroup interleaves 3 bits per axi
 static_assert(sizeof(SlcClassRange) == 16, "SlcClassRange must match its std430 layout");
 // SlcFrameUniforms is a std140 block: every member at its std140 offset, the size a multiple of 16.
 static_assert(offsetof(SlcFrameUniforms, lightPosition) == 192, "std140: vec4 after three mat4");
-static_assert(offsetof(SlcFrameUniforms, size) == 224, "std140: ivec2 on an 8-byte boundary");
-static_assert(offsetof(SlcFrameUniforms, clusterHalfCell) == 248, "std140: vec2 on an 8-byte boundary");
-static_assert(offsetof(SlcFrameUniforms, interleave) == 256, "std140: scalars follow the vec2 pairs");
-static_assert(offsetof(SlcFrameUniforms, shadeGlossy) == 320, "std140: scalars are packed");
-static_assert(sizeof(SlcFrameUniforms) == 352, "std140 rounds the block up to 16 bytes");
+static_assert(offsetof(SlcFrameUniforms, size) == 240, "std140: ivec2 on an 8-byte boundary");
+static_assert(offsetof(SlcFrameUniforms, clusterHalfCell) == 264, "std140: vec2 on an 8-byte boundary");
+static_assert(offsetof(SlcFrameUniforms, interleave) == 272, "std140: scalars follow the vec2 pairs");
+static_assert(offsetof(SlcFrameUniforms, shadeGlossy) == 336, "std140: scalars are packed");
+static_assert(sizeof(SlcFrameUniforms) == 368, "std140 rounds the block up to 16 bytes");
 }  // namespace slc::shared

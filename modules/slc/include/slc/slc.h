@@ -194,6 +194,11 @@ struct Settings {
     // coarse tiles of 4 × 4 tiles and then only the coarse tile's survivors per tile (same image, less
     // culling work). For comparison.
     bool flatCulling = false;
+    // Glossy receivers (the paper's future work): besides E, the indirect radiance L_s that each receiver's
+    // GGX lobe (SlcSurface::roughness and f0, from the host's decode) reflects towards the camera, from the
+    // same VPLs, the same roulette decisions and the same 1/p weights (unbiased; every method gives nocull's
+    // L_s bit for bit), into render()'s outSpecular. Off by default: E and the cost are then unchanged.
+    bool glossyReceivers = false;
 };
 
 // The settings a frame runs with: every zero replaced by its default (delta → kDefaultDelta, vplSites →
@@ -254,7 +259,13 @@ public:
     // that is not RGBA32F, is incomplete or is smaller than inputs.size, a G-buffer texture smaller than
     // inputs.size, RSM textures not of the layout below or not of rsmSize. When it returns, E is visible to
     // every later GL command (the memory barrier is the module's): no barrier is needed before using it.
-    virtual void render(const FrameInputs& inputs, const Settings& settings, GlName outIrradiance) = 0;
+    // With Settings::glossyReceivers, also L_s into `outSpecular` (RGBA32F, complete, at least inputs.size,
+    // not outIrradiance; checked as outIrradiance is), filtered as E is when Settings::filter is on; the
+    // engine composites (ρ/π)·E + L_s. Without it outSpecular is ignored (0 is fine).
+    virtual void render(const FrameInputs& inputs, const Settings& settings, GlName outIrradiance, GlName outSpecular) = 0;
+    void render(const FrameInputs& inputs, const Settings& settings, GlName outIrradiance) {
+        render(inputs, settings, outIrradiance, 0);
+    }
     // Statistics of the last frame (reads back counts and waits for its pass times; not for the hot path).
     virtual FrameStats stats() = 0;
     // Pass times without a wait or a read-back: with TimingClock::Finish those of the last frame; with
