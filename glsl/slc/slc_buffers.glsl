@@ -17,7 +17,8 @@
 #if !defined(SLC_ONLY_DIFFUSE_VPLS)
 #define SLC_DECLARES_GLOSSY_VPLS
 #endif
-// Each kind's VPLs in a buffer of its own, so that a storage block holds 2^21 sites of one kind.
+// Each kind's VPLs in a buffer of its own (a storage block holds 2^21 sites of one kind on llvmpipe; beyond,
+// the windows below).
 #if defined(SLC_USES_VPLS) && defined(SLC_DECLARES_DIFFUSE_VPLS)
 layout(std430, binding = SLC_BINDING_DIFFUSE_VPLS) buffer SlcDiffuseVplBlock { SlcPackedVpl diffuseVpls[]; };
 #endif

@@ -102,7 +102,7 @@ struct FrameContext {
     void dispatchOverPixels() const;
 };
 
-// Where a technique writes. Outputs added later (a specular target, windowed buffers) go here, so a
+// Where a technique writes: E always, L_s with glossy receivers. Outputs added later go here too, so a
 // technique that does not write them does not change.
 struct FrameOutputs {
     GlName irradiance = 0;  // RGBA32F, inputs.size: E, written (not accumulated) by every technique

@@ -8,12 +8,14 @@
 //
 //   host G-buffer + RSM (GL names) ─► VPL generation ─► range pass ─► cull + shade (Method) ─► E (RGBA32F)
 //
-// Receivers are diffuse: the radiance a user sees is (ρ/π)·E. VPL-to-receiver visibility is not evaluated.
+// Receivers are diffuse unless Settings::glossyReceivers asks for their GGX lobes too: the radiance a user
+// sees is (ρ/π)·E, plus L_s (a second output) with glossy receivers. VPL-to-receiver visibility is not
+// evaluated.
 // Threading: every call must come from the thread whose GL context is current; several Contexts may
 // coexist (one per GL context, or several in one). GL state: render() gives back every piece of state its
 // passes touch, as the host left it (framebuffers, viewport, scissor box, program, vertex array, the
 // enables, cull/front face, polygon mode, blend equations and functions, colour mask, texture and sampler
-// bindings of units 0–9, image unit 0, storage bindings 0–8, uniform binding 0; the full list is in
+// bindings of units 0–10, image units 0–1, storage bindings 0–26, uniform binding 0; the full list is in
 // src/state_guard.h), and samples the host's textures with sampler 0 whatever sampler the host bound.
 //
 // Description and settings structs follow one rule: zero means "use the default"; resolveDefaults says
