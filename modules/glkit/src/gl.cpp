@@ -174,9 +174,12 @@ void GLAPIENTRY DebugOutput::callback(GLenum, GLenum type, GLuint, GLenum severi
 void checkStorageBlock(std::size_t bytes, const std::string& what, const std::string& remedy) {
     const std::size_t limit = maxStorageBlockBytes();
     if (bytes <= limit) return;
-    auto mib = [](std::size_t b) { return std::to_string((b + (std::size_t(1) << 20) - 1) >> 20); };
-    throw std::runtime_error(what + " would need " + mib(bytes) + " MiB, more than the driver's largest storage block (" +
-                             mib(limit) + " MiB); " + remedy);
+    throw std::runtime_error(what + " would need " + mebibytesText(bytes) + ", more than the driver's largest storage block (" +
+                             mebibytesText(limit) + "); " + remedy);
+}
+
+std::string mebibytesText(std::size_t bytes) {
+    return std::to_string((bytes + (std::size_t(1) << 20) - 1) >> 20) + " MiB";
 }
 
 std::size_t maxStorageBlockBytes() {

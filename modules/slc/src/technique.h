@@ -141,8 +141,8 @@ inline GLuint groupsFor(std::size_t count, int group) {
 // SLC_MAX_GROUPS_PER_DIMENSION groups each; the shader's index is slcSpreadIndex (slc_shared.glsl).
 inline glm::uvec2 spreadGroups(std::size_t count, int group) {
     const std::size_t groups = groupsFor(count, group), most = std::size_t(shared::SLC_MAX_GROUPS_PER_DIMENSION);
-    const std::size_t rows = (groups + most - 1) / most;
-    return {GLuint((groups + rows - 1) / std::max<std::size_t>(rows, 1)), GLuint(std::max<std::size_t>(rows, 1))};
+    const std::size_t rows = std::max<std::size_t>(1, (groups + most - 1) / most);
+    return {GLuint((groups + rows - 1) / rows), GLuint(rows)};
 }
 
 inline int boundMode(Bound bound) {

@@ -22,7 +22,7 @@ bool VplBuffers::ensure(const Settings& s, bool glossyGenerated, glm::ivec2 fram
         mRangeWords = gl::Buffer(label + "/range pass words", 2 * mSlots.size() * 2 * classWords() * sizeof(std::uint32_t));
     }
     const std::size_t vplBytes = std::size_t(mSites) * sizeof(shared::SlcPackedVpl);
-    chooseWindows();
+    if (mSites != mWindowsChosenFor.sites || mWindowSitesOverride != mWindowsChosenFor.override) chooseWindows();
     mGlossyGenerated = glossyGenerated;
     for (std::uint32_t kind : {shared::SLC_KIND_DIFFUSE, shared::SLC_KIND_GLOSSY}) {
         const bool used = kind == shared::SLC_KIND_DIFFUSE || glossyGenerated;
@@ -54,12 +54,13 @@ void VplBuffers::chooseWindows() {
     }
     const std::size_t windowSites = std::size_t(1) << shift, windowBytes = windowSites * record;
     const std::size_t windows = std::max<std::size_t>(1, (std::size_t(mSites) + windowSites - 1) / windowSites);
-    auto mib = [](std::size_t b) { return std::to_string((b + (std::size_t(1) << 20) - 1) >> 20) + " MiB"; };
-    const std::string buffer = "one kind's VPL buffer (" + std::to_string(mSites) + " sites × " + std::to_string(record) +
-                               " B = " + mib(std::size_t(mSites) * record) + ")";
+    auto buffer = [&] {
+        return "one kind's VPL buffer (" + std::to_string(mSites) + " sites × " + std::to_string(record) +
+               " B = " + gl::mebibytesText(std::size_t(mSites) * record) + ")";
+    };
     if (windows > std::size_t(SLC_MAX_VPL_WINDOWS))
-        throw std::runtime_error(buffer + " would need " + std::to_string(windows) + " windows of " +
-                                 std::to_string(windowSites) + " records (" + mib(windowBytes) +
+        throw std::runtime_error(buffer() + " would need " + std::to_string(windows) + " windows of " +
+                                 std::to_string(windowSites) + " records (" + gl::mebibytesText(windowBytes) +
                                  (mWindowSitesOverride ? ", set by debug::setVplWindowSites" : ", the driver's largest storage block") +
                                  "), more than the " + std::to_string(SLC_MAX_VPL_WINDOWS) + " the module binds; use at most " +
                                  std::to_string(std::size_t(SLC_MAX_VPL_WINDOWS) * windowSites) + " VPL sites");
@@ -68,7 +69,7 @@ void VplBuffers::chooseWindows() {
         glGetIntegerv(GL_MAX_SHADER_STORAGE_BUFFER_BINDINGS, &bindings);
         glGetIntegerv(GL_SHADER_STORAGE_BUFFER_OFFSET_ALIGNMENT, &alignment);
         if (bindings < SLC_STORAGE_BINDINGS)
-            throw std::runtime_error(buffer + " is bound in windows at storage bindings up to " +
+            throw std::runtime_error(buffer() + " is bound in windows at storage bindings up to " +
                                      std::to_string(SLC_STORAGE_BINDINGS - 1) + ", and the driver has " +
                                      std::to_string(bindings) + "; use at most " + std::to_string(windowSites) + " VPL sites");
         for (GLenum stage : {GL_MAX_VERTEX_SHADER_STORAGE_BLOCKS, GL_MAX_FRAGMENT_SHADER_STORAGE_BLOCKS,
@@ -76,7 +77,7 @@ void VplBuffers::chooseWindows() {
             GLint blocks = 0;
             glGetIntegerv(stage, &blocks);
             if (blocks < kMaxWindowedProgramBlocks)
-                throw std::runtime_error(buffer + " is bound in windows, whose programs use up to " +
+                throw std::runtime_error(buffer() + " is bound in windows, whose programs use up to " +
                                          std::to_string(kMaxWindowedProgramBlocks) + " storage blocks in one stage, and the driver has " +
                                          std::to_string(blocks) + "; use at most " + std::to_string(windowSites) + " VPL sites");
         }
@@ -86,6 +87,7 @@ void VplBuffers::chooseWindows() {
     }
     mWindowShift = shift;
     mWindows = std::uint32_t(windows);
+    mWindowsChosenFor = {mSites, mWindowSitesOverride};
 }
 
 void VplBuffers::bind() const {

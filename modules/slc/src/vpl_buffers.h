@@ -75,11 +75,17 @@ public:
     std::vector<Vpl> downloadLiveVpls(std::uint32_t seed) const;
 
 private:
-    // Window size and count for mSites (throws beyond SLC_MAX_VPL_WINDOWS or the driver's bindings).
+    // Window size and count for mSites (throws beyond SLC_MAX_VPL_WINDOWS or the driver's bindings); the
+    // driver's limits are queried again only when the sites or the override change.
     void chooseWindows();
 
     int mSites = -1, mInterleave = -1;
     std::uint32_t mWindowSitesOverride = 0, mWindowShift = 0, mWindows = 1;
+    // What the windows were last chosen for: they change only with these (a failed choice is retried).
+    struct {
+        int sites = -1;
+        std::uint32_t override = 0;
+    } mWindowsChosenFor;
     std::uint32_t mVplSeed = 0;
     bool mGlossyGenerated = false;
     std::vector<ClassSlots> mSlots;

@@ -207,5 +207,7 @@ std::size_t maxStorageBlockBytes();
 // Throws std::runtime_error when a storage buffer of `bytes` would exceed that limit, naming `what` (the
 // buffer and how its size arises), both sizes and `remedy`. Every module storage buffer is checked here.
 void checkStorageBlock(std::size_t bytes, const std::string& what, const std::string& remedy);
+// "N MiB", rounded up: how the storage-block errors state sizes.
+std::string mebibytesText(std::size_t bytes);
 
 }  // namespace GLKIT_NAMESPACE::gl
