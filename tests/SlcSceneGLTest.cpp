@@ -148,6 +148,17 @@ TEST_F(SlcSceneGLTest, NoCullConvergesToReferenceOverSeeds) {
         renderer.slc().render(inputs, s, out, specular);
         return readTexture(specular, settings.size);
     }, "L_s");
+
+    // The receiver-aware roulette: other probabilities (raised by each receiver's lobe), the same limits.
+    glossy.receiverRoulette = true;
+    expectConvergence(referenceSpecular, glossy, settings.size, [&](const slc::Settings& s) {
+        renderer.slc().render(inputs, s, out, specular);
+        return readTexture(specular, settings.size);
+    }, "L_s, receiver-aware roulette");
+    expectConvergence(reference, glossy, settings.size, [&](const slc::Settings& s) {
+        renderer.slc().render(inputs, s, out, specular);
+        return readTexture(out, settings.size);
+    }, "E, receiver-aware roulette");
 }
 
 TEST_F(SlcSceneGLTest, DiffuseSceneGeneratesNoGlossyVpls) {

@@ -17,7 +17,9 @@
 
 #include <cmath>
 #include <cstring>
+#include <algorithm>
 #include <functional>
+#include <glm/gtc/matrix_transform.hpp>
 #include <cstdio>
 
 namespace {
@@ -227,8 +229,10 @@ TEST_F(TiledGLTest, FourMillionSitesInVplWindowsGiveTheNoCullImage) {
     EXPECT_EQ(pixelsDiffering(frame.run(s), reference), 0) << "pixels that differ from nocull";
 }
 
-// Glossy receivers: every method and bound gives nocull's L_s bit for bit (one evaluation function, the
-// same order of sums), and E is the image without them.
+// Glossy receivers: every method and bound gives nocull's E and L_s bit for bit (one evaluation function,
+// the same order of sums), with the constant-δ roulette (E then is the image without glossy receivers)
+// and with the receiver-aware one (ranges for δ/S_k, receivers raising their probabilities; pixel tests
+// against the bound shrunk to the pixel's own U), which must have raised S_k and changed E.
 TEST_F(TiledGLTest, GlossyReceiversGiveTheNoCullImagesInEveryMethod) {
     struct Case {
         const char* scene;
@@ -238,8 +242,26 @@ TEST_F(TiledGLTest, GlossyReceiversGiveTheNoCullImagesInEveryMethod) {
         Frame frame(c.scene, {64, 48}, 4096, c.k);
         slc::Settings s = frame.settings.slc;
         const std::vector<glm::vec4> withoutGlossy = frame.run(s);
+        for (bool receiverRoulette : {false, true}) {
+        s.method = slc::Method::NoCull;
+        s.bound = slc::Bound::Ellipsoid;
+        s.halfZLists = false;
+        s.pixelTests = false;
+        s.receiverRoulette = receiverRoulette;
         const auto [irradiance, specular] = frame.runGlossy(s);
-        EXPECT_EQ(pixelsDiffering(irradiance, withoutGlossy), 0) << c.scene << " K=" << c.k << ": E changed";
+        const std::string roulette = receiverRoulette ? " receiver roulette" : "";
+        if (receiverRoulette) {
+            // room's floor (α ≈ 0.1) raises S_k to the floor and changes E; caustic's receivers are rough.
+            const float rangeScale = frame.renderer.slc().stats().rangeScale;
+            std::printf("%s K=%d: largest S_k %.2f\n", c.scene, c.k, rangeScale);
+            if (std::string(c.scene) == "room") {
+                EXPECT_EQ(rangeScale, slc::shared::SLC_RECEIVER_SCALE_MAX) << c.scene << ": S_k is not the floor's";
+                EXPECT_GT(pixelsDiffering(irradiance, withoutGlossy), 0) << c.scene << " K=" << c.k << ": E did not change";
+            }
+        } else {
+            EXPECT_EQ(frame.renderer.slc().stats().rangeScale, 1.0f) << c.scene;
+            EXPECT_EQ(pixelsDiffering(irradiance, withoutGlossy), 0) << c.scene << " K=" << c.k << ": E changed";
+        }
         int lit = 0;
         for (const glm::vec4& v : specular) {
             ASSERT_TRUE(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)) << c.scene;
@@ -250,19 +272,67 @@ TEST_F(TiledGLTest, GlossyReceiversGiveTheNoCullImagesInEveryMethod) {
             for (slc::Bound bound : {slc::Bound::Sphere, slc::Bound::TightSphere, slc::Bound::Ellipsoid}) {
                 // The raster methods' lists per bound are the E tests' subject; L_s rides on the same lists.
                 if (method != slc::Method::Tiled && bound != slc::Bound::Ellipsoid) continue;
-                for (bool halfZ : {false, true}) {
-                    if (halfZ && method != slc::Method::Tiled) continue;
+                for (int variant = 0; variant < 3; ++variant) {  // sub-tile lists, HalfZ lists, pixel tests
+                    if (variant > 0 && method != slc::Method::Tiled) continue;
                     s.method = method;
                     s.bound = bound;
-                    s.halfZLists = halfZ;
+                    s.halfZLists = variant == 1;
+                    s.pixelTests = variant == 2;
                     const auto [e, l] = frame.runGlossy(s);
                     const std::string what = std::string(c.scene) + " K=" + std::to_string(c.k) + " " + slc::toString(method) +
-                                             " " + slc::toString(bound) + (halfZ ? " halfz" : "");
+                                             " " + slc::toString(bound) + (variant == 1 ? " halfz" : variant == 2 ? " pixel tests" : "") +
+                                             roulette;
                     EXPECT_EQ(pixelsDiffering(e, irradiance), 0) << what << ": E differs from nocull's";
                     EXPECT_EQ(pixelsDiffering(l, specular), 0) << what << ": L_s differs from nocull's";
                 }
             }
+        }
     }
+}
+
+// The receiver-aware roulette's ranges depend on the receivers: over an unchanged RSM (rsmGeneration kept)
+// a frame seen from elsewhere reuses the generated VPLs only, recomputes S_k and the ranges, and gives the
+// images of a frame that regenerates everything (rsmGeneration 0); S_k falls to 1 when the glossy floor
+// turns away from the camera.
+TEST_F(TiledGLTest, ReceiverScaledRangesFollowTheCameraOverAnUnchangedRsm) {
+    // The floor is the only glossy receiver (the torus made rough, the walls are): S_k is the floor's.
+    Frame frame("room", {64, 48}, 4096, 4, [](engine::Scene& scene) {
+        for (engine::Material& m : scene.materials)
+            if (m.name != "glossy floor") m.metallic = 0.0f, m.roughness = 1.0f;
+    });
+    slc::Settings s = frame.settings.slc;
+    s.method = slc::Method::Tiled;
+    s.glossyReceivers = true;
+    s.receiverRoulette = true;
+    slc::FrameInputs in = frame.renderer.slcInputs();
+    ASSERT_NE(in.rsmGeneration, 0u);
+    slc::Context& module = frame.renderer.slc();
+    auto render = [&](const slc::FrameInputs& inputs) {
+        module.render(inputs, s, frame.renderer.irradianceTexture(), frame.renderer.specularTexture());
+        return std::make_pair(readTexture(frame.renderer.irradianceTexture(), frame.settings.size),
+                              readTexture(frame.renderer.specularTexture(), frame.settings.size));
+    };
+    auto skipped = [&](const char* pass) {
+        const auto list = module.stats().skippedPasses;
+        return std::find(list.begin(), list.end(), pass) != list.end();
+    };
+    render(in);
+    const float aboveScale = module.stats().rangeScale;
+    // The camera turned upside down about its own x axis: the receivers (reconstructed from the same depths)
+    // turn with it, their G-buffer normals do not, so the floor now faces away from the camera.
+    in.view = glm::rotate(glm::mat4(1.0f), glm::pi<float>(), glm::vec3(1.0f, 0.0f, 0.0f)) * in.view;
+    const auto [e, l] = render(in);
+    EXPECT_TRUE(skipped("vpl_generation.generate (reused)"));
+    EXPECT_FALSE(skipped("vpl_generation (reused)")) << "the ranges must follow the receivers";
+    const float belowScale = module.stats().rangeScale;
+    std::printf("largest S_k: %.2f from the camera, %.2f turned over\n", aboveScale, belowScale);
+    EXPECT_EQ(aboveScale, slc::shared::SLC_RECEIVER_SCALE_MAX);
+    EXPECT_EQ(belowScale, 1.0f);
+    slc::FrameInputs fresh = in;
+    fresh.rsmGeneration = 0;
+    const auto [freshE, freshL] = render(fresh);
+    EXPECT_EQ(pixelsDiffering(e, freshE), 0) << "E of the reused generation";
+    EXPECT_EQ(pixelsDiffering(l, freshL), 0) << "L_s of the reused generation";
 }
 
 TEST_F(TiledGLTest, TruePositivesBelongToTheImageAndFalsePositivesFallWithTighterBounds) {

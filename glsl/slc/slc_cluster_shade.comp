@@ -39,10 +39,10 @@ void main() {
         SlcClassRange range = classRanges[k];
         uint base = range.first + chunkStart;
         uint first = clusterOffsets[cluster], count = clusterCounts[cluster];
-        SlcReceiverLobe lobe = slcReceiverLobe(surface);
+        SlcReceiverLobe lobe = slcReceiverLobe(surface, range);
         for (uint j = 0u; j < count; ++j) {
-            SlcEvaluation e = slcEvaluateVpl(slcLoadVpl(kind, base + clusterLists[first + j]), surface.position, surface.normal,
-                                             slcFrame.delta, true, SLC_PIXEL_TESTS != 0);
+            SlcEvaluation e = slcEvaluateAt(slcLoadVpl(kind, base + clusterLists[first + j]), surface, lobe, true,
+                                            SLC_PIXEL_TESTS != 0);
             sum += e.irradiance;
             specular += slcSpecularOf(e, lobe);
             evaluated += e.evaluated ? 1u : 0u;

@@ -27,14 +27,14 @@ void main() {
     uint positives[2] = uint[2](0u, 0u), evaluated[2] = uint[2](0u, 0u), passed[2] = uint[2](0u, 0u);
     if (surface.valid) {
         SlcClassRange range = classRanges[slcPixelClass(pixel, slcFrame.interleave)];
-        SlcReceiverLobe lobe = slcReceiverLobe(surface);
+        SlcReceiverLobe lobe = slcReceiverLobe(surface, range);
         for (uint kind = 0u; kind < 2u; ++kind) {
             if ((kind == SLC_KIND_DIFFUSE ? slcFrame.shadeDiffuse : slcFrame.shadeGlossy) == 0u) continue;
             uint base = range.first;
             uint live = kind == SLC_KIND_GLOSSY ? range.liveGlossy : range.liveDiffuse;
             for (uint i = 0u; i < live; ++i) {
-                SlcEvaluation e = slcEvaluateVpl(slcLoadVpl(kind, base + i), surface.position, surface.normal, slcFrame.delta,
-                                                 SLC_ROULETTE != 0, SLC_PIXEL_TESTS != 0);
+                SlcEvaluation e = slcEvaluateAt(slcLoadVpl(kind, base + i), surface, lobe, SLC_ROULETTE != 0,
+                                                SLC_PIXEL_TESTS != 0);
                 sum += e.irradiance;
                 specular += slcSpecularOf(e, lobe);
                 evaluated[kind] += e.evaluated ? 1u : 0u;

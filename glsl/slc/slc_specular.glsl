@@ -13,24 +13,36 @@
 layout(rgba32f, binding = SLC_IMAGE_SPECULAR) uniform image2D outSpecular;
 #endif
 
-// A receiver's lobe, resolved once per pixel.
+// A receiver's lobe, resolved once per pixel, with what the receiver-aware roulette needs of it
+// (SlcReceiver): the class's range scale S_k from its SlcClassRange, U = min(S(x), S_k). Without
+// SLC_GLOSSY_RECEIVERS the receiver is slcConstantReceiver, a constant, so the evaluation's receiver branch
+// folds away.
 struct SlcReceiverLobe {
     vec3 normal;
-    vec3 towardsViewer;  // ω_v, unit
-    float alpha;
-    vec3 f0;
+    SlcReceiver receiver;
 };
-SlcReceiverLobe slcReceiverLobe(SlcSurface s) {
+SlcReceiverLobe slcReceiverLobe(SlcSurface s, SlcClassRange range) {
     SlcReceiverLobe r;
     r.normal = s.normal;
-    r.towardsViewer = normalize(slcFrame.viewPosition.xyz - s.position);
-    r.alpha = slcClampAlpha(clamp(s.roughness, 0.0, 1.0));
-    r.f0 = clamp(s.f0, vec3(0.0), vec3(1.0));
+#if SLC_GLOSSY_RECEIVERS
+    r.receiver.towardsViewer = normalize(slcFrame.viewPosition.xyz - s.position);
+    r.receiver.alpha = slcClampAlpha(clamp(s.roughness, 0.0, 1.0));
+    r.receiver.f0 = clamp(s.f0, vec3(0.0), vec3(1.0));
+    r.receiver.rangeScale = uintBitsToFloat(range.rangeScaleBits);
+    r.receiver.maxScale = min(slcReceiverScaleBound(s.normal, r.receiver.towardsViewer, r.receiver.alpha, r.receiver.f0),
+                              r.receiver.rangeScale);
+#else
+    r.receiver = slcConstantReceiver();
+#endif
     return r;
+}
+// The one evaluation every shading pass makes of VPL v at this receiver (slcEvaluateVplFor).
+SlcEvaluation slcEvaluateAt(SlcVpl v, SlcSurface s, SlcReceiverLobe lobe, bool roulette, bool pixelTests) {
+    return slcEvaluateVplFor(v, s.position, s.normal, slcFrame.delta, roulette, pixelTests, lobe.receiver);
 }
 vec3 slcSpecularOf(SlcEvaluation e, SlcReceiverLobe r) {
 #if SLC_GLOSSY_RECEIVERS
-    return slcReceiverSpecular(e, r.normal, r.towardsViewer, r.alpha, r.f0);
+    return slcReceiverSpecular(e, r.normal, r.receiver.towardsViewer, r.receiver.alpha, r.receiver.f0);
 #else
     return vec3(0.0);
 #endif

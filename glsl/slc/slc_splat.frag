@@ -7,6 +7,7 @@
 #include "common/slc_shared.glsl"
 #define SLC_USES_VPLS
 #define SLC_USES_COUNTERS
+#define SLC_USES_CLASS_RANGES
 #include "slc/slc_buffers.glsl"
 #include "slc/slc_surface.glsl"
 #include "slc/slc_specular.glsl"
@@ -44,7 +45,8 @@ void main() {
         float slack = slcViewRoundingSlack(surface.position, slcFrame.view);
         if (-viewPosition.z < receiverDepth * (1.0 - 1e-4) - slack) discard;
     }
-    SlcEvaluation e = slcEvaluateVpl(v, surface.position, surface.normal, slcFrame.delta, true, SLC_PIXEL_TESTS != 0);
+    SlcReceiverLobe lobe = slcReceiverLobe(surface, classRanges[slcPixelClass(pixel, slcFrame.interleave)]);
+    SlcEvaluation e = slcEvaluateAt(v, surface, lobe, true, SLC_PIXEL_TESTS != 0);
 #if SLC_COUNTERS
     uint index = uint(pixel.y * slcSize.x + pixel.x) * SLC_COUNTERS_PER_PIXEL;
     atomicAdd(counters[index + slcCounterSlot(kind, 0u)], 1u);
@@ -53,6 +55,6 @@ void main() {
 #endif
     outIrradiance = vec4(e.irradiance, 0.0);
 #if SLC_GLOSSY_RECEIVERS
-    outSpecularFragment = vec4(slcSpecularOf(e, slcReceiverLobe(surface)), 0.0);
+    outSpecularFragment = vec4(slcSpecularOf(e, lobe), 0.0);
 #endif
 }

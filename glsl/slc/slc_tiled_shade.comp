@@ -56,7 +56,7 @@ void main() {
     SlcClassRange range = classRanges[t.k];
     uint base = range.first;
     vec3 sum = imageLoad(outIrradiance, pixel).rgb, specular = slcLoadSpecular(pixel);
-    SlcReceiverLobe lobe = slcReceiverLobe(surface);
+    SlcReceiverLobe lobe = slcReceiverLobe(surface, range);
     uint positives = 0u, evaluated = 0u, passed = 0u;
     // The list's words in ascending order through its summaries (all of them, or those the summaries'
     // summaries mark).
@@ -78,9 +78,8 @@ void main() {
                 while (bits != 0u) {
                     int bit = findLSB(bits);
                     bits &= bits - 1u;
-                    SlcEvaluation e = slcEvaluateVpl(slcLoadVpl(kind, base + (windowFirst + w) * 32u + uint(bit)),
-                                                     surface.position, surface.normal, slcFrame.delta, true,
-                                                     SLC_PIXEL_TESTS != 0);
+                    SlcEvaluation e = slcEvaluateAt(slcLoadVpl(kind, base + (windowFirst + w) * 32u + uint(bit)),
+                                                    surface, lobe, true, SLC_PIXEL_TESTS != 0);
                     sum += e.irradiance;
                     specular += slcSpecularOf(e, lobe);
                     positives += 1u;

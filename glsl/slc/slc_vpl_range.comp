@@ -2,7 +2,8 @@
 // SLC_RANGE_GLOSSY: a kind per program keeps a windowed program within 16 storage blocks, 2 × 4 windows
 // and not 4 × 4). A live VPL goes to its class's front, after the live ones before it (its word's offset
 // and the live bits below it in the word's mask: a stable compaction, so the VPL order and every sum over it are deterministic), with the random
-// range of its decoded values and ξ = hash(seed, VPL id); the bound is derived where a record is decoded.
+// range of its decoded values and ξ = hash(seed, VPL id), for δ/S_k (S_k = 1 unless the receiver-aware
+// roulette raised it, slc_receiver_scale.comp; δ/1 is δ exactly); the bound is derived where a record is decoded.
 //   dispatch (⌈most class slots / SLC_RANGE_GROUP⌉ spread over rows, K², rows) per kind ─► diffuseVpls / glossyVpls
 #include "common/slc_shared.glsl"
 #define SLC_USES_RAW_VPLS
@@ -31,5 +32,5 @@ void main() {
               uint(bitCount(mask & ((1u << bit) - 1u)));
     SlcPackedVpl p = slcLoadRawVpl(kind, range.first + i);
     SlcVpl v = slcUnpackVpl(p, slcFrame.seed);
-    slcStoreVpl(kind, at, slcPackedWithRange(p, slcAssignRange(v, slcFrame.delta, v.wiXi.w).fluxRange.w));
+    slcStoreVpl(kind, at, slcPackedWithRange(p, slcAssignRange(v, slcFrame.delta / uintBitsToFloat(range.rangeScaleBits), v.wiXi.w).fluxRange.w));
 }

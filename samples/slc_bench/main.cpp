@@ -4,7 +4,8 @@
 //   slc_bench [--scene room|caustic|diffuse] [--size WxH] [--vpls N] [--interleave K] [--vpl-kinds K]
 //             [--delta D | --deltas D1,D2,...] [--frames N] [--methods tiled,nocull,...]
 //             [--bounds sphere,tight-sphere,ellipsoid] [--pixel-tests on|off] [--cull hierarchical|flat]
-//             [--tile-lists sub-tiles|halfz] [--reference] [--glossy-receivers on|off] [--backend B]
+//             [--tile-lists sub-tiles|halfz] [--reference] [--glossy-receivers on|off]
+//             [--receiver-roulette on|off] [--backend B]
 //             [Google Benchmark flags, e.g. --benchmark_format=json]
 //   slc_bench --scaling [--scenes room,caustic] [--sites 4096,16384,...] [--culls hierarchical,flat]
 //             [--size WxH] [--interleave K] [--frames N] [--results FILE.jsonl] [--backend B]
@@ -19,7 +20,9 @@
 // Run time against error: --deltas sweeps δ, and --reference adds rmse_vs_reference and relative_rmse, the
 // error of each δ's estimate against the exact `reference` (every VPL, no roulette; expensive: size it).
 // --glossy-receivers on also renders L_s and adds the same three errors for it (specular_rmse_vs_nocull,
-// specular_rmse_vs_reference, specular_relative_rmse).
+// specular_rmse_vs_reference, specular_relative_rmse); --receiver-roulette off,on runs each δ with the
+// constant-δ and the receiver-aware roulette (Settings::receiverRoulette), whose time then includes its
+// per-frame reduction and range pass (vpl_generation, which a frame with an unchanged RSM skips otherwise).
 // A llvmpipe millisecond is not a GPU millisecond: compare the ratios within one run. After the benchmarks,
 // stderr gets the paper's table: per method and bound, positives, evaluations and true positives per
 // pixel (glossy and diffuse) and the median cull_shade time.
@@ -48,6 +51,7 @@ struct BenchOptions {
     std::vector<float> deltas = {0.0f};  // 0 = the module's default
     bool reference = false;
     bool glossyReceivers = false;
+    std::vector<bool> receiverRoulettes = {false};  // with glossy receivers: constant δ, receiver-aware
     bool pixelTests = false, flatCulling = false, halfZLists = false;
     slc::VplKinds kinds = slc::VplKinds::Glossy;
     std::vector<slc::Method> methods = {slc::Method::Tiled};
@@ -90,6 +94,10 @@ BenchOptions parse(int& argc, char** argv) {
             for (const std::string& d : parseList(flag, value())) o.deltas.push_back(parsePositive(flag, d));
         } else if (flag == "--reference") o.reference = true;
         else if (flag == "--glossy-receivers") o.glossyReceivers = parseOnOff(flag, value());
+        else if (flag == "--receiver-roulette") {
+            o.receiverRoulettes.clear();
+            for (const std::string& v : parseList(flag, value())) o.receiverRoulettes.push_back(parseOnOff(flag, v));
+        }
         else if (flag == "--pixel-tests") o.pixelTests = parseOnOff(flag, value());
         else if (flag == "--cull") o.flatCulling = parseEither(flag, value(), "hierarchical", "flat");
         else if (flag == "--tile-lists") o.halfZLists = parseEither(flag, value(), "sub-tiles", "halfz");
@@ -124,7 +132,7 @@ struct Harness {
     std::unique_ptr<engine::GlContext> context;
     std::unique_ptr<engine::Renderer> renderer;
     slc::Settings base;
-    std::map<float, std::vector<glm::vec4>> nocull, nocullSpecular;   // per δ
+    std::map<std::pair<float, bool>, std::vector<glm::vec4>> nocull, nocullSpecular;   // per δ and receiver roulette
     std::vector<glm::vec4> reference, referenceSpecular;
     // One frame with the settings (and L_s when they ask for glossy receivers).
     void render(const slc::Settings& s) {
@@ -219,13 +227,16 @@ int main(int argc, char** argv) {
         h.base.flatCulling = options.flatCulling;
         h.base.halfZLists = options.halfZLists;
         h.base.glossyReceivers = options.glossyReceivers;
-        for (float delta : options.deltas) {
-            slc::Settings s = h.base;
-            s.delta = delta;
-            h.render(s);
-            h.nocull[delta] = readTexture(h.renderer->irradianceTexture(), options.size);
-            if (s.glossyReceivers) h.nocullSpecular[delta] = readTexture(h.renderer->specularTexture(), options.size);
-        }
+        for (float delta : options.deltas)
+            for (bool receiverRoulette : options.receiverRoulettes) {
+                slc::Settings s = h.base;
+                s.delta = delta;
+                s.receiverRoulette = receiverRoulette;
+                h.render(s);
+                h.nocull[{delta, receiverRoulette}] = readTexture(h.renderer->irradianceTexture(), options.size);
+                if (s.glossyReceivers)
+                    h.nocullSpecular[{delta, receiverRoulette}] = readTexture(h.renderer->specularTexture(), options.size);
+            }
         if (options.reference) {
             slc::Settings s = h.base;
             s.method = slc::Method::Reference;
@@ -251,6 +262,7 @@ int main(int argc, char** argv) {
     benchmark::AddCustomContext("glossy_receivers", options.glossyReceivers ? "on" : "off");
 
     for (float delta : options.deltas)
+    for (bool receiverRoulette : options.receiverRoulettes)
     for (slc::Method method : options.methods) {
         const bool bounded = method == slc::Method::Tiled || method == slc::Method::Splat || method == slc::Method::Clustered;
         const std::vector<slc::Bound> bounds = bounded ? options.bounds : std::vector<slc::Bound>{slc::Bound::Ellipsoid};
@@ -258,13 +270,16 @@ int main(int argc, char** argv) {
             std::string name = std::string("cull_shade/") + slc::toString(method);
             if (bounded) name += std::string("/") + slc::toString(bound);
             if (delta > 0.0f) name += "/delta:" + std::to_string(delta);
+            if (options.glossyReceivers && options.receiverRoulettes.size() > 1)
+                name += receiverRoulette ? "/receiver-roulette:on" : "/receiver-roulette:off";
             const std::size_t row = h.table.size();
             h.table.push_back({name, {}, {}});
-            benchmark::RegisterBenchmark(name.c_str(), [&h, row, method, bound, delta, size = options.size](benchmark::State& state) {
+            benchmark::RegisterBenchmark(name.c_str(), [&h, row, method, bound, delta, receiverRoulette, size = options.size](benchmark::State& state) {
                 slc::Settings s = h.base;
                 s.method = method;
                 s.bound = bound;
                 s.delta = delta;
+                s.receiverRoulette = receiverRoulette;
                 s.counters = true;  // one untimed frame with counters, and the JIT warm-up
                 h.render(s);
                 const slc::FrameStats counted = h.renderer->slc().stats();
@@ -275,9 +290,11 @@ int main(int argc, char** argv) {
                 s.counters = false;
                 for (auto _ : state) {
                     h.render(s);
+                    // cull_shade, and what the receiver-aware roulette adds to a frame whose RSM did not
+                    // change: its reduction and range pass (vpl_generation, skipped otherwise).
                     double ms = 0.0;
                     for (const slc::PassTime& p : h.renderer->slc().passTimes())
-                        if (p.name == "cull_shade") ms = p.ms;
+                        if (p.name == "cull_shade" || p.name == "vpl_generation") ms += p.ms;
                     state.SetIterationTime(ms * 1e-3);
                     h.table[row].ms.push_back(ms);
                 }
@@ -288,13 +305,13 @@ int main(int argc, char** argv) {
                 state.counters["glossy_true_positives"] = counted.glossy.truePositives;
                 state.counters["diffuse_positives"] = counted.diffuse.positives;
                 state.counters["diffuse_true_positives"] = counted.diffuse.truePositives;
-                state.counters["rmse_vs_nocull"] = rmse(image, h.nocull.at(delta));
+                state.counters["rmse_vs_nocull"] = rmse(image, h.nocull.at({delta, receiverRoulette}));
                 if (!h.reference.empty()) {
                     state.counters["rmse_vs_reference"] = rmse(image, h.reference);
                     state.counters["relative_rmse"] = relativeRmse(image, h.reference);
                 }
                 if (!specular.empty()) {
-                    state.counters["specular_rmse_vs_nocull"] = rmse(specular, h.nocullSpecular.at(delta));
+                    state.counters["specular_rmse_vs_nocull"] = rmse(specular, h.nocullSpecular.at({delta, receiverRoulette}));
                     if (!h.referenceSpecular.empty()) {
                         state.counters["specular_rmse_vs_reference"] = rmse(specular, h.referenceSpecular);
                         state.counters["specular_relative_rmse"] = relativeRmse(specular, h.referenceSpecular);

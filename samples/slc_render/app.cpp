@@ -187,6 +187,8 @@ int run(const Options& o) {
                 {"filter", o.slc.filter},
                 {"pixel_tests", o.slc.pixelTests},
                 {"glossy_receivers", o.slc.glossyReceivers},
+                {"receiver_roulette", o.slc.glossyReceivers && o.slc.receiverRoulette},
+                {"range_scale", stats.rangeScale},
                 {"tile_lists", o.slc.halfZLists ? "halfz" : "sub-tiles"},
                 {"cull", o.slc.flatCulling ? "flat" : "hierarchical"},
                 {"exposure", o.exposure},

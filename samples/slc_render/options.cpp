@@ -67,6 +67,9 @@ Indirect light
   --filter on|off          cross-bilateral filter of E [on]
   --glossy-receivers on|off   receivers reflect the VPLs through their GGX lobe too (indirect specular
                            L_s, unbiased, from the same VPLs and decisions) [off]
+  --receiver-roulette on|off  with glossy receivers: each receiver raises its probability of evaluating
+                           a VPL by its GGX lobe towards it (unbiased, less noise in L_s, more work);
+                           off: the constant-delta roulette [off]
   --pixel-tests on|off     evaluate a listed VPL only at pixels inside its bound and tangent half-space
                            (same image, less or more work) [off]
   --counters               count positive / true positive VPLs per pixel (in the stats)
@@ -135,6 +138,7 @@ Options parseOptions(const std::vector<std::string>& args) {
         {"--filter", [&](auto& f, auto& v) { o.slc.filter = parseOnOff(f, v); }},
         {"--pixel-tests", [&](auto& f, auto& v) { o.slc.pixelTests = parseOnOff(f, v); }},
         {"--glossy-receivers", [&](auto& f, auto& v) { o.slc.glossyReceivers = parseOnOff(f, v); }},
+        {"--receiver-roulette", [&](auto& f, auto& v) { o.slc.receiverRoulette = parseOnOff(f, v); }},
         {"--cull", [&](auto& f, auto& v) { o.slc.flatCulling = parseEither(f, v, "hierarchical", "flat"); }},
         {"--tile-lists", [&](auto& f, auto& v) { o.slc.halfZLists = parseEither(f, v, "sub-tiles", "halfz"); }},
         {"--conservative", [&](auto& f, auto& v) { parseName(f, v, o.slc.conservative); }},

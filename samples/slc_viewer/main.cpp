@@ -243,6 +243,7 @@ private:
                 else if (field == "interleave") mSettings.slc.interleave = int(value);
                 else if (field == "filter") mSettings.slc.filter = value != 0;
                 else if (field == "glossy-receivers") mSettings.slc.glossyReceivers = value != 0;
+                else if (field == "receiver-roulette") mSettings.slc.receiverRoulette = value != 0;
                 else if (field == "roughness-scale") mSettings.roughnessScale = float(value);
                 else fail("unknown field " + field);
             } else if (verb == "open") {
@@ -399,6 +400,10 @@ private:
         ImGui::SameLine();
         ImGui::Checkbox("HalfZ lists", &mSettings.slc.halfZLists);
         ImGui::Checkbox("glossy receivers (indirect specular)", &mSettings.slc.glossyReceivers);
+        if (mSettings.slc.glossyReceivers) {
+            ImGui::SameLine();
+            ImGui::Checkbox("receiver-aware roulette", &mSettings.slc.receiverRoulette);
+        }
         ImGui::SliderFloat("roughness scale", &mSettings.roughnessScale, 0.05f, 4.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
         ImGui::SliderFloat("exposure", &mSettings.exposure, 0.05f, 20.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
         if (ImGui::CollapsingHeader("light")) {

@@ -139,7 +139,10 @@ struct VplKey {
     std::uint32_t seed = 0;
     float delta = 0.0f;
     bool glossy = false;
-    bool operator==(const VplKey& o) const { return seed == o.seed && delta == o.delta && glossy == o.glossy; }
+    bool receiverScaled = false;  // ranges for δ/S_k (scalesRangesByReceivers)
+    bool operator==(const VplKey& o) const {
+        return seed == o.seed && delta == o.delta && glossy == o.glossy && receiverScaled == o.receiverScaled;
+    }
 };
 bool sameLight(const LightDesc& a, const LightDesc& b) {
     return a.type == b.type && a.position == b.position && a.direction == b.direction;
@@ -210,7 +213,7 @@ public:
         mStats.vplSites = s.vplSites;
 
         const StateGuard hostState(mEnv.hardwareConservative);  // everything below is given back
-        const VplKey key{s.seed, s.delta, includesGlossy(in.sceneVplKinds)};
+        const VplKey key{s.seed, s.delta, includesGlossy(in.sceneVplKinds), scalesRangesByReceivers(s)};
         const bool layoutChanged = mVpls.ensure(s, key.glossy, in.size, mEnv.label);
         mProgramCache.setVplWindowed(mVpls.windowed());
         mStats.vplWindows = int(mVpls.windows());
@@ -224,11 +227,17 @@ public:
         FrameContext frame{s, mInputs, mUniforms, mVpls, mProxy, mProgramCache, mTimer, mStats, mEnv.label};
 
         mTimer.beginFrame();
-        if (frozen || unchanged) {
+        // Ranges scaled by the receivers follow the camera: an unchanged RSM then keeps its raw VPLs only.
+        if (frozen || (unchanged && !key.receiverScaled)) {
             mStats.skippedPasses.push_back(frozen ? "vpl_generation (frozen)" : "vpl_generation (reused)");
         } else {
             gl::PassTimer::Scope pass(mTimer, "vpl_generation");
-            mGenerator.run(frame);
+            if (unchanged) {
+                mStats.skippedPasses.push_back("vpl_generation.generate (reused)");
+            } else {
+                mGenerator.generate(frame);
+            }
+            mGenerator.assignRanges(frame);
             mVplKey = key;
             mVplRsmGeneration = in.rsmGeneration;
             mVplLight = in.light;
@@ -270,6 +279,7 @@ public:
         for (const auto& r : mVpls.downloadClassRanges()) {
             out.diffuseVpls += int(r.liveDiffuse);
             out.glossyVpls += mVpls.glossyGenerated() ? int(r.liveGlossy) : 0;
+            out.rangeScale = std::max(out.rangeScale, glm::uintBitsToFloat(r.rangeScaleBits));
         }
         if (mSettings.counters && mVpls.hasCounters()) {
             const auto values = mVpls.downloadCounters();

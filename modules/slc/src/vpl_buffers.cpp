@@ -12,7 +12,7 @@ bool VplBuffers::ensure(const Settings& s, bool glossyGenerated, glm::ivec2 fram
         mSlotSites = gl::Buffer(label + "/slot sites", order.size() * sizeof(std::uint32_t), order.data());
         mSlots = classSlots(s.vplSites, s.interleave);
         mClassRangeTemplate.clear();
-        for (const ClassSlots& c : mSlots) mClassRangeTemplate.push_back({c.first, c.count, 0u, 0u});
+        for (const ClassSlots& c : mSlots) mClassRangeTemplate.push_back({c.first, c.count, 0u, 0u, glm::floatBitsToUint(1.0f)});
         mClassRanges = gl::Buffer(label + "/class ranges", mClassRangeTemplate.size() * sizeof(shared::SlcClassRange),
                                   mClassRangeTemplate.data());
         mSites = s.vplSites;

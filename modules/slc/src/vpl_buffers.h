@@ -2,7 +2,8 @@
 //
 //   slotSites     uint[N]               slot → RSM site (fixed shuffle keyed on vplSeed)  SLC_BINDING_SLOT_SITES
 //   classRanges   SlcClassRange[K²]     class k: slots [first, first + slots); live       SLC_BINDING_CLASS_RANGES
-//                                       counts after the range pass
+//                                       counts after the range pass; the range scale S_k
+//                                       (1, or slc_receiver_scale.comp's before the range pass)
 //   rawVpls[kind] SlcPackedVpl[N]       generated VPLs of one kind in slot order          SLC_BINDING_RAW_*_VPLS
 //   vpls[kind]    SlcPackedVpl[N]       the same, each class's live VPLs compacted to     SLC_BINDING_*_VPLS
 //                                       its front, with their ranges

@@ -6,6 +6,9 @@ namespace slc::detail {
 
 namespace {
 ProgramDesc generateProgram() { return ProgramDesc::computeStage("slc/slc_vpl_generate.comp", "generate VPLs"); }
+ProgramDesc receiverScaleProgram() {
+    return ProgramDesc::computeStage("slc/slc_receiver_scale.comp", "range pass: receiver scales");
+}
 ProgramDesc offsetsProgram() { return ProgramDesc::computeStage("slc/slc_vpl_offsets.comp", "range pass: offsets"); }
 ProgramDesc rangeProgram(std::uint32_t kind) {
     return ProgramDesc::computeStage("slc/slc_vpl_range.comp",
@@ -15,40 +18,48 @@ ProgramDesc rangeProgram(std::uint32_t kind) {
 }  // namespace
 
 std::vector<ProgramDesc> VplGenerator::programs() {
-    return {generateProgram(), offsetsProgram(), rangeProgram(shared::SLC_KIND_DIFFUSE), rangeProgram(shared::SLC_KIND_GLOSSY)};
+    return {generateProgram(), receiverScaleProgram(), offsetsProgram(), rangeProgram(shared::SLC_KIND_DIFFUSE),
+            rangeProgram(shared::SLC_KIND_GLOSSY)};
 }
 
-void VplGenerator::run(FrameContext& frame) {
-    // Live counts are rebuilt every frame by the range pass, from live masks the generator sets.
-    frame.vpls.resetClassRanges();
+void VplGenerator::generate(FrameContext& frame) {
+    // The range pass rebuilds the live counts from the live masks set here.
     frame.vpls.clearLiveMasks();
     frame.vpls.bind();
     // Unused entries (0, possible with the host's RSM decode) are skipped, as bindSurface does.
     for (GLuint i = 0; i < 4; ++i)
         if (frame.inputs.rsm[i]) glBindTextureUnit(GLuint(shared::SLC_UNIT_RSM0) + i, frame.inputs.rsm[i]);
-    {
-        gl::PassTimer::Scope pass(frame.timer, "vpl_generation.generate");
-        glUseProgram(frame.programs.get(generateProgram()).id());
-        const glm::uvec2 groups = spreadGroups(std::size_t(frame.vpls.sites()), shared::SLC_GENERATE_GROUP);
-        glDispatchCompute(groups.x, groups.y, 1);
+    gl::PassTimer::Scope pass(frame.timer, "vpl_generation.generate");
+    glUseProgram(frame.programs.get(generateProgram()).id());
+    const glm::uvec2 groups = spreadGroups(std::size_t(frame.vpls.sites()), shared::SLC_GENERATE_GROUP);
+    glDispatchCompute(groups.x, groups.y, 1);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+}
+
+void VplGenerator::assignRanges(FrameContext& frame) {
+    frame.vpls.resetClassRanges();
+    frame.vpls.bind();
+    if (scalesRangesByReceivers(frame.settings)) {
+        gl::PassTimer::Scope pass(frame.timer, "vpl_generation.receiver_scale");
+        frame.bindSurface();
+        glUseProgram(frame.programs.get(receiverScaleProgram()).id());
+        frame.dispatchOverPixels();
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     }
-    {
-        gl::PassTimer::Scope pass(frame.timer, "vpl_generation.range");
-        // (class, kind), then (slot, class, kind); glossy only when the scene can produce glossy VPLs. The
-        // generator set the live masks.
-        const GLuint classes = frame.uniforms.classCount, kinds = frame.vpls.glossyGenerated() ? 2 : 1;
-        const int group = shared::SLC_RANGE_GROUP;
-        glUseProgram(frame.programs.get(offsetsProgram()).id());
-        glDispatchCompute(groupsFor(classes, group), kinds, 1);
-        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-        const glm::uvec2 slotGroups = spreadGroups(frame.vpls.maxClassSlots(), group);
-        for (std::uint32_t kind = 0; kind < kinds; ++kind) {
-            glUseProgram(frame.programs.get(rangeProgram(kind)).id());
-            glDispatchCompute(slotGroups.x, classes, slotGroups.y);
-        }
-        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_UNIFORM_BARRIER_BIT);
+    gl::PassTimer::Scope pass(frame.timer, "vpl_generation.range");
+    // (class, kind), then (slot, class, kind); glossy only when the scene can produce glossy VPLs. The
+    // generator set the live masks.
+    const GLuint classes = frame.uniforms.classCount, kinds = frame.vpls.glossyGenerated() ? 2 : 1;
+    const int group = shared::SLC_RANGE_GROUP;
+    glUseProgram(frame.programs.get(offsetsProgram()).id());
+    glDispatchCompute(groupsFor(classes, group), kinds, 1);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    const glm::uvec2 slotGroups = spreadGroups(frame.vpls.maxClassSlots(), group);
+    for (std::uint32_t kind = 0; kind < kinds; ++kind) {
+        glUseProgram(frame.programs.get(rangeProgram(kind)).id());
+        glDispatchCompute(slotGroups.x, classes, slotGroups.y);
     }
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_UNIFORM_BARRIER_BIT);
 }
 
 }  // namespace slc::detail

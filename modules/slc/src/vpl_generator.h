@@ -6,21 +6,35 @@
 //                                                 ▼
 //   classRanges (live counts) ◄─ slc_vpl_offsets.comp: per (class, kind), each mask word's offset
 //                                                 ▼
+//   classRanges[k].rangeScaleBits ◄─ slc_receiver_scale.comp (receiver-aware roulette only): S_k, the
+//                 largest S(x) of class k's receivers, from the host's G-buffer (SLC_UNIT_GBUFFER0..)
+//                                                 ▼
 //   vpls[kind] ◄─ slc_vpl_range.comp: per slot, a live VPL to its class's front (stable), with r from its
-//                 decoded values
+//                 decoded values, for δ/S_k
 //
 // Reads everything from the frame block (siteCount, siteGrid, vplSeed, classCount, glossyGenerated, light,
-// seed, delta). Lifecycle: stateless beyond its programs; run() needs VplBuffers::ensure() first.
+// seed, delta). Lifecycle: stateless beyond its programs; generate() and assignRanges() need
+// VplBuffers::ensure() first. generate() depends on the RSM and the light only; assignRanges() also on the
+// receivers when the ranges are scaled by them (scalesRangesByReceivers), and then runs every frame.
 #pragma once
 
 #include "technique.h"
 
 namespace slc::detail {
 
+// Whether the frame's ranges are built for δ/S_k (the receiver-aware roulette: Settings::receiverRoulette
+// with Settings::glossyReceivers), and so depend on the receivers as well as on the RSM.
+inline bool scalesRangesByReceivers(const Settings& s) { return s.glossyReceivers && s.receiverRoulette; }
+
 class VplGenerator {
 public:
     static std::vector<ProgramDesc> programs();
-    void run(FrameContext& frame);
+    // The VPLs of the RSM's sites (raw, slot order) and their live masks.
+    void generate(FrameContext& frame);
+    // The range pass: class ranges reset, S_k where receivers scale the ranges, then each class's live VPLs
+    // compacted with their random ranges.
+    void assignRanges(FrameContext& frame);
+
 };
 
 }  // namespace slc::detail

@@ -1,11 +1,14 @@
 // CPU tests of glossy receivers (slcReceiverSpecular, shared header): one VPL's L_s against GGX written
 // out independently in double (Schlick F, D, Smith G2 = 1/(1 + Λ(ω_v) + Λ(ω_l)), f_s = F·D·G2/(4 cos θ_x
 // cos θ_v), times I/l²·cos θ_x); its expectation over ξ equals the exact value (unbiased, with the roulette
-// that ignores the receiver); finite and non-negative at α_min, grazing views and F0 = 1.
+// that ignores the receiver and with the receiver-aware one, for E too); the receiver scale's bound S(x)
+// holds over every direction and is within 2× of the mirror direction's value; finite and non-negative at
+// α_min, grazing views and F0 = 1.
 #include <slc/shared.h>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace {
@@ -106,6 +109,78 @@ TEST(SpecularTest, ExpectationOverXiEqualsExactSpecular) {
         const double sigma = exact[ch] / p * std::sqrt(p * (1 - p) / kDraws);
         EXPECT_NEAR(sum[ch] / kDraws, exact[ch], 5.0 * sigma + 1e-6 * exact[ch]) << "channel " << ch;
     }
+}
+
+// The receiver-aware roulette: p = min(1, peak·s/(δ l²)) with s = π f_s cos θ_x clamped to [1, U], ranges for
+// δ/S_k. Over ξ, E and L_s both average to their exact values, and s really raised p here.
+TEST(SpecularTest, ReceiverAwareRouletteIsUnbiasedForIrradianceAndSpecular) {
+    const SlcVpl base = diffuseVpl({0.0f, 1.0f, 0.0f}, {0.2f, -1.0f, 0.0f}, {3.0f, 1.0f, 0.2f});
+    const vec3 x(0.3f, 0.0f, 0.1f), nx(0.0f, 1.0f, 0.0f);
+    SlcReceiver r;
+    // The viewer near the mirror direction of the VPL, so that the lobe towards it is strong.
+    r.towardsViewer = normalize(vec3(0.3f, 1.0f, 0.1f));
+    r.alpha = slcClampAlpha(0.4f);
+    r.f0 = vec3(0.95f, 0.64f, 0.54f);
+    r.rangeScale = SLC_RECEIVER_SCALE_MAX;
+    r.maxScale = std::min(slcReceiverScaleBound(nx, r.towardsViewer, r.alpha, r.f0), r.rangeScale);
+    const SlcEvaluation exactEvaluation = slcEvaluateVpl(base, x, nx, 1.0f, false, false);
+    const vec3 exactE = exactEvaluation.irradiance;
+    const vec3 exactS = slcReceiverSpecular(exactEvaluation, nx, r.towardsViewer, r.alpha, r.f0);
+    const vec3 d = x - vec3(base.positionKind);
+    const float l2 = dot(d, d), peak = slcMax3(slcVplIntensity(base, d / std::sqrt(l2)));
+    const float scale = slcReceiverScale(nx, r, -d / std::sqrt(l2));
+    ASSERT_GT(scale, 1.5f) << "the receiver must raise p for the test to mean anything";
+    ASSERT_LT(scale, r.maxScale);
+    const float delta = peak / (0.05f * l2);  // p = 0.05 with constant δ, 0.05·s here
+    const double p = std::min(1.0, double(peak) * scale / (double(delta) * l2));
+    constexpr int kDraws = 1000000;
+    double sumE[3] = {0, 0, 0}, sumS[3] = {0, 0, 0};
+    for (int i = 0; i < kDraws; ++i) {
+        const SlcVpl v = slcAssignRange(base, delta / r.rangeScale, slcVplXi(9u, uint(i)));
+        const SlcEvaluation e = slcEvaluateVplFor(v, x, nx, delta, true, true, r);
+        const vec3 specular = slcReceiverSpecular(e, nx, r.towardsViewer, r.alpha, r.f0);
+        for (int ch = 0; ch < 3; ++ch) sumE[ch] += e.irradiance[ch], sumS[ch] += specular[ch];
+    }
+    for (int ch = 0; ch < 3; ++ch) {
+        ASSERT_GT(exactS[ch], 0.0f);
+        // As above: w·1[ξ < p], standard error w·sqrt(p(1−p)/n); 5σ.
+        const double spread = std::sqrt(p * (1 - p) / kDraws) / p;
+        EXPECT_NEAR(sumE[ch] / kDraws, exactE[ch], 5.0 * spread * exactE[ch] + 1e-6 * exactE[ch]) << "E, channel " << ch;
+        EXPECT_NEAR(sumS[ch] / kDraws, exactS[ch], 5.0 * spread * exactS[ch] + 1e-6 * exactS[ch]) << "L_s, channel " << ch;
+    }
+}
+
+// S(x) (the derivation beside slcReceiverScaleBound) bounds π·max_c f_s·cos θ_x over every direction towards
+// a VPL, at any view, α and F0 (where it is not the SLC_RECEIVER_SCALE_MAX floor, clamped values compare),
+// and with F0 = 1 (F ≡ 1) it is at most 2× the value in the mirror direction: tight enough to be worth it.
+TEST(SpecularTest, ReceiverScaleBoundHoldsInEveryDirectionAndIsTight) {
+    std::uint32_t state = 4242u;
+    auto unit = [&]() { return slcUnitFloat(state = slcHash(state)); };
+    auto direction = [&]() { return normalize(vec3(unit() - 0.5f, unit() - 0.5f, unit() - 0.5f) + vec3(1e-6f)); };
+    int belowFloor = 0;
+    for (int i = 0; i < 2000; ++i) {
+        SlcReceiver r = slcConstantReceiver();
+        const vec3 nx = direction();
+        r.towardsViewer = direction();
+        if (dot(r.towardsViewer, nx) < 0.0f) r.towardsViewer = -r.towardsViewer;
+        r.alpha = i % 5 == 0 ? SLC_ALPHA_MIN : slcClampAlpha(0.3f + 0.7f * unit());
+        r.f0 = i % 2 == 0 ? vec3(1.0f) : vec3(unit(), unit(), unit());
+        r.maxScale = 1e30f;  // slcReceiverScale unclamped above
+        const float bound = slcReceiverScaleBound(nx, r.towardsViewer, r.alpha, r.f0);
+        ASSERT_TRUE(bound >= 1.0f && bound <= SLC_RECEIVER_SCALE_MAX) << bound;
+        for (int j = 0; j < 500; ++j) {
+            const float s = std::min(slcReceiverScale(nx, r, direction()), SLC_RECEIVER_SCALE_MAX);
+            ASSERT_LE(s, bound * (1.0f + 1e-5f)) << "draw " << i << ", alpha " << r.alpha;
+        }
+        const vec3 mirror = slcMirror(nx, r.towardsViewer);
+        const float atMirror = slcReceiverScale(nx, r, mirror);
+        ASSERT_LE(std::min(atMirror, SLC_RECEIVER_SCALE_MAX), bound * (1.0f + 1e-5f));
+        if (r.f0.x == 1.0f && bound < SLC_RECEIVER_SCALE_MAX && atMirror > 1.0f) {
+            ++belowFloor;
+            EXPECT_LE(bound, 2.0f * atMirror * (1.0f + 1e-4f)) << "alpha " << r.alpha << ", cos view " << dot(nx, r.towardsViewer);
+        }
+    }
+    EXPECT_GT(belowFloor, 100) << "the draws must reach bounds between 1 and the floor";
 }
 
 TEST(SpecularTest, FiniteAtTheSmallestRoughnessGrazingViewsAndFullFresnel) {

@@ -21,7 +21,7 @@ using uint = glm::uint;
 static_assert(sizeof(SlcPackedVpl) == 64, "SlcPackedVpl must match its std430 layout");
 static_assert(sizeof(SlcCullBound) == 96, "SlcCullBound must match its std430 layout");
 static_assert(SLC_PIXEL_GROUP == 8, "slcZOrderInGroup interleaves 3 bits per axis");
-static_assert(sizeof(SlcClassRange) == 16, "SlcClassRange must match its std430 layout");
+static_assert(sizeof(SlcClassRange) == 20, "SlcClassRange must match its std430 layout");
 // SlcFrameUniforms is a std140 block: every member at its std140 offset, the size a multiple of 16.
 static_assert(offsetof(SlcFrameUniforms, lightPosition) == 192, "std140: vec4 after three mat4");
 static_assert(offsetof(SlcFrameUniforms, size) == 240, "std140: ivec2 on an 8-byte boundary");

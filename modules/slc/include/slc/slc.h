@@ -160,8 +160,10 @@ struct FrameInputs {
     // A number the host changes whenever the RSM's contents change (geometry, materials, light, RSM size).
     // VPLs, their random ranges and bounds depend on the RSM, the light and the settings, not on the camera:
     // when this is non-zero and equal to the frame that made the current VPLs (with the same light, seeds,
-    // δ, sites and K), the frame reuses them and lists "vpl_generation (reused)" in skippedPasses. 0: the
-    // module cannot know, and regenerates every frame.
+    // δ, sites and K), the frame reuses them and lists "vpl_generation (reused)" in skippedPasses; with
+    // the receiver-aware roulette (Settings::receiverRoulette) ranges follow the receivers, so only the
+    // generation is reused ("vpl_generation.generate (reused)") and the range pass runs. 0: the module
+    // cannot know, and regenerates every frame.
     std::uint64_t rsmGeneration = 0;
 };
 
@@ -201,6 +203,14 @@ struct Settings {
     // same VPLs, the same roulette decisions and the same 1/p weights (unbiased; every method gives nocull's
     // L_s bit for bit), into render()'s outSpecular. Off by default: E and the cost are then unchanged.
     bool glossyReceivers = false;
+    // With glossyReceivers: the receiver-aware roulette. Each receiver raises its own probability of
+    // evaluating a VPL by s = π·f_s·cos θ_x (its GGX lobe towards the VPL against Lambert's 1/π) clamped
+    // to [1, SLC_RECEIVER_SCALE_MAX]: unbiased, lower variance of L_s on glossy receivers (and of E there),
+    // more evaluations. Ranges are built for δ/S_k, S_k the largest bound of s over class k's receivers
+    // (one reduction pass over the G-buffer), so they follow the camera: a frame with an unchanged RSM
+    // then still runs the range pass. Off (the default): the constant-δ roulette, and E is the image
+    // without glossy receivers. Ignored without glossyReceivers.
+    bool receiverRoulette = false;
 };
 
 // The settings a frame runs with: every zero replaced by its default (delta → kDefaultDelta, vplSites →
@@ -226,6 +236,8 @@ struct FrameStats {
     int vplWindows = 1;                // windows each VPL buffer is bound in: 1 within the driver's largest
                                        // storage block, up to 4 beyond it (kMaxVplSites)
     int diffuseVpls = 0, glossyVpls = 0;   // live VPLs (zero flux dropped)
+    float rangeScale = 1.0f;           // the largest S_k the ranges were built for δ/S_k with (1 unless
+                                       // Settings::receiverRoulette)
     std::vector<std::string> skippedPasses;
     TimingClock timingClock = TimingClock::Finish;
     bool countersValid = false;
