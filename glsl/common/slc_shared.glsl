@@ -120,8 +120,9 @@ const int SLC_SUB_TILES = SLC_SUB_TILES_PER_SIDE * SLC_SUB_TILES_PER_SIDE;
 const int SLC_TILE_SLOTS = SLC_SUB_TILES + 2;
 // A slot is SLC_TILE_SLOT_WORDS uints, slcOrderedBits of: min and max view depth, min and max slope x,
 // min and max slope y of its receivers (slcMakeRegionFromSlopes), then the min and max of their world
-// x, y, z (the box slcVplMissesBox tests). Empty: every min 0xffffffff, max 0.
-const int SLC_TILE_SLOT_WORDS = 12;
+// x, y, z (the box slcVplMissesBox tests), then the max of their U(x) = min(S(x), S_k) (float bits: the
+// receiver-aware roulette's largest s there; 1 without it). Empty: every min 0xffffffff, max 0.
+const int SLC_TILE_SLOT_WORDS = 13;
 const int SLC_TILE_SLOT_NEAR = SLC_SUB_TILES;
 const int SLC_TILE_LISTS_SUB = SLC_SUB_TILES;
 const int SLC_TILE_LISTS_HALFZ = 2;
@@ -924,6 +925,21 @@ SLC_FN SlcCullBound slcMakeCullBound(SlcVpl v, mat4 view, int bound) {
     cb.depths = vec4(dMin, dMax, slack, 0.0f);
     cb.position = vec4(vec3(v.positionKind), slcLobeReach2(uint(v.positionKind.w), v.fluxRange.w));
     cb.normal = vec4(vec3(v.normalSite), 0.0f);
+    return cb;
+}
+
+// The cull bound of the same VPL for receivers whose largest s is f² times the scale S_k its range was built
+// for (f ≤ 1; the receiver-aware roulette, GLOSSY_RECEIVERS.md §3): every bound is homogeneous in r about
+// the VPL, so it shrinks about the VPL's view-space position x by f, and a diffuse lobe's R² by f². The
+// margin shrinks with it (it is relative); the slack is absolute, so the shrunk semi-axes grow again by it,
+// twice: once for the receivers' rounding, as slcMakeCullBound, once for x's own view transform here. The
+// slopes and depths stay the larger bound's: every bound contains its VPL, so it contains the shrunk one.
+SLC_FN SlcCullBound slcShrunkCullBound(SlcCullBound cb, float f, mat4 view) {
+    vec3 x = vec3(view * vec4(vec3(cb.position), 1.0f));
+    vec2 ab = slcGrownSemiAxes(f * cb.centreA.w, f * cb.axisB.w, 2.0f * cb.depths.z);
+    cb.centreA = vec4(x + f * (vec3(cb.centreA) - x), ab.x);
+    cb.axisB.w = ab.y;
+    if (cb.position.w >= 0.0f) cb.position.w *= f * f;
     return cb;
 }
 

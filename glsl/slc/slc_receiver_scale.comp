@@ -7,7 +7,7 @@
 #include "common/slc_shared.glsl"
 #define SLC_USES_CLASS_RANGES
 #include "slc/slc_buffers.glsl"
-#include "slc/slc_surface.glsl"
+#include "slc/slc_specular.glsl"
 
 layout(local_size_x = SLC_PIXEL_GROUP, local_size_y = SLC_PIXEL_GROUP) in;
 
@@ -16,9 +16,7 @@ void main() {
     if (any(greaterThanEqual(pixel, slcSize))) return;
     SlcSurface s = slcDecodeSurface(pixel);
     if (!s.valid) return;
-    vec3 towardsViewer = normalize(slcFrame.viewPosition.xyz - s.position);
-    float bound = slcReceiverScaleBound(s.normal, towardsViewer, slcClampAlpha(clamp(s.roughness, 0.0, 1.0)),
-                                        clamp(s.f0, vec3(0.0), vec3(1.0)));
+    float bound = slcReceiverOf(s, SLC_RECEIVER_SCALE_MAX).maxScale;  // S(x): it is at most the floor
     uint k = uint(slcPixelClass(pixel, slcFrame.interleave));
     // Most receivers change nothing (S = 1, or below what the class has): read before the atomic.
     if (bound > uintBitsToFloat(classRanges[k].rangeScaleBits)) atomicMax(classRanges[k].rangeScaleBits, floatBitsToUint(bound));

@@ -21,16 +21,23 @@ struct SlcReceiverLobe {
     vec3 normal;
     SlcReceiver receiver;
 };
+// The receiver as the roulette sees it, for ranges built with scale S_k (rangeScale): U = min(S(x), S_k),
+// 1 when S_k is. The one resolution of the host's surface that every pass uses (the reduction, tiled's
+// extents, the shading passes), so that they agree on U.
+SlcReceiver slcReceiverOf(SlcSurface s, float rangeScale) {
+    SlcReceiver r;
+    r.towardsViewer = normalize(slcFrame.viewPosition.xyz - s.position);
+    r.alpha = slcClampAlpha(clamp(s.roughness, 0.0, 1.0));
+    r.f0 = clamp(s.f0, vec3(0.0), vec3(1.0));
+    r.rangeScale = rangeScale;
+    r.maxScale = rangeScale > 1.0 ? min(slcReceiverScaleBound(s.normal, r.towardsViewer, r.alpha, r.f0), rangeScale) : 1.0;
+    return r;
+}
 SlcReceiverLobe slcReceiverLobe(SlcSurface s, SlcClassRange range) {
     SlcReceiverLobe r;
     r.normal = s.normal;
 #if SLC_GLOSSY_RECEIVERS
-    r.receiver.towardsViewer = normalize(slcFrame.viewPosition.xyz - s.position);
-    r.receiver.alpha = slcClampAlpha(clamp(s.roughness, 0.0, 1.0));
-    r.receiver.f0 = clamp(s.f0, vec3(0.0), vec3(1.0));
-    r.receiver.rangeScale = uintBitsToFloat(range.rangeScaleBits);
-    r.receiver.maxScale = min(slcReceiverScaleBound(s.normal, r.receiver.towardsViewer, r.receiver.alpha, r.receiver.f0),
-                              r.receiver.rangeScale);
+    r.receiver = slcReceiverOf(s, uintBitsToFloat(range.rangeScaleBits));
 #else
     r.receiver = slcConstantReceiver();
 #endif

@@ -4,12 +4,15 @@
 // 960×540 frame). Pass 1: one invocation per (sub-tile, tile, class) over the sub-tile's pixels (slots
 // 0–15; an empty sub-tile stores an empty slot). Pass 2 (SLC_TILED_HALVES, Settings::halfZLists only):
 // one invocation per (tile, class) over the tile's pixels, HalfZ = the midpoint of the tile's depths, each
-// pixel into its half's slot (Modified HalfZ's near and far ranges, slots 16 and 17).
+// pixel into its half's slot (Modified HalfZ's near and far ranges, slots 16 and 17). A slot also keeps its
+// receivers' largest U (the receiver-aware roulette's; 1 without it), by which the refining pass shrinks
+// each bound built for δ/S_k.
 //   dispatch (⌈tiles × SLC_SUB_TILES / SLC_TILED_GROUP⌉, 1, K²), halves (⌈tiles / SLC_TILED_GROUP⌉, 1, K²)
 //     ─► tileDepths[slcSlotWord(slcTileSlot(k, tile, tiles, slot), 0 .. SLC_TILE_SLOT_WORDS − 1)]
 #include "common/slc_shared.glsl"
 #define SLC_USES_TILE_DEPTHS
-#include "slc/slc_surface.glsl"
+#define SLC_USES_CLASS_RANGES
+#include "slc/slc_specular.glsl"
 #include "slc/slc_tiled_slots.glsl"
 
 #ifndef SLC_TILED_HALVES
@@ -27,6 +30,7 @@ void main() {
     int k = int(gl_GlobalInvocationID.z);
     ivec2 tileOrigin = ivec2(tile % grid.x, tile / grid.x) * T;
     ivec2 classOffset = ivec2(k % K, k / K);
+    float rangeScale = uintBitsToFloat(classRanges[k].rangeScaleBits);
 #if SLC_TILED_HALVES
     SlcExtent whole = slcTileExtent(k, tile, tiles);
     float halfZ = 0.5 * (whole.d0 + whole.d1);
@@ -45,7 +49,7 @@ void main() {
             SlcSurface surface = slcDecodeSurface(pixel);
             if (!surface.valid) continue;
             vec3 p = vec3(slcFrame.view * vec4(surface.position, 1.0));
-            SlcSlotWords receiver = slcReceiverSlotWords(p, surface.position);
+            SlcSlotWords receiver = slcReceiverSlotWords(p, surface.position, slcReceiverOf(surface, rangeScale).maxScale);
 #if SLC_TILED_HALVES
             if (-p.z < halfZ)
                 near = slcAddToSlotWords(near, receiver);

@@ -3,13 +3,14 @@
 // holds its receivers' own positions (its slot). The tile level (slc_tiled_cull.comp) wrote its list with
 // the tile's survivors whose boxes meet the list's; this pass tests each of them against its box of
 // receivers (slcVplMissesBox: tangent plane and lobe) and its region's corners (slcCullBoundMeetsRegion),
-// and rewrites the marked words and both levels of summaries with what remains: the list its pixels walk.
+// shrunk to the list's receivers with the receiver-aware roulette (slcShrunkCullBound), and rewrites the marked words and both levels of summaries with what remains: the list its pixels walk.
 //   dispatch (⌈tiles × lists / SLC_TILED_GROUP⌉, 1, K²) ─► tileLists[slcTileListWord(...)], summaries
 // A tile's lists are consecutive invocations. No barriers, no shared memory.
 #include "common/slc_shared.glsl"
 #define SLC_USES_CULL_BOUNDS
 #define SLC_USES_TILE_LISTS
 #define SLC_USES_TILE_DEPTHS
+#define SLC_USES_CLASS_RANGES
 #include "slc/slc_tiled_slots.glsl"
 
 #ifndef SLC_HALFZ_LISTS
@@ -39,6 +40,10 @@ void main() {
     SlcExtent e = slcSlotExtent(slcTileSlot(k, tile, tiles, slot));
     if (!e.used) return;
     SlcRegion region = slcExtentRegion(e);
+    // The receiver-aware roulette built the class's bounds for δ/S_k; this list's receivers raise s to at
+    // most e.scale ≤ S_k, so its VPLs are tested with their bounds shrunk by sqrt(e.scale / S_k).
+    float rangeScale = uintBitsToFloat(classRanges[k].rangeScaleBits);
+    float shrink = e.scale < rangeScale ? sqrt(e.scale / rangeScale) : 1.0;
     // The summary words, all of them or those the summaries' summaries mark.
 #if SLC_TILE_SUPERS
     for (uint j = 0u; j < slcTileSuperWords(windowWords); ++j) {
@@ -63,6 +68,7 @@ void main() {
                     int bit = findLSB(candidates);
                     candidates &= candidates - 1u;
                     SlcCullBound cb = cullBounds[slcWindowBoundIndex(uint(k), first + uint(bit), windowFirst, windowWords)];
+                    if (shrink < 1.0) cb = slcShrunkCullBound(cb, shrink, slcFrame.view);
                     if (!slcVplMissesBox(cb, e.boxLo, e.boxHi) && slcCullBoundMeetsRegion(cb, region))
                         kept |= 1u << uint(bit);
                 }

@@ -10,20 +10,23 @@
 
 uint slcSlotWord(uint slot, int i) { return slot * uint(SLC_TILE_SLOT_WORDS) + uint(i); }
 
-// A slot's words (SLC_TILE_SLOT_WORDS = 12, in order), reduced in registers: in each uvec4, x and z are
-// minima, y and w maxima.
+// A slot's words (SLC_TILE_SLOT_WORDS = 13, in order), reduced in registers: in each uvec4, x and z are
+// minima, y and w maxima; scale is a maximum (of positive floats' bits, which order as the floats).
 struct SlcSlotWords {
     uvec4 a, b, c;
+    uint scale;
 };
 SlcSlotWords slcEmptySlotWords() {
     SlcSlotWords w;
     w.a = w.b = w.c = uvec4(0xffffffffu, 0u, 0xffffffffu, 0u);
+    w.scale = 0u;
     return w;
 }
-// A receiver at view-space position p and world position x. One with no finite positive depth (behind the
-// eye, or not a number) counts at depth −1, which makes its slots unbounded; one whose world position is
-// not finite widens the box to ±infinity, which slcVplMissesBox never misses.
-SlcSlotWords slcReceiverSlotWords(vec3 p, vec3 x) {
+// A receiver at view-space position p and world position x, whose receiver-aware roulette may raise s up
+// to `scale` (SlcReceiver::maxScale). One with no finite positive depth (behind the eye, or not a number)
+// counts at depth −1, which makes its slots unbounded; one whose world position is not finite widens the
+// box to ±infinity, which slcVplMissesBox never misses.
+SlcSlotWords slcReceiverSlotWords(vec3 p, vec3 x, float scale) {
     float depth = -p.z;
     vec2 slope = vec2(p) / depth;
     bool bounded = depth > 0.0 && depth < 3.0e38 && all(lessThan(abs(slope), vec2(3.0e38)));
@@ -37,6 +40,7 @@ SlcSlotWords slcReceiverSlotWords(vec3 p, vec3 x) {
     w.a = uvec4(slcOrderedBits(depth), slcOrderedBits(depth), slcOrderedBits(slope.x), slcOrderedBits(slope.x));
     w.b = uvec4(slcOrderedBits(slope.y), slcOrderedBits(slope.y), slcOrderedBits(lo.x), slcOrderedBits(hi.x));
     w.c = uvec4(slcOrderedBits(lo.y), slcOrderedBits(hi.y), slcOrderedBits(lo.z), slcOrderedBits(hi.z));
+    w.scale = floatBitsToUint(scale);
     return w;
 }
 uvec4 slcMinMax(uvec4 s, uvec4 t) { return uvec4(min(s.x, t.x), max(s.y, t.y), min(s.z, t.z), max(s.w, t.w)); }
@@ -44,6 +48,7 @@ SlcSlotWords slcAddToSlotWords(SlcSlotWords s, SlcSlotWords t) {
     s.a = slcMinMax(s.a, t.a);
     s.b = slcMinMax(s.b, t.b);
     s.c = slcMinMax(s.c, t.c);
+    s.scale = max(s.scale, t.scale);
     return s;
 }
 void slcStoreSlot(uint slot, SlcSlotWords w) {
@@ -52,6 +57,7 @@ void slcStoreSlot(uint slot, SlcSlotWords w) {
         tileDepths[slcSlotWord(slot, 4 + i)] = w.b[i];
         tileDepths[slcSlotWord(slot, 8 + i)] = w.c[i];
     }
+    tileDepths[slcSlotWord(slot, 12)] = w.scale;
 }
 
 // The receivers of a slot, or of a union of slots.
@@ -60,6 +66,7 @@ struct SlcExtent {
     float d0, d1;  // depths
     vec2 lo, hi;   // slopes
     vec3 boxLo, boxHi;  // world positions
+    float scale;   // the largest U(x) = min(S(x), S_k) of its receivers (1 without the receiver-aware roulette)
 };
 
 SlcExtent slcSlotExtent(uint slot) {
@@ -73,6 +80,7 @@ SlcExtent slcSlotExtent(uint slot) {
         e.boxLo[i] = slcFromOrderedBits(tileDepths[slcSlotWord(slot, 6 + 2 * i)]);
         e.boxHi[i] = slcFromOrderedBits(tileDepths[slcSlotWord(slot, 7 + 2 * i)]);
     }
+    e.scale = uintBitsToFloat(tileDepths[slcSlotWord(slot, 12)]);
     return e;
 }
 
@@ -85,6 +93,7 @@ SlcExtent slcEmptyExtent() {
     e.hi = vec2(-3.0e38);
     e.boxLo = vec3(3.0e38);
     e.boxHi = vec3(-3.0e38);
+    e.scale = 0.0;
     return e;
 }
 
@@ -97,6 +106,7 @@ SlcExtent slcUnion(SlcExtent a, SlcExtent b) {
     a.hi = max(a.hi, b.hi);
     a.boxLo = min(a.boxLo, b.boxLo);
     a.boxHi = max(a.boxHi, b.boxHi);
+    a.scale = max(a.scale, b.scale);
     return a;
 }
 
