@@ -5,7 +5,7 @@
 //             [--delta D | --deltas D1,D2,...] [--frames N] [--methods tiled,nocull,...]
 //             [--bounds sphere,tight-sphere,ellipsoid] [--pixel-tests on|off] [--cull hierarchical|flat]
 //             [--tile-lists sub-tiles|halfz] [--reference] [--glossy-receivers on|off]
-//             [--receiver-roulette on|off] [--backend B]
+//             [--receiver-roulette on|off] [--filter on|off] [--backend B]
 //             [Google Benchmark flags, e.g. --benchmark_format=json]
 //   slc_bench --scaling [--scenes room,caustic] [--sites 4096,16384,...] [--culls hierarchical,flat]
 //             [--size WxH] [--interleave K] [--frames N] [--results FILE.jsonl] [--backend B]
@@ -23,6 +23,10 @@
 // specular_rmse_vs_reference, specular_relative_rmse); --receiver-roulette off,on runs each δ with the
 // constant-δ and the receiver-aware roulette (Settings::receiverRoulette), whose time then includes its
 // per-frame reduction and range pass (vpl_generation, which a frame with an unchanged RSM skips otherwise).
+// --filter on (off by default) filters E and L_s as a host frame does and adds the filter to the time: the
+// errors are then those of the filtered images against the unfiltered `reference` (`nocull` is filtered
+// too, so rmse_vs_nocull stays 0 for an exact method), and include the filter's bias: `room`'s reference
+// has receivers a few 1e-4 from a VPL (E up to ~200 against a mean of 0.3), which the filter spreads.
 // A llvmpipe millisecond is not a GPU millisecond: compare the ratios within one run. After the benchmarks,
 // stderr gets the paper's table: per method and bound, positives, evaluations and true positives per
 // pixel (glossy and diffuse) and the median cull_shade time.
@@ -52,7 +56,7 @@ struct BenchOptions {
     bool reference = false;
     bool glossyReceivers = false;
     std::vector<bool> receiverRoulettes = {false};  // with glossy receivers: constant δ, receiver-aware
-    bool pixelTests = false, flatCulling = false, halfZLists = false;
+    bool pixelTests = false, flatCulling = false, halfZLists = false, filter = false;
     slc::VplKinds kinds = slc::VplKinds::Glossy;
     std::vector<slc::Method> methods = {slc::Method::Tiled};
     std::vector<slc::Bound> bounds = {slc::Bound::Sphere, slc::Bound::TightSphere, slc::Bound::Ellipsoid};
@@ -99,6 +103,7 @@ BenchOptions parse(int& argc, char** argv) {
             for (const std::string& v : parseList(flag, value())) o.receiverRoulettes.push_back(parseOnOff(flag, v));
         }
         else if (flag == "--pixel-tests") o.pixelTests = parseOnOff(flag, value());
+        else if (flag == "--filter") o.filter = parseOnOff(flag, value());
         else if (flag == "--cull") o.flatCulling = parseEither(flag, value(), "hierarchical", "flat");
         else if (flag == "--tile-lists") o.halfZLists = parseEither(flag, value(), "sub-tiles", "halfz");
         else if (flag == "--vpl-kinds") parseName(flag, value(), o.kinds);
@@ -224,6 +229,7 @@ int main(int argc, char** argv) {
         h.renderer->render(settings);
         h.base = settings.slc;
         h.base.pixelTests = options.pixelTests;
+        h.base.filter = options.filter;
         h.base.flatCulling = options.flatCulling;
         h.base.halfZLists = options.halfZLists;
         h.base.glossyReceivers = options.glossyReceivers;
@@ -240,6 +246,7 @@ int main(int argc, char** argv) {
         if (options.reference) {
             slc::Settings s = h.base;
             s.method = slc::Method::Reference;
+            s.filter = false;  // the exact sum: nothing to filter
             h.render(s);
             h.reference = readTexture(h.renderer->irradianceTexture(), options.size);
             if (s.glossyReceivers) h.referenceSpecular = readTexture(h.renderer->specularTexture(), options.size);
@@ -257,6 +264,7 @@ int main(int argc, char** argv) {
     benchmark::AddCustomContext("vpl_kinds", slc::toString(options.kinds));
 
     benchmark::AddCustomContext("pixel_tests", options.pixelTests ? "on" : "off");
+    benchmark::AddCustomContext("filter", options.filter ? "on" : "off");
     benchmark::AddCustomContext("cull", options.flatCulling ? "flat" : "hierarchical");
     benchmark::AddCustomContext("tile_lists", options.halfZLists ? "halfz" : "sub-tiles");
     benchmark::AddCustomContext("glossy_receivers", options.glossyReceivers ? "on" : "off");
@@ -291,10 +299,11 @@ int main(int argc, char** argv) {
                 for (auto _ : state) {
                     h.render(s);
                     // cull_shade, and what the receiver-aware roulette adds to a frame whose RSM did not
-                    // change: its reduction and range pass (vpl_generation, skipped otherwise).
+                    // change: its reduction and range pass (vpl_generation, skipped otherwise); with
+                    // --filter on, the filter of E (and of L_s).
                     double ms = 0.0;
                     for (const slc::PassTime& p : h.renderer->slc().passTimes())
-                        if (p.name == "cull_shade" || p.name == "vpl_generation") ms += p.ms;
+                        if (p.name == "cull_shade" || p.name == "vpl_generation" || p.name == "filter") ms += p.ms;
                     state.SetIterationTime(ms * 1e-3);
                     h.table[row].ms.push_back(ms);
                 }
