@@ -25,7 +25,9 @@ const float SLC_PI = 3.14159265358979f;
 const float SLC_ALPHA_MIN = 0.01f;
 
 // Ranges are clamped to SLC_MAX_RANGE world units: unbiased as long as no receiver lies farther than that
-// from a VPL (spec §1.4), and it keeps every squared extent (a² ≤ (r/α)² ≤ 1e28) finite in float32.
+// from a VPL (spec §1.4), and it keeps every squared extent (a² ≤ (r/α)² ≤ 1e28) finite in float32. With the
+// receiver-aware roulette `tiled` shrinks bounds by down to 1/sqrt(SLC_RECEIVER_SCALE_MAX): there no
+// receiver may lie farther than SLC_MAX_RANGE/4 (2.5e11 units).
 const float SLC_MAX_RANGE = 1.0e12f;
 
 // 1/l² is evaluated with l² ≥ SLC_MIN_DISTANCE2 (l ≥ 1e-4 world units) in every method, `reference`

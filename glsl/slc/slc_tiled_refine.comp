@@ -3,7 +3,8 @@
 // holds its receivers' own positions (its slot). The tile level (slc_tiled_cull.comp) wrote its list with
 // the tile's survivors whose boxes meet the list's; this pass tests each of them against its box of
 // receivers (slcVplMissesBox: tangent plane and lobe) and its region's corners (slcCullBoundMeetsRegion),
-// shrunk to the list's receivers with the receiver-aware roulette (slcShrunkCullBound), and rewrites the marked words and both levels of summaries with what remains: the list its pixels walk.
+// shrunk to the list's receivers with the receiver-aware roulette (slcShrunkCullBound), and rewrites the
+// marked words and both levels of summaries with what remains: the list its pixels walk.
 //   dispatch (⌈tiles × lists / SLC_TILED_GROUP⌉, 1, K²) ─► tileLists[slcTileListWord(...)], summaries
 // A tile's lists are consecutive invocations. No barriers, no shared memory.
 #include "common/slc_shared.glsl"

@@ -39,6 +39,13 @@ double ggxTimesCos(D3 n, D3 l, D3 v, double alpha, double f0) {
     return f * d * g2 / (4.0 * cl * cv) * cl;
 }
 
+// Reproducible draws from slcHash: uniform numbers in (0, 1] and directions roughly uniform on the sphere.
+struct Draws {
+    std::uint32_t state;
+    float unit() { return slcUnitFloat(state = slcHash(state)); }
+    vec3 direction() { return normalize(vec3(unit() - 0.5f, unit() - 0.5f, unit() - 0.5f) + vec3(1e-6f)); }
+};
+
 SlcVpl diffuseVpl(vec3 position, vec3 normal, vec3 flux) {
     SlcVpl v{};
     v.positionKind = vec4(position, float(SLC_KIND_DIFFUSE));
@@ -154,22 +161,20 @@ TEST(SpecularTest, ReceiverAwareRouletteIsUnbiasedForIrradianceAndSpecular) {
 // a VPL, at any view, α and F0 (where it is not the SLC_RECEIVER_SCALE_MAX floor, clamped values compare),
 // and with F0 = 1 (F ≡ 1) it is at most 2× the value in the mirror direction: tight enough to be worth it.
 TEST(SpecularTest, ReceiverScaleBoundHoldsInEveryDirectionAndIsTight) {
-    std::uint32_t state = 4242u;
-    auto unit = [&]() { return slcUnitFloat(state = slcHash(state)); };
-    auto direction = [&]() { return normalize(vec3(unit() - 0.5f, unit() - 0.5f, unit() - 0.5f) + vec3(1e-6f)); };
+    Draws draw{4242u};
     int belowFloor = 0;
     for (int i = 0; i < 2000; ++i) {
         SlcReceiver r = slcConstantReceiver();
-        const vec3 nx = direction();
-        r.towardsViewer = direction();
+        const vec3 nx = draw.direction();
+        r.towardsViewer = draw.direction();
         if (dot(r.towardsViewer, nx) < 0.0f) r.towardsViewer = -r.towardsViewer;
-        r.alpha = i % 5 == 0 ? SLC_ALPHA_MIN : slcClampAlpha(0.3f + 0.7f * unit());
-        r.f0 = i % 2 == 0 ? vec3(1.0f) : vec3(unit(), unit(), unit());
+        r.alpha = i % 5 == 0 ? SLC_ALPHA_MIN : slcClampAlpha(0.3f + 0.7f * draw.unit());
+        r.f0 = i % 2 == 0 ? vec3(1.0f) : vec3(draw.unit(), draw.unit(), draw.unit());
         r.maxScale = 1e30f;  // slcReceiverScale unclamped above
         const float bound = slcReceiverScaleBound(nx, r.towardsViewer, r.alpha, r.f0);
         ASSERT_TRUE(bound >= 1.0f && bound <= SLC_RECEIVER_SCALE_MAX) << bound;
         for (int j = 0; j < 500; ++j) {
-            const float s = std::min(slcReceiverScale(nx, r, direction()), SLC_RECEIVER_SCALE_MAX);
+            const float s = std::min(slcReceiverScale(nx, r, draw.direction()), SLC_RECEIVER_SCALE_MAX);
             ASSERT_LE(s, bound * (1.0f + 1e-5f)) << "draw " << i << ", alpha " << r.alpha;
         }
         const vec3 mirror = slcMirror(nx, r.towardsViewer);
@@ -184,20 +189,18 @@ TEST(SpecularTest, ReceiverScaleBoundHoldsInEveryDirectionAndIsTight) {
 }
 
 TEST(SpecularTest, FiniteAtTheSmallestRoughnessGrazingViewsAndFullFresnel) {
-    std::uint32_t state = 777u;
-    auto unit = [&]() { return slcUnitFloat(state = slcHash(state)); };
-    auto direction = [&]() { return normalize(vec3(unit() - 0.5f, unit() - 0.5f, unit() - 0.5f) + vec3(1e-6f)); };
+    Draws draw{777u};
     int positive = 0;
     for (int i = 0; i < 200000; ++i) {
-        const vec3 nx = direction();
+        const vec3 nx = draw.direction();
         // Views from exactly grazing to below the surface, and one mirror-like case per draw.
-        vec3 towardsViewer = direction();
-        towardsViewer = normalize(towardsViewer - nx * dot(towardsViewer, nx) * (i % 3 == 0 ? 1.0f : unit()));
-        const SlcVpl v = diffuseVpl(vec3(0.0f), direction(), vec3(1e30f, 1.0f, 1e-30f));
-        const vec3 x = direction() * std::pow(10.0f, -6.0f + 8.0f * unit());
+        vec3 towardsViewer = draw.direction();
+        towardsViewer = normalize(towardsViewer - nx * dot(towardsViewer, nx) * (i % 3 == 0 ? 1.0f : draw.unit()));
+        const SlcVpl v = diffuseVpl(vec3(0.0f), draw.direction(), vec3(1e30f, 1.0f, 1e-30f));
+        const vec3 x = draw.direction() * std::pow(10.0f, -6.0f + 8.0f * draw.unit());
         const SlcEvaluation e = slcEvaluateVpl(slcAssignRange(v, 1e-3f, slcVplXi(1u, uint(i))), x, nx, 1e-3f, true, false);
-        const float alpha = i % 2 == 0 ? SLC_ALPHA_MIN : slcClampAlpha(unit());
-        const vec3 f0 = i % 4 == 0 ? vec3(1.0f) : vec3(unit(), unit(), unit());
+        const float alpha = i % 2 == 0 ? SLC_ALPHA_MIN : slcClampAlpha(draw.unit());
+        const vec3 f0 = i % 4 == 0 ? vec3(1.0f) : vec3(draw.unit(), draw.unit(), draw.unit());
         const vec3 s = slcReceiverSpecular(e, nx, towardsViewer, alpha, f0);
         for (int ch = 0; ch < 3; ++ch) {
             ASSERT_TRUE(std::isfinite(s[ch]) && s[ch] >= 0.0f) << "draw " << i << " channel " << ch << ": " << s[ch];
