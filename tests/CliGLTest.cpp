@@ -156,6 +156,17 @@ TEST(CliGLTest, GlossyReceiversAddTheirSpecularAndNothingElse) {
     }
     EXPECT_GT(specularSum, 0.0) << "no L_s";
     EXPECT_EQ(differing, 0) << "values where --indirect minus --indirect-specular is not the image without them";
+
+    // --receiver-roulette on: the stats say so and name the scale room's glossy floor raised the ranges by;
+    // L_s keeps its mean (unbiased) but not its bits.
+    const fs::path aware = scratch("gr_aware.exr"), stats = scratch("gr_aware.json");
+    ASSERT_EQ(runCli(common + " --glossy-receivers on --receiver-roulette on --indirect-specular " + aware.string() +
+                     " --stats " + stats.string()), 0);
+    std::ifstream in(stats);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_TRUE(j.at("receiver_roulette").get<bool>());
+    EXPECT_GT(j.at("range_scale").get<double>(), 1.0);
+    EXPECT_NE(engine::readExr(aware.string()).pixels, s.pixels) << "the receiver-aware roulette changed nothing";
 }
 
 // A full disk (here: `ulimit -f 0` with SIGXFSZ ignored, so every write fails with EFBIG) is exit 1 with

@@ -26,6 +26,7 @@ TEST(CliTest, DefaultsMatchTheDocumentation) {
     EXPECT_FALSE(o.slc.halfZLists);
     EXPECT_FALSE(o.slc.counters);
     EXPECT_FALSE(o.slc.glossyReceivers);
+    EXPECT_FALSE(o.slc.receiverRoulette);
 }
 
 TEST(CliTest, EveryFlagIsParsed) {
@@ -35,7 +36,7 @@ TEST(CliTest, EveryFlagIsParsed) {
                                     "tight-sphere", "--vpls", "4096", "--vpl-kinds", "glossy", "--delta", "0.5",
                                     "--seed", "7", "--vpl-seed", "9", "--interleave", "4", "--tile", "8", "--filter",
                                     "off", "--pixel-tests", "on", "--cull", "flat", "--tile-lists", "halfz", "--heatmap-of", "evaluations", "--indirect", "i.exr", "--dump-vpls", "v.json", "--counters",
-                                    "--glossy-receivers", "on", "--indirect-specular", "s.exr",
+                                    "--glossy-receivers", "on", "--indirect-specular", "s.exr", "--receiver-roulette", "on",
                                     "--conservative", "gs", "--rsm-size", "256", "--shadow-size=1024"});
     EXPECT_EQ(o.scene, "caustic");
     EXPECT_EQ(o.size, glm::ivec2(320, 200));
@@ -63,6 +64,7 @@ TEST(CliTest, EveryFlagIsParsed) {
     EXPECT_TRUE(o.heatmapEvaluations);
     EXPECT_EQ(o.outIndirect, "i.exr");
     EXPECT_TRUE(o.slc.glossyReceivers);
+    EXPECT_TRUE(o.slc.receiverRoulette);
     EXPECT_EQ(o.outIndirectSpecular, "s.exr");
     EXPECT_EQ(o.outDumpVpls, "v.json");
     EXPECT_TRUE(o.slc.counters);
@@ -99,7 +101,7 @@ TEST(CliTest, BadValuesAreUsageErrors) {
         {"--bound", "box"}, {"--vpls", "0"}, {"--vpls", "-5"}, {"--vpls", "99999999999"},
         {"--vpl-kinds", "some"}, {"--delta", "0"}, {"--delta", "inf"}, {"--seed", "-1"},
         {"--seed", "4294967296"}, {"--vpl-seed", "x"}, {"--interleave", "0"}, {"--interleave", "33"},
-        {"--tile", "0"}, {"--filter", "yes"}, {"--pixel-tests", "1"}, {"--cull", "tree"}, {"--tile-lists", "quad"}, {"--glossy-receivers", "yes"},
+        {"--tile", "0"}, {"--filter", "yes"}, {"--pixel-tests", "1"}, {"--cull", "tree"}, {"--tile-lists", "quad"}, {"--glossy-receivers", "yes"}, {"--receiver-roulette", "2"},
         {"--indirect-specular", "s.exr"}, {"--indirect-specular", "s.exr", "--glossy-receivers", "off"}, {"--heatmap-of", "hue"}, {"--conservative", "sw"}, {"--rsm-size", "8"},
         {"--shadow-size", "99999"}, {"--vpls", "10", "--interleave", "8"}, {"--unknown"}, {"--out"},
         {"--counters=1"}, {"positional"},
@@ -114,7 +116,8 @@ TEST(CliTest, HelpListsEveryFlag) {
                              "--timing", "--method", "--bound", "--vpls", "--vpl-kinds", "--delta", "--seed",
                              "--vpl-seed", "--interleave", "--filter", "--indirect", "--dump-vpls", "--counters",
                              "--tile", "--conservative", "--exposure", "--allow-outside-assets", "--pixel-tests",
-                             "--cull", "--tile-lists", "--heatmap-of", "--glossy-receivers", "--indirect-specular"})
+                             "--cull", "--tile-lists", "--heatmap-of", "--glossy-receivers", "--indirect-specular",
+                             "--receiver-roulette"})
         EXPECT_NE(text.find(flag), std::string::npos) << flag;
 }
 
