@@ -399,7 +399,8 @@ TEST(GltfTest, SamplersAndImageSizesAreCheckedAtLoad) {
     const fs::path path = boxTextured("bigimage", [](nlohmann::json&) {}, true, false);
     engine::writePng((path.parent_path() / "CesiumLogoFlat.png").string(), engine::kMaxTextureSize + 1, 1,
                      std::vector<unsigned char>(std::size_t(engine::kMaxTextureSize + 1) * 4, 128));
-    expectFailure(path, "larger than");
+    // Refused from the header, before stb_image decodes (and allocates) it.
+    expectFailure(path, "declares 16385x1 texels, larger than 16384 texels per side (refused before decoding)");
 }
 
 // Found by the fuzzer: an emissive mesh scaled to 1e19 (area 1e38) gave its stand-in light a power past

@@ -3,6 +3,7 @@
 // element at fault, and nothing the file says is trusted before it is checked.
 #include "scene/scene.h"
 
+#include <stb_image.h>
 #include <tiny_gltf.h>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -98,10 +99,30 @@ public:
     }
 
 private:
+    // tinygltf decodes every image while it parses, before the scene could check its size, and stb_image
+    // refuses only images past 2^30 bytes of file channels: a PNG of 16,385 × 16,000 texels would cost 1 GB
+    // before the loader refused it. This reads the declared size from the header first (stbi_info_from_memory
+    // allocates nothing) and refuses what the loader would (kMaxTextureSize per side), then decodes as
+    // tinygltf does (nullptr: its default options).
+    static bool loadImageWithinLimits(tinygltf::Image* image, const int index, std::string* error, std::string* warning,
+                                      int width, int height, const unsigned char* bytes, int size, void*) {
+        int declaredWidth = 0, declaredHeight = 0, channels = 0;
+        if (stbi_info_from_memory(bytes, size, &declaredWidth, &declaredHeight, &channels) &&
+            (declaredWidth > kMaxTextureSize || declaredHeight > kMaxTextureSize)) {
+            if (error)
+                *error += "image " + std::to_string(index) + " declares " + std::to_string(declaredWidth) + "x" +
+                          std::to_string(declaredHeight) + " texels, larger than " + std::to_string(kMaxTextureSize) +
+                          " texels per side (refused before decoding)\n";
+            return false;
+        }
+        return tinygltf::LoadImageData(image, index, error, warning, width, height, bytes, size, nullptr);
+    }
+
     Scene loadChecked() {
         tinygltf::TinyGLTF gltf;
         ConfinedFiles files(mPath, mOptions.allowOutsideAssets);
         gltf.SetFsCallbacks(files.callbacks());
+        gltf.SetImageLoader(&loadImageWithinLimits, nullptr);
         std::string error, warning;
         const bool binary = mPath.size() >= 4 && (mPath.compare(mPath.size() - 4, 4, ".glb") == 0 ||
                                                   mPath.compare(mPath.size() - 4, 4, ".GLB") == 0);
