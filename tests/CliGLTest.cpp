@@ -169,6 +169,33 @@ TEST(CliGLTest, GlossyReceiversAddTheirSpecularAndNothingElse) {
     EXPECT_NE(engine::readExr(aware.string()).pixels, s.pixels) << "the receiver-aware roulette changed nothing";
 }
 
+// --min-distance: the stats name the clamp and the share of E it removed (a frame rendered again without
+// it, same seeds), and the image loses that energy; without the flag both keys read 0.
+TEST(CliGLTest, MinDistanceReportsTheEnergyItRemoves) {
+    const std::string common = " --scene room --size 96x54 --vpls 2048 --rsm-size 128 --shadow-size 512";
+    const fs::path plain = scratch("md_plain.exr"), clamped = scratch("md_clamped.exr"), plainStats = scratch("md_plain.json"),
+                   clampedStats = scratch("md_clamped.json");
+    ASSERT_EQ(runCli(common + " --indirect " + plain.string() + " --stats " + plainStats.string()), 0);
+    ASSERT_EQ(runCli(common + " --min-distance 0.05 --indirect " + clamped.string() + " --stats " + clampedStats.string()), 0);
+    auto statsOf = [](const fs::path& path) {
+        std::ifstream in(path);
+        return nlohmann::json::parse(in);
+    };
+    const nlohmann::json p = statsOf(plainStats), c = statsOf(clampedStats);
+    EXPECT_EQ(p.at("min_distance").get<double>(), 0.0);
+    EXPECT_EQ(p.at("min_distance_removed").get<double>(), 0.0);
+    EXPECT_FLOAT_EQ(float(c.at("min_distance").get<double>()), 0.05f);
+    const double removed = c.at("min_distance_removed").get<double>();
+    // The share the stats name is the share the image lost: --indirect is (ρ/π)·E, so the shares agree
+    // only up to the albedo's weighting; both must be clearly positive and below 1.
+    double sumPlain = 0.0, sumClamped = 0.0;
+    for (float v : engine::readExr(plain.string()).pixels) sumPlain += v;
+    for (float v : engine::readExr(clamped.string()).pixels) sumClamped += v;
+    EXPECT_GT(removed, 1e-3);
+    EXPECT_LT(removed, 1.0);
+    EXPECT_GT(1.0 - sumClamped / sumPlain, 1e-3);
+}
+
 // A full disk (here: `ulimit -f 0` with SIGXFSZ ignored, so every write fails with EFBIG) is exit 1 with
 // the path named, and leaves neither the output nor a temporary file behind, for every output flag.
 TEST(CliGLTest, FailedWritesExitWithOneAndLeaveNoFile) {

@@ -27,6 +27,7 @@ TEST(CliTest, DefaultsMatchTheDocumentation) {
     EXPECT_FALSE(o.slc.counters);
     EXPECT_FALSE(o.slc.glossyReceivers);
     EXPECT_FALSE(o.slc.receiverRoulette);
+    EXPECT_EQ(o.slc.minDistance, 0.0f);
 }
 
 TEST(CliTest, EveryFlagIsParsed) {
@@ -37,7 +38,7 @@ TEST(CliTest, EveryFlagIsParsed) {
                                     "--seed", "7", "--vpl-seed", "9", "--interleave", "4", "--tile", "8", "--filter",
                                     "off", "--pixel-tests", "on", "--cull", "flat", "--tile-lists", "halfz", "--heatmap-of", "evaluations", "--indirect", "i.exr", "--dump-vpls", "v.json", "--counters",
                                     "--glossy-receivers", "on", "--indirect-specular", "s.exr", "--receiver-roulette", "on",
-                                    "--conservative", "gs", "--rsm-size", "256", "--shadow-size=1024"});
+                                    "--min-distance", "0.25", "--conservative", "gs", "--rsm-size", "256", "--shadow-size=1024"});
     EXPECT_EQ(o.scene, "caustic");
     EXPECT_EQ(o.size, glm::ivec2(320, 200));
     EXPECT_EQ(o.backend, engine::Backend::OSMesa);
@@ -57,6 +58,7 @@ TEST(CliTest, EveryFlagIsParsed) {
     EXPECT_EQ(o.slc.vplSeed, 9u);
     EXPECT_EQ(o.slc.interleave, 4);
     EXPECT_EQ(o.slc.tile, 8);
+    EXPECT_FLOAT_EQ(o.slc.minDistance, 0.25f);
     EXPECT_FALSE(o.slc.filter);
     EXPECT_TRUE(o.slc.pixelTests);
     EXPECT_TRUE(o.slc.flatCulling);
@@ -102,6 +104,7 @@ TEST(CliTest, BadValuesAreUsageErrors) {
         {"--vpl-kinds", "some"}, {"--delta", "0"}, {"--delta", "inf"}, {"--seed", "-1"},
         {"--seed", "4294967296"}, {"--vpl-seed", "x"}, {"--interleave", "0"}, {"--interleave", "33"},
         {"--tile", "0"}, {"--filter", "yes"}, {"--pixel-tests", "1"}, {"--cull", "tree"}, {"--tile-lists", "quad"}, {"--glossy-receivers", "yes"}, {"--receiver-roulette", "2"},
+        {"--min-distance", "-0.1"}, {"--min-distance", "inf"}, {"--min-distance", "1e13"}, {"--min-distance", "x"},
         {"--indirect-specular", "s.exr"}, {"--indirect-specular", "s.exr", "--glossy-receivers", "off"}, {"--heatmap-of", "hue"}, {"--conservative", "sw"}, {"--rsm-size", "8"},
         {"--shadow-size", "99999"}, {"--vpls", "10", "--interleave", "8"}, {"--unknown"}, {"--out"},
         {"--counters=1"}, {"positional"},
@@ -117,7 +120,7 @@ TEST(CliTest, HelpListsEveryFlag) {
                              "--vpl-seed", "--interleave", "--filter", "--indirect", "--dump-vpls", "--counters",
                              "--tile", "--conservative", "--exposure", "--allow-outside-assets", "--pixel-tests",
                              "--cull", "--tile-lists", "--heatmap-of", "--glossy-receivers", "--indirect-specular",
-                             "--receiver-roulette"})
+                             "--receiver-roulette", "--min-distance"})
         EXPECT_NE(text.find(flag), std::string::npos) << flag;
 }
 

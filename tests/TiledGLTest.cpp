@@ -108,6 +108,33 @@ TEST_F(TiledGLTest, EveryMethodAndBoundGivesTheNoCullImage) {
     }
 }
 
+// The distance clamp (Settings::minDistance) only lowers roulette probabilities, so the lists built for the
+// unclamped roulette still hold every VPL that passes: every method and bound gives the clamped `nocull`
+// image, and the clamp bites: 0.2 m in these rooms of about 4 m removes 1.2 % (room) and 3.0 % (caustic)
+// of E at 64 × 48.
+TEST_F(TiledGLTest, DistanceClampGivesTheNoCullImageInEveryMethod) {
+    for (const char* scene : {"room", "caustic"}) {
+        Frame frame(scene, {64, 48}, 4096, 4);
+        slc::Settings s = frame.settings.slc;
+        const std::vector<glm::vec4> unclamped = frame.run(s);
+        s.minDistance = 0.2f;
+        const std::vector<glm::vec4> reference = frame.run(s);
+        double sumUnclamped = 0.0, sumClamped = 0.0;
+        for (std::size_t i = 0; i < reference.size(); ++i)
+            for (int c = 0; c < 3; ++c) sumUnclamped += unclamped[i][c], sumClamped += reference[i][c];
+        std::printf("%s: the clamp removes %.3g of E\n", scene, 1.0 - sumClamped / sumUnclamped);
+        EXPECT_LT(sumClamped, sumUnclamped * 0.99) << scene << ": the clamp removes (almost) nothing here";
+        EXPECT_GT(sumClamped, 0.0) << scene;
+        for (slc::Method method : {slc::Method::Tiled, slc::Method::Splat, slc::Method::Clustered})
+            for (slc::Bound bound : {slc::Bound::Sphere, slc::Bound::TightSphere, slc::Bound::Ellipsoid}) {
+                s.method = method;
+                s.bound = bound;
+                const double worst = worstRelative(frame.run(s), reference);
+                EXPECT_LE(worst, 1e-4) << scene << " " << slc::toString(method) << " " << slc::toString(bound);
+            }
+    }
+}
+
 // Many VPLs: 2^20 sites (on a 1024² RSM, a texel per site) for `tiled`, 2^18 for the raster methods, give
 // `nocull`'s image bit for bit, both scenes, K = 8. CI time: `clustered` emulates conservative raster in a
 // geometry shader on llvmpipe (32 s per 2^18-site frame), so it runs once, on `room` with the ellipsoid.

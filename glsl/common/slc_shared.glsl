@@ -31,7 +31,8 @@ const float SLC_ALPHA_MIN = 0.01f;
 const float SLC_MAX_RANGE = 1.0e12f;
 
 // 1/l² is evaluated with l² ≥ SLC_MIN_DISTANCE2 (l ≥ 1e-4 world units) in every method, `reference`
-// included, so a receiver on top of a VPL gives a large but finite value. This is the only clamp of 1/l².
+// included, so a receiver on top of a VPL gives a large but finite value. The only other clamp of 1/l² is
+// the host's optional, biased distance clamp (Settings::minDistance, SlcFrameUniforms::minDistance2).
 const float SLC_MIN_DISTANCE2 = 1.0e-8f;
 
 // One VPL's contribution to E is clamped per channel to SLC_MAX_CONTRIBUTION, so that absurd fluxes
@@ -292,7 +293,7 @@ struct SlcFrameUniforms {
     int coarseTile;           // tiled: tiles per coarse tile side; 0 = flat culling (no coarse pass)
     uint classWords;          // ⌈most class slots / 32⌉: words of one bit per slot of a class
     uint vplWindowShift;      // records per VPL window: 2^this (only programs built with SLC_VPL_WINDOWED read it)
-    uint padding0;            // std140 rounds the struct up to 16 bytes
+    float minDistance2;       // l² floor of 1/l²: max(SLC_MIN_DISTANCE2, Settings::minDistance²)
     uint padding1;
 };
 
@@ -701,8 +702,11 @@ const float SLC_HALFSPACE_TOLERANCE = 4.0f / 16777216.0f;
 // With the receiver-aware roulette, p = min(1, max_c I_c · s / (δ l²)) (s above; 1 for slcConstantReceiver),
 // and the bound test is against the stored bound (built for δ/S_k) shrunk about the VPL by √(U/S_k): a
 // receiver that passes has ξ δ l² < max_c I_c · U, so d·√(S_k/U) lies in the bound for δ/S_k.
+// minDistance2 (≥ SLC_MIN_DISTANCE2) floors l² in 1/l² and in the roulette's threshold, never in ω_o: a
+// floor above SLC_MIN_DISTANCE2 is the biased distance clamp (Settings::minDistance). It only lowers p, so
+// every receiver that passes still lies in the VPL's range and bound: culling stays exact.
 SLC_FN SlcEvaluation slcEvaluateVplFor(SlcVpl v, vec3 x, vec3 nx, float delta, bool roulette, bool pixelTests,
-                                       SlcReceiver receiver) {
+                                       SlcReceiver receiver, float minDistance2) {
     SlcEvaluation result;
     result.irradiance = vec3(0.0f);
     result.evaluated = false;
@@ -719,8 +723,9 @@ SLC_FN SlcEvaluation slcEvaluateVplFor(SlcVpl v, vec3 x, vec3 nx, float delta, b
         if (!slcInsideBoundAt(v, SLC_BOUND_ELLIPSOID, q)) return result;
     }
     result.evaluated = true;
-    precise float l2 = max(dot(d, d), SLC_MIN_DISTANCE2);
-    precise vec3 wo = d * inversesqrt(l2);
+    precise float distance2 = max(dot(d, d), SLC_MIN_DISTANCE2);
+    precise vec3 wo = d * inversesqrt(distance2);
+    precise float l2 = max(distance2, minDistance2);
     precise vec3 intensity = slcVplIntensity(v, wo);
     precise float peak = slcMax3(intensity);
     if (!(peak > 0.0f)) return result;
@@ -740,7 +745,7 @@ SLC_FN SlcEvaluation slcEvaluateVplFor(SlcVpl v, vec3 x, vec3 nx, float delta, b
     return result;
 }
 SLC_FN SlcEvaluation slcEvaluateVpl(SlcVpl v, vec3 x, vec3 nx, float delta, bool roulette, bool pixelTests) {
-    return slcEvaluateVplFor(v, x, nx, delta, roulette, pixelTests, slcConstantReceiver());
+    return slcEvaluateVplFor(v, x, nx, delta, roulette, pixelTests, slcConstantReceiver(), SLC_MIN_DISTANCE2);
 }
 
 // ---- glossy receivers (Settings::glossyReceivers) ----

@@ -45,7 +45,8 @@ SlcReceiverLobe slcReceiverLobe(SlcSurface s, SlcClassRange range) {
 }
 // The one evaluation every shading pass makes of VPL v at this receiver (slcEvaluateVplFor).
 SlcEvaluation slcEvaluateAt(SlcVpl v, SlcSurface s, SlcReceiverLobe lobe, bool roulette, bool pixelTests) {
-    return slcEvaluateVplFor(v, s.position, s.normal, slcFrame.delta, roulette, pixelTests, lobe.receiver);
+    return slcEvaluateVplFor(v, s.position, s.normal, slcFrame.delta, roulette, pixelTests, lobe.receiver,
+                             slcFrame.minDistance2);
 }
 vec3 slcSpecularOf(SlcEvaluation e, SlcReceiverLobe r) {
 #if SLC_GLOSSY_RECEIVERS

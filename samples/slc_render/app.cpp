@@ -163,6 +163,24 @@ int run(const Options& o) {
         skipped.insert(skipped.end(), stats.skippedPasses.begin(), stats.skippedPasses.end());
         if (!o.outStats.empty()) {
             const engine::Bounds bounds = scene.bounds();
+            // The distance clamp's removed energy: this frame's E against the same frame without the clamp
+            // (same seeds, inputs and filter), rendered last so that no output above sees it.
+            double minDistanceRemoved = 0.0;
+            if (o.slc.minDistance > 0.0f) {
+                auto sum = [](const engine::ImageF& image) {
+                    double s = 0.0;
+                    for (float v : image.pixels) s += v;
+                    return s;
+                };
+                const double clamped = sum(renderer.readIrradiance());
+                slc::Settings unclamped = settings.slc;
+                unclamped.minDistance = 0.0f;
+                unclamped.counters = false;
+                renderer.slc().render(renderer.slcInputs(), unclamped, renderer.irradianceTexture(),
+                                      unclamped.glossyReceivers ? renderer.specularTexture() : 0);
+                const double full = sum(renderer.readIrradiance());
+                minDistanceRemoved = full > 0.0 ? 1.0 - clamped / full : 0.0;
+            }
             json stats_json = {
                 {"scene", scene.name},
                 {"size", json::array({o.size.x, o.size.y})},
@@ -189,6 +207,8 @@ int run(const Options& o) {
                 {"glossy_receivers", o.slc.glossyReceivers},
                 {"receiver_roulette", o.slc.glossyReceivers && o.slc.receiverRoulette},
                 {"range_scale", stats.rangeScale},
+                {"min_distance", o.slc.minDistance},
+                {"min_distance_removed", minDistanceRemoved},
                 {"tile_lists", o.slc.halfZLists ? "halfz" : "sub-tiles"},
                 {"cull", o.slc.flatCulling ? "flat" : "hierarchical"},
                 {"exposure", o.exposure},

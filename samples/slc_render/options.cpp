@@ -70,6 +70,8 @@ Indirect light
   --receiver-roulette on|off  with glossy receivers: each receiver raises its probability of evaluating
                            a VPL by its GGX lobe towards it (unbiased, less noise in L_s, more work);
                            off: the constant-delta roulette [off]
+  --min-distance L         evaluate 1/l^2 with l >= L world units (the classic VPL artefact fix; biased:
+                           the stats' min_distance_removed is the share of E it removed); 0 = off [0]
   --pixel-tests on|off     evaluate a listed VPL only at pixels inside its bound and tangent half-space
                            (same image, less or more work) [off]
   --counters               count positive / true positive VPLs per pixel (in the stats)
@@ -139,6 +141,10 @@ Options parseOptions(const std::vector<std::string>& args) {
         {"--pixel-tests", [&](auto& f, auto& v) { o.slc.pixelTests = parseOnOff(f, v); }},
         {"--glossy-receivers", [&](auto& f, auto& v) { o.slc.glossyReceivers = parseOnOff(f, v); }},
         {"--receiver-roulette", [&](auto& f, auto& v) { o.slc.receiverRoulette = parseOnOff(f, v); }},
+        {"--min-distance", [&](auto& f, auto& v) {
+             o.slc.minDistance = parseNumbers(f, v, 1, 1).front();
+             if (!(o.slc.minDistance >= 0.0f)) throw UsageError(f + ": expected a number >= 0, got '" + v + "'");
+         }},
         {"--cull", [&](auto& f, auto& v) { o.slc.flatCulling = parseEither(f, v, "hierarchical", "flat"); }},
         {"--tile-lists", [&](auto& f, auto& v) { o.slc.halfZLists = parseEither(f, v, "sub-tiles", "halfz"); }},
         {"--conservative", [&](auto& f, auto& v) { parseName(f, v, o.slc.conservative); }},

@@ -244,6 +244,7 @@ private:
                 else if (field == "filter") mSettings.slc.filter = value != 0;
                 else if (field == "glossy-receivers") mSettings.slc.glossyReceivers = value != 0;
                 else if (field == "receiver-roulette") mSettings.slc.receiverRoulette = value != 0;
+                else if (field == "min-distance") mSettings.slc.minDistance = float(value);
                 else if (field == "roughness-scale") mSettings.roughnessScale = float(value);
                 else fail("unknown field " + field);
             } else if (verb == "open") {
@@ -404,6 +405,8 @@ private:
             ImGui::SameLine();
             ImGui::Checkbox("receiver-aware roulette", &mSettings.slc.receiverRoulette);
         }
+        // 0 = off; biased (Settings::minDistance): the slider's left end turns the clamp off.
+        ImGui::SliderFloat("min distance (biased clamp)", &mSettings.slc.minDistance, 0.0f, 1.0f, "%.3f");
         ImGui::SliderFloat("roughness scale", &mSettings.roughnessScale, 0.05f, 4.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
         ImGui::SliderFloat("exposure", &mSettings.exposure, 0.05f, 20.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
         if (ImGui::CollapsingHeader("light")) {

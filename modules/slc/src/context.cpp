@@ -38,6 +38,8 @@ std::string validate(const Settings& requested) {
         why << "VPL sites (" << s.vplSites << ") must be at least interleave² (" << s.interleave * s.interleave
             << ") so every class gets one; ";
     if (s.tile < 1 || s.tile > kMaxTile) why << "tile must be in [1, " << kMaxTile << "] (got " << s.tile << "); ";
+    if (!(std::isfinite(s.minDistance) && s.minDistance >= 0.0f && s.minDistance <= shared::SLC_MAX_RANGE))
+        why << "minDistance must be a finite number in [0, " << shared::SLC_MAX_RANGE << "] (got " << s.minDistance << "); ";
     std::string text = why.str();
     if (text.size() >= 2) text.resize(text.size() - 2);
     return text;
@@ -105,6 +107,7 @@ shared::SlcFrameUniforms frameUniforms(const Settings& s, const FrameInputs& in,
     u.clusterSliceNear = nearDepth;
     u.clusterSliceScale = float(shared::SLC_CLUSTER_SLICES) / std::log(std::max(farDepth / nearDepth, 1.0001f));
     u.delta = s.delta;
+    u.minDistance2 = std::max(shared::SLC_MIN_DISTANCE2, s.minDistance * s.minDistance);
     u.filterDepthSigma = shared::SLC_FILTER_DEPTH_SIGMA;
     u.filterNormalPower = shared::SLC_FILTER_NORMAL_POWER;
     u.filterRadius = std::max(s.interleave, shared::SLC_FILTER_MIN_RADIUS);

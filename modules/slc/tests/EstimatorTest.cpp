@@ -153,3 +153,54 @@ TEST(EstimatorTest, XiIsInHalfOpenUnitInterval) {
 }
 
 }  // namespace
+
+// The distance clamp (Settings::minDistance, minDistance2 = l_min²): a receiver closer than l_min gets, in
+// expectation over ξ, exactly what an unclamped receiver at l_min in the same direction gets (same ω_o, so
+// the same intensity and cos θ_x; 1/l_min²), and the clamped roulette still passes only receivers the
+// unclamped one passes (its p is lower), so every range and bound stays conservative. Receivers at l ≥ l_min
+// are unchanged bit for bit.
+TEST(EstimatorTest, DistanceClampEvaluatesOneOverLMinSquaredAndOnlyLowersTheProbability) {
+    const SlcVpl base = makeVpl(SLC_KIND_GLOSSY, {3.0f, 1.0f, 0.2f}, {1.0f, 0.7f, 0.3f}, 0.2f, {0.3f, 0.0f, 1.0f});
+    const float lMin = 0.5f, minDistance2 = lMin * lMin;
+    const vec3 towards = normalize(vec3(-0.3f, 0.1f, 1.0f)), nx = normalize(vec3(0.2f, 0.0f, -1.0f));
+    const vec3 close = towards * 0.1f, atLMin = towards * lMin, far = towards * 0.8f;
+    // Roulette off: the clamped value at 0.1 is the unclamped value at l_min (float rounding of ω_o only).
+    const SlcEvaluation clamped = slcEvaluateVplFor(base, close, nx, 1.0f, false, false, slcConstantReceiver(), minDistance2);
+    const SlcEvaluation unclampedAtLMin = slcEvaluateVpl(base, atLMin, nx, 1.0f, false, false);
+    const SlcEvaluation unclampedClose = slcEvaluateVpl(base, close, nx, 1.0f, false, false);
+    ASSERT_GT(slcMax3(unclampedAtLMin.irradiance), 0.0f);
+    for (int ch = 0; ch < 3; ++ch) {
+        EXPECT_NEAR(clamped.irradiance[ch], unclampedAtLMin.irradiance[ch], 1e-5f * unclampedAtLMin.irradiance[ch]);
+        EXPECT_NEAR(clamped.towardsVpl[ch], unclampedClose.towardsVpl[ch], 1e-7f);  // ω_o is the real one
+        // (0.5 / 0.1)² = 25 times less than the unclamped value there
+        EXPECT_NEAR(clamped.irradiance[ch] * 25.0f, unclampedClose.irradiance[ch], 1e-4f * unclampedClose.irradiance[ch]);
+    }
+    // Beyond l_min nothing changes, bit for bit.
+    const SlcEvaluation farClamped = slcEvaluateVplFor(base, far, nx, 1.0f, false, false, slcConstantReceiver(), minDistance2);
+    const SlcEvaluation farPlain = slcEvaluateVpl(base, far, nx, 1.0f, false, false);
+    for (int ch = 0; ch < 3; ++ch) EXPECT_EQ(farClamped.irradiance[ch], farPlain.irradiance[ch]);
+    // Roulette on, p = 0.8 unclamped at l = 0.1 and 0.8/25 = 0.032 clamped: the mean over ξ is the clamped
+    // value, and a draw that passes clamped passes unclamped (ranges come from the unclamped roulette).
+    const float peak = slcMax3(slcVplIntensity(base, towards));  // ω_o: from the VPL to the receiver
+    const float delta = peak / (0.8f * dot(close, close));
+    const float p = std::min(1.0f, peak / (delta * minDistance2));
+    constexpr int kDraws = 1000000;
+    double sum[3] = {0, 0, 0};
+    int passedUnclamped = 0;
+    for (int i = 0; i < kDraws; ++i) {
+        const SlcVpl v = slcAssignRange(base, delta, slcVplXi(5u, uint(i)));
+        passedUnclamped += slcEvaluateVpl(v, close, nx, delta, true, true).passed ? 1 : 0;
+        const SlcEvaluation e = slcEvaluateVplFor(v, close, nx, delta, true, true, slcConstantReceiver(), minDistance2);
+        if (e.passed) {
+            ASSERT_TRUE(slcEvaluateVpl(v, close, nx, delta, true, true).passed) << "draw " << i;
+        }
+        for (int ch = 0; ch < 3; ++ch) sum[ch] += e.irradiance[ch];
+    }
+    for (int ch = 0; ch < 3; ++ch) {
+        const double expected = clamped.irradiance[ch];
+        // w·1[ξ < p] with w = expected/p: standard error w·sqrt(p(1−p)/n); 5σ.
+        const double sigma = expected / p * std::sqrt(p * (1 - p) / kDraws);
+        EXPECT_NEAR(sum[ch] / kDraws, expected, 5.0 * sigma + 1e-6 * expected) << "channel " << ch;
+    }
+    EXPECT_NEAR(double(passedUnclamped) / kDraws, 0.8, 0.005);  // the unclamped roulette is not vacuous here
+}

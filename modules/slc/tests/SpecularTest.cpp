@@ -144,7 +144,7 @@ TEST(SpecularTest, ReceiverAwareRouletteIsUnbiasedForIrradianceAndSpecular) {
     double sumE[3] = {0, 0, 0}, sumS[3] = {0, 0, 0};
     for (int i = 0; i < kDraws; ++i) {
         const SlcVpl v = slcAssignRange(base, delta / r.rangeScale, slcVplXi(9u, uint(i)));
-        const SlcEvaluation e = slcEvaluateVplFor(v, x, nx, delta, true, true, r);
+        const SlcEvaluation e = slcEvaluateVplFor(v, x, nx, delta, true, true, r, SLC_MIN_DISTANCE2);
         const vec3 specular = slcReceiverSpecular(e, nx, r.towardsViewer, r.alpha, r.f0);
         for (int ch = 0; ch < 3; ++ch) sumE[ch] += e.irradiance[ch], sumS[ch] += specular[ch];
     }

@@ -211,6 +211,12 @@ struct Settings {
     // then still runs the range pass. Off (the default): the constant-δ roulette, and E is the image
     // without glossy receivers. Ignored without glossyReceivers.
     bool receiverRoulette = false;
+    // The classic VPL artefact fix, off by default (0): 1/l² is evaluated with l ≥ minDistance (world
+    // units) in every method, `reference` included. Biased: it removes the energy of receivers closer than
+    // minDistance to a VPL (the bright blotches next to VPLs), lowering variance; slc_render's stats report
+    // the share of E it removed. Culling stays exact (it only lowers each roulette probability). At most
+    // the shared header's SLC_MAX_RANGE (1e12, past which nothing is lit), so that minDistance² is finite.
+    float minDistance = 0.0f;
 };
 
 // The settings a frame runs with: every zero replaced by its default (delta → kDefaultDelta, vplSites →
