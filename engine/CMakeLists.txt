@@ -19,7 +19,9 @@ set(SLC_ENGINE_SHADERS ${SLC_ENGINE_SHADERS} PARENT_SCOPE)
 slc_add_glad_library(slc_engine_glad)
 add_library(slc_engine_context STATIC gl/context.cpp)
 target_include_directories(slc_engine_context PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(slc_engine_context PUBLIC slc_engine_glad PRIVATE PkgConfig::EGL PkgConfig::OSMESA PkgConfig::GLFW)
+target_link_libraries(slc_engine_context PUBLIC slc_engine_glad PRIVATE PkgConfig::EGL PkgConfig::GLFW ${CMAKE_DL_LIBS})
+# OSMesa: its header only; context.cpp opens libOSMesa at run time (dlopen), so binaries start without it.
+target_include_directories(slc_engine_context PRIVATE ${OSMESA_INCLUDE_DIRS})
 target_compile_options(slc_engine_context PRIVATE ${SLC_WARNINGS})
 
 add_library(slc_engine STATIC

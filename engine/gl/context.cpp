@@ -8,8 +8,12 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include <dlfcn.h>
+
 #include <cstdio>
 #include <stdexcept>
+#include <string>
+#include <type_traits>
 #include <vector>
 
 namespace engine {
@@ -69,8 +73,43 @@ namespace {
 }
 
 
+// libOSMesa is opened when an OSMesa context is first asked for, not linked: a binary then starts on a
+// machine that has only its GPU vendor's EGL (scripts/gpu_bench.sh carries slc_bench to one without Mesa's
+// 100 MiB of LLVM), and --backend osmesa there names what is missing. The handle stays open until exit:
+// contexts and the functions they return live as long as the process.
+struct OsMesaLibrary {
+    decltype(&::OSMesaCreateContextAttribs) createContextAttribs = nullptr;
+    decltype(&::OSMesaMakeCurrent) makeCurrent = nullptr;
+    decltype(&::OSMesaDestroyContext) destroyContext = nullptr;
+    decltype(&::OSMesaGetProcAddress) getProcAddress = nullptr;
+    std::string error;  // empty when every function was found
+};
+const OsMesaLibrary& osmesa() {
+    static const OsMesaLibrary library = [] {
+        OsMesaLibrary l;
+        void* handle = nullptr;
+        for (const char* name : {"libOSMesa.so.8", "libOSMesa.so"})
+            if ((handle = dlopen(name, RTLD_NOW | RTLD_LOCAL))) break;
+        if (!handle) {
+            const char* why = dlerror();
+            l.error = std::string("cannot open libOSMesa.so.8 (Debian: libosmesa6): ") + (why ? why : "not found");
+            return l;
+        }
+        auto find = [&](auto& function, const char* name) {
+            function = reinterpret_cast<std::remove_reference_t<decltype(function)>>(dlsym(handle, name));
+            if (!function) l.error += std::string(l.error.empty() ? "libOSMesa has no " : ", ") + name;
+        };
+        find(l.createContextAttribs, "OSMesaCreateContextAttribs");
+        find(l.makeCurrent, "OSMesaMakeCurrent");
+        find(l.destroyContext, "OSMesaDestroyContext");
+        find(l.getProcAddress, "OSMesaGetProcAddress");
+        return l;
+    }();
+    return library;
+}
+
 void* eglLoader(const char* name) { return reinterpret_cast<void*>(eglGetProcAddress(name)); }
-void* osmesaLoader(const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); }
+void* osmesaLoader(const char* name) { return reinterpret_cast<void*>(osmesa().getProcAddress(name)); }
 void* glfwLoader(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
 
 void load(Backend backend, ProcLoader loader) {
@@ -173,17 +212,18 @@ public:
     OSMesaGlContext() : mPixels(kSize * kSize * 4) {
         const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                                OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
-        mContext = OSMesaCreateContextAttribs(attribs, nullptr);
+        if (!osmesa().error.empty()) fail(Backend::OSMesa, osmesa().error);
+        mContext = osmesa().createContextAttribs(attribs, nullptr);
         if (!mContext) fail(Backend::OSMesa, "OSMesaCreateContextAttribs gave no 4.5 core context");
         makeCurrent();
         load(Backend::OSMesa, osmesaLoader);
     }
-    ~OSMesaGlContext() override { OSMesaDestroyContext(mContext); }
+    ~OSMesaGlContext() override { osmesa().destroyContext(mContext); }
     Backend backend() const override { return Backend::OSMesa; }
     ProcLoader procAddress() const override { return osmesaLoader; }
     void makeCurrent() override {
         // All rendering goes to framebuffer objects; the default buffer only has to exist.
-        if (!OSMesaMakeCurrent(mContext, mPixels.data(), GL_UNSIGNED_BYTE, kSize, kSize))
+        if (!osmesa().makeCurrent(mContext, mPixels.data(), GL_UNSIGNED_BYTE, kSize, kSize))
             fail(Backend::OSMesa, "OSMesaMakeCurrent failed");
     }
 
