@@ -11,7 +11,7 @@ SLC_PACKAGES=(
   libglm-dev libgl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev
   libglfw3-dev libopenexr-dev libtinygltf-dev libstb-dev nlohmann-json3-dev libimgui-dev
   libgtest-dev libbenchmark-dev glslang-tools xvfb xauth libepoxy-dev libglew-dev
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev python3-matplotlib python3-venv
 )
 
 slc_missing_packages() {
@@ -48,4 +48,11 @@ slc_build() {
   echo "setup: configuring and building in $SLC_BUILD_DIR (Release, Ninja)"
   cmake -S "$SLC_ROOT" -B "$SLC_BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@"
   cmake --build "$SLC_BUILD_DIR" --parallel
+}
+
+# Only the named targets (scripts/bench.sh: slc_bench and what it links).
+slc_build_targets() {
+  echo "setup: configuring and building $* in $SLC_BUILD_DIR (Release, Ninja)"
+  cmake -S "$SLC_ROOT" -B "$SLC_BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release
+  cmake --build "$SLC_BUILD_DIR" --parallel --target "$@"
 }

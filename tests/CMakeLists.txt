@@ -72,6 +72,21 @@ if(TARGET slc_bench)
   slc_expect_exit(BenchFlagsTest.CullIsHierarchicalOrFlat 2 "hierarchical or flat" $<TARGET_FILE:slc_bench> --cull tree)
   slc_expect_exit(BenchFlagsTest.TileListsAreSubTilesOrHalfz 2 "sub-tiles or halfz" $<TARGET_FILE:slc_bench> --tile-lists quads)
   slc_expect_exit(BenchFlagsTest.UnknownMethodIsNamed 2 "bogus" $<TARGET_FILE:slc_bench> --methods tiled,bogus)
+  slc_expect_exit(BenchFlagsTest.SweepNeedsResults 2 "--results" $<TARGET_FILE:slc_bench> --sweep)
+  slc_expect_exit(BenchFlagsTest.SweepTagNamesFiles 2 "lower-case letters" $<TARGET_FILE:slc_bench> --sweep --tag ../x --results x.jsonl)
+  slc_expect_exit(BenchFlagsTest.SweepTilesAreBounded 2 "--tiles" $<TARGET_FILE:slc_bench> --sweep --tiles 8,64 --results x.jsonl)
+  slc_expect_exit(BenchFlagsTest.SweepFiltersAreOnOrOff 2 "--filters" $<TARGET_FILE:slc_bench> --sweep --filters on,maybe --results x.jsonl)
+  slc_expect_exit(BenchFlagsTest.SweepSizesAreWxH 2 "--sizes" $<TARGET_FILE:slc_bench> --sweep --sizes 160x90,12 --results x.jsonl)
+  slc_expect_exit(BenchFlagsTest.SweepRefusesAnInvalidConfiguration 2 "at least interleave" $<TARGET_FILE:slc_bench> --sweep --sites 16 --interleaves 4,8 --results x.jsonl)
+  slc_expect_exit(BenchFlagsTest.SweepScenesMustExist 2 "unknown built-in scene" $<TARGET_FILE:slc_bench> --sweep --scenes nowhere --errors off --results ${CMAKE_CURRENT_BINARY_DIR}/bench-flags.jsonl)
+  # The benchmark suite's quick sweep at its smallest, then the results file's schema, error falling with
+  # δ, the bias check and a report without FLIP (scripts/bench.py check). Debian's Python: the report plots
+  # with its python3-matplotlib (scripts/setup.sh installs it).
+  find_program(SLC_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+  add_test(NAME BenchSuiteGLTest.QuickSweepHasTheSchemaAndErrorFallsWithDelta
+           COMMAND ${SLC_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/bench.py check --bench $<TARGET_FILE:slc_bench>
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/bench-check)
+  set_tests_properties(BenchSuiteGLTest.QuickSweepHasTheSchemaAndErrorFallsWithDelta PROPERTIES TIMEOUT 600)
 endif()
 if(TARGET slc_viewer)
   slc_expect_exit(ViewerFlagsTest.SizeMustBeWxH 2 "--size" $<TARGET_FILE:slc_viewer> --size 12x12x)

@@ -9,14 +9,22 @@
 //             [Google Benchmark flags, e.g. --benchmark_format=json]
 //   slc_bench --scaling [--scenes room,caustic] [--sites 4096,16384,...] [--culls hierarchical,flat]
 //             [--size WxH] [--interleave K] [--frames N] [--results FILE.jsonl] [--backend B]
+//   slc_bench --sweep --results FILE.jsonl [--scenes S1,S2 (built-in or .gltf/.glb)] [--sizes WxH,...]
+//             [--sites N,...] [--roughness-scales R,...] [--methods ...] [--bounds ...] [--deltas D,...]
+//             [--interleaves K,...] [--tiles T,...] [--filters on,off] [--culls ...] [--min-distances L,...]
+//             [--frames N] [--bias-seeds S] [--errors on|off] [--converged-sites N] [--converged-rsm-size N]
+//             [--out DIR] [--cache DIR] [--tag NAME] [--commit C] [--backend B]
 //
+// --sweep (sweep.h): run time against error over the product of the lists, interleaved, with the errors
+// (a), (a′), (b) and the bias (c) per configuration; one JSON object per line (scripts/bench.sh runs it).
 // --scaling (scaling.h): `tiled`'s whole module frame (VPL generation, culling, shading, filter) and its
 // counters against the VPL count, interleaved, with the fitted exponent; one JSON object per line.
 //
 // Each benchmark renders the G-buffer and RSM once, then times only the module's `cull_shade` pass (wall
 // clock with glFinish on llvmpipe, GPU timestamps elsewhere) over --frames repetitions and reports the
-// median. Counters: positives / false / true positives per pixel (glossy and diffuse), and rmse_vs_nocull,
-// the root-mean-square difference to `nocull` with the same seeds and δ (0 for an exact culling method).
+// median. Counters: positives / false / true positives per pixel (glossy and diffuse), rmse_vs_nocull, the
+// root-mean-square difference to `nocull` with the same seeds and δ (0 for an exact culling method), and
+// largest_difference_vs_nocull, the largest per-pixel difference relative to nocull's value.
 // Run time against error: --deltas sweeps δ, and --reference adds rmse_vs_reference and relative_rmse, the
 // error of each δ's estimate against the exact `reference` (every VPL, no roulette; expensive: size it).
 // --glossy-receivers on also renders L_s and adds the same three errors for it (specular_rmse_vs_nocull,
@@ -33,6 +41,7 @@
 #include "flags.h"
 #include "gl/context.h"
 #include "scaling.h"
+#include "sweep.h"
 #include "render/renderer.h"
 #include "scene/scene.h"
 
@@ -61,8 +70,9 @@ struct BenchOptions {
     std::vector<slc::Method> methods = {slc::Method::Tiled};
     std::vector<slc::Bound> bounds = {slc::Bound::Sphere, slc::Bound::TightSphere, slc::Bound::Ellipsoid};
     engine::Backend backend = engine::Backend::Auto;
-    bool scaling = false;
+    bool scaling = false, sweep = false;
     slcbench::ScalingOptions scalingOptions;
+    slcbench::SweepOptions sweepOptions;  // the lists --scenes ... --culls, --results and --frames fill both
     bool sizeGiven = false, framesGiven = false;
 };
 
@@ -77,41 +87,81 @@ BenchOptions parse(int& argc, char** argv) {
             if (i + 1 >= argc) throw UsageError(flag + ": missing value");
             return argv[++i];
         };
+        slcbench::SweepOptions& sw = o.sweepOptions;
         if (flag == "--scene") o.scene = value();
-        else if (flag == "--size") o.size = parseSize(flag, value()), o.sizeGiven = true;
+        else if (flag == "--size") o.size = parseSize(flag, value()), o.sizeGiven = true, sw.sizes = {o.size};
         else if (flag == "--scaling") o.scaling = true;
-        else if (flag == "--scenes") o.scalingOptions.scenes = parseList(flag, value());
+        else if (flag == "--sweep") o.sweep = true;
+        else if (flag == "--scenes") o.scalingOptions.scenes = sw.scenes = parseList(flag, value());
         else if (flag == "--sites") {
             o.scalingOptions.sites.clear();
             for (const std::string& n : parseList(flag, value()))
                 o.scalingOptions.sites.push_back(int(parseInteger(flag, n, 1, slc::kMaxVplSites)));
+            sw.sites = o.scalingOptions.sites;
         } else if (flag == "--culls") {
             o.scalingOptions.flatCulling.clear();
             for (const std::string& c : parseList(flag, value()))
                 o.scalingOptions.flatCulling.push_back(parseEither(flag, c, "hierarchical", "flat"));
-        } else if (flag == "--results") o.scalingOptions.results = value();
-        else if (flag == "--vpls") o.vpls = int(parseInteger(flag, value(), 1, slc::kMaxVplSites));
-        else if (flag == "--interleave") o.interleave = int(parseInteger(flag, value(), 1, slc::kMaxInterleave));
-        else if (flag == "--frames") o.frames = int(parseInteger(flag, value(), 1, 1000)), o.framesGiven = true;
+            sw.flatCulling = o.scalingOptions.flatCulling;
+        } else if (flag == "--results") o.scalingOptions.results = sw.results = value();
+        else if (flag == "--vpls") o.vpls = int(parseInteger(flag, value(), 1, slc::kMaxVplSites)), sw.sites = {o.vpls};
+        else if (flag == "--interleave")
+            o.interleave = int(parseInteger(flag, value(), 1, slc::kMaxInterleave)), sw.interleaves = {o.interleave};
+        else if (flag == "--frames") o.frames = sw.frames = int(parseInteger(flag, value(), 1, 1000)), o.framesGiven = true;
         else if (flag == "--delta" || flag == "--deltas") {
             o.deltas.clear();
             for (const std::string& d : parseList(flag, value())) o.deltas.push_back(parsePositive(flag, d));
-        } else if (flag == "--reference") o.reference = true;
+            sw.deltas = o.deltas;
+        } else if (flag == "--interleaves") {
+            sw.interleaves.clear();
+            for (const std::string& k : parseList(flag, value()))
+                sw.interleaves.push_back(int(parseInteger(flag, k, 1, slc::kMaxInterleave)));
+        } else if (flag == "--tiles") {
+            sw.tiles.clear();
+            for (const std::string& t : parseList(flag, value())) sw.tiles.push_back(int(parseInteger(flag, t, 1, slc::kMaxTile)));
+        } else if (flag == "--filters") {
+            sw.filters.clear();
+            for (const std::string& f : parseList(flag, value())) sw.filters.push_back(parseOnOff(flag, f));
+        } else if (flag == "--sizes") {
+            sw.sizes.clear();
+            for (const std::string& z : parseList(flag, value())) sw.sizes.push_back(parseSize(flag, z));
+        } else if (flag == "--roughness-scales") {
+            sw.roughnessScales.clear();
+            for (const std::string& r : parseList(flag, value())) sw.roughnessScales.push_back(parsePositive(flag, r));
+        } else if (flag == "--min-distances") {
+            sw.minDistances.clear();
+            for (const std::string& l : parseList(flag, value())) {
+                sw.minDistances.push_back(parseNumbers(flag, l, 1, 1).front());
+                if (!(sw.minDistances.back() >= 0.0f)) throw UsageError(flag + ": expected numbers >= 0, got '" + l + "'");
+            }
+        } else if (flag == "--bias-seeds") sw.biasSeeds = int(parseInteger(flag, value(), 2, 1000));
+        else if (flag == "--converged-sites") sw.convergedSites = int(parseInteger(flag, value(), 1, slc::kMaxVplSites));
+        else if (flag == "--converged-rsm-size") sw.convergedRsmSize = int(parseInteger(flag, value(), 1, 16384));
+        else if (flag == "--out") sw.out = value();
+        else if (flag == "--cache") sw.cache = value();
+        else if (flag == "--commit") sw.commit = value();
+        else if (flag == "--tag") {
+            sw.tag = value();
+            if (sw.tag.empty() || sw.tag.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
+                throw UsageError(flag + ": expected lower-case letters, digits and '_' (it names files), got '" + sw.tag + "'");
+        } else if (flag == "--errors") sw.errors = parseOnOff(flag, value());
+        else if (flag == "--reference") o.reference = true;
         else if (flag == "--glossy-receivers") o.glossyReceivers = parseOnOff(flag, value());
         else if (flag == "--receiver-roulette") {
             o.receiverRoulettes.clear();
             for (const std::string& v : parseList(flag, value())) o.receiverRoulettes.push_back(parseOnOff(flag, v));
         }
         else if (flag == "--pixel-tests") o.pixelTests = parseOnOff(flag, value());
-        else if (flag == "--filter") o.filter = parseOnOff(flag, value());
-        else if (flag == "--cull") o.flatCulling = parseEither(flag, value(), "hierarchical", "flat");
+        else if (flag == "--filter") o.filter = parseOnOff(flag, value()), sw.filters = {o.filter};
+        else if (flag == "--cull") o.flatCulling = parseEither(flag, value(), "hierarchical", "flat"), sw.flatCulling = {o.flatCulling};
         else if (flag == "--tile-lists") o.halfZLists = parseEither(flag, value(), "sub-tiles", "halfz");
         else if (flag == "--vpl-kinds") parseName(flag, value(), o.kinds);
         else if (flag == "--backend") {
             const std::string v = value();
             if (!engine::parse(v, o.backend)) throw UsageError(flag + ": unknown back end '" + v + "'");
-        } else if (flag == "--methods") o.methods = parseNames<slc::Method>(flag, value());
-        else if (flag == "--bounds") o.bounds = parseNames<slc::Bound>(flag, value());
+            sw.backend = o.backend;
+        } else if (flag == "--methods") o.methods = sw.methods = parseNames<slc::Method>(flag, value());
+        else if (flag == "--bounds") o.bounds = sw.bounds = parseNames<slc::Bound>(flag, value());
         else if (flag.rfind("--benchmark_", 0) == 0 || flag == "--help" || flag.rfind("--v=", 0) == 0) rest.push_back(argv[i]);
         else throw UsageError("unknown option '" + flag + "'");
     }
@@ -174,6 +224,17 @@ double rmse(const std::vector<glm::vec4>& a, const std::vector<glm::vec4>& b) {
         for (int c = 0; c < 3; ++c) sum += double(a[i][c] - b[i][c]) * (a[i][c] - b[i][c]);
     return std::sqrt(sum / double(a.size() * 3));
 }
+// The largest difference over pixels and channels, relative to the reference's value there, with a floor of
+// 1e-6 of the reference's peak so that black pixels do not divide by nothing (0 for identical images).
+double largestDifference(const std::vector<glm::vec4>& a, const std::vector<glm::vec4>& b) {
+    float peak = 0.0f;
+    for (const glm::vec4& v : b) peak = std::max({peak, v.x, v.y, v.z});
+    double worst = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        for (int c = 0; c < 3; ++c)
+            worst = std::max(worst, std::abs(double(a[i][c]) - b[i][c]) / std::max(double(std::abs(b[i][c])), 1e-6 * peak));
+    return worst;
+}
 // RMSE relative to the reference's mean value (0 for a black reference).
 double relativeRmse(const std::vector<glm::vec4>& image, const std::vector<glm::vec4>& reference) {
     double mean = 0.0;
@@ -192,6 +253,7 @@ int main(int argc, char** argv) {
         std::cerr << "slc_bench: " << e.what() << "\n";
         return 2;
     }
+    if (options.sweep) return slcbench::runSweep(options.sweepOptions);
     if (options.scaling) {
         slcbench::ScalingOptions& so = options.scalingOptions;
         if (options.sizeGiven) so.size = options.size;
@@ -315,6 +377,7 @@ int main(int argc, char** argv) {
                 state.counters["diffuse_positives"] = counted.diffuse.positives;
                 state.counters["diffuse_true_positives"] = counted.diffuse.truePositives;
                 state.counters["rmse_vs_nocull"] = rmse(image, h.nocull.at({delta, receiverRoulette}));
+                state.counters["largest_difference_vs_nocull"] = largestDifference(image, h.nocull.at({delta, receiverRoulette}));
                 if (!h.reference.empty()) {
                     state.counters["rmse_vs_reference"] = rmse(image, h.reference);
                     state.counters["relative_rmse"] = relativeRmse(image, h.reference);

@@ -1,0 +1,549 @@
+#include "sweep.h"
+
+#include "io/atomic_file.h"
+#include "io/image_io.h"
+#include "render/renderer.h"
+#include "scene/scene.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <set>
+#include <sstream>
+
+#ifndef SLC_BUILD_TYPE
+#define SLC_BUILD_TYPE "unknown"
+#endif
+
+namespace slcbench {
+
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+bool bounded(slc::Method m) { return m == slc::Method::Tiled || m == slc::Method::Splat || m == slc::Method::Clustered; }
+
+// What one renderer holds fixed: its G-buffer, RSM and VPL buffers.
+struct Group {
+    std::string scene;
+    glm::ivec2 size{0};
+    int sites = 0;
+    float roughnessScale = 1.0f;
+    std::unique_ptr<engine::Renderer> renderer;
+    std::map<int, engine::ImageF> referenceE, referenceFinal;   // per K; K = 1 is (a′)'s target
+    std::map<int, std::string> referenceEPath, referenceFinalPath;
+    const engine::ImageF* convergedE = nullptr;
+    const engine::ImageF* convergedFinal = nullptr;
+    std::string convergedEPath, convergedFinalPath;
+};
+
+struct Config {
+    std::size_t group = 0;
+    engine::RenderSettings settings;
+    std::string id, name;
+    std::vector<engine::FrameTimes> frames;
+    json row;
+};
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+std::string sizeName(glm::ivec2 s) { return std::to_string(s.x) + "x" + std::to_string(s.y); }
+
+std::string cpuName() {
+    std::ifstream in("/proc/cpuinfo");
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind("model name", 0) == 0) {
+            const std::size_t colon = line.find(':');
+            if (colon != std::string::npos) return line.substr(line.find_first_not_of(' ', colon + 1));
+        }
+    return "unknown";
+}
+
+// A file name from a scene argument: a built-in name, or a path's stem.
+std::string sceneStem(const std::string& scene) {
+    const fs::path p(scene);
+    return p.has_extension() ? p.stem().string() : scene;
+}
+
+// The errors of one image against one target.
+struct Errors {
+    double rmse = 0, relMse = 0, rmseRobust = 0, relMseRobust = 0, worstShare = 0;
+};
+
+std::size_t robustExcluded(std::size_t pixels) { return std::size_t(std::ceil(kRobustShare * double(pixels))); }
+
+Errors compare(const engine::ImageF& image, const engine::ImageF& target) {
+    const std::size_t pixels = std::size_t(target.width) * std::size_t(target.height);
+    double mean = 0.0;
+    for (float v : target.pixels) mean += v;
+    mean /= double(target.pixels.size());
+    const double epsilon = (kRelMseEpsilonShare * mean) * (kRelMseEpsilonShare * mean);
+    std::vector<std::pair<double, double>> perPixel(pixels);  // squared error, relative squared error
+    for (std::size_t i = 0; i < pixels; ++i)
+        for (std::size_t c = 0; c < 3; ++c) {
+            const double r = target.pixels[i * 3 + c], d = double(image.pixels[i * 3 + c]) - r;
+            perPixel[i].first += d * d;
+            perPixel[i].second += epsilon > 0.0 ? d * d / (r * r + epsilon) : 0.0;
+        }
+    Errors e;
+    double total = 0, relTotal = 0;
+    for (const auto& [sq, rel] : perPixel) total += sq, relTotal += rel;
+    const std::size_t excluded = std::min(robustExcluded(pixels), pixels - 1);
+    // The worst pixels by squared error (for RMSE) and by relative squared error (for relMSE).
+    std::vector<double> sq(pixels), rel(pixels);
+    for (std::size_t i = 0; i < pixels; ++i) sq[i] = perPixel[i].first, rel[i] = perPixel[i].second;
+    auto worstSum = [excluded](std::vector<double>& v) {
+        std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(excluded), v.end(), std::greater<double>());
+        double s = 0;
+        for (std::size_t i = 0; i < excluded; ++i) s += v[i];
+        return s;
+    };
+    const double worst = worstSum(sq), relWorst = worstSum(rel);
+    const double n = double(pixels * 3), kept = double((pixels - excluded) * 3);
+    e.rmse = std::sqrt(total / n);
+    e.relMse = relTotal / n;
+    e.rmseRobust = std::sqrt(std::max(0.0, total - worst) / kept);
+    e.relMseRobust = std::max(0.0, relTotal - relWorst) / kept;
+    e.worstShare = total > 0.0 ? worst / total : 0.0;
+    return e;
+}
+
+void put(json& row, const std::string& prefix, const Errors& e) {
+    row[prefix + "_rmse"] = e.rmse;
+    row[prefix + "_relmse"] = e.relMse;
+    row[prefix + "_rmse_robust"] = e.rmseRobust;
+    row[prefix + "_relmse_robust"] = e.relMseRobust;
+    row[prefix + "_worst_share"] = e.worstShare;
+}
+
+// Where the error sits: log10 of each pixel's squared error (max-pooled down to at most kErrorMapWidth
+// pixels wide, so that single-pixel spikes stay visible), from 1e-4 × its mean (black) to 1e4 × (white).
+constexpr int kErrorMapWidth = 240;
+void writeErrorMap(const std::string& path, const engine::ImageF& image, const engine::ImageF& target) {
+    const int f = std::max(1, (target.width + kErrorMapWidth - 1) / kErrorMapWidth);
+    const int w = (target.width + f - 1) / f, h = (target.height + f - 1) / f;
+    std::vector<double> pooled(std::size_t(w) * std::size_t(h), 0.0);
+    double mean = 0.0;
+    for (int y = 0; y < target.height; ++y)
+        for (int x = 0; x < target.width; ++x) {
+            double sq = 0;
+            for (int c = 0; c < 3; ++c) {
+                const double d = double(image.at(x, y, c)) - target.at(x, y, c);
+                sq += d * d;
+            }
+            mean += sq;
+            double& p = pooled[std::size_t(y / f) * std::size_t(w) + std::size_t(x / f)];
+            p = std::max(p, sq);
+        }
+    mean /= double(target.width) * target.height;
+    std::vector<unsigned char> rgba(pooled.size() * 4, 255);
+    for (std::size_t i = 0; i < pooled.size(); ++i) {
+        const double t = mean > 0.0 && pooled[i] > 0.0 ? std::clamp((std::log10(pooled[i] / mean) + 4.0) / 8.0, 0.0, 1.0) : 0.0;
+        // black → red → yellow → white
+        rgba[i * 4 + 0] = (unsigned char)(255.0 * std::min(1.0, 3.0 * t));
+        rgba[i * 4 + 1] = (unsigned char)(255.0 * std::clamp(3.0 * t - 1.0, 0.0, 1.0));
+        rgba[i * 4 + 2] = (unsigned char)(255.0 * std::clamp(3.0 * t - 2.0, 0.0, 1.0));
+    }
+    engine::writePng(path, w, h, rgba);
+}
+
+engine::ImageF rgbOf(const engine::ImageF& file, const std::string& path) {
+    engine::ImageF rgb;
+    rgb.width = file.width, rgb.height = file.height, rgb.channels = 3, rgb.channelNames = {"R", "G", "B"};
+    int index[3] = {engine::channelIndex(file, "R"), engine::channelIndex(file, "G"), engine::channelIndex(file, "B")};
+    for (int i : index)
+        if (i < 0) throw std::runtime_error(path + ": no R, G and B channels");
+    rgb.pixels.resize(std::size_t(file.width) * std::size_t(file.height) * 3);
+    for (std::size_t p = 0; p < rgb.pixels.size() / 3; ++p)
+        for (int c = 0; c < 3; ++c) rgb.pixels[p * 3 + std::size_t(c)] = file.pixels[p * std::size_t(file.channels) + std::size_t(index[c])];
+    return rgb;
+}
+
+// The image's mean over pixels and channels, minus the target's.
+double meanDifference(const engine::ImageF& image, const engine::ImageF& target) {
+    double s = 0.0;
+    for (std::size_t i = 0; i < target.pixels.size(); ++i) s += double(image.pixels[i]) - target.pixels[i];
+    return s / double(target.pixels.size());
+}
+double meanOf(const engine::ImageF& image) {
+    double s = 0.0;
+    for (float v : image.pixels) s += v;
+    return s / double(image.pixels.size());
+}
+
+// Progress and ETA on stderr, by frames rendered (a frame's cost differs by method: the ETA is a guide).
+class Progress {
+public:
+    explicit Progress(std::size_t total) : mTotal(std::max<std::size_t>(total, 1)), mStart(Clock::now()) {}
+    void step(const std::string& label) {
+        ++mDone;
+        const double elapsed = std::chrono::duration<double>(Clock::now() - mStart).count();
+        const double eta = elapsed / double(mDone) * double(mTotal - std::min(mDone, mTotal));
+        constexpr int kWidth = 30;
+        const int filled = int(double(kWidth) * double(mDone) / double(mTotal));
+        std::ostringstream line;
+        line << "\r  [" << std::string(std::size_t(std::min(filled, kWidth)), '#')
+             << std::string(std::size_t(kWidth - std::min(filled, kWidth)), '.') << "] " << mDone << "/" << mTotal
+             << " frames, ETA " << int(eta) / 60 << "m" << (int(eta) % 60 < 10 ? "0" : "") << int(eta) % 60 << "s  "
+             << label.substr(0, 60) << std::string(60 - std::min<std::size_t>(60, label.size()), ' ');
+        std::cerr << line.str() << std::flush;
+    }
+    void done() { std::cerr << "\n"; }
+
+private:
+    using Clock = std::chrono::steady_clock;
+    std::size_t mTotal, mDone = 0;
+    Clock::time_point mStart;
+};
+
+std::string relativeTo(const fs::path& file, const fs::path& base) {
+    return fs::relative(file, base).generic_string();
+}
+
+}  // namespace
+
+int runSweep(const SweepOptions& o) {
+    if (o.results.empty()) {
+        std::cerr << "slc_bench: --sweep needs --results FILE.jsonl\n";
+        return 2;
+    }
+    // 1. The configurations, validated before any GL.
+    std::vector<Group> groups;
+    std::vector<Config> configs;
+    std::set<std::string> seen;
+    for (const std::string& scene : o.scenes)
+    for (glm::ivec2 size : o.sizes)
+    for (int sites : o.sites)
+    for (float roughness : o.roughnessScales) {
+        Group g;
+        g.scene = scene, g.size = size, g.sites = sites, g.roughnessScale = roughness;
+        groups.push_back(std::move(g));
+        for (slc::Method method : o.methods)
+        for (slc::Bound bound : o.bounds)
+        for (float delta : o.deltas)
+        for (int k : o.interleaves)
+        for (int tile : o.tiles)
+        for (bool filter : o.filters)
+        for (bool flat : o.flatCulling)
+        for (float minDistance : o.minDistances) {
+            Config c;
+            c.group = groups.size() - 1;
+            engine::RenderSettings& s = c.settings;
+            s.size = size;
+            s.roughnessScale = roughness;
+            s.slc.method = method;
+            s.slc.bound = bounded(method) ? bound : slc::Bound::Ellipsoid;
+            s.slc.delta = method == slc::Method::Reference ? 0.0f : delta;
+            s.slc.vplSites = sites;
+            s.slc.interleave = k;
+            s.slc.tile = bounded(method) ? tile : 0;
+            s.slc.filter = filter;
+            s.slc.flatCulling = method == slc::Method::Tiled && flat;
+            s.slc.minDistance = minDistance;
+            if (std::string why = slc::validate(s.slc); !why.empty()) {
+                std::cerr << "slc_bench: --sweep: " << why << "\n";
+                return 2;
+            }
+            s.slc = slc::resolveDefaults(s.slc);
+            std::ostringstream name;
+            name << sceneStem(scene) << "/" << sizeName(size) << "/sites:" << sites;
+            if (roughness != 1.0f) name << "/roughness:" << roughness;
+            name << "/" << slc::toString(method);
+            if (bounded(method)) name << "/" << slc::toString(s.slc.bound) << "/tile:" << s.slc.tile;
+            if (method == slc::Method::Tiled) name << (s.slc.flatCulling ? "/flat" : "/hierarchical");
+            if (method != slc::Method::Reference) name << "/delta:" << s.slc.delta;
+            name << "/K:" << k << "/filter:" << (filter ? "on" : "off");
+            if (minDistance > 0.0f) name << "/min-distance:" << minDistance;
+            c.name = name.str();
+            if (!seen.insert(c.name).second) continue;  // an axis this method ignores
+            configs.push_back(std::move(c));
+        }
+    }
+    const fs::path resultsPath = fs::absolute(o.results);
+    const fs::path base = resultsPath.parent_path();
+    const fs::path out = o.out.empty() ? base : fs::absolute(o.out);
+    const fs::path images = out / "images", errorMaps = out / "errors";
+    const fs::path cache = o.cache.empty() ? out / "cache" : fs::absolute(o.cache);
+    try {
+        for (const fs::path& dir : {base, images, errorMaps, cache}) fs::create_directories(dir);
+        auto context = engine::createContext({o.backend, 0, 0, false, nullptr});
+        const slc::TimingClock clock = slc::resolveTimingClock(slc::TimingClock::Auto, context->renderer());
+        const char* glVersion = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+        const json machine = {{"gl_renderer", context->renderer()},
+                              {"gl_version", glVersion ? glVersion : "unknown"},
+                              {"cpu", cpuName()},
+                              {"timing_clock", slc::toString(clock)},
+                              {"build_type", SLC_BUILD_TYPE},
+                              {"commit", o.commit}};
+        std::cerr << "slc_bench --sweep: " << configs.size() << " configurations on " << context->renderer() << " ("
+                  << slc::toString(clock) << " clock), " << o.frames << " timed frames each, interleaved\n";
+
+        std::map<std::string, engine::Scene> scenes;
+        for (const std::string& scene : o.scenes) scenes.emplace(scene, engine::loadScene(scene));
+        for (std::size_t i = 0; i < groups.size(); ++i) {
+            groups[i].renderer = std::make_unique<engine::Renderer>(context->procAddress(), clock);
+            groups[i].renderer->setScene(scenes.at(groups[i].scene));
+        }
+        std::set<std::pair<std::size_t, int>> referenceKs;
+        for (const Config& c : configs) {
+            if (!o.errors) break;
+            referenceKs.insert({c.group, c.settings.slc.interleave});
+            referenceKs.insert({c.group, 1});
+        }
+        const std::size_t perConfigFrames = std::size_t(o.errors ? 2 + o.biasSeeds + o.frames : 1 + o.frames);
+        Progress progress(referenceKs.size() + configs.size() * perConfigFrames);
+
+        // 3. The targets. The converged image: per (scene, size, roughness), cached by everything it depends on.
+        std::map<std::string, std::pair<engine::ImageF, engine::ImageF>> converged;
+        for (Group& g : groups) {
+            if (!o.errors) break;
+            std::ostringstream key;
+            key << "converged-" << sceneStem(g.scene) << "-" << sizeName(g.size) << "-roughness" << g.roughnessScale
+                << "-sites" << o.convergedSites << "-rsm" << o.convergedRsmSize << "-" << o.commit;
+            g.convergedEPath = (cache / (key.str() + "-E.exr")).string();
+            g.convergedFinalPath = (cache / (key.str() + "-final.exr")).string();
+            if (!converged.count(key.str())) {
+                if (fs::exists(g.convergedEPath) && fs::exists(g.convergedFinalPath)) {
+                    converged[key.str()] = {rgbOf(engine::readExr(g.convergedEPath), g.convergedEPath),
+                                            rgbOf(engine::readExr(g.convergedFinalPath), g.convergedFinalPath)};
+                    std::cerr << "  converged image from the cache: " << g.convergedEPath << "\n";
+                } else {
+                    std::cerr << "  converged image: " << sceneStem(g.scene) << " " << sizeName(g.size) << ", reference, K = 1, "
+                              << o.convergedSites << " sites, " << o.convergedRsmSize << "² RSM (cached in " << cache.string() << ")\n";
+                    engine::Renderer renderer(context->procAddress(), clock);
+                    renderer.setScene(scenes.at(g.scene));
+                    engine::RenderSettings s;
+                    s.size = g.size;
+                    s.roughnessScale = g.roughnessScale;
+                    s.rsmSize = o.convergedRsmSize;
+                    s.slc.method = slc::Method::Reference;
+                    s.slc.vplSites = o.convergedSites;
+                    s.slc.interleave = 1;
+                    s.slc.filter = false;
+                    if (std::string why = slc::validate(s.slc); !why.empty()) throw std::invalid_argument(why);
+                    renderer.render(s);
+                    converged[key.str()] = {renderer.readIrradiance(), renderer.readRadiance()};
+                    engine::writeExr(g.convergedEPath, converged[key.str()].first);
+                    engine::writeExr(g.convergedFinalPath, converged[key.str()].second);
+                }
+            }
+            g.convergedE = &converged[key.str()].first;
+            g.convergedFinal = &converged[key.str()].second;
+        }
+        for (const auto& [group, k] : referenceKs) {
+            Group& g = groups[group];
+            engine::RenderSettings s;
+            s.size = g.size;
+            s.roughnessScale = g.roughnessScale;
+            s.slc.method = slc::Method::Reference;
+            s.slc.vplSites = g.sites;
+            s.slc.interleave = k;
+            s.slc.filter = false;
+            progress.step("reference, K = " + std::to_string(k) + ", " + sceneStem(g.scene) + " " + sizeName(g.size) +
+                          ", " + std::to_string(g.sites) + " sites");
+            g.renderer->render(s);
+            g.referenceE[k] = g.renderer->readIrradiance();
+            g.referenceFinal[k] = g.renderer->readRadiance();
+            const std::string stem = o.tag + "-reference-g" + std::to_string(group) + "-K" + std::to_string(k);
+            g.referenceEPath[k] = (images / (stem + "-E.exr")).string();
+            g.referenceFinalPath[k] = (images / (stem + "-final.exr")).string();
+            engine::writeExr(g.referenceEPath[k], g.referenceE[k]);
+            engine::writeExr(g.referenceFinalPath[k], g.referenceFinal[k]);
+        }
+
+        // 4. Per configuration, untimed: counters, images, errors, the bias.
+        for (std::size_t i = 0; i < configs.size(); ++i) {
+            Config& c = configs[i];
+            Group& g = groups[c.group];
+            engine::Renderer& r = *g.renderer;
+            const int k = c.settings.slc.interleave;
+            std::ostringstream id;
+            id << o.tag << "-c" << (i < 10 ? "00" : i < 100 ? "0" : "") << i;
+            c.id = id.str();
+            engine::RenderSettings s = c.settings;
+            s.slc.counters = true;
+            progress.step(c.name);
+            r.render(s);
+            const slc::FrameStats counted = r.slc().stats();
+            const slc::KindCounters &gl = counted.glossy, &di = counted.diffuse;
+            json& row = c.row;
+            row = {{"id", c.id},
+                   {"name", c.name},
+                   {"tag", o.tag},
+                   {"scene", g.scene},
+                   {"size", {g.size.x, g.size.y}},
+                   {"pixels", g.size.x * g.size.y},
+                   {"sites", g.sites},
+                   {"method", slc::toString(c.settings.slc.method)},
+                   {"bound", bounded(c.settings.slc.method) ? json(slc::toString(c.settings.slc.bound)) : json(nullptr)},
+                   {"delta", c.settings.slc.method == slc::Method::Reference ? json(nullptr) : json(c.settings.slc.delta)},
+                   {"interleave", k},
+                   {"tile", bounded(c.settings.slc.method) ? json(c.settings.slc.tile) : json(nullptr)},
+                   {"filter", c.settings.slc.filter},
+                   {"cull_mode", c.settings.slc.method == slc::Method::Tiled
+                                     ? json(c.settings.slc.flatCulling ? "flat" : "hierarchical") : json(nullptr)},
+                   {"roughness_scale", g.roughnessScale},
+                   {"min_distance", c.settings.slc.minDistance},
+                   {"rsm_size", engine::resolvedRsmSize(c.settings)},
+                   {"frames", o.frames},
+                   {"errors", o.errors},
+                   {"positives", gl.positives + di.positives},
+                   {"true_positives", gl.truePositives + di.truePositives},
+                   {"false_positives", gl.falsePositives + di.falsePositives},
+                   {"evaluations", gl.evaluations + di.evaluations},
+                   {"glossy_positives", gl.positives},
+                   {"glossy_true_positives", gl.truePositives},
+                   {"glossy_false_positives", gl.falsePositives},
+                   {"glossy_evaluations", gl.evaluations},
+                   {"diffuse_positives", di.positives},
+                   {"diffuse_true_positives", di.truePositives},
+                   {"diffuse_false_positives", di.falsePositives},
+                   {"diffuse_evaluations", di.evaluations},
+                   {"glossy_vpls", counted.glossyVpls},
+                   {"diffuse_vpls", counted.diffuseVpls}};
+            row.update(machine);
+            if (!o.errors) continue;
+            const engine::ImageF outE = r.readIrradiance(), outFinal = r.readRadiance();
+            s.slc.counters = false;
+            s.slc.filter = false;
+            progress.step(c.name + " (unfiltered)");
+            r.render(s);
+            const engine::ImageF rawE = r.readIrradiance(), rawFinal = r.readRadiance();
+            std::vector<double> bias;
+            for (int seed = 0; seed < o.biasSeeds; ++seed) {
+                s.slc.seed = std::uint32_t(seed + 1);
+                progress.step(c.name + " (seed " + std::to_string(seed + 1) + ")");
+                r.render(s);
+                bias.push_back(meanDifference(r.readIrradiance(), g.referenceE.at(k)));
+            }
+            double biasMean = 0, biasVar = 0;
+            for (double b : bias) biasMean += b / double(bias.size());
+            for (double b : bias) biasVar += (b - biasMean) * (b - biasMean) / double(std::max<std::size_t>(1, bias.size() - 1));
+
+            const fs::path ePath = images / (c.id + "-E.exr"), finalPath = images / (c.id + "-final.exr");
+            engine::writeExr(ePath.string(), outE);
+            engine::writeExr(finalPath.string(), outFinal);
+            // (a)'s images: the unfiltered frame (the output itself when the filter is off).
+            fs::path rawEPath = ePath, rawFinalPath = finalPath;
+            if (c.settings.slc.filter) {
+                rawEPath = images / (c.id + "-unfiltered-E.exr");
+                rawFinalPath = images / (c.id + "-unfiltered-final.exr");
+                engine::writeExr(rawEPath.string(), rawE);
+                engine::writeExr(rawFinalPath.string(), rawFinal);
+            }
+            const fs::path mapPath = errorMaps / (c.id + ".png");
+            writeErrorMap(mapPath.string(), outE, *g.convergedE);
+
+            row.update(json{{"relmse_epsilon_share", kRelMseEpsilonShare},
+                            {"robust_share", kRobustShare},
+                            {"robust_excluded_pixels", robustExcluded(std::size_t(g.size.x) * std::size_t(g.size.y))},
+                            {"bias_seeds", o.biasSeeds},
+                            {"bias_E", biasMean},
+                            {"bias_E_stderr", std::sqrt(biasVar / double(std::max<std::size_t>(1, bias.size())))},
+                            {"bias_E_relative", meanOf(g.referenceE.at(k)) > 0.0 ? biasMean / meanOf(g.referenceE.at(k)) : 0.0},
+                            {"image_E", relativeTo(ePath, base)},
+                            {"image_final", relativeTo(finalPath, base)},
+                            {"image_unfiltered_E", relativeTo(rawEPath, base)},
+                            {"image_unfiltered_final", relativeTo(rawFinalPath, base)},
+                            {"image_a_E", relativeTo(g.referenceEPath.at(k), base)},
+                            {"image_a_final", relativeTo(g.referenceFinalPath.at(k), base)},
+                            {"image_a1_E", relativeTo(g.referenceEPath.at(1), base)},
+                            {"image_a1_final", relativeTo(g.referenceFinalPath.at(1), base)},
+                            {"image_b_E", relativeTo(g.convergedEPath, base)},
+                            {"image_b_final", relativeTo(g.convergedFinalPath, base)},
+                            {"error_map", relativeTo(mapPath, base)},
+                            {"converged_sites", o.convergedSites},
+                            {"converged_rsm_size", o.convergedRsmSize}});
+            put(row, "err_a_E", compare(rawE, g.referenceE.at(k)));
+            put(row, "err_a_final", compare(rawFinal, g.referenceFinal.at(k)));
+            put(row, "err_a1_E", compare(outE, g.referenceE.at(1)));
+            put(row, "err_a1_final", compare(outFinal, g.referenceFinal.at(1)));
+            put(row, "err_b_E", compare(outE, *g.convergedE));
+            put(row, "err_b_final", compare(outFinal, *g.convergedFinal));
+        }
+
+        // 5. The timed frames, interleaved.
+        for (int frame = 0; frame < o.frames; ++frame)
+            for (Config& c : configs) {
+                engine::Renderer& r = *groups[c.group].renderer;
+                r.invalidateLight();
+                progress.step(c.name + " (timed)");
+                c.frames.push_back(r.render(c.settings));
+            }
+        progress.done();
+
+        // 6. The rows.
+        std::ostringstream lines;
+        for (Config& c : configs) {
+            std::map<std::string, std::vector<double>> passes;
+            std::vector<double> total, module, cull;
+            for (const engine::FrameTimes& f : c.frames) {
+                double m = 0, cu = 0;
+                for (const slc::PassTime& p : f.passes) {
+                    passes[p.name].push_back(p.ms);
+                    if (p.name == "vpl_generation" || p.name == "cull_shade" || p.name == "filter") m += p.ms;
+                    // cull_shade's parts other than shading: depth, bounds, coarse, cull, refine, assign
+                    if (p.name.rfind("cull_shade.", 0) == 0 && p.name != "cull_shade.shade") cu += p.ms;
+                }
+                total.push_back(f.totalMs);
+                module.push_back(m);
+                cull.push_back(cu);
+            }
+            json passJson = json::object();
+            for (const auto& [name, ms] : passes)
+                passJson[name] = {{"median", median(ms)},
+                                  {"min", *std::min_element(ms.begin(), ms.end())},
+                                  {"max", *std::max_element(ms.begin(), ms.end())}};
+            auto med = [&](const char* name) { return passes.count(name) ? median(passes[name]) : 0.0; };
+            c.row["passes"] = passJson;
+            c.row["frame_ms"] = median(total);
+            c.row["module_ms"] = median(module);
+            c.row["module_ms_min"] = *std::min_element(module.begin(), module.end());
+            c.row["module_ms_max"] = *std::max_element(module.begin(), module.end());
+            c.row["cull_shade_ms"] = med("cull_shade");
+            c.row["cull_ms"] = median(cull);
+            c.row["shade_ms"] = med("cull_shade.shade");
+            c.row["vpl_generation_ms"] = med("vpl_generation");
+            c.row["filter_ms"] = med("filter");
+            lines << c.row.dump() << "\n";
+        }
+        engine::writeFileAtomically(resultsPath.string(), lines.str());
+
+        if (o.errors) std::cerr << "\n| configuration | module ms | positives / px | (a) E relMSE | (a') E relMSE | (b) E relMSE | (b) robust | bias / stderr |\n"
+                     "|---|---|---|---|---|---|---|---|\n";
+        for (const Config& c : configs) {
+            if (!o.errors) break;
+            const json& r = c.row;
+            std::ostringstream line;
+            line.precision(3);
+            const double stderr_ = r["bias_E_stderr"].get<double>();
+            line << "| " << c.name << " | " << r["module_ms"].get<double>() << " | " << r["positives"].get<double>() << " | "
+                 << r["err_a_E_relmse"].get<double>() << " | " << r["err_a1_E_relmse"].get<double>() << " | "
+                 << r["err_b_E_relmse"].get<double>() << " | " << r["err_b_E_relmse_robust"].get<double>() << " | "
+                 << (stderr_ > 0.0 ? r["bias_E"].get<double>() / stderr_ : 0.0) << " |\n";
+            std::cerr << line.str();
+        }
+        std::cerr << "slc_bench: wrote " << resultsPath.string() << " (" << configs.size() << " rows)\n";
+        return 0;
+    } catch (const std::invalid_argument& e) {
+        std::cerr << "\nslc_bench: --sweep: " << e.what() << "\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "\nslc_bench: error: " << e.what() << "\n";
+        return 1;
+    }
+}
+
+}  // namespace slcbench

@@ -1,0 +1,164 @@
+#!/usr/bin/env python3
+"""The benchmark suite's sweeps, defined once: `run` for scripts/bench.sh, `check` for CTest.
+
+    scripts/bench.py run --bench BUILD/samples/slc_bench --out DIR [--quick] [--commit C]
+    scripts/bench.py check --bench BUILD/samples/slc_bench --out DIR
+
+run: each sweep of the chosen set is one `slc_bench --sweep` process (configurations interleaved within
+it), writing DIR/data/<tag>.jsonl; their rows are joined into DIR/data/results.jsonl, which
+scripts/bench_report.py reads.
+
+check: the quick set's first sweep at its smallest (one timed frame, a small converged image), then the
+results file's schema, the property that error falls as delta falls, the bias check, and a report without
+FLIP (scripts/bench_report.py --no-flip). Exit status 1 with the reason on a failure.
+"""
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+# (tag, slc_bench --sweep flags). Sizes are chosen for this 2-core llvmpipe machine: the full set runs in
+# about 25 minutes there, the quick set in under one.
+SWEEPS = {
+    "quick": [
+        ("quick", {"scenes": "caustic", "sizes": "160x90", "sites": "4096", "methods": "tiled,nocull,reference",
+                   "deltas": "0.01,0.04", "interleaves": "4", "frames": "2", "bias-seeds": "4",
+                   "converged-sites": "16384"}),
+    ],
+    "full": [
+        # The paper's tables: every method and bound at the defaults.
+        ("methods", {"scenes": "room,caustic", "sizes": "320x180", "sites": "65536",
+                     "methods": "tiled,splat,clustered,nocull,reference", "bounds": "sphere,tight-sphere,ellipsoid",
+                     "interleaves": "8", "filters": "on", "frames": "3", "bias-seeds": "4"}),
+        # Time against error: delta, K, the filter and more sites, for tiled against nocull and reference.
+        ("quality", {"scenes": "room,caustic", "sizes": "320x180", "sites": "16384,65536",
+                     "methods": "tiled,nocull,reference", "deltas": "0.0025,0.01,0.04,0.16", "interleaves": "4,8",
+                     "filters": "on,off", "frames": "3", "bias-seeds": "4"}),
+        # The distance clamp (--min-distance, biased): its bias against the variance it removes, in metres
+        # (the built-in scenes are rooms of about 4 m).
+        ("clamp", {"scenes": "room,caustic", "sizes": "320x180", "sites": "65536", "methods": "tiled",
+                   "filters": "on,off", "min-distances": "0,0.01,0.03,0.1,0.3", "frames": "3", "bias-seeds": "4"}),
+        # Scaling with the VPL count and the resolution: time and counters only (a reference at 262,144
+        # sites and 640x360 alone would take minutes).
+        ("scaling", {"scenes": "room,caustic", "sizes": "160x90,320x180,640x360", "sites": "4096,16384,65536,262144",
+                     "methods": "tiled", "errors": "off", "frames": "3"}),
+        # The other knobs: tile size and roughness scale.
+        ("knobs", {"scenes": "room,caustic", "sizes": "320x180", "sites": "65536", "methods": "tiled",
+                   "tiles": "8,16,32", "roughness-scales": "0.5,1,2", "errors": "off", "frames": "3"}),
+    ],
+}
+CONVERGED = {"converged-sites": "131072", "converged-rsm-size": "1024"}
+
+# Every row has these (the scaling benchmark's fields among them); rows with errors also ERROR_FIELDS.
+FIELDS = ["id", "name", "scene", "size", "pixels", "sites", "method", "bound", "delta", "interleave", "tile",
+          "filter", "cull_mode", "roughness_scale", "rsm_size", "frames", "positives", "true_positives",
+          "false_positives", "evaluations", "cull_ms", "shade_ms", "cull_shade_ms", "module_ms", "module_ms_min",
+          "module_ms_max", "frame_ms", "passes", "gl_renderer", "gl_version", "cpu", "timing_clock",
+          "build_type", "commit"]
+ERROR_FIELDS = ["bias_E", "bias_E_stderr", "bias_seeds", "robust_excluded_pixels", "image_E", "image_final",
+                "error_map"] + [f"err_{t}_{i}_{m}" for t in ("a", "a1", "b") for i in ("E", "final")
+                                for m in ("rmse", "relmse", "rmse_robust", "relmse_robust", "worst_share")]
+
+
+def sweep(bench, out, tag, flags, commit, extra=None):
+    data = os.path.join(out, "data")
+    os.makedirs(data, exist_ok=True)
+    results = os.path.join(data, f"{tag}.jsonl")
+    args = [bench, "--sweep", "--tag", tag, "--results", results, "--out", data, "--commit", commit]
+    merged = dict(CONVERGED)
+    merged.update(flags)
+    merged.update(extra or {})
+    for k, v in merged.items():
+        args += [f"--{k}", v]
+    print("bench:", " ".join(args), flush=True)
+    subprocess.run(args, check=True)
+    with open(results) as f:
+        return [json.loads(line) for line in f if line.strip()]
+
+
+def write_rows(path, rows):
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        for r in rows:
+            f.write(json.dumps(r, sort_keys=True) + "\n")
+    os.replace(tmp, path)
+
+
+def run(args):
+    rows = []
+    for tag, flags in SWEEPS["quick" if args.quick else "full"]:
+        rows += sweep(args.bench, args.out, tag, flags, args.commit)
+    results = os.path.join(args.out, "data", "results.jsonl")
+    write_rows(results, rows)
+    print(f"bench: {len(rows)} rows in {results}")
+
+
+def check(args):
+    tag, flags = SWEEPS["quick"][0]
+    # The smallest version of the quick sweep: one timed frame, a converged image of 4,096 sites.
+    rows = sweep(args.bench, args.out, tag, flags, "check", {"frames": "1", "converged-sites": "4096"})
+    failures = []
+    for r in rows:
+        missing = [k for k in FIELDS + (ERROR_FIELDS if r.get("errors") else []) if k not in r]
+        if missing:
+            failures.append(f"{r.get('id')}: missing {missing}")
+        for k, v in r.items():
+            if isinstance(v, float) and not math.isfinite(v):
+                failures.append(f"{r.get('id')}: {k} = {v}")
+    # Error falls as delta falls: (a), the roulette's own noise, for the same method, K and filter. Its
+    # variance grows about in proportion to delta (measured: 7.4x from delta 0.01 to 0.04 on this
+    # configuration); asking for a factor of 2 across the factor of 4 in delta leaves room for the noise of
+    # one seed's image while still failing if delta stopped mattering.
+    by_delta = {}
+    for r in rows:
+        if r["delta"] is not None:
+            by_delta.setdefault((r["method"], r["interleave"], r["filter"]), []).append((r["delta"], r["err_a_E_relmse"]))
+    if not by_delta:
+        failures.append("no rows with a delta")
+    for key, points in by_delta.items():
+        points.sort()
+        if len({d for d, _ in points}) < 2:
+            failures.append(f"{key}: fewer than two deltas")
+        for (d0, e0), (d1, e1) in zip(points, points[1:]):
+            if not e0 * 2.0 < e1:
+                failures.append(f"{key}: err_a_E_relmse {e0} at delta {d0} is not below half of {e1} at delta {d1}")
+    # The bias check: |bias| / stderr below the two-sided 1 % point of Student's t with S - 1 degrees of
+    # freedom (S = 4 seeds: 5.84); the seeds are fixed, so the outcome is too.
+    for r in rows:
+        if r.get("errors") and r["bias_E_stderr"] > 0 and abs(r["bias_E"] / r["bias_E_stderr"]) > 5.84:
+            failures.append(f"{r['id']}: bias {r['bias_E']} is {r['bias_E'] / r['bias_E_stderr']:.2f} standard errors")
+    results = os.path.join(args.out, "data", "results.jsonl")
+    write_rows(results, rows)
+    subprocess.run([sys.executable, os.path.join(HERE, "bench_report.py"), results, args.out, "--no-flip"], check=True)
+    with open(os.path.join(args.out, "BENCHMARKS.md")) as f:
+        text = f.read()
+    for heading in ("## Every configuration", "## Equal error", "## Plots"):
+        if heading not in text:
+            failures.append(f"BENCHMARKS.md has no '{heading}'")
+    for plot in ("time_vs_error_caustic.png", "passes.png", "bias.png"):
+        if not os.path.getsize(os.path.join(args.out, "plots", plot)):
+            failures.append(f"plots/{plot} is empty")
+    if failures:
+        print("bench check FAILED:\n  " + "\n  ".join(failures))
+        sys.exit(1)
+    print(f"bench check: {len(rows)} rows, schema and properties hold")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("mode", choices=("run", "check"))
+    ap.add_argument("--bench", required=True)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--commit", default="unknown")
+    args = ap.parse_args()
+    args.out = os.path.abspath(args.out)
+    (run if args.mode == "run" else check)(args)
+
+
+if __name__ == "__main__":
+    main()
