@@ -22,7 +22,9 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 # (tag, slc_bench --sweep flags). Sizes are chosen for this 2-core llvmpipe machine: the full set runs in
-# about 25 minutes there, the quick set in under one.
+# about 25 minutes there, the quick set in under one. The targets are shared through the cache: one
+# converged image per scene (a `reference` of 2^17 sites at K = 1: minutes each here) and one K = 1
+# `reference` per scene and site count.
 SWEEPS = {
     "quick": [
         ("quick", {"scenes": "caustic", "sizes": "160x90", "sites": "4096", "methods": "tiled,nocull,reference",
@@ -30,25 +32,35 @@ SWEEPS = {
                    "converged-sites": "16384"}),
     ],
     "full": [
-        # The paper's tables: every method and bound at the defaults.
-        ("methods", {"scenes": "room,caustic", "sizes": "320x180", "sites": "65536",
-                     "methods": "tiled,splat,clustered,nocull,reference", "bounds": "sphere,tight-sphere,ellipsoid",
-                     "interleaves": "8", "filters": "on", "frames": "3", "bias-seeds": "4"}),
-        # Time against error: delta, K, the filter and more sites, for tiled against nocull and reference.
-        ("quality", {"scenes": "room,caustic", "sizes": "320x180", "sites": "16384,65536",
-                     "methods": "tiled,nocull,reference", "deltas": "0.0025,0.01,0.04,0.16", "interleaves": "4,8",
+        # The paper's bound table: tiled with each bound, beside nocull and reference, at the defaults.
+        ("bounds", {"scenes": "room,caustic", "sizes": "240x135", "sites": "65536",
+                    "methods": "tiled,nocull,reference", "bounds": "sphere,tight-sphere,ellipsoid",
+                    "interleaves": "8", "filters": "on", "frames": "3", "bias-seeds": "4"}),
+        # The paper's method table (ellipsoids): splat and clustered; tiled is in "bounds". clustered
+        # emulates conservative raster in a geometry shader on llvmpipe (seconds per frame): 2 bias seeds.
+        ("methods", {"scenes": "room,caustic", "sizes": "240x135", "sites": "65536", "methods": "splat,clustered",
+                     "bounds": "ellipsoid", "interleaves": "8", "filters": "on", "frames": "3", "bias-seeds": "2"}),
+        # Time against error: delta, K, the filter and more sites, for tiled and reference; nocull (its
+        # images are tiled's, its time is not) at K = 8 with the filter.
+        ("quality", {"scenes": "room,caustic", "sizes": "240x135", "sites": "16384,65536",
+                     "methods": "tiled,reference", "deltas": "0.0025,0.01,0.04,0.16", "interleaves": "4,8",
                      "filters": "on,off", "frames": "3", "bias-seeds": "4"}),
+        ("quality_nocull", {"scenes": "room,caustic", "sizes": "240x135", "sites": "16384,65536", "methods": "nocull",
+                            "deltas": "0.0025,0.01,0.04,0.16", "interleaves": "8", "filters": "on", "frames": "3",
+                            "bias-seeds": "4"}),
         # The distance clamp (--min-distance, biased): its bias against the variance it removes, in metres
         # (the built-in scenes are rooms of about 4 m).
-        ("clamp", {"scenes": "room,caustic", "sizes": "320x180", "sites": "65536", "methods": "tiled",
+        ("clamp", {"scenes": "room,caustic", "sizes": "240x135", "sites": "65536", "methods": "tiled",
                    "filters": "on,off", "min-distances": "0,0.01,0.03,0.1,0.3", "frames": "3", "bias-seeds": "4"}),
-        # Scaling with the VPL count and the resolution: time and counters only (a reference at 262,144
-        # sites and 640x360 alone would take minutes).
+        # Tile size (the image is the same: culling is exact; the time is not).
+        ("tiles", {"scenes": "room,caustic", "sizes": "240x135", "sites": "65536", "methods": "tiled",
+                   "tiles": "8,16,32", "frames": "3", "bias-seeds": "4"}),
+        # Scaling with the VPL count and the resolution, and the roughness scale: time and counters only
+        # (their targets, a reference at 262,144 sites or 640x360 or per roughness, would take minutes each).
         ("scaling", {"scenes": "room,caustic", "sizes": "160x90,320x180,640x360", "sites": "4096,16384,65536,262144",
                      "methods": "tiled", "errors": "off", "frames": "3"}),
-        # The other knobs: tile size and roughness scale.
-        ("knobs", {"scenes": "room,caustic", "sizes": "320x180", "sites": "65536", "methods": "tiled",
-                   "tiles": "8,16,32", "roughness-scales": "0.5,1,2", "errors": "off", "frames": "3"}),
+        ("roughness", {"scenes": "room,caustic", "sizes": "240x135", "sites": "65536", "methods": "tiled",
+                       "roughness-scales": "0.5,1,2", "errors": "off", "frames": "3"}),
     ],
 }
 CONVERGED = {"converged-sites": "131072", "converged-rsm-size": "1024"}

@@ -87,6 +87,8 @@ def add_flip(rows, base):
         if "image_E" not in r:
             continue  # timed without errors
         for target, image, test_field in FLIP_FIELDS:
+            if f"err_{target}_{image}_flip" in r:
+                continue  # computed by an earlier report of this results file
             reference = os.path.join(base, r[f"image_{target}_{image}"])
             test = os.path.join(base, r[test_field])
             _, mean, _ = flip_evaluator.evaluate(reference, test, "HDR", applyMagma=False)
@@ -135,9 +137,9 @@ def pareto(points):
     return front
 
 
-def tagged(rows, tag):
-    """The rows of one of scripts/bench.py's sweeps, or all rows when the results have no such sweep."""
-    return [r for r in rows if r.get("tag") == tag] or rows
+def tagged(rows, *tags):
+    """The rows of some of scripts/bench.py's sweeps, or all rows when the results have none of them."""
+    return [r for r in rows if r.get("tag") in tags] or rows
 
 
 def plots(rows, out, flip):
@@ -195,7 +197,7 @@ def plots(rows, out, flip):
                      "marker size: sites)", fontsize=10)
         save_fig(fig, f"time_vs_error_{os.path.splitext(os.path.basename(scene))[0]}")
 
-    culled = [r for r in tagged(rows, "methods") if r["method"] in SLC_METHODS]
+    culled = [r for r in tagged(rows, "bounds", "methods") if r["method"] in SLC_METHODS]
     if culled:
         keys = sorted({(r["scene"], r["method"], r["bound"]) for r in culled})
         fig, ax = plt.subplots(figsize=(max(6, 0.55 * len(keys)), 4))
@@ -209,7 +211,7 @@ def plots(rows, out, flip):
         save_fig(fig, "false_positives")
 
     # Per-pass medians: for each scene and method, the configuration at the default δ and K with the filter on.
-    chosen = default_rows(tagged(rows, "methods"))
+    chosen = default_rows(tagged(rows, "bounds", "methods"))
     if chosen:
         names = sorted({p for r in chosen for p in r["passes"] if "." not in p and "(reused)" not in p},
                        key=lambda p: -max(r["passes"].get(p, {"median": 0})["median"] for r in chosen))
@@ -287,24 +289,27 @@ def plots(rows, out, flip):
     ax.axhline(-3, color="k", lw=0.8, ls="--")
     ax.set_xlabel("configuration (results file order)")
     ax.set_ylabel("bias / standard error")
-    ax.set_title("(c) Bias of E over the roulette seeds, in standard errors (|z| < 3 expected)", fontsize=10)
+    ax.set_title("(c) Bias of E over the roulette seeds, in standard errors (dashed: ±3; the distance clamp is "
+                 "biased by design)", fontsize=9)
     save_fig(fig, "bias")
     return written
 
 
+def default_score(r):
+    """Lower is closer to the module's defaults: filter on, K = 8, the ellipsoid, the hierarchical cull, the
+    default delta and tile, no distance clamp; then the most sites and pixels."""
+    return (not r["filter"], abs(r["interleave"] - 8), r.get("bound") not in (None, "ellipsoid"),
+            r.get("cull_mode") == "flat", r["method"] != "reference" and not r.get("default_delta", False),
+            r.get("tile") is not None and not r.get("default_tile", False), bool(r.get("min_distance")),
+            -r["sites"], -r["pixels"])
+
+
 def default_rows(rows):
-    """Per scene and method, the configuration closest to the module's defaults (filter on, K = 8 if swept,
-    the ellipsoid, the hierarchical cull, the smallest δ ≥ default), at the largest swept sites and size."""
+    """Per scene and method, the configuration closest to the module's defaults (default_score)."""
     out = []
     for scene in sorted({r["scene"] for r in rows}):
         for m in sorted({r["method"] for r in rows if r["scene"] == scene}):
-            cands = [r for r in rows if r["scene"] == scene and r["method"] == m]
-
-            def score(r):
-                return (not r["filter"], abs(r["interleave"] - 8), r.get("bound") not in (None, "ellipsoid"),
-                        r.get("cull_mode") == "flat", abs(math.log((r.get("delta") or 0.01) / 0.01)),
-                        -r["sites"], -r["pixels"])
-            out.append(min(cands, key=score))
+            out.append(min((r for r in rows if r["scene"] == scene and r["method"] == m), key=default_score))
     return out
 
 
@@ -356,7 +361,7 @@ def markdown(rows, flip, plot_files):
                          f"{fmt(r['module_ms_max'])}) | {fmt(r['cull_ms'])} | {fmt(r['shade_ms'])} | {fmt(r['positives'])} | "
                          f"{fmt(r['true_positives'])} | {fmt(r['evaluations'])} |")
         lines.append("")
-    rows_all, rows = rows, tagged(rows, "methods")
+    rows_all, rows = rows, tagged(rows, "bounds", "methods")
 
     # The paper's bound table: tiled per bound at the defaults.
     lines += ["## Bounds: sphere, tight sphere, ellipsoid (`tiled`), beside the paper", ""]
@@ -371,7 +376,7 @@ def markdown(rows, flip, plot_files):
             per = {}
             for b in bounds:
                 cands = [r for r in tiled if r["scene"] == scene and r["bound"] == b]
-                per[b] = min(cands, key=lambda r: (not r["filter"], abs(r["interleave"] - 8), abs(math.log((r.get("delta") or 0.01) / 0.01)), -r["sites"]))
+                per[b] = min(cands, key=default_score)
             for b in bounds:
                 r, p = per[b], PAPER_BOUNDS[b]
                 ell = per.get("ellipsoid")
@@ -395,7 +400,7 @@ def markdown(rows, flip, plot_files):
             for meth in SLC_METHODS:
                 cands = [r for r in culled if r["scene"] == scene and r["method"] == meth]
                 if cands:
-                    per[meth] = min(cands, key=lambda r: (not r["filter"], abs(r["interleave"] - 8), abs(math.log((r.get("delta") or 0.01) / 0.01)), -r["sites"]))
+                    per[meth] = min(cands, key=default_score)
             for meth, r in per.items():
                 t = per.get("tiled")
                 lines.append(f"| {os.path.basename(scene)} | {meth} | {fmt(r['module_ms'])} | {fmt(r['cull_shade_ms'])} | "

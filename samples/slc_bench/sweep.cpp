@@ -12,11 +12,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #ifndef SLC_BUILD_TYPE
 #define SLC_BUILD_TYPE "unknown"
@@ -47,6 +49,8 @@ struct Group {
 
 struct Config {
     std::size_t group = 0;
+    bool defaultDelta = false;  // swept as 0: the module's default
+    bool defaultTile = false;
     engine::RenderSettings settings;
     std::string id, name;
     std::vector<engine::FrameTimes> frames;
@@ -171,6 +175,32 @@ engine::ImageF rgbOf(const engine::ImageF& file, const std::string& path) {
     return rgb;
 }
 
+// What a cached target's file name says about its scene: a built-in's name, or a file's stem with a hash of
+// its absolute path, size and modification time (an edited file is not matched to an old target).
+std::string sceneKey(const std::string& scene) {
+    const fs::path p(scene);
+    if (!p.has_extension()) return scene;
+    std::error_code ec;
+    const fs::path absolute = fs::absolute(p, ec);
+    std::ostringstream identity;
+    identity << absolute.string() << "|" << fs::file_size(p, ec) << "|"
+             << fs::last_write_time(p, ec).time_since_epoch().count();
+    std::ostringstream key;
+    key << p.stem().string() << "-" << std::hex << std::hash<std::string>{}(identity.str());
+    return key.str();
+}
+
+// A target from the cache, or rendered and written there: E and the final image.
+std::pair<engine::ImageF, engine::ImageF> cachedTarget(const std::string& ePath, const std::string& finalPath,
+                                                       const std::function<std::pair<engine::ImageF, engine::ImageF>()>& render) {
+    if (fs::exists(ePath) && fs::exists(finalPath))
+        return {rgbOf(engine::readExr(ePath), ePath), rgbOf(engine::readExr(finalPath), finalPath)};
+    auto images = render();
+    engine::writeExr(ePath, images.first);
+    engine::writeExr(finalPath, images.second);
+    return images;
+}
+
 // The image's mean over pixels and channels, minus the target's.
 double meanDifference(const engine::ImageF& image, const engine::ImageF& target) {
     double s = 0.0;
@@ -240,6 +270,8 @@ int runSweep(const SweepOptions& o) {
         for (float minDistance : o.minDistances) {
             Config c;
             c.group = groups.size() - 1;
+            c.defaultDelta = delta == 0.0f && method != slc::Method::Reference;
+            c.defaultTile = tile == 0 && bounded(method);
             engine::RenderSettings& s = c.settings;
             s.size = size;
             s.roughnessScale = roughness;
@@ -302,26 +334,25 @@ int runSweep(const SweepOptions& o) {
             referenceKs.insert({c.group, c.settings.slc.interleave});
             referenceKs.insert({c.group, 1});
         }
-        const std::size_t perConfigFrames = std::size_t(o.errors ? 2 + o.biasSeeds + o.frames : 1 + o.frames);
-        Progress progress(referenceKs.size() + configs.size() * perConfigFrames);
+        std::size_t frames = referenceKs.size();
+        for (const Config& c : configs)
+            frames += std::size_t(o.frames + 1) +
+                      (o.errors ? std::size_t(1 + (c.settings.slc.method == slc::Method::Reference ? 0 : o.biasSeeds)) : 0);
+        Progress progress(frames);
 
         // 3. The targets. The converged image: per (scene, size, roughness), cached by everything it depends on.
         std::map<std::string, std::pair<engine::ImageF, engine::ImageF>> converged;
         for (Group& g : groups) {
             if (!o.errors) break;
             std::ostringstream key;
-            key << "converged-" << sceneStem(g.scene) << "-" << sizeName(g.size) << "-roughness" << g.roughnessScale
+            key << "converged-" << sceneKey(g.scene) << "-" << sizeName(g.size) << "-roughness" << g.roughnessScale
                 << "-sites" << o.convergedSites << "-rsm" << o.convergedRsmSize << "-" << o.commit;
             g.convergedEPath = (cache / (key.str() + "-E.exr")).string();
             g.convergedFinalPath = (cache / (key.str() + "-final.exr")).string();
             if (!converged.count(key.str())) {
-                if (fs::exists(g.convergedEPath) && fs::exists(g.convergedFinalPath)) {
-                    converged[key.str()] = {rgbOf(engine::readExr(g.convergedEPath), g.convergedEPath),
-                                            rgbOf(engine::readExr(g.convergedFinalPath), g.convergedFinalPath)};
-                    std::cerr << "  converged image from the cache: " << g.convergedEPath << "\n";
-                } else {
-                    std::cerr << "  converged image: " << sceneStem(g.scene) << " " << sizeName(g.size) << ", reference, K = 1, "
-                              << o.convergedSites << " sites, " << o.convergedRsmSize << "² RSM (cached in " << cache.string() << ")\n";
+                std::cerr << "  converged image: " << sceneStem(g.scene) << " " << sizeName(g.size) << ", reference, K = 1, "
+                          << o.convergedSites << " sites, " << o.convergedRsmSize << "² RSM (cached in " << cache.string() << ")\n";
+                converged[key.str()] = cachedTarget(g.convergedEPath, g.convergedFinalPath, [&] {
                     engine::Renderer renderer(context->procAddress(), clock);
                     renderer.setScene(scenes.at(g.scene));
                     engine::RenderSettings s;
@@ -334,10 +365,8 @@ int runSweep(const SweepOptions& o) {
                     s.slc.filter = false;
                     if (std::string why = slc::validate(s.slc); !why.empty()) throw std::invalid_argument(why);
                     renderer.render(s);
-                    converged[key.str()] = {renderer.readIrradiance(), renderer.readRadiance()};
-                    engine::writeExr(g.convergedEPath, converged[key.str()].first);
-                    engine::writeExr(g.convergedFinalPath, converged[key.str()].second);
-                }
+                    return std::make_pair(renderer.readIrradiance(), renderer.readRadiance());
+                });
             }
             g.convergedE = &converged[key.str()].first;
             g.convergedFinal = &converged[key.str()].second;
@@ -353,14 +382,16 @@ int runSweep(const SweepOptions& o) {
             s.slc.filter = false;
             progress.step("reference, K = " + std::to_string(k) + ", " + sceneStem(g.scene) + " " + sizeName(g.size) +
                           ", " + std::to_string(g.sites) + " sites");
-            g.renderer->render(s);
-            g.referenceE[k] = g.renderer->readIrradiance();
-            g.referenceFinal[k] = g.renderer->readRadiance();
-            const std::string stem = o.tag + "-reference-g" + std::to_string(group) + "-K" + std::to_string(k);
-            g.referenceEPath[k] = (images / (stem + "-E.exr")).string();
-            g.referenceFinalPath[k] = (images / (stem + "-final.exr")).string();
-            engine::writeExr(g.referenceEPath[k], g.referenceE[k]);
-            engine::writeExr(g.referenceFinalPath[k], g.referenceFinal[k]);
+            // Cached like the converged image: sweeps of one run share their references.
+            std::ostringstream stem;
+            stem << "reference-" << sceneKey(g.scene) << "-" << sizeName(g.size) << "-roughness" << g.roughnessScale
+                 << "-sites" << g.sites << "-K" << k << "-" << o.commit;
+            g.referenceEPath[k] = (cache / (stem.str() + "-E.exr")).string();
+            g.referenceFinalPath[k] = (cache / (stem.str() + "-final.exr")).string();
+            std::tie(g.referenceE[k], g.referenceFinal[k]) = cachedTarget(g.referenceEPath[k], g.referenceFinalPath[k], [&] {
+                g.renderer->render(s);
+                return std::make_pair(g.renderer->readIrradiance(), g.renderer->readRadiance());
+            });
         }
 
         // 4. Per configuration, untimed: counters, images, errors, the bias.
@@ -389,6 +420,8 @@ int runSweep(const SweepOptions& o) {
                    {"method", slc::toString(c.settings.slc.method)},
                    {"bound", bounded(c.settings.slc.method) ? json(slc::toString(c.settings.slc.bound)) : json(nullptr)},
                    {"delta", c.settings.slc.method == slc::Method::Reference ? json(nullptr) : json(c.settings.slc.delta)},
+                   {"default_delta", c.defaultDelta},
+                   {"default_tile", c.defaultTile},
                    {"interleave", k},
                    {"tile", bounded(c.settings.slc.method) ? json(c.settings.slc.tile) : json(nullptr)},
                    {"filter", c.settings.slc.filter},
@@ -422,12 +455,15 @@ int runSweep(const SweepOptions& o) {
             r.render(s);
             const engine::ImageF rawE = r.readIrradiance(), rawFinal = r.readRadiance();
             std::vector<double> bias;
-            for (int seed = 0; seed < o.biasSeeds; ++seed) {
+            // `reference` has no roulette: its seeds change nothing, its bias is 0 by construction.
+            const int biasSeeds = c.settings.slc.method == slc::Method::Reference ? 0 : o.biasSeeds;
+            for (int seed = 0; seed < biasSeeds; ++seed) {
                 s.slc.seed = std::uint32_t(seed + 1);
                 progress.step(c.name + " (seed " + std::to_string(seed + 1) + ")");
                 r.render(s);
                 bias.push_back(meanDifference(r.readIrradiance(), g.referenceE.at(k)));
             }
+            if (bias.empty()) bias = {meanDifference(rawE, g.referenceE.at(k))};
             double biasMean = 0, biasVar = 0;
             for (double b : bias) biasMean += b / double(bias.size());
             for (double b : bias) biasVar += (b - biasMean) * (b - biasMean) / double(std::max<std::size_t>(1, bias.size() - 1));
@@ -449,7 +485,7 @@ int runSweep(const SweepOptions& o) {
             row.update(json{{"relmse_epsilon_share", kRelMseEpsilonShare},
                             {"robust_share", kRobustShare},
                             {"robust_excluded_pixels", robustExcluded(std::size_t(g.size.x) * std::size_t(g.size.y))},
-                            {"bias_seeds", o.biasSeeds},
+                            {"bias_seeds", biasSeeds},
                             {"bias_E", biasMean},
                             {"bias_E_stderr", std::sqrt(biasVar / double(std::max<std::size_t>(1, bias.size())))},
                             {"bias_E_relative", meanOf(g.referenceE.at(k)) > 0.0 ? biasMean / meanOf(g.referenceE.at(k)) : 0.0},
