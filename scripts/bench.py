@@ -22,7 +22,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 # (tag, slc_bench --sweep flags). Sizes are chosen for this 2-core llvmpipe machine: the full set runs in
-# about 25 minutes there, the quick set in under one. The targets are shared through the cache: one
+# under 30 minutes there, the quick set in under one. The targets are shared through the cache: one
 # converged image per scene (a `reference` of 2^17 sites at K = 1: minutes each here) and one K = 1
 # `reference` per scene and site count.
 SWEEPS = {
@@ -32,38 +32,40 @@ SWEEPS = {
                    "converged-sites": "16384"}),
     ],
     "full": [
-        # The paper's bound table: tiled with each bound, beside nocull and reference, at the defaults.
-        ("bounds", {"scenes": "room,caustic", "sizes": "240x135", "sites": "65536",
-                    "methods": "tiled,nocull,reference", "bounds": "sphere,tight-sphere,ellipsoid",
-                    "interleaves": "8", "filters": "on", "frames": "3", "bias-seeds": "4"}),
-        # The paper's method table (ellipsoids): splat and clustered; tiled is in "bounds". clustered
-        # emulates conservative raster in a geometry shader on llvmpipe (seconds per frame): 2 bias seeds.
-        ("methods", {"scenes": "room,caustic", "sizes": "240x135", "sites": "65536", "methods": "splat,clustered",
-                     "bounds": "ellipsoid", "interleaves": "8", "filters": "on", "frames": "3", "bias-seeds": "2"}),
-        # Time against error: delta, K, the filter and more sites, for tiled and reference; nocull (its
-        # images are tiled's, its time is not) at K = 8 with the filter.
-        ("quality", {"scenes": "room,caustic", "sizes": "240x135", "sites": "16384,65536",
-                     "methods": "tiled,reference", "deltas": "0.0025,0.01,0.04,0.16", "interleaves": "4,8",
-                     "filters": "on,off", "frames": "3", "bias-seeds": "4"}),
-        ("quality_nocull", {"scenes": "room,caustic", "sizes": "240x135", "sites": "16384,65536", "methods": "nocull",
+        # The paper's bound table: tiled with each bound, beside nocull, at the defaults.
+        ("bounds", {"scenes": "room,caustic", "sizes": "192x108", "sites": "65536", "methods": "tiled,nocull",
+                    "bounds": "sphere,tight-sphere,ellipsoid", "interleaves": "8", "filters": "on", "frames": "3",
+                    "bias-seeds": "4"}),
+        # The paper's method table (ellipsoids): splat and clustered; tiled is in "bounds". Times and
+        # counters only (their images are nocull's: TiledGLTest), and 2 frames: clustered emulates
+        # conservative raster in a geometry shader on llvmpipe, 18-26 s a frame at 65,536 sites.
+        ("methods", {"scenes": "room,caustic", "sizes": "192x108", "sites": "65536", "methods": "splat,clustered",
+                     "bounds": "ellipsoid", "interleaves": "8", "filters": "on", "frames": "2", "errors": "off"}),
+        # Time against error: delta, K, the filter and more sites for tiled; reference and nocull (whose
+        # images are tiled's, not its times) at K = 8 (a reference at K = 4 costs 4 times as much).
+        ("quality", {"scenes": "room,caustic", "sizes": "192x108", "sites": "16384,65536", "methods": "tiled",
+                     "deltas": "0.0025,0.01,0.04,0.16", "interleaves": "4,8", "filters": "on,off", "frames": "3",
+                     "bias-seeds": "4"}),
+        ("quality_reference", {"scenes": "room,caustic", "sizes": "192x108", "sites": "16384,65536",
+                               "methods": "reference", "interleaves": "8", "filters": "on,off", "frames": "3"}),
+        ("quality_nocull", {"scenes": "room,caustic", "sizes": "192x108", "sites": "16384,65536", "methods": "nocull",
                             "deltas": "0.0025,0.01,0.04,0.16", "interleaves": "8", "filters": "on", "frames": "3",
-                            "bias-seeds": "4"}),
+                            "bias-seeds": "2"}),
         # The distance clamp (--min-distance, biased): its bias against the variance it removes, in metres
         # (the built-in scenes are rooms of about 4 m).
-        ("clamp", {"scenes": "room,caustic", "sizes": "240x135", "sites": "65536", "methods": "tiled",
+        ("clamp", {"scenes": "room,caustic", "sizes": "192x108", "sites": "65536", "methods": "tiled",
                    "filters": "on,off", "min-distances": "0,0.01,0.03,0.1,0.3", "frames": "3", "bias-seeds": "4"}),
         # Tile size (the image is the same: culling is exact; the time is not).
-        ("tiles", {"scenes": "room,caustic", "sizes": "240x135", "sites": "65536", "methods": "tiled",
+        ("tiles", {"scenes": "room,caustic", "sizes": "192x108", "sites": "65536", "methods": "tiled",
                    "tiles": "8,16,32", "frames": "3", "bias-seeds": "4"}),
         # Scaling with the VPL count and the resolution, and the roughness scale: time and counters only
         # (their targets, a reference at 262,144 sites or 640x360 or per roughness, would take minutes each).
         ("scaling", {"scenes": "room,caustic", "sizes": "160x90,320x180,640x360", "sites": "4096,16384,65536,262144",
                      "methods": "tiled", "errors": "off", "frames": "3"}),
-        ("roughness", {"scenes": "room,caustic", "sizes": "240x135", "sites": "65536", "methods": "tiled",
+        ("roughness", {"scenes": "room,caustic", "sizes": "192x108", "sites": "65536", "methods": "tiled",
                        "roughness-scales": "0.5,1,2", "errors": "off", "frames": "3"}),
     ],
 }
-CONVERGED = {"converged-sites": "131072", "converged-rsm-size": "1024"}
 
 # Every row has these (the scaling benchmark's fields among them); rows with errors also ERROR_FIELDS.
 FIELDS = ["id", "name", "scene", "size", "pixels", "sites", "method", "bound", "delta", "interleave", "tile",
@@ -81,8 +83,7 @@ def sweep(bench, out, tag, flags, commit, extra=None):
     os.makedirs(data, exist_ok=True)
     results = os.path.join(data, f"{tag}.jsonl")
     args = [bench, "--sweep", "--tag", tag, "--results", results, "--out", data, "--commit", commit]
-    merged = dict(CONVERGED)
-    merged.update(flags)
+    merged = dict(flags)  # the converged image: slc_bench's defaults (sweep.h) unless a sweep names its own
     merged.update(extra or {})
     for k, v in merged.items():
         args += [f"--{k}", v]

@@ -211,7 +211,7 @@ def plots(rows, out, flip):
         save_fig(fig, "false_positives")
 
     # Per-pass medians: for each scene and method, the configuration at the default δ and K with the filter on.
-    chosen = default_rows(tagged(rows, "bounds", "methods"))
+    chosen = default_rows(tagged(rows, "bounds", "methods", "quality_reference"))
     if chosen:
         names = sorted({p for r in chosen for p in r["passes"] if "." not in p and "(reused)" not in p},
                        key=lambda p: -max(r["passes"].get(p, {"median": 0})["median"] for r in chosen))
@@ -361,7 +361,7 @@ def markdown(rows, flip, plot_files):
                          f"{fmt(r['module_ms_max'])}) | {fmt(r['cull_ms'])} | {fmt(r['shade_ms'])} | {fmt(r['positives'])} | "
                          f"{fmt(r['true_positives'])} | {fmt(r['evaluations'])} |")
         lines.append("")
-    rows_all, rows = rows, tagged(rows, "bounds", "methods")
+    rows_all, rows = rows, tagged(rows, "bounds", "methods", "quality_reference")
 
     # The paper's bound table: tiled per bound at the defaults.
     lines += ["## Bounds: sphere, tight sphere, ellipsoid (`tiled`), beside the paper", ""]

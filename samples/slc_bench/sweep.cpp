@@ -213,28 +213,42 @@ double meanOf(const engine::ImageF& image) {
     return s / double(image.pixels.size());
 }
 
-// Progress and ETA on stderr, by frames rendered (a frame's cost differs by method: the ETA is a guide).
+// A frame's expected cost, for the ETA: pixels × the VPLs evaluated per pixel (every VPL of a class for
+// `nocull` and `reference`, at most kCulledEvaluationsGuess for a culling method: 2 to 100 are measured
+// here), plus one per pixel for the rest of the frame. A guide, not a model.
+constexpr double kCulledEvaluationsGuess = 64.0;
+double frameCost(glm::ivec2 size, int sites, int k, slc::Method method) {
+    const double perPixel = double(sites) / double(k * k);
+    const bool everyVpl = method == slc::Method::NoCull || method == slc::Method::Reference;
+    return double(size.x) * double(size.y) * (1.0 + (everyVpl ? perPixel : std::min(perPixel, kCulledEvaluationsGuess)));
+}
+
+// Progress and ETA on stderr, by the expected cost of the frames done and to do (frameCost). step()
+// announces the frame about to render; the one before it is then done.
 class Progress {
 public:
-    explicit Progress(std::size_t total) : mTotal(std::max<std::size_t>(total, 1)), mStart(Clock::now()) {}
-    void step(const std::string& label) {
-        ++mDone;
+    explicit Progress(double total) : mTotal(std::max(total, 1.0)), mStart(Clock::now()) {}
+    void step(const std::string& label, double cost) {
+        mDone += mPending;
+        mPending = cost;
         const double elapsed = std::chrono::duration<double>(Clock::now() - mStart).count();
-        const double eta = elapsed / double(mDone) * double(mTotal - std::min(mDone, mTotal));
+        const double share = std::min(mDone / mTotal, 1.0);
+        const int eta = share > 0.0 ? int(elapsed / share * (1.0 - share)) : 0;
         constexpr int kWidth = 30;
-        const int filled = int(double(kWidth) * double(mDone) / double(mTotal));
+        const int filled = int(double(kWidth) * share);
         std::ostringstream line;
-        line << "\r  [" << std::string(std::size_t(std::min(filled, kWidth)), '#')
-             << std::string(std::size_t(kWidth - std::min(filled, kWidth)), '.') << "] " << mDone << "/" << mTotal
-             << " frames, ETA " << int(eta) / 60 << "m" << (int(eta) % 60 < 10 ? "0" : "") << int(eta) % 60 << "s  "
-             << label.substr(0, 60) << std::string(60 - std::min<std::size_t>(60, label.size()), ' ');
+        line << "\r  [" << std::string(std::size_t(filled), '#') << std::string(std::size_t(kWidth - filled), '.')
+             << "] " << int(100.0 * share) << " %, ETA "
+             << (share > 0.0 ? std::to_string(eta / 60) + "m" + (eta % 60 < 10 ? "0" : "") + std::to_string(eta % 60) + "s"
+                             : std::string("?"))
+             << "  " << label.substr(0, 60) << std::string(60 - std::min<std::size_t>(60, label.size()), ' ');
         std::cerr << line.str() << std::flush;
     }
     void done() { std::cerr << "\n"; }
 
 private:
     using Clock = std::chrono::steady_clock;
-    std::size_t mTotal, mDone = 0;
+    double mTotal, mDone = 0.0, mPending = 0.0;
     Clock::time_point mStart;
 };
 
@@ -334,11 +348,21 @@ int runSweep(const SweepOptions& o) {
             referenceKs.insert({c.group, c.settings.slc.interleave});
             referenceKs.insert({c.group, 1});
         }
-        std::size_t frames = referenceKs.size();
-        for (const Config& c : configs)
-            frames += std::size_t(o.frames + 1) +
-                      (o.errors ? std::size_t(1 + (c.settings.slc.method == slc::Method::Reference ? 0 : o.biasSeeds)) : 0);
-        Progress progress(frames);
+        double cost = 0.0;
+        std::set<std::tuple<std::string, int, int, float>> convergedImages;  // scene, size, roughness
+        for (const Group& g : groups)
+            if (o.errors && convergedImages.insert({g.scene, g.size.x, g.size.y, g.roughnessScale}).second)
+                cost += frameCost(g.size, o.convergedSites, 1, slc::Method::Reference);
+        for (const auto& [group, k] : referenceKs)
+            cost += frameCost(groups[group].size, groups[group].sites, k, slc::Method::Reference);
+        auto configCost = [&](const Config& c) {
+            return frameCost(c.settings.size, c.settings.slc.vplSites, c.settings.slc.interleave, c.settings.slc.method);
+        };
+        for (const Config& c : configs) {
+            const int biasFrames = c.settings.slc.method == slc::Method::Reference ? 0 : o.biasSeeds;
+            cost += double(o.frames + 1 + (o.errors ? 1 + biasFrames : 0)) * configCost(c);
+        }
+        Progress progress(cost);
 
         // 3. The targets. The converged image: per (scene, size, roughness), cached by everything it depends on.
         std::map<std::string, std::pair<engine::ImageF, engine::ImageF>> converged;
@@ -350,7 +374,9 @@ int runSweep(const SweepOptions& o) {
             g.convergedEPath = (cache / (key.str() + "-E.exr")).string();
             g.convergedFinalPath = (cache / (key.str() + "-final.exr")).string();
             if (!converged.count(key.str())) {
-                std::cerr << "  converged image: " << sceneStem(g.scene) << " " << sizeName(g.size) << ", reference, K = 1, "
+                progress.step("converged image, " + sceneStem(g.scene) + " " + sizeName(g.size),
+                              frameCost(g.size, o.convergedSites, 1, slc::Method::Reference));
+                std::cerr << "\n  converged image: " << sceneStem(g.scene) << " " << sizeName(g.size) << ", reference, K = 1, "
                           << o.convergedSites << " sites, " << o.convergedRsmSize << "² RSM (cached in " << cache.string() << ")\n";
                 converged[key.str()] = cachedTarget(g.convergedEPath, g.convergedFinalPath, [&] {
                     engine::Renderer renderer(context->procAddress(), clock);
@@ -381,7 +407,8 @@ int runSweep(const SweepOptions& o) {
             s.slc.interleave = k;
             s.slc.filter = false;
             progress.step("reference, K = " + std::to_string(k) + ", " + sceneStem(g.scene) + " " + sizeName(g.size) +
-                          ", " + std::to_string(g.sites) + " sites");
+                          ", " + std::to_string(g.sites) + " sites",
+                          frameCost(g.size, g.sites, k, slc::Method::Reference));
             // Cached like the converged image: sweeps of one run share their references.
             std::ostringstream stem;
             stem << "reference-" << sceneKey(g.scene) << "-" << sizeName(g.size) << "-roughness" << g.roughnessScale
@@ -405,7 +432,7 @@ int runSweep(const SweepOptions& o) {
             c.id = id.str();
             engine::RenderSettings s = c.settings;
             s.slc.counters = true;
-            progress.step(c.name);
+            progress.step(c.name, configCost(c));
             r.render(s);
             const slc::FrameStats counted = r.slc().stats();
             const slc::KindCounters &gl = counted.glossy, &di = counted.diffuse;
@@ -451,7 +478,7 @@ int runSweep(const SweepOptions& o) {
             const engine::ImageF outE = r.readIrradiance(), outFinal = r.readRadiance();
             s.slc.counters = false;
             s.slc.filter = false;
-            progress.step(c.name + " (unfiltered)");
+            progress.step(c.name + " (unfiltered)", configCost(c));
             r.render(s);
             const engine::ImageF rawE = r.readIrradiance(), rawFinal = r.readRadiance();
             std::vector<double> bias;
@@ -459,7 +486,7 @@ int runSweep(const SweepOptions& o) {
             const int biasSeeds = c.settings.slc.method == slc::Method::Reference ? 0 : o.biasSeeds;
             for (int seed = 0; seed < biasSeeds; ++seed) {
                 s.slc.seed = std::uint32_t(seed + 1);
-                progress.step(c.name + " (seed " + std::to_string(seed + 1) + ")");
+                progress.step(c.name + " (seed " + std::to_string(seed + 1) + ")", configCost(c));
                 r.render(s);
                 bias.push_back(meanDifference(r.readIrradiance(), g.referenceE.at(k)));
             }
@@ -515,7 +542,7 @@ int runSweep(const SweepOptions& o) {
             for (Config& c : configs) {
                 engine::Renderer& r = *groups[c.group].renderer;
                 r.invalidateLight();
-                progress.step(c.name + " (timed)");
+                progress.step(c.name + " (timed)", configCost(c));
                 c.frames.push_back(r.render(c.settings));
             }
         progress.done();
