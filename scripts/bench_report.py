@@ -174,8 +174,11 @@ def plots(rows, out, flip):
                     marker = "x" if r.get("min_distance") else MARKERS.get(r["interleave"], "D")
                     size = 10 + 30 * math.log2(max(r["sites"], 4096) / 4096) / 4
                     filled = r["filter"] or marker == "x"
-                    ax.scatter([t], [e], marker=marker, s=size, color=colours[m] if filled else "none",
-                               edgecolors=colours[m], linewidths=0.8)
+                    if marker == "x":  # an unfilled marker: its colour is its line
+                        ax.scatter([t], [e], marker=marker, s=size, color=colours[m], linewidths=0.8)
+                    else:
+                        ax.scatter([t], [e], marker=marker, s=size, color=colours[m] if filled else "none",
+                                   edgecolors=colours[m], linewidths=0.8)
                 ax.plot([], [], "o", color=colours[m], label=m)
                 front = pareto(pts)
                 ax.plot([p[0] for p in front], [p[1] for p in front], color=colours[m], lw=1)
@@ -255,14 +258,15 @@ def plots(rows, out, flip):
         fig.suptitle(f"Scaling with {xlabel}", fontsize=11)
         save_fig(fig, name)
 
-    clamp = [r for r in rows if "bias_E" in r and any(x.get("min_distance", 0) > 0 for x in rows)]
+    clamp = [r for r in tagged(rows, "clamp") if "bias_E" in r and any(x.get("min_distance", 0) > 0 for x in rows)]
     clamp_keys = sorted({(r["scene"], r["method"], r["filter"]) for r in clamp
                          if len({x["min_distance"] for x in clamp if (x["scene"], x["method"], x["filter"]) ==
                                  (r["scene"], r["method"], r["filter"])}) > 1})
     if clamp_keys:
         fig, axes = plt.subplots(1, 3, figsize=(15, 4.2))
         for i, key in enumerate(clamp_keys):
-            pts = sorted((r["min_distance"], r) for r in clamp if (r["scene"], r["method"], r["filter"]) == key)
+            pts = sorted(((r["min_distance"], r) for r in clamp if (r["scene"], r["method"], r["filter"]) == key),
+                         key=lambda p: p[0])
             # 0 (off) is drawn at a tenth of the smallest clamp, so that the log axis has room for it
             smallest = min(d for d, _ in pts if d > 0)
             xs = [d if d > 0 else smallest / 10 for d, _ in pts]
@@ -289,8 +293,8 @@ def plots(rows, out, flip):
     ax.axhline(-3, color="k", lw=0.8, ls="--")
     ax.set_xlabel("configuration (results file order)")
     ax.set_ylabel("bias / standard error")
-    ax.set_title("(c) Bias of E over the roulette seeds, in standard errors (dashed: ±3; the distance clamp is "
-                 "biased by design)", fontsize=9)
+    ax.set_title("(c) Bias of E over the roulette seeds, in standard errors (dashed: ±3; the distance clamp is biased "
+                 "by design; a few seeds underestimate a heavy-tailed estimator's spread)", fontsize=9)
     save_fig(fig, "bias")
     return written
 
@@ -334,7 +338,12 @@ def markdown(rows, flip, plot_files):
              f"({m['relmse_epsilon_share']} × mean of the target)²; \"robust\" leaves out the worst "
              f"{m['robust_share'] * 100:g} % of the pixels ({m['robust_excluded_pixels']} pixels at "
              f"{m['size'][0]}x{m['size'][1]}); \"worst share\" is the part of the squared error those pixels "
-             "hold. FLIP is HDR-FLIP (flip-evaluator, default viewing conditions)." + ("" if flip else
+             "hold. FLIP is HDR-FLIP (flip-evaluator, default viewing conditions). The bias's standard error comes "
+             "from the spread of the seeds' means; the estimate is heavy-tailed (a receiver next to a VPL that the "
+             "roulette rarely passes adds a huge 1/(p l²)), so a few seeds underestimate that spread: |bias| above "
+             "3 standard errors at 2–4 seeds is not evidence of bias (the worst row without the clamp, caustic, "
+             "δ 0.01, K 4, 65,536 sites: −10.2 at 4 seeds, +0.8 at 32; SlcSceneGLTest shows the convergence over "
+             "64 seeds)." + ("" if flip else
              " FLIP was not computed for this report (--no-flip)."), ""]
 
     lines += ["## Every configuration with errors", "",
