@@ -19,6 +19,8 @@ import os
 import subprocess
 import sys
 
+from bench_report import save as write_rows  # the results file, written whole or not at all
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 # (tag, slc_bench --sweep flags). Sizes are chosen for this 2-core llvmpipe machine: the full set runs in
@@ -91,14 +93,6 @@ def sweep(bench, out, tag, flags, commit, extra=None):
     subprocess.run(args, check=True)
     with open(results) as f:
         return [json.loads(line) for line in f if line.strip()]
-
-
-def write_rows(path, rows):
-    tmp = path + ".tmp"
-    with open(tmp, "w") as f:
-        for r in rows:
-            f.write(json.dumps(r, sort_keys=True) + "\n")
-    os.replace(tmp, path)
 
 
 def run(args):

@@ -10,6 +10,7 @@
 #include "gl_test.h"
 #include "small_settings.h"
 
+#include "io/image_compare.h"
 #include "render/renderer.h"
 
 #include <slc/debug.h>
@@ -67,17 +68,10 @@ int pixelsDiffering(const std::vector<glm::vec4>& image, const std::vector<glm::
     return differing;
 }
 
-// Largest per-pixel difference, relative to the nocull value, over pixels and channels. The floor 1e-6 of
-// the image's peak keeps pixels whose E is ~0 from dividing by nothing; with the shared evaluation and the
-// same summation order the differences are expected to be exactly zero.
+// Largest per-pixel difference, relative to the nocull value (engine::largestRelativeDifference): with the
+// shared evaluation and the same summation order the differences are expected to be exactly zero.
 double worstRelative(const std::vector<glm::vec4>& a, const std::vector<glm::vec4>& b) {
-    float peak = 0.0f;
-    for (const glm::vec4& v : b) peak = std::max({peak, v.x, v.y, v.z});
-    double worst = 0.0;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        for (int c = 0; c < 3; ++c)
-            worst = std::max(worst, std::abs(double(a[i][c]) - b[i][c]) / std::max(double(std::abs(b[i][c])), 1e-6 * peak));
-    return worst;
+    return engine::largestRelativeDifference(a, b);
 }
 
 TEST_F(TiledGLTest, EveryMethodAndBoundGivesTheNoCullImage) {

@@ -40,6 +40,7 @@
 // pixel (glossy and diffuse) and the median cull_shade time.
 #include "flags.h"
 #include "gl/context.h"
+#include "io/image_compare.h"
 #include "scaling.h"
 #include "sweep.h"
 #include "render/renderer.h"
@@ -224,17 +225,6 @@ double rmse(const std::vector<glm::vec4>& a, const std::vector<glm::vec4>& b) {
         for (int c = 0; c < 3; ++c) sum += double(a[i][c] - b[i][c]) * (a[i][c] - b[i][c]);
     return std::sqrt(sum / double(a.size() * 3));
 }
-// The largest difference over pixels and channels, relative to the reference's value there, with a floor of
-// 1e-6 of the reference's peak so that black pixels do not divide by nothing (0 for identical images).
-double largestDifference(const std::vector<glm::vec4>& a, const std::vector<glm::vec4>& b) {
-    float peak = 0.0f;
-    for (const glm::vec4& v : b) peak = std::max({peak, v.x, v.y, v.z});
-    double worst = 0.0;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        for (int c = 0; c < 3; ++c)
-            worst = std::max(worst, std::abs(double(a[i][c]) - b[i][c]) / std::max(double(std::abs(b[i][c])), 1e-6 * peak));
-    return worst;
-}
 // RMSE relative to the reference's mean value (0 for a black reference).
 double relativeRmse(const std::vector<glm::vec4>& image, const std::vector<glm::vec4>& reference) {
     double mean = 0.0;
@@ -377,7 +367,7 @@ int main(int argc, char** argv) {
                 state.counters["diffuse_positives"] = counted.diffuse.positives;
                 state.counters["diffuse_true_positives"] = counted.diffuse.truePositives;
                 state.counters["rmse_vs_nocull"] = rmse(image, h.nocull.at({delta, receiverRoulette}));
-                state.counters["largest_difference_vs_nocull"] = largestDifference(image, h.nocull.at({delta, receiverRoulette}));
+                state.counters["largest_difference_vs_nocull"] = engine::largestRelativeDifference(image, h.nocull.at({delta, receiverRoulette}));
                 if (!h.reference.empty()) {
                     state.counters["rmse_vs_reference"] = rmse(image, h.reference);
                     state.counters["relative_rmse"] = relativeRmse(image, h.reference);
