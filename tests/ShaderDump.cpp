@@ -25,7 +25,9 @@ kit::ShaderLibrary library() {
     out.add("slc/host_rsm_decode.glsl", slc::kStandardRsmDecodeGlsl);
     return out;
 }
-// Every program twice: as usual, and reading VPL buffers in windows (vpl_buffers.h).
+// Every program three times: as catalogued (the VPL records read from storage blocks), reading them in
+// windows, and fetching the records as buffer texels (vpl_buffers.h: the usual path; with windows too in
+// TiledGLTest's windowed frames, which Mesa compiles).
 std::vector<kit::ProgramDesc> programs() {
     std::vector<kit::ProgramDesc> out = slc::moduleProgramCatalog();
     const std::size_t catalogue = out.size();
@@ -34,6 +36,12 @@ std::vector<kit::ProgramDesc> programs() {
         windowed.define("SLC_VPL_WINDOWED", 1);
         windowed.label += " (VPL windows)";
         out.push_back(windowed);
+    }
+    for (std::size_t i = 0; i < catalogue; ++i) {
+        kit::ProgramDesc texels = out[i];
+        texels.define("SLC_VPL_TEXELS", 1);
+        texels.label += " (VPL texels)";
+        out.push_back(texels);
     }
     return out;
 }

@@ -194,8 +194,10 @@ TEST_F(TiledGLTest, WindowsOfTheTileListsGiveTheSameImageAndCounters) {
 // VPL buffers larger than one storage block are bound in windows of records (vpl_buffers.h). Windows of
 // 256 records make 1,000 sites SLC_MAX_VPL_WINDOWS = 4 windows, the last one partial, and K = 2 puts class
 // boundaries inside windows: VPLs generated, compacted and read through the windows give every method's
-// image without windows, bit for bit, and the same live VPLs. One window more is refused, naming the limit.
-TEST_F(TiledGLTest, VplWindowsGiveTheImagesOfOneBuffer) {
+// image without windows, bit for bit, and the same live VPLs. So do both read paths (vpl_buffers.h): the
+// records fetched as buffer texels (the default, windows or not) and read from the storage blocks (whole
+// and windowed). One window more is refused, naming the limit.
+TEST_F(TiledGLTest, VplWindowsAndBothReadPathsGiveTheImagesOfOneBuffer) {
     constexpr int kSites = 1000;
     constexpr std::uint32_t kWindow = 256;
     static_assert((kSites + int(kWindow) - 1) / int(kWindow) == slc::shared::SLC_MAX_VPL_WINDOWS, "the most windows");
@@ -215,11 +217,20 @@ TEST_F(TiledGLTest, VplWindowsGiveTheImagesOfOneBuffer) {
     for (slc::Method method : {slc::Method::Reference, slc::Method::NoCull, slc::Method::Tiled, slc::Method::Splat,
                                slc::Method::Clustered}) {
         s.method = method;
-        const std::vector<glm::vec4> reference = whole.run(s), image = windowed.run(s);
+        const std::vector<glm::vec4> reference = whole.run(s);
+        ASSERT_TRUE(whole.renderer.slc().stats().vplTexelReads) << "the records fit a buffer texture";
         double sum = 0.0;
         for (const glm::vec4& v : reference) sum += double(v.x) + v.y + v.z;
         EXPECT_GT(sum, 0.0) << slc::toString(method) << ": nothing lit, nothing compared";
-        EXPECT_EQ(pixelsDiffering(image, reference), 0) << slc::toString(method) << ": pixels that differ with VPL windows";
+        EXPECT_EQ(pixelsDiffering(windowed.run(s), reference), 0) << slc::toString(method) << ": pixels that differ with VPL windows";
+        for (Frame* f : {&whole, &windowed}) {
+            slc::debug::setVplTexelReads(f->renderer.slc(), false);
+            const std::vector<glm::vec4> image = f->run(s);
+            EXPECT_FALSE(f->renderer.slc().stats().vplTexelReads);
+            EXPECT_EQ(pixelsDiffering(image, reference), 0)
+                << slc::toString(method) << ": pixels that differ with storage reads" << (f == &windowed ? " in windows" : "");
+            slc::debug::setVplTexelReads(f->renderer.slc(), true);
+        }
     }
     slc::debug::setVplWindowSites(windowed.renderer.slc(), kWindow / 2);
     try {

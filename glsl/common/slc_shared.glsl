@@ -94,7 +94,9 @@ const int SLC_UNIT_DEPTH = 4;              // slcDepth
 const int SLC_UNIT_RSM0 = 5;               // FrameInputs::rsm[0..3] at units 5..8
 const int SLC_UNIT_PASS_INPUT = 9;         // the filter's input E, the raster methods' sub-image array
 const int SLC_UNIT_SPECULAR_INPUT = 10;    // the same for L_s (Settings::glossyReceivers)
-const int SLC_UNITS = SLC_UNIT_SPECULAR_INPUT + 1;  // units 0 .. this − 1 (the state guard's)
+const int SLC_UNIT_DIFFUSE_VPLS = 11;      // the compacted VPL buffers as buffer textures (slc_buffers.glsl's
+const int SLC_UNIT_GLOSSY_VPLS = 12;       //   texel reads, SLC_VPL_TEXELS)
+const int SLC_UNITS = SLC_UNIT_GLOSSY_VPLS + 1;  // units 0 .. this − 1 (the state guard's)
 
 // Vertex attributes: the raster methods' proxy mesh (slc_proxy.vert): xyz = position, w = 0 on the proxy,
 // 1 on the corners of its screen quad (see SLC_PROXY_MAX_NDC).
@@ -237,6 +239,8 @@ struct SlcVpl {
 // nor a tiny flux changes on the way. ξ is not stored: slcUnpackVpl draws it again from (seed, id), and
 // derives the bound from the decoded values, so the range pass, every method and the CPU tests evaluate
 // the same VPL and make the same roulette decisions.
+// Read through a buffer texture (GL_RGBA32UI), a record is SLC_VPL_TEXELS_PER_RECORD texels, in this order.
+const uint SLC_VPL_TEXELS_PER_RECORD = 4u;
 struct SlcPackedVpl {
     uvec4 positionId;
     uvec4 directions;

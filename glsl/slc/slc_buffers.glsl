@@ -108,10 +108,31 @@ uint slcVplInWindow(uint i) { return i & ((1u << slcFrame.vplWindowShift) - 1u);
 
 #ifdef SLC_USES_VPLS
 // The stored record of VPL i of a kind (an index into that kind's buffer), and the VPL it decodes to.
+// With SLC_VPL_TEXELS (VplBuffers::texelReads: the buffer fits the driver's largest buffer texture) the
+// record is read as SLC_VPL_TEXELS_PER_RECORD RGBA32UI texels of the same buffer at SLC_UNIT_*_VPLS: the
+// same bits, but llvmpipe fetches texels 5-10x faster than it loads storage-block words, and VPL reads are
+// most of every shading pass's time there. Without, it is read from the storage block (and its windows).
+#ifdef SLC_VPL_TEXELS
+#if defined(SLC_DECLARES_DIFFUSE_VPLS)
+layout(binding = SLC_UNIT_DIFFUSE_VPLS) uniform usamplerBuffer slcDiffuseVplTexels;
+#endif
+#if defined(SLC_DECLARES_GLOSSY_VPLS)
+layout(binding = SLC_UNIT_GLOSSY_VPLS) uniform usamplerBuffer slcGlossyVplTexels;
+#endif
+#define SLC_VPL_FETCH(texels, i)                                                                               \
+    SlcPackedVpl(texelFetch(texels, int((i) * SLC_VPL_TEXELS_PER_RECORD)),                                    \
+                 texelFetch(texels, int((i) * SLC_VPL_TEXELS_PER_RECORD + 1u)),                               \
+                 texelFetch(texels, int((i) * SLC_VPL_TEXELS_PER_RECORD + 2u)),                               \
+                 texelFetch(texels, int((i) * SLC_VPL_TEXELS_PER_RECORD + 3u)))
+SlcPackedVpl slcLoadPackedVpl(uint kind, uint i) {
+    SLC_BY_KIND(kind, return SLC_VPL_FETCH(slcGlossyVplTexels, i), return SLC_VPL_FETCH(slcDiffuseVplTexels, i))
+}
+#else
 SlcPackedVpl slcLoadPackedVpl(uint kind, uint i) {
     SLC_BY_KIND(kind, return SLC_VPL_LOAD(glossyVpls, glossyVpls1, glossyVpls2, glossyVpls3, i),
                 return SLC_VPL_LOAD(diffuseVpls, diffuseVpls1, diffuseVpls2, diffuseVpls3, i))
 }
+#endif
 SlcVpl slcLoadVpl(uint kind, uint i) { return slcUnpackVplOfKind(slcLoadPackedVpl(kind, i), slcFrame.seed, kind); }
 // The range pass's store of a ranged record.
 void slcStoreVpl(uint kind, uint i, SlcPackedVpl p) {

@@ -195,6 +195,7 @@ int run(const Options& o) {
                 {"vpl_kinds", slc::toString(o.slc.kinds)},
                 {"vpls", stats.vplSites},
                 {"vpl_windows", stats.vplWindows},
+                {"vpl_texel_reads", stats.vplTexelReads},
                 {"diffuse_vpls", stats.diffuseVpls},
                 {"glossy_vpls", stats.glossyVpls},
                 {"delta", o.slc.delta},

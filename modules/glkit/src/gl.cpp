@@ -58,6 +58,14 @@ Texture::Texture(const std::string& labelText, GLenum internalFormat, int width,
     label(GL_TEXTURE, id, labelText);
 }
 
+BufferTexture::BufferTexture(const std::string& labelText, GLenum internalFormat, const Buffer& buffer) {
+    GLuint id = 0;
+    glCreateTextures(GL_TEXTURE_BUFFER, 1, &id);
+    mName = Name(id, deleteTexture);
+    glTextureBuffer(id, internalFormat, buffer.id());
+    label(GL_TEXTURE, id, labelText);
+}
+
 void Texture::setFilter(GLenum minFilter, GLenum magFilter) {
     glTextureParameteri(id(), GL_TEXTURE_MIN_FILTER, GLint(minFilter));
     glTextureParameteri(id(), GL_TEXTURE_MAG_FILTER, GLint(magFilter));
@@ -186,6 +194,12 @@ std::size_t maxStorageBlockBytes() {
     GLint64 bytes = 0;
     glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &bytes);
     return std::size_t(bytes);
+}
+
+std::size_t maxTextureBufferTexels() {
+    GLint64 texels = 0;
+    glGetInteger64v(GL_MAX_TEXTURE_BUFFER_SIZE, &texels);
+    return std::size_t(texels);
 }
 
 }  // namespace GLKIT_NAMESPACE::gl

@@ -219,7 +219,9 @@ public:
         const VplKey key{s.seed, s.delta, includesGlossy(in.sceneVplKinds), scalesRangesByReceivers(s)};
         const bool layoutChanged = mVpls.ensure(s, key.glossy, in.size, mEnv.label);
         mProgramCache.setVplWindowed(mVpls.windowed());
+        mProgramCache.setVplTexelReads(mVpls.texelReads());
         mStats.vplWindows = int(mVpls.windows());
+        mStats.vplTexelReads = mVpls.texelReads();
         const bool valid = mFrameRendered && !layoutChanged && key == mVplKey;
         const bool frozen = valid && s.freezeVpls;  // ω_i stays the frozen light's
         const bool unchanged = valid && in.rsmGeneration != 0 && in.rsmGeneration == mVplRsmGeneration &&
@@ -322,6 +324,7 @@ public:
         for (auto& entry : mTechniques) entry.second->setTileListBudget(bytes);
     }
     void setVplWindowSites(std::uint32_t sites) { mVpls.setWindowSitesOverride(sites); }
+    void setVplTexelReads(bool allowed) { mVpls.setTexelReadsAllowed(allowed); }
     const Technique* lastTechnique() const { return mFrameRendered ? mLast : nullptr; }
 
 private:
@@ -395,6 +398,7 @@ void setVplWindowSites(Context& context, std::uint32_t sites) {
                                     " records per window; use a power of two of at least 4, or 0 for the driver's block");
     detail::impl(context).setVplWindowSites(sites);
 }
+void setVplTexelReads(Context& context, bool allowed) { detail::impl(context).setVplTexelReads(allowed); }
 std::vector<TileList> tileLists(Context& context) {
     const detail::Technique* last = detail::impl(context).lastTechnique();
     return last ? last->tileLists() : std::vector<TileList>{};

@@ -46,11 +46,13 @@ StateGuard::StateGuard(GLenum conservativeEnable) : mConservative(conservativeEn
     glGetIntegerv(GL_BLEND_DST_ALPHA, &mBlendFunc[3]);
     mTextures2d.resize(kUnits);
     mTexturesArray.resize(kUnits);
+    mTexturesBuffer.resize(kUnits);
     mSamplers.resize(kUnits);
     for (GLuint unit = 0; unit < kUnits; ++unit) {
         glActiveTexture(GL_TEXTURE0 + unit);
         glGetIntegerv(GL_TEXTURE_BINDING_2D, &mTextures2d[unit]);
         glGetIntegerv(GL_TEXTURE_BINDING_2D_ARRAY, &mTexturesArray[unit]);
+        glGetIntegerv(GL_TEXTURE_BINDING_BUFFER, &mTexturesBuffer[unit]);
         glGetIntegerv(GL_SAMPLER_BINDING, &mSamplers[unit]);
         glBindSampler(unit, 0);  // the module's textures sample with their own (single-level) parameters
     }
@@ -108,6 +110,7 @@ StateGuard::~StateGuard() {
         glActiveTexture(GL_TEXTURE0 + unit);
         glBindTexture(GL_TEXTURE_2D, GLuint(mTextures2d[unit]));
         glBindTexture(GL_TEXTURE_2D_ARRAY, GLuint(mTexturesArray[unit]));
+        glBindTexture(GL_TEXTURE_BUFFER, GLuint(mTexturesBuffer[unit]));
         glBindSampler(unit, GLuint(mSamplers[unit]));
     }
     glActiveTexture(GLenum(mActiveTexture));

@@ -6,7 +6,7 @@
 // array buffer; depth test, blend, face culling, scissor test, stencil test, rasterizer discard, depth
 // clamp, the conservative-raster enable (where the driver has one); cull face, front face, polygon mode,
 // blend equations and functions, colour mask; the generic shader-storage and uniform buffer bindings;
-// the active texture unit and, on units 0 .. SLC_UNITS − 1, the 2D and 2D-array texture bindings and
+// the active texture unit and, on units 0 .. SLC_UNITS − 1, the 2D, 2D-array and buffer texture bindings and
 // the sampler objects; image units SLC_IMAGE_OUTPUT and SLC_IMAGE_SPECULAR; shader-storage bindings 0 .. SLC_STORAGE_BINDINGS − 1 (those the driver has)
 // and uniform-buffer binding SLC_BINDING_FRAME (name, offset and size each).
 //
@@ -43,7 +43,7 @@ private:
               mStencilTest = GL_FALSE, mRasterizerDiscard = GL_FALSE, mDepthClamp = GL_FALSE,
               mConservativeEnabled = GL_FALSE, mColorMask[4] = {};
     GLint mCullFaceMode = 0, mFrontFace = 0, mPolygonMode[2] = {}, mBlendEquation[2] = {}, mBlendFunc[4] = {};
-    std::vector<GLint> mTextures2d, mTexturesArray, mSamplers;
+    std::vector<GLint> mTextures2d, mTexturesArray, mTexturesBuffer, mSamplers;
     ImageUnit mImages[shared::SLC_IMAGES];
     std::vector<IndexedBuffer> mStorage;
     IndexedBuffer mUniform;

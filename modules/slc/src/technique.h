@@ -52,16 +52,20 @@ public:
             desc.define("SLC_VPL_WINDOWED", 1);
             desc.label += " (VPL windows)";
         }
+        if (mVplTexelReads) desc.define("SLC_VPL_TEXELS", 1);
+        else desc.label += " (VPL storage reads)";
         return mLibrary.program(desc);
     }
     // Whether the frame's VPL buffers are bound in windows (VplBuffers::windowed): every program then
     // reads them through slc_buffers.glsl's windowed accessors.
     void setVplWindowed(bool windowed) { mVplWindowed = windowed; }
+    // Whether readers fetch the compacted records as buffer texels (VplBuffers::texelReads).
+    void setVplTexelReads(bool texels) { mVplTexelReads = texels; }
 
 private:
     ShaderLibrary& mLibrary;
     std::string mLabel;
-    bool mVplWindowed = false;
+    bool mVplWindowed = false, mVplTexelReads = true;
 };
 
 // Typed shader wrappers (a struct of gl::Uniform members built from a gl::Program), made once per program

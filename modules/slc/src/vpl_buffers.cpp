@@ -1,6 +1,7 @@
 #include "vpl_buffers.h"
 
 #include <algorithm>
+#include <climits>
 #include <stdexcept>
 
 namespace slc::detail {
@@ -31,7 +32,12 @@ bool VplBuffers::ensure(const Settings& s, bool glossyGenerated, glm::ivec2 fram
         const std::string name = kind == shared::SLC_KIND_GLOSSY ? "glossy" : "diffuse";
         mRawVpls[kind] = used ? gl::Buffer(label + "/generated " + name + " VPLs", bytes) : gl::Buffer();
         mVpls[kind] = used ? gl::Buffer(label + "/" + name + " VPLs", bytes) : gl::Buffer();
+        mVplTexels[kind] = used ? gl::BufferTexture(label + "/" + name + " VPL texels", GL_RGBA32UI, mVpls[kind])
+                                : gl::BufferTexture();
     }
+    // texelFetch takes an int: at most INT_MAX texels whatever the driver allows.
+    if (mMaxTexels == 0) mMaxTexels = std::min<std::size_t>(gl::maxTextureBufferTexels(), std::size_t(INT_MAX));
+    mTexelReads = mTexelReadsAllowed && std::size_t(mSites) * shared::SLC_VPL_TEXELS_PER_RECORD <= mMaxTexels;
     if (s.counters) {
         const std::size_t bytes = std::size_t(frameSize.x) * std::size_t(frameSize.y) *
                                   shared::SLC_COUNTERS_PER_PIXEL * sizeof(std::uint32_t);
@@ -114,6 +120,11 @@ void VplBuffers::bind() const {
     bindVpls(SLC_VPL_BUFFER_GLOSSY, SLC_BINDING_GLOSSY_VPLS, mGlossyGenerated ? mVpls[SLC_KIND_GLOSSY] : diffuse);
     bindVpls(SLC_VPL_BUFFER_RAW_DIFFUSE, SLC_BINDING_RAW_DIFFUSE_VPLS, rawDiffuse);
     bindVpls(SLC_VPL_BUFFER_RAW_GLOSSY, SLC_BINDING_RAW_GLOSSY_VPLS, mGlossyGenerated ? mRawVpls[SLC_KIND_GLOSSY] : rawDiffuse);
+    if (mTexelReads) {
+        const gl::BufferTexture& diffuseTexels = mVplTexels[SLC_KIND_DIFFUSE];
+        glBindTextureUnit(GLuint(SLC_UNIT_DIFFUSE_VPLS), diffuseTexels.id());
+        glBindTextureUnit(GLuint(SLC_UNIT_GLOSSY_VPLS), mGlossyGenerated ? mVplTexels[SLC_KIND_GLOSSY].id() : diffuseTexels.id());
+    }
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SLC_BINDING_CLASS_RANGES, mClassRanges.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SLC_BINDING_SLOT_SITES, mSlotSites.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SLC_BINDING_RANGE_WORDS, mRangeWords.id());

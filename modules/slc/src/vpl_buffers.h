@@ -21,6 +21,12 @@
 // not depend on the windows. Limit: SLC_MAX_VPL_WINDOWS windows per kind (on llvmpipe 2^23 sites, more
 // than kMaxVplSites); ensure() throws, naming the sizes, beyond it or where the driver lacks the bindings. The glossy buffers exist only when glossy VPLs are
 // generated (the diffuse ones are bound there otherwise).
+//
+// Reads: the passes that only read the compacted records (shading, bounds, proxies) fetch them as
+// SLC_VPL_TEXELS_PER_RECORD RGBA32UI texels of a buffer texture on the same buffer (SLC_UNIT_*_VPLS,
+// programs built with SLC_VPL_TEXELS) whenever a kind's buffer fits the driver's largest buffer texture
+// (GL_MAX_TEXTURE_BUFFER_SIZE: 2^27 texels = 2^25 records on llvmpipe), windows or not; otherwise from the
+// storage blocks. The bits read are the same either way (TiledGLTest: ...StorageReads...).
 #pragma once
 
 #include <glkit/gl.h>
@@ -57,6 +63,10 @@ public:
     bool windowed() const { return mWindows > 1; }
     std::uint32_t windows() const { return mWindows; }
     std::uint32_t windowShift() const { return mWindowShift; }
+    // Whether readers fetch the records as buffer texels (programs need SLC_VPL_TEXELS).
+    bool texelReads() const { return mTexelReads; }
+    // debug::setVplTexelReads: false reads the storage blocks even where the records fit a buffer texture.
+    void setTexelReadsAllowed(bool allowed) { mTexelReadsAllowed = allowed; }
 
     int sites() const { return mSites; }
     bool glossyGenerated() const { return mGlossyGenerated; }
@@ -93,6 +103,9 @@ private:
     std::vector<shared::SlcClassRange> mClassRangeTemplate;
     gl::Buffer mSlotSites, mClassRanges, mRangeWords, mCounters;
     gl::Buffer mRawVpls[2], mVpls[2];  // by SLC_KIND_*
+    gl::BufferTexture mVplTexels[2];    // views of mVpls, by SLC_KIND_*
+    bool mTexelReadsAllowed = true, mTexelReads = false;
+    std::size_t mMaxTexels = 0;         // GL_MAX_TEXTURE_BUFFER_SIZE, queried once
 };
 
 }  // namespace slc::detail

@@ -59,7 +59,8 @@ void VplGenerator::assignRanges(FrameContext& frame) {
         glUseProgram(frame.programs.get(rangeProgram(kind)).id());
         glDispatchCompute(slotGroups.x, classes, slotGroups.y);
     }
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_UNIFORM_BARRIER_BIT);
+    // The readers fetch the compacted records as buffer texels (VplBuffers::texelReads) or storage words.
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT | GL_UNIFORM_BARRIER_BIT);
 }
 
 }  // namespace slc::detail

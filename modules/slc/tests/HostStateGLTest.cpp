@@ -59,6 +59,7 @@ std::vector<GLint64> snapshot() {
         glActiveTexture(GL_TEXTURE0 + unit);
         ints(GL_TEXTURE_BINDING_2D, 1);
         ints(GL_TEXTURE_BINDING_2D_ARRAY, 1);
+        ints(GL_TEXTURE_BINDING_BUFFER, 1);
         ints(GL_SAMPLER_BINDING, 1);
     }
     glActiveTexture(GLenum(active));
@@ -110,6 +111,7 @@ TEST_F(HostStateGLTest, EveryMethodGivesTheHostItsStateBack) {
     slc::gl::Texture hostArray("host array", GL_RGBA8, 4, 4, 2);
     slc::gl::Framebuffer hostFbo("host framebuffer", {hostColor.id()}, 0);
     slc::gl::Buffer hostBuffer("host buffer", 4096), hostIndices("host indices", 64);
+    slc::gl::BufferTexture hostTexels("host texels", GL_RGBA32UI, hostBuffer);
     slc::gl::VertexArray hostVao("host vertex array");
     glVertexArrayElementBuffer(hostVao.id(), hostIndices.id());
     GLuint sampler = 0;
@@ -136,6 +138,7 @@ TEST_F(HostStateGLTest, EveryMethodGivesTheHostItsStateBack) {
         glActiveTexture(GL_TEXTURE0 + unit);
         glBindTexture(GL_TEXTURE_2D, hostTexture.id());
         glBindTexture(GL_TEXTURE_2D_ARRAY, hostArray.id());
+        glBindTexture(GL_TEXTURE_BUFFER, hostTexels.id());
         glBindSampler(unit, sampler);
     }
     glActiveTexture(GL_TEXTURE3);

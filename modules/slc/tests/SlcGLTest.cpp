@@ -176,10 +176,15 @@ TEST_F(SlcGLTest, MissingHardwareConservativeRasterFailsClearly) {
     EXPECT_EQ(mSlc->stats().conservative, "gs");
 }
 
+// As catalogued (the VPL records read from storage blocks) and fetching them as buffer texels (the usual
+// path, vpl_buffers.h).
 TEST_F(SlcGLTest, EveryModuleProgramCompilesAndLinks) {
     slc::ShaderLibrary library = slctest::moduleLibrary();
-    for (const slc::ProgramDesc& desc : slc::moduleProgramCatalog())
+    for (slc::ProgramDesc desc : slc::moduleProgramCatalog()) {
         EXPECT_NO_THROW(library.program(desc)) << desc.label;
+        desc.define("SLC_VPL_TEXELS", 1);
+        EXPECT_NO_THROW(library.program(desc)) << desc.label << " (VPL texels)";
+    }
 }
 
 // VPL buffers beyond one storage block are read through windows (vpl_buffers.h): every program built with

@@ -111,6 +111,20 @@ private:
     GLenum mFormat = 0;
 };
 
+// A buffer texture (GL_TEXTURE_BUFFER): `buffer`'s whole store read as texels of `internalFormat` through
+// texelFetch on a *samplerBuffer. It views the buffer and does not own it: the buffer must outlive it, and
+// a buffer reallocated needs a new BufferTexture.
+class BufferTexture {
+public:
+    BufferTexture() = default;
+    BufferTexture(const std::string& label, GLenum internalFormat, const Buffer& buffer);
+    GLuint id() const { return mName.id(); }
+    explicit operator bool() const { return bool(mName); }
+
+private:
+    Name mName;
+};
+
 class Framebuffer {
 public:
     Framebuffer() = default;
@@ -207,6 +221,8 @@ std::size_t maxStorageBlockBytes();
 // Throws std::runtime_error when a storage buffer of `bytes` would exceed that limit, naming `what` (the
 // buffer and how its size arises), both sizes and `remedy`. Every module storage buffer is checked here.
 void checkStorageBlock(std::size_t bytes, const std::string& what, const std::string& remedy);
+// Most texels a buffer texture may have (GL_MAX_TEXTURE_BUFFER_SIZE).
+std::size_t maxTextureBufferTexels();
 // "N MiB", rounded up: how the storage-block errors state sizes.
 std::string mebibytesText(std::size_t bytes);
 

@@ -47,6 +47,10 @@ void setTileListBudget(Context& context, std::size_t bytes);
 // block are bound whole), as buffers beyond the block are: testing the windows without 2^21 sites. More
 // than SLC_MAX_VPL_WINDOWS windows are refused, naming the sizes. Throws std::invalid_argument otherwise.
 void setVplWindowSites(Context& context, std::uint32_t sites);
+// From the next frame on, whether the passes may read the VPL records as buffer texels (true, the default:
+// wherever a kind's buffer fits GL_MAX_TEXTURE_BUFFER_SIZE) or always from the storage blocks, as on a
+// driver whose buffer textures are smaller: testing that path (FrameStats::vplTexelReads says which ran).
+void setVplTexelReads(Context& context, bool allowed);
 // The tile lists of the last `tiled` frame rendered with capture on; empty otherwise.
 std::vector<TileList> tileLists(Context& context);
 // The cluster lists of the last `clustered` frame; empty otherwise.

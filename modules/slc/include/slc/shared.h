@@ -19,6 +19,8 @@ using uint = glm::uint;
 #undef SLC_FN
 
 static_assert(sizeof(SlcPackedVpl) == 64, "SlcPackedVpl must match its std430 layout");
+static_assert(sizeof(SlcPackedVpl) == SLC_VPL_TEXELS_PER_RECORD * sizeof(glm::uvec4),
+              "SlcPackedVpl must be SLC_VPL_TEXELS_PER_RECORD RGBA32UI texels");
 static_assert(sizeof(SlcCullBound) == 96, "SlcCullBound must match its std430 layout");
 static_assert(SLC_PIXEL_GROUP == 8, "slcZOrderInGroup interleaves 3 bits per axis");
 static_assert(sizeof(SlcClassRange) == 20, "SlcClassRange must match its std430 layout");

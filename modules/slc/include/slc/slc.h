@@ -241,6 +241,8 @@ struct FrameStats {
     int vplSites = 0;
     int vplWindows = 1;                // windows each VPL buffer is bound in: 1 within the driver's largest
                                        // storage block, up to 4 beyond it (kMaxVplSites)
+    bool vplTexelReads = false;        // the passes read the VPL records as buffer texels (the records fit
+                                       // the driver's largest buffer texture), not from the storage blocks
     int diffuseVpls = 0, glossyVpls = 0;   // live VPLs (zero flux dropped)
     float rangeScale = 1.0f;           // the largest S_k the ranges were built for δ/S_k with (1 unless
                                        // Settings::receiverRoulette)
