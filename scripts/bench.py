@@ -8,9 +8,10 @@ run: each sweep of the chosen set is one `slc_bench --sweep` process (configurat
 it), writing DIR/data/<tag>.jsonl; their rows are joined into DIR/data/results.jsonl, which
 scripts/bench_report.py reads.
 
-check: the quick set's first sweep at its smallest (one timed frame, a small converged image), then the
-results file's schema, the property that error falls as delta falls, the bias check, and a report without
-FLIP (scripts/bench_report.py --no-flip). Exit status 1 with the reason on a failure.
+check: the quick set at its smallest (one timed frame, a small converged image), then the results file's
+schema (and the targets each row's --errors gave it), the property that error falls as delta falls, the bias
+check, and a report without FLIP (scripts/bench_report.py --no-flip). Exit status 1 with the reason on a
+failure.
 """
 import argparse
 import json
@@ -32,17 +33,20 @@ SWEEPS = {
         ("quick", {"scenes": "caustic", "sizes": "160x90", "sites": "4096", "methods": "tiled,nocull,reference",
                    "deltas": "0.01,0.04", "interleaves": "4", "frames": "2", "bias-seeds": "4",
                    "converged-sites": "16384"}),
+        # The scaling sweep's shape: (a) and the bias up to 1,024 sites, time and counters beyond.
+        ("quick_scaling", {"scenes": "caustic", "sizes": "96x54", "sites": "1024,4096", "methods": "tiled",
+                           "errors": "a", "errors-up-to-sites": "1024", "frames": "2", "bias-seeds": "4"}),
     ],
     "full": [
         # The paper's bound table: tiled with each bound, beside nocull, at the defaults.
         ("bounds", {"scenes": "room,caustic", "sizes": "192x108", "sites": "65536", "methods": "tiled,nocull",
                     "bounds": "sphere,tight-sphere,ellipsoid", "interleaves": "8", "filters": "on", "frames": "3",
                     "bias-seeds": "4"}),
-        # The paper's method table (ellipsoids): splat and clustered; tiled is in "bounds". Times and
-        # counters only (their images are nocull's: TiledGLTest), and 2 frames: clustered emulates
-        # conservative raster in a geometry shader on llvmpipe, 18-26 s a frame at 65,536 sites.
+        # The paper's method table (ellipsoids): splat and clustered; tiled is in "bounds". 2 timed frames
+        # and 2 bias seeds: clustered emulates conservative raster in a geometry shader on llvmpipe, many
+        # seconds a frame at 65,536 sites (its images, and so its errors, are nocull's: TiledGLTest).
         ("methods", {"scenes": "room,caustic", "sizes": "192x108", "sites": "65536", "methods": "splat,clustered",
-                     "bounds": "ellipsoid", "interleaves": "8", "filters": "on", "frames": "2", "errors": "off"}),
+                     "bounds": "ellipsoid", "interleaves": "8", "filters": "on", "frames": "2", "bias-seeds": "2"}),
         # Time against error: delta, K, the filter and more sites for tiled; reference and nocull (whose
         # images are tiled's, not its times) at K = 8 (a reference at K = 4 costs 4 times as much).
         ("quality", {"scenes": "room,caustic", "sizes": "192x108", "sites": "16384,65536", "methods": "tiled",
@@ -60,24 +64,32 @@ SWEEPS = {
         # Tile size (the image is the same: culling is exact; the time is not).
         ("tiles", {"scenes": "room,caustic", "sizes": "192x108", "sites": "65536", "methods": "tiled",
                    "tiles": "8,16,32", "frames": "3", "bias-seeds": "4"}),
-        # Scaling with the VPL count and the resolution, and the roughness scale: time and counters only
-        # (their targets, a reference at 262,144 sites or 640x360 or per roughness, would take minutes each).
+        # Scaling with the VPL count and the resolution: (a) and the bias up to 65,536 sites (their target
+        # is a reference at the row's K; the K = 1 reference and the converged image at 640x360 would take
+        # minutes each), time and counters beyond.
         ("scaling", {"scenes": "room,caustic", "sizes": "160x90,320x180,640x360", "sites": "4096,16384,65536,262144",
-                     "methods": "tiled", "errors": "off", "frames": "3"}),
+                     "methods": "tiled", "errors": "a", "errors-up-to-sites": "65536", "frames": "3", "bias-seeds": "4"}),
+        # The roughness scale: every target, made per scale (each is another scene to the estimator).
         ("roughness", {"scenes": "room,caustic", "sizes": "192x108", "sites": "65536", "methods": "tiled",
-                       "roughness-scales": "0.5,1,2", "errors": "off", "frames": "3"}),
+                       "roughness-scales": "0.5,1,2", "frames": "3", "bias-seeds": "4"}),
     ],
 }
 
-# Every row has these (the scaling benchmark's fields among them); rows with errors also ERROR_FIELDS.
+# Every row has these (the scaling benchmark's fields among them); rows with errors also ERROR_FIELDS, and
+# rows with every target (error_targets a, a1, b) also TARGET_FIELDS.
 FIELDS = ["id", "name", "scene", "size", "pixels", "sites", "method", "bound", "delta", "interleave", "tile",
           "filter", "cull_mode", "roughness_scale", "rsm_size", "frames", "positives", "true_positives",
           "false_positives", "evaluations", "cull_ms", "shade_ms", "cull_shade_ms", "module_ms", "module_ms_min",
           "module_ms_max", "frame_ms", "passes", "gl_renderer", "gl_version", "cpu", "timing_clock",
-          "build_type", "commit"]
+          "build_type", "commit", "errors", "error_targets"]
+METRICS = ("rmse", "relmse", "rmse_robust", "relmse_robust", "worst_share")
 ERROR_FIELDS = ["bias_E", "bias_E_stderr", "bias_seeds", "robust_excluded_pixels", "image_E", "image_final",
-                "error_map"] + [f"err_{t}_{i}_{m}" for t in ("a", "a1", "b") for i in ("E", "final")
-                                for m in ("rmse", "relmse", "rmse_robust", "relmse_robust", "worst_share")]
+                "error_map"] + [f"err_a_{i}_{m}" for i in ("E", "final") for m in METRICS]
+TARGET_FIELDS = [f"err_{t}_{i}_{m}" for t in ("a1", "b") for i in ("E", "final") for m in METRICS]
+
+
+# Student's t, two-sided 1 % points, by degrees of freedom (beyond the table: its last, a looser limit).
+T_99 = {1: 63.66, 2: 9.925, 3: 5.841, 4: 4.604, 5: 4.032, 6: 3.707, 7: 3.499}
 
 
 def sweep(bench, out, tag, flags, commit, extra=None):
@@ -105,12 +117,22 @@ def run(args):
 
 
 def check(args):
-    tag, flags = SWEEPS["quick"][0]
-    # The smallest version of the quick sweep: one timed frame, a converged image of 4,096 sites.
-    rows = sweep(args.bench, args.out, tag, flags, "check", {"frames": "1", "converged-sites": "4096"})
+    # The smallest version of the quick set: one timed frame, a converged image of 4,096 sites.
+    rows = []
+    for tag, flags in SWEEPS["quick"]:
+        rows += sweep(args.bench, args.out, tag, flags, "check", {"frames": "1", "converged-sites": "4096"})
     failures = []
+    # --errors a: (a) and the bias, no (a′) or (b); --errors-up-to-sites: no errors beyond.
+    for r in (r for r in rows if r["tag"] == "quick_scaling"):
+        want = ["a"] if r["sites"] <= 1024 else []
+        if r["error_targets"] != want or r["errors"] != bool(want):
+            failures.append(f"{r['id']}: error_targets {r['error_targets']} at {r['sites']} sites, expected {want}")
+        extra = [k for k in TARGET_FIELDS + (ERROR_FIELDS if not want else []) if k in r]
+        if extra:
+            failures.append(f"{r['id']}: fields of targets it does not get: {extra}")
     for r in rows:
-        missing = [k for k in FIELDS + (ERROR_FIELDS if r.get("errors") else []) if k not in r]
+        missing = [k for k in FIELDS + (ERROR_FIELDS if r.get("errors") else []) +
+                   (TARGET_FIELDS if "b" in r.get("error_targets", []) else []) if k not in r]
         if missing:
             failures.append(f"{r.get('id')}: missing {missing}")
         for k, v in r.items():
@@ -122,7 +144,7 @@ def check(args):
     # one seed's image while still failing if delta stopped mattering.
     by_delta = {}
     for r in rows:
-        if r["delta"] is not None:
+        if r["delta"] is not None and r["tag"] == "quick":
             by_delta.setdefault((r["method"], r["interleave"], r["filter"]), []).append((r["delta"], r["err_a_E_relmse"]))
     if not by_delta:
         failures.append("no rows with a delta")
@@ -134,10 +156,13 @@ def check(args):
             if not e0 * 2.0 < e1:
                 failures.append(f"{key}: err_a_E_relmse {e0} at delta {d0} is not below half of {e1} at delta {d1}")
     # The bias check: |bias| / stderr below the two-sided 1 % point of Student's t with S - 1 degrees of
-    # freedom (S = 4 seeds: 5.84); the seeds are fixed, so the outcome is too.
+    # freedom (S seeds: 4 in the quick set, 5.84); the seeds are fixed, so the outcome is too.
     for r in rows:
-        if r.get("errors") and r["bias_E_stderr"] > 0 and abs(r["bias_E"] / r["bias_E_stderr"]) > 5.84:
-            failures.append(f"{r['id']}: bias {r['bias_E']} is {r['bias_E'] / r['bias_E_stderr']:.2f} standard errors")
+        if r.get("errors") and r["bias_E_stderr"] > 0:
+            limit = T_99[min(r["bias_seeds"] - 1, max(T_99))]
+            if abs(r["bias_E"] / r["bias_E_stderr"]) > limit:
+                failures.append(f"{r['id']}: bias {r['bias_E']} is {r['bias_E'] / r['bias_E_stderr']:.2f} standard errors "
+                                f"(limit {limit} at {r['bias_seeds']} seeds)")
     results = os.path.join(args.out, "data", "results.jsonl")
     write_rows(results, rows)
     subprocess.run([sys.executable, os.path.join(HERE, "bench_report.py"), results, args.out, "--no-flip"], check=True)

@@ -87,8 +87,8 @@ def add_flip(rows, base):
         if "image_E" not in r:
             continue  # timed without errors
         for target, image, test_field in FLIP_FIELDS:
-            if f"err_{target}_{image}_flip" in r:
-                continue  # computed by an earlier report of this results file
+            if f"err_{target}_{image}_flip" in r or f"image_{target}_{image}" not in r:
+                continue  # computed by an earlier report of this results file, or a target the row lacks
             reference = os.path.join(base, r[f"image_{target}_{image}"])
             test = os.path.join(base, r[test_field])
             _, mean, _ = flip_evaluator.evaluate(reference, test, "HDR", applyMagma=False)
@@ -137,6 +137,18 @@ def pareto(points):
     return front
 
 
+def comparable(rows):
+    """The rows whose (b) errors share a target per scene: roughness scale 1 and, per scene, the resolution
+    most of its (b) rows have (the converged image is per scene, resolution and roughness)."""
+    out = []
+    for scene in sorted({r["scene"] for r in rows}):
+        sub = [r for r in rows if r["scene"] == scene and "err_b_E_relmse" in r and r["roughness_scale"] == 1]
+        if sub:
+            size = statistics.mode(tuple(r["size"]) for r in sub)
+            out += [r for r in sub if tuple(r["size"]) == size]
+    return out
+
+
 def tagged(rows, *tags):
     """The rows of some of scripts/bench.py's sweeps, or all rows when the results have none of them."""
     return [r for r in rows if r.get("tag") in tags] or rows
@@ -158,8 +170,9 @@ def plots(rows, out, flip):
 
     methods = sorted({r["method"] for r in rows})
     colours = {m: f"C{i}" for i, m in enumerate(methods)}
-    for scene in sorted({r["scene"] for r in rows}):
-        sub = [r for r in rows if r["scene"] == scene]
+    against = comparable(rows)
+    for scene in sorted({r["scene"] for r in against}):
+        sub = [r for r in against if r["scene"] == scene]
         panels = [("(b) HDR-FLIP, final image", "err_b_final_flip")] if flip else []
         panels += [("(b) relMSE of E", "err_b_E_relmse"), ("(b) relMSE of E, worst 0.01 % left out", "err_b_E_relmse_robust")]
         fig, axes = plt.subplots(1, len(panels), figsize=(5.2 * len(panels), 4.2), squeeze=False)
@@ -196,8 +209,8 @@ def plots(rows, out, flip):
         axes[0][0].plot([], [], "o", color="none", markeredgecolor="grey", label="filter off (hollow)", ls="none")
         axes[0][0].plot([], [], "x", color="grey", label="distance clamp", ls="none")
         axes[0][0].legend(fontsize=7)
-        fig.suptitle(f"{scene}: time against error (lines: each method's Pareto front; circled: the front over all; "
-                     "marker size: sites)", fontsize=10)
+        fig.suptitle(f"{scene} at {sub[0]['size'][0]}x{sub[0]['size'][1]}: time against error (lines: each method's "
+                     "Pareto front; circled: the front over all; marker size: sites)", fontsize=10)
         save_fig(fig, f"time_vs_error_{os.path.splitext(os.path.basename(scene))[0]}")
 
     culled = [r for r in tagged(rows, "bounds", "methods") if r["method"] in SLC_METHODS]
@@ -258,6 +271,31 @@ def plots(rows, out, flip):
         fig.suptitle(f"Scaling with {xlabel}", fontsize=11)
         save_fig(fig, name)
 
+    # The roughness scale: time and error against it (each scale has its own targets).
+    rough = [r for r in tagged(rows, "roughness") if "bias_E" in r]
+    rough_keys = sorted({(r["scene"], r["method"], r["sites"], tuple(r["size"])) for r in rough})
+    if rough_keys and len({r["roughness_scale"] for r in rough}) > 1:
+        fig, axes = plt.subplots(1, 3, figsize=(15, 4.2))
+        for i, key in enumerate(rough_keys):
+            pts = sorted(((r["roughness_scale"], r) for r in rough
+                          if (r["scene"], r["method"], r["sites"], tuple(r["size"])) == key), key=lambda p: p[0])
+            lbl = f"{os.path.basename(key[0])} {key[1]}"
+            xs = [x for x, _ in pts]
+            axes[0].plot(xs, [r["module_ms"] for _, r in pts], "o-", label=lbl, color=f"C{i}")
+            axes[1].plot(xs, [r["err_a_E_relmse"] for _, r in pts], "o-", label=lbl, color=f"C{i}")
+            axes[2].plot(xs, [r.get("err_b_final_flip", r.get("err_b_E_relmse_robust", float("nan"))) for _, r in pts], "o-",
+                         label=lbl, color=f"C{i}")
+        for ax, title in zip(axes, ("module ms (llvmpipe)", "(a) relMSE of E (the roulette's noise)",
+                                    "(b) HDR-FLIP, final" if flip else "(b) relMSE of E, robust")):
+            ax.set_xscale("log", base=2)
+            ax.set_yscale("log")
+            ax.set_xlabel("roughness scale (× every material's roughness)")
+            ax.set_title(title, fontsize=10)
+            ax.grid(True, which="both", alpha=0.3)
+        axes[0].legend(fontsize=7)
+        fig.suptitle("Roughness: glossier surfaces (left) make tighter lobes, sparser lists and spikier errors", fontsize=11)
+        save_fig(fig, "roughness")
+
     clamp = [r for r in tagged(rows, "clamp") if "bias_E" in r and any(x.get("min_distance", 0) > 0 for x in rows)]
     clamp_keys = sorted({(r["scene"], r["method"], r["filter"]) for r in clamp
                          if len({x["min_distance"] for x in clamp if (x["scene"], x["method"], x["filter"]) ==
@@ -317,27 +355,35 @@ def default_rows(rows):
     return out
 
 
+def span(values):
+    """"3" or "2–4": the values a column takes over the rows."""
+    v = sorted(set(values))
+    return f"{v[0]:g}" if len(v) == 1 else f"{v[0]:g}–{v[-1]:g}" if v else "n/a"
+
+
 def markdown(rows, flip, plot_files):
     m = rows[0]
+    e = next((r for r in rows if "converged_sites" in r), m)  # a row with every target
     lines = ["# Benchmarks: run time against error", "",
              "Generated by `scripts/bench_report.py` from `results.jsonl` (one row per configuration, written by "
              "`slc_bench --sweep`; schema in `samples/slc_bench/sweep.h`). Do not edit by hand: rerun "
              "`./scripts/bench.sh`.", "",
              f"- GL renderer: {m['gl_renderer']} ({m['gl_version']}), timing clock: {m['timing_clock']}",
              f"- CPU: {m['cpu']}; build: {m['build_type']}; commit: {m['commit']}",
-             f"- {len(rows)} configurations, {m['frames']} timed frames each, interleaved; times are medians "
+             f"- {len(rows)} configurations, {span(r['frames'] for r in rows)} timed frames each, interleaved; times are medians "
              "of whole module frames (VPL generation, culling, shading, filter) with the light invalidated.",
              "- A llvmpipe millisecond is not a GPU millisecond: read the ratios. The paper's numbers are from a "
              "GTX 970 at 1920x1080 with 65,536 VPLs; ours are at the sizes in each row.", "",
              "Errors: (a) the unfiltered image against `reference` at the same K and seeds (the roulette's "
              "noise); (a′) the output against `reference` at K = 1, same sites (roulette + interleaving + "
              "filter); (b) the output against the converged image (`reference`, K = 1, "
-             f"{m['converged_sites']} sites, {m['converged_rsm_size']}² RSM, same resolution); (c) the mean "
-             f"over {m['bias_seeds']} roulette seeds of the unfiltered image's mean minus (a)'s reference, "
+             f"{e.get('converged_sites', 'n/a')} sites, {e.get('converged_rsm_size', 'n/a')}² RSM, same resolution and "
+             "roughness); (c) the mean "
+             f"over the row's roulette seeds ({span(r['bias_seeds'] for r in rows if r.get('bias_seeds'))}) of the unfiltered image's mean minus (a)'s reference, "
              "over its standard error. relMSE uses ε = "
-             f"({m['relmse_epsilon_share']} × mean of the target)²; \"robust\" leaves out the worst "
-             f"{m['robust_share'] * 100:g} % of the pixels ({m['robust_excluded_pixels']} pixels at "
-             f"{m['size'][0]}x{m['size'][1]}); \"worst share\" is the part of the squared error those pixels "
+             f"({e.get('relmse_epsilon_share')} × mean of the target)²; \"robust\" leaves out the worst "
+             f"{e.get('robust_share', 0) * 100:g} % of the pixels ({e.get('robust_excluded_pixels')} pixels at "
+             f"{e['size'][0]}x{e['size'][1]}); \"worst share\" is the part of the squared error those pixels "
              "hold. FLIP is HDR-FLIP (flip-evaluator, default viewing conditions). The bias's standard error comes "
              "from the spread of the seeds' means; the estimate is heavy-tailed (a receiver next to a VPL that the "
              "roulette rarely passes adds a huge 1/(p l²)), so a few seeds underestimate that spread: |bias| above "
@@ -347,21 +393,27 @@ def markdown(rows, flip, plot_files):
              " FLIP was not computed for this report (--no-flip)."), ""]
 
     lines += ["## Every configuration with errors", "",
-              "| scene | size | sites | configuration | module ms (min–max) | positives / px | true pos. / px | "
-              "(a) relMSE E | (a′) FLIP final | (b) FLIP final | (b) relMSE E | (b) relMSE E robust | "
+              "n/a: a target the row does not get (`--errors a`: (a) and the bias only, where the K = 1 reference "
+              "and the converged image cost minutes: the scaling sweep's larger frames).", "",
+              "| scene | size | sites | roughness × | configuration | module ms (min–max) | positives / px | true pos. / px | "
+              "(a) relMSE E | (a) FLIP final | (a′) FLIP final | (b) FLIP final | (b) relMSE E | (b) relMSE E robust | "
               "(b) worst share | bias / stderr |",
-              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     timed = [r for r in rows if "bias_E" not in r]
     for r in (r for r in rows if "bias_E" in r):
         z = r["bias_E"] / r["bias_E_stderr"] if r["bias_E_stderr"] > 0 else 0.0
-        lines.append(f"| {os.path.basename(r['scene'])} | {r['size'][0]}x{r['size'][1]} | {r['sites']} | {label(r)} | "
+        lines.append(f"| {os.path.basename(r['scene'])} | {r['size'][0]}x{r['size'][1]} | {r['sites']} | "
+                     f"{r['roughness_scale']:g} | {label(r)} | "
                      f"{fmt(r['module_ms'])} ({fmt(r['module_ms_min'])}–{fmt(r['module_ms_max'])}) | "
                      f"{fmt(r['positives'])} | {fmt(r['true_positives'])} | {fmt(r['err_a_E_relmse'])} | "
-                     f"{fmt(r.get('err_a1_final_flip'))} | {fmt(r.get('err_b_final_flip'))} | {fmt(r['err_b_E_relmse'])} | "
-                     f"{fmt(r['err_b_E_relmse_robust'])} | {fmt(r['err_b_E_worst_share'])} | {z:+.2f} |")
+                     f"{fmt(r.get('err_a_final_flip'))} | {fmt(r.get('err_a1_final_flip'))} | {fmt(r.get('err_b_final_flip'))} | "
+                     f"{fmt(r.get('err_b_E_relmse'))} | {fmt(r.get('err_b_E_relmse_robust'))} | "
+                     f"{fmt(r.get('err_b_E_worst_share'))} | {z:+.2f} |")
     lines.append("")
     if timed:
-        lines += ["## Configurations timed without errors (scaling, tile size, roughness)", "",
+        lines += ["## Configurations timed without errors", "",
+                  "The scaling axis beyond 65,536 sites (`--errors-up-to-sites`): even (a)'s reference costs minutes "
+                  "there. Times and counters only.", "",
                   "| scene | size | sites | configuration | tile | roughness × | module ms (min–max) | cull ms | shade ms | "
                   "positives / px | true pos. / px | evaluations / px |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for r in timed:
@@ -429,7 +481,7 @@ def markdown(rows, flip, plot_files):
     lines.append("")
 
     lines += ["## Equal error: the fastest configuration of each method at an error", "",
-              headline([r for r in rows_all if "bias_E" in r], flip), ""]
+              headline(comparable(rows_all), flip), ""]
     if plot_files:
         lines += ["## Plots", ""] + [f"![{p}]({p})" for p in plot_files] + [""]
     return "\n".join(lines)

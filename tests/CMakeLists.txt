@@ -78,6 +78,8 @@ if(TARGET slc_bench)
   slc_expect_exit(BenchFlagsTest.SweepFiltersAreOnOrOff 2 "--filters" $<TARGET_FILE:slc_bench> --sweep --filters on,maybe --results x.jsonl)
   slc_expect_exit(BenchFlagsTest.SweepSizesAreWxH 2 "--sizes" $<TARGET_FILE:slc_bench> --sweep --sizes 160x90,12 --results x.jsonl)
   slc_expect_exit(BenchFlagsTest.SweepRefusesAnInvalidConfiguration 2 "at least interleave" $<TARGET_FILE:slc_bench> --sweep --sites 16 --interleaves 4,8 --results x.jsonl)
+  slc_expect_exit(BenchFlagsTest.SweepErrorsAreOnAOrOff 2 "on, a or off" $<TARGET_FILE:slc_bench> --sweep --errors all --results x.jsonl)
+  slc_expect_exit(BenchFlagsTest.SweepErrorsUpToSitesIsPositive 2 "--errors-up-to-sites" $<TARGET_FILE:slc_bench> --sweep --errors-up-to-sites 0 --results x.jsonl)
   slc_expect_exit(BenchFlagsTest.SweepScenesMustExist 2 "unknown built-in scene" $<TARGET_FILE:slc_bench> --sweep --scenes nowhere --errors off --results ${CMAKE_CURRENT_BINARY_DIR}/bench-flags.jsonl)
   # The benchmark suite's quick sweep at its smallest, then the results file's schema, error falling with
   # δ, the bias check and a report without FLIP (scripts/bench.py check). Debian's Python: the report plots

@@ -12,7 +12,8 @@
 //   slc_bench --sweep --results FILE.jsonl [--scenes S1,S2 (built-in or .gltf/.glb)] [--sizes WxH,...]
 //             [--sites N,...] [--roughness-scales R,...] [--methods ...] [--bounds ...] [--deltas D,...]
 //             [--interleaves K,...] [--tiles T,...] [--filters on,off] [--culls ...] [--min-distances L,...]
-//             [--frames N] [--bias-seeds S] [--errors on|off] [--converged-sites N] [--converged-rsm-size N]
+//             [--frames N] [--bias-seeds S] [--errors on|a|off] [--errors-up-to-sites N] [--converged-sites N]
+//             [--converged-rsm-size N]
 //             [--out DIR] [--cache DIR] [--tag NAME] [--commit C] [--backend B]
 //
 // --sweep (sweep.h): run time against error over the product of the lists, interleaved, with the errors
@@ -145,7 +146,13 @@ BenchOptions parse(int& argc, char** argv) {
             sw.tag = value();
             if (sw.tag.empty() || sw.tag.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
                 throw UsageError(flag + ": expected lower-case letters, digits and '_' (it names files), got '" + sw.tag + "'");
-        } else if (flag == "--errors") sw.errors = parseOnOff(flag, value());
+        } else if (flag == "--errors") {
+            const std::string v = value();
+            if (v == "on") sw.errors = slcbench::ErrorTargets::All;
+            else if (v == "a") sw.errors = slcbench::ErrorTargets::AAndBias;
+            else if (v == "off") sw.errors = slcbench::ErrorTargets::None;
+            else throw UsageError(flag + ": expected on, a or off, got '" + v + "'");
+        } else if (flag == "--errors-up-to-sites") sw.errorsUpToSites = int(parseInteger(flag, value(), 1, slc::kMaxVplSites));
         else if (flag == "--reference") o.reference = true;
         else if (flag == "--glossy-receivers") o.glossyReceivers = parseOnOff(flag, value());
         else if (flag == "--receiver-roulette") {

@@ -42,6 +42,8 @@ struct Group {
     std::unique_ptr<engine::Renderer> renderer;
     std::map<int, engine::ImageF> referenceE, referenceFinal;   // per K; K = 1 is (a′)'s target
     std::map<int, std::string> referenceEPath, referenceFinalPath;
+    bool allTargets = false;   // some configuration of the group gets (a′) and (b): the K = 1 reference and
+                               // the converged image are made for it
     const engine::ImageF* convergedE = nullptr;
     const engine::ImageF* convergedFinal = nullptr;
     std::string convergedEPath, convergedFinalPath;
@@ -51,6 +53,7 @@ struct Config {
     std::size_t group = 0;
     bool defaultDelta = false;  // swept as 0: the module's default
     bool defaultTile = false;
+    ErrorTargets errors = ErrorTargets::All;
     engine::RenderSettings settings;
     std::string id, name;
     std::vector<engine::FrameTimes> frames;
@@ -286,6 +289,7 @@ int runSweep(const SweepOptions& o) {
             c.group = groups.size() - 1;
             c.defaultDelta = delta == 0.0f && method != slc::Method::Reference;
             c.defaultTile = tile == 0 && bounded(method);
+            c.errors = o.errorsUpToSites > 0 && sites > o.errorsUpToSites ? ErrorTargets::None : o.errors;
             engine::RenderSettings& s = c.settings;
             s.size = size;
             s.roughnessScale = roughness;
@@ -314,6 +318,7 @@ int runSweep(const SweepOptions& o) {
             if (minDistance > 0.0f) name << "/min-distance:" << minDistance;
             c.name = name.str();
             if (!seen.insert(c.name).second) continue;  // an axis this method ignores
+            if (c.errors == ErrorTargets::All) groups.back().allTargets = true;
             configs.push_back(std::move(c));
         }
     }
@@ -344,14 +349,14 @@ int runSweep(const SweepOptions& o) {
         }
         std::set<std::pair<std::size_t, int>> referenceKs;
         for (const Config& c : configs) {
-            if (!o.errors) break;
+            if (c.errors == ErrorTargets::None) continue;
             referenceKs.insert({c.group, c.settings.slc.interleave});
-            referenceKs.insert({c.group, 1});
+            if (c.errors == ErrorTargets::All) referenceKs.insert({c.group, 1});
         }
         double cost = 0.0;
         std::set<std::tuple<std::string, int, int, float>> convergedImages;  // scene, size, roughness
         for (const Group& g : groups)
-            if (o.errors && convergedImages.insert({g.scene, g.size.x, g.size.y, g.roughnessScale}).second)
+            if (g.allTargets && convergedImages.insert({g.scene, g.size.x, g.size.y, g.roughnessScale}).second)
                 cost += frameCost(g.size, o.convergedSites, 1, slc::Method::Reference);
         for (const auto& [group, k] : referenceKs)
             cost += frameCost(groups[group].size, groups[group].sites, k, slc::Method::Reference);
@@ -360,14 +365,14 @@ int runSweep(const SweepOptions& o) {
         };
         for (const Config& c : configs) {
             const int biasFrames = c.settings.slc.method == slc::Method::Reference ? 0 : o.biasSeeds;
-            cost += double(o.frames + 1 + (o.errors ? 1 + biasFrames : 0)) * configCost(c);
+            cost += double(o.frames + 1 + (c.errors != ErrorTargets::None ? 1 + biasFrames : 0)) * configCost(c);
         }
         Progress progress(cost);
 
         // 3. The targets. The converged image: per (scene, size, roughness), cached by everything it depends on.
         std::map<std::string, std::pair<engine::ImageF, engine::ImageF>> converged;
         for (Group& g : groups) {
-            if (!o.errors) break;
+            if (!g.allTargets) continue;
             std::ostringstream key;
             key << "converged-" << sceneKey(g.scene) << "-" << sizeName(g.size) << "-roughness" << g.roughnessScale
                 << "-sites" << o.convergedSites << "-rsm" << o.convergedRsmSize << "-" << o.commit;
@@ -458,7 +463,10 @@ int runSweep(const SweepOptions& o) {
                    {"min_distance", c.settings.slc.minDistance},
                    {"rsm_size", engine::resolvedRsmSize(c.settings)},
                    {"frames", o.frames},
-                   {"errors", o.errors},
+                   {"errors", c.errors != ErrorTargets::None},
+                   {"error_targets", c.errors == ErrorTargets::All        ? json{"a", "a1", "b"}
+                                     : c.errors == ErrorTargets::AAndBias ? json{"a"}
+                                                                          : json::array()},
                    {"positives", gl.positives + di.positives},
                    {"true_positives", gl.truePositives + di.truePositives},
                    {"false_positives", gl.falsePositives + di.falsePositives},
@@ -474,7 +482,7 @@ int runSweep(const SweepOptions& o) {
                    {"glossy_vpls", counted.glossyVpls},
                    {"diffuse_vpls", counted.diffuseVpls}};
             row.update(machine);
-            if (!o.errors) continue;
+            if (c.errors == ErrorTargets::None) continue;
             const engine::ImageF outE = r.readIrradiance(), outFinal = r.readRadiance();
             s.slc.counters = false;
             s.slc.filter = false;
@@ -506,8 +514,11 @@ int runSweep(const SweepOptions& o) {
                 engine::writeExr(rawEPath.string(), rawE);
                 engine::writeExr(rawFinalPath.string(), rawFinal);
             }
+            const bool all = c.errors == ErrorTargets::All;
+            // Where (b)'s error sits, or (a)'s where (b) is not computed.
             const fs::path mapPath = errorMaps / (c.id + ".png");
-            writeErrorMap(mapPath.string(), outE, *g.convergedE);
+            if (all) writeErrorMap(mapPath.string(), outE, *g.convergedE);
+            else writeErrorMap(mapPath.string(), rawE, g.referenceE.at(k));
 
             row.update(json{{"relmse_epsilon_share", kRelMseEpsilonShare},
                             {"robust_share", kRobustShare},
@@ -522,15 +533,17 @@ int runSweep(const SweepOptions& o) {
                             {"image_unfiltered_final", relativeTo(rawFinalPath, base)},
                             {"image_a_E", relativeTo(g.referenceEPath.at(k), base)},
                             {"image_a_final", relativeTo(g.referenceFinalPath.at(k), base)},
-                            {"image_a1_E", relativeTo(g.referenceEPath.at(1), base)},
+                            {"error_map", relativeTo(mapPath, base)},
+                            {"error_map_target", all ? "b" : "a"}});
+            put(row, "err_a_E", compare(rawE, g.referenceE.at(k)));
+            put(row, "err_a_final", compare(rawFinal, g.referenceFinal.at(k)));
+            if (!all) continue;
+            row.update(json{{"image_a1_E", relativeTo(g.referenceEPath.at(1), base)},
                             {"image_a1_final", relativeTo(g.referenceFinalPath.at(1), base)},
                             {"image_b_E", relativeTo(g.convergedEPath, base)},
                             {"image_b_final", relativeTo(g.convergedFinalPath, base)},
-                            {"error_map", relativeTo(mapPath, base)},
                             {"converged_sites", o.convergedSites},
                             {"converged_rsm_size", o.convergedRsmSize}});
-            put(row, "err_a_E", compare(rawE, g.referenceE.at(k)));
-            put(row, "err_a_final", compare(rawFinal, g.referenceFinal.at(k)));
             put(row, "err_a1_E", compare(outE, g.referenceE.at(1)));
             put(row, "err_a1_final", compare(outFinal, g.referenceFinal.at(1)));
             put(row, "err_b_E", compare(outE, *g.convergedE));
@@ -584,18 +597,29 @@ int runSweep(const SweepOptions& o) {
         }
         engine::writeFileAtomically(resultsPath.string(), lines.str());
 
-        if (o.errors) std::cerr << "\n| configuration | module ms | positives / px | (a) E relMSE | (a') E relMSE | (b) E relMSE | (b) robust | bias / stderr |\n"
-                     "|---|---|---|---|---|---|---|---|\n";
+        // The errors at a glance (n/a: a target the configuration does not get).
+        bool header = false;
         for (const Config& c : configs) {
-            if (!o.errors) break;
+            if (c.errors == ErrorTargets::None) continue;
+            if (!header) {
+                std::cerr << "\n| configuration | module ms | positives / px | (a) E relMSE | (a') E relMSE | (b) E relMSE | (b) robust | bias / stderr |\n"
+                             "|---|---|---|---|---|---|---|---|\n";
+                header = true;
+            }
             const json& r = c.row;
             std::ostringstream line;
             line.precision(3);
+            auto field = [&](const char* name) {
+                std::ostringstream v;
+                v.precision(3);
+                if (r.contains(name)) v << r[name].get<double>();
+                else v << "n/a";
+                return v.str();
+            };
             const double stderr_ = r["bias_E_stderr"].get<double>();
             line << "| " << c.name << " | " << r["module_ms"].get<double>() << " | " << r["positives"].get<double>() << " | "
-                 << r["err_a_E_relmse"].get<double>() << " | " << r["err_a1_E_relmse"].get<double>() << " | "
-                 << r["err_b_E_relmse"].get<double>() << " | " << r["err_b_E_relmse_robust"].get<double>() << " | "
-                 << (stderr_ > 0.0 ? r["bias_E"].get<double>() / stderr_ : 0.0) << " |\n";
+                 << field("err_a_E_relmse") << " | " << field("err_a1_E_relmse") << " | " << field("err_b_E_relmse") << " | "
+                 << field("err_b_E_relmse_robust") << " | " << (stderr_ > 0.0 ? r["bias_E"].get<double>() / stderr_ : 0.0) << " |\n";
             std::cerr << line.str();
         }
         std::cerr << "slc_bench: wrote " << resultsPath.string() << " (" << configs.size() << " rows)\n";

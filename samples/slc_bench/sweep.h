@@ -10,7 +10,8 @@
 //      usage error (exit 2);
 //   2. per (scene, resolution, sites, roughness scale) one renderer, which keeps its buffers;
 //   3. the targets, once each and untimed: `reference` at each swept K and at K = 1 per renderer, and the
-//      converged image per (scene, resolution, roughness scale), cached on disk (--cache);
+//      converged image per (scene, resolution, roughness scale), cached on disk (--cache); K = 1 and the
+//      converged image only where a configuration of the renderer gets every target (--errors on);
 //   4. per configuration, untimed: one frame with counters, its images (saved as EXR under --out), its
 //      unfiltered image, and --bias-seeds unfiltered frames with other roulette seeds;
 //   5. --frames timed frames per configuration, interleaved (A B A B ...), each a whole frame with the
@@ -27,8 +28,11 @@
 //        --converged-rsm-size² RSM at the configuration's resolution (closest to the true one-bounce);
 //   (c)  the bias: the mean over --bias-seeds roulette seeds of the unfiltered image's mean difference to
 //        (a)'s reference, with the standard error of that mean.
-// --errors off skips 3. and 4.'s images, errors and bias: the scaling axes beyond what a `reference` can
-// afford report time and counters only (their rows have no err_* or bias_* fields).
+// --errors picks the targets: `on` all of them; `a` only (a) and the bias, whose target is a `reference` at
+// the configuration's own K (N/K² VPLs per pixel: affordable at resolutions where the K = 1 reference and the
+// converged image, N and --converged-sites per pixel, are not); `off` none (3. and 4. skipped: times and
+// counters). --errors-up-to-sites N gives configurations with more sites none (the scaling axis beyond what a
+// `reference` affords). Rows list their targets in error_targets and have err_* fields for those only.
 // Metrics: RMSE, relMSE = mean (x − r)² / (r² + ε) with ε = (kRelMseEpsilonShare × mean r)² (scale-free:
 // exposure and light power do not change it), both also with the worst kRobustShare of pixels excluded,
 // and the share of the squared error those pixels hold. HDR-FLIP is added by scripts/bench_report.py from
@@ -52,6 +56,9 @@ constexpr double kRelMseEpsilonShare = 0.1;
 // next to a VPL (1/l² spikes) hold most of the squared error of a whole image.
 constexpr double kRobustShare = 1e-4;
 
+// Which errors a configuration gets (--errors on|a|off).
+enum class ErrorTargets { All, AAndBias, None };
+
 struct SweepOptions {
     std::vector<std::string> scenes{"room", "caustic"};
     std::vector<slc::Method> methods{slc::Method::Tiled, slc::Method::NoCull, slc::Method::Reference};
@@ -74,7 +81,8 @@ struct SweepOptions {
     std::string cache;                         // converged images; empty: <out>/cache
     std::string commit = "unknown";            // recorded in every row (scripts/bench.sh passes git's)
     std::string tag = "sweep";                 // prefixes ids and file names: sweeps can share --out
-    bool errors = true;                        // false: times and counters only (no targets, no bias)
+    ErrorTargets errors = ErrorTargets::All;
+    int errorsUpToSites = 0;                   // configurations with more sites get no errors; 0 = no limit
     engine::Backend backend = engine::Backend::Auto;
 };
 
