@@ -45,6 +45,7 @@
 #include "scaling.h"
 #include "sweep.h"
 #include "render/renderer.h"
+#include "render/timing.h"
 #include "scene/scene.h"
 
 #include <benchmark/benchmark.h>
@@ -205,12 +206,6 @@ struct Harness {
     std::vector<TableRow> table;  // in registration order
 };
 
-double median(std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-
 void printTable(const std::vector<TableRow>& rows) {
     std::cerr << "\n| benchmark | glossy positives / px | evaluations | true positives | diffuse positives / px | "
                  "evaluations | true positives | cull + shade (median) |\n|---|---|---|---|---|---|---|---|\n";
@@ -221,7 +216,7 @@ void printTable(const std::vector<TableRow>& rows) {
         line << std::fixed << "| " << r.name << " | " << g.positives << " | " << g.evaluations << " | " << g.truePositives
              << " | " << d.positives << " | " << d.evaluations << " | " << d.truePositives << " | ";
         line.precision(1);
-        line << median(r.ms) << " ms |\n";
+        line << engine::median(r.ms) << " ms |\n";
         std::cerr << line.str();
     }
 }

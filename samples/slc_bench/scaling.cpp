@@ -2,6 +2,7 @@
 
 #include "io/atomic_file.h"
 #include "render/renderer.h"
+#include "render/timing.h"
 #include "scene/scene.h"
 
 #include <nlohmann/json.hpp>
@@ -18,12 +19,6 @@ namespace slcbench {
 namespace {
 
 using nlohmann::json;
-
-double median(std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
 
 // The module's passes of one frame, by what the scaling rows report.
 struct ModuleTimes {
@@ -116,7 +111,7 @@ int runScaling(const ScalingOptions& o) {
                 auto med = [&](double ModuleTimes::*field) {
                     std::vector<double> v;
                     for (const ModuleTimes& t : c.frames) v.push_back(t.*field);
-                    return median(v);
+                    return engine::median(v);
                 };
                 std::vector<double> all;
                 for (const ModuleTimes& t : c.frames) all.push_back(t.module);

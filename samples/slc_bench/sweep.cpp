@@ -3,6 +3,7 @@
 #include "io/atomic_file.h"
 #include "io/image_io.h"
 #include "render/renderer.h"
+#include "render/timing.h"
 #include "scene/scene.h"
 
 #include <nlohmann/json.hpp>
@@ -59,12 +60,6 @@ struct Config {
     std::vector<engine::FrameTimes> frames;
     json row;
 };
-
-double median(std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
 
 std::string sizeName(glm::ivec2 s) { return std::to_string(s.x) + "x" + std::to_string(s.y); }
 
@@ -579,17 +574,17 @@ int runSweep(const SweepOptions& o) {
             }
             json passJson = json::object();
             for (const auto& [name, ms] : passes)
-                passJson[name] = {{"median", median(ms)},
+                passJson[name] = {{"median", engine::median(ms)},
                                   {"min", *std::min_element(ms.begin(), ms.end())},
                                   {"max", *std::max_element(ms.begin(), ms.end())}};
-            auto med = [&](const char* name) { return passes.count(name) ? median(passes[name]) : 0.0; };
+            auto med = [&](const char* name) { return passes.count(name) ? engine::median(passes[name]) : 0.0; };
             c.row["passes"] = passJson;
-            c.row["frame_ms"] = median(total);
-            c.row["module_ms"] = median(module);
+            c.row["frame_ms"] = engine::median(total);
+            c.row["module_ms"] = engine::median(module);
             c.row["module_ms_min"] = *std::min_element(module.begin(), module.end());
             c.row["module_ms_max"] = *std::max_element(module.begin(), module.end());
             c.row["cull_shade_ms"] = med("cull_shade");
-            c.row["cull_ms"] = median(cull);
+            c.row["cull_ms"] = engine::median(cull);
             c.row["shade_ms"] = med("cull_shade.shade");
             c.row["vpl_generation_ms"] = med("vpl_generation");
             c.row["filter_ms"] = med("filter");

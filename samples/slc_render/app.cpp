@@ -4,6 +4,7 @@
 #include "io/atomic_file.h"
 #include "io/image_io.h"
 #include "render/renderer.h"
+#include "render/timing.h"
 #include "scene/scene.h"
 
 #include <nlohmann/json.hpp>
@@ -68,12 +69,6 @@ void applyOverrides(const Options& o, engine::Scene& scene) {
         scene.light.intensity = o.lightIntensity;
         scene.log.push_back("light: from --light");
     }
-}
-
-double median(std::vector<double> values) {
-    std::sort(values.begin(), values.end());
-    const std::size_t n = values.size();
-    return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
 }  // namespace
@@ -156,8 +151,8 @@ int run(const Options& o) {
                               (o.heatmapEvaluations ? " glossy evaluations)" : " positive glossy VPLs)"));
         }
         json passes = json::object();
-        for (const std::string& name : order) passes[name] = median(times[name]);
-        passes["total"] = median(totals);
+        for (const std::string& name : order) passes[name] = engine::median(times[name]);
+        passes["total"] = engine::median(totals);
         // The last frame's skipped passes: the engine's, then the module's.
         std::vector<std::string> skipped = engineSkipped;
         skipped.insert(skipped.end(), stats.skippedPasses.begin(), stats.skippedPasses.end());
@@ -222,7 +217,7 @@ int run(const Options& o) {
             if (!stats.conservative.empty()) stats_json["conservative"] = stats.conservative;
             if (totals.size() > 1)
                 stats_json["frames_ms"] = {{"first", totals.front()},
-                                           {"later_median", median(std::vector<double>(totals.begin() + 1, totals.end()))}};
+                                           {"later_median", engine::median(std::vector<double>(totals.begin() + 1, totals.end()))}};
             if (stats.countersValid) {
                 auto counters = [](const slc::KindCounters& c) {
                     return json{{"positives", c.positives}, {"evaluations", c.evaluations},
@@ -236,7 +231,7 @@ int run(const Options& o) {
         std::cout << "slc_render: " << scene.name << " " << o.size.x << "x" << o.size.y << " on "
                   << context->renderer() << " (" << engine::toString(context->backend()) << "), method "
                   << slc::toString(o.slc.method) << ", " << stats.diffuseVpls << " diffuse + " << stats.glossyVpls
-                  << " glossy VPLs, frame " << median(totals) << " ms (" << slc::toString(renderer.timingClock())
+                  << " glossy VPLs, frame " << engine::median(totals) << " ms (" << slc::toString(renderer.timingClock())
                   << " clock)\n";
         for (const std::string& line : written) std::cout << "  wrote " << line << "\n";
         return 0;
