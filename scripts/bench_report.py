@@ -258,9 +258,11 @@ def plots(rows, out, flip):
             continue
         fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
         for i, (k, v) in enumerate(sorted(series.items(), key=lambda kv: str(kv[0]))):
-            lbl = f"{os.path.basename(k[0])} {k[1]}" + (f" {k[2]}" if k[2] else "")
-            axes[0].plot([p[0] for p in v], [p[1] for p in v], "o-", label=lbl, color=colours[k[1]], alpha=0.8)
-            axes[1].plot([p[0] for p in v], [p[2] for p in v], "o-", label=lbl, color=colours[k[1]], alpha=0.8)
+            # the other axis's value, held fixed along the line
+            fixed = f"{k[6]} px" if axis == "sites" else f"{k[6]} sites"
+            lbl = f"{os.path.basename(k[0])} {k[1]}" + (f" {k[2]}" if k[2] else "") + f", {fixed}"
+            axes[0].plot([p[0] for p in v], [p[1] for p in v], "o-", label=lbl, color=f"C{i % 10}", alpha=0.8)
+            axes[1].plot([p[0] for p in v], [p[2] for p in v], "o-", label=lbl, color=f"C{i % 10}", alpha=0.8)
         for ax, ylabel in zip(axes, ("module ms (llvmpipe)", "positives per pixel")):
             ax.set_xscale("log")
             ax.set_yscale("log")
@@ -293,7 +295,7 @@ def plots(rows, out, flip):
             ax.set_title(title, fontsize=10)
             ax.grid(True, which="both", alpha=0.3)
         axes[0].legend(fontsize=7)
-        fig.suptitle("Roughness: glossier surfaces (left) make tighter lobes, sparser lists and spikier errors", fontsize=11)
+        fig.suptitle("The roughness scale: time and error (each scale has its own reference and converged image)", fontsize=11)
         save_fig(fig, "roughness")
 
     clamp = [r for r in tagged(rows, "clamp") if "bias_E" in r and any(x.get("min_distance", 0) > 0 for x in rows)]
@@ -326,7 +328,17 @@ def plots(rows, out, flip):
     fig, ax = plt.subplots(figsize=(max(6, 0.12 * len(rows)), 3.5))
     rows = [r for r in rows if "bias_E" in r]
     z = [r["bias_E"] / r["bias_E_stderr"] if r["bias_E_stderr"] > 0 else 0.0 for r in rows]
-    ax.bar(range(len(rows)), z, color=[colours[r["method"]] for r in rows])
+    # The clamp's rows (biased by design) in grey; bars beyond the axis are cut there and labelled.
+    clip = 25.0
+    ax.bar(range(len(rows)), [max(-clip, min(clip, v)) for v in z],
+           color=["0.6" if r.get("min_distance") else colours[r["method"]] for r in rows])
+    for i, v in enumerate(z):
+        if abs(v) > clip:
+            ax.annotate(f"{v:.0f}", (i, math.copysign(clip, v)), ha="center", va="top" if v < 0 else "bottom", fontsize=6)
+    ax.set_ylim(-clip * 1.15, clip * 1.15)
+    from matplotlib.patches import Patch
+    ax.legend(handles=[Patch(color=colours[m], label=m) for m in sorted({r["method"] for r in rows})] +
+              [Patch(color="0.6", label="distance clamp on")], fontsize=7, ncol=6)
     ax.axhline(3, color="k", lw=0.8, ls="--")
     ax.axhline(-3, color="k", lw=0.8, ls="--")
     ax.set_xlabel("configuration (results file order)")
@@ -387,9 +399,9 @@ def markdown(rows, flip, plot_files):
              "hold. FLIP is HDR-FLIP (flip-evaluator, default viewing conditions). The bias's standard error comes "
              "from the spread of the seeds' means; the estimate is heavy-tailed (a receiver next to a VPL that the "
              "roulette rarely passes adds a huge 1/(p l²)), so a few seeds underestimate that spread: |bias| above "
-             "3 standard errors at 2–4 seeds is not evidence of bias (the worst row without the clamp, caustic, "
-             "δ 0.01, K 4, 65,536 sites: −10.2 at 4 seeds, +0.8 at 32; SlcSceneGLTest shows the convergence over "
-             "64 seeds)." + ("" if flip else
+             "3 standard errors at 2–4 seeds is not evidence of bias (measured at commit f67dbeb: nocull, room, "
+             "δ 0.01, K 8, 65,536 sites: −18.4 at 2 seeds, +2.4 at 32; tiled, caustic, δ 0.01, K 4: −10.2 at 4 "
+             "seeds, +0.8 at 32; SlcSceneGLTest shows the convergence over 64 seeds)." + ("" if flip else
              " FLIP was not computed for this report (--no-flip)."), ""]
 
     lines += ["## Every configuration with errors", "",
