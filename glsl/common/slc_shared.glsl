@@ -96,7 +96,8 @@ const int SLC_UNIT_PASS_INPUT = 9;         // the filter's input E, the raster m
 const int SLC_UNIT_SPECULAR_INPUT = 10;    // the same for L_s (Settings::glossyReceivers)
 const int SLC_UNIT_DIFFUSE_VPLS = 11;      // the compacted VPL buffers as buffer textures (slc_buffers.glsl's
 const int SLC_UNIT_GLOSSY_VPLS = 12;       //   texel reads, SLC_VPL_TEXELS)
-const int SLC_UNITS = SLC_UNIT_GLOSSY_VPLS + 1;  // units 0 .. this − 1 (the state guard's)
+const int SLC_UNIT_CULL_BOUNDS = 13;       // `tiled`'s view-space bounds as a buffer texture (its tests' reads)
+const int SLC_UNITS = SLC_UNIT_CULL_BOUNDS + 1;  // units 0 .. this − 1 (the state guard's)
 
 // Vertex attributes: the raster methods' proxy mesh (slc_proxy.vert): xyz = position, w = 0 on the proxy,
 // 1 on the corners of its screen quad (see SLC_PROXY_MAX_NDC).
@@ -894,6 +895,9 @@ SLC_FN vec2 slcGrownSemiAxes(float a, float b, float slack) {
 //   position xyz = x_v in world space, w = R²·(1 + SLC_BOUND_MARGIN)² for a diffuse VPL with R below
 //            SLC_MAX_RANGE (its lobe, slcVplMissesBox), −1 for any other (its tangent plane only)
 //   normal   xyz = n_v in world space (decoded, as slcEvaluateVpl uses it), w unused
+// Read through a buffer texture (GL_RGBA32UI, as float bits), a bound is SLC_CULL_BOUND_TEXELS texels, one
+// per member in this order (slc_buffers.glsl's slcLoadCullBound*; shared.h checks the offsets).
+const uint SLC_CULL_BOUND_TEXELS = 6u;
 struct SlcCullBound {
     vec4 centreA;
     vec4 axisB;

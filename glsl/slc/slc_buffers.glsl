@@ -153,19 +153,31 @@ void slcStoreRawVpl(uint kind, uint i, SlcPackedVpl p) {
 #endif
 
 #ifdef SLC_USES_CULL_BOUNDS
-// The parts of cullBounds[i] a test reads, loaded as the tests go: on llvmpipe every loaded word costs
-// (a gather per lane), and most (VPL, region) pairs stop at the boxes.
+// The bounds pass writes cullBounds; the tests read the same buffer as texels at SLC_UNIT_CULL_BOUNDS
+// (llvmpipe fetches texels several times faster than it loads storage words), member by member as the
+// tests go: most (VPL, region) pairs stop at the boxes.
+layout(binding = SLC_UNIT_CULL_BOUNDS) uniform usamplerBuffer slcCullBoundTexels;
+vec4 slcCullBoundMember(uint i, uint member) {
+    return uintBitsToFloat(texelFetch(slcCullBoundTexels, int(i * SLC_CULL_BOUND_TEXELS + member)));
+}
 void slcLoadCullBoundBoxes(uint i, inout SlcCullBound cb) {
-    cb.slopes = cullBounds[i].slopes;
-    cb.depths = cullBounds[i].depths;
+    cb.slopes = slcCullBoundMember(i, 2u);
+    cb.depths = slcCullBoundMember(i, 3u);
 }
 void slcLoadCullBoundVpl(uint i, inout SlcCullBound cb) {
-    cb.position = cullBounds[i].position;
-    cb.normal = cullBounds[i].normal;
+    cb.position = slcCullBoundMember(i, 4u);
+    cb.normal = slcCullBoundMember(i, 5u);
 }
 void slcLoadCullBoundShape(uint i, inout SlcCullBound cb) {
-    cb.centreA = cullBounds[i].centreA;
-    cb.axisB = cullBounds[i].axisB;
+    cb.centreA = slcCullBoundMember(i, 0u);
+    cb.axisB = slcCullBoundMember(i, 1u);
+}
+SlcCullBound slcLoadCullBound(uint i) {
+    SlcCullBound cb;
+    slcLoadCullBoundShape(i, cb);
+    slcLoadCullBoundBoxes(i, cb);
+    slcLoadCullBoundVpl(i, cb);
+    return cb;
 }
 #endif
 #endif

@@ -68,7 +68,7 @@ void main() {
                 while (candidates != 0u) {
                     int bit = findLSB(candidates);
                     candidates &= candidates - 1u;
-                    SlcCullBound cb = cullBounds[slcWindowBoundIndex(uint(k), first + uint(bit), windowFirst, windowWords)];
+                    SlcCullBound cb = slcLoadCullBound(slcWindowBoundIndex(uint(k), first + uint(bit), windowFirst, windowWords));
                     if (shrink < 1.0) cb = slcShrunkCullBound(cb, shrink, slcFrame.view);
                     if (!slcVplMissesBox(cb, e.boxLo, e.boxHi) && slcCullBoundMeetsRegion(cb, region))
                         kept |= 1u << uint(bit);

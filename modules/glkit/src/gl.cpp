@@ -1,6 +1,7 @@
 #include <glkit/gl.h>
 
 #include <algorithm>
+#include <climits>
 #include <sstream>
 #include <stdexcept>
 
@@ -199,7 +200,7 @@ std::size_t maxStorageBlockBytes() {
 std::size_t maxTextureBufferTexels() {
     GLint64 texels = 0;
     glGetInteger64v(GL_MAX_TEXTURE_BUFFER_SIZE, &texels);
-    return std::size_t(texels);
+    return std::size_t(std::clamp<GLint64>(texels, 0, INT_MAX));
 }
 
 }  // namespace GLKIT_NAMESPACE::gl

@@ -23,7 +23,7 @@
 //           `nocull`'s, bit for bit. E is cleared first; windows and kinds accumulate in it.
 //
 // Buffers of its own: the view-space bounds of one window, K² × windowWords × 32 × 96 B (at most
-// kMaxBoundBytes and a storage block); tile extents, K² × tiles × SLC_TILE_SLOTS × SLC_TILE_SLOT_WORDS ×
+// kMaxBoundBytes, a storage block and the largest buffer texture: the tests read them as texels); tile extents, K² × tiles × SLC_TILE_SLOTS × SLC_TILE_SLOT_WORDS ×
 // 4 B (65,536 sites, K = 8, T = 16, 1920×1080: 8,640 tiles, 7.1 MiB); tile lists, K² × tiles × lists ×
 // windowWords × 4 B and their summaries, at most kMaxTileListBytes and a storage block (17 MiB there: one
 // window of 32 words holds each class's 1,024 slots); coarse masks (CoarseTiles::bytes, 192 KiB there); the capture (testing aid, slc/debug.h), every window's lists of
@@ -33,6 +33,7 @@
 #include "vpl_buffers.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace slc::detail {
 
@@ -142,7 +143,8 @@ public:
         const std::size_t boundBytesPerWord = classes * 32 * sizeof(shared::SlcCullBound);
         const std::size_t block = gl::maxStorageBlockBytes();
         const std::size_t listBudget = std::min(mListBudget, block - block / 16);
-        const std::size_t boundBudget = std::min(kMaxBoundBytes, block);
+        // The tests read the bounds as buffer texels: a window's fit the driver's largest buffer texture too.
+        const std::size_t boundBudget = std::min({kMaxBoundBytes, block, gl::maxTextureBufferTexels() * sizeof(glm::uvec4)});
         const std::uint32_t windowWords = mCapture ? maskWords
             : std::uint32_t(std::clamp<std::size_t>(std::min(listBudget / bytesPerWord, boundBudget / boundBytesPerWord),
                                                     1, maskWords));
@@ -161,7 +163,15 @@ public:
                                               std::to_string(windowWords) + " words × 32 × " +
                                               std::to_string(sizeof(shared::SlcCullBound)) + " B)",
                               "capture a smaller frame");
-        ensure(mCullBounds, frame, "view-space bounds", boundBytes);
+        const std::size_t boundTexels = boundBytes / sizeof(glm::uvec4);
+        if (boundTexels > gl::maxTextureBufferTexels())
+            throw std::runtime_error("tiled: the view-space bounds of one window (" + gl::mebibytesText(boundBytes) +
+                                     ") exceed the driver's largest buffer texture (" +
+                                     std::to_string(gl::maxTextureBufferTexels()) + " texels); capture a smaller frame");
+        if (mCullBounds.size() != boundBytes) {
+            ensure(mCullBounds, frame, "view-space bounds", boundBytes);
+            mCullBoundTexels = gl::BufferTexture(frame.name("view-space bound texels"), GL_RGBA32UI, mCullBounds);
+        }
         // Bound even when flat: the cull program declares the block (a placeholder word then).
         ensure(mCoarseMasks, frame, "coarse tile masks", std::max(coarse.bytes, sizeof(std::uint32_t)));
         if (mCapture) ensure(mCaptured, frame, "captured tile lists", listBytes * 2);
@@ -172,6 +182,7 @@ public:
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_TILE_LISTS, mTileLists.id());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_COARSE_MASKS, mCoarseMasks.id());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_CULL_BOUNDS, mCullBounds.id());
+        glBindTextureUnit(GLuint(shared::SLC_UNIT_CULL_BOUNDS), mCullBoundTexels.id());
         glBindImageTexture(shared::SLC_IMAGE_OUTPUT, out.irradiance, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
         const float clear[4] = {0.0f, 0.0f, 0.0f, 1.0f};
         glClearTexImage(out.irradiance, 0, GL_RGBA, GL_FLOAT, clear);
@@ -204,7 +215,7 @@ public:
                     gl::PassTimer::Scope pass(frame.timer, "cull_shade.bounds");
                     bounds.use(kind, first, words);
                     glDispatchCompute(groupsFor(std::size_t(words) * 32, shared::SLC_TILED_GROUP), 1, classes);
-                    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+                    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);  // read as texels
                 }
                 if (coarse.side > 0) {
                     gl::PassTimer::Scope pass(frame.timer, "cull_shade.coarse");
@@ -301,6 +312,7 @@ private:
     std::size_t mListBudget = kMaxTileListBytes;
     CapturedShape mCapturedShape;
     gl::Buffer mTileDepths, mTileLists, mCoarseMasks, mCullBounds, mCaptured;
+    gl::BufferTexture mCullBoundTexels;  // a view of mCullBounds, made with it
     ShaderCache<WindowShader> mBounds, mCoarse, mCull;
     ShaderCache<ListShader> mRefine, mShade;
 };

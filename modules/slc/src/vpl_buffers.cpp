@@ -1,7 +1,6 @@
 #include "vpl_buffers.h"
 
 #include <algorithm>
-#include <climits>
 #include <stdexcept>
 
 namespace slc::detail {
@@ -35,8 +34,7 @@ bool VplBuffers::ensure(const Settings& s, bool glossyGenerated, glm::ivec2 fram
         mVplTexels[kind] = used ? gl::BufferTexture(label + "/" + name + " VPL texels", GL_RGBA32UI, mVpls[kind])
                                 : gl::BufferTexture();
     }
-    // texelFetch takes an int: at most INT_MAX texels whatever the driver allows.
-    if (mMaxTexels == 0) mMaxTexels = std::min<std::size_t>(gl::maxTextureBufferTexels(), std::size_t(INT_MAX));
+    if (mMaxTexels == 0) mMaxTexels = gl::maxTextureBufferTexels();
     mTexelReads = mTexelReadsAllowed && std::size_t(mSites) * shared::SLC_VPL_TEXELS_PER_RECORD <= mMaxTexels;
     if (s.counters) {
         const std::size_t bytes = std::size_t(frameSize.x) * std::size_t(frameSize.y) *

@@ -221,7 +221,8 @@ std::size_t maxStorageBlockBytes();
 // Throws std::runtime_error when a storage buffer of `bytes` would exceed that limit, naming `what` (the
 // buffer and how its size arises), both sizes and `remedy`. Every module storage buffer is checked here.
 void checkStorageBlock(std::size_t bytes, const std::string& what, const std::string& remedy);
-// Most texels a buffer texture may have (GL_MAX_TEXTURE_BUFFER_SIZE).
+// Most texels a buffer texture may have (GL_MAX_TEXTURE_BUFFER_SIZE), at most INT_MAX: texelFetch takes an
+// int.
 std::size_t maxTextureBufferTexels();
 // "N MiB", rounded up: how the storage-block errors state sizes.
 std::string mebibytesText(std::size_t bytes);

@@ -22,6 +22,10 @@ static_assert(sizeof(SlcPackedVpl) == 64, "SlcPackedVpl must match its std430 la
 static_assert(sizeof(SlcPackedVpl) == SLC_VPL_TEXELS_PER_RECORD * sizeof(glm::uvec4),
               "SlcPackedVpl must be SLC_VPL_TEXELS_PER_RECORD RGBA32UI texels");
 static_assert(sizeof(SlcCullBound) == 96, "SlcCullBound must match its std430 layout");
+static_assert(sizeof(SlcCullBound) == SLC_CULL_BOUND_TEXELS * sizeof(glm::vec4) && offsetof(SlcCullBound, axisB) == 16 &&
+                  offsetof(SlcCullBound, slopes) == 32 && offsetof(SlcCullBound, depths) == 48 &&
+                  offsetof(SlcCullBound, position) == 64 && offsetof(SlcCullBound, normal) == 80,
+              "slcLoadCullBound* read SlcCullBound's members as texels 0..5 in declaration order");
 static_assert(SLC_PIXEL_GROUP == 8, "slcZOrderInGroup interleaves 3 bits per axis");
 static_assert(sizeof(SlcClassRange) == 20, "SlcClassRange must match its std430 layout");
 // SlcFrameUniforms is a std140 block: every member at its std140 offset, the size a multiple of 16.
