@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The benchmark suite, one command: installs what is missing, builds slc_bench, runs the sweeps
-# (scripts/bench.py: the full set, about 24 minutes on a 2-core llvmpipe machine, or --quick, under one)
+# (scripts/bench.py: the full set, 22-24 minutes on a 2-core llvmpipe machine, or --quick, under one)
 # and the report (scripts/bench_report.py: HDR-FLIP, plots, BENCHMARKS.md).
 #
 #   scripts/bench.sh [--quick] [--out DIR]

@@ -137,6 +137,17 @@ def pareto(points):
     return front
 
 
+def log_panels(axes, titles, xlabel, x_base=10):
+    """Log-log panels with their titles and a shared x label; the legend on the first."""
+    for ax, title in zip(axes, titles):
+        ax.set_xscale("log", base=x_base)
+        ax.set_yscale("log")
+        ax.set_xlabel(xlabel)
+        ax.set_title(title, fontsize=10)
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].legend(fontsize=7)
+
+
 def comparable(rows):
     """The rows whose (b) errors share a target per scene: roughness scale 1 and, per scene, the resolution
     most of its (b) rows have (the converged image is per scene, resolution and roughness)."""
@@ -287,14 +298,9 @@ def plots(rows, out, flip):
             axes[1].plot(xs, [r["err_a_E_relmse"] for _, r in pts], "o-", label=lbl, color=f"C{i}")
             axes[2].plot(xs, [r.get("err_b_final_flip", r.get("err_b_E_relmse_robust", float("nan"))) for _, r in pts], "o-",
                          label=lbl, color=f"C{i}")
-        for ax, title in zip(axes, ("module ms (llvmpipe)", "(a) relMSE of E (the roulette's noise)",
-                                    "(b) HDR-FLIP, final" if flip else "(b) relMSE of E, robust")):
-            ax.set_xscale("log", base=2)
-            ax.set_yscale("log")
-            ax.set_xlabel("roughness scale (× every material's roughness)")
-            ax.set_title(title, fontsize=10)
-            ax.grid(True, which="both", alpha=0.3)
-        axes[0].legend(fontsize=7)
+        log_panels(axes, ("module ms (llvmpipe)", "(a) relMSE of E (the roulette's noise)",
+                          "(b) HDR-FLIP, final" if flip else "(b) relMSE of E, robust"),
+                   "roughness scale (× every material's roughness)", x_base=2)
         fig.suptitle("The roughness scale: time and error (each scale has its own reference and converged image)", fontsize=11)
         save_fig(fig, "roughness")
 
@@ -314,14 +320,9 @@ def plots(rows, out, flip):
             axes[0].plot(xs, [abs(r["bias_E_relative"]) for _, r in pts], "o-", label=lbl, color=f"C{i}")
             axes[1].plot(xs, [r["err_a_E_relmse"] for _, r in pts], "o-", label=lbl, color=f"C{i}")
             axes[2].plot(xs, [r.get("err_b_final_flip", r["err_b_E_relmse_robust"]) for _, r in pts], "o-", label=lbl, color=f"C{i}")
-        for ax, title in zip(axes, ("|bias| of E / mean E (c): the energy removed", "(a) relMSE of E (bias² + variance)",
-                                    "(b) HDR-FLIP, final" if flip else "(b) relMSE of E, robust")):
-            ax.set_xscale("log")
-            ax.set_yscale("log")
-            ax.set_xlabel("--min-distance (world units; leftmost point: off)")
-            ax.set_title(title, fontsize=10)
-            ax.grid(True, which="both", alpha=0.3)
-        axes[0].legend(fontsize=7)
+        log_panels(axes, ("|bias| of E / mean E (c): the energy removed", "(a) relMSE of E (bias² + variance)",
+                          "(b) HDR-FLIP, final" if flip else "(b) relMSE of E, robust"),
+                   "--min-distance (world units; leftmost point: off)")
         fig.suptitle("The distance clamp: bias against variance", fontsize=11)
         save_fig(fig, "min_distance")
 
