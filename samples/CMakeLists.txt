@@ -25,7 +25,7 @@ if(SLC_BUILD_VIEWER)
   target_compile_options(slc_viewer PRIVATE ${SLC_WARNINGS})
 endif()
 
-# The README's complete example (samples/slc_example/example.cpp): a host of its own, libepoxy under EGL.
+# The complete example of docs/integrating.md (samples/slc_example/example.cpp): a host of its own, libepoxy under EGL.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SLC_EXAMPLE_GL IMPORTED_TARGET epoxy egl)
 if(SLC_EXAMPLE_GL_FOUND)
@@ -33,5 +33,5 @@ if(SLC_EXAMPLE_GL_FOUND)
   target_link_libraries(slc_example PRIVATE slc::slc PkgConfig::SLC_EXAMPLE_GL)
   target_compile_options(slc_example PRIVATE ${SLC_WARNINGS})
 else()
-  message(WARNING "libepoxy not found: slc_example (the README's example) is not built (install libepoxy-dev)")
+  message(WARNING "libepoxy not found: slc_example (docs/integrating.md's example) is not built (install libepoxy-dev)")
 endif()

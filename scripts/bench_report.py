@@ -33,7 +33,7 @@ import statistics
 import sys
 
 # The paper's numbers (Tokuyoshi & Harada, EGSR 2017 talk slides; GTX 970, 1920x1080, 65,536 VPLs, K = 8),
-# as recorded in ../shared/design/slc-spec.md section 6. Its scenes are not named in the slides.
+# as recorded in docs/derivations.md §6. Its scenes are not named in the slides.
 PAPER_BOUNDS = {  # bound: (cull + shade ms, positive VPLs / px, false positives / px)
     "sphere": (32.5, 207.9, 206.1),
     "tight-sphere": (21.8, 101.8, 100.0),

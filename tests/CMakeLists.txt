@@ -10,11 +10,11 @@ target_link_libraries(slc_engine_tests PRIVATE slc_render_app GTest::gtest_main)
 target_compile_options(slc_engine_tests PRIVATE ${SLC_WARNINGS})
 gtest_discover_tests(slc_engine_tests DISCOVERY_TIMEOUT 60)
 
-# The glTF loader (CPU). SLC_SHARED_SCENES: the third-party scenes beside the checkout.
-set(SLC_SHARED_SCENES "${PROJECT_SOURCE_DIR}/../shared/scenes" CACHE PATH "glTF test scenes (../shared/scenes)")
+# The glTF loader (CPU). SLC_TEST_SCENES: the third-party scenes kept in the repository (tests/scenes/README.md).
+set(SLC_TEST_SCENES "${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 add_executable(slc_gltf_tests GltfTest.cpp)
 target_link_libraries(slc_gltf_tests PRIVATE slc_engine nlohmann_json::nlohmann_json GTest::gtest_main)
-target_compile_definitions(slc_gltf_tests PRIVATE SLC_SHARED_SCENES="${SLC_SHARED_SCENES}")
+target_compile_definitions(slc_gltf_tests PRIVATE SLC_TEST_SCENES="${SLC_TEST_SCENES}")
 target_compile_options(slc_gltf_tests PRIVATE ${SLC_WARNINGS})
 gtest_discover_tests(slc_gltf_tests DISCOVERY_TIMEOUT 60)
 
@@ -22,7 +22,7 @@ gtest_discover_tests(slc_gltf_tests DISCOVERY_TIMEOUT 60)
 add_executable(slc_engine_gltests ContextGLTest.cpp EngineGLTest.cpp SlcSceneGLTest.cpp CliGLTest.cpp TiledGLTest.cpp RasterGLTest.cpp SceneGLTest.cpp)
 target_link_libraries(slc_engine_gltests PRIVATE slc_test_support nlohmann_json::nlohmann_json)
 target_compile_definitions(slc_engine_gltests PRIVATE SLC_RENDER_PATH="$<TARGET_FILE:slc_render>"
-                           SLC_SHARED_SCENES="${SLC_SHARED_SCENES}")
+                           SLC_TEST_SCENES="${SLC_TEST_SCENES}")
 target_compile_options(slc_engine_gltests PRIVATE ${SLC_WARNINGS})
 add_dependencies(slc_engine_gltests slc_render)
 gtest_discover_tests(slc_engine_gltests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
@@ -113,10 +113,10 @@ add_test(NAME HostMinimalGLTest.InstalledPackageInAForeignHost
                  "-DHOST_FLAGS=${SLC_HOST_FLAGS}" -P ${CMAKE_CURRENT_SOURCE_DIR}/host_minimal.cmake)
 set_tests_properties(HostMinimalGLTest.InstalledPackageInAForeignHost PROPERTIES TIMEOUT 900)
 
-# The README's complete example runs, and the README quotes it verbatim (readme_example.cmake).
+# The complete example runs, and docs/integrating.md quotes it verbatim (readme_example.cmake).
 if(TARGET slc_example)
   add_test(NAME ExampleGLTest.ReadmeExampleRuns COMMAND slc_example)
 endif()
 add_test(NAME ReadmeTest.QuotesTheCompiledExample
-         COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
+         COMMAND ${CMAKE_COMMAND} -DDOC=${PROJECT_SOURCE_DIR}/docs/integrating.md
                  -DEXAMPLE=${PROJECT_SOURCE_DIR}/samples/slc_example/example.cpp -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_example.cmake)

@@ -1,4 +1,4 @@
-// CPU tests of the glTF loader (no GL): the real scenes in ../shared/scenes load with the right counts and
+// CPU tests of the glTF loader (no GL): the real scenes in tests/scenes load with the right counts and
 // bounds, and a suite of broken files each fails with a clear message that names the file, without a crash.
 // Hostile files: sizes that wrap around, attributes shorter than POSITION, uris that leave the scene's
 // folder, node graphs that are not trees, physical values that overflow float, bogus sampler enums and
@@ -21,7 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kScenes = SLC_SHARED_SCENES;
+const fs::path kScenes = SLC_TEST_SCENES;
 
 std::string slurp(const fs::path& path) {
     std::ifstream file(path, std::ios::binary);
@@ -53,7 +53,7 @@ void expectBounds(const engine::Scene& s, glm::vec3 lo, glm::vec3 hi, float tole
 TEST(GltfTest, CornellBox) {
     const engine::Scene s = engine::loadGltf((kScenes / "CornellBox/cornellBox.gltf").string());
     EXPECT_EQ(s.meshes.size(), 10u);        // 9 meshes on 10 mesh nodes, one primitive each
-    EXPECT_EQ(s.triangleCount(), 16732u);   // instanced triangles (the scenes README)
+    EXPECT_EQ(s.triangleCount(), 16732u);   // instanced triangles (tests/scenes/README.md)
     EXPECT_EQ(s.materials.size(), 9u);
     EXPECT_EQ(s.textures.size(), 0u);
     expectBounds(s, glm::vec3(-5.0f), glm::vec3(5.0f), 0.11f);  // 0.1-thick slabs around [-5, 5]³

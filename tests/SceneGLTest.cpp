@@ -1,4 +1,4 @@
-// GL tests of real glTF scenes: the Cornell box shows colour bleeding, and every shared scene renders a
+// GL tests of real glTF scenes: the Cornell box shows colour bleeding, and every test scene (tests/scenes) renders a
 // finite, non-black image.
 #include "gl_test.h"
 #include "small_settings.h"
@@ -13,11 +13,11 @@ namespace {
 using slctest::GLTest;
 class SceneGLTest : public GLTest {};
 
-const std::string kScenes = SLC_SHARED_SCENES;
+const std::string kScenes = SLC_TEST_SCENES;
 
 TEST_F(SceneGLTest, CornellBoxBleedsColourOntoTheFloor) {
     engine::Scene scene = engine::loadGltf(kScenes + "/CornellBox/cornellBox.gltf");
-    // The scenes README: metallic only by glTF's default; the classic box is diffuse.
+    // tests/scenes/README.md: metallic only by glTF's default; the classic box is diffuse.
     for (int m : {2, 5, 6}) scene.materials[std::size_t(m)].metallic = 0.0f;
     engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
     renderer.setScene(scene);
@@ -45,7 +45,7 @@ TEST_F(SceneGLTest, CornellBoxBleedsColourOntoTheFloor) {
     EXPECT_GE(redRatio, 1.05);
 }
 
-TEST_F(SceneGLTest, SharedScenesRenderFiniteNonBlackImages) {
+TEST_F(SceneGLTest, TestScenesRenderFiniteNonBlackImages) {
     for (const char* file : {"/CornellBox/cornellBox.gltf", "/DamagedHelmet/DamagedHelmet.gltf",
                              "/BoxTextured/BoxTextured.gltf", "/Box/glTF-Embedded/Box.gltf"}) {
         engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);

@@ -1,11 +1,11 @@
-# ctest -R ReadmeTest: the README's example (between "<!-- example: samples/slc_example/example.cpp -->" and
+# ctest -R ReadmeTest: docs/integrating.md's example (between "<!-- example: samples/slc_example/example.cpp -->" and
 # the closing fence) is the compiled file, line for line, so the documentation cannot rot.
-file(READ ${README} readme)
+file(READ ${DOC} readme)
 file(READ ${EXAMPLE} example)
 set(marker "<!-- example: samples/slc_example/example.cpp -->\n```cpp\n")
 string(FIND "${readme}" "${marker}" start)
 if(start EQUAL -1)
-  message(FATAL_ERROR "README.md has no example marker")
+  message(FATAL_ERROR "${DOC} has no example marker")
 endif()
 string(LENGTH "${marker}" length)
 math(EXPR start "${start} + ${length}")
@@ -13,6 +13,6 @@ string(SUBSTRING "${readme}" ${start} -1 rest)
 string(FIND "${rest}" "```\n" stop)
 string(SUBSTRING "${rest}" 0 ${stop} quoted)
 if(NOT quoted STREQUAL example)
-  message(FATAL_ERROR "README.md's example differs from samples/slc_example/example.cpp: copy the file into the README")
+  message(FATAL_ERROR "${DOC}'s example differs from samples/slc_example/example.cpp: copy the file into it")
 endif()
-message("the README quotes samples/slc_example/example.cpp verbatim")
+message("${DOC} quotes samples/slc_example/example.cpp verbatim")

@@ -6,7 +6,7 @@
 // Rules that keep it valid in both languages: float literals carry `f`, no swizzles (vec3(v) instead of
 // v.xyz), no out-parameters (return structs), no overloading on vector size.
 //
-// Notation follows ../shared/design/slc-spec.md: a VPL sits at x_v with normal n and unit ω_i towards the
+// Notation follows docs/derivations.md: a VPL sits at x_v with normal n and unit ω_i towards the
 // light, flux Φ; ω_o is the unit direction from the VPL to a receiver x at distance l; δ is the roulette
 // threshold and ξ ∈ (0, 1] the VPL's random number; α = roughness², clamped to [SLC_ALPHA_MIN, 1].
 #ifndef SLC_SHARED_GLSL
@@ -21,11 +21,11 @@ const float SLC_PI = 3.14159265358979f;
 // α_min: GGX α = roughness² is clamped to [SLC_ALPHA_MIN, 1]. Below it the spheroid becomes a needle of
 // axis ratio a/b = (1+α²)/(2α) > 50, which is badly conditioned in float32 for the stretched-space tile
 // tests, and 65,536 VPLs cannot resolve narrower lobes anyway. 0.01 still admits the paper's α = 0.02
-// caustics. Above 1 the GGX D stops decreasing in θ_h and the spheroid bound would be wrong (spec §1.2).
+// caustics. Above 1 the GGX D stops decreasing in θ_h and the spheroid bound would be wrong (docs/derivations.md §1.2).
 const float SLC_ALPHA_MIN = 0.01f;
 
 // Ranges are clamped to SLC_MAX_RANGE world units: unbiased as long as no receiver lies farther than that
-// from a VPL (spec §1.4), and it keeps every squared extent (a² ≤ (r/α)² ≤ 1e28) finite in float32. With the
+// from a VPL (docs/derivations.md §1.4), and it keeps every squared extent (a² ≤ (r/α)² ≤ 1e28) finite in float32. With the
 // receiver-aware roulette `tiled` shrinks bounds by down to 1/sqrt(SLC_RECEIVER_SCALE_MAX): there no
 // receiver may lie farther than SLC_MAX_RANGE/4 (2.5e11 units).
 const float SLC_MAX_RANGE = 1.0e12f;
@@ -39,7 +39,7 @@ const float SLC_MIN_DISTANCE2 = 1.0e-8f;
 // (Φ = 1e30) give finite sums over 2^16 VPLs instead of Inf. No real scene comes near it.
 const float SLC_MAX_CONTRIBUTION = 1.0e30f;
 
-// The diffuse VPL's tight sphere around its range lobe l_max = R·sqrt(cos θ_o) (spec §1.1, go-beyond (a)):
+// The diffuse VPL's tight sphere around its range lobe l_max = R·sqrt(cos θ_o) (docs/derivations.md §1.1, go-beyond (a)):
 // centre x_v + 3^(-3/4)·R·n, radius sqrt(2)·3^(-3/4)·R, 0.239 times the volume of the sphere of radius R.
 const float SLC_DIFFUSE_CENTER_OFFSET = 0.438691337650831f;
 const float SLC_DIFFUSE_RADIUS_SCALE = 0.620403239401928f;
@@ -361,7 +361,7 @@ SLC_FN float slcMax3(vec3 v) { return max(v.x, max(v.y, v.z)); }
 SLC_FN float slcPow5(float x) { float x2 = x * x; return x2 * x2 * x; }
 SLC_FN float slcClampAlpha(float roughness) { return clamp(roughness * roughness, SLC_ALPHA_MIN, 1.0f); }
 
-// ---- GGX (spec §1.2, §1.4) ----
+// ---- GGX (docs/derivations.md §1.2, §1.4) ----
 // D from the half vector's cos and sin², in the cancellation-free form α² / (π (sin² + α² cos²)²); the
 // bracket is a convex combination of 1 and α², so it never falls below α².
 SLC_FN float slcGgxD(float alpha, float cosH, float sin2H) {
@@ -417,7 +417,7 @@ SLC_FN vec3 slcVplIntensity(SlcVpl v, vec3 wo) {
     return slcDiffuseIntensity(n, wo, vec3(v.albedoAlpha), vec3(v.fluxRange));
 }
 
-// ---- random ranges (spec §1.1–§1.4) ----
+// ---- random ranges (docs/derivations.md §1.1–§1.4) ----
 // Glossy: r = sqrt(max_c(Φ F_max)_c / (2π δ ξ (|cos θ_i| + sqrt(α² + (1−α²) cos²θ_i)))), so that
 // l_max(ω_o) ≤ s(ω_o) = r·sqrt(π D(cos(θ/2))). Written as sqrt(peak)·inversesqrt(·) so no square overflows.
 SLC_FN float slcGlossyRange(vec3 flux, vec3 f0, float cosI, float alpha, float delta, float xi) {
@@ -441,7 +441,7 @@ SLC_FN float slcExactRange(SlcVpl v, vec3 wo, float delta) {
 // ---- bounding volumes ----
 SLC_FN vec3 slcMirror(vec3 n, vec3 wi) { return normalize(2.0f * dot(wi, n) * n - wi); }
 
-// The GGX spheroid (spec §1.3): prolate, axis ω_r, semi-axes a = r(1+α²)/(2α) along it and b = r across,
+// The GGX spheroid (docs/derivations.md §1.3): prolate, axis ω_r, semi-axes a = r(1+α²)/(2α) along it and b = r across,
 // centre x_v + c·ω_r with c = r(1−α²)/(2α); the VPL is a focus. Reaches r/α forward and r·α backward.
 struct SlcSpheroid {
     vec3 center;
@@ -784,7 +784,7 @@ SLC_FN float slcViewRoundingSlack(vec3 c, mat4 view) {
 // SLC_BOUND_MARGIN. Without it a sub-tile's edge pixel at 10^4 units falls outside the region by an ulp.
 SLC_FN float slcTileTestSlack(vec3 c, mat4 view) { return 4.0f * slcViewRoundingSlack(c, view); }
 
-// ---- tile tests (spec §3): one half of a tile's frustum in view space ----
+// ---- tile tests (docs/derivations.md §3): one half of a tile's frustum in view space ----
 // View space looks down −z; d = −z is the positive view depth. A region is the part of the tile's frustum
 // (four side planes through the eye, normals pointing inwards) between depths [d0, d1], with its eight
 // corners and their AABB, as Modified HalfZ builds it for each half of a tile.
@@ -1068,7 +1068,7 @@ SLC_FN bool slcVplInPyramid(SlcVpl v, mat4 view, int bound, SlcRegion region) {
 
 // The raster methods' proxy vertex: a vertex p of the proxy mesh (which encloses the unit sphere) mapped
 // onto the VPL's bound by the bound's affine map, inflated by SLC_BOUND_MARGIN. A spheroid is the affine
-// image C + A⁻¹·p of the unit sphere, and an affine map keeps "the mesh encloses the sphere" (spec §5.2).
+// image C + A⁻¹·p of the unit sphere, and an affine map keeps "the mesh encloses the sphere" (docs/derivations.md §5.2).
 // slack: the bound is grown by it (slcGrownSemiAxes; slcViewRoundingSlack of the bound's centre).
 SLC_FN vec3 slcProxyVertex(SlcVpl v, int bound, vec3 unitProxyVertex, float slack) {
     vec3 p = unitProxyVertex * (1.0f + SLC_BOUND_MARGIN);

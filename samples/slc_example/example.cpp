@@ -1,4 +1,4 @@
-// The smallest complete SLC host, quoted in the README ("Integrating SLC"); the build compiles it and
+// The smallest complete SLC host, quoted in docs/integrating.md; the build compiles it and
 // ExampleGLTest runs it. A surfaceless EGL context, libepoxy for the host's GL, a G-buffer of one plane, an
 // RSM of one lit surface above it (cleared to a constant here; a host renders it with slcWriteRsm), then E.
 #include <epoxy/gl.h>

@@ -9,7 +9,7 @@
 // non-zero on the lit scene and bit-identical across the roulette methods (reference is their expectation,
 // without roulette), and that its own draw after render() is
 // bit-identical to the same draw in a frame without SLC. Exit 0 when all holds. The SLC-specific lines sit
-// between "SLC {" and "SLC }" comments (the README counts them).
+// between "SLC {" and "SLC }" comments (docs/integrating.md counts them).
 #include <epoxy/gl.h>
 #include <EGL/egl.h>
 #include <EGL/eglext.h>

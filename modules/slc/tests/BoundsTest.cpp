@@ -68,7 +68,7 @@ TEST(BoundsTest, RangeNeverExceedsSpheroidBound) {
         const float lmax = std::sqrt(slcMax3(intensity) / (delta * xi));
         const float r = slcGlossyRange(flux, f0, cosI, alpha, delta, xi);
         const float cosTheta = clamp(dot(wo, mirror), -1.0f, 1.0f);
-        // s(ω_o) = r·sqrt(π D(cos(θ/2))) = r · 2α / ((1+α²) − (1−α²) cos θ)  (spec §1.3)
+        // s(ω_o) = r·sqrt(π D(cos(θ/2))) = r · 2α / ((1+α²) − (1−α²) cos θ)  (docs/derivations.md §1.3)
         const float s = r * 2.0f * alpha / ((1.0f + alpha * alpha) - (1.0f - alpha * alpha) * cosTheta);
         ASSERT_TRUE(finite(lmax) && finite(s) && finite(r));
         if (s > 0.0f) worstRatio = std::max(worstRatio, double(lmax) / double(s));

@@ -24,7 +24,7 @@
 // Loader-neutral: this header includes no GL header, so it goes before or after the host's own (glad 1 or
 // 2, GLEW, libepoxy, <GL/gl.h>): GL names are std::uint32_t (GLuint), and the module loads the entry points
 // it uses itself, through ContextDesc::getProcAddress, into a loader of its own whose symbols share no name
-// with any host's (every one starts with slc_; see the README's "Integrating SLC").
+// with any host's (every one starts with slc_; see docs/integrating.md).
 #pragma once
 
 #include <glm/glm.hpp>
@@ -107,7 +107,7 @@ constexpr int kDefaultInterleave = 8;
 constexpr int kMaxInterleave = 32;       // 1024 pixel classes
 constexpr int kDefaultTile = 16;
 constexpr int kMaxTile = 32;             // T × T ≤ 1024 invocations per work group
-// δ default: 2π·ε/E with a display error ε = 1/256 at exposure E = 1 (spec §1.1, JCGT form).
+// δ default: 2π·ε/E with a display error ε = 1/256 at exposure E = 1 (docs/derivations.md §1.1, JCGT form).
 constexpr float kDefaultDelta = 2.0f * 3.14159265358979f / 256.0f;
 // The smallest δ: ranges grow as δ^(-1/2) and are clamped at SLC_MAX_RANGE (1e12) beyond that.
 constexpr float kMinDelta = 1e-20f;
