@@ -1,4 +1,4 @@
-// Storage blocks shared by the module's passes (layouts and binding numbers in common/slc_shared.glsl).
+// Storage blocks shared by the module's passes (layouts in common/slc_layouts.glsl and tiled/slc_tiled_layout.glsl, bindings in common/slc_abi.glsl).
 #ifndef SLC_BUFFERS_GLSL
 #define SLC_BUFFERS_GLSL
 #include "slc/slc_frame.glsl"
@@ -56,7 +56,7 @@ layout(std430, binding = SLC_BINDING_CULL_BOUNDS) buffer SlcCullBoundBlock { Slc
 layout(std430, binding = SLC_BINDING_RANGE_WORDS) buffer SlcRangeWordBlock { uint rangeWords[]; };
 #endif
 
-// Record i of a VPL buffer, whose windows are the arrays a0 .. a3 (slc_shared.glsl: SLC_MAX_VPL_WINDOWS).
+// Record i of a VPL buffer, whose windows are the arrays a0 .. a3 (common/slc_abi.glsl: SLC_MAX_VPL_WINDOWS).
 // Without SLC_VPL_WINDOWED (a buffer within one storage block, the usual case) it is a0[i] and the other
 // names are never declared; with it, window i >> vplWindowShift, entry i mod 2^vplWindowShift.
 #ifdef SLC_VPL_WINDOWED

@@ -1,4 +1,4 @@
-// The per-frame uniform block every module pass reads (layout: SlcFrameUniforms in common/slc_shared.glsl).
+// The per-frame uniform block every module pass reads (layout: SlcFrameUniforms in common/slc_layouts.glsl).
 #ifndef SLC_FRAME_GLSL
 #define SLC_FRAME_GLSL
 #include "common/slc_shared.glsl"

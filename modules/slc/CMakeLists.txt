@@ -30,7 +30,8 @@ if(NOT TARGET glm::glm)
   find_package(glm REQUIRED)
 endif()
 
-file(GLOB SLC_MODULE_SHADERS CONFIGURE_DEPENDS
+# glsl/common (the shared headers) and glsl/slc with its per-method folders (tiled/, clustered/, raster/).
+file(GLOB_RECURSE SLC_MODULE_SHADERS CONFIGURE_DEPENDS
      ${SLC_GLSL_DIR}/common/*.glsl
      ${SLC_GLSL_DIR}/slc/*.glsl ${SLC_GLSL_DIR}/slc/*.comp
      ${SLC_GLSL_DIR}/slc/*.vert ${SLC_GLSL_DIR}/slc/*.geom ${SLC_GLSL_DIR}/slc/*.frag)
@@ -69,7 +70,12 @@ target_include_directories(slc PUBLIC $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUD
                                       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/slc-glsl>)
 install(TARGETS slc EXPORT slcTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/slc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES ${SLC_GLSL_DIR}/common/slc_shared.glsl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/slc-glsl/common)
+# The shared GLSL that <slc/shared.h> includes: the common headers and each method's layout header.
+file(GLOB SLC_COMMON_GLSL ${SLC_GLSL_DIR}/common/*.glsl)
+install(FILES ${SLC_COMMON_GLSL} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/slc-glsl/common)
+foreach(method tiled clustered raster)
+  install(FILES ${SLC_GLSL_DIR}/slc/${method}/slc_${method}_layout.glsl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/slc-glsl/slc/${method})
+endforeach()
 # What a host's decode function can use (SlcSurface, slcDefaultSurface, slcReconstructPosition, the frame
 # block), for reference: the module embeds its own copies.
 install(FILES ${SLC_GLSL_DIR}/slc/slc_surface.glsl ${SLC_GLSL_DIR}/slc/slc_frame.glsl ${SLC_GLSL_DIR}/slc/slc_rsm.glsl

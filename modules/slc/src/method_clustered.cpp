@@ -29,18 +29,18 @@ constexpr std::size_t kEntryBytes = 2 * sizeof(std::uint32_t);
 enum ListStep { kCount = 0, kScan = 1, kFill = 2 };
 
 ProgramDesc assignProgram(bool emulate, bool coverageTest) {
-    return ProgramDesc::rasterStages("slc/slc_proxy.vert", "slc/slc_cluster_assign.frag",
+    return ProgramDesc::rasterStages("slc/raster/slc_proxy.vert", "slc/clustered/slc_cluster_assign.frag",
                                      emulate ? "cluster assignment (gs)" : "cluster assignment (hw)")
-        .withGeometryStage("slc/slc_conservative.geom")
+        .withGeometryStage("slc/clustered/slc_conservative.geom")
         .define("SLC_CONSERVATIVE_GS", emulate)
         .define("SLC_COVERAGE_TEST", coverageTest);
 }
 ProgramDesc listProgram(ListStep step) {
     static const char* const names[] = {"cluster count", "cluster scan", "cluster fill"};
-    return ProgramDesc::computeStage("slc/slc_cluster_lists.comp", names[step]).define("SLC_CLUSTER_STEP", step);
+    return ProgramDesc::computeStage("slc/clustered/slc_cluster_lists.comp", names[step]).define("SLC_CLUSTER_STEP", step);
 }
 ProgramDesc shadeProgram(bool counters, bool pixelTests, bool glossyReceivers) {
-    return ProgramDesc::computeStage("slc/slc_cluster_shade.comp", "cluster shade")
+    return ProgramDesc::computeStage("slc/clustered/slc_cluster_shade.comp", "cluster shade")
         .define("SLC_COUNTERS", counters)
         .define("SLC_PIXEL_TESTS", pixelTests)
         .define("SLC_GLOSSY_RECEIVERS", glossyReceivers);

@@ -18,14 +18,14 @@ namespace slc::detail {
 namespace {
 
 ProgramDesc splatProgram(bool counters, bool pixelTests, bool glossyReceivers) {
-    return ProgramDesc::rasterStages("slc/slc_proxy.vert", "slc/slc_splat.frag", "splat")
+    return ProgramDesc::rasterStages("slc/raster/slc_proxy.vert", "slc/raster/slc_splat.frag", "splat")
         .define("SLC_COUNTERS", counters)
         .define("SLC_PIXEL_TESTS", pixelTests)
         .define("SLC_SCREEN_QUAD", 1)
         .define("SLC_GLOSSY_RECEIVERS", glossyReceivers);
 }
 ProgramDesc mergeProgram(bool counters, bool glossyReceivers) {
-    return ProgramDesc::computeStage("slc/slc_merge.comp", "merge sub-images")
+    return ProgramDesc::computeStage("slc/raster/slc_merge.comp", "merge sub-images")
         .define("SLC_COUNTERS", counters)
         .define("SLC_GLOSSY_RECEIVERS", glossyReceivers);
 }

@@ -49,28 +49,28 @@ constexpr std::size_t kMaxTileListBytes = std::size_t(128) << 20;
 constexpr std::size_t kMaxBoundBytes = std::size_t(128) << 20;
 
 ProgramDesc depthProgram(bool halves) {
-    return ProgramDesc::computeStage("slc/slc_tiled_depth.comp", halves ? "tiled halves" : "tiled depths")
+    return ProgramDesc::computeStage("slc/tiled/slc_tiled_depth.comp", halves ? "tiled halves" : "tiled depths")
         .define("SLC_TILED_HALVES", halves);
 }
 ProgramDesc boundsProgram(Bound bound) {
-    return ProgramDesc::computeStage("slc/slc_tiled_bounds.comp", std::string("tiled bounds ") + toString(bound))
+    return ProgramDesc::computeStage("slc/tiled/slc_tiled_bounds.comp", std::string("tiled bounds ") + toString(bound))
         .define("SLC_BOUND", boundMode(bound));
 }
-ProgramDesc coarseProgram() { return ProgramDesc::computeStage("slc/slc_cull_coarse.comp", "tiled coarse"); }
+ProgramDesc coarseProgram() { return ProgramDesc::computeStage("slc/tiled/slc_cull_coarse.comp", "tiled coarse"); }
 // The list passes, with or without the summaries' summaries (supers: shared::slcTileSupersUsed).
 ProgramDesc cullProgram(Bound bound, bool halfZ, bool supers) {
-    return ProgramDesc::computeStage("slc/slc_tiled_cull.comp", std::string("tiled cull ") + toString(bound))
+    return ProgramDesc::computeStage("slc/tiled/slc_tiled_cull.comp", std::string("tiled cull ") + toString(bound))
         .define("SLC_BOUND", boundMode(bound))
         .define("SLC_HALFZ_LISTS", halfZ)
         .define("SLC_TILE_SUPERS", supers);
 }
 ProgramDesc refineProgram(bool halfZ, bool supers) {
-    return ProgramDesc::computeStage("slc/slc_tiled_refine.comp", halfZ ? "tiled refine halves" : "tiled refine")
+    return ProgramDesc::computeStage("slc/tiled/slc_tiled_refine.comp", halfZ ? "tiled refine halves" : "tiled refine")
         .define("SLC_HALFZ_LISTS", halfZ)
         .define("SLC_TILE_SUPERS", supers);
 }
 ProgramDesc shadeProgram(bool halfZ, bool counters, bool pixelTests, std::uint32_t kind, bool supers, bool glossyReceivers) {
-    return ProgramDesc::computeStage("slc/slc_tiled_shade.comp",
+    return ProgramDesc::computeStage("slc/tiled/slc_tiled_shade.comp",
                                      kind == shared::SLC_KIND_GLOSSY ? "tiled shade glossy" : "tiled shade diffuse")
         .define("SLC_SHADE_KIND", int(kind))
         .define("SLC_HALFZ_LISTS", halfZ)

@@ -142,7 +142,7 @@ inline GLuint groupsFor(std::size_t count, int group) {
     return GLuint((count + std::size_t(group) - 1) / std::size_t(group));
 }
 // Groups of `group` invocations that cover `count` as rows (x: groups per row, y: rows) of at most
-// SLC_MAX_GROUPS_PER_DIMENSION groups each; the shader's index is slcSpreadIndex (slc_shared.glsl).
+// SLC_MAX_GROUPS_PER_DIMENSION groups each; the shader's index is slcSpreadIndex (common/slc_abi.glsl).
 inline glm::uvec2 spreadGroups(std::size_t count, int group) {
     const std::size_t groups = groupsFor(count, group), most = std::size_t(shared::SLC_MAX_GROUPS_PER_DIMENSION);
     const std::size_t rows = std::max<std::size_t>(1, (groups + most - 1) / most);

@@ -154,15 +154,15 @@ TEST(ApiTest, EveryPublicEnumHasNamesThatRoundTrip) {
 }
 
 TEST(ApiTest, AShaderInTheWrongStageFailsToBuild) {
-    EXPECT_THROW(slc::ProgramDesc::computeStage("slc/slc_proxy.vert", "x"), std::invalid_argument);
-    EXPECT_THROW(slc::ProgramDesc::rasterStages("slc/slc_splat.frag", "slc/slc_proxy.vert", "x"), std::invalid_argument);
-    EXPECT_THROW(slc::ProgramDesc::rasterStages("slc/slc_proxy.vert", "slc/slc_splat.frag", "x")
-                     .withGeometryStage("slc/slc_cluster_assign.frag"),
+    EXPECT_THROW(slc::ProgramDesc::computeStage("slc/raster/slc_proxy.vert", "x"), std::invalid_argument);
+    EXPECT_THROW(slc::ProgramDesc::rasterStages("slc/raster/slc_splat.frag", "slc/raster/slc_proxy.vert", "x"), std::invalid_argument);
+    EXPECT_THROW(slc::ProgramDesc::rasterStages("slc/raster/slc_proxy.vert", "slc/raster/slc_splat.frag", "x")
+                     .withGeometryStage("slc/clustered/slc_cluster_assign.frag"),
                  std::invalid_argument);
     try {
-        slc::ProgramDesc::computeStage("slc/slc_proxy.vert", "label");
+        slc::ProgramDesc::computeStage("slc/raster/slc_proxy.vert", "label");
     } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find("slc/slc_proxy.vert"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("slc/raster/slc_proxy.vert"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("compute"), std::string::npos) << e.what();
     }
     const slc::ProgramDesc fine = slc::ProgramDesc::rasterStages("a.vert", "b.frag", "ok").withGeometryStage("c.geom").define("N", 3);

@@ -1,9 +1,9 @@
-// CPU property tests of the shared bound maths (glsl/common/slc_shared.glsl compiled as C++).
+// CPU property tests of the shared bound maths (glsl/common/slc_brdf.glsl, slc_bounds.glsl and tiled's slc_tiled_layout.glsl compiled as C++).
 // Over 10^6 random configurations: the roulette range l_max(ω_o) never exceeds the bound s(ω_o); every
 // point closer than l_max lies inside the spheroid and both baseline spheres; the reaches and the α = 1
 // sphere are as derived; nothing is NaN or Inf at the extremes; the tile tests (a pixel's region, the
 // tangent plane, the coarse pyramid) keep every receiver that passes the roulette, also 10^4 units away.
-#include <slc/shared.h>
+#include "test_shared.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 

@@ -56,8 +56,8 @@ TEST_F(ConservativeGLTest, EmulatedCoverageContainsExactCoverage) {
     slc::ShaderLibrary library = slctest::moduleLibrary();
     library.add("tests/triangle.vert", kTriangleVertex);
     const slc::gl::Program& program = library.program(
-        slc::ProgramDesc::rasterStages("tests/triangle.vert", "slc/slc_cluster_assign.frag", "coverage test")
-            .withGeometryStage("slc/slc_conservative.geom")
+        slc::ProgramDesc::rasterStages("tests/triangle.vert", "slc/clustered/slc_cluster_assign.frag", "coverage test")
+            .withGeometryStage("slc/clustered/slc_conservative.geom")
             .define("SLC_CONSERVATIVE_GS", 1)
             .define("SLC_COVERAGE_TEST", 1));
     const glm::ivec2 grid(24, 16);

@@ -2,7 +2,7 @@
 // survives the 64 bytes exactly, how far the encoded unit vectors move, that no flux overflows or flushes,
 // and that a range drawn from the decoded values bounds the decoded VPL's contributions (what the range
 // pass and every method rely on).
-#include <slc/shared.h>
+#include "test_shared.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // GL tests of the tiled method's tile lists and of the cross-bilateral filter, on hand-built inputs.
 //   Lists: read back every list of a small scene (each sub-tile's, and with halfZLists each Modified HalfZ
-//   half's) and compare them as sets with a CPU run of the same tests (the shared header's slcMakeRegion,
+//   half's) and compare them as sets with a CPU run of the same tests (test_shared.h's slcMakeRegion,
 //   slcCullBoundBoxesApart, slcVplInRegion and slcVplMissesBox over slcMakeCullBound: a sub-tile's or
 //   half's list holds the VPLs whose boxes meet the tile region's, that reach its own region, and whose
 //   tangent plane and lobe miss neither the tile's nor its own box of receivers);
@@ -10,9 +10,9 @@
 //   edge it does not bleed.
 #include "hand_built_inputs.h"
 #include "vpl_record.h"
+#include "test_shared.h"
 
 #include <slc/debug.h>
-#include <slc/shared.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 

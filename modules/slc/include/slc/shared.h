@@ -1,5 +1,7 @@
-// C++ view of glsl/common/slc_shared.glsl: the same source, compiled as C++ inside namespace slc::shared.
-// See that file for the definitions; this wrapper only supplies what GLSL has built in.
+// C++ view of the shared GLSL: glsl/common/slc_shared.glsl (the ABI, the shared layouts, the BRDF, the
+// bounds, the estimator) and each method's own layouts (glsl/slc/tiled, clustered, raster), the same sources
+// compiled as C++ inside namespace slc::shared. See those files for the definitions; this wrapper only
+// supplies what GLSL has built in, and checks every layout against its std430 / std140 form.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -15,6 +17,9 @@ using uint = glm::uint;
 #define SLC_FN inline
 #define precise
 #include "common/slc_shared.glsl"
+#include "slc/tiled/slc_tiled_layout.glsl"
+#include "slc/clustered/slc_clustered_layout.glsl"
+#include "slc/raster/slc_raster_layout.glsl"
 #undef precise
 #undef SLC_FN
 

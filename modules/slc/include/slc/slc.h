@@ -45,7 +45,7 @@ using ProcLoader = void* (*)(const char* name);
 enum class Method { Tiled, NoCull, Reference, Splat, Clustered };
 enum class Bound { Ellipsoid, Sphere, TightSphere };
 enum class Conservative { Auto, Hardware, GeometryShader };
-// The values are SLC_LIGHT_* of glsl/common/slc_shared.glsl (static_asserted in the module). The module
+// The values are SLC_LIGHT_* of glsl/common/slc_abi.glsl (static_asserted in the module). The module
 // needs only where ω_i points: towards LightDesc::position (Spot, Point) or against LightDesc::direction
 // (Directional). A point light's RSM may use any parametrization of the sphere (the engine's is a 3×2 cube
 // atlas), as long as each texel holds the flux arriving at its surface.

@@ -8,11 +8,12 @@
 //   dispatch (⌈tiles × lists / SLC_TILED_GROUP⌉, 1, K²) ─► tileLists[slcTileListWord(...)], summaries
 // A tile's lists are consecutive invocations. No barriers, no shared memory.
 #include "common/slc_shared.glsl"
+#include "slc/tiled/slc_tiled_layout.glsl"
 #define SLC_USES_CULL_BOUNDS
 #define SLC_USES_TILE_LISTS
 #define SLC_USES_TILE_DEPTHS
 #define SLC_USES_CLASS_RANGES
-#include "slc/slc_tiled_slots.glsl"
+#include "slc/tiled/slc_tiled_slots.glsl"
 
 #ifndef SLC_HALFZ_LISTS
 #define SLC_HALFZ_LISTS 0

@@ -16,12 +16,13 @@
 // SIMD block's lanes walk the same candidates and load the same bounds. No barriers, no shared memory: on
 // llvmpipe a barrier suspends every SIMD block of the group (a coroutine).
 #include "common/slc_shared.glsl"
+#include "slc/tiled/slc_tiled_layout.glsl"
 #define SLC_USES_CLASS_RANGES
 #define SLC_USES_COARSE_MASKS
 #define SLC_USES_CULL_BOUNDS
 #define SLC_USES_TILE_LISTS
 #define SLC_USES_TILE_DEPTHS
-#include "slc/slc_tiled_slots.glsl"
+#include "slc/tiled/slc_tiled_slots.glsl"
 
 #ifndef SLC_BOUND
 #define SLC_BOUND 0

@@ -10,10 +10,11 @@
 //   dispatch (⌈tiles × SLC_SUB_TILES / SLC_TILED_GROUP⌉, 1, K²), halves (⌈tiles / SLC_TILED_GROUP⌉, 1, K²)
 //     ─► tileDepths[slcSlotWord(slcTileSlot(k, tile, tiles, slot), 0 .. SLC_TILE_SLOT_WORDS − 1)]
 #include "common/slc_shared.glsl"
+#include "slc/tiled/slc_tiled_layout.glsl"
 #define SLC_USES_TILE_DEPTHS
 #define SLC_USES_CLASS_RANGES
 #include "slc/slc_specular.glsl"
-#include "slc/slc_tiled_slots.glsl"
+#include "slc/tiled/slc_tiled_slots.glsl"
 
 #ifndef SLC_TILED_HALVES
 #define SLC_TILED_HALVES 0

@@ -1,4 +1,4 @@
-// `tiled`'s receiver extents (slots, layout in common/slc_shared.glsl): the depth passes add receivers,
+// `tiled`'s receiver extents (slots, layout in slc_tiled_layout.glsl): the depth passes add receivers,
 // the culling passes read regions. A slot's region comes from its receivers' own view-space positions, so
 // whatever positions the host's decode returns lie inside it.
 #ifndef SLC_TILED_SLOTS_GLSL
@@ -6,6 +6,7 @@
 #ifndef SLC_USES_TILE_DEPTHS
 #error "a program that includes slc_tiled_slots.glsl defines SLC_USES_TILE_DEPTHS before its first include of slc_buffers.glsl"
 #endif
+#include "slc/tiled/slc_tiled_layout.glsl"
 #include "slc/slc_buffers.glsl"
 
 uint slcSlotWord(uint slot, int i) { return slot * uint(SLC_TILE_SLOT_WORDS) + uint(i); }

@@ -17,6 +17,7 @@ layout(triangles) in;
 layout(triangle_strip, max_vertices = 4) out;
 
 #include "common/slc_shared.glsl"
+#include "slc/raster/slc_raster_layout.glsl"
 #include "slc/slc_frame.glsl"
 
 flat in uint vplIndex[];

@@ -2,6 +2,7 @@
 // slice of its view depth) and evaluates the cluster's list through slcEvaluateVpl, adding to what earlier
 // chunks and kinds left in the output (accumulate = true).
 #include "common/slc_shared.glsl"
+#include "slc/clustered/slc_clustered_layout.glsl"
 #define SLC_USES_VPLS
 #define SLC_USES_CLASS_RANGES
 #define SLC_USES_COUNTERS

@@ -1,7 +1,8 @@
 // Proxy meshes of the raster methods (`splat`, `clustered`): one instance per VPL of the class being drawn,
 // the unit-sphere proxy mesh (scaled by 1/inradius so its faces enclose the unit sphere) mapped onto the
-// VPL's bound by slcProxyVertex (common/slc_shared.glsl), so the mapped mesh encloses the bound.
+// VPL's bound by slcProxyVertex (slc_raster_layout.glsl), so the mapped mesh encloses the bound.
 #include "common/slc_shared.glsl"
+#include "slc/raster/slc_raster_layout.glsl"
 #define SLC_USES_VPLS
 #define SLC_USES_CLASS_RANGES
 #include "slc/slc_buffers.glsl"

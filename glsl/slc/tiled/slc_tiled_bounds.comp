@@ -4,6 +4,7 @@
 // depth boxes, the tangent plane), so that the coarse and cull passes neither decode nor transform.
 //   dispatch (⌈windowWords · 32 / SLC_TILED_GROUP⌉, 1, K²) ─► cullBounds[slcWindowBoundIndex(k, i, ...)]
 #include "common/slc_shared.glsl"
+#include "slc/tiled/slc_tiled_layout.glsl"
 #define SLC_USES_VPLS
 #define SLC_USES_CLASS_RANGES
 #define SLC_USES_CULL_BOUNDS

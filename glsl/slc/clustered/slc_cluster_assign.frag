@@ -5,6 +5,7 @@
 // without back faces ends at the last slice. Per (VPL, tile) entry: [2i] = near (atomicMin, init ~0u),
 // [2i + 1] = 0 untouched, 1 touched, far + 2 (atomicMax).
 #include "common/slc_shared.glsl"
+#include "slc/clustered/slc_clustered_layout.glsl"
 #include "slc/slc_frame.glsl"
 
 #ifndef SLC_COVERAGE_TEST

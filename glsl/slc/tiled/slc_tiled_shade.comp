@@ -3,6 +3,7 @@
 // slcEvaluateVpl to the E it reads back, so over the windows and kinds the sum adds exactly the terms
 // `nocull` adds, in the same order (culled terms are exact zeros there). E starts cleared to zero.
 #include "common/slc_shared.glsl"
+#include "slc/tiled/slc_tiled_layout.glsl"
 #define SLC_USES_VPLS
 #define SLC_USES_CLASS_RANGES
 #define SLC_USES_COUNTERS
@@ -11,7 +12,7 @@
 #include "slc/slc_buffers.glsl"
 #include "slc/slc_surface.glsl"
 #include "slc/slc_specular.glsl"
-#include "slc/slc_tiled_slots.glsl"
+#include "slc/tiled/slc_tiled_slots.glsl"
 
 #ifndef SLC_HALFZ_LISTS
 #define SLC_HALFZ_LISTS 0

@@ -8,11 +8,12 @@
 // as the tests go (slcLoadCullBound*).
 //   dispatch (⌈coarse tiles / SLC_TILED_GROUP⌉, 1, K²) per kind and window ─► coarseMasks[slcCoarseMaskOffset + word]
 #include "common/slc_shared.glsl"
+#include "slc/tiled/slc_tiled_layout.glsl"
 #define SLC_USES_CLASS_RANGES
 #define SLC_USES_COARSE_MASKS
 #define SLC_USES_CULL_BOUNDS
 #define SLC_USES_TILE_DEPTHS
-#include "slc/slc_tiled_slots.glsl"
+#include "slc/tiled/slc_tiled_slots.glsl"
 
 layout(local_size_x = SLC_TILED_GROUP) in;
 

@@ -1,0 +1,147 @@
+// The layouts every method shares: per-pixel counters, the decoded and the stored VPL, the class ranges,
+// the per-frame std140 block, the range pass's words, the filter's constants, interleaving and the
+// hashes that key ξ on a VPL's id.
+// Valid GLSL 4.50 and valid C++17 at once (see common/slc_shared.glsl for the rules); C++ reads it through
+// <slc/shared.h>.
+#ifndef SLC_LAYOUTS_GLSL
+#define SLC_LAYOUTS_GLSL
+
+#include "common/slc_abi.glsl"
+
+// Per-pixel counters (only with Settings::counters): SLC_COUNTERS_PER_PIXEL uints at pixel·stride, in this
+// order: glossy positives, glossy true positives, diffuse positives, diffuse true positives, geometry (0/1),
+// glossy evaluations, diffuse evaluations. Positives: VPLs in the pixel's list (tile, cluster, fragment);
+// evaluations: those whose I(ω_o) was computed (they passed the per-pixel bound and half-space tests);
+// true positives: those that passed the roulette. true positives ≤ evaluations ≤ positives.
+const uint SLC_COUNTERS_PER_PIXEL = 7u;
+const uint SLC_COUNTER_GEOMETRY = 4u;
+// Slot of a kind's counter: what = 0 positives, 1 true positives, 2 evaluations.
+SLC_FN uint slcCounterSlot(uint kind, uint what) {
+    return what == 2u ? 5u + (kind == SLC_KIND_GLOSSY ? 0u : 1u) : (kind == SLC_KIND_GLOSSY ? 0u : 2u) + what;
+}
+
+// One VPL as the passes compute with it (decoded by slcUnpackVpl; never stored in this form):
+//   positionKind  xyz = x_v (world)        w = kind (SLC_KIND_*)
+//   normalSite    xyz = n (unit)           w = RSM site index (exact in float below 2^24)
+//   wiXi          xyz = ω_i (unit)         w = ξ ∈ (0, 1]
+//   fluxRange     xyz = Φ (class-scaled)   w = r (glossy) or R (diffuse), 0 when the VPL is dropped
+//   albedoAlpha   xyz = ρ (diffuse; 0 for glossy)  w = α (clamped; 1 for diffuse)
+//   f0            xyz = F0 (glossy; 0 for diffuse)  w = 1 when live, 0 when dropped (zero flux)
+//   centerExtent  xyz = bound centre       w = a (glossy spheroid) or sphere radius (diffuse)
+//   axisB         xyz = ω_r (unit)         w = b (glossy) or 0
+struct SlcVpl {
+    vec4 positionKind;
+    vec4 normalSite;
+    vec4 wiXi;
+    vec4 fluxRange;
+    vec4 albedoAlpha;
+    vec4 f0;
+    vec4 centerExtent;
+    vec4 axisB;
+};
+
+// One VPL as the buffers store it, std430: 4 × uvec4 = 64 bytes; 2^20 sites of one kind = 64 MiB.
+//   positionId   xyz = x_v (float bits)   w = slcVplId(site, kind), | SLC_VPL_LIVE while live
+//   directions   xy = n, zw = ω_i: float32 octahedral coordinates (slcOctEncode)
+//   fluxRange    xyz = Φ (float bits)     w = r or R (float bits; 0 until the range pass sets it)
+//   alphaColor   x = α (glossy; 1 for diffuse)   yzw = F0 (glossy) or ρ (diffuse), float bits
+// Only the unit vectors are encoded (to ~1e-7 rad); Φ keeps float32's range, so neither a 1e30 W light
+// nor a tiny flux changes on the way. ξ is not stored: slcUnpackVpl draws it again from (seed, id), and
+// derives the bound from the decoded values, so the range pass, every method and the CPU tests evaluate
+// the same VPL and make the same roulette decisions.
+// Read through a buffer texture (GL_RGBA32UI), a record is SLC_VPL_TEXELS_PER_RECORD texels, in this order.
+const uint SLC_VPL_TEXELS_PER_RECORD = 4u;
+struct SlcPackedVpl {
+    uvec4 positionId;
+    uvec4 directions;
+    uvec4 fluxRange;
+    uvec4 alphaColor;
+};
+const uint SLC_VPL_LIVE = 0x80000000u;
+
+// Where one interleave class's VPLs live: slots [first, first + slots) of each kind's section; after the
+// range pass the live ones are compacted to [first, first + live).
+struct SlcClassRange {
+    uint first;
+    uint slots;
+    uint liveDiffuse;
+    uint liveGlossy;
+    // The receiver scale S_k (float bits) the class's random ranges were built with: 1.0 unless the
+    // receiver-aware roulette raised it to the class's largest slcReceiverScaleBound (slc_receiver_scale.comp).
+    uint rangeScaleBits;
+};
+
+// Everything the module's passes read that is constant over one frame: one std140 uniform block at
+// SLC_BINDING_FRAME, written once per frame (Filament's PerViewUib). Only 16-byte-aligned members precede
+// the vec2 pairs and scalars, so the C++ layout is the std140 one (static_asserted in <slc/shared.h>).
+struct SlcFrameUniforms {
+    mat4 view;                // world → view
+    mat4 inverseProj;         // clip → view
+    mat4 inverseViewProj;     // clip → world (slcReconstructPosition)
+    vec4 lightPosition;       // xyz: spot and point lights
+    vec4 lightDirection;      // xyz: unit, the way the light shines
+    vec4 viewPosition;        // xyz: the camera in world space (from the view matrix), for L_s's ω_v
+    ivec2 size;               // G-buffer and output size (slcSize)
+    ivec2 siteGrid;           // RSM strata (slc::siteGrid)
+    ivec2 tileGrid;           // tiles per class sub-image (tiled, clustered)
+    vec2 clusterHalfCell;     // half a cluster-grid cell in NDC: 1 / tileGrid
+    int interleave;           // K
+    int tile;                 // T
+    int lightType;            // SLC_LIGHT_*
+    int clusterSlices;        // clustered: log depth slices
+    float delta;              // δ
+    float clusterSliceNear;   // clustered: view depth where slice 0 starts
+    float clusterSliceScale;  // clustered: slices / log(far / near)
+    float filterDepthSigma;   // filter: relative depth step where the weight falls to 1/e
+    float filterNormalPower;  // filter: exponent of n·n'
+    int filterRadius;         // filter: max(K, SLC_FILTER_MIN_RADIUS)
+    uint seed;                // ξ = hash(seed, VPL id)
+    uint vplSeed;             // sites' jitter
+    uint siteCount;           // N
+    uint classCount;          // K²
+    uint glossyGenerated;     // 1 when glossy VPLs are generated (the glossy VPL buffers exist)
+    uint shadeDiffuse;        // 1 when the frame shades diffuse VPLs
+    uint shadeGlossy;         // 1 when it shades glossy VPLs
+    int rsmWidth;             // FrameInputs::rsmSize: the rectangle of texels the sites stratify
+    int rsmHeight;
+    int coarseTile;           // tiled: tiles per coarse tile side; 0 = flat culling (no coarse pass)
+    uint classWords;          // ⌈most class slots / 32⌉: words of one bit per slot of a class
+    uint vplWindowShift;      // records per VPL window: 2^this (only programs built with SLC_VPL_WINDOWED read it)
+    float minDistance2;       // l² floor of 1/l²: max(SLC_MIN_DISTANCE2, Settings::minDistance²)
+    uint padding1;
+};
+
+// The range pass's words (VplBuffers' range words): for class k, kind and word w of its slots, the mask of
+// live slots (bit j: slot 32·w + j), then after all masks the number of live slots before the word.
+SLC_FN uint slcRangeMaskWord(uint k, uint kind, uint word, uint classWords) { return (k * 2u + kind) * classWords + word; }
+SLC_FN uint slcRangeOffsetWord(uint k, uint kind, uint word, uint classWords, uint classes) {
+    return classes * 2u * classWords + slcRangeMaskWord(k, kind, word, classWords);
+}
+
+// Cross-bilateral filter of E: radius max(K, SLC_FILTER_MIN_RADIUS), so the footprint spans every class;
+// the depth weight falls to 1/e at a relative depth step SLC_FILTER_DEPTH_SIGMA; the normal weight is
+// (n·n')^SLC_FILTER_NORMAL_POWER. Tuned on `room` so that edges between walls stay sharp.
+const int SLC_FILTER_MIN_RADIUS = 2;
+const float SLC_FILTER_DEPTH_SIGMA = 0.02f;
+const float SLC_FILTER_NORMAL_POWER = 16.0f;
+
+// ---- interleaving ----
+// The pixel class of a pixel: (x mod K) + K·(y mod K).
+SLC_FN int slcPixelClass(ivec2 pixel, int interleave) {
+    return pixel.x % interleave + interleave * (pixel.y % interleave);
+}
+
+// ---- hashing: PCG output permutation; identical bits in C++ and GLSL ----
+SLC_FN uint slcHash(uint v) {
+    uint state = v * 747796405u + 2891336453u;
+    uint word = ((state >> ((state >> 28u) + 4u)) ^ state) * 277803737u;
+    return (word >> 22u) ^ word;
+}
+SLC_FN uint slcHash2(uint a, uint b) { return slcHash(a ^ slcHash(b + 0x9e3779b9u)); }
+// [0, 1) with 24 bits, exact in float.
+SLC_FN float slcUnitFloat(uint h) { return float(h >> 8u) * (1.0f / 16777216.0f); }
+// The VPL's roulette number: ξ = 1 − u ∈ (0, 1], so the range r ∝ ξ^(-1/2) stays finite.
+SLC_FN float slcVplXi(uint seed, uint vplId) { return 1.0f - slcUnitFloat(slcHash2(seed, vplId)); }
+SLC_FN uint slcVplId(uint site, uint kind) { return site * 2u + kind; }
+
+#endif  // SLC_LAYOUTS_GLSL
