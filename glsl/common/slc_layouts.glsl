@@ -64,8 +64,7 @@ const uint SLC_VPL_LIVE = 0x80000000u;
 struct SlcClassRange {
     uint first;
     uint slots;
-    uint liveDiffuse;
-    uint liveGlossy;
+    uint live[SLC_KIND_COUNT];  // live VPLs of each kind (SLC_KIND_*) after the range pass
     // The receiver scale S_k (float bits) the class's random ranges were built with: 1.0 unless the
     // receiver-aware roulette raised it to the class's largest slcReceiverScaleBound (slc_receiver_scale.comp).
     uint rangeScaleBits;
@@ -113,9 +112,9 @@ struct SlcFrameUniforms {
 
 // The range pass's words (VplBuffers' range words): for class k, kind and word w of its slots, the mask of
 // live slots (bit j: slot 32·w + j), then after all masks the number of live slots before the word.
-SLC_FN uint slcRangeMaskWord(uint k, uint kind, uint word, uint classWords) { return (k * 2u + kind) * classWords + word; }
+SLC_FN uint slcRangeMaskWord(uint k, uint kind, uint word, uint classWords) { return (k * SLC_KIND_COUNT + kind) * classWords + word; }
 SLC_FN uint slcRangeOffsetWord(uint k, uint kind, uint word, uint classWords, uint classes) {
-    return classes * 2u * classWords + slcRangeMaskWord(k, kind, word, classWords);
+    return classes * SLC_KIND_COUNT * classWords + slcRangeMaskWord(k, kind, word, classWords);
 }
 
 // Cross-bilateral filter of E: radius max(K, SLC_FILTER_MIN_RADIUS), so the footprint spans every class;
@@ -142,6 +141,6 @@ SLC_FN uint slcHash2(uint a, uint b) { return slcHash(a ^ slcHash(b + 0x9e3779b9
 SLC_FN float slcUnitFloat(uint h) { return float(h >> 8u) * (1.0f / 16777216.0f); }
 // The VPL's roulette number: ξ = 1 − u ∈ (0, 1], so the range r ∝ ξ^(-1/2) stays finite.
 SLC_FN float slcVplXi(uint seed, uint vplId) { return 1.0f - slcUnitFloat(slcHash2(seed, vplId)); }
-SLC_FN uint slcVplId(uint site, uint kind) { return site * 2u + kind; }
+SLC_FN uint slcVplId(uint site, uint kind) { return site * SLC_KIND_COUNT + kind; }
 
 #endif  // SLC_LAYOUTS_GLSL

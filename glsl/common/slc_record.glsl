@@ -43,14 +43,14 @@ SLC_FN SlcPackedVpl slcPackVpl(SlcVpl v, bool live) {
     return p;
 }
 SLC_FN bool slcPackedLive(SlcPackedVpl p) { return (p.positionId.w & SLC_VPL_LIVE) != 0u; }
-SLC_FN uint slcPackedKind(SlcPackedVpl p) { return p.positionId.w & 1u; }
-SLC_FN uint slcPackedSite(SlcPackedVpl p) { return (p.positionId.w & ~SLC_VPL_LIVE) >> 1u; }
+SLC_FN uint slcPackedKind(SlcPackedVpl p) { return (p.positionId.w & ~SLC_VPL_LIVE) % SLC_KIND_COUNT; }
+SLC_FN uint slcPackedSite(SlcPackedVpl p) { return (p.positionId.w & ~SLC_VPL_LIVE) / SLC_KIND_COUNT; }
 
 // The VPL a record of the given kind stores (slcPackedKind(p) == kind), with ξ = slcVplXi(seed, id) and the
 // bound of its decoded values. A pass that knows the kind at compile time passes it, so that the compiler
 // keeps only that kind's code.
 SLC_FN SlcVpl slcUnpackVplOfKind(SlcPackedVpl p, uint seed, uint kind) {
-    uint id = (p.positionId.w & ~SLC_VPL_LIVE & ~1u) | kind;
+    uint id = slcVplId(slcPackedSite(p), kind);
     bool glossy = kind == SLC_KIND_GLOSSY;
     vec3 n = slcOctDecode(vec2(uintBitsToFloat(p.directions.x), uintBitsToFloat(p.directions.y)));
     vec3 wi = slcOctDecode(vec2(uintBitsToFloat(p.directions.z), uintBitsToFloat(p.directions.w)));

@@ -24,14 +24,15 @@ void main() {
     if (any(greaterThanEqual(pixel, slcSize))) return;
     SlcSurface surface = slcDecodeSurface(pixel);
     vec3 sum = vec3(0.0), specular = vec3(0.0);
-    uint positives[2] = uint[2](0u, 0u), evaluated[2] = uint[2](0u, 0u), passed[2] = uint[2](0u, 0u);
+    uint positives[SLC_KIND_COUNT], evaluated[SLC_KIND_COUNT], passed[SLC_KIND_COUNT];
+    for (uint kind = 0u; kind < SLC_KIND_COUNT; ++kind) positives[kind] = evaluated[kind] = passed[kind] = 0u;
     if (surface.valid) {
         SlcClassRange range = classRanges[slcPixelClass(pixel, slcFrame.interleave)];
         SlcReceiverLobe lobe = slcReceiverLobe(surface, range);
-        for (uint kind = 0u; kind < 2u; ++kind) {
+        for (uint kind = 0u; kind < SLC_KIND_COUNT; ++kind) {
             if ((kind == SLC_KIND_DIFFUSE ? slcFrame.shadeDiffuse : slcFrame.shadeGlossy) == 0u) continue;
             uint base = range.first;
-            uint live = kind == SLC_KIND_GLOSSY ? range.liveGlossy : range.liveDiffuse;
+            uint live = range.live[kind];
             for (uint i = 0u; i < live; ++i) {
                 SlcEvaluation e = slcEvaluateAt(slcLoadVpl(kind, base + i), surface, lobe, SLC_ROULETTE != 0,
                                                 SLC_PIXEL_TESTS != 0);
@@ -47,7 +48,7 @@ void main() {
     slcStoreSpecular(pixel, specular);
 #if SLC_COUNTERS
     uint index = uint(pixel.y * slcSize.x + pixel.x) * SLC_COUNTERS_PER_PIXEL;
-    for (uint kind = 0u; kind < 2u; ++kind) {
+    for (uint kind = 0u; kind < SLC_KIND_COUNT; ++kind) {
         counters[index + slcCounterSlot(kind, 0u)] = positives[kind];
         counters[index + slcCounterSlot(kind, 1u)] = passed[kind];
         counters[index + slcCounterSlot(kind, 2u)] = evaluated[kind];

@@ -19,8 +19,5 @@ void main() {
         rangeWords[slcRangeOffsetWord(k, kind, w, slcFrame.classWords, slcFrame.classCount)] = live;
         live += uint(bitCount(rangeWords[slcRangeMaskWord(k, kind, w, slcFrame.classWords)]));
     }
-    if (kind == SLC_KIND_GLOSSY)
-        classRanges[k].liveGlossy = live;
-    else
-        classRanges[k].liveDiffuse = live;
+    classRanges[k].live[kind] = live;
 }

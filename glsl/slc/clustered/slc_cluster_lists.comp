@@ -56,7 +56,7 @@ void main() {
     uint tile = (cluster / uint(slices)) % tiles;
     uint k = cluster / (uint(slices) * tiles);
     SlcClassRange range = classRanges[k];
-    uint live = kind == SLC_KIND_GLOSSY ? range.liveGlossy : range.liveDiffuse;
+    uint live = range.live[kind];
     uint count = live > chunkStart ? min(chunkSize, live - chunkStart) : 0u;
     uint base = k * chunkSize * tiles;
     uint n = 0u;

@@ -38,7 +38,7 @@ void collapse() {          // zero-area triangles: no fragment, and the conserva
 void main() {
     vplIndex = uint(gl_InstanceID);
     SlcClassRange range = classRanges[classIndex];
-    uint live = kind == SLC_KIND_GLOSSY ? range.liveGlossy : range.liveDiffuse;
+    uint live = range.live[kind];
     if (chunkStart + uint(gl_InstanceID) >= live) {
         collapse();
         return;

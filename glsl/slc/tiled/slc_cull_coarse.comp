@@ -36,7 +36,7 @@ void main() {
     bool cullable = slcExtentBounded(e);
     SlcRegion pyramid = slcMakeRegionFromSlopes(e.lo, e.hi, 1.0, 1.0);
     SlcClassRange range = classRanges[k];
-    uint live = kind == SLC_KIND_GLOSSY ? range.liveGlossy : range.liveDiffuse;
+    uint live = range.live[kind];
     uint coarseTiles = uint(coarseGrid.x * coarseGrid.y);
     uint mask = slcCoarseMaskOffset(uint(k), coarse, coarseTiles, kind, slcFrame.classWords);
     uint masks = slcCoarseSummaryOffset(uint(k), coarse, coarseTiles, kind, slcFrame.classWords, slcFrame.classCount);

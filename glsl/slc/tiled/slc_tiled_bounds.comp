@@ -24,7 +24,7 @@ void main() {
     uint k = gl_GlobalInvocationID.z;
     SlcClassRange range = classRanges[k];
     uint i = windowFirst * 32u + gl_GlobalInvocationID.x;
-    if (gl_GlobalInvocationID.x >= windowWords * 32u || i >= (kind == SLC_KIND_GLOSSY ? range.liveGlossy : range.liveDiffuse))
+    if (gl_GlobalInvocationID.x >= windowWords * 32u || i >= range.live[kind])
         return;
     cullBounds[slcWindowBoundIndex(k, i, windowFirst, windowWords)] =
         slcMakeCullBound(slcLoadVpl(kind, range.first + i), slcFrame.view, SLC_BOUND);

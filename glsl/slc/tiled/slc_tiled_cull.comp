@@ -76,7 +76,7 @@ void main() {
     }
 
     SlcClassRange range = classRanges[k];
-    uint live = kind == SLC_KIND_GLOSSY ? range.liveGlossy : range.liveDiffuse;
+    uint live = range.live[kind];
     uint coarseTiles = uint(coarseGrid.x * coarseGrid.y);
     uint mask = slcCoarseMaskOffset(uint(k), uint(coarseIndex), coarseTiles, kind, slcFrame.classWords);
     uint masks = slcCoarseSummaryOffset(uint(k), uint(coarseIndex), coarseTiles, kind, slcFrame.classWords,

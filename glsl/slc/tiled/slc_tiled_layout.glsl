@@ -91,7 +91,7 @@ SLC_FN uint slcTileSuperWord(int k, int tile, int tiles, int list, int lists, ui
 // Where the coarse mask of (class k, coarse tile c, kind) starts in the coarse-mask buffer: bit i of it is
 // the class's i-th VPL of that kind (that kind's VPL first + i).
 SLC_FN uint slcCoarseMaskOffset(uint k, uint coarse, uint coarseTiles, uint kind, uint maskWords) {
-    return ((k * coarseTiles + coarse) * 2u + kind) * maskWords;
+    return ((k * coarseTiles + coarse) * SLC_KIND_COUNT + kind) * maskWords;
 }
 // Where the view-space bound of class k's VPL i (class-local) sits in tiled's bound buffer, which holds one
 // window of VPL words [windowFirst, windowFirst + windowWords) of every class.
@@ -100,7 +100,7 @@ SLC_FN uint slcWindowBoundIndex(uint k, uint i, uint windowFirst, uint windowWor
 }
 // After every mask, their summaries: bit j of summary word i set when mask word 32·i + j has any bit.
 SLC_FN uint slcCoarseSummaryOffset(uint k, uint coarse, uint coarseTiles, uint kind, uint maskWords, uint classes) {
-    return classes * coarseTiles * 2u * maskWords + slcCoarseMaskOffset(k, coarse, coarseTiles, kind, (maskWords + 31u) / 32u);
+    return classes * coarseTiles * SLC_KIND_COUNT * maskWords + slcCoarseMaskOffset(k, coarse, coarseTiles, kind, (maskWords + 31u) / 32u);
 }
 
 // What the tile tests grow a bound by (slcGrownSemiAxes): a receiver x that the bound contains is

@@ -282,8 +282,8 @@ public:
         FrameStats out = mStats;
         if (!mFrameRendered) return out;
         for (const auto& r : mVpls.downloadClassRanges()) {
-            out.diffuseVpls += int(r.liveDiffuse);
-            out.glossyVpls += mVpls.glossyGenerated() ? int(r.liveGlossy) : 0;
+            out.diffuseVpls += int(r.live[shared::SLC_KIND_DIFFUSE]);
+            out.glossyVpls += mVpls.glossyGenerated() ? int(r.live[shared::SLC_KIND_GLOSSY]) : 0;
             out.rangeScale = std::max(out.rangeScale, glm::uintBitsToFloat(r.rangeScaleBits));
         }
         if (mSettings.counters && mVpls.hasCounters()) {

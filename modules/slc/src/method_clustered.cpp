@@ -127,7 +127,7 @@ public:
         mSliceScale = frame.uniforms.clusterSliceScale;
         mValid = true;
         bool accumulate = false;
-        for (std::uint32_t kind = 0; kind < 2; ++kind) {
+        for (std::uint32_t kind = 0; kind < shared::SLC_KIND_COUNT; ++kind) {
             if (!frame.shadesKind(kind)) continue;
             for (std::uint32_t start = 0; start < maxSlots; start += chunk) {
                 {

@@ -98,7 +98,7 @@ public:
                 shader.proxy.classProj.set(classProjection(frame.inputs.proj, size, k, c % k, c / k, sub, 1));
                 shader.classOffset.set({c % k, c / k});
                 shader.proxy.classIndex.set(GLuint(c));
-                for (std::uint32_t kind = 0; kind < 2; ++kind) {
+                for (std::uint32_t kind = 0; kind < shared::SLC_KIND_COUNT; ++kind) {
                     if (!frame.shadesKind(kind)) continue;
                     shader.proxy.kind.set(kind);
                     shader.proxy.vplBase.set(ranges[std::size_t(c)].first);

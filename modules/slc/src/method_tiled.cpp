@@ -117,7 +117,7 @@ public:
             for (bool halfZ : {false, true}) out.push_back(refineProgram(halfZ, supers));
             for (Bound bound : allValues<Bound>())
                 for (bool halfZ : {false, true}) out.push_back(cullProgram(bound, halfZ, supers));
-            for (std::uint32_t kind : {shared::SLC_KIND_DIFFUSE, shared::SLC_KIND_GLOSSY})
+            for (std::uint32_t kind = 0; kind < shared::SLC_KIND_COUNT; ++kind)
                 for (bool glossyReceivers : {false, true}) {
                     for (bool halfZ : {false, true})
                         for (bool counters : {false, true})
@@ -206,7 +206,7 @@ public:
         const WindowShader& cull = mCull.get(frame.programs, cullProgram(s.bound, s.halfZLists, supers));
         const ListShader& refine = mRefine.get(frame.programs, refineProgram(s.halfZLists, supers));
 
-        for (std::uint32_t kind = 0; kind < 2; ++kind) {
+        for (std::uint32_t kind = 0; kind < shared::SLC_KIND_COUNT; ++kind) {
             if (!frame.shadesKind(kind)) continue;
             const ListShader& shade = mShade.get(frame.programs, shadeProgram(s.halfZLists, s.counters, s.pixelTests, kind, supers, out.specular != 0));
             for (std::uint32_t first = 0; first < maskWords; first += windowWords) {
@@ -264,12 +264,12 @@ public:
         if (c.classes == 0) return out;
         const auto words = mCaptured.downloadAs<std::uint32_t>();
         const int tiles = c.grid.x * c.grid.y;
-        for (int kind = 0; kind < 2; ++kind)
+        for (std::uint32_t kind = 0; kind < shared::SLC_KIND_COUNT; ++kind)
             for (int k = 0; k < c.classes; ++k)
                 for (int tile = 0; tile < tiles; ++tile)
                     for (int l = 0; l < c.lists; ++l) {
                         debug::TileList list{k, tile % c.grid.x, tile / c.grid.x, c.halfZ ? l : -1, c.halfZ ? -1 : l,
-                                             kind == 1, {}};
+                                             kind == shared::SLC_KIND_GLOSSY, {}};
                         const std::size_t first = std::size_t(kind) * words.size() / 2 +
                                                   shared::slcTileListWord(k, tile, tiles, l, c.lists, 0u, c.words);
                         // A list word counts where its summary bit is set (only those are written).

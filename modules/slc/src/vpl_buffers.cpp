@@ -24,7 +24,7 @@ bool VplBuffers::ensure(const Settings& s, bool glossyGenerated, glm::ivec2 fram
     const std::size_t vplBytes = std::size_t(mSites) * sizeof(shared::SlcPackedVpl);
     if (mSites != mWindowsChosenFor.sites || mWindowSitesOverride != mWindowsChosenFor.override) chooseWindows();
     mGlossyGenerated = glossyGenerated;
-    for (std::uint32_t kind : {shared::SLC_KIND_DIFFUSE, shared::SLC_KIND_GLOSSY}) {
+    for (std::uint32_t kind = 0; kind < shared::SLC_KIND_COUNT; ++kind) {
         const bool used = kind == shared::SLC_KIND_DIFFUSE || glossyGenerated;
         const std::size_t bytes = used ? vplBytes : 0;
         if (mVpls[kind].size() == bytes) continue;
@@ -155,12 +155,12 @@ std::vector<std::uint32_t> VplBuffers::downloadCounters() const { return mCounte
 std::vector<Vpl> VplBuffers::downloadLiveVpls(std::uint32_t seed) const {
     std::vector<Vpl> out;
     const auto ranges = downloadClassRanges();
-    for (std::uint32_t kind : {shared::SLC_KIND_DIFFUSE, shared::SLC_KIND_GLOSSY}) {
+    for (std::uint32_t kind = 0; kind < shared::SLC_KIND_COUNT; ++kind) {
         const bool glossy = kind == shared::SLC_KIND_GLOSSY;
         if (glossy && !glossyGenerated()) continue;
         const auto records = downloadVpls(kind);
         for (std::size_t k = 0; k < ranges.size(); ++k) {
-            const std::uint32_t live = glossy ? ranges[k].liveGlossy : ranges[k].liveDiffuse;
+            const std::uint32_t live = ranges[k].live[kind];
             for (std::uint32_t i = 0; i < live; ++i) {
                 const shared::SlcVpl r = shared::slcUnpackVpl(records[ranges[k].first + i], seed);
                 Vpl v;
