@@ -20,7 +20,7 @@ gtest_discover_tests(slc_gltf_tests DISCOVERY_TIMEOUT 60)
 
 # GL tests (EGL surfaceless on llvmpipe; OSMesa where a test says so).
 add_executable(slc_engine_gltests ContextGLTest.cpp EngineGLTest.cpp SlcSceneGLTest.cpp CliGLTest.cpp TiledGLTest.cpp RasterGLTest.cpp SceneGLTest.cpp)
-target_link_libraries(slc_engine_gltests PRIVATE slc_test_support nlohmann_json::nlohmann_json)
+target_link_libraries(slc_engine_gltests PRIVATE slc_test_support slc_testing nlohmann_json::nlohmann_json)
 target_compile_definitions(slc_engine_gltests PRIVATE SLC_RENDER_PATH="$<TARGET_FILE:slc_render>"
                            SLC_TEST_SCENES="${SLC_TEST_SCENES}")
 target_compile_options(slc_engine_gltests PRIVATE ${SLC_WARNINGS})

@@ -13,7 +13,7 @@
 #include "io/image_compare.h"
 #include "render/renderer.h"
 
-#include <slc/debug.h>
+#include <slc/testing.h>
 #include <slc/shared.h>
 
 #include <cmath>
@@ -33,11 +33,11 @@ class TiledGLTest : public GLTest {};
 struct Frame {
     engine::Renderer renderer{GLTest::context().procAddress(), slc::TimingClock::Finish};
     engine::RenderSettings settings;
-    // vplWindowSites: slc::debug::setVplWindowSites before the first frame (0 = the driver's block).
+    // vplWindowSites: slc::testing::setVplWindowSites before the first frame (0 = the driver's block).
     Frame(const std::string& scene, glm::ivec2 size, int sites, int k,
           const std::function<void(engine::Scene&)>& edit = [](engine::Scene&) {}, std::uint32_t vplWindowSites = 0)
         : settings(slctest::smallSettings(size, 128, 256, sites)) {
-        slc::debug::setVplWindowSites(renderer.slc(), vplWindowSites);
+        slc::testing::setVplWindowSites(renderer.slc(), vplWindowSites);
         engine::Scene built = engine::makeBuiltinScene(scene);
         edit(built);
         renderer.setScene(built);
@@ -173,16 +173,16 @@ TEST_F(TiledGLTest, WindowsOfTheTileListsGiveTheSameImageAndCounters) {
     const std::size_t perWord = 12 * slc::shared::SLC_TILE_LISTS_SUB * sizeof(std::uint32_t);
     for (bool halfZ : {false, true}) {
         s.halfZLists = halfZ;
-        slc::debug::setTileListBudget(frame.renderer.slc(), 0);
+        slc::testing::setTileListBudget(frame.renderer.slc(), 0);
         const std::vector<glm::vec4> whole = frame.run(s);
         const std::vector<std::uint32_t> wholeCounters = frame.renderer.slc().pixelCounters();
         EXPECT_FALSE(wholeCounters.empty());
         EXPECT_EQ(pixelsDiffering(whole, reference), 0) << (halfZ ? "halfz" : "sub-tiles") << ", one window";
         for (std::size_t words : {3, 40}) {
-            slc::debug::setTileListBudget(frame.renderer.slc(), words * perWord);
+            slc::testing::setTileListBudget(frame.renderer.slc(), words * perWord);
             const std::vector<glm::vec4> windowed = frame.run(s);
             const std::vector<std::uint32_t> windowedCounters = frame.renderer.slc().pixelCounters();
-            slc::debug::setTileListBudget(frame.renderer.slc(), 0);
+            slc::testing::setTileListBudget(frame.renderer.slc(), 0);
             ASSERT_EQ(windowed.size(), reference.size());
             EXPECT_EQ(pixelsDiffering(windowed, reference), 0)
                 << (halfZ ? "halfz" : "sub-tiles") << ", " << words << " words: pixels that differ from nocull";
@@ -224,22 +224,22 @@ TEST_F(TiledGLTest, VplWindowsAndBothReadPathsGiveTheImagesOfOneBuffer) {
         EXPECT_GT(sum, 0.0) << slc::toString(method) << ": nothing lit, nothing compared";
         EXPECT_EQ(pixelsDiffering(windowed.run(s), reference), 0) << slc::toString(method) << ": pixels that differ with VPL windows";
         for (Frame* f : {&whole, &windowed}) {
-            slc::debug::setVplTexelReads(f->renderer.slc(), false);
+            slc::testing::setVplTexelReads(f->renderer.slc(), false);
             const std::vector<glm::vec4> image = f->run(s);
             EXPECT_FALSE(f->renderer.slc().stats().vplTexelReads);
             EXPECT_EQ(pixelsDiffering(image, reference), 0)
                 << slc::toString(method) << ": pixels that differ with storage reads" << (f == &windowed ? " in windows" : "");
-            slc::debug::setVplTexelReads(f->renderer.slc(), true);
+            slc::testing::setVplTexelReads(f->renderer.slc(), true);
         }
     }
-    slc::debug::setVplWindowSites(windowed.renderer.slc(), kWindow / 2);
+    slc::testing::setVplWindowSites(windowed.renderer.slc(), kWindow / 2);
     try {
         windowed.run(s);
         ADD_FAILURE() << "eight windows were not refused";
     } catch (const std::runtime_error& e) {
         EXPECT_NE(std::string(e.what()).find("more than the 4 the module binds"), std::string::npos) << e.what();
     }
-    EXPECT_THROW(slc::debug::setVplWindowSites(windowed.renderer.slc(), 48), std::invalid_argument);
+    EXPECT_THROW(slc::testing::setVplWindowSites(windowed.renderer.slc(), 48), std::invalid_argument);
 }
 
 // The real windows: 4,194,304 sites (slc::kMaxVplSites) need 256 MiB per kind, two windows of llvmpipe's

@@ -40,7 +40,7 @@ if(NOT CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
 endif()
 
 add_library(slc STATIC
-    src/gl_loader.cpp src/names.cpp src/rsm.cpp
+    src/gl_loader.cpp src/names.cpp src/rsm.cpp src/debug.cpp src/settings.cpp
     src/context.cpp src/techniques.cpp src/state_guard.cpp src/input_checks.cpp
     src/vpl_buffers.cpp src/vpl_generator.cpp src/proxy_mesh.cpp src/filter.cpp
     src/method_direct.cpp src/method_tiled.cpp src/method_splat.cpp src/method_clustered.cpp)
@@ -48,6 +48,11 @@ add_library(slc::slc ALIAS slc)
 target_include_directories(slc PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<BUILD_INTERFACE:${SLC_GLSL_DIR}>)   # the shared header is included from glsl/common
+target_include_directories(slc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/testing)
+# The tests' path-forcing hooks (<slc/testing.h>, compiled into libslc like every hook): never installed.
+add_library(slc_testing INTERFACE)
+target_include_directories(slc_testing INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/testing)
+target_link_libraries(slc_testing INTERFACE slc)
 target_link_libraries(slc PUBLIC glm::glm)
 target_compile_options(slc PRIVATE ${SLC_WARNINGS})
 set_target_properties(slc PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,6 +1,7 @@
-// slc::Context: validation, default resolution, the frame's uniform block, the VPL cache (freeze), dispatch
-// to the technique of Settings::method, and statistics. The techniques themselves live in method_*.cpp
-// (see technique.h for the frame's flow and how to add one).
+// slc::Context: a frame's checks (settings.cpp, input_checks.cpp), the members of the frame block every
+// method reads (the filter and the technique fill their own), the VPL cache (freeze, reuse), dispatch to
+// the technique of Settings::method, and statistics. The techniques themselves live in method_*.cpp (see
+// technique.h for the frame's flow and how to add one).
 #include "filter.h"
 #include "input_checks.h"
 #include "proxy_mesh.h"
@@ -10,47 +11,9 @@
 #include "vpl_generator.h"
 
 #include <algorithm>
-#include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 namespace slc {
-
-Settings resolveDefaults(const Settings& requested) {
-    Settings s = requested;
-    if (s.delta == 0.0f) s.delta = kDefaultDelta;
-    if (s.vplSites == 0) s.vplSites = kDefaultVplSites;
-    if (s.interleave == 0) s.interleave = kDefaultInterleave;
-    if (s.tile == 0) s.tile = kDefaultTile;
-    return s;
-}
-
-std::string validate(const Settings& requested) {
-    const Settings s = resolveDefaults(requested);
-    std::ostringstream why;
-    if (!(std::isfinite(requested.delta) && requested.delta >= 0.0f))
-        why << "delta must be a finite number > 0 (got " << requested.delta << "); ";
-    else if (s.delta < kMinDelta) why << "delta must be at least " << kMinDelta << " (got " << s.delta << "); ";
-    if (s.vplSites < 1 || s.vplSites > kMaxVplSites) why << "VPL sites must be in [1, " << kMaxVplSites << "] (got " << s.vplSites << "); ";
-    if (s.interleave < 1 || s.interleave > kMaxInterleave)
-        why << "interleave must be in [1, " << kMaxInterleave << "] (got " << s.interleave << "); ";
-    else if (s.vplSites >= 1 && s.vplSites < s.interleave * s.interleave)
-        why << "VPL sites (" << s.vplSites << ") must be at least interleave² (" << s.interleave * s.interleave
-            << ") so every class gets one; ";
-    if (s.tile < 1 || s.tile > kMaxTile) why << "tile must be in [1, " << kMaxTile << "] (got " << s.tile << "); ";
-    if (!(std::isfinite(s.minDistance) && s.minDistance >= 0.0f && s.minDistance <= shared::SLC_MAX_RANGE))
-        why << "minDistance must be a finite number in [0, " << shared::SLC_MAX_RANGE << "] (got " << s.minDistance << "); ";
-    std::string text = why.str();
-    if (text.size() >= 2) text.resize(text.size() - 2);
-    return text;
-}
-
-std::string validate(const FrameInputs& in) {
-    if (in.size.x <= 0 || in.size.y <= 0) return "frame size must be positive";
-    if (in.depth == 0 && in.gbuffer[0] == 0) return "no G-buffer texture given";
-    if (in.rsmSize.x <= 0 || in.rsmSize.y <= 0) return "RSM size must be positive";
-    return {};
-}
 
 namespace detail {
 
@@ -68,7 +31,8 @@ void FrameContext::dispatchOverPixels() const {
 
 namespace {
 
-// Everything constant over the frame, for the block at SLC_BINDING_FRAME.
+// The members of the block at SLC_BINDING_FRAME that every method reads; the filter and the technique fill
+// their own (Filter::fillUniforms, Technique::fillUniforms).
 shared::SlcFrameUniforms frameUniforms(const Settings& s, const FrameInputs& in, const VplBuffers& vpls) {
     shared::SlcFrameUniforms u{};
     u.view = in.view;
@@ -82,35 +46,13 @@ shared::SlcFrameUniforms frameUniforms(const Settings& s, const FrameInputs& in,
     // Tiles per class sub-image: the sub-image is ceil(size / K) pixels, cut into T × T tiles.
     const int kt = s.interleave * s.tile;
     u.tileGrid = {(in.size.x + kt - 1) / kt, (in.size.y + kt - 1) / kt};
-    u.clusterHalfCell = {1.0f / float(u.tileGrid.x), 1.0f / float(u.tileGrid.y)};
     u.interleave = s.interleave;
     u.tile = s.tile;
     u.lightType = int(in.light.type);
     u.rsmWidth = in.rsmSize.x;
     u.rsmHeight = in.rsmSize.y;
-    // Cluster slices span the view depths of the projection's near and far planes, in any depth convention:
-    // NDC depth a is at view depth d = p32 / (a + p22) (clip w = -z), so the planes are among a = -1, 0, 1
-    // (GL's [-1, 1], [0, 1], reversed Z). Infinite far planes give no finite far depth: the slices then
-    // span kInfiniteFarSpan × near. Any span is conservative (depths outside clamp to the end slices).
-    constexpr float kInfiniteFarSpan = 1.0e4f;
-    const float p22 = in.proj[2][2], p32 = in.proj[3][2];
-    float nearDepth = 0.0f, farDepth = 0.0f;
-    for (float a : {-1.0f, 0.0f, 1.0f}) {
-        const float d = p32 / (a + p22);
-        if (!(d > 0.0f) || !std::isfinite(d)) continue;
-        nearDepth = nearDepth > 0.0f ? std::min(nearDepth, d) : d;
-        farDepth = std::max(farDepth, d);
-    }
-    if (!(nearDepth > 0.0f)) nearDepth = farDepth = 1.0f;  // not a perspective projection: one span
-    if (farDepth <= nearDepth) farDepth = nearDepth * kInfiniteFarSpan;
-    u.clusterSlices = shared::SLC_CLUSTER_SLICES;
-    u.clusterSliceNear = nearDepth;
-    u.clusterSliceScale = float(shared::SLC_CLUSTER_SLICES) / std::log(std::max(farDepth / nearDepth, 1.0001f));
     u.delta = s.delta;
     u.minDistance2 = std::max(shared::SLC_MIN_DISTANCE2, s.minDistance * s.minDistance);
-    u.filterDepthSigma = shared::SLC_FILTER_DEPTH_SIGMA;
-    u.filterNormalPower = shared::SLC_FILTER_NORMAL_POWER;
-    u.filterRadius = std::max(s.interleave, shared::SLC_FILTER_MIN_RADIUS);
     u.seed = s.seed;
     u.vplSeed = s.vplSeed;
     u.siteCount = std::uint32_t(s.vplSites);
@@ -118,8 +60,6 @@ shared::SlcFrameUniforms frameUniforms(const Settings& s, const FrameInputs& in,
     u.glossyGenerated = vpls.glossyGenerated() ? 1u : 0u;
     u.shadeDiffuse = includesDiffuse(s.kinds) ? 1u : 0u;
     u.shadeGlossy = vpls.glossyGenerated() && includesGlossy(s.kinds) ? 1u : 0u;
-    const CoarseTiles coarse = coarseTiles(s, u.tileGrid, vpls.classWords());
-    u.coarseTile = coarse.side;
     u.classWords = vpls.classWords();
     u.vplWindowShift = vpls.windowShift();
     return u;
@@ -177,7 +117,7 @@ const ContextDesc& loadGl(const ContextDesc& desc) {
     return desc;
 }
 
-class ContextImpl final : public Context {
+class ContextImpl final : public Context, public ContextInternals {
 public:
     ContextImpl(const ContextDesc& desc, const std::vector<TechniqueRegistration>& registry)
         : mEnv(makeEnv(loadGl(desc))), mProgramCache(mShaders, mEnv.label), mProxy(mEnv.label),
@@ -227,6 +167,8 @@ public:
         const bool unchanged = valid && in.rsmGeneration != 0 && in.rsmGeneration == mVplRsmGeneration &&
                                sameLight(in.light, mVplLight);
         mUniforms = frameUniforms(s, in, mVpls);
+        Filter::fillUniforms(mUniforms, s);
+        technique.fillUniforms(mUniforms, s, in);
         mFrameBlock.upload(&mUniforms, sizeof(mUniforms));
         glBindBufferBase(GL_UNIFORM_BUFFER, shared::SLC_BINDING_FRAME, mFrameBlock.id());
         FrameContext frame{s, mInputs, mUniforms, mVpls, mProxy, mProgramCache, mTimer, mStats, mEnv.label};
@@ -286,26 +228,7 @@ public:
             out.glossyVpls += mVpls.glossyGenerated() ? int(r.live[shared::SLC_KIND_GLOSSY]) : 0;
             out.rangeScale = std::max(out.rangeScale, glm::uintBitsToFloat(r.rangeScaleBits));
         }
-        if (mSettings.counters && mVpls.hasCounters()) {
-            const auto values = mVpls.downloadCounters();
-            const std::size_t stride = shared::SLC_COUNTERS_PER_PIXEL;
-            std::uint64_t sums[shared::SLC_COUNTERS_PER_PIXEL] = {}, pixels = 0;
-            for (std::size_t i = 0; i + stride <= values.size(); i += stride) {
-                if (values[i + shared::SLC_COUNTER_GEOMETRY] == 0) continue;
-                ++pixels;
-                for (std::size_t c = 0; c < stride; ++c) sums[c] += values[i + c];
-            }
-            const double n = pixels > 0 ? double(pixels) : 1.0;
-            auto kind = [&](std::uint32_t k) {
-                const double positives = double(sums[shared::slcCounterSlot(k, 0u)]) / n;
-                const double truePositives = double(sums[shared::slcCounterSlot(k, 1u)]) / n;
-                return KindCounters{positives, truePositives, positives - truePositives,
-                                    double(sums[shared::slcCounterSlot(k, 2u)]) / n};
-            };
-            out.glossy = kind(shared::SLC_KIND_GLOSSY);
-            out.diffuse = kind(shared::SLC_KIND_DIFFUSE);
-            out.countersValid = true;
-        }
+        if (mSettings.counters && mVpls.hasCounters()) averagePixelCounters(mVpls.downloadCounters(), out);
         return out;
     }
 
@@ -316,16 +239,16 @@ public:
         return mVpls.downloadCounters();
     }
 
-    // slc/debug.h
-    void setCaptureLists(bool capture) {
+    // ContextInternals (slc/debug.h and the testing hooks, debug.cpp)
+    void setCaptureLists(bool capture) override {
         for (auto& entry : mTechniques) entry.second->setCaptureLists(capture);
     }
-    void setTileListBudget(std::size_t bytes) {
+    void setTileListBudget(std::size_t bytes) override {
         for (auto& entry : mTechniques) entry.second->setTileListBudget(bytes);
     }
-    void setVplWindowSites(std::uint32_t sites) { mVpls.setWindowSitesOverride(sites); }
-    void setVplTexelReads(bool allowed) { mVpls.setTexelReadsAllowed(allowed); }
-    const Technique* lastTechnique() const { return mFrameRendered ? mLast : nullptr; }
+    void setVplWindowSites(std::uint32_t sites) override { mVpls.setWindowSitesOverride(sites); }
+    void setVplTexelReads(bool allowed) override { mVpls.setTexelReadsAllowed(allowed); }
+    const Technique* lastTechnique() const override { return mFrameRendered ? mLast : nullptr; }
 
 private:
     void compileHostCode(const ProgramDesc& program, const char* name, const char* field, const char* file) {
@@ -372,12 +295,12 @@ private:
     bool mStandardRsm = true;  // no rsmDecodeGlsl: FrameInputs::rsm is checked against the standard layout
 };
 
-ContextImpl& impl(Context& context) {
+}  // namespace
+
+ContextInternals& internalsOf(Context& context) {
     if (auto* found = dynamic_cast<ContextImpl*>(&context)) return *found;
     throw std::invalid_argument("slc::debug: the context was not made by slc::Context::create");
 }
-
-}  // namespace
 
 std::unique_ptr<Context> createContext(const ContextDesc& desc, const std::vector<TechniqueRegistration>& registry) {
     return std::make_unique<ContextImpl>(desc, registry);
@@ -389,24 +312,5 @@ std::unique_ptr<Context> Context::create(const ContextDesc& desc) {
     return detail::createContext(desc, detail::techniqueRegistry());
 }
 
-namespace debug {
-void setCaptureTileLists(Context& context, bool capture) { detail::impl(context).setCaptureLists(capture); }
-void setTileListBudget(Context& context, std::size_t bytes) { detail::impl(context).setTileListBudget(bytes); }
-void setVplWindowSites(Context& context, std::uint32_t sites) {
-    if (sites != 0 && (sites < 4 || (sites & (sites - 1)) != 0))
-        throw std::invalid_argument("slc::debug::setVplWindowSites: " + std::to_string(sites) +
-                                    " records per window; use a power of two of at least 4, or 0 for the driver's block");
-    detail::impl(context).setVplWindowSites(sites);
-}
-void setVplTexelReads(Context& context, bool allowed) { detail::impl(context).setVplTexelReads(allowed); }
-std::vector<TileList> tileLists(Context& context) {
-    const detail::Technique* last = detail::impl(context).lastTechnique();
-    return last ? last->tileLists() : std::vector<TileList>{};
-}
-ClusterLists clusterLists(Context& context) {
-    const detail::Technique* last = detail::impl(context).lastTechnique();
-    return last ? last->clusterLists() : ClusterLists{};
-}
-}  // namespace debug
 
 }  // namespace slc

@@ -1,5 +1,7 @@
 #include "filter.h"
 
+#include <algorithm>
+
 namespace slc::detail {
 
 namespace {
@@ -9,6 +11,12 @@ ProgramDesc filterProgram(int axis) {
 }  // namespace
 
 std::vector<ProgramDesc> Filter::programs() { return {filterProgram(0), filterProgram(1)}; }
+
+void Filter::fillUniforms(shared::SlcFrameUniforms& u, const Settings& s) {
+    u.filterDepthSigma = shared::SLC_FILTER_DEPTH_SIGMA;
+    u.filterNormalPower = shared::SLC_FILTER_NORMAL_POWER;
+    u.filterRadius = std::max(s.interleave, shared::SLC_FILTER_MIN_RADIUS);
+}
 
 void Filter::run(FrameContext& frame, GLuint irradiance) {
     const glm::ivec2 size = frame.inputs.size;

@@ -13,6 +13,8 @@ namespace slc::detail {
 class Filter {
 public:
     static std::vector<ProgramDesc> programs();
+    // The filter's members of the frame block: radius max(K, SLC_FILTER_MIN_RADIUS) and the edge weights.
+    static void fillUniforms(shared::SlcFrameUniforms& u, const Settings& s);
     void run(FrameContext& frame, GLuint irradiance);
 
 private:

@@ -96,6 +96,29 @@ public:
         return {};
     }
 
+    // The cluster grid's half cell (the conservative rasterizer's push) and its log depth slices.
+    void fillUniforms(shared::SlcFrameUniforms& u, const Settings&, const FrameInputs& in) const override {
+        u.clusterHalfCell = {1.0f / float(u.tileGrid.x), 1.0f / float(u.tileGrid.y)};
+        // Cluster slices span the view depths of the projection's near and far planes, in any depth convention:
+        // NDC depth a is at view depth d = p32 / (a + p22) (clip w = -z), so the planes are among a = -1, 0, 1
+        // (GL's [-1, 1], [0, 1], reversed Z). Infinite far planes give no finite far depth: the slices then
+        // span kInfiniteFarSpan × near. Any span is conservative (depths outside clamp to the end slices).
+        constexpr float kInfiniteFarSpan = 1.0e4f;
+        const float p22 = in.proj[2][2], p32 = in.proj[3][2];
+        float nearDepth = 0.0f, farDepth = 0.0f;
+        for (float a : {-1.0f, 0.0f, 1.0f}) {
+            const float d = p32 / (a + p22);
+            if (!(d > 0.0f) || !std::isfinite(d)) continue;
+            nearDepth = nearDepth > 0.0f ? std::min(nearDepth, d) : d;
+            farDepth = std::max(farDepth, d);
+        }
+        if (!(nearDepth > 0.0f)) nearDepth = farDepth = 1.0f;  // not a perspective projection: one span
+        if (farDepth <= nearDepth) farDepth = nearDepth * kInfiniteFarSpan;
+        u.clusterSlices = shared::SLC_CLUSTER_SLICES;
+        u.clusterSliceNear = nearDepth;
+        u.clusterSliceScale = float(shared::SLC_CLUSTER_SLICES) / std::log(std::max(farDepth / nearDepth, 1.0001f));
+    }
+
     void shade(FrameContext& frame, const FrameOutputs& out) override {
         const Settings& s = frame.settings;
         const int classes = s.interleave * s.interleave;

@@ -109,6 +109,31 @@ struct ListShader {
     }
 };
 
+// `tiled`'s coarse tiles (hierarchical culling, slc_cull_coarse.comp) for a frame: side in tiles (0 = flat
+// culling, no coarse pass), grid per class sub-image, words per (class, coarse tile, kind) mask, and the
+// mask buffer's size. The side starts at SLC_COARSE_TILE and doubles while the masks would exceed
+// kMaxCoarseMaskBytes (many classes × many VPLs × a large frame); one coarse tile per class always fits.
+struct CoarseTiles {
+    int side = 0;
+    glm::ivec2 grid{0, 0};
+    std::uint32_t maskWords = 0;
+    std::size_t bytes = 0;
+};
+constexpr std::size_t kMaxCoarseMaskBytes = std::size_t(32) << 20;
+CoarseTiles coarseTiles(const Settings& resolved, glm::ivec2 tileGrid, std::uint32_t classWords) {
+    CoarseTiles c;
+    if (resolved.flatCulling) return c;
+    const std::size_t classes = std::size_t(resolved.interleave) * std::size_t(resolved.interleave);
+    c.maskWords = classWords;
+    for (c.side = shared::SLC_COARSE_TILE;; c.side *= 2) {
+        c.grid = (tileGrid + c.side - 1) / c.side;
+        // The masks and their summaries (slcCoarseSummaryOffset).
+        c.bytes = classes * std::size_t(c.grid.x) * std::size_t(c.grid.y) * shared::SLC_KIND_COUNT *
+                  (c.maskWords + (c.maskWords + 31u) / 32u) * sizeof(std::uint32_t);
+        if (c.bytes <= kMaxCoarseMaskBytes || (c.grid.x == 1 && c.grid.y == 1)) return c;
+    }
+}
+
 class TiledTechnique final : public Technique {
 public:
     std::vector<ProgramDesc> programs() const override {
@@ -127,6 +152,11 @@ public:
         }
         for (Bound bound : allValues<Bound>()) out.push_back(boundsProgram(bound));
         return out;
+    }
+
+    // Hierarchical culling's coarse-tile side (0 = flat culling).
+    void fillUniforms(shared::SlcFrameUniforms& u, const Settings& s, const FrameInputs&) const override {
+        u.coarseTile = coarseTiles(s, u.tileGrid, u.classWords).side;
     }
 
     void shade(FrameContext& frame, const FrameOutputs& out) override {
@@ -318,20 +348,6 @@ private:
 };
 
 }  // namespace
-
-CoarseTiles coarseTiles(const Settings& resolved, glm::ivec2 tileGrid, std::uint32_t classWords) {
-    CoarseTiles c;
-    if (resolved.method != Method::Tiled || resolved.flatCulling) return c;
-    const std::size_t classes = std::size_t(resolved.interleave) * std::size_t(resolved.interleave);
-    c.maskWords = classWords;
-    for (c.side = shared::SLC_COARSE_TILE;; c.side *= 2) {
-        c.grid = (tileGrid + c.side - 1) / c.side;
-        // The masks and their summaries (slcCoarseSummaryOffset).
-        c.bytes = classes * std::size_t(c.grid.x) * std::size_t(c.grid.y) * 2 * (c.maskWords + (c.maskWords + 31u) / 32u) *
-                  sizeof(std::uint32_t);
-        if (c.bytes <= kMaxCoarseMaskBytes || (c.grid.x == 1 && c.grid.y == 1)) return c;
-    }
-}
 
 std::unique_ptr<Technique> makeTiledTechnique(const TechniqueEnv&) { return std::make_unique<TiledTechnique>(); }
 

@@ -126,6 +126,10 @@ public:
     virtual std::vector<ProgramDesc> programs() const = 0;
     // Refuses settings this driver cannot run (empty = fine); called before any pass of the frame.
     virtual std::string check(const Settings&) const { return {}; }
+    // Fills the technique's own members of the frame block (as Filament's Froxelizer fills its part of the
+    // per-view block), after the context has filled the members every method reads; a technique without
+    // constants of its own leaves the block alone.
+    virtual void fillUniforms(shared::SlcFrameUniforms&, const Settings&, const FrameInputs&) const {}
     // Culls and shades the frame's VPLs into out.irradiance, timing its sub-passes on frame.timer as
     // "cull_shade.<part>" where it has parts.
     virtual void shade(FrameContext& frame, const FrameOutputs& out) = 0;
@@ -136,7 +140,6 @@ public:
     virtual debug::ClusterLists clusterLists() const { return {}; }
 };
 
-// SLC_BOUND_* of a bound (the culling methods' shader permutations and proxy maps).
 // Work groups of `group` invocations that cover `count` along one dispatch dimension.
 inline GLuint groupsFor(std::size_t count, int group) {
     return GLuint((count + std::size_t(group) - 1) / std::size_t(group));
@@ -149,6 +152,7 @@ inline glm::uvec2 spreadGroups(std::size_t count, int group) {
     return {GLuint((groups + rows - 1) / rows), GLuint(rows)};
 }
 
+// SLC_BOUND_* of a bound (the culling methods' shader permutations and proxy maps).
 inline int boundMode(Bound bound) {
     switch (bound) {
     case Bound::Ellipsoid: return shared::SLC_BOUND_ELLIPSOID;
@@ -158,18 +162,20 @@ inline int boundMode(Bound bound) {
     return shared::SLC_BOUND_ELLIPSOID;
 }
 
-// `tiled`'s coarse tiles (hierarchical culling, slc_cull_coarse.comp) for a frame: side in tiles (0 = flat
-// culling, no coarse pass), grid per class sub-image, words per (class, coarse tile, kind) mask, and the
-// mask buffer's size. The side starts at SLC_COARSE_TILE and doubles while the masks would exceed
-// kMaxCoarseMaskBytes (many classes × many VPLs × a large frame); one coarse tile per class always fits.
-struct CoarseTiles {
-    int side = 0;
-    glm::ivec2 grid{0, 0};
-    std::uint32_t maskWords = 0;
-    std::size_t bytes = 0;
+// What slc/debug.h and the testing hooks (modules/slc/testing) reach inside a context made by createContext.
+class ContextInternals {
+public:
+    virtual void setCaptureLists(bool capture) = 0;
+    virtual void setTileListBudget(std::size_t bytes) = 0;
+    virtual void setVplWindowSites(std::uint32_t sites) = 0;
+    virtual void setVplTexelReads(bool allowed) = 0;
+    virtual const Technique* lastTechnique() const = 0;  // the last frame's, or null before the first
+
+protected:
+    ~ContextInternals() = default;
 };
-constexpr std::size_t kMaxCoarseMaskBytes = std::size_t(32) << 20;
-CoarseTiles coarseTiles(const Settings& resolved, glm::ivec2 tileGrid, std::uint32_t classWords);
+// Throws std::invalid_argument for a context that createContext did not make.
+ContextInternals& internalsOf(Context& context);
 
 using TechniqueFactory = std::unique_ptr<Technique> (*)(const TechniqueEnv&);
 struct TechniqueRegistration {

@@ -192,4 +192,24 @@ std::vector<Vpl> VplBuffers::downloadLiveVpls(std::uint32_t seed) const {
     return out;
 }
 
+void averagePixelCounters(const std::vector<std::uint32_t>& values, FrameStats& out) {
+    const std::size_t stride = shared::SLC_COUNTERS_PER_PIXEL;
+    std::uint64_t sums[shared::SLC_COUNTERS_PER_PIXEL] = {}, pixels = 0;
+    for (std::size_t i = 0; i + stride <= values.size(); i += stride) {
+        if (values[i + shared::SLC_COUNTER_GEOMETRY] == 0) continue;
+        ++pixels;
+        for (std::size_t c = 0; c < stride; ++c) sums[c] += values[i + c];
+    }
+    const double n = pixels > 0 ? double(pixels) : 1.0;
+    auto kind = [&](std::uint32_t k) {
+        const double positives = double(sums[shared::slcCounterSlot(k, 0u)]) / n;
+        const double truePositives = double(sums[shared::slcCounterSlot(k, 1u)]) / n;
+        return KindCounters{positives, truePositives, positives - truePositives,
+                            double(sums[shared::slcCounterSlot(k, 2u)]) / n};
+    };
+    out.glossy = kind(shared::SLC_KIND_GLOSSY);
+    out.diffuse = kind(shared::SLC_KIND_DIFFUSE);
+    out.countersValid = true;
+}
+
 }  // namespace slc::detail

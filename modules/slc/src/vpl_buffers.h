@@ -108,4 +108,8 @@ private:
     std::size_t mMaxTexels = 0;         // GL_MAX_TEXTURE_BUFFER_SIZE, queried once
 };
 
+// The per-pixel counters (VplBuffers::downloadCounters) averaged over the pixels with geometry into
+// out.glossy and out.diffuse; sets out.countersValid.
+void averagePixelCounters(const std::vector<std::uint32_t>& values, FrameStats& out);
+
 }  // namespace slc::detail

@@ -10,7 +10,7 @@ gtest_discover_tests(slc_module_tests DISCOVERY_TIMEOUT 60)
 if(SLC_BUILD_ENGINE)
   add_executable(slc_module_gltests SlcGLTest.cpp TiledListGLTest.cpp ConservativeGLTest.cpp TechniqueGLTest.cpp
                  HostStateGLTest.cpp)
-  target_link_libraries(slc_module_gltests PRIVATE slc_internals slc_engine_context GTest::gtest_main)
+  target_link_libraries(slc_module_gltests PRIVATE slc_internals slc_testing slc_engine_context GTest::gtest_main)
   target_include_directories(slc_module_gltests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_options(slc_module_gltests PRIVATE ${SLC_WARNINGS})
   gtest_discover_tests(slc_module_gltests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

@@ -7,7 +7,7 @@
 // incomplete: E = 0 without an error).
 #include "hand_built_inputs.h"
 
-#include <slc/debug.h>
+#include <slc/testing.h>
 
 #include "technique.h"
 
@@ -162,7 +162,7 @@ TEST_F(HostStateGLTest, EveryMethodGivesTheHostItsStateBack) {
             const bool glossyReceivers = variant == 2;
             const std::string what = std::string(slc::toString(method)) + (windowSites ? " with VPL windows" : "") +
                                      (glossyReceivers ? " with glossy receivers" : "");
-            slc::debug::setVplWindowSites(*mSlc, windowSites);
+            slc::testing::setVplWindowSites(*mSlc, windowSites);
             s.method = method;
             s.glossyReceivers = glossyReceivers;
             mSlc->render(inputs({0.1f, 0.2f, 1.0f}), s, mOut.id(), specular.id());

@@ -1,4 +1,5 @@
-// SLC testing and debugging hooks: what the culling methods built, read back from the GPU.
+// SLC debugging hooks: what the culling methods built, read back from the GPU. (The tests' path-forcing
+// hooks are not installed: modules/slc/testing/slc/testing.h.)
 //
 // Unstable: these structs follow the methods' internal layouts and may change with them. They cost memory
 // and read-backs; nothing here belongs in a host's hot path.
@@ -37,20 +38,6 @@ struct ClusterLists {
 // 16 lists (2 with halfZLists) × 2 kinds × ⌈most class slots / 32⌉ words, culled in one window (frames too
 // large for one storage block are then refused, naming it).
 void setCaptureTileLists(Context& context, bool capture);
-// `tiled` keeps its tile lists within this many bytes (0 = the default: the driver's largest storage
-// block, at most 128 MiB), culling and shading a
-// class's VPLs in windows of words one after another when they do not fit: testing the windows on small
-// frames. Not while capturing (the capture takes one window).
-void setTileListBudget(Context& context, std::size_t bytes);
-// From the next frame on, each VPL buffer is bound in windows of this many records (a power of two, at
-// least 4; 0 = the default: as many as the driver's largest storage block holds, so buffers within one
-// block are bound whole), as buffers beyond the block are: testing the windows without 2^21 sites. More
-// than SLC_MAX_VPL_WINDOWS windows are refused, naming the sizes. Throws std::invalid_argument otherwise.
-void setVplWindowSites(Context& context, std::uint32_t sites);
-// From the next frame on, whether the passes may read the VPL records as buffer texels (true, the default:
-// wherever a kind's buffer fits GL_MAX_TEXTURE_BUFFER_SIZE) or always from the storage blocks, as on a
-// driver whose buffer textures are smaller: testing that path (FrameStats::vplTexelReads says which ran).
-void setVplTexelReads(Context& context, bool allowed);
 // The tile lists of the last `tiled` frame rendered with capture on; empty otherwise.
 std::vector<TileList> tileLists(Context& context);
 // The cluster lists of the last `clustered` frame; empty otherwise.

@@ -19,7 +19,7 @@
 // src/state_guard.h), and samples the host's textures with sampler 0 whatever sampler the host bound.
 //
 // Description and settings structs follow one rule: zero means "use the default"; resolveDefaults says
-// which. Testing and debugging hooks (tile and cluster lists) live in <slc/debug.h>.
+// which. Debugging hooks (tile and cluster lists) live in <slc/debug.h>.
 //
 // Loader-neutral: this header includes no GL header, so it goes before or after the host's own (glad 1 or
 // 2, GLEW, libepoxy, <GL/gl.h>): GL names are std::uint32_t (GLuint), and the module loads the entry points

@@ -1,0 +1,48 @@
+// What a valid frame is: Settings with their defaults resolved once (zero means the default), and the
+// checks of Settings and FrameInputs that Context::render makes before any pass (each names the field
+// and its limit).
+#include <slc/shared.h>
+#include <slc/slc.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace slc {
+
+Settings resolveDefaults(const Settings& requested) {
+    Settings s = requested;
+    if (s.delta == 0.0f) s.delta = kDefaultDelta;
+    if (s.vplSites == 0) s.vplSites = kDefaultVplSites;
+    if (s.interleave == 0) s.interleave = kDefaultInterleave;
+    if (s.tile == 0) s.tile = kDefaultTile;
+    return s;
+}
+
+std::string validate(const Settings& requested) {
+    const Settings s = resolveDefaults(requested);
+    std::ostringstream why;
+    if (!(std::isfinite(requested.delta) && requested.delta >= 0.0f))
+        why << "delta must be a finite number > 0 (got " << requested.delta << "); ";
+    else if (s.delta < kMinDelta) why << "delta must be at least " << kMinDelta << " (got " << s.delta << "); ";
+    if (s.vplSites < 1 || s.vplSites > kMaxVplSites) why << "VPL sites must be in [1, " << kMaxVplSites << "] (got " << s.vplSites << "); ";
+    if (s.interleave < 1 || s.interleave > kMaxInterleave)
+        why << "interleave must be in [1, " << kMaxInterleave << "] (got " << s.interleave << "); ";
+    else if (s.vplSites >= 1 && s.vplSites < s.interleave * s.interleave)
+        why << "VPL sites (" << s.vplSites << ") must be at least interleave² (" << s.interleave * s.interleave
+            << ") so every class gets one; ";
+    if (s.tile < 1 || s.tile > kMaxTile) why << "tile must be in [1, " << kMaxTile << "] (got " << s.tile << "); ";
+    if (!(std::isfinite(s.minDistance) && s.minDistance >= 0.0f && s.minDistance <= shared::SLC_MAX_RANGE))
+        why << "minDistance must be a finite number in [0, " << shared::SLC_MAX_RANGE << "] (got " << s.minDistance << "); ";
+    std::string text = why.str();
+    if (text.size() >= 2) text.resize(text.size() - 2);
+    return text;
+}
+
+std::string validate(const FrameInputs& in) {
+    if (in.size.x <= 0 || in.size.y <= 0) return "frame size must be positive";
+    if (in.depth == 0 && in.gbuffer[0] == 0) return "no G-buffer texture given";
+    if (in.rsmSize.x <= 0 || in.rsmSize.y <= 0) return "RSM size must be positive";
+    return {};
+}
+
+}  // namespace slc
