@@ -62,8 +62,13 @@ OUR_PASSES = {
 # (target, image, the test image's field): (a) compares the unfiltered image, (a′) and (b) the output.
 FLIP_FIELDS = [("a", "E", "image_unfiltered_E"), ("a", "final", "image_unfiltered_final"), ("a1", "E", "image_E"),
                ("a1", "final", "image_final"), ("b", "E", "image_E"), ("b", "final", "image_final")]
-SLC_METHODS = ("tiled", "splat", "clustered")
 MARKERS = {1: "^", 4: "s", 8: "o", 16: "v"}  # by interleave K
+
+
+def culls(r):
+    """Whether a row's method culls VPLs by a bound: slc_bench writes a bound only for those
+    (slc::methodTraits), so a new culling method needs no list here."""
+    return r.get("bound") is not None
 
 
 def load(path):
@@ -224,7 +229,7 @@ def plots(rows, out, flip):
                      "Pareto front; circled: the front over all; marker size: sites)", fontsize=10)
         save_fig(fig, f"time_vs_error_{os.path.splitext(os.path.basename(scene))[0]}")
 
-    culled = [r for r in tagged(rows, "bounds", "methods") if r["method"] in SLC_METHODS]
+    culled = [r for r in tagged(rows, "bounds", "methods") if culls(r)]
     if culled:
         keys = sorted({(r["scene"], r["method"], r["bound"]) for r in culled})
         fig, ax = plt.subplots(figsize=(max(6, 0.55 * len(keys)), 4))
@@ -464,14 +469,14 @@ def markdown(rows, flip, plot_files):
         lines += ["(only one bound swept)", ""]
 
     lines += ["## Methods: splat, clustered, tiled (ellipsoids), beside the paper", ""]
-    culled = [r for r in rows if r["method"] in SLC_METHODS and r["bound"] == "ellipsoid"]
+    culled = [r for r in rows if culls(r) and r["bound"] == "ellipsoid"]
     if len({r["method"] for r in culled}) > 1:
         paper_ratio = {m: geomean([a / b for a, b in zip(PAPER_METHODS[m], PAPER_METHODS["tiled"])]) for m in PAPER_METHODS}
         lines += ["| scene | method | module ms | cull + shade ms | positives / px | ms / tiled's | paper: ms / tiled's (geomean of c1–c7) |",
                   "|---|---|---|---|---|---|---|"]
         for scene in sorted({r["scene"] for r in culled}):
             per = {}
-            for meth in SLC_METHODS:
+            for meth in sorted({r["method"] for r in culled}):
                 cands = [r for r in culled if r["scene"] == scene and r["method"] == meth]
                 if cands:
                     per[meth] = min(cands, key=default_score)
@@ -520,9 +525,9 @@ def headline(rows, flip):
             targets.append(("lowest error nocull reaches", min(r[key] for r in nocull)))
         for name, target in targets:
             def fastest(methods):
-                c = [r for r in sub if r["method"] in methods and r[key] <= target * (1 + 1e-9)]
+                c = [r for r in sub if (culls(r) if methods is None else r["method"] in methods) and r[key] <= target * (1 + 1e-9)]
                 return min(c, key=lambda r: r["frame_ms"]) if c else None
-            s, n, ref = fastest(SLC_METHODS), fastest(("nocull",)), fastest(("reference",))
+            s, n, ref = fastest(None), fastest(("nocull",)), fastest(("reference",))  # None: every culling method
             cell = lambda r: (f"{label(r)}, {r['sites']} sites, error {fmt(r[key])}",
                               f"{fmt(r['frame_ms'])} ({fmt(r['module_ms'])})") if r else ("none at this error", "n/a")
             ratio = lambda a, b: fmt(a["frame_ms"] / b["frame_ms"]) if a and b else "n/a"

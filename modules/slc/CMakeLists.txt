@@ -40,7 +40,7 @@ if(NOT CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
 endif()
 
 add_library(slc STATIC
-    src/gl_loader.cpp src/names.cpp src/rsm.cpp src/debug.cpp src/settings.cpp
+    src/gl_loader.cpp src/names.cpp src/interleave.cpp src/rsm.cpp src/debug.cpp src/settings.cpp
     src/context.cpp src/techniques.cpp src/state_guard.cpp src/input_checks.cpp
     src/vpl_buffers.cpp src/vpl_generator.cpp src/proxy_mesh.cpp src/filter.cpp
     src/method_direct.cpp src/method_tiled.cpp src/method_splat.cpp src/method_clustered.cpp)

@@ -71,7 +71,7 @@ struct BenchOptions {
     bool pixelTests = false, flatCulling = false, halfZLists = false, filter = false;
     slc::VplKinds kinds = slc::VplKinds::Glossy;
     std::vector<slc::Method> methods = {slc::Method::Tiled};
-    std::vector<slc::Bound> bounds = {slc::Bound::Sphere, slc::Bound::TightSphere, slc::Bound::Ellipsoid};
+    std::vector<slc::Bound> bounds = slc::allValues<slc::Bound>();  // every bound the module has
     engine::Backend backend = engine::Backend::Auto;
     bool scaling = false, sweep = false;
     slcbench::ScalingOptions scalingOptions;
@@ -326,7 +326,7 @@ int main(int argc, char** argv) {
     for (float delta : options.deltas)
     for (bool receiverRoulette : options.receiverRoulettes)
     for (slc::Method method : options.methods) {
-        const bool bounded = method == slc::Method::Tiled || method == slc::Method::Splat || method == slc::Method::Clustered;
+        const bool bounded = slc::methodTraits(method).culls;
         const std::vector<slc::Bound> bounds = bounded ? options.bounds : std::vector<slc::Bound>{slc::Bound::Ellipsoid};
         for (slc::Bound bound : bounds) {
             std::string name = std::string("cull_shade/") + slc::toString(method);

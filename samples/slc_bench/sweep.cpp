@@ -32,7 +32,9 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-bool bounded(slc::Method m) { return m == slc::Method::Tiled || m == slc::Method::Splat || m == slc::Method::Clustered; }
+// Whether a method tests a bound (and a tile), and whether it has a roulette (δ): the module's traits.
+bool bounded(slc::Method m) { return slc::methodTraits(m).culls; }
+bool hasDelta(slc::Method m) { return slc::methodTraits(m).roulette; }
 
 // What one renderer holds fixed: its G-buffer, RSM and VPL buffers.
 struct Group {
@@ -217,7 +219,7 @@ double meanOf(const engine::ImageF& image) {
 constexpr double kCulledEvaluationsGuess = 64.0;
 double frameCost(glm::ivec2 size, int sites, int k, slc::Method method) {
     const double perPixel = double(sites) / double(k * k);
-    const bool everyVpl = method == slc::Method::NoCull || method == slc::Method::Reference;
+    const bool everyVpl = !slc::methodTraits(method).culls;
     return double(size.x) * double(size.y) * (1.0 + (everyVpl ? perPixel : std::min(perPixel, kCulledEvaluationsGuess)));
 }
 
@@ -282,7 +284,7 @@ int runSweep(const SweepOptions& o) {
         for (float minDistance : o.minDistances) {
             Config c;
             c.group = groups.size() - 1;
-            c.defaultDelta = delta == 0.0f && method != slc::Method::Reference;
+            c.defaultDelta = delta == 0.0f && hasDelta(method);
             c.defaultTile = tile == 0 && bounded(method);
             c.errors = o.errorsUpToSites > 0 && sites > o.errorsUpToSites ? ErrorTargets::None : o.errors;
             engine::RenderSettings& s = c.settings;
@@ -290,7 +292,7 @@ int runSweep(const SweepOptions& o) {
             s.roughnessScale = roughness;
             s.slc.method = method;
             s.slc.bound = bounded(method) ? bound : slc::Bound::Ellipsoid;
-            s.slc.delta = method == slc::Method::Reference ? 0.0f : delta;
+            s.slc.delta = hasDelta(method) ? delta : 0.0f;
             s.slc.vplSites = sites;
             s.slc.interleave = k;
             s.slc.tile = bounded(method) ? tile : 0;
@@ -308,7 +310,7 @@ int runSweep(const SweepOptions& o) {
             name << "/" << slc::toString(method);
             if (bounded(method)) name << "/" << slc::toString(s.slc.bound) << "/tile:" << s.slc.tile;
             if (method == slc::Method::Tiled) name << (s.slc.flatCulling ? "/flat" : "/hierarchical");
-            if (method != slc::Method::Reference) name << "/delta:" << s.slc.delta;
+            if (hasDelta(method)) name << "/delta:" << s.slc.delta;
             name << "/K:" << k << "/filter:" << (filter ? "on" : "off");
             if (minDistance > 0.0f) name << "/min-distance:" << minDistance;
             c.name = name.str();
@@ -359,7 +361,7 @@ int runSweep(const SweepOptions& o) {
             return frameCost(c.settings.size, c.settings.slc.vplSites, c.settings.slc.interleave, c.settings.slc.method);
         };
         for (const Config& c : configs) {
-            const int biasFrames = c.settings.slc.method == slc::Method::Reference ? 0 : o.biasSeeds;
+            const int biasFrames = hasDelta(c.settings.slc.method) ? o.biasSeeds : 0;
             cost += double(o.frames + 1 + (c.errors != ErrorTargets::None ? 1 + biasFrames : 0)) * configCost(c);
         }
         Progress progress(cost);
@@ -446,7 +448,7 @@ int runSweep(const SweepOptions& o) {
                    {"sites", g.sites},
                    {"method", slc::toString(c.settings.slc.method)},
                    {"bound", bounded(c.settings.slc.method) ? json(slc::toString(c.settings.slc.bound)) : json(nullptr)},
-                   {"delta", c.settings.slc.method == slc::Method::Reference ? json(nullptr) : json(c.settings.slc.delta)},
+                   {"delta", hasDelta(c.settings.slc.method) ? json(c.settings.slc.delta) : json(nullptr)},
                    {"default_delta", c.defaultDelta},
                    {"default_tile", c.defaultTile},
                    {"interleave", k},
@@ -486,7 +488,7 @@ int runSweep(const SweepOptions& o) {
             const engine::ImageF rawE = r.readIrradiance(), rawFinal = r.readRadiance();
             std::vector<double> bias;
             // `reference` has no roulette: its seeds change nothing, its bias is 0 by construction.
-            const int biasSeeds = c.settings.slc.method == slc::Method::Reference ? 0 : o.biasSeeds;
+            const int biasSeeds = hasDelta(c.settings.slc.method) ? o.biasSeeds : 0;
             for (int seed = 0; seed < biasSeeds; ++seed) {
                 s.slc.seed = std::uint32_t(seed + 1);
                 progress.step(c.name + " (seed " + std::to_string(seed + 1) + ")", configCost(c));

@@ -152,15 +152,8 @@ inline glm::uvec2 spreadGroups(std::size_t count, int group) {
     return {GLuint((groups + rows - 1) / rows), GLuint(rows)};
 }
 
-// SLC_BOUND_* of a bound (the culling methods' shader permutations and proxy maps).
-inline int boundMode(Bound bound) {
-    switch (bound) {
-    case Bound::Ellipsoid: return shared::SLC_BOUND_ELLIPSOID;
-    case Bound::Sphere: return shared::SLC_BOUND_SPHERE;
-    case Bound::TightSphere: return shared::SLC_BOUND_TIGHT_SPHERE;
-    }
-    return shared::SLC_BOUND_ELLIPSOID;
-}
+// SLC_BOUND_* of a bound (the culling methods' shader permutations and proxy maps): Bound's values are them.
+inline int boundMode(Bound bound) { return int(bound); }
 
 // What slc/debug.h and the testing hooks (modules/slc/testing) reach inside a context made by createContext.
 class ContextInternals {

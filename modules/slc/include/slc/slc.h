@@ -43,7 +43,9 @@ using GlName = std::uint32_t;
 using ProcLoader = void* (*)(const char* name);
 
 enum class Method { Tiled, NoCull, Reference, Splat, Clustered };
-enum class Bound { Ellipsoid, Sphere, TightSphere };
+// The values are SLC_BOUND_* of glsl/common/slc_bounds.glsl (static_asserted in the module): the shaders'
+// bound mode is int(bound).
+enum class Bound { Ellipsoid = 0, Sphere = 1, TightSphere = 2 };
 enum class Conservative { Auto, Hardware, GeometryShader };
 // The values are SLC_LIGHT_* of glsl/common/slc_abi.glsl (static_asserted in the module). The module
 // needs only where ω_i points: towards LightDesc::position (Spot, Point) or against LightDesc::direction
@@ -68,6 +70,14 @@ struct PassTime {
     std::string name;
     double ms = 0.0;
 };
+
+// What a method does, for hosts and tools that sweep methods (slc_bench) and must know which settings apply.
+struct MethodTraits {
+    bool roulette = false;   // evaluates VPLs by the roulette (Settings::delta applies); `reference` does not
+    bool culls = false;      // skips VPLs whose ranges miss a receiver (Settings::bound and tile apply)
+    bool raster = false;     // rasterizes the bounds' proxies (Settings::conservative applies to `clustered`)
+};
+MethodTraits methodTraits(Method method);
 
 // Names of every public enum: toString gives the name the CLI and the stats use, parse reads it back and
 // returns false on an unknown name. names<Enum>() lists every value's name in order, for usage texts.
