@@ -46,12 +46,14 @@ const int SLC_BINDING_CLASS_RANGES = 1;    // SlcClassRange[]: where each class'
 const int SLC_BINDING_SLOT_SITES = 2;      // uint[]: RSM site of each VPL slot (the fixed shuffle)
 const int SLC_BINDING_COUNTERS = 3;        // uint[]: per-pixel counters, only when asked for
 const int SLC_BINDING_RAW_DIFFUSE_VPLS = 4; // SlcPackedVpl[]: generated diffuse VPLs before compaction (slot order)
-const int SLC_BINDING_TILE_LISTS = 5;      // uint[]: tile lists (tiled), cluster entries (clustered)
+const int SLC_BINDING_TILE_LISTS = 5;      // uint[]: tiled's tile lists (slcTileListWord)
+const int SLC_BINDING_CLUSTER_ENTRIES = 5; // uint[]: clustered's (near, far) slices per (class, VPL, tile): its
+                                           //   own use of binding 5, which no tiled program shares
 const int SLC_BINDING_CLUSTER_COUNTS = 6;  // uint[]: VPLs per cluster (clustered)
 const int SLC_BINDING_CLUSTER_OFFSETS = 7; // uint[clusters + 1]: exclusive prefix sum of the counts
 const int SLC_BINDING_CLUSTER_LISTS = 8;   // uint[]: class-local VPL indices, cluster after cluster
 const int SLC_BINDING_COARSE_MASKS = 9;    // uint[]: tiled's coarse-tile bitmasks (slcCoarseMaskOffset)
-const int SLC_BINDING_TILE_DEPTHS = 10;    // uint[SLC_TILE_SLOT_WORDS per slot]: tiled's receiver extents (slcTileSlot)
+const int SLC_BINDING_TILE_EXTENTS = 10;    // uint[SLC_TILE_SLOT_WORDS per slot]: tiled's receiver extents (slcTileSlot)
 const int SLC_BINDING_GLOSSY_VPLS = 11;    // SlcPackedVpl[]: the glossy VPLs, as SLC_BINDING_DIFFUSE_VPLS
 const int SLC_BINDING_RAW_GLOSSY_VPLS = 12; // SlcPackedVpl[]: generated glossy VPLs, as SLC_BINDING_RAW_DIFFUSE_VPLS
 const int SLC_BINDING_CULL_BOUNDS = 13;    // SlcCullBound[]: tiled's view-space bounds of one kind's VPLs (per frame)

@@ -10,7 +10,7 @@
 //   SLC_ONLY_DIFFUSE_VPLS, SLC_ONLY_GLOSSY_VPLS   optional, with either: only that kind's VPL blocks (the
 //                        accessors then ignore their kind)
 //   SLC_USES_CLASS_RANGES, SLC_USES_SLOT_SITES, SLC_USES_COUNTERS, SLC_USES_TILE_LISTS, SLC_USES_COARSE_MASKS,
-//   SLC_USES_TILE_DEPTHS, SLC_USES_CULL_BOUNDS (with slcLoadCullBound*), SLC_USES_RANGE_WORDS
+//   SLC_USES_TILE_EXTENTS, SLC_USES_CULL_BOUNDS (with slcLoadCullBound*), SLC_USES_RANGE_WORDS
 #if !defined(SLC_ONLY_GLOSSY_VPLS)
 #define SLC_DECLARES_DIFFUSE_VPLS
 #endif
@@ -46,8 +46,8 @@ layout(std430, binding = SLC_BINDING_TILE_LISTS) buffer SlcTileListBlock { uint 
 #ifdef SLC_USES_COARSE_MASKS
 layout(std430, binding = SLC_BINDING_COARSE_MASKS) buffer SlcCoarseMaskBlock { uint coarseMasks[]; };
 #endif
-#ifdef SLC_USES_TILE_DEPTHS
-layout(std430, binding = SLC_BINDING_TILE_DEPTHS) buffer SlcTileDepthBlock { uint tileDepths[]; };
+#ifdef SLC_USES_TILE_EXTENTS
+layout(std430, binding = SLC_BINDING_TILE_EXTENTS) buffer SlcTileExtentBlock { uint tileExtents[]; };
 #endif
 #ifdef SLC_USES_CULL_BOUNDS
 layout(std430, binding = SLC_BINDING_CULL_BOUNDS) buffer SlcCullBoundBlock { SlcCullBound cullBounds[]; };

@@ -12,7 +12,7 @@
 #define SLC_COVERAGE_TEST 0
 #endif
 
-layout(std430, binding = SLC_BINDING_TILE_LISTS) buffer SlcClusterEntryBlock { uint entries[]; };
+layout(std430, binding = SLC_BINDING_CLUSTER_ENTRIES) buffer SlcClusterEntryBlock { uint entries[]; };
 
 uniform mat4 inverseClassProj;   // cluster-grid NDC → view space
 uniform uint entryBase;          // first entry of this draw's class (and chunk)

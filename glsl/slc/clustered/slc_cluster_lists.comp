@@ -13,7 +13,7 @@
 layout(std430, binding = SLC_BINDING_CLUSTER_COUNTS) buffer SlcClusterCountBlock { uint clusterCounts[]; };
 layout(std430, binding = SLC_BINDING_CLUSTER_OFFSETS) buffer SlcClusterOffsetBlock { uint clusterOffsets[]; };
 layout(std430, binding = SLC_BINDING_CLUSTER_LISTS) buffer SlcClusterListBlock { uint clusterLists[]; };
-layout(std430, binding = SLC_BINDING_TILE_LISTS) readonly buffer SlcClusterEntryBlock { uint entries[]; };
+layout(std430, binding = SLC_BINDING_CLUSTER_ENTRIES) readonly buffer SlcClusterEntryBlock { uint entries[]; };
 
 uniform uint clusterCount;    // all classes
 uniform uint chunkStart;      // class-local index of the chunk's first VPL

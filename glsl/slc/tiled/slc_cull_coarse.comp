@@ -12,7 +12,7 @@
 #define SLC_USES_CLASS_RANGES
 #define SLC_USES_COARSE_MASKS
 #define SLC_USES_CULL_BOUNDS
-#define SLC_USES_TILE_DEPTHS
+#define SLC_USES_TILE_EXTENTS
 #include "slc/tiled/slc_tiled_slots.glsl"
 
 layout(local_size_x = SLC_TILED_GROUP) in;

@@ -21,7 +21,7 @@
 #define SLC_USES_COARSE_MASKS
 #define SLC_USES_CULL_BOUNDS
 #define SLC_USES_TILE_LISTS
-#define SLC_USES_TILE_DEPTHS
+#define SLC_USES_TILE_EXTENTS
 #include "slc/tiled/slc_tiled_slots.glsl"
 
 #ifndef SLC_BOUND

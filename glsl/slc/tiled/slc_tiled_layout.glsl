@@ -9,8 +9,8 @@
 
 #include "common/slc_shared.glsl"
 
-// `tiled` (method_tiled.cpp) runs as passes without work-group barriers: tile extents (per pixel, atomics),
-// coarse culling, culling (one invocation per tile), shading (per pixel). Each tile has SLC_TILE_SLOTS
+// `tiled` (method_tiled.cpp) runs as passes without work-group barriers: tile extents (one invocation per
+// sub-tile or tile, reduced in registers and stored whole), coarse culling, culling (one invocation per tile), shading (per pixel). Each tile has SLC_TILE_SLOTS
 // receiver extents (slots): its SLC_SUB_TILES_PER_SIDE² sub-tiles of ⌈T/4⌉² pixels, row by row (the
 // whole tile's extent is their union), then Modified HalfZ's near and far halves (Settings::halfZLists
 // only). A tile keeps
@@ -178,7 +178,7 @@ SLC_FN SlcRegion slcMakeRegionFromSlopes(vec2 lo, vec2 hi, float d0, float d1) {
     return slcMakeRegionFromRays(rays, boxes.depths.x, boxes.depths.y);
 }
 
-// Float bits whose unsigned order is the floats' order (for atomicMin / atomicMax on signed values).
+// Float bits whose unsigned order is the floats' order (so a slot's min and max compare as uints).
 SLC_FN uint slcOrderedBits(float f) {
     uint b = floatBitsToUint(f);
     return (b & 0x80000000u) != 0u ? ~b : (b | 0x80000000u);

@@ -11,7 +11,7 @@
 #include "slc/tiled/slc_tiled_layout.glsl"
 #define SLC_USES_CULL_BOUNDS
 #define SLC_USES_TILE_LISTS
-#define SLC_USES_TILE_DEPTHS
+#define SLC_USES_TILE_EXTENTS
 #define SLC_USES_CLASS_RANGES
 #include "slc/tiled/slc_tiled_slots.glsl"
 

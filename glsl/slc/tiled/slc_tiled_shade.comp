@@ -8,7 +8,7 @@
 #define SLC_USES_CLASS_RANGES
 #define SLC_USES_COUNTERS
 #define SLC_USES_TILE_LISTS
-#define SLC_USES_TILE_DEPTHS
+#define SLC_USES_TILE_EXTENTS
 #include "slc/slc_buffers.glsl"
 #include "slc/slc_surface.glsl"
 #include "slc/slc_specular.glsl"

@@ -3,8 +3,8 @@
 // whatever positions the host's decode returns lie inside it.
 #ifndef SLC_TILED_SLOTS_GLSL
 #define SLC_TILED_SLOTS_GLSL
-#ifndef SLC_USES_TILE_DEPTHS
-#error "a program that includes slc_tiled_slots.glsl defines SLC_USES_TILE_DEPTHS before its first include of slc_buffers.glsl"
+#ifndef SLC_USES_TILE_EXTENTS
+#error "a program that includes slc_tiled_slots.glsl defines SLC_USES_TILE_EXTENTS before its first include of slc_buffers.glsl"
 #endif
 #include "slc/tiled/slc_tiled_layout.glsl"
 #include "slc/slc_buffers.glsl"
@@ -54,11 +54,11 @@ SlcSlotWords slcAddToSlotWords(SlcSlotWords s, SlcSlotWords t) {
 }
 void slcStoreSlot(uint slot, SlcSlotWords w) {
     for (int i = 0; i < 4; ++i) {
-        tileDepths[slcSlotWord(slot, i)] = w.a[i];
-        tileDepths[slcSlotWord(slot, 4 + i)] = w.b[i];
-        tileDepths[slcSlotWord(slot, 8 + i)] = w.c[i];
+        tileExtents[slcSlotWord(slot, i)] = w.a[i];
+        tileExtents[slcSlotWord(slot, 4 + i)] = w.b[i];
+        tileExtents[slcSlotWord(slot, 8 + i)] = w.c[i];
     }
-    tileDepths[slcSlotWord(slot, 12)] = w.scale;
+    tileExtents[slcSlotWord(slot, 12)] = w.scale;
 }
 
 // The receivers of a slot, or of a union of slots.
@@ -72,16 +72,16 @@ struct SlcExtent {
 
 SlcExtent slcSlotExtent(uint slot) {
     SlcExtent e;
-    e.used = tileDepths[slcSlotWord(slot, 1)] != 0u;
-    e.d0 = slcFromOrderedBits(tileDepths[slcSlotWord(slot, 0)]);
-    e.d1 = slcFromOrderedBits(tileDepths[slcSlotWord(slot, 1)]);
-    e.lo = vec2(slcFromOrderedBits(tileDepths[slcSlotWord(slot, 2)]), slcFromOrderedBits(tileDepths[slcSlotWord(slot, 4)]));
-    e.hi = vec2(slcFromOrderedBits(tileDepths[slcSlotWord(slot, 3)]), slcFromOrderedBits(tileDepths[slcSlotWord(slot, 5)]));
+    e.used = tileExtents[slcSlotWord(slot, 1)] != 0u;
+    e.d0 = slcFromOrderedBits(tileExtents[slcSlotWord(slot, 0)]);
+    e.d1 = slcFromOrderedBits(tileExtents[slcSlotWord(slot, 1)]);
+    e.lo = vec2(slcFromOrderedBits(tileExtents[slcSlotWord(slot, 2)]), slcFromOrderedBits(tileExtents[slcSlotWord(slot, 4)]));
+    e.hi = vec2(slcFromOrderedBits(tileExtents[slcSlotWord(slot, 3)]), slcFromOrderedBits(tileExtents[slcSlotWord(slot, 5)]));
     for (int i = 0; i < 3; ++i) {
-        e.boxLo[i] = slcFromOrderedBits(tileDepths[slcSlotWord(slot, 6 + 2 * i)]);
-        e.boxHi[i] = slcFromOrderedBits(tileDepths[slcSlotWord(slot, 7 + 2 * i)]);
+        e.boxLo[i] = slcFromOrderedBits(tileExtents[slcSlotWord(slot, 6 + 2 * i)]);
+        e.boxHi[i] = slcFromOrderedBits(tileExtents[slcSlotWord(slot, 7 + 2 * i)]);
     }
-    e.scale = uintBitsToFloat(tileDepths[slcSlotWord(slot, 12)]);
+    e.scale = uintBitsToFloat(tileExtents[slcSlotWord(slot, 12)]);
     return e;
 }
 
@@ -111,7 +111,7 @@ SlcExtent slcUnion(SlcExtent a, SlcExtent b) {
     return a;
 }
 
-// A tile's extent: the union of its sub-tiles' (pixels add only to their sub-tile's slot: half the atomics).
+// A tile's extent: the union of its sub-tiles' slots (the extent passes store only the sub-tiles' and halves').
 SlcExtent slcTileExtent(int k, int tile, int tiles) {
     SlcExtent e = slcEmptyExtent();
     for (int i = 0; i < SLC_SUB_TILES; ++i) e = slcUnion(e, slcSlotExtent(slcTileSlot(k, tile, tiles, i)));

@@ -2,7 +2,7 @@
 // slices. Per chunk of VPLs and per kind:
 //
 //   assign:     proxies rasterized conservatively at cluster-grid resolution (hardware, or the geometry-
-//               shader emulation) ─► entries[class][VPL][tile] = (near slice, far slice)    SLC_BINDING_TILE_LISTS
+//               shader emulation) ─► entries[class][VPL][tile] = (near slice, far slice)    SLC_BINDING_CLUSTER_ENTRIES
 //   list build: count ─► scan (one group) ─► read the total (one 4-byte read-back) ─► fill
 //               clusterCounts, clusterOffsets, clusterLists        SLC_BINDING_CLUSTER_COUNTS/OFFSETS/LISTS
 //   shade:      each pixel walks its cluster's sorted list ─► E (accumulated over chunks and kinds)
@@ -207,7 +207,7 @@ private:
         const std::uint32_t untouched[2] = {0xffffffffu, 0u};  // near = ~0 (atomicMin), far/touched = 0
         glClearNamedBufferData(mEntries.id(), GL_RG32UI, GL_RG_INTEGER, GL_UNSIGNED_INT, untouched);
         frame.vpls.bind();
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_TILE_LISTS, mEntries.id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_CLUSTER_ENTRIES, mEntries.id());
         const AssignShader& shader = mAssign.get(frame.programs, assignProgram(emulate, false));
         glUseProgram(shader.id);
         shader.proxy.bound.set(boundMode(s.bound));
@@ -241,7 +241,7 @@ private:
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_CLUSTER_COUNTS, mCounts.id());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_CLUSTER_OFFSETS, mOffsets.id());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_CLUSTER_LISTS, mLists.id());
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_TILE_LISTS, mEntries.id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_CLUSTER_ENTRIES, mEntries.id());
     }
 
     void buildLists(FrameContext& frame, std::uint32_t clusters, std::uint32_t start, std::uint32_t chunk,

@@ -5,7 +5,7 @@
 //   tile depths ─► [halves] ─► per kind, per window of VPL words:
 //                                  bounds ─► [coarse] ─► cull ─► refine ─► shade (E += ...)
 //
-//   depth   slc_tiled_depth.comp, per sub-tile: the extent of its receivers' own positions (view depths
+//   depth   slc_tiled_extents.comp, per sub-tile: the extent of its receivers' own positions (view depths
 //           and slopes, world box) into its slot (a tile's is the union of its 16); with halfZLists a
 //           second pass, per tile, fills Modified HalfZ's halves (slots 16, 17).
 //   bounds  slc_tiled_bounds.comp, one invocation per live VPL of the kind: its tested bound in view
@@ -49,7 +49,7 @@ constexpr std::size_t kMaxTileListBytes = std::size_t(128) << 20;
 constexpr std::size_t kMaxBoundBytes = std::size_t(128) << 20;
 
 ProgramDesc depthProgram(bool halves) {
-    return ProgramDesc::computeStage("slc/tiled/slc_tiled_depth.comp", halves ? "tiled halves" : "tiled depths")
+    return ProgramDesc::computeStage("slc/tiled/slc_tiled_extents.comp", halves ? "tiled halves" : "tiled depths")
         .define("SLC_TILED_HALVES", halves);
 }
 ProgramDesc boundsProgram(Bound bound) {
@@ -185,7 +185,7 @@ public:
         gl::checkStorageBlock(listBytes, "the tile lists (classes × tiles × " + std::to_string(lists) +
                                                " lists × " + std::to_string(windowWords) + " words)",
                               mCapture ? "capture a smaller frame" : "use fewer interleave classes or a larger tile");
-        ensure(mTileDepths, frame, "tile extents",
+        ensure(mTileExtents, frame, "tile extents",
                classes * tiles * shared::SLC_TILE_SLOTS * shared::SLC_TILE_SLOT_WORDS * sizeof(std::uint32_t));
         ensure(mTileLists, frame, "tile lists", listBytes);
         const std::size_t boundBytes = boundBytesPerWord * windowWords;
@@ -208,7 +208,7 @@ public:
 
         frame.vpls.bind();
         frame.bindSurface();
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_TILE_DEPTHS, mTileDepths.id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_TILE_EXTENTS, mTileExtents.id());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_TILE_LISTS, mTileLists.id());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_COARSE_MASKS, mCoarseMasks.id());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_CULL_BOUNDS, mCullBounds.id());
@@ -341,7 +341,7 @@ private:
     bool mCapture = false;
     std::size_t mListBudget = kMaxTileListBytes;
     CapturedShape mCapturedShape;
-    gl::Buffer mTileDepths, mTileLists, mCoarseMasks, mCullBounds, mCaptured;
+    gl::Buffer mTileExtents, mTileLists, mCoarseMasks, mCullBounds, mCaptured;
     gl::BufferTexture mCullBoundTexels;  // a view of mCullBounds, made with it
     ShaderCache<WindowShader> mBounds, mCoarse, mCull;
     ShaderCache<ListShader> mRefine, mShade;

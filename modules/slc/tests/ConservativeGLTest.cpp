@@ -83,7 +83,7 @@ TEST_F(ConservativeGLTest, EmulatedCoverageContainsExactCoverage) {
     slc::gl::Buffer frameBlock("frame uniforms", sizeof(frame), &frame);
     glBindBufferBase(GL_UNIFORM_BUFFER, slc::shared::SLC_BINDING_FRAME, frameBlock.id());
     glUniform1ui(program.uniform("entryBase"), 0u);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, slc::shared::SLC_BINDING_TILE_LISTS, coverage.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, slc::shared::SLC_BINDING_CLUSTER_ENTRIES, coverage.id());
     glBindVertexArray(vao.id());
 
     std::mt19937 rng(2024);

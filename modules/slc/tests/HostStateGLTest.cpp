@@ -119,7 +119,7 @@ TEST_F(HostStateGLTest, EveryMethodGivesTheHostItsStateBack) {
     glSamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);  // the module's textures have 1 level
     slc::ShaderLibrary library = slctest::moduleLibrary();
     const slc::gl::Program& hostProgram =
-        library.program(slc::ProgramDesc::computeStage("slc/slc_shade_direct.comp", "host program"));
+        library.program(slc::ProgramDesc::computeStage("slc/slc_shade_exhaustive.comp", "host program"));
     glBindFramebuffer(GL_FRAMEBUFFER, hostFbo.id());
     glViewport(3, 5, 7, 2);
     glScissor(1, 2, 3, 4);

@@ -21,7 +21,7 @@ constexpr slc::Method kDummyMethod = slc::Method(100);
 class DummyTechnique final : public slc::detail::Technique {
 public:
     static slc::ProgramDesc program() {
-        return slc::ProgramDesc::computeStage("slc/slc_shade_direct.comp", "dummy").define("SLC_ROULETTE", 1);
+        return slc::ProgramDesc::computeStage("slc/slc_shade_exhaustive.comp", "dummy").define("SLC_ROULETTE", 1);
     }
     std::vector<slc::ProgramDesc> programs() const override { return {program()}; }
     void shade(slc::detail::FrameContext& frame, const slc::detail::FrameOutputs& out) override {

@@ -169,10 +169,10 @@ TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
                                    grown = slcMakeCullBound(bigger, mView, boundMode),
                                    shrunk = slcMakeCullBound(smaller, mView, boundMode);
                 const SlcRegion& tileRegion = regions.front();
-                const vec2 tileDepths(tileRegion.d0, tileRegion.d1);
-                const bool reaches = !slcCullBoundBoxesApart(shrunk, tileRegion.slopes, tileDepths) &&
+                const vec2 tileExtents(tileRegion.d0, tileRegion.d1);
+                const bool reaches = !slcCullBoundBoxesApart(shrunk, tileRegion.slopes, tileExtents) &&
                                      slcVplInRegion(smaller, mView, boundMode, regions.back());
-                bool a = !slcCullBoundBoxesApart(grown, tileRegion.slopes, tileDepths) &&
+                bool a = !slcCullBoundBoxesApart(grown, tileRegion.slopes, tileExtents) &&
                          slcVplInRegion(bigger, mView, boundMode, regions.back());
                 bool b = reaches, lit = true;
                 for (const auto& [lo, hi] : boxes) {

@@ -8,10 +8,10 @@
 // receivers' largest U (the receiver-aware roulette's; 1 without it), by which the refining pass shrinks
 // each bound built for δ/S_k.
 //   dispatch (⌈tiles × SLC_SUB_TILES / SLC_TILED_GROUP⌉, 1, K²), halves (⌈tiles / SLC_TILED_GROUP⌉, 1, K²)
-//     ─► tileDepths[slcSlotWord(slcTileSlot(k, tile, tiles, slot), 0 .. SLC_TILE_SLOT_WORDS − 1)]
+//     ─► tileExtents[slcSlotWord(slcTileSlot(k, tile, tiles, slot), 0 .. SLC_TILE_SLOT_WORDS − 1)]
 #include "common/slc_shared.glsl"
 #include "slc/tiled/slc_tiled_layout.glsl"
-#define SLC_USES_TILE_DEPTHS
+#define SLC_USES_TILE_EXTENTS
 #define SLC_USES_CLASS_RANGES
 #include "slc/slc_specular.glsl"
 #include "slc/tiled/slc_tiled_slots.glsl"

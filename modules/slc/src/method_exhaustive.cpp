@@ -1,5 +1,5 @@
 // `reference` and `nocull`: every pixel evaluates every live VPL of its interleave class
-// (slc_shade_direct.comp, one invocation per pixel). `reference` evaluates exactly (SLC_ROULETTE 0);
+// (slc_shade_exhaustive.comp, one invocation per pixel). `reference` evaluates exactly (SLC_ROULETTE 0);
 // `nocull` runs the roulette estimator without culling (SLC_ROULETTE 1), the image every culling method
 // must reproduce bit for bit. No buffers of their own.
 #include "technique.h"
@@ -10,24 +10,24 @@ namespace slc::detail {
 
 namespace {
 
-ProgramDesc directProgram(bool roulette, bool counters, bool pixelTests, bool glossyReceivers) {
-    return ProgramDesc::computeStage("slc/slc_shade_direct.comp", roulette ? "nocull" : "reference")
+ProgramDesc exhaustiveProgram(bool roulette, bool counters, bool pixelTests, bool glossyReceivers) {
+    return ProgramDesc::computeStage("slc/slc_shade_exhaustive.comp", roulette ? "nocull" : "reference")
         .define("SLC_ROULETTE", roulette)
         .define("SLC_COUNTERS", counters)
         .define("SLC_PIXEL_TESTS", pixelTests)
         .define("SLC_GLOSSY_RECEIVERS", glossyReceivers);
 }
 
-class DirectTechnique final : public Technique {
+class ExhaustiveTechnique final : public Technique {
 public:
-    explicit DirectTechnique(bool roulette) : mRoulette(roulette) {}
+    explicit ExhaustiveTechnique(bool roulette) : mRoulette(roulette) {}
 
     std::vector<ProgramDesc> programs() const override {
         std::vector<ProgramDesc> out;
         for (bool glossyReceivers : {false, true}) {
-            out.push_back(directProgram(mRoulette, false, false, glossyReceivers));
-            out.push_back(directProgram(mRoulette, true, false, glossyReceivers));
-            if (mRoulette) out.push_back(directProgram(true, true, true, glossyReceivers));  // reference never runs the pixel tests
+            out.push_back(exhaustiveProgram(mRoulette, false, false, glossyReceivers));
+            out.push_back(exhaustiveProgram(mRoulette, true, false, glossyReceivers));
+            if (mRoulette) out.push_back(exhaustiveProgram(true, true, true, glossyReceivers));  // reference never runs the pixel tests
         }
         return out;
     }
@@ -37,7 +37,7 @@ public:
         glBindImageTexture(shared::SLC_IMAGE_OUTPUT, out.irradiance, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
         out.bindSpecular();
         const bool pixelTests = mRoulette && frame.settings.pixelTests;
-        glUseProgram(frame.programs.get(directProgram(mRoulette, frame.settings.counters, pixelTests, out.specular != 0)).id());
+        glUseProgram(frame.programs.get(exhaustiveProgram(mRoulette, frame.settings.counters, pixelTests, out.specular != 0)).id());
         frame.bindSurface();
         frame.dispatchOverPixels();
         glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
@@ -50,9 +50,9 @@ private:
 
 }  // namespace
 
-std::unique_ptr<Technique> makeNoCullTechnique(const TechniqueEnv&) { return std::make_unique<DirectTechnique>(true); }
+std::unique_ptr<Technique> makeNoCullTechnique(const TechniqueEnv&) { return std::make_unique<ExhaustiveTechnique>(true); }
 std::unique_ptr<Technique> makeReferenceTechnique(const TechniqueEnv&) {
-    return std::make_unique<DirectTechnique>(false);
+    return std::make_unique<ExhaustiveTechnique>(false);
 }
 
 }  // namespace slc::detail
