@@ -137,14 +137,21 @@ public:
 
     TimingClock timingClock() const override { return mClock; }
 
-    void render(const FrameInputs& in, const Settings& requested, GlName outIrradiance, GlName outSpecular) override {
+    using Context::render;
+    void render(const FrameInputs& in, const Settings& requested, const Outputs& outputs) override {
         if (std::string why = validate(requested); !why.empty()) throw std::invalid_argument(why);
         if (std::string why = validate(in); !why.empty()) throw std::invalid_argument(why);
-        if (requested.glossyReceivers && outSpecular == 0)
-            throw std::invalid_argument("Settings::glossyReceivers is on and outSpecular is 0: L_s needs an RGBA32F output");
-        if (!requested.glossyReceivers) outSpecular = 0;
-        if (std::string why = checkTextures(in, outIrradiance, outSpecular, mStandardRsm); !why.empty())
-            throw std::invalid_argument(why);
+        // The outputs these settings write, and none other (an output they do not write is ignored).
+        FrameOutputs out;
+        for (const OutputChannel& c : outputChannels()) {
+            if (!c.written(requested)) continue;
+            if (outputs[c.output] == 0)
+                throw std::invalid_argument(std::string(c.field) + " is 0" +
+                                            (c.writtenWhen ? std::string(" while ") + c.writtenWhen : std::string()) + ": " +
+                                            c.quantity + " needs an RGBA32F output");
+            out.textures[c.output] = outputs[c.output];
+        }
+        if (std::string why = checkTextures(in, out, mStandardRsm); !why.empty()) throw std::invalid_argument(why);
         const Settings s = resolveDefaults(requested);
         Technique& technique = techniqueFor(s.method);
         if (std::string why = technique.check(s); !why.empty()) throw std::invalid_argument(why);
@@ -192,7 +199,7 @@ public:
         if (s.counters) mVpls.clearCounters();
         {
             gl::PassTimer::Scope pass(mTimer, "cull_shade");
-            technique.shade(frame, FrameOutputs{outIrradiance, outSpecular});
+            technique.shade(frame, out);
         }
         if (!key.glossy) {
             mStats.skippedPasses.push_back("glossy_vpl_generation");
@@ -203,8 +210,8 @@ public:
         if (!includesDiffuse(s.kinds)) mStats.skippedPasses.push_back("diffuse_shading");
         if (s.filter) {
             gl::PassTimer::Scope pass(mTimer, "filter");
-            mFilter.run(frame, outIrradiance);
-            if (outSpecular != 0) mFilter.run(frame, outSpecular);
+            for (const OutputChannel& c : outputChannels())
+                if (c.filtered && out.has(c.output)) mFilter.run(frame, out[c.output]);
         } else {
             mStats.skippedPasses.push_back("filter");
         }

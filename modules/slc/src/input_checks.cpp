@@ -51,10 +51,12 @@ std::string notTexture(GLuint name, const std::string& field) {
 }
 
 // An output the module writes through an image unit: RGBA32F, complete, at least the frame's size.
-std::string checkOutput(const FrameInputs& in, GlName out, const std::string& field, const char* what) {
+std::string checkOutput(const FrameInputs& in, GlName out, const OutputChannel& channel, const std::string& field,
+                        const char* what) {
     if (std::string why = notTexture(out, field); !why.empty()) return why;
     const Level o = levelOf(out, 0);
-    if (o.format != GL_RGBA32F) return field + " is " + describe(o.format) + "; " + what + " is written as RGBA32F";
+    if (GLenum(o.format) != channel.format)
+        return field + " is " + describe(o.format) + "; " + what + " is written as " + describe(GLint(channel.format));
     if (o.width < in.size.x || o.height < in.size.y)
         return field + " is " + sizeText(o.width, o.height) + ", smaller than FrameInputs::size " + sizeText(in.size.x, in.size.y);
     GLint immutable = 0, minFilter = 0, baseLevel = 0, maxLevel = 0;
@@ -70,12 +72,17 @@ std::string checkOutput(const FrameInputs& in, GlName out, const std::string& fi
 
 }  // namespace
 
-std::string checkTextures(const FrameInputs& in, GlName out, GlName outSpecular, bool standardRsm) {
+std::string checkTextures(const FrameInputs& in, const FrameOutputs& out, bool standardRsm) {
     const std::string frameSize = sizeText(in.size.x, in.size.y);
-    if (std::string why = checkOutput(in, out, "outIrradiance", "E"); !why.empty()) return why;
-    if (outSpecular != 0) {
-        if (std::string why = checkOutput(in, outSpecular, "outSpecular", "L_s"); !why.empty()) return why;
-        if (outSpecular == out) return "outSpecular is outIrradiance (GL name " + std::to_string(out) + "); L_s needs a texture of its own";
+    const auto& channels = outputChannels();
+    for (std::size_t i = 0; i < channels.size(); ++i) {
+        const OutputChannel& c = channels[i];
+        if (!out.has(c.output)) continue;
+        if (std::string why = checkOutput(in, out[c.output], c, c.field, c.quantity); !why.empty()) return why;
+        for (std::size_t j = 0; j < i; ++j)
+            if (out[c.output] == out[channels[j].output])
+                return std::string(c.field) + " is " + channels[j].field + " (GL name " + std::to_string(out[c.output]) +
+                       "); " + c.quantity + " needs a texture of its own";
     }
     for (int i = 0; i < 5; ++i) {
         const GLuint name = i < 4 ? in.gbuffer[i] : in.depth;

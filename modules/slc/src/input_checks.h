@@ -2,18 +2,20 @@
 // the field instead of a silent E = 0 (an image unit ignores an incomplete or mismatched texture).
 #pragma once
 
+#include "outputs.h"
+
 #include <slc/slc.h>
 
 #include <string>
 
 namespace slc::detail {
 
-// Empty when every texture fits, else the reason: a name that is no texture; an output (E, and L_s when
-// outSpecular is not 0) that is not RGBA32F, is incomplete (a mipmapping min filter over one level) or
-// smaller than inputs.size, or L_s's output that is E's; a G-buffer or depth
+// Empty when every texture fits, else the reason: a name that is no texture; an output there is (the
+// channels of outputs.h) that is not of its channel's format, is incomplete (a mipmapping min filter over
+// one level) or smaller than inputs.size, or is another output's texture; a G-buffer or depth
 // texture smaller than inputs.size; with the standard RSM layout (standardRsm: no rsmDecodeGlsl), an RSM
 // texture missing, not of rsmSize or not of the documented formats; with the host's RSM decode, a non-zero
 // RSM name that is no texture.
-std::string checkTextures(const FrameInputs& inputs, GlName outIrradiance, GlName outSpecular, bool standardRsm);
+std::string checkTextures(const FrameInputs& inputs, const FrameOutputs& outputs, bool standardRsm);
 
 }  // namespace slc::detail

@@ -163,12 +163,11 @@ public:
                     mChunkStart = start;
                 }
                 gl::PassTimer::Scope pass(frame.timer, "cull_shade.shade");
-                const ClusterShadeShader& shader = mShade.get(frame.programs, shadeProgram(s.counters, s.pixelTests, out.specular != 0));
+                const ClusterShadeShader& shader = mShade.get(frame.programs, shadeProgram(s.counters, s.pixelTests, out.has(Output::Specular)));
                 glUseProgram(shader.id);
                 frame.bindSurface();
                 bindListBuffers();
-                glBindImageTexture(shared::SLC_IMAGE_OUTPUT, out.irradiance, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
-                out.bindSpecular();
+                out.bindImages();
                 shader.chunkStart.set(start);
                 shader.kind.set(kind);
                 shader.accumulate.set(accumulate);
@@ -179,8 +178,7 @@ public:
         }
         if (!accumulate) {  // no kind shaded: E = 0
             const float zero[4] = {0, 0, 0, 0};
-            glClearTexImage(out.irradiance, 0, GL_RGBA, GL_FLOAT, zero);
-            if (out.specular != 0) glClearTexImage(out.specular, 0, GL_RGBA, GL_FLOAT, zero);
+            out.clear(zero);
         }
     }
 

@@ -34,10 +34,9 @@ public:
 
     void shade(FrameContext& frame, const FrameOutputs& out) override {
         frame.vpls.bind();
-        glBindImageTexture(shared::SLC_IMAGE_OUTPUT, out.irradiance, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-        out.bindSpecular();
+        out.bindImages();
         const bool pixelTests = mRoulette && frame.settings.pixelTests;
-        glUseProgram(frame.programs.get(exhaustiveProgram(mRoulette, frame.settings.counters, pixelTests, out.specular != 0)).id());
+        glUseProgram(frame.programs.get(exhaustiveProgram(mRoulette, frame.settings.counters, pixelTests, out.has(Output::Specular))).id());
         frame.bindSurface();
         frame.dispatchOverPixels();
         glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |

@@ -62,7 +62,7 @@ public:
             mLayers = classes;
             mFbo = gl::Framebuffer(frame.name("splat target"));
         }
-        const bool specular = out.specular != 0;
+        const bool specular = out.has(Output::Specular);
         if (specular && mSpecularSubImages.id() == 0)
             mSpecularSubImages = gl::Texture(frame.name("splat specular sub-images"), GL_RGBA32F, sub.x, sub.y, classes);
         const std::vector<ClassSlots>& ranges = frame.vpls.slots();
@@ -114,11 +114,8 @@ public:
         glUseProgram(frame.programs.get(mergeProgram(s.counters, specular)).id());
         frame.bindSurface();
         glBindTextureUnit(shared::SLC_UNIT_PASS_INPUT, mSubImages.id());
-        glBindImageTexture(shared::SLC_IMAGE_OUTPUT, out.irradiance, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-        if (specular) {
-            glBindTextureUnit(shared::SLC_UNIT_SPECULAR_INPUT, mSpecularSubImages.id());
-            out.bindSpecular();
-        }
+        if (specular) glBindTextureUnit(shared::SLC_UNIT_SPECULAR_INPUT, mSpecularSubImages.id());
+        out.bindImages();
         frame.dispatchOverPixels();
         glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
     }

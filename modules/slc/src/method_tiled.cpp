@@ -213,11 +213,9 @@ public:
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_COARSE_MASKS, mCoarseMasks.id());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, shared::SLC_BINDING_CULL_BOUNDS, mCullBounds.id());
         glBindTextureUnit(GLuint(shared::SLC_UNIT_CULL_BOUNDS), mCullBoundTexels.id());
-        glBindImageTexture(shared::SLC_IMAGE_OUTPUT, out.irradiance, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
         const float clear[4] = {0.0f, 0.0f, 0.0f, 1.0f};
-        glClearTexImage(out.irradiance, 0, GL_RGBA, GL_FLOAT, clear);
-        if (out.specular != 0) glClearTexImage(out.specular, 0, GL_RGBA, GL_FLOAT, clear);
-        out.bindSpecular();
+        out.clear(clear);
+        out.bindImages();
         {
             gl::PassTimer::Scope pass(frame.timer, "cull_shade.depth");
             // Every slot the passes read is stored whole by its own invocation: no clear.
@@ -238,7 +236,7 @@ public:
 
         for (std::uint32_t kind = 0; kind < shared::SLC_KIND_COUNT; ++kind) {
             if (!frame.shadesKind(kind)) continue;
-            const ListShader& shade = mShade.get(frame.programs, shadeProgram(s.halfZLists, s.counters, s.pixelTests, kind, supers, out.specular != 0));
+            const ListShader& shade = mShade.get(frame.programs, shadeProgram(s.halfZLists, s.counters, s.pixelTests, kind, supers, out.has(Output::Specular)));
             for (std::uint32_t first = 0; first < maskWords; first += windowWords) {
                 const std::uint32_t words = std::min(windowWords, maskWords - first);
                 {

@@ -17,6 +17,8 @@
 // and the stats come from the registry.
 #pragma once
 
+#include "outputs.h"
+
 #include <slc/debug.h>
 #include <slc/shared.h>
 #include <slc/slc.h>
@@ -106,19 +108,6 @@ struct FrameContext {
     void dispatchOverPixels() const;
 };
 
-// Where a technique writes: E always, L_s with glossy receivers. Outputs added later go here too, so a
-// technique that does not write them does not change.
-struct FrameOutputs {
-    GlName irradiance = 0;  // RGBA32F, inputs.size: E, written (not accumulated) by every technique
-    GlName specular = 0;    // RGBA32F, inputs.size: L_s with Settings::glossyReceivers (else 0), written
-                            // beside E by programs built with SLC_GLOSSY_RECEIVERS (slc_specular.glsl)
-    // Binds L_s at SLC_IMAGE_SPECULAR when there is one.
-    void bindSpecular() const {
-        if (specular != 0)
-            glBindImageTexture(shared::SLC_IMAGE_SPECULAR, specular, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
-    }
-};
-
 class Technique {
 public:
     virtual ~Technique() = default;
@@ -130,7 +119,7 @@ public:
     // per-view block), after the context has filled the members every method reads; a technique without
     // constants of its own leaves the block alone.
     virtual void fillUniforms(shared::SlcFrameUniforms&, const Settings&, const FrameInputs&) const {}
-    // Culls and shades the frame's VPLs into out.irradiance, timing its sub-passes on frame.timer as
+    // Culls and shades the frame's VPLs into out[Output::Irradiance] (and every other output there is), timing its sub-passes on frame.timer as
     // "cull_shade.<part>" where it has parts.
     virtual void shade(FrameContext& frame, const FrameOutputs& out) = 0;
     // Testing/debugging (slc/debug.h): what the last frame built, for techniques that keep lists.

@@ -26,7 +26,7 @@ public:
     std::vector<slc::ProgramDesc> programs() const override { return {program()}; }
     void shade(slc::detail::FrameContext& frame, const slc::detail::FrameOutputs& out) override {
         frame.vpls.bind();
-        glBindImageTexture(slc::shared::SLC_IMAGE_OUTPUT, out.irradiance, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+        out.bindImages();
         glUseProgram(frame.programs.get(program()).id());
         frame.bindSurface();
         frame.dispatchOverPixels();

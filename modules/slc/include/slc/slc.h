@@ -280,13 +280,28 @@ struct Vpl {
     int classIndex = 0;           // position among its class's live VPLs of its kind (tile lists use it)
 };
 
+// The images render() writes, one per Output (identifiers with a count). Each is a host texture: RGBA32F,
+// complete, at least FrameInputs::size, and no other output's texture.
+enum class Output {
+    Irradiance,  // E, the indirect irradiance: always written
+    Specular,    // L_s, the receivers' indirect specular radiance: with Settings::glossyReceivers (else ignored)
+    Count
+};
+constexpr int kOutputCount = int(Output::Count);
+struct Outputs {
+    GlName textures[kOutputCount] = {};  // 0: none (only for an output the settings do not write)
+    GlName& operator[](Output output) { return textures[int(output)]; }
+    GlName operator[](Output output) const { return textures[int(output)]; }
+};
+
 class Context {
 public:
     // Throws std::runtime_error with a clear message (no GL 4.5, no decode function, ...).
     static std::unique_ptr<Context> create(const ContextDesc& desc);
     virtual ~Context() = default;
 
-    // Renders indirect irradiance E into `outIrradiance` (RGBA32F, complete, at least inputs.size). Settings
+    // Renders indirect irradiance E into outputs[Output::Irradiance] (`outIrradiance`: RGBA32F, complete, at
+    // least inputs.size), and every other output its settings write (Output). Settings
     // may change between any two frames; nothing needs recreating. Throws std::invalid_argument on bad
     // settings or inputs, naming the field and what it got: a texture name that is no texture, an output
     // that is not RGBA32F, is incomplete or is smaller than inputs.size, a G-buffer texture smaller than
@@ -294,8 +309,15 @@ public:
     // every later GL command (the memory barrier is the module's): no barrier is needed before using it.
     // With Settings::glossyReceivers, also L_s into `outSpecular` (RGBA32F, complete, at least inputs.size,
     // not outIrradiance; checked as outIrradiance is), filtered as E is when Settings::filter is on; the
-    // engine composites (ρ/π)·E + L_s. Without it outSpecular is ignored (0 is fine).
-    virtual void render(const FrameInputs& inputs, const Settings& settings, GlName outIrradiance, GlName outSpecular) = 0;
+    // engine composites (ρ/π)·E + L_s. Without it outSpecular is ignored (0 is fine). The overloads with
+    // GL names are the same call.
+    virtual void render(const FrameInputs& inputs, const Settings& settings, const Outputs& outputs) = 0;
+    void render(const FrameInputs& inputs, const Settings& settings, GlName outIrradiance, GlName outSpecular) {
+        Outputs outputs;
+        outputs[Output::Irradiance] = outIrradiance;
+        outputs[Output::Specular] = outSpecular;
+        render(inputs, settings, outputs);
+    }
     void render(const FrameInputs& inputs, const Settings& settings, GlName outIrradiance) {
         render(inputs, settings, outIrradiance, 0);
     }

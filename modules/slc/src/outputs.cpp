@@ -1,0 +1,33 @@
+#include "outputs.h"
+
+#include <slc/shared.h>
+
+namespace slc::detail {
+
+namespace {
+bool always(const Settings&) { return true; }
+bool withGlossyReceivers(const Settings& s) { return s.glossyReceivers; }
+}  // namespace
+
+const std::array<OutputChannel, kOutputCount>& outputChannels() {
+    static const std::array<OutputChannel, kOutputCount> rows = {{
+        {Output::Irradiance, "outIrradiance", "E", shared::SLC_IMAGE_OUTPUT, GL_RGBA32F, true, &always, nullptr},
+        {Output::Specular, "outSpecular", "L_s", shared::SLC_IMAGE_SPECULAR, GL_RGBA32F, true, &withGlossyReceivers,
+         "Settings::glossyReceivers is on"},
+    }};
+    return rows;
+}
+static_assert(kOutputCount == shared::SLC_IMAGES, "one image unit per output");
+
+void FrameOutputs::bindImages() const {
+    for (const OutputChannel& c : outputChannels())
+        if (has(c.output))
+            glBindImageTexture(GLuint(c.imageUnit), textures[c.output], 0, GL_FALSE, 0, GL_READ_WRITE, c.format);
+}
+
+void FrameOutputs::clear(const float rgba[4]) const {
+    for (const OutputChannel& c : outputChannels())
+        if (has(c.output)) glClearTexImage(textures[c.output], 0, GL_RGBA, GL_FLOAT, rgba);
+}
+
+}  // namespace slc::detail
