@@ -46,9 +46,12 @@ const int SLC_BINDING_CLASS_RANGES = 1;    // SlcClassRange[]: where each class'
 const int SLC_BINDING_SLOT_SITES = 2;      // uint[]: RSM site of each VPL slot (the fixed shuffle)
 const int SLC_BINDING_COUNTERS = 3;        // uint[]: per-pixel counters, only when asked for
 const int SLC_BINDING_RAW_DIFFUSE_VPLS = 4; // SlcPackedVpl[]: generated diffuse VPLs before compaction (slot order)
-const int SLC_BINDING_TILE_LISTS = 5;      // uint[]: tiled's tile lists (slcTileListWord)
-const int SLC_BINDING_CLUSTER_ENTRIES = 5; // uint[]: clustered's (near, far) slices per (class, VPL, tile): its
-                                           //   own use of binding 5, which no tiled program shares
+// Bindings 5–10 and 13 hold the buffers of the frame's method (one method runs per frame, and the state guard
+// gives every binding back): tiled's and clustered's below, or a new technique's, from SLC_BINDING_METHOD_OWN.
+const int SLC_BINDING_METHOD_OWN = 5;
+const int SLC_BINDING_TILE_LISTS = SLC_BINDING_METHOD_OWN;       // uint[]: tiled's tile lists (slcTileListWord)
+const int SLC_BINDING_CLUSTER_ENTRIES = SLC_BINDING_METHOD_OWN;  // uint[]: clustered's (near, far) slices per
+                                                                 //   (class, VPL, tile)
 const int SLC_BINDING_CLUSTER_COUNTS = 6;  // uint[]: VPLs per cluster (clustered)
 const int SLC_BINDING_CLUSTER_OFFSETS = 7; // uint[clusters + 1]: exclusive prefix sum of the counts
 const int SLC_BINDING_CLUSTER_LISTS = 8;   // uint[]: class-local VPL indices, cluster after cluster

@@ -131,7 +131,10 @@ public:
         // filtered frame uses; the RSM's in VPL generation), so that a mistake fails here and names them.
         compileHostCode(Filter::programs().front(), desc.surfaceDecodeName, "surfaceDecodeGlsl", "host_surface_decode");
         compileHostCode(VplGenerator::programs().front(), desc.rsmDecodeName, "rsmDecodeGlsl", "host_rsm_decode");
-        for (const TechniqueRegistration& entry : registry) mTechniques.emplace_back(entry.method, entry.make(mEnv));
+        for (const TechniqueRegistration& entry : registry) {
+            mTechniques.emplace_back(entry.method, entry.make(mEnv));
+            mShaders.add(mTechniques.back().second->sources());
+        }
         mFrameBlock = gl::Buffer(mEnv.label + "/frame uniforms", sizeof(shared::SlcFrameUniforms));
     }
 

@@ -113,6 +113,9 @@ public:
     virtual ~Technique() = default;
     // Every program (each permutation once) the technique can build: the catalogue for shader tests.
     virtual std::vector<ProgramDesc> programs() const = 0;
+    // GLSL of the technique's own beyond the module's embedded glsl/ (paths it names in programs()), added
+    // to the context's library when the context is made. The built-in techniques' shaders are all in glsl/.
+    virtual std::vector<ShaderSource> sources() const { return {}; }
     // Refuses settings this driver cannot run (empty = fine); called before any pass of the frame.
     virtual std::string check(const Settings&) const { return {}; }
     // Fills the technique's own members of the frame block (as Filament's Froxelizer fills its part of the
