@@ -72,7 +72,10 @@ const int SLC_VPL_BUFFER_GLOSSY = 1;
 const int SLC_VPL_BUFFER_RAW_DIFFUSE = 2;
 const int SLC_VPL_BUFFER_RAW_GLOSSY = 3;
 const int SLC_VPL_BUFFERS = 4;
-const int SLC_BINDING_VPL_WINDOWS = 15;    // SlcPackedVpl[]: windows 1 .. SLC_MAX_VPL_WINDOWS − 1 of each VPL buffer
+// The windows follow the fixed blocks above, whose bindings run 0 .. SLC_BINDING_RANGE_WORDS (shared.h checks
+// that each is used once, the method's aliases excepted): a new fixed block is the next binding, and the
+// windows, the state guard's range and the catalogue's block count follow.
+const int SLC_BINDING_VPL_WINDOWS = SLC_BINDING_RANGE_WORDS + 1;  // SlcPackedVpl[]: windows 1 .. SLC_MAX_VPL_WINDOWS − 1 of each VPL buffer
 const int SLC_STORAGE_BINDINGS = SLC_BINDING_VPL_WINDOWS + SLC_VPL_BUFFERS * (SLC_MAX_VPL_WINDOWS - 1);  // bindings 0 .. this − 1 (the state guard's)
 // A macro, not a function: GLSL's layout(binding = ...) takes constant expressions only.
 #define SLC_VPL_WINDOW_BINDING(buffer, window) (SLC_BINDING_VPL_WINDOWS + (buffer) * (SLC_MAX_VPL_WINDOWS - 1) + (window) - 1)

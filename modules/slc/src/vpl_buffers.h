@@ -38,10 +38,14 @@
 
 namespace slc::detail {
 
-// The most storage blocks any windowed program uses in one stage (`clustered`'s shading: 8 VPL windows,
-// class ranges, counters and 3 cluster blocks; SlcGLTest.EveryModuleProgramLinksWithVplWindows... checks it
-// against every program of the catalogue); a driver with fewer per stage gets no windows.
-constexpr int kMaxWindowedProgramBlocks = 13;
+// The most storage blocks any windowed program uses in one stage: `clustered`'s shading, with every window of
+// both kinds' compacted VPLs, its class ranges and counters and its 3 cluster blocks (counts, offsets,
+// lists). SlcGLTest.EveryModuleProgramLinksWithVplWindows... checks it against every program of the
+// catalogue; a driver with fewer per stage gets no windows.
+constexpr int kBusiestProgramOtherBlocks = 2 + 3;
+constexpr int kMaxWindowedProgramBlocks =
+    int(shared::SLC_KIND_COUNT) * shared::SLC_MAX_VPL_WINDOWS + kBusiestProgramOtherBlocks;
+static_assert(kMaxWindowedProgramBlocks <= 16, "within the 16 storage blocks per stage of llvmpipe and NVIDIA's drivers");
 
 class VplBuffers {
 public:

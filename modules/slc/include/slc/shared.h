@@ -23,6 +23,26 @@ using uint = glm::uint;
 #undef precise
 #undef SLC_FN
 
+// The fixed storage bindings: 0 .. SLC_BINDING_VPL_WINDOWS − 1, each once (binding 5 is the method's own,
+// with tiled's and clustered's names for it), so that the windows after them collide with none.
+constexpr int kFixedStorageBindings[] = {
+    SLC_BINDING_DIFFUSE_VPLS, SLC_BINDING_CLASS_RANGES, SLC_BINDING_SLOT_SITES, SLC_BINDING_COUNTERS,
+    SLC_BINDING_RAW_DIFFUSE_VPLS, SLC_BINDING_METHOD_OWN, SLC_BINDING_CLUSTER_COUNTS, SLC_BINDING_CLUSTER_OFFSETS,
+    SLC_BINDING_CLUSTER_LISTS, SLC_BINDING_COARSE_MASKS, SLC_BINDING_TILE_EXTENTS, SLC_BINDING_GLOSSY_VPLS,
+    SLC_BINDING_RAW_GLOSSY_VPLS, SLC_BINDING_CULL_BOUNDS, SLC_BINDING_RANGE_WORDS};
+constexpr bool slcBindingsAreZeroToCount() {
+    constexpr int n = int(sizeof(kFixedStorageBindings) / sizeof(kFixedStorageBindings[0]));
+    for (int b = 0; b < n; ++b) {
+        int uses = 0;
+        for (int i = 0; i < n; ++i) uses += kFixedStorageBindings[i] == b ? 1 : 0;
+        if (uses != 1) return false;
+    }
+    return n == SLC_BINDING_VPL_WINDOWS;
+}
+static_assert(slcBindingsAreZeroToCount(), "the fixed storage bindings are 0 .. SLC_BINDING_VPL_WINDOWS - 1, each once");
+static_assert(SLC_BINDING_TILE_LISTS == SLC_BINDING_METHOD_OWN && SLC_BINDING_CLUSTER_ENTRIES == SLC_BINDING_METHOD_OWN,
+              "tiled's lists and clustered's entries are the method's own binding");
+
 static_assert(sizeof(SlcPackedVpl) == 64, "SlcPackedVpl must match its std430 layout");
 static_assert(sizeof(SlcPackedVpl) == SLC_VPL_TEXELS_PER_RECORD * sizeof(glm::uvec4),
               "SlcPackedVpl must be SLC_VPL_TEXELS_PER_RECORD RGBA32UI texels");
