@@ -256,16 +256,31 @@ std::string relativeTo(const fs::path& file, const fs::path& base) {
     return fs::relative(file, base).generic_string();
 }
 
-}  // namespace
-
-int runSweep(const SweepOptions& o) {
-    if (o.results.empty()) {
-        std::cerr << "slc_bench: --sweep needs --results FILE.jsonl\n";
-        return 2;
-    }
-    // 1. The configurations, validated before any GL.
+// What the steps of one sweep share: the options, the folders, the GL context, the scenes, the groups with
+// their renderers and targets, the configurations with their rows, and the progress line.
+struct Sweep {
+    explicit Sweep(const SweepOptions& options) : o(options) {}
+    const SweepOptions& o;
+    fs::path base, images, errorMaps, cache;
+    std::unique_ptr<engine::GlContext> context;
+    slc::TimingClock clock = slc::TimingClock::Auto;
+    json machine;
+    std::map<std::string, engine::Scene> scenes;
     std::vector<Group> groups;
     std::vector<Config> configs;
+    std::set<std::pair<std::size_t, int>> referenceKs;  // (group, K) of every `reference` target
+    // The converged images (E, final) by cache key; the groups point into it.
+    std::map<std::string, std::pair<engine::ImageF, engine::ImageF>> converged;
+    std::unique_ptr<Progress> progress;
+
+    double configCost(const Config& c) const {
+        return frameCost(c.settings.size, c.settings.slc.vplSites, c.settings.slc.interleave, c.settings.slc.method);
+    }
+};
+
+// 1. The configurations: every combination of the axes, validated before any GL, one renderer group per
+// (scene, size, sites, roughness). Empty, or why a configuration is invalid.
+std::string expand(const SweepOptions& o, std::vector<Group>& groups, std::vector<Config>& configs) {
     std::set<std::string> seen;
     for (const std::string& scene : o.scenes)
     for (glm::ivec2 size : o.sizes)
@@ -299,10 +314,7 @@ int runSweep(const SweepOptions& o) {
             s.slc.filter = filter;
             s.slc.flatCulling = method == slc::Method::Tiled && flat;
             s.slc.minDistance = minDistance;
-            if (std::string why = slc::validate(s.slc); !why.empty()) {
-                std::cerr << "slc_bench: --sweep: " << why << "\n";
-                return 2;
-            }
+            if (std::string why = slc::validate(s.slc); !why.empty()) return why;
             s.slc = slc::resolveDefaults(s.slc);
             std::ostringstream name;
             name << sceneStem(scene) << "/" << sizeName(size) << "/sites:" << sites;
@@ -319,307 +331,344 @@ int runSweep(const SweepOptions& o) {
             configs.push_back(std::move(c));
         }
     }
-    const fs::path resultsPath = fs::absolute(o.results);
-    const fs::path base = resultsPath.parent_path();
-    const fs::path out = o.out.empty() ? base : fs::absolute(o.out);
-    const fs::path images = out / "images", errorMaps = out / "errors";
-    const fs::path cache = o.cache.empty() ? out / "cache" : fs::absolute(o.cache);
-    try {
-        for (const fs::path& dir : {base, images, errorMaps, cache}) fs::create_directories(dir);
-        auto context = engine::createContext({o.backend, 0, 0, false, nullptr});
-        const slc::TimingClock clock = slc::resolveTimingClock(slc::TimingClock::Auto, context->renderer());
-        const char* glVersion = reinterpret_cast<const char*>(glGetString(GL_VERSION));
-        const json machine = {{"gl_renderer", context->renderer()},
-                              {"gl_version", glVersion ? glVersion : "unknown"},
-                              {"cpu", cpuName()},
-                              {"timing_clock", slc::toString(clock)},
-                              {"build_type", SLC_BUILD_TYPE},
-                              {"commit", o.commit}};
-        std::cerr << "slc_bench --sweep: " << configs.size() << " configurations on " << context->renderer() << " ("
-                  << slc::toString(clock) << " clock), " << o.frames << " timed frames each, interleaved\n";
+    return {};
+}
 
-        std::map<std::string, engine::Scene> scenes;
-        for (const std::string& scene : o.scenes) scenes.emplace(scene, engine::loadScene(scene));
-        for (std::size_t i = 0; i < groups.size(); ++i) {
-            groups[i].renderer = std::make_unique<engine::Renderer>(context->procAddress(), clock);
-            groups[i].renderer->setScene(scenes.at(groups[i].scene));
-        }
-        std::set<std::pair<std::size_t, int>> referenceKs;
-        for (const Config& c : configs) {
-            if (c.errors == ErrorTargets::None) continue;
-            referenceKs.insert({c.group, c.settings.slc.interleave});
-            if (c.errors == ErrorTargets::All) referenceKs.insert({c.group, 1});
-        }
-        double cost = 0.0;
-        std::set<std::tuple<std::string, int, int, float>> convergedImages;  // scene, size, roughness
-        for (const Group& g : groups)
-            if (g.allTargets && convergedImages.insert({g.scene, g.size.x, g.size.y, g.roughnessScale}).second)
-                cost += frameCost(g.size, o.convergedSites, 1, slc::Method::Reference);
-        for (const auto& [group, k] : referenceKs)
-            cost += frameCost(groups[group].size, groups[group].sites, k, slc::Method::Reference);
-        auto configCost = [&](const Config& c) {
-            return frameCost(c.settings.size, c.settings.slc.vplSites, c.settings.slc.interleave, c.settings.slc.method);
-        };
-        for (const Config& c : configs) {
-            const int biasFrames = hasDelta(c.settings.slc.method) ? o.biasSeeds : 0;
-            cost += double(o.frames + 1 + (c.errors != ErrorTargets::None ? 1 + biasFrames : 0)) * configCost(c);
-        }
-        Progress progress(cost);
+// 2. The targets each configuration needs, and the expected cost of the whole sweep (frameCost).
+double planTargets(Sweep& w) {
+    for (const Config& c : w.configs) {
+        if (c.errors == ErrorTargets::None) continue;
+        w.referenceKs.insert({c.group, c.settings.slc.interleave});
+        if (c.errors == ErrorTargets::All) w.referenceKs.insert({c.group, 1});
+    }
+    double cost = 0.0;
+    std::set<std::tuple<std::string, int, int, float>> convergedImages;  // scene, size, roughness
+    for (const Group& g : w.groups)
+        if (g.allTargets && convergedImages.insert({g.scene, g.size.x, g.size.y, g.roughnessScale}).second)
+            cost += frameCost(g.size, w.o.convergedSites, 1, slc::Method::Reference);
+    for (const auto& [group, k] : w.referenceKs)
+        cost += frameCost(w.groups[group].size, w.groups[group].sites, k, slc::Method::Reference);
+    for (const Config& c : w.configs) {
+        const int biasFrames = hasDelta(c.settings.slc.method) ? w.o.biasSeeds : 0;
+        cost += double(w.o.frames + 1 + (c.errors != ErrorTargets::None ? 1 + biasFrames : 0)) * w.configCost(c);
+    }
+    return cost;
+}
 
-        // 3. The targets. The converged image: per (scene, size, roughness), cached by everything it depends on.
-        std::map<std::string, std::pair<engine::ImageF, engine::ImageF>> converged;
-        for (Group& g : groups) {
-            if (!g.allTargets) continue;
-            std::ostringstream key;
-            key << "converged-" << sceneKey(g.scene) << "-" << sizeName(g.size) << "-roughness" << g.roughnessScale
-                << "-sites" << o.convergedSites << "-rsm" << o.convergedRsmSize << "-" << o.commit;
-            g.convergedEPath = (cache / (key.str() + "-E.exr")).string();
-            g.convergedFinalPath = (cache / (key.str() + "-final.exr")).string();
-            if (!converged.count(key.str())) {
-                progress.step("converged image, " + sceneStem(g.scene) + " " + sizeName(g.size),
-                              frameCost(g.size, o.convergedSites, 1, slc::Method::Reference));
-                std::cerr << "\n  converged image: " << sceneStem(g.scene) << " " << sizeName(g.size) << ", reference, K = 1, "
-                          << o.convergedSites << " sites, " << o.convergedRsmSize << "² RSM (cached in " << cache.string() << ")\n";
-                converged[key.str()] = cachedTarget(g.convergedEPath, g.convergedFinalPath, [&] {
-                    engine::Renderer renderer(context->procAddress(), clock);
-                    renderer.setScene(scenes.at(g.scene));
-                    engine::RenderSettings s;
-                    s.size = g.size;
-                    s.roughnessScale = g.roughnessScale;
-                    s.rsmSize = o.convergedRsmSize;
-                    s.slc.method = slc::Method::Reference;
-                    s.slc.vplSites = o.convergedSites;
-                    s.slc.interleave = 1;
-                    s.slc.filter = false;
-                    if (std::string why = slc::validate(s.slc); !why.empty()) throw std::invalid_argument(why);
-                    renderer.render(s);
-                    return std::make_pair(renderer.readIrradiance(), renderer.readRadiance());
-                });
-            }
-            g.convergedE = &converged[key.str()].first;
-            g.convergedFinal = &converged[key.str()].second;
-        }
-        for (const auto& [group, k] : referenceKs) {
-            Group& g = groups[group];
-            engine::RenderSettings s;
-            s.size = g.size;
-            s.roughnessScale = g.roughnessScale;
-            s.slc.method = slc::Method::Reference;
-            s.slc.vplSites = g.sites;
-            s.slc.interleave = k;
-            s.slc.filter = false;
-            progress.step("reference, K = " + std::to_string(k) + ", " + sceneStem(g.scene) + " " + sizeName(g.size) +
-                          ", " + std::to_string(g.sites) + " sites",
-                          frameCost(g.size, g.sites, k, slc::Method::Reference));
-            // Cached like the converged image: sweeps of one run share their references.
-            std::ostringstream stem;
-            stem << "reference-" << sceneKey(g.scene) << "-" << sizeName(g.size) << "-roughness" << g.roughnessScale
-                 << "-sites" << g.sites << "-K" << k << "-" << o.commit;
-            g.referenceEPath[k] = (cache / (stem.str() + "-E.exr")).string();
-            g.referenceFinalPath[k] = (cache / (stem.str() + "-final.exr")).string();
-            std::tie(g.referenceE[k], g.referenceFinal[k]) = cachedTarget(g.referenceEPath[k], g.referenceFinalPath[k], [&] {
-                g.renderer->render(s);
-                return std::make_pair(g.renderer->readIrradiance(), g.renderer->readRadiance());
+// 3. The targets: the converged image per (scene, size, roughness) and `reference` at each K, cached by
+// everything they depend on.
+void renderTargets(Sweep& w) {
+    for (Group& g : w.groups) {
+        if (!g.allTargets) continue;
+        std::ostringstream key;
+        key << "converged-" << sceneKey(g.scene) << "-" << sizeName(g.size) << "-roughness" << g.roughnessScale
+            << "-sites" << w.o.convergedSites << "-rsm" << w.o.convergedRsmSize << "-" << w.o.commit;
+        g.convergedEPath = (w.cache / (key.str() + "-E.exr")).string();
+        g.convergedFinalPath = (w.cache / (key.str() + "-final.exr")).string();
+        if (!w.converged.count(key.str())) {
+            w.progress->step("converged image, " + sceneStem(g.scene) + " " + sizeName(g.size),
+                          frameCost(g.size, w.o.convergedSites, 1, slc::Method::Reference));
+            std::cerr << "\n  converged image: " << sceneStem(g.scene) << " " << sizeName(g.size) << ", reference, K = 1, "
+                      << w.o.convergedSites << " sites, " << w.o.convergedRsmSize << "² RSM (cached in " << w.cache.string() << ")\n";
+            w.converged[key.str()] = cachedTarget(g.convergedEPath, g.convergedFinalPath, [&] {
+                engine::Renderer renderer(w.context->procAddress(), w.clock);
+                renderer.setScene(w.scenes.at(g.scene));
+                engine::RenderSettings s;
+                s.size = g.size;
+                s.roughnessScale = g.roughnessScale;
+                s.rsmSize = w.o.convergedRsmSize;
+                s.slc.method = slc::Method::Reference;
+                s.slc.vplSites = w.o.convergedSites;
+                s.slc.interleave = 1;
+                s.slc.filter = false;
+                if (std::string why = slc::validate(s.slc); !why.empty()) throw std::invalid_argument(why);
+                renderer.render(s);
+                return std::make_pair(renderer.readIrradiance(), renderer.readRadiance());
             });
         }
+        g.convergedE = &w.converged[key.str()].first;
+        g.convergedFinal = &w.converged[key.str()].second;
+    }
+    for (const auto& [group, k] : w.referenceKs) {
+        Group& g = w.groups[group];
+        engine::RenderSettings s;
+        s.size = g.size;
+        s.roughnessScale = g.roughnessScale;
+        s.slc.method = slc::Method::Reference;
+        s.slc.vplSites = g.sites;
+        s.slc.interleave = k;
+        s.slc.filter = false;
+        w.progress->step("reference, K = " + std::to_string(k) + ", " + sceneStem(g.scene) + " " + sizeName(g.size) +
+                      ", " + std::to_string(g.sites) + " sites",
+                      frameCost(g.size, g.sites, k, slc::Method::Reference));
+        // Cached like the converged image: sweeps of one run share their references.
+        std::ostringstream stem;
+        stem << "reference-" << sceneKey(g.scene) << "-" << sizeName(g.size) << "-roughness" << g.roughnessScale
+             << "-sites" << g.sites << "-K" << k << "-" << w.o.commit;
+        g.referenceEPath[k] = (w.cache / (stem.str() + "-E.exr")).string();
+        g.referenceFinalPath[k] = (w.cache / (stem.str() + "-final.exr")).string();
+        std::tie(g.referenceE[k], g.referenceFinal[k]) = cachedTarget(g.referenceEPath[k], g.referenceFinalPath[k], [&] {
+            g.renderer->render(s);
+            return std::make_pair(g.renderer->readIrradiance(), g.renderer->readRadiance());
+        });
+    }
+}
 
-        // 4. Per configuration, untimed: counters, images, errors, the bias.
-        for (std::size_t i = 0; i < configs.size(); ++i) {
-            Config& c = configs[i];
-            Group& g = groups[c.group];
-            engine::Renderer& r = *g.renderer;
-            const int k = c.settings.slc.interleave;
-            std::ostringstream id;
-            id << o.tag << "-c" << (i < 10 ? "00" : i < 100 ? "0" : "") << i;
-            c.id = id.str();
-            engine::RenderSettings s = c.settings;
-            s.slc.counters = true;
-            progress.step(c.name, configCost(c));
+// A configuration's row before its errors and times: what it is, its machine-independent axes, its counters.
+json describe(const Sweep& w, const Config& c, const slc::FrameStats& counted) {
+    const Group& g = w.groups[c.group];
+    const int k = c.settings.slc.interleave;
+    const slc::KindCounters &gl = counted.glossy, &di = counted.diffuse;
+    return {{"id", c.id},
+            {"name", c.name},
+            {"tag", w.o.tag},
+            {"scene", g.scene},
+            {"size", {g.size.x, g.size.y}},
+            {"pixels", g.size.x * g.size.y},
+            {"sites", g.sites},
+            {"method", slc::toString(c.settings.slc.method)},
+            {"bound", bounded(c.settings.slc.method) ? json(slc::toString(c.settings.slc.bound)) : json(nullptr)},
+            {"delta", hasDelta(c.settings.slc.method) ? json(c.settings.slc.delta) : json(nullptr)},
+            {"default_delta", c.defaultDelta},
+            {"default_tile", c.defaultTile},
+            {"interleave", k},
+            {"tile", bounded(c.settings.slc.method) ? json(c.settings.slc.tile) : json(nullptr)},
+            {"filter", c.settings.slc.filter},
+            {"cull_mode", c.settings.slc.method == slc::Method::Tiled
+                             ? json(c.settings.slc.flatCulling ? "flat" : "hierarchical") : json(nullptr)},
+            {"roughness_scale", g.roughnessScale},
+            {"min_distance", c.settings.slc.minDistance},
+            {"rsm_size", engine::resolvedRsmSize(c.settings)},
+            {"frames", w.o.frames},
+            {"errors", c.errors != ErrorTargets::None},
+            {"error_targets", c.errors == ErrorTargets::All        ? json{"a", "a1", "b"}
+                             : c.errors == ErrorTargets::AAndBias ? json{"a"}
+                                                                  : json::array()},
+            {"positives", gl.positives + di.positives},
+            {"true_positives", gl.truePositives + di.truePositives},
+            {"false_positives", gl.falsePositives + di.falsePositives},
+            {"evaluations", gl.evaluations + di.evaluations},
+            {"glossy_positives", gl.positives},
+            {"glossy_true_positives", gl.truePositives},
+            {"glossy_false_positives", gl.falsePositives},
+            {"glossy_evaluations", gl.evaluations},
+            {"diffuse_positives", di.positives},
+            {"diffuse_true_positives", di.truePositives},
+            {"diffuse_false_positives", di.falsePositives},
+            {"diffuse_evaluations", di.evaluations},
+            {"glossy_vpls", counted.glossyVpls},
+           {"diffuse_vpls", counted.diffuseVpls}};
+}
+
+// 4. Per configuration, untimed: counters, images, errors against the targets, the bias over seeds.
+void measureErrors(Sweep& w) {
+    for (std::size_t i = 0; i < w.configs.size(); ++i) {
+        Config& c = w.configs[i];
+        Group& g = w.groups[c.group];
+        engine::Renderer& r = *g.renderer;
+        const int k = c.settings.slc.interleave;
+        std::ostringstream id;
+        id << w.o.tag << "-c" << (i < 10 ? "00" : i < 100 ? "0" : "") << i;
+        c.id = id.str();
+        engine::RenderSettings s = c.settings;
+        s.slc.counters = true;
+        w.progress->step(c.name, w.configCost(c));
+        r.render(s);
+        const slc::FrameStats counted = r.slc().stats();
+        json& row = c.row;
+        row = describe(w, c, counted);
+        row.update(w.machine);
+        if (c.errors == ErrorTargets::None) continue;
+        const engine::ImageF outE = r.readIrradiance(), outFinal = r.readRadiance();
+        s.slc.counters = false;
+        s.slc.filter = false;
+        w.progress->step(c.name + " (unfiltered)", w.configCost(c));
+        r.render(s);
+        const engine::ImageF rawE = r.readIrradiance(), rawFinal = r.readRadiance();
+        std::vector<double> bias;
+        // `reference` has no roulette: its seeds change nothing, its bias is 0 by construction.
+        const int biasSeeds = hasDelta(c.settings.slc.method) ? w.o.biasSeeds : 0;
+        for (int seed = 0; seed < biasSeeds; ++seed) {
+            s.slc.seed = std::uint32_t(seed + 1);
+            w.progress->step(c.name + " (seed " + std::to_string(seed + 1) + ")", w.configCost(c));
             r.render(s);
-            const slc::FrameStats counted = r.slc().stats();
-            const slc::KindCounters &gl = counted.glossy, &di = counted.diffuse;
-            json& row = c.row;
-            row = {{"id", c.id},
-                   {"name", c.name},
-                   {"tag", o.tag},
-                   {"scene", g.scene},
-                   {"size", {g.size.x, g.size.y}},
-                   {"pixels", g.size.x * g.size.y},
-                   {"sites", g.sites},
-                   {"method", slc::toString(c.settings.slc.method)},
-                   {"bound", bounded(c.settings.slc.method) ? json(slc::toString(c.settings.slc.bound)) : json(nullptr)},
-                   {"delta", hasDelta(c.settings.slc.method) ? json(c.settings.slc.delta) : json(nullptr)},
-                   {"default_delta", c.defaultDelta},
-                   {"default_tile", c.defaultTile},
-                   {"interleave", k},
-                   {"tile", bounded(c.settings.slc.method) ? json(c.settings.slc.tile) : json(nullptr)},
-                   {"filter", c.settings.slc.filter},
-                   {"cull_mode", c.settings.slc.method == slc::Method::Tiled
-                                     ? json(c.settings.slc.flatCulling ? "flat" : "hierarchical") : json(nullptr)},
-                   {"roughness_scale", g.roughnessScale},
-                   {"min_distance", c.settings.slc.minDistance},
-                   {"rsm_size", engine::resolvedRsmSize(c.settings)},
-                   {"frames", o.frames},
-                   {"errors", c.errors != ErrorTargets::None},
-                   {"error_targets", c.errors == ErrorTargets::All        ? json{"a", "a1", "b"}
-                                     : c.errors == ErrorTargets::AAndBias ? json{"a"}
-                                                                          : json::array()},
-                   {"positives", gl.positives + di.positives},
-                   {"true_positives", gl.truePositives + di.truePositives},
-                   {"false_positives", gl.falsePositives + di.falsePositives},
-                   {"evaluations", gl.evaluations + di.evaluations},
-                   {"glossy_positives", gl.positives},
-                   {"glossy_true_positives", gl.truePositives},
-                   {"glossy_false_positives", gl.falsePositives},
-                   {"glossy_evaluations", gl.evaluations},
-                   {"diffuse_positives", di.positives},
-                   {"diffuse_true_positives", di.truePositives},
-                   {"diffuse_false_positives", di.falsePositives},
-                   {"diffuse_evaluations", di.evaluations},
-                   {"glossy_vpls", counted.glossyVpls},
-                   {"diffuse_vpls", counted.diffuseVpls}};
-            row.update(machine);
-            if (c.errors == ErrorTargets::None) continue;
-            const engine::ImageF outE = r.readIrradiance(), outFinal = r.readRadiance();
-            s.slc.counters = false;
-            s.slc.filter = false;
-            progress.step(c.name + " (unfiltered)", configCost(c));
-            r.render(s);
-            const engine::ImageF rawE = r.readIrradiance(), rawFinal = r.readRadiance();
-            std::vector<double> bias;
-            // `reference` has no roulette: its seeds change nothing, its bias is 0 by construction.
-            const int biasSeeds = hasDelta(c.settings.slc.method) ? o.biasSeeds : 0;
-            for (int seed = 0; seed < biasSeeds; ++seed) {
-                s.slc.seed = std::uint32_t(seed + 1);
-                progress.step(c.name + " (seed " + std::to_string(seed + 1) + ")", configCost(c));
-                r.render(s);
-                bias.push_back(meanDifference(r.readIrradiance(), g.referenceE.at(k)));
-            }
-            if (bias.empty()) bias = {meanDifference(rawE, g.referenceE.at(k))};
-            double biasMean = 0, biasVar = 0;
-            for (double b : bias) biasMean += b / double(bias.size());
-            for (double b : bias) biasVar += (b - biasMean) * (b - biasMean) / double(std::max<std::size_t>(1, bias.size() - 1));
-
-            const fs::path ePath = images / (c.id + "-E.exr"), finalPath = images / (c.id + "-final.exr");
-            engine::writeExr(ePath.string(), outE);
-            engine::writeExr(finalPath.string(), outFinal);
-            // (a)'s images: the unfiltered frame (the output itself when the filter is off).
-            fs::path rawEPath = ePath, rawFinalPath = finalPath;
-            if (c.settings.slc.filter) {
-                rawEPath = images / (c.id + "-unfiltered-E.exr");
-                rawFinalPath = images / (c.id + "-unfiltered-final.exr");
-                engine::writeExr(rawEPath.string(), rawE);
-                engine::writeExr(rawFinalPath.string(), rawFinal);
-            }
-            const bool all = c.errors == ErrorTargets::All;
-            // Where (b)'s error sits, or (a)'s where (b) is not computed.
-            const fs::path mapPath = errorMaps / (c.id + ".png");
-            if (all) writeErrorMap(mapPath.string(), outE, *g.convergedE);
-            else writeErrorMap(mapPath.string(), rawE, g.referenceE.at(k));
-
-            row.update(json{{"relmse_epsilon_share", kRelMseEpsilonShare},
-                            {"robust_share", kRobustShare},
-                            {"robust_excluded_pixels", robustExcluded(std::size_t(g.size.x) * std::size_t(g.size.y))},
-                            {"bias_seeds", biasSeeds},
-                            {"bias_E", biasMean},
-                            {"bias_E_stderr", std::sqrt(biasVar / double(std::max<std::size_t>(1, bias.size())))},
-                            {"bias_E_relative", meanOf(g.referenceE.at(k)) > 0.0 ? biasMean / meanOf(g.referenceE.at(k)) : 0.0},
-                            {"image_E", relativeTo(ePath, base)},
-                            {"image_final", relativeTo(finalPath, base)},
-                            {"image_unfiltered_E", relativeTo(rawEPath, base)},
-                            {"image_unfiltered_final", relativeTo(rawFinalPath, base)},
-                            {"image_a_E", relativeTo(g.referenceEPath.at(k), base)},
-                            {"image_a_final", relativeTo(g.referenceFinalPath.at(k), base)},
-                            {"error_map", relativeTo(mapPath, base)},
-                            {"error_map_target", all ? "b" : "a"}});
-            put(row, "err_a_E", compare(rawE, g.referenceE.at(k)));
-            put(row, "err_a_final", compare(rawFinal, g.referenceFinal.at(k)));
-            if (!all) continue;
-            row.update(json{{"image_a1_E", relativeTo(g.referenceEPath.at(1), base)},
-                            {"image_a1_final", relativeTo(g.referenceFinalPath.at(1), base)},
-                            {"image_b_E", relativeTo(g.convergedEPath, base)},
-                            {"image_b_final", relativeTo(g.convergedFinalPath, base)},
-                            {"converged_sites", o.convergedSites},
-                            {"converged_rsm_size", o.convergedRsmSize}});
-            put(row, "err_a1_E", compare(outE, g.referenceE.at(1)));
-            put(row, "err_a1_final", compare(outFinal, g.referenceFinal.at(1)));
-            put(row, "err_b_E", compare(outE, *g.convergedE));
-            put(row, "err_b_final", compare(outFinal, *g.convergedFinal));
+            bias.push_back(meanDifference(r.readIrradiance(), g.referenceE.at(k)));
         }
+        if (bias.empty()) bias = {meanDifference(rawE, g.referenceE.at(k))};
+        double biasMean = 0, biasVar = 0;
+        for (double b : bias) biasMean += b / double(bias.size());
+        for (double b : bias) biasVar += (b - biasMean) * (b - biasMean) / double(std::max<std::size_t>(1, bias.size() - 1));
 
-        // 5. The timed frames, interleaved.
-        for (int frame = 0; frame < o.frames; ++frame)
-            for (Config& c : configs) {
-                engine::Renderer& r = *groups[c.group].renderer;
-                r.invalidateLight();
-                progress.step(c.name + " (timed)", configCost(c));
-                c.frames.push_back(r.render(c.settings));
-            }
-        progress.done();
-
-        // 6. The rows.
-        std::ostringstream lines;
-        for (Config& c : configs) {
-            std::map<std::string, std::vector<double>> passes;
-            std::vector<double> total, module, cull;
-            for (const engine::FrameTimes& f : c.frames) {
-                double m = 0, cu = 0;
-                for (const slc::PassTime& p : f.passes) {
-                    passes[p.name].push_back(p.ms);
-                    if (p.name == "vpl_generation" || p.name == "cull_shade" || p.name == "filter") m += p.ms;
-                    // cull_shade's parts other than shading: depth, bounds, coarse, cull, refine, assign
-                    if (p.name.rfind("cull_shade.", 0) == 0 && p.name != "cull_shade.shade") cu += p.ms;
-                }
-                total.push_back(f.totalMs);
-                module.push_back(m);
-                cull.push_back(cu);
-            }
-            json passJson = json::object();
-            for (const auto& [name, ms] : passes)
-                passJson[name] = {{"median", engine::median(ms)},
-                                  {"min", *std::min_element(ms.begin(), ms.end())},
-                                  {"max", *std::max_element(ms.begin(), ms.end())}};
-            auto med = [&](const char* name) { return passes.count(name) ? engine::median(passes[name]) : 0.0; };
-            c.row["passes"] = passJson;
-            c.row["frame_ms"] = engine::median(total);
-            c.row["module_ms"] = engine::median(module);
-            c.row["module_ms_min"] = *std::min_element(module.begin(), module.end());
-            c.row["module_ms_max"] = *std::max_element(module.begin(), module.end());
-            c.row["cull_shade_ms"] = med("cull_shade");
-            c.row["cull_ms"] = engine::median(cull);
-            c.row["shade_ms"] = med("cull_shade.shade");
-            c.row["vpl_generation_ms"] = med("vpl_generation");
-            c.row["filter_ms"] = med("filter");
-            lines << c.row.dump() << "\n";
+        const fs::path ePath = w.images / (c.id + "-E.exr"), finalPath = w.images / (c.id + "-final.exr");
+        engine::writeExr(ePath.string(), outE);
+        engine::writeExr(finalPath.string(), outFinal);
+        // (a)'s images: the unfiltered frame (the output itself when the filter is off).
+        fs::path rawEPath = ePath, rawFinalPath = finalPath;
+        if (c.settings.slc.filter) {
+            rawEPath = w.images / (c.id + "-unfiltered-E.exr");
+            rawFinalPath = w.images / (c.id + "-unfiltered-final.exr");
+            engine::writeExr(rawEPath.string(), rawE);
+            engine::writeExr(rawFinalPath.string(), rawFinal);
         }
-        engine::writeFileAtomically(resultsPath.string(), lines.str());
+        const bool all = c.errors == ErrorTargets::All;
+        // Where (b)'s error sits, or (a)'s where (b) is not computed.
+        const fs::path mapPath = w.errorMaps / (c.id + ".png");
+        if (all) writeErrorMap(mapPath.string(), outE, *g.convergedE);
+        else writeErrorMap(mapPath.string(), rawE, g.referenceE.at(k));
 
-        // The errors at a glance (n/a: a target the configuration does not get).
-        bool header = false;
-        for (const Config& c : configs) {
-            if (c.errors == ErrorTargets::None) continue;
-            if (!header) {
-                std::cerr << "\n| configuration | module ms | positives / px | (a) E relMSE | (a') E relMSE | (b) E relMSE | (b) robust | bias / stderr |\n"
-                             "|---|---|---|---|---|---|---|---|\n";
-                header = true;
-            }
-            const json& r = c.row;
-            std::ostringstream line;
-            line.precision(3);
-            auto field = [&](const char* name) {
-                std::ostringstream v;
-                v.precision(3);
-                if (r.contains(name)) v << r[name].get<double>();
-                else v << "n/a";
-                return v.str();
-            };
-            const double stderr_ = r["bias_E_stderr"].get<double>();
-            line << "| " << c.name << " | " << r["module_ms"].get<double>() << " | " << r["positives"].get<double>() << " | "
-                 << field("err_a_E_relmse") << " | " << field("err_a1_E_relmse") << " | " << field("err_b_E_relmse") << " | "
-                 << field("err_b_E_relmse_robust") << " | " << (stderr_ > 0.0 ? r["bias_E"].get<double>() / stderr_ : 0.0) << " |\n";
-            std::cerr << line.str();
+        row.update(json{{"relmse_epsilon_share", kRelMseEpsilonShare},
+                        {"robust_share", kRobustShare},
+                        {"robust_excluded_pixels", robustExcluded(std::size_t(g.size.x) * std::size_t(g.size.y))},
+                        {"bias_seeds", biasSeeds},
+                        {"bias_E", biasMean},
+                        {"bias_E_stderr", std::sqrt(biasVar / double(std::max<std::size_t>(1, bias.size())))},
+                        {"bias_E_relative", meanOf(g.referenceE.at(k)) > 0.0 ? biasMean / meanOf(g.referenceE.at(k)) : 0.0},
+                        {"image_E", relativeTo(ePath, w.base)},
+                        {"image_final", relativeTo(finalPath, w.base)},
+                        {"image_unfiltered_E", relativeTo(rawEPath, w.base)},
+                        {"image_unfiltered_final", relativeTo(rawFinalPath, w.base)},
+                        {"image_a_E", relativeTo(g.referenceEPath.at(k), w.base)},
+                        {"image_a_final", relativeTo(g.referenceFinalPath.at(k), w.base)},
+                        {"error_map", relativeTo(mapPath, w.base)},
+                        {"error_map_target", all ? "b" : "a"}});
+        put(row, "err_a_E", compare(rawE, g.referenceE.at(k)));
+        put(row, "err_a_final", compare(rawFinal, g.referenceFinal.at(k)));
+        if (!all) continue;
+        row.update(json{{"image_a1_E", relativeTo(g.referenceEPath.at(1), w.base)},
+                        {"image_a1_final", relativeTo(g.referenceFinalPath.at(1), w.base)},
+                        {"image_b_E", relativeTo(g.convergedEPath, w.base)},
+                        {"image_b_final", relativeTo(g.convergedFinalPath, w.base)},
+                        {"converged_sites", w.o.convergedSites},
+                        {"converged_rsm_size", w.o.convergedRsmSize}});
+        put(row, "err_a1_E", compare(outE, g.referenceE.at(1)));
+        put(row, "err_a1_final", compare(outFinal, g.referenceFinal.at(1)));
+        put(row, "err_b_E", compare(outE, *g.convergedE));
+        put(row, "err_b_final", compare(outFinal, *g.convergedFinal));
+    }
+}
+
+// 5. The timed frames, interleaved over the configurations.
+void timeFrames(Sweep& w) {
+    for (int frame = 0; frame < w.o.frames; ++frame)
+        for (Config& c : w.configs) {
+            engine::Renderer& r = *w.groups[c.group].renderer;
+            r.invalidateLight();
+            w.progress->step(c.name + " (timed)", w.configCost(c));
+            c.frames.push_back(r.render(c.settings));
         }
-        std::cerr << "slc_bench: wrote " << resultsPath.string() << " (" << configs.size() << " rows)\n";
+}
+
+// 6. The rows: each configuration's passes (median, min, max) joined to its row, one JSON line each.
+std::string resultRows(Sweep& w) {
+    std::ostringstream lines;
+    for (Config& c : w.configs) {
+        std::map<std::string, std::vector<double>> passes;
+        std::vector<double> total, module, cull;
+        for (const engine::FrameTimes& f : c.frames) {
+            double m = 0, cu = 0;
+            for (const slc::PassTime& p : f.passes) {
+                passes[p.name].push_back(p.ms);
+                if (p.name == "vpl_generation" || p.name == "cull_shade" || p.name == "filter") m += p.ms;
+                // cull_shade's parts other than shading: depth, bounds, coarse, cull, refine, assign
+                if (p.name.rfind("cull_shade.", 0) == 0 && p.name != "cull_shade.shade") cu += p.ms;
+            }
+            total.push_back(f.totalMs);
+            module.push_back(m);
+            cull.push_back(cu);
+        }
+        json passJson = json::object();
+        for (const auto& [name, ms] : passes)
+            passJson[name] = {{"median", engine::median(ms)},
+                              {"min", *std::min_element(ms.begin(), ms.end())},
+                              {"max", *std::max_element(ms.begin(), ms.end())}};
+        auto med = [&](const char* name) { return passes.count(name) ? engine::median(passes[name]) : 0.0; };
+        c.row["passes"] = passJson;
+        c.row["frame_ms"] = engine::median(total);
+        c.row["module_ms"] = engine::median(module);
+        c.row["module_ms_min"] = *std::min_element(module.begin(), module.end());
+        c.row["module_ms_max"] = *std::max_element(module.begin(), module.end());
+        c.row["cull_shade_ms"] = med("cull_shade");
+        c.row["cull_ms"] = engine::median(cull);
+        c.row["shade_ms"] = med("cull_shade.shade");
+        c.row["vpl_generation_ms"] = med("vpl_generation");
+        c.row["filter_ms"] = med("filter");
+        lines << c.row.dump() << "\n";
+    }
+    return lines.str();
+}
+
+// The errors at a glance on stderr (n/a: a target the configuration does not get).
+void printErrorTable(const Sweep& w) {
+    bool header = false;
+    for (const Config& c : w.configs) {
+        if (c.errors == ErrorTargets::None) continue;
+        if (!header) {
+            std::cerr << "\n| configuration | module ms | positives / px | (a) E relMSE | (a') E relMSE | (b) E relMSE | (b) robust | bias / stderr |\n"
+                         "|---|---|---|---|---|---|---|---|\n";
+            header = true;
+        }
+        const json& r = c.row;
+        std::ostringstream line;
+        line.precision(3);
+        auto field = [&](const char* name) {
+            std::ostringstream v;
+            v.precision(3);
+            if (r.contains(name)) v << r[name].get<double>();
+            else v << "n/a";
+            return v.str();
+        };
+        const double stderr_ = r["bias_E_stderr"].get<double>();
+        line << "| " << c.name << " | " << r["module_ms"].get<double>() << " | " << r["positives"].get<double>() << " | "
+             << field("err_a_E_relmse") << " | " << field("err_a1_E_relmse") << " | " << field("err_b_E_relmse") << " | "
+             << field("err_b_E_relmse_robust") << " | " << (stderr_ > 0.0 ? r["bias_E"].get<double>() / stderr_ : 0.0) << " |\n";
+        std::cerr << line.str();
+    }
+}
+
+}  // namespace
+
+int runSweep(const SweepOptions& o) {
+    if (o.results.empty()) {
+        std::cerr << "slc_bench: --sweep needs --results FILE.jsonl\n";
+        return 2;
+    }
+    Sweep w(o);
+    if (std::string why = expand(o, w.groups, w.configs); !why.empty()) {
+        std::cerr << "slc_bench: --sweep: " << why << "\n";
+        return 2;
+    }
+    const fs::path resultsPath = fs::absolute(o.results);
+    w.base = resultsPath.parent_path();
+    const fs::path out = o.out.empty() ? w.base : fs::absolute(o.out);
+    w.images = out / "images";
+    w.errorMaps = out / "errors";
+    w.cache = o.cache.empty() ? out / "cache" : fs::absolute(o.cache);
+    try {
+        for (const fs::path& dir : {w.base, w.images, w.errorMaps, w.cache}) fs::create_directories(dir);
+        w.context = engine::createContext({o.backend, 0, 0, false, nullptr});
+        w.clock = slc::resolveTimingClock(slc::TimingClock::Auto, w.context->renderer());
+        const char* glVersion = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+        w.machine = {{"gl_renderer", w.context->renderer()},
+                     {"gl_version", glVersion ? glVersion : "unknown"},
+                     {"cpu", cpuName()},
+                     {"timing_clock", slc::toString(w.clock)},
+                     {"build_type", SLC_BUILD_TYPE},
+                     {"commit", o.commit}};
+        std::cerr << "slc_bench --sweep: " << w.configs.size() << " configurations on " << w.context->renderer() << " ("
+                  << slc::toString(w.clock) << " clock), " << o.frames << " timed frames each, interleaved\n";
+        for (const std::string& scene : o.scenes) w.scenes.emplace(scene, engine::loadScene(scene));
+        for (Group& g : w.groups) {
+            g.renderer = std::make_unique<engine::Renderer>(w.context->procAddress(), w.clock);
+            g.renderer->setScene(w.scenes.at(g.scene));
+        }
+        w.progress = std::make_unique<Progress>(planTargets(w));
+        renderTargets(w);
+        measureErrors(w);
+        timeFrames(w);
+        w.progress->done();
+        engine::writeFileAtomically(resultsPath.string(), resultRows(w));
+        printErrorTable(w);
+        std::cerr << "slc_bench: wrote " << resultsPath.string() << " (" << w.configs.size() << " rows)\n";
         return 0;
     } catch (const std::invalid_argument& e) {
         std::cerr << "\nslc_bench: --sweep: " << e.what() << "\n";
