@@ -14,6 +14,105 @@
 
 namespace engine {
 
+// Typed shader wrappers, one per program (Renderer::shader makes each once, right after its program links):
+// every location is looked up once, and a uniform a program lacks is an error naming both. Uniforms that
+// only some permutations keep are made with inPermutation.
+struct LightUniforms {  // engine_light.glsl; inPermutation: in a program only some of whose permutations light
+    LightUniforms(const gl::Program& p, bool inPermutation)
+        : type(make<GLint>(p, "lightType", inPermutation)), position(make<glm::vec3>(p, "lightPosition", inPermutation)),
+          direction(make<glm::vec3>(p, "lightDirection", inPermutation)),
+          radiance(make<glm::vec3>(p, "lightRadiance", inPermutation)), cone(make<glm::vec2>(p, "lightCone", inPermutation)) {}
+    gl::Uniform<GLint> type;
+    gl::Uniform<glm::vec3> position, direction, radiance;
+    gl::Uniform<glm::vec2> cone;
+
+private:
+    template <class T> static gl::Uniform<T> make(const gl::Program& p, const char* name, bool inPermutation) {
+        return inPermutation ? gl::Uniform<T>::inPermutation(p, name) : gl::Uniform<T>(p, name);
+    }
+};
+struct SurfaceShader {  // engine_mesh.vert + engine_surface.frag: the G-buffer, the shadow map and the RSM
+    explicit SurfaceShader(const gl::Program& p)
+        : id(p.id()), light(p, true), viewProj(p, "viewProj"),
+          viewerPosition(gl::Uniform<glm::vec3>::inPermutation(p, "viewerPosition")),
+          baseColor(gl::Uniform<glm::vec3>::inPermutation(p, "baseColor")),
+          baseAlpha(gl::Uniform<float>::inPermutation(p, "baseAlpha")),
+          metallic(gl::Uniform<float>::inPermutation(p, "metallic")),
+          roughness(gl::Uniform<float>::inPermutation(p, "roughness")),
+          specular(gl::Uniform<float>::inPermutation(p, "specular")),
+          emissive(gl::Uniform<glm::vec3>::inPermutation(p, "emissive")),
+          alphaCutoff(gl::Uniform<float>::inPermutation(p, "alphaCutoff")),
+          normalScale(gl::Uniform<float>::inPermutation(p, "normalScale")),
+          hasTexture(gl::Uniform<glm::ivec4>::inPermutation(p, "hasTexture")),
+          rsmTexelArea(gl::Uniform<float>::inPermutation(p, "rsmTexelArea")),
+          rsmFaceAxis(gl::Uniform<glm::vec3>::inPermutation(p, "rsmFaceAxis")) {}
+    GLuint id;
+    LightUniforms light;  // the RSM's permutation only
+    gl::Uniform<glm::mat4> viewProj;
+    gl::Uniform<glm::vec3> viewerPosition, baseColor;
+    gl::Uniform<float> baseAlpha, metallic, roughness, specular;
+    gl::Uniform<glm::vec3> emissive;
+    gl::Uniform<float> alphaCutoff, normalScale;
+    gl::Uniform<glm::ivec4> hasTexture;
+    gl::Uniform<float> rsmTexelArea;  // the RSM's permutation only
+    gl::Uniform<glm::vec3> rsmFaceAxis;
+};
+struct DirectShader {  // engine_direct.comp
+    explicit DirectShader(const gl::Program& p)
+        : id(p.id()), light(p, false), inverseViewProj(p, "inverseViewProj"), faceViewProj(p, "lightFaceViewProj"),
+          faceRect(p, "lightFaceRect"), faceCount(p, "lightFaceCount"), cameraPosition(p, "cameraPosition"), size(p, "size"),
+          shadowBias(p, "shadowBias") {}
+    GLuint id;
+    LightUniforms light;
+    gl::Uniform<glm::mat4> inverseViewProj, faceViewProj;  // faceViewProj and faceRect: arrays of the faces
+    gl::Uniform<glm::vec4> faceRect;
+    gl::Uniform<GLint> faceCount;
+    gl::Uniform<glm::vec3> cameraPosition;
+    gl::Uniform<glm::ivec2> size;
+    gl::Uniform<float> shadowBias;
+};
+struct CompositeShader {  // engine_composite.comp
+    explicit CompositeShader(const gl::Program& p)
+        : id(p.id()), size(p, "size"), indirectEnabled(p, "indirectEnabled"), specularEnabled(p, "specularEnabled") {}
+    GLuint id;
+    gl::Uniform<glm::ivec2> size;
+    gl::Uniform<bool> indirectEnabled, specularEnabled;
+};
+struct TonemapShader {  // engine_tonemap.comp
+    explicit TonemapShader(const gl::Program& p) : id(p.id()), size(p, "size"), exposure(p, "exposure") {}
+    GLuint id;
+    gl::Uniform<glm::ivec2> size;
+    gl::Uniform<float> exposure;
+};
+struct ViewShader {  // engine_view.comp
+    explicit ViewShader(const gl::Program& p)
+        : id(p.id()), size(p, "size"), mode(p, "mode"), channel(p, "channel"), exposure(p, "exposure") {}
+    GLuint id;
+    gl::Uniform<glm::ivec2> size;
+    gl::Uniform<GLint> mode, channel;
+    gl::Uniform<float> exposure;
+};
+
+namespace {
+
+// Each program's wrapper, made on its first use (the library keeps programs alive and in place: the renderer
+// adds its sources once, when it is made).
+template <class Shader> const Shader& typed(std::map<const gl::Program*, Shader>& cache, const gl::Program& program) {
+    auto found = cache.find(&program);
+    if (found == cache.end()) found = cache.emplace(&program, Shader(program)).first;
+    return found->second;
+}
+
+}  // namespace
+
+struct Renderer::TypedShaders {
+    std::map<const gl::Program*, SurfaceShader> surface;
+    std::map<const gl::Program*, DirectShader> direct;
+    std::map<const gl::Program*, CompositeShader> composite;
+    std::map<const gl::Program*, TonemapShader> tonemap;
+    std::map<const gl::Program*, ViewShader> view;
+};
+
 namespace {
 
 std::string findSource(const std::vector<ShaderSource>& sources, const char* path) {
@@ -49,7 +148,8 @@ std::vector<ProgramDesc> engineProgramCatalog() {
             viewProgram()};
 }
 
-Renderer::Renderer(ProcLoader getProcAddress, slc::TimingClock timing) : mGetProcAddress(getProcAddress) {
+Renderer::Renderer(ProcLoader getProcAddress, slc::TimingClock timing)
+    : mGetProcAddress(getProcAddress), mTyped(std::make_unique<TypedShaders>()) {
     const std::vector<ShaderSource> engineSources = engineShaderSources();
     mShaders.add(engineSources);
     const std::string decode = findSource(engineSources, "engine/engine_surface_decode.glsl");
@@ -157,41 +257,39 @@ void Renderer::ensureTargets(const RenderSettings& s) {
     }
 }
 
-void Renderer::setLightUniforms(const gl::Program& program) {
+void Renderer::setLightUniforms(const LightUniforms& u) {
     const Light& light = mScene.light;
-    glUniform1i(program.uniform("lightType"), light.type == LightKind::Spot ? 0 : light.type == LightKind::Directional ? 1 : 2);
-    glUniform3fv(program.uniform("lightPosition"), 1, glm::value_ptr(light.position));
-    const glm::vec3 direction = glm::normalize(light.direction);
-    glUniform3fv(program.uniform("lightDirection"), 1, glm::value_ptr(direction));
-    const glm::vec3 radiance = light.color * light.intensity;
-    glUniform3fv(program.uniform("lightRadiance"), 1, glm::value_ptr(radiance));
-    glUniform2f(program.uniform("lightCone"), std::cos(light.outerAngle), std::cos(light.innerAngle));
+    u.type.set(light.type == LightKind::Spot ? 0 : light.type == LightKind::Directional ? 1 : 2);
+    u.position.set(light.position);
+    u.direction.set(glm::normalize(light.direction));
+    u.radiance.set(light.color * light.intensity);
+    u.cone.set(glm::vec2(std::cos(light.outerAngle), std::cos(light.innerAngle)));
 }
 
-void Renderer::drawScene(const gl::Program& program, bool shadowCastersOnly) {
+void Renderer::drawScene(const SurfaceShader& u, bool shadowCastersOnly) {
     glBindVertexArray(mVao.id());
     for (std::size_t i = 0; i < mDraws.size(); ++i) {
         const Draw& draw = mDraws[i];
         if (shadowCastersOnly && !mScene.meshes[i].castsShadow) continue;
         const Material& m = mScene.materials[std::size_t(draw.material)];
-        glUniform3fv(program.uniform("baseColor"), 1, glm::value_ptr(m.baseColor));
-        glUniform1f(program.uniform("baseAlpha"), m.alpha);
-        glUniform1f(program.uniform("metallic"), m.metallic);
-        glUniform1f(program.uniform("roughness"), std::min(m.roughness * mSettings.roughnessScale, 1.0f));
-        glUniform1f(program.uniform("specular"), m.specular);
-        glUniform3fv(program.uniform("emissive"), 1, glm::value_ptr(m.emissive));
-        glUniform1f(program.uniform("alphaCutoff"), m.alphaMode == AlphaMode::Mask ? m.alphaCutoff : -1.0f);
-        glUniform1f(program.uniform("normalScale"), m.normalTexture.scale);
+        u.baseColor.set(m.baseColor);
+        u.baseAlpha.set(m.alpha);
+        u.metallic.set(m.metallic);
+        u.roughness.set(std::min(m.roughness * mSettings.roughnessScale, 1.0f));
+        u.specular.set(m.specular);
+        u.emissive.set(m.emissive);
+        u.alphaCutoff.set(m.alphaMode == AlphaMode::Mask ? m.alphaCutoff : -1.0f);
+        u.normalScale.set(m.normalTexture.scale);
         const TextureRef* refs[4] = {&m.baseColorTexture, &m.metallicRoughnessTexture, &m.normalTexture, &m.emissiveTexture};
         const int units[4] = {shared::ENGINE_UNIT_BASE_COLOR, shared::ENGINE_UNIT_METALLIC_ROUGHNESS,
                               shared::ENGINE_UNIT_NORMAL_MAP, shared::ENGINE_UNIT_EMISSIVE};
-        GLint has[4];
+        glm::ivec4 has;
         for (int i = 0; i < 4; ++i) {
             const int t = refs[i]->texture;
             has[i] = t >= 0 && std::size_t(t) < mTextures.size();
             glBindTextureUnit(GLuint(units[i]), has[i] ? mTextures[std::size_t(t)].id() : mWhite.id());
         }
-        glUniform4iv(program.uniform("hasTexture"), 1, has);
+        u.hasTexture.set(has);
         glDrawElementsBaseVertex(GL_TRIANGLES, draw.indexCount, GL_UNSIGNED_INT,
                                  reinterpret_cast<const void*>(std::size_t(draw.firstIndex) * sizeof(std::uint32_t)),
                                  draw.baseVertex);
@@ -242,20 +340,20 @@ FrameTimes Renderer::render(const RenderSettings& requested) {
         const float zero[4] = {0, 0, 0, 0};
         for (int i = 0; i < 3; ++i) glClearNamedFramebufferfv(mGbufferFbo.id(), GL_COLOR, i, zero);
         glClearNamedFramebufferfi(mGbufferFbo.id(), GL_DEPTH_STENCIL, 0, 1.0f, 0);
-        const auto& program = mShaders.program(gbufferProgram());
-        glUseProgram(program.id());
-        glUniformMatrix4fv(program.uniform("viewProj"), 1, GL_FALSE, glm::value_ptr(viewProj));
-        glUniform3fv(program.uniform("viewerPosition"), 1, glm::value_ptr(camera.position));
-        drawScene(program, false);
+        const SurfaceShader& surface = typed(mTyped->surface, mShaders.program(gbufferProgram()));
+        glUseProgram(surface.id);
+        surface.viewProj.set(viewProj);
+        surface.viewerPosition.set(camera.position);
+        drawScene(surface, false);
     }
     if (mShadowGeneration == mLightGeneration) {
         times.skippedPasses.push_back("shadow (reused)");
     } else {
         gl::PassTimer::Scope pass(timer, "shadow");
         glClearNamedFramebufferfi(mShadowFbo.id(), GL_DEPTH_STENCIL, 0, 1.0f, 0);
-        const auto& program = mShaders.program(shadowProgram());
-        glUseProgram(program.id());
-        renderFaces(program, mShadowFbo.id(), glm::ivec2(mShadow.width(), mShadow.height()), false, lightEye);
+        const SurfaceShader& surface = typed(mTyped->surface, mShaders.program(shadowProgram()));
+        glUseProgram(surface.id);
+        renderFaces(surface, mShadowFbo.id(), glm::ivec2(mShadow.width(), mShadow.height()), false, lightEye);
         mShadowGeneration = mLightGeneration;
     }
     if (s.indirect && mRsmGeneration == mLightGeneration) {
@@ -263,39 +361,38 @@ FrameTimes Renderer::render(const RenderSettings& requested) {
     } else if (s.indirect) {
         gl::PassTimer::Scope pass(timer, "rsm");
         mRsm->clear();
-        const auto& program = mShaders.program(rsmProgram());
-        glUseProgram(program.id());
-        setLightUniforms(program);
-        renderFaces(program, mRsm->framebuffer(), mRsm->size(), true, lightEye);
+        const SurfaceShader& surface = typed(mTyped->surface, mShaders.program(rsmProgram()));
+        glUseProgram(surface.id);
+        setLightUniforms(surface.light);
+        renderFaces(surface, mRsm->framebuffer(), mRsm->size(), true, lightEye);
         mRsmGeneration = mLightGeneration;
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT);
     {
         gl::PassTimer::Scope pass(timer, "direct");
-        const auto& program = mShaders.program(directProgram());
-        glUseProgram(program.id());
+        const DirectShader& direct = typed(mTyped->direct, mShaders.program(directProgram()));
+        glUseProgram(direct.id);
         glBindTextureUnit(shared::ENGINE_UNIT_GBUFFER_NORMAL, mNormal.id());
         glBindTextureUnit(shared::ENGINE_UNIT_GBUFFER_BASE, mBase.id());
         glBindTextureUnit(shared::ENGINE_UNIT_GBUFFER_EMISSIVE, mEmissive.id());
         glBindTextureUnit(shared::ENGINE_UNIT_GBUFFER_DEPTH, mDepth.id());
         glBindTextureUnit(shared::ENGINE_UNIT_SHADOW_MAP, mShadow.id());
         glBindImageTexture(shared::ENGINE_IMAGE_DIRECT, mDirect.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-        const glm::mat4 inverseViewProj = glm::inverse(viewProj);
-        glUniformMatrix4fv(program.uniform("inverseViewProj"), 1, GL_FALSE, glm::value_ptr(inverseViewProj));
+        direct.inverseViewProj.set(glm::inverse(viewProj));
         glm::mat4 faceViewProj[6];
         glm::vec4 faceRect[6];
         for (std::size_t f = 0; f < mFaces.size(); ++f) {
             faceViewProj[f] = mFaces[f].viewProj;
             faceRect[f] = mFaces[f].rect;
         }
-        glUniformMatrix4fv(program.uniform("lightFaceViewProj"), GLsizei(mFaces.size()), GL_FALSE, glm::value_ptr(faceViewProj[0]));
-        glUniform4fv(program.uniform("lightFaceRect"), GLsizei(mFaces.size()), glm::value_ptr(faceRect[0]));
-        glUniform1i(program.uniform("lightFaceCount"), GLint(mFaces.size()));
-        glUniform3fv(program.uniform("cameraPosition"), 1, glm::value_ptr(camera.position));
-        glUniform2i(program.uniform("size"), s.size.x, s.size.y);
-        glUniform1f(program.uniform("shadowBias"), 2e-4f);
-        setLightUniforms(program);
+        direct.faceViewProj.set(faceViewProj, GLsizei(mFaces.size()));
+        direct.faceRect.set(faceRect, GLsizei(mFaces.size()));
+        direct.faceCount.set(GLint(mFaces.size()));
+        direct.cameraPosition.set(camera.position);
+        direct.size.set(s.size);
+        direct.shadowBias.set(2e-4f);
+        setLightUniforms(direct.light);
         dispatchOver(s.size);
         glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     }
@@ -324,28 +421,28 @@ FrameTimes Renderer::render(const RenderSettings& requested) {
     }
     {
         gl::PassTimer::Scope pass(timer, "composite");
-        const auto& program = mShaders.program(compositeProgram());
-        glUseProgram(program.id());
+        const CompositeShader& composite = typed(mTyped->composite, mShaders.program(compositeProgram()));
+        glUseProgram(composite.id);
         glBindTextureUnit(shared::ENGINE_UNIT_COMPOSITE_DIRECT, mDirect.id());
         glBindTextureUnit(shared::ENGINE_UNIT_COMPOSITE_IRRADIANCE, mIrradiance.id());
         glBindTextureUnit(shared::ENGINE_UNIT_COMPOSITE_BASE, mBase.id());
         glBindTextureUnit(shared::ENGINE_UNIT_COMPOSITE_SPECULAR, mSpecular.id());
         glBindImageTexture(shared::ENGINE_IMAGE_FINAL, mFinal.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
         glBindImageTexture(shared::ENGINE_IMAGE_INDIRECT, mIndirect.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-        glUniform2i(program.uniform("size"), s.size.x, s.size.y);
-        glUniform1i(program.uniform("indirectEnabled"), s.indirect ? 1 : 0);
-        glUniform1i(program.uniform("specularEnabled"), s.slc.glossyReceivers ? 1 : 0);
+        composite.size.set(s.size);
+        composite.indirectEnabled.set(s.indirect);
+        composite.specularEnabled.set(s.slc.glossyReceivers);
         dispatchOver(s.size);
         glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     }
     {
         gl::PassTimer::Scope pass(timer, "tonemap");
-        const auto& program = mShaders.program(tonemapProgram());
-        glUseProgram(program.id());
+        const TonemapShader& tonemap = typed(mTyped->tonemap, mShaders.program(tonemapProgram()));
+        glUseProgram(tonemap.id);
         glBindTextureUnit(shared::ENGINE_UNIT_SOURCE, mFinal.id());
         glBindImageTexture(shared::ENGINE_IMAGE_DISPLAY, mDisplay.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
-        glUniform2i(program.uniform("size"), s.size.x, s.size.y);
-        glUniform1f(program.uniform("exposure"), s.exposure);
+        tonemap.size.set(s.size);
+        tonemap.exposure.set(s.exposure);
         dispatchOver(s.size);
         glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
                         GL_TEXTURE_UPDATE_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT);
@@ -411,28 +508,28 @@ void Renderer::computeLightFaces() {
     }
 }
 
-void Renderer::renderFaces(const gl::Program& program, GLuint fbo, glm::ivec2 atlas, bool rsm, const glm::vec3& viewer) {
+void Renderer::renderFaces(const SurfaceShader& surface, GLuint fbo, glm::ivec2 atlas, bool rsm, const glm::vec3& viewer) {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    glUniform3fv(program.uniform("viewerPosition"), 1, glm::value_ptr(viewer));
-    if (rsm) glUniform1f(program.uniform("rsmTexelArea"), mFaceTexelArea);
+    surface.viewerPosition.set(viewer);
+    if (rsm) surface.rsmTexelArea.set(mFaceTexelArea);
     for (const LightFace& face : mFaces) {
         glViewport(GLint(face.rect.x * float(atlas.x)), GLint(face.rect.y * float(atlas.y)), GLsizei(face.rect.z * float(atlas.x)),
                    GLsizei(face.rect.w * float(atlas.y)));
-        glUniformMatrix4fv(program.uniform("viewProj"), 1, GL_FALSE, glm::value_ptr(face.viewProj));
-        if (rsm) glUniform3fv(program.uniform("rsmFaceAxis"), 1, glm::value_ptr(face.axis));
-        drawScene(program, true);
+        surface.viewProj.set(face.viewProj);
+        if (rsm) surface.rsmFaceAxis.set(face.axis);
+        drawScene(surface, true);
     }
 }
 
 void Renderer::renderView(GLuint source, int mode, int channel, float exposure, GLuint target) {
-    const auto& program = mShaders.program(viewProgram());
-    glUseProgram(program.id());
+    const ViewShader& view = typed(mTyped->view, mShaders.program(viewProgram()));
+    glUseProgram(view.id);
     glBindTextureUnit(shared::ENGINE_UNIT_SOURCE, source);
     glBindImageTexture(shared::ENGINE_IMAGE_DISPLAY, target, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
-    glUniform2i(program.uniform("size"), mSize.x, mSize.y);
-    glUniform1i(program.uniform("mode"), mode);
-    glUniform1i(program.uniform("channel"), channel);
-    glUniform1f(program.uniform("exposure"), exposure);
+    view.size.set(mSize);
+    view.mode.set(mode);
+    view.channel.set(channel);
+    view.exposure.set(exposure);
     dispatchOver(mSize);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
 }

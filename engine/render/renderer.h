@@ -69,6 +69,9 @@ struct ImageF {
     float at(int x, int y, int c) const { return pixels[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * std::size_t(channels) + std::size_t(c)]; }
 };
 
+struct SurfaceShader;  // renderer.cpp: the typed uniforms of the engine's programs
+struct LightUniforms;
+
 class Renderer {
 public:
     // getProcAddress: the context's (GlContext::procAddress), for the module to load its own GL with.
@@ -124,16 +127,18 @@ public:
 
 private:
     void ensureTargets(const RenderSettings& settings);
-    void drawScene(const gl::Program& program, bool shadowCastersOnly);
+    struct TypedShaders;  // renderer.cpp: each program's typed uniforms
+    void drawScene(const SurfaceShader& shader, bool shadowCastersOnly);
     void computeLightFaces();
-    void renderFaces(const gl::Program& program, GLuint fbo, glm::ivec2 atlas, bool rsm, const glm::vec3& viewer);
-    void setLightUniforms(const gl::Program& program);
+    void renderFaces(const SurfaceShader& shader, GLuint fbo, glm::ivec2 atlas, bool rsm, const glm::vec3& viewer);
+    void setLightUniforms(const LightUniforms& uniforms);
     ImageF readRgb(GLuint texture, int width, int height);
 
     ProcLoader mGetProcAddress;
     slc::TimingClock mClock;
     std::unique_ptr<gl::PassTimer> mTimer;  // across frames: query timing resolves frames later
     ShaderLibrary mShaders;
+    std::unique_ptr<TypedShaders> mTyped;
     std::unique_ptr<slc::Context> mSlc;
     Scene mScene;
     // Shadow map and RSM reuse: the generation changes with the scene, the light's target sizes and the

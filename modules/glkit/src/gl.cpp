@@ -148,15 +148,35 @@ GLint Program::requireUniform(const char* name) const {
     return location;
 }
 
-template <> void Uniform<GLint>::set(const GLint& value) const { glProgramUniform1i(mProgram, mLocation, value); }
-template <> void Uniform<GLuint>::set(const GLuint& value) const { glProgramUniform1ui(mProgram, mLocation, value); }
-template <> void Uniform<float>::set(const float& value) const { glProgramUniform1f(mProgram, mLocation, value); }
-template <> void Uniform<bool>::set(const bool& value) const { glProgramUniform1i(mProgram, mLocation, value ? 1 : 0); }
-template <> void Uniform<glm::ivec2>::set(const glm::ivec2& value) const {
-    glProgramUniform2i(mProgram, mLocation, value.x, value.y);
+template <> void Uniform<GLint>::set(const GLint* values, GLsizei count) const {
+    glProgramUniform1iv(mProgram, mLocation, count, values);
 }
-template <> void Uniform<glm::mat4>::set(const glm::mat4& value) const {
-    glProgramUniformMatrix4fv(mProgram, mLocation, 1, GL_FALSE, &value[0][0]);
+template <> void Uniform<GLuint>::set(const GLuint* values, GLsizei count) const {
+    glProgramUniform1uiv(mProgram, mLocation, count, values);
+}
+template <> void Uniform<float>::set(const float* values, GLsizei count) const {
+    glProgramUniform1fv(mProgram, mLocation, count, values);
+}
+template <> void Uniform<bool>::set(const bool* values, GLsizei count) const {
+    for (GLsizei i = 0; i < count; ++i) glProgramUniform1i(mProgram, mLocation + i, values[i] ? 1 : 0);
+}
+template <> void Uniform<glm::ivec2>::set(const glm::ivec2* values, GLsizei count) const {
+    glProgramUniform2iv(mProgram, mLocation, count, &values[0].x);
+}
+template <> void Uniform<glm::ivec4>::set(const glm::ivec4* values, GLsizei count) const {
+    glProgramUniform4iv(mProgram, mLocation, count, &values[0].x);
+}
+template <> void Uniform<glm::vec2>::set(const glm::vec2* values, GLsizei count) const {
+    glProgramUniform2fv(mProgram, mLocation, count, &values[0].x);
+}
+template <> void Uniform<glm::vec3>::set(const glm::vec3* values, GLsizei count) const {
+    glProgramUniform3fv(mProgram, mLocation, count, &values[0].x);
+}
+template <> void Uniform<glm::vec4>::set(const glm::vec4* values, GLsizei count) const {
+    glProgramUniform4fv(mProgram, mLocation, count, &values[0].x);
+}
+template <> void Uniform<glm::mat4>::set(const glm::mat4* values, GLsizei count) const {
+    glProgramUniformMatrix4fv(mProgram, mLocation, count, GL_FALSE, &values[0][0][0]);
 }
 
 DebugOutput::DebugOutput(Sink sink) : mSink(std::move(sink)) {

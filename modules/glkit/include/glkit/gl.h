@@ -170,22 +170,32 @@ private:
 // A typed uniform of one program: its location is resolved when the wrapper is made (normally right after
 // the program links) and a uniform the program lacks is an error then, not a silent -1 at every set().
 // set() writes through glProgramUniform*, so the program need not be bound.
+// An array uniform (T name[N]) takes set(values, count). A uniform that only some permutations of a program
+// keep (and the compiler drops from the others) is made with Uniform::inPermutation: set() is then a no-op
+// where the program lacks it, as GL ignores location −1.
 template <class T> class Uniform {
 public:
     Uniform(const Program& program, const char* name)
         : mProgram(program.id()), mLocation(program.requireUniform(name)) {}
-    void set(const T& value) const;
+    static Uniform inPermutation(const Program& program, const char* name) { return Uniform(program.id(), program.uniform(name)); }
+    void set(const T& value) const { set(&value, 1); }
+    void set(const T* values, GLsizei count) const;
 
 private:
+    Uniform(GLuint program, GLint location) : mProgram(program), mLocation(location) {}
     GLuint mProgram;
     GLint mLocation;
 };
-template <> void Uniform<GLint>::set(const GLint& value) const;
-template <> void Uniform<GLuint>::set(const GLuint& value) const;
-template <> void Uniform<bool>::set(const bool& value) const;
-template <> void Uniform<float>::set(const float& value) const;
-template <> void Uniform<glm::ivec2>::set(const glm::ivec2& value) const;
-template <> void Uniform<glm::mat4>::set(const glm::mat4& value) const;
+template <> void Uniform<GLint>::set(const GLint* values, GLsizei count) const;
+template <> void Uniform<GLuint>::set(const GLuint* values, GLsizei count) const;
+template <> void Uniform<bool>::set(const bool* values, GLsizei count) const;
+template <> void Uniform<float>::set(const float* values, GLsizei count) const;
+template <> void Uniform<glm::ivec2>::set(const glm::ivec2* values, GLsizei count) const;
+template <> void Uniform<glm::ivec4>::set(const glm::ivec4* values, GLsizei count) const;
+template <> void Uniform<glm::vec2>::set(const glm::vec2* values, GLsizei count) const;
+template <> void Uniform<glm::vec3>::set(const glm::vec3* values, GLsizei count) const;
+template <> void Uniform<glm::vec4>::set(const glm::vec4* values, GLsizei count) const;
+template <> void Uniform<glm::mat4>::set(const glm::mat4* values, GLsizei count) const;
 
 // glPushDebugGroup for the lifetime of the scope, so captures show one group per pass.
 class DebugGroup {
