@@ -14,7 +14,32 @@
 namespace {
 
 using slctest::HandBuiltGLTest;
-class TechniqueGLTest : public HandBuiltGLTest {};
+class TechniqueGLTest : public HandBuiltGLTest {
+protected:
+    // The scene both techniques render: a plane under 64 random RSM texels, 2 x 2 classes, unfiltered;
+    // returns `nocull`'s E of it and the settings (method still NoCull).
+    std::vector<glm::vec4> renderNoCull(slc::Settings& s) {
+        makePlane(16);
+        makeRsm(8, slctest::randomRsmTexels(11, 64));
+        s.vplSites = 64;
+        s.interleave = 2;
+        s.delta = 0.02f;
+        s.filter = false;
+        s.method = slc::Method::NoCull;
+        mSlc->render(inputs({0.1f, 0.2f, 1.0f}), s, mOut.id());
+        return readOut();
+    }
+    // A context over `registry`, as Context::create makes one over the module's.
+    std::unique_ptr<slc::Context> contextOver(const std::vector<slc::detail::TechniqueRegistration>& registry,
+                                              const char* label) {
+        slc::ContextDesc desc;
+        desc.getProcAddress = context().procAddress();
+        desc.surfaceDecodeGlsl = slctest::kDecode;
+        desc.timing = slc::TimingClock::Finish;
+        desc.label = label;
+        return slc::detail::createContext(desc, registry);
+    }
+};
 
 // A method value slc.h does not name: the dummy is reachable only through its own registry.
 constexpr slc::Method kDummyMethod = slc::Method(100);
@@ -92,23 +117,9 @@ private:
 };
 
 TEST_F(TechniqueGLTest, ATechniqueAddedOutsideTheModuleReproducesNoCull) {
-    makePlane(16);
-    makeRsm(8, slctest::randomRsmTexels(11, 64));
     slc::Settings s;
-    s.vplSites = 64;
-    s.interleave = 2;
-    s.delta = 0.02f;
-    s.filter = false;
-    s.method = slc::Method::NoCull;
-    mSlc->render(inputs({0.1f, 0.2f, 1.0f}), s, mOut.id());
-    const std::vector<glm::vec4> nocull = readOut();
-
-    slc::ContextDesc desc;
-    desc.getProcAddress = context().procAddress();
-    desc.surfaceDecodeGlsl = slctest::kDecode;
-    desc.timing = slc::TimingClock::Finish;
-    desc.label = "slc dummy test";
-    const std::unique_ptr<slc::Context> context = slc::detail::createContext(desc, registryWithDummy());
+    const std::vector<glm::vec4> nocull = renderNoCull(s);
+    const std::unique_ptr<slc::Context> context = contextOver(registryWithDummy(), "slc dummy test");
     s.method = kDummyMethod;
     context->render(inputs({0.1f, 0.2f, 1.0f}), s, mOut.id());
     const std::vector<glm::vec4> dummy = readOut();
@@ -136,27 +147,14 @@ TEST_F(TechniqueGLTest, ATechniqueAddedOutsideTheModuleReproducesNoCull) {
 }
 
 TEST_F(TechniqueGLTest, ATechniqueWithItsOwnShaderBufferAndUniformRunsFromItsOwnFile) {
-    makePlane(16);
-    makeRsm(8, slctest::randomRsmTexels(11, 64));
     slc::Settings s;
-    s.vplSites = 64;
-    s.interleave = 2;
-    s.delta = 0.02f;
-    s.filter = false;
-    s.method = slc::Method::NoCull;
-    mSlc->render(inputs({0.1f, 0.2f, 1.0f}), s, mOut.id());
-    const std::vector<glm::vec4> nocull = readOut();
+    const std::vector<glm::vec4> nocull = renderNoCull(s);
 
     std::vector<slc::detail::TechniqueRegistration> registry = slc::detail::techniqueRegistry();
     registry.push_back({kScaledMethod, [](const slc::detail::TechniqueEnv&) -> std::unique_ptr<slc::detail::Technique> {
                             return std::make_unique<ScaledTechnique>();
                         }});  // the one registration line
-    slc::ContextDesc desc;
-    desc.getProcAddress = context().procAddress();
-    desc.surfaceDecodeGlsl = slctest::kDecode;
-    desc.timing = slc::TimingClock::Finish;
-    desc.label = "slc scaled test";
-    const std::unique_ptr<slc::Context> scaled = slc::detail::createContext(desc, registry);
+    const std::unique_ptr<slc::Context> scaled = contextOver(registry, "slc scaled test");
     s.method = kScaledMethod;
     slc::Outputs outputs;
     outputs[slc::Output::Irradiance] = mOut.id();
