@@ -152,4 +152,37 @@ TEST(CliTest, ExtremeValuesAndCollidingOutputsAreUsageErrors) {
     EXPECT_FALSE(parseOptions({}).allowOutsideAssets);
 }
 
+// An empty path (an unset shell variable) wrote nothing and exited 0: each file flag refuses it by name.
+TEST(CliTest, EmptyPathsAreUsageErrors) {
+    for (const char* flag : {"--scene", "--out", "--png", "--stats", "--gbuffer", "--indirect", "--indirect-specular",
+                             "--dump-vpls", "--heatmap"}) {
+        try {
+            parseOptions({flag, ""});
+            ADD_FAILURE() << flag << " '' was accepted";
+        } catch (const UsageError& e) {
+            EXPECT_NE(std::string(e.what()).find(flag), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find("empty"), std::string::npos) << e.what();
+        }
+    }
+}
+
+// Integers are digits (and a leading '-'): strtol's white space and '+' passed " 96x54" and "+96x+54".
+TEST(CliTest, IntegersWithSpacesOrPlusSignsAreUsageErrors) {
+    for (const char* size : {" 96x54", "96x 54", "+96x+54", "96x+54", "\t96x54"})
+        EXPECT_THROW(parseOptions({"--size", size}), UsageError) << "'" << size << "'";
+    for (const char* count : {" 64", "+64", "0x40"}) EXPECT_THROW(parseOptions({"--vpls", count}), UsageError) << count;
+    EXPECT_THROW(parseOptions({"--exposure", " 2"}), UsageError);
+    EXPECT_EQ(parseOptions({"--size", "96x54"}).size, glm::ivec2(96, 54));
+}
+
+// Subnormal numbers are finite numbers: strtof's ERANGE for them refused 1e-38 as "not a finite number".
+TEST(CliTest, SubnormalNumbersAreAccepted) {
+    EXPECT_FLOAT_EQ(parseOptions({"--exposure", "1e-38"}).exposure, 1e-38f);
+    EXPECT_FLOAT_EQ(parseOptions({"--roughness-scale", "1e-38"}).roughnessScale, 1e-38f);
+    EXPECT_FLOAT_EQ(parseOptions({"--min-distance", "1e-38"}).slc.minDistance, 1e-38f);
+    EXPECT_NO_THROW(parseOptions({"--camera", "0,1e-38,1,0,0,-1"}));
+    EXPECT_NO_THROW(parseOptions({"--light", "spot,0,1,0,0,-1e-38,-1,1,1,1,1e-38"}));
+    EXPECT_THROW(parseOptions({"--exposure", "1e39"}), UsageError);  // beyond float: not finite
+}
+
 }  // namespace

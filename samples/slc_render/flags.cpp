@@ -7,11 +7,29 @@
 
 namespace slcrender {
 
+namespace {
+// Whether text starts as a number is written: a digit, or a minus sign or point and a digit. strtol and strtof
+// would also skip leading white space and take a '+' sign (" 96", "+96"), which a strict parser refuses.
+bool startsAsNumber(const std::string& text) {
+    std::size_t i = text.empty() || text[0] != '-' ? 0 : 1;
+    if (i < text.size() && text[i] == '.') ++i;
+    return i < text.size() && text[i] >= '0' && text[i] <= '9';
+}
+// strtof of all of text, if it is a finite float. A subnormal value (1e-38) is one, although strtof reports
+// ERANGE for it: only a result that overflows to infinity is out of range.
+bool parseFloat(const std::string& text, float& out) {
+    if (!startsAsNumber(text)) return false;
+    char* end = nullptr;
+    out = std::strtof(text.c_str(), &end);
+    return *end == '\0' && std::isfinite(out);
+}
+}  // namespace
+
 long parseInteger(const std::string& flag, const std::string& text, long lo, long hi) {
     errno = 0;
     char* end = nullptr;
     const long value = std::strtol(text.c_str(), &end, 10);
-    if (text.empty() || *end != '\0' || errno != 0 || value < lo || value > hi) {
+    if (!startsAsNumber(text) || *end != '\0' || errno != 0 || value < lo || value > hi) {
         std::ostringstream why;
         why << flag << ": expected an integer in [" << lo << ", " << hi << "], got '" << text << "'";
         throw UsageError(why.str());
@@ -24,12 +42,15 @@ std::uint32_t parseSeed(const std::string& flag, const std::string& text) {
 }
 
 float parsePositive(const std::string& flag, const std::string& text) {
-    errno = 0;
-    char* end = nullptr;
-    const float value = std::strtof(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || errno != 0 || !std::isfinite(value) || !(value > 0.0f))
+    float value = 0.0f;
+    if (!parseFloat(text, value) || !(value > 0.0f))
         throw UsageError(flag + ": expected a finite number > 0, got '" + text + "'");
     return value;
+}
+
+std::string parsePath(const std::string& flag, const std::string& text) {
+    if (text.empty()) throw UsageError(flag + ": expected a file path, got an empty one (an unset shell variable?)");
+    return text;
 }
 
 glm::ivec2 parseSize(const std::string& flag, const std::string& text) {
@@ -46,11 +67,8 @@ std::vector<float> parseNumbers(const std::string& flag, const std::string& text
     while (start <= text.size()) {
         const std::size_t comma = text.find(',', start);
         const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-        errno = 0;
-        char* end = nullptr;
-        const float v = std::strtof(item.c_str(), &end);
-        if (item.empty() || *end != '\0' || errno != 0 || !std::isfinite(v))
-            throw UsageError(flag + ": '" + item + "' is not a finite number (in '" + text + "')");
+        float v = 0.0f;
+        if (!parseFloat(item, v)) throw UsageError(flag + ": '" + item + "' is not a finite number (in '" + text + "')");
         out.push_back(v);
         if (comma == std::string::npos) break;
         start = comma + 1;

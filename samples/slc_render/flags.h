@@ -18,11 +18,13 @@ struct UsageError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-// An integer in [lo, hi], all of the text.
+// An integer in [lo, hi], all of the text (digits, with a leading '-' where lo allows it).
 long parseInteger(const std::string& flag, const std::string& text, long lo, long hi);
 std::uint32_t parseSeed(const std::string& flag, const std::string& text);
-// A finite number > 0, all of the text.
+// A finite number > 0, all of the text (subnormal numbers are finite numbers).
 float parsePositive(const std::string& flag, const std::string& text);
+// A path: any text but the empty one.
+std::string parsePath(const std::string& flag, const std::string& text);
 // WxH, each in [1, 16384].
 glm::ivec2 parseSize(const std::string& flag, const std::string& text);
 // least..most comma-separated finite numbers.

@@ -107,20 +107,20 @@ Options parseOptions(const std::vector<std::string>& args) {
     Options o;
     using Handler = std::function<void(const std::string& flag, const std::string& value)>;
     const std::map<std::string, Handler> withValue = {
-        {"--scene", [&](auto&, auto& v) { o.scene = v; }},
+        {"--scene", [&](auto& f, auto& v) { o.scene = parsePath(f, v); }},
         {"--size", [&](auto& f, auto& v) { o.size = parseSize(f, v); }},
         {"--backend", [&](auto& f, auto& v) {
              if (!engine::parse(v, o.backend) || o.backend == engine::Backend::Glfw)
                  throw UsageError(f + ": expected auto, egl, egl-surfaceless, egl-device or osmesa, got '" + v + "'");
          }},
-        {"--out", [&](auto&, auto& v) { o.outExr = v; }},
-        {"--png", [&](auto&, auto& v) { o.outPng = v; }},
-        {"--stats", [&](auto&, auto& v) { o.outStats = v; }},
-        {"--gbuffer", [&](auto&, auto& v) { o.outGbuffer = v; }},
-        {"--indirect", [&](auto&, auto& v) { o.outIndirect = v; }},
-        {"--indirect-specular", [&](auto&, auto& v) { o.outIndirectSpecular = v; }},
-        {"--dump-vpls", [&](auto&, auto& v) { o.outDumpVpls = v; }},
-        {"--heatmap", [&](auto&, auto& v) { o.outHeatmap = v; }},
+        {"--out", [&](auto& f, auto& v) { o.outExr = parsePath(f, v); }},
+        {"--png", [&](auto& f, auto& v) { o.outPng = parsePath(f, v); }},
+        {"--stats", [&](auto& f, auto& v) { o.outStats = parsePath(f, v); }},
+        {"--gbuffer", [&](auto& f, auto& v) { o.outGbuffer = parsePath(f, v); }},
+        {"--indirect", [&](auto& f, auto& v) { o.outIndirect = parsePath(f, v); }},
+        {"--indirect-specular", [&](auto& f, auto& v) { o.outIndirectSpecular = parsePath(f, v); }},
+        {"--dump-vpls", [&](auto& f, auto& v) { o.outDumpVpls = parsePath(f, v); }},
+        {"--heatmap", [&](auto& f, auto& v) { o.outHeatmap = parsePath(f, v); }},
         {"--heatmap-of", [&](auto& f, auto& v) { o.heatmapEvaluations = parseEither(f, v, "positives", "evaluations"); }},
         {"--frames", [&](auto& f, auto& v) { o.frames = int(parseInteger(f, v, 1, 1000)); }},
         {"--timing", [&](auto& f, auto& v) { parseName(f, v, o.timing); }},
