@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -199,6 +200,7 @@ TEST(CliGLTest, MinDistanceReportsTheEnergyItRemoves) {
 // A full disk (here: `ulimit -f 0` with SIGXFSZ ignored, so every write fails with EFBIG) is exit 1 with
 // the path named, and leaves neither the output nor a temporary file behind, for every output flag.
 TEST(CliGLTest, FailedWritesExitWithOneAndLeaveNoFile) {
+    std::signal(SIGXFSZ, SIG_DFL);  // what a shell gives a program: the signal's default, which kills
     const fs::path dir = fs::temp_directory_path() / "slc_cli_full_disk";
     fs::remove_all(dir);
     fs::create_directories(dir);
@@ -208,8 +210,9 @@ TEST(CliGLTest, FailedWritesExitWithOneAndLeaveNoFile) {
                                                            {"--heatmap", "h.png"}};
     for (const auto& [flag, name] : outputs) {
         const fs::path path = dir / name;
-        // The messages go through a pipe: the file-size limit would stop a log file too.
-        const std::string command = "bash -c \"trap '' XFSZ; ulimit -f 0; exec " + std::string(SLC_RENDER_PATH) +
+        // The messages go through a pipe: the file-size limit would stop a log file too. SIGXFSZ is as the
+        // test found it for the child, not ignored by the test: slc_render itself must turn it into an error.
+        const std::string command = "bash -c \"ulimit -f 0; exec " + std::string(SLC_RENDER_PATH) +
                                     " --size 32x24 --vpls 256 --rsm-size 32 --shadow-size 64 " + flag + " " +
                                     path.string() + "\" 2>&1";
         FILE* pipe = popen(command.c_str(), "r");

@@ -1,6 +1,7 @@
 #include "io/atomic_file.h"
 
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
@@ -49,5 +50,7 @@ void writeFileAtomically(const std::string& path, const std::string& bytes) {
         fail(path, "renaming the finished file into place", error);
     }
 }
+
+void reportFileSizeLimitAsAnError() { std::signal(SIGXFSZ, SIG_IGN); }
 
 }  // namespace engine

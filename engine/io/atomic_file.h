@@ -12,4 +12,9 @@ namespace engine {
 
 void writeFileAtomically(const std::string& path, const std::string& bytes);
 
+// A write past the file-size limit (`ulimit -f`, RLIMIT_FSIZE) sends SIGXFSZ, which kills the process before
+// the write can fail: no message, exit 153, the temporary left behind. Programs that write files call this
+// first: the write then fails with EFBIG, which writeFileAtomically reports and cleans up like any other.
+void reportFileSizeLimitAsAnError();
+
 }  // namespace engine

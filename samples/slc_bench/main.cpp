@@ -39,6 +39,7 @@
 // A llvmpipe millisecond is not a GPU millisecond: compare the ratios within one run. After the benchmarks,
 // stderr gets the paper's table: per method and bound, positives, evaluations and true positives per
 // pixel (glossy and diffuse) and the median cull_shade time.
+#include "io/atomic_file.h"
 #include "flags.h"
 #include "gl/context.h"
 #include "io/image_compare.h"
@@ -238,6 +239,7 @@ double relativeRmse(const std::vector<glm::vec4>& image, const std::vector<glm::
 }  // namespace
 
 int main(int argc, char** argv) {
+    engine::reportFileSizeLimitAsAnError();
     BenchOptions options;
     try {
         options = parse(argc, argv);

@@ -242,6 +242,7 @@ int run(const Options& o) {
 }
 
 int main(int argc, char** argv) {
+    engine::reportFileSizeLimitAsAnError();
     Options options;
     try {
         options = parseOptions(std::vector<std::string>(argv + 1, argv + argc));

@@ -8,6 +8,7 @@
 // --script drives the same handlers as real input, for tests and demos; commands (';'-separated):
 //   frames N | method M | bound B | view V | key NAME | drag DX DY | scroll DY | set FIELD VALUE
 //   | open FILE | screenshot FILE | quit
+#include "io/atomic_file.h"
 #include "flags.h"
 #include "gl/context.h"
 #include "io/image_io.h"
@@ -452,6 +453,7 @@ private:
 }  // namespace
 
 int main(int argc, char** argv) {
+    engine::reportFileSizeLimitAsAnError();
     std::string scene = "room", script, screenshotDir = ".";
     glm::ivec2 size(960, 540);
     for (int i = 1; i < argc; ++i) {
