@@ -14,6 +14,9 @@ endif()
 # The repository around the module: its shaders (glsl/) and the embedding helper (cmake/).
 get_filename_component(SLC_REPOSITORY_DIR ${CMAKE_CURRENT_LIST_DIR}/../.. ABSOLUTE)
 set(SLC_GLSL_DIR ${SLC_REPOSITORY_DIR}/glsl)
+# For a project that adds the module (or the repository) with add_subdirectory: the GLSL its shaders include,
+# as find_package(slc) gives it (a cache entry, so it reaches every scope of the project).
+set(SLC_GLSL_DIR ${SLC_GLSL_DIR} CACHE INTERNAL "SLC's GLSL: slc/slc_rsm_write.glsl and the decode functions' reference files")
 if(NOT COMMAND slc_embed_shaders)
   include(${SLC_REPOSITORY_DIR}/cmake/SlcEmbedShaders.cmake)
 endif()

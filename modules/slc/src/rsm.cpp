@@ -1,5 +1,7 @@
 #include <slc/rsm.h>
 
+#include "technique.h"  // moduleShaderSources
+
 #include <glkit/gl.h>
 
 #include <stdexcept>
@@ -59,6 +61,15 @@ void Rsm::fill(FrameInputs& inputs) const {
 
 float rsmTexelArea(const glm::mat4& proj, glm::ivec2 size) {
     return 4.0f / (proj[0][0] * proj[1][1] * float(size.x) * float(size.y));
+}
+
+const char* rsmWriteGlsl() {
+    static const std::string text = [] {
+        for (const ShaderSource& source : moduleShaderSources())
+            if (std::string(source.path) == "slc/slc_rsm_write.glsl") return std::string(source.text);
+        throw std::logic_error("slc::rsmWriteGlsl: slc/slc_rsm_write.glsl is not embedded");
+    }();
+    return text.c_str();
 }
 
 }  // namespace slc

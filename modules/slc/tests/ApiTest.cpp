@@ -1,6 +1,7 @@
 // CPU tests of the module's API without a GL context: settings validation and default resolution, every
 // enum's names, interleave classes, and the named stages of program descriptions.
 #include <glkit/shader.h>
+#include <slc/rsm.h>
 #include <slc/slc.h>
 
 #include <gtest/gtest.h>
@@ -168,6 +169,14 @@ TEST(ApiTest, AShaderInTheWrongStageFailsToBuild) {
     const slc::ProgramDesc fine = slc::ProgramDesc::rasterStages("a.vert", "b.frag", "ok").withGeometryStage("c.geom").define("N", 3);
     EXPECT_EQ(fine.geometry, "c.geom");
     EXPECT_EQ(fine.defines, std::vector<std::string>{"N 3"});
+}
+
+// Hosts whose loader has no #include take the RSM writer as text: the embedded file, whole, including nothing.
+TEST(ApiTest, RsmWriterIsAvailableAsText) {
+    const std::string text = slc::rsmWriteGlsl();
+    for (const char* part : {"void slcWriteRsm(", "vec3 slcRsmTexelFlux(", "layout(location = 3) out vec4 slcRsmOut3;"})
+        EXPECT_NE(text.find(part), std::string::npos) << part;
+    EXPECT_EQ(text.find("#include"), std::string::npos);
 }
 
 }  // namespace

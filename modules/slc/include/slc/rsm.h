@@ -53,4 +53,9 @@ private:
 // orthographic one its world area. Both are 4 / (proj[0][0]·proj[1][1]·width·height).
 float rsmTexelArea(const glm::mat4& proj, glm::ivec2 size);
 
+// The RSM writer (slc_rsm_write.glsl: slcRsmTexelFlux, slcWriteRsm and the four outputs) as GLSL text,
+// for hosts whose shader loader has no #include: paste it into the RSM pass's fragment shader after the
+// #version line. The same text the module embeds; it includes nothing.
+const char* rsmWriteGlsl();
+
 }  // namespace slc
