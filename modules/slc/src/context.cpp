@@ -129,7 +129,12 @@ public:
         mShaders.add("slc/host_rsm_decode.glsl", desc.rsmDecodeGlsl ? desc.rsmDecodeGlsl : kStandardRsmDecodeGlsl);
         // Compile the host's decode functions now (the surface's in the filter's program, which every
         // filtered frame uses; the RSM's in VPL generation), so that a mistake fails here and names them.
-        compileHostCode(Filter::programs().front(), desc.surfaceDecodeName, "surfaceDecodeGlsl", "host_surface_decode");
+        const gl::Program& decoding =
+            compileHostCode(Filter::programs().front(), desc.surfaceDecodeName, "surfaceDecodeGlsl", "host_surface_decode");
+        // Which G-buffer slots the decode reads (its samplers the compiler kept): a frame that passes 0 for one
+        // is refused, since the unit would hold whatever the host left there.
+        for (int i = 0; i < kSurfaceSlots; ++i) mDecodeReads[i] = decoding.uniform(surfaceSampler(i).c_str()) >= 0;
+        mSurfaceDecodeName = desc.surfaceDecodeName ? desc.surfaceDecodeName : "surfaceDecodeGlsl";
         compileHostCode(VplGenerator::programs().front(), desc.rsmDecodeName, "rsmDecodeGlsl", "host_rsm_decode");
         for (const TechniqueRegistration& entry : registry) {
             mTechniques.emplace_back(entry.method, entry.make(mEnv));
@@ -155,6 +160,10 @@ public:
             out.textures[c.output] = outputs[c.output];
         }
         if (std::string why = checkTextures(in, out, mStandardRsm); !why.empty()) throw std::invalid_argument(why);
+        for (int i = 0; i < kSurfaceSlots; ++i)
+            if (mDecodeReads[i] && (i < 4 ? in.gbuffer[i] : in.depth) == 0)
+                throw std::invalid_argument(surfaceField(i) + " is 0, but the host's " + mSurfaceDecodeName + " reads " +
+                                            surfaceSampler(i) + ": pass the texture it reads");
         const Settings s = resolveDefaults(requested);
         Technique& technique = techniqueFor(s.method);
         if (std::string why = technique.check(s); !why.empty()) throw std::invalid_argument(why);
@@ -261,9 +270,9 @@ public:
     const Technique* lastTechnique() const override { return mFrameRendered ? mLast : nullptr; }
 
 private:
-    void compileHostCode(const ProgramDesc& program, const char* name, const char* field, const char* file) {
+    const gl::Program& compileHostCode(const ProgramDesc& program, const char* name, const char* field, const char* file) {
         try {
-            mProgramCache.get(program);
+            return mProgramCache.get(program);
         } catch (const std::exception& e) {
             // The driver's log names the failing file (its legend maps source-string numbers to paths), so
             // a mistake in the module's own code is not blamed on the host's text.
@@ -303,6 +312,8 @@ private:
     const Technique* mLast = nullptr;
     bool mFrameRendered = false;
     bool mStandardRsm = true;  // no rsmDecodeGlsl: FrameInputs::rsm is checked against the standard layout
+    bool mDecodeReads[kSurfaceSlots] = {};  // slcGbuffer0..3, slcDepth: read by the host's decode
+    std::string mSurfaceDecodeName;
 };
 
 }  // namespace

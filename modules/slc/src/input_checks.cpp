@@ -50,10 +50,23 @@ std::string notTexture(GLuint name, const std::string& field) {
     return field + " (GL name " + std::to_string(name) + ") is not a texture";
 }
 
+// The module reads its inputs through sampler2D and writes its outputs through image2D: any other target
+// (an array, a cube map, a 3D texture) would read or write nothing, silently.
+std::string not2D(GlName name, const std::string& field) {
+    GLint target = 0;
+    glGetTextureParameteriv(name, GL_TEXTURE_TARGET, &target);
+    if (target == GL_TEXTURE_2D) return {};
+    std::ostringstream why;
+    why << field << " (GL name " << name << ") is not a GL_TEXTURE_2D (its target is 0x" << std::hex << target
+        << "); the module reads and writes 2D textures only";
+    return why.str();
+}
+
 // An output the module writes through an image unit: RGBA32F, complete, at least the frame's size.
 std::string checkOutput(const FrameInputs& in, GlName out, const OutputChannel& channel, const std::string& field,
                         const char* what) {
     if (std::string why = notTexture(out, field); !why.empty()) return why;
+    if (std::string why = not2D(out, field); !why.empty()) return why;
     const Level o = levelOf(out, 0);
     if (GLenum(o.format) != channel.format)
         return field + " is " + describe(o.format) + "; " + what + " is written as " + describe(GLint(channel.format));
@@ -84,11 +97,16 @@ std::string checkTextures(const FrameInputs& in, const FrameOutputs& out, bool s
                 return std::string(c.field) + " is " + channels[j].field + " (GL name " + std::to_string(out[c.output]) +
                        "); " + c.quantity + " needs a texture of its own";
     }
-    for (int i = 0; i < 5; ++i) {
+    for (int i = 0; i < kSurfaceSlots; ++i) {
         const GLuint name = i < 4 ? in.gbuffer[i] : in.depth;
         if (name == 0) continue;
-        const std::string field = i < 4 ? "FrameInputs::gbuffer[" + std::to_string(i) + "]" : std::string("FrameInputs::depth");
+        const std::string field = surfaceField(i);
         if (std::string why = notTexture(name, field); !why.empty()) return why;
+        if (std::string why = not2D(name, field); !why.empty()) return why;
+        for (const OutputChannel& c : outputChannels())
+            if (out.has(c.output) && out[c.output] == name)
+                return field + " is " + c.field + " (GL name " + std::to_string(name) +
+                       "): a texture the frame writes cannot be one it reads";
         const Level g = levelOf(name, 0);
         if (g.width < in.size.x || g.height < in.size.y)
             return field + " is " + sizeText(g.width, g.height) + ", smaller than FrameInputs::size " + frameSize;
@@ -100,10 +118,12 @@ std::string checkTextures(const FrameInputs& in, const FrameOutputs& out, bool s
         if (!standardRsm) {
             if (in.rsm[i] == 0) continue;
             if (std::string why = notTexture(in.rsm[i], field); !why.empty()) return why;
+            if (std::string why = not2D(in.rsm[i], field); !why.empty()) return why;
             continue;
         }
         if (in.rsm[i] == 0) return field + " is 0: the standard RSM layout needs all four textures";
         if (std::string why = notTexture(in.rsm[i], field); !why.empty()) return why;
+        if (std::string why = not2D(in.rsm[i], field); !why.empty()) return why;
         const Level r = levelOf(in.rsm[i], 0);
         if (r.width != in.rsmSize.x || r.height != in.rsmSize.y)
             return field + " is " + sizeText(r.width, r.height) + ", not FrameInputs::rsmSize " +
@@ -114,5 +134,10 @@ std::string checkTextures(const FrameInputs& in, const FrameOutputs& out, bool s
     }
     return {};
 }
+
+std::string surfaceField(int slot) {
+    return slot < 4 ? "FrameInputs::gbuffer[" + std::to_string(slot) + "]" : std::string("FrameInputs::depth");
+}
+std::string surfaceSampler(int slot) { return slot < 4 ? "slcGbuffer" + std::to_string(slot) : std::string("slcDepth"); }
 
 }  // namespace slc::detail

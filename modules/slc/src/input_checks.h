@@ -18,4 +18,9 @@ namespace slc::detail {
 // RSM name that is no texture.
 std::string checkTextures(const FrameInputs& inputs, const FrameOutputs& outputs, bool standardRsm);
 
+// The host's surface textures: FrameInputs::gbuffer[0..3] and depth, the decode's slcGbuffer0..3 and slcDepth.
+constexpr int kSurfaceSlots = 5;
+std::string surfaceField(int slot);    // "FrameInputs::gbuffer[i]", "FrameInputs::depth"
+std::string surfaceSampler(int slot);  // "slcGbuffer<i>", "slcDepth"
+
 }  // namespace slc::detail

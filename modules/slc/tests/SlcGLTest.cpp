@@ -313,6 +313,21 @@ TEST_F(SlcGLTest, TexturesThatDoNotFitAreErrorsNamingTheField) {
     in = inputs({0, 0, 1});
     in.rsmSize = {4, 4};
     EXPECT_NE(why(in, mOut.id()).find("not FrameInputs::rsmSize 4x4"), std::string::npos);
+    // Silent E = 0 before: a 2D array where the module samples a 2D texture, the output also given as an
+    // input, a slot the decode reads passed as 0 (the unit then held whatever the host left there).
+    slc::gl::Texture layered("layered G-buffer", GL_RGBA32F, 8, 8, 2);
+    in = inputs({0, 0, 1});
+    in.gbuffer[0] = layered.id();
+    EXPECT_NE(why(in, mOut.id()).find("FrameInputs::gbuffer[0] (GL name " + std::to_string(layered.id()) + ") is not a GL_TEXTURE_2D"),
+              std::string::npos) << why(in, mOut.id());
+    EXPECT_NE(why(inputs({0, 0, 1}), layered.id()).find("outIrradiance (GL name"), std::string::npos);
+    in = inputs({0, 0, 1});
+    in.gbuffer[1] = mOut.id();
+    EXPECT_NE(why(in, mOut.id()).find("FrameInputs::gbuffer[1] is outIrradiance"), std::string::npos) << why(in, mOut.id());
+    in = inputs({0, 0, 1});
+    in.depth = 0;
+    EXPECT_NE(why(in, mOut.id()).find("FrameInputs::depth is 0, but the host's surfaceDecodeGlsl reads slcDepth"),
+              std::string::npos) << why(in, mOut.id());
     // Glossy receivers' L_s output: required, checked as E's is, and a texture of its own.
     s.glossyReceivers = true;
     auto whySpecular = [&](GLuint specular) -> std::string {
