@@ -3,7 +3,7 @@
 # (scripts/bench.py: the full set, 22-24 minutes on a 2-core llvmpipe machine, or --quick, under one)
 # and the report (scripts/bench_report.py: HDR-FLIP, plots, BENCHMARKS.md).
 #
-#   scripts/bench.sh [--quick] [--out DIR]
+#   scripts/bench.sh [--quick] [--out DIR] [--help]
 #
 # DIR defaults to report/ (the full set; its BENCHMARKS.md, plots and data/results.jsonl are committed)
 # and to build/bench-quick/ for --quick. FLIP comes from flip-evaluator (PyPI) in a virtual environment
@@ -17,7 +17,13 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --quick) quick=1 ;;
     --out) [ $# -ge 2 ] || { echo "bench: --out needs a folder" >&2; exit 2; }; out="$2"; shift ;;
-    *) echo "bench: unknown option '$1' (expected --quick or --out DIR)" >&2; exit 2 ;;
+    -h|--help)
+      echo "usage: scripts/bench.sh [--quick] [--out DIR]"
+      echo "  the benchmark suite: builds slc_bench, runs the sweeps (scripts/bench.py) and the report"
+      echo "  (scripts/bench_report.py); --quick: the small set, in under a minute; DIR: report/ by default"
+      echo "  (build/bench-quick/ with --quick)"
+      exit 0 ;;
+    *) echo "bench: unknown option '$1' (expected --quick, --out DIR or --help)" >&2; exit 2 ;;
   esac
   shift
 done
