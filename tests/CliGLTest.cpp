@@ -228,4 +228,22 @@ TEST(CliGLTest, FailedWritesExitWithOneAndLeaveNoFile) {
     }
 }
 
+// --camera and --light replace the loader's line about what the file gave: the log said "camera: none in
+// the file" beside "camera: from --camera", and the default light's line before "light: from --light".
+TEST(CliGLTest, OverriddenCameraAndLightReplaceTheLoadersLines) {
+    const std::string command = std::string(SLC_RENDER_PATH) + " --scene " + SLC_TEST_SCENES +
+                                "/Box/glTF-Embedded/Box.gltf --size 32x24 --vpls 256 --rsm-size 32 --shadow-size 64"
+                                " --camera 0,0,3,0,0,-1 --light spot,0,2,2,0,-1,-1,1,1,1,10 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    std::string text;
+    char buffer[512];
+    while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) text.append(buffer, n);
+    ASSERT_EQ(pclose(pipe), 0) << text;
+    EXPECT_NE(text.find("camera: from --camera"), std::string::npos) << text;
+    EXPECT_NE(text.find("light: from --light"), std::string::npos) << text;
+    EXPECT_EQ(text.find("camera: none in the file"), std::string::npos) << text;
+    EXPECT_EQ(text.find("default spot light"), std::string::npos) << text;
+}
+
 }  // namespace

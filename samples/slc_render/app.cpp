@@ -51,6 +51,18 @@ json dumpVpls(const std::vector<slc::Vpl>& vpls, float delta, int interleave) {
     return {{"delta", delta}, {"interleave", interleave}, {"vpls", std::move(list)}};
 }
 
+// The loader's line about the camera or the light (prefix "camera: ", "light: ") says what the file gave;
+// a flag that overrides it replaces that line in place, so the log says what the frame uses.
+void replaceLogLine(std::vector<std::string>& log, const std::string& prefix, const std::string& line) {
+    auto first = std::find_if(log.begin(), log.end(), [&](const std::string& l) { return l.rfind(prefix, 0) == 0; });
+    if (first == log.end()) {
+        log.push_back(line);
+        return;
+    }
+    *first = line;
+    log.erase(std::remove_if(first + 1, log.end(), [&](const std::string& l) { return l.rfind(prefix, 0) == 0; }), log.end());
+}
+
 void applyOverrides(const Options& o, engine::Scene& scene) {
     if (o.cameraGiven) {
         scene.camera.position = o.cameraPosition;
@@ -58,7 +70,7 @@ void applyOverrides(const Options& o, engine::Scene& scene) {
         const glm::vec3 d = o.cameraDirection;
         scene.camera.up = std::abs(d.y) > 0.99f ? glm::vec3(0, 0, -1) : glm::vec3(0, 1, 0);
         if (o.cameraYfovDegrees > 0.0f) scene.camera.yfov = glm::radians(o.cameraYfovDegrees);
-        scene.log.push_back("camera: from --camera");
+        replaceLogLine(scene.log, "camera: ", "camera: from --camera");
     }
     if (o.lightGiven) {
         scene.light.type = o.lightType == "spot" ? engine::LightKind::Spot
@@ -67,7 +79,7 @@ void applyOverrides(const Options& o, engine::Scene& scene) {
         scene.light.direction = o.lightDirection;  // unit (parseOptions)
         scene.light.color = o.lightColor;
         scene.light.intensity = o.lightIntensity;
-        scene.log.push_back("light: from --light");
+        replaceLogLine(scene.log, "light: ", "light: from --light");
     }
 }
 
