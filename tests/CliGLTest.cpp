@@ -103,6 +103,8 @@ TEST(CliGLTest, WritesImagesAndStats) {
     for (const char* pass : {"gbuffer", "shadow", "rsm", "vpl_generation", "cull_shade", "total"})
         EXPECT_TRUE(j["passes_ms"].contains(pass)) << pass;
     EXPECT_EQ(j["timing_clock"], "finish");  // llvmpipe
+    ASSERT_TRUE(j.contains("load_ms"));
+    EXPECT_GE(j["load_ms"].get<double>(), 0.0);
     EXPECT_EQ(j["vpls"], 1024);
     std::ifstream vplFile(vpls);
     const nlohmann::json dump = nlohmann::json::parse(vplFile);

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <iostream>
 #include <map>
 
@@ -94,7 +95,10 @@ int run(const Options& o) {
         });
         engine::GltfOptions gltf;
         gltf.allowOutsideAssets = o.allowOutsideAssets;
+        const auto loadStart = std::chrono::steady_clock::now();
         engine::Scene scene = engine::loadScene(o.scene, gltf);
+        // The scene file's parse and decode, on the CPU (a procedural scene's build for the built-ins).
+        const double loadMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - loadStart).count();
         applyOverrides(o, scene);
         for (const std::string& line : scene.log) std::cerr << "slc_render: " << line << "\n";
         engine::Renderer renderer(context->procAddress(), o.timing);
@@ -196,6 +200,7 @@ int run(const Options& o) {
                 {"gl_version", context->version()},
                 {"timing_clock", slc::toString(renderer.timingClock())},
                 {"frames", o.frames},
+                {"load_ms", loadMs},
                 {"passes_ms", passes},
                 {"method", slc::toString(o.slc.method)},
                 {"bound", slc::toString(o.slc.bound)},
