@@ -127,6 +127,12 @@ public:
         mStandardRsm = desc.rsmDecodeGlsl == nullptr;
         mShaders.add("slc/host_surface_decode.glsl", desc.surfaceDecodeGlsl);
         mShaders.add("slc/host_rsm_decode.glsl", desc.rsmDecodeGlsl ? desc.rsmDecodeGlsl : kStandardRsmDecodeGlsl);
+        // The techniques' own sources join the library before anything compiles (adding a source drops the
+        // programs compiled so far).
+        for (const TechniqueRegistration& entry : registry) {
+            mTechniques.emplace_back(entry.method, entry.make(mEnv));
+            mShaders.add(mTechniques.back().second->sources());
+        }
         // Compile the host's decode functions now (the surface's in the filter's program, which every
         // filtered frame uses; the RSM's in VPL generation), so that a mistake fails here and names them.
         const gl::Program& decoding =
@@ -136,10 +142,6 @@ public:
         for (int i = 0; i < kSurfaceSlots; ++i) mDecodeReads[i] = decoding.uniform(surfaceSampler(i).c_str()) >= 0;
         mSurfaceDecodeName = desc.surfaceDecodeName ? desc.surfaceDecodeName : "surfaceDecodeGlsl";
         compileHostCode(VplGenerator::programs().front(), desc.rsmDecodeName, "rsmDecodeGlsl", "host_rsm_decode");
-        for (const TechniqueRegistration& entry : registry) {
-            mTechniques.emplace_back(entry.method, entry.make(mEnv));
-            mShaders.add(mTechniques.back().second->sources());
-        }
         mFrameBlock = gl::Buffer(mEnv.label + "/frame uniforms", sizeof(shared::SlcFrameUniforms));
     }
 
