@@ -62,9 +62,19 @@ std::string not2D(GlName name, const std::string& field) {
     return why.str();
 }
 
+// An input that is also one of the frame's outputs: the pass that writes it would read it.
+std::string isAnOutput(GlName name, const std::string& field, const FrameOutputs& out) {
+    for (const OutputChannel& c : outputChannels())
+        if (out.has(c.output) && out[c.output] == name)
+            return field + " is " + c.field + " (GL name " + std::to_string(name) +
+                   "): a texture the frame writes cannot be one it reads";
+    return {};
+}
+
 // An output the module writes through an image unit: RGBA32F, complete, at least the frame's size.
-std::string checkOutput(const FrameInputs& in, GlName out, const OutputChannel& channel, const std::string& field,
-                        const char* what) {
+std::string checkOutput(const FrameInputs& in, GlName out, const OutputChannel& channel) {
+    const std::string field = channel.field;
+    const char* what = channel.quantity;
     if (std::string why = notTexture(out, field); !why.empty()) return why;
     if (std::string why = not2D(out, field); !why.empty()) return why;
     const Level o = levelOf(out, 0);
@@ -91,7 +101,7 @@ std::string checkTextures(const FrameInputs& in, const FrameOutputs& out, bool s
     for (std::size_t i = 0; i < channels.size(); ++i) {
         const OutputChannel& c = channels[i];
         if (!out.has(c.output)) continue;
-        if (std::string why = checkOutput(in, out[c.output], c, c.field, c.quantity); !why.empty()) return why;
+        if (std::string why = checkOutput(in, out[c.output], c); !why.empty()) return why;
         for (std::size_t j = 0; j < i; ++j)
             if (out[c.output] == out[channels[j].output])
                 return std::string(c.field) + " is " + channels[j].field + " (GL name " + std::to_string(out[c.output]) +
@@ -103,10 +113,7 @@ std::string checkTextures(const FrameInputs& in, const FrameOutputs& out, bool s
         const std::string field = surfaceField(i);
         if (std::string why = notTexture(name, field); !why.empty()) return why;
         if (std::string why = not2D(name, field); !why.empty()) return why;
-        for (const OutputChannel& c : outputChannels())
-            if (out.has(c.output) && out[c.output] == name)
-                return field + " is " + c.field + " (GL name " + std::to_string(name) +
-                       "): a texture the frame writes cannot be one it reads";
+        if (std::string why = isAnOutput(name, field, out); !why.empty()) return why;
         const Level g = levelOf(name, 0);
         if (g.width < in.size.x || g.height < in.size.y)
             return field + " is " + sizeText(g.width, g.height) + ", smaller than FrameInputs::size " + frameSize;
@@ -119,11 +126,13 @@ std::string checkTextures(const FrameInputs& in, const FrameOutputs& out, bool s
             if (in.rsm[i] == 0) continue;
             if (std::string why = notTexture(in.rsm[i], field); !why.empty()) return why;
             if (std::string why = not2D(in.rsm[i], field); !why.empty()) return why;
+            if (std::string why = isAnOutput(in.rsm[i], field, out); !why.empty()) return why;
             continue;
         }
         if (in.rsm[i] == 0) return field + " is 0: the standard RSM layout needs all four textures";
         if (std::string why = notTexture(in.rsm[i], field); !why.empty()) return why;
         if (std::string why = not2D(in.rsm[i], field); !why.empty()) return why;
+        if (std::string why = isAnOutput(in.rsm[i], field, out); !why.empty()) return why;
         const Level r = levelOf(in.rsm[i], 0);
         if (r.width != in.rsmSize.x || r.height != in.rsmSize.y)
             return field + " is " + sizeText(r.width, r.height) + ", not FrameInputs::rsmSize " +

@@ -10,10 +10,10 @@
 
 namespace slc::detail {
 
-// Empty when every texture fits, else the reason: a name that is no texture; an output there is (the
-// channels of outputs.h) that is not of its channel's format, is incomplete (a mipmapping min filter over
-// one level) or smaller than inputs.size, or is another output's texture; a G-buffer or depth
-// texture smaller than inputs.size; with the standard RSM layout (standardRsm: no rsmDecodeGlsl), an RSM
+// Empty when every texture fits, else the reason: a name that is no texture or no GL_TEXTURE_2D; an output
+// there is (the channels of outputs.h) that is not of its channel's format, is incomplete (a mipmapping min
+// filter over one level) or smaller than inputs.size, or is another output's texture; an input that is an
+// output; a G-buffer or depth texture smaller than inputs.size; with the standard RSM layout (standardRsm: no rsmDecodeGlsl), an RSM
 // texture missing, not of rsmSize or not of the documented formats; with the host's RSM decode, a non-zero
 // RSM name that is no texture.
 std::string checkTextures(const FrameInputs& inputs, const FrameOutputs& outputs, bool standardRsm);

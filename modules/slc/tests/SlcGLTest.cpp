@@ -325,6 +325,9 @@ TEST_F(SlcGLTest, TexturesThatDoNotFitAreErrorsNamingTheField) {
     in.gbuffer[1] = mOut.id();
     EXPECT_NE(why(in, mOut.id()).find("FrameInputs::gbuffer[1] is outIrradiance"), std::string::npos) << why(in, mOut.id());
     in = inputs({0, 0, 1});
+    in.rsm[0] = mOut.id();
+    EXPECT_NE(why(in, mOut.id()).find("FrameInputs::rsm[0] is outIrradiance"), std::string::npos) << why(in, mOut.id());
+    in = inputs({0, 0, 1});
     in.depth = 0;
     EXPECT_NE(why(in, mOut.id()).find("FrameInputs::depth is 0, but the host's surfaceDecodeGlsl reads slcDepth"),
               std::string::npos) << why(in, mOut.id());
