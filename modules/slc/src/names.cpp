@@ -17,13 +17,21 @@ bool includesGlossy(VplKinds kinds) { return kinds == VplKinds::All || kinds == 
 namespace {
 
 // One {value, name} row per enumerator, in declaration order: toString, parse and allValues read only
-// these tables, so an enumerator is one row here.
+// these tables, so an enumerator is one row here. A method's row also holds its traits.
 template <class Enum> struct Named {
     Enum value;
     const char* name;
 };
-constexpr Named<Method> kMethods[] = {{Method::Tiled, "tiled"}, {Method::NoCull, "nocull"}, {Method::Reference, "reference"},
-                                      {Method::Splat, "splat"}, {Method::Clustered, "clustered"}};
+struct MethodRow {
+    Method value;
+    const char* name;
+    MethodTraits traits;  // roulette, culls, raster
+};
+constexpr MethodRow kMethods[] = {{Method::Tiled, "tiled", {true, true, false}},
+                                  {Method::NoCull, "nocull", {true, false, false}},
+                                  {Method::Reference, "reference", {false, false, false}},
+                                  {Method::Splat, "splat", {true, true, true}},
+                                  {Method::Clustered, "clustered", {true, true, true}}};
 constexpr Named<Bound> kBounds[] = {{Bound::Ellipsoid, "ellipsoid"}, {Bound::Sphere, "sphere"}, {Bound::TightSphere, "tight-sphere"}};
 constexpr Named<VplKinds> kVplKinds[] = {{VplKinds::All, "all"}, {VplKinds::Diffuse, "diffuse"}, {VplKinds::Glossy, "glossy"}};
 constexpr Named<Conservative> kConservatives[] = {
@@ -33,32 +41,22 @@ constexpr Named<LightType> kLightTypes[] = {
 constexpr Named<TimingClock> kTimingClocks[] = {
     {TimingClock::Auto, "auto"}, {TimingClock::Finish, "finish"}, {TimingClock::Query, "query"}};
 
-// Each method's traits, in kMethods' order.
-struct MethodRow {
-    Method method;
-    MethodTraits traits;
-};
-constexpr MethodRow kMethodTraits[] = {
-    {Method::Tiled, {true, true, false}},      {Method::NoCull, {true, false, false}},
-    {Method::Reference, {false, false, false}}, {Method::Splat, {true, true, true}},
-    {Method::Clustered, {true, true, true}}};
-
-template <class Enum, std::size_t N> const char* nameIn(const Named<Enum> (&table)[N], Enum value) {
-    for (const Named<Enum>& row : table)
+template <class Row, std::size_t N, class Enum> const char* nameIn(const Row (&table)[N], Enum value) {
+    for (const Row& row : table)
         if (row.value == value) return row.name;
     return "?";
 }
-template <class Enum, std::size_t N> bool parseIn(const Named<Enum> (&table)[N], const std::string& text, Enum& out) {
-    for (const Named<Enum>& row : table)
+template <class Row, std::size_t N, class Enum> bool parseIn(const Row (&table)[N], const std::string& text, Enum& out) {
+    for (const Row& row : table)
         if (text == row.name) {
             out = row.value;
             return true;
         }
     return false;
 }
-template <class Enum, std::size_t N> std::vector<Enum> valuesIn(const Named<Enum> (&table)[N]) {
-    std::vector<Enum> out;
-    for (const Named<Enum>& row : table) out.push_back(row.value);
+template <class Row, std::size_t N> auto valuesIn(const Row (&table)[N]) {
+    std::vector<decltype(table[0].value)> out;
+    for (const Row& row : table) out.push_back(row.value);
     return out;
 }
 
@@ -84,12 +82,10 @@ SLC_NAMED_ENUM(TimingClock, kTimingClocks)
 #undef SLC_NAMED_ENUM
 
 MethodTraits methodTraits(Method method) {
-    for (const MethodRow& row : kMethodTraits)
-        if (row.method == method) return row.traits;
+    for (const MethodRow& row : kMethods)
+        if (row.value == method) return row.traits;
     return {};
 }
-static_assert(sizeof(kMethodTraits) / sizeof(kMethodTraits[0]) == sizeof(kMethods) / sizeof(kMethods[0]),
-              "every method has its traits");
 
 bool isSoftwareRenderer(const std::string& glRenderer) {
     std::string lower = glRenderer;
