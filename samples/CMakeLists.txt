@@ -1,7 +1,7 @@
 
 
 # The CLI's logic is a library so that the tests can drive parsing and rendering without a process.
-add_library(slc_render_app STATIC slc_render/flags.cpp slc_render/options.cpp slc_render/app.cpp)
+add_library(slc_render_app STATIC slc_render/flags.cpp slc_render/options.cpp slc_render/path.cpp slc_render/app.cpp)
 target_include_directories(slc_render_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/slc_render)
 target_link_libraries(slc_render_app PUBLIC slc_engine nlohmann_json::nlohmann_json)
 target_compile_options(slc_render_app PRIVATE ${SLC_WARNINGS})

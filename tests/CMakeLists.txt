@@ -19,7 +19,7 @@ target_compile_options(slc_gltf_tests PRIVATE ${SLC_WARNINGS})
 gtest_discover_tests(slc_gltf_tests DISCOVERY_TIMEOUT 60)
 
 # GL tests (EGL surfaceless on llvmpipe; OSMesa where a test says so).
-add_executable(slc_engine_gltests ContextGLTest.cpp EngineGLTest.cpp SlcSceneGLTest.cpp CliGLTest.cpp TiledGLTest.cpp RasterGLTest.cpp SceneGLTest.cpp)
+add_executable(slc_engine_gltests ContextGLTest.cpp EngineGLTest.cpp SlcSceneGLTest.cpp CliGLTest.cpp TiledGLTest.cpp TemporalGLTest.cpp RasterGLTest.cpp SceneGLTest.cpp)
 target_link_libraries(slc_engine_gltests PRIVATE slc_test_support slc_testing nlohmann_json::nlohmann_json)
 target_compile_definitions(slc_engine_gltests PRIVATE SLC_RENDER_PATH="$<TARGET_FILE:slc_render>"
                            SLC_TEST_SCENES="${SLC_TEST_SCENES}")
@@ -38,6 +38,9 @@ if(XVFB_RUN)
     add_test(NAME ViewerGLTest.ScriptedSession
              COMMAND ${CMAKE_COMMAND} -DXVFB_RUN=${XVFB_RUN} -DVIEWER=$<TARGET_FILE:slc_viewer>
                      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/viewer_screenshot.png -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_session.cmake)
+    add_test(NAME ViewerGLTest.RecordsAndReplaysAPath
+             COMMAND ${CMAKE_COMMAND} -DXVFB_RUN=${XVFB_RUN} -DVIEWER=$<TARGET_FILE:slc_viewer>
+                     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/viewer_path -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer_path.cmake)
   endif()
 else()
   message(WARNING "xvfb-run not found: GlfwContextGLTest and ViewerGLTest are not registered (install xvfb)")

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sys/wait.h>
 
 namespace {
@@ -249,3 +250,56 @@ TEST(CliGLTest, OverriddenCameraAndLightReplaceTheLoadersLines) {
 }
 
 }  // namespace
+
+namespace {
+std::vector<char> bytesOf(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::vector<char>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+}  // namespace
+
+// A 3-frame --path with accumulation writes each image output once per frame (the patterns), and the
+// stats' per_frame the frames' passes and temporal state: frame 0 starts the history, 1 and 2 keep it
+// (the light moves 1 cm a frame, so the gradient test runs); the first frame is the one without
+// accumulation, bit for bit.
+TEST(CliGLTest, APathWritesEveryFrameAndItsTemporalState) {
+    const fs::path path = scratch("path.json"), stats = scratch("path_stats.json");
+    {
+        std::ofstream out(path);
+        out << R"({"frames": 3, "keys": [{"frame": 0, "light": "spot,-0.9,2.85,1.2,0.31,-0.8,-0.5,1,1,1,30"},
+                                          {"frame": 2, "light": "spot,-0.88,2.85,1.2,0.31,-0.8,-0.5,1,1,1,30"}]})";
+    }
+    for (int f = 0; f < 3; ++f) fs::remove(scratch("path_f" + std::to_string(f) + ".png"));
+    const std::string common = "--size 48x32 --vpls 1024 --rsm-size 64 --shadow-size 256 ";
+    ASSERT_EQ(runCli(common + "--temporal accumulate --path " + path.string() + " --png " + scratch("path_f%d.png").string() +
+                     " --indirect " + scratch("path_i%02d.exr").string() + " --stats " + stats.string()),
+              0);
+    for (int f = 0; f < 3; ++f) {
+        EXPECT_GT(fs::file_size(scratch("path_f" + std::to_string(f) + ".png")), 100u) << f;
+        EXPECT_EQ(engine::readExr(scratch("path_i0" + std::to_string(f) + ".exr").string()).width, 48) << f;
+    }
+    std::ifstream file(stats);
+    const nlohmann::json j = nlohmann::json::parse(file);
+    ASSERT_EQ(j["per_frame"].size(), 3u);
+    EXPECT_EQ(j["frames"], 3);
+    for (int f = 0; f < 3; ++f) {
+        const nlohmann::json& frame = j["per_frame"][std::size_t(f)];
+        EXPECT_EQ(frame["frame"], f);
+        EXPECT_TRUE(frame["passes_ms"].contains("temporal"));
+        EXPECT_TRUE(frame.contains("skipped_passes"));
+        const nlohmann::json& t = frame["temporal"];
+        EXPECT_EQ(t["mode"], "accumulate");
+        EXPECT_EQ(t["kept"], f > 0) << f;
+        EXPECT_EQ(t["gradient_test"], f > 0) << f;
+        for (const char* key : {"reset", "history_frames", "rejected_share", "history_bytes_per_pixel", "history_cap", "change"})
+            EXPECT_TRUE(t.contains(key)) << key;
+    }
+    EXPECT_EQ(j["per_frame"][0]["temporal"]["reset"], "frame index");  // the warm-up frame joined nothing
+    EXPECT_EQ(j["per_frame"][0]["temporal"]["history_frames"], 1.0);
+    EXPECT_EQ(j["temporal"]["history_bytes_per_pixel"], 80.0);
+
+    const fs::path off = scratch("path_off.exr"), on = scratch("path_on.exr");
+    ASSERT_EQ(runCli(common + "--indirect " + off.string()), 0);
+    ASSERT_EQ(runCli(common + "--temporal accumulate --frames 1 --indirect " + on.string()), 0);
+    EXPECT_EQ(bytesOf(off), bytesOf(on)) << "--frames 1 --temporal accumulate is not the frame without accumulation";
+}

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 namespace {
 
 using slcrender::Options;
@@ -120,7 +122,7 @@ TEST(CliTest, HelpListsEveryFlag) {
                              "--vpl-seed", "--interleave", "--filter", "--indirect", "--dump-vpls", "--counters",
                              "--tile", "--conservative", "--exposure", "--allow-outside-assets", "--pixel-tests",
                              "--cull", "--tile-lists", "--heatmap-of", "--glossy-receivers", "--indirect-specular",
-                             "--receiver-roulette", "--min-distance"})
+                             "--receiver-roulette", "--min-distance", "--path", "--temporal", "--temporal-change", "--history-cap"})
         EXPECT_NE(text.find(flag), std::string::npos) << flag;
 }
 
@@ -145,9 +147,9 @@ TEST(CliTest, ExtremeValuesAndCollidingOutputsAreUsageErrors) {
     EXPECT_EQ(why({"--light", "spot,0,2,0,0,-1,0,1,1,1,1e30"}), "");
     // A direction of length 1e20 (its square overflows float) is normalized, not zeroed.
     const slcrender::Options o = parseOptions({"--light", "spot,0,2,0,0,-1e20,0,1,1,1,10", "--camera", "0,1,3,1e20,0,-1e20"});
-    EXPECT_FLOAT_EQ(o.lightDirection.y, -1.0f);
-    EXPECT_NEAR(o.cameraDirection.x, 0.70710678f, 1e-6f);
-    EXPECT_NEAR(o.cameraDirection.z, -0.70710678f, 1e-6f);
+    EXPECT_FLOAT_EQ(o.light->direction.y, -1.0f);
+    EXPECT_NEAR(o.camera->direction.x, 0.70710678f, 1e-6f);
+    EXPECT_NEAR(o.camera->direction.z, -0.70710678f, 1e-6f);
     EXPECT_TRUE(parseOptions({"--allow-outside-assets"}).allowOutsideAssets);
     EXPECT_FALSE(parseOptions({}).allowOutsideAssets);
 }
@@ -186,3 +188,103 @@ TEST(CliTest, SubnormalNumbersAreAccepted) {
 }
 
 }  // namespace
+
+namespace {
+
+// A path file in the scratch folder, for parseOptions to read.
+std::string pathFile(const std::string& name, const std::string& json) {
+    const std::string path = ::testing::TempDir() + "slc_cli_path_" + name + ".json";
+    FILE* f = std::fopen(path.c_str(), "wb");
+    std::fputs(json.c_str(), f);
+    std::fclose(f);
+    return path;
+}
+std::string usageError(const std::vector<std::string>& args) {
+    try {
+        parseOptions(args);
+    } catch (const UsageError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+}  // namespace
+
+TEST(CliTest, TemporalFlagsAreParsed) {
+    const Options o = parseOptions({"--temporal", "accumulate", "--temporal-change", "reset", "--history-cap", "64"});
+    EXPECT_EQ(o.slc.temporal, slc::Temporal::Accumulate);
+    EXPECT_EQ(o.slc.temporalChange, slc::TemporalChange::Reset);
+    EXPECT_EQ(o.slc.historyCap, 64);
+    const Options d = parseOptions({});
+    EXPECT_EQ(d.slc.temporal, slc::Temporal::Off);
+    EXPECT_EQ(d.slc.temporalChange, slc::TemporalChange::Gradient);
+    EXPECT_EQ(slc::resolveDefaults(d.slc).historyCap, slc::kDefaultHistoryCap);
+    EXPECT_NE(usageError({"--temporal", "on"}).find("--temporal: expected off, accumulate"), std::string::npos);
+    EXPECT_NE(usageError({"--history-cap", "0"}).find("--history-cap"), std::string::npos);
+}
+
+// A path: its keys interpolate camera and light (position linear, direction renormalized), the nearest key
+// holds outside them, and the frame count is the path's.
+TEST(CliTest, APathInterpolatesItsKeys) {
+    const std::string file = pathFile("ok", R"({"frames": 5, "keys": [
+        {"frame": 1, "camera": "0,1,3,0,0,-1,60", "light": "spot,0,2,0,0,-1,0,1,1,1,10"},
+        {"frame": 3, "camera": "2,1,3,1,0,0", "light": "spot,1,2,0,0,-1,0,1,1,1,30"}]})");
+    const Options o = parseOptions({"--path", file, "--png", "out/f%04d.png", "--out", "f%d.exr", "--dump-vpls", "v%02d.json"});
+    ASSERT_TRUE(o.path);
+    EXPECT_EQ(o.frames, 5);
+    const auto c0 = o.path->cameraAt(0), c2 = o.path->cameraAt(2), c4 = o.path->cameraAt(4);
+    ASSERT_TRUE(c0 && c2 && c4);
+    EXPECT_EQ(c0->position, glm::vec3(0, 1, 3));  // before the first key: the first key
+    EXPECT_EQ(c2->position, glm::vec3(1, 1, 3));
+    EXPECT_NEAR(c2->direction.x, 0.70710678f, 1e-6f);
+    EXPECT_NEAR(c2->direction.z, -0.70710678f, 1e-6f);
+    EXPECT_EQ(c4->position, glm::vec3(2, 1, 3));   // after the last: the last
+    // A field of view set by one key only is the nearer key's (the scene's, 0, for the other; a tie goes
+    // to the later key).
+    EXPECT_EQ(o.path->cameraAt(1)->yfovDegrees, 60.0f);
+    EXPECT_EQ(c2->yfovDegrees, 0.0f);
+    const auto l2 = o.path->lightAt(2);
+    ASSERT_TRUE(l2);
+    EXPECT_EQ(l2->position, glm::vec3(0.5f, 2, 0));
+    EXPECT_EQ(l2->intensity, 20.0f);
+    EXPECT_EQ(slcrender::framePatternPath("out/f%04d.png", 7), "out/f0007.png");
+    EXPECT_EQ(slcrender::framePatternPath("a%%b%dc", 12), "a%b12c");
+    // A path the viewer records reads back to the same values.
+    const slcrender::FramePath back = slcrender::parsePathJson("test", slcrender::pathJson(*o.path));
+    EXPECT_EQ(back.frames, 5);
+    ASSERT_EQ(back.keys.size(), 2u);
+    EXPECT_EQ(back.cameraAt(2)->direction, c2->direction);
+    EXPECT_EQ(back.lightAt(3)->intensity, 30.0f);
+    // No camera key: the scene's.
+    EXPECT_FALSE(parseOptions({"--path", pathFile("light", R"({"frames": 2, "keys": [{"frame": 0, "light": "point,0,1,0,0,0,0,1,1,1,5"}]})")})
+                     .path->cameraAt(1));
+}
+
+TEST(CliTest, BadPathsAndPatternsAreUsageErrorsNamingTheKey) {
+    const std::string good = pathFile("good", R"({"frames": 3, "keys": [{"frame": 0, "camera": "0,1,3,0,0,-1"}]})");
+    struct Case {
+        std::vector<std::string> args;
+        const char* expected;
+    };
+    const Case cases[] = {
+        {{"--path", pathFile("unknown", R"({"frames": 3, "keys": [], "speed": 2})")}, "unknown key 'speed'"},
+        {{"--path", pathFile("keyunknown", R"({"frames": 3, "keys": [{"frame": 0, "fov": 3}]})")}, "keys[0]: unknown key 'fov'"},
+        {{"--path", pathFile("order", R"({"frames": 3, "keys": [{"frame": 1}, {"frame": 1}]})")}, "keys[1].frame: frames must increase"},
+        {{"--path", pathFile("beyond", R"({"frames": 3, "keys": [{"frame": 3}]})")}, "keys[0].frame: expected an integer in [0, frames − 1 = 2]"},
+        {{"--path", pathFile("camera", R"({"frames": 3, "keys": [{"frame": 0, "camera": "0,1,3,0,0"}]})")}, "keys[0].camera: expected 6 to 7"},
+        {{"--path", pathFile("light", R"({"frames": 3, "keys": [{"frame": 0, "light": "lamp,0,1"}]})")}, "keys[0].light: expected spot"},
+        {{"--path", pathFile("frames", R"({"keys": []})")}, "frames: expected an integer"},
+        {{"--path", pathFile("json", R"({"frames": 3,)")}, "not JSON"},
+        {{"--path", "/nonexistent/p.json"}, "cannot read"},
+        {{"--path", good, "--frames", "4"}, "--frames and --path"},
+        {{"--path", good, "--png", "out.png"}, "--png: with --path, 'out.png' needs one frame number conversion"},
+        {{"--path", good, "--out", "a%d%d.exr"}, "--out: 'a%d%d.exr' has more than one"},
+        {{"--path", good, "--indirect", "a%s.exr"}, "--indirect: 'a%s.exr': a frame pattern takes %d or %0Nd"},
+        {{"--path", good, "--dump-vpls", "v.json"}, "--dump-vpls: with --path"},
+    };
+    for (const Case& c : cases) {
+        const std::string why = usageError(c.args);
+        EXPECT_NE(why.find(c.expected), std::string::npos) << "got '" << why << "', expected '" << c.expected << "'";
+    }
+    EXPECT_EQ(usageError({"--path", good, "--png", "f%%%03d.png", "--stats", "s.json"}), "");  // --stats is one file
+}

@@ -1,7 +1,8 @@
 // GL tests of the SLC module inside the engine, on built-in scenes.
 //   Unbiasedness: over 64 seeds (same VPLs, same K) the mean of `nocull` converges to `reference`: the MSE
 //   of the mean falls like 1/N, and 8×8-pixel block averages agree within 4 standard errors; for E and, with
-//   glossy receivers, for L_s.
+//   glossy receivers, for L_s; and for four accumulated frames (Settings::temporal) against `reference`
+//   accumulated over the same frames.
 //   The `diffuse` scene generates no glossy VPL and reports the glossy passes skipped.
 //   A 1e30 W/sr light and roughness at the α clamp stay finite in every method.
 #include "gl_test.h"
@@ -131,6 +132,21 @@ TEST_F(SlcSceneGLTest, NoCullConvergesToReferenceOverSeeds) {
         renderer.slc().render(inputs, s, out);
         return readTexture(out, settings.size);
     }, "E");
+
+    // Temporal accumulation: four still frames, each its own VPL set (the same four for every seed: only
+    // the roulette seed varies) blended into the history; the seed mean of the accumulated image converges
+    // to `reference` accumulated over the same four frames.
+    auto accumulated = [&](const slc::Settings& s) {
+        slc::Settings a = s;
+        a.temporal = slc::Temporal::Accumulate;
+        slc::FrameInputs in = inputs;
+        for (std::uint32_t f = 0; f < 4; ++f) {
+            in.frameIndex = f;
+            renderer.slc().render(in, a, out);
+        }
+        return readTexture(out, settings.size);
+    };
+    expectConvergence(accumulated(settings.slc), settings.slc, settings.size, accumulated, "E, 4 accumulated frames");
 
     // Glossy receivers: L_s of the same evaluations, against `reference`'s L_s (the receiver BRDF in the
     // exact sum); E is unchanged by them.

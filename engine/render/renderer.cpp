@@ -397,6 +397,8 @@ FrameTimes Renderer::render(const RenderSettings& requested) {
         glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     }
     std::vector<slc::PassTime> modulePasses;
+    const glm::mat4 lastViewProj = mLastViewProj;
+    mLastViewProj = viewProj;
     if (s.indirect) {
         slc::FrameInputs in;
         in.gbuffer[0] = mNormal.id();
@@ -415,6 +417,8 @@ FrameTimes Renderer::render(const RenderSettings& requested) {
         in.light.position = light.position;
         in.light.direction = direction;
         in.sceneVplKinds = mScene.vplKinds();
+        in.frameIndex = s.frameIndex;
+        in.previousViewProj = lastViewProj;
         mSlcInputs = in;
         mSlc->render(in, s.slc, mIrradiance.id(), s.slc.glossyReceivers ? mSpecular.id() : 0);
         modulePasses = mSlc->passTimes();

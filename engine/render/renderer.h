@@ -36,6 +36,9 @@ struct RenderSettings {
     int shadowSize = 2048;    // spot and directional: S × S; point lights: a 3 × 2 atlas of (S/2)² faces
     int rsmSize = 0;          // likewise for the RSM; 0 = auto (resolvedRsmSize)
     float roughnessScale = 1.0f;  // multiplies every material's roughness (clamped to 1)
+    // The frame's number (slc::FrameInputs::frameIndex): with slc.temporal = Accumulate, the history carries
+    // on while it counts up by one a frame. The previous frame's view-projection is the renderer's own.
+    std::uint32_t frameIndex = 0;
     slc::Settings slc;
 };
 
@@ -162,6 +165,7 @@ private:
     std::unique_ptr<slc::Rsm> mRsm;  // the module's RSM helper, written by slcWriteRsm
     gl::Framebuffer mGbufferFbo, mShadowFbo;
     glm::mat4 mView{1.0f}, mProj{1.0f};
+    glm::mat4 mLastViewProj{0.0f};  // the last frame's, for the module's reprojection (0: none yet)
     std::vector<LightFace> mFaces;
     float mFaceTexelArea = 0.0f;   // at RSM resolution, on the face plane at distance 1 (or world area)
     std::vector<gl::Texture> mTextures;  // the scene's, in Scene::textures order

@@ -84,7 +84,13 @@ const int SLC_BINDING_FRAME = 0;           // SlcFrameUniforms: everything const
 // Image units.
 const int SLC_IMAGE_OUTPUT = 0;            // rgba32f irradiance E
 const int SLC_IMAGE_SPECULAR = 1;          // rgba32f indirect specular radiance L_s (Settings::glossyReceivers)
-const int SLC_IMAGES = SLC_IMAGE_SPECULAR + 1;  // image units 0 .. this − 1 (the state guard's)
+const int SLC_IMAGE_OUTPUT_COUNT = SLC_IMAGE_SPECULAR + 1;  // one per slc::Output, in its order
+// Temporal accumulation's passes (slc/temporal/), run once per accumulated output:
+const int SLC_IMAGE_TEMPORAL_FRAME = 2;        // rgba32f the output being accumulated: this frame's, then the mean
+const int SLC_IMAGE_TEMPORAL_HISTORY = 3;      // rgba32f the history this frame writes: rgb mean, a = frames n
+const int SLC_IMAGE_TEMPORAL_SURFACE = 4;      // rgba32ui this frame's receivers (slcEncodeHistorySurface)
+const int SLC_IMAGE_TEMPORAL_REPROJECTED = 5;  // rgba32f the last history at this frame's receivers: rgb, a = n
+const int SLC_IMAGES = SLC_IMAGE_TEMPORAL_REPROJECTED + 1;  // image units 0 .. this − 1 (the state guard's)
 // Texture units: the host's G-buffer (slcGbuffer0..3, slcDepth), the RSM, and one input of the pass.
 const int SLC_UNIT_GBUFFER0 = 0;           // slcGbuffer0..3 at units 0..3
 const int SLC_UNIT_DEPTH = 4;              // slcDepth
@@ -94,7 +100,9 @@ const int SLC_UNIT_SPECULAR_INPUT = 10;    // the same for L_s (Settings::glossy
 const int SLC_UNIT_DIFFUSE_VPLS = 11;      // the compacted VPL buffers as buffer textures (slc_buffers.glsl's
 const int SLC_UNIT_GLOSSY_VPLS = 12;       //   texel reads, SLC_VPL_TEXELS)
 const int SLC_UNIT_CULL_BOUNDS = 13;       // `tiled`'s view-space bounds as a buffer texture (its tests' reads)
-const int SLC_UNITS = SLC_UNIT_CULL_BOUNDS + 1;  // units 0 .. this − 1 (the state guard's)
+const int SLC_UNIT_TEMPORAL_HISTORY = 14;  // the last frame's history (reprojection); this frame's (the filter's n)
+const int SLC_UNIT_TEMPORAL_SURFACE = 15;  // the last frame's receivers (usampler2D, slcDecodeHistorySurface)
+const int SLC_UNITS = SLC_UNIT_TEMPORAL_SURFACE + 1;  // units 0 .. this − 1 (the state guard's)
 
 // Vertex attributes: the raster methods' proxy mesh (slc_proxy.vert): xyz = position, w = 0 on the proxy,
 // 1 on the corners of its screen quad (see SLC_PROXY_MAX_NDC).

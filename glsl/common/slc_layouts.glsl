@@ -108,6 +108,12 @@ struct SlcFrameUniforms {
     uint vplWindowShift;      // records per VPL window: 2^this (only programs built with SLC_VPL_WINDOWED read it)
     float minDistance2;       // l² floor of 1/l²: max(SLC_MIN_DISTANCE2, Settings::minDistance²)
     uint padding1;
+    mat4 viewProj;            // world → clip: this frame's proj · view (temporal reprojection)
+    mat4 previousViewProj;    // the same of the frame before (FrameInputs::previousViewProj)
+    float historyCap;         // temporal: the most frames a history counts (Settings::historyCap)
+    int temporalBlock;        // temporal: side of the gradient test's blocks, max(K, SLC_TEMPORAL_MIN_BLOCK)
+    uint temporalStill;       // temporal: 1 when previousViewProj is viewProj (no reprojection)
+    float temporalFilterFull; // temporal: frames the filter stays at full strength, max(1, K² · SLC_TEMPORAL_FILTER_FULL_SHARE)
 };
 
 // The range pass's words (VplBuffers' range words): for class k, kind and word w of its slots, the mask of
@@ -123,6 +129,27 @@ SLC_FN uint slcRangeOffsetWord(uint k, uint kind, uint word, uint classWords, ui
 const int SLC_FILTER_MIN_RADIUS = 2;
 const float SLC_FILTER_DEPTH_SIGMA = 0.02f;
 const float SLC_FILTER_NORMAL_POWER = 16.0f;
+
+// ---- temporal accumulation (docs/temporal.md) ----
+// A history sample is the same receiver when its plane lies within SLC_TEMPORAL_PLANE_TOLERANCE pixel
+// footprints of this frame's receiver and their normals agree to SLC_TEMPORAL_NORMAL_COS.
+const float SLC_TEMPORAL_PLANE_TOLERANCE = 1.0f;
+const float SLC_TEMPORAL_NORMAL_COS = 0.9f;
+// The gradient test compares block means over blocks of max(K, SLC_TEMPORAL_MIN_BLOCK) pixels a side (a
+// block of K × K holds every interleave class once) and, where they differ by more than
+// SLC_TEMPORAL_GRADIENT_Z standard errors, cuts the block's history to the length whose bias matches the
+// new frame's noise (slc_temporal_gradient.comp).
+const int SLC_TEMPORAL_MIN_BLOCK = 4;
+const float SLC_TEMPORAL_GRADIENT_Z = 1.25f;
+// The filter of an accumulated output keeps its full strength until the history holds n_0 = K² ·
+// SLC_TEMPORAL_FILTER_FULL_SHARE frames (each pixel has then seen a quarter of the VPL set's worth of
+// classes), then narrows as σ_n = σ_1 · (n / n_0)^(−SLC_TEMPORAL_FILTER_FALLOFF). Measured on `room` at
+// 160 × 90, K = 8 (docs/temporal.md): falloffs of 0.35 and 0.75 after 16 frames, or 0.25 from the first,
+// leave more error at 16 or 64 frames.
+const float SLC_TEMPORAL_FILTER_FULL_SHARE = 0.25f;
+const float SLC_TEMPORAL_FILTER_FALLOFF = 0.5f;
+// slcEncodeHistorySurface's w for a pixel without a surface (packSnorm2x16 never writes −32768).
+const uint SLC_TEMPORAL_NO_SURFACE = 0x80008000u;
 
 // ---- interleaving ----
 // The pixel class of a pixel: (x mod K) + K·(y mod K).

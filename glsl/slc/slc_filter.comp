@@ -2,6 +2,9 @@
 // the G-buffer through slcDecodeSurface. Radius `radius` ≥ K, so the (2·radius + 1)² footprint averages
 // every one of the K×K interleave classes. Weights: spatial Gaussian (σ = radius/2, truncated at the
 // radius), depth exp(−(Δd / (σ_d·d))²), normal max(0, n·n')^σ_n. Background pixels neither receive nor give.
+// Built with SLC_FILTER_TEMPORAL (an accumulated output), the spatial σ narrows once the pixel's history n
+// (at SLC_UNIT_TEMPORAL_HISTORY) passes temporalFilterFull frames (σ · (n / n_0)^(−SLC_TEMPORAL_FILTER_FALLOFF)),
+// so the accumulated mean converges to the truth and not to the filter's bias; below n_0 it is the plain filter.
 #include "common/slc_shared.glsl"
 #include "slc/slc_surface.glsl"
 
@@ -12,6 +15,9 @@
 layout(local_size_x = SLC_PIXEL_GROUP, local_size_y = SLC_PIXEL_GROUP) in;
 layout(rgba32f, binding = SLC_IMAGE_OUTPUT) uniform writeonly image2D outFiltered;
 layout(binding = SLC_UNIT_PASS_INPUT) uniform sampler2D inIrradiance;
+#if SLC_FILTER_TEMPORAL
+layout(binding = SLC_UNIT_TEMPORAL_HISTORY) uniform sampler2D historyFrames;
+#endif
 
 void main() {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
@@ -27,6 +33,11 @@ void main() {
     float depth = -(view * vec4(centre.position, 1.0)).z;
     ivec2 step = SLC_FILTER_AXIS == 0 ? ivec2(1, 0) : ivec2(0, 1);
     float sigmaSpatial = max(0.5 * float(radius), 1.0);
+#if SLC_FILTER_TEMPORAL
+    float frames = texelFetch(historyFrames, pixel, 0).a;
+    float full = slcFrame.temporalFilterFull;
+    if (frames > full) sigmaSpatial *= pow(frames / full, -SLC_TEMPORAL_FILTER_FALLOFF);
+#endif
     vec3 sum = vec3(0.0);
     float weights = 0.0;
     for (int i = -radius; i <= radius; ++i) {

@@ -1,5 +1,6 @@
 #include "app.h"
 
+#include "path.h"
 #include "render/heatmap.h"
 #include "io/atomic_file.h"
 #include "io/image_io.h"
@@ -11,6 +12,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <iostream>
 #include <map>
 
@@ -65,23 +67,39 @@ void replaceLogLine(std::vector<std::string>& log, const std::string& prefix, co
 }
 
 void applyOverrides(const Options& o, engine::Scene& scene) {
-    if (o.cameraGiven) {
-        scene.camera.position = o.cameraPosition;
-        scene.camera.target = o.cameraPosition + o.cameraDirection;  // unit (parseOptions)
-        const glm::vec3 d = o.cameraDirection;
-        scene.camera.up = std::abs(d.y) > 0.99f ? glm::vec3(0, 0, -1) : glm::vec3(0, 1, 0);
-        if (o.cameraYfovDegrees > 0.0f) scene.camera.yfov = glm::radians(o.cameraYfovDegrees);
+    if (o.camera) {
+        applyCamera(*o.camera, scene.camera);
         replaceLogLine(scene.log, "camera: ", "camera: from --camera");
     }
-    if (o.lightGiven) {
-        scene.light.type = o.lightType == "spot" ? engine::LightKind::Spot
-                           : o.lightType == "directional" ? engine::LightKind::Directional : engine::LightKind::Point;
-        scene.light.position = o.lightPosition;
-        scene.light.direction = o.lightDirection;  // unit (parseOptions)
-        scene.light.color = o.lightColor;
-        scene.light.intensity = o.lightIntensity;
+    if (o.light) {
+        applyLight(*o.light, scene.light);
         replaceLogLine(scene.log, "light: ", "light: from --light");
     }
+    if (o.path && o.path->cameraAt(0)) replaceLogLine(scene.log, "camera: ", "camera: from --path");
+    if (o.path && o.path->lightAt(0)) replaceLogLine(scene.log, "light: ", "light: from --path");
+}
+
+json temporalJson(const slc::Settings& settings, const slc::TemporalStats& t, glm::ivec2 size) {
+    const slc::Settings s = slc::resolveDefaults(settings);
+    json out = {{"mode", slc::toString(s.temporal)}};
+    if (!t.accumulating) return out;
+    out["change"] = slc::toString(s.temporalChange);
+    out["history_cap"] = s.historyCap;
+    out["kept"] = t.kept;
+    out["reset"] = t.reset;
+    out["gradient_test"] = t.gradient;
+    out["history_frames"] = t.meanHistory;
+    out["rejected_share"] = t.rejectedShare;
+    out["history_bytes_per_pixel"] = double(t.historyBytes) / (double(size.x) * double(size.y));
+    return out;
+}
+
+json countersJson(const slc::FrameStats& stats) {
+    auto counters = [](const slc::KindCounters& c) {
+        return json{{"positives", c.positives}, {"evaluations", c.evaluations},
+                    {"true_positives", c.truePositives}, {"false_positives", c.falsePositives}};
+    };
+    return {{"glossy", counters(stats.glossy)}, {"diffuse", counters(stats.diffuse)}};
 }
 
 }  // namespace
@@ -115,57 +133,93 @@ int run(const Options& o) {
         std::vector<std::string> order, engineSkipped;
         std::map<std::string, std::vector<double>> times;
         std::vector<double> totals;
+        json perFrame = json::array();
+        std::vector<std::string> written;
+        const engine::Camera baseCamera = scene.camera;
+        const engine::Light baseLight = scene.light;
+        // A path's frame: its camera and light, or the scene's (with --camera and --light applied).
+        auto setFrame = [&](int frame) {
+            if (!o.path) return;
+            engine::Camera camera = baseCamera;
+            engine::Light light = baseLight;
+            if (auto c = o.path->cameraAt(frame)) applyCamera(*c, camera);
+            if (auto l = o.path->lightAt(frame)) applyLight(*l, light);
+            renderer.setCamera(camera);
+            renderer.setLight(light);
+        };
+        // Every image output of the last frame rendered, to `pathOf(pattern)`.
+        auto writeImages = [&](const std::function<std::string(const std::string&)>& pathOf) {
+            if (!o.outExr.empty()) {
+                engine::writeExr(pathOf(o.outExr), renderer.readRadiance());
+                written.push_back("EXR: " + pathOf(o.outExr));
+            }
+            if (!o.outPng.empty()) {
+                engine::writePng(pathOf(o.outPng), o.size.x, o.size.y, renderer.readDisplay());
+                written.push_back("PNG: " + pathOf(o.outPng));
+            }
+            if (!o.outGbuffer.empty()) {
+                engine::writeExr(pathOf(o.outGbuffer), renderer.readGbuffer());
+                written.push_back("G-buffer: " + pathOf(o.outGbuffer));
+            }
+            if (!o.outIndirectSpecular.empty()) {
+                engine::writeExr(pathOf(o.outIndirectSpecular), renderer.readSpecular());
+                written.push_back("indirect specular: " + pathOf(o.outIndirectSpecular));
+            }
+            if (!o.outIndirect.empty()) {
+                engine::writeExr(pathOf(o.outIndirect), renderer.readIndirect());
+                written.push_back("indirect: " + pathOf(o.outIndirect));
+            }
+            if (!o.outDumpVpls.empty()) {
+                writeJson(pathOf(o.outDumpVpls), dumpVpls(renderer.slc().dumpVpls(), o.slc.delta, slc::resolveDefaults(o.slc).interleave));
+                written.push_back("VPLs: " + pathOf(o.outDumpVpls));
+            }
+            if (!o.outHeatmap.empty()) {
+                const engine::HeatmapCount count =
+                    o.heatmapEvaluations ? engine::HeatmapCount::Evaluations : engine::HeatmapCount::Positives;
+                const engine::HeatmapImage heatmap = engine::makeHeatmap(renderer.slc().pixelCounters(), o.size.x, o.size.y, count);
+                engine::writePng(pathOf(o.outHeatmap), heatmap.width, heatmap.height, heatmap.rgba);
+                written.push_back("heatmap: " + pathOf(o.outHeatmap) + " (full brightness = " + std::to_string(heatmap.maxPositives) +
+                                  (o.heatmapEvaluations ? " glossy evaluations)" : " positive glossy VPLs)"));
+            }
+        };
         if (o.frames > 1) {
             // A warm-up frame compiles every program (llvmpipe's JIT), then frame 1 renders everything again
-            // and frames 2..N reuse what nothing changed (shadow map, RSM, VPLs): frames_ms compares them.
+            // and frames 2..N reuse what nothing changed (shadow map, RSM; VPLs without accumulation):
+            // frames_ms compares them. The warm-up joins no history: frame 0 starts the accumulation anew.
+            setFrame(0);
             renderer.render(settings);
             renderer.invalidateLight();
         }
         for (int frame = 0; frame < o.frames; ++frame) {
+            setFrame(frame);
+            settings.frameIndex = std::uint32_t(frame);
             const engine::FrameTimes t = renderer.render(settings);
+            json framePasses = json::object();
             for (const slc::PassTime& p : t.passes) {
                 if (!times.count(p.name)) order.push_back(p.name);
                 times[p.name].push_back(p.ms);
+                framePasses[p.name] = p.ms;
             }
+            framePasses["total"] = t.totalMs;
             totals.push_back(t.totalMs);
             engineSkipped = t.skippedPasses;
+            if (o.path) {
+                const slc::FrameStats frameStats = renderer.slc().stats();
+                std::vector<std::string> skipped = t.skippedPasses;
+                skipped.insert(skipped.end(), frameStats.skippedPasses.begin(), frameStats.skippedPasses.end());
+                json entry = {{"frame", frame},
+                              {"passes_ms", framePasses},
+                              {"skipped_passes", skipped},
+                              {"temporal", temporalJson(o.slc, frameStats.temporal, o.size)}};
+                if (frameStats.countersValid) entry["counters"] = countersJson(frameStats);
+                perFrame.push_back(std::move(entry));
+                writeImages([&](const std::string& pattern) { return framePatternPath(pattern, frame); });
+            }
         }
         if (debug.errorCount() > 0) throw std::runtime_error(std::to_string(debug.errorCount()) + " GL error(s) while rendering");
 
         const slc::FrameStats stats = renderer.slc().stats();
-        std::vector<std::string> written;
-        if (!o.outExr.empty()) {
-            engine::writeExr(o.outExr, renderer.readRadiance());
-            written.push_back("EXR: " + o.outExr);
-        }
-        if (!o.outPng.empty()) {
-            engine::writePng(o.outPng, o.size.x, o.size.y, renderer.readDisplay());
-            written.push_back("PNG: " + o.outPng);
-        }
-        if (!o.outGbuffer.empty()) {
-            engine::writeExr(o.outGbuffer, renderer.readGbuffer());
-            written.push_back("G-buffer: " + o.outGbuffer);
-        }
-        if (!o.outIndirectSpecular.empty()) {
-            engine::writeExr(o.outIndirectSpecular, renderer.readSpecular());
-            written.push_back("indirect specular: " + o.outIndirectSpecular);
-        }
-        if (!o.outIndirect.empty()) {
-            engine::writeExr(o.outIndirect, renderer.readIndirect());
-            written.push_back("indirect: " + o.outIndirect);
-        }
-        if (!o.outDumpVpls.empty()) {
-            writeJson(o.outDumpVpls, dumpVpls(renderer.slc().dumpVpls(), o.slc.delta, slc::resolveDefaults(o.slc).interleave));
-            written.push_back("VPLs: " + o.outDumpVpls);
-        }
-        if (!o.outHeatmap.empty()) {
-            const engine::HeatmapCount count =
-                o.heatmapEvaluations ? engine::HeatmapCount::Evaluations : engine::HeatmapCount::Positives;
-            const engine::HeatmapImage heatmap = engine::makeHeatmap(renderer.slc().pixelCounters(), o.size.x, o.size.y, count);
-            engine::writePng(o.outHeatmap, heatmap.width, heatmap.height, heatmap.rgba);
-            written.push_back("heatmap: " + o.outHeatmap + " (full brightness = " + std::to_string(heatmap.maxPositives) +
-                              (o.heatmapEvaluations ? " glossy evaluations)" : " positive glossy VPLs)"));
-        }
+        if (!o.path) writeImages([](const std::string& path) { return path; });
         json passes = json::object();
         for (const std::string& name : order) passes[name] = engine::median(times[name]);
         passes["total"] = engine::median(totals);
@@ -235,13 +289,9 @@ int run(const Options& o) {
             if (totals.size() > 1)
                 stats_json["frames_ms"] = {{"first", totals.front()},
                                            {"later_median", engine::median(std::vector<double>(totals.begin() + 1, totals.end()))}};
-            if (stats.countersValid) {
-                auto counters = [](const slc::KindCounters& c) {
-                    return json{{"positives", c.positives}, {"evaluations", c.evaluations},
-                                {"true_positives", c.truePositives}, {"false_positives", c.falsePositives}};
-                };
-                stats_json["counters"] = {{"glossy", counters(stats.glossy)}, {"diffuse", counters(stats.diffuse)}};
-            }
+            if (stats.countersValid) stats_json["counters"] = countersJson(stats);
+            stats_json["temporal"] = temporalJson(o.slc, stats.temporal, o.size);
+            if (o.path) stats_json["per_frame"] = std::move(perFrame);
             writeJson(o.outStats, stats_json);
             written.push_back("stats: " + o.outStats);
         }

@@ -49,6 +49,10 @@ GL
   --backend B              auto | egl | egl-surfaceless | egl-device | osmesa [auto: egl, else osmesa]
   --timing T               )") + slc::joinedNames<slc::TimingClock>(" | ") + R"( [auto: finish on software renderers, else query]
   --frames N               render N frames, report each pass's median [1]
+  --path FILE.json         render a sequence: {"frames": N, "keys": [{"frame": 0, "camera": "...",
+                           "light": "..."}, ...]} (the --camera / --light syntax, interpolated between
+                           keys); the frame count is the path's, and every image output is then a
+                           pattern with one %d or %0Nd (out/f%04d.png), written for each frame
 Indirect light
   --method M               )" + slc::joinedNames<slc::Method>(" | ") + " [" + slc::toString(d.method) + R"(]
   --bound B                )" + slc::joinedNames<slc::Bound>(" | ") + " (culling methods) [" + slc::toString(d.bound) + R"(]
@@ -70,6 +74,11 @@ Indirect light
   --receiver-roulette on|off  with glossy receivers: each receiver raises its probability of evaluating
                            a VPL by its GGX lobe towards it (unbiased, less noise in L_s, more work);
                            off: the constant-delta roulette [off]
+  --temporal T             )" + slc::joinedNames<slc::Temporal>(" | ") + R"(: accumulate blends each frame (its own VPL set)
+                           into a reprojected per-pixel history; frame 0 is the off frame [off]
+  --temporal-change C      )" + slc::joinedNames<slc::TemporalChange>(" | ") + R"(: when the light moves, keep the history
+                           where it agrees with the frame (gradient) or drop it (reset) [gradient]
+  --history-cap N          frames a pixel's history counts at most [)" + n(d.historyCap) + R"(]
   --min-distance L         evaluate 1/l^2 with l >= L world units (the classic VPL artefact fix; biased:
                            the stats' min_distance_removed is the share of E it removed); 0 = off [0]
   --pixel-tests on|off     evaluate a listed VPL only at pixels inside its bound and tangent half-space
@@ -81,6 +90,12 @@ Indirect light
   --shadow-size N          shadow map resolution N x N [2048]
   --help                   this text
 )";
+}
+
+std::vector<std::pair<const char*, const std::string*>> imageOutputs(const Options& o) {
+    return {{"--out", &o.outExr},           {"--png", &o.outPng},         {"--gbuffer", &o.outGbuffer},
+            {"--indirect", &o.outIndirect}, {"--dump-vpls", &o.outDumpVpls}, {"--heatmap", &o.outHeatmap},
+            {"--indirect-specular", &o.outIndirectSpecular}};
 }
 
 namespace {
@@ -105,6 +120,7 @@ void checkDistinctOutputs(const Options& o) {
 
 Options parseOptions(const std::vector<std::string>& args) {
     Options o;
+    bool framesGiven = false;
     using Handler = std::function<void(const std::string& flag, const std::string& value)>;
     const std::map<std::string, Handler> withValue = {
         {"--scene", [&](auto& f, auto& v) { o.scene = parsePath(f, v); }},
@@ -122,7 +138,10 @@ Options parseOptions(const std::vector<std::string>& args) {
         {"--dump-vpls", [&](auto& f, auto& v) { o.outDumpVpls = parsePath(f, v); }},
         {"--heatmap", [&](auto& f, auto& v) { o.outHeatmap = parsePath(f, v); }},
         {"--heatmap-of", [&](auto& f, auto& v) { o.heatmapEvaluations = parseEither(f, v, "positives", "evaluations"); }},
-        {"--frames", [&](auto& f, auto& v) { o.frames = int(parseInteger(f, v, 1, 1000)); }},
+        {"--frames", [&](auto& f, auto& v) {
+             o.frames = int(parseInteger(f, v, 1, 1000));
+             framesGiven = true;
+         }},
         {"--timing", [&](auto& f, auto& v) { parseName(f, v, o.timing); }},
         {"--exposure", [&](auto& f, auto& v) { o.exposure = parsePositive(f, v); }},
         {"--method", [&](auto& f, auto& v) { parseName(f, v, o.slc.method); }},
@@ -151,38 +170,12 @@ Options parseOptions(const std::vector<std::string>& args) {
         {"--rsm-size", [&](auto& f, auto& v) { o.rsmSize = v == "auto" ? 0 : int(parseInteger(f, v, 16, 4096)); }},
         {"--shadow-size", [&](auto& f, auto& v) { o.shadowSize = int(parseInteger(f, v, 16, 8192)); }},
         {"--roughness-scale", [&](auto& f, auto& v) { o.roughnessScale = parsePositive(f, v); }},
-        {"--camera", [&](auto& f, auto& v) {
-             const std::vector<float> n = parseNumbers(f, v, 6, 7);
-             o.cameraGiven = true;
-             o.cameraPosition = {n[0], n[1], n[2]};
-             o.cameraDirection = parseDirection(f, n[3], n[4], n[5]);
-             if (n.size() == 7) {
-                 if (!(n[6] > 0.0f && n[6] < 180.0f)) throw UsageError(f + ": the field of view must be in (0, 180) degrees");
-                 o.cameraYfovDegrees = n[6];
-             }
-         }},
-        {"--light", [&](auto& f, auto& v) {
-             const std::size_t comma = v.find(',');
-             o.lightType = v.substr(0, comma);
-             if (o.lightType != "spot" && o.lightType != "directional" && o.lightType != "point")
-                 throw UsageError(f + ": expected spot, directional or point first, got '" + o.lightType + "'");
-             if (comma == std::string::npos) throw UsageError(f + ": expected TYPE,X,Y,Z,DX,DY,DZ,R,G,B,INTENSITY");
-             const std::vector<float> n = parseNumbers(f, v.substr(comma + 1), 10, 10);
-             o.lightGiven = true;
-             o.lightPosition = {n[0], n[1], n[2]};
-             // A point light's direction is unused; any other must be a direction.
-             o.lightDirection = o.lightType == "point" && n[3] == 0.0f && n[4] == 0.0f && n[5] == 0.0f
-                                    ? glm::vec3(0.0f, -1.0f, 0.0f)
-                                    : parseDirection(f, n[3], n[4], n[5]);
-             o.lightColor = {n[6], n[7], n[8]};
-             o.lightIntensity = n[9];
-             if (n[6] < 0 || n[7] < 0 || n[8] < 0 || n[9] < 0) throw UsageError(f + ": colour and intensity must not be negative");
-             for (int c = 0; c < 3; ++c)
-                 // The cap as the float the flag's numbers are parsed into (1e30 itself is allowed).
-                 if (double(n[std::size_t(6 + c)]) * double(n[9]) > double(float(engine::kMaxPhysicalValue)))
-                     throw UsageError(f + ": colour × intensity must be at most " + formatNumber(engine::kMaxPhysicalValue) +
-                                      " (channel " + std::to_string(c) + ")");
-         }},
+        {"--camera", [&](auto& f, auto& v) { o.camera = parseCamera(f, v); }},
+        {"--light", [&](auto& f, auto& v) { o.light = parseLight(f, v); }},
+        {"--path", [&](auto& f, auto& v) { o.path = readPathFile(f, parsePath(f, v)); }},
+        {"--temporal", [&](auto& f, auto& v) { parseName(f, v, o.slc.temporal); }},
+        {"--temporal-change", [&](auto& f, auto& v) { parseName(f, v, o.slc.temporalChange); }},
+        {"--history-cap", [&](auto& f, auto& v) { o.slc.historyCap = int(parseInteger(f, v, 1, slc::kMaxHistoryCap)); }},
     };
     for (std::size_t i = 0; i < args.size(); ++i) {
         std::string flag = args[i], value;
@@ -214,6 +207,12 @@ Options parseOptions(const std::vector<std::string>& args) {
         if (!(o.slc.delta >= slc::kMinDelta))
             throw UsageError("--exposure " + formatNumber(o.exposure) + ": the default delta 2*pi/(256*exposure) = " +
                              formatNumber(o.slc.delta) + " is below the smallest delta " + formatNumber(slc::kMinDelta) + "; give --delta");
+    }
+    if (o.path) {
+        if (framesGiven) throw UsageError("--frames and --path: the path gives the frame count (" + std::to_string(o.path->frames) + ")");
+        o.frames = o.path->frames;
+        for (const auto& [flag, pattern] : imageOutputs(o))
+            if (!pattern->empty()) checkFramePattern(flag, *pattern);
     }
     checkDistinctOutputs(o);
     if (!o.outIndirectSpecular.empty() && !o.slc.glossyReceivers)

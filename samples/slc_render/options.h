@@ -3,9 +3,11 @@
 
 #include "flags.h"
 #include "gl/context.h"
+#include "path.h"
 
 #include <slc/slc.h>
-#include <slc/slc.h>
+
+#include <optional>
 
 #include <glm/glm.hpp>
 
@@ -27,19 +29,18 @@ struct Options {
     bool deltaGiven = false;
     int rsmSize = 0, shadowSize = 2048;  // rsmSize 0: auto (engine::resolvedRsmSize)
     float roughnessScale = 1.0f;
-    // --camera X,Y,Z,DX,DY,DZ[,YFOV_DEGREES]
-    bool cameraGiven = false;
-    glm::vec3 cameraPosition{0.0f}, cameraDirection{0.0f, 0.0f, -1.0f};
-    float cameraYfovDegrees = 0.0f;  // 0 = keep the scene's
-    // --light TYPE,X,Y,Z,DX,DY,DZ,R,G,B,INTENSITY
-    bool lightGiven = false;
-    std::string lightType;
-    glm::vec3 lightPosition{0.0f}, lightDirection{0.0f, -1.0f, 0.0f}, lightColor{1.0f};
-    float lightIntensity = 1.0f;
+    std::optional<CameraSpec> camera;  // --camera
+    std::optional<LightSpec> light;    // --light
+    // --path FILE.json: the frames (their count replaces --frames) and each frame's camera and light; the
+    // image outputs are then frame patterns (path.h).
+    std::optional<FramePath> path;
     bool allowOutsideAssets = false;  // --allow-outside-assets: glTF uris may leave the scene's folder
     slc::Settings slc;
     bool help = false;
 };
+
+// The outputs written once per frame with --path (each then a frame pattern), by flag: all but --stats.
+std::vector<std::pair<const char*, const std::string*>> imageOutputs(const Options& o);
 
 // Throws UsageError with a one-line reason for an unknown flag, a missing value or a bad value.
 Options parseOptions(const std::vector<std::string>& args);

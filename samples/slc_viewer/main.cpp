@@ -5,11 +5,15 @@
 // Mouse: left drag orbits around the target, right drag looks around (fly), wheel zooms; W A S D Q E fly.
 // Keys: F12 screenshot (PNG), F freeze culling, 1–9 views, M next method, B next bound, Esc quit.
 // Drop a .gltf/.glb file on the window, or type a path in the panel, to open it.
+// Frames accumulate (slc::Temporal::Accumulate) unless the panel turns it off; the module starts a new
+// history when a setting changes the estimator, and "reset history" starts one by hand. The camera flown
+// can be recorded into a path file (slc_render --path's format) and played back.
 // --script drives the same handlers as real input, for tests and demos; commands (';'-separated):
 //   frames N | method M | bound B | view V | key NAME | drag DX DY | scroll DY | set FIELD VALUE
-//   | open FILE | screenshot FILE | quit
+//   | open FILE | screenshot FILE | record | stop FILE | play FILE | quit
 #include "io/atomic_file.h"
 #include "flags.h"
+#include "path.h"
 #include "gl/context.h"
 #include "io/image_io.h"
 #include "render/heatmap.h"
@@ -18,6 +22,8 @@
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
+
+#include <optional>
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
@@ -103,6 +109,7 @@ public:
         mSettings.size = size;
         mSettings.slc.vplSites = 16384;
         mSettings.slc.delta = slc::kDefaultDelta;
+        mSettings.slc.temporal = slc::Temporal::Accumulate;
         open(scene);
         mViewFbo = engine::gl::Framebuffer("viewer view");
     }
@@ -247,6 +254,7 @@ private:
                 else if (field == "receiver-roulette") mSettings.slc.receiverRoulette = value != 0;
                 else if (field == "min-distance") mSettings.slc.minDistance = float(value);
                 else if (field == "roughness-scale") mSettings.roughnessScale = float(value);
+                else if (field == "accumulate") mSettings.slc.temporal = value != 0 ? slc::Temporal::Accumulate : slc::Temporal::Off;
                 else fail("unknown field " + field);
             } else if (verb == "open") {
                 std::string path;
@@ -258,6 +266,18 @@ private:
                 command >> path;
                 mPendingScreenshot = path.empty() ? "-" : path;
                 mWaitFrames = 1;
+            } else if (verb == "record") {
+                startRecording();
+            } else if (verb == "stop") {
+                std::string path;
+                command >> path;
+                if (!stopRecording(path)) fail("could not write the path " + path + ": " + mStatus);
+            } else if (verb == "play") {
+                std::string path;
+                command >> path;
+                if (!play(path)) fail(mStatus);
+                // The next command runs with the path's last frame (a screenshot there shows it).
+                mWaitFrames = mPlayback ? mPlayback->frames - 1 : 0;
             } else if (verb == "quit") {
                 mQuit = true;
             } else {
@@ -274,6 +294,41 @@ private:
     }
 
     void screenshot(const std::string& path) { mPendingScreenshot = path.empty() ? "-" : path; }
+
+    // Recording: every frame from now on adds a key with the camera it rendered.
+    void startRecording() {
+        mRecording = slcrender::FramePath{};
+        mStatus = "recording the camera";
+    }
+    bool stopRecording(const std::string& path) {
+        if (!mRecording) {
+            mStatus = "not recording";
+            return false;
+        }
+        mRecording->frames = std::max(1, int(mRecording->keys.size()));
+        try {
+            engine::writeFileAtomically(path, slcrender::pathJson(*mRecording));
+            mStatus = "wrote the path " + path + " (" + std::to_string(mRecording->keys.size()) + " frames)";
+        } catch (const std::exception& e) {
+            mStatus = e.what();
+            mRecording.reset();
+            return false;
+        }
+        mRecording.reset();
+        return true;
+    }
+    // Playback: frame i renders the path's camera and light at i (the orbit takes over afterwards).
+    bool play(const std::string& path) {
+        try {
+            mPlayback = slcrender::readPathFile("play", path);
+            mPlaybackFrame = 0;
+            mStatus = "playing " + path;
+            return true;
+        } catch (const std::exception& e) {
+            mStatus = e.what();
+            return false;
+        }
+    }
 
     void frame() {
         const double now = glfwGetTime();
@@ -295,8 +350,21 @@ private:
         camera.position = mOrbit.position();
         camera.target = mOrbit.target;
         camera.up = glm::vec3(0, 1, 0);
+        // Recorded and played frames both render the camera as the path file gives it back (the text keeps
+        // the float bits; parsing renormalizes the direction), so a playback renders the recorded frames.
+        const slcrender::CameraSpec flown = slcrender::cameraSpec(camera);
+        slcrender::CameraSpec spec = slcrender::parseCamera("camera", slcrender::formatCamera(flown));
+        engine::Light light = mLight;
+        if (mPlayback) {
+            if (auto c = mPlayback->cameraAt(mPlaybackFrame)) spec = *c;
+            if (auto l = mPlayback->lightAt(mPlaybackFrame)) slcrender::applyLight(*l, light);
+            if (++mPlaybackFrame >= mPlayback->frames) mPlayback.reset();
+        }
+        slcrender::applyCamera(spec, camera);
+        if (mRecording) mRecording->keys.push_back({int(mRecording->keys.size()), flown, std::nullopt});
         mRenderer->setCamera(camera);
-        mRenderer->setLight(mLight);  // a changed light renders the shadow map and RSM anew
+        mRenderer->setLight(light);  // a changed light renders the shadow map and RSM anew
+        mSettings.frameIndex = mFrameIndex++;
         mSettings.slc.counters = mView == View::Heatmap;
         try {
             mTimes = mRenderer->render(mSettings);
@@ -393,6 +461,20 @@ private:
         ImGui::SliderInt("interleave K", &k, 1, 16);
         mSettings.slc.interleave = k;
         mSettings.slc.vplSites = std::max(mSettings.slc.vplSites, k * k);
+        bool accumulate = mSettings.slc.temporal == slc::Temporal::Accumulate;
+        if (ImGui::Checkbox("accumulate", &accumulate))
+            mSettings.slc.temporal = accumulate ? slc::Temporal::Accumulate : slc::Temporal::Off;
+        ImGui::SameLine();
+        if (ImGui::Button("reset history")) mFrameIndex = 0;  // a frame index that does not follow
+        if (accumulate)
+            ImGui::Text("history %.1f frames, %.1f %% rejected%s", mStats.temporal.meanHistory, 100.0 * mStats.temporal.rejectedShare,
+                        mStats.temporal.kept ? "" : " (new)");
+        ImGui::InputText("##pathfile", mPathFile, sizeof mPathFile);
+        ImGui::SameLine();
+        if (!mRecording && ImGui::Button("record")) startRecording();
+        else if (mRecording && ImGui::Button("stop")) stopRecording(mPathFile);
+        ImGui::SameLine();
+        if (ImGui::Button("play")) play(mPathFile);
         ImGui::Checkbox("filter", &mSettings.slc.filter);
         ImGui::SameLine();
         ImGui::Checkbox("freeze culling (F)", &mSettings.slc.freezeVpls);
@@ -446,6 +528,10 @@ private:
     std::deque<std::string> mScript;
     bool mScripted = false, mQuit = false, mError = false;
     int mWaitFrames = 0, mScreenshots = 0;
+    std::uint32_t mFrameIndex = 0;  // FrameInputs::frameIndex: counts up while the history carries on
+    std::optional<slcrender::FramePath> mRecording, mPlayback;
+    int mPlaybackFrame = 0;
+    char mPathFile[512] = "slc_path.json";  // the panel's path file
     unsigned mHeatmapMax = 0;
     double mLastTime = 0.0;
 };

@@ -6,6 +6,7 @@
 #include "input_checks.h"
 #include "proxy_mesh.h"
 #include "state_guard.h"
+#include "temporal.h"
 #include "technique.h"
 #include "vpl_buffers.h"
 #include "vpl_generator.h"
@@ -166,9 +167,14 @@ public:
             if (mDecodeReads[i] && (i < 4 ? in.gbuffer[i] : in.depth) == 0)
                 throw std::invalid_argument(surfaceField(i) + " is 0, but the host's " + mSurfaceDecodeName + " reads " +
                                             surfaceSampler(i) + ": pass the texture it reads");
-        const Settings s = resolveDefaults(requested);
-        Technique& technique = techniqueFor(s.method);
-        if (std::string why = technique.check(s); !why.empty()) throw std::invalid_argument(why);
+        const Settings resolved = resolveDefaults(requested);
+        Technique& technique = techniqueFor(resolved.method);
+        if (std::string why = technique.check(resolved); !why.empty()) throw std::invalid_argument(why);
+        // With accumulation, frame f of a run draws its own VPL set (the seeds advanced f steps).
+        const bool accumulating = resolved.temporal == Temporal::Accumulate;
+        if (accumulating) mTemporalPlan = mTemporal.plan(resolved, in);
+        else mTemporal.release();
+        const Settings s = accumulating ? accumulationFrameSettings(resolved, in.frameIndex) : resolved;
         mSettings = s;
         mInputs = in;
         mLast = &technique;
@@ -189,6 +195,7 @@ public:
                                sameLight(in.light, mVplLight);
         mUniforms = frameUniforms(s, in, mVpls);
         Filter::fillUniforms(mUniforms, s);
+        TemporalAccumulation::fillUniforms(mUniforms, s, in);
         technique.fillUniforms(mUniforms, s, in);
         mFrameBlock.upload(&mUniforms, sizeof(mUniforms));
         glBindBufferBase(GL_UNIFORM_BUFFER, shared::SLC_BINDING_FRAME, mFrameBlock.id());
@@ -222,10 +229,14 @@ public:
             mStats.skippedPasses.push_back("glossy_shading");
         }
         if (!includesDiffuse(s.kinds)) mStats.skippedPasses.push_back("diffuse_shading");
+        if (accumulating) {
+            gl::PassTimer::Scope pass(mTimer, "temporal");
+            mTemporal.accumulate(frame, out, mTemporalPlan);
+        }
         if (s.filter) {
             gl::PassTimer::Scope pass(mTimer, "filter");
             for (const OutputChannel& c : outputChannels())
-                if (c.filtered && out.has(c.output)) mFilter.run(frame, out[c.output]);
+                if (c.filtered && out.has(c.output)) mFilter.run(frame, out[c.output], accumulating ? mTemporal.history(c.output) : 0);
         } else {
             mStats.skippedPasses.push_back("filter");
         }
@@ -244,6 +255,7 @@ public:
         if (mFrameRendered) mStats.passes = mergeSameNames(mTimer.latest());
         FrameStats out = mStats;
         if (!mFrameRendered) return out;
+        if (mSettings.temporal == Temporal::Accumulate) out.temporal = mTemporal.stats(mTemporalPlan);
         for (const auto& r : mVpls.downloadClassRanges()) {
             out.diffuseVpls += int(r.live[shared::SLC_KIND_DIFFUSE]);
             out.glossyVpls += mVpls.glossyGenerated() ? int(r.live[shared::SLC_KIND_GLOSSY]) : 0;
@@ -270,6 +282,9 @@ public:
     void setVplWindowSites(std::uint32_t sites) override { mVpls.setWindowSitesOverride(sites); }
     void setVplTexelReads(bool allowed) override { mVpls.setTexelReadsAllowed(allowed); }
     const Technique* lastTechnique() const override { return mFrameRendered ? mLast : nullptr; }
+    std::vector<glm::vec4> temporalHistory(Output output) const override {
+        return mFrameRendered && mSettings.temporal == Temporal::Accumulate ? mTemporal.download(output) : std::vector<glm::vec4>{};
+    }
 
 private:
     const gl::Program& compileHostCode(const ProgramDesc& program, const char* name, const char* field, const char* file) {
@@ -303,6 +318,8 @@ private:
     VplBuffers mVpls;
     VplGenerator mGenerator;
     Filter mFilter;
+    TemporalAccumulation mTemporal;
+    TemporalAccumulation::Plan mTemporalPlan;
     gl::Buffer mFrameBlock;
     shared::SlcFrameUniforms mUniforms{};
     Settings mSettings;

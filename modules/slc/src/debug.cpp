@@ -19,6 +19,9 @@ ClusterLists clusterLists(Context& context) {
     const detail::Technique* last = detail::internalsOf(context).lastTechnique();
     return last ? last->clusterLists() : ClusterLists{};
 }
+std::vector<glm::vec4> temporalHistory(Context& context, Output output) {
+    return detail::internalsOf(context).temporalHistory(output);
+}
 }  // namespace debug
 
 namespace testing {

@@ -5,12 +5,17 @@
 namespace slc::detail {
 
 namespace {
-ProgramDesc filterProgram(int axis) {
-    return ProgramDesc::computeStage("slc/slc_filter.comp", axis == 0 ? "filter x" : "filter y").define("SLC_FILTER_AXIS", axis);
+ProgramDesc filterProgram(int axis, bool temporal) {
+    ProgramDesc desc = ProgramDesc::computeStage("slc/slc_filter.comp", axis == 0 ? "filter x" : "filter y").define("SLC_FILTER_AXIS", axis);
+    // The plain filter's program stays what it was before accumulation existed (no define at all).
+    if (temporal) desc.define("SLC_FILTER_TEMPORAL", 1).label += " (accumulated)";
+    return desc;
 }
 }  // namespace
 
-std::vector<ProgramDesc> Filter::programs() { return {filterProgram(0), filterProgram(1)}; }
+std::vector<ProgramDesc> Filter::programs() {
+    return {filterProgram(0, false), filterProgram(1, false), filterProgram(0, true), filterProgram(1, true)};
+}
 
 void Filter::fillUniforms(shared::SlcFrameUniforms& u, const Settings& s) {
     u.filterDepthSigma = shared::SLC_FILTER_DEPTH_SIGMA;
@@ -18,14 +23,15 @@ void Filter::fillUniforms(shared::SlcFrameUniforms& u, const Settings& s) {
     u.filterRadius = std::max(s.interleave, shared::SLC_FILTER_MIN_RADIUS);
 }
 
-void Filter::run(FrameContext& frame, GLuint irradiance) {
+void Filter::run(FrameContext& frame, GLuint irradiance, GLuint history) {
     const glm::ivec2 size = frame.inputs.size;
     if (mTemporary.width() != size.x || mTemporary.height() != size.y)
         mTemporary = gl::Texture(frame.name("filter temporary"), GL_RGBA32F, size.x, size.y);
     const GLuint source[2] = {irradiance, mTemporary.id()}, target[2] = {mTemporary.id(), irradiance};
     for (int axis = 0; axis < 2; ++axis) {
-        glUseProgram(frame.programs.get(filterProgram(axis)).id());
+        glUseProgram(frame.programs.get(filterProgram(axis, history != 0)).id());
         frame.bindSurface();
+        if (history) glBindTextureUnit(shared::SLC_UNIT_TEMPORAL_HISTORY, history);
         glBindTextureUnit(shared::SLC_UNIT_PASS_INPUT, source[axis]);
         glBindImageTexture(shared::SLC_IMAGE_OUTPUT, target[axis], 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
         frame.dispatchOverPixels();

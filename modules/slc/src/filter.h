@@ -3,7 +3,8 @@
 //
 //   E ─► slc_filter.comp (x) ─► temporary RGBA32F (owned, resized with the frame) ─► slc_filter.comp (y) ─► E
 //
-// Radius, depth and normal weights come from the frame block (SLC_FILTER_* of the shared header).
+// Radius, depth and normal weights come from the frame block (SLC_FILTER_* of the shared header). An
+// accumulated output (Settings::temporal) is filtered with a spatial σ that narrows with its history's n.
 #pragma once
 
 #include "technique.h"
@@ -15,7 +16,8 @@ public:
     static std::vector<ProgramDesc> programs();
     // The filter's members of the frame block: radius max(K, SLC_FILTER_MIN_RADIUS) and the edge weights.
     static void fillUniforms(shared::SlcFrameUniforms& u, const Settings& s);
-    void run(FrameContext& frame, GLuint irradiance);
+    // `history`: the output's temporal history (its n narrows the filter), or 0 for the plain filter.
+    void run(FrameContext& frame, GLuint irradiance, GLuint history = 0);
 
 private:
     gl::Texture mTemporary;

@@ -40,6 +40,8 @@ constexpr Named<LightType> kLightTypes[] = {
     {LightType::Spot, "spot"}, {LightType::Directional, "directional"}, {LightType::Point, "point"}};
 constexpr Named<TimingClock> kTimingClocks[] = {
     {TimingClock::Auto, "auto"}, {TimingClock::Finish, "finish"}, {TimingClock::Query, "query"}};
+constexpr Named<Temporal> kTemporals[] = {{Temporal::Off, "off"}, {Temporal::Accumulate, "accumulate"}};
+constexpr Named<TemporalChange> kTemporalChanges[] = {{TemporalChange::Gradient, "gradient"}, {TemporalChange::Reset, "reset"}};
 
 template <class Row, std::size_t N, class Enum> const char* nameIn(const Row (&table)[N], Enum value) {
     for (const Row& row : table)
@@ -79,6 +81,8 @@ SLC_NAMED_ENUM(VplKinds, kVplKinds)
 SLC_NAMED_ENUM(Conservative, kConservatives)
 SLC_NAMED_ENUM(LightType, kLightTypes)
 SLC_NAMED_ENUM(TimingClock, kTimingClocks)
+SLC_NAMED_ENUM(Temporal, kTemporals)
+SLC_NAMED_ENUM(TemporalChange, kTemporalChanges)
 #undef SLC_NAMED_ENUM
 
 MethodTraits methodTraits(Method method) {

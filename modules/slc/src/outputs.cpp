@@ -11,13 +11,13 @@ bool withGlossyReceivers(const Settings& s) { return s.glossyReceivers; }
 
 const std::array<OutputChannel, kOutputCount>& outputChannels() {
     static const std::array<OutputChannel, kOutputCount> rows = {{
-        {Output::Irradiance, "outIrradiance", "E", shared::SLC_IMAGE_OUTPUT, GL_RGBA32F, true, &always, nullptr},
-        {Output::Specular, "outSpecular", "L_s", shared::SLC_IMAGE_SPECULAR, GL_RGBA32F, true, &withGlossyReceivers,
+        {Output::Irradiance, "outIrradiance", "E", shared::SLC_IMAGE_OUTPUT, GL_RGBA32F, true, false, &always, nullptr},
+        {Output::Specular, "outSpecular", "L_s", shared::SLC_IMAGE_SPECULAR, GL_RGBA32F, true, true, &withGlossyReceivers,
          "Settings::glossyReceivers is on"},
     }};
     return rows;
 }
-static_assert(kOutputCount == shared::SLC_IMAGES, "one image unit per output");
+static_assert(kOutputCount == shared::SLC_IMAGE_OUTPUT_COUNT, "one image unit per output");
 
 void FrameOutputs::bindImages() const {
     for (const OutputChannel& c : outputChannels())

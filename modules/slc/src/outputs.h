@@ -1,9 +1,9 @@
 // The module's outputs as data (after Falcor's channel lists): one row per slc::Output says how the frame
 // writes it, and the context's checks, clears, binds and filter passes loop over the rows.
 //
-//   Output      field            image unit           format     filtered  written when
-//   Irradiance  outIrradiance E  SLC_IMAGE_OUTPUT     RGBA32F    yes       always
-//   Specular    outSpecular L_s  SLC_IMAGE_SPECULAR   RGBA32F    yes       Settings::glossyReceivers
+//   Output      field            image unit           format     filtered  view-dependent  written when
+//   Irradiance  outIrradiance E  SLC_IMAGE_OUTPUT     RGBA32F    yes       no              always
+//   Specular    outSpecular L_s  SLC_IMAGE_SPECULAR   RGBA32F    yes       yes             Settings::glossyReceivers
 //
 // A technique binds them all with FrameOutputs::bindImages and clears them with clear(); a program that
 // writes L_s is built with SLC_GLOSSY_RECEIVERS (slc_specular.glsl) where FrameOutputs::has(Specular). A
@@ -24,6 +24,7 @@ struct OutputChannel {
     int imageUnit;          // where the passes write it (SLC_IMAGE_*)
     GLenum format;          // its internal format
     bool filtered;          // filtered as E is when Settings::filter is on
+    bool viewDependent;     // changes with the camera: temporal accumulation drops its history when it moves
     bool (*written)(const Settings&);
     const char* writtenWhen;  // the setting that asks for it, for errors (null: always written)
 };

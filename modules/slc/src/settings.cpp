@@ -15,6 +15,7 @@ Settings resolveDefaults(const Settings& requested) {
     if (s.vplSites == 0) s.vplSites = kDefaultVplSites;
     if (s.interleave == 0) s.interleave = kDefaultInterleave;
     if (s.tile == 0) s.tile = kDefaultTile;
+    if (s.historyCap == 0) s.historyCap = kDefaultHistoryCap;
     return s;
 }
 
@@ -33,6 +34,8 @@ std::string validate(const Settings& requested) {
     if (s.tile < 1 || s.tile > kMaxTile) why << "tile must be in [1, " << kMaxTile << "] (got " << s.tile << "); ";
     if (!(std::isfinite(s.minDistance) && s.minDistance >= 0.0f && s.minDistance <= shared::SLC_MAX_RANGE))
         why << "minDistance must be a finite number in [0, " << shared::SLC_MAX_RANGE << "] (got " << s.minDistance << "); ";
+    if (s.historyCap < 1 || s.historyCap > kMaxHistoryCap)
+        why << "historyCap must be in [1, " << kMaxHistoryCap << "] (got " << s.historyCap << "); ";
     std::string text = why.str();
     if (text.size() >= 2) text.resize(text.size() - 2);
     return text;

@@ -155,6 +155,7 @@ public:
     virtual void setVplWindowSites(std::uint32_t sites) = 0;
     virtual void setVplTexelReads(bool allowed) = 0;
     virtual const Technique* lastTechnique() const = 0;  // the last frame's, or null before the first
+    virtual std::vector<glm::vec4> temporalHistory(Output output) const = 0;
 
 protected:
     ~ContextInternals() = default;

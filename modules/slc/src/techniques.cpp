@@ -3,6 +3,7 @@
 #include "technique.h"
 
 #include "filter.h"
+#include "temporal.h"
 #include "vpl_generator.h"
 
 namespace slc::detail {
@@ -29,6 +30,7 @@ const std::vector<TechniqueRegistration>& techniqueRegistry() {
 std::vector<ProgramDesc> programCatalog(const std::vector<TechniqueRegistration>& registry) {
     std::vector<ProgramDesc> out = VplGenerator::programs();
     for (const ProgramDesc& desc : Filter::programs()) out.push_back(desc);
+    for (const ProgramDesc& desc : TemporalAccumulation::programs()) out.push_back(desc);
     const TechniqueEnv env;  // programs() does not depend on the driver
     for (const TechniqueRegistration& entry : registry)
         for (const ProgramDesc& desc : entry.make(env)->programs()) out.push_back(desc);

@@ -43,4 +43,9 @@ std::vector<TileList> tileLists(Context& context);
 // The cluster lists of the last `clustered` frame; empty otherwise.
 ClusterLists clusterLists(Context& context);
 
+// Temporal accumulation's history of one output after the last frame (Settings::temporal = Accumulate),
+// W × H in GL row order (bottom row first): rgb = the mean of the unfiltered frames, a = the frames n it
+// holds (1: this frame alone; 0: no surface). Empty without accumulation or for an output not written.
+std::vector<glm::vec4> temporalHistory(Context& context, Output output);
+
 }  // namespace slc::debug

@@ -47,6 +47,14 @@ enum class Method { Tiled, NoCull, Reference, Splat, Clustered };
 // The values are SLC_BOUND_* of glsl/common/slc_bounds.glsl (static_asserted in the module): the shaders'
 // bound mode is int(bound).
 enum class Bound { Ellipsoid = 0, Sphere = 1, TightSphere = 2 };
+// Temporal accumulation (Settings::temporal): Off renders each frame on its own; Accumulate draws a fresh
+// VPL set per frame (FrameInputs::frameIndex advances the seeds) and blends it into a per-pixel history the
+// context owns, reprojected through FrameInputs::previousViewProj (docs/temporal.md).
+enum class Temporal { Off, Accumulate };
+// What accumulation does with its history when the light or the scene changed (FrameInputs::rsmGeneration
+// bumped, 0, or another light): Gradient keeps it except in the blocks whose new frame disagrees with it
+// beyond its own noise (a temporal gradient test); Reset drops it everywhere (each such frame unbiased).
+enum class TemporalChange { Gradient, Reset };
 enum class Conservative { Auto, Hardware, GeometryShader };
 // The values are SLC_LIGHT_* of glsl/common/slc_abi.glsl (static_asserted in the module). The module
 // needs only where ω_i points: towards LightDesc::position (Spot, Point) or against LightDesc::direction
@@ -94,8 +102,12 @@ bool parse(const std::string& text, VplKinds& out);
 bool parse(const std::string& text, Conservative& out);
 bool parse(const std::string& text, LightType& out);
 bool parse(const std::string& text, TimingClock& out);
+const char* toString(Temporal temporal);
+const char* toString(TemporalChange change);
+bool parse(const std::string& text, Temporal& out);
+bool parse(const std::string& text, TemporalChange& out);
 // Every value of an enum, in declaration order (Method, Bound, VplKinds, Conservative, LightType,
-// TimingClock), and "a|b|c" of their names.
+// TimingClock, Temporal, TemporalChange), and "a|b|c" of their names.
 template <class Enum> const std::vector<Enum>& allValues();
 template <> const std::vector<Method>& allValues<Method>();
 template <> const std::vector<Bound>& allValues<Bound>();
@@ -103,6 +115,8 @@ template <> const std::vector<VplKinds>& allValues<VplKinds>();
 template <> const std::vector<Conservative>& allValues<Conservative>();
 template <> const std::vector<LightType>& allValues<LightType>();
 template <> const std::vector<TimingClock>& allValues<TimingClock>();
+template <> const std::vector<Temporal>& allValues<Temporal>();
+template <> const std::vector<TemporalChange>& allValues<TemporalChange>();
 template <class Enum> std::string joinedNames(const char* separator = "|") {
     std::string out;
     for (Enum value : allValues<Enum>()) out += (out.empty() ? "" : separator) + std::string(toString(value));
@@ -120,6 +134,10 @@ constexpr int kDefaultTile = 16;
 constexpr int kMaxTile = 32;             // T × T ≤ 1024 invocations per work group
 // δ default: 2π·ε/E with a display error ε = 1/256 at exposure E = 1 (docs/derivations.md §1.1, JCGT form).
 constexpr float kDefaultDelta = 2.0f * 3.14159265358979f / 256.0f;
+// Temporal accumulation: a pixel's history counts at most this many frames (Settings::historyCap); the
+// blend is the running mean 1/n up to the cap and an exponential average of weight 1/cap beyond it.
+constexpr int kDefaultHistoryCap = 256;
+constexpr int kMaxHistoryCap = 1 << 24;  // n is a float in the history texture: exact up to 2^24
 // The smallest δ: ranges grow as δ^(-1/2) and are clamped at SLC_MAX_RANGE (1e12) beyond that.
 constexpr float kMinDelta = 1e-20f;
 
@@ -176,6 +194,13 @@ struct FrameInputs {
     // generation is reused ("vpl_generation.generate (reused)") and the range pass runs. 0: the module
     // cannot know, and regenerates every frame.
     std::uint64_t rsmGeneration = 0;
+    // Temporal accumulation (Settings::temporal) only. The frame's number: the seeds of its VPL set advance
+    // with it (frame 0 draws the set of Settings::seed and vplSeed), and the history carries on only from
+    // the frame numbered one less; any other number starts a new accumulation.
+    std::uint32_t frameIndex = 0;
+    // The previous frame's proj · view, through which the history is reprojected. All zero (the default):
+    // the same as this frame's (a still camera).
+    glm::mat4 previousViewProj{0.0f};
 };
 
 struct Settings {
@@ -228,12 +253,23 @@ struct Settings {
     // the share of E it removed. Culling stays exact (it only lowers each roulette probability). At most
     // the shared header's SLC_MAX_RANGE (1e12, past which nothing is lit), so that minDistance² is finite.
     float minDistance = 0.0f;
+    // Temporal accumulation (enum Temporal; docs/temporal.md). Off: each frame on its own, as before it
+    // existed. With Accumulate, the first frame of an accumulation is the Off frame bit for bit; every
+    // method still gives nocull's image, frame by frame.
+    Temporal temporal = Temporal::Off;
+    TemporalChange temporalChange = TemporalChange::Gradient;
+    int historyCap = 0;            // frames a pixel's history counts at most; 0 = kDefaultHistoryCap
 };
 
 // The settings a frame runs with: every zero replaced by its default (delta → kDefaultDelta, vplSites →
-// kDefaultVplSites, interleave → kDefaultInterleave, tile → kDefaultTile); other fields unchanged. The
+// kDefaultVplSites, interleave → kDefaultInterleave, tile → kDefaultTile, historyCap → kDefaultHistoryCap); other fields unchanged. The
 // module, slc_render's stats, the viewer and the bench all resolve through this one function. GPU-free.
 Settings resolveDefaults(const Settings& settings);
+
+// With Settings::temporal = Accumulate, frame `frameIndex` (FrameInputs::frameIndex) draws its VPL set with
+// these settings: the seeds advanced frameIndex steps (frame 0: unchanged). Rendered without accumulation,
+// they give that frame's own image, of which an accumulation's history is the running mean. GPU-free.
+Settings accumulationFrameSettings(const Settings& settings, std::uint32_t frameIndex);
 
 // Checks settings without a GL context; returns an empty string when they are valid, else the reason.
 std::string validate(const Settings& settings);
@@ -245,6 +281,19 @@ std::string validate(const FrameInputs& inputs);
 struct KindCounters {
     double positives = 0, truePositives = 0, falsePositives = 0;
     double evaluations = 0;
+};
+
+// The state of temporal accumulation after a frame (Settings::temporal).
+struct TemporalStats {
+    bool accumulating = false;   // Settings::temporal was Accumulate
+    bool kept = false;           // the frame blended into a history (false: it started one)
+    std::string reset;           // why it started one: "first frame", "frame index", "settings", "size",
+                                 // "light" (TemporalChange::Reset); empty when kept
+    bool gradient = false;       // the light or scene had changed and the gradient test ran
+    double meanHistory = 0.0;    // frames in the history, averaged over the pixels with geometry
+    double rejectedShare = 0.0;  // of those pixels, the share whose history this frame rejected
+                                 // (disoccluded, another surface, or a failed gradient test); 0 on a reset
+    std::size_t historyBytes = 0;  // the context's memory for the history (every texture, both copies)
 };
 
 struct FrameStats {
@@ -262,6 +311,7 @@ struct FrameStats {
     bool countersValid = false;
     KindCounters glossy, diffuse;
     std::string conservative;          // clustered: "hw-nv", "hw-intel" or "gs" (emulation); else empty
+    TemporalStats temporal;
 };
 
 // One VPL as every pass evaluates it: decoded from its stored 64-byte record (SlcPackedVpl in the shared

@@ -1,0 +1,51 @@
+// What temporal accumulation keeps of a receiver from one frame to the next, and how a history sample is
+// recognised as the same receiver (docs/temporal.md):
+//
+//   receiver record  rgba32ui  xyz = floatBitsToUint(world position), w = packSnorm2x16(octahedral normal),
+//                               or w = SLC_TEMPORAL_NO_SURFACE for a pixel without a surface
+#ifndef SLC_TEMPORAL_GLSL
+#define SLC_TEMPORAL_GLSL
+#include "slc/slc_surface.glsl"
+
+vec2 slcOctahedralEncode(vec3 n) {
+    n /= abs(n.x) + abs(n.y) + abs(n.z);
+    vec2 e = n.xy;
+    if (n.z < 0.0) e = (1.0 - abs(n.yx)) * vec2(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0);
+    return e;
+}
+vec3 slcOctahedralDecode(vec2 e) {
+    vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
+    if (n.z < 0.0) n.xy = (1.0 - abs(n.yx)) * vec2(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0);
+    return normalize(n);
+}
+
+uvec4 slcEncodeHistorySurface(SlcSurface s) {
+    if (!s.valid) return uvec4(0u, 0u, 0u, SLC_TEMPORAL_NO_SURFACE);
+    return uvec4(floatBitsToUint(s.position), packSnorm2x16(slcOctahedralEncode(s.normal)));
+}
+
+// World size of one pixel at a receiver: the distance to the point one pixel to its right at the same
+// window depth (this frame's projection; perspective or orthographic alike).
+float slcPixelFootprint(vec3 position) {
+    vec4 clip = slcFrame.viewProj * vec4(position, 1.0);
+    vec3 ndc = clip.xyz / clip.w;
+    vec4 right = slcFrame.inverseViewProj * vec4(ndc.x + 2.0 / float(slcSize.x), ndc.y, ndc.z, 1.0);
+    return distance(right.xyz / right.w, position);
+}
+
+// Whether a record of the last frame is this frame's receiver: a surface whose position lies within
+// SLC_TEMPORAL_PLANE_TOLERANCE footprints of the receiver's tangent plane (a plane distance, so that
+// neighbours on a grazing floor pass and a wall behind the torus does not) with a normal within
+// acos(SLC_TEMPORAL_NORMAL_COS).
+bool slcSameReceiver(uvec4 record, SlcSurface s, float footprint) {
+    if (record.w == SLC_TEMPORAL_NO_SURFACE) return false;
+    vec3 position = uintBitsToFloat(record.xyz);
+    vec3 normal = slcOctahedralDecode(unpackSnorm2x16(record.w));
+    return abs(dot(s.normal, position - s.position)) <= SLC_TEMPORAL_PLANE_TOLERANCE * footprint &&
+           dot(normal, s.normal) >= SLC_TEMPORAL_NORMAL_COS;
+}
+
+// The luminance the gradient test compares (Rec. 709 weights).
+float slcLuminance(vec3 rgb) { return dot(rgb, vec3(0.2126, 0.7152, 0.0722)); }
+
+#endif

@@ -1,0 +1,299 @@
+// GL tests of temporal accumulation (slc::Settings::temporal = Accumulate) on built-in scenes:
+//   the first frame of an accumulation is the frame without it, bit for bit;
+//   every method gives nocull's image frame by frame while accumulating (filter on);
+//   a still history is the running mean of the frames' own VPL sets (accumulationFrameSettings);
+//   disoccluded receivers (behind the torus as the camera moves) start afresh, the others keep their history;
+//   a changed light resets (TemporalChange::Reset) or runs the gradient test, which keeps the history on
+//   a 1 cm move and rejects most of it on a 30 cm jump; settings that change the estimator, a frame index
+//   that does not follow and a method change (which does not) behave as documented.
+// (The unbiasedness of accumulated frames is SlcSceneGLTest's.)
+#include "gl_test.h"
+#include "small_settings.h"
+
+#include "io/image_compare.h"
+#include "render/renderer.h"
+
+#include <slc/debug.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+namespace {
+
+using slctest::GLTest;
+using slctest::readTexture;
+
+class TemporalGLTest : public GLTest {};
+
+int pixelsDiffering(const std::vector<glm::vec4>& image, const std::vector<glm::vec4>& reference) {
+    int differing = 0;
+    for (std::size_t i = 0; i < image.size(); ++i)
+        differing += std::memcmp(&image[i], &reference[i], sizeof(glm::vec3)) != 0 ? 1 : 0;
+    return differing;
+}
+
+struct Scene {
+    engine::Renderer renderer{GLTest::context().procAddress(), slc::TimingClock::Finish};
+    engine::RenderSettings settings;
+    Scene(const std::string& name, glm::ivec2 size, int sites, int k) : settings(slctest::smallSettings(size, 128, 256, sites)) {
+        renderer.setScene(engine::makeBuiltinScene(name));
+        settings.slc.interleave = k;
+        settings.slc.seed = 3;
+        settings.slc.vplSeed = 9;
+        settings.slc.method = slc::Method::NoCull;
+        renderer.render(settings);
+    }
+    // Frames 0 .. count − 1 of an accumulation over the last frame's G-buffer and RSM, E after each.
+    std::vector<std::vector<glm::vec4>> accumulate(slc::Settings s, int count, bool glossy = false) {
+        s.temporal = slc::Temporal::Accumulate;
+        s.glossyReceivers = glossy;
+        slc::FrameInputs in = renderer.slcInputs();
+        std::vector<std::vector<glm::vec4>> out;
+        for (int f = 0; f < count; ++f) {
+            in.frameIndex = std::uint32_t(f);
+            renderer.slc().render(in, s, renderer.irradianceTexture(), glossy ? renderer.specularTexture() : 0);
+            out.push_back(readTexture(renderer.irradianceTexture(), settings.size));
+            if (glossy) out.push_back(readTexture(renderer.specularTexture(), settings.size));
+        }
+        return out;
+    }
+    // An engine frame (G-buffer, RSM when the light changed, module) numbered `index`.
+    void frame(std::uint32_t index) {
+        settings.frameIndex = index;
+        renderer.render(settings);
+    }
+};
+
+TEST_F(TemporalGLTest, TheFirstAccumulatedFrameIsTheFrameWithoutAccumulation) {
+    for (const char* name : {"room", "caustic"})
+        for (bool glossy : {false, true}) {
+            Scene scene(name, {64, 48}, 2048, 8);
+            slc::Settings off = scene.settings.slc;
+            off.method = slc::Method::Tiled;
+            off.glossyReceivers = glossy;
+            const slc::GlName specular = glossy ? scene.renderer.specularTexture() : 0;
+            scene.renderer.slc().render(scene.renderer.slcInputs(), off, scene.renderer.irradianceTexture(), specular);
+            const std::vector<glm::vec4> e = readTexture(scene.renderer.irradianceTexture(), scene.settings.size);
+            const std::vector<glm::vec4> l = glossy ? readTexture(specular, scene.settings.size) : std::vector<glm::vec4>{};
+            const auto frames = scene.accumulate(off, 1, glossy);
+            EXPECT_EQ(pixelsDiffering(frames[0], e), 0) << name << (glossy ? " glossy receivers" : "") << ": E";
+            if (glossy) EXPECT_EQ(pixelsDiffering(frames[1], l), 0) << name << ": L_s";
+            const slc::TemporalStats t = scene.renderer.slc().stats().temporal;
+            EXPECT_TRUE(t.accumulating);
+            EXPECT_FALSE(t.kept);
+            EXPECT_EQ(t.meanHistory, 1.0);
+        }
+}
+
+TEST_F(TemporalGLTest, EveryMethodGivesTheNoCullImageFrameByFrameWhileAccumulating) {
+    for (const char* name : {"room", "caustic"}) {
+        Scene scene(name, {64, 48}, 2048, 4);
+        slc::Settings s = scene.settings.slc;  // the filter on: it reads the histories' n
+        for (bool glossy : {false, true}) {
+            s.method = slc::Method::NoCull;
+            const auto reference = scene.accumulate(s, 4, glossy);
+            for (slc::Method method : {slc::Method::Tiled, slc::Method::Splat, slc::Method::Clustered}) {
+                if (glossy && method != slc::Method::Tiled) continue;  // L_s rides on the same lists
+                s.method = method;
+                const auto frames = scene.accumulate(s, 4, glossy);
+                for (std::size_t f = 0; f < frames.size(); ++f)
+                    EXPECT_EQ(pixelsDiffering(frames[f], reference[f]), 0)
+                        << name << " " << slc::toString(method) << (glossy ? " glossy receivers" : "") << ": image " << f;
+            }
+        }
+    }
+}
+
+// Filter off: after n still frames the history is the mean of the n frames rendered on their own with
+// accumulationFrameSettings (the running mean differs from the direct mean by float rounding only).
+TEST_F(TemporalGLTest, AStillHistoryIsTheMeanOfTheFramesOwnVplSets) {
+    Scene scene("room", {64, 48}, 2048, 4);
+    slc::Settings s = scene.settings.slc;
+    s.filter = false;
+    const auto frames = scene.accumulate(s, 5);
+    const std::vector<glm::vec4> history = slc::debug::temporalHistory(scene.renderer.slc(), slc::Output::Irradiance);
+    std::vector<glm::vec4> mean(frames[0].size(), glm::vec4(0.0f));
+    std::vector<std::vector<glm::vec4>> own;
+    for (std::uint32_t f = 0; f < 5; ++f) {
+        slc::Settings alone = slc::accumulationFrameSettings(s, f);
+        scene.renderer.slc().render(scene.renderer.slcInputs(), alone, scene.renderer.irradianceTexture());
+        own.push_back(readTexture(scene.renderer.irradianceTexture(), scene.settings.size));
+    }
+    for (int n = 1; n <= 5; ++n) {
+        std::vector<glm::vec4> m(frames[0].size(), glm::vec4(0.0f));
+        for (int f = 0; f < n; ++f)
+            for (std::size_t i = 0; i < m.size(); ++i) m[i] += own[std::size_t(f)][i] / float(n);
+        const double worst = engine::largestRelativeDifference(frames[std::size_t(n - 1)], m);
+        std::printf("after %d frames: largest relative difference from the mean of the frames %.3g\n", n, worst);
+        // float rounding of a running mean of 5 terms (about 5 ulp) above the floor of 1e-6 of the peak.
+        EXPECT_LE(worst, 1e-5) << n << " frames";
+        if (n == 5) EXPECT_EQ(pixelsDiffering(frames[4], history), 0) << "the output is not the history's mean";
+    }
+    EXPECT_GT(pixelsDiffering(own[0], own[1]), int(own[0].size()) / 2) << "frames 0 and 1 drew the same VPL set";
+    ASSERT_EQ(history.size(), frames[0].size());
+    int surfaces = 0;
+    for (const glm::vec4& h : history) {
+        EXPECT_TRUE(h.w == 0.0f || h.w == 5.0f) << h.w;
+        surfaces += h.w > 0.0f ? 1 : 0;
+    }
+    EXPECT_GT(surfaces, int(history.size()) / 2);
+}
+
+// The G-buffer's receivers in GL row order (bottom row first); valid where there is a surface.
+struct Receiver {
+    glm::vec3 position, normal;
+    bool valid;
+};
+std::vector<Receiver> receivers(engine::Renderer& renderer) {
+    const engine::ImageF g = renderer.readGbuffer();
+    std::vector<Receiver> out(std::size_t(g.width) * std::size_t(g.height));
+    for (int y = 0; y < g.height; ++y)
+        for (int x = 0; x < g.width; ++x)
+            out[std::size_t((g.height - 1 - y) * g.width + x)] = {{g.at(x, y, 0), g.at(x, y, 1), g.at(x, y, 2)},
+                                                                  {g.at(x, y, 3), g.at(x, y, 4), g.at(x, y, 5)},
+                                                                  g.at(x, y, 11) != 0.0f};
+    return out;
+}
+
+// The camera slides 12 cm sideways after four still frames: the wall behind the torus that the old view
+// did not see (every reprojection tap another surface, or off screen) must start afresh (n = 1: no
+// ghost of the torus), and receivers the old view saw keep their history.
+TEST_F(TemporalGLTest, DisoccludedReceiversStartAfreshAndSeenOnesKeepTheirHistory) {
+    Scene scene("room", {96, 64}, 1024, 4);
+    scene.settings.slc.temporal = slc::Temporal::Accumulate;
+    scene.settings.slc.method = slc::Method::Tiled;
+    engine::Camera camera = scene.renderer.scene().camera;
+    camera.position = {0.25f, 0.9f, 0.6f};  // close to the torus, so that it hides part of the wall
+    camera.target = {0.0f, 0.5f, -1.0f};
+    scene.renderer.setCamera(camera);
+    for (std::uint32_t f = 0; f < 4; ++f) scene.frame(f);
+    const std::vector<Receiver> before = receivers(scene.renderer);
+    const float aspect = float(scene.settings.size.x) / float(scene.settings.size.y);
+    const glm::mat4 oldViewProj = camera.projection(aspect) * camera.view();
+    camera.position.x -= 0.12f;
+    camera.target.x -= 0.12f;
+    scene.renderer.setCamera(camera);
+    scene.frame(4);
+    const std::vector<Receiver> after = receivers(scene.renderer);
+    const std::vector<glm::vec4> history = slc::debug::temporalHistory(scene.renderer.slc(), slc::Output::Irradiance);
+    ASSERT_EQ(history.size(), after.size());
+    const glm::ivec2 size = scene.settings.size;
+    int disoccluded = 0, ghosts = 0, seen = 0, kept = 0;
+    for (int y = 0; y < size.y; ++y)
+        for (int x = 0; x < size.x; ++x) {
+            const std::size_t i = std::size_t(y * size.x + x);
+            const Receiver& r = after[i];
+            if (!r.valid) continue;
+            const glm::vec4 clip = oldViewProj * glm::vec4(r.position, 1.0f);
+            const glm::vec2 at = (glm::vec2(clip) / clip.w * 0.5f + 0.5f) * glm::vec2(size) - 0.5f;
+            const glm::ivec2 base(glm::floor(at));
+            // A tap on the receiver's own surface: within 5 cm of its tangent plane (a pixel is about 1.5 cm
+            // here, many more along a grazing floor) and facing the same way; the torus in front of the wall
+            // is 0.5 m off it.
+            int near = 0, taps = 0;
+            for (int t = 0; t < 4; ++t) {
+                const glm::ivec2 q = base + glm::ivec2(t & 1, t >> 1);
+                if (q.x < 0 || q.y < 0 || q.x >= size.x || q.y >= size.y) continue;
+                ++taps;
+                const Receiver& p = before[std::size_t(q.y * size.x + q.x)];
+                if (p.valid && std::abs(glm::dot(r.normal, p.position - r.position)) < 0.05f && glm::dot(r.normal, p.normal) > 0.5f)
+                    ++near;
+            }
+            if (near == 0) {
+                ++disoccluded;
+                ghosts += history[i].w != 1.0f ? 1 : 0;
+            } else if (near == taps && taps == 4) {
+                ++seen;
+                kept += history[i].w > 1.0f ? 1 : 0;
+            }
+        }
+    std::printf("disoccluded %d pixels (%d with a history), seen %d (%d kept)\n", disoccluded, ghosts, seen, kept);
+    ASSERT_GT(disoccluded, 20) << "the move revealed nothing: the test has no teeth";
+    EXPECT_EQ(ghosts, 0);
+    // Seen receivers whose taps all lie within 5 cm may still fail the 1-footprint plane test at the
+    // torus's curved silhouette; measured: all but a few of them keep their history.
+    EXPECT_GE(kept, seen * 95 / 100);
+    const slc::TemporalStats t = scene.renderer.slc().stats().temporal;
+    EXPECT_TRUE(t.kept);
+    EXPECT_GT(t.rejectedShare, 0.0);
+}
+
+// Four still frames, then the light moves. Reset: the history starts afresh. Gradient: a 1 cm move keeps
+// most of the history (the gradient test cuts it only where a block's difference is significant); a
+// 30 cm jump (the lit patch moves; the truth changes by about 11 % on room) cuts and rejects far more.
+// Measured at 96 × 64, K = 8, 4096 sites: mean history 4.26 (no move), 4.32 (1 cm) and 3.60 (30 cm) of
+// 5; rejected shares 0.18, 0.15 and 0.33.
+TEST_F(TemporalGLTest, AMovedLightResetsOrRunsTheGradientTest) {
+    struct Case {
+        slc::TemporalChange change;
+        float move;
+    };
+    double smallMoveRejected = 0.0;
+    for (const Case& c : {Case{slc::TemporalChange::Reset, 0.01f}, Case{slc::TemporalChange::Gradient, 0.01f},
+                          Case{slc::TemporalChange::Gradient, 0.3f}}) {
+        Scene scene("room", {96, 64}, 4096, 8);
+        scene.settings.slc.temporal = slc::Temporal::Accumulate;
+        scene.settings.slc.temporalChange = c.change;
+        for (std::uint32_t f = 0; f < 4; ++f) scene.frame(f);
+        EXPECT_EQ(scene.renderer.slc().stats().temporal.meanHistory, 4.0);
+        engine::Light light = scene.renderer.scene().light;
+        light.position.x += c.move;
+        scene.renderer.setLight(light);
+        scene.frame(4);
+        const slc::TemporalStats t = scene.renderer.slc().stats().temporal;
+        const std::string what = std::string(slc::toString(c.change)) + " " + std::to_string(c.move) + " m";
+        std::printf("%s: kept %d, reset '%s', gradient test %d, rejected %.3f, mean history %.2f\n", what.c_str(), t.kept,
+                    t.reset.c_str(), t.gradient, t.rejectedShare, t.meanHistory);
+        if (c.change == slc::TemporalChange::Reset) {
+            EXPECT_FALSE(t.kept) << what;
+            EXPECT_EQ(t.reset, "light") << what;
+            EXPECT_EQ(t.meanHistory, 1.0) << what;
+        } else if (c.move < 0.1f) {
+            EXPECT_TRUE(t.kept && t.gradient) << what;
+            EXPECT_GE(t.meanHistory, 4.0) << what;
+            smallMoveRejected = t.rejectedShare;
+        } else {
+            EXPECT_TRUE(t.kept && t.gradient) << what;
+            EXPECT_LE(t.meanHistory, 3.9) << what;
+            EXPECT_GE(t.rejectedShare, 1.5 * smallMoveRejected) << what;
+        }
+    }
+}
+
+// What carries a history on and what starts a new one (TemporalStats::reset).
+TEST_F(TemporalGLTest, SettingsFrameIndicesAndMethodsResetOrKeepAsDocumented) {
+    Scene scene("room", {32, 24}, 1024, 4);
+    slc::Settings s = scene.settings.slc;
+    s.temporal = slc::Temporal::Accumulate;
+    slc::FrameInputs in = scene.renderer.slcInputs();
+    slc::Context& slc = scene.renderer.slc();
+    auto frame = [&](std::uint32_t index, const slc::Settings& settings) {
+        in.frameIndex = index;
+        slc.render(in, settings, scene.renderer.irradianceTexture());
+        return slc.stats().temporal;
+    };
+    EXPECT_EQ(frame(0, s).reset, "first frame");
+    EXPECT_TRUE(frame(1, s).kept);
+    EXPECT_EQ(frame(3, s).reset, "frame index");  // 2 was skipped
+    slc::Settings other = s;
+    other.method = slc::Method::Tiled;  // every method has the same image: the history stays
+    EXPECT_TRUE(frame(4, other).kept);
+    other.delta = 0.05f;
+    EXPECT_EQ(frame(5, other).reset, "settings");
+    other.historyCap = 2;  // the cap does not change what a frame estimates
+    EXPECT_TRUE(frame(6, other).kept);
+    EXPECT_TRUE(frame(7, other).kept);
+    EXPECT_EQ(slc.stats().temporal.meanHistory, 2.0) << "the cap of 2 frames";
+    in.size = {16, 12};
+    EXPECT_EQ(frame(8, other).reset, "size");
+    in.size = scene.settings.size;
+    slc::Settings off = other;
+    off.temporal = slc::Temporal::Off;
+    frame(9, off);
+    EXPECT_FALSE(slc.stats().temporal.accumulating);
+    EXPECT_TRUE(slc::debug::temporalHistory(slc, slc::Output::Irradiance).empty()) << "the history outlived accumulation";
+    EXPECT_EQ(frame(10, other).reset, "first frame");
+}
+
+}  // namespace
