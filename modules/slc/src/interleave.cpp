@@ -48,11 +48,13 @@ std::uint64_t siteMortonKey(std::uint32_t site, glm::ivec2 grid) {
 std::vector<std::uint32_t> slotSites(int sites, int interleave, std::uint32_t vplSeed) {
     std::vector<std::uint32_t> order = shuffleSites(sites, vplSeed);
     const glm::ivec2 grid = siteGrid(std::max(sites, 1));
+    // Each site's key once (temporal accumulation reshuffles every frame); keys are distinct, so the
+    // order is the one any sort gives.
+    std::vector<std::uint64_t> key(order.size());
+    for (std::size_t site = 0; site < key.size(); ++site) key[site] = siteMortonKey(std::uint32_t(site), grid);
     for (const ClassSlots& c : classSlots(sites, interleave)) {
         auto begin = order.begin() + std::ptrdiff_t(c.first), end = begin + std::ptrdiff_t(c.count);
-        std::sort(begin, end, [&](std::uint32_t a, std::uint32_t b) {
-            return siteMortonKey(a, grid) < siteMortonKey(b, grid);
-        });
+        std::sort(begin, end, [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
     }
     return order;
 }

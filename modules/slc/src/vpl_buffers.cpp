@@ -6,10 +6,17 @@
 namespace slc::detail {
 
 bool VplBuffers::ensure(const Settings& s, bool glossyGenerated, glm::ivec2 frameSize, const std::string& label) {
-    const bool layoutChanged = s.vplSites != mSites || s.vplSeed != mVplSeed || s.interleave != mInterleave;
-    if (layoutChanged) {
+    const bool shapeChanged = s.vplSites != mSites || s.interleave != mInterleave;
+    const bool layoutChanged = shapeChanged || s.vplSeed != mVplSeed;
+    if (layoutChanged && !shapeChanged) {
+        // Another shuffle of the same sites and classes (a new VPL seed: every frame of an accumulation),
+        // made by refreshSlotSites inside the timed generation pass.
+        mVplSeed = s.vplSeed;
+        mSlotSitesStale = true;
+    } else if (layoutChanged) {
         const std::vector<std::uint32_t> order = slotSites(s.vplSites, s.interleave, s.vplSeed);
         mSlotSites = gl::Buffer(label + "/slot sites", order.size() * sizeof(std::uint32_t), order.data());
+        mSlotSitesStale = false;
         mSlots = classSlots(s.vplSites, s.interleave);
         mClassRangeTemplate.clear();
         for (const ClassSlots& c : mSlots) mClassRangeTemplate.push_back({c.first, c.count, 0u, 0u, glm::floatBitsToUint(1.0f)});
@@ -45,6 +52,13 @@ bool VplBuffers::ensure(const Settings& s, bool glossyGenerated, glm::ivec2 fram
         if (mCounters.size() != bytes) mCounters = gl::Buffer(label + "/counters", bytes);
     }
     return layoutChanged;
+}
+
+void VplBuffers::refreshSlotSites() {
+    if (!mSlotSitesStale) return;
+    const std::vector<std::uint32_t> order = slotSites(mSites, mInterleave, mVplSeed);
+    mSlotSites.upload(order.data(), order.size() * sizeof(std::uint32_t));
+    mSlotSitesStale = false;
 }
 
 void VplBuffers::chooseWindows() {

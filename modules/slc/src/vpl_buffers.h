@@ -52,6 +52,9 @@ public:
     // (Re)allocates for resolved settings. Returns true when the slot layout (sites, vplSeed, K) changed,
     // so VPLs made before are meaningless.
     bool ensure(const Settings& settings, bool glossyGenerated, glm::ivec2 frameSize, const std::string& label);
+    // The slot sites of a VPL seed that ensure() saw change alone (the same sites and K): the CPU shuffle
+    // and its upload, which the generator runs inside its timed pass.
+    void refreshSlotSites();
     // Binds every buffer at its SLC_BINDING_* (counters: a placeholder buffer when there are none).
     void bind() const;
     // Class ranges with zero live counts, before a range pass rebuilds them.
@@ -102,6 +105,7 @@ private:
         std::uint32_t override = 0;
     } mWindowsChosenFor;
     std::uint32_t mVplSeed = 0;
+    bool mSlotSitesStale = false;  // mVplSeed's shuffle is not uploaded yet (refreshSlotSites)
     bool mGlossyGenerated = false;
     std::vector<ClassSlots> mSlots;
     std::vector<shared::SlcClassRange> mClassRangeTemplate;

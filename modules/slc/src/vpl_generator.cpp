@@ -30,6 +30,7 @@ void VplGenerator::generate(FrameContext& frame) {
     for (GLuint i = 0; i < 4; ++i)
         if (frame.inputs.rsm[i]) glBindTextureUnit(GLuint(shared::SLC_UNIT_RSM0) + i, frame.inputs.rsm[i]);
     gl::PassTimer::Scope pass(frame.timer, "vpl_generation.generate");
+    frame.vpls.refreshSlotSites();
     glUseProgram(frame.programs.get(generateProgram()).id());
     const glm::uvec2 groups = spreadGroups(std::size_t(frame.vpls.sites()), shared::SLC_GENERATE_GROUP);
     glDispatchCompute(groups.x, groups.y, 1);
