@@ -6,11 +6,13 @@
 
 run: each sweep of the chosen set is one `slc_bench --sweep` process (configurations interleaved within
 it), writing DIR/data/<tag>.jsonl; their rows are joined into DIR/data/results.jsonl, which
-scripts/bench_report.py reads.
+scripts/bench_report.py reads; then the temporal study (`slc_bench --temporal`) into DIR/data/temporal.jsonl,
+which the report reads from beside results.jsonl.
 
-check: the quick set at its smallest (one timed frame, a small converged image), then the results file's
-schema (and the targets each row's --errors gave it), the property that error falls as delta falls, the bias
-check, and a report without FLIP (scripts/bench_report.py --no-flip). Exit status 1 with the reason on a
+check: the quick set at its smallest (one timed frame, a small converged image) and the temporal study at
+its smallest, then the results file's schema (and the targets each row's --errors gave it), the property
+that error falls as delta falls, the bias check, and a report without FLIP (scripts/bench_report.py
+--no-flip). Exit status 1 with the reason on a
 failure.
 """
 import argparse
@@ -75,6 +77,32 @@ SWEEPS = {
     ],
 }
 
+# The temporal study (slc_bench --temporal, samples/slc_bench/temporal.h): its truths are means of many VPL
+# sets (32 reference frames of 32,768 sites: about 2 minutes each at 160x90 here, seven poses per scene),
+# cached like the sweeps' targets. Its rows go to DIR/data/temporal.jsonl.
+TEMPORAL = {
+    "quick": {"scenes": "room", "size": "96x54", "study-frames": "1,4,16", "vpl-sets": "2", "truth-sets": "4",
+              "truth-sites": "8192"},
+    "full": {"scenes": "room", "size": "160x90", "study-frames": "1,4,16,64", "vpl-sets": "4", "truth-sets": "32",
+             "truth-sites": "32768"},
+    "check": {"scenes": "room", "size": "48x27", "study-frames": "1,4", "vpl-sets": "1", "truth-sets": "2",
+              "truth-sites": "1024"},
+}
+
+
+def temporal(bench, out, flags, commit):
+    data = os.path.join(out, "data")
+    os.makedirs(data, exist_ok=True)
+    results = os.path.join(data, "temporal.jsonl")
+    args = [bench, "--temporal", "--results", results, "--cache", os.path.join(data, "cache"), "--commit", commit]
+    for k, v in flags.items():
+        args += [f"--{k}", v]
+    print("bench:", " ".join(args), flush=True)
+    subprocess.run(args, check=True)
+    with open(results) as f:
+        return [json.loads(line) for line in f if line.strip()]
+
+
 # Every row has these (the scaling benchmark's fields among them); rows with errors also ERROR_FIELDS, and
 # rows with every target (error_targets a, a1, b) also TARGET_FIELDS.
 FIELDS = ["id", "name", "scene", "size", "pixels", "sites", "method", "bound", "delta", "interleave", "tile",
@@ -114,6 +142,7 @@ def run(args):
     results = os.path.join(args.out, "data", "results.jsonl")
     write_rows(results, rows)
     print(f"bench: {len(rows)} rows in {results}")
+    temporal(args.bench, args.out, TEMPORAL["quick" if args.quick else "full"], args.commit)
 
 
 def check(args):
@@ -163,6 +192,12 @@ def check(args):
             if abs(r["bias_E"] / r["bias_E_stderr"]) > limit:
                 failures.append(f"{r['id']}: bias {r['bias_E']} is {r['bias_E'] / r['bias_E_stderr']:.2f} standard errors "
                                 f"(limit {limit} at {r['bias_seeds']} seeds)")
+    # The temporal study at its smallest: its rows' schema, and that the report draws them.
+    for r in temporal(args.bench, args.out, TEMPORAL["check"], "check"):
+        keys = ["kind", "scene", "mode", "mad", "relmse"] + (["frames"] if r.get("kind") == "temporal_static" else ["path", "frame"])
+        missing = [k for k in keys if k not in r]
+        if missing or not all(math.isfinite(r[k]) for k in ("mad", "relmse")):
+            failures.append(f"temporal row {r}: missing {missing} or not finite")
     results = os.path.join(args.out, "data", "results.jsonl")
     write_rows(results, rows)
     subprocess.run([sys.executable, os.path.join(HERE, "bench_report.py"), results, args.out, "--no-flip"], check=True)
@@ -171,7 +206,9 @@ def check(args):
     for heading in ("## Every configuration", "## Equal error", "## Plots"):
         if heading not in text:
             failures.append(f"BENCHMARKS.md has no '{heading}'")
-    for plot in ("time_vs_error_caustic.png", "passes.png", "bias.png"):
+    if "## Temporal accumulation" not in text:
+        failures.append("BENCHMARKS.md has no '## Temporal accumulation'")
+    for plot in ("time_vs_error_caustic.png", "passes.png", "bias.png", "temporal_room.png"):
         if not os.path.getsize(os.path.join(args.out, "plots", plot)):
             failures.append(f"plots/{plot} is empty")
     if failures:

@@ -505,6 +505,76 @@ def markdown(rows, flip, plot_files):
     return "\n".join(lines)
 
 
+def temporal_plots(trows, out):
+    """slc_bench --temporal's rows: per scene, error against accumulated frames (still views) and, on the
+    light and camera paths, each frame's error against the truth at its position and its change from the
+    frame before, without and with accumulation."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    written = []
+    for scene in sorted({r["scene"] for r in trows}):
+        fig, axes = plt.subplots(1, 3, figsize=(15.6, 4.2))
+        still = [r for r in trows if r["scene"] == scene and r["kind"] == "temporal_static"]
+        for mode, style in (("off", "o--"), ("accumulate", "o-")):
+            pts = sorted((r["frames"], r["relmse"]) for r in still if r["mode"] == mode)
+            if pts:
+                axes[0].plot(*zip(*pts), style, label=f"{mode}")
+        acc = sorted((r["frames"], r["relmse"]) for r in still if r["mode"] == "accumulate")
+        if acc:
+            n0, e0 = acc[0]
+            axes[0].plot([n for n, _ in acc], [e0 * n0 / n for n, _ in acc], ":", color="grey", label="1/n from 1 frame")
+        axes[0].set_xscale("log", base=2)
+        axes[0].set_yscale("log")
+        axes[0].set_xlabel("frames")
+        axes[0].set_title("still view: relMSE against the truth")
+        axes[0].legend(fontsize=8)
+        for ax, key, title in ((axes[1], "mad", "paths: error of each frame (MAD)"), (axes[2], "change", "paths: change from the frame before")):
+            for path, colour in (("light", "C0"), ("camera", "C1")):
+                for mode, style in (("off", "--"), ("accumulate", "-")):
+                    pts = [(r["frame"], r[key]) for r in trows if r["scene"] == scene and r["kind"] == "temporal_path"
+                           and r["path"] == path and r["mode"] == mode and key in r]
+                    if pts:
+                        ax.plot(*zip(*sorted(pts)), style, color=colour, label=f"{path}, {mode}")
+            ax.set_xlabel("frame (the path moves 1 cm a frame after the still frames)")
+            ax.set_title(title)
+            ax.legend(fontsize=8)
+        fig.suptitle(f"{scene}: temporal accumulation against the converged truth")
+        name = f"temporal_{scene}"
+        os.makedirs(os.path.join(out, "plots"), exist_ok=True)
+        for ext in ("png", "svg"):
+            fig.savefig(os.path.join(out, "plots", f"{name}.{ext}"), dpi=120, bbox_inches="tight")
+        plt.close(fig)
+        written.append(f"plots/{name}.png")
+    return written
+
+
+def temporal_markdown(trows, plot_files):
+    """The temporal study's section of BENCHMARKS.md."""
+    first = trows[0]
+    lines = ["## Temporal accumulation", "",
+             f"`slc_bench --temporal` (samples/slc_bench/temporal.h), commit {first.get('commit')}: errors of the indirect "
+             "image against a converged truth, the mean of "
+             f"{next((r['truth_sets'] for r in trows if 'truth_sets' in r), '?')} `reference` frames of "
+             f"{next((r['truth_sites'] for r in trows if 'truth_sites' in r), '?')} sites (K = 1, filter off) at each "
+             "frame's position. MAD = sum |x − t| / sum t.", "",
+             "| scene | mode | frames | MAD | relMSE |", "|---|---|---|---|---|"]
+    for r in sorted((r for r in trows if r["kind"] == "temporal_static"), key=lambda r: (r["scene"], r["mode"], r["frames"])):
+        lines.append(f"| {r['scene']} | {r['mode']} | {r['frames']} | {fmt(r['mad'])} | {fmt(r['relmse'])} |")
+    lines += ["", "| scene | path | mode | mean change a moving frame | last frame's MAD |", "|---|---|---|---|---|"]
+    for scene in sorted({r["scene"] for r in trows}):
+        for path in ("light", "camera"):
+            for mode in ("off", "accumulate"):
+                sub = sorted((r for r in trows if r["kind"] == "temporal_path" and r["scene"] == scene and r["path"] == path
+                              and r["mode"] == mode), key=lambda r: r["frame"])
+                moving = [r["change"] for r in sub if r.get("moving") and "change" in r]
+                if sub and moving:
+                    lines.append(f"| {scene} | {path} | {mode} | {fmt(sum(moving) / len(moving))} | {fmt(sub[-1]['mad'])} |")
+    lines += [""] + [f"![{p}]({p})" for p in plot_files] + [""]
+    return lines
+
+
 def headline(rows, flip):
     """At the default configuration's error and at the lowest error nocull reaches: each method family's
     fastest configuration with at most that error."""
@@ -552,8 +622,17 @@ def main():
         save(args.results, rows)
     os.makedirs(args.report, exist_ok=True)
     plot_files = plots(rows, args.report, flip)
+    text = markdown(rows, flip, plot_files)
+    # slc_bench --temporal's rows, where bench.py wrote them beside the results.
+    temporal_path = os.path.join(base, "temporal.jsonl")
+    if os.path.exists(temporal_path):
+        trows = load(temporal_path)
+        if trows:
+            temporal_files = temporal_plots(trows, args.report)
+            plot_files += temporal_files
+            text += "\n" + "\n".join(temporal_markdown(trows, temporal_files))
     with open(os.path.join(args.report, "BENCHMARKS.md"), "w") as f:
-        f.write(markdown(rows, flip, plot_files))
+        f.write(text)
     print(f"bench_report: wrote {os.path.join(args.report, 'BENCHMARKS.md')} and {len(plot_files)} plots")
 
 

@@ -15,6 +15,11 @@
 //             [--frames N] [--bias-seeds S] [--errors on|a|off] [--errors-up-to-sites N] [--converged-sites N]
 //             [--converged-rsm-size N]
 //             [--out DIR] [--cache DIR] [--tag NAME] [--commit C] [--backend B]
+//   slc_bench --temporal --results FILE.jsonl [--scenes S1,...] [--size WxH] [--study-frames 1,4,16,64]
+//             [--vpl-sets N] [--truth-sets N] [--truth-sites N] [--cache DIR] [--commit C] [--backend B]
+//
+// --temporal (temporal.h): temporal accumulation against a converged truth (the mean of many VPL sets):
+// error against frames for still views, flicker and per-frame error on a light path and a camera path.
 //
 // --sweep (sweep.h): run time against error over the product of the lists, interleaved, with the errors
 // (a), (a′), (b) and the bias (c) per configuration; one JSON object per line (scripts/bench.sh runs it).
@@ -45,6 +50,7 @@
 #include "io/image_compare.h"
 #include "scaling.h"
 #include "sweep.h"
+#include "temporal.h"
 #include "render/renderer.h"
 #include "render/timing.h"
 #include "scene/scene.h"
@@ -74,7 +80,8 @@ struct BenchOptions {
     std::vector<slc::Method> methods = {slc::Method::Tiled};
     std::vector<slc::Bound> bounds = slc::allValues<slc::Bound>();  // every bound the module has
     engine::Backend backend = engine::Backend::Auto;
-    bool scaling = false, sweep = false;
+    bool scaling = false, sweep = false, temporal = false;
+    slcbench::TemporalOptions temporalOptions;  // --temporal: --scenes, --size, --results, --cache, --commit too
     slcbench::ScalingOptions scalingOptions;
     slcbench::SweepOptions sweepOptions;  // the lists --scenes ... --culls, --results and --frames fill both
     bool sizeGiven = false, framesGiven = false;
@@ -96,7 +103,14 @@ BenchOptions parse(int& argc, char** argv) {
         else if (flag == "--size") o.size = parseSize(flag, value()), o.sizeGiven = true, sw.sizes = {o.size};
         else if (flag == "--scaling") o.scaling = true;
         else if (flag == "--sweep") o.sweep = true;
-        else if (flag == "--scenes") o.scalingOptions.scenes = sw.scenes = parseList(flag, value());
+        else if (flag == "--temporal") o.temporal = true;
+        else if (flag == "--scenes") o.scalingOptions.scenes = sw.scenes = o.temporalOptions.scenes = parseList(flag, value());
+        else if (flag == "--study-frames") {
+            o.temporalOptions.frames.clear();
+            for (const std::string& item : parseList(flag, value())) o.temporalOptions.frames.push_back(int(parseInteger(flag, item, 1, 4096)));
+        } else if (flag == "--vpl-sets") o.temporalOptions.vplSets = int(parseInteger(flag, value(), 1, 1000));
+        else if (flag == "--truth-sets") o.temporalOptions.truthSets = int(parseInteger(flag, value(), 1, 10000));
+        else if (flag == "--truth-sites") o.temporalOptions.truthSites = int(parseInteger(flag, value(), 1, slc::kMaxVplSites));
         else if (flag == "--sites") {
             o.scalingOptions.sites.clear();
             for (const std::string& n : parseList(flag, value()))
@@ -107,7 +121,7 @@ BenchOptions parse(int& argc, char** argv) {
             for (const std::string& c : parseList(flag, value()))
                 o.scalingOptions.flatCulling.push_back(parseEither(flag, c, "hierarchical", "flat"));
             sw.flatCulling = o.scalingOptions.flatCulling;
-        } else if (flag == "--results") o.scalingOptions.results = sw.results = value();
+        } else if (flag == "--results") o.scalingOptions.results = sw.results = o.temporalOptions.results = value();
         else if (flag == "--vpls") o.vpls = int(parseInteger(flag, value(), 1, slc::kMaxVplSites)), sw.sites = {o.vpls};
         else if (flag == "--interleave")
             o.interleave = int(parseInteger(flag, value(), 1, slc::kMaxInterleave)), sw.interleaves = {o.interleave};
@@ -142,8 +156,8 @@ BenchOptions parse(int& argc, char** argv) {
         else if (flag == "--converged-sites") sw.convergedSites = int(parseInteger(flag, value(), 1, slc::kMaxVplSites));
         else if (flag == "--converged-rsm-size") sw.convergedRsmSize = int(parseInteger(flag, value(), 1, 16384));
         else if (flag == "--out") sw.out = value();
-        else if (flag == "--cache") sw.cache = value();
-        else if (flag == "--commit") sw.commit = value();
+        else if (flag == "--cache") sw.cache = o.temporalOptions.cache = value();
+        else if (flag == "--commit") sw.commit = o.temporalOptions.commit = value();
         else if (flag == "--tag") {
             sw.tag = value();
             if (sw.tag.empty() || sw.tag.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
@@ -169,7 +183,7 @@ BenchOptions parse(int& argc, char** argv) {
         else if (flag == "--backend") {
             const std::string v = value();
             if (!engine::parse(v, o.backend)) throw UsageError(flag + ": unknown back end '" + v + "'");
-            sw.backend = o.backend;
+            sw.backend = o.temporalOptions.backend = o.backend;
         } else if (flag == "--methods") o.methods = sw.methods = parseNames<slc::Method>(flag, value());
         else if (flag == "--bounds") o.bounds = sw.bounds = parseNames<slc::Bound>(flag, value());
         else if (flag.rfind("--benchmark_", 0) == 0 || flag == "--help" || flag.rfind("--v=", 0) == 0) rest.push_back(argv[i]);
@@ -248,6 +262,10 @@ int main(int argc, char** argv) {
         return 2;
     }
     if (options.sweep) return slcbench::runSweep(options.sweepOptions);
+    if (options.temporal) {
+        if (options.sizeGiven) options.temporalOptions.size = options.size;
+        return slcbench::runTemporalStudy(options.temporalOptions);
+    }
     if (options.scaling) {
         slcbench::ScalingOptions& so = options.scalingOptions;
         if (options.sizeGiven) so.size = options.size;
