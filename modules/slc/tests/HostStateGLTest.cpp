@@ -156,19 +156,46 @@ TEST_F(HostStateGLTest, EveryMethodGivesTheHostItsStateBack) {
     // Also with the VPL buffers in windows of 4 records (4 windows), which bind SLC_VPL_WINDOW_BINDING too,
     // and with glossy receivers, which bind SLC_IMAGE_SPECULAR (and splat SLC_UNIT_SPECULAR_INPUT).
     slc::gl::Texture specular("test specular", GL_RGBA32F, 24, 24);
-    for (int variant = 0; variant < 3; ++variant)
+    // Temporal accumulation (variant 3) binds the history's units and images: a first frame (the clean
+    // image), then a kept one whose light moved (reprojection, the gradient test, the blend and the
+    // filter's accumulated permutation), then its stats (a read-back of the history).
+    for (int variant = 0; variant < 4; ++variant)
         for (slc::Method method : slc::allValues<slc::Method>()) {
             const std::uint32_t windowSites = variant == 1 ? 4u : 0u;
-            const bool glossyReceivers = variant == 2;
+            const bool glossyReceivers = variant == 2, temporal = variant == 3;
             const std::string what = std::string(slc::toString(method)) + (windowSites ? " with VPL windows" : "") +
-                                     (glossyReceivers ? " with glossy receivers" : "");
+                                     (glossyReceivers ? " with glossy receivers" : "") + (temporal ? " accumulating" : "");
             slc::testing::setVplWindowSites(*mSlc, windowSites);
             s.method = method;
             s.glossyReceivers = glossyReceivers;
-            mSlc->render(inputs({0.1f, 0.2f, 1.0f}), s, mOut.id(), specular.id());
-            const std::vector<GLint64> after = snapshot();
-            ASSERT_EQ(after.size(), before.size());
-            for (std::size_t i = 0; i < before.size(); ++i) EXPECT_EQ(after[i], before[i]) << what << ": state entry " << i << " changed";
+            s.temporal = temporal ? slc::Temporal::Accumulate : slc::Temporal::Off;
+            auto expectHostState = [&](const std::string& when) {
+                const std::vector<GLint64> after = snapshot();
+                ASSERT_EQ(after.size(), before.size());
+                for (std::size_t i = 0; i < before.size(); ++i)
+                    EXPECT_EQ(after[i], before[i]) << what << when << ": state entry " << i << " changed";
+            };
+            if (temporal) {
+                slc::FrameInputs moved = inputs({0.1f, 0.2f, 1.0f});
+                moved.frameIndex = 0;
+                mSlc->render(moved, s, mOut.id(), specular.id());
+                const std::vector<glm::vec4> first = readOut();
+                EXPECT_EQ(std::memcmp(first.data(), clean[method].data(), first.size() * sizeof(glm::vec4)), 0)
+                    << what << ": the first accumulated frame is not the clean frame";
+                moved.frameIndex = 1;
+                moved.light.position += glm::vec3(0.01f, 0.0f, 0.0f);
+                moved.rsmGeneration += 1;
+                slc::Settings filtered = s;
+                filtered.filter = true;
+                mSlc->render(moved, filtered, mOut.id(), specular.id());
+                expectHostState(", kept frame");
+                EXPECT_TRUE(mSlc->stats().temporal.kept) << what;
+                expectHostState(", stats");
+                mSlc->render(inputs({0.1f, 0.2f, 1.0f}), s, mOut.id(), specular.id());  // frame index 0 again: a new history
+            } else {
+                mSlc->render(inputs({0.1f, 0.2f, 1.0f}), s, mOut.id(), specular.id());
+            }
+            expectHostState("");
             // readOut uses DSA and leaves the state alone; the image is the clean frame's, bit for bit.
             const std::vector<glm::vec4> image = readOut();
             EXPECT_EQ(std::memcmp(image.data(), clean[method].data(), image.size() * sizeof(glm::vec4)), 0)
