@@ -19,6 +19,7 @@ import argparse
 import json
 import math
 import os
+import shutil
 import subprocess
 import sys
 
@@ -146,7 +147,9 @@ def run(args):
 
 
 def check(args):
-    # The smallest version of the quick set: one timed frame, a converged image of 4,096 sites.
+    # The smallest version of the quick set: one timed frame, a converged image of 4,096 sites. Its targets
+    # are cached under the commit "check", which every build shares: start without them.
+    shutil.rmtree(os.path.join(args.out, "data", "cache"), ignore_errors=True)
     rows = []
     for tag, flags in SWEEPS["quick"]:
         rows += sweep(args.bench, args.out, tag, flags, "check", {"frames": "1", "converged-sites": "4096"})

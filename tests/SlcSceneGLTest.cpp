@@ -8,6 +8,7 @@
 #include "gl_test.h"
 #include "small_settings.h"
 
+#include "io/image_io.h"
 #include "render/renderer.h"
 
 #include <algorithm>
@@ -15,6 +16,7 @@
 #include <functional>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <numeric>
 
 namespace {
@@ -175,6 +177,101 @@ TEST_F(SlcSceneGLTest, NoCullConvergesToReferenceOverSeeds) {
         renderer.slc().render(inputs, s, out, specular);
         return readTexture(out, settings.size);
     }, "E, receiver-aware roulette");
+}
+
+// The mean over floor pixels (normal up, on the floor plane) of each image row from `firstRow` down (top row
+// first), and the mean change from row to row over the mean.
+double floorRowVariation(const engine::ImageF& indirect, const engine::ImageF& gbuffer, int firstRow) {
+    const int ny = engine::channelIndex(gbuffer, "N.Y"), py = engine::channelIndex(gbuffer, "P.Y");
+    std::vector<double> rows;
+    for (int y = firstRow; y < indirect.height; ++y) {
+        double sum = 0.0;
+        int count = 0;
+        for (int x = 0; x < indirect.width; ++x)
+            if (gbuffer.at(x, y, ny) > 0.9f && gbuffer.at(x, y, py) < 0.05f) {
+                for (int c = 0; c < 3; ++c) sum += indirect.at(x, y, c);
+                ++count;
+            }
+        if (count > indirect.width / 2) rows.push_back(sum / count);
+    }
+    double change = 0.0, mean = 0.0;
+    for (std::size_t i = 0; i + 1 < rows.size(); ++i) change += std::abs(rows[i + 1] - rows[i]);
+    for (double v : rows) mean += v;
+    return rows.size() < 2 || mean <= 0.0 ? 0.0 : (change / double(rows.size() - 1)) / (mean / double(rows.size()));
+}
+
+// A floor seen at a grazing angle (the camera 25 cm above it): with the depth weight the filter shuts
+// between rows (a relative depth step of several σ_d from one row to the next) and the K row classes stay
+// unaveraged, horizontal bands; the plane weight (the default) averages along the floor. Measured at
+// 192 × 108, 16,384 sites, a 128² RSM: the floor's row-to-row variation is 1.07 % at K = 1 with either
+// weight, at K = 8 13.3 % with the depth weight and 1.07 % with the plane weight.
+TEST_F(SlcSceneGLTest, ThePlaneWeightedFilterDoesNotBandAGrazingFloor) {
+    engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
+    engine::Scene scene = engine::makeBuiltinScene("room");
+    scene.camera.position = {0.0f, 0.25f, 1.9f};
+    scene.camera.target = scene.camera.position + glm::vec3(0.0f, -0.12f, -1.0f);
+    scene.camera.yfov = glm::radians(60.0f);
+    renderer.setScene(scene);
+    engine::RenderSettings settings = slctest::smallSettings(glm::ivec2{192, 108}, 128, 256, 16384);
+    std::map<std::pair<slc::FilterEdge, int>, double> variation;
+    for (slc::FilterEdge edge : slc::allValues<slc::FilterEdge>())
+        for (int k : {1, 8}) {
+            settings.slc.filterEdge = edge;
+            settings.slc.interleave = k;
+            renderer.render(settings);
+            variation[{edge, k}] = floorRowVariation(renderer.readIndirect(), renderer.readGbuffer(), 76);
+            std::printf("%s weight, K = %d: floor row-to-row variation %.4f\n", slc::toString(edge), k, variation[{edge, k}]);
+        }
+    const double plane1 = variation[{slc::FilterEdge::Plane, 1}], plane8 = variation[{slc::FilterEdge::Plane, 8}];
+    const double depth1 = variation[{slc::FilterEdge::Depth, 1}], depth8 = variation[{slc::FilterEdge::Depth, 8}];
+    ASSERT_GT(plane1, 0.0);
+    EXPECT_LE(plane8, 3.0 * plane1);
+    EXPECT_GT(depth8, 3.0 * depth1) << "no bands to remove: the test has no teeth";
+}
+
+// Patch lobes (the default) against point VPLs on room's 64² RSM: each glossy VPL's α′ − α, averaged, falls
+// as the sites grow (the patch is a site's stratum cell: 4 × 4, then 2 × 2 texels) and is 0 once a site is
+// a texel, where the two give the same image bit for bit: the patch estimator converges to the point one.
+TEST_F(SlcSceneGLTest, PatchLobesShrinkToThePointVplsAsSitesGrow) {
+    engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
+    renderer.setScene(engine::makeBuiltinScene("room"));
+    double lastWidening = 1e30;
+    for (int sites : {256, 1024, 4096}) {
+        engine::RenderSettings settings = slctest::smallSettings(glm::ivec2{64, 48}, 64, 256, sites);
+        settings.slc.interleave = 2;
+        std::vector<glm::vec4> images[2];
+        std::vector<slc::Vpl> vpls[2];
+        for (slc::GlossyVpls mode : {slc::GlossyVpls::Point, slc::GlossyVpls::Patch}) {
+            settings.slc.glossyVpls = mode;
+            renderer.render(settings);
+            images[int(mode)] = readTexture(renderer.irradianceTexture(), settings.size);
+            vpls[int(mode)] = renderer.slc().dumpVpls();
+        }
+        const auto& point = vpls[int(slc::GlossyVpls::Point)];
+        const auto& patch = vpls[int(slc::GlossyVpls::Patch)];
+        ASSERT_EQ(point.size(), patch.size()) << sites;
+        double widening = 0.0;
+        int glossy = 0;
+        for (std::size_t i = 0; i < point.size(); ++i) {
+            ASSERT_EQ(point[i].site, patch[i].site);
+            if (!point[i].glossy) continue;
+            EXPECT_GE(patch[i].alpha, point[i].alpha * (1.0f - 1e-6f)) << "site " << point[i].site;
+            widening += double(patch[i].alpha) - point[i].alpha;
+            ++glossy;
+        }
+        ASSERT_GT(glossy, 0);
+        widening /= glossy;
+        std::printf("%d sites: mean widening of the glossy VPLs' alpha %.3g\n", sites, widening);
+        if (sites == 4096) {
+            EXPECT_EQ(widening, 0.0);
+            EXPECT_EQ(std::memcmp(images[0].data(), images[1].data(), images[0].size() * sizeof(glm::vec4)), 0)
+                << "a site per texel: patch and point VPLs differ";
+        } else {
+            EXPECT_GT(widening, 0.0) << sites;
+            EXPECT_LT(widening, lastWidening) << sites;
+        }
+        lastWidening = widening;
+    }
 }
 
 TEST_F(SlcSceneGLTest, DiffuseSceneGeneratesNoGlossyVpls) {

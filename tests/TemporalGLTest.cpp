@@ -78,7 +78,9 @@ TEST_F(TemporalGLTest, TheFirstAccumulatedFrameIsTheFrameWithoutAccumulation) {
             const std::vector<glm::vec4> l = glossy ? readTexture(specular, scene.settings.size) : std::vector<glm::vec4>{};
             const auto frames = scene.accumulate(off, 1, glossy);
             EXPECT_EQ(pixelsDiffering(frames[0], e), 0) << name << (glossy ? " glossy receivers" : "") << ": E";
-            if (glossy) EXPECT_EQ(pixelsDiffering(frames[1], l), 0) << name << ": L_s";
+            if (glossy) {
+                EXPECT_EQ(pixelsDiffering(frames[1], l), 0) << name << ": L_s";
+            }
             const slc::TemporalStats t = scene.renderer.slc().stats().temporal;
             EXPECT_TRUE(t.accumulating);
             EXPECT_FALSE(t.kept);
@@ -106,11 +108,14 @@ TEST_F(TemporalGLTest, EveryMethodGivesTheNoCullImageFrameByFrameWhileAccumulati
 }
 
 // Filter off: after n still frames the history is the mean of the n frames rendered on their own with
-// accumulationFrameSettings (the running mean differs from the direct mean by float rounding only).
+// accumulationFrameSettings (the running mean differs from the direct mean by float rounding only). Point
+// glossy VPLs: patch lobes shrink with the history (frame f's patches are √(f + 1) smaller than a frame's
+// alone), so only point VPLs give the frames their images alone.
 TEST_F(TemporalGLTest, AStillHistoryIsTheMeanOfTheFramesOwnVplSets) {
     Scene scene("room", {64, 48}, 2048, 4);
     slc::Settings s = scene.settings.slc;
     s.filter = false;
+    s.glossyVpls = slc::GlossyVpls::Point;
     const auto frames = scene.accumulate(s, 5);
     const std::vector<glm::vec4> history = slc::debug::temporalHistory(scene.renderer.slc(), slc::Output::Irradiance);
     std::vector<glm::vec4> mean(frames[0].size(), glm::vec4(0.0f));
@@ -128,7 +133,9 @@ TEST_F(TemporalGLTest, AStillHistoryIsTheMeanOfTheFramesOwnVplSets) {
         std::printf("after %d frames: largest relative difference from the mean of the frames %.3g\n", n, worst);
         // float rounding of a running mean of 5 terms (about 5 ulp) above the floor of 1e-6 of the peak.
         EXPECT_LE(worst, 1e-5) << n << " frames";
-        if (n == 5) EXPECT_EQ(pixelsDiffering(frames[4], history), 0) << "the output is not the history's mean";
+        if (n == 5) {
+            EXPECT_EQ(pixelsDiffering(frames[4], history), 0) << "the output is not the history's mean";
+        }
     }
     EXPECT_GT(pixelsDiffering(own[0], own[1]), int(own[0].size()) / 2) << "frames 0 and 1 drew the same VPL set";
     ASSERT_EQ(history.size(), frames[0].size());

@@ -10,6 +10,21 @@ SLC_FN float slcMax3(vec3 v) { return max(v.x, max(v.y, v.z)); }
 SLC_FN float slcPow5(float x) { float x2 = x * x; return x2 * x2 * x; }
 SLC_FN float slcClampAlpha(float roughness) { return clamp(roughness * roughness, SLC_ALPHA_MIN, 1.0f); }
 
+// ---- patch lobes (GlossyVpls::Patch; docs/derivations.md §4) ----
+// A glossy VPL stands for the RSM texels of its patch; their normals spread around their mean, and the
+// patch reflects like one surface whose microfacet slopes are the texel's convolved with that spread. With
+// meanLength = |Σ w_i n_i| / Σ w_i (1 for a flat patch), the spread's E[θ²] ≈ 2 (1 − meanLength), and a
+// Gaussian slope spread adds to the squared roughness of the lobe it convolves (Beckmann's, which GGX
+// matches at its peak): α'² = α² + SLC_PATCH_SPREAD_GAIN · (1 − meanLength), clamped to 1.
+const float SLC_PATCH_SPREAD_GAIN = 2.0f;
+SLC_FN float slcPatchAlpha(float alpha, float meanLength) {
+    float spread = SLC_PATCH_SPREAD_GAIN * max(1.0f - min(meanLength, 1.0f), 0.0f);
+    return min(sqrt(alpha * alpha + spread), 1.0f);
+}
+// The patch a site's VPL reads its normals from: at most this many texels a side of its stratum cell
+// (strided beyond), so that generation costs the same for few sites on a large RSM.
+const int SLC_PATCH_TAPS_PER_SIDE = 4;
+
 // ---- GGX (docs/derivations.md §1.2, §1.4) ----
 // D from the half vector's cos and sin², in the cancellation-free form α² / (π (sin² + α² cos²)²); the
 // bracket is a convex combination of 1 and α², so it never falls below α².

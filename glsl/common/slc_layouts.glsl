@@ -114,6 +114,10 @@ struct SlcFrameUniforms {
     int temporalBlock;        // temporal: side of the gradient test's blocks, max(K, SLC_TEMPORAL_MIN_BLOCK)
     uint temporalStill;       // temporal: 1 when previousViewProj is viewProj (no reprojection)
     float temporalFilterFull; // temporal: frames the filter stays at full strength, max(1, K² · SLC_TEMPORAL_FILTER_FULL_SHARE)
+    uint glossyPatch;         // 1: glossy VPLs take their patch's lobe (GlossyVpls::Patch)
+    float patchFrames;        // the frames an accumulation's history holds so far (1 without): the patch shrinks by its √
+    uint padding3;
+    uint padding4;
 };
 
 // The range pass's words (VplBuffers' range words): for class k, kind and word w of its slots, the mask of
@@ -128,6 +132,9 @@ SLC_FN uint slcRangeOffsetWord(uint k, uint kind, uint word, uint classWords, ui
 // (n·n')^SLC_FILTER_NORMAL_POWER. Tuned on `room` so that edges between walls stay sharp.
 const int SLC_FILTER_MIN_RADIUS = 2;
 const float SLC_FILTER_DEPTH_SIGMA = 0.02f;
+// The plane weight (FilterEdge::Plane) falls to 1/e at SLC_FILTER_PLANE_SIGMA pixel footprints off the
+// pixel's tangent plane.
+const float SLC_FILTER_PLANE_SIGMA = 2.0f;
 const float SLC_FILTER_NORMAL_POWER = 16.0f;
 
 // ---- temporal accumulation (docs/temporal.md) ----
@@ -142,11 +149,10 @@ const float SLC_TEMPORAL_NORMAL_COS = 0.9f;
 const int SLC_TEMPORAL_MIN_BLOCK = 4;
 const float SLC_TEMPORAL_GRADIENT_Z = 1.25f;
 // The filter of an accumulated output keeps its full strength until the history holds n_0 = K² ·
-// SLC_TEMPORAL_FILTER_FULL_SHARE frames (each pixel has then seen a quarter of the VPL set's worth of
-// classes), then narrows as σ_n = σ_1 · (n / n_0)^(−SLC_TEMPORAL_FILTER_FALLOFF). Measured on `room` at
-// 160 × 90, K = 8 (docs/temporal.md): falloffs of 0.35 and 0.75 after 16 frames, or 0.25 from the first,
-// leave more error at 16 or 64 frames.
-const float SLC_TEMPORAL_FILTER_FULL_SHARE = 0.25f;
+// SLC_TEMPORAL_FILTER_FULL_SHARE frames, then narrows as σ_n = σ_1 · (n / n_0)^(−SLC_TEMPORAL_FILTER_FALLOFF).
+// Measured on `room` at 160 × 90, K = 8, the plane-weighted filter (docs/temporal.md): shares of 1/16 and
+// 1/4 or falloffs of 0.4 and 0.6 leave more error at 16 or 64 frames.
+const float SLC_TEMPORAL_FILTER_FULL_SHARE = 0.125f;
 const float SLC_TEMPORAL_FILTER_FALLOFF = 0.5f;
 // slcEncodeHistorySurface's w for a pixel without a surface (packSnorm2x16 never writes −32768).
 const uint SLC_TEMPORAL_NO_SURFACE = 0x80008000u;

@@ -1,7 +1,12 @@
 // Cross-bilateral filter of the irradiance E, one axis per pass (SLC_FILTER_AXIS 0 = x, 1 = y), guided by
 // the G-buffer through slcDecodeSurface. Radius `radius` ≥ K, so the (2·radius + 1)² footprint averages
 // every one of the K×K interleave classes. Weights: spatial Gaussian (σ = radius/2, truncated at the
-// radius), depth exp(−(Δd / (σ_d·d))²), normal max(0, n·n')^σ_n. Background pixels neither receive nor give.
+// radius), an edge weight, normal max(0, n·n')^σ_n. Background pixels neither receive nor give. The edge
+// weight (FilterEdge): built with SLC_FILTER_PLANE, exp(−(h / (σ_p·f))²) with h the neighbour's distance
+// from the pixel's tangent plane and f the pixel's footprint (slcPixelFootprint), which stays open along a
+// grazing floor, whose neighbouring rows lie many depth steps apart but on one plane; without it, the depth
+// weight exp(−(Δd / (σ_d·d))²), which shuts between those rows and leaves the K row classes unaveraged
+// (horizontal bands).
 // Built with SLC_FILTER_TEMPORAL (an accumulated output), the spatial σ narrows once the pixel's history n
 // (at SLC_UNIT_TEMPORAL_HISTORY) passes temporalFilterFull frames (σ · (n / n_0)^(−SLC_TEMPORAL_FILTER_FALLOFF)),
 // so the accumulated mean converges to the truth and not to the filter's bias; below n_0 it is the plain filter.
@@ -31,6 +36,9 @@ void main() {
     int radius = slcFrame.filterRadius;
     float depthSigma = slcFrame.filterDepthSigma, normalPower = slcFrame.filterNormalPower;
     float depth = -(view * vec4(centre.position, 1.0)).z;
+#if SLC_FILTER_PLANE
+    float planeScale = 1.0 / (SLC_FILTER_PLANE_SIGMA * slcPixelFootprint(centre.position));
+#endif
     ivec2 step = SLC_FILTER_AXIS == 0 ? ivec2(1, 0) : ivec2(0, 1);
     float sigmaSpatial = max(0.5 * float(radius), 1.0);
 #if SLC_FILTER_TEMPORAL
@@ -45,8 +53,12 @@ void main() {
         if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, slcSize))) continue;
         SlcSurface s = slcDecodeSurface(q);
         if (!s.valid) continue;
+#if SLC_FILTER_PLANE
+        float dz = dot(centre.normal, s.position - centre.position) * planeScale;
+#else
         float d = -(view * vec4(s.position, 1.0)).z;
         float dz = (d - depth) / (depthSigma * depth);
+#endif
         float w = exp(-0.5 * float(i * i) / (sigmaSpatial * sigmaSpatial)) * exp(-dz * dz) *
                   pow(max(dot(centre.normal, s.normal), 0.0), normalPower);
         sum += w * texelFetch(inIrradiance, q, 0).rgb;

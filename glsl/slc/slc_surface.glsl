@@ -42,6 +42,16 @@ vec3 slcReconstructPosition(ivec2 pixel, float depth) {
     return position;
 }
 
+// World size of one pixel at a receiver: the distance to the point one pixel to its right at the same
+// window depth (this frame's projection; perspective or orthographic alike). The filter's plane weight and
+// temporal accumulation's receiver test measure distances in it.
+float slcPixelFootprint(vec3 position) {
+    vec4 clip = slcFrame.viewProj * vec4(position, 1.0);
+    vec3 ndc = clip.xyz / clip.w;
+    vec4 right = slcFrame.inverseViewProj * vec4(ndc.x + 2.0 / float(slcSize.x), ndc.y, ndc.z, 1.0);
+    return distance(right.xyz / right.w, position);
+}
+
 #include "slc/host_surface_decode.glsl"
 
 #endif

@@ -67,6 +67,38 @@ void main() {
     }
     if (slcFrame.glossyGenerated != 0u && surface && slcMax3(flux * f0) > 0.0) {
         v.positionKind.w = float(SLC_KIND_GLOSSY);
+        if (slcFrame.glossyPatch != 0u) {
+            // The lobe of the patch the site stands for: its stratum cell (shrunk by √n over an accumulation's
+            // n frames, whose sites together stand for n times as many, smaller patches), around the sample.
+            // (Patches of K × K cells, what a class's VPL stands for, widen the lobes so much that the energy
+            // they send past the receivers makes the mean 19 % dark on caustic.)
+            vec2 halfPatch = 0.5 * vec2(rsmSize) / (vec2(siteGrid) * sqrt(slcFrame.patchFrames));
+            // The texels whose centres lie in the patch: one texel (the sample's) once a cell is a texel.
+            vec2 at = uv * vec2(rsmSize);
+            ivec2 lo = clamp(ivec2(ceil(at - halfPatch - 0.5)), ivec2(0), rsmSize - 1);
+            ivec2 hi = clamp(ivec2(ceil(at + halfPatch - 0.5)) - 1, lo, rsmSize - 1);
+            ivec2 stride = max((hi - lo + SLC_PATCH_TAPS_PER_SIDE) / SLC_PATCH_TAPS_PER_SIDE, ivec2(1));
+            vec3 sum = vec3(0.0);
+            float weights = 0.0;
+            // A patch of the sample's texel alone is the point VPL, bit for bit.
+            bool onlySample = all(equal(lo, hi));
+            for (int y = lo.y; y <= hi.y && !onlySample; y += stride.y)
+                for (int x = lo.x; x <= hi.x; x += stride.x) {
+                    SlcRsmTexel p = slcDecodeRsm(ivec2(x, y));
+                    if (!p.surface || !(dot(p.normal, p.normal) > 0.0)) continue;
+                    // Weighted by what the texel reflects glossily, so a patch's unlit or matte texels do not bend it.
+                    float w = slcMax3(p.flux * slcF0(p.baseColor, p.metallic, p.specular));
+                    sum += w * normalize(p.normal);
+                    weights += w;
+                }
+            float sumLength = weights > 0.0 ? sqrt(dot(sum, sum)) : 0.0;
+            if (sumLength > 0.0) {
+                vec3 mean = sum / sumLength;
+                // A mean normal that turns the lobe below the horizon of ω_i keeps the sample's normal.
+                if (dot(mean, wi) > 0.0) v.normalSite.xyz = mean;
+                v.albedoAlpha.w = slcPatchAlpha(v.albedoAlpha.w, sumLength / weights);
+            }
+        }
         slcStoreRawVpl(SLC_KIND_GLOSSY, slot, slcPackVpl(v, true));
         atomicOr(rangeWords[slcRangeMaskWord(k, SLC_KIND_GLOSSY, i / 32u, slcFrame.classWords)], 1u << (i % 32u));
     }

@@ -93,6 +93,7 @@ struct Study {
             s.interleave = 1;
             s.filter = false;
             s.vplSeed = s.seed = kTruthSeed + std::uint32_t(i);
+            s.glossyVpls = slc::GlossyVpls::Point;  // the limit both glossy VPL kinds converge to, without the patches' bias
             const engine::ImageF image = frame(pose, settings(s));
             if (i == 0) mean = image, std::fill(mean.pixels.begin(), mean.pixels.end(), 0.0f);
             for (std::size_t p = 0; p < image.pixels.size(); ++p) mean.pixels[p] += image.pixels[p] / float(o.truthSets);

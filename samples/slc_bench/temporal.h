@@ -1,7 +1,8 @@
 // slc_bench --temporal: temporal accumulation against the converged truth, over frames (docs/temporal.md).
 //
 //   truth      per (scene, size, camera, light): the mean of --truth-sets `reference` frames of --truth-sites
-//              sites each (K = 1, filter off, VPL seeds 1000, 1001, ...), cached on disk (--cache); a single
+//              sites each (K = 1, filter off, point glossy VPLs, VPL seeds 1000, 1001, ...), cached on disk
+//              (--cache); a single
 //              frame of many sites is no truth (131,072 sites stay about 4 % off on `room`)
 //   static     for VPL sets 0 .. --vpl-sets − 1 (--vpl-seed i --seed i): the frame without accumulation, and
 //              an accumulation read after each frame count of --study-frames (1, 4, 16, 64)

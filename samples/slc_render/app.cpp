@@ -270,6 +270,8 @@ int run(const Options& o) {
                 {"rsm_size", engine::resolvedRsmSize(settings)},
                 {"interleave", slc::resolveDefaults(o.slc).interleave},
                 {"filter", o.slc.filter},
+                {"filter_edge", slc::toString(o.slc.filterEdge)},
+                {"glossy_vpls", slc::toString(o.slc.glossyVpls)},
                 {"pixel_tests", o.slc.pixelTests},
                 {"glossy_receivers", o.slc.glossyReceivers},
                 {"receiver_roulette", o.slc.glossyReceivers && o.slc.receiverRoulette},

@@ -69,6 +69,11 @@ Indirect light
   --tile-lists L           sub-tiles | halfz: the list each pixel of a tile walks, its 4 x 4 sub-tile's
                            or its Modified HalfZ half's (the paper's; same image) [sub-tiles]
   --filter on|off          cross-bilateral filter of E [on]
+  --glossy-vpls G          )" + slc::joinedNames<slc::GlossyVpls>(" | ") + R"(: glossy VPLs emit their RSM patch's lobe (mean
+                           normal, roughness widened by the normals' spread) or their texel's [)" + slc::toString(d.glossyVpls) + R"(]
+  --filter-edge E          )" + slc::joinedNames<slc::FilterEdge>(" | ") + R"(: the filter's edge weight, the distance from the
+                           pixel's tangent plane or the relative depth step (the old one, for
+                           comparison: it bands grazing floors) [)" + slc::toString(d.filterEdge) + R"(]
   --glossy-receivers on|off   receivers reflect the VPLs through their GGX lobe too (indirect specular
                            L_s, unbiased, from the same VPLs and decisions) [off]
   --receiver-roulette on|off  with glossy receivers: each receiver raises its probability of evaluating
@@ -157,6 +162,8 @@ Options parseOptions(const std::vector<std::string>& args) {
         {"--interleave", [&](auto& f, auto& v) { o.slc.interleave = int(parseInteger(f, v, 1, slc::kMaxInterleave)); }},
         {"--tile", [&](auto& f, auto& v) { o.slc.tile = int(parseInteger(f, v, 1, slc::kMaxTile)); }},
         {"--filter", [&](auto& f, auto& v) { o.slc.filter = parseOnOff(f, v); }},
+        {"--filter-edge", [&](auto& f, auto& v) { parseName(f, v, o.slc.filterEdge); }},
+        {"--glossy-vpls", [&](auto& f, auto& v) { parseName(f, v, o.slc.glossyVpls); }},
         {"--pixel-tests", [&](auto& f, auto& v) { o.slc.pixelTests = parseOnOff(f, v); }},
         {"--glossy-receivers", [&](auto& f, auto& v) { o.slc.glossyReceivers = parseOnOff(f, v); }},
         {"--receiver-roulette", [&](auto& f, auto& v) { o.slc.receiverRoulette = parseOnOff(f, v); }},

@@ -24,15 +24,6 @@ uvec4 slcEncodeHistorySurface(SlcSurface s) {
     return uvec4(floatBitsToUint(s.position), packSnorm2x16(slcOctahedralEncode(s.normal)));
 }
 
-// World size of one pixel at a receiver: the distance to the point one pixel to its right at the same
-// window depth (this frame's projection; perspective or orthographic alike).
-float slcPixelFootprint(vec3 position) {
-    vec4 clip = slcFrame.viewProj * vec4(position, 1.0);
-    vec3 ndc = clip.xyz / clip.w;
-    vec4 right = slcFrame.inverseViewProj * vec4(ndc.x + 2.0 / float(slcSize.x), ndc.y, ndc.z, 1.0);
-    return distance(right.xyz / right.w, position);
-}
-
 // Whether a record of the last frame is this frame's receiver: a surface whose position lies within
 // SLC_TEMPORAL_PLANE_TOLERANCE footprints of the receiver's tangent plane (a plane distance, so that
 // neighbours on a grazing floor pass and a wall behind the torus does not) with a normal within

@@ -84,8 +84,11 @@ struct VplKey {
     float delta = 0.0f;
     bool glossy = false;
     bool receiverScaled = false;  // ranges for δ/S_k (scalesRangesByReceivers)
+    GlossyVpls glossyVpls = GlossyVpls::Patch;
+    float patchFrames = 1.0f;     // the patches' shrink (SlcFrameUniforms::patchFrames)
     bool operator==(const VplKey& o) const {
-        return seed == o.seed && delta == o.delta && glossy == o.glossy && receiverScaled == o.receiverScaled;
+        return seed == o.seed && delta == o.delta && glossy == o.glossy && receiverScaled == o.receiverScaled &&
+               glossyVpls == o.glossyVpls && patchFrames == o.patchFrames;
     }
 };
 bool sameLight(const LightDesc& a, const LightDesc& b) {
@@ -183,7 +186,8 @@ public:
         mStats.vplSites = s.vplSites;
 
         const StateGuard hostState(mEnv.hardwareConservative);  // everything below is given back
-        const VplKey key{s.seed, s.delta, includesGlossy(in.sceneVplKinds), scalesRangesByReceivers(s)};
+        const float patchFrames = accumulating ? mTemporal.frames() : 1.0f;
+        const VplKey key{s.seed, s.delta, includesGlossy(in.sceneVplKinds), scalesRangesByReceivers(s), s.glossyVpls, patchFrames};
         const bool layoutChanged = mVpls.ensure(s, key.glossy, in.size, mEnv.label);
         mProgramCache.setVplWindowed(mVpls.windowed());
         mProgramCache.setVplTexelReads(mVpls.texelReads());
@@ -196,6 +200,8 @@ public:
         mUniforms = frameUniforms(s, in, mVpls);
         Filter::fillUniforms(mUniforms, s);
         TemporalAccumulation::fillUniforms(mUniforms, s, in);
+        mUniforms.glossyPatch = s.glossyVpls == GlossyVpls::Patch ? 1u : 0u;
+        mUniforms.patchFrames = patchFrames;
         technique.fillUniforms(mUniforms, s, in);
         mFrameBlock.upload(&mUniforms, sizeof(mUniforms));
         glBindBufferBase(GL_UNIFORM_BUFFER, shared::SLC_BINDING_FRAME, mFrameBlock.id());

@@ -5,16 +5,22 @@
 namespace slc::detail {
 
 namespace {
-ProgramDesc filterProgram(int axis, bool temporal) {
+ProgramDesc filterProgram(int axis, bool temporal, FilterEdge edge) {
     ProgramDesc desc = ProgramDesc::computeStage("slc/slc_filter.comp", axis == 0 ? "filter x" : "filter y").define("SLC_FILTER_AXIS", axis);
-    // The plain filter's program stays what it was before accumulation existed (no define at all).
+    // The depth-weighted filter's program stays what it was before the plane weight and accumulation
+    // existed (no define at all).
+    if (edge == FilterEdge::Plane) desc.define("SLC_FILTER_PLANE", 1).label += " (plane)";
     if (temporal) desc.define("SLC_FILTER_TEMPORAL", 1).label += " (accumulated)";
     return desc;
 }
 }  // namespace
 
 std::vector<ProgramDesc> Filter::programs() {
-    return {filterProgram(0, false), filterProgram(1, false), filterProgram(0, true), filterProgram(1, true)};
+    std::vector<ProgramDesc> out;
+    for (FilterEdge edge : allValues<FilterEdge>())
+        for (bool temporal : {false, true})
+            for (int axis = 0; axis < 2; ++axis) out.push_back(filterProgram(axis, temporal, edge));
+    return out;
 }
 
 void Filter::fillUniforms(shared::SlcFrameUniforms& u, const Settings& s) {
@@ -29,7 +35,7 @@ void Filter::run(FrameContext& frame, GLuint irradiance, GLuint history) {
         mTemporary = gl::Texture(frame.name("filter temporary"), GL_RGBA32F, size.x, size.y);
     const GLuint source[2] = {irradiance, mTemporary.id()}, target[2] = {mTemporary.id(), irradiance};
     for (int axis = 0; axis < 2; ++axis) {
-        glUseProgram(frame.programs.get(filterProgram(axis, history != 0)).id());
+        glUseProgram(frame.programs.get(filterProgram(axis, history != 0, frame.settings.filterEdge)).id());
         frame.bindSurface();
         if (history) glBindTextureUnit(shared::SLC_UNIT_TEMPORAL_HISTORY, history);
         glBindTextureUnit(shared::SLC_UNIT_PASS_INPUT, source[axis]);

@@ -41,6 +41,8 @@ constexpr Named<LightType> kLightTypes[] = {
 constexpr Named<TimingClock> kTimingClocks[] = {
     {TimingClock::Auto, "auto"}, {TimingClock::Finish, "finish"}, {TimingClock::Query, "query"}};
 constexpr Named<Temporal> kTemporals[] = {{Temporal::Off, "off"}, {Temporal::Accumulate, "accumulate"}};
+constexpr Named<GlossyVpls> kGlossyVpls[] = {{GlossyVpls::Patch, "patch"}, {GlossyVpls::Point, "point"}};
+constexpr Named<FilterEdge> kFilterEdges[] = {{FilterEdge::Plane, "plane"}, {FilterEdge::Depth, "depth"}};
 constexpr Named<TemporalChange> kTemporalChanges[] = {{TemporalChange::Gradient, "gradient"}, {TemporalChange::Reset, "reset"}};
 
 template <class Row, std::size_t N, class Enum> const char* nameIn(const Row (&table)[N], Enum value) {
@@ -83,6 +85,8 @@ SLC_NAMED_ENUM(LightType, kLightTypes)
 SLC_NAMED_ENUM(TimingClock, kTimingClocks)
 SLC_NAMED_ENUM(Temporal, kTemporals)
 SLC_NAMED_ENUM(TemporalChange, kTemporalChanges)
+SLC_NAMED_ENUM(FilterEdge, kFilterEdges)
+SLC_NAMED_ENUM(GlossyVpls, kGlossyVpls)
 #undef SLC_NAMED_ENUM
 
 MethodTraits methodTraits(Method method) {

@@ -22,7 +22,7 @@ bool sameEstimator(const Settings& a, const Settings& b) {
     return a.seed == b.seed && a.vplSeed == b.vplSeed && a.delta == b.delta && a.vplSites == b.vplSites &&
            a.interleave == b.interleave && a.kinds == b.kinds && a.glossyReceivers == b.glossyReceivers &&
            a.receiverRoulette == b.receiverRoulette && a.minDistance == b.minDistance && a.freezeVpls == b.freezeVpls &&
-           a.temporalChange == b.temporalChange;
+           a.temporalChange == b.temporalChange && a.glossyVpls == b.glossyVpls;
 }
 bool sameLight(const LightDesc& a, const LightDesc& b) {
     return a.type == b.type && a.position == b.position && a.direction == b.direction;
@@ -71,6 +71,7 @@ TemporalAccumulation::Plan TemporalAccumulation::plan(const Settings& s, const F
     p.keep = *p.reset == '\0';
     p.gradient = p.keep && lightChanged;
     p.keepViewDependent = p.keep && previousViewProjOf(in) == viewProjOf(in) && viewProjOf(in) == mViewProj;
+    mFrames = p.keep ? std::min(mFrames + 1.0f, float(s.historyCap)) : 1.0f;
     mHasHistory = true;
     mFrameIndex = in.frameIndex;
     mEstimator = s;

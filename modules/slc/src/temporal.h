@@ -37,6 +37,9 @@ public:
         const char* reset = "";  // why the history was dropped (TemporalStats::reset)
     };
     Plan plan(const Settings& resolved, const FrameInputs& in);
+    // The frames the history holds with this frame (1 when plan() started one), at most the cap: glossy
+    // patch lobes shrink with it (SlcFrameUniforms::patchFrames).
+    float frames() const { return mFrames; }
     // The frame block's temporal members (viewProj and previousViewProj also without accumulation).
     static void fillUniforms(shared::SlcFrameUniforms& u, const Settings& s, const FrameInputs& in);
     // After shading, before the filter: every output there is joins its history.
@@ -69,6 +72,7 @@ private:
     std::uint64_t mRsmGeneration = 0;
     LightDesc mLight;
     glm::mat4 mViewProj{0.0f};
+    float mFrames = 1.0f;
 };
 
 }  // namespace slc::detail

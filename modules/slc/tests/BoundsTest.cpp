@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <random>
 
@@ -36,16 +37,19 @@ float spheroidNorm(const SlcSpheroid& e, vec3 p) {
 bool finite(float v) { return std::isfinite(v); }
 bool finite(vec3 v) { return finite(v.x) && finite(v.y) && finite(v.z); }
 
-TEST(BoundsTest, RangeNeverExceedsSpheroidBound) {
-    std::mt19937 rng(12345);
+// The worst ratios over `configurations` random VPLs whose α comes from alphaOf: the lobe's l_max against
+// its range bound s(ω_o), and a point inside the range lobe against the spheroid and both spheres.
+struct BoundWorst {
+    double ratio = 0.0, inside = 0.0, tight = 0.0, centered = 0.0;
+};
+BoundWorst worstOverConfigurations(int configurations, std::uint32_t seed, const std::function<float(std::mt19937&)>& alphaOf) {
+    std::mt19937 rng(seed);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
     const vec3 n(0.0f, 0.0f, 1.0f);
     const vec3 x(0.3f, -0.2f, 0.1f);
-    constexpr int kConfigurations = 1000000;
-    double worstRatio = 0.0, worstInside = 0.0, worstTight = 0.0, worstCentered = 0.0;
-    for (int i = 0; i < kConfigurations; ++i) {
-        // α log-spaced over [α_min, 1]; cos θ_i log-spaced over [1e-6, 1] (down to 1e-6 from grazing).
-        const float alpha = SLC_ALPHA_MIN * std::pow(1.0f / SLC_ALPHA_MIN, unit(rng));
+    BoundWorst worst;
+    for (int i = 0; i < configurations; ++i) {
+        const float alpha = alphaOf(rng);
         const float cosI = std::pow(1e-6f, unit(rng));
         const vec3 wi = polar(cosI, 6.2831853f * unit(rng));
         const vec3 f0(unit(rng), unit(rng), unit(rng));
@@ -70,9 +74,9 @@ TEST(BoundsTest, RangeNeverExceedsSpheroidBound) {
         const float cosTheta = clamp(dot(wo, mirror), -1.0f, 1.0f);
         // s(ω_o) = r·sqrt(π D(cos(θ/2))) = r · 2α / ((1+α²) − (1−α²) cos θ)  (docs/derivations.md §1.3)
         const float s = r * 2.0f * alpha / ((1.0f + alpha * alpha) - (1.0f - alpha * alpha) * cosTheta);
-        ASSERT_TRUE(finite(lmax) && finite(s) && finite(r));
-        if (s > 0.0f) worstRatio = std::max(worstRatio, double(lmax) / double(s));
-        ASSERT_LE(lmax, s * (1.0f + 1e-4f)) << "alpha " << alpha << " cosI " << cosI;
+        EXPECT_TRUE(finite(lmax) && finite(s) && finite(r)) << "alpha " << alpha;
+        if (s > 0.0f) worst.ratio = std::max(worst.ratio, double(lmax) / double(s));
+        EXPECT_LE(lmax, s * (1.0f + 1e-4f)) << "alpha " << alpha << " cosI " << cosI;
 
         // A point strictly inside the range lobe is inside the spheroid and both baseline spheres.
         const float t = lmax * unit(rng);
@@ -80,18 +84,56 @@ TEST(BoundsTest, RangeNeverExceedsSpheroidBound) {
         const SlcSpheroid e = slcGlossySpheroid(x, n, wi, alpha, r);
         const SlcSphere tight = slcGlossyTightSphere(e);
         const SlcSphere centered = slcGlossyCenteredSphere(x, alpha, r);
-        worstInside = std::max(worstInside, double(spheroidNorm(e, p)));
-        worstTight = std::max(worstTight, double(length(p - tight.center) / tight.radius));
-        worstCentered = std::max(worstCentered, double(length(p - centered.center) / centered.radius));
+        worst.inside = std::max(worst.inside, double(spheroidNorm(e, p)));
+        worst.tight = std::max(worst.tight, double(length(p - tight.center) / tight.radius));
+        worst.centered = std::max(worst.centered, double(length(p - centered.center) / centered.radius));
     }
+    return worst;
+}
+
+TEST(BoundsTest, RangeNeverExceedsSpheroidBound) {
+    constexpr int kConfigurations = 1000000;
+    // α log-spaced over [α_min, 1]; cos θ_i log-spaced over [1e-6, 1] (down to 1e-6 from grazing).
+    const BoundWorst worst = worstOverConfigurations(kConfigurations, 12345, [](std::mt19937& rng) {
+        return SLC_ALPHA_MIN * std::pow(1.0f / SLC_ALPHA_MIN, std::uniform_real_distribution<float>(0.0f, 1.0f)(rng));
+    });
     // Float rounding of the bound's inputs allows a few ulps; the derivation allows nothing more.
-    EXPECT_LE(worstInside, 1.0 + 1e-4);
-    EXPECT_LE(worstTight, 1.0 + 1e-4);
-    EXPECT_LE(worstCentered, 1.0 + 1e-4);
+    EXPECT_LE(worst.inside, 1.0 + 1e-4);
+    EXPECT_LE(worst.tight, 1.0 + 1e-4);
+    EXPECT_LE(worst.centered, 1.0 + 1e-4);
     std::printf("largest l_max/s over %d configurations: %.6f; largest |A(p-C)| %.6f\n", kConfigurations,
-                worstRatio, worstInside);
+                worst.ratio, worst.inside);
     // The bound must also be reasonably tight near the mirror direction, or the test proves little.
-    EXPECT_GT(worstRatio, 0.5);
+    EXPECT_GT(worst.ratio, 0.5);
+}
+
+// Patch lobes (GlossyVpls::Patch) are GGX lobes of the widened α' = slcPatchAlpha(α, |n̄|) about the mean
+// normal: α' lies in [α, 1], is α for a flat patch and grows as the normals spread, and the bounds hold
+// for the lobes of such α' as for any α.
+TEST(BoundsTest, PatchLobesWidenWithTheSpreadAndKeepTheBounds) {
+    for (float alpha : {SLC_ALPHA_MIN, 0.05f, 0.3f, 1.0f}) {
+        EXPECT_NEAR(slcPatchAlpha(alpha, 1.0f), alpha, 1e-7f * alpha) << "a flat patch widens nothing";
+        float last = slcPatchAlpha(alpha, 1.0f);
+        for (float meanLength : {0.9999f, 0.999f, 0.99f, 0.9f, 0.5f, 0.0f}) {
+            const float widened = slcPatchAlpha(alpha, meanLength);
+            EXPECT_GE(widened, last) << alpha << " " << meanLength;
+            EXPECT_LE(widened, 1.0f);
+            last = widened;
+        }
+        EXPECT_EQ(slcPatchAlpha(alpha, 0.0f), 1.0f) << "opposed normals: the widest lobe";
+    }
+    // A spread of 1° (|n̄| = cos 1° for two normals 2° apart) on the gold torus's α = 0.05: α'² − α² =
+    // 2 (1 − cos 1°) = 3.05e-4, so α' = 0.0529.
+    EXPECT_NEAR(slcPatchAlpha(0.05f, std::cos(0.0174533f)), std::sqrt(0.0025f + 2.0f * (1.0f - std::cos(0.0174533f))), 1e-6f);
+    const BoundWorst worst = worstOverConfigurations(200000, 777, [](std::mt19937& rng) {
+        std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+        const float alpha = SLC_ALPHA_MIN * std::pow(1.0f / SLC_ALPHA_MIN, unit(rng));
+        return slcPatchAlpha(alpha, 1.0f - 0.05f * unit(rng) * unit(rng));  // mostly small spreads
+    });
+    EXPECT_LE(worst.inside, 1.0 + 1e-4);
+    EXPECT_LE(worst.tight, 1.0 + 1e-4);
+    EXPECT_LE(worst.centered, 1.0 + 1e-4);
+    EXPECT_GT(worst.ratio, 0.5);
 }
 
 TEST(BoundsTest, SpheroidReachesAndAlphaOneSphere) {

@@ -55,6 +55,16 @@ enum class Temporal { Off, Accumulate };
 // bumped, 0, or another light): Gradient keeps it except in the blocks whose new frame disagrees with it
 // beyond its own noise (a temporal gradient test); Reset drops it everywhere (each such frame unbiased).
 enum class TemporalChange { Gradient, Reset };
+// The filter's edge-stopping weight besides the normal's (Settings::filterEdge): Plane, the neighbour's
+// distance from the pixel's tangent plane in pixel footprints (open along a grazing floor); Depth, the
+// relative view-depth step (the weight before Plane, which shuts between the rows of a grazing floor and
+// leaves horizontal bands), for comparison.
+enum class FilterEdge { Plane, Depth };
+// What a glossy VPL emits (Settings::glossyVpls): Patch, the lobe of the RSM patch it stands for (the mean
+// normal of the patch's texels, α widened by their spread; docs/derivations.md §4), which converges to the
+// point VPLs' image as the sites grow (the patch shrinks to a texel); Point, the lobe of its sample texel
+// alone (the paper's).
+enum class GlossyVpls { Patch, Point };
 enum class Conservative { Auto, Hardware, GeometryShader };
 // The values are SLC_LIGHT_* of glsl/common/slc_abi.glsl (static_asserted in the module). The module
 // needs only where ω_i points: towards LightDesc::position (Spot, Point) or against LightDesc::direction
@@ -104,10 +114,14 @@ bool parse(const std::string& text, LightType& out);
 bool parse(const std::string& text, TimingClock& out);
 const char* toString(Temporal temporal);
 const char* toString(TemporalChange change);
+const char* toString(FilterEdge edge);
+const char* toString(GlossyVpls vpls);
 bool parse(const std::string& text, Temporal& out);
 bool parse(const std::string& text, TemporalChange& out);
+bool parse(const std::string& text, FilterEdge& out);
+bool parse(const std::string& text, GlossyVpls& out);
 // Every value of an enum, in declaration order (Method, Bound, VplKinds, Conservative, LightType,
-// TimingClock, Temporal, TemporalChange), and "a|b|c" of their names.
+// TimingClock, Temporal, TemporalChange, FilterEdge, GlossyVpls), and "a|b|c" of their names.
 template <class Enum> const std::vector<Enum>& allValues();
 template <> const std::vector<Method>& allValues<Method>();
 template <> const std::vector<Bound>& allValues<Bound>();
@@ -117,6 +131,8 @@ template <> const std::vector<LightType>& allValues<LightType>();
 template <> const std::vector<TimingClock>& allValues<TimingClock>();
 template <> const std::vector<Temporal>& allValues<Temporal>();
 template <> const std::vector<TemporalChange>& allValues<TemporalChange>();
+template <> const std::vector<FilterEdge>& allValues<FilterEdge>();
+template <> const std::vector<GlossyVpls>& allValues<GlossyVpls>();
 template <class Enum> std::string joinedNames(const char* separator = "|") {
     std::string out;
     for (Enum value : allValues<Enum>()) out += (out.empty() ? "" : separator) + std::string(toString(value));
@@ -213,8 +229,10 @@ struct Settings {
     int interleave = 0;            // K; 0 = kDefaultInterleave
     int tile = 0;                  // 0 = kDefaultTile
     bool filter = true;
+    FilterEdge filterEdge = FilterEdge::Plane;
     bool counters = false;
     VplKinds kinds = VplKinds::All;  // which kinds to shade
+    GlossyVpls glossyVpls = GlossyVpls::Patch;
     Conservative conservative = Conservative::Auto;
     // Keep last frame's VPLs, random ranges and bounds (no generation, no range pass) while the camera moves:
     // the viewer's "freeze culling", even if the RSM or the light changed. Ignored on the first frame and
@@ -267,8 +285,9 @@ struct Settings {
 Settings resolveDefaults(const Settings& settings);
 
 // With Settings::temporal = Accumulate, frame `frameIndex` (FrameInputs::frameIndex) draws its VPL set with
-// these settings: the seeds advanced frameIndex steps (frame 0: unchanged). Rendered without accumulation,
-// they give that frame's own image, of which an accumulation's history is the running mean. GPU-free.
+// these settings: the seeds advanced frameIndex steps (frame 0: unchanged). Rendered without accumulation
+// (with point glossy VPLs: patch lobes shrink as the history grows), they give that frame's own image, of
+// which an accumulation's history is the running mean. GPU-free.
 Settings accumulationFrameSettings(const Settings& settings, std::uint32_t frameIndex);
 
 // Checks settings without a GL context; returns an empty string when they are valid, else the reason.
