@@ -303,3 +303,18 @@ TEST(CliGLTest, APathWritesEveryFrameAndItsTemporalState) {
     ASSERT_EQ(runCli(common + "--temporal accumulate --frames 1 --indirect " + on.string()), 0);
     EXPECT_EQ(bytesOf(off), bytesOf(on)) << "--frames 1 --temporal accumulate is not the frame without accumulation";
 }
+
+// A scene whose path is not UTF-8 (Latin-1 'é', a valid Linux name): the stats hold U+FFFD for the byte
+// instead of failing the run after the images were written (nlohmann's dump threw type_error 316).
+TEST(CliGLTest, AStatsFileNamesANonUtf8SceneWithReplacementCharacters) {
+    const fs::path folder = scratch("lat\xe9");
+    fs::create_directories(folder);
+    const fs::path scene = folder / "Bo\xe9.gltf", stats = scratch("latin1_stats.json"), out = scratch("latin1.exr");
+    fs::copy_file(fs::path(SLC_TEST_SCENES) / "Box" / "glTF-Embedded" / "Box.gltf", scene, fs::copy_options::overwrite_existing);
+    ASSERT_EQ(runCli("--scene '" + scene.string() + "' --size 32x24 --vpls 256 --rsm-size 16 --shadow-size 64 --stats " +
+                     stats.string() + " --out " + out.string()),
+              0);
+    std::ifstream file(stats);
+    const nlohmann::json j = nlohmann::json::parse(file);
+    EXPECT_NE(j["scene"].get<std::string>().find("\xef\xbf\xbd"), std::string::npos) << j["scene"];
+}

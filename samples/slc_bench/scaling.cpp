@@ -141,7 +141,7 @@ int runScaling(const ScalingOptions& o) {
                             {"frames", o.frames},
                             {"gl_renderer", context->renderer()},
                             {"timing_clock", slc::toString(clock)}};
-                lines << row.dump() << "\n";
+                lines << row.dump(-1, ' ', false, json::error_handler_t::replace) << "\n";
                 module[c.flat].push_back({double(c.sites), med(&ModuleTimes::module)});
                 cullShade[c.flat].push_back({double(c.sites), med(&ModuleTimes::cullShade)});
                 std::ostringstream line;

@@ -592,7 +592,7 @@ std::string resultRows(Sweep& w) {
         c.row["shade_ms"] = med("cull_shade.shade");
         c.row["vpl_generation_ms"] = med("vpl_generation");
         c.row["filter_ms"] = med("filter");
-        lines << c.row.dump() << "\n";
+        lines << c.row.dump(-1, ' ', false, json::error_handler_t::replace) << "\n";
     }
     return lines.str();
 }

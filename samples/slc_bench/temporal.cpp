@@ -182,7 +182,7 @@ int runTemporalStudy(const TemporalOptions& o) {
             study.path(scene, still, "camera");
         }
         std::string text;
-        for (const json& row : study.rows) text += row.dump() + "\n";
+        for (const json& row : study.rows) text += row.dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
         engine::writeFileAtomically(o.results, text);
         std::cerr << "slc_bench: " << study.rows.size() << " temporal rows in " << o.results << "\n";
         return 0;

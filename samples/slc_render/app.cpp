@@ -24,7 +24,11 @@ using nlohmann::json;
 
 json vec(const glm::vec3& v) { return json::array({v.x, v.y, v.z}); }
 
-void writeJson(const std::string& path, const json& value) { engine::writeFileAtomically(path, value.dump(2) + "\n"); }
+// Names in the stats come from the file system, whose names are bytes: one that is not UTF-8 (a Latin-1
+// file name) is written with U+FFFD for each invalid byte instead of failing the run.
+void writeJson(const std::string& path, const json& value) {
+    engine::writeFileAtomically(path, value.dump(2, ' ', false, json::error_handler_t::replace) + "\n");
+}
 
 json dumpVpls(const std::vector<slc::Vpl>& vpls, float delta, int interleave) {
     json list = json::array();
