@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <sys/wait.h>
 
 namespace {
@@ -317,4 +318,54 @@ TEST(CliGLTest, AStatsFileNamesANonUtf8SceneWithReplacementCharacters) {
     std::ifstream file(stats);
     const nlohmann::json j = nlohmann::json::parse(file);
     EXPECT_NE(j["scene"].get<std::string>().find("\xef\xbf\xbd"), std::string::npos) << j["scene"];
+}
+
+// slc_bench trusted its cache: a cached target of another size segfaulted and one holding a NaN gave
+// errors of null or 0 with exit 0. Each is now rendered again: the second sweep over a damaged cache
+// gives the first sweep's errors.
+TEST(CliGLTest, BenchRendersDamagedCachedTargetsAgain) {
+#ifndef SLC_BENCH_PATH
+    GTEST_SKIP() << "slc_bench is not built (no Google Benchmark)";
+#else
+    const fs::path out = scratch("bench_cache");
+    fs::remove_all(out);
+    auto sweep = [&](const std::string& name) {
+        const fs::path results = out / (name + ".jsonl");
+        const std::string command = std::string(SLC_BENCH_PATH) + " --sweep --scenes caustic --sizes 48x27 --sites 1024 "
+                                    "--methods tiled --interleaves 2 --frames 1 --bias-seeds 2 --converged-sites 1024 "
+                                    "--converged-rsm-size 64 --commit test --out " + out.string() + " --results " + results.string() +
+                                    " > /dev/null 2>&1";
+        EXPECT_EQ(std::system(command.c_str()), 0) << name;
+        std::ifstream in(results);
+        std::string line;
+        std::getline(in, line);
+        return nlohmann::json::parse(line);
+    };
+    const nlohmann::json first = sweep("first");
+    int damaged = 0;
+    for (const auto& entry : fs::directory_iterator(out / "cache")) {
+        const std::string name = entry.path().filename().string();
+        if (name.find("-E.exr") == std::string::npos) continue;
+        engine::ImageF bad;
+        bad.channels = 3;
+        bad.channelNames = {"R", "G", "B"};
+        if (name.rfind("reference", 0) == 0) {
+            bad.width = bad.height = 4;  // another size
+            bad.pixels.assign(4 * 4 * 3, 1.0f);
+        } else {
+            bad.width = 48;  // the right size, with a NaN
+            bad.height = 27;
+            bad.pixels.assign(48 * 27 * 3, 1.0f);
+            bad.pixels[5] = std::numeric_limits<float>::quiet_NaN();
+        }
+        engine::writeExr(entry.path().string(), bad);
+        ++damaged;
+    }
+    ASSERT_GE(damaged, 2) << "no cached targets to damage";
+    const nlohmann::json second = sweep("second");
+    for (const char* key : {"err_a_E_relmse", "err_a1_E_relmse", "err_b_E_relmse"}) {
+        ASSERT_TRUE(second.contains(key) && second[key].is_number()) << key << ": " << second.dump();
+        EXPECT_EQ(second[key].get<double>(), first[key].get<double>()) << key;
+    }
+#endif
 }

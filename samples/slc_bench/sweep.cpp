@@ -190,11 +190,17 @@ std::string sceneKey(const std::string& scene) {
     return key.str();
 }
 
-// A target from the cache, or rendered and written there: E and the final image.
-std::pair<engine::ImageF, engine::ImageF> cachedTarget(const std::string& ePath, const std::string& finalPath,
+// A target of `size` from the cache, or rendered and written there: E and the final image. A cached file
+// that is damaged or of another size is rendered again (and the log says why), never trusted.
+std::pair<engine::ImageF, engine::ImageF> cachedTarget(const std::string& ePath, const std::string& finalPath, glm::ivec2 size,
                                                        const std::function<std::pair<engine::ImageF, engine::ImageF>()>& render) {
-    if (fs::exists(ePath) && fs::exists(finalPath))
-        return {rgbOf(engine::readExr(ePath), ePath), rgbOf(engine::readExr(finalPath), finalPath)};
+    if (fs::exists(ePath) && fs::exists(finalPath)) {
+        std::pair<engine::ImageF, engine::ImageF> images;
+        std::string why = cachedImageProblem(ePath, size, images.first);
+        if (why.empty()) why = cachedImageProblem(finalPath, size, images.second);
+        if (why.empty()) return images;
+        std::cerr << "\n  cached target " << ePath << ": " << why << "; rendering it again\n";
+    }
     auto images = render();
     engine::writeExr(ePath, images.first);
     engine::writeExr(finalPath, images.second);
@@ -370,7 +376,7 @@ void renderTargets(Sweep& w) {
                           frameCost(g.size, w.o.convergedSites, 1, slc::Method::Reference));
             std::cerr << "\n  converged image: " << sceneStem(g.scene) << " " << sizeName(g.size) << ", reference, K = 1, "
                       << w.o.convergedSites << " sites, " << w.o.convergedRsmSize << "² RSM (cached in " << w.cache.string() << ")\n";
-            w.converged[key.str()] = cachedTarget(g.convergedEPath, g.convergedFinalPath, [&] {
+            w.converged[key.str()] = cachedTarget(g.convergedEPath, g.convergedFinalPath, g.size, [&] {
                 engine::Renderer renderer(w.context->procAddress(), w.clock);
                 renderer.setScene(w.scenes.at(g.scene));
                 engine::RenderSettings s;
@@ -381,6 +387,7 @@ void renderTargets(Sweep& w) {
                 s.slc.vplSites = w.o.convergedSites;
                 s.slc.interleave = 1;
                 s.slc.filter = false;
+                s.slc.glossyVpls = slc::GlossyVpls::Point;  // the limit both kinds of glossy VPL converge to
                 if (std::string why = slc::validate(s.slc); !why.empty()) throw std::invalid_argument(why);
                 renderer.render(s);
                 return std::make_pair(renderer.readIrradiance(), renderer.readRadiance());
@@ -407,7 +414,7 @@ void renderTargets(Sweep& w) {
              << "-sites" << g.sites << "-K" << k << "-" << w.o.commit;
         g.referenceEPath[k] = (w.cache / (stem.str() + "-E.exr")).string();
         g.referenceFinalPath[k] = (w.cache / (stem.str() + "-final.exr")).string();
-        std::tie(g.referenceE[k], g.referenceFinal[k]) = cachedTarget(g.referenceEPath[k], g.referenceFinalPath[k], [&] {
+        std::tie(g.referenceE[k], g.referenceFinal[k]) = cachedTarget(g.referenceEPath[k], g.referenceFinalPath[k], g.size, [&] {
             g.renderer->render(s);
             return std::make_pair(g.renderer->readIrradiance(), g.renderer->readRadiance());
         });
@@ -626,6 +633,19 @@ void printErrorTable(const Sweep& w) {
 }
 
 }  // namespace
+
+std::string cachedImageProblem(const std::string& path, glm::ivec2 size, engine::ImageF& out) {
+    try {
+        out = rgbOf(engine::readExr(path), path);
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+    if (out.width != size.x || out.height != size.y)
+        return std::to_string(out.width) + "x" + std::to_string(out.height) + " instead of " + sizeName(size);
+    for (float v : out.pixels)
+        if (!std::isfinite(v)) return "a value that is not finite";
+    return {};
+}
 
 int runSweep(const SweepOptions& o) {
     if (o.results.empty()) {

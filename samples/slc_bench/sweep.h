@@ -40,6 +40,7 @@
 #pragma once
 
 #include "gl/context.h"
+#include "render/renderer.h"
 
 #include "slc/slc.h"
 
@@ -88,5 +89,10 @@ struct SweepOptions {
 
 // Returns the process exit status: 2 for a configuration slc::validate refuses, 1 on a runtime error.
 int runSweep(const SweepOptions& options);
+
+// Why a cached image cannot serve as a target of `size`: not readable, without R, G and B, of another
+// size, or with a value that is not finite; empty when it can (its R G B in `out`). The caches of the sweep
+// and of the temporal study render such a file again instead of trusting it.
+std::string cachedImageProblem(const std::string& path, glm::ivec2 size, engine::ImageF& out);
 
 }  // namespace slcbench

@@ -83,7 +83,12 @@ struct Study {
              << o.truthSets << "-sites" << o.truthSites << "-" << o.commit << ".exr";
         const std::string path = (cache / name.str()).string();
         if (auto found = truths.find(path); found != truths.end()) return found->second;
-        if (fs::exists(path)) return truths[path] = engine::readExr(path);
+        if (fs::exists(path)) {
+            engine::ImageF cached;
+            const std::string why = cachedImageProblem(path, o.size, cached);
+            if (why.empty()) return truths[path] = cached;
+            std::cerr << "slc_bench: cached truth " << path << ": " << why << "; rendering it again\n";
+        }
         std::cerr << "slc_bench: truth " << name.str() << ": " << o.truthSets << " reference frames of " << o.truthSites << " sites\n";
         engine::ImageF mean;
         for (int i = 0; i < o.truthSets; ++i) {
