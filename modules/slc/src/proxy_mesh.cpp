@@ -1,5 +1,7 @@
 #include "proxy_mesh.h"
 
+#include "state_guard.h"
+
 #include <slc/shared.h>
 
 #include <algorithm>
@@ -70,6 +72,7 @@ void ProxyMesh::begin(GLuint fbo, glm::ivec2 size) const {
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glEnable(GL_DEPTH_CLAMP);
+    setRasterPassState();
     glBindVertexArray(mVao.id());
 }
 

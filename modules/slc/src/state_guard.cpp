@@ -13,11 +13,34 @@ constexpr GLuint kStorage = GLuint(shared::SLC_STORAGE_BINDINGS);
 
 GLboolean enabled(GLenum cap) { return glIsEnabled(cap); }
 void set(GLenum cap, GLboolean on) { on ? glEnable(cap) : glDisable(cap); }
+
+// Enables a host may leave on that change what a raster pass draws (a restart index that cuts the proxy
+// mesh, a logic op on the sums, coverage that drops fragments, an offset, clip planes): off in every pass.
+constexpr GLenum kRasterPassDisables[] = {
+    GL_PRIMITIVE_RESTART, GL_PRIMITIVE_RESTART_FIXED_INDEX, GL_COLOR_LOGIC_OP,  GL_SAMPLE_ALPHA_TO_COVERAGE,
+    GL_SAMPLE_ALPHA_TO_ONE, GL_SAMPLE_COVERAGE,             GL_SAMPLE_MASK,     GL_SAMPLE_SHADING,
+    GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE,         GL_POLYGON_OFFSET_POINT, GL_FRAMEBUFFER_SRGB,
+    GL_PROGRAM_POINT_SIZE,  GL_DITHER,                      GL_LINE_SMOOTH,     GL_POLYGON_SMOOTH,
+    GL_MULTISAMPLE,         GL_CLIP_DISTANCE0,              GL_CLIP_DISTANCE0 + 1, GL_CLIP_DISTANCE0 + 2,
+    GL_CLIP_DISTANCE0 + 3,  GL_CLIP_DISTANCE0 + 4,          GL_CLIP_DISTANCE0 + 5, GL_CLIP_DISTANCE0 + 6,
+    GL_CLIP_DISTANCE0 + 7};  // GL 4.5 has at least 8 clip distances
 }  // namespace
+
+void setRasterPassState() {
+    for (GLenum cap : kRasterPassDisables) glDisable(cap);
+    glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
+    glDepthRange(0.0, 1.0);
+    glProvokingVertex(GL_LAST_VERTEX_CONVENTION);
+}
 
 StateGuard::StateGuard(GLenum conservativeEnable) : mConservative(conservativeEnable) {
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &mDrawFramebuffer);
     glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &mReadFramebuffer);
+    for (GLenum cap : kRasterPassDisables) mRasterEnables.push_back(enabled(cap));
+    glGetIntegerv(GL_CLIP_ORIGIN, &mClipOrigin);
+    glGetIntegerv(GL_CLIP_DEPTH_MODE, &mClipDepthMode);
+    glGetIntegerv(GL_PROVOKING_VERTEX, &mProvokingVertex);
+    glGetDoublev(GL_DEPTH_RANGE, mDepthRange);
     glGetIntegerv(GL_VIEWPORT, mViewport);
     glGetIntegerv(GL_SCISSOR_BOX, mScissor);
     glGetIntegerv(GL_CURRENT_PROGRAM, &mProgram);
@@ -85,11 +108,17 @@ StateGuard::StateGuard(GLenum conservativeEnable) : mConservative(conservativeEn
 }
 
 StateGuard::~StateGuard() {
+    for (std::size_t i = 0; i < mRasterEnables.size(); ++i) set(kRasterPassDisables[i], mRasterEnables[i]);
+    glClipControl(GLenum(mClipOrigin), GLenum(mClipDepthMode));
+    glDepthRange(mDepthRange[0], mDepthRange[1]);
+    glProvokingVertex(GLenum(mProvokingVertex));
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(mDrawFramebuffer));
     glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(mReadFramebuffer));
     glViewport(mViewport[0], mViewport[1], mViewport[2], mViewport[3]);
     glScissor(mScissor[0], mScissor[1], mScissor[2], mScissor[3]);
-    glUseProgram(GLuint(mProgram));
+    // A program the host deleted while it was current lived only as long as it stayed current: once the
+    // module's passes replaced it, it is gone, and 0 is what the host has left.
+    glUseProgram(mProgram != 0 && glIsProgram(GLuint(mProgram)) ? GLuint(mProgram) : 0u);
     glBindVertexArray(GLuint(mVertexArray));
     glBindBuffer(GL_ARRAY_BUFFER, GLuint(mArrayBuffer));
     set(GL_DEPTH_TEST, mDepthTest);

@@ -10,6 +10,12 @@
 // the sampler objects; image units SLC_IMAGE_OUTPUT and SLC_IMAGE_SPECULAR; shader-storage bindings 0 .. SLC_STORAGE_BINDINGS − 1 (those the driver has)
 // and uniform-buffer binding SLC_BINDING_FRAME (name, offset and size each).
 //
+// Also the fixed-function state of rasterization that the raster methods' passes set to their own
+// values in ProxyMesh::begin (setRasterPassState below), so that no host state changes what they compute:
+// the enables of kRasterPassDisables (primitive restart, logic op, sample coverage and mask, polygon offset,
+// sRGB writes, program point size, dithering, smoothing, multisampling, clip distances 0–7), the clip
+// control, the depth range and the provoking vertex.
+//
 // While the guard lives the module also binds sampler 0 on every unit it reads, so a host sampler with a
 // mipmap filter cannot make the module's single-level textures incomplete.
 #pragma once
@@ -20,6 +26,11 @@
 #include <vector>
 
 namespace slc::detail {
+
+// The fixed-function state a raster pass depends on, set to the module's values (the enables of
+// kRasterPassDisables off, clip control GL_LOWER_LEFT / GL_NEGATIVE_ONE_TO_ONE, depth range [0, 1], the
+// last vertex provoking): ProxyMesh::begin calls it, the guard gives the host's back.
+void setRasterPassState();
 
 class StateGuard {
 public:
@@ -47,6 +58,9 @@ private:
     ImageUnit mImages[shared::SLC_IMAGES];
     std::vector<IndexedBuffer> mStorage;
     IndexedBuffer mUniform;
+    std::vector<GLboolean> mRasterEnables;  // kRasterPassDisables' enables, in its order
+    GLint mClipOrigin = 0, mClipDepthMode = 0, mProvokingVertex = 0;
+    GLdouble mDepthRange[2] = {0.0, 1.0};
 };
 
 }  // namespace slc::detail

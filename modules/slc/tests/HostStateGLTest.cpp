@@ -208,4 +208,91 @@ TEST_F(HostStateGLTest, EveryMethodGivesTheHostItsStateBack) {
     for (GLenum cap : {GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_SCISSOR_TEST, GL_STENCIL_TEST}) glDisable(cap);
 }
 
+// A hostile host: every fixed-function state that could change what a raster pass draws, set before
+// render(): primitive restart at index 0 (it cut `splat`'s proxies: E mean 0.016 instead of 0.110), an XOR
+// logic op (0.0011), the clip control of D3D (broke splat and clustered), sample coverage and mask,
+// polygon offset, sRGB writes, program point size, dithering, smoothing, multisampling, clip distances,
+// a depth range, the first vertex provoking, stencil and scissor tests that reject everything, rasterizer
+// discard, a closed colour mask and depth mask. Every method's E must be the clean host's bit for bit,
+// and every one of these states the host's again afterwards.
+TEST_F(HostStateGLTest, AHostileHostsFixedFunctionStateChangesNoImage) {
+    lookDownZ();
+    makeGbuffer(24, [&](int, int) { return windowDepthOf(4.0f); });
+    makeRsm(4, slctest::randomRsmTexels(3, 16));
+    slc::Settings s;
+    s.vplSites = 16;
+    s.interleave = 2;
+    s.tile = 4;
+    s.delta = 0.02f;
+    s.filter = false;
+    std::map<slc::Method, std::vector<glm::vec4>> clean;
+    for (slc::Method method : slc::allValues<slc::Method>()) {
+        s.method = method;
+        mSlc->render(inputs({0.1f, 0.2f, 1.0f}), s, mOut.id());
+        clean[method] = readOut();
+    }
+
+    const GLenum disables[] = {GL_PRIMITIVE_RESTART, GL_PRIMITIVE_RESTART_FIXED_INDEX, GL_COLOR_LOGIC_OP,
+                               GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE, GL_SAMPLE_COVERAGE, GL_SAMPLE_MASK,
+                               GL_SAMPLE_SHADING, GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT,
+                               GL_FRAMEBUFFER_SRGB, GL_PROGRAM_POINT_SIZE, GL_LINE_SMOOTH, GL_POLYGON_SMOOTH,
+                               GL_CLIP_DISTANCE0, GL_CLIP_DISTANCE0 + 3, GL_CLIP_DISTANCE0 + 7, GL_STENCIL_TEST,
+                               GL_SCISSOR_TEST, GL_RASTERIZER_DISCARD, GL_DEPTH_TEST, GL_BLEND};
+    for (GLenum cap : disables) glEnable(cap);
+    glPrimitiveRestartIndex(0);
+    glLogicOp(GL_XOR);
+    glSampleCoverage(0.25f, GL_TRUE);
+    glSampleMaski(0, 0u);
+    glMinSampleShading(1.0f);
+    glPolygonOffset(50.0f, 50.0f);
+    glClipControl(GL_UPPER_LEFT, GL_ZERO_TO_ONE);
+    glDepthRange(0.3, 0.6);
+    glProvokingVertex(GL_FIRST_VERTEX_CONVENTION);
+    glStencilFunc(GL_NEVER, 1, 0xff);
+    glScissor(0, 0, 1, 1);
+    glDepthFunc(GL_NEVER);
+    glDepthMask(GL_FALSE);
+    glBlendFunc(GL_ZERO, GL_ZERO);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glPointSize(7.0f);
+    auto hostState = [&] {
+        std::vector<GLint64> out;
+        for (GLenum cap : disables) out.push_back(glIsEnabled(cap));
+        for (GLenum name : {GL_PRIMITIVE_RESTART_INDEX, GL_LOGIC_OP_MODE, GL_CLIP_ORIGIN, GL_CLIP_DEPTH_MODE, GL_PROVOKING_VERTEX,
+                            GL_STENCIL_FUNC, GL_DEPTH_FUNC, GL_DEPTH_WRITEMASK, GL_BLEND_SRC_RGB}) {
+            GLint v = 0;
+            glGetIntegerv(name, &v);
+            out.push_back(v);
+        }
+        GLfloat range[2] = {}, offset[2] = {};
+        glGetFloatv(GL_DEPTH_RANGE, range);
+        glGetFloatv(GL_POLYGON_OFFSET_FACTOR, &offset[0]);
+        glGetFloatv(GL_POLYGON_OFFSET_UNITS, &offset[1]);
+        for (float v : {range[0], range[1], offset[0], offset[1]}) out.push_back(GLint64(v * 1000.0f));
+        return out;
+    };
+    const std::vector<GLint64> before = hostState();
+    for (slc::Method method : slc::allValues<slc::Method>()) {
+        s.method = method;
+        mSlc->render(inputs({0.1f, 0.2f, 1.0f}), s, mOut.id());
+        EXPECT_EQ(hostState(), before) << slc::toString(method) << ": the host's state changed";
+        // readOut reads with DSA, which none of these states touches.
+        const std::vector<glm::vec4> image = readOut();
+        double mean = 0.0, cleanMean = 0.0;
+        for (std::size_t i = 0; i < image.size(); ++i) mean += image[i].x, cleanMean += clean[method][i].x;
+        EXPECT_EQ(std::memcmp(image.data(), clean[method].data(), image.size() * sizeof(glm::vec4)), 0)
+            << slc::toString(method) << ": E mean " << mean / double(image.size()) << " against the clean host's "
+            << cleanMean / double(image.size());
+    }
+    for (GLenum cap : disables) glDisable(cap);
+    glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
+    glDepthRange(0.0, 1.0);
+    glProvokingVertex(GL_LAST_VERTEX_CONVENTION);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glBlendFunc(GL_ONE, GL_ZERO);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glPointSize(1.0f);
+}
+
 }  // namespace
