@@ -233,4 +233,8 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    except (OSError, ValueError, KeyError, subprocess.CalledProcessError) as e:
+        # A missing benchmark binary, a run that failed (its own message is above), a broken results file.
+        sys.exit(f"bench.py: error: {e}")

@@ -72,8 +72,16 @@ def culls(r):
 
 
 def load(path):
+    rows = []
     with open(path) as f:
-        return [json.loads(line) for line in f if line.strip()]
+        for number, line in enumerate(f, 1):
+            if not line.strip():
+                continue
+            try:
+                rows.append(json.loads(line))
+            except ValueError as e:
+                raise ValueError(f"{path}:{number}: not a JSON line ({e})") from None
+    return rows
 
 
 def save(path, rows):
@@ -637,4 +645,8 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    except (OSError, ValueError, KeyError, UnicodeDecodeError) as e:
+        # A missing or broken input: one line naming it (argparse's usage errors exit 2 before this).
+        sys.exit(f"bench_report: error: {e}")

@@ -97,6 +97,18 @@ endif()
 find_program(SLC_BASH bash REQUIRED)
 slc_expect_exit(BenchScriptTest.HelpIsUsage 0 "usage: scripts/bench.sh" ${SLC_BASH} ${PROJECT_SOURCE_DIR}/scripts/bench.sh --help)
 slc_expect_exit(BenchScriptTest.UnknownOptionIsNamed 2 "unknown option '--fast'" ${SLC_BASH} ${PROJECT_SOURCE_DIR}/scripts/bench.sh --fast)
+# The Python tools answer a missing or broken input with one line naming it, not a traceback.
+function(slc_expect_clean_error name contains)
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${ARGN}" -DEXPECTED=1 -DCONTAINS=${contains} -DREFUSES=Traceback
+                                -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+endfunction()
+find_program(SLC_PYTHON3 python3 REQUIRED)
+slc_expect_clean_error(BenchScriptTest.ReportNamesAMissingResultsFile "bench_report: error: .*nowhere/results.jsonl"
+                       ${SLC_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/bench_report.py /nowhere/results.jsonl ${CMAKE_CURRENT_BINARY_DIR}/report-missing)
+slc_expect_clean_error(BenchScriptTest.ReportNamesAFileThatIsNotJsonLines "bench_report: error: .*README.md"
+                       ${SLC_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/bench_report.py ${PROJECT_SOURCE_DIR}/README.md ${CMAKE_CURRENT_BINARY_DIR}/report-bad)
+slc_expect_clean_error(BenchScriptTest.BenchNamesAMissingBenchmark "bench.py: error: .*nowhere/slc_bench"
+                       ${SLC_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/bench.py run --bench /nowhere/slc_bench --out ${CMAKE_CURRENT_BINARY_DIR}/bench-missing --quick)
 if(TARGET slc_viewer)
   slc_expect_exit(ViewerFlagsTest.SizeMustBeWxH 2 "--size" $<TARGET_FILE:slc_viewer> --size 12x12x)
 endif()
