@@ -369,3 +369,18 @@ TEST(CliGLTest, BenchRendersDamagedCachedTargetsAgain) {
     }
 #endif
 }
+
+// --size 16384x16384 passed the parser, allocated 6.2 GB and failed at "framebuffer 'gbuffer' is
+// incomplete": the frame's memory is checked against engine::kFrameMemoryBudget (and the GL limits)
+// before anything is allocated, and the error names the budget.
+TEST(CliGLTest, AFrameBeyondTheMemoryBudgetIsRefusedUpFront) {
+    const fs::path log = scratch("huge_size.log");
+    const std::string command = std::string(SLC_RENDER_PATH) + " --size 16384x16384 > " + log.string() + " 2>&1";
+    const int status = std::system(command.c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 1);
+    std::ifstream in(log);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("kFrameMemoryBudget"), std::string::npos) << text;
+    EXPECT_EQ(text.find("incomplete"), std::string::npos) << text;
+}

@@ -304,8 +304,37 @@ int resolvedRsmSize(const RenderSettings& settings) {
     return size;
 }
 
+std::size_t frameBytesPerPixel(const RenderSettings& s) {
+    constexpr std::size_t kTargets = 16 + 8 + 8 + 4 + 16 + 16 + 16 + 16 + 16 + 4;  // normal .. display
+    constexpr std::size_t kFilterTemporary = 16, kCounters = 7 * 4, kHistory = 80, kSpecularHistory = 48;
+    std::size_t bytes = kTargets + kFilterTemporary;
+    if (s.slc.counters) bytes += kCounters;
+    if (s.slc.temporal == slc::Temporal::Accumulate) bytes += kHistory + (s.slc.glossyReceivers ? kSpecularHistory : 0);
+    return bytes;
+}
+
+void checkFrameSize(const RenderSettings& s) {
+    GLint maxTexture = 0, maxWidth = 0, maxHeight = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
+    glGetIntegerv(GL_MAX_FRAMEBUFFER_WIDTH, &maxWidth);
+    glGetIntegerv(GL_MAX_FRAMEBUFFER_HEIGHT, &maxHeight);
+    const std::string size = std::to_string(s.size.x) + "x" + std::to_string(s.size.y);
+    if (s.size.x > maxTexture || s.size.y > maxTexture)
+        throw std::runtime_error("frame size " + size + " exceeds the context's GL_MAX_TEXTURE_SIZE of " + std::to_string(maxTexture));
+    if (s.size.x > maxWidth || s.size.y > maxHeight)
+        throw std::runtime_error("frame size " + size + " exceeds the context's GL_MAX_FRAMEBUFFER_WIDTH x HEIGHT of " +
+                                 std::to_string(maxWidth) + "x" + std::to_string(maxHeight));
+    const double bytes = double(s.size.x) * double(s.size.y) * double(frameBytesPerPixel(s));
+    if (bytes > double(kFrameMemoryBudget))
+        throw std::runtime_error("frame size " + size + " needs about " + std::to_string(int(bytes / double(1 << 20))) +
+                                 " MiB of frame memory (" + std::to_string(frameBytesPerPixel(s)) +
+                                 " B a pixel), more than the budget of " + std::to_string(kFrameMemoryBudget >> 20) +
+                                 " MiB (engine::kFrameMemoryBudget)");
+}
+
 FrameTimes Renderer::render(const RenderSettings& requested) {
     if (requested.size.x <= 0 || requested.size.y <= 0) throw std::invalid_argument("render size must be positive");
+    if (requested.size != mSize) checkFrameSize(requested);
     RenderSettings s = requested;
     s.rsmSize = resolvedRsmSize(requested);
     mSettings = s;

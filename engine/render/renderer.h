@@ -49,6 +49,19 @@ struct RenderSettings {
 constexpr int kMinAutoRsmSize = 512;
 int resolvedRsmSize(const RenderSettings& settings);
 
+// The frame's memory the renderer refuses beyond (its W × H targets above, the module's per-pixel
+// textures and its history with accumulation), so that a huge --size fails up front naming it instead of
+// allocating gigabytes and failing at an incomplete framebuffer. The GL limits (GL_MAX_TEXTURE_SIZE,
+// GL_MAX_FRAMEBUFFER_WIDTH and _HEIGHT) are checked too.
+constexpr std::size_t kFrameMemoryBudget = std::size_t(8) << 30;  // 8 GiB
+// Bytes per pixel of a frame at these settings: the targets in the table at the top (120 B), the
+// module's filter temporary (16 B), its per-pixel counters (28 B) with counters, and its history with
+// accumulation (80 B, 128 B with glossy receivers: slc::TemporalStats::historyBytes).
+std::size_t frameBytesPerPixel(const RenderSettings& settings);
+// Throws std::runtime_error naming the limit when the frame's size passes the context's limits or its
+// memory passes kFrameMemoryBudget. Renderer::render calls it before allocating.
+void checkFrameSize(const RenderSettings& settings);
+
 // The light's shadow-map / RSM faces: one for spot and directional lights, six (a cube) for point lights.
 struct LightFace {
     glm::mat4 viewProj{1.0f};
