@@ -423,3 +423,50 @@ TEST(GltfTest, StandInLightOfAHugeEmitterIsRefused) {
 }
 
 }  // namespace
+
+// Generated tangents follow glTF's handedness: on a quad facing +z with an upright image (u along +x,
+// v running down the image, so along −y), the bitangent cross(n, t)·w must point up the image, +y: t = +x,
+// w = +1; mirrored in u (u along −x), t = −x and w = −1. Before the fix both signs were inverted, which
+// flipped the green channel of every normal map without TANGENT (DamagedHelmet, Sponza).
+TEST(GltfTest, GeneratedTangentsHaveGltfsHandedness) {
+    for (bool mirrored : {false, true}) {
+        std::string bin;
+        append<float>(bin, {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0});  // 0: positions
+        append<float>(bin, {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1});  // 48: normals
+        const float u0 = mirrored ? 1.0f : 0.0f, u1 = 1.0f - u0;
+        append<float>(bin, {u0, 1, u1, 1, u0, 0, u1, 0});          // 96: uv = (u(x), 1 − y)
+        append<std::uint16_t>(bin, {0, 1, 2, 2, 1, 3});             // 128: indices
+        nlohmann::json j = {
+            {"asset", {{"version", "2.0"}}},
+            {"scene", 0},
+            {"scenes", {{{"nodes", {0}}}}},
+            {"nodes", {{{"mesh", 0}}}},
+            {"buffers", {{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}}},
+            {"bufferViews", {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 48}},
+                             {{"buffer", 0}, {"byteOffset", 48}, {"byteLength", 48}},
+                             {{"buffer", 0}, {"byteOffset", 96}, {"byteLength", 32}},
+                             {{"buffer", 0}, {"byteOffset", 128}, {"byteLength", 12}}}},
+            {"accessors", {{{"bufferView", 0}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"},
+                            {"min", {0, 0, 0}}, {"max", {1, 1, 0}}},
+                           {{"bufferView", 1}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}},
+                           {{"bufferView", 2}, {"componentType", 5126}, {"count", 4}, {"type", "VEC2"}},
+                           {{"bufferView", 3}, {"componentType", 5123}, {"count", 6}, {"type", "SCALAR"}}}},
+            {"images", {{{"uri", "CesiumLogoFlat.png"}}}},
+            {"textures", {{{"source", 0}}}},
+            {"materials", {{{"normalTexture", {{"index", 0}}}}}},
+            {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}, {"TEXCOORD_0", 2}}},
+                                          {"indices", 3}, {"material", 0}}}}}}},
+        };
+        const fs::path dir = scratch(mirrored ? "tangents_mirrored" : "tangents");
+        spit(dir / "quad.gltf", j.dump());
+        fs::copy_file(kScenes / "BoxTextured/CesiumLogoFlat.png", dir / "CesiumLogoFlat.png", fs::copy_options::overwrite_existing);
+        const engine::Scene s = engine::loadGltf((dir / "quad.gltf").string());
+        ASSERT_EQ(s.meshes.size(), 1u);
+        for (const engine::Vertex& v : s.meshes[0].vertices) {
+            EXPECT_NEAR(v.tangent.x, mirrored ? -1.0f : 1.0f, 1e-6f) << (mirrored ? "mirrored" : "upright");
+            EXPECT_EQ(v.tangent.w, mirrored ? -1.0f : 1.0f) << (mirrored ? "mirrored" : "upright");
+            const glm::vec3 bitangent = glm::cross(v.normal, glm::vec3(v.tangent)) * v.tangent.w;
+            EXPECT_NEAR(bitangent.y, 1.0f, 1e-6f) << "the bitangent must point up the image";
+        }
+    }
+}

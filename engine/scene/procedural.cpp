@@ -203,7 +203,9 @@ void generateTangents(Mesh& mesh) {
             t = glm::cross(std::abs(n.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0), n);
         }
         t = glm::normalize(t);
-        const float sign = glm::dot(glm::cross(n, t), bitangents[v]) < 0.0f ? -1.0f : 1.0f;
+        // glTF's bitangent is cross(n, t)·w and points up the normal map's image, where its texture v runs
+        // down: the sign follows −∂P/∂v, not ∂P/∂v (which turned every generated normal map's green around).
+        const float sign = glm::dot(glm::cross(n, t), -bitangents[v]) < 0.0f ? -1.0f : 1.0f;
         mesh.vertices[v].tangent = glm::vec4(t, sign);
     }
 }

@@ -146,7 +146,8 @@ Scene loadScene(const std::string& nameOrPath, const GltfOptions& options = {});
 Camera frameCamera(const Bounds& bounds);
 Light frameLight(const Bounds& bounds);
 // Tangents for meshes whose material has a normal map but no TANGENT attribute (per-triangle UV gradients,
-// accumulated per vertex, Gram–Schmidt against the normal).
+// accumulated per vertex, Gram–Schmidt against the normal), with glTF's handedness: the bitangent
+// cross(n, t)·w follows −∂P/∂v, up the image (glTF's v runs down it).
 void generateTangents(Mesh& mesh);
 std::vector<std::string> builtinSceneNames();
 
