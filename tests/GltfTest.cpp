@@ -470,3 +470,40 @@ TEST(GltfTest, GeneratedTangentsHaveGltfsHandedness) {
         }
     }
 }
+
+// COLOR_0 is read as glTF stores it: a normalized UNSIGNED_BYTE VEC4 and a FLOAT VEC3 (alpha 1).
+TEST(GltfTest, VertexColoursAreRead) {
+    for (bool bytes : {true, false}) {
+        std::string bin;
+        append<float>(bin, {0, 0, 0, 1, 0, 0, 0, 1, 0});  // 0: positions, 36 B
+        const std::size_t colours = bin.size();
+        if (bytes) append<std::uint8_t>(bin, {255, 64, 128, 255, 255, 64, 128, 255, 255, 64, 128, 255});
+        else append<float>(bin, {1.0f, 0.25f, 0.5f, 1.0f, 0.25f, 0.5f, 1.0f, 0.25f, 0.5f});
+        nlohmann::json colourAccessor = {{"bufferView", 1}, {"count", 3}};
+        if (bytes) colourAccessor.update({{"componentType", 5121}, {"normalized", true}, {"type", "VEC4"}});
+        else colourAccessor.update({{"componentType", 5126}, {"type", "VEC3"}});
+        nlohmann::json j = {
+            {"asset", {{"version", "2.0"}}},
+            {"scene", 0},
+            {"scenes", {{{"nodes", {0}}}}},
+            {"nodes", {{{"mesh", 0}}}},
+            {"buffers", {{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}}},
+            {"bufferViews", {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 36}},
+                             {{"buffer", 0}, {"byteOffset", colours}, {"byteLength", bin.size() - colours}}}},
+            {"accessors", {{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"},
+                            {"min", {0, 0, 0}}, {"max", {1, 1, 0}}},
+                           colourAccessor}},
+            {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"COLOR_0", 1}}}}}}}}},
+        };
+        const fs::path dir = scratch(bytes ? "colours_bytes" : "colours_floats");
+        spit(dir / "triangle.gltf", j.dump());
+        const engine::Scene s = engine::loadGltf((dir / "triangle.gltf").string());
+        ASSERT_EQ(s.meshes.size(), 1u);
+        for (const engine::Vertex& v : s.meshes[0].vertices) {
+            EXPECT_NEAR(v.color.r, 1.0f, 1e-6f);
+            EXPECT_NEAR(v.color.g, bytes ? 64.0f / 255.0f : 0.25f, 1e-6f);
+            EXPECT_NEAR(v.color.b, bytes ? 128.0f / 255.0f : 0.5f, 1e-6f);
+            EXPECT_EQ(v.color.a, 1.0f);
+        }
+    }
+}

@@ -63,3 +63,36 @@ TEST_F(SceneGLTest, TestScenesRenderFiniteNonBlackImages) {
 }
 
 }  // namespace
+
+namespace {
+
+// glTF's COLOR_0 multiplies the base colour (Vertex::color): the G-buffer's albedo of `diffuse` with every
+// vertex coloured (1, 0.25, 0.5) is the plain scene's times that colour. Before, the colour was dropped.
+TEST_F(SceneGLTest, VertexColoursMultiplyTheBaseColour) {
+    engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
+    const engine::RenderSettings settings = slctest::smallSettings(glm::ivec2{48, 32}, 64, 256, 1024);
+    engine::Scene scene = engine::makeBuiltinScene("diffuse");
+    renderer.setScene(scene);
+    renderer.render(settings);
+    const engine::ImageF plain = renderer.readGbuffer();
+    const glm::vec3 colour(1.0f, 0.25f, 0.5f);
+    for (engine::Mesh& mesh : scene.meshes)
+        for (engine::Vertex& v : mesh.vertices) v.color = glm::vec4(colour, 1.0f);
+    renderer.setScene(scene);
+    renderer.render(settings);
+    const engine::ImageF coloured = renderer.readGbuffer();
+    int compared = 0;
+    for (int y = 0; y < plain.height; ++y)
+        for (int x = 0; x < plain.width; ++x) {
+            if (plain.at(x, y, 11) == 0.0f) continue;  // no geometry
+            for (int c = 0; c < 3; ++c) {
+                const float expected = plain.at(x, y, 6 + c) * colour[c];
+                // The G-buffer's base colour is RGBA16F: half a 2^-10 step of rounding.
+                ASSERT_NEAR(coloured.at(x, y, 6 + c), expected, 1e-3f * std::max(expected, 1e-3f) + 1e-4f) << x << "," << y << " " << c;
+            }
+            ++compared;
+        }
+    EXPECT_GT(compared, plain.width * plain.height / 4);
+}
+
+}  // namespace

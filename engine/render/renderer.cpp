@@ -189,10 +189,11 @@ void Renderer::setScene(const Scene& scene) {
         int location;
         GLint components;
         std::size_t offset;
-    } attributes[4] = {{shared::ENGINE_LOCATION_POSITION, 3, offsetof(Vertex, position)},
-                       {shared::ENGINE_LOCATION_NORMAL, 3, offsetof(Vertex, normal)},
-                       {shared::ENGINE_LOCATION_UV, 2, offsetof(Vertex, uv)},
-                       {shared::ENGINE_LOCATION_TANGENT, 4, offsetof(Vertex, tangent)}};
+    } attributes[] = {{shared::ENGINE_LOCATION_POSITION, 3, offsetof(Vertex, position)},
+                      {shared::ENGINE_LOCATION_NORMAL, 3, offsetof(Vertex, normal)},
+                      {shared::ENGINE_LOCATION_UV, 2, offsetof(Vertex, uv)},
+                      {shared::ENGINE_LOCATION_TANGENT, 4, offsetof(Vertex, tangent)},
+                      {shared::ENGINE_LOCATION_COLOR, 4, offsetof(Vertex, color)}};
     for (const auto& a : attributes) {
         glEnableVertexArrayAttrib(mVao.id(), GLuint(a.location));
         glVertexArrayAttribFormat(mVao.id(), GLuint(a.location), a.components, GL_FLOAT, GL_FALSE, GLuint(a.offset));

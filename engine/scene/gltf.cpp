@@ -516,6 +516,13 @@ private:
             };
             const std::vector<float> normals = readAttribute("NORMAL", 3), uvs = readAttribute("TEXCOORD_0", 2),
                                      tangents = readAttribute("TANGENT", 4);
+            // COLOR_0: VEC3 or VEC4, float or normalized unsigned byte or short (readFloats converts).
+            const int colorAccessor = attribute("COLOR_0");
+            const int colorComponents = colorAccessor >= 0 && colorAccessor < int(mModel.accessors.size()) &&
+                                                mModel.accessors[std::size_t(colorAccessor)].type == TINYGLTF_TYPE_VEC3
+                                            ? 3
+                                            : 4;
+            const std::vector<float> colors = readAttribute("COLOR_0", colorComponents);
             Mesh out;
             out.name = mesh.name.empty() ? what : mesh.name;
             if (prim.material >= int(mModel.materials.size())) fail(what + ": material " + std::to_string(prim.material) + " does not exist");
@@ -536,6 +543,10 @@ private:
                     v.normal = std::isfinite(length) && length > 0.0 ? glm::vec3(n / length) : glm::vec3(0, 1, 0);
                 }
                 if (!uvs.empty()) v.uv = glm::vec2(uvs[i * 2], uvs[i * 2 + 1]);
+                if (!colors.empty()) {
+                    const float* c = &colors[i * std::size_t(colorComponents)];
+                    v.color = glm::clamp(glm::vec4(c[0], c[1], c[2], colorComponents == 4 ? c[3] : 1.0f), 0.0f, 1.0f);
+                }
                 if (!tangents.empty()) {
                     const glm::dvec3 t = glm::dmat3(world) * glm::dvec3(tangents[i * 4], tangents[i * 4 + 1], tangents[i * 4 + 2]);
                     const double length = glm::length(t);

@@ -52,6 +52,7 @@ struct Vertex {
     glm::vec3 normal;
     glm::vec2 uv{0.0f};
     glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};  // xyz world tangent, w = bitangent sign
+    glm::vec4 color{1.0f};                       // glTF COLOR_0 (linear RGBA; alpha 1 from a VEC3), × base colour
 };
 
 struct Mesh {

@@ -4,6 +4,7 @@ layout(location = ENGINE_LOCATION_POSITION) in vec3 inPosition;
 layout(location = ENGINE_LOCATION_NORMAL) in vec3 inNormal;
 layout(location = ENGINE_LOCATION_UV) in vec2 inUv;
 layout(location = ENGINE_LOCATION_TANGENT) in vec4 inTangent;
+layout(location = ENGINE_LOCATION_COLOR) in vec4 inColor;
 
 uniform mat4 viewProj;
 
@@ -11,11 +12,13 @@ out vec3 worldPosition;
 out vec3 worldNormal;
 out vec2 uv;
 out vec4 worldTangent;
+out vec4 vertexColor;
 
 void main() {
     worldPosition = inPosition;
     worldNormal = inNormal;
     uv = inUv;
     worldTangent = inTangent;
+    vertexColor = inColor;
     gl_Position = viewProj * vec4(inPosition, 1.0);
 }

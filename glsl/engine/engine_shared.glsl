@@ -12,6 +12,7 @@ const int ENGINE_LOCATION_POSITION = 0;
 const int ENGINE_LOCATION_NORMAL = 1;
 const int ENGINE_LOCATION_UV = 2;
 const int ENGINE_LOCATION_TANGENT = 3;
+const int ENGINE_LOCATION_COLOR = 4;  // glTF COLOR_0, multiplies the base colour
 
 // Material textures of the G-buffer, shadow and RSM passes (engine_surface.frag), at units 0..3.
 const int ENGINE_UNIT_BASE_COLOR = 0;

@@ -13,6 +13,7 @@ in vec3 worldPosition;
 in vec3 worldNormal;
 in vec2 uv;
 in vec4 worldTangent;
+in vec4 vertexColor;  // glTF COLOR_0 (1 without), multiplies the base colour and its alpha
 
 uniform vec3 viewerPosition;      // camera or light position; for directional lights a far point
 uniform vec3 baseColor;
@@ -40,8 +41,8 @@ struct EngineSurface {
 EngineSurface engineSurface(vec3 towardsViewer) {
     EngineSurface s;
     vec4 b = hasTexture.x != 0 ? texture(baseColorTexture, uv) : vec4(1.0);
-    s.base = baseColor * b.rgb;
-    s.alpha = baseAlpha * b.a;
+    s.base = baseColor * b.rgb * vertexColor.rgb;
+    s.alpha = baseAlpha * b.a * vertexColor.a;
     vec4 mr = hasTexture.y != 0 ? texture(metallicRoughnessTexture, uv) : vec4(1.0);
     s.metallic = clamp(metallic * mr.b, 0.0, 1.0);
     s.roughness = clamp(roughness * mr.g, 0.0, 1.0);
