@@ -96,3 +96,41 @@ TEST_F(SceneGLTest, VertexColoursMultiplyTheBaseColour) {
 }
 
 }  // namespace
+
+namespace {
+
+// glTF's doubleSided: a one-sided quad (counter-clockwise towards +z) is drawn from the front and culled
+// from behind, in the G-buffer as in the light's passes; a double-sided one is drawn from both sides.
+// Before, back faces were always drawn.
+TEST_F(SceneGLTest, OneSidedSurfacesAreCulledFromBehind) {
+    engine::Scene scene;
+    scene.name = "quad";
+    scene.materials.push_back(engine::Material{});
+    engine::Mesh quad;
+    for (glm::vec2 p : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(-1, 1), glm::vec2(1, 1)})
+        quad.vertices.push_back({glm::vec3(p, 0.0f), glm::vec3(0, 0, 1)});
+    quad.indices = {0, 1, 2, 2, 1, 3};
+    scene.meshes.push_back(quad);
+    scene.light = engine::frameLight(scene.bounds());
+    engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
+    const engine::RenderSettings settings = slctest::smallSettings(glm::ivec2{32, 24}, 32, 64, 256);
+    auto coverage = [&](bool doubleSided, float side) {
+        scene.materials[0].doubleSided = doubleSided;
+        scene.camera.position = {0.0f, 0.0f, 3.0f * side};
+        scene.camera.target = {0.0f, 0.0f, 0.0f};
+        renderer.setScene(scene);
+        renderer.render(settings);
+        const engine::ImageF g = renderer.readGbuffer();
+        int covered = 0;
+        for (int y = 0; y < g.height; ++y)
+            for (int x = 0; x < g.width; ++x) covered += g.at(x, y, 11) != 0.0f ? 1 : 0;
+        return covered;
+    };
+    const int front = coverage(false, 1.0f);
+    EXPECT_GT(front, 32 * 24 / 10) << "the one-sided quad is not drawn from the front";
+    EXPECT_EQ(coverage(false, -1.0f), 0) << "the one-sided quad is drawn from behind";
+    EXPECT_EQ(coverage(true, 1.0f), front);
+    EXPECT_EQ(coverage(true, -1.0f), front) << "the double-sided quad is not drawn from behind";
+}
+
+}  // namespace

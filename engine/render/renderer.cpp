@@ -273,6 +273,15 @@ void Renderer::drawScene(const SurfaceShader& u, bool shadowCastersOnly) {
         const Draw& draw = mDraws[i];
         if (shadowCastersOnly && !mScene.meshes[i].castsShadow) continue;
         const Material& m = mScene.materials[std::size_t(draw.material)];
+        // One-sided surfaces lose their back faces in every pass; meshes are counter-clockwise from the
+        // front (the glTF loader turns the winding of mirroring nodes).
+        if (m.doubleSided) {
+            glDisable(GL_CULL_FACE);
+        } else {
+            glEnable(GL_CULL_FACE);
+            glCullFace(GL_BACK);
+            glFrontFace(GL_CCW);
+        }
         u.baseColor.set(m.baseColor);
         u.baseAlpha.set(m.alpha);
         u.metallic.set(m.metallic);
@@ -295,6 +304,7 @@ void Renderer::drawScene(const SurfaceShader& u, bool shadowCastersOnly) {
                                  reinterpret_cast<const void*>(std::size_t(draw.firstIndex) * sizeof(std::uint32_t)),
                                  draw.baseVertex);
     }
+    glDisable(GL_CULL_FACE);
 }
 
 int resolvedRsmSize(const RenderSettings& settings) {

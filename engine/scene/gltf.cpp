@@ -371,6 +371,7 @@ private:
                 out.alphaMode = AlphaMode::Blend;
                 mScene.log.push_back("warning: " + what + " has alphaMode BLEND; drawn opaque (deferred shading has no transparency)");
             }
+            out.doubleSided = m.doubleSided;
             mScene.materials.push_back(out);
         }
     }
@@ -382,6 +383,7 @@ private:
             fallback.name = "glTF default";
             fallback.metallic = 1.0f;
             fallback.roughness = 1.0f;
+            fallback.doubleSided = false;
             mScene.materials.push_back(fallback);
             mDefaultMaterial = int(mScene.materials.size() - 1);
         }

@@ -35,6 +35,10 @@ struct Material {
     AlphaMode alphaMode = AlphaMode::Opaque;
     float alphaCutoff = 0.5f;
     TextureRef baseColorTexture, metallicRoughnessTexture, normalTexture, emissiveTexture;
+    // glTF's doubleSided: false culls the back faces (clockwise from the viewer) in the G-buffer, the
+    // shadow map and the RSM; a back face of a double-sided surface shades with its normal turned to the
+    // viewer. The built-in scenes' surfaces are two-sided; glTF's default is one-sided.
+    bool doubleSided = true;
 };
 
 // 8-bit RGBA pixels, top row first, with the glTF sampler's GL enums.
