@@ -98,10 +98,7 @@ def temporal(bench, out, flags, commit):
     args = [bench, "--temporal", "--results", results, "--cache", os.path.join(data, "cache"), "--commit", commit]
     for k, v in flags.items():
         args += [f"--{k}", v]
-    print("bench:", " ".join(args), flush=True)
-    subprocess.run(args, check=True)
-    with open(results) as f:
-        return [json.loads(line) for line in f if line.strip()]
+    return bench_rows(args, results)
 
 
 # Every row has these (the scaling benchmark's fields among them); rows with errors also ERROR_FIELDS, and
@@ -121,6 +118,14 @@ TARGET_FIELDS = [f"err_{t}_{i}_{m}" for t in ("a1", "b") for i in ("E", "final")
 T_99 = {1: 63.66, 2: 9.925, 3: 5.841, 4: 4.604, 5: 4.032, 6: 3.707, 7: 3.499}
 
 
+def bench_rows(args, results):
+    """Runs slc_bench with `args` (a list) and returns the rows it wrote to `results`."""
+    print("bench:", " ".join(args), flush=True)
+    subprocess.run(args, check=True)
+    with open(results) as f:
+        return [json.loads(line) for line in f if line.strip()]
+
+
 def sweep(bench, out, tag, flags, commit, extra=None):
     data = os.path.join(out, "data")
     os.makedirs(data, exist_ok=True)
@@ -130,10 +135,7 @@ def sweep(bench, out, tag, flags, commit, extra=None):
     merged.update(extra or {})
     for k, v in merged.items():
         args += [f"--{k}", v]
-    print("bench:", " ".join(args), flush=True)
-    subprocess.run(args, check=True)
-    with open(results) as f:
-        return [json.loads(line) for line in f if line.strip()]
+    return bench_rows(args, results)
 
 
 def run(args):

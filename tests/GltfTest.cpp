@@ -223,6 +223,18 @@ template <class T> void append(std::string& bytes, std::initializer_list<T> valu
     while (bytes.size() % 4) bytes.push_back('\0');
 }
 
+// A glTF of one node with one mesh of one primitive over one embedded buffer (`bin`, as a data uri).
+nlohmann::json oneMeshGltf(const std::string& bin, nlohmann::json bufferViews, nlohmann::json accessors, nlohmann::json primitive) {
+    return {{"asset", {{"version", "2.0"}}},
+            {"scene", 0},
+            {"scenes", {{{"nodes", {0}}}}},
+            {"nodes", {{{"mesh", 0}}}},
+            {"buffers", {{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}}},
+            {"bufferViews", std::move(bufferViews)},
+            {"accessors", std::move(accessors)},
+            {"meshes", {{{"primitives", {std::move(primitive)}}}}}};
+}
+
 // A quad as a triangle strip with UNSIGNED_BYTE indices and normalized UNSIGNED_SHORT texture coordinates
 // (glTF allows normalized integer TEXCOORD_0), and as a fan with UNSIGNED_SHORT indices, under a node
 // scaled by 2 and translated; no NORMAL, no material.
@@ -436,27 +448,20 @@ TEST(GltfTest, GeneratedTangentsHaveGltfsHandedness) {
         const float u0 = mirrored ? 1.0f : 0.0f, u1 = 1.0f - u0;
         append<float>(bin, {u0, 1, u1, 1, u0, 0, u1, 0});          // 96: uv = (u(x), 1 − y)
         append<std::uint16_t>(bin, {0, 1, 2, 2, 1, 3});             // 128: indices
-        nlohmann::json j = {
-            {"asset", {{"version", "2.0"}}},
-            {"scene", 0},
-            {"scenes", {{{"nodes", {0}}}}},
-            {"nodes", {{{"mesh", 0}}}},
-            {"buffers", {{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}}},
-            {"bufferViews", {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 48}},
-                             {{"buffer", 0}, {"byteOffset", 48}, {"byteLength", 48}},
-                             {{"buffer", 0}, {"byteOffset", 96}, {"byteLength", 32}},
-                             {{"buffer", 0}, {"byteOffset", 128}, {"byteLength", 12}}}},
-            {"accessors", {{{"bufferView", 0}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"},
-                            {"min", {0, 0, 0}}, {"max", {1, 1, 0}}},
-                           {{"bufferView", 1}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}},
-                           {{"bufferView", 2}, {"componentType", 5126}, {"count", 4}, {"type", "VEC2"}},
-                           {{"bufferView", 3}, {"componentType", 5123}, {"count", 6}, {"type", "SCALAR"}}}},
-            {"images", {{{"uri", "CesiumLogoFlat.png"}}}},
-            {"textures", {{{"source", 0}}}},
-            {"materials", {{{"normalTexture", {{"index", 0}}}}}},
-            {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}, {"TEXCOORD_0", 2}}},
-                                          {"indices", 3}, {"material", 0}}}}}}},
-        };
+        nlohmann::json j = oneMeshGltf(
+            bin,
+            {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 48}},
+             {{"buffer", 0}, {"byteOffset", 48}, {"byteLength", 48}},
+             {{"buffer", 0}, {"byteOffset", 96}, {"byteLength", 32}},
+             {{"buffer", 0}, {"byteOffset", 128}, {"byteLength", 12}}},
+            {{{"bufferView", 0}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}, {"min", {0, 0, 0}}, {"max", {1, 1, 0}}},
+             {{"bufferView", 1}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}},
+             {{"bufferView", 2}, {"componentType", 5126}, {"count", 4}, {"type", "VEC2"}},
+             {{"bufferView", 3}, {"componentType", 5123}, {"count", 6}, {"type", "SCALAR"}}},
+            {{"attributes", {{"POSITION", 0}, {"NORMAL", 1}, {"TEXCOORD_0", 2}}}, {"indices", 3}, {"material", 0}});
+        j["images"] = {{{"uri", "CesiumLogoFlat.png"}}};
+        j["textures"] = {{{"source", 0}}};
+        j["materials"] = {{{"normalTexture", {{"index", 0}}}}};
         const fs::path dir = scratch(mirrored ? "tangents_mirrored" : "tangents");
         spit(dir / "quad.gltf", j.dump());
         fs::copy_file(kScenes / "BoxTextured/CesiumLogoFlat.png", dir / "CesiumLogoFlat.png", fs::copy_options::overwrite_existing);
@@ -482,19 +487,13 @@ TEST(GltfTest, VertexColoursAreRead) {
         nlohmann::json colourAccessor = {{"bufferView", 1}, {"count", 3}};
         if (bytes) colourAccessor.update({{"componentType", 5121}, {"normalized", true}, {"type", "VEC4"}});
         else colourAccessor.update({{"componentType", 5126}, {"type", "VEC3"}});
-        nlohmann::json j = {
-            {"asset", {{"version", "2.0"}}},
-            {"scene", 0},
-            {"scenes", {{{"nodes", {0}}}}},
-            {"nodes", {{{"mesh", 0}}}},
-            {"buffers", {{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}}},
-            {"bufferViews", {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 36}},
-                             {{"buffer", 0}, {"byteOffset", colours}, {"byteLength", bin.size() - colours}}}},
-            {"accessors", {{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"},
-                            {"min", {0, 0, 0}}, {"max", {1, 1, 0}}},
-                           colourAccessor}},
-            {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"COLOR_0", 1}}}}}}}}},
-        };
+        const nlohmann::json j = oneMeshGltf(
+            bin,
+            {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 36}},
+             {{"buffer", 0}, {"byteOffset", colours}, {"byteLength", bin.size() - colours}}},
+            {{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}, {"min", {0, 0, 0}}, {"max", {1, 1, 0}}},
+             colourAccessor},
+            {{"attributes", {{"POSITION", 0}, {"COLOR_0", 1}}}});
         const fs::path dir = scratch(bytes ? "colours_bytes" : "colours_floats");
         spit(dir / "triangle.gltf", j.dump());
         const engine::Scene s = engine::loadGltf((dir / "triangle.gltf").string());

@@ -20,7 +20,35 @@ namespace {
 
 using slctest::HandBuiltGLTest;
 using slctest::RsmTexel;
-class HostStateGLTest : public HandBuiltGLTest {};
+class HostStateGLTest : public HandBuiltGLTest {
+protected:
+    // A 24² wall 4 m away lit by 16 random RSM texels, and the settings of a small frame over it.
+    slc::Settings smallFrame() {
+        lookDownZ();
+        makeGbuffer(24, [&](int, int) { return windowDepthOf(4.0f); });
+        makeRsm(4, slctest::randomRsmTexels(3, 16));
+        slc::Settings s;
+        s.vplSites = 16;
+        s.interleave = 2;
+        s.tile = 4;
+        s.delta = 0.02f;
+        s.filter = false;
+        return s;
+    }
+    // E of each method from the default state (each lit, or a comparison with it would prove nothing).
+    std::map<slc::Method, std::vector<glm::vec4>> cleanImages(slc::Settings s) {
+        std::map<slc::Method, std::vector<glm::vec4>> clean;
+        for (slc::Method method : slc::allValues<slc::Method>()) {
+            s.method = method;
+            mSlc->render(inputs({0.1f, 0.2f, 1.0f}), s, mOut.id());
+            clean[method] = readOut();
+            int lit = 0;
+            for (const glm::vec4& e : clean[method]) lit += e.x > 0.0f ? 1 : 0;
+            EXPECT_GT(lit, 0) << slc::toString(method) << ": nothing lit, the image comparison would be empty";
+        }
+        return clean;
+    }
+};
 
 // Every shader-storage binding point of the driver: the module's guard saves those it uses, and a binding
 // it starts to use without saving shows up here (bindings 9 and 10 once did).
@@ -85,26 +113,9 @@ std::vector<GLint64> snapshot() {
 }
 
 TEST_F(HostStateGLTest, EveryMethodGivesTheHostItsStateBack) {
-    lookDownZ();
-    makeGbuffer(24, [&](int, int) { return windowDepthOf(4.0f); });
-    makeRsm(4, slctest::randomRsmTexels(3, 16));
-    slc::Settings s;
-    s.vplSites = 16;
-    s.interleave = 2;
-    s.tile = 4;
-    s.delta = 0.02f;
-    s.filter = false;
-
+    slc::Settings s = smallFrame();
     // E of each method from default state.
-    std::map<slc::Method, std::vector<glm::vec4>> clean;
-    for (slc::Method method : slc::allValues<slc::Method>()) {
-        s.method = method;
-        mSlc->render(inputs({0.1f, 0.2f, 1.0f}), s, mOut.id());
-        clean[method] = readOut();
-        int lit = 0;
-        for (const glm::vec4& e : clean[method]) lit += e.x > 0.0f ? 1 : 0;
-        ASSERT_GT(lit, 0) << slc::toString(method) << ": nothing lit, the image comparison would be empty";
-    }
+    const std::map<slc::Method, std::vector<glm::vec4>> clean = cleanImages(s);
 
     // The host's state: its own objects everywhere, and nothing at a default.
     slc::gl::Texture hostTexture("host texture", GL_RGBA8, 4, 4, 0, 3), hostColor("host colour", GL_RGBA8, 8, 8);
@@ -180,7 +191,7 @@ TEST_F(HostStateGLTest, EveryMethodGivesTheHostItsStateBack) {
                 moved.frameIndex = 0;
                 mSlc->render(moved, s, mOut.id(), specular.id());
                 const std::vector<glm::vec4> first = readOut();
-                EXPECT_EQ(std::memcmp(first.data(), clean[method].data(), first.size() * sizeof(glm::vec4)), 0)
+                EXPECT_EQ(std::memcmp(first.data(), clean.at(method).data(), first.size() * sizeof(glm::vec4)), 0)
                     << what << ": the first accumulated frame is not the clean frame";
                 moved.frameIndex = 1;
                 moved.light.position += glm::vec3(0.01f, 0.0f, 0.0f);
@@ -198,7 +209,7 @@ TEST_F(HostStateGLTest, EveryMethodGivesTheHostItsStateBack) {
             expectHostState("");
             // readOut uses DSA and leaves the state alone; the image is the clean frame's, bit for bit.
             const std::vector<glm::vec4> image = readOut();
-            EXPECT_EQ(std::memcmp(image.data(), clean[method].data(), image.size() * sizeof(glm::vec4)), 0)
+            EXPECT_EQ(std::memcmp(image.data(), clean.at(method).data(), image.size() * sizeof(glm::vec4)), 0)
                 << what << ": the host's state changed the module's image";
         }
     glDeleteSamplers(1, &sampler);
@@ -216,21 +227,8 @@ TEST_F(HostStateGLTest, EveryMethodGivesTheHostItsStateBack) {
 // discard, a closed colour mask and depth mask. Every method's E must be the clean host's bit for bit,
 // and every one of these states the host's again afterwards.
 TEST_F(HostStateGLTest, AHostileHostsFixedFunctionStateChangesNoImage) {
-    lookDownZ();
-    makeGbuffer(24, [&](int, int) { return windowDepthOf(4.0f); });
-    makeRsm(4, slctest::randomRsmTexels(3, 16));
-    slc::Settings s;
-    s.vplSites = 16;
-    s.interleave = 2;
-    s.tile = 4;
-    s.delta = 0.02f;
-    s.filter = false;
-    std::map<slc::Method, std::vector<glm::vec4>> clean;
-    for (slc::Method method : slc::allValues<slc::Method>()) {
-        s.method = method;
-        mSlc->render(inputs({0.1f, 0.2f, 1.0f}), s, mOut.id());
-        clean[method] = readOut();
-    }
+    slc::Settings s = smallFrame();
+    const std::map<slc::Method, std::vector<glm::vec4>> clean = cleanImages(s);
 
     const GLenum disables[] = {GL_PRIMITIVE_RESTART, GL_PRIMITIVE_RESTART_FIXED_INDEX, GL_COLOR_LOGIC_OP,
                                GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE, GL_SAMPLE_COVERAGE, GL_SAMPLE_MASK,
@@ -279,8 +277,8 @@ TEST_F(HostStateGLTest, AHostileHostsFixedFunctionStateChangesNoImage) {
         // readOut reads with DSA, which none of these states touches.
         const std::vector<glm::vec4> image = readOut();
         double mean = 0.0, cleanMean = 0.0;
-        for (std::size_t i = 0; i < image.size(); ++i) mean += image[i].x, cleanMean += clean[method][i].x;
-        EXPECT_EQ(std::memcmp(image.data(), clean[method].data(), image.size() * sizeof(glm::vec4)), 0)
+        for (std::size_t i = 0; i < image.size(); ++i) mean += image[i].x, cleanMean += clean.at(method)[i].x;
+        EXPECT_EQ(std::memcmp(image.data(), clean.at(method).data(), image.size() * sizeof(glm::vec4)), 0)
             << slc::toString(method) << ": E mean " << mean / double(image.size()) << " against the clean host's "
             << cleanMean / double(image.size());
     }
