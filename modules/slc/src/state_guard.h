@@ -7,7 +7,8 @@
 // clamp, the conservative-raster enable (where the driver has one); cull face, front face, polygon mode,
 // blend equations and functions, colour mask; the generic shader-storage and uniform buffer bindings;
 // the active texture unit and, on units 0 .. SLC_UNITS − 1, the 2D, 2D-array and buffer texture bindings and
-// the sampler objects; image units SLC_IMAGE_OUTPUT and SLC_IMAGE_SPECULAR; shader-storage bindings 0 .. SLC_STORAGE_BINDINGS − 1 (those the driver has)
+// the sampler objects; image units 0 .. SLC_IMAGES − 1 (the outputs' and temporal accumulation's);
+// shader-storage bindings 0 .. SLC_STORAGE_BINDINGS − 1 (those the driver has)
 // and uniform-buffer binding SLC_BINDING_FRAME (name, offset and size each).
 //
 // Also the fixed-function state of rasterization that the raster methods' passes set to their own

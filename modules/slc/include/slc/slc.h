@@ -14,7 +14,9 @@
 // Threading: every call must come from the thread whose GL context is current; several Contexts may
 // coexist (one per GL context, or several in one). GL state: render() gives back every piece of state its
 // passes touch, as the host left it (framebuffers, viewport, scissor box, program, vertex array, the
-// enables, cull/front face, polygon mode, blend equations and functions, colour mask, texture and sampler
+// enables, cull/front face, polygon mode, blend equations and functions, colour mask, the raster passes'
+// fixed-function state (primitive restart, logic op, sample state, polygon offset, sRGB writes, clip
+// distances, clip control, depth range, provoking vertex: set to the module's own), texture and sampler
 // bindings of units 0 .. SLC_UNITS − 1, image units 0 .. SLC_IMAGES − 1, storage bindings 0 ..
 // SLC_STORAGE_BINDINGS − 1, uniform binding 0, all in <slc/shared.h>; the full list is in
 // src/state_guard.h), and samples the host's textures with sampler 0 whatever sampler the host bound.
