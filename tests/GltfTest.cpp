@@ -506,3 +506,16 @@ TEST(GltfTest, VertexColoursAreRead) {
         }
     }
 }
+
+// A Draco file: its accessors have no bufferView (the data is in the extension), which tinygltf's parser
+// refuses first ("accessor[0] invalid bufferView" was all 15 Draco variants said): the error now names the
+// required extension the loader lacks.
+TEST(GltfTest, ADracoFileIsRefusedNamingTheExtension) {
+    expectFailure(boxTextured("draco", [](nlohmann::json& j) {
+                      j["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+                      j["extensionsUsed"] = {"KHR_draco_mesh_compression"};
+                      j["accessors"][0].erase("bufferView");
+                      j["accessors"][0].erase("byteOffset");
+                  }),
+                  "unsupported required extension 'KHR_draco_mesh_compression'");
+}

@@ -5,6 +5,7 @@
 
 #include <stb_image.h>
 #include <tiny_gltf.h>
+#include <nlohmann/json.hpp>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -14,6 +15,8 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <functional>
 #include <limits>
 #include <new>
@@ -118,6 +121,27 @@ private:
         return tinygltf::LoadImageData(image, index, error, warning, width, height, bytes, size, nullptr);
     }
 
+    // The file's extensionsRequired, read from its JSON (a .glb's first chunk) without the parser that
+    // failed; empty when the JSON cannot be read either.
+    std::vector<std::string> requiredExtensions(bool binary) const {
+        std::ifstream in(mPath, std::ios::binary);
+        std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        if (binary) {
+            // GLB: a 12-byte header, then the JSON chunk's length, its type and its bytes.
+            std::uint32_t length = 0;
+            if (text.size() < 20) return {};
+            std::memcpy(&length, text.data() + 12, 4);
+            if (length > text.size() - 20) return {};
+            text = text.substr(20, length);
+        }
+        const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+        std::vector<std::string> out;
+        if (j.is_object() && j.contains("extensionsRequired") && j["extensionsRequired"].is_array())
+            for (const auto& ext : j["extensionsRequired"])
+                if (ext.is_string()) out.push_back(ext.get<std::string>());
+        return out;
+    }
+
     Scene loadChecked() {
         tinygltf::TinyGLTF gltf;
         ConfinedFiles files(mPath, mOptions.allowOutsideAssets);
@@ -128,7 +152,14 @@ private:
                                                   mPath.compare(mPath.size() - 4, 4, ".GLB") == 0);
         const bool ok = binary ? gltf.LoadBinaryFromFile(&mModel, &error, &warning, mPath)
                                : gltf.LoadASCIIFromFile(&mModel, &error, &warning, mPath);
-        if (!ok) fail("cannot load: " + (error.empty() ? std::string("unknown tinygltf error") : trim(error)));
+        if (!ok) {
+            // A file that needs an extension the loader lacks (Draco's accessors have no bufferView, KTX2
+            // images no PNG) trips the parser on what it cannot read: name the extension, not the symptom.
+            for (const std::string& ext : requiredExtensions(binary))
+                if (!kSupportedExtensions.count(ext))
+                    fail("unsupported required extension '" + ext + "' (the parser: " + trim(error) + ")");
+            fail("cannot load: " + (error.empty() ? std::string("unknown tinygltf error") : trim(error)));
+        }
         if (!warning.empty()) mScene.log.push_back("tinygltf: " + trim(warning));
         for (const std::string& ext : mModel.extensionsRequired)
             if (!kSupportedExtensions.count(ext)) fail("unsupported required extension '" + ext + "'");
