@@ -369,6 +369,9 @@ class Context {
 public:
     // Throws std::runtime_error with a clear message (no GL 4.5, no decode function, ...).
     static std::unique_ptr<Context> create(const ContextDesc& desc);
+    // Deletes the context's GL objects (buffers, textures, programs, queries): destroy it while its GL
+    // context is current, before that context goes (afterwards the GL calls have nothing to act on, and
+    // some drivers crash in them). There is not yet a way to forget the names without deleting them.
     virtual ~Context() = default;
 
     // Renders indirect irradiance E into outputs[Output::Irradiance] (`outIrradiance`: RGBA32F, complete, at
