@@ -85,6 +85,13 @@ TEST_F(TemporalGLTest, TheFirstAccumulatedFrameIsTheFrameWithoutAccumulation) {
             EXPECT_TRUE(t.accumulating);
             EXPECT_FALSE(t.kept);
             EXPECT_EQ(t.meanHistory, 1.0);
+            // The history's textures are what contextBytesPerPixel declares for accumulation: 80 B a pixel,
+            // 128 B with glossy receivers (docs/temporal.md).
+            slc::Settings accumulated = off;
+            accumulated.temporal = slc::Temporal::Accumulate;
+            const std::size_t perPixel = slc::contextBytesPerPixel(accumulated) - slc::contextBytesPerPixel(off);
+            EXPECT_EQ(perPixel, glossy ? 128u : 80u) << name;
+            EXPECT_EQ(t.historyBytes, perPixel * std::size_t(scene.settings.size.x * scene.settings.size.y)) << name;
         }
 }
 

@@ -317,11 +317,7 @@ int resolvedRsmSize(const RenderSettings& settings) {
 
 std::size_t frameBytesPerPixel(const RenderSettings& s) {
     constexpr std::size_t kTargets = 16 + 8 + 8 + 4 + 16 + 16 + 16 + 16 + 16 + 4;  // normal .. display
-    constexpr std::size_t kFilterTemporary = 16, kCounters = 7 * 4, kHistory = 80, kSpecularHistory = 48;
-    std::size_t bytes = kTargets + kFilterTemporary;
-    if (s.slc.counters) bytes += kCounters;
-    if (s.slc.temporal == slc::Temporal::Accumulate) bytes += kHistory + (s.slc.glossyReceivers ? kSpecularHistory : 0);
-    return bytes;
+    return kTargets + slc::contextBytesPerPixel(s.slc);
 }
 
 void checkFrameSize(const RenderSettings& s) {

@@ -54,9 +54,8 @@ int resolvedRsmSize(const RenderSettings& settings);
 // allocating gigabytes and failing at an incomplete framebuffer. The GL limits (GL_MAX_TEXTURE_SIZE,
 // GL_MAX_FRAMEBUFFER_WIDTH and _HEIGHT) are checked too.
 constexpr std::size_t kFrameMemoryBudget = std::size_t(8) << 30;  // 8 GiB
-// Bytes per pixel of a frame at these settings: the targets in the table at the top (120 B), the
-// module's filter temporary (16 B), its per-pixel counters (28 B) with counters, and its history with
-// accumulation (80 B, 128 B with glossy receivers: slc::TemporalStats::historyBytes).
+// Bytes per pixel of a frame at these settings: the targets in the table at the top (120 B) and the
+// module's (slc::contextBytesPerPixel: 16 B, more with counters or accumulation).
 std::size_t frameBytesPerPixel(const RenderSettings& settings);
 // Throws std::runtime_error naming the limit when the frame's size passes the context's limits or its
 // memory passes kFrameMemoryBudget. Renderer::render calls it before allocating.

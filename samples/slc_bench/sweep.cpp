@@ -81,12 +81,9 @@ std::string sceneStem(const std::string& scene) {
     return p.has_extension() ? p.stem().string() : scene;
 }
 
-// The errors of one image against one target.
-struct Errors {
-    double rmse = 0, relMse = 0, rmseRobust = 0, relMseRobust = 0, worstShare = 0;
-};
-
 std::size_t robustExcluded(std::size_t pixels) { return std::size_t(std::ceil(kRobustShare * double(pixels))); }
+
+}  // namespace
 
 Errors compare(const engine::ImageF& image, const engine::ImageF& target) {
     const std::size_t pixels = std::size_t(target.width) * std::size_t(target.height);
@@ -123,6 +120,8 @@ Errors compare(const engine::ImageF& image, const engine::ImageF& target) {
     e.worstShare = total > 0.0 ? worst / total : 0.0;
     return e;
 }
+
+namespace {
 
 void put(json& row, const std::string& prefix, const Errors& e) {
     row[prefix + "_rmse"] = e.rmse;

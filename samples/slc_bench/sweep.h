@@ -90,6 +90,12 @@ struct SweepOptions {
 // Returns the process exit status: 2 for a configuration slc::validate refuses, 1 on a runtime error.
 int runSweep(const SweepOptions& options);
 
+// The errors of one image against one target (R G B images of the same size): the metrics above.
+struct Errors {
+    double rmse = 0, relMse = 0, rmseRobust = 0, relMseRobust = 0, worstShare = 0;
+};
+Errors compare(const engine::ImageF& image, const engine::ImageF& target);
+
 // Why a cached image cannot serve as a target of `size`: not readable, without R, G and B, of another
 // size, or with a value that is not finite; empty when it can (its R G B in `out`). The caches of the sweep
 // and of the temporal study render such a file again instead of trusting it.

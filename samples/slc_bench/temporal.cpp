@@ -24,24 +24,17 @@ namespace fs = std::filesystem;
 
 constexpr std::uint32_t kTruthSeed = 1000;  // the truths' VPL seeds: 1000, 1001, ... (never a study's 0..3)
 
-struct Errors {
+struct StudyErrors {
     double mad = 0.0, relMse = 0.0;
 };
-// Σ|x − t| / Σ|t| and relMSE = mean (x − t)² / (t² + ε), ε = (kRelMseEpsilonShare × mean t)², over the
-// pixels and RGB channels.
-Errors errorsOf(const engine::ImageF& x, const engine::ImageF& t) {
-    double mean = 0.0;
-    for (float v : t.pixels) mean += std::abs(double(v));
-    mean /= double(t.pixels.size());
-    const double epsilon = (kRelMseEpsilonShare * mean) * (kRelMseEpsilonShare * mean);
-    double absolute = 0.0, total = 0.0, relative = 0.0;
+// Σ|x − t| / Σ|t| over the pixels and RGB channels, and the sweep's relMSE (sweep.h).
+StudyErrors errorsOf(const engine::ImageF& x, const engine::ImageF& t) {
+    double absolute = 0.0, total = 0.0;
     for (std::size_t i = 0; i < t.pixels.size(); ++i) {
-        const double r = t.pixels[i], d = double(x.pixels[i]) - r;
-        absolute += std::abs(d);
-        total += std::abs(r);
-        relative += d * d / (r * r + epsilon);
+        absolute += std::abs(double(x.pixels[i]) - t.pixels[i]);
+        total += std::abs(double(t.pixels[i]));
     }
-    return {total > 0.0 ? absolute / total : 0.0, relative / double(t.pixels.size())};
+    return {total > 0.0 ? absolute / total : 0.0, compare(x, t).relMse};
 }
 
 // A pose of the scene: its camera and light, and a key for the truth's cache file.
@@ -109,8 +102,8 @@ struct Study {
 
     void staticViews(const std::string& scene, const Pose& pose) {
         const engine::ImageF& t = truth(scene, pose);
-        std::map<int, std::vector<Errors>> accumulated;
-        std::vector<Errors> off;
+        std::map<int, std::vector<StudyErrors>> accumulated;
+        std::vector<StudyErrors> off;
         const int longest = *std::max_element(o.frames.begin(), o.frames.end());
         for (int set = 0; set < o.vplSets; ++set) {
             slc::Settings s;
@@ -124,9 +117,9 @@ struct Study {
                 if (std::find(o.frames.begin(), o.frames.end(), f + 1) != o.frames.end()) accumulated[f + 1].push_back(errorsOf(image, t));
             }
         }
-        auto row = [&](const char* mode, int frames, const std::vector<Errors>& e) {
+        auto row = [&](const char* mode, int frames, const std::vector<StudyErrors>& e) {
             double mad = 0.0, rel = 0.0, mad2 = 0.0;
-            for (const Errors& x : e) mad += x.mad / double(e.size()), rel += x.relMse / double(e.size()), mad2 += x.mad * x.mad / double(e.size());
+            for (const StudyErrors& x : e) mad += x.mad / double(e.size()), rel += x.relMse / double(e.size()), mad2 += x.mad * x.mad / double(e.size());
             rows.push_back({{"kind", "temporal_static"}, {"scene", scene}, {"size", {o.size.x, o.size.y}}, {"mode", mode},
                             {"frames", frames}, {"vpl_sets", e.size()}, {"mad", mad}, {"relmse", rel},
                             {"mad_sd", std::sqrt(std::max(0.0, mad2 - mad * mad))}, {"truth_sets", o.truthSets},
@@ -159,7 +152,7 @@ struct Study {
                             {"mode", slc::toString(mode)}, {"frame", f}, {"moving", f >= o.stillFrames}, {"commit", o.commit}};
                 if (f > 0) row["change"] = errorsOf(image, last).mad;
                 // The truth at every moving frame's position; the still frames share the first.
-                const Errors e = errorsOf(image, truth(scene, pose));
+                const StudyErrors e = errorsOf(image, truth(scene, pose));
                 row["mad"] = e.mad;
                 row["relmse"] = e.relMse;
                 rows.push_back(std::move(row));

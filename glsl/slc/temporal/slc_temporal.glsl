@@ -1,27 +1,15 @@
 // What temporal accumulation keeps of a receiver from one frame to the next, and how a history sample is
 // recognised as the same receiver (docs/temporal.md):
 //
-//   receiver record  rgba32ui  xyz = floatBitsToUint(world position), w = packSnorm2x16(octahedral normal),
+//   receiver record  rgba32ui  xyz = floatBitsToUint(world position), w = packSnorm2x16(slcOctEncode(normal)),
 //                               or w = SLC_TEMPORAL_NO_SURFACE for a pixel without a surface
 #ifndef SLC_TEMPORAL_GLSL
 #define SLC_TEMPORAL_GLSL
 #include "slc/slc_surface.glsl"
 
-vec2 slcOctahedralEncode(vec3 n) {
-    n /= abs(n.x) + abs(n.y) + abs(n.z);
-    vec2 e = n.xy;
-    if (n.z < 0.0) e = (1.0 - abs(n.yx)) * vec2(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0);
-    return e;
-}
-vec3 slcOctahedralDecode(vec2 e) {
-    vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
-    if (n.z < 0.0) n.xy = (1.0 - abs(n.yx)) * vec2(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0);
-    return normalize(n);
-}
-
 uvec4 slcEncodeHistorySurface(SlcSurface s) {
     if (!s.valid) return uvec4(0u, 0u, 0u, SLC_TEMPORAL_NO_SURFACE);
-    return uvec4(floatBitsToUint(s.position), packSnorm2x16(slcOctahedralEncode(s.normal)));
+    return uvec4(floatBitsToUint(s.position), packSnorm2x16(slcOctEncode(s.normal)));
 }
 
 // Whether a record of the last frame is this frame's receiver: a surface whose position lies within
@@ -31,7 +19,7 @@ uvec4 slcEncodeHistorySurface(SlcSurface s) {
 bool slcSameReceiver(uvec4 record, SlcSurface s, float footprint) {
     if (record.w == SLC_TEMPORAL_NO_SURFACE) return false;
     vec3 position = uintBitsToFloat(record.xyz);
-    vec3 normal = slcOctahedralDecode(unpackSnorm2x16(record.w));
+    vec3 normal = slcOctDecode(unpackSnorm2x16(record.w));
     return abs(dot(s.normal, position - s.position)) <= SLC_TEMPORAL_PLANE_TOLERANCE * footprint &&
            dot(normal, s.normal) >= SLC_TEMPORAL_NORMAL_COS;
 }

@@ -91,9 +91,6 @@ struct VplKey {
                glossyVpls == o.glossyVpls && patchFrames == o.patchFrames;
     }
 };
-bool sameLight(const LightDesc& a, const LightDesc& b) {
-    return a.type == b.type && a.position == b.position && a.direction == b.direction;
-}
 
 TechniqueEnv makeEnv(const ContextDesc& desc) {
     TechniqueEnv env;
@@ -353,6 +350,16 @@ std::unique_ptr<Context> createContext(const ContextDesc& desc, const std::vecto
 }
 
 }  // namespace detail
+
+std::size_t contextBytesPerPixel(const Settings& requested) {
+    const Settings s = resolveDefaults(requested);
+    constexpr std::size_t kFilterTemporary = 16;  // RGBA32F (Filter)
+    std::size_t bytes = kFilterTemporary;
+    if (s.counters) bytes += shared::SLC_COUNTERS_PER_PIXEL * sizeof(std::uint32_t);
+    if (s.temporal == Temporal::Accumulate)
+        bytes += detail::TemporalAccumulation::bytesPerPixel(s.glossyReceivers ? kOutputCount : 1);
+    return bytes;
+}
 
 std::unique_ptr<Context> Context::create(const ContextDesc& desc) {
     return detail::createContext(desc, detail::techniqueRegistry());

@@ -144,6 +144,11 @@ inline glm::uvec2 spreadGroups(std::size_t count, int group) {
     return {GLuint((groups + rows - 1) / rows), GLuint(rows)};
 }
 
+// Whether two lights send ω_i the same way (what the VPLs and a temporal history depend on).
+inline bool sameLight(const LightDesc& a, const LightDesc& b) {
+    return a.type == b.type && a.position == b.position && a.direction == b.direction;
+}
+
 // SLC_BOUND_* of a bound (the culling methods' shader permutations and proxy maps): Bound's values are them.
 inline int boundMode(Bound bound) { return int(bound); }
 

@@ -24,9 +24,6 @@ bool sameEstimator(const Settings& a, const Settings& b) {
            a.receiverRoulette == b.receiverRoulette && a.minDistance == b.minDistance && a.freezeVpls == b.freezeVpls &&
            a.temporalChange == b.temporalChange && a.glossyVpls == b.glossyVpls;
 }
-bool sameLight(const LightDesc& a, const LightDesc& b) {
-    return a.type == b.type && a.position == b.position && a.direction == b.direction;
-}
 glm::mat4 viewProjOf(const FrameInputs& in) { return in.proj * in.view; }
 glm::mat4 previousViewProjOf(const FrameInputs& in) {
     return in.previousViewProj == glm::mat4(0.0f) ? viewProjOf(in) : in.previousViewProj;
@@ -157,7 +154,7 @@ void TemporalAccumulation::release() {
 
 std::size_t TemporalAccumulation::bytes() const {
     std::size_t total = 0;
-    auto add = [&](const gl::Texture& t) { total += std::size_t(t.width()) * std::size_t(t.height()) * 16u; };
+    auto add = [&](const gl::Texture& t) { total += std::size_t(t.width()) * std::size_t(t.height()) * kTexelBytes; };
     for (const Channel& c : mChannels) {
         add(c.history[0]);
         add(c.history[1]);

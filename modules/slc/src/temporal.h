@@ -27,6 +27,10 @@ namespace slc::detail {
 class TemporalAccumulation {
 public:
     static std::vector<ProgramDesc> programs();
+    // The textures' bytes per pixel for `outputs` accumulated outputs (the table above).
+    static constexpr std::size_t bytesPerPixel(int outputs) {
+        return kTexelBytes * (kReceiverCopies + std::size_t(outputs) * kTexturesPerOutput);
+    }
 
     // What this frame does with the history, decided before any pass from the resolved settings (seeds
     // not yet advanced) and the inputs; remembered for the next frame.
@@ -54,6 +58,8 @@ public:
     TemporalStats stats(const Plan& plan) const;
 
 private:
+    static constexpr std::size_t kTexelBytes = 16;  // RGBA32F and RGBA32UI
+    static constexpr std::size_t kReceiverCopies = 2, kTexturesPerOutput = 3;  // history[2] + reprojected
     struct Channel {
         gl::Texture history[2], reprojected;
     };

@@ -32,6 +32,7 @@
 
 #include <glm/glm.hpp>
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -291,6 +292,11 @@ Settings resolveDefaults(const Settings& settings);
 // (with point glossy VPLs: patch lobes shrink as the history grows), they give that frame's own image, of
 // which an accumulation's history is the running mean. GPU-free.
 Settings accumulationFrameSettings(const Settings& settings, std::uint32_t frameIndex);
+
+// The bytes a Context holds per pixel of a frame at these settings, beside its VPLs: the filter's
+// temporary (RGBA32F), the per-pixel counters with Settings::counters, and temporal accumulation's history
+// with Settings::temporal (TemporalStats::historyBytes once allocated). For a host's memory budget. GPU-free.
+std::size_t contextBytesPerPixel(const Settings& settings);
 
 // Checks settings without a GL context; returns an empty string when they are valid, else the reason.
 std::string validate(const Settings& settings);
