@@ -5,7 +5,7 @@ target_include_directories(slc_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(slc_test_support INTERFACE slc_engine GTest::gtest_main)
 
 # CPU tests.
-add_executable(slc_engine_tests CliTest.cpp HeatmapTest.cpp ImageIoTest.cpp)
+add_executable(slc_engine_tests CliTest.cpp HeatmapTest.cpp ImageIoTest.cpp OutputFilesTest.cpp)
 target_link_libraries(slc_engine_tests PRIVATE slc_render_app GTest::gtest_main)
 target_compile_options(slc_engine_tests PRIVATE ${SLC_WARNINGS})
 gtest_discover_tests(slc_engine_tests DISCOVERY_TIMEOUT 60)

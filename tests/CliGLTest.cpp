@@ -12,7 +12,10 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace {
 
@@ -257,6 +260,63 @@ std::vector<char> bytesOf(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
     return std::vector<char>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
+std::string textOf(const fs::path& path) {
+    const std::vector<char> bytes = bytesOf(path);
+    return std::string(bytes.begin(), bytes.end());
+}
+
+// Runs slc_render with `args`, its stdout and stderr returned in `text`; the exit status returned.
+int runCliCapturing(const std::string& args, std::string& text) {
+    FILE* pipe = popen((std::string(SLC_RENDER_PATH) + " " + args + " 2>&1").c_str(), "r");
+    if (!pipe) return -1;
+    char buffer[512];
+    while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) text.append(buffer, n);
+    const int status = pclose(pipe);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// A run that cannot write one output replaces none: `--out o.exr --png nodir/p.png` replaced o.exr and then
+// failed. Every output is now checked before rendering, so the error comes first and o.exr is untouched.
+TEST(CliGLTest, ARunThatCannotWriteOneOutputReplacesNone) {
+    const fs::path dir = scratch("all_or_none");
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    { std::ofstream(dir / "o.exr") << "old"; }
+    std::string text;
+    EXPECT_EQ(runCliCapturing("--size 32x24 --vpls 256 --rsm-size 16 --shadow-size 64 --out " + (dir / "o.exr").string() +
+                                  " --png " + (dir / "nodir" / "p.png").string(),
+                              text),
+              1)
+        << text;
+    EXPECT_NE(text.find((dir / "nodir" / "p.png").string()), std::string::npos) << text;
+    EXPECT_EQ(text.find("slc_render: light"), std::string::npos) << "the scene was loaded before the outputs were checked: " << text;
+    EXPECT_EQ(textOf(dir / "o.exr"), "old");
+    std::size_t entries = 0;
+    for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir)) ++entries;
+    EXPECT_EQ(entries, 1u) << "a temporary was left behind";
+}
+
+// As root, `--stats /dev/null --png /dev/stdout` turned the null device into a regular file and replaced the
+// symlink by a file. Here a null device node and a symlink in a scratch folder (never the machine's /dev):
+// the device stays a device, the link a link, and the link's target holds the PNG.
+TEST(CliGLTest, DevicesAndSymlinksStayWhatTheyAre) {
+    if (::geteuid() != 0) GTEST_SKIP() << "mknod needs root";
+    const fs::path dir = scratch("devices");
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    ASSERT_EQ(::mknod((dir / "null").c_str(), S_IFCHR | 0666, makedev(1, 3)), 0);
+    fs::create_symlink("target.png", dir / "link.png");
+    std::string text;
+    ASSERT_EQ(runCliCapturing("--size 32x24 --vpls 256 --rsm-size 16 --shadow-size 64 --stats " + (dir / "null").string() +
+                                  " --png " + (dir / "link.png").string(),
+                              text),
+              0)
+        << text;
+    EXPECT_TRUE(fs::is_character_file(dir / "null"));
+    EXPECT_TRUE(fs::is_symlink(dir / "link.png"));
+    EXPECT_EQ(textOf(dir / "target.png").substr(1, 3), "PNG");
+}
+
 }  // namespace
 
 // A 3-frame --path with accumulation writes each image output once per frame (the patterns), and the

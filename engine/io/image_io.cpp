@@ -1,6 +1,6 @@
 #include "io/image_io.h"
 
-#include "io/atomic_file.h"
+#include "io/output_files.h"
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
@@ -16,7 +16,7 @@
 namespace engine {
 
 namespace {
-// An OpenEXR output stream into memory, so the file itself is written all or nothing (atomic_file.h).
+// An OpenEXR output stream into memory, so the file itself is written all or nothing (output_files.h).
 class MemoryStream final : public Imf::OStream {
 public:
     MemoryStream() : Imf::OStream("memory") {}
@@ -35,7 +35,7 @@ private:
 };
 }  // namespace
 
-void writeExr(const std::string& path, const ImageF& image) {
+std::string encodeExr(const std::string& path, const ImageF& image) {
     if (image.width <= 0 || image.height <= 0 || image.channels <= 0 ||
         image.channelNames.size() != std::size_t(image.channels))
         throw std::runtime_error("cannot write '" + path + "': empty image or channel names missing");
@@ -59,8 +59,10 @@ void writeExr(const std::string& path, const ImageF& image) {
     } catch (const std::exception& e) {
         throw std::runtime_error("cannot encode EXR '" + path + "': " + e.what());
     }
-    writeFileAtomically(path, stream.bytes());
+    return stream.bytes();
 }
+
+void writeExr(const std::string& path, const ImageF& image) { writeOutputFile(path, encodeExr(path, image)); }
 
 ImageF readExr(const std::string& path) {
     try {
@@ -90,7 +92,7 @@ ImageF readExr(const std::string& path) {
     }
 }
 
-void writePng(const std::string& path, int width, int height, const std::vector<unsigned char>& rgba) {
+std::string encodePng(const std::string& path, int width, int height, const std::vector<unsigned char>& rgba) {
     if (rgba.size() != std::size_t(width) * std::size_t(height) * 4)
         throw std::runtime_error("cannot write '" + path + "': pixel buffer does not match the size");
     std::string bytes;
@@ -99,7 +101,11 @@ void writePng(const std::string& path, int width, int height, const std::vector<
     };
     if (!stbi_write_png_to_func(append, &bytes, width, height, 4, rgba.data(), width * 4))
         throw std::runtime_error("cannot write PNG '" + path + "': encoding failed");
-    writeFileAtomically(path, bytes);
+    return bytes;
+}
+
+void writePng(const std::string& path, int width, int height, const std::vector<unsigned char>& rgba) {
+    writeOutputFile(path, encodePng(path, width, height, rgba));
 }
 
 int channelIndex(const ImageF& image, const std::string& name) {

@@ -9,6 +9,9 @@
 
 namespace engine {
 
+// The file's bytes, for an OutputSet (`path` only names it in errors); write* encode and write one file.
+std::string encodeExr(const std::string& path, const ImageF& image);
+std::string encodePng(const std::string& path, int width, int height, const std::vector<unsigned char>& rgba);
 void writeExr(const std::string& path, const ImageF& image);
 ImageF readExr(const std::string& path);  // every channel, in the file's (alphabetical) order
 void writePng(const std::string& path, int width, int height, const std::vector<unsigned char>& rgba);

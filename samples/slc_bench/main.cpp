@@ -44,7 +44,7 @@
 // A llvmpipe millisecond is not a GPU millisecond: compare the ratios within one run. After the benchmarks,
 // stderr gets the paper's table: per method and bound, positives, evaluations and true positives per
 // pixel (glossy and diffuse) and the median cull_shade time.
-#include "io/atomic_file.h"
+#include "io/output_files.h"
 #include "flags.h"
 #include "gl/context.h"
 #include "io/image_compare.h"

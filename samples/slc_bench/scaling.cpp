@@ -1,6 +1,6 @@
 #include "scaling.h"
 
-#include "io/atomic_file.h"
+#include "io/output_files.h"
 #include "render/renderer.h"
 #include "render/timing.h"
 #include "scene/scene.h"
@@ -157,7 +157,7 @@ int runScaling(const ScalingOptions& o) {
                           << exponent(module[flat]) << ", cull_shade ∝ sites^" << exponent(cullShade[flat]) << "\n";
         }
         if (!o.results.empty()) {
-            engine::writeFileAtomically(o.results, lines.str());
+            engine::writeOutputFile(o.results, lines.str());
             std::cerr << "slc_bench: wrote " << o.results << "\n";
         }
         return 0;

@@ -1,6 +1,6 @@
 #include "sweep.h"
 
-#include "io/atomic_file.h"
+#include "io/output_files.h"
 #include "io/image_io.h"
 #include "render/renderer.h"
 #include "render/timing.h"
@@ -685,7 +685,7 @@ int runSweep(const SweepOptions& o) {
         measureErrors(w);
         timeFrames(w);
         w.progress->done();
-        engine::writeFileAtomically(resultsPath.string(), resultRows(w));
+        engine::writeOutputFile(resultsPath.string(), resultRows(w));
         printErrorTable(w);
         std::cerr << "slc_bench: wrote " << resultsPath.string() << " (" << w.configs.size() << " rows)\n";
         return 0;

@@ -1,6 +1,6 @@
 #include "temporal.h"
 
-#include "io/atomic_file.h"
+#include "io/output_files.h"
 #include "io/image_io.h"
 #include "render/renderer.h"
 #include "scene/scene.h"
@@ -181,7 +181,7 @@ int runTemporalStudy(const TemporalOptions& o) {
         }
         std::string text;
         for (const json& row : study.rows) text += row.dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
-        engine::writeFileAtomically(o.results, text);
+        engine::writeOutputFile(o.results, text);
         std::cerr << "slc_bench: " << study.rows.size() << " temporal rows in " << o.results << "\n";
         return 0;
     } catch (const std::exception& e) {

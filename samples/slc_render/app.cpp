@@ -2,7 +2,7 @@
 
 #include "path.h"
 #include "render/heatmap.h"
-#include "io/atomic_file.h"
+#include "io/output_files.h"
 #include "io/image_io.h"
 #include "render/renderer.h"
 #include "render/timing.h"
@@ -26,9 +26,7 @@ json vec(const glm::vec3& v) { return json::array({v.x, v.y, v.z}); }
 
 // Names in the stats come from the file system, whose names are bytes: one that is not UTF-8 (a Latin-1
 // file name) is written with U+FFFD for each invalid byte instead of failing the run.
-void writeJson(const std::string& path, const json& value) {
-    engine::writeFileAtomically(path, value.dump(2, ' ', false, json::error_handler_t::replace) + "\n");
-}
+std::string jsonText(const json& value) { return value.dump(2, ' ', false, json::error_handler_t::replace) + "\n"; }
 
 json dumpVpls(const std::vector<slc::Vpl>& vpls, float delta, int interleave) {
     json list = json::array();
@@ -108,8 +106,27 @@ json countersJson(const slc::FrameStats& stats) {
 
 }  // namespace
 
+// Every output is planned before anything renders (output_files.h): a missing folder, a folder given as a
+// file or two outputs on one file fail the run at once, before an old output could be replaced.
+void checkOutputs(const Options& o) {
+    const std::string* const images[] = {&o.outExr,      &o.outPng,      &o.outGbuffer, &o.outIndirectSpecular,
+                                         &o.outIndirect, &o.outDumpVpls, &o.outHeatmap};
+    auto check = [&](const std::function<std::string(const std::string&)>& pathOf, bool withStats) {
+        engine::OutputSet set;
+        for (const std::string* pattern : images)
+            if (!pattern->empty()) set.plan(pathOf(*pattern));
+        if (withStats && !o.outStats.empty()) set.plan(o.outStats);
+    };
+    if (!o.path) return check([](const std::string& path) { return path; }, true);
+    for (int frame = 0; frame < o.frames; ++frame)
+        check([&](const std::string& pattern) { return framePatternPath(pattern, frame); }, false);
+    if (!o.outStats.empty()) engine::planOutput(o.outStats);
+}
+
 int run(const Options& o) {
+    std::vector<std::string> written;
     try {
+        checkOutputs(o);
         auto context = engine::createContext({o.backend, 0, 0, false, nullptr});
         if (!context->note().empty()) std::cerr << "slc_render: note: " << context->note() << "\n";
         engine::gl::DebugOutput debug([](GLenum type, GLenum, const std::string& message) {
@@ -138,7 +155,6 @@ int run(const Options& o) {
         std::map<std::string, std::vector<double>> times;
         std::vector<double> totals;
         json perFrame = json::array();
-        std::vector<std::string> written;
         const engine::Camera baseCamera = scene.camera;
         const engine::Light baseLight = scene.light;
         // A path's frame: its camera and light, or the scene's (with --camera and --light applied).
@@ -151,40 +167,40 @@ int run(const Options& o) {
             renderer.setCamera(camera);
             renderer.setLight(light);
         };
-        // Every image output of the last frame rendered, to `pathOf(pattern)`.
-        auto writeImages = [&](const std::function<std::string(const std::string&)>& pathOf) {
-            if (!o.outExr.empty()) {
-                engine::writeExr(pathOf(o.outExr), renderer.readRadiance());
-                written.push_back("EXR: " + pathOf(o.outExr));
-            }
-            if (!o.outPng.empty()) {
-                engine::writePng(pathOf(o.outPng), o.size.x, o.size.y, renderer.readDisplay());
-                written.push_back("PNG: " + pathOf(o.outPng));
-            }
-            if (!o.outGbuffer.empty()) {
-                engine::writeExr(pathOf(o.outGbuffer), renderer.readGbuffer());
-                written.push_back("G-buffer: " + pathOf(o.outGbuffer));
-            }
-            if (!o.outIndirectSpecular.empty()) {
-                engine::writeExr(pathOf(o.outIndirectSpecular), renderer.readSpecular());
-                written.push_back("indirect specular: " + pathOf(o.outIndirectSpecular));
-            }
-            if (!o.outIndirect.empty()) {
-                engine::writeExr(pathOf(o.outIndirect), renderer.readIndirect());
-                written.push_back("indirect: " + pathOf(o.outIndirect));
-            }
-            if (!o.outDumpVpls.empty()) {
-                writeJson(pathOf(o.outDumpVpls), dumpVpls(renderer.slc().dumpVpls(), o.slc.delta, slc::resolveDefaults(o.slc).interleave));
-                written.push_back("VPLs: " + pathOf(o.outDumpVpls));
-            }
+        // Every image output of the last frame rendered, to `pathOf(pattern)`, into `outputs`; `labels` says
+        // what each is, for the "wrote" lines once the set is committed.
+        auto addImages = [&](const std::function<std::string(const std::string&)>& pathOf, engine::OutputSet& outputs,
+                             std::vector<std::string>& labels) {
+            auto add = [&](const std::string& pattern, const std::string& label, const std::function<std::string(const std::string&)>& encode) {
+                if (pattern.empty()) return;
+                const std::string path = pathOf(pattern);
+                outputs.set(outputs.plan(path), encode(path));
+                labels.push_back(label + ": " + path);
+            };
+            add(o.outExr, "EXR", [&](const std::string& p) { return engine::encodeExr(p, renderer.readRadiance()); });
+            add(o.outPng, "PNG", [&](const std::string& p) { return engine::encodePng(p, o.size.x, o.size.y, renderer.readDisplay()); });
+            add(o.outGbuffer, "G-buffer", [&](const std::string& p) { return engine::encodeExr(p, renderer.readGbuffer()); });
+            add(o.outIndirectSpecular, "indirect specular",
+                [&](const std::string& p) { return engine::encodeExr(p, renderer.readSpecular()); });
+            add(o.outIndirect, "indirect", [&](const std::string& p) { return engine::encodeExr(p, renderer.readIndirect()); });
+            add(o.outDumpVpls, "VPLs", [&](const std::string&) {
+                return jsonText(dumpVpls(renderer.slc().dumpVpls(), o.slc.delta, slc::resolveDefaults(o.slc).interleave));
+            });
             if (!o.outHeatmap.empty()) {
                 const engine::HeatmapCount count =
                     o.heatmapEvaluations ? engine::HeatmapCount::Evaluations : engine::HeatmapCount::Positives;
                 const engine::HeatmapImage heatmap = engine::makeHeatmap(renderer.slc().pixelCounters(), o.size.x, o.size.y, count);
-                engine::writePng(pathOf(o.outHeatmap), heatmap.width, heatmap.height, heatmap.rgba);
-                written.push_back("heatmap: " + pathOf(o.outHeatmap) + " (full brightness = " + std::to_string(heatmap.maxPositives) +
-                                  (o.heatmapEvaluations ? " glossy evaluations)" : " positive glossy VPLs)"));
+                add(o.outHeatmap,
+                    "heatmap",
+                    [&](const std::string& p) { return engine::encodePng(p, heatmap.width, heatmap.height, heatmap.rgba); });
+                labels.back() += " (full brightness = " + std::to_string(heatmap.maxPositives) +
+                                 (o.heatmapEvaluations ? " glossy evaluations)" : " positive glossy VPLs)");
             }
+        };
+        auto commit = [&](engine::OutputSet& outputs, std::vector<std::string>& labels) {
+            outputs.commit();
+            written.insert(written.end(), labels.begin(), labels.end());
+            labels.clear();
         };
         if (o.frames > 1) {
             // A warm-up frame compiles every program (llvmpipe's JIT), then frame 1 renders everything again
@@ -217,13 +233,19 @@ int run(const Options& o) {
                               {"temporal", temporalJson(o.slc, frameStats.temporal, o.size)}};
                 if (frameStats.countersValid) entry["counters"] = countersJson(frameStats);
                 perFrame.push_back(std::move(entry));
-                writeImages([&](const std::string& pattern) { return framePatternPath(pattern, frame); });
+                engine::OutputSet outputs;
+                std::vector<std::string> labels;
+                addImages([&](const std::string& pattern) { return framePatternPath(pattern, frame); }, outputs, labels);
+                commit(outputs, labels);
             }
         }
         if (debug.errorCount() > 0) throw std::runtime_error(std::to_string(debug.errorCount()) + " GL error(s) while rendering");
 
         const slc::FrameStats stats = renderer.slc().stats();
-        if (!o.path) writeImages([](const std::string& path) { return path; });
+        // Without a path, every output is one set: all written, or (failing before the first rename) none.
+        engine::OutputSet outputs;
+        std::vector<std::string> labels;
+        if (!o.path) addImages([](const std::string& path) { return path; }, outputs, labels);
         json passes = json::object();
         for (const std::string& name : order) passes[name] = engine::median(times[name]);
         passes["total"] = engine::median(totals);
@@ -298,9 +320,10 @@ int run(const Options& o) {
             if (stats.countersValid) stats_json["counters"] = countersJson(stats);
             stats_json["temporal"] = temporalJson(o.slc, stats.temporal, o.size);
             if (o.path) stats_json["per_frame"] = std::move(perFrame);
-            writeJson(o.outStats, stats_json);
-            written.push_back("stats: " + o.outStats);
+            outputs.set(outputs.plan(o.outStats), jsonText(stats_json));
+            labels.push_back("stats: " + o.outStats);
         }
+        commit(outputs, labels);
         std::cout << "slc_render: " << scene.name << " " << o.size.x << "x" << o.size.y << " on "
                   << context->renderer() << " (" << engine::toString(context->backend()) << "), method "
                   << slc::toString(o.slc.method) << ", " << stats.diffuseVpls << " diffuse + " << stats.glossyVpls
@@ -310,6 +333,8 @@ int run(const Options& o) {
         return 0;
     } catch (const std::exception& e) {
         std::cerr << "slc_render: error: " << e.what() << "\n";
+        // A path's earlier frames are complete files: say which, so nobody takes them for old ones.
+        for (const std::string& line : written) std::cerr << "slc_render: written before the error: " << line << "\n";
         return 1;
     }
 }

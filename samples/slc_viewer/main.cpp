@@ -11,7 +11,7 @@
 // --script drives the same handlers as real input, for tests and demos; commands (';'-separated):
 //   frames N | method M | bound B | view V | key NAME | drag DX DY | scroll DY | set FIELD VALUE
 //   | open FILE | screenshot FILE | record | stop FILE | play FILE | quit
-#include "io/atomic_file.h"
+#include "io/output_files.h"
 #include "flags.h"
 #include "path.h"
 #include "gl/context.h"
@@ -307,7 +307,7 @@ private:
         }
         mRecording->frames = std::max(1, int(mRecording->keys.size()));
         try {
-            engine::writeFileAtomically(path, slcrender::pathJson(*mRecording));
+            engine::writeOutputFile(path, slcrender::pathJson(*mRecording));
             mStatus = "wrote the path " + path + " (" + std::to_string(mRecording->keys.size()) + " frames)";
         } catch (const std::exception& e) {
             mStatus = e.what();
