@@ -8,12 +8,29 @@
 namespace GLKIT_NAMESPACE::gl {
 
 namespace {
-void deleteBuffer(GLuint id) { glDeleteBuffers(1, &id); }
-void deleteTexture(GLuint id) { glDeleteTextures(1, &id); }
-void deleteFramebuffer(GLuint id) { glDeleteFramebuffers(1, &id); }
-void deleteVertexArray(GLuint id) { glDeleteVertexArrays(1, &id); }
-void deleteProgram(GLuint id) { glDeleteProgram(id); }
+// The scopes alive on this thread (ForgetNamesScope).
+thread_local int tForgetting = 0;
+
+void deleteBuffer(GLuint id) {
+    if (!ForgetNamesScope::active()) glDeleteBuffers(1, &id);
+}
+void deleteTexture(GLuint id) {
+    if (!ForgetNamesScope::active()) glDeleteTextures(1, &id);
+}
+void deleteFramebuffer(GLuint id) {
+    if (!ForgetNamesScope::active()) glDeleteFramebuffers(1, &id);
+}
+void deleteVertexArray(GLuint id) {
+    if (!ForgetNamesScope::active()) glDeleteVertexArrays(1, &id);
+}
+void deleteProgram(GLuint id) {
+    if (!ForgetNamesScope::active()) glDeleteProgram(id);
+}
 }  // namespace
+
+ForgetNamesScope::ForgetNamesScope() { ++tForgetting; }
+ForgetNamesScope::~ForgetNamesScope() { --tForgetting; }
+bool ForgetNamesScope::active() { return tForgetting > 0; }
 
 void label(GLenum identifier, GLuint id, const std::string& text) {
     if (glObjectLabel && !text.empty()) glObjectLabel(identifier, id, -1, text.c_str());

@@ -11,7 +11,7 @@ PassTimer::~PassTimer() {
         for (Pending& pass : frame) mFreeQueries.insert(mFreeQueries.end(), pass.queries, pass.queries + 2);
     for (Pending& pass : mCurrent)
         if (pass.queries[0]) mFreeQueries.insert(mFreeQueries.end(), pass.queries, pass.queries + 2);
-    if (!mFreeQueries.empty()) glDeleteQueries(GLsizei(mFreeQueries.size()), mFreeQueries.data());
+    if (!mFreeQueries.empty() && !ForgetNamesScope::active()) glDeleteQueries(GLsizei(mFreeQueries.size()), mFreeQueries.data());
 }
 
 GLuint PassTimer::query() {
@@ -54,6 +54,13 @@ void PassTimer::end() {
     } else {
         glQueryCounter(pass.queries[1], GL_TIMESTAMP);
     }
+}
+
+void PassTimer::abandonFrame() {
+    for (Pending& pass : mCurrent)
+        if (pass.queries[0]) mFreeQueries.insert(mFreeQueries.end(), pass.queries, pass.queries + 2);
+    mCurrent.clear();
+    mOpen.clear();
 }
 
 bool PassTimer::ready(const Frame& frame) const {

@@ -5,6 +5,7 @@
 #include "filter.h"
 #include "input_checks.h"
 #include "proxy_mesh.h"
+#include "host_code.h"
 #include "state_guard.h"
 #include "temporal.h"
 #include "technique.h"
@@ -12,6 +13,8 @@
 #include "vpl_generator.h"
 
 #include <algorithm>
+#include <optional>
+#include <set>
 #include <stdexcept>
 
 namespace slc {
@@ -124,32 +127,45 @@ public:
         : mEnv(makeEnv(loadGl(desc))), mProgramCache(mShaders, mEnv.label), mProxy(mEnv.label),
           mClock(resolveTimingClock(desc.timing, rendererName())),
           mTimer(mClock == TimingClock::Query ? gl::PassTimer::Clock::Query : gl::PassTimer::Clock::Finish) {
-        mShaders.add(moduleShaderSources());
+        // The module's own text (its resources are told from the host's by it: host_code.h).
+        std::vector<ShaderSource> moduleSources = moduleShaderSources();
+        mShaders.add(moduleSources);
         mStandardRsm = desc.rsmDecodeGlsl == nullptr;
         mShaders.add("slc/host_surface_decode.glsl", desc.surfaceDecodeGlsl);
         mShaders.add("slc/host_rsm_decode.glsl", desc.rsmDecodeGlsl ? desc.rsmDecodeGlsl : kStandardRsmDecodeGlsl);
+        if (mStandardRsm) moduleSources.push_back({"slc/host_rsm_decode.glsl", kStandardRsmDecodeGlsl});
         // The techniques' own sources join the library before anything compiles (adding a source drops the
         // programs compiled so far).
         for (const TechniqueRegistration& entry : registry) {
             mTechniques.emplace_back(entry.method, entry.make(mEnv));
-            mShaders.add(mTechniques.back().second->sources());
+            const std::vector<ShaderSource> own = mTechniques.back().second->sources();
+            mShaders.add(own);
+            moduleSources.insert(moduleSources.end(), own.begin(), own.end());
         }
+        const std::set<std::string> moduleNames = declaredResourceNames(moduleSources);
         // Compile the host's decode functions now (the surface's in the filter's program, which every
         // filtered frame uses; the RSM's in VPL generation), so that a mistake fails here and names them.
-        const gl::Program& decoding =
-            compileHostCode(Filter::programs().front(), desc.surfaceDecodeName, "surfaceDecodeGlsl", "host_surface_decode");
+        const gl::Program& decoding = compileHostCode(Filter::programs().front(), desc.surfaceDecodeName, "surfaceDecodeGlsl",
+                                                      "host_surface_decode", moduleNames, GL_UNIFORM, "outFiltered");
         // Which G-buffer slots the decode reads (its samplers the compiler kept): a frame that passes 0 for one
         // is refused, since the unit would hold whatever the host left there.
         for (int i = 0; i < kSurfaceSlots; ++i) mDecodeReads[i] = decoding.uniform(surfaceSampler(i).c_str()) >= 0;
         mSurfaceDecodeName = desc.surfaceDecodeName ? desc.surfaceDecodeName : "surfaceDecodeGlsl";
-        compileHostCode(VplGenerator::programs().front(), desc.rsmDecodeName, "rsmDecodeGlsl", "host_rsm_decode");
+        compileHostCode(VplGenerator::programs().front(), desc.rsmDecodeName, "rsmDecodeGlsl", "host_rsm_decode",
+                        moduleNames, GL_SHADER_STORAGE_BLOCK, "SlcRawDiffuseVplBlock");
         mFrameBlock = gl::Buffer(mEnv.label + "/frame uniforms", sizeof(shared::SlcFrameUniforms));
     }
+
+    ~ContextImpl() override {
+        if (mReleased) mForgetNames.emplace();  // alive while every member below is destroyed
+    }
+    void release() override { mReleased = true; }
 
     TimingClock timingClock() const override { return mClock; }
 
     using Context::render;
     void render(const FrameInputs& in, const Settings& requested, const Outputs& outputs) override {
+        if (mReleased) throw std::logic_error("slc::Context::render after release(): the context has forgotten its GL names");
         if (std::string why = validate(requested); !why.empty()) throw std::invalid_argument(why);
         if (std::string why = validate(in); !why.empty()) throw std::invalid_argument(why);
         // The outputs these settings write, and none other (an output they do not write is ignored).
@@ -205,47 +221,55 @@ public:
         FrameContext frame{s, mInputs, mUniforms, mVpls, mProxy, mProgramCache, mTimer, mStats, mEnv.label};
 
         mTimer.beginFrame();
-        // Ranges scaled by the receivers follow the camera: an unchanged RSM then keeps its raw VPLs only.
-        if (frozen || (unchanged && !key.receiverScaled)) {
-            mStats.skippedPasses.push_back(frozen ? "vpl_generation (frozen)" : "vpl_generation (reused)");
-        } else {
-            gl::PassTimer::Scope pass(mTimer, "vpl_generation");
-            if (unchanged) {
-                mStats.skippedPasses.push_back("vpl_generation.generate (reused)");
+        try {
+            // Ranges scaled by the receivers follow the camera: an unchanged RSM then keeps its raw VPLs only.
+            if (frozen || (unchanged && !key.receiverScaled)) {
+                mStats.skippedPasses.push_back(frozen ? "vpl_generation (frozen)" : "vpl_generation (reused)");
             } else {
-                mGenerator.generate(frame);
+                gl::PassTimer::Scope pass(mTimer, "vpl_generation");
+                if (unchanged) {
+                    mStats.skippedPasses.push_back("vpl_generation.generate (reused)");
+                } else {
+                    mGenerator.generate(frame);
+                }
+                mGenerator.assignRanges(frame);
+                mVplKey = key;
+                mVplRsmGeneration = in.rsmGeneration;
+                mVplLight = in.light;
             }
-            mGenerator.assignRanges(frame);
-            mVplKey = key;
-            mVplRsmGeneration = in.rsmGeneration;
-            mVplLight = in.light;
+            if (s.counters) mVpls.clearCounters();
+            {
+                gl::PassTimer::Scope pass(mTimer, "cull_shade");
+                technique.shade(frame, out);
+            }
+            if (!key.glossy) {
+                mStats.skippedPasses.push_back("glossy_vpl_generation");
+                mStats.skippedPasses.push_back("glossy_shading");
+            } else if (!includesGlossy(s.kinds)) {
+                mStats.skippedPasses.push_back("glossy_shading");
+            }
+            if (!includesDiffuse(s.kinds)) mStats.skippedPasses.push_back("diffuse_shading");
+            if (accumulating) {
+                gl::PassTimer::Scope pass(mTimer, "temporal");
+                mTemporal.accumulate(frame, out, mTemporalPlan);
+            }
+            if (s.filter) {
+                gl::PassTimer::Scope pass(mTimer, "filter");
+                for (const OutputChannel& c : outputChannels())
+                    if (c.filtered && out.has(c.output)) mFilter.run(frame, out[c.output], accumulating ? mTemporal.history(c.output) : 0);
+            } else {
+                mStats.skippedPasses.push_back("filter");
+            }
+            // E is ready for any use the host makes of it: sampling, image loads, a framebuffer, a read-back.
+            glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT |
+                            GL_TEXTURE_UPDATE_BARRIER_BIT | GL_PIXEL_BUFFER_BARRIER_BIT);
+        } catch (...) {
+            // A frame an exception left half done reports no times and is no base for the next one (its VPLs
+            // are made anew), so the context stays usable after the error.
+            mTimer.abandonFrame();
+            mFrameRendered = false;
+            throw;
         }
-        if (s.counters) mVpls.clearCounters();
-        {
-            gl::PassTimer::Scope pass(mTimer, "cull_shade");
-            technique.shade(frame, out);
-        }
-        if (!key.glossy) {
-            mStats.skippedPasses.push_back("glossy_vpl_generation");
-            mStats.skippedPasses.push_back("glossy_shading");
-        } else if (!includesGlossy(s.kinds)) {
-            mStats.skippedPasses.push_back("glossy_shading");
-        }
-        if (!includesDiffuse(s.kinds)) mStats.skippedPasses.push_back("diffuse_shading");
-        if (accumulating) {
-            gl::PassTimer::Scope pass(mTimer, "temporal");
-            mTemporal.accumulate(frame, out, mTemporalPlan);
-        }
-        if (s.filter) {
-            gl::PassTimer::Scope pass(mTimer, "filter");
-            for (const OutputChannel& c : outputChannels())
-                if (c.filtered && out.has(c.output)) mFilter.run(frame, out[c.output], accumulating ? mTemporal.history(c.output) : 0);
-        } else {
-            mStats.skippedPasses.push_back("filter");
-        }
-        // E is ready for any use the host makes of it: sampling, image loads, a framebuffer, a read-back.
-        glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT |
-                        GL_TEXTURE_UPDATE_BARRIER_BIT | GL_PIXEL_BUFFER_BARRIER_BIT);
         mTimer.endFrame();
         mStats.passes = mergeSameNames(mTimer.latest());
         mFrameRendered = true;
@@ -290,15 +314,22 @@ public:
     }
 
 private:
-    const gl::Program& compileHostCode(const ProgramDesc& program, const char* name, const char* field, const char* file) {
+    // `output` (of program interface `outputInterface`) is what the program writes: host_code.h.
+    const gl::Program& compileHostCode(const ProgramDesc& program, const char* name, const char* field, const char* file,
+                                       const std::set<std::string>& moduleNames, GLenum outputInterface, const char* output) {
+        const std::string decodeName = name ? name : field;
+        const gl::Program* compiled = nullptr;
         try {
-            return mProgramCache.get(program);
+            compiled = &mProgramCache.get(program);
         } catch (const std::exception& e) {
             // The driver's log names the failing file (its legend maps source-string numbers to paths), so
             // a mistake in the module's own code is not blamed on the host's text.
-            throw std::runtime_error(std::string("slc::Context::create: a program that includes the host's ") +
-                                     (name ? name : field) + " (as slc/" + file + ".glsl) does not compile: " + e.what());
+            throw std::runtime_error("slc::Context::create: a program that includes the host's " + decodeName + " (as slc/" +
+                                     file + ".glsl) does not compile: " + e.what());
         }
+        if (std::string why = checkHostProgram(compiled->id(), moduleNames, decodeName, outputInterface, output); !why.empty())
+            throw std::runtime_error("slc::Context::create: " + why);
+        return *compiled;
     }
     static std::string rendererName() {
         const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
@@ -311,6 +342,9 @@ private:
                                     toString(method) + ")");
     }
 
+    // First, so destroyed last: with release(), it makes every member's destruction forget its GL names.
+    std::optional<gl::ForgetNamesScope> mForgetNames;
+    bool mReleased = false;
     TechniqueEnv mEnv;
     ShaderLibrary mShaders;
     Programs mProgramCache;

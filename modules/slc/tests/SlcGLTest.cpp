@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <iterator>
 #include <map>
 #include <random>
 
@@ -244,6 +245,83 @@ TEST_F(SlcGLTest, QueryTimingResolvesFramesLaterWithoutWaiting) {
     EXPECT_EQ(names(context->stats().passes), expected);
 }
 
+// A frame that an exception leaves half done (a pass open, others closed) made every later frame fail with
+// "PassTimer::beginFrame inside a frame": the context was unusable after one error. abandonFrame (which the
+// context calls when a frame throws) drops it; the next frame reports only its own passes.
+TEST_F(SlcGLTest, AFrameLeftByAnExceptionDoesNotBreakTheTimersNextFrame) {
+    for (slc::gl::PassTimer::Clock clock : {slc::gl::PassTimer::Clock::Finish, slc::gl::PassTimer::Clock::Query}) {
+        slc::gl::PassTimer timer(clock);
+        timer.beginFrame();
+        try {
+            slc::gl::PassTimer::Scope done(timer, "done");
+            slc::gl::PassTimer::Scope failing(timer, "failing");
+            throw std::runtime_error("a pass failed");
+        } catch (const std::runtime_error&) {
+            timer.abandonFrame();
+        }
+        timer.beginFrame();  // threw std::logic_error before
+        { slc::gl::PassTimer::Scope next(timer, "next"); }
+        timer.endFrame();
+        timer.waitForAll();
+        ASSERT_EQ(timer.latest().size(), 1u);
+        EXPECT_EQ(timer.latest()[0].name, "next");
+    }
+}
+
+// Destroying a Context after its GL context was gone crashed in its destructor's GL calls. release() makes
+// the destruction forget the names instead: here (the GL context still alive, so the names can be looked
+// at) every buffer, texture and program the context made is still there after it was destroyed, where a
+// destruction without release() deletes them all: a released context's destruction calls no glDelete*.
+TEST_F(SlcGLTest, AReleasedContextForgetsItsNamesInsteadOfDeletingThem) {
+    makePlane(8);
+    makeGreyRsm(2);
+    constexpr GLuint kScannedNames = 4096;  // far above what a context and this fixture create
+    auto live = [] {
+        std::vector<std::pair<char, GLuint>> names;
+        for (GLuint id = 1; id < kScannedNames; ++id) {
+            if (glIsBuffer(id)) names.emplace_back('b', id);
+            if (glIsTexture(id)) names.emplace_back('t', id);
+            if (glIsProgram(id)) names.emplace_back('p', id);
+        }
+        return names;
+    };
+    auto made = [&](const std::vector<std::pair<char, GLuint>>& before) {
+        std::vector<std::pair<char, GLuint>> now = live(), out;
+        std::set_difference(now.begin(), now.end(), before.begin(), before.end(), std::back_inserter(out));
+        return out;
+    };
+    slc::ContextDesc desc;
+    desc.getProcAddress = context().procAddress();
+    desc.surfaceDecodeGlsl = kDecode;
+    slc::Settings s;
+    s.vplSites = 4;
+    s.interleave = 1;
+    for (bool release : {false, true}) {
+        const auto before = live();
+        std::unique_ptr<slc::Context> c = slc::Context::create(desc);
+        c->render(inputs({0, 0, 1}), s, mOut.id());
+        const auto owned = made(before);
+        ASSERT_GT(owned.size(), 5u) << "the context made no GL objects to look at";
+        if (release) {
+            c->release();
+            EXPECT_THROW(c->render(inputs({0, 0, 1}), s, mOut.id()), std::logic_error);
+        }
+        c.reset();
+        const auto left = made(before);
+        if (release) {
+            EXPECT_EQ(left, owned) << "a released context deleted names";
+            for (const auto& [kind, id] : left) {  // the test's own clean-up: this GL context lives on
+                if (kind == 'b') glDeleteBuffers(1, &id);
+                if (kind == 't') glDeleteTextures(1, &id);
+                if (kind == 'p') glDeleteProgram(id);
+            }
+        } else {
+            EXPECT_TRUE(left.empty()) << left.size() << " names outlived the context";
+        }
+    }
+
+}
+
 // The per-pixel counters of a frame past the largest storage block were allocated and bound unchecked.
 TEST_F(SlcGLTest, CountersPastTheStorageBlockLimitAreAClearError) {
     const std::size_t perPixel = slc::shared::SLC_COUNTERS_PER_PIXEL * sizeof(std::uint32_t);
@@ -367,6 +445,54 @@ TEST_F(SlcGLTest, AMistakeInTheDecodeFunctionFailsAtCreationNamingIt) {
         EXPECT_NE(what.find("slc/host_surface_decode.glsl"), std::string::npos) << what;
     }
     forgetExpectedGlErrors();  // the driver also reported the compile error through KHR_debug
+}
+
+// The host's decode declared a storage block at the module's binding 0 and wrote it, without an error (it
+// wrote over the VPLs); a sampler or a uniform of its own reads what nobody in a module program sets. Each is
+// refused at creation, naming the declaration and the decode.
+TEST_F(SlcGLTest, ADecodeThatDeclaresResourcesOfItsOwnIsRefusedNamingThem) {
+    const std::pair<const char*, const char*> declarations[] = {
+        {"layout(std430, binding = 0) buffer HostData { uint hostCount; };\n", "atomicAdd(hostCount, 1u);"},
+        {"layout(binding = 3) uniform sampler2D hostNormals;\n", "s.normal = texelFetch(hostNormals, pixel, 0).xyz;"},
+        {"uniform float hostScale;\n", "s.position *= hostScale;"},
+        {"layout(rgba32f, binding = 0) uniform image2D hostImage;\n", "imageStore(hostImage, pixel, vec4(1.0));"}};
+    const char* names[] = {"HostData", "hostNormals", "hostScale", "hostImage"};
+    for (std::size_t i = 0; i < std::size(declarations); ++i) {
+        const std::string decode = std::string(declarations[i].first) +
+                                   "SlcSurface slcDecodeSurface(ivec2 pixel) {\n    SlcSurface s = slcDefaultSurface();\n"
+                                   "    float d = texelFetch(slcDepth, pixel, 0).r;\n    s.valid = d < 1.0;\n"
+                                   "    s.position = slcReconstructPosition(pixel, d);\n    s.normal = vec3(0.0, 0.0, 1.0);\n    " +
+                                   declarations[i].second + "\n    return s;\n}\n";
+        slc::ContextDesc desc;
+        desc.getProcAddress = context().procAddress();
+        desc.surfaceDecodeGlsl = decode.c_str();
+        desc.surfaceDecodeName = "my_gbuffer_decode.glsl";
+        try {
+            slc::Context::create(desc);
+            ADD_FAILURE() << names[i] << ": a decode with a resource of its own was accepted";
+        } catch (const std::runtime_error& e) {
+            const std::string what = e.what();
+            EXPECT_NE(what.find(std::string("'") + names[i] + "'"), std::string::npos) << what;
+            EXPECT_NE(what.find("my_gbuffer_decode.glsl"), std::string::npos) << what;
+        }
+    }
+}
+
+// A decode that never returns made the compiler drop the rest of every program that includes it: creation
+// succeeded and the first frame failed with "no active uniform 'windowFirst'", which blamed the module.
+TEST_F(SlcGLTest, ADecodeThatNeverReturnsIsRefusedAtCreationNamingIt) {
+    slc::ContextDesc desc;
+    desc.getProcAddress = context().procAddress();
+    desc.surfaceDecodeGlsl = "SlcSurface slcDecodeSurface(ivec2 pixel) {\n    SlcSurface s = slcDefaultSurface();\n"
+                             "    float d = texelFetch(slcDepth, pixel, 0).r;\n    for (;;) d += 1.0;\n    return s;\n}\n";
+    desc.surfaceDecodeName = "my_gbuffer_decode.glsl";
+    try {
+        slc::Context::create(desc);
+        FAIL() << "a decode that never returns was accepted";
+    } catch (const std::runtime_error& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("my_gbuffer_decode.glsl does not return"), std::string::npos) << what;
+    }
 }
 
 // A host's own RSM layout through ContextDesc::rsmDecodeGlsl: two textures (position + roughness, and

@@ -67,6 +67,18 @@ private:
     Deleter mDeleter = nullptr;
 };
 
+// While one is alive on this thread, glkit's objects forget their GL names instead of deleting them when
+// they are destroyed: for objects whose GL context is already gone (its names went with it, and a call now
+// has no context to act on). Per thread, as a current context is.
+class ForgetNamesScope {
+public:
+    ForgetNamesScope();
+    ~ForgetNamesScope();
+    ForgetNamesScope(const ForgetNamesScope&) = delete;
+    ForgetNamesScope& operator=(const ForgetNamesScope&) = delete;
+    static bool active();
+};
+
 void label(GLenum identifier, GLuint id, const std::string& text);
 
 class Buffer {

@@ -40,6 +40,9 @@ public:
     void begin(const std::string& name);
     void end();
     void endFrame();
+    // Drops the frame begun (its passes, open or not, are not reported and their queries are recycled): for a
+    // frame that an exception left half done, so the next beginFrame starts clean.
+    void abandonFrame();
     // The passes of the newest resolved frame, in the order they began: with Finish the frame just ended;
     // with Query the newest frame whose queries have all completed, never waiting (empty before the first).
     const std::vector<TimedPass>& latest() const { return mLatest; }

@@ -377,8 +377,11 @@ public:
     static std::unique_ptr<Context> create(const ContextDesc& desc);
     // Deletes the context's GL objects (buffers, textures, programs, queries): destroy it while its GL
     // context is current, before that context goes (afterwards the GL calls have nothing to act on, and
-    // some drivers crash in them). There is not yet a way to forget the names without deleting them.
+    // some drivers crash in them). A host whose GL context is already gone calls release() first.
     virtual ~Context() = default;
+    // Forgets the context's GL names: its destruction then makes no GL call at all (the names went with the
+    // GL context that held them). After it, only destruction is allowed: render() throws std::logic_error.
+    virtual void release() = 0;
 
     // Renders indirect irradiance E into outputs[Output::Irradiance] (`outIrradiance`: RGBA32F, complete, at
     // least inputs.size), and every other output its settings write (Output). Settings
