@@ -519,3 +519,40 @@ TEST(GltfTest, ADracoFileIsRefusedNamingTheExtension) {
                   }),
                   "unsupported required extension 'KHR_draco_mesh_compression'");
 }
+
+// A problem many elements share is one log line: Sponza's per-element warnings were about 100 lines. Twelve
+// BLEND materials on twelve meshes give one line naming the first three and the count.
+TEST(GltfTest, WarningsThatManyElementsShareAreOneLine) {
+    constexpr int kCopies = 12;
+    const fs::path path = boxTextured("grouped_warnings", [&](nlohmann::json& j) {
+        const nlohmann::json material = j["materials"][0], mesh = j["meshes"][0];
+        j["materials"] = nlohmann::json::array();
+        j["meshes"] = nlohmann::json::array();
+        nlohmann::json& roots = j["scenes"][0]["nodes"];
+        for (int i = 0; i < kCopies; ++i) {
+            nlohmann::json m = material;
+            m["alphaMode"] = "BLEND";
+            m["name"] = "glass " + std::to_string(i);
+            j["materials"].push_back(m);
+            nlohmann::json copy = mesh;
+            copy["primitives"][0]["material"] = i;
+            j["meshes"].push_back(copy);
+            if (i > 0) {
+                roots.push_back(j["nodes"].size());
+                j["nodes"].push_back({{"mesh", i}, {"translation", {2.0 * i, 0, 0}}});
+            }
+        }
+        // The original nodes keep mesh 0.
+    });
+    const engine::Scene s = engine::loadGltf(path.string());
+    int lines = 0;
+    std::string line;
+    for (const std::string& l : s.log)
+        if (l.find("alphaMode BLEND") != std::string::npos) {
+            ++lines;
+            line = l;
+        }
+    EXPECT_EQ(lines, 1) << "one line per problem";
+    EXPECT_NE(line.find("and 9 more (12 in all)"), std::string::npos) << line;
+    EXPECT_NE(line.find("glass 0"), std::string::npos) << line;
+}

@@ -160,7 +160,7 @@ private:
                     fail("unsupported required extension '" + ext + "' (the parser: " + trim(error) + ")");
             fail("cannot load: " + (error.empty() ? std::string("unknown tinygltf error") : trim(error)));
         }
-        if (!warning.empty()) mScene.log.push_back("tinygltf: " + trim(warning));
+        if (!warning.empty()) logParserWarnings(warning);
         for (const std::string& ext : mModel.extensionsRequired)
             if (!kSupportedExtensions.count(ext)) fail("unsupported required extension '" + ext + "'");
         const std::size_t slash = mPath.find_last_of('/');
@@ -172,6 +172,7 @@ private:
         checkTrees(sceneIndex);
         for (int node : mModel.scenes[std::size_t(sceneIndex)].nodes) visit(node, glm::dmat4(1.0), 0);
         if (mScene.meshes.empty()) fail("the scene has no triangle mesh");
+        logWarnings();
         chooseCamera();
         chooseLight();
         return std::move(mScene);
@@ -182,6 +183,46 @@ private:
                                                                       "KHR_materials_emissive_strength"};
 
     [[noreturn]] void fail(const std::string& what) const { throw std::runtime_error(mPath + ": " + what); }
+    // ---- the log ----
+    // A problem that many elements share is one line, not one per element (Sponza gave about 100 lines):
+    // "warning: <problem>: <element>, <element>, <element> and N more (M in all)", in first-seen order.
+    static constexpr std::size_t kLoggedElements = 3;
+    // tinygltf's distinct warning lines logged; the rest are counted.
+    static constexpr std::size_t kLoggedParserLines = 8;
+    void warn(const std::string& problem, const std::string& element) {
+        auto [it, fresh] = mWarnings.try_emplace(problem);
+        if (fresh) mWarningOrder.push_back(problem);
+        if (std::find(it->second.begin(), it->second.end(), element) == it->second.end()) it->second.push_back(element);
+    }
+    void logWarnings() {
+        for (const std::string& problem : mWarningOrder) {
+            const std::vector<std::string>& elements = mWarnings[problem];
+            std::string line = "warning: " + problem + ": ";
+            for (std::size_t i = 0; i < std::min(elements.size(), kLoggedElements); ++i) line += (i ? ", " : "") + elements[i];
+            if (elements.size() > kLoggedElements)
+                line += " and " + std::to_string(elements.size() - kLoggedElements) + " more (" + std::to_string(elements.size()) + " in all)";
+            mScene.log.push_back(line);
+        }
+    }
+    // The parser's warnings, one per line: repeated lines once with their count, at most kLoggedParserLines.
+    void logParserWarnings(const std::string& text) {
+        std::vector<std::pair<std::string, int>> lines;
+        for (std::size_t start = 0; start < text.size();) {
+            std::size_t end = text.find('\n', start);
+            if (end == std::string::npos) end = text.size();
+            const std::string line = trim(text.substr(start, end - start));
+            start = end + 1;
+            if (line.empty()) continue;
+            auto found = std::find_if(lines.begin(), lines.end(), [&](const auto& l) { return l.first == line; });
+            if (found == lines.end()) lines.emplace_back(line, 1);
+            else ++found->second;
+        }
+        for (std::size_t i = 0; i < std::min(lines.size(), kLoggedParserLines); ++i)
+            mScene.log.push_back("tinygltf: " + lines[i].first + (lines[i].second > 1 ? " (" + std::to_string(lines[i].second) + " times)" : ""));
+        if (lines.size() > kLoggedParserLines)
+            mScene.log.push_back("tinygltf: and " + std::to_string(lines.size() - kLoggedParserLines) + " more distinct warnings");
+    }
+
     static std::string trim(std::string s) {
         while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
         return s;
@@ -310,7 +351,7 @@ private:
     int textureIndex(int index, int texCoord, bool srgb, const std::string& what) {
         if (index < 0) return -1;
         if (index >= int(mModel.textures.size())) fail(what + ": texture " + std::to_string(index) + " does not exist");
-        if (texCoord != 0) mScene.log.push_back(what + ": TEXCOORD_" + std::to_string(texCoord) + " is not loaded, TEXCOORD_0 used");
+        if (texCoord != 0) warn("TEXCOORD_" + std::to_string(texCoord) + " is not loaded, TEXCOORD_0 used", what);
         const auto key = std::make_pair(index, srgb);
         if (auto found = mTextures.find(key); found != mTextures.end()) return found->second;
         const tinygltf::Texture& t = mModel.textures[std::size_t(index)];
@@ -400,7 +441,7 @@ private:
                 out.alphaCutoff = float(physical(m.alphaCutoff, what + " alphaCutoff", 0.0, 1.0));
             } else if (m.alphaMode == "BLEND") {
                 out.alphaMode = AlphaMode::Blend;
-                mScene.log.push_back("warning: " + what + " has alphaMode BLEND; drawn opaque (deferred shading has no transparency)");
+                warn("alphaMode BLEND drawn opaque (deferred shading has no transparency)", what);
             }
             out.doubleSided = m.doubleSided;
             mScene.materials.push_back(out);
@@ -517,7 +558,7 @@ private:
             const std::string what = "node " + std::to_string(nodeIndex) + " mesh " + std::to_string(meshIndex) + " ('" +
                                      mesh.name + "') primitive " + std::to_string(p);
             if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != TINYGLTF_MODE_TRIANGLE_STRIP && prim.mode != TINYGLTF_MODE_TRIANGLE_FAN) {
-                mScene.log.push_back("warning: " + what + " is not triangles (mode " + std::to_string(prim.mode) + "); skipped");
+                warn("primitives that are not triangles (mode " + std::to_string(prim.mode) + ") skipped", what);
                 continue;
             }
             auto attribute = [&](const char* name) {
@@ -752,6 +793,8 @@ private:
     GltfOptions mOptions;
     tinygltf::Model mModel;
     Scene mScene;
+    std::map<std::string, std::vector<std::string>> mWarnings;  // problem -> elements (warn())
+    std::vector<std::string> mWarningOrder;                      // problems, first seen first
     std::map<std::pair<int, bool>, int> mTextures;
     int mDefaultMaterial = -1;
     bool mCamera = false, mLight = false;
