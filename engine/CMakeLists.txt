@@ -31,6 +31,7 @@ add_library(slc_engine STATIC
     render/renderer.cpp
     render/heatmap.cpp
     io/image_io.cpp
+    scene/gltf_document.cpp
     io/output_files.cpp)
 target_include_directories(slc_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${STB_INCLUDE_DIR} ${PROJECT_SOURCE_DIR}/glsl)  # engine_shared.h includes engine/engine_shared.glsl

@@ -5,6 +5,7 @@
 // oversized images each fail with the element named.
 // CI also runs this suite under AddressSanitizer and UndefinedBehaviorSanitizer (.ci/run).
 #include "io/image_io.h"
+#include "scene/gltf_document.h"
 #include "scene/scene.h"
 
 #include <gtest/gtest.h>
@@ -16,6 +17,8 @@
 #include <fstream>
 #include <functional>
 #include <sstream>
+#include <sys/stat.h>
+#include <utility>
 
 namespace {
 
@@ -142,7 +145,7 @@ TEST(GltfTest, TruncatedJson) {
     const fs::path dir = scratch("truncated");
     const std::string text = slurp(kScenes / "Box/glTF-Embedded/Box.gltf");
     spit(dir / "Box.gltf", text.substr(0, text.size() / 2));
-    expectFailure(dir / "Box.gltf", "cannot load");
+    expectFailure(dir / "Box.gltf", "not valid JSON");
 }
 
 TEST(GltfTest, WrongByteLength) {
@@ -194,7 +197,7 @@ TEST(GltfTest, UnsupportedRequiredExtension) {
                   "KHR_draco_mesh_compression");
 }
 
-TEST(GltfTest, MissingFile) { expectFailure(scratch("missing") / "none.gltf", "cannot load"); }
+TEST(GltfTest, MissingFile) { expectFailure(scratch("missing") / "none.gltf", "cannot open: No such file"); }
 
 }  // namespace
 
@@ -280,29 +283,42 @@ TEST(GltfTest, ComponentTypesStripsAndFans) {
 }
 
 // The binary container: BoxTextured's JSON and buffer packed into one .glb beside its image.
-TEST(GltfTest, BinaryGlb) {
-    const fs::path dir = scratch("glb");
-    nlohmann::json j = nlohmann::json::parse(slurp(kScenes / "BoxTextured/BoxTextured.gltf"));
-    const std::string bin = slurp(kScenes / "BoxTextured/BoxTextured0.bin");
-    j["buffers"][0].erase("uri");
-    fs::copy_file(kScenes / "BoxTextured/CesiumLogoFlat.png", dir / "CesiumLogoFlat.png");
-    std::string json = j.dump();
+// A GLB of `json` and `bin` (padded as the spec says), with `version` in its header and an `extra` chunk of
+// an unknown type between the two when it is not empty.
+std::string makeGlb(std::string json, std::string bin, std::uint32_t version = 2, std::string extra = "") {
     while (json.size() % 4) json.push_back(' ');
-    std::string body = bin;
-    while (body.size() % 4) body.push_back('\0');
+    while (bin.size() % 4) bin.push_back('\0');
+    while (extra.size() % 4) extra.push_back('\0');
     std::string glb;
     auto u32 = [&](std::uint32_t v) { glb.append(reinterpret_cast<const char*>(&v), 4); };
     u32(0x46546C67);  // "glTF"
-    u32(2);
-    u32(std::uint32_t(12 + 8 + json.size() + 8 + body.size()));
+    u32(version);
+    u32(std::uint32_t(12 + 8 + json.size() + (extra.empty() ? 0 : 8 + extra.size()) + 8 + bin.size()));
     u32(std::uint32_t(json.size()));
     u32(0x4E4F534A);  // JSON
     glb += json;
-    u32(std::uint32_t(body.size()));
+    if (!extra.empty()) {
+        u32(std::uint32_t(extra.size()));
+        u32(0x54584554);  // "TEXT": no chunk type of glTF 2.0
+        glb += extra;
+    }
+    u32(std::uint32_t(bin.size()));
     u32(0x004E4942);  // BIN
-    glb += body;
-    spit(dir / "box.glb", glb);
-    const engine::Scene s = engine::loadScene((dir / "box.glb").string());
+    glb += bin;
+    return glb;
+}
+
+// BoxTextured as a GLB (its PNG beside it) in `dir`, written as `name`.
+fs::path boxGlb(const fs::path& dir, const std::string& name, std::uint32_t version = 2, const std::string& extra = "") {
+    nlohmann::json j = nlohmann::json::parse(slurp(kScenes / "BoxTextured/BoxTextured.gltf"));
+    j["buffers"][0].erase("uri");
+    fs::copy_file(kScenes / "BoxTextured/CesiumLogoFlat.png", dir / "CesiumLogoFlat.png", fs::copy_options::overwrite_existing);
+    spit(dir / name, makeGlb(j.dump(), slurp(kScenes / "BoxTextured/BoxTextured0.bin"), version, extra));
+    return dir / name;
+}
+
+TEST(GltfTest, BinaryGlb) {
+    const engine::Scene s = engine::loadScene(boxGlb(scratch("glb"), "box.glb").string());
     EXPECT_EQ(s.triangleCount(), 12u);
     EXPECT_EQ(s.textures.size(), 1u);
     expectBounds(s, glm::vec3(-0.5f), glm::vec3(0.5f), 1e-4f);
@@ -310,24 +326,28 @@ TEST(GltfTest, BinaryGlb) {
 
 // ---- hostile files ----
 
-// count × components wrapped around 2^64 and passed the old end check, then wrote out of bounds.
+// count × components wrapped around 2^64 and passed the old end check, then wrote out of bounds. Such a
+// count is now refused before parsing (not a size below 2^53); a large count below it meets the limit.
 TEST(GltfTest, AccessorCountThatWrapsAroundIsRefused) {
-    expectFailure(boxTextured("wrap", [](nlohmann::json& j) {
-                      const int normal = j["meshes"][0]["primitives"][0]["attributes"]["NORMAL"];
-                      // 3 × count = 2^64 + 2: the old reader made a vector of 2 floats, then wrote 2^62 elements.
-                      j["accessors"][std::size_t(normal)]["count"] = 6148914691236517206ull;
-                  }),
-                  "limit");
+    for (const auto& [count, expected] : {std::pair<std::uint64_t, const char*>{6148914691236517206ull, ".count: "},  // 3 × count = 2^64 + 2
+                                          std::pair<std::uint64_t, const char*>{1ull << 40, "limit"}})
+        expectFailure(boxTextured("wrap", [&, count = count](nlohmann::json& j) {
+                          const int normal = j["meshes"][0]["primitives"][0]["attributes"]["NORMAL"];
+                          j["accessors"][std::size_t(normal)]["count"] = count;
+                      }),
+                      expected);
 }
 
-// A byteOffset near 2^64 wrapped offset + length around.
+// A byteOffset near 2^64 wrapped offset + length around (the old check passed and read far outside the
+// buffer). Refused before parsing now; a byteOffset below 2^53 runs past the buffer view.
 TEST(GltfTest, ByteOffsetThatWrapsAroundIsRefused) {
-    expectFailure(boxTextured("offset", [](nlohmann::json& j) {
-                      const int normal = j["meshes"][0]["primitives"][0]["attributes"]["NORMAL"];
-                      // offset + 24 × 12 bytes wraps to 88: the old check passed and read far outside the buffer.
-                      j["accessors"][std::size_t(normal)]["byteOffset"] = 18446744073709551416ull;  // 2^64 − 200
-                  }),
-                  "run past");
+    for (const auto& [offset, expected] : {std::pair<std::uint64_t, const char*>{18446744073709551416ull, ".byteOffset: "},  // 2^64 − 200
+                                           std::pair<std::uint64_t, const char*>{1ull << 52, "run past"}})
+        expectFailure(boxTextured("offset", [&, offset = offset](nlohmann::json& j) {
+                          const int normal = j["meshes"][0]["primitives"][0]["attributes"]["NORMAL"];
+                          j["accessors"][std::size_t(normal)]["byteOffset"] = offset;
+                      }),
+                      expected);
 }
 
 // A NORMAL accessor shorter than POSITION was read past its vector.
@@ -555,4 +575,90 @@ TEST(GltfTest, WarningsThatManyElementsShareAreOneLine) {
     EXPECT_EQ(lines, 1) << "one line per problem";
     EXPECT_NE(line.find("and 9 more (12 in all)"), std::string::npos) << line;
     EXPECT_NE(line.find("glass 0"), std::string::npos) << line;
+}
+
+// ---- crafted files (issue 29's categories), and valid files that were refused ----
+
+// JSON nested 20,000 levels deep in extras crashed the process (the parser recurses): refused before
+// parsing, naming the limit; the fuzz corpus has the seed.
+TEST(GltfTest, JsonNestedPastTheLimitIsRefusedBeforeParsing) {
+    for (const char* where : {"extras", "extensions"}) {
+        const fs::path path = boxTextured(std::string("deep_") + where, [&](nlohmann::json& j) { j[where] = {{"deep", 0}}; });
+        std::string text = slurp(path);
+        const std::string marker = "\"deep\":0";
+        const std::size_t at = text.find(marker);
+        ASSERT_NE(at, std::string::npos);
+        text.replace(at, marker.size(), "\"deep\":" + std::string(20000, '[') + std::string(20000, ']'));
+        spit(path, text);
+        expectFailure(path, "nested deeper than " + std::to_string(engine::kMaxJsonDepth));
+    }
+    EXPECT_EQ(engine::jsonNestingDepth(R"({"a": "[[[{{{", "b": [[1], {"c": "\"]"}]})", 100), 3);  // strings do not count
+}
+
+// A FIFO given as the scene hung in open(); it is refused at once, as any file that is not regular.
+TEST(GltfTest, AFifoAsTheSceneIsRefusedWithoutWaiting) {
+    const fs::path fifo = scratch("fifo") / "scene.gltf";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+    expectFailure(fifo, "not a regular file");
+}
+
+// Indices of 2^32 wrapped to element 0; other fields of the wrong type read as 0 or were accepted.
+TEST(GltfTest, FieldsOfTheWrongTypeOrRangeAreRefusedNamingThem) {
+    const std::pair<std::function<void(nlohmann::json&)>, const char*> cases[] = {
+        {[](nlohmann::json& j) { j["nodes"][0]["mesh"] = 4294967296ull; }, "nodes[0].mesh: 4294967296 is not an index"},
+        {[](nlohmann::json& j) { j["nodes"][0]["camera"] = 4294967296ull; }, "nodes[0].camera"},
+        {[](nlohmann::json& j) { j["nodes"][0]["extensions"] = {{"KHR_lights_punctual", {{"light", 4294967296ull}}}}; },
+         "nodes[0].extensions.KHR_lights_punctual.light"},
+        {[](nlohmann::json& j) { j["accessors"][0]["byteOffset"] = "12"; }, "accessors[0].byteOffset: \"12\" is not a size"},
+        {[](nlohmann::json& j) { j["materials"][0]["pbrMetallicRoughness"]["metallicFactor"] = "0.5"; }, "metallicFactor: \"0.5\" is not a number"},
+        {[](nlohmann::json& j) { j["materials"][0]["alphaMode"] = "BOGUS"; }, "materials[0].alphaMode: \"BOGUS\" is not one of"},
+        {[](nlohmann::json& j) {
+             j["extensions"] = {{"KHR_lights_punctual", {{"lights", {{{"type", "area"}}}}}}};
+         },
+         "extensions.KHR_lights_punctual.lights[0].type: \"area\""},
+        {[](nlohmann::json& j) { j["asset"]["version"] = "3.0"; }, "asset.version: \"3.0\": only glTF 2.x"},
+        {[](nlohmann::json& j) { j["asset"]["minVersion"] = "2.1"; }, "asset.minVersion: \"2.1\""},
+        {[](nlohmann::json& j) {
+             j["accessors"][0]["sparse"] = {{"count", 1}, {"indices", {{"bufferView", 0}, {"componentType", 5126}}}, {"values", {{"bufferView", 0}}}};
+         },
+         "accessors[0].sparse.indices.componentType: \"5126\""},
+        {[](nlohmann::json& j) {
+             j["accessors"][0]["sparse"] = {{"count", 1}, {"indices", {{"bufferView", 0}, {"componentType", 5120}}}, {"values", {{"bufferView", 0}}}};
+         },
+         "accessors[0].sparse.indices.componentType: \"5120\""},
+        {[](nlohmann::json& j) {
+             j["accessors"][0]["sparse"] = {{"count", 1},
+                                            {"indices", {{"bufferView", 0}, {"componentType", 5123}, {"byteOffset", 9223372036854775808ull}}},
+                                            {"values", {{"bufferView", 0}}}};
+         },
+         "accessors[0].sparse.indices.byteOffset"},
+    };
+    int n = 0;
+    for (const auto& [edit, expected] : cases) expectFailure(boxTextured("field_" + std::to_string(n++), edit), expected);
+    const fs::path dir = scratch("glb_version");
+    expectFailure(boxGlb(dir, "box.glb", 3), "GLB header: version 3");
+}
+
+// Valid files that were refused: a .bin longer than its byteLength (the spec allows it), a GLB with a chunk
+// of an unknown type (the spec says skip it), an extension in capitals, and a scene reached through a symlink
+// from another folder whose .bin sits beside the link.
+TEST(GltfTest, ValidFilesThatWereRefusedLoad) {
+    const fs::path longer = boxTextured("longer_bin", [](nlohmann::json&) {});
+    {
+        std::ofstream bin(longer.parent_path() / "BoxTextured0.bin", std::ios::binary | std::ios::app);
+        bin << std::string(100, 'x');
+    }
+    EXPECT_EQ(engine::loadGltf(longer.string()).triangleCount(), 12u);
+
+    const fs::path dir = scratch("glb_valid");
+    EXPECT_EQ(engine::loadScene(boxGlb(dir, "unknown_chunk.glb", 2, "a chunk nobody knows").string()).triangleCount(), 12u);
+    EXPECT_EQ(engine::loadScene(boxGlb(dir, "capitals.Glb").string()).triangleCount(), 12u);
+
+    const fs::path real = boxTextured("link_target", [](nlohmann::json&) {});
+    const fs::path linkDir = scratch("link_folder");
+    fs::create_symlink(real, linkDir / "BoxTextured.gltf");
+    fs::copy_file(real.parent_path() / "BoxTextured0.bin", linkDir / "BoxTextured0.bin");
+    fs::copy_file(real.parent_path() / "CesiumLogoFlat.png", linkDir / "CesiumLogoFlat.png");
+    fs::remove(real.parent_path() / "BoxTextured0.bin");  // only the link's folder has the buffer
+    EXPECT_EQ(engine::loadGltf((linkDir / "BoxTextured.gltf").string()).triangleCount(), 12u);
 }

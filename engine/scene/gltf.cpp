@@ -3,6 +3,8 @@
 // element at fault, and nothing the file says is trusted before it is checked.
 #include "scene/scene.h"
 
+#include "scene/gltf_document.h"
+
 #include <stb_image.h>
 #include <tiny_gltf.h>
 #include <nlohmann/json.hpp>
@@ -12,6 +14,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -36,11 +39,24 @@ namespace fs = std::filesystem;
 // candidate is resolved with symbolic links followed before it is read.
 class ConfinedFiles {
 public:
-    ConfinedFiles(const std::string& scenePath, bool allowOutside) : mAllowOutside(allowOutside) {
+    // The folder is the one the path names, its final symlink not followed: a scene reached through a link
+    // in another folder reads the .bin beside the link, as its uris say.
+    ConfinedFiles(const std::string& scenePath, bool allowOutside, const nlohmann::json& document) : mAllowOutside(allowOutside) {
         std::error_code ec;
-        mScene = fs::weakly_canonical(fs::absolute(scenePath, ec), ec);
-        mFolder = mScene.parent_path();
+        const fs::path given = fs::absolute(scenePath, ec).lexically_normal();
+        mScene = fs::weakly_canonical(given, ec);
+        mFolder = fs::weakly_canonical(given.parent_path(), ec);
+        mGivenFolder = given.parent_path().string();
+        // A buffer file may be longer than its byteLength (the spec allows it; tinygltf wants them equal):
+        // such a file is read up to byteLength.
+        if (document.contains("buffers") && document["buffers"].is_array())
+            for (const auto& b : document["buffers"])
+                if (b.is_object() && b.contains("uri") && b["uri"].is_string() && b.contains("byteLength") &&
+                    b["byteLength"].is_number_unsigned() && b["uri"].get<std::string>().rfind("data:", 0) != 0)
+                    mBufferBytes[fs::weakly_canonical(given.parent_path() / percentDecoded(b["uri"].get<std::string>()), ec)] =
+                        b["byteLength"].get<std::size_t>();
     }
+    const std::string& folder() const { return mGivenFolder; }
     tinygltf::FsCallbacks callbacks() {
         tinygltf::FsCallbacks c;
         c.FileExists = [](const std::string& path, void*) {
@@ -73,11 +89,30 @@ private:
                         mFolder.string() + "' (slc_render --allow-outside-assets reads it anyway)";
             return false;
         }
-        return tinygltf::ReadWholeFile(out, err, resolved.string(), nullptr);
+        if (!tinygltf::ReadWholeFile(out, err, resolved.string(), nullptr)) return false;
+        if (auto found = mBufferBytes.find(resolved); found != mBufferBytes.end() && out->size() > found->second)
+            out->resize(found->second);
+        return true;
+    }
+    // A uri's %XX escapes decoded, as tinygltf decodes them before it reads a file.
+    static std::string percentDecoded(const std::string& uri) {
+        std::string out;
+        for (std::size_t i = 0; i < uri.size(); ++i) {
+            if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
+                std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
+                out += char(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
+                i += 2;
+            } else {
+                out += uri[i];
+            }
+        }
+        return out;
     }
 
     bool mAllowOutside;
     fs::path mScene, mFolder;
+    std::string mGivenFolder;
+    std::map<fs::path, std::size_t> mBufferBytes;  // buffer files by resolved path: their byteLength
 };
 
 // Checked size arithmetic: a sum that wraps around is an error, not a small number.
@@ -121,48 +156,37 @@ private:
         return tinygltf::LoadImageData(image, index, error, warning, width, height, bytes, size, nullptr);
     }
 
-    // The file's extensionsRequired, read from its JSON (a .glb's first chunk) without the parser that
-    // failed; empty when the JSON cannot be read either.
-    std::vector<std::string> requiredExtensions(bool binary) const {
-        std::ifstream in(mPath, std::ios::binary);
-        std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-        if (binary) {
-            // GLB: a 12-byte header, then the JSON chunk's length, its type and its bytes.
-            std::uint32_t length = 0;
-            if (text.size() < 20) return {};
-            std::memcpy(&length, text.data() + 12, 4);
-            if (length > text.size() - 20) return {};
-            text = text.substr(20, length);
-        }
-        const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
-        std::vector<std::string> out;
-        if (j.is_object() && j.contains("extensionsRequired") && j["extensionsRequired"].is_array())
-            for (const auto& ext : j["extensionsRequired"])
-                if (ext.is_string()) out.push_back(ext.get<std::string>());
-        return out;
-    }
-
     Scene loadChecked() {
+        GltfDocument document;
+        try {
+            document = readGltfDocument(mPath);
+        } catch (const std::runtime_error& e) {
+            fail(e.what());
+        }
+        // Before the parser: a file that needs an extension the loader lacks (Draco's accessors have no
+        // bufferView, KTX2 images no PNG) would trip it on what it cannot read.
+        if (document.json.contains("extensionsRequired") && document.json["extensionsRequired"].is_array())
+            for (const auto& ext : document.json["extensionsRequired"])
+                if (!ext.is_string() || !kSupportedExtensions.count(ext.get<std::string>()))
+                    fail("unsupported required extension '" + (ext.is_string() ? ext.get<std::string>() : ext.dump()) + "'");
         tinygltf::TinyGLTF gltf;
-        ConfinedFiles files(mPath, mOptions.allowOutsideAssets);
+        ConfinedFiles files(mPath, mOptions.allowOutsideAssets, document.json);
         gltf.SetFsCallbacks(files.callbacks());
         gltf.SetImageLoader(&loadImageWithinLimits, nullptr);
         std::string error, warning;
-        const bool binary = mPath.size() >= 4 && (mPath.compare(mPath.size() - 4, 4, ".glb") == 0 ||
-                                                  mPath.compare(mPath.size() - 4, 4, ".GLB") == 0);
-        const bool ok = binary ? gltf.LoadBinaryFromFile(&mModel, &error, &warning, mPath)
-                               : gltf.LoadASCIIFromFile(&mModel, &error, &warning, mPath);
-        if (!ok) {
-            // A file that needs an extension the loader lacks (Draco's accessors have no bufferView, KTX2
-            // images no PNG) trips the parser on what it cannot read: name the extension, not the symptom.
-            for (const std::string& ext : requiredExtensions(binary))
-                if (!kSupportedExtensions.count(ext))
-                    fail("unsupported required extension '" + ext + "' (the parser: " + trim(error) + ")");
-            fail("cannot load: " + (error.empty() ? std::string("unknown tinygltf error") : trim(error)));
+        // The parser reads the checked bytes from memory, with uris relative to the folder the path names
+        // (a scene reached through a symlink finds its .bin beside the link).
+        const std::string folder = files.folder();
+        bool ok = false;
+        if (document.binary) {
+            const std::string glb = minimalGlb(document);
+            ok = gltf.LoadBinaryFromMemory(&mModel, &error, &warning, reinterpret_cast<const unsigned char*>(glb.data()),
+                                           unsigned(glb.size()), folder);
+        } else {
+            ok = gltf.LoadASCIIFromString(&mModel, &error, &warning, document.jsonText.data(), unsigned(document.jsonText.size()), folder);
         }
+        if (!ok) fail("cannot load: " + (error.empty() ? std::string("unknown tinygltf error") : trim(error)));
         if (!warning.empty()) logParserWarnings(warning);
-        for (const std::string& ext : mModel.extensionsRequired)
-            if (!kSupportedExtensions.count(ext)) fail("unsupported required extension '" + ext + "'");
         const std::size_t slash = mPath.find_last_of('/');
         mScene.name = slash == std::string::npos ? mPath : mPath.substr(slash + 1);
         loadMaterials();
@@ -516,7 +540,7 @@ private:
 
     void visit(int index, const glm::dmat4& parent, int depth) {
         if (index < 0 || index >= int(mModel.nodes.size())) fail("node " + std::to_string(index) + " does not exist");
-        if (depth > 256) fail("node " + std::to_string(index) + ": hierarchy deeper than 256 (a cycle?)");
+        if (depth > kMaxNodeDepth) fail("node " + std::to_string(index) + ": hierarchy deeper than " + std::to_string(kMaxNodeDepth) + " levels (the limit)");
         const tinygltf::Node& node = mModel.nodes[std::size_t(index)];
         const glm::dmat4 world = parent * localMatrix(node, index);
         if (node.mesh >= 0) {

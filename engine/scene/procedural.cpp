@@ -3,6 +3,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <stdexcept>
 
@@ -211,11 +212,14 @@ void generateTangents(Mesh& mesh) {
 }
 
 Scene loadScene(const std::string& nameOrPath, const GltfOptions& options) {
-    auto endsWith = [&](const char* suffix) {
-        const std::string s(suffix);
-        return nameOrPath.size() >= s.size() && nameOrPath.compare(nameOrPath.size() - s.size(), s.size(), s) == 0;
+    // The extension in any case (".Glb" too): the loader tells a GLB from its magic, not its name.
+    auto endsWith = [&](const std::string& suffix) {
+        if (nameOrPath.size() < suffix.size()) return false;
+        for (std::size_t i = 0; i < suffix.size(); ++i)
+            if (std::tolower(static_cast<unsigned char>(nameOrPath[nameOrPath.size() - suffix.size() + i])) != suffix[i]) return false;
+        return true;
     };
-    if (endsWith(".gltf") || endsWith(".glb") || endsWith(".GLTF") || endsWith(".GLB")) return loadGltf(nameOrPath, options);
+    if (endsWith(".gltf") || endsWith(".glb")) return loadGltf(nameOrPath, options);
     return makeBuiltinScene(nameOrPath);
 }
 

@@ -132,6 +132,7 @@ constexpr std::size_t kMaxAccessorElements = std::size_t(1) << 24;   // elements
 constexpr std::size_t kMaxSceneTriangles = std::size_t(1) << 23;     // triangles of all mesh instances (8 Mi)
 constexpr std::size_t kMaxSceneVertices = std::size_t(1) << 24;      // vertices of all mesh instances (16 Mi, 768 MiB)
 constexpr std::size_t kMaxMeshInstances = std::size_t(1) << 16;      // nodes with a mesh, all scenes' trees
+constexpr int kMaxNodeDepth = 1024;  // levels of a node tree (the loader's walk recurses once a level)
 constexpr int kMaxTextureSize = 16384;       // texels per side: GL 4.5's smallest GL_MAX_TEXTURE_SIZE
 // Every colour, factor, intensity and product of them (colour × intensity, emissive × strength) must be
 // finite, non-negative and at most this; SceneGLTest renders 1e30 W/sr and stays finite.

@@ -8,6 +8,7 @@ find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
 find_library(STB_LIBRARY stb REQUIRED)
 add_executable(slc_gltf_fuzzer gltf_fuzzer.cpp
     ${PROJECT_SOURCE_DIR}/engine/scene/gltf.cpp
+    ${PROJECT_SOURCE_DIR}/engine/scene/gltf_document.cpp
     ${PROJECT_SOURCE_DIR}/engine/scene/procedural.cpp
     ${PROJECT_SOURCE_DIR}/modules/slc/src/names.cpp)   # the scene's slc::VplKinds and the enum names (GL-free)
 target_include_directories(slc_gltf_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/engine ${PROJECT_SOURCE_DIR}/modules/slc/include
