@@ -154,7 +154,10 @@ TEST(GltfTest, WrongByteLength) {
 
 TEST(GltfTest, MissingBin) { expectFailure(boxTextured("nobin", [](nlohmann::json&) {}, false, true), "BoxTextured0.bin"); }
 
-TEST(GltfTest, MissingImage) { expectFailure(boxTextured("noimage", [](nlohmann::json&) {}, true, false), "CesiumLogoFlat.png"); }
+// A missing image said only "has no pixels": it names the uri and says it was not found.
+TEST(GltfTest, MissingImage) {
+    expectFailure(boxTextured("noimage", [](nlohmann::json&) {}, true, false), "image 0 ('CesiumLogoFlat.png'): its file was not found");
+}
 
 TEST(GltfTest, IndicesOutOfRange) {
     // Four vertices left: the indices (up to 23) point past them.
@@ -661,4 +664,58 @@ TEST(GltfTest, ValidFilesThatWereRefusedLoad) {
     fs::copy_file(real.parent_path() / "CesiumLogoFlat.png", linkDir / "CesiumLogoFlat.png");
     fs::remove(real.parent_path() / "BoxTextured0.bin");  // only the link's folder has the buffer
     EXPECT_EQ(engine::loadGltf((linkDir / "BoxTextured.gltf").string()).triangleCount(), 12u);
+}
+
+// Images are decoded only when a texture uses them, once, in the formats glTF allows, within a budget:
+// 64 textures on one PNG took 13.8 GB, six entries on a 70-byte BMP declaring 16384² 7.2 GB, and an
+// MSFT_texture_dds alternative beside the PNG was decoded (and failed) though nothing needed it.
+TEST(GltfTest, ImagesAreDecodedOnceWhenUsedAndWithinTheBudget) {
+    // A DDS alternative (not decodable here) and an image no texture uses: neither is decoded.
+    const fs::path dds = boxTextured("dds_alternative", [](nlohmann::json& j) {
+        j["extensionsUsed"] = {"MSFT_texture_dds"};
+        j["images"].push_back({{"uri", "CesiumLogoFlat.dds"}});
+        j["images"].push_back({{"uri", "unused.bmp"}});
+        j["textures"][0]["extensions"]["MSFT_texture_dds"]["source"] = 1;
+    });
+    spit(dds.parent_path() / "CesiumLogoFlat.dds", "DDS |not a real DDS, and never decoded");
+    spit(dds.parent_path() / "unused.bmp", "BM and never decoded");
+    const engine::Scene withDds = engine::loadGltf(dds.string());
+    EXPECT_EQ(withDds.textures.size(), 1u);
+
+    // 64 textures on one image and one sampler: one decoded texture.
+    const fs::path shared = boxTextured("shared_image", [](nlohmann::json& j) {
+        const nlohmann::json texture = j["textures"][0];
+        for (int i = 0; i < 63; ++i) j["textures"].push_back(texture);
+        j["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["index"] = 63;
+        j["materials"][0]["emissiveTexture"]["index"] = 17;
+        j["materials"][0]["emissiveFactor"] = {1, 1, 1};
+    });
+    EXPECT_EQ(engine::loadGltf(shared.string()).textures.size(), 1u) << "one image, one sampler, sRGB both: one texture";
+
+    // A BMP (glTF allows PNG and JPEG): refused by its bytes, whatever its name, before decoding.
+    const fs::path bmp = boxTextured("bmp", [](nlohmann::json& j) { j["images"][0]["uri"] = "huge.png"; });
+    std::string header = "BM";
+    header.resize(54, '\0');
+    const std::int32_t side = 16384;
+    std::memcpy(&header[18], &side, 4);
+    std::memcpy(&header[22], &side, 4);
+    spit(bmp.parent_path() / "huge.png", header);
+    expectFailure(bmp, "image 0 ('huge.png'): not a PNG or a JPEG");
+
+    // A truncated PNG names its uri.
+    const fs::path truncated = boxTextured("truncated_png", [](nlohmann::json&) {});
+    const std::string png = slurp(kScenes / "BoxTextured/CesiumLogoFlat.png");
+    spit(truncated.parent_path() / "CesiumLogoFlat.png", png.substr(0, png.size() / 2));
+    expectFailure(truncated, "image 0 ('CesiumLogoFlat.png'): cannot decode");
+
+    // The budget: refused naming the image, before it is decoded.
+    engine::GltfOptions small;
+    small.textureBytes = 1024;
+    try {
+        engine::loadGltf(boxTextured("budget", [](nlohmann::json&) {}).string(), small);
+        ADD_FAILURE() << "a texture past the budget loaded";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("image 0 ('CesiumLogoFlat.png')"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("past the budget of 1024 bytes"), std::string::npos) << e.what();
+    }
 }

@@ -25,8 +25,10 @@
 #include <new>
 #include <sstream>
 #include <map>
+#include <memory>
 #include <set>
 #include <stdexcept>
+#include <tuple>
 
 namespace engine {
 
@@ -137,23 +139,15 @@ public:
     }
 
 private:
-    // tinygltf decodes every image while it parses, before the scene could check its size, and stb_image
-    // refuses only images past 2^30 bytes of file channels: a PNG of 16,385 × 16,000 texels would cost 1 GB
-    // before the loader refused it. This reads the declared size from the header first (stbi_info_from_memory
-    // allocates nothing) and refuses what the loader would (kMaxTextureSize per side), then decodes as
-    // tinygltf does (nullptr: its default options).
-    static bool loadImageWithinLimits(tinygltf::Image* image, const int index, std::string* error, std::string* warning,
-                                      int width, int height, const unsigned char* bytes, int size, void*) {
-        int declaredWidth = 0, declaredHeight = 0, channels = 0;
-        if (stbi_info_from_memory(bytes, size, &declaredWidth, &declaredHeight, &channels) &&
-            (declaredWidth > kMaxTextureSize || declaredHeight > kMaxTextureSize)) {
-            if (error)
-                *error += "image " + std::to_string(index) + " declares " + std::to_string(declaredWidth) + "x" +
-                          std::to_string(declaredHeight) + " texels, larger than " + std::to_string(kMaxTextureSize) +
-                          " texels per side (refused before decoding)\n";
-            return false;
-        }
-        return tinygltf::LoadImageData(image, index, error, warning, width, height, bytes, size, nullptr);
+    // tinygltf would decode every image while it parses: an image no texture uses (an MSFT_texture_dds
+    // alternative), each of many entries pointing at one file, a BMP that declares 16384² in 70 bytes. It
+    // keeps the encoded bytes instead (as_is), and textureIndex decodes what a texture uses, once, within
+    // the limits.
+    static bool keepEncodedImage(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                                 const unsigned char* bytes, int size, void*) {
+        image->image.assign(bytes, bytes + size);
+        image->as_is = true;
+        return true;
     }
 
     Scene loadChecked() {
@@ -172,7 +166,7 @@ private:
         tinygltf::TinyGLTF gltf;
         ConfinedFiles files(mPath, mOptions.allowOutsideAssets, document.json);
         gltf.SetFsCallbacks(files.callbacks());
-        gltf.SetImageLoader(&loadImageWithinLimits, nullptr);
+        gltf.SetImageLoader(&keepEncodedImage, nullptr);
         std::string error, warning;
         // The parser reads the checked bytes from memory, with uris relative to the folder the path names
         // (a scene reached through a symlink finds its .bin beside the link).
@@ -376,32 +370,14 @@ private:
         if (index < 0) return -1;
         if (index >= int(mModel.textures.size())) fail(what + ": texture " + std::to_string(index) + " does not exist");
         if (texCoord != 0) warn("TEXCOORD_" + std::to_string(texCoord) + " is not loaded, TEXCOORD_0 used", what);
-        const auto key = std::make_pair(index, srgb);
-        if (auto found = mTextures.find(key); found != mTextures.end()) return found->second;
         const tinygltf::Texture& t = mModel.textures[std::size_t(index)];
         if (t.source < 0 || t.source >= int(mModel.images.size())) fail("texture " + std::to_string(index) + ": image " + std::to_string(t.source) + " does not exist");
-        const tinygltf::Image& image = mModel.images[std::size_t(t.source)];
-        if (image.width <= 0 || image.height <= 0 || image.image.empty())
-            fail("image " + std::to_string(t.source) + " ('" + image.uri + "') has no pixels");
-        if (image.width > kMaxTextureSize || image.height > kMaxTextureSize)
-            fail("image " + std::to_string(t.source) + " ('" + image.uri + "') is " + std::to_string(image.width) + "x" +
-                 std::to_string(image.height) + ", larger than " + std::to_string(kMaxTextureSize) + " texels per side");
-        Texture out;
-        out.name = image.name.empty() ? image.uri : image.name;
-        out.width = image.width;
-        out.height = image.height;
+        // Textures that share an image and a sampler share the scene's texture (64 textures on one PNG were
+        // 64 decoded copies).
+        const auto key = std::make_tuple(t.source, t.sampler, srgb);
+        if (auto found = mTextures.find(key); found != mTextures.end()) return found->second;
+        Texture out = decodeImage(t.source);
         out.srgb = srgb;
-        const std::size_t pixels = std::size_t(image.width) * std::size_t(image.height);
-        const int channels = image.component, bytes = std::max(image.bits / 8, 1);
-        if (image.image.size() < pixels * std::size_t(channels * bytes)) fail("image " + std::to_string(t.source) + " is truncated");
-        out.rgba.resize(pixels * 4);
-        for (std::size_t p = 0; p < pixels; ++p)
-            for (int c = 0; c < 4; ++c) {
-                unsigned char v = c == 3 ? 255 : 0;
-                const int from = c < channels ? c : (channels == 1 && c < 3 ? 0 : -1);
-                if (from >= 0) v = image.image[(p * std::size_t(channels) + std::size_t(from)) * std::size_t(bytes) + std::size_t(bytes - 1)];
-                out.rgba[p * 4 + std::size_t(c)] = v;
-            }
         if (t.sampler >= int(mModel.samplers.size()))
             fail("texture " + std::to_string(index) + ": sampler " + std::to_string(t.sampler) + " does not exist");
         if (t.sampler >= 0) {
@@ -414,6 +390,45 @@ private:
         }
         mScene.textures.push_back(std::move(out));
         return mTextures[key] = int(mScene.textures.size() - 1);
+    }
+
+    // Image `source` decoded to RGBA8: a PNG or a JPEG (the formats glTF allows without an extension), its
+    // declared size checked against kMaxTextureSize and the scene's budget before a byte is decoded.
+    Texture decodeImage(int source) {
+        const tinygltf::Image& image = mModel.images[std::size_t(source)];
+        const std::string what = "image " + std::to_string(source) + (image.uri.empty() ? std::string() : " ('" + image.uri + "')");
+        const std::vector<unsigned char>& bytes = image.image;
+        if (bytes.empty()) {
+            if (!image.uri.empty() && image.uri.rfind("data:", 0) != 0) fail(what + ": its file was not found or could not be read");
+            fail(what + " has no data");
+        }
+        static const unsigned char kPng[] = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A}, kJpeg[] = {0xFF, 0xD8, 0xFF};
+        auto startsWith = [&](const unsigned char* magic, std::size_t n) { return bytes.size() >= n && std::memcmp(bytes.data(), magic, n) == 0; };
+        if (!startsWith(kPng, sizeof kPng) && !startsWith(kJpeg, sizeof kJpeg))
+            fail(what + ": not a PNG or a JPEG (the image formats glTF allows)");
+        const int size = int(std::min<std::size_t>(bytes.size(), std::size_t(std::numeric_limits<int>::max())));
+        int width = 0, height = 0, channels = 0;
+        if (!stbi_info_from_memory(bytes.data(), size, &width, &height, &channels))
+            fail(what + ": cannot read its header (" + std::string(stbi_failure_reason()) + ")");
+        if (width > kMaxTextureSize || height > kMaxTextureSize)
+            fail(what + " declares " + std::to_string(width) + "x" + std::to_string(height) + " texels, larger than " +
+                 std::to_string(kMaxTextureSize) + " texels per side (refused before decoding)");
+        const std::size_t rgbaBytes = std::size_t(width) * std::size_t(height) * 4;
+        const std::size_t budget = mOptions.textureBytes ? mOptions.textureBytes : kMaxTextureBytes;
+        if (mTextureBytes + rgbaBytes > budget)
+            fail(what + ": its " + std::to_string(width) + "x" + std::to_string(height) + " texels would bring the scene's decoded textures to " +
+                 std::to_string(mTextureBytes + rgbaBytes) + " bytes, past the budget of " + std::to_string(budget) +
+                 " bytes (GltfOptions::textureBytes)");
+        int w = 0, h = 0, n = 0;
+        std::unique_ptr<unsigned char, decltype(&stbi_image_free)> pixels(stbi_load_from_memory(bytes.data(), size, &w, &h, &n, 4), &stbi_image_free);
+        if (!pixels || w != width || h != height) fail(what + ": cannot decode (" + std::string(stbi_failure_reason()) + "; truncated?)");
+        mTextureBytes += rgbaBytes;
+        Texture out;
+        out.name = image.name.empty() ? image.uri : image.name;
+        out.width = w;
+        out.height = h;
+        out.rgba.assign(pixels.get(), pixels.get() + rgbaBytes);
+        return out;
     }
 
     // glTF's sampler enums (GL's values); anything else would be a GL error at the first draw.
@@ -819,7 +834,8 @@ private:
     Scene mScene;
     std::map<std::string, std::vector<std::string>> mWarnings;  // problem -> elements (warn())
     std::vector<std::string> mWarningOrder;                      // problems, first seen first
-    std::map<std::pair<int, bool>, int> mTextures;
+    std::map<std::tuple<int, int, bool>, int> mTextures;  // (image, sampler, sRGB) -> Scene::textures
+    std::size_t mTextureBytes = 0;                         // decoded so far, against kMaxTextureBytes
     int mDefaultMaterial = -1;
     bool mCamera = false, mLight = false;
     glm::dmat4 mCameraNode{1.0}, mLightNode{1.0};

@@ -134,6 +134,7 @@ constexpr std::size_t kMaxSceneVertices = std::size_t(1) << 24;      // vertices
 constexpr std::size_t kMaxMeshInstances = std::size_t(1) << 16;      // nodes with a mesh, all scenes' trees
 constexpr int kMaxNodeDepth = 1024;  // levels of a node tree (the loader's walk recurses once a level)
 constexpr int kMaxTextureSize = 16384;       // texels per side: GL 4.5's smallest GL_MAX_TEXTURE_SIZE
+constexpr std::size_t kMaxTextureBytes = std::size_t(1) << 30;  // decoded RGBA8 of all textures (1 GiB)
 // Every colour, factor, intensity and product of them (colour × intensity, emissive × strength) must be
 // finite, non-negative and at most this; SceneGLTest renders 1e30 W/sr and stays finite.
 constexpr double kMaxPhysicalValue = 1e30;
@@ -142,6 +143,9 @@ struct GltfOptions {
     // Buffer and image uris must resolve (after percent-decoding, following symbolic links) inside the
     // folder of the scene file; true lifts that confinement (slc_render --allow-outside-assets).
     bool allowOutsideAssets = false;
+    // The budget of decoded texture bytes (RGBA8, all textures); 0: kMaxTextureBytes. Past it, loading fails
+    // naming the image that would exceed it, before that image is decoded.
+    std::size_t textureBytes = 0;
 };
 
 // A glTF 2.0 file (.gltf or .glb). Throws std::runtime_error naming the file and the element at fault.
