@@ -719,3 +719,67 @@ TEST(GltfTest, ImagesAreDecodedOnceWhenUsedAndWithinTheBudget) {
         EXPECT_NE(std::string(e.what()).find("past the budget of 1024 bytes"), std::string::npos) << e.what();
     }
 }
+
+// EXT_mesh_gpu_instancing drew one cube of SimpleInstancing's 125. Here 125 instances of BoxTextured's cube
+// on a 5 × 5 × 5 grid 2 apart, each turned a quarter about y and scaled by 1 (the identity rotation for the
+// corner instance): 1,500 triangles, and the bounds of the grid.
+TEST(GltfTest, GpuInstancingDrawsEveryInstance) {
+    std::string bin;
+    for (int i = 0; i < 125; ++i) append<float>(bin, {2.0f * float(i % 5), 2.0f * float(i / 5 % 5), 2.0f * float(i / 25)});
+    const std::size_t rotations = bin.size();
+    for (int i = 0; i < 125; ++i)
+        append<float>(bin, i == 0 ? std::initializer_list<float>{0, 0, 0, 1} : std::initializer_list<float>{0, 0.70710678f, 0, 0.70710678f});
+    const std::size_t scales = bin.size();
+    for (int i = 0; i < 125; ++i) append<float>(bin, {1, 1, 1});
+    const fs::path path = boxTextured("instancing", [&](nlohmann::json& j) {
+        const std::size_t buffer = j["buffers"].size(), view = j["bufferViews"].size(), accessor = j["accessors"].size();
+        j["buffers"].push_back({{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}});
+        j["bufferViews"].push_back({{"buffer", buffer}, {"byteOffset", 0}, {"byteLength", rotations}});
+        j["bufferViews"].push_back({{"buffer", buffer}, {"byteOffset", rotations}, {"byteLength", scales - rotations}});
+        j["bufferViews"].push_back({{"buffer", buffer}, {"byteOffset", scales}, {"byteLength", bin.size() - scales}});
+        j["accessors"].push_back({{"bufferView", view}, {"componentType", 5126}, {"count", 125}, {"type", "VEC3"}});
+        j["accessors"].push_back({{"bufferView", view + 1}, {"componentType", 5126}, {"count", 125}, {"type", "VEC4"}});
+        j["accessors"].push_back({{"bufferView", view + 2}, {"componentType", 5126}, {"count", 125}, {"type", "VEC3"}});
+        j["extensionsUsed"] = {"EXT_mesh_gpu_instancing"};
+        for (auto& node : j["nodes"])
+            if (node.contains("mesh"))
+                node["extensions"]["EXT_mesh_gpu_instancing"]["attributes"] = {
+                    {"TRANSLATION", accessor}, {"ROTATION", accessor + 1}, {"SCALE", accessor + 2}};
+    });
+    const engine::Scene s = engine::loadGltf(path.string());
+    EXPECT_EQ(s.triangleCount(), 1500u);
+    EXPECT_EQ(s.meshes.size(), 125u);
+}
+
+// KHR_mesh_quantization (gltfpack marks it required) was refused: positions as SHORT integers (a stride of 8
+// keeps them 4-byte aligned), normals as normalized BYTE. It loads, and an extension the loader does not
+// read is named once in the log.
+TEST(GltfTest, QuantizedMeshesLoadAndIgnoredExtensionsAreNamedOnce) {
+    std::string bin;
+    append<std::int16_t>(bin, {0, 0, 0, 0});
+    append<std::int16_t>(bin, {100, 0, 0, 0});
+    append<std::int16_t>(bin, {0, 100, 0, 0});
+    const std::size_t normals = bin.size();
+    for (int i = 0; i < 3; ++i) append<std::int8_t>(bin, {0, 0, 127, 0});
+    nlohmann::json j = oneMeshGltf(bin,
+                                   {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", normals}, {"byteStride", 8}},
+                                    {{"buffer", 0}, {"byteOffset", normals}, {"byteLength", bin.size() - normals}, {"byteStride", 4}}},
+                                   {{{"bufferView", 0}, {"componentType", 5122}, {"count", 3}, {"type", "VEC3"}},
+                                    {{"bufferView", 1}, {"componentType", 5120}, {"normalized", true}, {"count", 3}, {"type", "VEC3"}}},
+                                   {{"attributes", {{"POSITION", 0}, {"NORMAL", 1}}}});
+    j["extensionsUsed"] = {"KHR_mesh_quantization", "KHR_materials_sheen", "KHR_materials_clearcoat"};
+    j["extensionsRequired"] = {"KHR_mesh_quantization"};
+    const fs::path path = scratch("quantized") / "q.gltf";
+    spit(path, j.dump());
+    const engine::Scene s = engine::loadGltf(path.string());
+    EXPECT_EQ(s.triangleCount(), 1u);
+    expectBounds(s, glm::vec3(0.0f), glm::vec3(100.0f, 100.0f, 0.0f), 1e-4f);
+    int lines = 0;
+    for (const std::string& l : s.log)
+        if (l.find("KHR_materials_sheen") != std::string::npos) {
+            ++lines;
+            EXPECT_NE(l.find("KHR_materials_clearcoat"), std::string::npos) << l;
+            EXPECT_EQ(l.find("KHR_mesh_quantization"), std::string::npos) << l;
+        }
+    EXPECT_EQ(lines, 1);
+}

@@ -181,6 +181,11 @@ private:
         }
         if (!ok) fail("cannot load: " + (error.empty() ? std::string("unknown tinygltf error") : trim(error)));
         if (!warning.empty()) logParserWarnings(warning);
+        // Once, not per element: what the file uses that the loader does not read (README's extension list).
+        std::string ignored;
+        for (const std::string& ext : mModel.extensionsUsed)
+            if (!kSupportedExtensions.count(ext)) ignored += (ignored.empty() ? "" : ", ") + ext;
+        if (!ignored.empty()) mScene.log.push_back("warning: the file uses extensions this loader ignores: " + ignored);
         const std::size_t slash = mPath.find_last_of('/');
         mScene.name = slash == std::string::npos ? mPath : mPath.substr(slash + 1);
         loadMaterials();
@@ -198,7 +203,8 @@ private:
 
 private:
     static inline const std::set<std::string> kSupportedExtensions = {"KHR_lights_punctual", "KHR_materials_specular",
-                                                                      "KHR_materials_emissive_strength"};
+                                                                      "KHR_materials_emissive_strength", "EXT_mesh_gpu_instancing",
+                                                                      "KHR_mesh_quantization"};
 
     [[noreturn]] void fail(const std::string& what) const { throw std::runtime_error(mPath + ": " + what); }
     // ---- the log ----
@@ -558,11 +564,12 @@ private:
         if (depth > kMaxNodeDepth) fail("node " + std::to_string(index) + ": hierarchy deeper than " + std::to_string(kMaxNodeDepth) + " levels (the limit)");
         const tinygltf::Node& node = mModel.nodes[std::size_t(index)];
         const glm::dmat4 world = parent * localMatrix(node, index);
-        if (node.mesh >= 0) {
-            if (++mInstances > kMaxMeshInstances)
-                fail("node " + std::to_string(index) + ": more than " + std::to_string(kMaxMeshInstances) + " mesh instances");
-            addMesh(node.mesh, world, index);
-        }
+        if (node.mesh >= 0)
+            for (const glm::dmat4& instance : instanceMatrices(node, index)) {
+                if (++mInstances > kMaxMeshInstances)
+                    fail("node " + std::to_string(index) + ": more than " + std::to_string(kMaxMeshInstances) + " mesh instances");
+                addMesh(node.mesh, world * instance, index);
+            }
         if (node.camera >= 0 && !mCamera) {
             if (node.camera >= int(mModel.cameras.size())) fail("node " + std::to_string(index) + ": camera " + std::to_string(node.camera) + " does not exist");
             mCamera = true;
@@ -577,6 +584,46 @@ private:
             mLightIndex = light;
         }
         for (int child : node.children) visit(child, world, depth + 1);
+    }
+
+    // EXT_mesh_gpu_instancing: the node's mesh drawn once per instance, each under the node's transform times
+    // its own translation × rotation × scale (accessors of one count; absent ones are the identity). Without
+    // the extension, one identity. Each instance counts as a mesh instance against kMaxMeshInstances.
+    std::vector<glm::dmat4> instanceMatrices(const tinygltf::Node& node, int index) const {
+        const auto e = node.extensions.find("EXT_mesh_gpu_instancing");
+        if (e == node.extensions.end() || !e->second.Has("attributes")) return {glm::dmat4(1.0)};
+        const tinygltf::Value& attributes = e->second.Get("attributes");
+        const std::string what = "node " + std::to_string(index) + " EXT_mesh_gpu_instancing ";
+        std::size_t count = 0;
+        bool any = false;
+        auto read = [&](const char* name, int components) -> std::vector<float> {
+            if (!attributes.Has(name)) return {};
+            const tinygltf::Value& v = attributes.Get(name);
+            if (!v.IsInt()) fail(what + name + " is not an accessor index");
+            std::vector<float> values = readFloats(v.GetNumberAsInt(), components, what + name);
+            const std::size_t n = values.size() / std::size_t(components);
+            if (any && n != count) fail(what + name + " has " + std::to_string(n) + " instances, the other attributes " + std::to_string(count));
+            if (n > kMaxMeshInstances) fail(what + name + ": more than " + std::to_string(kMaxMeshInstances) + " instances");
+            count = n;
+            any = true;
+            for (float f : values)
+                if (!std::isfinite(f)) fail(what + name + " holds a value that is not finite");
+            return values;
+        };
+        const std::vector<float> t = read("TRANSLATION", 3), r = read("ROTATION", 4), sc = read("SCALE", 3);
+        if (!any) return {glm::dmat4(1.0)};
+        std::vector<glm::dmat4> out(count, glm::dmat4(1.0));
+        for (std::size_t i = 0; i < count; ++i) {
+            glm::dmat4& m = out[i];
+            if (!t.empty()) m = glm::translate(m, glm::dvec3(t[3 * i], t[3 * i + 1], t[3 * i + 2]));
+            if (!r.empty()) {
+                const glm::dquat q(r[4 * i + 3], r[4 * i], r[4 * i + 1], r[4 * i + 2]);
+                if (!(glm::length(q) > 0.0)) fail(what + "ROTATION " + std::to_string(i) + " is not a unit quaternion");
+                m *= glm::mat4_cast(glm::normalize(q));
+            }
+            if (!sc.empty()) m = glm::scale(m, glm::dvec3(sc[3 * i], sc[3 * i + 1], sc[3 * i + 2]));
+        }
+        return out;
     }
 
     // A unit direction from a transform, computed in double: a zero or overflowing one is an error.
