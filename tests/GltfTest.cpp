@@ -783,3 +783,51 @@ TEST(GltfTest, QuantizedMeshesLoadAndIgnoredExtensionsAreNamedOnce) {
         }
     EXPECT_EQ(lines, 1);
 }
+
+// KHR_texture_transform's matrix is translation × rotation × scale with rotation's columns (cos, sin) and
+// (−sin, cos) (the extension's GLSL): a quarter turn of a (2, 3) scale has columns (0, 2) and (−3, 0).
+TEST(GltfTest, TextureTransformsAreReadAsTheExtensionDefinesThem) {
+    const fs::path path = boxTextured("texture_transform", [](nlohmann::json& j) {
+        j["extensionsUsed"] = {"KHR_texture_transform"};
+        j["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"]["KHR_texture_transform"] = {
+            {"offset", {0.5, 0.25}}, {"rotation", 1.5707963267948966}, {"scale", {2, 3}}};
+    });
+    const engine::Scene s = engine::loadGltf(path.string());
+    const engine::TextureRef& t = s.materials[0].baseColorTexture;
+    EXPECT_NEAR(t.uvLinear[0][0], 0.0f, 1e-6f);
+    EXPECT_NEAR(t.uvLinear[0][1], 2.0f, 1e-6f);
+    EXPECT_NEAR(t.uvLinear[1][0], -3.0f, 1e-6f);
+    EXPECT_NEAR(t.uvLinear[1][1], 0.0f, 1e-6f);
+    EXPECT_EQ(t.uvOffset, glm::vec2(0.5f, 0.25f));
+    for (const std::string& line : s.log) EXPECT_EQ(line.find("KHR_texture_transform"), std::string::npos) << line;
+    expectFailure(boxTextured("texture_transform_bad", [](nlohmann::json& j) {
+                      j["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"]["KHR_texture_transform"] = {{"offset", {1}}};
+                  }),
+                  "KHR_texture_transform offset");
+}
+
+// Cameras: znear -1 or 0 was replaced by 0.01 without a word, and 1e-7 rendered black with exit 0. A
+// non-positive or non-finite znear is refused naming the camera; one too small for the depth buffer is
+// raised, and the log says so. KTX2 (KHR_texture_basisu) is refused naming the extension, as Draco is.
+TEST(GltfTest, CamerasNearPlanesAndKtx2) {
+    auto withCamera = [](double znear) {
+        return [=](nlohmann::json& j) {
+            j["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", znear}, {"zfar", 100.0}}}}};
+            j["nodes"].push_back({{"camera", 0}, {"translation", {0, 0, 3}}});
+            j["scenes"][0]["nodes"].push_back(j["nodes"].size() - 1);
+        };
+    };
+    expectFailure(boxTextured("znear_negative", withCamera(-1.0)), "camera 0 znear -1: it must be positive");
+    expectFailure(boxTextured("znear_zero", withCamera(0.0)), "camera 0 znear 0: it must be positive");
+    const engine::Scene tiny = engine::loadGltf(boxTextured("znear_tiny", withCamera(1e-7)).string());
+    EXPECT_FLOAT_EQ(tiny.camera.znear, 100.0f * engine::kMinNearFarRatio);
+    bool said = false;
+    for (const std::string& line : tiny.log) said = said || line.find("znear 1e-07 raised") != std::string::npos;
+    EXPECT_TRUE(said);
+    EXPECT_FLOAT_EQ(engine::loadGltf(boxTextured("znear_fine", withCamera(0.05)).string()).camera.znear, 0.05f);
+    expectFailure(boxTextured("ktx2", [](nlohmann::json& j) {
+                      j["extensionsUsed"] = {"KHR_texture_basisu"};
+                      j["extensionsRequired"] = {"KHR_texture_basisu"};
+                  }),
+                  "unsupported required extension 'KHR_texture_basisu'");
+}

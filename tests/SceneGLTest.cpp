@@ -47,7 +47,8 @@ TEST_F(SceneGLTest, CornellBoxBleedsColourOntoTheFloor) {
 
 TEST_F(SceneGLTest, TestScenesRenderFiniteNonBlackImages) {
     for (const char* file : {"/CornellBox/cornellBox.gltf", "/DamagedHelmet/DamagedHelmet.gltf",
-                             "/BoxTextured/BoxTextured.gltf", "/Box/glTF-Embedded/Box.gltf"}) {
+                             "/BoxTextured/BoxTextured.gltf", "/Box/glTF-Embedded/Box.gltf",
+                             "/BoxVertexColors/glTF-Embedded/BoxVertexColors.gltf"}) {
         engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
         renderer.setScene(engine::loadGltf(kScenes + file));
         engine::RenderSettings settings = slctest::smallSettings(glm::ivec2{64, 48}, 128, 256, 1024);
@@ -131,6 +132,71 @@ TEST_F(SceneGLTest, OneSidedSurfacesAreCulledFromBehind) {
     EXPECT_EQ(coverage(false, -1.0f), 0) << "the one-sided quad is drawn from behind";
     EXPECT_EQ(coverage(true, 1.0f), front);
     EXPECT_EQ(coverage(true, -1.0f), front) << "the double-sided quad is not drawn from behind";
+}
+
+}  // namespace
+
+namespace {
+
+// KHR_texture_transform reaches the albedo (it was dropped): BoxTextured's base colour with scale 0 and an
+// offset samples one point of the texture, so every pixel of the box has one albedo, where the untransformed
+// logo varies.
+TEST_F(SceneGLTest, TextureTransformsMoveWhereTheAlbedoIsSampled) {
+    engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
+    const engine::RenderSettings settings = slctest::smallSettings(glm::ivec2{48, 32}, 64, 256, 1024);
+    engine::Scene scene = engine::loadGltf(kScenes + "/BoxTextured/BoxTextured.gltf");
+    auto albedo = [&](const engine::Scene& s) {
+        renderer.setScene(s);
+        renderer.render(settings);
+        return renderer.readGbuffer();
+    };
+    const engine::ImageF plain = albedo(scene);
+    for (engine::Material& m : scene.materials) {
+        m.baseColorTexture.uvLinear = glm::mat2(0.0f);
+        m.baseColorTexture.uvOffset = glm::vec2(0.3f, 0.6f);
+    }
+    const engine::ImageF point = albedo(scene);
+    float lo[3] = {1e9f, 1e9f, 1e9f}, hi[3] = {-1e9f, -1e9f, -1e9f}, plainLo[3] = {1e9f, 1e9f, 1e9f}, plainHi[3] = {-1e9f, -1e9f, -1e9f};
+    int covered = 0;
+    for (int y = 0; y < point.height; ++y)
+        for (int x = 0; x < point.width; ++x) {
+            if (point.at(x, y, 11) == 0.0f) continue;
+            ++covered;
+            for (int c = 0; c < 3; ++c) {
+                lo[c] = std::min(lo[c], point.at(x, y, 6 + c));
+                hi[c] = std::max(hi[c], point.at(x, y, 6 + c));
+                plainLo[c] = std::min(plainLo[c], plain.at(x, y, 6 + c));
+                plainHi[c] = std::max(plainHi[c], plain.at(x, y, 6 + c));
+            }
+        }
+    ASSERT_GT(covered, 100);
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_EQ(lo[c], hi[c]) << "channel " << c << ": one sample point gives one albedo";
+        EXPECT_GT(plainHi[c] - plainLo[c], 0.1f) << "channel " << c << ": the untransformed logo should vary";
+    }
+}
+
+}  // namespace
+
+namespace {
+
+// Khronos's BoxVertexColors: COLOR_0 is the vertex position, so wherever the unit cube is seen the G-buffer's
+// albedo (base colour 1 × the interpolated colour) equals the surface position (rendered white before).
+TEST_F(SceneGLTest, KhronosBoxVertexColorsHasItsPositionsAsAlbedo) {
+    engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
+    renderer.setScene(engine::loadGltf(kScenes + "/BoxVertexColors/glTF-Embedded/BoxVertexColors.gltf"));
+    renderer.render(slctest::smallSettings(glm::ivec2{48, 32}, 64, 256, 1024));
+    const engine::ImageF g = renderer.readGbuffer();
+    int covered = 0;
+    for (int y = 0; y < g.height; ++y)
+        for (int x = 0; x < g.width; ++x) {
+            if (g.at(x, y, 11) == 0.0f) continue;
+            ++covered;
+            // Base colour in RGBA16F (a 2^-11 relative step) against the position in RGBA32F; the position is
+            // the pixel centre's, the colour interpolated at the same point: equal but for rounding.
+            for (int c = 0; c < 3; ++c) ASSERT_NEAR(g.at(x, y, 6 + c), g.at(x, y, c), 2e-3f) << x << "," << y << " " << c;
+        }
+    EXPECT_GT(covered, 100);
 }
 
 }  // namespace

@@ -44,6 +44,8 @@ struct SurfaceShader {  // engine_mesh.vert + engine_surface.frag: the G-buffer,
           alphaCutoff(gl::Uniform<float>::inPermutation(p, "alphaCutoff")),
           normalScale(gl::Uniform<float>::inPermutation(p, "normalScale")),
           hasTexture(gl::Uniform<glm::ivec4>::inPermutation(p, "hasTexture")),
+          uvLinear(gl::Uniform<glm::vec4>::inPermutation(p, "uvLinear")),
+          uvOffset(gl::Uniform<glm::vec2>::inPermutation(p, "uvOffset")),
           rsmTexelArea(gl::Uniform<float>::inPermutation(p, "rsmTexelArea")),
           rsmFaceAxis(gl::Uniform<glm::vec3>::inPermutation(p, "rsmFaceAxis")) {}
     GLuint id;
@@ -54,6 +56,8 @@ struct SurfaceShader {  // engine_mesh.vert + engine_surface.frag: the G-buffer,
     gl::Uniform<glm::vec3> emissive;
     gl::Uniform<float> alphaCutoff, normalScale;
     gl::Uniform<glm::ivec4> hasTexture;
+    gl::Uniform<glm::vec4> uvLinear;  // [4], per texture slot: its 2x2 as the columns (x, y), (z, w)
+    gl::Uniform<glm::vec2> uvOffset;  // [4], per texture slot
     gl::Uniform<float> rsmTexelArea;  // the RSM's permutation only
     gl::Uniform<glm::vec3> rsmFaceAxis;
 };
@@ -294,12 +298,18 @@ void Renderer::drawScene(const SurfaceShader& u, bool shadowCastersOnly) {
         const int units[4] = {shared::ENGINE_UNIT_BASE_COLOR, shared::ENGINE_UNIT_METALLIC_ROUGHNESS,
                               shared::ENGINE_UNIT_NORMAL_MAP, shared::ENGINE_UNIT_EMISSIVE};
         glm::ivec4 has;
+        glm::vec4 linear[4];
+        glm::vec2 offset[4];
         for (int i = 0; i < 4; ++i) {
             const int t = refs[i]->texture;
             has[i] = t >= 0 && std::size_t(t) < mTextures.size();
             glBindTextureUnit(GLuint(units[i]), has[i] ? mTextures[std::size_t(t)].id() : mWhite.id());
+            linear[i] = glm::vec4(refs[i]->uvLinear[0], refs[i]->uvLinear[1]);
+            offset[i] = refs[i]->uvOffset;
         }
         u.hasTexture.set(has);
+        u.uvLinear.set(linear, 4);
+        u.uvOffset.set(offset, 4);
         glDrawElementsBaseVertex(GL_TRIANGLES, draw.indexCount, GL_UNSIGNED_INT,
                                  reinterpret_cast<const void*>(std::size_t(draw.firstIndex) * sizeof(std::uint32_t)),
                                  draw.baseVertex);

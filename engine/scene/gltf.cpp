@@ -204,7 +204,7 @@ private:
 private:
     static inline const std::set<std::string> kSupportedExtensions = {"KHR_lights_punctual", "KHR_materials_specular",
                                                                       "KHR_materials_emissive_strength", "EXT_mesh_gpu_instancing",
-                                                                      "KHR_mesh_quantization"};
+                                                                      "KHR_mesh_quantization", "KHR_texture_transform"};
 
     [[noreturn]] void fail(const std::string& what) const { throw std::runtime_error(mPath + ": " + what); }
     // ---- the log ----
@@ -369,8 +369,39 @@ private:
     }
 
     // ---- materials and textures ----
-    int texture(const tinygltf::TextureInfo& info, bool srgb, const std::string& what) {
-        return textureIndex(info.index, info.texCoord, srgb, what);
+    TextureRef texture(const tinygltf::TextureInfo& info, bool srgb, const std::string& what) {
+        return textureRef(info.index, info.texCoord, info.extensions, srgb, what);
+    }
+    // A material's texture slot with its KHR_texture_transform (offset, rotation, scale, texCoord).
+    TextureRef textureRef(int index, int texCoord, const tinygltf::ExtensionMap& extensions, bool srgb, const std::string& what) {
+        TextureRef ref;
+        const auto e = extensions.find("KHR_texture_transform");
+        if (index >= 0 && e != extensions.end() && e->second.IsObject()) {
+            const tinygltf::Value& t = e->second;
+            const std::string where = what + " KHR_texture_transform";
+            auto pair = [&](const char* key, double fallback) {
+                glm::dvec2 v(fallback);
+                if (!t.Has(key)) return v;
+                const tinygltf::Value& a = t.Get(key);
+                if (!a.IsArray() || a.ArrayLen() != 2) fail(where + " " + key + " is not two numbers");
+                for (int i = 0; i < 2; ++i) v[i] = physical(a.Get(i).GetNumberAsDouble(), where + " " + key, -kMaxPhysicalValue);
+                return v;
+            };
+            const glm::dvec2 offset = pair("offset", 0.0), scale = pair("scale", 1.0);
+            const double rotation = t.Has("rotation") ? physical(t.Get("rotation").GetNumberAsDouble(), where + " rotation", -kMaxPhysicalValue) : 0.0;
+            // The extension's matrix: translation × rotation × scale, with rotation's columns (cos, sin) and
+            // (−sin, cos).
+            const double c = std::cos(rotation), sn = std::sin(rotation);
+            ref.uvLinear = glm::mat2(glm::dmat2(c, sn, -sn, c) * glm::dmat2(scale.x, 0.0, 0.0, scale.y));
+            ref.uvOffset = glm::vec2(offset);
+            if (t.Has("texCoord")) {
+                if (!t.Get("texCoord").IsInt() || t.Get("texCoord").GetNumberAsInt() < 0) fail(where + " texCoord is not a set index");
+                texCoord = t.Get("texCoord").GetNumberAsInt();
+            }
+        }
+        ref.texture = textureIndex(index, texCoord, srgb, what);
+        ref.texCoord = texCoord;
+        return ref;
     }
     int textureIndex(int index, int texCoord, bool srgb, const std::string& what) {
         if (index < 0) return -1;
@@ -476,11 +507,11 @@ private:
                 out.emissive[c] = float(physical(emissive[c] * strength, what + " emissiveFactor[" + std::to_string(c) + "] × emissiveStrength"));
             if (auto e = m.extensions.find("KHR_materials_specular"); e != m.extensions.end() && e->second.Has("specularFactor"))
                 out.specular = float(physical(e->second.Get("specularFactor").GetNumberAsDouble(), what + " specularFactor"));
-            out.baseColorTexture.texture = texture(pbr.baseColorTexture, true, what + " baseColorTexture");
-            out.metallicRoughnessTexture.texture = texture(pbr.metallicRoughnessTexture, false, what + " metallicRoughnessTexture");
-            out.normalTexture.texture = textureIndex(m.normalTexture.index, m.normalTexture.texCoord, false, what + " normalTexture");
+            out.baseColorTexture = texture(pbr.baseColorTexture, true, what + " baseColorTexture");
+            out.metallicRoughnessTexture = texture(pbr.metallicRoughnessTexture, false, what + " metallicRoughnessTexture");
+            out.normalTexture = textureRef(m.normalTexture.index, m.normalTexture.texCoord, m.normalTexture.extensions, false, what + " normalTexture");
             out.normalTexture.scale = float(physical(m.normalTexture.scale, what + " normalTexture.scale", -kMaxPhysicalValue));
-            out.emissiveTexture.texture = texture(m.emissiveTexture, true, what + " emissiveTexture");
+            out.emissiveTexture = texture(m.emissiveTexture, true, what + " emissiveTexture");
             if (m.alphaMode == "MASK") {
                 out.alphaMode = AlphaMode::Mask;
                 out.alphaCutoff = float(physical(m.alphaCutoff, what + " alphaCutoff", 0.0, 1.0));
@@ -769,9 +800,18 @@ private:
             c.target = c.position + direction(mCameraNode, {0, 0, -1, 0}, what);
             c.up = direction(mCameraNode, {0, 1, 0, 0}, what);
             c.yfov = float(physical(p.yfov, what + " yfov", 1e-6, 3.14));
-            c.znear = float(p.znear > 0 ? physical(p.znear, what + " znear") : 0.01);
+            // glTF requires znear > 0; a non-positive or non-finite one was replaced by 0.01 without a word.
+            if (!(p.znear > 0.0) || !std::isfinite(p.znear)) fail(what + " znear " + number(p.znear) + ": it must be positive and finite");
+            c.znear = float(physical(p.znear, what + " znear"));
             c.zfar = p.zfar > p.znear ? float(physical(p.zfar, what + " zfar"))
                                       : c.znear + 20.0f * (glm::length(bounds.center() - c.position) + bounds.radius());
+            // GL's default depth range keeps about 1 − znear/z of precision: a znear of 1e-7 made every depth
+            // 1.0, a black image with exit 0. A near plane below zfar × kMinNearFarRatio is raised to it, saying so.
+            if (c.znear < c.zfar * kMinNearFarRatio) {
+                mScene.log.push_back("warning: " + what + " znear " + number(c.znear) + " raised to " + number(c.zfar * kMinNearFarRatio) +
+                                     " (zfar / " + number(1.0 / kMinNearFarRatio) + "), where the depth buffer still resolves the scene");
+                c.znear = c.zfar * kMinNearFarRatio;
+            }
             mScene.camera = c;
             mScene.log.push_back("camera: the file's camera " + std::to_string(mCameraIndex));
         } else {

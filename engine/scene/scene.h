@@ -22,6 +22,10 @@ struct TextureRef {
     int texture = -1;
     int texCoord = 0;       // only TEXCOORD_0 is loaded; other sets fall back to it with a warning
     float scale = 1.0f;     // normal map scale
+    // KHR_texture_transform: the texture is sampled at uvLinear · uv + uvOffset (rotation × scale, then the
+    // offset); the identity without the extension.
+    glm::mat2 uvLinear{1.0f};
+    glm::vec2 uvOffset{0.0f};
 };
 
 struct Material {
@@ -134,6 +138,9 @@ constexpr std::size_t kMaxSceneVertices = std::size_t(1) << 24;      // vertices
 constexpr std::size_t kMaxMeshInstances = std::size_t(1) << 16;      // nodes with a mesh, all scenes' trees
 constexpr int kMaxNodeDepth = 1024;  // levels of a node tree (the loader's walk recurses once a level)
 constexpr int kMaxTextureSize = 16384;       // texels per side: GL 4.5's smallest GL_MAX_TEXTURE_SIZE
+// A camera's znear at least zfar times this: GL's default depth keeps 1 − znear/z, and a float depth buffer
+// resolves about 2^-24 of it (the engine's depth convention is GL's, not reversed Z).
+constexpr float kMinNearFarRatio = 1.0f / 65536.0f;
 constexpr std::size_t kMaxTextureBytes = std::size_t(1) << 30;  // decoded RGBA8 of all textures (1 GiB)
 // Every colour, factor, intensity and product of them (colour × intensity, emissive × strength) must be
 // finite, non-negative and at most this; SceneGLTest renders 1e30 W/sr and stays finite.

@@ -25,6 +25,10 @@ uniform vec3 emissive;
 uniform float alphaCutoff;        // < 0: opaque
 uniform float normalScale;
 uniform ivec4 hasTexture;         // base colour, metallic-roughness, normal, emissive
+// Each of those slots is sampled at mat2(uvLinear[i]) · uv + uvOffset[i] (KHR_texture_transform; identity
+// without it).
+uniform vec4 uvLinear[4];
+uniform vec2 uvOffset[4];
 
 layout(binding = ENGINE_UNIT_BASE_COLOR) uniform sampler2D baseColorTexture;
 layout(binding = ENGINE_UNIT_METALLIC_ROUGHNESS) uniform sampler2D metallicRoughnessTexture;
@@ -38,12 +42,15 @@ struct EngineSurface {
     vec3 emissive;
 };
 
+mat2 slotLinear(int slot) { return mat2(uvLinear[slot].xy, uvLinear[slot].zw); }
+vec2 slotUv(int slot) { return slotLinear(slot) * uv + uvOffset[slot]; }
+
 EngineSurface engineSurface(vec3 towardsViewer) {
     EngineSurface s;
-    vec4 b = hasTexture.x != 0 ? texture(baseColorTexture, uv) : vec4(1.0);
+    vec4 b = hasTexture.x != 0 ? texture(baseColorTexture, slotUv(0)) : vec4(1.0);
     s.base = baseColor * b.rgb * vertexColor.rgb;
     s.alpha = baseAlpha * b.a * vertexColor.a;
-    vec4 mr = hasTexture.y != 0 ? texture(metallicRoughnessTexture, uv) : vec4(1.0);
+    vec4 mr = hasTexture.y != 0 ? texture(metallicRoughnessTexture, slotUv(1)) : vec4(1.0);
     s.metallic = clamp(metallic * mr.b, 0.0, 1.0);
     s.roughness = clamp(roughness * mr.g, 0.0, 1.0);
     vec3 n = normalize(worldNormal);
@@ -53,14 +60,23 @@ EngineSurface engineSurface(vec3 towardsViewer) {
         if (dot(t, t) > 1e-12) {
             t = normalize(t);
             vec3 bt = cross(n, t) * (worldTangent.w < 0.0 ? -1.0 : 1.0);
-            vec3 m = texture(normalTexture, uv).xyz * 2.0 - 1.0;
+            // A transformed normal map's frame is that of the transformed coordinates, [t bt] · A⁻¹ for
+            // uv' = A·uv + o (skipped for the identity, so untransformed maps stay bit for bit).
+            mat2 A = slotLinear(2);
+            if (A != mat2(1.0) && abs(determinant(A)) > 1e-20) {
+                mat2 inv = inverse(A);
+                vec3 tu = t * inv[0][0] + bt * inv[0][1], bu = t * inv[1][0] + bt * inv[1][1];
+                t = normalize(tu);
+                bt = normalize(bu);
+            }
+            vec3 m = texture(normalTexture, slotUv(2)).xyz * 2.0 - 1.0;
             m.xy *= normalScale;
             vec3 mapped = normalize(t * m.x + bt * m.y + n * max(m.z, 1e-4));
             n = dot(mapped, towardsViewer) > 0.0 ? mapped : n;
         }
     }
     s.normal = n;
-    s.emissive = emissive * (hasTexture.w != 0 ? texture(emissiveTexture, uv).rgb : vec3(1.0));
+    s.emissive = emissive * (hasTexture.w != 0 ? texture(emissiveTexture, slotUv(3)).rgb : vec3(1.0));
     return s;
 }
 
