@@ -831,3 +831,34 @@ TEST(GltfTest, CamerasNearPlanesAndKtx2) {
                   }),
                   "unsupported required extension 'KHR_texture_basisu'");
 }
+
+// An index accessor without a bufferView (zeros, then sparse substitutions; glTF allows it) was refused.
+// And geometry has a budget: a 2 KB file whose sparse POSITION declares 16 Mi vertices took 3.4 GB; it is
+// refused naming the accessor, before the memory is taken.
+TEST(GltfTest, SparseIndicesWithoutABufferViewLoadAndGeometryHasABudget) {
+    std::string bin;
+    append<float>(bin, {0, 0, 0, 1, 0, 0, 0, 1, 0});
+    const std::size_t sparse = bin.size();
+    append<std::uint8_t>(bin, {1, 2});  // targets
+    append<std::uint8_t>(bin, {1, 2});  // values: indices (0, 1, 2)
+    nlohmann::json j = oneMeshGltf(bin,
+                                   {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", sparse}},
+                                    {{"buffer", 0}, {"byteOffset", sparse}, {"byteLength", 2}},
+                                    {{"buffer", 0}, {"byteOffset", sparse + 4}, {"byteLength", 2}}},
+                                   {{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}},
+                                    {{"componentType", 5121},
+                                     {"count", 3},
+                                     {"type", "SCALAR"},
+                                     {"sparse", {{"count", 2}, {"indices", {{"bufferView", 1}, {"componentType", 5121}}}, {"values", {{"bufferView", 2}}}}}}},
+                                   {{"attributes", {{"POSITION", 0}}}, {"indices", 1}});
+    const fs::path path = scratch("sparse_indices") / "s.gltf";
+    spit(path, j.dump());
+    EXPECT_EQ(engine::loadGltf(path.string()).triangleCount(), 1u);
+
+    // POSITION: 2^24 − 1 zeros (the accessor limit allows it) with no bufferView: 192 MiB of floats and 1 GiB
+    // of vertices from a file of a few hundred bytes.
+    j["accessors"][0] = {{"componentType", 5126}, {"count", (1 << 24) - 1}, {"type", "VEC3"}};
+    j["meshes"][0]["primitives"][0].erase("indices");
+    spit(path, j.dump());
+    expectFailure(path, "past the budget of 1073741824 bytes");
+}

@@ -163,6 +163,7 @@ private:
             for (const auto& ext : document.json["extensionsRequired"])
                 if (!ext.is_string() || !kSupportedExtensions.count(ext.get<std::string>()))
                     fail("unsupported required extension '" + (ext.is_string() ? ext.get<std::string>() : ext.dump()) + "'");
+        detachIndicesWithoutABufferView(document);
         tinygltf::TinyGLTF gltf;
         ConfinedFiles files(mPath, mOptions.allowOutsideAssets, document.json);
         gltf.SetFsCallbacks(files.callbacks());
@@ -264,6 +265,7 @@ private:
         if (a.count > kMaxAccessorElements)
             fail(name + " has " + std::to_string(a.count) + " elements, more than the loader's limit of " +
                  std::to_string(kMaxAccessorElements));
+        chargeGeometry(a.count * std::size_t(components) * sizeof(float), name);
         std::vector<float> out(a.count * std::size_t(components), 0.0f);
         auto convert = [&](const unsigned char* p, int type) -> float {
             switch (type) {
@@ -342,23 +344,75 @@ private:
         if (a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
             a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
             fail(name + " has component type " + std::to_string(a.componentType) + "; indices must be unsigned");
-        if (a.sparse.isSparse) fail(name + " is sparse; sparse indices are not supported");
-        if (a.bufferView < 0) fail(name + " has no bufferView");
         if (a.count > kMaxAccessorElements)
             fail(name + " has " + std::to_string(a.count) + " indices, more than the loader's limit of " +
                  std::to_string(kMaxAccessorElements));
-        std::vector<std::uint32_t> out;
-        out.reserve(a.count);
-        readElements(a.bufferView, a.byteOffset, a.count, a.componentType, 1, name,
-                     [&](std::size_t, const unsigned char* p, int size) {
-                         std::uint32_t v = 0;
-                         std::memcpy(&v, p, std::size_t(size));  // little-endian, as glTF
-                         if (v >= vertexCount)
-                             fail(name + " holds index " + std::to_string(v) + ", out of range for " +
-                                  std::to_string(vertexCount) + " vertices");
-                         out.push_back(v);
-                     });
+        chargeGeometry(a.count * sizeof(std::uint32_t), name);
+        auto unsignedAt = [](const unsigned char* p, int size) {
+            std::uint32_t v = 0;
+            std::memcpy(&v, p, std::size_t(size));  // little-endian, as glTF
+            return v;
+        };
+        // Without a bufferView the indices start as zeros (glTF allows it, with sparse substitutions).
+        std::vector<std::uint32_t> out(a.count, 0u);
+        if (a.bufferView >= 0)
+            readElements(a.bufferView, a.byteOffset, a.count, a.componentType, 1, name,
+                         [&](std::size_t i, const unsigned char* p, int size) { out[i] = unsignedAt(p, size); });
+        if (a.sparse.isSparse) {
+            if (a.sparse.count < 0 || std::size_t(a.sparse.count) > a.count)
+                fail(name + " has " + std::to_string(a.sparse.count) + " sparse values for " + std::to_string(a.count) + " elements");
+            std::vector<std::uint32_t> targets;
+            readElements(a.sparse.indices.bufferView, std::size_t(a.sparse.indices.byteOffset), std::size_t(a.sparse.count),
+                         a.sparse.indices.componentType, 1, name + " sparse indices",
+                         [&](std::size_t, const unsigned char* p, int size) { targets.push_back(unsignedAt(p, size)); });
+            std::size_t k = 0;
+            readElements(a.sparse.values.bufferView, std::size_t(a.sparse.values.byteOffset), std::size_t(a.sparse.count),
+                         a.componentType, 1, name + " sparse values", [&](std::size_t, const unsigned char* p, int size) {
+                             const std::uint32_t target = targets.at(k++);
+                             if (target >= a.count) fail(name + " sparse index " + std::to_string(target) + " is out of range");
+                             out[target] = unsignedAt(p, size);
+                         });
+        }
+        for (std::uint32_t v : out)
+            if (v >= vertexCount)
+                fail(name + " holds index " + std::to_string(v) + ", out of range for " + std::to_string(vertexCount) + " vertices");
         return out;
+    }
+
+    // glTF allows an index accessor without a bufferView (zeros and sparse substitutions); tinygltf 2.7
+    // refuses the primitive ("invalid bufferView"). Such a primitive's "indices" is taken out of the JSON the
+    // parser reads and kept here, and addMesh reads the accessor itself. Files without one pass unchanged.
+    void detachIndicesWithoutABufferView(GltfDocument& document) {
+        nlohmann::json& j = document.json;
+        if (!j.contains("meshes") || !j["meshes"].is_array() || !j.contains("accessors") || !j["accessors"].is_array()) return;
+        bool changed = false;
+        for (std::size_t m = 0; m < j["meshes"].size(); ++m) {
+            nlohmann::json& mesh = j["meshes"][m];
+            if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) continue;
+            for (std::size_t p = 0; p < mesh["primitives"].size(); ++p) {
+                nlohmann::json& prim = mesh["primitives"][p];
+                if (!prim.is_object() || !prim.contains("indices")) continue;
+                const std::size_t accessor = prim["indices"].get<std::size_t>();  // an index: gltf_document.h checked it
+                if (accessor >= j["accessors"].size() || !j["accessors"][accessor].is_object() || j["accessors"][accessor].contains("bufferView"))
+                    continue;
+                mDetachedIndices[{int(m), int(p)}] = int(accessor);
+                prim.erase("indices");
+                changed = true;
+            }
+        }
+        if (changed) document.jsonText = j.dump();
+    }
+
+    // Every accessor the loader decodes, and every vertex it builds, is charged here: a 2 KB file whose
+    // sparse accessor declares 16 Mi vertices took 3.4 GB. Past GltfOptions::geometryBytes
+    // (kMaxGeometryBytes) loading fails naming the element, before its memory is taken.
+    void chargeGeometry(std::size_t bytes, const std::string& name) const {
+        const std::size_t budget = mOptions.geometryBytes ? mOptions.geometryBytes : kMaxGeometryBytes;
+        if (bytes > budget || mGeometryBytes > budget - bytes)
+            fail(name + ": decoding its " + std::to_string(bytes) + " bytes would bring the scene's decoded accessors to " +
+                 std::to_string(mGeometryBytes + bytes) + " bytes, past the budget of " + std::to_string(budget) +
+                 " bytes (GltfOptions::geometryBytes)");
+        mGeometryBytes += bytes;
     }
 
     // A number the file gives for a physical quantity: finite and in [lo, hi], else an error naming it.
@@ -688,8 +742,10 @@ private:
             for (float v : positions)
                 if (!std::isfinite(v)) fail(what + " POSITION holds a NaN or infinite coordinate");
             std::vector<std::uint32_t> indices;
-            if (prim.indices >= 0) {
-                indices = readIndices(prim.indices, count, what + " indices");
+            const auto detached = mDetachedIndices.find({meshIndex, int(p)});
+            const int indexAccessor = detached != mDetachedIndices.end() ? detached->second : prim.indices;
+            if (indexAccessor >= 0) {
+                indices = readIndices(indexAccessor, count, what + " indices");
             } else {
                 for (std::size_t i = 0; i < count; ++i) indices.push_back(std::uint32_t(i));
             }
@@ -721,6 +777,7 @@ private:
             mVertices += count;
             if (mVertices > kMaxSceneVertices)
                 fail(what + ": the scene has more than " + std::to_string(kMaxSceneVertices) + " vertices");
+            chargeGeometry(count * sizeof(Vertex), what + " vertices");
             out.vertices.resize(count);
             for (std::size_t i = 0; i < count; ++i) {
                 Vertex& v = out.vertices[i];
@@ -763,6 +820,7 @@ private:
                 mVertices += out.indices.size() - std::min(out.indices.size(), count);
                 if (mVertices > kMaxSceneVertices)
                     fail(what + ": the scene has more than " + std::to_string(kMaxSceneVertices) + " vertices");
+                chargeGeometry(out.indices.size() * sizeof(Vertex), what + " flat-shaded vertices");
                 flatNormals(out);
             }
             if (tangents.empty() && mScene.materials[std::size_t(out.material)].normalTexture.texture >= 0) generateTangents(out);
@@ -923,6 +981,8 @@ private:
     std::vector<std::string> mWarningOrder;                      // problems, first seen first
     std::map<std::tuple<int, int, bool>, int> mTextures;  // (image, sampler, sRGB) -> Scene::textures
     std::size_t mTextureBytes = 0;                         // decoded so far, against kMaxTextureBytes
+    mutable std::size_t mGeometryBytes = 0;                // accessors decoded so far (chargeGeometry)
+    std::map<std::pair<int, int>, int> mDetachedIndices;   // (mesh, primitive) -> its index accessor
     int mDefaultMaterial = -1;
     bool mCamera = false, mLight = false;
     glm::dmat4 mCameraNode{1.0}, mLightNode{1.0};

@@ -141,6 +141,7 @@ constexpr int kMaxTextureSize = 16384;       // texels per side: GL 4.5's smalle
 // A camera's znear at least zfar times this: GL's default depth keeps 1 − znear/z, and a float depth buffer
 // resolves about 2^-24 of it (the engine's depth convention is GL's, not reversed Z).
 constexpr float kMinNearFarRatio = 1.0f / 65536.0f;
+constexpr std::size_t kMaxGeometryBytes = std::size_t(1) << 30;  // decoded accessors and built vertices (1 GiB)
 constexpr std::size_t kMaxTextureBytes = std::size_t(1) << 30;  // decoded RGBA8 of all textures (1 GiB)
 // Every colour, factor, intensity and product of them (colour × intensity, emissive × strength) must be
 // finite, non-negative and at most this; SceneGLTest renders 1e30 W/sr and stays finite.
@@ -153,6 +154,10 @@ struct GltfOptions {
     // The budget of decoded texture bytes (RGBA8, all textures); 0: kMaxTextureBytes. Past it, loading fails
     // naming the image that would exceed it, before that image is decoded.
     std::size_t textureBytes = 0;
+    // The budget of decoded geometry: accessors as floats and 32-bit indices, and the vertices built from them
+    // (sizeof(Vertex) each), over every mesh instance; 0: kMaxGeometryBytes. Past it, loading fails naming
+    // the element, before it is decoded.
+    std::size_t geometryBytes = 0;
 };
 
 // A glTF 2.0 file (.gltf or .glb). Throws std::runtime_error naming the file and the element at fault.
