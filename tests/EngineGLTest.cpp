@@ -85,6 +85,36 @@ TEST_F(EngineGLTest, GbufferOfAPlaneHasAnalyticDepthAndNormal) {
         }
 }
 
+// GL's default depth kept about 1 − znear/z of precision: with znear 1e-7 every depth was 1.0 (a black
+// image, exit 0) and 1e-6 lost pixels. The engine's reversed zero-to-one depth (engine_shared.glsl) keeps
+// the plane at 2 m whole and in place for every near plane, as at 0.1.
+TEST_F(EngineGLTest, AnyPositiveNearPlaneKeepsTheWholeGbuffer) {
+    engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
+    const float distance = 2.0f;
+    for (float znear : {1e-7f, 1e-6f, 1e-3f, 0.1f}) {
+        engine::Scene scene = planeScene(distance, false);
+        scene.camera.znear = znear;
+        scene.camera.zfar = 1e4f;
+        renderer.setScene(scene);
+        engine::RenderSettings settings;
+        settings.size = {48, 32};
+        settings.indirect = false;
+        settings.shadowSize = 64;
+        renderer.render(settings);
+        const engine::ImageF g = renderer.readGbuffer();
+        int covered = 0;
+        double worst = 0.0;
+        for (int y = 0; y < g.height; ++y)
+            for (int x = 0; x < g.width; ++x) {
+                covered += g.at(x, y, 11) == 1.0f ? 1 : 0;
+                worst = std::max(worst, double(std::abs(g.at(x, y, 2) + distance)));
+            }
+        EXPECT_EQ(covered, g.width * g.height) << "znear " << znear;
+        // D32F reversed depth keeps about 2^-24 relative of znear/z: 1e-5 of the distance is a wide margin.
+        EXPECT_LT(worst, 1e-5 * distance) << "znear " << znear;
+    }
+}
+
 TEST_F(EngineGLTest, BackgroundHasZeroMask) {
     engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
     engine::Scene s = planeScene(2.0f, false);

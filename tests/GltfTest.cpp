@@ -806,9 +806,9 @@ TEST(GltfTest, TextureTransformsAreReadAsTheExtensionDefinesThem) {
                   "KHR_texture_transform offset");
 }
 
-// Cameras: znear -1 or 0 was replaced by 0.01 without a word, and 1e-7 rendered black with exit 0. A
-// non-positive or non-finite znear is refused naming the camera; one too small for the depth buffer is
-// raised, and the log says so. KTX2 (KHR_texture_basisu) is refused naming the extension, as Draco is.
+// Cameras: znear -1 or 0 was replaced by 0.01 without a word. A non-positive or non-finite znear is refused
+// naming the camera; a tiny one is kept (the engine's reversed depth resolves it). KTX2
+// (KHR_texture_basisu) is refused naming the extension, as Draco is.
 TEST(GltfTest, CamerasNearPlanesAndKtx2) {
     auto withCamera = [](double znear) {
         return [=](nlohmann::json& j) {
@@ -819,11 +819,7 @@ TEST(GltfTest, CamerasNearPlanesAndKtx2) {
     };
     expectFailure(boxTextured("znear_negative", withCamera(-1.0)), "camera 0 znear -1: it must be positive");
     expectFailure(boxTextured("znear_zero", withCamera(0.0)), "camera 0 znear 0: it must be positive");
-    const engine::Scene tiny = engine::loadGltf(boxTextured("znear_tiny", withCamera(1e-7)).string());
-    EXPECT_FLOAT_EQ(tiny.camera.znear, 100.0f * engine::kMinNearFarRatio);
-    bool said = false;
-    for (const std::string& line : tiny.log) said = said || line.find("znear 1e-07 raised") != std::string::npos;
-    EXPECT_TRUE(said);
+    EXPECT_FLOAT_EQ(engine::loadGltf(boxTextured("znear_tiny", withCamera(1e-7)).string()).camera.znear, 1e-7f);  // kept: see EngineGLTest
     EXPECT_FLOAT_EQ(engine::loadGltf(boxTextured("znear_fine", withCamera(0.05)).string()).camera.znear, 0.05f);
     expectFailure(boxTextured("ktx2", [](nlohmann::json& j) {
                       j["extensionsUsed"] = {"KHR_texture_basisu"};

@@ -156,7 +156,10 @@ Renderer::Renderer(ProcLoader getProcAddress, slc::TimingClock timing)
     : mGetProcAddress(getProcAddress), mTyped(std::make_unique<TypedShaders>()) {
     const std::vector<ShaderSource> engineSources = engineShaderSources();
     mShaders.add(engineSources);
-    const std::string decode = findSource(engineSources, "engine/engine_surface_decode.glsl");
+    // The decode sees the engine's constants (its depth convention) through the shared header's text: the
+    // module compiles the decode without the engine's includes.
+    const std::string decode = findSource(engineSources, "engine/engine_shared.glsl") +
+                               findSource(engineSources, "engine/engine_surface_decode.glsl");
     slc::ContextDesc desc;
     desc.getProcAddress = getProcAddress;
     desc.surfaceDecodeGlsl = decode.c_str();
@@ -385,12 +388,17 @@ FrameTimes Renderer::render(const RenderSettings& requested) {
         glViewport(0, 0, s.size.x, s.size.y);
         const float zero[4] = {0, 0, 0, 0};
         for (int i = 0; i < 3; ++i) glClearNamedFramebufferfv(mGbufferFbo.id(), GL_COLOR, i, zero);
-        glClearNamedFramebufferfi(mGbufferFbo.id(), GL_DEPTH_STENCIL, 0, 1.0f, 0);
+        glClearNamedFramebufferfi(mGbufferFbo.id(), GL_DEPTH_STENCIL, 0, shared::ENGINE_DEPTH_BACKGROUND, 0);
+        // The camera's depth convention (engine_shared.glsl): reversed Z, zero to one, nearer is greater.
+        glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+        glDepthFunc(GL_GREATER);
         const SurfaceShader& surface = typed(mTyped->surface, mShaders.program(gbufferProgram()));
         glUseProgram(surface.id);
         surface.viewProj.set(viewProj);
         surface.viewerPosition.set(camera.position);
         drawScene(surface, false);
+        glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
+        glDepthFunc(GL_LESS);
     }
     if (mShadowGeneration == mLightGeneration) {
         times.skippedPasses.push_back("shadow (reused)");
@@ -628,10 +636,10 @@ ImageF Renderer::readGbuffer() {
             const std::size_t src = std::size_t(h - 1 - y) * std::size_t(w) + std::size_t(x);
             float* out = &image.pixels[(std::size_t(y) * std::size_t(w) + std::size_t(x)) * std::size_t(image.channels)];
             const float d = depth[src];
-            if (d >= 1.0f) continue;  // background: all zero, mask 0
+            if (d == shared::ENGINE_DEPTH_BACKGROUND) continue;  // background: all zero, mask 0
             const glm::vec2 ndc((float(x) + 0.5f) / float(w) * 2.0f - 1.0f,
                                 (float(h - 1 - y) + 0.5f) / float(h) * 2.0f - 1.0f);
-            const glm::vec4 world = inverseViewProj * glm::vec4(ndc, d * 2.0f - 1.0f, 1.0f);
+            const glm::vec4 world = inverseViewProj * glm::vec4(ndc, d, 1.0f);  // NDC z = depth (zero to one)
             const glm::vec3 p = glm::vec3(world) / world.w;
             // F0 as the module's decode makes it (slcF0: a receiver's lobe with glossy receivers).
             const glm::vec3 baseColor(base[src * 4], base[src * 4 + 1], base[src * 4 + 2]);

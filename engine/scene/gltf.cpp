@@ -863,13 +863,6 @@ private:
             c.znear = float(physical(p.znear, what + " znear"));
             c.zfar = p.zfar > p.znear ? float(physical(p.zfar, what + " zfar"))
                                       : c.znear + 20.0f * (glm::length(bounds.center() - c.position) + bounds.radius());
-            // GL's default depth range keeps about 1 − znear/z of precision: a znear of 1e-7 made every depth
-            // 1.0, a black image with exit 0. A near plane below zfar × kMinNearFarRatio is raised to it, saying so.
-            if (c.znear < c.zfar * kMinNearFarRatio) {
-                mScene.log.push_back("warning: " + what + " znear " + number(c.znear) + " raised to " + number(c.zfar * kMinNearFarRatio) +
-                                     " (zfar / " + number(1.0 / kMinNearFarRatio) + "), where the depth buffer still resolves the scene");
-                c.znear = c.zfar * kMinNearFarRatio;
-            }
             mScene.camera = c;
             mScene.log.push_back("camera: the file's camera " + std::to_string(mCameraIndex));
         } else {

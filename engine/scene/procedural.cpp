@@ -19,7 +19,9 @@ const char* toString(LightKind kind) {
 }
 
 glm::mat4 Camera::view() const { return glm::lookAt(position, target, up); }
-glm::mat4 Camera::projection(float aspect) const { return glm::perspective(yfov, aspect, znear, zfar); }
+// Reversed Z for GL_ZERO_TO_ONE (engine_shared.glsl's depth convention): glm's zero-to-one projection with
+// the planes swapped maps znear to depth 1 and zfar to 0.
+glm::mat4 Camera::projection(float aspect) const { return glm::perspectiveRH_ZO(yfov, aspect, zfar, znear); }
 
 Bounds Scene::bounds() const {
     Bounds b;

@@ -99,7 +99,7 @@ struct Camera {
     float yfov = 0.8f;  // radians
     float znear = 0.05f, zfar = 50.0f;
     glm::mat4 view() const;
-    glm::mat4 projection(float aspect) const;
+    glm::mat4 projection(float aspect) const;  // reversed Z, zero to one (engine_shared.glsl)
 };
 
 struct Bounds {
@@ -138,9 +138,6 @@ constexpr std::size_t kMaxSceneVertices = std::size_t(1) << 24;      // vertices
 constexpr std::size_t kMaxMeshInstances = std::size_t(1) << 16;      // nodes with a mesh, all scenes' trees
 constexpr int kMaxNodeDepth = 1024;  // levels of a node tree (the loader's walk recurses once a level)
 constexpr int kMaxTextureSize = 16384;       // texels per side: GL 4.5's smallest GL_MAX_TEXTURE_SIZE
-// A camera's znear at least zfar times this: GL's default depth keeps 1 − znear/z, and a float depth buffer
-// resolves about 2^-24 of it (the engine's depth convention is GL's, not reversed Z).
-constexpr float kMinNearFarRatio = 1.0f / 65536.0f;
 constexpr std::size_t kMaxGeometryBytes = std::size_t(1) << 30;  // decoded accessors and built vertices (1 GiB)
 constexpr std::size_t kMaxTextureBytes = std::size_t(1) << 30;  // decoded RGBA8 of all textures (1 GiB)
 // Every colour, factor, intensity and product of them (colour × intensity, emissive × strength) must be

@@ -55,12 +55,12 @@ void main() {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(pixel, size))) return;
     float depth = texelFetch(gbufferDepth, pixel, 0).r;
-    if (depth >= 1.0) {
+    if (depth == ENGINE_DEPTH_BACKGROUND) {
         imageStore(outRadiance, pixel, vec4(0.0, 0.0, 0.0, 1.0));
         return;
     }
     vec2 ndc = (vec2(pixel) + 0.5) / vec2(size) * 2.0 - 1.0;
-    vec4 world = inverseViewProj * vec4(ndc, depth * 2.0 - 1.0, 1.0);
+    vec4 world = inverseViewProj * vec4(ndc, depth, 1.0);  // NDC z = depth (engine_shared.glsl)
     vec3 x = world.xyz / world.w;
     vec4 normalRoughness = texelFetch(gbufferNormal, pixel, 0);
     vec4 baseMetallic = texelFetch(gbufferBase, pixel, 0);

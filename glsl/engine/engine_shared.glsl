@@ -7,6 +7,12 @@
 // Work-group size of every engine compute pass: ENGINE_GROUP × ENGINE_GROUP pixels.
 const int ENGINE_GROUP = 8;
 
+// The camera's depth (the G-buffer's): reversed Z under glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE) into a
+// 32-bit float depth buffer, so precision holds for any znear (GL's default kept 1 − znear/z: a znear of
+// 1e-7 made every depth 1.0). Window depth is NDC z, 1 at the near plane and 0 at the far plane; the
+// background keeps the clear value. The light's shadow map and RSM keep GL's default.
+const float ENGINE_DEPTH_BACKGROUND = 0.0;
+
 // Mesh vertex attributes (engine_mesh.vert).
 const int ENGINE_LOCATION_POSITION = 0;
 const int ENGINE_LOCATION_NORMAL = 1;

@@ -1,6 +1,6 @@
 // The viewer's debug views into an RGBA8 image: VIEW_MODE 0 = an RGBA8 texture as is, 1 = linear radiance
 // through exposure + ACES + sRGB, 2 = a unit normal as 0.5 + 0.5·n, 3 = an RGB value as is, 4 = one channel
-// (channel) as grey, 5 = window depth, contrast-stretched.
+// (channel) as grey, 5 = the camera's reversed window depth (engine_shared.glsl), contrast-stretched.
 #include "engine/engine_shared.glsl"
 
 layout(local_size_x = ENGINE_GROUP, local_size_y = ENGINE_GROUP) in;
@@ -24,6 +24,6 @@ void main() {
     else if (mode == 2) c = 0.5 + 0.5 * v.xyz;
     else if (mode == 3) c = srgb(clamp(v.rgb, 0.0, 1.0));
     else if (mode == 4) c = vec3(clamp(v[channel], 0.0, 1.0));
-    else c = vec3(v.r >= 1.0 ? 0.0 : 1.0 - pow(v.r, 64.0));
+    else c = vec3(clamp(64.0 * v.r, 0.0, 1.0));  // reversed depth ≈ znear / distance; the background is 0
     imageStore(outView, pixel, vec4(c, 1.0));
 }

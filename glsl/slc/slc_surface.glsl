@@ -42,6 +42,15 @@ vec3 slcReconstructPosition(ivec2 pixel, float depth) {
     return position;
 }
 
+// The same for a host under glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE), where NDC z is the window depth
+// (reversed Z or not: the matrices say which).
+vec3 slcReconstructPositionZeroToOne(ivec2 pixel, float depth) {
+    precise vec2 ndc = (vec2(pixel) + 0.5) / vec2(slcSize) * 2.0 - 1.0;
+    precise vec4 world = slcFrame.inverseViewProj * vec4(ndc, depth, 1.0);
+    precise vec3 position = world.xyz / world.w;
+    return position;
+}
+
 // World size of one pixel at a receiver: the distance to the point one pixel to its right at the same
 // window depth (this frame's projection; perspective or orthographic alike). The filter's plane weight and
 // temporal accumulation's receiver test measure distances in it.
