@@ -313,6 +313,7 @@ TEST(CliGLTest, DevicesAndSymlinksStayWhatTheyAre) {
               0)
         << text;
     EXPECT_TRUE(fs::is_character_file(dir / "null"));
+    EXPECT_NE(text.find("wrote stats: " + (dir / "null").string() + " (written in place: a character device)"), std::string::npos) << text;
     EXPECT_TRUE(fs::is_symlink(dir / "link.png"));
     EXPECT_EQ(textOf(dir / "target.png").substr(1, 3), "PNG");
 }

@@ -26,6 +26,11 @@ json vec(const glm::vec3& v) { return json::array({v.x, v.y, v.z}); }
 
 // Names in the stats come from the file system, whose names are bytes: one that is not UTF-8 (a Latin-1
 // file name) is written with U+FFFD for each invalid byte instead of failing the run.
+// The "wrote" line of an output that was not renamed into place (output_files.h) says so, and why.
+std::string inPlaceNote(const engine::OutputTarget& t) {
+    return t.write == engine::OutputWrite::InPlace ? " (written in place: " + t.why + ")" : std::string();
+}
+
 std::string jsonText(const json& value) { return value.dump(2, ' ', false, json::error_handler_t::replace) + "\n"; }
 
 json dumpVpls(const std::vector<slc::Vpl>& vpls, float delta, int interleave) {
@@ -174,8 +179,9 @@ int run(const Options& o) {
             auto add = [&](const std::string& pattern, const std::string& label, const std::function<std::string(const std::string&)>& encode) {
                 if (pattern.empty()) return;
                 const std::string path = pathOf(pattern);
-                outputs.set(outputs.plan(path), encode(path));
-                labels.push_back(label + ": " + path);
+                const std::size_t index = outputs.plan(path);
+                outputs.set(index, encode(path));
+                labels.push_back(label + ": " + path + inPlaceNote(outputs.targets()[index]));
             };
             add(o.outExr, "EXR", [&](const std::string& p) { return engine::encodeExr(p, renderer.readRadiance()); });
             add(o.outPng, "PNG", [&](const std::string& p) { return engine::encodePng(p, o.size.x, o.size.y, renderer.readDisplay()); });
@@ -320,8 +326,9 @@ int run(const Options& o) {
             if (stats.countersValid) stats_json["counters"] = countersJson(stats);
             stats_json["temporal"] = temporalJson(o.slc, stats.temporal, o.size);
             if (o.path) stats_json["per_frame"] = std::move(perFrame);
-            outputs.set(outputs.plan(o.outStats), jsonText(stats_json));
-            labels.push_back("stats: " + o.outStats);
+            const std::size_t index = outputs.plan(o.outStats);
+            outputs.set(index, jsonText(stats_json));
+            labels.push_back("stats: " + o.outStats + inPlaceNote(outputs.targets()[index]));
         }
         commit(outputs, labels);
         std::cout << "slc_render: " << scene.name << " " << o.size.x << "x" << o.size.y << " on "
