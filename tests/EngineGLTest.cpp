@@ -24,6 +24,17 @@ TEST_F(EngineGLTest, EveryEngineProgramCompilesAndLinks) {
         EXPECT_NO_THROW(renderer.shaders().program(desc)) << desc.label;
 }
 
+// The G-buffer of `scene` at `size`, direct light only.
+engine::ImageF gbufferOf(engine::Renderer& renderer, const engine::Scene& scene, glm::ivec2 size) {
+    renderer.setScene(scene);
+    engine::RenderSettings settings;
+    settings.size = size;
+    settings.indirect = false;
+    settings.shadowSize = 64;
+    renderer.render(settings);
+    return renderer.readGbuffer();
+}
+
 engine::Scene planeScene(float distance, bool spotAbove) {
     engine::Scene s;
     s.name = "test plane";
@@ -60,13 +71,7 @@ engine::Scene planeScene(float distance, bool spotAbove) {
 TEST_F(EngineGLTest, GbufferOfAPlaneHasAnalyticDepthAndNormal) {
     engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
     const float distance = 2.0f;
-    renderer.setScene(planeScene(distance, false));
-    engine::RenderSettings settings;
-    settings.size = {48, 32};
-    settings.indirect = false;
-    settings.shadowSize = 64;
-    renderer.render(settings);
-    const engine::ImageF g = renderer.readGbuffer();
+    const engine::ImageF g = gbufferOf(renderer, planeScene(distance, false), {48, 32});
     const float tanHalf = std::tan(0.45f), aspect = 48.0f / 32.0f;
     for (int y = 0; y < g.height; ++y)
         for (int x = 0; x < g.width; ++x) {
@@ -95,13 +100,7 @@ TEST_F(EngineGLTest, AnyPositiveNearPlaneKeepsTheWholeGbuffer) {
         engine::Scene scene = planeScene(distance, false);
         scene.camera.znear = znear;
         scene.camera.zfar = 1e4f;
-        renderer.setScene(scene);
-        engine::RenderSettings settings;
-        settings.size = {48, 32};
-        settings.indirect = false;
-        settings.shadowSize = 64;
-        renderer.render(settings);
-        const engine::ImageF g = renderer.readGbuffer();
+        const engine::ImageF g = gbufferOf(renderer, scene, {48, 32});
         int covered = 0;
         double worst = 0.0;
         for (int y = 0; y < g.height; ++y)
@@ -119,13 +118,7 @@ TEST_F(EngineGLTest, BackgroundHasZeroMask) {
     engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
     engine::Scene s = planeScene(2.0f, false);
     s.meshes[0] = engine::makeQuad({-0.1f, -0.1f, -2}, {0.2f, 0, 0}, {0, 0.2f, 0}, 0);  // a small square
-    renderer.setScene(s);
-    engine::RenderSettings settings;
-    settings.size = {32, 32};
-    settings.indirect = false;
-    settings.shadowSize = 64;
-    renderer.render(settings);
-    const engine::ImageF g = renderer.readGbuffer();
+    const engine::ImageF g = gbufferOf(renderer, s, {32, 32});
     EXPECT_EQ(g.at(0, 0, 11), 0.0f);
     EXPECT_EQ(g.at(16, 16, 11), 1.0f);
     EXPECT_EQ(g.at(0, 0, 2), 0.0f);

@@ -283,28 +283,34 @@ private:
                                                 for (int c = 0; c < components; ++c)
                                                     out[i * std::size_t(components) + std::size_t(c)] = convert(p + c * size, a.componentType);
                                             });
-        if (a.sparse.isSparse) {
-            if (a.sparse.count < 0 || std::size_t(a.sparse.count) > a.count)
-                fail(name + " has " + std::to_string(a.sparse.count) + " sparse values for " + std::to_string(a.count) + " elements");
-            std::vector<std::uint32_t> indices;
-            readElements(a.sparse.indices.bufferView, std::size_t(a.sparse.indices.byteOffset), std::size_t(a.sparse.count),
-                         a.sparse.indices.componentType, 1, name + " sparse indices",
-                         [&](std::size_t, const unsigned char* p, int size) {
-                             std::uint32_t v = 0;
-                             std::memcpy(&v, p, std::size_t(size));  // little-endian, as glTF
-                             indices.push_back(v);
-                         });
-            std::size_t k = 0;
-            readElements(a.sparse.values.bufferView, std::size_t(a.sparse.values.byteOffset), std::size_t(a.sparse.count),
-                         a.componentType, components, name + " sparse values",
-                         [&](std::size_t, const unsigned char* p, int size) {
-                             const std::uint32_t target = indices.at(k++);
-                             if (target >= a.count) fail(name + " sparse index " + std::to_string(target) + " is out of range");
-                             for (int c = 0; c < components; ++c)
-                                 out[std::size_t(target) * std::size_t(components) + std::size_t(c)] = convert(p + c * size, a.componentType);
-                         });
-        }
+        readSparse(a, components, name, [&](std::uint32_t target, const unsigned char* p, int size) {
+            for (int c = 0; c < components; ++c)
+                out[std::size_t(target) * std::size_t(components) + std::size_t(c)] = convert(p + c * size, a.componentType);
+        });
         return out;
+    }
+
+    // An accessor's sparse substitutions, each value (of `components` components) with its target element,
+    // checked against the accessor's count; nothing without sparse.
+    void readSparse(const tinygltf::Accessor& a, int components, const std::string& name,
+                    const std::function<void(std::uint32_t, const unsigned char*, int)>& each) const {
+        if (!a.sparse.isSparse) return;
+        if (a.sparse.count < 0 || std::size_t(a.sparse.count) > a.count)
+            fail(name + " has " + std::to_string(a.sparse.count) + " sparse values for " + std::to_string(a.count) + " elements");
+        std::vector<std::uint32_t> targets;
+        readElements(a.sparse.indices.bufferView, std::size_t(a.sparse.indices.byteOffset), std::size_t(a.sparse.count),
+                     a.sparse.indices.componentType, 1, name + " sparse indices", [&](std::size_t, const unsigned char* p, int size) {
+                         std::uint32_t v = 0;
+                         std::memcpy(&v, p, std::size_t(size));  // little-endian, as glTF
+                         targets.push_back(v);
+                     });
+        std::size_t k = 0;
+        readElements(a.sparse.values.bufferView, std::size_t(a.sparse.values.byteOffset), std::size_t(a.sparse.count),
+                     a.componentType, components, name + " sparse values", [&](std::size_t, const unsigned char* p, int size) {
+                         const std::uint32_t target = targets.at(k++);
+                         if (target >= a.count) fail(name + " sparse index " + std::to_string(target) + " is out of range");
+                         each(target, p, size);
+                     });
     }
 
     void readElements(int viewIndex, std::size_t offset, std::size_t count, int componentType, int components,
@@ -358,21 +364,7 @@ private:
         if (a.bufferView >= 0)
             readElements(a.bufferView, a.byteOffset, a.count, a.componentType, 1, name,
                          [&](std::size_t i, const unsigned char* p, int size) { out[i] = unsignedAt(p, size); });
-        if (a.sparse.isSparse) {
-            if (a.sparse.count < 0 || std::size_t(a.sparse.count) > a.count)
-                fail(name + " has " + std::to_string(a.sparse.count) + " sparse values for " + std::to_string(a.count) + " elements");
-            std::vector<std::uint32_t> targets;
-            readElements(a.sparse.indices.bufferView, std::size_t(a.sparse.indices.byteOffset), std::size_t(a.sparse.count),
-                         a.sparse.indices.componentType, 1, name + " sparse indices",
-                         [&](std::size_t, const unsigned char* p, int size) { targets.push_back(unsignedAt(p, size)); });
-            std::size_t k = 0;
-            readElements(a.sparse.values.bufferView, std::size_t(a.sparse.values.byteOffset), std::size_t(a.sparse.count),
-                         a.componentType, 1, name + " sparse values", [&](std::size_t, const unsigned char* p, int size) {
-                             const std::uint32_t target = targets.at(k++);
-                             if (target >= a.count) fail(name + " sparse index " + std::to_string(target) + " is out of range");
-                             out[target] = unsignedAt(p, size);
-                         });
-        }
+        readSparse(a, 1, name, [&](std::uint32_t target, const unsigned char* p, int size) { out[target] = unsignedAt(p, size); });
         for (std::uint32_t v : out)
             if (v >= vertexCount)
                 fail(name + " holds index " + std::to_string(v) + ", out of range for " + std::to_string(vertexCount) + " vertices");
