@@ -858,3 +858,11 @@ TEST(GltfTest, SparseIndicesWithoutABufferViewLoadAndGeometryHasABudget) {
     spit(path, j.dump());
     expectFailure(path, "past the budget of 1073741824 bytes");
 }
+
+// Khronos's SimpleSparseAccessor: 14 vertices in the plane z = 0, three of them moved up by sparse
+// substitution, so the bounds reach y = 4 only when the substitutions are applied (y = 1 without them).
+TEST(GltfTest, KhronosSimpleSparseAccessorHasItsSubstitutedVertices) {
+    const engine::Scene s = engine::loadGltf((kScenes / "SimpleSparseAccessor/glTF-Embedded/SimpleSparseAccessor.gltf").string());
+    EXPECT_EQ(s.triangleCount(), 12u);
+    expectBounds(s, glm::vec3(0.0f), glm::vec3(6.0f, 4.0f, 0.0f), 1e-6f);
+}

@@ -48,7 +48,8 @@ TEST_F(SceneGLTest, CornellBoxBleedsColourOntoTheFloor) {
 TEST_F(SceneGLTest, TestScenesRenderFiniteNonBlackImages) {
     for (const char* file : {"/CornellBox/cornellBox.gltf", "/DamagedHelmet/DamagedHelmet.gltf",
                              "/BoxTextured/BoxTextured.gltf", "/Box/glTF-Embedded/Box.gltf",
-                             "/BoxVertexColors/glTF-Embedded/BoxVertexColors.gltf"}) {
+                             "/BoxVertexColors/glTF-Embedded/BoxVertexColors.gltf",
+                             "/SimpleSparseAccessor/glTF-Embedded/SimpleSparseAccessor.gltf"}) {
         engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
         renderer.setScene(engine::loadGltf(kScenes + file));
         engine::RenderSettings settings = slctest::smallSettings(glm::ivec2{64, 48}, 128, 256, 1024);
