@@ -194,7 +194,7 @@ private:
         if (mModel.scenes.empty()) fail("no scene");
         if (sceneIndex >= int(mModel.scenes.size())) fail("scene " + std::to_string(sceneIndex) + " does not exist");
         checkTrees(sceneIndex);
-        for (int node : mModel.scenes[std::size_t(sceneIndex)].nodes) visit(node, glm::dmat4(1.0), 0);
+        for (int node : mModel.scenes[std::size_t(sceneIndex)].nodes) visit(node, glm::dmat4(1.0));
         if (mScene.meshes.empty()) fail("the scene has no triangle mesh");
         logWarnings();
         chooseCamera();
@@ -636,31 +636,46 @@ private:
         return m;
     }
 
-    void visit(int index, const glm::dmat4& parent, int depth) {
-        if (index < 0 || index >= int(mModel.nodes.size())) fail("node " + std::to_string(index) + " does not exist");
-        if (depth > kMaxNodeDepth) fail("node " + std::to_string(index) + ": hierarchy deeper than " + std::to_string(kMaxNodeDepth) + " levels (the limit)");
-        const tinygltf::Node& node = mModel.nodes[std::size_t(index)];
-        const glm::dmat4 world = parent * localMatrix(node, index);
-        if (node.mesh >= 0)
-            for (const glm::dmat4& instance : instanceMatrices(node, index)) {
-                if (++mInstances > kMaxMeshInstances)
-                    fail("node " + std::to_string(index) + ": more than " + std::to_string(kMaxMeshInstances) + " mesh instances");
-                addMesh(node.mesh, world * instance, index);
+    // The tree under `root`, depth first with children in order (so the first camera and light are the file's
+    // first), on an explicit stack: a chain of kMaxNodeDepth nodes overflowed the call stack under ASan.
+    void visit(int root, const glm::dmat4& rootParent) {
+        struct Pending {
+            int index;
+            glm::dmat4 parent;
+            int depth;
+        };
+        std::vector<Pending> stack{{root, rootParent, 0}};
+        while (!stack.empty()) {
+            const Pending pending = stack.back();
+            stack.pop_back();
+            const int index = pending.index;
+            if (index < 0 || index >= int(mModel.nodes.size())) fail("node " + std::to_string(index) + " does not exist");
+            if (pending.depth > kMaxNodeDepth)
+                fail("node " + std::to_string(index) + ": hierarchy deeper than " + std::to_string(kMaxNodeDepth) + " levels (the limit)");
+            const tinygltf::Node& node = mModel.nodes[std::size_t(index)];
+            const glm::dmat4 world = pending.parent * localMatrix(node, index);
+            if (node.mesh >= 0)
+                for (const glm::dmat4& instance : instanceMatrices(node, index)) {
+                    if (++mInstances > kMaxMeshInstances)
+                        fail("node " + std::to_string(index) + ": more than " + std::to_string(kMaxMeshInstances) + " mesh instances");
+                    addMesh(node.mesh, world * instance, index);
+                }
+            if (node.camera >= 0 && !mCamera) {
+                if (node.camera >= int(mModel.cameras.size())) fail("node " + std::to_string(index) + ": camera " + std::to_string(node.camera) + " does not exist");
+                mCamera = true;
+                mCameraNode = world;
+                mCameraIndex = node.camera;
             }
-        if (node.camera >= 0 && !mCamera) {
-            if (node.camera >= int(mModel.cameras.size())) fail("node " + std::to_string(index) + ": camera " + std::to_string(node.camera) + " does not exist");
-            mCamera = true;
-            mCameraNode = world;
-            mCameraIndex = node.camera;
+            if (auto e = node.extensions.find("KHR_lights_punctual"); e != node.extensions.end() && e->second.Has("light") && !mLight) {
+                const int light = e->second.Get("light").GetNumberAsInt();
+                if (light < 0 || light >= int(mModel.lights.size())) fail("node " + std::to_string(index) + ": light " + std::to_string(light) + " does not exist");
+                mLight = true;
+                mLightNode = world;
+                mLightIndex = light;
+            }
+            for (auto child = node.children.rbegin(); child != node.children.rend(); ++child)
+                stack.push_back({*child, world, pending.depth + 1});
         }
-        if (auto e = node.extensions.find("KHR_lights_punctual"); e != node.extensions.end() && e->second.Has("light") && !mLight) {
-            const int light = e->second.Get("light").GetNumberAsInt();
-            if (light < 0 || light >= int(mModel.lights.size())) fail("node " + std::to_string(index) + ": light " + std::to_string(light) + " does not exist");
-            mLight = true;
-            mLightNode = world;
-            mLightIndex = light;
-        }
-        for (int child : node.children) visit(child, world, depth + 1);
     }
 
     // EXT_mesh_gpu_instancing: the node's mesh drawn once per instance, each under the node's transform times
