@@ -866,3 +866,22 @@ TEST(GltfTest, KhronosSimpleSparseAccessorHasItsSubstitutedVertices) {
     EXPECT_EQ(s.triangleCount(), 12u);
     expectBounds(s, glm::vec3(0.0f), glm::vec3(6.0f, 4.0f, 0.0f), 1e-6f);
 }
+
+// Hierarchies deeper than 256 were refused as "a cycle?"; the limit is kMaxNodeDepth, stated in the limits
+// table: a chain of 300 nodes loads, one past the limit is refused naming it.
+TEST(GltfTest, DeepHierarchiesLoadUpToTheStatedLimit) {
+    for (const int depth : {300, engine::kMaxNodeDepth + 2}) {
+        const fs::path path = boxTextured("deep_hierarchy_" + std::to_string(depth), [&](nlohmann::json& j) {
+            const std::size_t first = j["nodes"].size();
+            for (int i = 0; i < depth; ++i) {
+                nlohmann::json node = {{"translation", {0, 0, 0}}};
+                if (i + 1 < depth) node["children"] = {first + std::size_t(i) + 1};
+                else node["mesh"] = 0;
+                j["nodes"].push_back(node);
+            }
+            j["scenes"][0]["nodes"].push_back(first);
+        });
+        if (depth <= engine::kMaxNodeDepth) EXPECT_EQ(engine::loadGltf(path.string()).triangleCount(), 24u) << depth;
+        else expectFailure(path, "deeper than " + std::to_string(engine::kMaxNodeDepth) + " levels");
+    }
+}
