@@ -598,11 +598,15 @@ TEST(GltfTest, JsonNestedPastTheLimitIsRefusedBeforeParsing) {
     EXPECT_EQ(engine::jsonNestingDepth(R"({"a": "[[[{{{", "b": [[1], {"c": "\"]"}]})", 100), 3);  // strings do not count
 }
 
-// A FIFO given as the scene hung in open(); it is refused at once, as any file that is not regular.
+// A FIFO given as the scene hung in open(); it is refused at once, as any file that is not regular (a
+// folder named like a scene too).
 TEST(GltfTest, AFifoAsTheSceneIsRefusedWithoutWaiting) {
     const fs::path fifo = scratch("fifo") / "scene.gltf";
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
     expectFailure(fifo, "not a regular file");
+    const fs::path folder = scratch("folder_scene") / "scene.gltf";
+    fs::create_directories(folder);
+    expectFailure(folder, "is a folder, not a glTF file");
 }
 
 // Indices of 2^32 wrapped to element 0; other fields of the wrong type read as 0 or were accepted.

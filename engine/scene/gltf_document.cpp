@@ -36,7 +36,12 @@ std::string readRegularFile(const std::string& path) {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
     if (fd < 0) throw std::runtime_error(std::string("cannot open: ") + std::strerror(errno));
     struct stat st;
-    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    if (::fstat(fd, &st) != 0) {
+        const int error = errno;
+        ::close(fd);
+        throw std::runtime_error(std::string("cannot examine: ") + std::strerror(error));
+    }
+    if (!S_ISREG(st.st_mode)) {
         ::close(fd);
         throw std::runtime_error(S_ISDIR(st.st_mode) ? "is a folder, not a glTF file"
                                                      : "is not a regular file (a FIFO, a device or a socket): refused");
