@@ -27,6 +27,17 @@ int runCli(const std::string& args) {
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// Runs a shell `command`, what it writes to stdout appended to `text`; its exit status, or -1 when it did
+// not start or did not exit.
+int runCapturing(const std::string& command, std::string& text) {
+    FILE* pipe = popen(command.c_str(), "r");
+    if (!pipe) return -1;
+    char buffer[512];
+    while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) text.append(buffer, n);
+    const int status = pclose(pipe);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
 fs::path scratch(const std::string& name) {
     const fs::path dir = fs::temp_directory_path() / "slc_cli_test";
     fs::create_directories(dir);
@@ -222,13 +233,8 @@ TEST(CliGLTest, FailedWritesExitWithOneAndLeaveNoFile) {
         const std::string command = "bash -c \"ulimit -f 0; exec " + std::string(SLC_RENDER_PATH) +
                                     " --size 32x24 --vpls 256 --rsm-size 32 --shadow-size 64 " + flag + " " +
                                     path.string() + "\" 2>&1";
-        FILE* pipe = popen(command.c_str(), "r");
-        ASSERT_NE(pipe, nullptr);
         std::string text;
-        char buffer[512];
-        while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) text.append(buffer, n);
-        const int status = pclose(pipe);
-        EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 1) << flag << ": " << text;
+        EXPECT_EQ(runCapturing(command, text), 1) << flag << ": " << text;
         EXPECT_NE(text.find(path.string()), std::string::npos) << flag << ": " << text;
         EXPECT_EQ(text.find("wrote"), std::string::npos) << flag << ": " << text;
         for (const auto& entry : fs::directory_iterator(dir)) ADD_FAILURE() << flag << " left " << entry.path();
@@ -241,12 +247,8 @@ TEST(CliGLTest, OverriddenCameraAndLightReplaceTheLoadersLines) {
     const std::string command = std::string(SLC_RENDER_PATH) + " --scene " + SLC_TEST_SCENES +
                                 "/Box/glTF-Embedded/Box.gltf --size 32x24 --vpls 256 --rsm-size 32 --shadow-size 64"
                                 " --camera 0,0,3,0,0,-1 --light spot,0,2,2,0,-1,-1,1,1,1,10 2>&1";
-    FILE* pipe = popen(command.c_str(), "r");
-    ASSERT_NE(pipe, nullptr);
     std::string text;
-    char buffer[512];
-    while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) text.append(buffer, n);
-    ASSERT_EQ(pclose(pipe), 0) << text;
+    ASSERT_EQ(runCapturing(command, text), 0) << text;
     EXPECT_NE(text.find("camera: from --camera"), std::string::npos) << text;
     EXPECT_NE(text.find("light: from --light"), std::string::npos) << text;
     EXPECT_EQ(text.find("camera: none in the file"), std::string::npos) << text;
@@ -267,12 +269,7 @@ std::string textOf(const fs::path& path) {
 
 // Runs slc_render with `args`, its stdout and stderr returned in `text`; the exit status returned.
 int runCliCapturing(const std::string& args, std::string& text) {
-    FILE* pipe = popen((std::string(SLC_RENDER_PATH) + " " + args + " 2>&1").c_str(), "r");
-    if (!pipe) return -1;
-    char buffer[512];
-    while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) text.append(buffer, n);
-    const int status = pclose(pipe);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return runCapturing(std::string(SLC_RENDER_PATH) + " " + args + " 2>&1", text);
 }
 
 // A run that cannot write one output replaces none: `--out o.exr --png nodir/p.png` replaced o.exr and then

@@ -132,13 +132,11 @@ std::size_t OutputSet::plan(const std::string& path) {
             refuse(path, "'" + other.path + "' is the same file: two outputs would overwrite each other");
     mTargets.push_back(std::move(target));
     mBytes.emplace_back();
-    mHasBytes.push_back(false);
     return mTargets.size() - 1;
 }
 
 void OutputSet::set(std::size_t index, std::string bytes) {
     mBytes.at(index) = std::move(bytes);
-    mHasBytes.at(index) = true;
 }
 
 void OutputSet::commit() {
@@ -153,7 +151,7 @@ void OutputSet::commit() {
     // 1. Every temporary, complete and on disk. Nothing the user had is touched yet.
     for (std::size_t i = 0; i < mTargets.size(); ++i) {
         const OutputTarget& t = mTargets[i];
-        if (!mHasBytes[i] || t.write != OutputWrite::Replace) continue;
+        if (!mBytes[i] || t.write != OutputWrite::Replace) continue;
         const long nameMax = ::pathconf(folderOf(t.resolved).c_str(), _PC_NAME_MAX);
         std::string temporary;
         int fd = -1;
@@ -180,7 +178,7 @@ void OutputSet::commit() {
             if (::fchmod(fd, old.st_mode & 07777) != 0) abandon("keeping the file's mode");
             if (::fchown(fd, old.st_uid, old.st_gid) != 0) (void)::fchown(fd, uid_t(-1), old.st_gid);
         }
-        if (!writeAll(fd, mBytes[i])) abandon("writing");
+        if (!writeAll(fd, *mBytes[i])) abandon("writing");
         if (::fsync(fd) != 0) abandon("flushing to disk");
         if (::close(fd) != 0) {
             const int error = errno;
@@ -201,12 +199,12 @@ void OutputSet::commit() {
     }
     for (std::size_t i = 0; i < mTargets.size(); ++i) {
         const OutputTarget& t = mTargets[i];
-        if (!mHasBytes[i] || t.write != OutputWrite::InPlace) continue;
+        if (!mBytes[i] || t.write != OutputWrite::InPlace) continue;
         struct stat st;
         const bool regular = ::stat(t.resolved.c_str(), &st) == 0 && S_ISREG(st.st_mode);
         const int fd = ::open(t.resolved.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY | (regular ? O_TRUNC : 0));
         if (fd < 0) fail(t.path, "opening " + t.why, errno, "; already written: " + quotedList(replaced));
-        if (!writeAll(fd, mBytes[i]) || (regular && ::fsync(fd) != 0)) {
+        if (!writeAll(fd, *mBytes[i]) || (regular && ::fsync(fd) != 0)) {
             const int error = errno;
             ::close(fd);
             fail(t.path, "writing " + t.why + " in place", error, "; already written: " + quotedList(replaced));
@@ -216,7 +214,6 @@ void OutputSet::commit() {
     }
     mTargets.clear();
     mBytes.clear();
-    mHasBytes.clear();
 }
 
 void writeOutputFile(const std::string& path, const std::string& bytes) {

@@ -20,6 +20,7 @@
 // outputs already replaced. Errors throw std::runtime_error naming the path and the system's reason.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,8 +55,7 @@ public:
 
 private:
     std::vector<OutputTarget> mTargets;
-    std::vector<std::string> mBytes;
-    std::vector<bool> mHasBytes;
+    std::vector<std::optional<std::string>> mBytes;  // by target; empty until set()
 };
 
 // One output on its own: planOutput, then the same commit.
