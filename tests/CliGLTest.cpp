@@ -195,7 +195,9 @@ TEST(CliGLTest, MinDistanceReportsTheEnergyItRemoves) {
     const fs::path plain = scratch("md_plain.exr"), clamped = scratch("md_clamped.exr"), plainStats = scratch("md_plain.json"),
                    clampedStats = scratch("md_clamped.json");
     ASSERT_EQ(runCli(common + " --indirect " + plain.string() + " --stats " + plainStats.string()), 0);
-    ASSERT_EQ(runCli(common + " --min-distance 0.05 --indirect " + clamped.string() + " --stats " + clampedStats.string()), 0);
+    // 0.1 m: with 32 VPLs a class at 96 × 54 (pixels of about 4 cm), a smaller clamp may find no receiver of a
+    // VPL's class inside it, and then removes nothing (0.05 m did so at one class layout, 0.25 % at another).
+    ASSERT_EQ(runCli(common + " --min-distance 0.1 --indirect " + clamped.string() + " --stats " + clampedStats.string()), 0);
     auto statsOf = [](const fs::path& path) {
         std::ifstream in(path);
         return nlohmann::json::parse(in);
@@ -203,7 +205,7 @@ TEST(CliGLTest, MinDistanceReportsTheEnergyItRemoves) {
     const nlohmann::json p = statsOf(plainStats), c = statsOf(clampedStats);
     EXPECT_EQ(p.at("min_distance").get<double>(), 0.0);
     EXPECT_EQ(p.at("min_distance_removed").get<double>(), 0.0);
-    EXPECT_FLOAT_EQ(float(c.at("min_distance").get<double>()), 0.05f);
+    EXPECT_FLOAT_EQ(float(c.at("min_distance").get<double>()), 0.1f);
     const double removed = c.at("min_distance_removed").get<double>();
     // The share the stats name is the share the image lost: --indirect is (ρ/π)·E, so the shares agree
     // only up to the albedo's weighting; both must be clearly positive and below 1.
@@ -355,7 +357,8 @@ TEST(CliGLTest, APathWritesEveryFrameAndItsTemporalState) {
     }
     EXPECT_EQ(j["per_frame"][0]["temporal"]["reset"], "frame index");  // the warm-up frame joined nothing
     EXPECT_EQ(j["per_frame"][0]["temporal"]["history_frames"], 1.0);
-    EXPECT_EQ(j["temporal"]["history_bytes_per_pixel"], 80.0);
+    // E's history (80 B) and its glossy VPLs' part's (48 B: split kinds at the default K_g = 4 of K = 8).
+    EXPECT_EQ(j["temporal"]["history_bytes_per_pixel"], 128.0);
 
     const fs::path off = scratch("path_off.exr"), on = scratch("path_on.exr");
     ASSERT_EQ(runCli(common + "--indirect " + off.string()), 0);

@@ -150,6 +150,19 @@ TEST_F(SlcSceneGLTest, NoCullConvergesToReferenceOverSeeds) {
     };
     expectConvergence(accumulated(settings.slc), settings.slc, settings.size, accumulated, "E, 4 accumulated frames");
 
+    // Glossy groups: glossy VPLs interleaved 2 × 2 at K = 4, each carrying its group's flux; with the filter
+    // the glossy part is filtered apart. `reference` of the same VPLs is the limit.
+    slc::Settings grouped = settings.slc;
+    grouped.interleave = 4;
+    grouped.glossyInterleave = 2;
+    grouped.filter = true;
+    grouped.method = slc::Method::Reference;
+    renderer.slc().render(inputs, grouped, out);
+    expectConvergence(readTexture(out, settings.size), grouped, settings.size, [&](const slc::Settings& s) {
+        renderer.slc().render(inputs, s, out);
+        return readTexture(out, settings.size);
+    }, "E, glossy VPLs at K_g = 2 of K = 4");
+
     // Glossy receivers: L_s of the same evaluations, against `reference`'s L_s (the receiver BRDF in the
     // exact sum); E is unchanged by them.
     slc::Settings glossy = settings.slc;

@@ -86,11 +86,12 @@ TEST_F(TemporalGLTest, TheFirstAccumulatedFrameIsTheFrameWithoutAccumulation) {
             EXPECT_FALSE(t.kept);
             EXPECT_EQ(t.meanHistory, 1.0);
             // The history's textures are what contextBytesPerPixel declares for accumulation: 80 B a pixel,
-            // 128 B with glossy receivers (docs/temporal.md).
+            // 128 B with glossy receivers, and 48 B more per output with split kinds (both scenes have glossy
+            // VPLs, K_g = 4 of K = 8; docs/temporal.md).
             slc::Settings accumulated = off;
             accumulated.temporal = slc::Temporal::Accumulate;
             const std::size_t perPixel = slc::contextBytesPerPixel(accumulated) - slc::contextBytesPerPixel(off);
-            EXPECT_EQ(perPixel, glossy ? 128u : 80u) << name;
+            EXPECT_EQ(perPixel, glossy ? 224u : 128u) << name;
             EXPECT_EQ(t.historyBytes, perPixel * std::size_t(scene.settings.size.x * scene.settings.size.y)) << name;
         }
 }

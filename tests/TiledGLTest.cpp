@@ -322,6 +322,57 @@ TEST_F(TiledGLTest, GlossyReceiversGiveTheNoCullImagesInEveryMethod) {
     }
 }
 
+// Glossy groups (Settings::glossyInterleave < K) with the filter on: the passes write the glossy VPLs'
+// part of E and L_s apart and the filter adds it in at its own radius (split kinds). Every method and bound
+// gives nocull's E and L_s bit for bit (also with the receiver-aware roulette, whose range scale is then
+// the group's), and the frame is the diffuse VPLs' frame plus the glossy VPLs' frame, bit for bit: each
+// part is filtered alone.
+TEST_F(TiledGLTest, GlossyGroupsWithTheFilterGiveTheNoCullImagesInEveryMethod) {
+    struct Case {
+        const char* scene;
+        int k, kg;
+    };
+    for (const Case& c : {Case{"room", 8, 4}, Case{"caustic", 8, 2}, Case{"room", 6, 3}}) {
+        Frame frame(c.scene, {64, 48}, 4096, c.k);
+        slc::Settings s = frame.settings.slc;
+        s.filter = true;
+        s.glossyInterleave = c.kg;
+        for (bool receiverRoulette : {false, true}) {
+            s.method = slc::Method::NoCull;
+            s.bound = slc::Bound::Ellipsoid;
+            s.receiverRoulette = receiverRoulette;
+            s.kinds = slc::VplKinds::All;
+            const auto [irradiance, specular] = frame.runGlossy(s);
+            const std::string what = std::string(c.scene) + " K=" + std::to_string(c.k) + " K_g=" + std::to_string(c.kg) +
+                                     (receiverRoulette ? " receiver roulette" : "");
+            // The parts alone: diffuse VPLs filtered at K, glossy VPLs filtered at K_g.
+            s.kinds = slc::VplKinds::Diffuse;
+            const auto [diffuseE, diffuseL] = frame.runGlossy(s);
+            s.kinds = slc::VplKinds::Glossy;
+            const auto [glossyE, glossyL] = frame.runGlossy(s);
+            s.kinds = slc::VplKinds::All;
+            double glossyShare = 0.0, total = 0.0;
+            for (std::size_t i = 0; i < irradiance.size(); ++i) {
+                const glm::vec3 sumE = glm::vec3(diffuseE[i]) + glm::vec3(glossyE[i]), sumL = glm::vec3(diffuseL[i]) + glm::vec3(glossyL[i]);
+                ASSERT_EQ(std::memcmp(&sumE, &irradiance[i], sizeof(glm::vec3)), 0) << what << ": E is not its parts' sum at " << i;
+                ASSERT_EQ(std::memcmp(&sumL, &specular[i], sizeof(glm::vec3)), 0) << what << ": L_s is not its parts' sum at " << i;
+                glossyShare += glossyE[i].x;
+                total += irradiance[i].x;
+            }
+            ASSERT_GT(glossyShare, 0.01 * total) << what << ": no glossy part, nothing split";
+            for (slc::Method method : {slc::Method::Tiled, slc::Method::Splat, slc::Method::Clustered})
+                for (slc::Bound bound : {slc::Bound::Sphere, slc::Bound::Ellipsoid}) {
+                    s.method = method;
+                    s.bound = bound;
+                    const auto [e, l] = frame.runGlossy(s);
+                    const std::string where = what + " " + slc::toString(method) + " " + slc::toString(bound);
+                    EXPECT_EQ(pixelsDiffering(e, irradiance), 0) << where << ": E differs from nocull's";
+                    EXPECT_EQ(pixelsDiffering(l, specular), 0) << where << ": L_s differs from nocull's";
+                }
+        }
+    }
+}
+
 // The receiver-aware roulette's ranges depend on the receivers: over an unchanged RSM (rsmGeneration kept)
 // a frame seen from elsewhere reuses the generated VPLs only, recomputes S_k and the ranges, and gives the
 // images of a frame that regenerates everything (rsmGeneration 0); S_k falls to 1 when the glossy floor

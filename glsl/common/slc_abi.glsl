@@ -90,7 +90,11 @@ const int SLC_IMAGE_TEMPORAL_FRAME = 2;        // rgba32f the output being accum
 const int SLC_IMAGE_TEMPORAL_HISTORY = 3;      // rgba32f the history this frame writes: rgb mean, a = frames n
 const int SLC_IMAGE_TEMPORAL_SURFACE = 4;      // rgba32ui this frame's receivers (slcEncodeHistorySurface)
 const int SLC_IMAGE_TEMPORAL_REPROJECTED = 5;  // rgba32f the last history at this frame's receivers: rgb, a = n
-const int SLC_IMAGES = SLC_IMAGE_TEMPORAL_REPROJECTED + 1;  // image units 0 .. this − 1 (the state guard's)
+// With split kinds (SlcFrameUniforms::splitKinds), the glossy VPLs' part of E and of L_s, where a pass that
+// shades both kinds at once writes it (the passes of one kind bind the parts at the outputs' own units).
+const int SLC_IMAGE_GLOSSY_OUTPUT = 6;         // rgba32f the glossy VPLs' part of E
+const int SLC_IMAGE_GLOSSY_SPECULAR = 7;       // rgba32f the glossy VPLs' part of L_s
+const int SLC_IMAGES = SLC_IMAGE_GLOSSY_SPECULAR + 1;  // image units 0 .. this − 1 (the state guard's)
 // Texture units: the host's G-buffer (slcGbuffer0..3, slcDepth), the RSM, and one input of the pass.
 const int SLC_UNIT_GBUFFER0 = 0;           // slcGbuffer0..3 at units 0..3
 const int SLC_UNIT_DEPTH = 4;              // slcDepth

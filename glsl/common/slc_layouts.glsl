@@ -59,11 +59,12 @@ struct SlcPackedVpl {
 };
 const uint SLC_VPL_LIVE = 0x80000000u;
 
-// Where one interleave class's VPLs live: slots [first, first + slots) of each kind's section; after the
-// range pass the live ones are compacted to [first, first + live).
+// Where one interleave class's VPLs of each kind live: slots [first, first + slots) of the kind's buffer;
+// after the range pass the live ones are compacted to [first, first + live). A diffuse class's slots are its
+// own; a glossy one's are its glossy group's (slcGlossyGroup), shared by the group's (K / K_g)² classes.
 struct SlcClassRange {
-    uint first;
-    uint slots;
+    uint first[SLC_KIND_COUNT];
+    uint slots[SLC_KIND_COUNT];
     uint live[SLC_KIND_COUNT];  // live VPLs of each kind (SLC_KIND_*) after the range pass
     // The receiver scale S_k (float bits) the class's random ranges were built with: 1.0 unless the
     // receiver-aware roulette raised it to the class's largest slcReceiverScaleBound (slc_receiver_scale.comp).
@@ -116,6 +117,10 @@ struct SlcFrameUniforms {
     float temporalFilterFull; // temporal: frames the filter stays at full strength, max(1, K² · SLC_TEMPORAL_FILTER_FULL_SHARE)
     uint glossyPatch;         // 1: glossy VPLs take their patch's lobe (GlossyVpls::Patch)
     float patchFrames;        // the frames an accumulation's history holds so far (1 without): the patch shrinks by its √
+    int glossyInterleave;     // K_g: glossy VPLs are interleaved K_g × K_g (a divisor of K)
+    int glossyFilterRadius;   // filter of the glossy VPLs' part (split outputs): max(K_g, SLC_FILTER_MIN_RADIUS)
+    float glossyTemporalFilterFull;  // temporalFilterFull of the glossy VPLs' part: max(1, K_g² · SLC_TEMPORAL_FILTER_FULL_SHARE)
+    uint splitKinds;          // 1: the passes write the glossy VPLs' part apart (SLC_IMAGE_GLOSSY_*), filtered at its own radius
     uint padding3;
     uint padding4;
 };
@@ -161,6 +166,24 @@ const uint SLC_TEMPORAL_NO_SURFACE = 0x80008000u;
 // The pixel class of a pixel: (x mod K) + K·(y mod K).
 SLC_FN int slcPixelClass(ivec2 pixel, int interleave) {
     return pixel.x % interleave + interleave * (pixel.y % interleave);
+}
+// Glossy VPLs are interleaved K_g × K_g, K_g a divisor of K: the glossy group of pixel class k = (kx, ky)
+// is (kx mod K_g) + K_g·(ky mod K_g), the pixel's class at K_g, so the group's pixels are those of its
+// (K / K_g)² member classes. Slots are laid out by position p = group · (K / K_g)² + member, so that a
+// group's slots are its members' slots, one run; the member with kx < K_g and ky < K_g (member 0) is the
+// group's canonical class, which its group-wide passes run for. K_g = K: every position is its class.
+SLC_FN int slcGlossyGroup(int k, int interleave, int glossyInterleave) {
+    return (k % interleave) % glossyInterleave + glossyInterleave * ((k / interleave) % glossyInterleave);
+}
+SLC_FN int slcCanonicalClass(int k, int interleave, int glossyInterleave) {
+    int g = slcGlossyGroup(k, interleave, glossyInterleave);
+    return g % glossyInterleave + interleave * (g / glossyInterleave);
+}
+SLC_FN int slcClassAtPosition(int p, int interleave, int glossyInterleave) {
+    int m = interleave / glossyInterleave, members = m * m;
+    int g = p / members, j = p % members;
+    int kx = g % glossyInterleave + glossyInterleave * (j % m), ky = g / glossyInterleave + glossyInterleave * (j / m);
+    return kx + interleave * ky;
 }
 
 // ---- hashing: PCG output permutation; identical bits in C++ and GLSL ----

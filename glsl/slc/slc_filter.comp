@@ -16,9 +16,19 @@
 #ifndef SLC_FILTER_AXIS
 #define SLC_FILTER_AXIS 0
 #endif
+// Built with SLC_FILTER_GLOSSY_PART (split kinds): the glossy VPLs' part at its own radius and history
+// threshold, the y pass adding the result to E.
+#ifndef SLC_FILTER_GLOSSY_PART
+#define SLC_FILTER_GLOSSY_PART 0
+#endif
+#define SLC_FILTER_ADDS (SLC_FILTER_GLOSSY_PART != 0 && SLC_FILTER_AXIS == 1)
 
 layout(local_size_x = SLC_PIXEL_GROUP, local_size_y = SLC_PIXEL_GROUP) in;
+#if SLC_FILTER_ADDS
+layout(rgba32f, binding = SLC_IMAGE_OUTPUT) uniform image2D outFiltered;
+#else
 layout(rgba32f, binding = SLC_IMAGE_OUTPUT) uniform writeonly image2D outFiltered;
+#endif
 layout(binding = SLC_UNIT_PASS_INPUT) uniform sampler2D inIrradiance;
 #if SLC_FILTER_TEMPORAL
 layout(binding = SLC_UNIT_TEMPORAL_HISTORY) uniform sampler2D historyFrames;
@@ -29,11 +39,13 @@ void main() {
     if (any(greaterThanEqual(pixel, slcSize))) return;
     SlcSurface centre = slcDecodeSurface(pixel);
     if (!centre.valid) {
+#if !SLC_FILTER_ADDS
         imageStore(outFiltered, pixel, vec4(0.0, 0.0, 0.0, 1.0));
+#endif
         return;
     }
     mat4 view = slcFrame.view;
-    int radius = slcFrame.filterRadius;
+    int radius = SLC_FILTER_GLOSSY_PART != 0 ? slcFrame.glossyFilterRadius : slcFrame.filterRadius;
     float depthSigma = slcFrame.filterDepthSigma, normalPower = slcFrame.filterNormalPower;
     float depth = -(view * vec4(centre.position, 1.0)).z;
 #if SLC_FILTER_PLANE
@@ -43,7 +55,7 @@ void main() {
     float sigmaSpatial = max(0.5 * float(radius), 1.0);
 #if SLC_FILTER_TEMPORAL
     float frames = texelFetch(historyFrames, pixel, 0).a;
-    float full = slcFrame.temporalFilterFull;
+    float full = SLC_FILTER_GLOSSY_PART != 0 ? slcFrame.glossyTemporalFilterFull : slcFrame.temporalFilterFull;
     if (frames > full) sigmaSpatial *= pow(frames / full, -SLC_TEMPORAL_FILTER_FALLOFF);
 #endif
     vec3 sum = vec3(0.0);
@@ -64,5 +76,9 @@ void main() {
         sum += w * texelFetch(inIrradiance, q, 0).rgb;
         weights += w;
     }
-    imageStore(outFiltered, pixel, vec4(weights > 0.0 ? sum / weights : vec3(0.0), 1.0));
+    vec3 filtered = weights > 0.0 ? sum / weights : vec3(0.0);
+#if SLC_FILTER_ADDS
+    filtered += imageLoad(outFiltered, pixel).rgb;
+#endif
+    imageStore(outFiltered, pixel, vec4(filtered, 1.0));
 }

@@ -67,4 +67,13 @@ void slcStoreSpecular(ivec2 pixel, vec3 specular) {
     imageStore(outSpecular, pixel, vec4(specular, 1.0));
 #endif
 }
+// Split kinds, in a pass that shades both kinds: the glossy VPLs' part of L_s.
+#if SLC_GLOSSY_RECEIVERS
+layout(rgba32f, binding = SLC_IMAGE_GLOSSY_SPECULAR) uniform writeonly image2D outGlossySpecular;
+#endif
+void slcStoreGlossySpecular(ivec2 pixel, vec3 specular) {
+#if SLC_GLOSSY_RECEIVERS
+    imageStore(outGlossySpecular, pixel, vec4(specular, 1.0));
+#endif
+}
 #endif

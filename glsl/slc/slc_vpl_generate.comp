@@ -13,11 +13,13 @@
 
 layout(local_size_x = SLC_GENERATE_GROUP) in;
 
+// The class whose run holds the slot: runs by position (classSlots), position p of q or q + 1 slots.
 uint classOfSlot(uint slot) {
     uint siteCount = slcFrame.siteCount, classCount = slcFrame.classCount;
     uint q = siteCount / classCount, rem = siteCount % classCount;
     uint big = rem * (q + 1u);
-    return slot < big ? slot / (q + 1u) : rem + (slot - big) / q;
+    uint p = slot < big ? slot / (q + 1u) : rem + (slot - big) / q;
+    return uint(slcClassAtPosition(int(p), slcFrame.interleave, slcFrame.glossyInterleave));
 }
 
 void main() {
@@ -37,10 +39,10 @@ void main() {
 
     SlcRsmTexel t = slcDecodeRsm(texel);
 
-    // Each site stands for rsmTexels / siteCount texels; its class's VPLs stand for all sites.
+    // Each site stands for rsmTexels / siteCount texels; its class's VPLs stand for all sites (a glossy VPL's
+    // class is its glossy group).
     float texelsPerSite = float(rsmSize.x * rsmSize.y) / float(siteCount);
-    float classScale = float(siteCount) / float(range.slots);
-    vec3 flux = t.flux * (texelsPerSite * classScale);
+    vec3 flux = t.flux * (texelsPerSite * (float(siteCount) / float(range.slots[SLC_KIND_DIFFUSE])));
     vec3 n = normalize(t.normal);
     // ω_i: towards the light's position (spot, point), or against a directional light's direction.
     vec3 wi = slcFrame.lightType != SLC_LIGHT_DIRECTIONAL ? normalize(slcFrame.lightPosition.xyz - t.position)
@@ -59,14 +61,16 @@ void main() {
     v.albedoAlpha = vec4(albedo, slcClampAlpha(t.roughness));
     v.f0 = vec4(f0, 0.0);
     // Live VPLs only: their records, and their bits in the range pass's masks (cleared before this pass).
-    uint i = slot - range.first;
+    uint i = slot - range.first[SLC_KIND_DIFFUSE];
     uint maskWord = slcRangeMaskWord(k, SLC_KIND_DIFFUSE, i / 32u, slcFrame.classWords);
     if (surface && slcMax3(flux * albedo) > 0.0) {
         slcStoreRawVpl(SLC_KIND_DIFFUSE, slot, slcPackVpl(v, true));
         atomicOr(rangeWords[maskWord], 1u << (i % 32u));
     }
-    if (slcFrame.glossyGenerated != 0u && surface && slcMax3(flux * f0) > 0.0) {
+    vec3 glossyFlux = t.flux * (texelsPerSite * (float(siteCount) / float(range.slots[SLC_KIND_GLOSSY])));
+    if (slcFrame.glossyGenerated != 0u && surface && slcMax3(glossyFlux * f0) > 0.0) {
         v.positionKind.w = float(SLC_KIND_GLOSSY);
+        v.fluxRange.xyz = glossyFlux;
         if (slcFrame.glossyPatch != 0u) {
             // The lobe of the patch the site stands for: its stratum cell (shrunk by √n over an accumulation's
             // n frames, whose sites together stand for n times as many, smaller patches), around the sample.
@@ -100,6 +104,9 @@ void main() {
             }
         }
         slcStoreRawVpl(SLC_KIND_GLOSSY, slot, slcPackVpl(v, true));
-        atomicOr(rangeWords[slcRangeMaskWord(k, SLC_KIND_GLOSSY, i / 32u, slcFrame.classWords)], 1u << (i % 32u));
+        // The group's masks are its canonical class's.
+        uint g = uint(slcCanonicalClass(int(k), slcFrame.interleave, slcFrame.glossyInterleave));
+        uint j = slot - range.first[SLC_KIND_GLOSSY];
+        atomicOr(rangeWords[slcRangeMaskWord(g, SLC_KIND_GLOSSY, j / 32u, slcFrame.classWords)], 1u << (j % 32u));
     }
 }

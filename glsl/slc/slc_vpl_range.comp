@@ -23,14 +23,16 @@ void main() {
     uint i = slcSpreadIndex(gl_GlobalInvocationID.x, gl_GlobalInvocationID.z, gl_NumWorkGroups.x * gl_WorkGroupSize.x);
     uint k = gl_GlobalInvocationID.y;
     const uint kind = SLC_RANGE_GLOSSY != 0 ? SLC_KIND_GLOSSY : SLC_KIND_DIFFUSE;
+    // A glossy group's VPLs are compacted once, by its canonical class.
+    if (kind == SLC_KIND_GLOSSY && uint(slcCanonicalClass(int(k), slcFrame.interleave, slcFrame.glossyInterleave)) != k) return;
     SlcClassRange range = classRanges[k];
-    if (i >= range.slots) return;
+    if (i >= range.slots[kind]) return;
     uint word = i / 32u, bit = i % 32u;
     uint mask = rangeWords[slcRangeMaskWord(k, kind, word, slcFrame.classWords)];
     if ((mask & (1u << bit)) == 0u) return;
-    uint at = range.first + rangeWords[slcRangeOffsetWord(k, kind, word, slcFrame.classWords, slcFrame.classCount)] +
+    uint at = range.first[kind] + rangeWords[slcRangeOffsetWord(k, kind, word, slcFrame.classWords, slcFrame.classCount)] +
               uint(bitCount(mask & ((1u << bit) - 1u)));
-    SlcPackedVpl p = slcLoadRawVpl(kind, range.first + i);
+    SlcPackedVpl p = slcLoadRawVpl(kind, range.first[kind] + i);
     SlcVpl v = slcUnpackVpl(p, slcFrame.seed);
     slcStoreVpl(kind, at, slcPackedWithRange(p, slcAssignRange(v, slcFrame.delta / uintBitsToFloat(range.rangeScaleBits), v.wiXi.w).fluxRange.w));
 }

@@ -301,6 +301,7 @@ int run(const Options& o) {
                 {"vpl_seed", o.slc.vplSeed},
                 {"rsm_size", engine::resolvedRsmSize(settings)},
                 {"interleave", slc::resolveDefaults(o.slc).interleave},
+                {"glossy_interleave", slc::resolveDefaults(o.slc).glossyInterleave},
                 {"filter", o.slc.filter},
                 {"filter_edge", slc::toString(o.slc.filterEdge)},
                 {"glossy_vpls", slc::toString(o.slc.glossyVpls)},

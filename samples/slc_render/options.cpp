@@ -62,6 +62,9 @@ Indirect light
   --seed S                 seed of the per-VPL random numbers xi [0]
   --vpl-seed S             seed of the RSM sites and the interleave shuffle [0]
   --interleave K           K x K interleaved sampling, 1 = none [)" + n(d.interleave) + ", at most " + n(slc::kMaxInterleave) + R"(]
+  --glossy-interleave G    glossy VPLs interleaved G x G, a divisor of K (with the filter on and G < K
+                           their part is filtered apart at radius max(G, 2)) [K/2 for an even K >= 4,
+                           else K]
   --tile T                 tile size of the tiled method [)" + n(d.tile) + ", at most " + n(slc::kMaxTile) + R"(]
   --cull C                 hierarchical | flat: tiled tests each VPL against coarse tiles of 4 x 4 tiles
                            first, then only their survivors per tile; or every VPL per tile (the
@@ -160,6 +163,7 @@ Options parseOptions(const std::vector<std::string>& args) {
         {"--seed", [&](auto& f, auto& v) { o.slc.seed = parseSeed(f, v); }},
         {"--vpl-seed", [&](auto& f, auto& v) { o.slc.vplSeed = parseSeed(f, v); }},
         {"--interleave", [&](auto& f, auto& v) { o.slc.interleave = int(parseInteger(f, v, 1, slc::kMaxInterleave)); }},
+        {"--glossy-interleave", [&](auto& f, auto& v) { o.slc.glossyInterleave = int(parseInteger(f, v, 1, slc::kMaxInterleave)); }},
         {"--tile", [&](auto& f, auto& v) { o.slc.tile = int(parseInteger(f, v, 1, slc::kMaxTile)); }},
         {"--filter", [&](auto& f, auto& v) { o.slc.filter = parseOnOff(f, v); }},
         {"--filter-edge", [&](auto& f, auto& v) { parseName(f, v, o.slc.filterEdge); }},

@@ -38,7 +38,7 @@ void main() {
         int slice = slcDepthSlice(d, slcFrame.clusterSliceNear, slcFrame.clusterSliceScale, slcFrame.clusterSlices);
         uint cluster = slcClusterId(k, t, slcFrame.tileGrid, slice, slcFrame.clusterSlices);
         SlcClassRange range = classRanges[k];
-        uint base = range.first + chunkStart;
+        uint base = range.first[kind] + chunkStart;
         uint first = clusterOffsets[cluster], count = clusterCounts[cluster];
         SlcReceiverLobe lobe = slcReceiverLobe(surface, range);
         for (uint j = 0u; j < count; ++j) {

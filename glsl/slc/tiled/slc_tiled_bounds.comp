@@ -27,5 +27,5 @@ void main() {
     if (gl_GlobalInvocationID.x >= windowWords * 32u || i >= range.live[kind])
         return;
     cullBounds[slcWindowBoundIndex(k, i, windowFirst, windowWords)] =
-        slcMakeCullBound(slcLoadVpl(kind, range.first + i), slcFrame.view, SLC_BOUND);
+        slcMakeCullBound(slcLoadVpl(kind, range.first[kind] + i), slcFrame.view, SLC_BOUND);
 }

@@ -55,7 +55,7 @@ void main() {
     list = depth < halfZ ? 0 : 1;
 #endif
     SlcClassRange range = classRanges[t.k];
-    uint base = range.first;
+    uint base = range.first[kind];
     vec3 sum = imageLoad(outIrradiance, pixel).rgb, specular = slcLoadSpecular(pixel);
     SlcReceiverLobe lobe = slcReceiverLobe(surface, range);
     uint positives = 0u, evaluated = 0u, passed = 0u;

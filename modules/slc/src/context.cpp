@@ -51,6 +51,7 @@ shared::SlcFrameUniforms frameUniforms(const Settings& s, const FrameInputs& in,
     const int kt = s.interleave * s.tile;
     u.tileGrid = {(in.size.x + kt - 1) / kt, (in.size.y + kt - 1) / kt};
     u.interleave = s.interleave;
+    u.glossyInterleave = s.glossyInterleave;
     u.tile = s.tile;
     u.lightType = int(in.light.type);
     u.rsmWidth = in.rsmSize.x;
@@ -210,7 +211,20 @@ public:
         const bool frozen = valid && s.freezeVpls;  // ω_i stays the frozen light's
         const bool unchanged = valid && in.rsmGeneration != 0 && in.rsmGeneration == mVplRsmGeneration &&
                                sameLight(in.light, mVplLight);
+        // Split kinds: the glossy VPLs' part of each output apart, filtered at its own radius (outputs.h).
+        const bool split = s.filter && s.glossyInterleave < s.interleave && key.glossy && includesGlossy(s.kinds);
+        for (const OutputChannel& c : outputChannels()) {
+            gl::Texture& part = mGlossyParts[int(c.output)];
+            if (!split || !out.has(c.output)) {
+                part = gl::Texture();
+                continue;
+            }
+            if (part.width() != in.size.x || part.height() != in.size.y)
+                part = gl::Texture(mEnv.label + "/glossy part of " + c.quantity, c.format, in.size.x, in.size.y);
+            out.glossyParts[c.output] = part.id();
+        }
         mUniforms = frameUniforms(s, in, mVpls);
+        mUniforms.splitKinds = split ? 1u : 0u;
         Filter::fillUniforms(mUniforms, s);
         TemporalAccumulation::fillUniforms(mUniforms, s, in);
         mUniforms.glossyPatch = s.glossyVpls == GlossyVpls::Patch ? 1u : 0u;
@@ -255,8 +269,14 @@ public:
             }
             if (s.filter) {
                 gl::PassTimer::Scope pass(mTimer, "filter");
-                for (const OutputChannel& c : outputChannels())
-                    if (c.filtered && out.has(c.output)) mFilter.run(frame, out[c.output], accumulating ? mTemporal.history(c.output) : 0);
+                using Part = TemporalAccumulation::Part;
+                for (const OutputChannel& c : outputChannels()) {
+                    if (!c.filtered || !out.has(c.output)) continue;
+                    mFilter.run(frame, out[c.output], accumulating ? mTemporal.history(c.output) : 0);
+                    if (out.split())
+                        mFilter.addGlossyPart(frame, out.glossyParts[c.output], out[c.output],
+                                              accumulating ? mTemporal.history(c.output, Part::GlossyPart) : 0);
+                }
             } else {
                 mStats.skippedPasses.push_back("filter");
             }
@@ -283,9 +303,13 @@ public:
         FrameStats out = mStats;
         if (!mFrameRendered) return out;
         if (mSettings.temporal == Temporal::Accumulate) out.temporal = mTemporal.stats(mTemporalPlan);
-        for (const auto& r : mVpls.downloadClassRanges()) {
+        const std::vector<shared::SlcClassRange> ranges = mVpls.downloadClassRanges();
+        for (std::size_t k = 0; k < ranges.size(); ++k) {
+            const shared::SlcClassRange& r = ranges[k];
             out.diffuseVpls += int(r.live[shared::SLC_KIND_DIFFUSE]);
-            out.glossyVpls += mVpls.glossyGenerated() ? int(r.live[shared::SLC_KIND_GLOSSY]) : 0;
+            // A glossy group's VPLs are counted once, at its canonical class.
+            const bool canonical = shared::slcCanonicalClass(int(k), mVpls.interleave(), mVpls.glossyInterleave()) == int(k);
+            out.glossyVpls += mVpls.glossyGenerated() && canonical ? int(r.live[shared::SLC_KIND_GLOSSY]) : 0;
             out.rangeScale = std::max(out.rangeScale, glm::uintBitsToFloat(r.rangeScaleBits));
         }
         if (mSettings.counters && mVpls.hasCounters()) averagePixelCounters(mVpls.downloadCounters(), out);
@@ -355,6 +379,7 @@ private:
     VplBuffers mVpls;
     VplGenerator mGenerator;
     Filter mFilter;
+    gl::Texture mGlossyParts[kOutputCount];  // split kinds: the glossy VPLs' part of each output (outputs.h)
     TemporalAccumulation mTemporal;
     TemporalAccumulation::Plan mTemporalPlan;
     gl::Buffer mFrameBlock;
@@ -387,11 +412,13 @@ std::unique_ptr<Context> createContext(const ContextDesc& desc, const std::vecto
 
 std::size_t contextBytesPerPixel(const Settings& requested) {
     const Settings s = resolveDefaults(requested);
-    constexpr std::size_t kFilterTemporary = 16;  // RGBA32F (Filter)
-    std::size_t bytes = kFilterTemporary;
+    constexpr std::size_t kTexel = 16;  // RGBA32F: the filter's temporary, a glossy part
+    const int outputs = s.glossyReceivers ? kOutputCount : 1;
+    // Split kinds (a scene with glossy VPLs): a glossy part per output, accumulated too.
+    const int parts = s.filter && s.glossyInterleave < s.interleave && includesGlossy(s.kinds) ? outputs : 0;
+    std::size_t bytes = kTexel * std::size_t(1 + parts);
     if (s.counters) bytes += shared::SLC_COUNTERS_PER_PIXEL * sizeof(std::uint32_t);
-    if (s.temporal == Temporal::Accumulate)
-        bytes += detail::TemporalAccumulation::bytesPerPixel(s.glossyReceivers ? kOutputCount : 1);
+    if (s.temporal == Temporal::Accumulate) bytes += detail::TemporalAccumulation::bytesPerPixel(outputs + parts);
     return bytes;
 }
 

@@ -1,5 +1,5 @@
 // The CPU side of interleaved sampling, the module's choices for hosts and tests: how the sites split into
-// K² classes (classSlots), the fixed shuffle and the order of a class's sites (slotSites), the sites' grid
+// K² classes (classSlots) and K_g² glossy groups (glossyGroupSlots), the fixed shuffle and the order of a class's sites (slotSites), the sites' grid
 // over the RSM (siteGrid) and a pixel's class (pixelClass, the shaders' slcPixelClass).
 #include <slc/shared.h>
 #include <slc/slc.h>
@@ -9,17 +9,36 @@
 
 namespace slc {
 
-std::vector<ClassSlots> classSlots(int sites, int interleave) {
+std::vector<ClassSlots> classSlots(int sites, int interleave, int glossyInterleave) {
     const int classes = interleave * interleave;
+    const int kg = glossyInterleave == 0 ? interleave : glossyInterleave;
     std::vector<ClassSlots> out(static_cast<std::size_t>(classes));
     const int q = sites / classes, rem = sites % classes;
+    // Counts and runs by slot position (slcClassAtPosition): a glossy group's members are one run.
     std::uint32_t first = 0;
-    for (int k = 0; k < classes; ++k) {
-        out[std::size_t(k)].first = first;
-        out[std::size_t(k)].count = std::uint32_t(q + (k < rem ? 1 : 0));
-        out[std::size_t(k)].fluxScale = float(sites) / float(out[std::size_t(k)].count);
-        first += out[std::size_t(k)].count;
+    for (int p = 0; p < classes; ++p) {
+        ClassSlots& c = out[std::size_t(shared::slcClassAtPosition(p, interleave, kg))];
+        c.first = first;
+        c.count = std::uint32_t(q + (p < rem ? 1 : 0));
+        c.fluxScale = float(sites) / float(c.count);
+        first += c.count;
     }
+    return out;
+}
+
+std::vector<ClassSlots> glossyGroupSlots(int sites, int interleave, int glossyInterleave) {
+    const int kg = glossyInterleave == 0 ? interleave : glossyInterleave;
+    const std::vector<ClassSlots> classes = classSlots(sites, interleave, kg);
+    std::vector<ClassSlots> out(std::size_t(kg * kg));
+    std::vector<bool> seen(out.size(), false);
+    for (int k = 0; k < interleave * interleave; ++k) {
+        const std::size_t g = std::size_t(shared::slcGlossyGroup(k, interleave, kg));
+        const ClassSlots& c = classes[std::size_t(k)];
+        if (!seen[g]) out[g] = {c.first, 0u, 1.0f}, seen[g] = true;
+        out[g].first = std::min(out[g].first, c.first);
+        out[g].count += c.count;
+    }
+    for (ClassSlots& g : out) g.fluxScale = float(sites) / float(g.count);
     return out;
 }
 
@@ -45,14 +64,14 @@ std::uint64_t siteMortonKey(std::uint32_t site, glm::ivec2 grid) {
     return spread(x) | (spread(y) << 1);
 }
 
-std::vector<std::uint32_t> slotSites(int sites, int interleave, std::uint32_t vplSeed) {
+std::vector<std::uint32_t> slotSites(int sites, int interleave, std::uint32_t vplSeed, int glossyInterleave) {
     std::vector<std::uint32_t> order = shuffleSites(sites, vplSeed);
     const glm::ivec2 grid = siteGrid(std::max(sites, 1));
     // Each site's key once (temporal accumulation reshuffles every frame); keys are distinct, so the
     // order is the one any sort gives.
     std::vector<std::uint64_t> key(order.size());
     for (std::size_t site = 0; site < key.size(); ++site) key[site] = siteMortonKey(std::uint32_t(site), grid);
-    for (const ClassSlots& c : classSlots(sites, interleave)) {
+    for (const ClassSlots& c : classSlots(sites, interleave, glossyInterleave)) {
         auto begin = order.begin() + std::ptrdiff_t(c.first), end = begin + std::ptrdiff_t(c.count);
         std::sort(begin, end, [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
     }
@@ -67,5 +86,9 @@ glm::ivec2 siteGrid(int sites) {
 }
 
 int pixelClass(int x, int y, int interleave) { return shared::slcPixelClass(glm::ivec2(x, y), interleave); }
+
+int glossyGroup(int pixelClass, int interleave, int glossyInterleave) {
+    return shared::slcGlossyGroup(pixelClass, interleave, glossyInterleave == 0 ? interleave : glossyInterleave);
+}
 
 }  // namespace slc

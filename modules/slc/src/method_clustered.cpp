@@ -149,10 +149,13 @@ public:
         mSliceNear = frame.uniforms.clusterSliceNear;
         mSliceScale = frame.uniforms.clusterSliceScale;
         mValid = true;
-        bool accumulate = false;
+        bool accumulate = false, shaded = false;
         for (std::uint32_t kind = 0; kind < shared::SLC_KIND_COUNT; ++kind) {
             if (!frame.shadesKind(kind)) continue;
-            for (std::uint32_t start = 0; start < maxSlots; start += chunk) {
+            // With split kinds the glossy VPLs' part starts from zero in its own textures.
+            const FrameOutputs target = out.forKind(kind);
+            if (out.split() && kind == shared::SLC_KIND_GLOSSY) accumulate = false;
+            for (std::uint32_t start = 0; start < frame.vpls.maxSlots(kind); start += chunk) {
                 {
                     gl::PassTimer::Scope pass(frame.timer, "cull_shade.assign");
                     assign(frame, start, chunk, kind, emulate);
@@ -167,18 +170,23 @@ public:
                 glUseProgram(shader.id);
                 frame.bindSurface();
                 bindListBuffers();
-                out.bindImages();
+                target.bindImages();
                 shader.chunkStart.set(start);
                 shader.kind.set(kind);
                 shader.accumulate.set(accumulate);
                 frame.dispatchOverPixels();
                 glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
-                accumulate = true;
+                accumulate = shaded = true;
             }
         }
-        if (!accumulate) {  // no kind shaded: E = 0
-            const float zero[4] = {0, 0, 0, 0};
+        // No kind shaded: E = 0; with split kinds, a part no kind wrote is 0 too.
+        const float zero[4] = {0, 0, 0, 0};
+        if (!shaded) {
             out.clear(zero);
+        } else if (out.split() && !frame.shadesKind(shared::SLC_KIND_GLOSSY)) {
+            out.forKind(shared::SLC_KIND_GLOSSY).clear(zero);
+        } else if (out.split() && !frame.shadesKind(shared::SLC_KIND_DIFFUSE)) {
+            out.forKind(shared::SLC_KIND_DIFFUSE).clear(zero);
         }
     }
 
@@ -218,7 +226,7 @@ private:
         glDisable(GL_CULL_FACE);
         glDisable(GL_BLEND);
         if (!emulate) glEnable(mEnv.hardwareConservative);
-        const std::vector<ClassSlots>& ranges = frame.vpls.slots();
+        const std::vector<ClassSlots>& ranges = frame.vpls.slots(kind);
         for (int c = 0; c < classes; ++c) {
             const ClassSlots& slots = ranges[std::size_t(c)];
             if (start >= slots.count) continue;

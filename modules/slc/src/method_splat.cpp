@@ -65,7 +65,22 @@ public:
         const bool specular = out.has(Output::Specular);
         if (specular && mSpecularSubImages.id() == 0)
             mSpecularSubImages = gl::Texture(frame.name("splat specular sub-images"), GL_RGBA32F, sub.x, sub.y, classes);
-        const std::vector<ClassSlots>& ranges = frame.vpls.slots();
+        // One round of class layers per target: both kinds into the outputs, or with split kinds the
+        // diffuse VPLs into the outputs and the glossy ones into the glossy parts.
+        const std::uint32_t kindsPerRound = out.split() ? 1u : shared::SLC_KIND_COUNT;
+        for (std::uint32_t firstKind = 0; firstKind < shared::SLC_KIND_COUNT; firstKind += kindsPerRound) {
+            splatRound(frame, out.forKind(firstKind), firstKind, firstKind + kindsPerRound, specular);
+        }
+    }
+
+private:
+    // Kinds [firstKind, endKind) blended into the class layers, then re-interleaved into `target`.
+    void splatRound(FrameContext& frame, const FrameOutputs& target, std::uint32_t firstKind, std::uint32_t endKind,
+                    bool specular) {
+        const Settings& s = frame.settings;
+        const int k = s.interleave, classes = k * k;
+        const glm::ivec2 size = frame.inputs.size;
+        const glm::ivec2 sub = glm::ivec2(mSubImages.width(), mSubImages.height());
         {
             gl::PassTimer::Scope pass(frame.timer, "cull_shade.splat");
             frame.vpls.bind();
@@ -98,11 +113,12 @@ public:
                 shader.proxy.classProj.set(classProjection(frame.inputs.proj, size, k, c % k, c / k, sub, 1));
                 shader.classOffset.set({c % k, c / k});
                 shader.proxy.classIndex.set(GLuint(c));
-                for (std::uint32_t kind = 0; kind < shared::SLC_KIND_COUNT; ++kind) {
+                for (std::uint32_t kind = firstKind; kind < endKind; ++kind) {
                     if (!frame.shadesKind(kind)) continue;
+                    const ClassSlots& slots = frame.vpls.slots(kind)[std::size_t(c)];
                     shader.proxy.kind.set(kind);
-                    shader.proxy.vplBase.set(ranges[std::size_t(c)].first);
-                    frame.proxy.draw(GLsizei(ranges[std::size_t(c)].count), ProxyMesh::Quad::With);
+                    shader.proxy.vplBase.set(slots.first);
+                    frame.proxy.draw(GLsizei(slots.count), ProxyMesh::Quad::With);
                 }
             }
             glDisable(GL_BLEND);
@@ -115,7 +131,7 @@ public:
         frame.bindSurface();
         glBindTextureUnit(shared::SLC_UNIT_PASS_INPUT, mSubImages.id());
         if (specular) glBindTextureUnit(shared::SLC_UNIT_SPECULAR_INPUT, mSpecularSubImages.id());
-        out.bindImages();
+        target.bindImages();
         frame.dispatchOverPixels();
         glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
     }

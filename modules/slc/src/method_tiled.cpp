@@ -215,7 +215,6 @@ public:
         glBindTextureUnit(GLuint(shared::SLC_UNIT_CULL_BOUNDS), mCullBoundTexels.id());
         const float clear[4] = {0.0f, 0.0f, 0.0f, 1.0f};
         out.clear(clear);
-        out.bindImages();
         {
             gl::PassTimer::Scope pass(frame.timer, "cull_shade.depth");
             // Every slot the passes read is stored whole by its own invocation: no clear.
@@ -237,8 +236,13 @@ public:
         for (std::uint32_t kind = 0; kind < shared::SLC_KIND_COUNT; ++kind) {
             if (!frame.shadesKind(kind)) continue;
             const ListShader& shade = mShade.get(frame.programs, shadeProgram(s.halfZLists, s.counters, s.pixelTests, kind, supers, out.has(Output::Specular)));
-            for (std::uint32_t first = 0; first < maskWords; first += windowWords) {
-                const std::uint32_t words = std::min(windowWords, maskWords - first);
+            // The shading adds to what its target holds: the outputs, or with split kinds the glossy parts.
+            out.forKind(kind).bindImages();
+            // A kind's own words: a diffuse class has (K / K_g)² times fewer slots than a glossy group.
+            // Captured lists keep one stride for both kinds (tileLists()).
+            const std::uint32_t kindWords = mCapture ? maskWords : std::min(maskWords, (frame.vpls.maxSlots(kind) + 31u) / 32u);
+            for (std::uint32_t first = 0; first < kindWords; first += windowWords) {
+                const std::uint32_t words = std::min(windowWords, kindWords - first);
                 {
                     gl::PassTimer::Scope pass(frame.timer, "cull_shade.bounds");
                     bounds.use(kind, first, words);

@@ -14,6 +14,7 @@ Settings resolveDefaults(const Settings& requested) {
     if (s.delta == 0.0f) s.delta = kDefaultDelta;
     if (s.vplSites == 0) s.vplSites = kDefaultVplSites;
     if (s.interleave == 0) s.interleave = kDefaultInterleave;
+    if (s.glossyInterleave == 0) s.glossyInterleave = defaultGlossyInterleave(s.interleave);
     if (s.tile == 0) s.tile = kDefaultTile;
     if (s.historyCap == 0) s.historyCap = kDefaultHistoryCap;
     return s;
@@ -31,6 +32,8 @@ std::string validate(const Settings& requested) {
     else if (s.vplSites >= 1 && s.vplSites < s.interleave * s.interleave)
         why << "VPL sites (" << s.vplSites << ") must be at least interleave² (" << s.interleave * s.interleave
             << ") so every class gets one; ";
+    else if (s.glossyInterleave < 1 || s.glossyInterleave > s.interleave || s.interleave % s.glossyInterleave != 0)
+        why << "glossy interleave must be a divisor of interleave " << s.interleave << " (got " << s.glossyInterleave << "); ";
     if (s.tile < 1 || s.tile > kMaxTile) why << "tile must be in [1, " << kMaxTile << "] (got " << s.tile << "); ";
     if (!(std::isfinite(s.minDistance) && s.minDistance >= 0.0f && s.minDistance <= shared::SLC_MAX_RANGE))
         why << "minDistance must be a finite number in [0, " << shared::SLC_MAX_RANGE << "] (got " << s.minDistance << "); ";

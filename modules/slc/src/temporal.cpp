@@ -20,7 +20,7 @@ ProgramDesc blendProgram() { return ProgramDesc::computeStage("slc/temporal/slc_
 // the same image, and the filter reads the history without entering it.
 bool sameEstimator(const Settings& a, const Settings& b) {
     return a.seed == b.seed && a.vplSeed == b.vplSeed && a.delta == b.delta && a.vplSites == b.vplSites &&
-           a.interleave == b.interleave && a.kinds == b.kinds && a.glossyReceivers == b.glossyReceivers &&
+           a.interleave == b.interleave && a.glossyInterleave == b.glossyInterleave && a.kinds == b.kinds && a.glossyReceivers == b.glossyReceivers &&
            a.receiverRoulette == b.receiverRoulette && a.minDistance == b.minDistance && a.freezeVpls == b.freezeVpls &&
            a.temporalChange == b.temporalChange && a.glossyVpls == b.glossyVpls;
 }
@@ -86,6 +86,7 @@ void TemporalAccumulation::fillUniforms(shared::SlcFrameUniforms& u, const Setti
     u.historyCap = float(s.historyCap);
     u.temporalBlock = std::max(s.interleave, shared::SLC_TEMPORAL_MIN_BLOCK);
     u.temporalFilterFull = std::max(1.0f, float(s.interleave * s.interleave) * shared::SLC_TEMPORAL_FILTER_FULL_SHARE);
+    u.glossyTemporalFilterFull = std::max(1.0f, float(s.glossyInterleave * s.glossyInterleave) * shared::SLC_TEMPORAL_FILTER_FULL_SHARE);
 }
 
 void TemporalAccumulation::ensure(glm::ivec2 size, const FrameOutputs& out, const std::string& label) {
@@ -93,15 +94,17 @@ void TemporalAccumulation::ensure(glm::ivec2 size, const FrameOutputs& out, cons
         if (t.width() != size.x || t.height() != size.y) t = gl::Texture(label + "/" + name, format, size.x, size.y);
     };
     for (int i = 0; i < 2; ++i) make(mReceivers[i], GL_RGBA32UI, "temporal receivers " + std::to_string(i));
-    for (const OutputChannel& c : outputChannels()) {
-        Channel& channel = mChannels[int(c.output)];
-        if (!out.has(c.output)) {
-            channel = Channel{};
-            continue;
+    for (const OutputChannel& c : outputChannels())
+        for (int part = 0; part < int(Part::Count); ++part) {
+            Channel& channel = mChannels[int(c.output)][part];
+            if (!out.has(c.output) || (part == int(Part::GlossyPart) && !out.split())) {
+                channel = Channel{};
+                continue;
+            }
+            const std::string name = std::string(c.quantity) + (part == int(Part::GlossyPart) ? " glossy part" : "");
+            for (int i = 0; i < 2; ++i) make(channel.history[i], GL_RGBA32F, "temporal history " + name + " " + std::to_string(i));
+            make(channel.reprojected, GL_RGBA32F, "temporal reprojected " + name);
         }
-        for (int i = 0; i < 2; ++i) make(channel.history[i], GL_RGBA32F, std::string("temporal history ") + c.quantity + " " + std::to_string(i));
-        make(channel.reprojected, GL_RGBA32F, std::string("temporal reprojected ") + c.quantity);
-    }
     mSize = size;
 }
 
@@ -112,41 +115,47 @@ void TemporalAccumulation::accumulate(FrameContext& frame, const FrameOutputs& o
     const int last = 1 - mCurrent;
     bool receiversWritten = false;
     for (const OutputChannel& c : outputChannels()) {
-        if (!out.has(c.output)) continue;
-        Channel& channel = mChannels[int(c.output)];
-        // A history texture made this frame holds nothing yet: nothing is kept from it.
-        const bool keep = !fresh && (c.viewDependent ? plan.keepViewDependent : plan.keep);
-        glUseProgram(frame.programs.get(reprojectProgram(!receiversWritten, keep)).id());
-        frame.bindSurface();
-        glBindTextureUnit(shared::SLC_UNIT_TEMPORAL_HISTORY, channel.history[last].id());
-        glBindTextureUnit(shared::SLC_UNIT_TEMPORAL_SURFACE, mReceivers[last].id());
-        glBindImageTexture(shared::SLC_IMAGE_TEMPORAL_REPROJECTED, channel.reprojected.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-        glBindImageTexture(shared::SLC_IMAGE_TEMPORAL_SURFACE, mReceivers[mCurrent].id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32UI);
-        frame.dispatchOverPixels();
-        glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
-        receiversWritten = true;
+        for (int part = 0; part < int(Part::Count); ++part) {
+            if (!out.has(c.output) || (part == int(Part::GlossyPart) && !out.split())) continue;
+            Channel& channel = mChannels[int(c.output)][part];
+            const GLuint image = part == int(Part::GlossyPart) ? out.glossyParts[c.output] : out[c.output];
+            // A history texture made this frame holds nothing yet: nothing is kept from it.
+            const bool keep = !fresh && (c.viewDependent ? plan.keepViewDependent : plan.keep);
+            glUseProgram(frame.programs.get(reprojectProgram(!receiversWritten, keep)).id());
+            frame.bindSurface();
+            glBindTextureUnit(shared::SLC_UNIT_TEMPORAL_HISTORY, channel.history[last].id());
+            glBindTextureUnit(shared::SLC_UNIT_TEMPORAL_SURFACE, mReceivers[last].id());
+            glBindImageTexture(shared::SLC_IMAGE_TEMPORAL_REPROJECTED, channel.reprojected.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+            glBindImageTexture(shared::SLC_IMAGE_TEMPORAL_SURFACE, mReceivers[mCurrent].id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32UI);
+            frame.dispatchOverPixels();
+            glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
+            receiversWritten = true;
 
-        glBindImageTexture(shared::SLC_IMAGE_TEMPORAL_FRAME, out[c.output], 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
-        glBindImageTexture(shared::SLC_IMAGE_TEMPORAL_REPROJECTED, channel.reprojected.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
-        if (keep && plan.gradient) {
-            glUseProgram(frame.programs.get(gradientProgram()).id());
-            const int side = frame.uniforms.temporalBlock, group = shared::SLC_PIXEL_GROUP;
-            const std::size_t blocksX = groupsFor(std::size_t(frame.inputs.size.x), side);
-            const std::size_t blocksY = groupsFor(std::size_t(frame.inputs.size.y), side);
-            glDispatchCompute(groupsFor(blocksX, group), groupsFor(blocksY, group), 1);
-            glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+            glBindImageTexture(shared::SLC_IMAGE_TEMPORAL_FRAME, image, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
+            glBindImageTexture(shared::SLC_IMAGE_TEMPORAL_REPROJECTED, channel.reprojected.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
+            if (keep && plan.gradient) {
+                glUseProgram(frame.programs.get(gradientProgram()).id());
+                const int side = frame.uniforms.temporalBlock, group = shared::SLC_PIXEL_GROUP;
+                const std::size_t blocksX = groupsFor(std::size_t(frame.inputs.size.x), side);
+                const std::size_t blocksY = groupsFor(std::size_t(frame.inputs.size.y), side);
+                glDispatchCompute(groupsFor(blocksX, group), groupsFor(blocksY, group), 1);
+                glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+            }
+            glUseProgram(frame.programs.get(blendProgram()).id());
+            glBindImageTexture(shared::SLC_IMAGE_TEMPORAL_HISTORY, channel.history[mCurrent].id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+            frame.dispatchOverPixels();
+            glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
         }
-        glUseProgram(frame.programs.get(blendProgram()).id());
-        glBindImageTexture(shared::SLC_IMAGE_TEMPORAL_HISTORY, channel.history[mCurrent].id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-        frame.dispatchOverPixels();
-        glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
     }
 }
 
-GLuint TemporalAccumulation::history(Output output) const { return mChannels[int(output)].history[mCurrent].id(); }
+GLuint TemporalAccumulation::history(Output output, Part part) const {
+    return mChannels[int(output)][int(part)].history[mCurrent].id();
+}
 
 void TemporalAccumulation::release() {
-    for (Channel& c : mChannels) c = Channel{};
+    for (auto& output : mChannels)
+        for (Channel& c : output) c = Channel{};
     for (gl::Texture& t : mReceivers) t = gl::Texture{};
     mHasHistory = false;
     mSize = {0, 0};
@@ -155,18 +164,19 @@ void TemporalAccumulation::release() {
 std::size_t TemporalAccumulation::bytes() const {
     std::size_t total = 0;
     auto add = [&](const gl::Texture& t) { total += std::size_t(t.width()) * std::size_t(t.height()) * kTexelBytes; };
-    for (const Channel& c : mChannels) {
-        add(c.history[0]);
-        add(c.history[1]);
-        add(c.reprojected);
-    }
+    for (const auto& output : mChannels)
+        for (const Channel& c : output) {
+            add(c.history[0]);
+            add(c.history[1]);
+            add(c.reprojected);
+        }
     add(mReceivers[0]);
     add(mReceivers[1]);
     return total;
 }
 
 std::vector<glm::vec4> TemporalAccumulation::download(Output output) const {
-    const gl::Texture& history = mChannels[int(output)].history[mCurrent];
+    const gl::Texture& history = mChannels[int(output)][int(Part::Output)].history[mCurrent];
     if (!history.id()) return {};
     const std::vector<float> values = downloadRgba32f(history);
     std::vector<glm::vec4> out(values.size() / 4);
@@ -181,7 +191,7 @@ TemporalStats TemporalAccumulation::stats(const Plan& plan) const {
     out.reset = plan.reset;
     out.gradient = plan.gradient;
     out.historyBytes = bytes();
-    const Channel& e = mChannels[int(Output::Irradiance)];
+    const Channel& e = mChannels[int(Output::Irradiance)][int(Part::Output)];
     if (!e.reprojected.id()) return out;
     const std::vector<float> history = downloadRgba32f(e.history[mCurrent]);
     const std::vector<float> reprojected = downloadRgba32f(e.reprojected);

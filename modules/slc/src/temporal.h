@@ -1,5 +1,6 @@
 // Temporal accumulation (Settings::temporal = Accumulate): each frame draws a fresh VPL set and joins a
-// per-pixel history the context owns, one per output the frame writes (docs/temporal.md).
+// per-pixel history the context owns, one per output the frame writes and, with split kinds (outputs.h),
+// one more per output for its glossy VPLs' part (docs/temporal.md).
 //
 //   this frame's output (unfiltered) ─┐
 //   last history ─► slc_temporal_reproject.comp ─► reprojected ─► [slc_temporal_gradient.comp] ─► slc_temporal_blend.comp
@@ -11,8 +12,8 @@
 //   history[2] per output   RGBA32F  rgb = mean of the unfiltered frames, a = frames n; ping-pong
 //   reprojected per output  RGBA32F  the last history at this frame's receivers (a = n, 0 rejected, −1 none)
 //   receivers[2]            RGBA32UI position bits and octahedral normal (slc_temporal.glsl); ping-pong
-// 80 B per pixel for E, 48 B more with glossy receivers (L_s): for E, 1.1 MiB at 160 × 90 and 158 MiB at
-// 1920 × 1080 (253 MiB with L_s).
+// 80 B per pixel for E, 48 B more with glossy receivers (L_s) and 48 B more per output with split kinds:
+// for E, 1.1 MiB at 160 × 90 and 158 MiB at 1920 × 1080 (253 MiB with L_s), with split kinds 1.8 and 253 MiB.
 //
 // The history carries on from the frame numbered FrameInputs::frameIndex − 1 under the same estimator
 // (sameEstimator) and frame size. A changed light or scene (rsmGeneration bumped or 0, another light)
@@ -27,10 +28,12 @@ namespace slc::detail {
 class TemporalAccumulation {
 public:
     static std::vector<ProgramDesc> programs();
-    // The textures' bytes per pixel for `outputs` accumulated outputs (the table above).
-    static constexpr std::size_t bytesPerPixel(int outputs) {
-        return kTexelBytes * (kReceiverCopies + std::size_t(outputs) * kTexturesPerOutput);
+    // The textures' bytes per pixel for `images` accumulated images (outputs and glossy parts; the table above).
+    static constexpr std::size_t bytesPerPixel(int images) {
+        return kTexelBytes * (kReceiverCopies + std::size_t(images) * kTexturesPerOutput);
     }
+    // An output's own image (with split kinds its diffuse VPLs' part) or its glossy VPLs' part.
+    enum class Part { Output, GlossyPart, Count };
 
     // What this frame does with the history, decided before any pass from the resolved settings (seeds
     // not yet advanced) and the inputs; remembered for the next frame.
@@ -46,10 +49,10 @@ public:
     float frames() const { return mFrames; }
     // The frame block's temporal members (viewProj and previousViewProj also without accumulation).
     static void fillUniforms(shared::SlcFrameUniforms& u, const Settings& s, const FrameInputs& in);
-    // After shading, before the filter: every output there is joins its history.
+    // After shading, before the filter: every output and glossy part there is joins its history.
     void accumulate(FrameContext& frame, const FrameOutputs& out, const Plan& plan);
-    // The history an output's filter reads n from (this frame's), 0 when it has none.
-    GLuint history(Output output) const;
+    // The history an output's (or its glossy part's) filter reads n from (this frame's), 0 when it has none.
+    GLuint history(Output output, Part part = Part::Output) const;
     // Gives every texture back (a frame without accumulation, or the context's end).
     void release();
     // An output's history after the last frame (debug::temporalHistory); empty when it has none.
@@ -66,7 +69,7 @@ private:
     void ensure(glm::ivec2 size, const FrameOutputs& out, const std::string& label);
     std::size_t bytes() const;
 
-    Channel mChannels[kOutputCount];
+    Channel mChannels[kOutputCount][int(Part::Count)];
     gl::Texture mReceivers[2];
     int mCurrent = 0;  // this frame's history and receivers: [mCurrent]; the last frame's: [1 − mCurrent]
     glm::ivec2 mSize{0, 0};

@@ -6,7 +6,7 @@
 namespace slc::detail {
 
 bool VplBuffers::ensure(const Settings& s, bool glossyGenerated, glm::ivec2 frameSize, const std::string& label) {
-    const bool shapeChanged = s.vplSites != mSites || s.interleave != mInterleave;
+    const bool shapeChanged = s.vplSites != mSites || s.interleave != mInterleave || s.glossyInterleave != mGlossyInterleave;
     const bool layoutChanged = shapeChanged || s.vplSeed != mVplSeed;
     if (layoutChanged && !shapeChanged) {
         // Another shuffle of the same sites and classes (a new VPL seed: every frame of an accumulation),
@@ -14,19 +14,27 @@ bool VplBuffers::ensure(const Settings& s, bool glossyGenerated, glm::ivec2 fram
         mVplSeed = s.vplSeed;
         mSlotSitesStale = true;
     } else if (layoutChanged) {
-        const std::vector<std::uint32_t> order = slotSites(s.vplSites, s.interleave, s.vplSeed);
+        const std::vector<std::uint32_t> order = slotSites(s.vplSites, s.interleave, s.vplSeed, s.glossyInterleave);
         mSlotSites = gl::Buffer(label + "/slot sites", order.size() * sizeof(std::uint32_t), order.data());
         mSlotSitesStale = false;
-        mSlots = classSlots(s.vplSites, s.interleave);
+        mSlots[shared::SLC_KIND_DIFFUSE] = classSlots(s.vplSites, s.interleave, s.glossyInterleave);
+        const std::vector<ClassSlots> groups = glossyGroupSlots(s.vplSites, s.interleave, s.glossyInterleave);
+        mSlots[shared::SLC_KIND_GLOSSY].clear();
+        for (int k = 0; k < s.interleave * s.interleave; ++k)
+            mSlots[shared::SLC_KIND_GLOSSY].push_back(groups[std::size_t(glossyGroup(k, s.interleave, s.glossyInterleave))]);
         mClassRangeTemplate.clear();
-        for (const ClassSlots& c : mSlots) mClassRangeTemplate.push_back({c.first, c.count, 0u, 0u, glm::floatBitsToUint(1.0f)});
+        for (std::size_t k = 0; k < mSlots[0].size(); ++k) {
+            const ClassSlots &d = mSlots[shared::SLC_KIND_DIFFUSE][k], &g = mSlots[shared::SLC_KIND_GLOSSY][k];
+            mClassRangeTemplate.push_back({{d.first, g.first}, {d.count, g.count}, {0u, 0u}, glm::floatBitsToUint(1.0f)});
+        }
         mClassRanges = gl::Buffer(label + "/class ranges", mClassRangeTemplate.size() * sizeof(shared::SlcClassRange),
                                   mClassRangeTemplate.data());
         mSites = s.vplSites;
         mVplSeed = s.vplSeed;
         mInterleave = s.interleave;
+        mGlossyInterleave = s.glossyInterleave;
         // Masks and offsets: per class and kind, one word each per 32 slots (slcRangeMaskWord).
-        mRangeWords = gl::Buffer(label + "/range pass words", 2 * mSlots.size() * 2 * classWords() * sizeof(std::uint32_t));
+        mRangeWords = gl::Buffer(label + "/range pass words", 2 * mSlots[0].size() * 2 * classWords() * sizeof(std::uint32_t));
     }
     const std::size_t vplBytes = std::size_t(mSites) * sizeof(shared::SlcPackedVpl);
     if (mSites != mWindowsChosenFor.sites || mWindowSitesOverride != mWindowsChosenFor.override) chooseWindows();
@@ -56,7 +64,7 @@ bool VplBuffers::ensure(const Settings& s, bool glossyGenerated, glm::ivec2 fram
 
 void VplBuffers::refreshSlotSites() {
     if (!mSlotSitesStale) return;
-    const std::vector<std::uint32_t> order = slotSites(mSites, mInterleave, mVplSeed);
+    const std::vector<std::uint32_t> order = slotSites(mSites, mInterleave, mVplSeed, mGlossyInterleave);
     mSlotSites.upload(order.data(), order.size() * sizeof(std::uint32_t));
     mSlotSitesStale = false;
 }
@@ -154,8 +162,14 @@ void VplBuffers::resetClassRanges() {
 }
 
 std::uint32_t VplBuffers::maxClassSlots() const {
-    const int classes = mInterleave * mInterleave;
+    const int classes = mGlossyInterleave * mGlossyInterleave;
     return std::uint32_t((mSites + classes - 1) / classes);
+}
+
+std::uint32_t VplBuffers::maxSlots(std::uint32_t kind) const {
+    std::uint32_t most = 0;
+    for (const ClassSlots& c : mSlots[kind]) most = std::max(most, c.count);
+    return most;
 }
 
 std::vector<shared::SlcClassRange> VplBuffers::downloadClassRanges() const {
@@ -174,9 +188,11 @@ std::vector<Vpl> VplBuffers::downloadLiveVpls(std::uint32_t seed) const {
         if (glossy && !glossyGenerated()) continue;
         const auto records = downloadVpls(kind);
         for (std::size_t k = 0; k < ranges.size(); ++k) {
+            // A glossy group's VPLs once, at its canonical class.
+            if (glossy && shared::slcCanonicalClass(int(k), mInterleave, mGlossyInterleave) != int(k)) continue;
             const std::uint32_t live = ranges[k].live[kind];
             for (std::uint32_t i = 0; i < live; ++i) {
-                const shared::SlcVpl r = shared::slcUnpackVpl(records[ranges[k].first + i], seed);
+                const shared::SlcVpl r = shared::slcUnpackVpl(records[ranges[k].first[kind] + i], seed);
                 Vpl v;
                 v.glossy = glossy;
                 v.site = std::uint32_t(r.normalSite.w);

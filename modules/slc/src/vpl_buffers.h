@@ -1,13 +1,15 @@
 // The VPL storage every technique reads: allocated by the context, filled by VplGenerator.
 //
 //   slotSites     uint[N]               slot → RSM site (fixed shuffle keyed on vplSeed)  SLC_BINDING_SLOT_SITES
-//   classRanges   SlcClassRange[K²]     class k: slots [first, first + slots); live       SLC_BINDING_CLASS_RANGES
-//                                       counts after the range pass; the range scale S_k
+//   classRanges   SlcClassRange[K²]     class k: per kind slots [first, first + slots)    SLC_BINDING_CLASS_RANGES
+//                                       (glossy: its glossy group's); live counts after
+//                                       the range pass; the range scale S_k
 //                                       (1, or slc_receiver_scale.comp's before the range pass)
 //   rawVpls[kind] SlcPackedVpl[N]       generated VPLs of one kind in slot order          SLC_BINDING_RAW_*_VPLS
 //   vpls[kind]    SlcPackedVpl[N]       the same, each class's live VPLs compacted to     SLC_BINDING_*_VPLS
 //                                       its front, with their ranges
-//   rangeWords    uint[2·K²·2·⌈N/K²/32⌉] live masks (set by the generator) and offsets      SLC_BINDING_RANGE_WORDS
+//   rangeWords    uint[2·K²·2·⌈N/K_g²/32⌉] live masks (set by the generator) and offsets    SLC_BINDING_RANGE_WORDS
+//                                       (a glossy group's at its canonical class)
 //   counters      uint[7·W·H]           per-pixel counters, allocated only when asked for SLC_BINDING_COUNTERS
 //
 // Memory per site: 4 B of slot site + 2 × 64 B per kind (raw and compacted) + 1/4 B of range words, about
@@ -49,7 +51,7 @@ static_assert(kMaxWindowedProgramBlocks <= 16, "within the 16 storage blocks per
 
 class VplBuffers {
 public:
-    // (Re)allocates for resolved settings. Returns true when the slot layout (sites, vplSeed, K) changed,
+    // (Re)allocates for resolved settings. Returns true when the slot layout (sites, vplSeed, K, K_g) changed,
     // so VPLs made before are meaningless.
     bool ensure(const Settings& settings, bool glossyGenerated, glm::ivec2 frameSize, const std::string& label);
     // The slot sites of a VPL seed that ensure() saw change alone (the same sites and K): the CPU shuffle
@@ -77,11 +79,16 @@ public:
 
     int sites() const { return mSites; }
     bool glossyGenerated() const { return mGlossyGenerated; }
-    // The most slots any class has: ceil(sites / K²).
+    // The most slots any class has of any kind: ceil(sites / K_g²) (a glossy group's, K_g ≤ K).
     std::uint32_t maxClassSlots() const;
     // Words of one bit per slot of the largest class: ceil(maxClassSlots / 32) (SlcFrameUniforms::classWords).
     std::uint32_t classWords() const { return (maxClassSlots() + 31u) / 32u; }
-    const std::vector<ClassSlots>& slots() const { return mSlots; }
+    // The most slots a class has of one kind (SLC_KIND_*).
+    std::uint32_t maxSlots(std::uint32_t kind) const;
+    // Each class's slots of one kind (SLC_KIND_*): a glossy class's are its glossy group's.
+    const std::vector<ClassSlots>& slots(std::uint32_t kind) const { return mSlots[kind]; }
+    int interleave() const { return mInterleave; }
+    int glossyInterleave() const { return mGlossyInterleave; }
 
     std::vector<shared::SlcClassRange> downloadClassRanges() const;
     // One kind's compacted records (the whole buffer, live or not).
@@ -97,7 +104,7 @@ private:
     // driver's limits are queried again only when the sites or the override change.
     void chooseWindows();
 
-    int mSites = -1, mInterleave = -1;
+    int mSites = -1, mInterleave = -1, mGlossyInterleave = -1;
     std::uint32_t mWindowSitesOverride = 0, mWindowShift = 0, mWindows = 1;
     // What the windows were last chosen for: they change only with these (a failed choice is retried).
     struct {
@@ -107,7 +114,7 @@ private:
     std::uint32_t mVplSeed = 0;
     bool mSlotSitesStale = false;  // mVplSeed's shuffle is not uploaded yet (refreshSlotSites)
     bool mGlossyGenerated = false;
-    std::vector<ClassSlots> mSlots;
+    std::vector<ClassSlots> mSlots[2];  // by SLC_KIND_*, per class
     std::vector<shared::SlcClassRange> mClassRangeTemplate;
     gl::Buffer mSlotSites, mClassRanges, mRangeWords, mCounters;
     gl::Buffer mRawVpls[2], mVpls[2];  // by SLC_KIND_*

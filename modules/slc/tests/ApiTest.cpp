@@ -23,6 +23,18 @@ TEST(ApiTest, BadSettingsAreExplained) {
     s = {};
     s.vplSites = 10;  // fewer than 8² classes
     EXPECT_NE(slc::validate(s).find("at least interleave"), std::string::npos);
+    for (int kg : {3, 16, -1}) {
+        slc::Settings g;
+        g.interleave = 8;
+        g.glossyInterleave = kg;
+        EXPECT_NE(slc::validate(g).find("glossy interleave must be a divisor of interleave 8"), std::string::npos) << kg;
+    }
+    slc::Settings g;
+    g.interleave = 6;
+    EXPECT_EQ(slc::resolveDefaults(g).glossyInterleave, 3);
+    g.interleave = 5;
+    EXPECT_EQ(slc::resolveDefaults(g).glossyInterleave, 5);
+    EXPECT_EQ(slc::resolveDefaults(slc::Settings{}).glossyInterleave, 4);
     s = {};
     s.vplSites = slc::kMaxVplSites + 1;
     EXPECT_NE(slc::validate(s).find("VPL sites"), std::string::npos);
@@ -57,6 +69,41 @@ TEST(ApiTest, ClassSlotsPartitionTheSites) {
             }
             EXPECT_EQ(int(next), sites);
             EXPECT_LE(hi - lo, 1u);
+        }
+}
+
+// Glossy groups (Settings::glossyInterleave): the pixel classes of one glossy group are those whose pixels
+// have the group's class at K_g, their runs of slots are one run (the group's), and the classes keep the
+// counts they have without groups.
+TEST(ApiTest, EachGlossyGroupsClassesAreOneRunOfSlots) {
+    for (int sites : {64, 100, 4096, 65537})
+        for (auto [k, kg] : {std::pair{8, 4}, std::pair{8, 2}, std::pair{6, 3}, std::pair{4, 1}, std::pair{3, 3}}) {
+            const auto plain = slc::classSlots(sites, k), slots = slc::classSlots(sites, k, kg);
+            const auto groups = slc::glossyGroupSlots(sites, k, kg);
+            ASSERT_EQ(int(groups.size()), kg * kg);
+            std::vector<std::uint32_t> grouped(groups.size(), 0);
+            std::multiset<std::uint32_t> plainCounts, counts;
+            for (int c = 0; c < k * k; ++c) {
+                plainCounts.insert(plain[std::size_t(c)].count);
+                counts.insert(slots[std::size_t(c)].count);
+                // A pixel of class c has group (x mod K_g, y mod K_g), whatever pixel of the class it is.
+                const int x = c % k + 5 * k, y = c / k + 3 * k, g = slc::glossyGroup(c, k, kg);
+                EXPECT_EQ(g, slc::pixelClass(x, y, kg)) << k << "/" << kg << " class " << c;
+                const slc::ClassSlots& run = groups[std::size_t(g)];
+                EXPECT_GE(slots[std::size_t(c)].first, run.first);
+                EXPECT_LE(slots[std::size_t(c)].first + slots[std::size_t(c)].count, run.first + run.count);
+                grouped[std::size_t(g)] += slots[std::size_t(c)].count;
+            }
+            EXPECT_EQ(counts, plainCounts);
+            std::uint32_t next = 0;
+            for (std::size_t g = 0; g < groups.size(); ++g) {
+                EXPECT_EQ(groups[g].count, grouped[g]) << "group " << g << " holds only its members' slots";
+                EXPECT_FLOAT_EQ(groups[g].fluxScale, float(sites) / float(groups[g].count));
+                next = std::max(next, groups[g].first + groups[g].count);
+            }
+            EXPECT_EQ(int(next), sites);
+            // K_g = K is the layout without groups.
+            EXPECT_EQ(slc::classSlots(sites, k, k)[std::size_t(k * k - 1)].first, plain[std::size_t(k * k - 1)].first);
         }
 }
 

@@ -95,22 +95,31 @@ TEST_F(SlcGLTest, GlslAndCppGiveTheSameVplsAndBounds) {
     const std::vector<RsmTexel> texels = slctest::randomRsmTexels(5, rsm * rsm);
     makeRsm(rsm, texels);
     const glm::vec3 lightDirection(0.1f, 0.2f, 1.0f);
+    // K = 2, and K = 4 with glossy groups of 2 × 2 (each glossy VPL carries its group's flux scale).
+    for (auto [k, kg] : {std::pair{2, 2}, std::pair{4, 2}}) {
+    SCOPED_TRACE("K = " + std::to_string(k) + ", K_g = " + std::to_string(kg));
     slc::Settings s;
     s.vplSites = rsm * rsm;  // one site per texel: the site's texel is known
-    s.interleave = 2;
+    s.interleave = k;
+    s.glossyInterleave = kg;
     s.seed = 77;
     s.vplSeed = 3;
     s.delta = 0.01f;
     mSlc->render(inputs(lightDirection), s, mOut.id());
     const auto vpls = mSlc->dumpVpls();
     ASSERT_FALSE(vpls.empty());
-    const auto slots = slc::classSlots(s.vplSites, s.interleave);
+    const auto slots = slc::classSlots(s.vplSites, s.interleave, kg);
+    const auto groups = slc::glossyGroupSlots(s.vplSites, s.interleave, kg);
     const glm::ivec2 grid = slc::siteGrid(s.vplSites);
     int glossy = 0;
     for (const slc::Vpl& v : vpls) {
         const int sx = int(v.site) % grid.x, sy = int(v.site) / grid.x;  // one texel per site (8×8 over 8×8)
         const RsmTexel& t = texels[std::size_t(sy * rsm + sx)];
-        const float scale = slots[std::size_t(v.interleaveClass)].fluxScale;
+        const float scale = v.glossy ? groups[std::size_t(slc::glossyGroup(v.interleaveClass, k, kg))].fluxScale
+                                     : slots[std::size_t(v.interleaveClass)].fluxScale;
+        if (v.glossy) {
+            EXPECT_EQ(slc::shared::slcCanonicalClass(v.interleaveClass, k, kg), v.interleaveClass);
+        }
         using namespace slc::shared;
         EXPECT_LT(glm::length(v.position - t.position), 1e-6f);
         EXPECT_LT(glm::length(v.flux - t.flux * scale), 1e-5f * glm::length(t.flux * scale));
@@ -137,6 +146,7 @@ TEST_F(SlcGLTest, GlslAndCppGiveTheSameVplsAndBounds) {
         }
     }
     EXPECT_GT(glossy, 0);
+    }
 }
 
 TEST_F(SlcGLTest, SceneWithoutGlossySurfacesSkipsGlossyWork) {

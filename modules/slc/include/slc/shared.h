@@ -52,7 +52,7 @@ static_assert(sizeof(SlcCullBound) == SLC_CULL_BOUND_TEXELS * sizeof(glm::vec4) 
                   offsetof(SlcCullBound, position) == 64 && offsetof(SlcCullBound, normal) == 80,
               "slcLoadCullBound* read SlcCullBound's members as texels 0..5 in declaration order");
 static_assert(SLC_PIXEL_GROUP == 8, "slcZOrderInGroup interleaves 3 bits per axis");
-static_assert(sizeof(SlcClassRange) == 20, "SlcClassRange must match its std430 layout");
+static_assert(sizeof(SlcClassRange) == 28, "SlcClassRange must match its std430 layout");
 // SlcFrameUniforms is a std140 block: every member at its std140 offset, the size a multiple of 16.
 static_assert(offsetof(SlcFrameUniforms, lightPosition) == 192, "std140: vec4 after three mat4");
 static_assert(offsetof(SlcFrameUniforms, size) == 240, "std140: ivec2 on an 8-byte boundary");
@@ -60,5 +60,5 @@ static_assert(offsetof(SlcFrameUniforms, clusterHalfCell) == 264, "std140: vec2 
 static_assert(offsetof(SlcFrameUniforms, interleave) == 272, "std140: scalars follow the vec2 pairs");
 static_assert(offsetof(SlcFrameUniforms, shadeGlossy) == 336, "std140: scalars are packed");
 static_assert(offsetof(SlcFrameUniforms, viewProj) == 368, "std140: a mat4 on a 16-byte boundary");
-static_assert(sizeof(SlcFrameUniforms) == 528, "std140 rounds the block up to 16 bytes");
+static_assert(sizeof(SlcFrameUniforms) == 544, "std140 rounds the block up to 16 bytes");
 }  // namespace slc::shared

@@ -149,6 +149,12 @@ constexpr int kMaxVplSites = 1 << 22;    // 4 Mi sites × 2 kinds × 2 × 64 B =
                                          // (VplBuffers; 2^21 sites each at llvmpipe's 128 MiB)
 constexpr int kDefaultInterleave = 8;
 constexpr int kMaxInterleave = 32;       // 1024 pixel classes
+// Settings::glossyInterleave's default for K: K / 2 for an even K ≥ 4, else K. Glossy VPLs are few and
+// sharp: at K = 8 the glossy VPLs at 4 × 4 take one frame of `caustic` at 160 × 90 from 0.99 to 0.66 of
+// d180bf4's error against the converged truth, `room` from 0.68 to 0.65 (docs/derivations.md §7).
+constexpr int defaultGlossyInterleave(int interleave) {
+    return interleave >= 4 && interleave % 2 == 0 ? interleave / 2 : interleave;
+}
 constexpr int kDefaultTile = 16;
 constexpr int kMaxTile = 32;             // T × T ≤ 1024 invocations per work group
 // δ default: 2π·ε/E with a display error ε = 1/256 at exposure E = 1 (docs/derivations.md §1.1, JCGT form).
@@ -230,6 +236,11 @@ struct Settings {
     std::uint32_t vplSeed = 0;     // sites' jitter and the class shuffle
     int vplSites = 0;              // 0 = kDefaultVplSites
     int interleave = 0;            // K; 0 = kDefaultInterleave
+    // K_g: glossy VPLs are interleaved K_g × K_g, a divisor of K (each glossy group serves (K / K_g)² pixel
+    // classes, and each pixel evaluates (K / K_g)² times as many glossy VPLs, of less flux each). With the
+    // filter on and K_g < K, the glossy VPLs' part of each output is filtered apart at radius max(K_g, 2).
+    // 0 = the default, defaultGlossyInterleave(K): K / 2 for an even K ≥ 4, else K.
+    int glossyInterleave = 0;
     int tile = 0;                  // 0 = kDefaultTile
     bool filter = true;
     FilterEdge filterEdge = FilterEdge::Plane;
@@ -283,7 +294,7 @@ struct Settings {
 };
 
 // The settings a frame runs with: every zero replaced by its default (delta → kDefaultDelta, vplSites →
-// kDefaultVplSites, interleave → kDefaultInterleave, tile → kDefaultTile, historyCap → kDefaultHistoryCap); other fields unchanged. The
+// kDefaultVplSites, interleave → kDefaultInterleave, glossyInterleave → defaultGlossyInterleave(K), tile → kDefaultTile, historyCap → kDefaultHistoryCap); other fields unchanged. The
 // module, slc_render's stats, the viewer and the bench all resolve through this one function. GPU-free.
 Settings resolveDefaults(const Settings& settings);
 
@@ -294,7 +305,8 @@ Settings resolveDefaults(const Settings& settings);
 Settings accumulationFrameSettings(const Settings& settings, std::uint32_t frameIndex);
 
 // The bytes a Context holds per pixel of a frame at these settings, beside its VPLs: the filter's
-// temporary (RGBA32F), the per-pixel counters with Settings::counters, and temporal accumulation's history
+// temporary (RGBA32F), with split kinds a glossy part per output (RGBA32F), the per-pixel counters with
+// Settings::counters, and temporal accumulation's history
 // with Settings::temporal (TemporalStats::historyBytes once allocated). For a host's memory budget. GPU-free.
 std::size_t contextBytesPerPixel(const Settings& settings);
 
@@ -353,7 +365,7 @@ struct Vpl {
     glm::vec3 axis{0.0f};         // glossy: unit ω_r
     float a = 0.0f, b = 0.0f;     // glossy spheroid semi-axes
     float radius = 0.0f;          // diffuse sphere radius
-    int interleaveClass = 0;
+    int interleaveClass = 0;      // glossy: the canonical class of its glossy group (slcCanonicalClass)
     int classIndex = 0;           // position among its class's live VPLs of its kind (tile lists use it)
 };
 
@@ -431,7 +443,13 @@ struct ClassSlots {
     std::uint32_t first = 0, count = 0;
     float fluxScale = 1.0f;  // sites / count
 };
-std::vector<ClassSlots> classSlots(int sites, int interleave);
+// With glossy VPLs interleaved K_g × K_g (Settings::glossyInterleave, a divisor of K; 0 = K), the classes'
+// runs are laid out so that each glossy group's member classes are one run (slcClassAtPosition): the same
+// counts, other firsts. K_g = K gives the layout without glossy groups.
+std::vector<ClassSlots> classSlots(int sites, int interleave, int glossyInterleave = 0);
+// The glossy groups' slots: group g (glossyGroup) holds the runs of its (K / K_g)² member classes, and its
+// glossy VPLs carry sites / count_g times the flux.
+std::vector<ClassSlots> glossyGroupSlots(int sites, int interleave, int glossyInterleave);
 // A Fisher–Yates shuffle of the sites driven by slcHash, so C++ and any other host get the same order: its
 // slots [first_k, first_k + count_k) are class k's sites.
 std::vector<std::uint32_t> shuffleSites(int sites, std::uint32_t vplSeed);
@@ -439,11 +457,13 @@ std::vector<std::uint32_t> shuffleSites(int sites, std::uint32_t vplSeed);
 // code of their stratum (siteMortonKey), so that a class's VPLs run through the RSM, and so through the
 // scene, in a space-filling order. The partition stays the shuffle's (each class a random subset); the
 // order makes VPLs near each other neighbours in every list and mask (a tile's bits fall into few words).
-std::vector<std::uint32_t> slotSites(int sites, int interleave, std::uint32_t vplSeed);
+std::vector<std::uint32_t> slotSites(int sites, int interleave, std::uint32_t vplSeed, int glossyInterleave = 0);
 // The Morton (Z-order) code of a site's stratum cell (x, y) = (site mod grid.x, site / grid.x).
 std::uint64_t siteMortonKey(std::uint32_t site, glm::ivec2 grid);
 // The pixel class of a pixel: (x mod K) + K·(y mod K) (slcPixelClass of the shared header).
 int pixelClass(int x, int y, int interleave);
+// The glossy group of a pixel class: the pixel's class at K_g (slcGlossyGroup; 0 = K_g = K).
+int glossyGroup(int pixelClass, int interleave, int glossyInterleave);
 // The RSM stratification: sites form a gridX × gridY grid with gridX·gridY = sites exactly (gridX is the
 // largest divisor of sites not above its square root), so the strata tile the whole RSM.
 glm::ivec2 siteGrid(int sites);
