@@ -91,7 +91,8 @@ const int SLC_IMAGE_TEMPORAL_HISTORY = 3;      // rgba32f the history this frame
 const int SLC_IMAGE_TEMPORAL_SURFACE = 4;      // rgba32ui this frame's receivers (slcEncodeHistorySurface)
 const int SLC_IMAGE_TEMPORAL_REPROJECTED = 5;  // rgba32f the last history at this frame's receivers: rgb, a = n
 // With split kinds (SlcFrameUniforms::splitKinds), the glossy VPLs' part of E and of L_s, where a pass that
-// shades both kinds at once writes it (the passes of one kind bind the parts at the outputs' own units).
+// shades both kinds at once writes it (the passes of one kind bind the parts at the outputs' own units), and
+// where the filter's x pass writes the part it filtered.
 const int SLC_IMAGE_GLOSSY_OUTPUT = 6;         // rgba32f the glossy VPLs' part of E
 const int SLC_IMAGE_GLOSSY_SPECULAR = 7;       // rgba32f the glossy VPLs' part of L_s
 const int SLC_IMAGES = SLC_IMAGE_GLOSSY_SPECULAR + 1;  // image units 0 .. this − 1 (the state guard's)
@@ -106,7 +107,12 @@ const int SLC_UNIT_GLOSSY_VPLS = 12;       //   texel reads, SLC_VPL_TEXELS)
 const int SLC_UNIT_CULL_BOUNDS = 13;       // `tiled`'s view-space bounds as a buffer texture (its tests' reads)
 const int SLC_UNIT_TEMPORAL_HISTORY = 14;  // the last frame's history (reprojection); this frame's (the filter's n)
 const int SLC_UNIT_TEMPORAL_SURFACE = 15;  // the last frame's receivers (usampler2D, slcDecodeHistorySurface)
-const int SLC_UNITS = SLC_UNIT_TEMPORAL_SURFACE + 1;  // units 0 .. this − 1 (the state guard's)
+// Split kinds: the filter's input of the glossy VPLs' part, and that part's history (the filter's n).
+const int SLC_UNIT_GLOSSY_PART_INPUT = 16;
+const int SLC_UNIT_GLOSSY_TEMPORAL_HISTORY = 17;
+// The filter's guide: every pixel's surface decoded once per frame (slcEncodeSurfaceRecord).
+const int SLC_UNIT_FILTER_GUIDE = 18;
+const int SLC_UNITS = SLC_UNIT_FILTER_GUIDE + 1;  // units 0 .. this − 1 (the state guard's)
 
 // Vertex attributes: the raster methods' proxy mesh (slc_proxy.vert): xyz = position, w = 0 on the proxy,
 // 1 on the corners of its screen quad (see SLC_PROXY_MAX_NDC).

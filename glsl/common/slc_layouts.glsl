@@ -159,7 +159,7 @@ const float SLC_TEMPORAL_GRADIENT_Z = 1.25f;
 // 1/4 or falloffs of 0.4 and 0.6 leave more error at 16 or 64 frames.
 const float SLC_TEMPORAL_FILTER_FULL_SHARE = 0.125f;
 const float SLC_TEMPORAL_FILTER_FALLOFF = 0.5f;
-// slcEncodeHistorySurface's w for a pixel without a surface (packSnorm2x16 never writes −32768).
+// slcEncodeSurfaceRecord's w for a pixel without a surface (packSnorm2x16 never writes −32768).
 const uint SLC_TEMPORAL_NO_SURFACE = 0x80008000u;
 
 // ---- interleaving ----

@@ -33,6 +33,23 @@ SlcSurface slcDefaultSurface() {
     return s;
 }
 
+// A surface's position and normal as one RGBA32UI texel (the filter's guide, temporal accumulation's
+// receiver records): xyz = floatBitsToUint(position), w = packSnorm2x16(slcOctEncode(normal)), or
+// w = SLC_TEMPORAL_NO_SURFACE for a pixel without a surface. The position is exact, the normal within
+// about 3e-5 rad.
+uvec4 slcEncodeSurfaceRecord(SlcSurface s) {
+    if (!s.valid) return uvec4(0u, 0u, 0u, SLC_TEMPORAL_NO_SURFACE);
+    return uvec4(floatBitsToUint(s.position), packSnorm2x16(slcOctEncode(s.normal)));
+}
+SlcSurface slcDecodeSurfaceRecord(uvec4 record) {
+    SlcSurface s = slcDefaultSurface();
+    if (record.w == SLC_TEMPORAL_NO_SURFACE) return s;
+    s.valid = true;
+    s.position = uintBitsToFloat(record.xyz);
+    s.normal = slcOctDecode(unpackSnorm2x16(record.w));
+    return s;
+}
+
 // World position of a pixel centre from a [0, 1] window depth. `precise` so that every method reconstructs
 // bit-identical receivers, whichever shader the function is inlined into.
 vec3 slcReconstructPosition(ivec2 pixel, float depth) {

@@ -1,16 +1,13 @@
 // What temporal accumulation keeps of a receiver from one frame to the next, and how a history sample is
 // recognised as the same receiver (docs/temporal.md):
 //
-//   receiver record  rgba32ui  xyz = floatBitsToUint(world position), w = packSnorm2x16(slcOctEncode(normal)),
-//                               or w = SLC_TEMPORAL_NO_SURFACE for a pixel without a surface
+//   receiver record  rgba32ui  slcEncodeSurfaceRecord (slc_surface.glsl): world position bits and octahedral
+//                               normal, or w = SLC_TEMPORAL_NO_SURFACE for a pixel without a surface
 #ifndef SLC_TEMPORAL_GLSL
 #define SLC_TEMPORAL_GLSL
 #include "slc/slc_surface.glsl"
 
-uvec4 slcEncodeHistorySurface(SlcSurface s) {
-    if (!s.valid) return uvec4(0u, 0u, 0u, SLC_TEMPORAL_NO_SURFACE);
-    return uvec4(floatBitsToUint(s.position), packSnorm2x16(slcOctEncode(s.normal)));
-}
+uvec4 slcEncodeHistorySurface(SlcSurface s) { return slcEncodeSurfaceRecord(s); }
 
 // Whether a record of the last frame is this frame's receiver: a surface whose position lies within
 // SLC_TEMPORAL_PLANE_TOLERANCE footprints of the receiver's tangent plane (a plane distance, so that
@@ -18,8 +15,8 @@ uvec4 slcEncodeHistorySurface(SlcSurface s) {
 // acos(SLC_TEMPORAL_NORMAL_COS).
 bool slcSameReceiver(uvec4 record, SlcSurface s, float footprint) {
     if (record.w == SLC_TEMPORAL_NO_SURFACE) return false;
-    vec3 position = uintBitsToFloat(record.xyz);
-    vec3 normal = slcOctDecode(unpackSnorm2x16(record.w));
+    SlcSurface r = slcDecodeSurfaceRecord(record);
+    vec3 position = r.position, normal = r.normal;
     return abs(dot(s.normal, position - s.position)) <= SLC_TEMPORAL_PLANE_TOLERANCE * footprint &&
            dot(normal, s.normal) >= SLC_TEMPORAL_NORMAL_COS;
 }

@@ -144,10 +144,10 @@ public:
             moduleSources.insert(moduleSources.end(), own.begin(), own.end());
         }
         const std::set<std::string> moduleNames = declaredResourceNames(moduleSources);
-        // Compile the host's decode functions now (the surface's in the filter's program, which every
-        // filtered frame uses; the RSM's in VPL generation), so that a mistake fails here and names them.
+        // Compile the host's decode functions now (the surface's in the filter's guide, which every
+        // filtered frame runs; the RSM's in VPL generation), so that a mistake fails here and names them.
         const gl::Program& decoding = compileHostCode(Filter::programs().front(), desc.surfaceDecodeName, "surfaceDecodeGlsl",
-                                                      "host_surface_decode", moduleNames, GL_UNIFORM, "outFiltered");
+                                                      "host_surface_decode", moduleNames, GL_UNIFORM, "outGuide");
         // Which G-buffer slots the decode reads (its samplers the compiler kept): a frame that passes 0 for one
         // is refused, since the unit would hold whatever the host left there.
         for (int i = 0; i < kSurfaceSlots; ++i) mDecodeReads[i] = decoding.uniform(surfaceSampler(i).c_str()) >= 0;
@@ -212,7 +212,8 @@ public:
         const bool unchanged = valid && in.rsmGeneration != 0 && in.rsmGeneration == mVplRsmGeneration &&
                                sameLight(in.light, mVplLight);
         // Split kinds: the glossy VPLs' part of each output apart, filtered at its own radius (outputs.h).
-        const bool split = s.filter && s.glossyInterleave < s.interleave && key.glossy && includesGlossy(s.kinds);
+        // (Also when this frame shades no glossy VPL: its glossy parts are then 0 and its filter the same.)
+        const bool split = s.filter && s.glossyInterleave < s.interleave && key.glossy;
         for (const OutputChannel& c : outputChannels()) {
             gl::Texture& part = mGlossyParts[int(c.output)];
             if (!split || !out.has(c.output)) {
@@ -270,12 +271,11 @@ public:
             if (s.filter) {
                 gl::PassTimer::Scope pass(mTimer, "filter");
                 using Part = TemporalAccumulation::Part;
+                mFilter.prepare(frame);
                 for (const OutputChannel& c : outputChannels()) {
                     if (!c.filtered || !out.has(c.output)) continue;
-                    mFilter.run(frame, out[c.output], accumulating ? mTemporal.history(c.output) : 0);
-                    if (out.split())
-                        mFilter.addGlossyPart(frame, out.glossyParts[c.output], out[c.output],
-                                              accumulating ? mTemporal.history(c.output, Part::GlossyPart) : 0);
+                    mFilter.run(frame, out[c.output], accumulating ? mTemporal.history(c.output) : 0, out.glossyParts[c.output],
+                                accumulating && out.split() ? mTemporal.history(c.output, Part::GlossyPart) : 0);
                 }
             } else {
                 mStats.skippedPasses.push_back("filter");
@@ -412,11 +412,13 @@ std::unique_ptr<Context> createContext(const ContextDesc& desc, const std::vecto
 
 std::size_t contextBytesPerPixel(const Settings& requested) {
     const Settings s = resolveDefaults(requested);
-    constexpr std::size_t kTexel = 16;  // RGBA32F: the filter's temporary, a glossy part
+    constexpr std::size_t kTexel = 16;  // RGBA32F or RGBA32UI: the filter's guide and temporaries, a glossy part
     const int outputs = s.glossyReceivers ? kOutputCount : 1;
-    // Split kinds (a scene with glossy VPLs): a glossy part per output, accumulated too.
-    const int parts = s.filter && s.glossyInterleave < s.interleave && includesGlossy(s.kinds) ? outputs : 0;
-    std::size_t bytes = kTexel * std::size_t(1 + parts);
+    // Split kinds (a scene with glossy VPLs): a glossy part per output, accumulated too, and the filter's
+    // second temporary.
+    const bool split = s.filter && s.glossyInterleave < s.interleave;
+    const int parts = split ? outputs : 0;
+    std::size_t bytes = kTexel * std::size_t(2 + (split ? 1 : 0) + parts);
     if (s.counters) bytes += shared::SLC_COUNTERS_PER_PIXEL * sizeof(std::uint32_t);
     if (s.temporal == Temporal::Accumulate) bytes += detail::TemporalAccumulation::bytesPerPixel(outputs + parts);
     return bytes;

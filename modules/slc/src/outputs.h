@@ -33,11 +33,12 @@ struct OutputChannel {
 const std::array<OutputChannel, kOutputCount>& outputChannels();
 
 // The frame's outputs: the host's texture of each channel the settings write, 0 for the others. With split
-// kinds (the filter on and K_g < K: SlcFrameUniforms::splitKinds), each output also has a texture of the
-// context's for the glossy VPLs' part, which the passes write apart and the filter adds in at its own radius:
+// kinds (the filter on, K_g < K and a scene with glossy VPLs: SlcFrameUniforms::splitKinds), each output
+// also has a texture of the context's for the glossy VPLs' part, which the passes write apart and the
+// filter filters at its own radius in the same passes and adds:
 //
-//   diffuse VPLs ─► output ─► Filter (radius max(K, 2)) ──────────────┐
-//   glossy VPLs  ─► glossy part ─► Filter (radius max(K_g, 2)), added ─┴─► output
+//   diffuse VPLs ─► output ──────► Filter: output at radius max(K, 2) + glossy part at max(K_g, 2) ─► output
+//   glossy VPLs  ─► glossy part ─┘
 //
 // Each part is the sum of its kind's contributions in the VPL order of every method, so that every method
 // still gives nocull's image bit for bit.

@@ -304,10 +304,11 @@ Settings resolveDefaults(const Settings& settings);
 // which an accumulation's history is the running mean. GPU-free.
 Settings accumulationFrameSettings(const Settings& settings, std::uint32_t frameIndex);
 
-// The bytes a Context holds per pixel of a frame at these settings, beside its VPLs: the filter's
-// temporary (RGBA32F), with split kinds a glossy part per output (RGBA32F), the per-pixel counters with
-// Settings::counters, and temporal accumulation's history
-// with Settings::temporal (TemporalStats::historyBytes once allocated). For a host's memory budget. GPU-free.
+// The bytes a Context holds per pixel of a frame at these settings, beside its VPLs: the filter's guide
+// (RGBA32UI) and temporary (RGBA32F), with split kinds (K_g < K, the filter on) a glossy part per output and a second
+// temporary (RGBA32F each), the per-pixel counters with Settings::counters, and temporal accumulation's
+// history with Settings::temporal (TemporalStats::historyBytes once allocated). For a host's memory
+// budget. GPU-free.
 std::size_t contextBytesPerPixel(const Settings& settings);
 
 // Checks settings without a GL context; returns an empty string when they are valid, else the reason.
