@@ -3,6 +3,7 @@
 #include "io/image_io.h"
 
 #include <gtest/gtest.h>
+#include <slc/slc.h>
 #include <nlohmann/json.hpp>
 
 #include <csignal>
@@ -122,6 +123,11 @@ TEST(CliGLTest, WritesImagesAndStats) {
     ASSERT_TRUE(j.contains("load_ms"));
     EXPECT_GE(j["load_ms"].get<double>(), 0.0);
     EXPECT_EQ(j["vpls"], 1024);
+    // Each setting has its own key (the glossy VPLs' lobe setting once shared "glossy_vpls" with their count,
+    // and the count won).
+    EXPECT_EQ(j["glossy_vpl_lobes"], "patch");
+    EXPECT_EQ(j["site_sampling"], slc::toString(slc::Settings{}.siteSampling));
+    EXPECT_EQ(j["filter_edge"], "plane");
     std::ifstream vplFile(vpls);
     const nlohmann::json dump = nlohmann::json::parse(vplFile);
     EXPECT_EQ(dump["vpls"].size(), std::size_t(j["diffuse_vpls"].get<int>() + j["glossy_vpls"].get<int>()));

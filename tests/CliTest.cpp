@@ -122,7 +122,8 @@ TEST(CliTest, HelpListsEveryFlag) {
                              "--vpl-seed", "--interleave", "--filter", "--indirect", "--dump-vpls", "--counters",
                              "--tile", "--conservative", "--exposure", "--allow-outside-assets", "--pixel-tests",
                              "--cull", "--tile-lists", "--heatmap-of", "--glossy-receivers", "--indirect-specular",
-                             "--receiver-roulette", "--min-distance", "--path", "--temporal", "--temporal-change", "--history-cap", "--filter-edge", "--glossy-vpls"})
+                             "--receiver-roulette", "--min-distance", "--path", "--temporal", "--temporal-change", "--history-cap", "--filter-edge", "--glossy-vpls",
+                             "--site-sampling"})
         EXPECT_NE(text.find(flag), std::string::npos) << flag;
 }
 

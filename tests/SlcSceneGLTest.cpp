@@ -1,8 +1,9 @@
 // GL tests of the SLC module inside the engine, on built-in scenes.
 //   Unbiasedness: over 64 seeds (same VPLs, same K) the mean of `nocull` converges to `reference`: the MSE
 //   of the mean falls like 1/N, and 8×8-pixel block averages agree within 4 standard errors; for E and, with
-//   glossy receivers, for L_s; and for four accumulated frames (Settings::temporal) against `reference`
-//   accumulated over the same frames.
+//   glossy receivers, for L_s; for four accumulated frames (Settings::temporal) against `reference`
+//   accumulated over the same frames; with glossy groups.
+//   Site sampling: over VPL sets, strata and importance-sampled sites converge to the RSM's exact sum.
 //   The `diffuse` scene generates no glossy VPL and reports the glossy passes skipped.
 //   A 1e30 W/sr light and roughness at the α clamp stay finite in every method.
 #include "gl_test.h"
@@ -284,6 +285,45 @@ TEST_F(SlcSceneGLTest, PatchLobesShrinkToThePointVplsAsSitesGrow) {
             EXPECT_LT(widening, lastWidening) << sites;
         }
         lastWidening = widening;
+    }
+}
+
+// Site sampling is unbiased over VPL sets: with a site per RSM texel (64² sites on a 64² RSM) every texel is
+// a point VPL and `reference` is the exact sum over the RSM; the mean over 64 VPL seeds of 1,024 sites
+// converges to it both with strata and with importance-sampled sites (fluxes weighted by 1/pdf), by the
+// same measure as the roulette's (MSE slope, 8 × 8 blocks within 4 standard errors). K = 1, filter off,
+// distance clamp 0.1 m, point VPLs: patch lobes are a different, consistent estimator (PatchLobesShrinkToThePointVplsAsSitesGrow).
+TEST_F(SlcSceneGLTest, SiteSamplingConvergesToTheRsmSumOverVplSets) {
+    engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
+    renderer.setScene(engine::makeBuiltinScene("room"));
+    engine::RenderSettings settings = slctest::smallSettings(glm::ivec2{64, 48}, 64, 256, 4096);
+    settings.slc.interleave = 1;
+    settings.slc.filter = false;
+    settings.slc.glossyVpls = slc::GlossyVpls::Point;
+    settings.slc.method = slc::Method::Reference;
+    // The distance clamp (in the sum and in every estimate alike) bounds the 1/l² of a site next to a
+    // receiver, whose heavy tail would otherwise make the slope say little.
+    settings.slc.minDistance = 0.1f;
+    // The diffuse VPLs, then all with every roughness ×4: point VPLs of the gold torus's α = 0.05 are needles
+    // whose heavy tail (one VPL set in 16 doubled strata's MSE of the mean) leaves the slope to chance.
+    for (slc::VplKinds kinds : {slc::VplKinds::Diffuse, slc::VplKinds::All}) {
+        settings.slc.kinds = kinds;
+        settings.roughnessScale = kinds == slc::VplKinds::All ? 4.0f : 1.0f;
+        renderer.render(settings);
+        const GLuint out = renderer.irradianceTexture();
+        const std::vector<glm::vec4> rsmSum = readTexture(out, settings.size);
+        for (slc::SiteSampling sampling : {slc::SiteSampling::Strata, slc::SiteSampling::Importance}) {
+            engine::RenderSettings sampled = settings;
+            sampled.slc.vplSites = 1024;
+            sampled.slc.siteSampling = sampling;
+            const std::string what = std::string(slc::toString(sampling)) + ", " + slc::toString(kinds) + " VPLs";
+            // expectConvergence varies Settings::seed; here it is the VPL set's seed, the roulette's stays fixed.
+            expectConvergence(rsmSum, sampled.slc, settings.size, [&](const slc::Settings& s) {
+                sampled.slc.vplSeed = s.seed;
+                renderer.render(sampled);
+                return readTexture(renderer.irradianceTexture(), settings.size);
+            }, what.c_str());
+        }
     }
 }
 

@@ -20,6 +20,7 @@
 #include <cstring>
 #include <algorithm>
 #include <functional>
+#include <map>
 #include <glm/gtc/matrix_transform.hpp>
 #include <cstdio>
 
@@ -370,6 +371,48 @@ TEST_F(TiledGLTest, GlossyGroupsWithTheFilterGiveTheNoCullImagesInEveryMethod) {
                     EXPECT_EQ(pixelsDiffering(l, specular), 0) << where << ": L_s differs from nocull's";
                 }
         }
+    }
+}
+
+// Importance-sampled sites (SiteSampling::Importance): other VPLs (sites warped through the RSM's CDF,
+// fluxes weighted by 1/pdf), the same conservative culling: every method and bound gives nocull's E and
+// L_s bit for bit, with interleaving and with the filter's split kinds, and every value is finite.
+TEST_F(TiledGLTest, ImportanceSampledSitesGiveTheNoCullImagesInEveryMethod) {
+    struct Case {
+        const char* scene;
+        int k;
+        bool filter;
+    };
+    for (const Case& c : {Case{"room", 1, false}, Case{"caustic", 8, false}, Case{"room", 8, true}}) {
+        Frame frame(c.scene, {64, 48}, 4096, c.k);
+        slc::Settings s = frame.settings.slc;
+        s.filter = c.filter;
+        const std::vector<slc::Vpl> strata = frame.renderer.slc().dumpVpls();
+        s.siteSampling = slc::SiteSampling::Importance;
+        const auto [irradiance, specular] = frame.runGlossy(s);
+        const std::string what = std::string(c.scene) + " K=" + std::to_string(c.k) + (c.filter ? " filter" : "");
+        const std::vector<slc::Vpl> warped = frame.renderer.slc().dumpVpls();
+        // Teeth: the warp moved sites (the same site index now samples another texel, another position).
+        std::map<std::pair<std::uint32_t, bool>, glm::vec3> strataPosition;
+        for (const slc::Vpl& v : strata) strataPosition[{v.site, v.glossy}] = v.position;
+        std::size_t moved = 0;
+        for (const slc::Vpl& v : warped) {
+            const auto at = strataPosition.find({v.site, v.glossy});
+            moved += at == strataPosition.end() || at->second != v.position ? 1 : 0;
+        }
+        EXPECT_GT(moved, warped.size() / 4) << what << ": importance sampling left the sites in place";
+        for (const auto* image : {&irradiance, &specular})
+            for (const glm::vec4& v : *image)
+                ASSERT_TRUE(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)) << what;
+        for (slc::Method method : {slc::Method::Tiled, slc::Method::Splat, slc::Method::Clustered})
+            for (slc::Bound bound : {slc::Bound::Sphere, slc::Bound::Ellipsoid}) {
+                s.method = method;
+                s.bound = bound;
+                const auto [e, l] = frame.runGlossy(s);
+                const std::string where = what + " " + slc::toString(method) + " " + slc::toString(bound);
+                EXPECT_EQ(pixelsDiffering(e, irradiance), 0) << where << ": E differs from nocull's";
+                EXPECT_EQ(pixelsDiffering(l, specular), 0) << where << ": L_s differs from nocull's";
+            }
     }
 }
 

@@ -55,7 +55,8 @@ int resolvedRsmSize(const RenderSettings& settings);
 // GL_MAX_FRAMEBUFFER_WIDTH and _HEIGHT) are checked too.
 constexpr std::size_t kFrameMemoryBudget = std::size_t(8) << 30;  // 8 GiB
 // Bytes per pixel of a frame at these settings: the targets in the table at the top (120 B) and the
-// module's (slc::contextBytesPerPixel: 16 B, more with counters or accumulation).
+// module's (slc::contextBytesPerPixel: 32 B, 64 B with the glossy part written apart, more with glossy
+// receivers, counters or accumulation).
 std::size_t frameBytesPerPixel(const RenderSettings& settings);
 // Throws std::runtime_error naming the limit when the frame's size passes the context's limits or its
 // memory passes kFrameMemoryBudget. Renderer::render calls it before allocating.

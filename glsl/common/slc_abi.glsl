@@ -112,7 +112,9 @@ const int SLC_UNIT_GLOSSY_PART_INPUT = 16;
 const int SLC_UNIT_GLOSSY_TEMPORAL_HISTORY = 17;
 // The filter's guide: every pixel's surface decoded once per frame (slcEncodeSurfaceRecord).
 const int SLC_UNIT_FILTER_GUIDE = 18;
-const int SLC_UNITS = SLC_UNIT_FILTER_GUIDE + 1;  // units 0 .. this − 1 (the state guard's)
+// The RSM's importance CDF (SiteSampling::Importance, slc_site_cdf.comp), read by the generator.
+const int SLC_UNIT_SITE_CDF = 19;
+const int SLC_UNITS = SLC_UNIT_SITE_CDF + 1;  // units 0 .. this − 1 (the state guard's)
 
 // Vertex attributes: the raster methods' proxy mesh (slc_proxy.vert): xyz = position, w = 0 on the proxy,
 // 1 on the corners of its screen quad (see SLC_PROXY_MAX_NDC).

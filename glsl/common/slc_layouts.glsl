@@ -121,7 +121,7 @@ struct SlcFrameUniforms {
     int glossyFilterRadius;   // filter of the glossy VPLs' part (split outputs): max(K_g, SLC_FILTER_MIN_RADIUS)
     float glossyTemporalFilterFull;  // temporalFilterFull of the glossy VPLs' part: max(1, K_g² · SLC_TEMPORAL_FILTER_FULL_SHARE)
     uint splitKinds;          // 1: the passes write the glossy VPLs' part apart (SLC_IMAGE_GLOSSY_*), filtered at its own radius
-    uint padding3;
+    uint siteImportance;      // 1: sites warped through the RSM's importance CDF (SiteSampling::Importance)
     uint padding4;
 };
 
@@ -161,6 +161,15 @@ const float SLC_TEMPORAL_FILTER_FULL_SHARE = 0.125f;
 const float SLC_TEMPORAL_FILTER_FALLOFF = 0.5f;
 // slcEncodeSurfaceRecord's w for a pixel without a surface (packSnorm2x16 never writes −32768).
 const uint SLC_TEMPORAL_NO_SURFACE = 0x80008000u;
+
+// ---- importance sampling of the sites (SiteSampling::Importance, slc/slc_site_importance.glsl) ----
+// A texel's importance: what it reflects diffusely, plus what it reflects glossily times the lobe's peak
+// 1/α², at most SLC_SITE_SHARPNESS_MAX (α = 0.25: sharper lobes than that are not sampled more still, which
+// kept caustic's relMSE lowest, 1.50 against 1.80 at 64: docs/derivations.md §8). The pdf mixes in SLC_SITE_UNIFORM_SHARE of the
+// uniform one, so that every texel keeps a floor (and every RSM row at least that share / H of the mass,
+// far above the float rounding of the prefix sums the warp searches).
+const float SLC_SITE_SHARPNESS_MAX = 16.0f;
+const float SLC_SITE_UNIFORM_SHARE = 0.25f;
 
 // ---- interleaving ----
 // The pixel class of a pixel: (x mod K) + K·(y mod K).

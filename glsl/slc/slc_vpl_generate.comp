@@ -10,8 +10,37 @@
 #define SLC_USES_RANGE_WORDS
 #include "slc/slc_buffers.glsl"
 #include "slc/slc_rsm.glsl"
+#include "slc/slc_site_importance.glsl"
 
 layout(local_size_x = SLC_GENERATE_GROUP) in;
+layout(binding = SLC_UNIT_SITE_CDF) uniform sampler2D siteSums;  // SiteSampling::Importance (slc_site_cdf.comp)
+
+vec3 sumsAt(int x, int y) { return texelFetch(siteSums, ivec2(x, y), 0).xyz; }
+
+// SiteSampling::Importance: the texel a stratified uv maps to through the RSM's CDF of slcSiteMass: the row
+// by the marginal CDF (uv.y), then the column by the row's (uv.x), each a binary search of a monotone prefix
+// sum. Returns the texel; `scales` are the regions' a_G, a_D and `whole` the RSM's mass, for its pdf.
+ivec2 warpSite(vec2 uv, ivec2 size, out vec2 scales, out float whole) {
+    float texels = float(size.x * size.y);
+    scales = slcSiteRegionScales(sumsAt(size.y, size.y), texels);
+    whole = slcSiteMass(sumsAt(size.y, size.y), texels, scales, texels);
+    float target = uv.y * whole;
+    int lo = 0, hi = size.y;  // the last row r whose rows above hold at most the target's mass
+    while (hi - lo > 1) {
+        int mid = (lo + hi) / 2;
+        if (slcSiteMass(sumsAt(mid, size.y), float(size.x * mid), scales, texels) <= target) lo = mid;
+        else hi = mid;
+    }
+    int row = lo;
+    target = uv.x * slcSiteMass(sumsAt(size.x, row), float(size.x), scales, texels);
+    lo = 0, hi = size.x;
+    while (hi - lo > 1) {
+        int mid = (lo + hi) / 2;
+        if (slcSiteMass(sumsAt(mid, row), float(mid), scales, texels) <= target) lo = mid;
+        else hi = mid;
+    }
+    return ivec2(lo, row);
+}
 
 // The class whose run holds the slot: runs by position (classSlots), position p of q or q + 1 slots.
 uint classOfSlot(uint slot) {
@@ -36,17 +65,24 @@ void main() {
     vec2 jitter = vec2(slcUnitFloat(slcHash2(vplSeed, site * 2u)), slcUnitFloat(slcHash2(vplSeed, site * 2u + 1u)));
     vec2 uv = (vec2(cell) + jitter) / vec2(siteGrid);
     ivec2 texel = clamp(ivec2(uv * vec2(rsmSize)), ivec2(0), rsmSize - 1);
+    // Each site stands for rsmTexels / siteCount texels; with importance sampling for 1 / (siteCount · pdf).
+    float texelsPerSite = float(rsmSize.x * rsmSize.y) / float(siteCount);
+    vec2 at = uv * vec2(rsmSize);  // the sample's place in texels (the patch's centre)
+    vec2 scales = vec2(0.0);
+    float whole = 0.0;
+    if (slcFrame.siteImportance != 0u) {
+        texel = warpSite(uv, rsmSize, scales, whole);
+        at = vec2(texel) + 0.5;
+    }
 
     SlcRsmTexel t = slcDecodeRsm(texel);
+    if (slcFrame.siteImportance != 0u)
+        texelsPerSite = whole / (float(siteCount) * slcSiteMass(slcSiteImportance(t), 1.0, scales, float(rsmSize.x * rsmSize.y)));
 
-    // Each site stands for rsmTexels / siteCount texels; its class's VPLs stand for all sites (a glossy VPL's
-    // class is its glossy group).
-    float texelsPerSite = float(rsmSize.x * rsmSize.y) / float(siteCount);
+    // Its class's VPLs stand for all sites (a glossy VPL's class is its glossy group).
     vec3 flux = t.flux * (texelsPerSite * (float(siteCount) / float(range.slots[SLC_KIND_DIFFUSE])));
     vec3 n = normalize(t.normal);
-    // ω_i: towards the light's position (spot, point), or against a directional light's direction.
-    vec3 wi = slcFrame.lightType != SLC_LIGHT_DIRECTIONAL ? normalize(slcFrame.lightPosition.xyz - t.position)
-                                                          : -slcFrame.lightDirection.xyz;
+    vec3 wi = slcTexelWi(t);
     float metallic = t.metallic;
     vec3 base = t.baseColor;
     vec3 albedo = base * (1.0 - metallic);
@@ -76,9 +112,11 @@ void main() {
             // n frames, whose sites together stand for n times as many, smaller patches), around the sample.
             // (Patches of K × K cells, what a class's VPL stands for, widen the lobes so much that the energy
             // they send past the receivers makes the mean 19 % dark on caustic.)
-            vec2 halfPatch = 0.5 * vec2(rsmSize) / (vec2(siteGrid) * sqrt(slcFrame.patchFrames));
+            // With importance sampling the patch is the square of the texels the site stands for.
+            vec2 halfPatch = slcFrame.siteImportance != 0u
+                ? vec2(0.5 * sqrt(texelsPerSite / slcFrame.patchFrames))
+                : 0.5 * vec2(rsmSize) / (vec2(siteGrid) * sqrt(slcFrame.patchFrames));
             // The texels whose centres lie in the patch: one texel (the sample's) once a cell is a texel.
-            vec2 at = uv * vec2(rsmSize);
             ivec2 lo = clamp(ivec2(ceil(at - halfPatch - 0.5)), ivec2(0), rsmSize - 1);
             ivec2 hi = clamp(ivec2(ceil(at + halfPatch - 0.5)) - 1, lo, rsmSize - 1);
             ivec2 stride = max((hi - lo + SLC_PATCH_TAPS_PER_SIDE) / SLC_PATCH_TAPS_PER_SIDE, ivec2(1));

@@ -74,6 +74,9 @@ Indirect light
   --filter on|off          cross-bilateral filter of E [on]
   --glossy-vpls G          )" + slc::joinedNames<slc::GlossyVpls>(" | ") + R"(: glossy VPLs emit their RSM patch's lobe (mean
                            normal, roughness widened by the normals' spread) or their texel's [)" + slc::toString(d.glossyVpls) + R"(]
+  --site-sampling S        )" + slc::joinedNames<slc::SiteSampling>(" | ") + R"(: one VPL site per stratum of the RSM, or
+                           the same pattern warped towards the texels expected to give most light
+                           (unbiased by 1/pdf) [)" + slc::toString(d.siteSampling) + R"(]
   --filter-edge E          )" + slc::joinedNames<slc::FilterEdge>(" | ") + R"(: the filter's edge weight, the distance from the
                            pixel's tangent plane or the relative depth step (the old one, for
                            comparison: it bands grazing floors) [)" + slc::toString(d.filterEdge) + R"(]
@@ -168,6 +171,7 @@ Options parseOptions(const std::vector<std::string>& args) {
         {"--filter", [&](auto& f, auto& v) { o.slc.filter = parseOnOff(f, v); }},
         {"--filter-edge", [&](auto& f, auto& v) { parseName(f, v, o.slc.filterEdge); }},
         {"--glossy-vpls", [&](auto& f, auto& v) { parseName(f, v, o.slc.glossyVpls); }},
+        {"--site-sampling", [&](auto& f, auto& v) { parseName(f, v, o.slc.siteSampling); }},
         {"--pixel-tests", [&](auto& f, auto& v) { o.slc.pixelTests = parseOnOff(f, v); }},
         {"--glossy-receivers", [&](auto& f, auto& v) { o.slc.glossyReceivers = parseOnOff(f, v); }},
         {"--receiver-roulette", [&](auto& f, auto& v) { o.slc.receiverRoulette = parseOnOff(f, v); }},

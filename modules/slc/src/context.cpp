@@ -90,9 +90,10 @@ struct VplKey {
     bool receiverScaled = false;  // ranges for δ/S_k (scalesRangesByReceivers)
     GlossyVpls glossyVpls = GlossyVpls::Patch;
     float patchFrames = 1.0f;     // the patches' shrink (SlcFrameUniforms::patchFrames)
+    SiteSampling siteSampling = SiteSampling::Strata;
     bool operator==(const VplKey& o) const {
         return seed == o.seed && delta == o.delta && glossy == o.glossy && receiverScaled == o.receiverScaled &&
-               glossyVpls == o.glossyVpls && patchFrames == o.patchFrames;
+               glossyVpls == o.glossyVpls && patchFrames == o.patchFrames && siteSampling == o.siteSampling;
     }
 };
 
@@ -201,7 +202,8 @@ public:
 
         const StateGuard hostState(mEnv.hardwareConservative);  // everything below is given back
         const float patchFrames = accumulating ? mTemporal.frames() : 1.0f;
-        const VplKey key{s.seed, s.delta, includesGlossy(in.sceneVplKinds), scalesRangesByReceivers(s), s.glossyVpls, patchFrames};
+        const VplKey key{s.seed, s.delta, includesGlossy(in.sceneVplKinds), scalesRangesByReceivers(s), s.glossyVpls, patchFrames,
+                         s.siteSampling};
         const bool layoutChanged = mVpls.ensure(s, key.glossy, in.size, mEnv.label);
         mProgramCache.setVplWindowed(mVpls.windowed());
         mProgramCache.setVplTexelReads(mVpls.texelReads());
@@ -230,6 +232,7 @@ public:
         TemporalAccumulation::fillUniforms(mUniforms, s, in);
         mUniforms.glossyPatch = s.glossyVpls == GlossyVpls::Patch ? 1u : 0u;
         mUniforms.patchFrames = patchFrames;
+        mUniforms.siteImportance = s.siteSampling == SiteSampling::Importance ? 1u : 0u;
         technique.fillUniforms(mUniforms, s, in);
         mFrameBlock.upload(&mUniforms, sizeof(mUniforms));
         glBindBufferBase(GL_UNIFORM_BUFFER, shared::SLC_BINDING_FRAME, mFrameBlock.id());

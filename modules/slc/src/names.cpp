@@ -42,6 +42,7 @@ constexpr Named<TimingClock> kTimingClocks[] = {
     {TimingClock::Auto, "auto"}, {TimingClock::Finish, "finish"}, {TimingClock::Query, "query"}};
 constexpr Named<Temporal> kTemporals[] = {{Temporal::Off, "off"}, {Temporal::Accumulate, "accumulate"}};
 constexpr Named<GlossyVpls> kGlossyVpls[] = {{GlossyVpls::Patch, "patch"}, {GlossyVpls::Point, "point"}};
+constexpr Named<SiteSampling> kSiteSampling[] = {{SiteSampling::Strata, "strata"}, {SiteSampling::Importance, "importance"}};
 constexpr Named<FilterEdge> kFilterEdges[] = {{FilterEdge::Plane, "plane"}, {FilterEdge::Depth, "depth"}};
 constexpr Named<TemporalChange> kTemporalChanges[] = {{TemporalChange::Gradient, "gradient"}, {TemporalChange::Reset, "reset"}};
 
@@ -87,6 +88,7 @@ SLC_NAMED_ENUM(Temporal, kTemporals)
 SLC_NAMED_ENUM(TemporalChange, kTemporalChanges)
 SLC_NAMED_ENUM(FilterEdge, kFilterEdges)
 SLC_NAMED_ENUM(GlossyVpls, kGlossyVpls)
+SLC_NAMED_ENUM(SiteSampling, kSiteSampling)
 #undef SLC_NAMED_ENUM
 
 MethodTraits methodTraits(Method method) {

@@ -22,7 +22,7 @@ bool sameEstimator(const Settings& a, const Settings& b) {
     return a.seed == b.seed && a.vplSeed == b.vplSeed && a.delta == b.delta && a.vplSites == b.vplSites &&
            a.interleave == b.interleave && a.glossyInterleave == b.glossyInterleave && a.kinds == b.kinds && a.glossyReceivers == b.glossyReceivers &&
            a.receiverRoulette == b.receiverRoulette && a.minDistance == b.minDistance && a.freezeVpls == b.freezeVpls &&
-           a.temporalChange == b.temporalChange && a.glossyVpls == b.glossyVpls;
+           a.temporalChange == b.temporalChange && a.glossyVpls == b.glossyVpls && a.siteSampling == b.siteSampling;
 }
 glm::mat4 viewProjOf(const FrameInputs& in) { return in.proj * in.view; }
 glm::mat4 previousViewProjOf(const FrameInputs& in) {

@@ -2,12 +2,18 @@
 
 #include "vpl_buffers.h"
 
+#include <algorithm>
+
 namespace slc::detail {
 
 namespace {
 ProgramDesc generateProgram() { return ProgramDesc::computeStage("slc/slc_vpl_generate.comp", "generate VPLs"); }
 ProgramDesc receiverScaleProgram() {
     return ProgramDesc::computeStage("slc/slc_receiver_scale.comp", "range pass: receiver scales");
+}
+ProgramDesc siteCdfProgram(int pass) {
+    return ProgramDesc::computeStage("slc/slc_site_cdf.comp", pass == 0 ? "site CDF: rows" : "site CDF: marginal")
+        .define("SLC_SITE_CDF_PASS", pass);
 }
 ProgramDesc offsetsProgram() { return ProgramDesc::computeStage("slc/slc_vpl_offsets.comp", "range pass: offsets"); }
 ProgramDesc rangeProgram(std::uint32_t kind) {
@@ -18,7 +24,7 @@ ProgramDesc rangeProgram(std::uint32_t kind) {
 }  // namespace
 
 std::vector<ProgramDesc> VplGenerator::programs() {
-    return {generateProgram(), receiverScaleProgram(), offsetsProgram(), rangeProgram(shared::SLC_KIND_DIFFUSE),
+    return {generateProgram(), siteCdfProgram(0), siteCdfProgram(1), receiverScaleProgram(), offsetsProgram(), rangeProgram(shared::SLC_KIND_DIFFUSE),
             rangeProgram(shared::SLC_KIND_GLOSSY)};
 }
 
@@ -29,6 +35,23 @@ void VplGenerator::generate(FrameContext& frame) {
     // Unused entries (0, possible with the host's RSM decode) are skipped, as bindSurface does.
     for (GLuint i = 0; i < 4; ++i)
         if (frame.inputs.rsm[i]) glBindTextureUnit(GLuint(shared::SLC_UNIT_RSM0) + i, frame.inputs.rsm[i]);
+    if (frame.settings.siteSampling == SiteSampling::Importance) {
+        gl::PassTimer::Scope pass(frame.timer, "vpl_generation.site_cdf");
+        const glm::ivec2 rsm = frame.inputs.rsmSize;
+        const int width = std::max(rsm.x, rsm.y) + 1, height = rsm.y + 1;
+        if (mSiteCdf.width() != width || mSiteCdf.height() != height)
+            mSiteCdf = gl::Texture(frame.name("site CDF"), GL_RGBA32F, width, height);
+        glBindImageTexture(shared::SLC_IMAGE_OUTPUT, mSiteCdf.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
+        glUseProgram(frame.programs.get(siteCdfProgram(0)).id());
+        glDispatchCompute(groupsFor(std::size_t(rsm.y), shared::SLC_RANGE_GROUP), 1, 1);
+        glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+        glUseProgram(frame.programs.get(siteCdfProgram(1)).id());
+        glDispatchCompute(1, 1, 1);
+        glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+        glBindTextureUnit(shared::SLC_UNIT_SITE_CDF, mSiteCdf.id());
+    } else {
+        mSiteCdf = gl::Texture();
+    }
     gl::PassTimer::Scope pass(frame.timer, "vpl_generation.generate");
     frame.vpls.refreshSlotSites();
     glUseProgram(frame.programs.get(generateProgram()).id());

@@ -35,6 +35,9 @@ public:
     // compacted with their random ranges.
     void assignRanges(FrameContext& frame);
 
+private:
+    // SiteSampling::Importance: the RSM's importance sums, RGBA32F, (max(W, H) + 1) × (H + 1) (slc_site_cdf.comp).
+    gl::Texture mSiteCdf;
 };
 
 }  // namespace slc::detail

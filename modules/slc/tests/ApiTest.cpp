@@ -196,9 +196,16 @@ TEST(ApiTest, EveryPublicEnumHasNamesThatRoundTrip) {
     expectNamesRoundTrip<slc::Conservative>(3);
     expectNamesRoundTrip<slc::LightType>(3);
     expectNamesRoundTrip<slc::TimingClock>(3);
+    expectNamesRoundTrip<slc::Temporal>(2);
+    expectNamesRoundTrip<slc::TemporalChange>(2);
+    expectNamesRoundTrip<slc::FilterEdge>(2);
+    expectNamesRoundTrip<slc::GlossyVpls>(2);
+    expectNamesRoundTrip<slc::SiteSampling>(2);
     // The CLI's contract names.
     EXPECT_EQ(slc::joinedNames<slc::Conservative>(), "auto|hw|gs");
     EXPECT_EQ(slc::joinedNames<slc::TimingClock>(), "auto|finish|query");
+    EXPECT_EQ(slc::joinedNames<slc::GlossyVpls>(), "patch|point");
+    EXPECT_EQ(slc::joinedNames<slc::SiteSampling>(), "strata|importance");
 }
 
 TEST(ApiTest, AShaderInTheWrongStageFailsToBuild) {

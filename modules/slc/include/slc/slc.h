@@ -68,6 +68,9 @@ enum class FilterEdge { Plane, Depth };
 // point VPLs' image as the sites grow (the patch shrinks to a texel); Point, the lobe of its sample texel
 // alone (the paper's).
 enum class GlossyVpls { Patch, Point };
+// Where the sites fall in the RSM: one per stratum of a uniform grid (the paper's), or the same jittered
+// pattern warped through the frame's CDF of expected contribution (unbiased by 1/pdf).
+enum class SiteSampling { Strata, Importance };
 enum class Conservative { Auto, Hardware, GeometryShader };
 // The values are SLC_LIGHT_* of glsl/common/slc_abi.glsl (static_asserted in the module). The module
 // needs only where ω_i points: towards LightDesc::position (Spot, Point) or against LightDesc::direction
@@ -119,12 +122,14 @@ const char* toString(Temporal temporal);
 const char* toString(TemporalChange change);
 const char* toString(FilterEdge edge);
 const char* toString(GlossyVpls vpls);
+const char* toString(SiteSampling sampling);
 bool parse(const std::string& text, Temporal& out);
 bool parse(const std::string& text, TemporalChange& out);
 bool parse(const std::string& text, FilterEdge& out);
 bool parse(const std::string& text, GlossyVpls& out);
+bool parse(const std::string& text, SiteSampling& out);
 // Every value of an enum, in declaration order (Method, Bound, VplKinds, Conservative, LightType,
-// TimingClock, Temporal, TemporalChange, FilterEdge, GlossyVpls), and "a|b|c" of their names.
+// TimingClock, Temporal, TemporalChange, FilterEdge, GlossyVpls, SiteSampling), and "a|b|c" of their names.
 template <class Enum> const std::vector<Enum>& allValues();
 template <> const std::vector<Method>& allValues<Method>();
 template <> const std::vector<Bound>& allValues<Bound>();
@@ -136,6 +141,7 @@ template <> const std::vector<Temporal>& allValues<Temporal>();
 template <> const std::vector<TemporalChange>& allValues<TemporalChange>();
 template <> const std::vector<FilterEdge>& allValues<FilterEdge>();
 template <> const std::vector<GlossyVpls>& allValues<GlossyVpls>();
+template <> const std::vector<SiteSampling>& allValues<SiteSampling>();
 template <class Enum> std::string joinedNames(const char* separator = "|") {
     std::string out;
     for (Enum value : allValues<Enum>()) out += (out.empty() ? "" : separator) + std::string(toString(value));
@@ -247,6 +253,7 @@ struct Settings {
     bool counters = false;
     VplKinds kinds = VplKinds::All;  // which kinds to shade
     GlossyVpls glossyVpls = GlossyVpls::Patch;
+    SiteSampling siteSampling = SiteSampling::Strata;
     Conservative conservative = Conservative::Auto;
     // Keep last frame's VPLs, random ranges and bounds (no generation, no range pass) while the camera moves:
     // the viewer's "freeze culling", even if the RSM or the light changed. Ignored on the first frame and
