@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -808,6 +809,67 @@ TEST(GltfTest, TextureTransformsAreReadAsTheExtensionDefinesThem) {
                       j["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"]["KHR_texture_transform"] = {{"offset", {1}}};
                   }),
                   "KHR_texture_transform offset");
+}
+
+// TEXCOORD_1 is read and a texture names its set (textureInfo.texCoord, or KHR_texture_transform's, which
+// overrides it): it was warned about and sampled at TEXCOORD_0. Here TEXCOORD_1 is an accessor without a
+// bufferView (zeros), so it differs from BoxTextured's TEXCOORD_0 wherever that is not (0, 0). A texture on a
+// set the primitive lacks, or past TEXCOORD_1, is sampled at TEXCOORD_0 with a warning.
+TEST(GltfTest, TexcoordOneIsReadAndTexturesNameTheirSet) {
+    auto withSet1 = [](nlohmann::json& j) {
+        j["accessors"].push_back({{"componentType", 5126}, {"count", 24}, {"type", "VEC2"}});
+        j["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_1"] = j["accessors"].size() - 1;
+    };
+    const engine::Scene s = engine::loadGltf(boxTextured("texcoord1", [&](nlohmann::json& j) {
+                                                 withSet1(j);
+                                                 j["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = 1;
+                                             }).string());
+    EXPECT_EQ(s.materials[0].baseColorTexture.texCoord, 1);
+    int differing = 0;
+    for (const engine::Mesh& m : s.meshes)
+        for (const engine::Vertex& v : m.vertices) {
+            EXPECT_EQ(v.uv1, glm::vec2(0.0f));
+            differing += v.uv != v.uv1 ? 1 : 0;
+        }
+    EXPECT_GT(differing, 0) << "TEXCOORD_0 is (0, 0) everywhere: nothing told the sets apart";
+    for (const std::string& line : s.log) EXPECT_EQ(line.find("TEXCOORD"), std::string::npos) << line;
+
+    const engine::Scene transformed = engine::loadGltf(boxTextured("texcoord1_transform", [&](nlohmann::json& j) {
+                                                           withSet1(j);
+                                                           j["extensionsUsed"] = {"KHR_texture_transform"};
+                                                           j["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"]
+                                                            ["KHR_texture_transform"] = {{"texCoord", 1}};
+                                                       }).string());
+    EXPECT_EQ(transformed.materials[0].baseColorTexture.texCoord, 1);
+
+    auto logMentions = [](const engine::Scene& scene, const std::string& text) {
+        return std::any_of(scene.log.begin(), scene.log.end(), [&](const std::string& l) { return l.find(text) != std::string::npos; });
+    };
+    const engine::Scene lacking = engine::loadGltf(boxTextured("texcoord1_missing", [](nlohmann::json& j) {
+                                                       j["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = 1;
+                                                   }).string());
+    EXPECT_TRUE(logMentions(lacking, "TEXCOORD_1, which the primitive lacks")) << "no warning";
+    for (const engine::Mesh& m : lacking.meshes)
+        for (const engine::Vertex& v : m.vertices) ASSERT_EQ(v.uv1, v.uv);
+    const engine::Scene later = engine::loadGltf(boxTextured("texcoord2", [](nlohmann::json& j) {
+                                                     j["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = 2;
+                                                 }).string());
+    EXPECT_TRUE(logMentions(later, "TEXCOORD_2 is not loaded")) << "no warning";
+    EXPECT_EQ(later.materials[0].baseColorTexture.texCoord, 0);
+}
+
+// Generated tangents follow the UV set the normal map is sampled at: on a quad whose TEXCOORD_1 swaps u and
+// v, the tangent (∂P/∂u) is one edge from set 0 and the other from set 1.
+TEST(GltfTest, GeneratedTangentsFollowTheNormalMapsUvSet) {
+    engine::Mesh quad = engine::makeQuad({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 0);
+    for (engine::Vertex& v : quad.vertices) v.uv1 = glm::vec2(v.uv.y, v.uv.x);
+    engine::Mesh second = quad;
+    engine::generateTangents(quad, 0);
+    engine::generateTangents(second, 1);
+    for (std::size_t i = 0; i < quad.vertices.size(); ++i) {
+        EXPECT_NEAR(std::abs(quad.vertices[i].tangent.x), 1.0f, 1e-6f) << i;
+        EXPECT_NEAR(std::abs(second.vertices[i].tangent.y), 1.0f, 1e-6f) << i;
+    }
 }
 
 // Cameras: znear -1 or 0 was replaced by 0.01 without a word. A non-positive or non-finite znear is refused

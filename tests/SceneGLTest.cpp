@@ -177,6 +177,35 @@ TEST_F(SceneGLTest, TextureTransformsMoveWhereTheAlbedoIsSampled) {
     }
 }
 
+// A texture on TEXCOORD_1 is sampled there (it was sampled at TEXCOORD_0): with every vertex's second set at
+// one point, BoxTextured's logo gives one albedo.
+TEST_F(SceneGLTest, ATextureOnTexcoordOneIsSampledThere) {
+    engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
+    const engine::RenderSettings settings = slctest::smallSettings(glm::ivec2{48, 32}, 64, 256, 1024);
+    engine::Scene scene = engine::loadGltf(kScenes + "/BoxTextured/BoxTextured.gltf");
+    for (engine::Mesh& m : scene.meshes)
+        for (engine::Vertex& v : m.vertices) v.uv1 = glm::vec2(0.3f, 0.6f);
+    auto albedoRange = [&](const engine::Scene& s) {
+        renderer.setScene(s);
+        renderer.render(settings);
+        const engine::ImageF g = renderer.readGbuffer();
+        float lo = 1e9f, hi = -1e9f;
+        int covered = 0;
+        for (int y = 0; y < g.height; ++y)
+            for (int x = 0; x < g.width; ++x) {
+                if (g.at(x, y, 11) == 0.0f) continue;
+                ++covered;
+                lo = std::min(lo, g.at(x, y, 6));
+                hi = std::max(hi, g.at(x, y, 6));
+            }
+        EXPECT_GT(covered, 100);
+        return hi - lo;
+    };
+    EXPECT_GT(albedoRange(scene), 0.1f) << "on TEXCOORD_0 the logo varies";
+    for (engine::Material& m : scene.materials) m.baseColorTexture.texCoord = 1;
+    EXPECT_EQ(albedoRange(scene), 0.0f) << "on TEXCOORD_1 every pixel samples one point";
+}
+
 }  // namespace
 
 namespace {

@@ -46,6 +46,7 @@ struct SurfaceShader {  // engine_mesh.vert + engine_surface.frag: the G-buffer,
           hasTexture(gl::Uniform<glm::ivec4>::inPermutation(p, "hasTexture")),
           uvLinear(gl::Uniform<glm::vec4>::inPermutation(p, "uvLinear")),
           uvOffset(gl::Uniform<glm::vec2>::inPermutation(p, "uvOffset")),
+          uvSet(gl::Uniform<glm::ivec4>::inPermutation(p, "uvSet")),
           rsmTexelArea(gl::Uniform<float>::inPermutation(p, "rsmTexelArea")),
           rsmFaceAxis(gl::Uniform<glm::vec3>::inPermutation(p, "rsmFaceAxis")) {}
     GLuint id;
@@ -58,6 +59,7 @@ struct SurfaceShader {  // engine_mesh.vert + engine_surface.frag: the G-buffer,
     gl::Uniform<glm::ivec4> hasTexture;
     gl::Uniform<glm::vec4> uvLinear;  // [4], per texture slot: its 2x2 as the columns (x, y), (z, w)
     gl::Uniform<glm::vec2> uvOffset;  // [4], per texture slot
+    gl::Uniform<glm::ivec4> uvSet;    // per texture slot: its TEXCOORD set (0 or 1)
     gl::Uniform<float> rsmTexelArea;  // the RSM's permutation only
     gl::Uniform<glm::vec3> rsmFaceAxis;
 };
@@ -200,7 +202,8 @@ void Renderer::setScene(const Scene& scene) {
                       {shared::ENGINE_LOCATION_NORMAL, 3, offsetof(Vertex, normal)},
                       {shared::ENGINE_LOCATION_UV, 2, offsetof(Vertex, uv)},
                       {shared::ENGINE_LOCATION_TANGENT, 4, offsetof(Vertex, tangent)},
-                      {shared::ENGINE_LOCATION_COLOR, 4, offsetof(Vertex, color)}};
+                      {shared::ENGINE_LOCATION_COLOR, 4, offsetof(Vertex, color)},
+                      {shared::ENGINE_LOCATION_UV1, 2, offsetof(Vertex, uv1)}};
     for (const auto& a : attributes) {
         glEnableVertexArrayAttrib(mVao.id(), GLuint(a.location));
         glVertexArrayAttribFormat(mVao.id(), GLuint(a.location), a.components, GL_FLOAT, GL_FALSE, GLuint(a.offset));
@@ -300,7 +303,7 @@ void Renderer::drawScene(const SurfaceShader& u, bool shadowCastersOnly) {
         const TextureRef* refs[4] = {&m.baseColorTexture, &m.metallicRoughnessTexture, &m.normalTexture, &m.emissiveTexture};
         const int units[4] = {shared::ENGINE_UNIT_BASE_COLOR, shared::ENGINE_UNIT_METALLIC_ROUGHNESS,
                               shared::ENGINE_UNIT_NORMAL_MAP, shared::ENGINE_UNIT_EMISSIVE};
-        glm::ivec4 has;
+        glm::ivec4 has, uvSet;
         glm::vec4 linear[4];
         glm::vec2 offset[4];
         for (int i = 0; i < 4; ++i) {
@@ -309,10 +312,12 @@ void Renderer::drawScene(const SurfaceShader& u, bool shadowCastersOnly) {
             glBindTextureUnit(GLuint(units[i]), has[i] ? mTextures[std::size_t(t)].id() : mWhite.id());
             linear[i] = glm::vec4(refs[i]->uvLinear[0], refs[i]->uvLinear[1]);
             offset[i] = refs[i]->uvOffset;
+            uvSet[i] = refs[i]->texCoord;
         }
         u.hasTexture.set(has);
         u.uvLinear.set(linear, 4);
         u.uvOffset.set(offset, 4);
+        u.uvSet.set(uvSet);
         glDrawElementsBaseVertex(GL_TRIANGLES, draw.indexCount, GL_UNSIGNED_INT,
                                  reinterpret_cast<const void*>(std::size_t(draw.firstIndex) * sizeof(std::uint32_t)),
                                  draw.baseVertex);

@@ -34,6 +34,13 @@ namespace engine {
 
 namespace {
 
+// Whether any of the material's textures is sampled at UV set `set`.
+bool usesUvSet(const Material& m, int set) {
+    for (const TextureRef* ref : {&m.baseColorTexture, &m.metallicRoughnessTexture, &m.normalTexture, &m.emissiveTexture})
+        if (ref->texture >= 0 && ref->texCoord == set) return true;
+    return false;
+}
+
 namespace fs = std::filesystem;
 
 // File access for tinygltf confined to the scene file's folder (GltfOptions::allowOutsideAssets lifts it).
@@ -446,13 +453,13 @@ private:
             }
         }
         ref.texture = textureIndex(index, texCoord, srgb, what);
-        ref.texCoord = texCoord;
+        ref.texCoord = texCoord > kMaxUvSet ? 0 : texCoord;
         return ref;
     }
     int textureIndex(int index, int texCoord, bool srgb, const std::string& what) {
         if (index < 0) return -1;
         if (index >= int(mModel.textures.size())) fail(what + ": texture " + std::to_string(index) + " does not exist");
-        if (texCoord != 0) warn("TEXCOORD_" + std::to_string(texCoord) + " is not loaded, TEXCOORD_0 used", what);
+        if (texCoord > kMaxUvSet) warn("TEXCOORD_" + std::to_string(texCoord) + " is not loaded, TEXCOORD_0 used", what);
         const tinygltf::Texture& t = mModel.textures[std::size_t(index)];
         if (t.source < 0 || t.source >= int(mModel.images.size())) fail("texture " + std::to_string(index) + ": image " + std::to_string(t.source) + " does not exist");
         // Textures that share an image and a sampler share the scene's texture (64 textures on one PNG were
@@ -769,6 +776,7 @@ private:
                 return values;
             };
             const std::vector<float> normals = readAttribute("NORMAL", 3), uvs = readAttribute("TEXCOORD_0", 2),
+                                     uvs1 = readAttribute("TEXCOORD_1", 2),
                                      tangents = readAttribute("TANGENT", 4);
             // COLOR_0: VEC3 or VEC4, float or normalized unsigned byte or short (readFloats converts).
             const int colorAccessor = attribute("COLOR_0");
@@ -798,6 +806,7 @@ private:
                     v.normal = std::isfinite(length) && length > 0.0 ? glm::vec3(n / length) : glm::vec3(0, 1, 0);
                 }
                 if (!uvs.empty()) v.uv = glm::vec2(uvs[i * 2], uvs[i * 2 + 1]);
+                v.uv1 = uvs1.empty() ? v.uv : glm::vec2(uvs1[i * 2], uvs1[i * 2 + 1]);
                 if (!colors.empty()) {
                     const float* c = &colors[i * std::size_t(colorComponents)];
                     v.color = glm::clamp(glm::vec4(c[0], c[1], c[2], colorComponents == 4 ? c[3] : 1.0f), 0.0f, 1.0f);
@@ -830,7 +839,9 @@ private:
                 chargeGeometry(out.indices.size() * sizeof(Vertex), what + " flat-shaded vertices");
                 flatNormals(out);
             }
-            if (tangents.empty() && mScene.materials[std::size_t(out.material)].normalTexture.texture >= 0) generateTangents(out);
+            const Material& material = mScene.materials[std::size_t(out.material)];
+            if (uvs1.empty() && usesUvSet(material, 1)) warn("a texture is sampled at TEXCOORD_1, which the primitive lacks: TEXCOORD_0 used", what);
+            if (tangents.empty() && material.normalTexture.texture >= 0) generateTangents(out, material.normalTexture.texCoord);
             mScene.meshes.push_back(std::move(out));
         }
     }

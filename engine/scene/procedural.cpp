@@ -184,13 +184,14 @@ Light frameLight(const Bounds& bounds) {
     return l;
 }
 
-void generateTangents(Mesh& mesh) {
+void generateTangents(Mesh& mesh, int uvSet) {
+    auto uvOf = [uvSet](const Vertex& v) { return uvSet == 1 ? v.uv1 : v.uv; };
     std::vector<glm::vec3> tangents(mesh.vertices.size(), glm::vec3(0.0f)), bitangents(mesh.vertices.size(), glm::vec3(0.0f));
     for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
         const std::uint32_t a = mesh.indices[i], b = mesh.indices[i + 1], c = mesh.indices[i + 2];
         const glm::vec3 e1 = mesh.vertices[b].position - mesh.vertices[a].position;
         const glm::vec3 e2 = mesh.vertices[c].position - mesh.vertices[a].position;
-        const glm::vec2 d1 = mesh.vertices[b].uv - mesh.vertices[a].uv, d2 = mesh.vertices[c].uv - mesh.vertices[a].uv;
+        const glm::vec2 d1 = uvOf(mesh.vertices[b]) - uvOf(mesh.vertices[a]), d2 = uvOf(mesh.vertices[c]) - uvOf(mesh.vertices[a]);
         const float det = d1.x * d2.y - d2.x * d1.y;
         if (std::abs(det) < 1e-20f) continue;
         const glm::vec3 t = (e1 * d2.y - e2 * d1.y) / det, bt = (e2 * d1.x - e1 * d2.x) / det;

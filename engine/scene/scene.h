@@ -20,7 +20,7 @@ enum class AlphaMode { Opaque, Mask, Blend };
 // A texture reference: an index into Scene::textures (−1 = none) and its sampler.
 struct TextureRef {
     int texture = -1;
-    int texCoord = 0;       // only TEXCOORD_0 is loaded; other sets fall back to it with a warning
+    int texCoord = 0;       // the UV set: TEXCOORD_0 or _1 (Vertex::uv, uv1); later sets fall back to 0 with a warning
     float scale = 1.0f;     // normal map scale
     // KHR_texture_transform: the texture is sampled at uvLinear · uv + uvOffset (rotation × scale, then the
     // offset); the identity without the extension.
@@ -59,9 +59,13 @@ struct Vertex {
     glm::vec3 position;
     glm::vec3 normal;
     glm::vec2 uv{0.0f};
+    glm::vec2 uv1{0.0f};                         // glTF TEXCOORD_1 (TEXCOORD_0 where a primitive has none)
     glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};  // xyz world tangent, w = bitangent sign
     glm::vec4 color{1.0f};                       // glTF COLOR_0 (linear RGBA; alpha 1 from a VEC3), × base colour
 };
+
+// docs/limits.md states the size the geometry budget charges per vertex.
+static_assert(sizeof(Vertex) == 72, "docs/limits.md: glTF geometry memory");
 
 struct Mesh {
     std::string name;
@@ -134,7 +138,7 @@ Scene makeBuiltinScene(const std::string& name);
 // out-of-memory: the loader trusts nothing in a file before it is checked.
 constexpr std::size_t kMaxAccessorElements = std::size_t(1) << 24;   // elements of one accessor (16 Mi)
 constexpr std::size_t kMaxSceneTriangles = std::size_t(1) << 23;     // triangles of all mesh instances (8 Mi)
-constexpr std::size_t kMaxSceneVertices = std::size_t(1) << 24;      // vertices of all mesh instances (16 Mi, 768 MiB)
+constexpr std::size_t kMaxSceneVertices = std::size_t(1) << 24;      // vertices of all mesh instances (16 Mi; the geometry budget binds first)
 constexpr std::size_t kMaxMeshInstances = std::size_t(1) << 16;      // nodes with a mesh, all scenes' trees
 constexpr int kMaxNodeDepth = 1024;  // levels of a node tree (the loader's walk recurses once a level)
 constexpr int kMaxTextureSize = 16384;       // texels per side: GL 4.5's smallest GL_MAX_TEXTURE_SIZE
@@ -143,6 +147,9 @@ constexpr std::size_t kMaxTextureBytes = std::size_t(1) << 30;  // decoded RGBA8
 // Every colour, factor, intensity and product of them (colour × intensity, emissive × strength) must be
 // finite, non-negative and at most this; SceneGLTest renders 1e30 W/sr and stays finite.
 constexpr double kMaxPhysicalValue = 1e30;
+// The last TEXCOORD_n the loader reads (Vertex::uv, uv1); a texture on a later set is sampled at TEXCOORD_0
+// with a warning.
+constexpr int kMaxUvSet = 1;
 
 struct GltfOptions {
     // Buffer and image uris must resolve (after percent-decoding, following symbolic links) inside the
@@ -167,7 +174,8 @@ Light frameLight(const Bounds& bounds);
 // Tangents for meshes whose material has a normal map but no TANGENT attribute (per-triangle UV gradients,
 // accumulated per vertex, Gram–Schmidt against the normal), with glTF's handedness: the bitangent
 // cross(n, t)·w follows −∂P/∂v, up the image (glTF's v runs down it).
-void generateTangents(Mesh& mesh);
+// From the UV set `uvSet` (0: Vertex::uv, 1: uv1), the one the mesh's normal map is sampled with.
+void generateTangents(Mesh& mesh, int uvSet = 0);
 std::vector<std::string> builtinSceneNames();
 
 // Geometry helpers for procedural and test scenes (world space, outward normals unless `inward`).

@@ -19,6 +19,7 @@ const int ENGINE_LOCATION_NORMAL = 1;
 const int ENGINE_LOCATION_UV = 2;
 const int ENGINE_LOCATION_TANGENT = 3;
 const int ENGINE_LOCATION_COLOR = 4;  // glTF COLOR_0, multiplies the base colour
+const int ENGINE_LOCATION_UV1 = 5;    // glTF TEXCOORD_1
 
 // Material textures of the G-buffer, shadow and RSM passes (engine_surface.frag), at units 0..3.
 const int ENGINE_UNIT_BASE_COLOR = 0;

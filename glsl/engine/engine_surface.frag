@@ -12,6 +12,7 @@
 in vec3 worldPosition;
 in vec3 worldNormal;
 in vec2 uv;
+in vec2 uv1;
 in vec4 worldTangent;
 in vec4 vertexColor;  // glTF COLOR_0 (1 without), multiplies the base colour and its alpha
 
@@ -26,9 +27,10 @@ uniform float alphaCutoff;        // < 0: opaque
 uniform float normalScale;
 uniform ivec4 hasTexture;         // base colour, metallic-roughness, normal, emissive
 // Each of those slots is sampled at mat2(uvLinear[i]) · uv + uvOffset[i] (KHR_texture_transform; identity
-// without it).
+// without it), uv being its UV set's: TEXCOORD_0, or TEXCOORD_1 where uvSet[i] = 1.
 uniform vec4 uvLinear[4];
 uniform vec2 uvOffset[4];
+uniform ivec4 uvSet;
 
 layout(binding = ENGINE_UNIT_BASE_COLOR) uniform sampler2D baseColorTexture;
 layout(binding = ENGINE_UNIT_METALLIC_ROUGHNESS) uniform sampler2D metallicRoughnessTexture;
@@ -43,7 +45,7 @@ struct EngineSurface {
 };
 
 mat2 slotLinear(int slot) { return mat2(uvLinear[slot].xy, uvLinear[slot].zw); }
-vec2 slotUv(int slot) { return slotLinear(slot) * uv + uvOffset[slot]; }
+vec2 slotUv(int slot) { return slotLinear(slot) * (uvSet[slot] == 1 ? uv1 : uv) + uvOffset[slot]; }
 
 EngineSurface engineSurface(vec3 towardsViewer) {
     EngineSurface s;
