@@ -135,6 +135,34 @@ TEST_F(SceneGLTest, OneSidedSurfacesAreCulledFromBehind) {
     EXPECT_EQ(coverage(true, -1.0f), front) << "the double-sided quad is not drawn from behind";
 }
 
+// Conformance: Khronos's Box (CC BY 4.0) has a one-sided material (glTF's default), so from inside the
+// cube, where every face turns its back, nothing is drawn; from outside it is; with doubleSided it is drawn
+// from inside too.
+TEST_F(SceneGLTest, KhronosBoxIsOneSided) {
+    engine::Scene scene = engine::loadGltf(kScenes + "/Box/glTF-Embedded/Box.gltf");
+    ASSERT_FALSE(scene.materials.empty());
+    engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
+    const engine::RenderSettings settings = slctest::smallSettings(glm::ivec2{32, 24}, 32, 64, 256);
+    auto coverage = [&](bool doubleSided, glm::vec3 eye) {
+        for (engine::Material& m : scene.materials) m.doubleSided = doubleSided;
+        scene.camera.position = eye;
+        scene.camera.target = eye + glm::vec3(0.0f, 0.0f, -1.0f);
+        scene.camera.znear = 0.01f;
+        renderer.setScene(scene);
+        renderer.render(settings);
+        const engine::ImageF g = renderer.readGbuffer();
+        int covered = 0;
+        for (int y = 0; y < g.height; ++y)
+            for (int x = 0; x < g.width; ++x) covered += g.at(x, y, 11) != 0.0f ? 1 : 0;
+        return covered;
+    };
+    const glm::vec3 inside(0.0f), outside(0.0f, 0.0f, 3.0f);
+    EXPECT_FALSE(scene.materials[0].doubleSided) << "Box's material is glTF's default, one-sided";
+    EXPECT_GT(coverage(false, outside), 32 * 24 / 20) << "the box is not drawn from outside";
+    EXPECT_EQ(coverage(false, inside), 0) << "the one-sided box is drawn from inside";
+    EXPECT_EQ(coverage(true, inside), 32 * 24) << "the double-sided box does not fill the view from inside";
+}
+
 }  // namespace
 
 namespace {
