@@ -116,6 +116,12 @@ TEST_F(HostStateGLTest, EveryMethodGivesTheHostItsStateBack) {
     slc::Settings s = smallFrame();
     // E of each method from default state.
     const std::map<slc::Method, std::vector<glm::vec4>> clean = cleanImages(s);
+    slc::Settings importance = s;
+    importance.siteSampling = slc::SiteSampling::Importance;
+    const std::map<slc::Method, std::vector<glm::vec4>> cleanImportance = cleanImages(importance);
+    EXPECT_NE(std::memcmp(cleanImportance.at(slc::Method::NoCull).data(), clean.at(slc::Method::NoCull).data(),
+                          clean.at(slc::Method::NoCull).size() * sizeof(glm::vec4)), 0)
+        << "importance sampling moved no site: its variant would bind nothing new";
 
     // The host's state: its own objects everywhere, and nothing at a default.
     slc::gl::Texture hostTexture("host texture", GL_RGBA8, 4, 4, 0, 3), hostColor("host colour", GL_RGBA8, 8, 8);
@@ -169,17 +175,21 @@ TEST_F(HostStateGLTest, EveryMethodGivesTheHostItsStateBack) {
     slc::gl::Texture specular("test specular", GL_RGBA32F, 24, 24);
     // Temporal accumulation (variant 3) binds the history's units and images: a first frame (the clean
     // image), then a kept one whose light moved (reprojection, the gradient test, the blend and the
-    // filter's accumulated permutation), then its stats (a read-back of the history).
-    for (int variant = 0; variant < 4; ++variant)
+    // filter's accumulated permutation), then its stats (a read-back of the history). Importance-sampled
+    // sites (variant 4) bind the site CDF's unit and image.
+    for (int variant = 0; variant < 5; ++variant)
         for (slc::Method method : slc::allValues<slc::Method>()) {
             const std::uint32_t windowSites = variant == 1 ? 4u : 0u;
-            const bool glossyReceivers = variant == 2, temporal = variant == 3;
+            const bool glossyReceivers = variant == 2, temporal = variant == 3, importanceSites = variant == 4;
             const std::string what = std::string(slc::toString(method)) + (windowSites ? " with VPL windows" : "") +
-                                     (glossyReceivers ? " with glossy receivers" : "") + (temporal ? " accumulating" : "");
+                                     (glossyReceivers ? " with glossy receivers" : "") + (temporal ? " accumulating" : "") +
+                                     (importanceSites ? " with importance-sampled sites" : "");
             slc::testing::setVplWindowSites(*mSlc, windowSites);
             s.method = method;
             s.glossyReceivers = glossyReceivers;
             s.temporal = temporal ? slc::Temporal::Accumulate : slc::Temporal::Off;
+            s.siteSampling = importanceSites ? slc::SiteSampling::Importance : slc::SiteSampling::Strata;
+            const std::vector<glm::vec4>& cleanImage = (importanceSites ? cleanImportance : clean).at(method);
             auto expectHostState = [&](const std::string& when) {
                 const std::vector<GLint64> after = snapshot();
                 ASSERT_EQ(after.size(), before.size());
@@ -209,7 +219,7 @@ TEST_F(HostStateGLTest, EveryMethodGivesTheHostItsStateBack) {
             expectHostState("");
             // readOut uses DSA and leaves the state alone; the image is the clean frame's, bit for bit.
             const std::vector<glm::vec4> image = readOut();
-            EXPECT_EQ(std::memcmp(image.data(), clean.at(method).data(), image.size() * sizeof(glm::vec4)), 0)
+            EXPECT_EQ(std::memcmp(image.data(), cleanImage.data(), image.size() * sizeof(glm::vec4)), 0)
                 << what << ": the host's state changed the module's image";
         }
     glDeleteSamplers(1, &sampler);
