@@ -1,8 +1,11 @@
-// GL tests of real glTF scenes: the Cornell box shows colour bleeding, and every test scene (tests/scenes) renders a
-// finite, non-black image.
+// GL tests of glTF scenes as the engine draws them: the Cornell box shows colour bleeding; every test scene
+// (tests/scenes) renders a finite, non-black image; vertex colours, one-sided materials (a generated quad and
+// Khronos's Box), texture transforms and UV sets reach the G-buffer; Khronos's BoxVertexColors has its known
+// albedo; generated tangents render like supplied ones.
 #include "gl_test.h"
 #include "small_settings.h"
 
+#include "io/image_io.h"
 #include "render/renderer.h"
 
 #include <cmath>
@@ -101,6 +104,18 @@ TEST_F(SceneGLTest, VertexColoursMultiplyTheBaseColour) {
 
 namespace {
 
+// The pixels of a frame of `scene` that hold a surface (the G-buffer's mask).
+int coveredPixels(engine::Renderer& renderer, const engine::Scene& scene, const engine::RenderSettings& settings) {
+    renderer.setScene(scene);
+    renderer.render(settings);
+    const engine::ImageF g = renderer.readGbuffer();
+    const int mask = engine::channelIndex(g, "mask");
+    int covered = 0;
+    for (int y = 0; y < g.height; ++y)
+        for (int x = 0; x < g.width; ++x) covered += g.at(x, y, mask) != 0.0f ? 1 : 0;
+    return covered;
+}
+
 // glTF's doubleSided: a one-sided quad (counter-clockwise towards +z) is drawn from the front and culled
 // from behind, in the G-buffer as in the light's passes; a double-sided one is drawn from both sides.
 // Before, back faces were always drawn.
@@ -120,13 +135,7 @@ TEST_F(SceneGLTest, OneSidedSurfacesAreCulledFromBehind) {
         scene.materials[0].doubleSided = doubleSided;
         scene.camera.position = {0.0f, 0.0f, 3.0f * side};
         scene.camera.target = {0.0f, 0.0f, 0.0f};
-        renderer.setScene(scene);
-        renderer.render(settings);
-        const engine::ImageF g = renderer.readGbuffer();
-        int covered = 0;
-        for (int y = 0; y < g.height; ++y)
-            for (int x = 0; x < g.width; ++x) covered += g.at(x, y, 11) != 0.0f ? 1 : 0;
-        return covered;
+        return coveredPixels(renderer, scene, settings);
     };
     const int front = coverage(false, 1.0f);
     EXPECT_GT(front, 32 * 24 / 10) << "the one-sided quad is not drawn from the front";
@@ -148,13 +157,7 @@ TEST_F(SceneGLTest, KhronosBoxIsOneSided) {
         scene.camera.position = eye;
         scene.camera.target = eye + glm::vec3(0.0f, 0.0f, -1.0f);
         scene.camera.znear = 0.01f;
-        renderer.setScene(scene);
-        renderer.render(settings);
-        const engine::ImageF g = renderer.readGbuffer();
-        int covered = 0;
-        for (int y = 0; y < g.height; ++y)
-            for (int x = 0; x < g.width; ++x) covered += g.at(x, y, 11) != 0.0f ? 1 : 0;
-        return covered;
+        return coveredPixels(renderer, scene, settings);
     };
     const glm::vec3 inside(0.0f), outside(0.0f, 0.0f, 3.0f);
     EXPECT_FALSE(scene.materials[0].doubleSided) << "Box's material is glTF's default, one-sided";

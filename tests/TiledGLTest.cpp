@@ -323,6 +323,21 @@ TEST_F(TiledGLTest, GlossyReceiversGiveTheNoCullImagesInEveryMethod) {
     }
 }
 
+// With glossy receivers: every culling method, with the sphere and the ellipsoid, gives nocull's E and L_s
+// (`irradiance`, `specular`) bit for bit.
+void expectEveryCullingMethodGives(Frame& frame, slc::Settings s, const std::vector<glm::vec4>& irradiance,
+                                   const std::vector<glm::vec4>& specular, const std::string& what) {
+    for (slc::Method method : {slc::Method::Tiled, slc::Method::Splat, slc::Method::Clustered})
+        for (slc::Bound bound : {slc::Bound::Sphere, slc::Bound::Ellipsoid}) {
+            s.method = method;
+            s.bound = bound;
+            const auto [e, l] = frame.runGlossy(s);
+            const std::string where = what + " " + slc::toString(method) + " " + slc::toString(bound);
+            EXPECT_EQ(pixelsDiffering(e, irradiance), 0) << where << ": E differs from nocull's";
+            EXPECT_EQ(pixelsDiffering(l, specular), 0) << where << ": L_s differs from nocull's";
+        }
+}
+
 // Glossy groups (Settings::glossyInterleave < K) with the filter on: the passes write the glossy VPLs'
 // part of E and L_s apart and the filter adds it in at its own radius (split kinds). Every method and bound
 // gives nocull's E and L_s bit for bit (also with the receiver-aware roulette, whose range scale is then
@@ -361,15 +376,7 @@ TEST_F(TiledGLTest, GlossyGroupsWithTheFilterGiveTheNoCullImagesInEveryMethod) {
                 total += irradiance[i].x;
             }
             ASSERT_GT(glossyShare, 0.01 * total) << what << ": no glossy part, nothing split";
-            for (slc::Method method : {slc::Method::Tiled, slc::Method::Splat, slc::Method::Clustered})
-                for (slc::Bound bound : {slc::Bound::Sphere, slc::Bound::Ellipsoid}) {
-                    s.method = method;
-                    s.bound = bound;
-                    const auto [e, l] = frame.runGlossy(s);
-                    const std::string where = what + " " + slc::toString(method) + " " + slc::toString(bound);
-                    EXPECT_EQ(pixelsDiffering(e, irradiance), 0) << where << ": E differs from nocull's";
-                    EXPECT_EQ(pixelsDiffering(l, specular), 0) << where << ": L_s differs from nocull's";
-                }
+            expectEveryCullingMethodGives(frame, s, irradiance, specular, what);
         }
     }
 }
@@ -404,15 +411,7 @@ TEST_F(TiledGLTest, ImportanceSampledSitesGiveTheNoCullImagesInEveryMethod) {
         for (const auto* image : {&irradiance, &specular})
             for (const glm::vec4& v : *image)
                 ASSERT_TRUE(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)) << what;
-        for (slc::Method method : {slc::Method::Tiled, slc::Method::Splat, slc::Method::Clustered})
-            for (slc::Bound bound : {slc::Bound::Sphere, slc::Bound::Ellipsoid}) {
-                s.method = method;
-                s.bound = bound;
-                const auto [e, l] = frame.runGlossy(s);
-                const std::string where = what + " " + slc::toString(method) + " " + slc::toString(bound);
-                EXPECT_EQ(pixelsDiffering(e, irradiance), 0) << where << ": E differs from nocull's";
-                EXPECT_EQ(pixelsDiffering(l, specular), 0) << where << ": L_s differs from nocull's";
-            }
+        expectEveryCullingMethodGives(frame, s, irradiance, specular, what);
     }
 }
 
