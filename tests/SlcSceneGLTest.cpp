@@ -217,8 +217,8 @@ double floorRowVariation(const engine::ImageF& indirect, const engine::ImageF& g
 // A floor seen at a grazing angle (the camera 25 cm above it): with the depth weight the filter shuts
 // between rows (a relative depth step of several σ_d from one row to the next) and the K row classes stay
 // unaveraged, horizontal bands; the plane weight (the default) averages along the floor. Measured at
-// 192 × 108, 16,384 sites, a 128² RSM: the floor's row-to-row variation is 1.07 % at K = 1 with either
-// weight, at K = 8 13.3 % with the depth weight and 1.07 % with the plane weight.
+// 192 × 108, 16,384 sites, a 128² RSM: the floor's row-to-row variation is 1.07 % (plane) and 1.08 % (depth)
+// at K = 1, at K = 8 9.27 % with the depth weight and 1.09 % with the plane weight (glossy groups at K_g = 4).
 TEST_F(SlcSceneGLTest, ThePlaneWeightedFilterDoesNotBandAGrazingFloor) {
     engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
     engine::Scene scene = engine::makeBuiltinScene("room");
