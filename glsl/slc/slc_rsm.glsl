@@ -61,4 +61,25 @@ SlcRsmTexel slcStandardRsmTexel(ivec2 texel) {
 
 #include "slc/host_rsm_decode.glsl"
 
+// What a decoded texel's site makes: its unit normal, ω_i (towards a spot or point light's position, or
+// against a directional light's direction), its diffuse albedo and F0, and whether it makes a diffuse VPL
+// and (with glossy VPLs generated) a glossy one. The generator and the importance CDF
+// (slc_site_importance.glsl) both decide by it, so the CDF's regions are the VPLs the sites make.
+struct SlcTexelVpls {
+    vec3 normal, wi, albedo, f0;
+    bool diffuse, glossy;
+};
+SlcTexelVpls slcTexelVpls(SlcRsmTexel t) {
+    SlcTexelVpls v;
+    v.normal = normalize(t.normal);  // NaN for a zero normal: then no surface below
+    v.wi = slcFrame.lightType != SLC_LIGHT_DIRECTIONAL ? normalize(slcFrame.lightPosition.xyz - t.position)
+                                                       : -slcFrame.lightDirection.xyz;
+    v.albedo = t.baseColor * (1.0 - t.metallic);
+    v.f0 = slcF0(t.baseColor, t.metallic, t.specular);
+    bool surface = t.surface && dot(v.normal, v.wi) > 0.0;
+    v.diffuse = surface && slcMax3(t.flux * v.albedo) > 0.0;
+    v.glossy = slcFrame.glossyGenerated != 0u && surface && slcMax3(t.flux * v.f0) > 0.0;
+    return v;
+}
+
 #endif

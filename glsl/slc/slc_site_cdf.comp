@@ -26,7 +26,8 @@ void main() {
     vec3 sum = vec3(0.0);
     for (int x = 0; x < rsmSize.x; ++x) {
         imageStore(siteSums, ivec2(x, y), vec4(sum, 0.0));
-        sum += slcSiteImportance(slcDecodeRsm(ivec2(x, y)));
+        SlcRsmTexel t = slcDecodeRsm(ivec2(x, y));
+        sum += slcSiteImportance(t, slcTexelVpls(t));
     }
     imageStore(siteSums, ivec2(rsmSize.x, y), vec4(sum, 0.0));
 #else

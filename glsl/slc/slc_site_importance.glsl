@@ -12,24 +12,15 @@
 #define SLC_SITE_IMPORTANCE_GLSL
 #include "slc/slc_rsm.glsl"
 
-// The light's direction at a texel (ω_i): towards a spot or point light, against a directional one's direction.
-vec3 slcTexelWi(SlcRsmTexel t) {
-    return slcFrame.lightType != SLC_LIGHT_DIRECTIONAL ? normalize(slcFrame.lightPosition.xyz - t.position)
-                                                       : -slcFrame.lightDirection.xyz;
-}
-
 // A texel's importance by region: x = w where the texel is in G, y = w where it is in D, z = 1 in G (the
 // count). w = flux × albedo (the diffuse VPL) + flux × F0 × min(1/α², SLC_SITE_SHARPNESS_MAX) (the glossy
-// VPL), as luminance; 0 where the texel makes no VPL. The tests are the generator's.
-vec3 slcSiteImportance(SlcRsmTexel t) {
-    if (!t.surface || !(dot(t.normal, t.normal) > 0.0) || dot(normalize(t.normal), slcTexelWi(t)) <= 0.0) return vec3(0.0);
+// VPL), as luminance, each where `v` (slcTexelVpls(t)) says the site makes that VPL.
+vec3 slcSiteImportance(SlcRsmTexel t, SlcTexelVpls v) {
     const vec3 luminance = vec3(0.2126, 0.7152, 0.0722);
-    vec3 albedo = t.baseColor * (1.0 - t.metallic);
-    float diffuse = slcMax3(t.flux * albedo) > 0.0 ? dot(t.flux * albedo, luminance) : 0.0;
-    vec3 glossyFlux = t.flux * slcF0(t.baseColor, t.metallic, t.specular);
-    if (slcFrame.glossyGenerated == 0u || !(slcMax3(glossyFlux) > 0.0)) return vec3(0.0, max(diffuse, 0.0), 0.0);
+    float diffuse = v.diffuse ? dot(t.flux * v.albedo, luminance) : 0.0;
+    if (!v.glossy) return vec3(0.0, max(diffuse, 0.0), 0.0);
     float alpha = slcClampAlpha(t.roughness);
-    float glossy = dot(glossyFlux, luminance) * min(1.0 / (alpha * alpha), SLC_SITE_SHARPNESS_MAX);
+    float glossy = dot(t.flux * v.f0, luminance) * min(1.0 / (alpha * alpha), SLC_SITE_SHARPNESS_MAX);
     return vec3(max(diffuse + glossy, 0.0), 0.0, 1.0);
 }
 

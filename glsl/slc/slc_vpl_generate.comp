@@ -76,35 +76,30 @@ void main() {
     }
 
     SlcRsmTexel t = slcDecodeRsm(texel);
+    SlcTexelVpls made = slcTexelVpls(t);
     if (slcFrame.siteImportance != 0u)
-        texelsPerSite = whole / (float(siteCount) * slcSiteMass(slcSiteImportance(t), 1.0, scales, float(rsmSize.x * rsmSize.y)));
+        texelsPerSite = whole / (float(siteCount) * slcSiteMass(slcSiteImportance(t, made), 1.0, scales, float(rsmSize.x * rsmSize.y)));
 
     // Its class's VPLs stand for all sites (a glossy VPL's class is its glossy group).
     vec3 flux = t.flux * (texelsPerSite * (float(siteCount) / float(range.slots[SLC_KIND_DIFFUSE])));
-    vec3 n = normalize(t.normal);
-    vec3 wi = slcTexelWi(t);
-    float metallic = t.metallic;
-    vec3 base = t.baseColor;
-    vec3 albedo = base * (1.0 - metallic);
-    vec3 f0 = slcF0(base, metallic, t.specular);
-    bool surface = t.surface && dot(n, wi) > 0.0;
+    vec3 wi = made.wi;
 
     SlcVpl v;
     v.positionKind = vec4(t.position, float(SLC_KIND_DIFFUSE));
-    v.normalSite = vec4(n, float(site));
+    v.normalSite = vec4(made.normal, float(site));
     v.wiXi = vec4(wi, 1.0);
     v.fluxRange = vec4(flux, 0.0);
-    v.albedoAlpha = vec4(albedo, slcClampAlpha(t.roughness));
-    v.f0 = vec4(f0, 0.0);
+    v.albedoAlpha = vec4(made.albedo, slcClampAlpha(t.roughness));
+    v.f0 = vec4(made.f0, 0.0);
     // Live VPLs only: their records, and their bits in the range pass's masks (cleared before this pass).
     uint i = slot - range.first[SLC_KIND_DIFFUSE];
     uint maskWord = slcRangeMaskWord(k, SLC_KIND_DIFFUSE, i / 32u, slcFrame.classWords);
-    if (surface && slcMax3(flux * albedo) > 0.0) {
+    if (made.diffuse) {
         slcStoreRawVpl(SLC_KIND_DIFFUSE, slot, slcPackVpl(v, true));
         atomicOr(rangeWords[maskWord], 1u << (i % 32u));
     }
     vec3 glossyFlux = t.flux * (texelsPerSite * (float(siteCount) / float(range.slots[SLC_KIND_GLOSSY])));
-    if (slcFrame.glossyGenerated != 0u && surface && slcMax3(glossyFlux * f0) > 0.0) {
+    if (made.glossy) {
         v.positionKind.w = float(SLC_KIND_GLOSSY);
         v.fluxRange.xyz = glossyFlux;
         if (slcFrame.glossyPatch != 0u) {

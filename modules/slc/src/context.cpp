@@ -35,6 +35,10 @@ void FrameContext::dispatchOverPixels() const {
 
 namespace {
 
+// Split kinds (outputs.h): with the filter on and the glossy VPLs interleaved finer than the diffuse ones,
+// their part of each output is written apart and filtered at its own radius (where the scene has glossy VPLs).
+bool splitsKinds(const Settings& resolved) { return resolved.filter && resolved.glossyInterleave < resolved.interleave; }
+
 // The members of the block at SLC_BINDING_FRAME that every method reads; the filter and the technique fill
 // their own (Filter::fillUniforms, Technique::fillUniforms).
 shared::SlcFrameUniforms frameUniforms(const Settings& s, const FrameInputs& in, const VplBuffers& vpls) {
@@ -215,7 +219,7 @@ public:
                                sameLight(in.light, mVplLight);
         // Split kinds: the glossy VPLs' part of each output apart, filtered at its own radius (outputs.h).
         // (Also when this frame shades no glossy VPL: its glossy parts are then 0 and its filter the same.)
-        const bool split = s.filter && s.glossyInterleave < s.interleave && key.glossy;
+        const bool split = splitsKinds(s) && key.glossy;
         for (const OutputChannel& c : outputChannels()) {
             gl::Texture& part = mGlossyParts[int(c.output)];
             if (!split || !out.has(c.output)) {
@@ -419,7 +423,7 @@ std::size_t contextBytesPerPixel(const Settings& requested) {
     const int outputs = s.glossyReceivers ? kOutputCount : 1;
     // Split kinds (a scene with glossy VPLs): a glossy part per output, accumulated too, and the filter's
     // second temporary.
-    const bool split = s.filter && s.glossyInterleave < s.interleave;
+    const bool split = detail::splitsKinds(s);
     const int parts = split ? outputs : 0;
     std::size_t bytes = kTexel * std::size_t(2 + (split ? 1 : 0) + parts);
     if (s.counters) bytes += shared::SLC_COUNTERS_PER_PIXEL * sizeof(std::uint32_t);
