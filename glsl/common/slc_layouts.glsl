@@ -93,7 +93,6 @@ struct SlcFrameUniforms {
     float clusterSliceNear;   // clustered: view depth where slice 0 starts
     float clusterSliceScale;  // clustered: slices / log(far / near)
     float filterDepthSigma;   // filter: relative depth step where the weight falls to 1/e
-    float filterNormalPower;  // filter: exponent of n·n'
     int filterRadius;         // filter: max(K, SLC_FILTER_MIN_RADIUS)
     uint seed;                // ξ = hash(seed, VPL id)
     uint vplSeed;             // sites' jitter
@@ -108,6 +107,7 @@ struct SlcFrameUniforms {
     uint classWords;          // ⌈most class slots / 32⌉: words of one bit per slot of a class
     uint vplWindowShift;      // records per VPL window: 2^this (only programs built with SLC_VPL_WINDOWED read it)
     float minDistance2;       // l² floor of 1/l²: max(SLC_MIN_DISTANCE2, Settings::minDistance²)
+    uint padding0;
     uint padding1;
     mat4 viewProj;            // world → clip: this frame's proj · view (temporal reprojection)
     mat4 previousViewProj;    // the same of the frame before (FrameInputs::previousViewProj)
@@ -134,13 +134,14 @@ SLC_FN uint slcRangeOffsetWord(uint k, uint kind, uint word, uint classWords, ui
 
 // Cross-bilateral filter of E: radius max(K, SLC_FILTER_MIN_RADIUS), so the footprint spans every class;
 // the depth weight falls to 1/e at a relative depth step SLC_FILTER_DEPTH_SIGMA; the normal weight is
-// (n·n')^SLC_FILTER_NORMAL_POWER. Tuned on `room` so that edges between walls stay sharp.
+// (n·n')^16, 16 = 2^SLC_FILTER_NORMAL_SQUARINGS (the filter squares instead of calling pow). Tuned on `room`
+// so that edges between walls stay sharp.
 const int SLC_FILTER_MIN_RADIUS = 2;
 const float SLC_FILTER_DEPTH_SIGMA = 0.02f;
 // The plane weight (FilterEdge::Plane) falls to 1/e at SLC_FILTER_PLANE_SIGMA pixel footprints off the
 // pixel's tangent plane.
 const float SLC_FILTER_PLANE_SIGMA = 2.0f;
-const float SLC_FILTER_NORMAL_POWER = 16.0f;
+const int SLC_FILTER_NORMAL_SQUARINGS = 4;
 
 // ---- temporal accumulation (docs/temporal.md) ----
 // A history sample is the same receiver when its plane lies within SLC_TEMPORAL_PLANE_TOLERANCE pixel
@@ -184,15 +185,22 @@ SLC_FN int slcPixelClass(ivec2 pixel, int interleave) {
 SLC_FN int slcGlossyGroup(int k, int interleave, int glossyInterleave) {
     return (k % interleave) % glossyInterleave + glossyInterleave * ((k / interleave) % glossyInterleave);
 }
-SLC_FN int slcCanonicalClass(int k, int interleave, int glossyInterleave) {
-    int g = slcGlossyGroup(k, interleave, glossyInterleave);
+SLC_FN int slcGroupCanonicalClass(int g, int interleave, int glossyInterleave) {
     return g % glossyInterleave + interleave * (g / glossyInterleave);
+}
+SLC_FN int slcCanonicalClass(int k, int interleave, int glossyInterleave) {
+    return slcGroupCanonicalClass(slcGlossyGroup(k, interleave, glossyInterleave), interleave, glossyInterleave);
+}
+// Member j (0 .. (K / K_g)² − 1) of the glossy group whose canonical class is c: c moved by K_g pixels per
+// member step in x, then in y.
+SLC_FN int slcGroupMember(int c, int j, int interleave, int glossyInterleave) {
+    int m = interleave / glossyInterleave;
+    return c + glossyInterleave * (j % m) + interleave * glossyInterleave * (j / m);
 }
 SLC_FN int slcClassAtPosition(int p, int interleave, int glossyInterleave) {
     int m = interleave / glossyInterleave, members = m * m;
-    int g = p / members, j = p % members;
-    int kx = g % glossyInterleave + glossyInterleave * (j % m), ky = g / glossyInterleave + glossyInterleave * (j / m);
-    return kx + interleave * ky;
+    return slcGroupMember(slcGroupCanonicalClass(p / members, interleave, glossyInterleave), p % members, interleave,
+                          glossyInterleave);
 }
 
 // ---- hashing: PCG output permutation; identical bits in C++ and GLSL ----

@@ -1,7 +1,7 @@
 // Cross-bilateral filter of the irradiance E, one axis per pass (SLC_FILTER_AXIS 0 = x, 1 = y), guided by
 // the G-buffer through the frame's guide (slc_filter_guide.comp: each pixel's slcDecodeSurface, once). Radius `radius` ≥ K, so the (2·radius + 1)² footprint averages
 // every one of the K×K interleave classes. Weights: spatial Gaussian (σ = radius/2, truncated at the
-// radius), an edge weight, normal max(0, n·n')^σ_n. Background pixels neither receive nor give. The edge
+// radius), an edge weight, normal max(0, n·n')^16. Background pixels neither receive nor give. The edge
 // weight (FilterEdge): built with SLC_FILTER_PLANE, exp(−(h / (σ_p·f))²) with h the neighbour's distance
 // from the pixel's tangent plane and f the pixel's footprint (slcPixelFootprint), which stays open along a
 // grazing floor, whose neighbouring rows lie many depth steps apart but on one plane; without it, the depth
@@ -22,6 +22,13 @@
 #ifndef SLC_FILTER_SPLIT
 #define SLC_FILTER_SPLIT 0
 #endif
+
+// The normal weight max(0, n·n')^(2^SLC_FILTER_NORMAL_SQUARINGS), by squaring.
+float slcFilterNormalWeight(float cosine) {
+    float c = max(cosine, 0.0);
+    for (int i = 0; i < SLC_FILTER_NORMAL_SQUARINGS; ++i) c *= c;
+    return c;
+}
 
 layout(local_size_x = SLC_PIXEL_GROUP, local_size_y = SLC_PIXEL_GROUP) in;
 layout(rgba32f, binding = SLC_IMAGE_OUTPUT) uniform writeonly image2D outFiltered;
@@ -53,7 +60,7 @@ void main() {
     }
     mat4 view = slcFrame.view;
     int radius = slcFrame.filterRadius;
-    float depthSigma = slcFrame.filterDepthSigma, normalPower = slcFrame.filterNormalPower;
+    float depthSigma = slcFrame.filterDepthSigma;
     float depth = -(view * vec4(centre.position, 1.0)).z;
 #if SLC_FILTER_PLANE
     float planeScale = 1.0 / (SLC_FILTER_PLANE_SIGMA * slcPixelFootprint(centre.position));
@@ -89,7 +96,7 @@ void main() {
         float d = -(view * vec4(s.position, 1.0)).z;
         float dz = (d - depth) / (depthSigma * depth);
 #endif
-        float edge = exp(-dz * dz) * pow(max(dot(centre.normal, s.normal), 0.0), normalPower);
+        float edge = exp(-dz * dz) * slcFilterNormalWeight(dot(centre.normal, s.normal));
         float w = exp(-0.5 * float(i * i) / (sigmaSpatial * sigmaSpatial)) * edge;
         sum += w * texelFetch(inIrradiance, q, 0).rgb;
         weights += w;

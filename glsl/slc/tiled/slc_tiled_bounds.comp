@@ -1,8 +1,8 @@
-// `tiled`, bounds: one invocation per live VPL of one kind in one window of VPL words (its class k = z, its
-// index in the window = x). It decodes the VPL once and writes the bound the tile tests use, in view space
+// `tiled`, bounds: one invocation per live VPL of one kind in one window of VPL words (its list owner = z,
+// its index in the window = x). It decodes the VPL once and writes the bound the tile tests use, in view space
 // (slcMakeCullBound: the tested bound's centre, axis and semi-axes with margin and slack, its slope and
 // depth boxes, the tangent plane), so that the coarse and cull passes neither decode nor transform.
-//   dispatch (⌈windowWords · 32 / SLC_TILED_GROUP⌉, 1, K²) ─► cullBounds[slcWindowBoundIndex(k, i, ...)]
+//   dispatch (⌈windowWords · 32 / SLC_TILED_GROUP⌉, 1, owners) ─► cullBounds[slcWindowBoundIndex(owner, i, ...)]
 #include "common/slc_shared.glsl"
 #include "slc/tiled/slc_tiled_layout.glsl"
 #define SLC_USES_VPLS
@@ -21,11 +21,11 @@ uniform uint windowFirst;   // first word of the class's VPL bits in this window
 uniform uint windowWords;   // words in this window
 
 void main() {
-    uint k = gl_GlobalInvocationID.z;
-    SlcClassRange range = classRanges[k];
+    uint owner = gl_GlobalInvocationID.z;
+    SlcClassRange range = classRanges[slcListOwnerClass(kind, int(owner), slcFrame.interleave, slcFrame.glossyInterleave)];
     uint i = windowFirst * 32u + gl_GlobalInvocationID.x;
     if (gl_GlobalInvocationID.x >= windowWords * 32u || i >= range.live[kind])
         return;
-    cullBounds[slcWindowBoundIndex(k, i, windowFirst, windowWords)] =
+    cullBounds[slcWindowBoundIndex(owner, i, windowFirst, windowWords)] =
         slcMakeCullBound(slcLoadVpl(kind, range.first[kind] + i), slcFrame.view, SLC_BOUND);
 }

@@ -1,5 +1,6 @@
-// `tiled`, culling at the tile level: one invocation per (tile, class), for one kind and one window of the
-// class's VPL words (method_tiled.cpp). It builds the region that holds its tile's receivers' own
+// `tiled`, culling at the tile level: one invocation per (tile, list owner), for one kind and one window of
+// the owner's VPL words (method_tiled.cpp; an owner is a class, or for glossy VPLs a glossy group, whose
+// receivers are its member classes': slcListOwnerClass). It builds the region that holds its tile's receivers' own
 // positions (slcExtentRegion of the union of its slots) and tests each VPL of the window (only those set
 // in its coarse tile's mask, with hierarchical culling) by its view-space bound (cullBounds,
 // slc_tiled_bounds.comp): the bound's slope and depth boxes meet the region's, and the tile's box of
@@ -10,8 +11,8 @@
 // for each list again (at 2^20 sites that took the refining pass 1.9× as long: 65 % of the pairs fail the
 // boxes). The corners are tested per list only: at the tile level as well they cost more than they saved
 // (2^20 sites, `room`: 71 ms of 1,244).
-//   dispatch (⌈coarse tiles × side² / SLC_TILED_GROUP⌉, 1, K²), flat: (⌈tiles / SLC_TILED_GROUP⌉, 1, K²)
-//     ─► tileLists[slcTileListWord(k, tile, ..., list, w, ...)] and their summaries
+//   dispatch (⌈coarse tiles × side² / SLC_TILED_GROUP⌉, 1, owners), flat: (⌈tiles / SLC_TILED_GROUP⌉, 1, owners)
+//     ─► tileLists[slcTileListWord(owner, tile, ..., list, w, ...)] and their summaries
 // Invocations run coarse tile by coarse tile (16 consecutive ones share a coarse tile's mask), so that a
 // SIMD block's lanes walk the same candidates and load the same bounds. No barriers, no shared memory: on
 // llvmpipe a barrier suspends every SIMD block of the group (a coroutine).
@@ -44,7 +45,8 @@ uniform uint windowWords;   // words per list in this window
 void main() {
     ivec2 grid = slcFrame.tileGrid;
     int tiles = grid.x * grid.y;
-    int k = int(gl_GlobalInvocationID.z);
+    int owner = int(gl_GlobalInvocationID.z), k = slcListOwnerClass(kind, owner, slcFrame.interleave, slcFrame.glossyInterleave);
+    uint owners = uint(slcListOwners(kind, slcFrame.interleave, slcFrame.glossyInterleave));
     bool coarse = slcFrame.coarseTile > 0;
     int coarseSide = max(slcFrame.coarseTile, 1);
     ivec2 coarseGrid = (grid + coarseSide - 1) / coarseSide;
@@ -58,7 +60,7 @@ void main() {
     int tile = tileXY.y * grid.x + tileXY.x;
     // A tile without receivers: none of its pixels reads a list. One with a receiver behind the eye (a
     // host's position): every candidate goes into every list with receivers.
-    SlcExtent whole = slcTileExtent(k, tile, tiles);
+    SlcExtent whole = slcOwnerTileExtent(kind, k, tile, tiles);
     if (!whole.used) return;
     bool cullable = slcExtentBounded(whole);
     SlcRegion region;
@@ -66,7 +68,7 @@ void main() {
     // Each list's boxes; a list without receivers gets an empty slope box, which every bound is apart from.
     SlcRegionBoxes boxes[LISTS];
     for (int list = 0; list < LISTS; ++list) {
-        SlcExtent e = slcSlotExtent(slcTileSlot(k, tile, tiles, SLC_HALFZ_LISTS != 0 ? SLC_TILE_SLOT_NEAR + list : list));
+        SlcExtent e = slcOwnerSlotExtent(kind, k, tile, tiles, SLC_HALFZ_LISTS != 0 ? SLC_TILE_SLOT_NEAR + list : list);
         boxes[list] = slcRegionBoxesFromSlopes(e.lo, e.hi, e.d0, e.d1);
         if (!e.used) boxes[list].slopes = vec4(SLC_HUGE_SLOPE, SLC_HUGE_SLOPE, -SLC_HUGE_SLOPE, -SLC_HUGE_SLOPE);
         else if (!cullable) {
@@ -83,7 +85,7 @@ void main() {
                                         slcFrame.classCount);
     for (int list = 0; list < LISTS; ++list)
         for (uint i = 0u; i < slcTileSummaryWords(windowWords); ++i)
-            tileLists[slcTileSummaryWord(k, tile, tiles, list, LISTS, i, windowWords, slcFrame.classCount)] = 0u;
+            tileLists[slcTileSummaryWord(owner, tile, tiles, list, LISTS, i, windowWords, owners)] = 0u;
     // The window's words, 32 at a time: with coarse culling only those the coarse summary marks.
     uint end = windowFirst + windowWords;
     for (uint group = windowFirst / 32u; group * 32u < end; ++group) {
@@ -101,7 +103,7 @@ void main() {
             while (candidates != 0u) {
                 int bit = findLSB(candidates);
                 candidates &= candidates - 1u;
-                uint index = slcWindowBoundIndex(uint(k), first + uint(bit), windowFirst, windowWords);
+                uint index = slcWindowBoundIndex(uint(owner), first + uint(bit), windowFirst, windowWords);
                 SlcCullBound cb;
                 slcLoadCullBoundBoxes(index, cb);
                 if (cullable && slcCullBoundBoxesApart(cb, region.slopes, vec2(region.d0, region.d1))) continue;
@@ -113,8 +115,8 @@ void main() {
             // Only marked list words are ever read (slc_tiled_refine.comp, slc_tiled_shade.comp).
             for (int list = 0; list < LISTS; ++list) {
                 if (kept[list] == 0u) continue;
-                tileLists[slcTileListWord(k, tile, tiles, list, LISTS, w, windowWords)] = kept[list];
-                tileLists[slcTileSummaryWord(k, tile, tiles, list, LISTS, w / 32u, windowWords, slcFrame.classCount)] |=
+                tileLists[slcTileListWord(owner, tile, tiles, list, LISTS, w, windowWords)] = kept[list];
+                tileLists[slcTileSummaryWord(owner, tile, tiles, list, LISTS, w / 32u, windowWords, owners)] |=
                     1u << (w % 32u);
             }
         }
@@ -125,9 +127,9 @@ void main() {
         for (uint j = 0u; j < slcTileSuperWords(windowWords); ++j) {
             uint super = 0u;
             for (uint i = j * 32u; i < min(j * 32u + 32u, slcTileSummaryWords(windowWords)); ++i)
-                if (tileLists[slcTileSummaryWord(k, tile, tiles, list, LISTS, i, windowWords, slcFrame.classCount)] != 0u)
+                if (tileLists[slcTileSummaryWord(owner, tile, tiles, list, LISTS, i, windowWords, owners)] != 0u)
                     super |= 1u << (i % 32u);
-            tileLists[slcTileSuperWord(k, tile, tiles, list, LISTS, j, windowWords, slcFrame.classCount)] = super;
+            tileLists[slcTileSuperWord(owner, tile, tiles, list, LISTS, j, windowWords, owners)] = super;
         }
 #endif
 }

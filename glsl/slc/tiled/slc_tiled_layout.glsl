@@ -62,6 +62,28 @@ SLC_FN SlcTilePixel slcTilePixel(ivec2 pixel, int interleave, int tileSize, ivec
     t.subTile = (inTile.y / edge) * SLC_SUB_TILES_PER_SIDE + inTile.x / edge;
     return t;
 }
+// A kind's lists, coarse masks and view-space bounds belong to list owners: a class for diffuse VPLs, a
+// glossy group for glossy ones. A group's (K / K_g)² member classes shade the same VPLs, and their tiles
+// cover the same part of the screen (K_g pixels apart), so one list per tile and slot serves the pixels of
+// all of them, culled once over the union of their receivers (slcOwnerSlotExtent) instead of once per
+// member. A kind's owners are numbered o = 0 .. slcListOwners − 1 (a class's index, a group's): its lists
+// and view-space bounds sit at o, found by a pixel of class k through slcListOwner, so the lists take
+// (K / K_g)² times fewer words for glossy VPLs than per class; its receivers and coarse masks at its class
+// (a group's canonical class: slcListOwnerClass). The passes dispatch z = o.
+SLC_FN int slcListInterleave(uint kind, int interleave, int glossyInterleave) {
+    return kind == SLC_KIND_GLOSSY ? glossyInterleave : interleave;
+}
+SLC_FN int slcListOwners(uint kind, int interleave, int glossyInterleave) {
+    int owners = slcListInterleave(kind, interleave, glossyInterleave);
+    return owners * owners;
+}
+SLC_FN int slcListOwnerClass(uint kind, int owner, int interleave, int glossyInterleave) {
+    return slcGroupCanonicalClass(owner, interleave, slcListInterleave(kind, interleave, glossyInterleave));
+}
+SLC_FN int slcListOwner(uint kind, int k, int interleave, int glossyInterleave) {
+    return slcGlossyGroup(k, interleave, slcListInterleave(kind, interleave, glossyInterleave));
+}
+
 // A tile's slot (its first word is SLC_TILE_SLOT_WORDS × this) and list word (window-relative).
 SLC_FN uint slcTileSlot(int k, int tile, int tiles, int slot) {
     return (uint(k) * uint(tiles) + uint(tile)) * uint(SLC_TILE_SLOTS) + uint(slot);

@@ -1,11 +1,11 @@
-// `tiled`, culling at the list level: one invocation per (list, tile, class) — the tile's sub-tiles, or
+// `tiled`, culling at the list level: one invocation per (list, tile, list owner: slcListOwnerClass) — the tile's sub-tiles, or
 // Modified HalfZ's two halves with SLC_HALFZ_LISTS — for one window of one kind's bounds. Its region
 // holds its receivers' own positions (its slot). The tile level (slc_tiled_cull.comp) wrote its list with
 // the tile's survivors whose boxes meet the list's; this pass tests each of them against its box of
 // receivers (slcVplMissesBox: tangent plane and lobe) and its region's corners (slcCullBoundMeetsRegion),
 // shrunk to the list's receivers with the receiver-aware roulette (slcShrunkCullBound), and rewrites the
 // marked words and both levels of summaries with what remains: the list its pixels walk.
-//   dispatch (⌈tiles × lists / SLC_TILED_GROUP⌉, 1, K²) ─► tileLists[slcTileListWord(...)], summaries
+//   dispatch (⌈tiles × lists / SLC_TILED_GROUP⌉, 1, owners) ─► tileLists[slcTileListWord(...)], summaries
 // A tile's lists are consecutive invocations. No barriers, no shared memory.
 #include "common/slc_shared.glsl"
 #include "slc/tiled/slc_tiled_layout.glsl"
@@ -25,6 +25,7 @@ const int LISTS = SLC_HALFZ_LISTS != 0 ? SLC_TILE_LISTS_HALFZ : SLC_TILE_LISTS_S
 
 layout(local_size_x = SLC_TILED_GROUP) in;
 
+uniform uint kind;          // SLC_KIND_*
 uniform uint windowFirst;   // first word of the class's VPL bits in this window
 uniform uint windowWords;   // words per list in this window
 
@@ -33,13 +34,14 @@ void main() {
     int tiles = grid.x * grid.y;
     int tile = int(gl_GlobalInvocationID.x) / LISTS, list = int(gl_GlobalInvocationID.x) % LISTS;
     if (tile >= tiles) return;
-    int k = int(gl_GlobalInvocationID.z);
-    SlcExtent whole = slcTileExtent(k, tile, tiles);
+    int owner = int(gl_GlobalInvocationID.z), k = slcListOwnerClass(kind, owner, slcFrame.interleave, slcFrame.glossyInterleave);
+    uint owners = uint(slcListOwners(kind, slcFrame.interleave, slcFrame.glossyInterleave));
+    SlcExtent whole = slcOwnerTileExtent(kind, k, tile, tiles);
     // Without receivers in the tile, or with one behind the eye (every candidate stays), nothing to do; a
     // list without receivers is never read.
     if (!whole.used || !slcExtentBounded(whole)) return;
     int slot = SLC_HALFZ_LISTS != 0 ? SLC_TILE_SLOT_NEAR + list : list;
-    SlcExtent e = slcSlotExtent(slcTileSlot(k, tile, tiles, slot));
+    SlcExtent e = slcOwnerSlotExtent(kind, k, tile, tiles, slot);
     if (!e.used) return;
     SlcRegion region = slcExtentRegion(e);
     // The receiver-aware roulette built the class's bounds for δ/S_k; this list's receivers raise s to at
@@ -49,7 +51,7 @@ void main() {
     // The summary words, all of them or those the summaries' summaries mark.
 #if SLC_TILE_SUPERS
     for (uint j = 0u; j < slcTileSuperWords(windowWords); ++j) {
-        uint superWord = slcTileSuperWord(k, tile, tiles, list, LISTS, j, windowWords, slcFrame.classCount);
+        uint superWord = slcTileSuperWord(owner, tile, tiles, list, LISTS, j, windowWords, owners);
         uint summaries = tileLists[superWord], super = summaries;
         while (summaries != 0u) {
             uint i = j * 32u + uint(findLSB(summaries));
@@ -58,18 +60,18 @@ void main() {
     {
         for (uint i = 0u; i < slcTileSummaryWords(windowWords); ++i) {
 #endif
-            uint summaryWord = slcTileSummaryWord(k, tile, tiles, list, LISTS, i, windowWords, slcFrame.classCount);
+            uint summaryWord = slcTileSummaryWord(owner, tile, tiles, list, LISTS, i, windowWords, owners);
             uint marked = tileLists[summaryWord], summary = marked;
             while (marked != 0u) {
                 uint w = i * 32u + uint(findLSB(marked));
                 marked &= marked - 1u;
-                uint listWord = slcTileListWord(k, tile, tiles, list, LISTS, w, windowWords);
+                uint listWord = slcTileListWord(owner, tile, tiles, list, LISTS, w, windowWords);
                 uint candidates = tileLists[listWord];
                 uint first = (windowFirst + w) * 32u, kept = 0u;
                 while (candidates != 0u) {
                     int bit = findLSB(candidates);
                     candidates &= candidates - 1u;
-                    SlcCullBound cb = slcLoadCullBound(slcWindowBoundIndex(uint(k), first + uint(bit), windowFirst, windowWords));
+                    SlcCullBound cb = slcLoadCullBound(slcWindowBoundIndex(uint(owner), first + uint(bit), windowFirst, windowWords));
                     if (shrink < 1.0) cb = slcShrunkCullBound(cb, shrink, slcFrame.view);
                     if (!slcVplMissesBox(cb, e.boxLo, e.boxHi) && slcCullBoundMeetsRegion(cb, region))
                         kept |= 1u << uint(bit);

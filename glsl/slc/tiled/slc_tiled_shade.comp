@@ -1,5 +1,5 @@
 // `tiled`, shading (per pixel): a receiver walks its list (its sub-tile's, or its Modified HalfZ half's
-// with SLC_HALFZ_LISTS) of one kind and one window in ascending VPL order and adds each VPL through
+// with SLC_HALFZ_LISTS, of its class's list owner: its glossy group's for glossy VPLs) of one kind and one window in ascending VPL order and adds each VPL through
 // slcEvaluateVpl to the E it reads back, so over the windows and kinds the sum adds exactly the terms
 // `nocull` adds, in the same order (culled terms are exact zeros there). E starts cleared to zero.
 #include "common/slc_shared.glsl"
@@ -47,7 +47,10 @@ void main() {
     if (!surface.valid) return;
     SlcTilePixel t = slcTilePixel(pixel, slcFrame.interleave, slcFrame.tile, slcFrame.tileGrid);
     int tiles = slcFrame.tileGrid.x * slcFrame.tileGrid.y;
-    int list = t.subTile;
+    int list = t.subTile, owner = slcListOwner(kind, t.k, slcFrame.interleave, slcFrame.glossyInterleave);
+    uint owners = uint(slcListOwners(kind, slcFrame.interleave, slcFrame.glossyInterleave));
+    // With halves, the pixel's own class's split depth picks the half: the owner's near list holds every
+    // member's near receivers.
 #if SLC_HALFZ_LISTS
     float depth = -(slcFrame.view * vec4(surface.position, 1.0)).z;
     SlcExtent whole = slcTileExtent(t.k, t.tile, tiles);
@@ -63,7 +66,7 @@ void main() {
     // summaries mark).
 #if SLC_TILE_SUPERS
     for (uint j = 0u; j < slcTileSuperWords(windowWords); ++j) {
-        uint summaries = tileLists[slcTileSuperWord(t.k, t.tile, tiles, list, LISTS, j, windowWords, slcFrame.classCount)];
+        uint summaries = tileLists[slcTileSuperWord(owner, t.tile, tiles, list, LISTS, j, windowWords, owners)];
         while (summaries != 0u) {
             uint i = j * 32u + uint(findLSB(summaries));
             summaries &= summaries - 1u;
@@ -71,11 +74,11 @@ void main() {
     {
         for (uint i = 0u; i < slcTileSummaryWords(windowWords); ++i) {
 #endif
-            uint summary = tileLists[slcTileSummaryWord(t.k, t.tile, tiles, list, LISTS, i, windowWords, slcFrame.classCount)];
+            uint summary = tileLists[slcTileSummaryWord(owner, t.tile, tiles, list, LISTS, i, windowWords, owners)];
             while (summary != 0u) {
                 uint w = i * 32u + uint(findLSB(summary));
                 summary &= summary - 1u;
-                uint bits = tileLists[slcTileListWord(t.k, t.tile, tiles, list, LISTS, w, windowWords)];
+                uint bits = tileLists[slcTileListWord(owner, t.tile, tiles, list, LISTS, w, windowWords)];
                 while (bits != 0u) {
                     int bit = findLSB(bits);
                     bits &= bits - 1u;

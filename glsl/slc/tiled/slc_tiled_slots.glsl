@@ -118,6 +118,22 @@ SlcExtent slcTileExtent(int k, int tile, int tiles) {
     return e;
 }
 
+// The receivers of a list owner (slcListOwnerClass): one slot of the owner's tile holds those of every
+// class the owner stands for.
+// The receivers of one slot of the owner's tile: those of every class the owner stands for.
+SlcExtent slcOwnerSlotExtent(uint kind, int owner, int tile, int tiles, int slot) {
+    int K = slcFrame.interleave, interleave = slcListInterleave(kind, K, slcFrame.glossyInterleave), m = K / interleave;
+    SlcExtent e = slcSlotExtent(slcTileSlot(owner, tile, tiles, slot));
+    for (int j = 1; j < m * m; ++j)
+        e = slcUnion(e, slcSlotExtent(slcTileSlot(slcGroupMember(owner, j, K, interleave), tile, tiles, slot)));
+    return e;
+}
+SlcExtent slcOwnerTileExtent(uint kind, int owner, int tile, int tiles) {
+    SlcExtent e = slcEmptyExtent();
+    for (int i = 0; i < SLC_SUB_TILES; ++i) e = slcUnion(e, slcOwnerSlotExtent(kind, owner, tile, tiles, i));
+    return e;
+}
+
 // Whether every receiver is in front of the eye; if not (a host's position behind it), nothing is culled.
 bool slcExtentBounded(SlcExtent e) { return e.d0 > 0.0; }
 SlcRegion slcExtentRegion(SlcExtent e) { return slcMakeRegionFromSlopes(e.lo, e.hi, e.d0, e.d1); }

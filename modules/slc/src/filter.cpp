@@ -28,7 +28,6 @@ std::vector<ProgramDesc> Filter::programs() {
 
 void Filter::fillUniforms(shared::SlcFrameUniforms& u, const Settings& s) {
     u.filterDepthSigma = shared::SLC_FILTER_DEPTH_SIGMA;
-    u.filterNormalPower = shared::SLC_FILTER_NORMAL_POWER;
     u.filterRadius = std::max(s.interleave, shared::SLC_FILTER_MIN_RADIUS);
     u.glossyFilterRadius = std::max(s.glossyInterleave, shared::SLC_FILTER_MIN_RADIUS);
 }

@@ -80,7 +80,7 @@ ProgramDesc shadeProgram(bool halfZ, bool counters, bool pixelTests, std::uint32
         .define("SLC_GLOSSY_RECEIVERS", glossyReceivers);
 }
 
-// The bounds, coarse and cull passes' per-dispatch uniforms.
+// The bounds, coarse, cull and refine passes' per-dispatch uniforms.
 struct WindowShader {
     explicit WindowShader(const gl::Program& p)
         : id(p.id()), kind(p, "kind"), windowFirst(p, "windowFirst"), windowWords(p, "windowWords") {}
@@ -95,8 +95,7 @@ struct WindowShader {
     }
 };
 
-// The refining and shading passes' per-dispatch uniforms (the first reads bounds, not VPLs; the second
-// has its kind compiled in).
+// The shading pass's per-dispatch uniforms (its kind is compiled in).
 struct ListShader {
     explicit ListShader(const gl::Program& p) : id(p.id()), windowFirst(p, "windowFirst"), windowWords(p, "windowWords") {}
     GLuint id;
@@ -113,6 +112,14 @@ struct ListShader {
 // culling, no coarse pass), grid per class sub-image, words per (class, coarse tile, kind) mask, and the
 // mask buffer's size. The side starts at SLC_COARSE_TILE and doubles while the masks would exceed
 // kMaxCoarseMaskBytes (many classes × many VPLs × a large frame); one coarse tile per class always fits.
+// One kind's list owners and windows (TiledTechnique::shade).
+struct KindWindow {
+    GLuint owners = 0;           // slcListOwners
+    std::uint32_t kindWords = 0; // words of one bit per slot of an owner
+    std::uint32_t words = 0;     // words per list in one window
+    std::size_t listBytes = 0;   // the lists of one window, with their summaries
+};
+
 struct CoarseTiles {
     int side = 0;
     glm::ivec2 grid{0, 0};
@@ -167,37 +174,50 @@ public:
         const std::size_t lists = s.halfZLists ? shared::SLC_TILE_LISTS_HALFZ : shared::SLC_TILE_LISTS_SUB;
         const CoarseTiles coarse = coarseTiles(s, u.tileGrid, u.classWords);
         const std::uint32_t maskWords = u.classWords;
-        // Words per list in one window: all of a class's slots when they fit the cap. Per word: each list's
-        // word. The window's view-space bounds: 32 per word and class.
-        const std::size_t bytesPerWord = classes * tiles * lists * sizeof(std::uint32_t);
-        const std::size_t boundBytesPerWord = classes * 32 * sizeof(shared::SlcCullBound);
+        // Per kind: its list owners (its classes, or its glossy groups: slcListOwners) and words per list in
+        // one window, all of an owner's slots when they fit the caps: per word, each owner's lists' word and
+        // 32 view-space bounds. Captured lists keep one stride, every word, for both kinds (tileLists()).
         const std::size_t block = gl::maxStorageBlockBytes();
         const std::size_t listBudget = std::min(mListBudget, block - block / 16);
         // The tests read the bounds as buffer texels: a window's fit the driver's largest buffer texture too.
         const std::size_t boundBudget = std::min({kMaxBoundBytes, block, gl::maxTextureBufferTexels() * sizeof(glm::uvec4)});
-        const std::uint32_t windowWords = mCapture ? maskWords
-            : std::uint32_t(std::clamp<std::size_t>(std::min(listBudget / bytesPerWord, boundBudget / boundBytesPerWord),
-                                                    1, maskWords));
-        // The lists, their summaries (slcTileSummaryWord), then the summaries' (slcTileSuperWord).
-        const std::size_t listBytes = classes * tiles * lists *
-            (windowWords + shared::slcTileSummaryWords(windowWords) + shared::slcTileSuperWords(windowWords)) *
-            sizeof(std::uint32_t);
-        gl::checkStorageBlock(listBytes, "the tile lists (classes × tiles × " + std::to_string(lists) +
-                                               " lists × " + std::to_string(windowWords) + " words)",
-                              mCapture ? "capture a smaller frame" : "use fewer interleave classes or a larger tile");
+        KindWindow windows[shared::SLC_KIND_COUNT];
+        std::size_t listBytes = 0, boundBytes = 0;
+        for (std::uint32_t kind = 0; kind < shared::SLC_KIND_COUNT; ++kind) {
+            if (!frame.shadesKind(kind)) continue;
+            KindWindow& w = windows[kind];
+            w.owners = GLuint(shared::slcListOwners(kind, s.interleave, s.glossyInterleave));
+            // A diffuse class has (K / K_g)² times fewer slots than a glossy group.
+            w.kindWords = mCapture ? maskWords : std::min(maskWords, (frame.vpls.maxSlots(kind) + 31u) / 32u);
+            const std::size_t bytesPerWord = w.owners * tiles * lists * sizeof(std::uint32_t);
+            const std::size_t boundBytesPerWord = w.owners * 32 * sizeof(shared::SlcCullBound);
+            w.words = mCapture ? maskWords
+                : std::uint32_t(std::clamp<std::size_t>(std::min(listBudget / bytesPerWord, boundBudget / boundBytesPerWord),
+                                                        1, w.kindWords));
+            // The lists, their summaries (slcTileSummaryWord), then the summaries' (slcTileSuperWord).
+            w.listBytes = w.owners * tiles * lists *
+                (w.words + shared::slcTileSummaryWords(w.words) + shared::slcTileSuperWords(w.words)) * sizeof(std::uint32_t);
+            gl::checkStorageBlock(w.listBytes, "the tile lists (list owners × tiles × " + std::to_string(lists) +
+                                                   " lists × " + std::to_string(w.words) + " words)",
+                                  mCapture ? "capture a smaller frame" : "use fewer interleave classes or a larger tile");
+            const std::size_t bounds = boundBytesPerWord * w.words;
+            gl::checkStorageBlock(bounds, "tiled: the view-space bounds of one window (list owners × " +
+                                              std::to_string(w.words) + " words × 32 × " +
+                                              std::to_string(sizeof(shared::SlcCullBound)) + " B)",
+                                  "capture a smaller frame");
+            if (bounds / sizeof(glm::uvec4) > gl::maxTextureBufferTexels())
+                throw std::runtime_error("tiled: the view-space bounds of one window (" + gl::mebibytesText(bounds) +
+                                         ") exceed the driver's largest buffer texture (" +
+                                         std::to_string(gl::maxTextureBufferTexels()) + " texels); capture a smaller frame");
+            listBytes = std::max(listBytes, w.listBytes);
+            boundBytes = std::max(boundBytes, bounds);
+        }
+        // The kinds run one after the other: the buffers fit the larger of them.
+        listBytes = std::max(listBytes, sizeof(std::uint32_t));
+        boundBytes = std::max(boundBytes, sizeof(shared::SlcCullBound));
         ensure(mTileExtents, frame, "tile extents",
                classes * tiles * shared::SLC_TILE_SLOTS * shared::SLC_TILE_SLOT_WORDS * sizeof(std::uint32_t));
         ensure(mTileLists, frame, "tile lists", listBytes);
-        const std::size_t boundBytes = boundBytesPerWord * windowWords;
-        gl::checkStorageBlock(boundBytes, "tiled: the view-space bounds of one window (classes × " +
-                                              std::to_string(windowWords) + " words × 32 × " +
-                                              std::to_string(sizeof(shared::SlcCullBound)) + " B)",
-                              "capture a smaller frame");
-        const std::size_t boundTexels = boundBytes / sizeof(glm::uvec4);
-        if (boundTexels > gl::maxTextureBufferTexels())
-            throw std::runtime_error("tiled: the view-space bounds of one window (" + gl::mebibytesText(boundBytes) +
-                                     ") exceed the driver's largest buffer texture (" +
-                                     std::to_string(gl::maxTextureBufferTexels()) + " texels); capture a smaller frame");
         if (mCullBounds.size() != boundBytes) {
             ensure(mCullBounds, frame, "view-space bounds", boundBytes);
             mCullBoundTexels = gl::BufferTexture(frame.name("view-space bound texels"), GL_RGBA32UI, mCullBounds);
@@ -229,31 +249,31 @@ public:
         }
         const WindowShader& bounds = mBounds.get(frame.programs, boundsProgram(s.bound));
         const WindowShader& coarseCull = mCoarse.get(frame.programs, coarseProgram());
-        const bool supers = shared::slcTileSupersUsed(windowWords);
-        const WindowShader& cull = mCull.get(frame.programs, cullProgram(s.bound, s.halfZLists, supers));
-        const ListShader& refine = mRefine.get(frame.programs, refineProgram(s.halfZLists, supers));
 
         for (std::uint32_t kind = 0; kind < shared::SLC_KIND_COUNT; ++kind) {
             if (!frame.shadesKind(kind)) continue;
+            const KindWindow& window = windows[kind];
+            const GLuint owners = window.owners;
+            const std::uint32_t windowWords = window.words;
+            const bool supers = shared::slcTileSupersUsed(windowWords);
+            const WindowShader& cull = mCull.get(frame.programs, cullProgram(s.bound, s.halfZLists, supers));
+            const WindowShader& refine = mRefine.get(frame.programs, refineProgram(s.halfZLists, supers));
             const ListShader& shade = mShade.get(frame.programs, shadeProgram(s.halfZLists, s.counters, s.pixelTests, kind, supers, out.has(Output::Specular)));
             // The shading adds to what its target holds: the outputs, or with split kinds the glossy parts.
             out.forKind(kind).bindImages();
-            // A kind's own words: a diffuse class has (K / K_g)² times fewer slots than a glossy group.
-            // Captured lists keep one stride for both kinds (tileLists()).
-            const std::uint32_t kindWords = mCapture ? maskWords : std::min(maskWords, (frame.vpls.maxSlots(kind) + 31u) / 32u);
-            for (std::uint32_t first = 0; first < kindWords; first += windowWords) {
-                const std::uint32_t words = std::min(windowWords, kindWords - first);
+            for (std::uint32_t first = 0; first < window.kindWords; first += windowWords) {
+                const std::uint32_t words = std::min(windowWords, window.kindWords - first);
                 {
                     gl::PassTimer::Scope pass(frame.timer, "cull_shade.bounds");
                     bounds.use(kind, first, words);
-                    glDispatchCompute(groupsFor(std::size_t(words) * 32, shared::SLC_TILED_GROUP), 1, classes);
+                    glDispatchCompute(groupsFor(std::size_t(words) * 32, shared::SLC_TILED_GROUP), 1, owners);
                     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);  // read as texels
                 }
                 if (coarse.side > 0) {
                     gl::PassTimer::Scope pass(frame.timer, "cull_shade.coarse");
                     coarseCull.use(kind, first, words);
                     const std::size_t coarseCount = std::size_t(coarse.grid.x) * std::size_t(coarse.grid.y);
-                    glDispatchCompute(groupsFor(coarseCount, shared::SLC_TILED_GROUP), 1, classes);
+                    glDispatchCompute(groupsFor(coarseCount, shared::SLC_TILED_GROUP), 1, owners);
                     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
                 }
                 {
@@ -263,17 +283,17 @@ public:
                     const std::size_t cullInvocations = coarse.side > 0
                         ? std::size_t(coarse.grid.x) * std::size_t(coarse.grid.y) * std::size_t(coarse.side * coarse.side)
                         : tiles;
-                    glDispatchCompute(groupsFor(cullInvocations, shared::SLC_TILED_GROUP), 1, classes);
+                    glDispatchCompute(groupsFor(cullInvocations, shared::SLC_TILED_GROUP), 1, owners);
                     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
                 }
                 {
                     gl::PassTimer::Scope pass(frame.timer, "cull_shade.refine");
-                    refine.use(first, words);
-                    glDispatchCompute(groupsFor(tiles * lists, shared::SLC_TILED_GROUP), 1, classes);
+                    refine.use(kind, first, words);
+                    glDispatchCompute(groupsFor(tiles * lists, shared::SLC_TILED_GROUP), 1, owners);
                     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
                 }
                 if (mCapture) {
-                    glCopyNamedBufferSubData(mTileLists.id(), mCaptured.id(), 0, GLintptr(listBytes * kind), GLsizeiptr(listBytes));
+                    glCopyNamedBufferSubData(mTileLists.id(), mCaptured.id(), 0, GLintptr(listBytes * kind), GLsizeiptr(window.listBytes));
                 }
                 gl::PassTimer::Scope pass(frame.timer, "cull_shade.shade");
                 shade.use(first, words);
@@ -283,7 +303,8 @@ public:
         }
         glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
                         GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
-        mCapturedShape = mCapture ? CapturedShape{int(classes), u.tileGrid, int(lists), maskWords, s.halfZLists}
+        mCapturedShape = mCapture ? CapturedShape{int(classes), u.tileGrid, int(lists), maskWords, s.halfZLists,
+                                                  s.interleave, s.glossyInterleave}
                                   : CapturedShape{};
     }
 
@@ -302,12 +323,14 @@ public:
                     for (int l = 0; l < c.lists; ++l) {
                         debug::TileList list{k, tile % c.grid.x, tile / c.grid.x, c.halfZ ? l : -1, c.halfZ ? -1 : l,
                                              kind == shared::SLC_KIND_GLOSSY, {}};
+                        // The list the class's pixels walk: its list owner's.
+                        const int owner = shared::slcListOwner(kind, k, c.interleave, c.glossyInterleave);
+                        const std::uint32_t owners = std::uint32_t(shared::slcListOwners(kind, c.interleave, c.glossyInterleave));
                         const std::size_t first = std::size_t(kind) * words.size() / 2 +
-                                                  shared::slcTileListWord(k, tile, tiles, l, c.lists, 0u, c.words);
+                                                  shared::slcTileListWord(owner, tile, tiles, l, c.lists, 0u, c.words);
                         // A list word counts where its summary bit is set (only those are written).
                         const std::size_t summaries = std::size_t(kind) * words.size() / 2 +
-                                                      shared::slcTileSummaryWord(k, tile, tiles, l, c.lists, 0u, c.words,
-                                                                                 std::uint32_t(c.classes));
+                                                      shared::slcTileSummaryWord(owner, tile, tiles, l, c.lists, 0u, c.words, owners);
                         for (std::uint32_t w = 0; w < c.words; ++w) {
                             if (!(words[summaries + w / 32] & (1u << (w % 32)))) continue;
                             for (std::uint32_t bit = 0; bit < 32; ++bit)
@@ -338,6 +361,7 @@ private:
         int lists = 0;
         std::uint32_t words = 0;
         bool halfZ = false;
+        int interleave = 1, glossyInterleave = 1;
     };
 
     bool mCapture = false;
@@ -345,8 +369,8 @@ private:
     CapturedShape mCapturedShape;
     gl::Buffer mTileExtents, mTileLists, mCoarseMasks, mCullBounds, mCaptured;
     gl::BufferTexture mCullBoundTexels;  // a view of mCullBounds, made with it
-    ShaderCache<WindowShader> mBounds, mCoarse, mCull;
-    ShaderCache<ListShader> mRefine, mShade;
+    ShaderCache<WindowShader> mBounds, mCoarse, mCull, mRefine;
+    ShaderCache<ListShader> mShade;
 };
 
 }  // namespace

@@ -1,6 +1,6 @@
 // GL tests of the tiled method's tile lists and of the cross-bilateral filter, on hand-built inputs.
 //   Lists: read back every list of a small scene (each sub-tile's, and with halfZLists each Modified HalfZ
-//   half's) and compare them as sets with a CPU run of the same tests (test_shared.h's slcMakeRegion,
+//   half's; a glossy group's over its member classes' pixels) and compare them as sets with a CPU run of the same tests (test_shared.h's slcMakeRegion,
 //   slcCullBoundBoxesApart, slcVplInRegion and slcVplMissesBox over slcMakeCullBound: a sub-tile's or
 //   half's list holds the VPLs whose boxes meet the tile region's, that reach its own region, and whose
 //   tangent plane and lobe miss neither the tile's nor its own box of receivers);
@@ -27,7 +27,17 @@
 namespace {
 
 using slctest::RsmTexel;
-using TiledListGLTest = slctest::HandBuiltGLTest;
+
+// What one comparison of every captured list with the CPU's tests counted.
+struct ListCounts {
+    int compared = 0, borderline = 0, contributing = 0, ellipsoidSmaller = 0, behind = 0, outOfReach = 0;
+    int groupCompared = 0;  // decisions on glossy lists that serve more than one class (glossy groups)
+};
+
+class TiledListGLTest : public slctest::HandBuiltGLTest {
+protected:
+    ListCounts compareListsWithCpuTests(int interleave, int glossyInterleave);
+};
 
 std::vector<RsmTexel> randomVpls(int count, unsigned seed, float height, bool glossy) {
     std::mt19937 rng(seed);
@@ -47,7 +57,9 @@ std::vector<RsmTexel> randomVpls(int count, unsigned seed, float height, bool gl
     return texels;
 }
 
-TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
+// Renders the scene below at K = interleave and K_g = glossyInterleave with every bound, sub-tile and halfZ
+// lists, flat and hierarchical culling, and checks every list against the CPU's tests.
+ListCounts TiledListGLTest::compareListsWithCpuTests(int interleave, int glossyInterleave) {
     // Camera at z = 4 looking down −z at two planes: z = 0 on the left, z = −2 on the right, so tiles on the
     // edge have two depth clusters (Modified HalfZ's two ranges), and sub-tiles one each.
     lookDownZ();
@@ -63,7 +75,8 @@ TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
     slc::Settings s;
     s.method = slc::Method::Tiled;
     s.vplSites = 64;
-    s.interleave = 2;
+    s.interleave = interleave;
+    s.glossyInterleave = glossyInterleave;
     s.tile = 8;
     s.delta = 0.05f;
     s.filter = false;
@@ -81,8 +94,8 @@ TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
             s.flatCulling = false;
             mSlc->render(inputs(lightDirection), s, mOut.id());
             const std::vector<slc::debug::TileList> hierarchical = slc::debug::tileLists(*mSlc);
-            ASSERT_EQ(flat.size(), hierarchical.size());
-            for (std::size_t i = 0; i < flat.size(); ++i)
+            EXPECT_EQ(flat.size(), hierarchical.size());
+            for (std::size_t i = 0; i < std::min(flat.size(), hierarchical.size()); ++i)
                 EXPECT_EQ(flat[i].vplIndices, hierarchical[i].vplIndices) << "coarse culling dropped or added a VPL";
             lists[std::make_pair(halfZ, bound)] = hierarchical;
             vpls = mSlc->dumpVpls();
@@ -115,33 +128,43 @@ TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
         }
         return box;
     };
-    int compared = 0, borderline = 0, contributing = 0, ellipsoidSmaller = 0, behind = 0, outOfReach = 0;
+    ListCounts n;
+    auto& [compared, borderline, contributing, ellipsoidSmaller, behind, outOfReach, groupCompared] = n;
     for (const auto& [key, tileLists] : lists) {
         const auto [halfZ, bound] = key;
         const int boundMode = bound == slc::Bound::Sphere ? SLC_BOUND_SPHERE
                               : bound == slc::Bound::TightSphere ? SLC_BOUND_TIGHT_SPHERE : SLC_BOUND_ELLIPSOID;
         for (const slc::debug::TileList& list : tileLists) {
-            const int k = list.interleaveClass, sx = k % s.interleave, sy = k / s.interleave;
-            // The tile's pixels (tile-local position, global pixel) and their view depths, as the shader has them.
-            std::vector<std::pair<glm::ivec2, float>> tilePixels;
-            std::vector<glm::ivec2> local;
-            for (int j = 0; j < s.tile; ++j)
-                for (int i = 0; i < s.tile; ++i) {
-                    const glm::ivec2 p = (glm::ivec2(list.tileX, list.tileY) * s.tile + glm::ivec2(i, j)) * s.interleave +
-                                         glm::ivec2(sx, sy);
-                    if (p.x >= size || p.y >= size) continue;
-                    tilePixels.push_back({p, -(mView * glm::vec4(reconstruct(p.x, p.y), 1.0f)).z});
-                    local.push_back({i, j});
+            // The classes whose pixels walk the list: the class, or every member of its glossy group, whose
+            // VPLs are the group's canonical class's.
+            const std::uint32_t kind = list.glossy ? SLC_KIND_GLOSSY : SLC_KIND_DIFFUSE;
+            const int ownerClass = slcListOwnerClass(kind, slcListOwner(kind, list.interleaveClass, s.interleave, s.glossyInterleave),
+                                                     s.interleave, s.glossyInterleave);
+            const int members = s.interleave / slcListInterleave(kind, s.interleave, s.glossyInterleave);
+            // Each member's pixels of the tile (global pixel and view depth, as the shader has them), and of
+            // them this list's: its sub-tile's, or its half's by the member's own split depth.
+            std::vector<std::pair<glm::ivec2, float>> tilePixels, mine;
+            for (int m = 0; m < members * members; ++m) {
+                const int k = slcGroupMember(ownerClass, m, s.interleave, slcListInterleave(kind, s.interleave, s.glossyInterleave));
+                std::vector<std::pair<glm::ivec2, float>> pixels;
+                std::vector<glm::ivec2> local;
+                for (int j = 0; j < s.tile; ++j)
+                    for (int i = 0; i < s.tile; ++i) {
+                        const glm::ivec2 p = (glm::ivec2(list.tileX, list.tileY) * s.tile + glm::ivec2(i, j)) * s.interleave +
+                                             glm::ivec2(k % s.interleave, k / s.interleave);
+                        if (p.x >= size || p.y >= size) continue;
+                        pixels.push_back({p, -(mView * glm::vec4(reconstruct(p.x, p.y), 1.0f)).z});
+                        local.push_back({i, j});
+                    }
+                float minZ = 1e30f, maxZ = 0.0f;
+                for (const auto& [p, d] : pixels) minZ = std::min(minZ, d), maxZ = std::max(maxZ, d);
+                const float halfZValue = 0.5f * (minZ + maxZ);
+                for (std::size_t i = 0; i < pixels.size(); ++i) {
+                    const bool inList = halfZ ? (pixels[i].second < halfZValue ? 0 : 1) == list.half
+                                              : (local[i].y / edge) * SLC_SUB_TILES_PER_SIDE + local[i].x / edge == list.subTile;
+                    if (inList) mine.push_back(pixels[i]);
                 }
-            float minZ = 1e30f, maxZ = 0.0f;
-            for (const auto& [p, d] : tilePixels) minZ = std::min(minZ, d), maxZ = std::max(maxZ, d);
-            const float halfZValue = 0.5f * (minZ + maxZ);
-            // This list's pixels and the regions a VPL must reach to be on it.
-            std::vector<std::pair<glm::ivec2, float>> mine;
-            for (std::size_t i = 0; i < tilePixels.size(); ++i) {
-                const bool inList = halfZ ? (tilePixels[i].second < halfZValue ? 0 : 1) == list.half
-                                          : (local[i].y / edge) * SLC_SUB_TILES_PER_SIDE + local[i].x / edge == list.subTile;
-                if (inList) mine.push_back(tilePixels[i]);
+                tilePixels.insert(tilePixels.end(), pixels.begin(), pixels.end());
             }
             const std::set<std::uint32_t> gpu(list.vplIndices.begin(), list.vplIndices.end());
             // Both: the tile's region (the tile level) and the list's own (its sub-tile's or half's).
@@ -152,7 +175,7 @@ TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
             const std::pair<vec3, vec3> boxes[2] = {boxOf(tilePixels), boxOf(mine)};
             if (regions.empty()) continue;  // no pixel walks this list; its contents are never read
             for (const auto& [rkey, record] : records) {
-                if (std::get<0>(rkey) != k || std::get<1>(rkey) != list.glossy) continue;
+                if (std::get<0>(rkey) != ownerClass || std::get<1>(rkey) != list.glossy) continue;
                 const auto index = std::uint32_t(std::get<2>(rkey));
                 const bool inGpu = gpu.count(index) != 0;
                 // Borderline: the decision flips when the bound changes by ±1e-4; CPU and GPU float may differ.
@@ -187,9 +210,10 @@ TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
                     ++borderline;
                 } else {
                     EXPECT_EQ(inGpu, a) << slc::toString(bound) << (halfZ ? " half " : " sub-tile ")
-                                        << (halfZ ? list.half : list.subTile) << " class " << k << " tile "
+                                        << (halfZ ? list.half : list.subTile) << " class " << list.interleaveClass << " tile "
                                         << list.tileX << "," << list.tileY << " VPL " << index;
                     ++compared;
+                    groupCompared += members > 1 ? 1 : 0;
                 }
                 // Every VPL that passes the roulette at a pixel of this list is on it.
                 for (const auto& [p, d] : mine)
@@ -206,8 +230,9 @@ TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
         const auto& sphere = lists[std::make_pair(halfZ, slc::Bound::Sphere)];
         const auto& tight = lists[std::make_pair(halfZ, slc::Bound::TightSphere)];
         const auto& ellipsoid = lists[std::make_pair(halfZ, slc::Bound::Ellipsoid)];
-        ASSERT_EQ(sphere.size(), tight.size());
-        for (std::size_t i = 0; i < sphere.size(); ++i) {
+        EXPECT_EQ(sphere.size(), tight.size());
+        EXPECT_EQ(sphere.size(), ellipsoid.size());
+        for (std::size_t i = 0; i < std::min({sphere.size(), tight.size(), ellipsoid.size()}); ++i) {
             const std::set<std::uint32_t> big(sphere[i].vplIndices.begin(), sphere[i].vplIndices.end());
             for (std::uint32_t v : tight[i].vplIndices) EXPECT_TRUE(big.count(v)) << "tight-sphere list not in sphere list";
             ellipsoidSmaller += ellipsoid[i].vplIndices.size() < tight[i].vplIndices.size() ? 1 : 0;
@@ -216,12 +241,25 @@ TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
     std::printf("%d list decisions compared, %d borderline skipped, %d contributing VPL-list pairs, %d lists where "
                 "the ellipsoid is tighter, %d glossy ones culled by the tangent plane alone, %d diffuse ones by the box test alone\n", compared,
                 borderline, contributing, ellipsoidSmaller, behind, outOfReach);
-    EXPECT_GT(behind, 0);
-    EXPECT_GT(outOfReach, 0);
-    EXPECT_GT(compared, 1000);
     EXPECT_LT(borderline, compared / 100 + 1);
-    EXPECT_GT(contributing, 50);
-    EXPECT_GT(ellipsoidSmaller, 0);
+    return n;
+}
+
+TEST_F(TiledListGLTest, ListsMatchCpuTestsAndHoldEveryContributingVpl) {
+    const ListCounts n = compareListsWithCpuTests(2, 2);
+    EXPECT_GT(n.behind, 0);
+    EXPECT_GT(n.outOfReach, 0);
+    EXPECT_GT(n.compared, 1000);
+    EXPECT_GT(n.contributing, 50);
+    EXPECT_GT(n.ellipsoidSmaller, 0);
+}
+
+// Glossy groups (K = 4, K_g = 2): a glossy list is culled once for its group, over the receivers of its four
+// member classes, and each member's pixels walk it; it holds what the CPU's tests over all their pixels keep.
+TEST_F(TiledListGLTest, AGlossyGroupsListsMatchCpuTestsOverEveryMembersPixels) {
+    const ListCounts n = compareListsWithCpuTests(4, 2);
+    EXPECT_GT(n.groupCompared, 1000);
+    EXPECT_GT(n.contributing, 50);
 }
 
 // Root-mean-square difference over the pixels with geometry.

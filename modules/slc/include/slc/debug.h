@@ -16,7 +16,8 @@ namespace slc::debug {
 // One list from `tiled`, as its pixels walk it: the classIndex (Vpl::classIndex) of each VPL of one kind
 // culled into one sub-tile's list (subTile = 0..15, row by row of the tile's 4 × 4; half = -1) or, with
 // Settings::halfZLists, one Modified HalfZ half's (half = 0 near, 1 far; subTile = -1) of one tile of one
-// class's sub-image. Lists that no pixel walks (no geometry there) hold stale or no entries.
+// class's sub-image. A glossy list is its glossy group's (slcListOwner), which the pixels of every member
+// class walk: each member reports it. Lists that no pixel walks (no geometry there) hold stale or no entries.
 struct TileList {
     int interleaveClass = 0, tileX = 0, tileY = 0, half = 0, subTile = -1;
     bool glossy = false;

@@ -58,7 +58,7 @@ static_assert(offsetof(SlcFrameUniforms, lightPosition) == 192, "std140: vec4 af
 static_assert(offsetof(SlcFrameUniforms, size) == 240, "std140: ivec2 on an 8-byte boundary");
 static_assert(offsetof(SlcFrameUniforms, clusterHalfCell) == 264, "std140: vec2 on an 8-byte boundary");
 static_assert(offsetof(SlcFrameUniforms, interleave) == 272, "std140: scalars follow the vec2 pairs");
-static_assert(offsetof(SlcFrameUniforms, shadeGlossy) == 336, "std140: scalars are packed");
+static_assert(offsetof(SlcFrameUniforms, shadeGlossy) == 332, "std140: scalars are packed");
 static_assert(offsetof(SlcFrameUniforms, viewProj) == 368, "std140: a mat4 on a 16-byte boundary");
 static_assert(sizeof(SlcFrameUniforms) == 544, "std140 rounds the block up to 16 bytes");
 }  // namespace slc::shared
