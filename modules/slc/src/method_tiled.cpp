@@ -1,4 +1,4 @@
-// `tiled`: the paper's method (per-tile culling of the class's VPLs against the tile's depth range, then
+// `tiled`: the paper's method (per-tile culling of a class's VPLs against the tile's depth range, then
 // shading of each pixel's list in ascending order), as passes without work-group barriers, with a coarse
 // level above the tiles and sub-tiles below them:
 //
@@ -11,23 +11,27 @@
 //   bounds  slc_tiled_bounds.comp, one invocation per live VPL of the kind: its tested bound in view
 //           space with its slope and depth boxes, its world position, normal and lobe (SlcCullBound),
 //           decoded and transformed once, so that no tile test does either.
-//   coarse  slc_cull_coarse.comp (unless flatCulling): one bit per (class VPL, coarse tile of
+//   coarse  slc_cull_coarse.comp (unless flatCulling): one bit per (owner VPL, coarse tile of
 //           CoarseTiles::side² tiles) for bounds that reach the side planes around its tiles' receivers.
-//   cull    slc_tiled_cull.comp, one invocation per (tile, class): the coarse tile's VPLs (every class
-//           VPL when flat) against the tile, each survivor into the lists whose boxes its own meet:
+//   cull    slc_tiled_cull.comp, one invocation per (tile, list owner): the coarse tile's VPLs (every
+//           owner VPL when flat) against the tile, each survivor into the lists whose boxes its own meet:
 //           tileLists, 16 lists (sub-tiles) or 2 (halves) per tile, windowWords words each, with their
 //           summaries.
-//   refine  slc_tiled_refine.comp, one invocation per (list, tile, class): the list's VPLs against its
-//           sub-tile's (or half's) box of receivers and region, rewriting the list in place.
-//   shade   slc_tiled_shade.comp, per pixel: its list, added to E in ascending VPL order, so the sum is
-//           `nocull`'s, bit for bit. E is cleared first; windows and kinds accumulate in it.
+//   refine  slc_tiled_refine.comp, one invocation per (list, tile, list owner): the list's VPLs against
+//           its sub-tile's (or half's) box of receivers and region, rewriting the list in place.
+//   shade   slc_tiled_shade.comp, per pixel: its owner's list, added to E in ascending VPL order, so the
+//           sum is `nocull`'s, bit for bit. E is cleared first; windows and kinds accumulate in it.
+// A kind's list owners (slc_tiled_layout.glsl, slcListOwners): its K² classes for diffuse VPLs, its K_g²
+// glossy groups for glossy ones, whose lists serve the pixels of all (K / K_g)² member classes.
 //
-// Buffers of its own: the view-space bounds of one window, K² × windowWords × 32 × 96 B (at most
-// kMaxBoundBytes, a storage block and the largest buffer texture: the tests read them as texels); tile extents, K² × tiles × SLC_TILE_SLOTS × SLC_TILE_SLOT_WORDS ×
-// 4 B (65,536 sites, K = 8, T = 16, 1920×1080: 8,640 tiles, 7.1 MiB); tile lists, K² × tiles × lists ×
-// windowWords × 4 B and their summaries, at most kMaxTileListBytes and a storage block (17 MiB there: one
-// window of 32 words holds each class's 1,024 slots); coarse masks (CoarseTiles::bytes, 192 KiB there); the capture (testing aid, slc/debug.h), every window's lists of
-// both kinds, allocated only when capture is on.
+// Buffers of its own, each the larger of the two kinds' (they run one after the other): the view-space
+// bounds of one window, owners × windowWords × 32 × 96 B (at most kMaxBoundBytes, a storage block and the
+// largest buffer texture: the tests read them as texels); tile extents, K² × tiles × SLC_TILE_SLOTS ×
+// SLC_TILE_SLOT_WORDS × 4 B (65,536 sites, K = 8, T = 16, 1920×1080: 8,640 tiles, 7.1 MiB); tile lists,
+// owners × tiles × lists × windowWords × 4 B and their summaries, at most kMaxTileListBytes and a storage
+// block (18 MiB there with K_g = 4: a diffuse class's 1,024 slots in 32 words, a glossy group's 4,096 in
+// 128); coarse masks (CoarseTiles::bytes, 192 KiB there); the capture (testing aid, slc/debug.h), every
+// window's lists of both kinds, allocated only when capture is on.
 #include "technique.h"
 
 #include "vpl_buffers.h"
