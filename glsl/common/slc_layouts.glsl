@@ -119,7 +119,7 @@ struct SlcFrameUniforms {
     float patchFrames;        // the frames an accumulation's history holds so far (1 without): the patch shrinks by its √
     int glossyInterleave;     // K_g: glossy VPLs are interleaved K_g × K_g (a divisor of K)
     int glossyFilterRadius;   // filter of the glossy VPLs' part (split outputs): max(K_g, SLC_FILTER_MIN_RADIUS)
-    float glossyTemporalFilterFull;  // temporalFilterFull of the glossy VPLs' part: max(1, K_g² · SLC_TEMPORAL_FILTER_FULL_SHARE)
+    float glossyTemporalFilterFull;  // temporalFilterFull of the glossy VPLs' part: max(1, K·K_g · SLC_TEMPORAL_FILTER_FULL_SHARE) (docs/temporal.md)
     uint splitKinds;          // 1: the passes write the glossy VPLs' part apart (SLC_IMAGE_GLOSSY_*), filtered at its own radius
     uint siteImportance;      // 1: sites warped through the RSM's importance CDF (SiteSampling::Importance)
     uint padding4;

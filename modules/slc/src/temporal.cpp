@@ -86,7 +86,7 @@ void TemporalAccumulation::fillUniforms(shared::SlcFrameUniforms& u, const Setti
     u.historyCap = float(s.historyCap);
     u.temporalBlock = std::max(s.interleave, shared::SLC_TEMPORAL_MIN_BLOCK);
     u.temporalFilterFull = std::max(1.0f, float(s.interleave * s.interleave) * shared::SLC_TEMPORAL_FILTER_FULL_SHARE);
-    u.glossyTemporalFilterFull = std::max(1.0f, float(s.glossyInterleave * s.glossyInterleave) * shared::SLC_TEMPORAL_FILTER_FULL_SHARE);
+    u.glossyTemporalFilterFull = std::max(1.0f, float(s.interleave * s.glossyInterleave) * shared::SLC_TEMPORAL_FILTER_FULL_SHARE);
 }
 
 void TemporalAccumulation::ensure(glm::ivec2 size, const FrameOutputs& out, const std::string& label) {
