@@ -2,6 +2,7 @@
 // enum's names, interleave classes, and the named stages of program descriptions.
 #include <glkit/shader.h>
 #include <slc/rsm.h>
+#include <slc/shared.h>
 #include <slc/slc.h>
 
 #include <gtest/gtest.h>
@@ -104,6 +105,37 @@ TEST(ApiTest, EachGlossyGroupsClassesAreOneRunOfSlots) {
             EXPECT_EQ(int(next), sites);
             // K_g = K is the layout without groups.
             EXPECT_EQ(slc::classSlots(sites, k, k)[std::size_t(k * k - 1)].first, plain[std::size_t(k * k - 1)].first);
+        }
+}
+
+// `tiled`'s list owners (slc_tiled_layout.glsl): per kind, every class has one owner, the owner's class is a
+// class it owns (a glossy group's canonical class), and slcGroupMember lists exactly the classes it owns,
+// each once: the lists a pass writes for owner o are the ones every pixel of those classes walks.
+TEST(ApiTest, ListOwnersPartitionTheClasses) {
+    using namespace slc::shared;
+    for (auto [k, kg] : {std::pair{8, 4}, std::pair{8, 2}, std::pair{8, 8}, std::pair{6, 3}, std::pair{4, 1}, std::pair{1, 1}})
+        for (std::uint32_t kind : {SLC_KIND_DIFFUSE, SLC_KIND_GLOSSY}) {
+            const int owners = slcListOwners(kind, k, kg), step = slcListInterleave(kind, k, kg);
+            const int members = (k / step) * (k / step);
+            ASSERT_EQ(owners * members, k * k);
+            std::vector<int> ownerOf(std::size_t(k * k), -1);
+            for (int o = 0; o < owners; ++o) {
+                const int c = slcListOwnerClass(kind, o, k, kg);
+                EXPECT_EQ(slcListOwner(kind, c, k, kg), o) << k << "/" << kg << " kind " << kind;
+                for (int j = 0; j < members; ++j) {
+                    const int member = slcGroupMember(c, j, k, step);
+                    ASSERT_GE(member, 0);
+                    ASSERT_LT(member, k * k);
+                    EXPECT_EQ(ownerOf[std::size_t(member)], -1) << "class " << member << " owned twice";
+                    ownerOf[std::size_t(member)] = o;
+                    EXPECT_EQ(slcListOwner(kind, member, k, kg), o);
+                }
+            }
+            for (int member = 0; member < k * k; ++member) {
+                EXPECT_NE(ownerOf[std::size_t(member)], -1) << "class " << member << " has no owner";
+                // Diffuse lists are the class's own; glossy ones its glossy group's.
+                EXPECT_EQ(ownerOf[std::size_t(member)], kind == SLC_KIND_GLOSSY ? slc::glossyGroup(member, k, kg) : member);
+            }
         }
 }
 
