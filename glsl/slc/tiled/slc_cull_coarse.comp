@@ -1,9 +1,9 @@
 // `tiled`, coarse culling (hierarchical culling): one invocation per (coarse tile, list owner of the kind:
-// slcListOwnerClass). A coarse tile is FrameUniforms::coarseTile² tiles of the owner's sub-images; its region is the pyramid of the four
-// side planes around its tiles' receivers (the union of their extents' slopes, widened as each tile's own
-// region is, so it holds them). Each class VPL of the kind whose bound (cullBounds, slc_tiled_bounds.comp)
-// can reach the pyramid (slcCullBoundInPyramid) and the box of their receivers (slcVplMissesBox: its
-// tangent plane and lobe) sets its bit; with a receiver behind the eye, every VPL does; without
+// slcListOwnerClass). A coarse tile is FrameUniforms::coarseTile² tiles of the owner's sub-images; its
+// region is the pyramid of the four side planes around its tiles' receivers (the union of their extents'
+// slopes, widened as each tile's own region is, so it holds them). Each owner VPL of the kind whose bound
+// (cullBounds, slc_tiled_bounds.comp) can reach the pyramid (slcCullBoundInPyramid) and the box of their
+// receivers (slcVplMissesBox: its tangent plane and lobe) sets its bit; with a receiver behind the eye, every VPL does; without
 // receivers, none. A summary bit per mask word marks those with any bit. A bound is loaded part by part
 // as the tests go (slcLoadCullBound*).
 //   dispatch (⌈coarse tiles / SLC_TILED_GROUP⌉, 1, owners) per kind and window ─► coarseMasks[slcCoarseMaskOffset + word]
@@ -18,7 +18,7 @@
 layout(local_size_x = SLC_TILED_GROUP) in;
 
 uniform uint kind;          // SLC_KIND_*
-uniform uint windowFirst;   // first word of the class's VPL bits in this window
+uniform uint windowFirst;   // first word of the owner's VPL bits in this window
 uniform uint windowWords;   // words in this window
 
 void main() {

@@ -17,7 +17,7 @@
 layout(local_size_x = SLC_TILED_GROUP) in;
 
 uniform uint kind;          // SLC_KIND_*
-uniform uint windowFirst;   // first word of the class's VPL bits in this window
+uniform uint windowFirst;   // first word of the owner's VPL bits in this window
 uniform uint windowWords;   // words in this window
 
 void main() {

@@ -1,7 +1,7 @@
 // `tiled`, culling at the tile level: one invocation per (tile, list owner), for one kind and one window of
 // the owner's VPL words (method_tiled.cpp; an owner is a class, or for glossy VPLs a glossy group, whose
-// receivers are its member classes': slcListOwnerClass). It builds the region that holds its tile's receivers' own
-// positions (slcExtentRegion of the union of its slots) and tests each VPL of the window (only those set
+// receivers are its member classes': slcListOwnerClass). It builds the region that holds its tile's
+// receivers' own positions (slcExtentRegion of the union of its slots) and tests each VPL of the window (only those set
 // in its coarse tile's mask, with hierarchical culling) by its view-space bound (cullBounds,
 // slc_tiled_bounds.comp): the bound's slope and depth boxes meet the region's, and the tile's box of
 // receivers is neither wholly behind the VPL's tangent plane nor, for a diffuse VPL, out of its lobe's
@@ -39,7 +39,7 @@ const int LISTS = SLC_HALFZ_LISTS != 0 ? SLC_TILE_LISTS_HALFZ : SLC_TILE_LISTS_S
 layout(local_size_x = SLC_TILED_GROUP) in;
 
 uniform uint kind;          // SLC_KIND_*
-uniform uint windowFirst;   // first word of the class's VPL bits in this window
+uniform uint windowFirst;   // first word of the owner's VPL bits in this window
 uniform uint windowWords;   // words per list in this window
 
 void main() {

@@ -115,8 +115,9 @@ SLC_FN uint slcTileSuperWord(int k, int tile, int tiles, int list, int lists, ui
 SLC_FN uint slcCoarseMaskOffset(uint k, uint coarse, uint coarseTiles, uint kind, uint maskWords) {
     return ((k * coarseTiles + coarse) * SLC_KIND_COUNT + kind) * maskWords;
 }
-// Where the view-space bound of class k's VPL i (class-local) sits in tiled's bound buffer, which holds one
-// window of VPL words [windowFirst, windowFirst + windowWords) of every class.
+// Where the view-space bound of list owner o's VPL i (owner-local: its class's, or its group's) sits in
+// tiled's bound buffer, which holds one window of VPL words [windowFirst, windowFirst + windowWords) of
+// every owner of the kind.
 SLC_FN uint slcWindowBoundIndex(uint k, uint i, uint windowFirst, uint windowWords) {
     return k * windowWords * 32u + (i - windowFirst * 32u);
 }

@@ -1,10 +1,11 @@
-// `tiled`, culling at the list level: one invocation per (list, tile, list owner: slcListOwnerClass) — the tile's sub-tiles, or
-// Modified HalfZ's two halves with SLC_HALFZ_LISTS — for one window of one kind's bounds. Its region
-// holds its receivers' own positions (its slot). The tile level (slc_tiled_cull.comp) wrote its list with
-// the tile's survivors whose boxes meet the list's; this pass tests each of them against its box of
-// receivers (slcVplMissesBox: tangent plane and lobe) and its region's corners (slcCullBoundMeetsRegion),
-// shrunk to the list's receivers with the receiver-aware roulette (slcShrunkCullBound), and rewrites the
-// marked words and both levels of summaries with what remains: the list its pixels walk.
+// `tiled`, culling at the list level: one invocation per (list, tile, list owner: slcListOwnerClass) — the
+// tile's sub-tiles, or Modified HalfZ's two halves with SLC_HALFZ_LISTS — for one window of one kind's
+// bounds. Its region holds its receivers' own positions (its slot). The tile level (slc_tiled_cull.comp)
+// wrote its list with the tile's survivors whose boxes meet the list's; this pass tests each of them
+// against its box of receivers (slcVplMissesBox: tangent plane and lobe) and its region's corners
+// (slcCullBoundMeetsRegion), shrunk to the list's receivers with the receiver-aware roulette
+// (slcShrunkCullBound), and rewrites the marked words and both levels of summaries with what remains:
+// the list its pixels walk.
 //   dispatch (⌈tiles × lists / SLC_TILED_GROUP⌉, 1, owners) ─► tileLists[slcTileListWord(...)], summaries
 // A tile's lists are consecutive invocations. No barriers, no shared memory.
 #include "common/slc_shared.glsl"
@@ -26,7 +27,7 @@ const int LISTS = SLC_HALFZ_LISTS != 0 ? SLC_TILE_LISTS_HALFZ : SLC_TILE_LISTS_S
 layout(local_size_x = SLC_TILED_GROUP) in;
 
 uniform uint kind;          // SLC_KIND_*
-uniform uint windowFirst;   // first word of the class's VPL bits in this window
+uniform uint windowFirst;   // first word of the owner's VPL bits in this window
 uniform uint windowWords;   // words per list in this window
 
 void main() {

@@ -1,5 +1,6 @@
 // `tiled`, shading (per pixel): a receiver walks its list (its sub-tile's, or its Modified HalfZ half's
-// with SLC_HALFZ_LISTS, of its class's list owner: its glossy group's for glossy VPLs) of one kind and one window in ascending VPL order and adds each VPL through
+// with SLC_HALFZ_LISTS, of its class's list owner: its glossy group's for glossy VPLs) of one kind and one
+// window in ascending VPL order and adds each VPL through
 // slcEvaluateVpl to the E it reads back, so over the windows and kinds the sum adds exactly the terms
 // `nocull` adds, in the same order (culled terms are exact zeros there). E starts cleared to zero.
 #include "common/slc_shared.glsl"
@@ -33,7 +34,7 @@ layout(rgba32f, binding = SLC_IMAGE_OUTPUT) uniform image2D outIrradiance;
 #define SLC_SHADE_KIND 0
 #endif
 const uint kind = uint(SLC_SHADE_KIND);
-uniform uint windowFirst;   // first word of the class's VPL bits in this window
+uniform uint windowFirst;   // first word of the owner's VPL bits in this window
 uniform uint windowWords;   // words per list in this window
 
 void main() {

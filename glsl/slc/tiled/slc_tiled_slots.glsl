@@ -118,19 +118,18 @@ SlcExtent slcTileExtent(int k, int tile, int tiles) {
     return e;
 }
 
-// The receivers of a list owner (slcListOwnerClass): one slot of the owner's tile holds those of every
-// class the owner stands for.
-// The receivers of one slot of the owner's tile: those of every class the owner stands for.
-SlcExtent slcOwnerSlotExtent(uint kind, int owner, int tile, int tiles, int slot) {
+// The receivers of one slot of a list owner's tile, given the owner's class (slcListOwnerClass): those of
+// every class the owner stands for (its members, slcGroupMember); and of the owner's whole tile.
+SlcExtent slcOwnerSlotExtent(uint kind, int ownerClass, int tile, int tiles, int slot) {
     int K = slcFrame.interleave, interleave = slcListInterleave(kind, K, slcFrame.glossyInterleave), m = K / interleave;
-    SlcExtent e = slcSlotExtent(slcTileSlot(owner, tile, tiles, slot));
+    SlcExtent e = slcSlotExtent(slcTileSlot(ownerClass, tile, tiles, slot));
     for (int j = 1; j < m * m; ++j)
-        e = slcUnion(e, slcSlotExtent(slcTileSlot(slcGroupMember(owner, j, K, interleave), tile, tiles, slot)));
+        e = slcUnion(e, slcSlotExtent(slcTileSlot(slcGroupMember(ownerClass, j, K, interleave), tile, tiles, slot)));
     return e;
 }
-SlcExtent slcOwnerTileExtent(uint kind, int owner, int tile, int tiles) {
+SlcExtent slcOwnerTileExtent(uint kind, int ownerClass, int tile, int tiles) {
     SlcExtent e = slcEmptyExtent();
-    for (int i = 0; i < SLC_SUB_TILES; ++i) e = slcUnion(e, slcOwnerSlotExtent(kind, owner, tile, tiles, i));
+    for (int i = 0; i < SLC_SUB_TILES; ++i) e = slcUnion(e, slcOwnerSlotExtent(kind, ownerClass, tile, tiles, i));
     return e;
 }
 
