@@ -54,16 +54,19 @@ TEST(CliGLTest, BenchScalingWritesARowPerConfiguration) {
 #else
     const fs::path results = scratch("scaling.jsonl");
     fs::remove(results);
-    const std::string command = std::string(SLC_BENCH_PATH) + " --scaling --scenes caustic --sites 1024,4096 --size 64x48 "
-                                "--frames 1 --results " + results.string() + " > /dev/null 2>&1";
+    const std::string command = std::string(SLC_BENCH_PATH) +
+                                " --scaling --scenes caustic --sites 1024,4096 --size 64x48 "
+                                "--frames 1 --results " +
+                                results.string() + " > /dev/null 2>&1";
     ASSERT_EQ(std::system(command.c_str()), 0);
     std::ifstream in(results);
     std::string line;
     int rows = 0;
     while (std::getline(in, line)) {
         const nlohmann::json row = nlohmann::json::parse(line);
-        for (const char* key : {"scene", "sites", "cull_mode", "cull_ms", "shade_ms", "positives", "true_positives",
-                                "evaluations", "cull_shade_ms", "vpl_generation_ms", "filter_ms", "module_ms", "gl_renderer"})
+        for (const char* key :
+             {"scene", "sites", "cull_mode", "cull_ms", "shade_ms", "positives", "true_positives", "evaluations",
+              "cull_shade_ms", "vpl_generation_ms", "filter_ms", "module_ms", "gl_renderer"})
             ASSERT_TRUE(row.contains(key)) << key << " in " << line;
         EXPECT_EQ(row["scene"], "caustic");
         EXPECT_TRUE(row["cull_mode"] == "hierarchical" || row["cull_mode"] == "flat");
@@ -132,9 +135,11 @@ TEST(CliGLTest, WritesImagesAndStats) {
     const nlohmann::json dump = nlohmann::json::parse(vplFile);
     EXPECT_EQ(dump["vpls"].size(), std::size_t(j["diffuse_vpls"].get<int>() + j["glossy_vpls"].get<int>()));
     for (const auto& v : dump["vpls"]) {
-        for (const char* key : {"kind", "position", "normal", "wi", "flux", "albedo", "f0", "roughness", "xi", "r", "center"})
+        for (const char* key :
+             {"kind", "position", "normal", "wi", "flux", "albedo", "f0", "roughness", "xi", "r", "center"})
             ASSERT_TRUE(v.contains(key)) << key;
-        ASSERT_TRUE(v["kind"] == "glossy" ? v.contains("axis") && v.contains("a") && v.contains("b") : v.contains("radius"));
+        ASSERT_TRUE(v["kind"] == "glossy" ? v.contains("axis") && v.contains("a") && v.contains("b")
+                                          : v.contains("radius"));
     }
 }
 
@@ -164,7 +169,9 @@ TEST(CliGLTest, GlossyReceiversAddTheirSpecularAndNothingElse) {
     const std::string common = " --scene room --size 96x54 --vpls 2048 --rsm-size 128 --shadow-size 512 --filter off";
     ASSERT_EQ(runCli(common + " --indirect " + absent.string() + " --out " + absentFinal.string()), 0);
     ASSERT_EQ(runCli(common + " --glossy-receivers off --indirect " + off.string() + " --out " + offFinal.string()), 0);
-    ASSERT_EQ(runCli(common + " --glossy-receivers on --indirect " + on.string() + " --indirect-specular " + specular.string()), 0);
+    ASSERT_EQ(runCli(common + " --glossy-receivers on --indirect " + on.string() + " --indirect-specular " +
+                     specular.string()),
+              0);
     const engine::ImageF a = engine::readExr(absent.string()), b = engine::readExr(off.string());
     const engine::ImageF af = engine::readExr(absentFinal.string()), bf = engine::readExr(offFinal.string());
     EXPECT_EQ(a.pixels, b.pixels);
@@ -186,7 +193,8 @@ TEST(CliGLTest, GlossyReceiversAddTheirSpecularAndNothingElse) {
     // L_s keeps its mean (unbiased) but not its bits.
     const fs::path aware = scratch("gr_aware.exr"), stats = scratch("gr_aware.json");
     ASSERT_EQ(runCli(common + " --glossy-receivers on --receiver-roulette on --indirect-specular " + aware.string() +
-                     " --stats " + stats.string()), 0);
+                     " --stats " + stats.string()),
+              0);
     std::ifstream in(stats);
     const nlohmann::json j = nlohmann::json::parse(in);
     EXPECT_TRUE(j.at("receiver_roulette").get<bool>());
@@ -198,12 +206,13 @@ TEST(CliGLTest, GlossyReceiversAddTheirSpecularAndNothingElse) {
 // it, same seeds), and the image loses that energy; without the flag both keys read 0.
 TEST(CliGLTest, MinDistanceReportsTheEnergyItRemoves) {
     const std::string common = " --scene room --size 96x54 --vpls 2048 --rsm-size 128 --shadow-size 512";
-    const fs::path plain = scratch("md_plain.exr"), clamped = scratch("md_clamped.exr"), plainStats = scratch("md_plain.json"),
-                   clampedStats = scratch("md_clamped.json");
+    const fs::path plain = scratch("md_plain.exr"), clamped = scratch("md_clamped.exr"),
+                   plainStats = scratch("md_plain.json"), clampedStats = scratch("md_clamped.json");
     ASSERT_EQ(runCli(common + " --indirect " + plain.string() + " --stats " + plainStats.string()), 0);
     // 0.1 m: with 32 VPLs a class at 96 × 54 (pixels of about 4 cm), a smaller clamp may find no receiver of a
     // VPL's class inside it, and then removes nothing (0.05 m did so at one class layout, 0.25 % at another).
-    ASSERT_EQ(runCli(common + " --min-distance 0.1 --indirect " + clamped.string() + " --stats " + clampedStats.string()), 0);
+    ASSERT_EQ(
+        runCli(common + " --min-distance 0.1 --indirect " + clamped.string() + " --stats " + clampedStats.string()), 0);
     auto statsOf = [](const fs::path& path) {
         std::ifstream in(path);
         return nlohmann::json::parse(in);
@@ -230,10 +239,9 @@ TEST(CliGLTest, FailedWritesExitWithOneAndLeaveNoFile) {
     const fs::path dir = fs::temp_directory_path() / "slc_cli_full_disk";
     fs::remove_all(dir);
     fs::create_directories(dir);
-    const std::pair<const char*, const char*> outputs[] = {{"--out", "o.exr"},      {"--png", "p.png"},
-                                                           {"--stats", "s.json"},   {"--gbuffer", "g.exr"},
-                                                           {"--indirect", "i.exr"}, {"--dump-vpls", "v.json"},
-                                                           {"--heatmap", "h.png"}};
+    const std::pair<const char*, const char*> outputs[] = {
+        {"--out", "o.exr"},      {"--png", "p.png"},        {"--stats", "s.json"}, {"--gbuffer", "g.exr"},
+        {"--indirect", "i.exr"}, {"--dump-vpls", "v.json"}, {"--heatmap", "h.png"}};
     for (const auto& [flag, name] : outputs) {
         const fs::path path = dir / name;
         // The messages go through a pipe: the file-size limit would stop a log file too. SIGXFSZ is as the
@@ -288,13 +296,14 @@ TEST(CliGLTest, ARunThatCannotWriteOneOutputReplacesNone) {
     fs::create_directories(dir);
     { std::ofstream(dir / "o.exr") << "old"; }
     std::string text;
-    EXPECT_EQ(runCliCapturing("--size 32x24 --vpls 256 --rsm-size 16 --shadow-size 64 --out " + (dir / "o.exr").string() +
-                                  " --png " + (dir / "nodir" / "p.png").string(),
+    EXPECT_EQ(runCliCapturing("--size 32x24 --vpls 256 --rsm-size 16 --shadow-size 64 --out " +
+                                  (dir / "o.exr").string() + " --png " + (dir / "nodir" / "p.png").string(),
                               text),
               1)
         << text;
     EXPECT_NE(text.find((dir / "nodir" / "p.png").string()), std::string::npos) << text;
-    EXPECT_EQ(text.find("slc_render: light"), std::string::npos) << "the scene was loaded before the outputs were checked: " << text;
+    EXPECT_EQ(text.find("slc_render: light"), std::string::npos)
+        << "the scene was loaded before the outputs were checked: " << text;
     EXPECT_EQ(textOf(dir / "o.exr"), "old");
     std::size_t entries = 0;
     for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir)) ++entries;
@@ -312,13 +321,15 @@ TEST(CliGLTest, DevicesAndSymlinksStayWhatTheyAre) {
     ASSERT_EQ(::mknod((dir / "null").c_str(), S_IFCHR | 0666, makedev(1, 3)), 0);
     fs::create_symlink("target.png", dir / "link.png");
     std::string text;
-    ASSERT_EQ(runCliCapturing("--size 32x24 --vpls 256 --rsm-size 16 --shadow-size 64 --stats " + (dir / "null").string() +
-                                  " --png " + (dir / "link.png").string(),
+    ASSERT_EQ(runCliCapturing("--size 32x24 --vpls 256 --rsm-size 16 --shadow-size 64 --stats " +
+                                  (dir / "null").string() + " --png " + (dir / "link.png").string(),
                               text),
               0)
         << text;
     EXPECT_TRUE(fs::is_character_file(dir / "null"));
-    EXPECT_NE(text.find("wrote stats: " + (dir / "null").string() + " (written in place: a character device)"), std::string::npos) << text;
+    EXPECT_NE(text.find("wrote stats: " + (dir / "null").string() + " (written in place: a character device)"),
+              std::string::npos)
+        << text;
     EXPECT_TRUE(fs::is_symlink(dir / "link.png"));
     EXPECT_EQ(textOf(dir / "target.png").substr(1, 3), "PNG");
 }
@@ -338,9 +349,10 @@ TEST(CliGLTest, APathWritesEveryFrameAndItsTemporalState) {
     }
     for (int f = 0; f < 3; ++f) fs::remove(scratch("path_f" + std::to_string(f) + ".png"));
     const std::string common = "--size 48x32 --vpls 1024 --rsm-size 64 --shadow-size 256 ";
-    ASSERT_EQ(runCli(common + "--temporal accumulate --path " + path.string() + " --png " + scratch("path_f%d.png").string() +
-                     " --indirect " + scratch("path_i%02d.exr").string() + " --stats " + stats.string()),
-              0);
+    ASSERT_EQ(
+        runCli(common + "--temporal accumulate --path " + path.string() + " --png " + scratch("path_f%d.png").string() +
+               " --indirect " + scratch("path_i%02d.exr").string() + " --stats " + stats.string()),
+        0);
     for (int f = 0; f < 3; ++f) {
         EXPECT_GT(fs::file_size(scratch("path_f" + std::to_string(f) + ".png")), 100u) << f;
         EXPECT_EQ(engine::readExr(scratch("path_i0" + std::to_string(f) + ".exr").string()).width, 48) << f;
@@ -358,7 +370,8 @@ TEST(CliGLTest, APathWritesEveryFrameAndItsTemporalState) {
         EXPECT_EQ(t["mode"], "accumulate");
         EXPECT_EQ(t["kept"], f > 0) << f;
         EXPECT_EQ(t["gradient_test"], f > 0) << f;
-        for (const char* key : {"reset", "history_frames", "rejected_share", "history_bytes_per_pixel", "history_cap", "change"})
+        for (const char* key :
+             {"reset", "history_frames", "rejected_share", "history_bytes_per_pixel", "history_cap", "change"})
             EXPECT_TRUE(t.contains(key)) << key;
     }
     EXPECT_EQ(j["per_frame"][0]["temporal"]["reset"], "frame index");  // the warm-up frame joined nothing
@@ -378,10 +391,12 @@ TEST(CliGLTest, AStatsFileNamesANonUtf8SceneWithReplacementCharacters) {
     const fs::path folder = scratch("lat\xe9");
     fs::create_directories(folder);
     const fs::path scene = folder / "Bo\xe9.gltf", stats = scratch("latin1_stats.json"), out = scratch("latin1.exr");
-    fs::copy_file(fs::path(SLC_TEST_SCENES) / "Box" / "glTF-Embedded" / "Box.gltf", scene, fs::copy_options::overwrite_existing);
-    ASSERT_EQ(runCli("--scene '" + scene.string() + "' --size 32x24 --vpls 256 --rsm-size 16 --shadow-size 64 --stats " +
-                     stats.string() + " --out " + out.string()),
-              0);
+    fs::copy_file(fs::path(SLC_TEST_SCENES) / "Box" / "glTF-Embedded" / "Box.gltf", scene,
+                  fs::copy_options::overwrite_existing);
+    ASSERT_EQ(
+        runCli("--scene '" + scene.string() + "' --size 32x24 --vpls 256 --rsm-size 16 --shadow-size 64 --stats " +
+               stats.string() + " --out " + out.string()),
+        0);
     std::ifstream file(stats);
     const nlohmann::json j = nlohmann::json::parse(file);
     EXPECT_NE(j["scene"].get<std::string>().find("\xef\xbf\xbd"), std::string::npos) << j["scene"];
@@ -398,10 +413,11 @@ TEST(CliGLTest, BenchRendersDamagedCachedTargetsAgain) {
     fs::remove_all(out);
     auto sweep = [&](const std::string& name) {
         const fs::path results = out / (name + ".jsonl");
-        const std::string command = std::string(SLC_BENCH_PATH) + " --sweep --scenes caustic --sizes 48x27 --sites 1024 "
+        const std::string command = std::string(SLC_BENCH_PATH) +
+                                    " --sweep --scenes caustic --sizes 48x27 --sites 1024 "
                                     "--methods tiled --interleaves 2 --frames 1 --bias-seeds 2 --converged-sites 1024 "
-                                    "--converged-rsm-size 64 --commit test --out " + out.string() + " --results " + results.string() +
-                                    " > /dev/null 2>&1";
+                                    "--converged-rsm-size 64 --commit test --out " +
+                                    out.string() + " --results " + results.string() + " > /dev/null 2>&1";
         EXPECT_EQ(std::system(command.c_str()), 0) << name;
         std::ifstream in(results);
         std::string line;

@@ -33,14 +33,72 @@ TEST(CliTest, DefaultsMatchTheDocumentation) {
 }
 
 TEST(CliTest, EveryFlagIsParsed) {
-    const Options o = parseOptions({"--scene", "caustic", "--size", "320x200", "--backend", "osmesa", "--out", "a.exr",
-                                    "--png", "a.png", "--stats", "a.json", "--frames", "5", "--gbuffer", "g.exr",
-                                    "--timing", "query", "--exposure", "2", "--method", "reference", "--bound",
-                                    "tight-sphere", "--vpls", "4096", "--vpl-kinds", "glossy", "--delta", "0.5",
-                                    "--seed", "7", "--vpl-seed", "9", "--interleave", "4", "--tile", "8", "--filter",
-                                    "off", "--pixel-tests", "on", "--cull", "flat", "--tile-lists", "halfz", "--heatmap-of", "evaluations", "--indirect", "i.exr", "--dump-vpls", "v.json", "--counters",
-                                    "--glossy-receivers", "on", "--indirect-specular", "s.exr", "--receiver-roulette", "on",
-                                    "--min-distance", "0.25", "--conservative", "gs", "--rsm-size", "256", "--shadow-size=1024"});
+    const Options o = parseOptions({"--scene",
+                                    "caustic",
+                                    "--size",
+                                    "320x200",
+                                    "--backend",
+                                    "osmesa",
+                                    "--out",
+                                    "a.exr",
+                                    "--png",
+                                    "a.png",
+                                    "--stats",
+                                    "a.json",
+                                    "--frames",
+                                    "5",
+                                    "--gbuffer",
+                                    "g.exr",
+                                    "--timing",
+                                    "query",
+                                    "--exposure",
+                                    "2",
+                                    "--method",
+                                    "reference",
+                                    "--bound",
+                                    "tight-sphere",
+                                    "--vpls",
+                                    "4096",
+                                    "--vpl-kinds",
+                                    "glossy",
+                                    "--delta",
+                                    "0.5",
+                                    "--seed",
+                                    "7",
+                                    "--vpl-seed",
+                                    "9",
+                                    "--interleave",
+                                    "4",
+                                    "--tile",
+                                    "8",
+                                    "--filter",
+                                    "off",
+                                    "--pixel-tests",
+                                    "on",
+                                    "--cull",
+                                    "flat",
+                                    "--tile-lists",
+                                    "halfz",
+                                    "--heatmap-of",
+                                    "evaluations",
+                                    "--indirect",
+                                    "i.exr",
+                                    "--dump-vpls",
+                                    "v.json",
+                                    "--counters",
+                                    "--glossy-receivers",
+                                    "on",
+                                    "--indirect-specular",
+                                    "s.exr",
+                                    "--receiver-roulette",
+                                    "on",
+                                    "--min-distance",
+                                    "0.25",
+                                    "--conservative",
+                                    "gs",
+                                    "--rsm-size",
+                                    "256",
+                                    "--shadow-size=1024"});
     EXPECT_EQ(o.scene, "caustic");
     EXPECT_EQ(o.size, glm::ivec2(320, 200));
     EXPECT_EQ(o.backend, engine::Backend::OSMesa);
@@ -99,17 +157,52 @@ TEST(CliTest, DefaultDeltaFollowsExposure) {
 
 TEST(CliTest, BadValuesAreUsageErrors) {
     const std::vector<std::vector<std::string>> bad = {
-        {"--size", "0x-3"}, {"--size", "640"}, {"--size", "axb"}, {"--size", "20000x10"},
-        {"--backend", "vulkan"}, {"--backend", "glfw"}, {"--frames", "0"}, {"--frames", "2.5"},
-        {"--timing", "gpu"}, {"--exposure", "-1"}, {"--exposure", "nan"}, {"--method", "fast"},
-        {"--bound", "box"}, {"--vpls", "0"}, {"--vpls", "-5"}, {"--vpls", "99999999999"},
-        {"--vpl-kinds", "some"}, {"--delta", "0"}, {"--delta", "inf"}, {"--seed", "-1"},
-        {"--seed", "4294967296"}, {"--vpl-seed", "x"}, {"--interleave", "0"}, {"--interleave", "33"},
-        {"--tile", "0"}, {"--filter", "yes"}, {"--pixel-tests", "1"}, {"--cull", "tree"}, {"--tile-lists", "quad"}, {"--glossy-receivers", "yes"}, {"--receiver-roulette", "2"},
-        {"--min-distance", "-0.1"}, {"--min-distance", "inf"}, {"--min-distance", "1e13"}, {"--min-distance", "x"},
-        {"--indirect-specular", "s.exr"}, {"--indirect-specular", "s.exr", "--glossy-receivers", "off"}, {"--heatmap-of", "hue"}, {"--conservative", "sw"}, {"--rsm-size", "8"},
-        {"--shadow-size", "99999"}, {"--vpls", "10", "--interleave", "8"}, {"--unknown"}, {"--out"},
-        {"--counters=1"}, {"positional"},
+        {"--size", "0x-3"},
+        {"--size", "640"},
+        {"--size", "axb"},
+        {"--size", "20000x10"},
+        {"--backend", "vulkan"},
+        {"--backend", "glfw"},
+        {"--frames", "0"},
+        {"--frames", "2.5"},
+        {"--timing", "gpu"},
+        {"--exposure", "-1"},
+        {"--exposure", "nan"},
+        {"--method", "fast"},
+        {"--bound", "box"},
+        {"--vpls", "0"},
+        {"--vpls", "-5"},
+        {"--vpls", "99999999999"},
+        {"--vpl-kinds", "some"},
+        {"--delta", "0"},
+        {"--delta", "inf"},
+        {"--seed", "-1"},
+        {"--seed", "4294967296"},
+        {"--vpl-seed", "x"},
+        {"--interleave", "0"},
+        {"--interleave", "33"},
+        {"--tile", "0"},
+        {"--filter", "yes"},
+        {"--pixel-tests", "1"},
+        {"--cull", "tree"},
+        {"--tile-lists", "quad"},
+        {"--glossy-receivers", "yes"},
+        {"--receiver-roulette", "2"},
+        {"--min-distance", "-0.1"},
+        {"--min-distance", "inf"},
+        {"--min-distance", "1e13"},
+        {"--min-distance", "x"},
+        {"--indirect-specular", "s.exr"},
+        {"--indirect-specular", "s.exr", "--glossy-receivers", "off"},
+        {"--heatmap-of", "hue"},
+        {"--conservative", "sw"},
+        {"--rsm-size", "8"},
+        {"--shadow-size", "99999"},
+        {"--vpls", "10", "--interleave", "8"},
+        {"--unknown"},
+        {"--out"},
+        {"--counters=1"},
+        {"positional"},
     };
     for (const auto& args : bad) EXPECT_THROW(parseOptions(args), UsageError) << args.front();
 }
@@ -117,12 +210,45 @@ TEST(CliTest, BadValuesAreUsageErrors) {
 TEST(CliTest, HelpListsEveryFlag) {
     EXPECT_TRUE(parseOptions({"--help"}).help);
     const std::string text = slcrender::usage();
-    for (const char* flag : {"--scene", "--size", "--backend", "--out", "--png", "--stats", "--frames", "--gbuffer",
-                             "--timing", "--method", "--bound", "--vpls", "--vpl-kinds", "--delta", "--seed",
-                             "--vpl-seed", "--interleave", "--filter", "--indirect", "--dump-vpls", "--counters",
-                             "--tile", "--conservative", "--exposure", "--allow-outside-assets", "--pixel-tests",
-                             "--cull", "--tile-lists", "--heatmap-of", "--glossy-receivers", "--indirect-specular",
-                             "--receiver-roulette", "--min-distance", "--path", "--temporal", "--temporal-change", "--history-cap", "--filter-edge", "--glossy-vpls",
+    for (const char* flag : {"--scene",
+                             "--size",
+                             "--backend",
+                             "--out",
+                             "--png",
+                             "--stats",
+                             "--frames",
+                             "--gbuffer",
+                             "--timing",
+                             "--method",
+                             "--bound",
+                             "--vpls",
+                             "--vpl-kinds",
+                             "--delta",
+                             "--seed",
+                             "--vpl-seed",
+                             "--interleave",
+                             "--filter",
+                             "--indirect",
+                             "--dump-vpls",
+                             "--counters",
+                             "--tile",
+                             "--conservative",
+                             "--exposure",
+                             "--allow-outside-assets",
+                             "--pixel-tests",
+                             "--cull",
+                             "--tile-lists",
+                             "--heatmap-of",
+                             "--glossy-receivers",
+                             "--indirect-specular",
+                             "--receiver-roulette",
+                             "--min-distance",
+                             "--path",
+                             "--temporal",
+                             "--temporal-change",
+                             "--history-cap",
+                             "--filter-edge",
+                             "--glossy-vpls",
                              "--site-sampling"})
         EXPECT_NE(text.find(flag), std::string::npos) << flag;
 }
@@ -147,7 +273,8 @@ TEST(CliTest, ExtremeValuesAndCollidingOutputsAreUsageErrors) {
     // 1e30 W/sr itself is allowed (SceneGLTest renders it finite).
     EXPECT_EQ(why({"--light", "spot,0,2,0,0,-1,0,1,1,1,1e30"}), "");
     // A direction of length 1e20 (its square overflows float) is normalized, not zeroed.
-    const slcrender::Options o = parseOptions({"--light", "spot,0,2,0,0,-1e20,0,1,1,1,10", "--camera", "0,1,3,1e20,0,-1e20"});
+    const slcrender::Options o =
+        parseOptions({"--light", "spot,0,2,0,0,-1e20,0,1,1,1,10", "--camera", "0,1,3,1e20,0,-1e20"});
     EXPECT_FLOAT_EQ(o.light->direction.y, -1.0f);
     EXPECT_NEAR(o.camera->direction.x, 0.70710678f, 1e-6f);
     EXPECT_NEAR(o.camera->direction.z, -0.70710678f, 1e-6f);
@@ -230,7 +357,8 @@ TEST(CliTest, APathInterpolatesItsKeys) {
     const std::string file = pathFile("ok", R"({"frames": 5, "keys": [
         {"frame": 1, "camera": "0,1,3,0,0,-1,60", "light": "spot,0,2,0,0,-1,0,1,1,1,10"},
         {"frame": 3, "camera": "2,1,3,1,0,0", "light": "spot,1,2,0,0,-1,0,1,1,1,30"}]})");
-    const Options o = parseOptions({"--path", file, "--png", "out/f%04d.png", "--out", "f%d.exr", "--dump-vpls", "v%02d.json"});
+    const Options o =
+        parseOptions({"--path", file, "--png", "out/f%04d.png", "--out", "f%d.exr", "--dump-vpls", "v%02d.json"});
     ASSERT_TRUE(o.path);
     EXPECT_EQ(o.frames, 5);
     const auto c0 = o.path->cameraAt(0), c2 = o.path->cameraAt(2), c4 = o.path->cameraAt(4);
@@ -239,7 +367,7 @@ TEST(CliTest, APathInterpolatesItsKeys) {
     EXPECT_EQ(c2->position, glm::vec3(1, 1, 3));
     EXPECT_NEAR(c2->direction.x, 0.70710678f, 1e-6f);
     EXPECT_NEAR(c2->direction.z, -0.70710678f, 1e-6f);
-    EXPECT_EQ(c4->position, glm::vec3(2, 1, 3));   // after the last: the last
+    EXPECT_EQ(c4->position, glm::vec3(2, 1, 3));  // after the last: the last
     // A field of view set by one key only is the nearer key's (the scene's, 0, for the other; a tie goes
     // to the later key).
     EXPECT_EQ(o.path->cameraAt(1)->yfovDegrees, 60.0f);
@@ -257,8 +385,11 @@ TEST(CliTest, APathInterpolatesItsKeys) {
     EXPECT_EQ(back.cameraAt(2)->direction, c2->direction);
     EXPECT_EQ(back.lightAt(3)->intensity, 30.0f);
     // No camera key: the scene's.
-    EXPECT_FALSE(parseOptions({"--path", pathFile("light", R"({"frames": 2, "keys": [{"frame": 0, "light": "point,0,1,0,0,0,0,1,1,1,5"}]})")})
-                     .path->cameraAt(1));
+    EXPECT_FALSE(
+        parseOptions(
+            {"--path",
+             pathFile("light", R"({"frames": 2, "keys": [{"frame": 0, "light": "point,0,1,0,0,0,0,1,1,1,5"}]})")})
+            .path->cameraAt(1));
 }
 
 TEST(CliTest, BadPathsAndPatternsAreUsageErrorsNamingTheKey) {
@@ -269,11 +400,16 @@ TEST(CliTest, BadPathsAndPatternsAreUsageErrorsNamingTheKey) {
     };
     const Case cases[] = {
         {{"--path", pathFile("unknown", R"({"frames": 3, "keys": [], "speed": 2})")}, "unknown key 'speed'"},
-        {{"--path", pathFile("keyunknown", R"({"frames": 3, "keys": [{"frame": 0, "fov": 3}]})")}, "keys[0]: unknown key 'fov'"},
-        {{"--path", pathFile("order", R"({"frames": 3, "keys": [{"frame": 1}, {"frame": 1}]})")}, "keys[1].frame: frames must increase"},
-        {{"--path", pathFile("beyond", R"({"frames": 3, "keys": [{"frame": 3}]})")}, "keys[0].frame: expected an integer in [0, frames − 1 = 2]"},
-        {{"--path", pathFile("camera", R"({"frames": 3, "keys": [{"frame": 0, "camera": "0,1,3,0,0"}]})")}, "keys[0].camera: expected 6 to 7"},
-        {{"--path", pathFile("light", R"({"frames": 3, "keys": [{"frame": 0, "light": "lamp,0,1"}]})")}, "keys[0].light: expected spot"},
+        {{"--path", pathFile("keyunknown", R"({"frames": 3, "keys": [{"frame": 0, "fov": 3}]})")},
+         "keys[0]: unknown key 'fov'"},
+        {{"--path", pathFile("order", R"({"frames": 3, "keys": [{"frame": 1}, {"frame": 1}]})")},
+         "keys[1].frame: frames must increase"},
+        {{"--path", pathFile("beyond", R"({"frames": 3, "keys": [{"frame": 3}]})")},
+         "keys[0].frame: expected an integer in [0, frames − 1 = 2]"},
+        {{"--path", pathFile("camera", R"({"frames": 3, "keys": [{"frame": 0, "camera": "0,1,3,0,0"}]})")},
+         "keys[0].camera: expected 6 to 7"},
+        {{"--path", pathFile("light", R"({"frames": 3, "keys": [{"frame": 0, "light": "lamp,0,1"}]})")},
+         "keys[0].light: expected spot"},
         {{"--path", pathFile("frames", R"({"keys": []})")}, "frames: expected an integer"},
         {{"--path", pathFile("json", R"({"frames": 3,)")}, "not JSON"},
         {{"--path", "/nonexistent/p.json"}, "cannot read"},

@@ -44,7 +44,8 @@ TEST(ContextGLTest, OSMesa) { expectCore45(engine::Backend::OSMesa); }
 
 TEST(ContextGLTest, AutoPicksEgl) {
     auto context = engine::createContext({engine::Backend::Auto, 0, 0, false, nullptr});
-    EXPECT_TRUE(context->backend() == engine::Backend::EglSurfaceless || context->backend() == engine::Backend::EglDevice);
+    EXPECT_TRUE(context->backend() == engine::Backend::EglSurfaceless ||
+                context->backend() == engine::Backend::EglDevice);
 }
 
 }  // namespace

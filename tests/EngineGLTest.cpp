@@ -19,7 +19,8 @@ using slctest::GLTest;
 class EngineGLTest : public GLTest {};
 
 TEST_F(EngineGLTest, EveryEngineProgramCompilesAndLinks) {
-    engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);  // holds the library with module + engine sources
+    engine::Renderer renderer(context().procAddress(),
+                              slc::TimingClock::Finish);  // holds the library with module + engine sources
     for (const engine::ProgramDesc& desc : engine::engineProgramCatalog())
         EXPECT_NO_THROW(renderer.shaders().program(desc)) << desc.label;
 }
@@ -135,12 +136,15 @@ TEST_F(EngineGLTest, AnUnchangedSceneReusesShadowRsmAndVpls) {
         for (const std::string& p : renderer.slc().stats().skippedPasses) out.push_back(p);
         return out;
     };
-    auto has = [](const std::vector<std::string>& v, const char* name) { return std::find(v.begin(), v.end(), name) != v.end(); };
+    auto has = [](const std::vector<std::string>& v, const char* name) {
+        return std::find(v.begin(), v.end(), name) != v.end();
+    };
     std::vector<std::string> first = skipped();
     EXPECT_FALSE(has(first, "shadow (reused)") || has(first, "rsm (reused)") || has(first, "vpl_generation (reused)"));
     const engine::ImageF image = renderer.readRadiance();
     const std::vector<std::string> second = skipped();
-    EXPECT_TRUE(has(second, "shadow (reused)") && has(second, "rsm (reused)") && has(second, "vpl_generation (reused)"));
+    EXPECT_TRUE(has(second, "shadow (reused)") && has(second, "rsm (reused)") &&
+                has(second, "vpl_generation (reused)"));
     EXPECT_EQ(renderer.readRadiance().pixels, image.pixels) << "a reused frame is the same frame";
     renderer.invalidateLight();
     EXPECT_FALSE(has(skipped(), "rsm (reused)"));
@@ -158,7 +162,8 @@ TEST_F(EngineGLTest, AnUnchangedSceneReusesShadowRsmAndVpls) {
     moved.light.position += glm::vec3(0.05f, 0.0f, 0.0f);
     renderer.setScene(moved);
     const std::vector<std::string> afterMove = skipped();
-    EXPECT_FALSE(has(afterMove, "shadow (reused)") || has(afterMove, "rsm (reused)") || has(afterMove, "vpl_generation (reused)"));
+    EXPECT_FALSE(has(afterMove, "shadow (reused)") || has(afterMove, "rsm (reused)") ||
+                 has(afterMove, "vpl_generation (reused)"));
     EXPECT_NE(renderer.readRadiance().pixels, image.pixels);
 }
 

@@ -56,8 +56,8 @@ void expectBounds(const engine::Scene& s, glm::vec3 lo, glm::vec3 hi, float tole
 
 TEST(GltfTest, CornellBox) {
     const engine::Scene s = engine::loadGltf((kScenes / "CornellBox/cornellBox.gltf").string());
-    EXPECT_EQ(s.meshes.size(), 10u);        // 9 meshes on 10 mesh nodes, one primitive each
-    EXPECT_EQ(s.triangleCount(), 16732u);   // instanced triangles (tests/scenes/README.md)
+    EXPECT_EQ(s.meshes.size(), 10u);       // 9 meshes on 10 mesh nodes, one primitive each
+    EXPECT_EQ(s.triangleCount(), 16732u);  // instanced triangles (tests/scenes/README.md)
     EXPECT_EQ(s.materials.size(), 9u);
     EXPECT_EQ(s.textures.size(), 0u);
     expectBounds(s, glm::vec3(-5.0f), glm::vec3(5.0f), 0.11f);  // 0.1-thick slabs around [-5, 5]³
@@ -104,9 +104,9 @@ TEST(GltfTest, BoxTexturedSampler) {
     const engine::Scene s = engine::loadGltf((kScenes / "BoxTextured/BoxTextured.gltf").string());
     EXPECT_EQ(s.triangleCount(), 12u);
     ASSERT_EQ(s.textures.size(), 1u);
-    EXPECT_EQ(s.textures[0].wrapS, 33648);      // MIRRORED_REPEAT
-    EXPECT_EQ(s.textures[0].wrapT, 33071);      // CLAMP_TO_EDGE
-    EXPECT_EQ(s.textures[0].minFilter, 9986);   // NEAREST_MIPMAP_LINEAR
+    EXPECT_EQ(s.textures[0].wrapS, 33648);     // MIRRORED_REPEAT
+    EXPECT_EQ(s.textures[0].wrapT, 33071);     // CLAMP_TO_EDGE
+    EXPECT_EQ(s.textures[0].minFilter, 9986);  // NEAREST_MIPMAP_LINEAR
     EXPECT_EQ(s.textures[0].width, 211);
     expectBounds(s, glm::vec3(-0.5f), glm::vec3(0.5f), 1e-4f);
 }
@@ -132,7 +132,8 @@ void expectFailure(const fs::path& path, const std::string& element) {
 }
 
 // A copy of BoxTextured (external .bin and .png) whose JSON `edit` may change.
-fs::path boxTextured(const std::string& name, const std::function<void(nlohmann::json&)>& edit, bool bin = true, bool png = true) {
+fs::path boxTextured(const std::string& name, const std::function<void(nlohmann::json&)>& edit, bool bin = true,
+                     bool png = true) {
     const fs::path dir = scratch(name);
     nlohmann::json j = nlohmann::json::parse(slurp(kScenes / "BoxTextured/BoxTextured.gltf"));
     edit(j);
@@ -150,32 +151,41 @@ TEST(GltfTest, TruncatedJson) {
 }
 
 TEST(GltfTest, WrongByteLength) {
-    expectFailure(boxTextured("bytelength", [](nlohmann::json& j) { j["buffers"][0]["byteLength"] = 100000; }), "File size mismatch");
+    expectFailure(boxTextured("bytelength", [](nlohmann::json& j) { j["buffers"][0]["byteLength"] = 100000; }),
+                  "File size mismatch");
 }
 
-TEST(GltfTest, MissingBin) { expectFailure(boxTextured("nobin", [](nlohmann::json&) {}, false, true), "BoxTextured0.bin"); }
+TEST(GltfTest, MissingBin) {
+    expectFailure(boxTextured(
+                      "nobin", [](nlohmann::json&) {}, false, true),
+                  "BoxTextured0.bin");
+}
 
 // A missing image said only "has no pixels": it names the uri and says it was not found.
 TEST(GltfTest, MissingImage) {
-    expectFailure(boxTextured("noimage", [](nlohmann::json&) {}, true, false), "image 0 ('CesiumLogoFlat.png'): its file was not found");
+    expectFailure(boxTextured(
+                      "noimage", [](nlohmann::json&) {}, true, false),
+                  "image 0 ('CesiumLogoFlat.png'): its file was not found");
 }
 
 TEST(GltfTest, IndicesOutOfRange) {
     // Four vertices left: the indices (up to 23) point past them.
-    expectFailure(boxTextured("indices", [](nlohmann::json& j) {
-                      const int position = j["meshes"][0]["primitives"][0]["attributes"]["POSITION"];
-                      j["accessors"][std::size_t(position)]["count"] = 4;
-                      j["accessors"][std::size_t(position)].erase("min");
-                      j["accessors"][std::size_t(position)].erase("max");
-                  }),
+    expectFailure(boxTextured("indices",
+                              [](nlohmann::json& j) {
+                                  const int position = j["meshes"][0]["primitives"][0]["attributes"]["POSITION"];
+                                  j["accessors"][std::size_t(position)]["count"] = 4;
+                                  j["accessors"][std::size_t(position)].erase("min");
+                                  j["accessors"][std::size_t(position)].erase("max");
+                              }),
                   "out of range");
 }
 
 TEST(GltfTest, AccessorPastItsBufferView) {
-    expectFailure(boxTextured("accessor", [](nlohmann::json& j) {
-                      const int normal = j["meshes"][0]["primitives"][0]["attributes"]["NORMAL"];
-                      j["accessors"][std::size_t(normal)]["byteOffset"] = 4000;
-                  }),
+    expectFailure(boxTextured("accessor",
+                              [](nlohmann::json& j) {
+                                  const int normal = j["meshes"][0]["primitives"][0]["attributes"]["NORMAL"];
+                                  j["accessors"][std::size_t(normal)]["byteOffset"] = 4000;
+                              }),
                   "accessor");
 }
 
@@ -194,10 +204,11 @@ TEST(GltfTest, NanPositions) {
 }
 
 TEST(GltfTest, UnsupportedRequiredExtension) {
-    expectFailure(boxTextured("extension", [](nlohmann::json& j) {
-                      j["extensionsRequired"] = {"KHR_draco_mesh_compression"};
-                      j["extensionsUsed"] = {"KHR_draco_mesh_compression"};
-                  }),
+    expectFailure(boxTextured("extension",
+                              [](nlohmann::json& j) {
+                                  j["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+                                  j["extensionsUsed"] = {"KHR_draco_mesh_compression"};
+                              }),
                   "KHR_draco_mesh_compression");
 }
 
@@ -212,7 +223,8 @@ std::string base64(const std::string& bytes) {
     std::string out;
     std::size_t i = 0;
     for (; i + 2 < bytes.size(); i += 3) {
-        const unsigned v = (unsigned char)bytes[i] << 16 | (unsigned char)bytes[i + 1] << 8 | (unsigned char)bytes[i + 2];
+        const unsigned v =
+            (unsigned char)bytes[i] << 16 | (unsigned char)bytes[i + 1] << 8 | (unsigned char)bytes[i + 2];
         out += {table[v >> 18], table[(v >> 12) & 63], table[(v >> 6) & 63], table[v & 63]};
     }
     if (i + 1 == bytes.size()) {
@@ -231,7 +243,8 @@ template <class T> void append(std::string& bytes, std::initializer_list<T> valu
 }
 
 // A glTF of one node with one mesh of one primitive over one embedded buffer (`bin`, as a data uri).
-nlohmann::json oneMeshGltf(const std::string& bin, nlohmann::json bufferViews, nlohmann::json accessors, nlohmann::json primitive) {
+nlohmann::json oneMeshGltf(const std::string& bin, nlohmann::json bufferViews, nlohmann::json accessors,
+                           nlohmann::json primitive) {
     return {{"asset", {{"version", "2.0"}}},
             {"scene", 0},
             {"scenes", {{{"nodes", {0}}}}},
@@ -247,27 +260,35 @@ nlohmann::json oneMeshGltf(const std::string& bin, nlohmann::json bufferViews, n
 // scaled by 2 and translated; no NORMAL, no material.
 TEST(GltfTest, ComponentTypesStripsAndFans) {
     std::string bin;
-    append<float>(bin, {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0});                 // 0: positions, 48 B
-    append<std::uint16_t>(bin, {0, 0, 65535, 0, 0, 65535, 65535, 65535});     // 48: uv, 16 B
-    append<std::uint8_t>(bin, {0, 1, 2, 3});                                  // 64: strip indices
-    append<std::uint16_t>(bin, {0, 1, 3, 2});                                 // 68: fan indices
+    append<float>(bin, {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0});              // 0: positions, 48 B
+    append<std::uint16_t>(bin, {0, 0, 65535, 0, 0, 65535, 65535, 65535});  // 48: uv, 16 B
+    append<std::uint8_t>(bin, {0, 1, 2, 3});                               // 64: strip indices
+    append<std::uint16_t>(bin, {0, 1, 3, 2});                              // 68: fan indices
     nlohmann::json j = {
         {"asset", {{"version", "2.0"}}},
         {"scene", 0},
         {"scenes", {{{"nodes", {0}}}}},
         {"nodes", {{{"mesh", 0}, {"scale", {2, 2, 2}}, {"translation", {1, 0, 0}}}}},
         {"buffers", {{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}}},
-        {"bufferViews", {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 48}},
-                         {{"buffer", 0}, {"byteOffset", 48}, {"byteLength", 16}},
-                         {{"buffer", 0}, {"byteOffset", 64}, {"byteLength", 4}},
-                         {{"buffer", 0}, {"byteOffset", 68}, {"byteLength", 8}}}},
-        {"accessors", {{{"bufferView", 0}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"},
-                        {"min", {0, 0, 0}}, {"max", {1, 1, 0}}},
-                       {{"bufferView", 1}, {"componentType", 5123}, {"normalized", true}, {"count", 4}, {"type", "VEC2"}},
-                       {{"bufferView", 2}, {"componentType", 5121}, {"count", 4}, {"type", "SCALAR"}},
-                       {{"bufferView", 3}, {"componentType", 5123}, {"count", 4}, {"type", "SCALAR"}}}},
-        {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"TEXCOORD_0", 1}}}, {"indices", 2}, {"mode", 5}},
-                                     {{"attributes", {{"POSITION", 0}}}, {"indices", 3}, {"mode", 6}}}}}}},
+        {"bufferViews",
+         {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 48}},
+          {{"buffer", 0}, {"byteOffset", 48}, {"byteLength", 16}},
+          {{"buffer", 0}, {"byteOffset", 64}, {"byteLength", 4}},
+          {{"buffer", 0}, {"byteOffset", 68}, {"byteLength", 8}}}},
+        {"accessors",
+         {{{"bufferView", 0},
+           {"componentType", 5126},
+           {"count", 4},
+           {"type", "VEC3"},
+           {"min", {0, 0, 0}},
+           {"max", {1, 1, 0}}},
+          {{"bufferView", 1}, {"componentType", 5123}, {"normalized", true}, {"count", 4}, {"type", "VEC2"}},
+          {{"bufferView", 2}, {"componentType", 5121}, {"count", 4}, {"type", "SCALAR"}},
+          {{"bufferView", 3}, {"componentType", 5123}, {"count", 4}, {"type", "SCALAR"}}}},
+        {"meshes",
+         {{{"primitives",
+            {{{"attributes", {{"POSITION", 0}, {"TEXCOORD_0", 1}}}, {"indices", 2}, {"mode", 5}},
+             {{"attributes", {{"POSITION", 0}}}, {"indices", 3}, {"mode", 6}}}}}}},
     };
     const fs::path dir = scratch("types");
     spit(dir / "quad.gltf", j.dump());
@@ -313,10 +334,12 @@ std::string makeGlb(std::string json, std::string bin, std::uint32_t version = 2
 }
 
 // BoxTextured as a GLB (its PNG beside it) in `dir`, written as `name`.
-fs::path boxGlb(const fs::path& dir, const std::string& name, std::uint32_t version = 2, const std::string& extra = "") {
+fs::path boxGlb(const fs::path& dir, const std::string& name, std::uint32_t version = 2,
+                const std::string& extra = "") {
     nlohmann::json j = nlohmann::json::parse(slurp(kScenes / "BoxTextured/BoxTextured.gltf"));
     j["buffers"][0].erase("uri");
-    fs::copy_file(kScenes / "BoxTextured/CesiumLogoFlat.png", dir / "CesiumLogoFlat.png", fs::copy_options::overwrite_existing);
+    fs::copy_file(kScenes / "BoxTextured/CesiumLogoFlat.png", dir / "CesiumLogoFlat.png",
+                  fs::copy_options::overwrite_existing);
     spit(dir / name, makeGlb(j.dump(), slurp(kScenes / "BoxTextured/BoxTextured0.bin"), version, extra));
     return dir / name;
 }
@@ -333,45 +356,51 @@ TEST(GltfTest, BinaryGlb) {
 // count × components wrapped around 2^64 and passed the old end check, then wrote out of bounds. Such a
 // count is now refused before parsing (not a size below 2^53); a large count below it meets the limit.
 TEST(GltfTest, AccessorCountThatWrapsAroundIsRefused) {
-    for (const auto& [count, expected] : {std::pair<std::uint64_t, const char*>{6148914691236517206ull, ".count: "},  // 3 × count = 2^64 + 2
-                                          std::pair<std::uint64_t, const char*>{1ull << 40, "limit"}})
-        expectFailure(boxTextured("wrap", [&, count = count](nlohmann::json& j) {
-                          const int normal = j["meshes"][0]["primitives"][0]["attributes"]["NORMAL"];
-                          j["accessors"][std::size_t(normal)]["count"] = count;
-                      }),
+    for (const auto& [count, expected] :
+         {std::pair<std::uint64_t, const char*>{6148914691236517206ull, ".count: "},  // 3 × count = 2^64 + 2
+          std::pair<std::uint64_t, const char*>{1ull << 40, "limit"}})
+        expectFailure(boxTextured("wrap",
+                                  [&, count = count](nlohmann::json& j) {
+                                      const int normal = j["meshes"][0]["primitives"][0]["attributes"]["NORMAL"];
+                                      j["accessors"][std::size_t(normal)]["count"] = count;
+                                  }),
                       expected);
 }
 
 // A byteOffset near 2^64 wrapped offset + length around (the old check passed and read far outside the
 // buffer). Refused before parsing now; a byteOffset below 2^53 runs past the buffer view.
 TEST(GltfTest, ByteOffsetThatWrapsAroundIsRefused) {
-    for (const auto& [offset, expected] : {std::pair<std::uint64_t, const char*>{18446744073709551416ull, ".byteOffset: "},  // 2^64 − 200
-                                           std::pair<std::uint64_t, const char*>{1ull << 52, "run past"}})
-        expectFailure(boxTextured("offset", [&, offset = offset](nlohmann::json& j) {
-                          const int normal = j["meshes"][0]["primitives"][0]["attributes"]["NORMAL"];
-                          j["accessors"][std::size_t(normal)]["byteOffset"] = offset;
-                      }),
+    for (const auto& [offset, expected] :
+         {std::pair<std::uint64_t, const char*>{18446744073709551416ull, ".byteOffset: "},  // 2^64 − 200
+          std::pair<std::uint64_t, const char*>{1ull << 52, "run past"}})
+        expectFailure(boxTextured("offset",
+                                  [&, offset = offset](nlohmann::json& j) {
+                                      const int normal = j["meshes"][0]["primitives"][0]["attributes"]["NORMAL"];
+                                      j["accessors"][std::size_t(normal)]["byteOffset"] = offset;
+                                  }),
                       expected);
 }
 
 // A NORMAL accessor shorter than POSITION was read past its vector.
 TEST(GltfTest, AttributeShorterThanPositionIsRefused) {
-    expectFailure(boxTextured("short", [](nlohmann::json& j) {
-                      const int normal = j["meshes"][0]["primitives"][0]["attributes"]["NORMAL"];
-                      j["accessors"][std::size_t(normal)]["count"] = 3;
-                  }),
+    expectFailure(boxTextured("short",
+                              [](nlohmann::json& j) {
+                                  const int normal = j["meshes"][0]["primitives"][0]["attributes"]["NORMAL"];
+                                  j["accessors"][std::size_t(normal)]["count"] = 3;
+                              }),
                   "NORMAL (accessor");
 }
 
 // Buffer uris that leave the scene's folder, plainly or percent-encoded, are refused unless allowed.
 TEST(GltfTest, UrisOutsideTheScenesFolderAreRefused) {
     for (const char* uri : {"../outside/BoxTextured0.bin", "..%2Foutside%2FBoxTextured0.bin"}) {
-        const fs::path path = boxTextured(std::string("confined") + (uri[2] == '%' ? "_encoded" : ""), [&](nlohmann::json& j) {
-            j["buffers"][0]["uri"] = uri;
-        }, false, true);
+        const fs::path path = boxTextured(
+            std::string("confined") + (uri[2] == '%' ? "_encoded" : ""),
+            [&](nlohmann::json& j) { j["buffers"][0]["uri"] = uri; }, false, true);
         const fs::path outside = path.parent_path().parent_path() / "outside";
         fs::create_directories(outside);
-        fs::copy_file(kScenes / "BoxTextured/BoxTextured0.bin", outside / "BoxTextured0.bin", fs::copy_options::overwrite_existing);
+        fs::copy_file(kScenes / "BoxTextured/BoxTextured0.bin", outside / "BoxTextured0.bin",
+                      fs::copy_options::overwrite_existing);
         expectFailure(path, "outside the scene's folder");
         engine::GltfOptions allow;
         allow.allowOutsideAssets = true;
@@ -381,44 +410,52 @@ TEST(GltfTest, UrisOutsideTheScenesFolderAreRefused) {
 
 // A node listed twice as a child (a DAG) expanded into millions of instances from a 2 KB file.
 TEST(GltfTest, NodeWithTwoParentsIsRefused) {
-    expectFailure(boxTextured("dag", [](nlohmann::json& j) {
-                      nlohmann::json nodes = nlohmann::json::array();
-                      nodes.push_back({{"children", {1, 1}}});
-                      nodes.push_back({{"mesh", 0}});
-                      j["nodes"] = nodes;
-                      j["scenes"][0]["nodes"] = {0};
-                  }),
+    expectFailure(boxTextured("dag",
+                              [](nlohmann::json& j) {
+                                  nlohmann::json nodes = nlohmann::json::array();
+                                  nodes.push_back({{"children", {1, 1}}});
+                                  nodes.push_back({{"mesh", 0}});
+                                  j["nodes"] = nodes;
+                                  j["scenes"][0]["nodes"] = {0};
+                              }),
                   "two parents");
-    expectFailure(boxTextured("root", [](nlohmann::json& j) {
-                      nlohmann::json nodes = nlohmann::json::array();
-                      nodes.push_back({{"children", {1}}});
-                      nodes.push_back({{"mesh", 0}});
-                      j["nodes"] = nodes;
-                      j["scenes"][0]["nodes"] = {0, 1};
-                  }),
+    expectFailure(boxTextured("root",
+                              [](nlohmann::json& j) {
+                                  nlohmann::json nodes = nlohmann::json::array();
+                                  nodes.push_back({{"children", {1}}});
+                                  nodes.push_back({{"mesh", 0}});
+                                  j["nodes"] = nodes;
+                                  j["scenes"][0]["nodes"] = {0, 1};
+                              }),
                   "as a root");
 }
 
 // Factors that overflow float (or are negative) gave Inf, NaN or negative radiance.
 TEST(GltfTest, PhysicalValuesMustBeFiniteAndNonNegative) {
-    expectFailure(boxTextured("basecolor", [](nlohmann::json& j) {
-                      j["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] = {1e39, 1, 1, 1};
-                  }),
+    expectFailure(boxTextured("basecolor",
+                              [](nlohmann::json& j) {
+                                  j["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] = {1e39, 1, 1, 1};
+                              }),
                   "baseColorFactor[0]");
-    expectFailure(boxTextured("negative", [](nlohmann::json& j) {
-                      j["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] = {0.5, -0.1, 1, 1};
-                  }),
+    expectFailure(boxTextured("negative",
+                              [](nlohmann::json& j) {
+                                  j["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] = {0.5, -0.1, 1, 1};
+                              }),
                   "baseColorFactor[1]");
-    expectFailure(boxTextured("emissive", [](nlohmann::json& j) {
-                      j["materials"][0]["emissiveFactor"] = {1, 1, 1};
-                      j["materials"][0]["extensions"]["KHR_materials_emissive_strength"]["emissiveStrength"] = 1e31;
-                  }),
-                  "emissiveStrength");
+    expectFailure(
+        boxTextured("emissive",
+                    [](nlohmann::json& j) {
+                        j["materials"][0]["emissiveFactor"] = {1, 1, 1};
+                        j["materials"][0]["extensions"]["KHR_materials_emissive_strength"]["emissiveStrength"] = 1e31;
+                    }),
+        "emissiveStrength");
     auto withLight = [](double intensity, std::vector<double> color) {
         return [=](nlohmann::json& j) {
             j["extensionsUsed"] = {"KHR_lights_punctual"};
-            j["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "point"}, {"intensity", intensity}, {"color", color}}};
-            j["nodes"].push_back({{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}, {"translation", {0, 3, 0}}});
+            j["extensions"]["KHR_lights_punctual"]["lights"] = {
+                {{"type", "point"}, {"intensity", intensity}, {"color", color}}};
+            j["nodes"].push_back(
+                {{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}, {"translation", {0, 3, 0}}});
             j["scenes"][0]["nodes"].push_back(j["nodes"].size() - 1);
         };
     };
@@ -432,7 +469,8 @@ TEST(GltfTest, PhysicalValuesMustBeFiniteAndNonNegative) {
 // A bogus sampler enum surfaced only as a GL error after rendering; an image past GL's guaranteed size too.
 TEST(GltfTest, SamplersAndImageSizesAreCheckedAtLoad) {
     expectFailure(boxTextured("sampler", [](nlohmann::json& j) { j["samplers"][0]["wrapS"] = 12345; }), "wrapS 12345");
-    const fs::path path = boxTextured("bigimage", [](nlohmann::json&) {}, true, false);
+    const fs::path path = boxTextured(
+        "bigimage", [](nlohmann::json&) {}, true, false);
     engine::writePng((path.parent_path() / "CesiumLogoFlat.png").string(), engine::kMaxTextureSize + 1, 1,
                      std::vector<unsigned char>(std::size_t(engine::kMaxTextureSize + 1) * 4, 128));
     // Refused from the header, before stb_image decodes (and allocates) it.
@@ -442,18 +480,20 @@ TEST(GltfTest, SamplersAndImageSizesAreCheckedAtLoad) {
 // Found by the fuzzer: an emissive mesh scaled to 1e19 (area 1e38) gave its stand-in light a power past
 // int's range, converted to int for the log (undefined behaviour), and an intensity past the physical cap.
 TEST(GltfTest, StandInLightOfAHugeEmitterIsRefused) {
-    expectFailure(boxTextured("huge_emitter", [](nlohmann::json& j) {
-                      j["materials"][0]["emissiveFactor"] = {1, 1, 1};
-                      j["nodes"] = nlohmann::json::array({{{"mesh", 0}, {"scale", {1e19, 1e19, 1e19}}}});
-                      j["scenes"][0]["nodes"] = {0};
-                  }),
+    expectFailure(boxTextured("huge_emitter",
+                              [](nlohmann::json& j) {
+                                  j["materials"][0]["emissiveFactor"] = {1, 1, 1};
+                                  j["nodes"] = nlohmann::json::array({{{"mesh", 0}, {"scale", {1e19, 1e19, 1e19}}}});
+                                  j["scenes"][0]["nodes"] = {0};
+                              }),
                   "stand-in light");
     // A large but physical one loads, with its power in the log.
-    const engine::Scene s = engine::loadGltf(boxTextured("big_emitter", [](nlohmann::json& j) {
-                                                 j["materials"][0]["emissiveFactor"] = {1, 1, 1};
-                                                 j["nodes"] = nlohmann::json::array({{{"mesh", 0}, {"scale", {1e6, 1e6, 1e6}}}});
-                                                 j["scenes"][0]["nodes"] = {0};
-                                             }).string());
+    const engine::Scene s =
+        engine::loadGltf(boxTextured("big_emitter", [](nlohmann::json& j) {
+                             j["materials"][0]["emissiveFactor"] = {1, 1, 1};
+                             j["nodes"] = nlohmann::json::array({{{"mesh", 0}, {"scale", {1e6, 1e6, 1e6}}}});
+                             j["scenes"][0]["nodes"] = {0};
+                         }).string());
     EXPECT_EQ(s.light.type, engine::LightKind::Spot);
     EXPECT_TRUE(std::isfinite(s.light.intensity));
 }
@@ -470,15 +510,20 @@ TEST(GltfTest, GeneratedTangentsHaveGltfsHandedness) {
         append<float>(bin, {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0});  // 0: positions
         append<float>(bin, {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1});  // 48: normals
         const float u0 = mirrored ? 1.0f : 0.0f, u1 = 1.0f - u0;
-        append<float>(bin, {u0, 1, u1, 1, u0, 0, u1, 0});          // 96: uv = (u(x), 1 − y)
-        append<std::uint16_t>(bin, {0, 1, 2, 2, 1, 3});             // 128: indices
+        append<float>(bin, {u0, 1, u1, 1, u0, 0, u1, 0});  // 96: uv = (u(x), 1 − y)
+        append<std::uint16_t>(bin, {0, 1, 2, 2, 1, 3});    // 128: indices
         nlohmann::json j = oneMeshGltf(
             bin,
             {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 48}},
              {{"buffer", 0}, {"byteOffset", 48}, {"byteLength", 48}},
              {{"buffer", 0}, {"byteOffset", 96}, {"byteLength", 32}},
              {{"buffer", 0}, {"byteOffset", 128}, {"byteLength", 12}}},
-            {{{"bufferView", 0}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}, {"min", {0, 0, 0}}, {"max", {1, 1, 0}}},
+            {{{"bufferView", 0},
+              {"componentType", 5126},
+              {"count", 4},
+              {"type", "VEC3"},
+              {"min", {0, 0, 0}},
+              {"max", {1, 1, 0}}},
              {{"bufferView", 1}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}},
              {{"bufferView", 2}, {"componentType", 5126}, {"count", 4}, {"type", "VEC2"}},
              {{"bufferView", 3}, {"componentType", 5123}, {"count", 6}, {"type", "SCALAR"}}},
@@ -488,7 +533,8 @@ TEST(GltfTest, GeneratedTangentsHaveGltfsHandedness) {
         j["materials"] = {{{"normalTexture", {{"index", 0}}}}};
         const fs::path dir = scratch(mirrored ? "tangents_mirrored" : "tangents");
         spit(dir / "quad.gltf", j.dump());
-        fs::copy_file(kScenes / "BoxTextured/CesiumLogoFlat.png", dir / "CesiumLogoFlat.png", fs::copy_options::overwrite_existing);
+        fs::copy_file(kScenes / "BoxTextured/CesiumLogoFlat.png", dir / "CesiumLogoFlat.png",
+                      fs::copy_options::overwrite_existing);
         const engine::Scene s = engine::loadGltf((dir / "quad.gltf").string());
         ASSERT_EQ(s.meshes.size(), 1u);
         for (const engine::Vertex& v : s.meshes[0].vertices) {
@@ -507,17 +553,24 @@ TEST(GltfTest, VertexColoursAreRead) {
         append<float>(bin, {0, 0, 0, 1, 0, 0, 0, 1, 0});  // 0: positions, 36 B
         const std::size_t colours = bin.size();
         if (bytes) append<std::uint8_t>(bin, {255, 64, 128, 255, 255, 64, 128, 255, 255, 64, 128, 255});
-        else append<float>(bin, {1.0f, 0.25f, 0.5f, 1.0f, 0.25f, 0.5f, 1.0f, 0.25f, 0.5f});
+        else
+            append<float>(bin, {1.0f, 0.25f, 0.5f, 1.0f, 0.25f, 0.5f, 1.0f, 0.25f, 0.5f});
         nlohmann::json colourAccessor = {{"bufferView", 1}, {"count", 3}};
         if (bytes) colourAccessor.update({{"componentType", 5121}, {"normalized", true}, {"type", "VEC4"}});
-        else colourAccessor.update({{"componentType", 5126}, {"type", "VEC3"}});
-        const nlohmann::json j = oneMeshGltf(
-            bin,
-            {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 36}},
-             {{"buffer", 0}, {"byteOffset", colours}, {"byteLength", bin.size() - colours}}},
-            {{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}, {"min", {0, 0, 0}}, {"max", {1, 1, 0}}},
-             colourAccessor},
-            {{"attributes", {{"POSITION", 0}, {"COLOR_0", 1}}}});
+        else
+            colourAccessor.update({{"componentType", 5126}, {"type", "VEC3"}});
+        const nlohmann::json j =
+            oneMeshGltf(bin,
+                        {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 36}},
+                         {{"buffer", 0}, {"byteOffset", colours}, {"byteLength", bin.size() - colours}}},
+                        {{{"bufferView", 0},
+                          {"componentType", 5126},
+                          {"count", 3},
+                          {"type", "VEC3"},
+                          {"min", {0, 0, 0}},
+                          {"max", {1, 1, 0}}},
+                         colourAccessor},
+                        {{"attributes", {{"POSITION", 0}, {"COLOR_0", 1}}}});
         const fs::path dir = scratch(bytes ? "colours_bytes" : "colours_floats");
         spit(dir / "triangle.gltf", j.dump());
         const engine::Scene s = engine::loadGltf((dir / "triangle.gltf").string());
@@ -535,12 +588,13 @@ TEST(GltfTest, VertexColoursAreRead) {
 // refuses first ("accessor[0] invalid bufferView" was all 15 Draco variants said): the error now names the
 // required extension the loader lacks.
 TEST(GltfTest, ADracoFileIsRefusedNamingTheExtension) {
-    expectFailure(boxTextured("draco", [](nlohmann::json& j) {
-                      j["extensionsRequired"] = {"KHR_draco_mesh_compression"};
-                      j["extensionsUsed"] = {"KHR_draco_mesh_compression"};
-                      j["accessors"][0].erase("bufferView");
-                      j["accessors"][0].erase("byteOffset");
-                  }),
+    expectFailure(boxTextured("draco",
+                              [](nlohmann::json& j) {
+                                  j["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+                                  j["extensionsUsed"] = {"KHR_draco_mesh_compression"};
+                                  j["accessors"][0].erase("bufferView");
+                                  j["accessors"][0].erase("byteOffset");
+                              }),
                   "unsupported required extension 'KHR_draco_mesh_compression'");
 }
 
@@ -587,7 +641,9 @@ TEST(GltfTest, WarningsThatManyElementsShareAreOneLine) {
 // parsing, naming the limit; the fuzz corpus has the seed.
 TEST(GltfTest, JsonNestedPastTheLimitIsRefusedBeforeParsing) {
     for (const char* where : {"extras", "extensions"}) {
-        const fs::path path = boxTextured(std::string("deep_") + where, [&](nlohmann::json& j) { j[where] = {{"deep", 0}}; });
+        const fs::path path = boxTextured(std::string("deep_") + where, [&](nlohmann::json& j) {
+            j[where] = {{"deep", 0}};
+        });
         std::string text = slurp(path);
         const std::string marker = "\"deep\":0";
         const std::size_t at = text.find(marker);
@@ -596,7 +652,8 @@ TEST(GltfTest, JsonNestedPastTheLimitIsRefusedBeforeParsing) {
         spit(path, text);
         expectFailure(path, "nested deeper than " + std::to_string(engine::kMaxJsonDepth));
     }
-    EXPECT_EQ(engine::jsonNestingDepth(R"({"a": "[[[{{{", "b": [[1], {"c": "\"]"}]})", 100), 3);  // strings do not count
+    EXPECT_EQ(engine::jsonNestingDepth(R"({"a": "[[[{{{", "b": [[1], {"c": "\"]"}]})", 100),
+              3);  // strings do not count
 }
 
 // A FIFO given as the scene hung in open(); it is refused at once, as any file that is not regular (a
@@ -615,11 +672,16 @@ TEST(GltfTest, FieldsOfTheWrongTypeOrRangeAreRefusedNamingThem) {
     const std::pair<std::function<void(nlohmann::json&)>, const char*> cases[] = {
         {[](nlohmann::json& j) { j["nodes"][0]["mesh"] = 4294967296ull; }, "nodes[0].mesh: 4294967296 is not an index"},
         {[](nlohmann::json& j) { j["nodes"][0]["camera"] = 4294967296ull; }, "nodes[0].camera"},
-        {[](nlohmann::json& j) { j["nodes"][0]["extensions"] = {{"KHR_lights_punctual", {{"light", 4294967296ull}}}}; },
+        {[](nlohmann::json& j) {
+             j["nodes"][0]["extensions"] = {{"KHR_lights_punctual", {{"light", 4294967296ull}}}};
+         },
          "nodes[0].extensions.KHR_lights_punctual.light"},
-        {[](nlohmann::json& j) { j["accessors"][0]["byteOffset"] = "12"; }, "accessors[0].byteOffset: \"12\" is not a size"},
-        {[](nlohmann::json& j) { j["materials"][0]["pbrMetallicRoughness"]["metallicFactor"] = "0.5"; }, "metallicFactor: \"0.5\" is not a number"},
-        {[](nlohmann::json& j) { j["materials"][0]["alphaMode"] = "BOGUS"; }, "materials[0].alphaMode: \"BOGUS\" is not one of"},
+        {[](nlohmann::json& j) { j["accessors"][0]["byteOffset"] = "12"; },
+         "accessors[0].byteOffset: \"12\" is not a size"},
+        {[](nlohmann::json& j) { j["materials"][0]["pbrMetallicRoughness"]["metallicFactor"] = "0.5"; },
+         "metallicFactor: \"0.5\" is not a number"},
+        {[](nlohmann::json& j) { j["materials"][0]["alphaMode"] = "BOGUS"; },
+         "materials[0].alphaMode: \"BOGUS\" is not one of"},
         {[](nlohmann::json& j) {
              j["extensions"] = {{"KHR_lights_punctual", {{"lights", {{{"type", "area"}}}}}}};
          },
@@ -627,22 +689,28 @@ TEST(GltfTest, FieldsOfTheWrongTypeOrRangeAreRefusedNamingThem) {
         {[](nlohmann::json& j) { j["asset"]["version"] = "3.0"; }, "asset.version: \"3.0\": only glTF 2.x"},
         {[](nlohmann::json& j) { j["asset"]["minVersion"] = "2.1"; }, "asset.minVersion: \"2.1\""},
         {[](nlohmann::json& j) {
-             j["accessors"][0]["sparse"] = {{"count", 1}, {"indices", {{"bufferView", 0}, {"componentType", 5126}}}, {"values", {{"bufferView", 0}}}};
+             j["accessors"][0]["sparse"] = {{"count", 1},
+                                            {"indices", {{"bufferView", 0}, {"componentType", 5126}}},
+                                            {"values", {{"bufferView", 0}}}};
          },
          "accessors[0].sparse.indices.componentType: \"5126\""},
         {[](nlohmann::json& j) {
-             j["accessors"][0]["sparse"] = {{"count", 1}, {"indices", {{"bufferView", 0}, {"componentType", 5120}}}, {"values", {{"bufferView", 0}}}};
+             j["accessors"][0]["sparse"] = {{"count", 1},
+                                            {"indices", {{"bufferView", 0}, {"componentType", 5120}}},
+                                            {"values", {{"bufferView", 0}}}};
          },
          "accessors[0].sparse.indices.componentType: \"5120\""},
         {[](nlohmann::json& j) {
-             j["accessors"][0]["sparse"] = {{"count", 1},
-                                            {"indices", {{"bufferView", 0}, {"componentType", 5123}, {"byteOffset", 9223372036854775808ull}}},
-                                            {"values", {{"bufferView", 0}}}};
+             j["accessors"][0]["sparse"] = {
+                 {"count", 1},
+                 {"indices", {{"bufferView", 0}, {"componentType", 5123}, {"byteOffset", 9223372036854775808ull}}},
+                 {"values", {{"bufferView", 0}}}};
          },
          "accessors[0].sparse.indices.byteOffset"},
     };
     int n = 0;
-    for (const auto& [edit, expected] : cases) expectFailure(boxTextured("field_" + std::to_string(n++), edit), expected);
+    for (const auto& [edit, expected] : cases)
+        expectFailure(boxTextured("field_" + std::to_string(n++), edit), expected);
     const fs::path dir = scratch("glb_version");
     expectFailure(boxGlb(dir, "box.glb", 3), "GLB header: version 3");
 }
@@ -659,7 +727,8 @@ TEST(GltfTest, ValidFilesThatWereRefusedLoad) {
     EXPECT_EQ(engine::loadGltf(longer.string()).triangleCount(), 12u);
 
     const fs::path dir = scratch("glb_valid");
-    EXPECT_EQ(engine::loadScene(boxGlb(dir, "unknown_chunk.glb", 2, "a chunk nobody knows").string()).triangleCount(), 12u);
+    EXPECT_EQ(engine::loadScene(boxGlb(dir, "unknown_chunk.glb", 2, "a chunk nobody knows").string()).triangleCount(),
+              12u);
     EXPECT_EQ(engine::loadScene(boxGlb(dir, "capitals.Glb").string()).triangleCount(), 12u);
 
     const fs::path real = boxTextured("link_target", [](nlohmann::json&) {});
@@ -695,7 +764,8 @@ TEST(GltfTest, ImagesAreDecodedOnceWhenUsedAndWithinTheBudget) {
         j["materials"][0]["emissiveTexture"]["index"] = 17;
         j["materials"][0]["emissiveFactor"] = {1, 1, 1};
     });
-    EXPECT_EQ(engine::loadGltf(shared.string()).textures.size(), 1u) << "one image, one sampler, sRGB both: one texture";
+    EXPECT_EQ(engine::loadGltf(shared.string()).textures.size(), 1u)
+        << "one image, one sampler, sRGB both: one texture";
 
     // A BMP (glTF allows PNG and JPEG): refused by its bytes, whatever its name, before decoding.
     const fs::path bmp = boxTextured("bmp", [](nlohmann::json& j) { j["images"][0]["uri"] = "huge.png"; });
@@ -730,15 +800,19 @@ TEST(GltfTest, ImagesAreDecodedOnceWhenUsedAndWithinTheBudget) {
 // corner instance): 1,500 triangles, and the bounds of the grid.
 TEST(GltfTest, GpuInstancingDrawsEveryInstance) {
     std::string bin;
-    for (int i = 0; i < 125; ++i) append<float>(bin, {2.0f * float(i % 5), 2.0f * float(i / 5 % 5), 2.0f * float(i / 25)});
+    for (int i = 0; i < 125; ++i)
+        append<float>(bin, {2.0f * float(i % 5), 2.0f * float(i / 5 % 5), 2.0f * float(i / 25)});
     const std::size_t rotations = bin.size();
     for (int i = 0; i < 125; ++i)
-        append<float>(bin, i == 0 ? std::initializer_list<float>{0, 0, 0, 1} : std::initializer_list<float>{0, 0.70710678f, 0, 0.70710678f});
+        append<float>(bin, i == 0 ? std::initializer_list<float>{0, 0, 0, 1}
+                                  : std::initializer_list<float>{0, 0.70710678f, 0, 0.70710678f});
     const std::size_t scales = bin.size();
     for (int i = 0; i < 125; ++i) append<float>(bin, {1, 1, 1});
     const fs::path path = boxTextured("instancing", [&](nlohmann::json& j) {
-        const std::size_t buffer = j["buffers"].size(), view = j["bufferViews"].size(), accessor = j["accessors"].size();
-        j["buffers"].push_back({{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}});
+        const std::size_t buffer = j["buffers"].size(), view = j["bufferViews"].size(),
+                          accessor = j["accessors"].size();
+        j["buffers"].push_back(
+            {{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}});
         j["bufferViews"].push_back({{"buffer", buffer}, {"byteOffset", 0}, {"byteLength", rotations}});
         j["bufferViews"].push_back({{"buffer", buffer}, {"byteOffset", rotations}, {"byteLength", scales - rotations}});
         j["bufferViews"].push_back({{"buffer", buffer}, {"byteOffset", scales}, {"byteLength", bin.size() - scales}});
@@ -766,12 +840,13 @@ TEST(GltfTest, QuantizedMeshesLoadAndIgnoredExtensionsAreNamedOnce) {
     append<std::int16_t>(bin, {0, 100, 0, 0});
     const std::size_t normals = bin.size();
     for (int i = 0; i < 3; ++i) append<std::int8_t>(bin, {0, 0, 127, 0});
-    nlohmann::json j = oneMeshGltf(bin,
-                                   {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", normals}, {"byteStride", 8}},
-                                    {{"buffer", 0}, {"byteOffset", normals}, {"byteLength", bin.size() - normals}, {"byteStride", 4}}},
-                                   {{{"bufferView", 0}, {"componentType", 5122}, {"count", 3}, {"type", "VEC3"}},
-                                    {{"bufferView", 1}, {"componentType", 5120}, {"normalized", true}, {"count", 3}, {"type", "VEC3"}}},
-                                   {{"attributes", {{"POSITION", 0}, {"NORMAL", 1}}}});
+    nlohmann::json j = oneMeshGltf(
+        bin,
+        {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", normals}, {"byteStride", 8}},
+         {{"buffer", 0}, {"byteOffset", normals}, {"byteLength", bin.size() - normals}, {"byteStride", 4}}},
+        {{{"bufferView", 0}, {"componentType", 5122}, {"count", 3}, {"type", "VEC3"}},
+         {{"bufferView", 1}, {"componentType", 5120}, {"normalized", true}, {"count", 3}, {"type", "VEC3"}}},
+        {{"attributes", {{"POSITION", 0}, {"NORMAL", 1}}}});
     j["extensionsUsed"] = {"KHR_mesh_quantization", "KHR_materials_sheen", "KHR_materials_clearcoat"};
     j["extensionsRequired"] = {"KHR_mesh_quantization"};
     const fs::path path = scratch("quantized") / "q.gltf";
@@ -805,10 +880,14 @@ TEST(GltfTest, TextureTransformsAreReadAsTheExtensionDefinesThem) {
     EXPECT_NEAR(t.uvLinear[1][1], 0.0f, 1e-6f);
     EXPECT_EQ(t.uvOffset, glm::vec2(0.5f, 0.25f));
     for (const std::string& line : s.log) EXPECT_EQ(line.find("KHR_texture_transform"), std::string::npos) << line;
-    expectFailure(boxTextured("texture_transform_bad", [](nlohmann::json& j) {
-                      j["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"]["KHR_texture_transform"] = {{"offset", {1}}};
-                  }),
-                  "KHR_texture_transform offset");
+    expectFailure(
+        boxTextured(
+            "texture_transform_bad",
+            [](nlohmann::json& j) {
+                j["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"]["KHR_texture_transform"] = {
+                    {"offset", {1}}};
+            }),
+        "KHR_texture_transform offset");
 }
 
 // TEXCOORD_1 is read and a texture names its set (textureInfo.texCoord, or KHR_texture_transform's, which
@@ -820,10 +899,11 @@ TEST(GltfTest, TexcoordOneIsReadAndTexturesNameTheirSet) {
         j["accessors"].push_back({{"componentType", 5126}, {"count", 24}, {"type", "VEC2"}});
         j["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_1"] = j["accessors"].size() - 1;
     };
-    const engine::Scene s = engine::loadGltf(boxTextured("texcoord1", [&](nlohmann::json& j) {
-                                                 withSet1(j);
-                                                 j["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = 1;
-                                             }).string());
+    const engine::Scene s =
+        engine::loadGltf(boxTextured("texcoord1", [&](nlohmann::json& j) {
+                             withSet1(j);
+                             j["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = 1;
+                         }).string());
     EXPECT_EQ(s.materials[0].baseColorTexture.texCoord, 1);
     int differing = 0;
     for (const engine::Mesh& m : s.meshes)
@@ -834,26 +914,30 @@ TEST(GltfTest, TexcoordOneIsReadAndTexturesNameTheirSet) {
     EXPECT_GT(differing, 0) << "TEXCOORD_0 is (0, 0) everywhere: nothing told the sets apart";
     for (const std::string& line : s.log) EXPECT_EQ(line.find("TEXCOORD"), std::string::npos) << line;
 
-    const engine::Scene transformed = engine::loadGltf(boxTextured("texcoord1_transform", [&](nlohmann::json& j) {
-                                                           withSet1(j);
-                                                           j["extensionsUsed"] = {"KHR_texture_transform"};
-                                                           j["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"]
-                                                            ["KHR_texture_transform"] = {{"texCoord", 1}};
-                                                       }).string());
+    const engine::Scene transformed = engine::loadGltf(
+        boxTextured("texcoord1_transform", [&](nlohmann::json& j) {
+            withSet1(j);
+            j["extensionsUsed"] = {"KHR_texture_transform"};
+            j["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"]["KHR_texture_transform"] = {
+                {"texCoord", 1}};
+        }).string());
     EXPECT_EQ(transformed.materials[0].baseColorTexture.texCoord, 1);
 
     auto logMentions = [](const engine::Scene& scene, const std::string& text) {
-        return std::any_of(scene.log.begin(), scene.log.end(), [&](const std::string& l) { return l.find(text) != std::string::npos; });
+        return std::any_of(scene.log.begin(), scene.log.end(),
+                           [&](const std::string& l) { return l.find(text) != std::string::npos; });
     };
-    const engine::Scene lacking = engine::loadGltf(boxTextured("texcoord1_missing", [](nlohmann::json& j) {
-                                                       j["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = 1;
-                                                   }).string());
+    const engine::Scene lacking =
+        engine::loadGltf(boxTextured("texcoord1_missing", [](nlohmann::json& j) {
+                             j["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = 1;
+                         }).string());
     EXPECT_TRUE(logMentions(lacking, "TEXCOORD_1, which the primitive lacks")) << "no warning";
     for (const engine::Mesh& m : lacking.meshes)
         for (const engine::Vertex& v : m.vertices) ASSERT_EQ(v.uv1, v.uv);
-    const engine::Scene later = engine::loadGltf(boxTextured("texcoord2", [](nlohmann::json& j) {
-                                                     j["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = 2;
-                                                 }).string());
+    const engine::Scene later =
+        engine::loadGltf(boxTextured("texcoord2", [](nlohmann::json& j) {
+                             j["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = 2;
+                         }).string());
     EXPECT_TRUE(logMentions(later, "TEXCOORD_2 is not loaded")) << "no warning";
     EXPECT_EQ(later.materials[0].baseColorTexture.texCoord, 0);
 }
@@ -878,19 +962,22 @@ TEST(GltfTest, GeneratedTangentsFollowTheNormalMapsUvSet) {
 TEST(GltfTest, CamerasNearPlanesAndKtx2) {
     auto withCamera = [](double znear) {
         return [=](nlohmann::json& j) {
-            j["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", znear}, {"zfar", 100.0}}}}};
+            j["cameras"] = {
+                {{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", znear}, {"zfar", 100.0}}}}};
             j["nodes"].push_back({{"camera", 0}, {"translation", {0, 0, 3}}});
             j["scenes"][0]["nodes"].push_back(j["nodes"].size() - 1);
         };
     };
     expectFailure(boxTextured("znear_negative", withCamera(-1.0)), "camera 0 znear -1: it must be positive");
     expectFailure(boxTextured("znear_zero", withCamera(0.0)), "camera 0 znear 0: it must be positive");
-    EXPECT_FLOAT_EQ(engine::loadGltf(boxTextured("znear_tiny", withCamera(1e-7)).string()).camera.znear, 1e-7f);  // kept: see EngineGLTest
+    EXPECT_FLOAT_EQ(engine::loadGltf(boxTextured("znear_tiny", withCamera(1e-7)).string()).camera.znear,
+                    1e-7f);  // kept: see EngineGLTest
     EXPECT_FLOAT_EQ(engine::loadGltf(boxTextured("znear_fine", withCamera(0.05)).string()).camera.znear, 0.05f);
-    expectFailure(boxTextured("ktx2", [](nlohmann::json& j) {
-                      j["extensionsUsed"] = {"KHR_texture_basisu"};
-                      j["extensionsRequired"] = {"KHR_texture_basisu"};
-                  }),
+    expectFailure(boxTextured("ktx2",
+                              [](nlohmann::json& j) {
+                                  j["extensionsUsed"] = {"KHR_texture_basisu"};
+                                  j["extensionsRequired"] = {"KHR_texture_basisu"};
+                              }),
                   "unsupported required extension 'KHR_texture_basisu'");
 }
 
@@ -911,7 +998,10 @@ TEST(GltfTest, SparseIndicesWithoutABufferViewLoadAndGeometryHasABudget) {
                                     {{"componentType", 5121},
                                      {"count", 3},
                                      {"type", "SCALAR"},
-                                     {"sparse", {{"count", 2}, {"indices", {{"bufferView", 1}, {"componentType", 5121}}}, {"values", {{"bufferView", 2}}}}}}},
+                                     {"sparse",
+                                      {{"count", 2},
+                                       {"indices", {{"bufferView", 1}, {"componentType", 5121}}},
+                                       {"values", {{"bufferView", 2}}}}}}},
                                    {{"attributes", {{"POSITION", 0}}}, {"indices", 1}});
     const fs::path path = scratch("sparse_indices") / "s.gltf";
     spit(path, j.dump());
@@ -928,7 +1018,8 @@ TEST(GltfTest, SparseIndicesWithoutABufferViewLoadAndGeometryHasABudget) {
 // Khronos's SimpleSparseAccessor: 14 vertices in the plane z = 0, three of them moved up by sparse
 // substitution, so the bounds reach y = 4 only when the substitutions are applied (y = 1 without them).
 TEST(GltfTest, KhronosSimpleSparseAccessorHasItsSubstitutedVertices) {
-    const engine::Scene s = engine::loadGltf((kScenes / "SimpleSparseAccessor/glTF-Embedded/SimpleSparseAccessor.gltf").string());
+    const engine::Scene s =
+        engine::loadGltf((kScenes / "SimpleSparseAccessor/glTF-Embedded/SimpleSparseAccessor.gltf").string());
     EXPECT_EQ(s.triangleCount(), 12u);
     expectBounds(s, glm::vec3(0.0f), glm::vec3(6.0f, 4.0f, 0.0f), 1e-6f);
 }
@@ -942,12 +1033,14 @@ TEST(GltfTest, DeepHierarchiesLoadUpToTheStatedLimit) {
             for (int i = 0; i < depth; ++i) {
                 nlohmann::json node = {{"translation", {0, 0, 0}}};
                 if (i + 1 < depth) node["children"] = {first + std::size_t(i) + 1};
-                else node["mesh"] = 0;
+                else
+                    node["mesh"] = 0;
                 j["nodes"].push_back(node);
             }
             j["scenes"][0]["nodes"].push_back(first);
         });
         if (depth <= engine::kMaxNodeDepth) EXPECT_EQ(engine::loadGltf(path.string()).triangleCount(), 24u) << depth;
-        else expectFailure(path, "deeper than " + std::to_string(engine::kMaxNodeDepth) + " levels");
+        else
+            expectFailure(path, "deeper than " + std::to_string(engine::kMaxNodeDepth) + " levels");
     }
 }

@@ -38,7 +38,7 @@ TEST(HeatmapTest, BrightnessAndHueFollowTheChosenCount) {
     const engine::HeatmapImage positives = engine::makeHeatmap(counters(), 3, 1, engine::HeatmapCount::Positives);
     EXPECT_EQ(positives.maxPositives, 8u);
     EXPECT_EQ(brightness(positives, 0), brightness(positives, 1));  // both 8 positives
-    EXPECT_EQ(brightness(positives, 2), 0);                          // background
+    EXPECT_EQ(brightness(positives, 2), 0);                         // background
     // FDR 6/8 (left) is yellow, 7/8 (right) orange: less green at the higher rate.
     EXPECT_LT(positives.rgba[4 + 1], positives.rgba[0 + 1]);
 

@@ -33,7 +33,8 @@ void writeText(const fs::path& path, const std::string& text) { std::ofstream(pa
 class OutputFilesTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir = fs::temp_directory_path() / ("slc_output_files_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        dir = fs::temp_directory_path() /
+              ("slc_output_files_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
         fs::remove_all(dir);
         fs::create_directories(dir);
     }
@@ -118,7 +119,8 @@ TEST_F(OutputFilesTest, ALongNameGetsATemporaryThatFits) {
 
 TEST_F(OutputFilesTest, WhatCannotBeAnOutputIsRefusedWhenPlanned) {
     fs::create_directories(dir / "folder");
-    for (const std::string& path : {(dir / "folder").string(), (dir / "missing" / "x").string(), std::string(), dir.string() + "/"}) {
+    for (const std::string& path :
+         {(dir / "folder").string(), (dir / "missing" / "x").string(), std::string(), dir.string() + "/"}) {
         try {
             engine::planOutput(path);
             ADD_FAILURE() << "'" << path << "' accepted";

@@ -62,7 +62,8 @@ TEST_F(RasterGLTest, EveryClusterListHoldsEveryContributingVpl) {
                 if (key.first != c) continue;
                 if (!slc::shared::slcEvaluateVpl(record, p, n, settings.slc.delta, true, false).passed) continue;
                 ++checked;
-                EXPECT_TRUE(list.count(std::uint32_t(key.second))) << "pixel " << x << "," << y << " VPL " << key.second;
+                EXPECT_TRUE(list.count(std::uint32_t(key.second)))
+                    << "pixel " << x << "," << y << " VPL " << key.second;
             }
         }
     EXPECT_GT(checked, 20);
@@ -73,8 +74,8 @@ TEST_F(RasterGLTest, SwitchingMethodEveryFrameGivesEachMethodItsOwnImage) {
     renderer.setScene(engine::makeBuiltinScene("room"));
     engine::RenderSettings settings = rasterSettings(1024, 4);
     renderer.render(settings);
-    const slc::Method methods[] = {slc::Method::Tiled, slc::Method::Splat, slc::Method::Clustered,
-                                   slc::Method::NoCull, slc::Method::Reference};
+    const slc::Method methods[] = {slc::Method::Tiled, slc::Method::Splat, slc::Method::Clustered, slc::Method::NoCull,
+                                   slc::Method::Reference};
     std::map<slc::Method, std::vector<glm::vec4>> first;
     for (int round = 0; round < 2; ++round)
         for (slc::Method m : methods) {
@@ -112,10 +113,13 @@ TEST_F(RasterGLTest, CountersWorkForRasterMethods) {
         ASSERT_TRUE(stats[m].countersValid);
     }
     for (slc::Method m : {slc::Method::Splat, slc::Method::Clustered, slc::Method::Tiled}) {
-        EXPECT_DOUBLE_EQ(stats[m].glossy.truePositives, stats[slc::Method::NoCull].glossy.truePositives) << slc::toString(m);
-        EXPECT_DOUBLE_EQ(stats[m].diffuse.truePositives, stats[slc::Method::NoCull].diffuse.truePositives) << slc::toString(m);
+        EXPECT_DOUBLE_EQ(stats[m].glossy.truePositives, stats[slc::Method::NoCull].glossy.truePositives)
+            << slc::toString(m);
+        EXPECT_DOUBLE_EQ(stats[m].diffuse.truePositives, stats[slc::Method::NoCull].diffuse.truePositives)
+            << slc::toString(m);
         EXPECT_GE(stats[m].glossy.positives, stats[m].glossy.truePositives);
-        EXPECT_LT(stats[m].glossy.positives, stats[slc::Method::NoCull].glossy.positives) << slc::toString(m) << " culls";
+        EXPECT_LT(stats[m].glossy.positives, stats[slc::Method::NoCull].glossy.positives)
+            << slc::toString(m) << " culls";
     }
 }
 

@@ -43,16 +43,17 @@ TEST_F(SceneGLTest, CornellBoxBleedsColourOntoTheFloor) {
     for (int i = 0; i < 3; ++i) ASSERT_GT(counts[i], 20) << "third " << i;
     const double greenRatio = (green[0] / red[0]) / (green[1] / red[1]);
     const double redRatio = (red[2] / green[2]) / (red[1] / green[1]);
-    std::printf("floor: G/R near the green wall %.3f x the middle's, R/G near the red wall %.3f x\n", greenRatio, redRatio);
+    std::printf("floor: G/R near the green wall %.3f x the middle's, R/G near the red wall %.3f x\n", greenRatio,
+                redRatio);
     EXPECT_GE(greenRatio, 1.05);
     EXPECT_GE(redRatio, 1.05);
 }
 
 TEST_F(SceneGLTest, TestScenesRenderFiniteNonBlackImages) {
-    for (const char* file : {"/CornellBox/cornellBox.gltf", "/DamagedHelmet/DamagedHelmet.gltf",
-                             "/BoxTextured/BoxTextured.gltf", "/Box/glTF-Embedded/Box.gltf",
-                             "/BoxVertexColors/glTF-Embedded/BoxVertexColors.gltf",
-                             "/SimpleSparseAccessor/glTF-Embedded/SimpleSparseAccessor.gltf"}) {
+    for (const char* file :
+         {"/CornellBox/cornellBox.gltf", "/DamagedHelmet/DamagedHelmet.gltf", "/BoxTextured/BoxTextured.gltf",
+          "/Box/glTF-Embedded/Box.gltf", "/BoxVertexColors/glTF-Embedded/BoxVertexColors.gltf",
+          "/SimpleSparseAccessor/glTF-Embedded/SimpleSparseAccessor.gltf"}) {
         engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
         renderer.setScene(engine::loadGltf(kScenes + file));
         engine::RenderSettings settings = slctest::smallSettings(glm::ivec2{64, 48}, 128, 256, 1024);
@@ -93,7 +94,8 @@ TEST_F(SceneGLTest, VertexColoursMultiplyTheBaseColour) {
             for (int c = 0; c < 3; ++c) {
                 const float expected = plain.at(x, y, 6 + c) * colour[c];
                 // The G-buffer's base colour is RGBA16F: half a 2^-10 step of rounding.
-                ASSERT_NEAR(coloured.at(x, y, 6 + c), expected, 1e-3f * std::max(expected, 1e-3f) + 1e-4f) << x << "," << y << " " << c;
+                ASSERT_NEAR(coloured.at(x, y, 6 + c), expected, 1e-3f * std::max(expected, 1e-3f) + 1e-4f)
+                    << x << "," << y << " " << c;
             }
             ++compared;
         }
@@ -188,7 +190,8 @@ TEST_F(SceneGLTest, TextureTransformsMoveWhereTheAlbedoIsSampled) {
         m.baseColorTexture.uvOffset = glm::vec2(0.3f, 0.6f);
     }
     const engine::ImageF point = albedo(scene);
-    float lo[3] = {1e9f, 1e9f, 1e9f}, hi[3] = {-1e9f, -1e9f, -1e9f}, plainLo[3] = {1e9f, 1e9f, 1e9f}, plainHi[3] = {-1e9f, -1e9f, -1e9f};
+    float lo[3] = {1e9f, 1e9f, 1e9f}, hi[3] = {-1e9f, -1e9f, -1e9f}, plainLo[3] = {1e9f, 1e9f, 1e9f},
+          plainHi[3] = {-1e9f, -1e9f, -1e9f};
     int covered = 0;
     for (int y = 0; y < point.height; ++y)
         for (int x = 0; x < point.width; ++x) {
@@ -255,7 +258,8 @@ TEST_F(SceneGLTest, KhronosBoxVertexColorsHasItsPositionsAsAlbedo) {
             ++covered;
             // Base colour in RGBA16F (a 2^-11 relative step) against the position in RGBA32F; the position is
             // the pixel centre's, the colour interpolated at the same point: equal but for rounding.
-            for (int c = 0; c < 3; ++c) ASSERT_NEAR(g.at(x, y, 6 + c), g.at(x, y, c), 2e-3f) << x << "," << y << " " << c;
+            for (int c = 0; c < 3; ++c)
+                ASSERT_NEAR(g.at(x, y, 6 + c), g.at(x, y, c), 2e-3f) << x << "," << y << " " << c;
         }
     EXPECT_GT(covered, 100);
 }
@@ -295,7 +299,9 @@ TEST_F(SceneGLTest, GeneratedTangentsRenderLikeSuppliedOnes) {
         for (engine::Vertex& v : quad.vertices) {
             const glm::vec2 uv = v.uv;
             // v runs down the image: the quad's top (along +up) is v = 0.
-            v.uv = k == 0 ? glm::vec2(uv.x, 1.0f - uv.y) : k == 1 ? glm::vec2(1.0f - uv.x, 1.0f - uv.y) : glm::vec2(uv.y, uv.x);
+            v.uv = k == 0   ? glm::vec2(uv.x, 1.0f - uv.y)
+                   : k == 1 ? glm::vec2(1.0f - uv.x, 1.0f - uv.y)
+                            : glm::vec2(uv.y, uv.x);
             const glm::vec3 dPdu = k == 0 ? right : k == 1 ? -right : up;
             const glm::vec3 dPdv = k == 2 ? right : -up;
             const float w = glm::dot(glm::cross(v.normal, dPdu), -dPdv) > 0.0f ? 1.0f : -1.0f;
@@ -326,7 +332,8 @@ TEST_F(SceneGLTest, GeneratedTangentsRenderLikeSuppliedOnes) {
             const glm::vec3 n(g.at(x, y, 3), g.at(x, y, 4), g.at(x, y, 5));
             if (std::abs(glm::dot(n, -forward)) > 0.99f) continue;
             ++bumpyPixels;
-            for (int c = 0; c < 3; ++c) normalDiff = std::max(normalDiff, double(std::abs(generated.first.at(x, y, 3 + c) - n[c])));
+            for (int c = 0; c < 3; ++c)
+                normalDiff = std::max(normalDiff, double(std::abs(generated.first.at(x, y, 3 + c) - n[c])));
         }
     for (std::size_t i = 0; i < supplied.second.pixels.size(); ++i) {
         imageDiff += std::abs(generated.second.pixels[i] - supplied.second.pixels[i]);

@@ -21,7 +21,8 @@ namespace kit = GLKIT_NAMESPACE;
 const char* kName = "slc_module_shader_dump";
 kit::ShaderLibrary library() {
     kit::ShaderLibrary out(slc::moduleShaderSources());
-    out.add("slc/host_surface_decode.glsl", "SlcSurface slcDecodeSurface(ivec2 pixel) { return slcDefaultSurface(); }\n");
+    out.add("slc/host_surface_decode.glsl",
+            "SlcSurface slcDecodeSurface(ivec2 pixel) { return slcDefaultSurface(); }\n");
     out.add("slc/host_rsm_decode.glsl", slc::kStandardRsmDecodeGlsl);
     return out;
 }

@@ -82,8 +82,7 @@ void expectConvergence(const std::vector<glm::vec4>& reference, const slc::Setti
                 auto blockAverage = [&](const std::vector<glm::vec4>& image) {
                     double sum = 0.0;
                     for (int y = 0; y < 8; ++y)
-                        for (int x = 0; x < 8; ++x)
-                            sum += image[std::size_t((by * 8 + y) * size.x + bx * 8 + x)][c];
+                        for (int x = 0; x < 8; ++x) sum += image[std::size_t((by * 8 + y) * size.x + bx * 8 + x)][c];
                     return sum / 64.0;
                 };
                 const double ref = blockAverage(reference);
@@ -125,16 +124,19 @@ TEST_F(SlcSceneGLTest, NoCullConvergesToReferenceOverSeeds) {
     counted.counters = true;
     renderer.slc().render(inputs, counted, out);
     const slc::FrameStats stats = renderer.slc().stats();
-    const double survival = (stats.diffuse.truePositives + stats.glossy.truePositives) /
-                            (stats.diffuse.positives + stats.glossy.positives);
+    const double survival =
+        (stats.diffuse.truePositives + stats.glossy.truePositives) / (stats.diffuse.positives + stats.glossy.positives);
     std::printf("roulette survival: %.3f of evaluated VPLs\n", survival);
     ASSERT_GT(survival, 0.02);
     ASSERT_LT(survival, 0.9);
 
-    expectConvergence(reference, settings.slc, settings.size, [&](const slc::Settings& s) {
-        renderer.slc().render(inputs, s, out);
-        return readTexture(out, settings.size);
-    }, "E");
+    expectConvergence(
+        reference, settings.slc, settings.size,
+        [&](const slc::Settings& s) {
+            renderer.slc().render(inputs, s, out);
+            return readTexture(out, settings.size);
+        },
+        "E");
 
     // Temporal accumulation: four still frames, each its own VPL set (the same four for every seed: only
     // the roulette seed varies) blended into the history; the seed mean of the accumulated image converges
@@ -159,10 +161,13 @@ TEST_F(SlcSceneGLTest, NoCullConvergesToReferenceOverSeeds) {
     grouped.filter = true;
     grouped.method = slc::Method::Reference;
     renderer.slc().render(inputs, grouped, out);
-    expectConvergence(readTexture(out, settings.size), grouped, settings.size, [&](const slc::Settings& s) {
-        renderer.slc().render(inputs, s, out);
-        return readTexture(out, settings.size);
-    }, "E, glossy VPLs at K_g = 2 of K = 4");
+    expectConvergence(
+        readTexture(out, settings.size), grouped, settings.size,
+        [&](const slc::Settings& s) {
+            renderer.slc().render(inputs, s, out);
+            return readTexture(out, settings.size);
+        },
+        "E, glossy VPLs at K_g = 2 of K = 4");
 
     // Glossy receivers: L_s of the same evaluations, against `reference`'s L_s (the receiver BRDF in the
     // exact sum); E is unchanged by them.
@@ -170,27 +175,37 @@ TEST_F(SlcSceneGLTest, NoCullConvergesToReferenceOverSeeds) {
     glossy.glossyReceivers = true;
     const GLuint specular = renderer.specularTexture();
     renderer.slc().render(inputs, glossy, out, specular);
-    EXPECT_EQ(std::memcmp(readTexture(out, settings.size).data(), reference.data(), reference.size() * sizeof(glm::vec4)), 0)
+    EXPECT_EQ(
+        std::memcmp(readTexture(out, settings.size).data(), reference.data(), reference.size() * sizeof(glm::vec4)), 0)
         << "glossy receivers changed reference's E";
     const std::vector<glm::vec4> referenceSpecular = readTexture(specular, settings.size);
     double lit = 0.0;
     for (const glm::vec4& v : referenceSpecular) lit += double(v.x) + v.y + v.z;
     ASSERT_GT(lit, 0.0) << "no L_s, nothing compared";
-    expectConvergence(referenceSpecular, glossy, settings.size, [&](const slc::Settings& s) {
-        renderer.slc().render(inputs, s, out, specular);
-        return readTexture(specular, settings.size);
-    }, "L_s");
+    expectConvergence(
+        referenceSpecular, glossy, settings.size,
+        [&](const slc::Settings& s) {
+            renderer.slc().render(inputs, s, out, specular);
+            return readTexture(specular, settings.size);
+        },
+        "L_s");
 
     // The receiver-aware roulette: other probabilities (raised by each receiver's lobe), the same limits.
     glossy.receiverRoulette = true;
-    expectConvergence(referenceSpecular, glossy, settings.size, [&](const slc::Settings& s) {
-        renderer.slc().render(inputs, s, out, specular);
-        return readTexture(specular, settings.size);
-    }, "L_s, receiver-aware roulette");
-    expectConvergence(reference, glossy, settings.size, [&](const slc::Settings& s) {
-        renderer.slc().render(inputs, s, out, specular);
-        return readTexture(out, settings.size);
-    }, "E, receiver-aware roulette");
+    expectConvergence(
+        referenceSpecular, glossy, settings.size,
+        [&](const slc::Settings& s) {
+            renderer.slc().render(inputs, s, out, specular);
+            return readTexture(specular, settings.size);
+        },
+        "L_s, receiver-aware roulette");
+    expectConvergence(
+        reference, glossy, settings.size,
+        [&](const slc::Settings& s) {
+            renderer.slc().render(inputs, s, out, specular);
+            return readTexture(out, settings.size);
+        },
+        "E, receiver-aware roulette");
 }
 
 // The mean over floor pixels (normal up, on the floor plane) of each image row from `firstRow` down (top row
@@ -234,7 +249,8 @@ TEST_F(SlcSceneGLTest, ThePlaneWeightedFilterDoesNotBandAGrazingFloor) {
             settings.slc.interleave = k;
             renderer.render(settings);
             variation[{edge, k}] = floorRowVariation(renderer.readIndirect(), renderer.readGbuffer(), 76);
-            std::printf("%s weight, K = %d: floor row-to-row variation %.4f\n", slc::toString(edge), k, variation[{edge, k}]);
+            std::printf("%s weight, K = %d: floor row-to-row variation %.4f\n", slc::toString(edge), k,
+                        variation[{edge, k}]);
         }
     const double plane1 = variation[{slc::FilterEdge::Plane, 1}], plane8 = variation[{slc::FilterEdge::Plane, 8}];
     const double depth1 = variation[{slc::FilterEdge::Depth, 1}], depth8 = variation[{slc::FilterEdge::Depth, 8}];
@@ -318,11 +334,14 @@ TEST_F(SlcSceneGLTest, SiteSamplingConvergesToTheRsmSumOverVplSets) {
             sampled.slc.siteSampling = sampling;
             const std::string what = std::string(slc::toString(sampling)) + ", " + slc::toString(kinds) + " VPLs";
             // expectConvergence varies Settings::seed; here it is the VPL set's seed, the roulette's stays fixed.
-            expectConvergence(rsmSum, sampled.slc, settings.size, [&](const slc::Settings& s) {
-                sampled.slc.vplSeed = s.seed;
-                renderer.render(sampled);
-                return readTexture(renderer.irradianceTexture(), settings.size);
-            }, what.c_str());
+            expectConvergence(
+                rsmSum, sampled.slc, settings.size,
+                [&](const slc::Settings& s) {
+                    sampled.slc.vplSeed = s.seed;
+                    renderer.render(sampled);
+                    return readTexture(renderer.irradianceTexture(), settings.size);
+                },
+                what.c_str());
         }
     }
 }

@@ -36,7 +36,8 @@ int pixelsDiffering(const std::vector<glm::vec4>& image, const std::vector<glm::
 struct Scene {
     engine::Renderer renderer{GLTest::context().procAddress(), slc::TimingClock::Finish};
     engine::RenderSettings settings;
-    Scene(const std::string& name, glm::ivec2 size, int sites, int k) : settings(slctest::smallSettings(size, 128, 256, sites)) {
+    Scene(const std::string& name, glm::ivec2 size, int sites, int k)
+        : settings(slctest::smallSettings(size, 128, 256, sites)) {
         renderer.setScene(engine::makeBuiltinScene(name));
         settings.slc.interleave = k;
         settings.slc.seed = 3;
@@ -75,7 +76,8 @@ TEST_F(TemporalGLTest, TheFirstAccumulatedFrameIsTheFrameWithoutAccumulation) {
             const slc::GlName specular = glossy ? scene.renderer.specularTexture() : 0;
             scene.renderer.slc().render(scene.renderer.slcInputs(), off, scene.renderer.irradianceTexture(), specular);
             const std::vector<glm::vec4> e = readTexture(scene.renderer.irradianceTexture(), scene.settings.size);
-            const std::vector<glm::vec4> l = glossy ? readTexture(specular, scene.settings.size) : std::vector<glm::vec4>{};
+            const std::vector<glm::vec4> l =
+                glossy ? readTexture(specular, scene.settings.size) : std::vector<glm::vec4>{};
             const auto frames = scene.accumulate(off, 1, glossy);
             EXPECT_EQ(pixelsDiffering(frames[0], e), 0) << name << (glossy ? " glossy receivers" : "") << ": E";
             if (glossy) {
@@ -109,7 +111,8 @@ TEST_F(TemporalGLTest, EveryMethodGivesTheNoCullImageFrameByFrameWhileAccumulati
                 const auto frames = scene.accumulate(s, 4, glossy);
                 for (std::size_t f = 0; f < frames.size(); ++f)
                     EXPECT_EQ(pixelsDiffering(frames[f], reference[f]), 0)
-                        << name << " " << slc::toString(method) << (glossy ? " glossy receivers" : "") << ": image " << f;
+                        << name << " " << slc::toString(method) << (glossy ? " glossy receivers" : "") << ": image "
+                        << f;
             }
         }
     }
@@ -212,7 +215,8 @@ TEST_F(TemporalGLTest, DisoccludedReceiversStartAfreshAndSeenOnesKeepTheirHistor
                 if (q.x < 0 || q.y < 0 || q.x >= size.x || q.y >= size.y) continue;
                 ++taps;
                 const Receiver& p = before[std::size_t(q.y * size.x + q.x)];
-                if (p.valid && std::abs(glm::dot(r.normal, p.position - r.position)) < 0.05f && glm::dot(r.normal, p.normal) > 0.5f)
+                if (p.valid && std::abs(glm::dot(r.normal, p.position - r.position)) < 0.05f &&
+                    glm::dot(r.normal, p.normal) > 0.5f)
                     ++near;
             }
             if (near == 0) {
@@ -258,8 +262,8 @@ TEST_F(TemporalGLTest, AMovedLightResetsOrRunsTheGradientTest) {
         scene.frame(4);
         const slc::TemporalStats t = scene.renderer.slc().stats().temporal;
         const std::string what = std::string(slc::toString(c.change)) + " " + std::to_string(c.move) + " m";
-        std::printf("%s: kept %d, reset '%s', gradient test %d, rejected %.3f, mean history %.2f\n", what.c_str(), t.kept,
-                    t.reset.c_str(), t.gradient, t.rejectedShare, t.meanHistory);
+        std::printf("%s: kept %d, reset '%s', gradient test %d, rejected %.3f, mean history %.2f\n", what.c_str(),
+                    t.kept, t.reset.c_str(), t.gradient, t.rejectedShare, t.meanHistory);
         if (c.change == slc::TemporalChange::Reset) {
             EXPECT_FALSE(t.kept) << what;
             EXPECT_EQ(t.reset, "light") << what;
@@ -307,7 +311,8 @@ TEST_F(TemporalGLTest, SettingsFrameIndicesAndMethodsResetOrKeepAsDocumented) {
     off.temporal = slc::Temporal::Off;
     frame(9, off);
     EXPECT_FALSE(slc.stats().temporal.accumulating);
-    EXPECT_TRUE(slc::debug::temporalHistory(slc, slc::Output::Irradiance).empty()) << "the history outlived accumulation";
+    EXPECT_TRUE(slc::debug::temporalHistory(slc, slc::Output::Irradiance).empty())
+        << "the history outlived accumulation";
     EXPECT_EQ(frame(10, other).reset, "first frame");
 }
 

@@ -35,8 +35,9 @@ struct Frame {
     engine::Renderer renderer{GLTest::context().procAddress(), slc::TimingClock::Finish};
     engine::RenderSettings settings;
     // vplWindowSites: slc::testing::setVplWindowSites before the first frame (0 = the driver's block).
-    Frame(const std::string& scene, glm::ivec2 size, int sites, int k,
-          const std::function<void(engine::Scene&)>& edit = [](engine::Scene&) {}, std::uint32_t vplWindowSites = 0)
+    Frame(
+        const std::string& scene, glm::ivec2 size, int sites, int k,
+        const std::function<void(engine::Scene&)>& edit = [](engine::Scene&) {}, std::uint32_t vplWindowSites = 0)
         : settings(slctest::smallSettings(size, 128, 256, sites)) {
         slc::testing::setVplWindowSites(renderer.slc(), vplWindowSites);
         engine::Scene built = engine::makeBuiltinScene(scene);
@@ -57,7 +58,8 @@ struct Frame {
     std::pair<std::vector<glm::vec4>, std::vector<glm::vec4>> runGlossy(slc::Settings s) {
         s.glossyReceivers = true;
         renderer.slc().render(renderer.slcInputs(), s, renderer.irradianceTexture(), renderer.specularTexture());
-        return {readTexture(renderer.irradianceTexture(), settings.size), readTexture(renderer.specularTexture(), settings.size)};
+        return {readTexture(renderer.irradianceTexture(), settings.size),
+                readTexture(renderer.specularTexture(), settings.size)};
     }
 };
 
@@ -81,8 +83,9 @@ TEST_F(TiledGLTest, EveryMethodAndBoundGivesTheNoCullImage) {
         int sites, k;
     };
     // The last case has 10,000 sites in one class: 313 words per tile list.
-    for (const Case& c : {Case{"room", 4096, 1}, Case{"room", 4096, 8}, Case{"caustic", 4096, 1}, Case{"caustic", 4096, 8},
-                          Case{"diffuse", 4096, 1}, Case{"diffuse", 4096, 8}, Case{"room", 10000, 1}}) {
+    for (const Case& c :
+         {Case{"room", 4096, 1}, Case{"room", 4096, 8}, Case{"caustic", 4096, 1}, Case{"caustic", 4096, 8},
+          Case{"diffuse", 4096, 1}, Case{"diffuse", 4096, 8}, Case{"room", 10000, 1}}) {
         Frame frame(c.scene, {64, 48}, c.sites, c.k);
         slc::Settings s = frame.settings.slc;
         const std::vector<glm::vec4> reference = frame.run(s);
@@ -153,8 +156,9 @@ TEST_F(TiledGLTest, AMillionSitesGiveTheNoCullImage) {
                     s.method = method;
                     s.bound = bound;
                     const std::vector<glm::vec4> image = frame.run(s);
-                    EXPECT_EQ(pixelsDiffering(image, reference), 0) << scene << " " << sites << " sites " << slc::toString(method) << " "
-                                            << slc::toString(bound) << ": pixels that differ from nocull";
+                    EXPECT_EQ(pixelsDiffering(image, reference), 0)
+                        << scene << " " << sites << " sites " << slc::toString(method) << " " << slc::toString(bound)
+                        << ": pixels that differ from nocull";
                 }
         }
 }
@@ -204,8 +208,10 @@ TEST_F(TiledGLTest, VplWindowsAndBothReadPathsGiveTheImagesOfOneBuffer) {
     static_assert((kSites + int(kWindow) - 1) / int(kWindow) == slc::shared::SLC_MAX_VPL_WINDOWS, "the most windows");
     // `room` has both kinds of VPLs.
     Frame whole("room", {48, 32}, kSites, 2);
-    Frame windowed("room", {48, 32}, kSites, 2, [](engine::Scene&) {}, kWindow);
-    const std::vector<slc::Vpl> wholeVpls = whole.renderer.slc().dumpVpls(), windowedVpls = windowed.renderer.slc().dumpVpls();
+    Frame windowed(
+        "room", {48, 32}, kSites, 2, [](engine::Scene&) {}, kWindow);
+    const std::vector<slc::Vpl> wholeVpls = whole.renderer.slc().dumpVpls(),
+                                windowedVpls = windowed.renderer.slc().dumpVpls();
     ASSERT_EQ(windowedVpls.size(), wholeVpls.size());
     ASSERT_GT(wholeVpls.size(), std::size_t(kWindow)) << "the VPLs fill more than one window";
     for (std::size_t i = 0; i < wholeVpls.size(); ++i) {
@@ -223,13 +229,15 @@ TEST_F(TiledGLTest, VplWindowsAndBothReadPathsGiveTheImagesOfOneBuffer) {
         double sum = 0.0;
         for (const glm::vec4& v : reference) sum += double(v.x) + v.y + v.z;
         EXPECT_GT(sum, 0.0) << slc::toString(method) << ": nothing lit, nothing compared";
-        EXPECT_EQ(pixelsDiffering(windowed.run(s), reference), 0) << slc::toString(method) << ": pixels that differ with VPL windows";
+        EXPECT_EQ(pixelsDiffering(windowed.run(s), reference), 0)
+            << slc::toString(method) << ": pixels that differ with VPL windows";
         for (Frame* f : {&whole, &windowed}) {
             slc::testing::setVplTexelReads(f->renderer.slc(), false);
             const std::vector<glm::vec4> image = f->run(s);
             EXPECT_FALSE(f->renderer.slc().stats().vplTexelReads);
             EXPECT_EQ(pixelsDiffering(image, reference), 0)
-                << slc::toString(method) << ": pixels that differ with storage reads" << (f == &windowed ? " in windows" : "");
+                << slc::toString(method) << ": pixels that differ with storage reads"
+                << (f == &windowed ? " in windows" : "");
             slc::testing::setVplTexelReads(f->renderer.slc(), true);
         }
     }
@@ -276,49 +284,53 @@ TEST_F(TiledGLTest, GlossyReceiversGiveTheNoCullImagesInEveryMethod) {
         slc::Settings s = frame.settings.slc;
         const std::vector<glm::vec4> withoutGlossy = frame.run(s);
         for (bool receiverRoulette : {false, true}) {
-        s.method = slc::Method::NoCull;
-        s.bound = slc::Bound::Ellipsoid;
-        s.halfZLists = false;
-        s.pixelTests = false;
-        s.receiverRoulette = receiverRoulette;
-        const auto [irradiance, specular] = frame.runGlossy(s);
-        const std::string roulette = receiverRoulette ? " receiver roulette" : "";
-        if (receiverRoulette) {
-            // room's floor (α ≈ 0.1) raises S_k to the floor and changes E; caustic's receivers are rough.
-            const float rangeScale = frame.renderer.slc().stats().rangeScale;
-            std::printf("%s K=%d: largest S_k %.2f\n", c.scene, c.k, rangeScale);
-            if (std::string(c.scene) == "room") {
-                EXPECT_EQ(rangeScale, slc::shared::SLC_RECEIVER_SCALE_MAX) << c.scene << ": S_k is not the floor's";
-                EXPECT_GT(pixelsDiffering(irradiance, withoutGlossy), 0) << c.scene << " K=" << c.k << ": E did not change";
-            }
-        } else {
-            EXPECT_EQ(frame.renderer.slc().stats().rangeScale, 1.0f) << c.scene;
-            EXPECT_EQ(pixelsDiffering(irradiance, withoutGlossy), 0) << c.scene << " K=" << c.k << ": E changed";
-        }
-        int lit = 0;
-        for (const glm::vec4& v : specular) {
-            ASSERT_TRUE(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)) << c.scene;
-            lit += v.x + v.y + v.z > 0.0f ? 1 : 0;
-        }
-        EXPECT_GT(lit, int(specular.size()) / 20) << c.scene << " K=" << c.k << ": L_s is nearly black";
-        for (slc::Method method : {slc::Method::Tiled, slc::Method::Splat, slc::Method::Clustered})
-            for (slc::Bound bound : {slc::Bound::Sphere, slc::Bound::TightSphere, slc::Bound::Ellipsoid}) {
-                // The raster methods' lists per bound are the E tests' subject; L_s rides on the same lists.
-                if (method != slc::Method::Tiled && bound != slc::Bound::Ellipsoid) continue;
-                for (int variant = 0; variant < 3; ++variant) {  // sub-tile lists, HalfZ lists, pixel tests
-                    if (variant > 0 && method != slc::Method::Tiled) continue;
-                    s.method = method;
-                    s.bound = bound;
-                    s.halfZLists = variant == 1;
-                    s.pixelTests = variant == 2;
-                    const auto [e, l] = frame.runGlossy(s);
-                    const std::string what = std::string(c.scene) + " K=" + std::to_string(c.k) + " " + slc::toString(method) +
-                                             " " + slc::toString(bound) + (variant == 1 ? " halfz" : variant == 2 ? " pixel tests" : "") +
-                                             roulette;
-                    EXPECT_EQ(pixelsDiffering(e, irradiance), 0) << what << ": E differs from nocull's";
-                    EXPECT_EQ(pixelsDiffering(l, specular), 0) << what << ": L_s differs from nocull's";
+            s.method = slc::Method::NoCull;
+            s.bound = slc::Bound::Ellipsoid;
+            s.halfZLists = false;
+            s.pixelTests = false;
+            s.receiverRoulette = receiverRoulette;
+            const auto [irradiance, specular] = frame.runGlossy(s);
+            const std::string roulette = receiverRoulette ? " receiver roulette" : "";
+            if (receiverRoulette) {
+                // room's floor (α ≈ 0.1) raises S_k to the floor and changes E; caustic's receivers are rough.
+                const float rangeScale = frame.renderer.slc().stats().rangeScale;
+                std::printf("%s K=%d: largest S_k %.2f\n", c.scene, c.k, rangeScale);
+                if (std::string(c.scene) == "room") {
+                    EXPECT_EQ(rangeScale, slc::shared::SLC_RECEIVER_SCALE_MAX) << c.scene << ": S_k is not the floor's";
+                    EXPECT_GT(pixelsDiffering(irradiance, withoutGlossy), 0)
+                        << c.scene << " K=" << c.k << ": E did not change";
                 }
+            } else {
+                EXPECT_EQ(frame.renderer.slc().stats().rangeScale, 1.0f) << c.scene;
+                EXPECT_EQ(pixelsDiffering(irradiance, withoutGlossy), 0) << c.scene << " K=" << c.k << ": E changed";
             }
+            int lit = 0;
+            for (const glm::vec4& v : specular) {
+                ASSERT_TRUE(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)) << c.scene;
+                lit += v.x + v.y + v.z > 0.0f ? 1 : 0;
+            }
+            EXPECT_GT(lit, int(specular.size()) / 20) << c.scene << " K=" << c.k << ": L_s is nearly black";
+            for (slc::Method method : {slc::Method::Tiled, slc::Method::Splat, slc::Method::Clustered})
+                for (slc::Bound bound : {slc::Bound::Sphere, slc::Bound::TightSphere, slc::Bound::Ellipsoid}) {
+                    // The raster methods' lists per bound are the E tests' subject; L_s rides on the same lists.
+                    if (method != slc::Method::Tiled && bound != slc::Bound::Ellipsoid) continue;
+                    for (int variant = 0; variant < 3; ++variant) {  // sub-tile lists, HalfZ lists, pixel tests
+                        if (variant > 0 && method != slc::Method::Tiled) continue;
+                        s.method = method;
+                        s.bound = bound;
+                        s.halfZLists = variant == 1;
+                        s.pixelTests = variant == 2;
+                        const auto [e, l] = frame.runGlossy(s);
+                        const std::string what = std::string(c.scene) + " K=" + std::to_string(c.k) + " " +
+                                                 slc::toString(method) + " " + slc::toString(bound) +
+                                                 (variant == 1   ? " halfz"
+                                                  : variant == 2 ? " pixel tests"
+                                                                 : "") +
+                                                 roulette;
+                        EXPECT_EQ(pixelsDiffering(e, irradiance), 0) << what << ": E differs from nocull's";
+                        EXPECT_EQ(pixelsDiffering(l, specular), 0) << what << ": L_s differs from nocull's";
+                    }
+                }
         }
     }
 }
@@ -359,8 +371,8 @@ TEST_F(TiledGLTest, GlossyGroupsWithTheFilterGiveTheNoCullImagesInEveryMethod) {
             s.receiverRoulette = receiverRoulette;
             s.kinds = slc::VplKinds::All;
             const auto [irradiance, specular] = frame.runGlossy(s);
-            const std::string what = std::string(c.scene) + " K=" + std::to_string(c.k) + " K_g=" + std::to_string(c.kg) +
-                                     (receiverRoulette ? " receiver roulette" : "");
+            const std::string what = std::string(c.scene) + " K=" + std::to_string(c.k) +
+                                     " K_g=" + std::to_string(c.kg) + (receiverRoulette ? " receiver roulette" : "");
             // The parts alone: diffuse VPLs filtered at K, glossy VPLs filtered at K_g.
             s.kinds = slc::VplKinds::Diffuse;
             const auto [diffuseE, diffuseL] = frame.runGlossy(s);
@@ -369,9 +381,12 @@ TEST_F(TiledGLTest, GlossyGroupsWithTheFilterGiveTheNoCullImagesInEveryMethod) {
             s.kinds = slc::VplKinds::All;
             double glossyShare = 0.0, total = 0.0;
             for (std::size_t i = 0; i < irradiance.size(); ++i) {
-                const glm::vec3 sumE = glm::vec3(diffuseE[i]) + glm::vec3(glossyE[i]), sumL = glm::vec3(diffuseL[i]) + glm::vec3(glossyL[i]);
-                ASSERT_EQ(std::memcmp(&sumE, &irradiance[i], sizeof(glm::vec3)), 0) << what << ": E is not its parts' sum at " << i;
-                ASSERT_EQ(std::memcmp(&sumL, &specular[i], sizeof(glm::vec3)), 0) << what << ": L_s is not its parts' sum at " << i;
+                const glm::vec3 sumE = glm::vec3(diffuseE[i]) + glm::vec3(glossyE[i]),
+                                sumL = glm::vec3(diffuseL[i]) + glm::vec3(glossyL[i]);
+                ASSERT_EQ(std::memcmp(&sumE, &irradiance[i], sizeof(glm::vec3)), 0)
+                    << what << ": E is not its parts' sum at " << i;
+                ASSERT_EQ(std::memcmp(&sumL, &specular[i], sizeof(glm::vec3)), 0)
+                    << what << ": L_s is not its parts' sum at " << i;
                 glossyShare += glossyE[i].x;
                 total += irradiance[i].x;
             }
@@ -508,7 +523,8 @@ TEST_F(TiledGLTest, EveryMethodAndBoundGivesTheNoCullImageAtExtremes) {
          [](engine::Scene& scene) { scene.camera.yfov = glm::radians(1e-6f); }},
         {"delta 10", 10.0f, [](engine::Scene&) {}},
         // Far from the origin an ulp of a world coordinate is ~1e-3: bounds must be tested VPL-relative.
-        {"translated 1e4 units", slc::kDefaultDelta, [](engine::Scene& scene) {
+        {"translated 1e4 units", slc::kDefaultDelta,
+         [](engine::Scene& scene) {
              const glm::vec3 t(1e4f, -1e4f, 1e4f);
              for (engine::Mesh& mesh : scene.meshes)
                  for (engine::Vertex& v : mesh.vertices) v.position += t;
@@ -531,7 +547,8 @@ TEST_F(TiledGLTest, EveryMethodAndBoundGivesTheNoCullImageAtExtremes) {
             EXPECT_GT(sum, 0.0) << scene << ", " << c.name << ": nothing lit, nothing compared";
             // Every method and bound, with and without the per-pixel tests (which never change an image).
             for (bool pixelTests : {false, true})
-                for (slc::Method method : {slc::Method::NoCull, slc::Method::Tiled, slc::Method::Splat, slc::Method::Clustered})
+                for (slc::Method method :
+                     {slc::Method::NoCull, slc::Method::Tiled, slc::Method::Splat, slc::Method::Clustered})
                     for (slc::Bound bound : {slc::Bound::Sphere, slc::Bound::TightSphere, slc::Bound::Ellipsoid}) {
                         if (method == slc::Method::NoCull && (!pixelTests || bound != slc::Bound::Ellipsoid)) continue;
                         s.method = method;

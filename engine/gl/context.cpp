@@ -20,19 +20,25 @@ namespace engine {
 
 const char* toString(Backend backend) {
     switch (backend) {
-    case Backend::Auto: return "auto";
-    case Backend::Egl: return "egl";
-    case Backend::EglSurfaceless: return "egl-surfaceless";
-    case Backend::EglDevice: return "egl-device";
-    case Backend::OSMesa: return "osmesa";
-    case Backend::Glfw: return "glfw";
+        case Backend::Auto:
+            return "auto";
+        case Backend::Egl:
+            return "egl";
+        case Backend::EglSurfaceless:
+            return "egl-surfaceless";
+        case Backend::EglDevice:
+            return "egl-device";
+        case Backend::OSMesa:
+            return "osmesa";
+        case Backend::Glfw:
+            return "glfw";
     }
     return "?";
 }
 
 bool parse(const std::string& text, Backend& out) {
-    for (Backend b : {Backend::Auto, Backend::Egl, Backend::EglSurfaceless, Backend::EglDevice, Backend::OSMesa,
-                      Backend::Glfw})
+    for (Backend b :
+         {Backend::Auto, Backend::Egl, Backend::EglSurfaceless, Backend::EglDevice, Backend::OSMesa, Backend::Glfw})
         if (text == toString(b)) {
             out = b;
             return true;
@@ -56,7 +62,8 @@ static GLADapiproc callLoader(void* userptr, const char* name) {
 
 void loadGl(ProcLoader loader) {
     const int version = gladLoadGLUserPtr(callLoader, &loader);
-    if (version == 0) throw std::runtime_error("could not load any GL entry point through the context's get-proc function");
+    if (version == 0)
+        throw std::runtime_error("could not load any GL entry point through the context's get-proc function");
     const int major = GLAD_VERSION_MAJOR(version), minor = GLAD_VERSION_MINOR(version);
     if (major < 4 || (major == 4 && minor < 5)) {
         const GLubyte* text = glGetString ? glGetString(GL_VERSION) : nullptr;
@@ -137,9 +144,15 @@ public:
         EGLint count = 0;
         if (!eglChooseConfig(mDisplay, configAttribs, &config, 1, &count) || count < 1)
             config = nullptr;  // EGL_KHR_no_config_context: Mesa accepts a context without a config
-        const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
-                                         EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                                         EGL_CONTEXT_OPENGL_DEBUG, EGL_TRUE, EGL_NONE};
+        const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                         4,
+                                         EGL_CONTEXT_MINOR_VERSION,
+                                         5,
+                                         EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                         EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                         EGL_CONTEXT_OPENGL_DEBUG,
+                                         EGL_TRUE,
+                                         EGL_NONE};
         mContext = eglCreateContext(mDisplay, config, EGL_NO_CONTEXT, contextAttribs);
         if (mContext == EGL_NO_CONTEXT)
             fail(mBackend, "no OpenGL 4.5 core context (" + eglErrorText() + "; EGL " + std::to_string(major) + "." +
@@ -176,7 +189,8 @@ std::unique_ptr<GlContext> createEglSurfaceless() {
     const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     if (!hasExtension(clientExtensions, "EGL_MESA_platform_surfaceless"))
         fail(Backend::EglSurfaceless, "EGL_MESA_platform_surfaceless is not available");
-    auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    auto getPlatformDisplay =
+        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
     if (!getPlatformDisplay) fail(Backend::EglSurfaceless, "eglGetPlatformDisplayEXT is missing");
     EGLDisplay display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (display == EGL_NO_DISPLAY) fail(Backend::EglSurfaceless, "no surfaceless display (" + eglErrorText() + ")");
@@ -188,7 +202,8 @@ std::unique_ptr<GlContext> createEglDevice() {
     if (!hasExtension(clientExtensions, "EGL_EXT_platform_device"))
         fail(Backend::EglDevice, "EGL_EXT_platform_device is not available");
     auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
-    auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    auto getPlatformDisplay =
+        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
     if (!queryDevices || !getPlatformDisplay) fail(Backend::EglDevice, "eglQueryDevicesEXT is missing");
     EGLint count = 0;
     queryDevices(0, nullptr, &count);
@@ -210,8 +225,17 @@ std::unique_ptr<GlContext> createEglDevice() {
 class OSMesaGlContext final : public GlContext {
 public:
     OSMesaGlContext() : mPixels(kSize * kSize * 4) {
-        const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                               OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
+        const int attribs[] = {OSMESA_FORMAT,
+                               OSMESA_RGBA,
+                               OSMESA_DEPTH_BITS,
+                               0,
+                               OSMESA_PROFILE,
+                               OSMESA_CORE_PROFILE,
+                               OSMESA_CONTEXT_MAJOR_VERSION,
+                               4,
+                               OSMESA_CONTEXT_MINOR_VERSION,
+                               5,
+                               0};
         if (!osmesa().error.empty()) fail(Backend::OSMesa, osmesa().error);
         mContext = osmesa().createContextAttribs(attribs, nullptr);
         if (!mContext) fail(Backend::OSMesa, "OSMesaCreateContextAttribs gave no 4.5 core context");
@@ -277,30 +301,34 @@ private:
 
 std::unique_ptr<GlContext> createContext(const ContextRequest& request) {
     switch (request.backend) {
-    case Backend::EglSurfaceless: return createEglSurfaceless();
-    case Backend::EglDevice: return createEglDevice();
-    case Backend::OSMesa: return std::make_unique<OSMesaGlContext>();
-    case Backend::Glfw: return std::make_unique<GlfwContext>(request);
-    case Backend::Egl:
-    case Backend::Auto: {
-        std::string why;
-        try {
+        case Backend::EglSurfaceless:
             return createEglSurfaceless();
-        } catch (const std::exception& e) {
-            why = e.what();
-        }
-        try {
-            auto context = createEglDevice();
-            context->mNote = "EGL surfaceless failed (" + why + "); using EGL device";
+        case Backend::EglDevice:
+            return createEglDevice();
+        case Backend::OSMesa:
+            return std::make_unique<OSMesaGlContext>();
+        case Backend::Glfw:
+            return std::make_unique<GlfwContext>(request);
+        case Backend::Egl:
+        case Backend::Auto: {
+            std::string why;
+            try {
+                return createEglSurfaceless();
+            } catch (const std::exception& e) {
+                why = e.what();
+            }
+            try {
+                auto context = createEglDevice();
+                context->mNote = "EGL surfaceless failed (" + why + "); using EGL device";
+                return context;
+            } catch (const std::exception& e) {
+                why += std::string("; ") + e.what();
+            }
+            if (request.backend == Backend::Egl) throw std::runtime_error(why);
+            auto context = std::make_unique<OSMesaGlContext>();
+            context->mNote = "EGL failed (" + why + "); fell back to OSMesa";
             return context;
-        } catch (const std::exception& e) {
-            why += std::string("; ") + e.what();
         }
-        if (request.backend == Backend::Egl) throw std::runtime_error(why);
-        auto context = std::make_unique<OSMesaGlContext>();
-        context->mNote = "EGL failed (" + why + "); fell back to OSMesa";
-        return context;
-    }
     }
     throw std::runtime_error("unknown GL back end");
 }

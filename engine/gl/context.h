@@ -17,7 +17,7 @@ enum class Backend {
     EglSurfaceless,  // EGL_MESA_platform_surfaceless
     EglDevice,       // EGL_EXT_platform_device
     OSMesa,
-    Glfw,            // an X11 window (Xvfb in tests)
+    Glfw,  // an X11 window (Xvfb in tests)
 };
 const char* toString(Backend backend);
 bool parse(const std::string& text, Backend& out);

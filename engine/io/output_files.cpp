@@ -135,9 +135,7 @@ std::size_t OutputSet::plan(const std::string& path) {
     return mTargets.size() - 1;
 }
 
-void OutputSet::set(std::size_t index, std::string bytes) {
-    mBytes.at(index) = std::move(bytes);
-}
+void OutputSet::set(std::size_t index, std::string bytes) { mBytes.at(index) = std::move(bytes); }
 
 void OutputSet::commit() {
     struct Temporary {

@@ -23,11 +23,25 @@ void hueColor(float fdr, float value, unsigned char* out) {
     float r = 0, g = 0, b = 0;
     const float f = h - std::floor(h);
     switch (int(std::floor(h))) {
-    case 0: r = 1; g = f; break;
-    case 1: r = 1 - f; g = 1; break;
-    case 2: g = 1; b = f; break;
-    case 3: g = 1 - f; b = 1; break;
-    default: b = 1; break;
+        case 0:
+            r = 1;
+            g = f;
+            break;
+        case 1:
+            r = 1 - f;
+            g = 1;
+            break;
+        case 2:
+            g = 1;
+            b = f;
+            break;
+        case 3:
+            g = 1 - f;
+            b = 1;
+            break;
+        default:
+            b = 1;
+            break;
     }
     out[0] = (unsigned char)std::lround(255 * r * value);
     out[1] = (unsigned char)std::lround(255 * g * value);
@@ -49,7 +63,8 @@ void drawNumber(HeatmapImage& image, int x, int y, const std::string& text, int 
                             for (int dx = 0; dx < scale; ++dx) {
                                 const int px = x + col * scale + dx, py = y + row * scale + dy;
                                 if (px < 0 || py < 0 || px >= image.width || py >= image.height) continue;
-                                unsigned char* p = &image.rgba[(std::size_t(py) * std::size_t(image.width) + std::size_t(px)) * 4];
+                                unsigned char* p =
+                                    &image.rgba[(std::size_t(py) * std::size_t(image.width) + std::size_t(px)) * 4];
                                 p[0] = p[1] = p[2] = p[3] = 255;
                             }
         } else if (c == '.') {
@@ -57,7 +72,8 @@ void drawNumber(HeatmapImage& image, int x, int y, const std::string& text, int 
                 for (int dx = 0; dx < scale; ++dx) {
                     const int px = x + dx, py = y + 4 * scale + dy;
                     if (px >= 0 && py >= 0 && px < image.width && py < image.height) {
-                        unsigned char* p = &image.rgba[(std::size_t(py) * std::size_t(image.width) + std::size_t(px)) * 4];
+                        unsigned char* p =
+                            &image.rgba[(std::size_t(py) * std::size_t(image.width) + std::size_t(px)) * 4];
                         p[0] = p[1] = p[2] = p[3] = 255;
                     }
                 }
@@ -77,7 +93,8 @@ HeatmapImage makeHeatmap(const std::vector<std::uint32_t>& counters, int width, 
     image.rgba.assign(std::size_t(image.width) * std::size_t(image.height) * 4, 0);
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x)
-            image.maxPositives = std::max(image.maxPositives, counters[std::size_t(y * width + x) * kCountersPerPixel + shown]);
+            image.maxPositives =
+                std::max(image.maxPositives, counters[std::size_t(y * width + x) * kCountersPerPixel + shown]);
     const float scale = image.maxPositives > 0 ? 1.0f / std::log1p(float(image.maxPositives)) : 0.0f;
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) {
@@ -96,8 +113,7 @@ HeatmapImage makeHeatmap(const std::vector<std::uint32_t>& counters, int width, 
     for (int y = barTop; y < barTop + barHeight && y < image.height; ++y)
         for (int x = 0; x < width; ++x) {
             unsigned char* out = &image.rgba[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4];
-            if (x < half - 4)
-                hueColor(float(x) / float(std::max(half - 5, 1)), 1.0f, out);
+            if (x < half - 4) hueColor(float(x) / float(std::max(half - 5, 1)), 1.0f, out);
             else if (x >= half + 4)
                 hueColor(0.5f, float(x - half - 4) / float(std::max(width - half - 5, 1)), out);
         }

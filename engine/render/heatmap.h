@@ -9,9 +9,9 @@
 namespace engine {
 
 struct HeatmapImage {
-    int width = 0, height = 0;            // height includes the legend
-    std::vector<unsigned char> rgba;      // top row first
-    unsigned maxPositives = 0;            // the count at full brightness
+    int width = 0, height = 0;        // height includes the legend
+    std::vector<unsigned char> rgba;  // top row first
+    unsigned maxPositives = 0;        // the count at full brightness
 };
 
 enum class HeatmapCount { Positives, Evaluations };

@@ -19,9 +19,11 @@ namespace engine {
 // only some permutations keep are made with inPermutation.
 struct LightUniforms {  // engine_light.glsl; inPermutation: in a program only some of whose permutations light
     LightUniforms(const gl::Program& p, bool inPermutation)
-        : type(make<GLint>(p, "lightType", inPermutation)), position(make<glm::vec3>(p, "lightPosition", inPermutation)),
+        : type(make<GLint>(p, "lightType", inPermutation)),
+          position(make<glm::vec3>(p, "lightPosition", inPermutation)),
           direction(make<glm::vec3>(p, "lightDirection", inPermutation)),
-          radiance(make<glm::vec3>(p, "lightRadiance", inPermutation)), cone(make<glm::vec2>(p, "lightCone", inPermutation)) {}
+          radiance(make<glm::vec3>(p, "lightRadiance", inPermutation)),
+          cone(make<glm::vec2>(p, "lightCone", inPermutation)) {}
     gl::Uniform<GLint> type;
     gl::Uniform<glm::vec3> position, direction, radiance;
     gl::Uniform<glm::vec2> cone;
@@ -66,8 +68,8 @@ struct SurfaceShader {  // engine_mesh.vert + engine_surface.frag: the G-buffer,
 struct DirectShader {  // engine_direct.comp
     explicit DirectShader(const gl::Program& p)
         : id(p.id()), light(p, false), inverseViewProj(p, "inverseViewProj"), faceViewProj(p, "lightFaceViewProj"),
-          faceRect(p, "lightFaceRect"), faceCount(p, "lightFaceCount"), cameraPosition(p, "cameraPosition"), size(p, "size"),
-          shadowBias(p, "shadowBias") {}
+          faceRect(p, "lightFaceRect"), faceCount(p, "lightFaceCount"), cameraPosition(p, "cameraPosition"),
+          size(p, "size"), shadowBias(p, "shadowBias") {}
     GLuint id;
     LightUniforms light;
     gl::Uniform<glm::mat4> inverseViewProj, faceViewProj;  // faceViewProj and faceRect: arrays of the faces
@@ -150,8 +152,8 @@ void dispatchOver(glm::ivec2 size) {
 }  // namespace
 
 std::vector<ProgramDesc> engineProgramCatalog() {
-    return {gbufferProgram(), shadowProgram(), rsmProgram(), directProgram(), compositeProgram(), tonemapProgram(),
-            viewProgram()};
+    return {gbufferProgram(),   shadowProgram(),  rsmProgram(), directProgram(),
+            compositeProgram(), tonemapProgram(), viewProgram()};
 }
 
 Renderer::Renderer(ProcLoader getProcAddress, slc::TimingClock timing)
@@ -186,7 +188,8 @@ void Renderer::setScene(const Scene& scene) {
         if (mesh.material < 0 || std::size_t(mesh.material) >= scene.materials.size())
             throw std::runtime_error("mesh '" + mesh.name + "' uses material " + std::to_string(mesh.material) +
                                      " of " + std::to_string(scene.materials.size()));
-        mDraws.push_back({GLint(vertices.size()), GLsizei(indices.size()), GLsizei(mesh.indices.size()), mesh.material});
+        mDraws.push_back(
+            {GLint(vertices.size()), GLsizei(indices.size()), GLsizei(mesh.indices.size()), mesh.material});
         vertices.insert(vertices.end(), mesh.vertices.begin(), mesh.vertices.end());
         indices.insert(indices.end(), mesh.indices.begin(), mesh.indices.end());
     }
@@ -212,7 +215,8 @@ void Renderer::setScene(const Scene& scene) {
     mTextures.clear();
     for (const Texture& t : scene.textures) {
         const int levels = 1 + int(std::floor(std::log2(double(std::max(t.width, t.height)))));
-        gl::Texture texture("texture '" + t.name + "'", t.srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, t.width, t.height, 0, levels);
+        gl::Texture texture("texture '" + t.name + "'", t.srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, t.width, t.height, 0,
+                            levels);
         glTextureSubImage2D(texture.id(), 0, 0, 0, t.width, t.height, GL_RGBA, GL_UNSIGNED_BYTE, t.rgba.data());
         glGenerateTextureMipmap(texture.id());
         texture.setFilter(GLenum(t.minFilter), GLenum(t.magFilter));
@@ -300,7 +304,8 @@ void Renderer::drawScene(const SurfaceShader& u, bool shadowCastersOnly) {
         u.emissive.set(m.emissive);
         u.alphaCutoff.set(m.alphaMode == AlphaMode::Mask ? m.alphaCutoff : -1.0f);
         u.normalScale.set(m.normalTexture.scale);
-        const TextureRef* refs[4] = {&m.baseColorTexture, &m.metallicRoughnessTexture, &m.normalTexture, &m.emissiveTexture};
+        const TextureRef* refs[4] = {&m.baseColorTexture, &m.metallicRoughnessTexture, &m.normalTexture,
+                                     &m.emissiveTexture};
         const int units[4] = {shared::ENGINE_UNIT_BASE_COLOR, shared::ENGINE_UNIT_METALLIC_ROUGHNESS,
                               shared::ENGINE_UNIT_NORMAL_MAP, shared::ENGINE_UNIT_EMISSIVE};
         glm::ivec4 has, uvSet;
@@ -345,7 +350,8 @@ void checkFrameSize(const RenderSettings& s) {
     glGetIntegerv(GL_MAX_FRAMEBUFFER_HEIGHT, &maxHeight);
     const std::string size = std::to_string(s.size.x) + "x" + std::to_string(s.size.y);
     if (s.size.x > maxTexture || s.size.y > maxTexture)
-        throw std::runtime_error("frame size " + size + " exceeds the context's GL_MAX_TEXTURE_SIZE of " + std::to_string(maxTexture));
+        throw std::runtime_error("frame size " + size + " exceeds the context's GL_MAX_TEXTURE_SIZE of " +
+                                 std::to_string(maxTexture));
     if (s.size.x > maxWidth || s.size.y > maxHeight)
         throw std::runtime_error("frame size " + size + " exceeds the context's GL_MAX_FRAMEBUFFER_WIDTH x HEIGHT of " +
                                  std::to_string(maxWidth) + "x" + std::to_string(maxHeight));
@@ -517,8 +523,7 @@ FrameTimes Renderer::render(const RenderSettings& requested) {
     // Frame order: gbuffer, shadow, rsm, direct, (the module's passes), composite, tonemap.
     for (const gl::TimedPass& p : enginePasses) {
         times.passes.push_back({p.name, p.ms});
-        if (p.name == "direct")
-            times.passes.insert(times.passes.end(), modulePasses.begin(), modulePasses.end());
+        if (p.name == "direct") times.passes.insert(times.passes.end(), modulePasses.begin(), modulePasses.end());
     }
     // Sub-entries ("cull_shade.assign") are already inside their parent pass.
     for (const slc::PassTime& p : times.passes)
@@ -571,13 +576,14 @@ void Renderer::computeLightFaces() {
     }
 }
 
-void Renderer::renderFaces(const SurfaceShader& surface, GLuint fbo, glm::ivec2 atlas, bool rsm, const glm::vec3& viewer) {
+void Renderer::renderFaces(const SurfaceShader& surface, GLuint fbo, glm::ivec2 atlas, bool rsm,
+                           const glm::vec3& viewer) {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     surface.viewerPosition.set(viewer);
     if (rsm) surface.rsmTexelArea.set(mFaceTexelArea);
     for (const LightFace& face : mFaces) {
-        glViewport(GLint(face.rect.x * float(atlas.x)), GLint(face.rect.y * float(atlas.y)), GLsizei(face.rect.z * float(atlas.x)),
-                   GLsizei(face.rect.w * float(atlas.y)));
+        glViewport(GLint(face.rect.x * float(atlas.x)), GLint(face.rect.y * float(atlas.y)),
+                   GLsizei(face.rect.z * float(atlas.x)), GLsizei(face.rect.w * float(atlas.y)));
         surface.viewProj.set(face.viewProj);
         if (rsm) surface.rsmFaceAxis.set(face.axis);
         drawScene(surface, true);
@@ -627,19 +633,21 @@ ImageF Renderer::readGbuffer() {
     glGetTextureImage(mNormal.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(normal.size() * sizeof(float)), normal.data());
     glGetTextureImage(mBase.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(base.size() * sizeof(float)), base.data());
     glGetTextureImage(mEmissive.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(emissive.size() * sizeof(float)), emissive.data());
-    glGetTextureImage(mDepth.id(), 0, GL_DEPTH_COMPONENT, GL_FLOAT, GLsizei(depth.size() * sizeof(float)), depth.data());
+    glGetTextureImage(mDepth.id(), 0, GL_DEPTH_COMPONENT, GL_FLOAT, GLsizei(depth.size() * sizeof(float)),
+                      depth.data());
     ImageF image;
     image.width = w;
     image.height = h;
-    image.channelNames = {"P.X", "P.Y", "P.Z", "N.X", "N.Y", "N.Z", "albedo.R", "albedo.G", "albedo.B",
-                          "roughness", "metallic", "mask", "F0.R", "F0.G", "F0.B"};
+    image.channelNames = {"P.X",      "P.Y",       "P.Z",      "N.X",  "N.Y",  "N.Z",  "albedo.R", "albedo.G",
+                          "albedo.B", "roughness", "metallic", "mask", "F0.R", "F0.G", "F0.B"};
     image.channels = int(image.channelNames.size());
     image.pixels.assign(n * std::size_t(image.channels), 0.0f);
     const glm::mat4 inverseViewProj = glm::inverse(mProj * mView);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             const std::size_t src = std::size_t(h - 1 - y) * std::size_t(w) + std::size_t(x);
-            float* out = &image.pixels[(std::size_t(y) * std::size_t(w) + std::size_t(x)) * std::size_t(image.channels)];
+            float* out =
+                &image.pixels[(std::size_t(y) * std::size_t(w) + std::size_t(x)) * std::size_t(image.channels)];
             const float d = depth[src];
             if (d == shared::ENGINE_DEPTH_BACKGROUND) continue;  // background: all zero, mask 0
             const glm::vec2 ndc((float(x) + 0.5f) / float(w) * 2.0f - 1.0f,
@@ -649,9 +657,10 @@ ImageF Renderer::readGbuffer() {
             // F0 as the module's decode makes it (slcF0: a receiver's lobe with glossy receivers).
             const glm::vec3 baseColor(base[src * 4], base[src * 4 + 1], base[src * 4 + 2]);
             const glm::vec3 f0 = slc::shared::slcF0(baseColor, base[src * 4 + 3], emissive[src * 4 + 3]);
-            const float values[] = {p.x, p.y, p.z, normal[src * 4], normal[src * 4 + 1], normal[src * 4 + 2],
-                                    baseColor.x, baseColor.y, baseColor.z, normal[src * 4 + 3],
-                                    base[src * 4 + 3], 1.0f, f0.x, f0.y, f0.z};
+            const float values[] = {
+                p.x,         p.y,         p.z,         normal[src * 4],     normal[src * 4 + 1], normal[src * 4 + 2],
+                baseColor.x, baseColor.y, baseColor.z, normal[src * 4 + 3], base[src * 4 + 3],   1.0f,
+                f0.x,        f0.y,        f0.z};
             static_assert(sizeof(values) / sizeof(values[0]) == 15, "one value per channel name");
             std::copy(std::begin(values), std::end(values), out);
         }
@@ -663,8 +672,7 @@ std::vector<unsigned char> Renderer::readDisplay() {
     std::vector<unsigned char> rgba(std::size_t(w) * std::size_t(h) * 4), out(rgba.size());
     glGetTextureImage(mDisplay.id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, GLsizei(rgba.size()), rgba.data());
     const std::size_t row = std::size_t(w) * 4;
-    for (int y = 0; y < h; ++y)
-        std::copy_n(&rgba[std::size_t(h - 1 - y) * row], row, &out[std::size_t(y) * row]);
+    for (int y = 0; y < h; ++y) std::copy_n(&rgba[std::size_t(h - 1 - y) * row], row, &out[std::size_t(y) * row]);
     return out;
 }
 

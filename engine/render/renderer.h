@@ -32,9 +32,9 @@ namespace engine {
 struct RenderSettings {
     glm::ivec2 size{960, 540};
     float exposure = 1.0f;
-    bool indirect = true;     // run the SLC module at all
-    int shadowSize = 2048;    // spot and directional: S × S; point lights: a 3 × 2 atlas of (S/2)² faces
-    int rsmSize = 0;          // likewise for the RSM; 0 = auto (resolvedRsmSize)
+    bool indirect = true;         // run the SLC module at all
+    int shadowSize = 2048;        // spot and directional: S × S; point lights: a 3 × 2 atlas of (S/2)² faces
+    int rsmSize = 0;              // likewise for the RSM; 0 = auto (resolvedRsmSize)
     float roughnessScale = 1.0f;  // multiplies every material's roughness (clamped to 1)
     // The frame's number (slc::FrameInputs::frameIndex): with slc.temporal = Accumulate, the history carries
     // on while it counts up by one a frame. The previous frame's view-projection is the renderer's own.
@@ -65,12 +65,12 @@ void checkFrameSize(const RenderSettings& settings);
 // The light's shadow-map / RSM faces: one for spot and directional lights, six (a cube) for point lights.
 struct LightFace {
     glm::mat4 viewProj{1.0f};
-    glm::vec3 axis{0.0f, 0.0f, -1.0f};   // the face's forward direction
-    glm::vec4 rect{0, 0, 1, 1};          // offset and size in atlas UV
+    glm::vec3 axis{0.0f, 0.0f, -1.0f};  // the face's forward direction
+    glm::vec4 rect{0, 0, 1, 1};         // offset and size in atlas UV
 };
 
 struct FrameTimes {
-    std::vector<slc::PassTime> passes;   // engine and module passes, in frame order
+    std::vector<slc::PassTime> passes;  // engine and module passes, in frame order
     double totalMs = 0.0;
     // The engine's passes this frame did not need: "shadow (reused)", "rsm (reused)" when neither the scene
     // (geometry, materials, light) nor the light's targets changed since they were rendered.
@@ -81,8 +81,10 @@ struct FrameTimes {
 struct ImageF {
     int width = 0, height = 0, channels = 0;
     std::vector<std::string> channelNames;
-    std::vector<float> pixels;   // interleaved
-    float at(int x, int y, int c) const { return pixels[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * std::size_t(channels) + std::size_t(c)]; }
+    std::vector<float> pixels;  // interleaved
+    float at(int x, int y, int c) const {
+        return pixels[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * std::size_t(channels) + std::size_t(c)];
+    }
 };
 
 struct SurfaceShader;  // renderer.cpp: the typed uniforms of the engine's programs
@@ -114,12 +116,12 @@ public:
     ShaderLibrary& shaders() { return mShaders; }
 
     // Read-backs of the last frame (top row first).
-    ImageF readRadiance();           // R G B: final linear radiance
-    ImageF readDirect();             // R G B
-    ImageF readIndirect();           // R G B: (ρ/π)·E
-    ImageF readIrradiance();         // R G B: E
-    ImageF readSpecular();           // R G B: L_s (slc::Settings::glossyReceivers; stale without it)
-    ImageF readGbuffer();            // P.X P.Y P.Z N.X N.Y N.Z albedo.R albedo.G albedo.B roughness metallic mask F0.R F0.G F0.B
+    ImageF readRadiance();    // R G B: final linear radiance
+    ImageF readDirect();      // R G B
+    ImageF readIndirect();    // R G B: (ρ/π)·E
+    ImageF readIrradiance();  // R G B: E
+    ImageF readSpecular();    // R G B: L_s (slc::Settings::glossyReceivers; stale without it)
+    ImageF readGbuffer();  // P.X P.Y P.Z N.X N.Y N.Z albedo.R albedo.G albedo.B roughness metallic mask F0.R F0.G F0.B
     std::vector<unsigned char> readDisplay();  // RGBA8
     GLuint displayTexture() const { return mDisplay.id(); }
     // The frame's textures by GL name, for debug views (formats in the table at the top of this file).
@@ -180,7 +182,7 @@ private:
     glm::mat4 mView{1.0f}, mProj{1.0f};
     glm::mat4 mLastViewProj{0.0f};  // the last frame's, for the module's reprojection (0: none yet)
     std::vector<LightFace> mFaces;
-    float mFaceTexelArea = 0.0f;   // at RSM resolution, on the face plane at distance 1 (or world area)
+    float mFaceTexelArea = 0.0f;         // at RSM resolution, on the face plane at distance 1 (or world area)
     std::vector<gl::Texture> mTextures;  // the scene's, in Scene::textures order
     gl::Texture mWhite;                  // stands in for absent textures
     slc::FrameInputs mSlcInputs;

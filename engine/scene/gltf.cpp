@@ -36,7 +36,8 @@ namespace {
 
 // Whether any of the material's textures is sampled at UV set `set`.
 bool usesUvSet(const Material& m, int set) {
-    for (const TextureRef* ref : {&m.baseColorTexture, &m.metallicRoughnessTexture, &m.normalTexture, &m.emissiveTexture})
+    for (const TextureRef* ref :
+         {&m.baseColorTexture, &m.metallicRoughnessTexture, &m.normalTexture, &m.emissiveTexture})
         if (ref->texture >= 0 && ref->texCoord == set) return true;
     return false;
 }
@@ -50,7 +51,8 @@ class ConfinedFiles {
 public:
     // The folder is the one the path names, its final symlink not followed: a scene reached through a link
     // in another folder reads the .bin beside the link, as its uris say.
-    ConfinedFiles(const std::string& scenePath, bool allowOutside, const nlohmann::json& document) : mAllowOutside(allowOutside) {
+    ConfinedFiles(const std::string& scenePath, bool allowOutside, const nlohmann::json& document)
+        : mAllowOutside(allowOutside) {
         std::error_code ec;
         const fs::path given = fs::absolute(scenePath, ec).lexically_normal();
         mScene = fs::weakly_canonical(given, ec);
@@ -62,8 +64,8 @@ public:
             for (const auto& b : document["buffers"])
                 if (b.is_object() && b.contains("uri") && b["uri"].is_string() && b.contains("byteLength") &&
                     b["byteLength"].is_number_unsigned() && b["uri"].get<std::string>().rfind("data:", 0) != 0)
-                    mBufferBytes[fs::weakly_canonical(given.parent_path() / percentDecoded(b["uri"].get<std::string>()), ec)] =
-                        b["byteLength"].get<std::size_t>();
+                    mBufferBytes[fs::weakly_canonical(given.parent_path() / percentDecoded(b["uri"].get<std::string>()),
+                                                      ec)] = b["byteLength"].get<std::size_t>();
     }
     const std::string& folder() const { return mGivenFolder; }
     tinygltf::FsCallbacks callbacks() {
@@ -169,7 +171,8 @@ private:
         if (document.json.contains("extensionsRequired") && document.json["extensionsRequired"].is_array())
             for (const auto& ext : document.json["extensionsRequired"])
                 if (!ext.is_string() || !kSupportedExtensions.count(ext.get<std::string>()))
-                    fail("unsupported required extension '" + (ext.is_string() ? ext.get<std::string>() : ext.dump()) + "'");
+                    fail("unsupported required extension '" + (ext.is_string() ? ext.get<std::string>() : ext.dump()) +
+                         "'");
         detachIndicesWithoutABufferView(document);
         tinygltf::TinyGLTF gltf;
         ConfinedFiles files(mPath, mOptions.allowOutsideAssets, document.json);
@@ -182,10 +185,12 @@ private:
         bool ok = false;
         if (document.binary) {
             const std::string glb = minimalGlb(document);
-            ok = gltf.LoadBinaryFromMemory(&mModel, &error, &warning, reinterpret_cast<const unsigned char*>(glb.data()),
-                                           unsigned(glb.size()), folder);
+            ok =
+                gltf.LoadBinaryFromMemory(&mModel, &error, &warning, reinterpret_cast<const unsigned char*>(glb.data()),
+                                          unsigned(glb.size()), folder);
         } else {
-            ok = gltf.LoadASCIIFromString(&mModel, &error, &warning, document.jsonText.data(), unsigned(document.jsonText.size()), folder);
+            ok = gltf.LoadASCIIFromString(&mModel, &error, &warning, document.jsonText.data(),
+                                          unsigned(document.jsonText.size()), folder);
         }
         if (!ok) fail("cannot load: " + (error.empty() ? std::string("unknown tinygltf error") : trim(error)));
         if (!warning.empty()) logParserWarnings(warning);
@@ -210,9 +215,9 @@ private:
     }
 
 private:
-    static inline const std::set<std::string> kSupportedExtensions = {"KHR_lights_punctual", "KHR_materials_specular",
-                                                                      "KHR_materials_emissive_strength", "EXT_mesh_gpu_instancing",
-                                                                      "KHR_mesh_quantization", "KHR_texture_transform"};
+    static inline const std::set<std::string> kSupportedExtensions = {
+        "KHR_lights_punctual",     "KHR_materials_specular", "KHR_materials_emissive_strength",
+        "EXT_mesh_gpu_instancing", "KHR_mesh_quantization",  "KHR_texture_transform"};
 
     [[noreturn]] void fail(const std::string& what) const { throw std::runtime_error(mPath + ": " + what); }
     // ---- the log ----
@@ -230,9 +235,11 @@ private:
         for (const std::string& problem : mWarningOrder) {
             const std::vector<std::string>& elements = mWarnings[problem];
             std::string line = "warning: " + problem + ": ";
-            for (std::size_t i = 0; i < std::min(elements.size(), kLoggedElements); ++i) line += (i ? ", " : "") + elements[i];
+            for (std::size_t i = 0; i < std::min(elements.size(), kLoggedElements); ++i)
+                line += (i ? ", " : "") + elements[i];
             if (elements.size() > kLoggedElements)
-                line += " and " + std::to_string(elements.size() - kLoggedElements) + " more (" + std::to_string(elements.size()) + " in all)";
+                line += " and " + std::to_string(elements.size() - kLoggedElements) + " more (" +
+                        std::to_string(elements.size()) + " in all)";
             mScene.log.push_back(line);
         }
     }
@@ -247,12 +254,15 @@ private:
             if (line.empty()) continue;
             auto found = std::find_if(lines.begin(), lines.end(), [&](const auto& l) { return l.first == line; });
             if (found == lines.end()) lines.emplace_back(line, 1);
-            else ++found->second;
+            else
+                ++found->second;
         }
         for (std::size_t i = 0; i < std::min(lines.size(), kLoggedParserLines); ++i)
-            mScene.log.push_back("tinygltf: " + lines[i].first + (lines[i].second > 1 ? " (" + std::to_string(lines[i].second) + " times)" : ""));
+            mScene.log.push_back("tinygltf: " + lines[i].first +
+                                 (lines[i].second > 1 ? " (" + std::to_string(lines[i].second) + " times)" : ""));
         if (lines.size() > kLoggedParserLines)
-            mScene.log.push_back("tinygltf: and " + std::to_string(lines.size() - kLoggedParserLines) + " more distinct warnings");
+            mScene.log.push_back("tinygltf: and " + std::to_string(lines.size() - kLoggedParserLines) +
+                                 " more distinct warnings");
     }
 
     static std::string trim(std::string s) {
@@ -268,7 +278,8 @@ private:
         if (index < 0 || index >= int(mModel.accessors.size())) fail(name + " does not exist");
         const tinygltf::Accessor& a = mModel.accessors[std::size_t(index)];
         const int have = tinygltf::GetNumComponentsInType(std::uint32_t(a.type));
-        if (have != components) fail(name + " has " + std::to_string(have) + " components, expected " + std::to_string(components));
+        if (have != components)
+            fail(name + " has " + std::to_string(have) + " components, expected " + std::to_string(components));
         if (a.count > kMaxAccessorElements)
             fail(name + " has " + std::to_string(a.count) + " elements, more than the loader's limit of " +
                  std::to_string(kMaxAccessorElements));
@@ -276,23 +287,46 @@ private:
         std::vector<float> out(a.count * std::size_t(components), 0.0f);
         auto convert = [&](const unsigned char* p, int type) -> float {
             switch (type) {
-            case TINYGLTF_COMPONENT_TYPE_FLOAT: { float v; std::memcpy(&v, p, 4); return v; }
-            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return a.normalized ? float(*p) / 255.0f : float(*p);
-            case TINYGLTF_COMPONENT_TYPE_BYTE: { const auto v = float(std::int8_t(*p)); return a.normalized ? std::max(v / 127.0f, -1.0f) : v; }
-            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { std::uint16_t v; std::memcpy(&v, p, 2); return a.normalized ? float(v) / 65535.0f : float(v); }
-            case TINYGLTF_COMPONENT_TYPE_SHORT: { std::int16_t v; std::memcpy(&v, p, 2); return a.normalized ? std::max(float(v) / 32767.0f, -1.0f) : float(v); }
-            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { std::uint32_t v; std::memcpy(&v, p, 4); return float(v); }
+                case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+                    float v;
+                    std::memcpy(&v, p, 4);
+                    return v;
+                }
+                case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+                    return a.normalized ? float(*p) / 255.0f : float(*p);
+                case TINYGLTF_COMPONENT_TYPE_BYTE: {
+                    const auto v = float(std::int8_t(*p));
+                    return a.normalized ? std::max(v / 127.0f, -1.0f) : v;
+                }
+                case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+                    std::uint16_t v;
+                    std::memcpy(&v, p, 2);
+                    return a.normalized ? float(v) / 65535.0f : float(v);
+                }
+                case TINYGLTF_COMPONENT_TYPE_SHORT: {
+                    std::int16_t v;
+                    std::memcpy(&v, p, 2);
+                    return a.normalized ? std::max(float(v) / 32767.0f, -1.0f) : float(v);
+                }
+                case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+                    std::uint32_t v;
+                    std::memcpy(&v, p, 4);
+                    return float(v);
+                }
             }
             fail(name + " has an unknown component type " + std::to_string(type));
         };
-        if (a.bufferView >= 0) readElements(a.bufferView, a.byteOffset, a.count, a.componentType, components, name,
-                                            [&](std::size_t i, const unsigned char* p, int size) {
-                                                for (int c = 0; c < components; ++c)
-                                                    out[i * std::size_t(components) + std::size_t(c)] = convert(p + c * size, a.componentType);
-                                            });
+        if (a.bufferView >= 0)
+            readElements(a.bufferView, a.byteOffset, a.count, a.componentType, components, name,
+                         [&](std::size_t i, const unsigned char* p, int size) {
+                             for (int c = 0; c < components; ++c)
+                                 out[i * std::size_t(components) + std::size_t(c)] =
+                                     convert(p + c * size, a.componentType);
+                         });
         readSparse(a, components, name, [&](std::uint32_t target, const unsigned char* p, int size) {
             for (int c = 0; c < components; ++c)
-                out[std::size_t(target) * std::size_t(components) + std::size_t(c)] = convert(p + c * size, a.componentType);
+                out[std::size_t(target) * std::size_t(components) + std::size_t(c)] =
+                    convert(p + c * size, a.componentType);
         });
         return out;
     }
@@ -303,28 +337,35 @@ private:
                     const std::function<void(std::uint32_t, const unsigned char*, int)>& each) const {
         if (!a.sparse.isSparse) return;
         if (a.sparse.count < 0 || std::size_t(a.sparse.count) > a.count)
-            fail(name + " has " + std::to_string(a.sparse.count) + " sparse values for " + std::to_string(a.count) + " elements");
+            fail(name + " has " + std::to_string(a.sparse.count) + " sparse values for " + std::to_string(a.count) +
+                 " elements");
         std::vector<std::uint32_t> targets;
         readElements(a.sparse.indices.bufferView, std::size_t(a.sparse.indices.byteOffset), std::size_t(a.sparse.count),
-                     a.sparse.indices.componentType, 1, name + " sparse indices", [&](std::size_t, const unsigned char* p, int size) {
+                     a.sparse.indices.componentType, 1, name + " sparse indices",
+                     [&](std::size_t, const unsigned char* p, int size) {
                          std::uint32_t v = 0;
                          std::memcpy(&v, p, std::size_t(size));  // little-endian, as glTF
                          targets.push_back(v);
                      });
         std::size_t k = 0;
         readElements(a.sparse.values.bufferView, std::size_t(a.sparse.values.byteOffset), std::size_t(a.sparse.count),
-                     a.componentType, components, name + " sparse values", [&](std::size_t, const unsigned char* p, int size) {
+                     a.componentType, components, name + " sparse values",
+                     [&](std::size_t, const unsigned char* p, int size) {
                          const std::uint32_t target = targets.at(k++);
-                         if (target >= a.count) fail(name + " sparse index " + std::to_string(target) + " is out of range");
+                         if (target >= a.count)
+                             fail(name + " sparse index " + std::to_string(target) + " is out of range");
                          each(target, p, size);
                      });
     }
 
     void readElements(int viewIndex, std::size_t offset, std::size_t count, int componentType, int components,
-                      const std::string& name, const std::function<void(std::size_t, const unsigned char*, int)>& each) const {
-        if (viewIndex < 0 || viewIndex >= int(mModel.bufferViews.size())) fail(name + ": bufferView " + std::to_string(viewIndex) + " does not exist");
+                      const std::string& name,
+                      const std::function<void(std::size_t, const unsigned char*, int)>& each) const {
+        if (viewIndex < 0 || viewIndex >= int(mModel.bufferViews.size()))
+            fail(name + ": bufferView " + std::to_string(viewIndex) + " does not exist");
         const tinygltf::BufferView& view = mModel.bufferViews[std::size_t(viewIndex)];
-        if (view.buffer < 0 || view.buffer >= int(mModel.buffers.size())) fail(name + ": buffer " + std::to_string(view.buffer) + " does not exist");
+        if (view.buffer < 0 || view.buffer >= int(mModel.buffers.size()))
+            fail(name + ": buffer " + std::to_string(view.buffer) + " does not exist");
         const tinygltf::Buffer& buffer = mModel.buffers[std::size_t(view.buffer)];
         const int size = tinygltf::GetComponentSizeInBytes(std::uint32_t(componentType));
         if (size <= 0) fail(name + ": unknown component type " + std::to_string(componentType));
@@ -344,17 +385,20 @@ private:
         if (count > 0 && (offset > view.byteLength || element > view.byteLength - offset ||
                           count - 1 > (view.byteLength - offset - element) / stride))
             fail(name + ": " + std::to_string(count) + " elements from byte " + std::to_string(offset) + " (stride " +
-                 std::to_string(stride) + ") run past " + viewName + " (" + std::to_string(view.byteLength) + " bytes)");
+                 std::to_string(stride) + ") run past " + viewName + " (" + std::to_string(view.byteLength) +
+                 " bytes)");
         const unsigned char* base = buffer.data.data() + view.byteOffset + offset;
         for (std::size_t i = 0; i < count; ++i) each(i, base + i * stride, size);
     }
 
     std::vector<std::uint32_t> readIndices(int index, std::size_t vertexCount, const std::string& what) const {
-        if (index < 0 || index >= int(mModel.accessors.size())) fail("accessor " + std::to_string(index) + " (" + what + ") does not exist");
+        if (index < 0 || index >= int(mModel.accessors.size()))
+            fail("accessor " + std::to_string(index) + " (" + what + ") does not exist");
         const tinygltf::Accessor& a = mModel.accessors[std::size_t(index)];
         const std::string name = "accessor " + std::to_string(index) + " (" + what + ")";
         if (a.type != TINYGLTF_TYPE_SCALAR) fail(name + " is not SCALAR");
-        if (a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+        if (a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+            a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
             a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
             fail(name + " has component type " + std::to_string(a.componentType) + "; indices must be unsigned");
         if (a.count > kMaxAccessorElements)
@@ -371,10 +415,12 @@ private:
         if (a.bufferView >= 0)
             readElements(a.bufferView, a.byteOffset, a.count, a.componentType, 1, name,
                          [&](std::size_t i, const unsigned char* p, int size) { out[i] = unsignedAt(p, size); });
-        readSparse(a, 1, name, [&](std::uint32_t target, const unsigned char* p, int size) { out[target] = unsignedAt(p, size); });
+        readSparse(a, 1, name,
+                   [&](std::uint32_t target, const unsigned char* p, int size) { out[target] = unsignedAt(p, size); });
         for (std::uint32_t v : out)
             if (v >= vertexCount)
-                fail(name + " holds index " + std::to_string(v) + ", out of range for " + std::to_string(vertexCount) + " vertices");
+                fail(name + " holds index " + std::to_string(v) + ", out of range for " + std::to_string(vertexCount) +
+                     " vertices");
         return out;
     }
 
@@ -383,7 +429,8 @@ private:
     // parser reads and kept here, and addMesh reads the accessor itself. Files without one pass unchanged.
     void detachIndicesWithoutABufferView(GltfDocument& document) {
         nlohmann::json& j = document.json;
-        if (!j.contains("meshes") || !j["meshes"].is_array() || !j.contains("accessors") || !j["accessors"].is_array()) return;
+        if (!j.contains("meshes") || !j["meshes"].is_array() || !j.contains("accessors") || !j["accessors"].is_array())
+            return;
         bool changed = false;
         for (std::size_t m = 0; m < j["meshes"].size(); ++m) {
             nlohmann::json& mesh = j["meshes"][m];
@@ -391,8 +438,10 @@ private:
             for (std::size_t p = 0; p < mesh["primitives"].size(); ++p) {
                 nlohmann::json& prim = mesh["primitives"][p];
                 if (!prim.is_object() || !prim.contains("indices")) continue;
-                const std::size_t accessor = prim["indices"].get<std::size_t>();  // an index: gltf_document.h checked it
-                if (accessor >= j["accessors"].size() || !j["accessors"][accessor].is_object() || j["accessors"][accessor].contains("bufferView"))
+                const std::size_t accessor =
+                    prim["indices"].get<std::size_t>();  // an index: gltf_document.h checked it
+                if (accessor >= j["accessors"].size() || !j["accessors"][accessor].is_object() ||
+                    j["accessors"][accessor].contains("bufferView"))
                     continue;
                 mDetachedIndices[{int(m), int(p)}] = int(accessor);
                 prim.erase("indices");
@@ -408,16 +457,17 @@ private:
     void chargeGeometry(std::size_t bytes, const std::string& name) const {
         const std::size_t budget = mOptions.geometryBytes ? mOptions.geometryBytes : kMaxGeometryBytes;
         if (bytes > budget || mGeometryBytes > budget - bytes)
-            fail(name + ": decoding its " + std::to_string(bytes) + " bytes would bring the scene's decoded accessors to " +
-                 std::to_string(mGeometryBytes + bytes) + " bytes, past the budget of " + std::to_string(budget) +
-                 " bytes (GltfOptions::geometryBytes)");
+            fail(name + ": decoding its " + std::to_string(bytes) +
+                 " bytes would bring the scene's decoded accessors to " + std::to_string(mGeometryBytes + bytes) +
+                 " bytes, past the budget of " + std::to_string(budget) + " bytes (GltfOptions::geometryBytes)");
         mGeometryBytes += bytes;
     }
 
     // A number the file gives for a physical quantity: finite and in [lo, hi], else an error naming it.
     double physical(double v, const std::string& what, double lo = 0.0, double hi = kMaxPhysicalValue) const {
         if (!(std::isfinite(v) && v >= lo && v <= hi))
-            fail(what + " is " + number(v) + "; it must be a finite number in [" + number(lo) + ", " + number(hi) + "]");
+            fail(what + " is " + number(v) + "; it must be a finite number in [" + number(lo) + ", " + number(hi) +
+                 "]");
         return v;
     }
 
@@ -426,7 +476,8 @@ private:
         return textureRef(info.index, info.texCoord, info.extensions, srgb, what);
     }
     // A material's texture slot with its KHR_texture_transform (offset, rotation, scale, texCoord).
-    TextureRef textureRef(int index, int texCoord, const tinygltf::ExtensionMap& extensions, bool srgb, const std::string& what) {
+    TextureRef textureRef(int index, int texCoord, const tinygltf::ExtensionMap& extensions, bool srgb,
+                          const std::string& what) {
         TextureRef ref;
         const auto e = extensions.find("KHR_texture_transform");
         if (index >= 0 && e != extensions.end() && e->second.IsObject()) {
@@ -437,18 +488,22 @@ private:
                 if (!t.Has(key)) return v;
                 const tinygltf::Value& a = t.Get(key);
                 if (!a.IsArray() || a.ArrayLen() != 2) fail(where + " " + key + " is not two numbers");
-                for (int i = 0; i < 2; ++i) v[i] = physical(a.Get(i).GetNumberAsDouble(), where + " " + key, -kMaxPhysicalValue);
+                for (int i = 0; i < 2; ++i)
+                    v[i] = physical(a.Get(i).GetNumberAsDouble(), where + " " + key, -kMaxPhysicalValue);
                 return v;
             };
             const glm::dvec2 offset = pair("offset", 0.0), scale = pair("scale", 1.0);
-            const double rotation = t.Has("rotation") ? physical(t.Get("rotation").GetNumberAsDouble(), where + " rotation", -kMaxPhysicalValue) : 0.0;
+            const double rotation = t.Has("rotation") ? physical(t.Get("rotation").GetNumberAsDouble(),
+                                                                 where + " rotation", -kMaxPhysicalValue)
+                                                      : 0.0;
             // The extension's matrix: translation × rotation × scale, with rotation's columns (cos, sin) and
             // (−sin, cos).
             const double c = std::cos(rotation), sn = std::sin(rotation);
             ref.uvLinear = glm::mat2(glm::dmat2(c, sn, -sn, c) * glm::dmat2(scale.x, 0.0, 0.0, scale.y));
             ref.uvOffset = glm::vec2(offset);
             if (t.Has("texCoord")) {
-                if (!t.Get("texCoord").IsInt() || t.Get("texCoord").GetNumberAsInt() < 0) fail(where + " texCoord is not a set index");
+                if (!t.Get("texCoord").IsInt() || t.Get("texCoord").GetNumberAsInt() < 0)
+                    fail(where + " texCoord is not a set index");
                 texCoord = t.Get("texCoord").GetNumberAsInt();
             }
         }
@@ -459,9 +514,11 @@ private:
     int textureIndex(int index, int texCoord, bool srgb, const std::string& what) {
         if (index < 0) return -1;
         if (index >= int(mModel.textures.size())) fail(what + ": texture " + std::to_string(index) + " does not exist");
-        if (texCoord > kMaxUvSet) warn("TEXCOORD_" + std::to_string(texCoord) + " is not loaded, TEXCOORD_0 used", what);
+        if (texCoord > kMaxUvSet)
+            warn("TEXCOORD_" + std::to_string(texCoord) + " is not loaded, TEXCOORD_0 used", what);
         const tinygltf::Texture& t = mModel.textures[std::size_t(index)];
-        if (t.source < 0 || t.source >= int(mModel.images.size())) fail("texture " + std::to_string(index) + ": image " + std::to_string(t.source) + " does not exist");
+        if (t.source < 0 || t.source >= int(mModel.images.size()))
+            fail("texture " + std::to_string(index) + ": image " + std::to_string(t.source) + " does not exist");
         // Textures that share an image and a sampler share the scene's texture (64 textures on one PNG were
         // 64 decoded copies).
         const auto key = std::make_tuple(t.source, t.sampler, srgb);
@@ -486,14 +543,18 @@ private:
     // declared size checked against kMaxTextureSize and the scene's budget before a byte is decoded.
     Texture decodeImage(int source) {
         const tinygltf::Image& image = mModel.images[std::size_t(source)];
-        const std::string what = "image " + std::to_string(source) + (image.uri.empty() ? std::string() : " ('" + image.uri + "')");
+        const std::string what =
+            "image " + std::to_string(source) + (image.uri.empty() ? std::string() : " ('" + image.uri + "')");
         const std::vector<unsigned char>& bytes = image.image;
         if (bytes.empty()) {
-            if (!image.uri.empty() && image.uri.rfind("data:", 0) != 0) fail(what + ": its file was not found or could not be read");
+            if (!image.uri.empty() && image.uri.rfind("data:", 0) != 0)
+                fail(what + ": its file was not found or could not be read");
             fail(what + " has no data");
         }
         static const unsigned char kPng[] = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A}, kJpeg[] = {0xFF, 0xD8, 0xFF};
-        auto startsWith = [&](const unsigned char* magic, std::size_t n) { return bytes.size() >= n && std::memcmp(bytes.data(), magic, n) == 0; };
+        auto startsWith = [&](const unsigned char* magic, std::size_t n) {
+            return bytes.size() >= n && std::memcmp(bytes.data(), magic, n) == 0;
+        };
         if (!startsWith(kPng, sizeof kPng) && !startsWith(kJpeg, sizeof kJpeg))
             fail(what + ": not a PNG or a JPEG (the image formats glTF allows)");
         const int size = int(std::min<std::size_t>(bytes.size(), std::size_t(std::numeric_limits<int>::max())));
@@ -506,12 +567,14 @@ private:
         const std::size_t rgbaBytes = std::size_t(width) * std::size_t(height) * 4;
         const std::size_t budget = mOptions.textureBytes ? mOptions.textureBytes : kMaxTextureBytes;
         if (mTextureBytes + rgbaBytes > budget)
-            fail(what + ": its " + std::to_string(width) + "x" + std::to_string(height) + " texels would bring the scene's decoded textures to " +
-                 std::to_string(mTextureBytes + rgbaBytes) + " bytes, past the budget of " + std::to_string(budget) +
-                 " bytes (GltfOptions::textureBytes)");
+            fail(what + ": its " + std::to_string(width) + "x" + std::to_string(height) +
+                 " texels would bring the scene's decoded textures to " + std::to_string(mTextureBytes + rgbaBytes) +
+                 " bytes, past the budget of " + std::to_string(budget) + " bytes (GltfOptions::textureBytes)");
         int w = 0, h = 0, n = 0;
-        std::unique_ptr<unsigned char, decltype(&stbi_image_free)> pixels(stbi_load_from_memory(bytes.data(), size, &w, &h, &n, 4), &stbi_image_free);
-        if (!pixels || w != width || h != height) fail(what + ": cannot decode (" + std::string(stbi_failure_reason()) + "; truncated?)");
+        std::unique_ptr<unsigned char, decltype(&stbi_image_free)> pixels(
+            stbi_load_from_memory(bytes.data(), size, &w, &h, &n, 4), &stbi_image_free);
+        if (!pixels || w != width || h != height)
+            fail(what + ": cannot decode (" + std::string(stbi_failure_reason()) + "; truncated?)");
         mTextureBytes += rgbaBytes;
         Texture out;
         out.name = image.name.empty() ? image.uri : image.name;
@@ -525,14 +588,20 @@ private:
     void checkSampler(const tinygltf::Sampler& s, const std::string& what) const {
         const std::set<int> wraps = {TINYGLTF_TEXTURE_WRAP_REPEAT, TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE,
                                      TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT};
-        const std::set<int> minFilters = {-1, TINYGLTF_TEXTURE_FILTER_NEAREST, TINYGLTF_TEXTURE_FILTER_LINEAR,
-                                          TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST, TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST,
-                                          TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR, TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR};
+        const std::set<int> minFilters = {-1,
+                                          TINYGLTF_TEXTURE_FILTER_NEAREST,
+                                          TINYGLTF_TEXTURE_FILTER_LINEAR,
+                                          TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST,
+                                          TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST,
+                                          TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR,
+                                          TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR};
         const std::set<int> magFilters = {-1, TINYGLTF_TEXTURE_FILTER_NEAREST, TINYGLTF_TEXTURE_FILTER_LINEAR};
         if (!wraps.count(s.wrapS)) fail(what + ": wrapS " + std::to_string(s.wrapS) + " is not a glTF wrap mode");
         if (!wraps.count(s.wrapT)) fail(what + ": wrapT " + std::to_string(s.wrapT) + " is not a glTF wrap mode");
-        if (!minFilters.count(s.minFilter)) fail(what + ": minFilter " + std::to_string(s.minFilter) + " is not a glTF filter");
-        if (!magFilters.count(s.magFilter)) fail(what + ": magFilter " + std::to_string(s.magFilter) + " is not a glTF filter");
+        if (!minFilters.count(s.minFilter))
+            fail(what + ": minFilter " + std::to_string(s.minFilter) + " is not a glTF filter");
+        if (!magFilters.count(s.magFilter))
+            fail(what + ": magFilter " + std::to_string(s.magFilter) + " is not a glTF filter");
     }
 
     void loadMaterials() {
@@ -544,7 +613,8 @@ private:
             const auto& pbr = m.pbrMetallicRoughness;
             if (pbr.baseColorFactor.size() == 4) {
                 for (int c = 0; c < 3; ++c)
-                    out.baseColor[c] = float(physical(pbr.baseColorFactor[std::size_t(c)], what + " baseColorFactor[" + std::to_string(c) + "]"));
+                    out.baseColor[c] = float(physical(pbr.baseColorFactor[std::size_t(c)],
+                                                      what + " baseColorFactor[" + std::to_string(c) + "]"));
                 out.alpha = float(physical(pbr.baseColorFactor[3], what + " baseColorFactor[3] (alpha)", 0.0, 1.0));
             }
             out.metallic = float(physical(pbr.metallicFactor, what + " metallicFactor", 0.0, 1.0));
@@ -552,18 +622,26 @@ private:
             double emissive[3] = {0.0, 0.0, 0.0};
             if (m.emissiveFactor.size() == 3)
                 for (int c = 0; c < 3; ++c)
-                    emissive[c] = physical(m.emissiveFactor[std::size_t(c)], what + " emissiveFactor[" + std::to_string(c) + "]");
+                    emissive[c] =
+                        physical(m.emissiveFactor[std::size_t(c)], what + " emissiveFactor[" + std::to_string(c) + "]");
             double strength = 1.0;
-            if (auto e = m.extensions.find("KHR_materials_emissive_strength"); e != m.extensions.end() && e->second.Has("emissiveStrength"))
+            if (auto e = m.extensions.find("KHR_materials_emissive_strength");
+                e != m.extensions.end() && e->second.Has("emissiveStrength"))
                 strength = physical(e->second.Get("emissiveStrength").GetNumberAsDouble(), what + " emissiveStrength");
             for (int c = 0; c < 3; ++c)
-                out.emissive[c] = float(physical(emissive[c] * strength, what + " emissiveFactor[" + std::to_string(c) + "] × emissiveStrength"));
-            if (auto e = m.extensions.find("KHR_materials_specular"); e != m.extensions.end() && e->second.Has("specularFactor"))
-                out.specular = float(physical(e->second.Get("specularFactor").GetNumberAsDouble(), what + " specularFactor"));
+                out.emissive[c] = float(physical(
+                    emissive[c] * strength, what + " emissiveFactor[" + std::to_string(c) + "] × emissiveStrength"));
+            if (auto e = m.extensions.find("KHR_materials_specular");
+                e != m.extensions.end() && e->second.Has("specularFactor"))
+                out.specular =
+                    float(physical(e->second.Get("specularFactor").GetNumberAsDouble(), what + " specularFactor"));
             out.baseColorTexture = texture(pbr.baseColorTexture, true, what + " baseColorTexture");
-            out.metallicRoughnessTexture = texture(pbr.metallicRoughnessTexture, false, what + " metallicRoughnessTexture");
-            out.normalTexture = textureRef(m.normalTexture.index, m.normalTexture.texCoord, m.normalTexture.extensions, false, what + " normalTexture");
-            out.normalTexture.scale = float(physical(m.normalTexture.scale, what + " normalTexture.scale", -kMaxPhysicalValue));
+            out.metallicRoughnessTexture =
+                texture(pbr.metallicRoughnessTexture, false, what + " metallicRoughnessTexture");
+            out.normalTexture = textureRef(m.normalTexture.index, m.normalTexture.texCoord, m.normalTexture.extensions,
+                                           false, what + " normalTexture");
+            out.normalTexture.scale =
+                float(physical(m.normalTexture.scale, what + " normalTexture.scale", -kMaxPhysicalValue));
             out.emissiveTexture = texture(m.emissiveTexture, true, what + " emissiveTexture");
             if (m.alphaMode == "MASK") {
                 out.alphaMode = AlphaMode::Mask;
@@ -601,8 +679,9 @@ private:
                 if (child < 0 || child >= int(mModel.nodes.size()))
                     fail("node " + std::to_string(n) + ": child " + std::to_string(child) + " does not exist");
                 if (parent[std::size_t(child)] >= 0)
-                    fail("node " + std::to_string(child) + " has two parents (nodes " + std::to_string(parent[std::size_t(child)]) +
-                         " and " + std::to_string(n) + "); glTF nodes form trees");
+                    fail("node " + std::to_string(child) + " has two parents (nodes " +
+                         std::to_string(parent[std::size_t(child)]) + " and " + std::to_string(n) +
+                         "); glTF nodes form trees");
                 parent[std::size_t(child)] = int(n);
             }
         std::set<int> roots;
@@ -610,8 +689,8 @@ private:
             if (root < 0 || root >= int(mModel.nodes.size()))
                 fail("scene " + std::to_string(sceneIndex) + ": node " + std::to_string(root) + " does not exist");
             if (parent[std::size_t(root)] >= 0)
-                fail("scene " + std::to_string(sceneIndex) + " lists node " + std::to_string(root) + " as a root, but node " +
-                     std::to_string(parent[std::size_t(root)]) + " is its parent");
+                fail("scene " + std::to_string(sceneIndex) + " lists node " + std::to_string(root) +
+                     " as a root, but node " + std::to_string(parent[std::size_t(root)]) + " is its parent");
             if (!roots.insert(root).second)
                 fail("scene " + std::to_string(sceneIndex) + " lists node " + std::to_string(root) + " twice");
         }
@@ -633,7 +712,8 @@ private:
             return m;
         }
         glm::dmat4 m(1.0);
-        if (node.translation.size() == 3) m = glm::translate(m, glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
+        if (node.translation.size() == 3)
+            m = glm::translate(m, glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
         if (node.rotation.size() == 4) {
             const glm::dquat q(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
             if (!(glm::length(q) > 0.0)) fail(what + " rotation is not a unit quaternion");
@@ -656,26 +736,33 @@ private:
             const Pending pending = stack.back();
             stack.pop_back();
             const int index = pending.index;
-            if (index < 0 || index >= int(mModel.nodes.size())) fail("node " + std::to_string(index) + " does not exist");
+            if (index < 0 || index >= int(mModel.nodes.size()))
+                fail("node " + std::to_string(index) + " does not exist");
             if (pending.depth > kMaxNodeDepth)
-                fail("node " + std::to_string(index) + ": hierarchy deeper than " + std::to_string(kMaxNodeDepth) + " levels (the limit)");
+                fail("node " + std::to_string(index) + ": hierarchy deeper than " + std::to_string(kMaxNodeDepth) +
+                     " levels (the limit)");
             const tinygltf::Node& node = mModel.nodes[std::size_t(index)];
             const glm::dmat4 world = pending.parent * localMatrix(node, index);
             if (node.mesh >= 0)
                 for (const glm::dmat4& instance : instanceMatrices(node, index)) {
                     if (++mInstances > kMaxMeshInstances)
-                        fail("node " + std::to_string(index) + ": more than " + std::to_string(kMaxMeshInstances) + " mesh instances");
+                        fail("node " + std::to_string(index) + ": more than " + std::to_string(kMaxMeshInstances) +
+                             " mesh instances");
                     addMesh(node.mesh, world * instance, index);
                 }
             if (node.camera >= 0 && !mCamera) {
-                if (node.camera >= int(mModel.cameras.size())) fail("node " + std::to_string(index) + ": camera " + std::to_string(node.camera) + " does not exist");
+                if (node.camera >= int(mModel.cameras.size()))
+                    fail("node " + std::to_string(index) + ": camera " + std::to_string(node.camera) +
+                         " does not exist");
                 mCamera = true;
                 mCameraNode = world;
                 mCameraIndex = node.camera;
             }
-            if (auto e = node.extensions.find("KHR_lights_punctual"); e != node.extensions.end() && e->second.Has("light") && !mLight) {
+            if (auto e = node.extensions.find("KHR_lights_punctual");
+                e != node.extensions.end() && e->second.Has("light") && !mLight) {
                 const int light = e->second.Get("light").GetNumberAsInt();
-                if (light < 0 || light >= int(mModel.lights.size())) fail("node " + std::to_string(index) + ": light " + std::to_string(light) + " does not exist");
+                if (light < 0 || light >= int(mModel.lights.size()))
+                    fail("node " + std::to_string(index) + ": light " + std::to_string(light) + " does not exist");
                 mLight = true;
                 mLightNode = world;
                 mLightIndex = light;
@@ -701,8 +788,11 @@ private:
             if (!v.IsInt()) fail(what + name + " is not an accessor index");
             std::vector<float> values = readFloats(v.GetNumberAsInt(), components, what + name);
             const std::size_t n = values.size() / std::size_t(components);
-            if (any && n != count) fail(what + name + " has " + std::to_string(n) + " instances, the other attributes " + std::to_string(count));
-            if (n > kMaxMeshInstances) fail(what + name + ": more than " + std::to_string(kMaxMeshInstances) + " instances");
+            if (any && n != count)
+                fail(what + name + " has " + std::to_string(n) + " instances, the other attributes " +
+                     std::to_string(count));
+            if (n > kMaxMeshInstances)
+                fail(what + name + ": more than " + std::to_string(kMaxMeshInstances) + " instances");
             count = n;
             any = true;
             for (float f : values)
@@ -734,15 +824,17 @@ private:
     }
 
     void addMesh(int meshIndex, const glm::dmat4& world, int nodeIndex) {
-        if (meshIndex >= int(mModel.meshes.size())) fail("node " + std::to_string(nodeIndex) + ": mesh " + std::to_string(meshIndex) + " does not exist");
+        if (meshIndex >= int(mModel.meshes.size()))
+            fail("node " + std::to_string(nodeIndex) + ": mesh " + std::to_string(meshIndex) + " does not exist");
         const tinygltf::Mesh& mesh = mModel.meshes[std::size_t(meshIndex)];
         const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(world)));
         const bool flip = glm::determinant(glm::dmat3(world)) < 0.0;
         for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
             const tinygltf::Primitive& prim = mesh.primitives[p];
-            const std::string what = "node " + std::to_string(nodeIndex) + " mesh " + std::to_string(meshIndex) + " ('" +
-                                     mesh.name + "') primitive " + std::to_string(p);
-            if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != TINYGLTF_MODE_TRIANGLE_STRIP && prim.mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+            const std::string what = "node " + std::to_string(nodeIndex) + " mesh " + std::to_string(meshIndex) +
+                                     " ('" + mesh.name + "') primitive " + std::to_string(p);
+            if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
+                prim.mode != TINYGLTF_MODE_TRIANGLE_FAN) {
                 warn("primitives that are not triangles (mode " + std::to_string(prim.mode) + ") skipped", what);
                 continue;
             }
@@ -770,14 +862,14 @@ private:
                 values = readFloats(attribute(name), components, what + " " + name);
                 if (values.size() / std::size_t(components) != count)
                     fail(what + " " + name + " (accessor " + std::to_string(attribute(name)) + ") has " +
-                         std::to_string(values.size() / std::size_t(components)) + " elements, POSITION has " + std::to_string(count));
+                         std::to_string(values.size() / std::size_t(components)) + " elements, POSITION has " +
+                         std::to_string(count));
                 for (float v : values)
                     if (!std::isfinite(v)) fail(what + " " + name + " holds a NaN or infinite value");
                 return values;
             };
             const std::vector<float> normals = readAttribute("NORMAL", 3), uvs = readAttribute("TEXCOORD_0", 2),
-                                     uvs1 = readAttribute("TEXCOORD_1", 2),
-                                     tangents = readAttribute("TANGENT", 4);
+                                     uvs1 = readAttribute("TEXCOORD_1", 2), tangents = readAttribute("TANGENT", 4);
             // COLOR_0: VEC3 or VEC4, float or normalized unsigned byte or short (readFloats converts).
             const int colorAccessor = attribute("COLOR_0");
             const int colorComponents = colorAccessor >= 0 && colorAccessor < int(mModel.accessors.size()) &&
@@ -787,7 +879,8 @@ private:
             const std::vector<float> colors = readAttribute("COLOR_0", colorComponents);
             Mesh out;
             out.name = mesh.name.empty() ? what : mesh.name;
-            if (prim.material >= int(mModel.materials.size())) fail(what + ": material " + std::to_string(prim.material) + " does not exist");
+            if (prim.material >= int(mModel.materials.size()))
+                fail(what + ": material " + std::to_string(prim.material) + " does not exist");
             out.material = prim.material >= 0 ? prim.material : defaultMaterial();
             mVertices += count;
             if (mVertices > kMaxSceneVertices)
@@ -796,12 +889,14 @@ private:
             out.vertices.resize(count);
             for (std::size_t i = 0; i < count; ++i) {
                 Vertex& v = out.vertices[i];
-                const glm::dvec3 position = glm::dvec3(world * glm::dvec4(positions[i * 3], positions[i * 3 + 1], positions[i * 3 + 2], 1.0));
+                const glm::dvec3 position =
+                    glm::dvec3(world * glm::dvec4(positions[i * 3], positions[i * 3 + 1], positions[i * 3 + 2], 1.0));
                 v.position = glm::vec3(position);
                 if (!std::isfinite(v.position.x) || !std::isfinite(v.position.y) || !std::isfinite(v.position.z))
                     fail(what + " vertex " + std::to_string(i) + ": its transformed position overflows");
                 if (!normals.empty()) {
-                    const glm::dvec3 n = normalMatrix * glm::dvec3(normals[i * 3], normals[i * 3 + 1], normals[i * 3 + 2]);
+                    const glm::dvec3 n =
+                        normalMatrix * glm::dvec3(normals[i * 3], normals[i * 3 + 1], normals[i * 3 + 2]);
                     const double length = glm::length(n);
                     v.normal = std::isfinite(length) && length > 0.0 ? glm::vec3(n / length) : glm::vec3(0, 1, 0);
                 }
@@ -812,10 +907,12 @@ private:
                     v.color = glm::clamp(glm::vec4(c[0], c[1], c[2], colorComponents == 4 ? c[3] : 1.0f), 0.0f, 1.0f);
                 }
                 if (!tangents.empty()) {
-                    const glm::dvec3 t = glm::dmat3(world) * glm::dvec3(tangents[i * 4], tangents[i * 4 + 1], tangents[i * 4 + 2]);
+                    const glm::dvec3 t =
+                        glm::dmat3(world) * glm::dvec3(tangents[i * 4], tangents[i * 4 + 1], tangents[i * 4 + 2]);
                     const double length = glm::length(t);
-                    v.tangent = glm::vec4(std::isfinite(length) && length > 0.0 ? glm::vec3(t / length) : glm::vec3(1, 0, 0),
-                                          tangents[i * 4 + 3] < 0 ? -1.0f : 1.0f);
+                    v.tangent =
+                        glm::vec4(std::isfinite(length) && length > 0.0 ? glm::vec3(t / length) : glm::vec3(1, 0, 0),
+                                  tangents[i * 4 + 3] < 0 ? -1.0f : 1.0f);
                 }
             }
             // Triangles from lists, strips and fans; counter-clockwise after a mirroring transform too.
@@ -840,8 +937,10 @@ private:
                 flatNormals(out);
             }
             const Material& material = mScene.materials[std::size_t(out.material)];
-            if (uvs1.empty() && usesUvSet(material, 1)) warn("a texture is sampled at TEXCOORD_1, which the primitive lacks: TEXCOORD_0 used", what);
-            if (tangents.empty() && material.normalTexture.texture >= 0) generateTangents(out, material.normalTexture.texCoord);
+            if (uvs1.empty() && usesUvSet(material, 1))
+                warn("a texture is sampled at TEXCOORD_1, which the primitive lacks: TEXCOORD_0 used", what);
+            if (tangents.empty() && material.normalTexture.texture >= 0)
+                generateTangents(out, material.normalTexture.texCoord);
             mScene.meshes.push_back(std::move(out));
         }
     }
@@ -851,7 +950,8 @@ private:
         std::vector<Vertex> vertices;
         std::vector<std::uint32_t> indices;
         for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
-            Vertex a = mesh.vertices[mesh.indices[i]], b = mesh.vertices[mesh.indices[i + 1]], c = mesh.vertices[mesh.indices[i + 2]];
+            Vertex a = mesh.vertices[mesh.indices[i]], b = mesh.vertices[mesh.indices[i + 1]],
+                   c = mesh.vertices[mesh.indices[i + 2]];
             glm::vec3 n = glm::cross(b.position - a.position, c.position - a.position);
             n = glm::dot(n, n) > 0.0f ? glm::normalize(n) : glm::vec3(0, 1, 0);
             for (Vertex* v : {&a, &b, &c}) {
@@ -877,7 +977,8 @@ private:
             c.up = direction(mCameraNode, {0, 1, 0, 0}, what);
             c.yfov = float(physical(p.yfov, what + " yfov", 1e-6, 3.14));
             // glTF requires znear > 0; a non-positive or non-finite one was replaced by 0.01 without a word.
-            if (!(p.znear > 0.0) || !std::isfinite(p.znear)) fail(what + " znear " + number(p.znear) + ": it must be positive and finite");
+            if (!(p.znear > 0.0) || !std::isfinite(p.znear))
+                fail(what + " znear " + number(p.znear) + ": it must be positive and finite");
             c.znear = float(physical(p.znear, what + " znear"));
             c.zfar = p.zfar > p.znear ? float(physical(p.zfar, what + " zfar"))
                                       : c.znear + 20.0f * (glm::length(bounds.center() - c.position) + bounds.radius());
@@ -901,21 +1002,26 @@ private:
             const double intensity = physical(l.intensity, what + " intensity");
             double color[3] = {1.0, 1.0, 1.0};
             if (l.color.size() == 3)
-                for (int c = 0; c < 3; ++c) color[c] = physical(l.color[std::size_t(c)], what + " color[" + std::to_string(c) + "]");
-            for (int c = 0; c < 3; ++c) physical(color[c] * intensity, what + " color[" + std::to_string(c) + "] × intensity");
+                for (int c = 0; c < 3; ++c)
+                    color[c] = physical(l.color[std::size_t(c)], what + " color[" + std::to_string(c) + "]");
+            for (int c = 0; c < 3; ++c)
+                physical(color[c] * intensity, what + " color[" + std::to_string(c) + "] × intensity");
             out.color = glm::vec3(float(color[0]), float(color[1]), float(color[2]));
             out.intensity = float(intensity);
             if (l.type == "directional") out.type = LightKind::Directional;
-            else if (l.type == "point") out.type = LightKind::Point;
+            else if (l.type == "point")
+                out.type = LightKind::Point;
             else {
                 out.type = LightKind::Spot;
-                out.innerAngle = float(physical(l.spot.innerConeAngle, what + " spot.innerConeAngle", 0.0, 1.5707963267948966));
-                out.outerAngle = float(std::max(physical(l.spot.outerConeAngle, what + " spot.outerConeAngle", 0.0, 1.5707963267948966),
-                                                l.spot.innerConeAngle + 1e-3));
+                out.innerAngle =
+                    float(physical(l.spot.innerConeAngle, what + " spot.innerConeAngle", 0.0, 1.5707963267948966));
+                out.outerAngle = float(
+                    std::max(physical(l.spot.outerConeAngle, what + " spot.outerConeAngle", 0.0, 1.5707963267948966),
+                             l.spot.innerConeAngle + 1e-3));
             }
             mScene.light = out;
-            mScene.log.push_back(std::string("light: the file's KHR_lights_punctual ") + l.type + " light " + std::to_string(mLightIndex) +
-                                 " (intensities read as W/sr and W/m²)");
+            mScene.log.push_back(std::string("light: the file's KHR_lights_punctual ") + l.type + " light " +
+                                 std::to_string(mLightIndex) + " (intensities read as W/sr and W/m²)");
             return;
         }
         // The brightest surface with a constant emissive factor stands in: a wide spot just in front of it.
@@ -925,11 +1031,13 @@ private:
         for (std::size_t i = 0; i < mScene.meshes.size(); ++i) {
             const Mesh& mesh = mScene.meshes[i];
             const Material& m = mScene.materials[std::size_t(mesh.material)];
-            if (m.emissiveTexture.texture >= 0 || std::max({m.emissive.x, m.emissive.y, m.emissive.z}) <= 0.0f) continue;
+            if (m.emissiveTexture.texture >= 0 || std::max({m.emissive.x, m.emissive.y, m.emissive.z}) <= 0.0f)
+                continue;
             double area = 0.0;
             glm::dvec3 centre(0.0), normal(0.0);
             for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-                const glm::vec3 a = mesh.vertices[mesh.indices[t]].position, b = mesh.vertices[mesh.indices[t + 1]].position,
+                const glm::vec3 a = mesh.vertices[mesh.indices[t]].position,
+                                b = mesh.vertices[mesh.indices[t + 1]].position,
                                 c = mesh.vertices[mesh.indices[t + 2]].position;
                 const glm::vec3 n = mesh.vertices[mesh.indices[t]].normal + mesh.vertices[mesh.indices[t + 1]].normal +
                                     mesh.vertices[mesh.indices[t + 2]].normal;
@@ -961,7 +1069,8 @@ private:
             emitter.castsShadow = false;
             // Offset past the emitter itself (its extent along the normal).
             float thickness = 0.0f;
-            for (const Vertex& v : emitter.vertices) thickness = std::max(thickness, glm::dot(v.position - bestCentre, bestNormal));
+            for (const Vertex& v : emitter.vertices)
+                thickness = std::max(thickness, glm::dot(v.position - bestCentre, bestNormal));
             Light out;
             out.type = LightKind::Spot;
             out.position = bestCentre + bestNormal * (thickness + 1e-3f * bounds.radius());
@@ -971,17 +1080,19 @@ private:
             const float peak = std::max({m.emissive.x, m.emissive.y, m.emissive.z});
             out.color = m.emissive / peak;
             // The emitter's power π·L·A spread over the cone's solid angle 2π(1 − cos 80°).
-            out.intensity = float(physical(bestPower / (2.0 * 3.14159265358979 * (1.0 - std::cos(double(out.outerAngle)))),
-                                           "the stand-in light of emissive mesh '" + emitter.name +
-                                               "' (its power pi·emission·area over an 80 degree cone)"));
+            out.intensity =
+                float(physical(bestPower / (2.0 * 3.14159265358979 * (1.0 - std::cos(double(out.outerAngle)))),
+                               "the stand-in light of emissive mesh '" + emitter.name +
+                                   "' (its power pi·emission·area over an 80 degree cone)"));
             mScene.light = out;
-            mScene.log.push_back("light: no KHR_lights_punctual light; a spot light (80 degree cone, " + number(bestPower) +
-                                 " W) in front of emissive mesh '" + emitter.name +
+            mScene.log.push_back("light: no KHR_lights_punctual light; a spot light (80 degree cone, " +
+                                 number(bestPower) + " W) in front of emissive mesh '" + emitter.name +
                                  "', which is kept out of the shadow map and the RSM");
             return;
         }
         mScene.light = frameLight(bounds);
-        mScene.log.push_back("light: no light and no constant emitter in the file; a default spot light that frames the scene");
+        mScene.log.push_back(
+            "light: no light and no constant emitter in the file; a default spot light that frames the scene");
     }
 
     std::string mPath;
@@ -989,11 +1100,11 @@ private:
     tinygltf::Model mModel;
     Scene mScene;
     std::map<std::string, std::vector<std::string>> mWarnings;  // problem -> elements (warn())
-    std::vector<std::string> mWarningOrder;                      // problems, first seen first
-    std::map<std::tuple<int, int, bool>, int> mTextures;  // (image, sampler, sRGB) -> Scene::textures
-    std::size_t mTextureBytes = 0;                         // decoded so far, against kMaxTextureBytes
-    mutable std::size_t mGeometryBytes = 0;                // accessors decoded so far (chargeGeometry)
-    std::map<std::pair<int, int>, int> mDetachedIndices;   // (mesh, primitive) -> its index accessor
+    std::vector<std::string> mWarningOrder;                     // problems, first seen first
+    std::map<std::tuple<int, int, bool>, int> mTextures;        // (image, sampler, sRGB) -> Scene::textures
+    std::size_t mTextureBytes = 0;                              // decoded so far, against kMaxTextureBytes
+    mutable std::size_t mGeometryBytes = 0;                     // accessors decoded so far (chargeGeometry)
+    std::map<std::pair<int, int>, int> mDetachedIndices;        // (mesh, primitive) -> its index accessor
     int mDefaultMaterial = -1;
     bool mCamera = false, mLight = false;
     glm::dmat4 mCameraNode{1.0}, mLightNode{1.0};

@@ -20,7 +20,7 @@ using nlohmann::json;
 
 // GLB (glTF 2.0 spec, "Binary glTF Layout"): a 12-byte header (magic, version, length), then chunks of
 // (length, type, bytes), each length a multiple of 4.
-constexpr std::uint32_t kGlbMagic = 0x46546C67;      // "glTF"
+constexpr std::uint32_t kGlbMagic = 0x46546C67;  // "glTF"
 constexpr std::uint32_t kGlbVersion = 2;
 constexpr std::uint32_t kGlbChunkJson = 0x4E4F534A;  // "JSON"
 constexpr std::uint32_t kGlbChunkBin = 0x004E4942;   // "BIN\0"
@@ -29,7 +29,9 @@ constexpr std::size_t kGlbHeaderBytes = 12, kGlbChunkHeaderBytes = 8;
 constexpr double kMaxIndex = 2147483647.0;
 constexpr double kMaxWhole = 9007199254740992.0;  // 2^53
 
-[[noreturn]] void refuse(const std::string& where, const std::string& why) { throw std::runtime_error(where + ": " + why); }
+[[noreturn]] void refuse(const std::string& where, const std::string& why) {
+    throw std::runtime_error(where + ": " + why);
+}
 
 std::string readRegularFile(const std::string& path) {
     // O_NONBLOCK: opening a FIFO must not wait for a writer before fstat can refuse it.
@@ -102,16 +104,40 @@ void checkOneOf(const json& v, const std::string& where, const std::set<std::str
 
 // Keys whose value (when it is not an object or array) is an index, a whole size, or numbers: the same
 // name means the same thing wherever glTF and its extensions use it.
-const std::set<std::string> kIndexKeys = {"mesh",  "camera",   "skin",  "bufferView", "buffer", "source", "sampler",
-                                          "index", "material", "light", "node",       "input",  "output", "scene", "indices"};
+const std::set<std::string> kIndexKeys = {"mesh",   "camera",  "skin",   "bufferView", "buffer",
+                                          "source", "sampler", "index",  "material",   "light",
+                                          "node",   "input",   "output", "scene",      "indices"};
 const std::set<std::string> kIndexArrayKeys = {"children", "nodes", "joints"};
-const std::set<std::string> kWholeKeys = {"byteOffset", "byteLength", "byteStride", "count", "componentType", "mode", "texCoord", "target"};
-const std::set<std::string> kNumberKeys = {"znear",          "zfar",           "yfov",          "aspectRatio",  "xmag",
-                                           "ymag",           "alphaCutoff",    "metallicFactor", "roughnessFactor", "strength",
-                                           "intensity",      "range",          "innerConeAngle", "outerConeAngle", "specularFactor",
-                                           "emissiveStrength", "translation",  "rotation",      "scale",        "matrix",
-                                           "baseColorFactor", "emissiveFactor", "color",        "min",          "max",
-                                           "weights",        "offset",         "specularColorFactor"};
+const std::set<std::string> kWholeKeys = {"byteOffset",    "byteLength", "byteStride", "count",
+                                          "componentType", "mode",       "texCoord",   "target"};
+const std::set<std::string> kNumberKeys = {"znear",
+                                           "zfar",
+                                           "yfov",
+                                           "aspectRatio",
+                                           "xmag",
+                                           "ymag",
+                                           "alphaCutoff",
+                                           "metallicFactor",
+                                           "roughnessFactor",
+                                           "strength",
+                                           "intensity",
+                                           "range",
+                                           "innerConeAngle",
+                                           "outerConeAngle",
+                                           "specularFactor",
+                                           "emissiveStrength",
+                                           "translation",
+                                           "rotation",
+                                           "scale",
+                                           "matrix",
+                                           "baseColorFactor",
+                                           "emissiveFactor",
+                                           "color",
+                                           "min",
+                                           "max",
+                                           "weights",
+                                           "offset",
+                                           "specularColorFactor"};
 
 void walk(const json& v, const std::string& path) {
     if (v.is_array()) {
@@ -126,8 +152,10 @@ void walk(const json& v, const std::string& path) {
         if (key == "extras") continue;
         const bool container = value.is_object() || value.is_array();
         if (kIndexKeys.count(key) && !container) checkIndex(value, where);
-        else if (kWholeKeys.count(key) && !container) checkWhole(value, where);
-        else if (kNumberKeys.count(key)) checkNumbers(value, where);
+        else if (kWholeKeys.count(key) && !container)
+            checkWhole(value, where);
+        else if (kNumberKeys.count(key))
+            checkNumbers(value, where);
         else if (kIndexArrayKeys.count(key) && value.is_array()) {
             for (std::size_t i = 0; i < value.size(); ++i)
                 if (!value[i].is_object()) checkIndex(value[i], at(where, i));
@@ -136,7 +164,8 @@ void walk(const json& v, const std::string& path) {
         } else if (key == "targets" && value.is_array()) {
             for (std::size_t t = 0; t < value.size(); ++t)
                 if (value[t].is_object())
-                    for (auto a = value[t].begin(); a != value[t].end(); ++a) checkIndex(a.value(), at(at(where, t), a.key()));
+                    for (auto a = value[t].begin(); a != value[t].end(); ++a)
+                        checkIndex(a.value(), at(at(where, t), a.key()));
         }
         if (container) walk(value, where);
     }
@@ -165,7 +194,8 @@ int jsonNestingDepth(std::string_view text, int limit) {
         const char c = text[i];
         if (inString) {
             if (c == '\\') ++i;  // the escaped character, a quote included
-            else if (c == '"') inString = false;
+            else if (c == '"')
+                inString = false;
         } else if (c == '"') {
             inString = true;
         } else if (c == '[' || c == '{') {
@@ -184,11 +214,14 @@ void checkGltfJson(const json& doc) {
     int major = 0, minor = 0;
     const json& asset = doc["asset"];
     if (!asset.contains("version") || !parseVersion(asset["version"], major, minor))
-        refuse("asset.version", (asset.contains("version") ? shown(asset["version"]) : std::string("missing")) + " is not a glTF version");
+        refuse("asset.version", (asset.contains("version") ? shown(asset["version"]) : std::string("missing")) +
+                                    " is not a glTF version");
     if (major != 2) refuse("asset.version", shown(asset["version"]) + ": only glTF 2.x is read");
     if (asset.contains("minVersion")) {
-        if (!parseVersion(asset["minVersion"], major, minor)) refuse("asset.minVersion", shown(asset["minVersion"]) + " is not a glTF version");
-        if (major != 2 || minor > 0) refuse("asset.minVersion", shown(asset["minVersion"]) + ": this loader reads glTF 2.0");
+        if (!parseVersion(asset["minVersion"], major, minor))
+            refuse("asset.minVersion", shown(asset["minVersion"]) + " is not a glTF version");
+        if (major != 2 || minor > 0)
+            refuse("asset.minVersion", shown(asset["minVersion"]) + ": this loader reads glTF 2.0");
     }
     walk(doc, "");
     auto each = [&](const char* array, const std::function<void(const json&, const std::string&)>& check) {
@@ -196,25 +229,31 @@ void checkGltfJson(const json& doc) {
             for (std::size_t i = 0; i < doc[array].size(); ++i) check(doc[array][i], at(array, i));
     };
     each("materials", [](const json& m, const std::string& where) {
-        if (m.is_object() && m.contains("alphaMode")) checkOneOf(m["alphaMode"], at(where, "alphaMode"), {"OPAQUE", "MASK", "BLEND"});
+        if (m.is_object() && m.contains("alphaMode"))
+            checkOneOf(m["alphaMode"], at(where, "alphaMode"), {"OPAQUE", "MASK", "BLEND"});
     });
     each("cameras", [](const json& c, const std::string& where) {
-        if (c.is_object() && c.contains("type")) checkOneOf(c["type"], at(where, "type"), {"perspective", "orthographic"});
+        if (c.is_object() && c.contains("type"))
+            checkOneOf(c["type"], at(where, "type"), {"perspective", "orthographic"});
     });
     each("accessors", [](const json& a, const std::string& where) {
         if (!a.is_object()) return;
         if (a.contains("componentType") && a["componentType"].is_number())
             checkOneOf(json(std::to_string(a["componentType"].get<std::int64_t>())), at(where, "componentType"),
                        {"5120", "5121", "5122", "5123", "5125", "5126"});
-        if (a.contains("type")) checkOneOf(a["type"], at(where, "type"), {"SCALAR", "VEC2", "VEC3", "VEC4", "MAT2", "MAT3", "MAT4"});
-        if (a.contains("sparse") && a["sparse"].is_object() && a["sparse"].contains("indices") && a["sparse"]["indices"].is_object()) {
+        if (a.contains("type"))
+            checkOneOf(a["type"], at(where, "type"), {"SCALAR", "VEC2", "VEC3", "VEC4", "MAT2", "MAT3", "MAT4"});
+        if (a.contains("sparse") && a["sparse"].is_object() && a["sparse"].contains("indices") &&
+            a["sparse"]["indices"].is_object()) {
             const json& indices = a["sparse"]["indices"];
             const std::string place = at(at(at(where, "sparse"), "indices"), "componentType");
             if (!indices.contains("componentType") || !indices["componentType"].is_number()) refuse(place, "missing");
-            checkOneOf(json(std::to_string(indices["componentType"].get<std::int64_t>())), place, {"5121", "5123", "5125"});
+            checkOneOf(json(std::to_string(indices["componentType"].get<std::int64_t>())), place,
+                       {"5121", "5123", "5125"});
         }
     });
-    if (doc.contains("extensions") && doc["extensions"].is_object() && doc["extensions"].contains("KHR_lights_punctual")) {
+    if (doc.contains("extensions") && doc["extensions"].is_object() &&
+        doc["extensions"].contains("KHR_lights_punctual")) {
         const json& ext = doc["extensions"]["KHR_lights_punctual"];
         if (ext.is_object() && ext.contains("lights") && ext["lights"].is_array())
             for (std::size_t i = 0; i < ext["lights"].size(); ++i) {
@@ -232,7 +271,8 @@ std::string minimalGlb(const GltfDocument& document) {
     while (json.size() % 4) json += ' ';  // chunks are 4-byte aligned; JSON pads with spaces
     std::string bin = document.bin;
     while (bin.size() % 4) bin += '\0';
-    const std::size_t total = kGlbHeaderBytes + kGlbChunkHeaderBytes + json.size() + (bin.empty() ? 0 : kGlbChunkHeaderBytes + bin.size());
+    const std::size_t total =
+        kGlbHeaderBytes + kGlbChunkHeaderBytes + json.size() + (bin.empty() ? 0 : kGlbChunkHeaderBytes + bin.size());
     put(out, kGlbMagic);
     put(out, kGlbVersion);
     put(out, std::uint32_t(total));
@@ -254,14 +294,19 @@ GltfDocument readGltfDocument(const std::string& path) {
     doc.binary = bytes.size() >= 4 && word(bytes, 0) == kGlbMagic;
     if (doc.binary) {
         if (bytes.size() < kGlbHeaderBytes) refuse("GLB header", "shorter than 12 bytes");
-        if (word(bytes, 4) != kGlbVersion) refuse("GLB header", "version " + std::to_string(word(bytes, 4)) + " (only 2 exists)");
+        if (word(bytes, 4) != kGlbVersion)
+            refuse("GLB header", "version " + std::to_string(word(bytes, 4)) + " (only 2 exists)");
         const std::size_t length = word(bytes, 8);
-        if (length > bytes.size()) refuse("GLB header", "length " + std::to_string(length) + " past the file's " + std::to_string(bytes.size()) + " bytes");
+        if (length > bytes.size())
+            refuse("GLB header",
+                   "length " + std::to_string(length) + " past the file's " + std::to_string(bytes.size()) + " bytes");
         bool json = false, bin = false;
         for (std::size_t at = kGlbHeaderBytes; at < length;) {
-            if (length - at < kGlbChunkHeaderBytes) refuse("GLB chunk at byte " + std::to_string(at), "truncated header");
+            if (length - at < kGlbChunkHeaderBytes)
+                refuse("GLB chunk at byte " + std::to_string(at), "truncated header");
             const std::size_t size = word(bytes, at), type = word(bytes, at + 4);
-            if (size > length - at - kGlbChunkHeaderBytes) refuse("GLB chunk at byte " + std::to_string(at), "its length runs past the file");
+            if (size > length - at - kGlbChunkHeaderBytes)
+                refuse("GLB chunk at byte " + std::to_string(at), "its length runs past the file");
             const std::string_view chunk(bytes.data() + at + kGlbChunkHeaderBytes, size);
             if (!json) {
                 if (type != kGlbChunkJson) refuse("GLB", "the first chunk is not JSON");

@@ -11,9 +11,12 @@ namespace engine {
 
 const char* toString(LightKind kind) {
     switch (kind) {
-    case LightKind::Spot: return "spot";
-    case LightKind::Directional: return "directional";
-    case LightKind::Point: return "point";
+        case LightKind::Spot:
+            return "spot";
+        case LightKind::Directional:
+            return "directional";
+        case LightKind::Point:
+            return "point";
     }
     return "?";
 }
@@ -54,7 +57,10 @@ Mesh makeQuad(const glm::vec3& corner, const glm::vec3& edgeU, const glm::vec3& 
     Mesh mesh;
     mesh.material = material;
     const glm::vec3 n = glm::normalize(glm::cross(edgeU, edgeV));
-    mesh.vertices = {{corner, n, {0, 0}}, {corner + edgeU, n, {1, 0}}, {corner + edgeU + edgeV, n, {1, 1}}, {corner + edgeV, n, {0, 1}}};
+    mesh.vertices = {{corner, n, {0, 0}},
+                     {corner + edgeU, n, {1, 0}},
+                     {corner + edgeU + edgeV, n, {1, 1}},
+                     {corner + edgeV, n, {0, 1}}};
     for (Vertex& v : mesh.vertices) v.tangent = glm::vec4(glm::normalize(edgeU), 1.0f);
     mesh.indices = {0, 1, 2, 0, 2, 3};
     return mesh;
@@ -74,13 +80,14 @@ Mesh makeBox(const glm::vec3& lo, const glm::vec3& hi, int material, bool inward
     const glm::vec3 d = hi - lo;
     const glm::vec3 x(d.x, 0, 0), y(0, d.y, 0), z(0, 0, d.z);
     // Outward faces, each wound counter-clockwise seen from outside.
-    Mesh faces[6] = {makeQuad(lo, z, y, material),           makeQuad(lo + x, y, z, material),
-                     makeQuad(lo, x, z, material),           makeQuad(lo + y, z, x, material),
-                     makeQuad(lo, y, x, material),           makeQuad(lo + z, x, y, material)};
+    Mesh faces[6] = {makeQuad(lo, z, y, material), makeQuad(lo + x, y, z, material),
+                     makeQuad(lo, x, z, material), makeQuad(lo + y, z, x, material),
+                     makeQuad(lo, y, x, material), makeQuad(lo + z, x, y, material)};
     for (Mesh& face : faces) {
         if (inward) {
             for (Vertex& v : face.vertices) v.normal = -v.normal;
-            for (std::size_t i = 0; i < face.indices.size(); i += 3) std::swap(face.indices[i + 1], face.indices[i + 2]);
+            for (std::size_t i = 0; i < face.indices.size(); i += 3)
+                std::swap(face.indices[i + 1], face.indices[i + 2]);
         }
         append(box, face);
     }
@@ -109,7 +116,9 @@ Mesh makeTorus(const glm::vec3& center, const glm::vec3& axis, float majorRadius
         for (int j = 0; j <= sides; ++j) {
             const float theta = tau * float(j) / float(sides);
             const glm::vec3 n = std::cos(theta) * radial + std::sin(theta) * a;
-            mesh.vertices.push_back({center + majorRadius * radial + minorRadius * n, n, {float(i) / float(segments), float(j) / float(sides)}});
+            mesh.vertices.push_back({center + majorRadius * radial + minorRadius * n,
+                                     n,
+                                     {float(i) / float(segments), float(j) / float(sides)}});
         }
     }
     const int row = sides + 1;
@@ -145,9 +154,9 @@ Mesh makeBand(const glm::vec3& base, float radius, float thickness, float height
     const auto row = std::uint32_t(segments + 1);
     auto strip = [&](std::uint32_t lower, std::uint32_t upper, bool flip) {
         for (std::uint32_t i = 0; i < std::uint32_t(segments); ++i) {
-            const std::uint32_t a = lower * row + i, b = lower * row + i + 1, c = upper * row + i, d = upper * row + i + 1;
-            if (!flip)
-                mesh.indices.insert(mesh.indices.end(), {a, c, b, b, c, d});
+            const std::uint32_t a = lower * row + i, b = lower * row + i + 1, c = upper * row + i,
+                                d = upper * row + i + 1;
+            if (!flip) mesh.indices.insert(mesh.indices.end(), {a, c, b, b, c, d});
             else
                 mesh.indices.insert(mesh.indices.end(), {a, b, c, b, d, c});
         }
@@ -186,12 +195,14 @@ Light frameLight(const Bounds& bounds) {
 
 void generateTangents(Mesh& mesh, int uvSet) {
     auto uvOf = [uvSet](const Vertex& v) { return uvSet == 1 ? v.uv1 : v.uv; };
-    std::vector<glm::vec3> tangents(mesh.vertices.size(), glm::vec3(0.0f)), bitangents(mesh.vertices.size(), glm::vec3(0.0f));
+    std::vector<glm::vec3> tangents(mesh.vertices.size(), glm::vec3(0.0f)),
+        bitangents(mesh.vertices.size(), glm::vec3(0.0f));
     for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
         const std::uint32_t a = mesh.indices[i], b = mesh.indices[i + 1], c = mesh.indices[i + 2];
         const glm::vec3 e1 = mesh.vertices[b].position - mesh.vertices[a].position;
         const glm::vec3 e2 = mesh.vertices[c].position - mesh.vertices[a].position;
-        const glm::vec2 d1 = uvOf(mesh.vertices[b]) - uvOf(mesh.vertices[a]), d2 = uvOf(mesh.vertices[c]) - uvOf(mesh.vertices[a]);
+        const glm::vec2 d1 = uvOf(mesh.vertices[b]) - uvOf(mesh.vertices[a]),
+                        d2 = uvOf(mesh.vertices[c]) - uvOf(mesh.vertices[a]);
         const float det = d1.x * d2.y - d2.x * d1.y;
         if (std::abs(det) < 1e-20f) continue;
         const glm::vec3 t = (e1 * d2.y - e2 * d1.y) / det, bt = (e2 * d1.x - e1 * d2.x) / det;
@@ -219,7 +230,9 @@ Scene loadScene(const std::string& nameOrPath, const GltfOptions& options) {
     auto endsWith = [&](const std::string& suffix) {
         if (nameOrPath.size() < suffix.size()) return false;
         for (std::size_t i = 0; i < suffix.size(); ++i)
-            if (std::tolower(static_cast<unsigned char>(nameOrPath[nameOrPath.size() - suffix.size() + i])) != suffix[i]) return false;
+            if (std::tolower(static_cast<unsigned char>(nameOrPath[nameOrPath.size() - suffix.size() + i])) !=
+                suffix[i])
+                return false;
         return true;
     };
     if (endsWith(".gltf") || endsWith(".glb")) return loadGltf(nameOrPath, options);
@@ -250,12 +263,12 @@ Scene makeRoom(bool allDiffuse) {
     const int gold = material("gold torus", {1.0f, 0.78f, 0.34f}, 1.0f, std::sqrt(0.05f), 1.0f);
 
     const float w = 2.0f, h = 3.0f;
-    s.meshes.push_back(makeQuad({-w, 0, w}, {2 * w, 0, 0}, {0, 0, -2 * w}, floor));          // floor, normal +y
-    s.meshes.push_back(makeQuad({-w, h, -w}, {2 * w, 0, 0}, {0, 0, 2 * w}, white));          // ceiling, -y
-    s.meshes.push_back(makeQuad({-w, 0, -w}, {2 * w, 0, 0}, {0, h, 0}, white));              // back, +z
-    s.meshes.push_back(makeQuad({w, 0, w}, {-2 * w, 0, 0}, {0, h, 0}, white));               // front, -z
-    s.meshes.push_back(makeQuad({-w, 0, w}, {0, 0, -2 * w}, {0, h, 0}, red));                // left, +x
-    s.meshes.push_back(makeQuad({w, 0, -w}, {0, 0, 2 * w}, {0, h, 0}, green));               // right, -x
+    s.meshes.push_back(makeQuad({-w, 0, w}, {2 * w, 0, 0}, {0, 0, -2 * w}, floor));  // floor, normal +y
+    s.meshes.push_back(makeQuad({-w, h, -w}, {2 * w, 0, 0}, {0, 0, 2 * w}, white));  // ceiling, -y
+    s.meshes.push_back(makeQuad({-w, 0, -w}, {2 * w, 0, 0}, {0, h, 0}, white));      // back, +z
+    s.meshes.push_back(makeQuad({w, 0, w}, {-2 * w, 0, 0}, {0, h, 0}, white));       // front, -z
+    s.meshes.push_back(makeQuad({-w, 0, w}, {0, 0, -2 * w}, {0, h, 0}, red));        // left, +x
+    s.meshes.push_back(makeQuad({w, 0, -w}, {0, 0, 2 * w}, {0, h, 0}, green));       // right, -x
     s.meshes.push_back(makeTorus({0.2f, 0.62f, -0.6f}, {0.0f, 0.0f, 1.0f}, 0.5f, 0.12f, gold));
 
     s.light.type = LightKind::Spot;

@@ -20,8 +20,8 @@ enum class AlphaMode { Opaque, Mask, Blend };
 // A texture reference: an index into Scene::textures (−1 = none) and its sampler.
 struct TextureRef {
     int texture = -1;
-    int texCoord = 0;       // the UV set: TEXCOORD_0 or _1 (Vertex::uv, uv1); later sets fall back to 0 with a warning
-    float scale = 1.0f;     // normal map scale
+    int texCoord = 0;    // the UV set: TEXCOORD_0 or _1 (Vertex::uv, uv1); later sets fall back to 0 with a warning
+    float scale = 1.0f;  // normal map scale
     // KHR_texture_transform: the texture is sampled at uvLinear · uv + uvOffset (rotation × scale, then the
     // offset); the identity without the extension.
     glm::mat2 uvLinear{1.0f};
@@ -50,7 +50,7 @@ struct Texture {
     std::string name;
     int width = 0, height = 0;
     std::vector<unsigned char> rgba;
-    bool srgb = false;  // base colour and emissive textures are sRGB-encoded
+    bool srgb = false;                           // base colour and emissive textures are sRGB-encoded
     int wrapS = 0x2901, wrapT = 0x2901;          // GL_REPEAT
     int minFilter = 0x2703, magFilter = 0x2601;  // GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR
 };
@@ -59,9 +59,9 @@ struct Vertex {
     glm::vec3 position;
     glm::vec3 normal;
     glm::vec2 uv{0.0f};
-    glm::vec2 uv1{0.0f};                         // glTF TEXCOORD_1 (TEXCOORD_0 where a primitive has none)
+    glm::vec2 uv1{0.0f};                        // glTF TEXCOORD_1 (TEXCOORD_0 where a primitive has none)
     glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};  // xyz world tangent, w = bitangent sign
-    glm::vec4 color{1.0f};                       // glTF COLOR_0 (linear RGBA; alpha 1 from a VEC3), × base colour
+    glm::vec4 color{1.0f};                      // glTF COLOR_0 (linear RGBA; alpha 1 from a VEC3), × base colour
 };
 
 // docs/limits.md states the size the geometry budget charges per vertex.
@@ -69,8 +69,8 @@ static_assert(sizeof(Vertex) == 72, "docs/limits.md: glTF geometry memory");
 
 struct Mesh {
     std::string name;
-    std::vector<Vertex> vertices;       // world space
-    std::vector<std::uint32_t> indices; // triangles
+    std::vector<Vertex> vertices;        // world space
+    std::vector<std::uint32_t> indices;  // triangles
     int material = 0;
     // False for the emitter that stands in for the scene light: it is kept out of the shadow map and the RSM.
     bool castsShadow = true;
@@ -123,7 +123,7 @@ struct Scene {
     std::vector<Texture> textures;
     Light light;
     Camera camera;
-    std::vector<std::string> log;   // what the loader decided and why (chosen light, fallbacks, warnings)
+    std::vector<std::string> log;  // what the loader decided and why (chosen light, fallbacks, warnings)
 
     Bounds bounds() const;
     std::size_t triangleCount() const;
@@ -136,14 +136,15 @@ struct Scene {
 Scene makeBuiltinScene(const std::string& name);
 // Limits of the glTF loader. A file past one is an error naming the element, never a crash or an
 // out-of-memory: the loader trusts nothing in a file before it is checked.
-constexpr std::size_t kMaxAccessorElements = std::size_t(1) << 24;   // elements of one accessor (16 Mi)
-constexpr std::size_t kMaxSceneTriangles = std::size_t(1) << 23;     // triangles of all mesh instances (8 Mi)
-constexpr std::size_t kMaxSceneVertices = std::size_t(1) << 24;      // vertices of all mesh instances (16 Mi; the geometry budget binds first)
-constexpr std::size_t kMaxMeshInstances = std::size_t(1) << 16;      // nodes with a mesh, all scenes' trees
-constexpr int kMaxNodeDepth = 1024;  // levels of a node tree (the loader's walk recurses once a level)
-constexpr int kMaxTextureSize = 16384;       // texels per side: GL 4.5's smallest GL_MAX_TEXTURE_SIZE
+constexpr std::size_t kMaxAccessorElements = std::size_t(1) << 24;  // elements of one accessor (16 Mi)
+constexpr std::size_t kMaxSceneTriangles = std::size_t(1) << 23;    // triangles of all mesh instances (8 Mi)
+constexpr std::size_t kMaxSceneVertices =
+    std::size_t(1) << 24;  // vertices of all mesh instances (16 Mi; the geometry budget binds first)
+constexpr std::size_t kMaxMeshInstances = std::size_t(1) << 16;  // nodes with a mesh, all scenes' trees
+constexpr int kMaxNodeDepth = 1024;     // levels of a node tree (the loader's walk recurses once a level)
+constexpr int kMaxTextureSize = 16384;  // texels per side: GL 4.5's smallest GL_MAX_TEXTURE_SIZE
 constexpr std::size_t kMaxGeometryBytes = std::size_t(1) << 30;  // decoded accessors and built vertices (1 GiB)
-constexpr std::size_t kMaxTextureBytes = std::size_t(1) << 30;  // decoded RGBA8 of all textures (1 GiB)
+constexpr std::size_t kMaxTextureBytes = std::size_t(1) << 30;   // decoded RGBA8 of all textures (1 GiB)
 // Every colour, factor, intensity and product of them (colour × intensity, emissive × strength) must be
 // finite, non-negative and at most this; SceneGLTest renders 1e30 W/sr and stays finite.
 constexpr double kMaxPhysicalValue = 1e30;

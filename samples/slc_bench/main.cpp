@@ -100,17 +100,26 @@ BenchOptions parse(int& argc, char** argv) {
         };
         slcbench::SweepOptions& sw = o.sweepOptions;
         if (flag == "--scene") o.scene = value();
-        else if (flag == "--size") o.size = parseSize(flag, value()), o.sizeGiven = true, sw.sizes = {o.size};
-        else if (flag == "--scaling") o.scaling = true;
-        else if (flag == "--sweep") o.sweep = true;
-        else if (flag == "--temporal") o.temporal = true;
-        else if (flag == "--scenes") o.scalingOptions.scenes = sw.scenes = o.temporalOptions.scenes = parseList(flag, value());
+        else if (flag == "--size")
+            o.size = parseSize(flag, value()), o.sizeGiven = true, sw.sizes = {o.size};
+        else if (flag == "--scaling")
+            o.scaling = true;
+        else if (flag == "--sweep")
+            o.sweep = true;
+        else if (flag == "--temporal")
+            o.temporal = true;
+        else if (flag == "--scenes")
+            o.scalingOptions.scenes = sw.scenes = o.temporalOptions.scenes = parseList(flag, value());
         else if (flag == "--study-frames") {
             o.temporalOptions.frames.clear();
-            for (const std::string& item : parseList(flag, value())) o.temporalOptions.frames.push_back(int(parseInteger(flag, item, 1, 4096)));
-        } else if (flag == "--vpl-sets") o.temporalOptions.vplSets = int(parseInteger(flag, value(), 1, 1000));
-        else if (flag == "--truth-sets") o.temporalOptions.truthSets = int(parseInteger(flag, value(), 1, 10000));
-        else if (flag == "--truth-sites") o.temporalOptions.truthSites = int(parseInteger(flag, value(), 1, slc::kMaxVplSites));
+            for (const std::string& item : parseList(flag, value()))
+                o.temporalOptions.frames.push_back(int(parseInteger(flag, item, 1, 4096)));
+        } else if (flag == "--vpl-sets")
+            o.temporalOptions.vplSets = int(parseInteger(flag, value(), 1, 1000));
+        else if (flag == "--truth-sets")
+            o.temporalOptions.truthSets = int(parseInteger(flag, value(), 1, 10000));
+        else if (flag == "--truth-sites")
+            o.temporalOptions.truthSites = int(parseInteger(flag, value(), 1, slc::kMaxVplSites));
         else if (flag == "--sites") {
             o.scalingOptions.sites.clear();
             for (const std::string& n : parseList(flag, value()))
@@ -121,11 +130,14 @@ BenchOptions parse(int& argc, char** argv) {
             for (const std::string& c : parseList(flag, value()))
                 o.scalingOptions.flatCulling.push_back(parseEither(flag, c, "hierarchical", "flat"));
             sw.flatCulling = o.scalingOptions.flatCulling;
-        } else if (flag == "--results") o.scalingOptions.results = sw.results = o.temporalOptions.results = value();
-        else if (flag == "--vpls") o.vpls = int(parseInteger(flag, value(), 1, slc::kMaxVplSites)), sw.sites = {o.vpls};
+        } else if (flag == "--results")
+            o.scalingOptions.results = sw.results = o.temporalOptions.results = value();
+        else if (flag == "--vpls")
+            o.vpls = int(parseInteger(flag, value(), 1, slc::kMaxVplSites)), sw.sites = {o.vpls};
         else if (flag == "--interleave")
             o.interleave = int(parseInteger(flag, value(), 1, slc::kMaxInterleave)), sw.interleaves = {o.interleave};
-        else if (flag == "--frames") o.frames = sw.frames = int(parseInteger(flag, value(), 1, 1000)), o.framesGiven = true;
+        else if (flag == "--frames")
+            o.frames = sw.frames = int(parseInteger(flag, value(), 1, 1000)), o.framesGiven = true;
         else if (flag == "--delta" || flag == "--deltas") {
             o.deltas.clear();
             for (const std::string& d : parseList(flag, value())) o.deltas.push_back(parsePositive(flag, d));
@@ -136,7 +148,8 @@ BenchOptions parse(int& argc, char** argv) {
                 sw.interleaves.push_back(int(parseInteger(flag, k, 1, slc::kMaxInterleave)));
         } else if (flag == "--tiles") {
             sw.tiles.clear();
-            for (const std::string& t : parseList(flag, value())) sw.tiles.push_back(int(parseInteger(flag, t, 1, slc::kMaxTile)));
+            for (const std::string& t : parseList(flag, value()))
+                sw.tiles.push_back(int(parseInteger(flag, t, 1, slc::kMaxTile)));
         } else if (flag == "--filters") {
             sw.filters.clear();
             for (const std::string& f : parseList(flag, value())) sw.filters.push_back(parseOnOff(flag, f));
@@ -150,44 +163,67 @@ BenchOptions parse(int& argc, char** argv) {
             sw.minDistances.clear();
             for (const std::string& l : parseList(flag, value())) {
                 sw.minDistances.push_back(parseNumbers(flag, l, 1, 1).front());
-                if (!(sw.minDistances.back() >= 0.0f)) throw UsageError(flag + ": expected numbers >= 0, got '" + l + "'");
+                if (!(sw.minDistances.back() >= 0.0f))
+                    throw UsageError(flag + ": expected numbers >= 0, got '" + l + "'");
             }
-        } else if (flag == "--bias-seeds") sw.biasSeeds = int(parseInteger(flag, value(), 2, 1000));
-        else if (flag == "--converged-sites") sw.convergedSites = int(parseInteger(flag, value(), 1, slc::kMaxVplSites));
-        else if (flag == "--converged-rsm-size") sw.convergedRsmSize = int(parseInteger(flag, value(), 1, 16384));
-        else if (flag == "--out") sw.out = value();
-        else if (flag == "--cache") sw.cache = o.temporalOptions.cache = value();
-        else if (flag == "--commit") sw.commit = o.temporalOptions.commit = value();
+        } else if (flag == "--bias-seeds")
+            sw.biasSeeds = int(parseInteger(flag, value(), 2, 1000));
+        else if (flag == "--converged-sites")
+            sw.convergedSites = int(parseInteger(flag, value(), 1, slc::kMaxVplSites));
+        else if (flag == "--converged-rsm-size")
+            sw.convergedRsmSize = int(parseInteger(flag, value(), 1, 16384));
+        else if (flag == "--out")
+            sw.out = value();
+        else if (flag == "--cache")
+            sw.cache = o.temporalOptions.cache = value();
+        else if (flag == "--commit")
+            sw.commit = o.temporalOptions.commit = value();
         else if (flag == "--tag") {
             sw.tag = value();
-            if (sw.tag.empty() || sw.tag.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
-                throw UsageError(flag + ": expected lower-case letters, digits and '_' (it names files), got '" + sw.tag + "'");
+            if (sw.tag.empty() ||
+                sw.tag.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
+                throw UsageError(flag + ": expected lower-case letters, digits and '_' (it names files), got '" +
+                                 sw.tag + "'");
         } else if (flag == "--errors") {
             const std::string v = value();
             if (v == "on") sw.errors = slcbench::ErrorTargets::All;
-            else if (v == "a") sw.errors = slcbench::ErrorTargets::AAndBias;
-            else if (v == "off") sw.errors = slcbench::ErrorTargets::None;
-            else throw UsageError(flag + ": expected on, a or off, got '" + v + "'");
-        } else if (flag == "--errors-up-to-sites") sw.errorsUpToSites = int(parseInteger(flag, value(), 1, slc::kMaxVplSites));
-        else if (flag == "--reference") o.reference = true;
-        else if (flag == "--glossy-receivers") o.glossyReceivers = parseOnOff(flag, value());
+            else if (v == "a")
+                sw.errors = slcbench::ErrorTargets::AAndBias;
+            else if (v == "off")
+                sw.errors = slcbench::ErrorTargets::None;
+            else
+                throw UsageError(flag + ": expected on, a or off, got '" + v + "'");
+        } else if (flag == "--errors-up-to-sites")
+            sw.errorsUpToSites = int(parseInteger(flag, value(), 1, slc::kMaxVplSites));
+        else if (flag == "--reference")
+            o.reference = true;
+        else if (flag == "--glossy-receivers")
+            o.glossyReceivers = parseOnOff(flag, value());
         else if (flag == "--receiver-roulette") {
             o.receiverRoulettes.clear();
             for (const std::string& v : parseList(flag, value())) o.receiverRoulettes.push_back(parseOnOff(flag, v));
-        }
-        else if (flag == "--pixel-tests") o.pixelTests = parseOnOff(flag, value());
-        else if (flag == "--filter") o.filter = parseOnOff(flag, value()), sw.filters = {o.filter};
-        else if (flag == "--cull") o.flatCulling = parseEither(flag, value(), "hierarchical", "flat"), sw.flatCulling = {o.flatCulling};
-        else if (flag == "--tile-lists") o.halfZLists = parseEither(flag, value(), "sub-tiles", "halfz");
-        else if (flag == "--vpl-kinds") parseName(flag, value(), o.kinds);
+        } else if (flag == "--pixel-tests")
+            o.pixelTests = parseOnOff(flag, value());
+        else if (flag == "--filter")
+            o.filter = parseOnOff(flag, value()), sw.filters = {o.filter};
+        else if (flag == "--cull")
+            o.flatCulling = parseEither(flag, value(), "hierarchical", "flat"), sw.flatCulling = {o.flatCulling};
+        else if (flag == "--tile-lists")
+            o.halfZLists = parseEither(flag, value(), "sub-tiles", "halfz");
+        else if (flag == "--vpl-kinds")
+            parseName(flag, value(), o.kinds);
         else if (flag == "--backend") {
             const std::string v = value();
             if (!engine::parse(v, o.backend)) throw UsageError(flag + ": unknown back end '" + v + "'");
             sw.backend = o.temporalOptions.backend = o.backend;
-        } else if (flag == "--methods") o.methods = sw.methods = parseNames<slc::Method>(flag, value());
-        else if (flag == "--bounds") o.bounds = sw.bounds = parseNames<slc::Bound>(flag, value());
-        else if (flag.rfind("--benchmark_", 0) == 0 || flag == "--help" || flag.rfind("--v=", 0) == 0) rest.push_back(argv[i]);
-        else throw UsageError("unknown option '" + flag + "'");
+        } else if (flag == "--methods")
+            o.methods = sw.methods = parseNames<slc::Method>(flag, value());
+        else if (flag == "--bounds")
+            o.bounds = sw.bounds = parseNames<slc::Bound>(flag, value());
+        else if (flag.rfind("--benchmark_", 0) == 0 || flag == "--help" || flag.rfind("--v=", 0) == 0)
+            rest.push_back(argv[i]);
+        else
+            throw UsageError("unknown option '" + flag + "'");
     }
     argc = int(rest.size());
     for (int i = 0; i < argc; ++i) argv[i] = rest[std::size_t(i)];
@@ -211,7 +247,7 @@ struct Harness {
     std::unique_ptr<engine::GlContext> context;
     std::unique_ptr<engine::Renderer> renderer;
     slc::Settings base;
-    std::map<std::pair<float, bool>, std::vector<glm::vec4>> nocull, nocullSpecular;   // per δ and receiver roulette
+    std::map<std::pair<float, bool>, std::vector<glm::vec4>> nocull, nocullSpecular;  // per δ and receiver roulette
     std::vector<glm::vec4> reference, referenceSpecular;
     // One frame with the settings (and L_s when they ask for glossy receivers).
     void render(const slc::Settings& s) {
@@ -228,8 +264,8 @@ void printTable(const std::vector<TableRow>& rows) {
         const slc::KindCounters &g = r.counted.glossy, &d = r.counted.diffuse;
         std::ostringstream line;
         line.precision(3);
-        line << std::fixed << "| " << r.name << " | " << g.positives << " | " << g.evaluations << " | " << g.truePositives
-             << " | " << d.positives << " | " << d.evaluations << " | " << d.truePositives << " | ";
+        line << std::fixed << "| " << r.name << " | " << g.positives << " | " << g.evaluations << " | "
+             << g.truePositives << " | " << d.positives << " | " << d.evaluations << " | " << d.truePositives << " | ";
         line.precision(1);
         line << engine::median(r.ms) << " ms |\n";
         std::cerr << line.str();
@@ -315,7 +351,8 @@ int main(int argc, char** argv) {
                 h.render(s);
                 h.nocull[{delta, receiverRoulette}] = readTexture(h.renderer->irradianceTexture(), options.size);
                 if (s.glossyReceivers)
-                    h.nocullSpecular[{delta, receiverRoulette}] = readTexture(h.renderer->specularTexture(), options.size);
+                    h.nocullSpecular[{delta, receiverRoulette}] =
+                        readTexture(h.renderer->specularTexture(), options.size);
             }
         if (options.reference) {
             slc::Settings s = h.base;
@@ -344,67 +381,80 @@ int main(int argc, char** argv) {
     benchmark::AddCustomContext("glossy_receivers", options.glossyReceivers ? "on" : "off");
 
     for (float delta : options.deltas)
-    for (bool receiverRoulette : options.receiverRoulettes)
-    for (slc::Method method : options.methods) {
-        const bool bounded = slc::methodTraits(method).culls;
-        const std::vector<slc::Bound> bounds = bounded ? options.bounds : std::vector<slc::Bound>{slc::Bound::Ellipsoid};
-        for (slc::Bound bound : bounds) {
-            std::string name = std::string("cull_shade/") + slc::toString(method);
-            if (bounded) name += std::string("/") + slc::toString(bound);
-            if (delta > 0.0f) name += "/delta:" + std::to_string(delta);
-            if (options.glossyReceivers && options.receiverRoulettes.size() > 1)
-                name += receiverRoulette ? "/receiver-roulette:on" : "/receiver-roulette:off";
-            const std::size_t row = h.table.size();
-            h.table.push_back({name, {}, {}});
-            benchmark::RegisterBenchmark(name.c_str(), [&h, row, method, bound, delta, receiverRoulette, size = options.size](benchmark::State& state) {
-                slc::Settings s = h.base;
-                s.method = method;
-                s.bound = bound;
-                s.delta = delta;
-                s.receiverRoulette = receiverRoulette;
-                s.counters = true;  // one untimed frame with counters, and the JIT warm-up
-                h.render(s);
-                const slc::FrameStats counted = h.renderer->slc().stats();
-                h.table[row].counted = counted;
-                const std::vector<glm::vec4> image = readTexture(h.renderer->irradianceTexture(), size);
-                const std::vector<glm::vec4> specular =
-                    s.glossyReceivers ? readTexture(h.renderer->specularTexture(), size) : std::vector<glm::vec4>{};
-                s.counters = false;
-                for (auto _ : state) {
-                    h.render(s);
-                    // cull_shade, and what the receiver-aware roulette adds to a frame whose RSM did not
-                    // change: its reduction and range pass (vpl_generation, skipped otherwise); with
-                    // --filter on, the filter of E (and of L_s).
-                    double ms = 0.0;
-                    for (const slc::PassTime& p : h.renderer->slc().passTimes())
-                        if (p.name == "cull_shade" || p.name == "vpl_generation" || p.name == "filter") ms += p.ms;
-                    state.SetIterationTime(ms * 1e-3);
-                    h.table[row].ms.push_back(ms);
+        for (bool receiverRoulette : options.receiverRoulettes)
+            for (slc::Method method : options.methods) {
+                const bool bounded = slc::methodTraits(method).culls;
+                const std::vector<slc::Bound> bounds =
+                    bounded ? options.bounds : std::vector<slc::Bound>{slc::Bound::Ellipsoid};
+                for (slc::Bound bound : bounds) {
+                    std::string name = std::string("cull_shade/") + slc::toString(method);
+                    if (bounded) name += std::string("/") + slc::toString(bound);
+                    if (delta > 0.0f) name += "/delta:" + std::to_string(delta);
+                    if (options.glossyReceivers && options.receiverRoulettes.size() > 1)
+                        name += receiverRoulette ? "/receiver-roulette:on" : "/receiver-roulette:off";
+                    const std::size_t row = h.table.size();
+                    h.table.push_back({name, {}, {}});
+                    benchmark::RegisterBenchmark(
+                        name.c_str(),
+                        [&h, row, method, bound, delta, receiverRoulette,
+                         size = options.size](benchmark::State& state) {
+                            slc::Settings s = h.base;
+                            s.method = method;
+                            s.bound = bound;
+                            s.delta = delta;
+                            s.receiverRoulette = receiverRoulette;
+                            s.counters = true;  // one untimed frame with counters, and the JIT warm-up
+                            h.render(s);
+                            const slc::FrameStats counted = h.renderer->slc().stats();
+                            h.table[row].counted = counted;
+                            const std::vector<glm::vec4> image = readTexture(h.renderer->irradianceTexture(), size);
+                            const std::vector<glm::vec4> specular =
+                                s.glossyReceivers ? readTexture(h.renderer->specularTexture(), size)
+                                                  : std::vector<glm::vec4>{};
+                            s.counters = false;
+                            for (auto _ : state) {
+                                h.render(s);
+                                // cull_shade, and what the receiver-aware roulette adds to a frame whose RSM did not
+                                // change: its reduction and range pass (vpl_generation, skipped otherwise); with
+                                // --filter on, the filter of E (and of L_s).
+                                double ms = 0.0;
+                                for (const slc::PassTime& p : h.renderer->slc().passTimes())
+                                    if (p.name == "cull_shade" || p.name == "vpl_generation" || p.name == "filter")
+                                        ms += p.ms;
+                                state.SetIterationTime(ms * 1e-3);
+                                h.table[row].ms.push_back(ms);
+                            }
+                            state.counters["glossy_positives"] = counted.glossy.positives;
+                            state.counters["glossy_evaluations"] = counted.glossy.evaluations;
+                            state.counters["diffuse_evaluations"] = counted.diffuse.evaluations;
+                            state.counters["glossy_false_positives"] = counted.glossy.falsePositives;
+                            state.counters["glossy_true_positives"] = counted.glossy.truePositives;
+                            state.counters["diffuse_positives"] = counted.diffuse.positives;
+                            state.counters["diffuse_true_positives"] = counted.diffuse.truePositives;
+                            state.counters["rmse_vs_nocull"] = rmse(image, h.nocull.at({delta, receiverRoulette}));
+                            state.counters["largest_difference_vs_nocull"] =
+                                engine::largestRelativeDifference(image, h.nocull.at({delta, receiverRoulette}));
+                            if (!h.reference.empty()) {
+                                state.counters["rmse_vs_reference"] = rmse(image, h.reference);
+                                state.counters["relative_rmse"] = relativeRmse(image, h.reference);
+                            }
+                            if (!specular.empty()) {
+                                state.counters["specular_rmse_vs_nocull"] =
+                                    rmse(specular, h.nocullSpecular.at({delta, receiverRoulette}));
+                                if (!h.referenceSpecular.empty()) {
+                                    state.counters["specular_rmse_vs_reference"] = rmse(specular, h.referenceSpecular);
+                                    state.counters["specular_relative_rmse"] =
+                                        relativeRmse(specular, h.referenceSpecular);
+                                }
+                            }
+                        })
+                        ->UseManualTime()
+                        ->Unit(benchmark::kMillisecond)
+                        ->Iterations(1)
+                        ->Repetitions(options.frames)
+                        ->ReportAggregatesOnly(true);
                 }
-                state.counters["glossy_positives"] = counted.glossy.positives;
-                state.counters["glossy_evaluations"] = counted.glossy.evaluations;
-                state.counters["diffuse_evaluations"] = counted.diffuse.evaluations;
-                state.counters["glossy_false_positives"] = counted.glossy.falsePositives;
-                state.counters["glossy_true_positives"] = counted.glossy.truePositives;
-                state.counters["diffuse_positives"] = counted.diffuse.positives;
-                state.counters["diffuse_true_positives"] = counted.diffuse.truePositives;
-                state.counters["rmse_vs_nocull"] = rmse(image, h.nocull.at({delta, receiverRoulette}));
-                state.counters["largest_difference_vs_nocull"] = engine::largestRelativeDifference(image, h.nocull.at({delta, receiverRoulette}));
-                if (!h.reference.empty()) {
-                    state.counters["rmse_vs_reference"] = rmse(image, h.reference);
-                    state.counters["relative_rmse"] = relativeRmse(image, h.reference);
-                }
-                if (!specular.empty()) {
-                    state.counters["specular_rmse_vs_nocull"] = rmse(specular, h.nocullSpecular.at({delta, receiverRoulette}));
-                    if (!h.referenceSpecular.empty()) {
-                        state.counters["specular_rmse_vs_reference"] = rmse(specular, h.referenceSpecular);
-                        state.counters["specular_relative_rmse"] = relativeRmse(specular, h.referenceSpecular);
-                    }
-                }
-            })->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(options.frames)
-              ->ReportAggregatesOnly(true);
-        }
-    }
+            }
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
     printTable(h.table);

@@ -28,10 +28,14 @@ ModuleTimes moduleTimes(const std::vector<slc::PassTime>& passes) {
     ModuleTimes t;
     for (const slc::PassTime& p : passes) {
         if (p.name == "vpl_generation") t.generation = p.ms;
-        else if (p.name == "cull_shade") t.cullShade = p.ms;
-        else if (p.name == "filter") t.filter = p.ms;
-        else if (p.name == "cull_shade.shade") t.shade = p.ms;
-        else if (p.name.rfind("cull_shade.", 0) == 0) t.cull += p.ms;  // depth, bounds, coarse, cull, refine
+        else if (p.name == "cull_shade")
+            t.cullShade = p.ms;
+        else if (p.name == "filter")
+            t.filter = p.ms;
+        else if (p.name == "cull_shade.shade")
+            t.shade = p.ms;
+        else if (p.name.rfind("cull_shade.", 0) == 0)
+            t.cull += p.ms;  // depth, bounds, coarse, cull, refine
     }
     t.module = t.generation + t.cullShade + t.filter;
     return t;
@@ -68,8 +72,8 @@ int runScaling(const ScalingOptions& o) {
         auto context = engine::createContext({o.backend, 0, 0, false, nullptr});
         const slc::TimingClock clock = slc::resolveTimingClock(slc::TimingClock::Auto, context->renderer());
         std::ostringstream lines;
-        std::cerr << "slc_bench --scaling on " << context->renderer() << " (" << slc::toString(clock)
-                  << " clock), " << o.size.x << "x" << o.size.y << ", K = " << o.interleave << ", " << o.frames
+        std::cerr << "slc_bench --scaling on " << context->renderer() << " (" << slc::toString(clock) << " clock), "
+                  << o.size.x << "x" << o.size.y << ", K = " << o.interleave << ", " << o.frames
                   << " frames per configuration, interleaved\n";
         for (const std::string& scene : o.scenes) {
             std::vector<Config> configs;

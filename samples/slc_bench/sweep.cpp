@@ -43,10 +43,10 @@ struct Group {
     int sites = 0;
     float roughnessScale = 1.0f;
     std::unique_ptr<engine::Renderer> renderer;
-    std::map<int, engine::ImageF> referenceE, referenceFinal;   // per K; K = 1 is (a′)'s target
+    std::map<int, engine::ImageF> referenceE, referenceFinal;  // per K; K = 1 is (a′)'s target
     std::map<int, std::string> referenceEPath, referenceFinalPath;
-    bool allTargets = false;   // some configuration of the group gets (a′) and (b): the K = 1 reference and
-                               // the converged image are made for it
+    bool allTargets = false;  // some configuration of the group gets (a′) and (b): the K = 1 reference and
+                              // the converged image are made for it
     const engine::ImageF* convergedE = nullptr;
     const engine::ImageF* convergedFinal = nullptr;
     std::string convergedEPath, convergedFinalPath;
@@ -153,7 +153,8 @@ void writeErrorMap(const std::string& path, const engine::ImageF& image, const e
     mean /= double(target.width) * target.height;
     std::vector<unsigned char> rgba(pooled.size() * 4, 255);
     for (std::size_t i = 0; i < pooled.size(); ++i) {
-        const double t = mean > 0.0 && pooled[i] > 0.0 ? std::clamp((std::log10(pooled[i] / mean) + 4.0) / 8.0, 0.0, 1.0) : 0.0;
+        const double t =
+            mean > 0.0 && pooled[i] > 0.0 ? std::clamp((std::log10(pooled[i] / mean) + 4.0) / 8.0, 0.0, 1.0) : 0.0;
         // black → red → yellow → white
         rgba[i * 4 + 0] = (unsigned char)(255.0 * std::min(1.0, 3.0 * t));
         rgba[i * 4 + 1] = (unsigned char)(255.0 * std::clamp(3.0 * t - 1.0, 0.0, 1.0));
@@ -170,7 +171,8 @@ engine::ImageF rgbOf(const engine::ImageF& file, const std::string& path) {
         if (i < 0) throw std::runtime_error(path + ": no R, G and B channels");
     rgb.pixels.resize(std::size_t(file.width) * std::size_t(file.height) * 3);
     for (std::size_t p = 0; p < rgb.pixels.size() / 3; ++p)
-        for (int c = 0; c < 3; ++c) rgb.pixels[p * 3 + std::size_t(c)] = file.pixels[p * std::size_t(file.channels) + std::size_t(index[c])];
+        for (int c = 0; c < 3; ++c)
+            rgb.pixels[p * 3 + std::size_t(c)] = file.pixels[p * std::size_t(file.channels) + std::size_t(index[c])];
     return rgb;
 }
 
@@ -191,8 +193,9 @@ std::string sceneKey(const std::string& scene) {
 
 // A target of `size` from the cache, or rendered and written there: E and the final image. A cached file
 // that is damaged or of another size is rendered again (and the log says why), never trusted.
-std::pair<engine::ImageF, engine::ImageF> cachedTarget(const std::string& ePath, const std::string& finalPath, glm::ivec2 size,
-                                                       const std::function<std::pair<engine::ImageF, engine::ImageF>()>& render) {
+std::pair<engine::ImageF, engine::ImageF> cachedTarget(
+    const std::string& ePath, const std::string& finalPath, glm::ivec2 size,
+    const std::function<std::pair<engine::ImageF, engine::ImageF>()>& render) {
     if (fs::exists(ePath) && fs::exists(finalPath)) {
         std::pair<engine::ImageF, engine::ImageF> images;
         std::string why = cachedImageProblem(ePath, size, images.first);
@@ -225,7 +228,8 @@ constexpr double kCulledEvaluationsGuess = 64.0;
 double frameCost(glm::ivec2 size, int sites, int k, slc::Method method) {
     const double perPixel = double(sites) / double(k * k);
     const bool everyVpl = !slc::methodTraits(method).culls;
-    return double(size.x) * double(size.y) * (1.0 + (everyVpl ? perPixel : std::min(perPixel, kCulledEvaluationsGuess)));
+    return double(size.x) * double(size.y) *
+           (1.0 + (everyVpl ? perPixel : std::min(perPixel, kCulledEvaluationsGuess)));
 }
 
 // Progress and ETA on stderr, by the expected cost of the frames done and to do (frameCost). step()
@@ -244,8 +248,9 @@ public:
         std::ostringstream line;
         line << "\r  [" << std::string(std::size_t(filled), '#') << std::string(std::size_t(kWidth - filled), '.')
              << "] " << int(100.0 * share) << " %, ETA "
-             << (share > 0.0 ? std::to_string(eta / 60) + "m" + (eta % 60 < 10 ? "0" : "") + std::to_string(eta % 60) + "s"
-                             : std::string("?"))
+             << (share > 0.0
+                     ? std::to_string(eta / 60) + "m" + (eta % 60 < 10 ? "0" : "") + std::to_string(eta % 60) + "s"
+                     : std::string("?"))
              << "  " << label.substr(0, 60) << std::string(60 - std::min<std::size_t>(60, label.size()), ' ');
         std::cerr << line.str() << std::flush;
     }
@@ -257,9 +262,7 @@ private:
     Clock::time_point mStart;
 };
 
-std::string relativeTo(const fs::path& file, const fs::path& base) {
-    return fs::relative(file, base).generic_string();
-}
+std::string relativeTo(const fs::path& file, const fs::path& base) { return fs::relative(file, base).generic_string(); }
 
 // What the steps of one sweep share: the options, the folders, the GL context, the scenes, the groups with
 // their renderers and targets, the configurations with their rows, and the progress line.
@@ -288,54 +291,62 @@ struct Sweep {
 std::string expand(const SweepOptions& o, std::vector<Group>& groups, std::vector<Config>& configs) {
     std::set<std::string> seen;
     for (const std::string& scene : o.scenes)
-    for (glm::ivec2 size : o.sizes)
-    for (int sites : o.sites)
-    for (float roughness : o.roughnessScales) {
-        Group g;
-        g.scene = scene, g.size = size, g.sites = sites, g.roughnessScale = roughness;
-        groups.push_back(std::move(g));
-        for (slc::Method method : o.methods)
-        for (slc::Bound bound : o.bounds)
-        for (float delta : o.deltas)
-        for (int k : o.interleaves)
-        for (int tile : o.tiles)
-        for (bool filter : o.filters)
-        for (bool flat : o.flatCulling)
-        for (float minDistance : o.minDistances) {
-            Config c;
-            c.group = groups.size() - 1;
-            c.defaultDelta = delta == 0.0f && hasDelta(method);
-            c.defaultTile = tile == 0 && bounded(method);
-            c.errors = o.errorsUpToSites > 0 && sites > o.errorsUpToSites ? ErrorTargets::None : o.errors;
-            engine::RenderSettings& s = c.settings;
-            s.size = size;
-            s.roughnessScale = roughness;
-            s.slc.method = method;
-            s.slc.bound = bounded(method) ? bound : slc::Bound::Ellipsoid;
-            s.slc.delta = hasDelta(method) ? delta : 0.0f;
-            s.slc.vplSites = sites;
-            s.slc.interleave = k;
-            s.slc.tile = bounded(method) ? tile : 0;
-            s.slc.filter = filter;
-            s.slc.flatCulling = method == slc::Method::Tiled && flat;
-            s.slc.minDistance = minDistance;
-            if (std::string why = slc::validate(s.slc); !why.empty()) return why;
-            s.slc = slc::resolveDefaults(s.slc);
-            std::ostringstream name;
-            name << sceneStem(scene) << "/" << sizeName(size) << "/sites:" << sites;
-            if (roughness != 1.0f) name << "/roughness:" << roughness;
-            name << "/" << slc::toString(method);
-            if (bounded(method)) name << "/" << slc::toString(s.slc.bound) << "/tile:" << s.slc.tile;
-            if (method == slc::Method::Tiled) name << (s.slc.flatCulling ? "/flat" : "/hierarchical");
-            if (hasDelta(method)) name << "/delta:" << s.slc.delta;
-            name << "/K:" << k << "/filter:" << (filter ? "on" : "off");
-            if (minDistance > 0.0f) name << "/min-distance:" << minDistance;
-            c.name = name.str();
-            if (!seen.insert(c.name).second) continue;  // an axis this method ignores
-            if (c.errors == ErrorTargets::All) groups.back().allTargets = true;
-            configs.push_back(std::move(c));
-        }
-    }
+        for (glm::ivec2 size : o.sizes)
+            for (int sites : o.sites)
+                for (float roughness : o.roughnessScales) {
+                    Group g;
+                    g.scene = scene, g.size = size, g.sites = sites, g.roughnessScale = roughness;
+                    groups.push_back(std::move(g));
+                    for (slc::Method method : o.methods)
+                        for (slc::Bound bound : o.bounds)
+                            for (float delta : o.deltas)
+                                for (int k : o.interleaves)
+                                    for (int tile : o.tiles)
+                                        for (bool filter : o.filters)
+                                            for (bool flat : o.flatCulling)
+                                                for (float minDistance : o.minDistances) {
+                                                    Config c;
+                                                    c.group = groups.size() - 1;
+                                                    c.defaultDelta = delta == 0.0f && hasDelta(method);
+                                                    c.defaultTile = tile == 0 && bounded(method);
+                                                    c.errors = o.errorsUpToSites > 0 && sites > o.errorsUpToSites
+                                                                   ? ErrorTargets::None
+                                                                   : o.errors;
+                                                    engine::RenderSettings& s = c.settings;
+                                                    s.size = size;
+                                                    s.roughnessScale = roughness;
+                                                    s.slc.method = method;
+                                                    s.slc.bound = bounded(method) ? bound : slc::Bound::Ellipsoid;
+                                                    s.slc.delta = hasDelta(method) ? delta : 0.0f;
+                                                    s.slc.vplSites = sites;
+                                                    s.slc.interleave = k;
+                                                    s.slc.tile = bounded(method) ? tile : 0;
+                                                    s.slc.filter = filter;
+                                                    s.slc.flatCulling = method == slc::Method::Tiled && flat;
+                                                    s.slc.minDistance = minDistance;
+                                                    if (std::string why = slc::validate(s.slc); !why.empty())
+                                                        return why;
+                                                    s.slc = slc::resolveDefaults(s.slc);
+                                                    std::ostringstream name;
+                                                    name << sceneStem(scene) << "/" << sizeName(size)
+                                                         << "/sites:" << sites;
+                                                    if (roughness != 1.0f) name << "/roughness:" << roughness;
+                                                    name << "/" << slc::toString(method);
+                                                    if (bounded(method))
+                                                        name << "/" << slc::toString(s.slc.bound)
+                                                             << "/tile:" << s.slc.tile;
+                                                    if (method == slc::Method::Tiled)
+                                                        name << (s.slc.flatCulling ? "/flat" : "/hierarchical");
+                                                    if (hasDelta(method)) name << "/delta:" << s.slc.delta;
+                                                    name << "/K:" << k << "/filter:" << (filter ? "on" : "off");
+                                                    if (minDistance > 0.0f) name << "/min-distance:" << minDistance;
+                                                    c.name = name.str();
+                                                    if (!seen.insert(c.name).second)
+                                                        continue;  // an axis this method ignores
+                                                    if (c.errors == ErrorTargets::All) groups.back().allTargets = true;
+                                                    configs.push_back(std::move(c));
+                                                }
+                }
     return {};
 }
 
@@ -372,9 +383,10 @@ void renderTargets(Sweep& w) {
         g.convergedFinalPath = (w.cache / (key.str() + "-final.exr")).string();
         if (!w.converged.count(key.str())) {
             w.progress->step("converged image, " + sceneStem(g.scene) + " " + sizeName(g.size),
-                          frameCost(g.size, w.o.convergedSites, 1, slc::Method::Reference));
-            std::cerr << "\n  converged image: " << sceneStem(g.scene) << " " << sizeName(g.size) << ", reference, K = 1, "
-                      << w.o.convergedSites << " sites, " << w.o.convergedRsmSize << "² RSM (cached in " << w.cache.string() << ")\n";
+                             frameCost(g.size, w.o.convergedSites, 1, slc::Method::Reference));
+            std::cerr << "\n  converged image: " << sceneStem(g.scene) << " " << sizeName(g.size)
+                      << ", reference, K = 1, " << w.o.convergedSites << " sites, " << w.o.convergedRsmSize
+                      << "² RSM (cached in " << w.cache.string() << ")\n";
             w.converged[key.str()] = cachedTarget(g.convergedEPath, g.convergedFinalPath, g.size, [&] {
                 engine::Renderer renderer(w.context->procAddress(), w.clock);
                 renderer.setScene(w.scenes.at(g.scene));
@@ -405,18 +417,19 @@ void renderTargets(Sweep& w) {
         s.slc.interleave = k;
         s.slc.filter = false;
         w.progress->step("reference, K = " + std::to_string(k) + ", " + sceneStem(g.scene) + " " + sizeName(g.size) +
-                      ", " + std::to_string(g.sites) + " sites",
-                      frameCost(g.size, g.sites, k, slc::Method::Reference));
+                             ", " + std::to_string(g.sites) + " sites",
+                         frameCost(g.size, g.sites, k, slc::Method::Reference));
         // Cached like the converged image: sweeps of one run share their references.
         std::ostringstream stem;
         stem << "reference-" << sceneKey(g.scene) << "-" << sizeName(g.size) << "-roughness" << g.roughnessScale
              << "-sites" << g.sites << "-K" << k << "-" << w.o.commit;
         g.referenceEPath[k] = (w.cache / (stem.str() + "-E.exr")).string();
         g.referenceFinalPath[k] = (w.cache / (stem.str() + "-final.exr")).string();
-        std::tie(g.referenceE[k], g.referenceFinal[k]) = cachedTarget(g.referenceEPath[k], g.referenceFinalPath[k], g.size, [&] {
-            g.renderer->render(s);
-            return std::make_pair(g.renderer->readIrradiance(), g.renderer->readRadiance());
-        });
+        std::tie(g.referenceE[k], g.referenceFinal[k]) =
+            cachedTarget(g.referenceEPath[k], g.referenceFinalPath[k], g.size, [&] {
+                g.renderer->render(s);
+                return std::make_pair(g.renderer->readIrradiance(), g.renderer->readRadiance());
+            });
     }
 }
 
@@ -441,15 +454,16 @@ json describe(const Sweep& w, const Config& c, const slc::FrameStats& counted) {
             {"tile", bounded(c.settings.slc.method) ? json(c.settings.slc.tile) : json(nullptr)},
             {"filter", c.settings.slc.filter},
             {"cull_mode", c.settings.slc.method == slc::Method::Tiled
-                             ? json(c.settings.slc.flatCulling ? "flat" : "hierarchical") : json(nullptr)},
+                              ? json(c.settings.slc.flatCulling ? "flat" : "hierarchical")
+                              : json(nullptr)},
             {"roughness_scale", g.roughnessScale},
             {"min_distance", c.settings.slc.minDistance},
             {"rsm_size", engine::resolvedRsmSize(c.settings)},
             {"frames", w.o.frames},
             {"errors", c.errors != ErrorTargets::None},
             {"error_targets", c.errors == ErrorTargets::All        ? json{"a", "a1", "b"}
-                             : c.errors == ErrorTargets::AAndBias ? json{"a"}
-                                                                  : json::array()},
+                              : c.errors == ErrorTargets::AAndBias ? json{"a"}
+                                                                   : json::array()},
             {"positives", gl.positives + di.positives},
             {"true_positives", gl.truePositives + di.truePositives},
             {"false_positives", gl.falsePositives + di.falsePositives},
@@ -463,7 +477,7 @@ json describe(const Sweep& w, const Config& c, const slc::FrameStats& counted) {
             {"diffuse_false_positives", di.falsePositives},
             {"diffuse_evaluations", di.evaluations},
             {"glossy_vpls", counted.glossyVpls},
-           {"diffuse_vpls", counted.diffuseVpls}};
+            {"diffuse_vpls", counted.diffuseVpls}};
 }
 
 // 4. Per configuration, untimed: counters, images, errors against the targets, the bias over seeds.
@@ -503,7 +517,8 @@ void measureErrors(Sweep& w) {
         if (bias.empty()) bias = {meanDifference(rawE, g.referenceE.at(k))};
         double biasMean = 0, biasVar = 0;
         for (double b : bias) biasMean += b / double(bias.size());
-        for (double b : bias) biasVar += (b - biasMean) * (b - biasMean) / double(std::max<std::size_t>(1, bias.size() - 1));
+        for (double b : bias)
+            biasVar += (b - biasMean) * (b - biasMean) / double(std::max<std::size_t>(1, bias.size() - 1));
 
         const fs::path ePath = w.images / (c.id + "-E.exr"), finalPath = w.images / (c.id + "-final.exr");
         engine::writeExr(ePath.string(), outE);
@@ -520,23 +535,25 @@ void measureErrors(Sweep& w) {
         // Where (b)'s error sits, or (a)'s where (b) is not computed.
         const fs::path mapPath = w.errorMaps / (c.id + ".png");
         if (all) writeErrorMap(mapPath.string(), outE, *g.convergedE);
-        else writeErrorMap(mapPath.string(), rawE, g.referenceE.at(k));
+        else
+            writeErrorMap(mapPath.string(), rawE, g.referenceE.at(k));
 
-        row.update(json{{"relmse_epsilon_share", kRelMseEpsilonShare},
-                        {"robust_share", kRobustShare},
-                        {"robust_excluded_pixels", robustExcluded(std::size_t(g.size.x) * std::size_t(g.size.y))},
-                        {"bias_seeds", biasSeeds},
-                        {"bias_E", biasMean},
-                        {"bias_E_stderr", std::sqrt(biasVar / double(std::max<std::size_t>(1, bias.size())))},
-                        {"bias_E_relative", meanOf(g.referenceE.at(k)) > 0.0 ? biasMean / meanOf(g.referenceE.at(k)) : 0.0},
-                        {"image_E", relativeTo(ePath, w.base)},
-                        {"image_final", relativeTo(finalPath, w.base)},
-                        {"image_unfiltered_E", relativeTo(rawEPath, w.base)},
-                        {"image_unfiltered_final", relativeTo(rawFinalPath, w.base)},
-                        {"image_a_E", relativeTo(g.referenceEPath.at(k), w.base)},
-                        {"image_a_final", relativeTo(g.referenceFinalPath.at(k), w.base)},
-                        {"error_map", relativeTo(mapPath, w.base)},
-                        {"error_map_target", all ? "b" : "a"}});
+        row.update(
+            json{{"relmse_epsilon_share", kRelMseEpsilonShare},
+                 {"robust_share", kRobustShare},
+                 {"robust_excluded_pixels", robustExcluded(std::size_t(g.size.x) * std::size_t(g.size.y))},
+                 {"bias_seeds", biasSeeds},
+                 {"bias_E", biasMean},
+                 {"bias_E_stderr", std::sqrt(biasVar / double(std::max<std::size_t>(1, bias.size())))},
+                 {"bias_E_relative", meanOf(g.referenceE.at(k)) > 0.0 ? biasMean / meanOf(g.referenceE.at(k)) : 0.0},
+                 {"image_E", relativeTo(ePath, w.base)},
+                 {"image_final", relativeTo(finalPath, w.base)},
+                 {"image_unfiltered_E", relativeTo(rawEPath, w.base)},
+                 {"image_unfiltered_final", relativeTo(rawFinalPath, w.base)},
+                 {"image_a_E", relativeTo(g.referenceEPath.at(k), w.base)},
+                 {"image_a_final", relativeTo(g.referenceFinalPath.at(k), w.base)},
+                 {"error_map", relativeTo(mapPath, w.base)},
+                 {"error_map_target", all ? "b" : "a"}});
         put(row, "err_a_E", compare(rawE, g.referenceE.at(k)));
         put(row, "err_a_final", compare(rawFinal, g.referenceFinal.at(k)));
         if (!all) continue;
@@ -609,8 +626,9 @@ void printErrorTable(const Sweep& w) {
     for (const Config& c : w.configs) {
         if (c.errors == ErrorTargets::None) continue;
         if (!header) {
-            std::cerr << "\n| configuration | module ms | positives / px | (a) E relMSE | (a') E relMSE | (b) E relMSE | (b) robust | bias / stderr |\n"
-                         "|---|---|---|---|---|---|---|---|\n";
+            std::cerr
+                << "\n| configuration | module ms | positives / px | (a) E relMSE | (a') E relMSE | (b) E relMSE | (b) robust | bias / stderr |\n"
+                   "|---|---|---|---|---|---|---|---|\n";
             header = true;
         }
         const json& r = c.row;
@@ -620,13 +638,15 @@ void printErrorTable(const Sweep& w) {
             std::ostringstream v;
             v.precision(3);
             if (r.contains(name)) v << r[name].get<double>();
-            else v << "n/a";
+            else
+                v << "n/a";
             return v.str();
         };
         const double stderr_ = r["bias_E_stderr"].get<double>();
-        line << "| " << c.name << " | " << r["module_ms"].get<double>() << " | " << r["positives"].get<double>() << " | "
-             << field("err_a_E_relmse") << " | " << field("err_a1_E_relmse") << " | " << field("err_b_E_relmse") << " | "
-             << field("err_b_E_relmse_robust") << " | " << (stderr_ > 0.0 ? r["bias_E"].get<double>() / stderr_ : 0.0) << " |\n";
+        line << "| " << c.name << " | " << r["module_ms"].get<double>() << " | " << r["positives"].get<double>()
+             << " | " << field("err_a_E_relmse") << " | " << field("err_a1_E_relmse") << " | "
+             << field("err_b_E_relmse") << " | " << field("err_b_E_relmse_robust") << " | "
+             << (stderr_ > 0.0 ? r["bias_E"].get<double>() / stderr_ : 0.0) << " |\n";
         std::cerr << line.str();
     }
 }

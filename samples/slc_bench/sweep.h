@@ -64,26 +64,26 @@ struct SweepOptions {
     std::vector<std::string> scenes{"room", "caustic"};
     std::vector<slc::Method> methods{slc::Method::Tiled, slc::Method::NoCull, slc::Method::Reference};
     std::vector<slc::Bound> bounds{slc::Bound::Ellipsoid};
-    std::vector<float> deltas{0.0f};           // 0 = the module's default
+    std::vector<float> deltas{0.0f};  // 0 = the module's default
     std::vector<int> sites{65536};
     std::vector<int> interleaves{8};
-    std::vector<int> tiles{0};                 // 0 = the module's default
+    std::vector<int> tiles{0};  // 0 = the module's default
     std::vector<bool> filters{true};
     std::vector<glm::ivec2> sizes{{480, 270}};
     std::vector<float> roughnessScales{1.0f};
-    std::vector<bool> flatCulling{false};      // hierarchical
-    std::vector<float> minDistances{0.0f};     // Settings::minDistance; 0 = off (the targets never clamp)
+    std::vector<bool> flatCulling{false};   // hierarchical
+    std::vector<float> minDistances{0.0f};  // Settings::minDistance; 0 = off (the targets never clamp)
     int frames = 5;
     int biasSeeds = 8;
     int convergedSites = 1 << 17;
     int convergedRsmSize = 1024;
-    std::string results;                       // JSON lines (required)
-    std::string out;                           // the EXRs and error maps; empty: beside --results
-    std::string cache;                         // converged images; empty: <out>/cache
-    std::string commit = "unknown";            // recorded in every row (scripts/bench.sh passes git's)
-    std::string tag = "sweep";                 // prefixes ids and file names: sweeps can share --out
+    std::string results;             // JSON lines (required)
+    std::string out;                 // the EXRs and error maps; empty: beside --results
+    std::string cache;               // converged images; empty: <out>/cache
+    std::string commit = "unknown";  // recorded in every row (scripts/bench.sh passes git's)
+    std::string tag = "sweep";       // prefixes ids and file names: sweeps can share --out
     ErrorTargets errors = ErrorTargets::All;
-    int errorsUpToSites = 0;                   // configurations with more sites get no errors; 0 = no limit
+    int errorsUpToSites = 0;  // configurations with more sites get no errors; 0 = no limit
     engine::Backend backend = engine::Backend::Auto;
 };
 

@@ -44,7 +44,8 @@ struct Pose {
     std::string key() const {
         std::ostringstream k;
         k.precision(9);
-        for (const glm::vec3& v : {camera.position, camera.target, light.position, light.direction}) k << v.x << "_" << v.y << "_" << v.z << "_";
+        for (const glm::vec3& v : {camera.position, camera.target, light.position, light.direction})
+            k << v.x << "_" << v.y << "_" << v.z << "_";
         return std::to_string(std::hash<std::string>{}(k.str()));
     }
 };
@@ -72,8 +73,8 @@ struct Study {
     // The converged truth at a pose, from the cache or rendered (the mean of truthSets reference frames).
     const engine::ImageF& truth(const std::string& scene, const Pose& pose) {
         std::ostringstream name;
-        name << "truth-" << fs::path(scene).stem().string() << "-" << o.size.x << "x" << o.size.y << "-" << pose.key() << "-sets"
-             << o.truthSets << "-sites" << o.truthSites << "-" << o.commit << ".exr";
+        name << "truth-" << fs::path(scene).stem().string() << "-" << o.size.x << "x" << o.size.y << "-" << pose.key()
+             << "-sets" << o.truthSets << "-sites" << o.truthSites << "-" << o.commit << ".exr";
         const std::string path = (cache / name.str()).string();
         if (auto found = truths.find(path); found != truths.end()) return found->second;
         if (fs::exists(path)) {
@@ -82,7 +83,8 @@ struct Study {
             if (why.empty()) return truths[path] = cached;
             std::cerr << "slc_bench: cached truth " << path << ": " << why << "; rendering it again\n";
         }
-        std::cerr << "slc_bench: truth " << name.str() << ": " << o.truthSets << " reference frames of " << o.truthSites << " sites\n";
+        std::cerr << "slc_bench: truth " << name.str() << ": " << o.truthSets << " reference frames of " << o.truthSites
+                  << " sites\n";
         engine::ImageF mean;
         for (int i = 0; i < o.truthSets; ++i) {
             slc::Settings s;
@@ -91,10 +93,12 @@ struct Study {
             s.interleave = 1;
             s.filter = false;
             s.vplSeed = s.seed = kTruthSeed + std::uint32_t(i);
-            s.glossyVpls = slc::GlossyVpls::Point;  // the limit both glossy VPL kinds converge to, without the patches' bias
+            s.glossyVpls =
+                slc::GlossyVpls::Point;  // the limit both glossy VPL kinds converge to, without the patches' bias
             const engine::ImageF image = frame(pose, settings(s));
             if (i == 0) mean = image, std::fill(mean.pixels.begin(), mean.pixels.end(), 0.0f);
-            for (std::size_t p = 0; p < image.pixels.size(); ++p) mean.pixels[p] += image.pixels[p] / float(o.truthSets);
+            for (std::size_t p = 0; p < image.pixels.size(); ++p)
+                mean.pixels[p] += image.pixels[p] / float(o.truthSets);
         }
         engine::writeExr(path, mean);
         return truths[path] = mean;
@@ -114,16 +118,27 @@ struct Study {
             for (int f = 0; f < longest; ++f) {
                 r.frameIndex = std::uint32_t(f);
                 const engine::ImageF image = frame(pose, r);
-                if (std::find(o.frames.begin(), o.frames.end(), f + 1) != o.frames.end()) accumulated[f + 1].push_back(errorsOf(image, t));
+                if (std::find(o.frames.begin(), o.frames.end(), f + 1) != o.frames.end())
+                    accumulated[f + 1].push_back(errorsOf(image, t));
             }
         }
         auto row = [&](const char* mode, int frames, const std::vector<StudyErrors>& e) {
             double mad = 0.0, rel = 0.0, mad2 = 0.0;
-            for (const StudyErrors& x : e) mad += x.mad / double(e.size()), rel += x.relMse / double(e.size()), mad2 += x.mad * x.mad / double(e.size());
-            rows.push_back({{"kind", "temporal_static"}, {"scene", scene}, {"size", {o.size.x, o.size.y}}, {"mode", mode},
-                            {"frames", frames}, {"vpl_sets", e.size()}, {"mad", mad}, {"relmse", rel},
-                            {"mad_sd", std::sqrt(std::max(0.0, mad2 - mad * mad))}, {"truth_sets", o.truthSets},
-                            {"truth_sites", o.truthSites}, {"commit", o.commit}});
+            for (const StudyErrors& x : e)
+                mad += x.mad / double(e.size()), rel += x.relMse / double(e.size()),
+                    mad2 += x.mad * x.mad / double(e.size());
+            rows.push_back({{"kind", "temporal_static"},
+                            {"scene", scene},
+                            {"size", {o.size.x, o.size.y}},
+                            {"mode", mode},
+                            {"frames", frames},
+                            {"vpl_sets", e.size()},
+                            {"mad", mad},
+                            {"relmse", rel},
+                            {"mad_sd", std::sqrt(std::max(0.0, mad2 - mad * mad))},
+                            {"truth_sets", o.truthSets},
+                            {"truth_sites", o.truthSites},
+                            {"commit", o.commit}});
         };
         for (int frames : o.frames) row("off", frames, off);  // without accumulation, frames add nothing
         for (const auto& [frames, e] : accumulated) row("accumulate", frames, e);
@@ -135,7 +150,8 @@ struct Study {
             Pose p = still;
             const glm::vec3 offset(o.step * float(std::max(0, f - (o.stillFrames - 1))), 0.0f, 0.0f);
             if (std::string(name) == "light") p.light.position += offset;
-            else p.camera.position += offset, p.camera.target += offset;
+            else
+                p.camera.position += offset, p.camera.target += offset;
             return p;
         };
         for (slc::Temporal mode : {slc::Temporal::Off, slc::Temporal::Accumulate}) {
@@ -148,8 +164,10 @@ struct Study {
                 r.frameIndex = std::uint32_t(f);
                 const Pose pose = poseAt(f);
                 const engine::ImageF image = frame(pose, r);
-                json row = {{"kind", "temporal_path"}, {"scene", scene}, {"size", {o.size.x, o.size.y}}, {"path", name},
-                            {"mode", slc::toString(mode)}, {"frame", f}, {"moving", f >= o.stillFrames}, {"commit", o.commit}};
+                json row = {{"kind", "temporal_path"},      {"scene", scene},
+                            {"size", {o.size.x, o.size.y}}, {"path", name},
+                            {"mode", slc::toString(mode)},  {"frame", f},
+                            {"moving", f >= o.stillFrames}, {"commit", o.commit}};
                 if (f > 0) row["change"] = errorsOf(image, last).mad;
                 // The truth at every moving frame's position; the still frames share the first.
                 const StudyErrors e = errorsOf(image, truth(scene, pose));
@@ -167,7 +185,9 @@ struct Study {
 int runTemporalStudy(const TemporalOptions& o) {
     try {
         if (o.results.empty()) throw std::runtime_error("--temporal needs --results FILE.jsonl");
-        Study study{o, fs::path(o.cache.empty() ? fs::path(o.results).parent_path() / "cache" : fs::path(o.cache)), {}, {}, {}, {}};
+        Study study{o,  fs::path(o.cache.empty() ? fs::path(o.results).parent_path() / "cache" : fs::path(o.cache)),
+                    {}, {},
+                    {}, {}};
         fs::create_directories(study.cache);
         study.context = engine::createContext({o.backend, 0, 0, false, nullptr});
         study.renderer = std::make_unique<engine::Renderer>(study.context->procAddress(), slc::TimingClock::Auto);

@@ -190,9 +190,11 @@ void makeEglContext() {
     const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, 0, EGL_NONE};
     EGLConfig config = nullptr;
     EGLint count = 0;
-    if (!eglChooseConfig(display, configAttribs, &config, 1, &count) || count == 0) throw std::runtime_error("no EGL config");
-    const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
-                                     EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+    if (!eglChooseConfig(display, configAttribs, &config, 1, &count) || count == 0)
+        throw std::runtime_error("no EGL config");
+    const EGLint contextAttribs[] = {
+        EGL_CONTEXT_MAJOR_VERSION,           4,       EGL_CONTEXT_MINOR_VERSION, 5, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
     EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttribs);
     if (context == EGL_NO_CONTEXT || !eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context))
         throw std::runtime_error("no GL 4.5 core context");
@@ -224,7 +226,8 @@ int run() {
     }
     const GLuint gbufferProgram = program(kVertex, kGbufferFragment), directProgram = program(kVertex, kDirectFragment);
     const GLuint normals = texture(GL_RG16F, kWidth, kHeight), albedo = texture(GL_RGBA8, kWidth, kHeight);
-    const GLuint depth = texture(GL_DEPTH_COMPONENT32F, kWidth, kHeight), finalColor = texture(GL_RGBA32F, kWidth, kHeight);
+    const GLuint depth = texture(GL_DEPTH_COMPONENT32F, kWidth, kHeight),
+                 finalColor = texture(GL_RGBA32F, kWidth, kHeight);
     const GLuint gbuffer = framebuffer({normals, albedo}, depth), finalTarget = framebuffer({finalColor}, depth);
     const GLuint irradiance = texture(GL_RGBA32F, kWidth, kHeight);
 
@@ -270,7 +273,8 @@ int run() {
         for (int f = 0; f < 6; ++f) {
             const glm::vec3 up = std::abs(axes[f].y) > 0.5f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
             const glm::mat4 faceView = glm::lookAt(kLightPosition, kLightPosition + axes[f], up);
-            glUniformMatrix4fv(glGetUniformLocation(rsmProgram, "viewProj"), 1, GL_FALSE, glm::value_ptr(faceProj * faceView));
+            glUniformMatrix4fv(glGetUniformLocation(rsmProgram, "viewProj"), 1, GL_FALSE,
+                               glm::value_ptr(faceProj * faceView));
             glUniform3fv(glGetUniformLocation(rsmProgram, "faceAxis"), 1, glm::value_ptr(axes[f]));
             glViewport((f % 3) * kFace, (f / 3) * kFace, kFace, kFace);
             glDrawArrays(GL_TRIANGLES, 0, GLsizei(vertices.size()));

@@ -70,7 +70,8 @@ void replaceLogLine(std::vector<std::string>& log, const std::string& prefix, co
         return;
     }
     *first = line;
-    log.erase(std::remove_if(first + 1, log.end(), [&](const std::string& l) { return l.rfind(prefix, 0) == 0; }), log.end());
+    log.erase(std::remove_if(first + 1, log.end(), [&](const std::string& l) { return l.rfind(prefix, 0) == 0; }),
+              log.end());
 }
 
 void applyOverrides(const Options& o, engine::Scene& scene) {
@@ -103,8 +104,10 @@ json temporalJson(const slc::Settings& settings, const slc::TemporalStats& t, gl
 
 json countersJson(const slc::FrameStats& stats) {
     auto counters = [](const slc::KindCounters& c) {
-        return json{{"positives", c.positives}, {"evaluations", c.evaluations},
-                    {"true_positives", c.truePositives}, {"false_positives", c.falsePositives}};
+        return json{{"positives", c.positives},
+                    {"evaluations", c.evaluations},
+                    {"true_positives", c.truePositives},
+                    {"false_positives", c.falsePositives}};
     };
     return {{"glossy", counters(stats.glossy)}, {"diffuse", counters(stats.diffuse)}};
 }
@@ -142,7 +145,8 @@ int run(const Options& o) {
         const auto loadStart = std::chrono::steady_clock::now();
         engine::Scene scene = engine::loadScene(o.scene, gltf);
         // The scene file's parse and decode, on the CPU (a procedural scene's build for the built-ins).
-        const double loadMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - loadStart).count();
+        const double loadMs =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - loadStart).count();
         applyOverrides(o, scene);
         for (const std::string& line : scene.log) std::cerr << "slc_render: " << line << "\n";
         engine::Renderer renderer(context->procAddress(), o.timing);
@@ -176,7 +180,8 @@ int run(const Options& o) {
         // what each is, for the "wrote" lines once the set is committed.
         auto addImages = [&](const std::function<std::string(const std::string&)>& pathOf, engine::OutputSet& outputs,
                              std::vector<std::string>& labels) {
-            auto add = [&](const std::string& pattern, const std::string& label, const std::function<std::string(const std::string&)>& encode) {
+            auto add = [&](const std::string& pattern, const std::string& label,
+                           const std::function<std::string(const std::string&)>& encode) {
                 if (pattern.empty()) return;
                 const std::string path = pathOf(pattern);
                 const std::size_t index = outputs.plan(path);
@@ -184,21 +189,26 @@ int run(const Options& o) {
                 labels.push_back(label + ": " + path + inPlaceNote(outputs.targets()[index]));
             };
             add(o.outExr, "EXR", [&](const std::string& p) { return engine::encodeExr(p, renderer.readRadiance()); });
-            add(o.outPng, "PNG", [&](const std::string& p) { return engine::encodePng(p, o.size.x, o.size.y, renderer.readDisplay()); });
-            add(o.outGbuffer, "G-buffer", [&](const std::string& p) { return engine::encodeExr(p, renderer.readGbuffer()); });
+            add(o.outPng, "PNG",
+                [&](const std::string& p) { return engine::encodePng(p, o.size.x, o.size.y, renderer.readDisplay()); });
+            add(o.outGbuffer, "G-buffer",
+                [&](const std::string& p) { return engine::encodeExr(p, renderer.readGbuffer()); });
             add(o.outIndirectSpecular, "indirect specular",
                 [&](const std::string& p) { return engine::encodeExr(p, renderer.readSpecular()); });
-            add(o.outIndirect, "indirect", [&](const std::string& p) { return engine::encodeExr(p, renderer.readIndirect()); });
+            add(o.outIndirect, "indirect",
+                [&](const std::string& p) { return engine::encodeExr(p, renderer.readIndirect()); });
             add(o.outDumpVpls, "VPLs", [&](const std::string&) {
-                return jsonText(dumpVpls(renderer.slc().dumpVpls(), o.slc.delta, slc::resolveDefaults(o.slc).interleave));
+                return jsonText(
+                    dumpVpls(renderer.slc().dumpVpls(), o.slc.delta, slc::resolveDefaults(o.slc).interleave));
             });
             if (!o.outHeatmap.empty()) {
                 const engine::HeatmapCount count =
                     o.heatmapEvaluations ? engine::HeatmapCount::Evaluations : engine::HeatmapCount::Positives;
-                const engine::HeatmapImage heatmap = engine::makeHeatmap(renderer.slc().pixelCounters(), o.size.x, o.size.y, count);
-                add(o.outHeatmap,
-                    "heatmap",
-                    [&](const std::string& p) { return engine::encodePng(p, heatmap.width, heatmap.height, heatmap.rgba); });
+                const engine::HeatmapImage heatmap =
+                    engine::makeHeatmap(renderer.slc().pixelCounters(), o.size.x, o.size.y, count);
+                add(o.outHeatmap, "heatmap", [&](const std::string& p) {
+                    return engine::encodePng(p, heatmap.width, heatmap.height, heatmap.rgba);
+                });
                 labels.back() += " (full brightness = " + std::to_string(heatmap.maxPositives) +
                                  (o.heatmapEvaluations ? " glossy evaluations)" : " positive glossy VPLs)");
             }
@@ -241,11 +251,13 @@ int run(const Options& o) {
                 perFrame.push_back(std::move(entry));
                 engine::OutputSet outputs;
                 std::vector<std::string> labels;
-                addImages([&](const std::string& pattern) { return framePatternPath(pattern, frame); }, outputs, labels);
+                addImages([&](const std::string& pattern) { return framePatternPath(pattern, frame); }, outputs,
+                          labels);
                 commit(outputs, labels);
             }
         }
-        if (debug.errorCount() > 0) throw std::runtime_error(std::to_string(debug.errorCount()) + " GL error(s) while rendering");
+        if (debug.errorCount() > 0)
+            throw std::runtime_error(std::to_string(debug.errorCount()) + " GL error(s) while rendering");
 
         const slc::FrameStats stats = renderer.slc().stats();
         // Without a path, every output is one set: all written, or (failing before the first rename) none.
@@ -323,8 +335,9 @@ int run(const Options& o) {
             };
             if (!stats.conservative.empty()) stats_json["conservative"] = stats.conservative;
             if (totals.size() > 1)
-                stats_json["frames_ms"] = {{"first", totals.front()},
-                                           {"later_median", engine::median(std::vector<double>(totals.begin() + 1, totals.end()))}};
+                stats_json["frames_ms"] = {
+                    {"first", totals.front()},
+                    {"later_median", engine::median(std::vector<double>(totals.begin() + 1, totals.end()))}};
             if (stats.countersValid) stats_json["counters"] = countersJson(stats);
             stats_json["temporal"] = temporalJson(o.slc, stats.temporal, o.size);
             if (o.path) stats_json["per_frame"] = std::move(perFrame);
@@ -333,11 +346,10 @@ int run(const Options& o) {
             labels.push_back("stats: " + o.outStats + inPlaceNote(outputs.targets()[index]));
         }
         commit(outputs, labels);
-        std::cout << "slc_render: " << scene.name << " " << o.size.x << "x" << o.size.y << " on "
-                  << context->renderer() << " (" << engine::toString(context->backend()) << "), method "
-                  << slc::toString(o.slc.method) << ", " << stats.diffuseVpls << " diffuse + " << stats.glossyVpls
-                  << " glossy VPLs, frame " << engine::median(totals) << " ms (" << slc::toString(renderer.timingClock())
-                  << " clock)\n";
+        std::cout << "slc_render: " << scene.name << " " << o.size.x << "x" << o.size.y << " on " << context->renderer()
+                  << " (" << engine::toString(context->backend()) << "), method " << slc::toString(o.slc.method) << ", "
+                  << stats.diffuseVpls << " diffuse + " << stats.glossyVpls << " glossy VPLs, frame "
+                  << engine::median(totals) << " ms (" << slc::toString(renderer.timingClock()) << " clock)\n";
         for (const std::string& line : written) std::cout << "  wrote " << line << "\n";
         return 0;
     } catch (const std::exception& e) {

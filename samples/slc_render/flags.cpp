@@ -68,14 +68,16 @@ std::vector<float> parseNumbers(const std::string& flag, const std::string& text
         const std::size_t comma = text.find(',', start);
         const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
         float v = 0.0f;
-        if (!parseFloat(item, v)) throw UsageError(flag + ": '" + item + "' is not a finite number (in '" + text + "')");
+        if (!parseFloat(item, v))
+            throw UsageError(flag + ": '" + item + "' is not a finite number (in '" + text + "')");
         out.push_back(v);
         if (comma == std::string::npos) break;
         start = comma + 1;
     }
     if (out.size() < least || out.size() > most)
-        throw UsageError(flag + ": expected " + std::to_string(least) + (least == most ? "" : " to " + std::to_string(most)) +
-                         " comma-separated numbers, got " + std::to_string(out.size()));
+        throw UsageError(flag + ": expected " + std::to_string(least) +
+                         (least == most ? "" : " to " + std::to_string(most)) + " comma-separated numbers, got " +
+                         std::to_string(out.size()));
     return out;
 }
 

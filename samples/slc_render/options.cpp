@@ -47,55 +47,72 @@ Scene and output
   --exposure E             exposure before tonemapping [1]
 GL
   --backend B              auto | egl | egl-surfaceless | egl-device | osmesa [auto: egl, else osmesa]
-  --timing T               )") + slc::joinedNames<slc::TimingClock>(" | ") + R"( [auto: finish on software renderers, else query]
+  --timing T               )") +
+           slc::joinedNames<slc::TimingClock>(" | ") + R"( [auto: finish on software renderers, else query]
   --frames N               render N frames, report each pass's median [1]
   --path FILE.json         render a sequence: {"frames": N, "keys": [{"frame": 0, "camera": "...",
                            "light": "..."}, ...]} (the --camera / --light syntax, interpolated between
                            keys); the frame count is the path's, and every image output is then a
                            pattern with one %d or %0Nd (out/f%04d.png), written for each frame
 Indirect light
-  --method M               )" + slc::joinedNames<slc::Method>(" | ") + " [" + slc::toString(d.method) + R"(]
-  --bound B                )" + slc::joinedNames<slc::Bound>(" | ") + " (culling methods) [" + slc::toString(d.bound) + R"(]
-  --vpls N                 VPL sites sampled from the RSM [)" + n(d.vplSites) + ", at most " + n(slc::kMaxVplSites) + R"(]
-  --vpl-kinds K            )" + slc::joinedNames<slc::VplKinds>(" | ") + ": which VPLs to shade [" + slc::toString(d.kinds) + R"(]
+  --method M               )" +
+           slc::joinedNames<slc::Method>(" | ") + " [" + slc::toString(d.method) + R"(]
+  --bound B                )" +
+           slc::joinedNames<slc::Bound>(" | ") + " (culling methods) [" + slc::toString(d.bound) + R"(]
+  --vpls N                 VPL sites sampled from the RSM [)" +
+           n(d.vplSites) + ", at most " + n(slc::kMaxVplSites) + R"(]
+  --vpl-kinds K            )" +
+           slc::joinedNames<slc::VplKinds>(" | ") + ": which VPLs to shade [" + slc::toString(d.kinds) + R"(]
   --delta D                roulette threshold delta > 0 [2*pi/(256*exposure)]
   --seed S                 seed of the per-VPL random numbers xi [0]
   --vpl-seed S             seed of the RSM sites and the interleave shuffle [0]
-  --interleave K           K x K interleaved sampling, 1 = none [)" + n(d.interleave) + ", at most " + n(slc::kMaxInterleave) + R"(]
+  --interleave K           K x K interleaved sampling, 1 = none [)" +
+           n(d.interleave) + ", at most " + n(slc::kMaxInterleave) + R"(]
   --glossy-interleave G    glossy VPLs interleaved G x G, a divisor of K (with the filter on and G < K
                            their part is filtered apart at radius max(G, 2)) [K/2 for an even K >= 4,
                            else K]
-  --tile T                 tile size of the tiled method [)" + n(d.tile) + ", at most " + n(slc::kMaxTile) + R"(]
+  --tile T                 tile size of the tiled method [)" +
+           n(d.tile) + ", at most " + n(slc::kMaxTile) + R"(]
   --cull C                 hierarchical | flat: tiled tests each VPL against coarse tiles of 4 x 4 tiles
                            first, then only their survivors per tile; or every VPL per tile (the
                            paper's; same image) [hierarchical]
   --tile-lists L           sub-tiles | halfz: the list each pixel of a tile walks, its 4 x 4 sub-tile's
                            or its Modified HalfZ half's (the paper's; same image) [sub-tiles]
   --filter on|off          cross-bilateral filter of E [on]
-  --glossy-vpls G          )" + slc::joinedNames<slc::GlossyVpls>(" | ") + R"(: glossy VPLs emit their RSM patch's lobe (mean
-                           normal, roughness widened by the normals' spread) or their texel's [)" + slc::toString(d.glossyVpls) + R"(]
-  --site-sampling S        )" + slc::joinedNames<slc::SiteSampling>(" | ") + R"(: one VPL site per stratum of the RSM, or
+  --glossy-vpls G          )" +
+           slc::joinedNames<slc::GlossyVpls>(" | ") + R"(: glossy VPLs emit their RSM patch's lobe (mean
+                           normal, roughness widened by the normals' spread) or their texel's [)" +
+           slc::toString(d.glossyVpls) + R"(]
+  --site-sampling S        )" +
+           slc::joinedNames<slc::SiteSampling>(" | ") + R"(: one VPL site per stratum of the RSM, or
                            the same pattern warped towards the texels expected to give most light
-                           (unbiased by 1/pdf) [)" + slc::toString(d.siteSampling) + R"(]
-  --filter-edge E          )" + slc::joinedNames<slc::FilterEdge>(" | ") + R"(: the filter's edge weight, the distance from the
+                           (unbiased by 1/pdf) [)" +
+           slc::toString(d.siteSampling) + R"(]
+  --filter-edge E          )" +
+           slc::joinedNames<slc::FilterEdge>(" | ") + R"(: the filter's edge weight, the distance from the
                            pixel's tangent plane or the relative depth step (the old one, for
-                           comparison: it bands grazing floors) [)" + slc::toString(d.filterEdge) + R"(]
+                           comparison: it bands grazing floors) [)" +
+           slc::toString(d.filterEdge) + R"(]
   --glossy-receivers on|off   receivers reflect the VPLs through their GGX lobe too (indirect specular
                            L_s, unbiased, from the same VPLs and decisions) [off]
   --receiver-roulette on|off  with glossy receivers: each receiver raises its probability of evaluating
                            a VPL by its GGX lobe towards it (unbiased, less noise in L_s, more work);
                            off: the constant-delta roulette [off]
-  --temporal T             )" + slc::joinedNames<slc::Temporal>(" | ") + R"(: accumulate blends each frame (its own VPL set)
+  --temporal T             )" +
+           slc::joinedNames<slc::Temporal>(" | ") + R"(: accumulate blends each frame (its own VPL set)
                            into a reprojected per-pixel history; frame 0 is the off frame [off]
-  --temporal-change C      )" + slc::joinedNames<slc::TemporalChange>(" | ") + R"(: when the light moves, keep the history
+  --temporal-change C      )" +
+           slc::joinedNames<slc::TemporalChange>(" | ") + R"(: when the light moves, keep the history
                            where it agrees with the frame (gradient) or drop it (reset) [gradient]
-  --history-cap N          frames a pixel's history counts at most [)" + n(d.historyCap) + R"(]
+  --history-cap N          frames a pixel's history counts at most [)" +
+           n(d.historyCap) + R"(]
   --min-distance L         evaluate 1/l^2 with l >= L world units (the classic VPL artefact fix; biased:
                            the stats' min_distance_removed is the share of E it removed); 0 = off [0]
   --pixel-tests on|off     evaluate a listed VPL only at pixels inside its bound and tangent half-space
                            (same image, less or more work) [off]
   --counters               count positive / true positive VPLs per pixel (in the stats)
-  --conservative C         )" + slc::joinedNames<slc::Conservative>(" | ") + " (clustered method) [" + slc::toString(d.conservative) + R"(]
+  --conservative C         )" +
+           slc::joinedNames<slc::Conservative>(" | ") + " (clustered method) [" + slc::toString(d.conservative) + R"(]
   --rsm-size N|auto        RSM resolution N x N; auto: the smallest power of two >= 512 with a texel
                            per VPL site (512 up to 262144 sites, 1024 for 2^20) [auto]
   --shadow-size N          shadow map resolution N x N [2048]
@@ -104,8 +121,12 @@ Indirect light
 }
 
 std::vector<std::pair<const char*, const std::string*>> imageOutputs(const Options& o) {
-    return {{"--out", &o.outExr},           {"--png", &o.outPng},         {"--gbuffer", &o.outGbuffer},
-            {"--indirect", &o.outIndirect}, {"--dump-vpls", &o.outDumpVpls}, {"--heatmap", &o.outHeatmap},
+    return {{"--out", &o.outExr},
+            {"--png", &o.outPng},
+            {"--gbuffer", &o.outGbuffer},
+            {"--indirect", &o.outIndirect},
+            {"--dump-vpls", &o.outDumpVpls},
+            {"--heatmap", &o.outHeatmap},
             {"--indirect-specular", &o.outIndirectSpecular}};
 }
 
@@ -114,8 +135,9 @@ namespace {
 // Two outputs with the same path would overwrite each other: a usage error.
 void checkDistinctOutputs(const Options& o) {
     const std::pair<const char*, const std::string*> outputs[] = {
-        {"--out", &o.outExr},           {"--png", &o.outPng},         {"--stats", &o.outStats},
-        {"--gbuffer", &o.outGbuffer},   {"--indirect", &o.outIndirect}, {"--dump-vpls", &o.outDumpVpls},
+        {"--out", &o.outExr},           {"--png", &o.outPng},
+        {"--stats", &o.outStats},       {"--gbuffer", &o.outGbuffer},
+        {"--indirect", &o.outIndirect}, {"--dump-vpls", &o.outDumpVpls},
         {"--heatmap", &o.outHeatmap},   {"--indirect-specular", &o.outIndirectSpecular}};
     std::map<std::string, const char*> seen;
     for (const auto& [flag, path] : outputs) {
@@ -136,7 +158,8 @@ Options parseOptions(const std::vector<std::string>& args) {
     const std::map<std::string, Handler> withValue = {
         {"--scene", [&](auto& f, auto& v) { o.scene = parsePath(f, v); }},
         {"--size", [&](auto& f, auto& v) { o.size = parseSize(f, v); }},
-        {"--backend", [&](auto& f, auto& v) {
+        {"--backend",
+         [&](auto& f, auto& v) {
              if (!engine::parse(v, o.backend) || o.backend == engine::Backend::Glfw)
                  throw UsageError(f + ": expected auto, egl, egl-surfaceless, egl-device or osmesa, got '" + v + "'");
          }},
@@ -148,8 +171,10 @@ Options parseOptions(const std::vector<std::string>& args) {
         {"--indirect-specular", [&](auto& f, auto& v) { o.outIndirectSpecular = parsePath(f, v); }},
         {"--dump-vpls", [&](auto& f, auto& v) { o.outDumpVpls = parsePath(f, v); }},
         {"--heatmap", [&](auto& f, auto& v) { o.outHeatmap = parsePath(f, v); }},
-        {"--heatmap-of", [&](auto& f, auto& v) { o.heatmapEvaluations = parseEither(f, v, "positives", "evaluations"); }},
-        {"--frames", [&](auto& f, auto& v) {
+        {"--heatmap-of",
+         [&](auto& f, auto& v) { o.heatmapEvaluations = parseEither(f, v, "positives", "evaluations"); }},
+        {"--frames",
+         [&](auto& f, auto& v) {
              o.frames = int(parseInteger(f, v, 1, 1000));
              framesGiven = true;
          }},
@@ -159,14 +184,16 @@ Options parseOptions(const std::vector<std::string>& args) {
         {"--bound", [&](auto& f, auto& v) { parseName(f, v, o.slc.bound); }},
         {"--vpls", [&](auto& f, auto& v) { o.slc.vplSites = int(parseInteger(f, v, 1, slc::kMaxVplSites)); }},
         {"--vpl-kinds", [&](auto& f, auto& v) { parseName(f, v, o.slc.kinds); }},
-        {"--delta", [&](auto& f, auto& v) {
+        {"--delta",
+         [&](auto& f, auto& v) {
              o.slc.delta = parsePositive(f, v);
              o.deltaGiven = true;
          }},
         {"--seed", [&](auto& f, auto& v) { o.slc.seed = parseSeed(f, v); }},
         {"--vpl-seed", [&](auto& f, auto& v) { o.slc.vplSeed = parseSeed(f, v); }},
         {"--interleave", [&](auto& f, auto& v) { o.slc.interleave = int(parseInteger(f, v, 1, slc::kMaxInterleave)); }},
-        {"--glossy-interleave", [&](auto& f, auto& v) { o.slc.glossyInterleave = int(parseInteger(f, v, 1, slc::kMaxInterleave)); }},
+        {"--glossy-interleave",
+         [&](auto& f, auto& v) { o.slc.glossyInterleave = int(parseInteger(f, v, 1, slc::kMaxInterleave)); }},
         {"--tile", [&](auto& f, auto& v) { o.slc.tile = int(parseInteger(f, v, 1, slc::kMaxTile)); }},
         {"--filter", [&](auto& f, auto& v) { o.slc.filter = parseOnOff(f, v); }},
         {"--filter-edge", [&](auto& f, auto& v) { parseName(f, v, o.slc.filterEdge); }},
@@ -175,7 +202,8 @@ Options parseOptions(const std::vector<std::string>& args) {
         {"--pixel-tests", [&](auto& f, auto& v) { o.slc.pixelTests = parseOnOff(f, v); }},
         {"--glossy-receivers", [&](auto& f, auto& v) { o.slc.glossyReceivers = parseOnOff(f, v); }},
         {"--receiver-roulette", [&](auto& f, auto& v) { o.slc.receiverRoulette = parseOnOff(f, v); }},
-        {"--min-distance", [&](auto& f, auto& v) {
+        {"--min-distance",
+         [&](auto& f, auto& v) {
              o.slc.minDistance = parseNumbers(f, v, 1, 1).front();
              if (!(o.slc.minDistance >= 0.0f)) throw UsageError(f + ": expected a number >= 0, got '" + v + "'");
          }},
@@ -190,7 +218,8 @@ Options parseOptions(const std::vector<std::string>& args) {
         {"--path", [&](auto& f, auto& v) { o.path = readPathFile(f, parsePath(f, v)); }},
         {"--temporal", [&](auto& f, auto& v) { parseName(f, v, o.slc.temporal); }},
         {"--temporal-change", [&](auto& f, auto& v) { parseName(f, v, o.slc.temporalChange); }},
-        {"--history-cap", [&](auto& f, auto& v) { o.slc.historyCap = int(parseInteger(f, v, 1, slc::kMaxHistoryCap)); }},
+        {"--history-cap",
+         [&](auto& f, auto& v) { o.slc.historyCap = int(parseInteger(f, v, 1, slc::kMaxHistoryCap)); }},
     };
     for (std::size_t i = 0; i < args.size(); ++i) {
         std::string flag = args[i], value;
@@ -220,11 +249,14 @@ Options parseOptions(const std::vector<std::string>& args) {
     if (!o.deltaGiven) {
         o.slc.delta = defaultDelta(o.exposure);
         if (!(o.slc.delta >= slc::kMinDelta))
-            throw UsageError("--exposure " + formatNumber(o.exposure) + ": the default delta 2*pi/(256*exposure) = " +
-                             formatNumber(o.slc.delta) + " is below the smallest delta " + formatNumber(slc::kMinDelta) + "; give --delta");
+            throw UsageError("--exposure " + formatNumber(o.exposure) +
+                             ": the default delta 2*pi/(256*exposure) = " + formatNumber(o.slc.delta) +
+                             " is below the smallest delta " + formatNumber(slc::kMinDelta) + "; give --delta");
     }
     if (o.path) {
-        if (framesGiven) throw UsageError("--frames and --path: the path gives the frame count (" + std::to_string(o.path->frames) + ")");
+        if (framesGiven)
+            throw UsageError("--frames and --path: the path gives the frame count (" + std::to_string(o.path->frames) +
+                             ")");
         o.frames = o.path->frames;
         for (const auto& [flag, pattern] : imageOutputs(o))
             if (!pattern->empty()) checkFramePattern(flag, *pattern);

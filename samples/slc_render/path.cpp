@@ -32,11 +32,13 @@ LightSpec parseLight(const std::string& what, const std::string& text) {
     const std::vector<float> n = parseNumbers(what, text.substr(comma + 1), 10, 10);
     l.position = {n[0], n[1], n[2]};
     // A point light's direction is unused; any other must be a direction.
-    l.direction = l.type == "point" && n[3] == 0.0f && n[4] == 0.0f && n[5] == 0.0f ? glm::vec3(0.0f, -1.0f, 0.0f)
-                                                                                      : parseDirection(what, n[3], n[4], n[5]);
+    l.direction = l.type == "point" && n[3] == 0.0f && n[4] == 0.0f && n[5] == 0.0f
+                      ? glm::vec3(0.0f, -1.0f, 0.0f)
+                      : parseDirection(what, n[3], n[4], n[5]);
     l.color = {n[6], n[7], n[8]};
     l.intensity = n[9];
-    if (n[6] < 0 || n[7] < 0 || n[8] < 0 || n[9] < 0) throw UsageError(what + ": colour and intensity must not be negative");
+    if (n[6] < 0 || n[7] < 0 || n[8] < 0 || n[9] < 0)
+        throw UsageError(what + ": colour and intensity must not be negative");
     for (int c = 0; c < 3; ++c)
         // The cap as the float the numbers are parsed into (1e30 itself is allowed).
         if (double(n[std::size_t(6 + c)]) * double(n[9]) > double(float(engine::kMaxPhysicalValue)))
@@ -81,7 +83,9 @@ void applyCamera(const CameraSpec& c, engine::Camera& camera) {
 }
 
 void applyLight(const LightSpec& l, engine::Light& light) {
-    light.type = l.type == "spot" ? engine::LightKind::Spot : l.type == "directional" ? engine::LightKind::Directional : engine::LightKind::Point;
+    light.type = l.type == "spot"          ? engine::LightKind::Spot
+                 : l.type == "directional" ? engine::LightKind::Directional
+                                           : engine::LightKind::Point;
     light.position = l.position;
     light.direction = l.direction;  // unit (parseLight)
     light.color = l.color;
@@ -110,7 +114,7 @@ CameraSpec blend(const CameraSpec& a, const CameraSpec& b, float t) {
     c.direction = blendDirection(a.direction, b.direction, t);
     // A field of view set by one key only holds where that key is the nearer one.
     c.yfovDegrees = a.yfovDegrees > 0.0f && b.yfovDegrees > 0.0f ? a.yfovDegrees + (b.yfovDegrees - a.yfovDegrees) * t
-                                                                  : (t < 0.5f ? a.yfovDegrees : b.yfovDegrees);
+                                                                 : (t < 0.5f ? a.yfovDegrees : b.yfovDegrees);
     return c;
 }
 LightSpec blend(const LightSpec& a, const LightSpec& b, float t) {
@@ -123,7 +127,8 @@ LightSpec blend(const LightSpec& a, const LightSpec& b, float t) {
 }
 
 // The value of a member at `frame`, interpolated between the keys that set it.
-template <class Spec> std::optional<Spec> at(const std::vector<PathKey>& keys, int frame, std::optional<Spec> PathKey::*member) {
+template <class Spec>
+std::optional<Spec> at(const std::vector<PathKey>& keys, int frame, std::optional<Spec> PathKey::*member) {
     const PathKey* before = nullptr;
     const PathKey* after = nullptr;
     for (const PathKey& key : keys) {
@@ -153,7 +158,8 @@ FramePath parsePathJson(const std::string& flag, const std::string& text) {
     }
     if (!root.is_object()) throw UsageError(flag + ": expected an object {\"frames\": N, \"keys\": [...]}");
     for (const auto& item : root.items())
-        if (item.key() != "frames" && item.key() != "keys") throw UsageError(flag + ": unknown key '" + item.key() + "'");
+        if (item.key() != "frames" && item.key() != "keys")
+            throw UsageError(flag + ": unknown key '" + item.key() + "'");
     FramePath path;
     const auto frames = root.find("frames");
     if (frames == root.end() || !frames->is_number_integer() || frames->get<long long>() < 1 ||
@@ -172,12 +178,14 @@ FramePath parsePathJson(const std::string& flag, const std::string& text) {
             const json& value = item.value();
             if (name == "frame") {
                 if (!value.is_number_integer() || value.get<long long>() < 0 || value.get<long long>() >= path.frames)
-                    throw UsageError(where + ".frame: expected an integer in [0, frames − 1 = " + std::to_string(path.frames - 1) + "]");
+                    throw UsageError(where + ".frame: expected an integer in [0, frames − 1 = " +
+                                     std::to_string(path.frames - 1) + "]");
                 key.frame = value.get<int>();
             } else if (name == "camera" || name == "light") {
                 if (!value.is_string()) throw UsageError(where + "." + name + ": expected a string");
                 if (name == "camera") key.camera = parseCamera(where + ".camera", value.get<std::string>());
-                else key.light = parseLight(where + ".light", value.get<std::string>());
+                else
+                    key.light = parseLight(where + ".light", value.get<std::string>());
             } else {
                 throw UsageError(where + ": unknown key '" + name + "'");
             }
@@ -189,8 +197,8 @@ FramePath parsePathJson(const std::string& flag, const std::string& text) {
         if (key.light && !path.keys.empty())
             for (const PathKey& earlier : path.keys)
                 if (earlier.light && earlier.light->type != key.light->type)
-                    throw UsageError(where + ".light: a path's lights are all of one type ('" + key.light->type + "' after '" +
-                                     earlier.light->type + "')");
+                    throw UsageError(where + ".light: a path's lights are all of one type ('" + key.light->type +
+                                     "' after '" + earlier.light->type + "')");
         path.keys.push_back(std::move(key));
     }
     return path;
@@ -237,7 +245,8 @@ Conversion findConversion(const std::string& flag, const std::string& pattern) {
             j += 2;
         }
         if (j >= pattern.size() || pattern[j] != 'd')
-            throw UsageError(flag + ": '" + pattern + "': a frame pattern takes %d or %0Nd (N in 1..9) and %%, nothing else");
+            throw UsageError(flag + ": '" + pattern +
+                             "': a frame pattern takes %d or %0Nd (N in 1..9) and %%, nothing else");
         c.length = j + 1 - i;
         if (found.at != std::string::npos)
             throw UsageError(flag + ": '" + pattern + "' has more than one frame number conversion");
@@ -250,7 +259,8 @@ Conversion findConversion(const std::string& flag, const std::string& pattern) {
 
 void checkFramePattern(const std::string& flag, const std::string& pattern) {
     if (findConversion(flag, pattern).at == std::string::npos)
-        throw UsageError(flag + ": with --path, '" + pattern + "' needs one frame number conversion (%d or %0Nd, e.g. out/f%04d.png)");
+        throw UsageError(flag + ": with --path, '" + pattern +
+                         "' needs one frame number conversion (%d or %0Nd, e.g. out/f%04d.png)");
 }
 
 std::string framePatternPath(const std::string& pattern, int frame) {

@@ -23,11 +23,11 @@ namespace slcrender {
 // --camera X,Y,Z,DX,DY,DZ[,YFOV_DEGREES]
 struct CameraSpec {
     glm::vec3 position{0.0f}, direction{0.0f, 0.0f, -1.0f};  // direction: unit
-    float yfovDegrees = 0.0f;  // 0 = keep the scene's
+    float yfovDegrees = 0.0f;                                // 0 = keep the scene's
 };
 // --light TYPE,X,Y,Z,DX,DY,DZ,R,G,B,INTENSITY
 struct LightSpec {
-    std::string type = "spot";  // spot | directional | point
+    std::string type = "spot";                                            // spot | directional | point
     glm::vec3 position{0.0f}, direction{0.0f, -1.0f, 0.0f}, color{1.0f};  // direction: unit
     float intensity = 1.0f;
 };

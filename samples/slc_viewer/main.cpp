@@ -40,10 +40,23 @@
 
 namespace {
 
-enum class View { Final, Direct, Indirect, Normal, BaseColor, Roughness, Metallic, Depth, Heatmap, Emissive, Specular,
-                  SpecularIndirect, Count };
-const char* const kViewNames[] = {"final", "direct", "indirect", "normal", "base-colour", "roughness", "metallic",
-                                  "depth", "heatmap", "emissive", "specular", "specular-indirect"};
+enum class View {
+    Final,
+    Direct,
+    Indirect,
+    Normal,
+    BaseColor,
+    Roughness,
+    Metallic,
+    Depth,
+    Heatmap,
+    Emissive,
+    Specular,
+    SpecularIndirect,
+    Count
+};
+const char* const kViewNames[] = {"final",    "direct", "indirect", "normal",   "base-colour", "roughness",
+                                  "metallic", "depth",  "heatmap",  "emissive", "specular",    "specular-indirect"};
 
 // The value after `value` in slc::allValues order, wrapping around (the M key's method cycle).
 template <class Enum> Enum nextValue(Enum value) {
@@ -74,7 +87,8 @@ struct OrbitCamera {
         return o;
     }
     glm::vec3 position() const {
-        return target + distance * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
+        return target +
+               distance * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
     }
 };
 
@@ -95,7 +109,8 @@ public:
         });
         glfwSetScrollCallback(mWindow, [](GLFWwindow* w, double dx, double dy) {
             ImGui_ImplGlfw_ScrollCallback(w, dx, dy);
-            if (!ImGui::GetIO().WantCaptureMouse) static_cast<Viewer*>(glfwGetWindowUserPointer(w))->onScroll(float(dy));
+            if (!ImGui::GetIO().WantCaptureMouse)
+                static_cast<Viewer*>(glfwGetWindowUserPointer(w))->onScroll(float(dy));
         });
         mDebug = std::make_unique<engine::gl::DebugOutput>([](GLenum type, GLenum, const std::string& message) {
             if (type == GL_DEBUG_TYPE_ERROR) std::cerr << "slc_viewer: GL error: " << message << "\n";
@@ -160,13 +175,23 @@ private:
 
     void onKey(int key) {
         switch (key) {
-        case GLFW_KEY_F12: screenshot(""); break;
-        case GLFW_KEY_F: mSettings.slc.freezeVpls = !mSettings.slc.freezeVpls; break;
-        case GLFW_KEY_M: mSettings.slc.method = nextValue(mSettings.slc.method); break;
-        case GLFW_KEY_B: mSettings.slc.bound = slc::Bound((int(mSettings.slc.bound) + 1) % 3); break;
-        case GLFW_KEY_ESCAPE: mQuit = true; break;
-        default:
-            if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9) mView = View(key - GLFW_KEY_1);
+            case GLFW_KEY_F12:
+                screenshot("");
+                break;
+            case GLFW_KEY_F:
+                mSettings.slc.freezeVpls = !mSettings.slc.freezeVpls;
+                break;
+            case GLFW_KEY_M:
+                mSettings.slc.method = nextValue(mSettings.slc.method);
+                break;
+            case GLFW_KEY_B:
+                mSettings.slc.bound = slc::Bound((int(mSettings.slc.bound) + 1) % 3);
+                break;
+            case GLFW_KEY_ESCAPE:
+                mQuit = true;
+                break;
+            default:
+                if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9) mView = View(key - GLFW_KEY_1);
         }
     }
     void onDrag(float dx, float dy, bool fly) {
@@ -226,12 +251,18 @@ private:
                 std::string name;
                 command >> name;
                 if (name == "F12") onKey(GLFW_KEY_F12);
-                else if (name == "F") onKey(GLFW_KEY_F);
-                else if (name == "M") onKey(GLFW_KEY_M);
-                else if (name == "B") onKey(GLFW_KEY_B);
-                else if (name == "Escape") onKey(GLFW_KEY_ESCAPE);
-                else if (name.size() == 1 && name[0] >= '1' && name[0] <= '9') onKey(GLFW_KEY_1 + (name[0] - '1'));
-                else fail("unknown key " + name);
+                else if (name == "F")
+                    onKey(GLFW_KEY_F);
+                else if (name == "M")
+                    onKey(GLFW_KEY_M);
+                else if (name == "B")
+                    onKey(GLFW_KEY_B);
+                else if (name == "Escape")
+                    onKey(GLFW_KEY_ESCAPE);
+                else if (name.size() == 1 && name[0] >= '1' && name[0] <= '9')
+                    onKey(GLFW_KEY_1 + (name[0] - '1'));
+                else
+                    fail("unknown key " + name);
                 mWaitFrames = 1;
             } else if (verb == "drag") {
                 float dx = 0, dy = 0;
@@ -247,15 +278,24 @@ private:
                 double value = 0;
                 command >> field >> value;
                 if (field == "delta") mSettings.slc.delta = float(value);
-                else if (field == "vpls") mSettings.slc.vplSites = int(value);
-                else if (field == "interleave") mSettings.slc.interleave = int(value);
-                else if (field == "filter") mSettings.slc.filter = value != 0;
-                else if (field == "glossy-receivers") mSettings.slc.glossyReceivers = value != 0;
-                else if (field == "receiver-roulette") mSettings.slc.receiverRoulette = value != 0;
-                else if (field == "min-distance") mSettings.slc.minDistance = float(value);
-                else if (field == "roughness-scale") mSettings.roughnessScale = float(value);
-                else if (field == "accumulate") mSettings.slc.temporal = value != 0 ? slc::Temporal::Accumulate : slc::Temporal::Off;
-                else fail("unknown field " + field);
+                else if (field == "vpls")
+                    mSettings.slc.vplSites = int(value);
+                else if (field == "interleave")
+                    mSettings.slc.interleave = int(value);
+                else if (field == "filter")
+                    mSettings.slc.filter = value != 0;
+                else if (field == "glossy-receivers")
+                    mSettings.slc.glossyReceivers = value != 0;
+                else if (field == "receiver-roulette")
+                    mSettings.slc.receiverRoulette = value != 0;
+                else if (field == "min-distance")
+                    mSettings.slc.minDistance = float(value);
+                else if (field == "roughness-scale")
+                    mSettings.roughnessScale = float(value);
+                else if (field == "accumulate")
+                    mSettings.slc.temporal = value != 0 ? slc::Temporal::Accumulate : slc::Temporal::Off;
+                else
+                    fail("unknown field " + field);
             } else if (verb == "open") {
                 std::string path;
                 std::getline(command >> std::ws, path);
@@ -377,7 +417,8 @@ private:
             mViewTexture = engine::gl::Texture("viewer view", GL_RGBA8, width, height);
         drawView();
         glNamedFramebufferTexture(mViewFbo.id(), GL_COLOR_ATTACHMENT0, mViewTexture.id(), 0);
-        glBlitNamedFramebuffer(mViewFbo.id(), 0, 0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        glBlitNamedFramebuffer(mViewFbo.id(), 0, 0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT,
+                               GL_NEAREST);
         if (!mPendingScreenshot.empty()) writeScreenshot(width, height);
 
         ImGui_ImplOpenGL3_NewFrame();
@@ -394,32 +435,53 @@ private:
     void drawView() {
         engine::Renderer& r = *mRenderer;
         switch (mView) {
-        case View::Final: r.renderView(r.displayTexture(), 0, 0, 1.0f, mViewTexture.id()); break;
-        case View::Direct: r.renderView(r.directTexture(), 1, 0, mSettings.exposure, mViewTexture.id()); break;
-        case View::Indirect: r.renderView(r.indirectTexture(), 1, 0, mSettings.exposure, mViewTexture.id()); break;
-        case View::Normal: r.renderView(r.gbufferNormalTexture(), 2, 0, 1.0f, mViewTexture.id()); break;
-        case View::BaseColor: r.renderView(r.gbufferBaseTexture(), 3, 0, 1.0f, mViewTexture.id()); break;
-        case View::Roughness: r.renderView(r.gbufferNormalTexture(), 4, 3, 1.0f, mViewTexture.id()); break;
-        case View::Metallic: r.renderView(r.gbufferBaseTexture(), 4, 3, 1.0f, mViewTexture.id()); break;
-        case View::Depth: r.renderView(r.depthTexture(), 5, 0, 1.0f, mViewTexture.id()); break;
-        case View::Emissive: r.renderView(r.gbufferEmissiveTexture(), 1, 0, mSettings.exposure, mViewTexture.id()); break;
-        case View::Specular: r.renderView(r.gbufferEmissiveTexture(), 4, 3, 1.0f, mViewTexture.id()); break;
-        case View::SpecularIndirect:  // L_s: black unless glossy receivers are on
-            r.renderView(r.specularTexture(), 1, 0, mSettings.exposure, mViewTexture.id());
-            break;
-        case View::Heatmap: {
-            const glm::ivec2 size = r.size();
-            const engine::HeatmapImage heatmap = engine::makeHeatmap(r.slc().pixelCounters(), size.x, size.y);
-            mHeatmapMax = heatmap.maxPositives;
-            // Upload without the legend (the panel explains the colours), bottom row first for GL.
-            std::vector<unsigned char> rows(std::size_t(size.x) * std::size_t(size.y) * 4);
-            const std::size_t row = std::size_t(size.x) * 4;
-            for (int y = 0; y < size.y; ++y)
-                std::copy_n(&heatmap.rgba[std::size_t(size.y - 1 - y) * row], row, &rows[std::size_t(y) * row]);
-            glTextureSubImage2D(mViewTexture.id(), 0, 0, 0, size.x, size.y, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
-            break;
-        }
-        case View::Count: break;
+            case View::Final:
+                r.renderView(r.displayTexture(), 0, 0, 1.0f, mViewTexture.id());
+                break;
+            case View::Direct:
+                r.renderView(r.directTexture(), 1, 0, mSettings.exposure, mViewTexture.id());
+                break;
+            case View::Indirect:
+                r.renderView(r.indirectTexture(), 1, 0, mSettings.exposure, mViewTexture.id());
+                break;
+            case View::Normal:
+                r.renderView(r.gbufferNormalTexture(), 2, 0, 1.0f, mViewTexture.id());
+                break;
+            case View::BaseColor:
+                r.renderView(r.gbufferBaseTexture(), 3, 0, 1.0f, mViewTexture.id());
+                break;
+            case View::Roughness:
+                r.renderView(r.gbufferNormalTexture(), 4, 3, 1.0f, mViewTexture.id());
+                break;
+            case View::Metallic:
+                r.renderView(r.gbufferBaseTexture(), 4, 3, 1.0f, mViewTexture.id());
+                break;
+            case View::Depth:
+                r.renderView(r.depthTexture(), 5, 0, 1.0f, mViewTexture.id());
+                break;
+            case View::Emissive:
+                r.renderView(r.gbufferEmissiveTexture(), 1, 0, mSettings.exposure, mViewTexture.id());
+                break;
+            case View::Specular:
+                r.renderView(r.gbufferEmissiveTexture(), 4, 3, 1.0f, mViewTexture.id());
+                break;
+            case View::SpecularIndirect:  // L_s: black unless glossy receivers are on
+                r.renderView(r.specularTexture(), 1, 0, mSettings.exposure, mViewTexture.id());
+                break;
+            case View::Heatmap: {
+                const glm::ivec2 size = r.size();
+                const engine::HeatmapImage heatmap = engine::makeHeatmap(r.slc().pixelCounters(), size.x, size.y);
+                mHeatmapMax = heatmap.maxPositives;
+                // Upload without the legend (the panel explains the colours), bottom row first for GL.
+                std::vector<unsigned char> rows(std::size_t(size.x) * std::size_t(size.y) * 4);
+                const std::size_t row = std::size_t(size.x) * 4;
+                for (int y = 0; y < size.y; ++y)
+                    std::copy_n(&heatmap.rgba[std::size_t(size.y - 1 - y) * row], row, &rows[std::size_t(y) * row]);
+                glTextureSubImage2D(mViewTexture.id(), 0, 0, 0, size.x, size.y, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+                break;
+            }
+            case View::Count:
+                break;
         }
     }
 
@@ -427,7 +489,8 @@ private:
         std::vector<unsigned char> pixels(std::size_t(width) * std::size_t(height) * 4), flipped(pixels.size());
         glGetTextureImage(mViewTexture.id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, GLsizei(pixels.size()), pixels.data());
         const std::size_t row = std::size_t(width) * 4;
-        for (int y = 0; y < height; ++y) std::copy_n(&pixels[std::size_t(height - 1 - y) * row], row, &flipped[std::size_t(y) * row]);
+        for (int y = 0; y < height; ++y)
+            std::copy_n(&pixels[std::size_t(height - 1 - y) * row], row, &flipped[std::size_t(y) * row]);
         std::string path = mPendingScreenshot;
         if (path == "-") path = mScreenshotDir + "/slc_screenshot_" + std::to_string(mScreenshots++) + ".png";
         mPendingScreenshot.clear();
@@ -467,12 +530,13 @@ private:
         ImGui::SameLine();
         if (ImGui::Button("reset history")) mFrameIndex = 0;  // a frame index that does not follow
         if (accumulate)
-            ImGui::Text("history %.1f frames, %.1f %% rejected%s", mStats.temporal.meanHistory, 100.0 * mStats.temporal.rejectedShare,
-                        mStats.temporal.kept ? "" : " (new)");
+            ImGui::Text("history %.1f frames, %.1f %% rejected%s", mStats.temporal.meanHistory,
+                        100.0 * mStats.temporal.rejectedShare, mStats.temporal.kept ? "" : " (new)");
         ImGui::InputText("##pathfile", mPathFile, sizeof mPathFile);
         ImGui::SameLine();
         if (!mRecording && ImGui::Button("record")) startRecording();
-        else if (mRecording && ImGui::Button("stop")) stopRecording(mPathFile);
+        else if (mRecording && ImGui::Button("stop"))
+            stopRecording(mPathFile);
         ImGui::SameLine();
         if (ImGui::Button("play")) play(mPathFile);
         ImGui::Checkbox("filter", &mSettings.slc.filter);
@@ -490,7 +554,8 @@ private:
         }
         // 0 = off; biased (Settings::minDistance): the slider's left end turns the clamp off.
         ImGui::SliderFloat("min distance (biased clamp)", &mSettings.slc.minDistance, 0.0f, 1.0f, "%.3f");
-        ImGui::SliderFloat("roughness scale", &mSettings.roughnessScale, 0.05f, 4.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
+        ImGui::SliderFloat("roughness scale", &mSettings.roughnessScale, 0.05f, 4.0f, "%.2f",
+                           ImGuiSliderFlags_Logarithmic);
         ImGui::SliderFloat("exposure", &mSettings.exposure, 0.05f, 20.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
         if (ImGui::CollapsingHeader("light")) {
             ImGui::DragFloat3("position", &mLight.position.x, 0.01f * mOrbit.distance);
@@ -505,8 +570,10 @@ private:
         for (const slc::PassTime& p : mTimes.passes) ImGui::Text("%-22s %8.2f ms", p.name.c_str(), p.ms);
         ImGui::Text("%-22s %8.2f ms", "total", mTimes.totalMs);
         if (mView == View::Heatmap)
-            ImGui::Text("heatmap: brightness = positive glossy VPLs (log, max %u), hue = false discovery rate "
-                        "(blue 0 to red 1)", mHeatmapMax);
+            ImGui::Text(
+                "heatmap: brightness = positive glossy VPLs (log, max %u), hue = false discovery rate "
+                "(blue 0 to red 1)",
+                mHeatmapMax);
         if (!mStatusError.empty()) ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "%s", mStatusError.c_str());
         ImGui::End();
     }
@@ -552,8 +619,10 @@ int main(int argc, char** argv) {
             return argv[++i];
         };
         if (flag == "--scene") scene = value();
-        else if (flag == "--script") script = value();
-        else if (flag == "--screenshot-dir") screenshotDir = value();
+        else if (flag == "--script")
+            script = value();
+        else if (flag == "--screenshot-dir")
+            screenshotDir = value();
         else if (flag == "--size") {
             try {
                 size = slcrender::parseSize(flag, value());  // strict, as slc_render's flags
@@ -562,7 +631,8 @@ int main(int argc, char** argv) {
                 return 2;
             }
         } else if (flag == "--help") {
-            std::cout << "usage: slc_viewer [--scene NAME|FILE] [--size WxH] [--script \"CMD; ...\"] [--screenshot-dir DIR]\n";
+            std::cout
+                << "usage: slc_viewer [--scene NAME|FILE] [--size WxH] [--script \"CMD; ...\"] [--screenshot-dir DIR]\n";
             return 0;
         } else {
             std::cerr << "slc_viewer: unknown option '" << flag << "'\n";

@@ -36,8 +36,7 @@ void label(GLenum identifier, GLuint id, const std::string& text) {
     if (glObjectLabel && !text.empty()) glObjectLabel(identifier, id, -1, text.c_str());
 }
 
-Buffer::Buffer(const std::string& labelText, std::size_t bytes, const void* data, GLbitfield flags)
-    : mBytes(bytes) {
+Buffer::Buffer(const std::string& labelText, std::size_t bytes, const void* data, GLbitfield flags) : mBytes(bytes) {
     GLuint id = 0;
     glCreateBuffers(1, &id);
     mName = Name(id, deleteBuffer);
@@ -61,14 +60,12 @@ std::vector<unsigned char> Buffer::download() const {
     return out;
 }
 
-Texture::Texture(const std::string& labelText, GLenum internalFormat, int width, int height, int layers,
-                 int levels)
+Texture::Texture(const std::string& labelText, GLenum internalFormat, int width, int height, int layers, int levels)
     : mWidth(width), mHeight(height), mFormat(internalFormat) {
     GLuint id = 0;
     glCreateTextures(layers > 0 ? GL_TEXTURE_2D_ARRAY : GL_TEXTURE_2D, 1, &id);
     mName = Name(id, deleteTexture);
-    if (layers > 0)
-        glTextureStorage3D(id, levels, internalFormat, width, height, layers);
+    if (layers > 0) glTextureStorage3D(id, levels, internalFormat, width, height, layers);
     else
         glTextureStorage2D(id, levels, internalFormat, width, height);
     setFilter(GL_NEAREST, GL_NEAREST);
@@ -104,8 +101,7 @@ Framebuffer::Framebuffer(const std::string& labelText, const std::vector<GLuint>
         drawBuffers.push_back(GLenum(GL_COLOR_ATTACHMENT0 + i));
     }
     if (depth != 0) glNamedFramebufferTexture(id, GL_DEPTH_ATTACHMENT, depth, 0);
-    if (drawBuffers.empty())
-        glNamedFramebufferDrawBuffer(id, GL_NONE);
+    if (drawBuffers.empty()) glNamedFramebufferDrawBuffer(id, GL_NONE);
     else
         glNamedFramebufferDrawBuffers(id, GLsizei(drawBuffers.size()), drawBuffers.data());
     const GLenum status = glCheckNamedFramebufferStatus(id, GL_FRAMEBUFFER);
@@ -146,7 +142,8 @@ Program::Program(GLuint id, const std::string& labelText) : mName(id, deleteProg
         mUniforms.emplace_back(uniformName, location);
         // An array is listed as "name[0]"; glGetUniformLocation also answers to the bare name.
         const std::string suffix = "[0]";
-        if (uniformName.size() > suffix.size() && uniformName.compare(uniformName.size() - suffix.size(), suffix.size(), suffix) == 0)
+        if (uniformName.size() > suffix.size() &&
+            uniformName.compare(uniformName.size() - suffix.size(), suffix.size(), suffix) == 0)
             mUniforms.emplace_back(uniformName.substr(0, uniformName.size() - suffix.size()), location);
     }
 }
@@ -220,8 +217,9 @@ void GLAPIENTRY DebugOutput::callback(GLenum, GLenum type, GLuint, GLenum severi
 void checkStorageBlock(std::size_t bytes, const std::string& what, const std::string& remedy) {
     const std::size_t limit = maxStorageBlockBytes();
     if (bytes <= limit) return;
-    throw std::runtime_error(what + " would need " + mebibytesText(bytes) + ", more than the driver's largest storage block (" +
-                             mebibytesText(limit) + "); " + remedy);
+    throw std::runtime_error(what + " would need " + mebibytesText(bytes) +
+                             ", more than the driver's largest storage block (" + mebibytesText(limit) + "); " +
+                             remedy);
 }
 
 std::string mebibytesText(std::size_t bytes) {

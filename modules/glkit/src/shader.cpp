@@ -145,8 +145,8 @@ GLuint compileStage(GLenum stage, const ShaderLibrary::Preprocessed& source, con
         std::string log(std::size_t(std::max(length, 1)), '\0');
         glGetShaderInfoLog(shader, length, nullptr, log.data());
         glDeleteShader(shader);
-        throw std::runtime_error("compiling " + source.files.front() + " for program '" + label + "' failed:\n" +
-                                 log + legend(source));
+        throw std::runtime_error("compiling " + source.files.front() + " for program '" + label + "' failed:\n" + log +
+                                 legend(source));
     }
     return shader;
 }
@@ -164,9 +164,9 @@ const gl::Program& ShaderLibrary::program(const ProgramDesc& desc) {
     std::vector<GLuint> shaders;
     try {
         const std::pair<GLenum, const std::string*> stages[] = {{GL_VERTEX_SHADER, &desc.vertex},
-                                                                 {GL_GEOMETRY_SHADER, &desc.geometry},
-                                                                 {GL_FRAGMENT_SHADER, &desc.fragment},
-                                                                 {GL_COMPUTE_SHADER, &desc.compute}};
+                                                                {GL_GEOMETRY_SHADER, &desc.geometry},
+                                                                {GL_FRAGMENT_SHADER, &desc.fragment},
+                                                                {GL_COMPUTE_SHADER, &desc.compute}};
         for (const auto& [stage, path] : stages) {
             if (path->empty()) continue;
             shaders.push_back(compileStage(stage, preprocess(*path, desc.defines), label));

@@ -11,7 +11,8 @@ PassTimer::~PassTimer() {
         for (Pending& pass : frame) mFreeQueries.insert(mFreeQueries.end(), pass.queries, pass.queries + 2);
     for (Pending& pass : mCurrent)
         if (pass.queries[0]) mFreeQueries.insert(mFreeQueries.end(), pass.queries, pass.queries + 2);
-    if (!mFreeQueries.empty() && !ForgetNamesScope::active()) glDeleteQueries(GLsizei(mFreeQueries.size()), mFreeQueries.data());
+    if (!mFreeQueries.empty() && !ForgetNamesScope::active())
+        glDeleteQueries(GLsizei(mFreeQueries.size()), mFreeQueries.data());
 }
 
 GLuint PassTimer::query() {

@@ -37,7 +37,9 @@ namespace {
 
 // Split kinds (outputs.h): with the filter on and the glossy VPLs interleaved finer than the diffuse ones,
 // their part of each output is written apart and filtered at its own radius (where the scene has glossy VPLs).
-bool splitsKinds(const Settings& resolved) { return resolved.filter && resolved.glossyInterleave < resolved.interleave; }
+bool splitsKinds(const Settings& resolved) {
+    return resolved.filter && resolved.glossyInterleave < resolved.interleave;
+}
 
 // The members of the block at SLC_BINDING_FRAME that every method reads; the filter and the technique fill
 // their own (Filter::fillUniforms, Technique::fillUniforms).
@@ -80,7 +82,8 @@ std::vector<PassTime> mergeSameNames(const std::vector<gl::TimedPass>& passes) {
     for (const gl::TimedPass& p : passes) {
         auto found = std::find_if(out.begin(), out.end(), [&](const PassTime& q) { return q.name == p.name; });
         if (found == out.end()) out.push_back({p.name, p.ms});
-        else found->ms += p.ms;
+        else
+            found->ms += p.ms;
     }
     return out;
 }
@@ -93,7 +96,7 @@ struct VplKey {
     bool glossy = false;
     bool receiverScaled = false;  // ranges for δ/S_k (scalesRangesByReceivers)
     GlossyVpls glossyVpls = GlossyVpls::Patch;
-    float patchFrames = 1.0f;     // the patches' shrink (SlcFrameUniforms::patchFrames)
+    float patchFrames = 1.0f;  // the patches' shrink (SlcFrameUniforms::patchFrames)
     SiteSampling siteSampling = SiteSampling::Strata;
     bool operator==(const VplKey& o) const {
         return seed == o.seed && delta == o.delta && glossy == o.glossy && receiverScaled == o.receiverScaled &&
@@ -151,8 +154,9 @@ public:
         const std::set<std::string> moduleNames = declaredResourceNames(moduleSources);
         // Compile the host's decode functions now (the surface's in the filter's guide, which every
         // filtered frame runs; the RSM's in VPL generation), so that a mistake fails here and names them.
-        const gl::Program& decoding = compileHostCode(Filter::programs().front(), desc.surfaceDecodeName, "surfaceDecodeGlsl",
-                                                      "host_surface_decode", moduleNames, GL_UNIFORM, "outGuide");
+        const gl::Program& decoding =
+            compileHostCode(Filter::programs().front(), desc.surfaceDecodeName, "surfaceDecodeGlsl",
+                            "host_surface_decode", moduleNames, GL_UNIFORM, "outGuide");
         // Which G-buffer slots the decode reads (its samplers the compiler kept): a frame that passes 0 for one
         // is refused, since the unit would hold whatever the host left there.
         for (int i = 0; i < kSurfaceSlots; ++i) mDecodeReads[i] = decoding.uniform(surfaceSampler(i).c_str()) >= 0;
@@ -171,7 +175,8 @@ public:
 
     using Context::render;
     void render(const FrameInputs& in, const Settings& requested, const Outputs& outputs) override {
-        if (mReleased) throw std::logic_error("slc::Context::render after release(): the context has forgotten its GL names");
+        if (mReleased)
+            throw std::logic_error("slc::Context::render after release(): the context has forgotten its GL names");
         if (std::string why = validate(requested); !why.empty()) throw std::invalid_argument(why);
         if (std::string why = validate(in); !why.empty()) throw std::invalid_argument(why);
         // The outputs these settings write, and none other (an output they do not write is ignored).
@@ -180,22 +185,23 @@ public:
             if (!c.written(requested)) continue;
             if (outputs[c.output] == 0)
                 throw std::invalid_argument(std::string(c.field) + " is 0" +
-                                            (c.writtenWhen ? std::string(" while ") + c.writtenWhen : std::string()) + ": " +
-                                            c.quantity + " needs an RGBA32F output");
+                                            (c.writtenWhen ? std::string(" while ") + c.writtenWhen : std::string()) +
+                                            ": " + c.quantity + " needs an RGBA32F output");
             out.textures[c.output] = outputs[c.output];
         }
         if (std::string why = checkTextures(in, out, mStandardRsm); !why.empty()) throw std::invalid_argument(why);
         for (int i = 0; i < kSurfaceSlots; ++i)
             if (mDecodeReads[i] && (i < 4 ? in.gbuffer[i] : in.depth) == 0)
-                throw std::invalid_argument(surfaceField(i) + " is 0, but the host's " + mSurfaceDecodeName + " reads " +
-                                            surfaceSampler(i) + ": pass the texture it reads");
+                throw std::invalid_argument(surfaceField(i) + " is 0, but the host's " + mSurfaceDecodeName +
+                                            " reads " + surfaceSampler(i) + ": pass the texture it reads");
         const Settings resolved = resolveDefaults(requested);
         Technique& technique = techniqueFor(resolved.method);
         if (std::string why = technique.check(resolved); !why.empty()) throw std::invalid_argument(why);
         // With accumulation, frame f of a run draws its own VPL set (the seeds advanced f steps).
         const bool accumulating = resolved.temporal == Temporal::Accumulate;
         if (accumulating) mTemporalPlan = mTemporal.plan(resolved, in);
-        else mTemporal.release();
+        else
+            mTemporal.release();
         const Settings s = accumulating ? accumulationFrameSettings(resolved, in.frameIndex) : resolved;
         mSettings = s;
         mInputs = in;
@@ -206,8 +212,9 @@ public:
 
         const StateGuard hostState(mEnv.hardwareConservative);  // everything below is given back
         const float patchFrames = accumulating ? mTemporal.frames() : 1.0f;
-        const VplKey key{s.seed, s.delta, includesGlossy(in.sceneVplKinds), scalesRangesByReceivers(s), s.glossyVpls, patchFrames,
-                         s.siteSampling};
+        const VplKey key{
+            s.seed,      s.delta,       includesGlossy(in.sceneVplKinds), scalesRangesByReceivers(s), s.glossyVpls,
+            patchFrames, s.siteSampling};
         const bool layoutChanged = mVpls.ensure(s, key.glossy, in.size, mEnv.label);
         mProgramCache.setVplWindowed(mVpls.windowed());
         mProgramCache.setVplTexelReads(mVpls.texelReads());
@@ -215,8 +222,8 @@ public:
         mStats.vplTexelReads = mVpls.texelReads();
         const bool valid = mFrameRendered && !layoutChanged && key == mVplKey;
         const bool frozen = valid && s.freezeVpls;  // ω_i stays the frozen light's
-        const bool unchanged = valid && in.rsmGeneration != 0 && in.rsmGeneration == mVplRsmGeneration &&
-                               sameLight(in.light, mVplLight);
+        const bool unchanged =
+            valid && in.rsmGeneration != 0 && in.rsmGeneration == mVplRsmGeneration && sameLight(in.light, mVplLight);
         // Split kinds: the glossy VPLs' part of each output apart, filtered at its own radius (outputs.h).
         // (Also when this frame shades no glossy VPL: its glossy parts are then 0 and its filter the same.)
         const bool split = splitsKinds(s) && key.glossy;
@@ -281,15 +288,16 @@ public:
                 mFilter.prepare(frame);
                 for (const OutputChannel& c : outputChannels()) {
                     if (!c.filtered || !out.has(c.output)) continue;
-                    mFilter.run(frame, out[c.output], accumulating ? mTemporal.history(c.output) : 0, out.glossyParts[c.output],
+                    mFilter.run(frame, out[c.output], accumulating ? mTemporal.history(c.output) : 0,
+                                out.glossyParts[c.output],
                                 accumulating && out.split() ? mTemporal.history(c.output, Part::GlossyPart) : 0);
                 }
             } else {
                 mStats.skippedPasses.push_back("filter");
             }
             // E is ready for any use the host makes of it: sampling, image loads, a framebuffer, a read-back.
-            glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT |
-                            GL_TEXTURE_UPDATE_BARRIER_BIT | GL_PIXEL_BUFFER_BARRIER_BIT);
+            glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
+                            GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT | GL_PIXEL_BUFFER_BARRIER_BIT);
         } catch (...) {
             // A frame an exception left half done reports no times and is no base for the next one (its VPLs
             // are made anew), so the context stays usable after the error.
@@ -315,7 +323,8 @@ public:
             const shared::SlcClassRange& r = ranges[k];
             out.diffuseVpls += int(r.live[shared::SLC_KIND_DIFFUSE]);
             // A glossy group's VPLs are counted once, at its canonical class.
-            const bool canonical = shared::slcCanonicalClass(int(k), mVpls.interleave(), mVpls.glossyInterleave()) == int(k);
+            const bool canonical =
+                shared::slcCanonicalClass(int(k), mVpls.interleave(), mVpls.glossyInterleave()) == int(k);
             out.glossyVpls += mVpls.glossyGenerated() && canonical ? int(r.live[shared::SLC_KIND_GLOSSY]) : 0;
             out.rangeScale = std::max(out.rangeScale, glm::uintBitsToFloat(r.rangeScaleBits));
         }
@@ -323,7 +332,9 @@ public:
         return out;
     }
 
-    std::vector<Vpl> dumpVpls() override { return mFrameRendered ? mVpls.downloadLiveVpls(mSettings.seed) : std::vector<Vpl>{}; }
+    std::vector<Vpl> dumpVpls() override {
+        return mFrameRendered ? mVpls.downloadLiveVpls(mSettings.seed) : std::vector<Vpl>{};
+    }
 
     std::vector<std::uint32_t> pixelCounters() override {
         if (!mFrameRendered || !mSettings.counters) return {};
@@ -341,13 +352,15 @@ public:
     void setVplTexelReads(bool allowed) override { mVpls.setTexelReadsAllowed(allowed); }
     const Technique* lastTechnique() const override { return mFrameRendered ? mLast : nullptr; }
     std::vector<glm::vec4> temporalHistory(Output output) const override {
-        return mFrameRendered && mSettings.temporal == Temporal::Accumulate ? mTemporal.download(output) : std::vector<glm::vec4>{};
+        return mFrameRendered && mSettings.temporal == Temporal::Accumulate ? mTemporal.download(output)
+                                                                            : std::vector<glm::vec4>{};
     }
 
 private:
     // `output` (of program interface `outputInterface`) is what the program writes: host_code.h.
-    const gl::Program& compileHostCode(const ProgramDesc& program, const char* name, const char* field, const char* file,
-                                       const std::set<std::string>& moduleNames, GLenum outputInterface, const char* output) {
+    const gl::Program& compileHostCode(const ProgramDesc& program, const char* name, const char* field,
+                                       const char* file, const std::set<std::string>& moduleNames,
+                                       GLenum outputInterface, const char* output) {
         const std::string decodeName = name ? name : field;
         const gl::Program* compiled = nullptr;
         try {
@@ -355,10 +368,11 @@ private:
         } catch (const std::exception& e) {
             // The driver's log names the failing file (its legend maps source-string numbers to paths), so
             // a mistake in the module's own code is not blamed on the host's text.
-            throw std::runtime_error("slc::Context::create: a program that includes the host's " + decodeName + " (as slc/" +
-                                     file + ".glsl) does not compile: " + e.what());
+            throw std::runtime_error("slc::Context::create: a program that includes the host's " + decodeName +
+                                     " (as slc/" + file + ".glsl) does not compile: " + e.what());
         }
-        if (std::string why = checkHostProgram(compiled->id(), moduleNames, decodeName, outputInterface, output); !why.empty())
+        if (std::string why = checkHostProgram(compiled->id(), moduleNames, decodeName, outputInterface, output);
+            !why.empty())
             throw std::runtime_error("slc::Context::create: " + why);
         return *compiled;
     }
@@ -399,7 +413,7 @@ private:
     LightDesc mVplLight;
     const Technique* mLast = nullptr;
     bool mFrameRendered = false;
-    bool mStandardRsm = true;  // no rsmDecodeGlsl: FrameInputs::rsm is checked against the standard layout
+    bool mStandardRsm = true;               // no rsmDecodeGlsl: FrameInputs::rsm is checked against the standard layout
     bool mDecodeReads[kSurfaceSlots] = {};  // slcGbuffer0..3, slcDepth: read by the host's decode
     std::string mSurfaceDecodeName;
 };

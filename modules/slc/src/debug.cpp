@@ -28,8 +28,9 @@ namespace testing {
 void setTileListBudget(Context& context, std::size_t bytes) { detail::internalsOf(context).setTileListBudget(bytes); }
 void setVplWindowSites(Context& context, std::uint32_t sites) {
     if (sites != 0 && (sites < 4 || (sites & (sites - 1)) != 0))
-        throw std::invalid_argument("slc::testing::setVplWindowSites: " + std::to_string(sites) +
-                                    " records per window; use a power of two of at least 4, or 0 for the driver's block");
+        throw std::invalid_argument(
+            "slc::testing::setVplWindowSites: " + std::to_string(sites) +
+            " records per window; use a power of two of at least 4, or 0 for the driver's block");
     detail::internalsOf(context).setVplWindowSites(sites);
 }
 void setVplTexelReads(Context& context, bool allowed) { detail::internalsOf(context).setVplTexelReads(allowed); }

@@ -6,7 +6,8 @@ namespace slc::detail {
 
 namespace {
 ProgramDesc filterProgram(int axis, bool temporal, FilterEdge edge, bool split) {
-    ProgramDesc desc = ProgramDesc::computeStage("slc/slc_filter.comp", axis == 0 ? "filter x" : "filter y").define("SLC_FILTER_AXIS", axis);
+    ProgramDesc desc = ProgramDesc::computeStage("slc/slc_filter.comp", axis == 0 ? "filter x" : "filter y")
+                           .define("SLC_FILTER_AXIS", axis);
     // The depth-weighted filter keeps the weights it had before the plane weight and accumulation existed
     // (no define at all).
     if (edge == FilterEdge::Plane) desc.define("SLC_FILTER_PLANE", 1).label += " (plane)";
@@ -51,7 +52,8 @@ void Filter::run(FrameContext& frame, GLuint irradiance, GLuint history, GLuint 
     fit(mTemporary, "filter temporary");
     const bool split = glossyPart != 0;
     if (split) fit(mGlossyTemporary, "filter temporary of the glossy part");
-    else mGlossyTemporary = gl::Texture();
+    else
+        mGlossyTemporary = gl::Texture();
     const GLuint source[2] = {irradiance, mTemporary.id()}, target[2] = {mTemporary.id(), irradiance};
     for (int axis = 0; axis < 2; ++axis) {
         glUseProgram(frame.programs.get(filterProgram(axis, history != 0, frame.settings.filterEdge, split)).id());
@@ -64,7 +66,8 @@ void Filter::run(FrameContext& frame, GLuint irradiance, GLuint history, GLuint 
             if (glossyHistory) glBindTextureUnit(shared::SLC_UNIT_GLOSSY_TEMPORAL_HISTORY, glossyHistory);
             glBindTextureUnit(shared::SLC_UNIT_GLOSSY_PART_INPUT, axis == 0 ? glossyPart : mGlossyTemporary.id());
             if (axis == 0)
-                glBindImageTexture(shared::SLC_IMAGE_GLOSSY_OUTPUT, mGlossyTemporary.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+                glBindImageTexture(shared::SLC_IMAGE_GLOSSY_OUTPUT, mGlossyTemporary.id(), 0, GL_FALSE, 0,
+                                   GL_WRITE_ONLY, GL_RGBA32F);
         }
         frame.dispatchOverPixels();
         glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);

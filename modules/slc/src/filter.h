@@ -33,7 +33,8 @@ public:
     // `history`: the output's temporal history (its n narrows the filter), or 0 for the plain filter.
     // `glossyPart` (split kinds): the output's glossy VPLs' part, filtered at its own radius and added;
     // `glossyHistory` its history, as `history`.
-    void run(FrameContext& frame, GLuint irradiance, GLuint history = 0, GLuint glossyPart = 0, GLuint glossyHistory = 0);
+    void run(FrameContext& frame, GLuint irradiance, GLuint history = 0, GLuint glossyPart = 0,
+             GLuint glossyHistory = 0);
 
 private:
     gl::Texture mGuide;

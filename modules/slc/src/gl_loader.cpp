@@ -17,7 +17,8 @@ GLADapiproc callHostLoader(void* userptr, const char* name) {
 void loadEntryPoints(ProcLoader loader) {
     if (!loader) throw std::runtime_error("no get-proc function to load GL with");
     const int version = slc_gladLoadGLUserPtr(callHostLoader, &loader);
-    if (version == 0) throw std::runtime_error("could not load any GL entry point through the context's get-proc function");
+    if (version == 0)
+        throw std::runtime_error("could not load any GL entry point through the context's get-proc function");
     const int major = GLAD_VERSION_MAJOR(version), minor = GLAD_VERSION_MINOR(version);
     if (major < 4 || (major == 4 && minor < 5)) {
         std::ostringstream message;

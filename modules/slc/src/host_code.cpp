@@ -48,7 +48,8 @@ GLint property(GLuint program, GLenum interface, GLuint index, GLenum which) {
 
 bool isImageType(GLint type) { return type >= GL_IMAGE_1D && type <= GL_UNSIGNED_INT_IMAGE_2D_MULTISAMPLE_ARRAY; }
 bool isSamplerType(GLint type) {
-    return (type >= GL_SAMPLER_1D && type <= GL_SAMPLER_2D_RECT_SHADOW) || (type >= GL_SAMPLER_1D_ARRAY && type <= GL_UNSIGNED_INT_SAMPLER_BUFFER &&
+    return (type >= GL_SAMPLER_1D && type <= GL_SAMPLER_2D_RECT_SHADOW) ||
+           (type >= GL_SAMPLER_1D_ARRAY && type <= GL_UNSIGNED_INT_SAMPLER_BUFFER &&
             (type < GL_UNSIGNED_INT_VEC2 || type > GL_UNSIGNED_INT_VEC4)) ||  // uvec2..4 sit inside that range
            (type >= GL_SAMPLER_CUBE_MAP_ARRAY && type <= GL_UNSIGNED_INT_SAMPLER_CUBE_MAP_ARRAY) ||
            (type >= GL_SAMPLER_2D_MULTISAMPLE && type <= GL_UNSIGNED_INT_SAMPLER_2D_MULTISAMPLE_ARRAY);
@@ -121,9 +122,10 @@ std::string checkHostProgram(GLuint program, const std::set<std::string>& module
                 if (moduleNames.count(m.name) && m.kind == r.kind && m.binding == r.binding)
                     why += ", the module's '" + m.name + "'";
         }
-        return why + ": a decode reads the host's textures only through the module's samplers (slcGbuffer0..3, "
-                     "slcDepth, slcRsm0..3) and the frame's uniforms, since a resource of its own would alias the "
-                     "module's bindings or read state nobody sets";
+        return why +
+               ": a decode reads the host's textures only through the module's samplers (slcGbuffer0..3, "
+               "slcDepth, slcRsm0..3) and the frame's uniforms, since a resource of its own would alias the "
+               "module's bindings or read state nobody sets";
     }
     if (glGetProgramResourceIndex(program, outputInterface, output) == GL_INVALID_INDEX)
         return "the program that includes the host's " + decodeName + " lost its output '" + output +

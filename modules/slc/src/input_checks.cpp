@@ -22,20 +22,28 @@ Level levelOf(GLuint texture, GLint level) {
 
 const char* formatName(GLint format) {
     switch (format) {
-    case GL_RGBA32F: return "RGBA32F";
-    case GL_RGBA16F: return "RGBA16F";
-    case GL_RGBA8: return "RGBA8";
-    case GL_RGB32F: return "RGB32F";
-    case GL_R32F: return "R32F";
-    case GL_DEPTH_COMPONENT32F: return "DEPTH_COMPONENT32F";
-    case GL_DEPTH_COMPONENT24: return "DEPTH_COMPONENT24";
+        case GL_RGBA32F:
+            return "RGBA32F";
+        case GL_RGBA16F:
+            return "RGBA16F";
+        case GL_RGBA8:
+            return "RGBA8";
+        case GL_RGB32F:
+            return "RGB32F";
+        case GL_R32F:
+            return "R32F";
+        case GL_DEPTH_COMPONENT32F:
+            return "DEPTH_COMPONENT32F";
+        case GL_DEPTH_COMPONENT24:
+            return "DEPTH_COMPONENT24";
     }
     return nullptr;
 }
 std::string describe(GLint format) {
     std::ostringstream out;
     if (const char* name = formatName(format)) out << name;
-    else out << "format 0x" << std::hex << format;
+    else
+        out << "format 0x" << std::hex << format;
     return out.str();
 }
 std::string sizeText(GLint w, GLint h) { return std::to_string(w) + "x" + std::to_string(h); }
@@ -81,15 +89,17 @@ std::string checkOutput(const FrameInputs& in, GlName out, const OutputChannel& 
     if (GLenum(o.format) != channel.format)
         return field + " is " + describe(o.format) + "; " + what + " is written as " + describe(GLint(channel.format));
     if (o.width < in.size.x || o.height < in.size.y)
-        return field + " is " + sizeText(o.width, o.height) + ", smaller than FrameInputs::size " + sizeText(in.size.x, in.size.y);
+        return field + " is " + sizeText(o.width, o.height) + ", smaller than FrameInputs::size " +
+               sizeText(in.size.x, in.size.y);
     GLint immutable = 0, minFilter = 0, baseLevel = 0, maxLevel = 0;
     glGetTextureParameteriv(out, GL_TEXTURE_IMMUTABLE_FORMAT, &immutable);
     glGetTextureParameteriv(out, GL_TEXTURE_MIN_FILTER, &minFilter);
     glGetTextureParameteriv(out, GL_TEXTURE_BASE_LEVEL, &baseLevel);
     glGetTextureParameteriv(out, GL_TEXTURE_MAX_LEVEL, &maxLevel);
     if (!immutable && isMipmapFilter(minFilter) && maxLevel > baseLevel && levelOf(out, baseLevel + 1).width == 0)
-        return field + " is incomplete: its min filter uses mipmaps but it has one level (set "
-                       "GL_TEXTURE_MIN_FILTER to GL_NEAREST or GL_LINEAR, or allocate it with glTextureStorage2D)";
+        return field +
+               " is incomplete: its min filter uses mipmaps but it has one level (set "
+               "GL_TEXTURE_MIN_FILTER to GL_NEAREST or GL_LINEAR, or allocate it with glTextureStorage2D)";
     return {};
 }
 
@@ -104,8 +114,8 @@ std::string checkTextures(const FrameInputs& in, const FrameOutputs& out, bool s
         if (std::string why = checkOutput(in, out[c.output], c); !why.empty()) return why;
         for (std::size_t j = 0; j < i; ++j)
             if (out[c.output] == out[channels[j].output])
-                return std::string(c.field) + " is " + channels[j].field + " (GL name " + std::to_string(out[c.output]) +
-                       "); " + c.quantity + " needs a texture of its own";
+                return std::string(c.field) + " is " + channels[j].field + " (GL name " +
+                       std::to_string(out[c.output]) + "); " + c.quantity + " needs a texture of its own";
     }
     for (int i = 0; i < kSurfaceSlots; ++i) {
         const GLuint name = i < 4 ? in.gbuffer[i] : in.depth;
@@ -147,6 +157,8 @@ std::string checkTextures(const FrameInputs& in, const FrameOutputs& out, bool s
 std::string surfaceField(int slot) {
     return slot < 4 ? "FrameInputs::gbuffer[" + std::to_string(slot) + "]" : std::string("FrameInputs::depth");
 }
-std::string surfaceSampler(int slot) { return slot < 4 ? "slcGbuffer" + std::to_string(slot) : std::string("slcDepth"); }
+std::string surfaceSampler(int slot) {
+    return slot < 4 ? "slcGbuffer" + std::to_string(slot) : std::string("slcDepth");
+}
 
 }  // namespace slc::detail

@@ -37,7 +37,8 @@ ProgramDesc assignProgram(bool emulate, bool coverageTest) {
 }
 ProgramDesc listProgram(ListStep step) {
     static const char* const names[] = {"cluster count", "cluster scan", "cluster fill"};
-    return ProgramDesc::computeStage("slc/clustered/slc_cluster_lists.comp", names[step]).define("SLC_CLUSTER_STEP", step);
+    return ProgramDesc::computeStage("slc/clustered/slc_cluster_lists.comp", names[step])
+        .define("SLC_CLUSTER_STEP", step);
 }
 ProgramDesc shadeProgram(bool counters, bool pixelTests, bool glossyReceivers) {
     return ProgramDesc::computeStage("slc/clustered/slc_cluster_shade.comp", "cluster shade")
@@ -130,9 +131,10 @@ public:
             std::clamp<std::size_t>(kClusterEntryBudget / (kEntryBytes * std::size_t(classes) * tiles), 1, maxSlots));
         const std::size_t entryBytes = std::size_t(chunk) * std::size_t(classes) * tiles * kEntryBytes;
         // The entries fit the budget unless one VPL per class alone exceeds it (a huge frame at a small tile).
-        gl::checkStorageBlock(entryBytes, "clustered: the cluster entries of one chunk (" + std::to_string(chunk) +
-                                              " VPLs × " + std::to_string(classes) + " classes × " + std::to_string(tiles) +
-                                              " tiles × " + std::to_string(kEntryBytes) + " B)",
+        gl::checkStorageBlock(entryBytes,
+                              "clustered: the cluster entries of one chunk (" + std::to_string(chunk) + " VPLs × " +
+                                  std::to_string(classes) + " classes × " + std::to_string(tiles) + " tiles × " +
+                                  std::to_string(kEntryBytes) + " B)",
                               "use a larger --tile or a smaller frame");
         gl::checkStorageBlock((std::size_t(clusters) + 1) * sizeof(std::uint32_t),
                               "clustered: the cluster offsets (" + std::to_string(clusters) + " clusters)",
@@ -166,7 +168,8 @@ public:
                     mChunkStart = start;
                 }
                 gl::PassTimer::Scope pass(frame.timer, "cull_shade.shade");
-                const ClusterShadeShader& shader = mShade.get(frame.programs, shadeProgram(s.counters, s.pixelTests, out.has(Output::Specular)));
+                const ClusterShadeShader& shader =
+                    mShade.get(frame.programs, shadeProgram(s.counters, s.pixelTests, out.has(Output::Specular)));
                 glUseProgram(shader.id);
                 frame.bindSurface();
                 bindListBuffers();
@@ -253,16 +256,19 @@ private:
     void buildLists(FrameContext& frame, std::uint32_t clusters, std::uint32_t start, std::uint32_t chunk,
                     std::uint32_t kind) {
         frame.vpls.bind();
-        const GLuint clusterGroups = (clusters + GLuint(shared::SLC_CLUSTER_GROUP) - 1u) / GLuint(shared::SLC_CLUSTER_GROUP);
+        const GLuint clusterGroups =
+            (clusters + GLuint(shared::SLC_CLUSTER_GROUP) - 1u) / GLuint(shared::SLC_CLUSTER_GROUP);
         for (ListStep step : {kCount, kScan, kFill}) {
             if (step == kFill) {
                 // The exact size of this chunk's lists: one 4-byte read-back (a sync point of `clustered`).
                 std::uint32_t total = 0;
                 glGetNamedBufferSubData(mOffsets.id(), GLintptr(clusters) * GLintptr(sizeof(std::uint32_t)),
                                         sizeof(std::uint32_t), &total);
-                const std::size_t bytes = std::max<std::size_t>(std::size_t(total) * sizeof(std::uint32_t), sizeof(std::uint32_t));
-                gl::checkStorageBlock(bytes, "clustered: the cluster lists of one chunk (" + std::to_string(total) + " entries)",
-                                      "use fewer VPLs, a larger --tile or a larger interleave");
+                const std::size_t bytes =
+                    std::max<std::size_t>(std::size_t(total) * sizeof(std::uint32_t), sizeof(std::uint32_t));
+                gl::checkStorageBlock(
+                    bytes, "clustered: the cluster lists of one chunk (" + std::to_string(total) + " entries)",
+                    "use fewer VPLs, a larger --tile or a larger interleave");
                 if (mLists.size() < bytes) mLists = gl::Buffer(frame.name("cluster lists"), bytes);
             }
             bindListBuffers();

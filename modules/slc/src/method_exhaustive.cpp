@@ -27,7 +27,9 @@ public:
         for (bool glossyReceivers : {false, true}) {
             out.push_back(exhaustiveProgram(mRoulette, false, false, glossyReceivers));
             out.push_back(exhaustiveProgram(mRoulette, true, false, glossyReceivers));
-            if (mRoulette) out.push_back(exhaustiveProgram(true, true, true, glossyReceivers));  // reference never runs the pixel tests
+            if (mRoulette)
+                out.push_back(
+                    exhaustiveProgram(true, true, true, glossyReceivers));  // reference never runs the pixel tests
         }
         return out;
     }
@@ -36,7 +38,10 @@ public:
         frame.vpls.bind();
         out.bindImages();
         const bool pixelTests = mRoulette && frame.settings.pixelTests;
-        glUseProgram(frame.programs.get(exhaustiveProgram(mRoulette, frame.settings.counters, pixelTests, out.has(Output::Specular))).id());
+        glUseProgram(
+            frame.programs
+                .get(exhaustiveProgram(mRoulette, frame.settings.counters, pixelTests, out.has(Output::Specular)))
+                .id());
         frame.bindSurface();
         frame.dispatchOverPixels();
         glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
@@ -49,7 +54,9 @@ private:
 
 }  // namespace
 
-std::unique_ptr<Technique> makeNoCullTechnique(const TechniqueEnv&) { return std::make_unique<ExhaustiveTechnique>(true); }
+std::unique_ptr<Technique> makeNoCullTechnique(const TechniqueEnv&) {
+    return std::make_unique<ExhaustiveTechnique>(true);
+}
 std::unique_ptr<Technique> makeReferenceTechnique(const TechniqueEnv&) {
     return std::make_unique<ExhaustiveTechnique>(false);
 }

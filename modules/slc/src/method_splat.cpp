@@ -44,9 +44,10 @@ public:
     std::vector<ProgramDesc> programs() const override {
         std::vector<ProgramDesc> out;
         for (bool glossyReceivers : {false, true})
-            for (const ProgramDesc& desc : {splatProgram(false, false, glossyReceivers), splatProgram(true, false, glossyReceivers),
-                                            splatProgram(true, true, glossyReceivers), mergeProgram(false, glossyReceivers),
-                                            mergeProgram(true, glossyReceivers)})
+            for (const ProgramDesc& desc :
+                 {splatProgram(false, false, glossyReceivers), splatProgram(true, false, glossyReceivers),
+                  splatProgram(true, true, glossyReceivers), mergeProgram(false, glossyReceivers),
+                  mergeProgram(true, glossyReceivers)})
                 out.push_back(desc);
         return out;
     }
@@ -64,7 +65,8 @@ public:
         }
         const bool specular = out.has(Output::Specular);
         if (specular && mSpecularSubImages.id() == 0)
-            mSpecularSubImages = gl::Texture(frame.name("splat specular sub-images"), GL_RGBA32F, sub.x, sub.y, classes);
+            mSpecularSubImages =
+                gl::Texture(frame.name("splat specular sub-images"), GL_RGBA32F, sub.x, sub.y, classes);
         // One round of class layers per target: both kinds into the outputs, or with split kinds the
         // diffuse VPLs into the outputs and the glossy ones into the glossy parts.
         const std::uint32_t kindsPerRound = out.split() ? 1u : shared::SLC_KIND_COUNT;
@@ -133,7 +135,8 @@ private:
         if (specular) glBindTextureUnit(shared::SLC_UNIT_SPECULAR_INPUT, mSpecularSubImages.id());
         target.bindImages();
         frame.dispatchOverPixels();
-        glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+        glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
+                        GL_SHADER_STORAGE_BARRIER_BIT);
     }
 
 private:

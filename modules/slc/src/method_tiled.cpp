@@ -73,7 +73,8 @@ ProgramDesc refineProgram(bool halfZ, bool supers) {
         .define("SLC_HALFZ_LISTS", halfZ)
         .define("SLC_TILE_SUPERS", supers);
 }
-ProgramDesc shadeProgram(bool halfZ, bool counters, bool pixelTests, std::uint32_t kind, bool supers, bool glossyReceivers) {
+ProgramDesc shadeProgram(bool halfZ, bool counters, bool pixelTests, std::uint32_t kind, bool supers,
+                         bool glossyReceivers) {
     return ProgramDesc::computeStage("slc/tiled/slc_tiled_shade.comp",
                                      kind == shared::SLC_KIND_GLOSSY ? "tiled shade glossy" : "tiled shade diffuse")
         .define("SLC_SHADE_KIND", int(kind))
@@ -101,7 +102,8 @@ struct WindowShader {
 
 // The shading pass's per-dispatch uniforms (its kind is compiled in).
 struct ListShader {
-    explicit ListShader(const gl::Program& p) : id(p.id()), windowFirst(p, "windowFirst"), windowWords(p, "windowWords") {}
+    explicit ListShader(const gl::Program& p)
+        : id(p.id()), windowFirst(p, "windowFirst"), windowWords(p, "windowWords") {}
     GLuint id;
     gl::Uniform<GLuint> windowFirst, windowWords;
 
@@ -118,10 +120,10 @@ struct ListShader {
 // kMaxCoarseMaskBytes (many classes × many VPLs × a large frame); one coarse tile per class always fits.
 // One kind's list owners and windows (TiledTechnique::shade).
 struct KindWindow {
-    GLuint owners = 0;           // slcListOwners
-    std::uint32_t kindWords = 0; // words of one bit per slot of an owner
-    std::uint32_t words = 0;     // words per list in one window
-    std::size_t listBytes = 0;   // the lists of one window, with their summaries
+    GLuint owners = 0;            // slcListOwners
+    std::uint32_t kindWords = 0;  // words of one bit per slot of an owner
+    std::uint32_t words = 0;      // words per list in one window
+    std::size_t listBytes = 0;    // the lists of one window, with their summaries
 };
 
 struct CoarseTiles {
@@ -184,7 +186,8 @@ public:
         const std::size_t block = gl::maxStorageBlockBytes();
         const std::size_t listBudget = std::min(mListBudget, block - block / 16);
         // The tests read the bounds as buffer texels: a window's fit the driver's largest buffer texture too.
-        const std::size_t boundBudget = std::min({kMaxBoundBytes, block, gl::maxTextureBufferTexels() * sizeof(glm::uvec4)});
+        const std::size_t boundBudget =
+            std::min({kMaxBoundBytes, block, gl::maxTextureBufferTexels() * sizeof(glm::uvec4)});
         KindWindow windows[shared::SLC_KIND_COUNT];
         std::size_t listBytes = 0, boundBytes = 0;
         for (std::uint32_t kind = 0; kind < shared::SLC_KIND_COUNT; ++kind) {
@@ -195,24 +198,30 @@ public:
             w.kindWords = mCapture ? maskWords : std::min(maskWords, (frame.vpls.maxSlots(kind) + 31u) / 32u);
             const std::size_t bytesPerWord = w.owners * tiles * lists * sizeof(std::uint32_t);
             const std::size_t boundBytesPerWord = w.owners * 32 * sizeof(shared::SlcCullBound);
-            w.words = mCapture ? maskWords
-                : std::uint32_t(std::clamp<std::size_t>(std::min(listBudget / bytesPerWord, boundBudget / boundBytesPerWord),
-                                                        1, w.kindWords));
+            w.words = mCapture
+                          ? maskWords
+                          : std::uint32_t(std::clamp<std::size_t>(
+                                std::min(listBudget / bytesPerWord, boundBudget / boundBytesPerWord), 1, w.kindWords));
             // The lists, their summaries (slcTileSummaryWord), then the summaries' (slcTileSuperWord).
             w.listBytes = w.owners * tiles * lists *
-                (w.words + shared::slcTileSummaryWords(w.words) + shared::slcTileSuperWords(w.words)) * sizeof(std::uint32_t);
-            gl::checkStorageBlock(w.listBytes, "the tile lists (list owners × tiles × " + std::to_string(lists) +
-                                                   " lists × " + std::to_string(w.words) + " words)",
-                                  mCapture ? "capture a smaller frame" : "use fewer interleave classes or a larger tile");
+                          (w.words + shared::slcTileSummaryWords(w.words) + shared::slcTileSuperWords(w.words)) *
+                          sizeof(std::uint32_t);
+            gl::checkStorageBlock(
+                w.listBytes,
+                "the tile lists (list owners × tiles × " + std::to_string(lists) + " lists × " +
+                    std::to_string(w.words) + " words)",
+                mCapture ? "capture a smaller frame" : "use fewer interleave classes or a larger tile");
             const std::size_t bounds = boundBytesPerWord * w.words;
-            gl::checkStorageBlock(bounds, "tiled: the view-space bounds of one window (list owners × " +
-                                              std::to_string(w.words) + " words × 32 × " +
-                                              std::to_string(sizeof(shared::SlcCullBound)) + " B)",
+            gl::checkStorageBlock(bounds,
+                                  "tiled: the view-space bounds of one window (list owners × " +
+                                      std::to_string(w.words) + " words × 32 × " +
+                                      std::to_string(sizeof(shared::SlcCullBound)) + " B)",
                                   "capture a smaller frame");
             if (bounds / sizeof(glm::uvec4) > gl::maxTextureBufferTexels())
                 throw std::runtime_error("tiled: the view-space bounds of one window (" + gl::mebibytesText(bounds) +
                                          ") exceed the driver's largest buffer texture (" +
-                                         std::to_string(gl::maxTextureBufferTexels()) + " texels); capture a smaller frame");
+                                         std::to_string(gl::maxTextureBufferTexels()) +
+                                         " texels); capture a smaller frame");
             listBytes = std::max(listBytes, w.listBytes);
             boundBytes = std::max(boundBytes, bounds);
         }
@@ -262,7 +271,8 @@ public:
             const bool supers = shared::slcTileSupersUsed(windowWords);
             const WindowShader& cull = mCull.get(frame.programs, cullProgram(s.bound, s.halfZLists, supers));
             const WindowShader& refine = mRefine.get(frame.programs, refineProgram(s.halfZLists, supers));
-            const ListShader& shade = mShade.get(frame.programs, shadeProgram(s.halfZLists, s.counters, s.pixelTests, kind, supers, out.has(Output::Specular)));
+            const ListShader& shade = mShade.get(frame.programs, shadeProgram(s.halfZLists, s.counters, s.pixelTests,
+                                                                              kind, supers, out.has(Output::Specular)));
             // The shading adds to what its target holds: the outputs, or with split kinds the glossy parts.
             out.forKind(kind).bindImages();
             for (std::uint32_t first = 0; first < window.kindWords; first += windowWords) {
@@ -285,8 +295,9 @@ public:
                     cull.use(kind, first, words);
                     // Invocations cover whole coarse tiles (slc_tiled_cull.comp); flat: one coarse tile per tile.
                     const std::size_t cullInvocations = coarse.side > 0
-                        ? std::size_t(coarse.grid.x) * std::size_t(coarse.grid.y) * std::size_t(coarse.side * coarse.side)
-                        : tiles;
+                                                            ? std::size_t(coarse.grid.x) * std::size_t(coarse.grid.y) *
+                                                                  std::size_t(coarse.side * coarse.side)
+                                                            : tiles;
                     glDispatchCompute(groupsFor(cullInvocations, shared::SLC_TILED_GROUP), 1, owners);
                     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
                 }
@@ -297,7 +308,8 @@ public:
                     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
                 }
                 if (mCapture) {
-                    glCopyNamedBufferSubData(mTileLists.id(), mCaptured.id(), 0, GLintptr(listBytes * kind), GLsizeiptr(window.listBytes));
+                    glCopyNamedBufferSubData(mTileLists.id(), mCaptured.id(), 0, GLintptr(listBytes * kind),
+                                             GLsizeiptr(window.listBytes));
                 }
                 gl::PassTimer::Scope pass(frame.timer, "cull_shade.shade");
                 shade.use(first, words);
@@ -307,8 +319,8 @@ public:
         }
         glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
                         GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
-        mCapturedShape = mCapture ? CapturedShape{int(classes), u.tileGrid, int(lists), maskWords, s.halfZLists,
-                                                  s.interleave, s.glossyInterleave}
+        mCapturedShape = mCapture ? CapturedShape{int(classes), u.tileGrid,   int(lists),        maskWords,
+                                                  s.halfZLists, s.interleave, s.glossyInterleave}
                                   : CapturedShape{};
     }
 
@@ -325,16 +337,23 @@ public:
             for (int k = 0; k < c.classes; ++k)
                 for (int tile = 0; tile < tiles; ++tile)
                     for (int l = 0; l < c.lists; ++l) {
-                        debug::TileList list{k, tile % c.grid.x, tile / c.grid.x, c.halfZ ? l : -1, c.halfZ ? -1 : l,
-                                             kind == shared::SLC_KIND_GLOSSY, {}};
+                        debug::TileList list{k,
+                                             tile % c.grid.x,
+                                             tile / c.grid.x,
+                                             c.halfZ ? l : -1,
+                                             c.halfZ ? -1 : l,
+                                             kind == shared::SLC_KIND_GLOSSY,
+                                             {}};
                         // The list the class's pixels walk: its list owner's.
                         const int owner = shared::slcListOwner(kind, k, c.interleave, c.glossyInterleave);
-                        const std::uint32_t owners = std::uint32_t(shared::slcListOwners(kind, c.interleave, c.glossyInterleave));
+                        const std::uint32_t owners =
+                            std::uint32_t(shared::slcListOwners(kind, c.interleave, c.glossyInterleave));
                         const std::size_t first = std::size_t(kind) * words.size() / 2 +
                                                   shared::slcTileListWord(owner, tile, tiles, l, c.lists, 0u, c.words);
                         // A list word counts where its summary bit is set (only those are written).
-                        const std::size_t summaries = std::size_t(kind) * words.size() / 2 +
-                                                      shared::slcTileSummaryWord(owner, tile, tiles, l, c.lists, 0u, c.words, owners);
+                        const std::size_t summaries =
+                            std::size_t(kind) * words.size() / 2 +
+                            shared::slcTileSummaryWord(owner, tile, tiles, l, c.lists, 0u, c.words, owners);
                         for (std::uint32_t w = 0; w < c.words; ++w) {
                             if (!(words[summaries + w / 32] & (1u << (w % 32)))) continue;
                             for (std::uint32_t bit = 0; bit < 32; ++bit)

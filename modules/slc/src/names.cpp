@@ -7,7 +7,8 @@
 
 namespace slc {
 
-static_assert(int(LightType::Spot) == shared::SLC_LIGHT_SPOT && int(LightType::Directional) == shared::SLC_LIGHT_DIRECTIONAL &&
+static_assert(int(LightType::Spot) == shared::SLC_LIGHT_SPOT &&
+                  int(LightType::Directional) == shared::SLC_LIGHT_DIRECTIONAL &&
                   int(LightType::Point) == shared::SLC_LIGHT_POINT,
               "LightType values are the shader's SLC_LIGHT_*");
 
@@ -32,8 +33,10 @@ constexpr MethodRow kMethods[] = {{Method::Tiled, "tiled", {true, true, false}},
                                   {Method::Reference, "reference", {false, false, false}},
                                   {Method::Splat, "splat", {true, true, true}},
                                   {Method::Clustered, "clustered", {true, true, true}}};
-constexpr Named<Bound> kBounds[] = {{Bound::Ellipsoid, "ellipsoid"}, {Bound::Sphere, "sphere"}, {Bound::TightSphere, "tight-sphere"}};
-constexpr Named<VplKinds> kVplKinds[] = {{VplKinds::All, "all"}, {VplKinds::Diffuse, "diffuse"}, {VplKinds::Glossy, "glossy"}};
+constexpr Named<Bound> kBounds[] = {
+    {Bound::Ellipsoid, "ellipsoid"}, {Bound::Sphere, "sphere"}, {Bound::TightSphere, "tight-sphere"}};
+constexpr Named<VplKinds> kVplKinds[] = {
+    {VplKinds::All, "all"}, {VplKinds::Diffuse, "diffuse"}, {VplKinds::Glossy, "glossy"}};
 constexpr Named<Conservative> kConservatives[] = {
     {Conservative::Auto, "auto"}, {Conservative::Hardware, "hw"}, {Conservative::GeometryShader, "gs"}};
 constexpr Named<LightType> kLightTypes[] = {
@@ -42,16 +45,19 @@ constexpr Named<TimingClock> kTimingClocks[] = {
     {TimingClock::Auto, "auto"}, {TimingClock::Finish, "finish"}, {TimingClock::Query, "query"}};
 constexpr Named<Temporal> kTemporals[] = {{Temporal::Off, "off"}, {Temporal::Accumulate, "accumulate"}};
 constexpr Named<GlossyVpls> kGlossyVpls[] = {{GlossyVpls::Patch, "patch"}, {GlossyVpls::Point, "point"}};
-constexpr Named<SiteSampling> kSiteSampling[] = {{SiteSampling::Strata, "strata"}, {SiteSampling::Importance, "importance"}};
+constexpr Named<SiteSampling> kSiteSampling[] = {{SiteSampling::Strata, "strata"},
+                                                 {SiteSampling::Importance, "importance"}};
 constexpr Named<FilterEdge> kFilterEdges[] = {{FilterEdge::Plane, "plane"}, {FilterEdge::Depth, "depth"}};
-constexpr Named<TemporalChange> kTemporalChanges[] = {{TemporalChange::Gradient, "gradient"}, {TemporalChange::Reset, "reset"}};
+constexpr Named<TemporalChange> kTemporalChanges[] = {{TemporalChange::Gradient, "gradient"},
+                                                      {TemporalChange::Reset, "reset"}};
 
 template <class Row, std::size_t N, class Enum> const char* nameIn(const Row (&table)[N], Enum value) {
     for (const Row& row : table)
         if (row.value == value) return row.name;
     return "?";
 }
-template <class Row, std::size_t N, class Enum> bool parseIn(const Row (&table)[N], const std::string& text, Enum& out) {
+template <class Row, std::size_t N, class Enum>
+bool parseIn(const Row (&table)[N], const std::string& text, Enum& out) {
     for (const Row& row : table)
         if (text == row.name) {
             out = row.value;
@@ -71,12 +77,12 @@ static_assert(int(Bound::Ellipsoid) == shared::SLC_BOUND_ELLIPSOID && int(Bound:
                   int(Bound::TightSphere) == shared::SLC_BOUND_TIGHT_SPHERE,
               "Bound values are the shader's SLC_BOUND_*");
 
-#define SLC_NAMED_ENUM(Enum, table)                                                                          \
-    const char* toString(Enum value) { return nameIn(table, value); }                                      \
-    bool parse(const std::string& text, Enum& out) { return parseIn(table, text, out); }                  \
-    template <> const std::vector<Enum>& allValues<Enum>() {                                                \
-        static const std::vector<Enum> values = valuesIn(table);                                           \
-        return values;                                                                                     \
+#define SLC_NAMED_ENUM(Enum, table)                                                      \
+    const char* toString(Enum value) { return nameIn(table, value); }                    \
+    bool parse(const std::string& text, Enum& out) { return parseIn(table, text, out); } \
+    template <> const std::vector<Enum>& allValues<Enum>() {                             \
+        static const std::vector<Enum> values = valuesIn(table);                         \
+        return values;                                                                   \
     }
 SLC_NAMED_ENUM(Method, kMethods)
 SLC_NAMED_ENUM(Bound, kBounds)

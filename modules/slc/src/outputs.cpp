@@ -11,9 +11,10 @@ bool withGlossyReceivers(const Settings& s) { return s.glossyReceivers; }
 
 const std::array<OutputChannel, kOutputCount>& outputChannels() {
     static const std::array<OutputChannel, kOutputCount> rows = {{
-        {Output::Irradiance, "outIrradiance", "E", shared::SLC_IMAGE_OUTPUT, shared::SLC_IMAGE_GLOSSY_OUTPUT, GL_RGBA32F, true, false, &always, nullptr},
-        {Output::Specular, "outSpecular", "L_s", shared::SLC_IMAGE_SPECULAR, shared::SLC_IMAGE_GLOSSY_SPECULAR, GL_RGBA32F, true, true, &withGlossyReceivers,
-         "Settings::glossyReceivers is on"},
+        {Output::Irradiance, "outIrradiance", "E", shared::SLC_IMAGE_OUTPUT, shared::SLC_IMAGE_GLOSSY_OUTPUT,
+         GL_RGBA32F, true, false, &always, nullptr},
+        {Output::Specular, "outSpecular", "L_s", shared::SLC_IMAGE_SPECULAR, shared::SLC_IMAGE_GLOSSY_SPECULAR,
+         GL_RGBA32F, true, true, &withGlossyReceivers, "Settings::glossyReceivers is on"},
     }};
     return rows;
 }
@@ -29,7 +30,9 @@ void FrameOutputs::bindImages() const {
     for (const OutputChannel& c : outputChannels()) {
         if (!has(c.output)) continue;
         glBindImageTexture(GLuint(c.imageUnit), textures[c.output], 0, GL_FALSE, 0, GL_READ_WRITE, c.format);
-        if (split()) glBindImageTexture(GLuint(c.glossyImageUnit), glossyParts[c.output], 0, GL_FALSE, 0, GL_READ_WRITE, c.format);
+        if (split())
+            glBindImageTexture(GLuint(c.glossyImageUnit), glossyParts[c.output], 0, GL_FALSE, 0, GL_READ_WRITE,
+                               c.format);
     }
 }
 

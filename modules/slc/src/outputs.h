@@ -19,13 +19,13 @@ namespace slc::detail {
 
 struct OutputChannel {
     Output output;
-    const char* field;      // how errors name the host's texture
-    const char* quantity;   // what it holds, for errors
-    int imageUnit;          // where the passes write it (SLC_IMAGE_*)
-    int glossyImageUnit;    // where a pass that shades both kinds writes the glossy VPLs' part (split kinds)
-    GLenum format;          // its internal format
-    bool filtered;          // filtered as E is when Settings::filter is on
-    bool viewDependent;     // changes with the camera: temporal accumulation drops its history when it moves
+    const char* field;     // how errors name the host's texture
+    const char* quantity;  // what it holds, for errors
+    int imageUnit;         // where the passes write it (SLC_IMAGE_*)
+    int glossyImageUnit;   // where a pass that shades both kinds writes the glossy VPLs' part (split kinds)
+    GLenum format;         // its internal format
+    bool filtered;         // filtered as E is when Settings::filter is on
+    bool viewDependent;    // changes with the camera: temporal accumulation drops its history when it moves
     bool (*written)(const Settings&);
     const char* writtenWhen;  // the setting that asks for it, for errors (null: always written)
 };

@@ -13,11 +13,11 @@ namespace slc::detail {
 
 ProxyMesh::ProxyMesh(const std::string& label) {
     const float t = (1.0f + std::sqrt(5.0f)) / 2.0f;
-    std::vector<glm::vec3> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                                {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-    const std::vector<std::uint32_t> f = {0, 11, 5, 0, 5, 1, 0, 1, 7, 0, 7, 10, 0, 10, 11, 1, 5, 9, 5, 11, 4,
-                                          11, 10, 2, 10, 7, 6, 7, 1, 8, 3, 9, 4, 3, 4, 2, 3, 2, 6, 3, 6, 8,
-                                          3, 8, 9, 4, 9, 5, 2, 4, 11, 6, 2, 10, 8, 6, 7, 9, 8, 1};
+    std::vector<glm::vec3> v = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                                {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
+    const std::vector<std::uint32_t> f = {0, 11, 5,  0, 5,  1, 0, 1, 7, 0, 7,  10, 0, 10, 11, 1, 5, 9, 5, 11,
+                                          4, 11, 10, 2, 10, 7, 6, 7, 1, 8, 3,  9,  4, 3,  4,  2, 3, 2, 6, 3,
+                                          6, 8,  3,  8, 9,  4, 9, 5, 2, 4, 11, 6,  2, 10, 8,  6, 7, 9, 8, 1};
     for (glm::vec3& p : v) p = glm::normalize(p);
     std::vector<std::uint32_t> subdivided;
     std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> midpoints;
@@ -92,7 +92,7 @@ glm::mat4 classProjection(const glm::mat4& proj, glm::ivec2 frameSize, int k, in
     glm::vec2 scale, offset;
     const glm::ivec2 s(sx, sy);
     for (int i = 0; i < 2; ++i) {
-        const float span = float(k * cell) * float(grid[i]);   // screen pixels the grid covers
+        const float span = float(k * cell) * float(grid[i]);  // screen pixels the grid covers
         scale[i] = size[i] / span;
         // cell = 1: pixel centre K·i + s + 0.5 ↦ cell centre i + 0.5; cell = T: screen K·T·u + s ↦ cell edge u.
         const float shift = cell == 1 ? float(s[i]) + 0.5f - 0.5f * float(k) : float(s[i]);

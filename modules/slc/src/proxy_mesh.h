@@ -46,19 +46,19 @@ struct ProxyUniforms {
     explicit ProxyUniforms(const gl::Program& p)
         : classProj(p, "classProj"), bound(p, "bound"), classIndex(p, "classIndex"), kind(p, "kind"),
           vplBase(p, "vplBase"), chunkStart(p, "chunkStart") {}
-    gl::Uniform<glm::mat4> classProj;    // the class's jittered projection onto its sub-image or cluster grid
-    gl::Uniform<GLint> bound;            // SLC_BOUND_*
-    gl::Uniform<GLuint> classIndex;      // the class drawn
-    gl::Uniform<GLuint> kind;            // SLC_KIND_*
-    gl::Uniform<GLuint> vplBase;         // first VPL of the draw in the VPL buffer
-    gl::Uniform<GLuint> chunkStart;      // class-local index of instance 0
+    gl::Uniform<glm::mat4> classProj;  // the class's jittered projection onto its sub-image or cluster grid
+    gl::Uniform<GLint> bound;          // SLC_BOUND_*
+    gl::Uniform<GLuint> classIndex;    // the class drawn
+    gl::Uniform<GLuint> kind;          // SLC_KIND_*
+    gl::Uniform<GLuint> vplBase;       // first VPL of the draw in the VPL buffer
+    gl::Uniform<GLuint> chunkStart;    // class-local index of instance 0
 };
 
 // Clip-space map from the full frame onto class (sx, sy)'s grid of `grid` cells, each cell covering `cell`
 // sub-image pixels (cell = 1: the sub-image itself, sample points at the class's pixel centres; cell = T:
 // the cluster tiles, each covering the screen rectangle of its T × T sub-image pixels), for a frame of
 // `frameSize` pixels with K = `interleave`.
-glm::mat4 classProjection(const glm::mat4& proj, glm::ivec2 frameSize, int interleave, int sx, int sy,
-                          glm::ivec2 grid, int cell);
+glm::mat4 classProjection(const glm::mat4& proj, glm::ivec2 frameSize, int interleave, int sx, int sy, glm::ivec2 grid,
+                          int cell);
 
 }  // namespace slc::detail

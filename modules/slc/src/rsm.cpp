@@ -26,15 +26,17 @@ Rsm::Rsm(ProcLoader getProcAddress, glm::ivec2 size, const char* label) : mImpl(
     const struct {
         const char* name;
         GLenum format;
-    } layout[4] = {{"position", GL_RGBA32F}, {"normal+roughness", GL_RGBA16F}, {"flux+metallic", GL_RGBA32F},
+    } layout[4] = {{"position", GL_RGBA32F},
+                   {"normal+roughness", GL_RGBA16F},
+                   {"flux+metallic", GL_RGBA32F},
                    {"base+specular", GL_RGBA16F}};
     Impl& m = *mImpl;
     m.size = size;
     for (int i = 0; i < 4; ++i) m.targets[i] = gl::Texture(prefix + layout[i].name, layout[i].format, size.x, size.y);
     m.depth = gl::Texture(prefix + "depth", GL_DEPTH_COMPONENT32F, size.x, size.y);
-    m.framebuffer = gl::Framebuffer(prefix + "framebuffer",
-                                    {m.targets[0].id(), m.targets[1].id(), m.targets[2].id(), m.targets[3].id()},
-                                    m.depth.id());
+    m.framebuffer =
+        gl::Framebuffer(prefix + "framebuffer",
+                        {m.targets[0].id(), m.targets[1].id(), m.targets[2].id(), m.targets[3].id()}, m.depth.id());
 }
 
 Rsm::~Rsm() = default;
@@ -44,7 +46,8 @@ GlName Rsm::framebuffer() const { return mImpl->framebuffer.id(); }
 GlName Rsm::depth() const { return mImpl->depth.id(); }
 
 GlName Rsm::texture(int index) const {
-    if (index < 0 || index > 3) throw std::out_of_range("slc::Rsm::texture: index " + std::to_string(index) + " not in 0..3");
+    if (index < 0 || index > 3)
+        throw std::out_of_range("slc::Rsm::texture: index " + std::to_string(index) + " not in 0..3");
     return mImpl->targets[index].id();
 }
 

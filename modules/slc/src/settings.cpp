@@ -25,18 +25,22 @@ std::string validate(const Settings& requested) {
     std::ostringstream why;
     if (!(std::isfinite(requested.delta) && requested.delta >= 0.0f))
         why << "delta must be a finite number > 0 (got " << requested.delta << "); ";
-    else if (s.delta < kMinDelta) why << "delta must be at least " << kMinDelta << " (got " << s.delta << "); ";
-    if (s.vplSites < 1 || s.vplSites > kMaxVplSites) why << "VPL sites must be in [1, " << kMaxVplSites << "] (got " << s.vplSites << "); ";
+    else if (s.delta < kMinDelta)
+        why << "delta must be at least " << kMinDelta << " (got " << s.delta << "); ";
+    if (s.vplSites < 1 || s.vplSites > kMaxVplSites)
+        why << "VPL sites must be in [1, " << kMaxVplSites << "] (got " << s.vplSites << "); ";
     if (s.interleave < 1 || s.interleave > kMaxInterleave)
         why << "interleave must be in [1, " << kMaxInterleave << "] (got " << s.interleave << "); ";
     else if (s.vplSites >= 1 && s.vplSites < s.interleave * s.interleave)
         why << "VPL sites (" << s.vplSites << ") must be at least interleave² (" << s.interleave * s.interleave
             << ") so every class gets one; ";
     else if (s.glossyInterleave < 1 || s.glossyInterleave > s.interleave || s.interleave % s.glossyInterleave != 0)
-        why << "glossy interleave must be a divisor of interleave " << s.interleave << " (got " << s.glossyInterleave << "); ";
+        why << "glossy interleave must be a divisor of interleave " << s.interleave << " (got " << s.glossyInterleave
+            << "); ";
     if (s.tile < 1 || s.tile > kMaxTile) why << "tile must be in [1, " << kMaxTile << "] (got " << s.tile << "); ";
     if (!(std::isfinite(s.minDistance) && s.minDistance >= 0.0f && s.minDistance <= shared::SLC_MAX_RANGE))
-        why << "minDistance must be a finite number in [0, " << shared::SLC_MAX_RANGE << "] (got " << s.minDistance << "); ";
+        why << "minDistance must be a finite number in [0, " << shared::SLC_MAX_RANGE << "] (got " << s.minDistance
+            << "); ";
     if (s.historyCap < 1 || s.historyCap > kMaxHistoryCap)
         why << "historyCap must be in [1, " << kMaxHistoryCap << "] (got " << s.historyCap << "); ";
     std::string text = why.str();

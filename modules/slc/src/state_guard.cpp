@@ -16,14 +16,19 @@ void set(GLenum cap, GLboolean on) { on ? glEnable(cap) : glDisable(cap); }
 
 // Enables a host may leave on that change what a raster pass draws (a restart index that cuts the proxy
 // mesh, a logic op on the sums, coverage that drops fragments, an offset, clip planes): off in every pass.
-constexpr GLenum kRasterPassDisables[] = {
-    GL_PRIMITIVE_RESTART, GL_PRIMITIVE_RESTART_FIXED_INDEX, GL_COLOR_LOGIC_OP,  GL_SAMPLE_ALPHA_TO_COVERAGE,
-    GL_SAMPLE_ALPHA_TO_ONE, GL_SAMPLE_COVERAGE,             GL_SAMPLE_MASK,     GL_SAMPLE_SHADING,
-    GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE,         GL_POLYGON_OFFSET_POINT, GL_FRAMEBUFFER_SRGB,
-    GL_PROGRAM_POINT_SIZE,  GL_DITHER,                      GL_LINE_SMOOTH,     GL_POLYGON_SMOOTH,
-    GL_MULTISAMPLE,         GL_CLIP_DISTANCE0,              GL_CLIP_DISTANCE0 + 1, GL_CLIP_DISTANCE0 + 2,
-    GL_CLIP_DISTANCE0 + 3,  GL_CLIP_DISTANCE0 + 4,          GL_CLIP_DISTANCE0 + 5, GL_CLIP_DISTANCE0 + 6,
-    GL_CLIP_DISTANCE0 + 7};  // GL 4.5 has at least 8 clip distances
+constexpr GLenum kRasterPassDisables[] = {GL_PRIMITIVE_RESTART,    GL_PRIMITIVE_RESTART_FIXED_INDEX,
+                                          GL_COLOR_LOGIC_OP,       GL_SAMPLE_ALPHA_TO_COVERAGE,
+                                          GL_SAMPLE_ALPHA_TO_ONE,  GL_SAMPLE_COVERAGE,
+                                          GL_SAMPLE_MASK,          GL_SAMPLE_SHADING,
+                                          GL_POLYGON_OFFSET_FILL,  GL_POLYGON_OFFSET_LINE,
+                                          GL_POLYGON_OFFSET_POINT, GL_FRAMEBUFFER_SRGB,
+                                          GL_PROGRAM_POINT_SIZE,   GL_DITHER,
+                                          GL_LINE_SMOOTH,          GL_POLYGON_SMOOTH,
+                                          GL_MULTISAMPLE,          GL_CLIP_DISTANCE0,
+                                          GL_CLIP_DISTANCE0 + 1,   GL_CLIP_DISTANCE0 + 2,
+                                          GL_CLIP_DISTANCE0 + 3,   GL_CLIP_DISTANCE0 + 4,
+                                          GL_CLIP_DISTANCE0 + 5,   GL_CLIP_DISTANCE0 + 6,
+                                          GL_CLIP_DISTANCE0 + 7};  // GL 4.5 has at least 8 clip distances
 }  // namespace
 
 void setRasterPassState() {
@@ -151,7 +156,8 @@ StateGuard::~StateGuard() {
     auto restore = [](GLenum target, GLuint index, const IndexedBuffer& b) {
         // A range of size 0 was bound whole (glBindBufferBase), or nothing was bound.
         if (b.name != 0 && b.size > 0) glBindBufferRange(target, index, b.name, GLintptr(b.offset), GLsizeiptr(b.size));
-        else glBindBufferBase(target, index, b.name);
+        else
+            glBindBufferBase(target, index, b.name);
     };
     for (GLuint i = 0; i < GLuint(mStorage.size()); ++i) restore(GL_SHADER_STORAGE_BUFFER, i, mStorage[i]);
     restore(GL_UNIFORM_BUFFER, GLuint(shared::SLC_BINDING_FRAME), mUniform);

@@ -39,8 +39,8 @@ class ProxyMesh;
 
 // What a technique may know about the context, fixed at creation.
 struct TechniqueEnv {
-    std::string label;                   // prefix of every GL label
-    GLenum hardwareConservative = 0;     // GL_CONSERVATIVE_RASTERIZATION_NV or _INTEL; 0 = none
+    std::string label;                     // prefix of every GL label
+    GLenum hardwareConservative = 0;       // GL_CONSERVATIVE_RASTERIZATION_NV or _INTEL; 0 = none
     std::string hardwareConservativeName;  // "hw-nv", "hw-intel"
 };
 
@@ -55,7 +55,8 @@ public:
             desc.label += " (VPL windows)";
         }
         if (mVplTexelReads) desc.define("SLC_VPL_TEXELS", 1);
-        else desc.label += " (VPL storage reads)";
+        else
+            desc.label += " (VPL storage reads)";
         return mLibrary.program(desc);
     }
     // Whether the frame's VPL buffers are bound in windows (VplBuffers::windowed): every program then

@@ -9,11 +9,11 @@
 namespace slc::detail {
 
 //  X(method,            factory)
-#define SLC_TECHNIQUES(X)                          \
-    X(Method::Tiled, makeTiledTechnique)           \
-    X(Method::NoCull, makeNoCullTechnique)         \
-    X(Method::Reference, makeReferenceTechnique)   \
-    X(Method::Splat, makeSplatTechnique)           \
+#define SLC_TECHNIQUES(X)                        \
+    X(Method::Tiled, makeTiledTechnique)         \
+    X(Method::NoCull, makeNoCullTechnique)       \
+    X(Method::Reference, makeReferenceTechnique) \
+    X(Method::Splat, makeSplatTechnique)         \
     X(Method::Clustered, makeClusteredTechnique)
 
 #define SLC_DECLARE_FACTORY(method, factory) std::unique_ptr<Technique> factory(const TechniqueEnv&);

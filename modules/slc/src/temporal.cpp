@@ -8,21 +8,27 @@ namespace slc::detail {
 namespace {
 
 ProgramDesc reprojectProgram(bool writesReceivers, bool keep) {
-    return ProgramDesc::computeStage("slc/temporal/slc_temporal_reproject.comp", keep ? "temporal reproject" : "temporal drop")
+    return ProgramDesc::computeStage("slc/temporal/slc_temporal_reproject.comp",
+                                     keep ? "temporal reproject" : "temporal drop")
         .define("SLC_TEMPORAL_WRITES_SURFACE", writesReceivers)
         .define("SLC_TEMPORAL_KEEP", keep);
 }
-ProgramDesc gradientProgram() { return ProgramDesc::computeStage("slc/temporal/slc_temporal_gradient.comp", "temporal gradient"); }
-ProgramDesc blendProgram() { return ProgramDesc::computeStage("slc/temporal/slc_temporal_blend.comp", "temporal blend"); }
+ProgramDesc gradientProgram() {
+    return ProgramDesc::computeStage("slc/temporal/slc_temporal_gradient.comp", "temporal gradient");
+}
+ProgramDesc blendProgram() {
+    return ProgramDesc::computeStage("slc/temporal/slc_temporal_blend.comp", "temporal blend");
+}
 
 // The settings whose change alters what a frame estimates (so a history of the old frames would not
 // converge to the new image). The method, bound, tile, counters and the filter do not: every method has
 // the same image, and the filter reads the history without entering it.
 bool sameEstimator(const Settings& a, const Settings& b) {
     return a.seed == b.seed && a.vplSeed == b.vplSeed && a.delta == b.delta && a.vplSites == b.vplSites &&
-           a.interleave == b.interleave && a.glossyInterleave == b.glossyInterleave && a.kinds == b.kinds && a.glossyReceivers == b.glossyReceivers &&
-           a.receiverRoulette == b.receiverRoulette && a.minDistance == b.minDistance && a.freezeVpls == b.freezeVpls &&
-           a.temporalChange == b.temporalChange && a.glossyVpls == b.glossyVpls && a.siteSampling == b.siteSampling;
+           a.interleave == b.interleave && a.glossyInterleave == b.glossyInterleave && a.kinds == b.kinds &&
+           a.glossyReceivers == b.glossyReceivers && a.receiverRoulette == b.receiverRoulette &&
+           a.minDistance == b.minDistance && a.freezeVpls == b.freezeVpls && a.temporalChange == b.temporalChange &&
+           a.glossyVpls == b.glossyVpls && a.siteSampling == b.siteSampling;
 }
 glm::mat4 viewProjOf(const FrameInputs& in) { return in.proj * in.view; }
 glm::mat4 previousViewProjOf(const FrameInputs& in) {
@@ -33,8 +39,8 @@ glm::mat4 previousViewProjOf(const FrameInputs& in) {
 std::vector<float> downloadRgba32f(const gl::Texture& texture) {
     GLint packBuffer = 0, alignment = 4, rowLength = 0, skipRows = 0, skipPixels = 0, imageHeight = 0, skipImages = 0;
     glGetIntegerv(GL_PIXEL_PACK_BUFFER_BINDING, &packBuffer);
-    const std::pair<GLenum, GLint*> pack[] = {{GL_PACK_ALIGNMENT, &alignment},     {GL_PACK_ROW_LENGTH, &rowLength},
-                                              {GL_PACK_SKIP_ROWS, &skipRows},      {GL_PACK_SKIP_PIXELS, &skipPixels},
+    const std::pair<GLenum, GLint*> pack[] = {{GL_PACK_ALIGNMENT, &alignment},      {GL_PACK_ROW_LENGTH, &rowLength},
+                                              {GL_PACK_SKIP_ROWS, &skipRows},       {GL_PACK_SKIP_PIXELS, &skipPixels},
                                               {GL_PACK_IMAGE_HEIGHT, &imageHeight}, {GL_PACK_SKIP_IMAGES, &skipImages}};
     for (const auto& [name, value] : pack) glGetIntegerv(name, value);
     glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
@@ -60,10 +66,14 @@ std::vector<ProgramDesc> TemporalAccumulation::programs() {
 TemporalAccumulation::Plan TemporalAccumulation::plan(const Settings& s, const FrameInputs& in) {
     Plan p;
     if (!mHasHistory) p.reset = "first frame";
-    else if (in.frameIndex != mFrameIndex + 1u) p.reset = "frame index";
-    else if (in.size != mSize) p.reset = "size";
-    else if (!sameEstimator(s, mEstimator) || in.sceneVplKinds != mSceneKinds) p.reset = "settings";
-    const bool lightChanged = in.rsmGeneration == 0 || in.rsmGeneration != mRsmGeneration || !sameLight(in.light, mLight);
+    else if (in.frameIndex != mFrameIndex + 1u)
+        p.reset = "frame index";
+    else if (in.size != mSize)
+        p.reset = "size";
+    else if (!sameEstimator(s, mEstimator) || in.sceneVplKinds != mSceneKinds)
+        p.reset = "settings";
+    const bool lightChanged =
+        in.rsmGeneration == 0 || in.rsmGeneration != mRsmGeneration || !sameLight(in.light, mLight);
     if (*p.reset == '\0' && lightChanged && s.temporalChange == TemporalChange::Reset) p.reset = "light";
     p.keep = *p.reset == '\0';
     p.gradient = p.keep && lightChanged;
@@ -86,7 +96,8 @@ void TemporalAccumulation::fillUniforms(shared::SlcFrameUniforms& u, const Setti
     u.historyCap = float(s.historyCap);
     u.temporalBlock = std::max(s.interleave, shared::SLC_TEMPORAL_MIN_BLOCK);
     u.temporalFilterFull = std::max(1.0f, float(s.interleave * s.interleave) * shared::SLC_TEMPORAL_FILTER_FULL_SHARE);
-    u.glossyTemporalFilterFull = std::max(1.0f, float(s.interleave * s.glossyInterleave) * shared::SLC_TEMPORAL_FILTER_FULL_SHARE);
+    u.glossyTemporalFilterFull =
+        std::max(1.0f, float(s.interleave * s.glossyInterleave) * shared::SLC_TEMPORAL_FILTER_FULL_SHARE);
 }
 
 void TemporalAccumulation::ensure(glm::ivec2 size, const FrameOutputs& out, const std::string& label) {
@@ -102,7 +113,8 @@ void TemporalAccumulation::ensure(glm::ivec2 size, const FrameOutputs& out, cons
                 continue;
             }
             const std::string name = std::string(c.quantity) + (part == int(Part::GlossyPart) ? " glossy part" : "");
-            for (int i = 0; i < 2; ++i) make(channel.history[i], GL_RGBA32F, "temporal history " + name + " " + std::to_string(i));
+            for (int i = 0; i < 2; ++i)
+                make(channel.history[i], GL_RGBA32F, "temporal history " + name + " " + std::to_string(i));
             make(channel.reprojected, GL_RGBA32F, "temporal reprojected " + name);
         }
     mSize = size;
@@ -125,14 +137,17 @@ void TemporalAccumulation::accumulate(FrameContext& frame, const FrameOutputs& o
             frame.bindSurface();
             glBindTextureUnit(shared::SLC_UNIT_TEMPORAL_HISTORY, channel.history[last].id());
             glBindTextureUnit(shared::SLC_UNIT_TEMPORAL_SURFACE, mReceivers[last].id());
-            glBindImageTexture(shared::SLC_IMAGE_TEMPORAL_REPROJECTED, channel.reprojected.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-            glBindImageTexture(shared::SLC_IMAGE_TEMPORAL_SURFACE, mReceivers[mCurrent].id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32UI);
+            glBindImageTexture(shared::SLC_IMAGE_TEMPORAL_REPROJECTED, channel.reprojected.id(), 0, GL_FALSE, 0,
+                               GL_WRITE_ONLY, GL_RGBA32F);
+            glBindImageTexture(shared::SLC_IMAGE_TEMPORAL_SURFACE, mReceivers[mCurrent].id(), 0, GL_FALSE, 0,
+                               GL_WRITE_ONLY, GL_RGBA32UI);
             frame.dispatchOverPixels();
             glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
             receiversWritten = true;
 
             glBindImageTexture(shared::SLC_IMAGE_TEMPORAL_FRAME, image, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
-            glBindImageTexture(shared::SLC_IMAGE_TEMPORAL_REPROJECTED, channel.reprojected.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
+            glBindImageTexture(shared::SLC_IMAGE_TEMPORAL_REPROJECTED, channel.reprojected.id(), 0, GL_FALSE, 0,
+                               GL_READ_WRITE, GL_RGBA32F);
             if (keep && plan.gradient) {
                 glUseProgram(frame.programs.get(gradientProgram()).id());
                 const int side = frame.uniforms.temporalBlock, group = shared::SLC_PIXEL_GROUP;
@@ -142,7 +157,8 @@ void TemporalAccumulation::accumulate(FrameContext& frame, const FrameOutputs& o
                 glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
             }
             glUseProgram(frame.programs.get(blendProgram()).id());
-            glBindImageTexture(shared::SLC_IMAGE_TEMPORAL_HISTORY, channel.history[mCurrent].id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+            glBindImageTexture(shared::SLC_IMAGE_TEMPORAL_HISTORY, channel.history[mCurrent].id(), 0, GL_FALSE, 0,
+                               GL_WRITE_ONLY, GL_RGBA32F);
             frame.dispatchOverPixels();
             glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
         }
@@ -180,7 +196,8 @@ std::vector<glm::vec4> TemporalAccumulation::download(Output output) const {
     if (!history.id()) return {};
     const std::vector<float> values = downloadRgba32f(history);
     std::vector<glm::vec4> out(values.size() / 4);
-    for (std::size_t i = 0; i < out.size(); ++i) out[i] = {values[4 * i], values[4 * i + 1], values[4 * i + 2], values[4 * i + 3]};
+    for (std::size_t i = 0; i < out.size(); ++i)
+        out[i] = {values[4 * i], values[4 * i + 1], values[4 * i + 2], values[4 * i + 3]};
     return out;
 }
 

@@ -38,10 +38,10 @@ public:
     // What this frame does with the history, decided before any pass from the resolved settings (seeds
     // not yet advanced) and the inputs; remembered for the next frame.
     struct Plan {
-        bool keep = false;      // blend into the history (false: start one from this frame)
-        bool gradient = false;  // the light or scene changed: run the gradient test before blending
+        bool keep = false;               // blend into the history (false: start one from this frame)
+        bool gradient = false;           // the light or scene changed: run the gradient test before blending
         bool keepViewDependent = false;  // L_s's history too (the camera did not move)
-        const char* reset = "";  // why the history was dropped (TemporalStats::reset)
+        const char* reset = "";          // why the history was dropped (TemporalStats::reset)
     };
     Plan plan(const Settings& resolved, const FrameInputs& in);
     // The frames the history holds with this frame (1 when plan() started one), at most the cap: glossy
@@ -61,7 +61,7 @@ public:
     TemporalStats stats(const Plan& plan) const;
 
 private:
-    static constexpr std::size_t kTexelBytes = 16;  // RGBA32F and RGBA32UI
+    static constexpr std::size_t kTexelBytes = 16;                             // RGBA32F and RGBA32UI
     static constexpr std::size_t kReceiverCopies = 2, kTexturesPerOutput = 3;  // history[2] + reprojected
     struct Channel {
         gl::Texture history[2], reprojected;

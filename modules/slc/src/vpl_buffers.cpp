@@ -6,7 +6,8 @@
 namespace slc::detail {
 
 bool VplBuffers::ensure(const Settings& s, bool glossyGenerated, glm::ivec2 frameSize, const std::string& label) {
-    const bool shapeChanged = s.vplSites != mSites || s.interleave != mInterleave || s.glossyInterleave != mGlossyInterleave;
+    const bool shapeChanged =
+        s.vplSites != mSites || s.interleave != mInterleave || s.glossyInterleave != mGlossyInterleave;
     const bool layoutChanged = shapeChanged || s.vplSeed != mVplSeed;
     if (layoutChanged && !shapeChanged) {
         // Another shuffle of the same sites and classes (a new VPL seed: every frame of an accumulation),
@@ -21,11 +22,13 @@ bool VplBuffers::ensure(const Settings& s, bool glossyGenerated, glm::ivec2 fram
         const std::vector<ClassSlots> groups = glossyGroupSlots(s.vplSites, s.interleave, s.glossyInterleave);
         mSlots[shared::SLC_KIND_GLOSSY].clear();
         for (int k = 0; k < s.interleave * s.interleave; ++k)
-            mSlots[shared::SLC_KIND_GLOSSY].push_back(groups[std::size_t(glossyGroup(k, s.interleave, s.glossyInterleave))]);
+            mSlots[shared::SLC_KIND_GLOSSY].push_back(
+                groups[std::size_t(glossyGroup(k, s.interleave, s.glossyInterleave))]);
         mClassRangeTemplate.clear();
         for (std::size_t k = 0; k < mSlots[0].size(); ++k) {
             const ClassSlots &d = mSlots[shared::SLC_KIND_DIFFUSE][k], &g = mSlots[shared::SLC_KIND_GLOSSY][k];
-            mClassRangeTemplate.push_back({{d.first, g.first}, {d.count, g.count}, {0u, 0u}, glm::floatBitsToUint(1.0f)});
+            mClassRangeTemplate.push_back(
+                {{d.first, g.first}, {d.count, g.count}, {0u, 0u}, glm::floatBitsToUint(1.0f)});
         }
         mClassRanges = gl::Buffer(label + "/class ranges", mClassRangeTemplate.size() * sizeof(shared::SlcClassRange),
                                   mClassRangeTemplate.data());
@@ -34,7 +37,8 @@ bool VplBuffers::ensure(const Settings& s, bool glossyGenerated, glm::ivec2 fram
         mInterleave = s.interleave;
         mGlossyInterleave = s.glossyInterleave;
         // Masks and offsets: per class and kind, one word each per 32 slots (slcRangeMaskWord).
-        mRangeWords = gl::Buffer(label + "/range pass words", 2 * mSlots[0].size() * 2 * classWords() * sizeof(std::uint32_t));
+        mRangeWords =
+            gl::Buffer(label + "/range pass words", 2 * mSlots[0].size() * 2 * classWords() * sizeof(std::uint32_t));
     }
     const std::size_t vplBytes = std::size_t(mSites) * sizeof(shared::SlcPackedVpl);
     if (mSites != mWindowsChosenFor.sites || mWindowSitesOverride != mWindowsChosenFor.override) chooseWindows();
@@ -52,10 +56,12 @@ bool VplBuffers::ensure(const Settings& s, bool glossyGenerated, glm::ivec2 fram
     if (mMaxTexels == 0) mMaxTexels = gl::maxTextureBufferTexels();
     mTexelReads = mTexelReadsAllowed && std::size_t(mSites) * shared::SLC_VPL_TEXELS_PER_RECORD <= mMaxTexels;
     if (s.counters) {
-        const std::size_t bytes = std::size_t(frameSize.x) * std::size_t(frameSize.y) *
-                                  shared::SLC_COUNTERS_PER_PIXEL * sizeof(std::uint32_t);
-        gl::checkStorageBlock(bytes, "the per-pixel counters (" + std::to_string(frameSize.x) + "x" + std::to_string(frameSize.y) +
-                                         " pixels × " + std::to_string(shared::SLC_COUNTERS_PER_PIXEL) + " uints)",
+        const std::size_t bytes = std::size_t(frameSize.x) * std::size_t(frameSize.y) * shared::SLC_COUNTERS_PER_PIXEL *
+                                  sizeof(std::uint32_t);
+        gl::checkStorageBlock(bytes,
+                              "the per-pixel counters (" + std::to_string(frameSize.x) + "x" +
+                                  std::to_string(frameSize.y) + " pixels × " +
+                                  std::to_string(shared::SLC_COUNTERS_PER_PIXEL) + " uints)",
                               "render a smaller frame with counters, or turn them off");
         if (mCounters.size() != bytes) mCounters = gl::Buffer(label + "/counters", bytes);
     }
@@ -85,11 +91,12 @@ void VplBuffers::chooseWindows() {
                " B = " + gl::mebibytesText(std::size_t(mSites) * record) + ")";
     };
     if (windows > std::size_t(SLC_MAX_VPL_WINDOWS))
-        throw std::runtime_error(buffer() + " would need " + std::to_string(windows) + " windows of " +
-                                 std::to_string(windowSites) + " records (" + gl::mebibytesText(windowBytes) +
-                                 (mWindowSitesOverride ? ", set by debug::setVplWindowSites" : ", the driver's largest storage block") +
-                                 "), more than the " + std::to_string(SLC_MAX_VPL_WINDOWS) + " the module binds; use at most " +
-                                 std::to_string(std::size_t(SLC_MAX_VPL_WINDOWS) * windowSites) + " VPL sites");
+        throw std::runtime_error(
+            buffer() + " would need " + std::to_string(windows) + " windows of " + std::to_string(windowSites) +
+            " records (" + gl::mebibytesText(windowBytes) +
+            (mWindowSitesOverride ? ", set by debug::setVplWindowSites" : ", the driver's largest storage block") +
+            "), more than the " + std::to_string(SLC_MAX_VPL_WINDOWS) + " the module binds; use at most " +
+            std::to_string(std::size_t(SLC_MAX_VPL_WINDOWS) * windowSites) + " VPL sites");
     if (windows > 1) {
         GLint bindings = 0, alignment = 1;
         glGetIntegerv(GL_MAX_SHADER_STORAGE_BUFFER_BINDINGS, &bindings);
@@ -97,18 +104,21 @@ void VplBuffers::chooseWindows() {
         if (bindings < SLC_STORAGE_BINDINGS)
             throw std::runtime_error(buffer() + " is bound in windows at storage bindings up to " +
                                      std::to_string(SLC_STORAGE_BINDINGS - 1) + ", and the driver has " +
-                                     std::to_string(bindings) + "; use at most " + std::to_string(windowSites) + " VPL sites");
+                                     std::to_string(bindings) + "; use at most " + std::to_string(windowSites) +
+                                     " VPL sites");
         for (GLenum stage : {GL_MAX_VERTEX_SHADER_STORAGE_BLOCKS, GL_MAX_FRAGMENT_SHADER_STORAGE_BLOCKS,
                              GL_MAX_COMPUTE_SHADER_STORAGE_BLOCKS}) {
             GLint blocks = 0;
             glGetIntegerv(stage, &blocks);
             if (blocks < kMaxWindowedProgramBlocks)
                 throw std::runtime_error(buffer() + " is bound in windows, whose programs use up to " +
-                                         std::to_string(kMaxWindowedProgramBlocks) + " storage blocks in one stage, and the driver has " +
-                                         std::to_string(blocks) + "; use at most " + std::to_string(windowSites) + " VPL sites");
+                                         std::to_string(kMaxWindowedProgramBlocks) +
+                                         " storage blocks in one stage, and the driver has " + std::to_string(blocks) +
+                                         "; use at most " + std::to_string(windowSites) + " VPL sites");
         }
         if (windowBytes % std::size_t(std::max(alignment, 1)) != 0)
-            throw std::runtime_error("VPL windows of " + std::to_string(windowBytes) + " B are not a multiple of the driver's storage offset alignment (" +
+            throw std::runtime_error("VPL windows of " + std::to_string(windowBytes) +
+                                     " B are not a multiple of the driver's storage offset alignment (" +
                                      std::to_string(alignment) + " B)");
     }
     mWindowShift = shift;
@@ -130,8 +140,9 @@ void VplBuffers::bind() const {
         }
         for (std::uint32_t w = 0; w < std::uint32_t(SLC_MAX_VPL_WINDOWS); ++w) {
             const std::size_t offset = w < mWindows ? w * windowBytes : 0;
-            glBindBufferRange(GL_SHADER_STORAGE_BUFFER, w == 0 ? GLuint(binding) : GLuint(SLC_VPL_WINDOW_BINDING(buffer, int(w))),
-                              b.id(), GLintptr(offset), GLsizeiptr(std::min(windowBytes, b.size() - offset)));
+            glBindBufferRange(GL_SHADER_STORAGE_BUFFER,
+                              w == 0 ? GLuint(binding) : GLuint(SLC_VPL_WINDOW_BINDING(buffer, int(w))), b.id(),
+                              GLintptr(offset), GLsizeiptr(std::min(windowBytes, b.size() - offset)));
         }
     };
     const gl::Buffer& diffuse = mVpls[SLC_KIND_DIFFUSE];
@@ -139,11 +150,13 @@ void VplBuffers::bind() const {
     bindVpls(SLC_VPL_BUFFER_DIFFUSE, SLC_BINDING_DIFFUSE_VPLS, diffuse);
     bindVpls(SLC_VPL_BUFFER_GLOSSY, SLC_BINDING_GLOSSY_VPLS, mGlossyGenerated ? mVpls[SLC_KIND_GLOSSY] : diffuse);
     bindVpls(SLC_VPL_BUFFER_RAW_DIFFUSE, SLC_BINDING_RAW_DIFFUSE_VPLS, rawDiffuse);
-    bindVpls(SLC_VPL_BUFFER_RAW_GLOSSY, SLC_BINDING_RAW_GLOSSY_VPLS, mGlossyGenerated ? mRawVpls[SLC_KIND_GLOSSY] : rawDiffuse);
+    bindVpls(SLC_VPL_BUFFER_RAW_GLOSSY, SLC_BINDING_RAW_GLOSSY_VPLS,
+             mGlossyGenerated ? mRawVpls[SLC_KIND_GLOSSY] : rawDiffuse);
     if (mTexelReads) {
         const gl::BufferTexture& diffuseTexels = mVplTexels[SLC_KIND_DIFFUSE];
         glBindTextureUnit(GLuint(SLC_UNIT_DIFFUSE_VPLS), diffuseTexels.id());
-        glBindTextureUnit(GLuint(SLC_UNIT_GLOSSY_VPLS), mGlossyGenerated ? mVplTexels[SLC_KIND_GLOSSY].id() : diffuseTexels.id());
+        glBindTextureUnit(GLuint(SLC_UNIT_GLOSSY_VPLS),
+                          mGlossyGenerated ? mVplTexels[SLC_KIND_GLOSSY].id() : diffuseTexels.id());
     }
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SLC_BINDING_CLASS_RANGES, mClassRanges.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SLC_BINDING_SLOT_SITES, mSlotSites.id());

@@ -47,7 +47,8 @@ namespace slc::detail {
 constexpr int kBusiestProgramOtherBlocks = 2 + 3;
 constexpr int kMaxWindowedProgramBlocks =
     int(shared::SLC_KIND_COUNT) * shared::SLC_MAX_VPL_WINDOWS + kBusiestProgramOtherBlocks;
-static_assert(kMaxWindowedProgramBlocks <= 16, "within the 16 storage blocks per stage of llvmpipe and NVIDIA's drivers");
+static_assert(kMaxWindowedProgramBlocks <= 16,
+              "within the 16 storage blocks per stage of llvmpipe and NVIDIA's drivers");
 
 class VplBuffers {
 public:
@@ -118,9 +119,9 @@ private:
     std::vector<shared::SlcClassRange> mClassRangeTemplate;
     gl::Buffer mSlotSites, mClassRanges, mRangeWords, mCounters;
     gl::Buffer mRawVpls[2], mVpls[2];  // by SLC_KIND_*
-    gl::BufferTexture mVplTexels[2];    // views of mVpls, by SLC_KIND_*
+    gl::BufferTexture mVplTexels[2];   // views of mVpls, by SLC_KIND_*
     bool mTexelReadsAllowed = true, mTexelReads = false;
-    std::size_t mMaxTexels = 0;         // GL_MAX_TEXTURE_BUFFER_SIZE, queried once
+    std::size_t mMaxTexels = 0;  // GL_MAX_TEXTURE_BUFFER_SIZE, queried once
 };
 
 // The per-pixel counters (VplBuffers::downloadCounters) averaged over the pixels with geometry into

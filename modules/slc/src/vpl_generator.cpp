@@ -17,14 +17,20 @@ ProgramDesc siteCdfProgram(int pass) {
 }
 ProgramDesc offsetsProgram() { return ProgramDesc::computeStage("slc/slc_vpl_offsets.comp", "range pass: offsets"); }
 ProgramDesc rangeProgram(std::uint32_t kind) {
-    return ProgramDesc::computeStage("slc/slc_vpl_range.comp",
-                                     kind == shared::SLC_KIND_GLOSSY ? "range pass: glossy ranges" : "range pass: diffuse ranges")
+    return ProgramDesc::computeStage("slc/slc_vpl_range.comp", kind == shared::SLC_KIND_GLOSSY
+                                                                   ? "range pass: glossy ranges"
+                                                                   : "range pass: diffuse ranges")
         .define("SLC_RANGE_GLOSSY", kind == shared::SLC_KIND_GLOSSY);
 }
 }  // namespace
 
 std::vector<ProgramDesc> VplGenerator::programs() {
-    return {generateProgram(), siteCdfProgram(0), siteCdfProgram(1), receiverScaleProgram(), offsetsProgram(), rangeProgram(shared::SLC_KIND_DIFFUSE),
+    return {generateProgram(),
+            siteCdfProgram(0),
+            siteCdfProgram(1),
+            receiverScaleProgram(),
+            offsetsProgram(),
+            rangeProgram(shared::SLC_KIND_DIFFUSE),
             rangeProgram(shared::SLC_KIND_GLOSSY)};
 }
 

@@ -28,7 +28,8 @@ TEST(ApiTest, BadSettingsAreExplained) {
         slc::Settings g;
         g.interleave = 8;
         g.glossyInterleave = kg;
-        EXPECT_NE(slc::validate(g).find("glossy interleave must be a divisor of interleave 8"), std::string::npos) << kg;
+        EXPECT_NE(slc::validate(g).find("glossy interleave must be a divisor of interleave 8"), std::string::npos)
+            << kg;
     }
     slc::Settings g;
     g.interleave = 6;
@@ -113,7 +114,8 @@ TEST(ApiTest, EachGlossyGroupsClassesAreOneRunOfSlots) {
 // each once: the lists a pass writes for owner o are the ones every pixel of those classes walks.
 TEST(ApiTest, ListOwnersPartitionTheClasses) {
     using namespace slc::shared;
-    for (auto [k, kg] : {std::pair{8, 4}, std::pair{8, 2}, std::pair{8, 8}, std::pair{6, 3}, std::pair{4, 1}, std::pair{1, 1}})
+    for (auto [k, kg] :
+         {std::pair{8, 4}, std::pair{8, 2}, std::pair{8, 8}, std::pair{6, 3}, std::pair{4, 1}, std::pair{1, 1}})
         for (std::uint32_t kind : {SLC_KIND_DIFFUSE, SLC_KIND_GLOSSY}) {
             const int owners = slcListOwners(kind, k, kg), step = slcListInterleave(kind, k, kg);
             const int members = (k / step) * (k / step);
@@ -134,7 +136,8 @@ TEST(ApiTest, ListOwnersPartitionTheClasses) {
             for (int member = 0; member < k * k; ++member) {
                 EXPECT_NE(ownerOf[std::size_t(member)], -1) << "class " << member << " has no owner";
                 // Diffuse lists are the class's own; glossy ones its glossy group's.
-                EXPECT_EQ(ownerOf[std::size_t(member)], kind == SLC_KIND_GLOSSY ? slc::glossyGroup(member, k, kg) : member);
+                EXPECT_EQ(ownerOf[std::size_t(member)],
+                          kind == SLC_KIND_GLOSSY ? slc::glossyGroup(member, k, kg) : member);
             }
         }
 }
@@ -242,7 +245,8 @@ TEST(ApiTest, EveryPublicEnumHasNamesThatRoundTrip) {
 
 TEST(ApiTest, AShaderInTheWrongStageFailsToBuild) {
     EXPECT_THROW(slc::ProgramDesc::computeStage("slc/raster/slc_proxy.vert", "x"), std::invalid_argument);
-    EXPECT_THROW(slc::ProgramDesc::rasterStages("slc/raster/slc_splat.frag", "slc/raster/slc_proxy.vert", "x"), std::invalid_argument);
+    EXPECT_THROW(slc::ProgramDesc::rasterStages("slc/raster/slc_splat.frag", "slc/raster/slc_proxy.vert", "x"),
+                 std::invalid_argument);
     EXPECT_THROW(slc::ProgramDesc::rasterStages("slc/raster/slc_proxy.vert", "slc/raster/slc_splat.frag", "x")
                      .withGeometryStage("slc/clustered/slc_cluster_assign.frag"),
                  std::invalid_argument);
@@ -252,7 +256,8 @@ TEST(ApiTest, AShaderInTheWrongStageFailsToBuild) {
         EXPECT_NE(std::string(e.what()).find("slc/raster/slc_proxy.vert"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("compute"), std::string::npos) << e.what();
     }
-    const slc::ProgramDesc fine = slc::ProgramDesc::rasterStages("a.vert", "b.frag", "ok").withGeometryStage("c.geom").define("N", 3);
+    const slc::ProgramDesc fine =
+        slc::ProgramDesc::rasterStages("a.vert", "b.frag", "ok").withGeometryStage("c.geom").define("N", 3);
     EXPECT_EQ(fine.geometry, "c.geom");
     EXPECT_EQ(fine.defines, std::vector<std::string>{"N 3"});
 }

@@ -42,7 +42,8 @@ bool finite(vec3 v) { return finite(v.x) && finite(v.y) && finite(v.z); }
 struct BoundWorst {
     double ratio = 0.0, inside = 0.0, tight = 0.0, centered = 0.0;
 };
-BoundWorst worstOverConfigurations(int configurations, std::uint32_t seed, const std::function<float(std::mt19937&)>& alphaOf) {
+BoundWorst worstOverConfigurations(int configurations, std::uint32_t seed,
+                                   const std::function<float(std::mt19937&)>& alphaOf) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
     const vec3 n(0.0f, 0.0f, 1.0f);
@@ -101,8 +102,8 @@ TEST(BoundsTest, RangeNeverExceedsSpheroidBound) {
     EXPECT_LE(worst.inside, 1.0 + 1e-4);
     EXPECT_LE(worst.tight, 1.0 + 1e-4);
     EXPECT_LE(worst.centered, 1.0 + 1e-4);
-    std::printf("largest l_max/s over %d configurations: %.6f; largest |A(p-C)| %.6f\n", kConfigurations,
-                worst.ratio, worst.inside);
+    std::printf("largest l_max/s over %d configurations: %.6f; largest |A(p-C)| %.6f\n", kConfigurations, worst.ratio,
+                worst.inside);
     // The bound must also be reasonably tight near the mirror direction, or the test proves little.
     EXPECT_GT(worst.ratio, 0.5);
 }
@@ -124,7 +125,8 @@ TEST(BoundsTest, PatchLobesWidenWithTheSpreadAndKeepTheBounds) {
     }
     // A spread of 1° (|n̄| = cos 1° for two normals 2° apart) on the gold torus's α = 0.05: α'² − α² =
     // 2 (1 − cos 1°) = 3.05e-4, so α' = 0.0529.
-    EXPECT_NEAR(slcPatchAlpha(0.05f, std::cos(0.0174533f)), std::sqrt(0.0025f + 2.0f * (1.0f - std::cos(0.0174533f))), 1e-6f);
+    EXPECT_NEAR(slcPatchAlpha(0.05f, std::cos(0.0174533f)), std::sqrt(0.0025f + 2.0f * (1.0f - std::cos(0.0174533f))),
+                1e-6f);
     const BoundWorst worst = worstOverConfigurations(200000, 777, [](std::mt19937& rng) {
         std::uniform_real_distribution<float> unit(0.0f, 1.0f);
         const float alpha = SLC_ALPHA_MIN * std::pow(1.0f / SLC_ALPHA_MIN, unit(rng));
@@ -246,7 +248,8 @@ SlcVpl randomRangedVpl(std::mt19937& rng, int i) {
     const vec3 wi = polar(std::pow(1e-3f, unit(rng)), 6.2831853f * unit(rng));
     const vec3 origin = i % 2 ? vec3(1e4f, -2e4f, 3e4f) : vec3(0.0f);
     SlcVpl v{};
-    v.positionKind = vec4(origin + vec3(unit(rng), unit(rng), unit(rng)), float(i % 4 == 0 ? SLC_KIND_DIFFUSE : SLC_KIND_GLOSSY));
+    v.positionKind =
+        vec4(origin + vec3(unit(rng), unit(rng), unit(rng)), float(i % 4 == 0 ? SLC_KIND_DIFFUSE : SLC_KIND_GLOSSY));
     v.normalSite = vec4(n, 0.0f);
     v.wiXi = vec4(wi, 1.0f);
     v.fluxRange = vec4(vec3(unit(rng), unit(rng), unit(rng)) * 0.05f, 0.0f);
@@ -266,7 +269,8 @@ TEST(BoundsTest, InsideBoundHoldsEveryReceiverThatPassesTheRoulette) {
         const SlcVpl v = randomRangedVpl(rng, i);
         if (!(v.fluxRange.w > 0.0f)) continue;
         // A receiver within a few ranges of the VPL, facing it.
-        const vec3 x = vec3(v.positionKind) + polar(unit(rng), 6.2831853f * unit(rng)) * (v.fluxRange.w * 1.5f * unit(rng));
+        const vec3 x =
+            vec3(v.positionKind) + polar(unit(rng), 6.2831853f * unit(rng)) * (v.fluxRange.w * 1.5f * unit(rng));
         const vec3 nx = normalize(vec3(v.positionKind) - x + vec3(1e-6f));
         if (!slcEvaluateVpl(v, x, nx, 0.01f, true, false).passed) continue;
         ++passed;
@@ -287,10 +291,12 @@ TEST(BoundsTest, TileTestsKeepEveryReceiverThatPassesTheRoulette) {
     for (int i = 0; i < 100000; ++i) {
         const SlcVpl v = randomRangedVpl(rng, i);
         if (!(v.fluxRange.w > 0.0f)) continue;
-        const vec3 near = vec3(v.positionKind) + polar(unit(rng), 6.2831853f * unit(rng)) * (v.fluxRange.w * 1.5f * unit(rng));
+        const vec3 near =
+            vec3(v.positionKind) + polar(unit(rng), 6.2831853f * unit(rng)) * (v.fluxRange.w * 1.5f * unit(rng));
         // A camera 0.5 to 20 units from that point, looking at it from a random side.
         const vec3 eye = near + polar(2.0f * unit(rng) - 1.0f, 6.2831853f * unit(rng)) * (0.5f + 19.5f * unit(rng));
-        const glm::mat4 view = glm::lookAt(eye, near + vec3(0.01f * unit(rng), 0.01f * unit(rng), 0.0f), vec3(0.3f, 0.0f, 1.0f));
+        const glm::mat4 view =
+            glm::lookAt(eye, near + vec3(0.01f * unit(rng), 0.01f * unit(rng), 0.0f), vec3(0.3f, 0.0f, 1.0f));
         const glm::mat4 proj = glm::perspective(glm::radians(20.0f + 70.0f * unit(rng)), 16.0f / 9.0f, 0.05f, 100.0f);
         const vec4 clip = proj * view * vec4(near, 1.0f);
         if (!(clip.w > 0.0f)) continue;
@@ -309,7 +315,8 @@ TEST(BoundsTest, TileTestsKeepEveryReceiverThatPassesTheRoulette) {
         const vec2 slope = vec2(p) / depth;
         const SlcRegion region = slcMakeRegionFromSlopes(slope, slope, depth, depth);
         const vec2 spread = 64.0f * pixel * glm::tan(glm::radians(45.0f));
-        const SlcRegion coarse = slcMakeRegionFromSlopes(slope - spread * unit(rng), slope + spread * unit(rng), 1.0f, 1.0f);
+        const SlcRegion coarse =
+            slcMakeRegionFromSlopes(slope - spread * unit(rng), slope + spread * unit(rng), 1.0f, 1.0f);
         ++passed;
         ASSERT_FALSE(slcVplMissesBox(slcMakeCullBound(v, view, SLC_BOUND_ELLIPSOID), x, x)) << "configuration " << i;
         for (int bound : {SLC_BOUND_ELLIPSOID, SLC_BOUND_SPHERE, SLC_BOUND_TIGHT_SPHERE}) {
@@ -340,11 +347,13 @@ TEST(BoundsTest, BoxTestKeepsEveryReceiverThatPassesTheRoulette) {
         const float cosI = std::pow(10.0f, -3.0f * unit(rng)), alpha = std::pow(10.0f, -3.0f * unit(rng));
         const vec3 wi = glossy ? normalize(n * cosI + t * std::sqrt(1.0f - cosI * cosI)) : n;
         SlcVpl v{};
-        v.positionKind = vec4(origin + vec3(unit(rng), unit(rng), unit(rng)), float(glossy ? SLC_KIND_GLOSSY : SLC_KIND_DIFFUSE));
+        v.positionKind =
+            vec4(origin + vec3(unit(rng), unit(rng), unit(rng)), float(glossy ? SLC_KIND_GLOSSY : SLC_KIND_DIFFUSE));
         v.normalSite = vec4(n, 0.0f);
         v.wiXi = vec4(wi, 1.0f);
         v.fluxRange = vec4(vec3(unit(rng), unit(rng), unit(rng)) * 0.05f, 0.0f);
-        v.albedoAlpha = vec4(glossy ? vec3(0.0f) : vec3(0.2f + unit(rng)), glossy ? std::max(alpha, SLC_ALPHA_MIN) : 1.0f);
+        v.albedoAlpha =
+            vec4(glossy ? vec3(0.0f) : vec3(0.2f + unit(rng)), glossy ? std::max(alpha, SLC_ALPHA_MIN) : 1.0f);
         v.f0 = vec4(glossy ? vec3(0.04f + 0.9f * unit(rng)) : vec3(0.0f), 0.0f);
         v = slcAssignRange(v, 0.01f, 1.0f - slcUnitFloat(slcHash(uint(i))));
         const float range = v.fluxRange.w;
@@ -355,7 +364,7 @@ TEST(BoundsTest, BoxTestKeepsEveryReceiverThatPassesTheRoulette) {
         // above it, within a relative 1e-5 of the diffuse lobe's edge l_max = R·sqrt(c); barely below it.
         // Glossy, also near its mirror direction, up to r/α away.
         const int shape = i % 4;
-        const float c = shape == 0 ? 0.0f
+        const float c = shape == 0   ? 0.0f
                         : shape == 1 ? std::pow(10.0f, -9.0f * unit(rng))
                         : shape == 2 ? unit(rng)
                                      : -std::pow(10.0f, -9.0f * unit(rng));
@@ -363,9 +372,12 @@ TEST(BoundsTest, BoxTestKeepsEveryReceiverThatPassesTheRoulette) {
         const float l = shape == 1 || shape == 2 ? range * std::sqrt(c) * (1.0f + 1e-5f * (2.0f * unit(rng) - 1.0f))
                                                  : 2.0f * range * std::pow(10.0f, -6.0f * unit(rng));
         const vec3 along = t * std::cos(phi) + b * std::sin(phi);
-        const vec3 mirror = slcMirror(n, wi) + vec3(2.0f * unit(rng) - 1.0f, 2.0f * unit(rng) - 1.0f, 2.0f * unit(rng) - 1.0f) * alpha;
-        const vec3 x = glossy && shape == 2 ? vec3(v.positionKind) + normalize(mirror) * (range / v.albedoAlpha.w * unit(rng) * unit(rng))
-                                            : vec3(v.positionKind) + along * (l * std::sqrt(1.0f - c * c)) + n * (l * c);
+        const vec3 mirror =
+            slcMirror(n, wi) + vec3(2.0f * unit(rng) - 1.0f, 2.0f * unit(rng) - 1.0f, 2.0f * unit(rng) - 1.0f) * alpha;
+        const vec3 x =
+            glossy && shape == 2
+                ? vec3(v.positionKind) + normalize(mirror) * (range / v.albedoAlpha.w * unit(rng) * unit(rng))
+                : vec3(v.positionKind) + along * (l * std::sqrt(1.0f - c * c)) + n * (l * c);
         const vec3 nx = normalize(vec3(v.positionKind) - x + vec3(1e-6f));
         const bool pass = slcEvaluateVpl(v, x, nx, 0.01f, true, false).passed;
         const vec3 grow = vec3(unit(rng), unit(rng), unit(rng)) * (range * unit(rng));
@@ -403,7 +415,8 @@ TEST(BoundsTest, GrownSemiAxesHoldEveryPointWithinTheSlack) {
                 const double h = std::sqrt(double(b) * b + (double(a) * a - double(b) * b) * c * c);
                 const double g = std::sqrt(double(grown.y) * grown.y +
                                            (double(grown.x) * grown.x - double(grown.y) * grown.y) * c * c);
-                ASSERT_GE(g, (h + slack) * (1.0 - 1e-6)) << "a/b " << ratio << " slack/b " << slackOverB << " cos " << c;
+                ASSERT_GE(g, (h + slack) * (1.0 - 1e-6))
+                    << "a/b " << ratio << " slack/b " << slackOverB << " cos " << c;
             }
         }
 }

@@ -136,10 +136,12 @@ TEST_F(ConservativeGLTest, EmulatedCoverageContainsExactCoverage) {
                     float m = 0.0f;
                     const glm::vec2 cell = hi - lo;
                     while (m < 0.5f && overlaps(ndc, lo + cell * m, hi - cell * m)) m += 1e-4f;
-                    std::printf("missed: trial %d kind %d cell %d,%d, depth %.4f of a cell; tri (%g,%g) (%g,%g) (%g,%g)\n",
-                                trial, kind, x, y, m, ndc[0].x, ndc[0].y, ndc[1].x, ndc[1].y, ndc[2].x, ndc[2].y);
+                    std::printf(
+                        "missed: trial %d kind %d cell %d,%d, depth %.4f of a cell; tri (%g,%g) (%g,%g) (%g,%g)\n",
+                        trial, kind, x, y, m, ndc[0].x, ndc[0].y, ndc[1].x, ndc[1].y, ndc[2].x, ndc[2].y);
                 }
-                EXPECT_TRUE(marked || !inside) << "trial " << trial << " (kind " << kind << ") missed cell " << x << "," << y;
+                EXPECT_TRUE(marked || !inside)
+                    << "trial " << trial << " (kind " << kind << ") missed cell " << x << "," << y;
             }
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

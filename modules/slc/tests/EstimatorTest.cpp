@@ -34,9 +34,27 @@ struct Case {
 
 TEST(EstimatorTest, ExpectationOverXiEqualsExactContribution) {
     const Case cases[] = {
-        {SLC_KIND_GLOSSY, {3.0f, 1.0f, 0.2f}, {1.0f, 0.7f, 0.3f}, 0.1f, {0.3f, 0.0f, 1.0f}, {-0.8f, 0.05f, 1.1f}, {0.6f, 0.0f, -0.8f}},
-        {SLC_KIND_GLOSSY, {0.5f, 2.0f, 1.0f}, {0.04f, 0.04f, 0.04f}, 0.5f, {-0.5f, 0.2f, 0.4f}, {1.5f, -0.3f, 0.9f}, {-0.7f, 0.1f, -0.7f}},
-        {SLC_KIND_DIFFUSE, {2.0f, 1.0f, 0.5f}, {0.7f, 0.2f, 0.1f}, 1.0f, {0.0f, 0.0f, 1.0f}, {2.0f, 1.0f, 0.5f}, {-1.0f, 0.0f, 0.0f}},
+        {SLC_KIND_GLOSSY,
+         {3.0f, 1.0f, 0.2f},
+         {1.0f, 0.7f, 0.3f},
+         0.1f,
+         {0.3f, 0.0f, 1.0f},
+         {-0.8f, 0.05f, 1.1f},
+         {0.6f, 0.0f, -0.8f}},
+        {SLC_KIND_GLOSSY,
+         {0.5f, 2.0f, 1.0f},
+         {0.04f, 0.04f, 0.04f},
+         0.5f,
+         {-0.5f, 0.2f, 0.4f},
+         {1.5f, -0.3f, 0.9f},
+         {-0.7f, 0.1f, -0.7f}},
+        {SLC_KIND_DIFFUSE,
+         {2.0f, 1.0f, 0.5f},
+         {0.7f, 0.2f, 0.1f},
+         1.0f,
+         {0.0f, 0.0f, 1.0f},
+         {2.0f, 1.0f, 0.5f},
+         {-1.0f, 0.0f, 0.0f}},
     };
     constexpr int kDraws = 1000000;
     for (const Case& c : cases) {
@@ -165,7 +183,8 @@ TEST(EstimatorTest, DistanceClampEvaluatesOneOverLMinSquaredAndOnlyLowersTheProb
     const vec3 towards = normalize(vec3(-0.3f, 0.1f, 1.0f)), nx = normalize(vec3(0.2f, 0.0f, -1.0f));
     const vec3 close = towards * 0.1f, atLMin = towards * lMin, far = towards * 0.8f;
     // Roulette off: the clamped value at 0.1 is the unclamped value at l_min (float rounding of ω_o only).
-    const SlcEvaluation clamped = slcEvaluateVplFor(base, close, nx, 1.0f, false, false, slcConstantReceiver(), minDistance2);
+    const SlcEvaluation clamped =
+        slcEvaluateVplFor(base, close, nx, 1.0f, false, false, slcConstantReceiver(), minDistance2);
     const SlcEvaluation unclampedAtLMin = slcEvaluateVpl(base, atLMin, nx, 1.0f, false, false);
     const SlcEvaluation unclampedClose = slcEvaluateVpl(base, close, nx, 1.0f, false, false);
     ASSERT_GT(slcMax3(unclampedAtLMin.irradiance), 0.0f);
@@ -173,10 +192,12 @@ TEST(EstimatorTest, DistanceClampEvaluatesOneOverLMinSquaredAndOnlyLowersTheProb
         EXPECT_NEAR(clamped.irradiance[ch], unclampedAtLMin.irradiance[ch], 1e-5f * unclampedAtLMin.irradiance[ch]);
         EXPECT_NEAR(clamped.towardsVpl[ch], unclampedClose.towardsVpl[ch], 1e-7f);  // ω_o is the real one
         // (0.5 / 0.1)² = 25 times less than the unclamped value there
-        EXPECT_NEAR(clamped.irradiance[ch] * 25.0f, unclampedClose.irradiance[ch], 1e-4f * unclampedClose.irradiance[ch]);
+        EXPECT_NEAR(clamped.irradiance[ch] * 25.0f, unclampedClose.irradiance[ch],
+                    1e-4f * unclampedClose.irradiance[ch]);
     }
     // Beyond l_min nothing changes, bit for bit.
-    const SlcEvaluation farClamped = slcEvaluateVplFor(base, far, nx, 1.0f, false, false, slcConstantReceiver(), minDistance2);
+    const SlcEvaluation farClamped =
+        slcEvaluateVplFor(base, far, nx, 1.0f, false, false, slcConstantReceiver(), minDistance2);
     const SlcEvaluation farPlain = slcEvaluateVpl(base, far, nx, 1.0f, false, false);
     for (int ch = 0; ch < 3; ++ch) EXPECT_EQ(farClamped.irradiance[ch], farPlain.irradiance[ch]);
     // Roulette on, p = 0.8 unclamped at l = 0.1 and 0.8/25 = 0.032 clamped: the mean over ξ is the clamped

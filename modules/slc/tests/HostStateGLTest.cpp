@@ -66,11 +66,11 @@ std::vector<GLint64> snapshot() {
         glGetIntegerv(name, v);
         out.insert(out.end(), v, v + count);
     };
-    for (GLenum name : {GL_DRAW_FRAMEBUFFER_BINDING, GL_READ_FRAMEBUFFER_BINDING, GL_CURRENT_PROGRAM,
-                        GL_VERTEX_ARRAY_BINDING, GL_ELEMENT_ARRAY_BUFFER_BINDING, GL_ARRAY_BUFFER_BINDING,
-                        GL_ACTIVE_TEXTURE, GL_CULL_FACE_MODE, GL_FRONT_FACE, GL_BLEND_EQUATION_RGB,
-                        GL_BLEND_EQUATION_ALPHA, GL_BLEND_SRC_RGB, GL_BLEND_DST_RGB, GL_BLEND_SRC_ALPHA,
-                        GL_BLEND_DST_ALPHA, GL_DEPTH_FUNC, GL_SHADER_STORAGE_BUFFER_BINDING, GL_UNIFORM_BUFFER_BINDING})
+    for (GLenum name :
+         {GL_DRAW_FRAMEBUFFER_BINDING, GL_READ_FRAMEBUFFER_BINDING, GL_CURRENT_PROGRAM, GL_VERTEX_ARRAY_BINDING,
+          GL_ELEMENT_ARRAY_BUFFER_BINDING, GL_ARRAY_BUFFER_BINDING, GL_ACTIVE_TEXTURE, GL_CULL_FACE_MODE, GL_FRONT_FACE,
+          GL_BLEND_EQUATION_RGB, GL_BLEND_EQUATION_ALPHA, GL_BLEND_SRC_RGB, GL_BLEND_DST_RGB, GL_BLEND_SRC_ALPHA,
+          GL_BLEND_DST_ALPHA, GL_DEPTH_FUNC, GL_SHADER_STORAGE_BUFFER_BINDING, GL_UNIFORM_BUFFER_BINDING})
         ints(name, 1);
     ints(GL_VIEWPORT, 4);
     ints(GL_SCISSOR_BOX, 4);
@@ -91,8 +91,8 @@ std::vector<GLint64> snapshot() {
         ints(GL_SAMPLER_BINDING, 1);
     }
     glActiveTexture(GLenum(active));
-    for (GLenum name : {GL_IMAGE_BINDING_NAME, GL_IMAGE_BINDING_LEVEL, GL_IMAGE_BINDING_LAYERED, GL_IMAGE_BINDING_ACCESS,
-                        GL_IMAGE_BINDING_FORMAT})
+    for (GLenum name : {GL_IMAGE_BINDING_NAME, GL_IMAGE_BINDING_LEVEL, GL_IMAGE_BINDING_LAYERED,
+                        GL_IMAGE_BINDING_ACCESS, GL_IMAGE_BINDING_FORMAT})
         for (GLuint image = 0; image < GLuint(slc::shared::SLC_IMAGES); ++image) {
             GLint v = 0;
             glGetIntegeri_v(name, image, &v);
@@ -108,7 +108,8 @@ std::vector<GLint64> snapshot() {
     };
     for (GLuint i = 0; i < storageBindings(); ++i)
         indexed(GL_SHADER_STORAGE_BUFFER_BINDING, GL_SHADER_STORAGE_BUFFER_START, GL_SHADER_STORAGE_BUFFER_SIZE, i);
-    indexed(GL_UNIFORM_BUFFER_BINDING, GL_UNIFORM_BUFFER_START, GL_UNIFORM_BUFFER_SIZE, GLuint(slc::shared::SLC_BINDING_FRAME));
+    indexed(GL_UNIFORM_BUFFER_BINDING, GL_UNIFORM_BUFFER_START, GL_UNIFORM_BUFFER_SIZE,
+            GLuint(slc::shared::SLC_BINDING_FRAME));
     return out;
 }
 
@@ -120,7 +121,8 @@ TEST_F(HostStateGLTest, EveryMethodGivesTheHostItsStateBack) {
     importance.siteSampling = slc::SiteSampling::Importance;
     const std::map<slc::Method, std::vector<glm::vec4>> cleanImportance = cleanImages(importance);
     EXPECT_NE(std::memcmp(cleanImportance.at(slc::Method::NoCull).data(), clean.at(slc::Method::NoCull).data(),
-                          clean.at(slc::Method::NoCull).size() * sizeof(glm::vec4)), 0)
+                          clean.at(slc::Method::NoCull).size() * sizeof(glm::vec4)),
+              0)
         << "importance sampling moved no site: its variant would bind nothing new";
 
     // The host's state: its own objects everywhere, and nothing at a default.
@@ -182,7 +184,8 @@ TEST_F(HostStateGLTest, EveryMethodGivesTheHostItsStateBack) {
             const std::uint32_t windowSites = variant == 1 ? 4u : 0u;
             const bool glossyReceivers = variant == 2, temporal = variant == 3, importanceSites = variant == 4;
             const std::string what = std::string(slc::toString(method)) + (windowSites ? " with VPL windows" : "") +
-                                     (glossyReceivers ? " with glossy receivers" : "") + (temporal ? " accumulating" : "") +
+                                     (glossyReceivers ? " with glossy receivers" : "") +
+                                     (temporal ? " accumulating" : "") +
                                      (importanceSites ? " with importance-sampled sites" : "");
             slc::testing::setVplWindowSites(*mSlc, windowSites);
             s.method = method;
@@ -212,7 +215,8 @@ TEST_F(HostStateGLTest, EveryMethodGivesTheHostItsStateBack) {
                 expectHostState(", kept frame");
                 EXPECT_TRUE(mSlc->stats().temporal.kept) << what;
                 expectHostState(", stats");
-                mSlc->render(inputs({0.1f, 0.2f, 1.0f}), s, mOut.id(), specular.id());  // frame index 0 again: a new history
+                mSlc->render(inputs({0.1f, 0.2f, 1.0f}), s, mOut.id(),
+                             specular.id());  // frame index 0 again: a new history
             } else {
                 mSlc->render(inputs({0.1f, 0.2f, 1.0f}), s, mOut.id(), specular.id());
             }
@@ -240,12 +244,29 @@ TEST_F(HostStateGLTest, AHostileHostsFixedFunctionStateChangesNoImage) {
     slc::Settings s = smallFrame();
     const std::map<slc::Method, std::vector<glm::vec4>> clean = cleanImages(s);
 
-    const GLenum disables[] = {GL_PRIMITIVE_RESTART, GL_PRIMITIVE_RESTART_FIXED_INDEX, GL_COLOR_LOGIC_OP,
-                               GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE, GL_SAMPLE_COVERAGE, GL_SAMPLE_MASK,
-                               GL_SAMPLE_SHADING, GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT,
-                               GL_FRAMEBUFFER_SRGB, GL_PROGRAM_POINT_SIZE, GL_LINE_SMOOTH, GL_POLYGON_SMOOTH,
-                               GL_CLIP_DISTANCE0, GL_CLIP_DISTANCE0 + 3, GL_CLIP_DISTANCE0 + 7, GL_STENCIL_TEST,
-                               GL_SCISSOR_TEST, GL_RASTERIZER_DISCARD, GL_DEPTH_TEST, GL_BLEND};
+    const GLenum disables[] = {GL_PRIMITIVE_RESTART,
+                               GL_PRIMITIVE_RESTART_FIXED_INDEX,
+                               GL_COLOR_LOGIC_OP,
+                               GL_SAMPLE_ALPHA_TO_COVERAGE,
+                               GL_SAMPLE_ALPHA_TO_ONE,
+                               GL_SAMPLE_COVERAGE,
+                               GL_SAMPLE_MASK,
+                               GL_SAMPLE_SHADING,
+                               GL_POLYGON_OFFSET_FILL,
+                               GL_POLYGON_OFFSET_LINE,
+                               GL_POLYGON_OFFSET_POINT,
+                               GL_FRAMEBUFFER_SRGB,
+                               GL_PROGRAM_POINT_SIZE,
+                               GL_LINE_SMOOTH,
+                               GL_POLYGON_SMOOTH,
+                               GL_CLIP_DISTANCE0,
+                               GL_CLIP_DISTANCE0 + 3,
+                               GL_CLIP_DISTANCE0 + 7,
+                               GL_STENCIL_TEST,
+                               GL_SCISSOR_TEST,
+                               GL_RASTERIZER_DISCARD,
+                               GL_DEPTH_TEST,
+                               GL_BLEND};
     for (GLenum cap : disables) glEnable(cap);
     glPrimitiveRestartIndex(0);
     glLogicOp(GL_XOR);
@@ -266,8 +287,9 @@ TEST_F(HostStateGLTest, AHostileHostsFixedFunctionStateChangesNoImage) {
     auto hostState = [&] {
         std::vector<GLint64> out;
         for (GLenum cap : disables) out.push_back(glIsEnabled(cap));
-        for (GLenum name : {GL_PRIMITIVE_RESTART_INDEX, GL_LOGIC_OP_MODE, GL_CLIP_ORIGIN, GL_CLIP_DEPTH_MODE, GL_PROVOKING_VERTEX,
-                            GL_STENCIL_FUNC, GL_DEPTH_FUNC, GL_DEPTH_WRITEMASK, GL_BLEND_SRC_RGB}) {
+        for (GLenum name :
+             {GL_PRIMITIVE_RESTART_INDEX, GL_LOGIC_OP_MODE, GL_CLIP_ORIGIN, GL_CLIP_DEPTH_MODE, GL_PROVOKING_VERTEX,
+              GL_STENCIL_FUNC, GL_DEPTH_FUNC, GL_DEPTH_WRITEMASK, GL_BLEND_SRC_RGB}) {
             GLint v = 0;
             glGetIntegerv(name, &v);
             out.push_back(v);

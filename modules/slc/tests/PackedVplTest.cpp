@@ -87,8 +87,8 @@ TEST(PackedVplTest, RoundTripKeepsEveryScalarExactlyAndUnitVectorsToAMicroradian
 // 65504 limit would make them), and the tiniest normal and subnormal fluxes do not flush to zero.
 TEST(PackedVplTest, ExtremeFluxesSurviveUnchanged) {
     for (float f : {1e30f, 3.4e38f, 1.17549435e-38f, 1e-40f, 1e-45f}) {
-        const SlcVpl v = generated(SLC_KIND_GLOSSY, 5u, vec3(1.0f), vec3(0.0f, 0.0f, 1.0f), normalize(vec3(0.3f, 0.0f, 1.0f)),
-                                   vec3(f, f * 0.5f, f), vec3(1.0f), 0.1f);
+        const SlcVpl v = generated(SLC_KIND_GLOSSY, 5u, vec3(1.0f), vec3(0.0f, 0.0f, 1.0f),
+                                   normalize(vec3(0.3f, 0.0f, 1.0f)), vec3(f, f * 0.5f, f), vec3(1.0f), 0.1f);
         const SlcVpl d = slcUnpackVpl(slcPackVpl(v, true), 0u);
         EXPECT_TRUE(sameBits(d.fluxRange.x, f)) << f;
         EXPECT_TRUE(sameBits(d.fluxRange.y, f * 0.5f)) << f;

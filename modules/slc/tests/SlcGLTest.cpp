@@ -97,55 +97,56 @@ TEST_F(SlcGLTest, GlslAndCppGiveTheSameVplsAndBounds) {
     const glm::vec3 lightDirection(0.1f, 0.2f, 1.0f);
     // K = 2, and K = 4 with glossy groups of 2 × 2 (each glossy VPL carries its group's flux scale).
     for (auto [k, kg] : {std::pair{2, 2}, std::pair{4, 2}}) {
-    SCOPED_TRACE("K = " + std::to_string(k) + ", K_g = " + std::to_string(kg));
-    slc::Settings s;
-    s.vplSites = rsm * rsm;  // one site per texel: the site's texel is known
-    s.interleave = k;
-    s.glossyInterleave = kg;
-    s.seed = 77;
-    s.vplSeed = 3;
-    s.delta = 0.01f;
-    mSlc->render(inputs(lightDirection), s, mOut.id());
-    const auto vpls = mSlc->dumpVpls();
-    ASSERT_FALSE(vpls.empty());
-    const auto slots = slc::classSlots(s.vplSites, s.interleave, kg);
-    const auto groups = slc::glossyGroupSlots(s.vplSites, s.interleave, kg);
-    const glm::ivec2 grid = slc::siteGrid(s.vplSites);
-    int glossy = 0;
-    for (const slc::Vpl& v : vpls) {
-        const int sx = int(v.site) % grid.x, sy = int(v.site) / grid.x;  // one texel per site (8×8 over 8×8)
-        const RsmTexel& t = texels[std::size_t(sy * rsm + sx)];
-        const float scale = v.glossy ? groups[std::size_t(slc::glossyGroup(v.interleaveClass, k, kg))].fluxScale
-                                     : slots[std::size_t(v.interleaveClass)].fluxScale;
-        if (v.glossy) {
-            EXPECT_EQ(slc::shared::slcCanonicalClass(v.interleaveClass, k, kg), v.interleaveClass);
+        SCOPED_TRACE("K = " + std::to_string(k) + ", K_g = " + std::to_string(kg));
+        slc::Settings s;
+        s.vplSites = rsm * rsm;  // one site per texel: the site's texel is known
+        s.interleave = k;
+        s.glossyInterleave = kg;
+        s.seed = 77;
+        s.vplSeed = 3;
+        s.delta = 0.01f;
+        mSlc->render(inputs(lightDirection), s, mOut.id());
+        const auto vpls = mSlc->dumpVpls();
+        ASSERT_FALSE(vpls.empty());
+        const auto slots = slc::classSlots(s.vplSites, s.interleave, kg);
+        const auto groups = slc::glossyGroupSlots(s.vplSites, s.interleave, kg);
+        const glm::ivec2 grid = slc::siteGrid(s.vplSites);
+        int glossy = 0;
+        for (const slc::Vpl& v : vpls) {
+            const int sx = int(v.site) % grid.x, sy = int(v.site) / grid.x;  // one texel per site (8×8 over 8×8)
+            const RsmTexel& t = texels[std::size_t(sy * rsm + sx)];
+            const float scale = v.glossy ? groups[std::size_t(slc::glossyGroup(v.interleaveClass, k, kg))].fluxScale
+                                         : slots[std::size_t(v.interleaveClass)].fluxScale;
+            if (v.glossy) {
+                EXPECT_EQ(slc::shared::slcCanonicalClass(v.interleaveClass, k, kg), v.interleaveClass);
+            }
+            using namespace slc::shared;
+            EXPECT_LT(glm::length(v.position - t.position), 1e-6f);
+            EXPECT_LT(glm::length(v.flux - t.flux * scale), 1e-5f * glm::length(t.flux * scale));
+            EXPECT_FLOAT_EQ(v.xi, slcVplXi(s.seed, slcVplId(v.site, v.glossy ? SLC_KIND_GLOSSY : SLC_KIND_DIFFUSE)));
+            // Rebuild the record from the dumped inputs and run the C++ copy of the range pass.
+            SlcVpl in{};
+            in.positionKind = vec4(v.position, float(v.glossy ? SLC_KIND_GLOSSY : SLC_KIND_DIFFUSE));
+            in.normalSite = vec4(v.normal, float(v.site));
+            in.wiXi = vec4(v.wi, 1.0f);
+            in.fluxRange = vec4(v.flux, 0.0f);
+            in.albedoAlpha = vec4(v.albedo, v.alpha);
+            in.f0 = vec4(v.f0, 1.0f);
+            const SlcVpl cpu = slcAssignRange(in, s.delta, v.xi);
+            auto rel = [](float a, float b) { return std::abs(a - b) / std::max(std::abs(b), 1e-20f); };
+            EXPECT_LT(rel(v.range, cpu.fluxRange.w), 1e-5f);
+            EXPECT_LT(glm::length(v.center - glm::vec3(cpu.centerExtent)),
+                      1e-5f * (glm::length(v.center) + cpu.centerExtent.w));
+            if (v.glossy) {
+                ++glossy;
+                EXPECT_LT(rel(v.a, cpu.centerExtent.w), 1e-5f);
+                EXPECT_LT(rel(v.b, cpu.axisB.w), 1e-5f);
+                EXPECT_LT(glm::length(v.axis - glm::vec3(cpu.axisB)), 1e-5f);
+            } else {
+                EXPECT_LT(rel(v.radius, cpu.centerExtent.w), 1e-5f);
+            }
         }
-        using namespace slc::shared;
-        EXPECT_LT(glm::length(v.position - t.position), 1e-6f);
-        EXPECT_LT(glm::length(v.flux - t.flux * scale), 1e-5f * glm::length(t.flux * scale));
-        EXPECT_FLOAT_EQ(v.xi, slcVplXi(s.seed, slcVplId(v.site, v.glossy ? SLC_KIND_GLOSSY : SLC_KIND_DIFFUSE)));
-        // Rebuild the record from the dumped inputs and run the C++ copy of the range pass.
-        SlcVpl in{};
-        in.positionKind = vec4(v.position, float(v.glossy ? SLC_KIND_GLOSSY : SLC_KIND_DIFFUSE));
-        in.normalSite = vec4(v.normal, float(v.site));
-        in.wiXi = vec4(v.wi, 1.0f);
-        in.fluxRange = vec4(v.flux, 0.0f);
-        in.albedoAlpha = vec4(v.albedo, v.alpha);
-        in.f0 = vec4(v.f0, 1.0f);
-        const SlcVpl cpu = slcAssignRange(in, s.delta, v.xi);
-        auto rel = [](float a, float b) { return std::abs(a - b) / std::max(std::abs(b), 1e-20f); };
-        EXPECT_LT(rel(v.range, cpu.fluxRange.w), 1e-5f);
-        EXPECT_LT(glm::length(v.center - glm::vec3(cpu.centerExtent)), 1e-5f * (glm::length(v.center) + cpu.centerExtent.w));
-        if (v.glossy) {
-            ++glossy;
-            EXPECT_LT(rel(v.a, cpu.centerExtent.w), 1e-5f);
-            EXPECT_LT(rel(v.b, cpu.axisB.w), 1e-5f);
-            EXPECT_LT(glm::length(v.axis - glm::vec3(cpu.axisB)), 1e-5f);
-        } else {
-            EXPECT_LT(rel(v.radius, cpu.centerExtent.w), 1e-5f);
-        }
-    }
-    EXPECT_GT(glossy, 0);
+        EXPECT_GT(glossy, 0);
     }
 }
 
@@ -246,10 +247,17 @@ TEST_F(SlcGLTest, QueryTimingResolvesFramesLaterWithoutWaiting) {
         return out;
     };
     // `tiled` also times its passes as parts of cull_shade.
-    const std::vector<std::string> expected = {"vpl_generation",    "vpl_generation.generate", "vpl_generation.range",
-                                               "cull_shade",        "cull_shade.depth",        "cull_shade.bounds",
-                                               "cull_shade.coarse", "cull_shade.cull",         "cull_shade.refine",
-                                               "cull_shade.shade",  "filter"};
+    const std::vector<std::string> expected = {"vpl_generation",
+                                               "vpl_generation.generate",
+                                               "vpl_generation.range",
+                                               "cull_shade",
+                                               "cull_shade.depth",
+                                               "cull_shade.bounds",
+                                               "cull_shade.coarse",
+                                               "cull_shade.cull",
+                                               "cull_shade.refine",
+                                               "cull_shade.shade",
+                                               "filter"};
     EXPECT_EQ(names(context->passTimes()), expected);
     // stats() waits for the last frame's queries.
     EXPECT_EQ(names(context->stats().passes), expected);
@@ -329,7 +337,6 @@ TEST_F(SlcGLTest, AReleasedContextForgetsItsNamesInsteadOfDeletingThem) {
             EXPECT_TRUE(left.empty()) << left.size() << " names outlived the context";
         }
     }
-
 }
 
 // The per-pixel counters of a frame past the largest storage block were allocated and bound unchecked.
@@ -387,12 +394,14 @@ TEST_F(SlcGLTest, TexturesThatDoNotFitAreErrorsNamingTheField) {
     glDeleteTextures(1, &mutableTexture);
     slc::gl::Texture small("small output", GL_RGBA32F, 4, 8);
     EXPECT_NE(why(inputs({0, 0, 1}), small.id()).find("smaller than FrameInputs::size"), std::string::npos);
-    EXPECT_NE(why(inputs({0, 0, 1}), 987654u).find("outIrradiance (GL name 987654) is not a texture"), std::string::npos);
+    EXPECT_NE(why(inputs({0, 0, 1}), 987654u).find("outIrradiance (GL name 987654) is not a texture"),
+              std::string::npos);
     // Inputs: a size larger than the G-buffer, an RSM of the wrong format or size.
     slc::FrameInputs in = inputs({0, 0, 1});
     in.size = {16, 8};
     slc::gl::Texture wide("wide output", GL_RGBA32F, 16, 8);
-    EXPECT_NE(why(in, wide.id()).find("FrameInputs::gbuffer[0] is 8x8, smaller than FrameInputs::size 16x8"), std::string::npos)
+    EXPECT_NE(why(in, wide.id()).find("FrameInputs::gbuffer[0] is 8x8, smaller than FrameInputs::size 16x8"),
+              std::string::npos)
         << why(in, wide.id());
     in = inputs({0, 0, 1});
     slc::gl::Texture halfFlux("half-float flux", GL_RGBA16F, 2, 2);
@@ -406,19 +415,24 @@ TEST_F(SlcGLTest, TexturesThatDoNotFitAreErrorsNamingTheField) {
     slc::gl::Texture layered("layered G-buffer", GL_RGBA32F, 8, 8, 2);
     in = inputs({0, 0, 1});
     in.gbuffer[0] = layered.id();
-    EXPECT_NE(why(in, mOut.id()).find("FrameInputs::gbuffer[0] (GL name " + std::to_string(layered.id()) + ") is not a GL_TEXTURE_2D"),
-              std::string::npos) << why(in, mOut.id());
+    EXPECT_NE(
+        why(in, mOut.id())
+            .find("FrameInputs::gbuffer[0] (GL name " + std::to_string(layered.id()) + ") is not a GL_TEXTURE_2D"),
+        std::string::npos)
+        << why(in, mOut.id());
     EXPECT_NE(why(inputs({0, 0, 1}), layered.id()).find("outIrradiance (GL name"), std::string::npos);
     in = inputs({0, 0, 1});
     in.gbuffer[1] = mOut.id();
-    EXPECT_NE(why(in, mOut.id()).find("FrameInputs::gbuffer[1] is outIrradiance"), std::string::npos) << why(in, mOut.id());
+    EXPECT_NE(why(in, mOut.id()).find("FrameInputs::gbuffer[1] is outIrradiance"), std::string::npos)
+        << why(in, mOut.id());
     in = inputs({0, 0, 1});
     in.rsm[0] = mOut.id();
     EXPECT_NE(why(in, mOut.id()).find("FrameInputs::rsm[0] is outIrradiance"), std::string::npos) << why(in, mOut.id());
     in = inputs({0, 0, 1});
     in.depth = 0;
     EXPECT_NE(why(in, mOut.id()).find("FrameInputs::depth is 0, but the host's surfaceDecodeGlsl reads slcDepth"),
-              std::string::npos) << why(in, mOut.id());
+              std::string::npos)
+        << why(in, mOut.id());
     // Glossy receivers' L_s output: required, checked as E's is, and a texture of its own.
     s.glossyReceivers = true;
     auto whySpecular = [&](GLuint specular) -> std::string {
@@ -443,8 +457,9 @@ TEST_F(SlcGLTest, TexturesThatDoNotFitAreErrorsNamingTheField) {
 TEST_F(SlcGLTest, AMistakeInTheDecodeFunctionFailsAtCreationNamingIt) {
     slc::ContextDesc desc;
     desc.getProcAddress = context().procAddress();
-    desc.surfaceDecodeGlsl = "SlcSurface slcDecodeSurface(ivec2 pixel) {\n    SlcSurface s = slcDefaultSurface();\n"
-                             "    s.valid = texelFetch(slcDepth, pixel, 0).r < 1.0\n    return s;\n}\n";  // no ';'
+    desc.surfaceDecodeGlsl =
+        "SlcSurface slcDecodeSurface(ivec2 pixel) {\n    SlcSurface s = slcDefaultSurface();\n"
+        "    s.valid = texelFetch(slcDepth, pixel, 0).r < 1.0\n    return s;\n}\n";  // no ';'
     desc.surfaceDecodeName = "my_gbuffer_decode.glsl";
     try {
         slc::Context::create(desc);
@@ -468,11 +483,12 @@ TEST_F(SlcGLTest, ADecodeThatDeclaresResourcesOfItsOwnIsRefusedNamingThem) {
         {"layout(rgba32f, binding = 0) uniform image2D hostImage;\n", "imageStore(hostImage, pixel, vec4(1.0));"}};
     const char* names[] = {"HostData", "hostNormals", "hostScale", "hostImage"};
     for (std::size_t i = 0; i < std::size(declarations); ++i) {
-        const std::string decode = std::string(declarations[i].first) +
-                                   "SlcSurface slcDecodeSurface(ivec2 pixel) {\n    SlcSurface s = slcDefaultSurface();\n"
-                                   "    float d = texelFetch(slcDepth, pixel, 0).r;\n    s.valid = d < 1.0;\n"
-                                   "    s.position = slcReconstructPosition(pixel, d);\n    s.normal = vec3(0.0, 0.0, 1.0);\n    " +
-                                   declarations[i].second + "\n    return s;\n}\n";
+        const std::string decode =
+            std::string(declarations[i].first) +
+            "SlcSurface slcDecodeSurface(ivec2 pixel) {\n    SlcSurface s = slcDefaultSurface();\n"
+            "    float d = texelFetch(slcDepth, pixel, 0).r;\n    s.valid = d < 1.0;\n"
+            "    s.position = slcReconstructPosition(pixel, d);\n    s.normal = vec3(0.0, 0.0, 1.0);\n    " +
+            declarations[i].second + "\n    return s;\n}\n";
         slc::ContextDesc desc;
         desc.getProcAddress = context().procAddress();
         desc.surfaceDecodeGlsl = decode.c_str();
@@ -493,8 +509,9 @@ TEST_F(SlcGLTest, ADecodeThatDeclaresResourcesOfItsOwnIsRefusedNamingThem) {
 TEST_F(SlcGLTest, ADecodeThatNeverReturnsIsRefusedAtCreationNamingIt) {
     slc::ContextDesc desc;
     desc.getProcAddress = context().procAddress();
-    desc.surfaceDecodeGlsl = "SlcSurface slcDecodeSurface(ivec2 pixel) {\n    SlcSurface s = slcDefaultSurface();\n"
-                             "    float d = texelFetch(slcDepth, pixel, 0).r;\n    for (;;) d += 1.0;\n    return s;\n}\n";
+    desc.surfaceDecodeGlsl =
+        "SlcSurface slcDecodeSurface(ivec2 pixel) {\n    SlcSurface s = slcDefaultSurface();\n"
+        "    float d = texelFetch(slcDepth, pixel, 0).r;\n    for (;;) d += 1.0;\n    return s;\n}\n";
     desc.surfaceDecodeName = "my_gbuffer_decode.glsl";
     try {
         slc::Context::create(desc);
@@ -613,8 +630,9 @@ TEST_F(SlcGLTest, PointLightVplsFaceTheLightsPosition) {
         images[type] = readOut();
         int checked = 0;
         for (const slc::Vpl& v : mSlc->dumpVpls()) {
-            const glm::vec3 expected = type == slc::LightType::Directional ? -in.light.direction
-                                                                           : glm::normalize(in.light.position - v.position);
+            const glm::vec3 expected = type == slc::LightType::Directional
+                                           ? -in.light.direction
+                                           : glm::normalize(in.light.position - v.position);
             EXPECT_LT(glm::length(v.wi - expected), 1e-5f) << slc::toString(type);
             ++checked;
         }

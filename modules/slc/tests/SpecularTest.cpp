@@ -64,9 +64,27 @@ TEST(SpecularTest, OneVplMatchesGgxWrittenOut) {
         vec3 f0;
     };
     const Case cases[] = {
-        {{0.0f, 1.0f, 0.0f}, {0.3f, -1.0f, 0.1f}, {0.2f, 0.0f, 0.1f}, {0.0f, 1.0f, 0.0f}, {-1.5f, 1.2f, -0.4f}, 0.3f, {0.9f, 0.6f, 0.3f}},
-        {{2.0f, 0.5f, -1.0f}, {-1.0f, 0.2f, 0.3f}, {0.0f, 0.0f, 0.0f}, {0.2f, 1.0f, 0.1f}, {-3.0f, 1.0f, 1.0f}, 0.7f, {0.04f, 0.04f, 0.04f}},
-        {{0.5f, 2.0f, 0.5f}, {0.0f, -1.0f, 0.0f}, {0.4f, 0.0f, 0.3f}, {0.0f, 1.0f, 0.0f}, {0.3f, 3.0f, 0.4f}, 0.05f, {1.0f, 0.8f, 0.5f}},
+        {{0.0f, 1.0f, 0.0f},
+         {0.3f, -1.0f, 0.1f},
+         {0.2f, 0.0f, 0.1f},
+         {0.0f, 1.0f, 0.0f},
+         {-1.5f, 1.2f, -0.4f},
+         0.3f,
+         {0.9f, 0.6f, 0.3f}},
+        {{2.0f, 0.5f, -1.0f},
+         {-1.0f, 0.2f, 0.3f},
+         {0.0f, 0.0f, 0.0f},
+         {0.2f, 1.0f, 0.1f},
+         {-3.0f, 1.0f, 1.0f},
+         0.7f,
+         {0.04f, 0.04f, 0.04f}},
+        {{0.5f, 2.0f, 0.5f},
+         {0.0f, -1.0f, 0.0f},
+         {0.4f, 0.0f, 0.3f},
+         {0.0f, 1.0f, 0.0f},
+         {0.3f, 3.0f, 0.4f},
+         0.05f,
+         {1.0f, 0.8f, 0.5f}},
     };
     for (const Case& c : cases) {
         const SlcVpl v = diffuseVpl(c.vplPosition, c.vplNormal, {2.0f, 1.0f, 0.5f});
@@ -83,7 +101,8 @@ TEST(SpecularTest, OneVplMatchesGgxWrittenOut) {
         const double cosO = std::max(0.0, dot3(d3(vec3(v.normalSite)), wo));
         for (int ch = 0; ch < 3; ++ch) {
             const double intensity = double(v.fluxRange[ch]) * double(v.albedoAlpha[ch]) * cosO / M_PI;
-            const double expected = intensity / l2 * ggxTimesCos(d3(nx), towardsVpl, d3(towardsViewer), alpha, c.f0[ch]);
+            const double expected =
+                intensity / l2 * ggxTimesCos(d3(nx), towardsVpl, d3(towardsViewer), alpha, c.f0[ch]);
             ASSERT_GT(expected, 0.0);
             // float arithmetic against double: a few ulps of each of the ~40 operations.
             EXPECT_NEAR(specular[ch], expected, 2e-5 * expected) << "roughness " << c.roughness << " channel " << ch;
@@ -98,7 +117,8 @@ TEST(SpecularTest, ExpectationOverXiEqualsExactSpecular) {
     const vec3 x(0.3f, 0.0f, 0.1f), nx(0.0f, 1.0f, 0.0f), towardsViewer = normalize(vec3(-1.0f, 0.8f, -0.2f));
     const float alpha = slcClampAlpha(0.25f);
     const vec3 f0(0.95f, 0.64f, 0.54f);
-    const vec3 exact = slcReceiverSpecular(slcEvaluateVpl(base, x, nx, 1.0f, false, false), nx, towardsViewer, alpha, f0);
+    const vec3 exact =
+        slcReceiverSpecular(slcEvaluateVpl(base, x, nx, 1.0f, false, false), nx, towardsViewer, alpha, f0);
     const vec3 d = x - vec3(base.positionKind);
     const float l2 = dot(d, d), peak = slcMax3(slcVplIntensity(base, d / std::sqrt(l2)));
     const float delta = peak / (0.3f * l2);  // p ≈ 0.3
@@ -152,8 +172,10 @@ TEST(SpecularTest, ReceiverAwareRouletteIsUnbiasedForIrradianceAndSpecular) {
         ASSERT_GT(exactS[ch], 0.0f);
         // As above: w·1[ξ < p], standard error w·sqrt(p(1−p)/n); 5σ.
         const double spread = std::sqrt(p * (1 - p) / kDraws) / p;
-        EXPECT_NEAR(sumE[ch] / kDraws, exactE[ch], 5.0 * spread * exactE[ch] + 1e-6 * exactE[ch]) << "E, channel " << ch;
-        EXPECT_NEAR(sumS[ch] / kDraws, exactS[ch], 5.0 * spread * exactS[ch] + 1e-6 * exactS[ch]) << "L_s, channel " << ch;
+        EXPECT_NEAR(sumE[ch] / kDraws, exactE[ch], 5.0 * spread * exactE[ch] + 1e-6 * exactE[ch])
+            << "E, channel " << ch;
+        EXPECT_NEAR(sumS[ch] / kDraws, exactS[ch], 5.0 * spread * exactS[ch] + 1e-6 * exactS[ch])
+            << "L_s, channel " << ch;
     }
 }
 
@@ -182,7 +204,8 @@ TEST(SpecularTest, ReceiverScaleBoundHoldsInEveryDirectionAndIsTight) {
         ASSERT_LE(std::min(atMirror, SLC_RECEIVER_SCALE_MAX), bound * (1.0f + 1e-5f));
         if (r.f0.x == 1.0f && bound < SLC_RECEIVER_SCALE_MAX && atMirror > 1.0f) {
             ++belowFloor;
-            EXPECT_LE(bound, 2.0f * atMirror * (1.0f + 1e-4f)) << "alpha " << r.alpha << ", cos view " << dot(nx, r.towardsViewer);
+            EXPECT_LE(bound, 2.0f * atMirror * (1.0f + 1e-4f))
+                << "alpha " << r.alpha << ", cos view " << dot(nx, r.towardsViewer);
         }
     }
     EXPECT_GT(belowFloor, 100) << "the draws must reach bounds between 1 and the floor";
@@ -198,7 +221,8 @@ TEST(SpecularTest, FiniteAtTheSmallestRoughnessGrazingViewsAndFullFresnel) {
         towardsViewer = normalize(towardsViewer - nx * dot(towardsViewer, nx) * (i % 3 == 0 ? 1.0f : draw.unit()));
         const SlcVpl v = diffuseVpl(vec3(0.0f), draw.direction(), vec3(1e30f, 1.0f, 1e-30f));
         const vec3 x = draw.direction() * std::pow(10.0f, -6.0f + 8.0f * draw.unit());
-        const SlcEvaluation e = slcEvaluateVpl(slcAssignRange(v, 1e-3f, slcVplXi(1u, uint(i))), x, nx, 1e-3f, true, false);
+        const SlcEvaluation e =
+            slcEvaluateVpl(slcAssignRange(v, 1e-3f, slcVplXi(1u, uint(i))), x, nx, 1e-3f, true, false);
         const float alpha = i % 2 == 0 ? SLC_ALPHA_MIN : slcClampAlpha(draw.unit());
         const vec3 f0 = i % 4 == 0 ? vec3(1.0f) : vec3(draw.unit(), draw.unit(), draw.unit());
         const vec3 s = slcReceiverSpecular(e, nx, towardsViewer, alpha, f0);

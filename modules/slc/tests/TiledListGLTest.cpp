@@ -132,26 +132,30 @@ ListCounts TiledListGLTest::compareListsWithCpuTests(int interleave, int glossyI
     auto& [compared, borderline, contributing, ellipsoidSmaller, behind, outOfReach, groupCompared] = n;
     for (const auto& [key, tileLists] : lists) {
         const auto [halfZ, bound] = key;
-        const int boundMode = bound == slc::Bound::Sphere ? SLC_BOUND_SPHERE
-                              : bound == slc::Bound::TightSphere ? SLC_BOUND_TIGHT_SPHERE : SLC_BOUND_ELLIPSOID;
+        const int boundMode = bound == slc::Bound::Sphere        ? SLC_BOUND_SPHERE
+                              : bound == slc::Bound::TightSphere ? SLC_BOUND_TIGHT_SPHERE
+                                                                 : SLC_BOUND_ELLIPSOID;
         for (const slc::debug::TileList& list : tileLists) {
             // The classes whose pixels walk the list: the class, or every member of its glossy group, whose
             // VPLs are the group's canonical class's.
             const std::uint32_t kind = list.glossy ? SLC_KIND_GLOSSY : SLC_KIND_DIFFUSE;
-            const int ownerClass = slcListOwnerClass(kind, slcListOwner(kind, list.interleaveClass, s.interleave, s.glossyInterleave),
-                                                     s.interleave, s.glossyInterleave);
+            const int ownerClass =
+                slcListOwnerClass(kind, slcListOwner(kind, list.interleaveClass, s.interleave, s.glossyInterleave),
+                                  s.interleave, s.glossyInterleave);
             const int members = s.interleave / slcListInterleave(kind, s.interleave, s.glossyInterleave);
             // Each member's pixels of the tile (global pixel and view depth, as the shader has them), and of
             // them this list's: its sub-tile's, or its half's by the member's own split depth.
             std::vector<std::pair<glm::ivec2, float>> tilePixels, mine;
             for (int m = 0; m < members * members; ++m) {
-                const int k = slcGroupMember(ownerClass, m, s.interleave, slcListInterleave(kind, s.interleave, s.glossyInterleave));
+                const int k = slcGroupMember(ownerClass, m, s.interleave,
+                                             slcListInterleave(kind, s.interleave, s.glossyInterleave));
                 std::vector<std::pair<glm::ivec2, float>> pixels;
                 std::vector<glm::ivec2> local;
                 for (int j = 0; j < s.tile; ++j)
                     for (int i = 0; i < s.tile; ++i) {
-                        const glm::ivec2 p = (glm::ivec2(list.tileX, list.tileY) * s.tile + glm::ivec2(i, j)) * s.interleave +
-                                             glm::ivec2(k % s.interleave, k / s.interleave);
+                        const glm::ivec2 p =
+                            (glm::ivec2(list.tileX, list.tileY) * s.tile + glm::ivec2(i, j)) * s.interleave +
+                            glm::ivec2(k % s.interleave, k / s.interleave);
                         if (p.x >= size || p.y >= size) continue;
                         pixels.push_back({p, -(mView * glm::vec4(reconstruct(p.x, p.y), 1.0f)).z});
                         local.push_back({i, j});
@@ -160,8 +164,9 @@ ListCounts TiledListGLTest::compareListsWithCpuTests(int interleave, int glossyI
                 for (const auto& [p, d] : pixels) minZ = std::min(minZ, d), maxZ = std::max(maxZ, d);
                 const float halfZValue = 0.5f * (minZ + maxZ);
                 for (std::size_t i = 0; i < pixels.size(); ++i) {
-                    const bool inList = halfZ ? (pixels[i].second < halfZValue ? 0 : 1) == list.half
-                                              : (local[i].y / edge) * SLC_SUB_TILES_PER_SIDE + local[i].x / edge == list.subTile;
+                    const bool inList =
+                        halfZ ? (pixels[i].second < halfZValue ? 0 : 1) == list.half
+                              : (local[i].y / edge) * SLC_SUB_TILES_PER_SIDE + local[i].x / edge == list.subTile;
                     if (inList) mine.push_back(pixels[i]);
                 }
                 tilePixels.insert(tilePixels.end(), pixels.begin(), pixels.end());
@@ -210,8 +215,8 @@ ListCounts TiledListGLTest::compareListsWithCpuTests(int interleave, int glossyI
                     ++borderline;
                 } else {
                     EXPECT_EQ(inGpu, a) << slc::toString(bound) << (halfZ ? " half " : " sub-tile ")
-                                        << (halfZ ? list.half : list.subTile) << " class " << list.interleaveClass << " tile "
-                                        << list.tileX << "," << list.tileY << " VPL " << index;
+                                        << (halfZ ? list.half : list.subTile) << " class " << list.interleaveClass
+                                        << " tile " << list.tileX << "," << list.tileY << " VPL " << index;
                     ++compared;
                     groupCompared += members > 1 ? 1 : 0;
                 }
@@ -234,13 +239,15 @@ ListCounts TiledListGLTest::compareListsWithCpuTests(int interleave, int glossyI
         EXPECT_EQ(sphere.size(), ellipsoid.size());
         for (std::size_t i = 0; i < std::min({sphere.size(), tight.size(), ellipsoid.size()}); ++i) {
             const std::set<std::uint32_t> big(sphere[i].vplIndices.begin(), sphere[i].vplIndices.end());
-            for (std::uint32_t v : tight[i].vplIndices) EXPECT_TRUE(big.count(v)) << "tight-sphere list not in sphere list";
+            for (std::uint32_t v : tight[i].vplIndices)
+                EXPECT_TRUE(big.count(v)) << "tight-sphere list not in sphere list";
             ellipsoidSmaller += ellipsoid[i].vplIndices.size() < tight[i].vplIndices.size() ? 1 : 0;
         }
     }
-    std::printf("%d list decisions compared, %d borderline skipped, %d contributing VPL-list pairs, %d lists where "
-                "the ellipsoid is tighter, %d glossy ones culled by the tangent plane alone, %d diffuse ones by the box test alone\n", compared,
-                borderline, contributing, ellipsoidSmaller, behind, outOfReach);
+    std::printf(
+        "%d list decisions compared, %d borderline skipped, %d contributing VPL-list pairs, %d lists where "
+        "the ellipsoid is tighter, %d glossy ones culled by the tangent plane alone, %d diffuse ones by the box test alone\n",
+        compared, borderline, contributing, ellipsoidSmaller, behind, outOfReach);
     EXPECT_LT(borderline, compared / 100 + 1);
     return n;
 }

@@ -112,8 +112,8 @@ protected:
     // World position of pixel (x, y) reconstructed from the stored depth, as slcReconstructPosition does.
     glm::vec3 reconstruct(int x, int y) const {
         const glm::vec2 ndc = (glm::vec2(x, y) + 0.5f) / float(mSize) * 2.0f - 1.0f;
-        const glm::vec4 world = glm::inverse(mProj * mView) *
-                                glm::vec4(ndc, mDepthValues[std::size_t(y * mSize + x)] * 2.0f - 1.0f, 1.0f);
+        const glm::vec4 world =
+            glm::inverse(mProj * mView) * glm::vec4(ndc, mDepthValues[std::size_t(y * mSize + x)] * 2.0f - 1.0f, 1.0f);
         return glm::vec3(world) / world.w;
     }
 

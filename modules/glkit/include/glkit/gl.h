@@ -108,8 +108,7 @@ class Texture {
 public:
     Texture() = default;
     // 2D texture (layers == 0) or 2D array, `levels` mip levels, immutable storage.
-    Texture(const std::string& label, GLenum internalFormat, int width, int height, int layers = 0,
-            int levels = 1);
+    Texture(const std::string& label, GLenum internalFormat, int width, int height, int layers = 0, int levels = 1);
     GLuint id() const { return mName.id(); }
     int width() const { return mWidth; }
     int height() const { return mHeight; }
@@ -189,7 +188,9 @@ template <class T> class Uniform {
 public:
     Uniform(const Program& program, const char* name)
         : mProgram(program.id()), mLocation(program.requireUniform(name)) {}
-    static Uniform inPermutation(const Program& program, const char* name) { return Uniform(program.id(), program.uniform(name)); }
+    static Uniform inPermutation(const Program& program, const char* name) {
+        return Uniform(program.id(), program.uniform(name));
+    }
     void set(const T& value) const { set(&value, 1); }
     void set(const T* values, GLsizei count) const;
 

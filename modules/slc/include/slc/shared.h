@@ -26,10 +26,10 @@ using uint = glm::uint;
 // The fixed storage bindings: 0 .. SLC_BINDING_VPL_WINDOWS − 1, each once (binding 5 is the method's own,
 // with tiled's and clustered's names for it), so that the windows after them collide with none.
 constexpr int kFixedStorageBindings[] = {
-    SLC_BINDING_DIFFUSE_VPLS, SLC_BINDING_CLASS_RANGES, SLC_BINDING_SLOT_SITES, SLC_BINDING_COUNTERS,
-    SLC_BINDING_RAW_DIFFUSE_VPLS, SLC_BINDING_METHOD_OWN, SLC_BINDING_CLUSTER_COUNTS, SLC_BINDING_CLUSTER_OFFSETS,
-    SLC_BINDING_CLUSTER_LISTS, SLC_BINDING_COARSE_MASKS, SLC_BINDING_TILE_EXTENTS, SLC_BINDING_GLOSSY_VPLS,
-    SLC_BINDING_RAW_GLOSSY_VPLS, SLC_BINDING_CULL_BOUNDS, SLC_BINDING_RANGE_WORDS};
+    SLC_BINDING_DIFFUSE_VPLS,     SLC_BINDING_CLASS_RANGES, SLC_BINDING_SLOT_SITES,     SLC_BINDING_COUNTERS,
+    SLC_BINDING_RAW_DIFFUSE_VPLS, SLC_BINDING_METHOD_OWN,   SLC_BINDING_CLUSTER_COUNTS, SLC_BINDING_CLUSTER_OFFSETS,
+    SLC_BINDING_CLUSTER_LISTS,    SLC_BINDING_COARSE_MASKS, SLC_BINDING_TILE_EXTENTS,   SLC_BINDING_GLOSSY_VPLS,
+    SLC_BINDING_RAW_GLOSSY_VPLS,  SLC_BINDING_CULL_BOUNDS,  SLC_BINDING_RANGE_WORDS};
 constexpr bool slcBindingsAreZeroToCount() {
     constexpr int n = int(sizeof(kFixedStorageBindings) / sizeof(kFixedStorageBindings[0]));
     for (int b = 0; b < n; ++b) {
@@ -39,7 +39,8 @@ constexpr bool slcBindingsAreZeroToCount() {
     }
     return n == SLC_BINDING_VPL_WINDOWS;
 }
-static_assert(slcBindingsAreZeroToCount(), "the fixed storage bindings are 0 .. SLC_BINDING_VPL_WINDOWS - 1, each once");
+static_assert(slcBindingsAreZeroToCount(),
+              "the fixed storage bindings are 0 .. SLC_BINDING_VPL_WINDOWS - 1, each once");
 static_assert(SLC_BINDING_TILE_LISTS == SLC_BINDING_METHOD_OWN && SLC_BINDING_CLUSTER_ENTRIES == SLC_BINDING_METHOD_OWN,
               "tiled's lists and clustered's entries are the method's own binding");
 
@@ -47,9 +48,10 @@ static_assert(sizeof(SlcPackedVpl) == 64, "SlcPackedVpl must match its std430 la
 static_assert(sizeof(SlcPackedVpl) == SLC_VPL_TEXELS_PER_RECORD * sizeof(glm::uvec4),
               "SlcPackedVpl must be SLC_VPL_TEXELS_PER_RECORD RGBA32UI texels");
 static_assert(sizeof(SlcCullBound) == 96, "SlcCullBound must match its std430 layout");
-static_assert(sizeof(SlcCullBound) == SLC_CULL_BOUND_TEXELS * sizeof(glm::vec4) && offsetof(SlcCullBound, axisB) == 16 &&
-                  offsetof(SlcCullBound, slopes) == 32 && offsetof(SlcCullBound, depths) == 48 &&
-                  offsetof(SlcCullBound, position) == 64 && offsetof(SlcCullBound, normal) == 80,
+static_assert(sizeof(SlcCullBound) == SLC_CULL_BOUND_TEXELS * sizeof(glm::vec4) &&
+                  offsetof(SlcCullBound, axisB) == 16 && offsetof(SlcCullBound, slopes) == 32 &&
+                  offsetof(SlcCullBound, depths) == 48 && offsetof(SlcCullBound, position) == 64 &&
+                  offsetof(SlcCullBound, normal) == 80,
               "slcLoadCullBound* read SlcCullBound's members as texels 0..5 in declaration order");
 static_assert(SLC_PIXEL_GROUP == 8, "slcZOrderInGroup interleaves 3 bits per axis");
 static_assert(sizeof(SlcClassRange) == 28, "SlcClassRange must match its std430 layout");

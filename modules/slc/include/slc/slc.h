@@ -98,9 +98,9 @@ struct PassTime {
 
 // What a method does, for hosts and tools that sweep methods (slc_bench) and must know which settings apply.
 struct MethodTraits {
-    bool roulette = false;   // evaluates VPLs by the roulette (Settings::delta applies); `reference` does not
-    bool culls = false;      // skips VPLs whose ranges miss a receiver (Settings::bound and tile apply)
-    bool raster = false;     // rasterizes the bounds' proxies (Settings::conservative applies to `clustered`)
+    bool roulette = false;  // evaluates VPLs by the roulette (Settings::delta applies); `reference` does not
+    bool culls = false;     // skips VPLs whose ranges miss a receiver (Settings::bound and tile apply)
+    bool raster = false;    // rasterizes the bounds' proxies (Settings::conservative applies to `clustered`)
 };
 MethodTraits methodTraits(Method method);
 
@@ -150,11 +150,11 @@ template <class Enum> std::string joinedNames(const char* separator = "|") {
 
 // Limits, stated where they are enforced and reported (never silently truncated) when hit.
 constexpr int kDefaultVplSites = 65536;
-constexpr int kMaxVplSites = 1 << 22;    // 4 Mi sites × 2 kinds × 2 × 64 B = 1 GiB of VPLs; a kind's buffer
-                                         // beyond a storage block is bound in at most 4 windows of one block
-                                         // (VplBuffers; 2^21 sites each at llvmpipe's 128 MiB)
+constexpr int kMaxVplSites = 1 << 22;  // 4 Mi sites × 2 kinds × 2 × 64 B = 1 GiB of VPLs; a kind's buffer
+                                       // beyond a storage block is bound in at most 4 windows of one block
+                                       // (VplBuffers; 2^21 sites each at llvmpipe's 128 MiB)
 constexpr int kDefaultInterleave = 8;
-constexpr int kMaxInterleave = 32;       // 1024 pixel classes
+constexpr int kMaxInterleave = 32;  // 1024 pixel classes
 // Settings::glossyInterleave's default for K: K / 2 for an even K ≥ 4, else K. Glossy VPLs are few and
 // sharp: at K = 8 the glossy VPLs at 4 × 4 take one frame of `caustic` at 160 × 90 from 0.99 to 0.66 of
 // d180bf4's error against the converged truth, `room` from 0.68 to 0.65 (docs/derivations.md §7).
@@ -162,7 +162,7 @@ constexpr int defaultGlossyInterleave(int interleave) {
     return interleave >= 4 && interleave % 2 == 0 ? interleave / 2 : interleave;
 }
 constexpr int kDefaultTile = 16;
-constexpr int kMaxTile = 32;             // T × T ≤ 1024 invocations per work group
+constexpr int kMaxTile = 32;  // T × T ≤ 1024 invocations per work group
 // δ default: 2π·ε/E with a display error ε = 1/256 at exposure E = 1 (docs/derivations.md §1.1, JCGT form).
 constexpr float kDefaultDelta = 2.0f * 3.14159265358979f / 256.0f;
 // Temporal accumulation: a pixel's history counts at most this many frames (Settings::historyCap); the
@@ -187,23 +187,23 @@ struct ContextDesc {
     // (glsl/slc/slc_rsm.glsl documents each field). Null: the standard layout below (slc::Rsm writes it).
     // Compiled by Context::create like the surface decode, named by rsmDecodeName in errors.
     const char* rsmDecodeGlsl = nullptr;
-    const char* rsmDecodeName = nullptr;      // default "rsmDecodeGlsl"
+    const char* rsmDecodeName = nullptr;  // default "rsmDecodeGlsl"
     TimingClock timing = TimingClock::Auto;
     const char* label = nullptr;  // prefix of every GL label; default "slc"
 };
 
 struct LightDesc {
     LightType type = LightType::Spot;
-    glm::vec3 position{0.0f};   // world; spot lights
+    glm::vec3 position{0.0f};                // world; spot lights
     glm::vec3 direction{0.0f, -1.0f, 0.0f};  // unit, the way the light shines
 };
 
 struct FrameInputs {
     // The host's G-buffer, decoded by ContextDesc::surfaceDecodeGlsl. Unused entries may be 0.
     GlName gbuffer[4] = {0, 0, 0, 0};
-    GlName depth = 0;              // depth texture the decode function may read
+    GlName depth = 0;  // depth texture the decode function may read
     glm::mat4 view{1.0f}, proj{1.0f};
-    glm::ivec2 size{0, 0};         // G-buffer and output size in pixels
+    glm::ivec2 size{0, 0};  // G-buffer and output size in pixels
     // The RSM. Without ContextDesc::rsmDecodeGlsl, in this standard layout (all 2D, same size, texel-centre
     // sampling; <slc/rsm.h> allocates it, glsl/slc/slc_rsm_write.glsl writes it and defines the flux);
     // with it, in the host's layout: sites stratify [0, rsmSize) and each texel is read by slcDecodeRsm.
@@ -237,17 +237,17 @@ struct FrameInputs {
 struct Settings {
     Method method = Method::Tiled;
     Bound bound = Bound::Ellipsoid;
-    float delta = 0.0f;            // 0 = kDefaultDelta
-    std::uint32_t seed = 0;        // ξ per VPL = hash(seed, VPL id)
-    std::uint32_t vplSeed = 0;     // sites' jitter and the class shuffle
-    int vplSites = 0;              // 0 = kDefaultVplSites
-    int interleave = 0;            // K; 0 = kDefaultInterleave
+    float delta = 0.0f;         // 0 = kDefaultDelta
+    std::uint32_t seed = 0;     // ξ per VPL = hash(seed, VPL id)
+    std::uint32_t vplSeed = 0;  // sites' jitter and the class shuffle
+    int vplSites = 0;           // 0 = kDefaultVplSites
+    int interleave = 0;         // K; 0 = kDefaultInterleave
     // K_g: glossy VPLs are interleaved K_g × K_g, a divisor of K (each glossy group serves (K / K_g)² pixel
     // classes, and each pixel evaluates (K / K_g)² times as many glossy VPLs, of less flux each). With the
     // filter on and K_g < K, the glossy VPLs' part of each output is filtered apart at radius max(K_g, 2).
     // 0 = the default, defaultGlossyInterleave(K): K / 2 for an even K ≥ 4, else K.
     int glossyInterleave = 0;
-    int tile = 0;                  // 0 = kDefaultTile
+    int tile = 0;  // 0 = kDefaultTile
     bool filter = true;
     FilterEdge filterEdge = FilterEdge::Plane;
     bool counters = false;
@@ -297,7 +297,7 @@ struct Settings {
     // method still gives nocull's image, frame by frame.
     Temporal temporal = Temporal::Off;
     TemporalChange temporalChange = TemporalChange::Gradient;
-    int historyCap = 0;            // frames a pixel's history counts at most; 0 = kDefaultHistoryCap
+    int historyCap = 0;  // frames a pixel's history counts at most; 0 = kDefaultHistoryCap
 };
 
 // The settings a frame runs with: every zero replaced by its default (delta → kDefaultDelta, vplSites →
@@ -332,32 +332,32 @@ struct KindCounters {
 
 // The state of temporal accumulation after a frame (Settings::temporal).
 struct TemporalStats {
-    bool accumulating = false;   // Settings::temporal was Accumulate
-    bool kept = false;           // the frame blended into a history (false: it started one)
-    std::string reset;           // why it started one: "first frame", "frame index", "settings", "size",
-                                 // "light" (TemporalChange::Reset); empty when kept
-    bool gradient = false;       // the light or scene had changed and the gradient test ran
-    double meanHistory = 0.0;    // frames in the history, averaged over the pixels with geometry
-    double rejectedShare = 0.0;  // of those pixels, the share whose history this frame rejected
-                                 // (disoccluded, another surface, or a failed gradient test); 0 on a reset
+    bool accumulating = false;     // Settings::temporal was Accumulate
+    bool kept = false;             // the frame blended into a history (false: it started one)
+    std::string reset;             // why it started one: "first frame", "frame index", "settings", "size",
+                                   // "light" (TemporalChange::Reset); empty when kept
+    bool gradient = false;         // the light or scene had changed and the gradient test ran
+    double meanHistory = 0.0;      // frames in the history, averaged over the pixels with geometry
+    double rejectedShare = 0.0;    // of those pixels, the share whose history this frame rejected
+                                   // (disoccluded, another surface, or a failed gradient test); 0 on a reset
     std::size_t historyBytes = 0;  // the context's memory for the history (every texture, both copies)
 };
 
 struct FrameStats {
-    std::vector<PassTime> passes;      // rsm is the host's; here: vpl_generation, cull_shade, filter, ...
+    std::vector<PassTime> passes;  // rsm is the host's; here: vpl_generation, cull_shade, filter, ...
     int vplSites = 0;
-    int vplWindows = 1;                // windows each VPL buffer is bound in: 1 within the driver's largest
-                                       // storage block, up to 4 beyond it (kMaxVplSites)
-    bool vplTexelReads = false;        // the passes read the VPL records as buffer texels (the records fit
-                                       // the driver's largest buffer texture), not from the storage blocks
-    int diffuseVpls = 0, glossyVpls = 0;   // live VPLs (zero flux dropped)
-    float rangeScale = 1.0f;           // the largest S_k the ranges were built for δ/S_k with (1 unless
-                                       // Settings::receiverRoulette)
+    int vplWindows = 1;                   // windows each VPL buffer is bound in: 1 within the driver's largest
+                                          // storage block, up to 4 beyond it (kMaxVplSites)
+    bool vplTexelReads = false;           // the passes read the VPL records as buffer texels (the records fit
+                                          // the driver's largest buffer texture), not from the storage blocks
+    int diffuseVpls = 0, glossyVpls = 0;  // live VPLs (zero flux dropped)
+    float rangeScale = 1.0f;              // the largest S_k the ranges were built for δ/S_k with (1 unless
+                                          // Settings::receiverRoulette)
     std::vector<std::string> skippedPasses;
     TimingClock timingClock = TimingClock::Finish;
     bool countersValid = false;
     KindCounters glossy, diffuse;
-    std::string conservative;          // clustered: "hw-nv", "hw-intel" or "gs" (emulation); else empty
+    std::string conservative;  // clustered: "hw-nv", "hw-intel" or "gs" (emulation); else empty
     TemporalStats temporal;
 };
 
@@ -369,12 +369,12 @@ struct Vpl {
     std::uint32_t site = 0;
     glm::vec3 position{0.0f}, normal{0.0f}, wi{0.0f}, flux{0.0f}, albedo{0.0f}, f0{0.0f};
     float alpha = 0.0f, xi = 0.0f, range = 0.0f;
-    glm::vec3 center{0.0f};       // bound centre (spheroid or diffuse sphere)
-    glm::vec3 axis{0.0f};         // glossy: unit ω_r
-    float a = 0.0f, b = 0.0f;     // glossy spheroid semi-axes
-    float radius = 0.0f;          // diffuse sphere radius
-    int interleaveClass = 0;      // glossy: the canonical class of its glossy group (slcCanonicalClass)
-    int classIndex = 0;           // position among its class's live VPLs of its kind (tile lists use it)
+    glm::vec3 center{0.0f};    // bound centre (spheroid or diffuse sphere)
+    glm::vec3 axis{0.0f};      // glossy: unit ω_r
+    float a = 0.0f, b = 0.0f;  // glossy spheroid semi-axes
+    float radius = 0.0f;       // diffuse sphere radius
+    int interleaveClass = 0;   // glossy: the canonical class of its glossy group (slcCanonicalClass)
+    int classIndex = 0;        // position among its class's live VPLs of its kind (tile lists use it)
 };
 
 // The images render() writes, one per Output (identifiers with a count). Each is a host texture: RGBA32F,
