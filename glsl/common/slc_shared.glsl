@@ -1,5 +1,5 @@
 // SLC shared header: everything every pass and the C++ side share, in dependency order: the ABI, the
-// shared layouts, the BRDF, the bounds and the estimator (common/slc_*.glsl). Each method's own layouts
+// shared layouts, the BRDF, the bounds, the estimator and visibility's tests (common/slc_*.glsl). Each method's own layouts
 // live beside its shaders (slc/tiled/, slc/clustered/, slc/raster/).
 //
 // This file is valid GLSL 4.50 and valid C++17 at once: C++ includes it through <slc/shared.h>, which
@@ -20,5 +20,6 @@
 #include "common/slc_bounds.glsl"
 #include "common/slc_record.glsl"
 #include "common/slc_estimator.glsl"
+#include "common/slc_visibility.glsl"
 
 #endif  // SLC_SHARED_GLSL

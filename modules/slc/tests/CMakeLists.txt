@@ -1,5 +1,6 @@
 # CPU tests of the module: no GL context needed (ctest -E GLTest runs them alone).
-add_executable(slc_module_tests BoundsTest.cpp EstimatorTest.cpp ApiTest.cpp PackedVplTest.cpp SpecularTest.cpp)
+add_executable(slc_module_tests BoundsTest.cpp EstimatorTest.cpp ApiTest.cpp PackedVplTest.cpp SpecularTest.cpp
+               BvhTest.cpp)
 target_link_libraries(slc_module_tests PRIVATE slc_internals GTest::gtest_main)
 target_compile_options(slc_module_tests PRIVATE ${SLC_WARNINGS})
 gtest_discover_tests(slc_module_tests DISCOVERY_TIMEOUT 60)
