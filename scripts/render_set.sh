@@ -10,7 +10,7 @@ out="$2"
 render="$build/samples/slc_render"
 mkdir -p "$out"
 : > "$out/render_set.sha256"
-common=(--size 160x90 --vpls 4096 --counters)
+common=(--size 160x90 --vpls 4096 --counters --visibility off)
 configs=(
   "reference|--method reference"
   "nocull|--method nocull"

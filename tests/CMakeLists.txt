@@ -19,7 +19,8 @@ target_compile_options(slc_gltf_tests PRIVATE ${SLC_WARNINGS})
 gtest_discover_tests(slc_gltf_tests DISCOVERY_TIMEOUT 60)
 
 # GL tests (EGL surfaceless on llvmpipe; OSMesa where a test says so).
-add_executable(slc_engine_gltests ContextGLTest.cpp EngineGLTest.cpp SlcSceneGLTest.cpp CliGLTest.cpp TiledGLTest.cpp TemporalGLTest.cpp RasterGLTest.cpp SceneGLTest.cpp)
+add_executable(slc_engine_gltests ContextGLTest.cpp EngineGLTest.cpp SlcSceneGLTest.cpp CliGLTest.cpp TiledGLTest.cpp TemporalGLTest.cpp RasterGLTest.cpp SceneGLTest.cpp
+               VisibilityGLTest.cpp)
 target_link_libraries(slc_engine_gltests PRIVATE slc_test_support slc_testing nlohmann_json::nlohmann_json)
 target_compile_definitions(slc_engine_gltests PRIVATE SLC_RENDER_PATH="$<TARGET_FILE:slc_render>"
                            SLC_TEST_SCENES="${SLC_TEST_SCENES}")

@@ -197,6 +197,23 @@ void Renderer::setScene(const Scene& scene) {
     mIndices = gl::Buffer("scene indices", indices.size() * sizeof(std::uint32_t), indices.data(), 0);
     glVertexArrayVertexBuffer(mVao.id(), 0, mVertices.id(), 0, sizeof(Vertex));
     glVertexArrayElementBuffer(mVao.id(), mIndices.id());
+    // Visibility's occluders: what the shadow map draws (every mesh but the light's own emitter), from the
+    // same buffers, by draw.
+    static_assert(offsetof(Vertex, position) == 0, "the module reads a vertex's position as its first three floats");
+    mGeometry.meshes.clear();
+    for (std::size_t i = 0; i < mDraws.size(); ++i) {
+        if (!scene.meshes[i].castsShadow) continue;
+        slc::GeometryMesh m;
+        m.positions = mVertices.id();
+        m.positionOffset = std::size_t(mDraws[i].baseVertex) * sizeof(Vertex);
+        m.positionStride = sizeof(Vertex);
+        m.vertexCount = std::uint32_t(scene.meshes[i].vertices.size());
+        m.indices = mIndices.id();
+        m.indexOffset = std::size_t(mDraws[i].firstIndex) * sizeof(std::uint32_t);
+        m.indexCount = std::uint32_t(mDraws[i].indexCount);
+        mGeometry.meshes.push_back(m);
+    }
+    mGeometry.version = mLightGeneration;
     const struct {
         int location;
         GLint components;
@@ -484,6 +501,7 @@ FrameTimes Renderer::render(const RenderSettings& requested) {
         in.sceneVplKinds = mScene.vplKinds();
         in.frameIndex = s.frameIndex;
         in.previousViewProj = lastViewProj;
+        if (s.slc.visibility == slc::Visibility::Exact) in.geometry = mGeometry;
         mSlcInputs = in;
         mSlc->render(in, s.slc, mIrradiance.id(), s.slc.glossyReceivers ? mSpecular.id() : 0);
         modulePasses = mSlc->passTimes();

@@ -171,6 +171,7 @@ private:
     };
     std::vector<Draw> mDraws;
     gl::Buffer mVertices, mIndices;
+    slc::Geometry mGeometry;  // the scene's triangles for visibility (FrameInputs::geometry)
     gl::VertexArray mVao;
     glm::ivec2 mSize{0, 0};
     int mShadowSize = 0, mRsmSize = 0;

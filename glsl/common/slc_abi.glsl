@@ -114,7 +114,10 @@ const int SLC_UNIT_GLOSSY_TEMPORAL_HISTORY = 17;
 const int SLC_UNIT_FILTER_GUIDE = 18;
 // The RSM's importance CDF (SiteSampling::Importance, slc_site_cdf.comp), read by the generator.
 const int SLC_UNIT_SITE_CDF = 19;
-const int SLC_UNITS = SLC_UNIT_SITE_CDF + 1;  // units 0 .. this − 1 (the state guard's)
+// Visibility (Settings::visibility): the BVH's nodes and triangles as buffer textures (common/slc_visibility.glsl).
+const int SLC_UNIT_BVH_NODES = 20;
+const int SLC_UNIT_BVH_TRIANGLES = 21;
+const int SLC_UNITS = SLC_UNIT_BVH_TRIANGLES + 1;  // units 0 .. this − 1 (the state guard's)
 
 // Vertex attributes: the raster methods' proxy mesh (slc_proxy.vert): xyz = position, w = 0 on the proxy,
 // 1 on the corners of its screen quad (see SLC_PROXY_MAX_NDC).

@@ -29,6 +29,7 @@ struct SlcEvaluation {
     bool passed;     // passed the exact roulette test (the VPL is a true positive for this receiver)
     vec3 incident;   // when passed: (I/l²)/p, the weighted irradiance at normal incidence (E = it · cos θ_x)
     vec3 towardsVpl; // when passed: −ω_o, unit, from the receiver to the VPL
+    bool traced;     // a shadow ray was cast (Settings::visibility): passed with a non-zero contribution
 };
 
 // ---- the receiver-aware roulette (Settings::receiverRoulette, with glossy receivers; derivation in
@@ -93,6 +94,7 @@ SLC_FN SlcEvaluation slcEvaluateVplFor(SlcVpl v, vec3 x, vec3 nx, float delta, b
     result.passed = false;
     result.incident = vec3(0.0f);
     result.towardsVpl = vec3(0.0f);
+    result.traced = false;
     precise vec3 d = x - vec3(v.positionKind);
     bool receiverAware = roulette && receiver.maxScale > 1.0f;
     if (roulette && pixelTests) {

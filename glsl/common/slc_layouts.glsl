@@ -122,7 +122,7 @@ struct SlcFrameUniforms {
     float glossyTemporalFilterFull;  // temporalFilterFull of the glossy VPLs' part: max(1, K·K_g · SLC_TEMPORAL_FILTER_FULL_SHARE) (docs/temporal.md)
     uint splitKinds;          // 1: the passes write the glossy VPLs' part apart (SLC_IMAGE_GLOSSY_*), filtered at its own radius
     uint siteImportance;      // 1: sites warped through the RSM's importance CDF (SiteSampling::Importance)
-    uint padding4;
+    float visibilityEpsilon;  // visibility: the shadow ray's ε in world units (common/slc_visibility.glsl)
 };
 
 // The range pass's words (VplBuffers' range words): for class k, kind and word w of its slots, the mask of

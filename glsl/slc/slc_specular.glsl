@@ -43,10 +43,30 @@ SlcReceiverLobe slcReceiverLobe(SlcSurface s, SlcClassRange range) {
 #endif
     return r;
 }
-// The one evaluation every shading pass makes of VPL v at this receiver (slcEvaluateVplFor).
+#ifndef SLC_VISIBILITY
+#define SLC_VISIBILITY 0
+#endif
+#if SLC_VISIBILITY
+#include "slc/slc_visibility.glsl"
+#endif
+// The one evaluation every shading pass makes of VPL v at this receiver (slcEvaluateVplFor). With
+// SLC_VISIBILITY (Settings::visibility = Exact), a VPL that passed the roulette and reaches the receiver's
+// front (E's cos θ_x, and so L_s's, non-zero) casts a shadow ray; an occluded one contributes nothing to
+// E or L_s. The roulette's decision and weight do not depend on it, so the estimator stays unbiased for
+// the visible sum, and every method, evaluating the same (VPL, pixel) pairs, gives nocull's image.
 SlcEvaluation slcEvaluateAt(SlcVpl v, SlcSurface s, SlcReceiverLobe lobe, bool roulette, bool pixelTests) {
-    return slcEvaluateVplFor(v, s.position, s.normal, slcFrame.delta, roulette, pixelTests, lobe.receiver,
-                             slcFrame.minDistance2);
+    SlcEvaluation e = slcEvaluateVplFor(v, s.position, s.normal, slcFrame.delta, roulette, pixelTests, lobe.receiver,
+                                        slcFrame.minDistance2);
+#if SLC_VISIBILITY
+    if (e.passed && slcMax3(e.incident) > 0.0 && dot(s.normal, e.towardsVpl) > 0.0) {
+        e.traced = true;
+        if (!slcVisible(s.position, s.normal, v.positionKind.xyz, v.normalSite.xyz)) {
+            e.irradiance = vec3(0.0);
+            e.incident = vec3(0.0);
+        }
+    }
+#endif
+    return e;
 }
 vec3 slcSpecularOf(SlcEvaluation e, SlcReceiverLobe r) {
 #if SLC_GLOSSY_RECEIVERS

@@ -47,7 +47,7 @@ add_library(slc STATIC
     src/context.cpp src/techniques.cpp src/state_guard.cpp src/input_checks.cpp src/host_code.cpp
     src/vpl_buffers.cpp src/vpl_generator.cpp src/proxy_mesh.cpp src/filter.cpp src/temporal.cpp src/outputs.cpp
     src/method_exhaustive.cpp src/method_tiled.cpp src/method_splat.cpp src/method_clustered.cpp
-    src/bvh.cpp)
+    src/bvh.cpp src/visibility.cpp)
 add_library(slc::slc ALIAS slc)
 target_include_directories(slc PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

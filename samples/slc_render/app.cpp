@@ -102,6 +102,23 @@ json temporalJson(const slc::Settings& settings, const slc::TemporalStats& t, gl
     return out;
 }
 
+json visibilityJson(const slc::Settings& settings, const slc::VisibilityStats& v) {
+    const slc::Settings s = slc::resolveDefaults(settings);
+    json out = {{"mode", slc::toString(s.visibility)}};
+    if (!v.enabled) return out;
+    out["epsilon_relative"] = s.visibilityEpsilon;
+    out["epsilon"] = v.epsilon;
+    out["geometry_version"] = v.version;
+    out["rebuilt"] = v.rebuilt;
+    out["triangles"] = v.triangles;
+    out["skipped_triangles"] = v.skippedTriangles;
+    out["bvh_nodes"] = v.nodes;
+    out["bvh_depth"] = v.depth;
+    out["bvh_bytes"] = v.bytes;
+    out["build_ms"] = v.buildMs;
+    return out;
+}
+
 json countersJson(const slc::FrameStats& stats) {
     auto counters = [](const slc::KindCounters& c) {
         return json{{"positives", c.positives},
@@ -340,6 +357,7 @@ int run(const Options& o) {
                     {"later_median", engine::median(std::vector<double>(totals.begin() + 1, totals.end()))}};
             if (stats.countersValid) stats_json["counters"] = countersJson(stats);
             stats_json["temporal"] = temporalJson(o.slc, stats.temporal, o.size);
+            stats_json["visibility"] = visibilityJson(o.slc, stats.visibility);
             if (o.path) stats_json["per_frame"] = std::move(perFrame);
             const std::size_t index = outputs.plan(o.outStats);
             outputs.set(index, jsonText(stats_json));

@@ -88,6 +88,12 @@ Indirect light
                            the same pattern warped towards the texels expected to give most light
                            (unbiased by 1/pdf) [)" +
            slc::toString(d.siteSampling) + R"(]
+  --visibility V           )" +
+           slc::joinedNames<slc::Visibility>(" | ") + R"(: VPL-to-receiver visibility: none (V = 1, light
+                           leaks through walls) or a shadow ray for every contributing VPL against the
+                           scene's triangles [)" +
+           slc::toString(d.visibility) + R"(]
+  --visibility-epsilon E   the shadow ray's offset relative to the scene's diagonal, in (0, 0.01] [1e-4]
   --filter-edge E          )" +
            slc::joinedNames<slc::FilterEdge>(" | ") + R"(: the filter's edge weight, the distance from the
                            pixel's tangent plane or the relative depth step (the old one, for
@@ -199,6 +205,14 @@ Options parseOptions(const std::vector<std::string>& args) {
         {"--filter-edge", [&](auto& f, auto& v) { parseName(f, v, o.slc.filterEdge); }},
         {"--glossy-vpls", [&](auto& f, auto& v) { parseName(f, v, o.slc.glossyVpls); }},
         {"--site-sampling", [&](auto& f, auto& v) { parseName(f, v, o.slc.siteSampling); }},
+        {"--visibility", [&](auto& f, auto& v) { parseName(f, v, o.slc.visibility); }},
+        {"--visibility-epsilon",
+         [&](auto& f, auto& v) {
+             o.slc.visibilityEpsilon = parsePositive(f, v);
+             if (!(o.slc.visibilityEpsilon <= slc::kMaxVisibilityEpsilon))
+                 throw UsageError(f + ": expected a number in (0, " + std::to_string(slc::kMaxVisibilityEpsilon) +
+                                  "], got '" + v + "'");
+         }},
         {"--pixel-tests", [&](auto& f, auto& v) { o.slc.pixelTests = parseOnOff(f, v); }},
         {"--glossy-receivers", [&](auto& f, auto& v) { o.slc.glossyReceivers = parseOnOff(f, v); }},
         {"--receiver-roulette", [&](auto& f, auto& v) { o.slc.receiverRoulette = parseOnOff(f, v); }},

@@ -11,6 +11,7 @@
 #include "technique.h"
 #include "vpl_buffers.h"
 #include "vpl_generator.h"
+#include "visibility.h"
 
 #include <algorithm>
 #include <optional>
@@ -142,6 +143,8 @@ public:
         mStandardRsm = desc.rsmDecodeGlsl == nullptr;
         mShaders.add("slc/host_surface_decode.glsl", desc.surfaceDecodeGlsl);
         mShaders.add("slc/host_rsm_decode.glsl", desc.rsmDecodeGlsl ? desc.rsmDecodeGlsl : kStandardRsmDecodeGlsl);
+        // The occlusion hook: the module's own opaque default (glsl/slc/host_occlusion.glsl) or the host's.
+        if (desc.occlusionGlsl) mShaders.add("slc/host_occlusion.glsl", desc.occlusionGlsl);
         if (mStandardRsm) moduleSources.push_back({"slc/host_rsm_decode.glsl", kStandardRsmDecodeGlsl});
         // The techniques' own sources join the library before anything compiles (adding a source drops the
         // programs compiled so far).
@@ -197,6 +200,11 @@ public:
         const Settings resolved = resolveDefaults(requested);
         Technique& technique = techniqueFor(resolved.method);
         if (std::string why = technique.check(resolved); !why.empty()) throw std::invalid_argument(why);
+        // Visibility's BVH, rebuilt when the geometry's version changed (it checks the host's buffers).
+        const bool visibility = resolved.visibility == Visibility::Exact;
+        if (visibility) mBvh.prepare(in.geometry, mEnv.label);
+        else
+            mBvh.release();
         // With accumulation, frame f of a run draws its own VPL set (the seeds advanced f steps).
         const bool accumulating = resolved.temporal == Temporal::Accumulate;
         if (accumulating) mTemporalPlan = mTemporal.plan(resolved, in);
@@ -244,9 +252,15 @@ public:
         mUniforms.glossyPatch = s.glossyVpls == GlossyVpls::Patch ? 1u : 0u;
         mUniforms.patchFrames = patchFrames;
         mUniforms.siteImportance = s.siteSampling == SiteSampling::Importance ? 1u : 0u;
+        mUniforms.visibilityEpsilon = visibility ? mBvh.epsilon(s.visibilityEpsilon) : 0.0f;
         technique.fillUniforms(mUniforms, s, in);
         mFrameBlock.upload(&mUniforms, sizeof(mUniforms));
         glBindBufferBase(GL_UNIFORM_BUFFER, shared::SLC_BINDING_FRAME, mFrameBlock.id());
+        if (visibility) {
+            mBvh.bind();
+            mStats.visibility = mBvh.stats();
+            mStats.visibility.epsilon = mUniforms.visibilityEpsilon;
+        }
         FrameContext frame{s, mInputs, mUniforms, mVpls, mProxy, mProgramCache, mTimer, mStats, mEnv.label};
 
         mTimer.beginFrame();
@@ -400,6 +414,7 @@ private:
     VplBuffers mVpls;
     VplGenerator mGenerator;
     Filter mFilter;
+    SceneBvh mBvh;                           // visibility's BVH (Settings::visibility = Exact)
     gl::Texture mGlossyParts[kOutputCount];  // split kinds: the glossy VPLs' part of each output (outputs.h)
     TemporalAccumulation mTemporal;
     TemporalAccumulation::Plan mTemporalPlan;

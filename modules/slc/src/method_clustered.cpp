@@ -86,6 +86,7 @@ public:
         for (bool glossyReceivers : {false, true}) {
             for (bool counters : {false, true}) out.push_back(shadeProgram(counters, false, glossyReceivers));
             out.push_back(shadeProgram(true, true, glossyReceivers));
+            out.push_back(withVisibility(shadeProgram(false, false, glossyReceivers), Visibility::Exact));
         }
         return out;
     }
@@ -168,8 +169,9 @@ public:
                     mChunkStart = start;
                 }
                 gl::PassTimer::Scope pass(frame.timer, "cull_shade.shade");
-                const ClusterShadeShader& shader =
-                    mShade.get(frame.programs, shadeProgram(s.counters, s.pixelTests, out.has(Output::Specular)));
+                const ClusterShadeShader& shader = mShade.get(
+                    frame.programs,
+                    withVisibility(shadeProgram(s.counters, s.pixelTests, out.has(Output::Specular)), s.visibility));
                 glUseProgram(shader.id);
                 frame.bindSurface();
                 bindListBuffers();

@@ -30,6 +30,8 @@ public:
             if (mRoulette)
                 out.push_back(
                     exhaustiveProgram(true, true, true, glossyReceivers));  // reference never runs the pixel tests
+            out.push_back(
+                withVisibility(exhaustiveProgram(mRoulette, false, false, glossyReceivers), Visibility::Exact));
         }
         return out;
     }
@@ -38,10 +40,11 @@ public:
         frame.vpls.bind();
         out.bindImages();
         const bool pixelTests = mRoulette && frame.settings.pixelTests;
-        glUseProgram(
-            frame.programs
-                .get(exhaustiveProgram(mRoulette, frame.settings.counters, pixelTests, out.has(Output::Specular)))
-                .id());
+        glUseProgram(frame.programs
+                         .get(withVisibility(exhaustiveProgram(mRoulette, frame.settings.counters, pixelTests,
+                                                               out.has(Output::Specular)),
+                                             frame.settings.visibility))
+                         .id());
         frame.bindSurface();
         frame.dispatchOverPixels();
         glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |

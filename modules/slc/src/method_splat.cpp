@@ -47,7 +47,8 @@ public:
             for (const ProgramDesc& desc :
                  {splatProgram(false, false, glossyReceivers), splatProgram(true, false, glossyReceivers),
                   splatProgram(true, true, glossyReceivers), mergeProgram(false, glossyReceivers),
-                  mergeProgram(true, glossyReceivers)})
+                  mergeProgram(true, glossyReceivers),
+                  withVisibility(splatProgram(false, false, glossyReceivers), Visibility::Exact)})
                 out.push_back(desc);
         return out;
     }
@@ -86,7 +87,8 @@ private:
         {
             gl::PassTimer::Scope pass(frame.timer, "cull_shade.splat");
             frame.vpls.bind();
-            const SplatShader& shader = mSplat.get(frame.programs, splatProgram(s.counters, s.pixelTests, specular));
+            const SplatShader& shader = mSplat.get(
+                frame.programs, withVisibility(splatProgram(s.counters, s.pixelTests, specular), s.visibility));
             glUseProgram(shader.id);
             frame.bindSurface();
             shader.proxy.bound.set(boundMode(s.bound));

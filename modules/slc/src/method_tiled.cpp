@@ -161,6 +161,8 @@ public:
                         for (bool counters : {false, true})
                             out.push_back(shadeProgram(halfZ, counters, false, kind, supers, glossyReceivers));
                     out.push_back(shadeProgram(false, true, true, kind, supers, glossyReceivers));
+                    out.push_back(withVisibility(shadeProgram(false, false, false, kind, supers, glossyReceivers),
+                                                 Visibility::Exact));
                 }
         }
         for (Bound bound : allValues<Bound>()) out.push_back(boundsProgram(bound));
@@ -271,8 +273,10 @@ public:
             const bool supers = shared::slcTileSupersUsed(windowWords);
             const WindowShader& cull = mCull.get(frame.programs, cullProgram(s.bound, s.halfZLists, supers));
             const WindowShader& refine = mRefine.get(frame.programs, refineProgram(s.halfZLists, supers));
-            const ListShader& shade = mShade.get(frame.programs, shadeProgram(s.halfZLists, s.counters, s.pixelTests,
-                                                                              kind, supers, out.has(Output::Specular)));
+            const ListShader& shade =
+                mShade.get(frame.programs, withVisibility(shadeProgram(s.halfZLists, s.counters, s.pixelTests, kind,
+                                                                       supers, out.has(Output::Specular)),
+                                                          s.visibility));
             // The shading adds to what its target holds: the outputs, or with split kinds the glossy parts.
             out.forKind(kind).bindImages();
             for (std::uint32_t first = 0; first < window.kindWords; first += windowWords) {

@@ -47,6 +47,7 @@ constexpr Named<Temporal> kTemporals[] = {{Temporal::Off, "off"}, {Temporal::Acc
 constexpr Named<GlossyVpls> kGlossyVpls[] = {{GlossyVpls::Patch, "patch"}, {GlossyVpls::Point, "point"}};
 constexpr Named<SiteSampling> kSiteSampling[] = {{SiteSampling::Strata, "strata"},
                                                  {SiteSampling::Importance, "importance"}};
+constexpr Named<Visibility> kVisibilities[] = {{Visibility::Off, "off"}, {Visibility::Exact, "exact"}};
 constexpr Named<FilterEdge> kFilterEdges[] = {{FilterEdge::Plane, "plane"}, {FilterEdge::Depth, "depth"}};
 constexpr Named<TemporalChange> kTemporalChanges[] = {{TemporalChange::Gradient, "gradient"},
                                                       {TemporalChange::Reset, "reset"}};
@@ -95,6 +96,7 @@ SLC_NAMED_ENUM(TemporalChange, kTemporalChanges)
 SLC_NAMED_ENUM(FilterEdge, kFilterEdges)
 SLC_NAMED_ENUM(GlossyVpls, kGlossyVpls)
 SLC_NAMED_ENUM(SiteSampling, kSiteSampling)
+SLC_NAMED_ENUM(Visibility, kVisibilities)
 #undef SLC_NAMED_ENUM
 
 MethodTraits methodTraits(Method method) {

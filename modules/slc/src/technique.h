@@ -133,6 +133,14 @@ public:
     virtual debug::ClusterLists clusterLists() const { return {}; }
 };
 
+// A shading program (one that calls slcEvaluateAt) for the frame's visibility: with Visibility::Exact built
+// with SLC_VISIBILITY 1, so its evaluations cast shadow rays (slc_specular.glsl); otherwise unchanged.
+inline ProgramDesc withVisibility(ProgramDesc desc, Visibility visibility) {
+    if (visibility != Visibility::Exact) return desc;
+    desc.label += " (visibility)";
+    return desc.define("SLC_VISIBILITY", 1);
+}
+
 // Work groups of `group` invocations that cover `count` along one dispatch dimension.
 inline GLuint groupsFor(std::size_t count, int group) {
     return GLuint((count + std::size_t(group) - 1) / std::size_t(group));

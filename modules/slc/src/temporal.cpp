@@ -28,7 +28,8 @@ bool sameEstimator(const Settings& a, const Settings& b) {
            a.interleave == b.interleave && a.glossyInterleave == b.glossyInterleave && a.kinds == b.kinds &&
            a.glossyReceivers == b.glossyReceivers && a.receiverRoulette == b.receiverRoulette &&
            a.minDistance == b.minDistance && a.freezeVpls == b.freezeVpls && a.temporalChange == b.temporalChange &&
-           a.glossyVpls == b.glossyVpls && a.siteSampling == b.siteSampling;
+           a.glossyVpls == b.glossyVpls && a.siteSampling == b.siteSampling && a.visibility == b.visibility &&
+           a.visibilityEpsilon == b.visibilityEpsilon;
 }
 glm::mat4 viewProjOf(const FrameInputs& in) { return in.proj * in.view; }
 glm::mat4 previousViewProjOf(const FrameInputs& in) {
@@ -72,8 +73,13 @@ TemporalAccumulation::Plan TemporalAccumulation::plan(const Settings& s, const F
         p.reset = "size";
     else if (!sameEstimator(s, mEstimator) || in.sceneVplKinds != mSceneKinds)
         p.reset = "settings";
-    const bool lightChanged =
-        in.rsmGeneration == 0 || in.rsmGeneration != mRsmGeneration || !sameLight(in.light, mLight);
+    // With visibility, other occluders make another image: a new geometry version drops the history; an
+    // unknown one (0) is handled as a changed light (the gradient test, or a reset).
+    const bool visibility = s.visibility == Visibility::Exact;
+    const std::uint64_t geometry = visibility ? in.geometry.version : 0;
+    if (*p.reset == '\0' && visibility && geometry != 0 && geometry != mGeometryVersion) p.reset = "geometry";
+    const bool lightChanged = in.rsmGeneration == 0 || in.rsmGeneration != mRsmGeneration ||
+                              !sameLight(in.light, mLight) || (visibility && geometry == 0);
     if (*p.reset == '\0' && lightChanged && s.temporalChange == TemporalChange::Reset) p.reset = "light";
     p.keep = *p.reset == '\0';
     p.gradient = p.keep && lightChanged;
@@ -84,6 +90,7 @@ TemporalAccumulation::Plan TemporalAccumulation::plan(const Settings& s, const F
     mEstimator = s;
     mSceneKinds = in.sceneVplKinds;
     mRsmGeneration = in.rsmGeneration;
+    mGeometryVersion = geometry;
     mLight = in.light;
     mViewProj = viewProjOf(in);
     return p;

@@ -79,6 +79,7 @@ private:
     Settings mEstimator;
     VplKinds mSceneKinds = VplKinds::All;
     std::uint64_t mRsmGeneration = 0;
+    std::uint64_t mGeometryVersion = 0;  // FrameInputs::geometry.version with visibility (else 0)
     LightDesc mLight;
     glm::mat4 mViewProj{0.0f};
     float mFrames = 1.0f;

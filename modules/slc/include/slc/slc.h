@@ -9,8 +9,9 @@
 //   host G-buffer + RSM (GL names) ─► VPL generation ─► range pass ─► cull + shade (Method) ─► E (RGBA32F)
 //
 // Receivers are diffuse unless Settings::glossyReceivers asks for their GGX lobes too: the radiance a user
-// sees is (ρ/π)·E, plus L_s (a second output) with glossy receivers. VPL-to-receiver visibility is not
-// evaluated.
+// sees is (ρ/π)·E, plus L_s (a second output) with glossy receivers. VPL-to-receiver visibility is off
+// by default (V = 1); Settings::visibility = Exact traces a shadow ray per contributing VPL against the
+// host's triangles (FrameInputs::geometry).
 // Threading: every call must come from the thread whose GL context is current; several Contexts may
 // coexist (one per GL context, or several in one). GL state: render() gives back every piece of state its
 // passes touch, as the host left it (framebuffers, viewport, scissor box, program, vertex array, the
@@ -78,6 +79,14 @@ enum class Conservative { Auto, Hardware, GeometryShader };
 // atlas), as long as each texel holds the flux arriving at its surface.
 enum class LightType { Spot = 0, Directional = 1, Point = 2 };
 
+// VPL-to-receiver visibility (Settings::visibility; docs/visibility.md). Off: every VPL sees every receiver
+// (V = 1, the paper's real-time setting), so indirect light leaks through occluders. Exact: a shadow ray
+// for every VPL whose contribution is non-zero after the roulette, against the host's triangles
+// (FrameInputs::geometry) in a BVH the context builds; every method still gives nocull's image bit for bit.
+enum class Visibility { Off, Exact };
+// Index width of a GeometryMesh's index buffer. The zero value is the default.
+enum class IndexType { UInt32, UInt16 };
+
 // Which VPL kinds exist or are shaded. `All` = both.
 enum class VplKinds : std::uint32_t { All = 0, Diffuse = 1, Glossy = 2 };
 bool includesDiffuse(VplKinds kinds);
@@ -123,13 +132,15 @@ const char* toString(TemporalChange change);
 const char* toString(FilterEdge edge);
 const char* toString(GlossyVpls vpls);
 const char* toString(SiteSampling sampling);
+const char* toString(Visibility visibility);
+bool parse(const std::string& text, Visibility& out);
 bool parse(const std::string& text, Temporal& out);
 bool parse(const std::string& text, TemporalChange& out);
 bool parse(const std::string& text, FilterEdge& out);
 bool parse(const std::string& text, GlossyVpls& out);
 bool parse(const std::string& text, SiteSampling& out);
 // Every value of an enum, in declaration order (Method, Bound, VplKinds, Conservative, LightType,
-// TimingClock, Temporal, TemporalChange, FilterEdge, GlossyVpls, SiteSampling), and "a|b|c" of their names.
+// TimingClock, Temporal, TemporalChange, FilterEdge, GlossyVpls, SiteSampling, Visibility), and "a|b|c" of their names.
 template <class Enum> const std::vector<Enum>& allValues();
 template <> const std::vector<Method>& allValues<Method>();
 template <> const std::vector<Bound>& allValues<Bound>();
@@ -142,6 +153,7 @@ template <> const std::vector<TemporalChange>& allValues<TemporalChange>();
 template <> const std::vector<FilterEdge>& allValues<FilterEdge>();
 template <> const std::vector<GlossyVpls>& allValues<GlossyVpls>();
 template <> const std::vector<SiteSampling>& allValues<SiteSampling>();
+template <> const std::vector<Visibility>& allValues<Visibility>();
 template <class Enum> std::string joinedNames(const char* separator = "|") {
     std::string out;
     for (Enum value : allValues<Enum>()) out += (out.empty() ? "" : separator) + std::string(toString(value));
@@ -171,6 +183,9 @@ constexpr int kDefaultHistoryCap = 256;
 constexpr int kMaxHistoryCap = 1 << 24;  // n is a float in the history texture: exact up to 2^24
 // The smallest δ: ranges grow as δ^(-1/2) and are clamped at SLC_MAX_RANGE (1e12) beyond that.
 constexpr float kMinDelta = 1e-20f;
+// The largest Settings::visibilityEpsilon: a hundredth of the scene's diagonal already lets light through
+// thin walls.
+constexpr float kMaxVisibilityEpsilon = 1e-2f;
 
 struct ContextDesc {
     // Required: the module loads the GL 4.5 entry points it uses through it (into its own loader).
@@ -188,6 +203,12 @@ struct ContextDesc {
     // Compiled by Context::create like the surface decode, named by rsmDecodeName in errors.
     const char* rsmDecodeGlsl = nullptr;
     const char* rsmDecodeName = nullptr;  // default "rsmDecodeGlsl"
+    // Optional GLSL that defines `bool slcOccludes(uint primitive, vec2 barycentrics)`: whether the host's
+    // triangle `primitive` (meshes in GeometryMesh order, each mesh's triangles per instance) blocks a
+    // shadow ray at the hit (barycentrics of its second and third vertex), e.g. by an alpha mask. Null:
+    // every triangle is opaque.
+    const char* occlusionGlsl = nullptr;
+    const char* occlusionName = nullptr;  // default "occlusionGlsl"
     TimingClock timing = TimingClock::Auto;
     const char* label = nullptr;  // prefix of every GL label; default "slc"
 };
@@ -197,6 +218,31 @@ struct LightDesc {
     glm::vec3 position{0.0f};                // world; spot lights
     glm::vec3 direction{0.0f, -1.0f, 0.0f};  // unit, the way the light shines
 };
+
+// The host's triangles, for visibility's shadow rays (FrameInputs::geometry): world-space positions read
+// from the host's GL buffers, by name. Every triangle occludes, from both sides (the host's occlusion hook,
+// ContextDesc::occlusionGlsl, may let light through where a material is cut out).
+struct GeometryMesh {
+    GlName positions = 0;            // GL buffer whose vertices start with three floats: the position
+    std::size_t positionOffset = 0;  // bytes to the first vertex's position
+    std::size_t positionStride = 0;  // bytes from one vertex to the next; 0 = 12 (packed positions)
+    std::uint32_t vertexCount = 0;   // vertices the mesh may name (indices are checked against it)
+    GlName indices = 0;              // GL buffer of triangle indices; 0 = vertices in order, three a triangle
+    IndexType indexType = IndexType::UInt32;
+    std::size_t indexOffset = 0;   // bytes to the mesh's first index
+    std::uint32_t indexCount = 0;  // indices, three a triangle (ignored without an index buffer)
+    // Object → world, one per instance; empty: once, as stored (the positions are world space).
+    std::vector<glm::mat4> instances;
+};
+struct Geometry {
+    std::vector<GeometryMesh> meshes;
+    // A number the host changes whenever any mesh's positions, indices or instances change: the context
+    // rebuilds its BVH only when it changes. 0: the module cannot know, and rebuilds every frame.
+    std::uint64_t version = 0;
+};
+// Visibility's limit, stated here and refused by name when passed (never truncated): every mesh's
+// triangles times its instances (twice the engine's glTF limit).
+constexpr std::size_t kMaxGeometryTriangles = std::size_t(1) << 24;
 
 struct FrameInputs {
     // The host's G-buffer, decoded by ContextDesc::surfaceDecodeGlsl. Unused entries may be 0.
@@ -232,6 +278,8 @@ struct FrameInputs {
     // The previous frame's proj · view, through which the history is reprojected. All zero (the default):
     // the same as this frame's (a still camera).
     glm::mat4 previousViewProj{0.0f};
+    // The host's triangles, read with Settings::visibility = Exact (required then; ignored otherwise).
+    Geometry geometry;
 };
 
 struct Settings {
@@ -298,6 +346,11 @@ struct Settings {
     Temporal temporal = Temporal::Off;
     TemporalChange temporalChange = TemporalChange::Gradient;
     int historyCap = 0;  // frames a pixel's history counts at most; 0 = kDefaultHistoryCap
+    // VPL-to-receiver visibility (enum Visibility). Exact needs FrameInputs::geometry.
+    Visibility visibility = Visibility::Off;
+    // The shadow ray's ε relative to the scene's bounding-box diagonal (glsl/common/slc_visibility.glsl
+    // states the convention); 0 = SLC_VISIBILITY_DEFAULT_EPSILON (1e-4). At most kMaxVisibilityEpsilon.
+    float visibilityEpsilon = 0.0f;
 };
 
 // The settings a frame runs with: every zero replaced by its default (delta → kDefaultDelta, vplSites →
@@ -335,12 +388,26 @@ struct TemporalStats {
     bool accumulating = false;     // Settings::temporal was Accumulate
     bool kept = false;             // the frame blended into a history (false: it started one)
     std::string reset;             // why it started one: "first frame", "frame index", "settings", "size",
-                                   // "light" (TemporalChange::Reset); empty when kept
+                                   // "light" (TemporalChange::Reset), "geometry" (visibility); empty when kept
     bool gradient = false;         // the light or scene had changed and the gradient test ran
     double meanHistory = 0.0;      // frames in the history, averaged over the pixels with geometry
     double rejectedShare = 0.0;    // of those pixels, the share whose history this frame rejected
                                    // (disoccluded, another surface, or a failed gradient test); 0 on a reset
     std::size_t historyBytes = 0;  // the context's memory for the history (every texture, both copies)
+};
+
+// Visibility after a frame (Settings::visibility = Exact; all zero otherwise).
+struct VisibilityStats {
+    bool enabled = false;
+    bool rebuilt = false;              // this frame built the BVH (the geometry's version changed, or is 0)
+    std::uint64_t version = 0;         // FrameInputs::geometry.version the BVH was built from
+    std::size_t triangles = 0;         // in the BVH
+    std::size_t skippedTriangles = 0;  // zero-area, non-finite or beyond SLC_MAX_RANGE: they occlude nothing
+    std::size_t nodes = 0;
+    int depth = 0;          // the deepest leaf's level
+    std::size_t bytes = 0;  // the BVH's GPU memory
+    double buildMs = 0.0;   // the last build: read-back, build and upload (CPU wall clock)
+    float epsilon = 0.0f;   // the shadow ray's ε, world units
 };
 
 struct FrameStats {
@@ -359,6 +426,7 @@ struct FrameStats {
     KindCounters glossy, diffuse;
     std::string conservative;  // clustered: "hw-nv", "hw-intel" or "gs" (emulation); else empty
     TemporalStats temporal;
+    VisibilityStats visibility;
 };
 
 // One VPL as every pass evaluates it: decoded from its stored 64-byte record (SlcPackedVpl in the shared

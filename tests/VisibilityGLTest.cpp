@@ -1,0 +1,224 @@
+// GL tests of VPL-to-receiver visibility (Settings::visibility = Exact) through the engine:
+//   exact sum: `reference` (K = 1, filter off) equals a CPU sum over the dumped VPLs and the G-buffer with
+//              an independent shadow-ray caster (double-precision Möller–Trumbore over every triangle) by
+//              the documented convention;
+//   identity:  every method gives nocull's E and L_s bit for bit with visibility;
+//   walls:     the closed two-room scene's far room is black with visibility and lit without;
+//   inputs:    visibility without geometry, and hostile geometry, are refused by name or rendered right.
+#include "gl_test.h"
+#include "small_settings.h"
+#include "vpl_record.h"
+
+#include "render/renderer.h"
+
+#include <slc/shared.h>
+
+#include <cstring>
+#include <filesystem>
+#include <functional>
+
+namespace {
+
+using slctest::GLTest;
+using slctest::readTexture;
+
+class VisibilityGLTest : public GLTest {};
+
+const std::filesystem::path kScenes = SLC_TEST_SCENES;
+
+struct Frame {
+    engine::Renderer renderer{GLTest::context().procAddress(), slc::TimingClock::Finish};
+    engine::RenderSettings settings;
+    Frame(const engine::Scene& scene, glm::ivec2 size, int sites, int k)
+        : settings(slctest::smallSettings(size, 128, 256, sites)) {
+        renderer.setScene(scene);
+        settings.slc.interleave = k;
+        settings.slc.filter = false;
+        settings.slc.seed = 3;
+        settings.slc.vplSeed = 9;
+        settings.slc.method = slc::Method::NoCull;
+        settings.slc.visibility = slc::Visibility::Exact;
+        renderer.render(settings);
+    }
+    slc::FrameInputs inputs() const { return renderer.slcInputs(); }
+    std::vector<glm::vec4> run(slc::Settings s, bool glossy = false) {
+        s.glossyReceivers = glossy;
+        renderer.slc().render(inputs(), s, renderer.irradianceTexture(), glossy ? renderer.specularTexture() : 0);
+        std::vector<glm::vec4> out = readTexture(renderer.irradianceTexture(), settings.size);
+        if (glossy) {
+            const std::vector<glm::vec4> specular = readTexture(renderer.specularTexture(), settings.size);
+            out.insert(out.end(), specular.begin(), specular.end());
+        }
+        return out;
+    }
+};
+
+double totalOf(const std::vector<glm::vec4>& image) {
+    double sum = 0.0;
+    for (const glm::vec4& p : image) sum += double(p.r) + double(p.g) + double(p.b);
+    return sum;
+}
+
+int pixelsDiffering(const std::vector<glm::vec4>& a, const std::vector<glm::vec4>& b) {
+    int differing = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) differing += std::memcmp(&a[i], &b[i], sizeof(glm::vec3)) != 0 ? 1 : 0;
+    return differing;
+}
+
+// `room` with its torus replaced by a box on the floor (24 triangles in all, so that the CPU caster can
+// test every triangle for every ray).
+engine::Scene roomWithABox() {
+    engine::Scene s = engine::makeBuiltinScene("room");
+    s.meshes.pop_back();  // the torus
+    s.meshes.push_back(engine::makeBox({-0.6f, 0.0f, -1.0f}, {0.4f, 1.1f, 0.2f}, 0, false));
+    return s;
+}
+
+// An independent segment test: Möller–Trumbore in double over the triangle (a, b, c).
+bool segmentHits(const glm::dvec3& o, const glm::dvec3& d, double tMax, const glm::dvec3& a, const glm::dvec3& b,
+                 const glm::dvec3& c) {
+    const glm::dvec3 e1 = b - a, e2 = c - a, p = glm::cross(d, e2);
+    const double det = glm::dot(e1, p);
+    if (std::abs(det) < 1e-300) return false;
+    const glm::dvec3 s = o - a, q = glm::cross(s, e1);
+    const double u = glm::dot(s, p) / det, v = glm::dot(d, q) / det, t = glm::dot(e2, q) / det;
+    return u >= 0.0 && v >= 0.0 && u + v <= 1.0 && t > 0.0 && t < tMax;
+}
+
+TEST_F(VisibilityGLTest, ReferenceEqualsAnIndependentShadowRaySum) {
+    const engine::Scene scene = roomWithABox();
+    Frame f(scene, {64, 36}, 256, 1);
+    slc::Settings s = f.settings.slc;
+    s.method = slc::Method::Reference;
+    const std::vector<glm::vec4> gpu = f.run(s);
+    const float epsilon = f.renderer.slc().stats().visibility.epsilon;
+    ASSERT_GT(epsilon, 0.0f);
+    std::vector<slc::shared::SlcVpl> vpls;
+    for (const slc::Vpl& v : f.renderer.slc().dumpVpls()) vpls.push_back(slctest::toRecord(v));
+    std::vector<glm::dvec3> triangles;
+    for (const engine::Mesh& m : scene.meshes)
+        if (m.castsShadow)
+            for (std::uint32_t i : m.indices) triangles.push_back(glm::dvec3(m.vertices[i].position));
+    const engine::ImageF g = f.renderer.readGbuffer();
+    int pixels = 0, close = 0, occludedPairs = 0;
+    double gpuTotal = 0.0, cpuTotal = 0.0, openTotal = 0.0;
+    for (int row = 0; row < g.height; ++row)
+        for (int x = 0; x < g.width; ++x) {
+            if (g.at(x, row, 11) == 0.0f) continue;
+            const int y = g.height - 1 - row;  // GL rows
+            const glm::vec3 p(g.at(x, row, 0), g.at(x, row, 1), g.at(x, row, 2));
+            const glm::vec3 n(g.at(x, row, 3), g.at(x, row, 4), g.at(x, row, 5));
+            glm::dvec3 sum(0.0);
+            for (const slc::shared::SlcVpl& v : vpls) {
+                const slc::shared::SlcEvaluation e = slc::shared::slcEvaluateVpl(v, p, n, s.delta, false, false);
+                if (!(glm::dot(glm::dvec3(e.irradiance), glm::dvec3(1.0)) > 0.0)) continue;
+                openTotal += double(e.irradiance.r + e.irradiance.g + e.irradiance.b);
+                // The convention (glsl/common/slc_visibility.glsl), in double.
+                const glm::dvec3 origin = glm::dvec3(p) + double(epsilon) * glm::dvec3(n);
+                const glm::dvec3 end =
+                    glm::dvec3(glm::vec3(v.positionKind)) + double(epsilon) * glm::dvec3(glm::vec3(v.normalSite));
+                const glm::dvec3 d = end - origin;
+                const double tMax = 1.0 - double(epsilon) / glm::length(d);
+                bool blocked = false;
+                for (std::size_t t = 0; t < triangles.size() && !blocked; t += 3)
+                    blocked = segmentHits(origin, d, tMax, triangles[t], triangles[t + 1], triangles[t + 2]);
+                occludedPairs += blocked ? 1 : 0;
+                if (!blocked) sum += glm::dvec3(e.irradiance);
+            }
+            const glm::vec4 e = gpu[std::size_t(y) * std::size_t(g.width) + std::size_t(x)];
+            const double a = double(e.r + e.g + e.b), b = sum.x + sum.y + sum.z;
+            ++pixels;
+            // 1e-2 relative (or of a floor at 1e-3 of the frame's mean, for pixels almost black): the G-buffer
+            // read-back's positions and the module's decode agree to float rounding, so a pixel differs only
+            // where a ray grazes an edge (contact pixels).
+            close += std::abs(a - b) <= 1e-2 * std::max(b, 1e-3) ? 1 : 0;
+            gpuTotal += a;
+            cpuTotal += b;
+        }
+    ASSERT_GT(pixels, 1500);
+    EXPECT_GT(occludedPairs, 10000) << "the box must shadow a good share of the pairs";
+    EXPECT_LT(cpuTotal, 0.97 * openTotal) << "visibility must remove a measurable share of the light";
+    EXPECT_GE(double(close), 0.995 * pixels) << close << " of " << pixels;
+    EXPECT_NEAR(gpuTotal / cpuTotal, 1.0, 2e-3);
+}
+
+TEST_F(VisibilityGLTest, EveryMethodGivesTheNoCullImageWithVisibility) {
+    for (const char* name : {"room", "caustic"}) {
+        Frame f(engine::makeBuiltinScene(name), {96, 54}, 1024, 4);
+        for (bool glossy : {false, true}) {
+            slc::Settings s = f.settings.slc;
+            const std::vector<glm::vec4> nocull = f.run(s, glossy);
+            ASSERT_GT(totalOf(nocull), 0.0);
+            for (slc::Method m : {slc::Method::Tiled, slc::Method::Splat, slc::Method::Clustered}) {
+                s.method = m;
+                EXPECT_EQ(pixelsDiffering(f.run(s, glossy), nocull), 0)
+                    << name << " " << slc::toString(m) << (glossy ? " with glossy receivers" : "");
+            }
+            s.method = slc::Method::NoCull;
+            s.visibility = slc::Visibility::Off;
+            EXPECT_GT(pixelsDiffering(f.run(s, glossy), nocull), 0) << name << ": visibility changes nothing";
+        }
+    }
+}
+
+TEST_F(VisibilityGLTest, TheClosedRoomIsBlackWithVisibilityAndLitWithout) {
+    const engine::Scene closed = engine::loadScene((kScenes / "TwoRooms/TwoRoomsClosed.gltf").string(), {});
+    Frame f(closed, {96, 54}, 4096, 4);
+    slc::Settings s = f.settings.slc;
+    s.method = slc::Method::Tiled;
+    const double exact = totalOf(f.run(s));
+    s.visibility = slc::Visibility::Off;
+    const double leaking = totalOf(f.run(s));
+    EXPECT_GT(leaking, 0.0);
+    EXPECT_LE(exact, 0.01 * leaking) << "exact " << exact << ", off " << leaking;
+    const engine::Scene doorway = engine::loadScene((kScenes / "TwoRooms/TwoRoomsDoorway.gltf").string(), {});
+    Frame g(doorway, {96, 54}, 4096, 4);
+    slc::Settings t = g.settings.slc;
+    t.method = slc::Method::Tiled;
+    const double through = totalOf(g.run(t));
+    EXPECT_GT(through, 0.01 * leaking) << "light comes through the doorway";
+}
+
+TEST_F(VisibilityGLTest, MissingOrHostileGeometryIsRefusedByNameOrRenderedRight) {
+    Frame f(engine::makeBuiltinScene("room"), {32, 18}, 256, 2);
+    slc::FrameInputs in = f.inputs();
+    slc::Settings s = f.settings.slc;
+    auto refusal = [&](const slc::FrameInputs& inputs) -> std::string {
+        try {
+            f.renderer.slc().render(inputs, s, f.renderer.irradianceTexture());
+        } catch (const std::invalid_argument& e) {
+            return e.what();
+        }
+        return {};
+    };
+    slc::FrameInputs none = in;
+    none.geometry = {};
+    EXPECT_NE(refusal(none).find("FrameInputs::geometry has no meshes"), std::string::npos) << refusal(none);
+    slc::FrameInputs past = in;
+    past.geometry.version = 77;
+    past.geometry.meshes[0].indexCount += 3;  // runs into the next mesh's indices: fine; then past the buffer
+    past.geometry.meshes.back().indexOffset = std::size_t(1) << 40;
+    EXPECT_NE(refusal(past).find("meshes[" + std::to_string(past.geometry.meshes.size() - 1) + "].indices"),
+              std::string::npos)
+        << refusal(past);
+    slc::FrameInputs notBuffer = in;
+    notBuffer.geometry.version = 78;
+    notBuffer.geometry.meshes[1].positions = 987654;
+    EXPECT_NE(refusal(notBuffer).find("meshes[1].positions is 987654, no GL buffer"), std::string::npos);
+    slc::FrameInputs outOfRange = in;
+    outOfRange.geometry.version = 79;
+    outOfRange.geometry.meshes[0].vertexCount = 2;
+    EXPECT_NE(refusal(outOfRange).find("past its 2 vertices"), std::string::npos) << refusal(outOfRange);
+    // Non-finite and huge instances are skipped and counted: nothing they hold occludes, and the frame is
+    // the image without that mesh.
+    slc::FrameInputs hostile = in;
+    hostile.geometry.version = 80;
+    hostile.geometry.meshes[0].instances = {glm::mat4(std::nanf("")), glm::mat4(1e30f), glm::mat4(0.0f)};
+    EXPECT_EQ(refusal(hostile), "");
+    const slc::VisibilityStats v = f.renderer.slc().stats().visibility;
+    EXPECT_EQ(v.skippedTriangles, 3 * std::size_t(in.geometry.meshes[0].indexCount / 3));
+    for (const glm::vec4& p : readTexture(f.renderer.irradianceTexture(), f.settings.size))
+        ASSERT_TRUE(std::isfinite(p.r) && std::isfinite(p.g) && std::isfinite(p.b));
+}
+
+}  // namespace
