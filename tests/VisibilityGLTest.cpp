@@ -2,7 +2,7 @@
 //   exact sum: `reference` (K = 1, filter off) equals a CPU sum over the dumped VPLs and the G-buffer with
 //              an independent shadow-ray caster (double-precision Möller–Trumbore over every triangle) by
 //              the documented convention;
-//   identity:  every method gives nocull's E and L_s bit for bit with visibility;
+//   identity:  every method gives nocull's E and L_s bit for bit with visibility, and traces its rays;
 //   walls:     the closed two-room scene's far room is black with visibility and lit without;
 //   inputs:    visibility without geometry, and hostile geometry, are refused by name or rendered right.
 #include "gl_test.h"
@@ -159,6 +159,36 @@ TEST_F(VisibilityGLTest, EveryMethodGivesTheNoCullImageWithVisibility) {
             EXPECT_GT(pixelsDiffering(f.run(s, glossy), nocull), 0) << name << ": visibility changes nothing";
         }
     }
+}
+
+TEST_F(VisibilityGLTest, EveryMethodTracesTheSameRaysAndCountsThem) {
+    // The rays are the (VPL, pixel) pairs that pass the roulette with a non-zero contribution: the same in
+    // every method, so each pixel's ray and node counters are nocull's; at most its true positives.
+    Frame f(engine::makeBuiltinScene("room"), {64, 36}, 1024, 4);
+    slc::Settings s = f.settings.slc;
+    s.counters = true;
+    f.run(s);
+    const std::vector<std::uint32_t> nocull = f.renderer.slc().pixelCounters();
+    const slc::FrameStats stats = f.renderer.slc().stats();
+    ASSERT_TRUE(stats.countersValid);
+    EXPECT_GT(stats.visibility.raysPerPixel, 1.0);
+    EXPECT_LE(stats.visibility.raysPerPixel, stats.diffuse.truePositives + stats.glossy.truePositives);
+    EXPECT_GE(stats.visibility.nodesPerRay, 1.0);
+    const std::size_t stride = slc::shared::SLC_COUNTERS_PER_PIXEL;
+    for (slc::Method m : {slc::Method::Tiled, slc::Method::Splat, slc::Method::Clustered}) {
+        s.method = m;
+        f.run(s);
+        const std::vector<std::uint32_t> counted = f.renderer.slc().pixelCounters();
+        ASSERT_EQ(counted.size(), nocull.size());
+        int differing = 0;
+        for (std::size_t i = 0; i < nocull.size(); i += stride)
+            for (std::uint32_t c : {slc::shared::SLC_COUNTER_RAYS, slc::shared::SLC_COUNTER_BVH_NODES})
+                differing += counted[i + c] != nocull[i + c] ? 1 : 0;
+        EXPECT_EQ(differing, 0) << slc::toString(m);
+    }
+    s.visibility = slc::Visibility::Off;
+    f.run(s);
+    EXPECT_EQ(f.renderer.slc().stats().visibility.raysPerPixel, 0.0);
 }
 
 TEST_F(VisibilityGLTest, TheClosedRoomIsBlackWithVisibilityAndLitWithout) {

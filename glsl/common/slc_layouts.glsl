@@ -10,11 +10,15 @@
 
 // Per-pixel counters (only with Settings::counters): SLC_COUNTERS_PER_PIXEL uints at pixel·stride, in this
 // order: glossy positives, glossy true positives, diffuse positives, diffuse true positives, geometry (0/1),
-// glossy evaluations, diffuse evaluations. Positives: VPLs in the pixel's list (tile, cluster, fragment);
-// evaluations: those whose I(ω_o) was computed (they passed the per-pixel bound and half-space tests);
-// true positives: those that passed the roulette. true positives ≤ evaluations ≤ positives.
-const uint SLC_COUNTERS_PER_PIXEL = 7u;
+// glossy evaluations, diffuse evaluations, shadow rays, BVH nodes visited. Positives: VPLs in the pixel's
+// list (tile, cluster, fragment); evaluations: those whose I(ω_o) was computed (they passed the per-pixel
+// bound and half-space tests); true positives: those that passed the roulette. true positives ≤
+// evaluations ≤ positives. Rays (Settings::visibility; 0 without): the true positives whose contribution
+// was non-zero, each traced; nodes: the BVH nodes their walks visited.
+const uint SLC_COUNTERS_PER_PIXEL = 9u;
 const uint SLC_COUNTER_GEOMETRY = 4u;
+const uint SLC_COUNTER_RAYS = 7u;
+const uint SLC_COUNTER_BVH_NODES = 8u;
 // Slot of a kind's counter: what = 0 positives, 1 true positives, 2 evaluations.
 SLC_FN uint slcCounterSlot(uint kind, uint what) {
     return what == 2u ? 5u + (kind == SLC_KIND_GLOSSY ? 0u : 1u) : (kind == SLC_KIND_GLOSSY ? 0u : 2u) + what;

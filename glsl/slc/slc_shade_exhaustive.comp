@@ -71,5 +71,9 @@ void main() {
         counters[index + slcCounterSlot(kind, 2u)] = evaluated[kind];
     }
     counters[index + SLC_COUNTER_GEOMETRY] = surface.valid ? 1u : 0u;
+#if SLC_VISIBILITY
+    counters[index + SLC_COUNTER_RAYS] += slcTracedRays;
+    counters[index + SLC_COUNTER_BVH_NODES] += slcVisitedNodes;
+#endif
 #endif
 }

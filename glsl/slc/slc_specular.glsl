@@ -48,6 +48,8 @@ SlcReceiverLobe slcReceiverLobe(SlcSurface s, SlcClassRange range) {
 #endif
 #if SLC_VISIBILITY
 #include "slc/slc_visibility.glsl"
+// The shadow rays this invocation traced (SLC_COUNTER_RAYS, with counters).
+uint slcTracedRays = 0u;
 #endif
 // The one evaluation every shading pass makes of VPL v at this receiver (slcEvaluateVplFor). With
 // SLC_VISIBILITY (Settings::visibility = Exact), a VPL that passed the roulette and reaches the receiver's
@@ -60,6 +62,7 @@ SlcEvaluation slcEvaluateAt(SlcVpl v, SlcSurface s, SlcReceiverLobe lobe, bool r
 #if SLC_VISIBILITY
     if (e.passed && slcMax3(e.incident) > 0.0 && dot(s.normal, e.towardsVpl) > 0.0) {
         e.traced = true;
+        ++slcTracedRays;
         if (!slcVisible(s.position, s.normal, v.positionKind.xyz, v.normalSite.xyz)) {
             e.irradiance = vec3(0.0);
             e.incident = vec3(0.0);

@@ -14,6 +14,9 @@ layout(binding = SLC_UNIT_BVH_TRIANGLES) uniform samplerBuffer slcBvhTriangles;
 // the hit (barycentrics of its second and third vertex). Opaque by default.
 #include "slc/host_occlusion.glsl"
 
+// The nodes this invocation's walks visited (SLC_COUNTER_BVH_NODES, with counters).
+uint slcVisitedNodes = 0u;
+
 // Whether any triangle crosses the ray's segment: an any-hit query, so children go in stored order and the
 // walk stops at the first hit the host's hook accepts.
 bool slcOccluded(SlcShadowRay ray) {
@@ -24,6 +27,7 @@ bool slcOccluded(SlcShadowRay ray) {
     int depth = 0;
     uint node = 0u;
     for (;;) {
+        ++slcVisitedNodes;
         vec4 lo = texelFetch(slcBvhNodes, int(node) * SLC_BVH_NODE_TEXELS);
         vec4 hi = texelFetch(slcBvhNodes, int(node) * SLC_BVH_NODE_TEXELS + 1);
         if (slcRayHitsBox(ray.origin, inverse, ray.tMax, lo.xyz, hi.xyz)) {

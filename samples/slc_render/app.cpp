@@ -102,7 +102,7 @@ json temporalJson(const slc::Settings& settings, const slc::TemporalStats& t, gl
     return out;
 }
 
-json visibilityJson(const slc::Settings& settings, const slc::VisibilityStats& v) {
+json visibilityJson(const slc::Settings& settings, const slc::VisibilityStats& v, bool counted) {
     const slc::Settings s = slc::resolveDefaults(settings);
     json out = {{"mode", slc::toString(s.visibility)}};
     if (!v.enabled) return out;
@@ -116,6 +116,10 @@ json visibilityJson(const slc::Settings& settings, const slc::VisibilityStats& v
     out["bvh_depth"] = v.depth;
     out["bvh_bytes"] = v.bytes;
     out["build_ms"] = v.buildMs;
+    if (counted) {
+        out["rays_per_pixel"] = v.raysPerPixel;
+        out["bvh_nodes_per_ray"] = v.nodesPerRay;
+    }
     return out;
 }
 
@@ -357,7 +361,7 @@ int run(const Options& o) {
                     {"later_median", engine::median(std::vector<double>(totals.begin() + 1, totals.end()))}};
             if (stats.countersValid) stats_json["counters"] = countersJson(stats);
             stats_json["temporal"] = temporalJson(o.slc, stats.temporal, o.size);
-            stats_json["visibility"] = visibilityJson(o.slc, stats.visibility);
+            stats_json["visibility"] = visibilityJson(o.slc, stats.visibility, stats.countersValid);
             if (o.path) stats_json["per_frame"] = std::move(perFrame);
             const std::size_t index = outputs.plan(o.outStats);
             outputs.set(index, jsonText(stats_json));

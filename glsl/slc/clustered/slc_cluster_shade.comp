@@ -59,5 +59,9 @@ void main() {
     counters[index + slcCounterSlot(kind, 1u)] += passed;
     counters[index + slcCounterSlot(kind, 2u)] += evaluated;
     counters[index + SLC_COUNTER_GEOMETRY] = surface.valid ? 1u : 0u;
+#if SLC_VISIBILITY
+    counters[index + SLC_COUNTER_RAYS] += slcTracedRays;
+    counters[index + SLC_COUNTER_BVH_NODES] += slcVisitedNodes;
+#endif
 #endif
 }

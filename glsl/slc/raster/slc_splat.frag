@@ -52,6 +52,10 @@ void main() {
     atomicAdd(counters[index + slcCounterSlot(kind, 0u)], 1u);
     if (e.evaluated) atomicAdd(counters[index + slcCounterSlot(kind, 2u)], 1u);
     if (e.passed) atomicAdd(counters[index + slcCounterSlot(kind, 1u)], 1u);
+#if SLC_VISIBILITY
+    if (e.traced) atomicAdd(counters[index + SLC_COUNTER_RAYS], 1u);
+    atomicAdd(counters[index + SLC_COUNTER_BVH_NODES], slcVisitedNodes);
+#endif
 #endif
     outIrradiance = vec4(e.irradiance, 0.0);
 #if SLC_GLOSSY_RECEIVERS

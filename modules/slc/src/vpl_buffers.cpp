@@ -250,6 +250,9 @@ void averagePixelCounters(const std::vector<std::uint32_t>& values, FrameStats& 
         return KindCounters{positives, truePositives, positives - truePositives,
                             double(sums[shared::slcCounterSlot(k, 2u)]) / n};
     };
+    out.visibility.raysPerPixel = double(sums[shared::SLC_COUNTER_RAYS]) / n;
+    out.visibility.nodesPerRay = double(sums[shared::SLC_COUNTER_BVH_NODES]) /
+                                 double(std::max<std::uint64_t>(1, sums[shared::SLC_COUNTER_RAYS]));
     out.glossy = kind(shared::SLC_KIND_GLOSSY);
     out.diffuse = kind(shared::SLC_KIND_DIFFUSE);
     out.countersValid = true;

@@ -408,6 +408,9 @@ struct VisibilityStats {
     std::size_t bytes = 0;  // the BVH's GPU memory
     double buildMs = 0.0;   // the last build: read-back, build and upload (CPU wall clock)
     float epsilon = 0.0f;   // the shadow ray's ε, world units
+    // With Settings::counters (FrameStats::countersValid): shadow rays per pixel with geometry (the true
+    // positives with a non-zero contribution) and BVH nodes each ray's walk visited, on average.
+    double raysPerPixel = 0.0, nodesPerRay = 0.0;
 };
 
 struct FrameStats {
@@ -501,10 +504,11 @@ public:
     // The live VPLs of the last frame, read back from the GPU.
     virtual std::vector<Vpl> dumpVpls() = 0;
     virtual TimingClock timingClock() const = 0;
-    // The per-pixel counters of the last frame rendered with Settings::counters: SLC_COUNTERS_PER_PIXEL (7)
+    // The per-pixel counters of the last frame rendered with Settings::counters: SLC_COUNTERS_PER_PIXEL (9)
     // uints per pixel, GL row order (bottom row first): glossy positives, glossy true positives, diffuse
     // positives, diffuse true positives, geometry (0/1), glossy evaluations, diffuse evaluations
-    // (slcCounterSlot of the shared header). Empty without counters.
+    // (slcCounterSlot of the shared header), shadow rays, BVH nodes visited (0 without visibility). Empty
+    // without counters.
     virtual std::vector<std::uint32_t> pixelCounters() = 0;
 
 protected:
