@@ -13,6 +13,7 @@
 
 #include <slc/shared.h>
 
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <functional>
@@ -85,9 +86,48 @@ bool segmentHits(const glm::dvec3& o, const glm::dvec3& d, double tMax, const gl
     return u >= 0.0 && v >= 0.0 && u + v <= 1.0 && t > 0.0 && t < tMax;
 }
 
-TEST_F(VisibilityGLTest, ReferenceEqualsAnIndependentShadowRaySum) {
-    const engine::Scene scene = roomWithABox();
-    Frame f(scene, {64, 36}, 256, 1);
+// The scene's occluders for the independent caster: each mesh's triangles in double, with its box, so that
+// a segment tests only the meshes whose box it meets.
+struct CpuMesh {
+    glm::dvec3 lo{1e300}, hi{-1e300};
+    std::vector<glm::dvec3> triangles;
+};
+std::vector<CpuMesh> cpuMeshes(const engine::Scene& scene) {
+    std::vector<CpuMesh> out;
+    for (const engine::Mesh& m : scene.meshes) {
+        if (!m.castsShadow) continue;
+        CpuMesh c;
+        for (std::uint32_t i : m.indices) {
+            const glm::dvec3 p(m.vertices[i].position);
+            c.triangles.push_back(p);
+            c.lo = glm::min(c.lo, p);
+            c.hi = glm::max(c.hi, p);
+        }
+        out.push_back(std::move(c));
+    }
+    return out;
+}
+bool segmentMeetsBox(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& lo, const glm::dvec3& hi) {
+    double enter = 0.0, leave = 1.0;
+    for (int a = 0; a < 3; ++a) {
+        const double margin = 1e-9 * (1.0 + std::abs(lo[a]) + std::abs(hi[a]));
+        if (std::abs(d[a]) < 1e-300) {
+            if (o[a] < lo[a] - margin || o[a] > hi[a] + margin) return false;
+            continue;
+        }
+        double t0 = (lo[a] - margin - o[a]) / d[a], t1 = (hi[a] + margin - o[a]) / d[a];
+        if (t0 > t1) std::swap(t0, t1);
+        enter = std::max(enter, t0);
+        leave = std::min(leave, t1);
+    }
+    return enter <= leave;
+}
+
+// `reference` (K = 1, filter off) with exact visibility against the same sum on the CPU: the dumped VPLs,
+// the G-buffer read back, the C++ evaluation of the shared header, and the documented ray convention cast
+// by the caster above, in double.
+void expectReferenceEqualsIndependentSum(const engine::Scene& scene, glm::ivec2 size, int sites) {
+    Frame f(scene, size, sites, 1);
     slc::Settings s = f.settings.slc;
     s.method = slc::Method::Reference;
     const std::vector<glm::vec4> gpu = f.run(s);
@@ -95,10 +135,7 @@ TEST_F(VisibilityGLTest, ReferenceEqualsAnIndependentShadowRaySum) {
     ASSERT_GT(epsilon, 0.0f);
     std::vector<slc::shared::SlcVpl> vpls;
     for (const slc::Vpl& v : f.renderer.slc().dumpVpls()) vpls.push_back(slctest::toRecord(v));
-    std::vector<glm::dvec3> triangles;
-    for (const engine::Mesh& m : scene.meshes)
-        if (m.castsShadow)
-            for (std::uint32_t i : m.indices) triangles.push_back(glm::dvec3(m.vertices[i].position));
+    const std::vector<CpuMesh> meshes = cpuMeshes(scene);
     const engine::ImageF g = f.renderer.readGbuffer();
     int pixels = 0, close = 0, occludedPairs = 0;
     double gpuTotal = 0.0, cpuTotal = 0.0, openTotal = 0.0;
@@ -120,26 +157,39 @@ TEST_F(VisibilityGLTest, ReferenceEqualsAnIndependentShadowRaySum) {
                 const glm::dvec3 d = end - origin;
                 const double tMax = 1.0 - double(epsilon) / glm::length(d);
                 bool blocked = false;
-                for (std::size_t t = 0; t < triangles.size() && !blocked; t += 3)
-                    blocked = segmentHits(origin, d, tMax, triangles[t], triangles[t + 1], triangles[t + 2]);
+                for (const CpuMesh& m : meshes) {
+                    if (blocked || !segmentMeetsBox(origin, d, m.lo, m.hi)) continue;
+                    for (std::size_t t = 0; t < m.triangles.size() && !blocked; t += 3)
+                        blocked = segmentHits(origin, d, tMax, m.triangles[t], m.triangles[t + 1], m.triangles[t + 2]);
+                }
                 occludedPairs += blocked ? 1 : 0;
                 if (!blocked) sum += glm::dvec3(e.irradiance);
             }
             const glm::vec4 e = gpu[std::size_t(y) * std::size_t(g.width) + std::size_t(x)];
             const double a = double(e.r + e.g + e.b), b = sum.x + sum.y + sum.z;
             ++pixels;
-            // 1e-2 relative (or of a floor at 1e-3 of the frame's mean, for pixels almost black): the G-buffer
-            // read-back's positions and the module's decode agree to float rounding, so a pixel differs only
-            // where a ray grazes an edge (contact pixels).
+            // 1e-2 relative (of a floor at 1e-3 for pixels almost black): the read-back positions and the
+            // module's decode agree to float rounding, so a pixel differs only where a ray grazes an edge
+            // (contact pixels).
             close += std::abs(a - b) <= 1e-2 * std::max(b, 1e-3) ? 1 : 0;
             gpuTotal += a;
             cpuTotal += b;
         }
-    ASSERT_GT(pixels, 1500);
-    EXPECT_GT(occludedPairs, 10000) << "the box must shadow a good share of the pairs";
-    EXPECT_LT(cpuTotal, 0.97 * openTotal) << "visibility must remove a measurable share of the light";
-    EXPECT_GE(double(close), 0.995 * pixels) << close << " of " << pixels;
-    EXPECT_NEAR(gpuTotal / cpuTotal, 1.0, 2e-3);
+    std::printf("%s: %d of %d pixels within 1e-2, totals GPU/CPU %.6f, visible/V=1 %.4f, %d occluded pairs\n",
+                scene.name.c_str(), close, pixels, gpuTotal / cpuTotal, cpuTotal / openTotal, occludedPairs);
+    ASSERT_GT(pixels, g.width * g.height / 3) << scene.name;
+    EXPECT_GT(occludedPairs, 1000) << scene.name << ": the occluders must shadow a good share of the pairs";
+    EXPECT_LT(cpuTotal, 0.97 * openTotal) << scene.name << ": visibility must remove a measurable share of the light";
+    EXPECT_GE(double(close), 0.995 * pixels) << scene.name << ": " << close << " of " << pixels;
+    EXPECT_NEAR(gpuTotal / cpuTotal, 1.0, 2e-3) << scene.name;
+}
+
+TEST_F(VisibilityGLTest, ReferenceEqualsAnIndependentShadowRaySum) {
+    expectReferenceEqualsIndependentSum(roomWithABox(), {64, 36}, 256);
+    expectReferenceEqualsIndependentSum(engine::loadScene((kScenes / "TwoRooms/TwoRoomsDoorway.gltf").string(), {}),
+                                        {64, 36}, 256);
+    expectReferenceEqualsIndependentSum(engine::loadScene((kScenes / "CornellBox/cornellBox.gltf").string(), {}),
+                                        {48, 27}, 256);
 }
 
 TEST_F(VisibilityGLTest, EveryMethodGivesTheNoCullImageWithVisibility) {
@@ -159,6 +209,16 @@ TEST_F(VisibilityGLTest, EveryMethodGivesTheNoCullImageWithVisibility) {
             EXPECT_GT(pixelsDiffering(f.run(s, glossy), nocull), 0) << name << ": visibility changes nothing";
         }
     }
+}
+
+TEST_F(VisibilityGLTest, NoCullInRegionsGivesTheTiledImage) {
+    // K = 1 and 2,048 sites: 4,096 evaluations a pixel, so nocull shades 160 × 90 in 2 × 1 regions of 128
+    // pixels (kEvaluationsPerDispatch); tiled shades in one dispatch per window. Same image, bit for bit.
+    Frame f(engine::makeBuiltinScene("room"), {160, 90}, 2048, 1);
+    slc::Settings s = f.settings.slc;
+    const std::vector<glm::vec4> nocull = f.run(s);
+    s.method = slc::Method::Tiled;
+    EXPECT_EQ(pixelsDiffering(f.run(s), nocull), 0);
 }
 
 TEST_F(VisibilityGLTest, EveryMethodTracesTheSameRaysAndCountsThem) {
@@ -189,6 +249,30 @@ TEST_F(VisibilityGLTest, EveryMethodTracesTheSameRaysAndCountsThem) {
     s.visibility = slc::Visibility::Off;
     f.run(s);
     EXPECT_EQ(f.renderer.slc().stats().visibility.raysPerPixel, 0.0);
+}
+
+TEST_F(VisibilityGLTest, AVisibilityChangeOrANewGeometryVersionStartsANewHistory) {
+    Frame f(engine::makeBuiltinScene("room"), {32, 18}, 256, 2);
+    slc::Settings s = f.settings.slc;
+    s.temporal = slc::Temporal::Accumulate;
+    slc::FrameInputs in = f.inputs();
+    auto frame = [&](std::uint32_t index) {
+        in.frameIndex = index;
+        f.renderer.slc().render(in, s, f.renderer.irradianceTexture());
+        return f.renderer.slc().stats().temporal;
+    };
+    EXPECT_EQ(frame(0).reset, "first frame");
+    EXPECT_TRUE(frame(1).kept);
+    s.visibility = slc::Visibility::Off;
+    EXPECT_EQ(frame(2).reset, "settings");
+    s.visibility = slc::Visibility::Exact;
+    EXPECT_EQ(frame(3).reset, "settings");
+    EXPECT_TRUE(frame(4).kept);
+    in.geometry.version += 1;
+    EXPECT_EQ(frame(5).reset, "geometry");
+    EXPECT_TRUE(frame(6).kept);
+    s.visibilityEpsilon = 1e-3f;
+    EXPECT_EQ(frame(7).reset, "settings");
 }
 
 TEST_F(VisibilityGLTest, TheClosedRoomIsBlackWithVisibilityAndLitWithout) {

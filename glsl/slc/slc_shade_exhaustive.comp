@@ -21,8 +21,18 @@ layout(rgba32f, binding = SLC_IMAGE_OUTPUT) uniform writeonly image2D outIrradia
 // Split kinds: the glossy VPLs' part of E (and of L_s, slcStoreGlossySpecular) goes apart.
 layout(rgba32f, binding = SLC_IMAGE_GLOSSY_OUTPUT) uniform writeonly image2D outGlossyIrradiance;
 
+#if SLC_VISIBILITY
+// With visibility the frame is shaded in regions, one dispatch each (method_exhaustive.cpp): the region's
+// first pixel.
+uniform ivec2 regionOffset;
+#endif
+
 void main() {
+#if SLC_VISIBILITY
+    ivec2 pixel = ivec2(gl_GlobalInvocationID.xy) + regionOffset;
+#else
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+#endif
     if (any(greaterThanEqual(pixel, slcSize))) return;
     SlcSurface surface = slcDecodeSurface(pixel);
     vec3 sum = vec3(0.0), specular = vec3(0.0);
