@@ -5,9 +5,10 @@
 //   (position from depth); a point light whose RSM is a 3 × 2 atlas of cube faces in slc::Rsm, written by
 //   slcWriteRsm. Its own draw after SLC (direct light) relies on state it set once per frame.
 //
-// Run: slc_host_minimal. It renders every method (frame to frame, one Context) and checks that E is finite,
-// non-zero on the lit scene and bit-identical across the roulette methods (reference is their expectation,
-// without roulette), and that its own draw after render() is
+// Run: slc_host_minimal. It renders every method (frame to frame, one Context), without and with visibility
+// (its vertex buffer as slc::FrameInputs::geometry), and checks that E is finite, non-zero on the lit scene
+// and bit-identical across the roulette methods (reference is their expectation, without roulette), and
+// that its own draw after render() is
 // bit-identical to the same draw in a frame without SLC. Exit 0 when all holds. The SLC-specific lines sit
 // between "SLC {" and "SLC }" comments (docs/integrating.md counts them).
 #include <epoxy/gl.h>
@@ -248,7 +249,7 @@ int run() {
     // SLC }
 
     // One frame: G-buffer, RSM, then (withSlc) E, then the host's own draw with the state it set up.
-    auto frame = [&](bool withSlc, slc::Method method) {
+    auto frame = [&](bool withSlc, slc::Method method, slc::Visibility visibility) {
         glBindVertexArray(vao);
         glEnable(GL_DEPTH_TEST);
         glCullFace(GL_BACK);  // the scene is two-sided (culling off), but the host keeps its cull mode
@@ -304,8 +305,16 @@ int run() {
             in.light.type = slc::LightType::Point;
             in.light.position = kLightPosition;
             in.sceneVplKinds = slc::VplKinds::Diffuse;  // the corner has no glossy surface
+            // The occluders for visibility: the host's own vertex buffer, three vertices a triangle.
+            slc::GeometryMesh corner;
+            corner.positions = vbo;
+            corner.positionStride = sizeof(Vertex);
+            corner.vertexCount = GLuint(vertices.size());
+            in.geometry.meshes = {corner};
+            in.geometry.version = 1;  // the corner never changes
             slc::Settings settings;
             settings.method = method;
+            settings.visibility = visibility;
             settings.vplSites = 4096;
             slcContext->render(in, settings, irradiance);
             // SLC }
@@ -314,31 +323,35 @@ int run() {
         return read(finalColor, kWidth, kHeight);
     };
 
-    const std::vector<float> withoutSlc = frame(false, slc::Method::Tiled);
-    std::vector<float> firstE;
+    const std::vector<float> withoutSlc = frame(false, slc::Method::Tiled, slc::Visibility::Off);
     int failures = 0;
-    for (slc::Method method : slc::allValues<slc::Method>()) {
-        const std::vector<float> own = frame(true, method);
-        const std::vector<float> e = read(irradiance, kWidth, kHeight);
-        const std::vector<float> surfaces = read(albedo, kWidth, kHeight);
-        int lit = 0, covered = 0, bad = 0;
-        for (std::size_t p = 0; p < e.size(); p += 4) {
-            for (int c = 0; c < 3; ++c) bad += std::isfinite(e[p + c]) ? 0 : 1;
-            if (surfaces[p + 3] > 0.0f) {
-                ++covered;
-                lit += e[p] > 0.0f ? 1 : 0;
+    for (slc::Visibility visibility : slc::allValues<slc::Visibility>()) {
+        std::vector<float> firstE;
+        for (slc::Method method : slc::allValues<slc::Method>()) {
+            const std::vector<float> own = frame(true, method, visibility);
+            const std::vector<float> e = read(irradiance, kWidth, kHeight);
+            const std::vector<float> surfaces = read(albedo, kWidth, kHeight);
+            int lit = 0, covered = 0, bad = 0;
+            for (std::size_t p = 0; p < e.size(); p += 4) {
+                for (int c = 0; c < 3; ++c) bad += std::isfinite(e[p + c]) ? 0 : 1;
+                if (surfaces[p + 3] > 0.0f) {
+                    ++covered;
+                    lit += e[p] > 0.0f ? 1 : 0;
+                }
             }
+            const bool ownUnchanged = own == withoutSlc;
+            // Every roulette method gives the same E for a seed; `reference` (no roulette) is their expectation.
+            const bool roulette = method != slc::Method::Reference;
+            const bool identical = !roulette || firstE.empty() || e == firstE;
+            if (roulette && firstE.empty()) firstE = e;
+            const bool ok = bad == 0 && covered > 0 && lit == covered && ownUnchanged && identical;
+            std::printf(
+                "%-10s visibility %-5s E finite: %s, lit %d of %d scene pixels, own draw unchanged: %s, "
+                "E as tiled's: %s\n",
+                slc::toString(method), slc::toString(visibility), bad == 0 ? "yes" : "NO", lit, covered,
+                ownUnchanged ? "yes" : "NO", roulette ? (identical ? "yes" : "NO") : "(reference: no roulette)");
+            failures += ok ? 0 : 1;
         }
-        const bool ownUnchanged = own == withoutSlc;
-        // Every roulette method gives the same E for a seed; `reference` (no roulette) is their expectation.
-        const bool roulette = method != slc::Method::Reference;
-        const bool identical = !roulette || firstE.empty() || e == firstE;
-        if (roulette && firstE.empty()) firstE = e;
-        const bool ok = bad == 0 && covered > 0 && lit == covered && ownUnchanged && identical;
-        std::printf("%-10s E finite: %s, lit %d of %d scene pixels, own draw unchanged: %s, E as tiled's: %s\n",
-                    slc::toString(method), bad == 0 ? "yes" : "NO", lit, covered, ownUnchanged ? "yes" : "NO",
-                    roulette ? (identical ? "yes" : "NO") : "(reference: no roulette)");
-        failures += ok ? 0 : 1;
     }
     const GLenum error = glGetError();
     if (error != GL_NO_ERROR) {
