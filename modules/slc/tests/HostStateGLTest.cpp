@@ -33,14 +33,30 @@ protected:
         s.tile = 4;
         s.delta = 0.02f;
         s.filter = false;
+        // Visibility's occluder: a quad between the VPLs (z in [0.2, 1.2]) and the wall (z = 0) over its
+        // left half, in a buffer of the test's (FrameInputs::geometry, read only with visibility on).
+        const glm::vec3 quad[6] = {{-1.5f, -1.5f, 0.1f}, {0.0f, -1.5f, 0.1f}, {0.0f, 1.5f, 0.1f},
+                                   {-1.5f, -1.5f, 0.1f}, {0.0f, 1.5f, 0.1f},  {-1.5f, 1.5f, 0.1f}};
+        mOccluder = slc::gl::Buffer("test occluder", sizeof(quad), quad, 0);
         return s;
     }
+    // The frame's inputs, with the occluder as geometry.
+    slc::FrameInputs frameInputs() const {
+        slc::FrameInputs in = inputs({0.1f, 0.2f, 1.0f});
+        slc::GeometryMesh mesh;
+        mesh.positions = mOccluder.id();
+        mesh.vertexCount = 6;
+        in.geometry.meshes = {mesh};
+        in.geometry.version = 1;
+        return in;
+    }
+    slc::gl::Buffer mOccluder;
     // E of each method from the default state (each lit, or a comparison with it would prove nothing).
     std::map<slc::Method, std::vector<glm::vec4>> cleanImages(slc::Settings s) {
         std::map<slc::Method, std::vector<glm::vec4>> clean;
         for (slc::Method method : slc::allValues<slc::Method>()) {
             s.method = method;
-            mSlc->render(inputs({0.1f, 0.2f, 1.0f}), s, mOut.id());
+            mSlc->render(frameInputs(), s, mOut.id());
             clean[method] = readOut();
             int lit = 0;
             for (const glm::vec4& e : clean[method]) lit += e.x > 0.0f ? 1 : 0;
@@ -124,6 +140,13 @@ TEST_F(HostStateGLTest, EveryMethodGivesTheHostItsStateBack) {
                           clean.at(slc::Method::NoCull).size() * sizeof(glm::vec4)),
               0)
         << "importance sampling moved no site: its variant would bind nothing new";
+    slc::Settings visible = s;
+    visible.visibility = slc::Visibility::Exact;
+    const std::map<slc::Method, std::vector<glm::vec4>> cleanVisible = cleanImages(visible);
+    EXPECT_NE(std::memcmp(cleanVisible.at(slc::Method::NoCull).data(), clean.at(slc::Method::NoCull).data(),
+                          clean.at(slc::Method::NoCull).size() * sizeof(glm::vec4)),
+              0)
+        << "the occluder shadows nothing: the visibility variant would bind nothing new";
 
     // The host's state: its own objects everywhere, and nothing at a default.
     slc::gl::Texture hostTexture("host texture", GL_RGBA8, 4, 4, 0, 3), hostColor("host colour", GL_RGBA8, 8, 8);
@@ -178,21 +201,26 @@ TEST_F(HostStateGLTest, EveryMethodGivesTheHostItsStateBack) {
     // Temporal accumulation (variant 3) binds the history's units and images: a first frame (the clean
     // image), then a kept one whose light moved (reprojection, the gradient test, the blend and the
     // filter's accumulated permutation), then its stats (a read-back of the history). Importance-sampled
-    // sites (variant 4) bind the site CDF's unit and image.
-    for (int variant = 0; variant < 5; ++variant)
+    // sites (variant 4) bind the site CDF's unit and image; visibility (variant 5) the BVH's units.
+    for (int variant = 0; variant < 6; ++variant)
         for (slc::Method method : slc::allValues<slc::Method>()) {
             const std::uint32_t windowSites = variant == 1 ? 4u : 0u;
-            const bool glossyReceivers = variant == 2, temporal = variant == 3, importanceSites = variant == 4;
-            const std::string what = std::string(slc::toString(method)) + (windowSites ? " with VPL windows" : "") +
-                                     (glossyReceivers ? " with glossy receivers" : "") +
-                                     (temporal ? " accumulating" : "") +
-                                     (importanceSites ? " with importance-sampled sites" : "");
+            const bool glossyReceivers = variant == 2, temporal = variant == 3, importanceSites = variant == 4,
+                       visibility = variant == 5;
+            const std::string what =
+                std::string(slc::toString(method)) + (windowSites ? " with VPL windows" : "") +
+                (glossyReceivers ? " with glossy receivers" : "") + (temporal ? " accumulating" : "") +
+                (importanceSites ? " with importance-sampled sites" : "") + (visibility ? " with visibility" : "");
             slc::testing::setVplWindowSites(*mSlc, windowSites);
             s.method = method;
             s.glossyReceivers = glossyReceivers;
             s.temporal = temporal ? slc::Temporal::Accumulate : slc::Temporal::Off;
             s.siteSampling = importanceSites ? slc::SiteSampling::Importance : slc::SiteSampling::Strata;
-            const std::vector<glm::vec4>& cleanImage = (importanceSites ? cleanImportance : clean).at(method);
+            s.visibility = visibility ? slc::Visibility::Exact : slc::Visibility::Off;
+            const std::vector<glm::vec4>& cleanImage = (importanceSites ? cleanImportance
+                                                        : visibility    ? cleanVisible
+                                                                        : clean)
+                                                           .at(method);
             auto expectHostState = [&](const std::string& when) {
                 const std::vector<GLint64> after = snapshot();
                 ASSERT_EQ(after.size(), before.size());
@@ -200,7 +228,7 @@ TEST_F(HostStateGLTest, EveryMethodGivesTheHostItsStateBack) {
                     EXPECT_EQ(after[i], before[i]) << what << when << ": state entry " << i << " changed";
             };
             if (temporal) {
-                slc::FrameInputs moved = inputs({0.1f, 0.2f, 1.0f});
+                slc::FrameInputs moved = frameInputs();
                 moved.frameIndex = 0;
                 mSlc->render(moved, s, mOut.id(), specular.id());
                 const std::vector<glm::vec4> first = readOut();
@@ -215,10 +243,10 @@ TEST_F(HostStateGLTest, EveryMethodGivesTheHostItsStateBack) {
                 expectHostState(", kept frame");
                 EXPECT_TRUE(mSlc->stats().temporal.kept) << what;
                 expectHostState(", stats");
-                mSlc->render(inputs({0.1f, 0.2f, 1.0f}), s, mOut.id(),
+                mSlc->render(frameInputs(), s, mOut.id(),
                              specular.id());  // frame index 0 again: a new history
             } else {
-                mSlc->render(inputs({0.1f, 0.2f, 1.0f}), s, mOut.id(), specular.id());
+                mSlc->render(frameInputs(), s, mOut.id(), specular.id());
             }
             expectHostState("");
             // readOut uses DSA and leaves the state alone; the image is the clean frame's, bit for bit.
