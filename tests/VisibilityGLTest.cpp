@@ -273,6 +273,17 @@ TEST_F(VisibilityGLTest, AVisibilityChangeOrANewGeometryVersionStartsANewHistory
     EXPECT_TRUE(frame(6).kept);
     s.visibilityEpsilon = 1e-3f;
     EXPECT_EQ(frame(7).reset, "settings");
+    // Version 0: rebuilt every frame, warned once.
+    EXPECT_TRUE(f.renderer.slc().stats().warnings.empty());
+    in.geometry.version = 0;
+    frame(8);
+    const slc::FrameStats unknown = f.renderer.slc().stats();
+    EXPECT_TRUE(unknown.visibility.rebuilt);
+    ASSERT_EQ(unknown.warnings.size(), 1u);
+    EXPECT_NE(unknown.warnings[0].find("geometry.version is 0"), std::string::npos);
+    frame(9);
+    EXPECT_TRUE(f.renderer.slc().stats().visibility.rebuilt);
+    EXPECT_TRUE(f.renderer.slc().stats().warnings.empty());
 }
 
 TEST_F(VisibilityGLTest, TheClosedRoomIsBlackWithVisibilityAndLitWithout) {

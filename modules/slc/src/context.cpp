@@ -256,6 +256,12 @@ public:
         technique.fillUniforms(mUniforms, s, in);
         mFrameBlock.upload(&mUniforms, sizeof(mUniforms));
         glBindBufferBase(GL_UNIFORM_BUFFER, shared::SLC_BINDING_FRAME, mFrameBlock.id());
+        if (visibility && in.geometry.version == 0 && !mWarnedGeometryVersion) {
+            mWarnedGeometryVersion = true;
+            warn(
+                "FrameInputs::geometry.version is 0: the BVH is rebuilt every frame (give it a number that changes "
+                "with the geometry)");
+        }
         if (visibility) {
             mBvh.bind();
             mStats.visibility = mBvh.stats();
@@ -390,6 +396,13 @@ private:
             throw std::runtime_error("slc::Context::create: " + why);
         return *compiled;
     }
+    // A warning of the frame's (FrameStats::warnings), also as a GL debug message for hosts that log them.
+    void warn(const std::string& text) {
+        mStats.warnings.push_back(text);
+        const std::string message = mEnv.label + ": " + text;
+        glDebugMessageInsert(GL_DEBUG_SOURCE_THIRD_PARTY, GL_DEBUG_TYPE_PERFORMANCE, 0, GL_DEBUG_SEVERITY_MEDIUM,
+                             GLsizei(message.size()), message.c_str());
+    }
     static std::string rendererName() {
         const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
         return renderer ? renderer : "";
@@ -415,6 +428,7 @@ private:
     VplGenerator mGenerator;
     Filter mFilter;
     SceneBvh mBvh;                           // visibility's BVH (Settings::visibility = Exact)
+    bool mWarnedGeometryVersion = false;     // the warning of a geometry version 0 went out
     gl::Texture mGlossyParts[kOutputCount];  // split kinds: the glossy VPLs' part of each output (outputs.h)
     TemporalAccumulation mTemporal;
     TemporalAccumulation::Plan mTemporalPlan;

@@ -424,6 +424,10 @@ struct FrameStats {
     float rangeScale = 1.0f;              // the largest S_k the ranges were built for δ/S_k with (1 unless
                                           // Settings::receiverRoulette)
     std::vector<std::string> skippedPasses;
+    // What the context warns a host of, once per Context, in the frame that first meets it (also sent as
+    // a GL debug message of type GL_DEBUG_TYPE_PERFORMANCE from GL_DEBUG_SOURCE_THIRD_PARTY): e.g. a
+    // geometry version of 0 under visibility, which rebuilds the BVH every frame.
+    std::vector<std::string> warnings;
     TimingClock timingClock = TimingClock::Finish;
     bool countersValid = false;
     KindCounters glossy, diffuse;
