@@ -5,6 +5,7 @@
 //   identity:  every method gives nocull's E and L_s bit for bit with visibility, and traces its rays;
 //   walls:     the closed two-room scene's far room is black with visibility and lit without;
 //   inputs:    visibility without geometry, and hostile geometry, are refused by name or rendered right.
+#include "convergence.h"
 #include "gl_test.h"
 #include "small_settings.h"
 #include "vpl_record.h"
@@ -20,6 +21,7 @@
 
 namespace {
 
+using slctest::expectConvergence;
 using slctest::GLTest;
 using slctest::readTexture;
 
@@ -195,19 +197,22 @@ TEST_F(VisibilityGLTest, ReferenceEqualsAnIndependentShadowRaySum) {
 TEST_F(VisibilityGLTest, EveryMethodGivesTheNoCullImageWithVisibility) {
     for (const char* name : {"room", "caustic"}) {
         Frame f(engine::makeBuiltinScene(name), {96, 54}, 1024, 4);
-        for (bool glossy : {false, true}) {
-            slc::Settings s = f.settings.slc;
-            const std::vector<glm::vec4> nocull = f.run(s, glossy);
-            ASSERT_GT(totalOf(nocull), 0.0);
-            for (slc::Method m : {slc::Method::Tiled, slc::Method::Splat, slc::Method::Clustered}) {
-                s.method = m;
-                EXPECT_EQ(pixelsDiffering(f.run(s, glossy), nocull), 0)
-                    << name << " " << slc::toString(m) << (glossy ? " with glossy receivers" : "");
+        for (slc::Visibility visibility : {slc::Visibility::Exact, slc::Visibility::Rays})
+            for (bool glossy : {false, true}) {
+                slc::Settings s = f.settings.slc;
+                s.visibility = visibility;
+                const std::vector<glm::vec4> nocull = f.run(s, glossy);
+                ASSERT_GT(totalOf(nocull), 0.0);
+                for (slc::Method m : {slc::Method::Tiled, slc::Method::Splat, slc::Method::Clustered}) {
+                    s.method = m;
+                    EXPECT_EQ(pixelsDiffering(f.run(s, glossy), nocull), 0)
+                        << name << " " << slc::toString(m) << " " << slc::toString(visibility)
+                        << (glossy ? " with glossy receivers" : "");
+                }
+                s.method = slc::Method::NoCull;
+                s.visibility = slc::Visibility::Off;
+                EXPECT_GT(pixelsDiffering(f.run(s, glossy), nocull), 0) << name << ": visibility changes nothing";
             }
-            s.method = slc::Method::NoCull;
-            s.visibility = slc::Visibility::Off;
-            EXPECT_GT(pixelsDiffering(f.run(s, glossy), nocull), 0) << name << ": visibility changes nothing";
-        }
     }
 }
 
@@ -286,6 +291,32 @@ TEST_F(VisibilityGLTest, AVisibilityChangeOrANewGeometryVersionStartsANewHistory
     EXPECT_TRUE(f.renderer.slc().stats().warnings.empty());
 }
 
+TEST_F(VisibilityGLTest, RaysConvergeToExactVisibilityOverSeedsWithFewerRays) {
+    // The seed mean of `rays` against `reference` with exact visibility (K = 1, filter off): MSE slope -1
+    // and block means within 4 standard errors (expectConvergence). The doorway scene, where a third of
+    // the V = 1 light is visible, so that V matters at every pixel.
+    const engine::Scene doorway = engine::loadScene((kScenes / "TwoRooms/TwoRoomsDoorway.gltf").string(), {});
+    Frame f(doorway, {64, 32}, 512, 1);
+    slc::Settings s = f.settings.slc;
+    s.method = slc::Method::Reference;
+    const std::vector<glm::vec4> reference = f.run(s);
+    s.method = slc::Method::NoCull;
+    s.visibility = slc::Visibility::Rays;
+    s.counters = true;
+    f.run(s);
+    const slc::FrameStats rays = f.renderer.slc().stats();
+    s.visibility = slc::Visibility::Exact;
+    f.run(s);
+    const slc::FrameStats exact = f.renderer.slc().stats();
+    std::printf("rays a pixel: exact %.2f, rays %.2f\n", exact.visibility.raysPerPixel, rays.visibility.raysPerPixel);
+    EXPECT_LT(rays.visibility.raysPerPixel, 0.5 * exact.visibility.raysPerPixel);
+    EXPECT_GT(rays.visibility.raysPerPixel, 0.0);
+    s.counters = false;
+    s.visibility = slc::Visibility::Rays;
+    expectConvergence(
+        reference, s, f.settings.size, [&](const slc::Settings& t) { return f.run(t); }, "E with shadow rays");
+}
+
 TEST_F(VisibilityGLTest, TheClosedRoomIsBlackWithVisibilityAndLitWithout) {
     const engine::Scene closed = engine::loadScene((kScenes / "TwoRooms/TwoRoomsClosed.gltf").string(), {});
     Frame f(closed, {96, 54}, 4096, 4);
@@ -294,8 +325,11 @@ TEST_F(VisibilityGLTest, TheClosedRoomIsBlackWithVisibilityAndLitWithout) {
     const double exact = totalOf(f.run(s));
     s.visibility = slc::Visibility::Off;
     const double leaking = totalOf(f.run(s));
+    s.visibility = slc::Visibility::Rays;
+    const double rays = totalOf(f.run(s));
     EXPECT_GT(leaking, 0.0);
     EXPECT_LE(exact, 0.01 * leaking) << "exact " << exact << ", off " << leaking;
+    EXPECT_LE(rays, 0.01 * leaking) << "rays " << rays << ", off " << leaking;
     const engine::Scene doorway = engine::loadScene((kScenes / "TwoRooms/TwoRoomsDoorway.gltf").string(), {});
     Frame g(doorway, {96, 54}, 4096, 4);
     slc::Settings t = g.settings.slc;

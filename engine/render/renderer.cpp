@@ -501,7 +501,7 @@ FrameTimes Renderer::render(const RenderSettings& requested) {
         in.sceneVplKinds = mScene.vplKinds();
         in.frameIndex = s.frameIndex;
         in.previousViewProj = lastViewProj;
-        if (s.slc.visibility == slc::Visibility::Exact) in.geometry = mGeometry;
+        if (s.slc.visibility != slc::Visibility::Off) in.geometry = mGeometry;
         mSlcInputs = in;
         mSlc->render(in, s.slc, mIrradiance.id(), s.slc.glossyReceivers ? mSpecular.id() : 0);
         modulePasses = mSlc->passTimes();

@@ -111,7 +111,7 @@ struct SlcFrameUniforms {
     uint classWords;          // ⌈most class slots / 32⌉: words of one bit per slot of a class
     uint vplWindowShift;      // records per VPL window: 2^this (only programs built with SLC_VPL_WINDOWED read it)
     float minDistance2;       // l² floor of 1/l²: max(SLC_MIN_DISTANCE2, Settings::minDistance²)
-    uint padding0;
+    float visibilityThreshold;  // Visibility::Rays: τ, the shadow-ray roulette's threshold (slcShadowRayTraced)
     uint padding1;
     mat4 viewProj;            // world → clip: this frame's proj · view (temporal reprojection)
     mat4 previousViewProj;    // the same of the frame before (FrameInputs::previousViewProj)

@@ -50,6 +50,27 @@ SLC_FN SlcShadowRay slcShadowRay(vec3 x, vec3 nx, vec3 xv, vec3 nv, float epsilo
     return ray;
 }
 
+// ---- stochastic shadow rays (Visibility::Rays) ----
+// A second roulette after the culling one: a VPL whose contribution c (max over colour of its E term, or
+// π times its L_s term where that is larger: what the receiver's radiance ρ/π·E + L_s gains, in E's units)
+// passed the first is traced with probability q = min(1, c / τ) and then adds V·c / q, so E and L_s stay
+// unbiased for the visible sum. τ = Settings::visibilityRayThreshold · δ (SlcFrameUniforms::
+// visibilityThreshold), the same in every method. Its number comes from a stream of its own, keyed on the
+// seed (so the frame: accumulation advances it), the full-resolution pixel, and the VPL's id (its kind and
+// site), never on a list position, so every method makes the same decision.
+const uint SLC_SHADOW_RAY_STREAM = 0x68e31da4u;
+SLC_FN float slcShadowRayNumber(uint seed, uint pixelX, uint pixelY, uint vplId) {
+    return slcUnitFloat(slcHash2(slcHash2(seed ^ SLC_SHADOW_RAY_STREAM, vplId), pixelX | (pixelY << 16u)));
+}
+// Traced iff u·τ < c, i.e. u < q (no division); the weight 1/q is τ / c where c < τ.
+SLC_FN bool slcShadowRayTraced(float u, float contribution, float threshold) {
+    precise float scaled = u * threshold;
+    return scaled < contribution;
+}
+SLC_FN float slcShadowRayWeight(float contribution, float threshold) {
+    return contribution >= threshold ? 1.0f : threshold / contribution;
+}
+
 // The ray's slab test needs 1/d per axis; a zero component becomes 1/(±1e-30), finite, so that no
 // 0 · inf makes a NaN (the slab is then [−huge, huge] or empty, as the limit is).
 SLC_FN vec3 slcRayInverse(vec3 d) {

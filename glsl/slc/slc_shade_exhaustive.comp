@@ -55,7 +55,7 @@ void main() {
             uint live = range.live[kind];
             for (uint i = 0u; i < live; ++i) {
                 SlcEvaluation e = slcEvaluateAt(slcLoadVpl(kind, base + i), surface, lobe, SLC_ROULETTE != 0,
-                                                SLC_PIXEL_TESTS != 0);
+                                                SLC_PIXEL_TESTS != 0, pixel);
                 sum += e.irradiance;
                 specular += slcSpecularOf(e, lobe);
                 evaluated[kind] += e.evaluated ? 1u : 0u;

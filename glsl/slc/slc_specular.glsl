@@ -43,6 +43,7 @@ SlcReceiverLobe slcReceiverLobe(SlcSurface s, SlcClassRange range) {
 #endif
     return r;
 }
+// SLC_VISIBILITY: 0 off, 1 Visibility::Exact, 2 Visibility::Rays (the enum's values).
 #ifndef SLC_VISIBILITY
 #define SLC_VISIBILITY 0
 #endif
@@ -51,21 +52,39 @@ SlcReceiverLobe slcReceiverLobe(SlcSurface s, SlcClassRange range) {
 // The shadow rays this invocation traced (SLC_COUNTER_RAYS, with counters).
 uint slcTracedRays = 0u;
 #endif
-// The one evaluation every shading pass makes of VPL v at this receiver (slcEvaluateVplFor). With
-// SLC_VISIBILITY (Settings::visibility = Exact), a VPL that passed the roulette and reaches the receiver's
-// front (E's cos θ_x, and so L_s's, non-zero) casts a shadow ray; an occluded one contributes nothing to
-// E or L_s. The roulette's decision and weight do not depend on it, so the estimator stays unbiased for
-// the visible sum, and every method, evaluating the same (VPL, pixel) pairs, gives nocull's image.
-SlcEvaluation slcEvaluateAt(SlcVpl v, SlcSurface s, SlcReceiverLobe lobe, bool roulette, bool pixelTests) {
+vec3 slcSpecularOf(SlcEvaluation e, SlcReceiverLobe r);
+// The one evaluation every shading pass makes of VPL v at the receiver of `pixel` (slcEvaluateVplFor).
+// With SLC_VISIBILITY 1 (Settings::visibility = Exact), a VPL that passed the roulette and reaches the
+// receiver's front (E's cos θ_x, and so L_s's, non-zero) casts a shadow ray; an occluded one contributes
+// nothing to E or L_s. With SLC_VISIBILITY 2 (Rays) such a VPL first passes the shadow-ray roulette
+// (common/slc_visibility.glsl): traced with probability q, weighted 1/q, nothing when not traced. Neither
+// roulette's decision depends on V, so the estimator stays unbiased for the visible sum, and every method,
+// evaluating the same (VPL, pixel) pairs, gives nocull's image.
+SlcEvaluation slcEvaluateAt(SlcVpl v, SlcSurface s, SlcReceiverLobe lobe, bool roulette, bool pixelTests, ivec2 pixel) {
     SlcEvaluation e = slcEvaluateVplFor(v, s.position, s.normal, slcFrame.delta, roulette, pixelTests, lobe.receiver,
                                         slcFrame.minDistance2);
 #if SLC_VISIBILITY
     if (e.passed && slcMax3(e.incident) > 0.0 && dot(s.normal, e.towardsVpl) > 0.0) {
+        precise float weight = 1.0;
+#if SLC_VISIBILITY == 2
+        precise float contribution = max(slcMax3(e.irradiance), SLC_PI * slcMax3(slcSpecularOf(e, lobe)));
+        uint id = slcVplId(uint(v.normalSite.w), uint(v.positionKind.w));
+        float u = slcShadowRayNumber(slcFrame.seed, uint(pixel.x), uint(pixel.y), id);
+        if (!slcShadowRayTraced(u, contribution, slcFrame.visibilityThreshold)) {
+            e.irradiance = vec3(0.0);
+            e.incident = vec3(0.0);
+            return e;
+        }
+        weight = slcShadowRayWeight(contribution, slcFrame.visibilityThreshold);
+#endif
         e.traced = true;
         ++slcTracedRays;
         if (!slcVisible(s.position, s.normal, v.positionKind.xyz, v.normalSite.xyz)) {
             e.irradiance = vec3(0.0);
             e.incident = vec3(0.0);
+        } else if (weight != 1.0) {
+            e.irradiance = min(e.irradiance * weight, vec3(SLC_MAX_CONTRIBUTION));
+            e.incident = e.incident * weight;
         }
     }
 #endif

@@ -107,6 +107,7 @@ json visibilityJson(const slc::Settings& settings, const slc::VisibilityStats& v
     json out = {{"mode", slc::toString(s.visibility)}};
     if (!v.enabled) return out;
     out["epsilon_relative"] = s.visibilityEpsilon;
+    if (s.visibility == slc::Visibility::Rays) out["ray_threshold"] = s.visibilityRayThreshold;
     out["epsilon"] = v.epsilon;
     out["geometry_version"] = v.version;
     out["rebuilt"] = v.rebuilt;

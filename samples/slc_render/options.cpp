@@ -18,6 +18,11 @@ float defaultDelta(float exposure) { return slc::kDefaultDelta / exposure; }
 
 std::string usage() {
     const auto n = [](auto value) { return std::to_string(value); };
+    const auto g = [](float value) {  // the shortest form ("4", "0.0001")
+        std::ostringstream text;
+        text << value;
+        return text.str();
+    };
     const slc::Settings d = slc::resolveDefaults(slc::Settings{});
     return std::string(R"(usage: slc_render [options]
 
@@ -90,10 +95,14 @@ Indirect light
            slc::toString(d.siteSampling) + R"(]
   --visibility V           )" +
            slc::joinedNames<slc::Visibility>(" | ") + R"(: VPL-to-receiver visibility: none (V = 1, light
-                           leaks through walls) or a shadow ray for every contributing VPL against the
-                           scene's triangles [)" +
+                           leaks through walls), a shadow ray for every contributing VPL against the
+                           scene's triangles, or for some of them by a second roulette (unbiased) [)" +
            slc::toString(d.visibility) + R"(]
-  --visibility-epsilon E   the shadow ray's offset relative to the scene's diagonal, in (0, 0.01] [1e-4]
+  --visibility-epsilon E   the shadow ray's offset relative to the scene's diagonal, in (0, 0.01] [)" +
+           g(d.visibilityEpsilon) + R"(]
+  --visibility-rays T      rays: the shadow-ray roulette's threshold in units of delta; a VPL contributing
+                           less than T delta is traced with probability contribution / (T delta) [)" +
+           g(d.visibilityRayThreshold) + R"(]
   --filter-edge E          )" +
            slc::joinedNames<slc::FilterEdge>(" | ") + R"(: the filter's edge weight, the distance from the
                            pixel's tangent plane or the relative depth step (the old one, for
@@ -211,6 +220,13 @@ Options parseOptions(const std::vector<std::string>& args) {
              o.slc.visibilityEpsilon = parsePositive(f, v);
              if (!(o.slc.visibilityEpsilon <= slc::kMaxVisibilityEpsilon))
                  throw UsageError(f + ": expected a number in (0, " + std::to_string(slc::kMaxVisibilityEpsilon) +
+                                  "], got '" + v + "'");
+         }},
+        {"--visibility-rays",
+         [&](auto& f, auto& v) {
+             o.slc.visibilityRayThreshold = parsePositive(f, v);
+             if (!(o.slc.visibilityRayThreshold <= slc::kMaxVisibilityRayThreshold))
+                 throw UsageError(f + ": expected a number in (0, " + std::to_string(slc::kMaxVisibilityRayThreshold) +
                                   "], got '" + v + "'");
          }},
         {"--pixel-tests", [&](auto& f, auto& v) { o.slc.pixelTests = parseOnOff(f, v); }},

@@ -43,7 +43,7 @@ void main() {
         SlcReceiverLobe lobe = slcReceiverLobe(surface, range);
         for (uint j = 0u; j < count; ++j) {
             SlcEvaluation e = slcEvaluateAt(slcLoadVpl(kind, base + clusterLists[first + j]), surface, lobe, true,
-                                            SLC_PIXEL_TESTS != 0);
+                                            SLC_PIXEL_TESTS != 0, pixel);
             sum += e.irradiance;
             specular += slcSpecularOf(e, lobe);
             evaluated += e.evaluated ? 1u : 0u;

@@ -46,7 +46,7 @@ void main() {
         if (-viewPosition.z < receiverDepth * (1.0 - 1e-4) - slack) discard;
     }
     SlcReceiverLobe lobe = slcReceiverLobe(surface, classRanges[slcPixelClass(pixel, slcFrame.interleave)]);
-    SlcEvaluation e = slcEvaluateAt(v, surface, lobe, true, SLC_PIXEL_TESTS != 0);
+    SlcEvaluation e = slcEvaluateAt(v, surface, lobe, true, SLC_PIXEL_TESTS != 0, pixel);
 #if SLC_COUNTERS
     uint index = uint(pixel.y * slcSize.x + pixel.x) * SLC_COUNTERS_PER_PIXEL;
     atomicAdd(counters[index + slcCounterSlot(kind, 0u)], 1u);

@@ -84,7 +84,7 @@ void main() {
                     int bit = findLSB(bits);
                     bits &= bits - 1u;
                     SlcEvaluation e = slcEvaluateAt(slcLoadVpl(kind, base + (windowFirst + w) * 32u + uint(bit)),
-                                                    surface, lobe, true, SLC_PIXEL_TESTS != 0);
+                                                    surface, lobe, true, SLC_PIXEL_TESTS != 0, pixel);
                     sum += e.irradiance;
                     specular += slcSpecularOf(e, lobe);
                     positives += 1u;

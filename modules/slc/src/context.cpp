@@ -201,7 +201,7 @@ public:
         Technique& technique = techniqueFor(resolved.method);
         if (std::string why = technique.check(resolved); !why.empty()) throw std::invalid_argument(why);
         // Visibility's BVH, rebuilt when the geometry's version changed (it checks the host's buffers).
-        const bool visibility = resolved.visibility == Visibility::Exact;
+        const bool visibility = resolved.visibility != Visibility::Off;
         if (visibility) mBvh.prepare(in.geometry, mEnv.label);
         else
             mBvh.release();
@@ -253,6 +253,7 @@ public:
         mUniforms.patchFrames = patchFrames;
         mUniforms.siteImportance = s.siteSampling == SiteSampling::Importance ? 1u : 0u;
         mUniforms.visibilityEpsilon = visibility ? mBvh.epsilon(s.visibilityEpsilon) : 0.0f;
+        mUniforms.visibilityThreshold = s.visibilityRayThreshold * s.delta;
         technique.fillUniforms(mUniforms, s, in);
         mFrameBlock.upload(&mUniforms, sizeof(mUniforms));
         glBindBufferBase(GL_UNIFORM_BUFFER, shared::SLC_BINDING_FRAME, mFrameBlock.id());

@@ -86,7 +86,9 @@ public:
         for (bool glossyReceivers : {false, true}) {
             for (bool counters : {false, true}) out.push_back(shadeProgram(counters, false, glossyReceivers));
             out.push_back(shadeProgram(true, true, glossyReceivers));
-            out.push_back(withVisibility(shadeProgram(false, false, glossyReceivers), Visibility::Exact));
+            // Visibility's variants (rays with glossy receivers, the path that computes L_s in its roulette).
+            out.push_back(withVisibility(shadeProgram(false, false, glossyReceivers),
+                                         glossyReceivers ? Visibility::Rays : Visibility::Exact));
         }
         return out;
     }

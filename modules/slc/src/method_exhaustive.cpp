@@ -40,8 +40,8 @@ public:
             if (mRoulette)
                 out.push_back(
                     exhaustiveProgram(true, true, true, glossyReceivers));  // reference never runs the pixel tests
-            out.push_back(
-                withVisibility(exhaustiveProgram(mRoulette, false, false, glossyReceivers), Visibility::Exact));
+            out.push_back(withVisibility(exhaustiveProgram(mRoulette, false, false, glossyReceivers),
+                                         glossyReceivers ? Visibility::Rays : Visibility::Exact));
         }
         return out;
     }
@@ -54,7 +54,7 @@ public:
             withVisibility(exhaustiveProgram(mRoulette, frame.settings.counters, pixelTests, out.has(Output::Specular)),
                            frame.settings.visibility);
         frame.bindSurface();
-        if (frame.settings.visibility == Visibility::Exact) {
+        if (frame.settings.visibility != Visibility::Off) {
             const RegionShader& shader = mRegionShaders.get(frame.programs, desc);
             glUseProgram(shader.id);
             dispatchInRegions(frame, shader);

@@ -48,7 +48,8 @@ public:
                  {splatProgram(false, false, glossyReceivers), splatProgram(true, false, glossyReceivers),
                   splatProgram(true, true, glossyReceivers), mergeProgram(false, glossyReceivers),
                   mergeProgram(true, glossyReceivers),
-                  withVisibility(splatProgram(false, false, glossyReceivers), Visibility::Exact)})
+                  withVisibility(splatProgram(false, false, glossyReceivers),
+                                 glossyReceivers ? Visibility::Rays : Visibility::Exact)})
                 out.push_back(desc);
         return out;
     }

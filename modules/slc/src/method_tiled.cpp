@@ -162,7 +162,7 @@ public:
                             out.push_back(shadeProgram(halfZ, counters, false, kind, supers, glossyReceivers));
                     out.push_back(shadeProgram(false, true, true, kind, supers, glossyReceivers));
                     out.push_back(withVisibility(shadeProgram(false, false, false, kind, supers, glossyReceivers),
-                                                 Visibility::Exact));
+                                                 glossyReceivers ? Visibility::Rays : Visibility::Exact));
                 }
         }
         for (Bound bound : allValues<Bound>()) out.push_back(boundsProgram(bound));

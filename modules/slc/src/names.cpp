@@ -47,7 +47,8 @@ constexpr Named<Temporal> kTemporals[] = {{Temporal::Off, "off"}, {Temporal::Acc
 constexpr Named<GlossyVpls> kGlossyVpls[] = {{GlossyVpls::Patch, "patch"}, {GlossyVpls::Point, "point"}};
 constexpr Named<SiteSampling> kSiteSampling[] = {{SiteSampling::Strata, "strata"},
                                                  {SiteSampling::Importance, "importance"}};
-constexpr Named<Visibility> kVisibilities[] = {{Visibility::Off, "off"}, {Visibility::Exact, "exact"}};
+constexpr Named<Visibility> kVisibilities[] = {
+    {Visibility::Off, "off"}, {Visibility::Exact, "exact"}, {Visibility::Rays, "rays"}};
 constexpr Named<FilterEdge> kFilterEdges[] = {{FilterEdge::Plane, "plane"}, {FilterEdge::Depth, "depth"}};
 constexpr Named<TemporalChange> kTemporalChanges[] = {{TemporalChange::Gradient, "gradient"},
                                                       {TemporalChange::Reset, "reset"}};

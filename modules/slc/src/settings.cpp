@@ -18,6 +18,7 @@ Settings resolveDefaults(const Settings& requested) {
     if (s.tile == 0) s.tile = kDefaultTile;
     if (s.historyCap == 0) s.historyCap = kDefaultHistoryCap;
     if (s.visibilityEpsilon == 0.0f) s.visibilityEpsilon = shared::SLC_VISIBILITY_DEFAULT_EPSILON;
+    if (s.visibilityRayThreshold == 0.0f) s.visibilityRayThreshold = kDefaultVisibilityRayThreshold;
     return s;
 }
 
@@ -44,12 +45,16 @@ std::string validate(const Settings& requested) {
             << "); ";
     if (s.historyCap < 1 || s.historyCap > kMaxHistoryCap)
         why << "historyCap must be in [1, " << kMaxHistoryCap << "] (got " << s.historyCap << "); ";
-    if (s.visibility != Visibility::Off && s.visibility != Visibility::Exact)
+    if (s.visibility != Visibility::Off && s.visibility != Visibility::Exact && s.visibility != Visibility::Rays)
         why << "visibility must be one of " << joinedNames<Visibility>(", ") << " (got " << int(s.visibility) << "); ";
     if (!(std::isfinite(s.visibilityEpsilon) && s.visibilityEpsilon > 0.0f &&
           s.visibilityEpsilon <= kMaxVisibilityEpsilon))
         why << "visibilityEpsilon must be a finite number in (0, " << kMaxVisibilityEpsilon << "] (got "
             << requested.visibilityEpsilon << "); ";
+    if (!(std::isfinite(s.visibilityRayThreshold) && s.visibilityRayThreshold > 0.0f &&
+          s.visibilityRayThreshold <= kMaxVisibilityRayThreshold))
+        why << "visibilityRayThreshold must be a finite number in (0, " << kMaxVisibilityRayThreshold << "] (got "
+            << requested.visibilityRayThreshold << "); ";
     std::string text = why.str();
     if (text.size() >= 2) text.resize(text.size() - 2);
     return text;

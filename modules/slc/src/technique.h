@@ -133,12 +133,12 @@ public:
     virtual debug::ClusterLists clusterLists() const { return {}; }
 };
 
-// A shading program (one that calls slcEvaluateAt) for the frame's visibility: with Visibility::Exact built
-// with SLC_VISIBILITY 1, so its evaluations cast shadow rays (slc_specular.glsl); otherwise unchanged.
+// A shading program (one that calls slcEvaluateAt) for the frame's visibility: with Exact or Rays built with
+// SLC_VISIBILITY 1 or 2, so its evaluations cast shadow rays (slc_specular.glsl); with Off unchanged.
 inline ProgramDesc withVisibility(ProgramDesc desc, Visibility visibility) {
-    if (visibility != Visibility::Exact) return desc;
-    desc.label += " (visibility)";
-    return desc.define("SLC_VISIBILITY", 1);
+    if (visibility == Visibility::Off) return desc;
+    desc.label += std::string(" (visibility ") + toString(visibility) + ")";
+    return desc.define("SLC_VISIBILITY", int(visibility));
 }
 
 // Work groups of `group` invocations that cover `count` along one dispatch dimension.

@@ -29,7 +29,7 @@ bool sameEstimator(const Settings& a, const Settings& b) {
            a.glossyReceivers == b.glossyReceivers && a.receiverRoulette == b.receiverRoulette &&
            a.minDistance == b.minDistance && a.freezeVpls == b.freezeVpls && a.temporalChange == b.temporalChange &&
            a.glossyVpls == b.glossyVpls && a.siteSampling == b.siteSampling && a.visibility == b.visibility &&
-           a.visibilityEpsilon == b.visibilityEpsilon;
+           a.visibilityEpsilon == b.visibilityEpsilon && a.visibilityRayThreshold == b.visibilityRayThreshold;
 }
 glm::mat4 viewProjOf(const FrameInputs& in) { return in.proj * in.view; }
 glm::mat4 previousViewProjOf(const FrameInputs& in) {
@@ -75,7 +75,7 @@ TemporalAccumulation::Plan TemporalAccumulation::plan(const Settings& s, const F
         p.reset = "settings";
     // With visibility, other occluders make another image: a new geometry version drops the history; an
     // unknown one (0) is handled as a changed light (the gradient test, or a reset).
-    const bool visibility = s.visibility == Visibility::Exact;
+    const bool visibility = s.visibility != Visibility::Off;
     const std::uint64_t geometry = visibility ? in.geometry.version : 0;
     if (*p.reset == '\0' && visibility && geometry != 0 && geometry != mGeometryVersion) p.reset = "geometry";
     const bool lightChanged = in.rsmGeneration == 0 || in.rsmGeneration != mRsmGeneration ||

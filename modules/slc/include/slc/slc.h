@@ -83,7 +83,11 @@ enum class LightType { Spot = 0, Directional = 1, Point = 2 };
 // (V = 1, the paper's real-time setting), so indirect light leaks through occluders. Exact: a shadow ray
 // for every VPL whose contribution is non-zero after the roulette, against the host's triangles
 // (FrameInputs::geometry) in a BVH the context builds; every method still gives nocull's image bit for bit.
-enum class Visibility { Off, Exact };
+// Rays: a shadow ray for only some of those VPLs, by a second roulette (each traced with probability
+// q = min(1, c / τ), c its contribution, τ = Settings::visibilityRayThreshold · δ, and weighted 1/q):
+// unbiased for the same visible image, at fewer rays; every method still gives nocull's image.
+// The values are SLC_VISIBILITY's (glsl/slc/slc_specular.glsl).
+enum class Visibility { Off = 0, Exact = 1, Rays = 2 };
 // Index width of a GeometryMesh's index buffer. The zero value is the default.
 enum class IndexType { UInt32, UInt16 };
 
@@ -186,6 +190,10 @@ constexpr float kMinDelta = 1e-20f;
 // The largest Settings::visibilityEpsilon: a hundredth of the scene's diagonal already lets light through
 // thin walls.
 constexpr float kMaxVisibilityEpsilon = 1e-2f;
+// Visibility::Rays' default τ / δ (docs/visibility.md has the rays a pixel and the error it gives) and its
+// largest value (at 1e6 · δ almost nothing is traced).
+constexpr float kDefaultVisibilityRayThreshold = 4.0f;
+constexpr float kMaxVisibilityRayThreshold = 1e6f;
 
 struct ContextDesc {
     // Required: the module loads the GL 4.5 entry points it uses through it (into its own loader).
@@ -351,6 +359,9 @@ struct Settings {
     // The shadow ray's ε relative to the scene's bounding-box diagonal (glsl/common/slc_visibility.glsl
     // states the convention); 0 = SLC_VISIBILITY_DEFAULT_EPSILON (1e-4). At most kMaxVisibilityEpsilon.
     float visibilityEpsilon = 0.0f;
+    // Visibility::Rays: τ / δ, the shadow-ray roulette's threshold in units of δ; 0 =
+    // kDefaultVisibilityRayThreshold. A VPL contributing c ≥ τ is always traced; below, with probability c / τ.
+    float visibilityRayThreshold = 0.0f;
 };
 
 // The settings a frame runs with: every zero replaced by its default (delta → kDefaultDelta, vplSites →
