@@ -192,6 +192,11 @@ TEST_F(VisibilityGLTest, ReferenceEqualsAnIndependentShadowRaySum) {
                                         {64, 36}, 256);
     expectReferenceEqualsIndependentSum(engine::loadScene((kScenes / "CornellBox/cornellBox.gltf").string(), {}),
                                         {48, 27}, 256);
+    // 8,192 evaluations a pixel, each walking the BVH: far past the 65,535 loop iterations llvmpipe lets
+    // one invocation run (the resumable pass of slc_shade_exhaustive.comp; in one pass the sum came out
+    // 0.67 of the truth).
+    expectReferenceEqualsIndependentSum(engine::loadScene((kScenes / "TwoRooms/TwoRoomsDoorway.gltf").string(), {}),
+                                        {24, 12}, 4096);
 }
 
 TEST_F(VisibilityGLTest, EveryMethodGivesTheNoCullImageWithVisibility) {
@@ -216,9 +221,9 @@ TEST_F(VisibilityGLTest, EveryMethodGivesTheNoCullImageWithVisibility) {
     }
 }
 
-TEST_F(VisibilityGLTest, NoCullInRegionsGivesTheTiledImage) {
-    // K = 1 and 2,048 sites: 4,096 evaluations a pixel, so nocull shades 160 × 90 in 2 × 1 regions of 128
-    // pixels (kEvaluationsPerDispatch); tiled shades in one dispatch per window. Same image, bit for bit.
+TEST_F(VisibilityGLTest, NoCullInResumedPassesGivesTheTiledImage) {
+    // K = 1 and 2,048 sites: 4,096 evaluations a pixel, so nocull's resumable pass takes several dispatches
+    // (its loop budget); tiled shades in one dispatch per window. Same image, bit for bit.
     Frame f(engine::makeBuiltinScene("room"), {160, 90}, 2048, 1);
     slc::Settings s = f.settings.slc;
     const std::vector<glm::vec4> nocull = f.run(s);

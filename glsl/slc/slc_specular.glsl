@@ -109,9 +109,21 @@ void slcStoreSpecular(ivec2 pixel, vec3 specular) {
     imageStore(outSpecular, pixel, vec4(specular, 1.0));
 #endif
 }
-// Split kinds, in a pass that shades both kinds: the glossy VPLs' part of L_s.
-#if SLC_GLOSSY_RECEIVERS
+// Split kinds, in a pass that shades both kinds: the glossy VPLs' part of L_s (read back by the resumable
+// passes of visibility).
+#if SLC_GLOSSY_RECEIVERS && SLC_VISIBILITY
+layout(rgba32f, binding = SLC_IMAGE_GLOSSY_SPECULAR) uniform image2D outGlossySpecular;
+#elif SLC_GLOSSY_RECEIVERS
 layout(rgba32f, binding = SLC_IMAGE_GLOSSY_SPECULAR) uniform writeonly image2D outGlossySpecular;
+#endif
+#if SLC_VISIBILITY
+vec3 slcLoadGlossySpecular(ivec2 pixel) {
+#if SLC_GLOSSY_RECEIVERS
+    return imageLoad(outGlossySpecular, pixel).rgb;
+#else
+    return vec3(0.0);
+#endif
+}
 #endif
 void slcStoreGlossySpecular(ivec2 pixel, vec3 specular) {
 #if SLC_GLOSSY_RECEIVERS

@@ -14,8 +14,10 @@ layout(binding = SLC_UNIT_BVH_TRIANGLES) uniform samplerBuffer slcBvhTriangles;
 // the hit (barycentrics of its second and third vertex). Opaque by default.
 #include "slc/host_occlusion.glsl"
 
-// The nodes this invocation's walks visited (SLC_COUNTER_BVH_NODES, with counters).
+// The nodes this invocation's walks visited (SLC_COUNTER_BVH_NODES, with counters), and the iterations of
+// their loops, nodes and triangles (what llvmpipe's loop limit counts; slc_shade_exhaustive.comp).
 uint slcVisitedNodes = 0u;
+uint slcWalkIterations = 0u;
 
 // Whether any triangle crosses the ray's segment: an any-hit query, so children go in stored order and the
 // walk stops at the first hit the host's hook accepts.
@@ -28,6 +30,7 @@ bool slcOccluded(SlcShadowRay ray) {
     uint node = 0u;
     for (;;) {
         ++slcVisitedNodes;
+        ++slcWalkIterations;
         vec4 lo = texelFetch(slcBvhNodes, int(node) * SLC_BVH_NODE_TEXELS);
         vec4 hi = texelFetch(slcBvhNodes, int(node) * SLC_BVH_NODE_TEXELS + 1);
         if (slcRayHitsBox(ray.origin, inverse, ray.tMax, lo.xyz, hi.xyz)) {
@@ -39,6 +42,7 @@ bool slcOccluded(SlcShadowRay ray) {
                 continue;
             }
             for (uint i = first; i < first + count; ++i) {
+                ++slcWalkIterations;
                 int texel = int(i) * SLC_BVH_TRIANGLE_TEXELS;
                 vec4 a = texelFetch(slcBvhTriangles, texel);
                 vec3 b = texelFetch(slcBvhTriangles, texel + 1).xyz;

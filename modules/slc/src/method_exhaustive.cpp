@@ -1,10 +1,10 @@
 // `reference` and `nocull`: every pixel evaluates every live VPL of its interleave class
 // (slc_shade_exhaustive.comp, one invocation per pixel). `reference` evaluates exactly (SLC_ROULETTE 0);
 // `nocull` runs the roulette estimator without culling (SLC_ROULETTE 1), the image every culling method
-// must reproduce bit for bit. No buffers of their own. With visibility a pixel's evaluations each cast a ray,
-// so the frame is shaded in square regions of at most kEvaluationsPerDispatch evaluations, one dispatch and
-// flush each, so that no single dispatch runs into a driver's watchdog (a pixel's whole sum stays in one
-// invocation: the image is the one-dispatch image).
+// must reproduce bit for bit. No buffers of their own but, with visibility, the resumable pass's progress:
+// every evaluation then walks the BVH, so a dispatch does a bounded piece of each pixel's sum and the next
+// one carries on (slc_shade_exhaustive.comp), which keeps both llvmpipe's loop limit and a GPU watchdog out
+// of reach; the sums are the one-loop sums bit for bit.
 #include "technique.h"
 
 #include "vpl_buffers.h"
@@ -23,10 +23,6 @@ ProgramDesc exhaustiveProgram(bool roulette, bool counters, bool pixelTests, boo
         .define("SLC_PIXEL_TESTS", pixelTests)
         .define("SLC_GLOSSY_RECEIVERS", glossyReceivers);
 }
-
-// Evaluations (VPL × pixel, each with a shadow ray) one dispatch makes at most with visibility: 2^26, about
-// 70 ms of rays at a GPU's 10^9 rays a second, far from Windows' 2 s watchdog.
-constexpr double kEvaluationsPerDispatch = double(1 << 26);
 
 class ExhaustiveTechnique final : public Technique {
 public:
@@ -53,13 +49,11 @@ public:
         const ProgramDesc desc =
             withVisibility(exhaustiveProgram(mRoulette, frame.settings.counters, pixelTests, out.has(Output::Specular)),
                            frame.settings.visibility);
+        glUseProgram(frame.programs.get(desc).id());
         frame.bindSurface();
         if (frame.settings.visibility != Visibility::Off) {
-            const RegionShader& shader = mRegionShaders.get(frame.programs, desc);
-            glUseProgram(shader.id);
-            dispatchInRegions(frame, shader);
+            dispatchResumed(frame);
         } else {
-            glUseProgram(frame.programs.get(desc).id());
             frame.dispatchOverPixels();
         }
         glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
@@ -67,32 +61,27 @@ public:
     }
 
 private:
-    // The frame in square regions of whole pixel groups, each at most kEvaluationsPerDispatch evaluations.
-    struct RegionShader {
-        explicit RegionShader(const gl::Program& p) : id(p.id()), regionOffset(p, "regionOffset") {}
-        GLuint id;
-        gl::Uniform<glm::ivec2> regionOffset;
-    };
-    static void dispatchInRegions(const FrameContext& frame, const RegionShader& shader) {
-        const Settings& s = frame.settings;
-        const int g = shared::SLC_PIXEL_GROUP;
-        // A pixel evaluates its class's VPLs of both kinds; a glossy group's class sees (K / K_g)^2 more.
-        const double perPixel = double(s.vplSites) / double(s.interleave * s.interleave) +
-                                double(s.vplSites) / double(s.glossyInterleave * s.glossyInterleave);
-        const int groups = std::max(1, int(std::sqrt(kEvaluationsPerDispatch / std::max(perPixel, 1.0))) / g);
-        const int side = groups * g;
-        const glm::ivec2 size = frame.inputs.size;
-        for (int y = 0; y < size.y; y += side)
-            for (int x = 0; x < size.x; x += side) {
-                shader.regionOffset.set(glm::ivec2(x, y));
-                glDispatchCompute(groupsFor(std::size_t(std::min(side, size.x - x)), g),
-                                  groupsFor(std::size_t(std::min(side, size.y - y)), g), 1);
-                glFlush();
-            }
+    // With visibility: dispatches until every pixel has finished its sums (slc_shade_exhaustive.comp's
+    // resumable pass), each dispatch a bounded piece of every pixel's work; mProgress holds each pixel's
+    // next evaluation and, after them, the pixels a dispatch left unfinished (read back after each).
+    void dispatchResumed(const FrameContext& frame) {
+        const std::size_t pixels = std::size_t(frame.inputs.size.x) * std::size_t(frame.inputs.size.y);
+        const std::size_t bytes = (pixels + 1) * sizeof(std::uint32_t);
+        if (mProgress.size() != bytes) mProgress = gl::Buffer(frame.name("exhaustive progress"), bytes);
+        mProgress.clearToZero();
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, GLuint(shared::SLC_BINDING_METHOD_OWN), mProgress.id());
+        const std::uint32_t zero = 0;
+        for (std::uint32_t left = 1; left != 0;) {
+            mProgress.upload(&zero, sizeof(zero), pixels * sizeof(std::uint32_t));
+            frame.dispatchOverPixels();
+            glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
+                            GL_BUFFER_UPDATE_BARRIER_BIT);
+            glGetNamedBufferSubData(mProgress.id(), GLintptr(pixels * sizeof(std::uint32_t)), sizeof(left), &left);
+        }
     }
 
     bool mRoulette;
-    ShaderCache<RegionShader> mRegionShaders;  // the programs with visibility (their region uniform)
+    gl::Buffer mProgress;  // visibility's resumable pass: per pixel the next evaluation, then the pixels left
 };
 
 }  // namespace
