@@ -162,11 +162,30 @@ TEST(CliGLTest, EglAndOsmesaGiveTheSameImage) {
 // --glossy-receivers off is the flag absent, bit for bit; with it on (filter off), --indirect is
 // (ρ/π)·E + L_s, so --indirect minus --indirect-specular is the image without glossy receivers up to the
 // rounding of one float addition and subtraction (an ulp of the sum: 2^-23 of it, asserted at 2^-22).
+TEST(CliGLTest, AFlaglessRenderTracesShadowRays) {
+    // slc_render's default is the visible image: stochastic shadow rays (engine::kSampleVisibility).
+    const fs::path flagless = scratch("vis_default.exr"), rays = scratch("vis_rays.exr"), off = scratch("vis_off.exr"),
+                   stats = scratch("vis_default.json");
+    const std::string common = " --scene room --size 64x36 --vpls 1024 --rsm-size 128 --shadow-size 512";
+    ASSERT_EQ(runCli(common + " --indirect " + flagless.string() + " --stats " + stats.string()), 0);
+    ASSERT_EQ(runCli(common + " --visibility rays --indirect " + rays.string()), 0);
+    ASSERT_EQ(runCli(common + " --visibility off --indirect " + off.string()), 0);
+    EXPECT_EQ(engine::readExr(flagless.string()).pixels, engine::readExr(rays.string()).pixels);
+    EXPECT_NE(engine::readExr(flagless.string()).pixels, engine::readExr(off.string()).pixels);
+    std::ifstream in(stats);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["visibility"]["mode"], "rays");
+    EXPECT_EQ(j["visibility"]["ray_threshold"], slc::kDefaultVisibilityRayThreshold);
+}
+
 TEST(CliGLTest, GlossyReceiversAddTheirSpecularAndNothingElse) {
     const fs::path absent = scratch("gr_absent.exr"), off = scratch("gr_off.exr"), on = scratch("gr_on.exr"),
                    specular = scratch("gr_specular.exr"), absentFinal = scratch("gr_absent_final.exr"),
                    offFinal = scratch("gr_off_final.exr");
-    const std::string common = " --scene room --size 96x54 --vpls 2048 --rsm-size 128 --shadow-size 512 --filter off";
+    // Exact visibility: with the default `rays` the shadow rays' roulette weighs each VPL by the receiver's
+    // lobe too (docs/visibility.md), so glossy receivers change which VPLs E traces, by design.
+    const std::string common =
+        " --scene room --size 96x54 --vpls 2048 --rsm-size 128 --shadow-size 512 --filter off --visibility exact";
     ASSERT_EQ(runCli(common + " --indirect " + absent.string() + " --out " + absentFinal.string()), 0);
     ASSERT_EQ(runCli(common + " --glossy-receivers off --indirect " + off.string() + " --out " + offFinal.string()), 0);
     ASSERT_EQ(runCli(common + " --glossy-receivers on --indirect " + on.string() + " --indirect-specular " +

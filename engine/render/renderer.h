@@ -29,6 +29,11 @@
 
 namespace engine {
 
+// The visibility the interactive and command-line samples (slc_render, slc_viewer) render with by default:
+// stochastic shadow rays, the visible image. The module's slc::Settings and RenderSettings keep Off, so
+// hosts, slc_bench's sweeps and the engine's tests are unchanged.
+constexpr slc::Visibility kSampleVisibility = slc::Visibility::Rays;
+
 struct RenderSettings {
     glm::ivec2 size{960, 540};
     float exposure = 1.0f;

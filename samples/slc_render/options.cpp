@@ -23,7 +23,7 @@ std::string usage() {
         text << value;
         return text.str();
     };
-    const slc::Settings d = slc::resolveDefaults(slc::Settings{});
+    const slc::Settings d = slc::resolveDefaults(Options{}.slc);
     return std::string(R"(usage: slc_render [options]
 
 Renders one scene headless with one-bounce indirect light from VPLs (stochastic light culling).

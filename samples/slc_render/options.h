@@ -4,6 +4,7 @@
 #include "flags.h"
 #include "gl/context.h"
 #include "path.h"
+#include "render/renderer.h"
 
 #include <slc/slc.h>
 
@@ -35,7 +36,11 @@ struct Options {
     // image outputs are then frame patterns (path.h).
     std::optional<FramePath> path;
     bool allowOutsideAssets = false;  // --allow-outside-assets: glTF uris may leave the scene's folder
-    slc::Settings slc;
+    slc::Settings slc = [] {
+        slc::Settings s;
+        s.visibility = engine::kSampleVisibility;  // the visible image by default
+        return s;
+    }();
     bool help = false;
 };
 

@@ -125,6 +125,7 @@ public:
         mSettings.slc.vplSites = 16384;
         mSettings.slc.delta = slc::kDefaultDelta;
         mSettings.slc.temporal = slc::Temporal::Accumulate;
+        mSettings.slc.visibility = engine::kSampleVisibility;
         open(scene);
         mViewFbo = engine::gl::Framebuffer("viewer view");
     }
@@ -186,6 +187,9 @@ private:
                 break;
             case GLFW_KEY_B:
                 mSettings.slc.bound = slc::Bound((int(mSettings.slc.bound) + 1) % 3);
+                break;
+            case GLFW_KEY_V:
+                mSettings.slc.visibility = nextValue(mSettings.slc.visibility);
                 break;
             case GLFW_KEY_ESCAPE:
                 mQuit = true;
@@ -518,6 +522,7 @@ private:
         mView = View(view);
         enumCombo("method", mSettings.slc.method);
         enumCombo("bound", mSettings.slc.bound);
+        enumCombo("visibility (V)", mSettings.slc.visibility);
         ImGui::SliderFloat("delta", &mSettings.slc.delta, 1e-4f, 1.0f, "%.4f", ImGuiSliderFlags_Logarithmic);
         ImGui::SliderInt("VPL sites", &mSettings.slc.vplSites, 64, 65536, "%d", ImGuiSliderFlags_Logarithmic);
         int k = slc::resolveDefaults(mSettings.slc).interleave;
