@@ -322,6 +322,34 @@ TEST_F(VisibilityGLTest, RaysConvergeToExactVisibilityOverSeedsWithFewerRays) {
         reference, s, f.settings.size, [&](const slc::Settings& t) { return f.run(t); }, "E with shadow rays");
 }
 
+TEST_F(VisibilityGLTest, ALightMovedBehindAWallDarkensItsOldRoomWithinThreeFrames) {
+    // The closed rooms, the light first in the camera's room (x > 0), accumulated with shadow rays; then
+    // moved behind the shared wall. The camera's room then gets no light at all (direct and the visible
+    // indirect are both 0), and the history, rejected by the gradient test, must follow within 3 frames.
+    engine::Scene scene = engine::loadScene((kScenes / "TwoRooms/TwoRoomsClosed.gltf").string(), {});
+    engine::Light light = scene.light;
+    light.position.x = 2.0f;  // the camera's room
+    scene.light = light;
+    Frame f(scene, {64, 36}, 4096, 4);
+    f.settings.slc.visibility = slc::Visibility::Rays;
+    f.settings.slc.temporal = slc::Temporal::Accumulate;
+    f.settings.slc.filter = true;
+    auto meanE = [&](std::uint32_t frame) {
+        f.settings.frameIndex = frame;
+        f.renderer.render(f.settings);
+        return totalOf(readTexture(f.renderer.irradianceTexture(), f.settings.size));
+    };
+    double lit = 0.0;
+    for (std::uint32_t frame = 0; frame < 8; ++frame) lit = meanE(frame);
+    ASSERT_GT(lit, 0.0);
+    light.position.x = -2.0f;  // behind the wall
+    f.renderer.setLight(light);
+    double after[3];
+    for (std::uint32_t k = 0; k < 3; ++k) after[k] = meanE(8 + k);
+    std::printf("E in the old room: lit %.4g, then %.4g, %.4g, %.4g\n", lit, after[0], after[1], after[2]);
+    EXPECT_LE(after[2], 0.01 * lit) << "the history kept the light behind the wall";
+}
+
 TEST_F(VisibilityGLTest, TheClosedRoomIsBlackWithVisibilityAndLitWithout) {
     const engine::Scene closed = engine::loadScene((kScenes / "TwoRooms/TwoRoomsClosed.gltf").string(), {});
     Frame f(closed, {96, 54}, 4096, 4);
