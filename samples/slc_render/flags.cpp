@@ -48,6 +48,13 @@ float parsePositive(const std::string& flag, const std::string& text) {
     return value;
 }
 
+float parsePositiveAtMost(const std::string& flag, const std::string& text, float most) {
+    const float value = parsePositive(flag, text);
+    if (!(value <= most))
+        throw UsageError(flag + ": expected a number in (0, " + std::to_string(most) + "], got '" + text + "'");
+    return value;
+}
+
 std::string parsePath(const std::string& flag, const std::string& text) {
     if (text.empty()) throw UsageError(flag + ": expected a file path, got an empty one (an unset shell variable?)");
     return text;

@@ -23,6 +23,8 @@ long parseInteger(const std::string& flag, const std::string& text, long lo, lon
 std::uint32_t parseSeed(const std::string& flag, const std::string& text);
 // A finite number > 0, all of the text (subnormal numbers are finite numbers).
 float parsePositive(const std::string& flag, const std::string& text);
+// A finite number in (0, most].
+float parsePositiveAtMost(const std::string& flag, const std::string& text, float most);
 // A path: any text but the empty one.
 std::string parsePath(const std::string& flag, const std::string& text);
 // WxH, each in [1, 16384].

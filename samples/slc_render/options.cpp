@@ -216,18 +216,10 @@ Options parseOptions(const std::vector<std::string>& args) {
         {"--site-sampling", [&](auto& f, auto& v) { parseName(f, v, o.slc.siteSampling); }},
         {"--visibility", [&](auto& f, auto& v) { parseName(f, v, o.slc.visibility); }},
         {"--visibility-epsilon",
-         [&](auto& f, auto& v) {
-             o.slc.visibilityEpsilon = parsePositive(f, v);
-             if (!(o.slc.visibilityEpsilon <= slc::kMaxVisibilityEpsilon))
-                 throw UsageError(f + ": expected a number in (0, " + std::to_string(slc::kMaxVisibilityEpsilon) +
-                                  "], got '" + v + "'");
-         }},
+         [&](auto& f, auto& v) { o.slc.visibilityEpsilon = parsePositiveAtMost(f, v, slc::kMaxVisibilityEpsilon); }},
         {"--visibility-rays",
          [&](auto& f, auto& v) {
-             o.slc.visibilityRayThreshold = parsePositive(f, v);
-             if (!(o.slc.visibilityRayThreshold <= slc::kMaxVisibilityRayThreshold))
-                 throw UsageError(f + ": expected a number in (0, " + std::to_string(slc::kMaxVisibilityRayThreshold) +
-                                  "], got '" + v + "'");
+             o.slc.visibilityRayThreshold = parsePositiveAtMost(f, v, slc::kMaxVisibilityRayThreshold);
          }},
         {"--pixel-tests", [&](auto& f, auto& v) { o.slc.pixelTests = parseOnOff(f, v); }},
         {"--glossy-receivers", [&](auto& f, auto& v) { o.slc.glossyReceivers = parseOnOff(f, v); }},

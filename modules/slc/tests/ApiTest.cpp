@@ -7,6 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include <algorithm>
 #include <set>
 
@@ -40,6 +43,22 @@ TEST(ApiTest, BadSettingsAreExplained) {
     s = {};
     s.vplSites = slc::kMaxVplSites + 1;
     EXPECT_NE(slc::validate(s).find("VPL sites"), std::string::npos);
+    // Visibility: the enum within its values, ε and τ within their ranges.
+    s = {};
+    s.visibility = slc::Visibility(7);
+    EXPECT_NE(slc::validate(s).find("visibility must be one of off, exact, rays (got 7)"), std::string::npos)
+        << slc::validate(s);
+    for (float epsilon : {-1.0f, 0.5f, std::nanf("")}) {
+        s = {};
+        s.visibilityEpsilon = epsilon;
+        EXPECT_NE(slc::validate(s).find("visibilityEpsilon"), std::string::npos) << epsilon;
+    }
+    for (float threshold : {-1.0f, 2e6f, std::numeric_limits<float>::infinity()}) {
+        s = {};
+        s.visibilityRayThreshold = threshold;
+        EXPECT_NE(slc::validate(s).find("visibilityRayThreshold"), std::string::npos) << threshold;
+    }
+    EXPECT_EQ(slc::resolveDefaults(slc::Settings{}).visibilityRayThreshold, slc::kDefaultVisibilityRayThreshold);
 }
 
 TEST(ApiTest, EnumNamesRoundTrip) {
