@@ -45,6 +45,8 @@ std::string validate(const Settings& requested) {
             << "); ";
     if (s.historyCap < 1 || s.historyCap > kMaxHistoryCap)
         why << "historyCap must be in [1, " << kMaxHistoryCap << "] (got " << s.historyCap << "); ";
+    if (s.kinds != VplKinds::All && s.kinds != VplKinds::Diffuse && s.kinds != VplKinds::Glossy)
+        why << "kinds must be one of " << joinedNames<VplKinds>(", ") << " (got " << std::uint32_t(s.kinds) << "); ";
     if (s.visibility != Visibility::Off && s.visibility != Visibility::Exact && s.visibility != Visibility::Rays)
         why << "visibility must be one of " << joinedNames<Visibility>(", ") << " (got " << int(s.visibility) << "); ";
     if (!(std::isfinite(s.visibilityEpsilon) && s.visibilityEpsilon > 0.0f &&
@@ -64,6 +66,10 @@ std::string validate(const FrameInputs& in) {
     if (in.size.x <= 0 || in.size.y <= 0) return "frame size must be positive";
     if (in.depth == 0 && in.gbuffer[0] == 0) return "no G-buffer texture given";
     if (in.rsmSize.x <= 0 || in.rsmSize.y <= 0) return "RSM size must be positive";
+    if (in.sceneVplKinds != VplKinds::All && in.sceneVplKinds != VplKinds::Diffuse &&
+        in.sceneVplKinds != VplKinds::Glossy)
+        return "sceneVplKinds must be one of " + joinedNames<VplKinds>(", ") + " (got " +
+               std::to_string(std::uint32_t(in.sceneVplKinds)) + ")";
     return {};
 }
 

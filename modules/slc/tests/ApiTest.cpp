@@ -43,6 +43,18 @@ TEST(ApiTest, BadSettingsAreExplained) {
     s = {};
     s.vplSites = slc::kMaxVplSites + 1;
     EXPECT_NE(slc::validate(s).find("VPL sites"), std::string::npos);
+    // VplKinds is no bitmask: a value outside its list rendered black.
+    s = {};
+    s.kinds = slc::VplKinds(7);
+    EXPECT_NE(slc::validate(s).find("kinds must be one of all, diffuse, glossy (got 7)"), std::string::npos)
+        << slc::validate(s);
+    slc::FrameInputs in;
+    in.size = {4, 4};
+    in.depth = 1;
+    in.rsmSize = {4, 4};
+    EXPECT_EQ(slc::validate(in), "");
+    in.sceneVplKinds = slc::VplKinds(9);
+    EXPECT_EQ(slc::validate(in), "sceneVplKinds must be one of all, diffuse, glossy (got 9)");
     // Visibility: the enum within its values, ε and τ within their ranges.
     s = {};
     s.visibility = slc::Visibility(7);
