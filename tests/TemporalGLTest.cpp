@@ -314,6 +314,21 @@ TEST_F(TemporalGLTest, SettingsFrameIndicesAndMethodsResetOrKeepAsDocumented) {
     EXPECT_TRUE(slc::debug::temporalHistory(slc, slc::Output::Irradiance).empty())
         << "the history outlived accumulation";
     EXPECT_EQ(frame(10, other).reset, "first frame");
+    // The filter: with glossy groups (the default K_g = K/2) it decides whether the glossy VPLs' part is a
+    // history of its own, so a toggle starts a new one, whose frame is the one without accumulation (a kept
+    // history gave 0.077x the mean E after 12 filtered frames of an all-glossy RSM).
+    slc::Settings unfiltered = other;
+    unfiltered.filter = false;
+    EXPECT_TRUE(frame(11, other).kept);
+    EXPECT_EQ(frame(12, unfiltered).reset, "settings");
+    const std::vector<glm::vec4> toggled = readTexture(scene.renderer.irradianceTexture(), scene.settings.size);
+    slc::Settings alone = slc::accumulationFrameSettings(unfiltered, 12);
+    alone.temporal = slc::Temporal::Off;
+    frame(12, alone);
+    const std::vector<glm::vec4> fresh = readTexture(scene.renderer.irradianceTexture(), scene.settings.size);
+    EXPECT_EQ(std::memcmp(toggled.data(), fresh.data(), fresh.size() * sizeof(glm::vec4)), 0);
+    EXPECT_EQ(frame(13, unfiltered).reset, "first frame");
+    EXPECT_EQ(frame(14, other).reset, "settings");
 }
 
 }  // namespace

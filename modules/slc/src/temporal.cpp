@@ -23,10 +23,13 @@ ProgramDesc blendProgram() {
 // The settings whose change alters what a frame estimates (so a history of the old frames would not
 // converge to the new image). The method, bound, tile, counters and the filter do not: every method has
 // the same image, and the filter reads the history without entering it.
+// The filter is here too: with glossy groups it decides whether the glossy VPLs' part is a history of its
+// own (split kinds) or inside E's, so a toggle kept a history that missed a part (0.077x the mean E after
+// 12 frames of an all-glossy RSM).
 bool sameEstimator(const Settings& a, const Settings& b) {
-    return a.seed == b.seed && a.vplSeed == b.vplSeed && a.delta == b.delta && a.vplSites == b.vplSites &&
-           a.interleave == b.interleave && a.glossyInterleave == b.glossyInterleave && a.kinds == b.kinds &&
-           a.glossyReceivers == b.glossyReceivers && a.receiverRoulette == b.receiverRoulette &&
+    return a.filter == b.filter && a.seed == b.seed && a.vplSeed == b.vplSeed && a.delta == b.delta &&
+           a.vplSites == b.vplSites && a.interleave == b.interleave && a.glossyInterleave == b.glossyInterleave &&
+           a.kinds == b.kinds && a.glossyReceivers == b.glossyReceivers && a.receiverRoulette == b.receiverRoulette &&
            a.minDistance == b.minDistance && a.freezeVpls == b.freezeVpls && a.temporalChange == b.temporalChange &&
            a.glossyVpls == b.glossyVpls && a.siteSampling == b.siteSampling && a.visibility == b.visibility &&
            a.visibilityEpsilon == b.visibilityEpsilon && a.visibilityRayThreshold == b.visibilityRayThreshold;

@@ -199,7 +199,7 @@ TEST_F(HostStateGLTest, EveryMethodGivesTheHostItsStateBack) {
     // and with glossy receivers, which bind SLC_IMAGE_SPECULAR (and splat SLC_UNIT_SPECULAR_INPUT).
     slc::gl::Texture specular("test specular", GL_RGBA32F, 24, 24);
     // Temporal accumulation (variant 3) binds the history's units and images: a first frame (the clean
-    // image), then a kept one whose light moved (reprojection, the gradient test, the blend and the
+    // image), then a filtered history and a kept frame of it whose light moved (reprojection, the gradient test, the blend and the
     // filter's accumulated permutation), then its stats (a read-back of the history). Importance-sampled
     // sites (variant 4) bind the site CDF's unit and image; visibility (variant 5) the BVH's units.
     for (int variant = 0; variant < 6; ++variant)
@@ -234,11 +234,15 @@ TEST_F(HostStateGLTest, EveryMethodGivesTheHostItsStateBack) {
                 const std::vector<glm::vec4> first = readOut();
                 EXPECT_EQ(std::memcmp(first.data(), clean.at(method).data(), first.size() * sizeof(glm::vec4)), 0)
                     << what << ": the first accumulated frame is not the clean frame";
-                moved.frameIndex = 1;
-                moved.light.position += glm::vec3(0.01f, 0.0f, 0.0f);
-                moved.rsmGeneration += 1;
+                // The filter's accumulated permutation: a filtered history (a filter toggle starts one),
+                // then a kept frame of it whose light moved.
                 slc::Settings filtered = s;
                 filtered.filter = true;
+                moved.frameIndex = 1;
+                mSlc->render(moved, filtered, mOut.id(), specular.id());
+                moved.frameIndex = 2;
+                moved.light.position += glm::vec3(0.01f, 0.0f, 0.0f);
+                moved.rsmGeneration += 1;
                 mSlc->render(moved, filtered, mOut.id(), specular.id());
                 expectHostState(", kept frame");
                 EXPECT_TRUE(mSlc->stats().temporal.kept) << what;
