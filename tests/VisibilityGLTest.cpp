@@ -413,4 +413,37 @@ TEST_F(VisibilityGLTest, MissingOrHostileGeometryIsRefusedByNameOrRenderedRight)
         ASSERT_TRUE(std::isfinite(p.r) && std::isfinite(p.g) && std::isfinite(p.b));
 }
 
+TEST_F(VisibilityGLTest, TheOcclusionHookDecidesWhatBlocksAndAMistakeFailsAtCreation) {
+    const engine::Scene closed = engine::loadScene((kScenes / "TwoRooms/TwoRoomsClosed.gltf").string(), {});
+    Frame f(closed, {48, 27}, 1024, 4);
+    slc::Settings s = f.settings.slc;
+    s.visibility = slc::Visibility::Off;
+    const std::vector<glm::vec4> open = f.run(s);
+    // A context whose hook lets every ray through: visibility then gives the V = 1 image bit for bit.
+    slc::ContextDesc desc;
+    desc.getProcAddress = GLTest::context().procAddress();
+    desc.surfaceDecodeGlsl = f.renderer.surfaceDecodeGlsl().c_str();
+    desc.occlusionGlsl = "bool slcOccludes(uint primitive, vec2 barycentrics) { return false; }\n";
+    std::unique_ptr<slc::Context> through = slc::Context::create(desc);
+    s.visibility = slc::Visibility::Exact;
+    through->render(f.inputs(), s, f.renderer.irradianceTexture());
+    EXPECT_EQ(pixelsDiffering(readTexture(f.renderer.irradianceTexture(), f.settings.size), open), 0);
+    EXPECT_GT(totalOf(open), 0.0);
+    // The hook by its primitive: the shared wall's two triangles are the last two of the 22
+    // (make_two_rooms.py); letting only them through lights the far room again.
+    desc.occlusionGlsl = "bool slcOccludes(uint primitive, vec2 barycentrics) { return primitive < 20u; }\n";
+    std::unique_ptr<slc::Context> wallless = slc::Context::create(desc);
+    wallless->render(f.inputs(), s, f.renderer.irradianceTexture());
+    EXPECT_GT(totalOf(readTexture(f.renderer.irradianceTexture(), f.settings.size)), 0.1 * totalOf(open));
+    desc.occlusionGlsl = "bool slcOccludes(uint primitive, vec2 barycentrics) { return nonsense; }\n";
+    desc.occlusionName = "my alpha mask";
+    try {
+        slc::Context::create(desc);
+        ADD_FAILURE() << "a broken occlusion hook was accepted";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("my alpha mask"), std::string::npos) << e.what();
+    }
+    forgetExpectedGlErrors();  // the driver reported the broken hook's compile errors, as it should
+}
+
 }  // namespace

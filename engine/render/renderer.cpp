@@ -162,11 +162,11 @@ Renderer::Renderer(ProcLoader getProcAddress, slc::TimingClock timing)
     mShaders.add(engineSources);
     // The decode sees the engine's constants (its depth convention) through the shared header's text: the
     // module compiles the decode without the engine's includes.
-    const std::string decode = findSource(engineSources, "engine/engine_shared.glsl") +
-                               findSource(engineSources, "engine/engine_surface_decode.glsl");
+    mSurfaceDecode = findSource(engineSources, "engine/engine_shared.glsl") +
+                     findSource(engineSources, "engine/engine_surface_decode.glsl");
     slc::ContextDesc desc;
     desc.getProcAddress = getProcAddress;
-    desc.surfaceDecodeGlsl = decode.c_str();
+    desc.surfaceDecodeGlsl = mSurfaceDecode.c_str();
     desc.timing = timing;
     desc.label = "slc";
     mSlc = slc::Context::create(desc);

@@ -145,6 +145,9 @@ public:
     // The module inputs of the last frame and its output texture, so that tests and benchmarks can rerun
     // the module alone (other seeds, methods) on the same G-buffer and RSM.
     const slc::FrameInputs& slcInputs() const { return mSlcInputs; }
+    // The GLSL the engine hands the module as ContextDesc::surfaceDecodeGlsl (for tests that make contexts
+    // of their own over the engine's G-buffer).
+    const std::string& surfaceDecodeGlsl() const { return mSurfaceDecode; }
     GLuint irradianceTexture() const { return mIrradiance.id(); }
     GLuint specularTexture() const { return mSpecular.id(); }
 
@@ -176,7 +179,8 @@ private:
     };
     std::vector<Draw> mDraws;
     gl::Buffer mVertices, mIndices;
-    slc::Geometry mGeometry;  // the scene's triangles for visibility (FrameInputs::geometry)
+    slc::Geometry mGeometry;     // the scene's triangles for visibility (FrameInputs::geometry)
+    std::string mSurfaceDecode;  // ContextDesc::surfaceDecodeGlsl's text
     gl::VertexArray mVao;
     glm::ivec2 mSize{0, 0};
     int mShadowSize = 0, mRsmSize = 0;

@@ -166,6 +166,12 @@ public:
         mSurfaceDecodeName = desc.surfaceDecodeName ? desc.surfaceDecodeName : "surfaceDecodeGlsl";
         compileHostCode(VplGenerator::programs().front(), desc.rsmDecodeName, "rsmDecodeGlsl", "host_rsm_decode",
                         moduleNames, GL_SHADER_STORAGE_BLOCK, "SlcRawDiffuseVplBlock");
+        // The occlusion hook, where the host has one, in a program that casts shadow rays (`reference`'s).
+        if (desc.occlusionGlsl)
+            compileHostCode(withVisibility(ProgramDesc::computeStage("slc/slc_shade_exhaustive.comp", "occlusion hook"),
+                                           Visibility::Exact),
+                            desc.occlusionName, "occlusionGlsl", "host_occlusion", moduleNames, GL_UNIFORM,
+                            "outIrradiance");
         mFrameBlock = gl::Buffer(mEnv.label + "/frame uniforms", sizeof(shared::SlcFrameUniforms));
     }
 

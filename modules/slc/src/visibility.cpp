@@ -20,7 +20,10 @@ std::vector<unsigned char> readHostBuffer(GLuint name, std::size_t offset, std::
     if (name == 0 || !glIsBuffer(name))
         throw std::invalid_argument(what + " is " + std::to_string(name) + ", no GL buffer");
     GLint64 size = 0;
+    GLint mapped = GL_FALSE;
     glGetNamedBufferParameteri64v(name, GL_BUFFER_SIZE, &size);
+    glGetNamedBufferParameteriv(name, GL_BUFFER_MAPPED, &mapped);
+    if (mapped) throw std::invalid_argument(what + " is mapped: unmap it before render() reads the geometry");
     if (offset > std::size_t(size) || bytes > std::size_t(size) - offset)
         throw std::invalid_argument(what + ": " + std::to_string(bytes) + " bytes at offset " + std::to_string(offset) +
                                     " pass the buffer's end (" + std::to_string(size) + " bytes)");
