@@ -68,10 +68,11 @@ int pixelsDiffering(const std::vector<glm::vec4>& a, const std::vector<glm::vec4
     return differing;
 }
 
-// `room` with its torus replaced by a box on the floor (24 triangles in all, so that the CPU caster can
-// test every triangle for every ray).
+// `room` with its torus replaced by a box on the floor: a larger occluder (V = 1 is 10 % too bright there
+// against room's 6 %).
 engine::Scene roomWithABox() {
     engine::Scene s = engine::makeBuiltinScene("room");
+    s.name = "room with a box";
     s.meshes.pop_back();  // the torus
     s.meshes.push_back(engine::makeBox({-0.6f, 0.0f, -1.0f}, {0.4f, 1.1f, 0.2f}, 0, false));
     return s;
@@ -187,6 +188,7 @@ void expectReferenceEqualsIndependentSum(const engine::Scene& scene, glm::ivec2 
 }
 
 TEST_F(VisibilityGLTest, ReferenceEqualsAnIndependentShadowRaySum) {
+    expectReferenceEqualsIndependentSum(engine::makeBuiltinScene("room"), {32, 18}, 128);
     expectReferenceEqualsIndependentSum(roomWithABox(), {64, 36}, 256);
     expectReferenceEqualsIndependentSum(engine::loadScene((kScenes / "TwoRooms/TwoRoomsDoorway.gltf").string(), {}),
                                         {64, 36}, 256);
