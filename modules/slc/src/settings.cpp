@@ -9,6 +9,19 @@
 
 namespace slc {
 
+namespace {
+// Whether an enum holds one of its listed values (a cast from a number may hold any other).
+template <class Enum> bool listed(Enum value) {
+    for (Enum v : allValues<Enum>())
+        if (v == value) return true;
+    return false;
+}
+template <class Enum> void checkListed(std::ostringstream& why, const char* field, Enum value) {
+    if (!listed(value))
+        why << field << " must be one of " << joinedNames<Enum>(", ") << " (got " << long(value) << "); ";
+}
+}  // namespace
+
 Settings resolveDefaults(const Settings& requested) {
     Settings s = requested;
     if (s.delta == 0.0f) s.delta = kDefaultDelta;
@@ -45,10 +58,18 @@ std::string validate(const Settings& requested) {
             << "); ";
     if (s.historyCap < 1 || s.historyCap > kMaxHistoryCap)
         why << "historyCap must be in [1, " << kMaxHistoryCap << "] (got " << s.historyCap << "); ";
-    if (s.kinds != VplKinds::All && s.kinds != VplKinds::Diffuse && s.kinds != VplKinds::Glossy)
-        why << "kinds must be one of " << joinedNames<VplKinds>(", ") << " (got " << std::uint32_t(s.kinds) << "); ";
-    if (s.visibility != Visibility::Off && s.visibility != Visibility::Exact && s.visibility != Visibility::Rays)
-        why << "visibility must be one of " << joinedNames<Visibility>(", ") << " (got " << int(s.visibility) << "); ";
+    // Every enum within its list (a number cast to one is refused by name, never rendered black). The method
+    // is the registry's to check (Context::render: "no technique is registered for method N"), since a
+    // context made over a registry of its own may hold techniques slc.h does not name.
+    checkListed(why, "bound", s.bound);
+    checkListed(why, "kinds", s.kinds);
+    checkListed(why, "filterEdge", s.filterEdge);
+    checkListed(why, "glossyVpls", s.glossyVpls);
+    checkListed(why, "siteSampling", s.siteSampling);
+    checkListed(why, "conservative", s.conservative);
+    checkListed(why, "temporal", s.temporal);
+    checkListed(why, "temporalChange", s.temporalChange);
+    checkListed(why, "visibility", s.visibility);
     if (!(std::isfinite(s.visibilityEpsilon) && s.visibilityEpsilon > 0.0f &&
           s.visibilityEpsilon <= kMaxVisibilityEpsilon))
         why << "visibilityEpsilon must be a finite number in (0, " << kMaxVisibilityEpsilon << "] (got "
@@ -66,10 +87,12 @@ std::string validate(const FrameInputs& in) {
     if (in.size.x <= 0 || in.size.y <= 0) return "frame size must be positive";
     if (in.depth == 0 && in.gbuffer[0] == 0) return "no G-buffer texture given";
     if (in.rsmSize.x <= 0 || in.rsmSize.y <= 0) return "RSM size must be positive";
-    if (in.sceneVplKinds != VplKinds::All && in.sceneVplKinds != VplKinds::Diffuse &&
-        in.sceneVplKinds != VplKinds::Glossy)
+    if (!listed(in.sceneVplKinds))
         return "sceneVplKinds must be one of " + joinedNames<VplKinds>(", ") + " (got " +
                std::to_string(std::uint32_t(in.sceneVplKinds)) + ")";
+    if (!listed(in.light.type))
+        return "light.type must be one of " + joinedNames<LightType>(", ") + " (got " +
+               std::to_string(int(in.light.type)) + ")";
     return {};
 }
 

@@ -55,6 +55,35 @@ TEST(ApiTest, BadSettingsAreExplained) {
     EXPECT_EQ(slc::validate(in), "");
     in.sceneVplKinds = slc::VplKinds(9);
     EXPECT_EQ(slc::validate(in), "sceneVplKinds must be one of all, diffuse, glossy (got 9)");
+    // Every enum of the settings within its list (issue 40: Bound(9), Temporal(5), FilterEdge(4) were accepted).
+    auto refused = [](const slc::Settings& bad, const char* field) {
+        EXPECT_NE(slc::validate(bad).find(std::string(field) + " must be one of"), std::string::npos)
+            << field << ": " << slc::validate(bad);
+    };
+    s = {};
+    s.bound = slc::Bound(9);
+    refused(s, "bound");
+    s = {};
+    s.temporal = slc::Temporal(5);
+    refused(s, "temporal");
+    s = {};
+    s.temporalChange = slc::TemporalChange(3);
+    refused(s, "temporalChange");
+    s = {};
+    s.filterEdge = slc::FilterEdge(4);
+    refused(s, "filterEdge");
+    s = {};
+    s.glossyVpls = slc::GlossyVpls(2);
+    refused(s, "glossyVpls");
+    s = {};
+    s.siteSampling = slc::SiteSampling(2);
+    refused(s, "siteSampling");
+    s = {};
+    s.conservative = slc::Conservative(3);
+    refused(s, "conservative");
+    in.sceneVplKinds = slc::VplKinds::All;
+    in.light.type = slc::LightType(3);
+    EXPECT_EQ(slc::validate(in), "light.type must be one of spot, directional, point (got 3)");
     // Visibility: the enum within its values, ε and τ within their ranges.
     s = {};
     s.visibility = slc::Visibility(7);
