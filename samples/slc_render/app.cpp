@@ -102,7 +102,10 @@ json temporalJson(const slc::Settings& settings, const slc::TemporalStats& t, gl
     return out;
 }
 
-json visibilityJson(const slc::Settings& settings, const slc::VisibilityStats& v, bool counted) {
+// `counted`: the frame had counters (rays a pixel); the ray rate is the frame's rays over its cull_shade pass,
+// where they are cast (with the culling and the shading: a lower bound of the trace rate).
+json visibilityJson(const slc::Settings& settings, const slc::FrameStats& stats, glm::ivec2 size) {
+    const slc::VisibilityStats& v = stats.visibility;
     const slc::Settings s = slc::resolveDefaults(settings);
     json out = {{"mode", slc::toString(s.visibility)}};
     if (!v.enabled) return out;
@@ -117,9 +120,12 @@ json visibilityJson(const slc::Settings& settings, const slc::VisibilityStats& v
     out["bvh_depth"] = v.depth;
     out["bvh_bytes"] = v.bytes;
     out["build_ms"] = v.buildMs;
-    if (counted) {
+    if (stats.countersValid) {
         out["rays_per_pixel"] = v.raysPerPixel;
         out["bvh_nodes_per_ray"] = v.nodesPerRay;
+        for (const slc::PassTime& p : stats.passes)
+            if (p.name == "cull_shade" && p.ms > 0.0)
+                out["rays_per_second_in_cull_shade"] = v.raysPerPixel * double(size.x) * double(size.y) / (p.ms * 1e-3);
     }
     return out;
 }
@@ -362,7 +368,7 @@ int run(const Options& o) {
                     {"later_median", engine::median(std::vector<double>(totals.begin() + 1, totals.end()))}};
             if (stats.countersValid) stats_json["counters"] = countersJson(stats);
             stats_json["temporal"] = temporalJson(o.slc, stats.temporal, o.size);
-            stats_json["visibility"] = visibilityJson(o.slc, stats.visibility, stats.countersValid);
+            stats_json["visibility"] = visibilityJson(o.slc, stats, o.size);
             if (o.path) stats_json["per_frame"] = std::move(perFrame);
             const std::size_t index = outputs.plan(o.outStats);
             outputs.set(index, jsonText(stats_json));
