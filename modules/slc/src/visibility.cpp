@@ -169,6 +169,8 @@ float SceneBvh::epsilon(float relative) const {
     return std::max(relative * mDiagonal, ulps);
 }
 
-void SceneBvh::release() { *this = SceneBvh(); }
+void SceneBvh::release() {
+    if (mStats.enabled) *this = SceneBvh();  // frames without visibility find nothing to give back
+}
 
 }  // namespace slc::detail
