@@ -263,6 +263,27 @@ TEST_F(VisibilityGLTest, EveryMethodTracesTheSameRaysAndCountsThem) {
     EXPECT_EQ(f.renderer.slc().stats().visibility.raysPerPixel, 0.0);
 }
 
+TEST_F(VisibilityGLTest, CountersTimeTheRaysApartWithoutChangingTheImage) {
+    // With counters a frame also shades once without visibility, first, to time the rays (traceMs); its own
+    // pass then writes every output anew, so the image is the frame's without counters, bit for bit, in a
+    // method of lists (tiled) and in the one that blends (splat).
+    Frame f(engine::makeBuiltinScene("room"), {64, 36}, 1024, 4);
+    slc::Settings s = f.settings.slc;
+    for (slc::Method m : {slc::Method::Tiled, slc::Method::Splat}) {
+        s.method = m;
+        s.counters = false;
+        const std::vector<glm::vec4> plain = f.run(s);
+        EXPECT_EQ(f.renderer.slc().stats().visibility.cullShadeWithoutVisibilityMs, 0.0);
+        s.counters = true;
+        EXPECT_EQ(pixelsDiffering(f.run(s), plain), 0) << slc::toString(m);
+        const slc::VisibilityStats v = f.renderer.slc().stats().visibility;
+        // Exact traces about 20 rays a pixel here, which on llvmpipe costs more than the shading without
+        // them (measured: the pass takes 2-4 times as long), far beyond the timing's noise.
+        EXPECT_GT(v.cullShadeWithoutVisibilityMs, 0.0) << slc::toString(m);
+        EXPECT_GT(v.traceMs, 0.0) << slc::toString(m);
+    }
+}
+
 TEST_F(VisibilityGLTest, AVisibilityChangeOrANewGeometryVersionStartsANewHistory) {
     Frame f(engine::makeBuiltinScene("room"), {32, 18}, 256, 2);
     slc::Settings s = f.settings.slc;

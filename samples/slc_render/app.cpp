@@ -102,8 +102,9 @@ json temporalJson(const slc::Settings& settings, const slc::TemporalStats& t, gl
     return out;
 }
 
-// `counted`: the frame had counters (rays a pixel); the ray rate is the frame's rays over its cull_shade pass,
-// where they are cast (with the culling and the shading: a lower bound of the trace rate).
+// With counters (rays a pixel): the ray rate twice, the frame's rays over its cull_shade pass, where they
+// are cast (with the culling and the shading: a lower bound), and over trace_ms, that pass's time less the
+// same pass's without visibility (VisibilityStats::traceMs).
 json visibilityJson(const slc::Settings& settings, const slc::FrameStats& stats, glm::ivec2 size) {
     const slc::VisibilityStats& v = stats.visibility;
     const slc::Settings s = slc::resolveDefaults(settings);
@@ -123,9 +124,12 @@ json visibilityJson(const slc::Settings& settings, const slc::FrameStats& stats,
     if (stats.countersValid) {
         out["rays_per_pixel"] = v.raysPerPixel;
         out["bvh_nodes_per_ray"] = v.nodesPerRay;
+        const double rays = v.raysPerPixel * double(size.x) * double(size.y);
         for (const slc::PassTime& p : stats.passes)
-            if (p.name == "cull_shade" && p.ms > 0.0)
-                out["rays_per_second_in_cull_shade"] = v.raysPerPixel * double(size.x) * double(size.y) / (p.ms * 1e-3);
+            if (p.name == "cull_shade" && p.ms > 0.0) out["rays_per_second_in_cull_shade"] = rays / (p.ms * 1e-3);
+        out["cull_shade_without_visibility_ms"] = v.cullShadeWithoutVisibilityMs;
+        out["trace_ms"] = v.traceMs;
+        if (v.traceMs > 0.0) out["rays_per_second"] = rays / (v.traceMs * 1e-3);
     }
     return out;
 }

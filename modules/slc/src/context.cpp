@@ -136,7 +136,8 @@ public:
     ContextImpl(const ContextDesc& desc, const std::vector<TechniqueRegistration>& registry)
         : mEnv(makeEnv(loadGl(desc))), mProgramCache(mShaders, mEnv.label), mProxy(mEnv.label),
           mClock(resolveTimingClock(desc.timing, rendererName())),
-          mTimer(mClock == TimingClock::Query ? gl::PassTimer::Clock::Query : gl::PassTimer::Clock::Finish) {
+          mTimer(mClock == TimingClock::Query ? gl::PassTimer::Clock::Query : gl::PassTimer::Clock::Finish),
+          mTimerWithoutVisibility(mTimer.clock()) {
         // The module's own text (its resources are told from the host's by it: host_code.h).
         std::vector<ShaderSource> moduleSources = moduleShaderSources();
         mShaders.add(moduleSources);
@@ -293,6 +294,7 @@ public:
                 mVplRsmGeneration = in.rsmGeneration;
                 mVplLight = in.light;
             }
+            if (visibility && s.counters) timeShadingWithoutVisibility(technique, frame, out);
             if (s.counters) mVpls.clearCounters();
             {
                 gl::PassTimer::Scope pass(mTimer, "cull_shade");
@@ -344,6 +346,7 @@ public:
         if (mFrameRendered) mStats.passes = mergeSameNames(mTimer.latest());
         FrameStats out = mStats;
         if (!mFrameRendered) return out;
+        if (out.visibility.enabled && mSettings.counters) timeTrace(out);
         if (mSettings.temporal == Temporal::Accumulate) out.temporal = mTemporal.stats(mTemporalPlan);
         const std::vector<shared::SlcClassRange> ranges = mVpls.downloadClassRanges();
         for (std::size_t k = 0; k < ranges.size(); ++k) {
@@ -403,6 +406,38 @@ private:
             throw std::runtime_error("slc::Context::create: " + why);
         return *compiled;
     }
+    // With visibility and counters: the frame's shading pass once more with visibility off, timed on a timer of
+    // its own, before the frame's own pass (which then writes every output, list and counter anew), so that
+    // the stats can tell the shadow rays' share of cull_shade (VisibilityStats::traceMs). Both run the same
+    // lists and counters; only the rays differ.
+    void timeShadingWithoutVisibility(Technique& technique, const FrameContext& frame, const FrameOutputs& out) {
+        Settings withoutVisibility = frame.settings;
+        withoutVisibility.visibility = Visibility::Off;
+        FrameStats scratch;  // what the pass reports of itself is the frame's own pass's to say
+        FrameContext baseline{withoutVisibility, frame.inputs,   frame.uniforms,          frame.vpls,
+                              frame.proxy,       frame.programs, mTimerWithoutVisibility, scratch,
+                              frame.label};
+        mTimerWithoutVisibility.beginFrame();
+        try {
+            gl::PassTimer::Scope pass(mTimerWithoutVisibility, "cull_shade");
+            technique.shade(baseline, out);
+        } catch (...) {
+            mTimerWithoutVisibility.abandonFrame();
+            throw;
+        }
+        mTimerWithoutVisibility.endFrame();
+    }
+    static double passMs(const std::vector<gl::TimedPass>& passes, const char* name) {
+        double ms = 0.0;
+        for (const gl::TimedPass& p : passes)
+            if (p.name == name) ms += p.ms;
+        return ms;
+    }
+    void timeTrace(FrameStats& out) {
+        mTimerWithoutVisibility.waitForAll();
+        out.visibility.cullShadeWithoutVisibilityMs = passMs(mTimerWithoutVisibility.latest(), "cull_shade");
+        out.visibility.traceMs = passMs(mTimer.latest(), "cull_shade") - out.visibility.cullShadeWithoutVisibilityMs;
+    }
     // A warning of the frame's (FrameStats::warnings), also as a GL debug message for hosts that log them.
     void warn(const std::string& text) {
         mStats.warnings.push_back(text);
@@ -430,6 +465,7 @@ private:
     ProxyMesh mProxy;
     TimingClock mClock;
     gl::PassTimer mTimer;
+    gl::PassTimer mTimerWithoutVisibility;  // the shading pass without its rays (timeShadingWithoutVisibility)
     std::vector<std::pair<Method, std::unique_ptr<Technique>>> mTechniques;
     VplBuffers mVpls;
     VplGenerator mGenerator;

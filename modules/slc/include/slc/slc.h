@@ -306,6 +306,8 @@ struct Settings {
     int tile = 0;  // 0 = kDefaultTile
     bool filter = true;
     FilterEdge filterEdge = FilterEdge::Plane;
+    // Per-pixel counters (FrameStats::countersValid, Context::pixelCounters); with visibility a frame also
+    // shades once more without its shadow rays, to time them (VisibilityStats::traceMs).
     bool counters = false;
     VplKinds kinds = VplKinds::All;  // which kinds to shade
     GlossyVpls glossyVpls = GlossyVpls::Patch;
@@ -422,6 +424,11 @@ struct VisibilityStats {
     // With Settings::counters (FrameStats::countersValid): shadow rays per pixel with geometry (the true
     // positives with a non-zero contribution) and BVH nodes each ray's walk visited, on average.
     double raysPerPixel = 0.0, nodesPerRay = 0.0;
+    // With Settings::counters, the time of the shadow rays: a frame with counters shades twice, once with
+    // visibility off (the same lists and counters, no rays: cullShadeWithoutVisibilityMs) and then as set,
+    // and traceMs is the cull_shade pass's time less that one's (the shading's rays, their walks and their
+    // divergence; it may come out slightly negative when the rays cost less than the timing's noise).
+    double cullShadeWithoutVisibilityMs = 0.0, traceMs = 0.0;
 };
 
 struct FrameStats {
