@@ -123,7 +123,7 @@ TEST(CliTest, EveryFlagIsParsed) {
     EXPECT_TRUE(o.slc.pixelTests);
     EXPECT_TRUE(o.slc.flatCulling);
     EXPECT_TRUE(o.slc.halfZLists);
-    EXPECT_TRUE(o.heatmapEvaluations);
+    EXPECT_EQ(o.heatmapOf, engine::HeatmapCount::Evaluations);
     EXPECT_EQ(o.outIndirect, "i.exr");
     EXPECT_TRUE(o.slc.glossyReceivers);
     EXPECT_TRUE(o.slc.receiverRoulette);
@@ -137,6 +137,12 @@ TEST(CliTest, EveryFlagIsParsed) {
 
 // --rsm-size auto (the default) gives each VPL site a texel of its own: the smallest power of two of at
 // least 512 whose square holds the sites.
+TEST(CliTest, TheHeatmapCountsEachOfItsNames) {
+    EXPECT_EQ(parseOptions({}).heatmapOf, engine::HeatmapCount::Positives);
+    EXPECT_EQ(parseOptions({"--heatmap-of", "positives"}).heatmapOf, engine::HeatmapCount::Positives);
+    EXPECT_EQ(parseOptions({"--heatmap-of", "rays"}).heatmapOf, engine::HeatmapCount::Rays);
+}
+
 TEST(CliTest, AutoRsmSizeHoldsATexelPerSite) {
     EXPECT_EQ(parseOptions({}).rsmSize, 0);
     EXPECT_EQ(parseOptions({"--rsm-size", "auto"}).rsmSize, 0);

@@ -51,4 +51,28 @@ TEST(HeatmapTest, BrightnessAndHueFollowTheChosenCount) {
     EXPECT_EQ(brightness(evaluations, 2), 0);
 }
 
+TEST(HeatmapTest, RaysShowTheTracedShareOfTheContributingVpls) {
+    // Left: 2 rays of 8 contributing VPLs (6 diffuse + 2 glossy true positives); right: 4 rays of 4 (exact).
+    std::vector<std::uint32_t> c(3 * slc::shared::SLC_COUNTERS_PER_PIXEL, 0u);
+    auto set = [&](int pixel, std::uint32_t rays, std::uint32_t diffuse, std::uint32_t glossy) {
+        std::uint32_t* p = &c[std::size_t(pixel) * slc::shared::SLC_COUNTERS_PER_PIXEL];
+        p[slc::shared::SLC_COUNTER_RAYS] = rays;
+        p[slcCounterSlot(slc::shared::SLC_KIND_DIFFUSE, 1u)] = diffuse;
+        p[slcCounterSlot(kGlossy, 1u)] = glossy;
+        p[slcCounterSlot(kGlossy, 0u)] = 100;  // positives: not what this view shows
+        p[slc::shared::SLC_COUNTER_GEOMETRY] = 1u;
+    };
+    set(0, 2, 6, 2);
+    set(1, 4, 2, 2);
+    const engine::HeatmapImage rays = engine::makeHeatmap(c, 3, 1, engine::HeatmapCount::Rays);
+    EXPECT_EQ(rays.maxPositives, 4u);
+    EXPECT_LT(brightness(rays, 0), brightness(rays, 1));  // 2 rays against 4
+    // Every contributing VPL traced (share 1): pure red; a quarter: cyan, no red.
+    EXPECT_EQ(rays.rgba[4 + 0], 255);
+    EXPECT_EQ(rays.rgba[4 + 2], 0);
+    EXPECT_EQ(rays.rgba[0], 0);
+    EXPECT_GT(rays.rgba[1], 0);
+    EXPECT_EQ(brightness(rays, 2), 0);
+}
+
 }  // namespace

@@ -3,7 +3,7 @@
 # hold a non-trivial PNG.
 file(REMOVE ${OUT})
 set(script "set vpls 2048; frames 2; method tiled; method nocull; method reference; method splat; method clustered; bound sphere; \
-view direct; view indirect; view normal; view base-colour; view roughness; view metallic; view depth; view heatmap; view emissive; view specular; \
+view direct; view indirect; view normal; view base-colour; view roughness; view metallic; view depth; view heatmap; view rays-heatmap; view emissive; view specular; \
 set glossy-receivers 1; frames 1; view specular-indirect; set receiver-roulette 1; frames 1; set receiver-roulette 0; set glossy-receivers 0; \
 set min-distance 0.05; frames 1; set min-distance 0; \
 view final; drag 30 -10; scroll 1; key F; frames 2; key F; set interleave 4; frames 1; screenshot ${OUT}; quit")

@@ -15,6 +15,7 @@ constexpr std::size_t kCountersPerPixel = slc::shared::SLC_COUNTERS_PER_PIXEL;
 const std::uint32_t kPositives = slcCounterSlot(slc::shared::SLC_KIND_GLOSSY, 0u);
 const std::uint32_t kEvaluations = slcCounterSlot(slc::shared::SLC_KIND_GLOSSY, 2u);
 const std::uint32_t kTruePositives = slcCounterSlot(slc::shared::SLC_KIND_GLOSSY, 1u);
+const std::uint32_t kDiffuseTruePositives = slcCounterSlot(slc::shared::SLC_KIND_DIFFUSE, 1u);
 constexpr int kLegendHeight = 28;
 
 // Hue for a false discovery rate in [0, 1]: 240° (blue, no false positives) to 0° (red, all false).
@@ -86,7 +87,9 @@ void drawNumber(HeatmapImage& image, int x, int y, const std::string& text, int 
 }  // namespace
 
 HeatmapImage makeHeatmap(const std::vector<std::uint32_t>& counters, int width, int height, HeatmapCount count) {
-    const std::uint32_t shown = count == HeatmapCount::Evaluations ? kEvaluations : kPositives;
+    const std::uint32_t shown = count == HeatmapCount::Evaluations ? kEvaluations
+                                : count == HeatmapCount::Rays      ? std::uint32_t(slc::shared::SLC_COUNTER_RAYS)
+                                                                   : kPositives;
     HeatmapImage image;
     image.width = width;
     image.height = height + kLegendHeight;
@@ -103,12 +106,16 @@ HeatmapImage makeHeatmap(const std::vector<std::uint32_t>& counters, int width, 
             out[3] = 255;
             const std::uint32_t n = c[shown];
             if (c[slc::shared::SLC_COUNTER_GEOMETRY] == 0 || n == 0) continue;  // background or none: black
-            const float fdr = float(n - std::min(c[kTruePositives], n)) / float(n);
+            // Rays: the traced share of the contributing VPLs; else the false discovery rate.
+            const std::uint32_t contributing = c[kTruePositives] + c[kDiffuseTruePositives];
+            const float hue = count == HeatmapCount::Rays
+                                  ? (contributing > 0 ? std::min(1.0f, float(n) / float(contributing)) : 1.0f)
+                                  : float(n - std::min(c[kTruePositives], n)) / float(n);
             // Brightness on a log scale, so both a few and hundreds of VPLs stay readable.
-            hueColor(fdr, std::log1p(float(n)) * scale, out);
+            hueColor(hue, std::log1p(float(n)) * scale, out);
         }
-    // Legend: left half = hue for FDR 0 … 1 at full brightness; right half = brightness for 0 … max positives
-    // (log scale) at FDR 0.5; numbers at the ends.
+    // Legend: left half = hue for FDR (or traced share) 0 … 1 at full brightness; right half = brightness for
+    // 0 … the largest count (log scale) at hue 0.5; numbers at the ends.
     const int barTop = height + 2, barHeight = 12, half = width / 2;
     for (int y = barTop; y < barTop + barHeight && y < image.height; ++y)
         for (int x = 0; x < width; ++x) {

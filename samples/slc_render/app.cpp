@@ -234,15 +234,15 @@ int run(const Options& o) {
                     dumpVpls(renderer.slc().dumpVpls(), o.slc.delta, slc::resolveDefaults(o.slc).interleave));
             });
             if (!o.outHeatmap.empty()) {
-                const engine::HeatmapCount count =
-                    o.heatmapEvaluations ? engine::HeatmapCount::Evaluations : engine::HeatmapCount::Positives;
                 const engine::HeatmapImage heatmap =
-                    engine::makeHeatmap(renderer.slc().pixelCounters(), o.size.x, o.size.y, count);
+                    engine::makeHeatmap(renderer.slc().pixelCounters(), o.size.x, o.size.y, o.heatmapOf);
                 add(o.outHeatmap, "heatmap", [&](const std::string& p) {
                     return engine::encodePng(p, heatmap.width, heatmap.height, heatmap.rgba);
                 });
                 labels.back() += " (full brightness = " + std::to_string(heatmap.maxPositives) +
-                                 (o.heatmapEvaluations ? " glossy evaluations)" : " positive glossy VPLs)");
+                                 (o.heatmapOf == engine::HeatmapCount::Evaluations ? " glossy evaluations)"
+                                  : o.heatmapOf == engine::HeatmapCount::Rays      ? " shadow rays)"
+                                                                                   : " positive glossy VPLs)");
             }
         };
         auto commit = [&](engine::OutputSet& outputs, std::vector<std::string>& labels) {

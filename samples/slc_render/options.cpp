@@ -1,5 +1,7 @@
 #include "options.h"
 
+#include <algorithm>
+
 #include "flags.h"
 
 #include "scene/scene.h"
@@ -47,8 +49,9 @@ Scene and output
   --dump-vpls FILE.json    every live VPL with its range and bound
   --heatmap FILE.png       positive glossy VPLs per pixel (brightness) and false discovery rate (hue),
                            with a legend; turns on --counters
-  --heatmap-of C           positives | evaluations: what the heatmap counts (evaluations: what the
-                           pixel tests leave) [positives]
+  --heatmap-of C           positives | evaluations | rays: what the heatmap counts (evaluations: what
+                           the pixel tests leave; rays: shadow rays, hue = the share of the contributing
+                           VPLs traced) [positives]
   --exposure E             exposure before tonemapping [1]
 GL
   --backend B              auto | egl | egl-surfaceless | egl-device | osmesa [auto: egl, else osmesa]
@@ -187,7 +190,13 @@ Options parseOptions(const std::vector<std::string>& args) {
         {"--dump-vpls", [&](auto& f, auto& v) { o.outDumpVpls = parsePath(f, v); }},
         {"--heatmap", [&](auto& f, auto& v) { o.outHeatmap = parsePath(f, v); }},
         {"--heatmap-of",
-         [&](auto& f, auto& v) { o.heatmapEvaluations = parseEither(f, v, "positives", "evaluations"); }},
+         [&](auto& f, auto& v) {
+             const char* const names[] = {"positives", "evaluations", "rays"};
+             const auto found = std::find(std::begin(names), std::end(names), v);
+             if (found == std::end(names))
+                 throw UsageError(f + ": expected positives, evaluations or rays, got '" + v + "'");
+             o.heatmapOf = engine::HeatmapCount(found - std::begin(names));
+         }},
         {"--frames",
          [&](auto& f, auto& v) {
              o.frames = int(parseInteger(f, v, 1, 1000));

@@ -4,6 +4,7 @@
 #include "flags.h"
 #include "gl/context.h"
 #include "path.h"
+#include "render/heatmap.h"
 #include "render/renderer.h"
 
 #include <slc/slc.h>
@@ -23,7 +24,7 @@ struct Options {
     glm::ivec2 size{960, 540};
     engine::Backend backend = engine::Backend::Auto;
     std::string outExr, outPng, outStats, outGbuffer, outIndirect, outIndirectSpecular, outDumpVpls, outHeatmap;
-    bool heatmapEvaluations = false;  // --heatmap-of evaluations
+    engine::HeatmapCount heatmapOf = engine::HeatmapCount::Positives;  // --heatmap-of
     int frames = 1;
     slc::TimingClock timing = slc::TimingClock::Auto;
     float exposure = 1.0f;

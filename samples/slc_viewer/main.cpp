@@ -53,10 +53,13 @@ enum class View {
     Emissive,
     Specular,
     SpecularIndirect,
+    RaysHeatmap,  // shadow rays a pixel (engine::HeatmapCount::Rays)
     Count
 };
-const char* const kViewNames[] = {"final",    "direct", "indirect", "normal",   "base-colour", "roughness",
-                                  "metallic", "depth",  "heatmap",  "emissive", "specular",    "specular-indirect"};
+const char* const kViewNames[] = {"final",       "direct", "indirect", "normal",   "base-colour", "roughness",
+                                  "metallic",    "depth",  "heatmap",  "emissive", "specular",    "specular-indirect",
+                                  "rays-heatmap"};
+static_assert(sizeof(kViewNames) / sizeof(kViewNames[0]) == std::size_t(View::Count), "a name per view");
 
 // The value after `value` in slc::allValues order, wrapping around (the M key's method cycle).
 template <class Enum> Enum nextValue(Enum value) {
@@ -409,7 +412,7 @@ private:
         mRenderer->setCamera(camera);
         mRenderer->setLight(light);  // a changed light renders the shadow map and RSM anew
         mSettings.frameIndex = mFrameIndex++;
-        mSettings.slc.counters = mView == View::Heatmap;
+        mSettings.slc.counters = mView == View::Heatmap || mView == View::RaysHeatmap;
         try {
             mTimes = mRenderer->render(mSettings);
             mStats = mRenderer->slc().stats();
@@ -472,9 +475,12 @@ private:
             case View::SpecularIndirect:  // L_s: black unless glossy receivers are on
                 r.renderView(r.specularTexture(), 1, 0, mSettings.exposure, mViewTexture.id());
                 break;
-            case View::Heatmap: {
+            case View::Heatmap:
+            case View::RaysHeatmap: {
                 const glm::ivec2 size = r.size();
-                const engine::HeatmapImage heatmap = engine::makeHeatmap(r.slc().pixelCounters(), size.x, size.y);
+                const engine::HeatmapImage heatmap = engine::makeHeatmap(
+                    r.slc().pixelCounters(), size.x, size.y,
+                    mView == View::RaysHeatmap ? engine::HeatmapCount::Rays : engine::HeatmapCount::Positives);
                 mHeatmapMax = heatmap.maxPositives;
                 // Upload without the legend (the panel explains the colours), bottom row first for GL.
                 std::vector<unsigned char> rows(std::size_t(size.x) * std::size_t(size.y) * 4);
@@ -578,6 +584,11 @@ private:
             ImGui::Text(
                 "heatmap: brightness = positive glossy VPLs (log, max %u), hue = false discovery rate "
                 "(blue 0 to red 1)",
+                mHeatmapMax);
+        if (mView == View::RaysHeatmap)
+            ImGui::Text(
+                "rays heatmap: brightness = shadow rays (log, max %u), hue = share of the contributing VPLs "
+                "traced (blue 0 to red 1; black with visibility off)",
                 mHeatmapMax);
         if (!mStatusError.empty()) ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "%s", mStatusError.c_str());
         ImGui::End();
