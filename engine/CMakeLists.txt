@@ -29,6 +29,7 @@ add_library(slc_engine STATIC
     scene/procedural.cpp
     scene/gltf.cpp
     render/renderer.cpp
+    render/alpha_occlusion.cpp
     render/heatmap.cpp
     io/image_io.cpp
     scene/gltf_document.cpp

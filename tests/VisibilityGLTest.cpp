@@ -436,6 +436,79 @@ TEST_F(VisibilityGLTest, MissingOrHostileGeometryIsRefusedByNameOrRenderedRight)
         ASSERT_TRUE(std::isfinite(p.r) && std::isfinite(p.g) && std::isfinite(p.b));
 }
 
+// The doorway scene with a quad filling its doorway (x = 0, 1 m wide at z = 0, 2 m high), of `material`, and
+// three small opaque triangles after it (so that the engine's hook finds the quad's mesh among several).
+engine::Scene doorwayWithAQuad(const engine::Material* material, const engine::Texture* texture) {
+    engine::Scene s = engine::loadScene((kScenes / "TwoRooms/TwoRoomsDoorway.gltf").string(), {});
+    if (material) {
+        s.materials.push_back(*material);
+        if (texture) {
+            s.textures.push_back(*texture);
+            s.materials.back().baseColorTexture.texture = int(s.textures.size()) - 1;
+        }
+        engine::Mesh quad;
+        quad.name = "doorway quad";
+        quad.material = int(s.materials.size()) - 1;
+        const glm::vec3 corners[4] = {{0, 0, -0.5f}, {0, 0, 0.5f}, {0, 2, 0.5f}, {0, 2, -0.5f}};
+        const glm::vec2 uvs[4] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
+        for (int i = 0; i < 4; ++i) quad.vertices.push_back({corners[i], {1, 0, 0}, uvs[i]});
+        quad.indices = {0, 1, 2, 0, 2, 3};
+        s.meshes.push_back(quad);
+    }
+    for (int k = 0; k < 3; ++k) {
+        engine::Mesh speck;
+        speck.material = 0;
+        const float x = 3.9f - 0.01f * float(k);
+        for (const glm::vec3& p : {glm::vec3(x, 0.01f, 1.9f), glm::vec3(x, 0.02f, 1.9f), glm::vec3(x, 0.01f, 1.91f)})
+            speck.vertices.push_back({p, {1, 0, 0}});
+        speck.indices = {0, 1, 2};
+        s.meshes.push_back(speck);
+    }
+    return s;
+}
+
+TEST_F(VisibilityGLTest, AlphaMaskedTrianglesLetShadowRaysThroughWhereTheirFragmentsAreCutOut) {
+    // The engine's occlusion hook: a MASK triangle blocks a ray only where its alpha reaches the cutoff, as the
+    // G-buffer, shadow map and RSM keep its fragments. A quad cut out everywhere (by its factor, or by its
+    // texture) gives the image without it, bit for bit; one kept everywhere (a texture's alpha 1) gives the
+    // opaque quad's; half cut out lies between. The far room is lit only through the doorway, so the quad
+    // decides most of its light.
+    const glm::ivec2 size{64, 36};
+    auto render = [&](const engine::Material* material, const engine::Texture* texture) {
+        Frame f(doorwayWithAQuad(material, texture), size, 1024, 4);
+        return f.run(f.settings.slc);
+    };
+    auto alphaTexture = [](auto alphaAt) {
+        engine::Texture t;
+        t.name = "alpha";
+        t.width = t.height = 8;
+        for (int y = 0; y < 8; ++y)
+            for (int x = 0; x < 8; ++x) t.rgba.insert(t.rgba.end(), {255, 255, 255, (unsigned char)alphaAt(x)});
+        return t;
+    };
+    engine::Material opaque;
+    opaque.name = "opaque quad";
+    engine::Material mask = opaque;
+    mask.name = "masked quad";
+    mask.alphaMode = engine::AlphaMode::Mask;
+
+    const std::vector<glm::vec4> open = render(nullptr, nullptr);
+    const std::vector<glm::vec4> closed = render(&opaque, nullptr);
+    ASSERT_LT(totalOf(closed), 0.8 * totalOf(open));  // the quad matters
+
+    engine::Material cutByFactor = mask;
+    cutByFactor.alpha = 0.4f;  // below the cutoff 0.5
+    EXPECT_EQ(pixelsDiffering(render(&cutByFactor, nullptr), open), 0);
+    const engine::Texture clear = alphaTexture([](int) { return 0; });
+    EXPECT_EQ(pixelsDiffering(render(&mask, &clear), open), 0);
+    const engine::Texture solid = alphaTexture([](int) { return 255; });
+    EXPECT_EQ(pixelsDiffering(render(&mask, &solid), closed), 0);
+    const engine::Texture half = alphaTexture([](int x) { return x < 4 ? 0 : 255; });
+    const double between = totalOf(render(&mask, &half));
+    EXPECT_GT(between, totalOf(closed) + 0.2 * (totalOf(open) - totalOf(closed)));
+    EXPECT_LT(between, totalOf(open) - 0.2 * (totalOf(open) - totalOf(closed)));
+}
+
 TEST_F(VisibilityGLTest, TheOcclusionHookDecidesWhatBlocksAndAMistakeFailsAtCreation) {
     const engine::Scene closed = engine::loadScene((kScenes / "TwoRooms/TwoRoomsClosed.gltf").string(), {});
     Frame f(closed, {48, 27}, 1024, 4);
@@ -449,15 +522,48 @@ TEST_F(VisibilityGLTest, TheOcclusionHookDecidesWhatBlocksAndAMistakeFailsAtCrea
     desc.occlusionGlsl = "bool slcOccludes(uint primitive, vec2 barycentrics) { return false; }\n";
     std::unique_ptr<slc::Context> through = slc::Context::create(desc);
     s.visibility = slc::Visibility::Exact;
-    through->render(f.inputs(), s, f.renderer.irradianceTexture());
+    // The engine marks its meshes without an alpha mask opaque: the hook is never asked of them.
+    slc::FrameInputs asking = f.inputs();
+    ASSERT_FALSE(asking.geometry.meshes.empty());
+    const std::vector<glm::vec4> blocked = f.run(s);
+    EXPECT_LT(totalOf(blocked), 0.5 * totalOf(open));
+    through->render(asking, s, f.renderer.irradianceTexture());
+    EXPECT_EQ(pixelsDiffering(readTexture(f.renderer.irradianceTexture(), f.settings.size), blocked), 0);
+    for (slc::GeometryMesh& m : asking.geometry.meshes) m.opaque = false;
+    asking.geometry.version += 1;  // a new BVH: the flags are the geometry's
+    through->render(asking, s, f.renderer.irradianceTexture());
     EXPECT_EQ(pixelsDiffering(readTexture(f.renderer.irradianceTexture(), f.settings.size), open), 0);
     EXPECT_GT(totalOf(open), 0.0);
     // The hook by its primitive: the shared wall's two triangles are the last two of the 22
     // (make_two_rooms.py); letting only them through lights the far room again.
     desc.occlusionGlsl = "bool slcOccludes(uint primitive, vec2 barycentrics) { return primitive < 20u; }\n";
     std::unique_ptr<slc::Context> wallless = slc::Context::create(desc);
-    wallless->render(f.inputs(), s, f.renderer.irradianceTexture());
+    wallless->render(asking, s, f.renderer.irradianceTexture());
     EXPECT_GT(totalOf(readTexture(f.renderer.irradianceTexture(), f.settings.size)), 0.1 * totalOf(open));
+    // A hook that reads FrameInputs::occlusion.data: a frame must pass it, as a buffer texture.
+    desc.occlusionGlsl =
+        "bool slcOccludes(uint primitive, vec2 barycentrics) {\n"
+        "    return texelFetch(slcOcclusionData, int(primitive)).x >= 0.0;\n"
+        "}\n";
+    desc.occlusionName = "my data hook";
+    std::unique_ptr<slc::Context> reading = slc::Context::create(desc);
+    auto refusal = [&](const slc::FrameInputs& in) -> std::string {
+        try {
+            reading->render(in, s, f.renderer.irradianceTexture());
+        } catch (const std::invalid_argument& e) {
+            return e.what();
+        }
+        return "accepted";
+    };
+    slc::FrameInputs in = f.inputs();
+    in.occlusion = {};
+    EXPECT_NE(refusal(in).find("FrameInputs::occlusion.data is 0, but the host's my data hook reads slcOcclusionData"),
+              std::string::npos)
+        << refusal(in);
+    in.occlusion.data = f.renderer.depthTexture();
+    EXPECT_NE(refusal(in).find("is not a GL_TEXTURE_BUFFER (its target is GL_TEXTURE_2D)"), std::string::npos)
+        << refusal(in);
+    EXPECT_EQ(refusal(f.inputs()), "accepted");  // the engine's data: a buffer texture
     desc.occlusionGlsl = "bool slcOccludes(uint primitive, vec2 barycentrics) { return nonsense; }\n";
     desc.occlusionName = "my alpha mask";
     try {

@@ -164,9 +164,12 @@ Renderer::Renderer(ProcLoader getProcAddress, slc::TimingClock timing)
     // module compiles the decode without the engine's includes.
     mSurfaceDecode = findSource(engineSources, "engine/engine_shared.glsl") +
                      findSource(engineSources, "engine/engine_surface_decode.glsl");
+    mOcclusionHook = findSource(engineSources, "engine/engine_occlusion.glsl");
     slc::ContextDesc desc;
     desc.getProcAddress = getProcAddress;
     desc.surfaceDecodeGlsl = mSurfaceDecode.c_str();
+    desc.occlusionGlsl = mOcclusionHook.c_str();
+    desc.occlusionName = "engine_occlusion.glsl";
     desc.timing = timing;
     desc.label = "slc";
     mSlc = slc::Context::create(desc);
@@ -201,8 +204,10 @@ void Renderer::setScene(const Scene& scene) {
     // same buffers, by draw.
     static_assert(offsetof(Vertex, position) == 0, "the module reads a vertex's position as its first three floats");
     mGeometry.meshes.clear();
+    std::vector<int> occluders;  // the scene's meshes in mGeometry's order
     for (std::size_t i = 0; i < mDraws.size(); ++i) {
         if (!scene.meshes[i].castsShadow) continue;
+        occluders.push_back(int(i));
         slc::GeometryMesh m;
         m.positions = mVertices.id();
         m.positionOffset = std::size_t(mDraws[i].baseVertex) * sizeof(Vertex);
@@ -211,9 +216,14 @@ void Renderer::setScene(const Scene& scene) {
         m.indices = mIndices.id();
         m.indexOffset = std::size_t(mDraws[i].firstIndex) * sizeof(std::uint32_t);
         m.indexCount = std::uint32_t(mDraws[i].indexCount);
+        // Only alpha-tested materials ask the occlusion hook (engine_occlusion.glsl).
+        const int material = scene.meshes[i].material;
+        m.opaque = material < 0 || std::size_t(material) >= scene.materials.size() ||
+                   scene.materials[std::size_t(material)].alphaMode != AlphaMode::Mask;
         mGeometry.meshes.push_back(m);
     }
     mGeometry.version = mLightGeneration;
+    mAlphaOcclusion.build(scene, occluders, mScene.log);
     const struct {
         int location;
         GLint components;
@@ -501,7 +511,10 @@ FrameTimes Renderer::render(const RenderSettings& requested) {
         in.sceneVplKinds = mScene.vplKinds();
         in.frameIndex = s.frameIndex;
         in.previousViewProj = lastViewProj;
-        if (s.slc.visibility != slc::Visibility::Off) in.geometry = mGeometry;
+        if (s.slc.visibility != slc::Visibility::Off) {
+            in.geometry = mGeometry;
+            in.occlusion = mAlphaOcclusion.inputs();
+        }
         mSlcInputs = in;
         mSlc->render(in, s.slc, mIrradiance.id(), s.slc.glossyReceivers ? mSpecular.id() : 0);
         modulePasses = mSlc->passTimes();

@@ -14,6 +14,7 @@
 #pragma once
 
 #include "gl/context.h"
+#include "render/alpha_occlusion.h"
 #include "scene/scene.h"
 
 #include <slc/rsm.h>
@@ -179,8 +180,10 @@ private:
     };
     std::vector<Draw> mDraws;
     gl::Buffer mVertices, mIndices;
-    slc::Geometry mGeometry;     // the scene's triangles for visibility (FrameInputs::geometry)
-    std::string mSurfaceDecode;  // ContextDesc::surfaceDecodeGlsl's text
+    slc::Geometry mGeometry;         // the scene's triangles for visibility (FrameInputs::geometry)
+    AlphaOcclusion mAlphaOcclusion;  // their alpha masks (FrameInputs::occlusion)
+    std::string mOcclusionHook;      // ContextDesc::occlusionGlsl's text (engine_occlusion.glsl)
+    std::string mSurfaceDecode;      // ContextDesc::surfaceDecodeGlsl's text
     gl::VertexArray mVao;
     glm::ivec2 mSize{0, 0};
     int mShadowSize = 0, mRsmSize = 0;

@@ -117,7 +117,11 @@ const int SLC_UNIT_SITE_CDF = 19;
 // Visibility (Settings::visibility): the BVH's nodes and triangles as buffer textures (common/slc_visibility.glsl).
 const int SLC_UNIT_BVH_NODES = 20;
 const int SLC_UNIT_BVH_TRIANGLES = 21;
-const int SLC_UNITS = SLC_UNIT_BVH_TRIANGLES + 1;  // units 0 .. this − 1 (the state guard's)
+// The host's occlusion hook's inputs (FrameInputs::occlusion, slc/slc_visibility.glsl): a buffer texture of
+// the host's per-triangle data and a 2D array texture (e.g. its alpha masks).
+const int SLC_UNIT_OCCLUSION_DATA = 22;
+const int SLC_UNIT_OCCLUSION_TEXTURES = 23;
+const int SLC_UNITS = SLC_UNIT_OCCLUSION_TEXTURES + 1;  // units 0 .. this − 1 (the state guard's)
 
 // Vertex attributes: the raster methods' proxy mesh (slc_proxy.vert): xyz = position, w = 0 on the proxy,
 // 1 on the corners of its screen quad (see SLC_PROXY_MAX_NDC).

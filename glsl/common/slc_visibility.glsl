@@ -16,7 +16,8 @@
 //            triangles [first, first + count)
 // Triangle j is texels 3j .. 3j + 2 of the triangle buffer: its world-space vertices a, b, c in xyz; a's w
 // holds uintBitsToFloat(primitive), the host's triangle index (FrameInputs::geometry: meshes in order, each
-// mesh's triangles in index order, each instance after the last), for the occlusion hook.
+// mesh's triangles in index order, each instance after the last), for the occlusion hook; b's w is 1 where a
+// hit asks the hook, 0 where the triangle blocks without asking (GeometryMesh::opaque).
 // Node 0 is the root. The builder keeps every leaf at depth < SLC_BVH_MAX_DEPTH, so the any-hit traversal's
 // stack (one entry per level) never overflows.
 const int SLC_BVH_NODE_TEXELS = 2;

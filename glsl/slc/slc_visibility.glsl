@@ -11,7 +11,10 @@ layout(binding = SLC_UNIT_BVH_NODES) uniform samplerBuffer slcBvhNodes;
 layout(binding = SLC_UNIT_BVH_TRIANGLES) uniform samplerBuffer slcBvhTriangles;
 
 // The host's occlusion hook (ContextDesc::occlusionGlsl): whether the triangle `primitive` blocks light at
-// the hit (barycentrics of its second and third vertex). Opaque by default.
+// the hit (barycentrics of its second and third vertex). Opaque by default. What it may read of the host's:
+// FrameInputs::occlusion's two textures, here (and the frame's uniforms).
+layout(binding = SLC_UNIT_OCCLUSION_DATA) uniform samplerBuffer slcOcclusionData;
+layout(binding = SLC_UNIT_OCCLUSION_TEXTURES) uniform sampler2DArray slcOcclusionTextures;
 #include "slc/host_occlusion.glsl"
 
 // The nodes this invocation's walks visited (SLC_COUNTER_BVH_NODES, with counters), and the iterations of
@@ -45,10 +48,10 @@ bool slcOccluded(SlcShadowRay ray) {
                 ++slcWalkIterations;
                 int texel = int(i) * SLC_BVH_TRIANGLE_TEXELS;
                 vec4 a = texelFetch(slcBvhTriangles, texel);
-                vec3 b = texelFetch(slcBvhTriangles, texel + 1).xyz;
+                vec4 b = texelFetch(slcBvhTriangles, texel + 1);
                 vec3 c = texelFetch(slcBvhTriangles, texel + 2).xyz;
-                SlcTriangleHit hit = slcRayHitsTriangle(w, a.xyz, b, c);
-                if (hit.hit && slcOccludes(floatBitsToUint(a.w), hit.barycentrics)) return true;
+                SlcTriangleHit hit = slcRayHitsTriangle(w, a.xyz, b.xyz, c);
+                if (hit.hit && (b.w == 0.0 || slcOccludes(floatBitsToUint(a.w), hit.barycentrics))) return true;
             }
         }
         if (depth == 0) return false;

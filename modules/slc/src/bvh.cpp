@@ -69,7 +69,7 @@ public:
         for (const Item& item : mItems) {
             const BvhTriangle& t = mTriangles[item.triangle];
             bvh.triangles.emplace_back(t.a, glm::uintBitsToFloat(t.primitive));
-            bvh.triangles.emplace_back(t.b, 0.0f);
+            bvh.triangles.emplace_back(t.b, t.asksHook ? 1.0f : 0.0f);
             bvh.triangles.emplace_back(t.c, 0.0f);
         }
         return bvh;

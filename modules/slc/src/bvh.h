@@ -6,7 +6,8 @@
 // result is uploaded as two buffer textures (layout in glsl/common/slc_visibility.glsl):
 //
 //   nodes      RGBA32F × 2 per node:     [lo.xyz | first]  [hi.xyz | count]      node 0 = the root
-//   triangles  RGBA32F × 3 per triangle: [a.xyz | primitive]  [b.xyz | -]  [c.xyz | -]   in leaf order
+//   triangles  RGBA32F × 3 per triangle: [a.xyz | primitive]  [b.xyz | asks the hook: 1, else 0]  [c.xyz | -]
+//              in leaf order
 //
 // GPU-free (CPU tests build and walk it).
 #pragma once
@@ -23,6 +24,7 @@ namespace slc::detail {
 struct BvhTriangle {
     glm::vec3 a, b, c;
     std::uint32_t primitive = 0;  // the host's triangle index (the occlusion hook's `primitive`)
+    bool asksHook = true;         // a hit asks the occlusion hook (GeometryMesh::opaque false)
 };
 
 struct Bvh {

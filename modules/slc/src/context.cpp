@@ -168,11 +168,16 @@ public:
         compileHostCode(VplGenerator::programs().front(), desc.rsmDecodeName, "rsmDecodeGlsl", "host_rsm_decode",
                         moduleNames, GL_SHADER_STORAGE_BLOCK, "SlcRawDiffuseVplBlock");
         // The occlusion hook, where the host has one, in a program that casts shadow rays (`reference`'s).
-        if (desc.occlusionGlsl)
-            compileHostCode(withVisibility(ProgramDesc::computeStage("slc/slc_shade_exhaustive.comp", "occlusion hook"),
-                                           Visibility::Exact),
-                            desc.occlusionName, "occlusionGlsl", "host_occlusion", moduleNames, GL_UNIFORM,
-                            "outIrradiance");
+        if (desc.occlusionGlsl) {
+            const gl::Program& hook = compileHostCode(
+                withVisibility(ProgramDesc::computeStage("slc/slc_shade_exhaustive.comp", "occlusion hook"),
+                               Visibility::Exact),
+                desc.occlusionName, "occlusionGlsl", "host_occlusion", moduleNames, GL_UNIFORM, "outIrradiance");
+            // Which of FrameInputs::occlusion the hook reads: a frame must then pass it.
+            mHookReadsData = hook.uniform("slcOcclusionData") >= 0;
+            mHookReadsTextures = hook.uniform("slcOcclusionTextures") >= 0;
+        }
+        mOcclusionName = desc.occlusionName ? desc.occlusionName : "occlusionGlsl";
         mFrameBlock = gl::Buffer(mEnv.label + "/frame uniforms", sizeof(shared::SlcFrameUniforms));
     }
 
@@ -209,8 +214,13 @@ public:
         if (std::string why = technique.check(resolved); !why.empty()) throw std::invalid_argument(why);
         // Visibility's BVH, rebuilt when the geometry's version changed (it checks the host's buffers).
         const bool visibility = resolved.visibility != Visibility::Off;
-        if (visibility) mBvh.prepare(in.geometry, mEnv.label);
-        else
+        if (visibility) {
+            if (std::string why =
+                    checkOcclusionInputs(in.occlusion, mHookReadsData, mHookReadsTextures, mOcclusionName);
+                !why.empty())
+                throw std::invalid_argument(why);
+            mBvh.prepare(in.geometry, mEnv.label);
+        } else
             mBvh.release();
         // With accumulation, frame f of a run draws its own VPL set (the seeds advanced f steps).
         const bool accumulating = resolved.temporal == Temporal::Accumulate;
@@ -272,6 +282,8 @@ public:
         }
         if (visibility) {
             mBvh.bind();
+            glBindTextureUnit(GLuint(shared::SLC_UNIT_OCCLUSION_DATA), in.occlusion.data);
+            glBindTextureUnit(GLuint(shared::SLC_UNIT_OCCLUSION_TEXTURES), in.occlusion.textures);
             mStats.visibility = mBvh.stats();
             mStats.visibility.epsilon = mUniforms.visibilityEpsilon;
         }
@@ -488,6 +500,8 @@ private:
     bool mStandardRsm = true;               // no rsmDecodeGlsl: FrameInputs::rsm is checked against the standard layout
     bool mDecodeReads[kSurfaceSlots] = {};  // slcGbuffer0..3, slcDepth: read by the host's decode
     std::string mSurfaceDecodeName;
+    bool mHookReadsData = false, mHookReadsTextures = false;  // the occlusion hook's slcOcclusionData, ..Textures
+    std::string mOcclusionName;
 };
 
 }  // namespace

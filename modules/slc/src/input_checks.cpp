@@ -53,6 +53,37 @@ bool isMipmapFilter(GLint filter) {
            filter == GL_NEAREST_MIPMAP_LINEAR || filter == GL_LINEAR_MIPMAP_LINEAR;
 }
 
+// GL_TEXTURE_2D and the others by name (issue 40: not as hex); other values in hex.
+std::string textureTargetName(GLint target) {
+    switch (target) {
+        case GL_TEXTURE_1D:
+            return "GL_TEXTURE_1D";
+        case GL_TEXTURE_2D:
+            return "GL_TEXTURE_2D";
+        case GL_TEXTURE_3D:
+            return "GL_TEXTURE_3D";
+        case GL_TEXTURE_1D_ARRAY:
+            return "GL_TEXTURE_1D_ARRAY";
+        case GL_TEXTURE_2D_ARRAY:
+            return "GL_TEXTURE_2D_ARRAY";
+        case GL_TEXTURE_RECTANGLE:
+            return "GL_TEXTURE_RECTANGLE";
+        case GL_TEXTURE_CUBE_MAP:
+            return "GL_TEXTURE_CUBE_MAP";
+        case GL_TEXTURE_CUBE_MAP_ARRAY:
+            return "GL_TEXTURE_CUBE_MAP_ARRAY";
+        case GL_TEXTURE_BUFFER:
+            return "GL_TEXTURE_BUFFER";
+        case GL_TEXTURE_2D_MULTISAMPLE:
+            return "GL_TEXTURE_2D_MULTISAMPLE";
+        case GL_TEXTURE_2D_MULTISAMPLE_ARRAY:
+            return "GL_TEXTURE_2D_MULTISAMPLE_ARRAY";
+    }
+    std::ostringstream out;
+    out << "0x" << std::hex << target;
+    return out.str();
+}
+
 std::string notTexture(GLuint name, const std::string& field) {
     if (glIsTexture(name)) return {};
     return field + " (GL name " + std::to_string(name) + ") is not a texture";
@@ -65,7 +96,7 @@ std::string not2D(GlName name, const std::string& field) {
     glGetTextureParameteriv(name, GL_TEXTURE_TARGET, &target);
     if (target == GL_TEXTURE_2D) return {};
     std::ostringstream why;
-    why << field << " (GL name " << name << ") is not a GL_TEXTURE_2D (its target is 0x" << std::hex << target
+    why << field << " (GL name " << name << ") is not a GL_TEXTURE_2D (its target is " << textureTargetName(target)
         << "); the module reads and writes 2D textures only";
     return why.str();
 }
@@ -150,6 +181,45 @@ std::string checkTextures(const FrameInputs& in, const FrameOutputs& out, bool s
         const bool wide = i == 0 || i == 2;
         if (r.format != GL_RGBA32F && (wide || r.format != GL_RGBA16F))
             return field + " is " + describe(r.format) + "; it must be " + (wide ? "RGBA32F" : "RGBA16F or RGBA32F");
+    }
+    return {};
+}
+
+std::string checkOcclusionInputs(const OcclusionInputs& occlusion, bool readsData, bool readsTextures,
+                                 const std::string& hookName) {
+    const struct {
+        GlName name;
+        bool read;
+        const char *field, *sampler, *targetName;
+        GLint target;
+    } inputs[] = {
+        {occlusion.data, readsData, "FrameInputs::occlusion.data", "slcOcclusionData", "GL_TEXTURE_BUFFER",
+         GL_TEXTURE_BUFFER},
+        {occlusion.textures, readsTextures, "FrameInputs::occlusion.textures", "slcOcclusionTextures",
+         "GL_TEXTURE_2D_ARRAY", GL_TEXTURE_2D_ARRAY},
+    };
+    for (const auto& input : inputs) {
+        if (input.name == 0) {
+            if (input.read)
+                return std::string(input.field) + " is 0, but the host's " + hookName + " reads " + input.sampler +
+                       ": pass the texture it reads";
+            continue;
+        }
+        if (std::string why = notTexture(input.name, input.field); !why.empty()) return why;
+        // A buffer texture has no texture parameters (querying its target is an error): it is told by its
+        // data store, which every other texture lacks.
+        GLint store = 0, target = GL_TEXTURE_BUFFER;
+        glGetTextureLevelParameteriv(input.name, 0, GL_TEXTURE_BUFFER_DATA_STORE_BINDING, &store);
+        if (store == 0) glGetTextureParameteriv(input.name, GL_TEXTURE_TARGET, &target);
+        if (target != input.target || (target == GL_TEXTURE_BUFFER && store == 0)) {
+            std::ostringstream why;
+            why << input.field << " (GL name " << input.name << ") is not a " << input.targetName;
+            if (target != GL_TEXTURE_BUFFER) why << " (its target is " << textureTargetName(target) << ")";
+            else if (store == 0)
+                why << " with a buffer attached";
+            why << "; " << input.sampler << " reads one";
+            return why.str();
+        }
     }
     return {};
 }

@@ -18,6 +18,11 @@ namespace slc::detail {
 // RSM name that is no texture.
 std::string checkTextures(const FrameInputs& inputs, const FrameOutputs& outputs, bool standardRsm);
 
+// Empty when FrameInputs::occlusion holds what the host's occlusion hook reads (readsData: slcOcclusionData,
+// readsTextures: slcOcclusionTextures) and each name given is a texture of its target; else the reason.
+std::string checkOcclusionInputs(const OcclusionInputs& occlusion, bool readsData, bool readsTextures,
+                                 const std::string& hookName);
+
 // The host's surface textures: FrameInputs::gbuffer[0..3] and depth, the decode's slcGbuffer0..3 and slcDepth.
 constexpr int kSurfaceSlots = 5;
 std::string surfaceField(int slot);    // "FrameInputs::gbuffer[i]", "FrameInputs::depth"

@@ -91,6 +91,7 @@ void appendMesh(const GeometryMesh& m, std::size_t index, std::vector<BvhTriangl
             tri.b = glm::vec3(transform * glm::vec4(position(indices[t + 1]), 1.0f));
             tri.c = glm::vec3(transform * glm::vec4(position(indices[t + 2]), 1.0f));
             tri.primitive = primitive;
+            tri.asksHook = !m.opaque;
             const glm::dvec3 n =
                 glm::cross(glm::dvec3(tri.b) - glm::dvec3(tri.a), glm::dvec3(tri.c) - glm::dvec3(tri.a));
             if (!usable(tri.a) || !usable(tri.b) || !usable(tri.c) || !(glm::dot(n, n) > 0.0)) {

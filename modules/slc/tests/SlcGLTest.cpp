@@ -420,6 +420,8 @@ TEST_F(SlcGLTest, TexturesThatDoNotFitAreErrorsNamingTheField) {
             .find("FrameInputs::gbuffer[0] (GL name " + std::to_string(layered.id()) + ") is not a GL_TEXTURE_2D"),
         std::string::npos)
         << why(in, mOut.id());
+    // Its target by name (it read "0x8c1a").
+    EXPECT_NE(why(in, mOut.id()).find("its target is GL_TEXTURE_2D_ARRAY"), std::string::npos) << why(in, mOut.id());
     EXPECT_NE(why(inputs({0, 0, 1}), layered.id()).find("outIrradiance (GL name"), std::string::npos);
     in = inputs({0, 0, 1});
     in.gbuffer[1] = mOut.id();

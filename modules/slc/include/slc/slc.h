@@ -213,8 +213,10 @@ struct ContextDesc {
     const char* rsmDecodeName = nullptr;  // default "rsmDecodeGlsl"
     // Optional GLSL that defines `bool slcOccludes(uint primitive, vec2 barycentrics)`: whether the host's
     // triangle `primitive` (meshes in GeometryMesh order, each mesh's triangles per instance) blocks a
-    // shadow ray at the hit (barycentrics of its second and third vertex), e.g. by an alpha mask. Null:
-    // every triangle is opaque.
+    // shadow ray at the hit (barycentrics of its second and third vertex), e.g. by an alpha mask. It reads
+    // the host's data through the module's samplers `samplerBuffer slcOcclusionData` and `sampler2DArray
+    // slcOcclusionTextures` (FrameInputs::occlusion; a resource of its own is refused, like a decode's).
+    // Null: every triangle is opaque.
     const char* occlusionGlsl = nullptr;
     const char* occlusionName = nullptr;  // default "occlusionGlsl"
     TimingClock timing = TimingClock::Auto;
@@ -241,16 +243,27 @@ struct GeometryMesh {
     std::uint32_t indexCount = 0;  // indices, three a triangle (ignored without an index buffer)
     // Object → world, one per instance; empty: once, as stored (the positions are world space).
     std::vector<glm::mat4> instances;
+    // True: its triangles block every ray they meet without asking the occlusion hook (as opaque geometry
+    // skips the any-hit shader in DXR and Vulkan ray tracing), which saves the hook's cost at each hit.
+    // False: the hook (ContextDesc::occlusionGlsl) decides at each hit; the default hook blocks.
+    bool opaque = false;
 };
 struct Geometry {
     std::vector<GeometryMesh> meshes;
-    // A number the host changes whenever any mesh's positions, indices or instances change: the context
+    // A number the host changes whenever any mesh's positions, indices, instances or opaque flag change: the context
     // rebuilds its BVH only when it changes. 0: the module cannot know, and rebuilds every frame.
     std::uint64_t version = 0;
 };
 // Visibility's limit, stated here and refused by name when passed (never truncated): every mesh's
 // triangles times its instances (twice the engine's glTF limit).
 constexpr std::size_t kMaxGeometryTriangles = std::size_t(1) << 24;
+
+// What the host's occlusion hook reads (ContextDesc::occlusionGlsl), bound while the frame casts shadow
+// rays. A texture the hook reads must be given (a frame without it is refused, naming it); 0 otherwise.
+struct OcclusionInputs {
+    GlName data = 0;      // a GL_TEXTURE_BUFFER texture: slcOcclusionData (e.g. per-triangle texture coordinates)
+    GlName textures = 0;  // a GL_TEXTURE_2D_ARRAY texture: slcOcclusionTextures (e.g. alpha masks)
+};
 
 struct FrameInputs {
     // The host's G-buffer, decoded by ContextDesc::surfaceDecodeGlsl. Unused entries may be 0.
@@ -288,6 +301,7 @@ struct FrameInputs {
     glm::mat4 previousViewProj{0.0f};
     // The host's triangles, read with Settings::visibility = Exact (required then; ignored otherwise).
     Geometry geometry;
+    OcclusionInputs occlusion;  // the occlusion hook's textures (ContextDesc::occlusionGlsl)
 };
 
 struct Settings {
