@@ -39,7 +39,7 @@ bool slcOccludes(uint primitive, vec2 barycentrics) {
         vec2 t = mat2(linear.xy, linear.zw) * uv + offset;
         int wrap = int(material.w);
         t = vec2(engineWrap(t.x, wrap % 4), engineWrap(t.y, wrap / 4));
-        alpha *= texture(slcOcclusionTextures, vec3(t, material.x)).r;
+        alpha *= textureLod(slcOcclusionTextures, vec3(t, material.x), 0.0).r;  // a ray has no footprint
     }
     return alpha >= material.y;
 }

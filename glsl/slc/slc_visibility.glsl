@@ -23,7 +23,12 @@ uint slcVisitedNodes = 0u;
 uint slcWalkIterations = 0u;
 
 // Whether any triangle crosses the ray's segment: an any-hit query, so children go in stored order and the
-// walk stops at the first hit the host's hook accepts.
+// walk stops at the first hit the host's hook accepts. A hit on a triangle that asks the hook
+// (GeometryMesh::opaque false) leaves the inner loop, the outer one calls the hook, and the walk resumes
+// where it stopped (the rest of that leaf, then the stack): the hook's code sits outside the loop over
+// nodes and triangles, since on a SIMD driver such as llvmpipe code in a branch costs every lane even when
+// none takes it (the engine's alpha-mask hook inside the triangle loop doubled the rays' time of scenes
+// without a mask). Nodes and triangles are visited in the same order either way.
 bool slcOccluded(SlcShadowRay ray) {
     if (!(ray.tMax > 0.0)) return false;
     SlcWatertightRay w = slcWatertightRay(ray);
@@ -31,31 +36,46 @@ bool slcOccluded(SlcShadowRay ray) {
     uint stack[SLC_BVH_MAX_DEPTH];
     int depth = 0;
     uint node = 0u;
+    bool nodesLeft = true;        // false once the stack ran empty
+    uint next = 0u, end = 0u;     // the triangles of the last leaf reached that are not tested yet
     for (;;) {
-        ++slcVisitedNodes;
         ++slcWalkIterations;
-        vec4 lo = texelFetch(slcBvhNodes, int(node) * SLC_BVH_NODE_TEXELS);
-        vec4 hi = texelFetch(slcBvhNodes, int(node) * SLC_BVH_NODE_TEXELS + 1);
-        if (slcRayHitsBox(ray.origin, inverse, ray.tMax, lo.xyz, hi.xyz)) {
-            uint first = floatBitsToUint(lo.w);
-            uint count = floatBitsToUint(hi.w);
-            if (count == 0u) {
-                stack[depth++] = first + 1u;
-                node = first;
-                continue;
-            }
-            for (uint i = first; i < first + count; ++i) {
-                ++slcWalkIterations;
-                int texel = int(i) * SLC_BVH_TRIANGLE_TEXELS;
+        uint primitive = 0u;
+        vec2 barycentrics = vec2(0.0);
+        for (;;) {
+            ++slcWalkIterations;
+            if (next < end) {
+                int texel = int(next++) * SLC_BVH_TRIANGLE_TEXELS;
                 vec4 a = texelFetch(slcBvhTriangles, texel);
                 vec4 b = texelFetch(slcBvhTriangles, texel + 1);
                 vec3 c = texelFetch(slcBvhTriangles, texel + 2).xyz;
                 SlcTriangleHit hit = slcRayHitsTriangle(w, a.xyz, b.xyz, c);
-                if (hit.hit && (b.w == 0.0 || slcOccludes(floatBitsToUint(a.w), hit.barycentrics))) return true;
+                if (!hit.hit) continue;
+                if (b.w == 0.0) return true;  // opaque: no need to ask
+                primitive = floatBitsToUint(a.w);
+                barycentrics = hit.barycentrics;
+                break;
             }
+            if (!nodesLeft) return false;
+            ++slcVisitedNodes;
+            vec4 lo = texelFetch(slcBvhNodes, int(node) * SLC_BVH_NODE_TEXELS);
+            vec4 hi = texelFetch(slcBvhNodes, int(node) * SLC_BVH_NODE_TEXELS + 1);
+            if (slcRayHitsBox(ray.origin, inverse, ray.tMax, lo.xyz, hi.xyz)) {
+                uint first = floatBitsToUint(lo.w);
+                uint count = floatBitsToUint(hi.w);
+                if (count == 0u) {
+                    stack[depth++] = first + 1u;
+                    node = first;
+                    continue;
+                }
+                next = first;
+                end = first + count;
+            }
+            if (depth == 0) nodesLeft = false;
+            else
+                node = stack[--depth];
         }
-        if (depth == 0) return false;
-        node = stack[--depth];
+        if (slcOccludes(primitive, barycentrics)) return true;
     }
     return false;
 }
