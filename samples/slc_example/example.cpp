@@ -53,8 +53,24 @@ int main() {
 
     const GLuint irradiance = texture(GL_RGBA32F, 64, 64, nullptr);
     slcContext->render(in, slc::Settings{}, irradiance);  // zero = default: tiled, ellipsoid, K = 8
-    float e[4];
+    float e[4], visible[4];
     glGetTextureSubImage(irradiance, 0, 32, 32, 0, 1, 1, 1, GL_RGBA, GL_FLOAT, sizeof e, e);
     std::printf("E at the centre: %g W/m^2\n", e[0]);
-    return e[0] > 0.0f ? 0 : 1;
+
+    // Visibility: the host's triangles by GL buffer name (the plane's two), a shadow ray per contributing VPL.
+    const float corners[] = {-9, 0, -9, 9, 0, -9, 9, 0, 9, -9, 0, 9};
+    const GLuint indices[] = {0, 1, 2, 0, 2, 3};
+    GLuint buffers[2];
+    glCreateBuffers(2, buffers);
+    glNamedBufferStorage(buffers[0], sizeof corners, corners, 0);
+    glNamedBufferStorage(buffers[1], sizeof indices, indices, 0);
+    slc::GeometryMesh plane;  // packed positions, 32-bit indices, world space
+    plane.positions = buffers[0], plane.vertexCount = 4, plane.indices = buffers[1], plane.indexCount = 6;
+    in.geometry = {{plane}, 1};  // version 1: bump it when the triangles change
+    slc::Settings settings;
+    settings.visibility = slc::Visibility::Exact;
+    slcContext->render(in, settings, irradiance);
+    glGetTextureSubImage(irradiance, 0, 32, 32, 0, 1, 1, 1, GL_RGBA, GL_FLOAT, sizeof visible, visible);
+    std::printf("E with visibility: %g W/m^2 (the plane hides no VPL from itself)\n", visible[0]);
+    return e[0] > 0.0f && visible[0] == e[0] ? 0 : 1;
 }
