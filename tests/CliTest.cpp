@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
+
+#include <sys/stat.h>
 
 namespace {
 
@@ -402,6 +405,56 @@ TEST(CliTest, APathInterpolatesItsKeys) {
             {"--path",
              pathFile("light", R"({"frames": 2, "keys": [{"frame": 0, "light": "point,0,1,0,0,0,0,1,1,1,5"}]})")})
             .path->cameraAt(1));
+}
+
+TEST(CliTest, HexadecimalFloatsAreUsageErrors) {
+    // strtof reads C's hexadecimal floats; the integer flags refuse 0x10, so the float flags do too.
+    for (const std::vector<std::string>& args :
+         std::vector<std::vector<std::string>>{{"--exposure", "0x10"},
+                                               {"--exposure", "0x1p4"},
+                                               {"--delta", "0x1p-3"},
+                                               {"--camera", "0x1p0,1,3,0,0,-1"},
+                                               {"--light", "spot,0,2,0,0,-1,0,1,1,1,0X10"}})
+        EXPECT_THROW(parseOptions(args), UsageError) << args[0] << " " << args[1];
+}
+
+TEST(CliTest, AnExposureThatMakesTheDefaultDeltaInfiniteIsNamed) {
+    try {
+        parseOptions({"--exposure", "1e-45"});
+        ADD_FAILURE() << "accepted";
+    } catch (const UsageError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("--exposure ", 0), 0u) << e.what();  // it named delta
+    }
+}
+
+TEST(CliTest, APathFromADeviceAFifoOrAHugeFileIsRefusedBeforeItIsRead) {
+    // /dev/zero read 2 GB and aborted on bad_alloc, /dev/urandom grew without end, a FIFO blocked on open.
+    for (const char* device : {"/dev/zero", "/dev/urandom"})
+        EXPECT_NE(usageError({"--path", device}).find("not a regular file"), std::string::npos) << device;
+    const std::string fifo = ::testing::TempDir() + "slc_path_fifo";
+    std::remove(fifo.c_str());
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    EXPECT_NE(usageError({"--path", fifo}).find("not a regular file"), std::string::npos);
+    std::remove(fifo.c_str());
+    const std::string huge = pathFile("huge", "{}");
+    std::filesystem::resize_file(huge, slcrender::kMaxPathFileBytes + 1);  // sparse: no disk used
+    EXPECT_NE(usageError({"--path", huge}).find("more than a path file's limit"), std::string::npos);
+}
+
+TEST(CliTest, EveryInterpolatedFrameOfAPathIsChecked) {
+    // Each key passes colour x intensity <= 1e30, but halfway the light is 5e29 x 5e29 (f1.exr was 99 % NaN).
+    const std::string product = pathFile("product", R"({"frames": 3, "keys": [
+        {"frame": 0, "light": "spot,0,2.8,0,0,-1,0,1,1,1,1e30"},
+        {"frame": 2, "light": "spot,0,2.8,0,0,-1,0,1e30,1e30,1e30,1"}]})");
+    EXPECT_NE(usageError({"--path", product}).find("frame 1 (between keys at frames 0 and 2): colour × intensity"),
+              std::string::npos)
+        << usageError({"--path", product});
+    // Positions that each key allows but whose difference overflows.
+    const std::string far = pathFile("far", R"({"frames": 3, "keys": [
+        {"frame": 0, "camera": "-3e38,1,3,0,0,-1"}, {"frame": 2, "camera": "3e38,1,3,0,0,-1"}]})");
+    EXPECT_NE(usageError({"--path", far}).find("frame 1: the interpolated camera position is not finite"),
+              std::string::npos)
+        << usageError({"--path", far});
 }
 
 TEST(CliTest, BadPathsAndPatternsAreUsageErrorsNamingTheKey) {

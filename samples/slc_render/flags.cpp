@@ -15,10 +15,11 @@ bool startsAsNumber(const std::string& text) {
     if (i < text.size() && text[i] == '.') ++i;
     return i < text.size() && text[i] >= '0' && text[i] <= '9';
 }
-// strtof of all of text, if it is a finite float. A subnormal value (1e-38) is one, although strtof reports
-// ERANGE for it: only a result that overflows to infinity is out of range.
+// strtof of all of text, if it is a finite decimal float. A subnormal value (1e-38) is one, although strtof
+// reports ERANGE for it: only a result that overflows to infinity is out of range. C's hexadecimal floats
+// (0x10, 0x1p4), which strtof also reads, are refused, as the integer flags refuse 0x10.
 bool parseFloat(const std::string& text, float& out) {
-    if (!startsAsNumber(text)) return false;
+    if (!startsAsNumber(text) || text.find_first_of("xX") != std::string::npos) return false;
     char* end = nullptr;
     out = std::strtof(text.c_str(), &end);
     return *end == '\0' && std::isfinite(out);

@@ -283,6 +283,11 @@ Options parseOptions(const std::vector<std::string>& args) {
             throw UsageError("--exposure " + formatNumber(o.exposure) +
                              ": the default delta 2*pi/(256*exposure) = " + formatNumber(o.slc.delta) +
                              " is below the smallest delta " + formatNumber(slc::kMinDelta) + "; give --delta");
+        // A tiny exposure (1e-45) makes it infinite: said of --exposure, not of a delta nobody gave.
+        if (!std::isfinite(o.slc.delta))
+            throw UsageError("--exposure " + formatNumber(o.exposure) +
+                             ": the default delta 2*pi/(256*exposure) is not a finite number; give a larger "
+                             "exposure or --delta");
     }
     if (o.path) {
         if (framesGiven)

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -37,14 +38,20 @@ LightSpec parseLight(const std::string& what, const std::string& text) {
                       : parseDirection(what, n[3], n[4], n[5]);
     l.color = {n[6], n[7], n[8]};
     l.intensity = n[9];
-    if (n[6] < 0 || n[7] < 0 || n[8] < 0 || n[9] < 0)
+    checkLight(what, l);
+    return l;
+}
+
+void checkLight(const std::string& what, const LightSpec& l) {
+    if (!std::isfinite(l.position.x) || !std::isfinite(l.position.y) || !std::isfinite(l.position.z))
+        throw UsageError(what + ": the position must be finite");
+    if (l.color.r < 0 || l.color.g < 0 || l.color.b < 0 || l.intensity < 0)
         throw UsageError(what + ": colour and intensity must not be negative");
     for (int c = 0; c < 3; ++c)
         // The cap as the float the numbers are parsed into (1e30 itself is allowed).
-        if (double(n[std::size_t(6 + c)]) * double(n[9]) > double(float(engine::kMaxPhysicalValue)))
+        if (double(l.color[c]) * double(l.intensity) > double(float(engine::kMaxPhysicalValue)))
             throw UsageError(what + ": colour × intensity must be at most " + formatNumber(engine::kMaxPhysicalValue) +
                              " (channel " + std::to_string(c) + ")");
-    return l;
 }
 
 namespace {
@@ -148,6 +155,32 @@ std::optional<Spec> at(const std::vector<PathKey>& keys, int frame, std::optiona
 std::optional<CameraSpec> FramePath::cameraAt(int frame) const { return at(keys, frame, &PathKey::camera); }
 std::optional<LightSpec> FramePath::lightAt(int frame) const { return at(keys, frame, &PathKey::light); }
 
+namespace {
+// Every frame between two keys, as it will be rendered: interpolation can leave what each key allows (two
+// lights of colour 1e30 and intensity 1 at either end give 5e29 × 5e29 halfway; positions at ±3e38 overflow).
+void checkInterpolatedFrames(const std::string& flag, const FramePath& path) {
+    const PathKey *lastLight = nullptr, *lastCamera = nullptr;
+    for (const PathKey& key : path.keys) {
+        if (key.light && lastLight)
+            for (int f = lastLight->frame + 1; f < key.frame; ++f)
+                checkLight(flag + ": frame " + std::to_string(f) + " (between keys at frames " +
+                               std::to_string(lastLight->frame) + " and " + std::to_string(key.frame) + ")",
+                           blend(*lastLight->light, *key.light,
+                                 float(f - lastLight->frame) / float(key.frame - lastLight->frame)));
+        if (key.camera && lastCamera)
+            for (int f = lastCamera->frame + 1; f < key.frame; ++f) {
+                const CameraSpec c = blend(*lastCamera->camera, *key.camera,
+                                           float(f - lastCamera->frame) / float(key.frame - lastCamera->frame));
+                if (!std::isfinite(c.position.x) || !std::isfinite(c.position.y) || !std::isfinite(c.position.z))
+                    throw UsageError(flag + ": frame " + std::to_string(f) + ": the interpolated camera position " +
+                                     "is not finite");
+            }
+        if (key.light) lastLight = &key;
+        if (key.camera) lastCamera = &key;
+    }
+}
+}  // namespace
+
 FramePath parsePathJson(const std::string& flag, const std::string& text) {
     using nlohmann::json;
     json root;
@@ -201,10 +234,20 @@ FramePath parsePathJson(const std::string& flag, const std::string& text) {
                                      "' after '" + earlier.light->type + "')");
         path.keys.push_back(std::move(key));
     }
+    checkInterpolatedFrames(flag, path);
     return path;
 }
 
 FramePath readPathFile(const std::string& flag, const std::string& file) {
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(file, error))
+        throw UsageError(flag + ": cannot read '" + file + "'" +
+                         (std::filesystem::exists(file, error) ? ": not a regular file (a device, a FIFO or a folder)"
+                                                               : " (no such file)"));
+    const std::uintmax_t bytes = std::filesystem::file_size(file, error);
+    if (error || bytes > kMaxPathFileBytes)
+        throw UsageError(flag + ": '" + file + "' is " + (error ? "unreadable" : std::to_string(bytes) + " bytes") +
+                         ", more than a path file's limit of " + std::to_string(kMaxPathFileBytes) + " bytes");
     std::ifstream in(file, std::ios::binary);
     if (!in) throw UsageError(flag + ": cannot read '" + file + "'");
     std::ostringstream text;

@@ -14,6 +14,7 @@
 
 #include <glm/glm.hpp>
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -55,7 +56,14 @@ struct FramePath {
     std::optional<CameraSpec> cameraAt(int frame) const;
     std::optional<LightSpec> lightAt(int frame) const;
 };
+// At most 100,000 frames (at 16x9 pixels on llvmpipe that alone is about 55 minutes of rendering), and a
+// path file of at most 16 MiB (a key is about 150 bytes: 100,000 keys fit), a regular file: a device or a
+// FIFO (/dev/zero, /dev/urandom, a pipe) is refused before it is read.
 constexpr int kMaxPathFrames = 100000;
+constexpr std::uintmax_t kMaxPathFileBytes = std::uintmax_t(16) << 20;
+// UsageError naming `what` unless the light's position is finite, its colour and intensity non-negative
+// and each channel's colour × intensity at most engine::kMaxPhysicalValue.
+void checkLight(const std::string& what, const LightSpec& light);
 // A path file's JSON; every mistake is a UsageError naming `flag` and the key ("keys[2].light: ...").
 FramePath parsePathJson(const std::string& flag, const std::string& json);
 FramePath readPathFile(const std::string& flag, const std::string& file);
