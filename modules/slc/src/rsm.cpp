@@ -13,7 +13,14 @@ struct Rsm::Impl {
     glm::ivec2 size{0};
     gl::Texture targets[4], depth;
     gl::Framebuffer framebuffer;
+    bool released = false;
 };
+
+const Rsm::Impl& Rsm::live(const char* member) const {
+    if (mImpl->released)
+        throw std::logic_error(std::string("slc::Rsm::") + member + " after release(): it has forgotten its GL names");
+    return *mImpl;
+}
 
 Rsm::Rsm(ProcLoader getProcAddress, glm::ivec2 size, const char* label) : mImpl(std::make_unique<Impl>()) {
     gl::loadEntryPoints(getProcAddress);
@@ -39,16 +46,22 @@ Rsm::Rsm(ProcLoader getProcAddress, glm::ivec2 size, const char* label) : mImpl(
                         {m.targets[0].id(), m.targets[1].id(), m.targets[2].id(), m.targets[3].id()}, m.depth.id());
 }
 
-Rsm::~Rsm() = default;
+Rsm::~Rsm() {
+    if (!mImpl->released) return;
+    const gl::ForgetNamesScope forget;  // its members forget their names as they go
+    mImpl.reset();
+}
 
-glm::ivec2 Rsm::size() const { return mImpl->size; }
-GlName Rsm::framebuffer() const { return mImpl->framebuffer.id(); }
-GlName Rsm::depth() const { return mImpl->depth.id(); }
+void Rsm::release() { mImpl->released = true; }
+
+glm::ivec2 Rsm::size() const { return live("size").size; }
+GlName Rsm::framebuffer() const { return live("framebuffer").framebuffer.id(); }
+GlName Rsm::depth() const { return live("depth").depth.id(); }
 
 GlName Rsm::texture(int index) const {
     if (index < 0 || index > 3)
         throw std::out_of_range("slc::Rsm::texture: index " + std::to_string(index) + " not in 0..3");
-    return mImpl->targets[index].id();
+    return live("texture").targets[index].id();
 }
 
 void Rsm::clear() {

@@ -12,6 +12,7 @@
 
 #include <glkit/shader.h>
 #include <slc/shared.h>
+#include <slc/rsm.h>
 #include <slc/slc.h>
 
 #include <glm/gtc/constants.hpp>
@@ -335,6 +336,31 @@ TEST_F(SlcGLTest, AReleasedContextForgetsItsNamesInsteadOfDeletingThem) {
             }
         } else {
             EXPECT_TRUE(left.empty()) << left.size() << " names outlived the context";
+        }
+    }
+}
+
+// ~Rsm after the GL context was gone segfaulted in deleteFramebuffer, even after Context::release(): an
+// Rsm has its own release(). Released, its destruction leaves its textures and framebuffer in place (the
+// names went with the GL context); not released, it deletes them.
+TEST_F(SlcGLTest, AReleasedRsmForgetsItsNamesInsteadOfDeletingThem) {
+    for (bool release : {false, true}) {
+        auto rsm = std::make_unique<slc::Rsm>(context().procAddress(), glm::ivec2(4, 4));
+        const GLuint framebuffer = rsm->framebuffer(), texture = rsm->texture(2), depth = rsm->depth();
+        if (release) {
+            rsm->release();
+            EXPECT_THROW(rsm->framebuffer(), std::logic_error);
+            slc::FrameInputs in;
+            EXPECT_THROW(rsm->fill(in), std::logic_error);
+        }
+        rsm.reset();
+        EXPECT_EQ(bool(glIsFramebuffer(framebuffer)), release);
+        EXPECT_EQ(bool(glIsTexture(texture)), release);
+        EXPECT_EQ(bool(glIsTexture(depth)), release);
+        if (release) {  // the test's own clean-up: this GL context lives on
+            glDeleteFramebuffers(1, &framebuffer);
+            const GLuint textures[] = {texture, depth};
+            glDeleteTextures(2, textures);
         }
     }
 }

@@ -30,7 +30,12 @@ public:
     // and a complete framebuffer over them. Loads the module's GL through getProcAddress, like
     // Context::create. Throws std::runtime_error when size is not positive or beyond GL_MAX_TEXTURE_SIZE.
     Rsm(ProcLoader getProcAddress, glm::ivec2 size, const char* label = nullptr);
+    // Deletes its textures and framebuffer: destroy it while its GL context is current, or call release()
+    // first where that context is already gone.
     ~Rsm();
+    // Forgets its GL names, as Context::release does: its destruction then makes no GL call (the names went
+    // with the GL context). After it only destruction is allowed: the other members throw std::logic_error.
+    void release();
     Rsm(const Rsm&) = delete;
     Rsm& operator=(const Rsm&) = delete;
 
@@ -45,6 +50,7 @@ public:
 
 private:
     struct Impl;
+    const Impl& live(const char* member) const;  // throws std::logic_error after release()
     std::unique_ptr<Impl> mImpl;
 };
 
