@@ -281,6 +281,28 @@ TEST_F(TemporalGLTest, AMovedLightResetsOrRunsTheGradientTest) {
 }
 
 // What carries a history on and what starts a new one (TemporalStats::reset).
+TEST_F(TemporalGLTest, AnRsmGenerationOfZeroUnderAccumulationIsWarnedOnce) {
+    // Left at 0 every frame is a change of the RSM: the change test then drops good history, without a word
+    // before (an outside host's static scene ended 3.4 % off instead of 1.2 %).
+    Scene scene("room", {32, 24}, 1024, 4);
+    slc::Settings s = scene.settings.slc;
+    s.temporal = slc::Temporal::Accumulate;
+    slc::FrameInputs in = scene.renderer.slcInputs();
+    ASSERT_NE(in.rsmGeneration, 0u);
+    slc::Context& slc = scene.renderer.slc();
+    auto warnings = [&](std::uint32_t index) {
+        in.frameIndex = index;
+        slc.render(in, s, scene.renderer.irradianceTexture());
+        return slc.stats().warnings;
+    };
+    EXPECT_TRUE(warnings(0).empty());  // an honest generation: nothing to say
+    in.rsmGeneration = 0;
+    const std::vector<std::string> first = warnings(1);
+    ASSERT_EQ(first.size(), 1u);
+    EXPECT_NE(first[0].find("rsmGeneration is 0 under temporal accumulation"), std::string::npos) << first[0];
+    EXPECT_TRUE(warnings(2).empty());  // once a context
+}
+
 TEST_F(TemporalGLTest, SettingsFrameIndicesAndMethodsResetOrKeepAsDocumented) {
     Scene scene("room", {32, 24}, 1024, 4);
     slc::Settings s = scene.settings.slc;

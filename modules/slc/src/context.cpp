@@ -274,6 +274,13 @@ public:
         technique.fillUniforms(mUniforms, s, in);
         mFrameBlock.upload(&mUniforms, sizeof(mUniforms));
         glBindBufferBase(GL_UNIFORM_BUFFER, shared::SLC_BINDING_FRAME, mFrameBlock.id());
+        if (accumulating && in.rsmGeneration == 0 && !mWarnedRsmGeneration) {
+            mWarnedRsmGeneration = true;
+            warn(
+                "FrameInputs::rsmGeneration is 0 under temporal accumulation: every frame counts as a change of the "
+                "RSM and the change test drops history (give it a number that changes with the light and the "
+                "scene)");
+        }
         if (visibility && in.geometry.version == 0 && !mWarnedGeometryVersion) {
             mWarnedGeometryVersion = true;
             warn(
@@ -484,6 +491,7 @@ private:
     Filter mFilter;
     SceneBvh mBvh;                           // visibility's BVH (Settings::visibility = Exact)
     bool mWarnedGeometryVersion = false;     // the warning of a geometry version 0 went out
+    bool mWarnedRsmGeneration = false;       // the warning of an RSM generation 0 under accumulation went out
     gl::Texture mGlossyParts[kOutputCount];  // split kinds: the glossy VPLs' part of each output (outputs.h)
     TemporalAccumulation mTemporal;
     TemporalAccumulation::Plan mTemporalPlan;
