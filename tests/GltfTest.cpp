@@ -864,8 +864,10 @@ TEST(GltfTest, QuantizedMeshesLoadAndIgnoredExtensionsAreNamedOnce) {
     EXPECT_EQ(lines, 1);
 }
 
-// KHR_texture_transform's matrix is translation × rotation × scale with rotation's columns (cos, sin) and
-// (−sin, cos) (the extension's GLSL): a quarter turn of a (2, 3) scale has columns (0, 2) and (−3, 0).
+// KHR_texture_transform's matrix is translation × rotation × scale with rotation's columns (cos, −sin) and
+// (sin, cos), as the sample models define it (TheTextureTransformTestModelsArrowsPointAtTheirCorrectMarkers):
+// a quarter turn of a (2, 3) scale has columns (0, −2) and (3, 0). (The extension README's GLSL, which
+// this test once encoded, turns the other way.)
 TEST(GltfTest, TextureTransformsAreReadAsTheExtensionDefinesThem) {
     const fs::path path = boxTextured("texture_transform", [](nlohmann::json& j) {
         j["extensionsUsed"] = {"KHR_texture_transform"};
@@ -875,8 +877,8 @@ TEST(GltfTest, TextureTransformsAreReadAsTheExtensionDefinesThem) {
     const engine::Scene s = engine::loadGltf(path.string());
     const engine::TextureRef& t = s.materials[0].baseColorTexture;
     EXPECT_NEAR(t.uvLinear[0][0], 0.0f, 1e-6f);
-    EXPECT_NEAR(t.uvLinear[0][1], 2.0f, 1e-6f);
-    EXPECT_NEAR(t.uvLinear[1][0], -3.0f, 1e-6f);
+    EXPECT_NEAR(t.uvLinear[0][1], -2.0f, 1e-6f);
+    EXPECT_NEAR(t.uvLinear[1][0], 3.0f, 1e-6f);
     EXPECT_NEAR(t.uvLinear[1][1], 0.0f, 1e-6f);
     EXPECT_EQ(t.uvOffset, glm::vec2(0.5f, 0.25f));
     for (const std::string& line : s.log) EXPECT_EQ(line.find("KHR_texture_transform"), std::string::npos) << line;
@@ -888,6 +890,56 @@ TEST(GltfTest, TextureTransformsAreReadAsTheExtensionDefinesThem) {
                     {"offset", {1}}};
             }),
         "KHR_texture_transform offset");
+}
+
+// Khronos's TextureTransformTest, by its README: without a transform the arrow texture points at the
+// "not supported" marker; the rotation quad's arrow must point at the green "correct" marker, not at the
+// red "error" one (the opposite turn), and the quad with offset, rotation and scale at its correct marker.
+// Checked on the loader's output from the model's own geometry, no render: the texel a surface point
+// shows is T(uv(point)), T the material's transform and uv the quad's (affine) texture coordinates, so
+// the arrow's tip, the texel at the "not supported" marker's point, must be what the "correct" marker's
+// point shows through T.
+TEST(GltfTest, TheTextureTransformTestModelsArrowsPointAtTheirCorrectMarkers) {
+    const engine::Scene s =
+        engine::loadGltf((kScenes / "TextureTransformTest/glTF/TextureTransformTest.gltf").string());
+    auto centroid = [](const engine::Mesh& m) {
+        glm::dvec3 c(0.0);
+        for (const engine::Vertex& v : m.vertices) c += glm::dvec3(v.position);
+        return glm::dvec2(c / double(m.vertices.size()));
+    };
+    auto find = [&](const std::string& name) -> const engine::Mesh& {
+        for (const engine::Mesh& m : s.meshes)
+            if (m.name == name) return m;
+        throw std::runtime_error("no mesh " + name);
+    };
+    // The quad's uv at a point of its plane (z = 0): the affine map through three of its vertices.
+    auto uvAt = [](const engine::Mesh& quad, glm::dvec2 p) {
+        const engine::Vertex &a = quad.vertices[0], &b = quad.vertices[1], &c = quad.vertices[2];
+        const glm::dmat2 positions(glm::dvec2(b.position) - glm::dvec2(a.position),
+                                   glm::dvec2(c.position) - glm::dvec2(a.position));
+        const glm::dmat2 uvs(glm::dvec2(b.uv) - glm::dvec2(a.uv), glm::dvec2(c.uv) - glm::dvec2(a.uv));
+        return glm::dvec2(a.uv) + uvs * (glm::inverse(positions) * (p - glm::dvec2(a.position)));
+    };
+    auto shown = [&](const engine::Mesh& quad, glm::dvec2 p) {
+        const engine::TextureRef& t = s.materials[std::size_t(quad.material)].baseColorTexture;
+        return glm::dmat2(t.uvLinear) * uvAt(quad, p) + glm::dvec2(t.uvOffset);
+    };
+    // A quad's marker: the instance of the marker mesh nearest to the quad (they sit around its corner).
+    auto markerOf = [&](const engine::Mesh& quad, const std::string& marker) {
+        glm::dvec2 best(1e30);
+        for (const engine::Mesh& m : s.meshes)
+            if (m.name == marker && glm::distance(centroid(m), centroid(quad)) < glm::distance(best, centroid(quad)))
+                best = centroid(m);
+        return best;
+    };
+    const engine::Mesh& rotation = find("Rotation");
+    const glm::dvec2 tip = uvAt(rotation, markerOf(rotation, "Not Supported Marker"));
+    // The markers lie on a circle of radius 1.1 (in uv) about the rotation's pivot, uv (0, 0); a marker is
+    // about 0.1 across, so within 0.06 is on it. The opposite turn lands 0.84 away, no turn 0.43.
+    EXPECT_LT(glm::distance(shown(rotation, markerOf(rotation, "Correct Marker")), tip), 0.06);
+    EXPECT_GT(glm::distance(shown(rotation, markerOf(rotation, "Error Marker")), tip), 0.2);
+    const engine::Mesh& all = find("All");  // offset, rotation and scale: 0.7 away with the opposite turn
+    EXPECT_LT(glm::distance(shown(all, markerOf(all, "Correct Marker")), tip), 0.06);
 }
 
 // TEXCOORD_1 is read and a texture names its set (textureInfo.texCoord, or KHR_texture_transform's, which

@@ -496,10 +496,12 @@ private:
             const double rotation = t.Has("rotation") ? physical(t.Get("rotation").GetNumberAsDouble(),
                                                                  where + " rotation", -kMaxPhysicalValue)
                                                       : 0.0;
-            // The extension's matrix: translation × rotation × scale, with rotation's columns (cos, sin) and
-            // (−sin, cos).
+            // Translation × rotation × scale, the rotation as the sample models (TextureTransformTest,
+            // TextureTransformMultiTest), three.js and CesiumGltf take it: u' = u cos r + v sin r,
+            // v' = v cos r − u sin r, columns (cos, −sin) and (sin, cos). The extension README's GLSL
+            // listing turns the other way, which the models show as wrong (glTF's issue tracker knows it).
             const double c = std::cos(rotation), sn = std::sin(rotation);
-            ref.uvLinear = glm::mat2(glm::dmat2(c, sn, -sn, c) * glm::dmat2(scale.x, 0.0, 0.0, scale.y));
+            ref.uvLinear = glm::mat2(glm::dmat2(c, -sn, sn, c) * glm::dmat2(scale.x, 0.0, 0.0, scale.y));
             ref.uvOffset = glm::vec2(offset);
             if (t.Has("texCoord")) {
                 if (!t.Get("texCoord").IsInt() || t.Get("texCoord").GetNumberAsInt() < 0)
