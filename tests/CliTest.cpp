@@ -490,3 +490,24 @@ TEST(CliTest, BadPathsAndPatternsAreUsageErrorsNamingTheKey) {
     }
     EXPECT_EQ(usageError({"--path", good, "--png", "f%%%03d.png", "--stats", "s.json"}), "");  // --stats is one file
 }
+
+TEST(CliTest, OutputsThatNameOneFileInAnyFrameAreUsageErrors) {
+    // Frame 10 of c%d.exr is frame 0 of c1%d.exr; the stats or a frame's PNG replaced a frame's file, exit 0.
+    const std::string twelve = pathFile("twelve", R"({"frames": 12, "keys": []})");
+    EXPECT_EQ(usageError({"--path", twelve, "--out", "c%d.exr", "--gbuffer", "c1%d.exr"}),
+              "--gbuffer (frame 0) and --out (frame 10) both write 'c10.exr'");  // the first of them
+    EXPECT_NE(
+        usageError({"--path", twelve, "--dump-vpls", "s%d.json", "--stats", "s3.json"}).find("both write 's3.json'"),
+        std::string::npos);
+    EXPECT_NE(usageError({"--path", twelve, "--png", "f%d.png", "--stats", "f1.png"}).find("both write 'f1.png'"),
+              std::string::npos);
+    EXPECT_EQ(usageError({"--path", twelve, "--out", "c%d.exr", "--gbuffer", "g%d.exr", "--stats", "c.json"}), "");
+    // Through a link: a folder that leads to another one.
+    const std::filesystem::path folder = std::filesystem::path(::testing::TempDir()) / "slc_cli_outputs";
+    std::filesystem::create_directories(folder / "real");
+    std::filesystem::remove(folder / "link");
+    std::filesystem::create_directory_symlink(folder / "real", folder / "link");
+    EXPECT_NE(usageError({"--out", (folder / "real/x.exr").string(), "--indirect", (folder / "link/x.exr").string()})
+                  .find("both write"),
+              std::string::npos);
+}

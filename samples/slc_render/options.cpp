@@ -150,20 +150,39 @@ std::vector<std::pair<const char*, const std::string*>> imageOutputs(const Optio
 
 namespace {
 
-// Two outputs with the same path would overwrite each other: a usage error.
+// Two outputs that name one file would overwrite each other: a usage error. With a path every image output
+// is a frame pattern, so each is expanded for every frame first (frame 11 of --out c%d.exr is frame 1 of
+// --gbuffer c1%d.exr). Files are compared after resolving links: a folder's once, and a file's own where it
+// exists as a link.
 void checkDistinctOutputs(const Options& o) {
     const std::pair<const char*, const std::string*> outputs[] = {
         {"--out", &o.outExr},           {"--png", &o.outPng},
         {"--stats", &o.outStats},       {"--gbuffer", &o.outGbuffer},
         {"--indirect", &o.outIndirect}, {"--dump-vpls", &o.outDumpVpls},
         {"--heatmap", &o.outHeatmap},   {"--indirect-specular", &o.outIndirectSpecular}};
-    std::map<std::string, const char*> seen;
+    std::map<std::string, std::string> folders;  // a folder as written → the folder its links lead to
+    auto resolved = [&](const std::string& file) {
+        std::error_code ec;
+        const std::filesystem::path written = std::filesystem::absolute(file, ec).lexically_normal();
+        if (std::filesystem::is_symlink(written, ec)) return std::filesystem::weakly_canonical(written, ec).string();
+        auto found = folders.find(written.parent_path().string());
+        if (found == folders.end())
+            found = folders
+                        .emplace(written.parent_path().string(),
+                                 std::filesystem::weakly_canonical(written.parent_path(), ec).string())
+                        .first;
+        return (std::filesystem::path(found->second) / written.filename()).string();
+    };
+    std::map<std::string, std::string> seen;  // file → the output that writes it, as a message names it
     for (const auto& [flag, path] : outputs) {
         if (path->empty()) continue;
-        std::error_code ec;
-        const std::string key = std::filesystem::absolute(*path, ec).lexically_normal().string();
-        if (auto [it, fresh] = seen.emplace(key, flag); !fresh)
-            throw UsageError(std::string(flag) + " and " + it->second + " both write '" + *path + "'");
+        const bool pattern = o.path && std::string(flag) != "--stats";  // --stats is one file for the run
+        for (int frame = 0; frame < (pattern ? o.frames : 1); ++frame) {
+            const std::string file = pattern ? framePatternPath(*path, frame) : *path;
+            const std::string who = pattern ? std::string(flag) + " (frame " + std::to_string(frame) + ")" : flag;
+            if (auto [it, fresh] = seen.emplace(resolved(file), who); !fresh)
+                throw UsageError(who + " and " + it->second + " both write '" + file + "'");
+        }
     }
 }
 
