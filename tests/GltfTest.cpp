@@ -587,6 +587,37 @@ TEST(GltfTest, VertexColoursAreRead) {
 // A Draco file: its accessors have no bufferView (the data is in the extension), which tinygltf's parser
 // refuses first ("accessor[0] invalid bufferView" was all 15 Draco variants said): the error now names the
 // required extension the loader lacks.
+// The core checks looked into extension objects: EXT_meshopt_compression's "mode": "INDICES" failed as "not
+// a size" before the required-extension check, and a file that only uses meshopt (with its fallback data)
+// or EXT_structural_metadata ("componentType": "FLOAT32") was refused although valid without them.
+TEST(GltfTest, ExtensionObjectsTheLoaderDoesNotReadAreNotCheckedAsCore) {
+    auto meshopt = [](nlohmann::json& j) {
+        j["extensionsUsed"] = {"EXT_meshopt_compression", "EXT_structural_metadata"};
+        j["bufferViews"][0]["extensions"]["EXT_meshopt_compression"] = {
+            {"buffer", 0}, {"byteLength", 12}, {"byteStride", 2}, {"count", 6}, {"mode", "INDICES"}};
+        j["extensions"]["EXT_structural_metadata"]["schema"]["classes"]["c"]["properties"]["p"] = {
+            {"type", "SCALAR"}, {"componentType", "FLOAT32"}};
+    };
+    const engine::Scene s = engine::loadGltf(boxTextured("meshopt_used", meshopt).string());
+    EXPECT_FALSE(s.meshes.empty());
+    expectFailure(boxTextured("meshopt_required",
+                              [&](nlohmann::json& j) {
+                                  meshopt(j);
+                                  j["extensionsRequired"] = {"EXT_meshopt_compression"};
+                              }),
+                  "unsupported required extension 'EXT_meshopt_compression'");
+    // An extension the loader reads is still checked like the core.
+    expectFailure(
+        boxTextured(
+            "transform_checked",
+            [](nlohmann::json& j) {
+                j["extensionsUsed"] = {"KHR_texture_transform"};
+                j["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"]["KHR_texture_transform"] = {
+                    {"texCoord", "one"}};
+            }),
+        "texCoord");
+}
+
 TEST(GltfTest, ADracoFileIsRefusedNamingTheExtension) {
     expectFailure(boxTextured("draco",
                               [](nlohmann::json& j) {

@@ -166,13 +166,8 @@ private:
         } catch (const std::runtime_error& e) {
             fail(e.what());
         }
-        // Before the parser: a file that needs an extension the loader lacks (Draco's accessors have no
-        // bufferView, KTX2 images no PNG) would trip it on what it cannot read.
-        if (document.json.contains("extensionsRequired") && document.json["extensionsRequired"].is_array())
-            for (const auto& ext : document.json["extensionsRequired"])
-                if (!ext.is_string() || !kSupportedExtensions.count(ext.get<std::string>()))
-                    fail("unsupported required extension '" + (ext.is_string() ? ext.get<std::string>() : ext.dump()) +
-                         "'");
+        // readGltfDocument refused a file that needs an extension the loader lacks (Draco's accessors have no
+        // bufferView, KTX2 images no PNG) before anything else: the parser would trip on what it cannot read.
         detachIndicesWithoutABufferView(document);
         tinygltf::TinyGLTF gltf;
         ConfinedFiles files(mPath, mOptions.allowOutsideAssets, document.json);
@@ -197,7 +192,7 @@ private:
         // Once, not per element: what the file uses that the loader does not read (README's extension list).
         std::string ignored;
         for (const std::string& ext : mModel.extensionsUsed)
-            if (!kSupportedExtensions.count(ext)) ignored += (ignored.empty() ? "" : ", ") + ext;
+            if (!kReadGltfExtensions.count(ext)) ignored += (ignored.empty() ? "" : ", ") + ext;
         if (!ignored.empty()) mScene.log.push_back("warning: the file uses extensions this loader ignores: " + ignored);
         const std::size_t slash = mPath.find_last_of('/');
         mScene.name = slash == std::string::npos ? mPath : mPath.substr(slash + 1);
@@ -215,10 +210,6 @@ private:
     }
 
 private:
-    static inline const std::set<std::string> kSupportedExtensions = {
-        "KHR_lights_punctual",     "KHR_materials_specular", "KHR_materials_emissive_strength",
-        "EXT_mesh_gpu_instancing", "KHR_mesh_quantization",  "KHR_texture_transform"};
-
     [[noreturn]] void fail(const std::string& what) const { throw std::runtime_error(mPath + ": " + what); }
     // ---- the log ----
     // A problem that many elements share is one line, not one per element (Sponza gave about 100 lines):

@@ -150,6 +150,11 @@ void walk(const json& v, const std::string& path) {
         const json& value = it.value();
         const std::string where = at(path, key);
         if (key == "extras") continue;
+        if (key == "extensions" && value.is_object()) {
+            for (auto e = value.begin(); e != value.end(); ++e)
+                if (kReadGltfExtensions.count(e.key())) walk(e.value(), at(where, e.key()));
+            continue;
+        }
         const bool container = value.is_object() || value.is_array();
         if (kIndexKeys.count(key) && !container) checkIndex(value, where);
         else if (kWholeKeys.count(key) && !container)
@@ -223,6 +228,12 @@ void checkGltfJson(const json& doc) {
         if (major != 2 || minor > 0)
             refuse("asset.minVersion", shown(asset["minVersion"]) + ": this loader reads glTF 2.0");
     }
+    // Before anything else is checked: a file that needs what the loader cannot read says so first.
+    if (doc.contains("extensionsRequired") && doc["extensionsRequired"].is_array())
+        for (const json& ext : doc["extensionsRequired"])
+            if (!ext.is_string() || !kReadGltfExtensions.count(ext.get<std::string>()))
+                refuse("extensionsRequired", "unsupported required extension '" +
+                                                 (ext.is_string() ? ext.get<std::string>() : ext.dump()) + "'");
     walk(doc, "");
     auto each = [&](const char* array, const std::function<void(const json&, const std::string&)>& check) {
         if (doc.contains(array) && doc[array].is_array())

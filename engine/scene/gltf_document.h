@@ -15,15 +15,24 @@
 //   enumerations      alphaMode OPAQUE | MASK | BLEND, a punctual light's type directional | point | spot, a
 //                     camera's type, sparse index components UNSIGNED_BYTE | SHORT | INT
 //
-// `extras` are never looked into (anything goes there but depth).
+// `extras` are never looked into (anything goes there but depth), nor the objects of extensions the loader
+// does not read (kReadGltfExtensions); a file that requires one of those is refused first, by name.
 #pragma once
 
 #include <nlohmann/json.hpp>
 
+#include <set>
 #include <string>
 #include <string_view>
 
 namespace engine {
+
+// The extensions the loader reads (engine/scene/gltf.cpp): their objects are checked like the core's; any
+// other extension's object is never looked into (its keys mean what that extension says: "mode":
+// "INDICES" in EXT_meshopt_compression), and a file that requires one is refused by name.
+inline const std::set<std::string> kReadGltfExtensions = {
+    "KHR_lights_punctual",     "KHR_materials_specular", "KHR_materials_emissive_strength",
+    "EXT_mesh_gpu_instancing", "KHR_mesh_quantization",  "KHR_texture_transform"};
 
 // Arrays and objects nested deeper than this are refused before parsing.
 constexpr int kMaxJsonDepth = 512;
