@@ -16,6 +16,16 @@ template <class Enum> bool listed(Enum value) {
         if (v == value) return true;
     return false;
 }
+bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+// Empty when every element of m is finite and its determinant (in double) is a non-zero finite number, else
+// what is wrong with it: a matrix the module inverts or projects through must be one.
+std::string singular(const glm::mat4& m) {
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            if (!std::isfinite(m[c][r])) return "has a non-finite element";
+    const double d = glm::determinant(glm::dmat4(m));
+    return std::isfinite(d) && d != 0.0 ? std::string() : "is singular (determinant " + std::to_string(d) + ")";
+}
 template <class Enum> void checkListed(std::ostringstream& why, const char* field, Enum value) {
     if (!listed(value))
         why << field << " must be one of " << joinedNames<Enum>(", ") << " (got " << long(value) << "); ";
@@ -93,6 +103,18 @@ std::string validate(const FrameInputs& in) {
     if (!listed(in.light.type))
         return "light.type must be one of " + joinedNames<LightType>(", ") + " (got " +
                std::to_string(int(in.light.type)) + ")";
+    // Inputs that gave E = 0 without a word, or history from anywhere on one plane (a rank-1 matrix).
+    if (std::string why = singular(in.view); !why.empty()) return "FrameInputs::view " + why;
+    if (std::string why = singular(in.proj); !why.empty()) return "FrameInputs::proj " + why;
+    if (in.previousViewProj != glm::mat4(0.0f))
+        if (std::string why = singular(in.previousViewProj); !why.empty())
+            return "FrameInputs::previousViewProj " + why +
+                   ": pass the previous frame's proj · view, or all zero for a still camera";
+    if (in.light.type != LightType::Directional && !finite(in.light.position))
+        return "FrameInputs::light.position must be finite";
+    if (in.light.type != LightType::Point &&
+        (!finite(in.light.direction) || !(glm::dot(in.light.direction, in.light.direction) > 0.0f)))
+        return "FrameInputs::light.direction must be a finite non-zero direction";
     return {};
 }
 

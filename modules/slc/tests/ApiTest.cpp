@@ -84,6 +84,38 @@ TEST(ApiTest, BadSettingsAreExplained) {
     in.sceneVplKinds = slc::VplKinds::All;
     in.light.type = slc::LightType(3);
     EXPECT_EQ(slc::validate(in), "light.type must be one of spot, directional, point (got 3)");
+    in.light.type = slc::LightType::Spot;
+    // Inputs that gave E = 0 without a word (a NaN light position or view, a zero or NaN direction, an all-zero
+    // projection) and a rank-1 previous view-projection (history accepted from anywhere on one plane: 8.7x).
+    auto inputRefused = [&](const slc::FrameInputs& bad, const char* field) {
+        EXPECT_NE(slc::validate(bad).find(field), std::string::npos) << field << ": " << slc::validate(bad);
+    };
+    slc::FrameInputs bad = in;
+    bad.light.position.x = std::nanf("");
+    inputRefused(bad, "light.position must be finite");
+    bad = in;
+    bad.light.direction = glm::vec3(0.0f);
+    inputRefused(bad, "light.direction");
+    bad.light.type = slc::LightType::Directional;
+    inputRefused(bad, "light.direction");
+    bad.light.direction = glm::vec3(std::nanf(""), -1.0f, 0.0f);
+    inputRefused(bad, "light.direction");
+    bad = in;
+    bad.light.type = slc::LightType::Point;  // its direction is unused
+    bad.light.direction = glm::vec3(0.0f);
+    EXPECT_EQ(slc::validate(bad), "");
+    bad = in;
+    bad.view[3][0] = std::nanf("");
+    inputRefused(bad, "FrameInputs::view has a non-finite element");
+    bad = in;
+    bad.proj = glm::mat4(0.0f);
+    inputRefused(bad, "FrameInputs::proj is singular");
+    bad = in;
+    bad.previousViewProj = glm::mat4(0.0f);
+    bad.previousViewProj[3][3] = 1.0f;  // w only
+    inputRefused(bad, "FrameInputs::previousViewProj is singular");
+    bad.previousViewProj = glm::mat4(0.0f);  // all zero: a still camera
+    EXPECT_EQ(slc::validate(bad), "");
     // Visibility: the enum within its values, ε and τ within their ranges.
     s = {};
     s.visibility = slc::Visibility(7);
