@@ -12,5 +12,5 @@ foreach(f IN LISTS files)
 endforeach()
 string(APPEND body "}  // namespace\n\nnamespace ${NAMESPACE} {\nstd::vector<ShaderSource> ${FUNCTION}() {\n    return {\n${table}    };\n}\n}  // namespace ${NAMESPACE}\n")
 file(WRITE ${OUT}.tmp "${body}")
-file(COPY_FILE ${OUT}.tmp ${OUT} ONLY_IF_DIFFERENT)
+execute_process(COMMAND ${CMAKE_COMMAND} -E copy_if_different ${OUT}.tmp ${OUT})  # file(COPY_FILE): 3.21
 file(REMOVE ${OUT}.tmp)

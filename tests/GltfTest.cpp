@@ -618,6 +618,25 @@ TEST(GltfTest, ExtensionObjectsTheLoaderDoesNotReadAreNotCheckedAsCore) {
         "texCoord");
 }
 
+// tinygltf read every image's file, also those no texture uses (Sponza's 56 MB of DDS alternatives), and
+// warned of each absent one: an image no texture's source names is never read.
+TEST(GltfTest, ImagesNoTextureUsesAreNeverRead) {
+    const fs::path path = boxTextured("unused_images", [](nlohmann::json& j) {
+        j["images"].push_back({{"uri", "absent.dds"}, {"name", "alternative"}});
+        j["images"].push_back({{"uri", "../../outside.png"}});  // outside the folder: refused if it were read
+        j["extensionsUsed"] = {"MSFT_texture_dds"};
+        j["textures"][0]["extensions"]["MSFT_texture_dds"] = {{"source", 1}};
+    });
+    const engine::Scene s = engine::loadGltf(path.string());
+    ASSERT_EQ(s.textures.size(), 1u);
+    EXPECT_GT(s.textures[0].width, 1);  // the used image is decoded as before
+    for (const std::string& line : s.log) {
+        EXPECT_EQ(line.find("absent.dds"), std::string::npos) << line;
+        EXPECT_EQ(line.find("outside"), std::string::npos) << line;
+        EXPECT_EQ(line.find("alternative"), std::string::npos) << line;
+    }
+}
+
 TEST(GltfTest, ADracoFileIsRefusedNamingTheExtension) {
     expectFailure(boxTextured("draco",
                               [](nlohmann::json& j) {

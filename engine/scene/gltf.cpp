@@ -169,6 +169,7 @@ private:
         // readGltfDocument refused a file that needs an extension the loader lacks (Draco's accessors have no
         // bufferView, KTX2 images no PNG) before anything else: the parser would trip on what it cannot read.
         detachIndicesWithoutABufferView(document);
+        dropImagesNoTextureUses(document);
         tinygltf::TinyGLTF gltf;
         ConfinedFiles files(mPath, mOptions.allowOutsideAssets, document.json);
         gltf.SetFsCallbacks(files.callbacks());
@@ -438,6 +439,31 @@ private:
                 prim.erase("indices");
                 changed = true;
             }
+        }
+        if (changed) document.jsonText = j.dump();
+    }
+
+    // tinygltf reads every image's file while it parses, also those no texture's source names (Sponza's
+    // 56 MB of MSFT_texture_dds alternatives, the extension's own `source`), and warns of each one absent:
+    // such an image becomes a one-byte data uri it never decodes (textureIndex decodes only textures'
+    // sources), keeping every image's index and name.
+    void dropImagesNoTextureUses(GltfDocument& document) {
+        nlohmann::json& j = document.json;
+        if (!j.contains("images") || !j["images"].is_array()) return;
+        std::vector<bool> used(j["images"].size(), false);
+        if (j.contains("textures") && j["textures"].is_array())
+            for (const nlohmann::json& t : j["textures"])
+                if (t.is_object() && t.contains("source") && t["source"].is_number_unsigned() &&
+                    t["source"].get<std::size_t>() < used.size())
+                    used[t["source"].get<std::size_t>()] = true;
+        bool changed = false;
+        for (std::size_t i = 0; i < used.size(); ++i) {
+            nlohmann::json& image = j["images"][i];
+            if (used[i] || !image.is_object() || !image.contains("uri")) continue;
+            nlohmann::json standIn = {{"uri", "data:application/octet-stream;base64,AA=="}};
+            if (image.contains("name")) standIn["name"] = image["name"];
+            image = std::move(standIn);
+            changed = true;
         }
         if (changed) document.jsonText = j.dump();
     }

@@ -11,8 +11,10 @@
 # → <PREFIX>GLAD_GL_VERSION_4_5, <glad/gl.h> → <<prefix>glad/gl.h>, a private include directory of
 # <target>): the module's loader then shares no symbol with any host's glad (1, 2, or 2 --mx) or other
 # loader. Hidden visibility would not do it, since a static archive's symbols stay global to whatever links it.
+# This file's folder, taken when it is included (CMAKE_CURRENT_FUNCTION_LIST_DIR would need CMake 3.17).
+set(SLC_GLAD_CMAKE_DIR ${CMAKE_CURRENT_LIST_DIR} CACHE INTERNAL "modules/glad")  # seen from every directory
 function(slc_add_glad_library target)
-  set(SLC_GLAD_DIR ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
+  set(SLC_GLAD_DIR ${SLC_GLAD_CMAKE_DIR})
   add_library(${target} STATIC ${SLC_GLAD_DIR}/src/gl.c)
   target_include_directories(${target} PUBLIC ${SLC_GLAD_DIR}/include)
   set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -20,7 +22,7 @@ endfunction()
 
 function(slc_add_prefixed_glad target)
   cmake_parse_arguments(ARG "" "PREFIX" "" ${ARGN})
-  set(SLC_GLAD_DIR ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
+  set(SLC_GLAD_DIR ${SLC_GLAD_CMAKE_DIR})
   string(TOUPPER ${ARG_PREFIX} upper)
   set(out ${CMAKE_CURRENT_BINARY_DIR}/${ARG_PREFIX}glad)
   foreach(file include/glad/gl.h src/gl.c)
@@ -29,7 +31,10 @@ function(slc_add_prefixed_glad target)
     string(REGEX REPLACE "(^|[^A-Za-z0-9_])glad" "\\1${ARG_PREFIX}glad" text "${text}")
     string(REGEX REPLACE "(^|[^A-Za-z0-9_])GLAD_GL_" "\\1${upper}GLAD_GL_" text "${text}")
     string(REPLACE "include/glad/" "include/${ARG_PREFIX}glad/" renamed ${file})
-    file(CONFIGURE OUTPUT ${out}/${renamed} CONTENT "${text}" @ONLY)
+    # Rewritten only when the text changed (configure_file compares), so the library rebuilds only then;
+    # file(CONFIGURE) would do it in one step from CMake 3.18.
+    file(WRITE ${out}/${renamed}.in "${text}")
+    configure_file(${out}/${renamed}.in ${out}/${renamed} COPYONLY)
   endforeach()
   configure_file(${SLC_GLAD_DIR}/include/KHR/khrplatform.h ${out}/include/KHR/khrplatform.h COPYONLY)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS

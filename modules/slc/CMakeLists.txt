@@ -4,7 +4,9 @@
 #
 # Three ways in: this repository's build; add_subdirectory(path/to/modules/slc) from any project (or
 # `cmake -S modules/slc`), which needs GLM and nothing else; find_package(slc CONFIG) after an install.
-cmake_minimum_required(VERSION 3.25)
+# CMake 3.16 or later, as hosts often have (Ubuntu 20.04's; checked by configuring and building this folder
+# alone with CMake 3.16.3); policies as of 3.25, the repository's own build.
+cmake_minimum_required(VERSION 3.16...3.25)
 include(${CMAKE_CURRENT_LIST_DIR}/version.cmake)
 if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
   project(slc VERSION ${SLC_VERSION} LANGUAGES C CXX)   # configured on its own
