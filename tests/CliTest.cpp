@@ -418,6 +418,14 @@ TEST(CliTest, HexadecimalFloatsAreUsageErrors) {
         EXPECT_THROW(parseOptions(args), UsageError) << args[0] << " " << args[1];
 }
 
+TEST(CliTest, FieldsOfViewBelowAMillionthOfADegreeAreUsageErrors) {
+    // 1e-30 and 1e-45 degrees rendered black with exit 0.
+    for (const char* fov : {"1e-30", "1e-45", "9e-7", "0", "180"})
+        EXPECT_THROW(parseOptions({"--camera", std::string("0,1,3,0,0,-1,") + fov}), UsageError) << fov;
+    EXPECT_FLOAT_EQ(parseOptions({"--camera", "0,1,3,0,0,-1,1e-6"}).camera->yfovDegrees, 1e-6f);
+    EXPECT_FLOAT_EQ(parseOptions({"--camera", "0,1,3,0,0,-1,179.99999"}).camera->yfovDegrees, 179.99999f);
+}
+
 TEST(CliTest, AnExposureThatMakesTheDefaultDeltaInfiniteIsNamed) {
     try {
         parseOptions({"--exposure", "1e-45"});

@@ -17,7 +17,9 @@ CameraSpec parseCamera(const std::string& what, const std::string& text) {
     c.position = {n[0], n[1], n[2]};
     c.direction = parseDirection(what, n[3], n[4], n[5]);
     if (n.size() == 7) {
-        if (!(n[6] > 0.0f && n[6] < 180.0f)) throw UsageError(what + ": the field of view must be in (0, 180) degrees");
+        // Below 1e-6 degrees the projection's scale passes 1e8 and the frame came out black with exit 0.
+        if (!(n[6] >= kMinFieldOfViewDegrees && n[6] < 180.0f))
+            throw UsageError(what + ": the field of view must be in [1e-6, 180) degrees");
         c.yfovDegrees = n[6];
     }
     return c;

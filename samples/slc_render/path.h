@@ -32,6 +32,8 @@ struct LightSpec {
     glm::vec3 position{0.0f}, direction{0.0f, -1.0f, 0.0f}, color{1.0f};  // direction: unit
     float intensity = 1.0f;
 };
+// The narrowest vertical field of view a camera takes, in degrees (1e-30 rendered black).
+constexpr float kMinFieldOfViewDegrees = 1e-6f;
 // The flags' syntaxes; `what` names the value in errors (a flag, or a path file's key).
 CameraSpec parseCamera(const std::string& what, const std::string& text);
 LightSpec parseLight(const std::string& what, const std::string& text);
