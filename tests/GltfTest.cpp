@@ -992,6 +992,34 @@ TEST(GltfTest, TheTextureTransformTestModelsArrowsPointAtTheirCorrectMarkers) {
     EXPECT_LT(glm::distance(shown(all, markerOf(all, "Correct Marker")), tip), 0.06);
 }
 
+// Khronos's MorphPrimitivesTest, by its README: the mesh's weights [0.5] raise the centre of both primitives
+// (an entirely flat model is the failure named there). Known answer from the file itself: the base positions
+// lie at y = 0 (their accessors' min and max) and each target lifts y by up to its accessor's max (0.2), so the
+// static pose peaks at 0.5 x 0.2 in each primitive. Node weights, where a node has them, win over the mesh's.
+TEST(GltfTest, MorphWeightsShapeTheStaticPose) {
+    const fs::path file = kScenes / "MorphPrimitivesTest/glTF/MorphPrimitivesTest.gltf";
+    const nlohmann::json j = nlohmann::json::parse(slurp(file));
+    auto highest = [](const engine::Mesh& m) {
+        float y = -1e30f;
+        for (const engine::Vertex& v : m.vertices) y = std::max(y, v.position.y);
+        return y;
+    };
+    const engine::Scene s = engine::loadGltf(file.string());
+    ASSERT_EQ(s.meshes.size(), 2u);
+    for (std::size_t p = 0; p < 2; ++p) {
+        const int target = j["meshes"][0]["primitives"][p]["targets"][0]["POSITION"];
+        const double lift = j["accessors"][target]["max"][1].get<double>() * j["meshes"][0]["weights"][0].get<double>();
+        EXPECT_NEAR(highest(s.meshes[p]), lift, 1e-6) << "primitive " << p;  // it was 0: flat
+    }
+    const fs::path weighted = scratch("morph_node_weights") / "MorphPrimitivesTest.gltf";
+    nlohmann::json edited = j;
+    edited["nodes"][1]["weights"] = {1.0};
+    spit(weighted, edited.dump());
+    fs::copy_file(file.parent_path() / "MorphPrimitivesTest.bin", weighted.parent_path() / "MorphPrimitivesTest.bin");
+    fs::copy_file(file.parent_path() / "uv_texture.jpg", weighted.parent_path() / "uv_texture.jpg");
+    EXPECT_NEAR(highest(engine::loadGltf(weighted.string()).meshes[0]), 0.2, 1e-6);
+}
+
 // TEXCOORD_1 is read and a texture names its set (textureInfo.texCoord, or KHR_texture_transform's, which
 // overrides it): it was warned about and sampled at TEXCOORD_0. Here TEXCOORD_1 is an accessor without a
 // bufferView (zeros), so it differs from BoxTextured's TEXCOORD_0 wherever that is not (0, 0). A texture on a

@@ -842,6 +842,38 @@ private:
         return glm::vec3(d / length);
     }
 
+    // The static pose's morph weights: the node's, else the mesh's (glTF's rule); animations are not played.
+    std::vector<double> morphWeights(const tinygltf::Mesh& mesh, int nodeIndex, const std::string& what) const {
+        const std::vector<double>& given = nodeIndex >= 0 && std::size_t(nodeIndex) < mModel.nodes.size() &&
+                                                   !mModel.nodes[std::size_t(nodeIndex)].weights.empty()
+                                               ? mModel.nodes[std::size_t(nodeIndex)].weights
+                                               : mesh.weights;
+        std::vector<double> out;
+        for (double w : given) out.push_back(physical(w, what + " morph weight", -kMaxPhysicalValue));
+        return out;
+    }
+    // Each morph target's POSITION and NORMAL displacements, times its weight, added to the primitive's
+    // (targets past the weights weigh 0; a normal is renormalized where the vertex is built).
+    void applyMorphWeights(const tinygltf::Primitive& prim, const std::vector<double>& weights, std::size_t count,
+                           std::vector<float>& positions, std::vector<float>& normals, const std::string& what) {
+        for (std::size_t t = 0; t < prim.targets.size() && t < weights.size(); ++t) {
+            if (weights[t] == 0.0) continue;
+            const std::string target = what + " morph target " + std::to_string(t);
+            for (const auto& [name, accessor] : prim.targets[t]) {
+                std::vector<float>* values = name == "POSITION" ? &positions : name == "NORMAL" ? &normals : nullptr;
+                if (!values || values->empty()) continue;  // TANGENT and others: the static pose keeps them
+                const std::vector<float> delta = readFloats(accessor, 3, target + " " + name);
+                if (delta.size() != 3 * count)
+                    fail(target + " " + name + " (accessor " + std::to_string(accessor) + ") has " +
+                         std::to_string(delta.size() / 3) + " elements, POSITION has " + std::to_string(count));
+                for (std::size_t i = 0; i < delta.size(); ++i) {
+                    (*values)[i] = float(double((*values)[i]) + weights[t] * double(delta[i]));
+                    if (!std::isfinite((*values)[i])) fail(target + " " + name + " makes a non-finite value");
+                }
+            }
+        }
+    }
+
     void addMesh(int meshIndex, const glm::dmat4& world, int nodeIndex) {
         if (meshIndex >= int(mModel.meshes.size()))
             fail("node " + std::to_string(nodeIndex) + ": mesh " + std::to_string(meshIndex) + " does not exist");
@@ -862,7 +894,7 @@ private:
                 return it == prim.attributes.end() ? -1 : it->second;
             };
             if (attribute("POSITION") < 0) fail(what + " has no POSITION");
-            const std::vector<float> positions = readFloats(attribute("POSITION"), 3, what + " POSITION");
+            std::vector<float> positions = readFloats(attribute("POSITION"), 3, what + " POSITION");
             const std::size_t count = positions.size() / 3;
             for (float v : positions)
                 if (!std::isfinite(v)) fail(what + " POSITION holds a NaN or infinite coordinate");
@@ -887,8 +919,10 @@ private:
                     if (!std::isfinite(v)) fail(what + " " + name + " holds a NaN or infinite value");
                 return values;
             };
-            const std::vector<float> normals = readAttribute("NORMAL", 3), uvs = readAttribute("TEXCOORD_0", 2),
-                                     uvs1 = readAttribute("TEXCOORD_1", 2), tangents = readAttribute("TANGENT", 4);
+            std::vector<float> normals = readAttribute("NORMAL", 3);
+            const std::vector<float> uvs = readAttribute("TEXCOORD_0", 2), uvs1 = readAttribute("TEXCOORD_1", 2),
+                                     tangents = readAttribute("TANGENT", 4);
+            applyMorphWeights(prim, morphWeights(mesh, nodeIndex, what), count, positions, normals, what);
             // COLOR_0: VEC3 or VEC4, float or normalized unsigned byte or short (readFloats converts).
             const int colorAccessor = attribute("COLOR_0");
             const int colorComponents = colorAccessor >= 0 && colorAccessor < int(mModel.accessors.size()) &&
