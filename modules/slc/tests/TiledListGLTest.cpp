@@ -301,6 +301,42 @@ TEST_F(TiledListGLTest, FilterBringsInterleavedImageCloserToReference) {
     EXPECT_LT(after, 0.5 * before);
 }
 
+// The filter's normal weight is what keeps a crease apart where both sides lie at one depth (the plane weight
+// sees no step there for the side facing the camera): with it removed the whole GL suite passed. Left half
+// facing the camera, right half turned 60 degrees about y, one depth: the left columns by the crease keep
+// their unfiltered E.
+TEST_F(TiledListGLTest, FilterDoesNotBleedAcrossACreaseAtOneDepth) {
+    lookDownZ();
+    const glm::vec3 turned = glm::normalize(glm::vec3(std::sin(1.047f), 0.0f, std::cos(1.047f)));
+    makeGbuffer(
+        64, [&](int, int) { return windowDepthOf(4.0f); },
+        [&](int x, int) { return x < 32 ? glm::vec3(0.0f, 0.0f, 1.0f) : turned; });
+    makeRsm(16, randomVpls(16 * 16, 6, 2.5f, false));
+    slc::Settings s;
+    s.method = slc::Method::Reference;
+    s.vplSites = 256;
+    s.interleave = 1;
+    s.filter = false;
+    mSlc->render(inputs({0, 0, 1}), s, mOut.id());
+    const auto sharp = readOut();
+    s.filter = true;
+    mSlc->render(inputs({0, 0, 1}), s, mOut.id());
+    const auto filtered = readOut();
+    double worst = 0.0, contrast = 0.0;
+    for (int y = 8; y < 56; ++y) {
+        const std::size_t left = std::size_t(y * 64 + 31), right = std::size_t(y * 64 + 32);
+        contrast = std::max(contrast, double(sharp[left].x / sharp[right].x));
+        for (int x = 28; x < 32; ++x) {
+            const std::size_t i = std::size_t(y * 64 + x);
+            worst = std::max(worst, std::abs(double(filtered[i].x) / sharp[i].x - 1.0));
+        }
+    }
+    std::printf("left/right contrast at the crease %.2f, largest relative change on the left %.4f\n", contrast, worst);
+    ASSERT_GT(contrast, 1.5) << "the test needs a strong crease";
+    // The same bound as the depth edge's: what the filter moves a smooth region by is below it.
+    EXPECT_LT(worst, 0.05);
+}
+
 TEST_F(TiledListGLTest, FilterDoesNotBleedAcrossADepthEdge) {
     lookDownZ();
     // Near plane (d = 2) on the left, far plane (d = 8) on the right: the near one is much brighter.

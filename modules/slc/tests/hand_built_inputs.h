@@ -85,15 +85,21 @@ protected:
     void makePlane(int size) {
         makeGbuffer(size, [](int, int) { return 0.5f; });
     }
-    // A G-buffer of planes facing +z: `windowDepth(x, y)` per pixel (GL rows, bottom first; 1 = background).
-    void makeGbuffer(int size, const std::function<float(int, int)>& windowDepth) {
+    // A G-buffer of planes facing +z: `windowDepth(x, y)` per pixel (GL rows, bottom first; 1 = background);
+    // `normalAt(x, y)`, where given, the pixel's normal instead of +z.
+    void makeGbuffer(int size, const std::function<float(int, int)>& windowDepth,
+                     const std::function<glm::vec3(int, int)>& normalAt = nullptr) {
         mSize = size;
         mNormal = slc::gl::Texture("test gbuffer normal", GL_RGBA32F, size, size);
         mDepth = slc::gl::Texture("test depth", GL_R32F, size, size);
         mOut = slc::gl::Texture("test irradiance", GL_RGBA32F, size, size);
         std::vector<float> normal(std::size_t(size * size) * 4);
         mDepthValues.assign(std::size_t(size * size), 0.0f);
-        for (std::size_t i = 0; i < normal.size(); i += 4) normal[i + 2] = 1.0f;
+        for (std::size_t i = 0; i < normal.size(); i += 4) {
+            const int x = int(i / 4) % size, y = int(i / 4) / size;
+            const glm::vec3 n = normalAt ? normalAt(x, y) : glm::vec3(0.0f, 0.0f, 1.0f);
+            normal[i] = n.x, normal[i + 1] = n.y, normal[i + 2] = n.z;
+        }
         for (int y = 0; y < size; ++y)
             for (int x = 0; x < size; ++x) mDepthValues[std::size_t(y * size + x)] = windowDepth(x, y);
         glTextureSubImage2D(mNormal.id(), 0, 0, 0, size, size, GL_RGBA, GL_FLOAT, normal.data());
