@@ -8,6 +8,7 @@
 #include "scene/gltf_document.h"
 #include "scene/scene.h"
 
+#include <glm/gtc/quaternion.hpp>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -1018,6 +1019,41 @@ TEST(GltfTest, MorphWeightsShapeTheStaticPose) {
     fs::copy_file(file.parent_path() / "MorphPrimitivesTest.bin", weighted.parent_path() / "MorphPrimitivesTest.bin");
     fs::copy_file(file.parent_path() / "uv_texture.jpg", weighted.parent_path() / "uv_texture.jpg");
     EXPECT_NEAR(highest(engine::loadGltf(weighted.string()).meshes[0]), 0.2, 1e-6);
+}
+
+// Khronos's SimpleInstancing, by its README: one unit cube drawn at each of EXT_mesh_gpu_instancing's 125
+// TRANSLATION, ROTATION and SCALE triples. Known answer from the file's own bytes, read here with nothing of
+// the loader's: every instance's cube centre, t + R(S · (0.5, 0.5, 0.5)), is the centre of one loaded mesh.
+TEST(GltfTest, SimpleInstancingDrawsACubeAtEveryInstance) {
+    const fs::path file = kScenes / "SimpleInstancing/glTF/SimpleInstancing.gltf";
+    const nlohmann::json j = nlohmann::json::parse(slurp(file));
+    const std::string bin = slurp(file.parent_path() / "SimpleInstancing_data.bin");
+    const nlohmann::json& attributes = j["nodes"][0]["extensions"]["EXT_mesh_gpu_instancing"]["attributes"];
+    auto floats = [&](const char* name, int components) {
+        const nlohmann::json& a = j["accessors"][attributes[name].get<int>()];
+        const nlohmann::json& view = j["bufferViews"][a["bufferView"].get<int>()];
+        const std::size_t at = view["byteOffset"].get<std::size_t>() + a.value("byteOffset", std::size_t(0));
+        std::vector<float> out(a["count"].get<std::size_t>() * std::size_t(components));
+        std::memcpy(out.data(), bin.data() + at, out.size() * sizeof(float));
+        return out;
+    };
+    const std::vector<float> t = floats("TRANSLATION", 3), r = floats("ROTATION", 4), s = floats("SCALE", 3);
+    const engine::Scene scene = engine::loadGltf(file.string());
+    ASSERT_EQ(scene.meshes.size(), t.size() / 3);
+    std::vector<glm::dvec3> centres;
+    for (const engine::Mesh& m : scene.meshes) {
+        glm::dvec3 c(0.0);
+        for (const engine::Vertex& v : m.vertices) c += glm::dvec3(v.position);
+        centres.push_back(c / double(m.vertices.size()));
+    }
+    for (std::size_t i = 0; i < t.size() / 3; ++i) {
+        const glm::dquat q(r[4 * i + 3], r[4 * i], r[4 * i + 1], r[4 * i + 2]);  // x, y, z, w in the file
+        const glm::dvec3 expected = glm::dvec3(t[3 * i], t[3 * i + 1], t[3 * i + 2]) +
+                                    glm::normalize(q) * (glm::dvec3(s[3 * i], s[3 * i + 1], s[3 * i + 2]) * 0.5);
+        double nearest = 1e30;
+        for (const glm::dvec3& c : centres) nearest = std::min(nearest, glm::distance(c, expected));
+        EXPECT_LT(nearest, 1e-4) << "instance " << i;
+    }
 }
 
 // TEXCOORD_1 is read and a texture names its set (textureInfo.texCoord, or KHR_texture_transform's, which
