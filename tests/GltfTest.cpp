@@ -1056,6 +1056,27 @@ TEST(GltfTest, SimpleInstancingDrawsACubeAtEveryInstance) {
     }
 }
 
+// Khronos's NegativeScaleTest, by its README: a node whose global transform has a negative determinant
+// turns its primitives' winding clockwise, and a renderer that keeps culling counter-clockwise back faces
+// shows the red X of its second row. Known answer from the model's geometry: in the loaded (world-space)
+// scene every triangle's winding normal, cross(b - a, c - a), agrees with its vertices' normals, so the
+// engine's counter-clockwise front faces are the file's front faces, mirrored nodes (scale -1) included.
+TEST(GltfTest, NegativeScaleTestKeepsEveryFrontFaceInFront) {
+    const engine::Scene s = engine::loadGltf((kScenes / "NegativeScaleTest/glTF/NegativeScaleTest.gltf").string());
+    int triangles = 0, disagreeing = 0;
+    for (const engine::Mesh& m : s.meshes)
+        for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+            const engine::Vertex &a = m.vertices[m.indices[t]], &b = m.vertices[m.indices[t + 1]],
+                                 &c = m.vertices[m.indices[t + 2]];
+            const glm::vec3 winding = glm::cross(b.position - a.position, c.position - a.position);
+            if (!(glm::dot(winding, winding) > 0.0f)) continue;  // degenerate: no winding
+            ++triangles;
+            disagreeing += glm::dot(winding, a.normal + b.normal + c.normal) > 0.0f ? 0 : 1;
+        }
+    EXPECT_GT(triangles, 1000);
+    EXPECT_EQ(disagreeing, 0) << "of " << triangles;
+}
+
 // TEXCOORD_1 is read and a texture names its set (textureInfo.texCoord, or KHR_texture_transform's, which
 // overrides it): it was warned about and sampled at TEXCOORD_0. Here TEXCOORD_1 is an accessor without a
 // bufferView (zeros), so it differs from BoxTextured's TEXCOORD_0 wherever that is not (0, 0). A texture on a
