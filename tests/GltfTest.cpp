@@ -1077,6 +1077,41 @@ TEST(GltfTest, NegativeScaleTestKeepsEveryFrontFaceInFront) {
     EXPECT_EQ(disagreeing, 0) << "of " << triangles;
 }
 
+// Khronos's NormalTangentMirrorTest, by its README: supplied tangents, half the blocks with mirrored UVs, must
+// give normal maps the orientation of the geometry beside them. Known answer from the model's geometry: in
+// the loaded scene each triangle's tangent runs along +u of its texture coordinates (dp/du) and its bitangent,
+// cross(n, t) · w, along −v (glTF's normal maps: +Y is up in the image, v runs down), mirrored halves (w = −1)
+// included.
+TEST(GltfTest, NormalTangentMirrorTestTangentsFollowTheTextureCoordinates) {
+    const engine::Scene s =
+        engine::loadGltf((kScenes / "NormalTangentMirrorTest/glTF/NormalTangentMirrorTest.gltf").string());
+    int triangles = 0, alongU = 0, againstV = 0, mirrored = 0;
+    for (const engine::Mesh& m : s.meshes)
+        for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+            const engine::Vertex* v[3] = {&m.vertices[m.indices[t]], &m.vertices[m.indices[t + 1]],
+                                          &m.vertices[m.indices[t + 2]]};
+            const glm::dvec3 e1 = glm::dvec3(v[1]->position - v[0]->position),
+                             e2 = glm::dvec3(v[2]->position - v[0]->position);
+            const glm::dvec2 d1 = glm::dvec2(v[1]->uv - v[0]->uv), d2 = glm::dvec2(v[2]->uv - v[0]->uv);
+            const double det = d1.x * d2.y - d2.x * d1.y;
+            if (std::abs(det) < 1e-12) continue;  // no UV area: no gradient
+            const glm::dvec3 dpdu = (e1 * d2.y - e2 * d1.y) / det, dpdv = (e2 * d1.x - e1 * d2.x) / det;
+            const glm::dvec3 n = glm::dvec3(v[0]->normal + v[1]->normal + v[2]->normal);
+            const glm::dvec3 tangent =
+                glm::dvec3(glm::vec3(v[0]->tangent) + glm::vec3(v[1]->tangent) + glm::vec3(v[2]->tangent));
+            const double w = v[0]->tangent.w < 0.0f ? -1.0 : 1.0;
+            ++triangles;
+            mirrored += w < 0.0 ? 1 : 0;
+            alongU += glm::dot(tangent, dpdu) > 0.0 ? 1 : 0;
+            againstV += glm::dot(glm::cross(n, tangent) * w, dpdv) < 0.0 ? 1 : 0;
+        }
+    std::printf("%d triangles (%d mirrored): tangent along +u %d, bitangent along -v %d\n", triangles, mirrored, alongU,
+                againstV);
+    EXPECT_GE(mirrored, 20);  // the test needs its mirrored triangles (40 of them: w = -1)
+    EXPECT_EQ(alongU, triangles);
+    EXPECT_EQ(againstV, triangles);
+}
+
 // TEXCOORD_1 is read and a texture names its set (textureInfo.texCoord, or KHR_texture_transform's, which
 // overrides it): it was warned about and sampled at TEXCOORD_0. Here TEXCOORD_1 is an accessor without a
 // bufferView (zeros), so it differs from BoxTextured's TEXCOORD_0 wherever that is not (0, 0). A texture on a
