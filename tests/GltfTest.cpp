@@ -1112,6 +1112,76 @@ TEST(GltfTest, NormalTangentMirrorTestTangentsFollowTheTextureCoordinates) {
     EXPECT_EQ(againstV, triangles);
 }
 
+// Khronos's TextureTransformMultiTest, by its README: in each row the "UV 0" and "UV 1" tiles (a transformed
+// texture on TEXCOORD_0 or TEXCOORD_1) look virtually identical to the row's "Sample" tile (the checkmark
+// untransformed). Known answer from the model's geometry: at the same place in each tile, the texel the
+// material's slot shows, T(uv of its set) in its texture, has the sample tile's colour; checked for the
+// rows of the slots the engine reads (base colour, emission, normal, metallic-roughness), at 12 x 12 points.
+TEST(GltfTest, TextureTransformMultiTestTilesShowTheirRowsSample) {
+    const engine::Scene s =
+        engine::loadGltf((kScenes / "TextureTransformMultiTest/glTF/TextureTransformMultiTest.gltf").string());
+    auto meshOf = [&](const std::string& material) -> const engine::Mesh& {
+        for (const engine::Mesh& m : s.meshes)
+            if (m.material >= 0 && s.materials[std::size_t(m.material)].name == material) return m;
+        throw std::runtime_error("no mesh of " + material);
+    };
+    // The colour a slot shows at (a, b) in [0, 1]^2 across the tile's bounds, through the tile's first triangle's
+    // affine position-to-uv map (the tiles are flat quads), the slot's set and transform, nearest texel, repeat.
+    auto shownAt = [&](const engine::Mesh& tile, const engine::TextureRef engine::Material::*slot, double a, double b) {
+        glm::dvec3 lo(1e30), hi(-1e30);
+        for (const engine::Vertex& v : tile.vertices) {
+            lo = glm::min(lo, glm::dvec3(v.position));
+            hi = glm::max(hi, glm::dvec3(v.position));
+        }
+        const glm::dvec3 extent = hi - lo;
+        const int flat = extent.x <= extent.y && extent.x <= extent.z ? 0 : extent.y <= extent.z ? 1 : 2;
+        const int i = (flat + 1) % 3, j = (flat + 2) % 3;  // the tile's own axes
+        const engine::TextureRef& ref = s.materials[std::size_t(tile.material)].*slot;
+        auto uvOf = [&](const engine::Vertex& v) { return glm::dvec2(ref.texCoord == 1 ? v.uv1 : v.uv); };
+        auto planar = [&](const glm::dvec3& p) { return glm::dvec2(p[i], p[j]); };
+        const engine::Vertex &v0 = tile.vertices[tile.indices[0]], &v1 = tile.vertices[tile.indices[1]],
+                             &v2 = tile.vertices[tile.indices[2]];
+        const glm::dmat2 positions(planar(glm::dvec3(v1.position)) - planar(glm::dvec3(v0.position)),
+                                   planar(glm::dvec3(v2.position)) - planar(glm::dvec3(v0.position)));
+        const glm::dmat2 uvs(uvOf(v1) - uvOf(v0), uvOf(v2) - uvOf(v0));
+        glm::dvec3 p = lo;
+        p[i] += a * extent[i];
+        p[j] += b * extent[j];
+        const glm::dvec2 uv =
+            uvOf(v0) + uvs * (glm::inverse(positions) * (planar(p) - planar(glm::dvec3(v0.position))));
+        const glm::dvec2 t = glm::dmat2(ref.uvLinear) * uv + glm::dvec2(ref.uvOffset);
+        const engine::Texture& texture = s.textures[std::size_t(ref.texture)];
+        const int x = int(std::floor((t.x - std::floor(t.x)) * texture.width)),
+                  y = int(std::floor((t.y - std::floor(t.y)) * texture.height));
+        const unsigned char* texel = &texture.rgba[(std::size_t(y) * std::size_t(texture.width) + std::size_t(x)) * 4];
+        return glm::dvec3(texel[0], texel[1], texel[2]) / 255.0;
+    };
+    const std::pair<const char*, const engine::TextureRef engine::Material::*> rows[] = {
+        {"BaseColor", &engine::Material::baseColorTexture},
+        {"Emission", &engine::Material::emissiveTexture},
+        {"Normal", &engine::Material::normalTexture},
+        {"MetalRough", &engine::Material::metallicRoughnessTexture}};
+    for (const auto& [row, slot] : rows) {
+        const engine::Mesh& sample = meshOf(std::string(row) + "SampleMat");
+        for (const char* test : {"Test0Mat", "Test1Mat"}) {
+            const engine::Mesh& tile = meshOf(std::string(row) + test);
+            double difference = 0.0, contrast = 0.0;
+            const int n = 12;
+            for (int u = 0; u < n; ++u)
+                for (int v = 0; v < n; ++v) {
+                    const double a = (u + 0.5) / n, b = (v + 0.5) / n;
+                    const glm::dvec3 expected = shownAt(sample, slot, a, b);
+                    difference += glm::length(shownAt(tile, slot, a, b) - expected) / (n * n);
+                    contrast = std::max(contrast, glm::length(expected - shownAt(sample, slot, 0.5, 0.5)));
+                }
+            EXPECT_GT(contrast, 0.3) << row << test << ": the sample needs a visible checkmark";
+            // Measured 0.097-0.100 (nearest texels of two differently drawn images, their edges apart); with the
+            // rotation turned the other way 0.46-0.85.
+            EXPECT_LT(difference, 0.2) << row << test;
+        }
+    }
+}
+
 // TEXCOORD_1 is read and a texture names its set (textureInfo.texCoord, or KHR_texture_transform's, which
 // overrides it): it was warned about and sampled at TEXCOORD_0. Here TEXCOORD_1 is an accessor without a
 // bufferView (zeros), so it differs from BoxTextured's TEXCOORD_0 wherever that is not (0, 0). A texture on a
