@@ -1112,6 +1112,46 @@ TEST(GltfTest, NormalTangentMirrorTestTangentsFollowTheTextureCoordinates) {
     EXPECT_EQ(againstV, triangles);
 }
 
+// The colour the texture slot `ref` of a flat quad `tile` shows at (a, b) in [0, 1]^2 across the tile's bounds:
+// the tile's first triangle's affine position-to-uv map on its two widest axes, the slot's set and
+// KHR_texture_transform, the texture's wrap modes (repeat, mirrored repeat, clamp to edge), nearest texel.
+glm::dvec3 texelShownAt(const engine::Scene& s, const engine::Mesh& tile, const engine::TextureRef& ref, double a,
+                        double b) {
+    glm::dvec3 lo(1e30), hi(-1e30);
+    for (const engine::Vertex& v : tile.vertices) {
+        lo = glm::min(lo, glm::dvec3(v.position));
+        hi = glm::max(hi, glm::dvec3(v.position));
+    }
+    const glm::dvec3 extent = hi - lo;
+    const int flat = extent.x <= extent.y && extent.x <= extent.z ? 0 : extent.y <= extent.z ? 1 : 2;
+    const int i = (flat + 1) % 3, j = (flat + 2) % 3;  // the tile's own axes
+    auto uvOf = [&](const engine::Vertex& v) { return glm::dvec2(ref.texCoord == 1 ? v.uv1 : v.uv); };
+    auto planar = [&](const glm::dvec3& p) { return glm::dvec2(p[i], p[j]); };
+    const engine::Vertex &v0 = tile.vertices[tile.indices[0]], &v1 = tile.vertices[tile.indices[1]],
+                         &v2 = tile.vertices[tile.indices[2]];
+    const glm::dmat2 positions(planar(glm::dvec3(v1.position)) - planar(glm::dvec3(v0.position)),
+                               planar(glm::dvec3(v2.position)) - planar(glm::dvec3(v0.position)));
+    const glm::dmat2 uvs(uvOf(v1) - uvOf(v0), uvOf(v2) - uvOf(v0));
+    glm::dvec3 p = lo;
+    p[i] += a * extent[i];
+    p[j] += b * extent[j];
+    const glm::dvec2 uv = uvOf(v0) + uvs * (glm::inverse(positions) * (planar(p) - planar(glm::dvec3(v0.position))));
+    const glm::dvec2 t = glm::dmat2(ref.uvLinear) * uv + glm::dvec2(ref.uvOffset);
+    const engine::Texture& texture = s.textures[std::size_t(ref.texture)];
+    auto wrap = [](double u, int mode) {
+        constexpr int kMirroredRepeat = 0x8370, kClampToEdge = 0x812F;
+        if (mode == kClampToEdge) return std::clamp(u, 0.0, 1.0 - 1e-9);
+        if (mode == kMirroredRepeat) {
+            const double m = u - 2.0 * std::floor(u / 2.0);  // [0, 2)
+            return std::min(m < 1.0 ? m : 2.0 - m, 1.0 - 1e-9);
+        }
+        return u - std::floor(u);
+    };
+    const int x = int(wrap(t.x, texture.wrapS) * texture.width), y = int(wrap(t.y, texture.wrapT) * texture.height);
+    const unsigned char* texel = &texture.rgba[(std::size_t(y) * std::size_t(texture.width) + std::size_t(x)) * 4];
+    return glm::dvec3(texel[0], texel[1], texel[2]) / 255.0;
+}
+
 // Khronos's TextureTransformMultiTest, by its README: in each row the "UV 0" and "UV 1" tiles (a transformed
 // texture on TEXCOORD_0 or TEXCOORD_1) look virtually identical to the row's "Sample" tile (the checkmark
 // untransformed). Known answer from the model's geometry: at the same place in each tile, the texel the
@@ -1125,36 +1165,8 @@ TEST(GltfTest, TextureTransformMultiTestTilesShowTheirRowsSample) {
             if (m.material >= 0 && s.materials[std::size_t(m.material)].name == material) return m;
         throw std::runtime_error("no mesh of " + material);
     };
-    // The colour a slot shows at (a, b) in [0, 1]^2 across the tile's bounds, through the tile's first triangle's
-    // affine position-to-uv map (the tiles are flat quads), the slot's set and transform, nearest texel, repeat.
     auto shownAt = [&](const engine::Mesh& tile, const engine::TextureRef engine::Material::*slot, double a, double b) {
-        glm::dvec3 lo(1e30), hi(-1e30);
-        for (const engine::Vertex& v : tile.vertices) {
-            lo = glm::min(lo, glm::dvec3(v.position));
-            hi = glm::max(hi, glm::dvec3(v.position));
-        }
-        const glm::dvec3 extent = hi - lo;
-        const int flat = extent.x <= extent.y && extent.x <= extent.z ? 0 : extent.y <= extent.z ? 1 : 2;
-        const int i = (flat + 1) % 3, j = (flat + 2) % 3;  // the tile's own axes
-        const engine::TextureRef& ref = s.materials[std::size_t(tile.material)].*slot;
-        auto uvOf = [&](const engine::Vertex& v) { return glm::dvec2(ref.texCoord == 1 ? v.uv1 : v.uv); };
-        auto planar = [&](const glm::dvec3& p) { return glm::dvec2(p[i], p[j]); };
-        const engine::Vertex &v0 = tile.vertices[tile.indices[0]], &v1 = tile.vertices[tile.indices[1]],
-                             &v2 = tile.vertices[tile.indices[2]];
-        const glm::dmat2 positions(planar(glm::dvec3(v1.position)) - planar(glm::dvec3(v0.position)),
-                                   planar(glm::dvec3(v2.position)) - planar(glm::dvec3(v0.position)));
-        const glm::dmat2 uvs(uvOf(v1) - uvOf(v0), uvOf(v2) - uvOf(v0));
-        glm::dvec3 p = lo;
-        p[i] += a * extent[i];
-        p[j] += b * extent[j];
-        const glm::dvec2 uv =
-            uvOf(v0) + uvs * (glm::inverse(positions) * (planar(p) - planar(glm::dvec3(v0.position))));
-        const glm::dvec2 t = glm::dmat2(ref.uvLinear) * uv + glm::dvec2(ref.uvOffset);
-        const engine::Texture& texture = s.textures[std::size_t(ref.texture)];
-        const int x = int(std::floor((t.x - std::floor(t.x)) * texture.width)),
-                  y = int(std::floor((t.y - std::floor(t.y)) * texture.height));
-        const unsigned char* texel = &texture.rgba[(std::size_t(y) * std::size_t(texture.width) + std::size_t(x)) * 4];
-        return glm::dvec3(texel[0], texel[1], texel[2]) / 255.0;
+        return texelShownAt(s, tile, s.materials[std::size_t(tile.material)].*slot, a, b);
     };
     const std::pair<const char*, const engine::TextureRef engine::Material::*> rows[] = {
         {"BaseColor", &engine::Material::baseColorTexture},
