@@ -34,9 +34,17 @@ struct ListCounts {
     int groupCompared = 0;  // decisions on glossy lists that serve more than one class (glossy groups)
 };
 
+// What the filter does at an edge between columns 31 and 32 of a 64 x 64 frame.
+struct EdgeBleed {
+    double contrast = 0.0;  // the largest ratio of column 31's unfiltered E to column 32's over the rows
+    double worst = 0.0;     // the largest relative change the filter makes in the four columns from `first`
+};
+
 class TiledListGLTest : public slctest::HandBuiltGLTest {
 protected:
     ListCounts compareListsWithCpuTests(int interleave, int glossyInterleave);
+    // `reference` (K = 1) over the G-buffer made, an RSM of random VPLs above it, with the filter and without.
+    EdgeBleed filterBleed(int first);
 };
 
 std::vector<RsmTexel> randomVpls(int count, unsigned seed, float height, bool glossy) {
@@ -301,6 +309,30 @@ TEST_F(TiledListGLTest, FilterBringsInterleavedImageCloserToReference) {
     EXPECT_LT(after, 0.5 * before);
 }
 
+EdgeBleed TiledListGLTest::filterBleed(int first) {
+    makeRsm(16, randomVpls(16 * 16, 6, 2.5f, false));
+    slc::Settings s;
+    s.method = slc::Method::Reference;
+    s.vplSites = 256;
+    s.interleave = 1;
+    s.filter = false;
+    mSlc->render(inputs({0, 0, 1}), s, mOut.id());
+    const auto sharp = readOut();
+    s.filter = true;
+    mSlc->render(inputs({0, 0, 1}), s, mOut.id());
+    const auto filtered = readOut();
+    EdgeBleed out;
+    for (int y = 8; y < 56; ++y) {
+        const std::size_t left = std::size_t(y * 64 + 31), right = std::size_t(y * 64 + 32);
+        out.contrast = std::max(out.contrast, double(sharp[left].x / sharp[right].x));
+        for (int x = first; x < first + 4; ++x) {
+            const std::size_t i = std::size_t(y * 64 + x);
+            out.worst = std::max(out.worst, std::abs(double(filtered[i].x) / sharp[i].x - 1.0));
+        }
+    }
+    return out;
+}
+
 // The filter's normal weight is what keeps a crease apart where both sides lie at one depth (the plane weight
 // sees no step there for the side facing the camera): with it removed the whole GL suite passed. Left half
 // facing the camera, right half turned 60 degrees about y, one depth: the left columns by the crease keep
@@ -311,26 +343,8 @@ TEST_F(TiledListGLTest, FilterDoesNotBleedAcrossACreaseAtOneDepth) {
     makeGbuffer(
         64, [&](int, int) { return windowDepthOf(4.0f); },
         [&](int x, int) { return x < 32 ? glm::vec3(0.0f, 0.0f, 1.0f) : turned; });
-    makeRsm(16, randomVpls(16 * 16, 6, 2.5f, false));
-    slc::Settings s;
-    s.method = slc::Method::Reference;
-    s.vplSites = 256;
-    s.interleave = 1;
-    s.filter = false;
-    mSlc->render(inputs({0, 0, 1}), s, mOut.id());
-    const auto sharp = readOut();
-    s.filter = true;
-    mSlc->render(inputs({0, 0, 1}), s, mOut.id());
-    const auto filtered = readOut();
-    double worst = 0.0, contrast = 0.0;
-    for (int y = 8; y < 56; ++y) {
-        const std::size_t left = std::size_t(y * 64 + 31), right = std::size_t(y * 64 + 32);
-        contrast = std::max(contrast, double(sharp[left].x / sharp[right].x));
-        for (int x = 28; x < 32; ++x) {
-            const std::size_t i = std::size_t(y * 64 + x);
-            worst = std::max(worst, std::abs(double(filtered[i].x) / sharp[i].x - 1.0));
-        }
-    }
+    const EdgeBleed bleed = filterBleed(28);  // the left columns by the crease
+    const double contrast = bleed.contrast, worst = bleed.worst;
     std::printf("left/right contrast at the crease %.2f, largest relative change on the left %.4f\n", contrast, worst);
     ASSERT_GT(contrast, 1.5) << "the test needs a strong crease";
     // The same bound as the depth edge's: what the filter moves a smooth region by is below it.
@@ -341,27 +355,9 @@ TEST_F(TiledListGLTest, FilterDoesNotBleedAcrossADepthEdge) {
     lookDownZ();
     // Near plane (d = 2) on the left, far plane (d = 8) on the right: the near one is much brighter.
     makeGbuffer(64, [&](int x, int) { return windowDepthOf(x < 32 ? 2.0f : 8.0f); });
-    makeRsm(16, randomVpls(16 * 16, 6, 2.5f, false));
-    slc::Settings s;
-    s.method = slc::Method::Reference;
-    s.vplSites = 256;
-    s.interleave = 1;
-    s.filter = false;
-    mSlc->render(inputs({0, 0, 1}), s, mOut.id());
-    const auto sharp = readOut();
-    s.filter = true;
-    mSlc->render(inputs({0, 0, 1}), s, mOut.id());
-    const auto filtered = readOut();
     // Compare the columns next to the edge on the far (dark) side.
-    double worst = 0.0, contrast = 0.0;
-    for (int y = 8; y < 56; ++y) {
-        const std::size_t near = std::size_t(y * 64 + 31), far = std::size_t(y * 64 + 32);
-        contrast = std::max(contrast, double(sharp[near].x / sharp[far].x));
-        for (int x = 32; x < 36; ++x) {
-            const std::size_t i = std::size_t(y * 64 + x);
-            worst = std::max(worst, std::abs(double(filtered[i].x) / sharp[i].x - 1.0));
-        }
-    }
+    const EdgeBleed bleed = filterBleed(32);
+    const double contrast = bleed.contrast, worst = bleed.worst;
     std::printf("near/far contrast at the edge %.2f, largest relative change on the far side %.4f\n", contrast, worst);
     ASSERT_GT(contrast, 3.0) << "the test needs a strong edge";
     EXPECT_LT(worst, 0.05);
