@@ -53,19 +53,20 @@ SlcReceiverLobe slcReceiverLobe(SlcSurface s, SlcClassRange range) {
 uint slcTracedRays = 0u;
 #endif
 vec3 slcSpecularOf(SlcEvaluation e, SlcReceiverLobe r);
-// The one evaluation every shading pass makes of VPL v at the receiver of `pixel` (slcEvaluateVplFor).
-// With SLC_VISIBILITY 1 (Settings::visibility = Exact), a VPL that passed the roulette and reaches the
-// receiver's front (E's cos θ_x, and so L_s's, non-zero) casts a shadow ray; an occluded one contributes
-// nothing to E or L_s. With SLC_VISIBILITY 2 (Rays) such a VPL first passes the shadow-ray roulette
-// (common/slc_visibility.glsl): traced with probability q, weighted 1/q, nothing when not traced. Neither
-// roulette's decision depends on V, so the estimator stays unbiased for the visible sum, and every method,
-// evaluating the same (VPL, pixel) pairs, gives nocull's image.
-SlcEvaluation slcEvaluateAt(SlcVpl v, SlcSurface s, SlcReceiverLobe lobe, bool roulette, bool pixelTests, ivec2 pixel) {
+// The one evaluation every shading pass makes of VPL v at the receiver of `pixel` (slcEvaluateVplFor), up
+// to its shadow ray. With SLC_VISIBILITY 1 (Settings::visibility = Exact), a VPL that passed the roulette
+// and reaches the receiver's front (E's cos θ_x, and so L_s's, non-zero) needs a shadow ray: e.traced. With
+// SLC_VISIBILITY 2 (Rays) such a VPL first passes the shadow-ray roulette (common/slc_visibility.glsl):
+// traced with probability q, its terms weighted 1/q here, nothing when not traced. Neither roulette's
+// decision depends on V, so the estimator stays unbiased for the visible sum. Every term a ray does not
+// decide is an exact zero, so a pass may add the traced terms after the others (slcTraceQueuedRays) and
+// still add, in its order, what every other pass adds: every method gives nocull's image.
+SlcEvaluation slcEvaluateBeforeRay(SlcVpl v, SlcSurface s, SlcReceiverLobe lobe, bool roulette, bool pixelTests,
+                                   ivec2 pixel) {
     SlcEvaluation e = slcEvaluateVplFor(v, s.position, s.normal, slcFrame.delta, roulette, pixelTests, lobe.receiver,
                                         slcFrame.minDistance2);
 #if SLC_VISIBILITY
     if (e.passed && slcMax3(e.incident) > 0.0 && dot(s.normal, e.towardsVpl) > 0.0) {
-        precise float weight = 1.0;
 #if SLC_VISIBILITY == 2
         precise float contribution = max(slcMax3(e.irradiance), SLC_PI * slcMax3(slcSpecularOf(e, lobe)));
         uint id = slcVplId(uint(v.normalSite.w), uint(v.positionKind.w));
@@ -75,20 +76,87 @@ SlcEvaluation slcEvaluateAt(SlcVpl v, SlcSurface s, SlcReceiverLobe lobe, bool r
             e.incident = vec3(0.0);
             return e;
         }
-        weight = slcShadowRayWeight(contribution, slcFrame.visibilityThreshold);
+        precise float weight = slcShadowRayWeight(contribution, slcFrame.visibilityThreshold);
+        if (weight != 1.0) {
+            e.irradiance = min(e.irradiance * weight, vec3(SLC_MAX_CONTRIBUTION));
+            e.incident = e.incident * weight;
+        }
 #endif
         e.traced = true;
+    }
+#endif
+    return e;
+}
+// The evaluation with its shadow ray traced at once (passes that evaluate one VPL at a time: splat's
+// fragments): an occluded VPL contributes nothing to E or L_s.
+SlcEvaluation slcEvaluateAt(SlcVpl v, SlcSurface s, SlcReceiverLobe lobe, bool roulette, bool pixelTests, ivec2 pixel) {
+    SlcEvaluation e = slcEvaluateBeforeRay(v, s, lobe, roulette, pixelTests, pixel);
+#if SLC_VISIBILITY
+    if (e.traced) {
         ++slcTracedRays;
         if (!slcVisible(s.position, s.normal, v.positionKind.xyz, v.normalSite.xyz)) {
             e.irradiance = vec3(0.0);
             e.incident = vec3(0.0);
-        } else if (weight != 1.0) {
-            e.irradiance = min(e.irradiance * weight, vec3(SLC_MAX_CONTRIBUTION));
-            e.incident = e.incident * weight;
         }
     }
 #endif
     return e;
+}
+// Shadow rays a shading loop queues instead of tracing them where it evaluates (slcQueueRay), and traces
+// together, in queue order, after a run of evaluations (slcTraceQueuedRays): a SIMD driver (llvmpipe, a
+// GPU's warp) runs a branch's code for every lane while any lane takes it, so a walk inside the loop over
+// VPLs costs each lane a walk per VPL that any neighbour traces, and the walk's code costs every lane at
+// every VPL even when none does; queued, the lanes walk their rays side by side, once per run. A loop
+// makes its runs as long as slcRayQueueHasRoomFor allows. Without visibility nothing is queued and these
+// cost nothing.
+#if SLC_VISIBILITY
+const uint SLC_RAY_QUEUE_LENGTH = 64u;  // two tile-list words' VPLs
+uint slcQueuedRays = 0u;
+vec3 slcQueuedVplPosition[SLC_RAY_QUEUE_LENGTH];
+vec3 slcQueuedVplNormal[SLC_RAY_QUEUE_LENGTH];
+vec3 slcQueuedIrradiance[SLC_RAY_QUEUE_LENGTH];  // the terms V decides
+#if SLC_GLOSSY_RECEIVERS
+vec3 slcQueuedSpecular[SLC_RAY_QUEUE_LENGTH];
+#endif
+#endif
+// Whether n more evaluations can queue their rays.
+bool slcRayQueueHasRoomFor(uint n) {
+#if SLC_VISIBILITY
+    return slcQueuedRays + n <= SLC_RAY_QUEUE_LENGTH;
+#else
+    return true;
+#endif
+}
+// With visibility, queues e's ray when e needs one (e.traced) with its terms, E's and L_s's (`specular`,
+// slcSpecularOf(e, lobe)), and says so: the caller then adds nothing for it.
+bool slcQueueRay(SlcVpl v, SlcEvaluation e, vec3 specular) {
+#if SLC_VISIBILITY
+    if (!e.traced) return false;
+    slcQueuedVplPosition[slcQueuedRays] = v.positionKind.xyz;
+    slcQueuedVplNormal[slcQueuedRays] = v.normalSite.xyz;
+    slcQueuedIrradiance[slcQueuedRays] = e.irradiance;
+#if SLC_GLOSSY_RECEIVERS
+    slcQueuedSpecular[slcQueuedRays] = specular;
+#endif
+    ++slcQueuedRays;
+    return true;
+#else
+    return false;
+#endif
+}
+// Traces the queued rays from receiver s and adds the terms of the visible VPLs to `sum` and `specular`.
+void slcTraceQueuedRays(SlcSurface s, inout vec3 sum, inout vec3 specular) {
+#if SLC_VISIBILITY
+    for (uint r = 0u; r < slcQueuedRays; ++r) {
+        ++slcTracedRays;
+        if (!slcVisible(s.position, s.normal, slcQueuedVplPosition[r], slcQueuedVplNormal[r])) continue;
+        sum += slcQueuedIrradiance[r];
+#if SLC_GLOSSY_RECEIVERS
+        specular += slcQueuedSpecular[r];
+#endif
+    }
+    slcQueuedRays = 0u;
+#endif
 }
 vec3 slcSpecularOf(SlcEvaluation e, SlcReceiverLobe r) {
 #if SLC_GLOSSY_RECEIVERS

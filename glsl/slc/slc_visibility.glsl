@@ -1,7 +1,8 @@
 // The shadow ray's traversal (Settings::visibility = Exact): an any-hit walk of the module's BVH over the
 // host's triangles (FrameInputs::geometry; layout and tests in common/slc_visibility.glsl). Included by
-// slc_specular.glsl, where the one evaluation of every shading pass (slcEvaluateAt) calls slcVisible, in
-// programs built with SLC_VISIBILITY 1; without it nothing here exists.
+// slc_specular.glsl, where the shading passes call slcVisible for the rays their one evaluation asks for
+// (slcEvaluateAt, or queued: slcTraceQueuedRays), in programs built with SLC_VISIBILITY; without it nothing
+// here exists.
 #ifndef SLC_VISIBILITY_TRAVERSAL_GLSL
 #define SLC_VISIBILITY_TRAVERSAL_GLSL
 #include "common/slc_shared.glsl"

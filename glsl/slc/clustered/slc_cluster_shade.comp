@@ -41,13 +41,20 @@ void main() {
         uint base = range.first[kind] + chunkStart;
         uint first = clusterOffsets[cluster], count = clusterCounts[cluster];
         SlcReceiverLobe lobe = slcReceiverLobe(surface, range);
-        for (uint j = 0u; j < count; ++j) {
-            SlcEvaluation e = slcEvaluateAt(slcLoadVpl(kind, base + clusterLists[first + j]), surface, lobe, true,
-                                            SLC_PIXEL_TESTS != 0, pixel);
-            sum += e.irradiance;
-            specular += slcSpecularOf(e, lobe);
-            evaluated += e.evaluated ? 1u : 0u;
-            passed += e.passed ? 1u : 0u;
+        // The list in runs as long as the ray queue has room; each run's rays after it (without
+        // visibility, one run).
+        for (uint j = 0u; j < count;) {
+            do {
+                SlcVpl v = slcLoadVpl(kind, base + clusterLists[first + j++]);
+                SlcEvaluation e = slcEvaluateBeforeRay(v, surface, lobe, true, SLC_PIXEL_TESTS != 0, pixel);
+                vec3 s = slcSpecularOf(e, lobe);
+                evaluated += e.evaluated ? 1u : 0u;
+                passed += e.passed ? 1u : 0u;
+                if (slcQueueRay(v, e, s)) continue;
+                sum += e.irradiance;
+                specular += s;
+            } while (j < count && slcRayQueueHasRoomFor(1u));
+            slcTraceQueuedRays(surface, sum, specular);
         }
         listed = count;
     }

@@ -76,21 +76,28 @@ void main() {
         for (uint i = 0u; i < slcTileSummaryWords(windowWords); ++i) {
 #endif
             uint summary = tileLists[slcTileSummaryWord(owner, t.tile, tiles, list, LISTS, i, windowWords, owners)];
+            // The summary's words in runs as long as the ray queue has room for another word's VPLs; the
+            // run's rays after it (without visibility, one run).
             while (summary != 0u) {
-                uint w = i * 32u + uint(findLSB(summary));
-                summary &= summary - 1u;
-                uint bits = tileLists[slcTileListWord(owner, t.tile, tiles, list, LISTS, w, windowWords)];
-                while (bits != 0u) {
-                    int bit = findLSB(bits);
-                    bits &= bits - 1u;
-                    SlcEvaluation e = slcEvaluateAt(slcLoadVpl(kind, base + (windowFirst + w) * 32u + uint(bit)),
-                                                    surface, lobe, true, SLC_PIXEL_TESTS != 0, pixel);
-                    sum += e.irradiance;
-                    specular += slcSpecularOf(e, lobe);
-                    positives += 1u;
-                    evaluated += e.evaluated ? 1u : 0u;
-                    passed += e.passed ? 1u : 0u;
-                }
+                do {
+                    uint w = i * 32u + uint(findLSB(summary));
+                    summary &= summary - 1u;
+                    uint bits = tileLists[slcTileListWord(owner, t.tile, tiles, list, LISTS, w, windowWords)];
+                    while (bits != 0u) {
+                        int bit = findLSB(bits);
+                        bits &= bits - 1u;
+                        SlcVpl v = slcLoadVpl(kind, base + (windowFirst + w) * 32u + uint(bit));
+                        SlcEvaluation e = slcEvaluateBeforeRay(v, surface, lobe, true, SLC_PIXEL_TESTS != 0, pixel);
+                        vec3 s = slcSpecularOf(e, lobe);
+                        positives += 1u;
+                        evaluated += e.evaluated ? 1u : 0u;
+                        passed += e.passed ? 1u : 0u;
+                        if (slcQueueRay(v, e, s)) continue;
+                        sum += e.irradiance;
+                        specular += s;
+                    }
+                } while (summary != 0u && slcRayQueueHasRoomFor(32u));
+                slcTraceQueuedRays(surface, sum, specular);
             }
         }
     }
