@@ -11,7 +11,8 @@ target_link_libraries(slc_render PRIVATE slc_render_app)
 
 if(SLC_BUILD_BENCH)
   find_package(benchmark REQUIRED)
-  add_executable(slc_bench slc_bench/main.cpp slc_bench/scaling.cpp slc_bench/sweep.cpp slc_bench/temporal.cpp)
+  add_executable(slc_bench slc_bench/main.cpp slc_bench/scaling.cpp slc_bench/sweep.cpp slc_bench/temporal.cpp
+                           slc_bench/visibility.cpp)
   target_compile_definitions(slc_bench PRIVATE SLC_BUILD_TYPE="$<CONFIG>")
   target_link_libraries(slc_bench PRIVATE slc_render_app benchmark::benchmark)  # flags.h: the strict parsers
   target_compile_options(slc_bench PRIVATE ${SLC_WARNINGS})

@@ -6,11 +6,12 @@
 
 run: each sweep of the chosen set is one `slc_bench --sweep` process (configurations interleaved within
 it), writing DIR/data/<tag>.jsonl; their rows are joined into DIR/data/results.jsonl, which
-scripts/bench_report.py reads; then the temporal study (`slc_bench --temporal`) into DIR/data/temporal.jsonl,
-which the report reads from beside results.jsonl.
+scripts/bench_report.py reads; then the temporal study (`slc_bench --temporal`) into DIR/data/temporal.jsonl
+and the visibility curve (`slc_bench --visibility-curve`) into DIR/data/visibility.jsonl, which the report
+reads from beside results.jsonl.
 
-check: the quick set at its smallest (one timed frame, a small converged image) and the temporal study at
-its smallest, then the results file's schema (and the targets each row's --errors gave it), the property
+check: the quick set at its smallest (one timed frame, a small converged image), the temporal study and the
+visibility curve at their smallest, then the results file's schema (and the targets each row's --errors gave it), the property
 that error falls as delta falls, the bias check, and a report without FLIP (scripts/bench_report.py
 --no-flip). Exit status 1 with the reason on a
 failure.
@@ -91,6 +92,31 @@ TEMPORAL = {
 }
 
 
+# The visibility curve (slc_bench --visibility-curve, samples/slc_bench/visibility.h): off, rays by τ and
+# exact against the visible truth, on the repository's doorway scene and CornellBox (about 12 minutes here
+# for the full set). Its rows go to DIR/data/visibility.jsonl.
+SCENES = os.path.join(os.path.dirname(HERE), "tests", "scenes")
+VISIBILITY_SCENES = ",".join(os.path.join(SCENES, s) for s in ("TwoRooms/TwoRoomsDoorway.gltf", "CornellBox/cornellBox.gltf"))
+VISIBILITY = {
+    "quick": {"scenes": os.path.join(SCENES, "TwoRooms/TwoRoomsDoorway.gltf"), "size": "96x54", "thresholds": "2,8",
+              "vpl-sets": "2", "accumulated-frames": "4", "truth-sets": "16"},
+    "full": {"scenes": VISIBILITY_SCENES, "size": "160x90", "thresholds": "0.5,1,2,4,8", "vpl-sets": "4",
+             "accumulated-frames": "64", "truth-sets": "256"},
+    "check": {"scenes": os.path.join(SCENES, "TwoRooms/TwoRoomsDoorway.gltf"), "size": "48x27", "thresholds": "4",
+              "vpl-sets": "1", "accumulated-frames": "0", "truth-sets": "2"},
+}
+
+
+def visibility(bench, out, flags, commit):
+    data = os.path.join(out, "data")
+    os.makedirs(data, exist_ok=True)
+    results = os.path.join(data, "visibility.jsonl")
+    args = [bench, "--visibility-curve", "--results", results, "--cache", os.path.join(data, "cache"), "--commit", commit]
+    for k, v in flags.items():
+        args += [f"--{k}", v]
+    return bench_rows(args, results)
+
+
 def temporal(bench, out, flags, commit):
     data = os.path.join(out, "data")
     os.makedirs(data, exist_ok=True)
@@ -146,6 +172,7 @@ def run(args):
     write_rows(results, rows)
     print(f"bench: {len(rows)} rows in {results}")
     temporal(args.bench, args.out, TEMPORAL["quick" if args.quick else "full"], args.commit)
+    visibility(args.bench, args.out, VISIBILITY["quick" if args.quick else "full"], args.commit)
 
 
 def check(args):
@@ -203,6 +230,11 @@ def check(args):
         missing = [k for k in keys if k not in r]
         if missing or not all(math.isfinite(r[k]) for k in ("mad", "relmse")):
             failures.append(f"temporal row {r}: missing {missing} or not finite")
+    # The visibility curve at its smallest: its rows' schema, and that the report lists them.
+    for r in visibility(args.bench, args.out, VISIBILITY["check"], "check"):
+        missing = [k for k in ("kind", "scene", "mode", "frame_ms", "mad") if k not in r]
+        if missing or not all(math.isfinite(r[k]) for k in ("frame_ms", "mad")):
+            failures.append(f"visibility row {r}: missing {missing} or not finite")
     results = os.path.join(args.out, "data", "results.jsonl")
     write_rows(results, rows)
     subprocess.run([sys.executable, os.path.join(HERE, "bench_report.py"), results, args.out, "--no-flip"], check=True)
@@ -211,8 +243,9 @@ def check(args):
     for heading in ("## Every configuration", "## Equal error", "## Plots"):
         if heading not in text:
             failures.append(f"BENCHMARKS.md has no '{heading}'")
-    if "## Temporal accumulation" not in text:
-        failures.append("BENCHMARKS.md has no '## Temporal accumulation'")
+    for heading in ("## Temporal accumulation", "## Visibility"):
+        if heading not in text:
+            failures.append(f"BENCHMARKS.md has no '{heading}'")
     for plot in ("time_vs_error_caustic.png", "passes.png", "bias.png", "temporal_room.png"):
         if not os.path.getsize(os.path.join(args.out, "plots", plot)):
             failures.append(f"plots/{plot} is empty")

@@ -583,6 +583,31 @@ def temporal_markdown(trows, plot_files):
     return lines
 
 
+def visibility_markdown(vrows):
+    """slc_bench --visibility-curve's section of BENCHMARKS.md: per scene, each mode's rays a pixel, frame time
+    against off's and error against exact's."""
+    first = vrows[0]
+    lines = ["## Visibility: shadow rays' time against error", "",
+             f"`slc_bench --visibility-curve` (samples/slc_bench/visibility.h), commit {first.get('commit')}, "
+             f"{first['size'][0]}x{first['size'][1]}: errors of the indirect image against the visible truth, the mean "
+             f"of {first.get('truth_sets', '?')} `exact` frames (filter off); each mode at the default settings over "
+             f"{first.get('vpl_sets', '?')} VPL sets. MAD = sum |x − t| / sum t; frame: the median whole frame.", "",
+             "| scene | mode | τ / δ | rays / px | nodes / ray | frame ms | × off | MAD | × exact | MAD accumulated | × exact |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for scene in sorted({r["scene"] for r in vrows}):
+        sub = [r for r in vrows if r["scene"] == scene]
+        off = next((r for r in sub if r["mode"] == "off"), None)
+        exact = next((r for r in sub if r["mode"] == "exact"), None)
+        ratio = lambda a, b, k: fmt(a[k] / b[k]) if b and k in a and k in b and b[k] > 0 else "n/a"
+        for r in sub:
+            lines.append(f"| {os.path.basename(scene)} | {r['mode']} | {fmt(r['ray_threshold']) if 'ray_threshold' in r else ''} | "
+                         f"{fmt(r['rays_per_pixel']) if 'rays_per_pixel' in r else ''} | "
+                         f"{fmt(r['nodes_per_ray']) if 'nodes_per_ray' in r else ''} | {fmt(r['frame_ms'])} | "
+                         f"{ratio(r, off, 'frame_ms')} | {fmt(r['mad'])} | {ratio(r, exact, 'mad')} | "
+                         f"{fmt(r['mad_accumulated']) if 'mad_accumulated' in r else ''} | {ratio(r, exact, 'mad_accumulated')} |")
+    return lines + [""]
+
+
 def headline(rows, flip):
     """At the default configuration's error and at the lowest error nocull reaches: each method family's
     fastest configuration with at most that error."""
@@ -639,6 +664,12 @@ def main():
             temporal_files = temporal_plots(trows, args.report)
             plot_files += temporal_files
             text += "\n" + "\n".join(temporal_markdown(trows, temporal_files))
+    # slc_bench --visibility-curve's rows, likewise.
+    visibility_path = os.path.join(base, "visibility.jsonl")
+    if os.path.exists(visibility_path):
+        vrows = load(visibility_path)
+        if vrows:
+            text += "\n" + "\n".join(visibility_markdown(vrows))
     with open(os.path.join(args.report, "BENCHMARKS.md"), "w") as f:
         f.write(text)
     print(f"bench_report: wrote {os.path.join(args.report, 'BENCHMARKS.md')} and {len(plot_files)} plots")

@@ -6,6 +6,7 @@
 #include <slc/slc.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -17,6 +18,7 @@
 #include <sys/sysmacros.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <vector>
 
 namespace {
 
@@ -419,6 +421,41 @@ TEST(CliGLTest, AStatsFileNamesANonUtf8SceneWithReplacementCharacters) {
     std::ifstream file(stats);
     const nlohmann::json j = nlohmann::json::parse(file);
     EXPECT_NE(j["scene"].get<std::string>().find("\xef\xbf\xbd"), std::string::npos) << j["scene"];
+}
+
+// slc_bench --visibility-curve writes a row for off, for rays at each threshold and for exact, and their
+// numbers hold what the estimator says: on the doorway scene, where V = 1 lights the far room, off is far
+// from the visible truth and exact near it (measured at this size: mad 1.8 against 0.29); the rays a pixel
+// fall as τ grows and stay below exact's.
+TEST(CliGLTest, BenchVisibilityCurveHasARowPerModeAndTheRaysFallWithTau) {
+#ifndef SLC_BENCH_PATH
+    GTEST_SKIP() << "slc_bench is not built (no Google Benchmark)";
+#else
+    const fs::path results = scratch("visibility_curve.jsonl");
+    fs::remove(results);
+    const std::string command =
+        std::string(SLC_BENCH_PATH) + " --visibility-curve --scenes " +
+        (fs::path(SLC_TEST_SCENES) / "TwoRooms/TwoRoomsDoorway.gltf").string() +
+        " --size 48x27 --thresholds 1,8 --vpl-sets 1 --accumulated-frames 2 --truth-sets 4 --commit test --results " +
+        results.string() + " > /dev/null 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0);
+    std::ifstream in(results);
+    std::vector<nlohmann::json> rows;
+    for (std::string line; std::getline(in, line);) rows.push_back(nlohmann::json::parse(line));
+    ASSERT_EQ(rows.size(), 4u);
+    const char* modes[] = {"off", "rays", "rays", "exact"};
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        EXPECT_EQ(rows[i]["mode"], modes[i]);
+        for (const char* key : {"frame_ms", "mad", "mad_accumulated"})
+            ASSERT_TRUE(rows[i].contains(key) && std::isfinite(rows[i][key].get<double>())) << key << rows[i].dump();
+    }
+    EXPECT_EQ(rows[1]["ray_threshold"], 1.0);
+    EXPECT_EQ(rows[2]["ray_threshold"], 8.0);
+    EXPECT_GT(rows[1]["rays_per_pixel"].get<double>(), rows[2]["rays_per_pixel"].get<double>());
+    EXPECT_GT(rows[3]["rays_per_pixel"].get<double>(), rows[1]["rays_per_pixel"].get<double>());
+    EXPECT_GT(rows[2]["rays_per_pixel"].get<double>(), 0.0);
+    EXPECT_GT(rows[0]["mad"].get<double>(), 3.0 * rows[3]["mad"].get<double>());
+#endif
 }
 
 // slc_bench trusted its cache: a cached target of another size segfaulted and one holding a NaN gave

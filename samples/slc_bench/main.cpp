@@ -5,7 +5,8 @@
 //             [--delta D | --deltas D1,D2,...] [--frames N] [--methods tiled,nocull,...]
 //             [--bounds sphere,tight-sphere,ellipsoid] [--pixel-tests on|off] [--cull hierarchical|flat]
 //             [--tile-lists sub-tiles|halfz] [--reference] [--glossy-receivers on|off]
-//             [--receiver-roulette on|off] [--filter on|off] [--backend B]
+//             [--receiver-roulette on|off] [--filter on|off] [--visibility off|exact|rays]
+//             [--visibility-rays T] [--backend B]
 //             [Google Benchmark flags, e.g. --benchmark_format=json]
 //   slc_bench --scaling [--scenes room,caustic] [--sites 4096,16384,...] [--culls hierarchical,flat]
 //             [--size WxH] [--interleave K] [--frames N] [--results FILE.jsonl] [--backend B]
@@ -17,7 +18,11 @@
 //             [--out DIR] [--cache DIR] [--tag NAME] [--commit C] [--backend B]
 //   slc_bench --temporal --results FILE.jsonl [--scenes S1,...] [--size WxH] [--study-frames 1,4,16,64]
 //             [--vpl-sets N] [--truth-sets N] [--truth-sites N] [--cache DIR] [--commit C] [--backend B]
+//   slc_bench --visibility-curve --results FILE.jsonl [--scenes S1,...] [--size WxH] [--thresholds T1,...]
+//             [--vpl-sets N] [--accumulated-frames N] [--truth-sets N] [--cache DIR] [--commit C] [--backend B]
 //
+// --visibility-curve (visibility.h): shadow rays' cost against their error to the visible truth, `off`,
+// `rays` at each threshold τ and `exact`.
 // --temporal (temporal.h): temporal accumulation against a converged truth (the mean of many VPL sets):
 // error against frames for still views, flicker and per-frame error on a light path and a camera path.
 //
@@ -44,6 +49,10 @@
 // A llvmpipe millisecond is not a GPU millisecond: compare the ratios within one run. After the benchmarks,
 // stderr gets the paper's table: per method and bound, positives, evaluations and true positives per
 // pixel (glossy and diffuse) and the median cull_shade time.
+// Visibility: the benchmarks render with `rays`, as slc_render does (--visibility, --visibility-rays; with
+// counters rays_per_pixel and nodes_per_ray); --reference's truth is then `reference` with `exact`, the
+// visible sum of the same VPLs. The sweeps and studies above measure the culling against V = 1's truths
+// and keep visibility off.
 #include "io/output_files.h"
 #include "flags.h"
 #include "gl/context.h"
@@ -51,6 +60,7 @@
 #include "scaling.h"
 #include "sweep.h"
 #include "temporal.h"
+#include "visibility.h"
 #include "render/renderer.h"
 #include "render/timing.h"
 #include "scene/scene.h"
@@ -77,11 +87,14 @@ struct BenchOptions {
     std::vector<bool> receiverRoulettes = {false};  // with glossy receivers: constant δ, receiver-aware
     bool pixelTests = false, flatCulling = false, halfZLists = false, filter = false;
     slc::VplKinds kinds = slc::VplKinds::Glossy;
+    slc::Visibility visibility = engine::kSampleVisibility;
+    float visibilityRayThreshold = 0.0f;  // 0 = the module's default
     std::vector<slc::Method> methods = {slc::Method::Tiled};
     std::vector<slc::Bound> bounds = slc::allValues<slc::Bound>();  // every bound the module has
     engine::Backend backend = engine::Backend::Auto;
-    bool scaling = false, sweep = false, temporal = false;
-    slcbench::TemporalOptions temporalOptions;  // --temporal: --scenes, --size, --results, --cache, --commit too
+    bool scaling = false, sweep = false, temporal = false, visibilityCurve = false;
+    slcbench::TemporalOptions temporalOptions;      // --temporal: --scenes, --size, --results, --cache, --commit too
+    slcbench::VisibilityOptions visibilityOptions;  // --visibility-curve: the same shared flags
     slcbench::ScalingOptions scalingOptions;
     slcbench::SweepOptions sweepOptions;  // the lists --scenes ... --culls, --results and --frames fill both
     bool sizeGiven = false, framesGiven = false;
@@ -108,16 +121,29 @@ BenchOptions parse(int& argc, char** argv) {
             o.sweep = true;
         else if (flag == "--temporal")
             o.temporal = true;
+        else if (flag == "--visibility-curve")
+            o.visibilityCurve = true;
         else if (flag == "--scenes")
-            o.scalingOptions.scenes = sw.scenes = o.temporalOptions.scenes = parseList(flag, value());
+            o.scalingOptions.scenes = sw.scenes = o.temporalOptions.scenes = o.visibilityOptions.scenes =
+                parseList(flag, value());
+        else if (flag == "--thresholds") {
+            o.visibilityOptions.thresholds.clear();
+            for (const std::string& t : parseList(flag, value()))
+                o.visibilityOptions.thresholds.push_back(parsePositiveAtMost(flag, t, slc::kMaxVisibilityRayThreshold));
+        } else if (flag == "--accumulated-frames")
+            o.visibilityOptions.accumulatedFrames = int(parseInteger(flag, value(), 0, 4096));
+        else if (flag == "--visibility")
+            parseName(flag, value(), o.visibility);
+        else if (flag == "--visibility-rays")
+            o.visibilityRayThreshold = parsePositiveAtMost(flag, value(), slc::kMaxVisibilityRayThreshold);
         else if (flag == "--study-frames") {
             o.temporalOptions.frames.clear();
             for (const std::string& item : parseList(flag, value()))
                 o.temporalOptions.frames.push_back(int(parseInteger(flag, item, 1, 4096)));
         } else if (flag == "--vpl-sets")
-            o.temporalOptions.vplSets = int(parseInteger(flag, value(), 1, 1000));
+            o.temporalOptions.vplSets = o.visibilityOptions.vplSets = int(parseInteger(flag, value(), 1, 1000));
         else if (flag == "--truth-sets")
-            o.temporalOptions.truthSets = int(parseInteger(flag, value(), 1, 10000));
+            o.temporalOptions.truthSets = o.visibilityOptions.truthSets = int(parseInteger(flag, value(), 1, 10000));
         else if (flag == "--truth-sites")
             o.temporalOptions.truthSites = int(parseInteger(flag, value(), 1, slc::kMaxVplSites));
         else if (flag == "--sites") {
@@ -131,7 +157,7 @@ BenchOptions parse(int& argc, char** argv) {
                 o.scalingOptions.flatCulling.push_back(parseEither(flag, c, "hierarchical", "flat"));
             sw.flatCulling = o.scalingOptions.flatCulling;
         } else if (flag == "--results")
-            o.scalingOptions.results = sw.results = o.temporalOptions.results = value();
+            o.scalingOptions.results = sw.results = o.temporalOptions.results = o.visibilityOptions.results = value();
         else if (flag == "--vpls")
             o.vpls = int(parseInteger(flag, value(), 1, slc::kMaxVplSites)), sw.sites = {o.vpls};
         else if (flag == "--interleave")
@@ -175,9 +201,9 @@ BenchOptions parse(int& argc, char** argv) {
         else if (flag == "--out")
             sw.out = value();
         else if (flag == "--cache")
-            sw.cache = o.temporalOptions.cache = value();
+            sw.cache = o.temporalOptions.cache = o.visibilityOptions.cache = value();
         else if (flag == "--commit")
-            sw.commit = o.temporalOptions.commit = value();
+            sw.commit = o.temporalOptions.commit = o.visibilityOptions.commit = value();
         else if (flag == "--tag") {
             sw.tag = value();
             if (sw.tag.empty() ||
@@ -215,7 +241,7 @@ BenchOptions parse(int& argc, char** argv) {
         else if (flag == "--backend") {
             const std::string v = value();
             if (!engine::parse(v, o.backend)) throw UsageError(flag + ": unknown back end '" + v + "'");
-            sw.backend = o.temporalOptions.backend = o.backend;
+            sw.backend = o.temporalOptions.backend = o.visibilityOptions.backend = o.backend;
         } else if (flag == "--methods")
             o.methods = sw.methods = parseNames<slc::Method>(flag, value());
         else if (flag == "--bounds")
@@ -302,6 +328,10 @@ int main(int argc, char** argv) {
         if (options.sizeGiven) options.temporalOptions.size = options.size;
         return slcbench::runTemporalStudy(options.temporalOptions);
     }
+    if (options.visibilityCurve) {
+        if (options.sizeGiven) options.visibilityOptions.size = options.size;
+        return slcbench::runVisibilityStudy(options.visibilityOptions);
+    }
     if (options.scaling) {
         slcbench::ScalingOptions& so = options.scalingOptions;
         if (options.sizeGiven) so.size = options.size;
@@ -332,6 +362,8 @@ int main(int argc, char** argv) {
         settings.slc.kinds = options.kinds;
         settings.slc.filter = false;
         settings.slc.method = slc::Method::NoCull;
+        settings.slc.visibility = options.visibility;  // so that the renderer's inputs carry the geometry
+        settings.slc.visibilityRayThreshold = options.visibilityRayThreshold;
         if (std::string why = slc::validate(settings.slc); !why.empty()) {
             std::cerr << "slc_bench: " << why << "\n";
             return 2;
@@ -358,6 +390,7 @@ int main(int argc, char** argv) {
             slc::Settings s = h.base;
             s.method = slc::Method::Reference;
             s.filter = false;  // the exact sum: nothing to filter
+            if (s.visibility != slc::Visibility::Off) s.visibility = slc::Visibility::Exact;  // no ray roulette
             h.render(s);
             h.reference = readTexture(h.renderer->irradianceTexture(), options.size);
             if (s.glossyReceivers) h.referenceSpecular = readTexture(h.renderer->specularTexture(), options.size);
@@ -379,6 +412,7 @@ int main(int argc, char** argv) {
     benchmark::AddCustomContext("cull", options.flatCulling ? "flat" : "hierarchical");
     benchmark::AddCustomContext("tile_lists", options.halfZLists ? "halfz" : "sub-tiles");
     benchmark::AddCustomContext("glossy_receivers", options.glossyReceivers ? "on" : "off");
+    benchmark::AddCustomContext("visibility", slc::toString(options.visibility));
 
     for (float delta : options.deltas)
         for (bool receiverRoulette : options.receiverRoulettes)
@@ -431,6 +465,10 @@ int main(int argc, char** argv) {
                             state.counters["glossy_true_positives"] = counted.glossy.truePositives;
                             state.counters["diffuse_positives"] = counted.diffuse.positives;
                             state.counters["diffuse_true_positives"] = counted.diffuse.truePositives;
+                            if (s.visibility != slc::Visibility::Off) {
+                                state.counters["rays_per_pixel"] = counted.visibility.raysPerPixel;
+                                state.counters["nodes_per_ray"] = counted.visibility.nodesPerRay;
+                            }
                             state.counters["rmse_vs_nocull"] = rmse(image, h.nocull.at({delta, receiverRoulette}));
                             state.counters["largest_difference_vs_nocull"] =
                                 engine::largestRelativeDifference(image, h.nocull.at({delta, receiverRoulette}));

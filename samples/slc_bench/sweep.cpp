@@ -85,6 +85,14 @@ std::size_t robustExcluded(std::size_t pixels) { return std::size_t(std::ceil(kR
 
 }  // namespace
 
+double meanAbsoluteError(const engine::ImageF& image, const engine::ImageF& target) {
+    double absolute = 0.0, total = 0.0;
+    for (std::size_t i = 0; i < target.pixels.size(); ++i) {
+        absolute += std::abs(double(image.pixels[i]) - target.pixels[i]);
+        total += std::abs(double(target.pixels[i]));
+    }
+    return total > 0.0 ? absolute / total : 0.0;
+}
 Errors compare(const engine::ImageF& image, const engine::ImageF& target) {
     const std::size_t pixels = std::size_t(target.width) * std::size_t(target.height);
     double mean = 0.0;

@@ -95,6 +95,9 @@ struct Errors {
     double rmse = 0, relMse = 0, rmseRobust = 0, relMseRobust = 0, worstShare = 0;
 };
 Errors compare(const engine::ImageF& image, const engine::ImageF& target);
+// Σ|x − t| / Σ|t| over the pixels and channels (0 for a black target): the temporal and visibility studies'
+// `mad`.
+double meanAbsoluteError(const engine::ImageF& image, const engine::ImageF& target);
 
 // Why a cached image cannot serve as a target of `size`: not readable, without R, G and B, of another
 // size, or with a value that is not finite; empty when it can (its R G B in `out`). The caches of the sweep

@@ -29,12 +29,7 @@ struct StudyErrors {
 };
 // Σ|x − t| / Σ|t| over the pixels and RGB channels, and the sweep's relMSE (sweep.h).
 StudyErrors errorsOf(const engine::ImageF& x, const engine::ImageF& t) {
-    double absolute = 0.0, total = 0.0;
-    for (std::size_t i = 0; i < t.pixels.size(); ++i) {
-        absolute += std::abs(double(x.pixels[i]) - t.pixels[i]);
-        total += std::abs(double(t.pixels[i]));
-    }
-    return {total > 0.0 ? absolute / total : 0.0, compare(x, t).relMse};
+    return {meanAbsoluteError(x, t), compare(x, t).relMse};
 }
 
 // A pose of the scene: its camera and light, and a key for the truth's cache file.
