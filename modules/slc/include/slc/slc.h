@@ -192,7 +192,7 @@ constexpr float kMinDelta = 1e-20f;
 constexpr float kMaxVisibilityEpsilon = 1e-2f;
 // Visibility::Rays' default τ / δ (docs/visibility.md has the rays a pixel and the error it gives) and its
 // largest value (at 1e6 · δ almost nothing is traced).
-constexpr float kDefaultVisibilityRayThreshold = 4.0f;
+constexpr float kDefaultVisibilityRayThreshold = 2.0f;
 constexpr float kMaxVisibilityRayThreshold = 1e6f;
 
 struct ContextDesc {
