@@ -6,6 +6,7 @@
 //   Site sampling: over VPL sets, strata and importance-sampled sites converge to the RSM's exact sum.
 //   The `diffuse` scene generates no glossy VPL and reports the glossy passes skipped.
 //   A 1e30 W/sr light and roughness at the α clamp stay finite in every method.
+//   A second context sharing the first's objects renders every method's image of the first.
 #include "gl_test.h"
 #include "convergence.h"
 #include "small_settings.h"
@@ -28,6 +29,36 @@ using slctest::GLTest;
 using slctest::readTexture;
 
 class SlcSceneGLTest : public GLTest {};
+
+// Container objects (vertex arrays, framebuffers) are not shared between GL contexts: from a second EGL
+// context sharing the first's objects, splat and clustered returned E = 0 and left GL_INVALID_OPERATION
+// (their proxy passes drew with the first context's vertex array and framebuffer). Every method now gives
+// the first context's image there, bit for bit, without a GL error.
+TEST_F(SlcSceneGLTest, EveryMethodRendersFromASecondContextThatSharesTheFirstsObjects) {
+    engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);
+    renderer.setScene(engine::makeBuiltinScene("room"));
+    const glm::ivec2 size(64, 36);
+    engine::RenderSettings settings = slctest::smallSettings(size, 128, 128, 1024);
+    renderer.render(settings);  // the G-buffer and the RSM, in the first context
+    for (slc::Method method : {slc::Method::Tiled, slc::Method::Splat, slc::Method::Clustered}) {
+        slc::Settings s = settings.slc;
+        s.method = method;
+        renderer.slc().render(renderer.slcInputs(), s, renderer.irradianceTexture(), 0);
+        const std::vector<glm::vec4> first = readTexture(renderer.irradianceTexture(), size);
+        double total = 0.0;
+        for (const glm::vec4& e : first) total += e.x + e.y + e.z;
+        EXPECT_GT(total, 0.0) << slc::toString(method);
+        {
+            const std::unique_ptr<engine::GlContext> second = context().createSharing();
+            renderer.slc().render(renderer.slcInputs(), s, renderer.irradianceTexture(), 0);
+            const std::vector<glm::vec4> shared = readTexture(renderer.irradianceTexture(), size);
+            EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR)) << slc::toString(method);
+            EXPECT_EQ(std::memcmp(shared.data(), first.data(), first.size() * sizeof(glm::vec4)), 0)
+                << slc::toString(method) << ": the second context's image differs";
+        }
+        context().makeCurrent();
+    }
+}
 
 TEST_F(SlcSceneGLTest, NoCullConvergesToReferenceOverSeeds) {
     engine::Renderer renderer(context().procAddress(), slc::TimingClock::Finish);

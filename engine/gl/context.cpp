@@ -46,6 +46,11 @@ bool parse(const std::string& text, Backend& out) {
     return false;
 }
 
+std::unique_ptr<GlContext> GlContext::createSharing() const {
+    throw std::runtime_error(std::string("a context sharing objects needs an EGL back end, not ") +
+                             toString(backend()));
+}
+
 std::string GlContext::renderer() const {
     const GLubyte* text = glGetString(GL_RENDERER);
     return text ? reinterpret_cast<const char*>(text) : "";
@@ -135,7 +140,10 @@ std::string eglErrorText() {
 
 class EglContext final : public GlContext {
 public:
-    EglContext(Backend backend, EGLDisplay display) : mBackend(backend), mDisplay(display) {
+    // With `share`, a context sharing that one's objects on the same display, which then stays the first
+    // context's to terminate.
+    EglContext(Backend backend, EGLDisplay display, EGLContext share = EGL_NO_CONTEXT)
+        : mBackend(backend), mDisplay(display), mOwnsDisplay(share == EGL_NO_CONTEXT) {
         EGLint major = 0, minor = 0;
         if (!eglInitialize(mDisplay, &major, &minor)) fail(mBackend, "eglInitialize failed (" + eglErrorText() + ")");
         if (!eglBindAPI(EGL_OPENGL_API)) fail(mBackend, "eglBindAPI(EGL_OPENGL_API) failed (" + eglErrorText() + ")");
@@ -153,7 +161,7 @@ public:
                                          EGL_CONTEXT_OPENGL_DEBUG,
                                          EGL_TRUE,
                                          EGL_NONE};
-        mContext = eglCreateContext(mDisplay, config, EGL_NO_CONTEXT, contextAttribs);
+        mContext = eglCreateContext(mDisplay, config, share, contextAttribs);
         if (mContext == EGL_NO_CONTEXT)
             fail(mBackend, "no OpenGL 4.5 core context (" + eglErrorText() + "; EGL " + std::to_string(major) + "." +
                                std::to_string(minor) + ", vendor " + safe(eglQueryString(mDisplay, EGL_VENDOR)) + ")");
@@ -163,7 +171,10 @@ public:
     ~EglContext() override {
         eglMakeCurrent(mDisplay, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         if (mContext != EGL_NO_CONTEXT) eglDestroyContext(mDisplay, mContext);
-        eglTerminate(mDisplay);
+        if (mOwnsDisplay) eglTerminate(mDisplay);
+    }
+    std::unique_ptr<GlContext> createSharing() const override {
+        return std::make_unique<EglContext>(mBackend, mDisplay, mContext);
     }
     Backend backend() const override { return mBackend; }
     ProcLoader procAddress() const override { return eglLoader; }
@@ -176,6 +187,7 @@ private:
     static std::string safe(const char* text) { return text ? text : "?"; }
     Backend mBackend;
     EGLDisplay mDisplay;
+    bool mOwnsDisplay;
     EGLContext mContext = EGL_NO_CONTEXT;
 };
 

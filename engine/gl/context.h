@@ -43,6 +43,10 @@ public:
     virtual ProcLoader procAddress() const = 0;
     virtual GLFWwindow* window() const { return nullptr; }
     virtual void swapBuffers() {}
+    // A second context that shares this one's objects (buffers, textures, programs; not containers such as
+    // vertex arrays and framebuffers), current when it returns, to be destroyed before this one. EGL back
+    // ends only; the others throw std::runtime_error.
+    virtual std::unique_ptr<GlContext> createSharing() const;
     std::string renderer() const;
     std::string version() const;
     // Set when Backend::Auto fell back (why EGL was not used).

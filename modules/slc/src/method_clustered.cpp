@@ -226,10 +226,9 @@ private:
         shader.proxy.bound.set(boundMode(s.bound));
         shader.proxy.kind.set(kind);
         shader.proxy.chunkStart.set(start);
-        if (!mFbo) mFbo = gl::Framebuffer(frame.name("cluster grid (no attachments)"));
-        glNamedFramebufferParameteri(mFbo.id(), GL_FRAMEBUFFER_DEFAULT_WIDTH, grid.x);
-        glNamedFramebufferParameteri(mFbo.id(), GL_FRAMEBUFFER_DEFAULT_HEIGHT, grid.y);
-        frame.proxy.begin(mFbo.id(), grid);
+        const ProxyMesh::Pass proxies(frame.proxy, frame.name("cluster grid (no attachments)"), grid);
+        glNamedFramebufferParameteri(proxies.framebuffer(), GL_FRAMEBUFFER_DEFAULT_WIDTH, grid.x);
+        glNamedFramebufferParameteri(proxies.framebuffer(), GL_FRAMEBUFFER_DEFAULT_HEIGHT, grid.y);
         glDisable(GL_CULL_FACE);
         glDisable(GL_BLEND);
         if (!emulate) glEnable(mEnv.hardwareConservative);
@@ -243,10 +242,9 @@ private:
             shader.proxy.classIndex.set(GLuint(c));
             shader.entryBase.set(GLuint(std::size_t(c) * chunk * tiles));
             shader.proxy.vplBase.set(slots.first + start);
-            frame.proxy.draw(GLsizei(std::min(chunk, slots.count - start)), ProxyMesh::Quad::Without);
+            proxies.draw(GLsizei(std::min(chunk, slots.count - start)), ProxyMesh::Pass::Quad::Without);
         }
         if (!emulate) glDisable(mEnv.hardwareConservative);
-        frame.proxy.end();
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     }
 
@@ -299,7 +297,6 @@ private:
     ShaderCache<ScanShader> mScan;
     ShaderCache<ListShader> mList;
     ShaderCache<ClusterShadeShader> mShade;
-    gl::Framebuffer mFbo;
     gl::Buffer mEntries, mCounts, mOffsets, mLists;
     bool mValid = false;
     glm::ivec2 mTiles{0, 0};

@@ -63,7 +63,6 @@ public:
             mSubImages = gl::Texture(frame.name("splat sub-images"), GL_RGBA32F, sub.x, sub.y, classes);
             mSpecularSubImages = gl::Texture();
             mLayers = classes;
-            mFbo = gl::Framebuffer(frame.name("splat target"));
         }
         const bool specular = out.has(Output::Specular);
         if (specular && mSpecularSubImages.id() == 0)
@@ -95,7 +94,8 @@ private:
             shader.proxy.bound.set(boundMode(s.bound));
             shader.proxy.chunkStart.set(0u);
             shader.proxyRadius.set(frame.proxy.circumradius());
-            frame.proxy.begin(mFbo.id(), sub);
+            const ProxyMesh::Pass proxies(frame.proxy, frame.name("splat target"), sub);
+            const GLuint fbo = proxies.framebuffer();
             glEnable(GL_CULL_FACE);
             glCullFace(GL_FRONT);
             glFrontFace(GL_CCW);
@@ -104,17 +104,17 @@ private:
             glBlendFunc(GL_ONE, GL_ONE);
             const float zero[4] = {0, 0, 0, 0};
             for (int c = 0; c < classes; ++c) {
-                glNamedFramebufferTextureLayer(mFbo.id(), GL_COLOR_ATTACHMENT0, mSubImages.id(), 0, c);
+                glNamedFramebufferTextureLayer(fbo, GL_COLOR_ATTACHMENT0, mSubImages.id(), 0, c);
                 if (specular) {
                     // L_s blends into attachment 1 in the same primitive order: nocull's sums again.
-                    glNamedFramebufferTextureLayer(mFbo.id(), GL_COLOR_ATTACHMENT1, mSpecularSubImages.id(), 0, c);
+                    glNamedFramebufferTextureLayer(fbo, GL_COLOR_ATTACHMENT1, mSpecularSubImages.id(), 0, c);
                     const GLenum both[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-                    glNamedFramebufferDrawBuffers(mFbo.id(), 2, both);
-                    glClearNamedFramebufferfv(mFbo.id(), GL_COLOR, 1, zero);
+                    glNamedFramebufferDrawBuffers(fbo, 2, both);
+                    glClearNamedFramebufferfv(fbo, GL_COLOR, 1, zero);
                 } else {
-                    glNamedFramebufferDrawBuffer(mFbo.id(), GL_COLOR_ATTACHMENT0);
+                    glNamedFramebufferDrawBuffer(fbo, GL_COLOR_ATTACHMENT0);
                 }
-                glClearNamedFramebufferfv(mFbo.id(), GL_COLOR, 0, zero);
+                glClearNamedFramebufferfv(fbo, GL_COLOR, 0, zero);
                 shader.proxy.classProj.set(classProjection(frame.inputs.proj, size, k, c % k, c / k, sub, 1));
                 shader.classOffset.set({c % k, c / k});
                 shader.proxy.classIndex.set(GLuint(c));
@@ -123,12 +123,11 @@ private:
                     const ClassSlots& slots = frame.vpls.slots(kind)[std::size_t(c)];
                     shader.proxy.kind.set(kind);
                     shader.proxy.vplBase.set(slots.first);
-                    frame.proxy.draw(GLsizei(slots.count), ProxyMesh::Quad::With);
+                    proxies.draw(GLsizei(slots.count), ProxyMesh::Pass::Quad::With);
                 }
             }
             glDisable(GL_BLEND);
             glDisable(GL_CULL_FACE);
-            frame.proxy.end();
             glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
         }
         gl::PassTimer::Scope pass(frame.timer, "cull_shade.merge");
@@ -146,7 +145,6 @@ private:
     ShaderCache<SplatShader> mSplat;
     gl::Texture mSubImages, mSpecularSubImages;  // the second only with glossy receivers
     int mLayers = 0;
-    gl::Framebuffer mFbo;
 };
 
 }  // namespace

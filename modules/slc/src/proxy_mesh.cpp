@@ -53,17 +53,18 @@ ProxyMesh::ProxyMesh(const std::string& label) {
     mInradius = inradius;
     mVertices = gl::Buffer(label + "/proxy vertices", vertices.size() * sizeof(glm::vec4), vertices.data(), 0);
     mIndices = gl::Buffer(label + "/proxy indices", subdivided.size() * sizeof(std::uint32_t), subdivided.data(), 0);
-    mVao = gl::VertexArray(label + "/proxy mesh");
-    const GLuint position = GLuint(shared::SLC_LOCATION_PROXY_POSITION);
-    glVertexArrayVertexBuffer(mVao.id(), 0, mVertices.id(), 0, sizeof(glm::vec4));
-    glVertexArrayElementBuffer(mVao.id(), mIndices.id());
-    glEnableVertexArrayAttrib(mVao.id(), position);
-    glVertexArrayAttribFormat(mVao.id(), position, 4, GL_FLOAT, GL_FALSE, 0);
-    glVertexArrayAttribBinding(mVao.id(), position, 0);
+    mLabel = label;
 }
 
-void ProxyMesh::begin(GLuint fbo, glm::ivec2 size) const {
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+ProxyMesh::Pass::Pass(const ProxyMesh& mesh, const std::string& label, glm::ivec2 size)
+    : mMesh(mesh), mVertexArray(mesh.mLabel + "/proxy mesh"), mFramebuffer(label) {
+    const GLuint position = GLuint(shared::SLC_LOCATION_PROXY_POSITION);
+    glVertexArrayVertexBuffer(mVertexArray.id(), 0, mesh.mVertices.id(), 0, sizeof(glm::vec4));
+    glVertexArrayElementBuffer(mVertexArray.id(), mesh.mIndices.id());
+    glEnableVertexArrayAttrib(mVertexArray.id(), position);
+    glVertexArrayAttribFormat(mVertexArray.id(), position, 4, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribBinding(mVertexArray.id(), position, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, mFramebuffer.id());
     glViewport(0, 0, size.x, size.y);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_SCISSOR_TEST);
@@ -73,16 +74,17 @@ void ProxyMesh::begin(GLuint fbo, glm::ivec2 size) const {
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glEnable(GL_DEPTH_CLAMP);
     setRasterPassState();
-    glBindVertexArray(mVao.id());
+    glBindVertexArray(mVertexArray.id());
 }
 
-void ProxyMesh::end() const {
+ProxyMesh::Pass::~Pass() {
     glDisable(GL_DEPTH_CLAMP);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glBindVertexArray(0);
 }
 
-void ProxyMesh::draw(GLsizei instances, Quad quad) const {
-    const GLsizei count = mProxyIndexCount + (quad == Quad::With ? mQuadIndexCount : 0);
+void ProxyMesh::Pass::draw(GLsizei instances, Quad quad) const {
+    const GLsizei count = mMesh.mProxyIndexCount + (quad == Quad::With ? mMesh.mQuadIndexCount : 0);
     glDrawElementsInstanced(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr, instances);
 }
 

@@ -8,7 +8,11 @@
 // `splat` draws both (each VPL keeps its proxy or its quad, see SLC_PROXY_MAX_NDC); `clustered` draws
 // the proxy alone.
 //
-// Made once per context; the proxy passes bind its vertex array and restore nothing else (see slc.h).
+// The buffers are made once per context. Container objects (vertex arrays, framebuffers) are not shared
+// between GL contexts, so a host that renders from a second context sharing the first's objects would find
+// names the first context made meaningless there (GL_INVALID_OPERATION, nothing drawn): each proxy pass
+// (ProxyMesh::Pass) makes its vertex array and framebuffer in the context current then, and deletes them
+// at its end. The pass restores nothing else (see slc.h).
 #pragma once
 
 #include <glkit/gl.h>
@@ -24,19 +28,32 @@ public:
     // The proxy's circumradius: its vertices lie at 1/inradius from the centre.
     float circumradius() const { return 1.0f / mInradius; }
 
-    // State shared by the proxy draws: framebuffer `fbo` at `size`, no depth test, scissor or stencil test
-    // (empty space is rejected in the fragment stage), filled polygons, every colour channel written, depth
-    // clamp so proxies beyond the far plane still rasterize, the proxy mesh bound. end() leaves depth clamp
-    // off and framebuffer 0 bound; the frame's StateGuard gives the host its own state back.
-    void begin(GLuint fbo, glm::ivec2 size) const;
-    void end() const;
-    // Draws `instances` proxies (instance i = VPL i of the draw), with the screen quad or without it.
-    enum class Quad { Without, With };
-    void draw(GLsizei instances, Quad quad) const;
+    // A run of proxy draws into a framebuffer of its own (`framebuffer()`: no attachments; the caller
+    // attaches its targets or sets its default size), at `size`, with the state they share: no depth test,
+    // scissor or stencil test (empty space is rejected in the fragment stage), filled polygons, every colour
+    // channel written, depth clamp so proxies beyond the far plane still rasterize, the proxy mesh bound.
+    // Its end leaves depth clamp off and framebuffer 0 bound; the frame's StateGuard gives the host its own
+    // state back.
+    class Pass {
+    public:
+        Pass(const ProxyMesh& mesh, const std::string& label, glm::ivec2 size);
+        ~Pass();
+        Pass(const Pass&) = delete;
+        Pass& operator=(const Pass&) = delete;
+        GLuint framebuffer() const { return mFramebuffer.id(); }
+        // Draws `instances` proxies (instance i = VPL i of the draw), with the screen quad or without it.
+        enum class Quad { Without, With };
+        void draw(GLsizei instances, Quad quad) const;
+
+    private:
+        const ProxyMesh& mMesh;
+        gl::VertexArray mVertexArray;
+        gl::Framebuffer mFramebuffer;
+    };
 
 private:
     gl::Buffer mVertices, mIndices;
-    gl::VertexArray mVao;
+    std::string mLabel;
     GLsizei mProxyIndexCount = 0, mQuadIndexCount = 0;
     float mInradius = 1.0f;
 };

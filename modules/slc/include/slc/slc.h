@@ -13,7 +13,10 @@
 // by default (V = 1); Settings::visibility = Exact traces a shadow ray per contributing VPL against the
 // host's triangles (FrameInputs::geometry).
 // Threading: every call must come from the thread whose GL context is current; several Contexts may
-// coexist (one per GL context, or several in one). GL state: render() gives back every piece of state its
+// coexist (one per GL context, or several in one). A Context may also render from another GL context that
+// shares the one it was made in (its buffers, textures and programs): its container objects (vertex arrays,
+// framebuffers) are made in whichever context is current, per pass; only TimingClock::Query's timer queries
+// stay the first context's, so such a host times with TimingClock::Finish. GL state: render() gives back every piece of state its
 // passes touch, as the host left it (framebuffers, viewport, scissor box, program, vertex array, the
 // enables, cull/front face, polygon mode, blend equations and functions, colour mask, the raster passes'
 // fixed-function state (primitive restart, logic op, sample state, polygon offset, sRGB writes, clip
