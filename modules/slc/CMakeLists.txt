@@ -46,7 +46,7 @@ endif()
 
 add_library(slc STATIC
     src/gl_loader.cpp src/names.cpp src/interleave.cpp src/rsm.cpp src/debug.cpp src/settings.cpp
-    src/context.cpp src/techniques.cpp src/state_guard.cpp src/input_checks.cpp src/host_code.cpp
+    src/context.cpp src/context_frame.cpp src/techniques.cpp src/state_guard.cpp src/input_checks.cpp src/host_code.cpp
     src/vpl_buffers.cpp src/vpl_generator.cpp src/proxy_mesh.cpp src/filter.cpp src/temporal.cpp src/outputs.cpp
     src/method_exhaustive.cpp src/method_tiled.cpp src/method_splat.cpp src/method_clustered.cpp
     src/bvh.cpp src/visibility.cpp)
