@@ -410,6 +410,58 @@ FrameTimes Renderer::render(const RenderSettings& requested) {
     const glm::mat4 viewProj = mProj * mView;
 
     computeLightFaces();
+    glDisable(GL_CULL_FACE);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    gbufferPass(s, viewProj);
+    lightPasses(s, times);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT);
+    directPass(s, viewProj);
+    const glm::mat4 lastViewProj = mLastViewProj;
+    mLastViewProj = viewProj;
+    const std::vector<slc::PassTime> modulePasses =
+        s.indirect ? indirectPass(s, lastViewProj) : std::vector<slc::PassTime>{};
+    compositePass(s);
+    tonemapPass(s);
+    timer.endFrame();
+    // With TimingClock::Query both the engine's and the module's times are the newest frame each has
+    // resolved, without waiting (possibly not the same frame); with Finish they are this frame's.
+    const std::vector<gl::TimedPass>& enginePasses = timer.latest();
+    // Frame order: gbuffer, shadow, rsm, direct, (the module's passes), composite, tonemap.
+    for (const gl::TimedPass& p : enginePasses) {
+        times.passes.push_back({p.name, p.ms});
+        if (p.name == "direct") times.passes.insert(times.passes.end(), modulePasses.begin(), modulePasses.end());
+    }
+    // Sub-entries ("cull_shade.assign") are already inside their parent pass.
+    for (const slc::PassTime& p : times.passes)
+        if (p.name.find('.') == std::string::npos) times.totalMs += p.ms;
+    return times;
+}
+
+void Renderer::gbufferPass(const RenderSettings& s, const glm::mat4& viewProj) {
+    gl::PassTimer::Scope pass(*mTimer, "gbuffer");
+    const Camera& camera = mScene.camera;
+    glBindFramebuffer(GL_FRAMEBUFFER, mGbufferFbo.id());
+    glViewport(0, 0, s.size.x, s.size.y);
+    const float zero[4] = {0, 0, 0, 0};
+    for (int i = 0; i < 3; ++i) glClearNamedFramebufferfv(mGbufferFbo.id(), GL_COLOR, i, zero);
+    glClearNamedFramebufferfi(mGbufferFbo.id(), GL_DEPTH_STENCIL, 0, shared::ENGINE_DEPTH_BACKGROUND, 0);
+    // The camera's depth convention (engine_shared.glsl): reversed Z, zero to one, nearer is greater.
+    glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+    glDepthFunc(GL_GREATER);
+    const SurfaceShader& surface = typed(mTyped->surface, mShaders.program(gbufferProgram()));
+    glUseProgram(surface.id);
+    surface.viewProj.set(viewProj);
+    surface.viewerPosition.set(camera.position);
+    drawScene(surface, false);
+    glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
+    glDepthFunc(GL_LESS);
+}
+
+// The light's passes (the shadow map, the RSM), each only when the light or the scene changed since it ran.
+void Renderer::lightPasses(const RenderSettings& s, FrameTimes& times) {
+    gl::PassTimer& timer = *mTimer;
     const Light& light = mScene.light;
     const glm::vec3 direction = glm::normalize(light.direction);
     const Bounds bounds = mScene.bounds();
@@ -417,27 +469,6 @@ FrameTimes Renderer::render(const RenderSettings& requested) {
     const glm::vec3 lightEye = light.type == LightKind::Directional
                                    ? bounds.center() - direction * (2.0f * std::max(bounds.radius(), 1e-3f))
                                    : light.position;
-    glDisable(GL_CULL_FACE);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    {
-        gl::PassTimer::Scope pass(timer, "gbuffer");
-        glBindFramebuffer(GL_FRAMEBUFFER, mGbufferFbo.id());
-        glViewport(0, 0, s.size.x, s.size.y);
-        const float zero[4] = {0, 0, 0, 0};
-        for (int i = 0; i < 3; ++i) glClearNamedFramebufferfv(mGbufferFbo.id(), GL_COLOR, i, zero);
-        glClearNamedFramebufferfi(mGbufferFbo.id(), GL_DEPTH_STENCIL, 0, shared::ENGINE_DEPTH_BACKGROUND, 0);
-        // The camera's depth convention (engine_shared.glsl): reversed Z, zero to one, nearer is greater.
-        glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
-        glDepthFunc(GL_GREATER);
-        const SurfaceShader& surface = typed(mTyped->surface, mShaders.program(gbufferProgram()));
-        glUseProgram(surface.id);
-        surface.viewProj.set(viewProj);
-        surface.viewerPosition.set(camera.position);
-        drawScene(surface, false);
-        glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
-        glDepthFunc(GL_LESS);
-    }
     if (mShadowGeneration == mLightGeneration) {
         times.skippedPasses.push_back("shadow (reused)");
     } else {
@@ -459,107 +490,98 @@ FrameTimes Renderer::render(const RenderSettings& requested) {
         renderFaces(surface, mRsm->framebuffer(), mRsm->size(), true, lightEye);
         mRsmGeneration = mLightGeneration;
     }
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT);
-    {
-        gl::PassTimer::Scope pass(timer, "direct");
-        const DirectShader& direct = typed(mTyped->direct, mShaders.program(directProgram()));
-        glUseProgram(direct.id);
-        glBindTextureUnit(shared::ENGINE_UNIT_GBUFFER_NORMAL, mNormal.id());
-        glBindTextureUnit(shared::ENGINE_UNIT_GBUFFER_BASE, mBase.id());
-        glBindTextureUnit(shared::ENGINE_UNIT_GBUFFER_EMISSIVE, mEmissive.id());
-        glBindTextureUnit(shared::ENGINE_UNIT_GBUFFER_DEPTH, mDepth.id());
-        glBindTextureUnit(shared::ENGINE_UNIT_SHADOW_MAP, mShadow.id());
-        glBindImageTexture(shared::ENGINE_IMAGE_DIRECT, mDirect.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-        direct.inverseViewProj.set(glm::inverse(viewProj));
-        glm::mat4 faceViewProj[6];
-        glm::vec4 faceRect[6];
-        for (std::size_t f = 0; f < mFaces.size(); ++f) {
-            faceViewProj[f] = mFaces[f].viewProj;
-            faceRect[f] = mFaces[f].rect;
-        }
-        direct.faceViewProj.set(faceViewProj, GLsizei(mFaces.size()));
-        direct.faceRect.set(faceRect, GLsizei(mFaces.size()));
-        direct.faceCount.set(GLint(mFaces.size()));
-        direct.cameraPosition.set(camera.position);
-        direct.size.set(s.size);
-        direct.shadowBias.set(2e-4f);
-        setLightUniforms(direct.light);
-        dispatchOver(s.size);
-        glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+}
+
+void Renderer::directPass(const RenderSettings& s, const glm::mat4& viewProj) {
+    gl::PassTimer::Scope pass(*mTimer, "direct");
+    const Camera& camera = mScene.camera;
+    const DirectShader& direct = typed(mTyped->direct, mShaders.program(directProgram()));
+    glUseProgram(direct.id);
+    glBindTextureUnit(shared::ENGINE_UNIT_GBUFFER_NORMAL, mNormal.id());
+    glBindTextureUnit(shared::ENGINE_UNIT_GBUFFER_BASE, mBase.id());
+    glBindTextureUnit(shared::ENGINE_UNIT_GBUFFER_EMISSIVE, mEmissive.id());
+    glBindTextureUnit(shared::ENGINE_UNIT_GBUFFER_DEPTH, mDepth.id());
+    glBindTextureUnit(shared::ENGINE_UNIT_SHADOW_MAP, mShadow.id());
+    glBindImageTexture(shared::ENGINE_IMAGE_DIRECT, mDirect.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+    direct.inverseViewProj.set(glm::inverse(viewProj));
+    glm::mat4 faceViewProj[6];
+    glm::vec4 faceRect[6];
+    for (std::size_t f = 0; f < mFaces.size(); ++f) {
+        faceViewProj[f] = mFaces[f].viewProj;
+        faceRect[f] = mFaces[f].rect;
     }
-    std::vector<slc::PassTime> modulePasses;
-    const glm::mat4 lastViewProj = mLastViewProj;
-    mLastViewProj = viewProj;
-    if (s.indirect) {
-        slc::FrameInputs in;
-        in.gbuffer[0] = mNormal.id();
-        in.gbuffer[1] = mBase.id();
-        in.gbuffer[2] = mEmissive.id();
-        in.depth = mDepth.id();
-        in.view = mView;
-        in.proj = mProj;
-        in.size = s.size;
-        mRsm->fill(in);
-        in.rsmGeneration = mLightGeneration;
-        // The module needs only where ω_i points: towards a position (spot, point) or against a direction.
-        in.light.type = light.type == LightKind::Directional ? slc::LightType::Directional
-                        : light.type == LightKind::Point     ? slc::LightType::Point
-                                                             : slc::LightType::Spot;
-        in.light.position = light.position;
-        in.light.direction = direction;
-        in.sceneVplKinds = mScene.vplKinds();
-        in.frameIndex = s.frameIndex;
-        in.previousViewProj = lastViewProj;
-        if (s.slc.visibility != slc::Visibility::Off) {
-            in.geometry = mGeometry;
-            in.occlusion = mAlphaOcclusion.inputs();
-        }
-        mSlcInputs = in;
-        mSlc->render(in, s.slc, mIrradiance.id(), s.slc.glossyReceivers ? mSpecular.id() : 0);
-        modulePasses = mSlc->passTimes();
+    direct.faceViewProj.set(faceViewProj, GLsizei(mFaces.size()));
+    direct.faceRect.set(faceRect, GLsizei(mFaces.size()));
+    direct.faceCount.set(GLint(mFaces.size()));
+    direct.cameraPosition.set(camera.position);
+    direct.size.set(s.size);
+    direct.shadowBias.set(2e-4f);
+    setLightUniforms(direct.light);
+    dispatchOver(s.size);
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+}
+
+// The module's indirect light into mIrradiance (and mSpecular), from the frame's G-buffer and RSM; returns
+// its pass times.
+std::vector<slc::PassTime> Renderer::indirectPass(const RenderSettings& s, const glm::mat4& lastViewProj) {
+    const Light& light = mScene.light;
+    const glm::vec3 direction = glm::normalize(light.direction);
+    slc::FrameInputs in;
+    in.gbuffer[0] = mNormal.id();
+    in.gbuffer[1] = mBase.id();
+    in.gbuffer[2] = mEmissive.id();
+    in.depth = mDepth.id();
+    in.view = mView;
+    in.proj = mProj;
+    in.size = s.size;
+    mRsm->fill(in);
+    in.rsmGeneration = mLightGeneration;
+    // The module needs only where ω_i points: towards a position (spot, point) or against a direction.
+    in.light.type = light.type == LightKind::Directional ? slc::LightType::Directional
+                    : light.type == LightKind::Point     ? slc::LightType::Point
+                                                         : slc::LightType::Spot;
+    in.light.position = light.position;
+    in.light.direction = direction;
+    in.sceneVplKinds = mScene.vplKinds();
+    in.frameIndex = s.frameIndex;
+    in.previousViewProj = lastViewProj;
+    if (s.slc.visibility != slc::Visibility::Off) {
+        in.geometry = mGeometry;
+        in.occlusion = mAlphaOcclusion.inputs();
     }
-    {
-        gl::PassTimer::Scope pass(timer, "composite");
-        const CompositeShader& composite = typed(mTyped->composite, mShaders.program(compositeProgram()));
-        glUseProgram(composite.id);
-        glBindTextureUnit(shared::ENGINE_UNIT_COMPOSITE_DIRECT, mDirect.id());
-        glBindTextureUnit(shared::ENGINE_UNIT_COMPOSITE_IRRADIANCE, mIrradiance.id());
-        glBindTextureUnit(shared::ENGINE_UNIT_COMPOSITE_BASE, mBase.id());
-        glBindTextureUnit(shared::ENGINE_UNIT_COMPOSITE_SPECULAR, mSpecular.id());
-        glBindImageTexture(shared::ENGINE_IMAGE_FINAL, mFinal.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-        glBindImageTexture(shared::ENGINE_IMAGE_INDIRECT, mIndirect.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-        composite.size.set(s.size);
-        composite.indirectEnabled.set(s.indirect);
-        composite.specularEnabled.set(s.slc.glossyReceivers);
-        dispatchOver(s.size);
-        glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
-    }
-    {
-        gl::PassTimer::Scope pass(timer, "tonemap");
-        const TonemapShader& tonemap = typed(mTyped->tonemap, mShaders.program(tonemapProgram()));
-        glUseProgram(tonemap.id);
-        glBindTextureUnit(shared::ENGINE_UNIT_SOURCE, mFinal.id());
-        glBindImageTexture(shared::ENGINE_IMAGE_DISPLAY, mDisplay.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
-        tonemap.size.set(s.size);
-        tonemap.exposure.set(s.exposure);
-        dispatchOver(s.size);
-        glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
-                        GL_TEXTURE_UPDATE_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT);
-    }
-    timer.endFrame();
-    // With TimingClock::Query both the engine's and the module's times are the newest frame each has
-    // resolved, without waiting (possibly not the same frame); with Finish they are this frame's.
-    const std::vector<gl::TimedPass>& enginePasses = timer.latest();
-    // Frame order: gbuffer, shadow, rsm, direct, (the module's passes), composite, tonemap.
-    for (const gl::TimedPass& p : enginePasses) {
-        times.passes.push_back({p.name, p.ms});
-        if (p.name == "direct") times.passes.insert(times.passes.end(), modulePasses.begin(), modulePasses.end());
-    }
-    // Sub-entries ("cull_shade.assign") are already inside their parent pass.
-    for (const slc::PassTime& p : times.passes)
-        if (p.name.find('.') == std::string::npos) times.totalMs += p.ms;
-    return times;
+    mSlcInputs = in;
+    mSlc->render(in, s.slc, mIrradiance.id(), s.slc.glossyReceivers ? mSpecular.id() : 0);
+    return mSlc->passTimes();
+}
+
+void Renderer::compositePass(const RenderSettings& s) {
+    gl::PassTimer::Scope pass(*mTimer, "composite");
+    const CompositeShader& composite = typed(mTyped->composite, mShaders.program(compositeProgram()));
+    glUseProgram(composite.id);
+    glBindTextureUnit(shared::ENGINE_UNIT_COMPOSITE_DIRECT, mDirect.id());
+    glBindTextureUnit(shared::ENGINE_UNIT_COMPOSITE_IRRADIANCE, mIrradiance.id());
+    glBindTextureUnit(shared::ENGINE_UNIT_COMPOSITE_BASE, mBase.id());
+    glBindTextureUnit(shared::ENGINE_UNIT_COMPOSITE_SPECULAR, mSpecular.id());
+    glBindImageTexture(shared::ENGINE_IMAGE_FINAL, mFinal.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+    glBindImageTexture(shared::ENGINE_IMAGE_INDIRECT, mIndirect.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+    composite.size.set(s.size);
+    composite.indirectEnabled.set(s.indirect);
+    composite.specularEnabled.set(s.slc.glossyReceivers);
+    dispatchOver(s.size);
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+}
+
+void Renderer::tonemapPass(const RenderSettings& s) {
+    gl::PassTimer::Scope pass(*mTimer, "tonemap");
+    const TonemapShader& tonemap = typed(mTyped->tonemap, mShaders.program(tonemapProgram()));
+    glUseProgram(tonemap.id);
+    glBindTextureUnit(shared::ENGINE_UNIT_SOURCE, mFinal.id());
+    glBindImageTexture(shared::ENGINE_IMAGE_DISPLAY, mDisplay.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
+    tonemap.size.set(s.size);
+    tonemap.exposure.set(s.exposure);
+    dispatchOver(s.size);
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
+                    GL_FRAMEBUFFER_BARRIER_BIT);
 }
 
 void Renderer::computeLightFaces() {

@@ -157,6 +157,13 @@ private:
     struct TypedShaders;  // renderer.cpp: each program's typed uniforms
     void drawScene(const SurfaceShader& shader, bool shadowCastersOnly);
     void computeLightFaces();
+    // The frame's passes, in order (render()).
+    void gbufferPass(const RenderSettings& s, const glm::mat4& viewProj);
+    void lightPasses(const RenderSettings& s, FrameTimes& times);
+    void directPass(const RenderSettings& s, const glm::mat4& viewProj);
+    std::vector<slc::PassTime> indirectPass(const RenderSettings& s, const glm::mat4& lastViewProj);
+    void compositePass(const RenderSettings& s);
+    void tonemapPass(const RenderSettings& s);
     void renderFaces(const SurfaceShader& shader, GLuint fbo, glm::ivec2 atlas, bool rsm, const glm::vec3& viewer);
     void setLightUniforms(const LightUniforms& uniforms);
     ImageF readRgb(GLuint texture, int width, int height);

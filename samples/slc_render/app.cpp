@@ -163,6 +163,155 @@ void checkOutputs(const Options& o) {
     if (!o.outStats.empty()) engine::planOutput(o.outStats);
 }
 
+namespace {
+
+// Every image output of the last frame rendered, to `pathOf(pattern)`, into `outputs`; `labels` says what
+// each is, for the "wrote" lines once the set is committed.
+void addImages(const Options& o, engine::Renderer& renderer,
+               const std::function<std::string(const std::string&)>& pathOf, engine::OutputSet& outputs,
+               std::vector<std::string>& labels) {
+    auto add = [&](const std::string& pattern, const std::string& label,
+                   const std::function<std::string(const std::string&)>& encode) {
+        if (pattern.empty()) return;
+        const std::string path = pathOf(pattern);
+        const std::size_t index = outputs.plan(path);
+        outputs.set(index, encode(path));
+        labels.push_back(label + ": " + path + inPlaceNote(outputs.targets()[index]));
+    };
+    add(o.outExr, "EXR", [&](const std::string& p) { return engine::encodeExr(p, renderer.readRadiance()); });
+    add(o.outPng, "PNG",
+        [&](const std::string& p) { return engine::encodePng(p, o.size.x, o.size.y, renderer.readDisplay()); });
+    add(o.outGbuffer, "G-buffer", [&](const std::string& p) { return engine::encodeExr(p, renderer.readGbuffer()); });
+    add(o.outIndirectSpecular, "indirect specular",
+        [&](const std::string& p) { return engine::encodeExr(p, renderer.readSpecular()); });
+    add(o.outIndirect, "indirect", [&](const std::string& p) { return engine::encodeExr(p, renderer.readIndirect()); });
+    add(o.outDumpVpls, "VPLs", [&](const std::string&) {
+        return jsonText(dumpVpls(renderer.slc().dumpVpls(), o.slc.delta, slc::resolveDefaults(o.slc).interleave));
+    });
+    if (!o.outHeatmap.empty()) {
+        const engine::HeatmapImage heatmap =
+            engine::makeHeatmap(renderer.slc().pixelCounters(), o.size.x, o.size.y, o.heatmapOf);
+        add(o.outHeatmap, "heatmap",
+            [&](const std::string& p) { return engine::encodePng(p, heatmap.width, heatmap.height, heatmap.rgba); });
+        labels.back() += " (full brightness = " + std::to_string(heatmap.maxPositives) +
+                         (o.heatmapOf == engine::HeatmapCount::Evaluations ? " glossy evaluations)"
+                          : o.heatmapOf == engine::HeatmapCount::Rays      ? " shadow rays)"
+                                                                           : " positive glossy VPLs)");
+    }
+}
+
+// The frames' pass times in first-seen order, their totals, and with a path each frame's entry.
+struct FrameLog {
+    std::vector<std::string> order, engineSkipped;  // the last frame's skipped engine passes
+    std::map<std::string, std::vector<double>> times;
+    std::vector<double> totals;
+    json perFrame = json::array();
+
+    json add(const engine::FrameTimes& t) {
+        json framePasses = json::object();
+        for (const slc::PassTime& p : t.passes) {
+            if (!times.count(p.name)) order.push_back(p.name);
+            times[p.name].push_back(p.ms);
+            framePasses[p.name] = p.ms;
+        }
+        framePasses["total"] = t.totalMs;
+        totals.push_back(t.totalMs);
+        engineSkipped = t.skippedPasses;
+        return framePasses;
+    }
+    json medians() {
+        json passes = json::object();
+        for (const std::string& name : order) passes[name] = engine::median(times[name]);
+        passes["total"] = engine::median(totals);
+        return passes;
+    }
+};
+
+// The distance clamp's removed energy: this frame's E against the same frame without the clamp (same
+// seeds, inputs and filter), rendered last so that no output sees it.
+double minDistanceRemoved(const Options& o, engine::Renderer& renderer, const engine::RenderSettings& settings) {
+    if (!(o.slc.minDistance > 0.0f)) return 0.0;
+    auto sum = [](const engine::ImageF& image) {
+        double s = 0.0;
+        for (float v : image.pixels) s += v;
+        return s;
+    };
+    const double clamped = sum(renderer.readIrradiance());
+    slc::Settings unclamped = settings.slc;
+    unclamped.minDistance = 0.0f;
+    unclamped.counters = false;
+    renderer.slc().render(renderer.slcInputs(), unclamped, renderer.irradianceTexture(),
+                          unclamped.glossyReceivers ? renderer.specularTexture() : 0);
+    const double full = sum(renderer.readIrradiance());
+    return full > 0.0 ? 1.0 - clamped / full : 0.0;
+}
+
+// The --stats document of the run (docs/cli.md lists its keys).
+json statsJson(const Options& o, const engine::Scene& scene, const engine::GlContext& context,
+               engine::Renderer& renderer, const engine::RenderSettings& settings, const slc::FrameStats& stats,
+               FrameLog& log, double loadMs) {
+    // The last frame's skipped passes: the engine's, then the module's.
+    std::vector<std::string> skipped = log.engineSkipped;
+    skipped.insert(skipped.end(), stats.skippedPasses.begin(), stats.skippedPasses.end());
+    const engine::Bounds bounds = scene.bounds();
+    const double removed = minDistanceRemoved(o, renderer, settings);
+    json out = {
+        {"scene", scene.name},
+        {"size", json::array({o.size.x, o.size.y})},
+        {"backend", engine::toString(context.backend())},
+        {"gl_renderer", context.renderer()},
+        {"gl_version", context.version()},
+        {"timing_clock", slc::toString(renderer.timingClock())},
+        {"frames", o.frames},
+        {"load_ms", loadMs},
+        {"passes_ms", log.medians()},
+        {"method", slc::toString(o.slc.method)},
+        {"bound", slc::toString(o.slc.bound)},
+        {"vpl_kinds", slc::toString(o.slc.kinds)},
+        {"vpls", stats.vplSites},
+        {"vpl_windows", stats.vplWindows},
+        {"vpl_texel_reads", stats.vplTexelReads},
+        {"diffuse_vpls", stats.diffuseVpls},
+        {"glossy_vpls", stats.glossyVpls},
+        {"delta", o.slc.delta},
+        {"seed", o.slc.seed},
+        {"vpl_seed", o.slc.vplSeed},
+        {"rsm_size", engine::resolvedRsmSize(settings)},
+        {"interleave", slc::resolveDefaults(o.slc).interleave},
+        {"glossy_interleave", slc::resolveDefaults(o.slc).glossyInterleave},
+        {"filter", o.slc.filter},
+        {"filter_edge", slc::toString(o.slc.filterEdge)},
+        {"glossy_vpl_lobes", slc::toString(o.slc.glossyVpls)},
+        {"site_sampling", slc::toString(o.slc.siteSampling)},
+        {"pixel_tests", o.slc.pixelTests},
+        {"glossy_receivers", o.slc.glossyReceivers},
+        {"receiver_roulette", o.slc.glossyReceivers && o.slc.receiverRoulette},
+        {"range_scale", stats.rangeScale},
+        {"min_distance", o.slc.minDistance},
+        {"min_distance_removed", removed},
+        {"tile_lists", o.slc.halfZLists ? "halfz" : "sub-tiles"},
+        {"cull", o.slc.flatCulling ? "flat" : "hierarchical"},
+        {"exposure", o.exposure},
+        {"skipped_passes", skipped},
+        {"triangles", scene.triangleCount()},
+        {"light", engine::toString(scene.light.type)},
+        {"roughness_scale", o.roughnessScale},
+        {"scene_bounds", {{"min", vec(bounds.min)}, {"max", vec(bounds.max)}}},
+    };
+    if (!stats.conservative.empty()) out["conservative"] = stats.conservative;
+    if (log.totals.size() > 1)
+        out["frames_ms"] = {
+            {"first", log.totals.front()},
+            {"later_median", engine::median(std::vector<double>(log.totals.begin() + 1, log.totals.end()))}};
+    if (stats.countersValid) out["counters"] = countersJson(stats);
+    out["temporal"] = temporalJson(o.slc, stats.temporal, o.size);
+    out["visibility"] = visibilityJson(o.slc, stats, o.size);
+    if (o.path) out["per_frame"] = std::move(log.perFrame);
+    return out;
+}
+
+}  // namespace
+
 int run(const Options& o) {
     std::vector<std::string> written;
     try {
@@ -192,10 +341,7 @@ int run(const Options& o) {
         settings.roughnessScale = o.roughnessScale;
         settings.slc = o.slc;
 
-        std::vector<std::string> order, engineSkipped;
-        std::map<std::string, std::vector<double>> times;
-        std::vector<double> totals;
-        json perFrame = json::array();
+        FrameLog log;
         const engine::Camera baseCamera = scene.camera;
         const engine::Light baseLight = scene.light;
         // A path's frame: its camera and light, or the scene's (with --camera and --light applied).
@@ -207,43 +353,6 @@ int run(const Options& o) {
             if (auto l = o.path->lightAt(frame)) applyLight(*l, light);
             renderer.setCamera(camera);
             renderer.setLight(light);
-        };
-        // Every image output of the last frame rendered, to `pathOf(pattern)`, into `outputs`; `labels` says
-        // what each is, for the "wrote" lines once the set is committed.
-        auto addImages = [&](const std::function<std::string(const std::string&)>& pathOf, engine::OutputSet& outputs,
-                             std::vector<std::string>& labels) {
-            auto add = [&](const std::string& pattern, const std::string& label,
-                           const std::function<std::string(const std::string&)>& encode) {
-                if (pattern.empty()) return;
-                const std::string path = pathOf(pattern);
-                const std::size_t index = outputs.plan(path);
-                outputs.set(index, encode(path));
-                labels.push_back(label + ": " + path + inPlaceNote(outputs.targets()[index]));
-            };
-            add(o.outExr, "EXR", [&](const std::string& p) { return engine::encodeExr(p, renderer.readRadiance()); });
-            add(o.outPng, "PNG",
-                [&](const std::string& p) { return engine::encodePng(p, o.size.x, o.size.y, renderer.readDisplay()); });
-            add(o.outGbuffer, "G-buffer",
-                [&](const std::string& p) { return engine::encodeExr(p, renderer.readGbuffer()); });
-            add(o.outIndirectSpecular, "indirect specular",
-                [&](const std::string& p) { return engine::encodeExr(p, renderer.readSpecular()); });
-            add(o.outIndirect, "indirect",
-                [&](const std::string& p) { return engine::encodeExr(p, renderer.readIndirect()); });
-            add(o.outDumpVpls, "VPLs", [&](const std::string&) {
-                return jsonText(
-                    dumpVpls(renderer.slc().dumpVpls(), o.slc.delta, slc::resolveDefaults(o.slc).interleave));
-            });
-            if (!o.outHeatmap.empty()) {
-                const engine::HeatmapImage heatmap =
-                    engine::makeHeatmap(renderer.slc().pixelCounters(), o.size.x, o.size.y, o.heatmapOf);
-                add(o.outHeatmap, "heatmap", [&](const std::string& p) {
-                    return engine::encodePng(p, heatmap.width, heatmap.height, heatmap.rgba);
-                });
-                labels.back() += " (full brightness = " + std::to_string(heatmap.maxPositives) +
-                                 (o.heatmapOf == engine::HeatmapCount::Evaluations ? " glossy evaluations)"
-                                  : o.heatmapOf == engine::HeatmapCount::Rays      ? " shadow rays)"
-                                                                                   : " positive glossy VPLs)");
-            }
         };
         auto commit = [&](engine::OutputSet& outputs, std::vector<std::string>& labels) {
             outputs.commit();
@@ -262,31 +371,23 @@ int run(const Options& o) {
             setFrame(frame);
             settings.frameIndex = std::uint32_t(frame);
             const engine::FrameTimes t = renderer.render(settings);
-            json framePasses = json::object();
-            for (const slc::PassTime& p : t.passes) {
-                if (!times.count(p.name)) order.push_back(p.name);
-                times[p.name].push_back(p.ms);
-                framePasses[p.name] = p.ms;
-            }
-            framePasses["total"] = t.totalMs;
-            totals.push_back(t.totalMs);
-            engineSkipped = t.skippedPasses;
-            if (o.path) {
-                const slc::FrameStats frameStats = renderer.slc().stats();
-                std::vector<std::string> skipped = t.skippedPasses;
-                skipped.insert(skipped.end(), frameStats.skippedPasses.begin(), frameStats.skippedPasses.end());
-                json entry = {{"frame", frame},
-                              {"passes_ms", framePasses},
-                              {"skipped_passes", skipped},
-                              {"temporal", temporalJson(o.slc, frameStats.temporal, o.size)}};
-                if (frameStats.countersValid) entry["counters"] = countersJson(frameStats);
-                perFrame.push_back(std::move(entry));
-                engine::OutputSet outputs;
-                std::vector<std::string> labels;
-                addImages([&](const std::string& pattern) { return framePatternPath(pattern, frame); }, outputs,
-                          labels);
-                commit(outputs, labels);
-            }
+            json framePasses = log.add(t);
+            if (!o.path) continue;
+            const slc::FrameStats frameStats = renderer.slc().stats();
+            std::vector<std::string> skipped = t.skippedPasses;
+            skipped.insert(skipped.end(), frameStats.skippedPasses.begin(), frameStats.skippedPasses.end());
+            json entry = {{"frame", frame},
+                          {"passes_ms", framePasses},
+                          {"skipped_passes", skipped},
+                          {"temporal", temporalJson(o.slc, frameStats.temporal, o.size)}};
+            if (frameStats.countersValid) entry["counters"] = countersJson(frameStats);
+            log.perFrame.push_back(std::move(entry));
+            engine::OutputSet outputs;
+            std::vector<std::string> labels;
+            addImages(
+                o, renderer, [&](const std::string& pattern) { return framePatternPath(pattern, frame); }, outputs,
+                labels);
+            commit(outputs, labels);
         }
         if (debug.errorCount() > 0)
             throw std::runtime_error(std::to_string(debug.errorCount()) + " GL error(s) while rendering");
@@ -295,94 +396,19 @@ int run(const Options& o) {
         // Without a path, every output is one set: all written, or (failing before the first rename) none.
         engine::OutputSet outputs;
         std::vector<std::string> labels;
-        if (!o.path) addImages([](const std::string& path) { return path; }, outputs, labels);
-        json passes = json::object();
-        for (const std::string& name : order) passes[name] = engine::median(times[name]);
-        passes["total"] = engine::median(totals);
-        // The last frame's skipped passes: the engine's, then the module's.
-        std::vector<std::string> skipped = engineSkipped;
-        skipped.insert(skipped.end(), stats.skippedPasses.begin(), stats.skippedPasses.end());
+        if (!o.path)
+            addImages(
+                o, renderer, [](const std::string& path) { return path; }, outputs, labels);
         if (!o.outStats.empty()) {
-            const engine::Bounds bounds = scene.bounds();
-            // The distance clamp's removed energy: this frame's E against the same frame without the clamp
-            // (same seeds, inputs and filter), rendered last so that no output above sees it.
-            double minDistanceRemoved = 0.0;
-            if (o.slc.minDistance > 0.0f) {
-                auto sum = [](const engine::ImageF& image) {
-                    double s = 0.0;
-                    for (float v : image.pixels) s += v;
-                    return s;
-                };
-                const double clamped = sum(renderer.readIrradiance());
-                slc::Settings unclamped = settings.slc;
-                unclamped.minDistance = 0.0f;
-                unclamped.counters = false;
-                renderer.slc().render(renderer.slcInputs(), unclamped, renderer.irradianceTexture(),
-                                      unclamped.glossyReceivers ? renderer.specularTexture() : 0);
-                const double full = sum(renderer.readIrradiance());
-                minDistanceRemoved = full > 0.0 ? 1.0 - clamped / full : 0.0;
-            }
-            json stats_json = {
-                {"scene", scene.name},
-                {"size", json::array({o.size.x, o.size.y})},
-                {"backend", engine::toString(context->backend())},
-                {"gl_renderer", context->renderer()},
-                {"gl_version", context->version()},
-                {"timing_clock", slc::toString(renderer.timingClock())},
-                {"frames", o.frames},
-                {"load_ms", loadMs},
-                {"passes_ms", passes},
-                {"method", slc::toString(o.slc.method)},
-                {"bound", slc::toString(o.slc.bound)},
-                {"vpl_kinds", slc::toString(o.slc.kinds)},
-                {"vpls", stats.vplSites},
-                {"vpl_windows", stats.vplWindows},
-                {"vpl_texel_reads", stats.vplTexelReads},
-                {"diffuse_vpls", stats.diffuseVpls},
-                {"glossy_vpls", stats.glossyVpls},
-                {"delta", o.slc.delta},
-                {"seed", o.slc.seed},
-                {"vpl_seed", o.slc.vplSeed},
-                {"rsm_size", engine::resolvedRsmSize(settings)},
-                {"interleave", slc::resolveDefaults(o.slc).interleave},
-                {"glossy_interleave", slc::resolveDefaults(o.slc).glossyInterleave},
-                {"filter", o.slc.filter},
-                {"filter_edge", slc::toString(o.slc.filterEdge)},
-                {"glossy_vpl_lobes", slc::toString(o.slc.glossyVpls)},
-                {"site_sampling", slc::toString(o.slc.siteSampling)},
-                {"pixel_tests", o.slc.pixelTests},
-                {"glossy_receivers", o.slc.glossyReceivers},
-                {"receiver_roulette", o.slc.glossyReceivers && o.slc.receiverRoulette},
-                {"range_scale", stats.rangeScale},
-                {"min_distance", o.slc.minDistance},
-                {"min_distance_removed", minDistanceRemoved},
-                {"tile_lists", o.slc.halfZLists ? "halfz" : "sub-tiles"},
-                {"cull", o.slc.flatCulling ? "flat" : "hierarchical"},
-                {"exposure", o.exposure},
-                {"skipped_passes", skipped},
-                {"triangles", scene.triangleCount()},
-                {"light", engine::toString(scene.light.type)},
-                {"roughness_scale", o.roughnessScale},
-                {"scene_bounds", {{"min", vec(bounds.min)}, {"max", vec(bounds.max)}}},
-            };
-            if (!stats.conservative.empty()) stats_json["conservative"] = stats.conservative;
-            if (totals.size() > 1)
-                stats_json["frames_ms"] = {
-                    {"first", totals.front()},
-                    {"later_median", engine::median(std::vector<double>(totals.begin() + 1, totals.end()))}};
-            if (stats.countersValid) stats_json["counters"] = countersJson(stats);
-            stats_json["temporal"] = temporalJson(o.slc, stats.temporal, o.size);
-            stats_json["visibility"] = visibilityJson(o.slc, stats, o.size);
-            if (o.path) stats_json["per_frame"] = std::move(perFrame);
             const std::size_t index = outputs.plan(o.outStats);
-            outputs.set(index, jsonText(stats_json));
+            outputs.set(index, jsonText(statsJson(o, scene, *context, renderer, settings, stats, log, loadMs)));
             labels.push_back("stats: " + o.outStats + inPlaceNote(outputs.targets()[index]));
         }
         commit(outputs, labels);
         std::cout << "slc_render: " << scene.name << " " << o.size.x << "x" << o.size.y << " on " << context->renderer()
                   << " (" << engine::toString(context->backend()) << "), method " << slc::toString(o.slc.method) << ", "
                   << stats.diffuseVpls << " diffuse + " << stats.glossyVpls << " glossy VPLs, frame "
-                  << engine::median(totals) << " ms (" << slc::toString(renderer.timingClock()) << " clock)\n";
+                  << engine::median(log.totals) << " ms (" << slc::toString(renderer.timingClock()) << " clock)\n";
         for (const std::string& line : written) std::cout << "  wrote " << line << "\n";
         return 0;
     } catch (const std::exception& e) {
