@@ -874,6 +874,25 @@ private:
         }
     }
 
+    // The triangles of a list, strip or fan (`mode`) into `out`, counter-clockwise after a mirroring
+    // transform (`flip`) too, counted against the scene's limit.
+    void addTriangles(int mode, const std::vector<std::uint32_t>& indices, bool flip, Mesh& out,
+                      const std::string& what) {
+        for (std::size_t i = 0; i + 2 < indices.size(); i += (mode == TINYGLTF_MODE_TRIANGLES ? 3 : 1)) {
+            std::uint32_t a = indices[i], b = indices[i + 1], c = indices[i + 2];
+            if (mode == TINYGLTF_MODE_TRIANGLE_STRIP && (i % 2 == 1)) std::swap(a, b);
+            if (mode == TINYGLTF_MODE_TRIANGLE_FAN) {
+                a = indices[0];
+                b = indices[i + 1];
+                c = indices[i + 2];
+            }
+            if (flip) std::swap(b, c);
+            out.indices.insert(out.indices.end(), {a, b, c});
+            if (++mTriangles > kMaxSceneTriangles)
+                fail(what + ": the scene has more than " + std::to_string(kMaxSceneTriangles) + " triangles");
+        }
+    }
+
     void addMesh(int meshIndex, const glm::dmat4& world, int nodeIndex) {
         if (meshIndex >= int(mModel.meshes.size()))
             fail("node " + std::to_string(nodeIndex) + ": mesh " + std::to_string(meshIndex) + " does not exist");
@@ -968,20 +987,7 @@ private:
                                   tangents[i * 4 + 3] < 0 ? -1.0f : 1.0f);
                 }
             }
-            // Triangles from lists, strips and fans; counter-clockwise after a mirroring transform too.
-            for (std::size_t i = 0; i + 2 < indices.size(); i += (prim.mode == TINYGLTF_MODE_TRIANGLES ? 3 : 1)) {
-                std::uint32_t a = indices[i], b = indices[i + 1], c = indices[i + 2];
-                if (prim.mode == TINYGLTF_MODE_TRIANGLE_STRIP && (i % 2 == 1)) std::swap(a, b);
-                if (prim.mode == TINYGLTF_MODE_TRIANGLE_FAN) {
-                    a = indices[0];
-                    b = indices[i + 1];
-                    c = indices[i + 2];
-                }
-                if (flip) std::swap(b, c);
-                out.indices.insert(out.indices.end(), {a, b, c});
-                if (++mTriangles > kMaxSceneTriangles)
-                    fail(what + ": the scene has more than " + std::to_string(kMaxSceneTriangles) + " triangles");
-            }
+            addTriangles(prim.mode, indices, flip, out, what);
             if (normals.empty()) {  // flat shading splits the vertices: one per triangle corner
                 mVertices += out.indices.size() - std::min(out.indices.size(), count);
                 if (mVertices > kMaxSceneVertices)

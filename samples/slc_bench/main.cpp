@@ -70,6 +70,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -101,6 +102,59 @@ struct BenchOptions {
 };
 
 // Strict, as slc_render's flags (flags.h): a bad value is a UsageError, exit 2.
+// The sweep's own flags (sweep.h), into `sw`; false for any other flag.
+bool parseSweepFlag(const std::string& flag, const std::function<std::string()>& value, slcbench::SweepOptions& sw) {
+    using namespace slcrender;
+    if (flag == "--interleaves") {
+        sw.interleaves.clear();
+        for (const std::string& k : parseList(flag, value()))
+            sw.interleaves.push_back(int(parseInteger(flag, k, 1, slc::kMaxInterleave)));
+    } else if (flag == "--tiles") {
+        sw.tiles.clear();
+        for (const std::string& t : parseList(flag, value()))
+            sw.tiles.push_back(int(parseInteger(flag, t, 1, slc::kMaxTile)));
+    } else if (flag == "--filters") {
+        sw.filters.clear();
+        for (const std::string& f : parseList(flag, value())) sw.filters.push_back(parseOnOff(flag, f));
+    } else if (flag == "--sizes") {
+        sw.sizes.clear();
+        for (const std::string& z : parseList(flag, value())) sw.sizes.push_back(parseSize(flag, z));
+    } else if (flag == "--roughness-scales") {
+        sw.roughnessScales.clear();
+        for (const std::string& r : parseList(flag, value())) sw.roughnessScales.push_back(parsePositive(flag, r));
+    } else if (flag == "--min-distances") {
+        sw.minDistances.clear();
+        for (const std::string& l : parseList(flag, value())) {
+            sw.minDistances.push_back(parseNumbers(flag, l, 1, 1).front());
+            if (!(sw.minDistances.back() >= 0.0f)) throw UsageError(flag + ": expected numbers >= 0, got '" + l + "'");
+        }
+    } else if (flag == "--bias-seeds")
+        sw.biasSeeds = int(parseInteger(flag, value(), 2, 1000));
+    else if (flag == "--converged-sites")
+        sw.convergedSites = int(parseInteger(flag, value(), 1, slc::kMaxVplSites));
+    else if (flag == "--converged-rsm-size")
+        sw.convergedRsmSize = int(parseInteger(flag, value(), 1, 16384));
+    else if (flag == "--tag") {
+        sw.tag = value();
+        if (sw.tag.empty() || sw.tag.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
+            throw UsageError(flag + ": expected lower-case letters, digits and '_' (it names files), got '" + sw.tag +
+                             "'");
+    } else if (flag == "--errors") {
+        const std::string v = value();
+        if (v == "on") sw.errors = slcbench::ErrorTargets::All;
+        else if (v == "a")
+            sw.errors = slcbench::ErrorTargets::AAndBias;
+        else if (v == "off")
+            sw.errors = slcbench::ErrorTargets::None;
+        else
+            throw UsageError(flag + ": expected on, a or off, got '" + v + "'");
+    } else if (flag == "--errors-up-to-sites")
+        sw.errorsUpToSites = int(parseInteger(flag, value(), 1, slc::kMaxVplSites));
+    else
+        return false;
+    return true;
+}
+
 BenchOptions parse(int& argc, char** argv) {
     using namespace slcrender;
     BenchOptions o;
@@ -112,6 +166,7 @@ BenchOptions parse(int& argc, char** argv) {
             return argv[++i];
         };
         slcbench::SweepOptions& sw = o.sweepOptions;
+        if (parseSweepFlag(flag, value, sw)) continue;
         if (flag == "--scene") o.scene = value();
         else if (flag == "--size")
             o.size = parseSize(flag, value()), o.sizeGiven = true, sw.sizes = {o.size};
@@ -168,59 +223,12 @@ BenchOptions parse(int& argc, char** argv) {
             o.deltas.clear();
             for (const std::string& d : parseList(flag, value())) o.deltas.push_back(parsePositive(flag, d));
             sw.deltas = o.deltas;
-        } else if (flag == "--interleaves") {
-            sw.interleaves.clear();
-            for (const std::string& k : parseList(flag, value()))
-                sw.interleaves.push_back(int(parseInteger(flag, k, 1, slc::kMaxInterleave)));
-        } else if (flag == "--tiles") {
-            sw.tiles.clear();
-            for (const std::string& t : parseList(flag, value()))
-                sw.tiles.push_back(int(parseInteger(flag, t, 1, slc::kMaxTile)));
-        } else if (flag == "--filters") {
-            sw.filters.clear();
-            for (const std::string& f : parseList(flag, value())) sw.filters.push_back(parseOnOff(flag, f));
-        } else if (flag == "--sizes") {
-            sw.sizes.clear();
-            for (const std::string& z : parseList(flag, value())) sw.sizes.push_back(parseSize(flag, z));
-        } else if (flag == "--roughness-scales") {
-            sw.roughnessScales.clear();
-            for (const std::string& r : parseList(flag, value())) sw.roughnessScales.push_back(parsePositive(flag, r));
-        } else if (flag == "--min-distances") {
-            sw.minDistances.clear();
-            for (const std::string& l : parseList(flag, value())) {
-                sw.minDistances.push_back(parseNumbers(flag, l, 1, 1).front());
-                if (!(sw.minDistances.back() >= 0.0f))
-                    throw UsageError(flag + ": expected numbers >= 0, got '" + l + "'");
-            }
-        } else if (flag == "--bias-seeds")
-            sw.biasSeeds = int(parseInteger(flag, value(), 2, 1000));
-        else if (flag == "--converged-sites")
-            sw.convergedSites = int(parseInteger(flag, value(), 1, slc::kMaxVplSites));
-        else if (flag == "--converged-rsm-size")
-            sw.convergedRsmSize = int(parseInteger(flag, value(), 1, 16384));
-        else if (flag == "--out")
+        } else if (flag == "--out")
             sw.out = value();
         else if (flag == "--cache")
             sw.cache = o.temporalOptions.cache = o.visibilityOptions.cache = value();
         else if (flag == "--commit")
             sw.commit = o.temporalOptions.commit = o.visibilityOptions.commit = value();
-        else if (flag == "--tag") {
-            sw.tag = value();
-            if (sw.tag.empty() ||
-                sw.tag.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
-                throw UsageError(flag + ": expected lower-case letters, digits and '_' (it names files), got '" +
-                                 sw.tag + "'");
-        } else if (flag == "--errors") {
-            const std::string v = value();
-            if (v == "on") sw.errors = slcbench::ErrorTargets::All;
-            else if (v == "a")
-                sw.errors = slcbench::ErrorTargets::AAndBias;
-            else if (v == "off")
-                sw.errors = slcbench::ErrorTargets::None;
-            else
-                throw UsageError(flag + ": expected on, a or off, got '" + v + "'");
-        } else if (flag == "--errors-up-to-sites")
-            sw.errorsUpToSites = int(parseInteger(flag, value(), 1, slc::kMaxVplSites));
         else if (flag == "--reference")
             o.reference = true;
         else if (flag == "--glossy-receivers")
@@ -312,44 +320,10 @@ double relativeRmse(const std::vector<glm::vec4>& image, const std::vector<glm::
     return mean > 0.0 ? rmse(image, reference) / mean : 0.0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-    engine::reportFileSizeLimitAsAnError();
-    BenchOptions options;
-    try {
-        options = parse(argc, argv);
-    } catch (const slcrender::UsageError& e) {
-        std::cerr << "slc_bench: " << e.what() << "\n";
-        return 2;
-    }
-    if (options.sweep) return slcbench::runSweep(options.sweepOptions);
-    if (options.temporal) {
-        if (options.sizeGiven) options.temporalOptions.size = options.size;
-        return slcbench::runTemporalStudy(options.temporalOptions);
-    }
-    if (options.visibilityCurve) {
-        if (options.sizeGiven) options.visibilityOptions.size = options.size;
-        return slcbench::runVisibilityStudy(options.visibilityOptions);
-    }
-    if (options.scaling) {
-        slcbench::ScalingOptions& so = options.scalingOptions;
-        if (options.sizeGiven) so.size = options.size;
-        if (options.framesGiven) so.frames = options.frames;
-        so.interleave = options.interleave;
-        so.backend = options.backend;
-        for (const std::string& scene : so.scenes) try {
-                engine::makeBuiltinScene(scene);
-            } catch (const std::invalid_argument& e) {
-                std::cerr << "slc_bench: --scenes: " << e.what() << "\n";
-                return 2;
-            }
-        return slcbench::runScaling(so);
-    }
-    benchmark::Initialize(&argc, argv);
-    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
-
-    Harness h;
+// The harness: its context, the scene's G-buffer and RSM, and the images the benchmarks compare with
+// (nocull's per δ and receiver roulette; with --reference, the reference). Returns the exit status on a
+// failure, 0 otherwise.
+int prepare(Harness& h, const BenchOptions& options) {
     try {
         h.context = engine::createContext({options.backend, 0, 0, false, nullptr});
         h.renderer = std::make_unique<engine::Renderer>(h.context->procAddress(), slc::TimingClock::Auto);
@@ -399,6 +373,114 @@ int main(int argc, char** argv) {
         std::cerr << "slc_bench: error: " << e.what() << "\n";
         return 1;
     }
+    return 0;
+}
+
+// One benchmark: a frame with counters (untimed; it also warms the programs up), then the timed frames, and
+// the counters and errors beside the time.
+struct CullShadeCase {
+    std::size_t row;
+    slc::Method method;
+    slc::Bound bound;
+    float delta;
+    bool receiverRoulette;
+    glm::ivec2 size;
+};
+void runCullShade(benchmark::State& state, Harness& h, const CullShadeCase& c) {
+    const std::size_t row = c.row;
+    const float delta = c.delta;
+    const bool receiverRoulette = c.receiverRoulette;
+    const glm::ivec2 size = c.size;
+    slc::Settings s = h.base;
+    s.method = c.method;
+    s.bound = c.bound;
+    s.delta = delta;
+    s.receiverRoulette = receiverRoulette;
+    s.counters = true;  // one untimed frame with counters, and the JIT warm-up
+    h.render(s);
+    const slc::FrameStats counted = h.renderer->slc().stats();
+    h.table[row].counted = counted;
+    const std::vector<glm::vec4> image = readTexture(h.renderer->irradianceTexture(), size);
+    const std::vector<glm::vec4> specular =
+        s.glossyReceivers ? readTexture(h.renderer->specularTexture(), size) : std::vector<glm::vec4>{};
+    s.counters = false;
+    for (auto _ : state) {
+        h.render(s);
+        // cull_shade, and what the receiver-aware roulette adds to a frame whose RSM did not
+        // change: its reduction and range pass (vpl_generation, skipped otherwise); with
+        // --filter on, the filter of E (and of L_s).
+        double ms = 0.0;
+        for (const slc::PassTime& p : h.renderer->slc().passTimes())
+            if (p.name == "cull_shade" || p.name == "vpl_generation" || p.name == "filter") ms += p.ms;
+        state.SetIterationTime(ms * 1e-3);
+        h.table[row].ms.push_back(ms);
+    }
+    state.counters["glossy_positives"] = counted.glossy.positives;
+    state.counters["glossy_evaluations"] = counted.glossy.evaluations;
+    state.counters["diffuse_evaluations"] = counted.diffuse.evaluations;
+    state.counters["glossy_false_positives"] = counted.glossy.falsePositives;
+    state.counters["glossy_true_positives"] = counted.glossy.truePositives;
+    state.counters["diffuse_positives"] = counted.diffuse.positives;
+    state.counters["diffuse_true_positives"] = counted.diffuse.truePositives;
+    if (s.visibility != slc::Visibility::Off) {
+        state.counters["rays_per_pixel"] = counted.visibility.raysPerPixel;
+        state.counters["nodes_per_ray"] = counted.visibility.nodesPerRay;
+    }
+    state.counters["rmse_vs_nocull"] = rmse(image, h.nocull.at({delta, receiverRoulette}));
+    state.counters["largest_difference_vs_nocull"] =
+        engine::largestRelativeDifference(image, h.nocull.at({delta, receiverRoulette}));
+    if (!h.reference.empty()) {
+        state.counters["rmse_vs_reference"] = rmse(image, h.reference);
+        state.counters["relative_rmse"] = relativeRmse(image, h.reference);
+    }
+    if (!specular.empty()) {
+        state.counters["specular_rmse_vs_nocull"] = rmse(specular, h.nocullSpecular.at({delta, receiverRoulette}));
+        if (!h.referenceSpecular.empty()) {
+            state.counters["specular_rmse_vs_reference"] = rmse(specular, h.referenceSpecular);
+            state.counters["specular_relative_rmse"] = relativeRmse(specular, h.referenceSpecular);
+        }
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    engine::reportFileSizeLimitAsAnError();
+    BenchOptions options;
+    try {
+        options = parse(argc, argv);
+    } catch (const slcrender::UsageError& e) {
+        std::cerr << "slc_bench: " << e.what() << "\n";
+        return 2;
+    }
+    if (options.sweep) return slcbench::runSweep(options.sweepOptions);
+    if (options.temporal) {
+        if (options.sizeGiven) options.temporalOptions.size = options.size;
+        return slcbench::runTemporalStudy(options.temporalOptions);
+    }
+    if (options.visibilityCurve) {
+        if (options.sizeGiven) options.visibilityOptions.size = options.size;
+        return slcbench::runVisibilityStudy(options.visibilityOptions);
+    }
+    if (options.scaling) {
+        slcbench::ScalingOptions& so = options.scalingOptions;
+        if (options.sizeGiven) so.size = options.size;
+        if (options.framesGiven) so.frames = options.frames;
+        so.interleave = options.interleave;
+        so.backend = options.backend;
+        for (const std::string& scene : so.scenes) try {
+                engine::makeBuiltinScene(scene);
+            } catch (const std::invalid_argument& e) {
+                std::cerr << "slc_bench: --scenes: " << e.what() << "\n";
+                return 2;
+            }
+        return slcbench::runScaling(so);
+    }
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+
+    Harness h;
+    if (const int status = prepare(h, options); status != 0) return status;
     benchmark::AddCustomContext("gl_renderer", h.context->renderer());
     benchmark::AddCustomContext("timing_clock", slc::toString(h.renderer->timingClock()));
     benchmark::AddCustomContext("scene", options.scene);
@@ -430,62 +512,8 @@ int main(int argc, char** argv) {
                     h.table.push_back({name, {}, {}});
                     benchmark::RegisterBenchmark(
                         name.c_str(),
-                        [&h, row, method, bound, delta, receiverRoulette,
-                         size = options.size](benchmark::State& state) {
-                            slc::Settings s = h.base;
-                            s.method = method;
-                            s.bound = bound;
-                            s.delta = delta;
-                            s.receiverRoulette = receiverRoulette;
-                            s.counters = true;  // one untimed frame with counters, and the JIT warm-up
-                            h.render(s);
-                            const slc::FrameStats counted = h.renderer->slc().stats();
-                            h.table[row].counted = counted;
-                            const std::vector<glm::vec4> image = readTexture(h.renderer->irradianceTexture(), size);
-                            const std::vector<glm::vec4> specular =
-                                s.glossyReceivers ? readTexture(h.renderer->specularTexture(), size)
-                                                  : std::vector<glm::vec4>{};
-                            s.counters = false;
-                            for (auto _ : state) {
-                                h.render(s);
-                                // cull_shade, and what the receiver-aware roulette adds to a frame whose RSM did not
-                                // change: its reduction and range pass (vpl_generation, skipped otherwise); with
-                                // --filter on, the filter of E (and of L_s).
-                                double ms = 0.0;
-                                for (const slc::PassTime& p : h.renderer->slc().passTimes())
-                                    if (p.name == "cull_shade" || p.name == "vpl_generation" || p.name == "filter")
-                                        ms += p.ms;
-                                state.SetIterationTime(ms * 1e-3);
-                                h.table[row].ms.push_back(ms);
-                            }
-                            state.counters["glossy_positives"] = counted.glossy.positives;
-                            state.counters["glossy_evaluations"] = counted.glossy.evaluations;
-                            state.counters["diffuse_evaluations"] = counted.diffuse.evaluations;
-                            state.counters["glossy_false_positives"] = counted.glossy.falsePositives;
-                            state.counters["glossy_true_positives"] = counted.glossy.truePositives;
-                            state.counters["diffuse_positives"] = counted.diffuse.positives;
-                            state.counters["diffuse_true_positives"] = counted.diffuse.truePositives;
-                            if (s.visibility != slc::Visibility::Off) {
-                                state.counters["rays_per_pixel"] = counted.visibility.raysPerPixel;
-                                state.counters["nodes_per_ray"] = counted.visibility.nodesPerRay;
-                            }
-                            state.counters["rmse_vs_nocull"] = rmse(image, h.nocull.at({delta, receiverRoulette}));
-                            state.counters["largest_difference_vs_nocull"] =
-                                engine::largestRelativeDifference(image, h.nocull.at({delta, receiverRoulette}));
-                            if (!h.reference.empty()) {
-                                state.counters["rmse_vs_reference"] = rmse(image, h.reference);
-                                state.counters["relative_rmse"] = relativeRmse(image, h.reference);
-                            }
-                            if (!specular.empty()) {
-                                state.counters["specular_rmse_vs_nocull"] =
-                                    rmse(specular, h.nocullSpecular.at({delta, receiverRoulette}));
-                                if (!h.referenceSpecular.empty()) {
-                                    state.counters["specular_rmse_vs_reference"] = rmse(specular, h.referenceSpecular);
-                                    state.counters["specular_relative_rmse"] =
-                                        relativeRmse(specular, h.referenceSpecular);
-                                }
-                            }
-                        })
+                        [&h, c = CullShadeCase{row, method, bound, delta, receiverRoulette, options.size}](
+                            benchmark::State& state) { runCullShade(state, h, c); })
                         ->UseManualTime()
                         ->Unit(benchmark::kMillisecond)
                         ->Iterations(1)

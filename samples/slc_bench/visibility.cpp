@@ -114,7 +114,8 @@ struct Curve {
         if (mode.visibility != slc::Visibility::Off) {
             r["rays_per_pixel"] = v.raysPerPixel;
             r["nodes_per_ray"] = v.nodesPerRay;
-            r["rays_per_second"] = v.traceMs > 0.0 ? v.raysPerPixel * double(o.size.x) * o.size.y / (v.traceMs * 1e-3) : 0.0;
+            r["rays_per_second"] =
+                v.traceMs > 0.0 ? v.raysPerPixel * double(o.size.x) * o.size.y / (v.traceMs * 1e-3) : 0.0;
         }
         if (o.accumulatedFrames > 0) {
             r["accumulated_frames"] = o.accumulatedFrames;
@@ -132,8 +133,8 @@ struct Curve {
 int runVisibilityStudy(const VisibilityOptions& o) {
     try {
         if (o.results.empty()) throw std::runtime_error("--visibility-curve needs --results FILE.jsonl");
-        Curve curve{o, fs::path(o.cache.empty() ? fs::path(o.results).parent_path() / "cache" : fs::path(o.cache)),
-                    {}, {}, {}};
+        Curve curve{
+            o, fs::path(o.cache.empty() ? fs::path(o.results).parent_path() / "cache" : fs::path(o.cache)), {}, {}, {}};
         fs::create_directories(curve.cache);
         curve.context = engine::createContext({o.backend, 0, 0, false, nullptr});
         curve.renderer = std::make_unique<engine::Renderer>(curve.context->procAddress(), slc::TimingClock::Auto);

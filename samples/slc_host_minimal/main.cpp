@@ -25,6 +25,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -212,6 +213,51 @@ glm::mat4 reversedInfinitePerspective(float fovY, float aspect, float near) {
     return p;
 }
 
+// One frame of the host (with or without SLC's E, by method and visibility): the final colour it drew.
+using HostFrame = std::function<std::vector<float>(bool withSlc, slc::Method, slc::Visibility)>;
+
+// Every method and visibility mode: E finite and lighting every scene pixel, the host's own draw unchanged
+// by the SLC call, and every roulette method's E equal to tiled's. Prints a line each; the exit status.
+int checkEveryMethod(const HostFrame& frame, GLuint irradiance, GLuint albedo) {
+    const std::vector<float> withoutSlc = frame(false, slc::Method::Tiled, slc::Visibility::Off);
+    int failures = 0;
+    for (slc::Visibility visibility : slc::allValues<slc::Visibility>()) {
+        std::vector<float> firstE;
+        for (slc::Method method : slc::allValues<slc::Method>()) {
+            const std::vector<float> own = frame(true, method, visibility);
+            const std::vector<float> e = read(irradiance, kWidth, kHeight);
+            const std::vector<float> surfaces = read(albedo, kWidth, kHeight);
+            int lit = 0, covered = 0, bad = 0;
+            for (std::size_t p = 0; p < e.size(); p += 4) {
+                for (int c = 0; c < 3; ++c) bad += std::isfinite(e[p + c]) ? 0 : 1;
+                if (surfaces[p + 3] > 0.0f) {
+                    ++covered;
+                    lit += e[p] > 0.0f ? 1 : 0;
+                }
+            }
+            const bool ownUnchanged = own == withoutSlc;
+            // Every roulette method gives the same E for a seed; `reference` (no roulette) is their expectation.
+            const bool roulette = method != slc::Method::Reference;
+            const bool identical = !roulette || firstE.empty() || e == firstE;
+            if (roulette && firstE.empty()) firstE = e;
+            const bool ok = bad == 0 && covered > 0 && lit == covered && ownUnchanged && identical;
+            std::printf(
+                "%-10s visibility %-5s E finite: %s, lit %d of %d scene pixels, own draw unchanged: %s, "
+                "E as tiled's: %s\n",
+                slc::toString(method), slc::toString(visibility), bad == 0 ? "yes" : "NO", lit, covered,
+                ownUnchanged ? "yes" : "NO", roulette ? (identical ? "yes" : "NO") : "(reference: no roulette)");
+            failures += ok ? 0 : 1;
+        }
+    }
+    const GLenum error = glGetError();
+    if (error != GL_NO_ERROR) {
+        std::printf("GL error 0x%x\n", error);
+        ++failures;
+    }
+    std::printf("slc_host_minimal: %s\n", failures == 0 ? "ok" : "FAILED");
+    return failures == 0 ? 0 : 1;
+}
+
 int run() {
     makeEglContext();
     const std::vector<Vertex> vertices = cornerScene();
@@ -323,43 +369,7 @@ int run() {
         return read(finalColor, kWidth, kHeight);
     };
 
-    const std::vector<float> withoutSlc = frame(false, slc::Method::Tiled, slc::Visibility::Off);
-    int failures = 0;
-    for (slc::Visibility visibility : slc::allValues<slc::Visibility>()) {
-        std::vector<float> firstE;
-        for (slc::Method method : slc::allValues<slc::Method>()) {
-            const std::vector<float> own = frame(true, method, visibility);
-            const std::vector<float> e = read(irradiance, kWidth, kHeight);
-            const std::vector<float> surfaces = read(albedo, kWidth, kHeight);
-            int lit = 0, covered = 0, bad = 0;
-            for (std::size_t p = 0; p < e.size(); p += 4) {
-                for (int c = 0; c < 3; ++c) bad += std::isfinite(e[p + c]) ? 0 : 1;
-                if (surfaces[p + 3] > 0.0f) {
-                    ++covered;
-                    lit += e[p] > 0.0f ? 1 : 0;
-                }
-            }
-            const bool ownUnchanged = own == withoutSlc;
-            // Every roulette method gives the same E for a seed; `reference` (no roulette) is their expectation.
-            const bool roulette = method != slc::Method::Reference;
-            const bool identical = !roulette || firstE.empty() || e == firstE;
-            if (roulette && firstE.empty()) firstE = e;
-            const bool ok = bad == 0 && covered > 0 && lit == covered && ownUnchanged && identical;
-            std::printf(
-                "%-10s visibility %-5s E finite: %s, lit %d of %d scene pixels, own draw unchanged: %s, "
-                "E as tiled's: %s\n",
-                slc::toString(method), slc::toString(visibility), bad == 0 ? "yes" : "NO", lit, covered,
-                ownUnchanged ? "yes" : "NO", roulette ? (identical ? "yes" : "NO") : "(reference: no roulette)");
-            failures += ok ? 0 : 1;
-        }
-    }
-    const GLenum error = glGetError();
-    if (error != GL_NO_ERROR) {
-        std::printf("GL error 0x%x\n", error);
-        ++failures;
-    }
-    std::printf("slc_host_minimal: %s\n", failures == 0 ? "ok" : "FAILED");
-    return failures == 0 ? 0 : 1;
+    return checkEveryMethod(frame, irradiance, albedo);
 }
 
 }  // namespace

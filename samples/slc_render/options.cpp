@@ -188,11 +188,13 @@ void checkDistinctOutputs(const Options& o) {
 
 }  // namespace
 
-Options parseOptions(const std::vector<std::string>& args) {
-    Options o;
-    bool framesGiven = false;
-    using Handler = std::function<void(const std::string& flag, const std::string& value)>;
-    const std::map<std::string, Handler> withValue = {
+namespace {
+
+using FlagHandler = std::function<void(const std::string& flag, const std::string& value)>;
+
+// The flags that take a value, each with what it sets in `o` (strictly parsed: flags.h).
+std::map<std::string, FlagHandler> flagsWithValues(Options& o, bool& framesGiven) {
+    return {
         {"--scene", [&](auto& f, auto& v) { o.scene = parsePath(f, v); }},
         {"--size", [&](auto& f, auto& v) { o.size = parseSize(f, v); }},
         {"--backend",
@@ -271,31 +273,11 @@ Options parseOptions(const std::vector<std::string>& args) {
         {"--history-cap",
          [&](auto& f, auto& v) { o.slc.historyCap = int(parseInteger(f, v, 1, slc::kMaxHistoryCap)); }},
     };
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        std::string flag = args[i], value;
-        bool inlineValue = false;
-        if (const std::size_t eq = flag.find('='); flag.rfind("--", 0) == 0 && eq != std::string::npos) {
-            value = flag.substr(eq + 1);
-            flag = flag.substr(0, eq);
-            inlineValue = true;
-        }
-        if (flag == "--help" || flag == "-h") {
-            o.help = true;
-            continue;
-        }
-        if (flag == "--counters" || flag == "--allow-outside-assets") {
-            if (inlineValue) throw UsageError(flag + " takes no value");
-            (flag == "--counters" ? o.slc.counters : o.allowOutsideAssets) = true;
-            continue;
-        }
-        const auto handler = withValue.find(flag);
-        if (handler == withValue.end()) throw UsageError("unknown option '" + args[i] + "'");
-        if (!inlineValue) {
-            if (i + 1 >= args.size()) throw UsageError(flag + ": missing value");
-            value = args[++i];
-        }
-        handler->second(flag, value);
-    }
+}
+
+// What no single flag can check: the default δ for the exposure, a path's frame count and patterns, the
+// outputs' distinctness, what an output needs, and the module's own validation.
+void checkCombination(Options& o, bool framesGiven) {
     if (!o.deltaGiven) {
         o.slc.delta = defaultDelta(o.exposure);
         if (!(o.slc.delta >= slc::kMinDelta))
@@ -321,6 +303,40 @@ Options parseOptions(const std::vector<std::string>& args) {
         throw UsageError("--indirect-specular writes L_s, which only --glossy-receivers on computes");
     if (!o.outHeatmap.empty()) o.slc.counters = true;
     if (std::string why = slc::validate(o.slc); !why.empty()) throw UsageError(why);
+}
+
+}  // namespace
+
+Options parseOptions(const std::vector<std::string>& args) {
+    Options o;
+    bool framesGiven = false;
+    const std::map<std::string, FlagHandler> withValue = flagsWithValues(o, framesGiven);
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        std::string flag = args[i], value;
+        bool inlineValue = false;
+        if (const std::size_t eq = flag.find('='); flag.rfind("--", 0) == 0 && eq != std::string::npos) {
+            value = flag.substr(eq + 1);
+            flag = flag.substr(0, eq);
+            inlineValue = true;
+        }
+        if (flag == "--help" || flag == "-h") {
+            o.help = true;
+            continue;
+        }
+        if (flag == "--counters" || flag == "--allow-outside-assets") {
+            if (inlineValue) throw UsageError(flag + " takes no value");
+            (flag == "--counters" ? o.slc.counters : o.allowOutsideAssets) = true;
+            continue;
+        }
+        const auto handler = withValue.find(flag);
+        if (handler == withValue.end()) throw UsageError("unknown option '" + args[i] + "'");
+        if (!inlineValue) {
+            if (i + 1 >= args.size()) throw UsageError(flag + ": missing value");
+            value = args[++i];
+        }
+        handler->second(flag, value);
+    }
+    checkCombination(o, framesGiven);
     return o;
 }
 

@@ -124,6 +124,7 @@ struct KindWindow {
     std::uint32_t kindWords = 0;  // words of one bit per slot of an owner
     std::uint32_t words = 0;      // words per list in one window
     std::size_t listBytes = 0;    // the lists of one window, with their summaries
+    std::size_t boundBytes = 0;   // the view-space bounds of one window
 };
 
 struct CoarseTiles {
@@ -182,9 +183,7 @@ public:
         const std::size_t lists = s.halfZLists ? shared::SLC_TILE_LISTS_HALFZ : shared::SLC_TILE_LISTS_SUB;
         const CoarseTiles coarse = coarseTiles(s, u.tileGrid, u.classWords);
         const std::uint32_t maskWords = u.classWords;
-        // Per kind: its list owners (its classes, or its glossy groups: slcListOwners) and words per list in
-        // one window, all of an owner's slots when they fit the caps: per word, each owner's lists' word and
-        // 32 view-space bounds. Captured lists keep one stride, every word, for both kinds (tileLists()).
+        // Each kind's window (windowOf), within the caps of a storage block and a buffer texture.
         const std::size_t block = gl::maxStorageBlockBytes();
         const std::size_t listBudget = std::min(mListBudget, block - block / 16);
         // The tests read the bounds as buffer texels: a window's fit the driver's largest buffer texture too.
@@ -194,38 +193,9 @@ public:
         std::size_t listBytes = 0, boundBytes = 0;
         for (std::uint32_t kind = 0; kind < shared::SLC_KIND_COUNT; ++kind) {
             if (!frame.shadesKind(kind)) continue;
-            KindWindow& w = windows[kind];
-            w.owners = GLuint(shared::slcListOwners(kind, s.interleave, s.glossyInterleave));
-            // A diffuse class has (K / K_g)² times fewer slots than a glossy group.
-            w.kindWords = mCapture ? maskWords : std::min(maskWords, (frame.vpls.maxSlots(kind) + 31u) / 32u);
-            const std::size_t bytesPerWord = w.owners * tiles * lists * sizeof(std::uint32_t);
-            const std::size_t boundBytesPerWord = w.owners * 32 * sizeof(shared::SlcCullBound);
-            w.words = mCapture
-                          ? maskWords
-                          : std::uint32_t(std::clamp<std::size_t>(
-                                std::min(listBudget / bytesPerWord, boundBudget / boundBytesPerWord), 1, w.kindWords));
-            // The lists, their summaries (slcTileSummaryWord), then the summaries' (slcTileSuperWord).
-            w.listBytes = w.owners * tiles * lists *
-                          (w.words + shared::slcTileSummaryWords(w.words) + shared::slcTileSuperWords(w.words)) *
-                          sizeof(std::uint32_t);
-            gl::checkStorageBlock(
-                w.listBytes,
-                "the tile lists (list owners × tiles × " + std::to_string(lists) + " lists × " +
-                    std::to_string(w.words) + " words)",
-                mCapture ? "capture a smaller frame" : "use fewer interleave classes or a larger tile");
-            const std::size_t bounds = boundBytesPerWord * w.words;
-            gl::checkStorageBlock(bounds,
-                                  "tiled: the view-space bounds of one window (list owners × " +
-                                      std::to_string(w.words) + " words × 32 × " +
-                                      std::to_string(sizeof(shared::SlcCullBound)) + " B)",
-                                  "capture a smaller frame");
-            if (bounds / sizeof(glm::uvec4) > gl::maxTextureBufferTexels())
-                throw std::runtime_error("tiled: the view-space bounds of one window (" + gl::mebibytesText(bounds) +
-                                         ") exceed the driver's largest buffer texture (" +
-                                         std::to_string(gl::maxTextureBufferTexels()) +
-                                         " texels); capture a smaller frame");
-            listBytes = std::max(listBytes, w.listBytes);
-            boundBytes = std::max(boundBytes, bounds);
+            windows[kind] = windowOf(frame, kind, tiles, lists, listBudget, boundBudget);
+            listBytes = std::max(listBytes, windows[kind].listBytes);
+            boundBytes = std::max(boundBytes, windows[kind].boundBytes);
         }
         // The kinds run one after the other: the buffers fit the larger of them.
         listBytes = std::max(listBytes, sizeof(std::uint32_t));
@@ -281,36 +251,8 @@ public:
             out.forKind(kind).bindImages();
             for (std::uint32_t first = 0; first < window.kindWords; first += windowWords) {
                 const std::uint32_t words = std::min(windowWords, window.kindWords - first);
-                {
-                    gl::PassTimer::Scope pass(frame.timer, "cull_shade.bounds");
-                    bounds.use(kind, first, words);
-                    glDispatchCompute(groupsFor(std::size_t(words) * 32, shared::SLC_TILED_GROUP), 1, owners);
-                    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);  // read as texels
-                }
-                if (coarse.side > 0) {
-                    gl::PassTimer::Scope pass(frame.timer, "cull_shade.coarse");
-                    coarseCull.use(kind, first, words);
-                    const std::size_t coarseCount = std::size_t(coarse.grid.x) * std::size_t(coarse.grid.y);
-                    glDispatchCompute(groupsFor(coarseCount, shared::SLC_TILED_GROUP), 1, owners);
-                    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-                }
-                {
-                    gl::PassTimer::Scope pass(frame.timer, "cull_shade.cull");
-                    cull.use(kind, first, words);
-                    // Invocations cover whole coarse tiles (slc_tiled_cull.comp); flat: one coarse tile per tile.
-                    const std::size_t cullInvocations = coarse.side > 0
-                                                            ? std::size_t(coarse.grid.x) * std::size_t(coarse.grid.y) *
-                                                                  std::size_t(coarse.side * coarse.side)
-                                                            : tiles;
-                    glDispatchCompute(groupsFor(cullInvocations, shared::SLC_TILED_GROUP), 1, owners);
-                    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-                }
-                {
-                    gl::PassTimer::Scope pass(frame.timer, "cull_shade.refine");
-                    refine.use(kind, first, words);
-                    glDispatchCompute(groupsFor(tiles * lists, shared::SLC_TILED_GROUP), 1, owners);
-                    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-                }
+                const WindowPasses passes{bounds, coarseCull, cull, refine, coarse, tiles, lists, owners};
+                cullWindow(frame, passes, kind, first, words);
                 if (mCapture) {
                     glCopyNamedBufferSubData(mTileLists.id(), mCaptured.id(), 0, GLintptr(listBytes * kind),
                                              GLsizeiptr(window.listBytes));
@@ -326,6 +268,87 @@ public:
         mCapturedShape = mCapture ? CapturedShape{int(classes), u.tileGrid,   int(lists),        maskWords,
                                                   s.halfZLists, s.interleave, s.glossyInterleave}
                                   : CapturedShape{};
+    }
+
+private:
+    // Kind `kind`'s list owners (its classes, or its glossy groups: slcListOwners) and words per list in one
+    // window, all of an owner's slots when they fit the caps: per word, each owner's lists' word and 32
+    // view-space bounds. Captured lists keep one stride, every word, for both kinds (tileLists()).
+    KindWindow windowOf(const FrameContext& frame, std::uint32_t kind, std::size_t tiles, std::size_t lists,
+                        std::size_t listBudget, std::size_t boundBudget) const {
+        const Settings& s = frame.settings;
+        const std::uint32_t maskWords = frame.uniforms.classWords;
+        KindWindow w;
+        w.owners = GLuint(shared::slcListOwners(kind, s.interleave, s.glossyInterleave));
+        // A diffuse class has (K / K_g)² times fewer slots than a glossy group.
+        w.kindWords = mCapture ? maskWords : std::min(maskWords, (frame.vpls.maxSlots(kind) + 31u) / 32u);
+        const std::size_t bytesPerWord = w.owners * tiles * lists * sizeof(std::uint32_t);
+        const std::size_t boundBytesPerWord = w.owners * 32 * sizeof(shared::SlcCullBound);
+        w.words = mCapture ? maskWords
+                           : std::uint32_t(std::clamp<std::size_t>(
+                                 std::min(listBudget / bytesPerWord, boundBudget / boundBytesPerWord), 1, w.kindWords));
+        // The lists, their summaries (slcTileSummaryWord), then the summaries' (slcTileSuperWord).
+        w.listBytes = w.owners * tiles * lists *
+                      (w.words + shared::slcTileSummaryWords(w.words) + shared::slcTileSuperWords(w.words)) *
+                      sizeof(std::uint32_t);
+        gl::checkStorageBlock(w.listBytes,
+                              "the tile lists (list owners × tiles × " + std::to_string(lists) + " lists × " +
+                                  std::to_string(w.words) + " words)",
+                              mCapture ? "capture a smaller frame" : "use fewer interleave classes or a larger tile");
+        w.boundBytes = boundBytesPerWord * w.words;
+        const std::size_t bounds = w.boundBytes;
+        gl::checkStorageBlock(bounds,
+                              "tiled: the view-space bounds of one window (list owners × " + std::to_string(w.words) +
+                                  " words × 32 × " + std::to_string(sizeof(shared::SlcCullBound)) + " B)",
+                              "capture a smaller frame");
+        if (bounds / sizeof(glm::uvec4) > gl::maxTextureBufferTexels())
+            throw std::runtime_error("tiled: the view-space bounds of one window (" + gl::mebibytesText(bounds) +
+                                     ") exceed the driver's largest buffer texture (" +
+                                     std::to_string(gl::maxTextureBufferTexels()) +
+                                     " texels); capture a smaller frame");
+        return w;
+    }
+    // A window's programs and shape, for cullWindow.
+    struct WindowPasses {
+        const WindowShader &bounds, &coarseCull, &cull, &refine;
+        const CoarseTiles& coarse;
+        std::size_t tiles, lists;
+        GLuint owners;
+    };
+    // The lists of kind `kind`'s window of `words` words from word `first`: its bounds, the coarse culling
+    // (hierarchical), the tiles' culling and the lists' refinement.
+    void cullWindow(FrameContext& frame, const WindowPasses& p, std::uint32_t kind, std::uint32_t first,
+                    std::uint32_t words) {
+        {
+            gl::PassTimer::Scope pass(frame.timer, "cull_shade.bounds");
+            p.bounds.use(kind, first, words);
+            glDispatchCompute(groupsFor(std::size_t(words) * 32, shared::SLC_TILED_GROUP), 1, p.owners);
+            glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);  // read as texels
+        }
+        if (p.coarse.side > 0) {
+            gl::PassTimer::Scope pass(frame.timer, "cull_shade.coarse");
+            p.coarseCull.use(kind, first, words);
+            const std::size_t coarseCount = std::size_t(p.coarse.grid.x) * std::size_t(p.coarse.grid.y);
+            glDispatchCompute(groupsFor(coarseCount, shared::SLC_TILED_GROUP), 1, p.owners);
+            glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+        }
+        {
+            gl::PassTimer::Scope pass(frame.timer, "cull_shade.cull");
+            p.cull.use(kind, first, words);
+            // Invocations cover whole coarse tiles (slc_tiled_cull.comp); flat: one coarse tile per tile.
+            const std::size_t cullInvocations = p.coarse.side > 0
+                                                    ? std::size_t(p.coarse.grid.x) * std::size_t(p.coarse.grid.y) *
+                                                          std::size_t(p.coarse.side * p.coarse.side)
+                                                    : p.tiles;
+            glDispatchCompute(groupsFor(cullInvocations, shared::SLC_TILED_GROUP), 1, p.owners);
+            glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+        }
+        {
+            gl::PassTimer::Scope pass(frame.timer, "cull_shade.refine");
+            p.refine.use(kind, first, words);
+            glDispatchCompute(groupsFor(p.tiles * p.lists, shared::SLC_TILED_GROUP), 1, p.owners);
+            glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+        }
     }
 
     void setCaptureLists(bool capture) override { mCapture = capture; }
@@ -368,7 +391,6 @@ public:
         return out;
     }
 
-private:
     // Per-pixel passes run over the classes' sub-images (tile grid × T pixels each, z = class), so that a
     // group's pixels are neighbours of one class: one tile, the same lists, coherent loads.
     static void dispatchOverSubImages(const shared::SlcFrameUniforms& u) {
