@@ -1,12 +1,16 @@
 // The module's inside: one culling-and-shading technique per unit, behind one interface.
 //
-// A frame (Context::render, context.cpp):
+// A frame (ContextImpl::render, context.cpp; its steps in context_frame.cpp), in order:
 //
-//   validate + resolveDefaults ─► VplBuffers::ensure ─► VplGenerator (unless frozen) ─► Technique::shade ─► Filter
-//                                        │                        │                            │
-//                          slot sites, class ranges,     raw VPLs ─► range pass ─►       reads FrameContext,
-//                          raw + compacted VPLs,         compacted VPLs with ξ,          writes FrameOutputs
-//                          counters                      ranges and bounds
+//   checks          the settings, the inputs and the host's textures (settings.cpp, input_checks.cpp)
+//   VPL reuse       VplBuffers::ensure and the VplKey: the VPLs kept (frozen), their raw part kept
+//                   (an unchanged RSM and light) or made anew
+//   uniforms        one block; the filter, the temporal pass and the technique fill their own members
+//   vpl_generation  VplGenerator: raw VPLs ─► range pass (ξ, ranges, bounds), unless kept
+//   cull_shade      Technique::shade: reads FrameContext, writes FrameOutputs (with visibility, the
+//                   BVH's shadow rays)
+//   temporal        with accumulation: each output's history, reprojected and blended (temporal.h)
+//   filter          each filtered output and its glossy part, with the history's sample counts
 //
 // Every pass reads the frame's constants from one std140 block (SlcFrameUniforms at SLC_BINDING_FRAME),
 // written once per frame before the first pass; per-draw values go through typed gl::Uniform wrappers.

@@ -176,7 +176,7 @@ constexpr int kDefaultInterleave = 8;
 constexpr int kMaxInterleave = 32;  // 1024 pixel classes
 // Settings::glossyInterleave's default for K: K / 2 for an even K ≥ 4, else K. Glossy VPLs are few and
 // sharp: at K = 8 the glossy VPLs at 4 × 4 take one frame of `caustic` at 160 × 90 from 0.99 to 0.66 of
-// d180bf4's error against the converged truth, `room` from 0.68 to 0.65 (docs/derivations.md §7).
+// the baseline renderer's error against the converged truth, `room` from 0.68 to 0.65 (docs/derivations.md §7).
 constexpr int defaultGlossyInterleave(int interleave) {
     return interleave >= 4 && interleave % 2 == 0 ? interleave / 2 : interleave;
 }
