@@ -40,6 +40,12 @@ SWEEPS = {
         # The scaling sweep's shape: (a) and the bias up to 1,024 sites, time and counters beyond.
         ("quick_scaling", {"scenes": "caustic", "sizes": "96x54", "sites": "1024,4096", "methods": "tiled",
                            "errors": "a", "errors-up-to-sites": "1024", "frames": "2", "bias-seeds": "4"}),
+        # The paper's bound and method tables at their smallest (times and counters, no errors), so that the
+        # quick report prints them beside its own figures as the full one does.
+        ("bounds", {"scenes": "caustic", "sizes": "96x54", "sites": "4096", "methods": "tiled",
+                    "bounds": "sphere,tight-sphere,ellipsoid", "interleaves": "4", "frames": "2", "errors": "off"}),
+        ("methods", {"scenes": "caustic", "sizes": "96x54", "sites": "4096", "methods": "splat,clustered",
+                     "bounds": "ellipsoid", "interleaves": "4", "frames": "1", "errors": "off"}),
     ],
     "full": [
         # The paper's bound table: tiled with each bound, beside nocull, at the defaults.
@@ -243,6 +249,9 @@ def check(args):
     for heading in ("## Every configuration", "## Equal error", "## Plots"):
         if heading not in text:
             failures.append(f"BENCHMARKS.md has no '{heading}'")
+    for table in ("(only one bound swept)", "(only one culling method swept)"):
+        if table in text:
+            failures.append(f"BENCHMARKS.md lacks a paper table: {table}")
     for heading in ("## Temporal accumulation", "## Visibility"):
         if heading not in text:
             failures.append(f"BENCHMARKS.md has no '{heading}'")
