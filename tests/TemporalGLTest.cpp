@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 
 namespace {
 
@@ -351,6 +352,100 @@ TEST_F(TemporalGLTest, SettingsFrameIndicesAndMethodsResetOrKeepAsDocumented) {
     EXPECT_EQ(std::memcmp(toggled.data(), fresh.data(), fresh.size() * sizeof(glm::vec4)), 0);
     EXPECT_EQ(frame(13, unfiltered).reset, "first frame");
     EXPECT_EQ(frame(14, other).reset, "settings");
+}
+
+// Every setting, changed in the middle of an accumulation (after 4 frames), against what docs/temporal.md
+// says of it. One that changes what a frame estimates starts a new history, whose frame is the frame
+// without accumulation bit for bit (a kept history would mix two estimators: the filter toggle once gave
+// 0.077x the mean). One that only changes how the same image is computed (method, bound, tile, counters,
+// the culling's structure) keeps the history and gives the unchanged run's frame bit for bit; the history
+// cap and the filter's edge weight keep it and change only how it is blended or filtered. `temporal`
+// itself is TemporalGLTest.SettingsFrameIndicesAndMethodsResetOrKeepAsDocumented's.
+TEST_F(TemporalGLTest, EverySettingChangedMidAccumulationResetsOrKeepsAsDocumented) {
+    // Every field of slc::Settings has a case below: a new field changes the size and fails here first.
+    static_assert(sizeof(slc::Settings) == 100, "a new slc::Settings field: add its case to this walk");
+    Scene scene("room", {32, 24}, 1024, 4);
+    slc::Settings base = scene.settings.slc;
+    base.method = slc::Method::Tiled;
+    base.visibility = slc::Visibility::Rays;
+    base.temporal = slc::Temporal::Accumulate;
+    engine::RenderSettings withGeometry = scene.settings;
+    withGeometry.slc = base;
+    withGeometry.slc.temporal = slc::Temporal::Off;
+    scene.renderer.render(withGeometry);  // the inputs then carry the scene's triangles
+    slc::FrameInputs in = scene.renderer.slcInputs();
+    slc::Context& slc = scene.renderer.slc();
+    const glm::ivec2 size = scene.settings.size;
+    auto frame = [&](std::uint32_t index, const slc::Settings& settings) {
+        in.frameIndex = index;
+        slc.render(in, settings, scene.renderer.irradianceTexture(), scene.renderer.specularTexture());
+        return readTexture(scene.renderer.irradianceTexture(), size);
+    };
+    auto same = [](const std::vector<glm::vec4>& a, const std::vector<glm::vec4>& b) {
+        return std::memcmp(a.data(), b.data(), a.size() * sizeof(glm::vec4)) == 0;
+    };
+    enum class Expect { NewHistory, SameImage, KeptHistory };
+    struct Case {
+        const char* field;
+        std::function<void(slc::Settings&)> change;
+        Expect expect;
+    };
+    const std::vector<Case> cases = {
+        {"method", [](slc::Settings& s) { s.method = slc::Method::Splat; }, Expect::SameImage},
+        {"bound", [](slc::Settings& s) { s.bound = slc::Bound::Sphere; }, Expect::SameImage},
+        {"tile", [](slc::Settings& s) { s.tile = 8; }, Expect::SameImage},
+        {"counters", [](slc::Settings& s) { s.counters = true; }, Expect::SameImage},
+        {"conservative", [](slc::Settings& s) { s.conservative = slc::Conservative::GeometryShader; },
+         Expect::SameImage},
+        {"pixelTests", [](slc::Settings& s) { s.pixelTests = true; }, Expect::SameImage},
+        {"halfZLists", [](slc::Settings& s) { s.halfZLists = true; }, Expect::SameImage},
+        {"flatCulling", [](slc::Settings& s) { s.flatCulling = true; }, Expect::SameImage},
+        {"historyCap", [](slc::Settings& s) { s.historyCap = 2; }, Expect::KeptHistory},
+        {"filterEdge", [](slc::Settings& s) { s.filterEdge = slc::FilterEdge::Depth; }, Expect::KeptHistory},
+        {"filter", [](slc::Settings& s) { s.filter = false; }, Expect::NewHistory},
+        {"seed", [](slc::Settings& s) { s.seed += 7; }, Expect::NewHistory},
+        {"vplSeed", [](slc::Settings& s) { s.vplSeed += 7; }, Expect::NewHistory},
+        {"delta", [](slc::Settings& s) { s.delta = 0.05f; }, Expect::NewHistory},
+        {"vplSites", [](slc::Settings& s) { s.vplSites = 2048; }, Expect::NewHistory},
+        {"interleave", [](slc::Settings& s) { s.interleave = 2, s.glossyInterleave = 2; }, Expect::NewHistory},
+        {"glossyInterleave", [](slc::Settings& s) { s.glossyInterleave = 4; }, Expect::NewHistory},
+        {"kinds", [](slc::Settings& s) { s.kinds = slc::VplKinds::Diffuse; }, Expect::NewHistory},
+        {"glossyVpls", [](slc::Settings& s) { s.glossyVpls = slc::GlossyVpls::Point; }, Expect::NewHistory},
+        {"siteSampling", [](slc::Settings& s) { s.siteSampling = slc::SiteSampling::Importance; }, Expect::NewHistory},
+        {"freezeVpls", [](slc::Settings& s) { s.freezeVpls = true; }, Expect::NewHistory},
+        {"glossyReceivers", [](slc::Settings& s) { s.glossyReceivers = true; }, Expect::NewHistory},
+        {"receiverRoulette", [](slc::Settings& s) { s.glossyReceivers = s.receiverRoulette = true; },
+         Expect::NewHistory},
+        {"minDistance", [](slc::Settings& s) { s.minDistance = 0.01f; }, Expect::NewHistory},
+        {"temporalChange", [](slc::Settings& s) { s.temporalChange = slc::TemporalChange::Reset; }, Expect::NewHistory},
+        {"visibility", [](slc::Settings& s) { s.visibility = slc::Visibility::Exact; }, Expect::NewHistory},
+        {"visibilityEpsilon", [](slc::Settings& s) { s.visibilityEpsilon = 2e-4f; }, Expect::NewHistory},
+        {"visibilityRayThreshold", [](slc::Settings& s) { s.visibilityRayThreshold = 3.0f; }, Expect::NewHistory},
+    };
+    constexpr std::uint32_t kBefore = 4;  // frames accumulated before the change
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.field);
+        slc::Settings changed = base;
+        c.change(changed);
+        ASSERT_EQ(slc::validate(changed), "");
+        // The unchanged run's frame kBefore, then the same history with the change at frame kBefore.
+        for (std::uint32_t f = 0; f < kBefore; ++f) frame(f, base);
+        const std::vector<glm::vec4> unchanged = frame(kBefore, base);
+        for (std::uint32_t f = 0; f < kBefore; ++f) frame(f, base);
+        const std::vector<glm::vec4> image = frame(kBefore, changed);
+        const slc::TemporalStats t = slc.stats().temporal;
+        if (c.expect == Expect::NewHistory) {
+            EXPECT_EQ(t.reset, "settings");
+            slc::Settings alone = slc::accumulationFrameSettings(changed, kBefore);
+            alone.temporal = slc::Temporal::Off;
+            EXPECT_TRUE(same(image, frame(kBefore, alone))) << "not the frame without accumulation";
+        } else {
+            EXPECT_TRUE(t.kept) << t.reset;
+            if (c.expect == Expect::SameImage) EXPECT_TRUE(same(image, unchanged)) << "not the unchanged run's frame";
+            else
+                EXPECT_FALSE(same(image, unchanged)) << "the change had no effect to test";
+        }
+    }
 }
 
 }  // namespace
