@@ -113,24 +113,24 @@ VISIBILITY = {
 }
 
 
-def visibility(bench, out, flags, commit):
+def study(bench, out, mode, name, flags, commit):
+    """Runs one of slc_bench's studies (`mode`: --temporal, --visibility-curve) into DIR/data/<name>.jsonl,
+    its truths cached beside the sweeps' targets; returns its rows."""
     data = os.path.join(out, "data")
     os.makedirs(data, exist_ok=True)
-    results = os.path.join(data, "visibility.jsonl")
-    args = [bench, "--visibility-curve", "--results", results, "--cache", os.path.join(data, "cache"), "--commit", commit]
+    results = os.path.join(data, f"{name}.jsonl")
+    args = [bench, mode, "--results", results, "--cache", os.path.join(data, "cache"), "--commit", commit]
     for k, v in flags.items():
         args += [f"--{k}", v]
     return bench_rows(args, results)
 
 
 def temporal(bench, out, flags, commit):
-    data = os.path.join(out, "data")
-    os.makedirs(data, exist_ok=True)
-    results = os.path.join(data, "temporal.jsonl")
-    args = [bench, "--temporal", "--results", results, "--cache", os.path.join(data, "cache"), "--commit", commit]
-    for k, v in flags.items():
-        args += [f"--{k}", v]
-    return bench_rows(args, results)
+    return study(bench, out, "--temporal", "temporal", flags, commit)
+
+
+def visibility(bench, out, flags, commit):
+    return study(bench, out, "--visibility-curve", "visibility", flags, commit)
 
 
 # Every row has these (the scaling benchmark's fields among them); rows with errors also ERROR_FIELDS, and
