@@ -354,6 +354,36 @@ TEST_F(TemporalGLTest, SettingsFrameIndicesAndMethodsResetOrKeepAsDocumented) {
     EXPECT_EQ(frame(14, other).reset, "settings");
 }
 
+// The filter narrows as a pixel's history grows (σ · (n / n_0)^(−1/2) past n_0 frames), so that an
+// accumulated mean converges to the truth and not to the filter's bias. Measured here (fixed seeds, so
+// deterministic): the filtered output differs from the unfiltered mean its history holds by 0.39 of the
+// mean after one frame and by 0.023 after 64; with the narrowing removed (SLC_TEMPORAL_FILTER_FALLOFF = 0)
+// it stays at 0.30, the full filter's bias on the room's edges. The limit sits between them, 3.5x above the
+// narrowing filter's figure. (A filter that never narrowed once failed only the seed-convergence slope.)
+TEST_F(TemporalGLTest, TheFilterNarrowsAsTheHistoryGrows) {
+    Scene scene("room", {64, 48}, 1024, 4);
+    slc::Settings s = scene.settings.slc;
+    s.glossyInterleave = s.interleave;  // no split kinds: E's history holds the whole of E
+    auto residual = [&](int frames) {
+        const std::vector<glm::vec4> filtered = scene.accumulate(s, frames).back();
+        const std::vector<glm::vec4> history =
+            slc::debug::temporalHistory(scene.renderer.slc(), slc::Output::Irradiance);
+        double difference = 0.0, total = 0.0;
+        for (std::size_t i = 0; i < history.size(); ++i) {
+            if (history[i].a <= 0.0f) continue;  // no surface
+            for (int c = 0; c < 3; ++c) {
+                difference += std::abs(double(filtered[i][c]) - history[i][c]);
+                total += history[i][c];
+            }
+        }
+        return difference / total;
+    };
+    const double one = residual(1), many = residual(64);
+    std::printf("filtered against the history's mean: 1 frame %.4f, 64 frames %.4f\n", one, many);
+    EXPECT_LT(many, 0.08) << "the filter did not narrow";
+    EXPECT_GT(one, 0.08) << "one frame's filter moved nothing: the test sees no filter";
+}
+
 // Every setting, changed in the middle of an accumulation (after 4 frames), against what docs/temporal.md
 // says of it. One that changes what a frame estimates starts a new history, whose frame is the frame
 // without accumulation bit for bit (a kept history would mix two estimators: the filter toggle once gave
