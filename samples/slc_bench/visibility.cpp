@@ -1,5 +1,6 @@
 #include "visibility.h"
 
+#include "app.h"
 #include "io/image_io.h"
 #include "io/output_files.h"
 #include "render/renderer.h"
@@ -98,15 +99,16 @@ struct Curve {
             for (double value : x) sum += value;
             return x.empty() ? 0.0 : sum / double(x.size());
         };
+        const double madMean = mean(mad);
         double spread = 0.0;
-        for (double x : mad) spread += (x - mean(mad)) * (x - mean(mad)) / double(mad.size());
+        for (double x : mad) spread += (x - madMean) * (x - madMean) / double(mad.size());
         json r = {{"kind", "visibility"},
                   {"scene", scene},
                   {"size", {o.size.x, o.size.y}},
                   {"mode", slc::toString(mode.visibility)},
                   {"vpl_sets", o.vplSets},
                   {"frame_ms", engine::median(ms)},
-                  {"mad", mean(mad)},
+                  {"mad", madMean},
                   {"mad_sd", std::sqrt(spread)},
                   {"truth_sets", o.truthSets},
                   {"commit", o.commit}};
@@ -114,8 +116,7 @@ struct Curve {
         if (mode.visibility != slc::Visibility::Off) {
             r["rays_per_pixel"] = v.raysPerPixel;
             r["nodes_per_ray"] = v.nodesPerRay;
-            r["rays_per_second"] =
-                v.traceMs > 0.0 ? v.raysPerPixel * double(o.size.x) * o.size.y / (v.traceMs * 1e-3) : 0.0;
+            r["rays_per_second"] = slcrender::raysPerSecond(v, o.size, v.traceMs);
         }
         if (o.accumulatedFrames > 0) {
             r["accumulated_frames"] = o.accumulatedFrames;
@@ -123,7 +124,7 @@ struct Curve {
         }
         std::cerr << "slc_bench: " << fs::path(scene).filename().string() << " " << r["mode"].get<std::string>();
         if (mode.visibility == slc::Visibility::Rays) std::cerr << " tau " << mode.threshold;
-        std::cerr << ": mad " << mean(mad) << ", " << engine::median(ms) << " ms\n";
+        std::cerr << ": mad " << madMean << ", " << engine::median(ms) << " ms\n";
         rows.push_back(std::move(r));
     }
 };

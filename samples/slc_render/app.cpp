@@ -124,12 +124,12 @@ json visibilityJson(const slc::Settings& settings, const slc::FrameStats& stats,
     if (stats.countersValid) {
         out["rays_per_pixel"] = v.raysPerPixel;
         out["bvh_nodes_per_ray"] = v.nodesPerRay;
-        const double rays = v.raysPerPixel * double(size.x) * double(size.y);
         for (const slc::PassTime& p : stats.passes)
-            if (p.name == "cull_shade" && p.ms > 0.0) out["rays_per_second_in_cull_shade"] = rays / (p.ms * 1e-3);
+            if (p.name == "cull_shade" && p.ms > 0.0)
+                out["rays_per_second_in_cull_shade"] = raysPerSecond(v, size, p.ms);
         out["cull_shade_without_visibility_ms"] = v.cullShadeWithoutVisibilityMs;
         out["trace_ms"] = v.traceMs;
-        if (v.traceMs > 0.0) out["rays_per_second"] = rays / (v.traceMs * 1e-3);
+        if (v.traceMs > 0.0) out["rays_per_second"] = raysPerSecond(v, size, v.traceMs);
     }
     return out;
 }
@@ -311,6 +311,10 @@ json statsJson(const Options& o, const engine::Scene& scene, const engine::GlCon
 }
 
 }  // namespace
+
+double raysPerSecond(const slc::VisibilityStats& v, glm::ivec2 size, double ms) {
+    return ms > 0.0 ? v.raysPerPixel * double(size.x) * double(size.y) / (ms * 1e-3) : 0.0;
+}
 
 int run(const Options& o) {
     std::vector<std::string> written;
